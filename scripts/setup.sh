@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs what is missing (Debian packages, npm chart assets) and configures + builds Release.
+# Usage: scripts/setup.sh [BUILD_DIR]   (default: build). Idempotent: a second run only rebuilds.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build}
+
+packages=(build-essential cmake ninja-build ccache pkg-config git
+  libpcl-dev libopencv-dev libopencv-contrib-dev libvtk9-dev mpi-default-dev libeigen3-dev libflann-dev
+  libosmesa6-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
+  libtbb-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
+  nodejs npm chromium xvfb xauth)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# Chart assets (Vega-Lite), pinned in reports/assets/package-lock.json, inlined into every report.
+if [ -f "$root/reports/assets/package.json" ] && [ ! -d "$root/reports/assets/node_modules" ]; then
+  echo "setup: installing chart assets with npm"
+  (cd "$root/reports/assets" && npm ci --no-audit --no-fund --loglevel=error)
+fi
+
+export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
+if [ ! -f "$build/build.ninja" ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+start=$(date +%s)
+cmake --build "$build" -j "$(nproc)"
+echo "setup: build finished in $(( $(date +%s) - start )) s"
