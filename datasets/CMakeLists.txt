@@ -1,6 +1,15 @@
 # pb_datasets: data model, procedural CAD library, mesh/cloud I/O, scenes, BOP I/O, cache, real-data loaders.
+# Each sub-folder adds its own sources with target_sources() so modules can grow independently.
 add_library(pb_datasets STATIC
   mesh.cpp
+  core/atomic_file.cpp
+  core/data_root.cpp
+  core/sha256.cpp
   procedural/primitives.cpp
 )
-target_link_libraries(pb_datasets PUBLIC pb_options)
+target_link_libraries(pb_datasets PUBLIC pb_options pb_pcl OpenSSL::Crypto)
+foreach(sub procedural mesh_io clouds real bop cache scenes)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

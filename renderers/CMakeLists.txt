@@ -1,5 +1,10 @@
-# pb_renderers: renderer interface, OSMesa backend, view sampling, sensor models.
+# pb_renderers: renderer interface, OSMesa backend, view sampling, CPU ray casting, sensor models.
 add_library(pb_renderers STATIC
   camera.cpp
 )
 target_link_libraries(pb_renderers PUBLIC pb_datasets)
+foreach(sub osmesa views raycast sensors)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

@@ -1,6 +1,13 @@
 add_executable(datasets_test
   mesh_test.cpp
+  core/atomic_file_test.cpp
+  core/sha256_test.cpp
   procedural/primitives_test.cpp
 )
 target_link_libraries(datasets_test PRIVATE pb_datasets GTest::gtest_main)
-gtest_discover_tests(datasets_test DISCOVERY_TIMEOUT 60)
+foreach(sub procedural mesh_io clouds real bop cache scenes)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
+gtest_discover_tests(datasets_test DISCOVERY_TIMEOUT 120)

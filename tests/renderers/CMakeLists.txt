@@ -2,4 +2,9 @@ add_executable(renderers_test
   camera_test.cpp
 )
 target_link_libraries(renderers_test PRIVATE pb_renderers GTest::gtest_main)
-gtest_discover_tests(renderers_test DISCOVERY_TIMEOUT 60)
+foreach(sub osmesa views raycast sensors)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
+gtest_discover_tests(renderers_test DISCOVERY_TIMEOUT 120)

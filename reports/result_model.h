@@ -1,0 +1,100 @@
+// The result model: everything a report, a merge or a comparison reads. Reports depend only on this
+// (DESIGN.md "Dependencies point one way"). Experiments fill it; writers in reports/ serialise it.
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace perceptbench::reports {
+
+/// Outcome of one (trial, method) sample. kFailed rows carry a message; the run goes on.
+enum class RowStatus { kOk, kFailed, kSkipped };
+const char* ToString(RowStatus s);                       // "ok", "failed", "skipped"
+std::optional<RowStatus> ParseRowStatus(const std::string& s);
+
+/// One row of results.csv: one sample (trial) and one method.
+struct ResultRow {
+  std::string trial_id;  // stable, e.g. "model=mug_01/view=17"; unique per method within an experiment
+  std::string method;    // registered snake_case name ("-" where a family has no method, e.g. sanity)
+  RowStatus status = RowStatus::kOk;
+  std::string message;                          // why it failed or was skipped
+  std::map<std::string, std::string> labels;    // categorical columns (model, class, predicted, ...)
+  std::map<std::string, double> values;         // per-sample metrics (deterministic given the seed)
+  std::map<std::string, double> timings_ms;     // per-stage wall times; excluded from determinism checks
+};
+
+/// Which way is good for a metric; compare flags moves in the bad direction only.
+enum class Direction { kHigherIsBetter, kLowerIsBetter };
+const char* ToString(Direction d);  // "higher_is_better", "lower_is_better"
+
+/// A headline number of the experiment (aggregated over rows), checked by `perceptbench compare`.
+struct Metric {
+  std::string name;          // e.g. "accuracy", "recognition_rate/mug"
+  double value = 0.0;
+  Direction direction = Direction::kHigherIsBetter;
+  double tolerance = 0.0;    // absolute, from the experiment file's regression tolerances
+  bool is_timing = false;    // timings compare by ratio of medians past `timing_noise_ratio`
+  std::vector<double> repeats;  // timings: one value per repeat (median is `value`)
+};
+
+/// Paper value next to ours, for the "published vs reproduced" table of the report.
+struct Comparison {
+  std::string quantity;              // e.g. "Table I, mug, recognition rate"
+  std::optional<double> published;   // absent where the paper gives no number
+  std::optional<double> ours;        // absent where we could not measure it
+  std::string unit;                  // "%", "ms", "mm", ...
+  std::string note;                  // what our stand-in data changes, per row if needed
+};
+
+/// A CSV table in the paper's own layout (tables/<id>.csv).
+struct Table {
+  std::string id;     // file stem, snake_case
+  std::string title;
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+};
+
+/// Figures the HTML report draws (Vega-Lite). Typed so every report draws them the same way.
+struct ConfusionMatrixFigure {
+  std::string id, title;
+  std::vector<std::string> labels;       // class names, row = truth, column = prediction
+  std::vector<std::vector<double>> counts;
+};
+struct LineSeries {
+  std::string name;
+  std::vector<double> x, y;
+};
+struct LineChartFigure {
+  std::string id, title, x_label, y_label;
+  std::vector<LineSeries> series;
+  std::vector<LineSeries> published;     // drawn dashed: the paper's curve where it gives one
+};
+struct BarChartFigure {
+  std::string id, title, value_label;    // e.g. timing bars: label -> median ms (p90 as error bar)
+  std::vector<std::string> labels;
+  std::vector<double> values;
+  std::vector<double> upper;             // optional whisker (e.g. p90); empty or sized like values
+};
+
+/// Everything one experiment produced: what reports/ writes to its output folder.
+struct ExperimentReport {
+  std::string id;            // experiment id from its YAML file
+  std::string title;
+  std::string citation;      // paper citation
+  std::string source;        // "Table I", "Fig. 5", ...
+  std::string task_family;
+  std::string stand_in_note; // how our data differs from the paper's
+  std::vector<ResultRow> rows;
+  std::vector<Metric> metrics;
+  std::vector<Comparison> comparisons;
+  std::vector<Table> tables;
+  std::vector<ConfusionMatrixFigure> confusion_matrices;
+  std::vector<LineChartFigure> line_charts;
+  std::vector<BarChartFigure> bar_charts;
+  nlohmann::json provenance = nlohmann::json::object();  // git, build, libraries, GL, CPU, seeds, config hash, argv
+};
+
+}  // namespace perceptbench::reports
