@@ -1,0 +1,5 @@
+# CPU BVH ray caster (analytic reference depth, LIDAR scene queries, GL-free ground truth).
+target_sources(pb_renderers PRIVATE
+  ray_caster.cpp
+)
+target_link_libraries(pb_renderers PRIVATE TBB::tbb)
