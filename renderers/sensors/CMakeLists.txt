@@ -1,0 +1,4 @@
+# Sensor models applied after rendering: Kinect v1 structured light, rotating multi-beam LIDAR.
+target_sources(pb_renderers PRIVATE
+  kinect_model.cpp
+)

@@ -1,0 +1,302 @@
+#include "renderers/sensors/kinect_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+#include "datasets/core/rng.h"
+
+namespace perceptbench {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+// True if neighbouring depths za, zb (both > 0) lie on one surface (no tear between them).
+inline bool Connected(float za, float zb, double rel_jump) {
+  return std::abs(za - zb) <= rel_jump * std::min(za, zb);
+}
+
+}  // namespace
+
+Status KinectNoiseParams::Validate() const {
+  auto bad = [](const std::string& field, const std::string& why) {
+    return InvalidInput("KinectNoiseParams." + field + ": " + why);
+  };
+  if (!(min_range_m >= 0.0)) return bad("min_range_m", "must be >= 0");
+  if (!(max_range_m > min_range_m)) return bad("max_range_m", "must be > min_range_m");
+  if (!(max_incidence_deg > 0.0 && max_incidence_deg <= 90.0)) return bad("max_incidence_deg", "must be in (0, 90]");
+  if (!std::isfinite(projector_offset_x_m)) return bad("projector_offset_x_m", "must be finite");
+  if (!(shadow_depth_tolerance > 0.0 && shadow_depth_tolerance < 1.0)) {
+    return bad("shadow_depth_tolerance", "must be in (0, 1)");
+  }
+  if (!(tear_relative_jump > 0.0)) return bad("tear_relative_jump", "must be > 0");
+  if (!(max_theta_for_noise_deg > 0.0 && max_theta_for_noise_deg < 90.0)) {
+    return bad("max_theta_for_noise_deg", "must be in (0, 90)");
+  }
+  if (!(disparity_focal_px > 0.0)) return bad("disparity_focal_px", "must be > 0");
+  if (!(baseline_m > 0.0)) return bad("baseline_m", "must be > 0");
+  if (!(disparity_subpixel > 0.0)) return bad("disparity_subpixel", "must be > 0");
+  if (!(gaussian_sigma_mm >= 0.0 && std::isfinite(gaussian_sigma_mm))) return bad("gaussian_sigma_mm", "must be >= 0");
+  return Status::Ok();
+}
+
+double KinectAxialSigma(double z_m, double theta_rad) {
+  const double a = theta_rad / (kPi / 2 - theta_rad);
+  return 0.0012 + 0.0019 * (z_m - 0.4) * (z_m - 0.4) + 0.0001 / std::sqrt(z_m) * a * a;
+}
+
+double KinectLateralSigmaPx(double theta_rad) { return 0.8 + 0.035 * theta_rad / (kPi / 2 - theta_rad); }
+
+double KinectQuantisationStep(double z_m, const KinectNoiseParams& p) {
+  return z_m * z_m / (p.disparity_subpixel * p.disparity_focal_px * p.baseline_m);
+}
+
+Image<float> ComputeIncidenceAngles(const RenderedView& view, double rel_jump) {
+  const DepthImage& depth = view.depth;
+  const CameraIntrinsics& K = view.intrinsics;
+  const int W = depth.width, H = depth.height;
+  Image<float> theta(W, H, 1, -1.0f);
+  const bool have_normals = view.normals.width == W && view.normals.height == H && view.normals.channels == 3;
+  auto point = [&](int u, int v) { return K.Unproject(u, v, depth.at(u, v)); };
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const float z = depth.at(u, v);
+      if (!(z > 0.0f)) continue;
+      const Eigen::Vector3d p = point(u, v);
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      if (have_normals) {
+        n = Eigen::Vector3d(view.normals.at(u, v, 0), view.normals.at(u, v, 1), view.normals.at(u, v, 2));
+      }
+      if (n.squaredNorm() < 1e-12) {
+        // Tangents from neighbours on the same surface: central difference, else one-sided.
+        auto tangent = [&](int du, int dv, Eigen::Vector3d* t) {
+          const int u0 = u - du, v0 = v - dv, u1 = u + du, v1 = v + dv;
+          const bool ok0 = u0 >= 0 && v0 >= 0 && depth.at(u0, v0) > 0 && Connected(depth.at(u0, v0), z, rel_jump);
+          const bool ok1 = u1 < W && v1 < H && depth.at(u1, v1) > 0 && Connected(depth.at(u1, v1), z, rel_jump);
+          if (ok0 && ok1) {
+            *t = point(u1, v1) - point(u0, v0);
+          } else if (ok1) {
+            *t = point(u1, v1) - p;
+          } else if (ok0) {
+            *t = p - point(u0, v0);
+          } else {
+            return false;
+          }
+          return true;
+        };
+        Eigen::Vector3d tu, tv;
+        if (!tangent(1, 0, &tu) || !tangent(0, 1, &tv)) continue;
+        n = tu.cross(tv);
+        if (n.squaredNorm() < 1e-30) continue;
+      }
+      const double c = std::abs(n.normalized().dot(p.normalized()));
+      theta.at(u, v) = static_cast<float>(std::acos(std::min(1.0, c)));
+    }
+  }
+  return theta;
+}
+
+MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics& K, const KinectNoiseParams& p) {
+  const int W = depth.width, H = depth.height;
+  MaskImage shadow(W, H, 1, 0);
+  constexpr int kSuper = 2;  // z-buffer cells per projector pixel
+  const double shift = K.fx * p.projector_offset_x_m;  // projector column = u - shift / z
+  std::vector<double> xp(W);
+  std::vector<float> zbuf;
+  for (int v = 0; v < H; ++v) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int u = 0; u < W; ++u) {
+      const float z = depth.at(u, v);
+      if (!(z > 0.0f)) continue;
+      xp[u] = u - shift / z;
+      lo = std::min(lo, xp[u]);
+      hi = std::max(hi, xp[u]);
+    }
+    if (!(lo <= hi)) continue;
+    const double origin = std::floor(lo) - 1.0;
+    const int n = static_cast<int>(std::ceil((hi - origin) * kSuper)) + 2;
+    zbuf.assign(n, std::numeric_limits<float>::infinity());
+    auto cell_of = [&](double x) { return static_cast<int>(std::lround((x - origin) * kSuper)); };
+    // Rasterise the row as seen from the projector: every connected pair of neighbours is a segment
+    // (inverse depth is linear in the image coordinate along a planar segment), plus each point.
+    for (int u = 0; u < W; ++u) {
+      const float z0 = depth.at(u, v);
+      if (!(z0 > 0.0f)) continue;
+      float& own = zbuf[cell_of(xp[u])];
+      own = std::min(own, z0);
+      if (u + 1 >= W) continue;
+      const float z1 = depth.at(u + 1, v);
+      if (!(z1 > 0.0f) || !Connected(z0, z1, p.tear_relative_jump)) continue;
+      const double x0 = xp[u], x1 = xp[u + 1];
+      const double xa = std::min(x0, x1), xb = std::max(x0, x1);
+      if (xb - xa < 1e-12) continue;
+      for (int c = static_cast<int>(std::ceil((xa - origin) * kSuper)); c <= (xb - origin) * kSuper; ++c) {
+        const double x = origin + static_cast<double>(c) / kSuper;
+        const double w = (x - x0) / (x1 - x0);
+        const double inv_z = (1.0 - w) / z0 + w / z1;
+        zbuf[c] = std::min(zbuf[c], static_cast<float>(1.0 / inv_z));
+      }
+    }
+    for (int u = 0; u < W; ++u) {
+      const float z = depth.at(u, v);
+      if (!(z > 0.0f)) continue;
+      if (z > zbuf[cell_of(xp[u])] * (1.0 + p.shadow_depth_tolerance)) shadow.at(u, v) = 1;
+    }
+  }
+  return shadow;
+}
+
+Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed) {
+  PB_RETURN_IF_ERROR(params.Validate());
+  const CameraIntrinsics& K = clean.intrinsics;
+  const DepthImage& depth = clean.depth;
+  if (depth.empty()) return InvalidInput("ApplyKinectNoise: empty depth image");
+  if (depth.width != K.width || depth.height != K.height || depth.channels != 1) {
+    return InvalidInput("ApplyKinectNoise: depth is " + std::to_string(depth.width) + "x" +
+                        std::to_string(depth.height) + "x" + std::to_string(depth.channels) +
+                        " but intrinsics are " + std::to_string(K.width) + "x" + std::to_string(K.height));
+  }
+  const int W = depth.width, H = depth.height;
+  const bool has_mask = !clean.mask.empty();
+  const bool has_normals = !clean.normals.empty();
+  if (has_mask && (clean.mask.width != W || clean.mask.height != H)) {
+    return InvalidInput("ApplyKinectNoise: mask size differs from depth");
+  }
+  if (has_normals && (clean.normals.width != W || clean.normals.height != H || clean.normals.channels != 3)) {
+    return InvalidInput("ApplyKinectNoise: normals size differs from depth");
+  }
+  RenderedView out = clean;
+
+  if (params.mode == KinectNoiseParams::Mode::kIsotropicGaussian) {
+    Rng rng(StreamSeed(seed, "", "kinect_gaussian"));
+    std::normal_distribution<double> gauss(0.0, params.gaussian_sigma_mm * 1e-3);
+    for (int v = 0; v < H; ++v) {
+      for (int u = 0; u < W; ++u) {
+        float& z = out.depth.at(u, v);
+        if (!(z > 0.0f)) continue;
+        const double zn = z + gauss(rng);
+        z = zn > 0.0 ? static_cast<float>(zn) : 0.0f;
+      }
+    }
+    return out;
+  }
+
+  // 1. Incidence and dropouts, from the clean geometry.
+  const Image<float> theta = ComputeIncidenceAngles(clean, params.tear_relative_jump);
+  MaskImage shadow;
+  if (params.projector_shadow) shadow = ComputeProjectorShadow(depth, K, params);
+  Image<uint8_t> valid(W, H, 1, 0);
+  const double max_theta = params.max_incidence_deg * kDeg;
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const float z = depth.at(u, v);
+      if (!(z > 0.0f)) continue;
+      if (params.range_cutoff && (z < params.min_range_m || z > params.max_range_m)) continue;
+      if (params.incidence_cutoff && theta.at(u, v) > max_theta) continue;
+      if (params.projector_shadow && shadow.at(u, v)) continue;
+      valid.at(u, v) = 1;
+    }
+  }
+  const double theta_clamp = params.max_theta_for_noise_deg * kDeg;
+  auto noise_theta = [&](int u, int v) {
+    const float t = theta.at(u, v);
+    return t < 0.0f ? 0.0 : std::min<double>(t, theta_clamp);
+  };
+
+  // 2. Lateral noise: resample at a jittered position (separate streams per stage, so switching one
+  //    stage off does not change the draws of another).
+  Rng rng_lateral(StreamSeed(seed, "", "kinect_lateral"));
+  Rng rng_axial(StreamSeed(seed, "", "kinect_axial"));
+  std::normal_distribution<double> unit(0.0, 1.0);
+  Image<int> source(W, H, 1, -1);  // linear index of the nearest source pixel, -1 = no return
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      float z_out = 0.0f;
+      int src = -1;
+      if (params.lateral_noise) {
+        const double sigma_l = KinectLateralSigmaPx(depth.at(u, v) > 0.0f ? noise_theta(u, v) : 0.0);
+        const double su = u + sigma_l * unit(rng_lateral);
+        const double sv = v + sigma_l * unit(rng_lateral);
+        const int nu = static_cast<int>(std::lround(su)), nv = static_cast<int>(std::lround(sv));
+        if (nu >= 0 && nu < W && nv >= 0 && nv < H && valid.at(nu, nv)) {
+          src = nv * W + nu;
+          z_out = depth.at(nu, nv);
+          // Bilinear when the four neighbours are valid and on one surface (no mixing across edges).
+          const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
+          if (u0 >= 0 && v0 >= 0 && u0 + 1 < W && v0 + 1 < H && valid.at(u0, v0) && valid.at(u0 + 1, v0) &&
+              valid.at(u0, v0 + 1) && valid.at(u0 + 1, v0 + 1)) {
+            const float z00 = depth.at(u0, v0), z10 = depth.at(u0 + 1, v0);
+            const float z01 = depth.at(u0, v0 + 1), z11 = depth.at(u0 + 1, v0 + 1);
+            const double r = params.tear_relative_jump;
+            if (Connected(z00, z10, r) && Connected(z00, z01, r) && Connected(z00, z11, r) &&
+                Connected(z10, z01, r) && Connected(z10, z11, r) && Connected(z01, z11, r)) {
+              const double a = su - u0, b = sv - v0;
+              z_out = static_cast<float>((1 - a) * (1 - b) * z00 + a * (1 - b) * z10 + (1 - a) * b * z01 +
+                                         a * b * z11);
+            }
+          }
+        }
+      } else if (valid.at(u, v)) {
+        src = v * W + u;
+        z_out = depth.at(u, v);
+      }
+      source.at(u, v) = src;
+      out.depth.at(u, v) = z_out;
+    }
+  }
+
+  // 3. Axial noise and 4. disparity quantisation.
+  const double fb = params.disparity_focal_px * params.baseline_m;
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const int src = source.at(u, v);
+      float& z = out.depth.at(u, v);
+      if (src < 0 || !(z > 0.0f)) {
+        z = 0.0f;
+        source.at(u, v) = -1;
+        continue;
+      }
+      double zn = z;
+      if (params.axial_noise) zn += KinectAxialSigma(zn, noise_theta(src % W, src / W)) * unit(rng_axial);
+      if (params.quantize_disparity && zn > 0.0) {
+        const double d = fb / zn;
+        const double dq = std::round(d * params.disparity_subpixel) / params.disparity_subpixel;
+        zn = dq > 0.0 ? fb / dq : 0.0;
+      }
+      if (!(zn > 0.0)) {
+        z = 0.0f;
+        source.at(u, v) = -1;
+        continue;
+      }
+      z = static_cast<float>(zn);
+    }
+  }
+
+  // Mask and normals follow the depth's source pixel.
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const int src = source.at(u, v);
+      const int su = src < 0 ? 0 : src % W, sv = src < 0 ? 0 : src / W;
+      if (has_mask) out.mask.at(u, v) = src < 0 ? 0 : clean.mask.at(su, sv);
+      if (has_normals) {
+        for (int c = 0; c < 3; ++c) out.normals.at(u, v, c) = src < 0 ? 0.0f : clean.normals.at(su, sv, c);
+      }
+    }
+  }
+  return out;
+}
+
+void AddIsotropicNoise(std::vector<Eigen::Vector3f>& points, double sigma_m, uint64_t seed) {
+  PB_CHECK(sigma_m >= 0.0) << "AddIsotropicNoise: negative sigma";
+  Rng rng(StreamSeed(seed, "", "isotropic_noise"));
+  std::normal_distribution<double> gauss(0.0, sigma_m);
+  for (auto& p : points) {
+    if (!p.allFinite()) continue;
+    for (int c = 0; c < 3; ++c) p[c] = static_cast<float>(p[c] + gauss(rng));
+  }
+}
+
+}  // namespace perceptbench
