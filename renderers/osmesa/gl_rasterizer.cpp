@@ -1,0 +1,430 @@
+#include "renderers/osmesa/gl_rasterizer.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+namespace perceptbench::gl {
+namespace {
+
+// Vertex layout: position (3), normal (3), colour (3), uv (2) floats, interleaved.
+constexpr int kFloatsPerVertex = 11;
+
+// Shaders run in the OpenCV camera frame (x right, y down, z forward, metres); the projection maps
+// image rows top-down onto GL rows bottom-up, so glReadPixels returns rows already in image order.
+constexpr const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_color;
+layout(location = 3) in vec2 a_uv;
+uniform mat4 u_cam_obj;
+uniform mat3 u_normal_cam_obj;
+uniform mat4 u_proj;
+out vec3 v_position_cam;
+out vec3 v_normal_cam;
+out vec3 v_color;
+out vec2 v_uv;
+void main() {
+  vec4 p = u_cam_obj * vec4(a_position, 1.0);
+  v_position_cam = p.xyz;
+  v_normal_cam = u_normal_cam_obj * a_normal;
+  v_color = a_color;
+  v_uv = a_uv;
+  gl_Position = u_proj * p;
+}
+)";
+
+// Depth: eye-space z interpolated perspective-correctly; z is affine over a planar triangle, so the
+// value at the pixel centre is the exact z of the ray/triangle intersection (float precision).
+// Normals: interpolated vertex normals, or the exact face normal from screen-space derivatives when
+// the mesh has none; always turned to face the camera (two-sided shading).
+// Texture: uvs follow the OBJ/OpenGL convention (v = 0 at the image's bottom row).
+constexpr const char* kFragmentShader = R"(#version 330 core
+in vec3 v_position_cam;
+in vec3 v_normal_cam;
+in vec3 v_color;
+in vec2 v_uv;
+uniform int u_color_mode;
+uniform int u_has_normals;
+uniform sampler2D u_texture;
+uniform uint u_instance_id;
+uniform vec3 u_light_dir_cam;
+uniform float u_ambient;
+uniform vec3 u_flat_color;
+layout(location = 0) out vec4 o_rgb;
+layout(location = 1) out float o_depth;
+layout(location = 2) out uint o_mask;
+layout(location = 3) out vec4 o_normal;
+void main() {
+  vec3 face = cross(dFdx(v_position_cam), dFdy(v_position_cam));
+  vec3 n = (u_has_normals != 0) ? v_normal_cam : face;
+  float len = length(n);
+  n = len > 0.0 ? n / len : -normalize(v_position_cam);
+  if (dot(n, v_position_cam) > 0.0) n = -n;
+  vec3 albedo = u_flat_color;
+  if (u_color_mode == 1) {
+    albedo = v_color;
+  } else if (u_color_mode == 2) {
+    albedo = texture(u_texture, vec2(v_uv.x, 1.0 - v_uv.y)).rgb;
+  }
+  float shade = u_ambient + (1.0 - u_ambient) * max(0.0, dot(n, -u_light_dir_cam));
+  o_rgb = vec4(clamp(albedo * shade, 0.0, 1.0), 1.0);
+  o_depth = v_position_cam.z;
+  o_mask = u_instance_id;
+  o_normal = vec4(n, 0.0);
+}
+)";
+
+// Flat albedo of meshes without colours or texture.
+constexpr float kDefaultGrey = 0.8f;
+
+const char* GlErrorName(GLenum e) {
+  switch (e) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    default: return "unknown GL error";
+  }
+}
+
+bool IsFinitePose(const Pose& T) { return T.matrix().allFinite(); }
+
+}  // namespace
+
+Result<std::unique_ptr<Rasterizer>> Rasterizer::Create(const Functions& functions) {
+  std::unique_ptr<Rasterizer> r(new Rasterizer(functions));
+  PB_RETURN_IF_ERROR(r->Init());
+  return r;
+}
+
+Status Rasterizer::CheckGlError(const char* where) const {
+  GLenum first = GL_NO_ERROR;
+  for (GLenum e = gl_.GetError(); e != GL_NO_ERROR; e = gl_.GetError()) {
+    if (first == GL_NO_ERROR) first = e;
+  }
+  if (first == GL_NO_ERROR) return Status::Ok();
+  const std::string message = std::string("OpenGL error ") + GlErrorName(first) + " in " + where;
+  return first == GL_OUT_OF_MEMORY ? Unavailable(message) : InternalError(message);
+}
+
+Status Rasterizer::Init() {
+  const auto* renderer = reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
+  const auto* version = reinterpret_cast<const char*>(gl_.GetString(GL_VERSION));
+  if (renderer == nullptr || version == nullptr) return Unavailable("glGetString failed (no current GL context)");
+  gl_strings_ = std::string(renderer) + ", " + version;
+  GLint major = 0, minor = 0;
+  gl_.GetIntegerv(GL_MAJOR_VERSION, &major);
+  gl_.GetIntegerv(GL_MINOR_VERSION, &minor);
+  if (major * 10 + minor < 33) return Unavailable("OpenGL 3.3 core required, context has " + std::string(version));
+  GLint viewport[2] = {0, 0}, renderbuffer = 0;
+  gl_.GetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+  gl_.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+  max_width_ = std::min(viewport[0], renderbuffer);
+  max_height_ = std::min(viewport[1], renderbuffer);
+  if (max_width_ <= 0 || max_height_ <= 0) return Unavailable("GL reports no usable viewport size");
+  // glClipControl is core in 4.5; a stub pointer may exist on older contexts, so check the version.
+  reversed_z_ = gl_.ClipControl != nullptr && major * 10 + minor >= 45;
+
+  auto compile = [&](GLenum type, const char* source, GLuint* out) -> Status {
+    const GLuint s = gl_.CreateShader(type);
+    gl_.ShaderSource(s, 1, &source, nullptr);
+    gl_.CompileShader(s);
+    GLint ok = 0;
+    gl_.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[2048] = {0};
+      gl_.GetShaderInfoLog(s, sizeof(log) - 1, nullptr, log);
+      gl_.DeleteShader(s);
+      return InternalError(std::string("shader compilation failed: ") + log);
+    }
+    *out = s;
+    return Status::Ok();
+  };
+  GLuint vs = 0, fs = 0;
+  PB_RETURN_IF_ERROR(compile(GL_VERTEX_SHADER, kVertexShader, &vs));
+  Status fs_status = compile(GL_FRAGMENT_SHADER, kFragmentShader, &fs);
+  if (!fs_status.ok()) {
+    gl_.DeleteShader(vs);
+    return fs_status;
+  }
+  program_ = gl_.CreateProgram();
+  gl_.AttachShader(program_, vs);
+  gl_.AttachShader(program_, fs);
+  gl_.LinkProgram(program_);
+  gl_.DeleteShader(vs);
+  gl_.DeleteShader(fs);
+  GLint linked = 0;
+  gl_.GetProgramiv(program_, GL_LINK_STATUS, &linked);
+  if (!linked) {
+    char log[2048] = {0};
+    gl_.GetProgramInfoLog(program_, sizeof(log) - 1, nullptr, log);
+    return InternalError(std::string("shader link failed: ") + log);
+  }
+  u_cam_obj_ = gl_.GetUniformLocation(program_, "u_cam_obj");
+  u_normal_cam_obj_ = gl_.GetUniformLocation(program_, "u_normal_cam_obj");
+  u_proj_ = gl_.GetUniformLocation(program_, "u_proj");
+  u_color_mode_ = gl_.GetUniformLocation(program_, "u_color_mode");
+  u_has_normals_ = gl_.GetUniformLocation(program_, "u_has_normals");
+  u_texture_ = gl_.GetUniformLocation(program_, "u_texture");
+  u_instance_id_ = gl_.GetUniformLocation(program_, "u_instance_id");
+  u_light_dir_ = gl_.GetUniformLocation(program_, "u_light_dir_cam");
+  u_ambient_ = gl_.GetUniformLocation(program_, "u_ambient");
+  u_flat_color_ = gl_.GetUniformLocation(program_, "u_flat_color");
+
+  gl_.GenFramebuffers(1, &fbo_);
+  gl_.GenRenderbuffers(4, color_rb_);
+  gl_.GenRenderbuffers(1, &depth_rb_);
+  gl_.Disable(GL_CULL_FACE);  // two-sided: open meshes and inward faces still occlude
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthMask(GL_TRUE);
+  if (reversed_z_) {
+    gl_.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    gl_.DepthFunc(GL_GREATER);
+  } else {
+    gl_.DepthFunc(GL_LESS);
+  }
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  return CheckGlError("renderer initialisation");
+}
+
+Rasterizer::~Rasterizer() {
+  for (const GpuMesh& m : meshes_) {
+    gl_.DeleteVertexArrays(1, &m.vao);
+    gl_.DeleteBuffers(1, &m.vbo);
+    gl_.DeleteBuffers(1, &m.ebo);
+    if (m.texture != 0) gl_.DeleteTextures(1, &m.texture);
+  }
+  if (fbo_ != 0) gl_.DeleteFramebuffers(1, &fbo_);
+  gl_.DeleteRenderbuffers(4, color_rb_);
+  if (depth_rb_ != 0) gl_.DeleteRenderbuffers(1, &depth_rb_);
+  if (program_ != 0) gl_.DeleteProgram(program_);
+}
+
+Status Rasterizer::ResizeTargets(int width, int height) {
+  if (width == target_width_ && height == target_height_) return Status::Ok();
+  const GLenum formats[4] = {GL_RGBA8, GL_R32F, GL_R16UI, GL_RGBA32F};
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  for (int i = 0; i < 4; ++i) {
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, color_rb_[i]);
+    gl_.RenderbufferStorage(GL_RENDERBUFFER, formats[i], width, height);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_RENDERBUFFER, color_rb_[i]);
+  }
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
+  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
+  target_width_ = target_height_ = 0;
+  PB_RETURN_IF_ERROR(CheckGlError("allocating render targets"));
+  const GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    return InternalError("framebuffer incomplete (status 0x" + std::to_string(status) + ") at " +
+                         std::to_string(width) + "x" + std::to_string(height));
+  }
+  target_width_ = width;
+  target_height_ = height;
+  return Status::Ok();
+}
+
+Result<MeshHandle> Rasterizer::Upload(const Mesh& mesh) {
+  PB_RETURN_IF_ERROR(mesh.Validate().WithContext("Upload"));
+  GpuMesh g;
+  g.has_normals = !mesh.normals.empty();
+  const bool textured = mesh.texture != nullptr && !mesh.uvs.empty();
+  if (textured) {
+    const RgbImage& t = *mesh.texture;
+    if (t.width <= 0 || t.height <= 0 || t.channels != 3 ||
+        t.data.size() != size_t(t.width) * t.height * 3) {
+      return InvalidInput("Upload: texture must be a non-empty 3-channel RGB image, got " +
+                          std::to_string(t.width) + "x" + std::to_string(t.height) + "x" +
+                          std::to_string(t.channels));
+    }
+    GLint max_texture = 0;
+    gl_.GetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
+    if (t.width > max_texture || t.height > max_texture) {
+      return InvalidInput("Upload: texture " + std::to_string(t.width) + "x" + std::to_string(t.height) +
+                          " exceeds GL_MAX_TEXTURE_SIZE " + std::to_string(max_texture));
+    }
+  }
+  g.color_mode = textured ? 2 : (!mesh.colors.empty() ? 1 : 0);
+
+  std::vector<float> vertices(mesh.vertices.size() * kFloatsPerVertex, 0.0f);
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    float* v = &vertices[i * kFloatsPerVertex];
+    std::memcpy(v, mesh.vertices[i].data(), 3 * sizeof(float));
+    if (g.has_normals) std::memcpy(v + 3, mesh.normals[i].data(), 3 * sizeof(float));
+    if (!mesh.colors.empty()) std::memcpy(v + 6, mesh.colors[i].data(), 3 * sizeof(float));
+    if (!mesh.uvs.empty()) std::memcpy(v + 9, mesh.uvs[i].data(), 2 * sizeof(float));
+  }
+  std::vector<GLuint> indices(mesh.triangles.size() * 3);
+  for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+    for (int k = 0; k < 3; ++k) indices[i * 3 + k] = static_cast<GLuint>(mesh.triangles[i][k]);
+  }
+  g.index_count = static_cast<int>(indices.size());
+
+  gl_.GenVertexArrays(1, &g.vao);
+  gl_.GenBuffers(1, &g.vbo);
+  gl_.GenBuffers(1, &g.ebo);
+  gl_.BindVertexArray(g.vao);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, g.vbo);
+  gl_.BufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(), GL_STATIC_DRAW);
+  gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
+  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(GLuint), indices.data(), GL_STATIC_DRAW);
+  const GLsizei stride = kFloatsPerVertex * sizeof(float);
+  const int sizes[4] = {3, 3, 3, 2}, offsets[4] = {0, 3, 6, 9};
+  for (int a = 0; a < 4; ++a) {
+    gl_.EnableVertexAttribArray(a);
+    gl_.VertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, stride,
+                            reinterpret_cast<const void*>(offsets[a] * sizeof(float)));
+  }
+  gl_.BindVertexArray(0);
+  if (textured) {
+    const RgbImage& t = *mesh.texture;
+    gl_.GenTextures(1, &g.texture);
+    gl_.BindTexture(GL_TEXTURE_2D, g.texture);
+    // Image row 0 (top) goes to texture row t = 0; the shader samples t = 1 - v.
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, t.width, t.height, 0, GL_RGB, GL_UNSIGNED_BYTE, t.data.data());
+    gl_.GenerateMipmap(GL_TEXTURE_2D);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    gl_.BindTexture(GL_TEXTURE_2D, 0);
+  }
+  const Status status = CheckGlError("Upload");
+  if (!status.ok()) {
+    gl_.DeleteVertexArrays(1, &g.vao);
+    gl_.DeleteBuffers(1, &g.vbo);
+    gl_.DeleteBuffers(1, &g.ebo);
+    if (g.texture != 0) gl_.DeleteTextures(1, &g.texture);
+    return status;
+  }
+  meshes_.push_back(g);
+  return static_cast<MeshHandle>(meshes_.size() - 1);
+}
+
+Result<RenderedView> Rasterizer::Render(const CameraIntrinsics& k, const Pose& T_world_cam,
+                                        const std::vector<RenderItem>& items, const RenderOptions& options) {
+  // ---- validate ----
+  if (k.width <= 0 || k.height <= 0 || k.width > max_width_ || k.height > max_height_) {
+    return InvalidInput("Render: intrinsics.width/height " + std::to_string(k.width) + "x" +
+                        std::to_string(k.height) + " outside [1, " + std::to_string(max_width_) + "]x[1, " +
+                        std::to_string(max_height_) + "]");
+  }
+  if (!(std::isfinite(k.fx) && std::isfinite(k.fy) && k.fx > 0 && k.fy > 0)) {
+    return InvalidInput("Render: intrinsics.fx/fy must be finite and > 0");
+  }
+  if (!(std::isfinite(k.cx) && std::isfinite(k.cy))) return InvalidInput("Render: intrinsics.cx/cy not finite");
+  if (!(options.z_near_m > 0 && options.z_far_m > options.z_near_m && std::isfinite(options.z_far_m))) {
+    return InvalidInput("Render: options.z_near_m/z_far_m must satisfy 0 < z_near < z_far < inf");
+  }
+  if (!(options.ambient >= 0.0f && options.ambient <= 1.0f)) {
+    return InvalidInput("Render: options.ambient must be in [0, 1]");
+  }
+  if (!options.light_dir_cam.allFinite() || options.light_dir_cam.norm() < 1e-6f) {
+    return InvalidInput("Render: options.light_dir_cam must be a finite non-zero vector");
+  }
+  if (!IsFinitePose(T_world_cam)) return InvalidInput("Render: T_world_cam is not finite");
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (items[i].mesh < 0 || items[i].mesh >= static_cast<int>(meshes_.size())) {
+      return InvalidInput("Render: items[" + std::to_string(i) + "].mesh = " + std::to_string(items[i].mesh) +
+                          " is not a handle of this renderer (" + std::to_string(meshes_.size()) +
+                          " meshes uploaded)");
+    }
+    if (!IsFinitePose(items[i].T_world_obj)) {
+      return InvalidInput("Render: items[" + std::to_string(i) + "].T_world_obj is not finite");
+    }
+  }
+  PB_RETURN_IF_ERROR(ResizeTargets(k.width, k.height));
+
+  // ---- projection: OpenCV camera frame -> GL clip space ----
+  // Pixel (u, v) has its centre at integer coordinates (camera.h) and GL pixel j at window
+  // coordinate j + 0.5, so x_window = fx X / Z + cx + 0.5 (likewise y, with image row v on GL row v).
+  const double W = k.width, H = k.height, n = options.z_near_m, f = options.z_far_m;
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+  P(0, 0) = 2.0 * k.fx / W;
+  P(0, 2) = 2.0 * (k.cx + 0.5) / W - 1.0;
+  P(1, 1) = 2.0 * k.fy / H;
+  P(1, 2) = 2.0 * (k.cy + 0.5) / H - 1.0;
+  if (reversed_z_) {  // depth 1 at z_near, 0 at z_far (glClipControl GL_ZERO_TO_ONE)
+    P(2, 2) = -n / (f - n);
+    P(2, 3) = n * f / (f - n);
+  } else {  // NDC z -1 at z_near, +1 at z_far
+    P(2, 2) = (f + n) / (f - n);
+    P(2, 3) = -2.0 * f * n / (f - n);
+  }
+  P(3, 2) = 1.0;
+  const Eigen::Matrix4f Pf = P.cast<float>();
+
+  // ---- draw ----
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  gl_.Viewport(0, 0, k.width, k.height);
+  const GLenum buffers[4] = {options.rgb ? GLenum(GL_COLOR_ATTACHMENT0) : GLenum(GL_NONE), GL_COLOR_ATTACHMENT1,
+                             options.mask ? GLenum(GL_COLOR_ATTACHMENT2) : GLenum(GL_NONE),
+                             options.normals ? GLenum(GL_COLOR_ATTACHMENT3) : GLenum(GL_NONE)};
+  gl_.DrawBuffers(4, buffers);
+  const float zero4[4] = {0, 0, 0, 0};
+  const GLuint zero_u[4] = {0, 0, 0, 0};
+  const float background[4] = {options.background_rgb.x(), options.background_rgb.y(), options.background_rgb.z(),
+                               1.0f};
+  if (options.rgb) gl_.ClearBufferfv(GL_COLOR, 0, background);
+  gl_.ClearBufferfv(GL_COLOR, 1, zero4);
+  if (options.mask) gl_.ClearBufferuiv(GL_COLOR, 2, zero_u);
+  if (options.normals) gl_.ClearBufferfv(GL_COLOR, 3, zero4);
+  const float clear_depth = reversed_z_ ? 0.0f : 1.0f;
+  gl_.ClearBufferfv(GL_DEPTH, 0, &clear_depth);
+
+  gl_.UseProgram(program_);
+  gl_.UniformMatrix4fv(u_proj_, 1, GL_FALSE, Pf.data());
+  const Eigen::Vector3f light = options.light_dir_cam.normalized();
+  gl_.Uniform3f(u_light_dir_, light.x(), light.y(), light.z());
+  gl_.Uniform1f(u_ambient_, options.ambient);
+  gl_.Uniform3f(u_flat_color_, kDefaultGrey, kDefaultGrey, kDefaultGrey);
+  gl_.Uniform1i(u_texture_, 0);
+  gl_.ActiveTexture(GL_TEXTURE0);
+  const Pose T_cam_world = T_world_cam.inverse();
+  for (const RenderItem& item : items) {
+    const GpuMesh& m = meshes_[item.mesh];
+    const Eigen::Matrix4d T_cam_obj = (T_cam_world * item.T_world_obj).matrix();
+    const Eigen::Matrix4f Mf = T_cam_obj.cast<float>();
+    const Eigen::Matrix3f Nf = T_cam_obj.topLeftCorner<3, 3>().inverse().transpose().cast<float>();
+    gl_.UniformMatrix4fv(u_cam_obj_, 1, GL_FALSE, Mf.data());
+    gl_.UniformMatrix3fv(u_normal_cam_obj_, 1, GL_FALSE, Nf.data());
+    gl_.Uniform1i(u_color_mode_, m.color_mode);
+    gl_.Uniform1i(u_has_normals_, m.has_normals ? 1 : 0);
+    gl_.Uniform1ui(u_instance_id_, item.instance_id);
+    gl_.BindTexture(GL_TEXTURE_2D, m.texture);
+    gl_.BindVertexArray(m.vao);
+    gl_.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+  gl_.BindVertexArray(0);
+  gl_.BindTexture(GL_TEXTURE_2D, 0);
+
+  // ---- read back (GL row j = image row j, see the projection above) ----
+  RenderedView view;
+  view.intrinsics = k;
+  view.T_world_cam = T_world_cam;
+  view.depth = DepthImage(k.width, k.height, 1);
+  gl_.ReadBuffer(GL_COLOR_ATTACHMENT1);
+  gl_.ReadPixels(0, 0, k.width, k.height, GL_RED, GL_FLOAT, view.depth.data.data());
+  if (options.rgb) {
+    view.rgb = RgbImage(k.width, k.height, 3);
+    gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl_.ReadPixels(0, 0, k.width, k.height, GL_RGB, GL_UNSIGNED_BYTE, view.rgb.data.data());
+  }
+  if (options.mask) {
+    view.mask = MaskImage(k.width, k.height, 1);
+    gl_.ReadBuffer(GL_COLOR_ATTACHMENT2);
+    gl_.ReadPixels(0, 0, k.width, k.height, GL_RED_INTEGER, GL_UNSIGNED_SHORT, view.mask.data.data());
+  }
+  if (options.normals) {
+    view.normals = NormalImage(k.width, k.height, 3);
+    gl_.ReadBuffer(GL_COLOR_ATTACHMENT3);
+    gl_.ReadPixels(0, 0, k.width, k.height, GL_RGB, GL_FLOAT, view.normals.data.data());
+  }
+  PB_RETURN_IF_ERROR(CheckGlError("Render"));
+  return view;
+}
+
+}  // namespace perceptbench::gl

@@ -1,0 +1,62 @@
+// GL 3.3 core rasterizer shared by the context backends (OSMesa today, EGL later). Internal to
+// renderers/osmesa: the public entry point is CreateOsmesaRenderer() in osmesa_renderer.h.
+//
+// Every method requires the caller to have made the owning context current on this thread.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "renderers/osmesa/gl_functions.h"
+#include "renderers/renderer.h"
+
+namespace perceptbench::gl {
+
+class Rasterizer {
+ public:
+  /// Compiles the shaders and queries limits. Requires a current GL >= 3.3 core context.
+  static Result<std::unique_ptr<Rasterizer>> Create(const Functions& functions);
+  /// Deletes every GL object. Requires the owning context to be current.
+  ~Rasterizer();
+  Rasterizer(const Rasterizer&) = delete;
+  Rasterizer& operator=(const Rasterizer&) = delete;
+
+  /// "GL_RENDERER, GL_VERSION", e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6".
+  const std::string& gl_strings() const { return gl_strings_; }
+  /// Largest render size in pixels (min of GL_MAX_VIEWPORT_DIMS and GL_MAX_RENDERBUFFER_SIZE).
+  int max_width() const { return max_width_; }
+  int max_height() const { return max_height_; }
+
+  Result<MeshHandle> Upload(const Mesh& mesh);
+  Result<RenderedView> Render(const CameraIntrinsics& intrinsics, const Pose& T_world_cam,
+                              const std::vector<RenderItem>& items, const RenderOptions& options);
+
+ private:
+  struct GpuMesh {
+    unsigned vao = 0, vbo = 0, ebo = 0, texture = 0;
+    int index_count = 0;
+    bool has_normals = false;
+    int color_mode = 0;  // 0 flat grey, 1 vertex colours, 2 texture
+  };
+  explicit Rasterizer(const Functions& functions) : gl_(functions) {}
+  Status Init();
+  Status ResizeTargets(int width, int height);
+  Status CheckGlError(const char* where) const;
+
+  Functions gl_;
+  std::string gl_strings_;
+  int max_width_ = 0, max_height_ = 0;
+  bool reversed_z_ = false;  // glClipControl available: [0, 1] depth with 1 at z_near, GL_GREATER
+  unsigned program_ = 0;
+  unsigned fbo_ = 0;
+  unsigned color_rb_[4] = {0, 0, 0, 0};  // 0 RGBA8 rgb, 1 R32F eye z, 2 R16UI mask, 3 RGBA32F normals
+  unsigned depth_rb_ = 0;                // DEPTH_COMPONENT32F, for the depth test only
+  int target_width_ = 0, target_height_ = 0;
+  std::vector<GpuMesh> meshes_;
+  // Uniform locations.
+  int u_cam_obj_ = -1, u_normal_cam_obj_ = -1, u_proj_ = -1, u_color_mode_ = -1, u_has_normals_ = -1,
+      u_texture_ = -1, u_instance_id_ = -1, u_light_dir_ = -1, u_ambient_ = -1, u_flat_color_ = -1;
+};
+
+}  // namespace perceptbench::gl

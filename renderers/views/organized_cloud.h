@@ -1,0 +1,23 @@
+// RenderedView -> organized PCL cloud in the camera frame (OpenCV convention: x right, y down,
+// z forward, metres). Includes PCL headers: include it only where a PCL cloud is needed
+// (unproject.h has the PCL-free variant).
+#pragma once
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include "renderers/renderer.h"
+
+namespace perceptbench {
+
+/// Organized cloud (width x height of the depth image): point (u, v) = ((u - cx) z / fx,
+/// (v - cy) z / fy, z) with the rendered colour (0, 0, 0 when the view has no rgb); NaN x/y/z where
+/// depth is 0 or not finite. is_dense is true only when every pixel has a return. Sensor origin and
+/// orientation are the identity (the cloud is in the camera frame). Reuses `cloud`'s storage.
+void ToOrganizedCloud(const RenderedView& view, pcl::PointCloud<pcl::PointXYZRGB>* cloud);
+pcl::PointCloud<pcl::PointXYZRGB> ToOrganizedCloud(const RenderedView& view);
+
+/// Same without colour.
+void ToOrganizedCloud(const RenderedView& view, pcl::PointCloud<pcl::PointXYZ>* cloud);
+
+}  // namespace perceptbench
