@@ -1,0 +1,13 @@
+# pb_evaluators: metrics as pure free functions (classification, 6-DoF pose incl. BOP MSSD/MSPD/VSD,
+# geometry, curves, timing). Eigen only (no PCL/OpenCV) so it compiles in seconds.
+add_library(pb_evaluators STATIC
+  classification_metrics.cpp
+  curve_metrics.cpp
+  geometry_metrics.cpp
+  nearest_neighbor.cpp
+  pose_metrics.cpp
+  pose_recall.cpp
+  timing_stats.cpp
+  vsd.cpp
+)
+target_link_libraries(pb_evaluators PUBLIC pb_options)

@@ -1,0 +1,12 @@
+add_executable(evaluators_test
+  classification_metrics_test.cpp
+  curve_metrics_test.cpp
+  geometry_metrics_test.cpp
+  nearest_neighbor_test.cpp
+  pose_metrics_test.cpp
+  pose_recall_test.cpp
+  timing_stats_test.cpp
+  vsd_test.cpp
+)
+target_link_libraries(evaluators_test PRIVATE pb_evaluators GTest::gtest_main)
+gtest_discover_tests(evaluators_test DISCOVERY_TIMEOUT 120)
