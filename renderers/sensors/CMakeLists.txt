@@ -1,4 +1,6 @@
 # Sensor models applied after rendering: Kinect v1 structured light, rotating multi-beam LIDAR.
 target_sources(pb_renderers PRIVATE
   kinect_model.cpp
+  lidar_model.cpp
 )
+target_link_libraries(pb_renderers PRIVATE TBB::tbb)
