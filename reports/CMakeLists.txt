@@ -1,1 +1,31 @@
-# pb_reports
+# pb_reports: result model, CSV/JSON/HTML writers and readers, regression compare, nightly history.
+# Depends only on the result model, the header-only Status (datasets/core/status.h, check.h),
+# nlohmann_json, fmt and OpenSSL::Crypto (SHA-256 of results.csv) -- never on pb_datasets or later
+# modules (DESIGN.md "Dependencies point one way").
+add_library(pb_reports STATIC
+  result_model.cpp
+  text_format.cpp
+  file_io.cpp
+  csv_writer.cpp
+  json_writer.cpp
+  history.cpp
+  html_writer.cpp
+  report_writer.cpp
+  compare.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/chart_assets_data.cpp
+)
+target_link_libraries(pb_reports PUBLIC pb_options nlohmann_json::nlohmann_json fmt::fmt PRIVATE OpenSSL::Crypto)
+
+# The chart library (reports/assets/node_modules, installed by `npm ci`) is embedded at build time as
+# raw string literals, so report.html is self-contained wherever perceptbench runs. The generator runs
+# on every build (cheap) and rewrites the .cpp only when its content changed.
+set(PB_CHART_ASSETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets/node_modules CACHE PATH
+    "node_modules folder holding vega, vega-lite and vega-embed")
+add_custom_target(pb_chart_assets
+  COMMAND ${CMAKE_COMMAND} -DASSETS_DIR=${PB_CHART_ASSETS_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/chart_assets_data.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_chart_assets.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/chart_assets_data.cpp
+  COMMENT "Embedding the chart library into pb_reports"
+  VERBATIM)
+add_dependencies(pb_reports pb_chart_assets)

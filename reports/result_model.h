@@ -29,6 +29,7 @@ struct ResultRow {
 /// Which way is good for a metric; compare flags moves in the bad direction only.
 enum class Direction { kHigherIsBetter, kLowerIsBetter };
 const char* ToString(Direction d);  // "higher_is_better", "lower_is_better"
+std::optional<Direction> ParseDirection(const std::string& s);
 
 /// A headline number of the experiment (aggregated over rows), checked by `perceptbench compare`.
 struct Metric {

@@ -1,0 +1,574 @@
+#include "reports/html_writer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "reports/chart_assets.h"
+#include "reports/csv_writer.h"
+#include "reports/file_io.h"
+#include "reports/json_writer.h"
+#include "reports/text_format.h"
+
+namespace perceptbench::reports {
+namespace {
+
+using nlohmann::json;
+
+std::string H(std::string_view s) { return HtmlEscape(s); }
+std::string N(double v) { return FormatNumber(v); }
+std::string N(const std::optional<double>& v) { return v ? FormatNumber(*v) : "&ndash;"; }
+
+// A JSON number for chart data, or null for non-finite values (Vega treats null as missing).
+json ChartNum(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+constexpr const char* kCss = R"css(
+:root { --fg:#1d2330; --muted:#5b6474; --line:#d9dee7; --bg:#ffffff; --soft:#f4f6fa; --bad:#b3261e;
+        --good:#1b7f3b; --warn:#8a5a00; }
+* { box-sizing: border-box; }
+body { font: 14px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; color: var(--fg);
+       background: var(--bg); margin: 0; padding: 24px 32px 64px; max-width: 1200px; }
+h1 { font-size: 22px; margin: 0 0 4px; }
+h2 { font-size: 17px; margin: 32px 0 8px; padding-bottom: 4px; border-bottom: 1px solid var(--line); }
+h3 { font-size: 14px; margin: 18px 0 6px; }
+.meta { color: var(--muted); margin: 0 0 2px; }
+nav { margin: 12px 0 0; font-size: 13px; }
+nav a { margin-right: 14px; }
+a { color: #1f5fbf; text-decoration: none; } a:hover { text-decoration: underline; }
+table { border-collapse: collapse; margin: 6px 0 12px; font-size: 13px; }
+th, td { border: 1px solid var(--line); padding: 3px 8px; text-align: left; vertical-align: top; }
+th { background: var(--soft); font-weight: 600; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+.note { background: #fff8e6; border: 1px solid #f0d999; padding: 8px 12px; border-radius: 4px; }
+.warn { color: var(--warn); }
+.bad { color: var(--bad); font-weight: 600; } .good { color: var(--good); font-weight: 600; }
+.chart { margin: 8px 0 20px; min-height: 40px; }
+.charts-missing { color: var(--warn); border: 1px dashed var(--warn); padding: 6px 10px; }
+code, pre { font-family: ui-monospace, SFMono-Regular, Menlo, Consolas, monospace; font-size: 12px; }
+pre { background: var(--soft); padding: 8px; overflow-x: auto; }
+details summary { cursor: pointer; color: var(--muted); }
+.verdict-regressed { background: #fde8e6; } .verdict-improved { background: #e6f4ea; }
+.verdict-missing { background: #fff4d6; } .verdict-new { background: #eef3fd; }
+)css";
+
+// Runs every chart; marks <body data-charts> when all settled so tests can wait for it.
+constexpr const char* kDriver = R"js(
+(function () {
+  var specs = JSON.parse(document.getElementById('pb-chart-specs').textContent);
+  var ids = Object.keys(specs);
+  var failed = 0;
+  var jobs = ids.map(function (id) {
+    var el = document.getElementById(id);
+    return vegaEmbed(el, specs[id], {actions: false, renderer: 'svg', mode: 'vega-lite'})
+      .catch(function (err) {
+        failed++;
+        el.textContent = 'This chart failed to render: ' + err;
+        console.error('perceptbench chart ' + id + ' failed: ' + err);
+      });
+  });
+  Promise.all(jobs).then(function () {
+    document.body.setAttribute('data-charts', failed ? 'failed' : 'done');
+  });
+})();
+)js";
+
+// Inline <script> content must not contain "</script"; minified libraries never should, but make sure.
+std::string ScriptSafe(std::string_view js) {
+  std::string s(js);
+  size_t pos = 0;
+  while ((pos = s.find("</script", pos)) != std::string::npos) {
+    s.replace(pos, 2, "<\\/");
+    pos += 3;
+  }
+  return s;
+}
+
+class ChartSet {
+ public:
+  // Returns the container for `spec`, registering it.
+  std::string Add(json spec, const std::string& kind) {
+    const std::string id = "chart-" + std::to_string(specs_.size());
+    specs_[id] = std::move(spec);
+    return "<div class=\"chart\" id=\"" + id + "\" data-chart=\"" + H(kind) + "\"></div>\n";
+  }
+  const std::map<std::string, json>& specs() const { return specs_; }
+
+ private:
+  std::map<std::string, json> specs_;
+};
+
+json ConfusionSpec(const ConfusionMatrixFigure& f) {
+  json values = json::array();
+  for (size_t r = 0; r < f.labels.size(); ++r) {
+    double total = 0;
+    for (double c : f.counts[r]) total += std::isfinite(c) ? c : 0;
+    for (size_t c = 0; c < f.labels.size(); ++c) {
+      const double count = f.counts[r][c];
+      values.push_back({{"truth", f.labels[r]},
+                        {"predicted", f.labels[c]},
+                        {"count", ChartNum(count)},
+                        {"fraction", ChartNum(total > 0 ? count / total : 0.0)}});
+    }
+  }
+  const size_t n = std::max<size_t>(f.labels.size(), 1);
+  const int step = std::clamp(static_cast<int>(420 / n), 10, 44);
+  json layers = json::array();
+  layers.push_back({{"mark", "rect"},
+                    {"encoding",
+                     {{"color",
+                       {{"field", "fraction"},
+                        {"type", "quantitative"},
+                        {"title", "Fraction of row"},
+                        {"scale", {{"scheme", "blues"}, {"domain", {0, 1}}}}}},
+                      {"tooltip",
+                       {{{"field", "truth"}, {"type", "nominal"}, {"title", "Truth"}},
+                        {{"field", "predicted"}, {"type", "nominal"}, {"title", "Predicted"}},
+                        {{"field", "count"}, {"type", "quantitative"}, {"title", "Count"}},
+                        {{"field", "fraction"}, {"type", "quantitative"}, {"format", ".3f"}}}}}}});
+  if (f.labels.size() <= 20) {
+    layers.push_back(
+        {{"mark", {{"type", "text"}, {"fontSize", 10}}},
+         {"encoding",
+          {{"text", {{"field", "count"}, {"type", "quantitative"}}},
+           {"color", {{"condition", {{"test", "datum.fraction > 0.5"}, {"value", "white"}}},
+                      {"value", "black"}}}}}});
+  }
+  return {{"data", {{"values", values}}},
+          {"width", {{"step", step}}},
+          {"height", {{"step", step}}},
+          {"encoding",
+           {{"x", {{"field", "predicted"}, {"type", "nominal"}, {"sort", f.labels}, {"title", "Predicted"}}},
+            {"y", {{"field", "truth"}, {"type", "nominal"}, {"sort", f.labels}, {"title", "Truth"}}}}},
+          {"layer", layers}};
+}
+
+json LineSpec(const LineChartFigure& f) {
+  json values = json::array();
+  auto add = [&](const std::vector<LineSeries>& list, const char* source) {
+    for (const LineSeries& s : list) {
+      for (size_t i = 0; i < s.x.size(); ++i) {
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+        values.push_back({{"series", s.name}, {"source", source}, {"x", s.x[i]}, {"y", s.y[i]}});
+      }
+    }
+  };
+  add(f.series, "ours");
+  add(f.published, "paper");
+  return {{"width", 560},
+          {"height", 300},
+          {"data", {{"values", values}}},
+          {"mark", {{"type", "line"}, {"point", true}}},
+          {"encoding",
+           {{"x", {{"field", "x"}, {"type", "quantitative"}, {"title", f.x_label}}},
+            {"y", {{"field", "y"}, {"type", "quantitative"}, {"title", f.y_label}}},
+            {"color", {{"field", "series"}, {"type", "nominal"}, {"title", "Series"}}},
+            {"strokeDash",
+             {{"field", "source"},
+              {"type", "nominal"},
+              {"title", "Source"},
+              {"scale", {{"domain", {"ours", "paper"}}, {"range", {{1, 0}, {6, 4}}}}}}},
+            {"tooltip",
+             {{{"field", "series"}, {"type", "nominal"}},
+              {{"field", "source"}, {"type", "nominal"}},
+              {{"field", "x"}, {"type", "quantitative"}, {"title", f.x_label}},
+              {{"field", "y"}, {"type", "quantitative"}, {"title", f.y_label}}}}}}};
+}
+
+json BarSpec(const BarChartFigure& f) {
+  json values = json::array();
+  bool any_upper = false;
+  for (size_t i = 0; i < f.labels.size(); ++i) {
+    json v = {{"label", f.labels[i]}, {"value", ChartNum(f.values[i])}};
+    if (!f.upper.empty() && std::isfinite(f.upper[i])) {
+      v["upper"] = f.upper[i];
+      any_upper = true;
+    }
+    values.push_back(v);
+  }
+  json tooltip = json::array({{{"field", "label"}, {"type", "nominal"}},
+                              {{"field", "value"}, {"type", "quantitative"}, {"title", f.value_label}}});
+  if (any_upper) tooltip.push_back({{"field", "upper"}, {"type", "quantitative"}, {"title", "whisker"}});
+  json layers = json::array();
+  layers.push_back({{"mark", "bar"},
+                    {"encoding",
+                     {{"x", {{"field", "value"}, {"type", "quantitative"}, {"title", f.value_label}}},
+                      {"tooltip", tooltip}}}});
+  if (any_upper) {
+    const json valid = {{"filter", "isValid(datum.upper)"}};
+    layers.push_back({{"transform", {valid}},
+                      {"mark", {{"type", "rule"}, {"color", "#333"}}},
+                      {"encoding",
+                       {{"x", {{"field", "value"}, {"type", "quantitative"}}}, {"x2", {{"field", "upper"}}}}}});
+    layers.push_back({{"transform", {valid}},
+                      {"mark", {{"type", "tick"}, {"color", "#333"}, {"thickness", 2}}},
+                      {"encoding", {{"x", {{"field", "upper"}, {"type", "quantitative"}}}}}});
+  }
+  return {{"width", 480},
+          {"height", {{"step", 22}}},
+          {"data", {{"values", values}}},
+          {"encoding", {{"y", {{"field", "label"}, {"type", "nominal"}, {"sort", nullptr}, {"title", nullptr}}}}},
+          {"layer", layers}};
+}
+
+// Published vs ours as a dot plot, one chart per unit (mixed units would share an axis otherwise).
+std::map<std::string, json> ComparisonSpecs(const std::vector<Comparison>& comparisons) {
+  std::map<std::string, json> values_by_unit;
+  for (const Comparison& c : comparisons) {
+    if (!c.published && !c.ours) continue;
+    json& values = values_by_unit[c.unit];
+    if (values.is_null()) values = json::array();
+    if (c.published && std::isfinite(*c.published)) {
+      values.push_back({{"quantity", c.quantity}, {"source", "paper"}, {"value", *c.published}});
+    }
+    if (c.ours && std::isfinite(*c.ours)) {
+      values.push_back({{"quantity", c.quantity}, {"source", "ours"}, {"value", *c.ours}});
+    }
+  }
+  std::map<std::string, json> specs;
+  for (auto& [unit, values] : values_by_unit) {
+    if (values.empty()) continue;
+    specs[unit] = {{"title", unit.empty() ? std::string("Published vs ours")
+                                          : "Published vs ours (" + unit + ")"},
+                   {"width", 480},
+                   {"height", {{"step", 22}}},
+                   {"data", {{"values", values}}},
+                   {"mark", {{"type", "point"}, {"filled", true}, {"size", 80}}},
+                   {"encoding",
+                    {{"y", {{"field", "quantity"}, {"type", "nominal"}, {"sort", nullptr}, {"title", nullptr}}},
+                     {"x", {{"field", "value"}, {"type", "quantitative"}, {"title", unit.empty() ? "value" : unit},
+                            {"scale", {{"zero", false}}}}},
+                     {"color", {{"field", "source"}, {"type", "nominal"}, {"title", "Source"},
+                                {"scale", {{"domain", {"paper", "ours"}}}}}},
+                     {"shape", {{"field", "source"}, {"type", "nominal"}}},
+                     {"tooltip",
+                      {{{"field", "quantity"}, {"type", "nominal"}},
+                       {{"field", "source"}, {"type", "nominal"}},
+                       {{"field", "value"}, {"type", "quantitative"}}}}}}};
+  }
+  return specs;
+}
+
+std::string Th(std::initializer_list<const char*> names) {
+  std::string s = "<tr>";
+  for (const char* n : names) s += std::string("<th>") + n + "</th>";
+  return s + "</tr>\n";
+}
+
+std::string ChartsMissingNote() {
+  return "<p class=\"charts-missing\">Charts are unavailable: the chart library was not embedded at build "
+         "time. Run <code>npm ci</code> in <code>reports/assets</code> (or <code>scripts/setup.sh</code>) "
+         "and rebuild.</p>\n";
+}
+
+std::string ProvenanceBlock(const json& provenance) {
+  std::string s;
+  const auto flat = FlattenJson(provenance);
+  if (provenance.empty() || flat.empty()) return "<p class=\"warn\">No provenance recorded.</p>\n";
+  s += "<table>\n" + Th({"key", "value"});
+  for (const auto& [k, v] : flat) s += "<tr><td><code>" + H(k) + "</code></td><td>" + H(v) + "</td></tr>\n";
+  s += "</table>\n";
+  return s;
+}
+
+struct RowCounts {
+  int total = 0, ok = 0, failed = 0, skipped = 0;
+};
+RowCounts CountRows(const std::vector<ResultRow>& rows) {
+  RowCounts c;
+  for (const ResultRow& r : rows) {
+    ++c.total;
+    c.ok += r.status == RowStatus::kOk;
+    c.failed += r.status == RowStatus::kFailed;
+    c.skipped += r.status == RowStatus::kSkipped;
+  }
+  return c;
+}
+
+constexpr size_t kMaxListedFailures = 200;
+
+}  // namespace
+
+std::string RenderPage(const std::string& title, const std::string& body_html,
+                       const std::map<std::string, json>& chart_specs) {
+  const ChartAssets& assets = EmbeddedChartAssets();
+  std::string s;
+  s.reserve(body_html.size() + (chart_specs.empty() ? 0 : assets.vega_js.size() * 2) + 4096);
+  s += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  // No network at all: everything the page needs is inline. Vega compiles expressions with Function(),
+  // hence 'unsafe-eval'.
+  s += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src 'unsafe-inline' "
+       "'unsafe-eval'; style-src 'unsafe-inline'; img-src data: blob:; font-src data:\">\n";
+  s += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  s += "<title>" + H(title) + "</title>\n<style>" + std::string(kCss) + "</style>\n</head>\n<body>\n";
+  s += body_html;
+  if (!chart_specs.empty() && assets.available) {
+    json specs = json::object();
+    for (const auto& [id, spec] : chart_specs) specs[id] = spec;
+    s += "<script type=\"application/json\" id=\"pb-chart-specs\">" + JsonForScript(specs) + "</script>\n";
+    s += "<!-- chart library: " + H(assets.versions) + " (inlined; see reports/assets) -->\n";
+    s += "<script>" + ScriptSafe(assets.vega_js) + "\n</script>\n";
+    s += "<script>" + ScriptSafe(assets.vega_lite_js) + "\n</script>\n";
+    s += "<script>" + ScriptSafe(assets.vega_embed_js) + "\n</script>\n";
+    s += "<script>" + std::string(kDriver) + "</script>\n";
+  } else {
+    // Nothing to wait for.
+    s += "<script>document.body.setAttribute('data-charts', '" +
+         std::string(chart_specs.empty() || assets.available ? "done" : "unavailable") + "');</script>\n";
+  }
+  s += "</body>\n</html>\n";
+  return s;
+}
+
+BarChartFigure MakeTimingBarChart(const std::vector<Metric>& metrics, const std::string& id,
+                                  const std::string& title) {
+  BarChartFigure f;
+  f.id = id;
+  f.title = title;
+  f.value_label = "time (ms)";
+  bool any_upper = false;
+  for (const Metric& m : metrics) {
+    if (!m.is_timing) continue;
+    f.labels.push_back(m.name);
+    f.values.push_back(m.value);
+    const double p90 = Percentile(m.repeats, 90.0);  // NaN when no repeats
+    f.upper.push_back(p90);
+    any_upper = any_upper || std::isfinite(p90);
+  }
+  if (!any_upper) f.upper.clear();
+  return f;
+}
+
+Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::string& results_sha256) {
+  PB_RETURN_IF_ERROR(ValidateReportParts(report));
+  PB_RETURN_IF_ERROR(ValidateRows(report.rows));
+  const ChartAssets& assets = EmbeddedChartAssets();
+  ChartSet charts;
+  std::string b;
+  const std::string title = report.title.empty() ? report.id : report.title;
+  b += "<header>\n<h1>" + H(title) + "</h1>\n";
+  b += "<p class=\"meta\">Experiment <code>" + H(report.id) + "</code>";
+  if (!report.task_family.empty()) b += " &middot; task family " + H(report.task_family);
+  b += "</p>\n";
+  if (!report.citation.empty() || !report.source.empty()) {
+    b += "<p class=\"meta\">Reproduces " + H(report.source) + (report.source.empty() ? "" : " of ") +
+         H(report.citation) + "</p>\n";
+  }
+  b += "<p class=\"meta\">Built from <code>results.csv</code> sha256 <code>" + H(results_sha256) + "</code></p>\n";
+  b += "<nav><a href=\"#published\">Published vs ours</a><a href=\"#metrics\">Metrics</a>"
+       "<a href=\"#tables\">Tables</a><a href=\"#figures\">Figures</a><a href=\"#rows\">Rows</a>"
+       "<a href=\"#provenance\">Provenance</a></nav>\n</header>\n";
+
+  b += "<h2 id=\"stand-in\">Stand-in data</h2>\n<div class=\"note\">" +
+       (report.stand_in_note.empty() ? std::string("No note on how the data differs from the paper's.")
+                                     : H(report.stand_in_note)) +
+       "</div>\n";
+  if (!assets.available) b += ChartsMissingNote();
+
+  // Published vs ours.
+  b += "<h2 id=\"published\">Published vs ours</h2>\n";
+  if (report.comparisons.empty()) {
+    b += "<p>This experiment has no published values to compare with.</p>\n";
+  } else {
+    b += "<table>\n" + Th({"quantity", "paper", "ours", "difference (ours &minus; paper)", "relative", "unit", "note"});
+    for (const Comparison& c : report.comparisons) {
+      std::string diff = "&ndash;", rel = "&ndash;";
+      if (c.published && c.ours) {
+        const double d = *c.ours - *c.published;
+        diff = (d > 0 ? "+" : "") + N(d);
+        if (*c.published != 0 && std::isfinite(d)) {
+          const double r = 100.0 * d / std::fabs(*c.published);
+          rel = (r > 0 ? "+" : "") + FormatFixed(r, 1) + "%";
+        }
+      }
+      b += "<tr><td>" + H(c.quantity) + "</td><td class=\"num\">" + N(c.published) + "</td><td class=\"num\">" +
+           N(c.ours) + "</td><td class=\"num\">" + diff + "</td><td class=\"num\">" + rel + "</td><td>" +
+           H(c.unit) + "</td><td>" + H(c.note) + "</td></tr>\n";
+    }
+    b += "</table>\n";
+    for (auto& [unit, spec] : ComparisonSpecs(report.comparisons)) b += charts.Add(spec, "comparison");
+  }
+
+  // Metrics.
+  b += "<h2 id=\"metrics\">Metrics</h2>\n";
+  if (report.metrics.empty()) {
+    b += "<p>No metrics.</p>\n";
+  } else {
+    b += "<table>\n" + Th({"metric", "value", "better", "tolerance", "kind", "repeats", "p90 of repeats"});
+    for (const Metric& m : report.metrics) {
+      const double p90 = Percentile(m.repeats, 90.0);
+      b += "<tr><td>" + H(m.name) + "</td><td class=\"num\">" + N(m.value) + "</td><td>" +
+           (m.direction == Direction::kHigherIsBetter ? "higher" : "lower") + "</td><td class=\"num\">" +
+           N(m.tolerance) + (m.is_timing ? " (ratio gate)" : "") + "</td><td>" +
+           (m.is_timing ? "timing" : "accuracy") + "</td><td class=\"num\">" + std::to_string(m.repeats.size()) +
+           "</td><td class=\"num\">" + (m.repeats.empty() ? "&ndash;" : N(p90)) + "</td></tr>\n";
+    }
+    b += "</table>\n";
+  }
+
+  // Tables in the paper's layout.
+  b += "<h2 id=\"tables\">Tables</h2>\n";
+  if (report.tables.empty()) b += "<p>No tables.</p>\n";
+  for (const Table& t : report.tables) {
+    b += "<h3>" + H(t.title.empty() ? t.id : t.title) + " <small>(<a href=\"tables/" + H(t.id) +
+         ".csv\">tables/" + H(t.id) + ".csv</a>)</small></h3>\n<table>\n<tr>";
+    for (const auto& c : t.columns) b += "<th>" + H(c) + "</th>";
+    b += "</tr>\n";
+    for (const auto& row : t.rows) {
+      b += "<tr>";
+      for (const auto& cell : row) {
+        b += (ParseNumber(cell) ? "<td class=\"num\">" : "<td>") + H(cell) + "</td>";
+      }
+      b += "</tr>\n";
+    }
+    b += "</table>\n";
+  }
+
+  // Figures.
+  b += "<h2 id=\"figures\">Figures</h2>\n";
+  if (report.confusion_matrices.empty() && report.line_charts.empty() && report.bar_charts.empty()) {
+    b += "<p>No figures.</p>\n";
+  }
+  for (const ConfusionMatrixFigure& f : report.confusion_matrices) {
+    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n" + charts.Add(ConfusionSpec(f), "confusion_matrix");
+  }
+  for (const LineChartFigure& f : report.line_charts) {
+    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n";
+    if (!f.published.empty()) b += "<p class=\"meta\">Dashed: the paper's curve.</p>\n";
+    b += charts.Add(LineSpec(f), "line_chart");
+  }
+  for (const BarChartFigure& f : report.bar_charts) {
+    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n";
+    if (!f.upper.empty()) b += "<p class=\"meta\">Bars: value; whisker: upper bound (e.g. p90).</p>\n";
+    b += charts.Add(BarSpec(f), "bar_chart");
+  }
+
+  // Rows: counts per method and the failures.
+  const RowCounts all = CountRows(report.rows);
+  b += "<h2 id=\"rows\">Rows</h2>\n<p>" + std::to_string(all.total) + " rows: " + std::to_string(all.ok) +
+       " ok, " + (all.failed ? "<span class=\"bad\">" : "<span>") + std::to_string(all.failed) +
+       " failed</span>, " + std::to_string(all.skipped) +
+       " skipped. Per-sample values are in <a href=\"results.csv\">results.csv</a>.</p>\n";
+  {
+    std::map<std::string, std::vector<ResultRow>> by_method;
+    for (const ResultRow& r : report.rows) by_method[r.method].push_back(r);
+    if (by_method.size() > 1) {
+      b += "<table>\n" + Th({"method", "rows", "ok", "failed", "skipped"});
+      for (const auto& [method, rows] : by_method) {
+        const RowCounts c = CountRows(rows);
+        b += "<tr><td>" + H(method) + "</td><td class=\"num\">" + std::to_string(c.total) +
+             "</td><td class=\"num\">" + std::to_string(c.ok) + "</td><td class=\"num\">" +
+             std::to_string(c.failed) + "</td><td class=\"num\">" + std::to_string(c.skipped) + "</td></tr>\n";
+      }
+      b += "</table>\n";
+    }
+  }
+  if (all.failed + all.skipped > 0) {
+    b += "<h3>Failed and skipped rows</h3>\n<table>\n" + Th({"trial", "method", "status", "message"});
+    size_t listed = 0;
+    for (const ResultRow& r : report.rows) {
+      if (r.status == RowStatus::kOk) continue;
+      if (listed++ == kMaxListedFailures) break;
+      b += "<tr><td><code>" + H(r.trial_id) + "</code></td><td>" + H(r.method) + "</td><td" +
+           (r.status == RowStatus::kFailed ? " class=\"bad\"" : "") + ">" + ToString(r.status) + "</td><td>" +
+           H(r.message) + "</td></tr>\n";
+    }
+    b += "</table>\n";
+    if (listed > kMaxListedFailures) {
+      b += "<p>Only the first " + std::to_string(kMaxListedFailures) + " are listed; see results.csv.</p>\n";
+    }
+  }
+
+  b += "<h2 id=\"provenance\">Provenance</h2>\n" + ProvenanceBlock(report.provenance);
+  b += "<p class=\"meta\">Chart library: " + H(assets.versions) + ".</p>\n";
+  return RenderPage(title + " | perceptbench", b, charts.specs());
+}
+
+Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports,
+                                    const std::vector<HistoryRow>& history, const IndexOptions& options) {
+  ChartSet charts;
+  std::string b = "<h1>" + H(options.title) + "</h1>\n";
+  b += "<p class=\"meta\">" + std::to_string(reports.size()) + " experiment" + (reports.size() == 1 ? "" : "s") +
+       ".</p>\n";
+  if (!EmbeddedChartAssets().available && !history.empty()) b += ChartsMissingNote();
+  std::vector<const ExperimentReport*> sorted;
+  for (const ExperimentReport& r : reports) sorted.push_back(&r);
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const ExperimentReport* a, const ExperimentReport* b) { return a->id < b->id; });
+  b += "<table>\n" + Th({"experiment", "reproduces", "task family", "headline numbers", "rows", "failed"});
+  for (const ExperimentReport* r : sorted) {
+    auto link = options.links.find(r->id);
+    const std::string href = link != options.links.end() ? link->second : r->id + "/report.html";
+    std::string headline;
+    int shown = 0;
+    for (const Comparison& c : r->comparisons) {
+      if (shown >= options.max_headline_numbers) break;
+      if (!c.ours) continue;
+      headline += (shown ? "<br>" : "") + H(c.quantity) + ": <b>" + N(c.ours) + "</b>" +
+                  (c.published ? " (paper " + N(c.published) + ")" : "") + (c.unit.empty() ? "" : " " + H(c.unit));
+      ++shown;
+    }
+    for (const Metric& m : r->metrics) {
+      if (shown >= options.max_headline_numbers) break;
+      if (m.is_timing || !r->comparisons.empty()) continue;
+      headline += (shown ? "<br>" : "") + H(m.name) + ": <b>" + N(m.value) + "</b>";
+      ++shown;
+    }
+    const RowCounts c = CountRows(r->rows);
+    b += "<tr><td><a href=\"" + H(href) + "\">" + H(r->id) + "</a><br><small>" + H(r->title) + "</small></td><td>" +
+         H(r->source) + (r->source.empty() ? "" : ", ") + H(r->citation) + "</td><td>" + H(r->task_family) +
+         "</td><td>" + (headline.empty() ? "&ndash;" : headline) + "</td><td class=\"num\">" +
+         std::to_string(c.total) + "</td><td class=\"num\">" +
+         (c.failed ? "<span class=\"bad\">" + std::to_string(c.failed) + "</span>" : "0") + "</td></tr>\n";
+  }
+  b += "</table>\n";
+
+  if (!history.empty()) {
+    b += "<h2 id=\"history\">Nightly history</h2>\n";
+    std::map<std::string, std::set<std::string>> metrics_of;  // experiment -> non-timing metric names
+    std::set<std::string> timing;
+    for (const ExperimentReport& r : reports) {
+      for (const Metric& m : r.metrics) {
+        if (m.is_timing) timing.insert(r.id + "\n" + m.name);
+      }
+    }
+    for (const HistoryRow& h : history) {
+      if (timing.count(h.experiment + "\n" + h.metric)) continue;
+      auto& names = metrics_of[h.experiment];
+      if (names.count(h.metric) || static_cast<int>(names.size()) < options.max_history_metrics) {
+        names.insert(h.metric);
+      }
+    }
+    for (const auto& [experiment, names] : metrics_of) {
+      json values = json::array();
+      for (const HistoryRow& h : history) {
+        if (h.experiment != experiment || !names.count(h.metric) || !std::isfinite(h.value)) continue;
+        values.push_back({{"date", h.date}, {"commit", h.commit}, {"metric", h.metric}, {"value", h.value}});
+      }
+      if (values.empty()) continue;
+      json spec = {{"title", experiment},
+                   {"width", 560},
+                   {"height", 200},
+                   {"data", {{"values", values}}},
+                   {"mark", {{"type", "line"}, {"point", true}}},
+                   {"encoding",
+                    {{"x", {{"field", "date"}, {"type", "ordinal"}, {"title", "night"}, {"sort", "ascending"}}},
+                     {"y", {{"field", "value"}, {"type", "quantitative"}, {"scale", {{"zero", false}}}}},
+                     {"color", {{"field", "metric"}, {"type", "nominal"}}},
+                     {"tooltip",
+                      {{{"field", "date"}, {"type", "ordinal"}},
+                       {{"field", "commit"}, {"type", "nominal"}},
+                       {{"field", "metric"}, {"type", "nominal"}},
+                       {{"field", "value"}, {"type", "quantitative"}}}}}}};
+      b += charts.Add(spec, "history");
+    }
+  }
+  return RenderPage(options.title, b, charts.specs());
+}
+
+Status WriteIndexHtml(const std::string& out_dir, const std::vector<ExperimentReport>& reports,
+                      const std::vector<HistoryRow>& history, const IndexOptions& options) {
+  PB_ASSIGN_OR_RETURN(std::string html, RenderIndexHtml(reports, history, options));
+  return AtomicWriteText(out_dir + "/index.html", html);
+}
+
+}  // namespace perceptbench::reports

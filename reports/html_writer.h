@@ -1,0 +1,54 @@
+// report.html (one experiment) and index.html (many), self-contained: the chart library is inlined
+// (chart_assets.h), there are no external links besides the relative links between reports, and a
+// Content-Security-Policy forbids any network access. Every string is HTML-escaped; chart specs are
+// embedded as JSON with <, > and & escaped. Charts are Vega-Lite specs rendered by vega-embed into
+// <div class="chart" data-chart="..."> containers; when all have rendered the page sets
+// <body data-charts="done"> ("failed" if any did not), which tests/reports/check_report_in_browser.js
+// waits for.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "datasets/core/status.h"
+#include "reports/history.h"
+#include "reports/result_model.h"
+
+namespace perceptbench::reports {
+
+/// The report.html text. `results_sha256` is the hash of the results.csv it was built from (shown in
+/// the page, reliability.md G12).
+Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::string& results_sha256);
+
+struct IndexOptions {
+  std::string title = "perceptbench results";
+  /// Relative link of each experiment's report by id; an id not listed links to "<id>/report.html".
+  std::map<std::string, std::string> links;
+  /// At most this many headline numbers per experiment in the index table.
+  int max_headline_numbers = 4;
+  /// At most this many metrics per experiment in the history chart (non-timing metrics, by name).
+  int max_history_metrics = 8;
+};
+
+/// The index.html text: every experiment with its headline numbers (published vs ours where the report
+/// has comparisons, else its first non-timing metrics), row counts and a link; plus one nightly
+/// history chart per experiment when `history` is non-empty.
+Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports,
+                                    const std::vector<HistoryRow>& history, const IndexOptions& options = {});
+/// Writes <out_dir>/index.html atomically.
+Status WriteIndexHtml(const std::string& out_dir, const std::vector<ExperimentReport>& reports,
+                      const std::vector<HistoryRow>& history = {}, const IndexOptions& options = {});
+
+/// A timing bar chart (median with p90 whisker, in ms) from a report's timing metrics: value = the
+/// metric's value (its median), upper = p90 of its repeats (absent when it has none). Returns a figure
+/// with no labels when there are no timing metrics.
+BarChartFigure MakeTimingBarChart(const std::vector<Metric>& metrics, const std::string& id = "timings",
+                                  const std::string& title = "Per-stage time (median, p90 whisker)");
+
+/// The shared page skeleton (head, CSS, CSP, chart driver) around `body_html`; `chart_specs` maps
+/// container ids to Vega-Lite specs. Used by report.html, index.html and compare.html.
+std::string RenderPage(const std::string& title, const std::string& body_html,
+                       const std::map<std::string, nlohmann::json>& chart_specs);
+
+}  // namespace perceptbench::reports

@@ -1,0 +1,40 @@
+#include "reports/result_model.h"
+
+namespace perceptbench::reports {
+
+const char* ToString(RowStatus s) {
+  switch (s) {
+    case RowStatus::kOk:
+      return "ok";
+    case RowStatus::kFailed:
+      return "failed";
+    case RowStatus::kSkipped:
+      return "skipped";
+  }
+  return "unknown";
+}
+
+std::optional<RowStatus> ParseRowStatus(const std::string& s) {
+  if (s == "ok") return RowStatus::kOk;
+  if (s == "failed") return RowStatus::kFailed;
+  if (s == "skipped") return RowStatus::kSkipped;
+  return std::nullopt;
+}
+
+const char* ToString(Direction d) {
+  switch (d) {
+    case Direction::kHigherIsBetter:
+      return "higher_is_better";
+    case Direction::kLowerIsBetter:
+      return "lower_is_better";
+  }
+  return "unknown";
+}
+
+std::optional<Direction> ParseDirection(const std::string& s) {
+  if (s == "higher_is_better") return Direction::kHigherIsBetter;
+  if (s == "lower_is_better") return Direction::kLowerIsBetter;
+  return std::nullopt;
+}
+
+}  // namespace perceptbench::reports

@@ -1,0 +1,57 @@
+// Locale-independent text building blocks shared by the CSV, JSON and HTML writers (reliability.md G12:
+// fixed float formatting, C locale, every string escaped). Nothing here reads the global C or C++ locale:
+// numbers go through std::to_chars / std::from_chars, which are locale-independent by specification.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "datasets/core/status.h"
+
+namespace perceptbench::reports {
+
+/// Canonical text of a value: 10 significant digits, the shorter of fixed/scientific (like "%.10g" in
+/// the C locale: 0.75, 12.5, 1e-05, 1234567), "nan", "inf", "-inf". Stable through ParseNumber:
+/// FormatNumber(*ParseNumber(FormatNumber(x))) == FormatNumber(x), so a read-back-and-rewrite (merge)
+/// reproduces the same bytes. 10 digits also hides last-bit noise from summation order.
+std::string FormatNumber(double v);
+/// Fixed notation with `decimals` digits after the point ("12.346" for 3), or "nan"/"inf"/"-inf".
+/// Used for timing columns (milliseconds, 3 decimals = 1 microsecond).
+std::string FormatFixed(double v, int decimals);
+/// The double FormatNumber(v) denotes: what a writer stores so the JSON matches the CSV.
+double CanonicalNumber(double v);
+/// Parses a whole string as a number ("0.5", "-1e-3", "nan", "inf", "-inf"); nullopt on any junk,
+/// including leading/trailing spaces or a decimal comma.
+std::optional<double> ParseNumber(std::string_view s);
+
+/// One CSV field (RFC 4180): quoted when it holds a comma, quote, CR/LF, leading/trailing blank, or is
+/// empty (an empty *value* is written `""` so it reads back distinct from an absent cell, written as
+/// nothing); inner quotes are doubled.
+std::string CsvField(std::string_view s);
+/// An absent CSV cell (unquoted empty field) is nullopt; a quoted empty field is "".
+using CsvRow = std::vector<std::optional<std::string>>;
+/// Parses RFC 4180 CSV (LF or CRLF line ends, optional final newline). Errors name `source` and the
+/// 1-based line: unterminated quote, a quote inside an unquoted field, text after a closing quote.
+Result<std::vector<CsvRow>> ParseCsv(std::string_view text, const std::string& source);
+
+/// Escapes & < > " ' for HTML text and attribute values.
+std::string HtmlEscape(std::string_view s);
+/// JSON text safe to embed inside an HTML <script> element: <, >, & and U+2028/U+2029 become \uXXXX
+/// escapes (they can only occur inside JSON strings, so the value is unchanged).
+std::string JsonForScript(const nlohmann::json& j);
+
+/// Flattens a JSON value into ("a.b[2].c", text) pairs in key order: strings as themselves, other
+/// scalars and arrays of scalars as compact JSON. Used for provenance tables and diffs.
+std::vector<std::pair<std::string, std::string>> FlattenJson(const nlohmann::json& j);
+
+/// Median of `v` (mean of the two middle values for an even count); NaN when empty.
+double Median(std::vector<double> v);
+/// Percentile `p` in [0, 100] by linear interpolation between closest ranks (NumPy's default
+/// "linear" method); NaN when empty.
+double Percentile(std::vector<double> v, double p);
+
+}  // namespace perceptbench::reports

@@ -1,0 +1,17 @@
+// Fixed report fixtures shared by reports_test and write_sample_report.
+#pragma once
+
+#include "reports/result_model.h"
+
+namespace perceptbench::reports::testing {
+
+/// A tiny fixed report whose CSV/JSON text the tests compare exactly: 3 rows (one failed), two
+/// methods, labels, values with awkward numbers, timings, one table, provenance.
+ExperimentReport TinyReport();
+
+/// A report with every figure type (confusion matrix, line chart with a dashed paper curve, timing
+/// bars with whiskers, comparisons in two units), failures, and hostile strings (a <script> in a
+/// method name, quotes, commas, non-ASCII) for the HTML and browser checks.
+ExperimentReport FullReport();
+
+}  // namespace perceptbench::reports::testing
