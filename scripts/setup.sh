@@ -9,7 +9,7 @@ packages=(build-essential cmake ninja-build ccache pkg-config git
   libpcl-dev libopencv-dev libopencv-contrib-dev libvtk9-dev mpi-default-dev libeigen3-dev libflann-dev
   libosmesa6-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
   libtbb-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
-  nodejs npm chromium xvfb xauth)
+  nodejs npm chromium xvfb xauth slurm-wlm munge parallel)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,21 @@
+# Integration tests: bash scripts driving the real perceptbench CLI (and, for the Slurm test, a real
+# single-node Slurm). Exit code 77 means skipped (missing packages, not root, daemons do not start).
+# They need the perceptbench target built; run them with `ctest -L integration`.
+if(NOT TARGET perceptbench)
+  return()
+endif()
+find_program(PB_BASH bash REQUIRED)
+
+function(pb_integration_test name script timeout_s)
+  add_test(NAME integration.${name}
+           COMMAND ${PB_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:perceptbench> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(integration.${name} PROPERTIES
+    SKIP_RETURN_CODE 77
+    TIMEOUT ${timeout_s}
+    LABELS integration
+    ENVIRONMENT "LP_NUM_THREADS=0"
+    ${ARGN})
+endfunction()
+
+# Runs shards concurrently on both cores; its own Slurm uses fresh random ports.
+pb_integration_test(slurm_array slurm_array_test.sh 300 PROCESSORS 2)
