@@ -97,9 +97,10 @@ ResultsCsvColumns ColumnsOf(const std::vector<ResultRow>& rows) {
   return {{labels.begin(), labels.end()}, {values.begin(), values.end()}, {timings.begin(), timings.end()}};
 }
 
-Result<std::string> FormatResultsCsv(const std::vector<ResultRow>& rows) {
+Result<std::string> FormatResultsCsv(const std::vector<ResultRow>& rows, bool include_timings) {
   PB_RETURN_IF_ERROR(ValidateRows(rows));
-  const ResultsCsvColumns cols = ColumnsOf(rows);
+  ResultsCsvColumns cols = ColumnsOf(rows);
+  if (!include_timings) cols.timings.clear();
   std::string out;
   std::vector<std::string> fields(std::begin(kFixedColumns), std::end(kFixedColumns));
   for (const auto& k : cols.labels) fields.push_back(CsvField(k));

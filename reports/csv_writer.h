@@ -32,8 +32,10 @@ Status ValidateRows(const std::vector<ResultRow>& rows);
 /// Sorted unions of the rows' keys.
 ResultsCsvColumns ColumnsOf(const std::vector<ResultRow>& rows);
 
-/// The exact text of results.csv (LF line ends). Fails when ValidateRows does.
-Result<std::string> FormatResultsCsv(const std::vector<ResultRow>& rows);
+/// The exact text of results.csv (LF line ends). Fails when ValidateRows does. With
+/// include_timings = false the time_ms.* columns are left out: the text that must be byte-identical
+/// across thread counts and shardings (reliability.md G9).
+Result<std::string> FormatResultsCsv(const std::vector<ResultRow>& rows, bool include_timings = true);
 /// Parses results.csv text; `source` names it in errors ("<source>:<line>: ..."). With `columns`
 /// (from summary.json), a header that does not match them exactly is an error.
 Result<std::vector<ResultRow>> ParseResultsCsv(const std::string& text, const std::string& source,

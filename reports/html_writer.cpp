@@ -358,6 +358,15 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
        "<a href=\"#tables\">Tables</a><a href=\"#figures\">Figures</a><a href=\"#rows\">Rows</a>"
        "<a href=\"#provenance\">Provenance</a></nav>\n</header>\n";
 
+  // Provenance warnings (e.g. "Debug build: timings are not representative", reliability.md G10).
+  const auto warnings = report.provenance.find("warnings");
+  if (warnings != report.provenance.end() && warnings->is_array() && !warnings->empty()) {
+    b += "<div class=\"note warn\"><b>Warnings</b><ul>";
+    for (const auto& w : *warnings) {
+      b += "<li>" + H(w.is_string() ? w.get<std::string>() : w.dump()) + "</li>";
+    }
+    b += "</ul></div>\n";
+  }
   b += "<h2 id=\"stand-in\">Stand-in data</h2>\n<div class=\"note\">" +
        (report.stand_in_note.empty() ? std::string("No note on how the data differs from the paper's.")
                                      : H(report.stand_in_note)) +

@@ -18,7 +18,8 @@
 namespace perceptbench::reports {
 
 /// The report.html text. `results_sha256` is the hash of the results.csv it was built from (shown in
-/// the page, reliability.md G12).
+/// the page, reliability.md G12). A provenance member "warnings" (array of strings, e.g. a Debug-build
+/// warning) is shown at the top of the page; all other provenance is listed as a key/value table.
 Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::string& results_sha256);
 
 struct IndexOptions {

@@ -23,6 +23,16 @@ TEST(ResultsCsvTest, ExactText) {
   EXPECT_EQ(*csv, kTinyResultsCsv);
 }
 
+TEST(ResultsCsvTest, WithoutTimingsForDeterminismChecks) {
+  auto csv = FormatResultsCsv(TinyReport().rows, /*include_timings=*/false);
+  ASSERT_TRUE(csv.ok());
+  EXPECT_EQ(*csv,
+            "trial_id,method,status,message,class,predicted,correct,error_deg\n"
+            "model=box/view=0,cvfh,ok,,box,box,1,0.3\n"
+            "model=box/view=1,cvfh,ok,,box,\"mug, tall\",0,1e-07\n"
+            "model=box/view=1,vfh,failed,\"empty cloud: \"\"0 points\"\"\",box,,,nan\n");
+}
+
 TEST(ResultsCsvTest, EmptyRowsGiveHeaderOnly) {
   auto csv = FormatResultsCsv({});
   ASSERT_TRUE(csv.ok());

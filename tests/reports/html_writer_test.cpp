@@ -45,7 +45,8 @@ TEST(ReportHtmlTest, HasEverySection) {
                         "id=\"provenance\"", "id=\"stand-in\"", "results.csv</code> sha256 <code>cafe</code>",
                         "Table II, box, recognition rate", "+2", "-3.5", "tables/table_2.csv",
                         "PCL returned an empty descriptor &lt;for&gt;", "view has no visible points",
-                        "git.commit", "0123456789abcdef", "Content-Security-Policy"}) {
+                        "git.commit", "0123456789abcdef", "Content-Security-Policy",
+                        "<li>Debug build &lt;test&gt;: timings are not representative</li>"}) {
     EXPECT_NE(html->find(s), std::string::npos) << s;
   }
   // 2 comparison charts (% and deg), 1 confusion matrix, 1 line chart, 2 bar charts.

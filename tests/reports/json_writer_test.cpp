@@ -8,6 +8,10 @@
 #include <filesystem>
 #include <locale>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "reports/file_io.h"
 #include "reports/html_writer.h"
 #include "reports/report_writer.h"
@@ -237,6 +241,52 @@ TEST(LocaleTest, OutputsIgnoreTheGlobalLocale) {
   ASSERT_TRUE(summary.ok()) << summary.status().message();
   EXPECT_DOUBLE_EQ(summary->metrics[0].value, full.metrics[0].value);
   if (!german) GTEST_SKIP() << "de_DE.UTF-8 unavailable (no locale, no localedef): checked the C++ locale only";
+}
+
+}  // namespace
+}  // namespace perceptbench::reports
+
+namespace perceptbench::reports {
+namespace {
+
+// A writer killed at arbitrary moments never leaves a torn file: every visible file is a complete
+// version (reliability.md G5).
+TEST(ReportDirTest, KilledWriterLeavesNoTornFile) {
+  TempDir dir;
+  const std::string out = dir / "exp";
+  ExperimentReport base = testing::FullReport();
+  ASSERT_TRUE(WriteExperimentReport(out, base).ok());
+  for (int trial = 0; trial < 4; ++trial) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      ExperimentReport r = base;
+      for (int i = 0;; ++i) {
+        r.rows[0].values["rot_err_deg"] = i;  // every version differs
+        r.stand_in_note.assign(1000 + (i % 7) * 5000, 'x');  // and has a different size
+        if (!WriteExperimentReport(out, r).ok()) ::_exit(3);
+      }
+    }
+    ::usleep(20000 + 37000 * trial);
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "writer exited on its own: " << status;
+    auto csv = ReadResultsCsv(out + "/results.csv");
+    ASSERT_TRUE(csv.ok()) << csv.status().message();
+    EXPECT_EQ(csv->size(), base.rows.size());
+    ResultsCsvInfo info;
+    auto summary = ReadSummaryJson(out + "/summary.json", &info);
+    ASSERT_TRUE(summary.ok()) << summary.status().message();
+    auto html = ReadText(out + "/report.html");
+    ASSERT_TRUE(html.ok());
+    EXPECT_EQ(html->substr(html->size() - 8), "</html>\n");
+    // The folder as a whole is either consistent or detectably mixed (summary.json is written last).
+    auto whole = ReadExperimentDir(out);
+    if (!whole.ok()) {
+      EXPECT_NE(whole.status().message().find("does not match summary.json"), std::string::npos);
+    }
+  }
 }
 
 }  // namespace

@@ -116,7 +116,8 @@ ExperimentReport FullReport() {
                   {"threads", 2},
                   {"seeds", {7, 8}},
                   {"config_hash", "feedbeef"},
-                  {"command_line", {"perceptbench", "run", "sample"}}};
+                  {"command_line", {"perceptbench", "run", "sample"}},
+                  {"warnings", {"Debug build <test>: timings are not representative"}}};
   return r;
 }
 
