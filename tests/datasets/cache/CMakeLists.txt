@@ -1,0 +1,3 @@
+target_sources(datasets_test PRIVATE
+  content_cache_test.cpp
+)
