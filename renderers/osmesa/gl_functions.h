@@ -82,6 +82,7 @@ typedef void(APIENTRYP DrawElementsProc)(GLenum mode, GLsizei count, GLenum type
   X(Uniform1ui, PFNGLUNIFORM1UIPROC)                              \
   X(Uniform1f, PFNGLUNIFORM1FPROC)                                \
   X(Uniform3f, PFNGLUNIFORM3FPROC)                                \
+  X(Uniform4f, PFNGLUNIFORM4FPROC)                                \
   X(UniformMatrix3fv, PFNGLUNIFORMMATRIX3FVPROC)                  \
   X(UniformMatrix4fv, PFNGLUNIFORMMATRIX4FVPROC)                  \
   X(DrawElements, DrawElementsProc)

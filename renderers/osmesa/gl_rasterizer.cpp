@@ -12,66 +12,98 @@ constexpr int kFloatsPerVertex = 11;
 
 // Shaders run in the OpenCV camera frame (x right, y down, z forward, metres); the projection maps
 // image rows top-down onto GL rows bottom-up, so glReadPixels returns rows already in image order.
-constexpr const char* kVertexShader = R"(#version 330 core
+// One source, specialised by #defines (see ProgramKey): SHADE (rgb or normals wanted), MESH_NORMALS,
+// COLOR_MODE (0 flat, 1 vertex colours, 2 texture), OUT_RGB, OUT_NORMALS.
+constexpr const char* kVertexShader = R"(
 layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec3 a_color;
-layout(location = 3) in vec2 a_uv;
 uniform mat4 u_cam_obj;
-uniform mat3 u_normal_cam_obj;
 uniform mat4 u_proj;
-out vec3 v_position_cam;
+#if SHADE && MESH_NORMALS
+layout(location = 1) in vec3 a_normal;
+uniform mat3 u_normal_cam_obj;
 out vec3 v_normal_cam;
+#endif
+#if OUT_RGB && COLOR_MODE == 1
+layout(location = 2) in vec3 a_color;
 out vec3 v_color;
+#elif OUT_RGB && COLOR_MODE == 2
+layout(location = 3) in vec2 a_uv;
 out vec2 v_uv;
+#endif
 void main() {
   vec4 p = u_cam_obj * vec4(a_position, 1.0);
-  v_position_cam = p.xyz;
+#if SHADE && MESH_NORMALS
   v_normal_cam = u_normal_cam_obj * a_normal;
+#endif
+#if OUT_RGB && COLOR_MODE == 1
   v_color = a_color;
+#elif OUT_RGB && COLOR_MODE == 2
   v_uv = a_uv;
+#endif
   gl_Position = u_proj * p;
 }
 )";
 
-// Depth: eye-space z interpolated perspective-correctly; z is affine over a planar triangle, so the
-// value at the pixel centre is the exact z of the ray/triangle intersection (float precision).
-// Normals: interpolated vertex normals, or the exact face normal from screen-space derivatives when
-// the mesh has none; always turned to face the camera (two-sided shading).
+// Depth: w_clip = z_cam, and gl_FragCoord.w = 1 / w_clip is interpolated linearly in screen space,
+// so 1 / gl_FragCoord.w is the exact eye-space z of the ray/triangle intersection at the pixel
+// centre (float precision); no 16/24-bit depth buffer is involved.
+// Normals: interpolated vertex normals, or the exact face normal from screen-space derivatives of the
+// pixel's 3D point when the mesh has none; always turned to face the camera (two-sided shading).
 // Texture: uvs follow the OBJ/OpenGL convention (v = 0 at the image's bottom row).
-constexpr const char* kFragmentShader = R"(#version 330 core
-in vec3 v_position_cam;
-in vec3 v_normal_cam;
-in vec3 v_color;
-in vec2 v_uv;
-uniform int u_color_mode;
-uniform int u_has_normals;
-uniform sampler2D u_texture;
+constexpr const char* kFragmentShader = R"(
 uniform uint u_instance_id;
+uniform vec4 u_pixel_to_ray;  // (1 / fx, 1 / fy, cx + 0.5, cy + 0.5): window coordinates -> ray
+layout(location = 1) out float o_depth;
+layout(location = 2) out uint o_mask;
+#if SHADE && MESH_NORMALS
+in vec3 v_normal_cam;
+#endif
+#if OUT_RGB
 uniform vec3 u_light_dir_cam;
 uniform float u_ambient;
 uniform vec3 u_flat_color;
 layout(location = 0) out vec4 o_rgb;
-layout(location = 1) out float o_depth;
-layout(location = 2) out uint o_mask;
+#if COLOR_MODE == 1
+in vec3 v_color;
+#elif COLOR_MODE == 2
+in vec2 v_uv;
+uniform sampler2D u_texture;
+#endif
+#endif
+#if OUT_NORMALS
 layout(location = 3) out vec4 o_normal;
+#endif
 void main() {
-  vec3 face = cross(dFdx(v_position_cam), dFdy(v_position_cam));
-  vec3 n = (u_has_normals != 0) ? v_normal_cam : face;
+  float z = 1.0 / gl_FragCoord.w;
+  o_depth = z;
+  o_mask = u_instance_id;
+#if SHADE
+  vec3 ray = vec3((gl_FragCoord.xy - u_pixel_to_ray.zw) * u_pixel_to_ray.xy, 1.0);
+  vec3 position = ray * z;
+  vec3 face = cross(dFdx(position), dFdy(position));
+#if MESH_NORMALS
+  vec3 n = v_normal_cam;
+#else
+  vec3 n = face;
+#endif
   float len = length(n);
-  n = len > 0.0 ? n / len : -normalize(v_position_cam);
-  if (dot(n, v_position_cam) > 0.0) n = -n;
+  n = len > 0.0 ? n / len : -normalize(ray);
+  if (dot(n, ray) > 0.0) n = -n;
+#endif
+#if OUT_RGB
+#if COLOR_MODE == 1
+  vec3 albedo = v_color;
+#elif COLOR_MODE == 2
+  vec3 albedo = texture(u_texture, vec2(v_uv.x, 1.0 - v_uv.y)).rgb;
+#else
   vec3 albedo = u_flat_color;
-  if (u_color_mode == 1) {
-    albedo = v_color;
-  } else if (u_color_mode == 2) {
-    albedo = texture(u_texture, vec2(v_uv.x, 1.0 - v_uv.y)).rgb;
-  }
+#endif
   float shade = u_ambient + (1.0 - u_ambient) * max(0.0, dot(n, -u_light_dir_cam));
   o_rgb = vec4(clamp(albedo * shade, 0.0, 1.0), 1.0);
-  o_depth = v_position_cam.z;
-  o_mask = u_instance_id;
+#endif
+#if OUT_NORMALS
   o_normal = vec4(n, 0.0);
+#endif
 }
 )";
 
@@ -127,52 +159,6 @@ Status Rasterizer::Init() {
   // glClipControl is core in 4.5; a stub pointer may exist on older contexts, so check the version.
   reversed_z_ = gl_.ClipControl != nullptr && major * 10 + minor >= 45;
 
-  auto compile = [&](GLenum type, const char* source, GLuint* out) -> Status {
-    const GLuint s = gl_.CreateShader(type);
-    gl_.ShaderSource(s, 1, &source, nullptr);
-    gl_.CompileShader(s);
-    GLint ok = 0;
-    gl_.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      char log[2048] = {0};
-      gl_.GetShaderInfoLog(s, sizeof(log) - 1, nullptr, log);
-      gl_.DeleteShader(s);
-      return InternalError(std::string("shader compilation failed: ") + log);
-    }
-    *out = s;
-    return Status::Ok();
-  };
-  GLuint vs = 0, fs = 0;
-  PB_RETURN_IF_ERROR(compile(GL_VERTEX_SHADER, kVertexShader, &vs));
-  Status fs_status = compile(GL_FRAGMENT_SHADER, kFragmentShader, &fs);
-  if (!fs_status.ok()) {
-    gl_.DeleteShader(vs);
-    return fs_status;
-  }
-  program_ = gl_.CreateProgram();
-  gl_.AttachShader(program_, vs);
-  gl_.AttachShader(program_, fs);
-  gl_.LinkProgram(program_);
-  gl_.DeleteShader(vs);
-  gl_.DeleteShader(fs);
-  GLint linked = 0;
-  gl_.GetProgramiv(program_, GL_LINK_STATUS, &linked);
-  if (!linked) {
-    char log[2048] = {0};
-    gl_.GetProgramInfoLog(program_, sizeof(log) - 1, nullptr, log);
-    return InternalError(std::string("shader link failed: ") + log);
-  }
-  u_cam_obj_ = gl_.GetUniformLocation(program_, "u_cam_obj");
-  u_normal_cam_obj_ = gl_.GetUniformLocation(program_, "u_normal_cam_obj");
-  u_proj_ = gl_.GetUniformLocation(program_, "u_proj");
-  u_color_mode_ = gl_.GetUniformLocation(program_, "u_color_mode");
-  u_has_normals_ = gl_.GetUniformLocation(program_, "u_has_normals");
-  u_texture_ = gl_.GetUniformLocation(program_, "u_texture");
-  u_instance_id_ = gl_.GetUniformLocation(program_, "u_instance_id");
-  u_light_dir_ = gl_.GetUniformLocation(program_, "u_light_dir_cam");
-  u_ambient_ = gl_.GetUniformLocation(program_, "u_ambient");
-  u_flat_color_ = gl_.GetUniformLocation(program_, "u_flat_color");
-
   gl_.GenFramebuffers(1, &fbo_);
   gl_.GenRenderbuffers(4, color_rb_);
   gl_.GenRenderbuffers(1, &depth_rb_);
@@ -187,7 +173,74 @@ Status Rasterizer::Init() {
   }
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  return CheckGlError("renderer initialisation");
+  PB_RETURN_IF_ERROR(CheckGlError("renderer initialisation"));
+  // Compile the most common variant now so a broken driver fails at creation, not mid-run.
+  ProgramKey key;
+  key.rgb = true;
+  key.color_mode = 1;
+  key.has_normals = true;
+  return GetProgram(key).status();
+}
+
+Result<const Rasterizer::Program*> Rasterizer::GetProgram(ProgramKey key) {
+  if (!key.rgb) key.color_mode = 0;
+  if (!key.rgb && !key.normals) key.has_normals = false;
+  auto it = programs_.find(key.Packed());
+  if (it != programs_.end()) return &it->second;
+  const std::string defines = "#version 330 core\n#define SHADE " + std::to_string(int(key.rgb || key.normals)) +
+                              "\n#define MESH_NORMALS " + std::to_string(int(key.has_normals)) +
+                              "\n#define COLOR_MODE " + std::to_string(key.color_mode) +
+                              "\n#define OUT_RGB " + std::to_string(int(key.rgb)) +
+                              "\n#define OUT_NORMALS " + std::to_string(int(key.normals)) + "\n";
+  auto compile = [&](GLenum type, const char* body, GLuint* out) -> Status {
+    const GLuint shader = gl_.CreateShader(type);
+    const char* sources[2] = {defines.c_str(), body};
+    gl_.ShaderSource(shader, 2, sources, nullptr);
+    gl_.CompileShader(shader);
+    GLint ok = 0;
+    gl_.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[2048] = {0};
+      gl_.GetShaderInfoLog(shader, sizeof(log) - 1, nullptr, log);
+      gl_.DeleteShader(shader);
+      return InternalError(std::string("shader compilation failed: ") + log);
+    }
+    *out = shader;
+    return Status::Ok();
+  };
+  GLuint vs = 0, fs = 0;
+  PB_RETURN_IF_ERROR(compile(GL_VERTEX_SHADER, kVertexShader, &vs));
+  const Status fs_status = compile(GL_FRAGMENT_SHADER, kFragmentShader, &fs);
+  if (!fs_status.ok()) {
+    gl_.DeleteShader(vs);
+    return fs_status;
+  }
+  Program p;
+  p.id = gl_.CreateProgram();
+  gl_.AttachShader(p.id, vs);
+  gl_.AttachShader(p.id, fs);
+  gl_.LinkProgram(p.id);
+  gl_.DeleteShader(vs);
+  gl_.DeleteShader(fs);
+  GLint linked = 0;
+  gl_.GetProgramiv(p.id, GL_LINK_STATUS, &linked);
+  if (!linked) {
+    char log[2048] = {0};
+    gl_.GetProgramInfoLog(p.id, sizeof(log) - 1, nullptr, log);
+    gl_.DeleteProgram(p.id);
+    return InternalError(std::string("shader link failed: ") + log);
+  }
+  p.u_cam_obj = gl_.GetUniformLocation(p.id, "u_cam_obj");
+  p.u_normal_cam_obj = gl_.GetUniformLocation(p.id, "u_normal_cam_obj");
+  p.u_proj = gl_.GetUniformLocation(p.id, "u_proj");
+  p.u_pixel_to_ray = gl_.GetUniformLocation(p.id, "u_pixel_to_ray");
+  p.u_texture = gl_.GetUniformLocation(p.id, "u_texture");
+  p.u_instance_id = gl_.GetUniformLocation(p.id, "u_instance_id");
+  p.u_light_dir = gl_.GetUniformLocation(p.id, "u_light_dir_cam");
+  p.u_ambient = gl_.GetUniformLocation(p.id, "u_ambient");
+  p.u_flat_color = gl_.GetUniformLocation(p.id, "u_flat_color");
+  PB_RETURN_IF_ERROR(CheckGlError("compiling shaders"));
+  return &programs_.emplace(key.Packed(), p).first->second;
 }
 
 Rasterizer::~Rasterizer() {
@@ -200,7 +253,7 @@ Rasterizer::~Rasterizer() {
   if (fbo_ != 0) gl_.DeleteFramebuffers(1, &fbo_);
   gl_.DeleteRenderbuffers(4, color_rb_);
   if (depth_rb_ != 0) gl_.DeleteRenderbuffers(1, &depth_rb_);
-  if (program_ != 0) gl_.DeleteProgram(program_);
+  for (const auto& [key, program] : programs_) gl_.DeleteProgram(program.id);
 }
 
 Status Rasterizer::ResizeTargets(int width, int height) {
@@ -375,25 +428,35 @@ Result<RenderedView> Rasterizer::Render(const CameraIntrinsics& k, const Pose& T
   const float clear_depth = reversed_z_ ? 0.0f : 1.0f;
   gl_.ClearBufferfv(GL_DEPTH, 0, &clear_depth);
 
-  gl_.UseProgram(program_);
-  gl_.UniformMatrix4fv(u_proj_, 1, GL_FALSE, Pf.data());
   const Eigen::Vector3f light = options.light_dir_cam.normalized();
-  gl_.Uniform3f(u_light_dir_, light.x(), light.y(), light.z());
-  gl_.Uniform1f(u_ambient_, options.ambient);
-  gl_.Uniform3f(u_flat_color_, kDefaultGrey, kDefaultGrey, kDefaultGrey);
-  gl_.Uniform1i(u_texture_, 0);
-  gl_.ActiveTexture(GL_TEXTURE0);
   const Pose T_cam_world = T_world_cam.inverse();
+  const Program* bound = nullptr;
+  gl_.ActiveTexture(GL_TEXTURE0);
   for (const RenderItem& item : items) {
     const GpuMesh& m = meshes_[item.mesh];
+    ProgramKey key;
+    key.color_mode = m.color_mode;
+    key.has_normals = m.has_normals;
+    key.rgb = options.rgb;
+    key.normals = options.normals;
+    PB_ASSIGN_OR_RETURN(const Program* program, GetProgram(key));
+    if (program != bound) {  // per-frame uniforms (uniform values live in the program object)
+      bound = program;
+      gl_.UseProgram(program->id);
+      gl_.UniformMatrix4fv(program->u_proj, 1, GL_FALSE, Pf.data());
+      gl_.Uniform4f(program->u_pixel_to_ray, float(1.0 / k.fx), float(1.0 / k.fy), float(k.cx + 0.5),
+                    float(k.cy + 0.5));
+      gl_.Uniform3f(program->u_light_dir, light.x(), light.y(), light.z());
+      gl_.Uniform1f(program->u_ambient, options.ambient);
+      gl_.Uniform3f(program->u_flat_color, kDefaultGrey, kDefaultGrey, kDefaultGrey);
+      gl_.Uniform1i(program->u_texture, 0);
+    }
     const Eigen::Matrix4d T_cam_obj = (T_cam_world * item.T_world_obj).matrix();
     const Eigen::Matrix4f Mf = T_cam_obj.cast<float>();
     const Eigen::Matrix3f Nf = T_cam_obj.topLeftCorner<3, 3>().inverse().transpose().cast<float>();
-    gl_.UniformMatrix4fv(u_cam_obj_, 1, GL_FALSE, Mf.data());
-    gl_.UniformMatrix3fv(u_normal_cam_obj_, 1, GL_FALSE, Nf.data());
-    gl_.Uniform1i(u_color_mode_, m.color_mode);
-    gl_.Uniform1i(u_has_normals_, m.has_normals ? 1 : 0);
-    gl_.Uniform1ui(u_instance_id_, item.instance_id);
+    gl_.UniformMatrix4fv(program->u_cam_obj, 1, GL_FALSE, Mf.data());
+    gl_.UniformMatrix3fv(program->u_normal_cam_obj, 1, GL_FALSE, Nf.data());
+    gl_.Uniform1ui(program->u_instance_id, item.instance_id);
     gl_.BindTexture(GL_TEXTURE_2D, m.texture);
     gl_.BindVertexArray(m.vao);
     gl_.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);

@@ -4,6 +4,7 @@
 // Every method requires the caller to have made the owning context current on this thread.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,8 +40,23 @@ class Rasterizer {
     bool has_normals = false;
     int color_mode = 0;  // 0 flat grey, 1 vertex colours, 2 texture
   };
+  // A shader variant: only the varyings a render needs are interpolated (llvmpipe's per-triangle
+  // setup cost grows with them), e.g. depth + mask needs none.
+  struct Program {
+    unsigned id = 0;
+    int u_cam_obj = -1, u_normal_cam_obj = -1, u_proj = -1, u_pixel_to_ray = -1, u_texture = -1,
+        u_instance_id = -1, u_light_dir = -1, u_ambient = -1, u_flat_color = -1;
+  };
+  struct ProgramKey {
+    int color_mode = 0;  // 0 flat grey, 1 vertex colours, 2 texture; ignored unless rgb
+    bool has_normals = false;
+    bool rgb = false;
+    bool normals = false;
+    int Packed() const { return color_mode | (has_normals << 2) | (rgb << 3) | (normals << 4); }
+  };
   explicit Rasterizer(const Functions& functions) : gl_(functions) {}
   Status Init();
+  Result<const Program*> GetProgram(ProgramKey key);
   Status ResizeTargets(int width, int height);
   Status CheckGlError(const char* where) const;
 
@@ -48,15 +64,12 @@ class Rasterizer {
   std::string gl_strings_;
   int max_width_ = 0, max_height_ = 0;
   bool reversed_z_ = false;  // glClipControl available: [0, 1] depth with 1 at z_near, GL_GREATER
-  unsigned program_ = 0;
+  std::map<int, Program> programs_;  // by ProgramKey::Packed()
   unsigned fbo_ = 0;
   unsigned color_rb_[4] = {0, 0, 0, 0};  // 0 RGBA8 rgb, 1 R32F eye z, 2 R16UI mask, 3 RGBA32F normals
   unsigned depth_rb_ = 0;                // DEPTH_COMPONENT32F, for the depth test only
   int target_width_ = 0, target_height_ = 0;
   std::vector<GpuMesh> meshes_;
-  // Uniform locations.
-  int u_cam_obj_ = -1, u_normal_cam_obj_ = -1, u_proj_ = -1, u_color_mode_ = -1, u_has_normals_ = -1,
-      u_texture_ = -1, u_instance_id_ = -1, u_light_dir_ = -1, u_ambient_ = -1, u_flat_color_ = -1;
 };
 
 }  // namespace perceptbench::gl

@@ -1,0 +1,18 @@
+# Google Benchmark targets (speed is measured here, never asserted in unit tests).
+if(PB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+
+  # render_bench: OSMesa renderer vs PCL's RenderViewsTesselatedSphere (libpcl_apps + VTK + X; run
+  # under `xvfb-run -a`, the PCL part is skipped with a message when no display can be opened).
+  add_executable(render_bench render_bench.cpp)
+  target_link_libraries(render_bench PRIVATE pb_renderers assimp::assimp benchmark::benchmark Threads::Threads)
+  find_library(PB_PCL_APPS_LIBRARY pcl_apps)
+  find_package(X11)
+  find_path(PB_PCL_APPS_INCLUDE pcl/apps/render_views_tesselated_sphere.h PATHS ${PCL_INCLUDE_DIRS} NO_DEFAULT_PATH)
+  if(PB_PCL_APPS_LIBRARY AND PB_PCL_APPS_INCLUDE AND X11_FOUND AND TARGET VTK::CommonDataModel)
+    target_compile_definitions(render_bench PRIVATE PB_HAVE_PCL_APPS=1)
+    target_link_libraries(render_bench PRIVATE ${PB_PCL_APPS_LIBRARY} VTK::CommonCore VTK::CommonDataModel X11::X11)
+  else()
+    message(STATUS "render_bench: PCL apps (RenderViewsTesselatedSphere) or X11 not found; PCL comparison disabled")
+  endif()
+endif()

@@ -1,0 +1,198 @@
+// Render throughput of the OSMesa renderer on the YCB mustard bottle (~16k triangles) from the 80
+// views of PCL's tesselated sphere (icosahedron level-1 face centres), one core (LP_NUM_THREADS=0),
+// including read-back of depth + RGB + mask and unprojection to an organized PointXYZRGB cloud.
+// Goals (issue #3): >= 300 views/s at 150x150 and >= 100 views/s at 640x480.
+//
+// Also times PCL's own renderer (pcl::apps::RenderViewsTesselatedSphere, VTK) on the same mesh in
+// the same process and prints the ratio. That part needs an X server: run
+//   LP_NUM_THREADS=0 xvfb-run -a build/tests/bench/render_bench
+// Without a display the PCL benchmark is skipped with a message.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+
+#include "datasets/core/data_root.h"
+#include "renderers/osmesa/osmesa_renderer.h"
+#include "renderers/views/organized_cloud.h"
+#include "renderers/views/view_sampling.h"
+#include "tests/renderers/osmesa/assimp_mesh_util.h"
+#include "tests/renderers/osmesa/pcl_render_util.h"
+
+namespace perceptbench {
+namespace {
+
+constexpr const char* kMeshPath = "ycb/YcbMustardBottle/textured_simple_reoriented.obj";
+constexpr double kPclViewAngleDeg = 57.0;  // PCL's default vertical view angle
+
+struct Fixture {
+  std::string error;
+  Mesh mesh;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double camera_distance_m = 0;  // PCL's effective viewing distance: 2 x largest bounding-box side
+  std::vector<Pose> poses;       // T_world_cam, object centred at its centroid
+  std::unique_ptr<Renderer> renderer;
+  MeshHandle handle = -1;
+};
+
+Fixture& GetFixture() {
+  static Fixture* f = [] {
+    auto* fx = new Fixture;
+    auto path = FindDataPath(kMeshPath);
+    if (!path.ok()) {
+      fx->error = path.status().message();
+      return fx;
+    }
+    auto mesh = testing::LoadMeshWithAssimp(*path);
+    if (!mesh.ok()) {
+      fx->error = mesh.status().message();
+      return fx;
+    }
+    fx->mesh = std::move(mesh).value();
+    fx->centroid = testing::AreaWeightedCentroid(fx->mesh);
+    fx->camera_distance_m = 2.0 * fx->mesh.Bounds().sizes().maxCoeff();
+    ViewSamplingParams vp;
+    vp.kind = ViewKind::kIcosahedronFaces;
+    vp.subdivision_level = 1;
+    vp.radius_m = fx->camera_distance_m;
+    fx->poses = SampleViews(vp).value();
+    auto r = CreateOsmesaRenderer();
+    if (!r.ok()) {
+      fx->error = r.status().message();
+      return fx;
+    }
+    fx->renderer = std::move(r).value();
+    fx->handle = fx->renderer->Upload(fx->mesh).value();
+    return fx;
+  }();
+  return *f;
+}
+
+// Views per second measured by each benchmark (last run), for the ratio printed at the end.
+std::map<std::string, double>& Rates() {
+  static std::map<std::string, double> rates;
+  return rates;
+}
+
+CameraIntrinsics IntrinsicsFor(int width, int height) {
+  if (width == 640 && height == 480) return CameraIntrinsics::KinectV1();  // fx = fy = 525
+  // PCL's square window with a 57-degree vertical view angle.
+  CameraIntrinsics k;
+  k.width = width;
+  k.height = height;
+  k.fy = (height / 2.0) / std::tan(kPclViewAngleDeg / 2.0 * M_PI / 180.0);
+  k.fx = k.fy;
+  k.cx = (width - 1) / 2.0;
+  k.cy = (height - 1) / 2.0;
+  return k;
+}
+
+// range(2) = what one view includes: 0 depth only, 1 depth + rgb + mask, 2 (the goal metric)
+// depth + rgb + mask + organized PointXYZRGB cloud.
+void BM_OsmesaTesselatedSphere80Views(benchmark::State& state) {
+  Fixture& f = GetFixture();
+  if (!f.error.empty()) {
+    state.SkipWithError(f.error.c_str());
+    return;
+  }
+  const CameraIntrinsics k = IntrinsicsFor(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  Pose T_world_obj = Pose::Identity();
+  T_world_obj.translation() = -f.centroid;
+  const std::vector<RenderItem> items = {{f.handle, T_world_obj, 1}};
+  const int mode = static_cast<int>(state.range(2));
+  RenderOptions options;
+  options.rgb = options.mask = mode >= 1;
+  pcl::PointCloud<pcl::PointXYZRGB> cloud;
+  size_t valid = 0;
+  int64_t views = 0;
+  double seconds = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    for (const Pose& T_world_cam : f.poses) {
+      auto view = f.renderer->Render(k, T_world_cam, items, options);
+      if (!view.ok()) {
+        state.SkipWithError(view.status().message().c_str());
+        return;
+      }
+      if (mode >= 2) ToOrganizedCloud(*view, &cloud);
+      benchmark::DoNotOptimize(cloud.points.data());
+      valid += std::count_if(view->depth.data.begin(), view->depth.data.end(), [](float z) { return z > 0; });
+    }
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    views += static_cast<int64_t>(f.poses.size());
+  }
+  state.SetItemsProcessed(views);
+  state.counters["views_per_s"] = benchmark::Counter(static_cast<double>(views), benchmark::Counter::kIsRate);
+  state.counters["valid_px_per_view"] = static_cast<double>(valid) / std::max<int64_t>(views, 1);
+  state.counters["triangles"] = static_cast<double>(f.mesh.triangles.size());
+  if (mode == 2) Rates()["osmesa_" + std::to_string(k.width) + "x" + std::to_string(k.height)] = views / seconds;
+  state.SetLabel(f.renderer->Description());
+}
+BENCHMARK(BM_OsmesaTesselatedSphere80Views)
+    ->ArgNames({"w", "h", "outputs"})
+    ->Args({150, 150, 2})
+    ->Args({640, 480, 2})
+    ->Args({150, 150, 0})
+    ->Args({640, 480, 0})
+    ->Args({640, 480, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()  // CPU column = all threads; with LP_NUM_THREADS=0 it equals one core's work
+    ->MinTime(2.0);
+
+void BM_PclRenderViewsTesselatedSphere80Views(benchmark::State& state) {
+#ifdef PB_HAVE_PCL_APPS
+  Fixture& f = GetFixture();
+  if (!f.error.empty()) {
+    state.SkipWithError(f.error.c_str());
+    return;
+  }
+  if (!testing::XDisplayAvailable()) {
+    state.SkipWithError("no X display for PCL's VTK renderer: run under `xvfb-run -a`");
+    return;
+  }
+  const int resolution = static_cast<int>(state.range(0));
+  int64_t views = 0;
+  double seconds = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const testing::PclViews v = testing::RenderWithPcl(f.mesh, resolution);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    views += static_cast<int64_t>(v.clouds.size());
+    benchmark::DoNotOptimize(v.clouds.data());
+  }
+  state.SetItemsProcessed(views);
+  state.counters["views_per_s"] = benchmark::Counter(static_cast<double>(views), benchmark::Counter::kIsRate);
+  Rates()["pcl_" + std::to_string(resolution) + "x" + std::to_string(resolution)] = views / seconds;
+#else
+  state.SkipWithError("built without PCL apps (pcl/apps/render_views_tesselated_sphere.h, libpcl_apps)");
+#endif
+}
+BENCHMARK(BM_PclRenderViewsTesselatedSphere80Views)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+}  // namespace
+}  // namespace perceptbench
+
+int main(int argc, char** argv) {
+  // llvmpipe on the calling thread only: "one core", and no exit hang (reliability.md 1.4).
+  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  auto& rates = perceptbench::Rates();
+  std::printf("\nrender_bench summary (views/s, 80 views of the YCB mustard bottle, LP_NUM_THREADS=%s)\n",
+              std::getenv("LP_NUM_THREADS"));
+  for (const auto& [name, rate] : rates) std::printf("  %-22s %9.1f views/s\n", name.c_str(), rate);
+  const auto ours = rates.find("osmesa_150x150"), pcl = rates.find("pcl_150x150");
+  if (ours != rates.end() && pcl != rates.end()) {
+    std::printf("  ratio osmesa / PCL RenderViewsTesselatedSphere at 150x150: %.1fx\n", ours->second / pcl->second);
+  } else {
+    std::printf("  ratio to PCL: not measured (PCL part skipped; run under `xvfb-run -a`)\n");
+  }
+  return 0;
+}
