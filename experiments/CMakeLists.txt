@@ -1,1 +1,27 @@
-# pb_experiments
+# pb_experiments: experiment files (spec), planning/running/sharding/merging (runner), task families
+# and the perceptbench CLI. Evaluators (pure metric functions) are their own small library.
+add_subdirectory(evaluators)
+
+add_library(pb_experiments STATIC
+  spec/config_node.cpp
+  spec/experiment_spec.cpp
+  runner/catalog.cpp
+  runner/commands.cpp
+  runner/render_command.cpp
+  runner/progress.cpp
+  runner/provenance.cpp
+  runner/report_output.cpp
+  runner/runner.cpp
+  runner/task_family.cpp
+  runner/trial_store.cpp
+  runner/worker_context.cpp
+  families/register_builtin_families.cpp
+  families/render_check.cpp
+)
+target_link_libraries(pb_experiments PUBLIC pb_options pb_datasets pb_renderers pb_reports pb_evaluators
+  yaml-cpp nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads)
+
+add_executable(perceptbench runner/main.cpp)
+target_link_libraries(perceptbench PRIVATE pb_experiments CLI11::CLI11)
+# The CLI finds experiment files relative to the source tree when given a bare name.
+target_compile_definitions(perceptbench PRIVATE PB_EXPERIMENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

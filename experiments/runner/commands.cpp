@@ -1,0 +1,181 @@
+#include "experiments/runner/commands.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "datasets/core/data_root.h"
+#include "datasets/procedural/cad_library.h"
+#include "experiments/runner/catalog.h"
+#include "experiments/runner/provenance.h"
+#include "reports/history.h"
+#include "experiments/runner/runner.h"
+#include "reports/compare.h"
+#include "reports/report_writer.h"
+
+namespace perceptbench::experiments {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitInterrupted = 130;
+
+int ExitFor(const Status& s) {
+  std::cerr << "error: " << s.message() << "\n";
+  return (s.code() == StatusCode::kInvalidInput || s.code() == StatusCode::kNotFound) ? kExitBadInput : kExitFailed;
+}
+
+FamilyRegistry BuiltinFamilies() {
+  FamilyRegistry r;
+  RegisterBuiltinFamilies(r);
+  return r;
+}
+
+Progress::Mode ParseProgress(const std::string& s) {
+  if (s == "bar") return Progress::Mode::kBar;
+  if (s == "log") return Progress::Mode::kLog;
+  if (s == "quiet") return Progress::Mode::kQuiet;
+  return Progress::Mode::kAuto;
+}
+
+}  // namespace
+
+int CommandList(const CliOptions& o) {
+  const bool all = o.list_what == "all";
+  if (all || o.list_what == "experiments") {
+    std::printf("experiments (%s):\n", o.experiments_dir.c_str());
+    for (const auto& e : ListExperiments(o.experiments_dir)) {
+      std::printf("  %-34s %s\n", e.id.c_str(), e.title.c_str());
+    }
+  }
+  if (all || o.list_what == "families") {
+    std::printf("task families:\n");
+    for (const auto& [name, description] : BuiltinFamilies().List()) {
+      std::printf("  %-34s %s\n", name.c_str(), description.c_str());
+    }
+  }
+  if (all || o.list_what == "methods") {
+    std::printf("methods: none registered yet (paper methods arrive with their issues)\n");
+  }
+  if (all || o.list_what == "datasets") {
+    std::printf("datasets:\n  procedural CAD library: ");
+    for (const auto& c : procedural::CadCategories()) std::printf("%s ", c.c_str());
+    std::printf("\n");
+    auto root = FindDataRoot();
+    std::printf("  real data: %s\n", root.ok() ? root->c_str() : root.status().message().c_str());
+  }
+  return kExitOk;
+}
+
+int CommandRun(const CliOptions& o) {
+  std::vector<std::string> files;
+  if (o.all) {
+    for (const auto& e : ListExperiments(o.experiments_dir)) files.push_back(e.path);
+  }
+  for (const auto& name : o.experiments) {
+    auto path = ResolveExperiment(name, o.experiments_dir);
+    if (!path.ok()) return ExitFor(path.status());
+    files.push_back(*path);
+  }
+  if (files.empty()) {
+    std::cerr << "error: run: name experiment files or ids, or pass --all (see `perceptbench list`)\n";
+    return kExitBadInput;
+  }
+  RunOptions options;
+  options.out_root = o.out_root;
+  options.threads = o.threads;
+  options.seed = o.seed;
+  options.quick = o.quick;
+  options.resume = o.resume;
+  options.command_line = o.command_line;
+  options.progress = ParseProgress(o.progress);
+  options.stop = o.stop;
+  if (!o.shard_text.empty()) {
+    auto shard = ParseShard(o.shard_text);
+    if (!shard.ok()) return ExitFor(shard.status());
+    options.shard = *shard;
+  } else {
+    auto slurm = ShardFromSlurmEnvironment();
+    if (!slurm.ok()) return ExitFor(slurm.status().WithContext("SLURM_ARRAY_TASK_ID/COUNT"));
+    if (*slurm) options.shard = **slurm;
+  }
+  const FamilyRegistry families = BuiltinFamilies();
+  size_t failed = 0;
+  for (const auto& file : files) {
+    auto outcome = RunExperiment(file, families, options);
+    if (!outcome.ok()) return ExitFor(outcome.status());
+    failed += outcome->failed_rows;
+    std::fprintf(stderr, "%s: %zu trials (%zu run, %zu resumed), %zu failed rows -> %s\n", outcome->experiment_id.c_str(),
+                 outcome->planned, outcome->computed, outcome->resumed, outcome->failed_rows, outcome->dir.c_str());
+    if (outcome->interrupted) {
+      std::fprintf(stderr, "interrupted: finished trials are stored; rerun with --resume to continue\n");
+      return kExitInterrupted;
+    }
+  }
+  if (options.shard.count == 1) {
+    const Status index = WriteIndex(o.out_root);
+    if (!index.ok()) return ExitFor(index);
+    std::printf("%s\n", fs::absolute(fs::path(o.out_root) / "index.html").lexically_normal().c_str());
+  }
+  return failed > 0 ? kExitFailed : kExitOk;
+}
+
+int CommandMerge(const CliOptions& o) {
+  auto outcomes = MergeShards(o.merge_inputs, BuiltinFamilies(), o.out_root, o.command_line);
+  if (!outcomes.ok()) return ExitFor(outcomes.status());
+  size_t failed = 0;
+  for (const auto& m : *outcomes) {
+    failed += m.failed_rows;
+    std::fprintf(stderr, "%s: merged %zu trials -> %s\n", m.experiment_id.c_str(), m.planned, m.dir.c_str());
+  }
+  const Status index = WriteIndex(o.out_root);
+  if (!index.ok()) return ExitFor(index);
+  return failed > 0 ? kExitFailed : kExitOk;
+}
+
+namespace {
+
+// BASE/NEW may be a summary.json, an experiment folder or an output root.
+Result<std::vector<reports::ExperimentReport>> ReadRun(const std::string& path) {
+  std::string dir = path;
+  if (fs::is_regular_file(path) && fs::path(path).filename() == "summary.json") dir = fs::path(path).parent_path().string();
+  reports::ReadOptions read;
+  read.read_rows = false;
+  return reports::ReadExperimentTree(dir, read);
+}
+
+}  // namespace
+
+int CommandCompare(const CliOptions& o) {
+  auto base = ReadRun(o.compare_base);
+  if (!base.ok()) return ExitFor(base.status().WithContext("compare BASE"));
+  auto next = ReadRun(o.compare_new);
+  if (!next.ok()) return ExitFor(next.status().WithContext("compare NEW"));
+  reports::CompareOptions options;
+  options.timing_noise_ratio = o.timing_noise_ratio;
+  const Status valid = options.Validate();
+  if (!valid.ok()) return ExitFor(valid);
+  const auto results = reports::CompareAll(*base, *next, options);
+  std::printf("%s", reports::FormatCompareTable(results).c_str());
+  std::string html = o.compare_html;
+  if (html.empty()) {
+    const fs::path n(o.compare_new);
+    html = ((fs::is_directory(n) ? n : n.parent_path()) / "compare.html").string();
+  }
+  const Status written = reports::WriteCompareHtml(html, results, o.compare_base, o.compare_new);
+  if (!written.ok()) return ExitFor(written);
+  std::fprintf(stderr, "compare: wrote %s\n", html.c_str());
+  if (!o.history_csv.empty()) {
+    const GitState git = ReadGitState();
+    const Status appended = reports::AppendHistoryCsv(
+        o.history_csv, reports::HistoryRowsFromReports(*next, UtcNowIso8601(), git.commit));
+    if (!appended.ok()) return ExitFor(appended);
+    if (fs::is_directory(o.compare_new) && !fs::exists(fs::path(o.compare_new) / "summary.json")) {
+      const Status index = WriteIndex(o.compare_new, o.history_csv);
+      if (!index.ok()) return ExitFor(index);
+    }
+  }
+  return reports::HasRegression(results) ? kExitFailed : kExitOk;
+}
+
+}  // namespace perceptbench::experiments

@@ -1,0 +1,45 @@
+// The CLI's subcommands as functions (main.cpp only parses arguments). Each returns the exit code.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace perceptbench::experiments {
+
+struct CliOptions {
+  std::string command_line;
+  std::string experiments_dir;
+  const std::atomic<bool>* stop = nullptr;
+  // list
+  std::string list_what = "all";
+  // run
+  std::vector<std::string> experiments;
+  bool all = false, quick = false, resume = false;
+  std::string out_root = "reports/out";
+  std::string cache_dir;
+  int threads = 1;
+  std::string shard_text;
+  std::optional<uint64_t> seed;
+  std::string progress = "auto";
+  // merge
+  std::vector<std::string> merge_inputs;
+  // compare
+  std::string compare_base, compare_new, compare_html, history_csv;
+  double timing_noise_ratio = 1.25;
+  // render
+  std::string render_model, render_mesh, render_views = "icosahedron_vertices", render_noise = "none";
+  std::string render_out = "render_out";
+  int render_level = 1, render_count = 8, render_width = 640, render_height = 480;
+  double render_radius_m = 1.0;
+};
+
+int CommandList(const CliOptions& o);
+int CommandRun(const CliOptions& o);
+int CommandMerge(const CliOptions& o);
+int CommandCompare(const CliOptions& o);
+int CommandRender(const CliOptions& o);
+
+}  // namespace perceptbench::experiments

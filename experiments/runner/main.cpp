@@ -1,0 +1,89 @@
+// perceptbench: the command-line front end. Exit codes: 0 success, 1 failed samples or a
+// regression, 2 bad input (config, file, parameter), 130 interrupted (finished trials are kept).
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+
+#include "experiments/runner/catalog.h"
+#include "experiments/runner/commands.h"
+
+namespace pb = perceptbench;
+namespace ex = perceptbench::experiments;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSigint(int) { g_stop = true; }
+
+std::string JoinArgs(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"perceptbench: reproduce 2011 robot-perception papers on rendered stand-in data"};
+  app.require_subcommand(1);
+  ex::CliOptions o;
+  o.command_line = JoinArgs(argc, argv);
+  o.experiments_dir = PB_EXPERIMENTS_DIR;
+  o.stop = &g_stop;
+
+  auto* list = app.add_subcommand("list", "List experiments, task families, methods and datasets");
+  list->add_option("what", o.list_what, "experiments | families | methods | datasets (default: all)")
+      ->check(CLI::IsMember({"experiments", "families", "methods", "datasets", "all"}));
+
+  auto* run = app.add_subcommand("run", "Run experiment files or ids and write their reports");
+  run->add_option("experiments", o.experiments, "experiment files, ids, or <paper>/<table> names");
+  run->add_flag("--all", o.all, "run every experiment under experiments/");
+  run->add_flag("--quick", o.quick, "apply each file's quick: overrides (small, fast configuration)");
+  run->add_option("--out", o.out_root, "output root (default reports/out)");
+  run->add_option("--cache", o.cache_dir, "render cache directory (default <out>/.cache)");
+  run->add_option("--threads", o.threads, "worker threads (default 1)")->check(CLI::Range(1, 256));
+  run->add_option("--shard", o.shard_text, "run part I of N (0-based I/N); also read from SLURM_ARRAY_TASK_ID/COUNT");
+  run->add_option("--seed", o.seed, "override the experiment seed");
+  run->add_flag("--resume", o.resume, "keep finished trials of the same configuration, run only the rest");
+  run->add_option("--progress", o.progress, "auto | bar | log | quiet")
+      ->check(CLI::IsMember({"auto", "bar", "log", "quiet"}));
+
+  auto* merge = app.add_subcommand("merge", "Merge shard outputs into the report an unsharded run writes");
+  merge->add_option("dirs", o.merge_inputs, "output roots or shard folders")->required();
+  merge->add_option("--out", o.out_root, "output root (default reports/out)");
+
+  auto* compare = app.add_subcommand("compare", "Compare two runs; exit 1 when a metric regressed");
+  compare->add_option("base", o.compare_base, "baseline: summary.json, experiment folder or output root")->required();
+  compare->add_option("new", o.compare_new, "new run: same forms as base")->required();
+  compare->add_option("--html", o.compare_html, "write compare.html here (default: beside NEW)");
+  compare->add_option("--timing-ratio", o.timing_noise_ratio, "timings regress past this new/base ratio of medians (default 1.25)");
+  compare->add_option("--history", o.history_csv, "append NEW's metrics to this history CSV and chart it in NEW's index");
+
+  auto* render = app.add_subcommand("render", "Dump rendered views of a model as PNG and PCD for inspection");
+  render->add_option("--model", o.render_model, "procedural category[:variant], e.g. mug:2");
+  render->add_option("--mesh", o.render_mesh, "a mesh file (OBJ, PLY, STL, OFF, glTF)");
+  render->add_option("--views", o.render_views, "icosahedron_vertices | icosahedron_faces | yaw_ring | turntable");
+  render->add_option("--level", o.render_level, "icosahedron subdivision level (default 1)");
+  render->add_option("--count", o.render_count, "views for yaw_ring (default 8)");
+  render->add_option("--radius", o.render_radius_m, "camera distance, metres (default 1.0)");
+  render->add_option("--width", o.render_width, "pixels (default 640)");
+  render->add_option("--height", o.render_height, "pixels (default 480)");
+  render->add_option("--noise", o.render_noise, "none | kinect (default none)");
+  render->add_option("--out", o.render_out, "output folder (default render_out)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  std::signal(SIGINT, OnSigint);
+  std::signal(SIGTERM, OnSigint);
+  if (list->parsed()) return ex::CommandList(o);
+  if (run->parsed()) return ex::CommandRun(o);
+  if (merge->parsed()) return ex::CommandMerge(o);
+  if (compare->parsed()) return ex::CommandCompare(o);
+  if (render->parsed()) return ex::CommandRender(o);
+  return 2;
+}

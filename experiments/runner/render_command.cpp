@@ -1,0 +1,114 @@
+// `perceptbench render`: dumps rendered views of one model as PNG (rgb, depth, mask) and organized
+// PCD, for looking at what the experiments see.
+#include <pcl/io/pcd_io.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#if __has_include("datasets/mesh_io/mesh_loader.h")  // TEMP until the mesh loader lands
+#include "datasets/mesh_io/mesh_loader.h"
+#define PB_HAVE_MESH_LOADER 1
+#endif
+#include "datasets/procedural/cad_library.h"
+#include "experiments/runner/commands.h"
+#include "renderers/osmesa/osmesa_renderer.h"
+#include "renderers/sensors/kinect_model.h"
+#include "renderers/views/organized_cloud.h"
+#include "renderers/views/view_sampling.h"
+
+namespace perceptbench::experiments {
+namespace fs = std::filesystem;
+
+namespace {
+
+Result<CadModel> ModelFor(const CliOptions& o) {
+  if (!o.render_mesh.empty() && !o.render_model.empty()) return InvalidInput("render: give --model or --mesh, not both");
+#ifdef PB_HAVE_MESH_LOADER
+  if (!o.render_mesh.empty()) return LoadCadModel(o.render_mesh, fs::path(o.render_mesh).stem().string(), "mesh");
+#endif
+  if (o.render_model.empty()) return InvalidInput("render: give --model CATEGORY[:VARIANT] or --mesh FILE");
+  std::string category = o.render_model;
+  int variant = 0;
+  if (const auto colon = category.find(':'); colon != std::string::npos) {
+    try {
+      variant = std::stoi(category.substr(colon + 1));
+    } catch (const std::exception&) {
+      return InvalidInput("--model: bad variant in '" + o.render_model + "'");
+    }
+    category = category.substr(0, colon);
+  }
+  return procedural::MakeCadModel(category, variant, 0);
+}
+
+Status WriteViewFiles(const RenderedView& view, const std::string& stem) {
+  const int w = view.depth.width, h = view.depth.height;
+  // Depth as 16-bit PNG in units of 0.1 mm (BOP's common depth_scale), 0 = no return.
+  cv::Mat depth(h, w, CV_16UC1);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      depth.at<uint16_t>(v, u) = static_cast<uint16_t>(std::min(65535.0, std::round(view.depth.at(u, v) * 1e4)));
+    }
+  }
+  if (!cv::imwrite(stem + "_depth.png", depth)) return IoError(stem + "_depth.png: cannot write");
+  if (!view.rgb.empty()) {
+    cv::Mat rgb(h, w, CV_8UC3, const_cast<uint8_t*>(view.rgb.data.data()));
+    cv::Mat bgr;
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    if (!cv::imwrite(stem + "_rgb.png", bgr)) return IoError(stem + "_rgb.png: cannot write");
+  }
+  if (!view.mask.empty()) {
+    cv::Mat mask(h, w, CV_16UC1, const_cast<uint16_t*>(view.mask.data.data()));
+    if (!cv::imwrite(stem + "_mask.png", mask)) return IoError(stem + "_mask.png: cannot write");
+  }
+  pcl::PointCloud<pcl::PointXYZRGB> cloud;
+  ToOrganizedCloud(view, &cloud);
+  if (pcl::io::savePCDFileBinary(stem + ".pcd", cloud) != 0) return IoError(stem + ".pcd: cannot write");
+  return Status::Ok();
+}
+
+Status Render(const CliOptions& o) {
+  PB_ASSIGN_OR_RETURN(CadModel model, ModelFor(o));
+  ViewSamplingParams views;
+  PB_ASSIGN_OR_RETURN(views.kind, ParseViewKind(o.render_views));
+  views.subdivision_level = o.render_level;
+  views.count = o.render_count;
+  views.radius_m = o.render_radius_m;
+  PB_RETURN_IF_ERROR(views.Validate().WithContext("render"));
+  if (o.render_noise != "none" && o.render_noise != "kinect") return InvalidInput("--noise: expected none or kinect");
+  if (o.render_width < 8 || o.render_height < 8) return InvalidInput("--width/--height: at least 8 pixels");
+  PB_ASSIGN_OR_RETURN(std::vector<Pose> poses, SampleViews(views));
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, CreateOsmesaRenderer());
+  PB_ASSIGN_OR_RETURN(MeshHandle handle, renderer->Upload(*model.mesh));
+  const CameraIntrinsics intrinsics = CameraIntrinsics::KinectV1(o.render_width, o.render_height);
+  std::error_code ec;
+  fs::create_directories(o.render_out, ec);
+  if (ec) return IoError(o.render_out + ": cannot create: " + ec.message());
+  RenderOptions options;
+  options.normals = o.render_noise == "kinect";  // the noise model uses incidence angles
+  for (size_t i = 0; i < poses.size(); ++i) {
+    PB_ASSIGN_OR_RETURN(RenderedView view, renderer->Render(intrinsics, poses[i], {RenderItem{handle, Pose::Identity(), 1}}, options));
+    if (o.render_noise == "kinect") {
+      PB_ASSIGN_OR_RETURN(view, ApplyKinectNoise(view, KinectNoiseParams{}, i));
+    }
+    char stem[64];
+    std::snprintf(stem, sizeof(stem), "%s_view%03zu", model.id.c_str(), i);
+    PB_RETURN_IF_ERROR(WriteViewFiles(view, (fs::path(o.render_out) / stem).string()));
+  }
+  std::fprintf(stderr, "render: %zu views of %s (%s) -> %s\n", poses.size(), model.id.c_str(),
+               renderer->Description().c_str(), o.render_out.c_str());
+  return Status::Ok();
+}
+
+}  // namespace
+
+int CommandRender(const CliOptions& o) {
+  const Status s = Render(o);
+  if (s.ok()) return 0;
+  std::cerr << "error: " << s.message() << "\n";
+  return (s.code() == StatusCode::kInvalidInput || s.code() == StatusCode::kNotFound) ? 2 : 1;
+}
+
+}  // namespace perceptbench::experiments

@@ -1,0 +1,307 @@
+#include "experiments/runner/runner.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+#include "datasets/core/atomic_file.h"
+#include "experiments/runner/provenance.h"
+#include "experiments/runner/report_output.h"
+#include "experiments/runner/trial_store.h"
+#include "reports/history.h"
+#include "reports/html_writer.h"
+#include "reports/report_writer.h"
+
+namespace perceptbench::experiments {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string ShardSpec::DirName() const {
+  return "shard_" + std::to_string(index) + "_of_" + std::to_string(count);
+}
+
+Result<ShardSpec> ParseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  auto bad = [&] { return InvalidInput("--shard: expected I/N with 0 <= I < N, got '" + text + "'"); };
+  if (slash == std::string::npos) return bad();
+  try {
+    size_t used_i = 0, used_n = 0;
+    const std::string i_text = text.substr(0, slash), n_text = text.substr(slash + 1);
+    ShardSpec s{std::stoi(i_text, &used_i), std::stoi(n_text, &used_n)};
+    if (used_i != i_text.size() || used_n != n_text.size() || s.count < 1 || s.index < 0 || s.index >= s.count) {
+      return bad();
+    }
+    return s;
+  } catch (const std::exception&) {
+    return bad();
+  }
+}
+
+Result<std::optional<ShardSpec>> ShardFromSlurmEnvironment() {
+  const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+  const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
+  if (id == nullptr || count == nullptr) return std::optional<ShardSpec>();
+  const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+  const long base = min ? std::atol(min) : 0;
+  PB_ASSIGN_OR_RETURN(ShardSpec s, ParseShard(std::to_string(std::atol(id) - base) + "/" + count));
+  return std::optional<ShardSpec>(s);
+}
+
+std::vector<size_t> ShardIndices(size_t total, const ShardSpec& shard) {
+  std::vector<size_t> out;
+  for (size_t i = shard.index; i < total; i += shard.count) out.push_back(i);
+  return out;
+}
+
+namespace {
+
+std::string Absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
+
+// Everything a merge needs to re-plan and check a shard.
+json RunManifest(const ExperimentSpec& spec, const ShardSpec& shard, const std::vector<std::string>& trial_ids,
+                 bool complete) {
+  const GitState git = ReadGitState();
+  return {{"id", spec.id},
+          {"spec_file", Absolute(spec.file)},
+          {"quick", spec.quick},
+          {"seed", spec.seed},
+          {"config_hash", spec.config_hash},
+          {"git_commit", git.commit},
+          {"git_dirty", git.dirty},
+          {"shard", {{"index", shard.index}, {"count", shard.count}}},
+          {"trial_ids", trial_ids},
+          {"complete", complete}};
+}
+
+// Runs `indices` of the plan on `threads` workers; each finished trial is stored at once.
+struct ExecuteResult {
+  std::vector<std::vector<reports::ResultRow>> rows_by_index;  // sized like the plan
+  size_t computed = 0, resumed = 0;
+  bool interrupted = false;
+  std::string renderer_description;
+};
+
+Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperiment& plan,
+                              const std::vector<size_t>& indices, const TrialStore& store, const RunOptions& options) {
+  const auto& ids = plan.TrialIds();
+  ExecuteResult out;
+  out.rows_by_index.resize(ids.size());
+  std::vector<size_t> todo;
+  for (size_t i : indices) {
+    if (options.resume) {
+      PB_ASSIGN_OR_RETURN(auto stored, store.Read(ids[i]));
+      if (stored && stored->config_hash == spec.config_hash) {
+        out.rows_by_index[i] = std::move(stored->rows);
+        ++out.resumed;
+        continue;
+      }
+    }
+    todo.push_back(i);
+  }
+  std::atomic<size_t> next{0};
+  std::mutex mutex;
+  Status first_error;
+  Progress progress(spec.id, todo.size(), options.progress);
+  auto worker = [&](int worker_index) {
+    WorkerContext context(worker_index);
+    for (;;) {
+      if (options.stop && options.stop->load()) return;
+      const size_t k = next++;
+      if (k >= todo.size()) break;
+      const size_t i = todo[k];
+      std::vector<reports::ResultRow> rows;
+      try {
+        rows = plan.RunTrial(i, context);
+      } catch (const std::exception& e) {  // a method that throws fails its sample, not the run
+        reports::ResultRow row;
+        row.trial_id = ids[i];
+        row.method = "-";
+        row.status = reports::RowStatus::kFailed;
+        row.message = std::string("exception: ") + e.what();
+        rows.push_back(row);
+      }
+      const Status written = store.Write({ids[i], spec.config_hash, rows});
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!written.ok() && first_error.ok()) first_error = written;
+      out.rows_by_index[i] = std::move(rows);
+      ++out.computed;
+      progress.Advance();
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    auto renderer = context.RendererIfCreated();
+    if (renderer != nullptr && out.renderer_description.empty()) out.renderer_description = renderer->Description();
+  };
+  const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(std::max<size_t>(1, todo.size()))));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker, t);
+  for (auto& t : pool) t.join();
+  PB_RETURN_IF_ERROR(first_error);
+  out.interrupted = out.computed + out.resumed < indices.size();
+  return out;
+}
+
+size_t CountFailed(const std::vector<reports::ResultRow>& rows) {
+  return std::count_if(rows.begin(), rows.end(), [](const auto& r) { return r.status == reports::RowStatus::kFailed; });
+}
+
+}  // namespace
+
+Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
+  PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.quick, options.seed));
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
+  PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
+
+  const auto& ids = plan->TrialIds();
+  if (std::set<std::string>(ids.begin(), ids.end()).size() != ids.size()) {
+    return InternalError(spec.id + ": the family planned duplicate trial ids");
+  }
+  const bool sharded = options.shard.count > 1;
+  const fs::path exp_dir = fs::path(options.out_root) / spec.id;
+  const fs::path dir = sharded ? exp_dir / options.shard.DirName() : exp_dir;
+  const TrialStore store((dir / "trials").string());
+  if (!options.resume) PB_RETURN_IF_ERROR(store.Clear());
+
+  const std::vector<size_t> indices = ShardIndices(ids.size(), options.shard);
+  std::vector<std::string> shard_ids;
+  for (size_t i : indices) shard_ids.push_back(ids[i]);
+  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifest(spec, options.shard, shard_ids, false).dump(1)));
+
+  const std::string started = UtcNowIso8601();
+  PB_ASSIGN_OR_RETURN(ExecuteResult executed, Execute(spec, *plan, indices, store, options));
+
+  RunOutcome outcome;
+  outcome.experiment_id = spec.id;
+  outcome.dir = dir.string();
+  outcome.planned = indices.size();
+  outcome.computed = executed.computed;
+  outcome.resumed = executed.resumed;
+  outcome.interrupted = executed.interrupted;
+  std::vector<reports::ResultRow> rows;
+  for (size_t i : indices) {
+    rows.insert(rows.end(), executed.rows_by_index[i].begin(), executed.rows_by_index[i].end());
+  }
+  outcome.failed_rows = CountFailed(rows);
+  if (executed.interrupted) return outcome;  // finished trials are stored; --resume continues
+  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifest(spec, options.shard, shard_ids, true).dump(1)));
+  if (sharded) return outcome;  // `perceptbench merge` writes the report
+
+  RunContext context{started, UtcNowIso8601(), options.threads, options.command_line, executed.renderer_description};
+  PB_RETURN_IF_ERROR(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()));
+  outcome.report_written = true;
+  return outcome;
+}
+
+Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inputs, const FamilyRegistry& families,
+                                            const std::string& out_root, const std::string& command_line) {
+  // Collect shard folders: an input may be an output root, an experiment folder or a shard folder.
+  std::map<std::string, std::vector<std::pair<fs::path, json>>> by_id;
+  auto consider = [&](const fs::path& d) -> Status {
+    const fs::path manifest = d / "run.json";
+    if (!fs::exists(manifest) || d.filename().string().rfind("shard_", 0) != 0) return Status::Ok();
+    PB_ASSIGN_OR_RETURN(std::string text, ReadFile(manifest.string()));
+    try {
+      json j = json::parse(text);
+      by_id[j.at("id").get<std::string>()].emplace_back(d, j);
+    } catch (const json::exception& e) {
+      return InvalidInput(manifest.string() + ": corrupt manifest: " + e.what());
+    }
+    return Status::Ok();
+  };
+  for (const auto& input : inputs) {
+    if (!fs::is_directory(input)) return NotFound(input + ": not a directory");
+    PB_RETURN_IF_ERROR(consider(input));
+    for (const auto& e : fs::recursive_directory_iterator(input)) {
+      if (e.is_directory() && e.path().filename() != "trials") PB_RETURN_IF_ERROR(consider(e.path()));
+    }
+  }
+  if (by_id.empty()) return NotFound("merge: no shard folders (shard_I_of_N/run.json) under the given paths");
+
+  std::vector<RunOutcome> outcomes;
+  for (auto& [id, shards] : by_id) {
+    const json& first = shards.front().second;
+    const int count = first.at("shard").at("count").get<int>();
+    std::map<int, fs::path> seen;
+    for (const auto& [dir, j] : shards) {
+      for (const char* key : {"config_hash", "git_commit", "seed", "quick", "spec_file"}) {
+        if (j.at(key) != first.at(key)) {
+          return InvalidInput("merge: " + id + ": " + dir.string() + " has " + key + " " + j.at(key).dump() + ", but " +
+                              shards.front().first.string() + " has " + first.at(key).dump());
+        }
+      }
+      if (j.at("shard").at("count").get<int>() != count) {
+        return InvalidInput("merge: " + id + ": shards split " + std::to_string(count) + " and " +
+                            j.at("shard").at("count").dump() + " ways");
+      }
+      if (!j.at("complete").get<bool>()) return InvalidInput("merge: " + id + ": " + dir.string() + " is not complete (run it with --resume)");
+      const int index = j.at("shard").at("index").get<int>();
+      if (!seen.emplace(index, dir).second) {
+        return InvalidInput("merge: " + id + ": shard " + std::to_string(index) + "/" + std::to_string(count) +
+                            " appears twice: " + seen[index].string() + " and " + dir.string());
+      }
+    }
+    for (int i = 0; i < count; ++i) {
+      if (!seen.count(i)) return InvalidInput("merge: " + id + ": shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing");
+    }
+    PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(first.at("spec_file").get<std::string>(),
+                                                                first.at("quick").get<bool>(), first.at("seed").get<uint64_t>()));
+    if (spec.config_hash != first.at("config_hash").get<std::string>()) {
+      return InvalidInput("merge: " + id + ": " + spec.file + " changed since the shards ran (config hash differs)");
+    }
+    PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
+    const auto& ids = plan->TrialIds();
+    std::map<std::string, fs::path> owner;
+    for (const auto& [dir, j] : shards) {
+      for (const auto& t : j.at("trial_ids")) {
+        const std::string tid = t.get<std::string>();
+        if (!owner.emplace(tid, dir).second) return InvalidInput("merge: " + id + ": trial '" + tid + "' is in two shards");
+      }
+    }
+    std::vector<reports::ResultRow> rows;
+    for (const auto& tid : ids) {
+      auto it = owner.find(tid);
+      if (it == owner.end()) return InvalidInput("merge: " + id + ": trial '" + tid + "' is missing from every shard");
+      PB_ASSIGN_OR_RETURN(auto stored, TrialStore((it->second / "trials").string()).Read(tid));
+      if (!stored || stored->config_hash != spec.config_hash) {
+        return InvalidInput("merge: " + id + ": trial '" + tid + "' has no result in " + it->second.string());
+      }
+      rows.insert(rows.end(), stored->rows.begin(), stored->rows.end());
+    }
+    if (owner.size() != ids.size()) return InvalidInput("merge: " + id + ": shards hold trials the plan does not have");
+    const fs::path exp_dir = fs::path(out_root) / id;
+    RunContext context{UtcNowIso8601(), UtcNowIso8601(), 0, command_line, ""};
+    context.merged_shards = count;
+    PB_RETURN_IF_ERROR(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()));
+    RunOutcome o;
+    o.experiment_id = id;
+    o.dir = exp_dir.string();
+    o.planned = ids.size();
+    o.resumed = ids.size();
+    o.failed_rows = CountFailed(rows);
+    o.report_written = true;
+    outcomes.push_back(o);
+  }
+  return outcomes;
+}
+
+Status WriteIndex(const std::string& out_root, const std::string& history_csv) {
+  reports::ReadOptions read;
+  read.read_rows = false;
+  PB_ASSIGN_OR_RETURN(std::vector<reports::ExperimentReport> all, reports::ReadExperimentTree(out_root, read));
+  std::vector<reports::HistoryRow> history;
+  if (!history_csv.empty()) {
+    auto rows = reports::ReadHistoryCsv(history_csv);
+    if (rows.ok()) {
+      history = std::move(rows).value();
+    } else if (rows.status().code() != StatusCode::kNotFound) {
+      return rows.status();
+    }
+  }
+  return reports::WriteIndexHtml(out_root, all, history);
+}
+
+}  // namespace perceptbench::experiments

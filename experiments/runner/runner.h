@@ -1,0 +1,64 @@
+// Runs experiment files: plan -> (shard) -> trials on worker threads -> trial store -> aggregate ->
+// report files. Also merges shard outputs into exactly what an unsharded run writes (timings aside).
+#pragma once
+
+#include <atomic>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "datasets/core/status.h"
+#include "experiments/runner/progress.h"
+#include "experiments/runner/task_family.h"
+
+namespace perceptbench::experiments {
+
+/// Part `index` (0-based) of `count`: trial i belongs to shard i % count.
+struct ShardSpec {
+  int index = 0;
+  int count = 1;
+  std::string DirName() const;  // "shard_1_of_3"
+};
+/// Parses "I/N" with 0 <= I < N.
+Result<ShardSpec> ParseShard(const std::string& text);
+/// From SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT (minus SLURM_ARRAY_TASK_MIN); nullopt outside Slurm.
+Result<std::optional<ShardSpec>> ShardFromSlurmEnvironment();
+/// Plan indices of one shard, in plan order.
+std::vector<size_t> ShardIndices(size_t total, const ShardSpec& shard);
+
+struct RunOptions {
+  std::string out_root = "reports/out";  // <out_root>/<experiment id>/...
+  int threads = 1;
+  ShardSpec shard;
+  std::optional<uint64_t> seed;          // overrides the file's seed
+  bool quick = false;
+  bool resume = false;                   // reuse finished trials of the same config hash
+  std::string command_line;
+  Progress::Mode progress = Progress::Mode::kAuto;
+  const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after trials in flight
+};
+
+struct RunOutcome {
+  std::string experiment_id;
+  std::string dir;          // where its files are
+  size_t planned = 0;       // trials in this shard
+  size_t computed = 0;      // trials run now
+  size_t resumed = 0;       // trials reused from an earlier run
+  size_t failed_rows = 0;
+  bool interrupted = false;
+  bool report_written = false;  // unsharded runs and merges write the report
+};
+
+/// Runs one experiment file. Bad spec -> InvalidInput naming file:line:col before any work starts.
+Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options);
+
+/// Merges shard folders found under `inputs` (experiment roots or shard folders) into
+/// <out_root>/<id>/. Refuses mixed commits or config hashes, duplicate or missing shards/trials.
+Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inputs, const FamilyRegistry& families,
+                                            const std::string& out_root, const std::string& command_line);
+
+/// Rewrites <out_root>/index.html from every <out_root>/*/summary.json, charting the nightly
+/// history CSV at `history_csv` when given and present.
+Status WriteIndex(const std::string& out_root, const std::string& history_csv = "");
+
+}  // namespace perceptbench::experiments

@@ -1,0 +1,26 @@
+#include "experiments/runner/task_family.h"
+
+namespace perceptbench::experiments {
+
+void FamilyRegistry::Add(const std::string& name, const std::string& description, FamilyFactory factory) {
+  PB_CHECK(entries_.count(name) == 0) << "task family registered twice: " << name;
+  entries_.emplace(name, Entry{description, std::move(factory)});
+}
+
+Result<std::unique_ptr<PlannedExperiment>> FamilyRegistry::Plan(const ExperimentSpec& spec) const {
+  auto it = entries_.find(spec.task);
+  if (it == entries_.end()) {
+    std::string valid;
+    for (const auto& [name, entry] : entries_) valid += (valid.empty() ? "" : ", ") + name;
+    return spec.root.Child("task").value().Error("unknown task family '" + spec.task + "' (valid: " + valid + ")");
+  }
+  return it->second.factory(spec);
+}
+
+std::map<std::string, std::string> FamilyRegistry::List() const {
+  std::map<std::string, std::string> out;
+  for (const auto& [name, entry] : entries_) out[name] = entry.description;
+  return out;
+}
+
+}  // namespace perceptbench::experiments

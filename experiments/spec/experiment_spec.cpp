@@ -1,0 +1,112 @@
+#include "experiments/spec/experiment_spec.h"
+
+#include <nlohmann/json.hpp>
+
+#include <regex>
+
+#include "datasets/core/atomic_file.h"
+#include "datasets/core/sha256.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+// Deep-merges `overrides` into `base`; every overridden key must already exist in base.
+Status MergeQuick(YAML::Node base, const YAML::Node& overrides, const std::string& path, const std::string& file) {
+  for (const auto& kv : overrides) {
+    const std::string key = kv.first.Scalar();
+    const std::string p = path.empty() ? key : path + "." + key;
+    YAML::Node target = base[key];
+    if (!target) {
+      return InvalidInput(file + ":" + std::to_string(kv.first.Mark().line + 1) + ":" +
+                          std::to_string(kv.first.Mark().column + 1) + ": quick." + p +
+                          ": overrides a key the experiment does not have");
+    }
+    if (target.IsMap() && kv.second.IsMap()) {
+      PB_RETURN_IF_ERROR(MergeQuick(target, kv.second, p, file));
+    } else {
+      base[key] = kv.second;
+    }
+  }
+  return Status::Ok();
+}
+
+// Canonical text: JSON with sorted keys (nlohmann's object is a std::map), so whitespace, comments
+// and key order do not change the hash.
+std::string CanonicalText(const ConfigNode& root) { return nlohmann::json::parse(root.ToJsonText()).dump(); }
+
+}  // namespace
+
+Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, std::optional<uint64_t> seed_override) {
+  // Loaded once to check structure (syntax, duplicate keys, size); loaded again for the resolved
+  // document and the override probe, since YAML::Clone drops the line/column marks errors quote.
+  PB_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  PB_ASSIGN_OR_RETURN(ConfigNode loaded, ConfigNode::LoadString(text, path));
+  YAML::Node doc = YAML::Load(text);
+  if (doc["quick"]) {
+    if (!doc["quick"].IsMap()) return loaded.Child("quick").value().Error("expected a mapping of overrides");
+    const YAML::Node overrides = doc["quick"];
+    doc.remove("quick");
+    // Validated in both modes, so a stale override is caught without --quick too.
+    YAML::Node probe = YAML::Load(text);
+    probe.remove("quick");
+    PB_RETURN_IF_ERROR(MergeQuick(probe, overrides, "", path));
+    if (quick) doc = probe;
+  }
+  PB_ASSIGN_OR_RETURN(ConfigNode root, ConfigNode::FromYaml(doc, path));
+
+  ExperimentSpec spec;
+  spec.file = path;
+  spec.root = root;
+  spec.quick = quick;
+  PB_ASSIGN_OR_RETURN(ConfigNode id, root.Child("id"));
+  PB_ASSIGN_OR_RETURN(spec.id, id.AsString());
+  if (!std::regex_match(spec.id, std::regex("[a-z0-9][a-z0-9_]*"))) {
+    return id.Error("id must be snake_case ([a-z0-9_]+), got '" + spec.id + "'");
+  }
+  PB_ASSIGN_OR_RETURN(ConfigNode title, root.Child("title"));
+  PB_ASSIGN_OR_RETURN(spec.title, title.AsString());
+  PB_ASSIGN_OR_RETURN(ConfigNode task, root.Child("task"));
+  PB_ASSIGN_OR_RETURN(spec.task, task.AsString());
+
+  PB_ASSIGN_OR_RETURN(ConfigNode paper, root.Child("paper"));
+  PB_ASSIGN_OR_RETURN(ConfigNode citation, paper.Child("citation"));
+  PB_ASSIGN_OR_RETURN(spec.citation, citation.AsString());
+  PB_RETURN_IF_ERROR(paper.Read("source", &spec.source));
+  if (auto table = paper.OptionalChild("table")) table->AcceptSubtree();  // free-form: the paper's own layout
+  if (auto published = paper.OptionalChild("published")) {
+    PB_ASSIGN_OR_RETURN(auto items, published->Elements());
+    for (const auto& item : items) {
+      PublishedValue v;
+      PB_ASSIGN_OR_RETURN(ConfigNode quantity, item.Child("quantity"));
+      PB_ASSIGN_OR_RETURN(v.quantity, quantity.AsString());
+      if (auto value = item.OptionalChild("value")) {
+        if (!value->yaml().IsNull()) {
+          PB_ASSIGN_OR_RETURN(double d, value->AsDouble());
+          v.value = d;
+        }
+      }
+      PB_RETURN_IF_ERROR(item.Read("unit", &v.unit));
+      PB_RETURN_IF_ERROR(item.Read("metric", &v.metric));
+      PB_RETURN_IF_ERROR(item.Read("note", &v.note));
+      spec.published.push_back(std::move(v));
+    }
+  }
+  PB_RETURN_IF_ERROR(root.Read("stand_in_note", &spec.stand_in_note));
+  long long seed = 1;
+  PB_RETURN_IF_ERROR(root.Read("seed", &seed));
+  if (seed < 0) return root.Child("seed").value().Error("seed must be >= 0");
+  spec.seed = seed_override ? *seed_override : static_cast<uint64_t>(seed);
+  PB_RETURN_IF_ERROR(root.Read("repeats", &spec.repeats, 1, 1000));
+  PB_RETURN_IF_ERROR(root.Read("timing_noise_ratio", &spec.timing_noise_ratio, 1.0, 100.0));
+  if (auto tolerances = root.OptionalChild("tolerances")) {
+    PB_ASSIGN_OR_RETURN(auto entries, tolerances->Entries());
+    for (const auto& [metric, node] : entries) {
+      PB_ASSIGN_OR_RETURN(double t, node.AsDouble(0.0));
+      spec.tolerances[metric] = t;
+    }
+  }
+  spec.config_hash = Sha256Builder().Add(CanonicalText(root)).Add(static_cast<long long>(spec.seed)).Hex();
+  return spec;
+}
+
+}  // namespace perceptbench::experiments

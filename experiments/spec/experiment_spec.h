@@ -1,0 +1,49 @@
+// The common part of an experiment file (one YAML per reproduced table or figure). The task family
+// reads its own keys (dataset, views, methods, protocol, ...) from `root` and the run then checks
+// that no key was left unread.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "datasets/core/status.h"
+#include "experiments/spec/config_node.h"
+
+namespace perceptbench::experiments {
+
+/// A number the paper prints (or a goal the issue sets), shown next to ours in the report.
+struct PublishedValue {
+  std::string quantity;          // e.g. "Table I / mug / recognition rate"
+  std::optional<double> value;   // null where the paper gives none
+  std::string unit;              // "%", "mm", "views/s"
+  std::string metric;            // our metric name it compares to (summary.json), may be empty
+  std::string note;
+};
+
+struct ExperimentSpec {
+  std::string file;       // path as given
+  std::string id;         // snake_case, unique across experiments; output folder name
+  std::string title;
+  std::string citation;   // paper.citation
+  std::string source;     // paper.source: "Table I", "Fig. 5"
+  std::vector<PublishedValue> published;  // paper.published
+  std::string task;       // task family name (registry key)
+  std::string stand_in_note;  // how our stand-in data differs from the paper's
+  uint64_t seed = 1;      // experiment seed; every trial stream derives from (seed, trial id)
+  int repeats = 1;        // timing repeats (timing metrics report the median over repeats)
+  std::map<std::string, double> tolerances;  // metric -> absolute regression tolerance
+  double timing_noise_ratio = 1.25;          // timings regress past this ratio of medians
+  bool quick = false;     // the `quick:` overrides were applied
+  std::string config_hash;  // sha256 of the canonical (key-sorted JSON) resolved document + seed
+  ConfigNode root;        // the resolved document, for the family's own keys
+};
+
+/// Loads and validates the common keys. `quick` merges the file's `quick:` block over the document
+/// (each override must target an existing key). `seed_override` replaces `seed`.
+Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick,
+                                          std::optional<uint64_t> seed_override = std::nullopt);
+
+}  // namespace perceptbench::experiments

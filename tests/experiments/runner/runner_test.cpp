@@ -1,0 +1,274 @@
+// Runner mechanics on a small real family ("seeded_draws"): determinism across threads and shards,
+// shard+merge equality, merge refusals, resume after a kill, failure rows and spec rejection.
+#include "experiments/runner/runner.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <random>
+#include <thread>
+
+#include "datasets/core/atomic_file.h"
+#include "datasets/core/rng.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+using reports::ResultRow;
+
+// Each trial draws three numbers from its own seeded stream; trials named in fail_trials fail.
+class SeededDraws final : public PlannedExperiment {
+ public:
+  SeededDraws(const ExperimentSpec& spec, int trials, std::vector<std::string> fail, int sleep_ms)
+      : spec_(spec), fail_(std::move(fail)), sleep_ms_(sleep_ms) {
+    for (int i = 0; i < trials; ++i) ids_.push_back("draw=" + std::to_string(i));
+  }
+  const std::vector<std::string>& TrialIds() const override { return ids_; }
+  std::vector<ResultRow> RunTrial(size_t index, WorkerContext&) const override {
+    if (sleep_ms_ > 0) std::this_thread::sleep_for(std::chrono::milliseconds(sleep_ms_));
+    ResultRow row;
+    row.trial_id = ids_[index];
+    row.method = "uniform";
+    if (std::find(fail_.begin(), fail_.end(), ids_[index]) != fail_.end()) {
+      row.status = reports::RowStatus::kFailed;
+      row.message = "planted failure";
+      return {row};
+    }
+    Rng rng(StreamSeed(spec_.seed, ids_[index], "draws"));
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (const char* k : {"a", "b", "c"}) row.values[k] = u(rng);
+    row.labels["parity"] = index % 2 ? "odd" : "even";
+    return {row};
+  }
+  Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
+    double sum = 0;
+    int n = 0;
+    for (const auto& r : rows) {
+      if (r.status != reports::RowStatus::kOk) continue;
+      sum += r.values.at("a");
+      ++n;
+    }
+    reports::Metric m;
+    m.name = "mean_a";
+    m.value = n ? sum / n : 0;
+    report->metrics.push_back(m);
+    return Status::Ok();
+  }
+
+ private:
+  ExperimentSpec spec_;
+  std::vector<std::string> ids_, fail_;
+  int sleep_ms_;
+};
+
+FamilyRegistry TestFamilies() {
+  FamilyRegistry r;
+  r.Add("seeded_draws", "test family", [](const ExperimentSpec& spec) -> Result<std::unique_ptr<PlannedExperiment>> {
+    int trials = 10, sleep_ms = 0;
+    std::vector<std::string> fail;
+    PB_RETURN_IF_ERROR(spec.root.Read("trials", &trials, 1, 100000));
+    PB_RETURN_IF_ERROR(spec.root.Read("fail_trials", &fail));
+    PB_RETURN_IF_ERROR(spec.root.Read("sleep_ms", &sleep_ms, 0, 1000));
+    return std::unique_ptr<PlannedExperiment>(new SeededDraws(spec, trials, fail, sleep_ms));
+  });
+  return r;
+}
+
+class RunnerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("pb_runner_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string Spec(const std::string& extra, const std::string& name = "exp.yaml") {
+    const std::string path = (dir_ / name).string();
+    EXPECT_TRUE(WriteFileAtomic(path, "id: draws\ntitle: Draws\ntask: seeded_draws\npaper: {citation: none}\n"
+                                      "seed: 3\ntrials: 23\n" + extra).ok());
+    return path;
+  }
+  RunOptions Options(const std::string& out, int threads = 1) {
+    RunOptions o;
+    o.out_root = (dir_ / out).string();
+    o.threads = threads;
+    o.progress = Progress::Mode::kQuiet;
+    return o;
+  }
+  std::string Results(const std::string& out) {
+    return ReadFile((dir_ / out / "draws" / "results.csv").string()).value();
+  }
+
+  fs::path dir_;
+  FamilyRegistry families_ = TestFamilies();
+};
+
+TEST_F(RunnerTest, SameSeedSameResultsForOneOrManyThreads) {
+  const std::string spec = Spec("");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("t1", 1)).ok());
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("t3", 3)).ok());
+  EXPECT_EQ(Results("t1"), Results("t3"));
+  EXPECT_NE(Results("t1").find("draw=22"), std::string::npos);
+}
+
+TEST_F(RunnerTest, DifferentSeedChangesResults) {
+  const std::string spec = Spec("");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("s3")).ok());
+  RunOptions o = Options("s4");
+  o.seed = 4;
+  ASSERT_TRUE(RunExperiment(spec, families_, o).ok());
+  EXPECT_NE(Results("s3"), Results("s4"));
+}
+
+TEST_F(RunnerTest, ShardsMergeIntoExactlyTheUnshardedResults) {
+  const std::string spec = Spec("");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("whole")).ok());
+  for (int i = 0; i < 3; ++i) {
+    RunOptions o = Options("parts", 2);
+    o.shard = {i, 3};
+    auto outcome = RunExperiment(spec, families_, o);
+    ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+    EXPECT_FALSE(outcome->report_written);
+    EXPECT_EQ(outcome->planned, i < 2 ? 8u : 7u);  // 23 trials: 8 + 8 + 7
+  }
+  auto merged = MergeShards({(dir_ / "parts").string()}, families_, (dir_ / "merged").string(), "test");
+  ASSERT_TRUE(merged.ok()) << merged.status().message();
+  ASSERT_EQ(merged->size(), 1u);
+  EXPECT_EQ(Results("whole"), Results("merged"));
+}
+
+TEST_F(RunnerTest, MergeRefusesMissingDuplicateAndMismatchedShards) {
+  const std::string spec = Spec("");
+  for (int i : {0, 2}) {
+    RunOptions o = Options("a");
+    o.shard = {i, 3};
+    ASSERT_TRUE(RunExperiment(spec, families_, o).ok());
+  }
+  auto missing = MergeShards({(dir_ / "a").string()}, families_, (dir_ / "m").string(), "");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.status().message(), "merge: draws: shard 1/3 is missing");
+
+  // The same shard from two output roots.
+  RunOptions dup = Options("b");
+  dup.shard = {2, 3};
+  ASSERT_TRUE(RunExperiment(spec, families_, dup).ok());
+  RunOptions one = Options("b");
+  one.shard = {1, 3};
+  ASSERT_TRUE(RunExperiment(spec, families_, one).ok());
+  auto twice = MergeShards({(dir_ / "a").string(), (dir_ / "b").string()}, families_, (dir_ / "m").string(), "");
+  ASSERT_FALSE(twice.ok());
+  EXPECT_NE(twice.status().message().find("shard 2/3 appears twice"), std::string::npos) << twice.status().message();
+
+  // A shard run with another seed has another config hash.
+  RunOptions other = Options("c");
+  other.shard = {1, 3};
+  other.seed = 99;
+  ASSERT_TRUE(RunExperiment(spec, families_, other).ok());
+  auto mixed = MergeShards({(dir_ / "a").string(), (dir_ / "c").string()}, families_, (dir_ / "m").string(), "");
+  ASSERT_FALSE(mixed.ok());
+  EXPECT_NE(mixed.status().message().find("config_hash"), std::string::npos) << mixed.status().message();
+}
+
+TEST_F(RunnerTest, FailedSampleIsRecordedAndTheRunGoesOn) {
+  const std::string spec = Spec("fail_trials: [draw=4, draw=9]\n");
+  auto outcome = RunExperiment(spec, families_, Options("f"));
+  ASSERT_TRUE(outcome.ok());
+  EXPECT_EQ(outcome->failed_rows, 2u);
+  EXPECT_EQ(outcome->planned, 23u);
+  const std::string csv = Results("f");
+  EXPECT_NE(csv.find("planted failure"), std::string::npos);
+  EXPECT_NE(csv.find("draw=22"), std::string::npos);
+}
+
+TEST_F(RunnerTest, BadSpecIsRejectedBeforeAnyWork) {
+  auto unknown = RunExperiment(Spec("trails: 5\n"), families_, Options("u"));
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(unknown.status().message().find("exp.yaml:7:1: trails: unknown key"), std::string::npos)
+      << unknown.status().message();
+  EXPECT_FALSE(fs::exists(dir_ / "u")) << "work started despite a bad spec";
+
+  const std::string path = (dir_ / "family.yaml").string();
+  ASSERT_TRUE(WriteFileAtomic(path, "id: x\ntitle: X\ntask: nope\npaper: {citation: none}\n").ok());
+  auto family = RunExperiment(path, families_, Options("u"));
+  ASSERT_FALSE(family.ok());
+  EXPECT_NE(family.status().message().find("unknown task family 'nope' (valid: seeded_draws)"), std::string::npos)
+      << family.status().message();
+}
+
+TEST_F(RunnerTest, ResumeAfterKillRecomputesOnlyUnfinishedTrials) {
+  const std::string spec = Spec("sleep_ms: 20\n");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("ref")).ok());
+
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    RunExperiment(spec, families_, Options("killed"));
+    ::_exit(0);
+  }
+  // Wait until some but not all trials are stored, then kill without warning.
+  const fs::path trials = dir_ / "killed" / "draws" / "trials";
+  for (int i = 0; i < 500; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    size_t n = 0;
+    if (fs::exists(trials)) {
+      for (const auto& e : fs::directory_iterator(trials)) n += e.path().extension() == ".json";
+    }
+    if (n >= 5) break;
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  EXPECT_FALSE(fs::exists(dir_ / "killed" / "draws" / "results.csv"));
+
+  RunOptions resume = Options("killed");
+  resume.resume = true;
+  auto outcome = RunExperiment(spec, families_, resume);
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_GE(outcome->resumed, 5u);
+  EXPECT_LT(outcome->resumed, 23u);
+  EXPECT_EQ(outcome->resumed + outcome->computed, 23u);
+  EXPECT_EQ(Results("ref"), Results("killed"));
+
+  // Resuming a finished run recomputes nothing.
+  auto again = RunExperiment(spec, families_, resume);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->computed, 0u);
+}
+
+TEST_F(RunnerTest, StopFlagLeavesAResumableRun) {
+  const std::string spec = Spec("sleep_ms: 5\n");
+  std::atomic<bool> stop{true};
+  RunOptions o = Options("stopped");
+  o.stop = &stop;
+  auto outcome = RunExperiment(spec, families_, o);
+  ASSERT_TRUE(outcome.ok());
+  EXPECT_TRUE(outcome->interrupted);
+  EXPECT_FALSE(outcome->report_written);
+}
+
+TEST(ShardTest, ParseAndSlurmEnvironment) {
+  EXPECT_EQ(ParseShard("1/3").value().index, 1);
+  EXPECT_FALSE(ParseShard("3/3").ok());
+  EXPECT_FALSE(ParseShard("a/3").ok());
+  EXPECT_FALSE(ParseShard("1").ok());
+  EXPECT_EQ(ShardIndices(7, {1, 3}), (std::vector<size_t>{1, 4}));
+  ::setenv("SLURM_ARRAY_TASK_ID", "5", 1);
+  ::setenv("SLURM_ARRAY_TASK_MIN", "4", 1);
+  ::setenv("SLURM_ARRAY_TASK_COUNT", "3", 1);
+  auto s = ShardFromSlurmEnvironment();
+  ::unsetenv("SLURM_ARRAY_TASK_ID");
+  ::unsetenv("SLURM_ARRAY_TASK_MIN");
+  ::unsetenv("SLURM_ARRAY_TASK_COUNT");
+  ASSERT_TRUE(s.ok());
+  ASSERT_TRUE(s->has_value());
+  EXPECT_EQ((*s)->index, 1);
+  EXPECT_EQ((*s)->count, 3);
+}
+
+}  // namespace
+}  // namespace perceptbench::experiments

@@ -1,0 +1,97 @@
+#include "experiments/spec/experiment_spec.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "datasets/core/atomic_file.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+std::string WriteSpec(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pb_spec_" + std::to_string(::getpid()));
+  const std::string path = (dir / name).string();
+  EXPECT_TRUE(WriteFileAtomic(path, text).ok());
+  return path;
+}
+
+constexpr const char* kSpec = R"(id: demo_table
+title: Demo
+task: render_check
+paper:
+  citation: "A. Author, 2011"
+  source: Table I
+  published:
+    - {quantity: "rate", value: 92.5, unit: "%", metric: accuracy}
+    - {quantity: "missing in paper", value: null}
+seed: 7
+repeats: 3
+tolerances: {accuracy: 0.02}
+dataset: {instances_per_category: 5}
+quick:
+  repeats: 1
+  dataset: {instances_per_category: 1}
+)";
+
+TEST(ExperimentSpecTest, ReadsCommonKeysAndPublishedValues) {
+  auto spec = LoadExperimentSpec(WriteSpec("a.yaml", kSpec), false);
+  ASSERT_TRUE(spec.ok()) << spec.status().message();
+  EXPECT_EQ(spec->id, "demo_table");
+  EXPECT_EQ(spec->seed, 7u);
+  EXPECT_EQ(spec->repeats, 3);
+  ASSERT_EQ(spec->published.size(), 2u);
+  EXPECT_DOUBLE_EQ(*spec->published[0].value, 92.5);
+  EXPECT_FALSE(spec->published[1].value.has_value());
+  EXPECT_DOUBLE_EQ(spec->tolerances.at("accuracy"), 0.02);
+}
+
+TEST(ExperimentSpecTest, QuickOverridesMergeAndChangeTheHash) {
+  const std::string path = WriteSpec("b.yaml", kSpec);
+  auto full = LoadExperimentSpec(path, false);
+  auto quick = LoadExperimentSpec(path, true);
+  ASSERT_TRUE(full.ok() && quick.ok());
+  EXPECT_EQ(quick->repeats, 1);
+  int n = 0;
+  ASSERT_TRUE(quick->root.Child("dataset").value().Read("instances_per_category", &n).ok());
+  EXPECT_EQ(n, 1);
+  EXPECT_NE(full->config_hash, quick->config_hash);
+}
+
+TEST(ExperimentSpecTest, HashIgnoresKeyOrderAndCommentsButNotValuesOrSeed) {
+  auto a = LoadExperimentSpec(WriteSpec("c1.yaml", kSpec), false);
+  std::string reordered = std::string("# a comment\n") + kSpec;
+  auto b = LoadExperimentSpec(WriteSpec("c2.yaml", reordered), false);
+  std::string changed = kSpec;
+  changed.replace(changed.find("repeats: 3"), 10, "repeats: 4");
+  auto c = LoadExperimentSpec(WriteSpec("c3.yaml", changed), false);
+  auto d = LoadExperimentSpec(WriteSpec("c4.yaml", kSpec), false, 8);
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok() && d.ok());
+  EXPECT_EQ(a->config_hash, b->config_hash);
+  EXPECT_NE(a->config_hash, c->config_hash);
+  EXPECT_NE(a->config_hash, d->config_hash);
+}
+
+TEST(ExperimentSpecTest, StaleQuickOverrideIsAnError) {
+  std::string text = std::string(kSpec) + "  views: {level: 0}\n";
+  auto spec = LoadExperimentSpec(WriteSpec("d.yaml", text), false);
+  ASSERT_FALSE(spec.ok());
+  EXPECT_NE(spec.status().message().find("quick.views: overrides a key the experiment does not have"), std::string::npos)
+      << spec.status().message();
+}
+
+TEST(ExperimentSpecTest, BadIdAndMissingFileAreClear) {
+  std::string text = kSpec;
+  text.replace(0, 14, "id: Demo-Table");
+  auto spec = LoadExperimentSpec(WriteSpec("e.yaml", text), false);
+  ASSERT_FALSE(spec.ok());
+  EXPECT_NE(spec.status().message().find("e.yaml:1:5: id: id must be snake_case"), std::string::npos)
+      << spec.status().message();
+  auto missing = LoadExperimentSpec("/nonexistent/x.yaml", false);
+  EXPECT_EQ(missing.status().code(), StatusCode::kNotFound);
+  EXPECT_EQ(missing.status().message(), "/nonexistent/x.yaml: no such file");
+}
+
+}  // namespace
+}  // namespace perceptbench::experiments
