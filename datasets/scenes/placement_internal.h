@@ -1,0 +1,61 @@
+// Internal helpers shared by the table-top and street scene generators (not a public API).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "datasets/core/rng.h"
+#include "datasets/core/status.h"
+#include "datasets/mesh.h"
+#include "datasets/scenes/resting_poses.h"
+#include "renderers/camera.h"
+#include "renderers/raycast/ray_caster.h"
+
+namespace perceptbench::scenes_internal {
+
+struct PixelCounts {
+  int all = 0;    // pixels hit by the object cast alone
+  int visib = 0;  // of those, pixels where the full scene's first hit is the object
+};
+/// Pixel counts of one object (`alone` holds only it) in the full `scene`, camera T_world_cam.
+PixelCounts CountPixels(const RayCaster& scene, const RayCaster& alone, uint16_t instance_id,
+                        const CameraIntrinsics& K, const Pose& T_world_cam);
+
+/// A model turned into a resting orientation: rotation about the model origin, the lowest point's
+/// z after rotating, and the footprint circle (centre relative to the model origin, radius).
+struct Oriented {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  double min_z = 0.0;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+};
+Oriented Orient(const Mesh& mesh, const Eigen::Matrix3d& R);
+
+/// Footprint circle on the support, world xy.
+struct Footprint {
+  Eigen::Vector2d c;
+  double r;
+};
+bool OverlapsAny(const Footprint& f, const std::vector<Footprint>& placed, double gap);
+
+/// Per-model data computed once per call: stable resting poses (unless upright) and validation.
+struct PreparedModel {
+  const CadModel* model = nullptr;
+  int obj_id = 0;                    // 1-based index in the input list
+  std::vector<RestingPose> resting;  // empty when upright
+};
+Result<std::vector<PreparedModel>> PrepareModels(const std::vector<CadModel>& models, bool upright,
+                                                 const RestingPoseOptions& resting,
+                                                 const std::string& reserved_id);
+
+/// Rotation for one placement: a resting face drawn with probability proportional to its area (or
+/// the upright pose), followed by a uniform random yaw about world z.
+Eigen::Matrix3d DrawOrientation(const PreparedModel& m, Rng& rng);
+
+/// Which prepared model each object uses: -1 = each model once, in order; else n objects, object 0
+/// is models[0] and the others are drawn uniformly.
+std::vector<int> ChooseModels(int num_models, int num_objects, Rng& rng);
+
+}  // namespace perceptbench::scenes_internal

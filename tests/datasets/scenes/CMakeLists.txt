@@ -1,0 +1,4 @@
+target_sources(datasets_test PRIVATE
+  resting_poses_test.cpp
+  scenes_test.cpp
+)
