@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "datasets/procedural/cad_library.h"
 #include "datasets/scenes/ground_truth.h"
 #include "datasets/scenes/street.h"
 #include "datasets/scenes/tabletop.h"
@@ -306,6 +307,58 @@ TEST(StreetSceneTest, ObjectsStandOnTheGroundAt3To40m) {
   for (size_t i = 0; i < scene->objects.size(); ++i) {
     EXPECT_TRUE(scene->objects[i].T_world_obj.matrix() == again->objects[i].T_world_obj.matrix());
   }
+}
+
+// The procedural CAD library's household models (hollow containers, handles, centre of mass from the
+// closed volume) rest stably both in hull resting poses and upright.
+TEST(TabletopSceneTest, CadLibraryModelsRestStably) {
+  std::vector<CadModel> models;
+  for (const char* category : {"mug", "bowl", "can", "book", "bottle", "cup", "box", "die"}) {
+    auto m = procedural::MakeCadModel(category, 1, 42);
+    ASSERT_TRUE(m.ok()) << m.status().message();
+    models.push_back(*m);
+  }
+  TabletopSceneParams p;
+  for (bool upright : {false, true}) {
+    p.upright = upright;
+    for (uint64_t seed : {1u, 2u}) {
+      const auto scene = MakeTabletopScene(models, p, seed);
+      ASSERT_TRUE(scene.ok()) << scene.status().message();
+      ASSERT_EQ(scene->objects.size(), models.size());
+      ExpectPhysicallyPlausible(*scene, models, p.table_height_m);
+    }
+  }
+  // A mug can stand upright: one of its stable faces has the outward normal -z (its base).
+  const auto poses = ComputeStableRestingPoses(models[0]);
+  ASSERT_TRUE(poses.ok()) << poses.status().message();
+  bool base = false;
+  for (const auto& r : *poses) base |= r.face_normal_obj.z() < -0.999;
+  EXPECT_TRUE(base);
+}
+
+TEST(StreetSceneTest, CadLibraryStreetModels) {
+  std::vector<CadModel> models;
+  for (const char* category : {"car", "pedestrian", "tree", "pole", "traffic_sign", "trunk"}) {
+    auto m = procedural::MakeCadModel(category, 2, 7);
+    ASSERT_TRUE(m.ok()) << m.status().message();
+    models.push_back(*m);
+  }
+  StreetSceneParams p;
+  p.num_objects = 15;
+  const auto scene = MakeStreetScene(models, p, 11);
+  ASSERT_TRUE(scene.ok()) << scene.status().message();
+  ExpectPhysicallyPlausible(*scene, models, 0.0);
+  models.push_back(MakeGroundModel(p));
+  const RayCaster rc = BuildSceneRayCaster(*scene, models).value();
+  const auto points = ScanLidar(rc, scene->T_world_cams[0], LidarParams(), 1);
+  ASSERT_TRUE(points.ok());
+  std::vector<int> per_object(scene->objects.size() + 2, 0);
+  for (const auto& pt : *points) per_object[pt.instance_id]++;
+  int seen = 0;
+  for (size_t i = 1; i <= scene->objects.size(); ++i) seen += per_object[i] > 0;
+  EXPECT_GE(seen, 10);  // most objects get returns (some hide behind others)
+  std::printf("[ measured ] street scan: %zu points, %d of %zu objects hit\n", points->size(), seen,
+              scene->objects.size());
 }
 
 }  // namespace
