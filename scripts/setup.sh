@@ -8,12 +8,15 @@ build=${1:-$root/build}
 packages=(build-essential cmake ninja-build ccache pkg-config git
   libpcl-dev libopencv-dev libopencv-contrib-dev libvtk9-dev mpi-default-dev libeigen3-dev libflann-dev
   libosmesa6-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
-  libtbb-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
-  nodejs npm chromium xvfb xauth slurm-wlm munge parallel)
+  libtbb-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
+  chromium xvfb xauth slurm-wlm munge parallel)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Node.js may come from another source than Debian (its npm is then bundled, and Debian's npm
+# package conflicts with it): install Debian's only when no npm is on PATH.
+command -v npm >/dev/null 2>&1 || missing+=(nodejs npm)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
   sudo_cmd=""
