@@ -320,8 +320,14 @@ std::string RenderCompareHtml(const std::vector<CompareResult>& results, const s
                   "</code> &rarr; new <code>" + H(next_label) + "</code></p>\n";
   b += regressed ? "<p class=\"bad\">" + std::to_string(regressed) + " metric" + (regressed == 1 ? "" : "s") +
                        " regressed.</p>\n"
-                 : "<p class=\"good\">No regression.</p>\n";
-  if (missing) b += "<p class=\"warn\">" + std::to_string(missing) + " metric(s) missing from the new run.</p>\n";
+                 : "";
+  if (missing) {
+    const bool counts = !results.empty() && results[0].missing_is_regression;
+    b += "<p class=\"" + std::string(counts ? "bad" : "warn") + "\">" + std::to_string(missing) + " metric" +
+         (missing == 1 ? "" : "s") + " missing from the new run" + (counts ? " (counts as a regression)" : "") +
+         ".</p>\n";
+  }
+  if (!HasRegression(results)) b += "<p class=\"good\">No regression.</p>\n";
   // Regressions first across experiments, then the rest by experiment.
   std::vector<std::pair<const CompareResult*, const MetricComparison*>> rows;
   for (const auto& r : results) {

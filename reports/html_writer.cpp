@@ -270,20 +270,6 @@ std::string ProvenanceBlock(const json& provenance) {
   return s;
 }
 
-struct RowCounts {
-  int total = 0, ok = 0, failed = 0, skipped = 0;
-};
-RowCounts CountRows(const std::vector<ResultRow>& rows) {
-  RowCounts c;
-  for (const ResultRow& r : rows) {
-    ++c.total;
-    c.ok += r.status == RowStatus::kOk;
-    c.failed += r.status == RowStatus::kFailed;
-    c.skipped += r.status == RowStatus::kSkipped;
-  }
-  return c;
-}
-
 constexpr size_t kMaxListedFailures = 200;
 
 }  // namespace
@@ -452,18 +438,23 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
   }
 
   // Rows: counts per method and the failures.
-  const RowCounts all = CountRows(report.rows);
+  const RowCounts all = CountRows(report);
   b += "<h2 id=\"rows\">Rows</h2>\n<p>" + std::to_string(all.total) + " rows: " + std::to_string(all.ok) +
        " ok, " + (all.failed ? "<span class=\"bad\">" : "<span>") + std::to_string(all.failed) +
        " failed</span>, " + std::to_string(all.skipped) +
        " skipped. Per-sample values are in <a href=\"results.csv\">results.csv</a>.</p>\n";
   {
-    std::map<std::string, std::vector<ResultRow>> by_method;
-    for (const ResultRow& r : report.rows) by_method[r.method].push_back(r);
+    std::map<std::string, RowCounts> by_method;
+    for (const ResultRow& r : report.rows) {
+      RowCounts& c = by_method[r.method];
+      ++c.total;
+      c.ok += r.status == RowStatus::kOk;
+      c.failed += r.status == RowStatus::kFailed;
+      c.skipped += r.status == RowStatus::kSkipped;
+    }
     if (by_method.size() > 1) {
       b += "<table>\n" + Th({"method", "rows", "ok", "failed", "skipped"});
-      for (const auto& [method, rows] : by_method) {
-        const RowCounts c = CountRows(rows);
+      for (const auto& [method, c] : by_method) {
         b += "<tr><td>" + H(method) + "</td><td class=\"num\">" + std::to_string(c.total) +
              "</td><td class=\"num\">" + std::to_string(c.ok) + "</td><td class=\"num\">" +
              std::to_string(c.failed) + "</td><td class=\"num\">" + std::to_string(c.skipped) + "</td></tr>\n";
@@ -522,7 +513,7 @@ Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports
       headline += (shown ? "<br>" : "") + H(m.name) + ": <b>" + N(m.value) + "</b>";
       ++shown;
     }
-    const RowCounts c = CountRows(r->rows);
+    const RowCounts c = CountRows(*r);
     b += "<tr><td><a href=\"" + H(href) + "\">" + H(r->id) + "</a><br><small>" + H(r->title) + "</small></td><td>" +
          H(r->source) + (r->source.empty() ? "" : ", ") + H(r->citation) + "</td><td>" + H(r->task_family) +
          "</td><td>" + (headline.empty() ? "&ndash;" : headline) + "</td><td class=\"num\">" +
@@ -554,20 +545,25 @@ Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports
         values.push_back({{"date", h.date}, {"commit", h.commit}, {"metric", h.metric}, {"value", h.value}});
       }
       if (values.empty()) continue;
+      // One panel per metric with its own y scale (accuracy and errors in mm do not share an axis).
       json spec = {{"title", experiment},
-                   {"width", 560},
-                   {"height", 200},
                    {"data", {{"values", values}}},
-                   {"mark", {{"type", "line"}, {"point", true}}},
-                   {"encoding",
-                    {{"x", {{"field", "date"}, {"type", "ordinal"}, {"title", "night"}, {"sort", "ascending"}}},
-                     {"y", {{"field", "value"}, {"type", "quantitative"}, {"scale", {{"zero", false}}}}},
-                     {"color", {{"field", "metric"}, {"type", "nominal"}}},
-                     {"tooltip",
-                      {{{"field", "date"}, {"type", "ordinal"}},
-                       {{"field", "commit"}, {"type", "nominal"}},
-                       {{"field", "metric"}, {"type", "nominal"}},
-                       {{"field", "value"}, {"type", "quantitative"}}}}}}};
+                   {"facet", {{"row", {{"field", "metric"}, {"type", "nominal"}, {"title", nullptr},
+                                       {"header", {{"labelAngle", 0}, {"labelAlign", "left"}}}}}}},
+                   {"resolve", {{"scale", {{"y", "independent"}}}}},
+                   {"spec",
+                    {{"width", 560},
+                     {"height", 90},
+                     {"mark", {{"type", "line"}, {"point", true}}},
+                     {"encoding",
+                      {{"x", {{"field", "date"}, {"type", "ordinal"}, {"title", "night"}, {"sort", "ascending"}}},
+                       {"y", {{"field", "value"}, {"type", "quantitative"}, {"scale", {{"zero", false}}},
+                              {"title", nullptr}}},
+                       {"tooltip",
+                        {{{"field", "date"}, {"type", "ordinal"}},
+                         {{"field", "commit"}, {"type", "nominal"}},
+                         {{"field", "metric"}, {"type", "nominal"}},
+                         {{"field", "value"}, {"type", "quantitative"}}}}}}}}};
       b += charts.Add(spec, "history");
     }
   }

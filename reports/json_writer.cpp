@@ -288,19 +288,20 @@ Result<json> SummaryToJson(const ExperimentReport& report, const std::string& re
   }
   j["figures"] = {{"confusion_matrices", cms}, {"line_charts", lines}, {"bar_charts", bars}};
 
-  int ok = 0, failed = 0, skipped = 0;
+  RowCounts counts;  // from the rows themselves, never from summary_row_counts
   for (const ResultRow& r : report.rows) {
-    ok += r.status == RowStatus::kOk;
-    failed += r.status == RowStatus::kFailed;
-    skipped += r.status == RowStatus::kSkipped;
+    ++counts.total;
+    counts.ok += r.status == RowStatus::kOk;
+    counts.failed += r.status == RowStatus::kFailed;
+    counts.skipped += r.status == RowStatus::kSkipped;
   }
   const ResultsCsvColumns cols = ColumnsOf(report.rows);
   j["results_csv"] = {{"file", "results.csv"},
                       {"sha256", results_sha256},
-                      {"rows", static_cast<int>(report.rows.size())},
-                      {"ok", ok},
-                      {"failed", failed},
-                      {"skipped", skipped},
+                      {"rows", counts.total},
+                      {"ok", counts.ok},
+                      {"failed", counts.failed},
+                      {"skipped", counts.skipped},
                       {"label_columns", cols.labels},
                       {"value_columns", cols.values},
                       {"timing_columns", cols.timings}};
@@ -463,6 +464,7 @@ Result<ExperimentReport> ParseSummaryJson(const std::string& text, const std::st
 
   const Status valid = ValidateReportParts(r);
   if (!valid.ok()) return valid.WithContext(source);
+  r.summary_row_counts = RowCounts{csv_info.rows, csv_info.ok, csv_info.failed, csv_info.skipped};
   if (info) *info = std::move(csv_info);
   return r;
 }

@@ -37,4 +37,16 @@ std::optional<Direction> ParseDirection(const std::string& s) {
   return std::nullopt;
 }
 
+RowCounts CountRows(const ExperimentReport& report) {
+  if (report.rows.empty() && report.summary_row_counts) return *report.summary_row_counts;
+  RowCounts c;
+  for (const ResultRow& r : report.rows) {
+    ++c.total;
+    c.ok += r.status == RowStatus::kOk;
+    c.failed += r.status == RowStatus::kFailed;
+    c.skipped += r.status == RowStatus::kSkipped;
+  }
+  return c;
+}
+
 }  // namespace perceptbench::reports

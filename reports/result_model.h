@@ -80,6 +80,11 @@ struct BarChartFigure {
   std::vector<double> upper;             // optional whisker (e.g. p90); empty or sized like values
 };
 
+/// How many rows of each status an experiment has.
+struct RowCounts {
+  int total = 0, ok = 0, failed = 0, skipped = 0;
+};
+
 /// Everything one experiment produced: what reports/ writes to its output folder.
 struct ExperimentReport {
   std::string id;            // experiment id from its YAML file
@@ -96,6 +101,13 @@ struct ExperimentReport {
   std::vector<LineChartFigure> line_charts;
   std::vector<BarChartFigure> bar_charts;
   nlohmann::json provenance = nlohmann::json::object();  // git, build, libraries, GL, CPU, seeds, config hash, argv
+  // Row counts recorded in summary.json, set by ReadSummaryJson so readers that skip results.csv
+  // (ReadOptions::read_rows = false, e.g. index and compare) still know them. Writers ignore it:
+  // counts are always recomputed from `rows`.
+  std::optional<RowCounts> summary_row_counts;
 };
+
+/// Counts of `rows`; when `rows` is empty and summary_row_counts is set, those instead.
+RowCounts CountRows(const ExperimentReport& report);
 
 }  // namespace perceptbench::reports

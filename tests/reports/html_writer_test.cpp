@@ -4,6 +4,7 @@
 
 #include "reports/chart_assets.h"
 #include "reports/file_io.h"
+#include "reports/report_writer.h"
 #include "tests/reports/sample_report.h"
 #include "tests/reports/test_util.h"
 
@@ -102,6 +103,24 @@ TEST(IndexHtmlTest, ListsExperimentsWithLinksAndHistory) {
   EXPECT_NE(html->find("Table II, box, recognition rate: <b>91.5</b> (paper 95) %"), std::string::npos);
   EXPECT_EQ(Count(*html, "data-chart=\"history\""), 2u);  // one per experiment in the history
   EXPECT_LT(html->find("b&lt;script&gt;"), html->find(">sample_all_figures<"));  // sorted by id
+}
+
+TEST(IndexHtmlTest, RowCountsFromSummaryWhenRowsAreNotRead) {
+  TempDir dir;
+  ASSERT_TRUE(WriteExperimentReport(dir / "sample_all_figures", FullReport()).ok());
+  ReadOptions summary_only;
+  summary_only.read_rows = false;
+  auto reports = ReadExperimentTree(dir.str(), summary_only);
+  ASSERT_TRUE(reports.ok()) << reports.status().message();
+  ASSERT_TRUE((*reports)[0].rows.empty());
+  const RowCounts c = CountRows((*reports)[0]);
+  EXPECT_EQ(c.total, 18);
+  EXPECT_EQ(c.ok, 16);
+  EXPECT_EQ(c.failed, 1);
+  EXPECT_EQ(c.skipped, 1);
+  auto html = RenderIndexHtml(*reports, {});
+  ASSERT_TRUE(html.ok());
+  EXPECT_NE(html->find("<td class=\"num\">18</td><td class=\"num\"><span class=\"bad\">1</span>"), std::string::npos);
 }
 
 TEST(HistoryCsvTest, AppendAndReadBack) {
