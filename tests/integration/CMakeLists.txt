@@ -19,3 +19,5 @@ endfunction()
 
 # Runs shards concurrently on both cores; its own Slurm uses fresh random ports.
 pb_integration_test(slurm_array slurm_array_test.sh 300 PROCESSORS 2)
+# Shards run three at once (GNU parallel) when it is installed.
+pb_integration_test(shard_merge_cli shard_merge_cli_test.sh 300 PROCESSORS 2)
