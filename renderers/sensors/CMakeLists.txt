@@ -2,5 +2,6 @@
 target_sources(pb_renderers PRIVATE
   kinect_model.cpp
   lidar_model.cpp
+  sensor_params_json.cpp
 )
-target_link_libraries(pb_renderers PRIVATE TBB::tbb)
+target_link_libraries(pb_renderers PRIVATE TBB::tbb nlohmann_json::nlohmann_json)
