@@ -21,3 +21,4 @@ endfunction()
 pb_integration_test(slurm_array slurm_array_test.sh 300 PROCESSORS 2)
 # Shards run three at once (GNU parallel) when it is installed.
 pb_integration_test(shard_merge_cli shard_merge_cli_test.sh 300 PROCESSORS 2)
+pb_integration_test(cli_exit_codes cli_exit_codes_test.sh 300)
