@@ -5,7 +5,8 @@ target_sources(pb_datasets PRIVATE
   ground_truth.cpp
   placement_internal.cpp
   resting_poses.cpp
+  scene_params_json.cpp
   street.cpp
   tabletop.cpp
 )
-target_link_libraries(pb_datasets PUBLIC pb_renderers PRIVATE TBB::tbb)
+target_link_libraries(pb_datasets PUBLIC pb_renderers PRIVATE TBB::tbb nlohmann_json::nlohmann_json)

@@ -1,4 +1,5 @@
 target_sources(datasets_test PRIVATE
   resting_poses_test.cpp
+  scene_params_json_test.cpp
   scenes_test.cpp
 )
