@@ -60,6 +60,8 @@ cleanup() {
   exit "$rc"
 }
 trap cleanup EXIT
+trap 'exit 143' TERM HUP
+trap 'exit 130' INT
 # Skips after printing the daemons' logs.
 skip_with_logs() {
   for f in "$scratch"/*.out; do [ -f "$f" ] && { echo "--- $f"; tail -n 15 "$f"; }; done
