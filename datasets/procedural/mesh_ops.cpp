@@ -159,8 +159,10 @@ void ComputeCreaseNormals(Mesh& mesh, double crease_angle_deg) {
   out.texture = mesh.texture;
   const bool has_colors = mesh.colors.size() == mesh.vertices.size() && !mesh.colors.empty();
   const bool has_uvs = mesh.uvs.size() == mesh.vertices.size() && !mesh.uvs.empty();
-  // New vertex per (old vertex, corner normal); identical face sets give bitwise identical sums.
-  std::map<std::tuple<int, float, float, float>, int> remap;
+  // New vertex per (old vertex, corner normal). Corners of one vertex whose normals agree within 1e-3 (their
+  // face sets differ only by nearly coplanar faces) share a vertex, so no two output vertices at the same point
+  // differ by a rounding-level normal (mesh importers would merge those).
+  std::vector<std::vector<std::pair<Eigen::Vector3f, int>>> made(mesh.vertices.size());
   out.triangles.resize(nf);
   for (size_t f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k) {
@@ -174,18 +176,20 @@ void ComputeCreaseNormals(Mesh& mesh, double crease_angle_deg) {
       }
       const double len = n.norm();
       const Eigen::Vector3f nf32 = len > 0 ? Eigen::Vector3f((n / len).cast<float>()) : Eigen::Vector3f::UnitZ();
-      const auto key = std::make_tuple(v, nf32.x(), nf32.y(), nf32.z());
-      auto it = remap.find(key);
-      int index;
-      if (it == remap.end()) {
+      int index = -1;
+      for (const auto& [existing, id] : made[v]) {
+        if ((existing - nf32).norm() < 1e-3f) {
+          index = id;
+          break;
+        }
+      }
+      if (index < 0) {
         index = static_cast<int>(out.vertices.size());
-        remap.emplace(key, index);
+        made[v].emplace_back(nf32, index);
         out.vertices.push_back(mesh.vertices[v]);
         out.normals.push_back(nf32);
         if (has_colors) out.colors.push_back(mesh.colors[v]);
         if (has_uvs) out.uvs.push_back(mesh.uvs[v]);
-      } else {
-        index = it->second;
       }
       out.triangles[f][k] = index;
     }

@@ -1,0 +1,6 @@
+# Mesh import through assimp (validated, pre-screened) and PLY export.
+target_sources(pb_datasets PRIVATE
+  mesh_loader.cpp
+  prescreen.cpp
+)
+target_link_libraries(pb_datasets PRIVATE assimp::assimp opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

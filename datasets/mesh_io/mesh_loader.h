@@ -1,0 +1,96 @@
+// Mesh import (assimp) and PLY export for real CAD / scanned meshes: OBJ, PLY, STL, OFF, glTF and GLB.
+//
+// Every file is untrusted (reliability.md F1/F2, guarantee G2). LoadMesh
+//   1. accepts only the extensions in SupportedMeshExtensions() and files up to MeshLoadOptions::max_file_bytes,
+//   2. pre-screens the bytes before assimp sees them: PLY headers (declared element counts must fit in the
+//      file), OFF counts, binary STL face count against the file size, OBJ face indices against the vertex
+//      counts, GLB chunk table and glTF accessor / buffer-view / buffer sizes (huge declared counts are how
+//      assimp's importers are driven out of memory or past the end of a buffer),
+//   3. imports with ValidateDataStructure | FindInvalidData | FindDegenerates | SortByPType | Triangulate |
+//      JoinIdenticalVertices, with AI_CONFIG_PP_SBP_REMOVE = points | lines,
+//   4. rejects a null scene, AI_SCENE_FLAGS_INCOMPLETE, zero meshes or triangles, any non-finite vertex, a
+//      degenerate bounding box and an absurdly large one; AI_SCENE_FLAGS_VALIDATION_WARNING is recorded in
+//      MeshLoadInfo::warnings.
+// Every error is a Status whose message starts with the file path. The pre-screen and assimp's checks keep
+// malformed files from crashing the process in every case we test and fuzz; they cannot prove the importers
+// memory-safe (reliability.md: the known crashes are inside the importers), so process isolation remains the
+// only full guarantee (G1).
+//
+// The result is one Mesh in metres: all meshes of the scene, with their node transforms applied, merged.
+// Colours: the mesh's own vertex colours, else the material's diffuse colour (glTF: base colour factor),
+// else light grey. Textures: the first material's diffuse (glTF: base colour) texture, read with OpenCV
+// relative to the file's folder or from the GLB's embedded image, becomes Mesh::texture + Mesh::uvs when every
+// mesh uses that one texture; vertex colours are then sampled from it too (so renderers and descriptors that
+// read colours per vertex see the texture). Meshes with several different textures keep baked vertex colours
+// only. A texture that cannot be read is a warning, not an error (the diffuse colour is used).
+// UVs follow the OpenGL / OBJ convention: (0, 0) is the bottom-left of the image (image row = (1 - v) * h).
+//
+// Thread safety: LoadMesh and SaveMeshPly are reentrant (one assimp Importer per call).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "datasets/core/status.h"
+#include "datasets/mesh.h"
+
+namespace perceptbench {
+
+/// How LoadMesh turns file units into metres.
+enum class MeshUnits {
+  kFixedScale,  // multiply coordinates by MeshLoadOptions::unit_scale_m
+  kAuto,        // millimetres when the bounding box's largest side exceeds auto_mm_threshold file units, else
+                // metres. Meant for object-scale models (YCB, BOP, household CAD): a street scene or
+                // building modelled in metres would be wrongly shrunk, so do not use kAuto for those.
+};
+
+struct MeshLoadOptions {
+  MeshUnits units = MeshUnits::kFixedScale;
+  double unit_scale_m = 1.0;            // kFixedScale: metres per file unit (1 m, 0.001 mm, 0.0254 in)
+  double auto_mm_threshold = 10.0;      // kAuto: file units; a largest side above this means millimetres
+  int64_t max_file_bytes = 512ll << 20; // 512 MiB; larger files are refused before reading (G1 file-size cap)
+  int64_t max_triangles = 20'000'000;   // after merging node instances
+  double max_extent_m = 2000.0;         // largest bounding-box side after scaling; beyond is "absurdly large"
+  double min_extent_m = 1e-5;           // 10 micrometres: a largest side below is a degenerate bounding box
+  bool load_texture = true;             // read the diffuse texture (else vertex colours only)
+  int64_t max_texture_pixels = 1ll << 26;  // 64 Mpixel; larger textures are skipped with a warning
+  /// Names the bad field.
+  Status Validate() const;
+};
+
+/// What LoadMesh did, for logs and provenance.
+struct MeshLoadInfo {
+  std::string format;                 // lower-case extension without the dot, e.g. "obj"
+  double unit_scale_m = 1.0;          // scale applied to the file's coordinates
+  int source_meshes = 0;              // assimp meshes merged (node instances counted once each)
+  bool normals_from_file = false;     // else computed (area-weighted)
+  std::string texture;                // texture file path (or "<embedded N>") when Mesh::texture is set
+  std::vector<std::string> warnings;  // validation warnings, unreadable textures, ignored attributes
+};
+
+/// Lower-case extensions LoadMesh accepts: glb gltf obj off ply stl.
+std::vector<std::string> SupportedMeshExtensions();
+
+/// Loads, validates and merges a mesh file (see the file comment). `info` (optional) receives details.
+Result<Mesh> LoadMesh(const std::string& path, const MeshLoadOptions& options = {}, MeshLoadInfo* info = nullptr);
+
+/// LoadMesh plus CAD metadata. `id` must be snake_case ([a-z0-9_]+), `category` non-empty.
+/// center_of_mass: from the closed-mesh volume when the mesh is a closed manifold with positive volume
+/// (metadata "center_of_mass_method" = "closed_volume"), else the area-weighted surface centroid
+/// ("surface_centroid"; scanned meshes are often open). No symmetries are assumed for real meshes.
+/// Metadata: "source_file", "source_sha256", "unit_scale_m", "dimensions_m", "closed_manifold",
+/// "center_of_mass_method", "volume_m3" (closed meshes only), "texture" (when textured), "load_warnings".
+Result<CadModel> LoadCadModel(const std::string& path, const std::string& id, const std::string& category,
+                              const MeshLoadOptions& options = {});
+
+enum class PlyEncoding { kBinaryLittleEndian, kAscii };
+
+/// Writes `mesh` as PLY (vertices as float x y z; normals nx ny nz, colours uchar red green blue and uvs
+/// float s t when present; faces as uchar-counted int lists), atomically (WriteFileAtomic). Colours are
+/// quantised to 8 bits. A texture is written beside the PLY as "<stem>_texture.png" (also atomically) and
+/// referenced by a "comment TextureFile" header line, which assimp and MeshLab read. Numbers are written
+/// locale-independently (shortest round-trip text for ASCII). InvalidInput if mesh.Validate() fails.
+Status SaveMeshPly(const Mesh& mesh, const std::string& path, PlyEncoding encoding = PlyEncoding::kBinaryLittleEndian);
+
+}  // namespace perceptbench
