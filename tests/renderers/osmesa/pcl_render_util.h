@@ -8,13 +8,21 @@
 // scale and returns each view in camera coordinates (x right, y down, z forward) together with the
 // pose "object -> camera" (without the scale). In real units the camera therefore sat at
 // 2 * largest side from the centroid, not at `radius`; the returned clouds are exact surface points
-// moved by the pose, so the model's CoM sits at z = radius in every view.
+// moved by the pose. Note: PCL uses the face centres of the subdivided icosahedron without
+// normalising them, so the (scaled-world) camera distance is |first face centre| * radius (~0.72 m
+// for radius 1 at level 1), and the pose's translation has that length.
+//
+// VTK 9 pitfall: vtkRenderWindow::New() only returns a real OpenGL window when the
+// RenderingOpenGL2 object factory is registered in the executable (VTK_MODULE_INIT below).
+// Without it libpcl_apps silently renders nothing: GetZbufferData returns zeros and every "view" is
+// a flat 150x150 plane of picked points, with no error.
 #pragma once
 
 #ifdef PB_HAVE_PCL_APPS
 
 #include <X11/Xlib.h>
 #include <pcl/apps/render_views_tesselated_sphere.h>
+#include <vtkAutoInit.h>
 #include <vtkCellArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -25,6 +33,10 @@
 #include <vector>
 
 #include "datasets/mesh.h"
+
+// Registers VTK's OpenGL render window factory in the including executable (include this header
+// from exactly one translation unit per executable).
+VTK_MODULE_INIT(vtkRenderingOpenGL2);
 
 namespace perceptbench::testing {
 
