@@ -230,10 +230,12 @@ TEST(MeshLoaderTest, YcbMeshesLoadInMetresWithTheBananaTexture) {
     SCOPED_TRACE(name);
     const std::string path = *root + "/" + name + "/textured_simple_reoriented.obj";
     if (!fs::exists(path)) GTEST_SKIP() << "missing " << path;
-    MeshLoadInfo info;
-    auto r = LoadMesh(path, {}, &info);
-    ASSERT_TRUE(r.ok()) << r.status().message();
-    const Mesh& m = *r;
+    // LoadCadModel wraps LoadMesh; the textures are 4096 x 4096, so each object is loaded once.
+    auto model = LoadCadModel(path, "ycb_object", "ycb");
+    ASSERT_TRUE(model.ok()) << model.status().message();
+    const Mesh& m = *model->mesh;
+    EXPECT_EQ(model->metadata.at("source_sha256").size(), 64u);
+    EXPECT_TRUE(m.Bounds().contains(model->center_of_mass));
     EXPECT_GT(m.triangles.size(), 10000u);
     const double largest = m.Bounds().sizes().maxCoeff(), smallest = m.Bounds().sizes().minCoeff();
     EXPECT_GT(largest, 0.07);  // metres: the YCB objects are 7-30 cm long
@@ -245,9 +247,9 @@ TEST(MeshLoaderTest, YcbMeshesLoadInMetresWithTheBananaTexture) {
     if (has_texture_file) {
       EXPECT_EQ(m.uvs.size(), m.vertices.size());
       EXPECT_GT(m.texture->width, 256);
-      EXPECT_NE(info.texture.find("texture_map.png"), std::string::npos);
+      EXPECT_NE(model->metadata.at("texture").find("texture_map.png"), std::string::npos);
     } else {
-      EXPECT_FALSE(info.warnings.empty()) << "a missing texture is a warning";
+      EXPECT_NE(model->metadata.at("load_warnings").find("not found"), std::string::npos) << "a missing texture is a warning";
       EXPECT_NEAR(m.colors[0].x(), 0.639216f, 1e-5) << "flat Kd colour";
     }
     if (name == "YcbBanana") {
@@ -257,10 +259,6 @@ TEST(MeshLoaderTest, YcbMeshesLoadInMetresWithTheBananaTexture) {
       mean /= m.colors.size();
       EXPECT_GT(mean.x(), 2 * mean.z());
       EXPECT_GT(mean.y(), 2 * mean.z());
-      auto model = LoadCadModel(path, "ycb_banana", "banana");
-      ASSERT_TRUE(model.ok()) << model.status().message();
-      EXPECT_EQ(model->metadata.at("source_sha256").size(), 64u);
-      EXPECT_TRUE(model->mesh->Bounds().contains(model->center_of_mass));
     }
   }
 }
