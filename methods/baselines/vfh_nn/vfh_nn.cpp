@@ -1,0 +1,235 @@
+// The only PCL-feature translation unit of pcl_vfh_nn (VoxelGrid, NormalEstimation, VFHEstimation
+// are used through PCL's precompiled instantiations; no impl/*.hpp is included).
+#include "methods/baselines/vfh_nn/vfh_nn.h"
+
+#include <pcl/features/normal_3d.h>
+#include <pcl/features/vfh.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/search/kdtree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "datasets/core/check.h"
+#include "methods/api/input_check.h"
+#include "methods/api/params.h"
+
+namespace perceptbench {
+
+double HistogramDistance(HistogramMetric metric, const std::vector<float>& a, const std::vector<float>& b) {
+  PB_CHECK(a.size() == b.size()) << "histogram sizes differ: " << a.size() << " vs " << b.size();
+  double sum = 0.0;
+  switch (metric) {
+    case HistogramMetric::kL1:
+      for (size_t i = 0; i < a.size(); ++i) sum += std::abs(double(a[i]) - double(b[i]));
+      break;
+    case HistogramMetric::kChiSquare:
+      for (size_t i = 0; i < a.size(); ++i) {
+        const double s = double(a[i]) + double(b[i]);
+        if (s != 0.0) {
+          const double d = double(a[i]) - double(b[i]);
+          sum += d * d / s;
+        }
+      }
+      break;
+  }
+  return sum;
+}
+
+Status VfhNnParams::Validate() const {
+  PB_RETURN_IF_ERROR(params::RequireInRange("voxel_leaf_m", voxel_leaf_m, 0.0, 1.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("normal_radius_m", normal_radius_m, 0.0, 1.0));
+  if (!(normal_radius_m > voxel_leaf_m)) {
+    return params::FieldError("normal_radius_m", "must be > voxel_leaf_m (" + params::FormatNumber(voxel_leaf_m) +
+                                                     "), got " + params::FormatNumber(normal_radius_m));
+  }
+  PB_RETURN_IF_ERROR(params::RequireAtLeast("min_points", min_points, 3));  // a normal needs 3 points
+  return Status::Ok();
+}
+
+namespace {
+
+std::string SampleContext(const Sample& sample) {
+  return std::string(VfhNnClassifier::kName) + ": sample \"" + sample.id + "\"";
+}
+
+Status TooFew(const Sample& sample, const char* stage, size_t have, int need) {
+  return InvalidInput(SampleContext(sample) + ": empty_input: " + std::to_string(have) + " points after " + stage +
+                      ", need >= " + std::to_string(need));
+}
+
+Result<std::vector<float>> ComputeVfhUnchecked(const Sample& sample, const VfhNnParams& params, StageTimes* times) {
+  const size_t min_points = static_cast<size_t>(params.min_points);
+
+  // ---- boundary: finite points only, is_dense recomputed ----
+  auto xyz = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  {
+    ScopedStageTimer timer(times, "sanitize");
+    PB_ASSIGN_OR_RETURN(const auto finite, FiniteCloudCopy(sample, VfhNnClassifier::kName, min_points));
+    xyz->resize(finite->size());
+    for (size_t i = 0; i < finite->size(); ++i) {
+      (*xyz)[i].getVector3fMap() = (*finite)[i].getVector3fMap();
+    }
+    xyz->width = static_cast<uint32_t>(xyz->size());
+    xyz->height = 1;
+    xyz->is_dense = true;
+  }
+
+  // ---- voxel grid (centroid of each occupied voxel) ----
+  auto down = xyz;
+  if (params.voxel_leaf_m > 0.0) {
+    ScopedStageTimer timer(times, "downsample");
+    down = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    pcl::VoxelGrid<pcl::PointXYZ> grid;
+    const float leaf = static_cast<float>(params.voxel_leaf_m);
+    grid.setLeafSize(leaf, leaf, leaf);
+    grid.setInputCloud(xyz);
+    grid.filter(*down);
+    if (down->size() < min_points) return TooFew(sample, "voxel downsampling", down->size(), params.min_points);
+  }
+
+  // ---- normals (radius search, flipped towards the sensor origin) ----
+  auto with_normals = pcl::make_shared<pcl::PointCloud<pcl::PointNormal>>();
+  {
+    ScopedStageTimer timer(times, "normals");
+    pcl::PointCloud<pcl::Normal> normals;
+    pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
+    estimation.setInputCloud(down);
+    estimation.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+    estimation.setRadiusSearch(params.normal_radius_m);
+    estimation.setViewPoint(0.0f, 0.0f, 0.0f);  // sensor origin: the cloud is in the sensor frame
+    estimation.compute(normals);
+    if (normals.size() != down->size()) {
+      return InternalError(SampleContext(sample) + ": NormalEstimation returned " + std::to_string(normals.size()) +
+                           " normals for " + std::to_string(down->size()) + " points");
+    }
+    // Points with fewer than 3 neighbours get NaN normals, which VFHEstimation would bin as garbage
+    // (PCL #1239): drop them here.
+    with_normals->reserve(down->size());
+    for (size_t i = 0; i < down->size(); ++i) {
+      const pcl::Normal& n = normals[i];
+      if (!std::isfinite(n.normal_x) || !std::isfinite(n.normal_y) || !std::isfinite(n.normal_z)) continue;
+      pcl::PointNormal p;
+      p.getVector3fMap() = (*down)[i].getVector3fMap();
+      p.getNormalVector3fMap() = n.getNormalVector3fMap();
+      p.curvature = n.curvature;
+      with_normals->push_back(p);
+    }
+    with_normals->is_dense = true;
+    if (with_normals->size() < min_points) {
+      return TooFew(sample, "dropping undefined normals", with_normals->size(), params.min_points);
+    }
+  }
+
+  // ---- VFH (Rusu 2010): viewpoint at the sensor origin ----
+  std::vector<float> histogram(kVfhBins, 0.0f);
+  {
+    ScopedStageTimer timer(times, "descriptor");
+    pcl::VFHEstimation<pcl::PointNormal, pcl::PointNormal, pcl::VFHSignature308> vfh;
+    vfh.setInputCloud(with_normals);
+    vfh.setInputNormals(with_normals);
+    vfh.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>());
+    vfh.setViewPoint(0.0f, 0.0f, 0.0f);
+    vfh.setNormalizeBins(params.normalize_bins);
+    vfh.setNormalizeDistance(params.normalize_distances);
+    vfh.setFillSizeComponent(params.fill_size_component);
+    pcl::PointCloud<pcl::VFHSignature308> signature;
+    vfh.compute(signature);
+    if (signature.size() != 1) {
+      return InternalError(SampleContext(sample) + ": VFHEstimation returned " + std::to_string(signature.size()) +
+                           " signatures");
+    }
+    for (int i = 0; i < kVfhBins; ++i) {
+      const float v = signature[0].histogram[i];
+      if (!std::isfinite(v)) {
+        return InternalError(SampleContext(sample) + ": VFHEstimation produced a non-finite bin " + std::to_string(i));
+      }
+      histogram[i] = v;
+    }
+  }
+  return histogram;
+}
+
+}  // namespace
+
+Result<std::vector<float>> ComputeVfh(const Sample& sample, const VfhNnParams& params, StageTimes* times) {
+  PB_CHECK(params.Validate().ok()) << params.Validate().message();
+  try {
+    return ComputeVfhUnchecked(sample, params, times);
+  } catch (const std::exception& e) {  // PCL reports some failures by throwing (pcl::PCLException)
+    return InternalError(SampleContext(sample) + ": PCL threw: " + e.what());
+  }
+}
+
+Result<std::unique_ptr<ObjectClassifier>> VfhNnClassifier::Create(const nlohmann::json& params_json) {
+  PB_ASSIGN_OR_RETURN(const VfhNnParams p, params::FromJson<VfhNnParams>(params_json));
+  return std::unique_ptr<ObjectClassifier>(std::make_unique<VfhNnClassifier>(p));
+}
+
+VfhNnClassifier::VfhNnClassifier(const VfhNnParams& params) : params_(params) {
+  PB_CHECK(params_.Validate().ok()) << params_.Validate().message();
+}
+
+nlohmann::json VfhNnClassifier::ParamsJson() const { return params::ToJson(params_); }
+
+Status VfhNnClassifier::Train(const std::vector<LabeledSample>& training) {
+  if (training.empty()) return InvalidInput(std::string(kName) + ": no training samples");
+  std::vector<Entry> database;
+  database.reserve(training.size());
+  for (size_t i = 0; i < training.size(); ++i) {
+    const LabeledSample& s = training[i];
+    const std::string context = std::string(kName) + ": training sample " + std::to_string(i) + " of " +
+                                std::to_string(training.size()) + " (\"" + s.sample.id + "\", label \"" + s.label +
+                                "\")";
+    if (s.label.empty()) return InvalidInput(context + ": empty label");
+    Result<std::vector<float>> descriptor = ComputeVfh(s.sample, params_, nullptr);
+    if (!descriptor.ok()) return Status(descriptor.status().code(), context + ": " + descriptor.status().message());
+    database.push_back(Entry{s.sample.id, s.label, std::move(descriptor).value()});
+  }
+  database_ = std::move(database);
+  return Status::Ok();
+}
+
+ClassificationResult VfhNnClassifier::Classify(const Sample& sample) const {
+  ClassificationResult result;
+  if (database_.empty()) {
+    result.status = InvalidInput(std::string(kName) + ": not trained (Train must succeed before Classify)");
+    return result;
+  }
+  Result<std::vector<float>> descriptor = ComputeVfh(sample, params_, &result.times);
+  if (!descriptor.ok()) {
+    result.status = descriptor.status();
+    return result;
+  }
+  ScopedStageTimer timer(&result.times, "search");
+  // Closest training view per label; on equal distances the earlier training view wins.
+  std::map<std::string, std::pair<double, const Entry*>> best;
+  for (const Entry& entry : database_) {
+    const double d = HistogramDistance(params_.metric, descriptor.value(), entry.descriptor);
+    auto it = best.find(entry.label);
+    if (it == best.end()) {
+      best.emplace(entry.label, std::make_pair(d, &entry));
+    } else if (d < it->second.first) {
+      it->second = {d, &entry};
+    }
+  }
+  result.ranking.reserve(best.size());
+  for (const auto& [label, match] : best) {
+    LabelScore score;
+    score.label = label;
+    score.distance = match.first;
+    score.score = -match.first;
+    score.nearest_id = match.second->id;
+    result.ranking.push_back(std::move(score));
+  }
+  std::stable_sort(result.ranking.begin(), result.ranking.end(), [](const LabelScore& a, const LabelScore& b) {
+    if (a.distance != b.distance) return a.distance < b.distance;
+    return a.label < b.label;
+  });
+  return result;
+}
+
+}  // namespace perceptbench

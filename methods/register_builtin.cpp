@@ -1,0 +1,21 @@
+#include "methods/register_builtin.h"
+
+#include "methods/baselines/vfh_nn/vfh_nn.h"
+
+namespace perceptbench {
+
+void RegisterBuiltinMethods(Registries& registries) {
+  // ---- classification ----
+  registries.classifiers.Add(VfhNnClassifier::kName,
+                             "baseline: PCL VFH (308 bins, Rusu 2010) of the view + nearest training view (L1 or "
+                             "chi-square)",
+                             &VfhNnClassifier::Create);
+
+  // ---- recognition with 6-DOF pose ----
+  // (p01 CVFH + CRH and its VFH baseline register here.)
+
+  // ---- surface reconstruction ----
+  // (p14 GNG and the PCL triangulations register here.)
+}
+
+}  // namespace perceptbench

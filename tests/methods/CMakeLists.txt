@@ -1,0 +1,22 @@
+# methods_test: unit tests of methods/api, the baselines, and the conformance suites that run over
+# every registered method of each family. Other folders here (one per paper) that have a
+# CMakeLists.txt add their tests with target_sources(methods_test PRIVATE ...); they are picked up
+# automatically (sorted).
+add_executable(methods_test
+  api/method_registry_test.cpp
+  api/params_test.cpp
+  api/stage_times_test.cpp
+  baselines/vfh_nn/vfh_nn_test.cpp
+  conformance/classifier_conformance_test.cpp
+  conformance/conformance_data.cpp
+)
+target_link_libraries(methods_test PRIVATE pb_methods GTest::gtest_main)
+
+file(GLOB pb_methods_test_subdirs LIST_DIRECTORIES false CONFIGURE_DEPENDS
+  RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+list(SORT pb_methods_test_subdirs)
+foreach(sub_file ${pb_methods_test_subdirs})
+  get_filename_component(sub ${sub_file} DIRECTORY)
+  add_subdirectory(${sub})
+endforeach()
+gtest_discover_tests(methods_test DISCOVERY_TIMEOUT 120)

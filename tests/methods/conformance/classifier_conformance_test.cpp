@@ -1,0 +1,266 @@
+// Conformance suite of the classification family: the same checks over every registered
+// ObjectClassifier (Ceres evaluator_test.cc shape). A new classifier registered in
+// RegisterBuiltinMethods is picked up here without any edit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "methods/register_builtin.h"
+#include "tests/methods/conformance/conformance_data.h"
+
+namespace perceptbench {
+namespace {
+
+using nlohmann::json;
+
+const Registries& BuiltinRegistries() {
+  static const Registries* registries = [] {
+    auto* r = new Registries();
+    RegisterBuiltinMethods(*r);
+    return r;
+  }();
+  return *registries;
+}
+
+std::vector<std::string> ClassifierNames() { return BuiltinRegistries().classifiers.Names(); }
+
+/// Everything that must agree for two results to count as identical (timings excluded).
+void ExpectSameResult(const ClassificationResult& a, const ClassificationResult& b, const std::string& what) {
+  EXPECT_EQ(a.status.code(), b.status.code()) << what;
+  EXPECT_EQ(a.status.message(), b.status.message()) << what;
+  ASSERT_EQ(a.ranking.size(), b.ranking.size()) << what;
+  for (size_t i = 0; i < a.ranking.size(); ++i) {
+    EXPECT_EQ(a.ranking[i].label, b.ranking[i].label) << what << " rank " << i;
+    EXPECT_EQ(a.ranking[i].score, b.ranking[i].score) << what << " rank " << i;
+    const bool both_nan = std::isnan(a.ranking[i].distance) && std::isnan(b.ranking[i].distance);
+    if (!both_nan) {
+      EXPECT_EQ(a.ranking[i].distance, b.ranking[i].distance) << what << " rank " << i;
+    }
+    EXPECT_EQ(a.ranking[i].nearest_id, b.ranking[i].nearest_id) << what << " rank " << i;
+  }
+}
+
+Sample CloudSample(const std::string& id, pcl::PointCloud<pcl::PointXYZRGB> cloud) {
+  Sample s;
+  s.id = id;
+  s.cloud = std::make_shared<const pcl::PointCloud<pcl::PointXYZRGB>>(std::move(cloud));
+  return s;
+}
+
+/// Clouds no classifier can use: each must give a failed status, never a crash or a label.
+std::vector<Sample> UnusableSamples() {
+  std::vector<Sample> samples;
+  Sample null_cloud;
+  null_cloud.id = "null_cloud";
+  samples.push_back(null_cloud);
+  samples.push_back(CloudSample("empty_cloud", {}));
+  {
+    pcl::PointCloud<pcl::PointXYZRGB> nan(16, 12);  // organized, every point NaN, is_dense claims true
+    const float q = std::numeric_limits<float>::quiet_NaN();
+    for (auto& p : nan) p.x = p.y = p.z = q;
+    nan.is_dense = true;
+    samples.push_back(CloudSample("nan_only_organized", nan));
+  }
+  {
+    pcl::PointCloud<pcl::PointXYZRGB> inf;
+    pcl::PointXYZRGB p;
+    p.x = std::numeric_limits<float>::infinity();
+    p.y = 0.0f;
+    p.z = 1.0f;
+    for (int i = 0; i < 50; ++i) inf.push_back(p);
+    samples.push_back(CloudSample("infinite_only", inf));
+  }
+  {
+    pcl::PointCloud<pcl::PointXYZRGB> one;
+    pcl::PointXYZRGB p;
+    p.x = 0.01f;
+    p.y = -0.02f;
+    p.z = 0.8f;
+    one.push_back(p);
+    samples.push_back(CloudSample("single_point", one));
+    pcl::PointCloud<pcl::PointXYZRGB> same;
+    for (int i = 0; i < 200; ++i) same.push_back(p);  // 200 copies of one point: no surface
+    samples.push_back(CloudSample("one_point_repeated", same));
+  }
+  return samples;
+}
+
+class ClassifierConformanceTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    const auto& data = testing::ClassificationConformanceData();
+    ASSERT_TRUE(data.ok()) << "rendering the conformance views failed: " << data.status().message();
+    data_ = &data.value();
+  }
+  std::unique_ptr<ObjectClassifier> Make(const json& params = json::object()) const {
+    Result<std::unique_ptr<ObjectClassifier>> m = BuiltinRegistries().classifiers.Create(GetParam(), params);
+    EXPECT_TRUE(m.ok()) << m.status().message();
+    return m.ok() ? std::move(m).value() : nullptr;
+  }
+  std::unique_ptr<ObjectClassifier> MakeTrained() const {
+    auto m = Make();
+    if (m == nullptr) return nullptr;
+    const Status s = m->Train(data_->training);
+    EXPECT_TRUE(s.ok()) << s.message();
+    return s.ok() ? std::move(m) : nullptr;
+  }
+  const testing::ClassificationData* data_ = nullptr;
+};
+
+TEST_P(ClassifierConformanceTest, ReportsItsRegisteredName) {
+  auto m = Make();
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->Name(), GetParam());
+}
+
+TEST_P(ClassifierConformanceTest, ClassifiesHeldOutViewsOfDistinctShapes) {
+  auto m = MakeTrained();
+  ASSERT_NE(m, nullptr);
+  for (const LabeledSample& test : data_->held_out) {
+    const ClassificationResult r = m->Classify(test.sample);
+    ASSERT_TRUE(r.status.ok()) << test.sample.id << ": " << r.status.message();
+    ASSERT_FALSE(r.ranking.empty()) << test.sample.id;
+    EXPECT_EQ(r.TopLabel(), test.label) << test.sample.id << " (runner-up "
+                                        << (r.ranking.size() > 1 ? r.ranking[1].label : "-") << ")";
+    for (size_t i = 1; i < r.ranking.size(); ++i) {
+      EXPECT_GE(r.ranking[i - 1].score, r.ranking[i].score) << test.sample.id << ": ranking not best first";
+    }
+    for (const LabelScore& s : r.ranking) {
+      EXPECT_NE(std::find(data_->labels.begin(), data_->labels.end(), s.label), data_->labels.end())
+          << "ranked label \"" << s.label << "\" was never trained";
+      EXPECT_TRUE(std::isfinite(s.score)) << s.label;
+    }
+    EXPECT_FALSE(r.times.stages.empty()) << "no stage times recorded";
+    for (const StageTime& t : r.times.stages) EXPECT_GE(t.ms, 0.0) << t.stage;
+  }
+}
+
+TEST_P(ClassifierConformanceTest, IsDeterministic) {
+  auto a = MakeTrained();
+  auto b = MakeTrained();  // a second instance trained on the same data
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  for (const LabeledSample& test : data_->held_out) {
+    const ClassificationResult first = a->Classify(test.sample);
+    ExpectSameResult(first, a->Classify(test.sample), test.sample.id + " twice");
+    ExpectSameResult(first, b->Classify(test.sample), test.sample.id + " other instance");
+  }
+}
+
+TEST_P(ClassifierConformanceTest, ConcurrentClassifyMatchesSequential) {
+  auto m = MakeTrained();
+  ASSERT_NE(m, nullptr);
+  const std::vector<LabeledSample>& tests = data_->held_out;
+  std::vector<ClassificationResult> sequential;
+  for (const auto& t : tests) sequential.push_back(m->Classify(t.sample));
+  std::vector<ClassificationResult> parallel(tests.size());
+  std::vector<std::thread> threads;
+  for (int w = 0; w < 2; ++w) {
+    threads.emplace_back([&, w] {
+      for (size_t i = w; i < tests.size(); i += 2) parallel[i] = m->Classify(tests[i].sample);
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (size_t i = 0; i < tests.size(); ++i) ExpectSameResult(sequential[i], parallel[i], tests[i].sample.id);
+}
+
+TEST_P(ClassifierConformanceTest, UnusableCloudsGiveAnErrorStatusNotACrash) {
+  auto m = MakeTrained();
+  ASSERT_NE(m, nullptr);
+  for (const Sample& s : UnusableSamples()) {
+    const ClassificationResult r = m->Classify(s);
+    EXPECT_FALSE(r.status.ok()) << s.id << " was classified as \"" << r.TopLabel() << "\"";
+    EXPECT_TRUE(r.ranking.empty()) << s.id;
+    EXPECT_EQ(r.TopLabel(), "") << s.id;
+    EXPECT_FALSE(r.status.message().empty()) << s.id;
+  }
+}
+
+TEST_P(ClassifierConformanceTest, ClassifyBeforeTrainFails) {
+  auto m = Make();
+  ASSERT_NE(m, nullptr);
+  const ClassificationResult r = m->Classify(data_->held_out.front().sample);
+  EXPECT_FALSE(r.status.ok());
+  EXPECT_TRUE(r.ranking.empty());
+}
+
+TEST_P(ClassifierConformanceTest, BadTrainingSetsAreRejectedAndKeepThePreviousTraining) {
+  auto m = MakeTrained();
+  ASSERT_NE(m, nullptr);
+  const LabeledSample& probe = data_->held_out.front();
+  const ClassificationResult before = m->Classify(probe.sample);
+  ASSERT_TRUE(before.status.ok()) << before.status.message();
+
+  EXPECT_FALSE(m->Train({}).ok()) << "an empty training set was accepted";
+
+  std::vector<LabeledSample> with_bad = {data_->training.front()};
+  LabeledSample bad;
+  bad.label = data_->training.front().label;
+  bad.sample = UnusableSamples()[2];  // NaN only
+  with_bad.push_back(bad);
+  const Status s = m->Train(with_bad);
+  EXPECT_FALSE(s.ok()) << "a NaN-only training sample was accepted";
+  EXPECT_NE(s.message().find(bad.sample.id), std::string::npos) << "error does not name the sample: " << s.message();
+
+  std::vector<LabeledSample> unlabeled = {data_->training.front()};
+  unlabeled.front().label.clear();
+  EXPECT_FALSE(m->Train(unlabeled).ok()) << "an empty label was accepted";
+
+  ExpectSameResult(before, m->Classify(probe.sample), "after rejected Train calls");
+}
+
+TEST_P(ClassifierConformanceTest, ParamsSurviveAJsonRoundTrip) {
+  auto m = Make();
+  ASSERT_NE(m, nullptr);
+  const json params = m->ParamsJson();
+  ASSERT_TRUE(params.is_object()) << params.dump();
+  Result<std::unique_ptr<ObjectClassifier>> again =
+      BuiltinRegistries().classifiers.Create(GetParam(), json::parse(params.dump()));
+  ASSERT_TRUE(again.ok()) << again.status().message();
+  EXPECT_EQ(again.value()->ParamsJson(), params);
+}
+
+TEST_P(ClassifierConformanceTest, InvalidParamsAreRejectedNamingTheField) {
+  const auto& registry = BuiltinRegistries().classifiers;
+  {
+    Result<std::unique_ptr<ObjectClassifier>> r = registry.Create(GetParam(), json{{"no_such_param_xyz", 1}});
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
+    EXPECT_NE(r.status().message().find("no_such_param_xyz"), std::string::npos) << r.status().message();
+  }
+  EXPECT_FALSE(registry.Create(GetParam(), json::array({1, 2})).ok()) << "params that are not an object";
+  auto m = Make();
+  ASSERT_NE(m, nullptr);
+  const json defaults = m->ParamsJson();
+  for (auto it = defaults.begin(); it != defaults.end(); ++it) {
+    json wrong = defaults;
+    wrong[it.key()] = it.value().is_string() ? json(12345) : json("wrong_type");
+    Result<std::unique_ptr<ObjectClassifier>> r = registry.Create(GetParam(), wrong);
+    ASSERT_FALSE(r.ok()) << it.key() << " accepted " << wrong[it.key()].dump();
+    EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput) << it.key();
+    EXPECT_NE(r.status().message().find(it.key()), std::string::npos)
+        << "error does not name " << it.key() << ": " << r.status().message();
+  }
+}
+
+TEST_P(ClassifierConformanceTest, UnknownMethodNamesListTheValidOnes) {
+  Result<std::unique_ptr<ObjectClassifier>> r = BuiltinRegistries().classifiers.Create(GetParam() + "_typo", json());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
+  for (const std::string& name : ClassifierNames()) {
+    EXPECT_NE(r.status().message().find(name), std::string::npos) << r.status().message();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllClassifiers, ClassifierConformanceTest, ::testing::ValuesIn(ClassifierNames()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+}  // namespace
+}  // namespace perceptbench
