@@ -92,17 +92,23 @@ std::vector<Sample> UnusableSamples() {
   return samples;
 }
 
-class ClassifierConformanceTest : public ::testing::TestWithParam<std::string> {
+/// Checks that need no rendered data (params, names).
+class ClassifierApiConformanceTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::unique_ptr<ObjectClassifier> Make(const json& params = json::object()) const {
+    Result<std::unique_ptr<ObjectClassifier>> m = BuiltinRegistries().classifiers.Create(GetParam(), params);
+    EXPECT_TRUE(m.ok()) << m.status().message();
+    return m.ok() ? std::move(m).value() : nullptr;
+  }
+};
+
+/// Checks on views rendered by the real OSMesa renderer (rendered once per process).
+class ClassifierConformanceTest : public ClassifierApiConformanceTest {
  protected:
   void SetUp() override {
     const auto& data = testing::ClassificationConformanceData();
     ASSERT_TRUE(data.ok()) << "rendering the conformance views failed: " << data.status().message();
     data_ = &data.value();
-  }
-  std::unique_ptr<ObjectClassifier> Make(const json& params = json::object()) const {
-    Result<std::unique_ptr<ObjectClassifier>> m = BuiltinRegistries().classifiers.Create(GetParam(), params);
-    EXPECT_TRUE(m.ok()) << m.status().message();
-    return m.ok() ? std::move(m).value() : nullptr;
   }
   std::unique_ptr<ObjectClassifier> MakeTrained() const {
     auto m = Make();
@@ -114,7 +120,7 @@ class ClassifierConformanceTest : public ::testing::TestWithParam<std::string> {
   const testing::ClassificationData* data_ = nullptr;
 };
 
-TEST_P(ClassifierConformanceTest, ReportsItsRegisteredName) {
+TEST_P(ClassifierApiConformanceTest, ReportsItsRegisteredName) {
   auto m = Make();
   ASSERT_NE(m, nullptr);
   EXPECT_EQ(m->Name(), GetParam());
@@ -216,7 +222,7 @@ TEST_P(ClassifierConformanceTest, BadTrainingSetsAreRejectedAndKeepThePreviousTr
   ExpectSameResult(before, m->Classify(probe.sample), "after rejected Train calls");
 }
 
-TEST_P(ClassifierConformanceTest, ParamsSurviveAJsonRoundTrip) {
+TEST_P(ClassifierApiConformanceTest, ParamsSurviveAJsonRoundTrip) {
   auto m = Make();
   ASSERT_NE(m, nullptr);
   const json params = m->ParamsJson();
@@ -227,7 +233,7 @@ TEST_P(ClassifierConformanceTest, ParamsSurviveAJsonRoundTrip) {
   EXPECT_EQ(again.value()->ParamsJson(), params);
 }
 
-TEST_P(ClassifierConformanceTest, InvalidParamsAreRejectedNamingTheField) {
+TEST_P(ClassifierApiConformanceTest, InvalidParamsAreRejectedNamingTheField) {
   const auto& registry = BuiltinRegistries().classifiers;
   {
     Result<std::unique_ptr<ObjectClassifier>> r = registry.Create(GetParam(), json{{"no_such_param_xyz", 1}});
@@ -250,7 +256,7 @@ TEST_P(ClassifierConformanceTest, InvalidParamsAreRejectedNamingTheField) {
   }
 }
 
-TEST_P(ClassifierConformanceTest, UnknownMethodNamesListTheValidOnes) {
+TEST_P(ClassifierApiConformanceTest, UnknownMethodNamesListTheValidOnes) {
   Result<std::unique_ptr<ObjectClassifier>> r = BuiltinRegistries().classifiers.Create(GetParam() + "_typo", json());
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
@@ -259,8 +265,9 @@ TEST_P(ClassifierConformanceTest, UnknownMethodNamesListTheValidOnes) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllClassifiers, ClassifierConformanceTest, ::testing::ValuesIn(ClassifierNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+std::string ParamName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+INSTANTIATE_TEST_SUITE_P(AllClassifiers, ClassifierApiConformanceTest, ::testing::ValuesIn(ClassifierNames()), ParamName);
+INSTANTIATE_TEST_SUITE_P(AllClassifiers, ClassifierConformanceTest, ::testing::ValuesIn(ClassifierNames()), ParamName);
 
 }  // namespace
 }  // namespace perceptbench
