@@ -11,6 +11,7 @@
 #include "datasets/core/data_root.h"
 #include "datasets/procedural/cad_library.h"
 #include "datasets/procedural/mesh_ops.h"
+#include "tests/datasets/mesh_io/mesh_fixtures.h"
 #include "tests/datasets/procedural/mesh_checks.h"
 
 namespace perceptbench {
@@ -19,6 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using test_util::IsWatertight;
 using test_util::SignedVolume;
+using namespace test_util::mesh_fixtures;  // NOLINT: small fixture generators
 
 // A fresh folder per test for the fixtures written at test time.
 std::string FixtureDir() {
@@ -38,129 +40,6 @@ std::string Write(const std::string& dir, const std::string& name, const std::st
 std::string ReadAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-template <typename T>
-void Put(std::string& s, T v) {
-  char b[sizeof(T)];
-  std::memcpy(b, &v, sizeof(T));
-  s.append(b, sizeof(T));
-}
-
-std::string Base64(const std::string& in) {
-  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  size_t i = 0;
-  for (; i + 2 < in.size(); i += 3) {
-    const uint32_t v = (uint8_t(in[i]) << 16) | (uint8_t(in[i + 1]) << 8) | uint8_t(in[i + 2]);
-    for (int k = 3; k >= 0; --k) out += t[(v >> (6 * k)) & 63];
-  }
-  if (i + 1 == in.size()) {
-    const uint32_t v = uint8_t(in[i]) << 16;
-    out += t[(v >> 18) & 63];
-    out += t[(v >> 12) & 63];
-    out += "==";
-  } else if (i + 2 == in.size()) {
-    const uint32_t v = (uint8_t(in[i]) << 16) | (uint8_t(in[i + 1]) << 8);
-    out += t[(v >> 18) & 63];
-    out += t[(v >> 12) & 63];
-    out += t[(v >> 6) & 63];
-    out += '=';
-  }
-  return out;
-}
-
-// Unit right tetrahedron, outward faces: volume 1/6.
-const float kTetV[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-const int kTetF[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
-
-std::string TetObj(float scale = 1.0f) {
-  std::string s = "# tetrahedron\nmtllib tet.mtl\nusemtl blue\n";
-  for (const auto& v : kTetV) s += "v " + std::to_string(v[0] * scale) + " " + std::to_string(v[1] * scale) + " " + std::to_string(v[2] * scale) + "\n";
-  for (const auto& f : kTetF) s += "f " + std::to_string(f[0] + 1) + " " + std::to_string(f[1] + 1) + " " + std::to_string(f[2] + 1) + "\n";
-  return s;
-}
-const char* kTetMtl = "newmtl blue\nKd 0.2 0.4 0.6\n";
-
-std::string TetPlyAscii() {
-  std::string s = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-                  "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const auto& v : kTetV) s += std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) + "\n";
-  for (const auto& f : kTetF) s += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
-  return s;
-}
-
-std::string TetStlBinary() {
-  std::string s(80, ' ');
-  Put<uint32_t>(s, 4);
-  for (const auto& f : kTetF) {
-    for (int k = 0; k < 3; ++k) Put<float>(s, 0.0f);  // normal (recomputed by importers)
-    for (int k = 0; k < 3; ++k) {
-      for (int c = 0; c < 3; ++c) Put<float>(s, kTetV[f[k]][c]);
-    }
-    Put<uint16_t>(s, 0);
-  }
-  return s;
-}
-
-std::string TetOff() {
-  std::string s = "OFF\n4 4 0\n";
-  for (const auto& v : kTetV) s += std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) + "\n";
-  for (const auto& f : kTetF) s += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
-  return s;
-}
-
-std::string TetBuffer() {
-  std::string b;
-  for (const auto& v : kTetV) {
-    for (float c : v) Put<float>(b, c);
-  }
-  for (const auto& f : kTetF) {
-    for (int i : f) Put<uint16_t>(b, static_cast<uint16_t>(i));
-  }
-  return b;  // 48 + 24 bytes
-}
-
-// glTF 2 JSON of the tetrahedron, scaled by 2 at its node, red base colour; `buffer` is the buffers[0] object.
-std::string TetGltfJson(const std::string& buffer, unsigned index_count = 12) {
-  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
-         R"("nodes":[{"mesh":0,"scale":[2,2,2]}],)"
-         R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"material":0}]}],)"
-         R"("materials":[{"pbrMetallicRoughness":{"baseColorFactor":[1,0,0,1]}}],)"
-         R"("buffers":[)" + buffer + R"(],)"
-         R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":24}],)"
-         R"("accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,1]},)"
-         R"({"bufferView":1,"componentType":5123,"count":)" + std::to_string(index_count) + R"(,"type":"SCALAR"}]})";
-}
-
-std::string TetGltf(unsigned index_count = 12) {
-  const std::string buf = TetBuffer();
-  return TetGltfJson(R"({"byteLength":72,"uri":"data:application/octet-stream;base64,)" + Base64(buf) + R"("})", index_count);
-}
-
-std::string TetGlb(int64_t bin_chunk_length_override = -1) {
-  std::string json = TetGltfJson(R"({"byteLength":72})");
-  while (json.size() % 4) json += ' ';
-  const std::string bin = TetBuffer();  // 72 bytes, already 4-aligned
-  std::string s;
-  Put<uint32_t>(s, 0x46546C67u);
-  Put<uint32_t>(s, 2);
-  Put<uint32_t>(s, static_cast<uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-  Put<uint32_t>(s, static_cast<uint32_t>(json.size()));
-  Put<uint32_t>(s, 0x4E4F534Au);
-  s += json;
-  Put<uint32_t>(s, static_cast<uint32_t>(bin_chunk_length_override >= 0 ? bin_chunk_length_override : bin.size()));
-  Put<uint32_t>(s, 0x004E4942u);
-  s += bin;
-  return s;
-}
-
-// OBJ text of a mesh (positions and faces only).
-std::string ToObj(const Mesh& m) {
-  std::string s;
-  for (const auto& v : m.vertices) s += "v " + std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) + "\n";
-  for (const auto& t : m.triangles) s += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
-  return s;
 }
 
 void ExpectRejected(const std::string& path, const std::string& needle = "", const MeshLoadOptions& opt = {}) {
