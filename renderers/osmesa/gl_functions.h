@@ -29,6 +29,7 @@ typedef void(APIENTRYP DrawElementsProc)(GLenum mode, GLsizei count, GLenum type
   X(GetError, PFNGLGETERRORPROC)                                  \
   X(Enable, PFNGLENABLEPROC)                                      \
   X(Disable, PFNGLDISABLEPROC)                                    \
+  X(CullFace, PFNGLCULLFACEPROC)                                  \
   X(Viewport, PFNGLVIEWPORTPROC)                                  \
   X(DepthFunc, PFNGLDEPTHFUNCPROC)                                \
   X(DepthMask, PFNGLDEPTHMASKPROC)                                \

@@ -125,8 +125,8 @@ bool IsFinitePose(const Pose& T) { return T.matrix().allFinite(); }
 
 }  // namespace
 
-Result<std::unique_ptr<Rasterizer>> Rasterizer::Create(const Functions& functions) {
-  std::unique_ptr<Rasterizer> r(new Rasterizer(functions));
+Result<std::unique_ptr<Rasterizer>> Rasterizer::Create(const Functions& functions, const Config& config) {
+  std::unique_ptr<Rasterizer> r(new Rasterizer(functions, config));
   PB_RETURN_IF_ERROR(r->Init());
   return r;
 }
@@ -162,7 +162,15 @@ Status Rasterizer::Init() {
   gl_.GenFramebuffers(1, &fbo_);
   gl_.GenRenderbuffers(4, color_rb_);
   gl_.GenRenderbuffers(1, &depth_rb_);
-  gl_.Disable(GL_CULL_FACE);  // two-sided: open meshes and inward faces still occlude
+  if (config_.cull_back_faces) {
+    // Mesh triangles are counter-clockwise seen from outside; the projection flips y (image rows
+    // top-down on GL rows bottom-up), so outside faces are clockwise in window space, i.e. GL's
+    // "back" faces with the default glFrontFace(GL_CCW): cull GL's front faces.
+    gl_.Enable(GL_CULL_FACE);
+    gl_.CullFace(GL_FRONT);
+  } else {
+    gl_.Disable(GL_CULL_FACE);  // two-sided: open meshes and inward faces still occlude
+  }
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthMask(GL_TRUE);
   if (reversed_z_) {

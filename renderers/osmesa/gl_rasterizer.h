@@ -16,8 +16,11 @@ namespace perceptbench::gl {
 
 class Rasterizer {
  public:
+  struct Config {
+    bool cull_back_faces = false;  // see OsmesaOptions::cull_back_faces
+  };
   /// Compiles the shaders and queries limits. Requires a current GL >= 3.3 core context.
-  static Result<std::unique_ptr<Rasterizer>> Create(const Functions& functions);
+  static Result<std::unique_ptr<Rasterizer>> Create(const Functions& functions, const Config& config);
   /// Deletes every GL object. Requires the owning context to be current.
   ~Rasterizer();
   Rasterizer(const Rasterizer&) = delete;
@@ -54,13 +57,14 @@ class Rasterizer {
     bool normals = false;
     int Packed() const { return color_mode | (has_normals << 2) | (rgb << 3) | (normals << 4); }
   };
-  explicit Rasterizer(const Functions& functions) : gl_(functions) {}
+  Rasterizer(const Functions& functions, const Config& config) : gl_(functions), config_(config) {}
   Status Init();
   Result<const Program*> GetProgram(ProgramKey key);
   Status ResizeTargets(int width, int height);
   Status CheckGlError(const char* where) const;
 
   Functions gl_;
+  Config config_;
   std::string gl_strings_;
   int max_width_ = 0, max_height_ = 0;
   bool reversed_z_ = false;  // glClipControl available: [0, 1] depth with 1 at z_near, GL_GREATER

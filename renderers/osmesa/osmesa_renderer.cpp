@@ -33,8 +33,8 @@ OSMesaContext CreateContext(int major, int minor) {
 
 class OsmesaRenderer final : public Renderer {
  public:
-  OsmesaRenderer(OSMesaContext context, std::unique_ptr<uint8_t[]> dummy)
-      : context_(context), dummy_(std::move(dummy)) {}
+  OsmesaRenderer(OSMesaContext context, std::unique_ptr<uint8_t[]> dummy, const OsmesaOptions& options)
+      : context_(context), dummy_(std::move(dummy)), options_(options) {}
 
   ~OsmesaRenderer() override {
     if (MakeCurrent().ok()) rasterizer_.reset();  // GL objects need their context current
@@ -45,9 +45,12 @@ class OsmesaRenderer final : public Renderer {
   Status Init() {
     PB_RETURN_IF_ERROR(MakeCurrent());
     PB_ASSIGN_OR_RETURN(const gl::Functions functions, gl::LoadFunctions(&OsmesaProcLoader));
-    PB_ASSIGN_OR_RETURN(rasterizer_, gl::Rasterizer::Create(functions));
+    gl::Rasterizer::Config config;
+    config.cull_back_faces = options_.cull_back_faces;
+    PB_ASSIGN_OR_RETURN(rasterizer_, gl::Rasterizer::Create(functions, config));
     description_ = "osmesa (" + rasterizer_->gl_strings() + "; max " + std::to_string(rasterizer_->max_width()) +
-                   "x" + std::to_string(rasterizer_->max_height()) + ")";
+                   "x" + std::to_string(rasterizer_->max_height()) +
+                   (options_.cull_back_faces ? "; back faces culled" : "") + ")";
     return Status::Ok();
   }
 
@@ -76,6 +79,7 @@ class OsmesaRenderer final : public Renderer {
 
   OSMesaContext context_;
   std::unique_ptr<uint8_t[]> dummy_;  // 1x1 RGBA default framebuffer
+  OsmesaOptions options_;
   std::unique_ptr<gl::Rasterizer> rasterizer_;
   std::string description_;
 };
@@ -100,7 +104,7 @@ Result<std::unique_ptr<Renderer>> CreateOsmesaRenderer(const OsmesaOptions& opti
                        (options.fallback_to_gl33 ? " and for 3.3" : ""));
   }
   auto dummy = std::make_unique<uint8_t[]>(4);
-  auto renderer = std::make_unique<OsmesaRenderer>(context, std::move(dummy));
+  auto renderer = std::make_unique<OsmesaRenderer>(context, std::move(dummy), options);
   PB_RETURN_IF_ERROR(renderer->Init());
   return std::unique_ptr<Renderer>(std::move(renderer));
 }

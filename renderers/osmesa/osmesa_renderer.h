@@ -35,6 +35,11 @@ struct OsmesaOptions {
   int gl_minor = 5;
   /// When the requested version is refused, retry with 3.3 core (the shaders' minimum).
   bool fallback_to_gl33 = true;
+  /// Skip triangles facing away from the camera (Mesh winding: counter-clockwise seen from outside).
+  /// Lossless, and ~1.5-2x faster on llvmpipe, only for closed, consistently wound meshes seen from
+  /// outside and not cut by z_near; open meshes, planes seen from behind, or a camera inside a mesh
+  /// lose surfaces. Off by default (two-sided rendering).
+  bool cull_back_faces = false;
   /// Checks the version is >= 3.3; names the bad field.
   Status Validate() const;
 };

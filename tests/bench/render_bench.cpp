@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <string>
 
@@ -35,8 +36,8 @@ struct Fixture {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   double camera_distance_m = 0;  // PCL's effective viewing distance: 2 x largest bounding-box side
   std::vector<Pose> poses;       // T_world_cam, object centred at its centroid
-  std::unique_ptr<Renderer> renderer;
-  MeshHandle handle = -1;
+  std::unique_ptr<Renderer> renderers[2];  // [0] default (two-sided), [1] cull_back_faces
+  MeshHandle handles[2] = {-1, -1};
 };
 
 Fixture& GetFixture() {
@@ -60,22 +61,37 @@ Fixture& GetFixture() {
     vp.subdivision_level = 1;
     vp.radius_m = fx->camera_distance_m;
     fx->poses = SampleViews(vp).value();
-    auto r = CreateOsmesaRenderer();
-    if (!r.ok()) {
-      fx->error = r.status().message();
-      return fx;
+    for (int cull = 0; cull < 2; ++cull) {
+      OsmesaOptions options;
+      options.cull_back_faces = cull == 1;
+      auto r = CreateOsmesaRenderer(options);
+      if (!r.ok()) {
+        fx->error = r.status().message();
+        return fx;
+      }
+      fx->renderers[cull] = std::move(r).value();
+      fx->handles[cull] = fx->renderers[cull]->Upload(fx->mesh).value();
     }
-    fx->renderer = std::move(r).value();
-    fx->handle = fx->renderer->Upload(fx->mesh).value();
     return fx;
   }();
   return *f;
 }
 
-// Views per second measured by each benchmark (last run), for the ratio printed at the end.
-std::map<std::string, double>& Rates() {
-  static std::map<std::string, double> rates;
+// Views per second measured by each benchmark (last run), wall clock and process CPU time, for the
+// summary printed at the end. On a busy machine the CPU-time rate is the better estimate of what
+// one idle core achieves (LP_NUM_THREADS=0 keeps llvmpipe on the calling thread).
+struct Rate {
+  double wall = 0, cpu = 0;
+};
+std::map<std::string, Rate>& Rates() {
+  static std::map<std::string, Rate> rates;
   return rates;
+}
+
+double ProcessCpuSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
 CameraIntrinsics IntrinsicsFor(int width, int height) {
@@ -92,7 +108,8 @@ CameraIntrinsics IntrinsicsFor(int width, int height) {
 }
 
 // range(2) = what one view includes: 0 depth only, 1 depth + rgb + mask, 2 (the goal metric)
-// depth + rgb + mask + organized PointXYZRGB cloud.
+// depth + rgb + mask + organized PointXYZRGB cloud. range(3) = 1: OsmesaOptions::cull_back_faces
+// (lossless for this closed mesh seen from outside; the goal metric uses the default, 0).
 void BM_OsmesaTesselatedSphere80Views(benchmark::State& state) {
   Fixture& f = GetFixture();
   if (!f.error.empty()) {
@@ -102,18 +119,21 @@ void BM_OsmesaTesselatedSphere80Views(benchmark::State& state) {
   const CameraIntrinsics k = IntrinsicsFor(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   Pose T_world_obj = Pose::Identity();
   T_world_obj.translation() = -f.centroid;
-  const std::vector<RenderItem> items = {{f.handle, T_world_obj, 1}};
   const int mode = static_cast<int>(state.range(2));
+  const int cull = static_cast<int>(state.range(3));
+  Renderer& renderer = *f.renderers[cull];
+  const std::vector<RenderItem> items = {{f.handles[cull], T_world_obj, 1}};
   RenderOptions options;
   options.rgb = options.mask = mode >= 1;
   pcl::PointCloud<pcl::PointXYZRGB> cloud;
   size_t valid = 0;
   int64_t views = 0;
-  double seconds = 0;
+  double seconds = 0, cpu_seconds = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = ProcessCpuSeconds();
     for (const Pose& T_world_cam : f.poses) {
-      auto view = f.renderer->Render(k, T_world_cam, items, options);
+      auto view = renderer.Render(k, T_world_cam, items, options);
       if (!view.ok()) {
         state.SkipWithError(view.status().message().c_str());
         return;
@@ -123,22 +143,28 @@ void BM_OsmesaTesselatedSphere80Views(benchmark::State& state) {
       valid += std::count_if(view->depth.data.begin(), view->depth.data.end(), [](float z) { return z > 0; });
     }
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cpu_seconds += ProcessCpuSeconds() - cpu_start;
     views += static_cast<int64_t>(f.poses.size());
   }
   state.SetItemsProcessed(views);
   state.counters["views_per_s"] = benchmark::Counter(static_cast<double>(views), benchmark::Counter::kIsRate);
   state.counters["valid_px_per_view"] = static_cast<double>(valid) / std::max<int64_t>(views, 1);
   state.counters["triangles"] = static_cast<double>(f.mesh.triangles.size());
-  if (mode == 2) Rates()["osmesa_" + std::to_string(k.width) + "x" + std::to_string(k.height)] = views / seconds;
-  state.SetLabel(f.renderer->Description());
+  if (mode == 2) {
+    Rates()[std::string(cull ? "osmesa_cull_" : "osmesa_") + std::to_string(k.width) + "x" + std::to_string(k.height)] =
+        {views / seconds, views / cpu_seconds};
+  }
+  state.SetLabel(renderer.Description());
 }
 BENCHMARK(BM_OsmesaTesselatedSphere80Views)
-    ->ArgNames({"w", "h", "outputs"})
-    ->Args({150, 150, 2})
-    ->Args({640, 480, 2})
-    ->Args({150, 150, 0})
-    ->Args({640, 480, 0})
-    ->Args({640, 480, 1})
+    ->ArgNames({"w", "h", "outputs", "cull"})
+    ->Args({150, 150, 2, 0})
+    ->Args({640, 480, 2, 0})
+    ->Args({150, 150, 0, 0})
+    ->Args({640, 480, 0, 0})
+    ->Args({640, 480, 1, 0})
+    ->Args({150, 150, 2, 1})
+    ->Args({640, 480, 2, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime()  // CPU column = all threads; with LP_NUM_THREADS=0 it equals one core's work
@@ -157,22 +183,31 @@ void BM_PclRenderViewsTesselatedSphere80Views(benchmark::State& state) {
   }
   const int resolution = static_cast<int>(state.range(0));
   int64_t views = 0;
-  double seconds = 0;
+  double seconds = 0, cpu_seconds = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = ProcessCpuSeconds();
     const testing::PclViews v = testing::RenderWithPcl(f.mesh, resolution);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cpu_seconds += ProcessCpuSeconds() - cpu_start;
     views += static_cast<int64_t>(v.clouds.size());
     benchmark::DoNotOptimize(v.clouds.data());
   }
   state.SetItemsProcessed(views);
   state.counters["views_per_s"] = benchmark::Counter(static_cast<double>(views), benchmark::Counter::kIsRate);
-  Rates()["pcl_" + std::to_string(resolution) + "x" + std::to_string(resolution)] = views / seconds;
+  Rates()["pcl_" + std::to_string(resolution) + "x" + std::to_string(resolution)] = {views / seconds,
+                                                                                     views / cpu_seconds};
 #else
   state.SkipWithError("built without PCL apps (pcl/apps/render_views_tesselated_sphere.h, libpcl_apps)");
 #endif
 }
-BENCHMARK(BM_PclRenderViewsTesselatedSphere80Views)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+// Process CPU time includes PCL's worker thread and VTK's in-process llvmpipe (not the X server).
+BENCHMARK(BM_PclRenderViewsTesselatedSphere80Views)
+    ->Arg(150)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Iterations(2);
 
 }  // namespace
 }  // namespace perceptbench
@@ -187,10 +222,14 @@ int main(int argc, char** argv) {
   auto& rates = perceptbench::Rates();
   std::printf("\nrender_bench summary (views/s, 80 views of the YCB mustard bottle, LP_NUM_THREADS=%s)\n",
               std::getenv("LP_NUM_THREADS"));
-  for (const auto& [name, rate] : rates) std::printf("  %-22s %9.1f views/s\n", name.c_str(), rate);
+  std::printf("  %-20s %12s %12s\n", "", "wall", "cpu");
+  for (const auto& [name, rate] : rates) {
+    std::printf("  %-20s %12.1f %12.1f\n", name.c_str(), rate.wall, rate.cpu);
+  }
   const auto ours = rates.find("osmesa_150x150"), pcl = rates.find("pcl_150x150");
   if (ours != rates.end() && pcl != rates.end()) {
-    std::printf("  ratio osmesa / PCL RenderViewsTesselatedSphere at 150x150: %.1fx\n", ours->second / pcl->second);
+    std::printf("  ratio osmesa / PCL RenderViewsTesselatedSphere at 150x150: %.1fx wall, %.1fx cpu\n",
+                ours->second.wall / pcl->second.wall, ours->second.cpu / pcl->second.cpu);
   } else {
     std::printf("  ratio to PCL: not measured (PCL part skipped; run under `xvfb-run -a`)\n");
   }

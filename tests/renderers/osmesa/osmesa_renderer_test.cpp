@@ -431,6 +431,35 @@ TEST_F(OsmesaRendererTest, BadInputReturnsStatus) {
   EXPECT_EQ(CreateOsmesaRenderer(old_gl).status().code(), StatusCode::kInvalidInput);
 }
 
+TEST(OsmesaRendererCullingTest, BackFaceCullingIsLosslessForClosedMeshesAndDropsPlanesSeenFromBehind) {
+  testing::UseSingleThreadedLlvmpipe();
+  OsmesaOptions cull;
+  cull.cull_back_faces = true;
+  auto culled = CreateOsmesaRenderer(cull);
+  ASSERT_TRUE(culled.ok()) << culled.status().message();
+  EXPECT_NE((*culled)->Description().find("back faces culled"), std::string::npos);
+  auto plain = testing::MakeRenderer();
+  ASSERT_NE(plain, nullptr);
+  const CameraIntrinsics k = CameraIntrinsics::KinectV1(320, 240);
+  Pose T_box = Translation(0.1, 0, 0.9);
+  T_box.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
+  auto render = [&](Renderer& r, const Mesh& m, const Pose& T) {
+    const MeshHandle h = r.Upload(m).value();
+    return r.Render(k, Pose::Identity(), {{h, T, 1}}).value();
+  };
+  for (const Mesh& m : {MakeIcosphere(0.1, 3), MakeBox(0.2, 0.1, 0.15)}) {
+    const RenderedView a = render(**culled, m, T_box), b = render(*plain, m, T_box);
+    EXPECT_EQ(a.depth.data, b.depth.data);
+    EXPECT_EQ(a.rgb.data, b.rgb.data);
+  }
+  // MakePlane's normal is +z: at z = 1 in front of the camera it faces away and is culled.
+  const RenderedView back = render(**culled, MakePlane(1, 1), Translation(0, 0, 1));
+  EXPECT_EQ(back.depth.at(160, 120), 0.0f);
+  Pose flipped = Translation(0, 0, 1);
+  flipped.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  EXPECT_NEAR(render(**culled, MakePlane(1, 1), flipped).depth.at(160, 120), 1.0f, 1e-5f);
+}
+
 // Renders a fixed scene with a fresh renderer on the calling thread.
 std::vector<RenderedView> RenderScene() {
   std::vector<RenderedView> out;
