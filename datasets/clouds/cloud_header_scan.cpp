@@ -253,7 +253,14 @@ Result<PlyHeader> ScanPly(std::string_view bytes, size_t max_data_bytes) {
     }
     if (tok.empty()) continue;
     const std::string_view key = tok[0];
-    if (key == "comment" || key == "obj_info") continue;
+    if (key == "comment") continue;
+    if (key == "obj_info") {
+      uint64_t v = 0;
+      if (tok.size() == 3 && (tok[1] == "num_cols" || tok[1] == "num_rows") && ParseU64(tok[2], &v) && v <= kMaxPoints) {
+        (tok[1] == "num_cols" ? h.obj_info_cols : h.obj_info_rows) = v;
+      }
+      continue;
+    }
     if (key == "format") {
       if (tok.size() != 3 || tok[2] != "1.0") return InvalidInput(where + ": expected 'format <type> 1.0'");
       if (tok[1] == "ascii") {
@@ -308,10 +315,20 @@ Result<PlyHeader> ScanPly(std::string_view bytes, size_t max_data_bytes) {
   if (!have_format) return InvalidInput("PLY header has no format line");
   h.body_offset = pos;
   const PlyElement* vertex = nullptr;
-  for (const auto& e : h.elements) {
-    if (e.name == "vertex") vertex = &e;
+  for (size_t i = 0; i < h.elements.size(); ++i) {
+    if (h.elements[i].name != "vertex") continue;
+    if (vertex != nullptr) return InvalidInput("PLY has two 'vertex' elements");
+    vertex = &h.elements[i];
+    h.vertex_element = i;
   }
   if (vertex == nullptr) return InvalidInput("PLY has no 'vertex' element");
+  for (size_t i = 0; i < vertex->properties.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (vertex->properties[i].name == vertex->properties[j].name) {
+        return InvalidInput("PLY vertex property '" + vertex->properties[i].name + "' is declared twice");
+      }
+    }
+  }
   for (const char* axis : {"x", "y", "z"}) {
     bool found = false;
     for (const auto& p : vertex->properties) found = found || (p.name == axis && !p.is_list);

@@ -62,6 +62,10 @@ struct PlyHeader {
   std::vector<PlyElement> elements;
   size_t body_offset = 0;  // first byte after "end_header\n"
   uint64_t vertex_count = 0;
+  size_t vertex_element = 0;  // index of the "vertex" element in `elements`
+  // PCL's organized-cloud convention: "obj_info num_cols W" / "obj_info num_rows H" (0 = absent).
+  uint64_t obj_info_cols = 0;
+  uint64_t obj_info_rows = 0;
 };
 
 /// Parses and validates a PLY header (requires a "vertex" element with scalar x, y, z) and checks

@@ -1,5 +1,6 @@
 // PCD/PLY loading and PCD saving. The only translation unit of datasets/clouds that includes PCL's
-// I/O headers (they are slow to compile).
+// I/O headers (they are slow to compile). PCD goes through PCL after validation; PLY is parsed here
+// (see LoadPly for why).
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -7,18 +8,19 @@
 #include <pcl/common/io.h>
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
-#include <pcl/io/ply_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "datasets/clouds/cloud_header_scan.h"
@@ -218,30 +220,189 @@ Result<LoadedCloud> LoadPcdBytes(std::string_view bytes, const CloudLoadOptions&
   return out;
 }
 
-Result<LoadedCloud> LoadPly(const std::string& path, std::string_view bytes, const CloudLoadOptions& options) {
+// ---- PLY: parsed here, not by pcl::PLYReader. PCL 1.13's PLY reader aborts on an assert for a
+// vertex with green/blue but no red (found by tests/fuzz/cloud_loader_fuzzer), sizes its buffer from
+// "obj_info num_cols/num_rows" in 32-bit arithmetic, reserves 255 (or 2^32-1) slots per vertex list
+// property, and throws on malformed input (CVE-2024-53432). The header is validated by ScanPly; the
+// body is read with bounds checks on every value.
+
+class PlyCursor {
+ public:
+  PlyCursor(std::string_view bytes, size_t pos, cloud_scan::PlyFormat format)
+      : b_(bytes), pos_(pos), format_(format) {}
+
+  // Reads one value of PLY type `type` as double. False at end of data or on a malformed token.
+  bool Read(const std::string& type, double* out) {
+    if (format_ == cloud_scan::PlyFormat::kAscii) return ReadToken(out);
+    const int size = cloud_scan::PlyTypeSize(type);
+    if (size == 0 || b_.size() - pos_ < size_t(size)) return false;
+    unsigned char raw[8];
+    std::memcpy(raw, b_.data() + pos_, size);
+    pos_ += size;
+    if (format_ == cloud_scan::PlyFormat::kBinaryBigEndian) std::reverse(raw, raw + size);
+    if (type == "char" || type == "int8") { int8_t v; std::memcpy(&v, raw, 1); *out = v; }
+    else if (type == "uchar" || type == "uint8") { uint8_t v; std::memcpy(&v, raw, 1); *out = v; }
+    else if (type == "short" || type == "int16") { int16_t v; std::memcpy(&v, raw, 2); *out = v; }
+    else if (type == "ushort" || type == "uint16") { uint16_t v; std::memcpy(&v, raw, 2); *out = v; }
+    else if (type == "int" || type == "int32") { int32_t v; std::memcpy(&v, raw, 4); *out = v; }
+    else if (type == "uint" || type == "uint32") { uint32_t v; std::memcpy(&v, raw, 4); *out = v; }
+    else if (type == "float" || type == "float32") { float v; std::memcpy(&v, raw, 4); *out = v; }
+    else { double v; std::memcpy(&v, raw, 8); *out = v; }
+    return true;
+  }
+
+  // Skips one property (list: its count, then that many items).
+  bool Skip(const cloud_scan::PlyProperty& p) {
+    double v = 0;
+    if (!p.is_list) return Read(p.type, &v);
+    if (!Read(p.count_type, &v) || !(v >= 0) || v != std::floor(v)) return false;
+    const uint64_t n = static_cast<uint64_t>(v);
+    if (format_ != cloud_scan::PlyFormat::kAscii) {
+      const uint64_t bytes = n * uint64_t(cloud_scan::PlyTypeSize(p.type));
+      if (b_.size() - pos_ < bytes) return false;
+      pos_ += bytes;
+      return true;
+    }
+    for (uint64_t i = 0; i < n; ++i) {
+      if (!Read(p.type, &v)) return false;
+    }
+    return true;
+  }
+
+ private:
+  bool ReadToken(double* out) {
+    while (pos_ < b_.size() && std::isspace(static_cast<unsigned char>(b_[pos_]))) ++pos_;
+    size_t end = pos_;
+    while (end < b_.size() && !std::isspace(static_cast<unsigned char>(b_[end]))) ++end;
+    if (end == pos_) return false;
+    std::string_view tok = b_.substr(pos_, end - pos_);
+    pos_ = end;
+    if (tok.size() > 1 && tok[0] == '+') tok.remove_prefix(1);  // from_chars rejects a leading '+'
+
+    if (tok == "nan" || tok == "NaN" || tok == "-nan") {
+      *out = std::numeric_limits<double>::quiet_NaN();
+      return true;
+    }
+    const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), *out);
+    return r.ec == std::errc() && r.ptr == tok.data() + tok.size();
+  }
+
+  std::string_view b_;
+  size_t pos_;
+  cloud_scan::PlyFormat format_;
+};
+
+// 0-255 colour channel from an integer property, or from a float one (taken as 0-255, clamped).
+uint8_t ColourByte(double v) {
+  if (!std::isfinite(v)) return 0;
+  return static_cast<uint8_t>(std::lround(std::min(255.0, std::max(0.0, v))));
+}
+
+Result<LoadedCloud> LoadPly(std::string_view bytes, const CloudLoadOptions& options) {
   PB_ASSIGN_OR_RETURN(const cloud_scan::PlyHeader h, cloud_scan::ScanPly(bytes, options.max_data_bytes));
   LoadedCloud out;
   out.encoding = h.format == cloud_scan::PlyFormat::kAscii ? CloudEncoding::kPlyAscii : CloudEncoding::kPlyBinary;
-  pcl::PCLPointCloud2 c2;
-  Eigen::Vector4f origin;
-  Eigen::Quaternionf orientation;
-  int ply_version = 0;
-  pcl::PLYReader reader;
-  try {
-    // PLYReader reads the file itself; exceptions from it are CVE-2024-53432's failure mode.
-    if (reader.read(path, c2, origin, orientation, ply_version, 0) < 0) {
-      return InvalidInput("PCL could not parse the PLY file");
+  PlyCursor cur(bytes, h.body_offset, h.format);
+  // Elements before the vertex element are skipped; those after it are not read at all.
+  for (size_t e = 0; e < h.vertex_element; ++e) {
+    const auto& el = h.elements[e];
+    for (uint64_t i = 0; i < el.count; ++i) {
+      for (const auto& p : el.properties) {
+        if (!cur.Skip(p)) return InvalidInput("truncated or malformed PLY element '" + el.name + "' entry " + std::to_string(i));
+      }
     }
-  } catch (const std::exception& e) {
-    return InvalidInput(std::string("PCL failed on the PLY file: ") + e.what());
-  } catch (...) {
-    return InvalidInput("PCL failed on the PLY file (unknown exception)");
   }
-  if (uint64_t(c2.width) * c2.height != h.vertex_count) {
-    return InvalidInput("PLY declares " + std::to_string(h.vertex_count) + " vertices, PCL decoded " +
-                        std::to_string(uint64_t(c2.width) * c2.height));
+  const auto& vertex = h.elements[h.vertex_element];
+  enum Role { kSkip, kX, kY, kZ, kR, kG, kB, kA, kLabel };
+  std::vector<Role> roles;
+  bool has_r = false, has_g = false, has_b = false, has_a = false, nx = false, ny = false, nz = false;
+  for (const auto& p : vertex.properties) {
+    Role role = kSkip;
+    if (!p.is_list) {
+      if (p.name == "x") role = kX;
+      if (p.name == "y") role = kY;
+      if (p.name == "z") role = kZ;
+      if (p.name == "red" || p.name == "diffuse_red") role = kR, has_r = true;
+      if (p.name == "green" || p.name == "diffuse_green") role = kG, has_g = true;
+      if (p.name == "blue" || p.name == "diffuse_blue") role = kB, has_b = true;
+      if (p.name == "alpha") role = kA, has_a = true;
+      if (p.name == "label") role = kLabel;
+      nx = nx || p.name == "nx" || p.name == "normal_x";
+      ny = ny || p.name == "ny" || p.name == "normal_y";
+      nz = nz || p.name == "nz" || p.name == "normal_z";
+    }
+    roles.push_back(role);
+    out.fields.names.push_back(p.name);
   }
-  PB_RETURN_IF_ERROR(ConvertCloud(c2, &out));
+  const bool rgb = has_r && has_g && has_b;  // a partial colour set is ignored
+  out.fields.xyz = true;
+  out.fields.rgb = rgb;
+  out.fields.alpha = rgb && has_a;
+  out.fields.label = std::find(roles.begin(), roles.end(), kLabel) != roles.end();
+  out.fields.normals = nx && ny && nz;
+
+  const uint64_t n = h.vertex_count;
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGBL>>();
+  cloud->resize(n);
+  size_t finite = 0;
+  for (uint64_t i = 0; i < n; ++i) {
+    pcl::PointXYZRGBL& pt = (*cloud)[i];
+    uint8_t r = 255, g = 255, b = 255, a = 255;
+    pt.label = 0;
+    for (size_t k = 0; k < vertex.properties.size(); ++k) {
+      const auto& p = vertex.properties[k];
+      if (roles[k] == kSkip) {
+        if (!cur.Skip(p)) return InvalidInput("truncated or malformed PLY vertex " + std::to_string(i));
+        continue;
+      }
+      double v = 0;
+      if (!cur.Read(p.type, &v)) {
+        return InvalidInput("truncated or malformed PLY vertex " + std::to_string(i) + " property '" + p.name + "'");
+      }
+      switch (roles[k]) {
+        case kX: pt.x = static_cast<float>(v); break;
+        case kY: pt.y = static_cast<float>(v); break;
+        case kZ: pt.z = static_cast<float>(v); break;
+        case kR: r = ColourByte(v); break;
+        case kG: g = ColourByte(v); break;
+        case kB: b = ColourByte(v); break;
+        case kA: a = ColourByte(v); break;
+        case kLabel:
+          if (!(v >= 0.0 && v <= 4294967295.0) || v != std::floor(v)) {
+            return InvalidInput("PLY vertex " + std::to_string(i) + " has label " + std::to_string(v) +
+                                " (not a non-negative integer)");
+          }
+          pt.label = static_cast<uint32_t>(v);
+          break;
+        case kSkip: break;
+      }
+    }
+    if (rgb) {
+      pt.r = r;
+      pt.g = g;
+      pt.b = b;
+      pt.a = out.fields.alpha ? a : 255;
+    } else {
+      pt.rgba = 0xffffffffu;
+    }
+    if (std::isfinite(pt.x) && std::isfinite(pt.y) && std::isfinite(pt.z)) ++finite;
+  }
+  // Organized when obj_info gives num_cols x num_rows = vertex count (PCL's PLY convention).
+  uint64_t width = n, height = 1;
+  if (h.obj_info_cols > 0 && h.obj_info_rows > 1 && h.obj_info_cols * h.obj_info_rows == n) {
+    width = h.obj_info_cols;
+    height = h.obj_info_rows;
+  }
+  cloud->width = static_cast<uint32_t>(width);
+  cloud->height = static_cast<uint32_t>(height);
+  cloud->is_dense = finite == n;
+  out.width = cloud->width;
+  out.height = cloud->height;
+  out.organized = height > 1;
+  out.num_points = n;
+  out.finite_points = finite;
+  out.is_dense = finite == n;
+  out.cloud = std::move(cloud);
   return out;
 }
 
@@ -321,7 +482,7 @@ Result<LoadedCloud> LoadCloud(const std::string& path, const CloudLoadOptions& o
   PB_ASSIGN_OR_RETURN(const std::string bytes, ReadFile(path));
   const std::string ext = LowerExtension(path);
   const bool is_ply = ext == ".ply" || (ext != ".pcd" && bytes.compare(0, 3, "ply") == 0);
-  Result<LoadedCloud> r = is_ply ? LoadPly(path, bytes, options) : LoadPcdBytes(bytes, options);
+  Result<LoadedCloud> r = is_ply ? LoadPly(bytes, options) : LoadPcdBytes(bytes, options);
   if (!r.ok()) return r.status().WithContext(path);
   r->path = path;
   return r;

@@ -4,8 +4,10 @@
 // (reference/reliability.md 1.2: PCL #2122, #2138, #4958, #5854, CVE-2024-53432). LoadCloud therefore
 // reads the file into memory, validates the header itself (field sizes and counts, WIDTH x HEIGHT =
 // POINTS, body length against the header, allocation bounds) and only then hands the bytes to PCL
-// (PCDReader::readHeader / readBodyBinary / readBodyASCII on the in-memory buffer, never mmap;
-// PLYReader inside try/catch). A malformed file is a Status naming the file, never a crash.
+// (PCDReader::readHeader / readBodyBinary / readBodyASCII on the in-memory buffer, never mmap).
+// PLY is parsed by our own bounds-checked reader after the same kind of header validation: PCL 1.13's
+// PLYReader aborts on an assert for some valid-looking headers (found by the cloud fuzzer) and trusts
+// obj_info sizes. A malformed file is a Status naming the file, never a crash.
 //
 // PCL types are only forward-declared here; include <pcl/point_cloud.h> and <pcl/point_types.h>
 // where the points are used.

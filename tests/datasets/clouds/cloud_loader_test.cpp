@@ -185,6 +185,72 @@ TEST(CloudLoaderTest, PlyAsciiAndBinaryWithColour) {
   fs::remove_all(d);
 }
 
+// Layouts PCL's PLYReader mishandles (it aborts on the first, found by tests/fuzz/cloud_loader_fuzzer)
+// load cleanly here: partial colour sets are ignored, vertex list properties and elements before the
+// vertex element are skipped, obj_info gives the organisation, big-endian binary is decoded.
+TEST(CloudLoaderTest, PlyLayoutsPclMishandles) {
+  const fs::path d = TempDir("plyodd");
+  const std::string path = (d / "odd.ply").string();
+  ASSERT_TRUE(WriteFileAtomic(path,
+                              "ply\nformat ascii 1.0\nobj_info num_cols 2\nobj_info num_rows 2\n"
+                              "element extra 1\nproperty list uchar float junk\n"
+                              "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                              "property uchar dif\nproperty uchar green\nproperty uchar blue\n"
+                              "property list uint int neighbours\nproperty uint label\n"
+                              "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                              "3 1.5 2.5 3.5\n"
+                              "0 0 1 255 0 0 2 1 2 1\n0.5 0 +1 0 255 0 0 20\n0 0.5 nan 0 0 255 1 3 0\n"
+                              "1e-1 -2E-1 3 1 2 3 0 35\n3 0 1 2\n")
+                  .ok());
+  auto r = LoadCloud(path);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_TRUE(r->organized);
+  EXPECT_EQ(r->width, 2u);
+  EXPECT_EQ(r->height, 2u);
+  EXPECT_FALSE(r->fields.rgb) << "green and blue without red";
+  EXPECT_TRUE(r->fields.label);
+  EXPECT_EQ(r->finite_points, 3u);
+  EXPECT_EQ((*r->cloud)[1].label, 20u);
+  EXPECT_EQ((*r->cloud)[3].label, 35u);
+  EXPECT_FLOAT_EQ((*r->cloud)[1].z, 1.0f);
+  EXPECT_FLOAT_EQ((*r->cloud)[3].y, -0.2f);
+
+  std::string be = "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty double x\nproperty float y\n"
+                   "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+                   "property uchar alpha\nend_header\n";
+  auto put_be = [&be](const void* p, size_t n) {
+    const auto* c = static_cast<const char*>(p);
+    for (size_t i = 0; i < n; ++i) be.push_back(c[n - 1 - i]);
+  };
+  const double x = 0.25;
+  const float y = -1.5f, z = 2.0f;
+  put_be(&x, 8);
+  put_be(&y, 4);
+  put_be(&z, 4);
+  be += std::string("\x0a\x14\x1e\x80", 4);
+  ASSERT_TRUE(WriteFileAtomic(path, be).ok());
+  r = LoadCloud(path);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_DOUBLE_EQ((*r->cloud)[0].x, 0.25);
+  EXPECT_FLOAT_EQ((*r->cloud)[0].y, -1.5f);
+  EXPECT_FLOAT_EQ((*r->cloud)[0].z, 2.0f);
+  EXPECT_TRUE(r->fields.rgb && r->fields.alpha);
+  EXPECT_EQ((*r->cloud)[0].r, 10);
+  EXPECT_EQ((*r->cloud)[0].b, 30);
+  EXPECT_EQ((*r->cloud)[0].a, 128);
+  // A list count running past the end of a binary body is an error, not a read past the buffer.
+  std::string bad = "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                    "property float z\nproperty list uint float l\nend_header\n";
+  const float v[3] = {1, 2, 3};
+  bad.append(reinterpret_cast<const char*>(v), 12);
+  bad += std::string("\xff\xff\xff\x7f", 4);
+  ASSERT_TRUE(WriteFileAtomic(path, bad).ok());
+  r = LoadCloud(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("truncated or malformed PLY vertex 0"), std::string::npos) << r.status().message();
+  fs::remove_all(d);
+}
+
 struct Malformed {
   const char* name;
   std::string bytes;
