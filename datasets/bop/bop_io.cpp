@@ -562,39 +562,4 @@ Result<MaskImage> ReadMaskPng(const std::string& path) {
   return out;
 }
 
-// ---------------------------------------------------------------- models
-
-Status WriteModelPlyMm(const std::string& path, const Mesh& mesh) {
-  PB_RETURN_IF_ERROR(mesh.Validate().WithContext(path));
-  const bool normals = mesh.normals.size() == mesh.vertices.size();
-  const bool colors = mesh.colors.size() == mesh.vertices.size();
-  std::string out = "ply\nformat binary_little_endian 1.0\ncomment perceptbench BOP model, millimetres\n";
-  out += "element vertex " + std::to_string(mesh.vertices.size()) + "\n";
-  out += "property float x\nproperty float y\nproperty float z\n";
-  if (normals) out += "property float nx\nproperty float ny\nproperty float nz\n";
-  if (colors) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  out += "element face " + std::to_string(mesh.triangles.size()) + "\n";
-  out += "property list uchar int vertex_indices\nend_header\n";
-  auto put = [&out](const void* p, size_t n) { out.append(static_cast<const char*>(p), n); };
-  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const Eigen::Vector3f p = mesh.vertices[i] * 1000.0f;
-    put(p.data(), 12);
-    if (normals) put(mesh.normals[i].data(), 12);
-    if (colors) {
-      for (int k = 0; k < 3; ++k) {
-        const float c = std::min(1.0f, std::max(0.0f, mesh.colors[i][k]));
-        const uint8_t b = static_cast<uint8_t>(std::lround(c * 255.0f));
-        put(&b, 1);
-      }
-    }
-  }
-  for (const auto& t : mesh.triangles) {
-    const uint8_t n = 3;
-    put(&n, 1);
-    const int32_t idx[3] = {t[0], t[1], t[2]};
-    put(idx, 12);
-  }
-  return WriteFileAtomic(path, out);
-}
-
 }  // namespace perceptbench::bop_internal

@@ -34,10 +34,4 @@ Result<RgbImage> ReadRgbImage(const std::string& path);  // png or jpg
 Status WriteMaskPng(const std::string& path, const MaskImage& mask, int value);
 Result<MaskImage> ReadMaskPng(const std::string& path);  // 1 where nonzero
 
-// ---- models ----
-/// Binary little-endian PLY in millimetres: x y z (float), nx ny nz if normals, red green blue
-/// (uchar, from colours in [0, 1]) if colours, faces as "list uchar int vertex_indices".
-/// (A minimal writer: datasets/mesh_io has no SaveMeshPly yet.) Textures are not written.
-Status WriteModelPlyMm(const std::string& path, const Mesh& mesh);
-
 }  // namespace perceptbench::bop_internal

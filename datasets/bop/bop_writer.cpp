@@ -9,6 +9,7 @@
 
 #include "datasets/bop/bop_io_internal.h"
 #include "datasets/core/atomic_file.h"
+#include "datasets/mesh_io/mesh_loader.h"
 
 namespace perceptbench {
 
@@ -132,7 +133,10 @@ Status BopWriter::AddModel(int obj_id, const CadModel& model) {
   if (model.mesh == nullptr) return InvalidInput("BopWriter: model '" + model.id + "' has no mesh");
   PB_RETURN_IF_ERROR(model.mesh->Validate().WithContext("model '" + model.id + "'"));
   const std::string path = s_->dataset_dir + "/models/obj_" + BopId(obj_id) + ".ply";
-  PB_RETURN_IF_ERROR(WriteModelPlyMm(path, *model.mesh));
+  // BOP models are in millimetres (datasets/mesh_io's SaveMeshPly writes the mesh as given).
+  Mesh mm = *model.mesh;
+  for (auto& v : mm.vertices) v *= 1000.0f;
+  PB_RETURN_IF_ERROR(SaveMeshPly(mm, path));
   s_->models_info[obj_id] = ComputeBopModelInfo(obj_id, model);
   s_->meshes[obj_id] = model.mesh;
   return Status::Ok();
