@@ -3,6 +3,9 @@
 // including read-back of depth + RGB + mask and unprojection to an organized PointXYZRGB cloud.
 // Goals (issue #3): >= 300 views/s at 150x150 and >= 100 views/s at 640x480.
 //
+// The mesh comes from datasets/mesh_io LoadMesh (its diffuse colour as vertex colours: the texture is
+// not shipped).
+//
 // Also times PCL's own renderer (pcl::apps::RenderViewsTesselatedSphere, VTK) on the same mesh in
 // the same process and prints the ratio. That part needs an X server: run
 //   LP_NUM_THREADS=0 xvfb-run -a build/tests/bench/render_bench
@@ -21,7 +24,8 @@
 #include "renderers/osmesa/osmesa_renderer.h"
 #include "renderers/views/organized_cloud.h"
 #include "renderers/views/view_sampling.h"
-#include "tests/renderers/osmesa/assimp_mesh_util.h"
+#include "datasets/mesh_io/mesh_loader.h"
+#include "tests/renderers/osmesa/mesh_test_util.h"
 #include "tests/renderers/osmesa/pcl_render_util.h"
 
 namespace perceptbench {
@@ -48,7 +52,7 @@ Fixture& GetFixture() {
       fx->error = path.status().message();
       return fx;
     }
-    auto mesh = testing::LoadMeshWithAssimp(*path);
+    auto mesh = LoadMesh(*path);
     if (!mesh.ok()) {
       fx->error = mesh.status().message();
       return fx;

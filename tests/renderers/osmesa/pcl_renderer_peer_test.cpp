@@ -18,7 +18,8 @@
 #include "datasets/core/data_root.h"
 #include "renderers/osmesa/osmesa_renderer.h"
 #include "renderers/views/unproject.h"
-#include "tests/renderers/osmesa/assimp_mesh_util.h"
+#include "datasets/mesh_io/mesh_loader.h"
+#include "tests/renderers/osmesa/mesh_test_util.h"
 #include "tests/renderers/osmesa/pcl_render_util.h"
 #include "tests/renderers/osmesa/render_test_util.h"
 
@@ -76,7 +77,7 @@ TEST(PclRendererPeerTest, YcbViewsAgreeWithPclRenderViewsTesselatedSphereWithinO
   const auto path = FindDataPath(kMeshPath);
   if (!path.ok()) GTEST_SKIP() << path.status().message();
   if (!testing::XDisplayAvailable()) GTEST_SKIP() << "no X display for PCL's VTK renderer: run under `xvfb-run -a`";
-  const Mesh mesh = testing::LoadMeshWithAssimp(*path).value();
+  const Mesh mesh = LoadMesh(*path).value();
   const Eigen::Vector3d centroid = testing::AreaWeightedCentroid(mesh);
   const double max_side = mesh.Bounds().sizes().maxCoeff();
   const double true_distance = 2.0 * max_side;  // = radius / PCL's scale factor (radius / 2 / max_side)
