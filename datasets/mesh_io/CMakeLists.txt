@@ -1,5 +1,6 @@
 # Mesh import through assimp (validated, pre-screened) and PLY export.
 target_sources(pb_datasets PRIVATE
+  isolated_call.cpp
   mesh_loader.cpp
   prescreen.cpp
 )

@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <unistd.h>
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -24,6 +26,7 @@
 
 #include "datasets/core/atomic_file.h"
 #include "datasets/core/sha256.h"
+#include "datasets/mesh_io/isolated_call.h"
 #include "datasets/mesh_io/prescreen.h"
 #include "datasets/procedural/mesh_ops.h"
 
@@ -73,12 +76,19 @@ float SrgbToLinear(uint8_t c) {
   return static_cast<float>(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
 }
 
-// BGR(A) OpenCV image to the data model's RGB image.
+// 8-bit BGR OpenCV image (IMREAD_COLOR) to the data model's RGB image. A plain loop rather than cv::cvtColor,
+// whose parallel_for_ would wait for OpenCV's worker threads, which do not exist in an isolated (forked) child.
 std::shared_ptr<RgbImage> ToRgbImage(const cv::Mat& bgr) {
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, bgr.channels() == 4 ? cv::COLOR_BGRA2RGB : cv::COLOR_BGR2RGB);
-  auto img = std::make_shared<RgbImage>(rgb.cols, rgb.rows, 3);
-  for (int r = 0; r < rgb.rows; ++r) std::memcpy(&img->data[size_t(r) * rgb.cols * 3], rgb.ptr(r), size_t(rgb.cols) * 3);
+  auto img = std::make_shared<RgbImage>(bgr.cols, bgr.rows, 3);
+  for (int r = 0; r < bgr.rows; ++r) {
+    const uint8_t* src = bgr.ptr<uint8_t>(r);
+    uint8_t* dst = &img->data[size_t(r) * bgr.cols * 3];
+    for (int c = 0; c < bgr.cols; ++c) {
+      dst[3 * c] = src[3 * c + 2];
+      dst[3 * c + 1] = src[3 * c + 1];
+      dst[3 * c + 2] = src[3 * c];
+    }
+  }
   return img;
 }
 
@@ -218,7 +228,6 @@ Status CollectInstances(const aiScene* scene, const aiNode* node, const aiMatrix
 
 // The path-free part of LoadMesh; the caller prefixes the path to every message.
 Result<Mesh> LoadMeshImpl(const std::string& path, const MeshLoadOptions& options, MeshLoadInfo* info) {
-  PB_RETURN_IF_ERROR(options.Validate().WithContext("MeshLoadOptions"));
   const std::string ext = LowerExtension(path);
   info->format = ext;
   const auto supported = SupportedMeshExtensions();
@@ -440,6 +449,176 @@ void PutText(std::string& s, float v) {
   s.append(buf, res.ptr);
 }
 
+// ---- Result<Mesh> + MeshLoadInfo through the isolation pipe (same binary on both ends: native layout).
+class Writer {
+ public:
+  template <typename T>
+  void Pod(const T& v) {
+    Put(s_, v);
+  }
+  void Str(const std::string& v) {
+    Pod<uint64_t>(v.size());
+    s_ += v;
+  }
+  template <typename T>
+  void Vec(const std::vector<T>& v) {
+    Pod<uint64_t>(v.size());
+    s_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  std::string Take() { return std::move(s_); }
+
+ private:
+  std::string s_;
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::string& s) : s_(s) {}
+  template <typename T>
+  bool Pod(T* v) {
+    if (s_.size() - pos_ < sizeof(T)) return false;
+    std::memcpy(v, s_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return true;
+  }
+  bool Str(std::string* v) {
+    uint64_t n = 0;
+    if (!Pod(&n) || n > s_.size() - pos_) return false;
+    v->assign(s_.data() + pos_, n);
+    pos_ += n;
+    return true;
+  }
+  template <typename T>
+  bool Vec(std::vector<T>* v) {
+    uint64_t n = 0;
+    if (!Pod(&n) || n > (s_.size() - pos_) / sizeof(T)) return false;
+    v->resize(n);
+    std::memcpy(v->data(), s_.data() + pos_, n * sizeof(T));
+    pos_ += n * sizeof(T);
+    return true;
+  }
+  bool Done() const { return pos_ == s_.size(); }
+
+ private:
+  const std::string& s_;
+  size_t pos_ = 0;
+};
+
+std::string SerializeLoad(const Result<Mesh>& r, const MeshLoadInfo& info) {
+  Writer w;
+  w.Pod<uint8_t>(r.ok() ? 1 : 0);
+  w.Pod<int32_t>(static_cast<int32_t>(r.status().code()));
+  w.Str(r.status().message());
+  w.Str(info.format);
+  w.Pod(info.unit_scale_m);
+  w.Pod<int32_t>(info.source_meshes);
+  w.Pod<uint8_t>(info.normals_from_file);
+  w.Str(info.texture);
+  w.Pod<uint64_t>(info.warnings.size());
+  for (const auto& x : info.warnings) w.Str(x);
+  if (r.ok()) {
+    const Mesh& m = *r;
+    w.Vec(m.vertices);
+    w.Vec(m.triangles);
+    w.Vec(m.normals);
+    w.Vec(m.colors);
+    w.Vec(m.uvs);
+    w.Pod<uint8_t>(m.texture ? 1 : 0);
+    if (m.texture) {
+      w.Pod<int32_t>(m.texture->width);
+      w.Pod<int32_t>(m.texture->height);
+      w.Pod<int32_t>(m.texture->channels);
+      w.Vec(m.texture->data);
+    }
+  }
+  return w.Take();
+}
+
+Result<Mesh> DeserializeLoad(const std::string& bytes, MeshLoadInfo* info) {
+  Reader r(bytes);
+  uint8_t ok = 0, normals_from_file = 0, has_texture = 0;
+  int32_t code = 0, source_meshes = 0;
+  uint64_t n_warnings = 0;
+  std::string message;
+  const Status corrupt = InternalError("isolated loader returned a malformed result");
+  if (!r.Pod(&ok) || !r.Pod(&code) || !r.Str(&message) || !r.Str(&info->format) || !r.Pod(&info->unit_scale_m) ||
+      !r.Pod(&source_meshes) || !r.Pod(&normals_from_file) || !r.Str(&info->texture) || !r.Pod(&n_warnings) ||
+      n_warnings > bytes.size()) {
+    return corrupt;
+  }
+  info->source_meshes = source_meshes;
+  info->normals_from_file = normals_from_file != 0;
+  info->warnings.resize(n_warnings);
+  for (auto& x : info->warnings) {
+    if (!r.Str(&x)) return corrupt;
+  }
+  if (!ok) {
+    if (code == 0) return corrupt;
+    return Status(static_cast<StatusCode>(code), message);
+  }
+  Mesh m;
+  if (!r.Vec(&m.vertices) || !r.Vec(&m.triangles) || !r.Vec(&m.normals) || !r.Vec(&m.colors) || !r.Vec(&m.uvs) ||
+      !r.Pod(&has_texture)) {
+    return corrupt;
+  }
+  if (has_texture) {
+    auto tex = std::make_shared<RgbImage>();
+    if (!r.Pod(&tex->width) || !r.Pod(&tex->height) || !r.Pod(&tex->channels) || !r.Vec(&tex->data) ||
+        tex->data.size() != size_t(tex->width) * tex->height * tex->channels) {
+      return corrupt;
+    }
+    m.texture = std::move(tex);
+  }
+  if (!r.Done() || !m.Validate().ok()) return corrupt;
+  return m;
+}
+
+Result<Mesh> LoadMeshIsolated(const std::string& path, const MeshLoadOptions& options, MeshLoadInfo* info) {
+  MeshLoadOptions child_options = options;
+  child_options.isolate = false;
+  const auto fault = options.isolate_test_fault;
+  const IsolatedCallResult res = RunIsolated(
+      [&]() -> std::string {
+        if (fault == MeshLoadOptions::IsolationFault::kCrash) ::raise(SIGSEGV);
+        if (fault == MeshLoadOptions::IsolationFault::kHang) {
+          for (;;) ::pause();
+        }
+        if (fault == MeshLoadOptions::IsolationFault::kExhaustMemory) {
+          std::vector<std::unique_ptr<char[]>> hog;
+          for (;;) {
+            hog.emplace_back(new char[64 << 20]);
+            std::memset(hog.back().get(), 1, 64 << 20);
+          }
+        }
+        MeshLoadInfo child_info;
+        const Result<Mesh> r = LoadMeshImpl(path, child_options, &child_info);
+        return SerializeLoad(r, child_info);
+      },
+      options.isolate_timeout_s, options.isolate_memory_mb);
+  using Outcome = IsolatedCallResult::Outcome;
+  switch (res.outcome) {
+    case Outcome::kOk: {
+      Result<Mesh> r = DeserializeLoad(res.payload, info);
+      info->isolation = r.ok() ? "ok" : "error";
+      return r;
+    }
+    case Outcome::kCrashed:
+      info->isolation = "crashed";
+      return InvalidInput("the isolated loader crashed: " + res.detail);
+    case Outcome::kTimeout:
+      info->isolation = "timeout";
+      return InvalidInput("the isolated loader timed out after " + FormatDouble(options.isolate_timeout_s) + " s");
+    case Outcome::kOutOfMemory:
+      info->isolation = "out_of_memory";
+      return InvalidInput("the isolated loader ran out of memory (limit " + std::to_string(options.isolate_memory_mb) +
+                          " MB)");
+    case Outcome::kFailed:
+      break;
+  }
+  info->isolation = "error";
+  return InternalError("isolated load failed: " + res.detail);
+}
+
 bool IsSnakeCase(const std::string& s) {
   return !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos;
 }
@@ -454,6 +633,7 @@ Status MeshLoadOptions::Validate() const {
   if (!(min_extent_m > 0)) return InvalidInput("min_extent_m must be positive");
   if (!(max_extent_m > min_extent_m)) return InvalidInput("max_extent_m must exceed min_extent_m");
   if (max_texture_pixels <= 0) return InvalidInput("max_texture_pixels must be positive");
+  if (!(isolate_timeout_s > 0)) return InvalidInput("isolate_timeout_s must be positive");
   return Status::Ok();
 }
 
@@ -463,7 +643,8 @@ Result<Mesh> LoadMesh(const std::string& path, const MeshLoadOptions& options, M
   MeshLoadInfo local;
   MeshLoadInfo* i = info ? info : &local;
   *i = MeshLoadInfo();
-  Result<Mesh> r = LoadMeshImpl(path, options, i);
+  PB_RETURN_IF_ERROR(options.Validate().WithContext(path + ": MeshLoadOptions"));
+  Result<Mesh> r = options.isolate ? LoadMeshIsolated(path, options, i) : LoadMeshImpl(path, options, i);
   if (!r.ok()) return r.status().WithContext(path);
   return r;
 }

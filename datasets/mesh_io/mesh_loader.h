@@ -13,8 +13,8 @@
 //      MeshLoadInfo::warnings.
 // Every error is a Status whose message starts with the file path. The pre-screen and assimp's checks keep
 // malformed files from crashing the process in every case we test and fuzz; they cannot prove the importers
-// memory-safe (reliability.md: the known crashes are inside the importers), so process isolation remains the
-// only full guarantee (G1).
+// memory-safe (reliability.md: the known crashes are inside the importers), so for untrusted files set
+// MeshLoadOptions::isolate (G1): the parse then runs in a child process with memory and time limits.
 //
 // The result is one Mesh in metres: all meshes of the scene, with their node transforms applied, merged.
 // Colours: the mesh's own vertex colours, else the material's diffuse colour (glTF: base colour factor),
@@ -25,7 +25,10 @@
 // only. A texture that cannot be read is a warning, not an error (the diffuse colour is used).
 // UVs follow the OpenGL / OBJ convention: (0, 0) is the bottom-left of the image (image row = (1 - v) * h).
 //
-// Thread safety: LoadMesh and SaveMeshPly are reentrant (one assimp Importer per call).
+// Thread safety: LoadMesh and SaveMeshPly are reentrant (one assimp Importer per call). Isolated loads fork;
+// the child only parses and writes to a pipe, so forking from a multi-threaded process is safe as long as no
+// other thread holds a lock the parser needs at that instant (malloc is fork-safe in glibc); should that ever
+// happen, the deadline kills the child and the call reports a timeout.
 #pragma once
 
 #include <cstdint>
@@ -55,6 +58,17 @@ struct MeshLoadOptions {
   double min_extent_m = 1e-5;           // 10 micrometres: a largest side below is a degenerate bounding box
   bool load_texture = true;             // read the diffuse texture (else vertex colours only)
   int64_t max_texture_pixels = 1ll << 26;  // 64 Mpixel; larger textures are skipped with a warning
+
+  // Process isolation (reliability.md G1): parse in a forked child with an address-space limit and a
+  // wall-clock deadline, so a crash, hang or memory blow-up inside an importer becomes an error Status of this
+  // call (MeshLoadInfo::isolation says which) instead of taking the caller down. Costs a fork and a copy of
+  // the mesh through a pipe (~1 ms + ~1 ms per 10 MB). The child uses no threads; it is killed at the deadline.
+  bool isolate = false;
+  double isolate_timeout_s = 60.0;    // G1's default wall-clock limit
+  int64_t isolate_memory_mb = 2560;   // child's RLIMIT_AS (OSS-Fuzz's 2.5 GB); not applied in ASan builds
+  /// Tests only: a fault injected in the isolated child to prove the crash, timeout and memory paths.
+  enum class IsolationFault { kNone, kCrash, kHang, kExhaustMemory };
+  IsolationFault isolate_test_fault = IsolationFault::kNone;
   /// Names the bad field.
   Status Validate() const;
 };
@@ -67,6 +81,9 @@ struct MeshLoadInfo {
   bool normals_from_file = false;     // else computed (area-weighted)
   std::string texture;                // texture file path (or "<embedded N>") when Mesh::texture is set
   std::vector<std::string> warnings;  // validation warnings, unreadable textures, ignored attributes
+  // With MeshLoadOptions::isolate: "ok", "error" (the loader's own rejection), "crashed" (signal),
+  // "timeout" or "out_of_memory"; empty when not isolated.
+  std::string isolation;
 };
 
 /// Lower-case extensions LoadMesh accepts: glb gltf obj off ply stl.

@@ -134,6 +134,7 @@ endfunction()
 pb_add_fuzzer(mesh_loader_fuzzer
   tests/fuzz/mesh_loader_fuzzer.cpp
   datasets/mesh_io/mesh_loader.cpp
+  datasets/mesh_io/isolated_call.cpp
   datasets/mesh_io/prescreen.cpp
   datasets/mesh.cpp
   datasets/core/atomic_file.cpp

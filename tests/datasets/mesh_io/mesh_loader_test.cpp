@@ -304,3 +304,74 @@ TEST(MeshLoaderTest, SavePlyRoundTripsGeometryColoursAndTexture) {
 
 }  // namespace
 }  // namespace perceptbench
+
+namespace perceptbench {
+namespace {
+
+// G1: the isolated loader returns the same mesh, and turns a crash, a hang and a memory blow-up in the parser
+// into errors of the call (faults injected in the child).
+TEST(MeshLoaderIsolationTest, IsolatedLoadMatchesInProcessLoad) {
+  const std::string dir = FixtureDir();
+  const CadModel die = procedural::MakeCadModel("die", 1, 4).value();
+  ASSERT_TRUE(SaveMeshPly(*die.mesh, dir + "/die.ply").ok());
+  MeshLoadOptions opt;
+  const Mesh direct = LoadMesh(dir + "/die.ply", opt).value();
+  opt.isolate = true;
+  MeshLoadInfo info;
+  auto r = LoadMesh(dir + "/die.ply", opt, &info);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(info.isolation, "ok");
+  EXPECT_EQ(info.format, "ply");
+  EXPECT_EQ(r->vertices, direct.vertices);
+  EXPECT_EQ(r->triangles, direct.triangles);
+  EXPECT_EQ(r->colors, direct.colors);
+  EXPECT_EQ(r->uvs, direct.uvs);
+  ASSERT_TRUE(r->texture);
+  EXPECT_EQ(r->texture->data, direct.texture->data);
+  // A rejection inside the child comes back as the same error.
+  const std::string bad = Write(dir, "oor.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+  auto e = LoadMesh(bad, opt, &info);
+  ASSERT_FALSE(e.ok());
+  EXPECT_EQ(info.isolation, "error");
+  EXPECT_EQ(e.status().message(), LoadMesh(bad).status().message());
+}
+
+TEST(MeshLoaderIsolationTest, CrashHangAndMemoryBlowUpBecomeErrors) {
+  const std::string dir = FixtureDir();
+  const std::string path = Write(dir, "tet.off", TetOff());
+  MeshLoadOptions opt;
+  opt.isolate = true;
+  MeshLoadInfo info;
+
+  opt.isolate_test_fault = MeshLoadOptions::IsolationFault::kCrash;
+  auto r = LoadMesh(path, opt, &info);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(info.isolation, "crashed");
+  EXPECT_NE(r.status().message().find("signal 11"), std::string::npos) << r.status().message();
+  EXPECT_EQ(r.status().message().rfind(path, 0), 0u);
+
+  opt.isolate_test_fault = MeshLoadOptions::IsolationFault::kHang;
+  opt.isolate_timeout_s = 0.5;
+  r = LoadMesh(path, opt, &info);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(info.isolation, "timeout");
+  EXPECT_NE(r.status().message().find("timed out after 0.5 s"), std::string::npos) << r.status().message();
+
+#if !defined(__SANITIZE_ADDRESS__)
+  opt.isolate_test_fault = MeshLoadOptions::IsolationFault::kExhaustMemory;
+  opt.isolate_timeout_s = 30;
+  opt.isolate_memory_mb = 256;
+  r = LoadMesh(path, opt, &info);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(info.isolation, "out_of_memory");
+  EXPECT_NE(r.status().message().find("limit 256 MB"), std::string::npos) << r.status().message();
+#endif
+
+  // The process is still fine: a normal isolated load works afterwards.
+  opt = {};
+  opt.isolate = true;
+  EXPECT_TRUE(LoadMesh(path, opt).ok());
+}
+
+}  // namespace
+}  // namespace perceptbench
