@@ -1,6 +1,7 @@
 #include "methods/register_builtin.h"
 
 #include "methods/baselines/vfh_nn/vfh_nn.h"
+#include "methods/baselines/vfh_nn/vfh_nn_pose.h"
 
 namespace perceptbench {
 
@@ -12,7 +13,10 @@ void RegisterBuiltinMethods(Registries& registries) {
                              &VfhNnClassifier::Create);
 
   // ---- recognition with 6-DOF pose ----
-  // (p01 CVFH + CRH and its VFH baseline register here.)
+  registries.pose_estimators.Add(VfhNnPoseEstimator::kName,
+                                 "baseline: VFH nearest training views (PCL VFH tutorial); rotation of the view, "
+                                 "translation from centroids; no roll recovery, no ICP",
+                                 &VfhNnPoseEstimator::Create);
 
   // ---- surface reconstruction ----
   // (p14 GNG and the PCL triangulations register here.)

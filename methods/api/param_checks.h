@@ -23,6 +23,12 @@ inline Status FieldError(const std::string& key, const std::string& what) {
   return InvalidInput(key + ": " + what);
 }
 
+/// A nested struct's Validate() result with its key prepended, so messages keep the key-path form of
+/// parse errors: Nested("vfh", "voxel_leaf_m: must be ...") -> "vfh.voxel_leaf_m: must be ...".
+inline Status Nested(const std::string& key, const Status& status) {
+  return status.ok() ? status : Status(status.code(), key + "." + status.message());
+}
+
 inline Status RequireFinite(const std::string& key, double value) {
   if (std::isfinite(value)) return Status::Ok();
   return FieldError(key, "must be finite (got " + FormatNumber(value) + ")");

@@ -9,8 +9,11 @@ add_executable(methods_test
   baselines/vfh_nn/vfh_nn_test.cpp
   conformance/classifier_conformance_test.cpp
   conformance/conformance_data.cpp
+  conformance/pose_estimator_conformance_test.cpp
+  baselines/vfh_nn/vfh_nn_pose_test.cpp
 )
-target_link_libraries(methods_test PRIVATE pb_methods GTest::gtest_main)
+# pb_evaluators: the conformance suites score poses / surfaces with the harness's own metrics.
+target_link_libraries(methods_test PRIVATE pb_methods pb_evaluators GTest::gtest_main)
 
 file(GLOB pb_methods_test_subdirs LIST_DIRECTORIES false CONFIGURE_DEPENDS
   RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

@@ -42,7 +42,7 @@ struct TestParams {
   Status Validate() const {
     PB_RETURN_IF_ERROR(params::RequireGreater("voxel_m", voxel_m, 0.0));
     PB_RETURN_IF_ERROR(params::RequireAtLeast("count", count, 1));
-    PB_RETURN_IF_ERROR(inner.Validate().WithContext("inner"));
+    PB_RETURN_IF_ERROR(params::Nested("inner", inner.Validate()));
     return Status::Ok();
   }
   template <class F>
@@ -185,7 +185,7 @@ TEST(ParamsTest, NonObjectsAreRejected) {
 
 TEST(ParamsTest, ValidateRunsAfterParsing) {
   EXPECT_EQ(ErrorOf(json{{"voxel_m", -0.01}}), "voxel_m: must be > 0 (got -0.01)");
-  EXPECT_EQ(ErrorOf(json{{"inner", {{"radius_m", 0}}}}), "inner: radius_m: must be > 0 (got 0)");
+  EXPECT_EQ(ErrorOf(json{{"inner", {{"radius_m", 0}}}}), "inner.radius_m: must be > 0 (got 0)");
 }
 
 TEST(ParamsTest, EnumHelpers) {

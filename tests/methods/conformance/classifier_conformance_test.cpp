@@ -106,18 +106,22 @@ class ClassifierApiConformanceTest : public ::testing::TestWithParam<std::string
 class ClassifierConformanceTest : public ClassifierApiConformanceTest {
  protected:
   void SetUp() override {
-    const auto& data = testing::ClassificationConformanceData();
+    const auto& data = testing::ConformanceViews();
     ASSERT_TRUE(data.ok()) << "rendering the conformance views failed: " << data.status().message();
-    data_ = &data.value();
+    labels_ = data.value().labels;
+    training_ = data.value().TrainingSamples();
+    for (const auto& v : data.value().held_out) held_out_.push_back(v.labeled);
   }
   std::unique_ptr<ObjectClassifier> MakeTrained() const {
     auto m = Make();
     if (m == nullptr) return nullptr;
-    const Status s = m->Train(data_->training);
+    const Status s = m->Train(training_);
     EXPECT_TRUE(s.ok()) << s.message();
     return s.ok() ? std::move(m) : nullptr;
   }
-  const testing::ClassificationData* data_ = nullptr;
+  std::vector<std::string> labels_;
+  std::vector<LabeledSample> training_;  // 42 views per model
+  std::vector<LabeledSample> held_out_;  // 3 views per model between training views
 };
 
 TEST_P(ClassifierApiConformanceTest, ReportsItsRegisteredName) {
@@ -129,7 +133,7 @@ TEST_P(ClassifierApiConformanceTest, ReportsItsRegisteredName) {
 TEST_P(ClassifierConformanceTest, ClassifiesHeldOutViewsOfDistinctShapes) {
   auto m = MakeTrained();
   ASSERT_NE(m, nullptr);
-  for (const LabeledSample& test : data_->held_out) {
+  for (const LabeledSample& test : held_out_) {
     const ClassificationResult r = m->Classify(test.sample);
     ASSERT_TRUE(r.status.ok()) << test.sample.id << ": " << r.status.message();
     ASSERT_FALSE(r.ranking.empty()) << test.sample.id;
@@ -139,7 +143,7 @@ TEST_P(ClassifierConformanceTest, ClassifiesHeldOutViewsOfDistinctShapes) {
       EXPECT_GE(r.ranking[i - 1].score, r.ranking[i].score) << test.sample.id << ": ranking not best first";
     }
     for (const LabelScore& s : r.ranking) {
-      EXPECT_NE(std::find(data_->labels.begin(), data_->labels.end(), s.label), data_->labels.end())
+      EXPECT_NE(std::find(labels_.begin(), labels_.end(), s.label), labels_.end())
           << "ranked label \"" << s.label << "\" was never trained";
       EXPECT_TRUE(std::isfinite(s.score)) << s.label;
     }
@@ -153,7 +157,7 @@ TEST_P(ClassifierConformanceTest, IsDeterministic) {
   auto b = MakeTrained();  // a second instance trained on the same data
   ASSERT_NE(a, nullptr);
   ASSERT_NE(b, nullptr);
-  for (const LabeledSample& test : data_->held_out) {
+  for (const LabeledSample& test : held_out_) {
     const ClassificationResult first = a->Classify(test.sample);
     ExpectSameResult(first, a->Classify(test.sample), test.sample.id + " twice");
     ExpectSameResult(first, b->Classify(test.sample), test.sample.id + " other instance");
@@ -163,7 +167,7 @@ TEST_P(ClassifierConformanceTest, IsDeterministic) {
 TEST_P(ClassifierConformanceTest, ConcurrentClassifyMatchesSequential) {
   auto m = MakeTrained();
   ASSERT_NE(m, nullptr);
-  const std::vector<LabeledSample>& tests = data_->held_out;
+  const std::vector<LabeledSample>& tests = held_out_;
   std::vector<ClassificationResult> sequential;
   for (const auto& t : tests) sequential.push_back(m->Classify(t.sample));
   std::vector<ClassificationResult> parallel(tests.size());
@@ -192,7 +196,7 @@ TEST_P(ClassifierConformanceTest, UnusableCloudsGiveAnErrorStatusNotACrash) {
 TEST_P(ClassifierConformanceTest, ClassifyBeforeTrainFails) {
   auto m = Make();
   ASSERT_NE(m, nullptr);
-  const ClassificationResult r = m->Classify(data_->held_out.front().sample);
+  const ClassificationResult r = m->Classify(held_out_.front().sample);
   EXPECT_FALSE(r.status.ok());
   EXPECT_TRUE(r.ranking.empty());
 }
@@ -200,22 +204,22 @@ TEST_P(ClassifierConformanceTest, ClassifyBeforeTrainFails) {
 TEST_P(ClassifierConformanceTest, BadTrainingSetsAreRejectedAndKeepThePreviousTraining) {
   auto m = MakeTrained();
   ASSERT_NE(m, nullptr);
-  const LabeledSample& probe = data_->held_out.front();
+  const LabeledSample& probe = held_out_.front();
   const ClassificationResult before = m->Classify(probe.sample);
   ASSERT_TRUE(before.status.ok()) << before.status.message();
 
   EXPECT_FALSE(m->Train({}).ok()) << "an empty training set was accepted";
 
-  std::vector<LabeledSample> with_bad = {data_->training.front()};
+  std::vector<LabeledSample> with_bad = {training_.front()};
   LabeledSample bad;
-  bad.label = data_->training.front().label;
+  bad.label = training_.front().label;
   bad.sample = UnusableSamples()[2];  // NaN only
   with_bad.push_back(bad);
   const Status s = m->Train(with_bad);
   EXPECT_FALSE(s.ok()) << "a NaN-only training sample was accepted";
   EXPECT_NE(s.message().find(bad.sample.id), std::string::npos) << "error does not name the sample: " << s.message();
 
-  std::vector<LabeledSample> unlabeled = {data_->training.front()};
+  std::vector<LabeledSample> unlabeled = {training_.front()};
   unlabeled.front().label.clear();
   EXPECT_FALSE(m->Train(unlabeled).ok()) << "an empty label was accepted";
 

@@ -15,7 +15,7 @@ namespace {
 constexpr uint64_t kSeed = 1;
 constexpr double kRadiusM = 0.8;  // camera distance to the object centre, metres
 
-Result<ClassificationData> Render() {
+Result<ConformanceData> Render() {
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);  // llvmpipe on the calling thread (reliability.md 1.4)
   PB_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, CreateOsmesaRenderer());
   const CameraIntrinsics intrinsics = CameraIntrinsics::KinectV1(320, 240);
@@ -34,33 +34,38 @@ Result<ClassificationData> Render() {
   options.rgb = true;
   options.mask = false;
 
-  ClassificationData data;
-  // Ball, torus and bowl: with the defaults pcl_vfh_nn separates them from every one of the 20
-  // icosahedron-face directions with a nearest-other-class distance >= 3.5 x the nearest-same-class
-  // one. (A box is a poor conformance shape for VFH: its planar faces give spiky histograms and
-  // 8 of 20 side views go to the cone.)
-  for (const std::string category : {"ball", "torus", "bowl"}) {
+  ConformanceData data;
+  // Ball, torus, bowl and mug: with its defaults pcl_vfh_nn classifies all 20 icosahedron-face
+  // directions of each correctly (closest other class >= 1.19 x the closest same-class distance;
+  // >= 1.9 x for the held-out views used here). The mug (no symmetry) gives the pose suite a
+  // rotation to check. (A box is a poor conformance shape for VFH: its planar faces give spiky
+  // histograms and 8 of 20 side views go to a cone.)
+  for (const std::string category : {"ball", "torus", "bowl", "mug"}) {
     PB_ASSIGN_OR_RETURN(const CadModel model, procedural::MakeCadModel(category, 0, kSeed));
     PB_ASSIGN_OR_RETURN(const MeshHandle mesh, renderer->Upload(*model.mesh));
+    data.models.push_back(model);
     data.labels.push_back(model.category);
-    auto render = [&](const Pose& T_obj_cam, const std::string& id) -> Result<LabeledSample> {
+    // The object sits at the world origin, so T_world_cam = T_obj_cam and T_cam_obj is its inverse.
+    auto render = [&](const Pose& T_obj_cam, const std::string& id) -> Result<ConformanceView> {
       PB_ASSIGN_OR_RETURN(const RenderedView view,
                           renderer->Render(intrinsics, T_obj_cam, {RenderItem{mesh, Pose::Identity(), 1}}, options));
-      LabeledSample s;
-      s.label = model.category;
-      s.sample.id = id;
-      s.sample.cloud = std::make_shared<const pcl::PointCloud<pcl::PointXYZRGB>>(ToOrganizedCloud(view));
-      s.sample.intrinsics = intrinsics;
-      s.sample.seed = StreamSeed(kSeed, id, "method");
-      return s;
+      ConformanceView v;
+      v.model_id = model.id;
+      v.T_cam_obj = T_obj_cam.inverse();
+      v.labeled.label = model.category;
+      v.labeled.sample.id = id;
+      v.labeled.sample.cloud = std::make_shared<const pcl::PointCloud<pcl::PointXYZRGB>>(ToOrganizedCloud(view));
+      v.labeled.sample.intrinsics = intrinsics;
+      v.labeled.sample.seed = StreamSeed(kSeed, id, "method");
+      return v;
     };
     for (size_t i = 0; i < train_poses.size(); ++i) {
-      PB_ASSIGN_OR_RETURN(LabeledSample s, render(train_poses[i], model.id + "/train_" + std::to_string(i)));
-      data.training.push_back(std::move(s));
+      PB_ASSIGN_OR_RETURN(ConformanceView v, render(train_poses[i], model.id + "/train_" + std::to_string(i)));
+      data.training.push_back(std::move(v));
     }
-    for (size_t i : {0u, 7u, 13u}) {  // three held-out directions per model
-      PB_ASSIGN_OR_RETURN(LabeledSample s, render(test_poses[i], model.id + "/test_" + std::to_string(i)));
-      data.held_out.push_back(std::move(s));
+    for (size_t i : {0u, 7u, 13u}) {  // three held-out directions per model (above, level, below)
+      PB_ASSIGN_OR_RETURN(ConformanceView v, render(test_poses[i], model.id + "/test_" + std::to_string(i)));
+      data.held_out.push_back(std::move(v));
     }
   }
   return data;
@@ -68,8 +73,21 @@ Result<ClassificationData> Render() {
 
 }  // namespace
 
-const Result<ClassificationData>& ClassificationConformanceData() {
-  static const Result<ClassificationData> data = Render();
+std::vector<LabeledSample> ConformanceData::TrainingSamples() const {
+  std::vector<LabeledSample> samples;
+  for (const ConformanceView& v : training) samples.push_back(v.labeled);
+  return samples;
+}
+
+PoseTrainingSet ConformanceData::PoseTraining() const {
+  PoseTrainingSet set;
+  set.models = models;
+  for (const ConformanceView& v : training) set.views.push_back(TrainingView{v.model_id, v.labeled.sample, v.T_cam_obj});
+  return set;
+}
+
+const Result<ConformanceData>& ConformanceViews() {
+  static const Result<ConformanceData> data = Render();
   return data;
 }
 
