@@ -493,7 +493,7 @@ class Reader {
     uint64_t n = 0;
     if (!Pod(&n) || n > (s_.size() - pos_) / sizeof(T)) return false;
     v->resize(n);
-    std::memcpy(v->data(), s_.data() + pos_, n * sizeof(T));
+    std::memcpy(static_cast<void*>(v->data()), s_.data() + pos_, n * sizeof(T));  // T is trivially copyable data
     pos_ += n * sizeof(T);
     return true;
   }

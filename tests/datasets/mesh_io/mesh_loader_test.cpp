@@ -46,7 +46,9 @@ void ExpectRejected(const std::string& path, const std::string& needle = "", con
   auto r = LoadMesh(path, opt);
   ASSERT_FALSE(r.ok()) << path << " loaded";
   EXPECT_EQ(r.status().message().rfind(path, 0), 0u) << "message does not start with the path: " << r.status().message();
-  if (!needle.empty()) EXPECT_NE(r.status().message().find(needle), std::string::npos) << r.status().message();
+  if (!needle.empty()) {
+    EXPECT_NE(r.status().message().find(needle), std::string::npos) << r.status().message();
+  }
 }
 
 TEST(MeshLoaderTest, SupportedExtensionsAreExactlyTheAllowedSet) {
@@ -73,8 +75,12 @@ TEST(MeshLoaderTest, EveryFormatLoadsTheTetrahedron) {
     const double s = gltf ? 2.0 : 1.0;  // node scale
     EXPECT_NEAR(SignedVolume(m), s * s * s / 6.0, 1e-6);
     EXPECT_NEAR(m.Bounds().sizes().maxCoeff(), s, 1e-6);
-    if (info.format == "obj") EXPECT_NEAR(m.colors[0].y(), 0.4f, 1e-6) << "Kd from the .mtl";
-    if (gltf) EXPECT_NEAR(m.colors[0].x(), 1.0f, 1e-6) << "glTF base colour";
+    if (info.format == "obj") {
+      EXPECT_NEAR(m.colors[0].y(), 0.4f, 1e-6) << "Kd from the .mtl";
+    }
+    if (gltf) {
+      EXPECT_NEAR(m.colors[0].x(), 1.0f, 1e-6) << "glTF base colour";
+    }
   }
 }
 
