@@ -5,6 +5,7 @@
 add_library(pb_methods STATIC
   register_builtin.cpp
   api/input_check.cpp
+  api/oriented_cloud.cpp
 )
 target_link_libraries(pb_methods PUBLIC pb_options pb_datasets pb_renderers pb_pcl nlohmann_json::nlohmann_json)
 

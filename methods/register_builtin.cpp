@@ -1,5 +1,6 @@
 #include "methods/register_builtin.h"
 
+#include "methods/baselines/greedy_projection/greedy_projection.h"
 #include "methods/baselines/vfh_nn/vfh_nn.h"
 #include "methods/baselines/vfh_nn/vfh_nn_pose.h"
 
@@ -19,7 +20,10 @@ void RegisterBuiltinMethods(Registries& registries) {
                                  &VfhNnPoseEstimator::Create);
 
   // ---- surface reconstruction ----
-  // (p14 GNG and the PCL triangulations register here.)
+  registries.surface_reconstructors.Add(GreedyProjectionReconstructor::kName,
+                                        "baseline: PCL greedy projection triangulation (Marton 2009) after voxel "
+                                        "grid + normals",
+                                        &GreedyProjectionReconstructor::Create);
 }
 
 }  // namespace perceptbench

@@ -1,10 +1,8 @@
-// The only PCL-feature translation unit of pcl_vfh_nn (VoxelGrid, NormalEstimation, VFHEstimation
-// are used through PCL's precompiled instantiations; no impl/*.hpp is included).
+// The VFHEstimation translation unit (PCL's precompiled instantiation; no impl/*.hpp included). The
+// voxel grid and normals come from methods/api/oriented_cloud.cpp.
 #include "methods/baselines/vfh_nn/vfh_nn.h"
 
-#include <pcl/features/normal_3d.h>
 #include <pcl/features/vfh.h>
-#include <pcl/filters/voxel_grid.h>
 #include <pcl/search/kdtree.h>
 
 #include <algorithm>
@@ -14,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/core/check.h"
-#include "methods/api/input_check.h"
+#include "methods/api/oriented_cloud.h"
 #include "methods/api/params.h"
 
 namespace perceptbench {
@@ -56,73 +54,12 @@ std::string SampleContext(const Sample& sample) {
   return std::string(VfhNnClassifier::kName) + ": sample \"" + sample.id + "\"";
 }
 
-Status TooFew(const Sample& sample, const char* stage, size_t have, int need) {
-  return InvalidInput(SampleContext(sample) + ": empty_input: " + std::to_string(have) + " points after " + stage +
-                      ", need >= " + std::to_string(need));
-}
-
 Result<std::vector<float>> ComputeVfhUnchecked(const Sample& sample, const VfhNnParams& params, StageTimes* times) {
-  const size_t min_points = static_cast<size_t>(params.min_points);
-
-  // ---- boundary: finite points only, is_dense recomputed ----
-  auto xyz = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  {
-    ScopedStageTimer timer(times, "sanitize");
-    PB_ASSIGN_OR_RETURN(const auto finite, FiniteCloudCopy(sample, VfhNnClassifier::kName, min_points));
-    xyz->resize(finite->size());
-    for (size_t i = 0; i < finite->size(); ++i) {
-      (*xyz)[i].getVector3fMap() = (*finite)[i].getVector3fMap();
-    }
-    xyz->width = static_cast<uint32_t>(xyz->size());
-    xyz->height = 1;
-    xyz->is_dense = true;
-  }
-
-  // ---- voxel grid (centroid of each occupied voxel) ----
-  auto down = xyz;
-  if (params.voxel_leaf_m > 0.0) {
-    ScopedStageTimer timer(times, "downsample");
-    down = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    pcl::VoxelGrid<pcl::PointXYZ> grid;
-    const float leaf = static_cast<float>(params.voxel_leaf_m);
-    grid.setLeafSize(leaf, leaf, leaf);
-    grid.setInputCloud(xyz);
-    grid.filter(*down);
-    if (down->size() < min_points) return TooFew(sample, "voxel downsampling", down->size(), params.min_points);
-  }
-
-  // ---- normals (radius search, flipped towards the sensor origin) ----
-  auto with_normals = pcl::make_shared<pcl::PointCloud<pcl::PointNormal>>();
-  {
-    ScopedStageTimer timer(times, "normals");
-    pcl::PointCloud<pcl::Normal> normals;
-    pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
-    estimation.setInputCloud(down);
-    estimation.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
-    estimation.setRadiusSearch(params.normal_radius_m);
-    estimation.setViewPoint(0.0f, 0.0f, 0.0f);  // sensor origin: the cloud is in the sensor frame
-    estimation.compute(normals);
-    if (normals.size() != down->size()) {
-      return InternalError(SampleContext(sample) + ": NormalEstimation returned " + std::to_string(normals.size()) +
-                           " normals for " + std::to_string(down->size()) + " points");
-    }
-    // Points with fewer than 3 neighbours get NaN normals, which VFHEstimation would bin as garbage
-    // (PCL #1239): drop them here.
-    with_normals->reserve(down->size());
-    for (size_t i = 0; i < down->size(); ++i) {
-      const pcl::Normal& n = normals[i];
-      if (!std::isfinite(n.normal_x) || !std::isfinite(n.normal_y) || !std::isfinite(n.normal_z)) continue;
-      pcl::PointNormal p;
-      p.getVector3fMap() = (*down)[i].getVector3fMap();
-      p.getNormalVector3fMap() = n.getNormalVector3fMap();
-      p.curvature = n.curvature;
-      with_normals->push_back(p);
-    }
-    with_normals->is_dense = true;
-    if (with_normals->size() < min_points) {
-      return TooFew(sample, "dropping undefined normals", with_normals->size(), params.min_points);
-    }
-  }
+  OrientedCloudOptions options;
+  options.voxel_leaf_m = params.voxel_leaf_m;
+  options.normal_radius_m = params.normal_radius_m;
+  options.min_points = params.min_points;
+  PB_ASSIGN_OR_RETURN(const auto with_normals, MakeOrientedCloud(sample, VfhNnClassifier::kName, options, times));
 
   // ---- VFH (Rusu 2010): viewpoint at the sensor origin ----
   std::vector<float> histogram(kVfhBins, 0.0f);

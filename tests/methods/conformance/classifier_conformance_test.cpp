@@ -55,6 +55,23 @@ Sample CloudSample(const std::string& id, pcl::PointCloud<pcl::PointXYZRGB> clou
 }
 
 /// Clouds no classifier can use: each must give a failed status, never a crash or a label.
+/// A usable cloud without rendering: the camera-facing half of a 4 cm sphere at 0.8 m, 2 mm grid.
+Sample SphereCapSample() {
+  pcl::PointCloud<pcl::PointXYZRGB> cloud;
+  for (float x = -0.04f; x <= 0.04f; x += 0.002f) {
+    for (float y = -0.04f; y <= 0.04f; y += 0.002f) {
+      const float h = 0.04f * 0.04f - x * x - y * y;
+      if (h <= 0) continue;
+      pcl::PointXYZRGB p;
+      p.x = x;
+      p.y = y;
+      p.z = 0.8f - std::sqrt(h);
+      cloud.push_back(p);
+    }
+  }
+  return CloudSample("sphere_cap", cloud);
+}
+
 std::vector<Sample> UnusableSamples() {
   std::vector<Sample> samples;
   Sample null_cloud;
@@ -193,10 +210,10 @@ TEST_P(ClassifierConformanceTest, UnusableCloudsGiveAnErrorStatusNotACrash) {
   }
 }
 
-TEST_P(ClassifierConformanceTest, ClassifyBeforeTrainFails) {
+TEST_P(ClassifierApiConformanceTest, ClassifyBeforeTrainFails) {
   auto m = Make();
   ASSERT_NE(m, nullptr);
-  const ClassificationResult r = m->Classify(held_out_.front().sample);
+  const ClassificationResult r = m->Classify(SphereCapSample());
   EXPECT_FALSE(r.status.ok());
   EXPECT_TRUE(r.ranking.empty());
 }

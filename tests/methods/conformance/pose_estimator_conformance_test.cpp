@@ -59,6 +59,23 @@ Sample CloudSample(const std::string& id, pcl::PointCloud<pcl::PointXYZRGB> clou
   return s;
 }
 
+/// A usable cloud without rendering: the camera-facing half of a 4 cm sphere at 0.8 m, 2 mm grid.
+Sample SphereCapSample() {
+  pcl::PointCloud<pcl::PointXYZRGB> cloud;
+  for (float x = -0.04f; x <= 0.04f; x += 0.002f) {
+    for (float y = -0.04f; y <= 0.04f; y += 0.002f) {
+      const float h = 0.04f * 0.04f - x * x - y * y;
+      if (h <= 0) continue;
+      pcl::PointXYZRGB p;
+      p.x = x;
+      p.y = y;
+      p.z = 0.8f - std::sqrt(h);
+      cloud.push_back(p);
+    }
+  }
+  return CloudSample("sphere_cap", cloud);
+}
+
 std::vector<Sample> UnusableSamples() {
   std::vector<Sample> samples;
   Sample null_cloud;
@@ -202,10 +219,10 @@ TEST_P(PoseEstimatorConformanceTest, UnusableCloudsGiveAnErrorStatusNotACrash) {
   }
 }
 
-TEST_P(PoseEstimatorConformanceTest, RecognizeBeforeTrainFails) {
+TEST_P(PoseEstimatorApiConformanceTest, RecognizeBeforeTrainFails) {
   auto m = Make();
   ASSERT_NE(m, nullptr);
-  const RecognitionResult r = m->Recognize(data_->held_out.front().labeled.sample);
+  const RecognitionResult r = m->Recognize(SphereCapSample());
   EXPECT_FALSE(r.status.ok());
   EXPECT_TRUE(r.hypotheses.empty());
 }
