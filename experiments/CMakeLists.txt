@@ -15,10 +15,11 @@ add_library(pb_experiments STATIC
   runner/task_family.cpp
   runner/trial_store.cpp
   runner/worker_context.cpp
+  families/classification.cpp
   families/register_builtin_families.cpp
   families/render_check.cpp
 )
-target_link_libraries(pb_experiments PUBLIC pb_options pb_datasets pb_renderers pb_reports pb_evaluators
+target_link_libraries(pb_experiments PUBLIC pb_options pb_datasets pb_renderers pb_methods pb_reports pb_evaluators
   yaml-cpp nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads)
 
 add_executable(perceptbench runner/main.cpp)

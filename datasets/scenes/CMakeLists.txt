@@ -1,7 +1,7 @@
-# Scene composition (table-top and street), stable resting poses, GL-free ground truth.
-# Note: these sources ray cast with renderers/raycast, so pb_datasets links pb_renderers here, a
-# dependency cycle between two static libraries (CMake supports it; see the report of build-sensors).
-target_sources(pb_datasets PRIVATE
+# pb_scenes: scene composition (table-top and street), stable resting poses, GL-free ground truth.
+# Its own library because it ray casts with renderers/raycast: datasets' types stay free of
+# renderers (DESIGN.md "Dependencies point one way"); pb_scenes sits above both.
+add_library(pb_scenes STATIC
   ground_truth.cpp
   placement_internal.cpp
   resting_poses.cpp
@@ -9,4 +9,4 @@ target_sources(pb_datasets PRIVATE
   street.cpp
   tabletop.cpp
 )
-target_link_libraries(pb_datasets PUBLIC pb_renderers PRIVATE TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(pb_scenes PUBLIC pb_datasets pb_renderers PRIVATE TBB::tbb nlohmann_json::nlohmann_json)

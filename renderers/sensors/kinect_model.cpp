@@ -26,6 +26,7 @@ Status KinectNoiseParams::Validate() const {
     return InvalidInput("KinectNoiseParams." + field + ": " + why);
   };
   if (!(min_range_m >= 0.0)) return bad("min_range_m", "must be >= 0");
+  if (!(lateral_reference_fx_px > 0.0)) return bad("lateral_reference_fx_px", "must be > 0");
   if (!(max_range_m > min_range_m)) return bad("max_range_m", "must be > min_range_m");
   if (!(max_incidence_deg > 0.0 && max_incidence_deg <= 90.0)) return bad("max_incidence_deg", "must be in (0, 90]");
   if (!std::isfinite(projector_offset_x_m)) return bad("projector_offset_x_m", "must be finite");
@@ -211,13 +212,14 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
   Rng rng_lateral(StreamSeed(seed, "", "kinect_lateral"));
   Rng rng_axial(StreamSeed(seed, "", "kinect_axial"));
   std::normal_distribution<double> unit(0.0, 1.0);
+  const double lateral_scale = clean.intrinsics.fx / params.lateral_reference_fx_px;
   Image<int> source(W, H, 1, -1);  // linear index of the nearest source pixel, -1 = no return
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
       float z_out = 0.0f;
       int src = -1;
       if (params.lateral_noise) {
-        const double sigma_l = KinectLateralSigmaPx(depth.at(u, v) > 0.0f ? noise_theta(u, v) : 0.0);
+        const double sigma_l = lateral_scale * KinectLateralSigmaPx(depth.at(u, v) > 0.0f ? noise_theta(u, v) : 0.0);
         const double su = u + sigma_l * unit(rng_lateral);
         const double sv = v + sigma_l * unit(rng_lateral);
         const int nu = static_cast<int>(std::lround(su)), nv = static_cast<int>(std::lround(sv));

@@ -56,6 +56,10 @@ struct KinectNoiseParams {
 
   // --- noise ---
   bool lateral_noise = true;  // sigma_L(theta) px, Nguyen 2012
+  // sigma_L is in pixels of the Kinect's own 640x480 depth image; a render with another focal length
+  // scales it by fx / lateral_reference_fx_px, so the jitter stays the same angle (a 160x120 render
+  // would otherwise get 4x the lateral noise). 525 px = the default Kinect v1 intrinsics (camera.h).
+  double lateral_reference_fx_px = 525.0;
   bool axial_noise = true;    // sigma_z(z, theta) m, Nguyen 2012
   double max_theta_for_noise_deg = 85.0;  // theta is clamped to this in sigma_z / sigma_L (their
                                           // theta / (pi/2 - theta) terms diverge at 90 deg); not in the paper

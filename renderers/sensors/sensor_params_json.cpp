@@ -39,6 +39,7 @@ std::string KinectNoiseParamsToJson(const KinectNoiseParams& p) {
   j["shadow_depth_tolerance"] = p.shadow_depth_tolerance;
   j["tear_relative_jump"] = p.tear_relative_jump;
   j["lateral_noise"] = p.lateral_noise;
+  j["lateral_reference_fx_px"] = p.lateral_reference_fx_px;
   j["axial_noise"] = p.axial_noise;
   j["max_theta_for_noise_deg"] = p.max_theta_for_noise_deg;
   j["quantize_disparity"] = p.quantize_disparity;
@@ -64,6 +65,7 @@ Result<KinectNoiseParams> KinectNoiseParamsFromJson(const std::string& text, con
   r.Double("shadow_depth_tolerance", &p.shadow_depth_tolerance);
   r.Double("tear_relative_jump", &p.tear_relative_jump);
   r.Bool("lateral_noise", &p.lateral_noise);
+  r.Double("lateral_reference_fx_px", &p.lateral_reference_fx_px);
   r.Bool("axial_noise", &p.axial_noise);
   r.Double("max_theta_for_noise_deg", &p.max_theta_for_noise_deg);
   r.Bool("quantize_disparity", &p.quantize_disparity);

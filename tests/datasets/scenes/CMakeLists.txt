@@ -3,3 +3,4 @@ target_sources(datasets_test PRIVATE
   scene_params_json_test.cpp
   scenes_test.cpp
 )
+target_link_libraries(datasets_test PRIVATE pb_scenes)

@@ -1,0 +1,345 @@
+#include "experiments/families/classification.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+
+#include "datasets/core/rng.h"
+#include "datasets/procedural/cad_library.h"
+#include "experiments/evaluators/classification_metrics.h"
+#include "experiments/evaluators/timing_stats.h"
+#include "methods/register_builtin.h"
+#include "renderers/sensors/kinect_model.h"
+#include "renderers/views/organized_cloud.h"
+#include "renderers/views/view_sampling.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+using reports::ResultRow;
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+struct MethodSpec {
+  std::string name;
+  nlohmann::json params = nlohmann::json::object();
+};
+
+struct ClassificationParams {
+  std::vector<std::string> categories;
+  int instances_per_category = 3;  // variants 0..n-1 per category
+  int train_instances = 1;         // variants [0, train_instances) train, the rest test
+  ViewSamplingParams train_views;  // default: icosahedron vertices level 1 (42 views, paper p01)
+  ViewSamplingParams test_views;   // default: icosahedron vertices level 0 (12 views)
+  int width = 160, height = 120;   // pixels (Kinect v1 field of view at a quarter of the size)
+  std::string noise = "none";      // none | kinect | gaussian (applied to test views only)
+  double gaussian_sigma_mm = 1.0;  // gaussian mode: isotropic depth noise sigma, mm
+  std::vector<MethodSpec> methods;
+};
+
+Status ReadViews(const ConfigNode& node, ViewSamplingParams* views) {
+  std::string kind;
+  PB_RETURN_IF_ERROR(node.Read("kind", &kind));
+  if (!kind.empty()) {
+    auto parsed = ParseViewKind(kind);
+    if (!parsed.ok()) return node.Child("kind").value().Error(parsed.status().message());
+    views->kind = *parsed;
+  }
+  PB_RETURN_IF_ERROR(node.Read("level", &views->subdivision_level, 0, 5));
+  PB_RETURN_IF_ERROR(node.Read("radius_m", &views->radius_m, 0.05, 100.0));
+  PB_RETURN_IF_ERROR(node.Read("count", &views->count, 1, 100000));
+  PB_RETURN_IF_ERROR(node.Read("elevation_deg", &views->elevation_deg, -89.0, 89.0));
+  const Status valid = views->Validate();
+  return valid.ok() ? valid : node.Error(valid.message());
+}
+
+Status ReadParams(const ExperimentSpec& spec, const Registries& registries, ClassificationParams* p) {
+  const ConfigNode& root = spec.root;
+  PB_ASSIGN_OR_RETURN(ConfigNode dataset, root.Child("dataset"));
+  std::string kind = "procedural";
+  PB_RETURN_IF_ERROR(dataset.Read("kind", &kind));
+  if (kind != "procedural") return dataset.Child("kind").value().Error("classification supports dataset kind 'procedural' only");
+  PB_ASSIGN_OR_RETURN(ConfigNode categories, dataset.Child("categories"));
+  PB_ASSIGN_OR_RETURN(p->categories, categories.AsStringList());
+  const auto known = procedural::CadCategories();
+  for (size_t i = 0; i < p->categories.size(); ++i) {
+    if (std::find(known.begin(), known.end(), p->categories[i]) == known.end()) {
+      return categories.Elements().value()[i].Error("unknown category '" + p->categories[i] + "'");
+    }
+  }
+  if (p->categories.size() < 2) return categories.Error("need at least two categories to classify");
+  PB_RETURN_IF_ERROR(dataset.Read("instances_per_category", &p->instances_per_category, 2, 1000));
+  PB_RETURN_IF_ERROR(dataset.Read("train_instances", &p->train_instances, 1, 999));
+  if (p->train_instances >= p->instances_per_category) {
+    return dataset.Child("train_instances").value().Error("must be smaller than instances_per_category (some instances must be held out)");
+  }
+  p->train_views.subdivision_level = 1;
+  p->test_views.subdivision_level = 0;
+  if (auto v = root.OptionalChild("train_views")) PB_RETURN_IF_ERROR(ReadViews(*v, &p->train_views));
+  if (auto v = root.OptionalChild("test_views")) PB_RETURN_IF_ERROR(ReadViews(*v, &p->test_views));
+  if (auto camera = root.OptionalChild("camera")) {
+    PB_RETURN_IF_ERROR(camera->Read("width", &p->width, 8, 4096));
+    PB_RETURN_IF_ERROR(camera->Read("height", &p->height, 8, 4096));
+  }
+  if (auto noise = root.OptionalChild("noise")) {
+    PB_RETURN_IF_ERROR(noise->Read("model", &p->noise));
+    if (p->noise != "none" && p->noise != "kinect" && p->noise != "gaussian") {
+      return noise->Child("model").value().Error("expected none, kinect or gaussian, got '" + p->noise + "'");
+    }
+    PB_RETURN_IF_ERROR(noise->Read("sigma_mm", &p->gaussian_sigma_mm, 0.0, 100.0));
+  }
+  PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
+  PB_ASSIGN_OR_RETURN(auto items, methods.Elements());
+  if (items.empty()) return methods.Error("list at least one method");
+  for (const auto& item : items) {
+    MethodSpec m;
+    PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
+    PB_ASSIGN_OR_RETURN(m.name, name.AsString());
+    if (auto params = item.OptionalChild("params")) {
+      params->AcceptSubtree();  // the method's own FromJson rejects unknown keys, checked below
+      m.params = nlohmann::json::parse(params->ToJsonText());
+    }
+    // Create once now so an unknown name or a bad param fails before any work starts.
+    auto made = registries.classifiers.Create(m.name, m.params);
+    if (!made.ok()) return item.Error(made.status().message());
+    for (const auto& other : p->methods) {
+      if (other.name == m.name) return name.Error("method listed twice");
+    }
+    p->methods.push_back(std::move(m));
+  }
+  return Status::Ok();
+}
+
+class Classification final : public PlannedExperiment {
+ public:
+  Classification(const ExperimentSpec& spec, ClassificationParams params) : spec_(spec), params_(std::move(params)) {
+    RegisterBuiltinMethods(registries_);
+    test_poses_ = SampleViews(params_.test_views).value();
+    for (const auto& category : params_.categories) {
+      for (int v = params_.train_instances; v < params_.instances_per_category; ++v) {
+        for (size_t k = 0; k < test_poses_.size(); ++k) {
+          tests_.push_back({category, v, k});
+          char id[160];
+          std::snprintf(id, sizeof(id), "model=%s/view=%03zu", procedural::CadModelId(category, v).c_str(), k);
+          ids_.push_back(id);
+        }
+      }
+    }
+  }
+
+  const std::vector<std::string>& TrialIds() const override { return ids_; }
+
+  std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
+    const TestCase& test = tests_[index];
+    auto failed_rows = [&](const Status& s) {
+      std::vector<ResultRow> rows;
+      for (const auto& m : params_.methods) {
+        ResultRow row;
+        row.trial_id = ids_[index];
+        row.method = m.name;
+        row.status = reports::RowStatus::kFailed;
+        row.message = s.message();
+        row.labels["truth"] = test.category;
+        rows.push_back(row);
+      }
+      return rows;
+    };
+    const Status trained = EnsureTrained(context);
+    if (!trained.ok()) return failed_rows(trained);
+    auto model = procedural::MakeCadModel(test.category, test.variant, spec_.seed);
+    if (!model.ok()) return failed_rows(model.status());
+    auto view = RenderView(context, *model, test_poses_[test.view]);
+    if (!view.ok()) return failed_rows(view.status());
+    if (params_.noise != "none") {
+      KinectNoiseParams noise;
+      if (params_.noise == "gaussian") {
+        noise.mode = KinectNoiseParams::Mode::kIsotropicGaussian;
+        noise.gaussian_sigma_mm = params_.gaussian_sigma_mm;
+      }
+      auto noisy = ApplyKinectNoise(*view, noise, StreamSeed(spec_.seed, ids_[index], "sensor_noise"));
+      if (!noisy.ok()) return failed_rows(noisy.status());
+      view = std::move(noisy);
+    }
+    Sample sample = ToSample(*view, ids_[index]);
+    sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
+
+    std::vector<ResultRow> rows;
+    for (size_t m = 0; m < params_.methods.size(); ++m) {
+      ResultRow row;
+      row.trial_id = ids_[index];
+      row.method = params_.methods[m].name;
+      row.labels["truth"] = test.category;
+      row.labels["model"] = model->id;
+      const auto t0 = Clock::now();
+      const ClassificationResult result = trained_[m]->Classify(sample);
+      row.timings_ms["classify"] = MsSince(t0);
+      for (const auto& stage : result.times.stages) row.timings_ms["stage." + stage.stage] = stage.ms;
+      if (!result.status.ok()) {
+        row.status = reports::RowStatus::kFailed;
+        row.message = result.status.message();
+        row.labels["predicted"] = "";
+        rows.push_back(row);
+        continue;
+      }
+      row.labels["predicted"] = result.TopLabel();
+      row.values["correct"] = result.TopLabel() == test.category ? 1.0 : 0.0;
+      double rank = -1;
+      for (size_t r = 0; r < result.ranking.size(); ++r) {
+        if (result.ranking[r].label == test.category) {
+          rank = r + 1;
+          break;
+        }
+      }
+      row.values["truth_rank"] = rank;  // 1 = top; -1 = not ranked
+      row.values["points"] = sample.cloud->size();
+      rows.push_back(row);
+    }
+    return rows;
+  }
+
+  Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
+    using reports::Direction;
+    for (const auto& method : params_.methods) {
+      std::vector<std::string> truth, predicted;
+      std::vector<double> classify_ms;
+      int top2 = 0;
+      for (const auto& r : rows) {
+        if (r.method != method.name) continue;
+        truth.push_back(r.labels.at("truth"));
+        predicted.push_back(r.status == reports::RowStatus::kOk ? r.labels.at("predicted") : "");
+        if (r.status == reports::RowStatus::kOk) {
+          const double rank = r.values.at("truth_rank");
+          top2 += rank >= 1 && rank <= 2;
+          classify_ms.push_back(r.timings_ms.at("classify"));
+        }
+      }
+      if (truth.empty()) continue;
+      PB_ASSIGN_OR_RETURN(auto cm, evaluators::MakeConfusionMatrix(params_.categories, truth, predicted));
+      const auto cr = evaluators::MakeClassificationReport(cm);
+      auto metric = [&](const std::string& name, double value, Direction d, bool timing = false) {
+        reports::Metric m;
+        m.name = name + "/" + method.name;
+        m.value = value;
+        m.direction = d;
+        m.is_timing = timing;
+        if (timing) m.repeats = classify_ms;
+        report->metrics.push_back(m);
+      };
+      metric("accuracy", cr.accuracy, Direction::kHigherIsBetter);
+      metric("top2_accuracy", double(top2) / truth.size(), Direction::kHigherIsBetter);
+      metric("macro_f1", cr.macro.f1, Direction::kHigherIsBetter);
+      if (!classify_ms.empty()) metric("classify_ms", evaluators::Median(classify_ms), Direction::kLowerIsBetter, true);
+
+      reports::ConfusionMatrixFigure fig;
+      fig.id = "confusion_" + method.name;
+      fig.title = "Confusion matrix, " + method.name + " (rows: truth, columns: predicted; last column: failed/rejected)";
+      fig.labels = params_.categories;
+      fig.labels.push_back("(none)");
+      for (const auto& row : cm.counts) {
+        fig.counts.emplace_back(row.begin(), row.end());
+      }
+      fig.counts.emplace_back(fig.labels.size(), 0.0);  // no true "(none)" class: keep the matrix square
+      report->confusion_matrices.push_back(std::move(fig));
+
+      reports::Table table{"per_class_" + method.name, "Per-class precision, recall and F1, " + method.name,
+                           {"class", "precision", "recall", "f1", "support"}, {}};
+      for (const auto& c : cr.per_class) {
+        table.rows.push_back({c.label, Fixed(c.precision, 4), Fixed(c.recall, 4), Fixed(c.f1, 4), std::to_string(c.support)});
+      }
+      report->tables.push_back(std::move(table));
+    }
+    return Status::Ok();
+  }
+
+ private:
+  struct TestCase {
+    std::string category;
+    int variant;
+    size_t view;
+  };
+
+  Result<RenderedView> RenderView(WorkerContext& context, const CadModel& model, const Pose& T_obj_cam) const {
+    PB_ASSIGN_OR_RETURN(MeshHandle handle, context.UploadOnce(model.id, *model.mesh));
+    PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
+    RenderOptions options;
+    options.normals = params_.noise == "kinect";  // the Kinect model needs incidence angles
+    options.mask = false;
+    return renderer->Render(CameraIntrinsics::KinectV1(params_.width, params_.height), T_obj_cam,
+                            {RenderItem{handle, Pose::Identity(), 1}}, options);
+  }
+
+  static Sample ToSample(const RenderedView& view, const std::string& id) {
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
+    ToOrganizedCloud(view, cloud.get());
+    Sample s;
+    s.id = id;
+    s.cloud = cloud;
+    s.rgb = view.rgb;
+    s.depth = view.depth;
+    s.intrinsics = view.intrinsics;
+    return s;
+  }
+
+  // Trains every method once, on the first worker that needs it (it renders with that worker's
+  // context); the others wait. Deterministic: training depends only on the spec.
+  Status EnsureTrained(WorkerContext& context) const {
+    std::lock_guard<std::mutex> lock(train_mutex_);
+    if (train_done_) return train_status_;
+    train_done_ = true;
+    std::vector<LabeledSample> training;
+    auto poses = SampleViews(params_.train_views);
+    if (!poses.ok()) return train_status_ = poses.status();
+    for (const auto& category : params_.categories) {
+      for (int v = 0; v < params_.train_instances; ++v) {
+        auto model = procedural::MakeCadModel(category, v, spec_.seed);
+        if (!model.ok()) return train_status_ = model.status();
+        for (size_t k = 0; k < poses->size(); ++k) {
+          auto view = RenderView(context, *model, (*poses)[k]);
+          if (!view.ok()) return train_status_ = view.status();
+          char id[160];
+          std::snprintf(id, sizeof(id), "%s/view_%03zu", model->id.c_str(), k);
+          training.push_back({ToSample(*view, id), category});
+        }
+      }
+    }
+    for (const auto& m : params_.methods) {
+      auto made = registries_.classifiers.Create(m.name, m.params);
+      if (!made.ok()) return train_status_ = made.status();
+      const Status s = (*made)->Train(training);
+      if (!s.ok()) return train_status_ = s.WithContext("training " + m.name);
+      trained_.push_back(std::move(made).value());
+    }
+    return train_status_ = Status::Ok();
+  }
+
+  ExperimentSpec spec_;
+  ClassificationParams params_;
+  Registries registries_;
+  std::vector<Pose> test_poses_;
+  std::vector<TestCase> tests_;
+  std::vector<std::string> ids_;
+  mutable std::mutex train_mutex_;
+  mutable bool train_done_ = false;
+  mutable Status train_status_;
+  mutable std::vector<std::unique_ptr<ObjectClassifier>> trained_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<PlannedExperiment>> PlanClassification(const ExperimentSpec& spec) {
+  Registries registries;
+  RegisterBuiltinMethods(registries);
+  ClassificationParams params;
+  PB_RETURN_IF_ERROR(ReadParams(spec, registries, &params));
+  return std::unique_ptr<PlannedExperiment>(new Classification(spec, std::move(params)));
+}
+
+}  // namespace perceptbench::experiments
