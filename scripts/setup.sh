@@ -32,6 +32,8 @@ if [ -f "$root/reports/assets/package.json" ] && [ ! -d "$root/reports/assets/no
 fi
 
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
+# Relative paths in ccache's hash, so a second clone of the repository reuses the first one's cache.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
