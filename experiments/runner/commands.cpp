@@ -10,6 +10,7 @@
 #include "experiments/runner/provenance.h"
 #include "reports/history.h"
 #include "experiments/runner/runner.h"
+#include "methods/register_builtin.h"
 #include "reports/compare.h"
 #include "reports/report_writer.h"
 
@@ -55,7 +56,15 @@ int CommandList(const CliOptions& o) {
     }
   }
   if (all || o.list_what == "methods") {
-    std::printf("methods: none registered yet (paper methods arrive with their issues)\n");
+    Registries registries;
+    RegisterBuiltinMethods(registries);
+    auto list = [](const char* family, const std::map<std::string, std::string>& methods) {
+      std::printf("methods (%s):\n", family);
+      for (const auto& [name, description] : methods) std::printf("  %-34s %s\n", name.c_str(), description.c_str());
+    };
+    list("classification", registries.classifiers.List());
+    list("recognition", registries.pose_estimators.List());
+    list("surface_reconstruction", registries.surface_reconstructors.List());
   }
   if (all || o.list_what == "datasets") {
     std::printf("datasets:\n  procedural CAD library: ");

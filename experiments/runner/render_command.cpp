@@ -8,10 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#if __has_include("datasets/mesh_io/mesh_loader.h")  // TEMP until the mesh loader lands
 #include "datasets/mesh_io/mesh_loader.h"
-#define PB_HAVE_MESH_LOADER 1
-#endif
 #include "datasets/procedural/cad_library.h"
 #include "experiments/runner/commands.h"
 #include "renderers/osmesa/osmesa_renderer.h"
@@ -26,9 +23,7 @@ namespace {
 
 Result<CadModel> ModelFor(const CliOptions& o) {
   if (!o.render_mesh.empty() && !o.render_model.empty()) return InvalidInput("render: give --model or --mesh, not both");
-#ifdef PB_HAVE_MESH_LOADER
   if (!o.render_mesh.empty()) return LoadCadModel(o.render_mesh, fs::path(o.render_mesh).stem().string(), "mesh");
-#endif
   if (o.render_model.empty()) return InvalidInput("render: give --model CATEGORY[:VARIANT] or --mesh FILE");
   std::string category = o.render_model;
   int variant = 0;
