@@ -267,13 +267,11 @@ class Classification final : public PlannedExperiment {
   };
 
   Result<RenderedView> RenderView(WorkerContext& context, const CadModel& model, const Pose& T_obj_cam) const {
-    PB_ASSIGN_OR_RETURN(MeshHandle handle, context.UploadOnce(model.id, *model.mesh));
-    PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
     RenderOptions options;
     options.normals = params_.noise == "kinect";  // the Kinect model needs incidence angles
     options.mask = false;
-    return renderer->Render(CameraIntrinsics::KinectV1(params_.width, params_.height), T_obj_cam,
-                            {RenderItem{handle, Pose::Identity(), 1}}, options);
+    return context.RenderCached(model.id, *model.mesh, CameraIntrinsics::KinectV1(params_.width, params_.height),
+                                T_obj_cam, options);
   }
 
   static Sample ToSample(const RenderedView& view, const std::string& id) {

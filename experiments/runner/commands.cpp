@@ -96,6 +96,8 @@ int CommandRun(const CliOptions& o) {
   options.seed = o.seed;
   options.quick = o.quick;
   options.resume = o.resume;
+  options.cache_dir = o.cache_dir.empty() ? (fs::path(o.out_root) / ".cache").string() : o.cache_dir;
+  if (o.cache_dir == "none") options.cache_dir.clear();
   options.command_line = o.command_line;
   options.progress = ParseProgress(o.progress);
   options.stop = o.stop;

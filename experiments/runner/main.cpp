@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   run->add_flag("--all", o.all, "run every experiment under experiments/");
   run->add_flag("--quick", o.quick, "apply each file's quick: overrides (small, fast configuration)");
   run->add_option("--out", o.out_root, "output root (default reports/out)");
-  run->add_option("--cache", o.cache_dir, "render cache directory (default <out>/.cache)");
+  run->add_option("--cache", o.cache_dir, "render cache directory (default <out>/.cache; 'none' disables it)");
   run->add_option("--threads", o.threads, "worker threads (default 1)")->check(CLI::Range(1, 256));
   run->add_option("--shard", o.shard_text, "run part I of N (0-based I/N); also read from SLURM_ARRAY_TASK_ID/COUNT");
   run->add_option("--seed", o.seed, "override the experiment seed");

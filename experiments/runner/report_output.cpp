@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <set>
 
+#include "experiments/evaluators/timing_stats.h"
 #include "experiments/runner/provenance.h"
 #include "reports/report_writer.h"
 
@@ -57,7 +58,9 @@ Result<reports::ExperimentReport> BuildReport(const ExperimentSpec& spec, const 
                        {"command_line", context.command_line},
                        {"started_utc", context.started_utc},
                        {"finished_utc", context.finished_utc},
-                       {"merged_shards", context.merged_shards}};
+                       {"merged_shards", context.merged_shards},
+                       {"render_cache", {{"dir", context.cache_dir}, {"hits", context.cache_hits}, {"misses", context.cache_misses}}},
+                       {"peak_memory_mib", evaluators::PeakMemoryMiB()}};
   provenance["renderer"] = context.renderer;
   report.provenance = std::move(provenance);
   return report;

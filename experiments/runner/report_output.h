@@ -19,6 +19,8 @@ struct RunContext {
   std::string command_line;
   std::string renderer;   // GL renderer description, empty when nothing was rendered
   int merged_shards = 0;  // > 0 when written by `merge`
+  std::string cache_dir;  // render cache, empty = none
+  uint64_t cache_hits = 0, cache_misses = 0;
 };
 
 /// Builds the report (family aggregation + common parts) without writing anything.

@@ -82,6 +82,7 @@ json RunManifest(const ExperimentSpec& spec, const ShardSpec& shard, const std::
 struct ExecuteResult {
   std::vector<std::vector<reports::ResultRow>> rows_by_index;  // sized like the plan
   size_t computed = 0, resumed = 0;
+  uint64_t cache_hits = 0, cache_misses = 0;
   bool interrupted = false;
   std::string renderer_description;
 };
@@ -108,7 +109,7 @@ Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperimen
   Status first_error;
   Progress progress(spec.id, todo.size(), options.progress);
   auto worker = [&](int worker_index) {
-    WorkerContext context(worker_index);
+    WorkerContext context(worker_index, options.cache_dir);
     for (;;) {
       if (options.stop && options.stop->load()) return;
       const size_t k = next++;
@@ -133,6 +134,8 @@ Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperimen
       progress.Advance();
     }
     std::lock_guard<std::mutex> lock(mutex);
+    out.cache_hits += context.cache_hits();
+    out.cache_misses += context.cache_misses();
     auto renderer = context.RendererIfCreated();
     if (renderer != nullptr && out.renderer_description.empty()) out.renderer_description = renderer->Description();
   };
@@ -191,6 +194,9 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   if (sharded) return outcome;  // `perceptbench merge` writes the report
 
   RunContext context{started, UtcNowIso8601(), options.threads, options.command_line, executed.renderer_description};
+  context.cache_dir = options.cache_dir;
+  context.cache_hits = executed.cache_hits;
+  context.cache_misses = executed.cache_misses;
   PB_RETURN_IF_ERROR(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()));
   outcome.report_written = true;
   return outcome;

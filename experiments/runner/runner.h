@@ -33,6 +33,7 @@ struct RunOptions {
   std::optional<uint64_t> seed;          // overrides the file's seed
   bool quick = false;
   bool resume = false;                   // reuse finished trials of the same config hash
+  std::string cache_dir;                 // render cache; empty = none (see WorkerContext::RenderCached)
   std::string command_line;
   Progress::Mode progress = Progress::Mode::kAuto;
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after trials in flight

@@ -1,8 +1,46 @@
 #include "experiments/runner/worker_context.h"
 
+#include "build_info.h"
+#include "datasets/cache/cache_key.h"
+#include "datasets/cache/content_cache.h"
+#include "datasets/cache/view_codec.h"
 #include "renderers/osmesa/osmesa_renderer.h"
 
 namespace perceptbench::experiments {
+
+WorkerContext::WorkerContext(int worker_index, std::string cache_dir) : worker_index_(worker_index) {
+  if (!cache_dir.empty()) cache_ = std::make_unique<ContentCache>(std::move(cache_dir));
+}
+
+WorkerContext::~WorkerContext() = default;
+
+Result<RenderedView> WorkerContext::RenderCached(const std::string& key, const Mesh& mesh,
+                                                 const CameraIntrinsics& intrinsics, const Pose& T_obj_cam,
+                                                 const RenderOptions& options) {
+  PB_ASSIGN_OR_RETURN(MeshHandle handle, UploadOnce(key, mesh));
+  PB_ASSIGN_OR_RETURN(Renderer * renderer, GetRenderer());
+  const std::vector<RenderItem> items = {RenderItem{handle, Pose::Identity(), 1}};
+  if (!cache_) return renderer->Render(intrinsics, T_obj_cam, items, options);
+  auto digest = mesh_digests_.find(key);
+  if (digest == mesh_digests_.end()) digest = mesh_digests_.emplace(key, MeshDigest(mesh)).first;
+  CacheKey cache_key;
+  cache_key.model_digests = {digest->second};
+  cache_key.render_params = CanonicalRenderRequest(intrinsics, T_obj_cam, {{digest->second, Pose::Identity(), 1}}, options);
+  cache_key.renderer_version = renderer->Description() + "; perceptbench " PB_VERSION;
+  const std::string hex = cache_key.Hex();
+  PB_ASSIGN_OR_RETURN(std::optional<std::string> bytes, cache_->Get(hex));
+  if (bytes) {
+    auto view = DeserializeRenderedView(*bytes);
+    if (view.ok()) {
+      ++cache_hits_;
+      return view;
+    }
+  }
+  ++cache_misses_;
+  PB_ASSIGN_OR_RETURN(RenderedView view, renderer->Render(intrinsics, T_obj_cam, items, options));
+  PB_RETURN_IF_ERROR(cache_->Put(hex, SerializeRenderedView(view)));
+  return view;
+}
 
 Result<Renderer*> WorkerContext::GetRenderer() {
   if (!renderer_) {

@@ -10,11 +10,17 @@
 #include "datasets/core/status.h"
 #include "renderers/renderer.h"
 
+namespace perceptbench {
+class ContentCache;  // datasets/cache/content_cache.h
+}
+
 namespace perceptbench::experiments {
 
 class WorkerContext {
  public:
-  explicit WorkerContext(int worker_index) : worker_index_(worker_index) {}
+  /// `cache_dir` empty = no render cache.
+  explicit WorkerContext(int worker_index, std::string cache_dir = "");
+  ~WorkerContext();
   WorkerContext(const WorkerContext&) = delete;
   WorkerContext& operator=(const WorkerContext&) = delete;
 
@@ -25,11 +31,23 @@ class WorkerContext {
   Renderer* RendererIfCreated() const { return renderer_.get(); }
   /// Uploads `mesh` once per renderer under `key` (e.g. a model id) and returns its handle.
   Result<MeshHandle> UploadOnce(const std::string& key, const Mesh& mesh);
+  /// Renders one mesh (uploaded once under `key`) at the model origin, through the content-addressed
+  /// render cache when one is configured: key = sha256(mesh bytes, camera, pose, options, renderer
+  /// description + harness version), entries verified on read (datasets/cache). Noise-free only:
+  /// sensor noise is applied afterwards with the trial's seed.
+  Result<RenderedView> RenderCached(const std::string& key, const Mesh& mesh, const CameraIntrinsics& intrinsics,
+                                    const Pose& T_obj_cam, const RenderOptions& options);
+  /// Render-cache hits and misses of this worker (0 without a cache).
+  uint64_t cache_hits() const { return cache_hits_; }
+  uint64_t cache_misses() const { return cache_misses_; }
 
  private:
   int worker_index_;
   std::unique_ptr<Renderer> renderer_;
   std::map<std::string, MeshHandle> uploaded_;
+  std::map<std::string, std::string> mesh_digests_;
+  std::unique_ptr<ContentCache> cache_;
+  uint64_t cache_hits_ = 0, cache_misses_ = 0;
 };
 
 }  // namespace perceptbench::experiments

@@ -100,6 +100,28 @@ TEST_F(ClassificationTest, ResultsDoNotDependOnThreadsOrShards) {
   EXPECT_EQ(RowsWithoutTimings("one"), RowsWithoutTimings("merged"));
 }
 
+TEST_F(ClassificationTest, RenderCacheIsReusedAndGivesIdenticalResults) {
+  const std::string spec = Write(kSpec);
+  RunOptions first = Options("cold");
+  first.cache_dir = (dir_ / "cache").string();
+  RunOptions second = Options("warm");
+  second.cache_dir = first.cache_dir;
+  ASSERT_TRUE(RunExperiment(spec, families_, first).ok());
+  ASSERT_TRUE(RunExperiment(spec, families_, second).ok());
+  EXPECT_EQ(RowsWithoutTimings("cold"), RowsWithoutTimings("warm"));
+  auto cold = reports::ReadExperimentDir((dir_ / "cold" / "tiny_classification").string());
+  auto warm = reports::ReadExperimentDir((dir_ / "warm" / "tiny_classification").string());
+  ASSERT_TRUE(cold.ok() && warm.ok());
+  const auto& cold_cache = cold->provenance["run"]["render_cache"];
+  const auto& warm_cache = warm->provenance["run"]["render_cache"];
+  // Every render of the first run is a miss,
+  // every render of the second a hit.
+  EXPECT_EQ(cold_cache["hits"].get<int>(), 0);
+  EXPECT_GT(cold_cache["misses"].get<int>(), 0);
+  EXPECT_EQ(warm_cache["hits"].get<int>(), cold_cache["misses"].get<int>());
+  EXPECT_EQ(warm_cache["misses"].get<int>(), 0);
+}
+
 TEST_F(ClassificationTest, UnknownMethodAndBadParamsAreRejectedBeforeWork) {
   std::string text = kSpec;
   text.replace(text.find("{name: pcl_vfh_nn"), 17, "{name: cvfh_nope");
