@@ -1,13 +1,18 @@
 # pb_datasets: data model, procedural CAD library, mesh/cloud I/O, scenes, BOP I/O, cache, real-data loaders.
 # Each sub-folder adds its own sources with target_sources() so modules can grow independently.
-add_library(pb_datasets STATIC
-  mesh.cpp
+# pb_core: the dependency-free base every module links (Status, atomic files, SHA-256, data root).
+add_library(pb_core STATIC
   core/atomic_file.cpp
   core/data_root.cpp
   core/sha256.cpp
+)
+target_link_libraries(pb_core PUBLIC pb_options PRIVATE OpenSSL::Crypto)
+
+add_library(pb_datasets STATIC
+  mesh.cpp
   procedural/primitives.cpp
 )
-target_link_libraries(pb_datasets PUBLIC pb_options pb_pcl OpenSSL::Crypto)
+target_link_libraries(pb_datasets PUBLIC pb_core pb_pcl)
 foreach(sub procedural mesh_io clouds real bop cache scenes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})

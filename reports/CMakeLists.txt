@@ -1,7 +1,6 @@
 # pb_reports: result model, CSV/JSON/HTML writers and readers, regression compare, nightly history.
-# Depends only on the result model, the header-only Status (datasets/core/status.h, check.h),
-# nlohmann_json, fmt and OpenSSL::Crypto (SHA-256 of results.csv) -- never on pb_datasets or later
-# modules (DESIGN.md "Dependencies point one way").
+# Depends only on the result model, the core utilities (pb_core: Status, atomic files, SHA-256),
+# nlohmann_json and fmt -- never on pb_datasets or later modules (DESIGN.md "Dependencies point one way").
 add_library(pb_reports STATIC
   result_model.cpp
   text_format.cpp
@@ -14,7 +13,7 @@ add_library(pb_reports STATIC
   compare.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/chart_assets_data.cpp
 )
-target_link_libraries(pb_reports PUBLIC pb_options nlohmann_json::nlohmann_json fmt::fmt PRIVATE OpenSSL::Crypto)
+target_link_libraries(pb_reports PUBLIC pb_core nlohmann_json::nlohmann_json fmt::fmt)
 
 # The chart library (reports/assets/node_modules, installed by `npm ci`) is embedded at build time as
 # raw string literals, so report.html is self-contained wherever perceptbench runs. The generator runs

@@ -1,6 +1,6 @@
-// File helpers of pb_reports. They mirror datasets/core/atomic_file.h and sha256.h on purpose: reports
-// depend only on the result model (DESIGN.md), so this module links OpenSSL::Crypto directly and keeps
-// its own ~40-line atomic writer instead of linking pb_datasets.
+// File helpers of pb_reports: thin names over the shared core utilities (pb_core:
+// datasets/core/atomic_file.h, sha256.h). pb_core is the dependency-free base every module links;
+// reports still never depend on pb_datasets or later modules (DESIGN.md).
 #pragma once
 
 #include <string>
