@@ -18,6 +18,7 @@ add_library(pb_experiments STATIC
   families/classification.cpp
   families/register_builtin_families.cpp
   families/render_check.cpp
+  families/spec_readers.cpp
 )
 target_link_libraries(pb_experiments PUBLIC pb_options pb_datasets pb_renderers pb_methods pb_reports pb_evaluators
   yaml-cpp nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads)

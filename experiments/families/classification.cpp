@@ -9,6 +9,7 @@
 #include "datasets/procedural/cad_library.h"
 #include "experiments/evaluators/classification_metrics.h"
 #include "experiments/evaluators/timing_stats.h"
+#include "experiments/families/spec_readers.h"
 #include "methods/register_builtin.h"
 #include "renderers/sensors/kinect_model.h"
 #include "renderers/views/organized_cloud.h"
@@ -45,22 +46,6 @@ struct ClassificationParams {
   std::vector<MethodSpec> methods;
 };
 
-Status ReadViews(const ConfigNode& node, ViewSamplingParams* views) {
-  std::string kind;
-  PB_RETURN_IF_ERROR(node.Read("kind", &kind));
-  if (!kind.empty()) {
-    auto parsed = ParseViewKind(kind);
-    if (!parsed.ok()) return node.Child("kind").value().Error(parsed.status().message());
-    views->kind = *parsed;
-  }
-  PB_RETURN_IF_ERROR(node.Read("level", &views->subdivision_level, 0, 5));
-  PB_RETURN_IF_ERROR(node.Read("radius_m", &views->radius_m, 0.05, 100.0));
-  PB_RETURN_IF_ERROR(node.Read("count", &views->count, 1, 100000));
-  PB_RETURN_IF_ERROR(node.Read("elevation_deg", &views->elevation_deg, -89.0, 89.0));
-  const Status valid = views->Validate();
-  return valid.ok() ? valid : node.Error(valid.message());
-}
-
 Status ReadParams(const ExperimentSpec& spec, const Registries& registries, ClassificationParams* p) {
   const ConfigNode& root = spec.root;
   PB_ASSIGN_OR_RETURN(ConfigNode dataset, root.Child("dataset"));
@@ -68,13 +53,7 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Clas
   PB_RETURN_IF_ERROR(dataset.Read("kind", &kind));
   if (kind != "procedural") return dataset.Child("kind").value().Error("classification supports dataset kind 'procedural' only");
   PB_ASSIGN_OR_RETURN(ConfigNode categories, dataset.Child("categories"));
-  PB_ASSIGN_OR_RETURN(p->categories, categories.AsStringList());
-  const auto known = procedural::CadCategories();
-  for (size_t i = 0; i < p->categories.size(); ++i) {
-    if (std::find(known.begin(), known.end(), p->categories[i]) == known.end()) {
-      return categories.Elements().value()[i].Error("unknown category '" + p->categories[i] + "'");
-    }
-  }
+  PB_ASSIGN_OR_RETURN(p->categories, ReadCategories(categories));
   if (p->categories.size() < 2) return categories.Error("need at least two categories to classify");
   PB_RETURN_IF_ERROR(dataset.Read("instances_per_category", &p->instances_per_category, 2, 1000));
   PB_RETURN_IF_ERROR(dataset.Read("train_instances", &p->train_instances, 1, 999));
@@ -83,12 +62,9 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Clas
   }
   p->train_views.subdivision_level = 1;
   p->test_views.subdivision_level = 0;
-  if (auto v = root.OptionalChild("train_views")) PB_RETURN_IF_ERROR(ReadViews(*v, &p->train_views));
-  if (auto v = root.OptionalChild("test_views")) PB_RETURN_IF_ERROR(ReadViews(*v, &p->test_views));
-  if (auto camera = root.OptionalChild("camera")) {
-    PB_RETURN_IF_ERROR(camera->Read("width", &p->width, 8, 4096));
-    PB_RETURN_IF_ERROR(camera->Read("height", &p->height, 8, 4096));
-  }
+  if (auto v = root.OptionalChild("train_views")) PB_RETURN_IF_ERROR(ReadViewSampling(*v, &p->train_views));
+  if (auto v = root.OptionalChild("test_views")) PB_RETURN_IF_ERROR(ReadViewSampling(*v, &p->test_views));
+  if (auto camera = root.OptionalChild("camera")) PB_RETURN_IF_ERROR(ReadCameraSize(*camera, &p->width, &p->height));
   if (auto noise = root.OptionalChild("noise")) {
     PB_RETURN_IF_ERROR(noise->Read("model", &p->noise));
     if (p->noise != "none" && p->noise != "kinect" && p->noise != "gaussian") {

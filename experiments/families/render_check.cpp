@@ -6,6 +6,7 @@
 
 #include "datasets/procedural/cad_library.h"
 #include "experiments/evaluators/timing_stats.h"
+#include "experiments/families/spec_readers.h"
 #include "renderers/raycast/ray_caster.h"
 #include "renderers/views/organized_cloud.h"
 #include "renderers/views/view_sampling.h"
@@ -33,35 +34,15 @@ Status ReadParams(const ExperimentSpec& spec, RenderCheckParams* p) {
   PB_RETURN_IF_ERROR(dataset.Read("kind", &kind));
   if (kind != "procedural") return dataset.Child("kind").value().Error("render_check supports dataset kind 'procedural' only");
   p->categories = procedural::CadCategories(procedural::CadEnvironment::kIndoor);
-  PB_RETURN_IF_ERROR(dataset.Read("categories", &p->categories));
-  PB_RETURN_IF_ERROR(dataset.Read("instances_per_category", &p->instances_per_category, 1, 1000));
-  const auto known = procedural::CadCategories();
-  for (size_t i = 0; i < p->categories.size(); ++i) {
-    if (std::find(known.begin(), known.end(), p->categories[i]) == known.end()) {
-      return dataset.Child("categories").value().Elements().value()[i].Error("unknown category '" + p->categories[i] + "'");
-    }
+  if (auto categories = dataset.OptionalChild("categories")) {
+    PB_ASSIGN_OR_RETURN(p->categories, ReadCategories(*categories));
   }
+  PB_RETURN_IF_ERROR(dataset.Read("instances_per_category", &p->instances_per_category, 1, 1000));
   p->views.kind = ViewKind::kIcosahedronVertices;
   p->views.subdivision_level = 1;
   p->views.radius_m = 1.0;
-  if (auto views = root.OptionalChild("views")) {
-    std::string view_kind;
-    PB_RETURN_IF_ERROR(views->Read("kind", &view_kind));
-    if (!view_kind.empty()) {
-      auto parsed = ParseViewKind(view_kind);
-      if (!parsed.ok()) return views->Child("kind").value().Error(parsed.status().message());
-      p->views.kind = *parsed;
-    }
-    PB_RETURN_IF_ERROR(views->Read("level", &p->views.subdivision_level, 0, 5));
-    PB_RETURN_IF_ERROR(views->Read("radius_m", &p->views.radius_m, 0.05, 100.0));
-    PB_RETURN_IF_ERROR(views->Read("count", &p->views.count, 1, 100000));
-    const Status valid = p->views.Validate();
-    if (!valid.ok()) return views->Error(valid.message());
-  }
-  if (auto camera = root.OptionalChild("camera")) {
-    PB_RETURN_IF_ERROR(camera->Read("width", &p->width, 8, 4096));
-    PB_RETURN_IF_ERROR(camera->Read("height", &p->height, 8, 4096));
-  }
+  if (auto views = root.OptionalChild("views")) PB_RETURN_IF_ERROR(ReadViewSampling(*views, &p->views));
+  if (auto camera = root.OptionalChild("camera")) PB_RETURN_IF_ERROR(ReadCameraSize(*camera, &p->width, &p->height));
   if (auto checks = root.OptionalChild("checks")) {
     PB_RETURN_IF_ERROR(checks->Read("depth_tolerance_mm", &p->depth_tolerance_mm, 0.0, 1000.0));
   }

@@ -1,0 +1,42 @@
+#include "experiments/families/spec_readers.h"
+
+#include <algorithm>
+
+#include "datasets/procedural/cad_library.h"
+
+namespace perceptbench::experiments {
+
+Status ReadViewSampling(const ConfigNode& node, ViewSamplingParams* views) {
+  std::string kind;
+  PB_RETURN_IF_ERROR(node.Read("kind", &kind));
+  if (!kind.empty()) {
+    auto parsed = ParseViewKind(kind);
+    if (!parsed.ok()) return node.Child("kind").value().Error(parsed.status().message());
+    views->kind = *parsed;
+  }
+  PB_RETURN_IF_ERROR(node.Read("level", &views->subdivision_level, 0, 5));
+  PB_RETURN_IF_ERROR(node.Read("radius_m", &views->radius_m, 0.05, 100.0));
+  PB_RETURN_IF_ERROR(node.Read("count", &views->count, 1, 100000));
+  PB_RETURN_IF_ERROR(node.Read("elevation_deg", &views->elevation_deg, -89.0, 89.0));
+  const Status valid = views->Validate();
+  return valid.ok() ? valid : node.Error(valid.message());
+}
+
+Status ReadCameraSize(const ConfigNode& node, int* width, int* height) {
+  PB_RETURN_IF_ERROR(node.Read("width", width, 8, 4096));
+  return node.Read("height", height, 8, 4096);
+}
+
+Result<std::vector<std::string>> ReadCategories(const ConfigNode& list) {
+  PB_ASSIGN_OR_RETURN(std::vector<std::string> categories, list.AsStringList());
+  const auto known = procedural::CadCategories();
+  PB_ASSIGN_OR_RETURN(auto elements, list.Elements());
+  for (size_t i = 0; i < categories.size(); ++i) {
+    if (std::find(known.begin(), known.end(), categories[i]) == known.end()) {
+      return elements[i].Error("unknown category '" + categories[i] + "'");
+    }
+  }
+  return categories;
+}
+
+}  // namespace perceptbench::experiments
