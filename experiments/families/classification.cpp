@@ -214,6 +214,23 @@ class Classification final : public PlannedExperiment {
       metric("macro_f1", cr.macro.f1, Direction::kHigherIsBetter);
       if (!classify_ms.empty()) metric("classify_ms", evaluators::Median(classify_ms), Direction::kLowerIsBetter, true);
 
+      // Per-stage time of the method (median over test samples, p90 whisker), as the method reports it.
+      std::map<std::string, std::vector<double>> stage_ms;
+      for (const auto& r : rows) {
+        if (r.method != method.name || r.status != reports::RowStatus::kOk) continue;
+        for (const auto& [stage, ms] : r.timings_ms) stage_ms[stage].push_back(ms);
+      }
+      reports::BarChartFigure bars;
+      bars.id = "stage_ms_" + method.name;
+      bars.title = "Time per test sample, " + method.name + " (median, p90 whisker)";
+      bars.value_label = "ms";
+      for (const auto& [stage, values] : stage_ms) {
+        bars.labels.push_back(stage);
+        bars.values.push_back(evaluators::Median(values));
+        bars.upper.push_back(evaluators::P90(values));
+      }
+      if (!bars.labels.empty()) report->bar_charts.push_back(std::move(bars));
+
       reports::ConfusionMatrixFigure fig;
       fig.id = "confusion_" + method.name;
       fig.title = "Confusion matrix, " + method.name + " (rows: truth, columns: predicted; last column: failed/rejected)";
