@@ -7,13 +7,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/common.sh"
-need_perceptbench "${1:-}"
-root=${2:-$(cd "$here/../.." && pwd)}
-experiment=$root/experiments/sanity/render_roundtrip.yaml
-id=sanity_render_roundtrip
-[ -f "$experiment" ] || fail "$experiment: missing"
-for v in $(compgen -e | grep '^SLURM_' || true); do unset "$v"; done
-export LP_NUM_THREADS=0
+setup_sanity_test "$@"
 
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/pb_exit_test.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT

@@ -20,6 +20,19 @@ need_perceptbench() {
   PB=$(cd "$(dirname "$PB")" && pwd)/$(basename "$PB")
 }
 
+# The set-up every integration test shares: checks the binary ($1, sets PB), sets root (from $2, else
+# the repository), experiment and id (the quick sanity experiment), drops any SLURM_* variables a
+# test run inside a Slurm job would inherit, and pins llvmpipe's thread count.
+setup_sanity_test() {
+  need_perceptbench "${1:-}"
+  root=${2:-$(cd "$here/../.." && pwd)}
+  experiment=$root/experiments/sanity/render_roundtrip.yaml
+  id=sanity_render_roundtrip
+  [ -f "$experiment" ] || fail "$experiment: missing"
+  for v in $(compgen -e | grep '^SLURM_' || true); do unset "$v"; done
+  export LP_NUM_THREADS=0
+}
+
 # Prints CSV file $1 without the columns whose header starts with "time_ms." (the timings, which
 # differ between runs). RFC 4180 quoting is honoured: a quoted field may hold commas, doubled quotes
 # and newlines; fields are passed through byte for byte.

@@ -10,14 +10,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/common.sh"
-need_perceptbench "${1:-}"
-root=${2:-$(cd "$here/../.." && pwd)}
-experiment=$root/experiments/sanity/render_roundtrip.yaml
-id=sanity_render_roundtrip
-[ -f "$experiment" ] || fail "$experiment: missing"
-# A test run inside a Slurm job must not inherit that job's array variables or cluster.
-for v in $(compgen -e | grep '^SLURM_' || true); do unset "$v"; done
-export LP_NUM_THREADS=0
+setup_sanity_test "$@"
 
 [ "$(id -u)" -eq 0 ] || skip "needs root to start slurmd/munged without systemd (running as uid $(id -u))"
 for tool in munged munge unmunge slurmctld slurmd sbatch scontrol sinfo squeue scancel; do
