@@ -23,6 +23,16 @@ add_library(pb_experiments STATIC
 target_link_libraries(pb_experiments PUBLIC pb_options pb_datasets pb_renderers pb_methods pb_reports pb_evaluators
   yaml-cpp nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads)
 
+# One sub-folder per paper's families (experiments/families/<pNN_name>/CMakeLists.txt adds its sources
+# with target_sources(pb_experiments PRIVATE ...)); picked up automatically, sorted.
+file(GLOB pb_family_subdirs LIST_DIRECTORIES false CONFIGURE_DEPENDS
+  RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/families/*/CMakeLists.txt)
+list(SORT pb_family_subdirs)
+foreach(sub_file ${pb_family_subdirs})
+  get_filename_component(sub ${sub_file} DIRECTORY)
+  add_subdirectory(${sub})
+endforeach()
+
 add_executable(perceptbench runner/main.cpp)
 target_link_libraries(perceptbench PRIVATE pb_experiments CLI11::CLI11)
 # The CLI finds experiment files relative to the source tree when given a bare name.

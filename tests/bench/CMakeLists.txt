@@ -15,4 +15,13 @@ if(PB_BUILD_BENCHMARKS)
   else()
     message(STATUS "render_bench: PCL apps (RenderViewsTesselatedSphere) or X11 not found; PCL comparison disabled")
   endif()
+
+  # One sub-folder per paper (tests/bench/<pNN_name>/CMakeLists.txt adds its benchmark executables).
+  file(GLOB pb_bench_subdirs LIST_DIRECTORIES false CONFIGURE_DEPENDS
+    RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+  list(SORT pb_bench_subdirs)
+  foreach(sub_file ${pb_bench_subdirs})
+    get_filename_component(sub ${sub_file} DIRECTORY)
+    add_subdirectory(${sub})
+  endforeach()
 endif()

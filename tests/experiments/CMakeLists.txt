@@ -10,4 +10,14 @@ add_executable(experiments_test
   families/render_check_test.cpp
 )
 target_link_libraries(experiments_test PRIVATE pb_experiments GTest::gtest_main)
+
+# One sub-folder per paper's families (tests/experiments/families/<pNN_name>/CMakeLists.txt adds its
+# tests with target_sources(experiments_test PRIVATE ...)); picked up automatically, sorted.
+file(GLOB pb_family_test_subdirs LIST_DIRECTORIES false CONFIGURE_DEPENDS
+  RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/families/*/CMakeLists.txt)
+list(SORT pb_family_test_subdirs)
+foreach(sub_file ${pb_family_test_subdirs})
+  get_filename_component(sub ${sub_file} DIRECTORY)
+  add_subdirectory(${sub})
+endforeach()
 gtest_discover_tests(experiments_test DISCOVERY_TIMEOUT 120)
