@@ -5,6 +5,8 @@ add_subdirectory(evaluators)
 add_library(pb_experiments STATIC
   spec/config_node.cpp
   spec/experiment_spec.cpp
+  protocols/protocol.cpp
+  protocols/protocol_plan.cpp
   runner/catalog.cpp
   runner/commands.cpp
   runner/render_command.cpp

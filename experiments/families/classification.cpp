@@ -38,6 +38,9 @@ struct ClassificationParams {
   std::vector<std::string> categories;
   int instances_per_category = 3;  // variants 0..n-1 per category
   int train_instances = 1;         // variants [0, train_instances) train, the rest test
+  // protocol.folds (k-fold over instances, protocols/protocol.h): instance v of every category is in
+  // fold v % folds; fold `fold` is held out, the others train. folds = 0: train_instances split.
+  int folds = 0, fold = -1;
   ViewSamplingParams train_views;  // default: icosahedron vertices level 1 (42 views, paper p01)
   ViewSamplingParams test_views;   // default: icosahedron vertices level 0 (12 views)
   int width = 160, height = 120;   // pixels (Kinect v1 field of view at a quarter of the size)
@@ -59,6 +62,18 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Clas
   PB_RETURN_IF_ERROR(dataset.Read("train_instances", &p->train_instances, 1, 999));
   if (p->train_instances >= p->instances_per_category) {
     return dataset.Child("train_instances").value().Error("must be smaller than instances_per_category (some instances must be held out)");
+  }
+  if (auto protocol = root.OptionalChild("protocol")) {
+    PB_RETURN_IF_ERROR(protocol->Read("folds", &p->folds, 2, 1000));
+    PB_RETURN_IF_ERROR(protocol->Read("fold", &p->fold, 0, 999));
+    if (p->folds > 0) {
+      if (dataset.Has("train_instances")) {
+        return dataset.Child("train_instances").value().Error("not used with protocol.folds (each fold of instances is held out in turn)");
+      }
+      if (p->instances_per_category < p->folds) {
+        return dataset.Child("instances_per_category").value().Error("must be at least protocol.folds (every fold needs an instance)");
+      }
+    }
   }
   p->train_views.subdivision_level = 1;
   p->test_views.subdivision_level = 0;
@@ -94,13 +109,20 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Clas
   return Status::Ok();
 }
 
+// Whether instance `variant` of a category trains (else it is held out and tested).
+bool IsTrainingInstance(const ClassificationParams& p, int variant) {
+  if (p.folds > 0) return variant % p.folds != p.fold;
+  return variant < p.train_instances;
+}
+
 class Classification final : public PlannedExperiment {
  public:
   Classification(const ExperimentSpec& spec, ClassificationParams params) : spec_(spec), params_(std::move(params)) {
     RegisterBuiltinMethods(registries_);
     test_poses_ = SampleViews(params_.test_views).value();
     for (const auto& category : params_.categories) {
-      for (int v = params_.train_instances; v < params_.instances_per_category; ++v) {
+      for (int v = 0; v < params_.instances_per_category; ++v) {
+        if (IsTrainingInstance(params_, v)) continue;
         for (size_t k = 0; k < test_poses_.size(); ++k) {
           tests_.push_back({category, v, k});
           char id[160];
@@ -289,7 +311,8 @@ class Classification final : public PlannedExperiment {
     auto poses = SampleViews(params_.train_views);
     if (!poses.ok()) return train_status_ = poses.status();
     for (const auto& category : params_.categories) {
-      for (int v = 0; v < params_.train_instances; ++v) {
+      for (int v = 0; v < params_.instances_per_category; ++v) {
+        if (!IsTrainingInstance(params_, v)) continue;
         auto model = procedural::MakeCadModel(category, v, spec_.seed);
         if (!model.ok()) return train_status_ = model.status();
         for (size_t k = 0; k < poses->size(); ++k) {

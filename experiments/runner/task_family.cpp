@@ -1,5 +1,7 @@
 #include "experiments/runner/task_family.h"
 
+#include "experiments/protocols/protocol_plan.h"
+
 namespace perceptbench::experiments {
 
 void FamilyRegistry::Add(const std::string& name, const std::string& description, FamilyFactory factory) {
@@ -14,6 +16,9 @@ Result<std::unique_ptr<PlannedExperiment>> FamilyRegistry::Plan(const Experiment
     for (const auto& [name, entry] : entries_) valid += (valid.empty() ? "" : ", ") + name;
     return spec.root.Child("task").value().Error("unknown task family '" + spec.task + "' (valid: " + valid + ")");
   }
+  // protocol.sweep / protocol.folds expand into one variant per value and fold (protocols/).
+  PB_ASSIGN_OR_RETURN(std::optional<ProtocolSpec> protocol, ReadProtocol(spec));
+  if (protocol) return PlanWithProtocol(spec, *protocol, it->second.factory);
   return it->second.factory(spec);
 }
 

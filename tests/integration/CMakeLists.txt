@@ -22,3 +22,20 @@ pb_integration_test(slurm_array slurm_array_test.sh 300 PROCESSORS 2)
 # Shards run three at once (GNU parallel) when it is installed.
 pb_integration_test(shard_merge_cli shard_merge_cli_test.sh 300 PROCESSORS 2)
 pb_integration_test(cli_exit_codes cli_exit_codes_test.sh 300)
+
+# Every experiment file, run through the real CLI in its `quick:` configuration (the same code paths
+# as the full run, small sizes): a file that no longer parses, a failing row or a report that cannot
+# be written fails here. Full sizes run in scripts/run.sh --full and nightly.
+file(GLOB pb_experiment_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/experiments/*/*.yaml)
+list(SORT pb_experiment_files)
+foreach(spec ${pb_experiment_files})
+  get_filename_component(stem ${spec} NAME_WE)
+  get_filename_component(dir ${spec} DIRECTORY)
+  get_filename_component(group ${dir} NAME)
+  set(out ${CMAKE_BINARY_DIR}/experiment_quick/${group}_${stem})
+  add_test(NAME experiment_quick.${group}.${stem}
+           COMMAND ${PB_BASH} -c "rm -rf \"$1\" && exec \"$0\" run \"$2\" --quick --threads 2 --out \"$1\""
+                   $<TARGET_FILE:perceptbench> ${out} ${spec})
+  set_tests_properties(experiment_quick.${group}.${stem} PROPERTIES
+    TIMEOUT 900 PROCESSORS 2 LABELS "experiment;integration" ENVIRONMENT "LP_NUM_THREADS=0")
+endforeach()
