@@ -3,6 +3,7 @@
 #include "methods/baselines/greedy_projection/greedy_projection.h"
 #include "methods/baselines/vfh_nn/vfh_nn.h"
 #include "methods/baselines/vfh_nn/vfh_nn_pose.h"
+#include "methods/p14_gng/p14_gng.h"
 
 namespace perceptbench {
 
@@ -24,6 +25,14 @@ void RegisterBuiltinMethods(Registries& registries) {
                                         "baseline: PCL greedy projection triangulation (Marton 2009) after voxel "
                                         "grid + normals",
                                         &GreedyProjectionReconstructor::Create);
+  registries.surface_reconstructors.Add(p14::FritzkeGngReconstructor::kName,
+                                        "p14: Fritzke's Growing Neural Gas (Alg. 1; Fritzke 1995 constants), "
+                                        "neurons + edges + 3-clique triangles",
+                                        &p14::FritzkeGngReconstructor::Create);
+  registries.surface_reconstructors.Add(p14::ModifiedGngReconstructor::kName,
+                                        "p14: modified GNG (Alg. 2: t_gamma insertion, epochs, consistency check, "
+                                        "curvature refinement, per-epoch noise; stop at eps(G) < t_alpha)",
+                                        &p14::ModifiedGngReconstructor::Create);
 }
 
 }  // namespace perceptbench
