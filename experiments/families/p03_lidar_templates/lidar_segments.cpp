@@ -1,0 +1,486 @@
+#include "experiments/families/p03_lidar_templates/lidar_segments.h"
+
+#include <pcl/filters/voxel_grid.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <random>
+
+#include "datasets/core/rng.h"
+#include "datasets/procedural/cad_library.h"
+#include "datasets/procedural/mesh_ops.h"
+#include "datasets/procedural/primitives.h"
+#include "renderers/raycast/ray_caster.h"
+
+namespace perceptbench::p03 {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+double WrapDeg(double a) {
+  a = std::fmod(a, 360.0);
+  return a < 0 ? a + 360.0 : a;
+}
+
+// Signed smallest difference a - b in degrees, in (-180, 180].
+double DiffDeg(double a, double b) {
+  double d = std::fmod(a - b + 540.0, 360.0) - 180.0;
+  return d <= -180.0 ? d + 360.0 : d;
+}
+
+double U(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+
+// Facade section: a wall slab facing +x with window frames, sills, pilasters and an optional cornice.
+// Model frame: ground at z = 0 before centring (CenterOnBounds centres it like the CAD library).
+Mesh MakeFacade(Rng& rng) {
+  const double width = U(rng, 4.0, 12.0), height = U(rng, 3.0, 9.0), thick = U(rng, 0.25, 0.5);
+  auto box = [](double sx, double sy, double sz, const Eigen::Vector3d& c) {
+    Mesh b = procedural::MakeBox(sx, sy, sz);
+    Eigen::Affine3d t = Eigen::Affine3d::Identity();
+    t.translation() = c;
+    procedural::TransformMesh(b, t);
+    return b;
+  };
+  Mesh m = box(thick, width, height, {0, 0, height / 2});
+  const double front = thick / 2;
+  const double bay = U(rng, 1.6, 2.6), storey = U(rng, 2.8, 3.4);
+  const int cols = std::max(1, static_cast<int>(width / bay)), rows = std::max(1, static_cast<int>(height / storey));
+  const double win_w = U(rng, 0.7, 1.2), win_h = U(rng, 1.0, 1.6), frame = 0.08, depth = U(rng, 0.05, 0.15);
+  for (int r = 0; r < rows; ++r) {
+    const double zc = (r + 0.55) * height / rows;
+    for (int c = 0; c < cols; ++c) {
+      const double yc = -width / 2 + (c + 0.5) * width / cols;
+      // Frame: two jambs, a head and a protruding sill.
+      m.Append(box(depth, frame, win_h, {front + depth / 2, yc - win_w / 2, zc}));
+      m.Append(box(depth, frame, win_h, {front + depth / 2, yc + win_w / 2, zc}));
+      m.Append(box(depth, win_w + frame, frame, {front + depth / 2, yc, zc + win_h / 2}));
+      m.Append(box(2.5 * depth, win_w + 0.2, 0.08, {front + 1.25 * depth, yc, zc - win_h / 2}));
+    }
+  }
+  if (std::bernoulli_distribution(0.5)(rng)) {  // pilasters between the bays
+    for (int c = 0; c <= cols; ++c) {
+      m.Append(box(0.15, 0.35, height, {front + 0.075, -width / 2 + c * width / cols, height / 2}));
+    }
+  }
+  if (std::bernoulli_distribution(0.5)(rng)) m.Append(box(0.35, width, 0.3, {front + 0.175, 0, height - 0.15}));
+  m.colors.assign(m.vertices.size(), Eigen::Vector3f(0.75f, 0.7f, 0.62f));
+  return m;
+}
+
+// One point per beam of the given directions that hits instance `target` (no hit of anything else in
+// front of it). Directions are in the world frame (the sensor frame is a pure translation).
+struct Beam {
+  double az_deg, el_deg;
+};
+
+void CastBeams(const RayCaster& caster, const Eigen::Vector3d& origin, const std::vector<Beam>& beams, uint16_t target,
+               double max_range_m, double noise_sigma_m, Rng& rng, pcl::PointCloud<pcl::PointXYZRGB>* out) {
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (const Beam& b : beams) {
+    const double n = noise(rng);  // one draw per beam, hit or not (stable streams)
+    const Eigen::Vector3d d(std::cos(b.el_deg * kDeg) * std::cos(b.az_deg * kDeg),
+                            std::cos(b.el_deg * kDeg) * std::sin(b.az_deg * kDeg), std::sin(b.el_deg * kDeg));
+    const auto hit = caster.Cast(origin, d, max_range_m);
+    if (!hit || hit->instance_id != target) continue;
+    const double range = hit->t_m + noise_sigma_m * n;
+    if (range <= 0.0) continue;
+    pcl::PointXYZRGB p;
+    p.x = static_cast<float>(d.x() * range);
+    p.y = static_cast<float>(d.y() * range);
+    p.z = static_cast<float>(d.z() * range);
+    p.r = p.g = p.b = 200;
+    out->push_back(p);
+  }
+}
+
+// Azimuth window (degrees, centre and half width) of a footprint circle seen from `origin`.
+void AzimuthWindow(const Eigen::Vector3d& origin, const Eigen::Vector2d& centre, double radius, double* az_c,
+                   double* half) {
+  const Eigen::Vector2d v = centre - origin.head<2>();
+  *az_c = WrapDeg(std::atan2(v.y(), v.x()) / kDeg);
+  const double d = v.norm();
+  *half = d <= radius + 0.2 ? 180.0 : std::asin(std::min(1.0, (radius + 0.2) / d)) / kDeg + 0.5;
+}
+
+struct Placed {
+  CadModel model;
+  Pose T_world_obj;
+  Eigen::Vector2d centre;
+  double radius = 0;  // horizontal footprint radius, metres
+  double top_z = 0;
+};
+
+// Applies an anisotropic scale about the model origin (the CAD library's bounding-box centre).
+CadModel Scaled(const CadModel& in, const Eigen::Vector3d& s) {
+  CadModel out = in;
+  auto mesh = std::make_shared<Mesh>(*in.mesh);
+  Eigen::Affine3d t = Eigen::Affine3d::Identity();
+  t.linear() = s.asDiagonal();
+  procedural::TransformMesh(*mesh, t);
+  out.mesh = mesh;
+  return out;
+}
+
+Placed Place(const CadModel& model, double x, double y, double yaw) {
+  Placed p;
+  p.model = model;
+  const Eigen::AlignedBox3f b = model.mesh->Bounds();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  p.T_world_obj = Pose::Identity();
+  p.T_world_obj.linear() = R;
+  const Eigen::Vector3d c = b.center().cast<double>();
+  const Eigen::Vector3d rc = R * Eigen::Vector3d(c.x(), c.y(), 0);
+  p.T_world_obj.translation() = Eigen::Vector3d(x - rc.x(), y - rc.y(), -b.min().z());
+  p.centre = Eigen::Vector2d(x, y);
+  p.radius = 0.5 * Eigen::Vector2d(b.sizes().x(), b.sizes().y()).norm();
+  p.top_z = b.sizes().z();
+  return p;
+}
+
+}  // namespace
+
+const std::vector<std::string>& UrbanClasses() {
+  static const std::vector<std::string> c = {"car", "pedestrian", "tree", "building", "trunk", "pole", "traffic_sign"};
+  return c;
+}
+
+std::map<std::string, int> PaperFieldCounts() {
+  return {{"car", 134}, {"pedestrian", 47}, {"tree", 51}, {"building", 13},
+          {"trunk", 32}, {"pole", 50},      {"traffic_sign", 47}};
+}
+
+std::map<std::string, TemplateRecipe> PaperTemplateRecipes() {
+  return {{"car", {1, 8}}, {"pedestrian", {2, 8}}, {"tree", {2, 1}},        {"building", {1, 8}},
+          {"trunk", {3, 1}}, {"pole", {2, 1}},      {"traffic_sign", {4, 1}}};
+}
+
+std::vector<int> KeptYaws(const TemplateRecipe& recipe, int model, int yaw_count) {
+  std::vector<int> kept;
+  const int views = std::min(recipe.views, yaw_count);
+  const double stride = static_cast<double>(yaw_count) / views;
+  const double shift = stride * model / std::max(1, recipe.models);
+  for (int j = 0; j < views; ++j) kept.push_back(static_cast<int>(std::lround(j * stride + shift)) % yaw_count);
+  std::sort(kept.begin(), kept.end());
+  kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+  return kept;
+}
+
+Sample ToSample(const Segment& segment, uint64_t seed) {
+  Sample s;
+  s.id = segment.id;
+  s.cloud = segment.cloud;
+  s.T_world_sensor = segment.T_world_sensor;
+  s.ground_z_m = segment.ground_z_m;
+  s.seed = seed;
+  return s;
+}
+
+Result<CadModel> MakeUrbanModel(const std::string& label, int variant, uint64_t seed) {
+  if (label != "building") return procedural::MakeCadModel(label, variant, seed);
+  if (variant < 0) return InvalidInput("MakeUrbanModel: variant must be >= 0");
+  CadModel m;
+  m.id = procedural::CadModelId("facade", variant);
+  m.category = "building";
+  Rng rng(StreamSeed(seed, m.id, "p03_facade"));
+  auto mesh = std::make_shared<Mesh>(MakeFacade(rng));
+  procedural::CenterOnBounds(*mesh);
+  PB_RETURN_IF_ERROR(mesh->Validate().WithContext("facade " + m.id));
+  m.mesh = mesh;
+  m.metadata["environment"] = "outdoor";
+  m.metadata["description"] = "building facade section with window frames";
+  return m;
+}
+
+Status FieldParams::Validate() const {
+  auto bad = [](const std::string& f, const std::string& why) { return InvalidInput("FieldParams." + f + ": " + why); };
+  for (const auto& [label, n] : class_counts) {
+    if (std::find(UrbanClasses().begin(), UrbanClasses().end(), label) == UrbanClasses().end()) {
+      return bad("class_counts", "unknown class '" + label + "'");
+    }
+    if (n < 0 || n > 2000) return bad("class_counts." + label, "must be in [0, 2000]");
+  }
+  if (!(min_distance_m > 0 && max_distance_m > min_distance_m && max_distance_m <= 100)) {
+    return bad("max_distance_m", "need 0 < min_distance_m < max_distance_m <= 100");
+  }
+  if (!(sensor_height_m > 0 && sensor_height_m < 10)) return bad("sensor_height_m", "must be in (0, 10)");
+  if (!(scan_spacing_m > 0 && scan_spacing_m <= 20)) return bad("scan_spacing_m", "must be in (0, 20]");
+  if (!(shape_variety >= 0 && shape_variety < 0.9)) return bad("shape_variety", "must be in [0, 0.9)");
+  if (!(min_gap_m >= 0 && max_gap_m >= min_gap_m && max_gap_m < 100)) return bad("max_gap_m", "need 0 <= min_gap_m <= max_gap_m < 100");
+  if (min_segment_points < 1) return bad("min_segment_points", "must be >= 1");
+  return lidar.Validate().WithContext("FieldParams.lidar");
+}
+
+Status CadTemplateParams::Validate() const {
+  auto bad = [](const std::string& f, const std::string& why) {
+    return InvalidInput("CadTemplateParams." + f + ": " + why);
+  };
+  for (const auto& [label, r] : recipes) {
+    if (std::find(UrbanClasses().begin(), UrbanClasses().end(), label) == UrbanClasses().end()) {
+      return bad("recipes", "unknown class '" + label + "'");
+    }
+    if (r.models < 0 || r.models > 100 || r.views < 1 || r.views > yaw_count) {
+      return bad("recipes." + label, "need 0 <= models <= 100 and 1 <= views <= yaw_count");
+    }
+  }
+  if (yaw_count < 1 || yaw_count > 64) return bad("yaw_count", "must be in [1, 64]");
+  if (!(distance_m > 1 && distance_m < 100)) return bad("distance_m", "must be in (1, 100)");
+  if (!(sensor_height_m > 0 && sensor_height_m < 10)) return bad("sensor_height_m", "must be in (0, 10)");
+  if (!(dense_step_deg > 0.01 && dense_step_deg <= 2)) return bad("dense_step_deg", "must be in (0.01, 2]");
+  if (!(field_azimuth_step_deg > 0.01 && field_azimuth_step_deg <= 2)) return bad("field_azimuth_step_deg", "must be in (0.01, 2]");
+  if (!(field_elevation_step_deg > 0.01 && field_elevation_step_deg <= 2)) return bad("field_elevation_step_deg", "must be in (0.01, 2]");
+  if (!(field_noise_sigma_m >= 0 && field_noise_sigma_m < 1)) return bad("field_noise_sigma_m", "must be in [0, 1)");
+  if (!(style_bias >= 0 && style_bias < 0.9)) return bad("style_bias", "must be in [0, 0.9)");
+  if (!(voxel_m >= 0 && voxel_m < 1)) return bad("voxel_m", "must be in [0, 1) (0 = no down-sampling)");
+  for (const auto& [name, v] : {std::pair<const char*, double>{"shape", gap.shape}, {"density", gap.density}, {"noise", gap.noise}}) {
+    if (!(v >= 0 && v <= 1)) return bad(std::string("gap.") + name, "must be in [0, 1]");
+  }
+  return Status::Ok();
+}
+
+Result<std::vector<Segment>> MakeFieldSegments(const FieldParams& params, uint64_t seed) {
+  PB_RETURN_IF_ERROR(params.Validate());
+  PB_ASSIGN_OR_RETURN(const LidarBeams beams, LidarBeamTable(params.lidar));
+  const int num_cols = LidarNumColumns(params.lidar);
+  Rng layout(StreamSeed(seed, "p03_field", "street_layout"));
+
+  // Objects in class order, then dealt to random positions along the street.
+  std::vector<std::pair<std::string, int>> todo;
+  for (const auto& label : UrbanClasses()) {
+    auto it = params.class_counts.find(label);
+    for (int i = 0; it != params.class_counts.end() && i < it->second; ++i) todo.emplace_back(label, i);
+  }
+  std::vector<size_t> order(todo.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::shuffle(order.begin(), order.end(), layout);
+
+  const uint64_t model_seed = StreamSeed(seed, "p03_field", "models");
+  std::vector<Placed> placed(todo.size());
+  double cursor[2] = {0.0, 0.0};  // next free x on the left (y > 0) and right (y < 0) side
+  for (size_t k : order) {
+    const auto& [label, index] = todo[k];
+    // Variants >= 1 of the generator (variant 0 is its nominal model, kept for nothing here).
+    PB_ASSIGN_OR_RETURN(CadModel model, MakeUrbanModel(label, index + 1, model_seed));
+    const double v = params.shape_variety;
+    model = Scaled(model, {U(layout, 1 - v, 1 + v), U(layout, 1 - v, 1 + v), U(layout, 1 - v, 1 + v)});
+    char id[64];
+    std::snprintf(id, sizeof(id), "%s_%03d", label.c_str(), index);
+    model.id = id;
+    const int side = std::bernoulli_distribution(0.5)(layout) ? 1 : -1;
+    // Lateral offset from the vehicle's lane centre and heading, by class (street layout, a choice).
+    double lateral = 0, yaw = 0;
+    const double face_road = side > 0 ? -kPi / 2 : kPi / 2;  // +x of the model towards the vehicle
+    if (label == "car") {
+      lateral = std::bernoulli_distribution(0.4)(layout) ? U(layout, 3.0, 4.0) : U(layout, 5.5, 7.0);  // lane / parked
+      yaw = (std::bernoulli_distribution(0.5)(layout) ? 0.0 : kPi) + U(layout, -0.1, 0.1);
+    } else if (label == "pedestrian") {
+      lateral = U(layout, 6.5, 9.0);
+      yaw = U(layout, -kPi, kPi);
+    } else if (label == "building") {
+      lateral = U(layout, 10.0, 14.0);
+      yaw = face_road + U(layout, -0.15, 0.15);
+    } else if (label == "pole") {
+      lateral = U(layout, 6.0, 8.0);
+      yaw = face_road + U(layout, -0.2, 0.2);
+    } else if (label == "traffic_sign") {
+      lateral = U(layout, 6.0, 8.0);
+      yaw = (std::bernoulli_distribution(0.5)(layout) ? 0.0 : kPi) + U(layout, -0.35, 0.35);
+    } else {  // tree, trunk
+      lateral = U(layout, 6.5, 10.0);
+      yaw = U(layout, -kPi, kPi);
+    }
+    const Eigen::AlignedBox3f b = model.mesh->Bounds();
+    const double r = 0.5 * Eigen::Vector2d(b.sizes().x(), b.sizes().y()).norm();
+    double& cur = cursor[side > 0 ? 0 : 1];
+    const double x = cur + r + U(layout, params.min_gap_m, params.max_gap_m);
+    cur = x + r;
+    placed[k] = Place(model, x, side * lateral, yaw);
+  }
+
+  // The ground: one plane under the whole street.
+  const double length = std::max(cursor[0], cursor[1]) + 2 * params.max_distance_m;
+  Mesh ground = procedural::MakePlane(length + 20, 2 * params.max_distance_m + 40);
+  std::vector<std::pair<const Mesh*, Pose>> items;
+  std::vector<uint16_t> ids;
+  Pose T_ground = Pose::Identity();
+  T_ground.translation() = Eigen::Vector3d(length / 2 - params.max_distance_m, 0, 0);
+  items.emplace_back(&ground, T_ground);
+  ids.push_back(0);
+  for (size_t k = 0; k < placed.size(); ++k) {
+    items.emplace_back(placed[k].model.mesh.get(), placed[k].T_world_obj);
+    ids.push_back(static_cast<uint16_t>(k + 1));
+  }
+  PB_ASSIGN_OR_RETURN(const RayCaster caster, RayCaster::Build(items, ids));
+
+  std::vector<Segment> segments(todo.size());
+  for (size_t k = 0; k < todo.size(); ++k) {
+    const Placed& p = placed[k];
+    Segment& s = segments[k];
+    s.id = p.model.id;
+    s.label = todo[k].first;
+    s.model_id = p.model.id;
+    Rng pick(StreamSeed(seed, s.id, "p03_scan_position"));
+    const double lateral = std::abs(p.centre.y());
+    // Candidate vehicle positions: the target distance is uniform in [max(min, lateral), max]; if the
+    // segment is too small (occluded, or out of the beams), nearer distances are tried.
+    const double d_lo = std::max(params.min_distance_m, lateral + 0.01);
+    const double d_target = U(pick, d_lo, std::max(d_lo + 0.01, params.max_distance_m));
+    const int sign = std::bernoulli_distribution(0.5)(pick) ? 1 : -1;
+    std::vector<double> candidates;
+    for (double f : {1.0, 0.75, 0.55, 0.4, 0.3, 0.2, 0.1, 0.0}) {
+      const double d = std::max(d_lo, f * d_target + (1 - f) * d_lo);
+      const double along = std::sqrt(std::max(0.0, d * d - lateral * lateral));
+      for (int sg : {sign, -sign}) {
+        candidates.push_back(std::round((p.centre.x() + sg * along) / params.scan_spacing_m) * params.scan_spacing_m);
+      }
+    }
+    pcl::PointCloud<pcl::PointXYZRGB>::Ptr best;
+    double best_x = 0;
+    for (double xs : candidates) {
+      const Eigen::Vector3d origin(xs, 0, params.sensor_height_m);
+      double az_c, half;
+      AzimuthWindow(origin, p.centre, p.radius, &az_c, &half);
+      std::vector<Beam> scan;
+      for (int col = 0; col < num_cols; ++col) {
+        for (size_t ring = 0; ring < beams.elevation_deg.size(); ++ring) {
+          const double az = WrapDeg(params.lidar.azimuth_start_deg + col * params.lidar.azimuth_step_deg +
+                                    beams.azimuth_offset_deg[ring]);
+          if (std::abs(DiffDeg(az, az_c)) <= half) scan.push_back({az, beams.elevation_deg[ring]});
+        }
+      }
+      auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
+      char purpose[64];
+      std::snprintf(purpose, sizeof(purpose), "p03_range_noise_x%.2f", xs);
+      Rng noise(StreamSeed(seed, s.id, purpose));
+      const double dist = (p.centre - origin.head<2>()).norm();
+      CastBeams(caster, origin, scan, static_cast<uint16_t>(k + 1),
+                std::min(params.lidar.max_range_m, std::hypot(dist + p.radius, p.top_z) + 1.0),
+                params.lidar.range_noise_sigma_m, noise, cloud.get());
+      if (!best || cloud->size() > best->size()) {
+        best = cloud;
+        best_x = xs;
+      }
+      if (static_cast<int>(cloud->size()) >= params.min_segment_points) break;
+    }
+    if (static_cast<int>(best->size()) < params.min_segment_points) {
+      return InternalError("MakeFieldSegments: segment " + s.id + " has " + std::to_string(best->size()) +
+                      " points from every scan position (min_segment_points " +
+                      std::to_string(params.min_segment_points) + ")");
+    }
+    best->width = static_cast<uint32_t>(best->size());
+    best->height = 1;
+    best->is_dense = true;
+    s.cloud = best;
+    s.T_world_sensor = Pose::Identity();
+    s.T_world_sensor.translation() = Eigen::Vector3d(best_x, 0, params.sensor_height_m);
+    s.ground_z_m = 0.0;
+    s.distance_m = (p.centre - Eigen::Vector2d(best_x, 0)).norm();
+  }
+  return segments;
+}
+
+Result<std::vector<Segment>> MakeCadTemplates(const CadTemplateParams& params, uint64_t seed) {
+  PB_RETURN_IF_ERROR(params.Validate());
+  const uint64_t model_seed = StreamSeed(seed, "p03_cad", "models");
+  // Geometric blend of the field scanner's steps (gap 0) and the dense scanner's (gap 1).
+  const double g = params.gap.density;
+  const double az_step = std::pow(params.field_azimuth_step_deg, 1 - g) * std::pow(params.dense_step_deg, g);
+  const double el_step = std::pow(params.field_elevation_step_deg, 1 - g) * std::pow(params.dense_step_deg, g);
+  const double sigma = params.field_noise_sigma_m * (1 - params.gap.noise);
+  std::vector<Segment> out;
+  for (const auto& label : UrbanClasses()) {
+    auto it = params.recipes.find(label);
+    if (it == params.recipes.end()) continue;
+    const TemplateRecipe& recipe = it->second;
+    Rng style(StreamSeed(seed, label, "p03_cad_style"));
+    const double sb = params.style_bias;
+    const Eigen::Vector3d bias(U(style, -sb, sb), U(style, -sb, sb), U(style, -sb, sb));
+    for (int m = 0; m < recipe.models; ++m) {
+      // Variant m of the generator under the CAD seed (variant 0 = the generator's nominal model).
+      PB_ASSIGN_OR_RETURN(CadModel model, MakeUrbanModel(label, m, model_seed));
+      model = Scaled(model, Eigen::Vector3d::Ones() + params.gap.shape * bias);
+      const Placed p = Place(model, 0, 0, 0);
+      PB_ASSIGN_OR_RETURN(const RayCaster caster, RayCaster::Build({{p.model.mesh.get(), p.T_world_obj}}, {1}));
+      const Eigen::AlignedBox3d box = caster.bounds();
+      for (int yaw : KeptYaws(recipe, m, params.yaw_count)) {
+        const double theta = 2 * kPi * yaw / params.yaw_count;
+        const Eigen::Vector3d origin(params.distance_m * std::cos(theta), params.distance_m * std::sin(theta),
+                                     params.sensor_height_m);
+        // The angular window of the model's bounding box, on a uniform grid.
+        double az_c, half;
+        AzimuthWindow(origin, p.centre, p.radius, &az_c, &half);
+        double el_lo = 90, el_hi = -90;
+        for (int c = 0; c < 8; ++c) {
+          const Eigen::Vector3d corner = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)) - origin;
+          const double el = std::atan2(corner.z(), corner.head<2>().norm()) / kDeg;
+          el_lo = std::min(el_lo, el);
+          el_hi = std::max(el_hi, el);
+        }
+        std::vector<Beam> scan;
+        const int n_az = static_cast<int>(std::ceil(2 * half / az_step));
+        const int n_el = static_cast<int>(std::ceil((el_hi - el_lo + 1.0) / el_step));
+        for (int i = 0; i <= n_az; ++i) {
+          for (int j = 0; j <= n_el; ++j) scan.push_back({WrapDeg(az_c - half + i * az_step), el_lo - 0.5 + j * el_step});
+        }
+        char id[96];
+        std::snprintf(id, sizeof(id), "cad/%s/yaw_%d", model.id.c_str(), yaw);
+        Rng noise(StreamSeed(seed, id, "p03_template_noise"));
+        auto raw = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
+        CastBeams(caster, origin, scan, 1, 200.0, sigma, noise, raw.get());
+        raw->width = static_cast<uint32_t>(raw->size());
+        raw->height = 1;
+        raw->is_dense = true;
+        auto cloud = raw;
+        if (params.voxel_m > 0 && !raw->empty()) {
+          cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
+          pcl::VoxelGrid<pcl::PointXYZRGB> grid;
+          grid.setInputCloud(raw);
+          grid.setLeafSize(params.voxel_m, params.voxel_m, params.voxel_m);
+          grid.filter(*cloud);
+        }
+        if (cloud->empty()) return InternalError(std::string("MakeCadTemplates: template ") + id + " has no points");
+        Segment s;
+        s.id = id;
+        s.label = label;
+        s.model_id = model.id;
+        s.cloud = cloud;
+        s.T_world_sensor.translation() = origin;
+        s.ground_z_m = 0.0;
+        s.distance_m = params.distance_m;
+        s.yaw_index = yaw;
+        out.push_back(std::move(s));
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<int> StratifiedFolds(const std::vector<std::string>& labels, int folds, uint64_t seed) {
+  std::vector<int> fold(labels.size(), 0);
+  if (folds < 1) return fold;
+  std::map<std::string, std::vector<size_t>> by_label;
+  for (size_t i = 0; i < labels.size(); ++i) by_label[labels[i]].push_back(i);
+  // Class order as UrbanClasses, then any other label alphabetically (std::map order).
+  std::vector<std::string> order;
+  for (const auto& c : UrbanClasses()) {
+    if (by_label.count(c)) order.push_back(c);
+  }
+  for (const auto& [label, idx] : by_label) {
+    if (std::find(order.begin(), order.end(), label) == order.end()) order.push_back(label);
+  }
+  int next = 0;
+  for (const auto& label : order) {
+    std::vector<size_t> idx = by_label[label];
+    Rng rng(StreamSeed(seed, "p03_folds", label));
+    std::shuffle(idx.begin(), idx.end(), rng);
+    for (size_t i : idx) {
+      fold[i] = next;
+      next = (next + 1) % folds;
+    }
+  }
+  return fold;
+}
+
+}  // namespace perceptbench::p03

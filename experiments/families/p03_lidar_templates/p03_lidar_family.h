@@ -1,0 +1,54 @@
+// Task family "p03_lidar_classification" (paper p03, "Can a 3D classifier be trained without field
+// samples?", Sec. V): 7-class classification of LIDAR segments by any registered ObjectClassifier,
+// trained either on the field segments of the other folds (Sec. V-B) or on templates scanned from CAD
+// models (Sec. V-C), tested on every field segment by stratified 4-fold cross-validation.
+//
+// Trial ids: "[train=<condition>/]fold=<k>/segment=<label>_<NNN>", plus "real=<name>" for the real
+// clouds of the sanity check. The condition prefix appears only when the experiment has several
+// training conditions (the domain-gap sweep: "field" and "cad_gap<g>").
+//
+// Experiment file keys (all validated; see experiments/p03_lidar_templates/*.yaml):
+//   field:    class_counts {class: n}, min_distance_m, max_distance_m, shape_variety,
+//             range_noise_sigma_m, min_segment_points, scan_spacing_m, sensor_height_m
+//   cad:      templates {class: {models, views}}, distance_m, dense_step_deg, voxel_m, style_bias,
+//             gap {shape, density, noise}
+//   evaluation: training field|cad, folds (default 4; stratified, seeded; not the runner's generic
+//             protocol.folds, which would regenerate the data per fold)
+//   sweep:    (optional) gap [g...], components [shape, density, noise], field_reference (bool)
+//   methods:  [{name, label, params}]  (label: the row/column name, default = name)
+//   tables:   [{kind: confusion|accuracy_grid|times|template_counts|class_counts, ...}] with the
+//             paper's numbers
+//   real_clouds: (optional) [{name: car6, label: car}] from the PCL test-cloud catalogue
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "experiments/runner/task_family.h"
+
+namespace perceptbench::experiments {
+
+Result<std::unique_ptr<PlannedExperiment>> PlanP03LidarClassification(const ExperimentSpec& spec);
+
+namespace p03 {
+
+/// Accuracy per fold (fraction correct among that fold's samples), their mean and population
+/// standard deviation (numpy.std's default ddof = 0; the paper's numbers come from Python), and the
+/// pooled accuracy over all samples. Folds without samples are left out of mean and std.
+struct FoldStats {
+  std::vector<double> per_fold;
+  double mean = 0.0;
+  double std = 0.0;
+  double pooled = 0.0;
+};
+FoldStats ComputeFoldStats(const std::vector<int>& fold, const std::vector<std::string>& truth,
+                           const std::vector<std::string>& predicted, int num_folds);
+
+/// Pooled accuracy after mapping every label in `merged` to one class (the paper's trunk + pole +
+/// traffic sign: 0.86 for Table I, 0.90 for Table XIII).
+double MergedAccuracy(const std::vector<std::string>& truth, const std::vector<std::string>& predicted,
+                      const std::set<std::string>& merged);
+
+}  // namespace p03
+}  // namespace perceptbench::experiments

@@ -1,0 +1,152 @@
+// The p03 family: fold statistics and merged-class accuracy on hand-computed cases (including the
+// paper's own Table I), planning (trial ids, sweep prefixes, bad keys), and a tiny run end to end.
+#include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "datasets/core/atomic_file.h"
+#include "experiments/runner/runner.h"
+#include "reports/report_writer.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(P03FoldStats, MeanPopulationStdAndPooled) {
+  // Fold 0: 2/2 right, fold 1: 1/4 right -> mean 0.625, population std 0.375, pooled 3/6.
+  const std::vector<int> fold = {0, 0, 1, 1, 1, 1};
+  const std::vector<std::string> truth = {"a", "b", "a", "a", "b", "b"};
+  const std::vector<std::string> pred = {"a", "b", "a", "b", "a", ""};
+  const auto s = p03::ComputeFoldStats(fold, truth, pred, 2);
+  ASSERT_EQ(s.per_fold.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.per_fold[0], 1.0);
+  EXPECT_DOUBLE_EQ(s.per_fold[1], 0.25);
+  EXPECT_DOUBLE_EQ(s.mean, 0.625);
+  EXPECT_DOUBLE_EQ(s.std, 0.375);
+  EXPECT_DOUBLE_EQ(s.pooled, 0.5);
+}
+
+TEST(P03MergedAccuracy, ReproducesThePapersTableI) {
+  // Table I (global PCA, field-trained): rows truth, columns inferred. The paper: accuracy 0.68,
+  // 0.86 with trunk, pole and traffic sign merged (256/374 and 322/374).
+  const std::vector<std::string> c = {"car", "pedestrian", "tree", "building", "trunk", "pole", "traffic_sign"};
+  const int m[7][7] = {{126, 4, 1, 2, 1, 0, 0}, {3, 38, 0, 1, 0, 0, 5}, {11, 0, 34, 4, 0, 2, 0}, {4, 2, 7, 0, 0, 0, 0},
+                       {1, 0, 1, 0, 10, 7, 13}, {0, 0, 0, 0, 12, 28, 10}, {0, 3, 0, 0, 9, 15, 20}};
+  std::vector<std::string> truth, pred;
+  for (int i = 0; i < 7; ++i) {
+    for (int j = 0; j < 7; ++j) {
+      truth.insert(truth.end(), m[i][j], c[i]);
+      pred.insert(pred.end(), m[i][j], c[j]);
+    }
+  }
+  ASSERT_EQ(truth.size(), 374u);
+  EXPECT_NEAR(p03::ComputeFoldStats(std::vector<int>(374, 0), truth, pred, 1).pooled, 256.0 / 374, 1e-12);
+  EXPECT_NEAR(p03::MergedAccuracy(truth, pred, {"trunk", "pole", "traffic_sign"}), 322.0 / 374, 1e-12);
+  EXPECT_NEAR(p03::MergedAccuracy(truth, pred, {}), 256.0 / 374, 1e-12);
+}
+
+constexpr const char* kSpec = R"(id: tiny_p03
+title: tiny
+task: p03_lidar_classification
+paper: {citation: none}
+seed: 2
+field:
+  class_counts: {car: 4, pole: 4, building: 4}
+cad:
+  templates: {car: {models: 1, views: 2}, pole: {models: 1, views: 1}, building: {models: 1, views: 2}}
+evaluation: {training: TRAINING, folds: 2}
+methods:
+  - {name: pcl_vfh_nn, label: vfh, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
+tables:
+  - {kind: confusion, id: table_x, method: vfh}
+  - {kind: template_counts, id: counts, paper: {car: 2, pole: 1, building: 2}}
+  - {kind: class_counts, id: field_counts, paper: {car: 4, pole: 4, building: 4}}
+)";
+
+class P03FamilyTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("pb_p03_family_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    RegisterBuiltinFamilies(families_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(std::string text, const std::string& training, const std::string& extra = "") {
+    text.replace(text.find("TRAINING"), 8, training);
+    const std::string path = (dir_ / "spec.yaml").string();
+    EXPECT_TRUE(WriteFileAtomic(path, text + extra).ok());
+    return path;
+  }
+  Result<std::unique_ptr<PlannedExperiment>> Plan(const std::string& path) {
+    PB_ASSIGN_OR_RETURN(auto spec, LoadExperimentSpec(path, false));
+    return families_.Plan(spec);
+  }
+  fs::path dir_;
+  FamilyRegistry families_;
+};
+
+TEST_F(P03FamilyTest, PlansOneTrialPerSegmentWithFoldsInTheIds) {
+  auto plan = Plan(Write(kSpec, "field"));
+  ASSERT_TRUE(plan.ok()) << plan.status().message();
+  const auto& ids = (*plan)->TrialIds();
+  ASSERT_EQ(ids.size(), 12u);
+  EXPECT_EQ(ids[0].rfind("fold=0/segment=", 0), 0u) << ids[0];
+  EXPECT_EQ(ids.back().rfind("fold=1/segment=", 0), 0u) << ids.back();
+  int fold0 = 0;
+  for (const auto& id : ids) fold0 += id.rfind("fold=0/", 0) == 0;
+  EXPECT_EQ(fold0, 6);  // stratified: 2 of each class per fold
+}
+
+TEST_F(P03FamilyTest, SweepPrefixesTheTrainingConditionAndRealCloudsAddTrials) {
+  auto plan = Plan(Write(kSpec, "cad",
+                         "sweep: {gap: [0, 1], components: [density]}\nreal_clouds: [{name: car6, label: car}]\n"));
+  ASSERT_TRUE(plan.ok()) << plan.status().message();
+  const auto& ids = (*plan)->TrialIds();
+  ASSERT_EQ(ids.size(), 3 * 12u + 1);  // field reference + 2 gaps, + the real cloud
+  EXPECT_EQ(ids[0].rfind("train=field/fold=0/", 0), 0u) << ids[0];
+  EXPECT_EQ(ids[12].rfind("train=cad_gap0.00/fold=0/", 0), 0u) << ids[12];
+  EXPECT_EQ(ids.back(), "real=car6");
+}
+
+TEST_F(P03FamilyTest, RejectsBadKeys) {
+  EXPECT_FALSE(Plan(Write(kSpec, "web")).ok());
+  auto bad_class = Plan(Write(kSpec, "field", "real_clouds: [{name: car6, label: tractor}]\n"));
+  ASSERT_FALSE(bad_class.ok());
+  EXPECT_NE(bad_class.status().message().find("unknown class"), std::string::npos) << bad_class.status().message();
+  std::string unknown_method = kSpec;
+  unknown_method.replace(unknown_method.find("label: vfh"), 10, "label: zzz");
+  EXPECT_FALSE(Plan(Write(unknown_method, "field")).ok());  // the confusion table names 'vfh'
+}
+
+TEST_F(P03FamilyTest, CadTrainedRunEndToEnd) {
+  RunOptions o;
+  o.out_root = (dir_ / "out").string();
+  o.threads = 2;
+  o.progress = Progress::Mode::kQuiet;
+  auto outcome = RunExperiment(Write(kSpec, "cad"), families_, o);
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->planned, 12u);
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "out" / "tiny_p03").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  std::map<std::string, double> metrics;
+  for (const auto& m : report->metrics) metrics[m.name] = m.value;
+  ASSERT_TRUE(metrics.count("accuracy/vfh"));
+  EXPECT_GE(metrics.at("merged_accuracy/vfh"), metrics.at("pooled_accuracy/vfh"));
+  std::map<std::string, reports::Table> tables;
+  for (const auto& t : report->tables) tables[t.id] = t;
+  ASSERT_TRUE(tables.count("counts"));
+  EXPECT_EQ(tables["counts"].rows.back()[3], "5");  // 2 + 1 + 2 templates trained on
+  ASSERT_TRUE(tables.count("field_counts"));
+  EXPECT_EQ(tables["field_counts"].rows.back()[tables["field_counts"].columns.size() - 3], "12");
+  ASSERT_TRUE(tables.count("table_x"));
+  EXPECT_EQ(tables["table_x"].rows.size(), 8u);  // 7 classes + accuracy
+}
+
+}  // namespace
+}  // namespace perceptbench::experiments
