@@ -1,0 +1,1 @@
+target_sources(methods_test PRIVATE affordances_test.cpp stable_planes_test.cpp)
