@@ -1,4 +1,5 @@
 #include "experiments/families/classification.h"
+#include "experiments/families/p15_vosch/p15_families.h"
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
 #include "experiments/families/render_check.h"
 #include "experiments/runner/task_family.h"
@@ -15,6 +16,23 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
   registry.Add("render_check",
                "renderer sanity: GL depth vs analytic ray casting over the procedural CAD library, and throughput",
                PlanRenderCheck);
+  // Paper p15 (Kanezaki et al., VOSCH / ConVOSCH, LSM and SVM): experiments/families/p15_vosch/.
+  registry.Add("p15_synthetic_noise",
+               "p15 Fig. 4: 7 shapes x 7 colours, whole-shape clouds, 1 training example each, Gaussian noise "
+               "sweep with/without random rotations",
+               PlanP15SyntheticNoise);
+  registry.Add("p15_turntable",
+               "p15 Table II: object database on a turntable (15 deg steps, Kinect noise); training and "
+               "leave-one-out accuracy",
+               PlanP15Turntable);
+  registry.Add("p15_novel_views",
+               "p15 Table III: table-top scenes, 3 viewpoints, 5 conditions (texture, no texture, similar "
+               "shapes, lighting, rotations); plane + cluster segmentation, classified by the database",
+               PlanP15NovelViews);
+  registry.Add("p15_descriptor_timing",
+               "p15 Table I: descriptor time per point / per object (synthetic and turntable sets), "
+               "classification time",
+               PlanP15DescriptorTiming);
 }
 
 }  // namespace perceptbench::experiments

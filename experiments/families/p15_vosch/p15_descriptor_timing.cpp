@@ -1,0 +1,259 @@
+// Family p15_descriptor_timing (paper p15 Table I and Sec. III): descriptor estimation time per point
+// and per object on the synthetic set (whole-shape clouds, Fig. 4's objects) and on the real-like set
+// (turntable views of the database, Table II's), and classification time against the database's
+// classes (paper: LSM 0.1 ms, SVM < 50 ms for 63 objects).
+//
+// Every method is trained once on the turntable views; each trial classifies one cloud and records the
+// method's own stage times (StageTimes "descriptor" and "classify" for the p15 classifiers; a method
+// without those stages reports its whole Classify call as both). Times are wall clock on this machine,
+// one trial at a time per worker thread: run with --threads 1 for uncontended numbers.
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+
+#include "datasets/core/rng.h"
+#include "experiments/evaluators/timing_stats.h"
+#include "experiments/families/p15_vosch/p15_common.h"
+#include "experiments/families/p15_vosch/p15_database.h"
+#include "experiments/families/p15_vosch/p15_families.h"
+#include "experiments/families/p15_vosch/p15_synthetic.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+using reports::ResultRow;
+using Clock = std::chrono::steady_clock;
+
+struct TimingParams {
+  int synthetic_points = 19124;  // paper Table I: 19124 points per synthetic object on average
+  int synthetic_examples = 1;    // clouds per synthetic object (49 objects)
+  p15::DatabaseSpec database;
+  p15::TurntableSpec turntable;
+  int real_view_stride = 1;      // time every n-th turntable view of each object (all are trained on)
+  std::string descriptor_stage = "descriptor";
+  std::string classify_stage = "classify";
+  std::vector<p15::MethodEntry> methods;
+};
+
+Status ReadParams(const ExperimentSpec& spec, const Registries& registries, TimingParams* p) {
+  const ConfigNode& root = spec.root;
+  if (auto s = root.OptionalChild("synthetic")) {
+    PB_RETURN_IF_ERROR(s->Read("points_per_object", &p->synthetic_points, 100, 1000000));
+    PB_RETURN_IF_ERROR(s->Read("examples_per_object", &p->synthetic_examples, 0, 100));
+  }
+  PB_ASSIGN_OR_RETURN(ConfigNode database, root.Child("database"));
+  PB_RETURN_IF_ERROR(p15::ReadDatabaseSpec(database, &p->database));
+  if (auto t = root.OptionalChild("turntable")) PB_RETURN_IF_ERROR(p15::ReadTurntableSpec(*t, &p->turntable));
+  if (auto t = root.OptionalChild("timing")) {
+    PB_RETURN_IF_ERROR(t->Read("real_view_stride", &p->real_view_stride, 1, 360));
+    PB_RETURN_IF_ERROR(t->Read("descriptor_stage", &p->descriptor_stage));
+    PB_RETURN_IF_ERROR(t->Read("classify_stage", &p->classify_stage));
+  }
+  PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
+  PB_ASSIGN_OR_RETURN(p->methods, p15::ReadMethods(methods, registries));
+  return Status::Ok();
+}
+
+class DescriptorTiming final : public PlannedExperiment {
+ public:
+  DescriptorTiming(const ExperimentSpec& spec, TimingParams params, std::vector<p15::DatabaseObject> objects)
+      : spec_(spec), params_(std::move(params)), objects_(std::move(objects)) {
+    RegisterBuiltinMethods(registries_);
+    for (const auto& shape : p15::SyntheticShapes()) {
+      for (const auto& colour : p15::SyntheticColours()) {
+        for (int e = 0; e < params_.synthetic_examples; ++e) {
+          tests_.push_back({true, shape, colour.rgb, 0, 0});
+          ids_.push_back("set=synthetic/object=" + shape + "_" + colour.name + "/example=" + std::to_string(e));
+        }
+      }
+    }
+    for (int k = 0; k < params_.turntable.ViewCount(); k += params_.real_view_stride) {
+      for (size_t o = 0; o < objects_.size(); ++o) {
+        tests_.push_back({false, "", {}, o, k});
+        ids_.push_back("set=real/angle_deg=" + std::to_string(static_cast<int>(std::lround(k * params_.turntable.step_deg))) +
+                       "/object=" + objects_[o].id);
+      }
+    }
+  }
+
+  const std::vector<std::string>& TrialIds() const override { return ids_; }
+
+  std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
+    const Test& test = tests_[index];
+    Status ready = EnsureTrained(context);
+    Result<p15::Cloud::Ptr> cloud = !ready.ok() ? Result<p15::Cloud::Ptr>(ready)
+                                    : test.synthetic ? Synthetic(test, ids_[index])
+                                                     : Real(context, test, ids_[index]);
+    std::vector<ResultRow> rows;
+    for (size_t m = 0; m < params_.methods.size(); ++m) {
+      ResultRow row;
+      row.trial_id = ids_[index];
+      row.method = params_.methods[m].label;
+      row.labels["set"] = test.synthetic ? "synthetic" : "real";
+      if (!cloud.ok()) {
+        row.status = reports::RowStatus::kFailed;
+        row.message = cloud.status().message();
+        rows.push_back(row);
+        continue;
+      }
+      Sample sample;
+      sample.id = ids_[index];
+      sample.cloud = *cloud;
+      sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
+      const auto t0 = Clock::now();
+      const ClassificationResult result = trained_[m]->Classify(sample);
+      const double total_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      row.values["points"] = sample.cloud->size();
+      row.timings_ms["total"] = total_ms;
+      row.timings_ms["descriptor"] = result.times.Has(params_.descriptor_stage) ? result.times.Get(params_.descriptor_stage) : total_ms;
+      row.timings_ms["classify"] = result.times.Has(params_.classify_stage) ? result.times.Get(params_.classify_stage) : total_ms;
+      if (!result.status.ok()) {
+        row.status = reports::RowStatus::kFailed;
+        row.message = result.status.message();
+      }
+      rows.push_back(row);
+    }
+    return rows;
+  }
+
+  Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
+    reports::Table table{"table1", "Table I: descriptor estimation time (this machine) and classification time",
+                         {"method", "set", "views", "mean points", "t_point (us)", "t_object (s, median)",
+                          "classify (ms, median)"},
+                         {}};
+    for (const auto& m : params_.methods) {
+      for (const std::string set : {"synthetic", "real"}) {
+        std::vector<double> desc_ms, per_point_us, classify_ms;
+        double points = 0;
+        for (const auto& r : rows) {
+          if (r.method != m.label || r.labels.at("set") != set || r.status != reports::RowStatus::kOk) continue;
+          const double n = r.values.at("points");
+          points += n;
+          desc_ms.push_back(r.timings_ms.at("descriptor"));
+          per_point_us.push_back(1000.0 * r.timings_ms.at("descriptor") / std::max(1.0, n));
+          classify_ms.push_back(r.timings_ms.at("classify"));
+        }
+        if (desc_ms.empty()) continue;
+        // t_point as the paper: the average time per point = total time / total points.
+        double total_ms = 0;
+        for (double d : desc_ms) total_ms += d;
+        const double t_point_us = 1000.0 * total_ms / std::max(1.0, points);
+        const double t_object_s = evaluators::Median(desc_ms) / 1000.0;
+        const double classify = evaluators::Median(classify_ms);
+        table.rows.push_back({m.label, set, std::to_string(desc_ms.size()), p15::Fixed(points / desc_ms.size(), 0),
+                              p15::Fixed(t_point_us, 2), p15::Fixed(t_object_s, 4), p15::Fixed(classify, 4)});
+        auto timing = [&](const std::string& name, double value, const std::vector<double>& repeats) {
+          reports::Metric metric;
+          metric.name = name;
+          metric.value = value;
+          metric.direction = reports::Direction::kLowerIsBetter;
+          metric.is_timing = true;
+          metric.repeats = repeats;
+          report->metrics.push_back(metric);
+        };
+        timing("t_point_us/" + m.label + "/" + set, t_point_us, per_point_us);
+        std::vector<double> desc_s;
+        for (double d : desc_ms) desc_s.push_back(d / 1000.0);
+        timing("t_object_s/" + m.label + "/" + set, t_object_s, desc_s);
+        timing("classify_ms/" + m.label + "/" + set, classify, classify_ms);
+        reports::Metric pts;
+        pts.name = "mean_points/" + m.label + "/" + set;
+        pts.value = points / desc_ms.size();
+        report->metrics.push_back(pts);
+      }
+    }
+    report->tables.push_back(std::move(table));
+    return Status::Ok();
+  }
+
+ private:
+  struct Test {
+    bool synthetic;
+    std::string shape;
+    std::array<uint8_t, 3> rgb;
+    size_t object;
+    int view;
+  };
+
+  Result<p15::Cloud::Ptr> Synthetic(const Test& test, const std::string& id) const {
+    PB_ASSIGN_OR_RETURN(auto points, p15::SampleShapeSurface(test.shape, params_.synthetic_points,
+                                                             StreamSeed(spec_.seed, id, "surface_sampling")));
+    auto cloud = std::make_shared<p15::Cloud>();
+    for (const auto& p : points) {
+      pcl::PointXYZRGB q;
+      q.getVector3fMap() = p + Eigen::Vector3f(0, 0, 1);
+      q.r = test.rgb[0];
+      q.g = test.rgb[1];
+      q.b = test.rgb[2];
+      cloud->push_back(q);
+    }
+    cloud->width = cloud->size();
+    cloud->height = 1;
+    cloud->is_dense = true;
+    return cloud;
+  }
+
+  Result<p15::Cloud::Ptr> Real(WorkerContext& context, const Test& test, const std::string& id) const {
+    return p15::RenderTurntableView(context, objects_[test.object], params_.turntable, test.view, spec_.seed, TrainId(test.object, test.view));
+  }
+
+  std::string TrainId(size_t o, int k) const {
+    return "angle_deg=" + std::to_string(static_cast<int>(std::lround(k * params_.turntable.step_deg))) + "/object=" + objects_[o].id;
+  }
+
+  Status EnsureTrained(WorkerContext& context) const {
+    std::lock_guard<std::mutex> lock(train_mutex_);
+    if (train_done_) return train_status_;
+    train_done_ = true;
+    std::vector<LabeledSample> training;
+    for (int k = 0; k < params_.turntable.ViewCount(); ++k) {
+      for (size_t o = 0; o < objects_.size(); ++o) {
+        const std::string id = TrainId(o, k);
+        auto cloud = p15::RenderTurntableView(context, objects_[o], params_.turntable, k, spec_.seed, id);
+        if (!cloud.ok()) return train_status_ = cloud.status().WithContext(id);
+        LabeledSample s;
+        s.sample.id = id;
+        s.sample.cloud = *cloud;
+        s.label = objects_[o].id;
+        training.push_back(std::move(s));
+      }
+    }
+    for (const auto& m : params_.methods) {
+      auto made = p15::CreateMethod(m, registries_);
+      if (!made.ok()) return train_status_ = made.status();
+      const Status s = (*made)->Train(training);
+      if (!s.ok()) return train_status_ = s.WithContext("training " + m.label);
+      trained_.push_back(std::move(made).value());
+    }
+    return train_status_ = Status::Ok();
+  }
+
+  ExperimentSpec spec_;
+  TimingParams params_;
+  std::vector<p15::DatabaseObject> objects_;
+  Registries registries_;
+  std::vector<Test> tests_;
+  std::vector<std::string> ids_;
+  mutable std::mutex train_mutex_;
+  mutable bool train_done_ = false;
+  mutable Status train_status_;
+  mutable std::vector<std::unique_ptr<ObjectClassifier>> trained_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<PlannedExperiment>> PlanP15DescriptorTiming(const ExperimentSpec& spec) {
+  Registries registries;
+  RegisterBuiltinMethods(registries);
+  TimingParams params;
+  PB_RETURN_IF_ERROR(ReadParams(spec, registries, &params));
+  std::vector<std::string> notes;
+  PB_ASSIGN_OR_RETURN(auto objects, p15::BuildDatabase(params.database, spec.seed, &notes));
+  return std::unique_ptr<PlannedExperiment>(new DescriptorTiming(spec, std::move(params), std::move(objects)));
+}
+
+}  // namespace perceptbench::experiments

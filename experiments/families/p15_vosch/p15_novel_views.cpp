@@ -1,0 +1,583 @@
+// Family p15_novel_views (paper p15 Sec. VI-C3, Table III): table-top scenes of database objects seen
+// from three substantially different viewpoints in five conditions ((a) textured, (b) textureless,
+// (c) similar shapes, (d) altered lighting, (e) arbitrary rotations). Each view is segmented as the
+// paper does ("a major horizontal planar surface", then object candidate clusters): RANSAC plane,
+// points above it, Euclidean clustering; every cluster is classified by models trained on the whole
+// turntable database (as Table II's training accuracy). Ground truth of a cluster: the object whose
+// rendered mask covers most of its points; an object with no cluster of its own is a failed row.
+//
+// Lighting (d): direction and ambient are RenderOptions; light colour and intensity are applied after
+// rendering (p15_database.h ApplyLightColour: exact for the renderer's Lambertian white-light shading).
+// LSM's c (paper: "tested all the choices ... 10, 20, ... and set the best one"): list several LSM
+// entries with the same descriptor and classifier; the Table III layout reports the best of them per
+// cell (as the paper), every entry also gets its own metrics.
+#include <pcl/ModelCoefficients.h>
+#include <pcl/filters/extract_indices.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "datasets/core/rng.h"
+#include "datasets/scenes/tabletop.h"
+#include "experiments/families/p15_vosch/p15_common.h"
+#include "experiments/families/p15_vosch/p15_database.h"
+#include "experiments/families/p15_vosch/p15_families.h"
+#include "renderers/sensors/kinect_model.h"
+#include "renderers/views/organized_cloud.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+using reports::ResultRow;
+using Clock = std::chrono::steady_clock;
+using p15::Cloud;
+
+struct Lighting {
+  Eigen::Vector3f direction_cam = RenderOptions().light_dir_cam;  // from the light towards the scene
+  float ambient = RenderOptions().ambient;
+  float colour[3] = {1.f, 1.f, 1.f};  // light colour, linear multipliers
+  float intensity = 1.f;
+};
+
+struct Condition {
+  std::string name;   // snake_case, in trial ids
+  std::string label;  // the paper's row, e.g. "(a) texture"
+  std::vector<std::string> objects;  // database ids
+  bool upright = true;               // false: a random stable resting face ("arbitrary rotations")
+  Lighting lighting;
+};
+
+struct Viewpoint {
+  double azimuth_deg = 0;  // around the table centre, from world +x
+  double height_m = 1.4;   // eye above the floor (robot head: 1.2-1.6 m)
+  double distance_m = 0.9; // horizontal distance to the table centre
+};
+
+struct SegmentationParams {
+  double plane_distance_m = 0.01;    // RANSAC inlier threshold (a choice; Kinect noise at ~1 m is ~3 mm)
+  double min_height_m = 0.01;        // keep points this far above the plane
+  double cluster_tolerance_m = 0.02; // Euclidean clustering (2 cm: PCL's table-top tutorial value)
+  int min_cluster_points = 50;
+  // An object with fewer visible pixels than this (at 640 x 480; scaled with the image area) is not a
+  // test view: the paper tested objects it could see. Such trials are skipped, not counted. A choice.
+  int min_visible_pixels = 300;
+};
+
+struct NovelParams {
+  p15::DatabaseSpec database;
+  p15::TurntableSpec turntable;  // the training acquisition (as Table II)
+  std::vector<Condition> conditions;
+  std::vector<Viewpoint> viewpoints = {{0, 1.4, 0.9}, {125, 1.25, 1.0}, {235, 1.55, 0.8}};
+  int width = 640, height = 480;
+  std::string noise = "kinect";
+  SegmentationParams segmentation;
+  std::vector<p15::MethodEntry> methods;
+};
+
+Status ReadLighting(const ConfigNode& node, Lighting* l) {
+  std::vector<double> v;
+  PB_RETURN_IF_ERROR(node.Read("direction_cam", &v));
+  if (!v.empty()) {
+    if (v.size() != 3) return node.Child("direction_cam").value().Error("expected [x, y, z]");
+    l->direction_cam = Eigen::Vector3f(v[0], v[1], v[2]);
+    if (l->direction_cam.norm() < 1e-6) return node.Child("direction_cam").value().Error("must be non-zero");
+    l->direction_cam.normalize();
+  }
+  double ambient = l->ambient;
+  PB_RETURN_IF_ERROR(node.Read("ambient", &ambient, 0.0, 1.0));
+  l->ambient = ambient;
+  v.clear();
+  PB_RETURN_IF_ERROR(node.Read("colour", &v));
+  if (!v.empty()) {
+    if (v.size() != 3) return node.Child("colour").value().Error("expected [r, g, b]");
+    for (int k = 0; k < 3; ++k) {
+      if (!(v[k] >= 0 && v[k] <= 4)) return node.Child("colour").value().Error("components must be in [0, 4]");
+      l->colour[k] = v[k];
+    }
+  }
+  double intensity = l->intensity;
+  PB_RETURN_IF_ERROR(node.Read("intensity", &intensity, 0.0, 10.0));
+  l->intensity = intensity;
+  return Status::Ok();
+}
+
+Status ReadParams(const ExperimentSpec& spec, const Registries& registries, NovelParams* p,
+                  const std::set<std::string>& known_ids) {
+  const ConfigNode& root = spec.root;
+  PB_ASSIGN_OR_RETURN(ConfigNode database, root.Child("database"));
+  PB_RETURN_IF_ERROR(p15::ReadDatabaseSpec(database, &p->database));
+  if (auto t = root.OptionalChild("turntable")) PB_RETURN_IF_ERROR(p15::ReadTurntableSpec(*t, &p->turntable));
+  PB_ASSIGN_OR_RETURN(ConfigNode conditions, root.Child("conditions"));
+  PB_ASSIGN_OR_RETURN(auto items, conditions.Elements());
+  if (items.empty()) return conditions.Error("list at least one condition");
+  for (const auto& item : items) {
+    Condition c;
+    PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
+    PB_ASSIGN_OR_RETURN(c.name, name.AsString());
+    c.label = c.name;
+    PB_RETURN_IF_ERROR(item.Read("label", &c.label));
+    PB_ASSIGN_OR_RETURN(ConfigNode objects, item.Child("objects"));
+    PB_ASSIGN_OR_RETURN(c.objects, objects.AsStringList());
+    if (c.objects.empty()) return objects.Error("list at least one object");
+    PB_RETURN_IF_ERROR(item.Read("upright", &c.upright));
+    if (auto l = item.OptionalChild("lighting")) PB_RETURN_IF_ERROR(ReadLighting(*l, &c.lighting));
+    for (const auto& other : p->conditions) {
+      if (other.name == c.name) return name.Error("condition listed twice");
+    }
+    // Objects must be in the database (absent YCB meshes are reported at run time instead).
+    (void)known_ids;
+    p->conditions.push_back(std::move(c));
+  }
+  if (auto viewpoints = root.OptionalChild("viewpoints")) {
+    PB_ASSIGN_OR_RETURN(auto vps, viewpoints->Elements());
+    p->viewpoints.clear();
+    for (const auto& vp : vps) {
+      Viewpoint v;
+      PB_RETURN_IF_ERROR(vp.Read("azimuth_deg", &v.azimuth_deg, -360.0, 360.0));
+      PB_RETURN_IF_ERROR(vp.Read("height_m", &v.height_m, 0.8, 3.0));
+      PB_RETURN_IF_ERROR(vp.Read("distance_m", &v.distance_m, 0.3, 5.0));
+      p->viewpoints.push_back(v);
+    }
+    if (p->viewpoints.empty()) return viewpoints->Error("list at least one viewpoint");
+  }
+  if (auto camera = root.OptionalChild("camera")) {
+    PB_RETURN_IF_ERROR(camera->Read("width", &p->width, 16, 4096));
+    PB_RETURN_IF_ERROR(camera->Read("height", &p->height, 16, 4096));
+    PB_RETURN_IF_ERROR(camera->Read("noise", &p->noise));
+    if (p->noise != "kinect" && p->noise != "none") return camera->Child("noise").value().Error("expected kinect or none");
+  }
+  if (auto s = root.OptionalChild("segmentation")) {
+    PB_RETURN_IF_ERROR(s->Read("plane_distance_m", &p->segmentation.plane_distance_m, 1e-4, 1.0));
+    PB_RETURN_IF_ERROR(s->Read("min_height_m", &p->segmentation.min_height_m, 0.0, 1.0));
+    PB_RETURN_IF_ERROR(s->Read("cluster_tolerance_m", &p->segmentation.cluster_tolerance_m, 1e-3, 1.0));
+    PB_RETURN_IF_ERROR(s->Read("min_cluster_points", &p->segmentation.min_cluster_points, 1, 1000000));
+    PB_RETURN_IF_ERROR(s->Read("min_visible_pixels", &p->segmentation.min_visible_pixels, 0, 10000000));
+  }
+  PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
+  PB_ASSIGN_OR_RETURN(p->methods, p15::ReadMethods(methods, registries));
+  return Status::Ok();
+}
+
+// The segmented clusters of one scene view: database object id -> its cluster.
+struct SegmentedView {
+  Status status;
+  std::map<std::string, Cloud::Ptr> clusters;
+  std::map<std::string, int> visible_pixels;  // per object, in the mask
+  int num_clusters = 0;
+};
+
+class NovelViews final : public PlannedExperiment {
+ public:
+  NovelViews(const ExperimentSpec& spec, NovelParams params, std::vector<p15::DatabaseObject> objects,
+             std::vector<std::string> notes)
+      : spec_(spec), params_(std::move(params)), objects_(std::move(objects)), notes_(std::move(notes)) {
+    RegisterBuiltinMethods(registries_);
+    for (size_t c = 0; c < params_.conditions.size(); ++c) {
+      for (size_t v = 0; v < params_.viewpoints.size(); ++v) {
+        for (const auto& o : params_.conditions[c].objects) {
+          tests_.push_back({c, v, o});
+          ids_.push_back("condition=" + params_.conditions[c].name + "/viewpoint=" + std::to_string(v) + "/object=" + o);
+        }
+      }
+    }
+    views_.resize(params_.conditions.size() * params_.viewpoints.size());
+    for (auto& v : views_) v = std::make_unique<ViewSlot>();
+  }
+
+  const std::vector<std::string>& TrialIds() const override { return ids_; }
+
+  std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
+    const Test& test = tests_[index];
+    Status ready = EnsureTrained(context);
+    const SegmentedView* view = nullptr;
+    if (ready.ok()) {
+      view = Segmented(context, test.condition, test.viewpoint);
+      ready = view->status;
+    }
+    Cloud::Ptr cluster;
+    bool skipped = false;
+    if (ready.ok()) {
+      const int visible = view->visible_pixels.count(test.object) ? view->visible_pixels.at(test.object) : 0;
+      const double area = double(params_.width) * params_.height / (640.0 * 480.0);
+      skipped = visible < params_.segmentation.min_visible_pixels * area;
+    }
+    if (ready.ok() && !skipped) {
+      auto it = view->clusters.find(test.object);
+      if (it == view->clusters.end()) {
+        ready = Status(StatusCode::kNotFound, "object not segmented as a cluster of its own (visible pixels: " +
+                                                  std::to_string(view->visible_pixels.count(test.object) ? view->visible_pixels.at(test.object) : 0) + ")");
+      } else {
+        cluster = it->second;
+      }
+    }
+    std::vector<ResultRow> rows;
+    for (size_t m = 0; m < params_.methods.size(); ++m) {
+      const auto& method = params_.methods[m];
+      ResultRow row;
+      row.trial_id = ids_[index];
+      row.method = method.label;
+      row.labels["truth"] = test.object;
+      row.labels["condition"] = params_.conditions[test.condition].name;
+      row.labels["descriptor"] = method.descriptor;
+      row.labels["classifier"] = method.classifier;
+      if (!ready.ok() || skipped) {
+        row.status = skipped ? reports::RowStatus::kSkipped : reports::RowStatus::kFailed;
+        row.message = skipped ? "object (almost) hidden in this view: below segmentation.min_visible_pixels" : ready.message();
+        rows.push_back(row);
+        continue;
+      }
+      Sample sample;
+      sample.id = ids_[index];
+      sample.cloud = cluster;
+      sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
+      row.values["points"] = cluster->size();
+      const auto t0 = Clock::now();
+      const ClassificationResult result = trained_[m]->Classify(sample);
+      row.timings_ms["classify"] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      for (const auto& stage : result.times.stages) row.timings_ms["stage." + stage.stage] = stage.ms;
+      if (!result.status.ok()) {
+        row.status = reports::RowStatus::kFailed;
+        row.message = result.status.message();
+      } else {
+        row.labels["predicted"] = result.TopLabel();
+        row.values["correct"] = result.TopLabel() == test.object ? 1.0 : 0.0;
+      }
+      rows.push_back(row);
+    }
+    return rows;
+  }
+
+  Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
+    std::vector<std::string> labels;
+    for (const auto& o : objects_) labels.push_back(o.id);
+    std::vector<std::string> descriptors, classifiers;
+    for (const auto& m : params_.methods) {
+      if (std::find(descriptors.begin(), descriptors.end(), m.descriptor) == descriptors.end()) descriptors.push_back(m.descriptor);
+      if (std::find(classifiers.begin(), classifiers.end(), m.classifier) == classifiers.end()) classifiers.push_back(m.classifier);
+    }
+    auto acc = [&](const std::string& method, const std::string& condition) {
+      return p15::AccuracyPct(rows, method, [&](const ResultRow& r) { return condition.empty() || r.labels.at("condition") == condition; });
+    };
+    // Best entry per (descriptor, classifier), chosen by the total (paper: the best c per feature).
+    std::map<std::pair<std::string, std::string>, std::string> best;
+    for (const auto& m : params_.methods) {
+      auto key = std::make_pair(m.descriptor, m.classifier);
+      const double a = acc(m.label, "");
+      if (!best.count(key) || a > acc(best[key], "")) best[key] = m.label;
+    }
+    reports::Table table{"table3", "Table III: accuracy (%) on novel views per condition (best entry per cell)", {"condition", "classifier"}, {}};
+    for (const auto& d : descriptors) table.columns.push_back(d);
+    std::vector<std::pair<std::string, std::string>> row_keys;
+    for (const auto& c : params_.conditions) row_keys.push_back({c.name, c.label});
+    row_keys.push_back({"", "Total"});
+    for (const auto& [cond, cond_label] : row_keys) {
+      for (const auto& cl : classifiers) {
+        std::vector<std::string> line = {cond_label, cl};
+        for (const auto& d : descriptors) {
+          auto it = best.find({d, cl});
+          line.push_back(it == best.end() ? "-" : p15::Fixed(acc(it->second, cond), 1));
+        }
+        table.rows.push_back(line);
+      }
+    }
+    report->tables.push_back(std::move(table));
+    reports::Table chosen{"table3_chosen_entries", "Entry reported per Table III cell (best total)", {"descriptor", "classifier", "entry"}, {}};
+    for (const auto& [key, label] : best) chosen.rows.push_back({key.first, key.second, label});
+    report->tables.push_back(std::move(chosen));
+
+    for (const auto& m : params_.methods) {
+      for (const auto& c : params_.conditions) {
+        const double a = acc(m.label, c.name);
+        if (std::isfinite(a)) p15::AddPctMetric("accuracy_pct/" + m.label + "/" + c.name, a, report);
+      }
+      const double total = acc(m.label, "");
+      if (std::isfinite(total)) p15::AddPctMetric("accuracy_pct/" + m.label + "/total", total, report);
+      report->confusion_matrices.push_back(p15::MakeConfusion("confusion_" + m.label,
+                                                              "Confusion matrix, " + m.label + " (all conditions; rows: truth)",
+                                                              labels, rows, m.label, [](const ResultRow&) { return true; }));
+    }
+    // Best-cell metrics for the paper comparison: "table3_pct/<descriptor>/<classifier>/<condition|total>".
+    for (const auto& [key, label] : best) {
+      for (const auto& c : params_.conditions) {
+        const double a = acc(label, c.name);
+        if (std::isfinite(a)) p15::AddPctMetric("table3_pct/" + key.first + "/" + key.second + "/" + c.name, a, report);
+      }
+      const double total = acc(label, "");
+      if (std::isfinite(total)) p15::AddPctMetric("table3_pct/" + key.first + "/" + key.second + "/total", total, report);
+    }
+    // Segmentation summary.
+    int segmented = 0, total = 0;
+    for (const auto& r : rows) {
+      if (r.method != params_.methods.front().label || r.status == reports::RowStatus::kSkipped) continue;
+      ++total;
+      segmented += r.values.count("points") > 0;
+    }
+    if (total) {
+      reports::Metric seg;
+      seg.name = "segmented_pct";
+      seg.value = 100.0 * segmented / total;
+      report->metrics.push_back(seg);
+    }
+    if (!notes_.empty()) {
+      reports::Table n{"database_notes", "Database notes", {"note"}, {}};
+      for (const auto& note : notes_) n.rows.push_back({note});
+      report->tables.push_back(std::move(n));
+    }
+    return Status::Ok();
+  }
+
+ private:
+  struct Test {
+    size_t condition, viewpoint;
+    std::string object;
+  };
+  struct ViewSlot {
+    std::mutex mutex;
+    bool done = false;
+    SegmentedView view;
+  };
+
+  const p15::DatabaseObject* Find(const std::string& id) const {
+    for (const auto& o : objects_) {
+      if (o.id == id) return &o;
+    }
+    return nullptr;
+  }
+
+  // Trains every method on all turntable views of the database, once.
+  Status EnsureTrained(WorkerContext& context) const {
+    std::lock_guard<std::mutex> lock(train_mutex_);
+    if (train_done_) return train_status_;
+    train_done_ = true;
+    std::vector<LabeledSample> training;
+    for (int k = 0; k < params_.turntable.ViewCount(); ++k) {
+      for (const auto& o : objects_) {
+        char id[200];
+        std::snprintf(id, sizeof(id), "angle_deg=%03d/object=%s", static_cast<int>(std::lround(k * params_.turntable.step_deg)), o.id.c_str());
+        auto cloud = p15::RenderTurntableView(context, o, params_.turntable, k, spec_.seed, id);
+        if (!cloud.ok()) return train_status_ = cloud.status().WithContext(id);
+        LabeledSample s;
+        s.sample.id = id;
+        s.sample.cloud = *cloud;
+        s.sample.seed = StreamSeed(spec_.seed, id, "method");
+        s.label = o.id;
+        training.push_back(std::move(s));
+      }
+    }
+    for (const auto& m : params_.methods) {
+      auto made = p15::CreateMethod(m, registries_);
+      if (!made.ok()) return train_status_ = made.status();
+      const Status s = (*made)->Train(training);
+      if (!s.ok()) return train_status_ = s.WithContext("training " + m.label);
+      trained_.push_back(std::move(made).value());
+    }
+    return train_status_ = Status::Ok();
+  }
+
+  const SegmentedView* Segmented(WorkerContext& context, size_t c, size_t v) const {
+    ViewSlot& slot = *views_[c * params_.viewpoints.size() + v];
+    std::lock_guard<std::mutex> lock(slot.mutex);
+    if (!slot.done) {
+      slot.done = true;
+      slot.view = MakeSegmentedView(context, c, v);
+    }
+    return &slot.view;
+  }
+
+  SegmentedView MakeSegmentedView(WorkerContext& context, size_t c, size_t v) const {
+    SegmentedView out;
+    const Condition& cond = params_.conditions[c];
+    std::vector<CadModel> models;
+    for (const auto& id : cond.objects) {
+      const p15::DatabaseObject* o = Find(id);
+      if (!o) {
+        out.status = InvalidInput("condition " + cond.name + ": object '" + id + "' is not in the database");
+        return out;
+      }
+      CadModel m;
+      m.id = o->id;
+      m.category = o->id;
+      m.mesh = o->mesh;
+      models.push_back(m);
+    }
+    TabletopSceneParams scene_params;
+    scene_params.upright = cond.upright;
+    auto scene = MakeTabletopScene(models, scene_params, StreamSeed(spec_.seed, "condition=" + cond.name, "scene"));
+    if (!scene.ok()) {
+      out.status = scene.status().WithContext("condition " + cond.name);
+      return out;
+    }
+    // Camera: robot-head viewpoint looking at the centroid of the objects.
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    for (const auto& inst : scene->objects) target += inst.T_world_obj.translation();
+    target /= std::max<size_t>(1, scene->objects.size());
+    const Viewpoint& vp = params_.viewpoints[v];
+    const double az = vp.azimuth_deg * M_PI / 180.0;
+    const Eigen::Vector3d eye(target.x() + vp.distance_m * std::cos(az), target.y() + vp.distance_m * std::sin(az), vp.height_m);
+    const Pose T_world_cam = LookAt(eye, target, Eigen::Vector3d::UnitZ());
+
+    auto renderer = context.GetRenderer();
+    if (!renderer.ok()) {
+      out.status = renderer.status();
+      return out;
+    }
+    std::vector<RenderItem> items;
+    std::map<uint16_t, std::string> instance_object;
+    for (const auto& inst : scene->objects) {
+      const p15::DatabaseObject* o = Find(inst.model_id);
+      auto handle = context.UploadOnce("p15/" + o->id, *o->mesh);
+      if (!handle.ok()) {
+        out.status = handle.status();
+        return out;
+      }
+      items.push_back({*handle, inst.T_world_obj, inst.instance_id});
+      instance_object[inst.instance_id] = o->id;
+    }
+    const CadModel table = MakeTableModel(scene_params);
+    for (const auto& support : scene->supports) {
+      auto handle = context.UploadOnce("p15/table", *table.mesh);
+      if (!handle.ok()) {
+        out.status = handle.status();
+        return out;
+      }
+      items.push_back({*handle, support.T_world_obj, support.instance_id});
+    }
+    RenderOptions options;
+    options.mask = true;
+    options.normals = params_.noise == "kinect";
+    options.light_dir_cam = cond.lighting.direction_cam;
+    options.ambient = cond.lighting.ambient;
+    const CameraIntrinsics intrinsics = CameraIntrinsics::KinectV1(params_.width, params_.height);
+    auto rendered = (*renderer)->Render(intrinsics, T_world_cam, items, options);
+    if (!rendered.ok()) {
+      out.status = rendered.status();
+      return out;
+    }
+    const std::string stream = "condition=" + cond.name + "/viewpoint=" + std::to_string(v);
+    if (params_.noise == "kinect") {
+      auto noisy = ApplyKinectNoise(*rendered, KinectNoiseParams{}, StreamSeed(spec_.seed, stream, "kinect_noise"));
+      if (!noisy.ok()) {
+        out.status = noisy.status();
+        return out;
+      }
+      rendered = std::move(noisy);
+    }
+    p15::ApplyLightColour(cond.lighting.colour, cond.lighting.intensity, &rendered->rgb);
+    for (int i = 0; i < static_cast<int>(rendered->mask.data.size()); ++i) {
+      auto it = instance_object.find(rendered->mask.data[i]);
+      if (it != instance_object.end() && rendered->depth.data[i] > 0) ++out.visible_pixels[it->second];
+    }
+
+    // Segmentation: dominant plane (RANSAC), points above it, Euclidean clusters.
+    Cloud organized;
+    ToOrganizedCloud(*rendered, &organized);
+    auto cloud = std::make_shared<Cloud>();
+    std::vector<uint16_t> instance;
+    for (size_t i = 0; i < organized.points.size(); ++i) {
+      const auto& p = organized.points[i];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+      cloud->push_back(p);
+      instance.push_back(rendered->mask.data[i]);
+    }
+    cloud->width = cloud->size();
+    cloud->height = 1;
+    cloud->is_dense = true;
+    if (cloud->size() < 100) {
+      out.status = InvalidInput("the view shows fewer than 100 points");
+      return out;
+    }
+    pcl::SACSegmentation<pcl::PointXYZRGB> sac;
+    sac.setModelType(pcl::SACMODEL_PLANE);
+    sac.setMethodType(pcl::SAC_RANSAC);
+    sac.setDistanceThreshold(params_.segmentation.plane_distance_m);
+    sac.setMaxIterations(200);
+    sac.setInputCloud(cloud);
+    pcl::ModelCoefficients coefficients;
+    pcl::PointIndices inliers;
+    sac.segment(inliers, coefficients);
+    if (coefficients.values.size() != 4) {
+      out.status = InternalError("no dominant plane found");
+      return out;
+    }
+    Eigen::Vector4f plane(coefficients.values[0], coefficients.values[1], coefficients.values[2], coefficients.values[3]);
+    if (plane[3] < 0) plane = -plane;  // the sensor (origin) on the positive side: n.0 + d > 0
+    auto above = std::make_shared<Cloud>();
+    std::vector<uint16_t> above_instance;
+    for (size_t i = 0; i < cloud->size(); ++i) {
+      const auto& p = (*cloud)[i];
+      if (plane.head<3>().dot(p.getVector3fMap()) + plane[3] > params_.segmentation.min_height_m) {
+        above->push_back(p);
+        above_instance.push_back(instance[i]);
+      }
+    }
+    above->width = above->size();
+    above->height = 1;
+    above->is_dense = true;
+    std::vector<pcl::PointIndices> clusters;
+    if (!above->empty()) {
+      auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZRGB>>();
+      pcl::EuclideanClusterExtraction<pcl::PointXYZRGB> ec;
+      ec.setClusterTolerance(params_.segmentation.cluster_tolerance_m);
+      ec.setMinClusterSize(params_.segmentation.min_cluster_points);
+      ec.setMaxClusterSize(std::numeric_limits<int>::max());
+      ec.setSearchMethod(tree);
+      ec.setInputCloud(above);
+      ec.extract(clusters);
+    }
+    out.num_clusters = static_cast<int>(clusters.size());
+    // Each cluster's truth: its majority object (> 50% of its points); per object keep its largest cluster.
+    std::map<std::string, size_t> best_size;
+    for (const auto& cl : clusters) {
+      std::map<uint16_t, int> votes;
+      for (int i : cl.indices) ++votes[above_instance[i]];
+      auto top = std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+      auto obj = instance_object.find(top->first);
+      if (obj == instance_object.end() || 2 * top->second <= static_cast<int>(cl.indices.size())) continue;
+      if (best_size.count(obj->second) && best_size[obj->second] >= cl.indices.size()) continue;
+      best_size[obj->second] = cl.indices.size();
+      auto c_cloud = std::make_shared<Cloud>();
+      for (int i : cl.indices) c_cloud->push_back((*above)[i]);
+      c_cloud->width = c_cloud->size();
+      c_cloud->height = 1;
+      c_cloud->is_dense = true;
+      out.clusters[obj->second] = c_cloud;
+    }
+    return out;
+  }
+
+  ExperimentSpec spec_;
+  NovelParams params_;
+  std::vector<p15::DatabaseObject> objects_;
+  std::vector<std::string> notes_;
+  Registries registries_;
+  std::vector<Test> tests_;
+  std::vector<std::string> ids_;
+  std::vector<std::unique_ptr<ViewSlot>> views_;
+  mutable std::mutex train_mutex_;
+  mutable bool train_done_ = false;
+  mutable Status train_status_;
+  mutable std::vector<std::unique_ptr<ObjectClassifier>> trained_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<PlannedExperiment>> PlanP15NovelViews(const ExperimentSpec& spec) {
+  Registries registries;
+  RegisterBuiltinMethods(registries);
+  NovelParams params;
+  PB_RETURN_IF_ERROR(ReadParams(spec, registries, &params, {}));
+  std::vector<std::string> notes;
+  PB_ASSIGN_OR_RETURN(auto objects, p15::BuildDatabase(params.database, spec.seed, &notes));
+  return std::unique_ptr<PlannedExperiment>(new NovelViews(spec, std::move(params), std::move(objects), std::move(notes)));
+}
+
+}  // namespace perceptbench::experiments

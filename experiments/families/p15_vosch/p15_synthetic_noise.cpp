@@ -1,0 +1,360 @@
+// Family p15_synthetic_noise (paper p15 Sec. VI-B, Fig. 4). See p15_families.h and p15_synthetic.h.
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <set>
+
+#include "datasets/core/rng.h"
+#include "experiments/families/p15_vosch/p15_common.h"
+#include "experiments/families/p15_vosch/p15_families.h"
+#include "experiments/families/p15_vosch/p15_synthetic.h"
+#include "renderers/sensors/kinect_model.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+using reports::ResultRow;
+using Clock = std::chrono::steady_clock;
+
+struct SyntheticParams {
+  std::vector<std::string> shapes = p15::SyntheticShapes();
+  std::vector<p15::SyntheticColour> colours = p15::SyntheticColours();
+  // Points per whole-shape cloud. Paper Table I: 19124 on average for the synthetic set.
+  int points_per_object = 19124;
+  // Where the shape's centre sits in the sensor frame (camera frame: x right, y down, z forward,
+  // metres). The clouds are whole shapes, not views; 1 m in front keeps viewpoint-using baselines
+  // (VFH) well defined. Not from the paper.
+  double distance_m = 1.0;
+  int examples_per_object = 5;  // paper: "5 examples of each object"
+  std::vector<double> sigmas_mm = {0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0};  // paper Sec. VI-B
+  std::vector<std::string> rotations = {"none", "random"};  // paper Fig. 4: with and without random rotations
+  double train_sigma_mm = 0.0;  // the one training example per object: noise-free (paper gives no noise)
+  std::vector<p15::MethodEntry> methods;
+};
+
+Status ReadParams(const ExperimentSpec& spec, const Registries& registries, SyntheticParams* p) {
+  const ConfigNode& root = spec.root;
+  PB_ASSIGN_OR_RETURN(ConfigNode dataset, root.Child("dataset"));
+  if (auto shapes = dataset.OptionalChild("shapes")) {
+    PB_ASSIGN_OR_RETURN(p->shapes, shapes->AsStringList());
+    const auto known = p15::SyntheticShapes();
+    PB_ASSIGN_OR_RETURN(auto elements, shapes->Elements());
+    for (size_t i = 0; i < p->shapes.size(); ++i) {
+      if (std::find(known.begin(), known.end(), p->shapes[i]) == known.end()) {
+        return elements[i].Error("unknown shape '" + p->shapes[i] + "'");
+      }
+    }
+  }
+  if (auto colours = dataset.OptionalChild("colours")) {
+    PB_ASSIGN_OR_RETURN(auto names, colours->AsStringList());
+    PB_ASSIGN_OR_RETURN(auto elements, colours->Elements());
+    std::vector<p15::SyntheticColour> chosen;
+    for (size_t i = 0; i < names.size(); ++i) {
+      bool found = false;
+      for (const auto& c : p15::SyntheticColours()) {
+        if (c.name == names[i]) {
+          chosen.push_back(c);
+          found = true;
+        }
+      }
+      if (!found) return elements[i].Error("unknown colour '" + names[i] + "'");
+    }
+    p->colours = chosen;
+  }
+  if (p->shapes.size() * p->colours.size() < 2) return dataset.Error("need at least two objects");
+  PB_RETURN_IF_ERROR(dataset.Read("points_per_object", &p->points_per_object, 100, 1000000));
+  PB_RETURN_IF_ERROR(dataset.Read("distance_m", &p->distance_m, 0.1, 100.0));
+  PB_ASSIGN_OR_RETURN(ConfigNode protocol, root.Child("protocol"));
+  PB_RETURN_IF_ERROR(protocol.Read("examples_per_object", &p->examples_per_object, 1, 1000));
+  PB_RETURN_IF_ERROR(protocol.Read("sigmas_mm", &p->sigmas_mm));
+  if (p->sigmas_mm.empty()) return protocol.Child("sigmas_mm").value().Error("list at least one noise level");
+  for (double s : p->sigmas_mm) {
+    if (!(s >= 0 && s <= 100)) return protocol.Child("sigmas_mm").value().Error("noise levels must be in [0, 100] mm");
+  }
+  PB_RETURN_IF_ERROR(protocol.Read("rotations", &p->rotations));
+  for (const auto& r : p->rotations) {
+    if (r != "none" && r != "random") return protocol.Child("rotations").value().Error("expected none or random, got '" + r + "'");
+  }
+  if (p->rotations.empty()) return protocol.Child("rotations").value().Error("list none and/or random");
+  PB_RETURN_IF_ERROR(protocol.Read("train_sigma_mm", &p->train_sigma_mm, 0.0, 100.0));
+  PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
+  PB_ASSIGN_OR_RETURN(p->methods, p15::ReadMethods(methods, registries));
+  return Status::Ok();
+}
+
+std::string FormatG(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+
+class SyntheticNoise final : public PlannedExperiment {
+ public:
+  SyntheticNoise(const ExperimentSpec& spec, SyntheticParams params) : spec_(spec), params_(std::move(params)) {
+    RegisterBuiltinMethods(registries_);
+    for (const auto& shape : params_.shapes) {
+      for (const auto& colour : params_.colours) objects_.push_back({shape + "_" + colour.name, shape, colour.rgb});
+    }
+    for (const auto& rotation : params_.rotations) {
+      for (double sigma : params_.sigmas_mm) {
+        for (size_t o = 0; o < objects_.size(); ++o) {
+          for (int e = 0; e < params_.examples_per_object; ++e) {
+            tests_.push_back({rotation, sigma, o, e});
+            ids_.push_back("rotation=" + rotation + "/sigma_mm=" + FormatG(sigma) + "/object=" + objects_[o].id +
+                           "/example=" + std::to_string(e));
+          }
+        }
+      }
+    }
+  }
+
+  const std::vector<std::string>& TrialIds() const override { return ids_; }
+
+  std::vector<ResultRow> RunTrial(size_t index, WorkerContext&) const override {
+    const TestCase& test = tests_[index];
+    const Object& object = objects_[test.object];
+    std::vector<ResultRow> rows;
+    auto base_row = [&](const p15::MethodEntry& m) {
+      ResultRow row;
+      row.trial_id = ids_[index];
+      row.method = m.label;
+      row.labels["truth"] = object.id;
+      row.labels["shape"] = object.shape;
+      row.labels["rotation"] = test.rotation;
+      row.labels["descriptor"] = m.descriptor;
+      row.labels["classifier"] = m.classifier;
+      row.values["sigma_mm"] = test.sigma_mm;
+      return row;
+    };
+    const Status trained = EnsureTrained();
+    auto cloud = trained.ok() ? MakeCloud(object, ids_[index], test.sigma_mm, test.rotation == "random")
+                              : Result<pcl::PointCloud<pcl::PointXYZRGB>::Ptr>(trained);
+    for (size_t m = 0; m < params_.methods.size(); ++m) {
+      ResultRow row = base_row(params_.methods[m]);
+      if (!cloud.ok()) {
+        row.status = reports::RowStatus::kFailed;
+        row.message = cloud.status().message();
+        rows.push_back(row);
+        continue;
+      }
+      Sample sample;
+      sample.id = ids_[index];
+      sample.cloud = *cloud;
+      sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
+      const auto t0 = Clock::now();
+      const ClassificationResult result = trained_[m]->Classify(sample);
+      row.timings_ms["classify"] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      for (const auto& stage : result.times.stages) row.timings_ms["stage." + stage.stage] = stage.ms;
+      if (!result.status.ok()) {
+        row.status = reports::RowStatus::kFailed;
+        row.message = result.status.message();
+      } else {
+        row.labels["predicted"] = result.TopLabel();
+        row.values["correct"] = result.TopLabel() == object.id ? 1.0 : 0.0;
+        row.values["points"] = sample.cloud->size();
+      }
+      rows.push_back(row);
+    }
+    return rows;
+  }
+
+  Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
+    std::vector<std::string> labels;
+    for (const auto& o : objects_) labels.push_back(o.id);
+    // Fig. 4 in the paper's layout: accuracy (%) vs noise sigma, one column per method and rotation.
+    reports::Table table{"fig4_accuracy", "Fig. 4: accuracy (%) vs. Gaussian noise sigma (mm)", {"sigma_mm"}, {}};
+    for (const auto& rotation : params_.rotations) {
+      for (const auto& m : params_.methods) table.columns.push_back(m.label + " (rotation=" + rotation + ")");
+    }
+    for (double sigma : params_.sigmas_mm) {
+      std::vector<std::string> line = {FormatG(sigma)};
+      for (const auto& rotation : params_.rotations) {
+        for (const auto& m : params_.methods) {
+          line.push_back(p15::Fixed(AccuracyAt(rows, m.label, rotation, sigma), 2));
+        }
+      }
+      table.rows.push_back(line);
+    }
+    report->tables.push_back(std::move(table));
+
+    for (const auto& rotation : params_.rotations) {
+      reports::LineChartFigure chart;
+      chart.id = "fig4_accuracy_rotation_" + rotation;
+      chart.title = std::string("Fig. 4: accuracy vs. noise, ") +
+                    (rotation == "none" ? "test data not rotated" : "test data randomly rotated");
+      chart.x_label = "noise sigma (mm)";
+      chart.y_label = "accuracy (%)";
+      for (const auto& m : params_.methods) {
+        reports::LineSeries series;
+        series.name = m.label;
+        for (double sigma : params_.sigmas_mm) {
+          const double acc = AccuracyAt(rows, m.label, rotation, sigma);
+          if (!std::isfinite(acc)) continue;
+          series.x.push_back(sigma);
+          series.y.push_back(acc);
+        }
+        chart.series.push_back(std::move(series));
+      }
+      report->line_charts.push_back(std::move(chart));
+    }
+
+    // Metrics: mean over noise levels per method and rotation, and each level.
+    std::map<std::string, double> mean_acc;  // "<label>/<rotation>"
+    for (const auto& m : params_.methods) {
+      for (const auto& rotation : params_.rotations) {
+        int n = 0;
+        const double acc = p15::AccuracyPct(rows, m.label, [&](const ResultRow& r) { return r.labels.at("rotation") == rotation; }, &n);
+        if (n == 0) continue;
+        mean_acc[m.label + "/" + rotation] = acc;
+        p15::AddPctMetric("accuracy_pct/" + m.label + "/rotation=" + rotation, acc, report);
+        for (double sigma : params_.sigmas_mm) {
+          const double a = AccuracyAt(rows, m.label, rotation, sigma);
+          if (std::isfinite(a)) {
+            p15::AddPctMetric("accuracy_pct/" + m.label + "/rotation=" + rotation + "/sigma_mm=" + FormatG(sigma), a, report);
+          }
+        }
+      }
+      // Shape-only accuracy: right shape regardless of colour (shows GRSD2's colour blindness).
+      int n = 0, right_shape = 0;
+      for (const auto& r : rows) {
+        if (r.method != m.label) continue;
+        ++n;
+        if (r.status != reports::RowStatus::kOk) continue;
+        const std::string& predicted = r.labels.at("predicted");
+        right_shape += predicted.substr(0, predicted.find('_')) == r.labels.at("shape");
+      }
+      if (n) p15::AddPctMetric("shape_accuracy_pct/" + m.label, 100.0 * right_shape / n, report);
+      report->confusion_matrices.push_back(p15::MakeConfusion(
+          "confusion_" + m.label, "Confusion matrix, " + m.label + " (all noise levels and rotations; rows: truth)", labels,
+          rows, m.label, [](const ResultRow&) { return true; }));
+    }
+
+    // The paper's claims, checked per classifier and rotation: VOSCH has the best mean accuracy of the
+    // four descriptors; GRSD2 stays near 1/7 (it is blind to colour).
+    reports::Table claims{"fig4_claims", "Fig. 4 claims (mean accuracy over noise levels, %)",
+                          {"classifier", "rotation", "best descriptor", "best %", "VOSCH %", "GRSD2 %",
+                           "claim VOSCH best", "claim GRSD2 <= 1/7 (+ 2 pts)"},
+                          {}};
+    std::set<std::string> classifiers;
+    for (const auto& m : params_.methods) classifiers.insert(m.classifier);
+    for (const auto& c : classifiers) {
+      for (const auto& rotation : params_.rotations) {
+        std::string best;
+        double best_acc = -1, vosch = NAN, grsd = NAN;
+        for (const auto& m : params_.methods) {
+          if (m.classifier != c) continue;
+          auto it = mean_acc.find(m.label + "/" + rotation);
+          if (it == mean_acc.end()) continue;
+          if (it->second > best_acc) best_acc = it->second, best = m.descriptor;
+          if (m.descriptor == "VOSCH") vosch = it->second;
+          if (m.descriptor == "GRSD2") grsd = it->second;
+        }
+        if (best.empty()) continue;
+        claims.rows.push_back({c, rotation, best, p15::Fixed(best_acc, 2), p15::Fixed(vosch, 2), p15::Fixed(grsd, 2),
+                               std::isfinite(vosch) ? (vosch >= best_acc ? "holds" : "refuted") : "n/a",
+                               std::isfinite(grsd) ? (grsd <= 100.0 / 7 + 2.0 ? "holds" : "refuted") : "n/a"});
+      }
+    }
+    report->tables.push_back(std::move(claims));
+    return Status::Ok();
+  }
+
+ private:
+  struct Object {
+    std::string id, shape;
+    std::array<uint8_t, 3> rgb;
+  };
+  struct TestCase {
+    std::string rotation;
+    double sigma_mm;
+    size_t object;
+    int example;
+  };
+
+  Result<pcl::PointCloud<pcl::PointXYZRGB>::Ptr> MakeCloud(const Object& object, const std::string& stream_id,
+                                                          double sigma_mm, bool rotate) const {
+    PB_ASSIGN_OR_RETURN(auto points, p15::SampleShapeSurface(object.shape, params_.points_per_object,
+                                                             StreamSeed(spec_.seed, stream_id, "surface_sampling")));
+    if (rotate) {
+      const Eigen::Matrix3f R = p15::UniformRotation(StreamSeed(spec_.seed, stream_id, "rotation"));
+      for (auto& p : points) p = R * p;
+    }
+    if (sigma_mm > 0) AddIsotropicNoise(points, sigma_mm * 1e-3, StreamSeed(spec_.seed, stream_id, "gaussian_noise"));
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
+    cloud->reserve(points.size());
+    for (const auto& p : points) {
+      pcl::PointXYZRGB q;
+      q.x = p.x();
+      q.y = p.y();
+      q.z = p.z() + static_cast<float>(params_.distance_m);
+      q.r = object.rgb[0];
+      q.g = object.rgb[1];
+      q.b = object.rgb[2];
+      cloud->push_back(q);
+    }
+    cloud->width = cloud->size();
+    cloud->height = 1;
+    cloud->is_dense = true;
+    return cloud;
+  }
+
+  double AccuracyAt(const std::vector<ResultRow>& rows, const std::string& label, const std::string& rotation,
+                    double sigma) const {
+    return p15::AccuracyPct(rows, label, [&](const ResultRow& r) {
+      return r.labels.at("rotation") == rotation && r.values.at("sigma_mm") == sigma;
+    });
+  }
+
+  // One training example per object (paper Sec. VI-B), trained once on the first trial; the others wait.
+  Status EnsureTrained() const {
+    std::lock_guard<std::mutex> lock(train_mutex_);
+    if (train_done_) return train_status_;
+    train_done_ = true;
+    std::vector<LabeledSample> training;
+    for (const auto& object : objects_) {
+      const std::string id = "train/object=" + object.id;
+      auto cloud = MakeCloud(object, id, params_.train_sigma_mm, false);
+      if (!cloud.ok()) return train_status_ = cloud.status();
+      Sample s;
+      s.id = id;
+      s.cloud = *cloud;
+      s.seed = StreamSeed(spec_.seed, id, "method");
+      training.push_back({s, object.id});
+    }
+    for (const auto& m : params_.methods) {
+      auto made = p15::CreateMethod(m, registries_);
+      if (!made.ok()) return train_status_ = made.status();
+      const Status s = (*made)->Train(training);
+      if (!s.ok()) return train_status_ = s.WithContext("training " + m.label);
+      trained_.push_back(std::move(made).value());
+    }
+    return train_status_ = Status::Ok();
+  }
+
+  ExperimentSpec spec_;
+  SyntheticParams params_;
+  Registries registries_;
+  std::vector<Object> objects_;
+  std::vector<TestCase> tests_;
+  std::vector<std::string> ids_;
+  mutable std::mutex train_mutex_;
+  mutable bool train_done_ = false;
+  mutable Status train_status_;
+  mutable std::vector<std::unique_ptr<ObjectClassifier>> trained_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<PlannedExperiment>> PlanP15SyntheticNoise(const ExperimentSpec& spec) {
+  Registries registries;
+  RegisterBuiltinMethods(registries);
+  SyntheticParams params;
+  PB_RETURN_IF_ERROR(ReadParams(spec, registries, &params));
+  return std::unique_ptr<PlannedExperiment>(new SyntheticNoise(spec, std::move(params)));
+}
+
+}  // namespace perceptbench::experiments

@@ -1,0 +1,50 @@
+# Paper p15, Fig. 4: classification of 49 synthetic objects (7 shapes x 7 colours) under Gaussian
+# noise, one training example per object, with and without random rotations of the test data.
+id: p15_fig4
+title: "p15 Fig. 4: accuracy vs. simulated noise, GRSD2 / C3-HLAC / ConVOSCH / VOSCH with LSM and SVM"
+task: p15_synthetic_noise
+paper:
+  citation: "Kanezaki, Marton, Pangercic, Harada, Kuniyoshi, Beetz, Rusu: Voxelized Shape and Color Histograms for RGB-D, IROS 2011 Workshop on Active Semantic Perception"
+  source: "Fig. 4"
+  published:
+    - quantity: "Fig. 4: GRSD2 accuracy cap (blind to colour: at most 1 of 7 colours per shape)"
+      value: 14.2857
+      unit: "%"
+      metric: "accuracy_pct/pcl_vfh_nn/rotation=none"
+      note: "the paper prints no curve values; the cap 1/7 is its Sec. VI-B statement. Compare with the GRSD2 rows."
+    - quantity: "Fig. 4: VOSCH outperforms all other descriptors (LSM and SVM)"
+      value: null
+      unit: "%"
+      note: "a claim, checked in tables/fig4_claims.csv"
+    - quantity: "Fig. 4: LSM slightly better than SVM at low noise, superseded by SVM as noise increases"
+      value: null
+      unit: "%"
+      note: "a claim; read it off tables/fig4_accuracy.csv"
+stand_in_note: >-
+  The paper's 49 synthetic objects are not published. Ours are analytic shapes of household size
+  (cylinder r 3.5 cm h 12 cm, cube 8 cm, cone r 5 cm h 12 cm, a single-sided 20 cm square plane,
+  sphere r 5 cm, torus R 6 cm r 2 cm, and the die as the 8 cm cube with 1 cm rounded edges, same
+  colour, no pips) in 7 uniform colours, sampled uniformly by area (19124 points per cloud, the
+  paper's Table I mean). Every example is a fresh surface sampling plus isotropic Gaussian noise on
+  each coordinate (AddIsotropicNoise); the single training example per object is noise-free and not
+  rotated; "random" draws a uniform rotation per test example. Until the p15 method names are
+  registered the file runs the PCL VFH baseline (pcl_vfh_nn) in place of the paper's descriptors.
+seed: 1
+dataset:
+  shapes: [cylinder, cube, cone, plane, sphere, torus, die]
+  colours: [red, orange, yellow, green, cyan, blue, purple]
+  points_per_object: 19124
+protocol:
+  examples_per_object: 5
+  sigmas_mm: [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0]
+  rotations: [none, random]
+methods:
+  - {name: pcl_vfh_nn, descriptor: VFH, classifier: NN}
+quick:
+  dataset:
+    shapes: [cube, sphere, die]
+    colours: [red, blue]
+    points_per_object: 4000
+  protocol:
+    examples_per_object: 1
+    sigmas_mm: [0.5, 5.0]

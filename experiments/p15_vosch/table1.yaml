@@ -1,0 +1,63 @@
+# Paper p15, Table I: VOSCH estimation time per point and per object, synthetic and real data; plus
+# the classification times the paper states in Sec. III (LSM 0.1 ms, SVM < 50 ms for 63 objects).
+id: p15_table1
+title: "p15 Table I: VOSCH estimation time (synthetic and turntable sets) and LSM / SVM classification time"
+task: p15_descriptor_timing
+paper:
+  citation: "Kanezaki, Marton, Pangercic, Harada, Kuniyoshi, Beetz, Rusu: Voxelized Shape and Color Histograms for RGB-D, IROS 2011 Workshop on Active Semantic Perception"
+  source: "Table I, Sec. III"
+  table:
+    columns: [nrpoints, tpoint, tobject]
+    "synthetic data (49 views of 49 objects)": [19124, "36 us", "0.69 s"]
+    "real data (1512 views of 63 objects)": [4632, "57 us", "0.26 s"]
+  published:
+    - {quantity: "Table I synthetic: nrpoints", value: 19124, unit: "points", metric: "mean_points/pcl_vfh_nn/synthetic"}
+    - {quantity: "Table I synthetic: t_point", value: 36, unit: "us", metric: "t_point_us/pcl_vfh_nn/synthetic", note: "2011 hardware; here the VFH baseline until the p15 names are registered"}
+    - {quantity: "Table I synthetic: t_object", value: 0.69, unit: "s", metric: "t_object_s/pcl_vfh_nn/synthetic"}
+    - {quantity: "Table I real: nrpoints", value: 4632, unit: "points", metric: "mean_points/pcl_vfh_nn/real"}
+    - {quantity: "Table I real: t_point", value: 57, unit: "us", metric: "t_point_us/pcl_vfh_nn/real"}
+    - {quantity: "Table I real: t_object", value: 0.26, unit: "s", metric: "t_object_s/pcl_vfh_nn/real"}
+    - {quantity: "Sec. III: LSM classification time (63 objects)", value: 0.1, unit: "ms"}
+    - {quantity: "Sec. III: SVM classification time (63 objects), upper bound", value: 50, unit: "ms"}
+stand_in_note: >-
+  Synthetic set: the 49 whole-shape clouds of fig4.yaml (19124 points each, the paper's mean).
+  Real-like set: the turntable views of the table2.yaml database (rendered, Kinect noise; our mean
+  point count is reported next to the paper's 4632), every 4th angle timed. Times are this
+  machine's wall clock (run with --threads 1 for uncontended numbers); the paper's are 2011
+  hardware. t_point = total descriptor time / total points, as the paper defines it; t_object is
+  the median per cloud. Classification time = the method's "classify" stage against every
+  database class (63), after the descriptor.
+seed: 1
+synthetic: {points_per_object: 19124, examples_per_object: 1}
+database:
+  procedural:
+    categories: [cylinder, can, ball, box, book, open_box, mug, cup, bowl, plate, bottle, cone, torus, die]
+    variants: 3
+  ycb: [YcbCrackerBox, YcbFoamBrick, YcbGelatinBox, YcbMasterChefCan, YcbMustardBottle, YcbPottedMeatCan,
+        YcbPowerDrill, YcbTomatoSoupCan, YcbBanana, YcbScissors]
+  lookalikes:
+    - {base: box_00, permutation: gbr}
+    - {base: box_01, permutation: brg}
+    - {base: book_00, permutation: gbr}
+    - {base: can_00, permutation: gbr}
+    - {base: can_01, permutation: brg}
+    - {base: bottle_00, permutation: gbr}
+    - {base: mug_00, permutation: gbr}
+    - {base: cup_01, permutation: brg}
+    - {base: ycb_cracker_box, permutation: gbr}
+    - {base: ycb_gelatin_box, permutation: brg}
+    - {base: ycb_tomato_soup_can, permutation: gbr}
+turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+timing: {real_view_stride: 4}
+methods:
+  - {name: pcl_vfh_nn, descriptor: VFH, classifier: NN}
+quick:
+  synthetic: {points_per_object: 3000}
+  database:
+    procedural:
+      categories: [can, box]
+      variants: 1
+    ycb: []
+    lookalikes: []
+  turntable: {step_deg: 90, width: 320, height: 240}
+  timing: {real_view_stride: 1}

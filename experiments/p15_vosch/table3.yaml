@@ -1,0 +1,86 @@
+# Paper p15, Table III: accuracy on 72 novel views (segmented table-top objects from three
+# viewpoints) in five conditions, models trained on the whole turntable database (Table II's).
+id: p15_table3
+title: "p15 Table III: novel views, five conditions, GRSD2 / C3-HLAC / ConVOSCH / VOSCH with LSM and SVM"
+task: p15_novel_views
+paper:
+  citation: "Kanezaki, Marton, Pangercic, Harada, Kuniyoshi, Beetz, Rusu: Voxelized Shape and Color Histograms for RGB-D, IROS 2011 Workshop on Active Semantic Perception"
+  source: "Table III"
+  table:
+    columns: [GRSD2, C3-HLAC, ConVOSCH, VOSCH]
+    "(a) texture": {LSM: [16.7, 75, 91.7, 83.3], SVM: [50, 75, 83.3, 66.7]}
+    "(b) no texture": {LSM: [16.7, 44.4, 61.1, 44.4], SVM: [44.4, 66.7, 61.1, 61.1]}
+    "(c) sim. shape": {LSM: [5.6, 33.3, 44.4, 55.6], SVM: [22.2, 61.1, 72.2, 77.8]}
+    "(d) diff. light": {LSM: [5.6, 50, 50, 61.1], SVM: [22.2, 88.9, 88.9, 72.2]}
+    "(e) arb. rotation": {LSM: [16.7, 16.7, 16.7, 100], SVM: [0, 16.7, 33.3, 50]}
+    Total: {LSM: [11.1, 45.8, 55.6, 63.9], SVM: [30.6, 68.1, 72.2, 68.1]}
+  published:
+    - {quantity: "Table III total, VFH + NN (head-to-head)", value: null, unit: "%", metric: "accuracy_pct/pcl_vfh_nn/total", note: "not in the paper: baseline on the same clusters"}
+stand_in_note: >-
+  The paper's novel-view Kinect scenes are not published. Ours: the Table II database stand-in (see
+  table2.yaml) trained on all its turntable views; one table-top scene per condition
+  (MakeTabletopScene: objects upright with random yaw, or on a random stable face for (e)), seen
+  from three robot-head viewpoints (0/125/235 degrees azimuth, 1.25-1.55 m eye height, 0.8-1.0 m
+  away), Kinect v1 noise. The paper's 72 test views split as 12/18/18/18/6 (from its percentages):
+  (a) 4 objects, (b)-(d) 6 objects, (e) 2 objects, each seen 3 times. Segmentation: RANSAC plane
+  (1 cm), points more than 1 cm above it, Euclidean clusters (2 cm); an object without a cluster
+  of its own counts as a miss. (d) changes the light direction (from the side), ambient 0.15, and
+  a warm light colour at 80% intensity, the colour applied after rendering (exact for the
+  renderer's Lambertian shading). The paper picks LSM's c per feature as the best of 10, 20, ...
+  on the test data; list several LSM entries per descriptor to do the same (the table reports the
+  best per cell). Until the p15 method names are registered the file runs the VFH baseline only.
+seed: 1
+database:
+  procedural:
+    categories: [cylinder, can, ball, box, book, open_box, mug, cup, bowl, plate, bottle, cone, torus, die]
+    variants: 3
+  ycb: [YcbCrackerBox, YcbFoamBrick, YcbGelatinBox, YcbMasterChefCan, YcbMustardBottle, YcbPottedMeatCan,
+        YcbPowerDrill, YcbTomatoSoupCan, YcbBanana, YcbScissors]
+  lookalikes:
+    - {base: box_00, permutation: gbr}
+    - {base: box_01, permutation: brg}
+    - {base: book_00, permutation: gbr}
+    - {base: can_00, permutation: gbr}
+    - {base: can_01, permutation: brg}
+    - {base: bottle_00, permutation: gbr}
+    - {base: mug_00, permutation: gbr}
+    - {base: cup_01, permutation: brg}
+    - {base: ycb_cracker_box, permutation: gbr}
+    - {base: ycb_gelatin_box, permutation: brg}
+    - {base: ycb_tomato_soup_can, permutation: gbr}
+turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+conditions:
+  - {name: a_texture, label: "(a) texture", objects: [die_00, can_00, book_00, ycb_banana]}
+  - {name: b_no_texture, label: "(b) no texture", objects: [ball_00, bowl_00, cup_00, cone_00, torus_00, ycb_foam_brick]}
+  - {name: c_similar_shape, label: "(c) sim. shape", objects: [box_00, box_00_gbr, can_01, can_01_brg, ycb_gelatin_box, ycb_gelatin_box_brg]}
+  - name: d_lighting
+    label: "(d) diff. light"
+    objects: [mug_00, bottle_00, ycb_cracker_box, ycb_master_chef_can, cylinder_00, ycb_mustard_bottle]
+    lighting: {direction_cam: [-1.0, 0.2, 0.4], ambient: 0.15, colour: [1.0, 0.8, 0.55], intensity: 0.8}
+  - {name: e_rotation, label: "(e) arb. rotation", objects: [book_01, ycb_potted_meat_can], upright: false}
+viewpoints:
+  - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
+  - {azimuth_deg: 125, height_m: 1.25, distance_m: 1.0}
+  - {azimuth_deg: 235, height_m: 1.55, distance_m: 0.8}
+camera: {width: 640, height: 480, noise: kinect}
+methods:
+  - {name: pcl_vfh_nn, descriptor: VFH, classifier: NN}
+quick:
+  database:
+    procedural:
+      categories: [can, box, mug, ball]
+      variants: 1
+    ycb: [YcbMustardBottle]
+    lookalikes:
+      - {base: box_00, permutation: gbr}
+  turntable: {step_deg: 90, width: 320, height: 240}
+  conditions:
+    - {name: b_no_texture, label: "(b) no texture", objects: [ball_00, mug_00]}
+    - name: d_lighting
+      label: "(d) diff. light"
+      objects: [box_00, box_00_gbr, can_00]
+      lighting: {direction_cam: [-1.0, 0.2, 0.4], ambient: 0.15, colour: [1.0, 0.8, 0.55], intensity: 0.8}
+    - {name: e_rotation, label: "(e) arb. rotation", objects: [ycb_mustard_bottle], upright: false}
+  viewpoints:
+    - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
+  camera: {width: 320, height: 240}

@@ -1,0 +1,4 @@
+target_sources(experiments_test PRIVATE
+  p15_synthetic_test.cpp
+  p15_families_test.cpp
+)

@@ -1,0 +1,127 @@
+// The p15 task families: planning (trial counts, stable ids) and tiny end-to-end runs with real
+// clouds, a real registered classifier and real report files.
+#include "experiments/families/p15_vosch/p15_families.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+
+#include "datasets/core/atomic_file.h"
+#include "experiments/runner/runner.h"
+#include "reports/report_writer.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kFig4Header = R"(title: tiny
+task: p15_synthetic_noise
+paper: {citation: none}
+seed: 5
+)";
+
+class P15FamiliesTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("pb_p15_families_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    RegisterBuiltinFamilies(families_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& name, const std::string& text) {
+    const std::string path = (dir_ / (name + ".yaml")).string();
+    EXPECT_TRUE(WriteFileAtomic(path, text).ok());
+    return path;
+  }
+  Result<std::unique_ptr<PlannedExperiment>> Plan(const std::string& path) {
+    PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(path, false));
+    return families_.Plan(spec);
+  }
+  RunOptions Options(const std::string& out) {
+    RunOptions o;
+    o.out_root = (dir_ / out).string();
+    o.threads = 2;
+    o.progress = Progress::Mode::kQuiet;
+    return o;
+  }
+  std::map<std::string, double> Metrics(const std::string& out, const std::string& id) {
+    auto report = reports::ReadExperimentDir((dir_ / out / id).string());
+    EXPECT_TRUE(report.ok()) << report.status().message();
+    std::map<std::string, double> m;
+    if (report.ok()) {
+      for (const auto& metric : report->metrics) m[metric.name] = metric.value;
+    }
+    return m;
+  }
+
+  fs::path dir_;
+  FamilyRegistry families_;
+};
+
+TEST_F(P15FamiliesTest, Fig4PlansThePapersProtocolWithStableIds) {
+  const std::string path = Write("fig4", std::string("id: fig4_plan\n") + kFig4Header + R"(dataset: {}
+protocol: {}
+methods:
+  - {name: pcl_vfh_nn}
+)");
+  auto plan = Plan(path);
+  ASSERT_TRUE(plan.ok()) << plan.status().message();
+  // 7 shapes x 7 colours x 5 examples x 10 noise levels x 2 rotation conditions (paper Sec. VI-B).
+  const auto& ids = (*plan)->TrialIds();
+  ASSERT_EQ(ids.size(), 49u * 5 * 10 * 2);
+  EXPECT_EQ(ids.front(), "rotation=none/sigma_mm=0.5/object=cylinder_red/example=0");
+  EXPECT_EQ(ids.back(), "rotation=random/sigma_mm=5/object=die_purple/example=4");
+  std::set<std::string> unique(ids.begin(), ids.end());
+  EXPECT_EQ(unique.size(), ids.size());
+  auto again = Plan(path);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ((*again)->TrialIds(), ids);
+}
+
+TEST_F(P15FamiliesTest, Fig4RejectsBadKeys) {
+  auto bad_shape = Plan(Write("bad1", std::string("id: bad1\n") + kFig4Header +
+                                          "dataset: {shapes: [cube, teapot]}\nprotocol: {}\nmethods: [{name: pcl_vfh_nn}]\n"));
+  ASSERT_FALSE(bad_shape.ok());
+  EXPECT_NE(bad_shape.status().message().find("teapot"), std::string::npos);
+  auto bad_method = Plan(Write("bad2", std::string("id: bad2\n") + kFig4Header +
+                                           "dataset: {}\nprotocol: {}\nmethods: [{name: no_such_method}]\n"));
+  ASSERT_FALSE(bad_method.ok());
+  EXPECT_NE(bad_method.status().message().find("no_such_method"), std::string::npos);
+}
+
+TEST_F(P15FamiliesTest, Fig4TinyRunEndToEnd) {
+  const std::string path = Write("fig4_tiny", std::string("id: fig4_tiny\n") + kFig4Header + R"(dataset:
+  shapes: [cube, sphere]
+  colours: [red, blue]
+  points_per_object: 3000
+protocol:
+  examples_per_object: 2
+  sigmas_mm: [0.5, 3.0]
+  rotations: [none]
+methods:
+  - {name: pcl_vfh_nn, label: vfh_nn, descriptor: VFH, classifier: NN}
+)");
+  auto outcome = RunExperiment(path, families_, Options("out"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->planned, 2u * 2 * 2 * 2);
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto m = Metrics("out", "fig4_tiny");
+  ASSERT_TRUE(m.count("accuracy_pct/vfh_nn/rotation=none"));
+  ASSERT_TRUE(m.count("accuracy_pct/vfh_nn/rotation=none/sigma_mm=0.5"));
+  // VFH sees shape only: cube vs sphere is easy, red vs blue is a coin flip.
+  EXPECT_GE(m.at("shape_accuracy_pct/vfh_nn"), 90.0);
+  auto report = reports::ReadExperimentDir((dir_ / "out" / "fig4_tiny").string());
+  ASSERT_TRUE(report.ok());
+  ASSERT_EQ(report->line_charts.size(), 1u);
+  EXPECT_EQ(report->line_charts[0].series.size(), 1u);
+  EXPECT_EQ(report->line_charts[0].series[0].x.size(), 2u);
+  ASSERT_EQ(report->confusion_matrices.size(), 1u);
+  EXPECT_EQ(report->confusion_matrices[0].labels.size(), 5u);  // 4 objects + "(none)"
+}
+
+}  // namespace
+}  // namespace perceptbench::experiments
