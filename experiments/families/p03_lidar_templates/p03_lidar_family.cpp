@@ -441,6 +441,16 @@ class P03LidarClassification final : public PlannedExperiment {
       for (const auto& stage : result.times.stages) row.timings_ms["stage." + stage.stage] = stage.ms;
       row.values["points"] = sample.cloud ? sample.cloud->size() : 0;
       if (!real) row.values["distance_m"] = distance_m_.empty() ? 0.0 : distance_m_[trial.segment];
+      if (real && sample.cloud && !sample.cloud->empty()) {  // extents, to check the file's up axis
+        Eigen::Vector3f lo = sample.cloud->points[0].getVector3fMap(), hi = lo;
+        for (const auto& q : sample.cloud->points) {
+          lo = lo.cwiseMin(q.getVector3fMap());
+          hi = hi.cwiseMax(q.getVector3fMap());
+        }
+        row.values["extent_x_m"] = hi.x() - lo.x();
+        row.values["extent_y_m"] = hi.y() - lo.y();
+        row.values["extent_z_m"] = hi.z() - lo.z();
+      }
       if (!result.status.ok()) {
         row.status = reports::RowStatus::kFailed;
         row.message = result.status.message();
@@ -882,10 +892,19 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
   }
 
   if (!params_.real_clouds.empty()) {
-    reports::Table table{"real_clouds", "Sanity check: real outdoor clouds (PCL test data) classified", {"cloud", "truth"}, {}};
+    reports::Table table{"real_clouds", "Sanity check: real outdoor clouds (PCL test data) classified",
+                         {"cloud", "truth", "points", "extent x y z (m)"}, {}};
     for (const auto& m : params_.methods) table.columns.push_back(m.label);
+    table.columns.push_back("note");
     for (const auto& rc : params_.real_clouds) {
-      std::vector<std::string> row = {rc.name, rc.label};
+      std::string note;
+      std::vector<std::string> row = {rc.name, rc.label, "", ""};
+      for (const ResultRow* r : real_rows) {
+        if (r->labels.at("segment") != rc.name || !r->values.count("extent_x_m")) continue;
+        row[2] = Fixed(r->values.at("points"), 0);
+        row[3] = Fixed(r->values.at("extent_x_m"), 2) + " " + Fixed(r->values.at("extent_y_m"), 2) + " " +
+                 Fixed(r->values.at("extent_z_m"), 2);
+      }
       for (const auto& m : params_.methods) {
         std::string cell = "(no row)";
         for (const ResultRow* r : real_rows) {
@@ -893,11 +912,13 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
           if (r->status == reports::RowStatus::kOk) {
             cell = r->labels.at("predicted");
           } else {
-            cell = std::string(reports::ToString(r->status)) + ": " + r->message;
+            cell = reports::ToString(r->status);
+            note = r->message;
           }
         }
         row.push_back(cell);
       }
+      row.push_back(note);
       table.rows.push_back(std::move(row));
     }
     report->tables.push_back(std::move(table));

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "datasets/core/atomic_file.h"
+#include "datasets/core/data_root.h"
 #include "experiments/runner/runner.h"
 #include "reports/report_writer.h"
 
@@ -146,6 +147,34 @@ TEST_F(P03FamilyTest, CadTrainedRunEndToEnd) {
   EXPECT_EQ(tables["field_counts"].rows.back()[tables["field_counts"].columns.size() - 3], "12");
   ASSERT_TRUE(tables.count("table_x"));
   EXPECT_EQ(tables["table_x"].rows.size(), 8u);  // 7 classes + accuracy
+}
+
+TEST_F(P03FamilyTest, ClassifiesTheRealOutdoorClouds) {
+  for (const char* f : {"pcl/car6.pcd", "pcl/lamppost.pcd"}) {
+    auto path = FindDataPath(f);
+    if (!path.ok()) GTEST_SKIP() << "real data absent: " << f << ": " << path.status().message();
+  }
+  RunOptions o;
+  o.out_root = (dir_ / "real").string();
+  o.progress = Progress::Mode::kQuiet;
+  auto outcome = RunExperiment(
+      Write(kSpec, "cad", "real_clouds: [{name: car6, label: car}, {name: lamppost, label: pole}]\n"), families_, o);
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->planned, 14u);
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "real" / "tiny_p03").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  const reports::Table* real = nullptr;
+  for (const auto& t : report->tables) {
+    if (t.id == "real_clouds") real = &t;
+  }
+  ASSERT_NE(real, nullptr);
+  ASSERT_EQ(real->rows.size(), 2u);
+  for (const auto& row : real->rows) {
+    EXPECT_NE(row[2], "") << row[0];                      // points were loaded
+    const std::string predicted = row[4];                 // the one method's label
+    EXPECT_TRUE(predicted == "car" || predicted == "pole" || predicted == "building") << row[0] << ": " << predicted;
+  }
 }
 
 }  // namespace
