@@ -3,6 +3,7 @@
 #include "methods/baselines/greedy_projection/greedy_projection.h"
 #include "methods/baselines/vfh_nn/vfh_nn.h"
 #include "methods/baselines/vfh_nn/vfh_nn_pose.h"
+#include "methods/p15_vosch/vosch_classifier.h"
 #include "methods/p14_gng/p14_gng.h"
 
 namespace perceptbench {
@@ -13,6 +14,7 @@ void RegisterBuiltinMethods(Registries& registries) {
                              "baseline: PCL VFH (308 bins, Rusu 2010) of the view + nearest training view (L1 or "
                              "chi-square)",
                              &VfhNnClassifier::Create);
+  p15::RegisterP15Classifiers(registries.classifiers);  // p15_{grsd2,c3hlac,convosch,vosch}_{lsm,svm}
 
   // ---- recognition with 6-DOF pose ----
   registries.pose_estimators.Add(VfhNnPoseEstimator::kName,

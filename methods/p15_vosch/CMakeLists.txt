@@ -1,0 +1,9 @@
+# p15 (Kanezaki et al. 2011): VOSCH / ConVOSCH descriptors, LSM and SVM classifiers.
+# vosch_voxelize.cpp is the only PCL-heavy TU (normals, RSD); subspace_models.cpp holds OpenCV's ml.
+target_sources(pb_methods PRIVATE
+  vosch_descriptor.cpp
+  vosch_voxelize.cpp
+  subspace_models.cpp
+  vosch_classifier.cpp
+)
+target_link_libraries(pb_methods PRIVATE opencv_ml opencv_core)

@@ -1,0 +1,225 @@
+#include "methods/p15_vosch/vosch_classifier.h"
+
+#include <algorithm>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "datasets/core/check.h"
+#include "methods/api/params.h"
+
+namespace perceptbench::p15 {
+
+Status LsmParams::Validate() const {
+  PB_RETURN_IF_ERROR(params::Nested("features", features.Validate()));
+  PB_RETURN_IF_ERROR(params::RequireInRange("pca_dims", pca_dims, 0, 100000));
+  PB_RETURN_IF_ERROR(params::RequireInRange("subspace_dims", subspace_dims, 1, 100000));
+  PB_RETURN_IF_ERROR(params::RequireInRange("block_voxels", block_voxels, 1, 1000));
+  PB_RETURN_IF_ERROR(params::RequireInRange("block_stride_voxels", block_stride_voxels, 1, block_voxels));
+  PB_RETURN_IF_ERROR(params::RequireInRange("min_block_voxels", min_block_voxels, 1, 1e9));
+  return Status::Ok();
+}
+
+Status SvmParams::Validate() const {
+  PB_RETURN_IF_ERROR(params::Nested("features", features.Validate()));
+  PB_RETURN_IF_ERROR(params::RequireGreater("gamma", gamma, 0.0));
+  PB_RETURN_IF_ERROR(params::RequireGreater("cost", cost, 0.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("max_iterations", max_iterations, 1, 1e9));
+  PB_RETURN_IF_ERROR(params::RequireGreater("epsilon", epsilon, 0.0));
+  return Status::Ok();
+}
+
+LsmParams DefaultLsmParams(DescriptorKind kind) {
+  LsmParams p;
+  if (kind == DescriptorKind::kGrsd2) {
+    p.pca_dims = 0;                       // "GRSD2 was left uncompressed" (Sec. VI-B, VI-C)
+    p.scaling = FeatureScaling::kNone;  // see LsmParams::scaling
+  }
+  return p;
+}
+
+SvmParams DefaultSvmParams(DescriptorKind kind) {
+  SvmParams p;
+  if (kind == DescriptorKind::kGrsd2) p.gamma = 0.5;  // Sec. V-B
+  return p;
+}
+
+std::string MethodName(DescriptorKind descriptor, ClassifierKind classifier) {
+  return "p15_" + DescriptorName(descriptor) + (classifier == ClassifierKind::kLsm ? "_lsm" : "_svm");
+}
+
+VoschClassifier::VoschClassifier(DescriptorKind descriptor, const LsmParams& params)
+    : descriptor_(descriptor), classifier_(ClassifierKind::kLsm), lsm_params_(params) {
+  PB_CHECK(lsm_params_.Validate().ok()) << lsm_params_.Validate().message();
+}
+
+VoschClassifier::VoschClassifier(DescriptorKind descriptor, const SvmParams& params)
+    : descriptor_(descriptor), classifier_(ClassifierKind::kSvm), svm_params_(params) {
+  PB_CHECK(svm_params_.Validate().ok()) << svm_params_.Validate().message();
+}
+
+namespace {
+
+template <class P>
+Result<P> ParamsFrom(P defaults, const nlohmann::json& j) {
+  PB_RETURN_IF_ERROR(params::UpdateFromJson(j, &defaults));
+  PB_RETURN_IF_ERROR(defaults.Validate());
+  return defaults;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<ObjectClassifier>> VoschClassifier::CreateLsm(DescriptorKind descriptor,
+                                                                     const nlohmann::json& params_json) {
+  PB_ASSIGN_OR_RETURN(const LsmParams p, ParamsFrom(DefaultLsmParams(descriptor), params_json));
+  return std::unique_ptr<ObjectClassifier>(std::make_unique<VoschClassifier>(descriptor, p));
+}
+
+Result<std::unique_ptr<ObjectClassifier>> VoschClassifier::CreateSvm(DescriptorKind descriptor,
+                                                                     const nlohmann::json& params_json) {
+  PB_ASSIGN_OR_RETURN(const SvmParams p, ParamsFrom(DefaultSvmParams(descriptor), params_json));
+  return std::unique_ptr<ObjectClassifier>(std::make_unique<VoschClassifier>(descriptor, p));
+}
+
+nlohmann::json VoschClassifier::ParamsJson() const {
+  return classifier_ == ClassifierKind::kLsm ? params::ToJson(lsm_params_) : params::ToJson(svm_params_);
+}
+
+const VoschFeatureParams& VoschClassifier::features() const {
+  return classifier_ == ClassifierKind::kLsm ? lsm_params_.features : svm_params_.features;
+}
+
+Status VoschClassifier::Train(const std::vector<LabeledSample>& training) {
+  const std::string name = Name();
+  if (training.empty()) return InvalidInput(name + ": no training samples");
+  // ---- voxelise every view ----
+  std::vector<VoxelizedView> views;
+  views.reserve(training.size());
+  std::map<std::string, int> label_index;
+  for (size_t i = 0; i < training.size(); ++i) {
+    const LabeledSample& s = training[i];
+    const std::string context = name + ": training sample " + std::to_string(i) + " of " +
+                                std::to_string(training.size()) + " (\"" + s.sample.id + "\", label \"" + s.label +
+                                "\")";
+    if (s.label.empty()) return InvalidInput(context + ": empty label");
+    Result<VoxelizedView> view = VoxelizeView(s.sample, features(), name, nullptr);
+    if (!view.ok()) return Status(view.status().code(), context + ": " + view.status().message());
+    views.push_back(std::move(view).value());
+    label_index.emplace(s.label, 0);
+  }
+  Trained next;
+  for (auto& [label, index] : label_index) {
+    index = static_cast<int>(next.labels.size());
+    next.labels.push_back(label);
+  }
+  // ---- Otsu thresholds over every training voxel colour (Sec. IV-A) ----
+  std::array<ChannelHistogram, 3> hist{};
+  for (const VoxelizedView& v : views) AccumulateColorHistogram(v, &hist);
+  for (int c = 0; c < 3; ++c) next.thresholds.rgb[c] = OtsuThreshold(hist[c]);
+
+  // ---- training vectors ----
+  std::vector<std::vector<float>> rows;
+  std::vector<int> classes;
+  for (size_t i = 0; i < views.size(); ++i) {
+    const int cls = label_index.at(training[i].label);
+    if (classifier_ == ClassifierKind::kLsm) {
+      std::vector<std::vector<float>> blocks =
+          SubdivisionDescriptors(views[i], descriptor_, next.thresholds, lsm_params_.block_voxels,
+                                 lsm_params_.block_stride_voxels, lsm_params_.min_block_voxels);
+      if (blocks.empty()) blocks.push_back(ComputeDescriptor(views[i], descriptor_, next.thresholds));
+      for (auto& b : blocks) {
+        rows.push_back(std::move(b));
+        classes.push_back(cls);
+      }
+    } else {
+      rows.push_back(ComputeDescriptor(views[i], descriptor_, next.thresholds));
+      classes.push_back(cls);
+    }
+  }
+  views.clear();
+  const FeatureScaling scaling =
+      classifier_ == ClassifierKind::kLsm ? lsm_params_.scaling : svm_params_.scaling;
+  if (scaling == FeatureScaling::kMinMax) {
+    next.scaler.Fit(rows);
+  } else {
+    next.scaler.SetIdentity(DescriptorBins(descriptor_));
+  }
+  const int num_classes = static_cast<int>(next.labels.size());
+  if (classifier_ == ClassifierKind::kLsm) {
+    const Status s =
+        next.lsm.Train(rows, classes, num_classes, next.scaler, lsm_params_.pca_dims, lsm_params_.subspace_dims);
+    if (!s.ok()) return s.WithContext(name);
+  } else {
+    RbfSvmModel::Options options;
+    options.gamma = svm_params_.gamma;
+    options.cost = svm_params_.cost;
+    options.max_iterations = svm_params_.max_iterations;
+    options.epsilon = svm_params_.epsilon;
+    const Status s = next.svm.Train(rows, classes, num_classes, next.scaler, options);
+    if (!s.ok()) return s.WithContext(name);
+  }
+  trained_ = std::move(next);
+  return Status::Ok();
+}
+
+std::vector<double> VoschClassifier::Score(const std::vector<float>& descriptor) const {
+  const Eigen::VectorXd x = trained_.scaler.Apply(descriptor);
+  return classifier_ == ClassifierKind::kLsm ? trained_.lsm.Similarities(x) : trained_.svm.Scores(x);
+}
+
+ClassificationResult VoschClassifier::Classify(const Sample& sample) const {
+  ClassificationResult result;
+  const std::string name = Name();
+  if (trained_.labels.empty()) {
+    result.status = InvalidInput(name + ": not trained (Train must succeed before Classify)");
+    return result;
+  }
+  Result<VoxelizedView> view = VoxelizeView(sample, features(), name, &result.times);
+  if (!view.ok()) {
+    result.status = view.status();
+    return result;
+  }
+  std::vector<float> descriptor;
+  {
+    ScopedStageTimer timer(&result.times, "descriptor");
+    descriptor = ComputeDescriptor(view.value(), descriptor_, trained_.thresholds);
+  }
+  ScopedStageTimer timer(&result.times, "classify");
+  const std::vector<double> scores = Score(descriptor);
+  result.ranking.reserve(scores.size());
+  for (size_t c = 0; c < scores.size(); ++c) {
+    LabelScore s;
+    s.label = trained_.labels[c];
+    s.score = scores[c];
+    result.ranking.push_back(std::move(s));
+  }
+  std::stable_sort(result.ranking.begin(), result.ranking.end(), [](const LabelScore& a, const LabelScore& b) {
+    if (a.score != b.score) return a.score > b.score;
+    return a.label < b.label;
+  });
+  return result;
+}
+
+void RegisterP15Classifiers(MethodRegistry<ObjectClassifier>& registry) {
+  struct Entry {
+    DescriptorKind kind;
+    const char* what;
+  };
+  const Entry entries[] = {
+      {DescriptorKind::kGrsd2, "GRSD2 (20 bins: additive surface-type transitions of 1 cm voxels)"},
+      {DescriptorKind::kC3Hlac, "C3-HLAC (981 bins: colour auto-correlation of 1 cm voxels)"},
+      {DescriptorKind::kConVosch, "ConVOSCH (1001 bins: GRSD2 + C3-HLAC)"},
+      {DescriptorKind::kVosch, "VOSCH (137 bins: GRSD2 + rotation-invariant C3-HLAC)"},
+  };
+  for (const Entry& e : entries) {
+    const DescriptorKind kind = e.kind;
+    registry.Add(MethodName(kind, ClassifierKind::kLsm),
+                 std::string("p15 Kanezaki 2011: ") + e.what +
+                     ", linear subspace method on 7 cm subdivisions (PCA d, subspace c)",
+                 [kind](const nlohmann::json& j) { return VoschClassifier::CreateLsm(kind, j); });
+    registry.Add(MethodName(kind, ClassifierKind::kSvm),
+                 std::string("p15 Kanezaki 2011: ") + e.what + ", RBF C-SVC (cv::ml::SVM)",
+                 [kind](const nlohmann::json& j) { return VoschClassifier::CreateSvm(kind, j); });
+  }
+}
+
+}  // namespace perceptbench::p15
