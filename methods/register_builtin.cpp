@@ -3,6 +3,7 @@
 #include "methods/baselines/greedy_projection/greedy_projection.h"
 #include "methods/baselines/vfh_nn/vfh_nn.h"
 #include "methods/baselines/vfh_nn/vfh_nn_pose.h"
+#include "methods/p01_cvfh/p01_recognizer.h"
 #include "methods/p15_vosch/vosch_classifier.h"
 #include "methods/p14_gng/p14_gng.h"
 
@@ -21,6 +22,17 @@ void RegisterBuiltinMethods(Registries& registries) {
                                  "baseline: VFH nearest training views (PCL VFH tutorial); rotation of the view, "
                                  "translation from centroids; no roll recovery, no ICP",
                                  &VfhNnPoseEstimator::Create);
+  registries.pose_estimators.Add("p01_cvfh",
+                                 "p01: CVFH (Eqs. 1-5, absolute counts) + Eq. 7 exact NN, best N, CRH roll, ICP, "
+                                 "ranked by ICP inliers",
+                                 &p01::P01Recognizer::CreateCvfh);
+  registries.pose_estimators.Add("p01_vfh",
+                                 "p01: the paper's VFH baseline (PCL VFH, 263 bins) through the p01 pipeline",
+                                 &p01::P01Recognizer::CreateVfh);
+  registries.pose_estimators.Add("p01_our_cvfh", "p01: PCL OUR-CVFH through the p01 pipeline (CRH roll + ICP)",
+                                 &p01::P01Recognizer::CreateOurCvfh);
+  registries.pose_estimators.Add("p01_esf", "p01: PCL ESF (seeded) through the p01 pipeline (CRH roll + ICP)",
+                                 &p01::P01Recognizer::CreateEsf);
 
   // ---- surface reconstruction ----
   registries.surface_reconstructors.Add(GreedyProjectionReconstructor::kName,

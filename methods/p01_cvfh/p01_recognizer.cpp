@@ -1,0 +1,397 @@
+// The p01 recognition pipeline (see p01_recognizer.h). PCL ICP and kd-tree through their precompiled
+// instantiations; descriptors in cvfh.cpp / pcl_descriptors.cpp / esf_descriptor.cpp.
+#include "methods/p01_cvfh/p01_recognizer.h"
+
+#include <pcl/common/transforms.h>
+#include <pcl/registration/icp.h>
+#include <pcl/search/kdtree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <set>
+#include <tuple>
+
+#include "datasets/core/check.h"
+#include "methods/api/oriented_cloud.h"
+#include "methods/api/params.h"
+#include "methods/p01_cvfh/crh.h"
+#include "methods/p01_cvfh/histogram_metric.h"
+#include "methods/p01_cvfh/pcl_descriptors.h"
+
+namespace perceptbench::p01 {
+
+using Xyz = pcl::PointCloud<pcl::PointXYZ>;
+
+struct P01Recognizer::Database {
+  struct View {
+    std::string view_id;
+    std::string model_id;
+    Eigen::Isometry3d T_cam_obj = Eigen::Isometry3d::Identity();
+    Xyz::ConstPtr points;  // voxel-grid points of the view, its camera frame, metres
+  };
+  struct Region {
+    int view = 0;
+    std::vector<float> histogram;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // view camera frame, metres
+    std::vector<float> crh;
+  };
+  std::vector<View> views;
+  std::vector<Region> regions;
+};
+
+const char* P01MethodName(P01Descriptor descriptor) {
+  switch (descriptor) {
+    case P01Descriptor::kCvfh:
+      return "p01_cvfh";
+    case P01Descriptor::kVfh263:
+      return "p01_vfh";
+    case P01Descriptor::kOurCvfh:
+      return "p01_our_cvfh";
+    case P01Descriptor::kEsf:
+      return "p01_esf";
+  }
+  return "p01_unknown";
+}
+
+Status P01Params::Validate() const {
+  PB_RETURN_IF_ERROR(params::RequireInRange("voxel_leaf_m", voxel_leaf_m, 1e-4, 1.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("normal_radius_m", normal_radius_m, 0.0, 1.0));
+  if (!(normal_radius_m > voxel_leaf_m)) {
+    return params::FieldError("normal_radius_m", "must be > voxel_leaf_m (" + params::FormatNumber(voxel_leaf_m) +
+                                                     "), got " + params::FormatNumber(normal_radius_m));
+  }
+  PB_RETURN_IF_ERROR(params::RequireInRange("min_points", min_points, 3, 1000000));
+  if (descriptor == P01Descriptor::kCvfh || descriptor == P01Descriptor::kOurCvfh) {
+    PB_RETURN_IF_ERROR(params::Nested("regions", regions.Validate()));
+  }
+  PB_RETURN_IF_ERROR(params::RequireInRange("esf_seed", esf_seed, 1, 2147483646));
+  PB_RETURN_IF_ERROR(params::RequireInRange("num_candidates", num_candidates, 1, 1000));
+  PB_RETURN_IF_ERROR(params::RequireInRange("roll_peak_fraction", roll_peak_fraction, 0.0, 1.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("roll_band_deg", roll_band_deg, 0.0, 180.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("max_roll_peaks", max_roll_peaks, 0, 90));
+  PB_RETURN_IF_ERROR(params::RequireInRange("icp_iterations", icp_iterations, 0, 1000));
+  PB_RETURN_IF_ERROR(params::RequireInRange("icp_max_correspondence_m", icp_max_correspondence_m, 1e-4, 1.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("inlier_distance_m", inlier_distance_m, 1e-4, 1.0));
+  return Status::Ok();
+}
+
+Result<std::vector<DescriptorRegion>> ComputeDescriptors(const pcl::PointCloud<pcl::PointNormal>& cloud,
+                                                         const P01Params& params) {
+  switch (params.descriptor) {
+    case P01Descriptor::kCvfh:
+      return ComputeCvfh(cloud, params.regions);
+    case P01Descriptor::kVfh263:
+      return ComputeVfh263(cloud, params.vfh_normalize_bins);
+    case P01Descriptor::kOurCvfh:
+      return ComputeOurCvfh(cloud, params.regions);
+    case P01Descriptor::kEsf:
+      return ComputeEsf(cloud, static_cast<uint32_t>(params.esf_seed));
+  }
+  return InternalError("unknown descriptor");
+}
+
+namespace {
+
+OrientedCloudOptions Preprocessing(const P01Params& p) {
+  OrientedCloudOptions o;
+  o.voxel_leaf_m = p.voxel_leaf_m;
+  o.normal_radius_m = p.normal_radius_m;
+  o.min_points = p.min_points;
+  return o;
+}
+
+Xyz::Ptr PointsOf(const pcl::PointCloud<pcl::PointNormal>& cloud) {
+  auto xyz = pcl::make_shared<Xyz>();
+  xyz->resize(cloud.size());
+  for (size_t i = 0; i < cloud.size(); ++i) (*xyz)[i].getVector3fMap() = cloud[i].getVector3fMap();
+  xyz->width = static_cast<uint32_t>(xyz->size());
+  xyz->height = 1;
+  xyz->is_dense = true;
+  return xyz;
+}
+
+/// Points of `source` (after `T`) with a neighbour in `tree` within `distance` metres.
+int CountInliers(const Xyz& source, const Eigen::Matrix4f& T, const pcl::search::KdTree<pcl::PointXYZ>& tree,
+                 double distance) {
+  const float max_sq = static_cast<float>(distance * distance);
+  pcl::Indices index(1);
+  std::vector<float> sq(1);
+  int inliers = 0;
+  for (const auto& p : source) {
+    pcl::PointXYZ q;
+    q.getVector4fMap() = T * Eigen::Vector4f(p.x, p.y, p.z, 1.0f);
+    if (tree.nearestKSearch(q, 1, index, sq) > 0 && sq[0] <= max_sq) ++inliers;
+  }
+  return inliers;
+}
+
+/// Nearest rotation (double precision) of a float ICP result.
+Eigen::Isometry3d ToIsometry(const Eigen::Matrix4f& m) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  Eigen::Quaterniond q(m.topLeftCorner<3, 3>().cast<double>());
+  q.normalize();
+  T.linear() = q.toRotationMatrix();
+  T.translation() = m.topRightCorner<3, 1>().cast<double>();
+  return T;
+}
+
+Eigen::Isometry3d Orthonormalised(const Eigen::Isometry3d& T) {
+  Eigen::Isometry3d out = T;
+  Eigen::Quaterniond q(T.rotation());
+  q.normalize();
+  out.linear() = q.toRotationMatrix();
+  return out;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<PoseEstimator>> P01Recognizer::Create(P01Descriptor descriptor, const nlohmann::json& j) {
+  P01Params p;
+  p.descriptor = descriptor;
+  PB_RETURN_IF_ERROR(params::UpdateFromJson(j, &p));
+  PB_RETURN_IF_ERROR(p.Validate());
+  return std::unique_ptr<PoseEstimator>(std::make_unique<P01Recognizer>(p));
+}
+Result<std::unique_ptr<PoseEstimator>> P01Recognizer::CreateCvfh(const nlohmann::json& j) {
+  return Create(P01Descriptor::kCvfh, j);
+}
+Result<std::unique_ptr<PoseEstimator>> P01Recognizer::CreateVfh(const nlohmann::json& j) {
+  return Create(P01Descriptor::kVfh263, j);
+}
+Result<std::unique_ptr<PoseEstimator>> P01Recognizer::CreateOurCvfh(const nlohmann::json& j) {
+  return Create(P01Descriptor::kOurCvfh, j);
+}
+Result<std::unique_ptr<PoseEstimator>> P01Recognizer::CreateEsf(const nlohmann::json& j) {
+  return Create(P01Descriptor::kEsf, j);
+}
+
+P01Recognizer::P01Recognizer(const P01Params& params) : params_(params) {
+  PB_CHECK(params_.Validate().ok()) << params_.Validate().message();
+}
+P01Recognizer::~P01Recognizer() = default;
+
+nlohmann::json P01Recognizer::ParamsJson() const { return params::ToJson(params_); }
+
+std::pair<size_t, size_t> P01Recognizer::DatabaseSize() const {
+  if (database_ == nullptr) return {0, 0};
+  return {database_->views.size(), database_->regions.size()};
+}
+
+Status P01Recognizer::Train(const PoseTrainingSet& training) {
+  const std::string name = Name();
+  if (training.views.empty()) return InvalidInput(name + ": no training views (this method learns from views)");
+  std::set<std::string> model_ids;
+  for (const CadModel& m : training.models) {
+    if (m.id.empty()) return InvalidInput(name + ": a model has an empty id");
+    if (!model_ids.insert(m.id).second) return InvalidInput(name + ": model id \"" + m.id + "\" appears twice");
+  }
+  auto db = std::make_shared<Database>();
+  db->views.reserve(training.views.size());
+  for (size_t i = 0; i < training.views.size(); ++i) {
+    const TrainingView& v = training.views[i];
+    const std::string context = name + ": training view " + std::to_string(i) + " of " +
+                                std::to_string(training.views.size()) + " (\"" + v.view.id + "\", model \"" +
+                                v.model_id + "\")";
+    if (model_ids.count(v.model_id) == 0) return InvalidInput(context + ": model not in the training set's models");
+    if (!v.T_cam_obj.matrix().allFinite()) return InvalidInput(context + ": non-finite T_cam_obj");
+    Result<pcl::PointCloud<pcl::PointNormal>::Ptr> cloud = MakeOrientedCloud(v.view, name, Preprocessing(params_), nullptr);
+    if (!cloud.ok()) return Status(cloud.status().code(), context + ": " + cloud.status().message());
+    Result<std::vector<DescriptorRegion>> regions = ComputeDescriptors(*cloud.value(), params_);
+    if (!regions.ok()) return Status(regions.status().code(), context + ": " + regions.status().message());
+    const int view_index = static_cast<int>(db->views.size());
+    for (const DescriptorRegion& r : regions.value()) {
+      if (!(r.centroid.z() > 0.0f)) continue;  // CRH needs a centroid in front of the camera
+      Database::Region entry;
+      entry.view = view_index;
+      entry.histogram = r.histogram;
+      entry.centroid = r.centroid.cast<double>();
+      entry.crh = ComputeCrh(*cloud.value(), r.centroid);
+      db->regions.push_back(std::move(entry));
+    }
+    Database::View view;
+    view.view_id = v.view.id;
+    view.model_id = v.model_id;
+    view.T_cam_obj = v.T_cam_obj;
+    view.points = PointsOf(*cloud.value());
+    db->views.push_back(std::move(view));
+  }
+  if (db->regions.empty()) return InvalidInput(name + ": no training view gave a descriptor");
+  database_ = std::move(db);
+  return Status::Ok();
+}
+
+RecognitionResult P01Recognizer::Recognize(const Sample& sample) const {
+  RecognitionResult result;
+  const std::string name = Name();
+  if (database_ == nullptr) {
+    result.status = InvalidInput(name + ": not trained (Train must succeed before Recognize)");
+    return result;
+  }
+  const Database& db = *database_;
+  try {
+    // ---- 1. preprocessing and descriptors ----
+    Result<pcl::PointCloud<pcl::PointNormal>::Ptr> oriented =
+        MakeOrientedCloud(sample, name, Preprocessing(params_), &result.times);
+    if (!oriented.ok()) {
+      result.status = oriented.status();
+      return result;
+    }
+    const pcl::PointCloud<pcl::PointNormal>& cloud = *oriented.value();
+    std::vector<DescriptorRegion> scene_regions;
+    {
+      ScopedStageTimer timer(&result.times, "descriptor");
+      Result<std::vector<DescriptorRegion>> regions = ComputeDescriptors(cloud, params_);
+      if (!regions.ok()) {
+        result.status = Status(regions.status().code(), name + ": sample \"" + sample.id + "\": " +
+                                                            regions.status().message());
+        return result;
+      }
+      for (DescriptorRegion& r : regions.value()) {
+        if (r.centroid.z() > 0.0f) scene_regions.push_back(std::move(r));
+      }
+      if (scene_regions.empty()) {
+        result.status = InvalidInput(name + ": sample \"" + sample.id + "\": no descriptor in front of the camera");
+        return result;
+      }
+    }
+
+    // ---- 2. nearest neighbours: exact scan with Eq. 7, best N over all (scene, database) pairs ----
+    struct Candidate {
+      double distance;
+      int scene_region;
+      int db_region;
+    };
+    std::vector<Candidate> candidates;
+    {
+      ScopedStageTimer timer(&result.times, "search");
+      candidates.reserve(scene_regions.size() * db.regions.size());
+      for (size_t s = 0; s < scene_regions.size(); ++s) {
+        for (size_t d = 0; d < db.regions.size(); ++d) {
+          if (db.regions[d].histogram.size() != scene_regions[s].histogram.size()) continue;
+          candidates.push_back(
+              {P01HistogramDistance(scene_regions[s].histogram, db.regions[d].histogram), int(s), int(d)});
+        }
+      }
+      const size_t keep = std::min(candidates.size(), static_cast<size_t>(params_.num_candidates));
+      std::partial_sort(candidates.begin(), candidates.begin() + keep, candidates.end(),
+                        [](const Candidate& a, const Candidate& b) {
+                          return std::tie(a.distance, a.scene_region, a.db_region) <
+                                 std::tie(b.distance, b.scene_region, b.db_region);
+                        });
+      candidates.resize(keep);
+    }
+
+    auto scene_points = PointsOf(cloud);
+    auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+    tree->setInputCloud(scene_points);
+
+    // ---- 3. roll from the CRH (best peak by un-refined inliers) ----
+    struct Aligned {
+      Eigen::Isometry3d T_scene_view;
+      double roll_rad;
+    };
+    std::vector<Aligned> aligned(candidates.size());
+    {
+      ScopedStageTimer timer(&result.times, "crh");
+      std::vector<std::vector<float>> scene_crh(scene_regions.size());
+      for (size_t c = 0; c < candidates.size(); ++c) {
+        const Candidate& cand = candidates[c];
+        const DescriptorRegion& sr = scene_regions[cand.scene_region];
+        const Database::Region& dr = db.regions[cand.db_region];
+        if (scene_crh[cand.scene_region].empty()) scene_crh[cand.scene_region] = ComputeCrh(cloud, sr.centroid);
+        const std::vector<double> R = CrossPowerSpectrum(scene_crh[cand.scene_region], dr.crh);
+        std::vector<double> rolls =
+            SelectRollPeaks(R, params_.roll_peak_fraction, params_.roll_band_deg, params_.max_roll_peaks,
+                            params_.roll_refine_peaks);
+        if (rolls.empty()) rolls.push_back(0.0);
+        int best_inliers = -1;
+        for (double roll : rolls) {
+          const Eigen::Isometry3d T = RollAlignment(sr.centroid.cast<double>(), dr.centroid, roll);
+          const int inliers = rolls.size() == 1 ? 0
+                                                : CountInliers(*db.views[dr.view].points, T.matrix().cast<float>(),
+                                                               *tree, params_.inlier_distance_m);
+          if (inliers > best_inliers) {
+            best_inliers = inliers;
+            aligned[c] = {T, roll};
+          }
+        }
+      }
+    }
+
+    // ---- 4. ICP refinement and 5. ranking by inliers ----
+    struct Scored {
+      Hypothesis h;
+      int inliers;
+      int view_inliers;
+      size_t candidate;
+    };
+    std::vector<Scored> scored;
+    {
+      ScopedStageTimer timer(&result.times, "icp");
+      for (size_t c = 0; c < candidates.size(); ++c) {
+        const Database::Region& dr = db.regions[candidates[c].db_region];
+        const Database::View& view = db.views[dr.view];
+        auto source = pcl::make_shared<Xyz>();
+        pcl::transformPointCloud(*view.points, *source, aligned[c].T_scene_view.matrix().cast<float>());
+        Eigen::Matrix4f refine = Eigen::Matrix4f::Identity();
+        if (params_.icp_iterations > 0) {
+          pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
+          icp.setInputSource(source);
+          icp.setInputTarget(scene_points);
+          icp.setSearchMethodTarget(tree, /*force_no_recompute=*/true);
+          icp.setMaximumIterations(params_.icp_iterations);
+          icp.setMaxCorrespondenceDistance(params_.icp_max_correspondence_m);
+          icp.setTransformationEpsilon(1e-10);
+          icp.setEuclideanFitnessEpsilon(1e-12);
+          Xyz aligned_source;
+          icp.align(aligned_source);
+          const Eigen::Matrix4f final_T = icp.getFinalTransformation();
+          if (final_T.allFinite()) refine = final_T;
+        }
+        // Inliers on the observation's side: observed points the aligned view explains. (Counting the
+        // view's points instead favours large views: a bigger view of another object near the
+        // observation collects more "inliers" than the right, smaller one.)
+        const int view_inliers = CountInliers(*source, refine, *tree, params_.inlier_distance_m);
+        auto aligned_view = pcl::make_shared<Xyz>();
+        pcl::transformPointCloud(*source, *aligned_view, refine);
+        pcl::search::KdTree<pcl::PointXYZ> view_tree;
+        view_tree.setInputCloud(aligned_view);
+        const int inliers =
+            CountInliers(*scene_points, Eigen::Matrix4f::Identity(), view_tree, params_.inlier_distance_m);
+        Scored s;
+        s.inliers = inliers;
+        s.view_inliers = view_inliers;
+        s.candidate = c;
+        s.h.model_id = view.model_id;
+        s.h.T_cam_obj = Orthonormalised(ToIsometry(refine) * aligned[c].T_scene_view * view.T_cam_obj);
+        s.h.score = inliers;
+        s.h.segment = -1;
+        s.h.attributes["nearest_view"] = view.view_id;
+        s.h.attributes["distance"] = params::FormatNumber(candidates[c].distance);
+        s.h.attributes["roll_deg"] = params::FormatNumber(aligned[c].roll_rad * 180.0 / 3.14159265358979323846);
+        s.h.attributes["inliers"] = std::to_string(inliers);
+        s.h.attributes["view_inliers"] = std::to_string(view_inliers);
+        s.h.attributes["scene_region"] = std::to_string(candidates[c].scene_region);
+        scored.push_back(std::move(s));
+      }
+    }
+    std::stable_sort(scored.begin(), scored.end(), [](const Scored& a, const Scored& b) {
+      if (a.inliers != b.inliers) return a.inliers > b.inliers;
+      if (a.view_inliers != b.view_inliers) return a.view_inliers > b.view_inliers;
+      return a.candidate < b.candidate;
+    });
+    for (Scored& s : scored) result.hypotheses.push_back(std::move(s.h));
+    if (result.hypotheses.empty()) {
+      result.status = InternalError(name + ": sample \"" + sample.id + "\": no candidate matched");
+    }
+  } catch (const std::exception& e) {
+    result.hypotheses.clear();
+    result.status = InternalError(name + ": sample \"" + sample.id + "\": PCL threw: " + e.what());
+  }
+  return result;
+}
+
+}  // namespace perceptbench::p01

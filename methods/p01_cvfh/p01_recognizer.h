@@ -1,0 +1,144 @@
+// Paper p01 (Aldoma, Vincze, Rusu 2011) Sec. IV-A/B: view-based recognition with 6-DOF pose of one
+// segmented object, as a PoseEstimator. One pipeline, four registered descriptors:
+//   p01_cvfh      the paper's CVFH (methods/p01_cvfh/cvfh.h, from Eqs. 1-5)
+//   p01_vfh       the paper's VFH baseline, 263 bins (PCL VFHEstimation without its empty SDC block)
+//   p01_our_cvfh  pcl::OURCVFHEstimation (head-to-head row)
+//   p01_esf       pcl::ESFEstimation (head-to-head row; global, no normals / roll of its own)
+//
+// Train: every training view -> finite points -> 5 mm voxel grid -> normals -> descriptor set (one
+// histogram per stable region, or one per view) + one CRH per region; the view's voxel points are
+// kept for ICP. Recognize (the sample is one segmented object; the paper's dominant-plane +
+// Euclidean segmentation happens before, in the experiment):
+//   1. normals, descriptor set H and CRHs of the observation       (stages sanitize, downsample, normals, descriptor)
+//   2. Eq. 7 distance of every h in H to every database histogram; the best N (region, view-region)
+//      pairs over all regions (exact linear scan, see README)       (stage search)
+//   3. per candidate: roll peaks of the CRH cross power spectrum (>= 0.9 max, 12 deg apart, <= 5);
+//      each roll gives an alignment of the view to the observation; the roll whose alignment has the
+//      most inliers (2 x voxel) is kept (the paper's "pruned in a subsequent test")  (stage crh)
+//   4. pcl::IterativeClosestPoint view -> observation from that alignment  (stage icp)
+//   5. candidates ranked by ICP inliers at 2 x voxel size (paper step 6), counted on the observation:
+//      observed points with an aligned view point within 2 x voxel (README: why not view points)
+// Every hypothesis: segment -1, score = inlier count, attributes nearest_view, distance (Eq. 7),
+// roll_deg, inliers (observed points explained), view_inliers (view points near the observation),
+// scene_region.
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "datasets/core/status.h"
+#include "methods/api/pose_estimator.h"
+#include "methods/p01_cvfh/cvfh.h"
+
+namespace perceptbench::p01 {
+
+/// Which descriptor the pipeline runs with (fixed by the registered name, not a param).
+enum class P01Descriptor { kCvfh, kVfh263, kOurCvfh, kEsf };
+
+struct P01Params {
+  /// Set by the factory from the method name; not a JSON key.
+  P01Descriptor descriptor = P01Descriptor::kCvfh;
+
+  // ---- preprocessing ----
+  /// pcl::VoxelGrid leaf, metres: 5 mm "for all our experiments" (paper Sec. III-A).
+  double voxel_leaf_m = 0.005;
+  /// pcl::NormalEstimation radius, metres. Not given by the paper; 3 x voxel as
+  /// pcl::CVFHEstimation's radius_normals default.
+  double normal_radius_m = 0.015;
+  /// Fewer usable points fail the sample (a choice; descriptors need a handful).
+  int min_points = 20;
+  // ---- descriptor ----
+  /// Stable regions and histogram (p01_cvfh, p01_our_cvfh only; JSON key "regions").
+  CvfhOptions regions;
+  /// p01_vfh only: PCL VFH's normalize_bins (PCL default true; Rusu 2010's VFH is scale invariant).
+  bool vfh_normalize_bins = true;
+  /// p01_esf only: seed of ESF's 20000 random point triples (any fixed value; >= 1).
+  int esf_seed = 1;
+  // ---- matching ----
+  /// N: candidates post-processed (paper Table I: 5 and 10). In [1, 1000].
+  int num_candidates = 10;
+  // ---- roll (Sec. III-C) ----
+  /// t_p as a fraction of max(R): 0.9 (paper).
+  double roll_peak_fraction = 0.9;
+  /// t_b, degrees: 12 (paper).
+  double roll_band_deg = 12.0;
+  /// Most roll peaks tried per candidate (paper: "typically up to 5"; 0 = no cap). The cap bounds
+  /// the work on roll-symmetric views (ball, bowl) whose R is flat.
+  int max_roll_peaks = 5;
+  /// Refine each roll peak to sub-bin precision by a parabola through its neighbours (not in the
+  /// paper: its rolls are multiples of the 4-degree bin; ICP follows either way).
+  bool roll_refine_peaks = true;
+  // ---- ICP (Sec. IV-B step 5; the paper gives no settings) ----
+  /// pcl::IterativeClosestPoint iterations (a choice).
+  int icp_iterations = 20;
+  /// Correspondences farther than this are ignored, metres (a choice: 3 x voxel).
+  double icp_max_correspondence_m = 0.015;
+  /// Inlier distance for ranking, metres: 2 x voxel (paper step 6).
+  double inlier_distance_m = 0.01;
+
+  Status Validate() const;
+
+  /// Keys depend on `descriptor` (regions / vfh_normalize_bins / esf_seed only where used).
+  template <class F>
+  void VisitFields(F&& f) {
+    f("voxel_leaf_m", voxel_leaf_m);
+    f("normal_radius_m", normal_radius_m);
+    f("min_points", min_points);
+    if (descriptor == P01Descriptor::kCvfh || descriptor == P01Descriptor::kOurCvfh) f("regions", regions);
+    if (descriptor == P01Descriptor::kVfh263) f("vfh_normalize_bins", vfh_normalize_bins);
+    if (descriptor == P01Descriptor::kEsf) f("esf_seed", esf_seed);
+    f("num_candidates", num_candidates);
+    f("roll_peak_fraction", roll_peak_fraction);
+    f("roll_band_deg", roll_band_deg);
+    f("max_roll_peaks", max_roll_peaks);
+    f("roll_refine_peaks", roll_refine_peaks);
+    f("icp_iterations", icp_iterations);
+    f("icp_max_correspondence_m", icp_max_correspondence_m);
+    f("inlier_distance_m", inlier_distance_m);
+  }
+};
+
+/// The registered name of each descriptor's pipeline ("p01_cvfh", "p01_vfh", "p01_our_cvfh",
+/// "p01_esf").
+const char* P01MethodName(P01Descriptor descriptor);
+
+/// Descriptor set of one oriented cloud (shared by Train and Recognize; exposed for tests and the
+/// benchmark). REQUIRES params valid.
+Result<std::vector<DescriptorRegion>> ComputeDescriptors(const pcl::PointCloud<pcl::PointNormal>& cloud,
+                                                         const P01Params& params);
+
+class P01Recognizer final : public PoseEstimator {
+ public:
+  /// The registered factories.
+  static Result<std::unique_ptr<PoseEstimator>> CreateCvfh(const nlohmann::json& params);
+  static Result<std::unique_ptr<PoseEstimator>> CreateVfh(const nlohmann::json& params);
+  static Result<std::unique_ptr<PoseEstimator>> CreateOurCvfh(const nlohmann::json& params);
+  static Result<std::unique_ptr<PoseEstimator>> CreateEsf(const nlohmann::json& params);
+  static Result<std::unique_ptr<PoseEstimator>> Create(P01Descriptor descriptor, const nlohmann::json& params);
+
+  /// REQUIRES: params.Validate().ok() (checked).
+  explicit P01Recognizer(const P01Params& params);
+  ~P01Recognizer() override;
+
+  std::string Name() const override { return P01MethodName(params_.descriptor); }
+  nlohmann::json ParamsJson() const override;
+  /// Needs views (model meshes are not used); model ids unique, every view's model known.
+  Status Train(const PoseTrainingSet& training) override;
+  RecognitionResult Recognize(const Sample& sample) const override;
+
+  /// Database size after Train: (views, descriptors).
+  std::pair<size_t, size_t> DatabaseSize() const;
+
+ private:
+  struct Database;
+  P01Params params_;
+  std::shared_ptr<const Database> database_;
+};
+
+}  // namespace perceptbench::p01
