@@ -420,7 +420,8 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
 
   // Figures.
   b += "<h2 id=\"figures\">Figures</h2>\n";
-  if (report.confusion_matrices.empty() && report.line_charts.empty() && report.bar_charts.empty()) {
+  if (report.confusion_matrices.empty() && report.line_charts.empty() && report.bar_charts.empty() &&
+      report.images.empty()) {
     b += "<p>No figures.</p>\n";
   }
   for (const ConfusionMatrixFigure& f : report.confusion_matrices) {
@@ -435,6 +436,12 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
     b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n";
     if (!f.upper.empty()) b += "<p class=\"meta\">Bars: value; whisker: upper bound (e.g. p90).</p>\n";
     b += charts.Add(BarSpec(f), "bar_chart");
+  }
+  for (const ImageFigure& f : report.images) {
+    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n<figure class=\"picture\"><img alt=\"" + H(f.id) +
+         "\" src=\"data:image/png;base64," + H(f.png_base64) + "\">";
+    if (!f.caption.empty()) b += "<figcaption class=\"meta\">" + H(f.caption) + "</figcaption>";
+    b += "</figure>\n";
   }
 
   // Rows: counts per method and the failures.

@@ -80,6 +80,13 @@ struct BarChartFigure {
   std::vector<double> upper;             // optional whisker (e.g. p90); empty or sized like values
 };
 
+/// A picture drawn off-screen by the experiment (e.g. a reconstructed network), embedded in report.html
+/// as a data: URI. Not written to summary.json (families rebuild it from rows when they aggregate).
+struct ImageFigure {
+  std::string id, title, caption;
+  std::string png_base64;                // the PNG file's bytes, base64 (RFC 4648)
+};
+
 /// How many rows of each status an experiment has.
 struct RowCounts {
   int total = 0, ok = 0, failed = 0, skipped = 0;
@@ -100,6 +107,7 @@ struct ExperimentReport {
   std::vector<ConfusionMatrixFigure> confusion_matrices;
   std::vector<LineChartFigure> line_charts;
   std::vector<BarChartFigure> bar_charts;
+  std::vector<ImageFigure> images;
   nlohmann::json provenance = nlohmann::json::object();  // git, build, libraries, GL, CPU, seeds, config hash, argv
   // Row counts recorded in summary.json, set by ReadSummaryJson so readers that skip results.csv
   // (ReadOptions::read_rows = false, e.g. index and compare) still know them. Writers ignore it:

@@ -1,6 +1,7 @@
 #include "experiments/families/classification.h"
 #include "experiments/families/p15_vosch/p15_families.h"
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
+#include "experiments/families/p14_gng/surface_reconstruction.h"
 #include "experiments/families/render_check.h"
 #include "experiments/runner/task_family.h"
 
@@ -13,6 +14,11 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
   registry.Add("p03_lidar_classification",
                "paper p03: 7-class LIDAR segments (HDL-64E street scans), field- or CAD-template-trained, 4-fold CV",
                PlanP03LidarClassification);
+  // Paper p14 (Mueller et al., modified GNG): experiments/families/p14_gng/.
+  registry.Add("surface_reconstruction",
+               "surface reconstruction of single partial views (Kinect noise, <= N points): method traces per "
+               "epoch, network size, run time, ground truth vs the true mesh, pictures",
+               PlanSurfaceReconstruction);
   registry.Add("render_check",
                "renderer sanity: GL depth vs analytic ray casting over the procedural CAD library, and throughput",
                PlanRenderCheck);

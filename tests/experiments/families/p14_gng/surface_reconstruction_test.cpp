@@ -1,0 +1,125 @@
+// The surface_reconstruction family (paper p14) end to end on a tiny configuration: real OSMesa renders,
+// the Kinect model, a real registered reconstructor, ground truth against the CAD mesh, an off-screen
+// picture embedded in report.html, thread independence, and spec errors before any work.
+#include "experiments/families/p14_gng/surface_reconstruction.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+
+#include "datasets/core/atomic_file.h"
+#include "experiments/runner/runner.h"
+#include "reports/csv_writer.h"
+#include "reports/report_writer.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kSpec = R"(id: tiny_surface
+title: tiny
+task: surface_reconstruction
+paper: {citation: none}
+seed: 5
+dataset: {kind: procedural, categories: [box, bowl], instances_per_category: 1}
+view: {kind: yaw_ring, count: 3, elevation_deg: 35, radius_m: 0.9}
+camera: {width: 320, height: 240}
+max_points: 600
+noise: {model: kinect, added_sigma_mm: [0, 3]}
+sweep: {param: search_radius_m, values: [0.02, 0.04]}
+ground_truth: {coverage_tolerance_mm: 5}
+pictures: {methods: [gp3], width: 160, height: 120}
+methods:
+  - {name: pcl_greedy_projection, label: gp3}
+)";
+
+class SurfaceReconstructionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("pb_p14_surface_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    RegisterBuiltinFamilies(families_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& text) {
+    const std::string path = (dir_ / "spec.yaml").string();
+    EXPECT_TRUE(WriteFileAtomic(path, text).ok());
+    return path;
+  }
+  RunOptions Options(const std::string& out, int threads = 1) {
+    RunOptions o;
+    o.out_root = (dir_ / out).string();
+    o.threads = threads;
+    o.progress = Progress::Mode::kQuiet;
+    return o;
+  }
+  std::string RowsWithoutTimings(const std::string& out) {
+    auto report = reports::ReadExperimentDir((dir_ / out / "tiny_surface").string());
+    EXPECT_TRUE(report.ok()) << report.status().message();
+    return reports::FormatResultsCsv(report->rows, /*include_timings=*/false).value();
+  }
+
+  fs::path dir_;
+  FamilyRegistry families_;
+};
+
+TEST_F(SurfaceReconstructionTest, ReconstructsScoresAndDrawsEveryTrial) {
+  auto outcome = RunExperiment(Write(kSpec), families_, Options("one"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->planned, 8u);  // 2 noise levels x 2 sweep values x 2 models
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "one" / "tiny_surface").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 8u);
+  for (const auto& row : report->rows) {
+    EXPECT_EQ(row.method, "gp3");
+    EXPECT_EQ(row.labels.at("method_name"), "pcl_greedy_projection");
+    EXPECT_LE(row.values.at("points"), 600.0) << row.trial_id;
+    EXPECT_GT(row.values.at("points"), 100.0) << row.trial_id;
+    EXPECT_GT(row.values.at("triangles"), 0.0) << row.trial_id;
+    // Greedy projection keeps (voxelised) input points as vertices: within a few mm of the true surface
+    // without added noise; covering most of it.
+    if (row.values.at("added_sigma_mm") == 0) {
+      EXPECT_LT(row.values.at("accuracy_mm"), 4.0) << row.trial_id;
+      EXPECT_GT(row.values.at("coverage"), 0.5) << row.trial_id;
+    }
+    EXPECT_GE(row.values.at("hausdorff_mm"), row.values.at("chamfer_mm")) << row.trial_id;
+    EXPECT_FALSE(row.labels.at("picture_png").empty()) << row.trial_id;
+  }
+  std::map<std::string, double> metrics;
+  for (const auto& m : report->metrics) metrics[m.name] = m.value;
+  // Added noise makes every ground-truth error worse.
+  EXPECT_GT(metrics.at("accuracy_mm/added_sigma_mm=3/search_radius_m=0.02/gp3"),
+            metrics.at("accuracy_mm/added_sigma_mm=0/search_radius_m=0.02/gp3"));
+  EXPECT_GT(metrics.at("reconstruct_ms_mean/gp3"), 0.0);
+  const std::string html = ReadFile((dir_ / "one" / "tiny_surface" / "report.html").string()).value();
+  EXPECT_NE(html.find("src=\"data:image/png;base64,iVBORw0KGgo"), std::string::npos) << "no embedded PNG";
+  EXPECT_NE(html.find("chamfer_mm vs added isotropic noise"), std::string::npos) << "no noise chart";
+}
+
+TEST_F(SurfaceReconstructionTest, ResultsDoNotDependOnThreads) {
+  const std::string spec = Write(kSpec);
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("one", 1)).ok());
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("two", 2)).ok());
+  EXPECT_EQ(RowsWithoutTimings("one"), RowsWithoutTimings("two"));
+}
+
+TEST_F(SurfaceReconstructionTest, BadSpecsAreRejectedBeforeWork) {
+  auto expect_error = [&](std::string text, const std::string& from, const std::string& to, const std::string& msg) {
+    text.replace(text.find(from), from.size(), to);
+    auto r = RunExperiment(Write(text), families_, Options("bad"));
+    ASSERT_FALSE(r.ok()) << to;
+    EXPECT_NE(r.status().message().find(msg), std::string::npos) << r.status().message();
+  };
+  expect_error(kSpec, "name: pcl_greedy_projection", "name: gng_nope", "unknown surface_reconstruction method");
+  expect_error(kSpec, "param: search_radius_m", "param: no_such_param", "no_such_param");
+  expect_error(kSpec, "methods: [gp3]", "methods: [nobody]", "unknown label 'nobody'");
+  expect_error(kSpec, "added_sigma_mm: [0, 3]", "added_sigma_mm: [0, 0]", "duplicate value");
+  expect_error(kSpec, "categories: [box, bowl]", "categories: [box, spaceship]", "spaceship");
+}
+
+}  // namespace
+}  // namespace perceptbench::experiments
