@@ -1,0 +1,59 @@
+# Paper p03's central claim (Sec. V-C, Conclusion): alignment-based classification keeps its accuracy
+# when the templates are CAD renders, while feature-based classifiers drop. Not a paper table: a sweep
+# over the size of the field-vs-CAD gap (issue 7). At gap 0 the templates are scanned like the field
+# data (HDL-64E angular steps, 2 cm range noise, the field generator's style); at gap 1 they are the
+# clean CAD domain of p03_cad_trained (dense 0.1 deg grid, no noise, +/-20% per-class style bias).
+# Each method's field-trained accuracy is the flat reference line.
+id: p03_domain_gap_sweep
+title: "p03 claim: CAD-trained accuracy vs size of the field-vs-CAD gap (shape style, sampling density, noise)"
+task: p03_lidar_classification
+paper:
+  citation: "Can a 3D Classifier Be Trained Without Field Samples? (ICRA 2011 workshop era; authors not printed in our copy)"
+  source: "Sec. V-C claim (Tables VI vs XIII, II/III vs IX/X, I vs VIII)"
+  published:
+    - {quantity: "ICP 2D symmetric, CAD-trained (gap 1 analogue), Table XIII", value: 0.73,
+       metric: "accuracy/icp_2d_eq2/cad_gap1.00"}
+    - {quantity: "ICP 2D symmetric, field-trained, Table VI", value: 0.73, metric: "accuracy/icp_2d_eq2/field"}
+    - {quantity: "global PCA, CAD-trained, Table VIII", value: 0.61, metric: "accuracy/global_pca/cad_gap1.00"}
+    - {quantity: "global PCA, field-trained, Table I", value: 0.68, metric: "accuracy/global_pca/field"}
+    - {quantity: "spin images, CAD-trained, Table IX (printed)", value: 0.46, metric: "accuracy/spin_images/cad_gap1.00"}
+    - {quantity: "spin images, field-trained, Table II", value: 0.66, metric: "accuracy/spin_images/field"}
+    - {quantity: "FPFH, CAD-trained, Table X (printed)", value: 0.41, metric: "accuracy/fpfh/cad_gap1.00"}
+    - {quantity: "FPFH, field-trained, Table III", value: 0.66, metric: "accuracy/fpfh/field"}
+stand_in_note: >-
+  Data as p03_field_trained / p03_cad_trained. The gap is one scalar g applied to three components at
+  once: template scanner steps (geometric blend of the HDL-64E's 0.1728 x 0.425 deg and the clean
+  0.1 x 0.1 deg grid), template range noise (2 cm x (1 - g)) and a per-class systematic size bias of the
+  CAD models (g x up to +/-20%). Template distance (10 m), the 8-yaw protocol, no occlusion and the
+  5 cm voxel down-sampling stay fixed at every g, so even g = 0 differs from field segments in viewpoint
+  distribution and occlusion. Our gap is a stand-in for the paper's web-model-vs-Velodyne gap, whose
+  size is unknown.
+seed: 1
+field:
+  class_counts: {car: 134, pedestrian: 47, tree: 51, building: 13, trunk: 32, pole: 50, traffic_sign: 47}
+cad:
+  templates:
+    car: {models: 1, views: 8}
+    pedestrian: {models: 2, views: 8}
+    tree: {models: 2, views: 1}
+    building: {models: 1, views: 8}
+    trunk: {models: 3, views: 1}
+    pole: {models: 2, views: 1}
+    traffic_sign: {models: 4, views: 1}
+evaluation: {training: cad, folds: 4}
+sweep:
+  gap: [0.0, 0.25, 0.5, 0.75, 1.0]
+  components: [shape, density, noise]
+  field_reference: true
+# Until the p03 classifiers (p03_global_pca, p03_spin_images, p03_fpfh, p03_template_icp) are
+# committed, every label runs the pcl_vfh_nn baseline; switch the names back then.
+methods:
+  - {label: global_pca, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
+  - {label: spin_images, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
+  - {label: fpfh, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
+  - {label: icp_2d_eq2, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
+quick:
+  field:
+    class_counts: {car: 8, pedestrian: 4, tree: 4, building: 4, trunk: 4, pole: 4, traffic_sign: 4}
+  sweep:
+    gap: [0.0, 1.0]
