@@ -199,13 +199,15 @@ class NovelViews final : public PlannedExperiment {
     const Test& test = tests_[index];
     Status ready = EnsureTrained(context);
     const SegmentedView* view = nullptr;
-    if (ready.ok()) {
+    const bool absent = Find(test.object) == nullptr;
+    if (ready.ok() && !absent) {
       view = Segmented(context, test.condition, test.viewpoint);
       ready = view->status;
     }
     Cloud::Ptr cluster;
     bool skipped = false;
-    if (ready.ok()) {
+    if (ready.ok() && absent) skipped = true;
+    if (ready.ok() && !absent) {
       const int visible = view->visible_pixels.count(test.object) ? view->visible_pixels.at(test.object) : 0;
       const double area = double(params_.width) * params_.height / (640.0 * 480.0);
       skipped = visible < params_.segmentation.min_visible_pixels * area;
@@ -231,7 +233,9 @@ class NovelViews final : public PlannedExperiment {
       row.labels["classifier"] = method.classifier;
       if (!ready.ok() || skipped) {
         row.status = skipped ? reports::RowStatus::kSkipped : reports::RowStatus::kFailed;
-        row.message = skipped ? "object (almost) hidden in this view: below segmentation.min_visible_pixels" : ready.message();
+        row.message = !skipped ? ready.message()
+                      : absent ? "object not in the database (a YCB mesh whose file is absent?)"
+                               : "object (almost) hidden in this view: below segmentation.min_visible_pixels";
         rows.push_back(row);
         continue;
       }
@@ -399,15 +403,16 @@ class NovelViews final : public PlannedExperiment {
     std::vector<CadModel> models;
     for (const auto& id : cond.objects) {
       const p15::DatabaseObject* o = Find(id);
-      if (!o) {
-        out.status = InvalidInput("condition " + cond.name + ": object '" + id + "' is not in the database");
-        return out;
-      }
+      if (!o) continue;  // absent from the database (e.g. YCB data missing): its trials are skipped
       CadModel m;
       m.id = o->id;
       m.category = o->id;
       m.mesh = o->mesh;
       models.push_back(m);
+    }
+    if (models.empty()) {
+      out.status = InvalidInput("condition " + cond.name + ": none of its objects is in the database");
+      return out;
     }
     TabletopSceneParams scene_params;
     scene_params.upright = cond.upright;

@@ -123,5 +123,52 @@ methods:
   EXPECT_EQ(report->confusion_matrices[0].labels.size(), 5u);  // 4 objects + "(none)"
 }
 
+constexpr const char* kTurntable = R"(id: turntable_tiny
+title: tiny
+task: p15_turntable
+paper: {citation: none}
+seed: 2
+database:
+  procedural: {categories: [can, box], variants: 1}
+  lookalikes: [{base: box_00, permutation: gbr}]
+turntable: {step_deg: 90, radius_m: 0.8, width: 160, height: 120}
+protocol: {leave_out: angle}
+methods:
+  - {name: pcl_vfh_nn}
+)";
+
+TEST_F(P15FamiliesTest, TurntablePlansAngleMajorIdsAndRunsEndToEnd) {
+  const std::string path = Write("turntable", kTurntable);
+  auto plan = Plan(path);
+  ASSERT_TRUE(plan.ok()) << plan.status().message();
+  const auto& ids = (*plan)->TrialIds();
+  ASSERT_EQ(ids.size(), 3u * 4);  // (can, box, box look-alike) x 4 turntable angles
+  EXPECT_EQ(ids[0], "angle_deg=000/object=can_00");
+  EXPECT_EQ(ids[2], "angle_deg=000/object=box_00_gbr");
+  EXPECT_EQ(ids[3], "angle_deg=090/object=can_00");
+  auto outcome = RunExperiment(path, families_, Options("tt"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto m = Metrics("tt", "turntable_tiny");
+  ASSERT_TRUE(m.count("train_accuracy_pct/pcl_vfh_nn"));
+  ASSERT_TRUE(m.count("loo_accuracy_pct/pcl_vfh_nn"));
+  // Every training view is its own nearest neighbour; held-out views can only do worse.
+  EXPECT_EQ(m.at("train_accuracy_pct/pcl_vfh_nn"), 100.0);
+  EXPECT_LE(m.at("loo_accuracy_pct/pcl_vfh_nn"), 100.0);
+  EXPECT_GT(m.at("mean_points_per_view"), 50.0);
+}
+
+TEST_F(P15FamiliesTest, TurntableRejectsBadLookalikes) {
+  std::string text = kTurntable;
+  const std::string good = "{base: box_00, permutation: gbr}";
+  auto bad_perm = Plan(Write("bad_perm", text.replace(text.find(good), good.size(), "{base: box_00, permutation: rgb}")));
+  ASSERT_FALSE(bad_perm.ok());
+  EXPECT_NE(bad_perm.status().message().find("permutation"), std::string::npos);
+  text = kTurntable;
+  auto bad_base = Plan(Write("bad_base", text.replace(text.find(good), good.size(), "{base: mug_00, permutation: gbr}")));
+  ASSERT_FALSE(bad_base.ok());
+  EXPECT_NE(bad_base.status().message().find("mug_00"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace perceptbench::experiments
