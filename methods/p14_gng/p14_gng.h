@@ -92,10 +92,14 @@ struct ModifiedGngParams {
   // off the sampled surface (a neuron on it is within ~0.7 h of a sample), yet above the sag of a
   // mid-edge insertion on the curved objects of the paper's categories.
   double t_beta_spacing = 3.0;
-  // t_alpha (step 18), units of h: stop when eps(G) < t_alpha. A neuron lying exactly on a surface
-  // sampled every h is on average ~0.38 h from the nearest sample (square grid); 0.5 h stops once the
-  // network is that close to the samples plus a margin for noise. 0 = run max_epochs.
-  double t_alpha_spacing = 0.5;
+  // t_alpha (step 18), units of h: stop when eps(G) < t_alpha. eps(G) cannot fall to 0: a neuron on
+  // a surface sampled every h is on average ~0.38 h from the nearest sample on a square grid, ~1 h
+  // on uniformly random samples, more with depth noise. On synthetic 1000-point views (grid and
+  // random sampling, 0-3 mm noise; tests/bench) eps(G)/h levels off at 0.35-0.62 within ~10-30
+  // epochs; 0.7 h stops once the curve has flattened to within ~15% of that floor in the worst of
+  // these cases. A cloud whose floor is higher runs to max_epochs (GngRun::reached_t_alpha = false).
+  // 0 = always run max_epochs (the paper's Figs. 4-6).
+  double t_alpha_spacing = 0.7;
   int max_epochs = 100;   // cap (the paper's longest run is 100 epochs, Figs. 4-6)
   int min_epochs = 1;     // epochs before t_alpha may stop the run (1 = the paper's rule)
   int max_neurons = 1000;  // safety cap on the network size (never reached by the defaults on 1000 points)

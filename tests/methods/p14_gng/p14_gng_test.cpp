@@ -103,8 +103,9 @@ TEST(ModifiedGngTest, SphereNeuronsConvergeOntoTheSurfaceAndStopAtTAlpha) {
   PrintRun("sphere", run.value());
   EXPECT_TRUE(run->reached_t_alpha);
   EXPECT_LT(run->eps_history_m.back(), p.t_alpha_spacing * run->spacing_m);
-  // Neurons are centroids of their patch: on a 5 cm sphere with ~1 cm patches they sit ~1 mm inside.
-  ExpectOnSurface(run.value(), SphereDistance, 0.3 * run->spacing_m, 2.0 * run->spacing_m);
+  // The default t_alpha (0.7 h) stops this clean sphere after ~2 epochs, still converging: loose
+  // bounds here, tight ones after 30 epochs below.
+  ExpectOnSurface(run.value(), SphereDistance, 0.5 * run->spacing_m, 3.0 * run->spacing_m);
 
   ModifiedGngParams longer = p;
   longer.t_alpha_spacing = 0.0;
@@ -113,6 +114,7 @@ TEST(ModifiedGngTest, SphereNeuronsConvergeOntoTheSurfaceAndStopAtTAlpha) {
   ASSERT_TRUE(full.ok());
   PrintRun("sphere 30", full.value());
   EXPECT_TRUE(Decreasing(full->eps_history_m, 0.8));
+  // Neurons are centroids of their patch: on a 5 cm sphere with ~1 cm patches they sit ~1 mm inside.
   ExpectOnSurface(full.value(), SphereDistance, 0.25 * run->spacing_m, 1.0 * run->spacing_m);
 }
 
