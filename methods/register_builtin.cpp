@@ -3,6 +3,9 @@
 #include "methods/baselines/greedy_projection/greedy_projection.h"
 #include "methods/baselines/vfh_nn/vfh_nn.h"
 #include "methods/baselines/vfh_nn/vfh_nn_pose.h"
+#include "methods/p03_lidar_templates/global_pca.h"
+#include "methods/p03_lidar_templates/local_descriptors.h"
+#include "methods/p03_lidar_templates/template_icp.h"
 #include "methods/p01_cvfh/p01_recognizer.h"
 #include "methods/p15_vosch/vosch_classifier.h"
 #include "methods/p14_gng/p14_gng.h"
@@ -15,6 +18,22 @@ void RegisterBuiltinMethods(Registries& registries) {
                              "baseline: PCL VFH (308 bins, Rusu 2010) of the view + nearest training view (L1 or "
                              "chi-square)",
                              &VfhNnClassifier::Create);
+  // p03 (template-alignment classification of LIDAR segments, Sec. III-IV)
+  registries.classifiers.Add(TemplateIcpClassifier::kName,
+                             "p03: template alignment (centroid / ground pre-alignment + ICP 3D, 2.5D, 2D or none; "
+                             "params alignment, residual eq1|eq2_symmetric) + nearest template",
+                             &TemplateIcpClassifier::Create);
+  registries.classifiers.Add(GlobalPcaClassifier::kName,
+                             "p03 baseline: [lambda_min, lambda_max of Cov(x,y), Var(z)] + 1-NN",
+                             &GlobalPcaClassifier::Create);
+  registries.classifiers.Add(SpinImagesClassifier::kName,
+                             "p03 baseline: spin images 16x16 (PCL) at regions, Johnson-Hebert similarity, K-NN "
+                             "region vote",
+                             &SpinImagesClassifier::Create);
+  registries.classifiers.Add(FpfhClassifier::kName,
+                             "p03 baseline: FPFH (PCL, OMP 1 thread) at regions, histogram intersection, K-NN region "
+                             "vote",
+                             &FpfhClassifier::Create);
   p15::RegisterP15Classifiers(registries.classifiers);  // p15_{grsd2,c3hlac,convosch,vosch}_{lsm,svm}
 
   // ---- recognition with 6-DOF pose ----
