@@ -74,6 +74,7 @@ Status P01Params::Validate() const {
   PB_RETURN_IF_ERROR(params::RequireInRange("max_roll_peaks", max_roll_peaks, 0, 90));
   PB_RETURN_IF_ERROR(params::RequireInRange("icp_iterations", icp_iterations, 0, 1000));
   PB_RETURN_IF_ERROR(params::RequireInRange("icp_max_correspondence_m", icp_max_correspondence_m, 1e-4, 1.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("icp_step_epsilon_m", icp_step_epsilon_m, 0.0, 0.1));
   PB_RETURN_IF_ERROR(params::RequireInRange("inlier_distance_m", inlier_distance_m, 1e-4, 1.0));
   return Status::Ok();
 }
@@ -344,8 +345,8 @@ RecognitionResult P01Recognizer::Recognize(const Sample& sample) const {
           icp.setSearchMethodTarget(tree, /*force_no_recompute=*/true);
           icp.setMaximumIterations(params_.icp_iterations);
           icp.setMaxCorrespondenceDistance(params_.icp_max_correspondence_m);
-          icp.setTransformationEpsilon(1e-10);
-          icp.setEuclideanFitnessEpsilon(1e-12);
+          // PCL's DefaultConvergenceCriteria compares the squared translation step with this.
+          icp.setTransformationEpsilon(params_.icp_step_epsilon_m * params_.icp_step_epsilon_m);
           Xyz aligned_source;
           icp.align(aligned_source);
           const Eigen::Matrix4f final_T = icp.getFinalTransformation();

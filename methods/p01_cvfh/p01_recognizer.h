@@ -79,6 +79,9 @@ struct P01Params {
   int icp_iterations = 20;
   /// Correspondences farther than this are ignored, metres (a choice: 3 x voxel).
   double icp_max_correspondence_m = 0.015;
+  /// ICP stops early once an iteration moves the view by less than this, metres (and less than
+  /// PCL's default 0.26-degree rotation threshold). A choice: 0.1 mm, far below the 5 mm voxel.
+  double icp_step_epsilon_m = 1e-4;
   /// Inlier distance for ranking, metres: 2 x voxel (paper step 6).
   double inlier_distance_m = 0.01;
 
@@ -100,6 +103,7 @@ struct P01Params {
     f("roll_refine_peaks", roll_refine_peaks);
     f("icp_iterations", icp_iterations);
     f("icp_max_correspondence_m", icp_max_correspondence_m);
+    f("icp_step_epsilon_m", icp_step_epsilon_m);
     f("inlier_distance_m", inlier_distance_m);
   }
 };
