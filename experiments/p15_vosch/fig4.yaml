@@ -10,7 +10,7 @@ paper:
     - quantity: "Fig. 4: GRSD2 accuracy cap (blind to colour: at most 1 of 7 colours per shape)"
       value: 14.2857
       unit: "%"
-      metric: "accuracy_pct/pcl_vfh_nn/rotation=none"
+      metric: "accuracy_pct/grsd2_lsm/rotation=none"
       note: "the paper prints no curve values; the cap 1/7 is its Sec. VI-B statement. Compare with the GRSD2 rows."
     - quantity: "Fig. 4: VOSCH outperforms all other descriptors (LSM and SVM)"
       value: null
@@ -24,27 +24,37 @@ stand_in_note: >-
   The paper's 49 synthetic objects are not published. Ours are analytic shapes of household size
   (cylinder r 3.5 cm h 12 cm, cube 8 cm, cone r 5 cm h 12 cm, a single-sided 20 cm square plane,
   sphere r 5 cm, torus R 6 cm r 2 cm, and the die as the 8 cm cube with 1 cm rounded edges, same
-  colour, no pips) in 7 uniform colours, sampled uniformly by area (19124 points per cloud, the
-  paper's Table I mean). Every example is a fresh surface sampling plus isotropic Gaussian noise on
+  colour, no pips) in 7 uniform colours, sampled uniformly by area. Budget: the full file uses 4000
+  points per cloud (paper Table I: 19124) and 1 test example per object and noise level (paper: 5),
+  i.e. 980 test clouds x 8 methods; at the measured ~0.3 s per p15 descriptor of a 4000-point cloud
+  on this shared 2-core machine the paper's 4900 x 19k-point clouds would take hours. Set
+  points_per_object: 19124 and examples_per_object: 5 for the paper's size. Every example is a fresh surface sampling plus isotropic Gaussian noise on
   each coordinate (AddIsotropicNoise); the single training example per object is noise-free and not
-  rotated; "random" draws a uniform rotation per test example. Until the p15 method names are
-  registered the file runs the PCL VFH baseline (pcl_vfh_nn) in place of the paper's descriptors.
+  rotated; "random" draws a uniform rotation per test example. LSM: d = 50 (GRSD2 uncompressed),
+  c = 3 (paper Sec. VI-B); SVM: the paper's gamma and C (the methods' defaults).
 seed: 1
 dataset:
   shapes: [cylinder, cube, cone, plane, sphere, torus, die]
   colours: [red, orange, yellow, green, cyan, blue, purple]
-  points_per_object: 19124
+  points_per_object: 4000
 protocol:
-  examples_per_object: 5
+  examples_per_object: 1
   sigmas_mm: [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0]
   rotations: [none, random]
 methods:
-  - {name: pcl_vfh_nn, descriptor: VFH, classifier: NN}
+  - {name: p15_grsd2_lsm, label: grsd2_lsm, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 3}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 50, subspace_dims: 3}}
+  - {name: p15_convosch_lsm, label: convosch_lsm, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 50, subspace_dims: 3}}
+  - {name: p15_vosch_lsm, label: vosch_lsm, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 50, subspace_dims: 3}}
+  - {name: p15_grsd2_svm, label: grsd2_svm, descriptor: GRSD2, classifier: SVM}
+  - {name: p15_c3hlac_svm, label: c3hlac_svm, descriptor: C3-HLAC, classifier: SVM}
+  - {name: p15_convosch_svm, label: convosch_svm, descriptor: ConVOSCH, classifier: SVM}
+  - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}
 quick:
   dataset:
     shapes: [cube, sphere, die]
     colours: [red, blue]
-    points_per_object: 4000
+    points_per_object: 1500
   protocol:
     examples_per_object: 1
     sigmas_mm: [0.5, 5.0]

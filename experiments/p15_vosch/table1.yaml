@@ -11,18 +11,19 @@ paper:
     "synthetic data (49 views of 49 objects)": [19124, "36 us", "0.69 s"]
     "real data (1512 views of 63 objects)": [4632, "57 us", "0.26 s"]
   published:
-    - {quantity: "Table I synthetic: nrpoints", value: 19124, unit: "points", metric: "mean_points/pcl_vfh_nn/synthetic"}
-    - {quantity: "Table I synthetic: t_point", value: 36, unit: "us", metric: "t_point_us/pcl_vfh_nn/synthetic", note: "2011 hardware; here the VFH baseline until the p15 names are registered"}
-    - {quantity: "Table I synthetic: t_object", value: 0.69, unit: "s", metric: "t_object_s/pcl_vfh_nn/synthetic"}
-    - {quantity: "Table I real: nrpoints", value: 4632, unit: "points", metric: "mean_points/pcl_vfh_nn/real"}
-    - {quantity: "Table I real: t_point", value: 57, unit: "us", metric: "t_point_us/pcl_vfh_nn/real"}
-    - {quantity: "Table I real: t_object", value: 0.26, unit: "s", metric: "t_object_s/pcl_vfh_nn/real"}
-    - {quantity: "Sec. III: LSM classification time (63 objects)", value: 0.1, unit: "ms"}
-    - {quantity: "Sec. III: SVM classification time (63 objects), upper bound", value: 50, unit: "ms"}
+    - {quantity: "Table I synthetic: nrpoints", value: 19124, unit: "points", metric: "mean_points/vosch_lsm/synthetic"}
+    - {quantity: "Table I synthetic: t_point", value: 36, unit: "us", metric: "t_point_us/vosch_lsm/synthetic", note: "2011 hardware"}
+    - {quantity: "Table I synthetic: t_object", value: 0.69, unit: "s", metric: "t_object_s/vosch_lsm/synthetic"}
+    - {quantity: "Table I real: nrpoints", value: 4632, unit: "points", metric: "mean_points/vosch_lsm/real"}
+    - {quantity: "Table I real: t_point", value: 57, unit: "us", metric: "t_point_us/vosch_lsm/real"}
+    - {quantity: "Table I real: t_object", value: 0.26, unit: "s", metric: "t_object_s/vosch_lsm/real"}
+    - {quantity: "Sec. III: LSM classification time (63 objects)", value: 0.1, unit: "ms", metric: "classify_ms/vosch_lsm/real"}
+    - {quantity: "Sec. III: SVM classification time (63 objects), upper bound", value: 50, unit: "ms", metric: "classify_ms/vosch_svm/real"}
 stand_in_note: >-
   Synthetic set: the 49 whole-shape clouds of fig4.yaml (19124 points each, the paper's mean).
   Real-like set: the turntable views of the table2.yaml database (rendered, Kinect noise; our mean
-  point count is reported next to the paper's 4632), every 4th angle timed. Times are this
+  point count is reported next to the paper's 4632); budget: the database is trained from 45
+  degree steps (504 views; paper 1512) and every 2nd angle is timed. Times are this
   machine's wall clock (run with --threads 1 for uncontended numbers); the paper's are 2011
   hardware. t_point = total descriptor time / total points, as the paper defines it; t_object is
   the median per cloud. Classification time = the method's "classify" stage against every
@@ -47,17 +48,18 @@ database:
     - {base: ycb_cracker_box, permutation: gbr}
     - {base: ycb_gelatin_box, permutation: brg}
     - {base: ycb_tomato_soup_can, permutation: gbr}
-turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
-timing: {real_view_stride: 4}
+turntable: {step_deg: 45, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+timing: {real_view_stride: 2}
 methods:
-  - {name: pcl_vfh_nn, descriptor: VFH, classifier: NN}
+  - {name: p15_vosch_lsm, label: vosch_lsm, descriptor: VOSCH, classifier: LSM}
+  - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}
 quick:
-  synthetic: {points_per_object: 3000}
+  synthetic: {points_per_object: 800}
   database:
     procedural:
       categories: [can, box]
       variants: 1
     ycb: []
     lookalikes: []
-  turntable: {step_deg: 90, width: 320, height: 240}
+  turntable: {step_deg: 90, width: 160, height: 120}
   timing: {real_view_stride: 1}

@@ -11,8 +11,24 @@ paper:
     LSM: ["43.65 (39.48)", "99.67 (99.6)", "99.8 (99.74)", "99.8 (99.67)"]
     SVM: ["99.07 (73.81)", "99.87 (99.6)", "99.87 (99.67)", "99.8 (98.94)"]
   published:
-    - {quantity: "Table II, VFH + NN (head-to-head), training", value: null, unit: "%", metric: "train_accuracy_pct/pcl_vfh_nn", note: "not in the paper: baseline on the same views"}
-    - {quantity: "Table II, VFH + NN (head-to-head), leave-one-out", value: null, unit: "%", metric: "loo_accuracy_pct/pcl_vfh_nn", note: "not in the paper: baseline on the same views"}
+    - {quantity: "Table II, GRSD2 + LSM, training data", value: 43.65, unit: "%", metric: "train_accuracy_pct/grsd2_lsm"}
+    - {quantity: "Table II, GRSD2 + LSM, leave-one-out", value: 39.48, unit: "%", metric: "loo_accuracy_pct/grsd2_lsm"}
+    - {quantity: "Table II, C3-HLAC + LSM, training data", value: 99.67, unit: "%", metric: "train_accuracy_pct/c3hlac_lsm"}
+    - {quantity: "Table II, C3-HLAC + LSM, leave-one-out", value: 99.6, unit: "%", metric: "loo_accuracy_pct/c3hlac_lsm"}
+    - {quantity: "Table II, ConVOSCH + LSM, training data", value: 99.8, unit: "%", metric: "train_accuracy_pct/convosch_lsm"}
+    - {quantity: "Table II, ConVOSCH + LSM, leave-one-out", value: 99.74, unit: "%", metric: "loo_accuracy_pct/convosch_lsm"}
+    - {quantity: "Table II, VOSCH + LSM, training data", value: 99.8, unit: "%", metric: "train_accuracy_pct/vosch_lsm"}
+    - {quantity: "Table II, VOSCH + LSM, leave-one-out", value: 99.67, unit: "%", metric: "loo_accuracy_pct/vosch_lsm"}
+    - {quantity: "Table II, GRSD2 + SVM, training data", value: 99.07, unit: "%", metric: "train_accuracy_pct/grsd2_svm"}
+    - {quantity: "Table II, GRSD2 + SVM, leave-one-out", value: 73.81, unit: "%", metric: "loo_accuracy_pct/grsd2_svm"}
+    - {quantity: "Table II, C3-HLAC + SVM, training data", value: 99.87, unit: "%", metric: "train_accuracy_pct/c3hlac_svm"}
+    - {quantity: "Table II, C3-HLAC + SVM, leave-one-out", value: 99.6, unit: "%", metric: "loo_accuracy_pct/c3hlac_svm"}
+    - {quantity: "Table II, ConVOSCH + SVM, training data", value: 99.87, unit: "%", metric: "train_accuracy_pct/convosch_svm"}
+    - {quantity: "Table II, ConVOSCH + SVM, leave-one-out", value: 99.67, unit: "%", metric: "loo_accuracy_pct/convosch_svm"}
+    - {quantity: "Table II, VOSCH + SVM, training data", value: 99.8, unit: "%", metric: "train_accuracy_pct/vosch_svm"}
+    - {quantity: "Table II, VOSCH + SVM, leave-one-out", value: 98.94, unit: "%", metric: "loo_accuracy_pct/vosch_svm"}
+    - {quantity: "Table II, VFH + NN (head-to-head), training", value: null, unit: "%", metric: "train_accuracy_pct/vfh_nn", note: "not in the paper: baseline on the same views"}
+    - {quantity: "Table II, VFH + NN (head-to-head), leave-one-out", value: null, unit: "%", metric: "loo_accuracy_pct/vfh_nn", note: "not in the paper: baseline on the same views"}
 stand_in_note: >-
   The paper's 63 real objects and its Kinect scans are not published. Ours: 14 procedural household
   categories x 3 seeded variants (42), the 10 YCB meshes of /work/shared/data/ycb (flat material
@@ -20,11 +36,16 @@ stand_in_note: >-
   its RGB channels permuted (same pattern, other hues), standing in for the paper's
   "different brands of milk boxes". Each object is rendered alone (no turntable or table to segment)
   at 24 yaw steps of 15 degrees from 0.8 m at 40 degrees elevation (the paper gives neither) with the
-  Kinect v1 noise model (Nguyen 2012). Leave-one-out holds out one turntable angle at a time (24
-  models: for the held-out view's own object the training set is exactly the paper's other 23 views;
-  the other objects also lack that angle) instead of the paper's 1512 one-view retrainings, and is
-  evaluated at every 3rd angle (8 of 24 folds) to fit the nightly budget; training accuracy uses all
-  1512 views. Until the p15 method names are registered the file runs the VFH baseline only.
+  Kinect v1 noise model (Nguyen 2012). Leave-one-out holds out one turntable angle at a time (for
+  the held-out view's own object the training set is exactly the paper's "remaining views"; the
+  other objects also lack that angle) instead of the paper's one-view retrainings. Budget: every
+  model retrains its descriptors (the classifier interface has no descriptor cache), ~0.1-0.3 s per
+  view here, so the full file uses 45 degree steps (8 views per object, 504 views; paper 15 degrees,
+  1512 views), a 320 x 240 render (a quarter of the paper's points per view) and evaluates
+  leave-one-out at every 2nd angle (4 of 8 folds). The paper's size is step_deg: 15, width: 640,
+  height: 480, loo_angle_stride: 1 (hours on 2 cores). LSM: d = 100 (GRSD2 uncompressed), c = 50
+  (10 for GRSD2), paper Sec. VI-C2. vfh_nn is the head-to-head baseline (PCL VFH + nearest view);
+  p01's CVFH is registered as a pose estimator, not a classifier, so it is not in this table.
 seed: 1
 database:
   procedural:
@@ -44,12 +65,20 @@ database:
     - {base: ycb_cracker_box, permutation: gbr}
     - {base: ycb_gelatin_box, permutation: brg}
     - {base: ycb_tomato_soup_can, permutation: gbr}
-turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+turntable: {step_deg: 45, elevation_deg: 40, radius_m: 0.8, width: 320, height: 240, noise: kinect}
 protocol:
   leave_out: angle
-  loo_angle_stride: 3
+  loo_angle_stride: 2
 methods:
-  - {name: pcl_vfh_nn, descriptor: VFH, classifier: NN}
+  - {name: p15_grsd2_lsm, label: grsd2_lsm, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 10}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_convosch_lsm, label: convosch_lsm, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_vosch_lsm, label: vosch_lsm, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_grsd2_svm, label: grsd2_svm, descriptor: GRSD2, classifier: SVM}
+  - {name: p15_c3hlac_svm, label: c3hlac_svm, descriptor: C3-HLAC, classifier: SVM}
+  - {name: p15_convosch_svm, label: convosch_svm, descriptor: ConVOSCH, classifier: SVM}
+  - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}
+  - {name: pcl_vfh_nn, label: vfh_nn, descriptor: VFH, classifier: NN}
 quick:
   database:
     procedural:
@@ -58,6 +87,6 @@ quick:
     ycb: [YcbMustardBottle]
     lookalikes:
       - {base: box_00, permutation: gbr}
-  turntable: {step_deg: 90, width: 320, height: 240}
+  turntable: {step_deg: 90, width: 160, height: 120}
   protocol:
-    loo_angle_stride: 1
+    loo_angle_stride: 2

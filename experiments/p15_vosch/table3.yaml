@@ -15,7 +15,55 @@ paper:
     "(e) arb. rotation": {LSM: [16.7, 16.7, 16.7, 100], SVM: [0, 16.7, 33.3, 50]}
     Total: {LSM: [11.1, 45.8, 55.6, 63.9], SVM: [30.6, 68.1, 72.2, 68.1]}
   published:
-    - {quantity: "Table III total, VFH + NN (head-to-head)", value: null, unit: "%", metric: "accuracy_pct/pcl_vfh_nn/total", note: "not in the paper: baseline on the same clusters"}
+    - {quantity: "Table III a_texture, GRSD2 + LSM", value: 16.7, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III a_texture, C3-HLAC + LSM", value: 75, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III a_texture, ConVOSCH + LSM", value: 91.7, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III a_texture, VOSCH + LSM", value: 83.3, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III b_no_texture, GRSD2 + LSM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_lsm/b_no_texture"}
+    - {quantity: "Table III b_no_texture, C3-HLAC + LSM", value: 44.4, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_lsm/b_no_texture"}
+    - {quantity: "Table III b_no_texture, ConVOSCH + LSM", value: 61.1, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_lsm/b_no_texture"}
+    - {quantity: "Table III b_no_texture, VOSCH + LSM", value: 44.4, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_lsm/b_no_texture"}
+    - {quantity: "Table III c_similar_shape, GRSD2 + LSM", value: 5.6, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III c_similar_shape, C3-HLAC + LSM", value: 33.3, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III c_similar_shape, ConVOSCH + LSM", value: 44.4, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III c_similar_shape, VOSCH + LSM", value: 55.6, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III d_lighting, GRSD2 + LSM", value: 5.6, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_lsm/d_lighting"}
+    - {quantity: "Table III d_lighting, C3-HLAC + LSM", value: 50, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_lsm/d_lighting"}
+    - {quantity: "Table III d_lighting, ConVOSCH + LSM", value: 50, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_lsm/d_lighting"}
+    - {quantity: "Table III d_lighting, VOSCH + LSM", value: 61.1, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_lsm/d_lighting"}
+    - {quantity: "Table III e_rotation, GRSD2 + LSM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_lsm/e_rotation"}
+    - {quantity: "Table III e_rotation, C3-HLAC + LSM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_lsm/e_rotation"}
+    - {quantity: "Table III e_rotation, ConVOSCH + LSM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_lsm/e_rotation"}
+    - {quantity: "Table III e_rotation, VOSCH + LSM", value: 100, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_lsm/e_rotation"}
+    - {quantity: "Table III total, GRSD2 + LSM", value: 11.1, unit: "%", metric: "accuracy_pct/grsd2_lsm/total"}
+    - {quantity: "Table III total, C3-HLAC + LSM", value: 45.8, unit: "%", metric: "accuracy_pct/c3hlac_lsm/total"}
+    - {quantity: "Table III total, ConVOSCH + LSM", value: 55.6, unit: "%", metric: "accuracy_pct/convosch_lsm/total"}
+    - {quantity: "Table III total, VOSCH + LSM", value: 63.9, unit: "%", metric: "accuracy_pct/vosch_lsm/total"}
+    - {quantity: "Table III a_texture, GRSD2 + SVM", value: 50, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III a_texture, C3-HLAC + SVM", value: 75, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III a_texture, ConVOSCH + SVM", value: 83.3, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III a_texture, VOSCH + SVM", value: 66.7, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III b_no_texture, GRSD2 + SVM", value: 44.4, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_svm/b_no_texture"}
+    - {quantity: "Table III b_no_texture, C3-HLAC + SVM", value: 66.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_svm/b_no_texture"}
+    - {quantity: "Table III b_no_texture, ConVOSCH + SVM", value: 61.1, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_svm/b_no_texture"}
+    - {quantity: "Table III b_no_texture, VOSCH + SVM", value: 61.1, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_svm/b_no_texture"}
+    - {quantity: "Table III c_similar_shape, GRSD2 + SVM", value: 22.2, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III c_similar_shape, C3-HLAC + SVM", value: 61.1, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III c_similar_shape, ConVOSCH + SVM", value: 72.2, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III c_similar_shape, VOSCH + SVM", value: 77.8, unit: "%", note: "see tables/table3.csv"}
+    - {quantity: "Table III d_lighting, GRSD2 + SVM", value: 22.2, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_svm/d_lighting"}
+    - {quantity: "Table III d_lighting, C3-HLAC + SVM", value: 88.9, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_svm/d_lighting"}
+    - {quantity: "Table III d_lighting, ConVOSCH + SVM", value: 88.9, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_svm/d_lighting"}
+    - {quantity: "Table III d_lighting, VOSCH + SVM", value: 72.2, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_svm/d_lighting"}
+    - {quantity: "Table III e_rotation, GRSD2 + SVM", value: 0, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_svm/e_rotation"}
+    - {quantity: "Table III e_rotation, C3-HLAC + SVM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_svm/e_rotation"}
+    - {quantity: "Table III e_rotation, ConVOSCH + SVM", value: 33.3, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_svm/e_rotation"}
+    - {quantity: "Table III e_rotation, VOSCH + SVM", value: 50, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_svm/e_rotation"}
+    - {quantity: "Table III total, GRSD2 + SVM", value: 30.6, unit: "%", metric: "accuracy_pct/grsd2_svm/total"}
+    - {quantity: "Table III total, C3-HLAC + SVM", value: 68.1, unit: "%", metric: "accuracy_pct/c3hlac_svm/total"}
+    - {quantity: "Table III total, ConVOSCH + SVM", value: 72.2, unit: "%", metric: "accuracy_pct/convosch_svm/total"}
+    - {quantity: "Table III total, VOSCH + SVM", value: 68.1, unit: "%", metric: "accuracy_pct/vosch_svm/total"}
+    - {quantity: "Table III total, VFH + NN (head-to-head)", value: null, unit: "%", metric: "accuracy_pct/vfh_nn/total", note: "not in the paper: baseline on the same clusters"}
 stand_in_note: >-
   The paper's novel-view Kinect scenes are not published. Ours: the Table II database stand-in (see
   table2.yaml) trained on all its turntable views; one table-top scene per condition
@@ -28,7 +76,9 @@ stand_in_note: >-
   a warm light colour at 80% intensity, the colour applied after rendering (exact for the
   renderer's Lambertian shading). The paper picks LSM's c per feature as the best of 10, 20, ...
   on the test data; list several LSM entries per descriptor to do the same (the table reports the
-  best per cell). Until the p15 method names are registered the file runs the VFH baseline only.
+  best per cell); this file lists one (c = 50, 10 for GRSD2, as Table II) to fit the budget.
+  Budget: the database is trained from 45 degree turntable steps at 320 x 240 (as table2.yaml's
+  full file; paper 15 degrees at 640 x 480); the test scenes are rendered at 640 x 480.
 seed: 1
 database:
   procedural:
@@ -48,7 +98,7 @@ database:
     - {base: ycb_cracker_box, permutation: gbr}
     - {base: ycb_gelatin_box, permutation: brg}
     - {base: ycb_tomato_soup_can, permutation: gbr}
-turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+turntable: {step_deg: 45, elevation_deg: 40, radius_m: 0.8, width: 320, height: 240, noise: kinect}
 conditions:
   - {name: a_texture, label: "(a) texture", objects: [die_00, can_00, book_00, ycb_banana]}
   - {name: b_no_texture, label: "(b) no texture", objects: [ball_00, bowl_00, cup_00, cone_00, torus_00, ycb_foam_brick]}
@@ -64,7 +114,15 @@ viewpoints:
   - {azimuth_deg: 235, height_m: 1.55, distance_m: 0.8}
 camera: {width: 640, height: 480, noise: kinect}
 methods:
-  - {name: pcl_vfh_nn, descriptor: VFH, classifier: NN}
+  - {name: p15_grsd2_lsm, label: grsd2_lsm, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 10}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_convosch_lsm, label: convosch_lsm, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_vosch_lsm, label: vosch_lsm, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_grsd2_svm, label: grsd2_svm, descriptor: GRSD2, classifier: SVM}
+  - {name: p15_c3hlac_svm, label: c3hlac_svm, descriptor: C3-HLAC, classifier: SVM}
+  - {name: p15_convosch_svm, label: convosch_svm, descriptor: ConVOSCH, classifier: SVM}
+  - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}
+  - {name: pcl_vfh_nn, label: vfh_nn, descriptor: VFH, classifier: NN}
 quick:
   database:
     procedural:
@@ -73,14 +131,14 @@ quick:
     ycb: [YcbMustardBottle]
     lookalikes:
       - {base: box_00, permutation: gbr}
-  turntable: {step_deg: 90, width: 320, height: 240}
+  turntable: {step_deg: 90, width: 160, height: 120}
   conditions:
     - {name: b_no_texture, label: "(b) no texture", objects: [ball_00, mug_00]}
     - name: d_lighting
       label: "(d) diff. light"
       objects: [box_00, box_00_gbr, can_00]
       lighting: {direction_cam: [-1.0, 0.2, 0.4], ambient: 0.15, colour: [1.0, 0.8, 0.55], intensity: 0.8}
-    - {name: e_rotation, label: "(e) arb. rotation", objects: [ycb_mustard_bottle], upright: false}
+    - {name: e_rotation, label: "(e) arb. rotation", objects: [box_00], upright: false}
   viewpoints:
     - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
   camera: {width: 320, height: 240}
