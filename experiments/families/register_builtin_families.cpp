@@ -1,7 +1,9 @@
 #include "experiments/families/classification.h"
-#include "experiments/families/p15_vosch/p15_families.h"
+#include "experiments/families/p01_cvfh/osd_segmentation.h"
+#include "experiments/families/p01_cvfh/tabletop_recognition.h"
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
 #include "experiments/families/p14_gng/surface_reconstruction.h"
+#include "experiments/families/p15_vosch/p15_families.h"
 #include "experiments/families/render_check.h"
 #include "experiments/runner/task_family.h"
 
@@ -11,6 +13,15 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
   registry.Add("classification",
                "object class from one view: CAD-trained methods, held-out instances, optional sensor noise",
                PlanClassification);
+  // Paper p01 (Aldoma, Vincze, Rusu: CVFH + CRH, stable poses, hidden affordances): experiments/families/p01_cvfh/.
+  registry.Add("p01_tabletop_recognition",
+               "p01 Table I: rendered table-top scenes (Kinect noise), plane removal + Euclidean clusters, each "
+               "recognised by a PoseEstimator (correct = model + MSSD <= 0.1 d), hidden 0-order affordances",
+               PlanP01TabletopRecognition);
+  registry.Add("p01_osd_segmentation",
+               "p01 segmentation stage (plane + Euclidean clusters) on real mOSD Kinect scenes: precision/recall at "
+               "IoU >= 0.5, over-/under-segmentation",
+               PlanP01OsdSegmentation);
   registry.Add("p03_lidar_classification",
                "paper p03: 7-class LIDAR segments (HDL-64E street scans), field- or CAD-template-trained, 4-fold CV",
                PlanP03LidarClassification);

@@ -1,0 +1,132 @@
+#include "experiments/families/p01_cvfh/tabletop_segmentation.h"
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/PointIndices.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace perceptbench::experiments::p01 {
+namespace {
+using Clock = std::chrono::steady_clock;
+double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+}  // namespace
+
+Status TabletopSegmentationParams::Validate() const {
+  auto bad = [](const std::string& f, const std::string& why) {
+    return InvalidInput("TabletopSegmentationParams." + f + ": " + why);
+  };
+  if (!(plane_distance_m > 0 && plane_distance_m < 1)) return bad("plane_distance_m", "must be in (0, 1)");
+  if (plane_max_iterations < 1 || plane_max_iterations > 100000) return bad("plane_max_iterations", "must be in [1, 100000]");
+  if (plane_fit_stride < 1 || plane_fit_stride > 1000) return bad("plane_fit_stride", "must be in [1, 1000]");
+  if (!(min_height_m >= 0 && min_height_m < max_height_m)) return bad("min_height_m", "need 0 <= min_height_m < max_height_m");
+  if (!(cluster_tolerance_m > 0 && cluster_tolerance_m < 1)) return bad("cluster_tolerance_m", "must be in (0, 1)");
+  if (min_cluster_points < 1 || min_cluster_points > max_cluster_points) {
+    return bad("min_cluster_points", "need 1 <= min_cluster_points <= max_cluster_points");
+  }
+  return Status::Ok();
+}
+
+Result<TabletopSegmentation> SegmentTabletop(const pcl::PointCloud<pcl::PointXYZRGB>& cloud,
+                                             const TabletopSegmentationParams& params) {
+  PB_RETURN_IF_ERROR(params.Validate());
+  TabletopSegmentation out;
+  auto t0 = Clock::now();
+  // Finite points only (PCL's SAC and k-d tree misbehave on NaN), with their input indices.
+  std::vector<int> finite;
+  finite.reserve(cloud.size());
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const auto& p = cloud[i];
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite.push_back(static_cast<int>(i));
+  }
+  if (finite.size() < 100) return InvalidInput("SegmentTabletop: fewer than 100 finite points");
+  pcl::PointCloud<pcl::PointXYZ>::Ptr fit(new pcl::PointCloud<pcl::PointXYZ>);
+  for (size_t k = 0; k < finite.size(); k += params.plane_fit_stride) {
+    const auto& p = cloud[finite[k]];
+    fit->push_back(pcl::PointXYZ(p.x, p.y, p.z));
+  }
+  fit->is_dense = true;
+  pcl::SACSegmentation<pcl::PointXYZ> sac;  // deterministic: PCL seeds its RNG with a constant (random_ = false)
+  sac.setOptimizeCoefficients(true);
+  sac.setModelType(pcl::SACMODEL_PLANE);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setDistanceThreshold(params.plane_distance_m);
+  sac.setMaxIterations(params.plane_max_iterations);
+  sac.setInputCloud(fit);
+  pcl::ModelCoefficients coefficients;
+  pcl::PointIndices inliers;
+  sac.segment(inliers, coefficients);
+  if (inliers.indices.empty() || coefficients.values.size() != 4) {
+    return InvalidInput("SegmentTabletop: no dominant plane found");
+  }
+  Eigen::Vector3d n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
+  double d = coefficients.values[3];
+  const double norm = n.norm();
+  if (!(norm > 0)) return InvalidInput("SegmentTabletop: degenerate plane");
+  n /= norm;
+  d /= norm;
+  if (d < 0) {  // orient towards the camera at the origin
+    n = -n;
+    d = -d;
+  }
+  out.normal = n;
+  out.d = d;
+  // Object candidates: above the plane (towards the camera side) within [min, max] height.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr above(new pcl::PointCloud<pcl::PointXYZ>);
+  std::vector<int> above_index;
+  for (int i : finite) {
+    const auto& p = cloud[i];
+    const double h = n.dot(Eigen::Vector3d(p.x, p.y, p.z)) + d;
+    if (std::abs(h) <= params.plane_distance_m) ++out.plane_inliers;
+    if (h > params.min_height_m && h <= params.max_height_m) {
+      above->push_back(pcl::PointXYZ(p.x, p.y, p.z));
+      above_index.push_back(i);
+    }
+  }
+  above->is_dense = true;
+  out.plane_ms = MsSince(t0);
+  t0 = Clock::now();
+  if (!above->empty()) {
+    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
+    tree->setInputCloud(above);
+    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+    ec.setClusterTolerance(params.cluster_tolerance_m);
+    ec.setMinClusterSize(params.min_cluster_points);
+    ec.setMaxClusterSize(params.max_cluster_points);
+    ec.setSearchMethod(tree);
+    ec.setInputCloud(above);
+    std::vector<pcl::PointIndices> clusters;
+    ec.extract(clusters);
+    for (const auto& c : clusters) {
+      std::vector<int> idx;
+      idx.reserve(c.indices.size());
+      for (int k : c.indices) idx.push_back(above_index[k]);
+      std::sort(idx.begin(), idx.end());
+      out.clusters.push_back(std::move(idx));
+    }
+    std::stable_sort(out.clusters.begin(), out.clusters.end(),
+                     [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  }
+  out.cluster_ms = MsSince(t0);
+  return out;
+}
+
+WilsonInterval Wilson(int successes, int n, double z) {
+  WilsonInterval w;
+  if (n <= 0) return w;
+  const double p = static_cast<double>(successes) / n;
+  const double z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
+  w.low = std::max(0.0, centre - half);
+  w.high = std::min(1.0, centre + half);
+  return w;
+}
+
+}  // namespace perceptbench::experiments::p01

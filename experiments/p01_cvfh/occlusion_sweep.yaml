@@ -1,0 +1,47 @@
+# Paper p01's central claim (Sec. III-A): CVFH tolerates missing parts of the object (occlusion,
+# segmentation, sensor artifacts) where VFH does not. Recognition rate of an occluded target as its
+# visible fraction falls from 100% to 40%, CVFH vs VFH, plus OUR-CVFH and ESF through the same
+# pipeline (head-to-head rows).
+id: p01_occlusion_sweep
+title: "p01: recognition rate vs visible fraction of the target (CVFH, VFH, OUR-CVFH, ESF; N = 10)"
+task: p01_tabletop_recognition
+paper:
+  citation: "A. Aldoma, M. Vincze, R. B. Rusu: 0-Order Affordances through CAD-Model Recognition and 6DOF Pose Estimation (2011)"
+  source: "Sec. III-A claim (no figure in the paper)"
+stand_in_note: >-
+  The paper states the claim without a figure. Scenes as in table1.yaml (procedural stand-ins,
+  Kinect v1 noise); the target (object 0) has 1 occluder placed between it and the camera and
+  a scene is accepted only when the target's visible fraction (ray-cast at 320x240) lies in the
+  bin. Visible fraction counts pixels hidden by other objects (not self-occlusion). Each bin
+  holds 15 scenes: rates have wide intervals (see the recognition table for the pooled ones).
+seed: 3
+dataset:
+  kind: procedural
+  categories: [cylinder, ball, book, open_box, mug, bowl]
+  variant: 0
+scenes:
+  visible_fraction_bins: [[0.9, 1.0], [0.8, 0.9], [0.7, 0.8], [0.6, 0.7], [0.5, 0.6], [0.4, 0.5]]
+  scenes_per_bin: 15
+  min_objects: 2
+  max_objects: 3
+  num_occluders: 1
+  occluder_max_gap_m: 0.08
+  min_gap_m: 0.03
+  upright: false
+  max_scene_attempts: 300
+train_views: {kind: icosahedron_vertices, level: 1, radius_m: 1.0}
+camera: {width: 640, height: 480}
+noise: {model: kinect}
+segmentation: {plane_distance_m: 0.01, cluster_tolerance_m: 0.02, min_cluster_points: 150}
+evaluation: {correct_mssd_fraction: 0.1}
+# Placeholder until the p01 METHOD helper's p01_cvfh / p01_vfh (param num_candidates = N) are
+# committed: every column runs the pcl_vfh_nn_pose baseline (N = max_hypotheses; its top-1 does not
+# depend on N). Switch: name p01_cvfh / p01_vfh, params {num_candidates: N}.
+methods:
+  - {name: pcl_vfh_nn_pose, label: cvfh_n10, params: {max_hypotheses: 10}}
+  - {name: pcl_vfh_nn_pose, label: vfh_n10, params: {max_hypotheses: 10}}
+quick:
+  scenes: {visible_fraction_bins: [[0.8, 1.0], [0.4, 0.8]], scenes_per_bin: 1, max_objects: 2, max_scene_attempts: 100}
+  train_views: {level: 0}
+  camera: {width: 320, height: 240}
+  segmentation: {min_cluster_points: 40}

@@ -1,0 +1,66 @@
+# Paper p01 Table I: recognition and pose estimation rates of CVFH and VFH (N = 5 and 10 nearest
+# neighbours post-processed) on 8 table-top scenes with 2, 2, 3, 4, 4, 5, 5, 6 objects (31 in all)
+# drawn from the paper's 6 objects, plus the hidden 0-order affordances of every correct recognition.
+id: p01_table1
+title: "p01 Table I: CVFH vs VFH recognition + 6-DOF pose on table-top scenes (N = 5, 10)"
+task: p01_tabletop_recognition
+paper:
+  citation: "A. Aldoma, M. Vincze, R. B. Rusu: 0-Order Affordances through CAD-Model Recognition and 6DOF Pose Estimation (2011)"
+  source: "Table I"
+  published:
+    - {quantity: "Table I, CVFH N=5, total", value: 83.9, unit: "%", metric: "recognition_pct/cvfh_n5", note: "26/31"}
+    - {quantity: "Table I, CVFH N=10, total", value: 100.0, unit: "%", metric: "recognition_pct/cvfh_n10", note: "31/31"}
+    - {quantity: "Table I, VFH N=5, total", value: 67.7, unit: "%", metric: "recognition_pct/vfh_n5", note: "21/31"}
+    - {quantity: "Table I, VFH N=10, total", value: 77.4, unit: "%", metric: "recognition_pct/vfh_n10", note: "24/31"}
+    - {quantity: "Sec. V, hidden 0-order affordances right for every positive recognition", value: 100.0, unit: "%", metric: "affordance_pct/cvfh_n10"}
+stand_in_note: >-
+  The paper captured 8 real Kinect scenes of 6 real objects and judged poses visually. Here the
+  objects are the procedural CAD stand-ins (cylinder, ball, book, open box, mug, bowl; variant 0,
+  household sizes) and the same meshes are the model database, as in a CAD-trained setting; scenes
+  are composed by datasets/scenes/tabletop (objects dropped on stable hull faces, one occluder in
+  front of the target, footprint circles >= 3 cm apart so that Euclidean clustering at 2 cm can
+  separate them: objects that touch in 3D would merge into one cluster), rendered with OSMesa at
+  640x480 and passed through the Kinect v1 noise model (Nguyen 2012 axial/lateral noise,
+  dropouts, 1/8 px disparity quantisation). "Correct" is objective instead of visual: right model
+  and MSSD <= 0.1 x diameter under the model's symmetries (BOP19 MSSD). Training: 42 views on an
+  icosahedron (level 1) at 1 m, noise-free. Segmentation thresholds are not given in the paper
+  (plane 1 cm, clusters 2 cm, PCL tutorial values). 31 recognitions is a small sample:
+  table1_randomized.yaml gives 95% Wilson intervals over 200 scenes.
+seed: 1
+dataset:
+  kind: procedural
+  categories: [cylinder, ball, book, open_box, mug, bowl]
+  variant: 0
+affordance_labels: affordances.json
+scenes:
+  objects_per_scene: [2, 2, 3, 4, 4, 5, 5, 6]
+  num_occluders: 1
+  occluder_max_gap_m: 0.08
+  min_gap_m: 0.03
+  upright: false
+train_views: {kind: icosahedron_vertices, level: 1, radius_m: 1.0}
+camera: {width: 640, height: 480}
+noise: {model: kinect}
+segmentation: {plane_distance_m: 0.01, cluster_tolerance_m: 0.02, min_cluster_points: 150}
+evaluation: {correct_mssd_fraction: 0.1, stable_pose_tolerance_deg: 15}
+# Placeholder until the p01 METHOD helper's p01_cvfh / p01_vfh (param num_candidates = N) are
+# committed: every column runs the pcl_vfh_nn_pose baseline (N = max_hypotheses; its top-1 does not
+# depend on N). Switch: name p01_cvfh / p01_vfh, params {num_candidates: N}.
+methods:
+  - {name: pcl_vfh_nn_pose, label: cvfh_n5, params: {max_hypotheses: 5}}
+  - {name: pcl_vfh_nn_pose, label: cvfh_n10, params: {max_hypotheses: 10}}
+  - {name: pcl_vfh_nn_pose, label: vfh_n5, params: {max_hypotheses: 5}}
+  - {name: pcl_vfh_nn_pose, label: vfh_n10, params: {max_hypotheses: 10}}
+paper_table:
+  title: "Table I: recognition and pose estimation rates (objects with a correct pose / objects)"
+  columns:
+    - {method: cvfh_n5, header: "CVFH N=5", per_scene: [2, 1, 3, 4, 3, 4, 4, 5]}
+    - {method: cvfh_n10, header: "CVFH N=10", per_scene: [2, 2, 3, 4, 4, 5, 5, 6]}
+    - {method: vfh_n5, header: "VFH N=5", per_scene: [2, 1, 3, 3, 2, 3, 3, 4]}
+    - {method: vfh_n10, header: "VFH N=10", per_scene: [2, 1, 3, 3, 3, 4, 3, 5]}
+quick:
+  scenes:
+    objects_per_scene: [2, 3]
+  train_views: {level: 0}
+  camera: {width: 320, height: 240}
+  segmentation: {min_cluster_points: 40}

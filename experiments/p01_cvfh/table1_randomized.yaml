@@ -1,0 +1,51 @@
+# Paper p01 Table I protocol on 200 randomized table-top scenes (2-6 objects each) instead of 8, so
+# the CVFH-vs-VFH difference comes with 95% Wilson confidence intervals (31 recognitions cannot
+# separate 84% from 68% with confidence).
+id: p01_table1_randomized
+title: "p01 Table I, randomized: 200 table-top scenes, CVFH vs VFH (N = 5, 10) with 95% Wilson intervals"
+task: p01_tabletop_recognition
+paper:
+  citation: "A. Aldoma, M. Vincze, R. B. Rusu: 0-Order Affordances through CAD-Model Recognition and 6DOF Pose Estimation (2011)"
+  source: "Table I (protocol), randomized scenes"
+  published:
+    - {quantity: "Table I, CVFH N=5, total", value: 83.9, unit: "%", metric: "recognition_pct/cvfh_n5"}
+    - {quantity: "Table I, CVFH N=10, total", value: 100.0, unit: "%", metric: "recognition_pct/cvfh_n10"}
+    - {quantity: "Table I, VFH N=5, total", value: 67.7, unit: "%", metric: "recognition_pct/vfh_n5"}
+    - {quantity: "Table I, VFH N=10, total", value: 77.4, unit: "%", metric: "recognition_pct/vfh_n10"}
+stand_in_note: >-
+  As table1.yaml (procedural stand-ins of the 6 objects, Kinect v1 noise model, MSSD <= 0.1 x
+  diameter as the correctness criterion), but 200 scenes whose object count is uniform in [2, 6];
+  the recognition table gives the Wilson 95% interval of every rate. The full run is about 700
+  object recognitions per method; on 2 cores it takes several minutes.
+seed: 2
+dataset:
+  kind: procedural
+  categories: [cylinder, ball, book, open_box, mug, bowl]
+  variant: 0
+affordance_labels: affordances.json
+scenes:
+  count: 200
+  min_objects: 2
+  max_objects: 6
+  num_occluders: 1
+  occluder_max_gap_m: 0.08
+  min_gap_m: 0.03
+  upright: false
+train_views: {kind: icosahedron_vertices, level: 1, radius_m: 1.0}
+camera: {width: 640, height: 480}
+noise: {model: kinect}
+segmentation: {plane_distance_m: 0.01, cluster_tolerance_m: 0.02, min_cluster_points: 150}
+evaluation: {correct_mssd_fraction: 0.1, stable_pose_tolerance_deg: 15}
+# Placeholder until the p01 METHOD helper's p01_cvfh / p01_vfh (param num_candidates = N) are
+# committed: every column runs the pcl_vfh_nn_pose baseline (N = max_hypotheses; its top-1 does not
+# depend on N). Switch: name p01_cvfh / p01_vfh, params {num_candidates: N}.
+methods:
+  - {name: pcl_vfh_nn_pose, label: cvfh_n5, params: {max_hypotheses: 5}}
+  - {name: pcl_vfh_nn_pose, label: cvfh_n10, params: {max_hypotheses: 10}}
+  - {name: pcl_vfh_nn_pose, label: vfh_n5, params: {max_hypotheses: 5}}
+  - {name: pcl_vfh_nn_pose, label: vfh_n10, params: {max_hypotheses: 10}}
+quick:
+  scenes: {count: 2, max_objects: 3}
+  train_views: {level: 0}
+  camera: {width: 320, height: 240}
+  segmentation: {min_cluster_points: 40}

@@ -1,0 +1,42 @@
+# Paper p01's recognition experiment with real scanned meshes (YCB) as the model set instead of
+# the procedural stand-ins: CVFH vs VFH (N = 10) on randomized table-top scenes.
+id: p01_ycb_recognition
+title: "p01 protocol with YCB meshes as the model set: CVFH vs VFH (N = 10)"
+task: p01_tabletop_recognition
+paper:
+  citation: "A. Aldoma, M. Vincze, R. B. Rusu: 0-Order Affordances through CAD-Model Recognition and 6DOF Pose Estimation (2011)"
+  source: "Table I protocol, other model set"
+stand_in_note: >-
+  YCB Object and Model Set meshes (Calli et al. 2015; simplified, re-oriented, in
+  ../shared/data/ycb) replace the paper's 6 objects: 8 of the 10 (the banana and scissors are too
+  flat for a table-top stable pose study). Upright placement (re-oriented meshes stand on +z), no
+  symmetries assumed (scanned meshes); Kinect v1 noise model. No affordance labels exist for them.
+  Without the data every trial fails with a message naming the missing path.
+seed: 4
+dataset:
+  kind: ycb
+  objects: [YcbCrackerBox, YcbFoamBrick, YcbGelatinBox, YcbMasterChefCan, YcbMustardBottle, YcbPottedMeatCan, YcbPowerDrill, YcbTomatoSoupCan]
+scenes:
+  count: 40
+  min_objects: 2
+  max_objects: 5
+  num_occluders: 1
+  occluder_max_gap_m: 0.08
+  min_gap_m: 0.03
+  upright: true
+train_views: {kind: icosahedron_vertices, level: 1, radius_m: 1.0}
+camera: {width: 640, height: 480}
+noise: {model: kinect}
+segmentation: {plane_distance_m: 0.01, cluster_tolerance_m: 0.02, min_cluster_points: 150}
+# Placeholder until the p01 METHOD helper's p01_cvfh / p01_vfh (param num_candidates = N) are
+# committed: every column runs the pcl_vfh_nn_pose baseline (N = max_hypotheses; its top-1 does not
+# depend on N). Switch: name p01_cvfh / p01_vfh, params {num_candidates: N}.
+methods:
+  - {name: pcl_vfh_nn_pose, label: cvfh_n10, params: {max_hypotheses: 10}}
+  - {name: pcl_vfh_nn_pose, label: vfh_n10, params: {max_hypotheses: 10}}
+quick:
+  dataset: {objects: [YcbMustardBottle, YcbTomatoSoupCan, YcbCrackerBox]}
+  scenes: {count: 1, max_objects: 2}
+  train_views: {level: 0}
+  camera: {width: 320, height: 240}
+  segmentation: {min_cluster_points: 40}

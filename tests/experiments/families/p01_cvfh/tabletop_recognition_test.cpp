@@ -1,0 +1,131 @@
+// The p01 table-top recognition family end to end on a tiny configuration: real scene composition,
+// real OSMesa renders with the Kinect noise model, real PCL segmentation, a real registered
+// PoseEstimator, real stable planes and the real affordance labels file.
+#include "experiments/families/p01_cvfh/tabletop_recognition.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+
+#include "build_info.h"
+#include "datasets/core/atomic_file.h"
+#include "experiments/runner/runner.h"
+#include "reports/report_writer.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Spec(const std::string& scenes, const std::string& extra = "") {
+  return R"(id: tiny_p01
+title: tiny
+task: p01_tabletop_recognition
+paper: {citation: none}
+seed: 5
+dataset: {kind: procedural, categories: [cylinder, ball, book, open_box, mug, bowl]}
+affordance_labels: )" +
+         std::string(PB_SOURCE_DIR) + R"(/experiments/p01_cvfh/affordances.json
+scenes: )" + scenes + R"(
+train_views: {kind: icosahedron_vertices, level: 0, radius_m: 1.0}
+camera: {width: 320, height: 240}
+noise: {model: kinect}
+segmentation: {min_cluster_points: 40}
+methods:
+  - {name: pcl_vfh_nn_pose, label: vfh_a, params: {max_hypotheses: 1}}
+  - {name: pcl_vfh_nn_pose, label: vfh_b, params: {max_hypotheses: 5}}
+)" + extra;
+}
+
+class P01TabletopTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("pb_p01_tabletop_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    RegisterBuiltinFamilies(families_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& text) {
+    const std::string path = (dir_ / "spec.yaml").string();
+    EXPECT_TRUE(WriteFileAtomic(path, text).ok());
+    return path;
+  }
+  Result<reports::ExperimentReport> Run(const std::string& text) {
+    RunOptions o;
+    o.out_root = (dir_ / "out").string();
+    o.threads = 1;
+    o.progress = Progress::Mode::kQuiet;
+    auto outcome = RunExperiment(Write(text), families_, o);
+    if (!outcome.ok()) return outcome.status();
+    EXPECT_EQ(outcome->failed_rows, 0u);
+    return reports::ReadExperimentDir((dir_ / "out" / "tiny_p01").string());
+  }
+  fs::path dir_;
+  FamilyRegistry families_;
+};
+
+TEST_F(P01TabletopTest, ScenesAreSegmentedAndEveryObjectIsScoredWithTable1Layout) {
+  auto report = Run(Spec("{objects_per_scene: [2, 3], num_occluders: 1, min_gap_m: 0.03}",
+                         R"(paper_table:
+  title: "Table I"
+  columns:
+    - {method: vfh_a, header: "VFH N=1", per_scene: [2, 1]}
+)"));
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  EXPECT_EQ(report->rows.size(), 10u);  // (2 + 3 objects) x 2 methods
+  std::map<std::string, double> metrics;
+  for (const auto& m : report->metrics) metrics[m.name] = m.value;
+  EXPECT_EQ(metrics.at("objects/vfh_a"), 5);
+  // Objects stand >= 3 cm apart (footprint circles), above the 2 cm clustering tolerance.
+  EXPECT_GE(metrics.at("segmented_rate/vfh_a"), 0.8);
+  EXPECT_GE(metrics.at("topn_rate/vfh_b"), metrics.at("recognition_rate/vfh_b"));
+  EXPECT_LE(metrics.at("recognition_ci95_low/vfh_a"), metrics.at("recognition_rate/vfh_a"));
+  EXPECT_GE(metrics.at("recognition_ci95_high/vfh_a"), metrics.at("recognition_rate/vfh_a"));
+  for (const auto& r : report->rows) {
+    // The ground-truth pose always rests on one of the model's stable planes (the scene generator
+    // drops objects onto stable hull faces; our stable planes must contain them).
+    ASSERT_TRUE(r.labels.count("true_pose")) << r.trial_id;
+    EXPECT_NE(r.labels.at("true_pose"), "(none)") << r.trial_id << " " << r.labels.at("model");
+    EXPECT_TRUE(r.values.count("segmented"));
+  }
+  const reports::Table* table1 = nullptr;
+  for (const auto& t : report->tables) {
+    if (t.id == "table1") table1 = &t;
+  }
+  ASSERT_NE(table1, nullptr);
+  ASSERT_EQ(table1->rows.size(), 4u);  // 2 scenes + Total + Percentage
+  EXPECT_EQ(table1->rows[0][2], "2/2");  // paper column
+  EXPECT_EQ(table1->rows[2][0], "Total");
+  EXPECT_EQ(table1->rows[2][2], "3/5");
+}
+
+TEST_F(P01TabletopTest, OcclusionSweepDrawsALineChart) {
+  auto report = Run(Spec("{visible_fraction_bins: [[0.5, 0.8], [0.8, 1.0]], scenes_per_bin: 1, min_objects: 2, "
+                         "max_objects: 2, num_occluders: 1, min_gap_m: 0.03, occluder_max_gap_m: 0.05}"));
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->line_charts.size(), 1u);
+  EXPECT_EQ(report->line_charts[0].series.size(), 2u);
+  for (const auto& r : report->rows) {
+    ASSERT_TRUE(r.values.count("bin"));
+    EXPECT_EQ(r.labels.at("role") == "target", r.trial_id.find("/object=1") != std::string::npos);
+  }
+}
+
+TEST_F(P01TabletopTest, BadSpecsAreRejectedBeforeAnyWork) {
+  RunOptions o;
+  o.out_root = (dir_ / "bad").string();
+  o.progress = Progress::Mode::kQuiet;
+  auto unknown_method = RunExperiment(Write(Spec("{objects_per_scene: [2]}") + "  - {name: nope}\n"), families_, o);
+  ASSERT_FALSE(unknown_method.ok());
+  EXPECT_NE(unknown_method.status().message().find("nope"), std::string::npos);
+  auto two_modes = RunExperiment(Write(Spec("{objects_per_scene: [2], count: 3}")), families_, o);
+  ASSERT_FALSE(two_modes.ok());
+  EXPECT_NE(two_modes.status().message().find("exactly one"), std::string::npos);
+  auto too_many = RunExperiment(Write(Spec("{objects_per_scene: [7]}")), families_, o);
+  ASSERT_FALSE(too_many.ok());
+}
+
+}  // namespace
+}  // namespace perceptbench::experiments
