@@ -1,5 +1,12 @@
-# Paper p01 (Aldoma, Vincze, Rusu 2011). Placeholder committed by the p01 experiment helper so the
-# affordances/ sub-folder builds; the p01 method helper replaces this file with the CVFH/CRH sources.
+# Paper p01 (Aldoma, Vincze, Rusu 2011): CVFH + CRH recognition with 6-DOF pose (this folder) and
+# stable poses / 0-order affordances (affordances/, when present).
+target_sources(pb_methods PRIVATE
+  cvfh.cpp
+  crh.cpp
+  pcl_descriptors.cpp
+  esf_descriptor.cpp
+  p01_recognizer.cpp
+)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/affordances/CMakeLists.txt)
   add_subdirectory(affordances)
 endif()

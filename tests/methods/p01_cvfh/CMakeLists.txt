@@ -1,3 +1,7 @@
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/affordances/CMakeLists.txt)
-  add_subdirectory(affordances)
-endif()
+target_sources(methods_test PRIVATE
+  histogram_metric_test.cpp
+  cvfh_test.cpp
+  crh_test.cpp
+  p01_recognizer_test.cpp
+)
+add_subdirectory(affordances)
