@@ -73,13 +73,14 @@ const BenchData& Data() {
   return data;
 }
 
-void BM_P01Recognize(benchmark::State& state, const char* name, p01::P01Descriptor descriptor) {
+void BM_P01Recognize(benchmark::State& state, const char* name, p01::P01Descriptor descriptor,
+                     nlohmann::json params = nlohmann::json{{"num_candidates", 10}}) {
   const BenchData& data = Data();
   if (!data.ok) {
     state.SkipWithError("rendering failed");
     return;
   }
-  auto method = p01::P01Recognizer::Create(descriptor, nlohmann::json{{"num_candidates", 10}});
+  auto method = p01::P01Recognizer::Create(descriptor, params);
   if (!method.ok() || !method.value()->Train(data.training).ok()) {
     state.SkipWithError("training failed");
     return;
@@ -108,6 +109,10 @@ void BM_P01Recognize(benchmark::State& state, const char* name, p01::P01Descript
 
 BENCHMARK_CAPTURE(BM_P01Recognize, cvfh, "p01_cvfh", p01::P01Descriptor::kCvfh)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_P01Recognize, vfh, "p01_vfh", p01::P01Descriptor::kVfh263)->Unit(benchmark::kMillisecond);
+// Sensitivity of the dominant stage: PCL's default of 10 ICP iterations instead of our 20.
+BENCHMARK_CAPTURE(BM_P01Recognize, cvfh_icp10, "p01_cvfh icp_iterations=10", p01::P01Descriptor::kCvfh,
+                  nlohmann::json{{"num_candidates", 10}, {"icp_iterations", 10}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace perceptbench
