@@ -234,10 +234,12 @@ class SyntheticNoise final : public PlannedExperiment {
     }
 
     // The paper's claims, checked per classifier and rotation: VOSCH has the best mean accuracy of the
-    // four descriptors; GRSD2 stays near 1/7 (it is blind to colour).
+    // four descriptors; GRSD2 stays near 1/7 (it is blind to colour: at most one of the colours of each
+    // shape, 1 / number of colours; the check allows 2 points of slack).
+    const double grsd_cap = 100.0 / params_.colours.size();
     reports::Table claims{"fig4_claims", "Fig. 4 claims (mean accuracy over noise levels, %)",
                           {"classifier", "rotation", "best descriptor", "best %", "VOSCH %", "GRSD2 %",
-                           "claim VOSCH best", "claim GRSD2 <= 1/7 (+ 2 pts)"},
+                           "claim VOSCH best", "claim GRSD2 <= 1/colours (+ 2 pts)"},
                           {}};
     std::set<std::string> classifiers;
     for (const auto& m : params_.methods) classifiers.insert(m.classifier);
@@ -256,7 +258,7 @@ class SyntheticNoise final : public PlannedExperiment {
         if (best.empty()) continue;
         claims.rows.push_back({c, rotation, best, p15::Fixed(best_acc, 2), p15::Fixed(vosch, 2), p15::Fixed(grsd, 2),
                                std::isfinite(vosch) ? (vosch >= best_acc ? "holds" : "refuted") : "n/a",
-                               std::isfinite(grsd) ? (grsd <= 100.0 / 7 + 2.0 ? "holds" : "refuted") : "n/a"});
+                               std::isfinite(grsd) ? (grsd <= grsd_cap + 2.0 ? "holds" : "refuted") : "n/a"});
       }
     }
     report->tables.push_back(std::move(claims));
