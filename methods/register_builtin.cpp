@@ -1,6 +1,8 @@
 #include "methods/register_builtin.h"
 
 #include "methods/baselines/greedy_projection/greedy_projection.h"
+#include "methods/baselines/marching_cubes/marching_cubes.h"
+#include "methods/baselines/poisson/poisson.h"
 #include "methods/baselines/vfh_nn/vfh_nn.h"
 #include "methods/baselines/vfh_nn/vfh_nn_pose.h"
 #include "methods/p03_lidar_templates/global_pca.h"
@@ -58,6 +60,14 @@ void RegisterBuiltinMethods(Registries& registries) {
                                         "baseline: PCL greedy projection triangulation (Marton 2009) after voxel "
                                         "grid + normals",
                                         &GreedyProjectionReconstructor::Create);
+  registries.surface_reconstructors.Add(PoissonReconstructor::kName,
+                                        "baseline: PCL Poisson reconstruction (Kazhdan 2006) after voxel grid + "
+                                        "normals, trimmed to the sampled area",
+                                        &PoissonReconstructor::Create);
+  registries.surface_reconstructors.Add(MarchingCubesReconstructor::kName,
+                                        "baseline: PCL marching cubes over Hoppe's signed distance (Hoppe 1992) "
+                                        "after voxel grid + normals",
+                                        &MarchingCubesReconstructor::Create);
   registries.surface_reconstructors.Add(p14::FritzkeGngReconstructor::kName,
                                         "p14: Fritzke's Growing Neural Gas (Alg. 1; Fritzke 1995 constants), "
                                         "neurons + edges + 3-clique triangles",

@@ -12,6 +12,8 @@ add_executable(methods_test
   conformance/pose_estimator_conformance_test.cpp
   conformance/surface_reconstructor_conformance_test.cpp
   baselines/greedy_projection/greedy_projection_test.cpp
+  baselines/marching_cubes/marching_cubes_test.cpp
+  baselines/poisson/poisson_test.cpp
   baselines/vfh_nn/vfh_nn_pose_test.cpp
 )
 # pb_evaluators: the conformance suites score poses / surfaces with the harness's own metrics.
