@@ -51,19 +51,17 @@ cad:
   style_bias: 0.2
   gap: {shape: 1.0, density: 1.0, noise: 1.0}
 evaluation: {training: cad, folds: 4}
-# Until the p03 classifiers (p03_global_pca, p03_spin_images, p03_fpfh, p03_template_icp) are
-# committed, every label runs the pcl_vfh_nn baseline; switch the names back then.
 methods:
-  - {label: global_pca, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: spin_images, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: fpfh, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_3d_eq1, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_2_5d_eq1, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_2d_eq1, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_3d_eq2, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_2_5d_eq2, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_2d_eq2, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: no_icp_eq2, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
+  - {label: global_pca, name: p03_global_pca}
+  - {label: spin_images, name: p03_spin_images, params: {support_m: 5.0, keypoint_spacing_m: 0.3, max_keypoints: 64}}
+  - {label: fpfh, name: p03_fpfh, params: {radius_m: 5.0, subsample_spacing_m: 0.3, max_keypoints: 64}}
+  - {label: icp_3d_eq1, name: p03_template_icp, params: {alignment: icp_3d, residual: eq1, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_2_5d_eq1, name: p03_template_icp, params: {alignment: icp_2_5d, residual: eq1, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_2d_eq1, name: p03_template_icp, params: {alignment: icp_2d, residual: eq1, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_3d_eq2, name: p03_template_icp, params: {alignment: icp_3d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_2_5d_eq2, name: p03_template_icp, params: {alignment: icp_2_5d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_2d_eq2, name: p03_template_icp, params: {alignment: icp_2d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: no_icp_eq2, name: p03_template_icp, params: {alignment: none, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
 real_clouds:
   - {name: car6, label: car}
   - {name: lamppost, label: pole}

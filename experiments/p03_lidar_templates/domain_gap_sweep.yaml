@@ -45,13 +45,11 @@ sweep:
   gap: [0.0, 0.25, 0.5, 0.75, 1.0]
   components: [shape, density, noise]
   field_reference: true
-# Until the p03 classifiers (p03_global_pca, p03_spin_images, p03_fpfh, p03_template_icp) are
-# committed, every label runs the pcl_vfh_nn baseline; switch the names back then.
 methods:
-  - {label: global_pca, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: spin_images, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: fpfh, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_2d_eq2, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
+  - {label: global_pca, name: p03_global_pca}
+  - {label: spin_images, name: p03_spin_images, params: {support_m: 5.0, keypoint_spacing_m: 0.3, max_keypoints: 64}}
+  - {label: fpfh, name: p03_fpfh, params: {radius_m: 5.0, subsample_spacing_m: 0.3, max_keypoints: 64}}
+  - {label: icp_2d_eq2, name: p03_template_icp, params: {alignment: icp_2d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
 quick:
   field:
     class_counts: {car: 8, pedestrian: 4, tree: 4, building: 4, trunk: 4, pole: 4, traffic_sign: 4}

@@ -38,19 +38,17 @@ seed: 1
 field:
   class_counts: {car: 134, pedestrian: 47, tree: 51, building: 13, trunk: 32, pole: 50, traffic_sign: 47}
 evaluation: {training: field, folds: 4}
-# Until the p03 classifiers (p03_global_pca, p03_spin_images, p03_fpfh, p03_template_icp) are
-# committed, every label runs the pcl_vfh_nn baseline; switch the names back then.
 methods:
-  - {label: global_pca, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: spin_images, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: fpfh, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_3d_eq1, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_2_5d_eq1, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_2d_eq1, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_3d_eq2, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_2_5d_eq2, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: icp_2d_eq2, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
-  - {label: no_icp_eq2, name: pcl_vfh_nn, params: {voxel_leaf_m: 0.1, normal_radius_m: 0.35}}
+  - {label: global_pca, name: p03_global_pca}
+  - {label: spin_images, name: p03_spin_images, params: {support_m: 5.0, keypoint_spacing_m: 0.3, max_keypoints: 64}}
+  - {label: fpfh, name: p03_fpfh, params: {radius_m: 5.0, subsample_spacing_m: 0.3, max_keypoints: 64}}
+  - {label: icp_3d_eq1, name: p03_template_icp, params: {alignment: icp_3d, residual: eq1, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_2_5d_eq1, name: p03_template_icp, params: {alignment: icp_2_5d, residual: eq1, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_2d_eq1, name: p03_template_icp, params: {alignment: icp_2d, residual: eq1, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_3d_eq2, name: p03_template_icp, params: {alignment: icp_3d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_2_5d_eq2, name: p03_template_icp, params: {alignment: icp_2_5d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_2d_eq2, name: p03_template_icp, params: {alignment: icp_2d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: no_icp_eq2, name: p03_template_icp, params: {alignment: none, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
 tables:
   - kind: class_counts
     id: field_class_counts
