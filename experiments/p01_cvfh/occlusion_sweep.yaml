@@ -12,8 +12,7 @@ stand_in_note: >-
   The paper states the claim without a figure. Scenes as in table1.yaml (procedural stand-ins,
   Kinect v1 noise); the target (object 0) has 1 occluder placed between it and the camera and
   a scene is accepted only when the target's visible fraction (ray-cast at 320x240) lies in the
-  bin. Visible fraction counts pixels hidden by other objects (not self-occlusion). Each bin
-  holds 15 scenes: rates have wide intervals (see the recognition table for the pooled ones).
+  bin; only the target is scored. Visible fraction counts pixels hidden by other objects (not self-occlusion). Each bin holds 15 scenes: rates have wide intervals (see the recognition table for the pooled ones).
 seed: 3
 dataset:
   kind: procedural
@@ -34,12 +33,13 @@ camera: {width: 640, height: 480}
 noise: {model: kinect}
 segmentation: {plane_distance_m: 0.01, cluster_tolerance_m: 0.02, min_cluster_points: 150}
 evaluation: {correct_mssd_fraction: 0.1}
-# Placeholder until the p01 METHOD helper's p01_cvfh / p01_vfh (param num_candidates = N) are
-# committed: every column runs the pcl_vfh_nn_pose baseline (N = max_hypotheses; its top-1 does not
-# depend on N). Switch: name p01_cvfh / p01_vfh, params {num_candidates: N}.
+# p01 method helper's pipelines (methods/p01_cvfh): N = num_candidates post-processed (CRH roll + ICP,
+# ranked by ICP inliers).
 methods:
-  - {name: pcl_vfh_nn_pose, label: cvfh_n10, params: {max_hypotheses: 10}}
-  - {name: pcl_vfh_nn_pose, label: vfh_n10, params: {max_hypotheses: 10}}
+  - {name: p01_cvfh, label: cvfh_n10, params: {num_candidates: 10}}
+  - {name: p01_vfh, label: vfh_n10, params: {num_candidates: 10}}
+  - {name: p01_our_cvfh, label: our_cvfh_n10, params: {num_candidates: 10}}
+  - {name: p01_esf, label: esf_n10, params: {num_candidates: 10}}
 quick:
   scenes: {visible_fraction_bins: [[0.8, 1.0], [0.4, 0.8]], scenes_per_bin: 1, max_objects: 2, max_scene_attempts: 100}
   train_views: {level: 0}

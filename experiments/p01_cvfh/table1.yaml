@@ -25,7 +25,8 @@ stand_in_note: >-
   and MSSD <= 0.1 x diameter under the model's symmetries (BOP19 MSSD). Training: 42 views on an
   icosahedron (level 1) at 1 m, noise-free. Segmentation thresholds are not given in the paper
   (plane 1 cm, clusters 2 cm, PCL tutorial values). 31 recognitions is a small sample:
-  table1_randomized.yaml gives 95% Wilson intervals over 200 scenes.
+  table1_randomized.yaml gives 95% Wilson intervals over 60 scenes. OUR-CVFH and ESF (PCL) run
+  through the same pipeline as head-to-head rows (no paper numbers).
 seed: 1
 dataset:
   kind: procedural
@@ -43,14 +44,15 @@ camera: {width: 640, height: 480}
 noise: {model: kinect}
 segmentation: {plane_distance_m: 0.01, cluster_tolerance_m: 0.02, min_cluster_points: 150}
 evaluation: {correct_mssd_fraction: 0.1, stable_pose_tolerance_deg: 15}
-# Placeholder until the p01 METHOD helper's p01_cvfh / p01_vfh (param num_candidates = N) are
-# committed: every column runs the pcl_vfh_nn_pose baseline (N = max_hypotheses; its top-1 does not
-# depend on N). Switch: name p01_cvfh / p01_vfh, params {num_candidates: N}.
+# p01 method helper's pipelines (methods/p01_cvfh): N = num_candidates post-processed (CRH roll + ICP,
+# ranked by ICP inliers).
 methods:
-  - {name: pcl_vfh_nn_pose, label: cvfh_n5, params: {max_hypotheses: 5}}
-  - {name: pcl_vfh_nn_pose, label: cvfh_n10, params: {max_hypotheses: 10}}
-  - {name: pcl_vfh_nn_pose, label: vfh_n5, params: {max_hypotheses: 5}}
-  - {name: pcl_vfh_nn_pose, label: vfh_n10, params: {max_hypotheses: 10}}
+  - {name: p01_cvfh, label: cvfh_n5, params: {num_candidates: 5}}
+  - {name: p01_cvfh, label: cvfh_n10, params: {num_candidates: 10}}
+  - {name: p01_vfh, label: vfh_n5, params: {num_candidates: 5}}
+  - {name: p01_vfh, label: vfh_n10, params: {num_candidates: 10}}
+  - {name: p01_our_cvfh, label: our_cvfh_n10, params: {num_candidates: 10}}
+  - {name: p01_esf, label: esf_n10, params: {num_candidates: 10}}
 paper_table:
   title: "Table I: recognition and pose estimation rates (objects with a correct pose / objects)"
   columns:
@@ -60,7 +62,7 @@ paper_table:
     - {method: vfh_n10, header: "VFH N=10", per_scene: [2, 1, 3, 3, 3, 4, 3, 5]}
 quick:
   scenes:
-    objects_per_scene: [2, 3]
+    objects_per_scene: [3]
   train_views: {level: 0}
   camera: {width: 320, height: 240}
   segmentation: {min_cluster_points: 40}

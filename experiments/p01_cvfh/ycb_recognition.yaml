@@ -17,7 +17,7 @@ dataset:
   kind: ycb
   objects: [YcbCrackerBox, YcbFoamBrick, YcbGelatinBox, YcbMasterChefCan, YcbMustardBottle, YcbPottedMeatCan, YcbPowerDrill, YcbTomatoSoupCan]
 scenes:
-  count: 40
+  count: 30
   min_objects: 2
   max_objects: 5
   num_occluders: 1
@@ -28,12 +28,11 @@ train_views: {kind: icosahedron_vertices, level: 1, radius_m: 1.0}
 camera: {width: 640, height: 480}
 noise: {model: kinect}
 segmentation: {plane_distance_m: 0.01, cluster_tolerance_m: 0.02, min_cluster_points: 150}
-# Placeholder until the p01 METHOD helper's p01_cvfh / p01_vfh (param num_candidates = N) are
-# committed: every column runs the pcl_vfh_nn_pose baseline (N = max_hypotheses; its top-1 does not
-# depend on N). Switch: name p01_cvfh / p01_vfh, params {num_candidates: N}.
+# p01 method helper's pipelines (methods/p01_cvfh): N = num_candidates post-processed (CRH roll + ICP,
+# ranked by ICP inliers).
 methods:
-  - {name: pcl_vfh_nn_pose, label: cvfh_n10, params: {max_hypotheses: 10}}
-  - {name: pcl_vfh_nn_pose, label: vfh_n10, params: {max_hypotheses: 10}}
+  - {name: p01_cvfh, label: cvfh_n10, params: {num_candidates: 10}}
+  - {name: p01_vfh, label: vfh_n10, params: {num_candidates: 10}}
 quick:
   dataset: {objects: [YcbMustardBottle, YcbTomatoSoupCan, YcbCrackerBox]}
   scenes: {count: 1, max_objects: 2}

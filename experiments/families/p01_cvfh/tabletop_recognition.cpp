@@ -393,7 +393,9 @@ class TabletopRecognition final : public PlannedExperiment {
 
     // ---- recognition of every matched cluster, per method ----
     std::vector<ResultRow> rows;
-    for (int k = 0; k < n_obj; ++k) {
+    // The occlusion sweep scores only its target (object 0); other modes score every object.
+    const int n_scored = trial.bin >= 0 ? 1 : n_obj;
+    for (int k = 0; k < n_scored; ++k) {
       const ObjectInstance& inst = scene->objects[k];
       const PreparedModel& truth = *Find(inst.model_id);
       const Pose T_cam_obj_gt = T_world_cam.inverse() * inst.T_world_obj;

@@ -107,9 +107,11 @@ TEST_F(P01TabletopTest, OcclusionSweepDrawsALineChart) {
   ASSERT_TRUE(report.ok()) << report.status().message();
   ASSERT_EQ(report->line_charts.size(), 1u);
   EXPECT_EQ(report->line_charts[0].series.size(), 2u);
+  EXPECT_EQ(report->rows.size(), 4u);  // 2 bins x 1 scene x the target only x 2 methods
   for (const auto& r : report->rows) {
     ASSERT_TRUE(r.values.count("bin"));
-    EXPECT_EQ(r.labels.at("role") == "target", r.trial_id.find("/object=1") != std::string::npos);
+    EXPECT_EQ(r.labels.at("role"), "target");
+    EXPECT_NE(r.trial_id.find("/object=1"), std::string::npos);
   }
 }
 
