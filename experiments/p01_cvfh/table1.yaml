@@ -25,8 +25,8 @@ stand_in_note: >-
   and MSSD <= 0.1 x diameter under the model's symmetries (BOP19 MSSD). Training: 42 views on an
   icosahedron (level 1) at 1 m, noise-free. Segmentation thresholds are not given in the paper
   (plane 1 cm, clusters 2 cm, PCL tutorial values). 31 recognitions is a small sample:
-  table1_randomized.yaml gives 95% Wilson intervals over 60 scenes. OUR-CVFH and ESF (PCL) run
-  through the same pipeline as head-to-head rows (no paper numbers).
+  table1_randomized.yaml gives 95% Wilson intervals over 60 scenes. ESF (PCL) runs through the same
+  pipeline as a head-to-head row (no paper number); OUR-CVFH is left out (it aborts, see methods).
 seed: 1
 dataset:
   kind: procedural
@@ -51,7 +51,8 @@ methods:
   - {name: p01_cvfh, label: cvfh_n10, params: {num_candidates: 10}}
   - {name: p01_vfh, label: vfh_n5, params: {num_candidates: 5}}
   - {name: p01_vfh, label: vfh_n10, params: {num_candidates: 10}}
-  - {name: p01_our_cvfh, label: our_cvfh_n10, params: {num_candidates: 10}}
+  # p01_our_cvfh (PCL OUR-CVFH) is left out: on a full-size table-top cluster it aborts the process
+  # inside PCL (Eigen index assertion after 'Both axes are equally easy/difficult to disambiguate').
   - {name: p01_esf, label: esf_n10, params: {num_candidates: 10}}
 paper_table:
   title: "Table I: recognition and pose estimation rates (objects with a correct pose / objects)"
