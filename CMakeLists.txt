@@ -14,6 +14,7 @@ endif()
 option(PB_BUILD_TESTS "Build unit, integration and peer tests" ON)
 option(PB_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
 option(PB_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(PB_PRECOMPILED_HEADERS "Precompile the PCL/Eigen headers shared by the PCL-heavy targets" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -41,6 +42,17 @@ add_library(pb_pcl INTERFACE)
 target_include_directories(pb_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
 target_link_libraries(pb_pcl INTERFACE ${PCL_LIBRARIES})
 target_compile_definitions(pb_pcl INTERFACE ${PCL_DEFINITIONS})
+
+# The PCL/Eigen headers most translation units of a PCL-heavy target include, precompiled once per
+# target (pcl/point_types.h + search/kdtree.h alone are ~4 s of parsing per translation unit). With
+# ccache, scripts/setup.sh sets the sloppiness ccache needs to cache PCH builds.
+function(pb_pcl_precompiled_headers target)
+  if(PB_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE
+      <Eigen/Core> <Eigen/Geometry> <pcl/point_types.h> <pcl/point_cloud.h> <pcl/search/kdtree.h>
+      <pcl/kdtree/kdtree_flann.h> <pcl/features/normal_3d.h> <pcl/filters/voxel_grid.h>)
+  endif()
+endfunction()
 
 # Project-wide include root: headers are included as "datasets/mesh.h", "renderers/renderer.h", ...
 add_library(pb_options INTERFACE)

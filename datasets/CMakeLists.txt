@@ -13,6 +13,7 @@ add_library(pb_datasets STATIC
   procedural/primitives.cpp
 )
 target_link_libraries(pb_datasets PUBLIC pb_core pb_pcl)
+pb_pcl_precompiled_headers(pb_datasets)
 foreach(sub procedural mesh_io clouds real bop cache scenes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})

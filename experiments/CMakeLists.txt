@@ -24,6 +24,7 @@ add_library(pb_experiments STATIC
 )
 target_link_libraries(pb_experiments PUBLIC pb_options pb_datasets pb_renderers pb_methods pb_reports pb_evaluators
   yaml-cpp nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads)
+pb_pcl_precompiled_headers(pb_experiments)
 
 # One sub-folder per paper's families (experiments/families/<pNN_name>/CMakeLists.txt adds its sources
 # with target_sources(pb_experiments PRIVATE ...)); picked up automatically, sorted.

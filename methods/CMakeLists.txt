@@ -8,6 +8,7 @@ add_library(pb_methods STATIC
   api/oriented_cloud.cpp
 )
 target_link_libraries(pb_methods PUBLIC pb_options pb_datasets pb_renderers pb_pcl nlohmann_json::nlohmann_json)
+pb_pcl_precompiled_headers(pb_methods)
 
 file(GLOB pb_methods_subdirs LIST_DIRECTORIES false CONFIGURE_DEPENDS
   RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

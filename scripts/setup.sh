@@ -34,6 +34,8 @@ fi
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
 # Relative paths in ccache's hash, so a second clone of the repository reuses the first one's cache.
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
+# Precompiled headers (PB_PRECOMPILED_HEADERS) are cacheable only with these sloppiness settings.
+export CCACHE_SLOPPINESS=${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}
 if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi

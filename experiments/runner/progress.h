@@ -18,7 +18,11 @@ class Progress {
   void Advance(size_t n = 1);
 
   /// The text of one status line, e.g. "render_check  12/42  3.1/s  ETA 10s" (exposed for tests).
-  static std::string Format(const std::string& label, size_t done, size_t total, double elapsed_s);
+  /// `since_first_s` is the time since the first unit finished (negative: unknown). With two or more
+  /// done, rate and ETA use it, so one-time start-up work inside the first unit (training a
+  /// classifier, loading a model set) does not inflate the ETA of everything after it.
+  static std::string Format(const std::string& label, size_t done, size_t total, double elapsed_s,
+                            double since_first_s = -1.0);
 
  private:
   void Print(bool final_line);
@@ -31,6 +35,8 @@ class Progress {
   std::mutex mutex_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_print_;
+  std::chrono::steady_clock::time_point first_done_;  // when done_ first reached 1 (under mutex_)
+  bool has_first_ = false;
 };
 
 }  // namespace perceptbench::experiments

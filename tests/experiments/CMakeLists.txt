@@ -11,6 +11,7 @@ add_executable(experiments_test
   families/render_check_test.cpp
 )
 target_link_libraries(experiments_test PRIVATE pb_experiments GTest::gtest_main)
+pb_pcl_precompiled_headers(experiments_test)
 
 # One sub-folder per paper's families (tests/experiments/families/<pNN_name>/CMakeLists.txt adds its
 # tests with target_sources(experiments_test PRIVATE ...)); picked up automatically, sorted.

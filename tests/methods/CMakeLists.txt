@@ -18,6 +18,7 @@ add_executable(methods_test
 )
 # pb_evaluators: the conformance suites score poses / surfaces with the harness's own metrics.
 target_link_libraries(methods_test PRIVATE pb_methods pb_evaluators GTest::gtest_main)
+pb_pcl_precompiled_headers(methods_test)
 
 file(GLOB pb_methods_test_subdirs LIST_DIRECTORIES false CONFIGURE_DEPENDS
   RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
