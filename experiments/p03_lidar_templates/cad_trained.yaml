@@ -24,6 +24,8 @@ paper:
     - {quantity: "Table XIII text, ICP 2D symmetric, trunk+pole+sign merged", value: 0.90,
        metric: merged_accuracy/icp_2d_eq2}
 stand_in_note: >-
+  Template ICP runs on 0.2 m voxels with at most 120 points per cloud and at most 20 iterations (the
+  paper aligned full segments and gives no iteration count), to fit the nightly budget.
   Test data as p03_field_trained (374 procedural urban objects along a street, HDL-64E scans at 3-40 m,
   stratified seeded folds). Instead of web CAD models rendered in Blender, the templates are separate
   procedural instances (another generator seed, the nominal variant first, a per-class systematic size

@@ -21,6 +21,8 @@ paper:
     - {quantity: "FPFH, CAD-trained, Table X (printed)", value: 0.41, metric: "accuracy/fpfh/cad_gap1.00"}
     - {quantity: "FPFH, field-trained, Table III", value: 0.66, metric: "accuracy/fpfh/field"}
 stand_in_note: >-
+  Template ICP runs on 0.2 m voxels with at most 120 points per cloud and at most 20 iterations (the
+  paper aligned full segments and gives no iteration count), to fit the nightly budget.
   Data as p03_field_trained / p03_cad_trained. The gap is one scalar g applied to three components at
   once: template scanner steps (geometric blend of the HDL-64E's 0.1728 x 0.425 deg and the clean
   0.1 x 0.1 deg grid), template range noise (2 cm x (1 - g)) and a per-class systematic size bias of the

@@ -25,6 +25,8 @@ paper:
        metric: pooled_accuracy/icp_2d_eq2,
        note: "printed pedestrian row sums to 37; the note's reconstruction 1 36 0 0 0 8 2 gives 272/374"}
 stand_in_note: >-
+  Template ICP runs on 0.2 m voxels with at most 120 points per cloud and at most 20 iterations (the
+  paper aligned full segments and gives no iteration count), to fit the nightly budget.
   No field data: 374 procedural urban objects (CAD-library cars, pedestrians, trees, trunks, poles and
   traffic signs with seeded variants plus +/-15% anisotropic size variety; building = facade sections
   4-12 m wide) stand along a straight street and are scanned from a vehicle driving along it by the
