@@ -18,6 +18,7 @@ add_library(pb_experiments STATIC
   runner/trial_store.cpp
   runner/worker_context.cpp
   families/classification.cpp
+  families/method_specs.cpp
   families/register_builtin_families.cpp
   families/render_check.cpp
   families/spec_readers.cpp

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <mutex>
 
 #include "datasets/core/rng.h"
 #include "datasets/procedural/cad_library.h"
 #include "experiments/evaluators/classification_metrics.h"
 #include "experiments/evaluators/timing_stats.h"
+#include "experiments/families/method_specs.h"
 #include "experiments/families/spec_readers.h"
 #include "methods/register_builtin.h"
 #include "renderers/sensors/kinect_model.h"
@@ -29,10 +29,6 @@ std::string Fixed(double v, int digits) {
   return buf;
 }
 
-struct MethodSpec {
-  std::string name;
-  nlohmann::json params = nlohmann::json::object();
-};
 
 struct ClassificationParams {
   std::vector<std::string> categories;
@@ -88,24 +84,9 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Clas
     PB_RETURN_IF_ERROR(noise->Read("sigma_mm", &p->gaussian_sigma_mm, 0.0, 100.0));
   }
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
-  PB_ASSIGN_OR_RETURN(auto items, methods.Elements());
-  if (items.empty()) return methods.Error("list at least one method");
-  for (const auto& item : items) {
-    MethodSpec m;
-    PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
-    PB_ASSIGN_OR_RETURN(m.name, name.AsString());
-    if (auto params = item.OptionalChild("params")) {
-      params->AcceptSubtree();  // the method's own FromJson rejects unknown keys, checked below
-      m.params = nlohmann::json::parse(params->ToJsonText());
-    }
-    // Create once now so an unknown name or a bad param fails before any work starts.
-    auto made = registries.classifiers.Create(m.name, m.params);
-    if (!made.ok()) return item.Error(made.status().message());
-    for (const auto& other : p->methods) {
-      if (other.name == m.name) return name.Error("method listed twice");
-    }
-    p->methods.push_back(std::move(m));
-  }
+  PB_ASSIGN_OR_RETURN(p->methods, ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {
+                        return CheckCreatable(registries.classifiers, *m, item);
+                      }));
   return Status::Ok();
 }
 
@@ -142,7 +123,7 @@ class Classification final : public PlannedExperiment {
       for (const auto& m : params_.methods) {
         ResultRow row;
         row.trial_id = ids_[index];
-        row.method = m.name;
+        row.method = m.label;
         row.status = reports::RowStatus::kFailed;
         row.message = s.message();
         row.labels["truth"] = test.category;
@@ -173,7 +154,7 @@ class Classification final : public PlannedExperiment {
     for (size_t m = 0; m < params_.methods.size(); ++m) {
       ResultRow row;
       row.trial_id = ids_[index];
-      row.method = params_.methods[m].name;
+      row.method = params_.methods[m].label;
       row.labels["truth"] = test.category;
       row.labels["model"] = model->id;
       const auto t0 = Clock::now();
@@ -210,7 +191,7 @@ class Classification final : public PlannedExperiment {
       std::vector<double> classify_ms;
       int top2 = 0;
       for (const auto& r : rows) {
-        if (r.method != method.name) continue;
+        if (r.method != method.label) continue;
         truth.push_back(r.labels.at("truth"));
         predicted.push_back(r.status == reports::RowStatus::kOk ? r.labels.at("predicted") : "");
         if (r.status == reports::RowStatus::kOk) {
@@ -224,7 +205,7 @@ class Classification final : public PlannedExperiment {
       const auto cr = evaluators::MakeClassificationReport(cm);
       auto metric = [&](const std::string& name, double value, Direction d, bool timing = false) {
         reports::Metric m;
-        m.name = name + "/" + method.name;
+        m.name = name + "/" + method.label;
         m.value = value;
         m.direction = d;
         m.is_timing = timing;
@@ -239,12 +220,12 @@ class Classification final : public PlannedExperiment {
       // Per-stage time of the method (median over test samples, p90 whisker), as the method reports it.
       std::map<std::string, std::vector<double>> stage_ms;
       for (const auto& r : rows) {
-        if (r.method != method.name || r.status != reports::RowStatus::kOk) continue;
+        if (r.method != method.label || r.status != reports::RowStatus::kOk) continue;
         for (const auto& [stage, ms] : r.timings_ms) stage_ms[stage].push_back(ms);
       }
       reports::BarChartFigure bars;
-      bars.id = "stage_ms_" + method.name;
-      bars.title = "Time per test sample, " + method.name + " (median, p90 whisker)";
+      bars.id = "stage_ms_" + method.label;
+      bars.title = "Time per test sample, " + method.label + " (median, p90 whisker)";
       bars.value_label = "ms";
       for (const auto& [stage, values] : stage_ms) {
         bars.labels.push_back(stage);
@@ -254,8 +235,8 @@ class Classification final : public PlannedExperiment {
       if (!bars.labels.empty()) report->bar_charts.push_back(std::move(bars));
 
       reports::ConfusionMatrixFigure fig;
-      fig.id = "confusion_" + method.name;
-      fig.title = "Confusion matrix, " + method.name + " (rows: truth, columns: predicted; last column: failed/rejected)";
+      fig.id = "confusion_" + method.label;
+      fig.title = "Confusion matrix, " + method.label + " (rows: truth, columns: predicted; last column: failed/rejected)";
       fig.labels = params_.categories;
       fig.labels.push_back("(none)");
       for (const auto& row : cm.counts) {
@@ -264,7 +245,7 @@ class Classification final : public PlannedExperiment {
       fig.counts.emplace_back(fig.labels.size(), 0.0);  // no true "(none)" class: keep the matrix square
       report->confusion_matrices.push_back(std::move(fig));
 
-      reports::Table table{"per_class_" + method.name, "Per-class precision, recall and F1, " + method.name,
+      reports::Table table{"per_class_" + method.label, "Per-class precision, recall and F1, " + method.label,
                            {"class", "precision", "recall", "f1", "support"}, {}};
       for (const auto& c : cr.per_class) {
         table.rows.push_back({c.label, Fixed(c.precision, 4), Fixed(c.recall, 4), Fixed(c.f1, 4), std::to_string(c.support)});
@@ -304,34 +285,29 @@ class Classification final : public PlannedExperiment {
   // Trains every method once, on the first worker that needs it (it renders with that worker's
   // context); the others wait. Deterministic: training depends only on the spec.
   Status EnsureTrained(WorkerContext& context) const {
-    std::lock_guard<std::mutex> lock(train_mutex_);
-    if (train_done_) return train_status_;
-    train_done_ = true;
+    return train_once_.Run([&] { return Train(context); });
+  }
+
+  Status Train(WorkerContext& context) const {
     std::vector<LabeledSample> training;
     auto poses = SampleViews(params_.train_views);
-    if (!poses.ok()) return train_status_ = poses.status();
+    if (!poses.ok()) return poses.status();
     for (const auto& category : params_.categories) {
       for (int v = 0; v < params_.instances_per_category; ++v) {
         if (!IsTrainingInstance(params_, v)) continue;
         auto model = procedural::MakeCadModel(category, v, spec_.seed);
-        if (!model.ok()) return train_status_ = model.status();
+        if (!model.ok()) return model.status();
         for (size_t k = 0; k < poses->size(); ++k) {
           auto view = RenderView(context, *model, (*poses)[k]);
-          if (!view.ok()) return train_status_ = view.status();
+          if (!view.ok()) return view.status();
           char id[160];
           std::snprintf(id, sizeof(id), "%s/view_%03zu", model->id.c_str(), k);
           training.push_back({ToSample(*view, id), category});
         }
       }
     }
-    for (const auto& m : params_.methods) {
-      auto made = registries_.classifiers.Create(m.name, m.params);
-      if (!made.ok()) return train_status_ = made.status();
-      const Status s = (*made)->Train(training);
-      if (!s.ok()) return train_status_ = s.WithContext("training " + m.name);
-      trained_.push_back(std::move(made).value());
-    }
-    return train_status_ = Status::Ok();
+    PB_ASSIGN_OR_RETURN(trained_, CreateAndTrain(registries_.classifiers, params_.methods, training));
+    return Status::Ok();
   }
 
   ExperimentSpec spec_;
@@ -340,9 +316,7 @@ class Classification final : public PlannedExperiment {
   std::vector<Pose> test_poses_;
   std::vector<TestCase> tests_;
   std::vector<std::string> ids_;
-  mutable std::mutex train_mutex_;
-  mutable bool train_done_ = false;
-  mutable Status train_status_;
+  RunOnce train_once_;
   mutable std::vector<std::unique_ptr<ObjectClassifier>> trained_;
 };
 

@@ -17,4 +17,18 @@ Result<pcl::PointCloud<pcl::PointXYZRGB>::Ptr> FiniteCloudCopy(const Sample& sam
   return out;
 }
 
+std::string TrainingSampleContext(const std::string& method, const std::vector<LabeledSample>& training, size_t i) {
+  const LabeledSample& s = training[i];
+  return method + ": training sample " + std::to_string(i) + " of " + std::to_string(training.size()) + " (\"" +
+         s.sample.id + "\", label \"" + s.label + "\")";
+}
+
+Status CheckTrainingSet(const std::string& method, const std::vector<LabeledSample>& training) {
+  if (training.empty()) return InvalidInput(method + ": no training samples");
+  for (size_t i = 0; i < training.size(); ++i) {
+    if (training[i].label.empty()) return InvalidInput(TrainingSampleContext(method, training, i) + ": empty label");
+  }
+  return Status::Ok();
+}
+
 }  // namespace perceptbench

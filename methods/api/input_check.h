@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "datasets/core/status.h"
 #include "methods/api/sample.h"
@@ -16,5 +17,13 @@ namespace perceptbench {
 /// message then contains "empty_input", as datasets/clouds/cloud_check.h).
 Result<pcl::PointCloud<pcl::PointXYZRGB>::Ptr> FiniteCloudCopy(const Sample& sample, const std::string& method,
                                                                 size_t min_points);
+
+/// The prefix of every error about one training sample: `<method>: training sample <i> of <n>
+/// ("<id>", label "<label>")`.
+std::string TrainingSampleContext(const std::string& method, const std::vector<LabeledSample>& training, size_t i);
+
+/// The checks every classifier's Train starts with (ObjectClassifier::Train's contract): an empty
+/// training set, or a sample with an empty label, is kInvalidInput naming the method (and the sample).
+Status CheckTrainingSet(const std::string& method, const std::vector<LabeledSample>& training);
 
 }  // namespace perceptbench

@@ -18,6 +18,17 @@ struct OrientedCloudOptions {
   int min_points = 20;            // fewer usable points after any stage fail the sample; >= 3
 };
 
+/// The options of a method's flat Params that has the three fields voxel_leaf_m, normal_radius_m
+/// and min_points (the PCL surface baselines).
+template <class P>
+OrientedCloudOptions OrientedCloudOptionsFrom(const P& params) {
+  OrientedCloudOptions options;
+  options.voxel_leaf_m = params.voxel_leaf_m;
+  options.normal_radius_m = params.normal_radius_m;
+  options.min_points = params.min_points;
+  return options;
+}
+
 /// The cloud as PointNormal (sensor frame, metres; normals unit length, flipped towards the sensor
 /// origin, curvature from NormalEstimation), unorganized and dense. Points whose normal is undefined
 /// (fewer than 3 neighbours within the radius) are dropped, since NaN normals silently break PCL

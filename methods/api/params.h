@@ -29,6 +29,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -265,6 +267,15 @@ Result<P> FromJson(const nlohmann::json& j) {
   s = params.Validate();
   if (!s.ok()) return s;
   return params;
+}
+
+/// The whole factory of a method built from one Params struct (what MethodRegistry::Add wants):
+/// FromJson<P>(j), then Impl(params) as an Interface.
+template <class Interface, class Impl, class P>
+Result<std::unique_ptr<Interface>> CreateMethod(const nlohmann::json& j) {
+  Result<P> params = FromJson<P>(j);
+  if (!params.ok()) return params.status();
+  return std::unique_ptr<Interface>(std::make_unique<Impl>(params.value()));
 }
 
 }  // namespace perceptbench::params

@@ -183,6 +183,15 @@ ReconstructionResult ReconstructSample(const Sample& sample, const char* name, c
   return result;
 }
 
+// Both algorithms' input check: fewer than max(min_points, 3) points is kInvalidInput "empty_input"
+// (the conformance suite's contract for an unusable cloud).
+Status CheckEnoughPoints(size_t num_points, int min_points, const char* method) {
+  const int need = std::max(min_points, 3);
+  if (static_cast<int>(num_points) >= need) return Status::Ok();
+  return InvalidInput(std::string(method) + ": empty_input: " + std::to_string(num_points) +
+                      " points, need at least " + std::to_string(need));
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -245,10 +254,7 @@ Result<GngRun> RunModifiedGng(const std::vector<Eigen::Vector3f>& points, const 
   static constexpr const char* kRunName = ModifiedGngReconstructor::kName;
   GngRun run;
   run.num_input_points = static_cast<int>(points.size());
-  if (static_cast<int>(points.size()) < std::max(params.min_points, 3)) {
-    return InvalidInput(std::string(kRunName) + ": empty_input: " + std::to_string(points.size()) +
-                        " points, need at least " + std::to_string(std::max(params.min_points, 3)));
-  }
+  PB_RETURN_IF_ERROR(CheckEnoughPoints(points.size(), params.min_points, kRunName));
   // Step 1: buffer P in P_ori (`points`; the index answers every query against it).
   ScopedStageTimer prep_timer(&run.times, "preprocess");
   const InputIndex index(points);
@@ -335,10 +341,7 @@ Result<GngRun> RunFritzkeGng(const std::vector<Eigen::Vector3f>& points, const F
   static constexpr const char* kRunName = FritzkeGngReconstructor::kName;
   GngRun run;
   run.num_input_points = static_cast<int>(points.size());
-  if (static_cast<int>(points.size()) < std::max(params.min_points, 3)) {
-    return InvalidInput(std::string(kRunName) + ": empty_input: " + std::to_string(points.size()) +
-                        " points, need at least " + std::to_string(std::max(params.min_points, 3)));
-  }
+  PB_RETURN_IF_ERROR(CheckEnoughPoints(points.size(), params.min_points, kRunName));
   ScopedStageTimer prep_timer(&run.times, "preprocess");
   const InputIndex index(points);
   PB_ASSIGN_OR_RETURN(const Prepared prep, Prepare(points, params.min_points, index, 0.0, kRunName));
@@ -393,8 +396,7 @@ ReconstructionResult ToReconstructionResult(GngRun run) {
 }
 
 Result<std::unique_ptr<SurfaceReconstructor>> FritzkeGngReconstructor::Create(const nlohmann::json& j) {
-  PB_ASSIGN_OR_RETURN(const FritzkeGngParams p, params::FromJson<FritzkeGngParams>(j));
-  return std::unique_ptr<SurfaceReconstructor>(std::make_unique<FritzkeGngReconstructor>(p));
+  return params::CreateMethod<SurfaceReconstructor, FritzkeGngReconstructor, FritzkeGngParams>(j);
 }
 
 FritzkeGngReconstructor::FritzkeGngReconstructor(const FritzkeGngParams& params) : params_(params) {
@@ -408,8 +410,7 @@ ReconstructionResult FritzkeGngReconstructor::Reconstruct(const Sample& sample) 
 }
 
 Result<std::unique_ptr<SurfaceReconstructor>> ModifiedGngReconstructor::Create(const nlohmann::json& j) {
-  PB_ASSIGN_OR_RETURN(const ModifiedGngParams p, params::FromJson<ModifiedGngParams>(j));
-  return std::unique_ptr<SurfaceReconstructor>(std::make_unique<ModifiedGngReconstructor>(p));
+  return params::CreateMethod<SurfaceReconstructor, ModifiedGngReconstructor, ModifiedGngParams>(j);
 }
 
 ModifiedGngReconstructor::ModifiedGngReconstructor(const ModifiedGngParams& params) : params_(params) {

@@ -13,6 +13,7 @@
 #include "experiments/evaluators/nearest_neighbor.h"
 #include "experiments/families/p14_gng/network_picture.h"
 #include "experiments/families/p14_gng/surface_metrics.h"
+#include "experiments/families/method_specs.h"
 #include "experiments/families/spec_readers.h"
 #include "methods/register_builtin.h"
 #include "renderers/sensors/kinect_model.h"
@@ -44,11 +45,6 @@ std::string EpochKey(const std::string& trace, int epoch) {
 
 constexpr const char* kInputLabel = "input_points";  // the row scoring the input cloud itself
 
-struct MethodSpec {
-  std::string name;   // registered name
-  std::string label;  // row.method (defaults to name)
-  nlohmann::json params = nlohmann::json::object();
-};
 
 struct Params {
   std::vector<std::string> categories;
@@ -170,32 +166,15 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Para
     if (p->published_x.size() != p->published_y.size()) return y.Error("x and y differ in length");
   }
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
-  PB_ASSIGN_OR_RETURN(auto items, methods.Elements());
-  if (items.empty()) return methods.Error("list at least one method");
-  for (const auto& item : items) {
-    MethodSpec m;
-    PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
-    PB_ASSIGN_OR_RETURN(m.name, name.AsString());
-    m.label = m.name;
-    PB_RETURN_IF_ERROR(item.Read("label", &m.label));
-    if (m.label.empty() || m.label.find_first_of(" /,\"") != std::string::npos) {
-      return item.Error("label must be non-empty snake_case (no spaces, '/', ',' or quotes)");
-    }
-    if (auto params = item.OptionalChild("params")) {
-      params->AcceptSubtree();  // the method's own FromJson rejects unknown keys, checked below
-      m.params = nlohmann::json::parse(params->ToJsonText());
-    }
-    for (const auto& other : p->methods) {
-      if (other.label == m.label) return item.Error("method label '" + m.label + "' listed twice (give a label:)");
-    }
-    p->methods.push_back(std::move(m));
-    // Create once per sweep value so an unknown name or a bad (swept) param fails before any work.
-    const size_t sweeps = std::max<size_t>(1, p->sweep_values.size());
-    for (size_t s = 0; s < sweeps; ++s) {
-      auto made = registries.surface_reconstructors.Create(p->methods.back().name, ParamsFor(p->methods.back(), *p, s));
-      if (!made.ok()) return item.Error(made.status().message());
-    }
-  }
+  PB_ASSIGN_OR_RETURN(p->methods, ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {
+                        // Create once per sweep value so an unknown name or a bad (swept) param fails
+                        // before any work.
+                        for (size_t s = 0; s < std::max<size_t>(1, p->sweep_values.size()); ++s) {
+                          const nlohmann::json params = ParamsFor(*m, *p, s);
+                          PB_RETURN_IF_ERROR(CheckCreatable(registries.surface_reconstructors, *m, item, &params));
+                        }
+                        return Status::Ok();
+                      }));
   for (const auto& label : p->picture_methods) {
     bool found = false;
     for (const auto& m : p->methods) found = found || m.label == label;

@@ -34,8 +34,7 @@ Status GreedyProjectionParams::Validate() const {
 }
 
 Result<std::unique_ptr<SurfaceReconstructor>> GreedyProjectionReconstructor::Create(const nlohmann::json& j) {
-  PB_ASSIGN_OR_RETURN(const GreedyProjectionParams p, params::FromJson<GreedyProjectionParams>(j));
-  return std::unique_ptr<SurfaceReconstructor>(std::make_unique<GreedyProjectionReconstructor>(p));
+  return params::CreateMethod<SurfaceReconstructor, GreedyProjectionReconstructor, GreedyProjectionParams>(j);
 }
 
 GreedyProjectionReconstructor::GreedyProjectionReconstructor(const GreedyProjectionParams& params)
@@ -48,11 +47,8 @@ nlohmann::json GreedyProjectionReconstructor::ParamsJson() const { return params
 ReconstructionResult GreedyProjectionReconstructor::Reconstruct(const Sample& sample) const {
   ReconstructionResult result;
   const std::string context = std::string(kName) + ": sample \"" + sample.id + "\"";
-  OrientedCloudOptions options;
-  options.voxel_leaf_m = params_.voxel_leaf_m;
-  options.normal_radius_m = params_.normal_radius_m;
-  options.min_points = params_.min_points;
-  Result<pcl::PointCloud<pcl::PointNormal>::Ptr> cloud = MakeOrientedCloud(sample, kName, options, &result.times);
+  Result<pcl::PointCloud<pcl::PointNormal>::Ptr> cloud =
+      MakeOrientedCloud(sample, kName, OrientedCloudOptionsFrom(params_), &result.times);
   if (!cloud.ok()) {
     result.status = cloud.status();
     return result;

@@ -41,8 +41,7 @@ Status MarchingCubesParams::Validate() const {
 }
 
 Result<std::unique_ptr<SurfaceReconstructor>> MarchingCubesReconstructor::Create(const nlohmann::json& j) {
-  PB_ASSIGN_OR_RETURN(const MarchingCubesParams p, params::FromJson<MarchingCubesParams>(j));
-  return std::unique_ptr<SurfaceReconstructor>(std::make_unique<MarchingCubesReconstructor>(p));
+  return params::CreateMethod<SurfaceReconstructor, MarchingCubesReconstructor, MarchingCubesParams>(j);
 }
 
 MarchingCubesReconstructor::MarchingCubesReconstructor(const MarchingCubesParams& params) : params_(params) {
@@ -54,11 +53,8 @@ nlohmann::json MarchingCubesReconstructor::ParamsJson() const { return params::T
 ReconstructionResult MarchingCubesReconstructor::Reconstruct(const Sample& sample) const {
   ReconstructionResult result;
   const std::string context = std::string(kName) + ": sample \"" + sample.id + "\"";
-  OrientedCloudOptions options;
-  options.voxel_leaf_m = params_.voxel_leaf_m;
-  options.normal_radius_m = params_.normal_radius_m;
-  options.min_points = params_.min_points;
-  Result<pcl::PointCloud<pcl::PointNormal>::Ptr> cloud = MakeOrientedCloud(sample, kName, options, &result.times);
+  Result<pcl::PointCloud<pcl::PointNormal>::Ptr> cloud =
+      MakeOrientedCloud(sample, kName, OrientedCloudOptionsFrom(params_), &result.times);
   if (!cloud.ok()) {
     result.status = cloud.status();
     return result;

@@ -35,8 +35,7 @@ Status PoissonParams::Validate() const {
 }
 
 Result<std::unique_ptr<SurfaceReconstructor>> PoissonReconstructor::Create(const nlohmann::json& j) {
-  PB_ASSIGN_OR_RETURN(const PoissonParams p, params::FromJson<PoissonParams>(j));
-  return std::unique_ptr<SurfaceReconstructor>(std::make_unique<PoissonReconstructor>(p));
+  return params::CreateMethod<SurfaceReconstructor, PoissonReconstructor, PoissonParams>(j);
 }
 
 PoissonReconstructor::PoissonReconstructor(const PoissonParams& params) : params_(params) {
@@ -48,11 +47,8 @@ nlohmann::json PoissonReconstructor::ParamsJson() const { return params::ToJson(
 ReconstructionResult PoissonReconstructor::Reconstruct(const Sample& sample) const {
   ReconstructionResult result;
   const std::string context = std::string(kName) + ": sample \"" + sample.id + "\"";
-  OrientedCloudOptions options;
-  options.voxel_leaf_m = params_.voxel_leaf_m;
-  options.normal_radius_m = params_.normal_radius_m;
-  options.min_points = params_.min_points;
-  Result<pcl::PointCloud<pcl::PointNormal>::Ptr> cloud = MakeOrientedCloud(sample, kName, options, &result.times);
+  Result<pcl::PointCloud<pcl::PointNormal>::Ptr> cloud =
+      MakeOrientedCloud(sample, kName, OrientedCloudOptionsFrom(params_), &result.times);
   if (!cloud.ok()) {
     result.status = cloud.status();
     return result;

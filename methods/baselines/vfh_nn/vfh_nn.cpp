@@ -8,10 +8,11 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <map>
 #include <nlohmann/json.hpp>
 
 #include "datasets/core/check.h"
+#include "methods/api/input_check.h"
+#include "methods/api/label_ranking.h"
 #include "methods/api/oriented_cloud.h"
 #include "methods/api/params.h"
 
@@ -102,8 +103,7 @@ Result<std::vector<float>> ComputeVfh(const Sample& sample, const VfhNnParams& p
 }
 
 Result<std::unique_ptr<ObjectClassifier>> VfhNnClassifier::Create(const nlohmann::json& params_json) {
-  PB_ASSIGN_OR_RETURN(const VfhNnParams p, params::FromJson<VfhNnParams>(params_json));
-  return std::unique_ptr<ObjectClassifier>(std::make_unique<VfhNnClassifier>(p));
+  return params::CreateMethod<ObjectClassifier, VfhNnClassifier, VfhNnParams>(params_json);
 }
 
 VfhNnClassifier::VfhNnClassifier(const VfhNnParams& params) : params_(params) {
@@ -113,15 +113,12 @@ VfhNnClassifier::VfhNnClassifier(const VfhNnParams& params) : params_(params) {
 nlohmann::json VfhNnClassifier::ParamsJson() const { return params::ToJson(params_); }
 
 Status VfhNnClassifier::Train(const std::vector<LabeledSample>& training) {
-  if (training.empty()) return InvalidInput(std::string(kName) + ": no training samples");
+  PB_RETURN_IF_ERROR(CheckTrainingSet(kName, training));
   std::vector<Entry> database;
   database.reserve(training.size());
   for (size_t i = 0; i < training.size(); ++i) {
     const LabeledSample& s = training[i];
-    const std::string context = std::string(kName) + ": training sample " + std::to_string(i) + " of " +
-                                std::to_string(training.size()) + " (\"" + s.sample.id + "\", label \"" + s.label +
-                                "\")";
-    if (s.label.empty()) return InvalidInput(context + ": empty label");
+    const std::string context = TrainingSampleContext(kName, training, i);
     Result<std::vector<float>> descriptor = ComputeVfh(s.sample, params_, nullptr);
     if (!descriptor.ok()) return Status(descriptor.status().code(), context + ": " + descriptor.status().message());
     database.push_back(Entry{s.sample.id, s.label, std::move(descriptor).value()});
@@ -143,29 +140,11 @@ ClassificationResult VfhNnClassifier::Classify(const Sample& sample) const {
   }
   ScopedStageTimer timer(&result.times, "search");
   // Closest training view per label; on equal distances the earlier training view wins.
-  std::map<std::string, std::pair<double, const Entry*>> best;
+  NearestPerLabel best;
   for (const Entry& entry : database_) {
-    const double d = HistogramDistance(params_.metric, descriptor.value(), entry.descriptor);
-    auto it = best.find(entry.label);
-    if (it == best.end()) {
-      best.emplace(entry.label, std::make_pair(d, &entry));
-    } else if (d < it->second.first) {
-      it->second = {d, &entry};
-    }
+    best.Offer(entry.label, HistogramDistance(params_.metric, descriptor.value(), entry.descriptor), entry.id);
   }
-  result.ranking.reserve(best.size());
-  for (const auto& [label, match] : best) {
-    LabelScore score;
-    score.label = label;
-    score.distance = match.first;
-    score.score = -match.first;
-    score.nearest_id = match.second->id;
-    result.ranking.push_back(std::move(score));
-  }
-  std::stable_sort(result.ranking.begin(), result.ranking.end(), [](const LabelScore& a, const LabelScore& b) {
-    if (a.distance != b.distance) return a.distance < b.distance;
-    return a.label < b.label;
-  });
+  result.ranking = best.Ranking();
   return result;
 }
 

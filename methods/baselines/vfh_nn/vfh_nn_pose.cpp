@@ -36,8 +36,7 @@ Eigen::Vector3d FiniteCentroid(const pcl::PointCloud<pcl::PointXYZRGB>& cloud) {
 }  // namespace
 
 Result<std::unique_ptr<PoseEstimator>> VfhNnPoseEstimator::Create(const nlohmann::json& params_json) {
-  PB_ASSIGN_OR_RETURN(const VfhNnPoseParams p, params::FromJson<VfhNnPoseParams>(params_json));
-  return std::unique_ptr<PoseEstimator>(std::make_unique<VfhNnPoseEstimator>(p));
+  return params::CreateMethod<PoseEstimator, VfhNnPoseEstimator, VfhNnPoseParams>(params_json);
 }
 
 VfhNnPoseEstimator::VfhNnPoseEstimator(const VfhNnPoseParams& params) : params_(params) {

@@ -20,16 +20,7 @@ namespace {
 
 using nlohmann::json;
 
-const Registries& BuiltinRegistries() {
-  static const Registries* registries = [] {
-    auto* r = new Registries();
-    RegisterBuiltinMethods(*r);
-    return r;
-  }();
-  return *registries;
-}
-
-std::vector<std::string> ClassifierNames() { return BuiltinRegistries().classifiers.Names(); }
+std::vector<std::string> ClassifierNames() { return testing::BuiltinRegistries().classifiers.Names(); }
 
 /// Everything that must agree for two results to count as identical (timings excluded).
 void ExpectSameResult(const ClassificationResult& a, const ClassificationResult& b, const std::string& what) {
@@ -47,73 +38,11 @@ void ExpectSameResult(const ClassificationResult& a, const ClassificationResult&
   }
 }
 
-Sample CloudSample(const std::string& id, pcl::PointCloud<pcl::PointXYZRGB> cloud) {
-  Sample s;
-  s.id = id;
-  s.cloud = std::make_shared<const pcl::PointCloud<pcl::PointXYZRGB>>(std::move(cloud));
-  return s;
-}
-
-/// Clouds no classifier can use: each must give a failed status, never a crash or a label.
-/// A usable cloud without rendering: the camera-facing half of a 4 cm sphere at 0.8 m, 2 mm grid.
-Sample SphereCapSample() {
-  pcl::PointCloud<pcl::PointXYZRGB> cloud;
-  for (float x = -0.04f; x <= 0.04f; x += 0.002f) {
-    for (float y = -0.04f; y <= 0.04f; y += 0.002f) {
-      const float h = 0.04f * 0.04f - x * x - y * y;
-      if (h <= 0) continue;
-      pcl::PointXYZRGB p;
-      p.x = x;
-      p.y = y;
-      p.z = 0.8f - std::sqrt(h);
-      cloud.push_back(p);
-    }
-  }
-  return CloudSample("sphere_cap", cloud);
-}
-
-std::vector<Sample> UnusableSamples() {
-  std::vector<Sample> samples;
-  Sample null_cloud;
-  null_cloud.id = "null_cloud";
-  samples.push_back(null_cloud);
-  samples.push_back(CloudSample("empty_cloud", {}));
-  {
-    pcl::PointCloud<pcl::PointXYZRGB> nan(16, 12);  // organized, every point NaN, is_dense claims true
-    const float q = std::numeric_limits<float>::quiet_NaN();
-    for (auto& p : nan) p.x = p.y = p.z = q;
-    nan.is_dense = true;
-    samples.push_back(CloudSample("nan_only_organized", nan));
-  }
-  {
-    pcl::PointCloud<pcl::PointXYZRGB> inf;
-    pcl::PointXYZRGB p;
-    p.x = std::numeric_limits<float>::infinity();
-    p.y = 0.0f;
-    p.z = 1.0f;
-    for (int i = 0; i < 50; ++i) inf.push_back(p);
-    samples.push_back(CloudSample("infinite_only", inf));
-  }
-  {
-    pcl::PointCloud<pcl::PointXYZRGB> one;
-    pcl::PointXYZRGB p;
-    p.x = 0.01f;
-    p.y = -0.02f;
-    p.z = 0.8f;
-    one.push_back(p);
-    samples.push_back(CloudSample("single_point", one));
-    pcl::PointCloud<pcl::PointXYZRGB> same;
-    for (int i = 0; i < 200; ++i) same.push_back(p);  // 200 copies of one point: no surface
-    samples.push_back(CloudSample("one_point_repeated", same));
-  }
-  return samples;
-}
-
 /// Checks that need no rendered data (params, names).
 class ClassifierApiConformanceTest : public ::testing::TestWithParam<std::string> {
  protected:
   std::unique_ptr<ObjectClassifier> Make(const json& params = json::object()) const {
-    Result<std::unique_ptr<ObjectClassifier>> m = BuiltinRegistries().classifiers.Create(GetParam(), params);
+    Result<std::unique_ptr<ObjectClassifier>> m = testing::BuiltinRegistries().classifiers.Create(GetParam(), params);
     EXPECT_TRUE(m.ok()) << m.status().message();
     return m.ok() ? std::move(m).value() : nullptr;
   }
@@ -201,7 +130,7 @@ TEST_P(ClassifierConformanceTest, ConcurrentClassifyMatchesSequential) {
 TEST_P(ClassifierConformanceTest, UnusableCloudsGiveAnErrorStatusNotACrash) {
   auto m = MakeTrained();
   ASSERT_NE(m, nullptr);
-  for (const Sample& s : UnusableSamples()) {
+  for (const Sample& s : testing::UnusableSamples()) {
     const ClassificationResult r = m->Classify(s);
     EXPECT_FALSE(r.status.ok()) << s.id << " was classified as \"" << r.TopLabel() << "\"";
     EXPECT_TRUE(r.ranking.empty()) << s.id;
@@ -213,7 +142,7 @@ TEST_P(ClassifierConformanceTest, UnusableCloudsGiveAnErrorStatusNotACrash) {
 TEST_P(ClassifierApiConformanceTest, ClassifyBeforeTrainFails) {
   auto m = Make();
   ASSERT_NE(m, nullptr);
-  const ClassificationResult r = m->Classify(SphereCapSample());
+  const ClassificationResult r = m->Classify(testing::SphereCapSample());
   EXPECT_FALSE(r.status.ok());
   EXPECT_TRUE(r.ranking.empty());
 }
@@ -230,7 +159,7 @@ TEST_P(ClassifierConformanceTest, BadTrainingSetsAreRejectedAndKeepThePreviousTr
   std::vector<LabeledSample> with_bad = {training_.front()};
   LabeledSample bad;
   bad.label = training_.front().label;
-  bad.sample = UnusableSamples()[2];  // NaN only
+  bad.sample = testing::UnusableSamples()[2];  // NaN only
   with_bad.push_back(bad);
   const Status s = m->Train(with_bad);
   EXPECT_FALSE(s.ok()) << "a NaN-only training sample was accepted";
@@ -249,13 +178,13 @@ TEST_P(ClassifierApiConformanceTest, ParamsSurviveAJsonRoundTrip) {
   const json params = m->ParamsJson();
   ASSERT_TRUE(params.is_object()) << params.dump();
   Result<std::unique_ptr<ObjectClassifier>> again =
-      BuiltinRegistries().classifiers.Create(GetParam(), json::parse(params.dump()));
+      testing::BuiltinRegistries().classifiers.Create(GetParam(), json::parse(params.dump()));
   ASSERT_TRUE(again.ok()) << again.status().message();
   EXPECT_EQ(again.value()->ParamsJson(), params);
 }
 
 TEST_P(ClassifierApiConformanceTest, InvalidParamsAreRejectedNamingTheField) {
-  const auto& registry = BuiltinRegistries().classifiers;
+  const auto& registry = testing::BuiltinRegistries().classifiers;
   {
     Result<std::unique_ptr<ObjectClassifier>> r = registry.Create(GetParam(), json{{"no_such_param_xyz", 1}});
     ASSERT_FALSE(r.ok());
@@ -278,7 +207,7 @@ TEST_P(ClassifierApiConformanceTest, InvalidParamsAreRejectedNamingTheField) {
 }
 
 TEST_P(ClassifierApiConformanceTest, UnknownMethodNamesListTheValidOnes) {
-  Result<std::unique_ptr<ObjectClassifier>> r = BuiltinRegistries().classifiers.Create(GetParam() + "_typo", json());
+  Result<std::unique_ptr<ObjectClassifier>> r = testing::BuiltinRegistries().classifiers.Create(GetParam() + "_typo", json());
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
   for (const std::string& name : ClassifierNames()) {

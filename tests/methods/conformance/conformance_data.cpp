@@ -1,6 +1,8 @@
 #include "tests/methods/conformance/conformance_data.h"
 
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 
 #include "datasets/core/rng.h"
@@ -89,6 +91,75 @@ PoseTrainingSet ConformanceData::PoseTraining() const {
 const Result<ConformanceData>& ConformanceViews() {
   static const Result<ConformanceData> data = Render();
   return data;
+}
+
+const Registries& BuiltinRegistries() {
+  static const Registries* registries = [] {
+    auto* r = new Registries();
+    RegisterBuiltinMethods(*r);
+    return r;
+  }();
+  return *registries;
+}
+
+Sample CloudSample(const std::string& id, pcl::PointCloud<pcl::PointXYZRGB> cloud) {
+  Sample s;
+  s.id = id;
+  s.cloud = std::make_shared<const pcl::PointCloud<pcl::PointXYZRGB>>(std::move(cloud));
+  return s;
+}
+
+Sample SphereCapSample() {
+  pcl::PointCloud<pcl::PointXYZRGB> cloud;
+  for (float x = -0.04f; x <= 0.04f; x += 0.002f) {
+    for (float y = -0.04f; y <= 0.04f; y += 0.002f) {
+      const float h = 0.04f * 0.04f - x * x - y * y;
+      if (h <= 0) continue;
+      pcl::PointXYZRGB p;
+      p.x = x;
+      p.y = y;
+      p.z = 0.8f - std::sqrt(h);
+      cloud.push_back(p);
+    }
+  }
+  return CloudSample("sphere_cap", cloud);
+}
+
+std::vector<Sample> UnusableSamples() {
+  std::vector<Sample> samples;
+  Sample null_cloud;
+  null_cloud.id = "null_cloud";
+  samples.push_back(null_cloud);
+  samples.push_back(CloudSample("empty_cloud", {}));
+  {
+    pcl::PointCloud<pcl::PointXYZRGB> nan(16, 12);  // organized, every point NaN, is_dense claims true
+    const float q = std::numeric_limits<float>::quiet_NaN();
+    for (auto& p : nan) p.x = p.y = p.z = q;
+    nan.is_dense = true;
+    samples.push_back(CloudSample("nan_only_organized", nan));
+  }
+  {
+    pcl::PointCloud<pcl::PointXYZRGB> inf;
+    pcl::PointXYZRGB p;
+    p.x = std::numeric_limits<float>::infinity();
+    p.y = 0.0f;
+    p.z = 1.0f;
+    for (int i = 0; i < 50; ++i) inf.push_back(p);
+    samples.push_back(CloudSample("infinite_only", inf));
+  }
+  {
+    pcl::PointCloud<pcl::PointXYZRGB> one;
+    pcl::PointXYZRGB p;
+    p.x = 0.01f;
+    p.y = -0.02f;
+    p.z = 0.8f;
+    one.push_back(p);
+    samples.push_back(CloudSample("single_point", one));
+    pcl::PointCloud<pcl::PointXYZRGB> same;
+    for (int i = 0; i < 200; ++i) same.push_back(p);  // 200 copies of one point: no surface
+    samples.push_back(CloudSample("one_point_repeated", same));
+  }
+  return samples;
 }
 
 }  // namespace perceptbench::testing

@@ -9,6 +9,7 @@
 #include "datasets/mesh.h"
 #include "methods/api/pose_estimator.h"
 #include "methods/api/sample.h"
+#include "methods/register_builtin.h"
 #include "renderers/camera.h"
 
 namespace perceptbench::testing {
@@ -35,5 +36,19 @@ struct ConformanceData {
 /// noise-free, colour on; clouds organized in the camera frame with NaN where nothing was hit.
 /// Rendered on first use (about a second of CPU); an error when OSMesa is unavailable.
 const Result<ConformanceData>& ConformanceViews();
+
+/// The built-in method registries (RegisterBuiltinMethods), made once per process.
+const Registries& BuiltinRegistries();
+
+/// A sample with id `id` holding `cloud`.
+Sample CloudSample(const std::string& id, pcl::PointCloud<pcl::PointXYZRGB> cloud);
+
+/// A usable cloud without rendering: the camera-facing half of a 4 cm sphere at 0.8 m, 2 mm grid.
+Sample SphereCapSample();
+
+/// Clouds no method can use; each must give a failed status, never a crash or a result: null, empty,
+/// organized all-NaN (is_dense claiming true; index 2), infinite only, a single point, one point
+/// repeated 200 times (no surface).
+std::vector<Sample> UnusableSamples();
 
 }  // namespace perceptbench::testing

@@ -19,16 +19,7 @@ namespace {
 
 using nlohmann::json;
 
-const Registries& BuiltinRegistries() {
-  static const Registries* registries = [] {
-    auto* r = new Registries();
-    RegisterBuiltinMethods(*r);
-    return r;
-  }();
-  return *registries;
-}
-
-std::vector<std::string> EstimatorNames() { return BuiltinRegistries().pose_estimators.Names(); }
+std::vector<std::string> EstimatorNames() { return testing::BuiltinRegistries().pose_estimators.Names(); }
 
 /// A coarse but sane pose: ADI (ADD-S, symmetry-aware; Hinterstoisser et al., ACCV 2012) below 20% of
 /// the model diameter. Twice the usual 10% "correct pose" criterion on purpose: the held-out views lie
@@ -52,50 +43,6 @@ void ExpectSameResult(const RecognitionResult& a, const RecognitionResult& b, co
   }
 }
 
-Sample CloudSample(const std::string& id, pcl::PointCloud<pcl::PointXYZRGB> cloud) {
-  Sample s;
-  s.id = id;
-  s.cloud = std::make_shared<const pcl::PointCloud<pcl::PointXYZRGB>>(std::move(cloud));
-  return s;
-}
-
-/// A usable cloud without rendering: the camera-facing half of a 4 cm sphere at 0.8 m, 2 mm grid.
-Sample SphereCapSample() {
-  pcl::PointCloud<pcl::PointXYZRGB> cloud;
-  for (float x = -0.04f; x <= 0.04f; x += 0.002f) {
-    for (float y = -0.04f; y <= 0.04f; y += 0.002f) {
-      const float h = 0.04f * 0.04f - x * x - y * y;
-      if (h <= 0) continue;
-      pcl::PointXYZRGB p;
-      p.x = x;
-      p.y = y;
-      p.z = 0.8f - std::sqrt(h);
-      cloud.push_back(p);
-    }
-  }
-  return CloudSample("sphere_cap", cloud);
-}
-
-std::vector<Sample> UnusableSamples() {
-  std::vector<Sample> samples;
-  Sample null_cloud;
-  null_cloud.id = "null_cloud";
-  samples.push_back(null_cloud);
-  samples.push_back(CloudSample("empty_cloud", {}));
-  pcl::PointCloud<pcl::PointXYZRGB> nan(16, 12);
-  for (auto& p : nan) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
-  nan.is_dense = true;  // a lie
-  samples.push_back(CloudSample("nan_only_organized", nan));
-  pcl::PointCloud<pcl::PointXYZRGB> one;
-  pcl::PointXYZRGB p;
-  p.x = 0.01f;
-  p.y = -0.02f;
-  p.z = 0.8f;
-  one.push_back(p);
-  samples.push_back(CloudSample("single_point", one));
-  return samples;
-}
-
 /// Up to ~1000 mesh vertices (every k-th), model frame, metres.
 evaluators::ModelPoints ModelPointsOf(const CadModel& model) {
   evaluators::ModelPoints points;
@@ -108,7 +55,7 @@ evaluators::ModelPoints ModelPointsOf(const CadModel& model) {
 class PoseEstimatorApiConformanceTest : public ::testing::TestWithParam<std::string> {
  protected:
   std::unique_ptr<PoseEstimator> Make(const json& params = json::object()) const {
-    Result<std::unique_ptr<PoseEstimator>> m = BuiltinRegistries().pose_estimators.Create(GetParam(), params);
+    Result<std::unique_ptr<PoseEstimator>> m = testing::BuiltinRegistries().pose_estimators.Create(GetParam(), params);
     EXPECT_TRUE(m.ok()) << m.status().message();
     return m.ok() ? std::move(m).value() : nullptr;
   }
@@ -211,7 +158,7 @@ TEST_P(PoseEstimatorConformanceTest, ConcurrentRecognizeMatchesSequential) {
 TEST_P(PoseEstimatorConformanceTest, UnusableCloudsGiveAnErrorStatusNotACrash) {
   auto m = MakeTrained();
   ASSERT_NE(m, nullptr);
-  for (const Sample& s : UnusableSamples()) {
+  for (const Sample& s : testing::UnusableSamples()) {
     const RecognitionResult r = m->Recognize(s);
     EXPECT_FALSE(r.status.ok()) << s.id << " gave " << r.hypotheses.size() << " hypotheses";
     EXPECT_TRUE(r.hypotheses.empty()) << s.id;
@@ -222,7 +169,7 @@ TEST_P(PoseEstimatorConformanceTest, UnusableCloudsGiveAnErrorStatusNotACrash) {
 TEST_P(PoseEstimatorApiConformanceTest, RecognizeBeforeTrainFails) {
   auto m = Make();
   ASSERT_NE(m, nullptr);
-  const RecognitionResult r = m->Recognize(SphereCapSample());
+  const RecognitionResult r = m->Recognize(testing::SphereCapSample());
   EXPECT_FALSE(r.status.ok());
   EXPECT_TRUE(r.hypotheses.empty());
 }
@@ -253,13 +200,13 @@ TEST_P(PoseEstimatorApiConformanceTest, ParamsSurviveAJsonRoundTrip) {
   const json params = m->ParamsJson();
   ASSERT_TRUE(params.is_object()) << params.dump();
   Result<std::unique_ptr<PoseEstimator>> again =
-      BuiltinRegistries().pose_estimators.Create(GetParam(), json::parse(params.dump()));
+      testing::BuiltinRegistries().pose_estimators.Create(GetParam(), json::parse(params.dump()));
   ASSERT_TRUE(again.ok()) << again.status().message();
   EXPECT_EQ(again.value()->ParamsJson(), params);
 }
 
 TEST_P(PoseEstimatorApiConformanceTest, InvalidParamsAreRejectedNamingTheField) {
-  const auto& registry = BuiltinRegistries().pose_estimators;
+  const auto& registry = testing::BuiltinRegistries().pose_estimators;
   Result<std::unique_ptr<PoseEstimator>> r = registry.Create(GetParam(), json{{"no_such_param_xyz", 1}});
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("no_such_param_xyz"), std::string::npos) << r.status().message();
@@ -278,7 +225,7 @@ TEST_P(PoseEstimatorApiConformanceTest, InvalidParamsAreRejectedNamingTheField) 
 }
 
 TEST_P(PoseEstimatorApiConformanceTest, UnknownMethodNamesListTheValidOnes) {
-  Result<std::unique_ptr<PoseEstimator>> r = BuiltinRegistries().pose_estimators.Create(GetParam() + "_typo", json());
+  Result<std::unique_ptr<PoseEstimator>> r = testing::BuiltinRegistries().pose_estimators.Create(GetParam() + "_typo", json());
   ASSERT_FALSE(r.ok());
   for (const std::string& name : EstimatorNames()) {
     EXPECT_NE(r.status().message().find(name), std::string::npos) << r.status().message();

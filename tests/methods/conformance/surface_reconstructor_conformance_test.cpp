@@ -19,16 +19,7 @@ namespace {
 
 using nlohmann::json;
 
-const Registries& BuiltinRegistries() {
-  static const Registries* registries = [] {
-    auto* r = new Registries();
-    RegisterBuiltinMethods(*r);
-    return r;
-  }();
-  return *registries;
-}
-
-std::vector<std::string> ReconstructorNames() { return BuiltinRegistries().surface_reconstructors.Names(); }
+std::vector<std::string> ReconstructorNames() { return testing::BuiltinRegistries().surface_reconstructors.Names(); }
 
 // The views are noise-free renders, so their finite points ARE the visible true surface.
 constexpr double kMaxMeanVertexToSurfaceM = 0.003;   // accuracy: mean vertex-to-surface distance, 3 mm
@@ -54,38 +45,11 @@ std::vector<Eigen::Vector3d> FinitePoints(const pcl::PointCloud<pcl::PointXYZRGB
   return points;
 }
 
-Sample CloudSample(const std::string& id, pcl::PointCloud<pcl::PointXYZRGB> cloud) {
-  Sample s;
-  s.id = id;
-  s.cloud = std::make_shared<const pcl::PointCloud<pcl::PointXYZRGB>>(std::move(cloud));
-  return s;
-}
-
-std::vector<Sample> UnusableSamples() {
-  std::vector<Sample> samples;
-  Sample null_cloud;
-  null_cloud.id = "null_cloud";
-  samples.push_back(null_cloud);
-  samples.push_back(CloudSample("empty_cloud", {}));
-  pcl::PointCloud<pcl::PointXYZRGB> nan(16, 12);
-  for (auto& p : nan) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
-  nan.is_dense = true;  // a lie
-  samples.push_back(CloudSample("nan_only_organized", nan));
-  pcl::PointCloud<pcl::PointXYZRGB> one;
-  pcl::PointXYZRGB p;
-  p.x = 0.01f;
-  p.y = -0.02f;
-  p.z = 0.8f;
-  one.push_back(p);
-  samples.push_back(CloudSample("single_point", one));
-  return samples;
-}
-
 class SurfaceReconstructorApiConformanceTest : public ::testing::TestWithParam<std::string> {
  protected:
   std::unique_ptr<SurfaceReconstructor> Make(const json& params = json::object()) const {
     Result<std::unique_ptr<SurfaceReconstructor>> m =
-        BuiltinRegistries().surface_reconstructors.Create(GetParam(), params);
+        testing::BuiltinRegistries().surface_reconstructors.Create(GetParam(), params);
     EXPECT_TRUE(m.ok()) << m.status().message();
     return m.ok() ? std::move(m).value() : nullptr;
   }
@@ -168,7 +132,7 @@ TEST_P(SurfaceReconstructorConformanceTest, ConcurrentReconstructMatchesSequenti
 TEST_P(SurfaceReconstructorApiConformanceTest, UnusableCloudsGiveAnErrorStatusNotACrash) {
   auto m = Make();
   ASSERT_NE(m, nullptr);
-  for (const Sample& s : UnusableSamples()) {
+  for (const Sample& s : testing::UnusableSamples()) {
     const ReconstructionResult r = m->Reconstruct(s);
     EXPECT_FALSE(r.status.ok()) << s.id << " gave " << r.mesh.vertices.size() << " vertices";
     EXPECT_TRUE(r.mesh.vertices.empty()) << s.id;
@@ -184,13 +148,13 @@ TEST_P(SurfaceReconstructorApiConformanceTest, ParamsSurviveAJsonRoundTrip) {
   const json params = m->ParamsJson();
   ASSERT_TRUE(params.is_object()) << params.dump();
   Result<std::unique_ptr<SurfaceReconstructor>> again =
-      BuiltinRegistries().surface_reconstructors.Create(GetParam(), json::parse(params.dump()));
+      testing::BuiltinRegistries().surface_reconstructors.Create(GetParam(), json::parse(params.dump()));
   ASSERT_TRUE(again.ok()) << again.status().message();
   EXPECT_EQ(again.value()->ParamsJson(), params);
 }
 
 TEST_P(SurfaceReconstructorApiConformanceTest, InvalidParamsAreRejectedNamingTheField) {
-  const auto& registry = BuiltinRegistries().surface_reconstructors;
+  const auto& registry = testing::BuiltinRegistries().surface_reconstructors;
   Result<std::unique_ptr<SurfaceReconstructor>> r = registry.Create(GetParam(), json{{"no_such_param_xyz", 1}});
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("no_such_param_xyz"), std::string::npos) << r.status().message();
@@ -210,7 +174,7 @@ TEST_P(SurfaceReconstructorApiConformanceTest, InvalidParamsAreRejectedNamingThe
 
 TEST_P(SurfaceReconstructorApiConformanceTest, UnknownMethodNamesListTheValidOnes) {
   Result<std::unique_ptr<SurfaceReconstructor>> r =
-      BuiltinRegistries().surface_reconstructors.Create(GetParam() + "_typo", json());
+      testing::BuiltinRegistries().surface_reconstructors.Create(GetParam() + "_typo", json());
   ASSERT_FALSE(r.ok());
   for (const std::string& name : ReconstructorNames()) {
     EXPECT_NE(r.status().message().find(name), std::string::npos) << r.status().message();

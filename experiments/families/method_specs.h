@@ -1,0 +1,80 @@
+// The `methods:` list every task family reads (name, label, params), and the one-time, thread-safe
+// training of those methods that every family with trained methods needs.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "datasets/core/status.h"
+#include "experiments/spec/config_node.h"
+#include "methods/api/method_registry.h"
+
+namespace perceptbench::experiments {
+
+/// One entry of an experiment file's `methods:` list.
+struct MethodSpec {
+  std::string name;   // registered method name (methods/register_builtin.cpp)
+  std::string label;  // the rows' "method" column; unique in the list; defaults to `name`
+  nlohmann::json params = nlohmann::json::object();  // the method's params (its FromJson checks them)
+};
+
+/// Reads `methods:` = [{name, label?, params?, ...}]. A label must be a valid method name (snake_case,
+/// methods/api/method_registry.h) and unique. `per_item(item, &spec)` runs for every element after
+/// name/label/params are read: it creates the method once (so an unknown name or a bad param fails
+/// at planning time, at that element: see CheckCreatable) and reads the family's own extra keys.
+/// Errors name the file:line:col of the element.
+Result<std::vector<MethodSpec>> ReadMethodSpecs(
+    const ConfigNode& methods, const std::function<Status(const ConfigNode& item, MethodSpec* spec)>& per_item);
+
+/// Creates `spec` with `params` (default: spec.params) from `registry` and discards it; an error
+/// (unknown name, bad param) is reported at `item`.
+template <class Interface>
+Status CheckCreatable(const MethodRegistry<Interface>& registry, const MethodSpec& spec, const ConfigNode& item,
+                      const nlohmann::json* params = nullptr) {
+  auto made = registry.Create(spec.name, params ? *params : spec.params);
+  if (!made.ok()) return item.Error(made.status().message());
+  return Status::Ok();
+}
+
+/// Creates every method of `specs` from `registry` and trains it on `training` (Interface::Train).
+/// A training error names the method's label ("training <label>: ...").
+template <class Interface, class Training>
+Result<std::vector<std::unique_ptr<Interface>>> CreateAndTrain(const MethodRegistry<Interface>& registry,
+                                                               const std::vector<MethodSpec>& specs,
+                                                               const Training& training) {
+  std::vector<std::unique_ptr<Interface>> trained;
+  for (const MethodSpec& m : specs) {
+    PB_ASSIGN_OR_RETURN(std::unique_ptr<Interface> made, registry.Create(m.name, m.params));
+    const Status s = made->Train(training);
+    if (!s.ok()) return s.WithContext("training " + m.label);
+    trained.push_back(std::move(made));
+  }
+  return trained;
+}
+
+/// Runs a piece of work (training, data generation) at most once per planned experiment, on the first
+/// worker that needs it; concurrent callers wait and all see the same status. Thread-safe.
+class RunOnce {
+ public:
+  /// Runs `work` if no call has run it yet; returns its status (also on every later call).
+  Status Run(const std::function<Status()>& work) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!done_) {
+      done_ = true;
+      status_ = work();
+    }
+    return status_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable bool done_ = false;
+  mutable Status status_;
+};
+
+}  // namespace perceptbench::experiments
