@@ -8,6 +8,7 @@ add_executable(experiments_test
   runner/runner_test.cpp
   runner/progress_test.cpp
   families/classification_test.cpp
+  families/method_specs_test.cpp
   families/render_check_test.cpp
 )
 target_link_libraries(experiments_test PRIVATE pb_experiments GTest::gtest_main)
