@@ -13,6 +13,13 @@ stand_in_note: >-
   Kinect v1 noise); the target (object 0) has 1 occluder placed between it and the camera and
   a scene is accepted only when the target's visible fraction (ray-cast at 320x240) lies in the
   bin; only the target is scored. Visible fraction counts pixels hidden by other objects (not self-occlusion). Each bin holds 15 scenes: rates have wide intervals (see the recognition table for the pooled ones).
+  Every object of a scene lies wholly inside the image (all sampled model points) with >=
+  min_cluster_points visible pixels, else the scene is redrawn (up to 40 draws, models reshuffled
+  every 8; session 2 had 7 of 31 objects out of view on a 1.2 x 0.8 m table, now 0.7 x 0.5 m).
+  Counting: the denominator is the objects in view (every object of an accepted draw); an object with
+  fewer than min_cluster_points points above the table plane is reported as not segmentable (its own
+  column) and stays in the denominator as a failure; objects out of view (only if no draw had all in
+  view) are counted apart, outside the denominator.
 seed: 3
 dataset:
   kind: procedural
@@ -26,6 +33,12 @@ scenes:
   num_occluders: 1
   occluder_max_gap_m: 0.08
   min_gap_m: 0.03
+  # 0.7 x 0.5 m table (a small table or desk; the paper gives no size): with the camera looking at
+  # object 0, a 1.2 x 0.8 m table put other objects outside the image. Every object of a scene must
+  # lie wholly inside the image with >= min_cluster_points visible pixels, else the scene is redrawn.
+  table_size_x_m: 0.7
+  table_size_y_m: 0.5
+  min_in_frame_fraction: 1.0
   upright: false
   max_scene_attempts: 300
 train_views: {kind: icosahedron_vertices, level: 1, radius_m: 1.0}

@@ -19,6 +19,13 @@ stand_in_note: >-
   brief asked for 200 scenes: at about 1-2.5 s per segmented object and method (N = 10, loaded 2
   cores) 200 scenes x 4 methods would take close to an hour, so the nightly size is 60 scenes;
   run with a larger scenes.count for tighter intervals.
+  Every object of a scene lies wholly inside the image (all sampled model points) with >=
+  min_cluster_points visible pixels, else the scene is redrawn (up to 40 draws, models reshuffled
+  every 8; session 2 had 7 of 31 objects out of view on a 1.2 x 0.8 m table, now 0.7 x 0.5 m).
+  Counting: the denominator is the objects in view (every object of an accepted draw); an object with
+  fewer than min_cluster_points points above the table plane is reported as not segmentable (its own
+  column) and stays in the denominator as a failure; objects out of view (only if no draw had all in
+  view) are counted apart, outside the denominator.
 seed: 2
 dataset:
   kind: procedural
@@ -32,6 +39,12 @@ scenes:
   num_occluders: 1
   occluder_max_gap_m: 0.08
   min_gap_m: 0.03
+  # 0.7 x 0.5 m table (a small table or desk; the paper gives no size): with the camera looking at
+  # object 0, a 1.2 x 0.8 m table put other objects outside the image. Every object of a scene must
+  # lie wholly inside the image with >= min_cluster_points visible pixels, else the scene is redrawn.
+  table_size_x_m: 0.7
+  table_size_y_m: 0.5
+  min_in_frame_fraction: 1.0
   upright: false
 train_views: {kind: icosahedron_vertices, level: 1, radius_m: 1.0}
 camera: {width: 640, height: 480}

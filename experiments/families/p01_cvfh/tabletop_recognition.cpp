@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -44,6 +45,21 @@ std::string Fixed(double v, int digits) {
   return buf;
 }
 
+// Fraction of `points` (model frame, metres) that lie in front of the camera (z > 0) and project
+// inside the image of K (pixel centres 0..width-1, 0..height-1), for the object at T_cam_obj
+// (camera frame: x right, y down, z forward). 0 for an empty point set.
+double InFrameFraction(const evaluators::ModelPoints& points, const Pose& T_cam_obj, const CameraIntrinsics& K) {
+  if (points.empty()) return 0.0;
+  size_t inside = 0;
+  for (const auto& p : points) {
+    const Eigen::Vector3d c = T_cam_obj * p;
+    if (!(c.z() > 0.0)) continue;
+    const Eigen::Vector2d uv = K.Project(c);
+    inside += uv.x() >= -0.5 && uv.x() <= K.width - 0.5 && uv.y() >= -0.5 && uv.y() <= K.height - 0.5;
+  }
+  return static_cast<double>(inside) / points.size();
+}
+
 struct MethodSpec {
   std::string name;   // registered PoseEstimator name
   std::string label;  // row "method" column (unique), e.g. "cvfh_n5"
@@ -70,6 +86,15 @@ struct Params {
   std::vector<std::pair<double, double>> visible_bins;  // occlusion sweep of the target (object 0)
   int scenes_per_bin = 0;
   TabletopSceneParams scene;
+  // Scene acceptance: the paper's Table I scenes hold only objects the camera sees, so a draw is kept
+  // only when every object is in view of camera 0: at least min_in_frame_fraction of its model points
+  // (sampled mesh vertices) project inside the image in front of the camera, and its rendered mask
+  // (after occlusion and sensor noise) has at least min_visible_px pixels. Otherwise the scene is
+  // redrawn (next "scene#k" stream), up to max_view_redraws draws; if none passes, the draw with the
+  // most objects in view is kept and the others are reported as not in view (outside the denominator).
+  double min_in_frame_fraction = 1.0;  // 1 = the whole object inside the image (no paper value)
+  int min_visible_px = -1;             // pixels; -1 = segmentation.min_cluster_points
+  int max_view_redraws = 40;           // draws per trial (not in the paper: a composition budget)
   // --- sensing ---
   int width = 640, height = 480;
   std::string noise = "kinect";  // none | kinect
@@ -146,6 +171,9 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Para
   PB_RETURN_IF_ERROR(scenes.Read("max_scene_attempts", &p->scene.max_scene_attempts, 1, 100000));
   PB_RETURN_IF_ERROR(scenes.Read("table_size_x_m", &p->scene.table_size_x_m, 0.1, 10.0));
   PB_RETURN_IF_ERROR(scenes.Read("table_size_y_m", &p->scene.table_size_y_m, 0.1, 10.0));
+  PB_RETURN_IF_ERROR(scenes.Read("min_in_frame_fraction", &p->min_in_frame_fraction, 0.0, 1.0));
+  PB_RETURN_IF_ERROR(scenes.Read("min_visible_px", &p->min_visible_px, -1, 10000000));
+  PB_RETURN_IF_ERROR(scenes.Read("max_view_redraws", &p->max_view_redraws, 1, 100000));
 
   if (auto camera = root.OptionalChild("camera")) PB_RETURN_IF_ERROR(ReadCameraSize(*camera, &p->width, &p->height));
   if (auto noise = root.OptionalChild("noise")) {
@@ -222,6 +250,7 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Para
   if (static_cast<size_t>(p->max_objects) > models && p->scene_count > 0) {
     return scenes.Child("max_objects").value().Error("more objects per scene than models (each model appears once)");
   }
+  if (p->min_visible_px < 0) p->min_visible_px = p->segmentation.min_cluster_points;
   p->scene.visibility_intrinsics = CameraIntrinsics::KinectV1(std::min(p->width, 320), std::min(p->height, 240));
   p->scene.num_cameras = 1;
   const Status valid_scene = p->scene.Validate();
@@ -313,49 +342,99 @@ class TabletopRecognition final : public PlannedExperiment {
     } else {
       sp.num_occluders = std::min(sp.num_occluders, trial.num_objects - 1);
     }
-    auto t_scene = Clock::now();
-    // A draw of models that cannot be arranged (e.g. a large open box as the occluder of a visibility
-    // bin) is redrawn with the next scene stream, a few times, before the trial fails.
-    auto scene = MakeTabletopScene(models, sp, StreamSeed(spec_.seed, trial.id, "scene"));
-    for (int retry = 1; retry <= 4 && !scene.ok(); ++retry) {
-      std::shuffle(order.begin(), order.end(), pick);
-      models.clear();
-      for (int k = 0; k < trial.num_objects; ++k) models.push_back(prepared_[order[k]].model);
-      scene = MakeTabletopScene(models, sp, StreamSeed(spec_.seed, trial.id, "scene#" + std::to_string(retry)));
-    }
-    if (!scene.ok()) return failed(scene.status());
-    const double scene_ms = MsSince(t_scene);
-
-    // ---- render the scene (objects + table) and apply the sensor model ----
+    // ---- scene: compose, render (objects + table), sensor model; redraw until every object is in view ----
     auto renderer = context.GetRenderer();
     if (!renderer.ok()) return failed(renderer.status());
-    std::vector<RenderItem> items;
-    for (const auto& o : scene->objects) {
-      const PreparedModel* pm = Find(o.model_id);
-      auto handle = context.UploadOnce(o.model_id, *pm->model.mesh);
-      if (!handle.ok()) return failed(handle.status());
-      items.push_back({*handle, o.T_world_obj, o.instance_id});
-    }
     const CadModel table = MakeTableModel(sp);
-    {
-      auto handle = context.UploadOnce("p01_table", *table.mesh);
-      if (!handle.ok()) return failed(handle.status());
-      items.push_back({*handle, scene->supports[0].T_world_obj, scene->supports[0].instance_id});
-    }
     const CameraIntrinsics K = CameraIntrinsics::KinectV1(params_.width, params_.height);
-    const Pose T_world_cam = scene->T_world_cams[0];
     RenderOptions options;
     options.normals = params_.noise == "kinect";
     options.mask = true;
-    auto t_render = Clock::now();
-    auto view = (*renderer)->Render(K, T_world_cam, items, options);
-    if (!view.ok()) return failed(view.status());
-    if (params_.noise == "kinect") {
-      auto noisy = ApplyKinectNoise(*view, KinectNoiseParams{}, StreamSeed(spec_.seed, trial.id, "kinect_noise"));
-      if (!noisy.ok()) return failed(noisy.status());
-      view = std::move(noisy);
+    struct Draw {
+      Scene scene;
+      RenderedView view;
+      std::vector<double> in_frame;  // per object (index k): fraction of model points inside the image
+      std::vector<int> visible_px;   // per object: rendered (noisy) mask pixels
+      std::vector<bool> in_view;     // per object: both thresholds met
+      int num_in_view = -1;
+    };
+    std::optional<Draw> kept;
+    Status last_error = Status::Ok();
+    int draws = 0;
+    double scene_ms = 0.0, render_ms = 0.0;
+    for (int attempt = 0; attempt < params_.max_view_redraws; ++attempt) {
+      ++draws;
+      // The first draw uses the "scene" stream (as before the in-view check); redraws use "scene#k".
+      const std::string stream = attempt == 0 ? "scene" : "scene#" + std::to_string(attempt);
+      auto t_scene = Clock::now();
+      auto scene = MakeTabletopScene(models, sp, StreamSeed(spec_.seed, trial.id, stream));
+      scene_ms += MsSince(t_scene);
+      if (!scene.ok()) {
+        // A draw of models that cannot be arranged (e.g. a large open box as the occluder of a
+        // visibility bin): the next draw also reshuffles the models.
+        last_error = scene.status();
+        std::shuffle(order.begin(), order.end(), pick);
+        models.clear();
+        for (int k = 0; k < trial.num_objects; ++k) models.push_back(prepared_[order[k]].model);
+        continue;
+      }
+      Draw d;
+      const Pose T_cam_world = scene->T_world_cams[0].inverse();
+      std::vector<RenderItem> items;
+      for (const auto& o : scene->objects) {
+        const PreparedModel* pm = Find(o.model_id);
+        auto handle = context.UploadOnce(o.model_id, *pm->model.mesh);
+        if (!handle.ok()) return failed(handle.status());
+        items.push_back({*handle, o.T_world_obj, o.instance_id});
+        d.in_frame.push_back(InFrameFraction(pm->points, T_cam_world * o.T_world_obj, K));
+      }
+      {
+        auto handle = context.UploadOnce("p01_table", *table.mesh);
+        if (!handle.ok()) return failed(handle.status());
+        items.push_back({*handle, scene->supports[0].T_world_obj, scene->supports[0].instance_id});
+      }
+      auto t_render = Clock::now();
+      auto view = (*renderer)->Render(K, scene->T_world_cams[0], items, options);
+      if (!view.ok()) return failed(view.status());
+      if (params_.noise == "kinect") {
+        auto noisy = ApplyKinectNoise(*view, KinectNoiseParams{}, StreamSeed(spec_.seed, trial.id, "kinect_noise"));
+        if (!noisy.ok()) return failed(noisy.status());
+        view = std::move(noisy);
+      }
+      render_ms += MsSince(t_render);
+      const int n_obj_draw = static_cast<int>(scene->objects.size());
+      std::vector<int> px(n_obj_draw + 2, 0);
+      for (const uint16_t id : view->mask.data) {
+        if (id >= 1 && id <= n_obj_draw) ++px[id];
+      }
+      d.num_in_view = 0;
+      for (int k = 0; k < n_obj_draw; ++k) {
+        d.visible_px.push_back(px[scene->objects[k].instance_id]);
+        const bool in = d.in_frame[k] >= params_.min_in_frame_fraction && d.visible_px[k] >= params_.min_visible_px &&
+                        d.visible_px[k] > 0;
+        d.in_view.push_back(in);
+        d.num_in_view += in;
+      }
+      const bool all_in_view = d.num_in_view == n_obj_draw;
+      if (!kept || d.num_in_view > kept->num_in_view) {
+        d.scene = std::move(scene).value();
+        d.view = std::move(view).value();
+        kept = std::move(d);
+      }
+      if (all_in_view) break;
+      // Some model draws cannot be arranged with all in view (e.g. a large open box as the occluder
+      // hides a mug behind it): after every kReshuffleEvery rejected draws the models are reshuffled.
+      constexpr int kReshuffleEvery = 8;
+      if ((attempt + 1) % kReshuffleEvery == 0) {
+        std::shuffle(order.begin(), order.end(), pick);
+        models.clear();
+        for (int k = 0; k < trial.num_objects; ++k) models.push_back(prepared_[order[k]].model);
+      }
     }
-    const double render_ms = MsSince(t_render);
+    if (!kept) return failed(last_error);
+    const Scene* scene = &kept->scene;
+    const RenderedView* view = &kept->view;
+    const Pose T_world_cam = scene->T_world_cams[0];
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
     ToOrganizedCloud(*view, cloud.get());
 
@@ -366,9 +445,17 @@ class TabletopRecognition final : public PlannedExperiment {
 
     // Cluster -> ground-truth instance by the (noisy) mask: majority instance of its points.
     const int n_obj = static_cast<int>(scene->objects.size());
-    std::vector<int> visible_px(n_obj + 2, 0);
-    for (const uint16_t id : view->mask.data) {
-      if (id >= 1 && id <= n_obj) ++visible_px[id];
+    // Points of each object available to the clustering: finite, between min_height_m and
+    // max_height_m above the fitted plane (what SegmentTabletop clusters). Fewer than
+    // min_cluster_points: the object cannot come out as a cluster ("not segmentable").
+    std::vector<int> above_plane(n_obj + 2, 0);
+    for (size_t i = 0; i < cloud->size(); ++i) {
+      const uint16_t id = view->mask.data[i];
+      if (id < 1 || id > n_obj) continue;
+      const auto& pt = (*cloud)[i];
+      if (!std::isfinite(pt.z)) continue;
+      const double h = seg->normal.dot(Eigen::Vector3d(pt.x, pt.y, pt.z)) + seg->d;
+      if (h > params_.segmentation.min_height_m && h <= params_.segmentation.max_height_m) ++above_plane[id];
     }
     std::vector<int> cluster_of(n_obj + 1, -1), cluster_hits(n_obj + 1, 0);
     std::vector<int> cluster_majority(seg->clusters.size(), 0);
@@ -440,7 +527,12 @@ class TabletopRecognition final : public PlannedExperiment {
         }
         if (truth.has_affordances) row.labels["true_pose"] = truth_aff.pose_class.empty() ? "(none)" : truth_aff.pose_class;
         row.values["scene_objects"] = n_obj;
-        row.values["visible_px"] = visible_px[inst.instance_id];
+        row.values["visible_px"] = kept->visible_px[k];
+        row.values["in_frame_fraction"] = kept->in_frame[k];
+        row.values["in_view"] = kept->in_view[k] ? 1.0 : 0.0;
+        row.values["scene_draws"] = draws;
+        row.values["points_above_plane"] = above_plane[inst.instance_id];
+        row.values["segmentable"] = above_plane[inst.instance_id] >= params_.segmentation.min_cluster_points ? 1.0 : 0.0;
         row.values["segmented"] = c >= 0 ? 1.0 : 0.0;
         row.values["clusters_in_scene"] = static_cast<double>(seg->clusters.size());
         row.timings_ms["scene.compose"] = scene_ms;
@@ -553,8 +645,8 @@ class TabletopRecognition final : public PlannedExperiment {
     reports::Table summary{"recognition", "Recognition with a correct pose (right model, MSSD <= " +
                                               Fixed(params_.correct_mssd_fraction, 2) + " x diameter)",
                            {"method", "correct", "objects", "rate", "wilson95_low", "wilson95_high", "topn_rate",
-                            "model_rate", "segmented_rate", "median_rot_err_deg", "median_trans_err_mm",
-                            "median_recognize_ms"},
+                            "model_rate", "segmented_rate", "not_segmentable", "not_segmented", "not_in_view",
+                            "median_rot_err_deg", "median_trans_err_mm", "median_recognize_ms"},
                            {}};
     reports::Table afford{"hidden_affordances",
                           "Hidden 0-order affordances of correctly recognised objects (fraction right)",
@@ -582,8 +674,10 @@ class TabletopRecognition final : public PlannedExperiment {
     sweep.y_label = "recognition rate (correct pose)";
     reports::Table sweep_table{"occlusion_sweep", "Target recognition rate per visible-fraction bin", {"bin"}, {}};
 
+    std::map<std::string, int> not_segmentable_per_scene;  // scene -> in-view objects below min_cluster_points
     for (const auto& method : params_.methods) {
       int n = 0, correct = 0, topn = 0, model_ok = 0, segmented = 0, failed = 0;
+      int not_in_view = 0, not_segmentable = 0;
       std::vector<double> rot, trans, rec_ms;
       std::map<std::string, std::vector<double>> stage_ms;
       int aff_n = 0, pose_right = 0, all_right = 0;
@@ -596,8 +690,21 @@ class TabletopRecognition final : public PlannedExperiment {
           failed += r.status == reports::RowStatus::kFailed;
           continue;
         }
+        // Denominator: the objects in view of the camera (every object of an accepted draw). An
+        // object out of view (only when no draw within max_view_redraws had all in view) is counted
+        // apart; an in-view object with too few points above the plane to form a cluster is counted
+        // in the denominator (a recognition failure) and also reported as not segmentable.
+        if (value(r, "in_view", 1.0) < 0.5) {
+          ++not_in_view;
+          continue;
+        }
         ++n;
         const bool ok = value(r, "correct") > 0.5;
+        const bool segmentable = value(r, "segmentable", 1.0) > 0.5;
+        not_segmentable += !segmentable;
+        if (!segmentable && &method == &params_.methods.front() && r.labels.count("scene")) {
+          ++not_segmentable_per_scene[r.labels.at("scene")];
+        }
         correct += ok;
         topn += value(r, "topn_correct") > 0.5;
         model_ok += value(r, "model_correct") > 0.5;
@@ -652,6 +759,9 @@ class TabletopRecognition final : public PlannedExperiment {
       metric("topn_rate/" + L, n ? static_cast<double>(topn) / n : 0.0, Direction::kHigherIsBetter);
       metric("segmented_rate/" + L, n ? static_cast<double>(segmented) / n : 0.0, Direction::kHigherIsBetter);
       metric("failed_rows/" + L, failed, Direction::kLowerIsBetter);
+      metric("not_in_view/" + L, not_in_view, Direction::kLowerIsBetter);
+      metric("not_segmentable/" + L, not_segmentable, Direction::kLowerIsBetter);
+      metric("not_segmented/" + L, n - segmented, Direction::kLowerIsBetter);
       if (!rot.empty()) {
         metric("median_rot_err_deg/" + L, evaluators::Median(rot), Direction::kLowerIsBetter);
         metric("median_trans_err_mm/" + L, evaluators::Median(trans), Direction::kLowerIsBetter);
@@ -665,6 +775,8 @@ class TabletopRecognition final : public PlannedExperiment {
       summary.rows.push_back({L, std::to_string(correct), std::to_string(n), Fixed(rate, 4), Fixed(ci.low, 4),
                               Fixed(ci.high, 4), Fixed(n ? double(topn) / n : 0.0, 4),
                               Fixed(n ? double(model_ok) / n : 0.0, 4), Fixed(n ? double(segmented) / n : 0.0, 4),
+                              std::to_string(not_segmentable), std::to_string(n - segmented),
+                              std::to_string(not_in_view),
                               rot.empty() ? "" : Fixed(evaluators::Median(rot), 2),
                               trans.empty() ? "" : Fixed(evaluators::Median(trans), 2),
                               rec_ms.empty() ? "" : Fixed(evaluators::Median(rec_ms), 1)});
@@ -743,37 +855,58 @@ class TabletopRecognition final : public PlannedExperiment {
         t.columns.push_back(col.header + " paper");
         t.columns.push_back(col.header + " diff");
       }
+      // "ours" = correct / objects in view of that method's rows (all the scene's objects once every
+      // object is in view); "paper" = the paper's count over its objects; the last two columns count
+      // the in-view objects and, of those, the ones with too few points above the plane to be
+      // segmented (they stay in the denominator as failures).
+      t.columns.push_back("objects in view");
+      t.columns.push_back("not segmentable");
       std::vector<int> ours_total(params_.paper_columns.size(), 0), paper_total(params_.paper_columns.size(), 0);
-      int objects_total = 0;
+      std::vector<int> ours_n_total(params_.paper_columns.size(), 0);
+      int objects_total = 0, in_view_total = 0, not_segmentable_total = 0;
       for (size_t s = 0; s < trials_.size(); ++s) {
         const int n = trials_[s].num_objects;
         objects_total += n;
         std::vector<std::string> row = {"Scene " + std::to_string(s + 1)};
+        int in_view = 0;
         for (size_t c = 0; c < params_.paper_columns.size(); ++c) {
           const auto& col = params_.paper_columns[c];
           const auto& by_scene = per_scene[col.method];
           const auto it = by_scene.find(trials_[s].id);
           const int ours = it == by_scene.end() ? 0 : it->second.first;
+          const int ours_n = it == by_scene.end() ? 0 : it->second.second;
+          if (c == 0) in_view = ours_n;
           const int paper = s < col.per_scene.size() ? col.per_scene[s] : -1;
           ours_total[c] += ours;
+          ours_n_total[c] += ours_n;
           paper_total[c] += std::max(0, paper);
-          row.push_back(std::to_string(ours) + "/" + std::to_string(n));
+          row.push_back(std::to_string(ours) + "/" + std::to_string(ours_n));
           row.push_back(paper >= 0 ? std::to_string(paper) + "/" + std::to_string(n) : "");
           row.push_back(paper >= 0 ? std::to_string(ours - paper) : "");
         }
+        const auto ns = not_segmentable_per_scene.find(trials_[s].id);
+        const int not_seg = ns == not_segmentable_per_scene.end() ? 0 : ns->second;
+        in_view_total += in_view;
+        not_segmentable_total += not_seg;
+        row.push_back(std::to_string(in_view) + "/" + std::to_string(n));
+        row.push_back(std::to_string(not_seg));
         t.rows.push_back(std::move(row));
       }
       std::vector<std::string> total = {"Total"}, pct = {"Percentage"};
       for (size_t c = 0; c < params_.paper_columns.size(); ++c) {
-        total.push_back(std::to_string(ours_total[c]) + "/" + std::to_string(objects_total));
+        total.push_back(std::to_string(ours_total[c]) + "/" + std::to_string(ours_n_total[c]));
         total.push_back(std::to_string(paper_total[c]) + "/" + std::to_string(objects_total));
         total.push_back(std::to_string(ours_total[c] - paper_total[c]));
-        const double po = 100.0 * ours_total[c] / std::max(1, objects_total);
+        const double po = 100.0 * ours_total[c] / std::max(1, ours_n_total[c]);
         const double pp = 100.0 * paper_total[c] / std::max(1, objects_total);
         pct.push_back(Fixed(po, 1) + " %");
         pct.push_back(Fixed(pp, 1) + " %");
         pct.push_back(Fixed(po - pp, 1));
       }
+      total.push_back(std::to_string(in_view_total) + "/" + std::to_string(objects_total));
+      total.push_back(std::to_string(not_segmentable_total));
+      pct.push_back(Fixed(100.0 * in_view_total / std::max(1, objects_total), 1) + " %");
+      pct.push_back(Fixed(100.0 * not_segmentable_total / std::max(1, in_view_total), 1) + " %");
       t.rows.push_back(std::move(total));
       t.rows.push_back(std::move(pct));
       report->tables.push_back(std::move(t));

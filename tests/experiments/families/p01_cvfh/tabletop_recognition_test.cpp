@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -99,6 +100,56 @@ TEST_F(P01TabletopTest, ScenesAreSegmentedAndEveryObjectIsScoredWithTable1Layout
   EXPECT_EQ(table1->rows[0][2], "2/2");  // paper column
   EXPECT_EQ(table1->rows[2][0], "Total");
   EXPECT_EQ(table1->rows[2][2], "3/5");
+  ASSERT_EQ(table1->columns.size(), 6u);  // scene, ours, paper, diff, objects in view, not segmentable
+  EXPECT_EQ(table1->columns[4], "objects in view");
+  EXPECT_EQ(table1->rows[2][4], "5/5");  // every object in view
+}
+
+// The bug of session 2: camera 0 looks at object 0 only, so on a large table other objects fell
+// outside the image (0 visible pixels) and were scored as recognition failures. Now a draw is kept
+// only when every object lies inside the image with enough visible pixels to be segmented.
+TEST_F(P01TabletopTest, EveryScoredObjectIsInViewOfTheCamera) {
+  // A 1.6 x 1.1 m table spreads the objects beyond the field of view around object 0 (with this seed
+  // the first draw of both scenes has an object out of view; the redraws find all in view).
+  const std::string scenes =
+      "{objects_per_scene: [4, 4], num_occluders: 1, min_gap_m: 0.03, table_size_x_m: 1.6, table_size_y_m: 1.1";
+  // The old behaviour (the first draw is kept, no redraw): some objects are out of view; they are
+  // now counted apart (not_in_view) and kept out of the denominator instead of being failures.
+  auto first_draw = Run(Spec(scenes + ", max_view_redraws: 1}"));
+  ASSERT_TRUE(first_draw.ok()) << first_draw.status().message();
+  int out_of_view = 0;
+  for (const auto& r : first_draw->rows) {
+    if (r.method != "vfh_a") continue;
+    out_of_view += r.values.at("visible_px") == 0 || r.values.at("in_frame_fraction") < 1.0;
+  }
+  EXPECT_GT(out_of_view, 0) << "the large table should put some object out of view on the first draw";
+  std::map<std::string, double> first_metrics;
+  for (const auto& m : first_draw->metrics) first_metrics[m.name] = m.value;
+  EXPECT_GT(first_metrics.at("not_in_view/vfh_a"), 0);
+  EXPECT_EQ(first_metrics.at("objects/vfh_a") + first_metrics.at("not_in_view/vfh_a"), 8);
+
+  fs::remove_all(dir_ / "out");
+  auto report = Run(Spec(scenes + "}"));
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  EXPECT_EQ(report->rows.size(), 16u);  // 8 objects x 2 methods
+  for (const auto& r : report->rows) {
+    EXPECT_GT(r.values.at("visible_px"), 0) << r.trial_id;
+    EXPECT_GE(r.values.at("visible_px"), 40) << r.trial_id;  // min_cluster_points of the spec
+    EXPECT_EQ(r.values.at("in_frame_fraction"), 1.0) << r.trial_id;
+    EXPECT_EQ(r.values.at("in_view"), 1.0) << r.trial_id;
+    EXPECT_TRUE(r.values.count("segmentable")) << r.trial_id;
+  }
+  std::map<std::string, double> metrics;
+  for (const auto& m : report->metrics) metrics[m.name] = m.value;
+  EXPECT_EQ(metrics.at("objects/vfh_a"), 8);  // the denominator: every object, all in view
+  EXPECT_EQ(metrics.at("not_in_view/vfh_a"), 0);
+  EXPECT_TRUE(metrics.count("not_segmentable/vfh_a"));
+  const reports::Table* summary = nullptr;
+  for (const auto& t : report->tables) {
+    if (t.id == "recognition") summary = &t;
+  }
+  ASSERT_NE(summary, nullptr);
+  EXPECT_NE(std::find(summary->columns.begin(), summary->columns.end(), "not_segmentable"), summary->columns.end());
 }
 
 TEST_F(P01TabletopTest, OcclusionSweepDrawsALineChart) {
