@@ -6,6 +6,7 @@ target_sources(pb_methods PRIVATE
   pcl_descriptors.cpp
   esf_descriptor.cpp
   p01_recognizer.cpp
+  serial_kdtree.cpp
 )
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/affordances/CMakeLists.txt)
   add_subdirectory(affordances)

@@ -10,6 +10,7 @@
 
 #include "datasets/core/check.h"
 #include "methods/api/param_checks.h"
+#include "methods/p01_cvfh/serial_kdtree.h"
 
 namespace perceptbench::p01 {
 namespace {
@@ -47,7 +48,8 @@ std::vector<std::vector<int>> StableRegions(const pcl::PointCloud<pcl::PointNorm
   if (kept->size() < static_cast<size_t>(std::max(options.min_region_points, 1))) return regions;
   kept->is_dense = true;
 
-  auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>(/*sorted=*/false);
+  // Same FLANN index as pcl::search::KdTree, without its per-query OpenMP region (serial_kdtree.h).
+  auto tree = std::make_shared<SerialKdTree<pcl::PointNormal>>(/*sorted=*/false);
   tree->setInputCloud(kept);
   if (options.recompute_normals) {  // pcl::CVFHEstimation's behaviour (not the paper's)
     pcl::NormalEstimation<pcl::PointNormal, pcl::PointNormal> estimation;

@@ -20,10 +20,12 @@
 #include "methods/p01_cvfh/crh.h"
 #include "methods/p01_cvfh/histogram_metric.h"
 #include "methods/p01_cvfh/pcl_descriptors.h"
+#include "methods/p01_cvfh/serial_kdtree.h"
 
 namespace perceptbench::p01 {
 
 using Xyz = pcl::PointCloud<pcl::PointXYZ>;
+using XyzTree = SerialKdTree<pcl::PointXYZ>;
 
 struct P01Recognizer::Database {
   struct View {
@@ -31,6 +33,7 @@ struct P01Recognizer::Database {
     std::string model_id;
     Eigen::Isometry3d T_cam_obj = Eigen::Isometry3d::Identity();
     Xyz::ConstPtr points;  // voxel-grid points of the view, its camera frame, metres
+    std::shared_ptr<const XyzTree> tree;  // over `points`, built once at training (ranking stage)
   };
   struct Region {
     int view = 0;
@@ -115,16 +118,13 @@ Xyz::Ptr PointsOf(const pcl::PointCloud<pcl::PointNormal>& cloud) {
 }
 
 /// Points of `source` (after `T`) with a neighbour in `tree` within `distance` metres.
-int CountInliers(const Xyz& source, const Eigen::Matrix4f& T, const pcl::search::KdTree<pcl::PointXYZ>& tree,
-                 double distance) {
+int CountInliers(const Xyz& source, const Eigen::Matrix4f& T, const XyzTree& tree, double distance) {
   const float max_sq = static_cast<float>(distance * distance);
-  pcl::Indices index(1);
-  std::vector<float> sq(1);
+  const Eigen::Matrix3f R = T.topLeftCorner<3, 3>();
+  const Eigen::Vector3f t = T.topRightCorner<3, 1>();
   int inliers = 0;
   for (const auto& p : source) {
-    pcl::PointXYZ q;
-    q.getVector4fMap() = T * Eigen::Vector4f(p.x, p.y, p.z, 1.0f);
-    if (tree.nearestKSearch(q, 1, index, sq) > 0 && sq[0] <= max_sq) ++inliers;
+    if (tree.NearestSquaredDistance(R * p.getVector3fMap() + t) <= max_sq) ++inliers;
   }
   return inliers;
 }
@@ -217,6 +217,9 @@ Status P01Recognizer::Train(const PoseTrainingSet& training) {
     view.model_id = v.model_id;
     view.T_cam_obj = v.T_cam_obj;
     view.points = PointsOf(*cloud.value());
+    auto view_tree = std::make_shared<XyzTree>();
+    view_tree->setInputCloud(view.points);
+    view.tree = std::move(view_tree);
     db->views.push_back(std::move(view));
   }
   if (db->regions.empty()) return InvalidInput(name + ": no training view gave a descriptor");
@@ -286,7 +289,8 @@ RecognitionResult P01Recognizer::Recognize(const Sample& sample) const {
     }
 
     auto scene_points = PointsOf(cloud);
-    auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+    // One kd-tree over the observation for every roll test, ICP and inlier count below.
+    auto tree = std::make_shared<XyzTree>();
     tree->setInputCloud(scene_points);
 
     // ---- 3. roll from the CRH (best peak by un-refined inliers) ----
@@ -356,12 +360,11 @@ RecognitionResult P01Recognizer::Recognize(const Sample& sample) const {
         // view's points instead favours large views: a bigger view of another object near the
         // observation collects more "inliers" than the right, smaller one.)
         const int view_inliers = CountInliers(*source, refine, *tree, params_.inlier_distance_m);
-        auto aligned_view = pcl::make_shared<Xyz>();
-        pcl::transformPointCloud(*source, *aligned_view, refine);
-        pcl::search::KdTree<pcl::PointXYZ> view_tree;
-        view_tree.setInputCloud(aligned_view);
-        const int inliers =
-            CountInliers(*scene_points, Eigen::Matrix4f::Identity(), view_tree, params_.inlier_distance_m);
+        // Observed points near the aligned view, searched in the view's own (training-time) tree:
+        // the observation is moved into the view's frame by the inverse alignment.
+        const Eigen::Matrix4f T_view_scene =
+            (refine * aligned[c].T_scene_view.matrix().cast<float>()).inverse();
+        const int inliers = CountInliers(*scene_points, T_view_scene, *view.tree, params_.inlier_distance_m);
         Scored s;
         s.inliers = inliers;
         s.view_inliers = view_inliers;

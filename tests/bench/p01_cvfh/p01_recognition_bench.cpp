@@ -6,6 +6,7 @@
 // reported as counters (ms per recognition).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -22,7 +23,8 @@ namespace {
 
 struct BenchData {
   PoseTrainingSet training;
-  Sample test;
+  Sample test;      // 320 x 240
+  Sample test_vga;  // the same held-out view at 640 x 480 (a full-size table-top cluster: ~3-4k raw points)
   bool ok = false;
 };
 
@@ -52,9 +54,9 @@ const BenchData& Data() {
       const CadModel model = procedural::MakeCadModel(category, 0, 1).value();
       const MeshHandle mesh = renderer.value()->Upload(*model.mesh).value();
       d.training.models.push_back(model);
-      auto render = [&](const Pose& T_obj_cam, const std::string& id) {
+      auto render = [&](const Pose& T_obj_cam, const std::string& id, const CameraIntrinsics& intrinsics) {
         const RenderedView view =
-            renderer.value()->Render(K, T_obj_cam, {RenderItem{mesh, Pose::Identity(), 1}}, options).value();
+            renderer.value()->Render(intrinsics, T_obj_cam, {RenderItem{mesh, Pose::Identity(), 1}}, options).value();
         Sample s;
         s.id = id;
         s.cloud = std::make_shared<const pcl::PointCloud<pcl::PointXYZRGB>>(ToOrganizedCloud(view));
@@ -62,10 +64,13 @@ const BenchData& Data() {
       };
       for (size_t i = 0; i < train_poses.size(); ++i) {
         d.training.views.push_back(
-            TrainingView{model.id, render(train_poses[i], model.id + "/train_" + std::to_string(i)),
+            TrainingView{model.id, render(train_poses[i], model.id + "/train_" + std::to_string(i), K),
                          train_poses[i].inverse()});
       }
-      if (std::string(category) == "mug") d.test = render(test_poses[7], "mug_00/test_7");
+      if (std::string(category) == "mug") {
+        d.test = render(test_poses[7], "mug_00/test_7", K);
+        d.test_vga = render(test_poses[7], "mug_00/test_7_vga", CameraIntrinsics::KinectV1(640, 480));
+      }
     }
     d.ok = true;
     return d;
@@ -74,7 +79,7 @@ const BenchData& Data() {
 }
 
 void BM_P01Recognize(benchmark::State& state, const char* name, p01::P01Descriptor descriptor,
-                     nlohmann::json params = nlohmann::json{{"num_candidates", 10}}) {
+                     nlohmann::json params = nlohmann::json{{"num_candidates", 10}}, bool vga = false) {
   const BenchData& data = Data();
   if (!data.ok) {
     state.SkipWithError("rendering failed");
@@ -88,7 +93,7 @@ void BM_P01Recognize(benchmark::State& state, const char* name, p01::P01Descript
   StageTimes total;
   int64_t runs = 0;
   for (auto _ : state) {
-    RecognitionResult r = method.value()->Recognize(data.test);
+    RecognitionResult r = method.value()->Recognize(vga ? data.test_vga : data.test);
     if (!r.status.ok()) {
       state.SkipWithError(r.status.message().c_str());
       return;
@@ -100,6 +105,9 @@ void BM_P01Recognize(benchmark::State& state, const char* name, p01::P01Descript
   for (const char* stage : {"normals", "descriptor", "search", "crh", "icp"}) {
     state.counters[std::string(stage) + "_ms"] = total.Get(stage) / std::max<int64_t>(runs, 1);
   }
+  size_t finite = 0;
+  for (const auto& p : *(vga ? data.test_vga : data.test).cloud) finite += std::isfinite(p.z) ? 1 : 0;
+  state.counters["input_points"] = static_cast<double>(finite);
   state.counters["all_stages_ms"] = total.TotalMs() / std::max<int64_t>(runs, 1);
   const auto size = static_cast<p01::P01Recognizer*>(method.value().get())->DatabaseSize();
   state.counters["db_views"] = static_cast<double>(size.first);
@@ -109,6 +117,10 @@ void BM_P01Recognize(benchmark::State& state, const char* name, p01::P01Descript
 
 BENCHMARK_CAPTURE(BM_P01Recognize, cvfh, "p01_cvfh", p01::P01Descriptor::kCvfh)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_P01Recognize, vfh, "p01_vfh", p01::P01Descriptor::kVfh263)->Unit(benchmark::kMillisecond);
+// The held-out view at 640 x 480 (the experiments' camera): more raw points, about as many voxels.
+BENCHMARK_CAPTURE(BM_P01Recognize, cvfh_vga, "p01_cvfh 640x480", p01::P01Descriptor::kCvfh,
+                  nlohmann::json{{"num_candidates", 10}}, true)
+    ->Unit(benchmark::kMillisecond);
 // Sensitivity of the dominant stage: PCL's default of 10 ICP iterations instead of our 20.
 BENCHMARK_CAPTURE(BM_P01Recognize, cvfh_icp10, "p01_cvfh icp_iterations=10", p01::P01Descriptor::kCvfh,
                   nlohmann::json{{"num_candidates", 10}, {"icp_iterations", 10}})
