@@ -8,6 +8,7 @@
 #include "methods/p03_lidar_templates/global_pca.h"
 #include "methods/p03_lidar_templates/local_descriptors.h"
 #include "methods/p03_lidar_templates/template_icp.h"
+#include "methods/p01_cvfh/p01_classifier.h"
 #include "methods/p01_cvfh/p01_recognizer.h"
 #include "methods/p15_vosch/vosch_classifier.h"
 #include "methods/p14_gng/p14_gng.h"
@@ -21,6 +22,14 @@ void RegisterBuiltinMethods(Registries& registries) {
                              "chi-square)",
                              &VfhNnClassifier::Create);
   // p03 (template-alignment classification of LIDAR segments, Sec. III-IV)
+  registries.classifiers.Add("p01_cvfh_nn",
+                             "p01: CVFH (Eqs. 1-5, absolute counts) per stable region + 1-NN on Eq. 7 (min over "
+                             "regions)",
+                             &p01::P01NnClassifier::CreateCvfh);
+  registries.classifiers.Add("p01_vfh_nn", "p01: the paper's VFH (PCL, 263 bins) + 1-NN on Eq. 7",
+                             &p01::P01NnClassifier::CreateVfh);
+  registries.classifiers.Add("p01_esf_nn", "p01: PCL ESF (640 bins, seeded) + 1-NN on Eq. 7",
+                             &p01::P01NnClassifier::CreateEsf);
   registries.classifiers.Add(TemplateIcpClassifier::kName,
                              "p03: template alignment (centroid / ground pre-alignment + ICP 3D, 2.5D, 2D or none; "
                              "params alignment, residual eq1|eq2_symmetric) + nearest template",

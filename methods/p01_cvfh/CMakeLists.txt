@@ -7,6 +7,8 @@ target_sources(pb_methods PRIVATE
   esf_descriptor.cpp
   p01_recognizer.cpp
   serial_kdtree.cpp
+  view_symmetry.cpp
+  p01_classifier.cpp
 )
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/affordances/CMakeLists.txt)
   add_subdirectory(affordances)

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <set>
@@ -21,6 +22,7 @@
 #include "methods/p01_cvfh/histogram_metric.h"
 #include "methods/p01_cvfh/pcl_descriptors.h"
 #include "methods/p01_cvfh/serial_kdtree.h"
+#include "methods/p01_cvfh/view_symmetry.h"
 
 namespace perceptbench::p01 {
 
@@ -43,6 +45,7 @@ struct P01Recognizer::Database {
   };
   std::vector<View> views;
   std::vector<Region> regions;
+  size_t removed_symmetric_views = 0;
 };
 
 const char* P01MethodName(P01Descriptor descriptor) {
@@ -71,6 +74,9 @@ Status P01Params::Validate() const {
     PB_RETURN_IF_ERROR(params::Nested("regions", regions.Validate()));
   }
   PB_RETURN_IF_ERROR(params::RequireInRange("esf_seed", esf_seed, 1, 2147483646));
+  PB_RETURN_IF_ERROR(params::RequireInRange("our_cvfh_refine_clusters", our_cvfh_refine_clusters, 0.0, 100.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("symmetric_view_tolerance_deg", symmetric_view_tolerance_deg, 0.0, 90.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("symmetric_view_max_distance", symmetric_view_max_distance, 0.0, 1.0));
   PB_RETURN_IF_ERROR(params::RequireInRange("num_candidates", num_candidates, 1, 1000));
   PB_RETURN_IF_ERROR(params::RequireInRange("roll_peak_fraction", roll_peak_fraction, 0.0, 1.0));
   PB_RETURN_IF_ERROR(params::RequireInRange("roll_band_deg", roll_band_deg, 0.0, 180.0));
@@ -90,7 +96,7 @@ Result<std::vector<DescriptorRegion>> ComputeDescriptors(const pcl::PointCloud<p
     case P01Descriptor::kVfh263:
       return ComputeVfh263(cloud, params.vfh_normalize_bins);
     case P01Descriptor::kOurCvfh:
-      return ComputeOurCvfh(cloud, params.regions);
+      return ComputeOurCvfh(cloud, params.regions, params.our_cvfh_refine_clusters);
     case P01Descriptor::kEsf:
       return ComputeEsf(cloud, static_cast<uint32_t>(params.esf_seed));
   }
@@ -176,6 +182,32 @@ P01Recognizer::~P01Recognizer() = default;
 
 nlohmann::json P01Recognizer::ParamsJson() const { return params::ToJson(params_); }
 
+size_t P01Recognizer::RemovedSymmetricViews() const {
+  return database_ == nullptr ? 0 : database_->removed_symmetric_views;
+}
+
+namespace {
+
+/// Symmetric Hausdorff distance of two descriptor sets under Eq. 7: the largest distance from a
+/// histogram of either set to its nearest in the other (2 when a set is empty or sizes differ).
+double SetDistance(const std::vector<DescriptorRegion>& a, const std::vector<DescriptorRegion>& b) {
+  if (a.empty() || b.empty()) return 2.0;
+  auto directed = [](const std::vector<DescriptorRegion>& x, const std::vector<DescriptorRegion>& y) {
+    double worst = 0.0;
+    for (const DescriptorRegion& p : x) {
+      double best = 2.0;
+      for (const DescriptorRegion& q : y) {
+        if (p.histogram.size() == q.histogram.size()) best = std::min(best, P01HistogramDistance(p.histogram, q.histogram));
+      }
+      worst = std::max(worst, best);
+    }
+    return worst;
+  };
+  return std::max(directed(a, b), directed(b, a));
+}
+
+}  // namespace
+
 std::pair<size_t, size_t> P01Recognizer::DatabaseSize() const {
   if (database_ == nullptr) return {0, 0};
   return {database_->views.size(), database_->regions.size()};
@@ -189,6 +221,11 @@ Status P01Recognizer::Train(const PoseTrainingSet& training) {
     if (m.id.empty()) return InvalidInput(name + ": a model has an empty id");
     if (!model_ids.insert(m.id).second) return InvalidInput(name + ": model id \"" + m.id + "\" appears twice");
   }
+  std::map<std::string, const CadModel*> model_of;
+  for (const CadModel& m : training.models) model_of[m.id] = &m;
+  // Kept views per model: (T_obj_cam, descriptor set), for the symmetric-duplicate test.
+  std::map<std::string, std::vector<std::pair<Pose, std::vector<DescriptorRegion>>>> kept;
+  const double symmetry_tolerance_rad = params_.symmetric_view_tolerance_deg * 3.14159265358979323846 / 180.0;
   auto db = std::make_shared<Database>();
   db->views.reserve(training.views.size());
   for (size_t i = 0; i < training.views.size(); ++i) {
@@ -202,6 +239,23 @@ Status P01Recognizer::Train(const PoseTrainingSet& training) {
     if (!cloud.ok()) return Status(cloud.status().code(), context + ": " + cloud.status().message());
     Result<std::vector<DescriptorRegion>> regions = ComputeDescriptors(*cloud.value(), params_);
     if (!regions.ok()) return Status(regions.status().code(), context + ": " + regions.status().message());
+    const CadModel& model = *model_of.at(v.model_id);
+    if (params_.remove_symmetric_views && !model.symmetries.empty()) {
+      const Pose T_obj_cam = v.T_cam_obj.inverse();
+      bool duplicate = false;
+      for (const auto& [other_pose, other_regions] : kept[v.model_id]) {
+        if (ViewsRelatedBySymmetry(other_pose, T_obj_cam, model.symmetries, symmetry_tolerance_rad) &&
+            SetDistance(regions.value(), other_regions) <= params_.symmetric_view_max_distance) {
+          duplicate = true;
+          break;
+        }
+      }
+      if (duplicate) {
+        ++db->removed_symmetric_views;
+        continue;
+      }
+      kept[v.model_id].emplace_back(T_obj_cam, regions.value());
+    }
     const int view_index = static_cast<int>(db->views.size());
     for (const DescriptorRegion& r : regions.value()) {
       if (!(r.centroid.z() > 0.0f)) continue;  // CRH needs a centroid in front of the camera

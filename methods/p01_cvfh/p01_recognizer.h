@@ -60,6 +60,23 @@ struct P01Params {
   bool vfh_normalize_bins = true;
   /// p01_esf only: seed of ESF's 20000 random point triples (any fixed value; >= 1).
   int esf_seed = 1;
+  /// p01_our_cvfh only: pcl::OURCVFHEstimation::setRefineClusters factor; 0 = refinement off (every
+  /// point of a smooth region stays in it). Not PCL's default 1: that aborts the process on views
+  /// whose refined region has 1-2 points (a noisy ball; README "OUR-CVFH"). In [0, 100].
+  double our_cvfh_refine_clusters = 0.0;
+  // ---- training (Sec. IV-A) ----
+  /// "Indistinguishable views [...] of symmetric objects [...] are considered just once": a training
+  /// view is dropped when a kept view of the same model is related to it by a model symmetry
+  /// (CadModel::symmetries; pose test within symmetric_view_tolerance_deg, up to roll) AND their
+  /// descriptor sets are within symmetric_view_max_distance (Eq. 7, symmetric Hausdorff over
+  /// regions). Models without symmetries keep every view.
+  bool remove_symmetric_views = true;
+  /// Angle tolerance of the pose test, degrees (camera centre as seen from the model, and viewing
+  /// direction). A choice: icosahedron vertices related by a symmetry coincide to rounding.
+  double symmetric_view_tolerance_deg = 1.0;
+  /// Eq. 7 distance below which two symmetry-related views count as indistinguishable. A choice:
+  /// it guards against a declared symmetry the tessellated mesh does not have (README).
+  double symmetric_view_max_distance = 0.25;
   // ---- matching ----
   /// N: candidates post-processed (paper Table I: 5 and 10). In [1, 1000].
   int num_candidates = 10;
@@ -96,6 +113,10 @@ struct P01Params {
     if (descriptor == P01Descriptor::kCvfh || descriptor == P01Descriptor::kOurCvfh) f("regions", regions);
     if (descriptor == P01Descriptor::kVfh263) f("vfh_normalize_bins", vfh_normalize_bins);
     if (descriptor == P01Descriptor::kEsf) f("esf_seed", esf_seed);
+    if (descriptor == P01Descriptor::kOurCvfh) f("our_cvfh_refine_clusters", our_cvfh_refine_clusters);
+    f("remove_symmetric_views", remove_symmetric_views);
+    f("symmetric_view_tolerance_deg", symmetric_view_tolerance_deg);
+    f("symmetric_view_max_distance", symmetric_view_max_distance);
     f("num_candidates", num_candidates);
     f("roll_peak_fraction", roll_peak_fraction);
     f("roll_band_deg", roll_band_deg);
@@ -138,6 +159,8 @@ class P01Recognizer final : public PoseEstimator {
 
   /// Database size after Train: (views, descriptors).
   std::pair<size_t, size_t> DatabaseSize() const;
+  /// Training views dropped as symmetric duplicates by the last Train (remove_symmetric_views).
+  size_t RemovedSymmetricViews() const;
 
  private:
   struct Database;

@@ -66,7 +66,7 @@ Result<std::vector<DescriptorRegion>> ComputeVfh263(const pcl::PointCloud<pcl::P
 }
 
 Result<std::vector<DescriptorRegion>> ComputeOurCvfh(const pcl::PointCloud<pcl::PointNormal>& cloud,
-                                                     const CvfhOptions& options) {
+                                                     const CvfhOptions& options, double refine_clusters) {
   if (cloud.size() < 2) return InvalidInput("OUR-CVFH: " + std::to_string(cloud.size()) + " points, need >= 2");
   try {
     auto xyz = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
@@ -89,6 +89,11 @@ Result<std::vector<DescriptorRegion>> ComputeOurCvfh(const pcl::PointCloud<pcl::
     our.setMinPoints(static_cast<size_t>(options.min_region_points));
     our.setNormalizeBins(options.normalize_bins);
     our.setRadiusNormals(static_cast<float>(options.recompute_normal_radius_m));
+    // PCL keeps a region's points with acos(n . mean) < eps x refine_clusters. Off (<= 0): a factor
+    // with eps x factor > pi keeps all of them, so no region shrinks to the 1-2 equidistant points
+    // whose SGURF weights sum to 0 (NaN frame -> negative bin index -> Eigen assertion abort).
+    const double eps_rad = options.region_angle_deg * kPi / 180.0;
+    our.setRefineClusters(static_cast<float>(refine_clusters > 0.0 ? refine_clusters : 1.01 * kPi / eps_rad + 1.0));
     pcl::PointCloud<pcl::VFHSignature308> signatures;
     our.compute(signatures);
     if (signatures.empty()) return InternalError("OURCVFHEstimation returned no signature");

@@ -27,8 +27,11 @@ Result<std::vector<DescriptorRegion>> ComputeVfh263(const pcl::PointCloud<pcl::P
 /// recompute_normal_radius_m as PCL always does). One DescriptorRegion per output signature (a
 /// region can give several, one per SGURF axis ambiguity), anchored at its region's centroid. The
 /// SGURF reference frames are not used: the pose comes from the shared CRH + ICP stages.
+/// refine_clusters is PCL's setRefineClusters factor (a region keeps the points within
+/// refine_clusters x t_n of its mean normal); <= 0 keeps every point of the region (refinement
+/// off). PCL's default 1 aborts the process on some full-size views (README "OUR-CVFH").
 Result<std::vector<DescriptorRegion>> ComputeOurCvfh(const pcl::PointCloud<pcl::PointNormal>& cloud,
-                                                     const CvfhOptions& options);
+                                                     const CvfhOptions& options, double refine_clusters = 0.0);
 
 /// pcl::ESFEstimation (Wohlkinger & Vincze, ROBIO 2011; 640 bins) of the view's points. PCL 1.13
 /// seeds rand() from time(nullptr) on every call (non-deterministic, and not thread-safe); our

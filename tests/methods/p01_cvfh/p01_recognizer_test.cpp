@@ -85,7 +85,8 @@ TEST(P01RecognizerTest, RegisteredNamesAndDescriptorSpecificParams) {
 }
 
 TEST(P01RecognizerTest, ATrainingViewIsAmongItsOwnCandidatesWithItsPose) {
-  auto m = Trained("p01_cvfh");
+  // Every training view kept (a symmetric duplicate would be represented by another view).
+  auto m = Trained("p01_cvfh", json{{"remove_symmetric_views", false}});
   ASSERT_NE(m, nullptr);
   for (size_t i : {5u, 42u + 10u, 3 * 42u + 20u}) {  // a ball, a torus and a mug view
     const testing::ConformanceView& v = Data().training[i];

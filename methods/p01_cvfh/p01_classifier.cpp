@@ -1,0 +1,149 @@
+// P01NnClassifier (p01_classifier.h).
+#include "methods/p01_cvfh/p01_classifier.h"
+
+#include <algorithm>
+#include <exception>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "datasets/core/check.h"
+#include "methods/api/oriented_cloud.h"
+#include "methods/api/params.h"
+#include "methods/p01_cvfh/histogram_metric.h"
+
+namespace perceptbench::p01 {
+
+Status P01NnParams::Validate() const { return AsRecognizerParams().Validate(); }
+
+P01Params P01NnParams::AsRecognizerParams() const {
+  P01Params p;
+  p.descriptor = descriptor;
+  p.voxel_leaf_m = voxel_leaf_m;
+  p.normal_radius_m = normal_radius_m;
+  p.min_points = min_points;
+  p.regions = regions;
+  p.vfh_normalize_bins = vfh_normalize_bins;
+  p.esf_seed = esf_seed;
+  return p;
+}
+
+Result<std::unique_ptr<ObjectClassifier>> P01NnClassifier::Create(P01Descriptor descriptor, const nlohmann::json& j) {
+  P01NnParams p;
+  p.descriptor = descriptor;
+  PB_RETURN_IF_ERROR(params::UpdateFromJson(j, &p));
+  PB_RETURN_IF_ERROR(p.Validate());
+  return std::unique_ptr<ObjectClassifier>(std::make_unique<P01NnClassifier>(p));
+}
+Result<std::unique_ptr<ObjectClassifier>> P01NnClassifier::CreateCvfh(const nlohmann::json& j) {
+  return Create(P01Descriptor::kCvfh, j);
+}
+Result<std::unique_ptr<ObjectClassifier>> P01NnClassifier::CreateVfh(const nlohmann::json& j) {
+  return Create(P01Descriptor::kVfh263, j);
+}
+Result<std::unique_ptr<ObjectClassifier>> P01NnClassifier::CreateEsf(const nlohmann::json& j) {
+  return Create(P01Descriptor::kEsf, j);
+}
+
+P01NnClassifier::P01NnClassifier(const P01NnParams& params) : params_(params) {
+  PB_CHECK(params_.Validate().ok()) << params_.Validate().message();
+}
+P01NnClassifier::~P01NnClassifier() = default;
+
+std::string P01NnClassifier::Name() const { return std::string(P01MethodName(params_.descriptor)) + "_nn"; }
+
+nlohmann::json P01NnClassifier::ParamsJson() const { return params::ToJson(params_); }
+
+namespace {
+
+/// The sample's histograms (one per region), or an error prefixed with the method name.
+Result<std::vector<std::vector<float>>> Histograms(const Sample& sample, const std::string& name, const P01Params& p,
+                                                   StageTimes* times) {
+  OrientedCloudOptions o;
+  o.voxel_leaf_m = p.voxel_leaf_m;
+  o.normal_radius_m = p.normal_radius_m;
+  o.min_points = p.min_points;
+  PB_ASSIGN_OR_RETURN(auto cloud, MakeOrientedCloud(sample, name, o, times));
+  ScopedStageTimer timer(times, "descriptor");
+  try {
+    Result<std::vector<DescriptorRegion>> regions = ComputeDescriptors(*cloud, p);
+    if (!regions.ok()) {
+      return Status(regions.status().code(), name + ": sample \"" + sample.id + "\": " + regions.status().message());
+    }
+    std::vector<std::vector<float>> out;
+    for (DescriptorRegion& r : regions.value()) out.push_back(std::move(r.histogram));
+    if (out.empty()) return InvalidInput(name + ": sample \"" + sample.id + "\": no descriptor");
+    return out;
+  } catch (const std::exception& e) {
+    return InternalError(name + ": sample \"" + sample.id + "\": PCL threw: " + e.what());
+  }
+}
+
+}  // namespace
+
+Status P01NnClassifier::Train(const std::vector<LabeledSample>& training) {
+  const std::string name = Name();
+  if (training.empty()) return InvalidInput(name + ": no training samples");
+  const P01Params p = params_.AsRecognizerParams();
+  std::vector<Entry> database;
+  database.reserve(training.size());
+  for (size_t i = 0; i < training.size(); ++i) {
+    const LabeledSample& s = training[i];
+    const std::string context = name + ": training sample " + std::to_string(i) + " of " +
+                                std::to_string(training.size()) + " (\"" + s.sample.id + "\", label \"" + s.label +
+                                "\")";
+    if (s.label.empty()) return InvalidInput(context + ": empty label");
+    Result<std::vector<std::vector<float>>> h = Histograms(s.sample, name, p, nullptr);
+    if (!h.ok()) return Status(h.status().code(), context + ": " + h.status().message());
+    database.push_back(Entry{s.sample.id, s.label, std::move(h).value()});
+  }
+  database_ = std::move(database);
+  return Status::Ok();
+}
+
+ClassificationResult P01NnClassifier::Classify(const Sample& sample) const {
+  ClassificationResult result;
+  const std::string name = Name();
+  if (database_.empty()) {
+    result.status = InvalidInput(name + ": not trained (Train must succeed before Classify)");
+    return result;
+  }
+  Result<std::vector<std::vector<float>>> h = Histograms(sample, name, params_.AsRecognizerParams(), &result.times);
+  if (!h.ok()) {
+    result.status = h.status();
+    return result;
+  }
+  ScopedStageTimer timer(&result.times, "search");
+  // Closest training view per label (Eq. 7, min over region pairs); earlier views win ties.
+  std::map<std::string, std::pair<double, const Entry*>> best;
+  for (const Entry& entry : database_) {
+    double d = 2.0;  // above any Eq. 7 distance
+    for (const auto& a : h.value()) {
+      for (const auto& b : entry.histograms) {
+        if (a.size() == b.size()) d = std::min(d, P01HistogramDistance(a, b));
+      }
+    }
+    if (d > 1.0) continue;
+    auto it = best.find(entry.label);
+    if (it == best.end()) {
+      best.emplace(entry.label, std::make_pair(d, &entry));
+    } else if (d < it->second.first) {
+      it->second = {d, &entry};
+    }
+  }
+  for (const auto& [label, match] : best) {
+    LabelScore score;
+    score.label = label;
+    score.distance = match.first;
+    score.score = -match.first;
+    score.nearest_id = match.second->id;
+    result.ranking.push_back(std::move(score));
+  }
+  std::stable_sort(result.ranking.begin(), result.ranking.end(), [](const LabelScore& a, const LabelScore& b) {
+    if (a.distance != b.distance) return a.distance < b.distance;
+    return a.label < b.label;
+  });
+  if (result.ranking.empty()) result.status = InternalError(name + ": sample \"" + sample.id + "\": no comparable descriptor");
+  return result;
+}
+
+}  // namespace perceptbench::p01
