@@ -1,9 +1,8 @@
 # Paper p01's central claim (Sec. III-A): CVFH tolerates missing parts of the object (occlusion,
 # segmentation, sensor artifacts) where VFH does not. Recognition rate of an occluded target as its
-# visible fraction falls from 100% to 40%, CVFH vs VFH, plus ESF through the same
-# pipeline (head-to-head rows).
+# visible fraction falls from 100% to 40%, CVFH vs VFH (N = 10).
 id: p01_occlusion_sweep
-title: "p01: recognition rate vs visible fraction of the target (CVFH, VFH, ESF; N = 10)"
+title: "p01: recognition rate vs visible fraction of the target (CVFH vs VFH; N = 10)"
 task: p01_tabletop_recognition
 paper:
   citation: "A. Aldoma, M. Vincze, R. B. Rusu: 0-Order Affordances through CAD-Model Recognition and 6DOF Pose Estimation (2011)"
@@ -53,7 +52,9 @@ methods:
   - {name: p01_vfh, label: vfh_n10, params: {num_candidates: 10}}
   # p01_our_cvfh (PCL OUR-CVFH) is left out: on a full-size table-top cluster it aborts the process
   # inside PCL (Eigen index assertion after 'Both axes are equally easy/difficult to disambiguate').
-  - {name: p01_esf, label: esf_n10, params: {num_candidates: 10}}
+  # p01_esf is in table1.yaml only: measured in the session-3 table1 run, one ESF recognition (N = 10)
+  # costs ~2.5x a CVFH one (12.9 s vs 4.6 s median wall, loaded machine), more than the sweep's
+  # nightly budget allows on top of CVFH and VFH.
 quick:
   scenes: {visible_fraction_bins: [[0.8, 1.0], [0.4, 0.8]], scenes_per_bin: 1, max_objects: 2, max_scene_attempts: 100}
   train_views: {level: 0}

@@ -270,6 +270,13 @@ struct PreparedModel {
   CadModel model;
   evaluators::ModelPoints points;
   evaluators::SymmetryTransforms syms;
+  // A model with two continuous symmetries about non-parallel axes through one point (the ball) is
+  // symmetric under every rotation about that point. evaluators::SymmetryTransformations lists the
+  // rotations about each axis separately (not their compositions), which misses most of SO(3), so
+  // such a model is scored in closed form: MSSD = distance between the estimated and the true
+  // position of the centre, rotation error 0 (every rotation is a symmetry).
+  bool spherical = false;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // model frame, metres
   double diameter = 0.0;
   bool has_affordances = false;
   aff::AffordanceModel affordances;
@@ -564,6 +571,7 @@ class TabletopRecognition final : public PlannedExperiment {
           continue;
         }
         auto mssd_frac = [&](const Hypothesis& h) {
+          if (truth.spherical) return (h.T_cam_obj * truth.centre - T_cam_obj_gt * truth.centre).norm() / truth.diameter;
           return evaluators::Mssd(h.T_cam_obj, T_cam_obj_gt, truth.points, truth.syms) / truth.diameter;
         };
         const Hypothesis& best = result.hypotheses.front();
@@ -577,7 +585,7 @@ class TabletopRecognition final : public PlannedExperiment {
           correct = frac <= params_.correct_mssd_fraction;
           row.values["mssd_over_diameter"] = frac;
           // Rotation error up to the model's symmetries: the smallest over the symmetry transforms.
-          double re = 180.0;
+          double re = truth.spherical ? 0.0 : 180.0;
           for (const auto& S : truth.syms) {
             re = std::min(re, evaluators::RotationErrorDeg(best.T_cam_obj.rotation(),
                                                            (T_cam_obj_gt * S).rotation()));
@@ -970,6 +978,21 @@ class TabletopRecognition final : public PlannedExperiment {
       auto syms = evaluators::SymmetryTransformations(m.symmetries);
       if (!syms.ok()) return train_status_ = syms.status().WithContext(m.id);
       pm.syms = std::move(syms).value();
+      for (size_t a = 0; a < m.symmetries.size() && !pm.spherical; ++a) {
+        for (size_t b = a + 1; b < m.symmetries.size() && !pm.spherical; ++b) {
+          const Symmetry& sa = m.symmetries[a];
+          const Symmetry& sb = m.symmetries[b];
+          if (sa.kind != Symmetry::Kind::kContinuous || sb.kind != Symmetry::Kind::kContinuous) continue;
+          const bool crossing = sa.axis.normalized().cross(sb.axis.normalized()).norm() > 1e-3;
+          // Both axes pass through sa.offset: sb's axis line contains sa.offset.
+          const Eigen::Vector3d d = sa.offset - sb.offset;
+          const bool common_point = (d - d.dot(sb.axis.normalized()) * sb.axis.normalized()).norm() < 1e-6;
+          if (crossing && common_point) {
+            pm.spherical = true;
+            pm.centre = sa.offset;
+          }
+        }
+      }
       pm.diameter = m.mesh->Diameter();
       if (with_labels) {
         const aff::ModelAffordanceLabels* l = labels.Find(m);

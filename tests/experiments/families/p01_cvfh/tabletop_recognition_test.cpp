@@ -90,6 +90,11 @@ TEST_F(P01TabletopTest, ScenesAreSegmentedAndEveryObjectIsScoredWithTable1Layout
     ASSERT_TRUE(r.labels.count("true_pose")) << r.trial_id;
     EXPECT_NE(r.labels.at("true_pose"), "(none)") << r.trial_id << " " << r.labels.at("model");
     EXPECT_TRUE(r.values.count("segmented"));
+    // The ball is symmetric under every rotation about its centre: with the right model there is
+    // no rotation error (session 3 scored balls with rotations about z or x only).
+    if (r.labels.at("category") == "ball" && r.values.count("rot_err_deg")) {
+      EXPECT_EQ(r.values.at("rot_err_deg"), 0.0) << r.trial_id;
+    }
   }
   const reports::Table* table1 = nullptr;
   for (const auto& t : report->tables) {
