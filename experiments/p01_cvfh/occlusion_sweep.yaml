@@ -50,8 +50,8 @@ evaluation: {correct_mssd_fraction: 0.1}
 methods:
   - {name: p01_cvfh, label: cvfh_n10, params: {num_candidates: 10}}
   - {name: p01_vfh, label: vfh_n10, params: {num_candidates: 10}}
-  # p01_our_cvfh (PCL OUR-CVFH) is left out: on a full-size table-top cluster it aborts the process
-  # inside PCL (Eigen index assertion after 'Both axes are equally easy/difficult to disambiguate').
+  # p01_our_cvfh: PCL OUR-CVFH through the same pipeline (head-to-head row, no paper number).
+  - {name: p01_our_cvfh, label: our_cvfh_n10, params: {num_candidates: 10}}
   # p01_esf is in table1.yaml only: measured in the session-3 table1 run, one ESF recognition (N = 10)
   # costs ~2.5x a CVFH one (12.9 s vs 4.6 s median wall, loaded machine), more than the sweep's
   # nightly budget allows on top of CVFH and VFH.

@@ -26,7 +26,7 @@ stand_in_note: >-
   icosahedron (level 1) at 1 m, noise-free. Segmentation thresholds are not given in the paper
   (plane 1 cm, clusters 2 cm, PCL tutorial values). 31 recognitions is a small sample:
   table1_randomized.yaml gives 95% Wilson intervals over 100 scenes. ESF (PCL) runs through the same
-  pipeline as a head-to-head row (no paper number); OUR-CVFH is left out (it aborts, see methods).
+  pipeline as a head-to-head row (no paper number); OUR-CVFH (PCL, cluster refinement off since it aborted, see methods) is another head-to-head row.
   Every object of a scene lies wholly inside the image (all sampled model points) with >=
   min_cluster_points visible pixels, else the scene is redrawn (up to 40 draws, models reshuffled
   every 8; session 2 had 7 of 31 objects out of view on a 1.2 x 0.8 m table, now 0.7 x 0.5 m).
@@ -64,8 +64,8 @@ methods:
   - {name: p01_cvfh, label: cvfh_n10, params: {num_candidates: 10}}
   - {name: p01_vfh, label: vfh_n5, params: {num_candidates: 5}}
   - {name: p01_vfh, label: vfh_n10, params: {num_candidates: 10}}
-  # p01_our_cvfh (PCL OUR-CVFH) is left out: on a full-size table-top cluster it aborts the process
-  # inside PCL (Eigen index assertion after 'Both axes are equally easy/difficult to disambiguate').
+  # p01_our_cvfh: PCL OUR-CVFH through the same pipeline (head-to-head row, no paper number).
+  - {name: p01_our_cvfh, label: our_cvfh_n10, params: {num_candidates: 10}}
   - {name: p01_esf, label: esf_n10, params: {num_candidates: 10}}
 paper_table:
   title: "Table I: recognition and pose estimation rates (objects with a correct pose / objects)"
