@@ -25,7 +25,7 @@ stand_in_note: >-
   and MSSD <= 0.1 x diameter under the model's symmetries (BOP19 MSSD). Training: 42 views on an
   icosahedron (level 1) at 1 m, noise-free. Segmentation thresholds are not given in the paper
   (plane 1 cm, clusters 2 cm, PCL tutorial values). 31 recognitions is a small sample:
-  table1_randomized.yaml gives 95% Wilson intervals over 100 scenes. ESF (PCL) runs through the same
+  table1_randomized.yaml gives 95% Wilson intervals over 200 scenes. ESF (PCL) runs through the same
   pipeline as a head-to-head row (no paper number); OUR-CVFH (PCL, cluster refinement off since it aborted, see methods) is another head-to-head row.
   Every object of a scene lies wholly inside the image (all sampled model points) with >=
   min_cluster_points visible pixels, else the scene is redrawn (up to 40 draws, models reshuffled

@@ -1,8 +1,8 @@
-# Paper p01 Table I protocol on 100 randomized table-top scenes (2-6 objects each) instead of 8, so
+# Paper p01 Table I protocol on 200 randomized table-top scenes (2-6 objects each) instead of 8, so
 # the CVFH-vs-VFH difference comes with 95% Wilson confidence intervals (31 recognitions cannot
 # separate 84% from 68% with confidence).
 id: p01_table1_randomized
-title: "p01 Table I, randomized: 100 table-top scenes, CVFH vs VFH (N = 5, 10) with 95% Wilson intervals"
+title: "p01 Table I, randomized: 200 table-top scenes, CVFH vs VFH (N = 5, 10) with 95% Wilson intervals"
 task: p01_tabletop_recognition
 paper:
   citation: "A. Aldoma, M. Vincze, R. B. Rusu: 0-Order Affordances through CAD-Model Recognition and 6DOF Pose Estimation (2011)"
@@ -14,13 +14,11 @@ paper:
     - {quantity: "Table I, VFH N=10, total", value: 77.4, unit: "%", metric: "recognition_pct/vfh_n10"}
 stand_in_note: >-
   As table1.yaml (procedural stand-ins of the 6 objects, Kinect v1 noise model, MSSD <= 0.1 x
-  diameter as the correctness criterion), but 100 scenes whose object count is uniform in [2, 6]
-  (about 400 objects); the recognition table gives the Wilson 95% interval of every rate. The issue
-  asks for 200 scenes: the session-3 table1 run measured ~1.4 s of CPU per object and method
-  (220 s CPU for 155 recognitions, ESF and training included; ~1 s for CVFH/VFH), so 200 scenes x 4
-  methods (~3200 recognitions) need ~25 min on 2 idle cores, over the ~15 min nightly budget;
-  100 scenes (~13 min) is the largest count that fits. Once recognition is ~2x faster, set
-  scenes.count to 200.
+  diameter as the correctness criterion), but 200 scenes whose object count is uniform in [2, 6]
+  (about 750 objects); the recognition table gives the Wilson 95% interval of every rate. Measured
+  in session 3: the 100-scene run (375 objects x 4 methods, 5 shards) took 471 s of CPU in all
+  (0.31 s per object and method, training and rendering included), so 200 scenes need ~8 min on 2
+  idle cores, within the ~15 min nightly budget.
   Every object of a scene lies wholly inside the image (all sampled model points) with >=
   min_cluster_points visible pixels, else the scene is redrawn (up to 40 draws, models reshuffled
   every 8; session 2 had 7 of 31 objects out of view on a 1.2 x 0.8 m table, now 0.7 x 0.5 m).
@@ -35,7 +33,7 @@ dataset:
   variant: 0
 affordance_labels: affordances.json
 scenes:
-  count: 100
+  count: 200
   min_objects: 2
   max_objects: 6
   num_occluders: 1
