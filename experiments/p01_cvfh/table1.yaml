@@ -25,8 +25,15 @@ stand_in_note: >-
   and MSSD <= 0.1 x diameter under the model's symmetries (BOP19 MSSD). Training: 42 views on an
   icosahedron (level 1) at 1 m, noise-free. Segmentation thresholds are not given in the paper
   (plane 1 cm, clusters 2 cm, PCL tutorial values). 31 recognitions is a small sample:
-  table1_randomized.yaml gives 95% Wilson intervals over 60 scenes. ESF (PCL) runs through the same
-  pipeline as a head-to-head row (no paper number); OUR-CVFH is left out (it aborts, see methods).
+  table1_randomized.yaml gives 95% Wilson intervals over 200 scenes. ESF (PCL) runs through the same
+  pipeline as a head-to-head row (no paper number); OUR-CVFH (PCL, cluster refinement off since it aborted, see methods) is another head-to-head row.
+  Every object of a scene lies wholly inside the image (all sampled model points) with >=
+  min_cluster_points visible pixels, else the scene is redrawn (up to 40 draws, models reshuffled
+  every 8; session 2 had 7 of 31 objects out of view on a 1.2 x 0.8 m table, now 0.7 x 0.5 m).
+  Counting: the denominator is the objects in view (every object of an accepted draw); an object with
+  fewer than min_cluster_points points above the table plane is reported as not segmentable (its own
+  column) and stays in the denominator as a failure; objects out of view (only if no draw had all in
+  view) are counted apart, outside the denominator.
 seed: 1
 dataset:
   kind: procedural
@@ -38,6 +45,12 @@ scenes:
   num_occluders: 1
   occluder_max_gap_m: 0.08
   min_gap_m: 0.03
+  # 0.7 x 0.5 m table (a small table or desk; the paper gives no size): with the camera looking at
+  # object 0, a 1.2 x 0.8 m table put other objects outside the image. Every object of a scene must
+  # lie wholly inside the image with >= min_cluster_points visible pixels, else the scene is redrawn.
+  table_size_x_m: 0.7
+  table_size_y_m: 0.5
+  min_in_frame_fraction: 1.0
   upright: false
 train_views: {kind: icosahedron_vertices, level: 1, radius_m: 1.0}
 camera: {width: 640, height: 480}
@@ -51,8 +64,8 @@ methods:
   - {name: p01_cvfh, label: cvfh_n10, params: {num_candidates: 10}}
   - {name: p01_vfh, label: vfh_n5, params: {num_candidates: 5}}
   - {name: p01_vfh, label: vfh_n10, params: {num_candidates: 10}}
-  # p01_our_cvfh (PCL OUR-CVFH) is left out: on a full-size table-top cluster it aborts the process
-  # inside PCL (Eigen index assertion after 'Both axes are equally easy/difficult to disambiguate').
+  # p01_our_cvfh: PCL OUR-CVFH through the same pipeline (head-to-head row, no paper number).
+  - {name: p01_our_cvfh, label: our_cvfh_n10, params: {num_candidates: 10}}
   - {name: p01_esf, label: esf_n10, params: {num_candidates: 10}}
 paper_table:
   title: "Table I: recognition and pose estimation rates (objects with a correct pose / objects)"

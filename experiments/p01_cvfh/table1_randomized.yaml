@@ -1,8 +1,8 @@
-# Paper p01 Table I protocol on 60 randomized table-top scenes (2-6 objects each) instead of 8, so
+# Paper p01 Table I protocol on 200 randomized table-top scenes (2-6 objects each) instead of 8, so
 # the CVFH-vs-VFH difference comes with 95% Wilson confidence intervals (31 recognitions cannot
 # separate 84% from 68% with confidence).
 id: p01_table1_randomized
-title: "p01 Table I, randomized: 60 table-top scenes, CVFH vs VFH (N = 5, 10) with 95% Wilson intervals"
+title: "p01 Table I, randomized: 200 table-top scenes, CVFH vs VFH (N = 5, 10) with 95% Wilson intervals"
 task: p01_tabletop_recognition
 paper:
   citation: "A. Aldoma, M. Vincze, R. B. Rusu: 0-Order Affordances through CAD-Model Recognition and 6DOF Pose Estimation (2011)"
@@ -14,11 +14,18 @@ paper:
     - {quantity: "Table I, VFH N=10, total", value: 77.4, unit: "%", metric: "recognition_pct/vfh_n10"}
 stand_in_note: >-
   As table1.yaml (procedural stand-ins of the 6 objects, Kinect v1 noise model, MSSD <= 0.1 x
-  diameter as the correctness criterion), but 60 scenes whose object count is uniform in [2, 6]
-  (about 240 objects); the recognition table gives the Wilson 95% interval of every rate. The
-  brief asked for 200 scenes: at about 1-2.5 s per segmented object and method (N = 10, loaded 2
-  cores) 200 scenes x 4 methods would take close to an hour, so the nightly size is 60 scenes;
-  run with a larger scenes.count for tighter intervals.
+  diameter as the correctness criterion), but 200 scenes whose object count is uniform in [2, 6]
+  (about 750 objects); the recognition table gives the Wilson 95% interval of every rate. Measured
+  in session 3: the 100-scene run (375 objects x 4 methods, 5 shards) took 471 s of CPU in all
+  (0.31 s per object and method, training and rendering included), so 200 scenes need ~8 min on 2
+  idle cores, within the ~15 min nightly budget.
+  Every object of a scene lies wholly inside the image (all sampled model points) with >=
+  min_cluster_points visible pixels, else the scene is redrawn (up to 40 draws, models reshuffled
+  every 8; session 2 had 7 of 31 objects out of view on a 1.2 x 0.8 m table, now 0.7 x 0.5 m).
+  Counting: the denominator is the objects in view (every object of an accepted draw); an object with
+  fewer than min_cluster_points points above the table plane is reported as not segmentable (its own
+  column) and stays in the denominator as a failure; objects out of view (only if no draw had all in
+  view) are counted apart, outside the denominator.
 seed: 2
 dataset:
   kind: procedural
@@ -26,12 +33,18 @@ dataset:
   variant: 0
 affordance_labels: affordances.json
 scenes:
-  count: 60
+  count: 200
   min_objects: 2
   max_objects: 6
   num_occluders: 1
   occluder_max_gap_m: 0.08
   min_gap_m: 0.03
+  # 0.7 x 0.5 m table (a small table or desk; the paper gives no size): with the camera looking at
+  # object 0, a 1.2 x 0.8 m table put other objects outside the image. Every object of a scene must
+  # lie wholly inside the image with >= min_cluster_points visible pixels, else the scene is redrawn.
+  table_size_x_m: 0.7
+  table_size_y_m: 0.5
+  min_in_frame_fraction: 1.0
   upright: false
 train_views: {kind: icosahedron_vertices, level: 1, radius_m: 1.0}
 camera: {width: 640, height: 480}
