@@ -15,55 +15,59 @@ paper:
     "(e) arb. rotation": {LSM: [16.7, 16.7, 16.7, 100], SVM: [0, 16.7, 33.3, 50]}
     Total: {LSM: [11.1, 45.8, 55.6, 63.9], SVM: [30.6, 68.1, 72.2, 68.1]}
   published:
-    - {quantity: "Table III a_texture, GRSD2 + LSM", value: 16.7, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III a_texture, C3-HLAC + LSM", value: 75, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III a_texture, ConVOSCH + LSM", value: 91.7, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III a_texture, VOSCH + LSM", value: 83.3, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III b_no_texture, GRSD2 + LSM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_lsm/b_no_texture"}
-    - {quantity: "Table III b_no_texture, C3-HLAC + LSM", value: 44.4, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_lsm/b_no_texture"}
-    - {quantity: "Table III b_no_texture, ConVOSCH + LSM", value: 61.1, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_lsm/b_no_texture"}
-    - {quantity: "Table III b_no_texture, VOSCH + LSM", value: 44.4, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_lsm/b_no_texture"}
-    - {quantity: "Table III c_similar_shape, GRSD2 + LSM", value: 5.6, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III c_similar_shape, C3-HLAC + LSM", value: 33.3, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III c_similar_shape, ConVOSCH + LSM", value: 44.4, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III c_similar_shape, VOSCH + LSM", value: 55.6, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III d_lighting, GRSD2 + LSM", value: 5.6, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_lsm/d_lighting"}
-    - {quantity: "Table III d_lighting, C3-HLAC + LSM", value: 50, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_lsm/d_lighting"}
-    - {quantity: "Table III d_lighting, ConVOSCH + LSM", value: 50, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_lsm/d_lighting"}
-    - {quantity: "Table III d_lighting, VOSCH + LSM", value: 61.1, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_lsm/d_lighting"}
-    - {quantity: "Table III e_rotation, GRSD2 + LSM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_lsm/e_rotation"}
-    - {quantity: "Table III e_rotation, C3-HLAC + LSM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_lsm/e_rotation"}
-    - {quantity: "Table III e_rotation, ConVOSCH + LSM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_lsm/e_rotation"}
-    - {quantity: "Table III e_rotation, VOSCH + LSM", value: 100, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_lsm/e_rotation"}
-    - {quantity: "Table III total, GRSD2 + LSM", value: 11.1, unit: "%", metric: "accuracy_pct/grsd2_lsm/total"}
-    - {quantity: "Table III total, C3-HLAC + LSM", value: 45.8, unit: "%", metric: "accuracy_pct/c3hlac_lsm/total"}
-    - {quantity: "Table III total, ConVOSCH + LSM", value: 55.6, unit: "%", metric: "accuracy_pct/convosch_lsm/total"}
-    - {quantity: "Table III total, VOSCH + LSM", value: 63.9, unit: "%", metric: "accuracy_pct/vosch_lsm/total"}
-    - {quantity: "Table III a_texture, GRSD2 + SVM", value: 50, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III a_texture, C3-HLAC + SVM", value: 75, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III a_texture, ConVOSCH + SVM", value: 83.3, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III a_texture, VOSCH + SVM", value: 66.7, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III b_no_texture, GRSD2 + SVM", value: 44.4, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_svm/b_no_texture"}
-    - {quantity: "Table III b_no_texture, C3-HLAC + SVM", value: 66.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_svm/b_no_texture"}
-    - {quantity: "Table III b_no_texture, ConVOSCH + SVM", value: 61.1, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_svm/b_no_texture"}
-    - {quantity: "Table III b_no_texture, VOSCH + SVM", value: 61.1, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_svm/b_no_texture"}
-    - {quantity: "Table III c_similar_shape, GRSD2 + SVM", value: 22.2, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III c_similar_shape, C3-HLAC + SVM", value: 61.1, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III c_similar_shape, ConVOSCH + SVM", value: 72.2, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III c_similar_shape, VOSCH + SVM", value: 77.8, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III d_lighting, GRSD2 + SVM", value: 22.2, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_svm/d_lighting"}
-    - {quantity: "Table III d_lighting, C3-HLAC + SVM", value: 88.9, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_svm/d_lighting"}
-    - {quantity: "Table III d_lighting, ConVOSCH + SVM", value: 88.9, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_svm/d_lighting"}
-    - {quantity: "Table III d_lighting, VOSCH + SVM", value: 72.2, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_svm/d_lighting"}
-    - {quantity: "Table III e_rotation, GRSD2 + SVM", value: 0, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_svm/e_rotation"}
-    - {quantity: "Table III e_rotation, C3-HLAC + SVM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_svm/e_rotation"}
-    - {quantity: "Table III e_rotation, ConVOSCH + SVM", value: 33.3, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_svm/e_rotation"}
-    - {quantity: "Table III e_rotation, VOSCH + SVM", value: 50, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_svm/e_rotation"}
-    - {quantity: "Table III total, GRSD2 + SVM", value: 30.6, unit: "%", metric: "accuracy_pct/grsd2_svm/total"}
-    - {quantity: "Table III total, C3-HLAC + SVM", value: 68.1, unit: "%", metric: "accuracy_pct/c3hlac_svm/total"}
-    - {quantity: "Table III total, ConVOSCH + SVM", value: 72.2, unit: "%", metric: "accuracy_pct/convosch_svm/total"}
-    - {quantity: "Table III total, VOSCH + SVM", value: 68.1, unit: "%", metric: "accuracy_pct/vosch_svm/total"}
-    - {quantity: "Table III total, VFH + NN (head-to-head)", value: null, unit: "%", metric: "accuracy_pct/vfh_nn/total", note: "not in the paper: baseline on the same clusters"}
+    - {quantity: "Table III a_texture, GRSD2 + LSM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III a_texture, C3-HLAC + LSM", value: 75, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III a_texture, ConVOSCH + LSM", value: 91.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III a_texture, VOSCH + LSM", value: 83.3, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, GRSD2 + LSM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, C3-HLAC + LSM", value: 44.4, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, ConVOSCH + LSM", value: 61.1, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, VOSCH + LSM", value: 44.4, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, GRSD2 + LSM", value: 5.6, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, C3-HLAC + LSM", value: 33.3, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, ConVOSCH + LSM", value: 44.4, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, VOSCH + LSM", value: 55.6, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, GRSD2 + LSM", value: 5.6, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, C3-HLAC + LSM", value: 50, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, ConVOSCH + LSM", value: 50, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, VOSCH + LSM", value: 61.1, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, GRSD2 + LSM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, C3-HLAC + LSM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, ConVOSCH + LSM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, VOSCH + LSM", value: 100, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III total, GRSD2 + LSM", value: 11.1, unit: "%", metric: "table3_pct/GRSD2/LSM/total"}
+    - {quantity: "Table III total, C3-HLAC + LSM", value: 45.8, unit: "%", metric: "table3_pct/C3-HLAC/LSM/total"}
+    - {quantity: "Table III total, ConVOSCH + LSM", value: 55.6, unit: "%", metric: "table3_pct/ConVOSCH/LSM/total"}
+    - {quantity: "Table III total, VOSCH + LSM", value: 63.9, unit: "%", metric: "table3_pct/VOSCH/LSM/total"}
+    - {quantity: "Table III a_texture, GRSD2 + SVM", value: 50, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III a_texture, C3-HLAC + SVM", value: 75, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III a_texture, ConVOSCH + SVM", value: 83.3, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III a_texture, VOSCH + SVM", value: 66.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, GRSD2 + SVM", value: 44.4, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, C3-HLAC + SVM", value: 66.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, ConVOSCH + SVM", value: 61.1, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, VOSCH + SVM", value: 61.1, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, GRSD2 + SVM", value: 22.2, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, C3-HLAC + SVM", value: 61.1, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, ConVOSCH + SVM", value: 72.2, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, VOSCH + SVM", value: 77.8, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, GRSD2 + SVM", value: 22.2, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, C3-HLAC + SVM", value: 88.9, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, ConVOSCH + SVM", value: 88.9, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, VOSCH + SVM", value: 72.2, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, GRSD2 + SVM", value: 0, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, C3-HLAC + SVM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, ConVOSCH + SVM", value: 33.3, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, VOSCH + SVM", value: 50, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III total, GRSD2 + SVM", value: 30.6, unit: "%", metric: "table3_pct/GRSD2/SVM/total"}
+    - {quantity: "Table III total, C3-HLAC + SVM", value: 68.1, unit: "%", metric: "table3_pct/C3-HLAC/SVM/total"}
+    - {quantity: "Table III total, ConVOSCH + SVM", value: 72.2, unit: "%", metric: "table3_pct/ConVOSCH/SVM/total"}
+    - {quantity: "Table III total, VOSCH + SVM", value: 68.1, unit: "%", metric: "table3_pct/VOSCH/SVM/total"}
+    - {quantity: "Table III total, GRSD2 + LSM with c = 10 fixed in advance (no selection on the test views)", value: 11.1, unit: "%", metric: "table3_fixed_pct/GRSD2/LSM/total", note: "the paper's value is its best c, chosen on the test data"}
+    - {quantity: "Table III total, C3-HLAC + LSM with c = 50 fixed in advance (no selection on the test views)", value: 45.8, unit: "%", metric: "table3_fixed_pct/C3-HLAC/LSM/total", note: "the paper's value is its best c, chosen on the test data"}
+    - {quantity: "Table III total, ConVOSCH + LSM with c = 50 fixed in advance (no selection on the test views)", value: 55.6, unit: "%", metric: "table3_fixed_pct/ConVOSCH/LSM/total", note: "the paper's value is its best c, chosen on the test data"}
+    - {quantity: "Table III total, VOSCH + LSM with c = 50 fixed in advance (no selection on the test views)", value: 63.9, unit: "%", metric: "table3_fixed_pct/VOSCH/LSM/total", note: "the paper's value is its best c, chosen on the test data"}
+    - {quantity: "Table III total, VFH + NN (head-to-head)", value: null, unit: "%", metric: "table3_pct/VFH/NN/total", note: "not in the paper: baseline on the same clusters"}
 stand_in_note: >-
   The paper's novel-view Kinect scenes are not published. Ours: the Table II database stand-in (see
   table2.yaml) trained on all its turntable views; one table-top scene per condition
@@ -114,15 +118,44 @@ viewpoints:
   - {azimuth_deg: 235, height_m: 1.55, distance_m: 0.8}
 camera: {width: 640, height: 480, noise: kinect}
 methods:
-  - {name: p15_grsd2_lsm, label: grsd2_lsm, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 10}}
-  - {name: p15_c3hlac_lsm, label: c3hlac_lsm, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
-  - {name: p15_convosch_lsm, label: convosch_lsm, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
-  - {name: p15_vosch_lsm, label: vosch_lsm, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  # LSM: d = 100 (GRSD2 uncompressed, 20 bins); c = 10, 20, ..., 90 per descriptor as the paper tested
+  # ("with a break for ten"; c = 100 = d would span the whole space); GRSD2 only c = 10 (c = 20 spans
+  # all its 20 bins). table3 reports the best c per cell (chosen on the test views, as the paper);
+  # fixed_entries below name the c fixed in advance (Table II's: 50, 10 for GRSD2), table3_fixed_c.
+  - {name: p15_grsd2_lsm, label: grsd2_lsm_c10, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 10}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c10, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 10}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c20, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 20}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c30, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 30}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c40, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 40}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c50, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c60, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 60}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c70, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 70}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c80, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 80}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c90, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 90}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c10, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 10}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c20, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 20}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c30, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 30}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c40, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 40}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c50, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c60, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 60}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c70, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 70}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c80, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 80}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c90, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 90}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c10, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 10}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c20, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 20}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c30, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 30}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c40, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 40}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c50, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c60, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 60}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c70, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 70}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c80, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 80}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c90, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 90}}
   - {name: p15_grsd2_svm, label: grsd2_svm, descriptor: GRSD2, classifier: SVM}
   - {name: p15_c3hlac_svm, label: c3hlac_svm, descriptor: C3-HLAC, classifier: SVM}
   - {name: p15_convosch_svm, label: convosch_svm, descriptor: ConVOSCH, classifier: SVM}
   - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}
   - {name: pcl_vfh_nn, label: vfh_nn, descriptor: VFH, classifier: NN}
+fixed_entries: [grsd2_lsm_c10, c3hlac_lsm_c50, convosch_lsm_c50, vosch_lsm_c50]
 quick:
   database:
     procedural:

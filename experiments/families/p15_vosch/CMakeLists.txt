@@ -2,6 +2,7 @@
 # Fig. 4 and Tables I-III, and the data generators only this paper needs.
 target_sources(pb_experiments PRIVATE
   p15_common.cpp
+  p15_descriptor_cache.cpp
   p15_synthetic.cpp
   p15_synthetic_noise.cpp
   p15_database.cpp

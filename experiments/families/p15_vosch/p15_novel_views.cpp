@@ -8,9 +8,10 @@
 //
 // Lighting (d): direction and ambient are RenderOptions; light colour and intensity are applied after
 // rendering (p15_database.h ApplyLightColour: exact for the renderer's Lambertian white-light shading).
-// LSM's c (paper: "tested all the choices ... 10, 20, ... and set the best one"): list several LSM
-// entries with the same descriptor and classifier; the Table III layout reports the best of them per
-// cell (as the paper), every entry also gets its own metrics.
+// LSM's c (paper: "tested all the choices ... 10, 20, ... and set the best one", i.e. chosen on the
+// test data): list several LSM entries with the same descriptor and classifier; table3 reports the
+// best of them per cell (as the paper), table3_fixed_c the entry named in fixed_entries (chosen in
+// advance), table3_vs_paper both next to the paper's value; every entry also gets its own metrics.
 #include <pcl/ModelCoefficients.h>
 #include <pcl/filters/extract_indices.h>
 #include <pcl/point_cloud.h>
@@ -30,6 +31,7 @@
 #include "datasets/scenes/tabletop.h"
 #include "experiments/families/p15_vosch/p15_common.h"
 #include "experiments/families/p15_vosch/p15_database.h"
+#include "experiments/families/p15_vosch/p15_descriptor_cache.h"
 #include "experiments/families/p15_vosch/p15_families.h"
 #include "renderers/sensors/kinect_model.h"
 #include "renderers/views/organized_cloud.h"
@@ -80,6 +82,11 @@ struct NovelParams {
   int width = 640, height = 480;
   std::string noise = "kinect";
   SegmentationParams segmentation;
+  // Voxelise each training view and test cluster once for all methods (p15_descriptor_cache.h).
+  bool descriptor_cache = true;
+  // Labels of the entry per (descriptor, classifier) that is fixed in advance (reported beside the
+  // paper's best-c-on-the-test-data selection, table3_fixed_c); a group of one entry is its own.
+  std::vector<std::string> fixed_entries;
   std::vector<p15::MethodEntry> methods;
 };
 
@@ -162,8 +169,20 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Nove
     PB_RETURN_IF_ERROR(s->Read("min_cluster_points", &p->segmentation.min_cluster_points, 1, 1000000));
     PB_RETURN_IF_ERROR(s->Read("min_visible_pixels", &p->segmentation.min_visible_pixels, 0, 10000000));
   }
+  PB_RETURN_IF_ERROR(root.Read("descriptor_cache", &p->descriptor_cache));
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
   PB_ASSIGN_OR_RETURN(p->methods, p15::ReadMethods(methods, registries));
+  PB_RETURN_IF_ERROR(root.Read("fixed_entries", &p->fixed_entries));
+  for (const auto& label : p->fixed_entries) {
+    const auto it = std::find_if(p->methods.begin(), p->methods.end(), [&](const p15::MethodEntry& m) { return m.label == label; });
+    if (it == p->methods.end()) return root.Child("fixed_entries").value().Error("'" + label + "' is not a method label");
+    for (const auto& other : p->fixed_entries) {
+      const auto jt = std::find_if(p->methods.begin(), p->methods.end(), [&](const p15::MethodEntry& m) { return m.label == other; });
+      if (other != label && jt->descriptor == it->descriptor && jt->classifier == it->classifier) {
+        return root.Child("fixed_entries").value().Error("'" + label + "' and '" + other + "' fix the same (descriptor, classifier) cell");
+      }
+    }
+  }
   return Status::Ok();
 }
 
@@ -181,6 +200,7 @@ class NovelViews final : public PlannedExperiment {
              std::vector<std::string> notes)
       : spec_(spec), params_(std::move(params)), objects_(std::move(objects)), notes_(std::move(notes)) {
     RegisterBuiltinMethods(registries_);
+    if (params_.descriptor_cache) cache_ = std::make_shared<p15::DescriptorCache>();
     for (size_t c = 0; c < params_.conditions.size(); ++c) {
       for (size_t v = 0; v < params_.viewpoints.size(); ++v) {
         for (const auto& o : params_.conditions[c].objects) {
@@ -271,32 +291,146 @@ class NovelViews final : public PlannedExperiment {
     auto acc = [&](const std::string& method, const std::string& condition) {
       return p15::AccuracyPct(rows, method, [&](const ResultRow& r) { return condition.empty() || r.labels.at("condition") == condition; });
     };
-    // Best entry per (descriptor, classifier), chosen by the total (paper: the best c per feature).
-    std::map<std::pair<std::string, std::string>, std::string> best;
+    // LSM's c (Sec. VI-C3): "we tested all the choices with a break for ten (10, 20, ...) as the
+    // dimension of subspace c in LSM, and set the best one" -- the selection uses the TEST data. Each
+    // cell (condition x classifier x descriptor, and the Total row on its own) reports the best entry
+    // of its (descriptor, classifier) group on that cell's views (ties: the entry listed first); the
+    // fixed entry of each group (fixed_entries, or the group's only entry) is reported beside it.
+    struct Group {
+      std::vector<std::string> entries;  // labels, in file order
+      std::string fixed;                 // "" when no entry is marked fixed
+    };
+    std::map<std::pair<std::string, std::string>, Group> groups;
     for (const auto& m : params_.methods) {
-      auto key = std::make_pair(m.descriptor, m.classifier);
-      const double a = acc(m.label, "");
-      if (!best.count(key) || a > acc(best[key], "")) best[key] = m.label;
+      Group& g = groups[{m.descriptor, m.classifier}];
+      g.entries.push_back(m.label);
+      if (std::find(params_.fixed_entries.begin(), params_.fixed_entries.end(), m.label) != params_.fixed_entries.end()) {
+        g.fixed = m.label;
+      }
     }
-    reports::Table table{"table3", "Table III: accuracy (%) on novel views per condition (best entry per cell)", {"condition", "classifier"}, {}};
-    for (const auto& d : descriptors) table.columns.push_back(d);
+    for (auto& [key, g] : groups) {
+      if (g.fixed.empty() && g.entries.size() == 1) g.fixed = g.entries.front();
+    }
+    auto best_entry = [&](const Group& g, const std::string& cond) {
+      std::string best;
+      double best_acc = -1;
+      for (const auto& label : g.entries) {
+        const double a = acc(label, cond);
+        if (std::isfinite(a) && a > best_acc) best_acc = a, best = label;
+      }
+      return best;
+    };
+    auto cell = [&](const std::string& label, const std::string& cond) {
+      return label.empty() ? std::string("-") : p15::Fixed(acc(label, cond), 1);
+    };
+    // The paper's cells (paper.table: "<condition label>": {LSM: [per descriptor], SVM: [...]}).
+    nlohmann::json paper_table = nlohmann::json::object();
+    if (auto paper = spec_.root.OptionalChild("paper")) {
+      if (auto t = paper->OptionalChild("table")) paper_table = nlohmann::json::parse(t->ToJsonText());
+    }
+    std::vector<std::string> paper_columns;
+    if (paper_table.contains("columns") && paper_table["columns"].is_array()) {
+      for (const auto& c : paper_table["columns"]) paper_columns.push_back(c.is_string() ? c.get<std::string>() : "");
+    }
+    auto paper_value = [&](const std::string& cond_label, const std::string& cl, const std::string& d) -> double {
+      auto col = std::find(paper_columns.begin(), paper_columns.end(), d);
+      if (col == paper_columns.end() || !paper_table.contains(cond_label)) return NAN;
+      const auto& row = paper_table[cond_label];
+      if (!row.is_object() || !row.contains(cl) || !row[cl].is_array()) return NAN;
+      const size_t k = col - paper_columns.begin();
+      return k < row[cl].size() && row[cl][k].is_number() ? row[cl][k].get<double>() : NAN;
+    };
+
     std::vector<std::pair<std::string, std::string>> row_keys;
     for (const auto& c : params_.conditions) row_keys.push_back({c.name, c.label});
     row_keys.push_back({"", "Total"});
+    reports::Table table{"table3",
+                         "Table III: accuracy (%) on novel views, LSM's c chosen per cell on the test views (as the "
+                         "paper; see table3_fixed_c for one c per descriptor fixed in advance)",
+                         {"condition", "classifier"}, {}};
+    reports::Table fixed{"table3_fixed_c",
+                         "Table III with one entry per descriptor fixed in advance (fixed_entries: LSM c as Table II), "
+                         "no selection on the test data",
+                         {"condition", "classifier"}, {}};
+    for (const auto& d : descriptors) table.columns.push_back(d), fixed.columns.push_back(d);
+    reports::Table versus{"table3_vs_paper",
+                          "Table III cell by cell: the paper's value, ours with c chosen on the test views (the "
+                          "paper's protocol), ours with the fixed c, and the differences (ours - paper)",
+                          {"condition", "classifier", "descriptor", "paper %", "ours best-c %", "best entry",
+                           "diff best-c", "ours fixed-c %", "fixed entry", "diff fixed-c", "views"},
+                          {}};
     for (const auto& [cond, cond_label] : row_keys) {
       for (const auto& cl : classifiers) {
-        std::vector<std::string> line = {cond_label, cl};
+        std::vector<std::string> line = {cond_label, cl}, fixed_line = {cond_label, cl};
         for (const auto& d : descriptors) {
-          auto it = best.find({d, cl});
-          line.push_back(it == best.end() ? "-" : p15::Fixed(acc(it->second, cond), 1));
+          auto it = groups.find({d, cl});
+          if (it == groups.end()) {
+            line.push_back("-");
+            fixed_line.push_back("-");
+            continue;
+          }
+          const std::string best = best_entry(it->second, cond);
+          line.push_back(cell(best, cond));
+          fixed_line.push_back(cell(it->second.fixed, cond));
+          const double paper = paper_value(cond_label, cl, d);
+          const double ours_best = best.empty() ? NAN : acc(best, cond);
+          const double ours_fixed = it->second.fixed.empty() ? NAN : acc(it->second.fixed, cond);
+          int n = 0;
+          if (!best.empty()) p15::AccuracyPct(rows, best, [&](const ResultRow& r) { return cond.empty() || r.labels.at("condition") == cond; }, &n);
+          versus.rows.push_back({cond_label, cl, d, p15::Fixed(paper, 1), p15::Fixed(ours_best, 1), best.empty() ? "-" : best,
+                                 p15::Fixed(ours_best - paper, 1), p15::Fixed(ours_fixed, 1),
+                                 it->second.fixed.empty() ? "-" : it->second.fixed, p15::Fixed(ours_fixed - paper, 1),
+                                 std::to_string(n)});
+          // Metrics: "table3_pct/<descriptor>/<classifier>/<condition|total>" (best per cell) and
+          // "table3_fixed_pct/..." (fixed entry).
+          const std::string suffix = d + "/" + cl + "/" + (cond.empty() ? std::string("total") : cond);
+          if (std::isfinite(ours_best)) p15::AddPctMetric("table3_pct/" + suffix, ours_best, report);
+          if (std::isfinite(ours_fixed)) p15::AddPctMetric("table3_fixed_pct/" + suffix, ours_fixed, report);
         }
         table.rows.push_back(line);
+        fixed.rows.push_back(fixed_line);
       }
     }
     report->tables.push_back(std::move(table));
-    reports::Table chosen{"table3_chosen_entries", "Entry reported per Table III cell (best total)", {"descriptor", "classifier", "entry"}, {}};
-    for (const auto& [key, label] : best) chosen.rows.push_back({key.first, key.second, label});
-    report->tables.push_back(std::move(chosen));
+    report->tables.push_back(std::move(fixed));
+    report->tables.push_back(std::move(versus));
+
+    // The paper's claims: VOSCH holds under arbitrary rotation (e) where the rotation-variant C3-HLAC
+    // and ConVOSCH collapse (paper LSM: 100% vs 16.7%); VOSCH has the best total. Checked per
+    // classifier, with the best-c selection and with the fixed c.
+    reports::Table claims{"table3_claims", "Table III claims (accuracy %)",
+                          {"claim", "classifier", "selection", "VOSCH", "C3-HLAC", "ConVOSCH", "GRSD2", "verdict"},
+                          {}};
+    auto group_acc = [&](const std::string& d, const std::string& cl, const std::string& cond, bool best) {
+      auto it = groups.find({d, cl});
+      if (it == groups.end()) return std::numeric_limits<double>::quiet_NaN();
+      const std::string label = best ? best_entry(it->second, cond) : it->second.fixed;
+      return label.empty() ? std::numeric_limits<double>::quiet_NaN() : acc(label, cond);
+    };
+    const bool has_rotation = std::any_of(params_.conditions.begin(), params_.conditions.end(),
+                                          [](const Condition& c) { return !c.upright; });
+    std::string rotation_condition;
+    for (const auto& c : params_.conditions) {
+      if (!c.upright && rotation_condition.empty()) rotation_condition = c.name;
+    }
+    for (const auto& cl : classifiers) {
+      for (bool best : {true, false}) {
+        for (int claim = 0; claim < 2; ++claim) {
+          if (claim == 0 && !has_rotation) continue;
+          const std::string cond = claim == 0 ? rotation_condition : "";
+          const double v = group_acc("VOSCH", cl, cond, best), c3 = group_acc("C3-HLAC", cl, cond, best),
+                       con = group_acc("ConVOSCH", cl, cond, best), g = group_acc("GRSD2", cl, cond, best);
+          if (!std::isfinite(v)) continue;
+          bool holds = true;
+          for (double other : {c3, con, g}) holds = holds && (!std::isfinite(other) || v > other);
+          claims.rows.push_back({claim == 0 ? "(e) arbitrary rotation: VOSCH above C3-HLAC and ConVOSCH (and GRSD2)"
+                                            : "Total: VOSCH best of the four descriptors",
+                                 cl, best ? "best c per cell (test data)" : "fixed c", p15::Fixed(v, 1),
+                                 p15::Fixed(c3, 1), p15::Fixed(con, 1), p15::Fixed(g, 1), holds ? "holds" : "refuted"});
+        }
+      }
+    }
+    report->tables.push_back(std::move(claims));
 
     for (const auto& m : params_.methods) {
       for (const auto& c : params_.conditions) {
@@ -308,15 +442,6 @@ class NovelViews final : public PlannedExperiment {
       report->confusion_matrices.push_back(p15::MakeConfusion("confusion_" + m.label,
                                                               "Confusion matrix, " + m.label + " (all conditions; rows: truth)",
                                                               labels, rows, m.label, [](const ResultRow&) { return true; }));
-    }
-    // Best-cell metrics for the paper comparison: "table3_pct/<descriptor>/<classifier>/<condition|total>".
-    for (const auto& [key, label] : best) {
-      for (const auto& c : params_.conditions) {
-        const double a = acc(label, c.name);
-        if (std::isfinite(a)) p15::AddPctMetric("table3_pct/" + key.first + "/" + key.second + "/" + c.name, a, report);
-      }
-      const double total = acc(label, "");
-      if (std::isfinite(total)) p15::AddPctMetric("table3_pct/" + key.first + "/" + key.second + "/total", total, report);
     }
     // Segmentation summary.
     int segmented = 0, total = 0;
@@ -377,8 +502,9 @@ class NovelViews final : public PlannedExperiment {
         training.push_back(std::move(s));
       }
     }
+    if (cache_) cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2);
     for (const auto& m : params_.methods) {
-      auto made = p15::CreateMethod(m, registries_);
+      auto made = p15::CreateMethod(m, registries_, cache_);
       if (!made.ok()) return train_status_ = made.status();
       const Status s = (*made)->Train(training);
       if (!s.ok()) return train_status_ = s.WithContext("training " + m.label);
@@ -564,6 +690,7 @@ class NovelViews final : public PlannedExperiment {
   std::vector<p15::DatabaseObject> objects_;
   std::vector<std::string> notes_;
   Registries registries_;
+  std::shared_ptr<p15::DescriptorCache> cache_;  // null when descriptor_cache: false
   std::vector<Test> tests_;
   std::vector<std::string> ids_;
   std::vector<std::unique_ptr<ViewSlot>> views_;

@@ -10,6 +10,7 @@
 
 #include "datasets/core/rng.h"
 #include "experiments/families/p15_vosch/p15_common.h"
+#include "experiments/families/p15_vosch/p15_descriptor_cache.h"
 #include "experiments/families/p15_vosch/p15_families.h"
 #include "experiments/families/p15_vosch/p15_synthetic.h"
 #include "renderers/sensors/kinect_model.h"
@@ -33,6 +34,8 @@ struct SyntheticParams {
   std::vector<double> sigmas_mm = {0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0};  // paper Sec. VI-B
   std::vector<std::string> rotations = {"none", "random"};  // paper Fig. 4: with and without random rotations
   double train_sigma_mm = 0.0;  // the one training example per object: noise-free (paper gives no noise)
+  // Voxelise each cloud once per run for all methods (p15_descriptor_cache.h; identical results).
+  bool descriptor_cache = true;
   std::vector<p15::MethodEntry> methods;
 };
 
@@ -81,6 +84,7 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Synt
   }
   if (p->rotations.empty()) return protocol.Child("rotations").value().Error("list none and/or random");
   PB_RETURN_IF_ERROR(protocol.Read("train_sigma_mm", &p->train_sigma_mm, 0.0, 100.0));
+  PB_RETURN_IF_ERROR(root.Read("descriptor_cache", &p->descriptor_cache));
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
   PB_ASSIGN_OR_RETURN(p->methods, p15::ReadMethods(methods, registries));
   return Status::Ok();
@@ -96,6 +100,7 @@ class SyntheticNoise final : public PlannedExperiment {
  public:
   SyntheticNoise(const ExperimentSpec& spec, SyntheticParams params) : spec_(spec), params_(std::move(params)) {
     RegisterBuiltinMethods(registries_);
+    if (params_.descriptor_cache) cache_ = std::make_shared<p15::DescriptorCache>();
     for (const auto& shape : params_.shapes) {
       for (const auto& colour : params_.colours) objects_.push_back({shape + "_" + colour.name, shape, colour.rgb});
     }
@@ -327,8 +332,9 @@ class SyntheticNoise final : public PlannedExperiment {
       s.seed = StreamSeed(spec_.seed, id, "method");
       training.push_back({s, object.id});
     }
+    if (cache_) cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2);
     for (const auto& m : params_.methods) {
-      auto made = p15::CreateMethod(m, registries_);
+      auto made = p15::CreateMethod(m, registries_, cache_);
       if (!made.ok()) return train_status_ = made.status();
       const Status s = (*made)->Train(training);
       if (!s.ok()) return train_status_ = s.WithContext("training " + m.label);
@@ -340,6 +346,7 @@ class SyntheticNoise final : public PlannedExperiment {
   ExperimentSpec spec_;
   SyntheticParams params_;
   Registries registries_;
+  std::shared_ptr<p15::DescriptorCache> cache_;  // null when descriptor_cache: false
   std::vector<Object> objects_;
   std::vector<TestCase> tests_;
   std::vector<std::string> ids_;

@@ -21,6 +21,7 @@
 #include "datasets/core/rng.h"
 #include "experiments/families/p15_vosch/p15_common.h"
 #include "experiments/families/p15_vosch/p15_database.h"
+#include "experiments/families/p15_vosch/p15_descriptor_cache.h"
 #include "experiments/families/p15_vosch/p15_families.h"
 
 namespace perceptbench::experiments {
@@ -28,6 +29,8 @@ namespace {
 
 using reports::ResultRow;
 using Clock = std::chrono::steady_clock;
+// Threads that voxelise the rendered views up front (the other trial workers wait for them anyway).
+constexpr int kPrefetchThreads = 2;
 
 struct TurntableParams {
   p15::DatabaseSpec database;
@@ -37,6 +40,9 @@ struct TurntableParams {
   // all; 6 = 0, 90, 180, 270 degrees): an unbiased subsample of the same leave-one-out estimate that
   // costs 1/stride of the retraining. Training accuracy always uses every view. Not in the paper.
   int loo_angle_stride = 1;
+  // Compute each view's descriptors once per run and share them between the methods, the training
+  // model and every leave-one-out fold (p15_descriptor_cache.h; identical results, tested).
+  bool descriptor_cache = true;
   std::vector<p15::MethodEntry> methods;
 };
 
@@ -52,6 +58,7 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Turn
     }
     PB_RETURN_IF_ERROR(protocol->Read("loo_angle_stride", &p->loo_angle_stride, 1, 360));
   }
+  PB_RETURN_IF_ERROR(root.Read("descriptor_cache", &p->descriptor_cache));
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
   PB_ASSIGN_OR_RETURN(p->methods, p15::ReadMethods(methods, registries));
   return Status::Ok();
@@ -63,6 +70,7 @@ class Turntable final : public PlannedExperiment {
             std::vector<std::string> notes)
       : spec_(spec), params_(std::move(params)), objects_(std::move(objects)), notes_(std::move(notes)) {
     RegisterBuiltinMethods(registries_);
+    if (params_.descriptor_cache) cache_ = std::make_shared<p15::DescriptorCache>();
     views_ = params_.turntable.ViewCount();
     for (int k = 0; k < views_; ++k) {
       for (size_t o = 0; o < objects_.size(); ++o) {
@@ -243,6 +251,7 @@ class Turntable final : public PlannedExperiment {
       samples_[i].sample.seed = StreamSeed(spec_.seed, ids_[i], "method");
       samples_[i].label = objects_[o].id;
     }
+    if (cache_) cache_->Prefetch(samples_, p15::FeatureParamsOf(params_.methods), kPrefetchThreads);
     return views_status_ = Status::Ok();
   }
 
@@ -258,7 +267,7 @@ class Turntable final : public PlannedExperiment {
         if (!held_out) training.push_back(samples_[i]);
       }
       for (const auto& m : params_.methods) {
-        auto made = p15::CreateMethod(m, registries_);
+        auto made = p15::CreateMethod(m, registries_, cache_);
         if (!made.ok()) {
           fold->status = made.status();
           break;
@@ -280,6 +289,7 @@ class Turntable final : public PlannedExperiment {
   std::vector<p15::DatabaseObject> objects_;
   std::vector<std::string> notes_;
   Registries registries_;
+  std::shared_ptr<p15::DescriptorCache> cache_;  // null when descriptor_cache: false
   int views_ = 0;
   std::vector<std::string> ids_;
   std::map<std::string, size_t> index_of_;

@@ -1,0 +1,166 @@
+// Per-run descriptor cache of the p15 families (paper p15, Kanezaki et al.): every cloud's expensive
+// per-view work is done once per run and reused across the methods of a plan, LSM and SVM, and the
+// leave-one-out retrainings of Table II.
+//
+// What is cached (values are deterministic functions of their key, so results do not depend on the
+// thread count or on which method asked first):
+//  - the voxelised view (p15::VoxelizeView: normals, RSD r_min / r_max, surface types, voxel colours;
+//    ~90% of a p15 descriptor's time), keyed by sample id + VoschFeatureParams;
+//  - the descriptor rows a p15 training uses (whole view, or the 7 cm LSM subdivisions), keyed by
+//    view key + descriptor + Otsu thresholds (+ block params): a leave-one-out fold whose thresholds
+//    equal another fold's reuses its rows;
+//  - PCL VFH histograms (ComputeVfh), keyed by sample id + VfhNnParams.
+// Key precondition: within one cache a sample id names one cloud (checked against the point count).
+//
+// CachedVoschClassifier and CachedVfhNnClassifier are ObjectClassifiers that train and classify
+// exactly as the registered p15_* classifiers (methods/p15_vosch/vosch_classifier.cpp) and
+// pcl_vfh_nn (methods/baselines/vfh_nn/vfh_nn.cpp), through the methods' public descriptor API; a
+// test checks that rankings and scores are identical to the registered methods'. The classify stage
+// "descriptor" of a cached view is the lookup time, not the descriptor's cost (Table I, which times
+// descriptors, does not use the cache).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "datasets/core/status.h"
+#include "experiments/families/p15_vosch/p15_common.h"
+#include "methods/api/object_classifier.h"
+#include "methods/baselines/vfh_nn/vfh_nn.h"
+#include "methods/p15_vosch/vosch_classifier.h"
+
+namespace perceptbench::experiments::p15 {
+
+using perceptbench::p15::ColorThresholds;
+using perceptbench::p15::DescriptorKind;
+using perceptbench::p15::VoschFeatureParams;
+using perceptbench::p15::VoxelizedView;
+
+/// LSM training subdivisions (LsmParams' block fields).
+struct BlockSpec {
+  int block_voxels = 7;
+  int block_stride_voxels = 2;
+  int min_block_voxels = 1;
+};
+
+class DescriptorCache {
+ public:
+  using ViewPtr = std::shared_ptr<const VoxelizedView>;
+  using RowsPtr = std::shared_ptr<const std::vector<std::vector<float>>>;
+  using VectorPtr = std::shared_ptr<const std::vector<float>>;
+
+  /// The voxelised view of `sample` (computed on first use; a failure is cached and returned again).
+  /// `method` names the caller in error messages (as VoxelizeView's).
+  Result<ViewPtr> View(const Sample& sample, const VoschFeatureParams& features, const std::string& method);
+  /// The descriptor rows of a training view: the subdivisions of `blocks` (none -> the whole-view
+  /// descriptor, as VoschClassifier's LSM training), or, with blocks == nullptr, the whole view.
+  Result<RowsPtr> TrainingRows(const Sample& sample, const VoschFeatureParams& features, DescriptorKind kind,
+                               const ColorThresholds& thresholds, const BlockSpec* blocks, const std::string& method);
+  /// PCL VFH of `sample` (ComputeVfh; failures cached).
+  Result<VectorPtr> Vfh(const Sample& sample, const VfhNnParams& params);
+
+  /// Computes the missing views of `samples` under each of `features` on `threads` threads.
+  void Prefetch(const std::vector<LabeledSample>& samples, const std::vector<VoschFeatureParams>& features,
+                int threads);
+
+  /// Lookups answered from the cache / computed.
+  size_t hits() const { return hits_; }
+  size_t misses() const { return misses_; }
+
+ private:
+  template <class T>
+  struct Slot {
+    std::mutex mutex;
+    bool done = false;
+    Status status;
+    std::shared_ptr<const T> value;
+    size_t points = 0;  // the cloud's point count, to check the id precondition
+  };
+  template <class T>
+  using SlotMap = std::map<std::string, std::shared_ptr<Slot<T>>>;
+
+  // The slot of `key` (created empty), then computes it once with `make` under the slot's lock.
+  template <class T, class Make>
+  Result<std::shared_ptr<const T>> GetOrMake(SlotMap<T>* map, const std::string& key, const Sample& sample,
+                                             Make make);
+
+  std::mutex mutex_;  // guards the maps (not their slots)
+  SlotMap<VoxelizedView> views_;
+  SlotMap<std::vector<std::vector<float>>> rows_;
+  SlotMap<std::vector<float>> vfh_;
+  std::atomic<size_t> hits_{0}, misses_{0};
+};
+
+/// Same training and classification as VoschClassifier (p15_<descriptor>_<lsm|svm>), with the views
+/// and training rows from `cache`.
+class CachedVoschClassifier final : public ObjectClassifier {
+ public:
+  /// `name`: one of the eight p15 names; `params`: JSON as for the registered factory. Errors: an
+  /// unknown name or bad params (as the factory's).
+  static Result<std::unique_ptr<ObjectClassifier>> Create(const std::string& name, const nlohmann::json& params,
+                                                          std::shared_ptr<DescriptorCache> cache);
+
+  std::string Name() const override { return perceptbench::p15::MethodName(descriptor_, classifier_); }
+  nlohmann::json ParamsJson() const override { return params_json_; }
+  Status Train(const std::vector<LabeledSample>& training) override;
+  ClassificationResult Classify(const Sample& sample) const override;
+
+  const VoschFeatureParams& features() const;
+
+ private:
+  CachedVoschClassifier() = default;
+  DescriptorKind descriptor_ = DescriptorKind::kVosch;
+  perceptbench::p15::ClassifierKind classifier_ = perceptbench::p15::ClassifierKind::kLsm;
+  perceptbench::p15::LsmParams lsm_;
+  perceptbench::p15::SvmParams svm_;
+  nlohmann::json params_json_;
+  std::shared_ptr<DescriptorCache> cache_;
+  struct Trained {
+    std::vector<std::string> labels;
+    ColorThresholds thresholds;
+    perceptbench::p15::MinMaxScaler scaler;
+    perceptbench::p15::LinearSubspaceModel lsm;
+    perceptbench::p15::RbfSvmModel svm;
+  };
+  Trained trained_;
+};
+
+/// Same training and classification as pcl_vfh_nn, with the VFH histograms from `cache`.
+class CachedVfhNnClassifier final : public ObjectClassifier {
+ public:
+  static Result<std::unique_ptr<ObjectClassifier>> Create(const nlohmann::json& params,
+                                                          std::shared_ptr<DescriptorCache> cache);
+  std::string Name() const override { return VfhNnClassifier::kName; }
+  nlohmann::json ParamsJson() const override;
+  Status Train(const std::vector<LabeledSample>& training) override;
+  ClassificationResult Classify(const Sample& sample) const override;
+
+ private:
+  CachedVfhNnClassifier() = default;
+  struct Entry {
+    std::string id, label;
+    DescriptorCache::VectorPtr descriptor;
+  };
+  VfhNnParams params_;
+  std::shared_ptr<DescriptorCache> cache_;
+  std::vector<Entry> database_;
+};
+
+/// Whether `name` has a cached variant (the eight p15 classifiers and pcl_vfh_nn).
+bool HasCachedVariant(const std::string& name);
+
+/// The classifier of `entry`: its cached variant when `cache` is non-null and one exists, else the
+/// registered method (CreateMethod).
+Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry, const Registries& registries,
+                                                       const std::shared_ptr<DescriptorCache>& cache);
+
+/// The feature params of every p15 entry of `methods` (deduplicated), for DescriptorCache::Prefetch.
+std::vector<VoschFeatureParams> FeatureParamsOf(const std::vector<MethodEntry>& methods);
+
+}  // namespace perceptbench::experiments::p15
