@@ -24,11 +24,10 @@ stand_in_note: >-
   The paper's 49 synthetic objects are not published. Ours are analytic shapes of household size
   (cylinder r 3.5 cm h 12 cm, cube 8 cm, cone r 5 cm h 12 cm, a single-sided 20 cm square plane,
   sphere r 5 cm, torus R 6 cm r 2 cm, and the die as the 8 cm cube with 1 cm rounded edges, same
-  colour, no pips) in 7 uniform colours, sampled uniformly by area. Budget: the full file uses 4000
-  points per cloud (paper Table I: 19124) and 1 test example per object and noise level (paper: 5),
-  i.e. 980 test clouds x 8 methods; at the measured ~0.3 s per p15 descriptor of a 4000-point cloud
-  on this shared 2-core machine the paper's 4900 x 19k-point clouds would take hours. Set
-  points_per_object: 19124 and examples_per_object: 5 for the paper's size. Every example is a fresh surface sampling plus isotropic Gaussian noise on
+  colour, no pips) in 7 uniform colours, sampled uniformly by area. Sizes are the paper's: 19124
+  points per cloud (Table I's mean) and 5 test examples per object, noise level and rotation
+  condition (4900 test clouds x 8 methods); each cloud is voxelised once for all eight methods
+  (descriptor_cache). Every example is a fresh surface sampling plus isotropic Gaussian noise on
   each coordinate (AddIsotropicNoise); the single training example per object is noise-free and not
   rotated; "random" draws a uniform rotation per test example. LSM: d = 50 (GRSD2 uncompressed),
   c = 3 (paper Sec. VI-B); SVM: the paper's gamma and C (the methods' defaults).
@@ -36,9 +35,9 @@ seed: 1
 dataset:
   shapes: [cylinder, cube, cone, plane, sphere, torus, die]
   colours: [red, orange, yellow, green, cyan, blue, purple]
-  points_per_object: 4000
+  points_per_object: 19124
 protocol:
-  examples_per_object: 1
+  examples_per_object: 5
   sigmas_mm: [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0]
   rotations: [none, random]
 methods:

@@ -22,8 +22,8 @@ paper:
 stand_in_note: >-
   Synthetic set: the 49 whole-shape clouds of fig4.yaml (19124 points each, the paper's mean).
   Real-like set: the turntable views of the table2.yaml database (rendered, Kinect noise; our mean
-  point count is reported next to the paper's 4632); budget: the database is trained from 45
-  degree steps (504 views; paper 1512) and every 2nd angle is timed. Times are this
+  point count is reported next to the paper's 4632), the paper's size: 1512 views (15 degree
+  steps at 640 x 480), every view timed. Times are this
   machine's wall clock (run with --threads 1 for uncontended numbers); the paper's are 2011
   hardware. t_point = total descriptor time / total points, as the paper defines it; t_object is
   the median per cloud. Classification time = the method's "classify" stage against every
@@ -48,8 +48,8 @@ database:
     - {base: ycb_cracker_box, permutation: gbr}
     - {base: ycb_gelatin_box, permutation: brg}
     - {base: ycb_tomato_soup_can, permutation: gbr}
-turntable: {step_deg: 45, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
-timing: {real_view_stride: 2}
+turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+timing: {real_view_stride: 1}
 methods:
   - {name: p15_vosch_lsm, label: vosch_lsm, descriptor: VOSCH, classifier: LSM}
   - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}

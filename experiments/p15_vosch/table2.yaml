@@ -38,14 +38,15 @@ stand_in_note: >-
   at 24 yaw steps of 15 degrees from 0.8 m at 40 degrees elevation (the paper gives neither) with the
   Kinect v1 noise model (Nguyen 2012). Leave-one-out holds out one turntable angle at a time (for
   the held-out view's own object the training set is exactly the paper's "remaining views"; the
-  other objects also lack that angle) instead of the paper's one-view retrainings. Budget: every
-  model retrains its descriptors (the classifier interface has no descriptor cache), ~0.1-0.3 s per
-  view here, so the full file uses 45 degree steps (8 views per object, 504 views; paper 15 degrees,
-  1512 views), a 320 x 240 render (a quarter of the paper's points per view) and evaluates
-  leave-one-out at every 2nd angle (4 of 8 folds). The paper's size is step_deg: 15, width: 640,
-  height: 480, loo_angle_stride: 1 (hours on 2 cores). LSM: d = 100 (GRSD2 uncompressed), c = 50
-  (10 for GRSD2), paper Sec. VI-C2. vfh_nn is the head-to-head baseline (PCL VFH + nearest view);
-  p01's CVFH is registered as a pose estimator, not a classifier, so it is not in this table.
+  other objects also lack that angle) instead of the paper's one-view retrainings (1512 x 9
+  retrainings do not fit; 24 fold models do). Sizes are the paper's: 63 objects x 24 views of 15
+  degrees = 1512 views at 640 x 480, leave-one-out at every angle; each view's descriptors are
+  computed once per run and shared by all methods and folds (descriptor_cache; the fold models
+  retrain only the classifiers, and the Otsu thresholds, the min-max scaling and the PCA per fold).
+  LSM: d = 100 (GRSD2 uncompressed), c = 50 (10 for GRSD2), paper Sec. VI-C2. Head-to-head (not in
+  the paper): vfh_nn = PCL VFH + nearest training view (pcl_vfh_nn). CVFH and ESF rows are pending:
+  p01 registers them as pose estimators (p01_cvfh, p01_esf), not as classifiers; p01_cvfh_nn /
+  p01_esf_nn classifiers were not on this branch when this file was written.
 seed: 1
 database:
   procedural:
@@ -65,10 +66,10 @@ database:
     - {base: ycb_cracker_box, permutation: gbr}
     - {base: ycb_gelatin_box, permutation: brg}
     - {base: ycb_tomato_soup_can, permutation: gbr}
-turntable: {step_deg: 45, elevation_deg: 40, radius_m: 0.8, width: 320, height: 240, noise: kinect}
+turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
 protocol:
   leave_out: angle
-  loo_angle_stride: 2
+  loo_angle_stride: 1
 methods:
   - {name: p15_grsd2_lsm, label: grsd2_lsm, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 10}}
   - {name: p15_c3hlac_lsm, label: c3hlac_lsm, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}

@@ -78,11 +78,17 @@ stand_in_note: >-
   (1 cm), points more than 1 cm above it, Euclidean clusters (2 cm); an object without a cluster
   of its own counts as a miss. (d) changes the light direction (from the side), ambient 0.15, and
   a warm light colour at 80% intensity, the colour applied after rendering (exact for the
-  renderer's Lambertian shading). The paper picks LSM's c per feature as the best of 10, 20, ...
-  on the test data; list several LSM entries per descriptor to do the same (the table reports the
-  best per cell); this file lists one (c = 50, 10 for GRSD2, as Table II) to fit the budget.
-  Budget: the database is trained from 45 degree turntable steps at 320 x 240 (as table2.yaml's
-  full file; paper 15 degrees at 640 x 480); the test scenes are rendered at 640 x 480.
+  renderer's Lambertian shading). LSM's c: the paper "tested all the choices with a break for ten
+  (10, 20, ...) ... and set the best one", i.e. it selected c on the test data; we list c = 10..90
+  (d = 100; GRSD2: c = 10 of its 20 bins) and tables/table3.csv reports the best c per cell (each
+  condition and the total chosen on its own views, as the paper), while tables/table3_fixed_c.csv
+  reports c fixed in advance (Table II's: 50, 10 for GRSD2; fixed_entries) with no selection on the
+  test data; tables/table3_vs_paper.csv gives both next to the paper's value. Sizes are the paper's:
+  the database is trained from the whole Table II turntable set (15 degree steps, 640 x 480, 1512
+  views), and the 72 test views of the paper's 12/18/18/18/6 split; each view is voxelised once for
+  all 33 method entries (descriptor_cache). Head-to-head (not in the paper): vfh_nn (PCL VFH +
+  nearest view); CVFH and ESF rows are pending (p01 registers them as pose estimators only on this
+  branch).
 seed: 1
 database:
   procedural:
@@ -102,7 +108,7 @@ database:
     - {base: ycb_cracker_box, permutation: gbr}
     - {base: ycb_gelatin_box, permutation: brg}
     - {base: ycb_tomato_soup_can, permutation: gbr}
-turntable: {step_deg: 45, elevation_deg: 40, radius_m: 0.8, width: 320, height: 240, noise: kinect}
+turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
 conditions:
   - {name: a_texture, label: "(a) texture", objects: [die_00, can_00, book_00, ycb_banana]}
   - {name: b_no_texture, label: "(b) no texture", objects: [ball_00, bowl_00, cup_00, cone_00, torus_00, ycb_foam_brick]}

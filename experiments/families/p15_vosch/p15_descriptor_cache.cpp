@@ -76,6 +76,27 @@ Result<DescriptorCache::RowsPtr> DescriptorCache::TrainingRows(const Sample& sam
   }
   // The view first (outside the rows slot, so two rows of one view do not voxelise twice).
   PB_ASSIGN_OR_RETURN(ViewPtr view, View(sample, features, method));
+  {
+    // Evict the rows of the oldest threshold set when a new one arrives (see the header). Slots in
+    // use stay alive through their shared_ptr.
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::string t = ThresholdKey(thresholds);
+    if (std::find(threshold_sets_.begin(), threshold_sets_.end(), t) == threshold_sets_.end()) {
+      threshold_sets_.push_back(t);
+      if (threshold_sets_.size() > kMaxThresholdSets) {
+        const std::string old = "\n" + threshold_sets_.front();
+        threshold_sets_.erase(threshold_sets_.begin());
+        for (auto it = rows_.begin(); it != rows_.end();) {
+          // Keys: id \n features \n kind \n thresholds [\n blocks]
+          const std::string& k = it->first;
+          const size_t pos = k.find(old);
+          const bool match = pos != std::string::npos &&
+                             (pos + old.size() == k.size() || k.compare(pos + old.size(), 1, "\n") == 0);
+          it = match ? rows_.erase(it) : std::next(it);
+        }
+      }
+    }
+  }
   return GetOrMake(&rows_, key, sample, [&]() -> Result<std::vector<std::vector<float>>> {
     std::vector<std::vector<float>> rows;
     if (blocks) {

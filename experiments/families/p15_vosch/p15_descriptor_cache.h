@@ -8,7 +8,9 @@
 //    ~90% of a p15 descriptor's time), keyed by sample id + VoschFeatureParams;
 //  - the descriptor rows a p15 training uses (whole view, or the 7 cm LSM subdivisions), keyed by
 //    view key + descriptor + Otsu thresholds (+ block params): a leave-one-out fold whose thresholds
-//    equal another fold's reuses its rows;
+//    equal another fold's reuses its rows. Only the rows of the kMaxThresholdSets most recently new
+//    threshold triples are kept (the subdivision rows of a 1512-view database are ~120 MB per
+//    descriptor, and a fold with other thresholds needs new rows anyway);
 //  - PCL VFH histograms (ComputeVfh), keyed by sample id + VfhNnParams.
 // Key precondition: within one cache a sample id names one cloud (checked against the point count).
 //
@@ -90,7 +92,9 @@ class DescriptorCache {
   Result<std::shared_ptr<const T>> GetOrMake(SlotMap<T>* map, const std::string& key, const Sample& sample,
                                              Make make);
 
-  std::mutex mutex_;  // guards the maps (not their slots)
+  static constexpr size_t kMaxThresholdSets = 2;
+  std::mutex mutex_;  // guards the maps (not their slots) and threshold_sets_
+  std::vector<std::string> threshold_sets_;  // distinct threshold keys of rows_, oldest first
   SlotMap<VoxelizedView> views_;
   SlotMap<std::vector<std::vector<float>>> rows_;
   SlotMap<std::vector<float>> vfh_;
