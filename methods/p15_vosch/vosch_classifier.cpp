@@ -88,23 +88,55 @@ const VoschFeatureParams& VoschClassifier::features() const {
   return classifier_ == ClassifierKind::kLsm ? lsm_params_.features : svm_params_.features;
 }
 
+std::vector<std::vector<float>> VoschClassifier::TrainingRows(const VoxelizedView& view,
+                                                              const ColorThresholds& thresholds) const {
+  if (classifier_ != ClassifierKind::kLsm) return {ComputeDescriptor(view, descriptor_, thresholds)};
+  std::vector<std::vector<float>> blocks =
+      SubdivisionDescriptors(view, descriptor_, thresholds, lsm_params_.block_voxels, lsm_params_.block_stride_voxels,
+                             lsm_params_.min_block_voxels);
+  if (blocks.empty()) blocks.push_back(ComputeDescriptor(view, descriptor_, thresholds));
+  return blocks;
+}
+
+namespace {
+
+std::string TrainingContext(const std::string& name, const std::vector<LabeledSample>& training, size_t i) {
+  const LabeledSample& s = training[i];
+  return name + ": training sample " + std::to_string(i) + " of " + std::to_string(training.size()) + " (\"" +
+         s.sample.id + "\", label \"" + s.label + "\")";
+}
+
+}  // namespace
+
 Status VoschClassifier::Train(const std::vector<LabeledSample>& training) {
   const std::string name = Name();
   if (training.empty()) return InvalidInput(name + ": no training samples");
   // ---- voxelise every view ----
   std::vector<VoxelizedView> views;
   views.reserve(training.size());
-  std::map<std::string, int> label_index;
   for (size_t i = 0; i < training.size(); ++i) {
     const LabeledSample& s = training[i];
-    const std::string context = name + ": training sample " + std::to_string(i) + " of " +
-                                std::to_string(training.size()) + " (\"" + s.sample.id + "\", label \"" + s.label +
-                                "\")";
-    if (s.label.empty()) return InvalidInput(context + ": empty label");
+    if (s.label.empty()) return InvalidInput(TrainingContext(name, training, i) + ": empty label");
     Result<VoxelizedView> view = VoxelizeView(s.sample, features(), name, nullptr);
-    if (!view.ok()) return Status(view.status().code(), context + ": " + view.status().message());
+    if (!view.ok()) return Status(view.status().code(), TrainingContext(name, training, i) + ": " + view.status().message());
     views.push_back(std::move(view).value());
-    label_index.emplace(s.label, 0);
+  }
+  std::vector<const VoxelizedView*> pointers;
+  pointers.reserve(views.size());
+  for (const VoxelizedView& v : views) pointers.push_back(&v);
+  return TrainOnViews(training, pointers);
+}
+
+Status VoschClassifier::TrainOnViews(const std::vector<LabeledSample>& training,
+                                     const std::vector<const VoxelizedView*>& views, const RowsProvider& rows_of) {
+  const std::string name = Name();
+  if (training.empty()) return InvalidInput(name + ": no training samples");
+  PB_CHECK(views.size() == training.size()) << views.size() << " views for " << training.size() << " samples";
+  std::map<std::string, int> label_index;
+  for (size_t i = 0; i < training.size(); ++i) {
+    PB_CHECK(views[i] != nullptr) << "view " << i << " is null";
+    if (training[i].label.empty()) return InvalidInput(TrainingContext(name, training, i) + ": empty label");
+    label_index.emplace(training[i].label, 0);
   }
   Trained next;
   for (auto& [label, index] : label_index) {
@@ -113,7 +145,7 @@ Status VoschClassifier::Train(const std::vector<LabeledSample>& training) {
   }
   // ---- Otsu thresholds over every training voxel colour (Sec. IV-A) ----
   std::array<ChannelHistogram, 3> hist{};
-  for (const VoxelizedView& v : views) AccumulateColorHistogram(v, &hist);
+  for (const VoxelizedView* v : views) AccumulateColorHistogram(*v, &hist);
   for (int c = 0; c < 3; ++c) next.thresholds.rgb[c] = OtsuThreshold(hist[c]);
 
   // ---- training vectors ----
@@ -121,21 +153,21 @@ Status VoschClassifier::Train(const std::vector<LabeledSample>& training) {
   std::vector<int> classes;
   for (size_t i = 0; i < views.size(); ++i) {
     const int cls = label_index.at(training[i].label);
-    if (classifier_ == ClassifierKind::kLsm) {
-      std::vector<std::vector<float>> blocks =
-          SubdivisionDescriptors(views[i], descriptor_, next.thresholds, lsm_params_.block_voxels,
-                                 lsm_params_.block_stride_voxels, lsm_params_.min_block_voxels);
-      if (blocks.empty()) blocks.push_back(ComputeDescriptor(views[i], descriptor_, next.thresholds));
-      for (auto& b : blocks) {
-        rows.push_back(std::move(b));
-        classes.push_back(cls);
-      }
+    std::vector<std::vector<float>> view_rows;
+    if (rows_of) {
+      Result<std::vector<std::vector<float>>> r = rows_of(i, next.thresholds);
+      if (!r.ok()) return Status(r.status().code(), TrainingContext(name, training, i) + ": " + r.status().message());
+      view_rows = std::move(r).value();
     } else {
-      rows.push_back(ComputeDescriptor(views[i], descriptor_, next.thresholds));
+      view_rows = TrainingRows(*views[i], next.thresholds);
+    }
+    for (auto& b : view_rows) {
+      PB_CHECK(b.size() == size_t(DescriptorBins(descriptor_))) << "training row of " << b.size() << " bins";
+      rows.push_back(std::move(b));
       classes.push_back(cls);
     }
   }
-  views.clear();
+  if (rows.empty()) return InvalidInput(name + ": no training rows");
   const FeatureScaling scaling =
       classifier_ == ClassifierKind::kLsm ? lsm_params_.scaling : svm_params_.scaling;
   if (scaling == FeatureScaling::kMinMax) {
@@ -167,21 +199,35 @@ std::vector<double> VoschClassifier::Score(const std::vector<float>& descriptor)
 }
 
 ClassificationResult VoschClassifier::Classify(const Sample& sample) const {
+  if (trained_.labels.empty()) {
+    ClassificationResult result;
+    result.status = InvalidInput(Name() + ": not trained (Train must succeed before Classify)");
+    return result;
+  }
+  StageTimes voxelize_times;
+  Result<VoxelizedView> view = VoxelizeView(sample, features(), Name(), &voxelize_times);
+  if (!view.ok()) {
+    ClassificationResult result;
+    result.times = voxelize_times;
+    result.status = view.status();
+    return result;
+  }
+  ClassificationResult result = ClassifyView(view.value());
+  result.times.Merge(voxelize_times);  // "descriptor" = voxelisation + histogram, as before
+  return result;
+}
+
+ClassificationResult VoschClassifier::ClassifyView(const VoxelizedView& view) const {
   ClassificationResult result;
   const std::string name = Name();
   if (trained_.labels.empty()) {
     result.status = InvalidInput(name + ": not trained (Train must succeed before Classify)");
     return result;
   }
-  Result<VoxelizedView> view = VoxelizeView(sample, features(), name, &result.times);
-  if (!view.ok()) {
-    result.status = view.status();
-    return result;
-  }
   std::vector<float> descriptor;
   {
     ScopedStageTimer timer(&result.times, "descriptor");
-    descriptor = ComputeDescriptor(view.value(), descriptor_, trained_.thresholds);
+    descriptor = ComputeDescriptor(view, descriptor_, trained_.thresholds);
   }
   ScopedStageTimer timer(&result.times, "classify");
   const std::vector<double> scores = Score(descriptor);

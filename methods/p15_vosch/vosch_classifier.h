@@ -14,6 +14,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -124,6 +125,26 @@ class VoschClassifier final : public ObjectClassifier {
 
   /// The Otsu colour thresholds learned by the last successful Train.
   const ColorThresholds& color_thresholds() const { return trained_.thresholds; }
+
+  // ---- Precomputed views (a descriptor cache shared across methods, LSM/SVM and retrainings) ----
+  // Train(training) == TrainOnViews(training, {VoxelizeView(training[i].sample, feature_params())})
+  // and Classify(sample) == ClassifyView(VoxelizeView(sample, feature_params())), with the same
+  // errors, so a caller that caches the views (the expensive part: normals, RSD) gets identical
+  // rankings and scores.
+
+  /// The feature settings views must be voxelised with.
+  const VoschFeatureParams& feature_params() const { return features(); }
+  /// Training view i's descriptor rows under `thresholds` (the rows a cache may store): LSM, the 7 cm
+  /// subdivisions of the view (Sec. V-A) or, when none has min_block_voxels, the whole view; SVM, the
+  /// whole view.
+  std::vector<std::vector<float>> TrainingRows(const VoxelizedView& view, const ColorThresholds& thresholds) const;
+  /// Optional source of TrainingRows(views[i], thresholds) (e.g. a cache); null = compute them.
+  using RowsProvider = std::function<Result<std::vector<std::vector<float>>>(size_t i, const ColorThresholds&)>;
+  /// Train on views[i] = the voxelised training[i].sample (REQUIRES: same size, non-null; checked).
+  Status TrainOnViews(const std::vector<LabeledSample>& training, const std::vector<const VoxelizedView*>& views,
+                      const RowsProvider& rows = nullptr);
+  /// Classify an already voxelised view (stage "descriptor" times only the histogram).
+  ClassificationResult ClassifyView(const VoxelizedView& view) const;
 
  private:
   const VoschFeatureParams& features() const;

@@ -65,6 +65,22 @@ std::string DescriptorName(DescriptorKind kind);
 enum class SurfaceType : uint8_t { kFree = 0, kPlane, kCylinder, kSphere, kRim, kNoise };
 inline constexpr int kSurfaceTypes = 6;
 
+/// How VoxelizeView finds the neighbours of normals (2 cm) and RSD (1 cm).
+enum class SurfaceSearch {
+  // Default. The surface points bucketed in the 1 cm voxel cells: a cell wholly inside a query ball
+  // adds its precomputed point count / sum / sum of outer products, a cell wholly outside is skipped,
+  // only the cells cut by the sphere are tested point by point. Same neighbourhoods as the k-d tree
+  // (every point within the radius), covariance accumulated in double; normal from PCL's
+  // solvePlaneParameters, r_min / r_max from PCL's computeRSD. Single thread, no k-d tree.
+  kVoxelCells,
+  // pcl::NormalEstimation + pcl::RSDEstimation over pcl::search::KdTree (the reference path).
+  kPclKdTree,
+};
+/// Stable names: "voxel_cells", "pcl_kdtree".
+inline std::vector<std::pair<SurfaceSearch, const char*>> EnumNames(SurfaceSearch) {
+  return {{SurfaceSearch::kVoxelCells, "voxel_cells"}, {SurfaceSearch::kPclKdTree, "pcl_kdtree"}};
+}
+
 /// Feature-estimation settings shared by every p15 classifier.
 struct VoschFeatureParams {
   /// Voxel edge, metres. 1 cm, paper Sec. VI-A.
@@ -88,6 +104,9 @@ struct VoschFeatureParams {
   /// Optional pcl::VoxelGrid leaf (metres) applied to the surface used for normals and RSD only (voxel
   /// colours always use every point); 0 = every point (the paper's setting). A speed knob.
   double surface_leaf_m = 0.0;
+  /// Neighbour search of normals and RSD (an implementation choice, not the paper's: both give the
+  /// same neighbourhoods; voxel_cells is ~3x faster, see SurfaceSearch).
+  SurfaceSearch surface_search = SurfaceSearch::kVoxelCells;
   /// Fewer finite points fail the sample (a choice: a 2 cm normal needs a few neighbours).
   int min_points = 20;
   /// Fewer occupied voxels fail the sample (a choice: 200 copies of one point are not an object).
@@ -106,6 +125,7 @@ struct VoschFeatureParams {
     f("noise_max_radius_m", noise_max_radius_m);
     f("sphere_max_radius_diff_m", sphere_max_radius_diff_m);
     f("surface_leaf_m", surface_leaf_m);
+    f("surface_search", surface_search);
     f("min_points", min_points);
     f("min_voxels", min_voxels);
   }

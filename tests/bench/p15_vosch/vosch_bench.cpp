@@ -9,6 +9,7 @@
 #include <random>
 
 #include "datasets/core/rng.h"
+#include "methods/api/params.h"
 #include "methods/p15_vosch/subspace_models.h"
 #include "methods/p15_vosch/vosch_descriptor.h"
 
@@ -51,6 +52,7 @@ void BM_VoschDescriptor4632Points(benchmark::State& state) {
   const Sample sample = CanCluster();
   VoschFeatureParams params;  // the paper's 1 cm voxels, 2 cm normals, 1 cm RSD
   params.surface_leaf_m = 0.001 * state.range(1);  // optional surface downsampling (mm), 0 = none
+  params.surface_search = static_cast<SurfaceSearch>(state.range(2));
   const ColorThresholds thresholds;
   const auto kind = static_cast<DescriptorKind>(state.range(0));
   for (auto _ : state) {
@@ -60,19 +62,23 @@ void BM_VoschDescriptor4632Points(benchmark::State& state) {
   }
   state.counters["points"] = double(sample.cloud->size());
   // Time per point (Table I's t_point) = time per iteration / points.
-  state.SetLabel(DescriptorName(kind) + ", surface_leaf_m " + std::to_string(params.surface_leaf_m));
+  state.SetLabel(DescriptorName(kind) + ", surface_leaf_m " + std::to_string(params.surface_leaf_m) + ", " +
+                 params::EnumToString(params.surface_search));
 }
+constexpr int kCells = static_cast<int>(SurfaceSearch::kVoxelCells);
+constexpr int kKdTree = static_cast<int>(SurfaceSearch::kPclKdTree);
 BENCHMARK(BM_VoschDescriptor4632Points)
-    ->Args({static_cast<int>(DescriptorKind::kVosch), 0})
-    ->Args({static_cast<int>(DescriptorKind::kConVosch), 0})
-    ->Args({static_cast<int>(DescriptorKind::kVosch), 2})
-    ->Args({static_cast<int>(DescriptorKind::kVosch), 3})
+    ->Args({static_cast<int>(DescriptorKind::kVosch), 0, kCells})   // the default: paper settings
+    ->Args({static_cast<int>(DescriptorKind::kVosch), 0, kKdTree})  // PCL k-d tree reference path
+    ->Args({static_cast<int>(DescriptorKind::kConVosch), 0, kCells})
+    ->Args({static_cast<int>(DescriptorKind::kVosch), 3, kCells})  // 3 mm surface leaf (not the paper's)
     ->Unit(benchmark::kMillisecond);
 
 /// Voxelisation (normals + RSD) alone and the histogram alone, to see where the time goes.
 void BM_VoschStages(benchmark::State& state) {
   const Sample sample = CanCluster();
-  const VoschFeatureParams params;
+  VoschFeatureParams params;
+  params.surface_search = static_cast<SurfaceSearch>(state.range(1));
   const ColorThresholds thresholds;
   Result<VoxelizedView> view = VoxelizeView(sample, params, "bench", nullptr);
   if (!view.ok()) {
@@ -81,13 +87,17 @@ void BM_VoschStages(benchmark::State& state) {
   }
   if (state.range(0) == 0) {
     for (auto _ : state) benchmark::DoNotOptimize(VoxelizeView(sample, params, "bench", nullptr));
-    state.SetLabel("voxelize+normals+rsd");
+    state.SetLabel(std::string("voxelize+normals+rsd, ") + params::EnumToString(params.surface_search));
   } else {
     for (auto _ : state) benchmark::DoNotOptimize(ComputeDescriptor(view.value(), DescriptorKind::kVosch, thresholds));
     state.SetLabel("vosch histogram of " + std::to_string(view.value().size()) + " voxels");
   }
 }
-BENCHMARK(BM_VoschStages)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VoschStages)
+    ->Args({0, kCells})
+    ->Args({0, kKdTree})
+    ->Args({1, kCells})
+    ->Unit(benchmark::kMillisecond);
 
 /// A trained model over 63 classes of random 137-bin (VOSCH) training vectors, 40 per class.
 struct SixtyThree {

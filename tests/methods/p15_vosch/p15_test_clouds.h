@@ -4,7 +4,9 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <functional>
 #include <random>
@@ -94,6 +96,71 @@ inline Cloud HalfCylinder(double cx, double cz, double radius, double y0, double
       const double a = 3.14159265358979 * k / arc;  // 0..pi, the half facing -z
       cloud.push_back(MakePoint(cx + radius * std::cos(a), y, cz - radius * std::sin(a), color));
     }
+  }
+  return cloud;
+}
+
+/// `n` points drawn uniformly by area on a whole closed shape (Fig. 4's synthetic objects, paper
+/// Sec. VI-B), centred at `centre`, plus isotropic Gaussian noise of `sigma_m` per coordinate.
+/// Shapes: "cube" (8 cm), "sphere" (r 5 cm), "cylinder" (r 3.5 cm, h 12 cm, capped), "torus" (R 6 cm,
+/// r 2 cm), "cone" (r 5 cm, h 12 cm, with base). Unknown names abort (a test bug).
+inline Cloud WholeShape(const std::string& shape, int n, const std::array<double, 3>& centre, double sigma_m,
+                        const ColorFn& color, uint64_t seed) {
+  Rng rng(StreamSeed(seed, "whole_shape/" + shape, "points"));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const double pi = 3.14159265358979;
+  auto direction = [&] {
+    double x, y, z, r;
+    do {
+      x = gauss(rng), y = gauss(rng), z = gauss(rng);
+      r = std::sqrt(x * x + y * y + z * z);
+    } while (r < 1e-9);
+    return std::array<double, 3>{x / r, y / r, z / r};
+  };
+  Cloud cloud;
+  for (int i = 0; i < n; ++i) {
+    std::array<double, 3> p{};
+    if (shape == "cube") {
+      const double a = 0.04;
+      const int face = std::min(5, static_cast<int>(u(rng) * 6));
+      p = {a * (2 * u(rng) - 1), a * (2 * u(rng) - 1), a * (2 * u(rng) - 1)};
+      p[face / 2] = face % 2 ? a : -a;
+    } else if (shape == "sphere") {
+      const auto d = direction();
+      p = {0.05 * d[0], 0.05 * d[1], 0.05 * d[2]};
+    } else if (shape == "cylinder") {
+      const double r = 0.035, h = 0.12, side = 2 * pi * r * h, cap = pi * r * r;
+      const double t = u(rng) * (side + 2 * cap), a = 2 * pi * u(rng);
+      if (t < side) {
+        p = {r * std::cos(a), r * std::sin(a), h * (u(rng) - 0.5)};
+      } else {
+        const double rr = r * std::sqrt(u(rng));
+        p = {rr * std::cos(a), rr * std::sin(a), t < side + cap ? h / 2 : -h / 2};
+      }
+    } else if (shape == "torus") {
+      const double R = 0.06, r = 0.02;
+      double phi;
+      do {
+        phi = 2 * pi * u(rng);
+      } while (u(rng) * (R + r) > R + r * std::cos(phi));
+      const double theta = 2 * pi * u(rng), rho = R + r * std::cos(phi);
+      p = {rho * std::cos(theta), rho * std::sin(theta), r * std::sin(phi)};
+    } else if (shape == "cone") {
+      const double r = 0.05, h = 0.12, slant = std::sqrt(r * r + h * h);
+      const double side = pi * r * slant, base = pi * r * r, a = 2 * pi * u(rng);
+      if (u(rng) * (side + base) < side) {
+        const double t = std::sqrt(u(rng));
+        p = {r * t * std::cos(a), r * t * std::sin(a), h / 2 - h * t};
+      } else {
+        const double rr = r * std::sqrt(u(rng));
+        p = {rr * std::cos(a), rr * std::sin(a), -h / 2};
+      }
+    } else {
+      std::abort();
+    }
+    for (int a = 0; a < 3; ++a) p[a] += centre[a] + (sigma_m > 0 ? sigma_m * gauss(rng) : 0.0);
+    cloud.push_back(MakePoint(p[0], p[1], p[2], color));
   }
   return cloud;
 }

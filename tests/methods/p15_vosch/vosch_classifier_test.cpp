@@ -155,6 +155,41 @@ INSTANTIATE_TEST_SUITE_P(ColourDescriptors, P15ClassifierTest,
                                            "p15_convosch_svm", "p15_vosch_svm"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
+TEST(P15ClassifierViewsTest, TrainOnViewsAndClassifyViewEqualTrainAndClassify) {
+  // The hook for a descriptor cache: precomputed views (and rows) give identical rankings and scores.
+  const std::vector<LabeledSample> training = ColouredShapes({0, 1});
+  const std::vector<LabeledSample> tests = ColouredShapes({3});
+  for (ClassifierKind classifier : {ClassifierKind::kLsm, ClassifierKind::kSvm}) {
+    auto direct = classifier == ClassifierKind::kLsm ? VoschClassifier(DescriptorKind::kVosch, LsmParams{})
+                                                     : VoschClassifier(DescriptorKind::kVosch, SvmParams{});
+    auto cached = direct;
+    ASSERT_TRUE(direct.Train(training).ok());
+    std::vector<VoxelizedView> views;
+    for (const auto& t : training) views.push_back(VoxelizeView(t.sample, cached.feature_params(), "test", nullptr).value());
+    std::vector<const VoxelizedView*> pointers;
+    for (const auto& v : views) pointers.push_back(&v);
+    int provided = 0;
+    const VoschClassifier::RowsProvider rows = [&](size_t i, const ColorThresholds& t) {
+      ++provided;
+      return Result<std::vector<std::vector<float>>>(cached.TrainingRows(views[i], t));
+    };
+    ASSERT_TRUE(cached.TrainOnViews(training, pointers, rows).ok());
+    EXPECT_EQ(provided, int(training.size()));
+    EXPECT_EQ(cached.color_thresholds().rgb, direct.color_thresholds().rgb);
+    for (const auto& t : tests) {
+      const ClassificationResult a = direct.Classify(t.sample);
+      const ClassificationResult b =
+          cached.ClassifyView(VoxelizeView(t.sample, cached.feature_params(), "test", nullptr).value());
+      ASSERT_TRUE(a.status.ok() && b.status.ok());
+      ASSERT_EQ(a.ranking.size(), b.ranking.size());
+      for (size_t k = 0; k < a.ranking.size(); ++k) {
+        EXPECT_EQ(a.ranking[k].label, b.ranking[k].label);
+        EXPECT_EQ(a.ranking[k].score, b.ranking[k].score);
+      }
+    }
+  }
+}
+
 TEST(P15ClassifierDefaultsTest, ParamsFollowThePaperPerDescriptor) {
   EXPECT_EQ(DefaultLsmParams(DescriptorKind::kGrsd2).pca_dims, 0);
   EXPECT_EQ(DefaultLsmParams(DescriptorKind::kGrsd2).subspace_dims, 3);

@@ -256,6 +256,42 @@ TEST(P15DescriptorTest, SurfaceTypesOfBasicShapes) {
             0.5);
 }
 
+TEST(P15DescriptorTest, VoxelCellSearchAgreesWithPclKdTrees) {
+  // SurfaceSearch::kVoxelCells (the default) finds the same 2 cm / 1 cm neighbourhoods as PCL's
+  // NormalEstimation + RSDEstimation over k-d trees; only the covariance's rounding differs (double vs
+  // float), so a voxel whose r_min / r_max sits on a type threshold may rarely change type.
+  const std::vector<std::pair<std::string, Cloud>> clouds = {
+      {"torus", testing::WholeShape("torus", 4000, {0.013, -0.02, 0.9}, 0.001, testing::Uniform(200, 0, 0), 3)},
+      {"cube", testing::WholeShape("cube", 4000, {0.0043, 0.0071, 0.8}, 0.0005, testing::Uniform(0, 0, 200), 4)},
+      {"half_cylinder", testing::HalfCylinder(0.0, 0.8, 0.033, -0.06, 0.06, 0.0015, testing::Uniform(9, 9, 9))}};
+  for (const auto& [name, cloud] : clouds) {
+    VoschFeatureParams cells, kdtree;
+    kdtree.surface_search = SurfaceSearch::kPclKdTree;
+    const Sample sample = testing::ToSample(name, cloud);
+    Result<VoxelizedView> a = VoxelizeView(sample, cells, "test", nullptr);
+    Result<VoxelizedView> b = VoxelizeView(sample, kdtree, "test", nullptr);
+    ASSERT_TRUE(a.ok() && b.ok()) << name;
+    ASSERT_EQ(a.value().size(), b.value().size()) << name;
+    int same = 0;
+    for (size_t i = 0; i < a.value().size(); ++i) {
+      const Voxel &x = a.value().voxels()[i], &y = b.value().voxels()[i];
+      ASSERT_EQ(x.index, y.index);
+      EXPECT_EQ(x.rgb, y.rgb);
+      same += x.type == y.type;
+    }
+    EXPECT_GE(same, 0.99 * a.value().size()) << name << ": " << same << " of " << a.value().size() << " types agree";
+    // Hence the histograms agree to the same degree.
+    const std::vector<float> da = ComputeDescriptor(a.value(), DescriptorKind::kGrsd2, ColorThresholds{});
+    const std::vector<float> db = ComputeDescriptor(b.value(), DescriptorKind::kGrsd2, ColorThresholds{});
+    double diff = 0, total = 0;
+    for (int k = 0; k < kGrsd2Bins; ++k) {
+      diff += std::abs(da[k] - db[k]);
+      total += da[k];
+    }
+    EXPECT_LE(diff, 0.02 * total) << name;
+  }
+}
+
 TEST(P15DescriptorTest, TooFewVoxelsOrPointsAreErrors) {
   VoschFeatureParams params;
   Cloud same;
