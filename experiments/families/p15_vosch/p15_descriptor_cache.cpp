@@ -68,12 +68,28 @@ Result<DescriptorCache::RowsPtr> DescriptorCache::TrainingRows(const Sample& sam
                                                                const VoschFeatureParams& features,
                                                                DescriptorKind kind, const ColorThresholds& thresholds,
                                                                const BlockSpec* blocks, const std::string& method) {
-  std::string key = sample.id + "\n" + FeatureKey(features) + "\n" + vp::DescriptorName(kind) + "\n" +
-                    ThresholdKey(thresholds);
+  std::string rows_key = vp::DescriptorName(kind);
   if (blocks) {
-    key += "\nblocks=" + std::to_string(blocks->block_voxels) + "," + std::to_string(blocks->block_stride_voxels) +
-           "," + std::to_string(blocks->min_block_voxels);
+    rows_key += "\nblocks=" + std::to_string(blocks->block_voxels) + "," +
+                std::to_string(blocks->block_stride_voxels) + "," + std::to_string(blocks->min_block_voxels);
   }
+  return TrainingRows(sample, features, rows_key, thresholds, [&](const VoxelizedView& view) {
+    std::vector<std::vector<float>> rows;
+    if (blocks) {
+      rows = vp::SubdivisionDescriptors(view, kind, thresholds, blocks->block_voxels, blocks->block_stride_voxels,
+                                        blocks->min_block_voxels);
+    }
+    if (rows.empty()) rows.push_back(vp::ComputeDescriptor(view, kind, thresholds));
+    return rows;
+  }, method);
+}
+
+Result<DescriptorCache::RowsPtr> DescriptorCache::TrainingRows(
+    const Sample& sample, const VoschFeatureParams& features, const std::string& rows_key,
+    const ColorThresholds& thresholds, const std::function<std::vector<std::vector<float>>(const VoxelizedView&)>& make,
+    const std::string& method) {
+  // Keys: id \n features \n rows_key \n thresholds (the eviction below matches the last line).
+  const std::string key = sample.id + "\n" + FeatureKey(features) + "\n" + rows_key + "\n" + ThresholdKey(thresholds);
   // The view first (outside the rows slot, so two rows of one view do not voxelise twice).
   PB_ASSIGN_OR_RETURN(ViewPtr view, View(sample, features, method));
   {
@@ -87,25 +103,14 @@ Result<DescriptorCache::RowsPtr> DescriptorCache::TrainingRows(const Sample& sam
         const std::string old = "\n" + threshold_sets_.front();
         threshold_sets_.erase(threshold_sets_.begin());
         for (auto it = rows_.begin(); it != rows_.end();) {
-          // Keys: id \n features \n kind \n thresholds [\n blocks]
           const std::string& k = it->first;
-          const size_t pos = k.find(old);
-          const bool match = pos != std::string::npos &&
-                             (pos + old.size() == k.size() || k.compare(pos + old.size(), 1, "\n") == 0);
+          const bool match = k.size() >= old.size() && k.compare(k.size() - old.size(), old.size(), old) == 0;
           it = match ? rows_.erase(it) : std::next(it);
         }
       }
     }
   }
-  return GetOrMake(&rows_, key, sample, [&]() -> Result<std::vector<std::vector<float>>> {
-    std::vector<std::vector<float>> rows;
-    if (blocks) {
-      rows = vp::SubdivisionDescriptors(*view, kind, thresholds, blocks->block_voxels, blocks->block_stride_voxels,
-                                        blocks->min_block_voxels);
-    }
-    if (rows.empty()) rows.push_back(vp::ComputeDescriptor(*view, kind, thresholds));
-    return rows;
-  });
+  return GetOrMake(&rows_, key, sample, [&]() -> Result<std::vector<std::vector<float>>> { return make(*view); });
 }
 
 Result<DescriptorCache::VectorPtr> DescriptorCache::Vfh(const Sample& sample, const VfhNnParams& params) {
@@ -160,128 +165,75 @@ Result<std::unique_ptr<ObjectClassifier>> CachedVoschClassifier::Create(const st
                                                                         const nlohmann::json& params_json,
                                                                         std::shared_ptr<DescriptorCache> cache) {
   PB_CHECK(cache != nullptr);
-  std::unique_ptr<CachedVoschClassifier> c(new CachedVoschClassifier());
-  if (!ParseP15Name(name, &c->descriptor_, &c->classifier_)) {
+  DescriptorKind kind;
+  vp::ClassifierKind classifier;
+  if (!ParseP15Name(name, &kind, &classifier)) {
     return InvalidInput("descriptor cache: \"" + name + "\" is not a p15 classifier");
   }
-  // The registered factory resolves defaults and validates; its resolved params are ours.
-  auto made = c->classifier_ == vp::ClassifierKind::kLsm ? vp::VoschClassifier::CreateLsm(c->descriptor_, params_json)
-                                                          : vp::VoschClassifier::CreateSvm(c->descriptor_, params_json);
+  // The registered factories resolve defaults and validate.
+  auto made = classifier == vp::ClassifierKind::kLsm ? vp::VoschClassifier::CreateLsm(kind, params_json)
+                                                      : vp::VoschClassifier::CreateSvm(kind, params_json);
   if (!made.ok()) return made.status();
-  c->params_json_ = (*made)->ParamsJson();
-  if (c->classifier_ == vp::ClassifierKind::kLsm) {
-    PB_RETURN_IF_ERROR(params::UpdateFromJson(c->params_json_, &c->lsm_));
+  std::unique_ptr<CachedVoschClassifier> c(new CachedVoschClassifier());
+  c->inner_.reset(static_cast<vp::VoschClassifier*>(made.value().release()));
+  // What VoschClassifier::TrainingRows depends on besides the view and the thresholds.
+  c->rows_key_ = name;
+  if (classifier == vp::ClassifierKind::kLsm) {
+    vp::LsmParams lsm;
+    PB_RETURN_IF_ERROR(params::UpdateFromJson(c->inner_->ParamsJson(), &lsm));
+    c->rows_key_ = vp::DescriptorName(kind) + "\nblocks=" + std::to_string(lsm.block_voxels) + "," +
+                   std::to_string(lsm.block_stride_voxels) + "," + std::to_string(lsm.min_block_voxels);
   } else {
-    PB_RETURN_IF_ERROR(params::UpdateFromJson(c->params_json_, &c->svm_));
+    c->rows_key_ = vp::DescriptorName(kind);  // the whole view
   }
   c->cache_ = std::move(cache);
   return std::unique_ptr<ObjectClassifier>(std::move(c));
 }
 
-const VoschFeatureParams& CachedVoschClassifier::features() const {
-  return classifier_ == vp::ClassifierKind::kLsm ? lsm_.features : svm_.features;
-}
+const VoschFeatureParams& CachedVoschClassifier::features() const { return inner_->feature_params(); }
 
-// Mirrors VoschClassifier::Train (methods/p15_vosch/vosch_classifier.cpp) step by step.
 Status CachedVoschClassifier::Train(const std::vector<LabeledSample>& training) {
   const std::string name = Name();
   if (training.empty()) return InvalidInput(name + ": no training samples");
   std::vector<DescriptorCache::ViewPtr> views;
+  std::vector<const VoxelizedView*> pointers;
   views.reserve(training.size());
-  std::map<std::string, int> label_index;
-  auto context = [&](size_t i) {
-    const LabeledSample& s = training[i];
-    return name + ": training sample " + std::to_string(i) + " of " + std::to_string(training.size()) + " (\"" +
-           s.sample.id + "\", label \"" + s.label + "\")";
-  };
   for (size_t i = 0; i < training.size(); ++i) {
     const LabeledSample& s = training[i];
-    if (s.label.empty()) return InvalidInput(context(i) + ": empty label");
+    const std::string context = name + ": training sample " + std::to_string(i) + " of " +
+                                std::to_string(training.size()) + " (\"" + s.sample.id + "\", label \"" + s.label +
+                                "\")";
+    if (s.label.empty()) return InvalidInput(context + ": empty label");
     auto view = cache_->View(s.sample, features(), name);
-    if (!view.ok()) return Status(view.status().code(), context(i) + ": " + view.status().message());
+    if (!view.ok()) return Status(view.status().code(), context + ": " + view.status().message());
     views.push_back(std::move(view).value());
-    label_index.emplace(s.label, 0);
+    pointers.push_back(views.back().get());
   }
-  Trained next;
-  for (auto& [label, index] : label_index) {
-    index = static_cast<int>(next.labels.size());
-    next.labels.push_back(label);
-  }
-  std::array<vp::ChannelHistogram, 3> hist{};
-  for (const auto& v : views) vp::AccumulateColorHistogram(*v, &hist);
-  for (int c = 0; c < 3; ++c) next.thresholds.rgb[c] = vp::OtsuThreshold(hist[c]);
-
-  const bool lsm = classifier_ == vp::ClassifierKind::kLsm;
-  const BlockSpec blocks{lsm_.block_voxels, lsm_.block_stride_voxels, lsm_.min_block_voxels};
-  std::vector<std::vector<float>> rows;
-  std::vector<int> classes;
-  for (size_t i = 0; i < training.size(); ++i) {
-    const int cls = label_index.at(training[i].label);
-    auto r = cache_->TrainingRows(training[i].sample, features(), descriptor_, next.thresholds, lsm ? &blocks : nullptr,
-                                  name);
-    if (!r.ok()) return Status(r.status().code(), context(i) + ": " + r.status().message());
-    for (const auto& row : **r) {
-      rows.push_back(row);
-      classes.push_back(cls);
-    }
-  }
-  views.clear();
-  const vp::FeatureScaling scaling = lsm ? lsm_.scaling : svm_.scaling;
-  if (scaling == vp::FeatureScaling::kMinMax) {
-    next.scaler.Fit(rows);
-  } else {
-    next.scaler.SetIdentity(vp::DescriptorBins(descriptor_));
-  }
-  const int num_classes = static_cast<int>(next.labels.size());
-  if (lsm) {
-    const Status s = next.lsm.Train(rows, classes, num_classes, next.scaler, lsm_.pca_dims, lsm_.subspace_dims);
-    if (!s.ok()) return s.WithContext(name);
-  } else {
-    vp::RbfSvmModel::Options options;
-    options.gamma = svm_.gamma;
-    options.cost = svm_.cost;
-    options.max_iterations = svm_.max_iterations;
-    options.epsilon = svm_.epsilon;
-    const Status s = next.svm.Train(rows, classes, num_classes, next.scaler, options);
-    if (!s.ok()) return s.WithContext(name);
-  }
-  trained_ = std::move(next);
-  return Status::Ok();
+  const vp::VoschClassifier& inner = *inner_;
+  return inner_->TrainOnViews(training, pointers, [&](size_t i, const ColorThresholds& thresholds)
+                                                      -> Result<std::vector<std::vector<float>>> {
+    PB_ASSIGN_OR_RETURN(DescriptorCache::RowsPtr rows,
+                        cache_->TrainingRows(training[i].sample, features(), rows_key_, thresholds,
+                                             [&](const VoxelizedView& view) { return inner.TrainingRows(view, thresholds); },
+                                             inner.Name()));
+    return *rows;
+  });
 }
 
-// Mirrors VoschClassifier::Classify.
 ClassificationResult CachedVoschClassifier::Classify(const Sample& sample) const {
-  ClassificationResult result;
-  const std::string name = Name();
-  if (trained_.labels.empty()) {
-    result.status = InvalidInput(name + ": not trained (Train must succeed before Classify)");
+  StageTimes lookup;
+  Result<DescriptorCache::ViewPtr> view = [&]() {
+    ScopedStageTimer timer(&lookup, "descriptor");
+    return cache_->View(sample, features(), Name());
+  }();
+  if (!view.ok()) {
+    ClassificationResult result;
+    result.status = view.status();
+    result.times = lookup;
     return result;
   }
-  std::vector<float> descriptor;
-  {
-    ScopedStageTimer timer(&result.times, "descriptor");
-    auto view = cache_->View(sample, features(), name);
-    if (!view.ok()) {
-      result.status = view.status();
-      return result;
-    }
-    descriptor = vp::ComputeDescriptor(**view, descriptor_, trained_.thresholds);
-  }
-  ScopedStageTimer timer(&result.times, "classify");
-  const Eigen::VectorXd x = trained_.scaler.Apply(descriptor);
-  const std::vector<double> scores =
-      classifier_ == vp::ClassifierKind::kLsm ? trained_.lsm.Similarities(x) : trained_.svm.Scores(x);
-  result.ranking.reserve(scores.size());
-  for (size_t c = 0; c < scores.size(); ++c) {
-    LabelScore s;
-    s.label = trained_.labels[c];
-    s.score = scores[c];
-    result.ranking.push_back(std::move(s));
-  }
-  std::stable_sort(result.ranking.begin(), result.ranking.end(), [](const LabelScore& a, const LabelScore& b) {
-    if (a.score != b.score) return a.score > b.score;
-    return a.label < b.label;
-  });
+  ClassificationResult result = inner_->ClassifyView(**view);
+  result.times.Merge(lookup);
   return result;
 }
 

@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -64,6 +65,13 @@ class DescriptorCache {
   /// descriptor, as VoschClassifier's LSM training), or, with blocks == nullptr, the whole view.
   Result<RowsPtr> TrainingRows(const Sample& sample, const VoschFeatureParams& features, DescriptorKind kind,
                                const ColorThresholds& thresholds, const BlockSpec* blocks, const std::string& method);
+  /// The same, with the rows made by `make` from the view (e.g. VoschClassifier::TrainingRows) and
+  /// cached under `rows_key` (which must name everything `make` depends on besides the view and the
+  /// thresholds).
+  Result<RowsPtr> TrainingRows(const Sample& sample, const VoschFeatureParams& features, const std::string& rows_key,
+                               const ColorThresholds& thresholds,
+                               const std::function<std::vector<std::vector<float>>(const VoxelizedView&)>& make,
+                               const std::string& method);
   /// PCL VFH of `sample` (ComputeVfh; failures cached).
   Result<VectorPtr> Vfh(const Sample& sample, const VfhNnParams& params);
 
@@ -101,8 +109,8 @@ class DescriptorCache {
   std::atomic<size_t> hits_{0}, misses_{0};
 };
 
-/// Same training and classification as VoschClassifier (p15_<descriptor>_<lsm|svm>), with the views
-/// and training rows from `cache`.
+/// VoschClassifier (p15_<descriptor>_<lsm|svm>) trained and queried through its precomputed-view hooks
+/// (TrainOnViews, ClassifyView, TrainingRows), with the views and training rows from `cache`.
 class CachedVoschClassifier final : public ObjectClassifier {
  public:
   /// `name`: one of the eight p15 names; `params`: JSON as for the registered factory. Errors: an
@@ -110,8 +118,8 @@ class CachedVoschClassifier final : public ObjectClassifier {
   static Result<std::unique_ptr<ObjectClassifier>> Create(const std::string& name, const nlohmann::json& params,
                                                           std::shared_ptr<DescriptorCache> cache);
 
-  std::string Name() const override { return perceptbench::p15::MethodName(descriptor_, classifier_); }
-  nlohmann::json ParamsJson() const override { return params_json_; }
+  std::string Name() const override { return inner_->Name(); }
+  nlohmann::json ParamsJson() const override { return inner_->ParamsJson(); }
   Status Train(const std::vector<LabeledSample>& training) override;
   ClassificationResult Classify(const Sample& sample) const override;
 
@@ -119,20 +127,9 @@ class CachedVoschClassifier final : public ObjectClassifier {
 
  private:
   CachedVoschClassifier() = default;
-  DescriptorKind descriptor_ = DescriptorKind::kVosch;
-  perceptbench::p15::ClassifierKind classifier_ = perceptbench::p15::ClassifierKind::kLsm;
-  perceptbench::p15::LsmParams lsm_;
-  perceptbench::p15::SvmParams svm_;
-  nlohmann::json params_json_;
+  std::unique_ptr<perceptbench::p15::VoschClassifier> inner_;
+  std::string rows_key_;  // descriptor + classifier (+ LSM blocks): what TrainingRows depends on
   std::shared_ptr<DescriptorCache> cache_;
-  struct Trained {
-    std::vector<std::string> labels;
-    ColorThresholds thresholds;
-    perceptbench::p15::MinMaxScaler scaler;
-    perceptbench::p15::LinearSubspaceModel lsm;
-    perceptbench::p15::RbfSvmModel svm;
-  };
-  Trained trained_;
 };
 
 /// Same training and classification as pcl_vfh_nn, with the VFH histograms from `cache`.

@@ -147,6 +147,32 @@ TEST(P15DescriptorCache, EachCloudIsVoxelisedOnce) {
   EXPECT_GT(cache->hits(), 0u);
 }
 
+// Rows under a third threshold set evict the oldest set's rows; what comes back is always what the
+// descriptor functions compute for those thresholds.
+TEST(P15DescriptorCache, TrainingRowsFollowTheThresholdsAcrossEvictions) {
+  auto cache = std::make_shared<DescriptorCache>();
+  const Sample s = ShapeSample("rows", "torus", {200, 120, 40}, 0.001, 4);
+  VoschFeatureParams f;
+  auto view = perceptbench::p15::VoxelizeView(s, f, "test", nullptr);
+  ASSERT_TRUE(view.ok());
+  const BlockSpec blocks;
+  for (int round = 0; round < 2; ++round) {
+    for (int t : {60, 127, 200}) {
+      ColorThresholds th;
+      th.rgb = {t, t, t};
+      auto rows = cache->TrainingRows(s, f, DescriptorKind::kC3Hlac, th, &blocks, "test");
+      ASSERT_TRUE(rows.ok()) << rows.status().message();
+      auto expected = perceptbench::p15::SubdivisionDescriptors(*view, DescriptorKind::kC3Hlac, th, blocks.block_voxels,
+                                                                blocks.block_stride_voxels, blocks.min_block_voxels);
+      EXPECT_EQ(**rows, expected) << "thresholds " << t << ", round " << round;
+      auto whole = cache->TrainingRows(s, f, DescriptorKind::kC3Hlac, th, nullptr, "test");
+      ASSERT_TRUE(whole.ok());
+      ASSERT_EQ((*whole)->size(), 1u);
+      EXPECT_EQ((*whole)->front(), perceptbench::p15::ComputeDescriptor(*view, DescriptorKind::kC3Hlac, th));
+    }
+  }
+}
+
 TEST(P15DescriptorCache, AFailedViewIsReportedAsTheUncachedOne) {
   auto cache = std::make_shared<DescriptorCache>();
   Sample tiny = ShapeSample("tiny", "cube", {10, 10, 10}, 0, 1, 5);
