@@ -15,55 +15,59 @@ paper:
     "(e) arb. rotation": {LSM: [16.7, 16.7, 16.7, 100], SVM: [0, 16.7, 33.3, 50]}
     Total: {LSM: [11.1, 45.8, 55.6, 63.9], SVM: [30.6, 68.1, 72.2, 68.1]}
   published:
-    - {quantity: "Table III a_texture, GRSD2 + LSM", value: 16.7, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III a_texture, C3-HLAC + LSM", value: 75, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III a_texture, ConVOSCH + LSM", value: 91.7, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III a_texture, VOSCH + LSM", value: 83.3, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III b_no_texture, GRSD2 + LSM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_lsm/b_no_texture"}
-    - {quantity: "Table III b_no_texture, C3-HLAC + LSM", value: 44.4, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_lsm/b_no_texture"}
-    - {quantity: "Table III b_no_texture, ConVOSCH + LSM", value: 61.1, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_lsm/b_no_texture"}
-    - {quantity: "Table III b_no_texture, VOSCH + LSM", value: 44.4, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_lsm/b_no_texture"}
-    - {quantity: "Table III c_similar_shape, GRSD2 + LSM", value: 5.6, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III c_similar_shape, C3-HLAC + LSM", value: 33.3, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III c_similar_shape, ConVOSCH + LSM", value: 44.4, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III c_similar_shape, VOSCH + LSM", value: 55.6, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III d_lighting, GRSD2 + LSM", value: 5.6, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_lsm/d_lighting"}
-    - {quantity: "Table III d_lighting, C3-HLAC + LSM", value: 50, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_lsm/d_lighting"}
-    - {quantity: "Table III d_lighting, ConVOSCH + LSM", value: 50, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_lsm/d_lighting"}
-    - {quantity: "Table III d_lighting, VOSCH + LSM", value: 61.1, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_lsm/d_lighting"}
-    - {quantity: "Table III e_rotation, GRSD2 + LSM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_lsm/e_rotation"}
-    - {quantity: "Table III e_rotation, C3-HLAC + LSM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_lsm/e_rotation"}
-    - {quantity: "Table III e_rotation, ConVOSCH + LSM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_lsm/e_rotation"}
-    - {quantity: "Table III e_rotation, VOSCH + LSM", value: 100, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_lsm/e_rotation"}
-    - {quantity: "Table III total, GRSD2 + LSM", value: 11.1, unit: "%", metric: "accuracy_pct/grsd2_lsm/total"}
-    - {quantity: "Table III total, C3-HLAC + LSM", value: 45.8, unit: "%", metric: "accuracy_pct/c3hlac_lsm/total"}
-    - {quantity: "Table III total, ConVOSCH + LSM", value: 55.6, unit: "%", metric: "accuracy_pct/convosch_lsm/total"}
-    - {quantity: "Table III total, VOSCH + LSM", value: 63.9, unit: "%", metric: "accuracy_pct/vosch_lsm/total"}
-    - {quantity: "Table III a_texture, GRSD2 + SVM", value: 50, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III a_texture, C3-HLAC + SVM", value: 75, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III a_texture, ConVOSCH + SVM", value: 83.3, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III a_texture, VOSCH + SVM", value: 66.7, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III b_no_texture, GRSD2 + SVM", value: 44.4, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_svm/b_no_texture"}
-    - {quantity: "Table III b_no_texture, C3-HLAC + SVM", value: 66.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_svm/b_no_texture"}
-    - {quantity: "Table III b_no_texture, ConVOSCH + SVM", value: 61.1, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_svm/b_no_texture"}
-    - {quantity: "Table III b_no_texture, VOSCH + SVM", value: 61.1, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_svm/b_no_texture"}
-    - {quantity: "Table III c_similar_shape, GRSD2 + SVM", value: 22.2, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III c_similar_shape, C3-HLAC + SVM", value: 61.1, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III c_similar_shape, ConVOSCH + SVM", value: 72.2, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III c_similar_shape, VOSCH + SVM", value: 77.8, unit: "%", note: "see tables/table3.csv"}
-    - {quantity: "Table III d_lighting, GRSD2 + SVM", value: 22.2, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_svm/d_lighting"}
-    - {quantity: "Table III d_lighting, C3-HLAC + SVM", value: 88.9, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_svm/d_lighting"}
-    - {quantity: "Table III d_lighting, ConVOSCH + SVM", value: 88.9, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_svm/d_lighting"}
-    - {quantity: "Table III d_lighting, VOSCH + SVM", value: 72.2, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_svm/d_lighting"}
-    - {quantity: "Table III e_rotation, GRSD2 + SVM", value: 0, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/grsd2_svm/e_rotation"}
-    - {quantity: "Table III e_rotation, C3-HLAC + SVM", value: 16.7, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/c3hlac_svm/e_rotation"}
-    - {quantity: "Table III e_rotation, ConVOSCH + SVM", value: 33.3, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/convosch_svm/e_rotation"}
-    - {quantity: "Table III e_rotation, VOSCH + SVM", value: 50, unit: "%", note: "ours in tables/table3.csv and metric accuracy_pct/vosch_svm/e_rotation"}
-    - {quantity: "Table III total, GRSD2 + SVM", value: 30.6, unit: "%", metric: "accuracy_pct/grsd2_svm/total"}
-    - {quantity: "Table III total, C3-HLAC + SVM", value: 68.1, unit: "%", metric: "accuracy_pct/c3hlac_svm/total"}
-    - {quantity: "Table III total, ConVOSCH + SVM", value: 72.2, unit: "%", metric: "accuracy_pct/convosch_svm/total"}
-    - {quantity: "Table III total, VOSCH + SVM", value: 68.1, unit: "%", metric: "accuracy_pct/vosch_svm/total"}
-    - {quantity: "Table III total, VFH + NN (head-to-head)", value: null, unit: "%", metric: "accuracy_pct/vfh_nn/total", note: "not in the paper: baseline on the same clusters"}
+    - {quantity: "Table III a_texture, GRSD2 + LSM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III a_texture, C3-HLAC + LSM", value: 75, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III a_texture, ConVOSCH + LSM", value: 91.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III a_texture, VOSCH + LSM", value: 83.3, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, GRSD2 + LSM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, C3-HLAC + LSM", value: 44.4, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, ConVOSCH + LSM", value: 61.1, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, VOSCH + LSM", value: 44.4, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, GRSD2 + LSM", value: 5.6, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, C3-HLAC + LSM", value: 33.3, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, ConVOSCH + LSM", value: 44.4, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, VOSCH + LSM", value: 55.6, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, GRSD2 + LSM", value: 5.6, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, C3-HLAC + LSM", value: 50, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, ConVOSCH + LSM", value: 50, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, VOSCH + LSM", value: 61.1, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, GRSD2 + LSM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, C3-HLAC + LSM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, ConVOSCH + LSM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, VOSCH + LSM", value: 100, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III total, GRSD2 + LSM", value: 11.1, unit: "%", metric: "table3_pct/GRSD2/LSM/total"}
+    - {quantity: "Table III total, C3-HLAC + LSM", value: 45.8, unit: "%", metric: "table3_pct/C3-HLAC/LSM/total"}
+    - {quantity: "Table III total, ConVOSCH + LSM", value: 55.6, unit: "%", metric: "table3_pct/ConVOSCH/LSM/total"}
+    - {quantity: "Table III total, VOSCH + LSM", value: 63.9, unit: "%", metric: "table3_pct/VOSCH/LSM/total"}
+    - {quantity: "Table III a_texture, GRSD2 + SVM", value: 50, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III a_texture, C3-HLAC + SVM", value: 75, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III a_texture, ConVOSCH + SVM", value: 83.3, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III a_texture, VOSCH + SVM", value: 66.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, GRSD2 + SVM", value: 44.4, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, C3-HLAC + SVM", value: 66.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, ConVOSCH + SVM", value: 61.1, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III b_no_texture, VOSCH + SVM", value: 61.1, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, GRSD2 + SVM", value: 22.2, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, C3-HLAC + SVM", value: 61.1, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, ConVOSCH + SVM", value: 72.2, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III c_similar_shape, VOSCH + SVM", value: 77.8, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, GRSD2 + SVM", value: 22.2, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, C3-HLAC + SVM", value: 88.9, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, ConVOSCH + SVM", value: 88.9, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, VOSCH + SVM", value: 72.2, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, GRSD2 + SVM", value: 0, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, C3-HLAC + SVM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, ConVOSCH + SVM", value: 33.3, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III e_rotation, VOSCH + SVM", value: 50, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III total, GRSD2 + SVM", value: 30.6, unit: "%", metric: "table3_pct/GRSD2/SVM/total"}
+    - {quantity: "Table III total, C3-HLAC + SVM", value: 68.1, unit: "%", metric: "table3_pct/C3-HLAC/SVM/total"}
+    - {quantity: "Table III total, ConVOSCH + SVM", value: 72.2, unit: "%", metric: "table3_pct/ConVOSCH/SVM/total"}
+    - {quantity: "Table III total, VOSCH + SVM", value: 68.1, unit: "%", metric: "table3_pct/VOSCH/SVM/total"}
+    - {quantity: "Table III total, GRSD2 + LSM with c = 10 fixed in advance (no selection on the test views)", value: 11.1, unit: "%", metric: "table3_fixed_pct/GRSD2/LSM/total", note: "the paper's value is its best c, chosen on the test data"}
+    - {quantity: "Table III total, C3-HLAC + LSM with c = 50 fixed in advance (no selection on the test views)", value: 45.8, unit: "%", metric: "table3_fixed_pct/C3-HLAC/LSM/total", note: "the paper's value is its best c, chosen on the test data"}
+    - {quantity: "Table III total, ConVOSCH + LSM with c = 50 fixed in advance (no selection on the test views)", value: 55.6, unit: "%", metric: "table3_fixed_pct/ConVOSCH/LSM/total", note: "the paper's value is its best c, chosen on the test data"}
+    - {quantity: "Table III total, VOSCH + LSM with c = 50 fixed in advance (no selection on the test views)", value: 63.9, unit: "%", metric: "table3_fixed_pct/VOSCH/LSM/total", note: "the paper's value is its best c, chosen on the test data"}
+    - {quantity: "Table III total, VFH + NN (head-to-head)", value: null, unit: "%", metric: "table3_pct/VFH/NN/total", note: "not in the paper: baseline on the same clusters"}
 stand_in_note: >-
   The paper's novel-view Kinect scenes are not published. Ours: the Table II database stand-in (see
   table2.yaml) trained on all its turntable views; one table-top scene per condition
@@ -74,11 +78,17 @@ stand_in_note: >-
   (1 cm), points more than 1 cm above it, Euclidean clusters (2 cm); an object without a cluster
   of its own counts as a miss. (d) changes the light direction (from the side), ambient 0.15, and
   a warm light colour at 80% intensity, the colour applied after rendering (exact for the
-  renderer's Lambertian shading). The paper picks LSM's c per feature as the best of 10, 20, ...
-  on the test data; list several LSM entries per descriptor to do the same (the table reports the
-  best per cell); this file lists one (c = 50, 10 for GRSD2, as Table II) to fit the budget.
-  Budget: the database is trained from 45 degree turntable steps at 320 x 240 (as table2.yaml's
-  full file; paper 15 degrees at 640 x 480); the test scenes are rendered at 640 x 480.
+  renderer's Lambertian shading). LSM's c: the paper "tested all the choices with a break for ten
+  (10, 20, ...) ... and set the best one", i.e. it selected c on the test data; we list c = 10..90
+  (d = 100; GRSD2: c = 10 of its 20 bins) and tables/table3.csv reports the best c per cell (each
+  condition and the total chosen on its own views, as the paper), while tables/table3_fixed_c.csv
+  reports c fixed in advance (Table II's: 50, 10 for GRSD2; fixed_entries) with no selection on the
+  test data; tables/table3_vs_paper.csv gives both next to the paper's value. Sizes are the paper's:
+  the database is trained from the whole Table II turntable set (15 degree steps, 640 x 480, 1512
+  views), and the 72 test views of the paper's 12/18/18/18/6 split; each view is voxelised once for
+  all 33 method entries (descriptor_cache). Head-to-head (not in the paper): vfh_nn (PCL VFH +
+  nearest view); CVFH and ESF rows are pending (p01 registers them as pose estimators only on this
+  branch).
 seed: 1
 database:
   procedural:
@@ -98,7 +108,7 @@ database:
     - {base: ycb_cracker_box, permutation: gbr}
     - {base: ycb_gelatin_box, permutation: brg}
     - {base: ycb_tomato_soup_can, permutation: gbr}
-turntable: {step_deg: 45, elevation_deg: 40, radius_m: 0.8, width: 320, height: 240, noise: kinect}
+turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
 conditions:
   - {name: a_texture, label: "(a) texture", objects: [die_00, can_00, book_00, ycb_banana]}
   - {name: b_no_texture, label: "(b) no texture", objects: [ball_00, bowl_00, cup_00, cone_00, torus_00, ycb_foam_brick]}
@@ -114,15 +124,44 @@ viewpoints:
   - {azimuth_deg: 235, height_m: 1.55, distance_m: 0.8}
 camera: {width: 640, height: 480, noise: kinect}
 methods:
-  - {name: p15_grsd2_lsm, label: grsd2_lsm, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 10}}
-  - {name: p15_c3hlac_lsm, label: c3hlac_lsm, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
-  - {name: p15_convosch_lsm, label: convosch_lsm, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
-  - {name: p15_vosch_lsm, label: vosch_lsm, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  # LSM: d = 100 (GRSD2 uncompressed, 20 bins); c = 10, 20, ..., 90 per descriptor as the paper tested
+  # ("with a break for ten"; c = 100 = d would span the whole space); GRSD2 only c = 10 (c = 20 spans
+  # all its 20 bins). table3 reports the best c per cell (chosen on the test views, as the paper);
+  # fixed_entries below name the c fixed in advance (Table II's: 50, 10 for GRSD2), table3_fixed_c.
+  - {name: p15_grsd2_lsm, label: grsd2_lsm_c10, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 10}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c10, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 10}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c20, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 20}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c30, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 30}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c40, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 40}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c50, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c60, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 60}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c70, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 70}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c80, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 80}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c90, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 90}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c10, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 10}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c20, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 20}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c30, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 30}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c40, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 40}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c50, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c60, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 60}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c70, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 70}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c80, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 80}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c90, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 90}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c10, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 10}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c20, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 20}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c30, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 30}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c40, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 40}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c50, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c60, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 60}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c70, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 70}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c80, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 80}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c90, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 90}}
   - {name: p15_grsd2_svm, label: grsd2_svm, descriptor: GRSD2, classifier: SVM}
   - {name: p15_c3hlac_svm, label: c3hlac_svm, descriptor: C3-HLAC, classifier: SVM}
   - {name: p15_convosch_svm, label: convosch_svm, descriptor: ConVOSCH, classifier: SVM}
   - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}
   - {name: pcl_vfh_nn, label: vfh_nn, descriptor: VFH, classifier: NN}
+fixed_entries: [grsd2_lsm_c10, c3hlac_lsm_c50, convosch_lsm_c50, vosch_lsm_c50]
 quick:
   database:
     procedural:
