@@ -24,8 +24,12 @@ paper:
     - {quantity: "Table XIII text, ICP 2D symmetric, trunk+pole+sign merged", value: 0.90,
        metric: merged_accuracy/icp_2d_eq2}
 stand_in_note: >-
-  Template ICP runs on 0.2 m voxels with at most 120 points per cloud and at most 20 iterations (the
-  paper aligned full segments and gives no iteration count), to fit the nightly budget.
+  Template ICP runs on 0.2 m voxels with at most 64 points per cloud and at most 10 ICP iterations
+  (the paper aligned full segments and gives no iteration count or voxel size), to fit the nightly
+  budget on 2 shared cores: with ~280 field templates per fold the six ICP rows cost ~90% of the
+  field-trained run (ICP 3D the most; each Eq. 1 / Eq. 2 pair repeats the same alignment). The same
+  caps in all three p03 files, so field- and CAD-trained numbers compare at equal ICP budget (the
+  previous session's CAD-trained run used 120 points / 20 iterations).
   Test data as p03_field_trained (374 procedural urban objects along a street, HDL-64E scans at 3-40 m,
   stratified seeded folds). Instead of web CAD models rendered in Blender, the templates are separate
   procedural instances (another generator seed, the nominal variant first, a per-class systematic size
@@ -57,13 +61,13 @@ methods:
   - {label: global_pca, name: p03_global_pca}
   - {label: spin_images, name: p03_spin_images, params: {support_m: 5.0, keypoint_spacing_m: 0.3, max_keypoints: 64}}
   - {label: fpfh, name: p03_fpfh, params: {radius_m: 5.0, subsample_spacing_m: 0.3, max_keypoints: 64}}
-  - {label: icp_3d_eq1, name: p03_template_icp, params: {alignment: icp_3d, residual: eq1, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
-  - {label: icp_2_5d_eq1, name: p03_template_icp, params: {alignment: icp_2_5d, residual: eq1, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
-  - {label: icp_2d_eq1, name: p03_template_icp, params: {alignment: icp_2d, residual: eq1, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
-  - {label: icp_3d_eq2, name: p03_template_icp, params: {alignment: icp_3d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
-  - {label: icp_2_5d_eq2, name: p03_template_icp, params: {alignment: icp_2_5d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
-  - {label: icp_2d_eq2, name: p03_template_icp, params: {alignment: icp_2d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
-  - {label: no_icp_eq2, name: p03_template_icp, params: {alignment: none, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_3d_eq1, name: p03_template_icp, params: {alignment: icp_3d, residual: eq1, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+  - {label: icp_2_5d_eq1, name: p03_template_icp, params: {alignment: icp_2_5d, residual: eq1, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+  - {label: icp_2d_eq1, name: p03_template_icp, params: {alignment: icp_2d, residual: eq1, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+  - {label: icp_3d_eq2, name: p03_template_icp, params: {alignment: icp_3d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+  - {label: icp_2_5d_eq2, name: p03_template_icp, params: {alignment: icp_2_5d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+  - {label: icp_2d_eq2, name: p03_template_icp, params: {alignment: icp_2d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+  - {label: no_icp_eq2, name: p03_template_icp, params: {alignment: none, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
 real_clouds:
   - {name: car6, label: car}
   - {name: lamppost, label: pole}

@@ -20,9 +20,16 @@ paper:
     - {quantity: "spin images, field-trained, Table II", value: 0.66, metric: "accuracy/spin_images/field"}
     - {quantity: "FPFH, CAD-trained, Table X (printed)", value: 0.41, metric: "accuracy/fpfh/cad_gap1.00"}
     - {quantity: "FPFH, field-trained, Table III", value: 0.66, metric: "accuracy/fpfh/field"}
+    - {quantity: "Tables XII / V, ICP 2D symmetric, class-mean time ratio CAD / field (paper: 77% less time)",
+       value: 0.237, metric: "time_ratio/icp_2d_eq2",
+       note: "paper: 9.0 / 38.0 min summed over classes, Python on two different CPUs (2.6 vs 2.2 GHz)"}
 stand_in_note: >-
-  Template ICP runs on 0.2 m voxels with at most 120 points per cloud and at most 20 iterations (the
-  paper aligned full segments and gives no iteration count), to fit the nightly budget.
+  Template ICP runs on 0.2 m voxels with at most 64 points per cloud and at most 10 ICP iterations
+  (the paper aligned full segments and gives no iteration count or voxel size), to fit the nightly
+  budget on 2 shared cores: with ~280 field templates per fold the six ICP rows cost ~90% of the
+  field-trained run (ICP 3D the most; each Eq. 1 / Eq. 2 pair repeats the same alignment). The same
+  caps in all three p03 files, so field- and CAD-trained numbers compare at equal ICP budget (the
+  previous session's CAD-trained run used 120 points / 20 iterations).
   Data as p03_field_trained / p03_cad_trained. The gap is one scalar g applied to three components at
   once: template scanner steps (geometric blend of the HDL-64E's 0.1728 x 0.425 deg and the clean
   0.1 x 0.1 deg grid), template range noise (2 cm x (1 - g)) and a per-class systematic size bias of the
@@ -51,7 +58,20 @@ methods:
   - {label: global_pca, name: p03_global_pca}
   - {label: spin_images, name: p03_spin_images, params: {support_m: 5.0, keypoint_spacing_m: 0.3, max_keypoints: 64}}
   - {label: fpfh, name: p03_fpfh, params: {radius_m: 5.0, subsample_spacing_m: 0.3, max_keypoints: 64}}
-  - {label: icp_2d_eq2, name: p03_template_icp, params: {alignment: icp_2d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_2d_eq2, name: p03_template_icp, params: {alignment: icp_2d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+tables:
+  - kind: time_ratio
+    id: table_v_vs_xii_time_ratio
+    title: "Tables V vs XII: ICP 2D symmetric, time per segment with the 43 CAD templates (gap 1) / with the field templates, per class (both conditions from this run)"
+    methods: [icp_2d_eq2]
+    field_condition: field
+    cad_condition: cad_gap1.00
+    paper_field_minutes:
+      - [3.6, 3.0, 8.5, 17.6, 1.9, 1.7, 1.7]
+    paper_cad_minutes:
+      - [0.7, 0.6, 1.8, 4.6, 0.4, 0.5, 0.4]
+    paper_field_templates: 251
+    paper_cad_templates: 43
 quick:
   field:
     class_counts: {car: 8, pedestrian: 4, tree: 4, building: 4, trunk: 4, pole: 4, traffic_sign: 4}

@@ -25,8 +25,12 @@ paper:
        metric: pooled_accuracy/icp_2d_eq2,
        note: "printed pedestrian row sums to 37; the note's reconstruction 1 36 0 0 0 8 2 gives 272/374"}
 stand_in_note: >-
-  Template ICP runs on 0.2 m voxels with at most 120 points per cloud and at most 20 iterations (the
-  paper aligned full segments and gives no iteration count), to fit the nightly budget.
+  Template ICP runs on 0.2 m voxels with at most 64 points per cloud and at most 10 ICP iterations
+  (the paper aligned full segments and gives no iteration count or voxel size), to fit the nightly
+  budget on 2 shared cores: with ~280 field templates per fold the six ICP rows cost ~90% of the
+  field-trained run (ICP 3D the most; each Eq. 1 / Eq. 2 pair repeats the same alignment). The same
+  caps in all three p03 files, so field- and CAD-trained numbers compare at equal ICP budget (the
+  previous session's CAD-trained run used 120 points / 20 iterations).
   No field data: 374 procedural urban objects (CAD-library cars, pedestrians, trees, trunks, poles and
   traffic signs with seeded variants plus +/-15% anisotropic size variety; building = facade sections
   4-12 m wide) stand along a straight street and are scanned from a vehicle driving along it by the
@@ -44,13 +48,13 @@ methods:
   - {label: global_pca, name: p03_global_pca}
   - {label: spin_images, name: p03_spin_images, params: {support_m: 5.0, keypoint_spacing_m: 0.3, max_keypoints: 64}}
   - {label: fpfh, name: p03_fpfh, params: {radius_m: 5.0, subsample_spacing_m: 0.3, max_keypoints: 64}}
-  - {label: icp_3d_eq1, name: p03_template_icp, params: {alignment: icp_3d, residual: eq1, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
-  - {label: icp_2_5d_eq1, name: p03_template_icp, params: {alignment: icp_2_5d, residual: eq1, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
-  - {label: icp_2d_eq1, name: p03_template_icp, params: {alignment: icp_2d, residual: eq1, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
-  - {label: icp_3d_eq2, name: p03_template_icp, params: {alignment: icp_3d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
-  - {label: icp_2_5d_eq2, name: p03_template_icp, params: {alignment: icp_2_5d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
-  - {label: icp_2d_eq2, name: p03_template_icp, params: {alignment: icp_2d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
-  - {label: no_icp_eq2, name: p03_template_icp, params: {alignment: none, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 120, max_iterations: 20}}
+  - {label: icp_3d_eq1, name: p03_template_icp, params: {alignment: icp_3d, residual: eq1, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+  - {label: icp_2_5d_eq1, name: p03_template_icp, params: {alignment: icp_2_5d, residual: eq1, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+  - {label: icp_2d_eq1, name: p03_template_icp, params: {alignment: icp_2d, residual: eq1, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+  - {label: icp_3d_eq2, name: p03_template_icp, params: {alignment: icp_3d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+  - {label: icp_2_5d_eq2, name: p03_template_icp, params: {alignment: icp_2_5d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+  - {label: icp_2d_eq2, name: p03_template_icp, params: {alignment: icp_2d, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
+  - {label: no_icp_eq2, name: p03_template_icp, params: {alignment: none, residual: eq2_symmetric, voxel_leaf_m: 0.2, max_points: 64, max_iterations: 10}}
 tables:
   - kind: class_counts
     id: field_class_counts

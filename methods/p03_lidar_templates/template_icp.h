@@ -29,10 +29,13 @@ struct TemplateIcpParams {
   double voxel_leaf_m = 0.0;
   /// After the fixed leaf, clouds with more points are voxelised again with a growing leaf until at
   /// most this many remain (0 = no cap). Not in the paper: bounds the cost per template (the issue's
-  /// goal: ICP 2D vs 43 templates < 1 s). 200 points sample a car's visible side at ~25 cm.
-  int max_points = 200;
-  /// Outer ICP iterations (nearest neighbours re-found each time). Not given in the paper.
-  int max_iterations = 30;
+  /// goal: ICP 2D vs 43 templates < 1 s). 64 = what experiments/p03_lidar_templates/*.yaml use (a
+  /// car's visible side at ~0.35 m); it also keeps the classifier conformance suite (168 tabletop
+  /// templates) at seconds. Cost per template grows about linearly with it.
+  int max_points = 64;
+  /// Outer ICP iterations (nearest neighbours re-found each time; each one is a full LM solve, so
+  /// few are needed). Not given in the paper; 10 = what the p03 experiments use.
+  int max_iterations = 10;
   /// ICP stops when one iteration moves less than this (metres) and rotates less than
   /// rotation_epsilon_rad. Not given in the paper; 0.1 mm / 1e-4 rad are far below any voxel size.
   double translation_epsilon_m = 1e-4;

@@ -93,8 +93,14 @@ struct TableSpec {
   std::optional<double> paper_accuracy;
   std::vector<std::string> row_labels, column_labels;  // grid
   std::vector<std::vector<std::string>> cell_methods;  // grid: method label per cell ("" = x)
-  std::vector<std::string> methods;                    // times
+  std::vector<std::string> methods;                    // times, time_ratio
   std::map<std::string, double> paper_counts;          // template_counts / class_counts
+  // time_ratio (Table V vs Table XII): the two training conditions compared, the paper's minutes of
+  // each (one row per method, class order) and its template counts (Sec. V-B "an average of 251",
+  // Table VII: 43).
+  std::string field_condition = "field", cad_condition;
+  std::vector<std::vector<std::optional<double>>> paper_cad;
+  std::optional<double> paper_field_templates, paper_cad_templates;
 };
 
 struct RealCloudSpec {
@@ -324,10 +330,46 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Para
         if (auto paper = t.OptionalChild("paper_minutes")) {
           PB_ASSIGN_OR_RETURN(ts.paper, ReadMatrix(*paper, ts.methods.size(), nc));
         }
+      } else if (ts.kind == "time_ratio") {
+        PB_ASSIGN_OR_RETURN(ConfigNode methods_node, t.Child("methods"));
+        PB_ASSIGN_OR_RETURN(ts.methods, methods_node.AsStringList());
+        if (ts.methods.empty()) return methods_node.Error("list at least one method");
+        for (const auto& n : ts.methods) {
+          if (!known_method(n)) return methods_node.Error("no method with label '" + n + "'");
+        }
+        PB_RETURN_IF_ERROR(t.Read("field_condition", &ts.field_condition));
+        PB_ASSIGN_OR_RETURN(ConfigNode cad_node, t.Child("cad_condition"));
+        PB_ASSIGN_OR_RETURN(ts.cad_condition, cad_node.AsString());
+        auto known_condition = [&](const std::string& name, bool cad) {
+          for (const auto& c : p->conditions) {
+            if (c.name == name && c.cad == cad) return true;
+          }
+          return false;
+        };
+        if (!known_condition(ts.field_condition, false)) {
+          return t.Error("field_condition '" + ts.field_condition + "' is not a field-trained condition of this experiment");
+        }
+        if (!known_condition(ts.cad_condition, true)) {
+          return cad_node.Error("not a CAD-trained condition of this experiment (e.g. cad_gap1.00 in a sweep)");
+        }
+        if (auto paper = t.OptionalChild("paper_field_minutes")) {
+          PB_ASSIGN_OR_RETURN(ts.paper, ReadMatrix(*paper, ts.methods.size(), nc));
+        }
+        if (auto paper = t.OptionalChild("paper_cad_minutes")) {
+          PB_ASSIGN_OR_RETURN(ts.paper_cad, ReadMatrix(*paper, ts.methods.size(), nc));
+        }
+        if (auto n = t.OptionalChild("paper_field_templates")) {
+          PB_ASSIGN_OR_RETURN(double v, n->AsDouble(1, 1e6));
+          ts.paper_field_templates = v;
+        }
+        if (auto n = t.OptionalChild("paper_cad_templates")) {
+          PB_ASSIGN_OR_RETURN(double v, n->AsDouble(1, 1e6));
+          ts.paper_cad_templates = v;
+        }
       } else if (ts.kind == "template_counts" || ts.kind == "class_counts") {
         if (auto paper = t.OptionalChild("paper")) PB_RETURN_IF_ERROR(ReadClassMap(*paper, &ts.paper_counts));
       } else {
-        return kind.Error("expected confusion, accuracy_grid, times, template_counts or class_counts");
+        return kind.Error("expected confusion, accuracy_grid, times, time_ratio, template_counts or class_counts");
       }
       p->tables.push_back(std::move(ts));
     }
@@ -739,7 +781,13 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
     } else if (ts.kind == "times") {
       table.columns.push_back("method");
       for (const auto& c : classes) table.columns.insert(table.columns.end(), {c + " ours (ms)", c + " paper (min)"});
-      table.columns.insert(table.columns.end(), {"class mean ours (ms)", "class mean paper (min)"});
+      // Unit-free comparison (ours ms vs the paper's minutes otherwise do not compare): each row's
+      // class mean over the last row's (icp_2d_eq2 in the p03 files; the paper: ICP 2D is "about as
+      // fast" as 3D with field templates and ~34% faster with CAD templates).
+      const std::string& ref = ts.methods.back();
+      table.columns.insert(table.columns.end(), {"class mean ours (ms)", "class mean paper (min)", "/ " + ref + " ours",
+                                                 "/ " + ref + " paper", "/ " + ref + " diff"});
+      std::vector<double> ours_means, paper_means;
       for (size_t i = 0; i < ts.methods.size(); ++i) {
         auto it = groups.find({first_condition, ts.methods[i]});
         std::vector<std::string> row = {ts.methods[i]};
@@ -758,8 +806,82 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
         }
         row.push_back(Fixed(sum_ours / classes.size(), 1));
         row.push_back(ts.paper.empty() ? "" : Fixed(sum_paper / classes.size(), 2));
+        ours_means.push_back(sum_ours / classes.size());
+        paper_means.push_back(sum_paper / classes.size());
         table.rows.push_back(std::move(row));
       }
+      for (size_t i = 0; i < table.rows.size(); ++i) {
+        const bool have = ours_means.back() > 0;
+        const bool paper = !ts.paper.empty() && paper_means.back() > 0;
+        const double ours = have ? ours_means[i] / ours_means.back() : 0.0;
+        table.rows[i].push_back(have ? Fixed(ours, 2) : "");
+        table.rows[i].push_back(paper ? Fixed(paper_means[i] / paper_means.back(), 2) : "");
+        table.rows[i].push_back(have && paper ? Fixed(ours - paper_means[i] / paper_means.back(), 2) : "");
+      }
+    } else if (ts.kind == "time_ratio") {
+      // Table V vs Table XII: per class, time with CAD templates / time with field templates. The
+      // ratio is unit-free, so ours (ms, C++, one machine, one run) and the paper's (minutes, Python,
+      // two different CPUs) compare directly; both conditions come from this run.
+      table.columns = {"method", "class", "field ours (ms)", "CAD ours (ms)", "ratio ours (CAD / field)",
+                       "Table V paper (min)", "Table XII paper (min)", "ratio paper", "ratio diff"};
+      auto ratio_row = [&](const std::string& method, const std::string& what, double field_ms, double cad_ms,
+                           std::optional<double> paper_field, std::optional<double> paper_cad, int digits) {
+        const double ours = field_ms > 0 ? cad_ms / field_ms : 0.0;
+        std::vector<std::string> row = {method, what, Fixed(field_ms, digits), Fixed(cad_ms, digits), Fixed(ours, 3)};
+        const bool paper = paper_field && paper_cad && *paper_field > 0;
+        row.push_back(paper_field ? Fixed(*paper_field, 2) : "");
+        row.push_back(paper_cad ? Fixed(*paper_cad, 2) : "");
+        row.push_back(paper ? Fixed(*paper_cad / *paper_field, 3) : "");
+        row.push_back(paper && field_ms > 0 ? Fixed(ours - *paper_cad / *paper_field, 3) : "");
+        table.rows.push_back(std::move(row));
+        return ours;
+      };
+      for (size_t i = 0; i < ts.methods.size(); ++i) {
+        auto f = groups.find({ts.field_condition, ts.methods[i]});
+        auto c = groups.find({ts.cad_condition, ts.methods[i]});
+        double field_sum = 0, cad_sum = 0, paper_field_sum = 0, paper_cad_sum = 0;
+        for (size_t j = 0; j < classes.size(); ++j) {
+          auto class_mean = [&](decltype(f) g) {
+            if (g == groups.end()) return 0.0;
+            auto v = g->second.ms_by_class.find(classes[j]);
+            return v == g->second.ms_by_class.end() ? 0.0 : mean(v->second);
+          };
+          const double field_ms = class_mean(f), cad_ms = class_mean(c);
+          std::optional<double> pf = ts.paper.empty() ? std::nullopt : ts.paper[i][j];
+          std::optional<double> pc = ts.paper_cad.empty() ? std::nullopt : ts.paper_cad[i][j];
+          field_sum += field_ms;
+          cad_sum += cad_ms;
+          paper_field_sum += pf.value_or(0);
+          paper_cad_sum += pc.value_or(0);
+          ratio_row(ts.methods[i], classes[j], field_ms, cad_ms, pf, pc, 1);
+        }
+        // The paper's "77% less time" is this row: 1 - (class mean of Table XII) / (class mean of Table V).
+        const double ours = ratio_row(ts.methods[i], "class mean", field_sum / classes.size(), cad_sum / classes.size(),
+                                      ts.paper.empty() ? std::nullopt : std::optional<double>(paper_field_sum / classes.size()),
+                                      ts.paper_cad.empty() ? std::nullopt : std::optional<double>(paper_cad_sum / classes.size()), 1);
+        if (f != groups.end() && c != groups.end()) metric("time_ratio/" + ts.methods[i], ours, Direction::kLowerIsBetter);
+      }
+      // Templates per test segment: field = the other folds' segments (mean over folds), CAD = the set.
+      double field_templates = 0;
+      for (int k = 0; k < params_.folds; ++k) {
+        field_templates += static_cast<double>(std::count_if(folds_.begin(), folds_.end(), [&](int x) { return x != k; }));
+      }
+      field_templates /= params_.folds;
+      double cad_templates = 0;
+      {
+        std::lock_guard<std::mutex> lock(train_mutex_);
+        auto it = template_counts_.find(ts.cad_condition);
+        if (it != template_counts_.end()) {
+          for (const auto& [label, n] : it->second) cad_templates += n;
+        }
+      }
+      if (cad_templates == 0) {  // this process did not train (merged shards): the recipe's count
+        for (const auto& [label, r] : params_.cad.recipes) {
+          cad_templates += static_cast<double>(d::KeptYaws(r, 0, params_.cad.yaw_count).size()) * r.models;
+        }
+      }
+      ratio_row("(templates per segment)", "count, not ms", field_templates, cad_templates, ts.paper_field_templates,
+                ts.paper_cad_templates, 1);
     } else if (ts.kind == "template_counts") {
       table.columns = {"class", "models", "views kept per model", "templates ours", "templates paper", "diff"};
       int total = 0, total_paper = 0;
