@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/core/check.h"
+#include "methods/api/input_check.h"
+#include "methods/api/label_ranking.h"
 #include "methods/api/oriented_cloud.h"
 #include "methods/api/params.h"
 #include "methods/p01_cvfh/histogram_metric.h"
@@ -91,7 +93,6 @@ Status P01NnClassifier::Train(const std::vector<LabeledSample>& training) {
     const std::string context = name + ": training sample " + std::to_string(i) + " of " +
                                 std::to_string(training.size()) + " (\"" + s.sample.id + "\", label \"" + s.label +
                                 "\")";
-    if (s.label.empty()) return InvalidInput(context + ": empty label");
     Result<std::vector<std::vector<float>>> h = Histograms(s.sample, name, p, nullptr);
     if (!h.ok()) return Status(h.status().code(), context + ": " + h.status().message());
     database.push_back(Entry{s.sample.id, s.label, std::move(h).value()});
@@ -114,7 +115,7 @@ ClassificationResult P01NnClassifier::Classify(const Sample& sample) const {
   }
   ScopedStageTimer timer(&result.times, "search");
   // Closest training view per label (Eq. 7, min over region pairs); earlier views win ties.
-  std::map<std::string, std::pair<double, const Entry*>> best;
+  NearestPerLabel best;
   for (const Entry& entry : database_) {
     double d = 2.0;  // above any Eq. 7 distance
     for (const auto& a : h.value()) {
@@ -123,25 +124,9 @@ ClassificationResult P01NnClassifier::Classify(const Sample& sample) const {
       }
     }
     if (d > 1.0) continue;
-    auto it = best.find(entry.label);
-    if (it == best.end()) {
-      best.emplace(entry.label, std::make_pair(d, &entry));
-    } else if (d < it->second.first) {
-      it->second = {d, &entry};
-    }
+    best.Offer(entry.label, d, entry.id);
   }
-  for (const auto& [label, match] : best) {
-    LabelScore score;
-    score.label = label;
-    score.distance = match.first;
-    score.score = -match.first;
-    score.nearest_id = match.second->id;
-    result.ranking.push_back(std::move(score));
-  }
-  std::stable_sort(result.ranking.begin(), result.ranking.end(), [](const LabelScore& a, const LabelScore& b) {
-    if (a.distance != b.distance) return a.distance < b.distance;
-    return a.label < b.label;
-  });
+  result.ranking = best.Ranking();
   if (result.ranking.empty()) result.status = InternalError(name + ": sample \"" + sample.id + "\": no comparable descriptor");
   return result;
 }

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/core/check.h"
+#include "methods/api/input_check.h"
+#include "methods/api/label_ranking.h"
 #include "methods/api/params.h"
 
 namespace perceptbench {
@@ -48,14 +50,11 @@ GlobalPcaClassifier::GlobalPcaClassifier(const GlobalPcaParams& params) : params
 nlohmann::json GlobalPcaClassifier::ParamsJson() const { return params::ToJson(params_); }
 
 Status GlobalPcaClassifier::Train(const std::vector<LabeledSample>& training) {
-  if (training.empty()) return InvalidInput(std::string(kName) + ": no training samples");
+  PB_RETURN_IF_ERROR(CheckTrainingSet(kName, training));
   std::vector<Entry> database;
   for (size_t i = 0; i < training.size(); ++i) {
     const LabeledSample& s = training[i];
-    const std::string context = std::string(kName) + ": training sample " + std::to_string(i) + " of " +
-                                std::to_string(training.size()) + " (\"" + s.sample.id + "\", label \"" + s.label +
-                                "\")";
-    if (s.label.empty()) return InvalidInput(context + ": empty label");
+    const std::string context = TrainingSampleContext(kName, training, i);
     Result<p03::Segment> segment = p03::PrepareSegment(s.sample, kName, static_cast<size_t>(params_.min_points));
     if (!segment.ok()) return Status(segment.status().code(), context + ": " + segment.status().message());
     database.push_back(Entry{s.sample.id, s.label, GlobalPcaFeature(*segment.value().points)});
@@ -79,30 +78,14 @@ ClassificationResult GlobalPcaClassifier::Classify(const Sample& sample) const {
   const std::array<double, 3> f = GlobalPcaFeature(*segment.value().points);
   descriptor_timer.Stop();
   ScopedStageTimer search_timer(&result.times, "search");
-  std::map<std::string, std::pair<double, const Entry*>> best;
+  NearestPerLabel best;
   for (const Entry& e : database_) {
     const double d = std::sqrt((f[0] - e.feature[0]) * (f[0] - e.feature[0]) +
                                (f[1] - e.feature[1]) * (f[1] - e.feature[1]) +
                                (f[2] - e.feature[2]) * (f[2] - e.feature[2]));
-    auto it = best.find(e.label);
-    if (it == best.end()) {
-      best.emplace(e.label, std::make_pair(d, &e));
-    } else if (d < it->second.first) {
-      it->second = {d, &e};
-    }
+    best.Offer(e.label, d, e.id);
   }
-  for (const auto& [label, match] : best) {
-    LabelScore score;
-    score.label = label;
-    score.distance = match.first;
-    score.score = -match.first;
-    score.nearest_id = match.second->id;
-    result.ranking.push_back(std::move(score));
-  }
-  std::stable_sort(result.ranking.begin(), result.ranking.end(), [](const LabelScore& a, const LabelScore& b) {
-    if (a.distance != b.distance) return a.distance < b.distance;
-    return a.label < b.label;
-  });
+  result.ranking = best.Ranking();
   return result;
 }
 

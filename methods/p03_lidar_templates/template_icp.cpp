@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/core/check.h"
+#include "methods/api/input_check.h"
+#include "methods/api/label_ranking.h"
 #include "methods/api/params.h"
 
 namespace perceptbench {
@@ -63,15 +65,12 @@ Result<TemplateIcpClassifier::Prepared> TemplateIcpClassifier::Prepare(const Sam
 }
 
 Status TemplateIcpClassifier::Train(const std::vector<LabeledSample>& training) {
-  if (training.empty()) return InvalidInput(std::string(kName) + ": no training samples");
+  PB_RETURN_IF_ERROR(CheckTrainingSet(kName, training));
   std::vector<Template> templates;
   templates.reserve(training.size());
   for (size_t i = 0; i < training.size(); ++i) {
     const LabeledSample& s = training[i];
-    const std::string context = std::string(kName) + ": training sample " + std::to_string(i) + " of " +
-                                std::to_string(training.size()) + " (\"" + s.sample.id + "\", label \"" + s.label +
-                                "\")";
-    if (s.label.empty()) return InvalidInput(context + ": empty label");
+    const std::string context = TrainingSampleContext(kName, training, i);
     Result<Prepared> prepared = Prepare(s.sample);
     if (!prepared.ok()) return Status(prepared.status().code(), context + ": " + prepared.status().message());
     const p03::Cloud::Ptr cloud = prepared.value().cloud;
@@ -98,7 +97,7 @@ ClassificationResult TemplateIcpClassifier::Classify(const Sample& sample) const
   const p03::IcpSettings settings = Settings();
   prealign_timer.Stop();
 
-  std::map<std::string, std::pair<double, const Template*>> best;  // label -> (residual, template)
+  NearestPerLabel best;
   for (const Template& t : templates_) {
     p03::AlignmentOutcome aligned;
     {
@@ -114,30 +113,14 @@ ClassificationResult TemplateIcpClassifier::Classify(const Sample& sample) const
                                                  params_.squared_norm);
     }
     if (!std::isfinite(residual)) continue;
-    auto it = best.find(t.label);
-    if (it == best.end()) {
-      best.emplace(t.label, std::make_pair(residual, &t));
-    } else if (residual < it->second.first) {  // equal residuals: the earlier template wins
-      it->second = {residual, &t};
-    }
+    best.Offer(t.label, residual, t.id);
   }
   ScopedStageTimer search_timer(&result.times, "search");
   if (best.empty()) {
     result.status = InternalError(std::string(kName) + ": sample \"" + sample.id + "\": no finite residual");
     return result;
   }
-  for (const auto& [label, match] : best) {
-    LabelScore score;
-    score.label = label;
-    score.distance = match.first;
-    score.score = -match.first;
-    score.nearest_id = match.second->id;
-    result.ranking.push_back(std::move(score));
-  }
-  std::stable_sort(result.ranking.begin(), result.ranking.end(), [](const LabelScore& a, const LabelScore& b) {
-    if (a.distance != b.distance) return a.distance < b.distance;
-    return a.label < b.label;
-  });
+  result.ranking = best.Ranking();
   return result;
 }
 

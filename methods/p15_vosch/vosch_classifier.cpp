@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/core/check.h"
+#include "methods/api/label_ranking.h"
 #include "methods/api/params.h"
 
 namespace perceptbench::p15 {
@@ -238,10 +239,7 @@ ClassificationResult VoschClassifier::ClassifyView(const VoxelizedView& view) co
     s.score = scores[c];
     result.ranking.push_back(std::move(s));
   }
-  std::stable_sort(result.ranking.begin(), result.ranking.end(), [](const LabelScore& a, const LabelScore& b) {
-    if (a.score != b.score) return a.score > b.score;
-    return a.label < b.label;
-  });
+  SortByScore(&result.ranking);
   return result;
 }
 

@@ -21,6 +21,7 @@
 #include "datasets/scenes/tabletop.h"
 #include "experiments/evaluators/pose_metrics.h"
 #include "experiments/evaluators/timing_stats.h"
+#include "experiments/families/method_specs.h"
 #include "experiments/families/p01_cvfh/tabletop_segmentation.h"
 #include "experiments/families/spec_readers.h"
 #include "methods/p01_cvfh/affordances/affordances.h"
@@ -60,11 +61,6 @@ double InFrameFraction(const evaluators::ModelPoints& points, const Pose& T_cam_
   return static_cast<double>(inside) / points.size();
 }
 
-struct MethodSpec {
-  std::string name;   // registered PoseEstimator name
-  std::string label;  // row "method" column (unique), e.g. "cvfh_n5"
-  nlohmann::json params = nlohmann::json::object();
-};
 
 struct PaperColumn {
   std::string method;  // a method label
@@ -202,26 +198,9 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Para
     PB_RETURN_IF_ERROR(eval->Read("stable_pose_tolerance_deg", &p->stable_pose_tolerance_deg, 0.0, 90.0));
   }
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
-  PB_ASSIGN_OR_RETURN(auto items, methods.Elements());
-  if (items.empty()) return methods.Error("list at least one method");
-  for (const auto& item : items) {
-    MethodSpec m;
-    PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
-    PB_ASSIGN_OR_RETURN(m.name, name.AsString());
-    m.label = m.name;
-    PB_RETURN_IF_ERROR(item.Read("label", &m.label));
-    if (!IsValidMethodName(m.label)) return item.Error("label '" + m.label + "' is not snake_case");
-    if (auto params = item.OptionalChild("params")) {
-      params->AcceptSubtree();
-      m.params = nlohmann::json::parse(params->ToJsonText());
-    }
-    auto made = registries.pose_estimators.Create(m.name, m.params);
-    if (!made.ok()) return item.Error(made.status().message());
-    for (const auto& other : p->methods) {
-      if (other.label == m.label) return item.Error("method label '" + m.label + "' listed twice");
-    }
-    p->methods.push_back(std::move(m));
-  }
+  PB_ASSIGN_OR_RETURN(p->methods, ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {
+                        return CheckCreatable(registries.pose_estimators, *m, item);
+                      }));
   if (auto table = root.OptionalChild("paper_table")) {
     PB_RETURN_IF_ERROR(table->Read("title", &p->paper_table_title));
     PB_ASSIGN_OR_RETURN(ConfigNode cols, table->Child("columns"));
@@ -957,16 +936,17 @@ class TabletopRecognition final : public PlannedExperiment {
   // Prepares the models and trains every method once, on the first worker that needs it (it renders
   // the training views with that worker's context); the others wait. Depends only on the spec.
   Status EnsureTrained(WorkerContext& context) const {
-    std::lock_guard<std::mutex> lock(train_mutex_);
-    if (train_done_) return train_status_;
-    train_done_ = true;
+    return train_once_.Run([&] { return Train(context); });
+  }
+
+  Status Train(WorkerContext& context) const {
     auto models = LoadModels();
-    if (!models.ok()) return train_status_ = models.status();
+    if (!models.ok()) return models.status();
     aff::AffordanceLabels labels;
     const bool with_labels = !params_.affordance_labels.empty();
     if (with_labels) {
       auto loaded = aff::LoadAffordanceLabels(params_.affordance_labels);
-      if (!loaded.ok()) return train_status_ = loaded.status();
+      if (!loaded.ok()) return loaded.status();
       labels = std::move(loaded).value();
     }
     for (auto& m : *models) {
@@ -976,7 +956,7 @@ class TabletopRecognition final : public PlannedExperiment {
       const size_t stride = std::max<size_t>(1, verts.size() / 1500);
       for (size_t i = 0; i < verts.size(); i += stride) pm.points.push_back(verts[i].cast<double>());
       auto syms = evaluators::SymmetryTransformations(m.symmetries);
-      if (!syms.ok()) return train_status_ = syms.status().WithContext(m.id);
+      if (!syms.ok()) return syms.status().WithContext(m.id);
       pm.syms = std::move(syms).value();
       for (size_t a = 0; a < m.symmetries.size() && !pm.spherical; ++a) {
         for (size_t b = a + 1; b < m.symmetries.size() && !pm.spherical; ++b) {
@@ -998,7 +978,7 @@ class TabletopRecognition final : public PlannedExperiment {
         const aff::ModelAffordanceLabels* l = labels.Find(m);
         if (l != nullptr) {
           auto am = aff::BuildAffordanceModel(m, *l);
-          if (!am.ok()) return train_status_ = am.status();
+          if (!am.ok()) return am.status();
           pm.affordances = std::move(am).value();
           pm.has_affordances = true;
         }
@@ -1007,7 +987,7 @@ class TabletopRecognition final : public PlannedExperiment {
     }
     // Training views: noise-free CAD renders from the view sphere (paper Sec. IV-A: 42 views).
     auto poses = SampleViews(params_.train_views);
-    if (!poses.ok()) return train_status_ = poses.status();
+    if (!poses.ok()) return poses.status();
     PoseTrainingSet training;
     const CameraIntrinsics K = CameraIntrinsics::KinectV1(params_.width, params_.height);
     RenderOptions options;
@@ -1016,7 +996,7 @@ class TabletopRecognition final : public PlannedExperiment {
       training.models.push_back(pm.model);
       for (size_t k = 0; k < poses->size(); ++k) {
         auto view = context.RenderCached(pm.model.id, *pm.model.mesh, K, (*poses)[k], options);
-        if (!view.ok()) return train_status_ = view.status();
+        if (!view.ok()) return view.status();
         auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
         ToOrganizedCloud(*view, cloud.get());
         TrainingView tv;
@@ -1031,14 +1011,8 @@ class TabletopRecognition final : public PlannedExperiment {
         training.views.push_back(std::move(tv));
       }
     }
-    for (const auto& m : params_.methods) {
-      auto made = registries_.pose_estimators.Create(m.name, m.params);
-      if (!made.ok()) return train_status_ = made.status();
-      const Status s = (*made)->Train(training);
-      if (!s.ok()) return train_status_ = s.WithContext("training " + m.label);
-      trained_.push_back(std::move(made).value());
-    }
-    return train_status_ = Status::Ok();
+    PB_ASSIGN_OR_RETURN(trained_, CreateAndTrain(registries_.pose_estimators, params_.methods, training));
+    return Status::Ok();
   }
 
   ExperimentSpec spec_;
@@ -1046,9 +1020,7 @@ class TabletopRecognition final : public PlannedExperiment {
   Registries registries_;
   std::vector<TrialPlan> trials_;
   std::vector<std::string> ids_;
-  mutable std::mutex train_mutex_;
-  mutable bool train_done_ = false;
-  mutable Status train_status_;
+  RunOnce train_once_;
   mutable std::vector<PreparedModel> prepared_;
   mutable std::vector<std::unique_ptr<PoseEstimator>> trained_;
 };

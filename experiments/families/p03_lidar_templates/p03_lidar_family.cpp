@@ -14,6 +14,7 @@
 #include "datasets/core/rng.h"
 #include "datasets/real/pcl_test_clouds.h"
 #include "experiments/evaluators/classification_metrics.h"
+#include "experiments/families/method_specs.h"
 #include "experiments/families/p03_lidar_templates/lidar_segments.h"
 #include "methods/register_builtin.h"
 
@@ -71,11 +72,6 @@ std::string Fixed(double v, int digits) {
 
 const std::set<std::string> kMergedClasses = {"trunk", "pole", "traffic_sign"};
 
-struct MethodSpec {
-  std::string label;  // row / table name
-  std::string name;   // registered classifier
-  nlohmann::json params = nlohmann::json::object();
-};
 
 // One training condition: field segments of the other folds, or CAD templates at a gap.
 struct Condition {
@@ -252,25 +248,9 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Para
   }
 
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
-  PB_ASSIGN_OR_RETURN(auto items, methods.Elements());
-  if (items.empty()) return methods.Error("list at least one method");
-  for (const auto& item : items) {
-    MethodSpec m;
-    PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
-    PB_ASSIGN_OR_RETURN(m.name, name.AsString());
-    m.label = m.name;
-    PB_RETURN_IF_ERROR(item.Read("label", &m.label));
-    if (auto params = item.OptionalChild("params")) {
-      params->AcceptSubtree();  // the method's own FromJson rejects unknown keys, checked below
-      m.params = nlohmann::json::parse(params->ToJsonText());
-    }
-    auto made = registries.classifiers.Create(m.name, m.params);
-    if (!made.ok()) return item.Error(made.status().message());
-    for (const auto& other : p->methods) {
-      if (other.label == m.label) return item.Error("method label '" + m.label + "' listed twice");
-    }
-    p->methods.push_back(std::move(m));
-  }
+  PB_ASSIGN_OR_RETURN(p->methods, ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {
+                        return CheckCreatable(registries.classifiers, *m, item);
+                      }));
   auto known_method = [&](const std::string& label) {
     for (const auto& m : p->methods) {
       if (m.label == label) return true;

@@ -3,32 +3,26 @@
 #include <cmath>
 #include <cstdio>
 
+#include "experiments/families/method_specs.h"
+
 namespace perceptbench::experiments::p15 {
 
 Result<std::vector<MethodEntry>> ReadMethods(const ConfigNode& methods, const Registries& registries) {
-  PB_ASSIGN_OR_RETURN(auto items, methods.Elements());
-  if (items.empty()) return methods.Error("list at least one method");
   std::vector<MethodEntry> out;
-  for (const auto& item : items) {
-    MethodEntry m;
-    PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
-    PB_ASSIGN_OR_RETURN(m.name, name.AsString());
-    m.label = m.name;
-    PB_RETURN_IF_ERROR(item.Read("label", &m.label));
-    PB_RETURN_IF_ERROR(item.Read("descriptor", &m.descriptor));
-    PB_RETURN_IF_ERROR(item.Read("classifier", &m.classifier));
-    if (m.descriptor.empty()) m.descriptor = m.label;
-    if (auto params = item.OptionalChild("params")) {
-      params->AcceptSubtree();  // the method's own FromJson rejects unknown keys, checked below
-      m.params = nlohmann::json::parse(params->ToJsonText());
-    }
-    auto made = registries.classifiers.Create(m.name, m.params);
-    if (!made.ok()) return item.Error(made.status().message());
-    for (const auto& other : out) {
-      if (other.label == m.label) return item.Error("method label '" + m.label + "' listed twice (give a distinct label)");
-    }
-    out.push_back(std::move(m));
-  }
+  PB_ASSIGN_OR_RETURN(const std::vector<MethodSpec> specs,
+                      ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {
+                        MethodEntry e;
+                        e.name = m->name;
+                        e.label = m->label;
+                        e.params = m->params;
+                        PB_RETURN_IF_ERROR(item.Read("descriptor", &e.descriptor));
+                        PB_RETURN_IF_ERROR(item.Read("classifier", &e.classifier));
+                        if (e.descriptor.empty()) e.descriptor = e.label;
+                        PB_RETURN_IF_ERROR(CheckCreatable(registries.classifiers, *m, item));
+                        out.push_back(std::move(e));
+                        return Status::Ok();
+                      }));
+  (void)specs;  // `out` holds the same entries plus the paper's layout coordinates
   return out;
 }
 

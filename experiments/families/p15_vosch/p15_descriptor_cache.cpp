@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "datasets/core/check.h"
+#include "methods/api/label_ranking.h"
 #include "methods/api/params.h"
 
 namespace perceptbench::experiments::p15 {
@@ -290,29 +291,12 @@ ClassificationResult CachedVfhNnClassifier::Classify(const Sample& sample) const
     descriptor = std::move(d).value();
   }
   ScopedStageTimer timer(&result.times, "search");
-  std::map<std::string, std::pair<double, const Entry*>> best;
+  NearestPerLabel best;
   for (const Entry& entry : database_) {
     const double d = HistogramDistance(params_.metric, *descriptor, *entry.descriptor);
-    auto it = best.find(entry.label);
-    if (it == best.end()) {
-      best.emplace(entry.label, std::make_pair(d, &entry));
-    } else if (d < it->second.first) {
-      it->second = {d, &entry};
-    }
+    best.Offer(entry.label, d, entry.id);
   }
-  result.ranking.reserve(best.size());
-  for (const auto& [label, match] : best) {
-    LabelScore score;
-    score.label = label;
-    score.distance = match.first;
-    score.score = -match.first;
-    score.nearest_id = match.second->id;
-    result.ranking.push_back(std::move(score));
-  }
-  std::stable_sort(result.ranking.begin(), result.ranking.end(), [](const LabelScore& a, const LabelScore& b) {
-    if (a.distance != b.distance) return a.distance < b.distance;
-    return a.label < b.label;
-  });
+  result.ranking = best.Ranking();
   return result;
 }
 

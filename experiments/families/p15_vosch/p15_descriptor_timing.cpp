@@ -17,6 +17,7 @@
 
 #include "datasets/core/rng.h"
 #include "experiments/evaluators/timing_stats.h"
+#include "experiments/families/method_specs.h"
 #include "experiments/families/p15_vosch/p15_common.h"
 #include "experiments/families/p15_vosch/p15_database.h"
 #include "experiments/families/p15_vosch/p15_families.h"
@@ -206,15 +207,16 @@ class DescriptorTiming final : public PlannedExperiment {
   }
 
   Status EnsureTrained(WorkerContext& context) const {
-    std::lock_guard<std::mutex> lock(train_mutex_);
-    if (train_done_) return train_status_;
-    train_done_ = true;
+    return train_once_.Run([&] { return Train(context); });
+  }
+
+  Status Train(WorkerContext& context) const {
     std::vector<LabeledSample> training;
     for (int k = 0; k < params_.turntable.ViewCount(); ++k) {
       for (size_t o = 0; o < objects_.size(); ++o) {
         const std::string id = TrainId(o, k);
         auto cloud = p15::RenderTurntableView(context, objects_[o], params_.turntable, k, spec_.seed, id);
-        if (!cloud.ok()) return train_status_ = cloud.status().WithContext(id);
+        if (!cloud.ok()) return cloud.status().WithContext(id);
         LabeledSample s;
         s.sample.id = id;
         s.sample.cloud = *cloud;
@@ -224,12 +226,12 @@ class DescriptorTiming final : public PlannedExperiment {
     }
     for (const auto& m : params_.methods) {
       auto made = p15::CreateMethod(m, registries_);
-      if (!made.ok()) return train_status_ = made.status();
+      if (!made.ok()) return made.status();
       const Status s = (*made)->Train(training);
-      if (!s.ok()) return train_status_ = s.WithContext("training " + m.label);
+      if (!s.ok()) return s.WithContext("training " + m.label);
       trained_.push_back(std::move(made).value());
     }
-    return train_status_ = Status::Ok();
+    return Status::Ok();
   }
 
   ExperimentSpec spec_;
@@ -238,9 +240,7 @@ class DescriptorTiming final : public PlannedExperiment {
   Registries registries_;
   std::vector<Test> tests_;
   std::vector<std::string> ids_;
-  mutable std::mutex train_mutex_;
-  mutable bool train_done_ = false;
-  mutable Status train_status_;
+  RunOnce train_once_;
   mutable std::vector<std::unique_ptr<ObjectClassifier>> trained_;
 };
 

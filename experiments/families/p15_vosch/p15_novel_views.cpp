@@ -29,6 +29,7 @@
 
 #include "datasets/core/rng.h"
 #include "datasets/scenes/tabletop.h"
+#include "experiments/families/method_specs.h"
 #include "experiments/families/p15_vosch/p15_common.h"
 #include "experiments/families/p15_vosch/p15_database.h"
 #include "experiments/families/p15_vosch/p15_descriptor_cache.h"
@@ -484,16 +485,17 @@ class NovelViews final : public PlannedExperiment {
 
   // Trains every method on all turntable views of the database, once.
   Status EnsureTrained(WorkerContext& context) const {
-    std::lock_guard<std::mutex> lock(train_mutex_);
-    if (train_done_) return train_status_;
-    train_done_ = true;
+    return train_once_.Run([&] { return Train(context); });
+  }
+
+  Status Train(WorkerContext& context) const {
     std::vector<LabeledSample> training;
     for (int k = 0; k < params_.turntable.ViewCount(); ++k) {
       for (const auto& o : objects_) {
         char id[200];
         std::snprintf(id, sizeof(id), "angle_deg=%03d/object=%s", static_cast<int>(std::lround(k * params_.turntable.step_deg)), o.id.c_str());
         auto cloud = p15::RenderTurntableView(context, o, params_.turntable, k, spec_.seed, id);
-        if (!cloud.ok()) return train_status_ = cloud.status().WithContext(id);
+        if (!cloud.ok()) return cloud.status().WithContext(id);
         LabeledSample s;
         s.sample.id = id;
         s.sample.cloud = *cloud;
@@ -505,12 +507,12 @@ class NovelViews final : public PlannedExperiment {
     if (cache_) cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2);
     for (const auto& m : params_.methods) {
       auto made = p15::CreateMethod(m, registries_, cache_);
-      if (!made.ok()) return train_status_ = made.status();
+      if (!made.ok()) return made.status();
       const Status s = (*made)->Train(training);
-      if (!s.ok()) return train_status_ = s.WithContext("training " + m.label);
+      if (!s.ok()) return s.WithContext("training " + m.label);
       trained_.push_back(std::move(made).value());
     }
-    return train_status_ = Status::Ok();
+    return Status::Ok();
   }
 
   const SegmentedView* Segmented(WorkerContext& context, size_t c, size_t v) const {
@@ -694,9 +696,7 @@ class NovelViews final : public PlannedExperiment {
   std::vector<Test> tests_;
   std::vector<std::string> ids_;
   std::vector<std::unique_ptr<ViewSlot>> views_;
-  mutable std::mutex train_mutex_;
-  mutable bool train_done_ = false;
-  mutable Status train_status_;
+  RunOnce train_once_;
   mutable std::vector<std::unique_ptr<ObjectClassifier>> trained_;
 };
 

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "datasets/core/rng.h"
+#include "experiments/families/method_specs.h"
 #include "experiments/families/p15_vosch/p15_common.h"
 #include "experiments/families/p15_vosch/p15_descriptor_cache.h"
 #include "experiments/families/p15_vosch/p15_families.h"
@@ -318,14 +319,15 @@ class SyntheticNoise final : public PlannedExperiment {
 
   // One training example per object (paper Sec. VI-B), trained once on the first trial; the others wait.
   Status EnsureTrained() const {
-    std::lock_guard<std::mutex> lock(train_mutex_);
-    if (train_done_) return train_status_;
-    train_done_ = true;
+    return train_once_.Run([&] { return Train(); });
+  }
+
+  Status Train() const {
     std::vector<LabeledSample> training;
     for (const auto& object : objects_) {
       const std::string id = "train/object=" + object.id;
       auto cloud = MakeCloud(object, id, params_.train_sigma_mm, false);
-      if (!cloud.ok()) return train_status_ = cloud.status();
+      if (!cloud.ok()) return cloud.status();
       Sample s;
       s.id = id;
       s.cloud = *cloud;
@@ -335,12 +337,12 @@ class SyntheticNoise final : public PlannedExperiment {
     if (cache_) cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2);
     for (const auto& m : params_.methods) {
       auto made = p15::CreateMethod(m, registries_, cache_);
-      if (!made.ok()) return train_status_ = made.status();
+      if (!made.ok()) return made.status();
       const Status s = (*made)->Train(training);
-      if (!s.ok()) return train_status_ = s.WithContext("training " + m.label);
+      if (!s.ok()) return s.WithContext("training " + m.label);
       trained_.push_back(std::move(made).value());
     }
-    return train_status_ = Status::Ok();
+    return Status::Ok();
   }
 
   ExperimentSpec spec_;
@@ -350,9 +352,7 @@ class SyntheticNoise final : public PlannedExperiment {
   std::vector<Object> objects_;
   std::vector<TestCase> tests_;
   std::vector<std::string> ids_;
-  mutable std::mutex train_mutex_;
-  mutable bool train_done_ = false;
-  mutable Status train_status_;
+  RunOnce train_once_;
   mutable std::vector<std::unique_ptr<ObjectClassifier>> trained_;
 };
 
