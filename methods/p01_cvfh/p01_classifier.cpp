@@ -84,15 +84,13 @@ Result<std::vector<std::vector<float>>> Histograms(const Sample& sample, const s
 
 Status P01NnClassifier::Train(const std::vector<LabeledSample>& training) {
   const std::string name = Name();
-  if (training.empty()) return InvalidInput(name + ": no training samples");
+  PB_RETURN_IF_ERROR(CheckTrainingSet(name, training));
   const P01Params p = params_.AsRecognizerParams();
   std::vector<Entry> database;
   database.reserve(training.size());
   for (size_t i = 0; i < training.size(); ++i) {
     const LabeledSample& s = training[i];
-    const std::string context = name + ": training sample " + std::to_string(i) + " of " +
-                                std::to_string(training.size()) + " (\"" + s.sample.id + "\", label \"" + s.label +
-                                "\")";
+    const std::string context = TrainingSampleContext(name, training, i);
     Result<std::vector<std::vector<float>>> h = Histograms(s.sample, name, p, nullptr);
     if (!h.ok()) return Status(h.status().code(), context + ": " + h.status().message());
     database.push_back(Entry{s.sample.id, s.label, std::move(h).value()});
