@@ -87,8 +87,9 @@ stand_in_note: >-
   the database is trained from the whole Table II turntable set (15 degree steps, 640 x 480, 1512
   views), and the 72 test views of the paper's 12/18/18/18/6 split; each view is voxelised once for
   all 33 method entries (descriptor_cache). Head-to-head (not in the paper): vfh_nn (PCL VFH +
-  nearest view); CVFH and ESF rows are pending (p01 registers them as pose estimators only on this
-  branch).
+  nearest view), cvfh_nn and esf_nn (p01's CVFH and seeded ESF, nearest training view under p01's
+  Eq. 7 metric; CVFH takes the minimum over region pairs). These three are computed outside the
+  descriptor cache.
 seed: 1
 database:
   procedural:
@@ -161,6 +162,8 @@ methods:
   - {name: p15_convosch_svm, label: convosch_svm, descriptor: ConVOSCH, classifier: SVM}
   - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}
   - {name: pcl_vfh_nn, label: vfh_nn, descriptor: VFH, classifier: NN}
+  - {name: p01_cvfh_nn, label: cvfh_nn, descriptor: CVFH, classifier: NN}
+  - {name: p01_esf_nn, label: esf_nn, descriptor: ESF, classifier: NN}
 fixed_entries: [grsd2_lsm_c10, c3hlac_lsm_c50, convosch_lsm_c50, vosch_lsm_c50]
 quick:
   database:
