@@ -29,6 +29,10 @@ paper:
     - {quantity: "Table II, VOSCH + SVM, leave-one-out", value: 98.94, unit: "%", metric: "loo_accuracy_pct/vosch_svm"}
     - {quantity: "Table II, VFH + NN (head-to-head), training", value: null, unit: "%", metric: "train_accuracy_pct/vfh_nn", note: "not in the paper: baseline on the same views"}
     - {quantity: "Table II, VFH + NN (head-to-head), leave-one-out", value: null, unit: "%", metric: "loo_accuracy_pct/vfh_nn", note: "not in the paper: baseline on the same views"}
+    - {quantity: "Table II, CVFH + NN (head-to-head), training", value: null, unit: "%", metric: "train_accuracy_pct/cvfh_nn", note: "not in the paper: baseline on the same views"}
+    - {quantity: "Table II, CVFH + NN (head-to-head), leave-one-out", value: null, unit: "%", metric: "loo_accuracy_pct/cvfh_nn", note: "not in the paper: baseline on the same views"}
+    - {quantity: "Table II, ESF + NN (head-to-head), training", value: null, unit: "%", metric: "train_accuracy_pct/esf_nn", note: "not in the paper: baseline on the same views"}
+    - {quantity: "Table II, ESF + NN (head-to-head), leave-one-out", value: null, unit: "%", metric: "loo_accuracy_pct/esf_nn", note: "not in the paper: baseline on the same views"}
 stand_in_note: >-
   The paper's 63 real objects and its Kinect scans are not published. Ours: 14 procedural household
   categories x 3 seeded variants (42), the 10 YCB meshes of /work/shared/data/ycb (flat material
@@ -44,9 +48,10 @@ stand_in_note: >-
   computed once per run and shared by all methods and folds (descriptor_cache; the fold models
   retrain only the classifiers, and the Otsu thresholds, the min-max scaling and the PCA per fold).
   LSM: d = 100 (GRSD2 uncompressed), c = 50 (10 for GRSD2), paper Sec. VI-C2. Head-to-head (not in
-  the paper): vfh_nn = PCL VFH + nearest training view (pcl_vfh_nn). CVFH and ESF rows are pending:
-  p01 registers them as pose estimators (p01_cvfh, p01_esf), not as classifiers; p01_cvfh_nn /
-  p01_esf_nn classifiers were not on this branch when this file was written.
+  the paper): vfh_nn = PCL VFH + nearest training view (pcl_vfh_nn); cvfh_nn and esf_nn = p01's
+  CVFH and seeded ESF (p01_cvfh_nn, p01_esf_nn: nearest training view under p01's Eq. 7 metric, CVFH
+  taking the minimum over region pairs), their descriptors also computed once per view
+  (descriptor_cache).
 seed: 1
 database:
   procedural:
@@ -80,6 +85,8 @@ methods:
   - {name: p15_convosch_svm, label: convosch_svm, descriptor: ConVOSCH, classifier: SVM}
   - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}
   - {name: pcl_vfh_nn, label: vfh_nn, descriptor: VFH, classifier: NN}
+  - {name: p01_cvfh_nn, label: cvfh_nn, descriptor: CVFH, classifier: NN}
+  - {name: p01_esf_nn, label: esf_nn, descriptor: ESF, classifier: NN}
 quick:
   database:
     procedural:

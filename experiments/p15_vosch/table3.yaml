@@ -88,8 +88,8 @@ stand_in_note: >-
   views), and the 72 test views of the paper's 12/18/18/18/6 split; each view is voxelised once for
   all 33 method entries (descriptor_cache). Head-to-head (not in the paper): vfh_nn (PCL VFH +
   nearest view), cvfh_nn and esf_nn (p01's CVFH and seeded ESF, nearest training view under p01's
-  Eq. 7 metric; CVFH takes the minimum over region pairs). These three are computed outside the
-  descriptor cache.
+  Eq. 7 metric; CVFH takes the minimum over region pairs); their descriptors too are computed once
+  per view (descriptor_cache).
 seed: 1
 database:
   procedural:

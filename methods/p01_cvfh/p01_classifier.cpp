@@ -58,7 +58,7 @@ nlohmann::json P01NnClassifier::ParamsJson() const { return params::ToJson(param
 namespace {
 
 /// The sample's histograms (one per region), or an error prefixed with the method name.
-Result<std::vector<std::vector<float>>> Histograms(const Sample& sample, const std::string& name, const P01Params& p,
+Result<std::vector<std::vector<float>>> RegionHistograms(const Sample& sample, const std::string& name, const P01Params& p,
                                                    StageTimes* times) {
   OrientedCloudOptions o;
   o.voxel_leaf_m = p.voxel_leaf_m;
@@ -82,16 +82,27 @@ Result<std::vector<std::vector<float>>> Histograms(const Sample& sample, const s
 
 }  // namespace
 
+Result<P01NnClassifier::Histograms> P01NnClassifier::ComputeHistograms(const Sample& sample, StageTimes* times) const {
+  return RegionHistograms(sample, Name(), params_.AsRecognizerParams(), times);
+}
+
+std::string P01NnClassifier::HistogramsKey() const { return Name() + "\n" + ParamsJson().dump(); }
+
+Result<P01NnClassifier::HistogramsPtr> P01NnClassifier::HistogramsOf(const Sample& sample, StageTimes* times) const {
+  if (source_) return source_(sample, times);
+  PB_ASSIGN_OR_RETURN(Histograms h, ComputeHistograms(sample, times));
+  return std::make_shared<const Histograms>(std::move(h));
+}
+
 Status P01NnClassifier::Train(const std::vector<LabeledSample>& training) {
   const std::string name = Name();
   PB_RETURN_IF_ERROR(CheckTrainingSet(name, training));
-  const P01Params p = params_.AsRecognizerParams();
   std::vector<Entry> database;
   database.reserve(training.size());
   for (size_t i = 0; i < training.size(); ++i) {
     const LabeledSample& s = training[i];
     const std::string context = TrainingSampleContext(name, training, i);
-    Result<std::vector<std::vector<float>>> h = Histograms(s.sample, name, p, nullptr);
+    Result<HistogramsPtr> h = HistogramsOf(s.sample, nullptr);
     if (!h.ok()) return Status(h.status().code(), context + ": " + h.status().message());
     database.push_back(Entry{s.sample.id, s.label, std::move(h).value()});
   }
@@ -106,7 +117,7 @@ ClassificationResult P01NnClassifier::Classify(const Sample& sample) const {
     result.status = InvalidInput(name + ": not trained (Train must succeed before Classify)");
     return result;
   }
-  Result<std::vector<std::vector<float>>> h = Histograms(sample, name, params_.AsRecognizerParams(), &result.times);
+  Result<HistogramsPtr> h = HistogramsOf(sample, &result.times);
   if (!h.ok()) {
     result.status = h.status();
     return result;
@@ -116,8 +127,8 @@ ClassificationResult P01NnClassifier::Classify(const Sample& sample) const {
   NearestPerLabel best;
   for (const Entry& entry : database_) {
     double d = 2.0;  // above any Eq. 7 distance
-    for (const auto& a : h.value()) {
-      for (const auto& b : entry.histograms) {
+    for (const auto& a : *h.value()) {
+      for (const auto& b : *entry.histograms) {
         if (a.size() == b.size()) d = std::min(d, P01HistogramDistance(a, b));
       }
     }

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,13 +68,30 @@ class P01NnClassifier final : public ObjectClassifier {
   /// label, score = -distance, nearest_id = that view's id; ties by label.
   ClassificationResult Classify(const Sample& sample) const override;
 
+  /// A view's descriptor set: one histogram per region (CVFH), or one (VFH, ESF).
+  using Histograms = std::vector<std::vector<float>>;
+  using HistogramsPtr = std::shared_ptr<const Histograms>;
+  /// The sample's histograms exactly as Train and Classify compute them; errors name the method and
+  /// the sample. `times` (may be null) gets the "preprocess" and "descriptor" stages.
+  Result<Histograms> ComputeHistograms(const Sample& sample, StageTimes* times) const;
+  /// Everything ComputeHistograms depends on besides the sample (method name + params), for a cache key.
+  std::string HistogramsKey() const;
+  /// Where Train and Classify take a sample's histograms from: by default ComputeHistograms. A
+  /// descriptor cache (experiments/families/p15_vosch) installs one that returns the same values
+  /// computed once per sample id, so that leave-one-out folds do not recompute them.
+  using HistogramSource = std::function<Result<HistogramsPtr>(const Sample& sample, StageTimes* times)>;
+  void SetHistogramSource(HistogramSource source) { source_ = std::move(source); }
+
  private:
   struct Entry {
     std::string id;
     std::string label;
-    std::vector<std::vector<float>> histograms;
+    HistogramsPtr histograms;
   };
+  Result<HistogramsPtr> HistogramsOf(const Sample& sample, StageTimes* times) const;
+
   P01NnParams params_;
+  HistogramSource source_;  // empty: ComputeHistograms
   std::vector<Entry> database_;
 };
 

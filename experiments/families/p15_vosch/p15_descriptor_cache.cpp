@@ -6,6 +6,7 @@
 #include "datasets/core/check.h"
 #include "methods/api/label_ranking.h"
 #include "methods/api/params.h"
+#include "methods/p01_cvfh/p01_classifier.h"
 
 namespace perceptbench::experiments::p15 {
 
@@ -20,6 +21,11 @@ std::string ThresholdKey(const ColorThresholds& t) {
 }
 
 size_t PointCount(const Sample& s) { return s.cloud ? s.cloud->size() : 0; }
+
+// p01's registered nearest-neighbour classifiers (methods/p01_cvfh/p01_classifier.h).
+bool IsP01NnName(const std::string& name) {
+  return name == "p01_cvfh_nn" || name == "p01_vfh_nn" || name == "p01_esf_nn";
+}
 
 }  // namespace
 
@@ -119,6 +125,11 @@ Result<DescriptorCache::VectorPtr> DescriptorCache::Vfh(const Sample& sample, co
                    [&]() { return ComputeVfh(sample, params, nullptr); });
 }
 
+Result<DescriptorCache::RowsPtr> DescriptorCache::Histograms(
+    const Sample& sample, const std::string& key, const std::function<Result<std::vector<std::vector<float>>>()>& make) {
+  return GetOrMake(&histograms_, sample.id + "\n" + key, sample, make);
+}
+
 void DescriptorCache::Prefetch(const std::vector<LabeledSample>& samples,
                                const std::vector<VoschFeatureParams>& features, int threads) {
   if (samples.empty() || features.empty()) return;
@@ -159,7 +170,7 @@ bool ParseP15Name(const std::string& name, DescriptorKind* kind, vp::ClassifierK
 bool HasCachedVariant(const std::string& name) {
   DescriptorKind k;
   vp::ClassifierKind c;
-  return name == VfhNnClassifier::kName || ParseP15Name(name, &k, &c);
+  return name == VfhNnClassifier::kName || IsP01NnName(name) || ParseP15Name(name, &k, &c);
 }
 
 Result<std::unique_ptr<ObjectClassifier>> CachedVoschClassifier::Create(const std::string& name,
@@ -306,6 +317,18 @@ Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry,
                                                        const std::shared_ptr<DescriptorCache>& cache) {
   if (cache && HasCachedVariant(entry.name)) {
     if (entry.name == VfhNnClassifier::kName) return CachedVfhNnClassifier::Create(entry.params, cache);
+    if (IsP01NnName(entry.name)) {
+      // The registered classifier itself, with its histograms served by the cache.
+      PB_ASSIGN_OR_RETURN(std::unique_ptr<ObjectClassifier> made, CreateMethod(entry, registries));
+      auto* nn = dynamic_cast<perceptbench::p01::P01NnClassifier*>(made.get());
+      PB_CHECK(nn != nullptr) << entry.name << " is not a P01NnClassifier";
+      const std::string key = nn->HistogramsKey();
+      std::shared_ptr<DescriptorCache> shared = cache;
+      nn->SetHistogramSource([shared, key, nn](const Sample& sample, StageTimes* times) {
+        return shared->Histograms(sample, key, [&]() { return nn->ComputeHistograms(sample, times); });
+      });
+      return made;
+    }
     return CachedVoschClassifier::Create(entry.name, entry.params, cache);
   }
   return CreateMethod(entry, registries);

@@ -11,7 +11,9 @@
 //    equal another fold's reuses its rows. Only the rows of the kMaxThresholdSets most recently new
 //    threshold triples are kept (the subdivision rows of a 1512-view database are ~120 MB per
 //    descriptor, and a fold with other thresholds needs new rows anyway);
-//  - PCL VFH histograms (ComputeVfh), keyed by sample id + VfhNnParams.
+//  - PCL VFH histograms (ComputeVfh), keyed by sample id + VfhNnParams;
+//  - the descriptor sets of p01's nearest-neighbour classifiers (p01_cvfh_nn, p01_vfh_nn, p01_esf_nn,
+//    through P01NnClassifier::SetHistogramSource), keyed by sample id + method name + params.
 // Key precondition: within one cache a sample id names one cloud (checked against the point count).
 //
 // CachedVoschClassifier and CachedVfhNnClassifier are ObjectClassifiers that train and classify
@@ -74,6 +76,10 @@ class DescriptorCache {
                                const std::string& method);
   /// PCL VFH of `sample` (ComputeVfh; failures cached).
   Result<VectorPtr> Vfh(const Sample& sample, const VfhNnParams& params);
+  /// A classifier's descriptor set of `sample` (rows), made by `make` on first use and cached under
+  /// sample id + `key`; `key` must name everything `make` depends on besides the sample. Failures cached.
+  Result<RowsPtr> Histograms(const Sample& sample, const std::string& key,
+                             const std::function<Result<std::vector<std::vector<float>>>()>& make);
 
   /// Computes the missing views of `samples` under each of `features` on `threads` threads.
   void Prefetch(const std::vector<LabeledSample>& samples, const std::vector<VoschFeatureParams>& features,
@@ -106,6 +112,7 @@ class DescriptorCache {
   SlotMap<VoxelizedView> views_;
   SlotMap<std::vector<std::vector<float>>> rows_;
   SlotMap<std::vector<float>> vfh_;
+  SlotMap<std::vector<std::vector<float>>> histograms_;
   std::atomic<size_t> hits_{0}, misses_{0};
 };
 
@@ -153,7 +160,7 @@ class CachedVfhNnClassifier final : public ObjectClassifier {
   std::vector<Entry> database_;
 };
 
-/// Whether `name` has a cached variant (the eight p15 classifiers and pcl_vfh_nn).
+/// Whether `name` has a cached variant (the eight p15 classifiers, pcl_vfh_nn and p01_*_nn).
 bool HasCachedVariant(const std::string& name);
 
 /// The classifier of `entry`: its cached variant when `cache` is non-null and one exists, else the

@@ -12,6 +12,7 @@
 //   none   training accuracy only.
 // Trials are ordered angle-major, so with leave_out: angle each fold model is trained once and used by
 // the trials that follow.
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -82,7 +83,10 @@ class Turntable final : public PlannedExperiment {
       }
     }
     folds_.resize(params_.leave_out == "view" ? ids_.size() : params_.leave_out == "angle" ? views_ : 0);
-    for (auto& f : folds_) f = std::make_unique<Fold>();
+    for (size_t f = 0; f < folds_.size(); ++f) {
+      folds_[f] = std::make_unique<Fold>();
+      folds_[f]->pending_trials = params_.leave_out == "view" ? 1 : objects_.size();
+    }
   }
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
@@ -92,7 +96,7 @@ class Turntable final : public PlannedExperiment {
     std::vector<ResultRow> rows;
     Status ready = EnsureViews(context);
     const Fold* all = ready.ok() ? TrainedFold(&full_, -1, &ready) : nullptr;
-    const Fold* fold = nullptr;
+    Fold* fold = nullptr;
     const int angle = static_cast<int>(index / objects_.size());
     if (ready.ok() && !folds_.empty() && angle % params_.loo_angle_stride == 0) {
       const size_t f = params_.leave_out == "view" ? index : index / objects_.size();
@@ -136,6 +140,7 @@ class Turntable final : public PlannedExperiment {
       if (row.values.count("correct_" + key)) row.values["correct"] = row.values["correct_" + key];
       rows.push_back(row);
     }
+    if (fold) ReleaseWhenDone(fold);
     return rows;
   }
 
@@ -224,7 +229,19 @@ class Turntable final : public PlannedExperiment {
     bool done = false;
     Status status;
     std::vector<std::unique_ptr<ObjectClassifier>> methods;
+    // Trials still to classify with this fold's models; at 0 the models are freed (24 folds x 9
+    // methods kept to the end of the run took 6.8 GB at the paper's size). A resumed run skips
+    // finished trials, so a fold begun before the interruption keeps its models to the end.
+    std::atomic<size_t> pending_trials{0};
   };
+
+  // Called by every trial that classified with `fold`: the last one frees the fold's models.
+  static void ReleaseWhenDone(Fold* fold) {
+    if (fold->pending_trials.fetch_sub(1) != 1) return;
+    std::lock_guard<std::mutex> lock(fold->mutex);
+    fold->methods.clear();
+    fold->methods.shrink_to_fit();
+  }
 
   // Whether the trial with this id gets a leave-one-out classification.
   bool LooEvaluated(const std::string& trial_id) const {
@@ -256,7 +273,7 @@ class Turntable final : public PlannedExperiment {
   }
 
   // Trains `fold` once: fold -1 = every view; else without the fold's views.
-  const Fold* TrainedFold(Fold* fold, int f, Status* status) const {
+  Fold* TrainedFold(Fold* fold, int f, Status* status) const {
     std::lock_guard<std::mutex> lock(fold->mutex);
     if (!fold->done) {
       fold->done = true;

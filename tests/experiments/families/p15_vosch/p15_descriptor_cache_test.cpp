@@ -1,5 +1,5 @@
-// The p15 descriptor cache: the cached classifiers rank and score exactly as the registered p15_* and
-// pcl_vfh_nn classifiers, each cloud is voxelised once however many methods and retrainings use it,
+// The p15 descriptor cache: the cached classifiers rank and score exactly as the registered p15_*,
+// pcl_vfh_nn and p01_*_nn classifiers, each cloud is voxelised once however many methods and retrainings use it,
 // and a whole family run gives the same results with and without the cache.
 #include "experiments/families/p15_vosch/p15_descriptor_cache.h"
 
@@ -99,6 +99,9 @@ TEST(P15DescriptorCache, CachedClassifiersMatchTheRegisteredOnes) {
       {"p15_convosch_svm", nlohmann::json::object()},
       {"p15_vosch_svm", nlohmann::json::object()},
       {"pcl_vfh_nn", nlohmann::json::object()},
+      {"p01_cvfh_nn", nlohmann::json::object()},
+      {"p01_vfh_nn", nlohmann::json::object()},
+      {"p01_esf_nn", nlohmann::json::object()},
   };
   // (ConVOSCH + LSM runs the same code as C3-HLAC + LSM with 20 more bins; left out for test time: the
   // 981-bin PCA's eigendecomposition dominates.)
@@ -216,6 +219,8 @@ methods:
   - {name: p15_vosch_lsm, params: {pca_dims: 20, subspace_dims: 3}}
   - {name: p15_c3hlac_svm}
   - {name: pcl_vfh_nn}
+  - {name: p01_cvfh_nn}
+  - {name: p01_esf_nn}
 )";
     const std::string path = (dir / (id + ".yaml")).string();
     EXPECT_TRUE(WriteFileAtomic(path, text).ok());
@@ -237,7 +242,7 @@ methods:
   };
   const auto plain = run(false);
   const auto cached = run(true);
-  EXPECT_EQ(plain.size(), 12u * 3);
+  EXPECT_EQ(plain.size(), 12u * 5);
   EXPECT_EQ(plain, cached);
   fs::remove_all(dir);
 }
