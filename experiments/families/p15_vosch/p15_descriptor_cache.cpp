@@ -250,75 +250,21 @@ ClassificationResult CachedVoschClassifier::Classify(const Sample& sample) const
 }
 
 // ---------------------------------------------------------------------------------------------------
-// CachedVfhNnClassifier
-
-Result<std::unique_ptr<ObjectClassifier>> CachedVfhNnClassifier::Create(const nlohmann::json& params_json,
-                                                                        std::shared_ptr<DescriptorCache> cache) {
-  PB_CHECK(cache != nullptr);
-  PB_ASSIGN_OR_RETURN(const VfhNnParams p, params::FromJson<VfhNnParams>(params_json));
-  std::unique_ptr<CachedVfhNnClassifier> c(new CachedVfhNnClassifier());
-  c->params_ = p;
-  c->cache_ = std::move(cache);
-  return std::unique_ptr<ObjectClassifier>(std::move(c));
-}
-
-nlohmann::json CachedVfhNnClassifier::ParamsJson() const { return params::ToJson(params_); }
-
-// Mirrors VfhNnClassifier::Train (methods/baselines/vfh_nn/vfh_nn.cpp).
-Status CachedVfhNnClassifier::Train(const std::vector<LabeledSample>& training) {
-  const std::string name = VfhNnClassifier::kName;
-  if (training.empty()) return InvalidInput(name + ": no training samples");
-  std::vector<Entry> database;
-  database.reserve(training.size());
-  for (size_t i = 0; i < training.size(); ++i) {
-    const LabeledSample& s = training[i];
-    const std::string context = name + ": training sample " + std::to_string(i) + " of " +
-                                std::to_string(training.size()) + " (\"" + s.sample.id + "\", label \"" + s.label +
-                                "\")";
-    if (s.label.empty()) return InvalidInput(context + ": empty label");
-    auto descriptor = cache_->Vfh(s.sample, params_);
-    if (!descriptor.ok()) return Status(descriptor.status().code(), context + ": " + descriptor.status().message());
-    database.push_back(Entry{s.sample.id, s.label, std::move(descriptor).value()});
-  }
-  database_ = std::move(database);
-  return Status::Ok();
-}
-
-// Mirrors VfhNnClassifier::Classify.
-ClassificationResult CachedVfhNnClassifier::Classify(const Sample& sample) const {
-  ClassificationResult result;
-  if (database_.empty()) {
-    result.status = InvalidInput(std::string(VfhNnClassifier::kName) + ": not trained (Train must succeed before Classify)");
-    return result;
-  }
-  DescriptorCache::VectorPtr descriptor;
-  {
-    ScopedStageTimer timer(&result.times, "descriptor");
-    auto d = cache_->Vfh(sample, params_);
-    if (!d.ok()) {
-      result.status = d.status();
-      return result;
-    }
-    descriptor = std::move(d).value();
-  }
-  ScopedStageTimer timer(&result.times, "search");
-  NearestPerLabel best;
-  for (const Entry& entry : database_) {
-    const double d = HistogramDistance(params_.metric, *descriptor, *entry.descriptor);
-    best.Offer(entry.label, d, entry.id);
-  }
-  result.ranking = best.Ranking();
-  return result;
-}
-
-// ---------------------------------------------------------------------------------------------------
 
 Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry, const Registries& registries,
                                                        const std::shared_ptr<DescriptorCache>& cache) {
   if (cache && HasCachedVariant(entry.name)) {
-    if (entry.name == VfhNnClassifier::kName) return CachedVfhNnClassifier::Create(entry.params, cache);
+    // pcl_vfh_nn and p01_*_nn: the registered classifier itself, with its descriptors served by the cache.
+    if (entry.name == VfhNnClassifier::kName) {
+      PB_ASSIGN_OR_RETURN(std::unique_ptr<ObjectClassifier> made, CreateMethod(entry, registries));
+      auto* nn = dynamic_cast<VfhNnClassifier*>(made.get());
+      PB_CHECK(nn != nullptr) << entry.name << " is not a VfhNnClassifier";
+      std::shared_ptr<DescriptorCache> shared = cache;
+      const VfhNnParams params = nn->params();
+      nn->SetDescriptorSource([shared, params](const Sample& sample, StageTimes*) { return shared->Vfh(sample, params); });
+      return made;
+    }
     if (IsP01NnName(entry.name)) {
-      // The registered classifier itself, with its histograms served by the cache.
       PB_ASSIGN_OR_RETURN(std::unique_ptr<ObjectClassifier> made, CreateMethod(entry, registries));
       auto* nn = dynamic_cast<perceptbench::p01::P01NnClassifier*>(made.get());
       PB_CHECK(nn != nullptr) << entry.name << " is not a P01NnClassifier";

@@ -16,12 +16,13 @@
 //    through P01NnClassifier::SetHistogramSource), keyed by sample id + method name + params.
 // Key precondition: within one cache a sample id names one cloud (checked against the point count).
 //
-// CachedVoschClassifier and CachedVfhNnClassifier are ObjectClassifiers that train and classify
-// exactly as the registered p15_* classifiers (methods/p15_vosch/vosch_classifier.cpp) and
-// pcl_vfh_nn (methods/baselines/vfh_nn/vfh_nn.cpp), through the methods' public descriptor API; a
-// test checks that rankings and scores are identical to the registered methods'. The classify stage
-// "descriptor" of a cached view is the lookup time, not the descriptor's cost (Table I, which times
-// descriptors, does not use the cache).
+// CachedVoschClassifier trains and classifies exactly as the registered p15_* classifiers
+// (methods/p15_vosch/vosch_classifier.cpp) through their precomputed-view hooks; pcl_vfh_nn and
+// p01_*_nn are the registered classifiers themselves with a descriptor source that asks the cache
+// (VfhNnClassifier::SetDescriptorSource, P01NnClassifier::SetHistogramSource). A test checks that
+// rankings and scores are identical to the uncached methods'. The classify stage "descriptor" of a
+// cached view is the lookup time, not the descriptor's cost (Table I, which times descriptors, does
+// not use the cache).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -137,27 +138,6 @@ class CachedVoschClassifier final : public ObjectClassifier {
   std::unique_ptr<perceptbench::p15::VoschClassifier> inner_;
   std::string rows_key_;  // descriptor + classifier (+ LSM blocks): what TrainingRows depends on
   std::shared_ptr<DescriptorCache> cache_;
-};
-
-/// Same training and classification as pcl_vfh_nn, with the VFH histograms from `cache`.
-class CachedVfhNnClassifier final : public ObjectClassifier {
- public:
-  static Result<std::unique_ptr<ObjectClassifier>> Create(const nlohmann::json& params,
-                                                          std::shared_ptr<DescriptorCache> cache);
-  std::string Name() const override { return VfhNnClassifier::kName; }
-  nlohmann::json ParamsJson() const override;
-  Status Train(const std::vector<LabeledSample>& training) override;
-  ClassificationResult Classify(const Sample& sample) const override;
-
- private:
-  CachedVfhNnClassifier() = default;
-  struct Entry {
-    std::string id, label;
-    DescriptorCache::VectorPtr descriptor;
-  };
-  VfhNnParams params_;
-  std::shared_ptr<DescriptorCache> cache_;
-  std::vector<Entry> database_;
 };
 
 /// Whether `name` has a cached variant (the eight p15 classifiers, pcl_vfh_nn and p01_*_nn).

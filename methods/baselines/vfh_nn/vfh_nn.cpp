@@ -112,6 +112,12 @@ VfhNnClassifier::VfhNnClassifier(const VfhNnParams& params) : params_(params) {
 
 nlohmann::json VfhNnClassifier::ParamsJson() const { return params::ToJson(params_); }
 
+Result<VfhNnClassifier::DescriptorPtr> VfhNnClassifier::DescriptorOf(const Sample& sample, StageTimes* times) const {
+  if (source_) return source_(sample, times);
+  PB_ASSIGN_OR_RETURN(std::vector<float> descriptor, ComputeVfh(sample, params_, times));
+  return std::make_shared<const std::vector<float>>(std::move(descriptor));
+}
+
 Status VfhNnClassifier::Train(const std::vector<LabeledSample>& training) {
   PB_RETURN_IF_ERROR(CheckTrainingSet(kName, training));
   std::vector<Entry> database;
@@ -119,7 +125,7 @@ Status VfhNnClassifier::Train(const std::vector<LabeledSample>& training) {
   for (size_t i = 0; i < training.size(); ++i) {
     const LabeledSample& s = training[i];
     const std::string context = TrainingSampleContext(kName, training, i);
-    Result<std::vector<float>> descriptor = ComputeVfh(s.sample, params_, nullptr);
+    Result<DescriptorPtr> descriptor = DescriptorOf(s.sample, nullptr);
     if (!descriptor.ok()) return Status(descriptor.status().code(), context + ": " + descriptor.status().message());
     database.push_back(Entry{s.sample.id, s.label, std::move(descriptor).value()});
   }
@@ -133,7 +139,7 @@ ClassificationResult VfhNnClassifier::Classify(const Sample& sample) const {
     result.status = InvalidInput(std::string(kName) + ": not trained (Train must succeed before Classify)");
     return result;
   }
-  Result<std::vector<float>> descriptor = ComputeVfh(sample, params_, &result.times);
+  Result<DescriptorPtr> descriptor = DescriptorOf(sample, &result.times);
   if (!descriptor.ok()) {
     result.status = descriptor.status();
     return result;
@@ -142,7 +148,7 @@ ClassificationResult VfhNnClassifier::Classify(const Sample& sample) const {
   // Closest training view per label; on equal distances the earlier training view wins.
   NearestPerLabel best;
   for (const Entry& entry : database_) {
-    best.Offer(entry.label, HistogramDistance(params_.metric, descriptor.value(), entry.descriptor), entry.id);
+    best.Offer(entry.label, HistogramDistance(params_.metric, *descriptor.value(), *entry.descriptor), entry.id);
   }
   result.ranking = best.Ranking();
   return result;

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -99,13 +100,24 @@ class VfhNnClassifier final : public ObjectClassifier {
   /// to its closest training view (score = -distance), ties by label.
   ClassificationResult Classify(const Sample& sample) const override;
 
+  const VfhNnParams& params() const { return params_; }
+  /// Where Train and Classify take a sample's VFH from: by default ComputeVfh(sample, params(), times).
+  /// A descriptor cache (experiments/families/p15_vosch) installs one that returns the same values
+  /// computed once per sample id, so that leave-one-out folds do not recompute them.
+  using DescriptorPtr = std::shared_ptr<const std::vector<float>>;
+  using DescriptorSource = std::function<Result<DescriptorPtr>(const Sample& sample, StageTimes* times)>;
+  void SetDescriptorSource(DescriptorSource source) { source_ = std::move(source); }
+
  private:
   struct Entry {
     std::string id;
     std::string label;
-    std::vector<float> descriptor;
+    DescriptorPtr descriptor;
   };
+  Result<DescriptorPtr> DescriptorOf(const Sample& sample, StageTimes* times) const;
+
   VfhNnParams params_;
+  DescriptorSource source_;  // empty: ComputeVfh
   std::vector<Entry> database_;
 };
 
