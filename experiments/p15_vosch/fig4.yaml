@@ -19,7 +19,7 @@ paper:
     - quantity: "Fig. 4: LSM slightly better than SVM at low noise, superseded by SVM as noise increases"
       value: null
       unit: "%"
-      note: "a claim; read it off tables/fig4_accuracy.csv"
+      note: "a claim, checked per descriptor and rotation in tables/fig4_lsm_vs_svm.csv"
 stand_in_note: >-
   The paper's 49 synthetic objects are not published. Ours are analytic shapes of household size
   (cylinder r 3.5 cm h 12 cm, cube 8 cm, cone r 5 cm h 12 cm, a single-sided 20 cm square plane,

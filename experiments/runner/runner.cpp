@@ -81,7 +81,7 @@ json RunManifest(const ExperimentSpec& spec, const ShardSpec& shard, const std::
 // Runs `indices` of the plan on `threads` workers; each finished trial is stored at once.
 struct ExecuteResult {
   std::vector<std::vector<reports::ResultRow>> rows_by_index;  // sized like the plan
-  size_t computed = 0, resumed = 0;
+  size_t computed = 0, resumed = 0, stale = 0;
   uint64_t cache_hits = 0, cache_misses = 0;
   bool interrupted = false;
   std::string renderer_description;
@@ -101,12 +101,21 @@ Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperimen
         ++out.resumed;
         continue;
       }
+      if (stored) ++out.stale;
     }
     todo.push_back(i);
   }
   std::atomic<size_t> next{0};
   std::mutex mutex;
   Status first_error;
+  if (out.stale > 0 && options.progress != Progress::Mode::kQuiet) {
+    // Said before the work starts, so that a user who edited the file by mistake can stop here: the
+    // stale trials stay stored until each is recomputed.
+    std::fprintf(stderr,
+                 "%s: --resume: %zu stored trial(s) were computed with another configuration (config hash "
+                 "differs: a key the trials depend on changed) and will be recomputed\n",
+                 spec.id.c_str(), out.stale);
+  }
   Progress progress(spec.id, todo.size(), options.progress);
   auto worker = [&](int worker_index) {
     WorkerContext context(worker_index, options.cache_dir);
@@ -183,6 +192,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   outcome.planned = indices.size();
   outcome.computed = executed.computed;
   outcome.resumed = executed.resumed;
+  outcome.stale = executed.stale;
   outcome.interrupted = executed.interrupted;
   std::vector<reports::ResultRow> rows;
   for (size_t i : indices) {

@@ -45,6 +45,7 @@ struct RunOutcome {
   size_t planned = 0;       // trials in this shard
   size_t computed = 0;      // trials run now
   size_t resumed = 0;       // trials reused from an earlier run
+  size_t stale = 0;         // --resume: stored trials of another config hash, recomputed
   size_t failed_rows = 0;
   bool interrupted = false;
   bool report_written = false;  // unsharded runs and merges write the report

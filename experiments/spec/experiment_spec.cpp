@@ -30,9 +30,15 @@ Status MergeQuick(YAML::Node base, const YAML::Node& overrides, const std::strin
   return Status::Ok();
 }
 
-// Canonical text: JSON with sorted keys (nlohmann's object is a std::map), so whitespace, comments
-// and key order do not change the hash.
-std::string CanonicalText(const ConfigNode& root) { return nlohmann::json::parse(root.ToJsonText()).dump(); }
+// Canonical text of what the trials depend on: JSON with sorted keys (nlohmann's object is a
+// std::map), so whitespace, comments and key order do not change the hash; without the keys only the
+// report reads (the paper's published values, titles, notes, regression tolerances), so that
+// correcting a published number or a note keeps the finished trials of a run resumable.
+std::string TrialConfigText(const ConfigNode& root) {
+  nlohmann::json j = nlohmann::json::parse(root.ToJsonText());
+  for (const char* key : {"paper", "title", "stand_in_note", "tolerances", "timing_noise_ratio"}) j.erase(key);
+  return j.dump();
+}
 
 }  // namespace
 
@@ -105,7 +111,7 @@ Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, s
       spec.tolerances[metric] = t;
     }
   }
-  spec.config_hash = Sha256Builder().Add(CanonicalText(root)).Add(static_cast<long long>(spec.seed)).Hex();
+  spec.config_hash = Sha256Builder().Add(TrialConfigText(root)).Add(static_cast<long long>(spec.seed)).Hex();
   return spec;
 }
 

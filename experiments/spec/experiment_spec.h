@@ -37,7 +37,9 @@ struct ExperimentSpec {
   std::map<std::string, double> tolerances;  // metric -> absolute regression tolerance
   double timing_noise_ratio = 1.25;          // timings regress past this ratio of medians
   bool quick = false;     // the `quick:` overrides were applied
-  std::string config_hash;  // sha256 of the canonical (key-sorted JSON) resolved document + seed
+  // sha256 of the canonical (key-sorted JSON) resolved document + seed, without the report-only keys
+  // (paper, title, stand_in_note, tolerances, timing_noise_ratio): what the trials depend on.
+  std::string config_hash;
   ConfigNode root;        // the resolved document, for the family's own keys
 };
 

@@ -268,6 +268,35 @@ class SyntheticNoise final : public PlannedExperiment {
       }
     }
     report->tables.push_back(std::move(claims));
+
+    // Sec. VI-B: "LSM [is] slightly better than SVM at low noise levels, superseded by SVM as the noise
+    // increases". Per descriptor and rotation: LSM - SVM (percentage points) at the lowest and the
+    // highest noise level; the claim holds when LSM >= SVM at the lowest and SVM > LSM at the highest.
+    const double sigma_low = *std::min_element(params_.sigmas_mm.begin(), params_.sigmas_mm.end());
+    const double sigma_high = *std::max_element(params_.sigmas_mm.begin(), params_.sigmas_mm.end());
+    reports::Table versus{"fig4_lsm_vs_svm",
+                          "Fig. 4 claim: LSM slightly better than SVM at low noise, SVM better at high noise "
+                          "(LSM - SVM accuracy, percentage points)",
+                          {"descriptor", "rotation", "sigma low (mm)", "LSM - SVM at low", "sigma high (mm)",
+                           "LSM - SVM at high", "claim"},
+                          {}};
+    for (const auto& lsm : params_.methods) {
+      if (lsm.classifier != "LSM") continue;
+      for (const auto& svm : params_.methods) {
+        if (svm.classifier != "SVM" || svm.descriptor != lsm.descriptor) continue;
+        for (const auto& rotation : params_.rotations) {
+          const double low = AccuracyAt(rows, lsm.label, rotation, sigma_low) - AccuracyAt(rows, svm.label, rotation, sigma_low);
+          const double high =
+              AccuracyAt(rows, lsm.label, rotation, sigma_high) - AccuracyAt(rows, svm.label, rotation, sigma_high);
+          const std::string verdict = !std::isfinite(low) || !std::isfinite(high) ? "n/a"
+                                      : low >= 0 && high < 0                       ? "holds"
+                                                                                   : "refuted";
+          versus.rows.push_back({lsm.descriptor, rotation, FormatG(sigma_low), p15::Fixed(low, 2), FormatG(sigma_high),
+                                 p15::Fixed(high, 2), verdict});
+        }
+      }
+    }
+    if (!versus.rows.empty()) report->tables.push_back(std::move(versus));
     return Status::Ok();
   }
 

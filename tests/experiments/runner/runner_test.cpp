@@ -240,6 +240,24 @@ TEST_F(RunnerTest, ResumeAfterKillRecomputesOnlyUnfinishedTrials) {
   EXPECT_EQ(again->computed, 0u);
 }
 
+// Editing what only the report reads (here the paper block) keeps a run resumable; editing what the
+// trials read recomputes them, and says so (outcome.stale).
+TEST_F(RunnerTest, ResumeKeepsTrialsWhenOnlyReportKeysChanged) {
+  ASSERT_TRUE(RunExperiment(Spec(""), families_, Options("r")).ok());
+  RunOptions resume = Options("r");
+  resume.resume = true;
+  const std::string noted = Spec("stand_in_note: added after the run\n", "noted.yaml");
+  auto kept = RunExperiment(noted, families_, resume);
+  ASSERT_TRUE(kept.ok()) << kept.status().message();
+  EXPECT_EQ(kept->computed, 0u);
+  EXPECT_EQ(kept->resumed, 23u);
+  EXPECT_EQ(kept->stale, 0u);
+  auto changed = RunExperiment(Spec("sleep_ms: 1\n", "changed.yaml"), families_, resume);
+  ASSERT_TRUE(changed.ok()) << changed.status().message();
+  EXPECT_EQ(changed->computed, 23u);
+  EXPECT_EQ(changed->stale, 23u);
+}
+
 TEST_F(RunnerTest, StopFlagLeavesAResumableRun) {
   const std::string spec = Spec("sleep_ms: 5\n");
   std::atomic<bool> stop{true};

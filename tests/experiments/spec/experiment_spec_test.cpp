@@ -73,6 +73,17 @@ TEST(ExperimentSpecTest, HashIgnoresKeyOrderAndCommentsButNotValuesOrSeed) {
   EXPECT_NE(a->config_hash, d->config_hash);
 }
 
+TEST(ExperimentSpecTest, HashIgnoresReportOnlyKeys) {
+  auto a = LoadExperimentSpec(WriteSpec("r1.yaml", kSpec), false);
+  std::string retitled = kSpec;  // a corrected published value, another title, a note added later
+  retitled.replace(retitled.find("value: 92.5"), 11, "value: 93.0");
+  retitled.replace(retitled.find("title: Demo"), 11, "title: Another\nstand_in_note: a note added later");
+  auto b = LoadExperimentSpec(WriteSpec("r2.yaml", retitled), false);
+  ASSERT_TRUE(a.ok()) << a.status().message();
+  ASSERT_TRUE(b.ok()) << b.status().message();
+  EXPECT_EQ(a->config_hash, b->config_hash);
+}
+
 TEST(ExperimentSpecTest, StaleQuickOverrideIsAnError) {
   std::string text = std::string(kSpec) + "  views: {level: 0}\n";
   auto spec = LoadExperimentSpec(WriteSpec("d.yaml", text), false);

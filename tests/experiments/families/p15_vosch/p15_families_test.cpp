@@ -123,6 +123,44 @@ methods:
   EXPECT_EQ(report->confusion_matrices[0].labels.size(), 5u);  // 4 objects + "(none)"
 }
 
+// The LSM-vs-SVM claim table: one row per descriptor with both classifiers and rotation, its verdict
+// recomputed from the accuracies of the report's metrics.
+TEST_F(P15FamiliesTest, Fig4LsmVersusSvmClaimFollowsTheAccuracies) {
+  const std::string path = Write("fig4_vs", std::string("id: fig4_vs\n") + kFig4Header + R"(dataset:
+  shapes: [cube, sphere]
+  colours: [red, blue]
+  points_per_object: 1500
+protocol:
+  examples_per_object: 2
+  sigmas_mm: [0.5, 4.0]
+  rotations: [none]
+methods:
+  - {name: p15_grsd2_lsm, label: grsd2_lsm, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 3}}
+  - {name: p15_grsd2_svm, label: grsd2_svm, descriptor: GRSD2, classifier: SVM}
+  - {name: pcl_vfh_nn, label: vfh_nn, descriptor: VFH, classifier: NN}
+)");
+  auto outcome = RunExperiment(path, families_, Options("out"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  auto m = Metrics("out", "fig4_vs");
+  auto report = reports::ReadExperimentDir((dir_ / "out" / "fig4_vs").string());
+  ASSERT_TRUE(report.ok());
+  const reports::Table* versus = nullptr;
+  for (const auto& t : report->tables) {
+    if (t.id == "fig4_lsm_vs_svm") versus = &t;
+  }
+  ASSERT_NE(versus, nullptr);
+  ASSERT_EQ(versus->rows.size(), 1u);  // GRSD2 x none; VFH has no LSM / SVM pair
+  const auto& row = versus->rows[0];
+  EXPECT_EQ(row[0], "GRSD2");
+  const double low = m.at("accuracy_pct/grsd2_lsm/rotation=none/sigma_mm=0.5") -
+                     m.at("accuracy_pct/grsd2_svm/rotation=none/sigma_mm=0.5");
+  const double high = m.at("accuracy_pct/grsd2_lsm/rotation=none/sigma_mm=4") -
+                      m.at("accuracy_pct/grsd2_svm/rotation=none/sigma_mm=4");
+  EXPECT_NEAR(std::stod(row[3]), low, 0.01);
+  EXPECT_NEAR(std::stod(row[5]), high, 0.01);
+  EXPECT_EQ(row[6], low >= 0 && high < 0 ? "holds" : "refuted");
+}
+
 constexpr const char* kTurntable = R"(id: turntable_tiny
 title: tiny
 task: p15_turntable
