@@ -57,6 +57,11 @@ struct Condition {
   std::vector<std::string> objects;  // database ids
   bool upright = true;               // false: a random stable resting face ("arbitrary rotations")
   Lighting lighting;
+  // Whose random streams lay out the scene and draw the sensor noise (YAML "scene_of": another
+  // condition's name; default its own). A control condition that names the condition it controls
+  // sees the same objects in the same poses with the same noise and differs only in what it sets
+  // (e.g. the lighting). Not in the paper.
+  std::string scene_of;
 };
 
 struct Viewpoint {
@@ -138,6 +143,13 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Nove
     if (c.objects.empty()) return objects.Error("list at least one object");
     PB_RETURN_IF_ERROR(item.Read("upright", &c.upright));
     if (auto l = item.OptionalChild("lighting")) PB_RETURN_IF_ERROR(ReadLighting(*l, &c.lighting));
+    c.scene_of = c.name;
+    if (auto of = item.OptionalChild("scene_of")) {
+      PB_RETURN_IF_ERROR(item.Read("scene_of", &c.scene_of));
+      const bool listed = std::any_of(p->conditions.begin(), p->conditions.end(),
+                                      [&](const Condition& other) { return other.name == c.scene_of; });
+      if (!listed) return of->Error("scene_of: '" + c.scene_of + "' is not a condition listed before this one");
+    }
     for (const auto& other : p->conditions) {
       if (other.name == c.name) return name.Error("condition listed twice");
     }
@@ -544,7 +556,7 @@ class NovelViews final : public PlannedExperiment {
     }
     TabletopSceneParams scene_params;
     scene_params.upright = cond.upright;
-    auto scene = MakeTabletopScene(models, scene_params, StreamSeed(spec_.seed, "condition=" + cond.name, "scene"));
+    auto scene = MakeTabletopScene(models, scene_params, StreamSeed(spec_.seed, "condition=" + cond.scene_of, "scene"));
     if (!scene.ok()) {
       out.status = scene.status().WithContext("condition " + cond.name);
       return out;
@@ -595,7 +607,7 @@ class NovelViews final : public PlannedExperiment {
       out.status = rendered.status();
       return out;
     }
-    const std::string stream = "condition=" + cond.name + "/viewpoint=" + std::to_string(v);
+    const std::string stream = "condition=" + cond.scene_of + "/viewpoint=" + std::to_string(v);
     if (params_.noise == "kinect") {
       auto noisy = ApplyKinectNoise(*rendered, KinectNoiseParams{}, StreamSeed(spec_.seed, stream, "kinect_noise"));
       if (!noisy.ok()) {

@@ -196,6 +196,50 @@ TEST_F(P15FamiliesTest, TurntablePlansAngleMajorIdsAndRunsEndToEnd) {
   EXPECT_GT(m.at("mean_points_per_view"), 50.0);
 }
 
+// Table III conditions: "scene_of" reuses another condition's scene layout and sensor noise, so a
+// control that changes nothing else sees exactly the same clusters; it must name an earlier condition.
+constexpr const char* kNovelViews = R"(id: novel_tiny
+title: tiny
+task: p15_novel_views
+paper: {citation: none}
+seed: 4
+database:
+  procedural: {categories: [can, box], variants: 1}
+turntable: {step_deg: 90, radius_m: 0.8, width: 160, height: 120}
+conditions:
+  - {name: first, label: "first", objects: [can_00, box_00]}
+  - {name: again, label: "again", objects: [can_00, box_00], scene_of: first}
+  - {name: other, label: "other", objects: [can_00, box_00]}
+viewpoints:
+  - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
+camera: {width: 320, height: 240, noise: kinect}
+methods:
+  - {name: pcl_vfh_nn, label: vfh_nn, descriptor: VFH, classifier: NN}
+)";
+
+TEST_F(P15FamiliesTest, NovelViewsSceneOfSharesTheSceneAndTheNoise) {
+  auto outcome = RunExperiment(Write("novel", kNovelViews), families_, Options("nv"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  auto report = reports::ReadExperimentDir((dir_ / "nv" / "novel_tiny").string());
+  ASSERT_TRUE(report.ok());
+  std::map<std::string, std::map<std::string, double>> points;  // condition -> object -> cluster points
+  for (const auto& r : report->rows) {
+    if (!r.values.count("points")) continue;
+    const std::string condition = r.trial_id.substr(std::string("condition=").size(), r.trial_id.find('/') - 10);
+    points[condition][r.labels.at("truth")] = r.values.at("points");
+  }
+  ASSERT_EQ(points["first"].size(), 2u);
+  EXPECT_EQ(points["first"], points["again"]);   // same poses, same noise: the same clusters
+  EXPECT_NE(points["first"], points["other"]);   // its own streams: another scene
+
+  std::string bad = kNovelViews;
+  bad.replace(bad.find("scene_of: first"), 15, "scene_of: later");
+  auto plan = Plan(Write("novel_bad", bad));
+  ASSERT_FALSE(plan.ok());
+  EXPECT_NE(plan.status().message().find("scene_of: 'later' is not a condition listed before this one"), std::string::npos)
+      << plan.status().message();
+}
+
 TEST_F(P15FamiliesTest, TurntableRejectsBadLookalikes) {
   std::string text = kTurntable;
   const std::string good = "{base: box_00, permutation: gbr}";

@@ -1,0 +1,88 @@
+# Beyond the paper: a control for Table III's condition (d). In table3.yaml every descriptor, the
+# colour-blind VFH / CVFH / ESF too, lands near 30% in (d), so the drop cannot be told apart from the
+# difficulty of (d)'s object set. Here the same scene (same objects, poses and sensor noise: scene_of)
+# is classified under the altered light and under the standard light of the training views.
+id: p15_table3_lighting_control
+title: "p15 Table III (d) control: the altered-lighting scene vs the same scene in standard light"
+task: p15_novel_views
+paper:
+  citation: "Kanezaki, Marton, Pangercic, Harada, Kuniyoshi, Beetz, Rusu: Voxelized Shape and Color Histograms for RGB-D, IROS 2011 Workshop on Active Semantic Perception"
+  source: "Table III, row (d); the control row is ours"
+  table:
+    columns: [GRSD2, C3-HLAC, ConVOSCH, VOSCH]
+    "(d) diff. light": {LSM: [5.6, 50, 50, 61.1], SVM: [22.2, 88.9, 88.9, 72.2]}
+  published:
+    - {quantity: "Table III d_lighting, VOSCH + LSM", value: 61.1, unit: "%", metric: "accuracy_pct/vosch_lsm_c50/d_lighting", note: "the paper's value is its best c; ours is c = 50 fixed"}
+    - {quantity: "Table III d_lighting, VOSCH + SVM", value: 72.2, unit: "%", metric: "accuracy_pct/vosch_svm/d_lighting"}
+    - {quantity: "Table III d_lighting, ConVOSCH + SVM", value: 88.9, unit: "%", metric: "accuracy_pct/convosch_svm/d_lighting"}
+stand_in_note: >-
+  As table3.yaml (the same database, viewpoints, camera, segmentation and models), with two
+  conditions: d_lighting exactly as table3.yaml's (d), and d_control, the same objects in the same
+  poses with the same Kinect noise (scene_of: d_lighting) lit as the turntable training views. The
+  difference between the rows is the effect of the lighting change alone. LSM with c fixed in
+  advance (Table II's: 50, 10 for GRSD2) only: no selection of c on the test views.
+seed: 1
+database:
+  procedural:
+    categories: [cylinder, can, ball, box, book, open_box, mug, cup, bowl, plate, bottle, cone, torus, die]
+    variants: 3
+  ycb: [YcbCrackerBox, YcbFoamBrick, YcbGelatinBox, YcbMasterChefCan, YcbMustardBottle, YcbPottedMeatCan,
+        YcbPowerDrill, YcbTomatoSoupCan, YcbBanana, YcbScissors]
+  lookalikes:
+    - {base: box_00, permutation: gbr}
+    - {base: box_01, permutation: brg}
+    - {base: book_00, permutation: gbr}
+    - {base: can_00, permutation: gbr}
+    - {base: can_01, permutation: brg}
+    - {base: bottle_00, permutation: gbr}
+    - {base: mug_00, permutation: gbr}
+    - {base: cup_01, permutation: brg}
+    - {base: ycb_cracker_box, permutation: gbr}
+    - {base: ycb_gelatin_box, permutation: brg}
+    - {base: ycb_tomato_soup_can, permutation: gbr}
+turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+conditions:
+  - name: d_lighting
+    label: "(d) diff. light"
+    objects: [mug_00, bottle_00, ycb_cracker_box, ycb_master_chef_can, cylinder_00, ycb_mustard_bottle]
+    lighting: {direction_cam: [-1.0, 0.2, 0.4], ambient: 0.15, colour: [1.0, 0.8, 0.55], intensity: 0.8}
+  - name: d_control
+    label: "(d) objects, standard light"
+    objects: [mug_00, bottle_00, ycb_cracker_box, ycb_master_chef_can, cylinder_00, ycb_mustard_bottle]
+    scene_of: d_lighting
+viewpoints:
+  - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
+  - {azimuth_deg: 125, height_m: 1.25, distance_m: 1.0}
+  - {azimuth_deg: 235, height_m: 1.55, distance_m: 0.8}
+camera: {width: 640, height: 480, noise: kinect}
+methods:
+  - {name: p15_grsd2_lsm, label: grsd2_lsm_c10, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 10}}
+  - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c50, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_convosch_lsm, label: convosch_lsm_c50, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c50, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_grsd2_svm, label: grsd2_svm, descriptor: GRSD2, classifier: SVM}
+  - {name: p15_c3hlac_svm, label: c3hlac_svm, descriptor: C3-HLAC, classifier: SVM}
+  - {name: p15_convosch_svm, label: convosch_svm, descriptor: ConVOSCH, classifier: SVM}
+  - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}
+  - {name: pcl_vfh_nn, label: vfh_nn, descriptor: VFH, classifier: NN}
+  - {name: p01_cvfh_nn, label: cvfh_nn, descriptor: CVFH, classifier: NN}
+  - {name: p01_esf_nn, label: esf_nn, descriptor: ESF, classifier: NN}
+fixed_entries: [grsd2_lsm_c10, c3hlac_lsm_c50, convosch_lsm_c50, vosch_lsm_c50]
+quick:
+  database:
+    procedural:
+      categories: [can, box, mug, ball]
+      variants: 1
+    ycb: [YcbMustardBottle]
+    lookalikes:
+      - {base: box_00, permutation: gbr}
+  turntable: {step_deg: 90, width: 160, height: 120}
+  conditions:
+    - name: d_lighting
+      label: "(d) diff. light"
+      objects: [box_00, box_00_gbr, can_00]
+      lighting: {direction_cam: [-1.0, 0.2, 0.4], ambient: 0.15, colour: [1.0, 0.8, 0.55], intensity: 0.8}
+    - {name: d_control, label: "(d) objects, standard light", objects: [box_00, box_00_gbr, can_00], scene_of: d_lighting}
+  viewpoints:
+    - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
+  camera: {width: 320, height: 240}
