@@ -9,8 +9,10 @@
 //  - the descriptor rows a p15 training uses (whole view, or the 7 cm LSM subdivisions), keyed by
 //    view key + descriptor + Otsu thresholds (+ block params): a leave-one-out fold whose thresholds
 //    equal another fold's reuses its rows. Only the rows of the kMaxThresholdSets most recently new
-//    threshold triples are kept (the subdivision rows of a 1512-view database are ~120 MB per
-//    descriptor, and a fold with other thresholds needs new rows anyway);
+//    threshold triples are kept (a fold with other thresholds needs new rows anyway). Memory: the
+//    subdivision rows of Table II's 1512 views at 640 x 480 (~9k points) are roughly 1.2 GB per
+//    descriptor and threshold set for C3-HLAC / ConVOSCH (estimated); the full Table II run peaks at
+//    11.4 GB RSS (measured);
 //  - PCL VFH histograms (ComputeVfh), keyed by sample id + VfhNnParams;
 //  - the descriptor sets of p01's nearest-neighbour classifiers (p01_cvfh_nn, p01_vfh_nn, p01_esf_nn,
 //    through P01NnClassifier::SetHistogramSource), keyed by sample id + method name + params.
