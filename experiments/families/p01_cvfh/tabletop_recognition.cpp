@@ -181,17 +181,7 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Para
   p->train_views.subdivision_level = 1;  // 42 views (paper Sec. IV-A)
   if (auto v = root.OptionalChild("train_views")) PB_RETURN_IF_ERROR(ReadViewSampling(*v, &p->train_views));
   if (auto seg = root.OptionalChild("segmentation")) {
-    auto& s = p->segmentation;
-    PB_RETURN_IF_ERROR(seg->Read("plane_distance_m", &s.plane_distance_m));
-    PB_RETURN_IF_ERROR(seg->Read("plane_max_iterations", &s.plane_max_iterations));
-    PB_RETURN_IF_ERROR(seg->Read("plane_fit_stride", &s.plane_fit_stride));
-    PB_RETURN_IF_ERROR(seg->Read("min_height_m", &s.min_height_m));
-    PB_RETURN_IF_ERROR(seg->Read("max_height_m", &s.max_height_m));
-    PB_RETURN_IF_ERROR(seg->Read("cluster_tolerance_m", &s.cluster_tolerance_m));
-    PB_RETURN_IF_ERROR(seg->Read("min_cluster_points", &s.min_cluster_points));
-    PB_RETURN_IF_ERROR(seg->Read("max_cluster_points", &s.max_cluster_points));
-    const Status valid = s.Validate();
-    if (!valid.ok()) return seg->Error(valid.message());
+    PB_RETURN_IF_ERROR(p01::ReadTabletopSegmentationParams(*seg, &p->segmentation));
   }
   if (auto eval = root.OptionalChild("evaluation")) {
     PB_RETURN_IF_ERROR(eval->Read("correct_mssd_fraction", &p->correct_mssd_fraction, 1e-6, 10.0));

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "datasets/core/status.h"
+#include "experiments/spec/config_node.h"
 
 namespace perceptbench::experiments::p01 {
 
@@ -52,5 +53,11 @@ struct WilsonInterval {
   double low = 0.0, high = 1.0;
 };
 WilsonInterval Wilson(int successes, int n, double z = 1.959963984540054);
+
+/// Reads an experiment file's `segmentation:` block (every key optional: plane_distance_m,
+/// plane_max_iterations, plane_fit_stride, min_height_m, max_height_m, cluster_tolerance_m,
+/// min_cluster_points, max_cluster_points) over the values already in `params`, then validates them.
+/// Errors name the file position. Shared by the p01 table-top and mOSD families.
+Status ReadTabletopSegmentationParams(const ConfigNode& node, TabletopSegmentationParams* params);
 
 }  // namespace perceptbench::experiments::p01
