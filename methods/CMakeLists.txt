@@ -6,6 +6,7 @@ add_library(pb_methods STATIC
   register_builtin.cpp
   api/input_check.cpp
   api/oriented_cloud.cpp
+  api/serial_kdtree.cpp
 )
 target_link_libraries(pb_methods PUBLIC pb_options pb_datasets pb_renderers pb_pcl nlohmann_json::nlohmann_json)
 pb_pcl_precompiled_headers(pb_methods)

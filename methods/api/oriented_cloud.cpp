@@ -10,6 +10,7 @@
 #include <exception>
 
 #include "datasets/core/check.h"
+#include "methods/api/serial_kdtree.h"
 #include "methods/api/input_check.h"
 
 namespace perceptbench {
@@ -55,7 +56,9 @@ Result<pcl::PointCloud<pcl::PointNormal>::Ptr> MakeUnchecked(const Sample& sampl
   pcl::PointCloud<pcl::Normal> normals;
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
   estimation.setInputCloud(down);
-  estimation.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+  // The same FLANN index and neighbours (sorted, as pcl::search::KdTree's default) without PCL's
+  // per-query OpenMP region (serial_kdtree.h).
+  estimation.setSearchMethod(std::make_shared<SerialKdTree<pcl::PointXYZ>>(/*sorted=*/true));
   estimation.setRadiusSearch(options.normal_radius_m);
   estimation.setViewPoint(0.0f, 0.0f, 0.0f);  // the sensor origin: the cloud is in the sensor frame
   estimation.compute(normals);

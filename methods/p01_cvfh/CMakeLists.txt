@@ -6,7 +6,6 @@ target_sources(pb_methods PRIVATE
   pcl_descriptors.cpp
   esf_descriptor.cpp
   p01_recognizer.cpp
-  serial_kdtree.cpp
   view_symmetry.cpp
   p01_classifier.cpp
 )

@@ -10,7 +10,7 @@
 
 #include "datasets/core/check.h"
 #include "methods/api/param_checks.h"
-#include "methods/p01_cvfh/serial_kdtree.h"
+#include "methods/api/serial_kdtree.h"
 
 namespace perceptbench::p01 {
 namespace {

@@ -21,7 +21,7 @@
 #include "methods/p01_cvfh/crh.h"
 #include "methods/p01_cvfh/histogram_metric.h"
 #include "methods/p01_cvfh/pcl_descriptors.h"
-#include "methods/p01_cvfh/serial_kdtree.h"
+#include "methods/api/serial_kdtree.h"
 #include "methods/p01_cvfh/view_symmetry.h"
 
 namespace perceptbench::p01 {

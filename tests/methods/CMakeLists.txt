@@ -7,6 +7,7 @@ add_executable(methods_test
   api/method_registry_test.cpp
   api/params_test.cpp
   api/stage_times_test.cpp
+  api/serial_kdtree_test.cpp
   baselines/vfh_nn/vfh_nn_test.cpp
   conformance/classifier_conformance_test.cpp
   conformance/conformance_data.cpp

@@ -1,7 +1,7 @@
 // SerialKdTree (serial_kdtree.h): FLANN's KDTreeSingleIndex searched through findNeighbors, which has
 // no OpenMP region (flann::NNIndex::knnSearch / radiusSearch, used by pcl::KdTreeFLANN, open one per
 // call).
-#include "methods/p01_cvfh/serial_kdtree.h"
+#include "methods/api/serial_kdtree.h"
 
 #include <flann/algorithms/dist.h>
 #include <flann/algorithms/kdtree_single_index.h>
@@ -11,7 +11,7 @@
 #include <cmath>
 #include <limits>
 
-namespace perceptbench::p01 {
+namespace perceptbench {
 
 using FlannTree = flann::KDTreeSingleIndex<flann::L2_Simple<float>>;
 
@@ -122,4 +122,4 @@ float SerialKdTree<PointT>::NearestSquaredDistance(const Eigen::Vector3f& query)
 template class SerialKdTree<pcl::PointXYZ>;
 template class SerialKdTree<pcl::PointNormal>;
 
-}  // namespace perceptbench::p01
+}  // namespace perceptbench

@@ -4,7 +4,7 @@
 // flann::Index::knnSearch / radiusSearch, which opens `#pragma omp parallel num_threads(1)` per
 // query. This libgomp ends every parallel region with a futex wake system call, even for a team of
 // one (measured: 2.7 M futex calls in a 14 s p01 benchmark run; ~60-70% of a recognition's CPU time
-// was kernel + libgomp, see methods/p01_cvfh/README.md "Speed"). SerialKdTree builds the same FLANN
+// was kernel + libgomp, see methods/p01_cvfh/README.md "Speed"; first used there). SerialKdTree builds the same FLANN
 // index (KDTreeSingleIndex, 15 points per leaf, exact search, eps = 0, x/y/z only, non-finite points
 // skipped, as KdTreeFLANN does) and calls its findNeighbors directly: same neighbours, no parallel
 // region, no system call.
@@ -22,7 +22,7 @@
 #include <memory>
 #include <vector>
 
-namespace perceptbench::p01 {
+namespace perceptbench {
 
 template <typename PointT>
 class SerialKdTree : public pcl::search::KdTree<PointT> {
@@ -67,4 +67,4 @@ class SerialKdTree : public pcl::search::KdTree<PointT> {
 extern template class SerialKdTree<pcl::PointXYZ>;
 extern template class SerialKdTree<pcl::PointNormal>;
 
-}  // namespace perceptbench::p01
+}  // namespace perceptbench
