@@ -1,7 +1,8 @@
 # Beyond the paper: a control for Table III's condition (d). In table3.yaml every descriptor, the
 # colour-blind VFH / CVFH / ESF too, lands near 30% in (d), so the drop cannot be told apart from the
 # difficulty of (d)'s object set. Here the same scene (same objects, poses and sensor noise: scene_of)
-# is classified under the altered light and under the standard light of the training views.
+# is classified under the altered light, under the standard light of the training views, and under
+# each part of the change alone (direction + ambient, colour, intensity), to see which part matters.
 id: p15_table3_lighting_control
 title: "p15 Table III (d) control: the altered-lighting scene vs the same scene in standard light"
 task: p15_novel_views
@@ -19,7 +20,10 @@ stand_in_note: >-
   As table3.yaml (the same database, viewpoints, camera, segmentation and models), with two
   conditions: d_lighting exactly as table3.yaml's (d), and d_control, the same objects in the same
   poses with the same Kinect noise (scene_of: d_lighting) lit as the turntable training views. The
-  difference between the rows is the effect of the lighting change alone. LSM with c fixed in
+  difference between the rows is the effect of the lighting change alone. Three more conditions
+  apply one part of table3.yaml's change each, on the same scene: d_direction (light from the side,
+  ambient 0.15, white, full intensity), d_colour (the warm colour [1.0, 0.8, 0.55] only), d_intensity
+  (80% intensity only); the Total row pools all five and has no meaning of its own. LSM with c fixed in
   advance (Table II's: 50, 10 for GRSD2) only: no selection of c on the test views.
 seed: 1
 database:
@@ -49,6 +53,21 @@ conditions:
   - name: d_control
     label: "(d) objects, standard light"
     objects: [mug_00, bottle_00, ycb_cracker_box, ycb_master_chef_can, cylinder_00, ycb_mustard_bottle]
+    scene_of: d_lighting
+  - name: d_direction
+    label: "(d) objects, side light + ambient 0.15 only"
+    objects: [mug_00, bottle_00, ycb_cracker_box, ycb_master_chef_can, cylinder_00, ycb_mustard_bottle]
+    lighting: {direction_cam: [-1.0, 0.2, 0.4], ambient: 0.15}
+    scene_of: d_lighting
+  - name: d_colour
+    label: "(d) objects, warm light colour only"
+    objects: [mug_00, bottle_00, ycb_cracker_box, ycb_master_chef_can, cylinder_00, ycb_mustard_bottle]
+    lighting: {colour: [1.0, 0.8, 0.55]}
+    scene_of: d_lighting
+  - name: d_intensity
+    label: "(d) objects, 80% intensity only"
+    objects: [mug_00, bottle_00, ycb_cracker_box, ycb_master_chef_can, cylinder_00, ycb_mustard_bottle]
+    lighting: {intensity: 0.8}
     scene_of: d_lighting
 viewpoints:
   - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
@@ -83,6 +102,7 @@ quick:
       objects: [box_00, box_00_gbr, can_00]
       lighting: {direction_cam: [-1.0, 0.2, 0.4], ambient: 0.15, colour: [1.0, 0.8, 0.55], intensity: 0.8}
     - {name: d_control, label: "(d) objects, standard light", objects: [box_00, box_00_gbr, can_00], scene_of: d_lighting}
+    - {name: d_colour, label: "(d) objects, warm light colour only", objects: [box_00, box_00_gbr, can_00], lighting: {colour: [1.0, 0.8, 0.55]}, scene_of: d_lighting}
   viewpoints:
     - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
   camera: {width: 320, height: 240}
