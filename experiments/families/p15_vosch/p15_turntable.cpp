@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <mutex>
 #include <set>
+#include <thread>
 
 #include "datasets/core/rng.h"
 #include "experiments/families/p15_vosch/p15_common.h"
@@ -44,6 +45,11 @@ struct TurntableParams {
   // Compute each view's descriptors once per run and share them between the methods, the training
   // model and every leave-one-out fold (p15_descriptor_cache.h; identical results, tested).
   bool descriptor_cache = true;
+  // Threads that train one model's methods side by side (each method trains on one thread; results
+  // do not depend on the count, tested). Training is nearly all of a Table II run, and one fold trains
+  // at a time while the other trial workers wait for it, so this is what uses the second core.
+  // 2 = this machine's cores; costs memory: two LSM trainings hold their subdivision matrices at once.
+  int training_threads = 2;
   std::vector<p15::MethodEntry> methods;
 };
 
@@ -60,6 +66,7 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Turn
     PB_RETURN_IF_ERROR(protocol->Read("loo_angle_stride", &p->loo_angle_stride, 1, 360));
   }
   PB_RETURN_IF_ERROR(root.Read("descriptor_cache", &p->descriptor_cache));
+  PB_RETURN_IF_ERROR(root.Read("training_threads", &p->training_threads, 1, 64));
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
   PB_ASSIGN_OR_RETURN(p->methods, p15::ReadMethods(methods, registries));
   return Status::Ok();
@@ -283,18 +290,36 @@ class Turntable final : public PlannedExperiment {
                                                                        : static_cast<int>(i / objects_.size()) == f);
         if (!held_out) training.push_back(samples_[i]);
       }
+      std::vector<std::unique_ptr<ObjectClassifier>> methods;
       for (const auto& m : params_.methods) {
         auto made = p15::CreateMethod(m, registries_, cache_);
         if (!made.ok()) {
           fold->status = made.status();
           break;
         }
-        const Status s = (*made)->Train(training);
-        if (!s.ok()) {
-          fold->status = s.WithContext("training " + m.label + (f >= 0 ? " (fold " + std::to_string(f) + ")" : ""));
-          break;
+        methods.push_back(std::move(made).value());
+      }
+      if (fold->status.ok()) {
+        // Methods train independently (the descriptor cache is thread-safe); the first failure in
+        // method order is reported.
+        std::vector<Status> trained(methods.size());
+        std::atomic<size_t> next{0};
+        auto work = [&]() {
+          for (size_t k = next++; k < methods.size(); k = next++) trained[k] = methods[k]->Train(training);
+        };
+        std::vector<std::thread> pool;
+        for (int t = 1; t < std::min<int>(params_.training_threads, static_cast<int>(methods.size())); ++t) {
+          pool.emplace_back(work);
         }
-        fold->methods.push_back(std::move(made).value());
+        work();
+        for (auto& t : pool) t.join();
+        for (size_t k = 0; k < methods.size() && fold->status.ok(); ++k) {
+          if (!trained[k].ok()) {
+            fold->status = trained[k].WithContext("training " + params_.methods[k].label +
+                                                  (f >= 0 ? " (fold " + std::to_string(f) + ")" : ""));
+          }
+        }
+        if (fold->status.ok()) fold->methods = std::move(methods);
       }
     }
     *status = fold->status;

@@ -1,6 +1,7 @@
 // The p15 descriptor cache: the cached classifiers rank and score exactly as the registered p15_*,
-// pcl_vfh_nn and p01_*_nn classifiers, each cloud is voxelised once however many methods and retrainings use it,
-// and a whole family run gives the same results with and without the cache.
+// pcl_vfh_nn and p01_*_nn classifiers, each cloud is voxelised once however many methods and
+// retrainings use it, and a whole family run gives the same results with and without the cache (and with the methods
+// trained serially or two at a time).
 #include "experiments/families/p15_vosch/p15_descriptor_cache.h"
 
 #include <gtest/gtest.h>
@@ -210,6 +211,7 @@ task: p15_turntable
 paper: {citation: none}
 seed: 2
 descriptor_cache: )" + (cached ? "true" : "false") + R"(
+training_threads: )" + (cached ? "2" : "1") + R"(
 database:
   procedural: {categories: [can, box], variants: 1}
   lookalikes: [{base: box_00, permutation: gbr}]
