@@ -19,7 +19,7 @@ struct OrientedCloudOptions {
 };
 
 /// The options of a method's flat Params that has the three fields voxel_leaf_m, normal_radius_m
-/// and min_points (the PCL surface baselines).
+/// and min_points (the PCL surface baselines, p01's recognizer and nearest-neighbour classifiers).
 template <class P>
 OrientedCloudOptions OrientedCloudOptionsFrom(const P& params) {
   OrientedCloudOptions options;

@@ -58,13 +58,9 @@ nlohmann::json P01NnClassifier::ParamsJson() const { return params::ToJson(param
 namespace {
 
 /// The sample's histograms (one per region), or an error prefixed with the method name.
-Result<std::vector<std::vector<float>>> RegionHistograms(const Sample& sample, const std::string& name, const P01Params& p,
-                                                   StageTimes* times) {
-  OrientedCloudOptions o;
-  o.voxel_leaf_m = p.voxel_leaf_m;
-  o.normal_radius_m = p.normal_radius_m;
-  o.min_points = p.min_points;
-  PB_ASSIGN_OR_RETURN(auto cloud, MakeOrientedCloud(sample, name, o, times));
+Result<std::vector<std::vector<float>>> RegionHistograms(const Sample& sample, const std::string& name,
+                                                         const P01Params& p, StageTimes* times) {
+  PB_ASSIGN_OR_RETURN(auto cloud, MakeOrientedCloud(sample, name, OrientedCloudOptionsFrom(p), times));
   ScopedStageTimer timer(times, "descriptor");
   try {
     Result<std::vector<DescriptorRegion>> regions = ComputeDescriptors(*cloud, p);

@@ -105,14 +105,6 @@ Result<std::vector<DescriptorRegion>> ComputeDescriptors(const pcl::PointCloud<p
 
 namespace {
 
-OrientedCloudOptions Preprocessing(const P01Params& p) {
-  OrientedCloudOptions o;
-  o.voxel_leaf_m = p.voxel_leaf_m;
-  o.normal_radius_m = p.normal_radius_m;
-  o.min_points = p.min_points;
-  return o;
-}
-
 Xyz::Ptr PointsOf(const pcl::PointCloud<pcl::PointNormal>& cloud) {
   auto xyz = pcl::make_shared<Xyz>();
   xyz->resize(cloud.size());
@@ -235,7 +227,8 @@ Status P01Recognizer::Train(const PoseTrainingSet& training) {
                                 v.model_id + "\")";
     if (model_ids.count(v.model_id) == 0) return InvalidInput(context + ": model not in the training set's models");
     if (!v.T_cam_obj.matrix().allFinite()) return InvalidInput(context + ": non-finite T_cam_obj");
-    Result<pcl::PointCloud<pcl::PointNormal>::Ptr> cloud = MakeOrientedCloud(v.view, name, Preprocessing(params_), nullptr);
+    Result<pcl::PointCloud<pcl::PointNormal>::Ptr> cloud =
+        MakeOrientedCloud(v.view, name, OrientedCloudOptionsFrom(params_), nullptr);
     if (!cloud.ok()) return Status(cloud.status().code(), context + ": " + cloud.status().message());
     Result<std::vector<DescriptorRegion>> regions = ComputeDescriptors(*cloud.value(), params_);
     if (!regions.ok()) return Status(regions.status().code(), context + ": " + regions.status().message());
@@ -292,7 +285,7 @@ RecognitionResult P01Recognizer::Recognize(const Sample& sample) const {
   try {
     // ---- 1. preprocessing and descriptors ----
     Result<pcl::PointCloud<pcl::PointNormal>::Ptr> oriented =
-        MakeOrientedCloud(sample, name, Preprocessing(params_), &result.times);
+        MakeOrientedCloud(sample, name, OrientedCloudOptionsFrom(params_), &result.times);
     if (!oriented.ok()) {
       result.status = oriented.status();
       return result;
