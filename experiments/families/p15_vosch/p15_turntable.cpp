@@ -236,9 +236,10 @@ class Turntable final : public PlannedExperiment {
     bool done = false;
     Status status;
     std::vector<std::unique_ptr<ObjectClassifier>> methods;
-    // Trials still to classify with this fold's models; at 0 the models are freed (24 folds x 9
-    // methods kept to the end of the run took 6.8 GB at the paper's size). A resumed run skips
-    // finished trials, so a fold begun before the interruption keeps its models to the end.
+    // Trials still to classify with this fold's models; at 0 the models are freed, so at most the
+    // folds in use hold models (the run's memory peak is the descriptor cache's training rows, see
+    // p15_descriptor_cache.h, not the models). A resumed run skips finished trials, so a fold begun
+    // before the interruption keeps its models to the end.
     std::atomic<size_t> pending_trials{0};
   };
 
