@@ -18,6 +18,12 @@ add_library(pb_experiments STATIC
   runner/trial_store.cpp
   runner/worker_context.cpp
   families/classification.cpp
+  families/kit/claims.cpp
+  families/kit/group_summaries.cpp
+  families/kit/metric_sink.cpp
+  families/kit/row_index.cpp
+  families/kit/row_schema.cpp
+  families/kit/trial_rows.cpp
   families/method_specs.cpp
   families/register_builtin_families.cpp
   families/render_check.cpp

@@ -383,6 +383,20 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
     for (auto& [unit, spec] : ComparisonSpecs(report.comparisons)) b += charts.Add(spec, "comparison");
   }
 
+  // Claims of the paper and what our numbers say.
+  if (!report.claims.empty()) {
+    b +=
+        "<h2 id=\"claims\">Claims</h2>\n<table>\n" + Th({"claim", "verdict", "evidence", "deciding value", "interval"});
+    for (const Claim& c : report.claims) {
+      std::string interval = "&ndash;";
+      if (c.interval_low && c.interval_high) interval = "[" + N(c.interval_low) + ", " + N(c.interval_high) + "]";
+      b += "<tr><td>" + H(c.statement) + "</td><td class=\"verdict " + ToString(c.verdict) + "\">" +
+           ToString(c.verdict) + "</td><td>" + H(c.evidence) + "</td><td class=\"num\">" + N(c.deciding_value) +
+           (c.unit.empty() ? "" : " " + H(c.unit)) + "</td><td class=\"num\">" + interval + "</td></tr>\n";
+    }
+    b += "</table>\n";
+  }
+
   // Metrics.
   b += "<h2 id=\"metrics\">Metrics</h2>\n";
   if (report.metrics.empty()) {

@@ -252,6 +252,19 @@ Result<json> SummaryToJson(const ExperimentReport& report, const std::string& re
   }
   j["comparisons"] = comparisons;
 
+  json claims = json::array();
+  for (const Claim& c : report.claims) {
+    claims.push_back({{"id", c.id},
+                      {"statement", c.statement},
+                      {"verdict", ToString(c.verdict)},
+                      {"evidence", c.evidence},
+                      {"deciding_value", OptNum(c.deciding_value)},
+                      {"interval_low", OptNum(c.interval_low)},
+                      {"interval_high", OptNum(c.interval_high)},
+                      {"unit", c.unit}});
+  }
+  j["claims"] = claims;
+
   json tables = json::array();
   for (const Table& t : report.tables) {
     tables.push_back({{"id", t.id},
@@ -325,9 +338,8 @@ Result<ExperimentReport> ParseSummaryJson(const std::string& text, const std::st
   }
   const Reader rd(source);
   PB_RETURN_IF_ERROR(rd.Keys(j, "$",
-                             {"schema_version", "id", "title", "citation", "source", "task_family",
-                              "stand_in_note", "metrics", "comparisons", "tables", "figures",
-                              "results_csv", "provenance"}));
+                             {"schema_version", "id", "title", "citation", "source", "task_family", "stand_in_note",
+                              "metrics", "comparisons", "claims", "tables", "figures", "results_csv", "provenance"}));
   int version = 0;
   PB_RETURN_IF_ERROR(rd.Int(j, "$", "schema_version", &version));
   if (version != kSummarySchemaVersion) {
@@ -370,6 +382,29 @@ Result<ExperimentReport> ParseSummaryJson(const std::string& text, const std::st
     r.comparisons.push_back(std::move(cmp));
     return Status::Ok();
   }));
+
+  // Optional: summaries written before claims existed have none.
+  if (j.contains("claims")) {
+    PB_RETURN_IF_ERROR(rd.Each(j, "$", "claims", [&](const json& c, const std::string& p) -> Status {
+      PB_RETURN_IF_ERROR(rd.Keys(
+          c, p, {"id", "statement", "verdict", "evidence", "deciding_value", "interval_low", "interval_high", "unit"}));
+      Claim claim;
+      std::string verdict;
+      PB_RETURN_IF_ERROR(rd.String(c, p, "id", &claim.id));
+      PB_RETURN_IF_ERROR(rd.String(c, p, "statement", &claim.statement));
+      PB_RETURN_IF_ERROR(rd.String(c, p, "verdict", &verdict));
+      const auto v = ParseClaimVerdict(verdict);
+      if (!v) return rd.Error(p + ".verdict", "expected confirmed, refuted or inconclusive, got '" + verdict + "'");
+      claim.verdict = *v;
+      PB_RETURN_IF_ERROR(rd.String(c, p, "evidence", &claim.evidence));
+      PB_RETURN_IF_ERROR(rd.OptNumber(c, p, "deciding_value", &claim.deciding_value));
+      PB_RETURN_IF_ERROR(rd.OptNumber(c, p, "interval_low", &claim.interval_low));
+      PB_RETURN_IF_ERROR(rd.OptNumber(c, p, "interval_high", &claim.interval_high));
+      PB_RETURN_IF_ERROR(rd.String(c, p, "unit", &claim.unit));
+      r.claims.push_back(std::move(claim));
+      return Status::Ok();
+    }));
+  }
 
   PB_RETURN_IF_ERROR(rd.Each(j, "$", "tables", [&](const json& t, const std::string& p) -> Status {
     PB_RETURN_IF_ERROR(rd.Keys(t, p, {"id", "title", "file", "columns", "rows"}));

@@ -37,6 +37,25 @@ std::optional<Direction> ParseDirection(const std::string& s) {
   return std::nullopt;
 }
 
+const char* ToString(ClaimVerdict v) {
+  switch (v) {
+    case ClaimVerdict::kConfirmed:
+      return "confirmed";
+    case ClaimVerdict::kRefuted:
+      return "refuted";
+    case ClaimVerdict::kInconclusive:
+      return "inconclusive";
+  }
+  return "unknown";
+}
+
+std::optional<ClaimVerdict> ParseClaimVerdict(const std::string& s) {
+  for (ClaimVerdict v : {ClaimVerdict::kConfirmed, ClaimVerdict::kRefuted, ClaimVerdict::kInconclusive}) {
+    if (s == ToString(v)) return v;
+  }
+  return std::nullopt;
+}
+
 RowCounts CountRows(const ExperimentReport& report) {
   if (report.rows.empty() && report.summary_row_counts) return *report.summary_row_counts;
   RowCounts c;

@@ -87,6 +87,23 @@ struct ImageFigure {
   std::string png_base64;                // the PNG file's bytes, base64 (RFC 4648)
 };
 
+/// What our numbers say about a claim of the paper.
+enum class ClaimVerdict { kConfirmed, kRefuted, kInconclusive };
+const char* ToString(ClaimVerdict v);  // "confirmed", "refuted", "inconclusive"
+std::optional<ClaimVerdict> ParseClaimVerdict(const std::string& s);
+
+/// A claim of the paper checked against our numbers, with the quantity that decides it: e.g. the
+/// difference of two recognition rates and its 95 % interval (experiments/families/kit/claims.h).
+struct Claim {
+  std::string id;         // snake_case, unique in the experiment
+  std::string statement;  // the paper's claim in one sentence, with where it says so ("Sec. IV: ...")
+  ClaimVerdict verdict = ClaimVerdict::kInconclusive;
+  std::string evidence;  // the numbers that decide it, in words ("CVFH 26/31 vs VFH 21/31: +16.1 points")
+  std::optional<double> deciding_value;               // e.g. the difference, in `unit`
+  std::optional<double> interval_low, interval_high;  // its interval where there is one
+  std::string unit;
+};
+
 /// How many rows of each status an experiment has.
 struct RowCounts {
   int total = 0, ok = 0, failed = 0, skipped = 0;
@@ -103,6 +120,7 @@ struct ExperimentReport {
   std::vector<ResultRow> rows;
   std::vector<Metric> metrics;
   std::vector<Comparison> comparisons;
+  std::vector<Claim> claims;
   std::vector<Table> tables;
   std::vector<ConfusionMatrixFigure> confusion_matrices;
   std::vector<LineChartFigure> line_charts;

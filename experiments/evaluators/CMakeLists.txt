@@ -7,6 +7,8 @@ add_library(pb_evaluators STATIC
   nearest_neighbor.cpp
   pose_metrics.cpp
   pose_recall.cpp
+  proportion_intervals.cpp
+  surface_metrics.cpp
   timing_stats.cpp
   vsd.cpp
 )

@@ -98,8 +98,9 @@ bool IsTrainingInstance(const ClassificationParams& p, int variant) {
 
 class Classification final : public PlannedExperiment {
  public:
-  Classification(const ExperimentSpec& spec, ClassificationParams params) : spec_(spec), params_(std::move(params)) {
-    RegisterBuiltinMethods(registries_);
+  Classification(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, ClassificationParams params)
+      : spec_(spec), params_(std::move(params)) {
+    methods_ = std::move(methods);
     test_poses_ = SampleViews(params_.test_views).value();
     for (const auto& category : params_.categories) {
       for (int v = 0; v < params_.instances_per_category; ++v) {
@@ -306,13 +307,13 @@ class Classification final : public PlannedExperiment {
         }
       }
     }
-    PB_ASSIGN_OR_RETURN(trained_, CreateAndTrain(registries_.classifiers, params_.methods, training));
+    PB_ASSIGN_OR_RETURN(trained_, CreateAndTrain(methods_->classifiers, params_.methods, training));
     return Status::Ok();
   }
 
   ExperimentSpec spec_;
   ClassificationParams params_;
-  Registries registries_;
+  std::shared_ptr<const Registries> methods_;  // the run's method registries
   std::vector<Pose> test_poses_;
   std::vector<TestCase> tests_;
   std::vector<std::string> ids_;
@@ -322,12 +323,12 @@ class Classification final : public PlannedExperiment {
 
 }  // namespace
 
-Result<std::unique_ptr<PlannedExperiment>> PlanClassification(const ExperimentSpec& spec) {
-  Registries registries;
-  RegisterBuiltinMethods(registries);
+Result<std::unique_ptr<PlannedExperiment>> PlanClassification(const ExperimentSpec& spec,
+                                                              const FamilyContext& context) {
+  const Registries& registries = *context.methods;
   ClassificationParams params;
   PB_RETURN_IF_ERROR(ReadParams(spec, registries, &params));
-  return std::unique_ptr<PlannedExperiment>(new Classification(spec, std::move(params)));
+  return std::unique_ptr<PlannedExperiment>(new Classification(context.methods, spec, std::move(params)));
 }
 
 }  // namespace perceptbench::experiments

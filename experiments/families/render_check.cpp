@@ -188,7 +188,7 @@ class RenderCheck final : public PlannedExperiment {
 
 }  // namespace
 
-Result<std::unique_ptr<PlannedExperiment>> PlanRenderCheck(const ExperimentSpec& spec) {
+Result<std::unique_ptr<PlannedExperiment>> PlanRenderCheck(const ExperimentSpec& spec, const FamilyContext& context) {
   RenderCheckParams params;
   PB_RETURN_IF_ERROR(ReadParams(spec, &params));
   return std::unique_ptr<PlannedExperiment>(new RenderCheck(spec, std::move(params)));

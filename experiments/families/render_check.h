@@ -8,6 +8,6 @@
 
 namespace perceptbench::experiments {
 
-Result<std::unique_ptr<PlannedExperiment>> PlanRenderCheck(const ExperimentSpec& spec);
+Result<std::unique_ptr<PlannedExperiment>> PlanRenderCheck(const ExperimentSpec& spec, const FamilyContext& context);
 
 }  // namespace perceptbench::experiments

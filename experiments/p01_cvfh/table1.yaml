@@ -13,6 +13,15 @@ paper:
     - {quantity: "Table I, VFH N=5, total", value: 67.7, unit: "%", metric: "recognition_pct/vfh_n5", note: "21/31"}
     - {quantity: "Table I, VFH N=10, total", value: 77.4, unit: "%", metric: "recognition_pct/vfh_n10", note: "24/31"}
     - {quantity: "Sec. V, hidden 0-order affordances right for every positive recognition", value: 100.0, unit: "%", metric: "affordance_pct/cvfh_n10"}
+  claims:
+    - id: cvfh_beats_vfh_n5
+      statement: "Sec. V, Table I: CVFH outperforms VFH, recognising more objects (26 vs 21 of 31 at N = 5)"
+      higher: {name: "CVFH, N = 5", successes: correct_count/cvfh_n5, n: objects/cvfh_n5}
+      than: {name: "VFH, N = 5", successes: correct_count/vfh_n5, n: objects/vfh_n5}
+    - id: cvfh_beats_vfh_n10
+      statement: "Sec. V, Table I: CVFH outperforms VFH, recognising more objects (31 vs 24 of 31 at N = 10)"
+      higher: {name: "CVFH, N = 10", successes: correct_count/cvfh_n10, n: objects/cvfh_n10}
+      than: {name: "VFH, N = 10", successes: correct_count/vfh_n10, n: objects/vfh_n10}
 stand_in_note: >-
   The paper captured 8 real Kinect scenes of 6 real objects and judged poses visually. Here the
   objects are the procedural CAD stand-ins (cylinder, ball, book, open box, mug, bowl; variant 0,

@@ -12,6 +12,15 @@ paper:
     - {quantity: "Table I, CVFH N=10, total", value: 100.0, unit: "%", metric: "recognition_pct/cvfh_n10"}
     - {quantity: "Table I, VFH N=5, total", value: 67.7, unit: "%", metric: "recognition_pct/vfh_n5"}
     - {quantity: "Table I, VFH N=10, total", value: 77.4, unit: "%", metric: "recognition_pct/vfh_n10"}
+  claims:
+    - id: cvfh_beats_vfh_n5
+      statement: "Sec. V, Table I: CVFH outperforms VFH, recognising more objects (26 vs 21 of 31 at N = 5)"
+      higher: {name: "CVFH, N = 5", successes: correct_count/cvfh_n5, n: objects/cvfh_n5}
+      than: {name: "VFH, N = 5", successes: correct_count/vfh_n5, n: objects/vfh_n5}
+    - id: cvfh_beats_vfh_n10
+      statement: "Sec. V, Table I: CVFH outperforms VFH, recognising more objects (31 vs 24 of 31 at N = 10)"
+      higher: {name: "CVFH, N = 10", successes: correct_count/cvfh_n10, n: objects/cvfh_n10}
+      than: {name: "VFH, N = 10", successes: correct_count/vfh_n10, n: objects/vfh_n10}
 stand_in_note: >-
   As table1.yaml (procedural stand-ins of the 6 objects, Kinect v1 noise model, MSSD <= 0.1 x
   diameter as the correctness criterion), but 200 scenes whose object count is uniform in [2, 6]

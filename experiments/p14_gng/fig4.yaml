@@ -18,6 +18,8 @@ paper:
     - {quantity: "Fig. 4(g) eps(G) after i = 100", value: 0.041, unit: "paper: none; ours: m", metric: "eps_g_final/max_epochs=100/p14_gng_modified"}
     - {quantity: "Fig. 4(a) eps(G) after i = 1, relative to the cloud's bounding-box diagonal", value: 0.082, unit: "fraction of diagonal", metric: "eps_rel/max_epochs=1/p14_gng_modified", note: "a hypothesis only: IF the paper's cloud was scaled to unit size, its eps would be this"}
     - {quantity: "Fig. 4(g) eps(G) after i = 100, relative to the cloud's bounding-box diagonal", value: 0.041, unit: "fraction of diagonal", metric: "eps_rel/max_epochs=100/p14_gng_modified", note: "a hypothesis only (see above)"}
+  curves:
+    - {name: "paper Fig. 4 (no unit)", figure: sweep_eps_g_final, x: [1, 5, 10, 20, 30, 50, 100], y: [0.082, 0.05, 0.045, 0.043, 0.041, 0.04, 0.041]}
 stand_in_note: >-
   The paper's cup is one real Kinect view (Fig. 1, left) of at most 1000 points; ours is the nominal
   procedural cup (cup_00) rendered at 640x480 from 1.0 m at 35 degrees elevation, with the Kinect v1
@@ -38,7 +40,6 @@ sweep: {param: max_epochs, values: [1, 5, 10, 20, 30, 50, 100]}
 trace_epochs: [1, 2, 3, 5, 10, 20, 30, 50, 100]
 ground_truth: {enabled: true, coverage_tolerance_mm: 5}
 pictures: {methods: [p14_gng_modified], width: 480, height: 360, yaw_deg: 35, points: true}
-published_curve: {name: "paper Fig. 4 (no unit)", x: [1, 5, 10, 20, 30, 50, 100], y: [0.082, 0.05, 0.045, 0.043, 0.041, 0.04, 0.041]}
 methods:
   - name: p14_gng_modified
     params: {t_alpha_spacing: 0}

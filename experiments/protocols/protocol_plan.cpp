@@ -228,11 +228,12 @@ class ProtocolPlan final : public PlannedExperiment {
 }  // namespace
 
 Result<std::unique_ptr<PlannedExperiment>> PlanWithProtocol(const ExperimentSpec& spec, const ProtocolSpec& protocol,
-                                                            const FamilyFactory& factory) {
+                                                            const FamilyFactory& factory,
+                                                            const FamilyContext& context) {
   PB_ASSIGN_OR_RETURN(std::vector<ProtocolVariant> variants, ExpandProtocol(spec, protocol));
   std::vector<std::unique_ptr<PlannedExperiment>> children;
   for (auto& v : variants) {
-    auto planned = factory(v.spec);
+    auto planned = factory(v.spec, context);
     if (!planned.ok()) return planned.status().WithContext("protocol variant '" + v.id_prefix.substr(0, v.id_prefix.size() - 1) + "'");
     Status keys = v.spec.root.CheckAllKeysUsed();
     if (!keys.ok()) {

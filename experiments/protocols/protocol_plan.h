@@ -16,6 +16,6 @@ namespace perceptbench::experiments {
 /// Plans every variant of `spec` with `factory` (the family's planner) and checks each variant's
 /// keys; the original document is then fully accepted. Errors name the variant.
 Result<std::unique_ptr<PlannedExperiment>> PlanWithProtocol(const ExperimentSpec& spec, const ProtocolSpec& protocol,
-                                                            const FamilyFactory& factory);
+                                                            const FamilyFactory& factory, const FamilyContext& context);
 
 }  // namespace perceptbench::experiments

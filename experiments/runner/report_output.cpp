@@ -1,13 +1,55 @@
 #include "experiments/runner/report_output.h"
 
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "experiments/evaluators/timing_stats.h"
+#include "experiments/families/kit/claims.h"
 #include "experiments/runner/provenance.h"
 #include "reports/report_writer.h"
 
 namespace perceptbench::experiments {
+namespace {
+
+/// paper.claims: each claim's verdict from our metrics (kit::ClaimHigherProportion). A claim naming
+/// a metric the experiment does not report is an error at its entry, unless rows failed (the metric
+/// may be missing for lack of rows: the claim is then reported inconclusive).
+Status AddPaperClaims(const ExperimentSpec& spec, reports::ExperimentReport* report) {
+  std::map<std::string, double> metrics;
+  for (const auto& m : report->metrics) metrics[m.name] = m.value;
+  const bool failed_rows = reports::CountRows(*report).failed > 0;
+  for (const PaperClaim& claim : spec.claims) {
+    kit::Proportion sides[2];
+    std::string missing;
+    for (int i = 0; i < 2; ++i) {
+      const ClaimSide& side = i == 0 ? claim.higher : claim.than;
+      sides[i].name = side.name;
+      for (const std::string* name : {&side.successes_metric, &side.n_metric}) {
+        if (!metrics.count(*name)) missing = *name;
+      }
+      if (!missing.empty()) continue;
+      sides[i].successes = int(std::lround(metrics.at(side.successes_metric)));
+      sides[i].n = int(std::lround(metrics.at(side.n_metric)));
+    }
+    if (!missing.empty() && !failed_rows) {
+      return claim.node.Error("paper.claims: metric '" + missing + "' is not reported by this experiment");
+    }
+    reports::Claim c = kit::ClaimHigherProportion(claim.id, claim.statement, sides[0], sides[1]);
+    if (!missing.empty()) {
+      c.verdict = reports::ClaimVerdict::kInconclusive;
+      c.evidence = "metric '" + missing + "' missing (failed rows)";
+      c.deciding_value.reset();
+      c.interval_low.reset();
+      c.interval_high.reset();
+    }
+    report->claims.push_back(std::move(c));
+  }
+  return Status::Ok();
+}
+
+}  // namespace
 
 Result<reports::ExperimentReport> BuildReport(const ExperimentSpec& spec, const PlannedExperiment& plan,
                                               const std::vector<reports::ResultRow>& rows, const RunContext& context) {
@@ -47,6 +89,23 @@ Result<reports::ExperimentReport> BuildReport(const ExperimentSpec& spec, const 
     }
     report.comparisons.push_back(std::move(c));
   }
+
+  for (const auto& curve : spec.published_curves) {
+    reports::LineChartFigure* figure = nullptr;
+    std::string ids;
+    for (auto& f : report.line_charts) {
+      if (f.id == curve.figure) figure = &f;
+      ids += (ids.empty() ? "" : ", ") + f.id;
+    }
+    if (!figure && reports::CountRows(report).failed > 0) continue;  // the figure may be missing for lack of rows
+    if (!figure) {
+      return curve.node.Error("paper.curves: figure '" + curve.figure + "' is not a figure of this experiment (" +
+                              (ids.empty() ? std::string("it draws no line charts") : "its line charts: " + ids) + ")");
+    }
+    figure->published.push_back({curve.name, curve.x, curve.y});
+  }
+
+  PB_RETURN_IF_ERROR(AddPaperClaims(spec, &report));
 
   nlohmann::json provenance = CollectProvenance();
   provenance["run"] = {{"experiment_file", spec.file},

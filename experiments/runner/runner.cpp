@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "datasets/core/atomic_file.h"
+#include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/report_output.h"
 #include "experiments/runner/trial_store.h"
@@ -59,6 +60,17 @@ std::vector<size_t> ShardIndices(size_t total, const ShardSpec& shard) {
 }
 
 namespace {
+
+/// A family that declares its row fields (kit::RowSchema) writes only those: anything else is a bug
+/// in the family (a typo'd key would silently start a new CSV column).
+void CheckRowFields(const PlannedExperiment& plan, const std::vector<reports::ResultRow>& rows) {
+  const kit::RowSchema* schema = plan.RowFields();
+  if (schema == nullptr) return;
+  for (const auto& row : rows) {
+    const Status s = schema->CheckRow(row);
+    PB_CHECK(s.ok()) << s.message();
+  }
+}
 
 std::string Absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
 
@@ -127,6 +139,7 @@ Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperimen
       std::vector<reports::ResultRow> rows;
       try {
         rows = plan.RunTrial(i, context);
+        CheckRowFields(plan, rows);
       } catch (const std::exception& e) {  // a method that throws fails its sample, not the run
         reports::ResultRow row;
         row.trial_id = ids[i];

@@ -1,8 +1,24 @@
 #include "experiments/runner/task_family.h"
 
 #include "experiments/protocols/protocol_plan.h"
+#include "methods/register_builtin.h"
 
 namespace perceptbench::experiments {
+namespace {
+
+std::shared_ptr<const Registries> BuiltinMethods() {
+  auto registries = std::make_shared<Registries>();
+  RegisterBuiltinMethods(*registries);
+  return registries;
+}
+
+}  // namespace
+
+FamilyRegistry::FamilyRegistry() : FamilyRegistry(BuiltinMethods()) {}
+
+FamilyRegistry::FamilyRegistry(std::shared_ptr<const Registries> methods) : context_{std::move(methods)} {
+  PB_CHECK(context_.methods != nullptr);
+}
 
 void FamilyRegistry::Add(const std::string& name, const std::string& description, FamilyFactory factory) {
   PB_CHECK(entries_.count(name) == 0) << "task family registered twice: " << name;
@@ -18,8 +34,8 @@ Result<std::unique_ptr<PlannedExperiment>> FamilyRegistry::Plan(const Experiment
   }
   // protocol.sweep / protocol.folds expand into one variant per value and fold (protocols/).
   PB_ASSIGN_OR_RETURN(std::optional<ProtocolSpec> protocol, ReadProtocol(spec));
-  if (protocol) return PlanWithProtocol(spec, *protocol, it->second.factory);
-  return it->second.factory(spec);
+  if (protocol) return PlanWithProtocol(spec, *protocol, it->second.factory, context_);
+  return it->second.factory(spec, context_);
 }
 
 std::map<std::string, std::string> FamilyRegistry::List() const {

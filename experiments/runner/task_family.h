@@ -13,6 +13,13 @@
 #include "experiments/spec/experiment_spec.h"
 #include "reports/result_model.h"
 
+namespace perceptbench {
+struct Registries;  // methods/register_builtin.h
+}
+namespace perceptbench::experiments::kit {
+class RowSchema;  // experiments/families/kit/row_schema.h
+}
+
 namespace perceptbench::experiments {
 
 /// A validated, planned experiment. RunTrial is called concurrently from worker threads (one
@@ -26,13 +33,27 @@ class PlannedExperiment {
   virtual std::vector<reports::ResultRow> RunTrial(size_t index, WorkerContext& context) const = 0;
   /// Fills metrics, comparisons, tables and figures from all rows (in plan order).
   virtual Status Aggregate(const std::vector<reports::ResultRow>& rows, reports::ExperimentReport* report) const = 0;
+  /// The declared columns of the rows (families built on experiments/families/kit); nullptr where a
+  /// family declares none. The runner checks every row of a declaring family against it.
+  virtual const kit::RowSchema* RowFields() const { return nullptr; }
+};
+
+/// What every family's planner is handed: the method registries, built once per FamilyRegistry and
+/// shared by every plan (a plan keeps the pointer for as long as it creates methods).
+struct FamilyContext {
+  std::shared_ptr<const Registries> methods;
 };
 
 /// Validates the family's keys of the spec and plans the trials; no heavy work here.
-using FamilyFactory = std::function<Result<std::unique_ptr<PlannedExperiment>>(const ExperimentSpec&)>;
+using FamilyFactory =
+    std::function<Result<std::unique_ptr<PlannedExperiment>>(const ExperimentSpec&, const FamilyContext&)>;
 
 class FamilyRegistry {
  public:
+  /// With every built-in method registered (RegisterBuiltinMethods).
+  FamilyRegistry();
+  /// With the given method registries (tests register their own methods).
+  explicit FamilyRegistry(std::shared_ptr<const Registries> methods);
   /// Adds a family; a duplicate name is a programmer error.
   void Add(const std::string& name, const std::string& description, FamilyFactory factory);
   /// Plans `spec` with the family named spec.task; an unknown name lists the valid ones.
@@ -45,6 +66,7 @@ class FamilyRegistry {
     std::string description;
     FamilyFactory factory;
   };
+  FamilyContext context_;
   std::map<std::string, Entry> entries_;
 };
 

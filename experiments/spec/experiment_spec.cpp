@@ -40,6 +40,38 @@ std::string TrialConfigText(const ConfigNode& root) {
   return j.dump();
 }
 
+Status ReadClaimSide(const ConfigNode& item, const std::string& key, ClaimSide* side) {
+  PB_ASSIGN_OR_RETURN(ConfigNode node, item.Child(key));
+  PB_RETURN_IF_ERROR(node.Read("name", &side->name));
+  PB_ASSIGN_OR_RETURN(ConfigNode successes, node.Child("successes"));
+  PB_ASSIGN_OR_RETURN(side->successes_metric, successes.AsString());
+  PB_ASSIGN_OR_RETURN(ConfigNode n, node.Child("n"));
+  PB_ASSIGN_OR_RETURN(side->n_metric, n.AsString());
+  if (side->name.empty()) side->name = side->successes_metric;
+  return Status::Ok();
+}
+
+Result<std::vector<PaperClaim>> ReadClaims(const ConfigNode& claims) {
+  std::vector<PaperClaim> out;
+  PB_ASSIGN_OR_RETURN(auto items, claims.Elements());
+  for (const auto& item : items) {
+    PaperClaim c;
+    PB_ASSIGN_OR_RETURN(ConfigNode id, item.Child("id"));
+    PB_ASSIGN_OR_RETURN(c.id, id.AsString());
+    if (!std::regex_match(c.id, std::regex("[a-z0-9][a-z0-9_]*"))) return id.Error("claim id must be snake_case");
+    for (const auto& other : out) {
+      if (other.id == c.id) return id.Error("duplicate claim id '" + c.id + "'");
+    }
+    PB_ASSIGN_OR_RETURN(ConfigNode statement, item.Child("statement"));
+    PB_ASSIGN_OR_RETURN(c.statement, statement.AsString());
+    PB_RETURN_IF_ERROR(ReadClaimSide(item, "higher", &c.higher));
+    PB_RETURN_IF_ERROR(ReadClaimSide(item, "than", &c.than));
+    c.node = item;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, std::optional<uint64_t> seed_override) {
@@ -96,6 +128,26 @@ Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, s
       PB_RETURN_IF_ERROR(item.Read("note", &v.note));
       spec.published.push_back(std::move(v));
     }
+  }
+  if (auto curves = paper.OptionalChild("curves")) {
+    PB_ASSIGN_OR_RETURN(auto items, curves->Elements());
+    for (const auto& item : items) {
+      PublishedCurve c;
+      PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
+      PB_ASSIGN_OR_RETURN(c.name, name.AsString());
+      PB_ASSIGN_OR_RETURN(ConfigNode figure, item.Child("figure"));
+      PB_ASSIGN_OR_RETURN(c.figure, figure.AsString());
+      PB_ASSIGN_OR_RETURN(ConfigNode x, item.Child("x"));
+      PB_ASSIGN_OR_RETURN(c.x, x.AsDoubleList());
+      PB_ASSIGN_OR_RETURN(ConfigNode y, item.Child("y"));
+      PB_ASSIGN_OR_RETURN(c.y, y.AsDoubleList());
+      if (c.x.size() != c.y.size()) return y.Error("x and y differ in length");
+      c.node = item;
+      spec.published_curves.push_back(std::move(c));
+    }
+  }
+  if (auto claims = paper.OptionalChild("claims")) {
+    PB_ASSIGN_OR_RETURN(spec.claims, ReadClaims(*claims));
   }
   PB_RETURN_IF_ERROR(root.Read("stand_in_note", &spec.stand_in_note));
   long long seed = 1;

@@ -23,6 +23,30 @@ struct PublishedValue {
   std::string note;
 };
 
+/// A curve the paper draws (a figure's points read off the paper), drawn dashed on our figure `figure`.
+struct PublishedCurve {
+  std::string name;    // legend entry, e.g. "paper Fig. 4 (no unit)"
+  std::string figure;  // id of the line chart of this experiment that it belongs on
+  std::vector<double> x, y;
+  ConfigNode node;  // the entry, for errors found when the report is built (file:line:col)
+};
+
+/// One side of a claimed comparison of proportions: successes and sample size are metrics of ours.
+struct ClaimSide {
+  std::string name;              // "CVFH, N = 5"
+  std::string successes_metric;  // e.g. "correct_count/cvfh_n5"
+  std::string n_metric;          // e.g. "objects/cvfh_n5"
+};
+
+/// A claim of the paper that `higher`'s proportion exceeds `than`'s, checked on our metrics when the
+/// report is built (experiments/families/kit/claims.h gives the verdict rule).
+struct PaperClaim {
+  std::string id;         // snake_case, unique in the file
+  std::string statement;  // the paper's words and where it says so
+  ClaimSide higher, than;
+  ConfigNode node;        // the entry, for errors found when the report is built
+};
+
 struct ExperimentSpec {
   std::string file;       // path as given
   std::string id;         // snake_case, unique across experiments; output folder name
@@ -30,6 +54,8 @@ struct ExperimentSpec {
   std::string citation;   // paper.citation
   std::string source;     // paper.source: "Table I", "Fig. 5"
   std::vector<PublishedValue> published;  // paper.published
+  std::vector<PublishedCurve> published_curves;  // paper.curves
+  std::vector<PaperClaim> claims;                // paper.claims
   std::string task;       // task family name (registry key)
   std::string stand_in_note;  // how our stand-in data differs from the paper's
   uint64_t seed = 1;      // experiment seed; every trial stream derives from (seed, trial id)

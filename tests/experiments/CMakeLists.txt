@@ -7,7 +7,11 @@ add_executable(experiments_test
   protocols/protocol_test.cpp
   runner/runner_test.cpp
   runner/progress_test.cpp
+  runner/report_output_test.cpp
   families/classification_test.cpp
+  families/family_conformance_test.cpp
+  families/kit/claims_test.cpp
+  families/kit/row_schema_test.cpp
   families/method_specs_test.cpp
   families/render_check_test.cpp
 )

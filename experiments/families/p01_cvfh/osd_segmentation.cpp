@@ -214,7 +214,8 @@ class OsdSegmentation final : public PlannedExperiment {
 
 }  // namespace
 
-Result<std::unique_ptr<PlannedExperiment>> PlanP01OsdSegmentation(const ExperimentSpec& spec) {
+Result<std::unique_ptr<PlannedExperiment>> PlanP01OsdSegmentation(const ExperimentSpec& spec,
+                                                                  const FamilyContext& context) {
   const ConfigNode& root = spec.root;
   OsdParams p;
   if (auto seg = root.OptionalChild("segmentation")) {

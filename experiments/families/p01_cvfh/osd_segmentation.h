@@ -6,6 +6,7 @@
 
 namespace perceptbench::experiments {
 
-Result<std::unique_ptr<PlannedExperiment>> PlanP01OsdSegmentation(const ExperimentSpec& spec);
+Result<std::unique_ptr<PlannedExperiment>> PlanP01OsdSegmentation(const ExperimentSpec& spec,
+                                                                  const FamilyContext& context);
 
 }  // namespace perceptbench::experiments

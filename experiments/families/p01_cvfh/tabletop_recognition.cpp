@@ -253,8 +253,9 @@ struct PreparedModel {
 
 class TabletopRecognition final : public PlannedExperiment {
  public:
-  TabletopRecognition(const ExperimentSpec& spec, Params params) : spec_(spec), params_(std::move(params)) {
-    RegisterBuiltinMethods(registries_);
+  TabletopRecognition(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, Params params)
+      : spec_(spec), params_(std::move(params)) {
+    methods_ = std::move(methods);
     char id[96];
     if (!params_.objects_per_scene.empty()) {
       for (size_t s = 0; s < params_.objects_per_scene.size(); ++s) {
@@ -1001,13 +1002,13 @@ class TabletopRecognition final : public PlannedExperiment {
         training.views.push_back(std::move(tv));
       }
     }
-    PB_ASSIGN_OR_RETURN(trained_, CreateAndTrain(registries_.pose_estimators, params_.methods, training));
+    PB_ASSIGN_OR_RETURN(trained_, CreateAndTrain(methods_->pose_estimators, params_.methods, training));
     return Status::Ok();
   }
 
   ExperimentSpec spec_;
   Params params_;
-  Registries registries_;
+  std::shared_ptr<const Registries> methods_;  // the run's method registries
   std::vector<TrialPlan> trials_;
   std::vector<std::string> ids_;
   RunOnce train_once_;
@@ -1017,12 +1018,12 @@ class TabletopRecognition final : public PlannedExperiment {
 
 }  // namespace
 
-Result<std::unique_ptr<PlannedExperiment>> PlanP01TabletopRecognition(const ExperimentSpec& spec) {
-  Registries registries;
-  RegisterBuiltinMethods(registries);
+Result<std::unique_ptr<PlannedExperiment>> PlanP01TabletopRecognition(const ExperimentSpec& spec,
+                                                                      const FamilyContext& context) {
+  const Registries& registries = *context.methods;
   Params params;
   PB_RETURN_IF_ERROR(ReadParams(spec, registries, &params));
-  return std::unique_ptr<PlannedExperiment>(new TabletopRecognition(spec, std::move(params)));
+  return std::unique_ptr<PlannedExperiment>(new TabletopRecognition(context.methods, spec, std::move(params)));
 }
 
 }  // namespace perceptbench::experiments

@@ -372,8 +372,9 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Para
 
 class P03LidarClassification final : public PlannedExperiment {
  public:
-  P03LidarClassification(const ExperimentSpec& spec, Params params) : spec_(spec), params_(std::move(params)) {
-    RegisterBuiltinMethods(registries_);
+  P03LidarClassification(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, Params params)
+      : spec_(spec), params_(std::move(params)) {
+    methods_ = std::move(methods);
     // Segment ids and folds are known without generating any data.
     for (const auto& label : perceptbench::p03::UrbanClasses()) {
       auto it = params_.field.class_counts.find(label);
@@ -554,7 +555,7 @@ class P03LidarClassification final : public PlannedExperiment {
     auto& entry = trained_[key];
     if (c.cad) template_counts_[c.name] = CountLabels(training);
     for (const auto& m : params_.methods) {
-      auto made = registries_.classifiers.Create(m.name, m.params);
+      auto made = methods_->classifiers.Create(m.name, m.params);
       if (!made.ok()) return entry.first = made.status();
       const Status s = (*made)->Train(training);
       if (!s.ok()) return entry.first = s.WithContext("training " + m.label + " (" + key + ")");
@@ -599,7 +600,7 @@ class P03LidarClassification final : public PlannedExperiment {
 
   ExperimentSpec spec_;
   Params params_;
-  Registries registries_;
+  std::shared_ptr<const Registries> methods_;  // the run's method registries
   std::vector<std::string> segment_ids_, segment_labels_;
   std::vector<int> folds_;
   std::vector<Trial> trials_;
@@ -1030,12 +1031,12 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
 
 }  // namespace
 
-Result<std::unique_ptr<PlannedExperiment>> PlanP03LidarClassification(const ExperimentSpec& spec) {
-  Registries registries;
-  RegisterBuiltinMethods(registries);
+Result<std::unique_ptr<PlannedExperiment>> PlanP03LidarClassification(const ExperimentSpec& spec,
+                                                                      const FamilyContext& context) {
+  const Registries& registries = *context.methods;
   Params params;
   PB_RETURN_IF_ERROR(ReadParams(spec, registries, &params));
-  return std::unique_ptr<PlannedExperiment>(new P03LidarClassification(spec, std::move(params)));
+  return std::unique_ptr<PlannedExperiment>(new P03LidarClassification(context.methods, spec, std::move(params)));
 }
 
 }  // namespace perceptbench::experiments

@@ -29,7 +29,8 @@
 
 namespace perceptbench::experiments {
 
-Result<std::unique_ptr<PlannedExperiment>> PlanP03LidarClassification(const ExperimentSpec& spec);
+Result<std::unique_ptr<PlannedExperiment>> PlanP03LidarClassification(const ExperimentSpec& spec,
+                                                                      const FamilyContext& context);
 
 namespace p03 {
 

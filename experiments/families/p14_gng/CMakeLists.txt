@@ -1,7 +1,8 @@
-# Paper p14 (Mueller et al., GNG surface reconstruction): the surface_reconstruction family, its
-# ground-truth surface metrics and the off-screen network pictures.
+# Paper p14 (Mueller et al., GNG surface reconstruction): the surface_reconstruction family (params,
+# trials, report) and the off-screen network pictures.
 target_sources(pb_experiments PRIVATE
   network_picture.cpp
-  surface_metrics.cpp
+  surface_aggregate.cpp
+  surface_params.cpp
   surface_reconstruction.cpp
 )

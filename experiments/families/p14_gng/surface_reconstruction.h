@@ -7,6 +7,8 @@
 // epochs, the network size, the run time and, when enabled, ground-truth scores against the true mesh's
 // visible part (surface_metrics.h) and an off-screen picture of the result (network_picture.h).
 //
+// The paper's curve of Fig. 4 is a paper.curves entry drawn on figure sweep_eps_g_final.
+//
 // Experiment keys (besides the common ones):
 //   dataset: {kind: procedural, categories: [...], instances_per_category: N}
 //   view: {kind: yaw_ring, count, elevation_deg, radius_m}   instance v uses view v % count
@@ -16,7 +18,6 @@
 //   trace_epochs: [..]                epochs (1-based) at which traces are recorded into rows
 //   ground_truth: {enabled, coverage_tolerance_mm, sample_spacing_mm}
 //   pictures: {methods: [labels], width, height, yaw_deg, points}
-//   published_curve: {name, x, y}     the paper's curve, drawn dashed on the sweep chart
 //   methods: [{name, label, params}]  label (default name) is the row's method column, so one method
 //                                     can run with two parameter sets (p14 Fig. 5)
 #pragma once
@@ -25,6 +26,7 @@
 
 namespace perceptbench::experiments {
 
-Result<std::unique_ptr<PlannedExperiment>> PlanSurfaceReconstruction(const ExperimentSpec& spec);
+Result<std::unique_ptr<PlannedExperiment>> PlanSurfaceReconstruction(const ExperimentSpec& spec,
+                                                                     const FamilyContext& context);
 
 }  // namespace perceptbench::experiments

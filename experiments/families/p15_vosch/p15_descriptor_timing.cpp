@@ -61,9 +61,10 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Timi
 
 class DescriptorTiming final : public PlannedExperiment {
  public:
-  DescriptorTiming(const ExperimentSpec& spec, TimingParams params, std::vector<p15::DatabaseObject> objects)
+  DescriptorTiming(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, TimingParams params,
+                   std::vector<p15::DatabaseObject> objects)
       : spec_(spec), params_(std::move(params)), objects_(std::move(objects)) {
-    RegisterBuiltinMethods(registries_);
+    methods_ = std::move(methods);
     for (const auto& shape : p15::SyntheticShapes()) {
       for (const auto& colour : p15::SyntheticColours()) {
         for (int e = 0; e < params_.synthetic_examples; ++e) {
@@ -225,7 +226,7 @@ class DescriptorTiming final : public PlannedExperiment {
       }
     }
     for (const auto& m : params_.methods) {
-      auto made = p15::CreateMethod(m, registries_);
+      auto made = p15::CreateMethod(m, *methods_);
       if (!made.ok()) return made.status();
       const Status s = (*made)->Train(training);
       if (!s.ok()) return s.WithContext("training " + m.label);
@@ -237,7 +238,7 @@ class DescriptorTiming final : public PlannedExperiment {
   ExperimentSpec spec_;
   TimingParams params_;
   std::vector<p15::DatabaseObject> objects_;
-  Registries registries_;
+  std::shared_ptr<const Registries> methods_;  // the run's method registries
   std::vector<Test> tests_;
   std::vector<std::string> ids_;
   RunOnce train_once_;
@@ -246,14 +247,15 @@ class DescriptorTiming final : public PlannedExperiment {
 
 }  // namespace
 
-Result<std::unique_ptr<PlannedExperiment>> PlanP15DescriptorTiming(const ExperimentSpec& spec) {
-  Registries registries;
-  RegisterBuiltinMethods(registries);
+Result<std::unique_ptr<PlannedExperiment>> PlanP15DescriptorTiming(const ExperimentSpec& spec,
+                                                                   const FamilyContext& context) {
+  const Registries& registries = *context.methods;
   TimingParams params;
   PB_RETURN_IF_ERROR(ReadParams(spec, registries, &params));
   std::vector<std::string> notes;
   PB_ASSIGN_OR_RETURN(auto objects, p15::BuildDatabase(params.database, spec.seed, &notes));
-  return std::unique_ptr<PlannedExperiment>(new DescriptorTiming(spec, std::move(params), std::move(objects)));
+  return std::unique_ptr<PlannedExperiment>(
+      new DescriptorTiming(context.methods, spec, std::move(params), std::move(objects)));
 }
 
 }  // namespace perceptbench::experiments

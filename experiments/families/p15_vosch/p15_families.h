@@ -12,9 +12,11 @@
 
 namespace perceptbench::experiments {
 
-Result<std::unique_ptr<PlannedExperiment>> PlanP15SyntheticNoise(const ExperimentSpec& spec);
-Result<std::unique_ptr<PlannedExperiment>> PlanP15Turntable(const ExperimentSpec& spec);
-Result<std::unique_ptr<PlannedExperiment>> PlanP15NovelViews(const ExperimentSpec& spec);
-Result<std::unique_ptr<PlannedExperiment>> PlanP15DescriptorTiming(const ExperimentSpec& spec);
+Result<std::unique_ptr<PlannedExperiment>> PlanP15SyntheticNoise(const ExperimentSpec& spec,
+                                                                 const FamilyContext& context);
+Result<std::unique_ptr<PlannedExperiment>> PlanP15Turntable(const ExperimentSpec& spec, const FamilyContext& context);
+Result<std::unique_ptr<PlannedExperiment>> PlanP15NovelViews(const ExperimentSpec& spec, const FamilyContext& context);
+Result<std::unique_ptr<PlannedExperiment>> PlanP15DescriptorTiming(const ExperimentSpec& spec,
+                                                                   const FamilyContext& context);
 
 }  // namespace perceptbench::experiments

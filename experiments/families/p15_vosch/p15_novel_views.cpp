@@ -209,10 +209,10 @@ struct SegmentedView {
 
 class NovelViews final : public PlannedExperiment {
  public:
-  NovelViews(const ExperimentSpec& spec, NovelParams params, std::vector<p15::DatabaseObject> objects,
-             std::vector<std::string> notes)
+  NovelViews(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, NovelParams params,
+             std::vector<p15::DatabaseObject> objects, std::vector<std::string> notes)
       : spec_(spec), params_(std::move(params)), objects_(std::move(objects)), notes_(std::move(notes)) {
-    RegisterBuiltinMethods(registries_);
+    methods_ = std::move(methods);
     if (params_.descriptor_cache) cache_ = std::make_shared<p15::DescriptorCache>();
     for (size_t c = 0; c < params_.conditions.size(); ++c) {
       for (size_t v = 0; v < params_.viewpoints.size(); ++v) {
@@ -518,7 +518,7 @@ class NovelViews final : public PlannedExperiment {
     }
     if (cache_) cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2);
     for (const auto& m : params_.methods) {
-      auto made = p15::CreateMethod(m, registries_, cache_);
+      auto made = p15::CreateMethod(m, *methods_, cache_);
       if (!made.ok()) return made.status();
       const Status s = (*made)->Train(training);
       if (!s.ok()) return s.WithContext("training " + m.label);
@@ -703,7 +703,7 @@ class NovelViews final : public PlannedExperiment {
   NovelParams params_;
   std::vector<p15::DatabaseObject> objects_;
   std::vector<std::string> notes_;
-  Registries registries_;
+  std::shared_ptr<const Registries> methods_;    // the run's method registries
   std::shared_ptr<p15::DescriptorCache> cache_;  // null when descriptor_cache: false
   std::vector<Test> tests_;
   std::vector<std::string> ids_;
@@ -714,14 +714,14 @@ class NovelViews final : public PlannedExperiment {
 
 }  // namespace
 
-Result<std::unique_ptr<PlannedExperiment>> PlanP15NovelViews(const ExperimentSpec& spec) {
-  Registries registries;
-  RegisterBuiltinMethods(registries);
+Result<std::unique_ptr<PlannedExperiment>> PlanP15NovelViews(const ExperimentSpec& spec, const FamilyContext& context) {
+  const Registries& registries = *context.methods;
   NovelParams params;
   PB_RETURN_IF_ERROR(ReadParams(spec, registries, &params, {}));
   std::vector<std::string> notes;
   PB_ASSIGN_OR_RETURN(auto objects, p15::BuildDatabase(params.database, spec.seed, &notes));
-  return std::unique_ptr<PlannedExperiment>(new NovelViews(spec, std::move(params), std::move(objects), std::move(notes)));
+  return std::unique_ptr<PlannedExperiment>(
+      new NovelViews(context.methods, spec, std::move(params), std::move(objects), std::move(notes)));
 }
 
 }  // namespace perceptbench::experiments

@@ -99,8 +99,9 @@ std::string FormatG(double v) {
 
 class SyntheticNoise final : public PlannedExperiment {
  public:
-  SyntheticNoise(const ExperimentSpec& spec, SyntheticParams params) : spec_(spec), params_(std::move(params)) {
-    RegisterBuiltinMethods(registries_);
+  SyntheticNoise(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, SyntheticParams params)
+      : spec_(spec), params_(std::move(params)) {
+    methods_ = std::move(methods);
     if (params_.descriptor_cache) cache_ = std::make_shared<p15::DescriptorCache>();
     for (const auto& shape : params_.shapes) {
       for (const auto& colour : params_.colours) objects_.push_back({shape + "_" + colour.name, shape, colour.rgb});
@@ -365,7 +366,7 @@ class SyntheticNoise final : public PlannedExperiment {
     }
     if (cache_) cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2);
     for (const auto& m : params_.methods) {
-      auto made = p15::CreateMethod(m, registries_, cache_);
+      auto made = p15::CreateMethod(m, *methods_, cache_);
       if (!made.ok()) return made.status();
       const Status s = (*made)->Train(training);
       if (!s.ok()) return s.WithContext("training " + m.label);
@@ -376,7 +377,7 @@ class SyntheticNoise final : public PlannedExperiment {
 
   ExperimentSpec spec_;
   SyntheticParams params_;
-  Registries registries_;
+  std::shared_ptr<const Registries> methods_;    // the run's method registries
   std::shared_ptr<p15::DescriptorCache> cache_;  // null when descriptor_cache: false
   std::vector<Object> objects_;
   std::vector<TestCase> tests_;
@@ -387,12 +388,12 @@ class SyntheticNoise final : public PlannedExperiment {
 
 }  // namespace
 
-Result<std::unique_ptr<PlannedExperiment>> PlanP15SyntheticNoise(const ExperimentSpec& spec) {
-  Registries registries;
-  RegisterBuiltinMethods(registries);
+Result<std::unique_ptr<PlannedExperiment>> PlanP15SyntheticNoise(const ExperimentSpec& spec,
+                                                                 const FamilyContext& context) {
+  const Registries& registries = *context.methods;
   SyntheticParams params;
   PB_RETURN_IF_ERROR(ReadParams(spec, registries, &params));
-  return std::unique_ptr<PlannedExperiment>(new SyntheticNoise(spec, std::move(params)));
+  return std::unique_ptr<PlannedExperiment>(new SyntheticNoise(context.methods, spec, std::move(params)));
 }
 
 }  // namespace perceptbench::experiments

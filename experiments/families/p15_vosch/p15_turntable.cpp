@@ -74,10 +74,10 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Turn
 
 class Turntable final : public PlannedExperiment {
  public:
-  Turntable(const ExperimentSpec& spec, TurntableParams params, std::vector<p15::DatabaseObject> objects,
-            std::vector<std::string> notes)
+  Turntable(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, TurntableParams params,
+            std::vector<p15::DatabaseObject> objects, std::vector<std::string> notes)
       : spec_(spec), params_(std::move(params)), objects_(std::move(objects)), notes_(std::move(notes)) {
-    RegisterBuiltinMethods(registries_);
+    methods_ = std::move(methods);
     if (params_.descriptor_cache) cache_ = std::make_shared<p15::DescriptorCache>();
     views_ = params_.turntable.ViewCount();
     for (int k = 0; k < views_; ++k) {
@@ -293,7 +293,7 @@ class Turntable final : public PlannedExperiment {
       }
       std::vector<std::unique_ptr<ObjectClassifier>> methods;
       for (const auto& m : params_.methods) {
-        auto made = p15::CreateMethod(m, registries_, cache_);
+        auto made = p15::CreateMethod(m, *methods_, cache_);
         if (!made.ok()) {
           fold->status = made.status();
           break;
@@ -331,7 +331,7 @@ class Turntable final : public PlannedExperiment {
   TurntableParams params_;
   std::vector<p15::DatabaseObject> objects_;
   std::vector<std::string> notes_;
-  Registries registries_;
+  std::shared_ptr<const Registries> methods_;    // the run's method registries
   std::shared_ptr<p15::DescriptorCache> cache_;  // null when descriptor_cache: false
   int views_ = 0;
   std::vector<std::string> ids_;
@@ -346,15 +346,15 @@ class Turntable final : public PlannedExperiment {
 
 }  // namespace
 
-Result<std::unique_ptr<PlannedExperiment>> PlanP15Turntable(const ExperimentSpec& spec) {
-  Registries registries;
-  RegisterBuiltinMethods(registries);
+Result<std::unique_ptr<PlannedExperiment>> PlanP15Turntable(const ExperimentSpec& spec, const FamilyContext& context) {
+  const Registries& registries = *context.methods;
   TurntableParams params;
   PB_RETURN_IF_ERROR(ReadParams(spec, registries, &params));
   std::vector<std::string> notes;
   PB_ASSIGN_OR_RETURN(auto objects, p15::BuildDatabase(params.database, spec.seed, &notes));
   if (objects.size() < 2) return spec.root.Child("database").value().Error("fewer than two database objects could be built");
-  return std::unique_ptr<PlannedExperiment>(new Turntable(spec, std::move(params), std::move(objects), std::move(notes)));
+  return std::unique_ptr<PlannedExperiment>(
+      new Turntable(context.methods, spec, std::move(params), std::move(objects), std::move(notes)));
 }
 
 }  // namespace perceptbench::experiments

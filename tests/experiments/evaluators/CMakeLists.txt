@@ -5,8 +5,9 @@ add_executable(evaluators_test
   nearest_neighbor_test.cpp
   pose_metrics_test.cpp
   pose_recall_test.cpp
+  surface_metrics_test.cpp
   timing_stats_test.cpp
   vsd_test.cpp
 )
-target_link_libraries(evaluators_test PRIVATE pb_evaluators GTest::gtest_main)
+target_link_libraries(evaluators_test PRIVATE pb_evaluators pb_datasets GTest::gtest_main)
 gtest_discover_tests(evaluators_test DISCOVERY_TIMEOUT 120)

@@ -66,14 +66,15 @@ class SeededDraws final : public PlannedExperiment {
 
 FamilyRegistry TestFamilies() {
   FamilyRegistry r;
-  r.Add("seeded_draws", "test family", [](const ExperimentSpec& spec) -> Result<std::unique_ptr<PlannedExperiment>> {
-    int trials = 10, sleep_ms = 0;
-    std::vector<std::string> fail;
-    PB_RETURN_IF_ERROR(spec.root.Read("trials", &trials, 1, 100000));
-    PB_RETURN_IF_ERROR(spec.root.Read("fail_trials", &fail));
-    PB_RETURN_IF_ERROR(spec.root.Read("sleep_ms", &sleep_ms, 0, 1000));
-    return std::unique_ptr<PlannedExperiment>(new SeededDraws(spec, trials, fail, sleep_ms));
-  });
+  r.Add("seeded_draws", "test family",
+        [](const ExperimentSpec& spec, const FamilyContext&) -> Result<std::unique_ptr<PlannedExperiment>> {
+          int trials = 10, sleep_ms = 0;
+          std::vector<std::string> fail;
+          PB_RETURN_IF_ERROR(spec.root.Read("trials", &trials, 1, 100000));
+          PB_RETURN_IF_ERROR(spec.root.Read("fail_trials", &fail));
+          PB_RETURN_IF_ERROR(spec.root.Read("sleep_ms", &sleep_ms, 0, 1000));
+          return std::unique_ptr<PlannedExperiment>(new SeededDraws(spec, trials, fail, sleep_ms));
+        });
   return r;
 }
 

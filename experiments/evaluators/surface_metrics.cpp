@@ -1,4 +1,4 @@
-#include "experiments/families/p14_gng/surface_metrics.h"
+#include "experiments/evaluators/surface_metrics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "datasets/core/check.h"
 
-namespace perceptbench::experiments::p14 {
+namespace perceptbench::evaluators {
 namespace {
 
 using Eigen::Vector3d;
@@ -289,4 +289,4 @@ Result<SurfaceScore> ScoreSurface(const Mesh& reconstruction, const Mesh& truth,
   return s;
 }
 
-}  // namespace perceptbench::experiments::p14
+}  // namespace perceptbench::evaluators

@@ -1,6 +1,6 @@
 // Ground-truth surface metrics of the p14 family on meshes with known answers: a plane against itself,
 // against a shifted copy, against a smaller patch, a sphere, degenerate triangles, triangle quality.
-#include "experiments/families/p14_gng/surface_metrics.h"
+#include "experiments/evaluators/surface_metrics.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "datasets/procedural/primitives.h"
 
-namespace perceptbench::experiments::p14 {
+namespace perceptbench::evaluators {
 namespace {
 
 using Eigen::Vector3d;
@@ -183,4 +183,4 @@ TEST(TriangleQualityTest, EquilateralIsOneAndSlivers) {
 }
 
 }  // namespace
-}  // namespace perceptbench::experiments::p14
+}  // namespace perceptbench::evaluators

@@ -1,4 +1,4 @@
-// Ground-truth scores of a reconstructed surface (paper p14, "beyond the paper": the paper had no true
+// Ground-truth scores of a reconstructed surface (used by p14, "beyond the paper": the paper had no true
 // surface; our clouds are rendered from known meshes, so we have one). Pure functions over meshes and
 // point sets, Eigen only. Units: metres; any common frame (the family uses the camera frame).
 //
@@ -20,7 +20,7 @@
 #include "datasets/core/status.h"
 #include "datasets/mesh.h"
 
-namespace perceptbench::experiments::p14 {
+namespace perceptbench::evaluators {
 
 /// Exact closest-point queries against the triangles of a mesh; a uniform grid over the triangles'
 /// bounding boxes with ring-by-ring search keeps a query near O(1) for evenly sized triangles.
@@ -99,4 +99,4 @@ Result<SurfaceScore> ScoreSurface(const Mesh& reconstruction, const Mesh& truth,
                                   const std::vector<Eigen::Vector3d>& visible_points,
                                   const SurfaceScoreOptions& options = {});
 
-}  // namespace perceptbench::experiments::p14
+}  // namespace perceptbench::evaluators

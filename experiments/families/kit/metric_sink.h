@@ -1,0 +1,24 @@
+// Adds headline metrics to a report: accuracy-type values with their direction, and timings with
+// their per-sample values (compare tests timings by ratio of medians over those samples).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "reports/result_model.h"
+
+namespace perceptbench::experiments::kit {
+
+class MetricSink {
+ public:
+  explicit MetricSink(reports::ExperimentReport* report) : report_(report) {}
+  /// A metric named `name` (unique in the experiment; tolerances and paper.published refer to it).
+  void Add(const std::string& name, double value, reports::Direction direction);
+  /// A timing metric (lower is better) whose value is the mean of `samples_ms`; nothing when empty.
+  void AddMeanTiming(const std::string& name, const std::vector<double>& samples_ms);
+
+ private:
+  reports::ExperimentReport* report_;
+};
+
+}  // namespace perceptbench::experiments::kit

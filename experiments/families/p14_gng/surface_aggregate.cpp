@@ -1,0 +1,235 @@
+// The report of the "surface_reconstruction" family: headline metrics per (group, method), the summary
+// table, the traces at the recorded epochs (p14 Fig. 3), the swept method param (Fig. 4), the added
+// noise level (beyond the paper) and the network pictures (Figs. 4-6).
+#include <algorithm>
+#include <charconv>
+
+#include "experiments/families/kit/group_summaries.h"
+#include "experiments/families/kit/row_index.h"
+#include "experiments/families/p14_gng/surface_family.h"
+#include "reports/text_format.h"
+
+namespace perceptbench::experiments::p14 {
+
+SurfaceRows::SurfaceRows()
+    : method_name(schema.Label("method_name", "registered method name (the method column is its label)")),
+      category(schema.Label("category", "procedural CAD category")),
+      model(schema.Label("model", "CAD model id (category + instance)")),
+      group(schema.Label("group", "trial group: added noise level and swept value, '' without either")),
+      picture_png(schema.Label("picture_png", "base64 PNG of the reconstructed network (pictures.methods)")),
+      points(schema.Value("points", "points", "input points handed to the method")),
+      added_sigma_mm(schema.Value("added_sigma_mm", "mm", "isotropic noise added on top of the sensor model")),
+      nodes(schema.Value("nodes", "vertices", "vertices (neurons) of the reconstruction")),
+      edges(schema.Value("edges", "edges", "edges of the reconstruction")),
+      triangles(schema.Value("triangles", "triangles", "triangles of the reconstruction")),
+      eps_mm(schema.Value("eps_mm", "mm", "p14 Eq. 1: mean vertex to nearest input point distance")),
+      eps_rel(schema.Value("eps_rel", "fraction", "eps over the input's bounding-box diagonal")),
+      epochs(schema.Value("epochs", "epochs", "epochs the method ran (length of its eps_g trace)")),
+      sweep_value(schema.ValueFamily("sweep.", "sweep.<param>", "", "the swept method param's value")),
+      accuracy_mm(schema.Value("accuracy_mm", "mm", "mean distance, reconstruction to the visible true surface")),
+      accuracy_max_mm(schema.Value("accuracy_max_mm", "mm", "max distance, reconstruction to the true surface")),
+      completeness_mm(
+          schema.Value("completeness_mm", "mm", "mean distance, visible true points to the reconstruction")),
+      completeness_max_mm(schema.Value("completeness_max_mm", "mm", "max distance, true points to the reconstruction")),
+      chamfer_mm(schema.Value("chamfer_mm", "mm", "(mean accuracy + mean completeness) / 2")),
+      hausdorff_mm(schema.Value("hausdorff_mm", "mm", "symmetric Hausdorff distance on the samples")),
+      coverage(schema.Value("coverage", "fraction", "visible true points within the coverage tolerance")),
+      radius_ratio(schema.Value("radius_ratio", "", "mean triangle radius ratio (1 = equilateral)")),
+      min_angle_deg(schema.Value("min_angle_deg", "deg", "mean smallest triangle angle")),
+      skinny_fraction(schema.Value("skinny_fraction", "fraction", "triangles with a small minimum angle")),
+      reconstruct(schema.Timing("reconstruct", "wall time of Reconstruct()")),
+      stage(schema.TimingFamily("stage.", "stage.<name>", "the method's own stage times")) {
+  for (const std::string& trace : TraceNames()) {
+    trace_final.push_back(schema.Value(trace + "_final", "", "last value of the method's " + trace + " trace"));
+    trace_at.push_back(schema.ValueFamily(trace + "@e", trace + "@e<epoch, 3 digits>", "",
+                                          "the " + trace + " trace at a recorded epoch"));
+  }
+}
+
+const SurfaceRows& Rows() {
+  static const SurfaceRows kRows;
+  return kRows;
+}
+
+std::string EpochKey(const std::string& trace, int epoch) {
+  std::string digits = std::to_string(epoch);
+  if (digits.size() < 3) digits.insert(0, 3 - digits.size(), '0');
+  return trace + "@e" + digits;
+}
+
+namespace {
+
+using reports::Direction;
+using reports::ResultRow;
+
+std::string Slug(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
+  return out;
+}
+
+/// "%g" in the C locale: the numbers in picture captions.
+std::string ShortNumber(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, 6);
+  return std::string(buf, r.ptr);
+}
+
+/// The per-(group, method) headline metrics, in the summary table's column order.
+std::vector<kit::Headline> Headlines() {
+  const SurfaceRows& f = Rows();
+  return {{&f.trace_final[0], Direction::kLowerIsBetter}, {&f.eps_mm, Direction::kLowerIsBetter},
+          {&f.eps_rel, Direction::kLowerIsBetter},        {&f.epochs, Direction::kLowerIsBetter},
+          {&f.nodes, Direction::kHigherIsBetter},         {&f.edges, Direction::kHigherIsBetter},
+          {&f.triangles, Direction::kHigherIsBetter},     {&f.points, Direction::kHigherIsBetter},
+          {&f.accuracy_mm, Direction::kLowerIsBetter},    {&f.completeness_mm, Direction::kLowerIsBetter},
+          {&f.chamfer_mm, Direction::kLowerIsBetter},     {&f.hausdorff_mm, Direction::kLowerIsBetter},
+          {&f.coverage, Direction::kHigherIsBetter},      {&f.radius_ratio, Direction::kHigherIsBetter},
+          {&f.min_angle_deg, Direction::kHigherIsBetter}, {&f.skinny_fraction, Direction::kLowerIsBetter}};
+}
+
+std::vector<std::string> Labels(const std::vector<MethodSpec>& methods) {
+  std::vector<std::string> out;
+  for (const auto& m : methods) out.push_back(m.label);
+  return out;
+}
+
+/// One trace of one (method, group): mean and std charts over epochs per category, and the table.
+void AddTrace(size_t trace_index, const kit::RowRefs& rs, const std::string& label, const std::string& g,
+              const SurfaceReportInput& in, kit::MetricSink* sink, reports::ExperimentReport* report) {
+  const std::string& trace = TraceNames()[trace_index];
+  const std::string suffix = (g.empty() ? "" : "/" + g) + "/" + label;
+  const std::string tail = label + (g.empty() ? "" : "_" + Slug(g));
+  reports::LineChartFigure mean_fig, sd_fig;
+  mean_fig.id = "trace_mean_" + trace + "_" + tail;
+  mean_fig.title = trace + " mean over instances vs epoch, " + label + (g.empty() ? "" : ", " + g);
+  mean_fig.x_label = "epoch";
+  mean_fig.y_label = trace + " (method units; eps_g: metres)";
+  sd_fig = mean_fig;
+  sd_fig.id = "trace_std_" + trace + "_" + tail;
+  sd_fig.title = trace + " standard deviation over instances vs epoch, " + label + (g.empty() ? "" : ", " + g);
+  reports::Table table{"trace_" + trace + "_" + tail,
+                       trace + " mean (std) per category at the recorded epochs, " + label,
+                       {"category"},
+                       {}};
+  for (int e : in.params->trace_epochs) table.columns.push_back("epoch_" + std::to_string(e));
+  std::vector<std::string> categories = in.params->categories;
+  categories.push_back("all");
+  for (const std::string& c : categories) {
+    const kit::RowRefs cat_rows = c == "all" ? rs : kit::Where(rs, Rows().category, c);
+    reports::LineSeries ms{c, {}, {}}, ss{c, {}, {}};
+    std::vector<std::string> line{c};
+    for (int e : in.params->trace_epochs) {
+      const std::string key = EpochKey(trace, e);
+      const auto s = kit::Summarize(cat_rows, Rows().trace_at[trace_index].At(key));
+      if (!s) {
+        line.push_back("");
+        continue;
+      }
+      ms.x.push_back(e);
+      ms.y.push_back(s->mean);
+      ss.x.push_back(e);
+      ss.y.push_back(s->sd);
+      line.push_back(reports::FormatFixed(s->mean, 5) + " (" + reports::FormatFixed(s->sd, 5) + ")");
+      if (c == "all") {
+        sink->Add(key + suffix, s->mean, Direction::kLowerIsBetter);
+        sink->Add(key + "_std" + suffix, s->sd, Direction::kLowerIsBetter);
+      }
+    }
+    if (!ms.x.empty()) {
+      mean_fig.series.push_back(ms);
+      sd_fig.series.push_back(ss);
+    }
+    table.rows.push_back(std::move(line));
+  }
+  if (mean_fig.series.empty()) return;
+  report->line_charts.push_back(std::move(mean_fig));
+  report->line_charts.push_back(std::move(sd_fig));
+  report->tables.push_back(std::move(table));
+}
+
+/// Traces recorded at epochs (p14 Fig. 3): every trace some row holds, per method and group.
+void AddTraces(const std::vector<ResultRow>& rows, const kit::RowIndex& index, const SurfaceReportInput& in,
+               kit::MetricSink* sink, reports::ExperimentReport* report) {
+  std::set<std::string> recorded;
+  for (const auto& r : rows) {
+    for (const auto& [key, v] : r.values) {
+      const auto at = key.find("@e");
+      if (at != std::string::npos) recorded.insert(key.substr(0, at));
+    }
+  }
+  std::vector<size_t> traces;  // in name order
+  for (const std::string& name : recorded) {
+    const auto& names = TraceNames();
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it != names.end()) traces.push_back(size_t(it - names.begin()));
+  }
+  for (size_t t : traces) {
+    for (const auto& m : *in.row_methods) {
+      for (const std::string& g : *in.groups) {
+        const kit::RowRefs& rs = index.Ok(m.label, g);
+        if (!rs.empty()) AddTrace(t, rs, m.label, g, in, sink, report);
+      }
+    }
+  }
+}
+
+void AddPictures(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) {
+  const SurfaceRows& f = Rows();
+  for (const auto& r : rows) {
+    if (f.picture_png.Get(r).empty()) continue;
+    reports::ImageFigure img;
+    img.id = "picture_" + Slug(r.trial_id + "_" + r.method);
+    img.title = r.trial_id + ", " + r.method;
+    auto v = [&](const kit::ValueField& field) {
+      const auto x = field.Get(r);
+      return x ? ShortNumber(*x) : std::string("-");
+    };
+    img.caption = "nodes " + v(f.nodes) + ", edges " + v(f.edges) + ", triangles " + v(f.triangles) +
+                  ", eps_g (method) " + v(f.trace_final[0]) + " m, eps (harness) " + v(f.eps_mm) + " mm" +
+                  (f.chamfer_mm.Get(r) ? ", Chamfer to the true surface " + v(f.chamfer_mm) + " mm" : "") +
+                  ". Spheres: vertices sized and coloured (viridis) by the per-vertex value (p14: mean APSP "
+                  "length); dark lines: edges; light surface: triangles; grey dots: input points.";
+    img.png_base64 = f.picture_png.Get(r);
+    report->images.push_back(std::move(img));
+  }
+}
+
+}  // namespace
+
+Status AggregateSurfaceRows(const std::vector<ResultRow>& rows, const SurfaceReportInput& in,
+                            reports::ExperimentReport* report) {
+  const SurfaceRows& f = Rows();
+  const kit::RowIndex index(rows, &f.group);
+  const std::vector<std::string> methods = Labels(*in.row_methods);
+  kit::MetricSink sink(report);
+  report->tables.push_back(kit::MeansByMethodAndGroup("summary", "Means per method and group (ok rows)", index, methods,
+                                                      *in.groups, Headlines(), f.reconstruct, &sink));
+  // Run time over every ok row of the method (p14: "average response time about 115 ms").
+  for (const std::string& m : methods) {
+    sink.AddMeanTiming("reconstruct_ms_mean/" + m, kit::Collect(index.AllOk(m), f.reconstruct));
+  }
+  AddTraces(rows, index, in, &sink, report);
+  auto add_curves = [&](std::vector<reports::LineChartFigure> charts) {
+    for (auto& c : charts) report->line_charts.push_back(std::move(c));
+  };
+  if (!in.params->sweep_values.empty()) {
+    // p14 Fig. 4: the swept method param (the paper's curve is a paper.curves entry on sweep_eps_g_final).
+    const std::string& param = in.params->sweep_param;
+    add_curves(kit::MeanCurvesOverGroups(
+        index, methods, {&f.trace_final[0], &f.eps_mm, &f.nodes, &f.edges, &f.triangles, &f.chamfer_mm},
+        f.sweep_value.At("sweep." + param), "sweep_", " vs " + param + " (mean over instances)", param));
+  }
+  if (in.params->added_sigma_mm.size() > 1) {
+    add_curves(kit::MeanCurvesOverGroups(index, methods,
+                                         {&f.chamfer_mm, &f.hausdorff_mm, &f.accuracy_mm, &f.completeness_mm,
+                                          &f.coverage, &f.triangles, &f.radius_ratio, &f.eps_mm},
+                                         f.added_sigma_mm, "noise_",
+                                         " vs added isotropic noise on top of the sensor model (mean over instances)",
+                                         "added sigma (mm)"));
+  }
+  AddPictures(rows, report);
+  return Status::Ok();
+}
+
+}  // namespace perceptbench::experiments::p14

@@ -1,0 +1,105 @@
+// The common parts of a report that BuildReport adds to every family's aggregation: the paper's
+// claims with their verdicts (paper.claims) and the paper's curves on our figures (paper.curves),
+// each checked against what the experiment reports.
+#include "experiments/runner/report_output.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "datasets/core/atomic_file.h"
+#include "reports/json_writer.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Reports fixed counts (Newcombe's example: 56/70 vs 48/80) and one line chart "curve".
+class FixedReport final : public PlannedExperiment {
+ public:
+  const std::vector<std::string>& TrialIds() const override { return ids_; }
+  std::vector<reports::ResultRow> RunTrial(size_t, WorkerContext&) const override { return {}; }
+  Status Aggregate(const std::vector<reports::ResultRow>&, reports::ExperimentReport* report) const override {
+    for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
+             {"hits/a", 56}, {"n/a", 70}, {"hits/b", 48}, {"n/b", 80}}) {
+      report->metrics.push_back({name, value, reports::Direction::kHigherIsBetter, 0.0, false, {}});
+    }
+    report->line_charts.push_back({"curve", "ours", "x", "y", {{"ours", {1, 2}, {3, 4}}}, {}});
+    return Status::Ok();
+  }
+
+ private:
+  std::vector<std::string> ids_{"t"};
+};
+
+class ReportOutputTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("pb_report_output_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  Result<reports::ExperimentReport> Build(const std::string& paper_extra) {
+    const std::string path = (dir_ / "spec.yaml").string();
+    EXPECT_TRUE(WriteFileAtomic(path, "id: fixed\ntitle: t\ntask: fixed\npaper:\n  citation: none\n" + paper_extra).ok());
+    auto spec = LoadExperimentSpec(path, false);
+    if (!spec.ok()) return spec.status();
+    return BuildReport(*spec, FixedReport(), {}, RunContext{});
+  }
+  fs::path dir_;
+};
+
+TEST_F(ReportOutputTest, PaperClaimsGetTheirVerdictFromOurMetrics) {
+  auto report = Build(R"(  claims:
+    - {id: a_beats_b, statement: "A beats B", higher: {name: A, successes: hits/a, n: n/a}, than: {name: B, successes: hits/b, n: n/b}}
+    - {id: b_beats_a, statement: "B beats A", higher: {successes: hits/b, n: n/b}, than: {successes: hits/a, n: n/a}}
+)");
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->claims.size(), 2u);
+  EXPECT_EQ(report->claims[0].verdict, reports::ClaimVerdict::kConfirmed);
+  EXPECT_NEAR(*report->claims[0].interval_low, 5.24, 5e-3);   // Newcombe 1998, Table II (a): 0.0524
+  EXPECT_NEAR(*report->claims[0].interval_high, 33.39, 5e-3);  // and 0.3339
+  EXPECT_EQ(report->claims[1].verdict, reports::ClaimVerdict::kRefuted);
+  EXPECT_NE(report->claims[1].evidence.find("hits/b 48/80"), std::string::npos) << report->claims[1].evidence;
+  // The claims travel through summary.json.
+  auto json = reports::FormatSummaryJson(*report, std::string(64, '0'));
+  ASSERT_TRUE(json.ok());
+  auto back = reports::ParseSummaryJson(*json, "summary.json");
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  ASSERT_EQ(back->claims.size(), 2u);
+  EXPECT_EQ(back->claims[1].verdict, reports::ClaimVerdict::kRefuted);
+  EXPECT_EQ(back->claims[0].statement, "A beats B");
+}
+
+TEST_F(ReportOutputTest, AClaimOnAnUnreportedMetricIsAnErrorAtItsEntry) {
+  auto report = Build(R"(  claims:
+    - {id: typo, statement: "x", higher: {successes: hits/c, n: n/a}, than: {successes: hits/b, n: n/b}}
+)");
+  ASSERT_FALSE(report.ok());
+  EXPECT_NE(report.status().message().find("spec.yaml:7:7"), std::string::npos) << report.status().message();
+  EXPECT_NE(report.status().message().find("'hits/c' is not reported"), std::string::npos);
+}
+
+TEST_F(ReportOutputTest, PaperCurvesAreDrawnOnTheirFigure) {
+  auto report = Build(R"(  curves:
+    - {name: "paper Fig. 1", figure: curve, x: [1, 2], y: [5, 6]}
+)");
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->line_charts.size(), 1u);
+  ASSERT_EQ(report->line_charts[0].published.size(), 1u);
+  EXPECT_EQ(report->line_charts[0].published[0].name, "paper Fig. 1");
+  EXPECT_EQ(report->line_charts[0].published[0].y, (std::vector<double>{5, 6}));
+  auto bad = Build(R"(  curves:
+    - {name: "paper Fig. 1", figure: nope, x: [1, 2], y: [5, 6]}
+)");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("figure 'nope' is not a figure of this experiment (its line charts: curve)"),
+            std::string::npos)
+      << bad.status().message();
+}
+
+}  // namespace
+}  // namespace perceptbench::experiments
