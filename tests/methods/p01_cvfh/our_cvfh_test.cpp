@@ -25,7 +25,7 @@ namespace {
 TEST(P01OurCvfhTest, FullSizeNoisyBallViewThatAbortedPclNowGivesSignatures) {
   setenv("LP_NUM_THREADS", "0", 0);
   auto renderer = CreateOsmesaRenderer();
-  if (!renderer.ok()) GTEST_SKIP() << "OSMesa unavailable: " << renderer.status().message();
+  ASSERT_TRUE(renderer.ok()) << "OSMesa is required: " << renderer.status().message();
   ViewSamplingParams vs;
   vs.kind = ViewKind::kIcosahedronVertices;
   vs.subdivision_level = 1;

@@ -81,7 +81,7 @@ TEST(P01ViewSymmetryTest, RelatesCamerasBySymmetriesUpToRoll) {
 
 TEST(P01SymmetricViewsTest, CylinderViewsCollapseAndAsymmetricModelsKeepAll) {
   auto cylinder = RenderViews("cylinder", ViewKind::kIcosahedronVertices, 1);
-  if (!cylinder.ok()) GTEST_SKIP() << "rendering unavailable: " << cylinder.status().message();
+  ASSERT_TRUE(cylinder.ok()) << "rendering failed (OSMesa is required): " << cylinder.status().message();
   ASSERT_EQ(cylinder.value().views.size(), 42u);
   PoseTrainingSet training{{cylinder.value().model}, cylinder.value().views};
 
@@ -118,7 +118,7 @@ TEST(P01SymmetricViewsTest, CylinderViewsCollapseAndAsymmetricModelsKeepAll) {
 
 TEST(P01NnClassifierTest, SeparatesTwoShapes) {
   auto cyl = RenderViews("cylinder", ViewKind::kIcosahedronVertices, 0);
-  if (!cyl.ok()) GTEST_SKIP() << "rendering unavailable: " << cyl.status().message();
+  ASSERT_TRUE(cyl.ok()) << "rendering failed (OSMesa is required): " << cyl.status().message();
   auto book = RenderViews("book", ViewKind::kIcosahedronVertices, 0);
   ASSERT_TRUE(book.ok());
   std::vector<LabeledSample> training;
