@@ -232,8 +232,8 @@ CompareResult Compare(const ExperimentReport& base, const ExperimentReport& next
   }
   // Provenance: every flattened key whose text differs.
   std::map<std::string, std::string> bp, np;
-  for (auto& [k, v] : FlattenJson(base.provenance)) bp[k] = v;
-  for (auto& [k, v] : FlattenJson(next.provenance)) np[k] = v;
+  for (auto& [k, v] : FlattenJson(*base.provenance)) bp[k] = v;
+  for (auto& [k, v] : FlattenJson(*next.provenance)) np[k] = v;
   std::set<std::string> keys;
   for (const auto& kv : bp) keys.insert(kv.first);
   for (const auto& kv : np) keys.insert(kv.first);

@@ -345,8 +345,8 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
        "<a href=\"#provenance\">Provenance</a></nav>\n</header>\n";
 
   // Provenance warnings (e.g. "Debug build: timings are not representative", reliability.md G10).
-  const auto warnings = report.provenance.find("warnings");
-  if (warnings != report.provenance.end() && warnings->is_array() && !warnings->empty()) {
+  const auto warnings = report.provenance->find("warnings");
+  if (warnings != report.provenance->end() && warnings->is_array() && !warnings->empty()) {
     b += "<div class=\"note warn\"><b>Warnings</b><ul>";
     for (const auto& w : *warnings) {
       b += "<li>" + H(w.is_string() ? w.get<std::string>() : w.dump()) + "</li>";
@@ -485,7 +485,7 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
     }
   }
 
-  b += "<h2 id=\"provenance\">Provenance</h2>\n" + ProvenanceBlock(report.provenance);
+  b += "<h2 id=\"provenance\">Provenance</h2>\n" + ProvenanceBlock(*report.provenance);
   b += "<p class=\"meta\">Chart library: " + H(assets.versions) + ".</p>\n";
   return RenderPage(title + " | perceptbench", b, charts.specs());
 }

@@ -210,7 +210,7 @@ Status ValidateReportParts(const ExperimentReport& report) {
       return InvalidInput(where + ": upper must be empty or sized like values");
     }
   }
-  if (!report.provenance.is_object()) {
+  if (!report.provenance->is_object()) {
     return InvalidInput("report '" + report.id + "': provenance must be a JSON object");
   }
   return Status::Ok();
@@ -305,7 +305,7 @@ Result<json> SummaryToJson(const ExperimentReport& report, const std::string& re
                       {"label_columns", cols.labels},
                       {"value_columns", cols.values},
                       {"timing_columns", cols.timings}};
-  j["provenance"] = report.provenance;
+  j["provenance"] = *report.provenance;
   return j;
 }
 

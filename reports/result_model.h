@@ -3,10 +3,11 @@
 #pragma once
 
 #include <map>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "reports/json_value.h"
 
 namespace perceptbench::reports {
 
@@ -108,7 +109,8 @@ struct ExperimentReport {
   std::vector<LineChartFigure> line_charts;
   std::vector<BarChartFigure> bar_charts;
   std::vector<ImageFigure> images;
-  nlohmann::json provenance = nlohmann::json::object();  // git, build, libraries, GL, CPU, seeds, config hash, argv
+  // A JSON object: git, build, libraries, GL, CPU, seeds, config hash, argv (*provenance is the json).
+  JsonValue provenance;
   // Row counts recorded in summary.json, set by ReadSummaryJson so readers that skip results.csv
   // (ReadOptions::read_rows = false, e.g. index and compare) still know them. Writers ignore it:
   // counts are always recomputed from `rows`.

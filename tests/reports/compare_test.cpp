@@ -142,8 +142,8 @@ TEST(CompareTest, MannWhitneyMatchesReference) {
 
 TEST(CompareTest, ProvenanceChangesAreListed) {
   ExperimentReport a = FullReport(), b = FullReport();
-  b.provenance["git"]["commit"] = "fedcba";
-  b.provenance["cpu_scaling"] = "performance";
+  (*b.provenance)["git"]["commit"] = "fedcba";
+  (*b.provenance)["cpu_scaling"] = "performance";
   const CompareResult r = Compare(a, b);
   ASSERT_EQ(r.provenance_changes.size(), 2u);
   EXPECT_EQ(r.provenance_changes[0].key, "cpu_scaling");

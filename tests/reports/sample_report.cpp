@@ -1,6 +1,7 @@
 #include "tests/reports/sample_report.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "reports/html_writer.h"
@@ -40,7 +41,7 @@ ExperimentReport TinyReport() {
   r.comparisons = {{"Table I, accuracy", 0.9, 0.5, "", "stand-in data"},
                    {"Table I, recall", std::nullopt, 0.25, "", ""}};
   r.tables = {{"table_1", "Table I", {"method", "accuracy"}, {{"cvfh", "0.5"}, {"vfh", ""}}}};
-  r.provenance = {{"git", {{"commit", "abc123"}, {"dirty", false}}}, {"seed", 7}};
+  *r.provenance = {{"git", {{"commit", "abc123"}, {"dirty", false}}}, {"seed", 7}};
   return r;
 }
 
@@ -108,7 +109,7 @@ ExperimentReport FullReport() {
   plain.labels = classes;
   plain.values = {6, 6, 6, std::nan("")};
   r.bar_charts.push_back(plain);
-  r.provenance = {{"git", {{"commit", "0123456789abcdef"}, {"dirty", true}}},
+  *r.provenance = {{"git", {{"commit", "0123456789abcdef"}, {"dirty", true}}},
                   {"build", {{"type", "Release"}, {"compiler", "GNU 12.2.0"}}},
                   {"libraries", {{"pcl", "1.13.0"}, {"opencv", "4.6.0"}}},
                   {"gl_renderer", "llvmpipe (LLVM 15.0.6, 256 bits)"},

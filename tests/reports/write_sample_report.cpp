@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   }
   ExperimentReport regressed = full;
   regressed.metrics[0].value -= 0.05;
-  regressed.provenance["git"]["commit"] = "fedcba9876543210";
+  (*regressed.provenance)["git"]["commit"] = "fedcba9876543210";
   const auto results = CompareAll({full, tiny}, {regressed});
   s = WriteCompareHtml(dir + "/compare.html", results, "baseline", "new");
   if (!s.ok()) {

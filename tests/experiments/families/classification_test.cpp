@@ -112,8 +112,8 @@ TEST_F(ClassificationTest, RenderCacheIsReusedAndGivesIdenticalResults) {
   auto cold = reports::ReadExperimentDir((dir_ / "cold" / "tiny_classification").string());
   auto warm = reports::ReadExperimentDir((dir_ / "warm" / "tiny_classification").string());
   ASSERT_TRUE(cold.ok() && warm.ok());
-  const auto& cold_cache = cold->provenance["run"]["render_cache"];
-  const auto& warm_cache = warm->provenance["run"]["render_cache"];
+  const auto& cold_cache = (*cold->provenance)["run"]["render_cache"];
+  const auto& warm_cache = (*warm->provenance)["run"]["render_cache"];
   // Every render of the first run is a miss,
   // every render of the second a hit.
   EXPECT_EQ(cold_cache["hits"].get<int>(), 0);
