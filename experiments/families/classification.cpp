@@ -1,5 +1,8 @@
 #include "experiments/families/classification.h"
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

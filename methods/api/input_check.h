@@ -2,6 +2,9 @@
 // cloud into a clean, finite, unorganized copy with is_dense recomputed, or an error status.
 #pragma once
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include <cstddef>
 #include <string>
 #include <vector>

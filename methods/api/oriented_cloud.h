@@ -3,6 +3,9 @@
 // method's own TU includes only its feature header (compile time on 2 cores).
 #pragma once
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include <string>
 
 #include "datasets/core/status.h"

@@ -1,16 +1,21 @@
 // What every method receives: one observation (a view of an object, a segment, or a scene).
-// PCL-light on purpose: only pcl/point_cloud.h and pcl/point_types.h.
+// PCL types are only forward-declared here; include <pcl/point_cloud.h> and <pcl/point_types.h>
+// where the points are used.
 #pragma once
 
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "datasets/core/image.h"
 #include "renderers/camera.h"
+
+namespace pcl {
+struct PointXYZRGB;
+template <typename PointT>
+class PointCloud;
+}  // namespace pcl
 
 namespace perceptbench {
 
@@ -26,7 +31,7 @@ struct Sample {
   /// LabelScore::nearest_id when the sample is a training sample.
   std::string id;
   /// The points (shared, immutable). Null or empty is bad input, reported in the result's status.
-  pcl::PointCloud<pcl::PointXYZRGB>::ConstPtr cloud;
+  std::shared_ptr<const pcl::PointCloud<pcl::PointXYZRGB>> cloud;  // pcl::PointCloud<>::ConstPtr
   /// Optional images aligned with an organized `cloud` (empty when absent): RGB 8-bit, depth metres
   /// (0 = no return), and the intrinsics they were taken with.
   RgbImage rgb;

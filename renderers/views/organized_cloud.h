@@ -1,12 +1,16 @@
 // RenderedView -> organized PCL cloud in the camera frame (OpenCV convention: x right, y down,
-// z forward, metres). Includes PCL headers: include it only where a PCL cloud is needed
-// (unproject.h has the PCL-free variant).
+// z forward, metres). PCL types are only forward-declared here; include <pcl/point_cloud.h> and
+// <pcl/point_types.h> where the cloud is used (unproject.h has the PCL-free variant).
 #pragma once
 
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-
 #include "renderers/renderer.h"
+
+namespace pcl {
+struct PointXYZ;
+struct PointXYZRGB;
+template <typename PointT>
+class PointCloud;
+}  // namespace pcl
 
 namespace perceptbench {
 

@@ -11,6 +11,8 @@
 //   LP_NUM_THREADS=0 xvfb-run -a build/tests/bench/render_bench
 // Without a display the PCL benchmark is skipped with a message.
 #include <benchmark/benchmark.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <chrono>
 #include <cmath>

@@ -1,5 +1,8 @@
 #include "experiments/families/p14_gng/surface_reconstruction.h"
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -3,6 +3,8 @@
 // classes (paper 0.1 ms; SVM < 50 ms). Single-threaded: PCL's NormalEstimation/RSDEstimation run
 // on the calling thread.
 #include <benchmark/benchmark.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <cmath>
 #include <memory>

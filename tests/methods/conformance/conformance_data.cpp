@@ -1,5 +1,8 @@
 #include "tests/methods/conformance/conformance_data.h"
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <limits>

@@ -2,6 +2,9 @@
 // models rendered with the real OSMesa renderer (rendered once per process, then shared).
 #pragma once
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include <string>
 #include <vector>
 

@@ -1,6 +1,8 @@
 // Conformance suite of the surface-reconstruction family: the same checks over every registered
 // SurfaceReconstructor. A new method registered in RegisterBuiltinMethods is picked up without edits.
 #include <gtest/gtest.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <cmath>
 #include <limits>

@@ -1,6 +1,8 @@
 #include "methods/p14_gng/p14_gng.h"
 
 #include <gtest/gtest.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <algorithm>
 #include <cmath>

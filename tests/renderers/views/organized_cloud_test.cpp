@@ -1,6 +1,8 @@
 #include "renderers/views/organized_cloud.h"
 
 #include <gtest/gtest.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <cmath>
 

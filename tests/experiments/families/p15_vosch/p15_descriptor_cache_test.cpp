@@ -5,6 +5,8 @@
 #include "experiments/families/p15_vosch/p15_descriptor_cache.h"
 
 #include <gtest/gtest.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 #include <unistd.h>
 
 #include <filesystem>

@@ -1,6 +1,8 @@
 #include "methods/baselines/greedy_projection/greedy_projection.h"
 
 #include <gtest/gtest.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <cmath>
 #include <memory>

@@ -1,6 +1,8 @@
 #include "methods/baselines/marching_cubes/marching_cubes.h"
 
 #include <gtest/gtest.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <cmath>
 #include <memory>

@@ -1,6 +1,8 @@
 #include "methods/baselines/poisson/poisson.h"
 
 #include <gtest/gtest.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <cmath>
 #include <memory>

@@ -1,6 +1,8 @@
 #include "methods/baselines/vfh_nn/vfh_nn_pose.h"
 
 #include <gtest/gtest.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <cmath>
 #include <memory>
