@@ -12,7 +12,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(PB_BUILD_TESTS "Build unit, integration and peer tests" ON)
-option(PB_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
+# Benchmarks have no ctest entry: off in the default build, on in scripts/nightly.sh.
+option(PB_BUILD_BENCHMARKS "Build Google Benchmark targets (tests/bench)" OFF)
 option(PB_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(PB_PRECOMPILED_HEADERS "Precompile the PCL/Eigen headers shared by the PCL-heavy targets" ON)
 

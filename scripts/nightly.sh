@@ -5,7 +5,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${PB_BUILD_DIR:-$root/build}
 out=${1:-$root/reports/nightly/$(date -u +%Y-%m-%d)}
-"$root/scripts/setup.sh" "$build"
+# The default build leaves the Google Benchmark targets out (no test runs them); nightly builds them too.
+PB_CMAKE_ARGS="-DPB_BUILD_BENCHMARKS=ON ${PB_CMAKE_ARGS:-}" "$root/scripts/setup.sh" "$build"
 export LP_NUM_THREADS=${LP_NUM_THREADS:-0}
 pb="$build/experiments/perceptbench"
 status=0

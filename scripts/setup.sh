@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian packages, npm chart assets) and configures + builds Release.
 # Usage: scripts/setup.sh [BUILD_DIR]   (default: build). Idempotent: a second run only rebuilds.
+# PB_CMAKE_ARGS (e.g. "-DPB_BUILD_BENCHMARKS=ON", as scripts/nightly.sh sets) is passed to cmake.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
@@ -36,8 +37,10 @@ export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 # Precompiled headers (PB_PRECOMPILED_HEADERS) are cacheable only with these sloppiness settings.
 export CCACHE_SLOPPINESS=${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}
-if [ ! -f "$build/build.ninja" ]; then
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Extra cache entries (PB_CMAKE_ARGS) re-run the configure step on an existing build folder too.
+read -r -a cmake_args <<< "${PB_CMAKE_ARGS:-}"
+if [ ! -f "$build/build.ninja" ] || [ ${#cmake_args[@]} -gt 0 ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${cmake_args[@]}" >/dev/null
 fi
 start=$(date +%s)
 cmake --build "$build" -j "$(nproc)"
