@@ -38,20 +38,38 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
-# PCL exports its flags as plain variables; wrap them once in an interface target.
+# PCL exports its flags as plain variables; wrap them once in an interface target that only the
+# modules whose sources include PCL headers link (datasets, scenes and renderers PRIVATE; methods
+# PUBLIC because its headers expose PCL types). Compile side: PCL's own include folder (Eigen, Boost,
+# FLANN and qhull are in the default paths) and PCL's definitions. Link side: PCL_LIBRARIES as
+# LINK_ONLY, so the VTK / Qt / OpenNI include folders and QT_* definitions carried by PCL's imported
+# targets reach no translation unit (the peer test and render_bench link VTK themselves).
 add_library(pb_pcl INTERFACE)
-target_include_directories(pb_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
-target_link_libraries(pb_pcl INTERFACE ${PCL_LIBRARIES})
+set(pb_pcl_include_dirs ${PCL_INCLUDE_DIRS})
+list(FILTER pb_pcl_include_dirs INCLUDE REGEX "pcl-[0-9.]+$|eigen3$")
+target_include_directories(pb_pcl SYSTEM INTERFACE ${pb_pcl_include_dirs})
 target_compile_definitions(pb_pcl INTERFACE ${PCL_DEFINITIONS})
+foreach(lib IN LISTS PCL_LIBRARIES)
+  target_link_libraries(pb_pcl INTERFACE $<LINK_ONLY:${lib}>)
+endforeach()
 
-# The PCL/Eigen headers most translation units of a PCL-heavy target include, precompiled once per
-# target (pcl/point_types.h + search/kdtree.h alone are ~4 s of parsing per translation unit). With
-# ccache, scripts/setup.sh sets the sloppiness ccache needs to cache PCH builds.
+# The PCL/Eigen headers most translation units of a PCL-heavy target include (pcl/point_types.h +
+# search/kdtree.h alone are ~4 s of parsing per translation unit), precompiled once in pb_pcl_pch and
+# reused by every target that calls pb_pcl_precompiled_headers (REUSE_FROM: the consumers compile with
+# the same flags; -Winvalid-pch warns if one does not). Only targets whose sources mostly use PCL call
+# it. With ccache, scripts/setup.sh sets the sloppiness ccache needs to cache PCH builds.
+if(PB_PRECOMPILED_HEADERS)
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/pb_pcl_pch.cpp
+       CONTENT "// Anchor of the shared PCL precompiled header (CMakeLists.txt, pb_pcl_pch).\n")
+  add_library(pb_pcl_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/generated/pb_pcl_pch.cpp)
+  target_link_libraries(pb_pcl_pch PRIVATE pb_options pb_pcl)
+  target_precompile_headers(pb_pcl_pch PRIVATE
+    <Eigen/Core> <Eigen/Geometry> <pcl/point_types.h> <pcl/point_cloud.h> <pcl/search/kdtree.h>
+    <pcl/kdtree/kdtree_flann.h> <pcl/features/normal_3d.h> <pcl/filters/voxel_grid.h>)
+endif()
 function(pb_pcl_precompiled_headers target)
   if(PB_PRECOMPILED_HEADERS)
-    target_precompile_headers(${target} PRIVATE
-      <Eigen/Core> <Eigen/Geometry> <pcl/point_types.h> <pcl/point_cloud.h> <pcl/search/kdtree.h>
-      <pcl/kdtree/kdtree_flann.h> <pcl/features/normal_3d.h> <pcl/filters/voxel_grid.h>)
+    target_precompile_headers(${target} REUSE_FROM pb_pcl_pch)
   endif()
 endfunction()
 

@@ -12,8 +12,9 @@ add_library(pb_datasets STATIC
   mesh.cpp
   procedural/primitives.cpp
 )
-target_link_libraries(pb_datasets PUBLIC pb_core pb_pcl)
-pb_pcl_precompiled_headers(pb_datasets)
+# PCL only inside clouds/ and real/ (3 of ~25 sources; the headers forward-declare PCL types): PRIVATE,
+# and no precompiled header.
+target_link_libraries(pb_datasets PUBLIC pb_core PRIVATE pb_pcl)
 foreach(sub procedural mesh_io clouds real bop cache scenes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})

@@ -9,4 +9,4 @@ add_library(pb_scenes STATIC
   street.cpp
   tabletop.cpp
 )
-target_link_libraries(pb_scenes PUBLIC pb_datasets pb_renderers PRIVATE TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(pb_scenes PUBLIC pb_datasets pb_renderers PRIVATE pb_pcl TBB::tbb nlohmann_json::nlohmann_json)

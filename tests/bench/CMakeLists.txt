@@ -5,7 +5,7 @@ if(PB_BUILD_BENCHMARKS)
   # render_bench: OSMesa renderer vs PCL's RenderViewsTesselatedSphere (libpcl_apps + VTK + X; run
   # under `xvfb-run -a`, the PCL part is skipped with a message when no display can be opened).
   add_executable(render_bench render_bench.cpp)
-  target_link_libraries(render_bench PRIVATE pb_renderers benchmark::benchmark Threads::Threads)
+  target_link_libraries(render_bench PRIVATE pb_renderers pb_pcl benchmark::benchmark Threads::Threads)
   find_library(PB_PCL_APPS_LIBRARY pcl_apps)
   find_package(X11)
   find_path(PB_PCL_APPS_INCLUDE pcl/apps/render_views_tesselated_sphere.h PATHS ${PCL_INCLUDE_DIRS} NO_DEFAULT_PATH)

@@ -4,7 +4,7 @@ add_executable(datasets_test
   core/sha256_test.cpp
   procedural/primitives_test.cpp
 )
-target_link_libraries(datasets_test PRIVATE pb_datasets GTest::gtest_main)
+target_link_libraries(datasets_test PRIVATE pb_datasets pb_pcl GTest::gtest_main)
 foreach(sub procedural mesh_io clouds real bop cache scenes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})

@@ -1,7 +1,7 @@
 add_executable(renderers_test
   camera_test.cpp
 )
-target_link_libraries(renderers_test PRIVATE pb_renderers GTest::gtest_main)
+target_link_libraries(renderers_test PRIVATE pb_renderers pb_pcl GTest::gtest_main)
 foreach(sub osmesa views raycast sensors)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})

@@ -6,7 +6,7 @@ target_sources(renderers_test PRIVATE
 # Its own executable: it links VTK rendering and needs an X server, so ctest runs it under
 # `xvfb-run -a` when available (it skips with a message when no display can be opened).
 add_executable(pcl_renderer_peer_test pcl_renderer_peer_test.cpp)
-target_link_libraries(pcl_renderer_peer_test PRIVATE pb_renderers GTest::gtest_main)
+target_link_libraries(pcl_renderer_peer_test PRIVATE pb_renderers pb_pcl GTest::gtest_main)
 find_library(PB_PCL_APPS_LIBRARY pcl_apps)
 find_package(X11)
 find_path(PB_PCL_APPS_INCLUDE pcl/apps/render_views_tesselated_sphere.h PATHS ${PCL_INCLUDE_DIRS} NO_DEFAULT_PATH)
