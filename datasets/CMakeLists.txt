@@ -1,8 +1,10 @@
 # pb_datasets: data model, procedural CAD library, mesh/cloud I/O, scenes, BOP I/O, cache, real-data loaders.
 # Each sub-folder adds its own sources with target_sources() so modules can grow independently.
-# pb_core: the dependency-free base every module links (Status, atomic files, SHA-256, data root).
+# pb_core: the dependency-free base every module links (Status, checks, atomic files, SHA-256, data
+# root, camera intrinsics and Pose, images, rendered views, JSON field readers).
 add_library(pb_core STATIC
   core/atomic_file.cpp
+  core/camera.cpp
   core/data_root.cpp
   core/sha256.cpp
 )
@@ -15,7 +17,7 @@ add_library(pb_datasets STATIC
 # PCL only inside clouds/ and real/ (3 of ~25 sources; the headers forward-declare PCL types): PRIVATE,
 # and no precompiled header.
 target_link_libraries(pb_datasets PUBLIC pb_core PRIVATE pb_pcl)
-foreach(sub procedural mesh_io clouds real bop cache scenes)
+foreach(sub procedural mesh_io clouds real bop cache raycast scenes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

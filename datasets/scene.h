@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/mesh.h"
-#include "renderers/camera.h"
 
 namespace perceptbench {
 

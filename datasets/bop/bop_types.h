@@ -22,9 +22,9 @@
 #include <string>
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/core/image.h"
 #include "datasets/mesh.h"
-#include "renderers/camera.h"
 
 namespace perceptbench {
 

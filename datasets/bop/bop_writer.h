@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "datasets/bop/bop_types.h"
+#include "datasets/core/rendered_view.h"
 #include "datasets/core/status.h"
 #include "datasets/scene.h"
-#include "renderers/renderer.h"
 
 namespace perceptbench {
 

@@ -7,10 +7,10 @@
 #include <utility>
 #include <vector>
 
+#include "datasets/core/camera.h"
+#include "datasets/core/rendered_view.h"
 #include "datasets/core/status.h"
 #include "datasets/mesh.h"
-#include "renderers/camera.h"
-#include "renderers/renderer.h"
 
 namespace perceptbench {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "datasets/core/rendered_view.h"
 #include "datasets/core/status.h"
-#include "renderers/renderer.h"
 
 namespace perceptbench {
 

@@ -1,6 +1,6 @@
 # pb_scenes: scene composition (table-top and street), stable resting poses, GL-free ground truth.
-# Its own library because it ray casts with renderers/raycast: datasets' types stay free of
-# renderers (DESIGN.md "Dependencies point one way"); pb_scenes sits above both.
+# Its own library (above pb_datasets; ground truth ray casts with datasets/raycast): only the families
+# that compose scenes link it.
 add_library(pb_scenes STATIC
   ground_truth.cpp
   placement_internal.cpp
@@ -9,4 +9,4 @@ add_library(pb_scenes STATIC
   street.cpp
   tabletop.cpp
 )
-target_link_libraries(pb_scenes PUBLIC pb_datasets pb_renderers PRIVATE pb_pcl TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(pb_scenes PUBLIC pb_datasets PRIVATE pb_pcl TBB::tbb nlohmann_json::nlohmann_json)

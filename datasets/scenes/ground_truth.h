@@ -4,11 +4,11 @@
 
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/core/status.h"
 #include "datasets/mesh.h"
+#include "datasets/raycast/ray_caster.h"
 #include "datasets/scene.h"
-#include "renderers/camera.h"
-#include "renderers/raycast/ray_caster.h"
 
 namespace perceptbench {
 

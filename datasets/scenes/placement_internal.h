@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/core/rng.h"
 #include "datasets/core/status.h"
 #include "datasets/mesh.h"
+#include "datasets/raycast/ray_caster.h"
 #include "datasets/scenes/resting_poses.h"
-#include "renderers/camera.h"
-#include "renderers/raycast/ray_caster.h"
 
 namespace perceptbench::scenes_internal {
 

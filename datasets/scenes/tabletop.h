@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/core/status.h"
 #include "datasets/mesh.h"
 #include "datasets/scene.h"
 #include "datasets/scenes/resting_poses.h"
-#include "renderers/camera.h"
 
 namespace perceptbench {
 

@@ -13,9 +13,9 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "datasets/core/camera.h"    // Pose, CameraIntrinsics (header-only use)
 #include "datasets/core/status.h"
 #include "datasets/mesh.h"       // Symmetry (BOP models_info.json symmetries_discrete / _continuous)
-#include "renderers/camera.h"    // Pose, CameraIntrinsics (header-only use)
 
 namespace perceptbench::evaluators {
 

@@ -10,9 +10,9 @@
 
 #include <vector>
 
+#include "datasets/core/camera.h"      // CameraIntrinsics (header-only use)
 #include "datasets/core/image.h"   // DepthImage
 #include "datasets/core/status.h"
-#include "renderers/camera.h"      // CameraIntrinsics (header-only use)
 
 namespace perceptbench::evaluators {
 

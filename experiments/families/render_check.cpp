@@ -8,9 +8,9 @@
 #include <cmath>
 
 #include "datasets/procedural/cad_library.h"
+#include "datasets/raycast/ray_caster.h"
 #include "experiments/evaluators/timing_stats.h"
 #include "experiments/families/spec_readers.h"
-#include "renderers/raycast/ray_caster.h"
 #include "renderers/views/organized_cloud.h"
 #include "renderers/views/view_sampling.h"
 

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/core/status.h"
 #include "datasets/mesh.h"
 #include "methods/api/sample.h"
 #include "methods/api/stage_times.h"
-#include "renderers/camera.h"
 
 namespace perceptbench {
 

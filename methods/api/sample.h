@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "datasets/core/camera.h"
 #include "datasets/core/image.h"
-#include "renderers/camera.h"
 
 namespace pcl {
 struct PointXYZRGB;

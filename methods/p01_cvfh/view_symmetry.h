@@ -7,8 +7,8 @@
 
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/mesh.h"
-#include "renderers/camera.h"
 
 namespace perceptbench::p01 {
 

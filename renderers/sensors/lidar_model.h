@@ -1,5 +1,5 @@
 // Rotating multi-beam LIDAR like a Velodyne HDL-64E (the sensor of paper p03), simulated by ray
-// casting against the scene with the CPU BVH (renderers/raycast).
+// casting against the scene with the CPU BVH (datasets/raycast).
 //
 // Sensor frame: x forward, y left, z up (Velodyne/ROS convention), metres; the rotation axis is z.
 // Azimuth is measured from +x towards +y (counter-clockwise seen from above), degrees in [0, 360).
@@ -11,9 +11,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/core/status.h"
-#include "renderers/camera.h"
-#include "renderers/raycast/ray_caster.h"
+#include "datasets/raycast/ray_caster.h"
 
 namespace perceptbench {
 

@@ -1,6 +1,6 @@
 #include "renderers/sensors/sensor_params_json.h"
 
-#include "renderers/sensors/json_fields.h"
+#include "datasets/core/json_fields.h"
 
 namespace perceptbench {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/core/status.h"
-#include "renderers/camera.h"
 
 namespace perceptbench {
 

@@ -1,11 +1,12 @@
 add_executable(datasets_test
   mesh_test.cpp
   core/atomic_file_test.cpp
+  core/camera_test.cpp
   core/sha256_test.cpp
   procedural/primitives_test.cpp
 )
 target_link_libraries(datasets_test PRIVATE pb_datasets pb_pcl GTest::gtest_main)
-foreach(sub procedural mesh_io clouds real bop cache scenes)
+foreach(sub procedural mesh_io clouds real bop cache raycast scenes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -12,7 +12,7 @@
 #include "datasets/procedural/cad_library.h"
 #include "datasets/procedural/mesh_ops.h"
 #include "datasets/procedural/primitives.h"
-#include "renderers/raycast/ray_caster.h"
+#include "datasets/raycast/ray_caster.h"
 
 namespace perceptbench::p03 {
 namespace {

@@ -24,10 +24,10 @@
 #include <string>
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/core/status.h"
 #include "datasets/mesh.h"
 #include "methods/api/sample.h"
-#include "renderers/camera.h"
 #include "renderers/sensors/lidar_model.h"
 
 namespace perceptbench::p03 {

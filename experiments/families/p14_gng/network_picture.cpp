@@ -6,8 +6,8 @@
 #include <cmath>
 #include <Eigen/Geometry>
 
+#include "datasets/core/camera.h"
 #include "datasets/procedural/primitives.h"
-#include "renderers/camera.h"
 
 namespace perceptbench::experiments::p14 {
 namespace {

@@ -3,10 +3,10 @@
 #include <cmath>
 
 #include "datasets/procedural/cad_library.h"
+#include "datasets/raycast/ray_caster.h"
 #include "datasets/scenes/ground_truth.h"
 #include "datasets/scenes/street.h"
 #include "datasets/scenes/tabletop.h"
-#include "renderers/raycast/ray_caster.h"
 #include "renderers/sensors/lidar_model.h"
 #include "tests/datasets/scenes/scene_test_util.h"
 

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/core/status.h"
 #include "datasets/mesh.h"
 #include "methods/api/pose_estimator.h"
 #include "methods/api/sample.h"
 #include "methods/register_builtin.h"
-#include "renderers/camera.h"
 
 namespace perceptbench::testing {
 

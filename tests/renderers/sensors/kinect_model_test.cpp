@@ -6,7 +6,7 @@
 #include <set>
 
 #include "datasets/procedural/primitives.h"
-#include "renderers/raycast/ray_caster.h"
+#include "datasets/raycast/ray_caster.h"
 
 namespace perceptbench {
 namespace {

@@ -1,4 +1,4 @@
-#include "renderers/raycast/ray_caster.h"
+#include "datasets/raycast/ray_caster.h"
 
 #include <gtest/gtest.h>
 

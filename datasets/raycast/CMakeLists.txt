@@ -1,5 +1,5 @@
 # CPU BVH ray caster (analytic reference depth, LIDAR scene queries, GL-free ground truth).
-target_sources(pb_renderers PRIVATE
+target_sources(pb_datasets PRIVATE
   ray_caster.cpp
 )
-target_link_libraries(pb_renderers PRIVATE TBB::tbb)
+target_link_libraries(pb_datasets PRIVATE TBB::tbb)

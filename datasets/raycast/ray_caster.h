@@ -16,11 +16,11 @@
 #include <utility>
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/core/image.h"
+#include "datasets/core/rendered_view.h"
 #include "datasets/core/status.h"
 #include "datasets/mesh.h"
-#include "renderers/camera.h"
-#include "renderers/renderer.h"
 
 namespace perceptbench {
 

@@ -1,4 +1,4 @@
-#include "renderers/camera.h"
+#include "datasets/core/camera.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,3 @@
+target_sources(datasets_test PRIVATE
+  ray_caster_test.cpp
+)

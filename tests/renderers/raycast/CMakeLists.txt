@@ -1,3 +1,0 @@
-target_sources(renderers_test PRIVATE
-  ray_caster_test.cpp
-)
