@@ -4,3 +4,5 @@ target_sources(datasets_test PRIVATE
   scenes_test.cpp
 )
 target_link_libraries(datasets_test PRIVATE pb_scenes)
+# The street-scene tests scan their scenes with the LIDAR model (renderers/sensors).
+target_link_libraries(datasets_test PRIVATE pb_renderers)
