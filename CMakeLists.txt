@@ -23,6 +23,19 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+# Linking: lld when installed (scripts/setup.sh installs it): each executable links PCL, OpenCV,
+# VTK and Boost, ~20 s per link with GNU ld. --as-needed keeps only the shared libraries an
+# executable uses, which shortens every test process's start-up in the dynamic loader.
+option(PB_USE_LLD "Link with lld when it is available" ON)
+include(CheckLinkerFlag)
+if(PB_USE_LLD)
+  check_linker_flag(CXX "-fuse-ld=lld" PB_HAVE_LLD)
+  if(PB_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+add_link_options(LINKER:--as-needed)
+
 # ---- dependencies (Debian 12 packages; scripts/setup.sh installs them) ----
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree features filters segmentation sample_consensus surface registration)
@@ -53,19 +66,19 @@ foreach(lib IN LISTS PCL_LIBRARIES)
   target_link_libraries(pb_pcl INTERFACE $<LINK_ONLY:${lib}>)
 endforeach()
 
-# The PCL/Eigen headers most translation units of a PCL-heavy target include (pcl/point_types.h +
-# search/kdtree.h alone are ~4 s of parsing per translation unit), precompiled once in pb_pcl_pch and
-# reused by every target that calls pb_pcl_precompiled_headers (REUSE_FROM: the consumers compile with
-# the same flags; -Winvalid-pch warns if one does not). Only targets whose sources mostly use PCL call
-# it. With ccache, scripts/setup.sh sets the sloppiness ccache needs to cache PCH builds.
+# The PCL/Eigen headers nearly every translation unit of a PCL-heavy target includes, precompiled once
+# in pb_pcl_pch and reused by every target that calls pb_pcl_precompiled_headers (REUSE_FROM: the
+# consumers compile with compatible flags; -Winvalid-pch warns if one does not). Only these four
+# headers: measured (CPU s per TU, GCC 12), cvfh.cpp 7.2 without / 4.2 with them; adding
+# search/kdtree.h, kdtree_flann.h, normal_3d.h and voxel_grid.h (a 400 MB .gch) saved nothing in the
+# TUs that use them and cost ~1.4 s in every TU that does not. Only targets whose sources mostly use
+# PCL call it. With ccache, scripts/setup.sh sets the sloppiness ccache needs to cache PCH builds.
 if(PB_PRECOMPILED_HEADERS)
   file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/pb_pcl_pch.cpp
        CONTENT "// Anchor of the shared PCL precompiled header (CMakeLists.txt, pb_pcl_pch).\n")
   add_library(pb_pcl_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/generated/pb_pcl_pch.cpp)
   target_link_libraries(pb_pcl_pch PRIVATE pb_options pb_pcl)
-  target_precompile_headers(pb_pcl_pch PRIVATE
-    <Eigen/Core> <Eigen/Geometry> <pcl/point_types.h> <pcl/point_cloud.h> <pcl/search/kdtree.h>
-    <pcl/kdtree/kdtree_flann.h> <pcl/features/normal_3d.h> <pcl/filters/voxel_grid.h>)
+  target_precompile_headers(pb_pcl_pch PRIVATE <Eigen/Core> <Eigen/Geometry> <pcl/point_types.h> <pcl/point_cloud.h>)
 endif()
 function(pb_pcl_precompiled_headers target)
   if(PB_PRECOMPILED_HEADERS)
