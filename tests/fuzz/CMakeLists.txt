@@ -4,8 +4,11 @@
 # they are, uninstrumented: coverage feedback and ASan checks cover our code, while crashes, hangs and OOMs
 # anywhere (assimp included) are still caught.
 #
-#   pb_add_fuzzer(<name> <source>... [LINK <target-or-library>...] [INCLUDE_DIRS <dir>...]
-#                 [DEFINES <macro>...] [MAX_LEN <bytes>] [SMOKE_SECONDS <s>])
+#   pb_add_fuzzer(<name> <source>... [ARCHIVES <static-library-target>...] [LINK <target-or-library>...]
+#                 [INCLUDE_DIRS <dir>...] [DEFINES <macro>...] [MAX_LEN <bytes>] [SMOKE_SECONDS <s>])
+#
+# ARCHIVES are our g++-built static libraries, linked uninstrumented after the clang objects: for code
+# the fuzzer only calls to make its seeds (e.g. the procedural CAD library), not code under test.
 #
 # builds ${CMAKE_CURRENT_BINARY_DIR}/bin/<name> (target <name>, part of ALL) and adds the ctest `fuzz_<name>` that runs it for
 # SMOKE_SECONDS (default PB_FUZZ_SECONDS) with OSS-Fuzz's limits (-rss_limit_mb=2560 -timeout=25). Sources are
@@ -49,7 +52,7 @@ function(pb_add_fuzzer name)
   if(NOT PB_FUZZ_AVAILABLE)
     return()
   endif()
-  cmake_parse_arguments(PARSE_ARGV 1 FZ "" "MAX_LEN;SMOKE_SECONDS" "LINK;INCLUDE_DIRS;DEFINES")
+  cmake_parse_arguments(PARSE_ARGV 1 FZ "" "MAX_LEN;SMOKE_SECONDS" "ARCHIVES;LINK;INCLUDE_DIRS;DEFINES")
   set(sources ${FZ_UNPARSED_ARGUMENTS})
   if(NOT sources)
     message(FATAL_ERROR "pb_add_fuzzer(${name}): no sources")
@@ -99,6 +102,9 @@ function(pb_add_fuzzer name)
   endforeach()
 
   set(libs)
+  foreach(archive IN LISTS FZ_ARCHIVES)
+    list(APPEND libs $<TARGET_FILE:${archive}>)
+  endforeach()
   foreach(lib IN ITEMS assimp::assimp opencv_imgcodecs opencv_imgproc opencv_core OpenSSL::Crypto ${FZ_LINK})
     if(TARGET ${lib})
       list(APPEND libs $<TARGET_LINKER_FILE:${lib}>)
@@ -113,7 +119,7 @@ function(pb_add_fuzzer name)
   add_custom_command(
     OUTPUT ${exe}
     COMMAND ${PB_CLANGXX} ${flags} ${objects} ${libs} -lpthread -o ${exe}
-    DEPENDS ${objects}
+    DEPENDS ${objects} ${FZ_ARCHIVES}
     COMMENT "Linking libFuzzer target ${name}"
     COMMAND_EXPAND_LISTS VERBATIM)
   add_custom_target(${name} ALL DEPENDS ${exe})
@@ -140,9 +146,7 @@ pb_add_fuzzer(mesh_loader_fuzzer
   datasets/core/atomic_file.cpp
   datasets/core/sha256.cpp
   datasets/procedural/mesh_ops.cpp
-  datasets/procedural/builders.cpp
-  datasets/procedural/primitives.cpp
-  datasets/procedural/cad_library.cpp
+  ARCHIVES pb_datasets pb_core  # the seed models (procedural CAD library)
   MAX_LEN 65536)
 
 pb_add_fuzzer(cloud_loader_fuzzer tests/fuzz/cloud_loader_fuzzer.cpp datasets/clouds/cloud_header_scan.cpp datasets/clouds/cloud_io.cpp datasets/clouds/cloud_check.cpp datasets/core/atomic_file.cpp LINK pcl_io pcl_io_ply pcl_common boost_system INCLUDE_DIRS ${PCL_CONF_INCLUDE_DIR} MAX_LEN 200000)
