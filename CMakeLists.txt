@@ -12,7 +12,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(PB_BUILD_TESTS "Build unit, integration and peer tests" ON)
-option(PB_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
+# Benchmarks have no ctest entry: off in the default build, on in scripts/nightly.sh.
+option(PB_BUILD_BENCHMARKS "Build Google Benchmark targets (tests/bench)" OFF)
 option(PB_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(PB_PRECOMPILED_HEADERS "Precompile the PCL/Eigen headers shared by the PCL-heavy targets" ON)
 
@@ -21,6 +22,19 @@ if(CCACHE_PROGRAM)
   set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
+
+# Linking: lld when installed (scripts/setup.sh installs it): each executable links PCL, OpenCV,
+# VTK and Boost, ~20 s per link with GNU ld. --as-needed keeps only the shared libraries an
+# executable uses, which shortens every test process's start-up in the dynamic loader.
+option(PB_USE_LLD "Link with lld when it is available" ON)
+include(CheckLinkerFlag)
+if(PB_USE_LLD)
+  check_linker_flag(CXX "-fuse-ld=lld" PB_HAVE_LLD)
+  if(PB_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+add_link_options(LINKER:--as-needed)
 
 # ---- dependencies (Debian 12 packages; scripts/setup.sh installs them) ----
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -37,20 +51,38 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
-# PCL exports its flags as plain variables; wrap them once in an interface target.
+# PCL exports its flags as plain variables; wrap them once in an interface target that only the
+# modules whose sources include PCL headers link (datasets, scenes and renderers PRIVATE; methods
+# PUBLIC because its headers expose PCL types). Compile side: PCL's own include folder (Eigen, Boost,
+# FLANN and qhull are in the default paths) and PCL's definitions. Link side: PCL_LIBRARIES as
+# LINK_ONLY, so the VTK / Qt / OpenNI include folders and QT_* definitions carried by PCL's imported
+# targets reach no translation unit (the peer test and render_bench link VTK themselves).
 add_library(pb_pcl INTERFACE)
-target_include_directories(pb_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
-target_link_libraries(pb_pcl INTERFACE ${PCL_LIBRARIES})
+set(pb_pcl_include_dirs ${PCL_INCLUDE_DIRS})
+list(FILTER pb_pcl_include_dirs INCLUDE REGEX "pcl-[0-9.]+$|eigen3$")
+target_include_directories(pb_pcl SYSTEM INTERFACE ${pb_pcl_include_dirs})
 target_compile_definitions(pb_pcl INTERFACE ${PCL_DEFINITIONS})
+foreach(lib IN LISTS PCL_LIBRARIES)
+  target_link_libraries(pb_pcl INTERFACE $<LINK_ONLY:${lib}>)
+endforeach()
 
-# The PCL/Eigen headers most translation units of a PCL-heavy target include, precompiled once per
-# target (pcl/point_types.h + search/kdtree.h alone are ~4 s of parsing per translation unit). With
-# ccache, scripts/setup.sh sets the sloppiness ccache needs to cache PCH builds.
+# The PCL/Eigen headers nearly every translation unit of a PCL-heavy target includes, precompiled once
+# in pb_pcl_pch and reused by every target that calls pb_pcl_precompiled_headers (REUSE_FROM: the
+# consumers compile with compatible flags; -Winvalid-pch warns if one does not). Only these four
+# headers: measured (CPU s per TU, GCC 12), cvfh.cpp 7.2 without / 4.2 with them; adding
+# search/kdtree.h, kdtree_flann.h, normal_3d.h and voxel_grid.h (a 400 MB .gch) saved nothing in the
+# TUs that use them and cost ~1.4 s in every TU that does not. Only targets whose sources mostly use
+# PCL call it. With ccache, scripts/setup.sh sets the sloppiness ccache needs to cache PCH builds.
+if(PB_PRECOMPILED_HEADERS)
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/pb_pcl_pch.cpp
+       CONTENT "// Anchor of the shared PCL precompiled header (CMakeLists.txt, pb_pcl_pch).\n")
+  add_library(pb_pcl_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/generated/pb_pcl_pch.cpp)
+  target_link_libraries(pb_pcl_pch PRIVATE pb_options pb_pcl)
+  target_precompile_headers(pb_pcl_pch PRIVATE <Eigen/Core> <Eigen/Geometry> <pcl/point_types.h> <pcl/point_cloud.h>)
+endif()
 function(pb_pcl_precompiled_headers target)
   if(PB_PRECOMPILED_HEADERS)
-    target_precompile_headers(${target} PRIVATE
-      <Eigen/Core> <Eigen/Geometry> <pcl/point_types.h> <pcl/point_cloud.h> <pcl/search/kdtree.h>
-      <pcl/kdtree/kdtree_flann.h> <pcl/features/normal_3d.h> <pcl/filters/voxel_grid.h>)
+    target_precompile_headers(${target} REUSE_FROM pb_pcl_pch)
   endif()
 endfunction()
 

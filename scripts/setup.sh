@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian packages, npm chart assets) and configures + builds Release.
 # Usage: scripts/setup.sh [BUILD_DIR]   (default: build). Idempotent: a second run only rebuilds.
+# PB_CMAKE_ARGS (e.g. "-DPB_BUILD_BENCHMARKS=ON", as scripts/nightly.sh sets) is passed to cmake.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
@@ -8,7 +9,7 @@ build=${1:-$root/build}
 packages=(build-essential cmake ninja-build ccache pkg-config git
   libpcl-dev libopencv-dev libopencv-contrib-dev libvtk9-dev mpi-default-dev libeigen3-dev libflann-dev
   libosmesa6-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
-  libtbb-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
+  libtbb-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev lld
   chromium xvfb xauth slurm-wlm munge parallel)
 missing=()
 for p in "${packages[@]}"; do
@@ -36,8 +37,10 @@ export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 # Precompiled headers (PB_PRECOMPILED_HEADERS) are cacheable only with these sloppiness settings.
 export CCACHE_SLOPPINESS=${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}
-if [ ! -f "$build/build.ninja" ]; then
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Extra cache entries (PB_CMAKE_ARGS) re-run the configure step on an existing build folder too.
+read -r -a cmake_args <<< "${PB_CMAKE_ARGS:-}"
+if [ ! -f "$build/build.ninja" ] || [ ${#cmake_args[@]} -gt 0 ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${cmake_args[@]}" >/dev/null
 fi
 start=$(date +%s)
 cmake --build "$build" -j "$(nproc)"

@@ -2,15 +2,18 @@
 // models rendered with the real OSMesa renderer (rendered once per process, then shared).
 #pragma once
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include <string>
 #include <vector>
 
+#include "datasets/core/camera.h"
 #include "datasets/core/status.h"
 #include "datasets/mesh.h"
 #include "methods/api/pose_estimator.h"
 #include "methods/api/sample.h"
 #include "methods/register_builtin.h"
-#include "renderers/camera.h"
 
 namespace perceptbench::testing {
 
