@@ -38,6 +38,32 @@ std::string FormatFixed(double v, int decimals) {
   return s;
 }
 
+namespace {
+// printf's text of a NaN or an infinity: the sign comes from the sign bit, also for NaN.
+std::string PrintfNonFinite(double v) {
+  const std::string body = std::isnan(v) ? "nan" : "inf";
+  return std::signbit(v) ? "-" + body : body;
+}
+}  // namespace
+
+std::string FormatFixedC(double v, int decimals) {
+  PB_CHECK(decimals >= 0 && decimals <= 17) << decimals;
+  if (!std::isfinite(v)) return PrintfNonFinite(v);
+  char buf[400];  // fixed notation of 1e308 needs 309 digits + decimals
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::fixed, decimals);
+  PB_CHECK(r.ec == std::errc()) << "to_chars failed";
+  return std::string(buf, r.ptr);
+}
+
+std::string FormatGeneralC(double v, int significant) {
+  PB_CHECK(significant >= 0 && significant <= 17) << significant;
+  if (!std::isfinite(v)) return PrintfNonFinite(v);
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, std::max(significant, 1));
+  PB_CHECK(r.ec == std::errc()) << "to_chars failed";
+  return std::string(buf, r.ptr);
+}
+
 double CanonicalNumber(double v) {
   if (!std::isfinite(v)) return v;
   return *ParseNumber(FormatNumber(v));

@@ -22,6 +22,14 @@ std::string FormatNumber(double v);
 /// Fixed notation with `decimals` digits after the point ("12.346" for 3), or "nan"/"inf"/"-inf".
 /// Used for timing columns (milliseconds, 3 decimals = 1 microsecond).
 std::string FormatFixed(double v, int decimals);
+/// Exactly what "%.*f" prints in the C locale, whatever the process locale: like FormatFixed, but a
+/// negative value that rounds to zero keeps its sign ("-0.00") and NaN prints "-nan" when its sign bit
+/// is set (glibc; 0.0 / 0.0 is such a NaN on x86-64). Used for table cells and labels whose text
+/// predates FormatFixed and must stay byte-identical. decimals in [0, 17].
+std::string FormatFixedC(double v, int decimals);
+/// Exactly what "%.*g" prints in the C locale ("%g" for the default 6 significant digits): 0.25, 1e-05,
+/// 1.23457e+06, "-0", "nan"/"-nan", "inf"/"-inf". significant in [1, 17] (0 means 1, as in printf).
+std::string FormatGeneralC(double v, int significant = 6);
 /// The double FormatNumber(v) denotes: what a writer stores so the JSON matches the CSV.
 double CanonicalNumber(double v);
 /// Parses a whole string as a number ("0.5", "-1e-3", "nan", "inf", "-inf"); nullopt on any junk,

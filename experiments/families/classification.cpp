@@ -14,20 +14,16 @@
 #include "renderers/sensors/kinect_model.h"
 #include "renderers/views/organized_cloud.h"
 #include "renderers/views/view_sampling.h"
+#include "reports/text_format.h"
 
 namespace perceptbench::experiments {
 namespace {
 
+using reports::FormatFixedC;
 using reports::ResultRow;
 using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
 
 
 struct ClassificationParams {
@@ -248,7 +244,7 @@ class Classification final : public PlannedExperiment {
       reports::Table table{"per_class_" + method.label, "Per-class precision, recall and F1, " + method.label,
                            {"class", "precision", "recall", "f1", "support"}, {}};
       for (const auto& c : cr.per_class) {
-        table.rows.push_back({c.label, Fixed(c.precision, 4), Fixed(c.recall, 4), Fixed(c.f1, 4), std::to_string(c.support)});
+        table.rows.push_back({c.label, FormatFixedC(c.precision, 4), FormatFixedC(c.recall, 4), FormatFixedC(c.f1, 4), std::to_string(c.support)});
       }
       report->tables.push_back(std::move(table));
     }

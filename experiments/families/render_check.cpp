@@ -10,10 +10,12 @@
 #include "renderers/raycast/ray_caster.h"
 #include "renderers/views/organized_cloud.h"
 #include "renderers/views/view_sampling.h"
+#include "reports/text_format.h"
 
 namespace perceptbench::experiments {
 namespace {
 
+using reports::FormatFixedC;
 using reports::ResultRow;
 using Clock = std::chrono::steady_clock;
 
@@ -145,15 +147,10 @@ class RenderCheck final : public PlannedExperiment {
       agreement.push_back(r.values.at("pixel_agreement"));
       within.push_back(r.values.at("depth_within_tolerance"));
       view_ms.push_back(r.timings_ms.at("view_median"));
-      auto fmt = [](double v, int digits) {
-        char buf[64];
-        std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-        return std::string(buf);
-      };
-      table.rows.push_back({r.labels.at("model"), r.labels.at("category"), fmt(r.values.at("triangles"), 0),
-                            fmt(r.values.at("views"), 0), fmt(r.values.at("pixel_agreement"), 5),
-                            fmt(r.values.at("depth_within_tolerance"), 5), fmt(r.values.at("depth_error_mean_mm"), 5),
-                            fmt(r.values.at("depth_error_max_mm"), 4), fmt(r.timings_ms.at("view_median"), 3)});
+      table.rows.push_back({r.labels.at("model"), r.labels.at("category"), FormatFixedC(r.values.at("triangles"), 0),
+                            FormatFixedC(r.values.at("views"), 0), FormatFixedC(r.values.at("pixel_agreement"), 5),
+                            FormatFixedC(r.values.at("depth_within_tolerance"), 5), FormatFixedC(r.values.at("depth_error_mean_mm"), 5),
+                            FormatFixedC(r.values.at("depth_error_max_mm"), 4), FormatFixedC(r.timings_ms.at("view_median"), 3)});
       bars.labels.push_back(r.labels.at("model"));
       bars.values.push_back(r.timings_ms.at("view_median"));
       bars.upper.push_back(r.timings_ms.at("view_p90"));

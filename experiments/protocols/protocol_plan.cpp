@@ -1,21 +1,16 @@
 #include "experiments/protocols/protocol_plan.h"
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 
 #include "experiments/evaluators/timing_stats.h"
+#include "reports/text_format.h"
 
 namespace perceptbench::experiments {
 namespace {
 
+using reports::FormatFixedC;
 using reports::ResultRow;
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
 
 // "1.5" -> "1_5", so a value can be part of a table/figure id (file stems are snake_case).
 std::string IdSafe(const std::string& s) {
@@ -107,11 +102,11 @@ class ProtocolPlan final : public PlannedExperiment {
       std::vector<std::string> row{name};
       std::vector<double> finite;
       for (double v : values) {
-        row.push_back(std::isnan(v) ? "" : Fixed(v, 4));
+        row.push_back(std::isnan(v) ? "" : FormatFixedC(v, 4));
         if (!std::isnan(v)) finite.push_back(v);
       }
-      row.push_back(finite.empty() ? "" : Fixed(evaluators::Mean(finite), 4));
-      row.push_back(finite.size() < 2 ? "" : Fixed(evaluators::SampleStddev(finite), 4));
+      row.push_back(finite.empty() ? "" : FormatFixedC(evaluators::Mean(finite), 4));
+      row.push_back(finite.size() < 2 ? "" : FormatFixedC(evaluators::SampleStddev(finite), 4));
       table.rows.push_back(std::move(row));
       reports::Metric sd;
       sd.name = name + "/fold_sd";
@@ -168,7 +163,7 @@ class ProtocolPlan final : public PlannedExperiment {
       std::vector<std::string> row{sweep.values[i]};
       for (const auto& [base, values] : by_base) {
         auto it = values.find(i);
-        row.push_back(it == values.end() ? "" : Fixed(it->second, 6));
+        row.push_back(it == values.end() ? "" : FormatFixedC(it->second, 6));
       }
       table.rows.push_back(std::move(row));
     }

@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <clocale>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <random>
+#include <string>
+#include <vector>
 
 namespace perceptbench::reports {
 namespace {
@@ -36,6 +41,76 @@ TEST(FormatFixedTest, Decimals) {
   EXPECT_EQ(FormatFixed(1000.0, 3), "1000.000");
   EXPECT_EQ(FormatFixed(-0.0001, 3), "0.000");
   EXPECT_EQ(FormatFixed(std::nan(""), 3), "nan");
+}
+
+// What the C library prints for `format` (one double argument after an int precision).
+std::string Printf(const char* format, int precision, double v) {
+  char buf[512];
+  std::snprintf(buf, sizeof(buf), format, precision, v);
+  return buf;
+}
+
+// Values the table formatters see: ties at every precision, signed zeros and near-zeros, NaN of both
+// signs, infinities, large and tiny magnitudes, and 2000 seeded random values over 1e-6..1e6.
+std::vector<double> PrintfProbeValues() {
+  std::vector<double> v = {0.0,   -0.0,  0.5,    1.5,    2.5,     -2.5,   0.125,  0.375,   0.045,
+                           1.005, 2.675, -0.001, -0.004, -0.0049, 0.9999, 99.995, 1e-7,    -1e-7,
+                           1e15,  1e21,  1e300,  -1e300, 5e-324,  0.1,    1.0 / 3, 2.0 / 3, 123456.789};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  v.push_back(nan);
+  v.push_back(-nan);
+  v.push_back(std::numeric_limits<double>::infinity());
+  v.push_back(-std::numeric_limits<double>::infinity());
+  std::mt19937_64 rng(20110509);
+  std::uniform_real_distribution<double> exponent(-6.0, 6.0);
+  for (int i = 0; i < 2000; ++i) {
+    const double x = std::pow(10.0, exponent(rng));
+    v.push_back(i % 2 ? x : -x);
+  }
+  return v;
+}
+
+TEST(FormatFixedCTest, MatchesPrintfInTheCLocale) {
+  ASSERT_NE(std::setlocale(LC_NUMERIC, "C"), nullptr);
+  for (double v : PrintfProbeValues()) {
+    for (int decimals = 0; decimals <= 6; ++decimals) {
+      EXPECT_EQ(FormatFixedC(v, decimals), Printf("%.*f", decimals, v)) << v << " with " << decimals << " decimals";
+    }
+  }
+}
+
+TEST(FormatFixedCTest, KeepsTheSignsFormatFixedDrops) {
+  EXPECT_EQ(FormatFixedC(-0.0001, 3), "-0.000");
+  EXPECT_EQ(FormatFixed(-0.0001, 3), "0.000");
+  EXPECT_EQ(FormatFixedC(-std::numeric_limits<double>::quiet_NaN(), 2), "-nan");
+  EXPECT_EQ(FormatFixedC(std::numeric_limits<double>::quiet_NaN(), 2), "nan");
+  EXPECT_EQ(FormatFixedC(2.5, 0), "2");  // ties to even, as printf
+  EXPECT_EQ(FormatFixedC(0.125, 2), "0.12");
+}
+
+TEST(FormatGeneralCTest, MatchesPrintfInTheCLocale) {
+  ASSERT_NE(std::setlocale(LC_NUMERIC, "C"), nullptr);
+  for (double v : PrintfProbeValues()) {
+    for (int significant : {1, 3, 6, 10, 17}) {
+      EXPECT_EQ(FormatGeneralC(v, significant), Printf("%.*g", significant, v)) << v << " with " << significant;
+    }
+  }
+  EXPECT_EQ(FormatGeneralC(1.5), "1.5");
+  EXPECT_EQ(FormatGeneralC(1e-5), "1e-05");
+  EXPECT_EQ(FormatGeneralC(1234567.0), "1.23457e+06");
+}
+
+TEST(FormatFixedCTest, IgnoresTheProcessLocale) {
+  // A locale with a decimal comma, where one is installed; printf would print "0,50" there.
+  const char* found = nullptr;
+  for (const char* name : {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8"}) {
+    if ((found = std::setlocale(LC_NUMERIC, name)) != nullptr) break;
+  }
+  const std::string fixed = FormatFixedC(0.5, 2);
+  const std::string general = FormatGeneralC(0.5);
+  std::setlocale(LC_NUMERIC, "C");
+  EXPECT_EQ(fixed, "0.50") << (found ? found : "no decimal-comma locale installed");
+  EXPECT_EQ(general, "0.5");
 }
 
 TEST(ParseNumberTest, WholeStringOnly) {

@@ -18,17 +18,13 @@
 #include "datasets/real/osd.h"
 #include "experiments/evaluators/timing_stats.h"
 #include "experiments/families/p01_cvfh/tabletop_segmentation.h"
+#include "reports/text_format.h"
 
 namespace perceptbench::experiments {
 namespace {
 
+using reports::FormatFixedC;
 using reports::ResultRow;
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
 
 struct OsdParams {
   p01::TabletopSegmentationParams segmentation;
@@ -145,7 +141,7 @@ class OsdSegmentation final : public PlannedExperiment {
 
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
     using reports::Direction;
-    reports::Table t{"osd_segmentation", "Segmentation per real scene (IoU >= " + Fixed(params_.iou_threshold, 2) + ")",
+    reports::Table t{"osd_segmentation", "Segmentation per real scene (IoU >= " + FormatFixedC(params_.iou_threshold, 2) + ")",
                      {"scene", "type", "objects", "clusters", "found", "precision", "recall", "over_segmented",
                       "under_segmented"},
                      {}};
@@ -170,10 +166,10 @@ class OsdSegmentation final : public PlannedExperiment {
       const std::string type = r.labels.count("scene_type") ? r.labels.at("scene_type") : "";
       by_type[type].first += r.values.at("objects_found");
       by_type[type].second += r.values.at("objects");
-      t.rows.push_back({r.trial_id, type, Fixed(r.values.at("objects"), 0), Fixed(r.values.at("clusters"), 0),
-                        Fixed(r.values.at("objects_found"), 0), Fixed(r.values.at("precision"), 3),
-                        Fixed(r.values.at("recall"), 3), Fixed(r.values.at("over_segmented"), 0),
-                        Fixed(r.values.at("under_segmented"), 0)});
+      t.rows.push_back({r.trial_id, type, FormatFixedC(r.values.at("objects"), 0), FormatFixedC(r.values.at("clusters"), 0),
+                        FormatFixedC(r.values.at("objects_found"), 0), FormatFixedC(r.values.at("precision"), 3),
+                        FormatFixedC(r.values.at("recall"), 3), FormatFixedC(r.values.at("over_segmented"), 0),
+                        FormatFixedC(r.values.at("under_segmented"), 0)});
     }
     if (scored == 0) {
       // No data: the report says so (skipped rows carry the missing path); no metrics to compare.
@@ -181,9 +177,9 @@ class OsdSegmentation final : public PlannedExperiment {
       report->tables.push_back(std::move(note));
       return Status::Ok();
     }
-    t.rows.push_back({"all", "", Fixed(objects, 0), Fixed(clusters, 0), Fixed(found, 0),
-                      Fixed(clusters ? matched / clusters : 0, 3), Fixed(objects ? found / objects : 0, 3),
-                      Fixed(over, 0), Fixed(under, 0)});
+    t.rows.push_back({"all", "", FormatFixedC(objects, 0), FormatFixedC(clusters, 0), FormatFixedC(found, 0),
+                      FormatFixedC(clusters ? matched / clusters : 0, 3), FormatFixedC(objects ? found / objects : 0, 3),
+                      FormatFixedC(over, 0), FormatFixedC(under, 0)});
     report->tables.push_back(std::move(t));
     auto metric = [&](const std::string& name, double v, Direction d) {
       reports::Metric m;

@@ -29,22 +29,18 @@
 #include "renderers/sensors/kinect_model.h"
 #include "renderers/views/organized_cloud.h"
 #include "renderers/views/view_sampling.h"
+#include "reports/text_format.h"
 
 namespace perceptbench::experiments {
 namespace {
 
+using reports::FormatFixedC;
 using reports::ResultRow;
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 namespace aff = ::perceptbench::p01;  // stable planes and affordances (methods/p01_cvfh/affordances)
 
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
 
 // Fraction of `points` (model frame, metres) that lie in front of the camera (z > 0) and project
 // inside the image of K (pixel centres 0..width-1, 0..height-1), for the object at T_cam_obj
@@ -582,7 +578,7 @@ class TabletopRecognition final : public PlannedExperiment {
           std::string hint;
           for (const auto& h : est.hints) {
             hint += (hint.empty() ? "" : "; ") + h.affordance + " -> " + h.target_pose_class + " (" +
-                    Fixed(h.rotation_deg, 0) + " deg)";
+                    FormatFixedC(h.rotation_deg, 0) + " deg)";
           }
           row.labels["hint"] = hint;
           row.values["stable_pose_correct"] = est.stable_plane == truth_aff.stable_plane ? 1.0 : 0.0;
@@ -620,7 +616,7 @@ class TabletopRecognition final : public PlannedExperiment {
       return it == r.values.end() ? def : it->second;
     };
     reports::Table summary{"recognition", "Recognition with a correct pose (right model, MSSD <= " +
-                                              Fixed(params_.correct_mssd_fraction, 2) + " x diameter)",
+                                              FormatFixedC(params_.correct_mssd_fraction, 2) + " x diameter)",
                            {"method", "correct", "objects", "rate", "wilson95_low", "wilson95_high", "topn_rate",
                             "model_rate", "segmented_rate", "not_segmentable", "not_segmented", "not_in_view",
                             "median_rot_err_deg", "median_trans_err_mm", "median_recognize_ms"},
@@ -749,22 +745,22 @@ class TabletopRecognition final : public PlannedExperiment {
         metric("affordance_accuracy/" + L, static_cast<double>(all_right) / aff_n, Direction::kHigherIsBetter);
         metric("affordance_pct/" + L, 100.0 * all_right / aff_n, Direction::kHigherIsBetter);
       }
-      summary.rows.push_back({L, std::to_string(correct), std::to_string(n), Fixed(rate, 4), Fixed(ci.low, 4),
-                              Fixed(ci.high, 4), Fixed(n ? double(topn) / n : 0.0, 4),
-                              Fixed(n ? double(model_ok) / n : 0.0, 4), Fixed(n ? double(segmented) / n : 0.0, 4),
+      summary.rows.push_back({L, std::to_string(correct), std::to_string(n), FormatFixedC(rate, 4), FormatFixedC(ci.low, 4),
+                              FormatFixedC(ci.high, 4), FormatFixedC(n ? double(topn) / n : 0.0, 4),
+                              FormatFixedC(n ? double(model_ok) / n : 0.0, 4), FormatFixedC(n ? double(segmented) / n : 0.0, 4),
                               std::to_string(not_segmentable), std::to_string(n - segmented),
                               std::to_string(not_in_view),
-                              rot.empty() ? "" : Fixed(evaluators::Median(rot), 2),
-                              trans.empty() ? "" : Fixed(evaluators::Median(trans), 2),
-                              rec_ms.empty() ? "" : Fixed(evaluators::Median(rec_ms), 1)});
+                              rot.empty() ? "" : FormatFixedC(evaluators::Median(rot), 2),
+                              trans.empty() ? "" : FormatFixedC(evaluators::Median(trans), 2),
+                              rec_ms.empty() ? "" : FormatFixedC(evaluators::Median(rec_ms), 1)});
       if (aff_n > 0) {
-        std::vector<std::string> row = {L, std::to_string(aff_n), Fixed(double(pose_right) / aff_n, 4),
-                                        Fixed(double(all_right) / aff_n, 4)};
+        std::vector<std::string> row = {L, std::to_string(aff_n), FormatFixedC(double(pose_right) / aff_n, 4),
+                                        FormatFixedC(double(all_right) / aff_n, 4)};
         for (const auto& a : vocab) {
           auto it = aff_right.find(a);
           row.push_back(it == aff_right.end() || it->second.second == 0
                             ? ""
-                            : Fixed(double(it->second.first) / it->second.second, 4) + " (" +
+                            : FormatFixedC(double(it->second.first) / it->second.second, 4) + " (" +
                                   std::to_string(it->second.second) + ")");
         }
         afford.rows.push_back(std::move(row));
@@ -809,13 +805,13 @@ class TabletopRecognition final : public PlannedExperiment {
     if (!params_.visible_bins.empty()) {
       for (const auto& m : params_.methods) sweep_table.columns.push_back(m.label);
       for (size_t b = 0; b < params_.visible_bins.size(); ++b) {
-        std::vector<std::string> row = {Fixed(params_.visible_bins[b].first, 2) + "-" +
-                                        Fixed(params_.visible_bins[b].second, 2)};
+        std::vector<std::string> row = {FormatFixedC(params_.visible_bins[b].first, 2) + "-" +
+                                        FormatFixedC(params_.visible_bins[b].second, 2)};
         const double x = 0.5 * (params_.visible_bins[b].first + params_.visible_bins[b].second);
         for (const auto& s : sweep.series) {
           std::string cell;
           for (size_t i = 0; i < s.x.size(); ++i) {
-            if (std::abs(s.x[i] - x) < 1e-9) cell = Fixed(s.y[i], 4);
+            if (std::abs(s.x[i] - x) < 1e-9) cell = FormatFixedC(s.y[i], 4);
           }
           row.push_back(cell);
         }
@@ -876,14 +872,14 @@ class TabletopRecognition final : public PlannedExperiment {
         total.push_back(std::to_string(ours_total[c] - paper_total[c]));
         const double po = 100.0 * ours_total[c] / std::max(1, ours_n_total[c]);
         const double pp = 100.0 * paper_total[c] / std::max(1, objects_total);
-        pct.push_back(Fixed(po, 1) + " %");
-        pct.push_back(Fixed(pp, 1) + " %");
-        pct.push_back(Fixed(po - pp, 1));
+        pct.push_back(FormatFixedC(po, 1) + " %");
+        pct.push_back(FormatFixedC(pp, 1) + " %");
+        pct.push_back(FormatFixedC(po - pp, 1));
       }
       total.push_back(std::to_string(in_view_total) + "/" + std::to_string(objects_total));
       total.push_back(std::to_string(not_segmentable_total));
-      pct.push_back(Fixed(100.0 * in_view_total / std::max(1, objects_total), 1) + " %");
-      pct.push_back(Fixed(100.0 * not_segmentable_total / std::max(1, in_view_total), 1) + " %");
+      pct.push_back(FormatFixedC(100.0 * in_view_total / std::max(1, objects_total), 1) + " %");
+      pct.push_back(FormatFixedC(100.0 * not_segmentable_total / std::max(1, in_view_total), 1) + " %");
       t.rows.push_back(std::move(total));
       t.rows.push_back(std::move(pct));
       report->tables.push_back(std::move(t));

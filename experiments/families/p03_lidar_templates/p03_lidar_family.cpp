@@ -17,6 +17,7 @@
 #include "experiments/families/method_specs.h"
 #include "experiments/families/p03_lidar_templates/lidar_segments.h"
 #include "methods/register_builtin.h"
+#include "reports/text_format.h"
 
 namespace perceptbench::experiments {
 namespace p03 {
@@ -60,15 +61,10 @@ double MergedAccuracy(const std::vector<std::string>& truth, const std::vector<s
 
 namespace {
 
+using reports::FormatFixedC;
 using reports::ResultRow;
 using Clock = std::chrono::steady_clock;
 using perceptbench::p03::Segment;
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
 
 const std::set<std::string> kMergedClasses = {"trunk", "pole", "traffic_sign"};
 
@@ -238,7 +234,7 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Para
         if (comp == "density") c.gap.density = g;
         if (comp == "noise") c.gap.noise = g;
       }
-      c.name = "cad_gap" + Fixed(g, 2);
+      c.name = "cad_gap" + FormatFixedC(g, 2);
       p->conditions.push_back(c);
     }
   } else if (training == "field") {
@@ -717,16 +713,16 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
         if (!ts.paper.empty()) {
           for (size_t j = 0; j < classes.size(); ++j) {
             const double v = ts.paper[i][j].value_or(0);
-            row.push_back(Fixed(v, 0));
+            row.push_back(FormatFixedC(v, 0));
             paper_n += v;
             if (i == j) paper_tp = v;
           }
         }
         const double ours = n ? static_cast<double>(cm.counts[i][i]) / n : 0.0;
-        row.push_back(Fixed(ours, 2));
+        row.push_back(FormatFixedC(ours, 2));
         if (paper_n > 0) {
-          row.push_back(Fixed(paper_tp / paper_n, 2));
-          row.push_back(Fixed(ours - paper_tp / paper_n, 2));
+          row.push_back(FormatFixedC(paper_tp / paper_n, 2));
+          row.push_back(FormatFixedC(ours - paper_tp / paper_n, 2));
         } else {
           row.insert(row.end(), {"", ""});
         }
@@ -735,9 +731,9 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
       const auto& fs = stats[{first_condition, ts.method}];
       std::vector<std::string> acc(table.columns.size(), "");
       acc[0] = "accuracy (fold mean (std) / pooled)";
-      acc[1] = Fixed(fs.mean, 2) + " (" + Fixed(fs.std, 2) + ") / " + Fixed(fs.pooled, 2);
-      if (!ts.paper.empty() && ts.paper_accuracy) acc[1 + classes.size()] = Fixed(*ts.paper_accuracy, 2);
-      if (ts.paper_accuracy) acc.back() = Fixed(fs.mean - *ts.paper_accuracy, 2);
+      acc[1] = FormatFixedC(fs.mean, 2) + " (" + FormatFixedC(fs.std, 2) + ") / " + FormatFixedC(fs.pooled, 2);
+      if (!ts.paper.empty() && ts.paper_accuracy) acc[1 + classes.size()] = FormatFixedC(*ts.paper_accuracy, 2);
+      if (ts.paper_accuracy) acc.back() = FormatFixedC(fs.mean - *ts.paper_accuracy, 2);
       table.rows.push_back(acc);
     } else if (ts.kind == "accuracy_grid") {
       table.columns.push_back("");
@@ -750,11 +746,11 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
           const std::string& m = ts.cell_methods[i][j];
           auto it = stats.find({first_condition, m});
           const bool have = m != "x" && it != stats.end();
-          row.push_back(have ? Fixed(it->second.mean, 2) + " (" + Fixed(it->second.std, 2) + ")" : "x");
+          row.push_back(have ? FormatFixedC(it->second.mean, 2) + " (" + FormatFixedC(it->second.std, 2) + ")" : "x");
           std::optional<double> paper = ts.paper.empty() ? std::nullopt : ts.paper[i][j];
           std::optional<double> paper_std = ts.paper_std.empty() ? std::nullopt : ts.paper_std[i][j];
-          row.push_back(paper ? Fixed(*paper, 2) + (paper_std ? " (" + Fixed(*paper_std, 2) + ")" : "") : "x");
-          row.push_back(have && paper ? Fixed(it->second.mean - *paper, 2) : "");
+          row.push_back(paper ? FormatFixedC(*paper, 2) + (paper_std ? " (" + FormatFixedC(*paper_std, 2) + ")" : "") : "x");
+          row.push_back(have && paper ? FormatFixedC(it->second.mean - *paper, 2) : "");
         }
         table.rows.push_back(std::move(row));
       }
@@ -781,11 +777,11 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
           const double paper = ts.paper.empty() ? 0.0 : ts.paper[i][j].value_or(0);
           sum_ours += ours;
           sum_paper += paper;
-          row.push_back(Fixed(ours, 1));
-          row.push_back(ts.paper.empty() ? "" : Fixed(paper, 1));
+          row.push_back(FormatFixedC(ours, 1));
+          row.push_back(ts.paper.empty() ? "" : FormatFixedC(paper, 1));
         }
-        row.push_back(Fixed(sum_ours / classes.size(), 1));
-        row.push_back(ts.paper.empty() ? "" : Fixed(sum_paper / classes.size(), 2));
+        row.push_back(FormatFixedC(sum_ours / classes.size(), 1));
+        row.push_back(ts.paper.empty() ? "" : FormatFixedC(sum_paper / classes.size(), 2));
         ours_means.push_back(sum_ours / classes.size());
         paper_means.push_back(sum_paper / classes.size());
         table.rows.push_back(std::move(row));
@@ -794,9 +790,9 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
         const bool have = ours_means.back() > 0;
         const bool paper = !ts.paper.empty() && paper_means.back() > 0;
         const double ours = have ? ours_means[i] / ours_means.back() : 0.0;
-        table.rows[i].push_back(have ? Fixed(ours, 2) : "");
-        table.rows[i].push_back(paper ? Fixed(paper_means[i] / paper_means.back(), 2) : "");
-        table.rows[i].push_back(have && paper ? Fixed(ours - paper_means[i] / paper_means.back(), 2) : "");
+        table.rows[i].push_back(have ? FormatFixedC(ours, 2) : "");
+        table.rows[i].push_back(paper ? FormatFixedC(paper_means[i] / paper_means.back(), 2) : "");
+        table.rows[i].push_back(have && paper ? FormatFixedC(ours - paper_means[i] / paper_means.back(), 2) : "");
       }
     } else if (ts.kind == "time_ratio") {
       // Table V vs Table XII: per class, time with CAD templates / time with field templates. The
@@ -807,12 +803,12 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
       auto ratio_row = [&](const std::string& method, const std::string& what, double field_ms, double cad_ms,
                            std::optional<double> paper_field, std::optional<double> paper_cad, int digits) {
         const double ours = field_ms > 0 ? cad_ms / field_ms : 0.0;
-        std::vector<std::string> row = {method, what, Fixed(field_ms, digits), Fixed(cad_ms, digits), Fixed(ours, 3)};
+        std::vector<std::string> row = {method, what, FormatFixedC(field_ms, digits), FormatFixedC(cad_ms, digits), FormatFixedC(ours, 3)};
         const bool paper = paper_field && paper_cad && *paper_field > 0;
-        row.push_back(paper_field ? Fixed(*paper_field, 2) : "");
-        row.push_back(paper_cad ? Fixed(*paper_cad, 2) : "");
-        row.push_back(paper ? Fixed(*paper_cad / *paper_field, 3) : "");
-        row.push_back(paper && field_ms > 0 ? Fixed(ours - *paper_cad / *paper_field, 3) : "");
+        row.push_back(paper_field ? FormatFixedC(*paper_field, 2) : "");
+        row.push_back(paper_cad ? FormatFixedC(*paper_cad, 2) : "");
+        row.push_back(paper ? FormatFixedC(*paper_cad / *paper_field, 3) : "");
+        row.push_back(paper && field_ms > 0 ? FormatFixedC(ours - *paper_cad / *paper_field, 3) : "");
         table.rows.push_back(std::move(row));
         return ours;
       };
@@ -933,9 +929,9 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
         auto it = groups.find({c.name, m.label});
         if (it == groups.end()) continue;
         const auto& fs = stats[{c.name, m.label}];
-        table.rows.push_back({m.label, c.name, Fixed(fs.mean, 3), Fixed(fs.std, 3), Fixed(fs.pooled, 3),
-                              Fixed(p03::MergedAccuracy(it->second.truth, it->second.predicted, kMergedClasses), 3),
-                              Fixed(median(it->second.classify_ms), 2)});
+        table.rows.push_back({m.label, c.name, FormatFixedC(fs.mean, 3), FormatFixedC(fs.std, 3), FormatFixedC(fs.pooled, 3),
+                              FormatFixedC(p03::MergedAccuracy(it->second.truth, it->second.predicted, kMergedClasses), 3),
+                              FormatFixedC(median(it->second.classify_ms), 2)});
       }
     }
     report->tables.push_back(std::move(table));
@@ -953,7 +949,7 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
     for (const auto& c : params_.conditions) {
       if (c.cad) {
         xs.push_back(c.gap_value);
-        table.columns.push_back("gap " + Fixed(c.gap_value, 2));
+        table.columns.push_back("gap " + FormatFixedC(c.gap_value, 2));
       }
     }
     table.columns.push_back("drop at largest gap");
@@ -964,7 +960,7 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
       std::optional<double> field;
       auto f = stats.find({"field", m.label});
       if (f != stats.end()) field = f->second.mean;
-      row.push_back(field ? Fixed(*field, 3) : "");
+      row.push_back(field ? FormatFixedC(*field, 3) : "");
       double last = 0;
       for (const auto& c : params_.conditions) {
         if (!c.cad) continue;
@@ -976,9 +972,9 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
         s.x.push_back(c.gap_value);
         s.y.push_back(it->second.mean);
         last = it->second.mean;
-        row.push_back(Fixed(it->second.mean, 3));
+        row.push_back(FormatFixedC(it->second.mean, 3));
       }
-      row.push_back(field && !s.y.empty() ? Fixed(*field - last, 3) : "");
+      row.push_back(field && !s.y.empty() ? FormatFixedC(*field - last, 3) : "");
       table.rows.push_back(std::move(row));
       if (!s.x.empty()) chart.series.push_back(std::move(s));
       if (field && !xs.empty()) {
@@ -1003,9 +999,9 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
       std::vector<std::string> row = {rc.name, rc.label, "", ""};
       for (const ResultRow* r : real_rows) {
         if (r->labels.at("segment") != rc.name || !r->values.count("extent_x_m")) continue;
-        row[2] = Fixed(r->values.at("points"), 0);
-        row[3] = Fixed(r->values.at("extent_x_m"), 2) + " " + Fixed(r->values.at("extent_y_m"), 2) + " " +
-                 Fixed(r->values.at("extent_z_m"), 2);
+        row[2] = FormatFixedC(r->values.at("points"), 0);
+        row[3] = FormatFixedC(r->values.at("extent_x_m"), 2) + " " + FormatFixedC(r->values.at("extent_y_m"), 2) + " " +
+                 FormatFixedC(r->values.at("extent_z_m"), 2);
       }
       for (const auto& m : params_.methods) {
         std::string cell = "(no row)";

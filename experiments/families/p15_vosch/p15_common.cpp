@@ -1,9 +1,9 @@
 #include "experiments/families/p15_vosch/p15_common.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "experiments/families/method_specs.h"
+#include "reports/text_format.h"
 
 namespace perceptbench::experiments::p15 {
 
@@ -31,10 +31,7 @@ Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry,
 }
 
 std::string Fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
+  return std::isfinite(v) ? reports::FormatFixedC(v, digits) : std::string("n/a");
 }
 
 void AddPctMetric(const std::string& name, double value, reports::ExperimentReport* report) {

@@ -34,7 +34,7 @@ Result<std::vector<MethodEntry>> ReadMethods(const ConfigNode& methods, const Re
 /// Creates the classifier of `entry` (already validated by ReadMethods).
 Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry, const Registries& registries);
 
-/// "%.*f".
+/// reports::FormatFixedC (exactly "%.*f" in the C locale), or "n/a" for NaN and infinities.
 std::string Fixed(double v, int digits);
 
 /// Fraction of rows (of `method`, passing `keep`) with values["correct"] == 1, in percent; failed rows

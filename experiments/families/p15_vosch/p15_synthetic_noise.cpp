@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <mutex>
 #include <set>
 
@@ -15,10 +14,12 @@
 #include "experiments/families/p15_vosch/p15_families.h"
 #include "experiments/families/p15_vosch/p15_synthetic.h"
 #include "renderers/sensors/kinect_model.h"
+#include "reports/text_format.h"
 
 namespace perceptbench::experiments {
 namespace {
 
+using reports::FormatGeneralC;
 using reports::ResultRow;
 using Clock = std::chrono::steady_clock;
 
@@ -91,12 +92,6 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Synt
   return Status::Ok();
 }
 
-std::string FormatG(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%g", v);
-  return buf;
-}
-
 class SyntheticNoise final : public PlannedExperiment {
  public:
   SyntheticNoise(const ExperimentSpec& spec, SyntheticParams params) : spec_(spec), params_(std::move(params)) {
@@ -110,7 +105,7 @@ class SyntheticNoise final : public PlannedExperiment {
         for (size_t o = 0; o < objects_.size(); ++o) {
           for (int e = 0; e < params_.examples_per_object; ++e) {
             tests_.push_back({rotation, sigma, o, e});
-            ids_.push_back("rotation=" + rotation + "/sigma_mm=" + FormatG(sigma) + "/object=" + objects_[o].id +
+            ids_.push_back("rotation=" + rotation + "/sigma_mm=" + FormatGeneralC(sigma) + "/object=" + objects_[o].id +
                            "/example=" + std::to_string(e));
           }
         }
@@ -177,7 +172,7 @@ class SyntheticNoise final : public PlannedExperiment {
       for (const auto& m : params_.methods) table.columns.push_back(m.label + " (rotation=" + rotation + ")");
     }
     for (double sigma : params_.sigmas_mm) {
-      std::vector<std::string> line = {FormatG(sigma)};
+      std::vector<std::string> line = {FormatGeneralC(sigma)};
       for (const auto& rotation : params_.rotations) {
         for (const auto& m : params_.methods) {
           line.push_back(p15::Fixed(AccuracyAt(rows, m.label, rotation, sigma), 2));
@@ -220,7 +215,7 @@ class SyntheticNoise final : public PlannedExperiment {
         for (double sigma : params_.sigmas_mm) {
           const double a = AccuracyAt(rows, m.label, rotation, sigma);
           if (std::isfinite(a)) {
-            p15::AddPctMetric("accuracy_pct/" + m.label + "/rotation=" + rotation + "/sigma_mm=" + FormatG(sigma), a, report);
+            p15::AddPctMetric("accuracy_pct/" + m.label + "/rotation=" + rotation + "/sigma_mm=" + FormatGeneralC(sigma), a, report);
           }
         }
       }
@@ -291,7 +286,7 @@ class SyntheticNoise final : public PlannedExperiment {
           const std::string verdict = !std::isfinite(low) || !std::isfinite(high) ? "n/a"
                                       : low >= 0 && high < 0                       ? "holds"
                                                                                    : "refuted";
-          versus.rows.push_back({lsm.descriptor, rotation, FormatG(sigma_low), p15::Fixed(low, 2), FormatG(sigma_high),
+          versus.rows.push_back({lsm.descriptor, rotation, FormatGeneralC(sigma_low), p15::Fixed(low, 2), FormatGeneralC(sigma_high),
                                  p15::Fixed(high, 2), verdict});
         }
       }
