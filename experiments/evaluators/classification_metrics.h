@@ -94,4 +94,12 @@ ClassificationReport MakeClassificationReport(const ConfusionMatrix& matrix);
 Result<double> TopKAccuracy(const std::vector<std::string>& truth,
                             const std::vector<std::vector<std::string>>& ranked_predictions, int k);
 
+/// Wilson score interval for a binomial proportion (E. B. Wilson, "Probable inference, the law of
+/// succession, and statistical inference", JASA 22, 1927) at z (1.96 = 95%), clamped to [0, 1].
+/// successes <= n; n = 0 gives [0, 1].
+struct WilsonInterval {
+  double low = 0.0, high = 1.0;
+};
+WilsonInterval Wilson(int successes, int n, double z = 1.959963984540054);
+
 }  // namespace perceptbench::evaluators

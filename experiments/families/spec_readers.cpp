@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "datasets/procedural/cad_library.h"
+#include "methods/common/tabletop_segmentation.h"
 
 namespace perceptbench::experiments {
 
@@ -37,6 +38,21 @@ Result<std::vector<std::string>> ReadCategories(const ConfigNode& list) {
     }
   }
   return categories;
+}
+
+Status ReadTabletopSegmentationParams(const ConfigNode& node, TabletopSegmentationParams* params) {
+  TabletopSegmentationParams& s = *params;
+  PB_RETURN_IF_ERROR(node.Read("plane_distance_m", &s.plane_distance_m));
+  PB_RETURN_IF_ERROR(node.Read("plane_max_iterations", &s.plane_max_iterations));
+  PB_RETURN_IF_ERROR(node.Read("plane_fit_stride", &s.plane_fit_stride));
+  PB_RETURN_IF_ERROR(node.Read("min_height_m", &s.min_height_m));
+  PB_RETURN_IF_ERROR(node.Read("max_height_m", &s.max_height_m));
+  PB_RETURN_IF_ERROR(node.Read("cluster_tolerance_m", &s.cluster_tolerance_m));
+  PB_RETURN_IF_ERROR(node.Read("min_cluster_points", &s.min_cluster_points));
+  PB_RETURN_IF_ERROR(node.Read("max_cluster_points", &s.max_cluster_points));
+  const Status valid = s.Validate();
+  if (!valid.ok()) return node.Error(valid.message());
+  return Status::Ok();
 }
 
 }  // namespace perceptbench::experiments

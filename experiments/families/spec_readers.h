@@ -1,4 +1,5 @@
-// Readers for experiment-file blocks that several task families share (views, camera, categories),
+// Readers for experiment-file blocks that several task families share (views, camera, categories,
+// table-top segmentation),
 // so every family validates them the same way and names the same file:line:col on error.
 #pragma once
 
@@ -8,6 +9,10 @@
 #include "datasets/core/status.h"
 #include "experiments/spec/config_node.h"
 #include "renderers/views/view_sampling.h"
+
+namespace perceptbench {
+struct TabletopSegmentationParams;  // methods/common/tabletop_segmentation.h
+}  // namespace perceptbench
 
 namespace perceptbench::experiments {
 
@@ -19,5 +24,11 @@ Status ReadCameraSize(const ConfigNode& node, int* width, int* height);
 
 /// A list of procedural CAD categories; an unknown name is an error at its own list element.
 Result<std::vector<std::string>> ReadCategories(const ConfigNode& list);
+
+/// A `segmentation:` block (every key optional: plane_distance_m, plane_max_iterations,
+/// plane_fit_stride, min_height_m, max_height_m, cluster_tolerance_m, min_cluster_points,
+/// max_cluster_points) over the values already in `params`, then validated. Errors name the file
+/// position. Used by the p01 table-top and mOSD families.
+Status ReadTabletopSegmentationParams(const ConfigNode& node, TabletopSegmentationParams* params);
 
 }  // namespace perceptbench::experiments

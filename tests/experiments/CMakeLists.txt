@@ -10,6 +10,7 @@ add_executable(experiments_test
   families/classification_test.cpp
   families/method_specs_test.cpp
   families/render_check_test.cpp
+  families/spec_readers_test.cpp
 )
 target_link_libraries(experiments_test PRIVATE pb_experiments GTest::gtest_main)
 pb_pcl_precompiled_headers(experiments_test)

@@ -3,6 +3,5 @@
 target_sources(pb_experiments PRIVATE
   osd_segmentation.cpp
   tabletop_recognition.cpp
-  tabletop_segmentation.cpp
 )
 target_link_libraries(pb_experiments PUBLIC pb_scenes)

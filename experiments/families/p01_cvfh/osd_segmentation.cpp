@@ -17,7 +17,8 @@
 #include "datasets/core/data_root.h"
 #include "datasets/real/osd.h"
 #include "experiments/evaluators/timing_stats.h"
-#include "experiments/families/p01_cvfh/tabletop_segmentation.h"
+#include "experiments/families/spec_readers.h"
+#include "methods/common/tabletop_segmentation.h"
 #include "reports/text_format.h"
 
 namespace perceptbench::experiments {
@@ -27,7 +28,7 @@ using reports::FormatFixedC;
 using reports::ResultRow;
 
 struct OsdParams {
-  p01::TabletopSegmentationParams segmentation;
+  TabletopSegmentationParams segmentation;
   double iou_threshold = 0.5;     // issue #4: objects found at IoU >= 0.5
   double overlap_fraction = 0.1;  // over/under-segmentation share (a choice; not in the paper)
   std::vector<int> scenes;        // scene indices to use; empty = every scene present
@@ -81,7 +82,7 @@ class OsdSegmentation final : public PlannedExperiment {
       q.rgba = p.rgba;
     }
     cloud.is_dense = false;
-    auto seg = p01::SegmentTabletop(cloud, params_.segmentation);
+    auto seg = SegmentTabletop(cloud, params_.segmentation);
     if (!seg.ok()) {
       row.status = reports::RowStatus::kFailed;
       row.message = seg.status().message();
@@ -214,7 +215,7 @@ Result<std::unique_ptr<PlannedExperiment>> PlanP01OsdSegmentation(const Experime
   const ConfigNode& root = spec.root;
   OsdParams p;
   if (auto seg = root.OptionalChild("segmentation")) {
-    PB_RETURN_IF_ERROR(p01::ReadTabletopSegmentationParams(*seg, &p.segmentation));
+    PB_RETURN_IF_ERROR(ReadTabletopSegmentationParams(*seg, &p.segmentation));
   }
   if (auto eval = root.OptionalChild("evaluation")) {
     PB_RETURN_IF_ERROR(eval->Read("iou_threshold", &p.iou_threshold, 0.01, 1.0));

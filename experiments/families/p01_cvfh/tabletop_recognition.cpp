@@ -19,11 +19,12 @@
 #include "datasets/mesh_io/mesh_loader.h"
 #include "datasets/procedural/cad_library.h"
 #include "datasets/scenes/tabletop.h"
+#include "experiments/evaluators/classification_metrics.h"
 #include "experiments/evaluators/pose_metrics.h"
 #include "experiments/evaluators/timing_stats.h"
 #include "experiments/families/method_specs.h"
-#include "experiments/families/p01_cvfh/tabletop_segmentation.h"
 #include "experiments/families/spec_readers.h"
+#include "methods/common/tabletop_segmentation.h"
 #include "methods/p01_cvfh/affordances/affordances.h"
 #include "methods/register_builtin.h"
 #include "renderers/sensors/kinect_model.h"
@@ -92,7 +93,7 @@ struct Params {
   std::string noise = "kinect";  // none | kinect
   ViewSamplingParams train_views;
   // --- pipeline and evaluation ---
-  p01::TabletopSegmentationParams segmentation;
+  TabletopSegmentationParams segmentation;
   double correct_mssd_fraction = 0.1;     // paper-style "correct pose": MSSD <= 0.1 x diameter
   double stable_pose_tolerance_deg = 15.0;  // RetrieveAffordances tolerance
   std::vector<MethodSpec> methods;
@@ -177,7 +178,7 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Para
   p->train_views.subdivision_level = 1;  // 42 views (paper Sec. IV-A)
   if (auto v = root.OptionalChild("train_views")) PB_RETURN_IF_ERROR(ReadViewSampling(*v, &p->train_views));
   if (auto seg = root.OptionalChild("segmentation")) {
-    PB_RETURN_IF_ERROR(p01::ReadTabletopSegmentationParams(*seg, &p->segmentation));
+    PB_RETURN_IF_ERROR(ReadTabletopSegmentationParams(*seg, &p->segmentation));
   }
   if (auto eval = root.OptionalChild("evaluation")) {
     PB_RETURN_IF_ERROR(eval->Read("correct_mssd_fraction", &p->correct_mssd_fraction, 1e-6, 10.0));
@@ -411,7 +412,7 @@ class TabletopRecognition final : public PlannedExperiment {
     ToOrganizedCloud(*view, cloud.get());
 
     // ---- segmentation (Sec. IV-B) ----
-    auto seg = p01::SegmentTabletop(*cloud, params_.segmentation);
+    auto seg = SegmentTabletop(*cloud, params_.segmentation);
     if (!seg.ok()) return failed(seg.status());
     const Eigen::Vector3d up_true = T_world_cam.rotation().transpose() * Eigen::Vector3d::UnitZ();
 
@@ -722,7 +723,7 @@ class TabletopRecognition final : public PlannedExperiment {
       // as a count and excluded from the rates.
       const std::string& L = method.label;
       const double rate = n > 0 ? static_cast<double>(correct) / n : 0.0;
-      const auto ci = p01::Wilson(correct, n);
+      const auto ci = evaluators::Wilson(correct, n);
       metric("recognition_rate/" + L, rate, Direction::kHigherIsBetter);
       metric("recognition_pct/" + L, 100.0 * rate, Direction::kHigherIsBetter);  // the paper's unit
       metric("recognition_ci95_low/" + L, ci.low, Direction::kHigherIsBetter);

@@ -1,4 +1,4 @@
-#include "experiments/families/p01_cvfh/tabletop_segmentation.h"
+#include "methods/common/tabletop_segmentation.h"
 
 #include <pcl/ModelCoefficients.h>
 #include <pcl/PointIndices.h>
@@ -11,8 +11,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 
-namespace perceptbench::experiments::p01 {
+namespace perceptbench {
 namespace {
 using Clock = std::chrono::steady_clock;
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
@@ -25,6 +26,9 @@ Status TabletopSegmentationParams::Validate() const {
   if (!(plane_distance_m > 0 && plane_distance_m < 1)) return bad("plane_distance_m", "must be in (0, 1)");
   if (plane_max_iterations < 1 || plane_max_iterations > 100000) return bad("plane_max_iterations", "must be in [1, 100000]");
   if (plane_fit_stride < 1 || plane_fit_stride > 1000) return bad("plane_fit_stride", "must be in [1, 1000]");
+  if (height_arithmetic != PlaneHeightArithmetic::kDouble && height_arithmetic != PlaneHeightArithmetic::kFloat) {
+    return bad("height_arithmetic", "must be kDouble or kFloat");
+  }
   if (!(min_height_m >= 0 && min_height_m < max_height_m)) return bad("min_height_m", "need 0 <= min_height_m < max_height_m");
   if (!(cluster_tolerance_m > 0 && cluster_tolerance_m < 1)) return bad("cluster_tolerance_m", "must be in (0, 1)");
   if (min_cluster_points < 1 || min_cluster_points > max_cluster_points) {
@@ -53,7 +57,7 @@ Result<TabletopSegmentation> SegmentTabletop(const pcl::PointCloud<pcl::PointXYZ
   }
   fit->is_dense = true;
   pcl::SACSegmentation<pcl::PointXYZ> sac;  // deterministic: PCL seeds its RNG with a constant (random_ = false)
-  sac.setOptimizeCoefficients(true);
+  sac.setOptimizeCoefficients(params.optimize_plane);
   sac.setModelType(pcl::SACMODEL_PLANE);
   sac.setMethodType(pcl::SAC_RANSAC);
   sac.setDistanceThreshold(params.plane_distance_m);
@@ -65,24 +69,30 @@ Result<TabletopSegmentation> SegmentTabletop(const pcl::PointCloud<pcl::PointXYZ
   if (inliers.indices.empty() || coefficients.values.size() != 4) {
     return InvalidInput("SegmentTabletop: no dominant plane found");
   }
+  // Both forms oriented towards the camera at the origin (n . 0 + d > 0).
+  Eigen::Vector4f plane_f(coefficients.values[0], coefficients.values[1], coefficients.values[2],
+                          coefficients.values[3]);
+  if (plane_f[3] < 0) plane_f = -plane_f;
   Eigen::Vector3d n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
   double d = coefficients.values[3];
   const double norm = n.norm();
   if (!(norm > 0)) return InvalidInput("SegmentTabletop: degenerate plane");
   n /= norm;
   d /= norm;
-  if (d < 0) {  // orient towards the camera at the origin
+  if (d < 0) {
     n = -n;
     d = -d;
   }
   out.normal = n;
   out.d = d;
-  // Object candidates: above the plane (towards the camera side) within [min, max] height.
+  const bool in_float = params.height_arithmetic == PlaneHeightArithmetic::kFloat;
+  // Object candidates: above the plane (towards the camera side) within (min, max] height.
   pcl::PointCloud<pcl::PointXYZ>::Ptr above(new pcl::PointCloud<pcl::PointXYZ>);
   std::vector<int> above_index;
   for (int i : finite) {
     const auto& p = cloud[i];
-    const double h = n.dot(Eigen::Vector3d(p.x, p.y, p.z)) + d;
+    const double h = in_float ? static_cast<double>(plane_f.head<3>().dot(p.getVector3fMap()) + plane_f[3])
+                              : n.dot(Eigen::Vector3d(p.x, p.y, p.z)) + d;
     if (std::abs(h) <= params.plane_distance_m) ++out.plane_inliers;
     if (h > params.min_height_m && h <= params.max_height_m) {
       above->push_back(pcl::PointXYZ(p.x, p.y, p.z));
@@ -102,7 +112,7 @@ Result<TabletopSegmentation> SegmentTabletop(const pcl::PointCloud<pcl::PointXYZ
     ec.setSearchMethod(tree);
     ec.setInputCloud(above);
     std::vector<pcl::PointIndices> clusters;
-    ec.extract(clusters);
+    ec.extract(clusters);  // PCL returns them largest first
     for (const auto& c : clusters) {
       std::vector<int> idx;
       idx.reserve(c.indices.size());
@@ -117,31 +127,4 @@ Result<TabletopSegmentation> SegmentTabletop(const pcl::PointCloud<pcl::PointXYZ
   return out;
 }
 
-WilsonInterval Wilson(int successes, int n, double z) {
-  WilsonInterval w;
-  if (n <= 0) return w;
-  const double p = static_cast<double>(successes) / n;
-  const double z2 = z * z;
-  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
-  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
-  w.low = std::max(0.0, centre - half);
-  w.high = std::min(1.0, centre + half);
-  return w;
-}
-
-Status ReadTabletopSegmentationParams(const ConfigNode& node, TabletopSegmentationParams* params) {
-  TabletopSegmentationParams& s = *params;
-  PB_RETURN_IF_ERROR(node.Read("plane_distance_m", &s.plane_distance_m));
-  PB_RETURN_IF_ERROR(node.Read("plane_max_iterations", &s.plane_max_iterations));
-  PB_RETURN_IF_ERROR(node.Read("plane_fit_stride", &s.plane_fit_stride));
-  PB_RETURN_IF_ERROR(node.Read("min_height_m", &s.min_height_m));
-  PB_RETURN_IF_ERROR(node.Read("max_height_m", &s.max_height_m));
-  PB_RETURN_IF_ERROR(node.Read("cluster_tolerance_m", &s.cluster_tolerance_m));
-  PB_RETURN_IF_ERROR(node.Read("min_cluster_points", &s.min_cluster_points));
-  PB_RETURN_IF_ERROR(node.Read("max_cluster_points", &s.max_cluster_points));
-  const Status valid = s.Validate();
-  if (!valid.ok()) return node.Error(valid.message());
-  return Status::Ok();
-}
-
-}  // namespace perceptbench::experiments::p01
+}  // namespace perceptbench

@@ -1,0 +1,5 @@
+# Algorithms several papers' families share (table-top segmentation, ...): methods, not experiment code,
+# so they depend only on datasets' types and PCL.
+target_sources(pb_methods PRIVATE
+  tabletop_segmentation.cpp
+)

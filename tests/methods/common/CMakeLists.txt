@@ -1,0 +1,4 @@
+# Shared algorithms of methods/common/.
+target_sources(methods_test PRIVATE
+  tabletop_segmentation_test.cpp
+)
