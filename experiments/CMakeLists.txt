@@ -7,6 +7,7 @@ add_library(pb_experiments STATIC
   spec/experiment_spec.cpp
   protocols/protocol.cpp
   protocols/protocol_plan.cpp
+  protocols/stratified_folds.cpp
   runner/catalog.cpp
   runner/commands.cpp
   runner/render_command.cpp

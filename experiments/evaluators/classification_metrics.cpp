@@ -124,6 +124,41 @@ Result<double> TopKAccuracy(const std::vector<std::string>& truth,
   return static_cast<double>(hits) / static_cast<double>(truth.size());
 }
 
+FoldStats ComputeFoldStats(const std::vector<int>& fold, const std::vector<std::string>& truth,
+                           const std::vector<std::string>& predicted, int num_folds) {
+  FoldStats s;
+  std::vector<int> n(num_folds, 0), ok(num_folds, 0);
+  int total_ok = 0;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const bool correct = truth[i] == predicted[i];
+    total_ok += correct;
+    if (fold[i] >= 0 && fold[i] < num_folds) {
+      ++n[fold[i]];
+      ok[fold[i]] += correct;
+    }
+  }
+  for (int f = 0; f < num_folds; ++f) {
+    if (n[f] > 0) s.per_fold.push_back(static_cast<double>(ok[f]) / n[f]);
+  }
+  if (!s.per_fold.empty()) {
+    for (double a : s.per_fold) s.mean += a;
+    s.mean /= s.per_fold.size();
+    for (double a : s.per_fold) s.std += (a - s.mean) * (a - s.mean);
+    s.std = std::sqrt(s.std / s.per_fold.size());
+  }
+  s.pooled = truth.empty() ? 0.0 : static_cast<double>(total_ok) / truth.size();
+  return s;
+}
+
+double MergedAccuracy(const std::vector<std::string>& truth, const std::vector<std::string>& predicted,
+                      const std::set<std::string>& merged) {
+  if (truth.empty()) return 0.0;
+  auto map = [&](const std::string& l) { return merged.count(l) ? std::string("<merged>") : l; };
+  int ok = 0;
+  for (size_t i = 0; i < truth.size(); ++i) ok += map(truth[i]) == map(predicted[i]);
+  return static_cast<double>(ok) / truth.size();
+}
+
 WilsonInterval Wilson(int successes, int n, double z) {
   WilsonInterval w;
   if (n <= 0) return w;

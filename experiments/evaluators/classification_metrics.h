@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,26 @@ ClassificationReport MakeClassificationReport(const ConfusionMatrix& matrix);
 /// Accuracy() on the first entries. NaN for zero samples; Status on a size mismatch or k < 1.
 Result<double> TopKAccuracy(const std::vector<std::string>& truth,
                             const std::vector<std::vector<std::string>>& ranked_predictions, int k);
+
+/// Accuracy per fold (fraction correct among that fold's samples), their mean and population standard
+/// deviation (numpy.std's default ddof = 0, as p03's published numbers), and the pooled accuracy over all
+/// samples. fold[i] is sample i's fold; folds without samples are left out of mean and std, and a
+/// sample whose fold is outside [0, num_folds) counts only in pooled. All zeros for no samples.
+/// `fold`, `truth` and `predicted` are parallel.
+struct FoldStats {
+  std::vector<double> per_fold;
+  double mean = 0.0;
+  double std = 0.0;
+  double pooled = 0.0;
+};
+FoldStats ComputeFoldStats(const std::vector<int>& fold, const std::vector<std::string>& truth,
+                           const std::vector<std::string>& predicted, int num_folds);
+
+/// Pooled accuracy after mapping every label in `merged` to one class (p03's trunk + pole + traffic
+/// sign: 0.86 for its Table I, 0.90 for Table XIII). 0 for no samples; `truth` and `predicted` are
+/// parallel.
+double MergedAccuracy(const std::vector<std::string>& truth, const std::vector<std::string>& predicted,
+                      const std::set<std::string>& merged);
 
 /// Wilson score interval for a binomial proportion (E. B. Wilson, "Probable inference, the law of
 /// succession, and statistical inference", JASA 22, 1927) at z (1.96 = 95%), clamped to [0, 1].

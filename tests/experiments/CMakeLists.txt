@@ -5,6 +5,7 @@ add_executable(experiments_test
   spec/config_node_test.cpp
   spec/experiment_spec_test.cpp
   protocols/protocol_test.cpp
+  protocols/stratified_folds_test.cpp
   runner/runner_test.cpp
   runner/progress_test.cpp
   families/classification_test.cpp

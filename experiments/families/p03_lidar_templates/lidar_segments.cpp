@@ -457,30 +457,4 @@ Result<std::vector<Segment>> MakeCadTemplates(const CadTemplateParams& params, u
   return out;
 }
 
-std::vector<int> StratifiedFolds(const std::vector<std::string>& labels, int folds, uint64_t seed) {
-  std::vector<int> fold(labels.size(), 0);
-  if (folds < 1) return fold;
-  std::map<std::string, std::vector<size_t>> by_label;
-  for (size_t i = 0; i < labels.size(); ++i) by_label[labels[i]].push_back(i);
-  // Class order as UrbanClasses, then any other label alphabetically (std::map order).
-  std::vector<std::string> order;
-  for (const auto& c : UrbanClasses()) {
-    if (by_label.count(c)) order.push_back(c);
-  }
-  for (const auto& [label, idx] : by_label) {
-    if (std::find(order.begin(), order.end(), label) == order.end()) order.push_back(label);
-  }
-  int next = 0;
-  for (const auto& label : order) {
-    std::vector<size_t> idx = by_label[label];
-    Rng rng(StreamSeed(seed, "p03_folds", label));
-    std::shuffle(idx.begin(), idx.end(), rng);
-    for (size_t i : idx) {
-      fold[i] = next;
-      next = (next + 1) % folds;
-    }
-  }
-  return fold;
-}
-
 }  // namespace perceptbench::p03

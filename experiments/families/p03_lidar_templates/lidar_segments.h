@@ -124,9 +124,4 @@ struct CadTemplateParams {
 /// Every template, class order then model then kept yaw. Deterministic for (params, seed).
 Result<std::vector<Segment>> MakeCadTemplates(const CadTemplateParams& params, uint64_t seed);
 
-/// Stratified k-fold assignment (fold per label entry): each class is shuffled with
-/// Rng(StreamSeed(seed, "p03_folds", label)) and dealt round robin, starting where the previous
-/// class stopped so fold sizes differ by at most one.
-std::vector<int> StratifiedFolds(const std::vector<std::string>& labels, int folds, uint64_t seed);
-
 }  // namespace perceptbench::p03

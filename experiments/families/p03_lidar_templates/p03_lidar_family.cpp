@@ -16,49 +16,11 @@
 #include "experiments/evaluators/classification_metrics.h"
 #include "experiments/families/method_specs.h"
 #include "experiments/families/p03_lidar_templates/lidar_segments.h"
+#include "experiments/protocols/stratified_folds.h"
 #include "methods/register_builtin.h"
 #include "reports/text_format.h"
 
 namespace perceptbench::experiments {
-namespace p03 {
-
-FoldStats ComputeFoldStats(const std::vector<int>& fold, const std::vector<std::string>& truth,
-                           const std::vector<std::string>& predicted, int num_folds) {
-  FoldStats s;
-  std::vector<int> n(num_folds, 0), ok(num_folds, 0);
-  int total_ok = 0;
-  for (size_t i = 0; i < truth.size(); ++i) {
-    const bool correct = truth[i] == predicted[i];
-    total_ok += correct;
-    if (fold[i] >= 0 && fold[i] < num_folds) {
-      ++n[fold[i]];
-      ok[fold[i]] += correct;
-    }
-  }
-  for (int f = 0; f < num_folds; ++f) {
-    if (n[f] > 0) s.per_fold.push_back(static_cast<double>(ok[f]) / n[f]);
-  }
-  if (!s.per_fold.empty()) {
-    for (double a : s.per_fold) s.mean += a;
-    s.mean /= s.per_fold.size();
-    for (double a : s.per_fold) s.std += (a - s.mean) * (a - s.mean);
-    s.std = std::sqrt(s.std / s.per_fold.size());
-  }
-  s.pooled = truth.empty() ? 0.0 : static_cast<double>(total_ok) / truth.size();
-  return s;
-}
-
-double MergedAccuracy(const std::vector<std::string>& truth, const std::vector<std::string>& predicted,
-                      const std::set<std::string>& merged) {
-  if (truth.empty()) return 0.0;
-  auto map = [&](const std::string& l) { return merged.count(l) ? std::string("<merged>") : l; };
-  int ok = 0;
-  for (size_t i = 0; i < truth.size(); ++i) ok += map(truth[i]) == map(predicted[i]);
-  return static_cast<double>(ok) / truth.size();
-}
-
-}  // namespace p03
-
 namespace {
 
 using reports::FormatFixedC;
@@ -380,7 +342,7 @@ class P03LidarClassification final : public PlannedExperiment {
         segment_labels_.push_back(label);
       }
     }
-    folds_ = perceptbench::p03::StratifiedFolds(segment_labels_, params_.folds, spec_.seed);
+    folds_ = StratifiedFolds(segment_labels_, params_.folds, spec_.seed, "p03_folds", perceptbench::p03::UrbanClasses());
     const bool prefix = params_.conditions.size() > 1;
     for (size_t c = 0; c < params_.conditions.size(); ++c) {
       for (int f = 0; f < params_.folds; ++f) {
@@ -662,19 +624,19 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
     return v.empty() ? 0.0 : s / v.size();
   };
 
-  std::map<std::pair<std::string, std::string>, p03::FoldStats> stats;
+  std::map<std::pair<std::string, std::string>, evaluators::FoldStats> stats;
   std::map<std::pair<std::string, std::string>, evaluators::ConfusionMatrix> matrices;
   for (const auto& [key, g] : groups) {
     const auto& [condition, label] = key;
     const std::string suffix = label + (sweep ? "/" + condition : "");
     PB_ASSIGN_OR_RETURN(auto cm, evaluators::MakeConfusionMatrix(classes, g.truth, g.predicted));
     const auto cr = evaluators::MakeClassificationReport(cm);
-    const p03::FoldStats fs = p03::ComputeFoldStats(g.fold, g.truth, g.predicted, params_.folds);
+    const evaluators::FoldStats fs = evaluators::ComputeFoldStats(g.fold, g.truth, g.predicted, params_.folds);
     stats[key] = fs;
     metric("accuracy/" + suffix, fs.mean, Direction::kHigherIsBetter);
     metric("accuracy_std/" + suffix, fs.std, Direction::kLowerIsBetter);
     metric("pooled_accuracy/" + suffix, fs.pooled, Direction::kHigherIsBetter);
-    metric("merged_accuracy/" + suffix, p03::MergedAccuracy(g.truth, g.predicted, kMergedClasses),
+    metric("merged_accuracy/" + suffix, evaluators::MergedAccuracy(g.truth, g.predicted, kMergedClasses),
            Direction::kHigherIsBetter);
     metric("macro_f1/" + suffix, cr.macro.f1, Direction::kHigherIsBetter);
     if (!g.classify_ms.empty()) metric("classify_ms/" + suffix, median(g.classify_ms), Direction::kLowerIsBetter, g.classify_ms);
@@ -930,7 +892,7 @@ Status P03LidarClassification::Aggregate(const std::vector<ResultRow>& rows, rep
         if (it == groups.end()) continue;
         const auto& fs = stats[{c.name, m.label}];
         table.rows.push_back({m.label, c.name, FormatFixedC(fs.mean, 3), FormatFixedC(fs.std, 3), FormatFixedC(fs.pooled, 3),
-                              FormatFixedC(p03::MergedAccuracy(it->second.truth, it->second.predicted, kMergedClasses), 3),
+                              FormatFixedC(evaluators::MergedAccuracy(it->second.truth, it->second.predicted, kMergedClasses), 3),
                               FormatFixedC(median(it->second.classify_ms), 2)});
       }
     }

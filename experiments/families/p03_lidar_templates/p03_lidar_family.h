@@ -21,9 +21,7 @@
 //   real_clouds: (optional) [{name: car6, label: car}] from the PCL test-cloud catalogue
 #pragma once
 
-#include <set>
-#include <string>
-#include <vector>
+#include <memory>
 
 #include "experiments/runner/task_family.h"
 
@@ -31,24 +29,4 @@ namespace perceptbench::experiments {
 
 Result<std::unique_ptr<PlannedExperiment>> PlanP03LidarClassification(const ExperimentSpec& spec);
 
-namespace p03 {
-
-/// Accuracy per fold (fraction correct among that fold's samples), their mean and population
-/// standard deviation (numpy.std's default ddof = 0; the paper's numbers come from Python), and the
-/// pooled accuracy over all samples. Folds without samples are left out of mean and std.
-struct FoldStats {
-  std::vector<double> per_fold;
-  double mean = 0.0;
-  double std = 0.0;
-  double pooled = 0.0;
-};
-FoldStats ComputeFoldStats(const std::vector<int>& fold, const std::vector<std::string>& truth,
-                           const std::vector<std::string>& predicted, int num_folds);
-
-/// Pooled accuracy after mapping every label in `merged` to one class (the paper's trunk + pole +
-/// traffic sign: 0.86 for Table I, 0.90 for Table XIII).
-double MergedAccuracy(const std::vector<std::string>& truth, const std::vector<std::string>& predicted,
-                      const std::set<std::string>& merged);
-
-}  // namespace p03
 }  // namespace perceptbench::experiments

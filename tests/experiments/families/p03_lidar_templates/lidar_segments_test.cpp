@@ -115,26 +115,6 @@ TEST(P03CadTemplates, KeptYawsSpreadViewsAndModels) {
   EXPECT_EQ(KeptYaws({2, 1}, 1, 8), (std::vector<int>{4}));
 }
 
-TEST(P03Folds, AreStratifiedBalancedAndSeeded) {
-  std::vector<std::string> labels;
-  for (const auto& [label, n] : PaperFieldCounts()) labels.insert(labels.end(), n, label);
-  const auto folds = StratifiedFolds(labels, 4, 1);
-  std::vector<int> size(4, 0);
-  std::map<std::string, std::vector<int>> per_class;
-  for (size_t i = 0; i < labels.size(); ++i) {
-    ++size[folds[i]];
-    per_class[labels[i]].resize(4);
-    ++per_class[labels[i]][folds[i]];
-  }
-  for (int n : size) EXPECT_NEAR(n, 374 / 4.0, 1.0);
-  for (const auto& [label, n] : per_class) {
-    const int lo = *std::min_element(n.begin(), n.end()), hi = *std::max_element(n.begin(), n.end());
-    EXPECT_LE(hi - lo, 1) << label;
-  }
-  EXPECT_EQ(folds, StratifiedFolds(labels, 4, 1));
-  EXPECT_NE(folds, StratifiedFolds(labels, 4, 2));
-}
-
 TEST(P03UrbanModels, FacadeSectionsAreValidWalls) {
   for (int v = 0; v < 5; ++v) {
     auto m = MakeUrbanModel("building", v, 3);

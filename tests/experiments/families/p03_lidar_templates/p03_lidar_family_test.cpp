@@ -1,5 +1,5 @@
-// The p03 family: fold statistics and merged-class accuracy on hand-computed cases (including the
-// paper's own Table I), planning (trial ids, sweep prefixes, bad keys), and a tiny run end to end.
+// The p03 family: planning (trial ids, sweep prefixes, bad keys) and a tiny run end to end. Its fold
+// statistics and merged-class accuracy are tested with the evaluators (classification_metrics_test).
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
 
 #include <gtest/gtest.h>
@@ -16,39 +16,6 @@ namespace perceptbench::experiments {
 namespace {
 
 namespace fs = std::filesystem;
-
-TEST(P03FoldStats, MeanPopulationStdAndPooled) {
-  // Fold 0: 2/2 right, fold 1: 1/4 right -> mean 0.625, population std 0.375, pooled 3/6.
-  const std::vector<int> fold = {0, 0, 1, 1, 1, 1};
-  const std::vector<std::string> truth = {"a", "b", "a", "a", "b", "b"};
-  const std::vector<std::string> pred = {"a", "b", "a", "b", "a", ""};
-  const auto s = p03::ComputeFoldStats(fold, truth, pred, 2);
-  ASSERT_EQ(s.per_fold.size(), 2u);
-  EXPECT_DOUBLE_EQ(s.per_fold[0], 1.0);
-  EXPECT_DOUBLE_EQ(s.per_fold[1], 0.25);
-  EXPECT_DOUBLE_EQ(s.mean, 0.625);
-  EXPECT_DOUBLE_EQ(s.std, 0.375);
-  EXPECT_DOUBLE_EQ(s.pooled, 0.5);
-}
-
-TEST(P03MergedAccuracy, ReproducesThePapersTableI) {
-  // Table I (global PCA, field-trained): rows truth, columns inferred. The paper: accuracy 0.68,
-  // 0.86 with trunk, pole and traffic sign merged (256/374 and 322/374).
-  const std::vector<std::string> c = {"car", "pedestrian", "tree", "building", "trunk", "pole", "traffic_sign"};
-  const int m[7][7] = {{126, 4, 1, 2, 1, 0, 0}, {3, 38, 0, 1, 0, 0, 5}, {11, 0, 34, 4, 0, 2, 0}, {4, 2, 7, 0, 0, 0, 0},
-                       {1, 0, 1, 0, 10, 7, 13}, {0, 0, 0, 0, 12, 28, 10}, {0, 3, 0, 0, 9, 15, 20}};
-  std::vector<std::string> truth, pred;
-  for (int i = 0; i < 7; ++i) {
-    for (int j = 0; j < 7; ++j) {
-      truth.insert(truth.end(), m[i][j], c[i]);
-      pred.insert(pred.end(), m[i][j], c[j]);
-    }
-  }
-  ASSERT_EQ(truth.size(), 374u);
-  EXPECT_NEAR(p03::ComputeFoldStats(std::vector<int>(374, 0), truth, pred, 1).pooled, 256.0 / 374, 1e-12);
-  EXPECT_NEAR(p03::MergedAccuracy(truth, pred, {"trunk", "pole", "traffic_sign"}), 322.0 / 374, 1e-12);
-  EXPECT_NEAR(p03::MergedAccuracy(truth, pred, {}), 256.0 / 374, 1e-12);
-}
 
 constexpr const char* kSpec = R"(id: tiny_p03
 title: tiny
