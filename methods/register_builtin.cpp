@@ -1,19 +1,33 @@
 #include "methods/register_builtin.h"
 
+#include <string>
+
 #include "methods/baselines/greedy_projection/greedy_projection.h"
 #include "methods/baselines/marching_cubes/marching_cubes.h"
 #include "methods/baselines/poisson/poisson.h"
 #include "methods/baselines/vfh_nn/vfh_nn.h"
 #include "methods/baselines/vfh_nn/vfh_nn_pose.h"
+#include "methods/p01_cvfh/p01_classifier.h"
+#include "methods/p01_cvfh/p01_recognizer.h"
 #include "methods/p03_lidar_templates/global_pca.h"
 #include "methods/p03_lidar_templates/local_descriptors.h"
 #include "methods/p03_lidar_templates/template_icp.h"
-#include "methods/p01_cvfh/p01_classifier.h"
-#include "methods/p01_cvfh/p01_recognizer.h"
-#include "methods/p15_vosch/vosch_classifier.h"
 #include "methods/p14_gng/p14_gng.h"
+#include "methods/p15_vosch/vosch_classifier.h"
 
 namespace perceptbench {
+namespace {
+
+// A p15 classifier: one of the four voxel descriptors with the linear subspace method or the SVM,
+// starting from the paper's defaults for that descriptor.
+MethodRegistry<ObjectClassifier>::Factory P15(p15::DescriptorKind descriptor, p15::ClassifierKind classifier) {
+  if (classifier == p15::ClassifierKind::kLsm) {
+    return [descriptor](const nlohmann::json& j) { return p15::VoschClassifier::CreateLsm(descriptor, j); };
+  }
+  return [descriptor](const nlohmann::json& j) { return p15::VoschClassifier::CreateSvm(descriptor, j); };
+}
+
+}  // namespace
 
 void RegisterBuiltinMethods(Registries& registries) {
   // ---- classification ----
@@ -21,7 +35,7 @@ void RegisterBuiltinMethods(Registries& registries) {
                              "baseline: PCL VFH (308 bins, Rusu 2010) of the view + nearest training view (L1 or "
                              "chi-square)",
                              &VfhNnClassifier::Create);
-  // p03 (template-alignment classification of LIDAR segments, Sec. III-IV)
+  // p01 (CVFH, Aldoma 2011): the descriptors with 1-NN on the paper's Eq. 7
   registries.classifiers.Add("p01_cvfh_nn",
                              "p01: CVFH (Eqs. 1-5, absolute counts) per stable region + 1-NN on Eq. 7 (min over "
                              "regions)",
@@ -30,6 +44,7 @@ void RegisterBuiltinMethods(Registries& registries) {
                              &p01::P01NnClassifier::CreateVfh);
   registries.classifiers.Add("p01_esf_nn", "p01: PCL ESF (640 bins, seeded) + 1-NN on Eq. 7",
                              &p01::P01NnClassifier::CreateEsf);
+  // p03 (template-alignment classification of LIDAR segments, Sec. III-IV) and its baselines
   registries.classifiers.Add(TemplateIcpClassifier::kName,
                              "p03: template alignment (centroid / ground pre-alignment + ICP 3D, 2.5D, 2D or none; "
                              "params alignment, residual eq1|eq2_symmetric) + nearest template",
@@ -45,7 +60,25 @@ void RegisterBuiltinMethods(Registries& registries) {
                              "p03 baseline: FPFH (PCL, OMP 1 thread) at regions, histogram intersection, K-NN region "
                              "vote",
                              &FpfhClassifier::Create);
-  p15::RegisterP15Classifiers(registries.classifiers);  // p15_{grsd2,c3hlac,convosch,vosch}_{lsm,svm}
+  // p15 (Kanezaki 2011): four voxel descriptors, each with the linear subspace method and an SVM
+  {
+    using p15::ClassifierKind;
+    using p15::DescriptorKind;
+    const std::string lsm = ", linear subspace method on 7 cm subdivisions (PCA d, subspace c)";
+    const std::string svm = ", RBF C-SVC (cv::ml::SVM)";
+    const std::string grsd2 = "p15 Kanezaki 2011: GRSD2 (20 bins: additive surface-type transitions of 1 cm voxels)";
+    const std::string c3hlac = "p15 Kanezaki 2011: C3-HLAC (981 bins: colour auto-correlation of 1 cm voxels)";
+    const std::string convosch = "p15 Kanezaki 2011: ConVOSCH (1001 bins: GRSD2 + C3-HLAC)";
+    const std::string vosch = "p15 Kanezaki 2011: VOSCH (137 bins: GRSD2 + rotation-invariant C3-HLAC)";
+    registries.classifiers.Add("p15_grsd2_lsm", grsd2 + lsm, P15(DescriptorKind::kGrsd2, ClassifierKind::kLsm));
+    registries.classifiers.Add("p15_grsd2_svm", grsd2 + svm, P15(DescriptorKind::kGrsd2, ClassifierKind::kSvm));
+    registries.classifiers.Add("p15_c3hlac_lsm", c3hlac + lsm, P15(DescriptorKind::kC3Hlac, ClassifierKind::kLsm));
+    registries.classifiers.Add("p15_c3hlac_svm", c3hlac + svm, P15(DescriptorKind::kC3Hlac, ClassifierKind::kSvm));
+    registries.classifiers.Add("p15_convosch_lsm", convosch + lsm, P15(DescriptorKind::kConVosch, ClassifierKind::kLsm));
+    registries.classifiers.Add("p15_convosch_svm", convosch + svm, P15(DescriptorKind::kConVosch, ClassifierKind::kSvm));
+    registries.classifiers.Add("p15_vosch_lsm", vosch + lsm, P15(DescriptorKind::kVosch, ClassifierKind::kLsm));
+    registries.classifiers.Add("p15_vosch_svm", vosch + svm, P15(DescriptorKind::kVosch, ClassifierKind::kSvm));
+  }
 
   // ---- recognition with 6-DOF pose ----
   registries.pose_estimators.Add(VfhNnPoseEstimator::kName,

@@ -243,27 +243,4 @@ ClassificationResult VoschClassifier::ClassifyView(const VoxelizedView& view) co
   return result;
 }
 
-void RegisterP15Classifiers(MethodRegistry<ObjectClassifier>& registry) {
-  struct Entry {
-    DescriptorKind kind;
-    const char* what;
-  };
-  const Entry entries[] = {
-      {DescriptorKind::kGrsd2, "GRSD2 (20 bins: additive surface-type transitions of 1 cm voxels)"},
-      {DescriptorKind::kC3Hlac, "C3-HLAC (981 bins: colour auto-correlation of 1 cm voxels)"},
-      {DescriptorKind::kConVosch, "ConVOSCH (1001 bins: GRSD2 + C3-HLAC)"},
-      {DescriptorKind::kVosch, "VOSCH (137 bins: GRSD2 + rotation-invariant C3-HLAC)"},
-  };
-  for (const Entry& e : entries) {
-    const DescriptorKind kind = e.kind;
-    registry.Add(MethodName(kind, ClassifierKind::kLsm),
-                 std::string("p15 Kanezaki 2011: ") + e.what +
-                     ", linear subspace method on 7 cm subdivisions (PCA d, subspace c)",
-                 [kind](const nlohmann::json& j) { return VoschClassifier::CreateLsm(kind, j); });
-    registry.Add(MethodName(kind, ClassifierKind::kSvm),
-                 std::string("p15 Kanezaki 2011: ") + e.what + ", RBF C-SVC (cv::ml::SVM)",
-                 [kind](const nlohmann::json& j) { return VoschClassifier::CreateSvm(kind, j); });
-  }
-}
-
 }  // namespace perceptbench::p15

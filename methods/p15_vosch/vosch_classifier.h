@@ -164,7 +164,4 @@ class VoschClassifier final : public ObjectClassifier {
   Trained trained_;
 };
 
-/// Registers the eight p15 classifiers (names above).
-void RegisterP15Classifiers(MethodRegistry<ObjectClassifier>& registry);
-
 }  // namespace perceptbench::p15

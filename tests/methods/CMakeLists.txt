@@ -17,10 +17,14 @@ add_executable(methods_test
   baselines/marching_cubes/marching_cubes_test.cpp
   baselines/poisson/poisson_test.cpp
   baselines/vfh_nn/vfh_nn_pose_test.cpp
+  register_builtin_test.cpp
 )
 # pb_evaluators: the conformance suites score poses / surfaces with the harness's own metrics.
 target_link_libraries(methods_test PRIVATE pb_methods pb_evaluators GTest::gtest_main)
 pb_pcl_precompiled_headers(methods_test)
+# register_builtin_test reads the method table of methods/README.md.
+set_source_files_properties(register_builtin_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS PB_METHODS_README="${PROJECT_SOURCE_DIR}/methods/README.md")
 
 file(GLOB pb_methods_test_subdirs LIST_DIRECTORIES false CONFIGURE_DEPENDS
   RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

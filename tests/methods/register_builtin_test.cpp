@@ -1,0 +1,40 @@
+// The registry of built-in methods and its documentation: methods/README.md names every registered
+// method (in backticks), so the table there is the complete list.
+#include "methods/register_builtin.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace perceptbench {
+namespace {
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(RegisterBuiltinMethodsTest, MethodsReadmeNamesEveryRegisteredMethod) {
+  Registries registries;
+  RegisterBuiltinMethods(registries);
+  const std::string readme = ReadFile(PB_METHODS_README);
+  ASSERT_FALSE(readme.empty()) << "cannot read " << PB_METHODS_README;
+  size_t count = 0;
+  auto check = [&](const std::vector<std::string>& names) {
+    for (const auto& name : names) {
+      ++count;
+      EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << name << " is not in methods/README.md";
+    }
+  };
+  check(registries.classifiers.Names());
+  check(registries.pose_estimators.Names());
+  check(registries.surface_reconstructors.Names());
+  EXPECT_EQ(count, 26u);  // 16 classifiers, 5 pose estimators, 5 surface reconstructors
+}
+
+}  // namespace
+}  // namespace perceptbench
