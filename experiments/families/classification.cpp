@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <iterator>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "datasets/core/rng.h"
 #include "datasets/procedural/cad_library.h"
@@ -26,6 +30,27 @@ using Clock = std::chrono::steady_clock;
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 
+// Sensor noise on the test views (experiment file: noise.model).
+enum class TestNoise { kNone, kKinect, kGaussian };
+// Each value's name in experiment files, in the order error messages list them.
+constexpr std::pair<TestNoise, const char*> kTestNoiseNames[] = {
+    {TestNoise::kNone, "none"}, {TestNoise::kKinect, "kinect"}, {TestNoise::kGaussian, "gaussian"}};
+
+std::optional<TestNoise> ParseTestNoise(const std::string& name) {
+  for (const auto& [value, text] : kTestNoiseNames) {
+    if (name == text) return value;
+  }
+  return std::nullopt;
+}
+
+// "none, kinect or gaussian".
+std::string TestNoiseChoices() {
+  std::string out;
+  const size_t n = std::size(kTestNoiseNames);
+  for (size_t i = 0; i < n; ++i) out += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string(kTestNoiseNames[i].second);
+  return out;
+}
+
 struct ClassificationParams {
   std::vector<std::string> categories;
   int instances_per_category = 3;  // variants 0..n-1 per category
@@ -36,7 +61,7 @@ struct ClassificationParams {
   ViewSamplingParams train_views;  // default: icosahedron vertices level 1 (42 views, paper p01)
   ViewSamplingParams test_views;   // default: icosahedron vertices level 0 (12 views)
   int width = 160, height = 120;   // pixels (Kinect v1 field of view at a quarter of the size)
-  std::string noise = "none";      // none | kinect | gaussian (applied to test views only)
+  TestNoise noise = TestNoise::kNone;  // applied to test views only
   double gaussian_sigma_mm = 1.0;  // gaussian mode: isotropic depth noise sigma, mm
   std::vector<MethodSpec> methods;
 };
@@ -73,10 +98,11 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Clas
   if (auto v = root.OptionalChild("test_views")) PB_RETURN_IF_ERROR(ReadViewSampling(*v, &p->test_views));
   if (auto camera = root.OptionalChild("camera")) PB_RETURN_IF_ERROR(ReadCameraSize(*camera, &p->width, &p->height));
   if (auto noise = root.OptionalChild("noise")) {
-    PB_RETURN_IF_ERROR(noise->Read("model", &p->noise));
-    if (p->noise != "none" && p->noise != "kinect" && p->noise != "gaussian") {
-      return noise->Child("model").value().Error("expected none, kinect or gaussian, got '" + p->noise + "'");
-    }
+    std::string model = "none";
+    PB_RETURN_IF_ERROR(noise->Read("model", &model));
+    const std::optional<TestNoise> parsed = ParseTestNoise(model);
+    if (!parsed) return noise->Child("model").value().Error("expected " + TestNoiseChoices() + ", got '" + model + "'");
+    p->noise = *parsed;
     PB_RETURN_IF_ERROR(noise->Read("sigma_mm", &p->gaussian_sigma_mm, 0.0, 100.0));
   }
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
@@ -133,9 +159,9 @@ class Classification final : public PlannedExperiment {
     if (!model.ok()) return failed_rows(model.status());
     auto view = RenderView(context, *model, test_poses_[test.view]);
     if (!view.ok()) return failed_rows(view.status());
-    if (params_.noise != "none") {
+    if (params_.noise != TestNoise::kNone) {
       KinectNoiseParams noise;
-      if (params_.noise == "gaussian") {
+      if (params_.noise == TestNoise::kGaussian) {
         noise.mode = KinectNoiseParams::Mode::kIsotropicGaussian;
         noise.gaussian_sigma_mm = params_.gaussian_sigma_mm;
       }
@@ -260,7 +286,7 @@ class Classification final : public PlannedExperiment {
 
   Result<RenderedView> RenderView(WorkerContext& context, const CadModel& model, const Pose& T_obj_cam) const {
     RenderOptions options;
-    options.normals = params_.noise == "kinect";  // the Kinect model needs incidence angles
+    options.normals = params_.noise == TestNoise::kKinect;  // the Kinect model needs incidence angles
     options.mask = false;
     return context.RenderCached(model.id, *model.mesh, CameraIntrinsics::KinectV1(params_.width, params_.height),
                                 T_obj_cam, options);

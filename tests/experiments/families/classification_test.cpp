@@ -141,5 +141,16 @@ TEST_F(ClassificationTest, UnknownMethodAndBadParamsAreRejectedBeforeWork) {
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
+TEST_F(ClassificationTest, UnknownNoiseModelListsTheValidOnes) {
+  std::string text = kSpec;
+  text.replace(text.find("{model: kinect}"), 15, "{model: speckle}");
+  auto bad = RunExperiment(Write(text), families_, Options("bad"));
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("spec.yaml:10:"), std::string::npos) << bad.status().message();
+  EXPECT_NE(bad.status().message().find("expected none, kinect or gaussian, got 'speckle'"), std::string::npos)
+      << bad.status().message();
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
 }  // namespace
 }  // namespace perceptbench::experiments
