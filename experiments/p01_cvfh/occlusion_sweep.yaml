@@ -14,7 +14,7 @@ stand_in_note: >-
   bin; only the target is scored. Visible fraction counts pixels hidden by other objects (not self-occlusion). Each bin holds 15 scenes: rates have wide intervals (see the recognition table for the pooled ones).
   Every object of a scene lies wholly inside the image (all sampled model points) with >=
   min_cluster_points visible pixels, else the scene is redrawn (up to 40 draws, models reshuffled
-  every 8; session 2 had 7 of 31 objects out of view on a 1.2 x 0.8 m table, now 0.7 x 0.5 m).
+  every 8; the table top is 0.7 x 0.5 m, small enough for every object on it to fit in the image).
   Counting: the denominator is the objects in view (every object of an accepted draw); an object with
   fewer than min_cluster_points points above the table plane is reported as not segmentable (its own
   column) and stays in the denominator as a failure; objects out of view (only if no draw had all in
@@ -33,7 +33,7 @@ scenes:
   occluder_max_gap_m: 0.08
   min_gap_m: 0.03
   # 0.7 x 0.5 m table (a small table or desk; the paper gives no size): with the camera looking at
-  # object 0, a 1.2 x 0.8 m table put other objects outside the image. Every object of a scene must
+  # object 0, a 1.2 x 0.8 m table puts other objects outside the image. Every object of a scene must
   # lie wholly inside the image with >= min_cluster_points visible pixels, else the scene is redrawn.
   table_size_x_m: 0.7
   table_size_y_m: 0.5
@@ -52,7 +52,7 @@ methods:
   - {name: p01_vfh, label: vfh_n10, params: {num_candidates: 10}}
   # p01_our_cvfh: PCL OUR-CVFH through the same pipeline (head-to-head row, no paper number).
   - {name: p01_our_cvfh, label: our_cvfh_n10, params: {num_candidates: 10}}
-  # p01_esf is in table1.yaml only: measured in the session-3 table1 run, one ESF recognition (N = 10)
+  # p01_esf is in table1.yaml only: measured on a table1 run, one ESF recognition (N = 10)
   # costs ~2.5x a CVFH one (12.9 s vs 4.6 s median wall, loaded machine), more than the sweep's
   # nightly budget allows on top of CVFH and VFH.
 quick:

@@ -26,10 +26,10 @@ stand_in_note: >-
   icosahedron (level 1) at 1 m, noise-free. Segmentation thresholds are not given in the paper
   (plane 1 cm, clusters 2 cm, PCL tutorial values). 31 recognitions is a small sample:
   table1_randomized.yaml gives 95% Wilson intervals over 200 scenes. ESF (PCL) runs through the same
-  pipeline as a head-to-head row (no paper number); OUR-CVFH (PCL, cluster refinement off since it aborted, see methods) is another head-to-head row.
+  pipeline as a head-to-head row (no paper number); OUR-CVFH (PCL, cluster refinement off since it aborts on noisy views, see methods) is another head-to-head row.
   Every object of a scene lies wholly inside the image (all sampled model points) with >=
   min_cluster_points visible pixels, else the scene is redrawn (up to 40 draws, models reshuffled
-  every 8; session 2 had 7 of 31 objects out of view on a 1.2 x 0.8 m table, now 0.7 x 0.5 m).
+  every 8; the table top is 0.7 x 0.5 m, small enough for every object on it to fit in the image).
   Counting: the denominator is the objects in view (every object of an accepted draw); an object with
   fewer than min_cluster_points points above the table plane is reported as not segmentable (its own
   column) and stays in the denominator as a failure; objects out of view (only if no draw had all in
@@ -46,7 +46,7 @@ scenes:
   occluder_max_gap_m: 0.08
   min_gap_m: 0.03
   # 0.7 x 0.5 m table (a small table or desk; the paper gives no size): with the camera looking at
-  # object 0, a 1.2 x 0.8 m table put other objects outside the image. Every object of a scene must
+  # object 0, a 1.2 x 0.8 m table puts other objects outside the image. Every object of a scene must
   # lie wholly inside the image with >= min_cluster_points visible pixels, else the scene is redrawn.
   table_size_x_m: 0.7
   table_size_y_m: 0.5

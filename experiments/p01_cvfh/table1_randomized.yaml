@@ -15,13 +15,13 @@ paper:
 stand_in_note: >-
   As table1.yaml (procedural stand-ins of the 6 objects, Kinect v1 noise model, MSSD <= 0.1 x
   diameter as the correctness criterion), but 200 scenes whose object count is uniform in [2, 6]
-  (about 750 objects); the recognition table gives the Wilson 95% interval of every rate. Measured
-  in session 3: the 100-scene run (375 objects x 4 methods, 5 shards) took 471 s of CPU in all
-  (0.31 s per object and method, training and rendering included), so 200 scenes need ~8 min on 2
-  idle cores, within the ~15 min nightly budget.
+  (about 750 objects); the recognition table gives the Wilson 95% interval of every rate. Measured:
+  a 100-scene run (375 objects x 4 methods, 5 shards) takes 471 s of CPU in all (0.31 s per object
+  and method, training and rendering included), so 200 scenes need ~8 min on 2 idle cores, within
+  the ~15 min nightly budget.
   Every object of a scene lies wholly inside the image (all sampled model points) with >=
   min_cluster_points visible pixels, else the scene is redrawn (up to 40 draws, models reshuffled
-  every 8; session 2 had 7 of 31 objects out of view on a 1.2 x 0.8 m table, now 0.7 x 0.5 m).
+  every 8; the table top is 0.7 x 0.5 m, small enough for every object on it to fit in the image).
   Counting: the denominator is the objects in view (every object of an accepted draw); an object with
   fewer than min_cluster_points points above the table plane is reported as not segmentable (its own
   column) and stays in the denominator as a failure; objects out of view (only if no draw had all in
@@ -40,7 +40,7 @@ scenes:
   occluder_max_gap_m: 0.08
   min_gap_m: 0.03
   # 0.7 x 0.5 m table (a small table or desk; the paper gives no size): with the camera looking at
-  # object 0, a 1.2 x 0.8 m table put other objects outside the image. Every object of a scene must
+  # object 0, a 1.2 x 0.8 m table puts other objects outside the image. Every object of a scene must
   # lie wholly inside the image with >= min_cluster_points visible pixels, else the scene is redrawn.
   table_size_x_m: 0.7
   table_size_y_m: 0.5

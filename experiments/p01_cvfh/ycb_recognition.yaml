@@ -14,7 +14,7 @@ stand_in_note: >-
   Without the data every trial fails with a message naming the missing path.
   Every object of a scene lies wholly inside the image (all sampled model points) with >=
   min_cluster_points visible pixels, else the scene is redrawn (up to 40 draws, models reshuffled
-  every 8; session 2 had 7 of 31 objects out of view on a 1.2 x 0.8 m table, now 0.7 x 0.5 m).
+  every 8; the table top is 0.7 x 0.5 m, small enough for every object on it to fit in the image).
   Counting: the denominator is the objects in view (every object of an accepted draw); an object with
   fewer than min_cluster_points points above the table plane is reported as not segmentable (its own
   column) and stays in the denominator as a failure; objects out of view (only if no draw had all in
@@ -31,7 +31,7 @@ scenes:
   occluder_max_gap_m: 0.08
   min_gap_m: 0.03
   # 0.7 x 0.5 m table (a small table or desk; the paper gives no size): with the camera looking at
-  # object 0, a 1.2 x 0.8 m table put other objects outside the image. Every object of a scene must
+  # object 0, a 1.2 x 0.8 m table puts other objects outside the image. Every object of a scene must
   # lie wholly inside the image with >= min_cluster_points visible pixels, else the scene is redrawn.
   table_size_x_m: 0.7
   table_size_y_m: 0.5

@@ -28,8 +28,7 @@ stand_in_note: >-
   (the paper aligned full segments and gives no iteration count or voxel size), to fit the nightly
   budget on 2 shared cores: with ~280 field templates per fold the six ICP rows cost ~90% of the
   field-trained run (ICP 3D the most; each Eq. 1 / Eq. 2 pair repeats the same alignment). The same
-  caps in all three p03 files, so field- and CAD-trained numbers compare at equal ICP budget (the
-  previous session's CAD-trained run used 120 points / 20 iterations).
+  caps in all three p03 files, so field- and CAD-trained numbers compare at equal ICP budget.
   Data as p03_field_trained / p03_cad_trained. The gap is one scalar g applied to three components at
   once: template scanner steps (geometric blend of the HDL-64E's 0.1728 x 0.425 deg and the clean
   0.1 x 0.1 deg grid), template range noise (2 cm x (1 - g)) and a per-class systematic size bias of the

@@ -29,8 +29,7 @@ stand_in_note: >-
   (the paper aligned full segments and gives no iteration count or voxel size), to fit the nightly
   budget on 2 shared cores: with ~280 field templates per fold the six ICP rows cost ~90% of the
   field-trained run (ICP 3D the most; each Eq. 1 / Eq. 2 pair repeats the same alignment). The same
-  caps in all three p03 files, so field- and CAD-trained numbers compare at equal ICP budget (the
-  previous session's CAD-trained run used 120 points / 20 iterations).
+  caps in all three p03 files, so field- and CAD-trained numbers compare at equal ICP budget.
   No field data: 374 procedural urban objects (CAD-library cars, pedestrians, trees, trunks, poles and
   traffic signs with seeded variants plus +/-15% anisotropic size variety; building = facade sections
   4-12 m wide) stand along a straight street and are scanned from a vehicle driving along it by the

@@ -18,8 +18,7 @@ stand_in_note: >-
   (the paper aligned full segments and gives no iteration count or voxel size), to fit the nightly
   budget on 2 shared cores: with ~280 field templates per fold the six ICP rows cost ~90% of the
   field-trained run (ICP 3D the most; each Eq. 1 / Eq. 2 pair repeats the same alignment). The same
-  caps in all three p03 files, so field- and CAD-trained numbers compare at equal ICP budget (the
-  previous session's CAD-trained run used 120 points / 20 iterations).
+  caps in all three p03 files, so field- and CAD-trained numbers compare at equal ICP budget.
   Test data as p03_field_trained (374 procedural urban objects along a street, HDL-64E scans at 3-40 m,
   stratified seeded folds). Instead of web CAD models rendered in Blender, the templates are separate
   procedural instances (another generator seed, the nominal variant first, a per-class systematic size

@@ -3,8 +3,8 @@
 // Why: PCL 1.13's KdTreeFLANN answers every single-point nearestKSearch / radiusSearch through
 // flann::Index::knnSearch / radiusSearch, which opens `#pragma omp parallel num_threads(1)` per
 // query. This libgomp ends every parallel region with a futex wake system call, even for a team of
-// one (measured: 2.7 M futex calls in a 14 s p01 benchmark run; ~60-70% of a recognition's CPU time
-// was kernel + libgomp, see methods/p01_cvfh/README.md "Speed"; first used there). SerialKdTree builds the same FLANN
+// one (measured: 2.7 M futex calls in a 14 s p01 benchmark run; with KdTreeFLANN ~60-70% of a recognition's
+// CPU time is kernel + libgomp, see methods/p01_cvfh/README.md "Speed"). SerialKdTree builds the same FLANN
 // index (KDTreeSingleIndex, 15 points per leaf, exact search, eps = 0, x/y/z only, non-finite points
 // skipped, as KdTreeFLANN does) and calls its findNeighbors directly: same neighbours, no parallel
 // region, no system call.

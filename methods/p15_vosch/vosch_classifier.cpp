@@ -214,7 +214,7 @@ ClassificationResult VoschClassifier::Classify(const Sample& sample) const {
     return result;
   }
   ClassificationResult result = ClassifyView(view.value());
-  result.times.Merge(voxelize_times);  // "descriptor" = voxelisation + histogram, as before
+  result.times.Merge(voxelize_times);  // "descriptor" = voxelisation + histogram
   return result;
 }
 

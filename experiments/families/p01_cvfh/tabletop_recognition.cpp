@@ -337,7 +337,8 @@ class TabletopRecognition final : public PlannedExperiment {
     double scene_ms = 0.0, render_ms = 0.0;
     for (int attempt = 0; attempt < params_.max_view_redraws; ++attempt) {
       ++draws;
-      // The first draw uses the "scene" stream (as before the in-view check); redraws use "scene#k".
+      // The first draw uses the "scene" stream, redraw k the "scene#k" stream: a scene accepted at its
+      // first draw does not depend on max_view_redraws.
       const std::string stream = attempt == 0 ? "scene" : "scene#" + std::to_string(attempt);
       auto t_scene = Clock::now();
       auto scene = MakeTabletopScene(models, sp, StreamSeed(spec_.seed, trial.id, stream));

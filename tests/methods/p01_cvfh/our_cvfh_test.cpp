@@ -48,9 +48,9 @@ TEST(P01OurCvfhTest, FullSizeNoisyBallViewThatAbortedPclNowGivesSignatures) {
   s.cloud = std::make_shared<const pcl::PointCloud<pcl::PointXYZRGB>>(ToOrganizedCloud(noisy));
   const auto cloud = MakeOrientedCloud(s, "p01_our_cvfh", OrientedCloudOptions{}, nullptr);
   ASSERT_TRUE(cloud.ok()) << cloud.status().message();
-  EXPECT_GT(cloud.value()->size(), 300u);  // a full-size view (415 voxels when it crashed)
+  EXPECT_GT(cloud.value()->size(), 300u);  // a full-size view (~415 voxels)
 
-  const auto regions = ComputeOurCvfh(*cloud.value(), CvfhOptions{});  // used to abort here
+  const auto regions = ComputeOurCvfh(*cloud.value(), CvfhOptions{});  // aborts with PCL's cluster refinement on
   ASSERT_TRUE(regions.ok()) << regions.status().message();
   ASSERT_FALSE(regions.value().empty());
   for (const DescriptorRegion& r : regions.value()) {

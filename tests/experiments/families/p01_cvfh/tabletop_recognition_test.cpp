@@ -91,7 +91,7 @@ TEST_F(P01TabletopTest, ScenesAreSegmentedAndEveryObjectIsScoredWithTable1Layout
     EXPECT_NE(r.labels.at("true_pose"), "(none)") << r.trial_id << " " << r.labels.at("model");
     EXPECT_TRUE(r.values.count("segmented"));
     // The ball is symmetric under every rotation about its centre: with the right model there is
-    // no rotation error (session 3 scored balls with rotations about z or x only).
+    // no rotation error about any axis.
     if (r.labels.at("category") == "ball" && r.values.count("rot_err_deg")) {
       EXPECT_EQ(r.values.at("rot_err_deg"), 0.0) << r.trial_id;
     }
@@ -110,16 +110,16 @@ TEST_F(P01TabletopTest, ScenesAreSegmentedAndEveryObjectIsScoredWithTable1Layout
   EXPECT_EQ(table1->rows[2][4], "5/5");  // every object in view
 }
 
-// The bug of session 2: camera 0 looks at object 0 only, so on a large table other objects fell
-// outside the image (0 visible pixels) and were scored as recognition failures. Now a draw is kept
-// only when every object lies inside the image with enough visible pixels to be segmented.
+// Camera 0 looks at object 0 only, so on a large table other objects can fall outside the image
+// (0 visible pixels). A draw is kept only when every object lies inside the image with enough
+// visible pixels to be segmented; objects out of view are never scored as recognition failures.
 TEST_F(P01TabletopTest, EveryScoredObjectIsInViewOfTheCamera) {
   // A 1.6 x 1.1 m table spreads the objects beyond the field of view around object 0 (with this seed
   // the first draw of both scenes has an object out of view; the redraws find all in view).
   const std::string scenes =
       "{objects_per_scene: [4, 4], num_occluders: 1, min_gap_m: 0.03, table_size_x_m: 1.6, table_size_y_m: 1.1";
-  // The old behaviour (the first draw is kept, no redraw): some objects are out of view; they are
-  // now counted apart (not_in_view) and kept out of the denominator instead of being failures.
+  // With a single draw (no redraw) some objects are out of view: they are counted apart (not_in_view)
+  // and kept out of the denominator, not counted as failures.
   auto first_draw = Run(Spec(scenes + ", max_view_redraws: 1}"));
   ASSERT_TRUE(first_draw.ok()) << first_draw.status().message();
   int out_of_view = 0;
