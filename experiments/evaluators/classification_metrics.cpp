@@ -159,16 +159,4 @@ double MergedAccuracy(const std::vector<std::string>& truth, const std::vector<s
   return static_cast<double>(ok) / truth.size();
 }
 
-WilsonInterval Wilson(int successes, int n, double z) {
-  WilsonInterval w;
-  if (n <= 0) return w;
-  const double p = static_cast<double>(successes) / n;
-  const double z2 = z * z;
-  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
-  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
-  w.low = std::max(0.0, centre - half);
-  w.high = std::min(1.0, centre + half);
-  return w;
-}
-
 }  // namespace perceptbench::evaluators

@@ -115,12 +115,4 @@ FoldStats ComputeFoldStats(const std::vector<int>& fold, const std::vector<std::
 double MergedAccuracy(const std::vector<std::string>& truth, const std::vector<std::string>& predicted,
                       const std::set<std::string>& merged);
 
-/// Wilson score interval for a binomial proportion (E. B. Wilson, "Probable inference, the law of
-/// succession, and statistical inference", JASA 22, 1927) at z (1.96 = 95%), clamped to [0, 1].
-/// successes <= n; n = 0 gives [0, 1].
-struct WilsonInterval {
-  double low = 0.0, high = 1.0;
-};
-WilsonInterval Wilson(int successes, int n, double z = 1.959963984540054);
-
 }  // namespace perceptbench::evaluators

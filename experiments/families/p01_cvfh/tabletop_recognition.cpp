@@ -19,7 +19,6 @@
 #include "datasets/mesh_io/mesh_loader.h"
 #include "datasets/procedural/cad_library.h"
 #include "datasets/scenes/tabletop.h"
-#include "experiments/evaluators/classification_metrics.h"
 #include "experiments/evaluators/pose_metrics.h"
 #include "experiments/evaluators/timing_stats.h"
 #include "experiments/families/method_specs.h"
@@ -724,7 +723,7 @@ class TabletopRecognition final : public PlannedExperiment {
       // as a count and excluded from the rates.
       const std::string& L = method.label;
       const double rate = n > 0 ? static_cast<double>(correct) / n : 0.0;
-      const auto ci = evaluators::Wilson(correct, n);
+      const auto ci = p01::Wilson(correct, n);
       metric("recognition_rate/" + L, rate, Direction::kHigherIsBetter);
       metric("recognition_pct/" + L, 100.0 * rate, Direction::kHigherIsBetter);  // the paper's unit
       metric("recognition_ci95_low/" + L, ci.low, Direction::kHigherIsBetter);
@@ -1014,6 +1013,22 @@ class TabletopRecognition final : public PlannedExperiment {
 };
 
 }  // namespace
+
+namespace p01 {
+
+WilsonInterval Wilson(int successes, int n, double z) {
+  WilsonInterval w;
+  if (n <= 0) return w;
+  const double p = static_cast<double>(successes) / n;
+  const double z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
+  w.low = std::max(0.0, centre - half);
+  w.high = std::min(1.0, centre + half);
+  return w;
+}
+
+}  // namespace p01
 
 Result<std::unique_ptr<PlannedExperiment>> PlanP01TabletopRecognition(const ExperimentSpec& spec) {
   Registries registries;

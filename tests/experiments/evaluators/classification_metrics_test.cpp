@@ -169,21 +169,5 @@ TEST(MergedAccuracyTest, ReproducesP03TableI) {
   EXPECT_NEAR(MergedAccuracy(truth, pred, {}), 256.0 / 374, 1e-12);
 }
 
-TEST(WilsonIntervalTest, MatchesTheClosedForm) {
-  // Reference values from the formula (Wilson 1927) evaluated independently in Python.
-  const auto a = Wilson(26, 31);
-  EXPECT_NEAR(a.low, 0.673656, 1e-6);
-  EXPECT_NEAR(a.high, 0.929074, 1e-6);
-  const auto b = Wilson(31, 31);
-  EXPECT_NEAR(b.low, 0.889745, 1e-6);
-  EXPECT_DOUBLE_EQ(b.high, 1.0);
-  const auto c = Wilson(5, 10);
-  EXPECT_NEAR(c.low, 0.236593, 1e-6);
-  EXPECT_NEAR(c.high, 0.763407, 1e-6);
-  const auto none = Wilson(0, 0);
-  EXPECT_EQ(none.low, 0.0);
-  EXPECT_EQ(none.high, 1.0);
-}
-
 }  // namespace
 }  // namespace perceptbench::evaluators

@@ -185,5 +185,21 @@ TEST_F(P01TabletopTest, BadSpecsAreRejectedBeforeAnyWork) {
   ASSERT_FALSE(too_many.ok());
 }
 
+TEST(WilsonIntervalTest, MatchesTheClosedForm) {
+  // Reference values from the formula (Wilson 1927) evaluated independently in Python.
+  const auto a = p01::Wilson(26, 31);
+  EXPECT_NEAR(a.low, 0.673656, 1e-6);
+  EXPECT_NEAR(a.high, 0.929074, 1e-6);
+  const auto b = p01::Wilson(31, 31);
+  EXPECT_NEAR(b.low, 0.889745, 1e-6);
+  EXPECT_DOUBLE_EQ(b.high, 1.0);
+  const auto c = p01::Wilson(5, 10);
+  EXPECT_NEAR(c.low, 0.236593, 1e-6);
+  EXPECT_NEAR(c.high, 0.763407, 1e-6);
+  const auto none = p01::Wilson(0, 0);
+  EXPECT_EQ(none.low, 0.0);
+  EXPECT_EQ(none.high, 1.0);
+}
+
 }  // namespace
 }  // namespace perceptbench::experiments
