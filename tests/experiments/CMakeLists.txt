@@ -5,6 +5,7 @@ add_executable(experiments_test
   spec/config_node_test.cpp
   spec/experiment_spec_test.cpp
   protocols/protocol_test.cpp
+  protocols/stratified_folds_test.cpp
   runner/runner_test.cpp
   runner/progress_test.cpp
   runner/report_output_test.cpp
@@ -14,6 +15,7 @@ add_executable(experiments_test
   families/kit/row_schema_test.cpp
   families/method_specs_test.cpp
   families/render_check_test.cpp
+  families/spec_readers_test.cpp
 )
 target_link_libraries(experiments_test PRIVATE pb_experiments GTest::gtest_main)
 pb_pcl_precompiled_headers(experiments_test)

@@ -1,6 +1,6 @@
 // Task family "p01_tabletop_recognition" (paper p01, Aldoma, Vincze, Rusu, Sec. IV-V, Table I):
 // rendered table-top scenes seen by a Kinect-like camera (optional Kinect v1 noise model), the
-// paper's segmentation (dominant plane removal + Euclidean clustering, tabletop_segmentation.h),
+// paper's segmentation (dominant plane removal + Euclidean clustering, methods/common/tabletop_segmentation.h),
 // every cluster recognised independently by a registered PoseEstimator trained on rendered CAD
 // views (42 icosahedron vertices by default), and the hidden 0-order affordances of every
 // correctly recognised object retrieved from its stable poses (methods/p01_cvfh/affordances).

@@ -23,6 +23,22 @@ TEST(ProportionIntervalsTest, WilsonMatchesNewcombesExample) {
   EXPECT_EQ(empty.high, 1.0);
 }
 
+TEST(ProportionIntervalsTest, WilsonMatchesTheClosedForm) {
+  // Reference values from the formula (Wilson 1927) evaluated independently in Python.
+  const auto a = evaluators::WilsonInterval(26, 31);
+  EXPECT_NEAR(a.low, 0.673656, 1e-6);
+  EXPECT_NEAR(a.high, 0.929074, 1e-6);
+  const auto b = evaluators::WilsonInterval(31, 31);
+  EXPECT_NEAR(b.low, 0.889745, 1e-6);
+  EXPECT_DOUBLE_EQ(b.high, 1.0);
+  const auto c = evaluators::WilsonInterval(5, 10);
+  EXPECT_NEAR(c.low, 0.236593, 1e-6);
+  EXPECT_NEAR(c.high, 0.763407, 1e-6);
+  const auto none = evaluators::WilsonInterval(0, 0);
+  EXPECT_EQ(none.low, 0.0);
+  EXPECT_EQ(none.high, 1.0);
+}
+
 // Newcombe, "Interval estimation for the difference between independent proportions", Stat. Med. 17
 // (1998), Table II example (a): 56/70 - 48/80 = 0.2, method 10 interval 0.0524 to 0.3339.
 TEST(ProportionIntervalsTest, NewcombeDifferenceMatchesThePublishedExample) {
