@@ -222,6 +222,17 @@ Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inpu
     PB_ASSIGN_OR_RETURN(std::string text, ReadFile(manifest.string()));
     try {
       json j = json::parse(text);
+      // Every key the merge reads, with its type, is checked here: a manifest that lacks one or has
+      // another type is corrupt input, never an exception escaping the merge.
+      j.at("shard").at("index").get<int>();
+      j.at("shard").at("count").get<int>();
+      j.at("config_hash").get<std::string>();
+      j.at("git_commit").get<std::string>();
+      j.at("seed").get<uint64_t>();
+      j.at("quick").get<bool>();
+      j.at("spec_file").get<std::string>();
+      j.at("complete").get<bool>();
+      j.at("trial_ids").get<std::vector<std::string>>();
       by_id[j.at("id").get<std::string>()].emplace_back(d, j);
     } catch (const json::exception& e) {
       return InvalidInput(manifest.string() + ": corrupt manifest: " + e.what());

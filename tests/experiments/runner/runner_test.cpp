@@ -174,6 +174,21 @@ TEST_F(RunnerTest, MergeRefusesMissingDuplicateAndMismatchedShards) {
   EXPECT_NE(mixed.status().message().find("config_hash"), std::string::npos) << mixed.status().message();
 }
 
+TEST_F(RunnerTest, MergeRejectsManifestWithoutShardOrWithWrongTypes) {
+  const fs::path manifest = dir_ / "x" / "e" / "shard_0_of_1" / "run.json";
+  for (const std::string text : {R"({"id":"x"})",
+                                 R"({"id":"x","shard":{"index":0,"count":"3"},"config_hash":"h","git_commit":"c",)"
+                                 R"("seed":1,"quick":false,"spec_file":"s","complete":true,"trial_ids":[]})",
+                                 "[1, 2]"}) {
+    ASSERT_TRUE(WriteFileAtomic(manifest.string(), text).ok());
+    auto merged = MergeShards({(dir_ / "x").string()}, families_, (dir_ / "y").string(), "");
+    ASSERT_FALSE(merged.ok()) << text;
+    EXPECT_EQ(merged.status().code(), StatusCode::kInvalidInput) << text;
+    EXPECT_NE(merged.status().message().find(manifest.string() + ": corrupt manifest"), std::string::npos)
+        << merged.status().message();
+  }
+}
+
 TEST_F(RunnerTest, FailedSampleIsRecordedAndTheRunGoesOn) {
   const std::string spec = Spec("fail_trials: [draw=4, draw=9]\n");
   auto outcome = RunExperiment(spec, families_, Options("f"));
