@@ -88,9 +88,9 @@ Status Render(const CliOptions& o) {
     if (o.render_noise == "kinect") {
       PB_ASSIGN_OR_RETURN(view, ApplyKinectNoise(view, KinectNoiseParams{}, i));
     }
-    char stem[64];
-    std::snprintf(stem, sizeof(stem), "%s_view%03zu", model.id.c_str(), i);
-    PB_RETURN_IF_ERROR(WriteViewFiles(view, (fs::path(o.render_out) / stem).string()));
+    char view_suffix[32];
+    std::snprintf(view_suffix, sizeof(view_suffix), "_view%03zu", i);
+    PB_RETURN_IF_ERROR(WriteViewFiles(view, (fs::path(o.render_out) / (model.id + view_suffix)).string()));
   }
   std::fprintf(stderr, "render: %zu views of %s (%s) -> %s\n", poses.size(), model.id.c_str(),
                renderer->Description().c_str(), o.render_out.c_str());

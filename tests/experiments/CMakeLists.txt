@@ -7,6 +7,7 @@ add_executable(experiments_test
   protocols/protocol_test.cpp
   runner/runner_test.cpp
   runner/progress_test.cpp
+  runner/render_command_test.cpp
   families/classification_test.cpp
   families/method_specs_test.cpp
   families/render_check_test.cpp
