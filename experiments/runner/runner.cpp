@@ -157,6 +157,18 @@ Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperimen
   return out;
 }
 
+// Removes the report files of an earlier run from an experiment folder (summary.json first: its
+// absence marks the folder incomplete), so that a new run never leaves results its run.json does not
+// describe.
+Status RemoveReportFiles(const fs::path& exp_dir) {
+  for (const char* name : {"summary.json", "results.csv", "report.html", "tables"}) {
+    std::error_code ec;
+    fs::remove_all(exp_dir / name, ec);
+    if (ec) return IoError((exp_dir / name).string() + ": cannot remove the earlier run's report: " + ec.message());
+  }
+  return Status::Ok();
+}
+
 size_t CountFailed(const std::vector<reports::ResultRow>& rows) {
   return std::count_if(rows.begin(), rows.end(), [](const auto& r) { return r.status == reports::RowStatus::kFailed; });
 }
@@ -177,6 +189,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   const fs::path dir = sharded ? exp_dir / options.shard.DirName() : exp_dir;
   const TrialStore store((dir / "trials").string());
   if (!options.resume) PB_RETURN_IF_ERROR(store.Clear());
+  if (!sharded) PB_RETURN_IF_ERROR(RemoveReportFiles(exp_dir));  // rewritten when the run completes
 
   const std::vector<size_t> indices = ShardIndices(ids.size(), options.shard);
   std::vector<std::string> shard_ids;

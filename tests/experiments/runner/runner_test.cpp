@@ -284,6 +284,26 @@ TEST_F(RunnerTest, StopFlagLeavesAResumableRun) {
   EXPECT_FALSE(outcome->report_written);
 }
 
+TEST_F(RunnerTest, InterruptedRerunLeavesNoReportOfTheEarlierRun) {
+  const std::string spec = Spec("");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("r")).ok());
+  const fs::path exp = dir_ / "r" / "draws";
+  ASSERT_TRUE(fs::exists(exp / "summary.json"));
+  for (bool resume : {false, true}) {
+    std::atomic<bool> stop{true};
+    RunOptions o = Options("r");
+    o.seed = 7;
+    o.resume = resume;
+    o.stop = &stop;
+    auto outcome = RunExperiment(spec, families_, o);
+    ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+    ASSERT_TRUE(outcome->interrupted);
+    for (const char* name : {"summary.json", "results.csv", "report.html", "tables"}) {
+      EXPECT_FALSE(fs::exists(exp / name)) << name << " of the earlier run is still there (resume=" << resume << ")";
+    }
+  }
+}
+
 TEST(ShardTest, ParseAndSlurmEnvironment) {
   EXPECT_EQ(ParseShard("1/3").value().index, 1);
   EXPECT_FALSE(ParseShard("3/3").ok());
