@@ -65,6 +65,7 @@ Status WriteViewFiles(const RenderedView& view, const std::string& stem) {
 }
 
 Status Render(const CliOptions& o) {
+  if (o.render_out.empty()) return InvalidInput("--out: empty path (name an output folder, e.g. render_out)");
   PB_ASSIGN_OR_RETURN(CadModel model, ModelFor(o));
   ViewSamplingParams views;
   PB_ASSIGN_OR_RETURN(views.kind, ParseViewKind(o.render_views));

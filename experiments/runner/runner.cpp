@@ -176,6 +176,7 @@ size_t CountFailed(const std::vector<reports::ResultRow>& rows) {
 }  // namespace
 
 Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
+  if (options.out_root.empty()) return InvalidInput("--out: empty path (name an output root, e.g. reports/out)");
   PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.quick, options.seed));
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
@@ -227,6 +228,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
 
 Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inputs, const FamilyRegistry& families,
                                             const std::string& out_root, const std::string& command_line) {
+  if (out_root.empty()) return InvalidInput("--out: empty path (name an output root, e.g. reports/out)");
   // Collect shard folders: an input may be an output root, an experiment folder or a shard folder.
   std::map<std::string, std::vector<std::pair<fs::path, json>>> by_id;
   auto consider = [&](const fs::path& d) -> Status {

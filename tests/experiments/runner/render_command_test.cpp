@@ -66,5 +66,17 @@ TEST_F(RenderCommandTest, LongMeshStemStillWritesOneFileSetPerView) {
   EXPECT_EQ(files.count(stem + "_view011_depth.png"), 1u);
 }
 
+TEST_F(RenderCommandTest, EmptyOutIsBadInputAndWritesNothing) {
+  CliOptions o = CubeOptions("cube");
+  o.render_out = "";
+  const fs::path cwd = fs::current_path();
+  fs::create_directories(dir_ / "cwd");
+  fs::current_path(dir_ / "cwd");
+  const int code = CommandRender(o);
+  fs::current_path(cwd);
+  EXPECT_EQ(code, 2);
+  EXPECT_TRUE(fs::is_empty(dir_ / "cwd"));
+}
+
 }  // namespace
 }  // namespace perceptbench::experiments

@@ -304,6 +304,30 @@ TEST_F(RunnerTest, InterruptedRerunLeavesNoReportOfTheEarlierRun) {
   }
 }
 
+TEST_F(RunnerTest, EmptyOutRootIsRejectedBeforeAnythingIsWritten) {
+  const std::string spec = Spec("");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("whole")).ok());  // for the merge below
+  for (int i = 0; i < 2; ++i) {
+    RunOptions o = Options("parts");
+    o.shard = {i, 2};
+    ASSERT_TRUE(RunExperiment(spec, families_, o).ok());
+  }
+  const fs::path cwd = fs::current_path();
+  fs::create_directories(dir_ / "cwd");
+  fs::current_path(dir_ / "cwd");
+  RunOptions empty = Options("");
+  empty.out_root = "";
+  auto run = RunExperiment(spec, families_, empty);
+  auto merged = MergeShards({(dir_ / "parts").string()}, families_, "", "");
+  fs::current_path(cwd);
+  ASSERT_FALSE(run.ok());
+  EXPECT_EQ(run.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(run.status().message().find("--out"), std::string::npos) << run.status().message();
+  ASSERT_FALSE(merged.ok());
+  EXPECT_EQ(merged.status().code(), StatusCode::kInvalidInput);
+  EXPECT_TRUE(fs::is_empty(dir_ / "cwd")) << "wrote into the current directory";
+}
+
 TEST(ShardTest, ParseAndSlurmEnvironment) {
   EXPECT_EQ(ParseShard("1/3").value().index, 1);
   EXPECT_FALSE(ParseShard("3/3").ok());
