@@ -1,7 +1,13 @@
 #include "experiments/runner/runner.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -61,6 +67,45 @@ std::vector<size_t> ShardIndices(size_t total, const ShardSpec& shard) {
 namespace {
 
 std::string Absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
+
+// An exclusive flock(2) on <dir>/.lock while the object lives, so two runs never write one folder at
+// once; the file holds the holder's pid for the refusal message. The kernel drops the lock when the
+// process ends, however it ends, so a killed run leaves no stale lock.
+class FolderLock {
+ public:
+  static Result<std::unique_ptr<FolderLock>> Acquire(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return IoError(dir.string() + ": cannot create: " + ec.message());
+    const std::string path = (dir / ".lock").string();
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) return IoError(path + ": cannot open: " + std::strerror(errno));
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      char holder[32] = {0};
+      const ssize_t n = ::pread(fd, holder, sizeof(holder) - 1, 0);
+      ::close(fd);
+      if (err != EWOULDBLOCK) return IoError(path + ": cannot lock: " + std::strerror(err));
+      const std::string pid = n > 0 ? std::string(holder, static_cast<size_t>(n)) : "unknown";
+      return InvalidInput(dir.string() + ": another perceptbench run (pid " + pid +
+                          ") is writing this folder; wait for it to end or choose another --out");
+    }
+    const std::string pid = std::to_string(::getpid());
+    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+      const std::string error = std::strerror(errno);
+      ::close(fd);
+      return IoError(path + ": cannot write the holder's pid: " + error);
+    }
+    return std::unique_ptr<FolderLock>(new FolderLock(fd));
+  }
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  explicit FolderLock(int fd) : fd_(fd) {}
+  int fd_;
+};
 
 // Everything a merge needs to re-plan and check a shard.
 json RunManifest(const ExperimentSpec& spec, const ShardSpec& shard, const std::vector<std::string>& trial_ids,
@@ -188,6 +233,8 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   const bool sharded = options.shard.count > 1;
   const fs::path exp_dir = fs::path(options.out_root) / spec.id;
   const fs::path dir = sharded ? exp_dir / options.shard.DirName() : exp_dir;
+  // Shards lock their own folders, so the shards of one experiment still run in parallel.
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(dir));
   const TrialStore store((dir / "trials").string());
   if (!options.resume) PB_RETURN_IF_ERROR(store.Clear());
   if (!sharded) PB_RETURN_IF_ERROR(RemoveReportFiles(exp_dir));  // rewritten when the run completes
@@ -315,6 +362,7 @@ Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inpu
     }
     if (owner.size() != ids.size()) return InvalidInput("merge: " + id + ": shards hold trials the plan does not have");
     const fs::path exp_dir = fs::path(out_root) / id;
+    PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(exp_dir));
     RunContext context{UtcNowIso8601(), UtcNowIso8601(), 0, command_line, ""};
     context.merged_shards = count;
     PB_RETURN_IF_ERROR(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()));

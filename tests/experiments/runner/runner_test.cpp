@@ -328,6 +328,32 @@ TEST_F(RunnerTest, EmptyOutRootIsRejectedBeforeAnythingIsWritten) {
   EXPECT_TRUE(fs::is_empty(dir_ / "cwd")) << "wrote into the current directory";
 }
 
+TEST_F(RunnerTest, SecondRunIntoABusyFolderIsRefusedNamingTheHolder) {
+  const std::string spec = Spec("sleep_ms: 20\n");
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    RunExperiment(spec, families_, Options("busy"));
+    ::_exit(0);
+  }
+  // The holder has started once its run.json exists.
+  const fs::path manifest = dir_ / "busy" / "draws" / "run.json";
+  for (int i = 0; i < 500 && !fs::exists(manifest); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  auto second = RunExperiment(spec, families_, Options("busy"));
+  RunOptions shard = Options("busy");  // a shard has its own folder and lock
+  shard.shard = {1, 2};
+  auto shard_run = RunExperiment(spec, families_, shard);
+  ::waitpid(pid, nullptr, 0);
+  ASSERT_FALSE(second.ok());
+  EXPECT_EQ(second.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(second.status().message().find("(pid " + std::to_string(pid) + ")"), std::string::npos)
+      << second.status().message();
+  EXPECT_TRUE(shard_run.ok()) << shard_run.status().message();
+
+  // The lock ends with its holder.
+  EXPECT_TRUE(RunExperiment(spec, families_, Options("busy")).ok());
+}
+
 TEST(ShardTest, ParseAndSlurmEnvironment) {
   EXPECT_EQ(ParseShard("1/3").value().index, 1);
   EXPECT_FALSE(ParseShard("3/3").ok());
