@@ -93,7 +93,11 @@ int CommandRun(const CliOptions& o) {
   RunOptions options;
   options.out_root = o.out_root;
   options.threads = o.threads;
-  options.seed = o.seed;
+  if (!o.seed_text.empty()) {
+    auto seed = ParseSeed(o.seed_text);
+    if (!seed.ok()) return ExitFor(seed.status());
+    options.seed = *seed;
+  }
   options.quick = o.quick;
   options.resume = o.resume;
   options.cache_dir = o.cache_dir.empty() ? (fs::path(o.out_root) / ".cache").string() : o.cache_dir;

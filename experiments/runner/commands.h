@@ -22,7 +22,7 @@ struct CliOptions {
   std::string cache_dir;
   int threads = 1;
   std::string shard_text;
-  std::optional<uint64_t> seed;
+  std::string seed_text;  // --seed, parsed by ParseSeed (empty: the file's seed)
   std::string progress = "auto";
   // merge
   std::vector<std::string> merge_inputs;

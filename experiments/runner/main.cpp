@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   run->add_option("--cache", o.cache_dir, "render cache directory (default <out>/.cache; 'none' disables it)");
   run->add_option("--threads", o.threads, "worker threads (default 1)")->check(CLI::Range(1, 256));
   run->add_option("--shard", o.shard_text, "run part I of N (0-based I/N); also read from SLURM_ARRAY_TASK_ID/COUNT");
-  run->add_option("--seed", o.seed, "override the experiment seed");
+  run->add_option("--seed", o.seed_text, "override the experiment seed (a whole number >= 0)");
   run->add_flag("--resume", o.resume, "keep finished trials of the same configuration, run only the rest");
   run->add_option("--progress", o.progress, "auto | bar | log | quiet")
       ->check(CLI::IsMember({"auto", "bar", "log", "quiet"}));

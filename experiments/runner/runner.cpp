@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -48,14 +49,45 @@ Result<ShardSpec> ParseShard(const std::string& text) {
   }
 }
 
+namespace {
+
+// A whole decimal number, all of `text` (no sign, no spaces, no trailing characters).
+std::optional<unsigned long long> ParseDecimal(const std::string& text) {
+  if (text.empty() || text.size() > 20 || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno != 0) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
 Result<std::optional<ShardSpec>> ShardFromSlurmEnvironment() {
   const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
   const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
   if (id == nullptr || count == nullptr) return std::optional<ShardSpec>();
   const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
-  const long base = min ? std::atol(min) : 0;
-  PB_ASSIGN_OR_RETURN(ShardSpec s, ParseShard(std::to_string(std::atol(id) - base) + "/" + count));
+  auto number = [](const char* name, const char* text) -> Result<long long> {
+    const auto v = ParseDecimal(text);
+    if (!v || *v > static_cast<unsigned long long>(std::numeric_limits<int>::max())) {
+      return InvalidInput(std::string(name) + "='" + text + "': expected a whole number");
+    }
+    return static_cast<long long>(*v);
+  };
+  PB_ASSIGN_OR_RETURN(const long long task, number("SLURM_ARRAY_TASK_ID", id));
+  PB_ASSIGN_OR_RETURN(const long long n, number("SLURM_ARRAY_TASK_COUNT", count));
+  long long base = 0;
+  if (min != nullptr) {
+    PB_ASSIGN_OR_RETURN(base, number("SLURM_ARRAY_TASK_MIN", min));
+  }
+  PB_ASSIGN_OR_RETURN(ShardSpec s, ParseShard(std::to_string(task - base) + "/" + std::to_string(n)));
   return std::optional<ShardSpec>(s);
+}
+
+Result<uint64_t> ParseSeed(const std::string& text) {
+  const auto v = ParseDecimal(text);
+  if (!v) return InvalidInput("--seed: expected a whole number in [0, 2^64), got '" + text + "'");
+  return static_cast<uint64_t>(*v);
 }
 
 std::vector<size_t> ShardIndices(size_t total, const ShardSpec& shard) {
@@ -231,6 +263,11 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
     return InternalError(spec.id + ": the family planned duplicate trial ids");
   }
   const bool sharded = options.shard.count > 1;
+  if (sharded && static_cast<size_t>(options.shard.count) > ids.size()) {  // some shards would be empty
+    return InvalidInput(spec.file + ": shard " + std::to_string(options.shard.index) + "/" +
+                        std::to_string(options.shard.count) + ": the plan has " + std::to_string(ids.size()) +
+                        " trials, so at most " + std::to_string(ids.size()) + " shards");
+  }
   const fs::path exp_dir = fs::path(options.out_root) / spec.id;
   const fs::path dir = sharded ? exp_dir / options.shard.DirName() : exp_dir;
   // Shards lock their own folders, so the shards of one experiment still run in parallel.

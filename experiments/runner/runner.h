@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,7 +23,10 @@ struct ShardSpec {
 /// Parses "I/N" with 0 <= I < N.
 Result<ShardSpec> ParseShard(const std::string& text);
 /// From SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT (minus SLURM_ARRAY_TASK_MIN); nullopt outside Slurm.
+/// A value that is not a whole number is an error naming the variable.
 Result<std::optional<ShardSpec>> ShardFromSlurmEnvironment();
+/// Parses --seed: a decimal integer in [0, 2^64).
+Result<uint64_t> ParseSeed(const std::string& text);
 /// Plan indices of one shard, in plan order.
 std::vector<size_t> ShardIndices(size_t total, const ShardSpec& shard);
 
@@ -51,7 +55,8 @@ struct RunOutcome {
   bool report_written = false;  // unsharded runs and merges write the report
 };
 
-/// Runs one experiment file. Bad spec -> InvalidInput naming file:line:col before any work starts.
+/// Runs one experiment file. Bad spec -> InvalidInput naming file:line:col before any work starts; so is
+/// a shard count over the plan's number of trials (some shards would be empty).
 Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options);
 
 /// Merges shard folders found under `inputs` (experiment roots or shard folders) into

@@ -373,5 +373,42 @@ TEST(ShardTest, ParseAndSlurmEnvironment) {
   EXPECT_EQ((*s)->count, 3);
 }
 
+TEST(ShardTest, SlurmTaskIdThatIsNotANumberIsRejected) {
+  ::setenv("SLURM_ARRAY_TASK_ID", "abc", 1);
+  ::setenv("SLURM_ARRAY_TASK_COUNT", "3", 1);
+  auto s = ShardFromSlurmEnvironment();
+  ::unsetenv("SLURM_ARRAY_TASK_ID");
+  ::unsetenv("SLURM_ARRAY_TASK_COUNT");
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(s.status().message().find("SLURM_ARRAY_TASK_ID='abc'"), std::string::npos) << s.status().message();
+}
+
+TEST(SeedTest, NegativeOrNonNumericSeedIsRejected) {
+  EXPECT_EQ(ParseSeed("7").value(), 7u);
+  EXPECT_EQ(ParseSeed("18446744073709551615").value(), 18446744073709551615ull);
+  for (const char* bad : {"-1", "", "abc", "7x", " 7", "18446744073709551616", "1e3"}) {
+    auto seed = ParseSeed(bad);
+    ASSERT_FALSE(seed.ok()) << bad;
+    EXPECT_EQ(seed.status().code(), StatusCode::kInvalidInput) << bad;
+  }
+}
+
+TEST_F(RunnerTest, MoreShardsThanTrialsIsRejectedBeforeAnyWork) {
+  for (const ShardSpec shard : {ShardSpec{5, 1000}, ShardSpec{0, 24}}) {
+    RunOptions o = Options("empty");
+    o.shard = shard;
+    auto outcome = RunExperiment(Spec(""), families_, o);  // 23 trials
+    ASSERT_FALSE(outcome.ok());
+    EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
+    EXPECT_NE(outcome.status().message().find(": the plan has 23 trials, so at most 23 shards"), std::string::npos)
+        << outcome.status().message();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "empty"));
+  RunOptions most = Options("most");
+  most.shard = {22, 23};
+  EXPECT_TRUE(RunExperiment(Spec(""), families_, most).ok());
+}
+
 }  // namespace
 }  // namespace perceptbench::experiments
