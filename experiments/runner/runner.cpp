@@ -246,6 +246,32 @@ Status RemoveReportFiles(const fs::path& exp_dir) {
   return Status::Ok();
 }
 
+// The first list in the document with a scalar element equal to an earlier one, as an error at the
+// repeat ("file:line:col: path[2]: 'can' repeats path[0]"); Ok when no list repeats an element.
+Status FindRepeatedListElement(const std::string& file, const YAML::Node& node, const std::string& path) {
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      const std::string key = kv.first.Scalar();
+      PB_RETURN_IF_ERROR(FindRepeatedListElement(file, kv.second, path.empty() ? key : path + "." + key));
+    }
+  } else if (node.IsSequence()) {
+    std::map<std::string, size_t> first;
+    auto element = [&](size_t i) { return path + "[" + std::to_string(i) + "]"; };
+    for (size_t i = 0; i < node.size(); ++i) {
+      if (node[i].IsScalar()) {
+        const auto [it, inserted] = first.emplace(node[i].Scalar(), i);
+        if (!inserted) {
+          const YAML::Mark mark = node[i].Mark();
+          return InvalidInput(file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ": " +
+                              element(i) + ": '" + node[i].Scalar() + "' repeats " + element(it->second));
+        }
+      }
+      PB_RETURN_IF_ERROR(FindRepeatedListElement(file, node[i], element(i)));
+    }
+  }
+  return Status::Ok();
+}
+
 size_t CountFailed(const std::vector<reports::ResultRow>& rows) {
   return std::count_if(rows.begin(), rows.end(), [](const auto& r) { return r.status == reports::RowStatus::kFailed; });
 }
@@ -260,6 +286,9 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
 
   const auto& ids = plan->TrialIds();
   if (std::set<std::string>(ids.begin(), ids.end()).size() != ids.size()) {
+    // Mostly a list in the file that names something twice ([can, can, mug]): point at the repeat.
+    const Status repeat = FindRepeatedListElement(spec.file, spec.root.yaml(), "");
+    if (!repeat.ok()) return InvalidInput(repeat.message() + " (so the plan has duplicate trial ids)");
     return InternalError(spec.id + ": the family planned duplicate trial ids");
   }
   const bool sharded = options.shard.count > 1;

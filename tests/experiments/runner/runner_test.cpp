@@ -22,9 +22,12 @@ using reports::ResultRow;
 // Each trial draws three numbers from its own seeded stream; trials named in fail_trials fail.
 class SeededDraws final : public PlannedExperiment {
  public:
-  SeededDraws(const ExperimentSpec& spec, int trials, std::vector<std::string> fail, int sleep_ms)
+  // Trial ids are "draw=<i>" for i < trials, or "draw=<name>" for each of `names` when given.
+  SeededDraws(const ExperimentSpec& spec, int trials, std::vector<std::string> fail, int sleep_ms,
+              const std::vector<std::string>& names)
       : spec_(spec), fail_(std::move(fail)), sleep_ms_(sleep_ms) {
-    for (int i = 0; i < trials; ++i) ids_.push_back("draw=" + std::to_string(i));
+    for (int i = 0; i < trials && names.empty(); ++i) ids_.push_back("draw=" + std::to_string(i));
+    for (const auto& name : names) ids_.push_back("draw=" + name);
   }
   const std::vector<std::string>& TrialIds() const override { return ids_; }
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext&) const override {
@@ -68,11 +71,12 @@ FamilyRegistry TestFamilies() {
   FamilyRegistry r;
   r.Add("seeded_draws", "test family", [](const ExperimentSpec& spec) -> Result<std::unique_ptr<PlannedExperiment>> {
     int trials = 10, sleep_ms = 0;
-    std::vector<std::string> fail;
+    std::vector<std::string> fail, names;
     PB_RETURN_IF_ERROR(spec.root.Read("trials", &trials, 1, 100000));
     PB_RETURN_IF_ERROR(spec.root.Read("fail_trials", &fail));
     PB_RETURN_IF_ERROR(spec.root.Read("sleep_ms", &sleep_ms, 0, 1000));
-    return std::unique_ptr<PlannedExperiment>(new SeededDraws(spec, trials, fail, sleep_ms));
+    PB_RETURN_IF_ERROR(spec.root.Read("names", &names));
+    return std::unique_ptr<PlannedExperiment>(new SeededDraws(spec, trials, fail, sleep_ms, names));
   });
   return r;
 }
@@ -352,6 +356,15 @@ TEST_F(RunnerTest, SecondRunIntoABusyFolderIsRefusedNamingTheHolder) {
 
   // The lock ends with its holder.
   EXPECT_TRUE(RunExperiment(spec, families_, Options("busy")).ok());
+}
+
+TEST_F(RunnerTest, RepeatedListElementIsReportedAtItsFileLineCol) {
+  auto outcome = RunExperiment(Spec("names: [can, can, mug]\n"), families_, Options("dup"));
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(outcome.status().message().find("exp.yaml:7:14: names[1]: 'can' repeats names[0]"), std::string::npos)
+      << outcome.status().message();
+  EXPECT_FALSE(fs::exists(dir_ / "dup"));
 }
 
 TEST(ShardTest, ParseAndSlurmEnvironment) {
