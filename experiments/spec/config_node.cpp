@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "datasets/core/atomic_file.h"
+#include "datasets/core/bounded_read.h"
 
 namespace perceptbench::experiments {
 
@@ -88,11 +89,7 @@ ConfigNode::ConfigNode(std::shared_ptr<Document> doc, YAML::Node node, std::stri
     : doc_(std::move(doc)), node_(std::move(node)), path_(std::move(path)) {}
 
 Result<ConfigNode> ConfigNode::LoadFile(const std::string& path, const ConfigLimits& limits) {
-  PB_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
-  if (text.size() > limits.max_file_bytes) {
-    return InvalidInput(path + ": file is " + std::to_string(text.size()) + " bytes, over the limit of " +
-                        std::to_string(limits.max_file_bytes));
-  }
+  PB_ASSIGN_OR_RETURN(std::string text, ReadFileAtMost(path, limits.max_file_bytes));
   return LoadString(text, path, limits);
 }
 

@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "datasets/core/atomic_file.h"
+#include "datasets/core/bounded_read.h"
 #include "datasets/core/sha256.h"
 
 namespace perceptbench::experiments {
@@ -45,7 +46,7 @@ std::string TrialConfigText(const ConfigNode& root) {
 Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, std::optional<uint64_t> seed_override) {
   // Loaded once to check structure (syntax, duplicate keys, size); loaded again for the resolved
   // document and the override probe, since YAML::Clone drops the line/column marks errors quote.
-  PB_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  PB_ASSIGN_OR_RETURN(std::string text, ReadFileAtMost(path, ConfigLimits{}.max_file_bytes));
   PB_ASSIGN_OR_RETURN(ConfigNode loaded, ConfigNode::LoadString(text, path));
   YAML::Node doc = YAML::Load(text);
   if (doc["quick"]) {

@@ -92,6 +92,16 @@ TEST(ExperimentSpecTest, StaleQuickOverrideIsAnError) {
       << spec.status().message();
 }
 
+TEST(ExperimentSpecTest, OversizedFileIsRejectedFromItsSizeBeforeReading) {
+  const std::string path = WriteSpec("huge.yaml", kSpec);
+  std::filesystem::resize_file(path, 256ull << 20);  // 256 MiB, sparse
+  auto spec = LoadExperimentSpec(path, false);
+  std::filesystem::remove(path);
+  ASSERT_FALSE(spec.ok());
+  EXPECT_EQ(spec.status().code(), StatusCode::kInvalidInput);
+  EXPECT_EQ(spec.status().message(), path + ": file is 268435456 bytes, over the limit of 1048576");
+}
+
 TEST(ExperimentSpecTest, BadIdAndMissingFileAreClear) {
   std::string text = kSpec;
   text.replace(0, 14, "id: Demo-Table");
