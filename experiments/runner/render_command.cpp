@@ -64,7 +64,8 @@ Status WriteViewFiles(const RenderedView& view, const std::string& stem) {
   return Status::Ok();
 }
 
-Status Render(const CliOptions& o) {
+// Renders and writes every view; stops early (setting *interrupted) when o.stop is set.
+Status Render(const CliOptions& o, bool* interrupted) {
   if (o.render_out.empty()) return InvalidInput("--out: empty path (name an output folder, e.g. render_out)");
   PB_ASSIGN_OR_RETURN(CadModel model, ModelFor(o));
   ViewSamplingParams views;
@@ -85,6 +86,11 @@ Status Render(const CliOptions& o) {
   RenderOptions options;
   options.normals = o.render_noise == "kinect";  // the noise model uses incidence angles
   for (size_t i = 0; i < poses.size(); ++i) {
+    if (o.stop != nullptr && o.stop->load()) {
+      *interrupted = true;
+      std::fprintf(stderr, "render: interrupted after %zu of %zu views -> %s\n", i, poses.size(), o.render_out.c_str());
+      return Status::Ok();
+    }
     PB_ASSIGN_OR_RETURN(RenderedView view, renderer->Render(intrinsics, poses[i], {RenderItem{handle, Pose::Identity(), 1}}, options));
     if (o.render_noise == "kinect") {
       PB_ASSIGN_OR_RETURN(view, ApplyKinectNoise(view, KinectNoiseParams{}, i));
@@ -101,8 +107,9 @@ Status Render(const CliOptions& o) {
 }  // namespace
 
 int CommandRender(const CliOptions& o) {
-  const Status s = Render(o);
-  if (s.ok()) return 0;
+  bool interrupted = false;
+  const Status s = Render(o, &interrupted);
+  if (s.ok()) return interrupted ? 130 : 0;
   std::cerr << "error: " << s.message() << "\n";
   return (s.code() == StatusCode::kInvalidInput || s.code() == StatusCode::kNotFound) ? 2 : 1;
 }

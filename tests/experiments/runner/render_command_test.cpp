@@ -78,5 +78,13 @@ TEST_F(RenderCommandTest, EmptyOutIsBadInputAndWritesNothing) {
   EXPECT_TRUE(fs::is_empty(dir_ / "cwd"));
 }
 
+TEST_F(RenderCommandTest, StopRequestEndsRenderWithExit130) {
+  std::atomic<bool> stop{true};
+  CliOptions o = CubeOptions("cube");
+  o.stop = &stop;
+  EXPECT_EQ(CommandRender(o), 130);
+  EXPECT_EQ(DepthFiles().size(), 0u);
+}
+
 }  // namespace
 }  // namespace perceptbench::experiments
