@@ -1,6 +1,10 @@
 #include "experiments/runner/commands.h"
 
+#include <unistd.h>
+
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -39,7 +43,32 @@ Progress::Mode ParseProgress(const std::string& s) {
   return Progress::Mode::kAuto;
 }
 
+std::atomic<bool>* g_stop = nullptr;
+std::atomic<int> g_signals{0};
+
+// Async-signal-safe: only atomics, write(2) and _exit(2).
+void OnStopSignal(int) {
+  auto say = [](const char* text) { [[maybe_unused]] ssize_t n = ::write(STDERR_FILENO, text, std::strlen(text)); };
+  if (g_signals.fetch_add(1) == 0) {
+    say("\nperceptbench: stopping after the current trials (signal again to stop now)\n");
+    if (g_stop != nullptr) g_stop->store(true);
+    return;
+  }
+  say("\nperceptbench: stopping now; finished trials are kept (rerun with --resume to continue)\n");
+  ::_exit(kExitInterrupted);
+}
+
 }  // namespace
+
+void InstallStopSignalHandlers(std::atomic<bool>* stop) {
+  g_stop = stop;
+  struct sigaction action {};
+  action.sa_handler = OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
+}
 
 int CommandList(const CliOptions& o) {
   const bool all = o.list_what == "all";

@@ -36,6 +36,12 @@ struct CliOptions {
   double render_radius_m = 1.0;
 };
 
+/// SIGINT/SIGTERM for long commands: the first signal sets *stop (work stops after the trials or views
+/// in flight) and prints "stopping after the current trials"; a second signal of either kind ends the
+/// process at once with exit 130, keeping what is finished (each trial is stored when it ends).
+/// `stop` must outlive the process.
+void InstallStopSignalHandlers(std::atomic<bool>* stop);
+
 int CommandList(const CliOptions& o);
 int CommandRun(const CliOptions& o);
 int CommandMerge(const CliOptions& o);

@@ -2,7 +2,6 @@
 // regression, 2 bad input (config, file, parameter), 130 interrupted (finished trials are kept).
 #include <CLI/CLI.hpp>
 
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 
@@ -15,7 +14,6 @@ namespace ex = perceptbench::experiments;
 namespace {
 
 std::atomic<bool> g_stop{false};
-void OnSigint(int) { g_stop = true; }
 
 std::string JoinArgs(int argc, char** argv) {
   std::string s;
@@ -78,8 +76,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  std::signal(SIGINT, OnSigint);
-  std::signal(SIGTERM, OnSigint);
+  ex::InstallStopSignalHandlers(&g_stop);
   if (list->parsed()) return ex::CommandList(o);
   if (run->parsed()) return ex::CommandRun(o);
   if (merge->parsed()) return ex::CommandMerge(o);

@@ -6,6 +6,7 @@ add_executable(experiments_test
   spec/experiment_spec_test.cpp
   protocols/protocol_test.cpp
   runner/runner_test.cpp
+  runner/commands_test.cpp
   runner/progress_test.cpp
   runner/render_command_test.cpp
   families/classification_test.cpp
