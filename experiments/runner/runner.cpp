@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -138,6 +140,42 @@ class FolderLock {
   explicit FolderLock(int fd) : fd_(fd) {}
   int fd_;
 };
+
+// The writer's pid of a WriteFileAtomic temp file "<name>.tmp.<pid>.<n>", or 0 for other names.
+pid_t TempFileWriter(const std::string& name) {
+  const size_t tmp = name.rfind(".tmp.");
+  if (tmp == std::string::npos) return 0;
+  const std::string rest = name.substr(tmp + 5);  // "<pid>.<n>"
+  const size_t dot = rest.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == rest.size() ||
+      rest.find_first_not_of("0123456789.") != std::string::npos || rest.find('.', dot + 1) != std::string::npos) {
+    return 0;
+  }
+  return static_cast<pid_t>(std::strtol(rest.substr(0, dot).c_str(), nullptr, 10));
+}
+
+// Removes temp files that a killed writer left in `dir` (and its sub-folders when `recursive`): those
+// whose pid is not a live process here. `min_age` spares younger ones, for folders shared with
+// processes on other hosts (a render cache on a network file system), whose pids mean nothing here.
+void RemoveStaleTempFiles(const fs::path& dir, bool recursive, std::chrono::seconds min_age) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  auto sweep = [&](const fs::directory_entry& e) {
+    if (!e.is_regular_file(ec)) return;
+    const pid_t pid = TempFileWriter(e.path().filename().string());
+    if (pid <= 0 || pid == ::getpid() || !(::kill(pid, 0) != 0 && errno == ESRCH)) return;
+    if (min_age.count() > 0 && fs::file_time_type::clock::now() - e.last_write_time(ec) < min_age) return;
+    fs::remove(e.path(), ec);
+  };
+  try {  // best effort: a folder that cannot be listed keeps its temp files
+    if (recursive) {
+      for (const auto& e : fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied)) sweep(e);
+    } else {
+      for (const auto& e : fs::directory_iterator(dir)) sweep(e);
+    }
+  } catch (const fs::filesystem_error&) {
+  }
+}
 
 // Everything a merge needs to re-plan and check a shard.
 json RunManifest(const ExperimentSpec& spec, const ShardSpec& shard, const std::vector<std::string>& trial_ids,
@@ -303,6 +341,10 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(dir));
   const TrialStore store((dir / "trials").string());
   if (!options.resume) PB_RETURN_IF_ERROR(store.Clear());
+  // Temp files of killed runs: this folder is ours (locked); the cache may be shared across hosts.
+  RemoveStaleTempFiles(dir, false, std::chrono::seconds(0));
+  RemoveStaleTempFiles(dir / "trials", false, std::chrono::seconds(0));
+  if (!options.cache_dir.empty()) RemoveStaleTempFiles(options.cache_dir, true, std::chrono::minutes(10));
   if (!sharded) PB_RETURN_IF_ERROR(RemoveReportFiles(exp_dir));  // rewritten when the run completes
 
   const std::vector<size_t> indices = ShardIndices(ids.size(), options.shard);

@@ -367,6 +367,34 @@ TEST_F(RunnerTest, RepeatedListElementIsReportedAtItsFileLineCol) {
   EXPECT_FALSE(fs::exists(dir_ / "dup"));
 }
 
+TEST_F(RunnerTest, ResumeSweepsTempFilesOfDeadWriters) {
+  const std::string spec = Spec("");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("k")).ok());
+  const pid_t dead = ::fork();  // a pid that has ended (and been reaped)
+  ASSERT_GE(dead, 0);
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const std::string suffix = ".tmp." + std::to_string(dead) + ".0";
+  const std::string mine = ".tmp." + std::to_string(::getpid()) + ".0";
+  const fs::path trials = dir_ / "k" / "draws" / "trials", cache = dir_ / "cache" / "ab";
+  const std::vector<fs::path> stale = {trials / ("0123.json" + suffix), dir_ / "k" / "draws" / ("run.json" + suffix),
+                                       cache / ("ab12.blob" + suffix)};
+  const std::vector<fs::path> kept = {trials / ("4567.json" + mine), cache / ("ab34.blob" + suffix + "x"),
+                                      cache / ("ab56.blob" + std::string(".tmp.") + std::to_string(dead) + ".1")};
+  for (const auto& p : stale) ASSERT_TRUE(WriteFileAtomic(p.string(), "partial").ok());
+  for (const auto& p : kept) ASSERT_TRUE(WriteFileAtomic(p.string(), "partial").ok());
+  const auto old = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  fs::last_write_time(cache / ("ab12.blob" + suffix), old);  // cache entries must also be old: other hosts share it
+  fs::last_write_time(cache / ("ab34.blob" + suffix + "x"), old);
+
+  RunOptions resume = Options("k");
+  resume.resume = true;
+  resume.cache_dir = (dir_ / "cache").string();
+  ASSERT_TRUE(RunExperiment(spec, families_, resume).ok());
+  for (const auto& p : stale) EXPECT_FALSE(fs::exists(p)) << p;
+  for (const auto& p : kept) EXPECT_TRUE(fs::exists(p)) << p;
+}
+
 TEST(ShardTest, ParseAndSlurmEnvironment) {
   EXPECT_EQ(ParseShard("1/3").value().index, 1);
   EXPECT_FALSE(ParseShard("3/3").ok());
