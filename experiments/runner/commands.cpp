@@ -151,6 +151,7 @@ int CommandRun(const CliOptions& o) {
     failed += outcome->failed_rows;
     std::fprintf(stderr, "%s: %zu trials (%zu run, %zu resumed), %zu failed rows -> %s\n", outcome->experiment_id.c_str(),
                  outcome->planned, outcome->computed, outcome->resumed, outcome->failed_rows, outcome->dir.c_str());
+    if (!outcome->first_failure.empty()) std::fprintf(stderr, "  first failure: %s\n", outcome->first_failure.c_str());
     if (outcome->interrupted) {
       std::fprintf(stderr, "interrupted: finished trials are stored; rerun with --resume to continue\n");
       return kExitInterrupted;
@@ -171,6 +172,7 @@ int CommandMerge(const CliOptions& o) {
   for (const auto& m : *outcomes) {
     failed += m.failed_rows;
     std::fprintf(stderr, "%s: merged %zu trials -> %s\n", m.experiment_id.c_str(), m.planned, m.dir.c_str());
+    if (!m.first_failure.empty()) std::fprintf(stderr, "  first failure: %s\n", m.first_failure.c_str());
   }
   const Status index = WriteIndex(o.out_root);
   if (!index.ok()) return ExitFor(index);

@@ -314,6 +314,23 @@ size_t CountFailed(const std::vector<reports::ResultRow>& rows) {
   return std::count_if(rows.begin(), rows.end(), [](const auto& r) { return r.status == reports::RowStatus::kFailed; });
 }
 
+// RunOutcome::first_failure of `rows` (in plan order).
+std::string FirstFailure(const std::vector<reports::ResultRow>& rows) {
+  for (const auto& r : rows) {
+    if (r.status == reports::RowStatus::kFailed) return "trial " + r.trial_id + " (" + r.method + "): " + r.message;
+  }
+  return "";
+}
+
+// A report that cannot be written after failed rows mostly fails because of them (no metric to
+// compare, no table to fill): the status then also gives the first row's reason.
+Status WithFirstFailure(const Status& s, const std::vector<reports::ResultRow>& rows) {
+  const size_t failed = CountFailed(rows);
+  if (s.ok() || failed == 0) return s;
+  return Status(s.code(), s.message() + " (" + std::to_string(failed) + " of " + std::to_string(rows.size()) +
+                              " rows failed; the first: " + FirstFailure(rows) + ")");
+}
+
 }  // namespace
 
 Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
@@ -368,6 +385,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
     rows.insert(rows.end(), executed.rows_by_index[i].begin(), executed.rows_by_index[i].end());
   }
   outcome.failed_rows = CountFailed(rows);
+  outcome.first_failure = FirstFailure(rows);
   if (executed.interrupted) return outcome;  // finished trials are stored; --resume continues
   PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifest(spec, options.shard, shard_ids, true).dump(1)));
   if (sharded) return outcome;  // `perceptbench merge` writes the report
@@ -376,7 +394,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   context.cache_dir = options.cache_dir;
   context.cache_hits = executed.cache_hits;
   context.cache_misses = executed.cache_misses;
-  PB_RETURN_IF_ERROR(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()));
+  PB_RETURN_IF_ERROR(WithFirstFailure(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()), rows));
   outcome.report_written = true;
   return outcome;
 }
@@ -473,13 +491,14 @@ Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inpu
     PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(exp_dir));
     RunContext context{UtcNowIso8601(), UtcNowIso8601(), 0, command_line, ""};
     context.merged_shards = count;
-    PB_RETURN_IF_ERROR(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()));
+    PB_RETURN_IF_ERROR(WithFirstFailure(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()), rows));
     RunOutcome o;
     o.experiment_id = id;
     o.dir = exp_dir.string();
     o.planned = ids.size();
     o.resumed = ids.size();
     o.failed_rows = CountFailed(rows);
+    o.first_failure = FirstFailure(rows);
     o.report_written = true;
     outcomes.push_back(o);
   }

@@ -51,6 +51,7 @@ struct RunOutcome {
   size_t resumed = 0;       // trials reused from an earlier run
   size_t stale = 0;         // --resume: stored trials of another config hash, recomputed
   size_t failed_rows = 0;
+  std::string first_failure;  // "trial <id> (<method>): <message>" of the first failed row; empty when none
   bool interrupted = false;
   bool report_written = false;  // unsharded runs and merges write the report
 };

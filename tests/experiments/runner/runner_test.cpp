@@ -204,6 +204,23 @@ TEST_F(RunnerTest, FailedSampleIsRecordedAndTheRunGoesOn) {
   EXPECT_NE(csv.find("draw=22"), std::string::npos);
 }
 
+TEST_F(RunnerTest, FirstFailureReasonIsReportedWithTheRun) {
+  auto outcome = RunExperiment(Spec("fail_trials: [draw=9, draw=4]\n"), families_, Options("f"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->first_failure, "trial draw=4 (uniform): planted failure");
+
+  // When the report cannot be written after failed rows, the error gives the first row's reason too.
+  const std::string path = (dir_ / "published.yaml").string();
+  ASSERT_TRUE(WriteFileAtomic(path, "id: draws\ntitle: Draws\ntask: seeded_draws\ntrials: 3\nfail_trials: [draw=1]\n"
+                                    "paper: {citation: none, published: [{quantity: q, metric: nope}]}\n")
+                  .ok());
+  auto failed = RunExperiment(path, families_, Options("p"));
+  ASSERT_FALSE(failed.ok());
+  EXPECT_NE(failed.status().message().find("(1 of 3 rows failed; the first: trial draw=1 (uniform): planted failure)"),
+            std::string::npos)
+      << failed.status().message();
+}
+
 TEST_F(RunnerTest, BadSpecIsRejectedBeforeAnyWork) {
   auto unknown = RunExperiment(Spec("trails: 5\n"), families_, Options("u"));
   ASSERT_FALSE(unknown.ok());
