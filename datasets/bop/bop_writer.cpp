@@ -136,7 +136,7 @@ Status BopWriter::AddModel(int obj_id, const CadModel& model) {
   // BOP models are in millimetres (datasets/mesh_io's SaveMeshPly writes the mesh as given).
   Mesh mm = *model.mesh;
   for (auto& v : mm.vertices) v *= 1000.0f;
-  PB_RETURN_IF_ERROR(SaveMeshPly(mm, path));
+  PB_RETURN_IF_ERROR(SaveMeshPly(mm, path, PlyEncoding::kBinaryLittleEndian, PlyUnits::kMillimetres));
   s_->models_info[obj_id] = ComputeBopModelInfo(obj_id, model);
   s_->meshes[obj_id] = model.mesh;
   return Status::Ok();

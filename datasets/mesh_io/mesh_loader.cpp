@@ -686,7 +686,7 @@ Result<CadModel> LoadCadModel(const std::string& path, const std::string& id, co
   return model;
 }
 
-Status SaveMeshPly(const Mesh& mesh, const std::string& path, PlyEncoding encoding) {
+Status SaveMeshPly(const Mesh& mesh, const std::string& path, PlyEncoding encoding, PlyUnits units) {
   PB_RETURN_IF_ERROR(mesh.Validate().WithContext(path + ": cannot save mesh"));
   const bool binary = encoding == PlyEncoding::kBinaryLittleEndian;
   const bool has_n = !mesh.normals.empty(), has_c = !mesh.colors.empty(), has_uv = !mesh.uvs.empty();
@@ -707,7 +707,8 @@ Status SaveMeshPly(const Mesh& mesh, const std::string& path, PlyEncoding encodi
   s.reserve(64 * mesh.vertices.size() + 16 * mesh.triangles.size() + 512);
   s += "ply\nformat ";
   s += binary ? "binary_little_endian" : "ascii";
-  s += " 1.0\ncomment written by perceptbench SaveMeshPly (units: metres)\n";
+  s += " 1.0\ncomment written by perceptbench SaveMeshPly (units: ";
+  s += units == PlyUnits::kMillimetres ? "millimetres)\n" : "metres)\n";
   if (!texture_name.empty()) s += "comment TextureFile " + texture_name + "\n";
   s += "element vertex " + std::to_string(mesh.vertices.size()) + "\n";
   s += "property float x\nproperty float y\nproperty float z\n";

@@ -102,12 +102,17 @@ Result<CadModel> LoadCadModel(const std::string& path, const std::string& id, co
                               const MeshLoadOptions& options = {});
 
 enum class PlyEncoding { kBinaryLittleEndian, kAscii };
+/// The unit of the vertex coordinates handed to SaveMeshPly, named in the header's units comment.
+enum class PlyUnits { kMetres, kMillimetres };
 
 /// Writes `mesh` as PLY (vertices as float x y z; normals nx ny nz, colours uchar red green blue and uvs
 /// float s t when present; faces as uchar-counted int lists), atomically (WriteFileAtomic). Colours are
 /// quantised to 8 bits. A texture is written beside the PLY as "<stem>_texture.png" (also atomically) and
 /// referenced by a "comment TextureFile" header line, which assimp and MeshLab read. Numbers are written
-/// locale-independently (shortest round-trip text for ASCII). InvalidInput if mesh.Validate() fails.
-Status SaveMeshPly(const Mesh& mesh, const std::string& path, PlyEncoding encoding = PlyEncoding::kBinaryLittleEndian);
+/// locale-independently (shortest round-trip text for ASCII). The coordinates are written as given; the
+/// header comment "units: metres" or "units: millimetres" says what they are (`units`, not a scaling).
+/// InvalidInput if mesh.Validate() fails.
+Status SaveMeshPly(const Mesh& mesh, const std::string& path, PlyEncoding encoding = PlyEncoding::kBinaryLittleEndian,
+                   PlyUnits units = PlyUnits::kMetres);
 
 }  // namespace perceptbench

@@ -267,6 +267,21 @@ TEST(BopTest, JsonFieldNamesAndUnitsAreBops) {
   fs::remove_all(root);
 }
 
+TEST(BopTest, ExportedModelPlySaysItsUnitsAreMillimetres) {
+  const fs::path root = TempDir("ply_units");
+  {
+    auto w = BopWriter::Create(root.string(), "synth", "train");
+    ASSERT_TRUE(w.ok());
+    ASSERT_TRUE(w->AddModels(Models()).ok());
+    ASSERT_TRUE(w->Finish().ok());
+  }
+  const std::string ply = ReadFile((root / "synth" / "models" / "obj_000001.ply").string()).value();
+  const std::string header = ply.substr(0, ply.find("end_header\n"));
+  EXPECT_NE(header.find("(units: millimetres)"), std::string::npos) << header;
+  EXPECT_EQ(header.find("(units: metres)"), std::string::npos) << header;
+  fs::remove_all(root);
+}
+
 TEST(BopTest, WithoutAmodalMasksBboxObjComesFromTheModelProjection) {
   const fs::path root = TempDir("proj");
   SyntheticFrame f = MakeFrame();
