@@ -338,6 +338,20 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.quick, options.seed));
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
+  {
+    // The other view of the file (as written, or with its quick: overrides merged) is planned too, so a
+    // bad value in a key that --quick overrides is not hidden from CI's quick runs, nor one in quick:
+    // from full runs.
+    const char* view = options.quick ? "without --quick" : "with --quick";
+    auto in_view = [&](const Status& s) { return s.ok() ? s : Status(s.code(), s.message() + " (" + view + ")"); };
+    auto other = LoadExperimentSpec(spec_path, !options.quick, options.seed);
+    if (!other.ok()) return in_view(other.status());
+    if (other->config_hash != spec.config_hash) {
+      auto other_plan = families.Plan(*other);
+      if (!other_plan.ok()) return in_view(other_plan.status());
+      PB_RETURN_IF_ERROR(in_view(other->root.CheckAllKeysUsed()));
+    }
+  }
 
   const auto& ids = plan->TrialIds();
   if (std::set<std::string>(ids.begin(), ids.end()).size() != ids.size()) {

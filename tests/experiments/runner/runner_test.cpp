@@ -237,6 +237,26 @@ TEST_F(RunnerTest, BadSpecIsRejectedBeforeAnyWork) {
       << family.status().message();
 }
 
+TEST_F(RunnerTest, BadValueHiddenByQuickOverrideIsRejectedInBothModes) {
+  const std::string head = "id: draws\ntitle: Draws\ntask: seeded_draws\npaper: {citation: none}\n";
+  const std::string written = (dir_ / "written.yaml").string(), quick = (dir_ / "quick.yaml").string();
+  ASSERT_TRUE(WriteFileAtomic(written, head + "trials: four\nquick: {trials: 3}\n").ok());
+  ASSERT_TRUE(WriteFileAtomic(quick, head + "trials: 3\nquick: {trials: four}\n").ok());
+  for (bool with_quick : {true, false}) {
+    for (const auto& [path, line_col] : {std::pair{written, ":5:9: trials"}, std::pair{quick, ":6:17: trials"}}) {
+      RunOptions o = Options("q");
+      o.quick = with_quick;
+      auto outcome = RunExperiment(path, families_, o);
+      ASSERT_FALSE(outcome.ok()) << path << " quick=" << with_quick;
+      EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
+      EXPECT_NE(outcome.status().message().find(path + line_col + ": expected an integer, got 'four'"),
+                std::string::npos)
+          << outcome.status().message();
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "q")) << "work started despite a bad spec";
+}
+
 TEST_F(RunnerTest, ResumeAfterKillRecomputesOnlyUnfinishedTrials) {
   const std::string spec = Spec("sleep_ms: 20\n");
   ASSERT_TRUE(RunExperiment(spec, families_, Options("ref")).ok());
