@@ -331,10 +331,24 @@ Status WithFirstFailure(const Status& s, const std::vector<reports::ResultRow>& 
                               " rows failed; the first: " + FirstFailure(rows) + ")");
 }
 
+// --out must name a folder that exists or can be made: not empty (that would be the current
+// directory), and neither it nor a parent an existing non-folder.
+Status CheckOutRoot(const std::string& out_root) {
+  if (out_root.empty()) return InvalidInput("--out: empty path (name an output root, e.g. reports/out)");
+  std::error_code ec;
+  for (fs::path p = out_root; !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec) && !fs::is_directory(p, ec)) {
+      return InvalidInput("--out " + out_root + ": " + p.string() + " is not a directory");
+    }
+    if (p == p.parent_path()) break;
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
-  if (options.out_root.empty()) return InvalidInput("--out: empty path (name an output root, e.g. reports/out)");
+  PB_RETURN_IF_ERROR(CheckOutRoot(options.out_root));
   PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.quick, options.seed));
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
@@ -415,7 +429,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
 
 Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inputs, const FamilyRegistry& families,
                                             const std::string& out_root, const std::string& command_line) {
-  if (out_root.empty()) return InvalidInput("--out: empty path (name an output root, e.g. reports/out)");
+  PB_RETURN_IF_ERROR(CheckOutRoot(out_root));
   // Collect shard folders: an input may be an output root, an experiment folder or a shard folder.
   std::map<std::string, std::vector<std::pair<fs::path, json>>> by_id;
   auto consider = [&](const fs::path& d) -> Status {

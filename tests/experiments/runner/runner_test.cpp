@@ -432,6 +432,18 @@ TEST_F(RunnerTest, ResumeSweepsTempFilesOfDeadWriters) {
   for (const auto& p : kept) EXPECT_TRUE(fs::exists(p)) << p;
 }
 
+TEST_F(RunnerTest, OutRootThatIsAFileIsBadInput) {
+  ASSERT_TRUE(WriteFileAtomic((dir_ / "file").string(), "x").ok());
+  for (const std::string out : {"file", "file/sub"}) {
+    RunOptions o = Options(out);
+    auto outcome = RunExperiment(Spec(""), families_, o);
+    ASSERT_FALSE(outcome.ok()) << out;
+    EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput) << outcome.status().message();
+    EXPECT_NE(outcome.status().message().find((dir_ / "file").string() + " is not a directory"), std::string::npos)
+        << outcome.status().message();
+  }
+}
+
 TEST(ShardTest, ParseAndSlurmEnvironment) {
   EXPECT_EQ(ParseShard("1/3").value().index, 1);
   EXPECT_FALSE(ParseShard("3/3").ok());
