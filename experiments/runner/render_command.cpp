@@ -2,6 +2,7 @@
 // PCD, for looking at what the experiments see.
 #include <pcl/io/pcd_io.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -21,9 +22,29 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A snake_case model id from a mesh file's stem: "Bunny-v2" -> "bunny_v2" ("model" when nothing is left).
+std::string ModelIdFromStem(const std::string& stem) {
+  std::string id;
+  for (const char c : stem) {
+    const char lower = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const bool ok = (lower >= 'a' && lower <= 'z') || (lower >= '0' && lower <= '9');
+    if (ok) {
+      id += lower;
+    } else if (!id.empty() && id.back() != '_') {
+      id += '_';
+    }
+  }
+  while (!id.empty() && id.back() == '_') id.pop_back();
+  return id.empty() ? "model" : id;
+}
+
 Result<CadModel> ModelFor(const CliOptions& o) {
   if (!o.render_mesh.empty() && !o.render_model.empty()) return InvalidInput("render: give --model or --mesh, not both");
-  if (!o.render_mesh.empty()) return LoadCadModel(o.render_mesh, fs::path(o.render_mesh).stem().string(), "mesh");
+  if (!o.render_mesh.empty()) {
+    const std::string stem = fs::path(o.render_mesh).stem().string(), id = ModelIdFromStem(stem);
+    if (id != stem) std::fprintf(stderr, "render: model id '%s' (from the file name '%s')\n", id.c_str(), stem.c_str());
+    return LoadCadModel(o.render_mesh, id, "mesh");
+  }
   if (o.render_model.empty()) return InvalidInput("render: give --model CATEGORY[:VARIANT] or --mesh FILE");
   std::string category = o.render_model;
   int variant = 0;

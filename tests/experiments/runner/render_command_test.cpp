@@ -66,6 +66,13 @@ TEST_F(RenderCommandTest, LongMeshStemStillWritesOneFileSetPerView) {
   EXPECT_EQ(files.count(stem + "_view011_depth.png"), 1u);
 }
 
+TEST_F(RenderCommandTest, MeshNameThatIsNotSnakeCaseGetsADerivedId) {
+  CliOptions o = CubeOptions("Bunny-v2");
+  o.render_count = 2;
+  ASSERT_EQ(CommandRender(o), 0);
+  EXPECT_EQ(DepthFiles(), (std::set<std::string>{"bunny_v2_view000_depth.png", "bunny_v2_view001_depth.png"}));
+}
+
 TEST_F(RenderCommandTest, EmptyOutIsBadInputAndWritesNothing) {
   CliOptions o = CubeOptions("cube");
   o.render_out = "";
