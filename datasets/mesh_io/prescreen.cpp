@@ -26,6 +26,25 @@ std::vector<std::string_view> Split(std::string_view line) {
   return out;
 }
 
+// A file's token as it may appear in a one-line message: bytes outside printable ASCII as \xNN, at
+// most 32 bytes of the token (then "...").
+std::string Quoted(std::string_view token) {
+  static const char* kHex = "0123456789abcdef";
+  std::string out;
+  for (size_t i = 0; i < token.size() && i < 32; ++i) {
+    const auto c = static_cast<unsigned char>(token[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  if (token.size() > 32) out += "...";
+  return "'" + out + "'";
+}
+
 // Non-negative decimal integer that fits in 63 bits (no sign, no exponent).
 bool ParseCount(std::string_view s, uint64_t* out) {
   if (s.empty() || s.size() > 18) return false;
@@ -181,7 +200,7 @@ Status PrescreenPly(std::string_view b) {
       } else if (tok[1] == "binary_little_endian" || tok[1] == "binary_big_endian") {
         format = Format::kBinary;
       } else {
-        return InvalidInput(at + "unknown format '" + std::string(tok[1]) + "'");
+        return InvalidInput(at + "unknown format " + Quoted(tok[1]));
       }
     } else if (tok[0] == "element") {
       Element e;
@@ -204,7 +223,7 @@ Status PrescreenPly(std::string_view b) {
       }
       ++e.properties;
     } else if (tok[0] != "comment" && tok[0] != "obj_info" && tok[0] != "ply") {
-      return InvalidInput(at + "unknown keyword '" + std::string(tok[0]) + "'");
+      return InvalidInput(at + "unknown keyword " + Quoted(tok[0]));
     }
   }
   if (header_end == std::string_view::npos) {

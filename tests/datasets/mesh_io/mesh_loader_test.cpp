@@ -51,6 +51,19 @@ void ExpectRejected(const std::string& path, const std::string& needle = "", con
   }
 }
 
+TEST(MeshLoaderTest, GarbagePlyHeaderIsQuotedAsPrintableText) {
+  const std::string dir = FixtureDir();
+  const std::string path = Write(dir, "garbage.ply", std::string("ply\nformat ascii 1.0\n\x01\xfe\x7f") +
+                                                         std::string(100, 'z') + "\nend_header\n");
+  auto r = LoadMesh(path);
+  ASSERT_FALSE(r.ok());
+  const std::string& m = r.status().message();
+  EXPECT_NE(m.find("PLY header line 3: unknown keyword '\\x01\\xfe\\x7f" + std::string(29, 'z') + "...'"),
+            std::string::npos)
+      << m;
+  for (const char c : m) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "raw byte " << static_cast<int>(static_cast<unsigned char>(c));
+}
+
 TEST(MeshLoaderTest, SupportedExtensionsAreExactlyTheAllowedSet) {
   EXPECT_EQ(SupportedMeshExtensions(), (std::vector<std::string>{"glb", "gltf", "obj", "off", "ply", "stl"}));
 }
