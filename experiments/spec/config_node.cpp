@@ -1,8 +1,10 @@
 #include "experiments/spec/config_node.h"
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/depthguard.h>  // YAML::DeepRecursion
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <sstream>
@@ -32,25 +34,37 @@ std::string ChildPath(const std::string& parent, const std::string& key) {
 
 std::string ElementPath(const std::string& parent, size_t i) { return parent + "[" + std::to_string(i) + "]"; }
 
-// Walks the document once: rejects duplicate keys and non-scalar keys, counts nodes (alias expansion).
+// Experiment files nest a few levels (methods[1].params.x); deeper is hostile or broken input.
+constexpr int kMaxNesting = 64;
+
+// Walks the document once: rejects duplicate keys and non-scalar keys, nesting deeper than kMaxNesting,
+// counts nodes (alias expansion).
 Status CheckStructure(const std::string& file, const YAML::Node& node, const std::string& path, size_t* count,
-                      size_t max_nodes) {
+                      size_t max_nodes, int depth = 0) {
   if (++*count > max_nodes) {
     return InvalidInput(file + ": more than " + std::to_string(max_nodes) + " nodes (alias expansion?)");
+  }
+  if (depth > kMaxNesting) {
+    return InvalidInput(Location(file, node.Mark()) + ": " + path + ": nesting deeper than " +
+                        std::to_string(kMaxNesting) + " levels");
   }
   if (node.IsMap()) {
     std::set<std::string> seen;
     for (const auto& kv : node) {
       if (!kv.first.IsScalar()) return InvalidInput(Location(file, kv.first.Mark()) + ": " + path + ": keys must be scalars");
       const std::string key = kv.first.Scalar();
+      if (key == "<<" && kv.first.Tag() != "!") {  // yaml-cpp would keep it as an ordinary key
+        return InvalidInput(Location(file, kv.first.Mark()) + ": " + ChildPath(path, key) +
+                            ": YAML merge keys ('<<') are not supported; write the keys out");
+      }
       if (!seen.insert(key).second) {
         return InvalidInput(Location(file, kv.first.Mark()) + ": " + ChildPath(path, key) + ": duplicate key");
       }
-      PB_RETURN_IF_ERROR(CheckStructure(file, kv.second, ChildPath(path, key), count, max_nodes));
+      PB_RETURN_IF_ERROR(CheckStructure(file, kv.second, ChildPath(path, key), count, max_nodes, depth + 1));
     }
   } else if (node.IsSequence()) {
     for (size_t i = 0; i < node.size(); ++i) {
-      PB_RETURN_IF_ERROR(CheckStructure(file, node[i], ElementPath(path, i), count, max_nodes));
+      PB_RETURN_IF_ERROR(CheckStructure(file, node[i], ElementPath(path, i), count, max_nodes, depth + 1));
     }
   }
   return Status::Ok();
@@ -79,7 +93,9 @@ nlohmann::json ToJson(const YAML::Node& node) {
   if (errno == 0 && end != s.c_str() && *end == '\0') return i;
   errno = 0;
   const double d = std::strtod(s.c_str(), &end);
-  if (errno == 0 && end != s.c_str() && *end == '\0') return d;
+  // nan and inf stay text: JSON has no such numbers (they would become null), so a parameter reader
+  // says "expected a number, got string \"nan\"".
+  if (errno == 0 && end != s.c_str() && *end == '\0' && std::isfinite(d)) return d;
   return s;
 }
 
@@ -98,7 +114,13 @@ Result<ConfigNode> ConfigNode::LoadString(const std::string& text, const std::st
   if (text.size() > limits.max_file_bytes) return InvalidInput(name + ": document over the size limit");
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      return InvalidInput(Location(name, documents[1].Mark()) + ": a second YAML document ('---'); the file must hold one");
+    }
+    if (!documents.empty()) root = documents.front();
+  } catch (const YAML::DeepRecursion& e) {
+    return InvalidInput(Location(name, e.mark) + ": nesting deeper than " + std::to_string(kMaxNesting) + " levels");
   } catch (const YAML::Exception& e) {
     return InvalidInput(Location(name, e.mark) + ": " + e.msg);
   }

@@ -70,6 +70,11 @@ Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, s
   if (!std::regex_match(spec.id, std::regex("[a-z0-9][a-z0-9_]*"))) {
     return id.Error("id must be snake_case ([a-z0-9_]+), got '" + spec.id + "'");
   }
+  constexpr size_t kMaxIdLength = 100;  // it names the output folder (file names stop at 255 bytes)
+  if (spec.id.size() > kMaxIdLength) {
+    return id.Error("id is " + std::to_string(spec.id.size()) + " characters long, over the limit of " +
+                    std::to_string(kMaxIdLength));
+  }
   PB_ASSIGN_OR_RETURN(ConfigNode title, root.Child("title"));
   PB_ASSIGN_OR_RETURN(spec.title, title.AsString());
   PB_ASSIGN_OR_RETURN(ConfigNode task, root.Child("task"));

@@ -13,6 +13,10 @@ ConfigNode Load(const std::string& text) {
   return n.value();
 }
 
+TEST(ConfigNodeTest, NonFiniteNumbersStayTextInJson) {
+  EXPECT_EQ(Load("a: nan\nb: -inf\nc: 1.5\nd: NaN\n").ToJsonText(), R"({"a":"nan","b":"-inf","c":1.5,"d":"NaN"})");
+}
+
 TEST(ConfigNodeTest, SyntaxErrorNamesLineAndColumn) {
   auto n = ConfigNode::LoadString("id: a\nmethods: [1, 2\n", "bad.yaml");
   ASSERT_FALSE(n.ok());

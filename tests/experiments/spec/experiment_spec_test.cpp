@@ -102,6 +102,42 @@ TEST(ExperimentSpecTest, OversizedFileIsRejectedFromItsSizeBeforeReading) {
   EXPECT_EQ(spec.status().message(), path + ": file is 268435456 bytes, over the limit of 1048576");
 }
 
+TEST(ExperimentSpecTest, SecondYamlDocumentIsAnError) {
+  auto spec = LoadExperimentSpec(WriteSpec("two_docs.yaml", std::string(kSpec) + "---\nid: other\n"), false);
+  ASSERT_FALSE(spec.ok());
+  EXPECT_NE(spec.status().message().find("two_docs.yaml:18:1: a second YAML document"), std::string::npos)
+      << spec.status().message();
+}
+
+TEST(ExperimentSpecTest, OverlongIdIsRejectedBeforeItNamesAFolder) {
+  std::string text = kSpec;
+  text.replace(text.find("demo_table"), 10, std::string(300, 'a'));
+  auto spec = LoadExperimentSpec(WriteSpec("long_id.yaml", text), false);
+  ASSERT_FALSE(spec.ok());
+  EXPECT_NE(spec.status().message().find("long_id.yaml:1:5: id: id is 300 characters long, over the limit of 100"),
+            std::string::npos)
+      << spec.status().message();
+}
+
+TEST(ExperimentSpecTest, DeepNestingIsReportedAsSuch) {
+  for (int levels : {70, 500, 5000}) {
+    const std::string text = "id: deep\nx: " + std::string(levels, '[') + std::string(levels, ']') + "\n";
+    auto spec = LoadExperimentSpec(WriteSpec("deep.yaml", text), false);
+    ASSERT_FALSE(spec.ok()) << levels;
+    EXPECT_NE(spec.status().message().find("nesting deeper than 64 levels"), std::string::npos)
+        << levels << ": " << spec.status().message();
+  }
+}
+
+TEST(ExperimentSpecTest, MergeKeyIsReportedAsUnsupported) {
+  const std::string text = std::string(kSpec) + "defaults: &d {instances_per_category: 5}\nmore:\n  <<: *d\n";
+  auto spec = LoadExperimentSpec(WriteSpec("merge_key.yaml", text), false);
+  ASSERT_FALSE(spec.ok());
+  EXPECT_NE(spec.status().message().find("merge_key.yaml:19:3: more.<<: YAML merge keys ('<<') are not supported"),
+            std::string::npos)
+      << spec.status().message();
+}
+
 TEST(ExperimentSpecTest, BadIdAndMissingFileAreClear) {
   std::string text = kSpec;
   text.replace(0, 14, "id: Demo-Table");
