@@ -331,6 +331,16 @@ Status WithFirstFailure(const Status& s, const std::vector<reports::ResultRow>& 
                               " rows failed; the first: " + FirstFailure(rows) + ")");
 }
 
+// Trial ids are unique. Duplicates mostly come from a list in the file that names something twice
+// ([can, can, mug]): the error points at the repeat.
+Status CheckUniqueTrialIds(const ExperimentSpec& spec, const PlannedExperiment& plan) {
+  const auto& ids = plan.TrialIds();
+  if (std::set<std::string>(ids.begin(), ids.end()).size() == ids.size()) return Status::Ok();
+  const Status repeat = FindRepeatedListElement(spec.file, spec.root.yaml(), "");
+  if (!repeat.ok()) return InvalidInput(repeat.message() + " (so the plan has duplicate trial ids)");
+  return InternalError(spec.id + ": the family planned duplicate trial ids");
+}
+
 // --out must name a folder that exists or can be made: not empty (that would be the current
 // directory), and neither it nor a parent an existing non-folder.
 Status CheckOutRoot(const std::string& out_root) {
@@ -352,6 +362,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.quick, options.seed));
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
+  PB_RETURN_IF_ERROR(CheckUniqueTrialIds(spec, *plan));
   {
     // The other view of the file (as written, or with its quick: overrides merged) is planned too, so a
     // bad value in a key that --quick overrides is not hidden from CI's quick runs, nor one in quick:
@@ -364,16 +375,11 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
       auto other_plan = families.Plan(*other);
       if (!other_plan.ok()) return in_view(other_plan.status());
       PB_RETURN_IF_ERROR(in_view(other->root.CheckAllKeysUsed()));
+      PB_RETURN_IF_ERROR(in_view(CheckUniqueTrialIds(*other, **other_plan)));
     }
   }
 
   const auto& ids = plan->TrialIds();
-  if (std::set<std::string>(ids.begin(), ids.end()).size() != ids.size()) {
-    // Mostly a list in the file that names something twice ([can, can, mug]): point at the repeat.
-    const Status repeat = FindRepeatedListElement(spec.file, spec.root.yaml(), "");
-    if (!repeat.ok()) return InvalidInput(repeat.message() + " (so the plan has duplicate trial ids)");
-    return InternalError(spec.id + ": the family planned duplicate trial ids");
-  }
   const bool sharded = options.shard.count > 1;
   if (sharded && static_cast<size_t>(options.shard.count) > ids.size()) {  // some shards would be empty
     return InvalidInput(spec.file + ": shard " + std::to_string(options.shard.index) + "/" +

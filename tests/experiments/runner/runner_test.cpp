@@ -402,6 +402,15 @@ TEST_F(RunnerTest, RepeatedListElementIsReportedAtItsFileLineCol) {
   EXPECT_NE(outcome.status().message().find("exp.yaml:7:14: names[1]: 'can' repeats names[0]"), std::string::npos)
       << outcome.status().message();
   EXPECT_FALSE(fs::exists(dir_ / "dup"));
+
+  // Also in the view of the file that is not run (here: the full list, under --quick).
+  RunOptions quick = Options("dup");
+  quick.quick = true;
+  auto hidden = RunExperiment(Spec("names: [can, can, mug]\nquick: {names: [can]}\n"), families_, quick);
+  ASSERT_FALSE(hidden.ok());
+  EXPECT_NE(hidden.status().message().find("exp.yaml:7:14: names[1]: 'can' repeats names[0]"), std::string::npos)
+      << hidden.status().message();
+  EXPECT_FALSE(fs::exists(dir_ / "dup"));
 }
 
 TEST_F(RunnerTest, ResumeSweepsTempFilesOfDeadWriters) {
