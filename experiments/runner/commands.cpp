@@ -1,6 +1,10 @@
 #include "experiments/runner/commands.h"
 
+#include <unistd.h>
+
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -39,7 +43,32 @@ Progress::Mode ParseProgress(const std::string& s) {
   return Progress::Mode::kAuto;
 }
 
+std::atomic<bool>* g_stop = nullptr;
+std::atomic<int> g_signals{0};
+
+// Async-signal-safe: only atomics, write(2) and _exit(2).
+void OnStopSignal(int) {
+  auto say = [](const char* text) { [[maybe_unused]] ssize_t n = ::write(STDERR_FILENO, text, std::strlen(text)); };
+  if (g_signals.fetch_add(1) == 0) {
+    say("\nperceptbench: stopping after the current trials (signal again to stop now)\n");
+    if (g_stop != nullptr) g_stop->store(true);
+    return;
+  }
+  say("\nperceptbench: stopping now; finished trials are kept (rerun with --resume to continue)\n");
+  ::_exit(kExitInterrupted);
+}
+
 }  // namespace
+
+void InstallStopSignalHandlers(std::atomic<bool>* stop) {
+  g_stop = stop;
+  struct sigaction action {};
+  action.sa_handler = OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
+}
 
 int CommandList(const CliOptions& o) {
   const bool all = o.list_what == "all";
@@ -93,7 +122,11 @@ int CommandRun(const CliOptions& o) {
   RunOptions options;
   options.out_root = o.out_root;
   options.threads = o.threads;
-  options.seed = o.seed;
+  if (!o.seed_text.empty()) {
+    auto seed = ParseSeed(o.seed_text);
+    if (!seed.ok()) return ExitFor(seed.status());
+    options.seed = *seed;
+  }
   options.quick = o.quick;
   options.resume = o.resume;
   options.cache_dir = o.cache_dir.empty() ? (fs::path(o.out_root) / ".cache").string() : o.cache_dir;
@@ -118,6 +151,7 @@ int CommandRun(const CliOptions& o) {
     failed += outcome->failed_rows;
     std::fprintf(stderr, "%s: %zu trials (%zu run, %zu resumed), %zu failed rows -> %s\n", outcome->experiment_id.c_str(),
                  outcome->planned, outcome->computed, outcome->resumed, outcome->failed_rows, outcome->dir.c_str());
+    if (!outcome->first_failure.empty()) std::fprintf(stderr, "  first failure: %s\n", outcome->first_failure.c_str());
     if (outcome->interrupted) {
       std::fprintf(stderr, "interrupted: finished trials are stored; rerun with --resume to continue\n");
       return kExitInterrupted;
@@ -138,6 +172,7 @@ int CommandMerge(const CliOptions& o) {
   for (const auto& m : *outcomes) {
     failed += m.failed_rows;
     std::fprintf(stderr, "%s: merged %zu trials -> %s\n", m.experiment_id.c_str(), m.planned, m.dir.c_str());
+    if (!m.first_failure.empty()) std::fprintf(stderr, "  first failure: %s\n", m.first_failure.c_str());
   }
   const Status index = WriteIndex(o.out_root);
   if (!index.ok()) return ExitFor(index);

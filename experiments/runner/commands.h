@@ -22,7 +22,7 @@ struct CliOptions {
   std::string cache_dir;
   int threads = 1;
   std::string shard_text;
-  std::optional<uint64_t> seed;
+  std::string seed_text;  // --seed, parsed by ParseSeed (empty: the file's seed)
   std::string progress = "auto";
   // merge
   std::vector<std::string> merge_inputs;
@@ -35,6 +35,12 @@ struct CliOptions {
   int render_level = 1, render_count = 8, render_width = 640, render_height = 480;
   double render_radius_m = 1.0;
 };
+
+/// SIGINT/SIGTERM for long commands: the first signal sets *stop (work stops after the trials or views
+/// in flight) and prints "stopping after the current trials"; a second signal of either kind ends the
+/// process at once with exit 130, keeping what is finished (each trial is stored when it ends).
+/// `stop` must outlive the process.
+void InstallStopSignalHandlers(std::atomic<bool>* stop);
 
 int CommandList(const CliOptions& o);
 int CommandRun(const CliOptions& o);

@@ -2,7 +2,6 @@
 // regression, 2 bad input (config, file, parameter), 130 interrupted (finished trials are kept).
 #include <CLI/CLI.hpp>
 
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 
@@ -15,7 +14,6 @@ namespace ex = perceptbench::experiments;
 namespace {
 
 std::atomic<bool> g_stop{false};
-void OnSigint(int) { g_stop = true; }
 
 std::string JoinArgs(int argc, char** argv) {
   std::string s;
@@ -45,7 +43,7 @@ int main(int argc, char** argv) {
   run->add_option("--cache", o.cache_dir, "render cache directory (default <out>/.cache; 'none' disables it)");
   run->add_option("--threads", o.threads, "worker threads (default 1)")->check(CLI::Range(1, 256));
   run->add_option("--shard", o.shard_text, "run part I of N (0-based I/N); also read from SLURM_ARRAY_TASK_ID/COUNT");
-  run->add_option("--seed", o.seed, "override the experiment seed");
+  run->add_option("--seed", o.seed_text, "override the experiment seed (a whole number >= 0)");
   run->add_flag("--resume", o.resume, "keep finished trials of the same configuration, run only the rest");
   run->add_option("--progress", o.progress, "auto | bar | log | quiet")
       ->check(CLI::IsMember({"auto", "bar", "log", "quiet"}));
@@ -78,8 +76,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  std::signal(SIGINT, OnSigint);
-  std::signal(SIGTERM, OnSigint);
+  ex::InstallStopSignalHandlers(&g_stop);
   if (list->parsed()) return ex::CommandList(o);
   if (run->parsed()) return ex::CommandRun(o);
   if (merge->parsed()) return ex::CommandMerge(o);

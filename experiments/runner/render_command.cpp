@@ -2,6 +2,7 @@
 // PCD, for looking at what the experiments see.
 #include <pcl/io/pcd_io.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -21,9 +22,29 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A snake_case model id from a mesh file's stem: "Bunny-v2" -> "bunny_v2" ("model" when nothing is left).
+std::string ModelIdFromStem(const std::string& stem) {
+  std::string id;
+  for (const char c : stem) {
+    const char lower = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const bool ok = (lower >= 'a' && lower <= 'z') || (lower >= '0' && lower <= '9');
+    if (ok) {
+      id += lower;
+    } else if (!id.empty() && id.back() != '_') {
+      id += '_';
+    }
+  }
+  while (!id.empty() && id.back() == '_') id.pop_back();
+  return id.empty() ? "model" : id;
+}
+
 Result<CadModel> ModelFor(const CliOptions& o) {
   if (!o.render_mesh.empty() && !o.render_model.empty()) return InvalidInput("render: give --model or --mesh, not both");
-  if (!o.render_mesh.empty()) return LoadCadModel(o.render_mesh, fs::path(o.render_mesh).stem().string(), "mesh");
+  if (!o.render_mesh.empty()) {
+    const std::string stem = fs::path(o.render_mesh).stem().string(), id = ModelIdFromStem(stem);
+    if (id != stem) std::fprintf(stderr, "render: model id '%s' (from the file name '%s')\n", id.c_str(), stem.c_str());
+    return LoadCadModel(o.render_mesh, id, "mesh");
+  }
   if (o.render_model.empty()) return InvalidInput("render: give --model CATEGORY[:VARIANT] or --mesh FILE");
   std::string category = o.render_model;
   int variant = 0;
@@ -64,7 +85,9 @@ Status WriteViewFiles(const RenderedView& view, const std::string& stem) {
   return Status::Ok();
 }
 
-Status Render(const CliOptions& o) {
+// Renders and writes every view; stops early (setting *interrupted) when o.stop is set.
+Status Render(const CliOptions& o, bool* interrupted) {
+  if (o.render_out.empty()) return InvalidInput("--out: empty path (name an output folder, e.g. render_out)");
   PB_ASSIGN_OR_RETURN(CadModel model, ModelFor(o));
   ViewSamplingParams views;
   PB_ASSIGN_OR_RETURN(views.kind, ParseViewKind(o.render_views));
@@ -84,13 +107,18 @@ Status Render(const CliOptions& o) {
   RenderOptions options;
   options.normals = o.render_noise == "kinect";  // the noise model uses incidence angles
   for (size_t i = 0; i < poses.size(); ++i) {
+    if (o.stop != nullptr && o.stop->load()) {
+      *interrupted = true;
+      std::fprintf(stderr, "render: interrupted after %zu of %zu views -> %s\n", i, poses.size(), o.render_out.c_str());
+      return Status::Ok();
+    }
     PB_ASSIGN_OR_RETURN(RenderedView view, renderer->Render(intrinsics, poses[i], {RenderItem{handle, Pose::Identity(), 1}}, options));
     if (o.render_noise == "kinect") {
       PB_ASSIGN_OR_RETURN(view, ApplyKinectNoise(view, KinectNoiseParams{}, i));
     }
-    char stem[64];
-    std::snprintf(stem, sizeof(stem), "%s_view%03zu", model.id.c_str(), i);
-    PB_RETURN_IF_ERROR(WriteViewFiles(view, (fs::path(o.render_out) / stem).string()));
+    char view_suffix[32];
+    std::snprintf(view_suffix, sizeof(view_suffix), "_view%03zu", i);
+    PB_RETURN_IF_ERROR(WriteViewFiles(view, (fs::path(o.render_out) / (model.id + view_suffix)).string()));
   }
   std::fprintf(stderr, "render: %zu views of %s (%s) -> %s\n", poses.size(), model.id.c_str(),
                renderer->Description().c_str(), o.render_out.c_str());
@@ -100,8 +128,9 @@ Status Render(const CliOptions& o) {
 }  // namespace
 
 int CommandRender(const CliOptions& o) {
-  const Status s = Render(o);
-  if (s.ok()) return 0;
+  bool interrupted = false;
+  const Status s = Render(o, &interrupted);
+  if (s.ok()) return interrupted ? 130 : 0;
   std::cerr << "error: " << s.message() << "\n";
   return (s.code() == StatusCode::kInvalidInput || s.code() == StatusCode::kNotFound) ? 2 : 1;
 }

@@ -1,8 +1,17 @@
 #include "experiments/runner/runner.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -43,14 +52,45 @@ Result<ShardSpec> ParseShard(const std::string& text) {
   }
 }
 
+namespace {
+
+// A whole decimal number, all of `text` (no sign, no spaces, no trailing characters).
+std::optional<unsigned long long> ParseDecimal(const std::string& text) {
+  if (text.empty() || text.size() > 20 || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno != 0) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
 Result<std::optional<ShardSpec>> ShardFromSlurmEnvironment() {
   const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
   const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
   if (id == nullptr || count == nullptr) return std::optional<ShardSpec>();
   const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
-  const long base = min ? std::atol(min) : 0;
-  PB_ASSIGN_OR_RETURN(ShardSpec s, ParseShard(std::to_string(std::atol(id) - base) + "/" + count));
+  auto number = [](const char* name, const char* text) -> Result<long long> {
+    const auto v = ParseDecimal(text);
+    if (!v || *v > static_cast<unsigned long long>(std::numeric_limits<int>::max())) {
+      return InvalidInput(std::string(name) + "='" + text + "': expected a whole number");
+    }
+    return static_cast<long long>(*v);
+  };
+  PB_ASSIGN_OR_RETURN(const long long task, number("SLURM_ARRAY_TASK_ID", id));
+  PB_ASSIGN_OR_RETURN(const long long n, number("SLURM_ARRAY_TASK_COUNT", count));
+  long long base = 0;
+  if (min != nullptr) {
+    PB_ASSIGN_OR_RETURN(base, number("SLURM_ARRAY_TASK_MIN", min));
+  }
+  PB_ASSIGN_OR_RETURN(ShardSpec s, ParseShard(std::to_string(task - base) + "/" + std::to_string(n)));
   return std::optional<ShardSpec>(s);
+}
+
+Result<uint64_t> ParseSeed(const std::string& text) {
+  const auto v = ParseDecimal(text);
+  if (!v) return InvalidInput("--seed: expected a whole number in [0, 2^64), got '" + text + "'");
+  return static_cast<uint64_t>(*v);
 }
 
 std::vector<size_t> ShardIndices(size_t total, const ShardSpec& shard) {
@@ -73,6 +113,81 @@ void CheckRowFields(const PlannedExperiment& plan, const std::vector<reports::Re
 }
 
 std::string Absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
+
+// An exclusive flock(2) on <dir>/.lock while the object lives, so two runs never write one folder at
+// once; the file holds the holder's pid for the refusal message. The kernel drops the lock when the
+// process ends, however it ends, so a killed run leaves no stale lock.
+class FolderLock {
+ public:
+  static Result<std::unique_ptr<FolderLock>> Acquire(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return IoError(dir.string() + ": cannot create: " + ec.message());
+    const std::string path = (dir / ".lock").string();
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) return IoError(path + ": cannot open: " + std::strerror(errno));
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      char holder[32] = {0};
+      const ssize_t n = ::pread(fd, holder, sizeof(holder) - 1, 0);
+      ::close(fd);
+      if (err != EWOULDBLOCK) return IoError(path + ": cannot lock: " + std::strerror(err));
+      const std::string pid = n > 0 ? std::string(holder, static_cast<size_t>(n)) : "unknown";
+      return InvalidInput(dir.string() + ": another perceptbench run (pid " + pid +
+                          ") is writing this folder; wait for it to end or choose another --out");
+    }
+    const std::string pid = std::to_string(::getpid());
+    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+      const std::string error = std::strerror(errno);
+      ::close(fd);
+      return IoError(path + ": cannot write the holder's pid: " + error);
+    }
+    return std::unique_ptr<FolderLock>(new FolderLock(fd));
+  }
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  explicit FolderLock(int fd) : fd_(fd) {}
+  int fd_;
+};
+
+// The writer's pid of a WriteFileAtomic temp file "<name>.tmp.<pid>.<n>", or 0 for other names.
+pid_t TempFileWriter(const std::string& name) {
+  const size_t tmp = name.rfind(".tmp.");
+  if (tmp == std::string::npos) return 0;
+  const std::string rest = name.substr(tmp + 5);  // "<pid>.<n>"
+  const size_t dot = rest.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == rest.size() ||
+      rest.find_first_not_of("0123456789.") != std::string::npos || rest.find('.', dot + 1) != std::string::npos) {
+    return 0;
+  }
+  return static_cast<pid_t>(std::strtol(rest.substr(0, dot).c_str(), nullptr, 10));
+}
+
+// Removes temp files that a killed writer left in `dir` (and its sub-folders when `recursive`): those
+// whose pid is not a live process here. `min_age` spares younger ones, for folders shared with
+// processes on other hosts (a render cache on a network file system), whose pids mean nothing here.
+void RemoveStaleTempFiles(const fs::path& dir, bool recursive, std::chrono::seconds min_age) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  auto sweep = [&](const fs::directory_entry& e) {
+    if (!e.is_regular_file(ec)) return;
+    const pid_t pid = TempFileWriter(e.path().filename().string());
+    if (pid <= 0 || pid == ::getpid() || !(::kill(pid, 0) != 0 && errno == ESRCH)) return;
+    if (min_age.count() > 0 && fs::file_time_type::clock::now() - e.last_write_time(ec) < min_age) return;
+    fs::remove(e.path(), ec);
+  };
+  try {  // best effort: a folder that cannot be listed keeps its temp files
+    if (recursive) {
+      for (const auto& e : fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied)) sweep(e);
+    } else {
+      for (const auto& e : fs::directory_iterator(dir)) sweep(e);
+    }
+  } catch (const fs::filesystem_error&) {
+  }
+}
 
 // Everything a merge needs to re-plan and check a shard.
 json RunManifest(const ExperimentSpec& spec, const ShardSpec& shard, const std::vector<std::string>& trial_ids,
@@ -170,26 +285,131 @@ Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperimen
   return out;
 }
 
+// Removes the report files of an earlier run from an experiment folder (summary.json first: its
+// absence marks the folder incomplete), so that a new run never leaves results its run.json does not
+// describe.
+Status RemoveReportFiles(const fs::path& exp_dir) {
+  for (const char* name : {"summary.json", "results.csv", "report.html", "tables"}) {
+    std::error_code ec;
+    fs::remove_all(exp_dir / name, ec);
+    if (ec) return IoError((exp_dir / name).string() + ": cannot remove the earlier run's report: " + ec.message());
+  }
+  return Status::Ok();
+}
+
+// The first list in the document with a scalar element equal to an earlier one, as an error at the
+// repeat ("file:line:col: path[2]: 'can' repeats path[0]"); Ok when no list repeats an element.
+Status FindRepeatedListElement(const std::string& file, const YAML::Node& node, const std::string& path) {
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      const std::string key = kv.first.Scalar();
+      PB_RETURN_IF_ERROR(FindRepeatedListElement(file, kv.second, path.empty() ? key : path + "." + key));
+    }
+  } else if (node.IsSequence()) {
+    std::map<std::string, size_t> first;
+    auto element = [&](size_t i) { return path + "[" + std::to_string(i) + "]"; };
+    for (size_t i = 0; i < node.size(); ++i) {
+      if (node[i].IsScalar()) {
+        const auto [it, inserted] = first.emplace(node[i].Scalar(), i);
+        if (!inserted) {
+          const YAML::Mark mark = node[i].Mark();
+          return InvalidInput(file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ": " +
+                              element(i) + ": '" + node[i].Scalar() + "' repeats " + element(it->second));
+        }
+      }
+      PB_RETURN_IF_ERROR(FindRepeatedListElement(file, node[i], element(i)));
+    }
+  }
+  return Status::Ok();
+}
+
 size_t CountFailed(const std::vector<reports::ResultRow>& rows) {
   return std::count_if(rows.begin(), rows.end(), [](const auto& r) { return r.status == reports::RowStatus::kFailed; });
+}
+
+// RunOutcome::first_failure of `rows` (in plan order).
+std::string FirstFailure(const std::vector<reports::ResultRow>& rows) {
+  for (const auto& r : rows) {
+    if (r.status == reports::RowStatus::kFailed) return "trial " + r.trial_id + " (" + r.method + "): " + r.message;
+  }
+  return "";
+}
+
+// A report that cannot be written after failed rows mostly fails because of them (no metric to
+// compare, no table to fill): the status then also gives the first row's reason.
+Status WithFirstFailure(const Status& s, const std::vector<reports::ResultRow>& rows) {
+  const size_t failed = CountFailed(rows);
+  if (s.ok() || failed == 0) return s;
+  return Status(s.code(), s.message() + " (" + std::to_string(failed) + " of " + std::to_string(rows.size()) +
+                              " rows failed; the first: " + FirstFailure(rows) + ")");
+}
+
+// Trial ids are unique. Duplicates mostly come from a list in the file that names something twice
+// ([can, can, mug]): the error points at the repeat.
+Status CheckUniqueTrialIds(const ExperimentSpec& spec, const PlannedExperiment& plan) {
+  const auto& ids = plan.TrialIds();
+  if (std::set<std::string>(ids.begin(), ids.end()).size() == ids.size()) return Status::Ok();
+  const Status repeat = FindRepeatedListElement(spec.file, spec.root.yaml(), "");
+  if (!repeat.ok()) return InvalidInput(repeat.message() + " (so the plan has duplicate trial ids)");
+  return InternalError(spec.id + ": the family planned duplicate trial ids");
+}
+
+// --out must name a folder that exists or can be made: not empty (that would be the current
+// directory), and neither it nor a parent an existing non-folder.
+Status CheckOutRoot(const std::string& out_root) {
+  if (out_root.empty()) return InvalidInput("--out: empty path (name an output root, e.g. reports/out)");
+  std::error_code ec;
+  for (fs::path p = out_root; !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec) && !fs::is_directory(p, ec)) {
+      return InvalidInput("--out " + out_root + ": " + p.string() + " is not a directory");
+    }
+    if (p == p.parent_path()) break;
+  }
+  return Status::Ok();
 }
 
 }  // namespace
 
 Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
+  PB_RETURN_IF_ERROR(CheckOutRoot(options.out_root));
   PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.quick, options.seed));
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
+  PB_RETURN_IF_ERROR(CheckUniqueTrialIds(spec, *plan));
+  {
+    // The other view of the file (as written, or with its quick: overrides merged) is planned too, so a
+    // bad value in a key that --quick overrides is not hidden from CI's quick runs, nor one in quick:
+    // from full runs.
+    const char* view = options.quick ? "without --quick" : "with --quick";
+    auto in_view = [&](const Status& s) { return s.ok() ? s : Status(s.code(), s.message() + " (" + view + ")"); };
+    auto other = LoadExperimentSpec(spec_path, !options.quick, options.seed);
+    if (!other.ok()) return in_view(other.status());
+    if (other->config_hash != spec.config_hash) {
+      auto other_plan = families.Plan(*other);
+      if (!other_plan.ok()) return in_view(other_plan.status());
+      PB_RETURN_IF_ERROR(in_view(other->root.CheckAllKeysUsed()));
+      PB_RETURN_IF_ERROR(in_view(CheckUniqueTrialIds(*other, **other_plan)));
+    }
+  }
 
   const auto& ids = plan->TrialIds();
-  if (std::set<std::string>(ids.begin(), ids.end()).size() != ids.size()) {
-    return InternalError(spec.id + ": the family planned duplicate trial ids");
-  }
   const bool sharded = options.shard.count > 1;
+  if (sharded && static_cast<size_t>(options.shard.count) > ids.size()) {  // some shards would be empty
+    return InvalidInput(spec.file + ": shard " + std::to_string(options.shard.index) + "/" +
+                        std::to_string(options.shard.count) + ": the plan has " + std::to_string(ids.size()) +
+                        " trials, so at most " + std::to_string(ids.size()) + " shards");
+  }
   const fs::path exp_dir = fs::path(options.out_root) / spec.id;
   const fs::path dir = sharded ? exp_dir / options.shard.DirName() : exp_dir;
+  // Shards lock their own folders, so the shards of one experiment still run in parallel.
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(dir));
   const TrialStore store((dir / "trials").string());
   if (!options.resume) PB_RETURN_IF_ERROR(store.Clear());
+  // Temp files of killed runs: this folder is ours (locked); the cache may be shared across hosts.
+  RemoveStaleTempFiles(dir, false, std::chrono::seconds(0));
+  RemoveStaleTempFiles(dir / "trials", false, std::chrono::seconds(0));
+  if (!options.cache_dir.empty()) RemoveStaleTempFiles(options.cache_dir, true, std::chrono::minutes(10));
+  if (!sharded) PB_RETURN_IF_ERROR(RemoveReportFiles(exp_dir));  // rewritten when the run completes
 
   const std::vector<size_t> indices = ShardIndices(ids.size(), options.shard);
   std::vector<std::string> shard_ids;
@@ -212,6 +432,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
     rows.insert(rows.end(), executed.rows_by_index[i].begin(), executed.rows_by_index[i].end());
   }
   outcome.failed_rows = CountFailed(rows);
+  outcome.first_failure = FirstFailure(rows);
   if (executed.interrupted) return outcome;  // finished trials are stored; --resume continues
   PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifest(spec, options.shard, shard_ids, true).dump(1)));
   if (sharded) return outcome;  // `perceptbench merge` writes the report
@@ -220,13 +441,14 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   context.cache_dir = options.cache_dir;
   context.cache_hits = executed.cache_hits;
   context.cache_misses = executed.cache_misses;
-  PB_RETURN_IF_ERROR(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()));
+  PB_RETURN_IF_ERROR(WithFirstFailure(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()), rows));
   outcome.report_written = true;
   return outcome;
 }
 
 Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inputs, const FamilyRegistry& families,
                                             const std::string& out_root, const std::string& command_line) {
+  PB_RETURN_IF_ERROR(CheckOutRoot(out_root));
   // Collect shard folders: an input may be an output root, an experiment folder or a shard folder.
   std::map<std::string, std::vector<std::pair<fs::path, json>>> by_id;
   auto consider = [&](const fs::path& d) -> Status {
@@ -235,6 +457,17 @@ Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inpu
     PB_ASSIGN_OR_RETURN(std::string text, ReadFile(manifest.string()));
     try {
       json j = json::parse(text);
+      // Every key the merge reads, with its type, is checked here: a manifest that lacks one or has
+      // another type is corrupt input, never an exception escaping the merge.
+      j.at("shard").at("index").get<int>();
+      j.at("shard").at("count").get<int>();
+      j.at("config_hash").get<std::string>();
+      j.at("git_commit").get<std::string>();
+      j.at("seed").get<uint64_t>();
+      j.at("quick").get<bool>();
+      j.at("spec_file").get<std::string>();
+      j.at("complete").get<bool>();
+      j.at("trial_ids").get<std::vector<std::string>>();
       by_id[j.at("id").get<std::string>()].emplace_back(d, j);
     } catch (const json::exception& e) {
       return InvalidInput(manifest.string() + ": corrupt manifest: " + e.what());
@@ -302,15 +535,17 @@ Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inpu
     }
     if (owner.size() != ids.size()) return InvalidInput("merge: " + id + ": shards hold trials the plan does not have");
     const fs::path exp_dir = fs::path(out_root) / id;
+    PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(exp_dir));
     RunContext context{UtcNowIso8601(), UtcNowIso8601(), 0, command_line, ""};
     context.merged_shards = count;
-    PB_RETURN_IF_ERROR(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()));
+    PB_RETURN_IF_ERROR(WithFirstFailure(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()), rows));
     RunOutcome o;
     o.experiment_id = id;
     o.dir = exp_dir.string();
     o.planned = ids.size();
     o.resumed = ids.size();
     o.failed_rows = CountFailed(rows);
+    o.first_failure = FirstFailure(rows);
     o.report_written = true;
     outcomes.push_back(o);
   }

@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "datasets/core/atomic_file.h"
+#include "datasets/core/bounded_read.h"
 #include "datasets/core/sha256.h"
 
 namespace perceptbench::experiments {
@@ -77,7 +78,7 @@ Result<std::vector<PaperClaim>> ReadClaims(const ConfigNode& claims) {
 Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, std::optional<uint64_t> seed_override) {
   // Loaded once to check structure (syntax, duplicate keys, size); loaded again for the resolved
   // document and the override probe, since YAML::Clone drops the line/column marks errors quote.
-  PB_ASSIGN_OR_RETURN(std::string text, ReadFile(path));
+  PB_ASSIGN_OR_RETURN(std::string text, ReadFileAtMost(path, ConfigLimits{}.max_file_bytes));
   PB_ASSIGN_OR_RETURN(ConfigNode loaded, ConfigNode::LoadString(text, path));
   YAML::Node doc = YAML::Load(text);
   if (doc["quick"]) {
@@ -100,6 +101,11 @@ Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, s
   PB_ASSIGN_OR_RETURN(spec.id, id.AsString());
   if (!std::regex_match(spec.id, std::regex("[a-z0-9][a-z0-9_]*"))) {
     return id.Error("id must be snake_case ([a-z0-9_]+), got '" + spec.id + "'");
+  }
+  constexpr size_t kMaxIdLength = 100;  // it names the output folder (file names stop at 255 bytes)
+  if (spec.id.size() > kMaxIdLength) {
+    return id.Error("id is " + std::to_string(spec.id.size()) + " characters long, over the limit of " +
+                    std::to_string(kMaxIdLength));
   }
   PB_ASSIGN_OR_RETURN(ConfigNode title, root.Child("title"));
   PB_ASSIGN_OR_RETURN(spec.title, title.AsString());

@@ -7,7 +7,9 @@ add_executable(experiments_test
   protocols/protocol_test.cpp
   protocols/stratified_folds_test.cpp
   runner/runner_test.cpp
+  runner/commands_test.cpp
   runner/progress_test.cpp
+  runner/render_command_test.cpp
   runner/report_output_test.cpp
   families/classification_test.cpp
   families/family_conformance_test.cpp

@@ -22,9 +22,12 @@ using reports::ResultRow;
 // Each trial draws three numbers from its own seeded stream; trials named in fail_trials fail.
 class SeededDraws final : public PlannedExperiment {
  public:
-  SeededDraws(const ExperimentSpec& spec, int trials, std::vector<std::string> fail, int sleep_ms)
+  // Trial ids are "draw=<i>" for i < trials, or "draw=<name>" for each of `names` when given.
+  SeededDraws(const ExperimentSpec& spec, int trials, std::vector<std::string> fail, int sleep_ms,
+              const std::vector<std::string>& names)
       : spec_(spec), fail_(std::move(fail)), sleep_ms_(sleep_ms) {
-    for (int i = 0; i < trials; ++i) ids_.push_back("draw=" + std::to_string(i));
+    for (int i = 0; i < trials && names.empty(); ++i) ids_.push_back("draw=" + std::to_string(i));
+    for (const auto& name : names) ids_.push_back("draw=" + name);
   }
   const std::vector<std::string>& TrialIds() const override { return ids_; }
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext&) const override {
@@ -66,15 +69,15 @@ class SeededDraws final : public PlannedExperiment {
 
 FamilyRegistry TestFamilies() {
   FamilyRegistry r;
-  r.Add("seeded_draws", "test family",
-        [](const ExperimentSpec& spec, const FamilyContext&) -> Result<std::unique_ptr<PlannedExperiment>> {
-          int trials = 10, sleep_ms = 0;
-          std::vector<std::string> fail;
-          PB_RETURN_IF_ERROR(spec.root.Read("trials", &trials, 1, 100000));
-          PB_RETURN_IF_ERROR(spec.root.Read("fail_trials", &fail));
-          PB_RETURN_IF_ERROR(spec.root.Read("sleep_ms", &sleep_ms, 0, 1000));
-          return std::unique_ptr<PlannedExperiment>(new SeededDraws(spec, trials, fail, sleep_ms));
-        });
+  r.Add("seeded_draws", "test family", [](const ExperimentSpec& spec, const FamilyContext&) -> Result<std::unique_ptr<PlannedExperiment>> {
+    int trials = 10, sleep_ms = 0;
+    std::vector<std::string> fail, names;
+    PB_RETURN_IF_ERROR(spec.root.Read("trials", &trials, 1, 100000));
+    PB_RETURN_IF_ERROR(spec.root.Read("fail_trials", &fail));
+    PB_RETURN_IF_ERROR(spec.root.Read("sleep_ms", &sleep_ms, 0, 1000));
+    PB_RETURN_IF_ERROR(spec.root.Read("names", &names));
+    return std::unique_ptr<PlannedExperiment>(new SeededDraws(spec, trials, fail, sleep_ms, names));
+  });
   return r;
 }
 
@@ -175,6 +178,21 @@ TEST_F(RunnerTest, MergeRefusesMissingDuplicateAndMismatchedShards) {
   EXPECT_NE(mixed.status().message().find("config_hash"), std::string::npos) << mixed.status().message();
 }
 
+TEST_F(RunnerTest, MergeRejectsManifestWithoutShardOrWithWrongTypes) {
+  const fs::path manifest = dir_ / "x" / "e" / "shard_0_of_1" / "run.json";
+  for (const std::string text : {R"({"id":"x"})",
+                                 R"({"id":"x","shard":{"index":0,"count":"3"},"config_hash":"h","git_commit":"c",)"
+                                 R"("seed":1,"quick":false,"spec_file":"s","complete":true,"trial_ids":[]})",
+                                 "[1, 2]"}) {
+    ASSERT_TRUE(WriteFileAtomic(manifest.string(), text).ok());
+    auto merged = MergeShards({(dir_ / "x").string()}, families_, (dir_ / "y").string(), "");
+    ASSERT_FALSE(merged.ok()) << text;
+    EXPECT_EQ(merged.status().code(), StatusCode::kInvalidInput) << text;
+    EXPECT_NE(merged.status().message().find(manifest.string() + ": corrupt manifest"), std::string::npos)
+        << merged.status().message();
+  }
+}
+
 TEST_F(RunnerTest, FailedSampleIsRecordedAndTheRunGoesOn) {
   const std::string spec = Spec("fail_trials: [draw=4, draw=9]\n");
   auto outcome = RunExperiment(spec, families_, Options("f"));
@@ -184,6 +202,23 @@ TEST_F(RunnerTest, FailedSampleIsRecordedAndTheRunGoesOn) {
   const std::string csv = Results("f");
   EXPECT_NE(csv.find("planted failure"), std::string::npos);
   EXPECT_NE(csv.find("draw=22"), std::string::npos);
+}
+
+TEST_F(RunnerTest, FirstFailureReasonIsReportedWithTheRun) {
+  auto outcome = RunExperiment(Spec("fail_trials: [draw=9, draw=4]\n"), families_, Options("f"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->first_failure, "trial draw=4 (uniform): planted failure");
+
+  // When the report cannot be written after failed rows, the error gives the first row's reason too.
+  const std::string path = (dir_ / "published.yaml").string();
+  ASSERT_TRUE(WriteFileAtomic(path, "id: draws\ntitle: Draws\ntask: seeded_draws\ntrials: 3\nfail_trials: [draw=1]\n"
+                                    "paper: {citation: none, published: [{quantity: q, metric: nope}]}\n")
+                  .ok());
+  auto failed = RunExperiment(path, families_, Options("p"));
+  ASSERT_FALSE(failed.ok());
+  EXPECT_NE(failed.status().message().find("(1 of 3 rows failed; the first: trial draw=1 (uniform): planted failure)"),
+            std::string::npos)
+      << failed.status().message();
 }
 
 TEST_F(RunnerTest, BadSpecIsRejectedBeforeAnyWork) {
@@ -200,6 +235,26 @@ TEST_F(RunnerTest, BadSpecIsRejectedBeforeAnyWork) {
   ASSERT_FALSE(family.ok());
   EXPECT_NE(family.status().message().find("unknown task family 'nope' (valid: seeded_draws)"), std::string::npos)
       << family.status().message();
+}
+
+TEST_F(RunnerTest, BadValueHiddenByQuickOverrideIsRejectedInBothModes) {
+  const std::string head = "id: draws\ntitle: Draws\ntask: seeded_draws\npaper: {citation: none}\n";
+  const std::string written = (dir_ / "written.yaml").string(), quick = (dir_ / "quick.yaml").string();
+  ASSERT_TRUE(WriteFileAtomic(written, head + "trials: four\nquick: {trials: 3}\n").ok());
+  ASSERT_TRUE(WriteFileAtomic(quick, head + "trials: 3\nquick: {trials: four}\n").ok());
+  for (bool with_quick : {true, false}) {
+    for (const auto& [path, line_col] : {std::pair{written, ":5:9: trials"}, std::pair{quick, ":6:17: trials"}}) {
+      RunOptions o = Options("q");
+      o.quick = with_quick;
+      auto outcome = RunExperiment(path, families_, o);
+      ASSERT_FALSE(outcome.ok()) << path << " quick=" << with_quick;
+      EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
+      EXPECT_NE(outcome.status().message().find(path + line_col + ": expected an integer, got 'four'"),
+                std::string::npos)
+          << outcome.status().message();
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "q")) << "work started despite a bad spec";
 }
 
 TEST_F(RunnerTest, ResumeAfterKillRecomputesOnlyUnfinishedTrials) {
@@ -270,6 +325,134 @@ TEST_F(RunnerTest, StopFlagLeavesAResumableRun) {
   EXPECT_FALSE(outcome->report_written);
 }
 
+TEST_F(RunnerTest, InterruptedRerunLeavesNoReportOfTheEarlierRun) {
+  const std::string spec = Spec("");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("r")).ok());
+  const fs::path exp = dir_ / "r" / "draws";
+  ASSERT_TRUE(fs::exists(exp / "summary.json"));
+  for (bool resume : {false, true}) {
+    std::atomic<bool> stop{true};
+    RunOptions o = Options("r");
+    o.seed = 7;
+    o.resume = resume;
+    o.stop = &stop;
+    auto outcome = RunExperiment(spec, families_, o);
+    ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+    ASSERT_TRUE(outcome->interrupted);
+    for (const char* name : {"summary.json", "results.csv", "report.html", "tables"}) {
+      EXPECT_FALSE(fs::exists(exp / name)) << name << " of the earlier run is still there (resume=" << resume << ")";
+    }
+  }
+}
+
+TEST_F(RunnerTest, EmptyOutRootIsRejectedBeforeAnythingIsWritten) {
+  const std::string spec = Spec("");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("whole")).ok());  // for the merge below
+  for (int i = 0; i < 2; ++i) {
+    RunOptions o = Options("parts");
+    o.shard = {i, 2};
+    ASSERT_TRUE(RunExperiment(spec, families_, o).ok());
+  }
+  const fs::path cwd = fs::current_path();
+  fs::create_directories(dir_ / "cwd");
+  fs::current_path(dir_ / "cwd");
+  RunOptions empty = Options("");
+  empty.out_root = "";
+  auto run = RunExperiment(spec, families_, empty);
+  auto merged = MergeShards({(dir_ / "parts").string()}, families_, "", "");
+  fs::current_path(cwd);
+  ASSERT_FALSE(run.ok());
+  EXPECT_EQ(run.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(run.status().message().find("--out"), std::string::npos) << run.status().message();
+  ASSERT_FALSE(merged.ok());
+  EXPECT_EQ(merged.status().code(), StatusCode::kInvalidInput);
+  EXPECT_TRUE(fs::is_empty(dir_ / "cwd")) << "wrote into the current directory";
+}
+
+TEST_F(RunnerTest, SecondRunIntoABusyFolderIsRefusedNamingTheHolder) {
+  const std::string spec = Spec("sleep_ms: 20\n");
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    RunExperiment(spec, families_, Options("busy"));
+    ::_exit(0);
+  }
+  // The holder has started once its run.json exists.
+  const fs::path manifest = dir_ / "busy" / "draws" / "run.json";
+  for (int i = 0; i < 500 && !fs::exists(manifest); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  auto second = RunExperiment(spec, families_, Options("busy"));
+  RunOptions shard = Options("busy");  // a shard has its own folder and lock
+  shard.shard = {1, 2};
+  auto shard_run = RunExperiment(spec, families_, shard);
+  ::waitpid(pid, nullptr, 0);
+  ASSERT_FALSE(second.ok());
+  EXPECT_EQ(second.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(second.status().message().find("(pid " + std::to_string(pid) + ")"), std::string::npos)
+      << second.status().message();
+  EXPECT_TRUE(shard_run.ok()) << shard_run.status().message();
+
+  // The lock ends with its holder.
+  EXPECT_TRUE(RunExperiment(spec, families_, Options("busy")).ok());
+}
+
+TEST_F(RunnerTest, RepeatedListElementIsReportedAtItsFileLineCol) {
+  auto outcome = RunExperiment(Spec("names: [can, can, mug]\n"), families_, Options("dup"));
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(outcome.status().message().find("exp.yaml:7:14: names[1]: 'can' repeats names[0]"), std::string::npos)
+      << outcome.status().message();
+  EXPECT_FALSE(fs::exists(dir_ / "dup"));
+
+  // Also in the view of the file that is not run (here: the full list, under --quick).
+  RunOptions quick = Options("dup");
+  quick.quick = true;
+  auto hidden = RunExperiment(Spec("names: [can, can, mug]\nquick: {names: [can]}\n"), families_, quick);
+  ASSERT_FALSE(hidden.ok());
+  EXPECT_NE(hidden.status().message().find("exp.yaml:7:14: names[1]: 'can' repeats names[0]"), std::string::npos)
+      << hidden.status().message();
+  EXPECT_FALSE(fs::exists(dir_ / "dup"));
+}
+
+TEST_F(RunnerTest, ResumeSweepsTempFilesOfDeadWriters) {
+  const std::string spec = Spec("");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("k")).ok());
+  const pid_t dead = ::fork();  // a pid that has ended (and been reaped)
+  ASSERT_GE(dead, 0);
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const std::string suffix = ".tmp." + std::to_string(dead) + ".0";
+  const std::string mine = ".tmp." + std::to_string(::getpid()) + ".0";
+  const fs::path trials = dir_ / "k" / "draws" / "trials", cache = dir_ / "cache" / "ab";
+  const std::vector<fs::path> stale = {trials / ("0123.json" + suffix), dir_ / "k" / "draws" / ("run.json" + suffix),
+                                       cache / ("ab12.blob" + suffix)};
+  const std::vector<fs::path> kept = {trials / ("4567.json" + mine), cache / ("ab34.blob" + suffix + "x"),
+                                      cache / ("ab56.blob" + std::string(".tmp.") + std::to_string(dead) + ".1")};
+  for (const auto& p : stale) ASSERT_TRUE(WriteFileAtomic(p.string(), "partial").ok());
+  for (const auto& p : kept) ASSERT_TRUE(WriteFileAtomic(p.string(), "partial").ok());
+  const auto old = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  fs::last_write_time(cache / ("ab12.blob" + suffix), old);  // cache entries must also be old: other hosts share it
+  fs::last_write_time(cache / ("ab34.blob" + suffix + "x"), old);
+
+  RunOptions resume = Options("k");
+  resume.resume = true;
+  resume.cache_dir = (dir_ / "cache").string();
+  ASSERT_TRUE(RunExperiment(spec, families_, resume).ok());
+  for (const auto& p : stale) EXPECT_FALSE(fs::exists(p)) << p;
+  for (const auto& p : kept) EXPECT_TRUE(fs::exists(p)) << p;
+}
+
+TEST_F(RunnerTest, OutRootThatIsAFileIsBadInput) {
+  ASSERT_TRUE(WriteFileAtomic((dir_ / "file").string(), "x").ok());
+  for (const std::string out : {"file", "file/sub"}) {
+    RunOptions o = Options(out);
+    auto outcome = RunExperiment(Spec(""), families_, o);
+    ASSERT_FALSE(outcome.ok()) << out;
+    EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput) << outcome.status().message();
+    EXPECT_NE(outcome.status().message().find((dir_ / "file").string() + " is not a directory"), std::string::npos)
+        << outcome.status().message();
+  }
+}
+
 TEST(ShardTest, ParseAndSlurmEnvironment) {
   EXPECT_EQ(ParseShard("1/3").value().index, 1);
   EXPECT_FALSE(ParseShard("3/3").ok());
@@ -287,6 +470,43 @@ TEST(ShardTest, ParseAndSlurmEnvironment) {
   ASSERT_TRUE(s->has_value());
   EXPECT_EQ((*s)->index, 1);
   EXPECT_EQ((*s)->count, 3);
+}
+
+TEST(ShardTest, SlurmTaskIdThatIsNotANumberIsRejected) {
+  ::setenv("SLURM_ARRAY_TASK_ID", "abc", 1);
+  ::setenv("SLURM_ARRAY_TASK_COUNT", "3", 1);
+  auto s = ShardFromSlurmEnvironment();
+  ::unsetenv("SLURM_ARRAY_TASK_ID");
+  ::unsetenv("SLURM_ARRAY_TASK_COUNT");
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(s.status().message().find("SLURM_ARRAY_TASK_ID='abc'"), std::string::npos) << s.status().message();
+}
+
+TEST(SeedTest, NegativeOrNonNumericSeedIsRejected) {
+  EXPECT_EQ(ParseSeed("7").value(), 7u);
+  EXPECT_EQ(ParseSeed("18446744073709551615").value(), 18446744073709551615ull);
+  for (const char* bad : {"-1", "", "abc", "7x", " 7", "18446744073709551616", "1e3"}) {
+    auto seed = ParseSeed(bad);
+    ASSERT_FALSE(seed.ok()) << bad;
+    EXPECT_EQ(seed.status().code(), StatusCode::kInvalidInput) << bad;
+  }
+}
+
+TEST_F(RunnerTest, MoreShardsThanTrialsIsRejectedBeforeAnyWork) {
+  for (const ShardSpec shard : {ShardSpec{5, 1000}, ShardSpec{0, 24}}) {
+    RunOptions o = Options("empty");
+    o.shard = shard;
+    auto outcome = RunExperiment(Spec(""), families_, o);  // 23 trials
+    ASSERT_FALSE(outcome.ok());
+    EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
+    EXPECT_NE(outcome.status().message().find(": the plan has 23 trials, so at most 23 shards"), std::string::npos)
+        << outcome.status().message();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "empty"));
+  RunOptions most = Options("most");
+  most.shard = {22, 23};
+  EXPECT_TRUE(RunExperiment(Spec(""), families_, most).ok());
 }
 
 }  // namespace
