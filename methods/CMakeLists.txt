@@ -4,6 +4,7 @@
 # (sorted), so a new paper folder needs no edit here (re-run cmake after adding one).
 add_library(pb_methods STATIC
   register_builtin.cpp
+  api/extraction_cache.cpp
   api/input_check.cpp
   api/oriented_cloud.cpp
   api/serial_kdtree.cpp

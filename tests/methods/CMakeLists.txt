@@ -3,6 +3,7 @@
 # CMakeLists.txt add their tests with target_sources(methods_test PRIVATE ...); they are picked up
 # automatically (sorted).
 add_executable(methods_test
+  api/extraction_cache_test.cpp
   api/label_ranking_test.cpp
   api/method_registry_test.cpp
   api/params_test.cpp
