@@ -2,6 +2,7 @@
 // (and, through the same pipeline, VFH / OUR-CVFH / ESF) descriptors. PCL- and JSON-free.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "datasets/core/check.h"
@@ -13,12 +14,12 @@ namespace perceptbench::p01 {
 /// In [0, 1) for non-negative histograms; 0 iff A == B. The "+1" terms keep it defined for two empty
 /// histograms (d = 0). Unlike L1 / L2, a few outlier bins (missing object parts) change the ratio
 /// only by their share of the whole mass ("distributes the outliers weight over the whole histogram").
-/// Sums are accumulated in double. REQUIRES a.size() == b.size() (checked).
-inline double P01HistogramDistance(const std::vector<float>& a, const std::vector<float>& b) {
-  PB_CHECK(a.size() == b.size()) << "histogram sizes differ: " << a.size() << " vs " << b.size();
+/// Sums are accumulated in double. The pointer form reads `bins` values at a and b (descriptor rows);
+/// the vector form REQUIRES a.size() == b.size() (checked).
+inline double P01HistogramDistance(const float* a, const float* b, size_t bins) {
   double sum_min = 0.0;
   double sum_max = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) {
+  for (size_t i = 0; i < bins; ++i) {
     const double x = a[i];
     const double y = b[i];
     if (x < y) {
@@ -30,6 +31,10 @@ inline double P01HistogramDistance(const std::vector<float>& a, const std::vecto
     }
   }
   return 1.0 - (1.0 + sum_min) / (1.0 + sum_max);
+}
+inline double P01HistogramDistance(const std::vector<float>& a, const std::vector<float>& b) {
+  PB_CHECK(a.size() == b.size()) << "histogram sizes differ: " << a.size() << " vs " << b.size();
+  return P01HistogramDistance(a.data(), b.data(), a.size());
 }
 
 }  // namespace perceptbench::p01

@@ -46,7 +46,8 @@ Result<std::unique_ptr<ObjectClassifier>> P01NnClassifier::CreateEsf(const nlohm
   return Create(P01Descriptor::kEsf, j);
 }
 
-P01NnClassifier::P01NnClassifier(const P01NnParams& params) : params_(params) {
+P01NnClassifier::P01NnClassifier(const P01NnParams& params)
+    : params_(params), extractor_(std::make_shared<const P01DescriptorExtractor>(params, Name())) {
   PB_CHECK(params_.Validate().ok()) << params_.Validate().message();
 }
 P01NnClassifier::~P01NnClassifier() = default;
@@ -55,39 +56,41 @@ std::string P01NnClassifier::Name() const { return std::string(P01MethodName(par
 
 nlohmann::json P01NnClassifier::ParamsJson() const { return params::ToJson(params_); }
 
-namespace {
+P01DescriptorExtractor::P01DescriptorExtractor(const P01NnParams& params, std::string method)
+    : params_(params), method_(std::move(method)) {
+  PB_CHECK(params_.Validate().ok()) << params_.Validate().message();
+}
 
-/// The sample's histograms (one per region), or an error prefixed with the method name.
-Result<std::vector<std::vector<float>>> RegionHistograms(const Sample& sample, const std::string& name,
-                                                         const P01Params& p, StageTimes* times) {
-  PB_ASSIGN_OR_RETURN(auto cloud, MakeOrientedCloud(sample, name, OrientedCloudOptionsFrom(p), times));
+std::string P01DescriptorExtractor::Name() const { return P01MethodName(params_.descriptor); }
+
+std::string P01DescriptorExtractor::ParamsKey() const { return params::ToJson(params_).dump(); }
+
+Result<DescriptorPtr> P01DescriptorExtractor::Extract(const Sample& sample, StageTimes* times) const {
+  const P01Params p = params_.AsRecognizerParams();
+  const std::string context = method_ + ": sample \"" + sample.id + "\"";
+  PB_ASSIGN_OR_RETURN(auto cloud, MakeOrientedCloud(sample, method_, OrientedCloudOptionsFrom(p), times));
   ScopedStageTimer timer(times, "descriptor");
   try {
     Result<std::vector<DescriptorRegion>> regions = ComputeDescriptors(*cloud, p);
-    if (!regions.ok()) {
-      return Status(regions.status().code(), name + ": sample \"" + sample.id + "\": " + regions.status().message());
+    if (!regions.ok()) return Status(regions.status().code(), context + ": " + regions.status().message());
+    if (regions->empty()) return InvalidInput(context + ": no descriptor");
+    Descriptor out;
+    for (const DescriptorRegion& r : regions.value()) {
+      if (r.histogram.empty() || (out.dims != 0 && r.histogram.size() != out.dims)) {
+        return InternalError(context + ": region histograms of " + std::to_string(out.dims) + " and " +
+                             std::to_string(r.histogram.size()) + " bins");
+      }
+      out.AppendRow(r.histogram);
     }
-    std::vector<std::vector<float>> out;
-    for (DescriptorRegion& r : regions.value()) out.push_back(std::move(r.histogram));
-    if (out.empty()) return InvalidInput(name + ": sample \"" + sample.id + "\": no descriptor");
-    return out;
+    return Share(Result<Descriptor>(std::move(out)));
   } catch (const std::exception& e) {
-    return InternalError(name + ": sample \"" + sample.id + "\": PCL threw: " + e.what());
+    return InternalError(context + ": PCL threw: " + e.what());
   }
 }
 
-}  // namespace
-
-Result<P01NnClassifier::Histograms> P01NnClassifier::ComputeHistograms(const Sample& sample, StageTimes* times) const {
-  return RegionHistograms(sample, Name(), params_.AsRecognizerParams(), times);
-}
-
-std::string P01NnClassifier::HistogramsKey() const { return Name() + "\n" + ParamsJson().dump(); }
-
-Result<P01NnClassifier::HistogramsPtr> P01NnClassifier::HistogramsOf(const Sample& sample, StageTimes* times) const {
-  if (source_) return source_(sample, times);
-  PB_ASSIGN_OR_RETURN(Histograms h, ComputeHistograms(sample, times));
-  return std::make_shared<const Histograms>(std::move(h));
+void P01NnClassifier::UseExtractionCache(std::shared_ptr<ExtractionCache> cache) {
+  PB_CHECK(cache != nullptr);
+  extractor_ = WithCache(extractor_, cache);
 }
 
 Status P01NnClassifier::Train(const std::vector<LabeledSample>& training) {
@@ -98,7 +101,7 @@ Status P01NnClassifier::Train(const std::vector<LabeledSample>& training) {
   for (size_t i = 0; i < training.size(); ++i) {
     const LabeledSample& s = training[i];
     const std::string context = TrainingSampleContext(name, training, i);
-    Result<HistogramsPtr> h = HistogramsOf(s.sample, nullptr);
+    Result<DescriptorPtr> h = extractor_->Extract(s.sample, nullptr);
     if (!h.ok()) return Status(h.status().code(), context + ": " + h.status().message());
     database.push_back(Entry{s.sample.id, s.label, std::move(h).value()});
   }
@@ -113,19 +116,22 @@ ClassificationResult P01NnClassifier::Classify(const Sample& sample) const {
     result.status = InvalidInput(name + ": not trained (Train must succeed before Classify)");
     return result;
   }
-  Result<HistogramsPtr> h = HistogramsOf(sample, &result.times);
+  Result<DescriptorPtr> h = extractor_->Extract(sample, &result.times);
   if (!h.ok()) {
     result.status = h.status();
     return result;
   }
   ScopedStageTimer timer(&result.times, "search");
   // Closest training view per label (Eq. 7, min over region pairs); earlier views win ties.
+  const Descriptor& query = *h.value();
   NearestPerLabel best;
   for (const Entry& entry : database_) {
     double d = 2.0;  // above any Eq. 7 distance
-    for (const auto& a : *h.value()) {
-      for (const auto& b : *entry.histograms) {
-        if (a.size() == b.size()) d = std::min(d, P01HistogramDistance(a, b));
+    if (entry.histograms->dims == query.dims) {
+      for (size_t a = 0; a < query.rows(); ++a) {
+        for (size_t b = 0; b < entry.histograms->rows(); ++b) {
+          d = std::min(d, P01HistogramDistance(query.row(a), entry.histograms->row(b), query.dims));
+        }
       }
     }
     if (d > 1.0) continue;

@@ -9,12 +9,13 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "datasets/core/status.h"
+#include "methods/api/descriptor.h"
+#include "methods/api/extraction_cache.h"
 #include "methods/api/object_classifier.h"
 #include "methods/p01_cvfh/p01_recognizer.h"
 
@@ -49,7 +50,24 @@ struct P01NnParams {
   }
 };
 
-class P01NnClassifier final : public ObjectClassifier {
+/// A view's p01 descriptor set as a descriptor extractor: one row per region (CVFH), or one row (VFH,
+/// ESF): the 5 mm voxel grid and normals (MakeOrientedCloud), then ComputeDescriptors. Name: the
+/// descriptor's (P01MethodName: "p01_cvfh", "p01_vfh", "p01_esf"); ParamsKey: the params' JSON.
+class P01DescriptorExtractor final : public DescriptorExtractor {
+ public:
+  /// `method` names the caller in error messages. REQUIRES params.Validate().ok() (checked).
+  P01DescriptorExtractor(const P01NnParams& params, std::string method);
+  std::string Name() const override;
+  std::string ParamsKey() const override;
+  /// Errors name the method and the sample. `times` gets the preprocessing stages and "descriptor".
+  Result<DescriptorPtr> Extract(const Sample& sample, StageTimes* times) const override;
+
+ private:
+  P01NnParams params_;
+  std::string method_;
+};
+
+class P01NnClassifier final : public ObjectClassifier, public ExtractionCacheUser {
  public:
   static Result<std::unique_ptr<ObjectClassifier>> CreateCvfh(const nlohmann::json& params);
   static Result<std::unique_ptr<ObjectClassifier>> CreateVfh(const nlohmann::json& params);
@@ -68,30 +86,21 @@ class P01NnClassifier final : public ObjectClassifier {
   /// label, score = -distance, nearest_id = that view's id; ties by label.
   ClassificationResult Classify(const Sample& sample) const override;
 
-  /// A view's descriptor set: one histogram per region (CVFH), or one (VFH, ESF).
-  using Histograms = std::vector<std::vector<float>>;
-  using HistogramsPtr = std::shared_ptr<const Histograms>;
-  /// The sample's histograms exactly as Train and Classify compute them; errors name the method and
-  /// the sample. `times` (may be null) gets the "preprocess" and "descriptor" stages.
-  Result<Histograms> ComputeHistograms(const Sample& sample, StageTimes* times) const;
-  /// Everything ComputeHistograms depends on besides the sample (method name + params), for a cache key.
-  std::string HistogramsKey() const;
-  /// Where Train and Classify take a sample's histograms from: by default ComputeHistograms. A
-  /// descriptor cache (experiments/families/p15_vosch) installs one that returns the same values
-  /// computed once per sample id, so that leave-one-out folds do not recompute them.
-  using HistogramSource = std::function<Result<HistogramsPtr>(const Sample& sample, StageTimes* times)>;
-  void SetHistogramSource(HistogramSource source) { source_ = std::move(source); }
+  /// Takes the descriptor sets from `cache` (ExtractionCacheUser).
+  void UseExtractionCache(std::shared_ptr<ExtractionCache> cache) override;
+  /// Where Train and Classify take every sample's descriptor set from (a P01DescriptorExtractor of
+  /// the params, or a CachingExtractor around it).
+  const DescriptorExtractor& extractor() const { return *extractor_; }
 
  private:
   struct Entry {
     std::string id;
     std::string label;
-    HistogramsPtr histograms;
+    DescriptorPtr histograms;
   };
-  Result<HistogramsPtr> HistogramsOf(const Sample& sample, StageTimes* times) const;
 
   P01NnParams params_;
-  HistogramSource source_;  // empty: ComputeHistograms
+  std::shared_ptr<const DescriptorExtractor> extractor_;
   std::vector<Entry> database_;
 };
 

@@ -3,6 +3,7 @@
 target_sources(pb_methods PRIVATE
   vosch_descriptor.cpp
   vosch_voxelize.cpp
+  vosch_extractors.cpp
   subspace_models.cpp
   vosch_classifier.cpp
 )

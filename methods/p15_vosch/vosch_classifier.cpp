@@ -1,11 +1,14 @@
 #include "methods/p15_vosch/vosch_classifier.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 #include "datasets/core/check.h"
 #include "methods/api/label_ranking.h"
+#include "methods/api/stage_times.h"
 #include "methods/api/params.h"
 
 namespace perceptbench::p15 {
@@ -51,11 +54,13 @@ std::string MethodName(DescriptorKind descriptor, ClassifierKind classifier) {
 VoschClassifier::VoschClassifier(DescriptorKind descriptor, const LsmParams& params)
     : descriptor_(descriptor), classifier_(ClassifierKind::kLsm), lsm_params_(params) {
   PB_CHECK(lsm_params_.Validate().ok()) << lsm_params_.Validate().message();
+  views_ = std::make_shared<const VoxelViewExtractor>(features(), Name());
 }
 
 VoschClassifier::VoschClassifier(DescriptorKind descriptor, const SvmParams& params)
     : descriptor_(descriptor), classifier_(ClassifierKind::kSvm), svm_params_(params) {
   PB_CHECK(svm_params_.Validate().ok()) << svm_params_.Validate().message();
+  views_ = std::make_shared<const VoxelViewExtractor>(features(), Name());
 }
 
 namespace {
@@ -89,14 +94,19 @@ const VoschFeatureParams& VoschClassifier::features() const {
   return classifier_ == ClassifierKind::kLsm ? lsm_params_.features : svm_params_.features;
 }
 
-std::vector<std::vector<float>> VoschClassifier::TrainingRows(const VoxelizedView& view,
-                                                              const ColorThresholds& thresholds) const {
-  if (classifier_ != ClassifierKind::kLsm) return {ComputeDescriptor(view, descriptor_, thresholds)};
-  std::vector<std::vector<float>> blocks =
-      SubdivisionDescriptors(view, descriptor_, thresholds, lsm_params_.block_voxels, lsm_params_.block_stride_voxels,
-                             lsm_params_.min_block_voxels);
-  if (blocks.empty()) blocks.push_back(ComputeDescriptor(view, descriptor_, thresholds));
-  return blocks;
+void VoschClassifier::UseExtractionCache(std::shared_ptr<ExtractionCache> cache) {
+  PB_CHECK(cache != nullptr);
+  views_ = WithCache(views_, cache);
+  cache_ = std::move(cache);
+}
+
+TrainingRowsExtractor VoschClassifier::RowsExtractor(const ColorThresholds& thresholds) const {
+  if (classifier_ != ClassifierKind::kLsm) return TrainingRowsExtractor(views_, descriptor_, thresholds, nullptr);
+  BlockSpec blocks;
+  blocks.block_voxels = lsm_params_.block_voxels;
+  blocks.block_stride_voxels = lsm_params_.block_stride_voxels;
+  blocks.min_block_voxels = lsm_params_.min_block_voxels;
+  return TrainingRowsExtractor(views_, descriptor_, thresholds, &blocks);
 }
 
 namespace {
@@ -113,31 +123,16 @@ Status VoschClassifier::Train(const std::vector<LabeledSample>& training) {
   const std::string name = Name();
   if (training.empty()) return InvalidInput(name + ": no training samples");
   // ---- voxelise every view ----
-  std::vector<VoxelizedView> views;
+  std::vector<std::shared_ptr<const VoxelizedView>> views;
   views.reserve(training.size());
+  std::map<std::string, int> label_index;
   for (size_t i = 0; i < training.size(); ++i) {
     const LabeledSample& s = training[i];
     if (s.label.empty()) return InvalidInput(TrainingContext(name, training, i) + ": empty label");
-    Result<VoxelizedView> view = VoxelizeView(s.sample, features(), name, nullptr);
+    Result<std::shared_ptr<const VoxelizedView>> view = views_->Extract(s.sample, nullptr);
     if (!view.ok()) return Status(view.status().code(), TrainingContext(name, training, i) + ": " + view.status().message());
     views.push_back(std::move(view).value());
-  }
-  std::vector<const VoxelizedView*> pointers;
-  pointers.reserve(views.size());
-  for (const VoxelizedView& v : views) pointers.push_back(&v);
-  return TrainOnViews(training, pointers);
-}
-
-Status VoschClassifier::TrainOnViews(const std::vector<LabeledSample>& training,
-                                     const std::vector<const VoxelizedView*>& views, const RowsProvider& rows_of) {
-  const std::string name = Name();
-  if (training.empty()) return InvalidInput(name + ": no training samples");
-  PB_CHECK(views.size() == training.size()) << views.size() << " views for " << training.size() << " samples";
-  std::map<std::string, int> label_index;
-  for (size_t i = 0; i < training.size(); ++i) {
-    PB_CHECK(views[i] != nullptr) << "view " << i << " is null";
-    if (training[i].label.empty()) return InvalidInput(TrainingContext(name, training, i) + ": empty label");
-    label_index.emplace(training[i].label, 0);
+    label_index.emplace(s.label, 0);
   }
   Trained next;
   for (auto& [label, index] : label_index) {
@@ -146,21 +141,24 @@ Status VoschClassifier::TrainOnViews(const std::vector<LabeledSample>& training,
   }
   // ---- Otsu thresholds over every training voxel colour (Sec. IV-A) ----
   std::array<ChannelHistogram, 3> hist{};
-  for (const VoxelizedView* v : views) AccumulateColorHistogram(*v, &hist);
+  for (const auto& v : views) AccumulateColorHistogram(*v, &hist);
   for (int c = 0; c < 3; ++c) next.thresholds.rgb[c] = OtsuThreshold(hist[c]);
 
-  // ---- training vectors ----
+  // ---- training vectors (from the cache when there is one: folds with equal thresholds share them) ----
+  const TrainingRowsExtractor rows_of = RowsExtractor(next.thresholds);
+  const std::shared_ptr<const DescriptorExtractor> cached_rows =
+      cache_ ? WithCache<Descriptor>(std::make_shared<const TrainingRowsExtractor>(rows_of), cache_) : nullptr;
   std::vector<std::vector<float>> rows;
   std::vector<int> classes;
   for (size_t i = 0; i < views.size(); ++i) {
     const int cls = label_index.at(training[i].label);
     std::vector<std::vector<float>> view_rows;
-    if (rows_of) {
-      Result<std::vector<std::vector<float>>> r = rows_of(i, next.thresholds);
+    if (cached_rows) {
+      Result<DescriptorPtr> r = cached_rows->Extract(training[i].sample, nullptr);
       if (!r.ok()) return Status(r.status().code(), TrainingContext(name, training, i) + ": " + r.status().message());
-      view_rows = std::move(r).value();
+      view_rows = r.value()->ToRows();
     } else {
-      view_rows = TrainingRows(*views[i], next.thresholds);
+      view_rows = rows_of.RowsOf(*views[i]);
     }
     for (auto& b : view_rows) {
       PB_CHECK(b.size() == size_t(DescriptorBins(descriptor_))) << "training row of " << b.size() << " bins";
@@ -200,35 +198,24 @@ std::vector<double> VoschClassifier::Score(const std::vector<float>& descriptor)
 }
 
 ClassificationResult VoschClassifier::Classify(const Sample& sample) const {
+  ClassificationResult result;
   if (trained_.labels.empty()) {
-    ClassificationResult result;
     result.status = InvalidInput(Name() + ": not trained (Train must succeed before Classify)");
     return result;
   }
-  StageTimes voxelize_times;
-  Result<VoxelizedView> view = VoxelizeView(sample, features(), Name(), &voxelize_times);
+  // "descriptor" = voxelisation (or its cache lookup) + histogram.
+  Result<std::shared_ptr<const VoxelizedView>> view = [&]() {
+    ScopedStageTimer timer(&result.times, "descriptor");
+    return views_->Extract(sample, nullptr);
+  }();
   if (!view.ok()) {
-    ClassificationResult result;
-    result.times = voxelize_times;
     result.status = view.status();
-    return result;
-  }
-  ClassificationResult result = ClassifyView(view.value());
-  result.times.Merge(voxelize_times);  // "descriptor" = voxelisation + histogram, as before
-  return result;
-}
-
-ClassificationResult VoschClassifier::ClassifyView(const VoxelizedView& view) const {
-  ClassificationResult result;
-  const std::string name = Name();
-  if (trained_.labels.empty()) {
-    result.status = InvalidInput(name + ": not trained (Train must succeed before Classify)");
     return result;
   }
   std::vector<float> descriptor;
   {
     ScopedStageTimer timer(&result.times, "descriptor");
-    descriptor = ComputeDescriptor(view, descriptor_, trained_.thresholds);
+    descriptor = ComputeDescriptor(*view.value(), descriptor_, trained_.thresholds);
   }
   ScopedStageTimer timer(&result.times, "classify");
   const std::vector<double> scores = Score(descriptor);

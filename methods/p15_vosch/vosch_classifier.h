@@ -9,22 +9,24 @@
 // the whole training set (Sec. IV-A); descriptors (LSM: of every 7 cm subdivision with 5 cm overlap,
 // Sec. V-A; SVM: of the whole view, Sec. V-B); bin-wise min-max scaling learned on them (Sec. V-C);
 // then the classifier. Classify: one descriptor of the whole view (stage "descriptor"), scaled and
-// scored against every class (stage "classify").
+// scored against every class (stage "classify"). The views and the training rows come through the
+// extractors of vosch_extractors.h (served from a per-run cache after UseExtractionCache).
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "datasets/core/status.h"
+#include "methods/api/extraction_cache.h"
 #include "methods/api/method_registry.h"
 #include "methods/api/object_classifier.h"
 #include "methods/p15_vosch/subspace_models.h"
 #include "methods/p15_vosch/vosch_descriptor.h"
+#include "methods/p15_vosch/vosch_extractors.h"
 
 namespace perceptbench::p15 {
 
@@ -106,7 +108,7 @@ enum class ClassifierKind { kLsm, kSvm };
 /// "p15_<descriptor>_<lsm|svm>".
 std::string MethodName(DescriptorKind descriptor, ClassifierKind classifier);
 
-class VoschClassifier final : public ObjectClassifier {
+class VoschClassifier final : public ObjectClassifier, public ExtractionCacheUser {
  public:
   /// REQUIRES: params.Validate().ok() (checked).
   VoschClassifier(DescriptorKind descriptor, const LsmParams& params);
@@ -126,29 +128,19 @@ class VoschClassifier final : public ObjectClassifier {
   /// The Otsu colour thresholds learned by the last successful Train.
   const ColorThresholds& color_thresholds() const { return trained_.thresholds; }
 
-  // ---- Precomputed views (a descriptor cache shared across methods, LSM/SVM and retrainings) ----
-  // Train(training) == TrainOnViews(training, {VoxelizeView(training[i].sample, feature_params())})
-  // and Classify(sample) == ClassifyView(VoxelizeView(sample, feature_params())), with the same
-  // errors, so a caller that caches the views (the expensive part: normals, RSD) gets identical
-  // rankings and scores.
-
-  /// The feature settings views must be voxelised with.
+  /// The feature settings views are voxelised with.
   const VoschFeatureParams& feature_params() const { return features(); }
-  /// Training view i's descriptor rows under `thresholds` (the rows a cache may store): LSM, the 7 cm
-  /// subdivisions of the view (Sec. V-A) or, when none has min_block_voxels, the whole view; SVM, the
-  /// whole view.
-  std::vector<std::vector<float>> TrainingRows(const VoxelizedView& view, const ColorThresholds& thresholds) const;
-  /// Optional source of TrainingRows(views[i], thresholds) (e.g. a cache); null = compute them.
-  using RowsProvider = std::function<Result<std::vector<std::vector<float>>>(size_t i, const ColorThresholds&)>;
-  /// Train on views[i] = the voxelised training[i].sample (REQUIRES: same size, non-null; checked).
-  Status TrainOnViews(const std::vector<LabeledSample>& training, const std::vector<const VoxelizedView*>& views,
-                      const RowsProvider& rows = nullptr);
-  /// Classify an already voxelised view (stage "descriptor" times only the histogram).
-  ClassificationResult ClassifyView(const VoxelizedView& view) const;
+  /// Takes the voxelised views and the training rows from `cache` (ExtractionCacheUser): a view is
+  /// shared by every p15 classifier with the same feature params, training rows by every training
+  /// with the same descriptor, blocks and Otsu thresholds.
+  void UseExtractionCache(std::shared_ptr<ExtractionCache> cache) override;
 
  private:
   const VoschFeatureParams& features() const;
   std::vector<double> Score(const std::vector<float>& descriptor) const;
+  /// The rows a training view contributes under `thresholds`: LSM, the 7 cm subdivisions (Sec. V-A)
+  /// or, when none has min_block_voxels, the whole view; SVM, the whole view.
+  TrainingRowsExtractor RowsExtractor(const ColorThresholds& thresholds) const;
 
   struct Trained {
     std::vector<std::string> labels;  // sorted; class index = position
@@ -161,6 +153,8 @@ class VoschClassifier final : public ObjectClassifier {
   ClassifierKind classifier_;
   LsmParams lsm_params_;
   SvmParams svm_params_;
+  std::shared_ptr<const Extractor<VoxelizedView>> views_;  // a VoxelViewExtractor of features()
+  std::shared_ptr<ExtractionCache> cache_;                 // null: rows computed by every Train
   Trained trained_;
 };
 

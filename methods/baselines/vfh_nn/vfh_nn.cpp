@@ -20,13 +20,17 @@ namespace perceptbench {
 
 double HistogramDistance(HistogramMetric metric, const std::vector<float>& a, const std::vector<float>& b) {
   PB_CHECK(a.size() == b.size()) << "histogram sizes differ: " << a.size() << " vs " << b.size();
+  return HistogramDistance(metric, a.data(), b.data(), a.size());
+}
+
+double HistogramDistance(HistogramMetric metric, const float* a, const float* b, size_t bins) {
   double sum = 0.0;
   switch (metric) {
     case HistogramMetric::kL1:
-      for (size_t i = 0; i < a.size(); ++i) sum += std::abs(double(a[i]) - double(b[i]));
+      for (size_t i = 0; i < bins; ++i) sum += std::abs(double(a[i]) - double(b[i]));
       break;
     case HistogramMetric::kChiSquare:
-      for (size_t i = 0; i < a.size(); ++i) {
+      for (size_t i = 0; i < bins; ++i) {
         const double s = double(a[i]) + double(b[i]);
         if (s != 0.0) {
           const double d = double(a[i]) - double(b[i]);
@@ -106,16 +110,31 @@ Result<std::unique_ptr<ObjectClassifier>> VfhNnClassifier::Create(const nlohmann
   return params::CreateMethod<ObjectClassifier, VfhNnClassifier, VfhNnParams>(params_json);
 }
 
-VfhNnClassifier::VfhNnClassifier(const VfhNnParams& params) : params_(params) {
+VfhExtractor::VfhExtractor(const VfhNnParams& params) : params_(params) {
+  PB_CHECK(params_.Validate().ok()) << params_.Validate().message();
+}
+
+std::string VfhExtractor::ParamsKey() const {
+  nlohmann::json j = params::ToJson(params_);
+  j.erase("metric");  // the search's, not the descriptor's
+  return j.dump();
+}
+
+Result<DescriptorPtr> VfhExtractor::Extract(const Sample& sample, StageTimes* times) const {
+  PB_ASSIGN_OR_RETURN(std::vector<float> histogram, ComputeVfh(sample, params_, times));
+  return Share(Result<Descriptor>(Descriptor::Single(std::move(histogram))));
+}
+
+VfhNnClassifier::VfhNnClassifier(const VfhNnParams& params)
+    : params_(params), extractor_(std::make_shared<const VfhExtractor>(params)) {
   PB_CHECK(params_.Validate().ok()) << params_.Validate().message();
 }
 
 nlohmann::json VfhNnClassifier::ParamsJson() const { return params::ToJson(params_); }
 
-Result<VfhNnClassifier::DescriptorPtr> VfhNnClassifier::DescriptorOf(const Sample& sample, StageTimes* times) const {
-  if (source_) return source_(sample, times);
-  PB_ASSIGN_OR_RETURN(std::vector<float> descriptor, ComputeVfh(sample, params_, times));
-  return std::make_shared<const std::vector<float>>(std::move(descriptor));
+void VfhNnClassifier::UseExtractionCache(std::shared_ptr<ExtractionCache> cache) {
+  PB_CHECK(cache != nullptr);
+  extractor_ = WithCache(extractor_, cache);
 }
 
 Status VfhNnClassifier::Train(const std::vector<LabeledSample>& training) {
@@ -125,7 +144,7 @@ Status VfhNnClassifier::Train(const std::vector<LabeledSample>& training) {
   for (size_t i = 0; i < training.size(); ++i) {
     const LabeledSample& s = training[i];
     const std::string context = TrainingSampleContext(kName, training, i);
-    Result<DescriptorPtr> descriptor = DescriptorOf(s.sample, nullptr);
+    Result<DescriptorPtr> descriptor = extractor_->Extract(s.sample, nullptr);
     if (!descriptor.ok()) return Status(descriptor.status().code(), context + ": " + descriptor.status().message());
     database.push_back(Entry{s.sample.id, s.label, std::move(descriptor).value()});
   }
@@ -139,16 +158,19 @@ ClassificationResult VfhNnClassifier::Classify(const Sample& sample) const {
     result.status = InvalidInput(std::string(kName) + ": not trained (Train must succeed before Classify)");
     return result;
   }
-  Result<DescriptorPtr> descriptor = DescriptorOf(sample, &result.times);
+  Result<DescriptorPtr> descriptor = extractor_->Extract(sample, &result.times);
   if (!descriptor.ok()) {
     result.status = descriptor.status();
     return result;
   }
   ScopedStageTimer timer(&result.times, "search");
   // Closest training view per label; on equal distances the earlier training view wins.
+  const Descriptor& query = *descriptor.value();
   NearestPerLabel best;
   for (const Entry& entry : database_) {
-    best.Offer(entry.label, HistogramDistance(params_.metric, *descriptor.value(), *entry.descriptor), entry.id);
+    PB_CHECK(entry.descriptor->dims == query.dims) << "VFH of " << entry.descriptor->dims << " bins";
+    best.Offer(entry.label, HistogramDistance(params_.metric, query.row(0), entry.descriptor->row(0), query.dims),
+               entry.id);
   }
   result.ranking = best.Ranking();
   return result;

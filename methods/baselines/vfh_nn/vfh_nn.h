@@ -12,13 +12,15 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include <functional>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "datasets/core/status.h"
+#include "methods/api/descriptor.h"
+#include "methods/api/extraction_cache.h"
 #include "methods/api/object_classifier.h"
 
 namespace perceptbench {
@@ -35,6 +37,8 @@ inline std::vector<std::pair<HistogramMetric, const char*>> EnumNames(HistogramM
 
 /// Distance between two histograms of equal length (REQUIRES a.size() == b.size(), checked).
 double HistogramDistance(HistogramMetric metric, const std::vector<float>& a, const std::vector<float>& b);
+/// The same over `bins` values at `a` and `b` (descriptor rows).
+double HistogramDistance(HistogramMetric metric, const float* a, const float* b, size_t bins);
 
 struct VfhNnParams {
   // ---- preprocessing ----
@@ -83,7 +87,22 @@ inline constexpr int kVfhBins = 308;
 /// REQUIRES: params.Validate().ok() (checked).
 Result<std::vector<float>> ComputeVfh(const Sample& sample, const VfhNnParams& params, StageTimes* times);
 
-class VfhNnClassifier final : public ObjectClassifier {
+/// ComputeVfh as a descriptor extractor: one row of kVfhBins values. Name "pcl_vfh"; ParamsKey: the
+/// preprocessing and VFHEstimation fields of the params (not the metric, which only the search uses).
+class VfhExtractor final : public DescriptorExtractor {
+ public:
+  /// REQUIRES: params.Validate().ok() (checked).
+  explicit VfhExtractor(const VfhNnParams& params);
+  std::string Name() const override { return "pcl_vfh"; }
+  std::string ParamsKey() const override;
+  /// ComputeVfh(sample, params, times) (its errors and stages).
+  Result<DescriptorPtr> Extract(const Sample& sample, StageTimes* times) const override;
+
+ private:
+  VfhNnParams params_;
+};
+
+class VfhNnClassifier final : public ObjectClassifier, public ExtractionCacheUser {
  public:
   static constexpr const char* kName = "pcl_vfh_nn";
 
@@ -94,19 +113,20 @@ class VfhNnClassifier final : public ObjectClassifier {
 
   std::string Name() const override { return kName; }
   nlohmann::json ParamsJson() const override;
-  /// One descriptor per training sample; any unusable sample fails the whole call (naming it).
+  /// One descriptor per training sample (through extractor()); any unusable sample fails the whole
+  /// call (naming it).
   Status Train(const std::vector<LabeledSample>& training) override;
-  /// Stages: those of ComputeVfh plus "search". Ranking: every trained label once, by the distance
-  /// to its closest training view (score = -distance), ties by label.
+  /// Stages: the extractor's (ComputeVfh's, or none on a cache hit) plus "search". Ranking: every
+  /// trained label once, by the distance to its closest training view (score = -distance), ties by
+  /// label.
   ClassificationResult Classify(const Sample& sample) const override;
+  /// Takes the VFHs from `cache` (ExtractionCacheUser).
+  void UseExtractionCache(std::shared_ptr<ExtractionCache> cache) override;
 
   const VfhNnParams& params() const { return params_; }
-  /// Where Train and Classify take a sample's VFH from: by default ComputeVfh(sample, params(), times).
-  /// A descriptor cache (experiments/families/p15_vosch) installs one that returns the same values
-  /// computed once per sample id, so that leave-one-out folds do not recompute them.
-  using DescriptorPtr = std::shared_ptr<const std::vector<float>>;
-  using DescriptorSource = std::function<Result<DescriptorPtr>(const Sample& sample, StageTimes* times)>;
-  void SetDescriptorSource(DescriptorSource source) { source_ = std::move(source); }
+  /// Where Train and Classify take every sample's VFH from (a VfhExtractor of params(), or a
+  /// CachingExtractor around it).
+  const DescriptorExtractor& extractor() const { return *extractor_; }
 
  private:
   struct Entry {
@@ -114,10 +134,9 @@ class VfhNnClassifier final : public ObjectClassifier {
     std::string label;
     DescriptorPtr descriptor;
   };
-  Result<DescriptorPtr> DescriptorOf(const Sample& sample, StageTimes* times) const;
 
   VfhNnParams params_;
-  DescriptorSource source_;  // empty: ComputeVfh
+  std::shared_ptr<const DescriptorExtractor> extractor_;
   std::vector<Entry> database_;
 };
 

@@ -155,39 +155,59 @@ INSTANTIATE_TEST_SUITE_P(ColourDescriptors, P15ClassifierTest,
                                            "p15_convosch_svm", "p15_vosch_svm"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
-TEST(P15ClassifierViewsTest, TrainOnViewsAndClassifyViewEqualTrainAndClassify) {
-  // The hook for a descriptor cache: precomputed views (and rows) give identical rankings and scores.
+TEST(P15ClassifierExtractorsTest, AnExtractionCacheGivesIdenticalRankingsAndScores) {
+  // Views and training rows served from a cache: identical thresholds, rankings and scores; a
+  // retraining computes nothing new.
   const std::vector<LabeledSample> training = ColouredShapes({0, 1});
   const std::vector<LabeledSample> tests = ColouredShapes({3});
   for (ClassifierKind classifier : {ClassifierKind::kLsm, ClassifierKind::kSvm}) {
     auto direct = classifier == ClassifierKind::kLsm ? VoschClassifier(DescriptorKind::kVosch, LsmParams{})
                                                      : VoschClassifier(DescriptorKind::kVosch, SvmParams{});
     auto cached = direct;
+    auto cache = std::make_shared<ExtractionCache>();
+    cached.UseExtractionCache(cache);
     ASSERT_TRUE(direct.Train(training).ok());
-    std::vector<VoxelizedView> views;
-    for (const auto& t : training) views.push_back(VoxelizeView(t.sample, cached.feature_params(), "test", nullptr).value());
-    std::vector<const VoxelizedView*> pointers;
-    for (const auto& v : views) pointers.push_back(&v);
-    int provided = 0;
-    const VoschClassifier::RowsProvider rows = [&](size_t i, const ColorThresholds& t) {
-      ++provided;
-      return Result<std::vector<std::vector<float>>>(cached.TrainingRows(views[i], t));
-    };
-    ASSERT_TRUE(cached.TrainOnViews(training, pointers, rows).ok());
-    EXPECT_EQ(provided, int(training.size()));
+    ASSERT_TRUE(cached.Train(training).ok());
+    // One view and one set of rows per training view.
+    EXPECT_EQ(cache->misses(), 2 * training.size());
     EXPECT_EQ(cached.color_thresholds().rgb, direct.color_thresholds().rgb);
+    ASSERT_TRUE(cached.Train(training).ok());
+    EXPECT_EQ(cache->misses(), 2 * training.size());
     for (const auto& t : tests) {
       const ClassificationResult a = direct.Classify(t.sample);
-      const ClassificationResult b =
-          cached.ClassifyView(VoxelizeView(t.sample, cached.feature_params(), "test", nullptr).value());
+      const ClassificationResult b = cached.Classify(t.sample);
       ASSERT_TRUE(a.status.ok() && b.status.ok());
+      EXPECT_TRUE(b.times.Has("descriptor") && b.times.Has("classify"));
       ASSERT_EQ(a.ranking.size(), b.ranking.size());
       for (size_t k = 0; k < a.ranking.size(); ++k) {
         EXPECT_EQ(a.ranking[k].label, b.ranking[k].label);
         EXPECT_EQ(a.ranking[k].score, b.ranking[k].score);
       }
     }
+    EXPECT_EQ(cache->misses(), 2 * training.size() + tests.size());
   }
+}
+
+TEST(P15ClassifierExtractorsTest, TrainingRowsAreTheSubdivisionsOrTheWholeView) {
+  const LabeledSample s = ColouredShapes({0}).front();
+  const VoschFeatureParams features;
+  auto views = std::make_shared<const VoxelViewExtractor>(features, "test");
+  auto view = views->Extract(s.sample, nullptr);
+  ASSERT_TRUE(view.ok()) << view.status().message();
+  EXPECT_GT(ApproxBytes(**view), (*view)->size() * sizeof(Voxel));
+  ColorThresholds th;
+  th.rgb = {90, 127, 200};
+  const BlockSpec blocks;
+  const TrainingRowsExtractor lsm(views, DescriptorKind::kC3Hlac, th, &blocks);
+  const TrainingRowsExtractor svm(views, DescriptorKind::kC3Hlac, th, nullptr);
+  EXPECT_NE(lsm.ParamsKey(), svm.ParamsKey());
+  auto lsm_rows = lsm.Extract(s.sample, nullptr);
+  auto svm_rows = svm.Extract(s.sample, nullptr);
+  ASSERT_TRUE(lsm_rows.ok() && svm_rows.ok());
+  EXPECT_EQ((*lsm_rows)->ToRows(), SubdivisionDescriptors(**view, DescriptorKind::kC3Hlac, th, blocks.block_voxels,
+                                                          blocks.block_stride_voxels, blocks.min_block_voxels));
+  ASSERT_EQ((*svm_rows)->rows(), 1u);
+  EXPECT_EQ((*svm_rows)->RowVector(0), ComputeDescriptor(**view, DescriptorKind::kC3Hlac, th));
 }
 
 TEST(P15ClassifierDefaultsTest, ParamsFollowThePaperPerDescriptor) {

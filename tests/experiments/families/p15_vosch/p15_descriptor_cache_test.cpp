@@ -1,5 +1,5 @@
-// The p15 descriptor cache: the cached classifiers rank and score exactly as the registered p15_*,
-// pcl_vfh_nn and p01_*_nn classifiers, each cloud is voxelised once however many methods and
+// The p15 descriptor cache: the classifiers handed the cache rank and score exactly as the registered
+// p15_*, pcl_vfh_nn and p01_*_nn classifiers without it, each cloud is voxelised once however many methods and
 // retrainings use it, and a whole family run gives the same results with and without the cache (and with the methods
 // trained serially or two at a time).
 #include "experiments/families/p15_vosch/p15_descriptor_cache.h"
@@ -115,8 +115,10 @@ TEST(P15DescriptorCache, CachedClassifiersMatchTheRegisteredOnes) {
     ASSERT_TRUE(plain.ok() && cached.ok()) << name;
     EXPECT_EQ((*cached)->Name(), name);
     EXPECT_EQ((*cached)->ParamsJson(), (*plain)->ParamsJson()) << name;
+    const size_t hits_before = cache->hits(), misses_before = cache->misses();
     ASSERT_TRUE((*plain)->Train(set.training).ok()) << name;
     ASSERT_TRUE((*cached)->Train(set.training).ok()) << name;
+    EXPECT_GT(cache->misses(), misses_before) << name << " does not use the cache";
     for (const Sample& t : set.tests) ExpectSameResult((*plain)->Classify(t), (*cached)->Classify(t), name + " " + t.id);
     // A training subset (a leave-one-out fold) retrains from the cache and still matches.
     std::vector<LabeledSample> fold(set.training.begin() + 1, set.training.end());
@@ -124,6 +126,7 @@ TEST(P15DescriptorCache, CachedClassifiersMatchTheRegisteredOnes) {
     ASSERT_TRUE((*cached)->Train(fold).ok()) << name;
     ExpectSameResult((*plain)->Classify(set.training.front().sample), (*cached)->Classify(set.training.front().sample),
                      name + " held out");
+    EXPECT_GT(cache->hits(), hits_before) << name << " retrained without the cache";
   }
 }
 
@@ -151,10 +154,10 @@ TEST(P15DescriptorCache, EachCloudIsVoxelisedOnce) {
   EXPECT_GT(cache->hits(), 0u);
 }
 
-// Rows under a third threshold set evict the oldest set's rows; what comes back is always what the
-// descriptor functions compute for those thresholds.
+// Under a memory bound smaller than the rows of three threshold sets the cache evicts; what comes back
+// is always what the descriptor functions compute for those thresholds.
 TEST(P15DescriptorCache, TrainingRowsFollowTheThresholdsAcrossEvictions) {
-  auto cache = std::make_shared<DescriptorCache>();
+  auto cache = std::make_shared<DescriptorCache>(128 * 1024);
   const Sample s = ShapeSample("rows", "torus", {200, 120, 40}, 0.001, 4);
   VoschFeatureParams f;
   auto view = perceptbench::p15::VoxelizeView(s, f, "test", nullptr);
@@ -168,13 +171,16 @@ TEST(P15DescriptorCache, TrainingRowsFollowTheThresholdsAcrossEvictions) {
       ASSERT_TRUE(rows.ok()) << rows.status().message();
       auto expected = perceptbench::p15::SubdivisionDescriptors(*view, DescriptorKind::kC3Hlac, th, blocks.block_voxels,
                                                                 blocks.block_stride_voxels, blocks.min_block_voxels);
-      EXPECT_EQ(**rows, expected) << "thresholds " << t << ", round " << round;
+      EXPECT_EQ((*rows)->ToRows(), expected) << "thresholds " << t << ", round " << round;
       auto whole = cache->TrainingRows(s, f, DescriptorKind::kC3Hlac, th, nullptr, "test");
       ASSERT_TRUE(whole.ok());
-      ASSERT_EQ((*whole)->size(), 1u);
-      EXPECT_EQ((*whole)->front(), perceptbench::p15::ComputeDescriptor(*view, DescriptorKind::kC3Hlac, th));
+      ASSERT_EQ((*whole)->rows(), 1u);
+      EXPECT_EQ((*whole)->RowVector(0), perceptbench::p15::ComputeDescriptor(*view, DescriptorKind::kC3Hlac, th));
     }
   }
+  const ExtractionCacheStats stats = cache->extraction_cache()->Stats();
+  EXPECT_GT(stats.evictions, 0u);
+  EXPECT_LE(stats.bytes, 128u * 1024);
 }
 
 TEST(P15DescriptorCache, AFailedViewIsReportedAsTheUncachedOne) {
