@@ -1,6 +1,6 @@
 // p01 training-side additions: symmetric duplicate views kept once (paper Sec. IV-A; a cylinder's 42
 // icosahedron views collapse), the symmetry pose test, and the 1-NN classifier rows p01_cvfh_nn /
-// p01_vfh_nn / p01_esf_nn on a separable toy set (cylinder vs book).
+// p01_vfh_nn / p01_esf_nn on a separable toy set (cylinder vs book), with and without an extraction cache.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/procedural/cad_library.h"
+#include "methods/api/extraction_cache.h"
 #include "methods/p01_cvfh/p01_classifier.h"
 #include "methods/p01_cvfh/p01_recognizer.h"
 #include "methods/p01_cvfh/view_symmetry.h"
@@ -136,6 +137,13 @@ TEST(P01NnClassifierTest, SeparatesTwoShapes) {
     EXPECT_EQ(m.value()->Name(), name);
     EXPECT_FALSE(m.value()->Classify(cyl_test.value().views[0].view).status.ok());  // not trained
     ASSERT_TRUE(m.value()->Train(training).ok()) << name;
+    // The same classifier with its descriptor sets served from an extraction cache ranks identically.
+    auto cached = registries.classifiers.Create(name, nlohmann::json::object());
+    ASSERT_TRUE(cached.ok());
+    auto cache = std::make_shared<ExtractionCache>();
+    ASSERT_TRUE(HandExtractionCache(cached.value().get(), cache)) << name;
+    ASSERT_TRUE(cached.value()->Train(training).ok()) << name;
+    EXPECT_EQ(cache->misses(), training.size()) << name;
     int correct = 0, total = 0;
     for (const auto* set : {&cyl_test.value(), &book_test.value()}) {
       const std::string label = set == &cyl_test.value() ? "cylinder" : "book";
@@ -145,6 +153,14 @@ TEST(P01NnClassifierTest, SeparatesTwoShapes) {
         ASSERT_EQ(r.ranking.size(), 2u);
         EXPECT_LE(r.ranking[0].distance, r.ranking[1].distance);
         EXPECT_FALSE(r.ranking[0].nearest_id.empty());
+        const ClassificationResult c = cached.value()->Classify(set->views[i].view);
+        ASSERT_TRUE(c.status.ok()) << name << ": " << c.status.message();
+        ASSERT_EQ(c.ranking.size(), r.ranking.size());
+        for (size_t k = 0; k < r.ranking.size(); ++k) {
+          EXPECT_EQ(c.ranking[k].label, r.ranking[k].label) << name;
+          EXPECT_EQ(c.ranking[k].score, r.ranking[k].score) << name;  // bit-identical
+          EXPECT_EQ(c.ranking[k].nearest_id, r.ranking[k].nearest_id) << name;
+        }
         correct += r.TopLabel() == label ? 1 : 0;
         ++total;
       }

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 
+#include "methods/api/extraction_cache.h"
+
 namespace perceptbench {
 namespace {
 
@@ -203,6 +205,47 @@ TEST(VfhNnClassifierTest, SeparatesASphereFromAPlaneAndRanksEveryLabel) {
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("training sample 6 of 7 (\"broken_view\", label \"ball\")"), std::string::npos)
       << s.message();
+}
+
+TEST(VfhNnClassifierTest, TakesItsDescriptorsThroughTheExtractorAndItsCache) {
+  const Sample sphere = MakeSample("sphere", SphereCap());
+  VfhExtractor extractor{VfhNnParams{}};
+  Result<DescriptorPtr> d = extractor.Extract(sphere, nullptr);
+  ASSERT_TRUE(d.ok()) << d.status().message();
+  ASSERT_EQ((*d)->rows(), 1u);
+  EXPECT_EQ((*d)->RowVector(0), ComputeVfh(sphere, VfhNnParams{}, nullptr).value());
+  // The metric is the search's: both metrics share one cached VFH.
+  VfhNnParams l1;
+  l1.metric = HistogramMetric::kL1;
+  EXPECT_EQ(VfhExtractor(l1).ParamsKey(), extractor.ParamsKey());
+  VfhNnParams coarse;
+  coarse.voxel_leaf_m = 0.01;
+  coarse.normal_radius_m = 0.03;
+  EXPECT_NE(VfhExtractor(coarse).ParamsKey(), extractor.ParamsKey());
+
+  std::vector<LabeledSample> training;
+  for (int i = 0; i < 3; ++i) {
+    training.push_back({MakeSample("sphere_" + std::to_string(i), SphereCap(0.04 + 0.01 * i)), "ball"});
+    training.push_back({MakeSample("plane_" + std::to_string(i), PlanePatch(0.1, 0.8, 0.2 * i)), "plane"});
+  }
+  VfhNnClassifier plain{VfhNnParams{}}, cached{VfhNnParams{}};
+  auto cache = std::make_shared<ExtractionCache>();
+  cached.UseExtractionCache(cache);
+  ASSERT_TRUE(plain.Train(training).ok());
+  ASSERT_TRUE(cached.Train(training).ok());
+  ASSERT_TRUE(cached.Train(training).ok());  // retraining: all hits
+  EXPECT_EQ(cache->misses(), training.size());
+  EXPECT_EQ(cache->hits(), training.size());
+  for (const Sample& q : {MakeSample("query_ball", SphereCap(0.045, 0.9)), MakeSample("query_plane", PlanePatch(0.08))}) {
+    const ClassificationResult a = plain.Classify(q), b = cached.Classify(q);
+    ASSERT_TRUE(a.status.ok() && b.status.ok());
+    ASSERT_EQ(a.ranking.size(), b.ranking.size());
+    for (size_t k = 0; k < a.ranking.size(); ++k) {
+      EXPECT_EQ(a.ranking[k].label, b.ranking[k].label);
+      EXPECT_EQ(a.ranking[k].score, b.ranking[k].score);  // bit-identical
+      EXPECT_EQ(a.ranking[k].nearest_id, b.ranking[k].nearest_id);
+    }
+  }
 }
 
 }  // namespace
