@@ -2,7 +2,6 @@
 // table, the traces at the recorded epochs (p14 Fig. 3), the swept method param (Fig. 4), the added
 // noise level (beyond the paper) and the network pictures (Figs. 4-6).
 #include <algorithm>
-#include <charconv>
 
 #include "experiments/families/kit/group_summaries.h"
 #include "experiments/families/kit/row_index.h"
@@ -66,13 +65,6 @@ std::string Slug(const std::string& s) {
   std::string out;
   for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
   return out;
-}
-
-/// "%g" in the C locale: the numbers in picture captions.
-std::string ShortNumber(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, 6);
-  return std::string(buf, r.ptr);
 }
 
 /// The per-(group, method) headline metrics, in the summary table's column order.
@@ -183,7 +175,7 @@ void AddPictures(const std::vector<ResultRow>& rows, reports::ExperimentReport* 
     img.title = r.trial_id + ", " + r.method;
     auto v = [&](const kit::ValueField& field) {
       const auto x = field.Get(r);
-      return x ? ShortNumber(*x) : std::string("-");
+      return x ? reports::FormatGeneralC(*x) : std::string("-");
     };
     img.caption = "nodes " + v(f.nodes) + ", edges " + v(f.edges) + ", triangles " + v(f.triangles) +
                   ", eps_g (method) " + v(f.trace_final[0]) + " m, eps (harness) " + v(f.eps_mm) + " mm" +

@@ -4,7 +4,6 @@
 #include <pcl/point_types.h>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 
 #include "datasets/core/rng.h"
@@ -15,6 +14,7 @@
 #include "methods/register_builtin.h"
 #include "renderers/sensors/kinect_model.h"
 #include "renderers/views/unproject.h"
+#include "reports/text_format.h"
 
 namespace perceptbench::experiments {
 namespace {
@@ -23,13 +23,6 @@ using p14::Rows;
 using p14::SurfaceParams;
 using reports::ResultRow;
 using Clock = std::chrono::steady_clock;
-
-/// "%g" in the C locale (6 significant digits): the text of a noise level or swept value in trial ids.
-std::string ShortNumber(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, 6);
-  return std::string(buf, r.ptr);
-}
 
 /// One trial's input: the noisy cloud handed to the methods and the ground truth it came from.
 struct SurfaceInput {
@@ -156,9 +149,11 @@ class SurfaceReconstruction final : public PlannedExperiment {
         for (const auto& category : p_.categories) {
           for (int v = 0; v < p_.instances_per_category; ++v) {
             Trial t{category, v, n, s, ""};
-            if (!p_.added_sigma_mm.empty()) t.group += "added_sigma_mm=" + ShortNumber(p_.added_sigma_mm[n]);
+            if (!p_.added_sigma_mm.empty())
+              t.group += "added_sigma_mm=" + reports::FormatGeneralC(p_.added_sigma_mm[n]);
             if (!p_.sweep_values.empty()) {
-              t.group += (t.group.empty() ? "" : "/") + p_.sweep_param + "=" + ShortNumber(p_.sweep_values[s]);
+              t.group +=
+                  (t.group.empty() ? "" : "/") + p_.sweep_param + "=" + reports::FormatGeneralC(p_.sweep_values[s]);
             }
             trials_.push_back(t);
             ids_.push_back((t.group.empty() ? "" : t.group + "/") + "model=" + procedural::CadModelId(category, v));
