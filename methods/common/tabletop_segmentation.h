@@ -31,7 +31,7 @@ struct TabletopSegmentationParams {
   double plane_distance_m = 0.01;   // RANSAC inlier distance of the dominant plane (PCL tabletop tutorials: 1 cm)
   int plane_max_iterations = 500;   // RANSAC iterations (p01: 500; p15: 200; neither paper gives one)
   int plane_fit_stride = 4;         // RANSAC fits the plane on every n-th finite point (inliers use all; p15: 1)
-  bool optimize_plane = true;       // refit the plane to its inliers (PCL setOptimizeCoefficients; p15: false)
+  bool optimize_plane = true;       // refit the plane to its inliers (PCL setOptimizeCoefficients, its default)
   PlaneHeightArithmetic height_arithmetic = PlaneHeightArithmetic::kDouble;  // p15: kFloat
   double min_height_m = 0.01;       // object points lie more than this above the plane (its noisy band)
   double max_height_m = 0.6;        // ... and at most this above it (the room above the table; p15: infinity)

@@ -79,13 +79,12 @@ TEST(TabletopSegmentationTest, BadInput) {
   EXPECT_NE(r.status().message().find("cluster_tolerance_m"), std::string::npos);
 }
 
-// p15's settings: plane fitted on every point with 200 iterations, not refitted, heights in float, no
-// upper height bound, no cluster size cap. They find the same objects, and the far box is kept.
+// p15's settings: plane fitted on every point with 200 iterations, heights in float, no upper height
+// bound, no cluster size cap. They find the same objects, and the far box is kept.
 TEST(TabletopSegmentationTest, P15SettingsFindTheSameObjectsAndKeepHighPoints) {
   TabletopSegmentationParams p15;
   p15.plane_max_iterations = 200;
   p15.plane_fit_stride = 1;
-  p15.optimize_plane = false;
   p15.height_arithmetic = PlaneHeightArithmetic::kFloat;
   p15.max_height_m = std::numeric_limits<double>::infinity();
   p15.min_cluster_points = 50;
