@@ -2,7 +2,7 @@
 // from three substantially different viewpoints in five conditions ((a) textured, (b) textureless,
 // (c) similar shapes, (d) altered lighting, (e) arbitrary rotations). Each view is segmented as the
 // paper does ("a major horizontal planar surface", then object candidate clusters): RANSAC plane,
-// points above it, Euclidean clustering; every cluster is classified by models trained on the whole
+// points above it, Euclidean clustering (methods/common/tabletop_segmentation.h); every cluster is classified by models trained on the whole
 // turntable database (as Table II's training accuracy). Ground truth of a cluster: the object whose
 // rendered mask covers most of its points; an object with no cluster of its own is a failed row.
 //
@@ -12,17 +12,14 @@
 // test data): list several LSM entries with the same descriptor and classifier; table3 reports the
 // best of them per cell (as the paper), table3_fixed_c the entry named in fixed_entries (chosen in
 // advance), table3_vs_paper both next to the paper's value; every entry also gets its own metrics.
-#include <pcl/ModelCoefficients.h>
-#include <pcl/filters/extract_indices.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
-#include <pcl/segmentation/sac_segmentation.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -34,6 +31,7 @@
 #include "experiments/families/p15_vosch/p15_database.h"
 #include "experiments/families/p15_vosch/p15_descriptor_cache.h"
 #include "experiments/families/p15_vosch/p15_families.h"
+#include "methods/common/tabletop_segmentation.h"
 #include "renderers/sensors/kinect_model.h"
 #include "renderers/views/organized_cloud.h"
 
@@ -70,11 +68,24 @@ struct Viewpoint {
   double distance_m = 0.9; // horizontal distance to the table centre
 };
 
+// The table-top segmentation of p15's views (the paper gives no values; all are choices):
+TabletopSegmentationParams P15Tabletop() {
+  TabletopSegmentationParams t;
+  t.plane_distance_m = 0.01;     // RANSAC inlier threshold (Kinect noise at ~1 m is ~3 mm)
+  t.plane_max_iterations = 200;  // RANSAC iterations
+  t.plane_fit_stride = 1;        // the plane is fitted on every finite point ...
+  t.optimize_plane = true;       // ... and refitted to its inliers (PCL SACSegmentation's default)
+  t.height_arithmetic = PlaneHeightArithmetic::kFloat;
+  t.min_height_m = 0.01;         // keep points this far above the plane ...
+  t.max_height_m = std::numeric_limits<double>::infinity();  // ... at any height
+  t.cluster_tolerance_m = 0.02;  // Euclidean clustering (2 cm: PCL's table-top tutorial value)
+  t.min_cluster_points = 50;
+  t.max_cluster_points = std::numeric_limits<int>::max();
+  return t;
+}
+
 struct SegmentationParams {
-  double plane_distance_m = 0.01;    // RANSAC inlier threshold (a choice; Kinect noise at ~1 m is ~3 mm)
-  double min_height_m = 0.01;        // keep points this far above the plane
-  double cluster_tolerance_m = 0.02; // Euclidean clustering (2 cm: PCL's table-top tutorial value)
-  int min_cluster_points = 50;
+  TabletopSegmentationParams tabletop = P15Tabletop();
   // An object with fewer visible pixels than this (at 640 x 480; scaled with the image area) is not a
   // test view: the paper tested objects it could see. Such trials are skipped, not counted. A choice.
   int min_visible_pixels = 300;
@@ -176,11 +187,14 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Nove
     if (p->noise != "kinect" && p->noise != "none") return camera->Child("noise").value().Error("expected kinect or none");
   }
   if (auto s = root.OptionalChild("segmentation")) {
-    PB_RETURN_IF_ERROR(s->Read("plane_distance_m", &p->segmentation.plane_distance_m, 1e-4, 1.0));
-    PB_RETURN_IF_ERROR(s->Read("min_height_m", &p->segmentation.min_height_m, 0.0, 1.0));
-    PB_RETURN_IF_ERROR(s->Read("cluster_tolerance_m", &p->segmentation.cluster_tolerance_m, 1e-3, 1.0));
-    PB_RETURN_IF_ERROR(s->Read("min_cluster_points", &p->segmentation.min_cluster_points, 1, 1000000));
+    TabletopSegmentationParams& t = p->segmentation.tabletop;
+    PB_RETURN_IF_ERROR(s->Read("plane_distance_m", &t.plane_distance_m, 1e-4, 1.0));
+    PB_RETURN_IF_ERROR(s->Read("min_height_m", &t.min_height_m, 0.0, 1.0));
+    PB_RETURN_IF_ERROR(s->Read("cluster_tolerance_m", &t.cluster_tolerance_m, 1e-3, 1.0));
+    PB_RETURN_IF_ERROR(s->Read("min_cluster_points", &t.min_cluster_points, 1, 1000000));
     PB_RETURN_IF_ERROR(s->Read("min_visible_pixels", &p->segmentation.min_visible_pixels, 0, 10000000));
+    const Status valid = t.Validate();
+    if (!valid.ok()) return s->Error(valid.message());
   }
   PB_RETURN_IF_ERROR(root.Read("descriptor_cache", &p->descriptor_cache));
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
@@ -625,72 +639,32 @@ class NovelViews final : public PlannedExperiment {
     // Segmentation: dominant plane (RANSAC), points above it, Euclidean clusters.
     Cloud organized;
     ToOrganizedCloud(*rendered, &organized);
-    auto cloud = std::make_shared<Cloud>();
-    std::vector<uint16_t> instance;
-    for (size_t i = 0; i < organized.points.size(); ++i) {
-      const auto& p = organized.points[i];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-      cloud->push_back(p);
-      instance.push_back(rendered->mask.data[i]);
-    }
-    cloud->width = cloud->size();
-    cloud->height = 1;
-    cloud->is_dense = true;
-    if (cloud->size() < 100) {
+    const auto finite = std::count_if(organized.points.begin(), organized.points.end(), [](const auto& p) {
+      return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    });
+    if (finite < 100) {
       out.status = InvalidInput("the view shows fewer than 100 points");
       return out;
     }
-    pcl::SACSegmentation<pcl::PointXYZRGB> sac;
-    sac.setModelType(pcl::SACMODEL_PLANE);
-    sac.setMethodType(pcl::SAC_RANSAC);
-    sac.setDistanceThreshold(params_.segmentation.plane_distance_m);
-    sac.setMaxIterations(200);
-    sac.setInputCloud(cloud);
-    pcl::ModelCoefficients coefficients;
-    pcl::PointIndices inliers;
-    sac.segment(inliers, coefficients);
-    if (coefficients.values.size() != 4) {
+    auto segmented = SegmentTabletop(organized, params_.segmentation.tabletop);
+    if (!segmented.ok()) {
       out.status = InternalError("no dominant plane found");
       return out;
     }
-    Eigen::Vector4f plane(coefficients.values[0], coefficients.values[1], coefficients.values[2], coefficients.values[3]);
-    if (plane[3] < 0) plane = -plane;  // the sensor (origin) on the positive side: n.0 + d > 0
-    auto above = std::make_shared<Cloud>();
-    std::vector<uint16_t> above_instance;
-    for (size_t i = 0; i < cloud->size(); ++i) {
-      const auto& p = (*cloud)[i];
-      if (plane.head<3>().dot(p.getVector3fMap()) + plane[3] > params_.segmentation.min_height_m) {
-        above->push_back(p);
-        above_instance.push_back(instance[i]);
-      }
-    }
-    above->width = above->size();
-    above->height = 1;
-    above->is_dense = true;
-    std::vector<pcl::PointIndices> clusters;
-    if (!above->empty()) {
-      auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZRGB>>();
-      pcl::EuclideanClusterExtraction<pcl::PointXYZRGB> ec;
-      ec.setClusterTolerance(params_.segmentation.cluster_tolerance_m);
-      ec.setMinClusterSize(params_.segmentation.min_cluster_points);
-      ec.setMaxClusterSize(std::numeric_limits<int>::max());
-      ec.setSearchMethod(tree);
-      ec.setInputCloud(above);
-      ec.extract(clusters);
-    }
+    const std::vector<std::vector<int>>& clusters = segmented->clusters;  // organized-cloud indices
     out.num_clusters = static_cast<int>(clusters.size());
     // Each cluster's truth: its majority object (> 50% of its points); per object keep its largest cluster.
     std::map<std::string, size_t> best_size;
     for (const auto& cl : clusters) {
       std::map<uint16_t, int> votes;
-      for (int i : cl.indices) ++votes[above_instance[i]];
+      for (int i : cl) ++votes[rendered->mask.data[i]];
       auto top = std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
       auto obj = instance_object.find(top->first);
-      if (obj == instance_object.end() || 2 * top->second <= static_cast<int>(cl.indices.size())) continue;
-      if (best_size.count(obj->second) && best_size[obj->second] >= cl.indices.size()) continue;
-      best_size[obj->second] = cl.indices.size();
+      if (obj == instance_object.end() || 2 * top->second <= static_cast<int>(cl.size())) continue;
+      if (best_size.count(obj->second) && best_size[obj->second] >= cl.size()) continue;
+      best_size[obj->second] = cl.size();
       auto c_cloud = std::make_shared<Cloud>();
-      for (int i : cl.indices) c_cloud->push_back((*above)[i]);
+      for (int i : cl) c_cloud->push_back(organized[i]);
       c_cloud->width = c_cloud->size();
       c_cloud->height = 1;
       c_cloud->is_dense = true;
