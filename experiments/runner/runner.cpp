@@ -397,7 +397,8 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   if (sharded && static_cast<size_t>(options.shard.count) > ids.size()) {  // some shards would be empty
     return InvalidInput(spec.file + ": shard " + std::to_string(options.shard.index) + "/" +
                         std::to_string(options.shard.count) + ": the plan has " + std::to_string(ids.size()) +
-                        " trials, so at most " + std::to_string(ids.size()) + " shards");
+                        (ids.size() == 1 ? " trial, so at most 1 shard" : " trials, so at most " +
+                                                                             std::to_string(ids.size()) + " shards"));
   }
   const fs::path exp_dir = fs::path(options.out_root) / spec.id;
   const fs::path dir = sharded ? exp_dir / options.shard.DirName() : exp_dir;

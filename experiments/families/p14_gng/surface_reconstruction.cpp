@@ -100,9 +100,10 @@ class SurfaceReconstruction final : public PlannedExperiment {
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const Trial& t = trials_[index];
-    kit::TrialRows rows(
-        ids_[index],
-        {{"category", t.category}, {"model", procedural::CadModelId(t.category, t.variant)}, {"group", t.group}});
+    const p14::SurfaceRows& f = Rows();
+    kit::TrialRows rows(ids_[index], {{f.category.key(), t.category},
+                                      {f.model.key(), procedural::CadModelId(t.category, t.variant)},
+                                      {f.group.key(), t.group}});
     SurfaceInput in;
     if (Status s = MakeInput(t, ids_[index], context, &in); !s.ok()) {
       for (const auto& m : row_methods_) {
