@@ -4,7 +4,6 @@
 #include <pcl/point_types.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <iterator>
 #include <optional>
@@ -15,6 +14,7 @@
 #include "datasets/procedural/cad_library.h"
 #include "experiments/evaluators/classification_metrics.h"
 #include "experiments/evaluators/timing_stats.h"
+#include "experiments/families/kit/trained_classifiers.h"
 #include "experiments/families/method_specs.h"
 #include "experiments/families/spec_readers.h"
 #include "methods/register_builtin.h"
@@ -28,9 +28,6 @@ namespace {
 
 using reports::FormatFixedC;
 using reports::ResultRow;
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 
 // Sensor noise on the test views (experiment file: noise.model).
@@ -124,8 +121,12 @@ bool IsTrainingInstance(const ClassificationParams& p, int variant) {
 class Classification final : public PlannedExperiment {
  public:
   Classification(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, ClassificationParams params)
-      : spec_(spec), params_(std::move(params)) {
-    methods_ = std::move(methods);
+      : spec_(spec),
+        params_(std::move(params)),
+        methods_(std::move(methods)),
+        trained_(MethodLabels(params_.methods), [this](size_t m) {
+          return methods_->classifiers.Create(params_.methods[m].name, params_.methods[m].params);
+        }) {
     test_poses_ = SampleViews(params_.test_views).value();
     for (const auto& category : params_.categories) {
       for (int v = 0; v < params_.instances_per_category; ++v) {
@@ -157,8 +158,8 @@ class Classification final : public PlannedExperiment {
       }
       return rows;
     };
-    const Status trained = EnsureTrained(context);
-    if (!trained.ok()) return failed_rows(trained);
+    auto trained = Trained(context);
+    if (!trained.ok()) return failed_rows(trained.status());
     auto model = procedural::MakeCadModel(test.category, test.variant, spec_.seed);
     if (!model.ok()) return failed_rows(model.status());
     auto view = RenderView(context, *model, test_poses_[test.view]);
@@ -183,27 +184,19 @@ class Classification final : public PlannedExperiment {
       row.method = params_.methods[m].label;
       row.labels["truth"] = test.category;
       row.labels["model"] = model->id;
-      const auto t0 = Clock::now();
-      const ClassificationResult result = trained_[m]->Classify(sample);
-      row.timings_ms["classify"] = MsSince(t0);
-      for (const auto& stage : result.times.stages) row.timings_ms["stage." + stage.stage] = stage.ms;
-      if (!result.status.ok()) {
+      const TimedClassification c = ClassifyTimed(*(**trained)[m], sample);
+      row.timings_ms["classify"] = c.classify_ms;
+      for (const auto& stage : c.result.times.stages) row.timings_ms["stage." + stage.stage] = stage.ms;
+      if (!c.ok()) {
         row.status = reports::RowStatus::kFailed;
-        row.message = result.status.message();
+        row.message = c.result.status.message();
         row.labels["predicted"] = "";
         rows.push_back(row);
         continue;
       }
-      row.labels["predicted"] = result.TopLabel();
-      row.values["correct"] = result.TopLabel() == test.category ? 1.0 : 0.0;
-      double rank = -1;
-      for (size_t r = 0; r < result.ranking.size(); ++r) {
-        if (result.ranking[r].label == test.category) {
-          rank = r + 1;
-          break;
-        }
-      }
-      row.values["truth_rank"] = rank;  // 1 = top; -1 = not ranked
+      row.labels["predicted"] = c.result.TopLabel();
+      row.values["correct"] = c.Correct(test.category) ? 1.0 : 0.0;
+      row.values["truth_rank"] = c.TruthRank(test.category);  // 1 = top; -1 = not ranked
       row.values["points"] = sample.cloud->size();
       rows.push_back(row);
     }
@@ -308,13 +301,13 @@ class Classification final : public PlannedExperiment {
     return s;
   }
 
-  // Trains every method once, on the first worker that needs it (it renders with that worker's
+  // Every method trained once, on the first worker that needs it (it renders with that worker's
   // context); the others wait. Deterministic: training depends only on the spec.
-  Status EnsureTrained(WorkerContext& context) const {
-    return train_once_.Run([&] { return Train(context); });
+  Result<const ClassifierSet*> Trained(WorkerContext& context) const {
+    return trained_.Get("all", [&] { return TrainingSamples(context); });
   }
 
-  Status Train(WorkerContext& context) const {
+  Result<std::vector<LabeledSample>> TrainingSamples(WorkerContext& context) const {
     std::vector<LabeledSample> training;
     auto poses = SampleViews(params_.train_views);
     if (!poses.ok()) return poses.status();
@@ -332,8 +325,7 @@ class Classification final : public PlannedExperiment {
         }
       }
     }
-    PB_ASSIGN_OR_RETURN(trained_, CreateAndTrain(methods_->classifiers, params_.methods, training));
-    return Status::Ok();
+    return training;
   }
 
   ExperimentSpec spec_;
@@ -342,8 +334,7 @@ class Classification final : public PlannedExperiment {
   std::vector<Pose> test_poses_;
   std::vector<TestCase> tests_;
   std::vector<std::string> ids_;
-  RunOnce train_once_;
-  mutable std::vector<std::unique_ptr<ObjectClassifier>> trained_;
+  TrainedClassifierSets trained_;
 };
 
 }  // namespace

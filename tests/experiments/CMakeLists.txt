@@ -15,6 +15,7 @@ add_executable(experiments_test
   families/family_conformance_test.cpp
   families/kit/claims_test.cpp
   families/kit/row_schema_test.cpp
+  families/kit/trained_classifiers_test.cpp
   families/method_specs_test.cpp
   families/render_check_test.cpp
   families/spec_readers_test.cpp

@@ -1,0 +1,86 @@
+#include "experiments/families/kit/trained_classifiers.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <utility>
+
+namespace perceptbench::experiments {
+
+TrainedClassifierSets::TrainedClassifierSets(std::vector<std::string> labels, MakeMethod make, int training_threads)
+    : labels_(std::move(labels)), make_(std::move(make)), training_threads_(std::max(1, training_threads)) {}
+
+Result<const ClassifierSet*> TrainedClassifierSets::Get(const std::string& key, const MakeTraining& training,
+                                                        const std::string& context) const {
+  std::shared_ptr<Entry> entry;
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    std::shared_ptr<Entry>& slot = entries_[key];
+    if (!slot) slot = std::make_shared<Entry>();
+    entry = slot;
+  }
+  std::lock_guard<std::mutex> lock(entry->mutex);
+  if (!entry->done) {
+    entry->done = true;
+    Result<std::vector<LabeledSample>> samples = training();
+    entry->status = samples.ok() ? Train(*samples, context, &entry->methods) : samples.status();
+  }
+  if (!entry->status.ok()) return entry->status;
+  return &entry->methods;
+}
+
+Status TrainedClassifierSets::Train(const std::vector<LabeledSample>& training, const std::string& context,
+                                    ClassifierSet* out) const {
+  ClassifierSet methods;
+  for (size_t m = 0; m < labels_.size(); ++m) {
+    PB_ASSIGN_OR_RETURN(std::unique_ptr<ObjectClassifier> made, make_(m));
+    methods.push_back(std::move(made));
+  }
+  // Methods train independently; `training_threads` of them at a time.
+  std::vector<Status> trained(methods.size());
+  std::atomic<size_t> next{0};
+  auto work = [&]() {
+    for (size_t k = next++; k < methods.size(); k = next++) trained[k] = methods[k]->Train(training);
+  };
+  std::vector<std::thread> pool;
+  const int threads = std::min<int>(training_threads_, static_cast<int>(methods.size()));
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (size_t k = 0; k < methods.size(); ++k) {
+    if (!trained[k].ok()) return trained[k].WithContext("training " + labels_[k] + context);
+  }
+  *out = std::move(methods);
+  return Status::Ok();
+}
+
+void TrainedClassifierSets::Release(const std::string& key) const {
+  std::shared_ptr<Entry> entry;
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    auto it = entries_.find(key);
+    if (it == entries_.end()) return;
+    entry = it->second;
+    entries_.erase(it);
+  }
+  std::lock_guard<std::mutex> lock(entry->mutex);  // waits for a training in progress
+  entry->methods.clear();
+}
+
+int TimedClassification::TruthRank(const std::string& truth) const {
+  for (size_t r = 0; r < result.ranking.size(); ++r) {
+    if (result.ranking[r].label == truth) return static_cast<int>(r) + 1;
+  }
+  return -1;
+}
+
+TimedClassification ClassifyTimed(const ObjectClassifier& method, const Sample& sample) {
+  TimedClassification out;
+  const auto t0 = std::chrono::steady_clock::now();
+  out.result = method.Classify(sample);
+  out.classify_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace perceptbench::experiments
