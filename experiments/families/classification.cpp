@@ -14,7 +14,12 @@
 #include "datasets/procedural/cad_library.h"
 #include "experiments/evaluators/classification_metrics.h"
 #include "experiments/evaluators/timing_stats.h"
+#include "experiments/families/kit/classification_summary.h"
+#include "experiments/families/kit/metric_sink.h"
+#include "experiments/families/kit/row_index.h"
+#include "experiments/families/kit/row_schema.h"
 #include "experiments/families/kit/trained_classifiers.h"
+#include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/method_specs.h"
 #include "experiments/families/spec_readers.h"
 #include "methods/register_builtin.h"
@@ -118,6 +123,24 @@ bool IsTrainingInstance(const ClassificationParams& p, int variant) {
   return variant < p.train_instances;
 }
 
+// Every column of the family's rows.
+struct ClassificationRows {
+  kit::RowSchema schema;
+  kit::LabelField truth = schema.Label("truth", "the test object's category");
+  kit::LabelField model = schema.Label("model", "the test object's CAD model id");
+  kit::LabelField predicted = schema.Label("predicted", "the method's top label; empty when it failed");
+  kit::ValueField correct = schema.Value("correct", "", "1 when predicted equals truth, else 0");
+  kit::ValueField truth_rank = schema.Value("truth_rank", "", "rank of the true category in the method's ranking (1 = top; -1 = not ranked)");
+  kit::ValueField points = schema.Value("points", "points", "points in the test cloud (NaN depth pixels included)");
+  kit::TimingField classify = schema.Timing("classify", "wall time of Classify()");
+  kit::KeyedField<kit::TimingField> stage = schema.TimingFamily("stage.", "stage.<name>", "the method's own stage times");
+};
+
+const ClassificationRows& Rows() {
+  static const ClassificationRows kRows;
+  return kRows;
+}
+
 class Classification final : public PlannedExperiment {
  public:
   Classification(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, ClassificationParams params)
@@ -143,133 +166,70 @@ class Classification final : public PlannedExperiment {
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
 
-  std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
-    const TestCase& test = tests_[index];
-    auto failed_rows = [&](const Status& s) {
-      std::vector<ResultRow> rows;
-      for (const auto& m : params_.methods) {
-        ResultRow row;
-        row.trial_id = ids_[index];
-        row.method = m.label;
-        row.status = reports::RowStatus::kFailed;
-        row.message = s.message();
-        row.labels["truth"] = test.category;
-        rows.push_back(row);
-      }
-      return rows;
-    };
-    auto trained = Trained(context);
-    if (!trained.ok()) return failed_rows(trained.status());
-    auto model = procedural::MakeCadModel(test.category, test.variant, spec_.seed);
-    if (!model.ok()) return failed_rows(model.status());
-    auto view = RenderView(context, *model, test_poses_[test.view]);
-    if (!view.ok()) return failed_rows(view.status());
-    if (params_.noise != TestNoise::kNone) {
-      KinectNoiseParams noise;
-      if (params_.noise == TestNoise::kGaussian) {
-        noise.mode = KinectNoiseParams::Mode::kIsotropicGaussian;
-        noise.gaussian_sigma_mm = params_.gaussian_sigma_mm;
-      }
-      auto noisy = ApplyKinectNoise(*view, noise, StreamSeed(spec_.seed, ids_[index], "sensor_noise"));
-      if (!noisy.ok()) return failed_rows(noisy.status());
-      view = std::move(noisy);
-    }
-    Sample sample = ToSample(*view, ids_[index]);
-    sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
+  const kit::RowSchema* RowFields() const override { return &Rows().schema; }
 
-    std::vector<ResultRow> rows;
+  std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
+    const ClassificationRows& f = Rows();
+    const TestCase& test = tests_[index];
+    kit::TrialRows rows(ids_[index], {{f.truth.key(), test.category}});
+    const std::vector<std::string> labels = MethodLabels(params_.methods);
+    auto trained = Trained(context);
+    if (!trained.ok()) return rows.FailAll(labels, trained.status());
+    auto model = procedural::MakeCadModel(test.category, test.variant, spec_.seed);
+    if (!model.ok()) return rows.FailAll(labels, model.status());
+    auto sample = TestSample(context, *model, index);
+    if (!sample.ok()) return rows.FailAll(labels, sample.status());
+
     for (size_t m = 0; m < params_.methods.size(); ++m) {
-      ResultRow row;
-      row.trial_id = ids_[index];
-      row.method = params_.methods[m].label;
-      row.labels["truth"] = test.category;
-      row.labels["model"] = model->id;
-      const TimedClassification c = ClassifyTimed(*(**trained)[m], sample);
-      row.timings_ms["classify"] = c.classify_ms;
-      for (const auto& stage : c.result.times.stages) row.timings_ms["stage." + stage.stage] = stage.ms;
+      ResultRow row = rows.Start(labels[m]);
+      f.model.Set(&row, model->id);
+      const TimedClassification c = ClassifyTimed(*(**trained)[m], *sample);
+      f.classify.Set(&row, c.classify_ms);
+      for (const auto& stage : c.result.times.stages) f.stage.At("stage." + stage.stage).Set(&row, stage.ms);
       if (!c.ok()) {
-        row.status = reports::RowStatus::kFailed;
-        row.message = c.result.status.message();
-        row.labels["predicted"] = "";
-        rows.push_back(row);
+        kit::MarkFailed(&row, c.result.status);
+        f.predicted.Set(&row, "");
+        rows.Add(std::move(row));
         continue;
       }
-      row.labels["predicted"] = c.result.TopLabel();
-      row.values["correct"] = c.Correct(test.category) ? 1.0 : 0.0;
-      row.values["truth_rank"] = c.TruthRank(test.category);  // 1 = top; -1 = not ranked
-      row.values["points"] = sample.cloud->size();
-      rows.push_back(row);
+      f.predicted.Set(&row, c.result.TopLabel());
+      f.correct.Set(&row, c.Correct(test.category) ? 1.0 : 0.0);
+      f.truth_rank.Set(&row, c.TruthRank(test.category));
+      f.points.Set(&row, sample->cloud->size());
+      rows.Add(std::move(row));
     }
-    return rows;
+    return rows.Take();
   }
 
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
-    using reports::Direction;
+    const ClassificationRows& f = Rows();
+    const kit::RowIndex index(rows);
+    kit::MetricSink sink(report);
     for (const auto& method : params_.methods) {
-      std::vector<std::string> truth, predicted;
-      std::vector<double> classify_ms;
+      const kit::ScoredLabels scored = kit::CollectScored(rows, method.label, f.truth, f.predicted);
+      if (scored.truth.empty()) continue;
+      const kit::RowRefs& ok = index.Ok(method.label);
       int top2 = 0;
-      for (const auto& r : rows) {
-        if (r.method != method.label) continue;
-        truth.push_back(r.labels.at("truth"));
-        predicted.push_back(r.status == reports::RowStatus::kOk ? r.labels.at("predicted") : "");
-        if (r.status == reports::RowStatus::kOk) {
-          const double rank = r.values.at("truth_rank");
-          top2 += rank >= 1 && rank <= 2;
-          classify_ms.push_back(r.timings_ms.at("classify"));
-        }
+      for (const ResultRow* r : ok) {
+        const double rank = f.truth_rank.Get(*r).value_or(-1);
+        top2 += rank >= 1 && rank <= 2;
       }
-      if (truth.empty()) continue;
-      PB_ASSIGN_OR_RETURN(auto cm, evaluators::MakeConfusionMatrix(params_.categories, truth, predicted));
+      PB_ASSIGN_OR_RETURN(auto cm, evaluators::MakeConfusionMatrix(params_.categories, scored.truth, scored.predicted));
       const auto cr = evaluators::MakeClassificationReport(cm);
-      auto metric = [&](const std::string& name, double value, Direction d, bool timing = false) {
-        reports::Metric m;
-        m.name = name + "/" + method.label;
-        m.value = value;
-        m.direction = d;
-        m.is_timing = timing;
-        if (timing) m.repeats = classify_ms;
-        report->metrics.push_back(m);
-      };
-      metric("accuracy", cr.accuracy, Direction::kHigherIsBetter);
-      metric("top2_accuracy", double(top2) / truth.size(), Direction::kHigherIsBetter);
-      metric("macro_f1", cr.macro.f1, Direction::kHigherIsBetter);
-      if (!classify_ms.empty()) metric("classify_ms", evaluators::Median(classify_ms), Direction::kLowerIsBetter, true);
+      sink.Add("accuracy/" + method.label, cr.accuracy, reports::Direction::kHigherIsBetter);
+      sink.Add("top2_accuracy/" + method.label, double(top2) / scored.truth.size(), reports::Direction::kHigherIsBetter);
+      sink.Add("macro_f1/" + method.label, cr.macro.f1, reports::Direction::kHigherIsBetter);
+      const std::vector<double> classify_ms = kit::Collect(ok, f.classify);
+      if (!classify_ms.empty()) sink.AddMedianTiming("classify_ms/" + method.label, classify_ms);
 
-      // Per-stage time of the method (median over test samples, p90 whisker), as the method reports it.
-      std::map<std::string, std::vector<double>> stage_ms;
-      for (const auto& r : rows) {
-        if (r.method != method.label || r.status != reports::RowStatus::kOk) continue;
-        for (const auto& [stage, ms] : r.timings_ms) stage_ms[stage].push_back(ms);
-      }
-      reports::BarChartFigure bars;
-      bars.id = "stage_ms_" + method.label;
-      bars.title = "Time per test sample, " + method.label + " (median, p90 whisker)";
-      bars.value_label = "ms";
-      for (const auto& [stage, values] : stage_ms) {
-        bars.labels.push_back(stage);
-        bars.values.push_back(evaluators::Median(values));
-        bars.upper.push_back(evaluators::P90(values));
-      }
+      reports::BarChartFigure bars = kit::StageTimesChart(
+          "stage_ms_" + method.label, "Time per test sample, " + method.label + " (median, p90 whisker)", ok);
       if (!bars.labels.empty()) report->bar_charts.push_back(std::move(bars));
-
-      reports::ConfusionMatrixFigure fig;
-      fig.id = "confusion_" + method.label;
-      fig.title = "Confusion matrix, " + method.label + " (rows: truth, columns: predicted; last column: failed/rejected)";
-      fig.labels = params_.categories;
-      fig.labels.push_back("(none)");
-      for (const auto& row : cm.counts) {
-        fig.counts.emplace_back(row.begin(), row.end());
-      }
-      fig.counts.emplace_back(fig.labels.size(), 0.0);  // no true "(none)" class: keep the matrix square
-      report->confusion_matrices.push_back(std::move(fig));
-
-      reports::Table table{"per_class_" + method.label, "Per-class precision, recall and F1, " + method.label,
-                           {"class", "precision", "recall", "f1", "support"}, {}};
-      for (const auto& c : cr.per_class) {
-        table.rows.push_back({c.label, FormatFixedC(c.precision, 4), FormatFixedC(c.recall, 4), FormatFixedC(c.f1, 4), std::to_string(c.support)});
-      }
-      report->tables.push_back(std::move(table));
+      report->confusion_matrices.push_back(kit::ConfusionFigure(
+          "confusion_" + method.label,
+          "Confusion matrix, " + method.label + " (rows: truth, columns: predicted; last column: failed/rejected)", cm));
+      report->tables.push_back(kit::PerClassTable("per_class_" + method.label,
+                                                  "Per-class precision, recall and F1, " + method.label, cr));
     }
     return Status::Ok();
   }
@@ -287,6 +247,22 @@ class Classification final : public PlannedExperiment {
     options.mask = false;
     return context.RenderCached(model.id, *model.mesh, CameraIntrinsics::KinectV1(params_.width, params_.height),
                                 T_obj_cam, options);
+  }
+
+  // The test view of trial `index`: rendered, with the experiment's test noise, as a Sample.
+  Result<Sample> TestSample(WorkerContext& context, const CadModel& model, size_t index) const {
+    PB_ASSIGN_OR_RETURN(RenderedView view, RenderView(context, model, test_poses_[tests_[index].view]));
+    if (params_.noise != TestNoise::kNone) {
+      KinectNoiseParams noise;
+      if (params_.noise == TestNoise::kGaussian) {
+        noise.mode = KinectNoiseParams::Mode::kIsotropicGaussian;
+        noise.gaussian_sigma_mm = params_.gaussian_sigma_mm;
+      }
+      PB_ASSIGN_OR_RETURN(view, ApplyKinectNoise(view, noise, StreamSeed(spec_.seed, ids_[index], "sensor_noise")));
+    }
+    Sample sample = ToSample(view, ids_[index]);
+    sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
+    return sample;
   }
 
   static Sample ToSample(const RenderedView& view, const std::string& id) {
