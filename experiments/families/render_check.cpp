@@ -10,6 +10,10 @@
 #include "datasets/procedural/cad_library.h"
 #include "datasets/raycast/ray_caster.h"
 #include "experiments/evaluators/timing_stats.h"
+#include "experiments/families/kit/metric_sink.h"
+#include "experiments/families/kit/row_index.h"
+#include "experiments/families/kit/row_schema.h"
+#include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/spec_readers.h"
 #include "renderers/views/organized_cloud.h"
 #include "renderers/views/view_sampling.h"
@@ -54,6 +58,34 @@ Status ReadParams(const ExperimentSpec& spec, RenderCheckParams* p) {
   return Status::Ok();
 }
 
+// Every column of the family's rows.
+struct RenderCheckRows {
+  kit::RowSchema schema;
+  kit::LabelField model = schema.Label("model", "the CAD model id");
+  kit::LabelField category = schema.Label("category", "the CAD model's category");
+  kit::ValueField views = schema.Value("views", "views", "viewpoints rendered");
+  kit::ValueField triangles = schema.Value("triangles", "triangles", "triangles of the mesh");
+  kit::ValueField covalid_pixels = schema.Value("covalid_pixels", "pixels", "pixels with depth in both the render and the ray cast");
+  kit::ValueField pixel_agreement = schema.Value("pixel_agreement", "", "fraction of pixels where render and ray cast agree on having depth");
+  kit::ValueField depth_within_tolerance = schema.Value("depth_within_tolerance", "", "fraction of co-valid pixels within checks.depth_tolerance_mm");
+  kit::ValueField depth_error_mean_mm = schema.Value("depth_error_mean_mm", "mm", "mean |render - ray cast| depth over co-valid pixels");
+  kit::ValueField depth_error_max_mm = schema.Value("depth_error_max_mm", "mm", "largest |render - ray cast| depth over co-valid pixels");
+  kit::TimingField view_median = schema.Timing("view_median", "render + read-back + unprojection per view, median over views");
+  kit::TimingField view_p90 = schema.Timing("view_p90", "the same, 90th percentile over views");
+};
+
+const RenderCheckRows& Rows() {
+  static const RenderCheckRows kRows;
+  return kRows;
+}
+
+// Render-vs-ray-cast comparison of one model over every view.
+struct DepthAgreement {
+  std::vector<double> abs_err_mm;  // |render - ray cast| per co-valid pixel, mm
+  std::vector<double> view_ms;     // per view: median over repeats of render + read-back + unprojection
+  size_t agree = 0, total = 0;     // pixels agreeing on having depth / all pixels
+};
+
 class RenderCheck final : public PlannedExperiment {
  public:
   RenderCheck(const ExperimentSpec& spec, RenderCheckParams params) : spec_(spec), params_(std::move(params)) {
@@ -66,117 +98,118 @@ class RenderCheck final : public PlannedExperiment {
   }
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
+  const kit::RowSchema* RowFields() const override { return &Rows().schema; }
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
-    ResultRow row;
-    row.trial_id = ids_[index];
-    row.method = "osmesa";
+    const RenderCheckRows& f = Rows();
+    kit::TrialRows rows(ids_[index], {});
+    ResultRow row = rows.Start("osmesa");
     auto fail = [&](const Status& s) {
-      row.status = reports::RowStatus::kFailed;
-      row.message = s.message();
+      kit::MarkFailed(&row, s);
       return std::vector<ResultRow>{row};
     };
     const auto& [category, variant] = models_[index];
     auto model = procedural::MakeCadModel(category, variant, spec_.seed);
     if (!model.ok()) return fail(model.status());
-    row.labels["model"] = model->id;
-    row.labels["category"] = category;
-    const Mesh& mesh = *model->mesh;
-    auto handle = context.UploadOnce(model->id, mesh);
-    if (!handle.ok()) return fail(handle.status());
-    auto renderer = context.GetRenderer();
-    if (!renderer.ok()) return fail(renderer.status());
-    auto caster = RayCaster::Build({{&mesh, Pose::Identity()}}, {1});
-    if (!caster.ok()) return fail(caster.status());
+    f.model.Set(&row, model->id);
+    f.category.Set(&row, category);
     auto views = SampleViews(params_.views);
     if (!views.ok()) return fail(views.status());
-    const CameraIntrinsics intrinsics = CameraIntrinsics::KinectV1(params_.width, params_.height);
-    RenderOptions options;
-    options.rgb = true;
-    options.mask = false;
-
-    std::vector<double> abs_err_mm, view_ms;
-    pcl::PointCloud<pcl::PointXYZRGB> cloud;  // reused: the timed path includes unprojection into it
-    size_t agree = 0, total = 0;
-    for (const Pose& T_obj_cam : *views) {
-      std::vector<double> repeat_ms;
-      RenderedView view;
-      for (int r = 0; r < spec_.repeats; ++r) {
-        const auto t0 = Clock::now();
-        auto rendered = (*renderer)->Render(intrinsics, T_obj_cam, {RenderItem{*handle, Pose::Identity(), 1}}, options);
-        if (!rendered.ok()) return fail(rendered.status());
-        ToOrganizedCloud(*rendered, &cloud);
-        repeat_ms.push_back(MsSince(t0));
-        if (cloud.size() != size_t(intrinsics.width) * intrinsics.height) {
-          return fail(InternalError("organized cloud has the wrong size"));
-        }
-        view = std::move(rendered).value();
-      }
-      view_ms.push_back(evaluators::Median(repeat_ms));
-      const DepthImage reference = RayCastDepth(*caster, intrinsics, T_obj_cam);
-      for (size_t i = 0; i < reference.data.size(); ++i) {
-        const float a = view.depth.data[i], b = reference.data[i];
-        ++total;
-        if ((a > 0) != (b > 0)) continue;
-        ++agree;
-        if (a > 0) abs_err_mm.push_back(std::abs(double(a) - double(b)) * 1000.0);
-      }
-    }
-    const double within = std::count_if(abs_err_mm.begin(), abs_err_mm.end(),
-                                        [&](double e) { return e <= params_.depth_tolerance_mm; });
-    row.values["views"] = views->size();
-    row.values["triangles"] = mesh.triangles.size();
-    row.values["covalid_pixels"] = abs_err_mm.size();
-    row.values["pixel_agreement"] = total ? double(agree) / total : 0.0;
-    row.values["depth_within_tolerance"] = abs_err_mm.empty() ? 0.0 : within / abs_err_mm.size();
-    row.values["depth_error_mean_mm"] = abs_err_mm.empty() ? 0.0 : evaluators::Mean(abs_err_mm);
-    row.values["depth_error_max_mm"] = abs_err_mm.empty() ? 0.0 : *std::max_element(abs_err_mm.begin(), abs_err_mm.end());
-    row.timings_ms["view_median"] = evaluators::Median(view_ms);
-    row.timings_ms["view_p90"] = evaluators::P90(view_ms);
-    if (abs_err_mm.empty()) return fail(InvalidInput(model->id + ": no pixel saw the model from any view"));
+    auto compared = Compare(context, *model, *views);
+    if (!compared.ok()) return fail(compared.status());
+    const std::vector<double>& err = compared->abs_err_mm;
+    const double within =
+        std::count_if(err.begin(), err.end(), [&](double e) { return e <= params_.depth_tolerance_mm; });
+    f.views.Set(&row, views->size());
+    f.triangles.Set(&row, model->mesh->triangles.size());
+    f.covalid_pixels.Set(&row, err.size());
+    f.pixel_agreement.Set(&row, compared->total ? double(compared->agree) / compared->total : 0.0);
+    f.depth_within_tolerance.Set(&row, err.empty() ? 0.0 : within / err.size());
+    f.depth_error_mean_mm.Set(&row, err.empty() ? 0.0 : evaluators::Mean(err));
+    f.depth_error_max_mm.Set(&row, err.empty() ? 0.0 : *std::max_element(err.begin(), err.end()));
+    f.view_median.Set(&row, evaluators::Median(compared->view_ms));
+    f.view_p90.Set(&row, evaluators::P90(compared->view_ms));
+    if (err.empty()) return fail(InvalidInput(model->id + ": no pixel saw the model from any view"));
     return {row};
   }
 
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
+    const RenderCheckRows& f = Rows();
+    const kit::RowIndex index(rows);
+    const kit::RowRefs& ok = index.Ok("osmesa");
+    if (ok.empty()) return InvalidInput(spec_.id + ": every trial failed; nothing to aggregate");
     std::vector<double> err_max, agreement, within, view_ms;
     reports::Table table{"per_model", "Depth agreement with analytic ray casting, per model",
                          {"model", "category", "triangles", "views", "pixel_agreement", "depth_within_tolerance",
                           "depth_error_mean_mm", "depth_error_max_mm", "ms_per_view"}, {}};
     reports::BarChartFigure bars{"ms_per_view", "Render + read-back + unprojection time per view (median, p90 whisker)",
                                  "ms per view", {}, {}, {}};
-    for (const auto& r : rows) {
-      if (r.status != reports::RowStatus::kOk) continue;
-      err_max.push_back(r.values.at("depth_error_max_mm"));
-      agreement.push_back(r.values.at("pixel_agreement"));
-      within.push_back(r.values.at("depth_within_tolerance"));
-      view_ms.push_back(r.timings_ms.at("view_median"));
-      table.rows.push_back({r.labels.at("model"), r.labels.at("category"), FormatFixedC(r.values.at("triangles"), 0),
-                            FormatFixedC(r.values.at("views"), 0), FormatFixedC(r.values.at("pixel_agreement"), 5),
-                            FormatFixedC(r.values.at("depth_within_tolerance"), 5), FormatFixedC(r.values.at("depth_error_mean_mm"), 5),
-                            FormatFixedC(r.values.at("depth_error_max_mm"), 4), FormatFixedC(r.timings_ms.at("view_median"), 3)});
-      bars.labels.push_back(r.labels.at("model"));
-      bars.values.push_back(r.timings_ms.at("view_median"));
-      bars.upper.push_back(r.timings_ms.at("view_p90"));
+    for (const ResultRow* r : ok) {
+      err_max.push_back(*f.depth_error_max_mm.Get(*r));
+      agreement.push_back(*f.pixel_agreement.Get(*r));
+      within.push_back(*f.depth_within_tolerance.Get(*r));
+      view_ms.push_back(*f.view_median.Get(*r));
+      table.rows.push_back({f.model.Get(*r), f.category.Get(*r), FormatFixedC(*f.triangles.Get(*r), 0),
+                            FormatFixedC(*f.views.Get(*r), 0), FormatFixedC(agreement.back(), 5),
+                            FormatFixedC(within.back(), 5), FormatFixedC(*f.depth_error_mean_mm.Get(*r), 5),
+                            FormatFixedC(err_max.back(), 4), FormatFixedC(view_ms.back(), 3)});
+      bars.labels.push_back(f.model.Get(*r));
+      bars.values.push_back(view_ms.back());
+      bars.upper.push_back(*f.view_p90.Get(*r));
     }
-    if (err_max.empty()) return InvalidInput(spec_.id + ": every trial failed; nothing to aggregate");
     using reports::Direction;
-    auto metric = [&](const std::string& name, double value, Direction d, bool timing = false) {
-      reports::Metric m;
-      m.name = name;
-      m.value = value;
-      m.direction = d;
-      m.is_timing = timing;
-      report->metrics.push_back(m);
-    };
-    metric("depth_within_tolerance_min", *std::min_element(within.begin(), within.end()), Direction::kHigherIsBetter);
-    metric("pixel_agreement_min", *std::min_element(agreement.begin(), agreement.end()), Direction::kHigherIsBetter);
-    metric("depth_error_max_mm", *std::max_element(err_max.begin(), err_max.end()), Direction::kLowerIsBetter);
+    kit::MetricSink sink(report);
+    sink.Add("depth_within_tolerance_min", *std::min_element(within.begin(), within.end()), Direction::kHigherIsBetter);
+    sink.Add("pixel_agreement_min", *std::min_element(agreement.begin(), agreement.end()), Direction::kHigherIsBetter);
+    sink.Add("depth_error_max_mm", *std::max_element(err_max.begin(), err_max.end()), Direction::kLowerIsBetter);
     const double ms = evaluators::Median(view_ms);
-    metric("ms_per_view_median", ms, Direction::kLowerIsBetter, true);
-    metric("views_per_second", 1000.0 / ms, Direction::kHigherIsBetter, true);
+    sink.AddTiming("ms_per_view_median", ms, Direction::kLowerIsBetter);
+    sink.AddTiming("views_per_second", 1000.0 / ms, Direction::kHigherIsBetter);
     report->tables.push_back(std::move(table));
     report->bar_charts.push_back(std::move(bars));
     return Status::Ok();
+  }
+
+ private:
+  // Renders `model` from every view (`spec_.repeats` times each, timed) and compares each depth
+  // image with the analytic ray cast of the same mesh.
+  Result<DepthAgreement> Compare(WorkerContext& context, const CadModel& model, const std::vector<Pose>& views) const {
+    const Mesh& mesh = *model.mesh;
+    PB_ASSIGN_OR_RETURN(auto handle, context.UploadOnce(model.id, mesh));
+    PB_ASSIGN_OR_RETURN(auto renderer, context.GetRenderer());
+    auto caster = RayCaster::Build({{&mesh, Pose::Identity()}}, {1});  // used in place (not moved out)
+    if (!caster.ok()) return caster.status();
+    const CameraIntrinsics intrinsics = CameraIntrinsics::KinectV1(params_.width, params_.height);
+    RenderOptions options;
+    options.rgb = true;
+    options.mask = false;
+    DepthAgreement out;
+    pcl::PointCloud<pcl::PointXYZRGB> cloud;  // reused: the timed path includes unprojection into it
+    for (const Pose& T_obj_cam : views) {
+      std::vector<double> repeat_ms;
+      RenderedView view;
+      for (int r = 0; r < spec_.repeats; ++r) {
+        const auto t0 = Clock::now();
+        PB_ASSIGN_OR_RETURN(RenderedView rendered,
+                            renderer->Render(intrinsics, T_obj_cam, {RenderItem{handle, Pose::Identity(), 1}}, options));
+        ToOrganizedCloud(rendered, &cloud);
+        repeat_ms.push_back(MsSince(t0));
+        if (cloud.size() != size_t(intrinsics.width) * intrinsics.height) {
+          return InternalError("organized cloud has the wrong size");
+        }
+        view = std::move(rendered);
+      }
+      out.view_ms.push_back(evaluators::Median(repeat_ms));
+      const DepthImage reference = RayCastDepth(*caster, intrinsics, T_obj_cam);
+      for (size_t i = 0; i < reference.data.size(); ++i) {
+        const float a = view.depth.data[i], b = reference.data[i];
+        ++out.total;
+        if ((a > 0) != (b > 0)) continue;
+        ++out.agree;
+        if (a > 0) out.abs_err_mm.push_back(std::abs(double(a) - double(b)) * 1000.0);
+      }
+    }
+    return out;
   }
 
  private:

@@ -26,6 +26,12 @@ reports::Metric TimingMetric(const std::string& name, double value, const std::v
 
 }  // namespace
 
+void MetricSink::AddTiming(const std::string& name, double value, reports::Direction direction) {
+  reports::Metric t = TimingMetric(name, value, {});
+  t.direction = direction;
+  report_->metrics.push_back(std::move(t));
+}
+
 void MetricSink::AddMeanTiming(const std::string& name, const std::vector<double>& samples_ms) {
   if (samples_ms.empty()) return;
   double s = 0;

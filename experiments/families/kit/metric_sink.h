@@ -14,6 +14,9 @@ class MetricSink {
   explicit MetricSink(reports::ExperimentReport* report) : report_(report) {}
   /// A metric named `name` (unique in the experiment; tolerances and paper.published refer to it).
   void Add(const std::string& name, double value, reports::Direction direction);
+  /// A timing-derived metric (a time, or a rate such as views per second) with its direction; compare
+  /// treats it as a timing.
+  void AddTiming(const std::string& name, double value, reports::Direction direction);
   /// A timing metric (lower is better) whose value is the mean of `samples_ms`; nothing when empty.
   void AddMeanTiming(const std::string& name, const std::vector<double>& samples_ms);
   /// The same with the median of `samples_ms` as the value (robust to a first-call warm-up).
