@@ -1,7 +1,7 @@
 # pb_datasets: data model, procedural CAD library, mesh/cloud I/O, scenes, BOP I/O, cache, real-data loaders.
 # Each sub-folder adds its own sources with target_sources() so modules can grow independently.
 # pb_core: the dependency-free base every module links (Status, checks, atomic files, SHA-256, data
-# root, camera intrinsics and Pose, images, rendered views, JSON field readers).
+# root, camera intrinsics and Pose, images, rendered views, JSON field readers, the params codec).
 add_library(pb_core STATIC
   core/atomic_file.cpp
   core/camera.cpp

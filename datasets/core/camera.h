@@ -15,6 +15,17 @@ struct CameraIntrinsics {
   double cx = 319.5;
   double cy = 239.5;
 
+  // The one field list of the params codec (datasets/core/params_codec.h).
+  template <class F>
+  void VisitFields(F&& f) {
+    f("width", width);
+    f("height", height);
+    f("fx", fx);
+    f("fy", fy);
+    f("cx", cx);
+    f("cy", cy);
+  }
+
   /// Kinect v1 defaults scaled to another resolution (keeps the 62.7 x 49.1 degree field of view).
   static CameraIntrinsics KinectV1(int width = 640, int height = 480) {
     CameraIntrinsics k;

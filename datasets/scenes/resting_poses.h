@@ -21,6 +21,12 @@ struct RestingPoseOptions {
   double min_stability_margin_m = 0.0;  // a face is kept when the centre of mass projects at least this far
                                         // inside the face boundary (metres; 0 = anywhere inside)
   Status Validate() const;
+  // The one field list of the params codec (datasets/core/params_codec.h): JSON keys = member names.
+  template <class F>
+  void VisitFields(F&& f) {
+    f("coplanar_angle_deg", coplanar_angle_deg);
+    f("min_stability_margin_m", min_stability_margin_m);
+  }
 };
 
 /// One way to rest: rotating the model by R_support_obj puts the face down (its outward normal to -z).

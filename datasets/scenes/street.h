@@ -32,6 +32,21 @@ struct StreetSceneParams {
   int max_placement_attempts = 500;  // random positions tried per object
 
   Status Validate() const;
+  // The one field list of the params codec (datasets/core/params_codec.h): JSON keys = member names.
+  template <class F>
+  void VisitFields(F&& f) {
+    f("num_objects", num_objects);
+    f("min_distance_m", min_distance_m);
+    f("max_distance_m", max_distance_m);
+    f("sensor_height_m", sensor_height_m);
+    f("ground_size_m", ground_size_m);
+    f("ground_model_id", ground_model_id);
+    f("upright", upright);
+    f("resting", resting);
+    f("min_gap_m", min_gap_m);
+    f("sensor_clearance_m", sensor_clearance_m);
+    f("max_placement_attempts", max_placement_attempts);
+  }
 };
 
 /// The ground as a support model: a square plane (2 triangles, normal +z) of side ground_size_m.

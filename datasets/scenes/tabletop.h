@@ -55,6 +55,32 @@ struct TabletopSceneParams {
 
   /// Ok, or a message naming the offending field.
   Status Validate() const;
+  // The one field list of the params codec (datasets/core/params_codec.h): JSON keys = member names.
+  template <class F>
+  void VisitFields(F&& f) {
+    f("table_height_m", table_height_m);
+    f("table_size_x_m", table_size_x_m);
+    f("table_size_y_m", table_size_y_m);
+    f("table_thickness_m", table_thickness_m);
+    f("table_model_id", table_model_id);
+    f("num_objects", num_objects);
+    f("upright", upright);
+    f("resting", resting);
+    f("edge_margin_m", edge_margin_m);
+    f("min_gap_m", min_gap_m);
+    f("max_placement_attempts", max_placement_attempts);
+    f("num_occluders", num_occluders);
+    f("occluder_max_gap_m", occluder_max_gap_m);
+    f("target_visib_fract_min", target_visib_fract_min);
+    f("target_visib_fract_max", target_visib_fract_max);
+    f("visibility_intrinsics", visibility_intrinsics);
+    f("max_scene_attempts", max_scene_attempts);
+    f("num_cameras", num_cameras);
+    f("camera_height_min_m", camera_height_min_m);
+    f("camera_height_max_m", camera_height_max_m);
+    f("camera_tilt_min_deg", camera_tilt_min_deg);
+    f("camera_tilt_max_deg", camera_tilt_max_deg);
+  }
 };
 
 /// The table as a support model: a box of the table's size, centred in its model frame, grey-brown.

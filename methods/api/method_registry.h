@@ -37,7 +37,7 @@ template <class Interface>
 class MethodRegistry {
  public:
   /// Builds a method from its params (a JSON object; `null` or `{}` means all defaults). Unknown
-  /// keys, wrong types and invalid values are errors naming the key (methods/api/params.h).
+  /// keys, wrong types and invalid values are errors naming the key (datasets/core/params_codec.h).
   using Factory = std::function<Result<std::unique_ptr<Interface>>(const nlohmann::json& params)>;
 
   /// `family` names the task family in messages, e.g. "classification".

@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "datasets/core/check.h"
-#include "methods/api/param_checks.h"
+#include "datasets/core/param_checks.h"
 #include "methods/api/serial_kdtree.h"
 
 namespace perceptbench::p01 {

@@ -62,7 +62,7 @@ struct CvfhOptions {
   /// also used by OUR-CVFH, which always re-estimates.
   double recompute_normal_radius_m = 0.015;
 
-  /// Names the bad field (methods/api/param_checks.h form).
+  /// Names the bad field (datasets/core/param_checks.h form).
   Status Validate() const;
 
   template <class F>

@@ -10,7 +10,7 @@
 #include "methods/api/input_check.h"
 #include "methods/api/label_ranking.h"
 #include "methods/api/oriented_cloud.h"
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 #include "methods/p01_cvfh/histogram_metric.h"
 
 namespace perceptbench::p01 {

@@ -17,7 +17,7 @@
 
 #include "datasets/core/check.h"
 #include "methods/api/oriented_cloud.h"
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 #include "methods/p01_cvfh/crh.h"
 #include "methods/p01_cvfh/histogram_metric.h"
 #include "methods/p01_cvfh/pcl_descriptors.h"

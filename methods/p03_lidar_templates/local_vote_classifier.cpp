@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/core/check.h"
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 #include "methods/p03_lidar_templates/local_descriptors.h"
 
 namespace perceptbench {

@@ -8,7 +8,7 @@
 #include "datasets/core/check.h"
 #include "methods/api/input_check.h"
 #include "methods/api/label_ranking.h"
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 
 namespace perceptbench {
 

@@ -16,7 +16,7 @@
 #include "datasets/core/check.h"
 #include "datasets/core/rng.h"
 #include "methods/api/input_check.h"
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 #include "methods/p14_gng/graph_tools.h"
 
 namespace perceptbench::p14 {

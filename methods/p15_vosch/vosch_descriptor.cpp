@@ -6,7 +6,7 @@
 #include <unordered_map>
 
 #include "datasets/core/check.h"
-#include "methods/api/param_checks.h"
+#include "datasets/core/param_checks.h"
 
 namespace perceptbench::p15 {
 

@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "datasets/core/check.h"
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 
 namespace perceptbench::p15 {
 

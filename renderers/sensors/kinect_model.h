@@ -22,7 +22,10 @@
 #pragma once
 
 #include <Eigen/Core>
+
+#include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "datasets/core/status.h"
@@ -75,7 +78,36 @@ struct KinectNoiseParams {
 
   /// Ok, or a message naming the offending field.
   Status Validate() const;
+  // The one field list of the params codec (datasets/core/params_codec.h): JSON keys = member names.
+  template <class F>
+  void VisitFields(F&& f) {
+    f("mode", mode);
+    f("range_cutoff", range_cutoff);
+    f("min_range_m", min_range_m);
+    f("max_range_m", max_range_m);
+    f("incidence_cutoff", incidence_cutoff);
+    f("max_incidence_deg", max_incidence_deg);
+    f("projector_shadow", projector_shadow);
+    f("projector_offset_x_m", projector_offset_x_m);
+    f("shadow_depth_tolerance", shadow_depth_tolerance);
+    f("tear_relative_jump", tear_relative_jump);
+    f("lateral_noise", lateral_noise);
+    f("lateral_reference_fx_px", lateral_reference_fx_px);
+    f("axial_noise", axial_noise);
+    f("max_theta_for_noise_deg", max_theta_for_noise_deg);
+    f("quantize_disparity", quantize_disparity);
+    f("disparity_focal_px", disparity_focal_px);
+    f("baseline_m", baseline_m);
+    f("disparity_subpixel", disparity_subpixel);
+    f("gaussian_sigma_mm", gaussian_sigma_mm);
+  }
 };
+
+/// The names of KinectNoiseParams::Mode in experiment files and JSON (params codec).
+inline std::array<std::pair<KinectNoiseParams::Mode, const char*>, 2> EnumNames(KinectNoiseParams::Mode) {
+  return {{{KinectNoiseParams::Mode::kNguyen2012, "nguyen2012"},
+           {KinectNoiseParams::Mode::kIsotropicGaussian, "isotropic_gaussian"}}};
+}
 
 /// Axial sigma (metres) of the Nguyen 2012 model at depth z (m) and incidence theta (rad).
 double KinectAxialSigma(double z_m, double theta_rad);

@@ -8,7 +8,10 @@
 #pragma once
 
 #include <Eigen/Core>
+
+#include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "datasets/core/camera.h"
@@ -47,7 +50,27 @@ struct LidarParams {
 
   /// Ok, or a message naming the offending field.
   Status Validate() const;
+  // The one field list of the params codec (datasets/core/params_codec.h): JSON keys = member names.
+  template <class F>
+  void VisitFields(F&& f) {
+    f("layout", layout);
+    f("custom_elevations_deg", custom_elevations_deg);
+    f("azimuth_step_deg", azimuth_step_deg);
+    f("azimuth_start_deg", azimuth_start_deg);
+    f("apply_rotational_correction", apply_rotational_correction);
+    f("range_noise_sigma_m", range_noise_sigma_m);
+    f("max_range_m", max_range_m);
+    f("min_range_m", min_range_m);
+    f("max_incidence_deg", max_incidence_deg);
+  }
 };
+
+/// The names of LidarParams::BeamLayout in experiment files and JSON (params codec).
+inline std::array<std::pair<LidarParams::BeamLayout, const char*>, 3> EnumNames(LidarParams::BeamLayout) {
+  return {{{LidarParams::BeamLayout::kHdl64eUniformBlocks, "hdl64e_uniform_blocks"},
+           {LidarParams::BeamLayout::kHdl64eUtexasCalibration, "hdl64e_utexas_calibration"},
+           {LidarParams::BeamLayout::kCustom, "custom"}}};
+}
 
 /// One return. Points come ordered by column (azimuth step), then by ring ascending.
 struct LidarPoint {

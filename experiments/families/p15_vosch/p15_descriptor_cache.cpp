@@ -4,7 +4,7 @@
 #include <atomic>
 #include <thread>
 
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 #include "methods/p15_vosch/vosch_classifier.h"
 
 namespace perceptbench::experiments::p15 {

@@ -12,7 +12,7 @@
 
 #include "datasets/core/check.h"
 #include "methods/api/oriented_cloud.h"
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 
 namespace perceptbench {
 

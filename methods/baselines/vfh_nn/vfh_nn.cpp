@@ -14,7 +14,7 @@
 #include "methods/api/input_check.h"
 #include "methods/api/label_ranking.h"
 #include "methods/api/oriented_cloud.h"
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 
 namespace perceptbench {
 

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/core/check.h"
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 
 namespace perceptbench {
 

@@ -25,7 +25,7 @@ TEST(SceneParamsJsonTest, TabletopRoundTrip) {
 TEST(SceneParamsJsonTest, ErrorsNameTheKey) {
   auto r = TabletopSceneParamsFromJson(R"({"resting": {"angle": 2}})", "scene");
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.status().message().find("scene.resting: unknown key 'angle'"), std::string::npos)
+  EXPECT_NE(r.status().message().find("scene.resting.angle: unknown key; valid keys: coplanar_angle_deg, min_stability_margin_m"), std::string::npos)
       << r.status().message();
   r = TabletopSceneParamsFromJson(R"({"num_objects": 2.5})");
   ASSERT_FALSE(r.ok());

@@ -30,8 +30,8 @@ TEST(SensorParamsJsonTest, KinectRoundTrip) {
 TEST(SensorParamsJsonTest, KinectErrorsNameTheKey) {
   auto r = KinectNoiseParamsFromJson(R"({"baseline": 0.07})", "sensors.kinect");
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.status().message().find("unknown key 'baseline'"), std::string::npos) << r.status().message();
-  EXPECT_NE(r.status().message().find("sensors.kinect"), std::string::npos);
+  EXPECT_EQ(r.status().message().rfind("sensors.kinect.baseline: unknown key; valid keys: axial_noise, baseline_m,", 0), 0u)
+      << r.status().message();
   r = KinectNoiseParamsFromJson(R"({"baseline_m": "wide"})");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("kinect.baseline_m"), std::string::npos) << r.status().message();

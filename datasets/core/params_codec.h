@@ -41,8 +41,9 @@
 #include <vector>
 
 #include "datasets/core/check.h"
+#include "datasets/core/json_fields.h"
 #include "datasets/core/status.h"
-#include "methods/api/param_checks.h"
+#include "datasets/core/param_checks.h"
 
 namespace perceptbench::params {
 
@@ -266,6 +267,27 @@ Result<P> FromJson(const nlohmann::json& j) {
   if (!s.ok()) return s;
   s = params.Validate();
   if (!s.ok()) return s;
+  return params;
+}
+
+/// The canonical JSON text of `params` (sorted keys, exact numbers): provenance and cache keys.
+template <class P>
+std::string ToJsonText(const P& params) {
+  return ToJson(params).dump();
+}
+
+/// Parses `text` (a JSON object; YAML reaches it through ConfigNode::ToJsonText()), overrides the
+/// defaults with the keys present, then Validate(). Errors name "<where>.<key>: ..." (unknown keys,
+/// wrong types) or "<where>: ..." (Validate).
+template <class P>
+Result<P> FromJsonText(const std::string& text, const std::string& where) {
+  Result<nlohmann::json> j = json_fields::ParseObject(text, where);
+  if (!j.ok()) return j.status();
+  P params{};
+  Status s = UpdateFromJson(*j, &params, where + ".");
+  if (!s.ok()) return s;
+  s = params.Validate();
+  if (!s.ok()) return s.WithContext(where);
   return params;
 }
 
