@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "datasets/core/status.h"
+#include "experiments/runner/thread_budget.h"
 #include "experiments/spec/config_node.h"
 #include "methods/api/method_registry.h"
 
@@ -70,7 +71,11 @@ class RunOnce {
  public:
   /// Runs `work` if no call has run it yet; returns its status (also on every later call).
   Status Run(const std::function<Status()>& work) const {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+    if (!lock.owns_lock()) {  // another worker is running it: lend our thread while we wait
+      const ThreadBudget::Lend lend;
+      lock.lock();
+    }
     if (!done_) {
       done_ = true;
       status_ = work();

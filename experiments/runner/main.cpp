@@ -1,6 +1,7 @@
 // perceptbench: the command-line front end. Exit codes: 0 success, 1 failed samples or a
 // regression, 2 bad input (config, file, parameter), 130 interrupted (finished trials are kept).
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 
 #include <filesystem>
 #include <iostream>
@@ -24,6 +25,9 @@ std::string JoinArgs(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // llvmpipe renders on the calling worker thread, so --threads bounds rendering too (and no extra
+  // llvmpipe threads hang at exit); a user's own LP_NUM_THREADS wins.
+  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
   CLI::App app{"perceptbench: reproduce 2011 robot-perception papers on rendered stand-in data"};
   app.require_subcommand(1);
   ex::CliOptions o;

@@ -22,6 +22,7 @@
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/report_output.h"
+#include "experiments/runner/thread_budget.h"
 #include "experiments/runner/trial_store.h"
 #include "reports/history.h"
 #include "reports/html_writer.h"
@@ -244,7 +245,10 @@ Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperimen
                  spec.id.c_str(), out.stale);
   }
   Progress progress(spec.id, todo.size(), options.progress);
+  // --threads is the ceiling for every thread of the run, helper pools and TBB loops included.
+  const ThreadBudget::Scope budget(options.threads);
   auto worker = [&](int worker_index) {
+    const ThreadBudget::Worker held;
     WorkerContext context(worker_index, options.cache_dir);
     for (;;) {
       if (options.stop && options.stop->load()) return;

@@ -10,6 +10,7 @@ add_executable(experiments_test
   runner/commands_test.cpp
   runner/progress_test.cpp
   runner/render_command_test.cpp
+  runner/thread_budget_test.cpp
   runner/report_output_test.cpp
   families/classification_test.cpp
   families/family_conformance_test.cpp
@@ -21,7 +22,7 @@ add_executable(experiments_test
   families/render_check_test.cpp
   families/spec_readers_test.cpp
 )
-target_link_libraries(experiments_test PRIVATE pb_experiments GTest::gtest_main)
+target_link_libraries(experiments_test PRIVATE pb_experiments TBB::tbb GTest::gtest_main)
 pb_pcl_precompiled_headers(experiments_test)
 
 # One sub-folder per paper's families (tests/experiments/families/<pNN_name>/CMakeLists.txt adds its

@@ -6,6 +6,8 @@
 #include <thread>
 #include <utility>
 
+#include "experiments/runner/thread_budget.h"
+
 namespace perceptbench::experiments {
 
 TrainedClassifierSets::TrainedClassifierSets(std::vector<std::string> labels, MakeMethod make, int training_threads)
@@ -20,7 +22,11 @@ Result<const ClassifierSet*> TrainedClassifierSets::Get(const std::string& key, 
     if (!slot) slot = std::make_shared<Entry>();
     entry = slot;
   }
-  std::lock_guard<std::mutex> lock(entry->mutex);
+  std::unique_lock<std::mutex> lock(entry->mutex, std::try_to_lock);
+  if (!lock.owns_lock()) {  // another worker trains this set: lend our thread while we wait
+    const ThreadBudget::Lend lend;
+    lock.lock();
+  }
   if (!entry->done) {
     entry->done = true;
     Result<std::vector<LabeledSample>> samples = training();
@@ -44,10 +50,11 @@ Status TrainedClassifierSets::Train(const std::vector<LabeledSample>& training, 
     for (size_t k = next++; k < methods.size(); k = next++) trained[k] = methods[k]->Train(training);
   };
   std::vector<std::thread> pool;
-  const int threads = std::min<int>(training_threads_, static_cast<int>(methods.size()));
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  const int extra = ThreadBudget::AcquireExtra(std::min<int>(training_threads_, static_cast<int>(methods.size())) - 1);
+  for (int t = 0; t < extra; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
+  ThreadBudget::Release(extra);
   for (size_t k = 0; k < methods.size(); ++k) {
     if (!trained[k].ok()) return trained[k].WithContext("training " + labels_[k] + context);
   }

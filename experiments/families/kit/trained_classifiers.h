@@ -32,8 +32,10 @@ class TrainedClassifierSets {
   using MakeTraining = std::function<Result<std::vector<LabeledSample>>()>;
 
   /// `labels`: the methods' row labels (error messages say "training <label>"). `training_threads`:
-  /// how many methods train at once (>= 1; the methods must then be safe to train concurrently, e.g.
-  /// sharing only thread-safe caches).
+  /// how many methods train at once at most (>= 1; the methods must then be safe to train
+  /// concurrently, e.g. sharing only thread-safe caches); the extra threads come from the run's
+  /// ThreadBudget (`--threads`), so fewer may be granted. A caller waiting for another worker's
+  /// training lends its thread to it meanwhile.
   TrainedClassifierSets(std::vector<std::string> labels, MakeMethod make, int training_threads = 1);
 
   /// The set of `key`, trained on its first call. A training error says "training <label>" plus

@@ -11,7 +11,7 @@
 #include <random>
 
 #include "datasets/core/rng.h"
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 #include "methods/p15_vosch/subspace_models.h"
 #include "methods/p15_vosch/vosch_descriptor.h"
 

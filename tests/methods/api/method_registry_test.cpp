@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 #include "methods/register_builtin.h"
 
 namespace perceptbench {

@@ -1,4 +1,4 @@
-#include "methods/api/params.h"
+#include "datasets/core/params_codec.h"
 
 #include <gtest/gtest.h>
 
