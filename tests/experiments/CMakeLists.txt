@@ -14,6 +14,7 @@ add_executable(experiments_test
   families/classification_test.cpp
   families/family_conformance_test.cpp
   families/kit/claims_test.cpp
+  families/kit/metric_sink_test.cpp
   families/kit/row_schema_test.cpp
   families/method_specs_test.cpp
   families/render_check_test.cpp

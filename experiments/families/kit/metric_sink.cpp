@@ -1,5 +1,7 @@
 #include "experiments/families/kit/metric_sink.h"
 
+#include "experiments/evaluators/timing_stats.h"
+
 namespace perceptbench::experiments::kit {
 
 void MetricSink::Add(const std::string& name, double value, reports::Direction direction) {
@@ -21,6 +23,12 @@ void MetricSink::AddMeanTiming(const std::string& name, const std::vector<double
   t.is_timing = true;
   t.repeats = samples_ms;
   report_->metrics.push_back(std::move(t));
+}
+
+void MetricSink::AddMedianTiming(const std::string& name, const std::vector<double>& samples_ms) {
+  if (samples_ms.empty()) return;
+  AddMeanTiming(name, samples_ms);
+  report_->metrics.back().value = evaluators::Median(samples_ms);
 }
 
 }  // namespace perceptbench::experiments::kit

@@ -20,6 +20,29 @@ std::optional<double> TimingField::Get(const reports::ResultRow& row) const {
   return it->second;
 }
 
+namespace {
+
+std::vector<std::pair<std::string, double>> PrefixEntries(const std::map<std::string, double>& map,
+                                                          const std::string& prefix) {
+  std::vector<std::pair<std::string, double>> out;
+  for (auto it = map.lower_bound(prefix); it != map.end() && it->first.compare(0, prefix.size(), prefix) == 0; ++it) {
+    out.emplace_back(it->first.substr(prefix.size()), it->second);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, double>> Entries(const reports::ResultRow& row,
+                                                    const KeyedField<ValueField>& family) {
+  return PrefixEntries(row.values, family.prefix());
+}
+
+std::vector<std::pair<std::string, double>> Entries(const reports::ResultRow& row,
+                                                    const KeyedField<TimingField>& family) {
+  return PrefixEntries(row.timings_ms, family.prefix());
+}
+
 void RowSchema::Declare(FieldSpec spec) {
   for (const FieldSpec& f : fields_) {
     PB_CHECK(!(f.name == spec.name && f.kind == spec.kind)) << "row field '" << spec.name << "' declared twice";

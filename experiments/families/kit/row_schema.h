@@ -15,6 +15,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "datasets/core/status.h"
@@ -107,6 +108,13 @@ class RowSchema {
   bool Declared(const std::string& key, FieldKind kind) const;
   std::vector<FieldSpec> fields_;
 };
+
+/// Every key of the keyed family `family` that `row` holds, without the family's prefix, with its value,
+/// in key order ("stage.icp" -> {"icp", ms}).
+std::vector<std::pair<std::string, double>> Entries(const reports::ResultRow& row,
+                                                    const KeyedField<ValueField>& family);
+std::vector<std::pair<std::string, double>> Entries(const reports::ResultRow& row,
+                                                    const KeyedField<TimingField>& family);
 
 template <class Field>
 Field KeyedField<Field>::At(const std::string& key) const {

@@ -59,6 +59,27 @@ TEST(RowSchemaTest, KeyedFieldOutsideItsFamilyIsAProgrammerError) {
   EXPECT_DEATH(schema.Value("nodes", "", ""), "declared twice");
 }
 
+TEST(RowSchemaTest, EntriesListAKeyedFamilyInKeyOrderWithoutItsPrefix) {
+  RowSchema schema;
+  const auto stage = schema.TimingFamily("stage.", "stage.<name>", "stage times");
+  const auto trace = schema.ValueFamily("eps_g@e", "eps_g@e<epoch>", "m", "trace");
+  reports::ResultRow row;
+  stage.At("stage.icp").Set(&row, 4.0);
+  stage.At("stage.crh").Set(&row, 1.5);
+  row.timings_ms["stagex"] = 9.0;  // shares no prefix with the family
+  row.timings_ms["recognize"] = 7.0;
+  trace.At("eps_g@e002").Set(&row, 0.2);
+  row.values["eps_g_final"] = 0.1;
+  const auto stages = Entries(row, stage);
+  ASSERT_EQ(stages.size(), 2u);
+  EXPECT_EQ(stages[0], (std::pair<std::string, double>{"crh", 1.5}));
+  EXPECT_EQ(stages[1], (std::pair<std::string, double>{"icp", 4.0}));
+  const auto traces = Entries(row, trace);
+  ASSERT_EQ(traces.size(), 1u);
+  EXPECT_EQ(traces[0], (std::pair<std::string, double>{"002", 0.2}));
+  EXPECT_TRUE(Entries(reports::ResultRow{}, stage).empty());
+}
+
 TEST(TrialRowsTest, RowsCarryTheTrialAndFailuresNameTheReason) {
   TrialRows rows("model=cup_00", {{"category", "cup"}});
   reports::ResultRow ok = rows.Start("gng");
