@@ -73,6 +73,44 @@ Result<std::vector<PaperClaim>> ReadClaims(const ConfigNode& claims) {
   return out;
 }
 
+Result<PaperTableColumn> ReadPaperTableColumn(const ConfigNode& item) {
+  PaperTableColumn c;
+  PB_ASSIGN_OR_RETURN(ConfigNode key, item.Child("key"));
+  PB_ASSIGN_OR_RETURN(c.key, key.AsString());
+  PB_RETURN_IF_ERROR(item.Read("header", &c.header));
+  if (c.header.empty()) c.header = c.key;
+  PB_ASSIGN_OR_RETURN(ConfigNode values, item.Child("values"));
+  PB_ASSIGN_OR_RETURN(c.values, values.AsDoubleList());
+  c.node = item;
+  return c;
+}
+
+// paper.tables: [{id, title?, columns: [{key, header?, values: [..]}]}].
+Result<std::vector<PaperTable>> ReadPaperTables(const ConfigNode& tables) {
+  std::vector<PaperTable> out;
+  PB_ASSIGN_OR_RETURN(auto items, tables.Elements());
+  for (const auto& item : items) {
+    PaperTable t;
+    PB_ASSIGN_OR_RETURN(ConfigNode id, item.Child("id"));
+    PB_ASSIGN_OR_RETURN(t.id, id.AsString());
+    if (!std::regex_match(t.id, std::regex("[a-z0-9][a-z0-9_]*"))) return id.Error("table id must be snake_case");
+    for (const auto& other : out) {
+      if (other.id == t.id) return id.Error("duplicate table id '" + t.id + "'");
+    }
+    PB_RETURN_IF_ERROR(item.Read("title", &t.title));
+    PB_ASSIGN_OR_RETURN(ConfigNode columns, item.Child("columns"));
+    PB_ASSIGN_OR_RETURN(auto column_items, columns.Elements());
+    if (column_items.empty()) return columns.Error("list at least one column");
+    for (const auto& c : column_items) {
+      PB_ASSIGN_OR_RETURN(PaperTableColumn column, ReadPaperTableColumn(c));
+      t.columns.push_back(std::move(column));
+    }
+    t.node = item;
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, std::optional<uint64_t> seed_override) {
@@ -154,6 +192,9 @@ Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, s
   }
   if (auto claims = paper.OptionalChild("claims")) {
     PB_ASSIGN_OR_RETURN(spec.claims, ReadClaims(*claims));
+  }
+  if (auto tables = paper.OptionalChild("tables")) {
+    PB_ASSIGN_OR_RETURN(spec.paper_tables, ReadPaperTables(*tables));
   }
   PB_RETURN_IF_ERROR(root.Read("stand_in_note", &spec.stand_in_note));
   long long seed = 1;

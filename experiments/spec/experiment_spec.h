@@ -47,6 +47,23 @@ struct PaperClaim {
   ConfigNode node;        // the entry, for errors found when the report is built
 };
 
+/// One column of a table the paper prints (paper.tables): its numbers row by row.
+struct PaperTableColumn {
+  std::string key;             // what of ours the column compares to (p01: a method label); the family checks it
+  std::string header;          // the paper's column header, e.g. "CVFH N=5"
+  std::vector<double> values;  // one per row of the paper's table, in its order
+  ConfigNode node;             // the column entry, for errors the family finds (file:line:col)
+};
+
+/// A table the paper prints, laid out next to ours by the family that reads it (e.g. p01 Table I,
+/// objects recognised per scene). The family names the table ids it reads; any other id is an error.
+struct PaperTable {
+  std::string id;     // snake_case, unique in the file
+  std::string title;  // "" = the family's default
+  std::vector<PaperTableColumn> columns;
+  ConfigNode node;    // the entry, for errors the family finds
+};
+
 struct ExperimentSpec {
   std::string file;       // path as given
   std::string id;         // snake_case, unique across experiments; output folder name
@@ -56,6 +73,7 @@ struct ExperimentSpec {
   std::vector<PublishedValue> published;  // paper.published
   std::vector<PublishedCurve> published_curves;  // paper.curves
   std::vector<PaperClaim> claims;                // paper.claims
+  std::vector<PaperTable> paper_tables;          // paper.tables
   std::string task;       // task family name (registry key)
   std::string stand_in_note;  // how our stand-in data differs from the paper's
   uint64_t seed = 1;      // experiment seed; every trial stream derives from (seed, trial id)

@@ -138,6 +138,39 @@ TEST(ExperimentSpecTest, MergeKeyIsReportedAsUnsupported) {
       << spec.status().message();
 }
 
+// paper.tables: a table the paper prints, column by column; the family that lays it out checks the keys.
+TEST(ExperimentSpecTest, ReadsPaperTablesColumnByColumn) {
+  std::string text = kSpec;
+  const std::string tables = R"(  tables:
+    - id: table1
+      title: "Table I"
+      columns:
+        - {key: cvfh_n5, header: "CVFH N=5", values: [2, 1, 3]}
+        - {key: vfh_n5, values: [1, 1, 2]}
+)";
+  text.insert(text.find("seed: 7"), tables);
+  auto spec = LoadExperimentSpec(WriteSpec("tables.yaml", text), false);
+  ASSERT_TRUE(spec.ok()) << spec.status().message();
+  ASSERT_EQ(spec->paper_tables.size(), 1u);
+  const PaperTable& t = spec->paper_tables[0];
+  EXPECT_EQ(t.id, "table1");
+  EXPECT_EQ(t.title, "Table I");
+  ASSERT_EQ(t.columns.size(), 2u);
+  EXPECT_EQ(t.columns[0].key, "cvfh_n5");
+  EXPECT_EQ(t.columns[0].header, "CVFH N=5");
+  EXPECT_EQ(t.columns[0].values, (std::vector<double>{2, 1, 3}));
+  EXPECT_EQ(t.columns[1].header, "vfh_n5");  // the key where no header is given
+
+  // A duplicate table id is reported at its position.
+  const std::string twice = tables + "    - {id: table1, columns: [{key: a, values: [1]}]}\n";
+  text = kSpec;
+  text.insert(text.find("seed: 7"), twice);
+  auto dup = LoadExperimentSpec(WriteSpec("tables_dup.yaml", text), false);
+  ASSERT_FALSE(dup.ok());
+  EXPECT_NE(dup.status().message().find("tables_dup.yaml:16:12: "), std::string::npos) << dup.status().message();
+  EXPECT_NE(dup.status().message().find("duplicate table id 'table1'"), std::string::npos) << dup.status().message();
+}
+
 TEST(ExperimentSpecTest, BadIdAndMissingFileAreClear) {
   std::string text = kSpec;
   text.replace(0, 14, "id: Demo-Table");
