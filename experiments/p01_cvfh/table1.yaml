@@ -22,6 +22,16 @@ paper:
       statement: "Sec. V, Table I: CVFH outperforms VFH, recognising more objects (31 vs 24 of 31 at N = 10)"
       higher: {name: "CVFH, N = 10", successes: correct_count/cvfh_n10, n: objects/cvfh_n10}
       than: {name: "VFH, N = 10", successes: correct_count/vfh_n10, n: objects/vfh_n10}
+  # Table I per scene, laid out next to ours (report table "table1"): key = our method label,
+  # values = objects recognised with a correct pose in scenes 1-8.
+  tables:
+    - id: table1
+      title: "Table I: recognition and pose estimation rates (objects with a correct pose / objects)"
+      columns:
+        - {key: cvfh_n5, header: "CVFH N=5", values: [2, 1, 3, 4, 3, 4, 4, 5]}
+        - {key: cvfh_n10, header: "CVFH N=10", values: [2, 2, 3, 4, 4, 5, 5, 6]}
+        - {key: vfh_n5, header: "VFH N=5", values: [2, 1, 3, 3, 2, 3, 3, 4]}
+        - {key: vfh_n10, header: "VFH N=10", values: [2, 1, 3, 3, 3, 4, 3, 5]}
 stand_in_note: >-
   The paper captured 8 real Kinect scenes of 6 real objects and judged poses visually. Here the
   objects are the procedural CAD stand-ins (cylinder, ball, book, open box, mug, bowl; variant 0,
@@ -76,13 +86,6 @@ methods:
   # p01_our_cvfh: PCL OUR-CVFH through the same pipeline (head-to-head row, no paper number).
   - {name: p01_our_cvfh, label: our_cvfh_n10, params: {num_candidates: 10}}
   - {name: p01_esf, label: esf_n10, params: {num_candidates: 10}}
-paper_table:
-  title: "Table I: recognition and pose estimation rates (objects with a correct pose / objects)"
-  columns:
-    - {method: cvfh_n5, header: "CVFH N=5", per_scene: [2, 1, 3, 4, 3, 4, 4, 5]}
-    - {method: cvfh_n10, header: "CVFH N=10", per_scene: [2, 2, 3, 4, 4, 5, 5, 6]}
-    - {method: vfh_n5, header: "VFH N=5", per_scene: [2, 1, 3, 3, 2, 3, 3, 4]}
-    - {method: vfh_n10, header: "VFH N=10", per_scene: [2, 1, 3, 3, 3, 4, 3, 5]}
 quick:
   scenes:
     objects_per_scene: [3]

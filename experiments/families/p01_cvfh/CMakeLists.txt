@@ -1,7 +1,14 @@
 # Paper p01 (Aldoma, Vincze, Rusu) task families: table-top recognition (Table I, randomized,
-# occlusion sweep, YCB) and real-data segmentation scoring (OSD).
+# occlusion sweep, YCB: params, models, scene, recognition of one scene, rows, report) and real-data
+# segmentation scoring (OSD).
 target_sources(pb_experiments PRIVATE
   osd_segmentation.cpp
+  tabletop_aggregate.cpp
+  tabletop_models.cpp
+  tabletop_params.cpp
   tabletop_recognition.cpp
+  tabletop_rows.cpp
+  tabletop_scene.cpp
+  tabletop_scoring.cpp
 )
 target_link_libraries(pb_experiments PUBLIC pb_scenes)

@@ -9,6 +9,22 @@
 // (BOP19 MSSD, experiments/evaluators/pose_metrics.h). Scenes: an explicit list of object counts
 // (Table I), a randomized count (with Wilson 95% intervals), or an occlusion sweep over the visible
 // fraction of a target object. Model sets: the procedural CAD library or YCB meshes.
+//
+// Experiment keys (besides the common ones):
+//   dataset: {kind: procedural, categories: [...], variant} | {kind: ycb, objects: [...]}
+//   affordance_labels: affordances.json       relative to the experiment file
+//   scenes: exactly one of {objects_per_scene: [..]}, {count, min_objects, max_objects},
+//           {visible_fraction_bins: [[low, high], ..], scenes_per_bin}; plus num_occluders,
+//           occluder_max_gap_m, min_gap_m, upright, max_scene_attempts, table_size_x_m / _y_m,
+//           min_in_frame_fraction, min_visible_px, max_view_redraws (tabletop_family.h)
+//   train_views: {kind, level, radius_m}      camera: {width, height}   noise: {model: none|kinect}
+//   segmentation: {...} (methods/common/tabletop_segmentation.h)
+//   evaluation: {correct_mssd_fraction, stable_pose_tolerance_deg}
+//   methods: [{name, label, params}]          registered PoseEstimators
+//   paper.tables: [{id: table1, title, columns: [{key: <method label>, header, values: [per scene]}]}]
+//                                             the paper's Table I, laid out next to ours (table1)
+// Code: tabletop_family.h (internals), tabletop_params.cpp, tabletop_models.cpp, tabletop_scene.cpp,
+// tabletop_scoring.cpp (recognition of one scene), tabletop_rows.cpp, tabletop_aggregate.cpp.
 #pragma once
 
 #include "experiments/runner/task_family.h"

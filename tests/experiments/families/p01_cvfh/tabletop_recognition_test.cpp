@@ -20,12 +20,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Spec(const std::string& scenes, const std::string& extra = "") {
+/// `paper`: the body of the paper block after its citation (e.g. a `tables:` entry), indented by 2.
+std::string Spec(const std::string& scenes, const std::string& extra = "", const std::string& paper = "") {
   return R"(id: tiny_p01
 title: tiny
 task: p01_tabletop_recognition
-paper: {citation: none}
-seed: 5
+paper:
+  citation: none
+)" + paper + R"(seed: 5
 dataset: {kind: procedural, categories: [cylinder, ball, book, open_box, mug, bowl]}
 affordance_labels: )" +
          std::string(PB_SOURCE_DIR) + R"(/experiments/p01_cvfh/affordances.json
@@ -68,11 +70,12 @@ class P01TabletopTest : public ::testing::Test {
 };
 
 TEST_F(P01TabletopTest, ScenesAreSegmentedAndEveryObjectIsScoredWithTable1Layout) {
-  auto report = Run(Spec("{objects_per_scene: [2, 3], num_occluders: 1, min_gap_m: 0.03}",
-                         R"(paper_table:
-  title: "Table I"
-  columns:
-    - {method: vfh_a, header: "VFH N=1", per_scene: [2, 1]}
+  auto report = Run(Spec("{objects_per_scene: [2, 3], num_occluders: 1, min_gap_m: 0.03}", "",
+                         R"(  tables:
+    - id: table1
+      title: "Table I"
+      columns:
+        - {key: vfh_a, header: "VFH N=1", values: [2, 1]}
 )"));
   ASSERT_TRUE(report.ok()) << report.status().message();
   EXPECT_EQ(report->rows.size(), 10u);  // (2 + 3 objects) x 2 methods
@@ -183,6 +186,19 @@ TEST_F(P01TabletopTest, BadSpecsAreRejectedBeforeAnyWork) {
   EXPECT_NE(two_modes.status().message().find("exactly one"), std::string::npos);
   auto too_many = RunExperiment(Write(Spec("{objects_per_scene: [7]}")), families_, o);
   ASSERT_FALSE(too_many.ok());
+  // paper.tables: a column must name a method label, and table1 is the only table laid out.
+  auto unknown_column = RunExperiment(
+      Write(Spec("{objects_per_scene: [2]}", "", "  tables:\n    - {id: table1, columns: [{key: nope, values: [1]}]}\n")),
+      families_, o);
+  ASSERT_FALSE(unknown_column.ok());
+  EXPECT_NE(unknown_column.status().message().find("not a method label of this experiment"), std::string::npos)
+      << unknown_column.status().message();
+  auto unknown_table = RunExperiment(
+      Write(Spec("{objects_per_scene: [2]}", "", "  tables:\n    - {id: table2, columns: [{key: vfh_a, values: [1]}]}\n")),
+      families_, o);
+  ASSERT_FALSE(unknown_table.ok());
+  EXPECT_NE(unknown_table.status().message().find("lays out table 'table1' only, not 'table2'"), std::string::npos)
+      << unknown_table.status().message();
 }
 
 }  // namespace

@@ -1,0 +1,188 @@
+// Internals of the "p01_tabletop_recognition" family (tabletop_recognition.h): its params, trial
+// plan, prepared models, scene drawing, row schema, recognition of one scene and aggregation, shared
+// by the planner (tabletop_recognition.cpp), the params reader (tabletop_params.cpp), the models and
+// training views (tabletop_models.cpp), the scene (tabletop_scene.cpp), the recognition of one scene
+// (tabletop_scoring.cpp), the rows (tabletop_rows.cpp) and the report (tabletop_aggregate.cpp).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "datasets/scenes/tabletop.h"
+#include "experiments/evaluators/pose_metrics.h"
+#include "experiments/families/kit/row_schema.h"
+#include "experiments/families/method_specs.h"
+#include "experiments/runner/worker_context.h"
+#include "experiments/spec/experiment_spec.h"
+#include "methods/api/pose_estimator.h"
+#include "methods/common/tabletop_segmentation.h"
+#include "methods/p01_cvfh/affordances/affordances.h"
+#include "renderers/views/view_sampling.h"
+
+namespace perceptbench {
+struct Registries;
+}
+
+namespace perceptbench::experiments::p01 {
+
+namespace aff = ::perceptbench::p01;  // stable planes and affordances (methods/p01_cvfh/affordances)
+
+/// The paper table (paper.tables) this family lays out next to ours: objects recognised per scene.
+inline constexpr const char* kPaperTableId = "table1";
+
+/// One method's column of the paper's Table I (paper.tables entry `table1`, column key = method label).
+struct PaperColumn {
+  std::string method;  // a method label
+  std::string header;
+  std::vector<int> per_scene;  // objects recognised per scene (paper Table I)
+};
+
+struct TabletopParams {
+  // --- models ---
+  std::string dataset_kind = "procedural";  // procedural | ycb
+  std::vector<std::string> categories;      // procedural
+  int variant = 0;                          // procedural variant of every category
+  std::vector<std::string> ycb_objects;     // ycb: folder names under <data>/ycb
+  std::string affordance_labels;            // path to the labels file ("" = none)
+  // --- scenes ---
+  std::vector<int> objects_per_scene;    // explicit list (Table I), or empty
+  int scene_count = 0;                   // randomized: this many scenes ...
+  int min_objects = 2, max_objects = 6;  // ... with a uniform object count in [min, max]
+  std::vector<std::pair<double, double>> visible_bins;  // occlusion sweep of the target (object 0)
+  int scenes_per_bin = 0;
+  TabletopSceneParams scene;
+  // Scene acceptance: the paper's Table I scenes hold only objects the camera sees, so a draw is kept
+  // only when every object is in view of camera 0: at least min_in_frame_fraction of its model points
+  // (sampled mesh vertices) project inside the image in front of the camera, and its rendered mask
+  // (after occlusion and sensor noise) has at least min_visible_px pixels. Otherwise the scene is
+  // redrawn (next "scene#k" stream), up to max_view_redraws draws; if none passes, the draw with the
+  // most objects in view is kept and the others are reported as not in view (outside the denominator).
+  double min_in_frame_fraction = 1.0;  // 1 = the whole object inside the image (no paper value)
+  int min_visible_px = -1;             // pixels; -1 = segmentation.min_cluster_points
+  int max_view_redraws = 40;           // draws per trial (not in the paper: a composition budget)
+  // --- sensing ---
+  int width = 640, height = 480;
+  std::string noise = "kinect";  // none | kinect
+  ViewSamplingParams train_views;
+  // --- pipeline and evaluation ---
+  TabletopSegmentationParams segmentation;
+  double correct_mssd_fraction = 0.1;       // paper-style "correct pose": MSSD <= 0.1 x diameter
+  double stable_pose_tolerance_deg = 15.0;  // RetrieveAffordances tolerance
+  std::vector<MethodSpec> methods;
+  std::string paper_table_title;
+  std::vector<PaperColumn> paper_columns;
+};
+
+/// Reads and validates the family's keys and the paper's Table I (paper.tables); every method is
+/// created once so a bad name or param fails before any work. Errors name file:line:col.
+Status ReadTabletopParams(const ExperimentSpec& spec, const Registries& registries, TabletopParams* p);
+
+/// One trial: a scene.
+struct TrialPlan {
+  std::string id;
+  int num_objects = 0;
+  int bin = -1;  // occlusion-sweep bin index, -1 otherwise
+  int scene_index = 0;
+};
+
+/// The trials in plan order: the listed scenes, the randomized scenes, or the sweep's bins x scenes.
+std::vector<TrialPlan> PlanTrials(const TabletopParams& p, uint64_t seed);
+
+/// Per-model data prepared once: evaluation points, symmetries, diameter, affordance model.
+struct PreparedModel {
+  CadModel model;
+  evaluators::ModelPoints points;
+  evaluators::SymmetryTransforms syms;
+  // A model with two continuous symmetries about non-parallel axes through one point (the ball) is
+  // symmetric under every rotation about that point. evaluators::SymmetryTransformations lists the
+  // rotations about each axis separately (not their compositions), which misses most of SO(3), so
+  // such a model is scored in closed form: MSSD = distance between the estimated and the true
+  // position of the centre, rotation error 0 (every rotation is a symmetry).
+  bool spherical = false;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // model frame, metres
+  double diameter = 0.0;
+  bool has_affordances = false;
+  aff::AffordanceModel affordances;
+};
+
+/// Loads the model set (procedural or YCB) and prepares every model. NotFound for absent YCB data.
+Result<std::vector<PreparedModel>> PrepareModels(const TabletopParams& p, uint64_t seed);
+
+/// The methods' training set: noise-free CAD renders from the view sphere (paper Sec. IV-A: 42 views).
+Result<PoseTrainingSet> RenderTrainingSet(const std::vector<PreparedModel>& models, const TabletopParams& p,
+                                          uint64_t seed, WorkerContext& context);
+
+/// The prepared model `id` (a programmer error when absent).
+const PreparedModel& FindModel(const std::vector<PreparedModel>& models, const std::string& id);
+
+/// The accepted draw of one trial's scene: composed, rendered with the sensor model, objects in view.
+struct SceneDraw {
+  TabletopSceneParams params;  // the trial's scene params (occluders, visibility bin)
+  Scene scene;
+  RenderedView view;             // camera 0, with the sensor model applied
+  std::vector<double> in_frame;  // per object (index k): fraction of model points inside the image
+  std::vector<int> visible_px;   // per object: rendered (noisy) mask pixels
+  std::vector<bool> in_view;     // per object: both thresholds met
+  int num_in_view = -1;
+  int draws = 0;                                // draws made until this one was accepted
+  double scene_ms = 0.0, render_ms = 0.0;       // wall time of all draws' composition and rendering
+};
+
+/// What every trial reads: the params, the prepared models and the trained methods.
+struct TrialInputs {
+  const TabletopParams* params;
+  const std::vector<PreparedModel>* models;
+  const std::vector<std::unique_ptr<PoseEstimator>>* methods;  // trained, in params->methods order
+  uint64_t seed;                                               // the experiment seed
+};
+
+/// Composes, renders and redraws the trial's scene until every object is in view (TabletopParams).
+Status DrawScene(const TrialPlan& trial, const TrialInputs& in, WorkerContext& context, SceneDraw* out);
+
+/// Segments the accepted draw (Sec. IV-B) and recognises every scored object with every method: one
+/// row per (object, method). An error when the segmentation fails.
+Result<std::vector<reports::ResultRow>> RecognizeScene(const TrialPlan& trial, const TrialInputs& in,
+                                                       const SceneDraw& draw);
+
+/// Every column of the family's rows.
+struct TabletopRows {
+  TabletopRows();
+  kit::RowSchema schema;
+  // Labels: the object, the scene, the prediction and the affordances (Sec. IV-C).
+  kit::LabelField model, category, role, scene, true_pose, predicted, predicted_pose, usable, hidden, hint;
+  // The scene and the object's view.
+  kit::ValueField bin, visible_fraction_mid, scene_objects, visible_px, in_frame_fraction, in_view, scene_draws;
+  // Segmentation.
+  kit::ValueField points_above_plane, segmentable, segmented, clusters_in_scene, cluster_points, cluster_purity;
+  // Recognition.
+  kit::ValueField correct, model_correct, topn_correct, hypotheses, mssd_over_diameter, rot_err_deg, trans_err_mm;
+  // Affordances of a correct recognition.
+  kit::ValueField stable_pose_correct, affordances_correct;
+  kit::KeyedField<kit::ValueField> aff_correct;      // "aff.<affordance>_correct"
+  kit::KeyedField<kit::ValueField> aff_hidden_true;  // "aff.<affordance>_hidden_true"
+  kit::TimingField scene_compose, scene_render, recognize, segmentation_plane, segmentation_cluster;
+  kit::KeyedField<kit::TimingField> stage;  // "stage.<name>": the segmentation's and the method's stages
+
+  kit::ValueField AffCorrect(const std::string& affordance) const;
+  kit::ValueField AffHiddenTrue(const std::string& affordance) const;
+};
+
+/// The family's row fields (built once).
+const TabletopRows& Rows();
+
+/// What the report is built from besides the rows.
+struct TabletopReportInput {
+  const TabletopParams* params;
+  const std::vector<TrialPlan>* trials;
+  std::vector<std::string> categories;  // per-category columns (model order); empty = as the rows give them
+};
+
+/// Metrics, the recognition / affordance / per-category tables, stage times, the occlusion sweep and
+/// the paper's Table I layout.
+Status AggregateTabletopRows(const std::vector<reports::ResultRow>& rows, const TabletopReportInput& in,
+                             reports::ExperimentReport* report);
+
+}  // namespace perceptbench::experiments::p01

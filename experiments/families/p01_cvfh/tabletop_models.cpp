@@ -1,0 +1,143 @@
+// The model set of the "p01_tabletop_recognition" family: loading (procedural CAD or YCB meshes),
+// the per-model data scoring needs (evaluation points, symmetries, diameter, affordances) and the
+// methods' training views.
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+
+#include "datasets/core/data_root.h"
+#include "datasets/core/rng.h"
+#include "datasets/mesh_io/mesh_loader.h"
+#include "datasets/procedural/cad_library.h"
+#include "experiments/families/p01_cvfh/tabletop_family.h"
+#include "renderers/views/organized_cloud.h"
+
+namespace perceptbench::experiments::p01 {
+namespace {
+
+/// "YcbMasterChefCan" -> "ycb_master_chef_can" (a snake_case model id).
+std::string YcbModelId(const std::string& name) {
+  std::string id;
+  for (char ch : name) {
+    if (std::isupper(static_cast<unsigned char>(ch)) && !id.empty()) id += '_';
+    id += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  }
+  return id;
+}
+
+Result<std::vector<CadModel>> LoadModels(const TabletopParams& p, uint64_t seed) {
+  std::vector<CadModel> models;
+  if (p.dataset_kind == "procedural") {
+    for (const auto& c : p.categories) {
+      PB_ASSIGN_OR_RETURN(CadModel m, procedural::MakeCadModel(c, p.variant, seed));
+      models.push_back(std::move(m));
+    }
+    return models;
+  }
+  for (const auto& name : p.ycb_objects) {
+    auto path = FindDataPath("ycb/" + name + "/textured_simple_reoriented.obj");
+    if (!path.ok()) return path.status();
+    const std::string id = YcbModelId(name);
+    PB_ASSIGN_OR_RETURN(CadModel m, LoadCadModel(*path, id, id));
+    models.push_back(std::move(m));
+  }
+  return models;
+}
+
+/// Marks `pm` spherical when two continuous symmetry axes cross at one point (PreparedModel).
+void DetectSphericalSymmetry(PreparedModel* pm) {
+  const std::vector<Symmetry>& symmetries = pm->model.symmetries;
+  for (size_t a = 0; a < symmetries.size() && !pm->spherical; ++a) {
+    for (size_t b = a + 1; b < symmetries.size() && !pm->spherical; ++b) {
+      const Symmetry& sa = symmetries[a];
+      const Symmetry& sb = symmetries[b];
+      if (sa.kind != Symmetry::Kind::kContinuous || sb.kind != Symmetry::Kind::kContinuous) continue;
+      const bool crossing = sa.axis.normalized().cross(sb.axis.normalized()).norm() > 1e-3;
+      // Both axes pass through sa.offset: sb's axis line contains sa.offset.
+      const Eigen::Vector3d d = sa.offset - sb.offset;
+      const bool common_point = (d - d.dot(sb.axis.normalized()) * sb.axis.normalized()).norm() < 1e-6;
+      if (crossing && common_point) {
+        pm->spherical = true;
+        pm->centre = sa.offset;
+      }
+    }
+  }
+}
+
+/// `labels`: the affordance labels file, nullptr without one.
+Result<PreparedModel> PrepareModel(const CadModel& m, const aff::AffordanceLabels* labels) {
+  PreparedModel pm;
+  pm.model = m;
+  const auto& verts = m.mesh->vertices;
+  const size_t stride = std::max<size_t>(1, verts.size() / 1500);  // about 1500 evaluation points
+  for (size_t i = 0; i < verts.size(); i += stride) pm.points.push_back(verts[i].cast<double>());
+  auto syms = evaluators::SymmetryTransformations(m.symmetries);
+  if (!syms.ok()) return syms.status().WithContext(m.id);
+  pm.syms = std::move(syms).value();
+  DetectSphericalSymmetry(&pm);
+  pm.diameter = m.mesh->Diameter();
+  if (labels == nullptr) return pm;
+  const aff::ModelAffordanceLabels* l = labels->Find(m);
+  if (l == nullptr) return pm;
+  PB_ASSIGN_OR_RETURN(pm.affordances, aff::BuildAffordanceModel(m, *l));
+  pm.has_affordances = true;
+  return pm;
+}
+
+}  // namespace
+
+Result<std::vector<PreparedModel>> PrepareModels(const TabletopParams& p, uint64_t seed) {
+  PB_ASSIGN_OR_RETURN(std::vector<CadModel> models, LoadModels(p, seed));
+  aff::AffordanceLabels labels;
+  const bool with_labels = !p.affordance_labels.empty();
+  if (with_labels) {
+    PB_ASSIGN_OR_RETURN(labels, aff::LoadAffordanceLabels(p.affordance_labels));
+  }
+  std::vector<PreparedModel> prepared;
+  for (const auto& m : models) {
+    PB_ASSIGN_OR_RETURN(PreparedModel pm, PrepareModel(m, with_labels ? &labels : nullptr));
+    prepared.push_back(std::move(pm));
+  }
+  return prepared;
+}
+
+Result<PoseTrainingSet> RenderTrainingSet(const std::vector<PreparedModel>& models, const TabletopParams& p,
+                                          uint64_t seed, WorkerContext& context) {
+  PB_ASSIGN_OR_RETURN(std::vector<Pose> poses, SampleViews(p.train_views));
+  PoseTrainingSet training;
+  const CameraIntrinsics K = CameraIntrinsics::KinectV1(p.width, p.height);
+  RenderOptions options;
+  options.mask = false;
+  for (const auto& pm : models) {
+    training.models.push_back(pm.model);
+    for (size_t k = 0; k < poses.size(); ++k) {
+      PB_ASSIGN_OR_RETURN(RenderedView view, context.RenderCached(pm.model.id, *pm.model.mesh, K, poses[k], options));
+      auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
+      ToOrganizedCloud(view, cloud.get());
+      TrainingView tv;
+      tv.model_id = pm.model.id;
+      char id[160];
+      std::snprintf(id, sizeof(id), "%s/view_%03zu", pm.model.id.c_str(), k);
+      tv.view.id = id;
+      tv.view.cloud = cloud;
+      tv.view.intrinsics = K;
+      tv.view.seed = StreamSeed(seed, id, "method");
+      tv.T_cam_obj = poses[k].inverse();
+      training.views.push_back(std::move(tv));
+    }
+  }
+  return training;
+}
+
+const PreparedModel& FindModel(const std::vector<PreparedModel>& models, const std::string& id) {
+  for (const auto& pm : models) {
+    if (pm.model.id == id) return pm;
+  }
+  PB_CHECK(false) << "unknown model " << id;
+  return models.front();
+}
+
+}  // namespace perceptbench::experiments::p01
