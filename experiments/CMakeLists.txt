@@ -20,10 +20,12 @@ add_library(pb_experiments STATIC
   runner/worker_context.cpp
   families/classification.cpp
   families/kit/claims.cpp
+  families/kit/classification_summary.cpp
   families/kit/group_summaries.cpp
   families/kit/metric_sink.cpp
   families/kit/row_index.cpp
   families/kit/row_schema.cpp
+  families/kit/trained_classifiers.cpp
   families/kit/trial_rows.cpp
   families/method_specs.cpp
   families/register_builtin_families.cpp
