@@ -1,6 +1,6 @@
 # pb_worlds: procedural indoor buildings (layout, planar structure, furniture and objects), their
-# exports (mesh, JSON, map_server occupancy grids, planes-only model). Above pb_scenes (objects are
-# placed with the table-top composer); no PCL headers.
+# exports (mesh, JSON, map_server occupancy grids, planes-only model) and routes through them.
+# Above pb_scenes (objects are placed with the table-top composer); no PCL headers.
 add_library(pb_worlds STATIC
   building.cpp
   building_export.cpp
@@ -9,6 +9,8 @@ add_library(pb_worlds STATIC
   layout.cpp
   map_server_reader.cpp
   occupancy_grid.cpp
+  path_planner.cpp
+  routes.cpp
   structure.cpp
 )
-target_link_libraries(pb_worlds PUBLIC pb_scenes PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
+target_link_libraries(pb_worlds PUBLIC pb_scenes pb_trajectories PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
