@@ -1,5 +1,5 @@
 # pb_evaluators: metrics as pure free functions (classification, 6-DoF pose incl. BOP MSSD/MSPD/VSD,
-# geometry, curves, timing). Eigen only (no PCL/OpenCV) so it compiles in seconds.
+# geometry, curves, timing, trajectories). Eigen only (no PCL/OpenCV) so it compiles in seconds.
 add_library(pb_evaluators STATIC
   classification_metrics.cpp
   curve_metrics.cpp
@@ -10,6 +10,7 @@ add_library(pb_evaluators STATIC
   proportion_intervals.cpp
   surface_metrics.cpp
   timing_stats.cpp
+  trajectory_metrics.cpp
   vsd.cpp
 )
 target_link_libraries(pb_evaluators PUBLIC pb_options)

@@ -7,6 +7,7 @@ add_executable(evaluators_test
   pose_recall_test.cpp
   surface_metrics_test.cpp
   timing_stats_test.cpp
+  trajectory_metrics_test.cpp
   vsd_test.cpp
 )
 target_link_libraries(evaluators_test PRIVATE pb_evaluators pb_datasets GTest::gtest_main)
