@@ -81,6 +81,7 @@ struct BuildingParams {
   double stair_min_tread_m = 0.18;
   double stair_landing_m = 1.0;
   // --- furniture and objects ---
+  bool furnished = true;             // false: the bare structure (walls, slabs, stairs) only
   std::vector<RoomTypeWeight> room_types = DefaultRoomTypeWeights();
   std::vector<CooccurrenceEntry> cooccurrence = DefaultCooccurrence();
   int objects_per_surface_min = 1;   // objects drawn per supporting surface (uniform in [min, max])
@@ -114,6 +115,7 @@ struct BuildingParams {
     f("stair_max_riser_m", stair_max_riser_m);
     f("stair_min_tread_m", stair_min_tread_m);
     f("stair_landing_m", stair_landing_m);
+    f("furnished", furnished);
     f("room_types", room_types);
     f("cooccurrence", cooccurrence);
     f("objects_per_surface_min", objects_per_surface_min);

@@ -230,6 +230,7 @@ Status FurnishRoom(Building* b, const Room& r, Rng& rng) {
 }  // namespace
 
 Status Furnish(Building* b) {
+  if (!b->params.furnished) return Status::Ok();
   Rng rng(StreamSeed(b->seed, "building", "worlds_furniture"));
   for (const Room& r : b->rooms) PB_RETURN_IF_ERROR(FurnishRoom(b, r, rng).WithContext(r.name));
   return Status::Ok();

@@ -1,6 +1,8 @@
-# Sensor models applied after rendering: Kinect v1 structured light, rotating multi-beam LIDAR.
+# Sensor models applied after rendering: Kinect v1 structured light, rotating multi-beam LIDAR,
+# planar laser scanner.
 target_sources(pb_renderers PRIVATE
   kinect_model.cpp
+  laser_scan.cpp
   lidar_model.cpp
   sensor_params_json.cpp
 )

@@ -1,9 +1,11 @@
-# worlds_test: buildings, their exports and occupancy grids (its own executable: links no renderer).
+# worlds_test: buildings, their exports, occupancy grids and routes (its own executable; it links
+# pb_renderers only for the laser scanner checked against the grid).
 add_executable(worlds_test
   building_test.cpp
   building_export_test.cpp
+  laser_scan_grid_test.cpp
   occupancy_grid_test.cpp
   routes_test.cpp
 )
-target_link_libraries(worlds_test PRIVATE pb_worlds nlohmann_json::nlohmann_json yaml-cpp GTest::gtest_main)
+target_link_libraries(worlds_test PRIVATE pb_worlds pb_renderers nlohmann_json::nlohmann_json yaml-cpp GTest::gtest_main)
 gtest_discover_tests(worlds_test DISCOVERY_TIMEOUT 120)

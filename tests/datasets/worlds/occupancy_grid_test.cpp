@@ -45,8 +45,11 @@ TEST(OccupancyGridTest, CellsAgreeWithWalls) {
           } else {
             // In a room and not in a wall: free, unless over the stairwell's opening in the slab.
             ASSERT_NE(g.at(ix, iy), OccupancyGrid::kUnknown);
-            if (g.at(ix, iy) == OccupancyGrid::kFree) ++free;
-            else ASSERT_EQ(b->rooms[b->RoomAt(f, g.CellCentre(ix, iy))].type, RoomType::kStairwell);
+            if (g.at(ix, iy) == OccupancyGrid::kFree) {
+              ++free;
+            } else {
+              ASSERT_EQ(b->rooms[b->RoomAt(f, g.CellCentre(ix, iy))].type, RoomType::kStairwell);
+            }
           }
         }
       }
@@ -102,7 +105,9 @@ TEST(OccupancyGridTest, EveryRoomIsReachableInTheGridFromTheCorridor) {
         }
       }
       for (const Room& r : b->rooms) {
-        if (r.floor == f) EXPECT_TRUE(reached.count(r.id)) << r.name;
+        if (r.floor == f) {
+          EXPECT_TRUE(reached.count(r.id)) << r.name;
+        }
       }
     }
   }

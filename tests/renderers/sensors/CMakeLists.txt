@@ -1,5 +1,6 @@
 target_sources(renderers_test PRIVATE
   kinect_model_test.cpp
+  laser_scan_test.cpp
   lidar_model_test.cpp
   sensor_params_json_test.cpp
 )
