@@ -59,7 +59,10 @@ struct RpeResult {
 /// associated poses), j the pose `delta` after i: delta frames (delta_in_seconds false, integer
 /// delta >= 1), or the associated pose whose time is closest to t_i + delta seconds (pairs whose
 /// t_i + delta passes the last pose are left out; evaluate_rpe.py --delta_unit s). InvalidInput when
-/// no pair remains or delta is not positive.
+/// no pair remains or delta is not positive. Note: the benchmark's evaluate_rpe.py computes
+/// (P_i^-1 P_j)(Q_i^-1 Q_j)^-1, a conjugate of the paper's E_i: the same rotation angle, but a
+/// translation norm that differs when the relative rotations do (0.1002 m instead of 0.1 m for a 1 m
+/// step with 10 % and 1 degree of drift); this follows the paper.
 Result<RpeResult> RelativePoseError(const Trajectory& ground_truth, const Trajectory& estimate, double delta,
                                     bool delta_in_seconds, double max_difference_s = 0.02);
 
