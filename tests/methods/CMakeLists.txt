@@ -6,7 +6,6 @@ add_executable(methods_test
   api/extraction_cache_test.cpp
   api/label_ranking_test.cpp
   api/method_registry_test.cpp
-  api/params_test.cpp
   api/stage_times_test.cpp
   api/serial_kdtree_test.cpp
   baselines/vfh_nn/vfh_nn_test.cpp
