@@ -34,4 +34,18 @@ std::vector<int> StratifiedFolds(const std::vector<std::string>& labels, int fol
   return fold;
 }
 
+FoldSplit SplitFold(const std::vector<int>& fold, int test_fold) {
+  FoldSplit split;
+  for (size_t i = 0; i < fold.size(); ++i) (fold[i] == test_fold ? split.test : split.train).push_back(i);
+  return split;
+}
+
+double MeanTrainingSize(const std::vector<int>& fold, int folds) {
+  double sum = 0;
+  for (int k = 0; k < folds; ++k) {
+    sum += static_cast<double>(std::count_if(fold.begin(), fold.end(), [&](int x) { return x != k; }));
+  }
+  return folds > 0 ? sum / folds : 0.0;
+}
+
 }  // namespace perceptbench::experiments

@@ -3,6 +3,7 @@
 // re-plans the whole experiment per fold). Scores over the folds: evaluators::ComputeFoldStats.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -16,5 +17,15 @@ namespace perceptbench::experiments {
 /// Deterministic for (labels, folds, seed, stream, class_order). folds < 1 gives all zeros.
 std::vector<int> StratifiedFolds(const std::vector<std::string>& labels, int folds, uint64_t seed,
                                  const std::string& stream, const std::vector<std::string>& class_order = {});
+
+/// The k-fold split for test fold `test_fold`: the indices of `fold` in order whose fold is not
+/// `test_fold` (the training samples) and those whose fold is (the test samples).
+struct FoldSplit {
+  std::vector<size_t> train, test;
+};
+FoldSplit SplitFold(const std::vector<int>& fold, int test_fold);
+
+/// Mean training-set size over the test folds 0..folds-1 (every sample whose fold differs).
+double MeanTrainingSize(const std::vector<int>& fold, int folds);
 
 }  // namespace perceptbench::experiments

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <regex>
 
 #include "datasets/core/atomic_file.h"
@@ -171,6 +172,45 @@ Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, s
   }
   spec.config_hash = Sha256Builder().Add(TrialConfigText(root)).Add(static_cast<long long>(spec.seed)).Hex();
   return spec;
+}
+
+Result<PublishedMatrix> ReadPublishedMatrix(const ConfigNode& node, size_t rows, size_t cols) {
+  PB_ASSIGN_OR_RETURN(auto items, node.Elements());
+  if (rows && items.size() != rows) return node.Error("expected " + std::to_string(rows) + " rows");
+  PublishedMatrix m;
+  for (const auto& item : items) {
+    PB_ASSIGN_OR_RETURN(auto cells, item.Elements());
+    std::vector<std::optional<double>> row;
+    for (const auto& cell : cells) {
+      if (cell.yaml().IsNull() || (cell.IsScalar() && cell.yaml().Scalar() == "x")) {
+        cell.AcceptSubtree();
+        row.push_back(std::nullopt);
+      } else {
+        PB_ASSIGN_OR_RETURN(double v, cell.AsDouble());
+        row.push_back(v);
+      }
+    }
+    if (cols && row.size() != cols) return item.Error("expected " + std::to_string(cols) + " values");
+    m.push_back(std::move(row));
+  }
+  return m;
+}
+
+Result<std::map<std::string, double>> ReadPublishedByName(const ConfigNode& node,
+                                                          const std::vector<std::string>& names,
+                                                          const std::string& what, double min, double max) {
+  PB_ASSIGN_OR_RETURN(auto entries, node.Entries());
+  std::map<std::string, double> out;
+  for (const auto& [key, value] : entries) {
+    if (std::find(names.begin(), names.end(), key) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      return value.Error("unknown " + what + "; expected one of " + list);
+    }
+    PB_ASSIGN_OR_RETURN(double v, value.AsDouble(min, max));
+    out[key] = v;
+  }
+  return out;
 }
 
 }  // namespace perceptbench::experiments

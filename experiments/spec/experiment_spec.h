@@ -69,6 +69,20 @@ struct ExperimentSpec {
   ConfigNode root;        // the resolved document, for the family's own keys
 };
 
+/// A table of numbers the paper prints, row major: nullopt where the paper leaves a cell empty.
+using PublishedMatrix = std::vector<std::vector<std::optional<double>>>;
+
+/// Reads a paper table a family's table spec carries (e.g. a printed confusion matrix): a list of
+/// rows of numbers, `x` or null for a cell the paper leaves empty. `rows` / `cols` > 0 give the
+/// expected shape; a wrong count is an error at the list or the row (file:line:col).
+Result<PublishedMatrix> ReadPublishedMatrix(const ConfigNode& node, size_t rows, size_t cols);
+
+/// Reads a mapping of names to numbers in [min, max] (a paper's per-class counts). A key that is not
+/// in `names` is an error "unknown <what>; expected one of <names>" at that key.
+Result<std::map<std::string, double>> ReadPublishedByName(const ConfigNode& node,
+                                                          const std::vector<std::string>& names,
+                                                          const std::string& what, double min, double max);
+
 /// Loads and validates the common keys. `quick` merges the file's `quick:` block over the document
 /// (each override must target an existing key). `seed_override` replaces `seed`.
 Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick,

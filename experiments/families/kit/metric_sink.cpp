@@ -1,5 +1,7 @@
 #include "experiments/families/kit/metric_sink.h"
 
+#include "experiments/evaluators/timing_stats.h"
+
 namespace perceptbench::experiments::kit {
 
 void MetricSink::Add(const std::string& name, double value, reports::Direction direction) {
@@ -17,6 +19,17 @@ void MetricSink::AddMeanTiming(const std::string& name, const std::vector<double
   double s = 0;
   for (double x : samples_ms) s += x;
   t.value = s / samples_ms.size();
+  t.direction = reports::Direction::kLowerIsBetter;
+  t.is_timing = true;
+  t.repeats = samples_ms;
+  report_->metrics.push_back(std::move(t));
+}
+
+void MetricSink::AddMedianTiming(const std::string& name, const std::vector<double>& samples_ms) {
+  if (samples_ms.empty()) return;
+  reports::Metric t;
+  t.name = name;
+  t.value = evaluators::Median(samples_ms);
   t.direction = reports::Direction::kLowerIsBetter;
   t.is_timing = true;
   t.repeats = samples_ms;

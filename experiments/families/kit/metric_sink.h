@@ -16,6 +16,8 @@ class MetricSink {
   void Add(const std::string& name, double value, reports::Direction direction);
   /// A timing metric (lower is better) whose value is the mean of `samples_ms`; nothing when empty.
   void AddMeanTiming(const std::string& name, const std::vector<double>& samples_ms);
+  /// A timing metric whose value is the median of `samples_ms` (numpy's median); nothing when empty.
+  void AddMedianTiming(const std::string& name, const std::vector<double>& samples_ms);
 
  private:
   reports::ExperimentReport* report_;

@@ -43,10 +43,14 @@ class RowIndex {
   std::vector<std::string> Groups(const std::string& method) const;
   /// Failed rows of `method` (skipped rows are not counted).
   int Failed(const std::string& method) const;
+  /// Failed rows of `method` in `group`, in plan order (empty when there are none): for metrics that
+  /// count a failure as a wrong answer (a classifier's accuracy over every test sample).
+  const RowRefs& FailedRows(const std::string& method, const std::string& group = "") const;
 
  private:
   std::map<std::string, std::map<std::string, RowRefs>> ok_;
   std::map<std::string, int> failed_;
+  std::map<std::string, std::map<std::string, RowRefs>> failed_rows_;
 };
 
 }  // namespace perceptbench::experiments::kit

@@ -45,6 +45,17 @@ TEST(StratifiedFoldsTest, AreStratifiedBalancedAndSeeded) {
 
 // Classes are dealt in class_order, then alphabetically: with one sample per class and 3 folds the
 // first three classes dealt get folds 0, 1, 2.
+TEST(StratifiedFoldsTest, SplitFoldSeparatesTheTestFoldAndTrainingSizesAverage) {
+  const std::vector<int> fold = {0, 1, 2, 0, 1, 0};
+  const FoldSplit split = SplitFold(fold, 0);
+  EXPECT_EQ(split.test, (std::vector<size_t>{0, 3, 5}));
+  EXPECT_EQ(split.train, (std::vector<size_t>{1, 2, 4}));
+  EXPECT_TRUE(SplitFold(fold, 3).test.empty());
+  // Training sizes 3, 4, 5 for test folds 0, 1, 2.
+  EXPECT_DOUBLE_EQ(MeanTrainingSize(fold, 3), 4.0);
+  EXPECT_DOUBLE_EQ(MeanTrainingSize(fold, 0), 0.0);
+}
+
 TEST(StratifiedFoldsTest, ClassOrderDecidesWhoIsDealtFirst) {
   const std::vector<std::string> labels = {"a", "b", "c", "d"};
   EXPECT_EQ(StratifiedFolds(labels, 3, 7, "s"), (std::vector<int>{0, 1, 2, 0}));

@@ -47,6 +47,39 @@ TEST(ExperimentSpecTest, ReadsCommonKeysAndPublishedValues) {
   EXPECT_DOUBLE_EQ(spec->tolerances.at("accuracy"), 0.02);
 }
 
+TEST(ExperimentSpecTest, ReadsPaperMatricesWithEmptyCellsAndNamedValues) {
+  const std::string text = std::string(kSpec) +
+                           "grid: [[0.42, x, null], [0.61, 0.71, 0.73]]\n"
+                           "counts: {car: 8, pole: 2}\n"
+                           "bad_counts: {car: 8, tractor: 1}\n";
+  auto spec = LoadExperimentSpec(WriteSpec("m.yaml", text), false);
+  ASSERT_TRUE(spec.ok()) << spec.status().message();
+  const ConfigNode grid = spec->root.Child("grid").value();
+  auto m = ReadPublishedMatrix(grid, 2, 3);
+  ASSERT_TRUE(m.ok()) << m.status().message();
+  EXPECT_DOUBLE_EQ(*(*m)[0][0], 0.42);
+  EXPECT_FALSE((*m)[0][1].has_value());  // "x": the paper leaves the cell empty
+  EXPECT_FALSE((*m)[0][2].has_value());  // null
+  EXPECT_DOUBLE_EQ(*(*m)[1][2], 0.73);
+  auto wrong_rows = ReadPublishedMatrix(grid, 3, 3);
+  ASSERT_FALSE(wrong_rows.ok());
+  EXPECT_NE(wrong_rows.status().message().find("expected 3 rows"), std::string::npos);
+  auto wrong_cols = ReadPublishedMatrix(grid, 2, 4);
+  ASSERT_FALSE(wrong_cols.ok());
+  EXPECT_NE(wrong_cols.status().message().find("expected 4 values"), std::string::npos);
+
+  const std::vector<std::string> classes = {"car", "pole"};
+  auto counts = ReadPublishedByName(spec->root.Child("counts").value(), classes, "class", 0, 100);
+  ASSERT_TRUE(counts.ok()) << counts.status().message();
+  EXPECT_DOUBLE_EQ(counts->at("car"), 8);
+  EXPECT_DOUBLE_EQ(counts->at("pole"), 2);
+  auto bad = ReadPublishedByName(spec->root.Child("bad_counts").value(), classes, "class", 0, 100);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("unknown class; expected one of car, pole"), std::string::npos)
+      << bad.status().message();
+  EXPECT_FALSE(ReadPublishedByName(spec->root.Child("counts").value(), classes, "class", 0, 5).ok());  // 8 > 5
+}
+
 TEST(ExperimentSpecTest, QuickOverridesMergeAndChangeTheHash) {
   const std::string path = WriteSpec("b.yaml", kSpec);
   auto full = LoadExperimentSpec(path, false);

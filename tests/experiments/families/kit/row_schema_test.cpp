@@ -1,11 +1,12 @@
 // Typed rows (experiments/families/kit/row_schema.h, trial_rows.h, row_index.h): fields write and read
-// the row's maps, undeclared keys are caught, rows are grouped and summarised.
+// the row's maps, undeclared keys are caught, rows are grouped and summarised; timing metrics.
 #include "experiments/families/kit/row_schema.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/row_index.h"
 #include "experiments/families/kit/trial_rows.h"
 
@@ -97,6 +98,10 @@ TEST(RowIndexTest, GroupsOkRowsAndSummarises) {
   EXPECT_EQ(index.Ok("m", "g2").size(), 1u);
   EXPECT_EQ(index.Ok("other", "g1").size(), 0u);
   EXPECT_EQ(index.Failed("m"), 1);
+  ASSERT_EQ(index.FailedRows("m", "g2").size(), 1u);
+  EXPECT_EQ(index.FailedRows("m", "g2")[0], &rows[4]);
+  EXPECT_TRUE(index.FailedRows("m", "g1").empty());
+  EXPECT_TRUE(index.FailedRows("other").empty());
   EXPECT_EQ(index.AllOk("m").size(), 4u);
   EXPECT_EQ(index.Groups("m"), (std::vector<std::string>{"g1", "g2"}));
   const auto s = Summarize(index.Ok("m", "g1"), x);
@@ -106,6 +111,18 @@ TEST(RowIndexTest, GroupsOkRowsAndSummarises) {
   EXPECT_DOUBLE_EQ(s->sd, 1.0);
   EXPECT_EQ(Summarize(index.Ok("m", "g2"), x)->sd, 0.0);
   EXPECT_FALSE(Summarize({}, x).has_value());
+}
+
+TEST(MetricSinkTest, MedianTimingKeepsItsSamples) {
+  reports::ExperimentReport report;
+  MetricSink sink(&report);
+  sink.AddMedianTiming("classify_ms/a", {4.0, 1.0, 3.0, 2.0});
+  sink.AddMedianTiming("classify_ms/none", {});
+  ASSERT_EQ(report.metrics.size(), 1u);
+  EXPECT_DOUBLE_EQ(report.metrics[0].value, 2.5);
+  EXPECT_TRUE(report.metrics[0].is_timing);
+  EXPECT_EQ(report.metrics[0].direction, reports::Direction::kLowerIsBetter);
+  EXPECT_EQ(report.metrics[0].repeats, (std::vector<double>{4.0, 1.0, 3.0, 2.0}));
 }
 
 }  // namespace
