@@ -9,7 +9,6 @@
 #include <random>
 
 #include "datasets/core/rng.h"
-#include "datasets/procedural/cad_library.h"
 #include "datasets/procedural/mesh_ops.h"
 #include "datasets/procedural/primitives.h"
 #include "datasets/raycast/ray_caster.h"
@@ -32,43 +31,6 @@ double DiffDeg(double a, double b) {
 }
 
 double U(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-
-// Facade section: a wall slab facing +x with window frames, sills, pilasters and an optional cornice.
-// Model frame: ground at z = 0 before centring (CenterOnBounds centres it like the CAD library).
-Mesh MakeFacade(Rng& rng) {
-  const double width = U(rng, 4.0, 12.0), height = U(rng, 3.0, 9.0), thick = U(rng, 0.25, 0.5);
-  auto box = [](double sx, double sy, double sz, const Eigen::Vector3d& c) {
-    Mesh b = procedural::MakeBox(sx, sy, sz);
-    Eigen::Affine3d t = Eigen::Affine3d::Identity();
-    t.translation() = c;
-    procedural::TransformMesh(b, t);
-    return b;
-  };
-  Mesh m = box(thick, width, height, {0, 0, height / 2});
-  const double front = thick / 2;
-  const double bay = U(rng, 1.6, 2.6), storey = U(rng, 2.8, 3.4);
-  const int cols = std::max(1, static_cast<int>(width / bay)), rows = std::max(1, static_cast<int>(height / storey));
-  const double win_w = U(rng, 0.7, 1.2), win_h = U(rng, 1.0, 1.6), frame = 0.08, depth = U(rng, 0.05, 0.15);
-  for (int r = 0; r < rows; ++r) {
-    const double zc = (r + 0.55) * height / rows;
-    for (int c = 0; c < cols; ++c) {
-      const double yc = -width / 2 + (c + 0.5) * width / cols;
-      // Frame: two jambs, a head and a protruding sill.
-      m.Append(box(depth, frame, win_h, {front + depth / 2, yc - win_w / 2, zc}));
-      m.Append(box(depth, frame, win_h, {front + depth / 2, yc + win_w / 2, zc}));
-      m.Append(box(depth, win_w + frame, frame, {front + depth / 2, yc, zc + win_h / 2}));
-      m.Append(box(2.5 * depth, win_w + 0.2, 0.08, {front + 1.25 * depth, yc, zc - win_h / 2}));
-    }
-  }
-  if (std::bernoulli_distribution(0.5)(rng)) {  // pilasters between the bays
-    for (int c = 0; c <= cols; ++c) {
-      m.Append(box(0.15, 0.35, height, {front + 0.075, -width / 2 + c * width / cols, height / 2}));
-    }
-  }
-  if (std::bernoulli_distribution(0.5)(rng)) m.Append(box(0.35, width, 0.3, {front + 0.175, 0, height - 0.15}));
-  m.colors.assign(m.vertices.size(), Eigen::Vector3f(0.75f, 0.7f, 0.62f));
-  return m;
-}
 
 // One point per beam of the given directions that hits instance `target` (no hit of anything else in
 // front of it). Directions are in the world frame (the sensor frame is a pure translation).
@@ -178,22 +140,6 @@ Sample ToSample(const Segment& segment, uint64_t seed) {
   return s;
 }
 
-Result<CadModel> MakeUrbanModel(const std::string& label, int variant, uint64_t seed) {
-  if (label != "building") return procedural::MakeCadModel(label, variant, seed);
-  if (variant < 0) return InvalidInput("MakeUrbanModel: variant must be >= 0");
-  CadModel m;
-  m.id = procedural::CadModelId("facade", variant);
-  m.category = "building";
-  Rng rng(StreamSeed(seed, m.id, "p03_facade"));
-  auto mesh = std::make_shared<Mesh>(MakeFacade(rng));
-  procedural::CenterOnBounds(*mesh);
-  PB_RETURN_IF_ERROR(mesh->Validate().WithContext("facade " + m.id));
-  m.mesh = mesh;
-  m.metadata["environment"] = "outdoor";
-  m.metadata["description"] = "building facade section with window frames";
-  return m;
-}
-
 Status FieldParams::Validate() const {
   auto bad = [](const std::string& f, const std::string& why) { return InvalidInput("FieldParams." + f + ": " + why); };
   for (const auto& [label, n] : class_counts) {
@@ -240,27 +186,57 @@ Status CadTemplateParams::Validate() const {
   return Status::Ok();
 }
 
-Result<std::vector<Segment>> MakeFieldSegments(const FieldParams& params, uint64_t seed) {
-  PB_RETURN_IF_ERROR(params.Validate());
-  PB_ASSIGN_OR_RETURN(const LidarBeams beams, LidarBeamTable(params.lidar));
-  const int num_cols = LidarNumColumns(params.lidar);
-  Rng layout(StreamSeed(seed, "p03_field", "street_layout"));
+namespace {
 
-  // Objects in class order, then dealt to random positions along the street.
-  std::vector<std::pair<std::string, int>> todo;
+// Lateral offset from the vehicle's lane centre and heading of a field object, by class (street
+// layout, a choice). `side`: +1 left (y > 0), -1 right. Draws from `layout` in a fixed order.
+void StreetPose(const std::string& label, int side, Rng& layout, double* lateral, double* yaw) {
+  const double face_road = side > 0 ? -kPi / 2 : kPi / 2;  // +x of the model towards the vehicle
+  if (label == "car") {
+    *lateral = std::bernoulli_distribution(0.4)(layout) ? U(layout, 3.0, 4.0) : U(layout, 5.5, 7.0);  // lane / parked
+    *yaw = (std::bernoulli_distribution(0.5)(layout) ? 0.0 : kPi) + U(layout, -0.1, 0.1);
+  } else if (label == "pedestrian") {
+    *lateral = U(layout, 6.5, 9.0);
+    *yaw = U(layout, -kPi, kPi);
+  } else if (label == "building") {
+    *lateral = U(layout, 10.0, 14.0);
+    *yaw = face_road + U(layout, -0.15, 0.15);
+  } else if (label == "pole") {
+    *lateral = U(layout, 6.0, 8.0);
+    *yaw = face_road + U(layout, -0.2, 0.2);
+  } else if (label == "traffic_sign") {
+    *lateral = U(layout, 6.0, 8.0);
+    *yaw = (std::bernoulli_distribution(0.5)(layout) ? 0.0 : kPi) + U(layout, -0.35, 0.35);
+  } else {  // tree, trunk
+    *lateral = U(layout, 6.5, 10.0);
+    *yaw = U(layout, -kPi, kPi);
+  }
+}
+
+// The field objects (label, instance) in class order, placed along the street in a seeded random
+// order; `street_end_m`: the largest x used on either side.
+struct Street {
+  std::vector<std::pair<std::string, int>> objects;
+  std::vector<Placed> placed;  // parallel to objects
+  double street_end_m = 0.0;
+};
+
+Result<Street> PlaceStreet(const FieldParams& params, uint64_t seed) {
+  Rng layout(StreamSeed(seed, "p03_field", "street_layout"));
+  Street street;
   for (const auto& label : UrbanClasses()) {
     auto it = params.class_counts.find(label);
-    for (int i = 0; it != params.class_counts.end() && i < it->second; ++i) todo.emplace_back(label, i);
+    for (int i = 0; it != params.class_counts.end() && i < it->second; ++i) street.objects.emplace_back(label, i);
   }
-  std::vector<size_t> order(todo.size());
+  std::vector<size_t> order(street.objects.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::shuffle(order.begin(), order.end(), layout);
 
   const uint64_t model_seed = StreamSeed(seed, "p03_field", "models");
-  std::vector<Placed> placed(todo.size());
+  street.placed.resize(street.objects.size());
   double cursor[2] = {0.0, 0.0};  // next free x on the left (y > 0) and right (y < 0) side
   for (size_t k : order) {
-    const auto& [label, index] = todo[k];
+    const auto& [label, index] = street.objects[k];
     // Variants >= 1 of the generator (variant 0 is its nominal model, kept for nothing here).
     PB_ASSIGN_OR_RETURN(CadModel model, MakeUrbanModel(label, index + 1, model_seed));
     const double v = params.shape_variety;
@@ -269,38 +245,22 @@ Result<std::vector<Segment>> MakeFieldSegments(const FieldParams& params, uint64
     std::snprintf(id, sizeof(id), "%s_%03d", label.c_str(), index);
     model.id = id;
     const int side = std::bernoulli_distribution(0.5)(layout) ? 1 : -1;
-    // Lateral offset from the vehicle's lane centre and heading, by class (street layout, a choice).
     double lateral = 0, yaw = 0;
-    const double face_road = side > 0 ? -kPi / 2 : kPi / 2;  // +x of the model towards the vehicle
-    if (label == "car") {
-      lateral = std::bernoulli_distribution(0.4)(layout) ? U(layout, 3.0, 4.0) : U(layout, 5.5, 7.0);  // lane / parked
-      yaw = (std::bernoulli_distribution(0.5)(layout) ? 0.0 : kPi) + U(layout, -0.1, 0.1);
-    } else if (label == "pedestrian") {
-      lateral = U(layout, 6.5, 9.0);
-      yaw = U(layout, -kPi, kPi);
-    } else if (label == "building") {
-      lateral = U(layout, 10.0, 14.0);
-      yaw = face_road + U(layout, -0.15, 0.15);
-    } else if (label == "pole") {
-      lateral = U(layout, 6.0, 8.0);
-      yaw = face_road + U(layout, -0.2, 0.2);
-    } else if (label == "traffic_sign") {
-      lateral = U(layout, 6.0, 8.0);
-      yaw = (std::bernoulli_distribution(0.5)(layout) ? 0.0 : kPi) + U(layout, -0.35, 0.35);
-    } else {  // tree, trunk
-      lateral = U(layout, 6.5, 10.0);
-      yaw = U(layout, -kPi, kPi);
-    }
+    StreetPose(label, side, layout, &lateral, &yaw);
     const Eigen::AlignedBox3f b = model.mesh->Bounds();
     const double r = 0.5 * Eigen::Vector2d(b.sizes().x(), b.sizes().y()).norm();
     double& cur = cursor[side > 0 ? 0 : 1];
     const double x = cur + r + U(layout, params.min_gap_m, params.max_gap_m);
     cur = x + r;
-    placed[k] = Place(model, x, side * lateral, yaw);
+    street.placed[k] = Place(model, x, side * lateral, yaw);
   }
+  street.street_end_m = std::max(cursor[0], cursor[1]);
+  return street;
+}
 
-  // The ground: one plane under the whole street.
-  const double length = std::max(cursor[0], cursor[1]) + 2 * params.max_distance_m;
+// The ray caster of the street: one ground plane (id 0) under it and object k with id k + 1.
+Result<RayCaster> StreetCaster(const Street& street, const FieldParams& params) {
+  const double length = street.street_end_m + 2 * params.max_distance_m;
   Mesh ground = procedural::MakePlane(length + 20, 2 * params.max_distance_m + 40);
   std::vector<std::pair<const Mesh*, Pose>> items;
   std::vector<uint16_t> ids;
@@ -308,75 +268,106 @@ Result<std::vector<Segment>> MakeFieldSegments(const FieldParams& params, uint64
   T_ground.translation() = Eigen::Vector3d(length / 2 - params.max_distance_m, 0, 0);
   items.emplace_back(&ground, T_ground);
   ids.push_back(0);
-  for (size_t k = 0; k < placed.size(); ++k) {
-    items.emplace_back(placed[k].model.mesh.get(), placed[k].T_world_obj);
+  for (size_t k = 0; k < street.placed.size(); ++k) {
+    items.emplace_back(street.placed[k].model.mesh.get(), street.placed[k].T_world_obj);
     ids.push_back(static_cast<uint16_t>(k + 1));
   }
-  PB_ASSIGN_OR_RETURN(const RayCaster caster, RayCaster::Build(items, ids));
+  return RayCaster::Build(items, ids);
+}
 
-  std::vector<Segment> segments(todo.size());
-  for (size_t k = 0; k < todo.size(); ++k) {
-    const Placed& p = placed[k];
-    Segment& s = segments[k];
-    s.id = p.model.id;
-    s.label = todo[k].first;
-    s.model_id = p.model.id;
-    Rng pick(StreamSeed(seed, s.id, "p03_scan_position"));
-    const double lateral = std::abs(p.centre.y());
-    // Candidate vehicle positions: the target distance is uniform in [max(min, lateral), max]; if the
-    // segment is too small (occluded, or out of the beams), nearer distances are tried.
-    const double d_lo = std::max(params.min_distance_m, lateral + 0.01);
-    const double d_target = U(pick, d_lo, std::max(d_lo + 0.01, params.max_distance_m));
-    const int sign = std::bernoulli_distribution(0.5)(pick) ? 1 : -1;
-    std::vector<double> candidates;
-    for (double f : {1.0, 0.75, 0.55, 0.4, 0.3, 0.2, 0.1, 0.0}) {
-      const double d = std::max(d_lo, f * d_target + (1 - f) * d_lo);
-      const double along = std::sqrt(std::max(0.0, d * d - lateral * lateral));
-      for (int sg : {sign, -sign}) {
-        candidates.push_back(std::round((p.centre.x() + sg * along) / params.scan_spacing_m) * params.scan_spacing_m);
-      }
+// Candidate vehicle positions (x, metres) for scanning `p`: the target distance is uniform in
+// [max(min, lateral), max]; if the segment is too small (occluded, or out of the beams), nearer
+// distances are tried. Positions snap to the scan spacing.
+std::vector<double> ScanPositions(const Placed& p, const std::string& segment_id, const FieldParams& params,
+                                  uint64_t seed) {
+  Rng pick(StreamSeed(seed, segment_id, "p03_scan_position"));
+  const double lateral = std::abs(p.centre.y());
+  const double d_lo = std::max(params.min_distance_m, lateral + 0.01);
+  const double d_target = U(pick, d_lo, std::max(d_lo + 0.01, params.max_distance_m));
+  const int sign = std::bernoulli_distribution(0.5)(pick) ? 1 : -1;
+  std::vector<double> candidates;
+  for (double f : {1.0, 0.75, 0.55, 0.4, 0.3, 0.2, 0.1, 0.0}) {
+    const double d = std::max(d_lo, f * d_target + (1 - f) * d_lo);
+    const double along = std::sqrt(std::max(0.0, d * d - lateral * lateral));
+    for (int sg : {sign, -sign}) {
+      candidates.push_back(std::round((p.centre.x() + sg * along) / params.scan_spacing_m) * params.scan_spacing_m);
     }
-    pcl::PointCloud<pcl::PointXYZRGB>::Ptr best;
-    double best_x = 0;
-    for (double xs : candidates) {
-      const Eigen::Vector3d origin(xs, 0, params.sensor_height_m);
-      double az_c, half;
-      AzimuthWindow(origin, p.centre, p.radius, &az_c, &half);
-      std::vector<Beam> scan;
-      for (int col = 0; col < num_cols; ++col) {
-        for (size_t ring = 0; ring < beams.elevation_deg.size(); ++ring) {
-          const double az = WrapDeg(params.lidar.azimuth_start_deg + col * params.lidar.azimuth_step_deg +
-                                    beams.azimuth_offset_deg[ring]);
-          if (std::abs(DiffDeg(az, az_c)) <= half) scan.push_back({az, beams.elevation_deg[ring]});
-        }
-      }
-      auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
-      char purpose[64];
-      std::snprintf(purpose, sizeof(purpose), "p03_range_noise_x%.2f", xs);
-      Rng noise(StreamSeed(seed, s.id, purpose));
-      const double dist = (p.centre - origin.head<2>()).norm();
-      CastBeams(caster, origin, scan, static_cast<uint16_t>(k + 1),
-                std::min(params.lidar.max_range_m, std::hypot(dist + p.radius, p.top_z) + 1.0),
-                params.lidar.range_noise_sigma_m, noise, cloud.get());
-      if (!best || cloud->size() > best->size()) {
-        best = cloud;
-        best_x = xs;
-      }
-      if (static_cast<int>(cloud->size()) >= params.min_segment_points) break;
+  }
+  return candidates;
+}
+
+// The points of object `k` (id k + 1) seen by the HDL-64E at vehicle position x = `xs`.
+pcl::PointCloud<pcl::PointXYZRGB>::Ptr ScanFrom(double xs, size_t k, const Placed& p, const std::string& segment_id,
+                                                const RayCaster& caster, const LidarBeams& beams,
+                                                const FieldParams& params, uint64_t seed) {
+  const int num_cols = LidarNumColumns(params.lidar);
+  const Eigen::Vector3d origin(xs, 0, params.sensor_height_m);
+  double az_c, half;
+  AzimuthWindow(origin, p.centre, p.radius, &az_c, &half);
+  std::vector<Beam> scan;
+  for (int col = 0; col < num_cols; ++col) {
+    for (size_t ring = 0; ring < beams.elevation_deg.size(); ++ring) {
+      const double az = WrapDeg(params.lidar.azimuth_start_deg + col * params.lidar.azimuth_step_deg +
+                                beams.azimuth_offset_deg[ring]);
+      if (std::abs(DiffDeg(az, az_c)) <= half) scan.push_back({az, beams.elevation_deg[ring]});
     }
-    if (static_cast<int>(best->size()) < params.min_segment_points) {
-      return InternalError("MakeFieldSegments: segment " + s.id + " has " + std::to_string(best->size()) +
-                      " points from every scan position (min_segment_points " +
-                      std::to_string(params.min_segment_points) + ")");
+  }
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
+  char purpose[64];
+  std::snprintf(purpose, sizeof(purpose), "p03_range_noise_x%.2f", xs);
+  Rng noise(StreamSeed(seed, segment_id, purpose));
+  const double dist = (p.centre - origin.head<2>()).norm();
+  CastBeams(caster, origin, scan, static_cast<uint16_t>(k + 1),
+            std::min(params.lidar.max_range_m, std::hypot(dist + p.radius, p.top_z) + 1.0),
+            params.lidar.range_noise_sigma_m, noise, cloud.get());
+  return cloud;
+}
+
+// The segment of object `k`: the first scan position giving min_segment_points, else the fullest.
+Result<Segment> ScanSegment(size_t k, const Street& street, const RayCaster& caster, const LidarBeams& beams,
+                            const FieldParams& params, uint64_t seed) {
+  const Placed& p = street.placed[k];
+  Segment s;
+  s.id = p.model.id;
+  s.label = street.objects[k].first;
+  s.model_id = p.model.id;
+  pcl::PointCloud<pcl::PointXYZRGB>::Ptr best;
+  double best_x = 0;
+  for (double xs : ScanPositions(p, s.id, params, seed)) {
+    auto cloud = ScanFrom(xs, k, p, s.id, caster, beams, params, seed);
+    if (!best || cloud->size() > best->size()) {
+      best = cloud;
+      best_x = xs;
     }
-    best->width = static_cast<uint32_t>(best->size());
-    best->height = 1;
-    best->is_dense = true;
-    s.cloud = best;
-    s.T_world_sensor = Pose::Identity();
-    s.T_world_sensor.translation() = Eigen::Vector3d(best_x, 0, params.sensor_height_m);
-    s.ground_z_m = 0.0;
-    s.distance_m = (p.centre - Eigen::Vector2d(best_x, 0)).norm();
+    if (static_cast<int>(cloud->size()) >= params.min_segment_points) break;
+  }
+  if (static_cast<int>(best->size()) < params.min_segment_points) {
+    return InternalError("MakeFieldSegments: segment " + s.id + " has " + std::to_string(best->size()) +
+                         " points from every scan position (min_segment_points " +
+                         std::to_string(params.min_segment_points) + ")");
+  }
+  best->width = static_cast<uint32_t>(best->size());
+  best->height = 1;
+  best->is_dense = true;
+  s.cloud = best;
+  s.T_world_sensor = Pose::Identity();
+  s.T_world_sensor.translation() = Eigen::Vector3d(best_x, 0, params.sensor_height_m);
+  s.ground_z_m = 0.0;
+  s.distance_m = (p.centre - Eigen::Vector2d(best_x, 0)).norm();
+  return s;
+}
+
+}  // namespace
+
+Result<std::vector<Segment>> MakeFieldSegments(const FieldParams& params, uint64_t seed) {
+  PB_RETURN_IF_ERROR(params.Validate());
+  PB_ASSIGN_OR_RETURN(const LidarBeams beams, LidarBeamTable(params.lidar));
+  PB_ASSIGN_OR_RETURN(const Street street, PlaceStreet(params, seed));
+  PB_ASSIGN_OR_RETURN(const RayCaster caster, StreetCaster(street, params));
+  std::vector<Segment> segments;
+  for (size_t k = 0; k < street.objects.size(); ++k) {
+    PB_ASSIGN_OR_RETURN(Segment s, ScanSegment(k, street, caster, beams, params, seed));
+    segments.push_back(std::move(s));
   }
   return segments;
 }

@@ -19,6 +19,10 @@
 //   tables:   [{kind: confusion|accuracy_grid|times|template_counts|class_counts, ...}] with the
 //             paper's numbers
 //   real_clouds: (optional) [{name: car6, label: car}] from the PCL test-cloud catalogue
+//
+// Files: p03_family.h (params, row schema, report input), p03_params.cpp (the keys above),
+// p03_lidar_family.cpp (planning and trials), p03_aggregate.cpp + p03_paper_tables.cpp (the report),
+// lidar_segments.cpp + urban_models.cpp (the stand-in data).
 #pragma once
 
 #include <memory>

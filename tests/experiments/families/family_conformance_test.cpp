@@ -236,6 +236,9 @@ TEST_P(FamilyConformanceTest, RowsHoldOnlyDeclaredFields) {
   auto plan = families_.Plan(*LoadExperimentSpec(path, false));
   ASSERT_TRUE(plan.ok()) << plan.status().message();
   const kit::RowSchema* schema = (*plan)->RowFields();
+  // Families on the kit must declare their fields; the others are skipped until they move onto it.
+  static const std::set<std::string> kOnTheKit = {"p03_lidar_classification", "surface_reconstruction"};
+  if (schema == nullptr && kOnTheKit.count(GetParam())) FAIL() << GetParam() << " declares no row fields";
   if (schema == nullptr) GTEST_SKIP() << GetParam() << " does not declare its row fields (kit::RowSchema) yet";
   WorkerContext context(0);
   const auto rows = (*plan)->RunTrial(0, context);

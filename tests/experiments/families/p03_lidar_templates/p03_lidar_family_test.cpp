@@ -9,6 +9,7 @@
 
 #include "datasets/core/atomic_file.h"
 #include "datasets/core/data_root.h"
+#include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/runner.h"
 #include "reports/report_writer.h"
 
@@ -89,6 +90,23 @@ TEST_F(P03FamilyTest, RejectsBadKeys) {
   std::string unknown_method = kSpec;
   unknown_method.replace(unknown_method.find("label: vfh"), 10, "label: zzz");
   EXPECT_FALSE(Plan(Write(unknown_method, "field")).ok());  // the confusion table names 'vfh'
+}
+
+TEST_F(P03FamilyTest, RowsHoldOnlyTheDeclaredFields) {
+  auto plan = Plan(Write(kSpec, "cad", "real_clouds: [{name: car6, label: car}]\n"));
+  ASSERT_TRUE(plan.ok()) << plan.status().message();
+  const kit::RowSchema* schema = (*plan)->RowFields();
+  ASSERT_NE(schema, nullptr);
+  WorkerContext context(0);
+  // A field segment and the real cloud (classified, or skipped when the PCL test data is absent).
+  for (size_t trial : {size_t{0}, (*plan)->TrialIds().size() - 1}) {
+    const auto rows = (*plan)->RunTrial(trial, context);
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_TRUE(schema->CheckRow(rows[0]).ok()) << schema->CheckRow(rows[0]).message();
+    EXPECT_EQ(rows[0].labels.at("train"), "cad");
+    EXPECT_EQ(rows[0].labels.count("predicted"), 1u);
+    if (rows[0].status == reports::RowStatus::kOk) EXPECT_TRUE(rows[0].timings_ms.count("classify"));
+  }
 }
 
 TEST_F(P03FamilyTest, CadTrainedRunEndToEnd) {
