@@ -79,7 +79,6 @@ tables:
     id: table_viii_global_pca
     title: "Table VIII: confusion matrix, global PCA + 1-NN, CAD templates (paper 0.61; its tree row sums to 56)"
     method: global_pca
-    paper_accuracy: 0.61
     paper:
       - [124, 2, 0, 8, 0, 0, 0]
       - [0, 43, 0, 4, 0, 0, 0]
@@ -92,7 +91,6 @@ tables:
     id: table_ix_spin_images
     title: "Table IX: confusion matrix, spin images, CAD templates (paper printed 0.46, matrix 0.51 over 355 objects)"
     method: spin_images
-    paper_accuracy: 0.46
     paper:
       - [92, 30, 0, 4, 0, 0, 0]
       - [0, 42, 0, 1, 0, 0, 1]
@@ -105,7 +103,6 @@ tables:
     id: table_x_fpfh
     title: "Table X: confusion matrix, FPFH, CAD templates (paper printed 0.41, matrix 0.46 over 355 objects)"
     method: fpfh
-    paper_accuracy: 0.41
     paper:
       - [82, 33, 4, 4, 3, 0, 0]
       - [0, 42, 1, 1, 0, 0, 0]
@@ -136,7 +133,6 @@ tables:
     id: table_xiii_icp_2d_symmetric
     title: "Table XIII: confusion matrix, ICP 2D + symmetric residual, 3D models as templates (paper 0.73)"
     method: icp_2d_eq2
-    paper_accuracy: 0.73
     paper:
       - [125, 8, 1, 0, 0, 0, 0]
       - [0, 46, 1, 0, 0, 0, 0]

@@ -63,7 +63,6 @@ tables:
     id: table_i_global_pca
     title: "Table I: confusion matrix, global PCA + 1-NN, field-trained (paper accuracy 0.68)"
     method: global_pca
-    paper_accuracy: 0.68
     paper:
       - [126, 4, 1, 2, 1, 0, 0]
       - [3, 38, 0, 1, 0, 0, 5]
@@ -76,7 +75,6 @@ tables:
     id: table_ii_spin_images
     title: "Table II: confusion matrix, spin images + KNN (K=3), field-trained (paper 0.66; its matrix has 354 objects)"
     method: spin_images
-    paper_accuracy: 0.66
     paper:
       - [126, 0, 0, 0, 0, 0, 0]
       - [31, 10, 0, 0, 0, 1, 1]
@@ -89,7 +87,6 @@ tables:
     id: table_iii_fpfh
     title: "Table III: confusion matrix, FPFH + KNN (k=3), field-trained (paper 0.66; its matrix has 355 objects)"
     method: fpfh
-    paper_accuracy: 0.66
     paper:
       - [104, 1, 14, 4, 1, 0, 2]
       - [2, 22, 4, 0, 0, 5, 11]
@@ -120,7 +117,6 @@ tables:
     id: table_vi_icp_2d_symmetric
     title: "Table VI: confusion matrix, ICP 2D + symmetric residual, field-trained (paper 0.73; pedestrian row corrected)"
     method: icp_2d_eq2
-    paper_accuracy: 0.73
     paper:
       - [129, 2, 2, 1, 0, 0, 0]
       - [1, 36, 0, 0, 0, 8, 2]

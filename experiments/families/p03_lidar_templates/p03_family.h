@@ -37,7 +37,7 @@ struct TableSpec {
   std::string method;                   // confusion
   PublishedMatrix paper;                // confusion / grid / times matrix
   PublishedMatrix paper_std;            // grid
-  std::optional<double> paper_accuracy;  // confusion
+  std::optional<double> paper_accuracy;  // confusion: paper.published "accuracy/<method>"
   std::vector<std::string> row_labels, column_labels;  // grid
   std::vector<std::vector<std::string>> cell_methods;  // grid: method label per cell ("x" = none)
   std::vector<std::string> methods;                    // times, time_ratio

@@ -16,8 +16,9 @@
 //             protocol.folds, which would regenerate the data per fold)
 //   sweep:    (optional) gap [g...], components [shape, density, noise], field_reference (bool)
 //   methods:  [{name, label, params}]  (label: the row/column name, default = name)
-//   tables:   [{kind: confusion|accuracy_grid|times|template_counts|class_counts, ...}] with the
-//             paper's numbers
+//   tables:   [{kind: confusion|accuracy_grid|times|time_ratio|template_counts|class_counts, ...}]
+//             with the paper's matrices and counts (experiments/spec ReadPublishedMatrix); a confusion
+//             table's paper accuracy is the paper.published value of metric accuracy/<method>
 //   real_clouds: (optional) [{name: car6, label: car}] from the PCL test-cloud catalogue
 //
 // Files: p03_family.h (params, row schema, report input), p03_params.cpp (the keys above),

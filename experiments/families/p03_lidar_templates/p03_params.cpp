@@ -147,15 +147,16 @@ Status ReadOptionalMatrix(const ConfigNode& t, const std::string& key, size_t ro
   return Status::Ok();
 }
 
-Status ReadConfusionTable(const ConfigNode& t, const P03Params& p, TableSpec* ts) {
+// The paper's accuracy of a confusion table is its paper.published value for "accuracy/<method>".
+Status ReadConfusionTable(const ConfigNode& t, const P03Params& p, const std::vector<PublishedValue>& published,
+                          TableSpec* ts) {
   const size_t nc = d::UrbanClasses().size();
   PB_ASSIGN_OR_RETURN(ConfigNode method, t.Child("method"));
   PB_ASSIGN_OR_RETURN(ts->method, method.AsString());
   if (!KnownMethod(p, ts->method)) return method.Error("no method with this label");
   PB_RETURN_IF_ERROR(ReadOptionalMatrix(t, "paper", nc, nc, &ts->paper));
-  if (auto acc = t.OptionalChild("paper_accuracy")) {
-    PB_ASSIGN_OR_RETURN(double v, acc->AsDouble(0, 1));
-    ts->paper_accuracy = v;
+  for (const PublishedValue& v : published) {
+    if (v.metric == "accuracy/" + ts->method && v.value) ts->paper_accuracy = v.value;
   }
   return Status::Ok();
 }
@@ -204,7 +205,7 @@ Status ReadTimeRatioTable(const ConfigNode& t, const P03Params& p, TableSpec* ts
   return ReadOptionalCount(t, "paper_cad_templates", &ts->paper_cad_templates);
 }
 
-Result<TableSpec> ReadTable(const ConfigNode& t, const P03Params& p) {
+Result<TableSpec> ReadTable(const ConfigNode& t, const P03Params& p, const std::vector<PublishedValue>& published) {
   TableSpec ts;
   PB_ASSIGN_OR_RETURN(ConfigNode kind, t.Child("kind"));
   PB_ASSIGN_OR_RETURN(ts.kind, kind.AsString());
@@ -212,7 +213,7 @@ Result<TableSpec> ReadTable(const ConfigNode& t, const P03Params& p) {
   PB_ASSIGN_OR_RETURN(ts.id, id.AsString());
   PB_RETURN_IF_ERROR(t.Read("title", &ts.title));
   if (ts.kind == "confusion") {
-    PB_RETURN_IF_ERROR(ReadConfusionTable(t, p, &ts));
+    PB_RETURN_IF_ERROR(ReadConfusionTable(t, p, published, &ts));
   } else if (ts.kind == "accuracy_grid") {
     PB_RETURN_IF_ERROR(ReadGridTable(t, p, &ts));
   } else if (ts.kind == "times") {
@@ -269,7 +270,7 @@ Status ReadP03Params(const ExperimentSpec& spec, const Registries& registries, P
   if (auto tables = root.OptionalChild("tables")) {
     PB_ASSIGN_OR_RETURN(auto list, tables->Elements());
     for (const auto& t : list) {
-      PB_ASSIGN_OR_RETURN(TableSpec ts, ReadTable(t, *p));
+      PB_ASSIGN_OR_RETURN(TableSpec ts, ReadTable(t, *p, spec.published));
       p->tables.push_back(std::move(ts));
     }
   }
