@@ -167,6 +167,15 @@ class Classification final : public PlannedExperiment {
   const std::vector<std::string>& TrialIds() const override { return ids_; }
 
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override {
+    std::vector<std::string> names;
+    for (const auto& m : params_.methods) {
+      for (const char* metric : {"accuracy", "top2_accuracy", "macro_f1", "classify_ms"}) {
+        names.push_back(std::string(metric) + "/" + m.label);
+      }
+    }
+    return names;
+  }
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const ClassificationRows& f = Rows();

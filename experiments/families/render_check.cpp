@@ -99,6 +99,10 @@ class RenderCheck final : public PlannedExperiment {
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override {
+    return std::vector<std::string>{"depth_within_tolerance_min", "pixel_agreement_min", "depth_error_max_mm",
+                                    "ms_per_view_median", "views_per_second"};
+  }
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const RenderCheckRows& f = Rows();

@@ -1,5 +1,7 @@
 #include "experiments/runner/task_family.h"
 
+#include <set>
+
 #include "experiments/protocols/protocol_plan.h"
 #include "methods/register_builtin.h"
 
@@ -25,6 +27,40 @@ void FamilyRegistry::Add(const std::string& name, const std::string& description
   entries_.emplace(name, Entry{description, std::move(factory)});
 }
 
+namespace {
+
+// "a, b, c" of the first 12 names, then "... (n in all)".
+std::string SomeNames(const std::set<std::string>& names) {
+  std::string out;
+  size_t k = 0;
+  for (const auto& n : names) {
+    if (k++ == 12) return out + ", ... (" + std::to_string(names.size()) + " in all)";
+    out += (out.empty() ? "" : ", ") + n;
+  }
+  return out;
+}
+
+}  // namespace
+
+Status CheckMetricNames(const ExperimentSpec& spec, const PlannedExperiment& plan) {
+  const std::optional<std::vector<std::string>> listed = plan.MetricNames();
+  if (!listed) return Status::Ok();
+  const std::set<std::string> names(listed->begin(), listed->end());
+  for (const auto& [metric, tolerance] : spec.tolerances) {
+    if (!names.count(metric)) {
+      return spec.root.Child("tolerances").value().Child(metric).value().Error(
+          "tolerance for a metric this experiment does not report (its metrics: " + SomeNames(names) + ")");
+    }
+  }
+  for (const auto& p : spec.published) {
+    if (!p.metric.empty() && !names.count(p.metric)) {
+      return InvalidInput(spec.file + ": paper.published: '" + p.quantity + "' names metric '" + p.metric +
+                          "' that this experiment does not report (its metrics: " + SomeNames(names) + ")");
+    }
+  }
+  return Status::Ok();
+}
+
 Result<std::unique_ptr<PlannedExperiment>> FamilyRegistry::Plan(const ExperimentSpec& spec) const {
   auto it = entries_.find(spec.task);
   if (it == entries_.end()) {
@@ -35,7 +71,9 @@ Result<std::unique_ptr<PlannedExperiment>> FamilyRegistry::Plan(const Experiment
   // protocol.sweep / protocol.folds expand into one variant per value and fold (protocols/).
   PB_ASSIGN_OR_RETURN(std::optional<ProtocolSpec> protocol, ReadProtocol(spec));
   if (protocol) return PlanWithProtocol(spec, *protocol, it->second.factory, context_);
-  return it->second.factory(spec, context_);
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, it->second.factory(spec, context_));
+  PB_RETURN_IF_ERROR(CheckMetricNames(spec, *plan));
+  return plan;
 }
 
 std::map<std::string, std::string> FamilyRegistry::List() const {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,15 @@ class PlannedExperiment {
   /// The declared columns of the rows (families built on experiments/families/kit); nullptr where a
   /// family declares none. The runner checks every row of a declaring family against it.
   virtual const kit::RowSchema* RowFields() const { return nullptr; }
+  /// Every metric name Aggregate can report, where the family knows them before seeing rows; the
+  /// planner then checks `tolerances` and `paper.published` names before any work. nullopt: those
+  /// names are checked when the report is built.
+  virtual std::optional<std::vector<std::string>> MetricNames() const { return std::nullopt; }
 };
+
+/// `tolerances` and `paper.published` metric names of `spec` that `plan` does not report (where it
+/// lists its metrics): an error naming the entry and some valid names. FamilyRegistry::Plan runs it.
+Status CheckMetricNames(const ExperimentSpec& spec, const PlannedExperiment& plan);
 
 /// What every family's planner is handed: the method registries, built once per FamilyRegistry and
 /// shared by every plan (a plan keeps the pointer for as long as it creates methods).

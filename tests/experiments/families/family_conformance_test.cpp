@@ -248,6 +248,35 @@ TEST_P(FamilyConformanceTest, RowsHoldOnlyDeclaredFields) {
   for (const auto& row : rows) EXPECT_TRUE(schema->CheckRow(row).ok()) << schema->CheckRow(row).message();
 }
 
+TEST_P(FamilyConformanceTest, ListedMetricNamesCoverEveryReportedMetric) {
+  const std::string path = WriteSpec();
+  ASSERT_FALSE(path.empty());
+  auto spec = LoadExperimentSpec(path, false);
+  ASSERT_TRUE(spec.ok()) << spec.status().message();
+  auto plan = families_.Plan(*spec);
+  ASSERT_TRUE(plan.ok()) << plan.status().message();
+  const std::optional<std::vector<std::string>> listed = (*plan)->MetricNames();
+  if (!listed) GTEST_SKIP() << GetParam() << " does not list its metrics before the run";
+  const std::set<std::string> names(listed->begin(), listed->end());
+  std::vector<reports::ResultRow> rows;
+  WorkerContext context(0);
+  for (size_t i = 0; i < (*plan)->TrialIds().size(); ++i) {
+    for (auto& row : (*plan)->RunTrial(i, context)) rows.push_back(std::move(row));
+  }
+  reports::ExperimentReport report;
+  ASSERT_TRUE((*plan)->Aggregate(rows, &report).ok());
+  ASSERT_FALSE(report.metrics.empty());
+  for (const auto& m : report.metrics) EXPECT_TRUE(names.count(m.name)) << m.name << " is reported but not listed";
+
+  // A tolerance naming a metric the family does not report fails before any work.
+  const std::string bad = WriteSpec("tolerances:\n  no_such_metric: 0.1\n");
+  auto outcome = RunExperiment(bad, families_, Options("bad_tolerance", 1));
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_NE(outcome.status().message().find("tolerance for a metric this experiment does not report"), std::string::npos)
+      << outcome.status().message();
+  EXPECT_FALSE(fs::exists(dir_ / "bad_tolerance" / "tiny" / "trials")) << "work started before the spec was checked";
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryFamily, FamilyConformanceTest, ::testing::ValuesIn(RegisteredFamilies()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
