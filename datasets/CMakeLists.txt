@@ -11,9 +11,11 @@ add_library(pb_core STATIC
 target_link_libraries(pb_core PUBLIC pb_options PRIVATE OpenSSL::Crypto)
 
 add_library(pb_datasets STATIC
+  image_png.cpp
   mesh.cpp
   procedural/primitives.cpp
 )
+target_link_libraries(pb_datasets PRIVATE opencv_core opencv_imgcodecs)  # image_png.cpp
 # PCL only inside clouds/ and real/ (3 of ~25 sources; the headers forward-declare PCL types): PRIVATE,
 # and no precompiled header.
 target_link_libraries(pb_datasets PUBLIC pb_core PRIVATE pb_pcl)

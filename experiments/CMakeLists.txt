@@ -8,6 +8,7 @@ add_library(pb_experiments STATIC
   protocols/protocol.cpp
   protocols/protocol_plan.cpp
   protocols/stratified_folds.cpp
+  runner/artifact_store.cpp
   runner/catalog.cpp
   runner/commands.cpp
   runner/render_command.cpp

@@ -272,6 +272,31 @@ std::string ProvenanceBlock(const json& provenance) {
 
 constexpr size_t kMaxListedFailures = 200;
 
+// Links to the per-trial artifacts the rows name (report.artifact_columns): one line per row that has
+// any, paths relative to the experiment folder (where report.html is).
+std::string ArtifactLinks(const ExperimentReport& report) {
+  std::string t;
+  size_t files = 0;
+  for (const ResultRow& r : report.rows) {
+    std::string cells;
+    bool any = false;
+    for (const std::string& column : report.artifact_columns) {
+      auto it = r.labels.find(column);
+      const bool has = it != r.labels.end() && !it->second.empty();
+      files += has;
+      any = any || has;
+      cells += "<td>" + (has ? "<a href=\"" + H(it->second) + "\">" + H(column) + "</a>" : std::string()) + "</td>";
+    }
+    if (any) t += "<tr><td><code>" + H(r.trial_id) + "</code></td><td>" + H(r.method) + "</td>" + cells + "</tr>\n";
+  }
+  if (files == 0) return "";
+  std::string head = "<tr><th>trial</th><th>method</th>";
+  for (const std::string& column : report.artifact_columns) head += "<th>" + H(column) + "</th>";
+  return "<h3>Artifacts</h3>\n<p>" + std::to_string(files) +
+         " files written by the trials, one folder per trial under <code>artifacts/</code>.</p>\n<table>\n" + head +
+         "</tr>\n" + t + "</table>\n";
+}
+
 }  // namespace
 
 std::string RenderPage(const std::string& title, const std::string& body_html,
@@ -453,7 +478,7 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
   }
   for (const ImageFigure& f : report.images) {
     b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n<figure class=\"picture\"><img alt=\"" + H(f.id) +
-         "\" src=\"data:image/png;base64," + H(f.png_base64) + "\">";
+         "\" src=\"" + H(f.path) + "\">";
     if (!f.caption.empty()) b += "<figcaption class=\"meta\">" + H(f.caption) + "</figcaption>";
     b += "</figure>\n";
   }
@@ -499,6 +524,7 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
     }
   }
 
+  b += ArtifactLinks(report);
   b += "<h2 id=\"provenance\">Provenance</h2>\n" + ProvenanceBlock(*report.provenance);
   b += "<p class=\"meta\">Chart library: " + H(assets.versions) + ".</p>\n";
   return RenderPage(title + " | perceptbench", b, charts.specs());

@@ -81,11 +81,11 @@ struct BarChartFigure {
   std::vector<double> upper;             // optional whisker (e.g. p90); empty or sized like values
 };
 
-/// A picture drawn off-screen by the experiment (e.g. a reconstructed network), embedded in report.html
-/// as a data: URI. Not written to summary.json (families rebuild it from rows when they aggregate).
+/// A picture a trial wrote as an artifact (e.g. a reconstructed network), shown in report.html. Not
+/// written to summary.json (families rebuild it from rows when they aggregate).
 struct ImageFigure {
   std::string id, title, caption;
-  std::string png_base64;                // the PNG file's bytes, base64 (RFC 4648)
+  std::string path;  // the image file, relative to the experiment folder ("artifacts/<trial>/x.png")
 };
 
 /// What our numbers say about a claim of the paper.
@@ -127,6 +127,9 @@ struct ExperimentReport {
   std::vector<LineChartFigure> line_charts;
   std::vector<BarChartFigure> bar_charts;
   std::vector<ImageFigure> images;
+  // Row label columns that hold artifact paths (relative to the experiment folder); report.html links
+  // them. Set from the family's row schema when the report is built; not in summary.json.
+  std::vector<std::string> artifact_columns;
   // A JSON object: git, build, libraries, GL, CPU, seeds, config hash, argv (*provenance is the json).
   JsonValue provenance;
   // Row counts recorded in summary.json, set by ReadSummaryJson so readers that skip results.csv

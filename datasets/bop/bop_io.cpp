@@ -11,6 +11,7 @@
 
 #include "datasets/bop/bop_io_internal.h"
 #include "datasets/core/atomic_file.h"
+#include "datasets/image_png.h"
 
 namespace perceptbench::bop_internal {
 namespace {
@@ -510,18 +511,9 @@ Result<DepthImage> ReadDepthPng(const std::string& path, double depth_scale_mm) 
 }
 
 Status WriteRgbPng(const std::string& path, const RgbImage& rgb) {
-  PB_CHECK(rgb.channels == 3);
-  cv::Mat m(rgb.height, rgb.width, CV_8UC3);
-  for (int v = 0; v < rgb.height; ++v) {
-    auto* row = m.ptr<uint8_t>(v);
-    const uint8_t* src = rgb.data.data() + size_t(v) * rgb.width * 3;
-    for (int u = 0; u < rgb.width; ++u) {  // RGB -> OpenCV's BGR
-      row[3 * u + 0] = src[3 * u + 2];
-      row[3 * u + 1] = src[3 * u + 1];
-      row[3 * u + 2] = src[3 * u + 0];
-    }
-  }
-  return WriteEncoded(path, m);
+  auto png = EncodeRgbPng(rgb);
+  if (!png.ok()) return IoError(path + ": " + png.status().message());
+  return WriteFileAtomic(path, *png);
 }
 
 Result<RgbImage> ReadRgbImage(const std::string& path) {

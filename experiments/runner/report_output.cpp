@@ -7,6 +7,7 @@
 
 #include "experiments/evaluators/timing_stats.h"
 #include "experiments/families/kit/claims.h"
+#include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/provenance.h"
 #include "reports/report_writer.h"
 
@@ -61,6 +62,11 @@ Result<reports::ExperimentReport> BuildReport(const ExperimentSpec& spec, const 
   report.task_family = spec.task;
   report.stand_in_note = spec.stand_in_note;
   report.rows = rows;
+  if (const kit::RowSchema* schema = plan.RowFields()) {
+    for (const kit::FieldSpec& f : schema->fields()) {
+      if (f.artifact) report.artifact_columns.push_back(f.name);
+    }
+  }
   PB_RETURN_IF_ERROR(plan.Aggregate(rows, &report).WithContext(spec.file));
 
   std::set<std::string> names;

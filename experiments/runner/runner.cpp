@@ -20,6 +20,7 @@
 
 #include "datasets/core/atomic_file.h"
 #include "experiments/families/kit/row_schema.h"
+#include "experiments/runner/artifact_store.h"
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/report_output.h"
 #include "experiments/runner/trial_store.h"
@@ -205,7 +206,8 @@ json RunManifest(const ExperimentSpec& spec, const ShardSpec& shard, const std::
           {"complete", complete}};
 }
 
-// Runs `indices` of the plan on `threads` workers; each finished trial is stored at once.
+// Runs `indices` of the plan on `threads` workers; each finished trial's artifacts are moved in place,
+// then the trial is stored.
 struct ExecuteResult {
   std::vector<std::vector<reports::ResultRow>> rows_by_index;  // sized like the plan
   size_t computed = 0, resumed = 0, stale = 0;
@@ -215,7 +217,8 @@ struct ExecuteResult {
 };
 
 Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperiment& plan,
-                              const std::vector<size_t>& indices, const TrialStore& store, const RunOptions& options) {
+                              const std::vector<size_t>& indices, const TrialStore& store,
+                              const ArtifactStore& artifacts, const RunOptions& options) {
   const auto& ids = plan.TrialIds();
   ExecuteResult out;
   out.rows_by_index.resize(ids.size());
@@ -252,6 +255,7 @@ Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperimen
       if (k >= todo.size()) break;
       const size_t i = todo[k];
       std::vector<reports::ResultRow> rows;
+      context.BeginTrial(ids[i], artifacts.StagingFor(ids[i]));
       try {
         rows = plan.RunTrial(i, context);
         CheckRowFields(plan, rows);
@@ -263,7 +267,9 @@ Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperimen
         row.message = std::string("exception: ") + e.what();
         rows.push_back(row);
       }
-      const Status written = store.Write({ids[i], spec.config_hash, rows});
+      context.EndTrial();
+      Status written = artifacts.Commit(ids[i]);
+      if (written.ok()) written = store.Write({ids[i], spec.config_hash, rows});
       std::lock_guard<std::mutex> lock(mutex);
       if (!written.ok() && first_error.ok()) first_error = written;
       out.rows_by_index[i] = std::move(rows);
@@ -405,7 +411,10 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   // Shards lock their own folders, so the shards of one experiment still run in parallel.
   PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(dir));
   const TrialStore store((dir / "trials").string());
+  const ArtifactStore artifacts((dir / "artifacts").string());
   if (!options.resume) PB_RETURN_IF_ERROR(store.Clear());
+  if (!options.resume) PB_RETURN_IF_ERROR(artifacts.Clear());
+  PB_RETURN_IF_ERROR(artifacts.RemoveStaging());  // trials a killed run left in flight
   // Temp files of killed runs: this folder is ours (locked); the cache may be shared across hosts.
   RemoveStaleTempFiles(dir, false, std::chrono::seconds(0));
   RemoveStaleTempFiles(dir / "trials", false, std::chrono::seconds(0));
@@ -418,7 +427,8 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifest(spec, options.shard, shard_ids, false).dump(1)));
 
   const std::string started = UtcNowIso8601();
-  PB_ASSIGN_OR_RETURN(ExecuteResult executed, Execute(spec, *plan, indices, store, options));
+  PB_ASSIGN_OR_RETURN(ExecuteResult executed, Execute(spec, *plan, indices, store, artifacts, options));
+  PB_RETURN_IF_ERROR(artifacts.RemoveStaging());  // empty: every trial that ran moved its folder in place
 
   RunOutcome outcome;
   outcome.experiment_id = spec.id;
@@ -537,6 +547,11 @@ Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inpu
     if (owner.size() != ids.size()) return InvalidInput("merge: " + id + ": shards hold trials the plan does not have");
     const fs::path exp_dir = fs::path(out_root) / id;
     PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(exp_dir));
+    const ArtifactStore artifacts((exp_dir / "artifacts").string());  // the shards' folders, copied
+    PB_RETURN_IF_ERROR(artifacts.Clear());
+    for (const auto& tid : ids) {
+      PB_RETURN_IF_ERROR(artifacts.Import(ArtifactStore((owner.at(tid) / "artifacts").string()), tid));
+    }
     RunContext context{UtcNowIso8601(), UtcNowIso8601(), 0, command_line, ""};
     context.merged_shards = count;
     PB_RETURN_IF_ERROR(WithFirstFailure(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()), rows));

@@ -4,6 +4,7 @@
 #include "datasets/cache/cache_key.h"
 #include "datasets/cache/content_cache.h"
 #include "datasets/cache/view_codec.h"
+#include "experiments/runner/artifact_store.h"
 #include "renderers/osmesa/osmesa_renderer.h"
 
 namespace perceptbench::experiments {
@@ -56,6 +57,22 @@ Result<MeshHandle> WorkerContext::UploadOnce(const std::string& key, const Mesh&
   PB_ASSIGN_OR_RETURN(MeshHandle handle, renderer->Upload(mesh));
   uploaded_.emplace(key, handle);
   return handle;
+}
+
+void WorkerContext::BeginTrial(std::string trial_id, std::string artifact_staging_dir) {
+  trial_id_ = std::move(trial_id);
+  artifact_staging_dir_ = std::move(artifact_staging_dir);
+}
+
+void WorkerContext::EndTrial() {
+  trial_id_.clear();
+  artifact_staging_dir_.clear();
+}
+
+Result<std::string> WorkerContext::WriteArtifact(const std::string& name, std::string_view bytes) {
+  if (trial_id_.empty()) return Unavailable("artifact '" + name + "': no trial in flight (artifacts are written in runs)");
+  PB_RETURN_IF_ERROR(WriteArtifactFile(artifact_staging_dir_, name, bytes));
+  return ArtifactStore::RelativeFolder(trial_id_) + "/" + name;
 }
 
 }  // namespace perceptbench::experiments

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "datasets/core/status.h"
 #include "renderers/renderer.h"
@@ -41,6 +42,19 @@ class WorkerContext {
   uint64_t cache_hits() const { return cache_hits_; }
   uint64_t cache_misses() const { return cache_misses_; }
 
+  /// The trial this context runs, set by the runner around each RunTrial: its planned id and the
+  /// staging folder of its artifacts (experiments/runner/artifact_store.h).
+  void BeginTrial(std::string trial_id, std::string artifact_staging_dir);
+  void EndTrial();
+  /// The id of the trial in flight as the runner planned it, with any protocol prefix
+  /// ("max_epochs=10/model=cup_00"); `own_id` (the family's own id of the trial) outside a run.
+  const std::string& TrialId(const std::string& own_id) const { return trial_id_.empty() ? own_id : trial_id_; }
+  /// Writes `bytes` as the file `name` ([A-Za-z0-9._-]+) of the trial in flight's artifact folder,
+  /// atomically; a second write of `name` replaces the first. Returns the path relative to the
+  /// experiment folder ("artifacts/<trial folder>/<name>"), the value a row keeps in its artifact
+  /// column (kit::RowSchema::Artifact). Unavailable outside a run (no trial in flight).
+  Result<std::string> WriteArtifact(const std::string& name, std::string_view bytes);
+
  private:
   int worker_index_;
   std::unique_ptr<Renderer> renderer_;
@@ -48,6 +62,7 @@ class WorkerContext {
   std::map<std::string, std::string> mesh_digests_;
   std::unique_ptr<ContentCache> cache_;
   uint64_t cache_hits_ = 0, cache_misses_ = 0;
+  std::string trial_id_, artifact_staging_dir_;
 };
 
 }  // namespace perceptbench::experiments

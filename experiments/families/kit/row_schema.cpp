@@ -32,6 +32,11 @@ LabelField RowSchema::Label(const std::string& name, const std::string& descript
   return LabelField(name);
 }
 
+LabelField RowSchema::Artifact(const std::string& name, const std::string& description) {
+  Declare({name, FieldKind::kLabel, "", description, false, "", true});
+  return LabelField(name);
+}
+
 ValueField RowSchema::Value(const std::string& name, const std::string& unit, const std::string& description) {
   Declare({name, FieldKind::kValue, unit, description, false, ""});
   return ValueField(name);

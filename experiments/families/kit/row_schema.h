@@ -32,6 +32,7 @@ struct FieldSpec {
   std::string description;  // one line, shown by `perceptbench list families --fields`
   bool keyed = false;       // a family of keys matched by `prefix` (see RowSchema::ValueFamily)
   std::string prefix;       // keyed: every key starting with this prefix belongs to the family
+  bool artifact = false;    // a label holding the path of a per-trial artifact (RowSchema::Artifact)
 };
 
 /// A numeric column (ResultRow::values).
@@ -89,6 +90,10 @@ class KeyedField {
 class RowSchema {
  public:
   LabelField Label(const std::string& name, const std::string& description);
+  /// A label holding the path of a per-trial artifact, relative to the experiment folder, as
+  /// WorkerContext::WriteArtifact returns it ("artifacts/<trial folder>/picture.png"); the HTML report
+  /// links every artifact column. "" where the trial wrote none.
+  LabelField Artifact(const std::string& name, const std::string& description);
   ValueField Value(const std::string& name, const std::string& unit, const std::string& description);
   TimingField Timing(const std::string& name, const std::string& description);
   /// Keys `prefix` + anything. `pattern` documents the rest ("eps_g@e<epoch, 3 digits>").

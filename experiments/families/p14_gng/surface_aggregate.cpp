@@ -15,7 +15,7 @@ SurfaceRows::SurfaceRows()
       category(schema.Label("category", "procedural CAD category")),
       model(schema.Label("model", "CAD model id (category + instance)")),
       group(schema.Label("group", "trial group: added noise level and swept value, '' without either")),
-      picture_png(schema.Label("picture_png", "base64 PNG of the reconstructed network (pictures.methods)")),
+      picture(schema.Artifact("picture", "PNG of the reconstructed network (pictures.methods), a per-trial artifact")),
       points(schema.Value("points", "points", "input points handed to the method")),
       added_sigma_mm(schema.Value("added_sigma_mm", "mm", "isotropic noise added on top of the sensor model")),
       nodes(schema.Value("nodes", "vertices", "vertices (neurons) of the reconstruction")),
@@ -169,7 +169,7 @@ void AddTraces(const std::vector<ResultRow>& rows, const kit::RowIndex& index, c
 void AddPictures(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) {
   const SurfaceRows& f = Rows();
   for (const auto& r : rows) {
-    if (f.picture_png.Get(r).empty()) continue;
+    if (f.picture.Get(r).empty()) continue;
     reports::ImageFigure img;
     img.id = "picture_" + Slug(r.trial_id + "_" + r.method);
     img.title = r.trial_id + ", " + r.method;
@@ -182,7 +182,7 @@ void AddPictures(const std::vector<ResultRow>& rows, reports::ExperimentReport* 
                   (f.chamfer_mm.Get(r) ? ", Chamfer to the true surface " + v(f.chamfer_mm) + " mm" : "") +
                   ". Spheres: vertices sized and coloured (viridis) by the per-vertex value (p14: mean APSP "
                   "length); dark lines: edges; light surface: triangles; grey dots: input points.";
-    img.png_base64 = f.picture_png.Get(r);
+    img.path = f.picture.Get(r);
     report->images.push_back(std::move(img));
   }
 }

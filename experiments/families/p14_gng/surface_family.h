@@ -11,8 +11,8 @@
 #include "experiments/evaluators/surface_metrics.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/method_specs.h"
-#include "experiments/families/p14_gng/network_picture.h"
 #include "experiments/spec/experiment_spec.h"
+#include "renderers/views/graph_picture.h"
 #include "renderers/views/view_sampling.h"
 
 namespace perceptbench {
@@ -40,7 +40,7 @@ struct SurfaceParams {
   bool score_input = false;               // also score the input points themselves (row "input_points")
   evaluators::SurfaceScoreOptions score;  // ground truth (experiments/evaluators/surface_metrics.h)
   std::set<std::string> picture_methods;
-  PictureOptions picture;
+  GraphPictureOptions picture;
   bool picture_points = true;
   std::vector<MethodSpec> methods;
 };
@@ -65,7 +65,7 @@ std::string EpochKey(const std::string& trace, int epoch);
 struct SurfaceRows {
   SurfaceRows();
   kit::RowSchema schema;
-  kit::LabelField method_name, category, model, group, picture_png;
+  kit::LabelField method_name, category, model, group, picture;
   kit::ValueField points, added_sigma_mm, nodes, edges, triangles, eps_mm, eps_rel, epochs;
   kit::KeyedField<kit::ValueField> sweep_value;            // "sweep.<param>"
   std::vector<kit::ValueField> trace_final;                // "<trace>_final", one per TraceNames()

@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "datasets/core/rng.h"
+#include "datasets/image_png.h"
 #include "datasets/procedural/cad_library.h"
 #include "experiments/evaluators/nearest_neighbor.h"
 #include "experiments/families/kit/trial_rows.h"
@@ -258,9 +259,9 @@ class SurfaceReconstruction final : public PlannedExperiment {
       SetGroundTruth(*score, true, &row);
     }
     if (p_.picture_methods.count(spec_m.label)) {
-      auto png = Picture(context, r, in.points, in.sample.id + "/" + spec_m.label);
-      f.picture_png.Set(&row, png.ok() ? p14::Base64Encode(*png) : "");
-      if (!png.ok()) row.message = "picture: " + png.status().message();
+      auto path = Picture(context, r, in.points, spec_m.label, in.sample.id);
+      f.picture.Set(&row, path.ok() ? *path : "");
+      if (!path.ok()) row.message = "picture: " + path.status().message();
     }
     return row;
   }
@@ -296,13 +297,17 @@ class SurfaceReconstruction final : public PlannedExperiment {
     return row;
   }
 
+  /// The network picture as the trial's artifact "<label>.png"; returns its path for the row.
   Result<std::string> Picture(WorkerContext& context, const ReconstructionResult& r,
-                              const std::vector<Eigen::Vector3f>& points, const std::string& key) const {
+                              const std::vector<Eigen::Vector3f>& points, const std::string& label,
+                              const std::string& sample_id) const {
     PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
-    const Mesh scene = p14::MakeNetworkPictureMesh(r, p_.picture_points ? points : std::vector<Eigen::Vector3f>{},
-                                                   p_.picture);
-    PB_ASSIGN_OR_RETURN(MeshHandle handle, context.UploadOnce("p14_picture/" + key, scene));
-    return p14::RenderPicturePng(*renderer, handle, scene, p_.picture);
+    const Mesh scene = MakeGraphPictureMesh(r.mesh, r.edges, r.vertex_values,
+                                            p_.picture_points ? points : std::vector<Eigen::Vector3f>{}, p_.picture);
+    PB_ASSIGN_OR_RETURN(MeshHandle handle, context.UploadOnce("p14_picture/" + sample_id + "/" + label, scene));
+    PB_ASSIGN_OR_RETURN(RgbImage image, RenderGraphPicture(*renderer, handle, scene, p_.picture));
+    PB_ASSIGN_OR_RETURN(std::string png, EncodeRgbPng(image));
+    return context.WriteArtifact(label + ".png", png);
   }
 
   ExperimentSpec spec_;

@@ -5,7 +5,8 @@
 // (the swept "noise level"), keep at most `max_points` points (the paper: "not more than 1000"), and
 // reconstruct. Every row records the method's own traces (p14: eps(G) per epoch, Eq. 1) at chosen
 // epochs, the network size, the run time and, when enabled, ground-truth scores against the true mesh's
-// visible part (surface_metrics.h) and an off-screen picture of the result (network_picture.h).
+// visible part (surface_metrics.h) and an off-screen picture of the result (renderers/views/graph_picture.h),
+// written as a per-trial artifact (WorkerContext::WriteArtifact) and named in the row's `picture` column.
 //
 // The paper's curve of Fig. 4 is a paper.curves entry drawn on figure sweep_eps_g_final.
 //

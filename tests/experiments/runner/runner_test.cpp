@@ -1,5 +1,6 @@
 // Runner mechanics on a small real family ("seeded_draws"): determinism across threads and shards,
-// shard+merge equality, merge refusals, resume after a kill, failure rows and spec rejection.
+// shard+merge equality, merge refusals, resume after a kill, failure rows and spec rejection, and
+// per-trial artifacts through all of them.
 #include "experiments/runner/runner.h"
 
 #include <gtest/gtest.h>
@@ -7,11 +8,16 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
 #include <random>
 #include <thread>
 
 #include "datasets/core/atomic_file.h"
 #include "datasets/core/rng.h"
+#include "experiments/families/kit/row_schema.h"
+#include "experiments/runner/artifact_store.h"
+#include "experiments/runner/trial_store.h"
+#include "reports/report_writer.h"
 
 namespace perceptbench::experiments {
 namespace {
@@ -19,18 +25,31 @@ namespace {
 namespace fs = std::filesystem;
 using reports::ResultRow;
 
-// Each trial draws three numbers from its own seeded stream; trials named in fail_trials fail.
+// The rows of SeededDraws, with its artifact column.
+struct DrawRows {
+  kit::RowSchema schema;
+  kit::LabelField parity = schema.Label("parity", "even or odd trial index");
+  kit::LabelField draws_file = schema.Artifact("draws_file", "the three draws as text");
+  kit::ValueField a = schema.Value("a", "", "draw"), b = schema.Value("b", "", "draw"), c = schema.Value("c", "", "draw");
+};
+const DrawRows& Draws() {
+  static const DrawRows kRows;
+  return kRows;
+}
+
+// Each trial draws three numbers from its own seeded stream; trials named in fail_trials fail. With
+// `artifacts`, each trial also writes its draws as the artifact "draws.txt".
 class SeededDraws final : public PlannedExperiment {
  public:
   // Trial ids are "draw=<i>" for i < trials, or "draw=<name>" for each of `names` when given.
   SeededDraws(const ExperimentSpec& spec, int trials, std::vector<std::string> fail, int sleep_ms,
-              const std::vector<std::string>& names)
-      : spec_(spec), fail_(std::move(fail)), sleep_ms_(sleep_ms) {
+              const std::vector<std::string>& names, bool artifacts)
+      : spec_(spec), fail_(std::move(fail)), sleep_ms_(sleep_ms), artifacts_(artifacts) {
     for (int i = 0; i < trials && names.empty(); ++i) ids_.push_back("draw=" + std::to_string(i));
     for (const auto& name : names) ids_.push_back("draw=" + name);
   }
   const std::vector<std::string>& TrialIds() const override { return ids_; }
-  std::vector<ResultRow> RunTrial(size_t index, WorkerContext&) const override {
+  std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     if (sleep_ms_ > 0) std::this_thread::sleep_for(std::chrono::milliseconds(sleep_ms_));
     ResultRow row;
     row.trial_id = ids_[index];
@@ -44,8 +63,16 @@ class SeededDraws final : public PlannedExperiment {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     for (const char* k : {"a", "b", "c"}) row.values[k] = u(rng);
     row.labels["parity"] = index % 2 ? "odd" : "even";
+    if (artifacts_) {
+      const std::string text = std::to_string(row.values["a"]) + " " + std::to_string(row.values["b"]) + " " +
+                               std::to_string(row.values["c"]) + "\n";
+      auto path = context.WriteArtifact("draws.txt", text);
+      EXPECT_TRUE(path.ok()) << path.status().message();
+      Draws().draws_file.Set(&row, path.ok() ? *path : "");
+    }
     return {row};
   }
+  const kit::RowSchema* RowFields() const override { return &Draws().schema; }
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
     double sum = 0;
     int n = 0;
@@ -65,18 +92,21 @@ class SeededDraws final : public PlannedExperiment {
   ExperimentSpec spec_;
   std::vector<std::string> ids_, fail_;
   int sleep_ms_;
+  bool artifacts_;
 };
 
 FamilyRegistry TestFamilies() {
   FamilyRegistry r;
   r.Add("seeded_draws", "test family", [](const ExperimentSpec& spec, const FamilyContext&) -> Result<std::unique_ptr<PlannedExperiment>> {
     int trials = 10, sleep_ms = 0;
+    bool artifacts = false;
     std::vector<std::string> fail, names;
     PB_RETURN_IF_ERROR(spec.root.Read("trials", &trials, 1, 100000));
     PB_RETURN_IF_ERROR(spec.root.Read("fail_trials", &fail));
     PB_RETURN_IF_ERROR(spec.root.Read("sleep_ms", &sleep_ms, 0, 1000));
     PB_RETURN_IF_ERROR(spec.root.Read("names", &names));
-    return std::unique_ptr<PlannedExperiment>(new SeededDraws(spec, trials, fail, sleep_ms, names));
+    PB_RETURN_IF_ERROR(spec.root.Read("artifacts", &artifacts));
+    return std::unique_ptr<PlannedExperiment>(new SeededDraws(spec, trials, fail, sleep_ms, names, artifacts));
   });
   return r;
 }
@@ -106,6 +136,16 @@ class RunnerTest : public ::testing::Test {
   }
   std::string Results(const std::string& out) {
     return ReadFile((dir_ / out / "draws" / "results.csv").string()).value();
+  }
+  // Every file under <out>/draws/artifacts (relative path -> contents).
+  std::map<std::string, std::string> Artifacts(const std::string& out) {
+    std::map<std::string, std::string> files;
+    const fs::path root = dir_ / out / "draws" / "artifacts";
+    if (!fs::exists(root)) return files;
+    for (const auto& e : fs::recursive_directory_iterator(root)) {
+      if (e.is_regular_file()) files[fs::relative(e.path(), root).string()] = ReadFile(e.path().string()).value();
+    }
+    return files;
   }
 
   fs::path dir_;
@@ -507,6 +547,107 @@ TEST_F(RunnerTest, MoreShardsThanTrialsIsRejectedBeforeAnyWork) {
   RunOptions most = Options("most");
   most.shard = {22, 23};
   EXPECT_TRUE(RunExperiment(Spec(""), families_, most).ok());
+}
+
+}  // namespace
+}  // namespace perceptbench::experiments
+
+namespace perceptbench::experiments {
+namespace {
+
+// Per-trial artifacts: one folder per trial, the row names the file by its path relative to the
+// experiment folder, the report links it, and nothing is left in staging.
+TEST_F(RunnerTest, ArtifactsAreWrittenPerTrialNamedInRowsAndLinked) {
+  ASSERT_TRUE(RunExperiment(Spec("artifacts: true\n"), families_, Options("a", 2)).ok());
+  const auto files = Artifacts("a");
+  EXPECT_EQ(files.size(), 23u);
+  EXPECT_FALSE(fs::exists(dir_ / "a" / "draws" / "artifacts" / ".staging"));
+  auto report = reports::ReadExperimentDir((dir_ / "a" / "draws").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  const std::string html = ReadFile((dir_ / "a" / "draws" / "report.html").string()).value();
+  for (const auto& row : report->rows) {
+    const std::string path = row.labels.at("draws_file");
+    EXPECT_EQ(path, ArtifactStore::RelativeFolder(row.trial_id) + "/draws.txt");
+    const auto text = ReadFile((dir_ / "a" / "draws" / path).string());
+    ASSERT_TRUE(text.ok()) << path;
+    EXPECT_EQ(*text, std::to_string(row.values.at("a")) + " " + std::to_string(row.values.at("b")) + " " +
+                         std::to_string(row.values.at("c")) + "\n");
+    EXPECT_NE(html.find("<a href=\"" + path + "\">draws_file</a>"), std::string::npos) << path;
+  }
+  // A run that is not resumed starts without the earlier run's artifacts.
+  ASSERT_TRUE(RunExperiment(Spec(""), families_, Options("a")).ok());
+  EXPECT_TRUE(Artifacts("a").empty());
+}
+
+TEST_F(RunnerTest, MergeCarriesTheShardsArtifacts) {
+  const std::string spec = Spec("artifacts: true\n");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("whole")).ok());
+  for (int i = 0; i < 3; ++i) {
+    RunOptions o = Options("parts", 2);
+    o.shard = {i, 3};
+    ASSERT_TRUE(RunExperiment(spec, families_, o).ok());
+  }
+  // An earlier report's artifact in the merge target does not survive the merge.
+  ASSERT_TRUE(WriteFileAtomic((dir_ / "merged" / "draws" / "artifacts" / "old-0" / "x.txt").string(), "old").ok());
+  auto merged = MergeShards({(dir_ / "parts").string()}, families_, (dir_ / "merged").string(), "test");
+  ASSERT_TRUE(merged.ok()) << merged.status().message();
+  EXPECT_EQ(Results("merged"), Results("whole"));
+  EXPECT_EQ(Artifacts("merged").size(), 23u);
+  EXPECT_EQ(Artifacts("merged"), Artifacts("whole"));
+}
+
+TEST_F(RunnerTest, ResumeKeepsFinishedTrialsArtifactsAndReplacesRerunOnes) {
+  const std::string spec = Spec("artifacts: true\n");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("ref")).ok());
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("r")).ok());
+  const fs::path exp = dir_ / "r" / "draws";
+  const ArtifactStore artifacts((exp / "artifacts").string());
+  const TrialStore store((exp / "trials").string());
+  // As a kill leaves things: draw=3 finished and stored (a stray file planted in its folder shows it is
+  // kept as it is); draw=4 moved in place but not stored; draw=5 half-written in staging, not stored.
+  ASSERT_TRUE(WriteFileAtomic(artifacts.FolderFor("draw=3") + "/kept.txt", "kept").ok());
+  ASSERT_TRUE(WriteFileAtomic(artifacts.FolderFor("draw=4") + "/stale.txt", "stale").ok());
+  ASSERT_TRUE(fs::remove(store.PathFor("draw=4")));
+  ASSERT_TRUE(WriteFileAtomic(artifacts.StagingFor("draw=5") + "/draws.txt", "half").ok());
+  ASSERT_TRUE(fs::remove(store.PathFor("draw=5")));
+  RunOptions resume = Options("r");
+  resume.resume = true;
+  auto outcome = RunExperiment(spec, families_, resume);
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->computed, 2u);
+  EXPECT_FALSE(fs::exists(exp / "artifacts" / ".staging"));
+  auto files = Artifacts("r");
+  EXPECT_EQ(files.erase(ArtifactStore::FolderName("draw=3") + "/kept.txt"), 1u);
+  EXPECT_EQ(files, Artifacts("ref"));  // draw=4's stale file is gone, draw=5 is complete
+  EXPECT_EQ(Results("r"), Results("ref"));
+}
+
+TEST(ArtifactStoreTest, FolderNamesAreReadableDistinctAndSafe) {
+  EXPECT_EQ(ArtifactStore::FolderName("max_epochs=1/model=cup_00").substr(0, 26), "max_epochs=1_model=cup_00-");
+  EXPECT_NE(ArtifactStore::FolderName("a/b"), ArtifactStore::FolderName("a_b"));
+  EXPECT_EQ(ArtifactStore::FolderName("a/b"), ArtifactStore::FolderName("a/b"));
+  const std::string odd = ArtifactStore::FolderName("../x y:\"<z>\"" + std::string(200, 'k'));
+  EXPECT_EQ(odd.find('/'), std::string::npos);
+  EXPECT_EQ(odd.size(), 80u + 9u);
+  EXPECT_EQ(ArtifactStore::RelativeFolder("t=1"), "artifacts/" + ArtifactStore::FolderName("t=1"));
+}
+
+TEST(ArtifactStoreTest, ArtifactNamesMustBePlainFileNames) {
+  const fs::path dir = fs::temp_directory_path() / ("pb_artifacts_" + std::to_string(::getpid()));
+  for (const char* bad : {"", ".hidden", "../escape.txt", "a/b.png", "sp ace.png"}) {
+    EXPECT_EQ(WriteArtifactFile(dir.string(), bad, "x").code(), StatusCode::kInvalidInput) << bad;
+  }
+  EXPECT_TRUE(WriteArtifactFile(dir.string(), "picture_1.png", "x").ok());
+  EXPECT_EQ(ReadFile((dir / "picture_1.png").string()).value(), "x");
+  fs::remove_all(dir);
+  // Outside a run no trial is in flight: nothing is written.
+  WorkerContext context(0);
+  EXPECT_EQ(context.WriteArtifact("x.txt", "x").status().code(), StatusCode::kUnavailable);
+  EXPECT_EQ(context.TrialId("own"), "own");
+  context.BeginTrial("planned/own", dir.string());
+  EXPECT_EQ(context.TrialId("own"), "planned/own");
+  EXPECT_EQ(context.WriteArtifact("x.txt", "x").value(), ArtifactStore::RelativeFolder("planned/own") + "/x.txt");
+  fs::remove_all(dir);
 }
 
 }  // namespace

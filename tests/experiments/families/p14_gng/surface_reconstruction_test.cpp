@@ -1,6 +1,7 @@
 // The surface_reconstruction family (paper p14) end to end on a tiny configuration: real OSMesa renders,
 // the Kinect model, a real registered reconstructor, ground truth against the CAD mesh, an off-screen
-// picture embedded in report.html, thread independence, and spec errors before any work.
+// picture per row written as a per-trial artifact and shown in report.html, thread independence, and spec
+// errors before any work.
 #include "experiments/families/p14_gng/surface_reconstruction.h"
 
 #include <gtest/gtest.h>
@@ -74,6 +75,7 @@ TEST_F(SurfaceReconstructionTest, ReconstructsScoresAndDrawsEveryTrial) {
   auto report = reports::ReadExperimentDir((dir_ / "one" / "tiny_surface").string());
   ASSERT_TRUE(report.ok()) << report.status().message();
   ASSERT_EQ(report->rows.size(), 8u);
+  const std::string html = ReadFile((dir_ / "one" / "tiny_surface" / "report.html").string()).value();
   for (const auto& row : report->rows) {
     EXPECT_EQ(row.method, "gp3");
     EXPECT_EQ(row.labels.at("method_name"), "pcl_greedy_projection");
@@ -87,7 +89,13 @@ TEST_F(SurfaceReconstructionTest, ReconstructsScoresAndDrawsEveryTrial) {
       EXPECT_GT(row.values.at("coverage"), 0.5) << row.trial_id;
     }
     EXPECT_GE(row.values.at("hausdorff_mm"), row.values.at("chamfer_mm")) << row.trial_id;
-    EXPECT_FALSE(row.labels.at("picture_png").empty()) << row.trial_id;
+    // The picture is a PNG file in the trial's artifact folder, named by its path in the row.
+    const std::string picture = row.labels.at("picture");
+    EXPECT_EQ(picture.rfind("artifacts/", 0), 0u) << picture;
+    const auto png = ReadFile((dir_ / "one" / "tiny_surface" / picture).string());
+    ASSERT_TRUE(png.ok()) << picture;
+    EXPECT_EQ(png->substr(0, 8), "\x89PNG\r\n\x1a\n") << picture;
+    EXPECT_NE(html.find("src=\"" + picture + "\""), std::string::npos) << "picture not shown: " << picture;
   }
   std::map<std::string, double> metrics;
   for (const auto& m : report->metrics) metrics[m.name] = m.value;
@@ -95,8 +103,6 @@ TEST_F(SurfaceReconstructionTest, ReconstructsScoresAndDrawsEveryTrial) {
   EXPECT_GT(metrics.at("accuracy_mm/added_sigma_mm=3/search_radius_m=0.02/gp3"),
             metrics.at("accuracy_mm/added_sigma_mm=0/search_radius_m=0.02/gp3"));
   EXPECT_GT(metrics.at("reconstruct_ms_mean/gp3"), 0.0);
-  const std::string html = ReadFile((dir_ / "one" / "tiny_surface" / "report.html").string()).value();
-  EXPECT_NE(html.find("src=\"data:image/png;base64,iVBORw0KGgo"), std::string::npos) << "no embedded PNG";
   EXPECT_NE(html.find("chamfer_mm vs added isotropic noise"), std::string::npos) << "no noise chart";
 }
 

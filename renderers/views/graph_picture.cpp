@@ -1,6 +1,4 @@
-#include "experiments/families/p14_gng/network_picture.h"
-
-#include <opencv2/imgcodecs.hpp>
+#include "renderers/views/graph_picture.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +7,7 @@
 #include "datasets/core/camera.h"
 #include "datasets/procedural/primitives.h"
 
-namespace perceptbench::experiments::p14 {
+namespace perceptbench {
 namespace {
 
 using Eigen::Vector3f;
@@ -41,7 +39,7 @@ Mesh WithNormals(Mesh m) {
 
 }  // namespace
 
-Status PictureOptions::Validate() const {
+Status GraphPictureOptions::Validate() const {
   if (width < 16 || width > 4096) return InvalidInput("pictures.width: must be in [16, 4096]");
   if (height < 16 || height > 4096) return InvalidInput("pictures.height: must be in [16, 4096]");
   if (!(std::abs(yaw_deg) <= 90)) return InvalidInput("pictures.yaw_deg: must be in [-90, 90]");
@@ -52,10 +50,10 @@ Status PictureOptions::Validate() const {
   return Status::Ok();
 }
 
-Mesh MakeNetworkPictureMesh(const ReconstructionResult& result, const std::vector<Vector3f>& input_points,
-                            const PictureOptions& options) {
+Mesh MakeGraphPictureMesh(const Mesh& m, const std::vector<Eigen::Vector2i>& edges,
+                          const std::vector<float>& vertex_values, const std::vector<Vector3f>& input_points,
+                          const GraphPictureOptions& options) {
   Mesh scene;
-  const Mesh& m = result.mesh;
   // Triangles: light blue-grey, the reconstructed surface.
   if (!m.triangles.empty()) {
     Mesh surface;
@@ -66,7 +64,7 @@ Mesh MakeNetworkPictureMesh(const ReconstructionResult& result, const std::vecto
   }
   // Edges: thin dark cylinders.
   static const Mesh kCylinder = WithNormals(procedural::MakeCylinder(1.0, 1.0, 6));
-  for (const Eigen::Vector2i& e : result.edges) {
+  for (const Eigen::Vector2i& e : edges) {
     const Vector3f a = m.vertices[e[0]], b = m.vertices[e[1]];
     const float len = (b - a).norm();
     if (!(len > 0)) continue;
@@ -89,14 +87,14 @@ Mesh MakeNetworkPictureMesh(const ReconstructionResult& result, const std::vecto
   // Neurons: spheres sized and coloured by the per-vertex value (normalised over this network).
   static const Mesh kSphere = WithNormals(procedural::MakeIcosphere(1.0, 1));
   double lo = 0, hi = 1;
-  if (!result.vertex_values.empty()) {
-    lo = *std::min_element(result.vertex_values.begin(), result.vertex_values.end());
-    hi = *std::max_element(result.vertex_values.begin(), result.vertex_values.end());
+  if (!vertex_values.empty()) {
+    lo = *std::min_element(vertex_values.begin(), vertex_values.end());
+    hi = *std::max_element(vertex_values.begin(), vertex_values.end());
   }
-  const bool draw_nodes = !result.edges.empty() || m.triangles.empty();
+  const bool draw_nodes = !edges.empty() || m.triangles.empty();
   for (size_t i = 0; draw_nodes && i < m.vertices.size(); ++i) {
     double t = 0.5;
-    if (result.vertex_values.size() == m.vertices.size() && hi > lo) t = (result.vertex_values[i] - lo) / (hi - lo);
+    if (vertex_values.size() == m.vertices.size() && hi > lo) t = (vertex_values[i] - lo) / (hi - lo);
     const double r = options.node_radius_min_m + t * (options.node_radius_max_m - options.node_radius_min_m);
     Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
     T.translate(m.vertices[i]);
@@ -118,8 +116,8 @@ Mesh MakeNetworkPictureMesh(const ReconstructionResult& result, const std::vecto
   return scene;
 }
 
-Result<std::string> RenderPicturePng(Renderer& renderer, MeshHandle handle, const Mesh& scene,
-                                     const PictureOptions& options) {
+Result<RgbImage> RenderGraphPicture(Renderer& renderer, MeshHandle handle, const Mesh& scene,
+                                    const GraphPictureOptions& options) {
   PB_RETURN_IF_ERROR(options.Validate());
   if (scene.vertices.empty()) return InvalidInput("picture: nothing to draw");
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -148,39 +146,7 @@ Result<std::string> RenderPicturePng(Renderer& renderer, MeshHandle handle, cons
   RenderItem item;
   item.mesh = handle;
   PB_ASSIGN_OR_RETURN(RenderedView view, renderer.Render(k, T_world_cam, {item}, ro));
-  cv::Mat bgr(view.rgb.height, view.rgb.width, CV_8UC3);
-  for (int v = 0; v < view.rgb.height; ++v) {
-    for (int u = 0; u < view.rgb.width; ++u) {
-      bgr.at<cv::Vec3b>(v, u) = cv::Vec3b(view.rgb.at(u, v, 2), view.rgb.at(u, v, 1), view.rgb.at(u, v, 0));
-    }
-  }
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", bgr, png)) return InternalError("picture: PNG encoding failed");
-  return std::string(png.begin(), png.end());
+  return view.rgb;
 }
 
-std::string Base64Encode(const std::string& bytes) {
-  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const uint32_t n = (uint8_t(bytes[i]) << 16) | (uint8_t(bytes[i + 1]) << 8) | uint8_t(bytes[i + 2]);
-    for (int s = 18; s >= 0; s -= 6) out += kAlphabet[(n >> s) & 63];
-  }
-  if (i + 1 == bytes.size()) {
-    const uint32_t n = uint8_t(bytes[i]) << 16;
-    out += kAlphabet[(n >> 18) & 63];
-    out += kAlphabet[(n >> 12) & 63];
-    out += "==";
-  } else if (i + 2 == bytes.size()) {
-    const uint32_t n = (uint8_t(bytes[i]) << 16) | (uint8_t(bytes[i + 1]) << 8);
-    out += kAlphabet[(n >> 18) & 63];
-    out += kAlphabet[(n >> 12) & 63];
-    out += kAlphabet[(n >> 6) & 63];
-    out += '=';
-  }
-  return out;
-}
-
-}  // namespace perceptbench::experiments::p14
+}  // namespace perceptbench
