@@ -9,17 +9,15 @@ paper:
   citation: "C. A. Mueller, N. Hochgeschwender, P. G. Ploeger: Surface Reconstruction with Growing Neural Gas (2011)"
   source: "Fig. 4"
   published:
-    - {quantity: "Fig. 4(a) eps(G) after i = 1", value: 0.082, unit: "paper: none; ours: m", metric: "eps_g_final/max_epochs=1/p14_gng_modified", note: "unit not given by the paper; ours is metres (Eq. 1 on a cloud in metres)"}
-    - {quantity: "Fig. 4(b) eps(G) after i = 5", value: 0.05, unit: "paper: none; ours: m", metric: "eps_g_final/max_epochs=5/p14_gng_modified"}
-    - {quantity: "Fig. 4(c) eps(G) after i = 10", value: 0.045, unit: "paper: none; ours: m", metric: "eps_g_final/max_epochs=10/p14_gng_modified"}
-    - {quantity: "Fig. 4(d) eps(G) after i = 20", value: 0.043, unit: "paper: none; ours: m", metric: "eps_g_final/max_epochs=20/p14_gng_modified"}
-    - {quantity: "Fig. 4(e) eps(G) after i = 30", value: 0.041, unit: "paper: none; ours: m", metric: "eps_g_final/max_epochs=30/p14_gng_modified"}
-    - {quantity: "Fig. 4(f) eps(G) after i = 50", value: 0.04, unit: "paper: none; ours: m", metric: "eps_g_final/max_epochs=50/p14_gng_modified"}
-    - {quantity: "Fig. 4(g) eps(G) after i = 100", value: 0.041, unit: "paper: none; ours: m", metric: "eps_g_final/max_epochs=100/p14_gng_modified"}
-    - {quantity: "Fig. 4(a) eps(G) after i = 1, relative to the cloud's bounding-box diagonal", value: 0.082, unit: "fraction of diagonal", metric: "eps_rel/max_epochs=1/p14_gng_modified", note: "a hypothesis only: IF the paper's cloud was scaled to unit size, its eps would be this"}
-    - {quantity: "Fig. 4(g) eps(G) after i = 100, relative to the cloud's bounding-box diagonal", value: 0.041, unit: "fraction of diagonal", metric: "eps_rel/max_epochs=100/p14_gng_modified", note: "a hypothesis only (see above)"}
-  curves:
-    - {name: "paper Fig. 4 (no unit)", figure: sweep_eps_g_final, x: [1, 5, 10, 20, 30, 50, 100], y: [0.082, 0.05, 0.045, 0.043, 0.041, 0.04, 0.041]}
+    - {quantity: "Fig. 4(a) eps(G) after i = 1", value: 0.082, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=1", note: "unit not given by the paper; ours is metres (Eq. 1 on a cloud in metres)"}
+    - {quantity: "Fig. 4(b) eps(G) after i = 5", value: 0.05, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=5"}
+    - {quantity: "Fig. 4(c) eps(G) after i = 10", value: 0.045, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=10"}
+    - {quantity: "Fig. 4(d) eps(G) after i = 20", value: 0.043, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=20"}
+    - {quantity: "Fig. 4(e) eps(G) after i = 30", value: 0.041, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=30"}
+    - {quantity: "Fig. 4(f) eps(G) after i = 50", value: 0.04, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=50"}
+    - {quantity: "Fig. 4(g) eps(G) after i = 100", value: 0.041, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=100"}
+    - {quantity: "Fig. 4(a) eps(G) after i = 1, relative to the cloud's bounding-box diagonal", value: 0.082, unit: "fraction of diagonal", metric: "eps_rel/p14_gng_modified@max_epochs=1", note: "a hypothesis only: IF the paper's cloud was scaled to unit size, its eps would be this"}
+    - {quantity: "Fig. 4(g) eps(G) after i = 100, relative to the cloud's bounding-box diagonal", value: 0.041, unit: "fraction of diagonal", metric: "eps_rel/p14_gng_modified@max_epochs=100", note: "a hypothesis only (see above)"}
 stand_in_note: >-
   The paper's cup is one real Kinect view (Fig. 1, left) of at most 1000 points; ours is the nominal
   procedural cup (cup_00) rendered at 640x480 from 1.0 m at 35 degrees elevation, with the Kinect v1
@@ -36,13 +34,19 @@ view: {kind: yaw_ring, count: 1, elevation_deg: 35, radius_m: 1.0}
 camera: {width: 640, height: 480}
 max_points: 1000
 noise: {model: kinect}
-sweep: {param: max_epochs, values: [1, 5, 10, 20, 30, 50, 100]}
+# One variant per i (protocol.sweep): the paper's values above are drawn dashed on the sweep's charts.
+protocol:
+  sweep:
+    key: "methods[0].params.max_epochs"
+    values: [1, 5, 10, 20, 30, 50, 100]
+    label: "epochs of retraining i"
+    metrics: [eps_g_final, eps_mm, eps_rel, nodes, edges, triangles, chamfer_mm]
 trace_epochs: [1, 2, 3, 5, 10, 20, 30, 50, 100]
 ground_truth: {enabled: true, coverage_tolerance_mm: 5}
 pictures: {methods: [p14_gng_modified], width: 480, height: 360, yaw_deg: 35, points: true}
 methods:
   - name: p14_gng_modified
-    params: {t_alpha_spacing: 0}
+    params: {t_alpha_spacing: 0, max_epochs: 100}  # max_epochs: set per variant by protocol.sweep
 quick:
   camera: {width: 320, height: 240}
   pictures: {width: 240, height: 180}

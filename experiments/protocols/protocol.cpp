@@ -99,6 +99,7 @@ Result<std::optional<ProtocolSpec>> ReadProtocol(const ExperimentSpec& spec) {
     }
     s.label = s.key;
     PB_RETURN_IF_ERROR(sweep->Read("label", &s.label));
+    PB_RETURN_IF_ERROR(sweep->Read("metrics", &s.metrics));
     PB_ASSIGN_OR_RETURN(ConfigNode values, sweep->Child("values"));
     PB_ASSIGN_OR_RETURN(auto items, values.Elements());
     if (items.empty()) return values.Error("list at least one value");

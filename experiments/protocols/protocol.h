@@ -7,6 +7,8 @@
 //       values: [0.5, 1.0, 2.0]   # scalars; numbers draw a metric-vs-parameter line chart
 //       name: sigma_mm            # optional: short name in trial ids and metric names (default: last part of key)
 //       label: "Gaussian depth noise sigma (mm)"   # optional: the chart's x axis
+//       metrics: [accuracy]       # optional: metric groups (name before the first '/') in the sweep's
+//                                 # table and charts (default: every metric)
 //     folds: 4                    # k-fold cross-validation: variant i gets protocol.fold = i
 //
 // Sweeps work with every family: the swept key is overwritten in each variant's document, which the
@@ -31,6 +33,7 @@ struct SweepSpec {
   std::vector<std::string> values;  // scalar texts as written in the file
   bool numeric = false;             // every value parses as a number
   std::vector<double> numbers;      // the values as numbers when numeric
+  std::vector<std::string> metrics;  // metric groups shown in the sweep's table and charts; empty = all
 };
 
 struct ProtocolSpec {

@@ -1,9 +1,12 @@
 #include "experiments/protocols/protocol_plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "experiments/evaluators/timing_stats.h"
+#include "experiments/families/kit/row_schema.h"
 #include "reports/text_format.h"
 
 namespace perceptbench::experiments {
@@ -31,6 +34,12 @@ class ProtocolPlan final : public PlannedExperiment {
         owner_.push_back({c, t});
       }
     }
+    if (const kit::RowSchema* child = children_.front()->RowFields()) {
+      schema_.Include(*child);
+      if (protocol_.sweep) schema_.Label("sweep." + protocol_.sweep->name, "the protocol's sweep value, as written");
+      if (protocol_.folds > 0) schema_.Label("fold", "the held-out fold (0-based)");
+      has_schema_ = true;
+    }
   }
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
@@ -45,6 +54,8 @@ class ProtocolPlan final : public PlannedExperiment {
     }
     return rows;
   }
+
+  const kit::RowSchema* RowFields() const override { return has_schema_ ? &schema_ : nullptr; }
 
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
     // Rows arrive in plan order, so each child's rows are one contiguous run; split them by trial id.
@@ -70,8 +81,11 @@ class ProtocolPlan final : public PlannedExperiment {
                   " (" + protocol_.sweep->name + " = " + value + ")", report);
       }
     }
-    if (protocol_.sweep) AddSweepSummary(report);
-    return Status::Ok();
+    if (!protocol_.sweep) return Status::Ok();
+    const bool failed = std::any_of(rows.begin(), rows.end(), [](const ResultRow& r) {
+      return r.status == reports::RowStatus::kFailed;
+    });
+    return AddSweepSummary(failed, report);
   }
 
  private:
@@ -142,20 +156,42 @@ class ProtocolPlan final : public PlannedExperiment {
       f.title += title_suffix;
       report->bar_charts.push_back(std::move(f));
     }
+    for (auto& f : part.images) {
+      f.id += id_suffix;
+      f.title += title_suffix;
+      report->images.push_back(std::move(f));
+    }
+  }
+
+  // The group of a metric: its name before the first '/' ("accuracy" of "accuracy/pcl_vfh_nn").
+  static std::string Group(const std::string& base) { return base.substr(0, base.find('/')); }
+  // Whether the sweep's table and charts show `base` (protocol.sweep.metrics; empty = every metric).
+  bool Shown(const std::string& base) const {
+    const auto& shown = protocol_.sweep->metrics;
+    return shown.empty() || std::find(shown.begin(), shown.end(), Group(base)) != shown.end();
   }
 
   // One table (value x metric) and, for numeric values, one line chart per metric group ("accuracy",
-  // "classify_ms", ...), one series per metric of the group ("accuracy/pcl_vfh_nn").
-  void AddSweepSummary(reports::ExperimentReport* report) const {
+  // "classify_ms", ...), one series per metric of the group ("accuracy/pcl_vfh_nn"); only the groups
+  // protocol.sweep.metrics names when it names any (an unknown one is an error, unless rows failed).
+  Status AddSweepSummary(bool failed_rows, reports::ExperimentReport* report) const {
     const SweepSpec& sweep = *protocol_.sweep;
     std::map<std::string, std::map<size_t, double>> by_base;  // "accuracy/m" -> value index -> metric
+    std::set<std::string> groups;
     for (const auto& m : report->metrics) {
       for (size_t i = 0; i < sweep.values.size(); ++i) {
         const std::string suffix = "@" + sweep.name + "=" + sweep.values[i];
         if (m.name.size() > suffix.size() && m.name.compare(m.name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-          by_base[m.name.substr(0, m.name.size() - suffix.size())][i] = m.value;
+          const std::string base = m.name.substr(0, m.name.size() - suffix.size());
+          groups.insert(Group(base));
+          if (Shown(base)) by_base[base][i] = m.value;
         }
       }
+    }
+    for (const std::string& g : sweep.metrics) {
+      if (groups.count(g) || failed_rows) continue;
+      return spec_.root.Child("protocol").value().Child("sweep").value().Child("metrics").value().Error(
+          "metric group '" + g + "' is not reported by this experiment");
     }
     reports::Table table{"sweep_" + IdSafe(sweep.name), "Metrics vs " + sweep.label, {sweep.name}, {}};
     for (const auto& [base, values] : by_base) table.columns.push_back(base);
@@ -168,7 +204,7 @@ class ProtocolPlan final : public PlannedExperiment {
       table.rows.push_back(std::move(row));
     }
     report->tables.push_back(std::move(table));
-    if (!sweep.numeric) return;
+    if (!sweep.numeric) return Status::Ok();
 
     std::map<std::string, reports::LineChartFigure> charts;  // group -> chart
     auto chart_for = [&](const std::string& base) -> reports::LineChartFigure& {
@@ -201,6 +237,7 @@ class ProtocolPlan final : public PlannedExperiment {
         const std::string suffix = "@" + sweep.name + "=" + sweep.values[i];
         if (p.metric.size() > suffix.size() && p.metric.compare(p.metric.size() - suffix.size(), suffix.size(), suffix) == 0) {
           const std::string base = p.metric.substr(0, p.metric.size() - suffix.size());
+          if (!Shown(base)) continue;
           auto& s = published[base];
           s.name = "paper: " + base;
           s.x.push_back(sweep.numbers[i]);
@@ -210,6 +247,7 @@ class ProtocolPlan final : public PlannedExperiment {
     }
     for (auto& [base, series] : published) chart_for(base).published.push_back(std::move(series));
     for (auto& [group, chart] : charts) report->line_charts.push_back(std::move(chart));
+    return Status::Ok();
   }
 
   ExperimentSpec spec_;
@@ -218,6 +256,8 @@ class ProtocolPlan final : public PlannedExperiment {
   std::vector<std::unique_ptr<PlannedExperiment>> children_;
   std::vector<std::string> ids_;
   std::vector<std::pair<size_t, size_t>> owner_;  // trial index -> (child, child trial index)
+  kit::RowSchema schema_;  // the children's row fields + the protocol's labels, when they declare any
+  bool has_schema_ = false;
 };
 
 }  // namespace

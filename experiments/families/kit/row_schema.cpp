@@ -59,6 +59,10 @@ KeyedField<TimingField> RowSchema::TimingFamily(const std::string& prefix, const
   return KeyedField<TimingField>(prefix);
 }
 
+void RowSchema::Include(const RowSchema& other) {
+  for (const FieldSpec& f : other.fields()) Declare(f);
+}
+
 bool RowSchema::Declared(const std::string& key, FieldKind kind) const {
   for (const FieldSpec& f : fields_) {
     if (f.kind != kind) continue;

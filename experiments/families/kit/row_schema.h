@@ -102,6 +102,9 @@ class RowSchema {
   KeyedField<TimingField> TimingFamily(const std::string& prefix, const std::string& pattern,
                                        const std::string& description);
 
+  /// Declares every field of `other` here too (a plan that wraps a family's rows and adds columns).
+  void Include(const RowSchema& other);
+
   const std::vector<FieldSpec>& fields() const { return fields_; }
   /// Ok when every label, value and timing of `row` is declared with its kind; else names the first
   /// undeclared key and the row.

@@ -1,6 +1,7 @@
 // The report of the "surface_reconstruction" family: headline metrics per (group, method), the summary
-// table, the traces at the recorded epochs (p14 Fig. 3), the swept method param (Fig. 4), the added
-// noise level (beyond the paper) and the network pictures (Figs. 4-6).
+// table, the traces at the recorded epochs (p14 Fig. 3), the added noise level (beyond the paper) and
+// the network pictures (Figs. 4-6). A swept method param (Fig. 4) is protocol.sweep's
+// (experiments/protocols/protocol_plan.h): it aggregates each value's rows here and draws the curves.
 #include <algorithm>
 
 #include "experiments/families/kit/group_summaries.h"
@@ -14,7 +15,7 @@ SurfaceRows::SurfaceRows()
     : method_name(schema.Label("method_name", "registered method name (the method column is its label)")),
       category(schema.Label("category", "procedural CAD category")),
       model(schema.Label("model", "CAD model id (category + instance)")),
-      group(schema.Label("group", "trial group: added noise level and swept value, '' without either")),
+      group(schema.Label("group", "trial group: the added noise level, '' without one")),
       picture(schema.Artifact("picture", "PNG of the reconstructed network (pictures.methods), a per-trial artifact")),
       points(schema.Value("points", "points", "input points handed to the method")),
       added_sigma_mm(schema.Value("added_sigma_mm", "mm", "isotropic noise added on top of the sensor model")),
@@ -24,7 +25,6 @@ SurfaceRows::SurfaceRows()
       eps_mm(schema.Value("eps_mm", "mm", "p14 Eq. 1: mean vertex to nearest input point distance")),
       eps_rel(schema.Value("eps_rel", "fraction", "eps over the input's bounding-box diagonal")),
       epochs(schema.Value("epochs", "epochs", "epochs the method ran (length of its eps_g trace)")),
-      sweep_value(schema.ValueFamily("sweep.", "sweep.<param>", "", "the swept method param's value")),
       accuracy_mm(schema.Value("accuracy_mm", "mm", "mean distance, reconstruction to the visible true surface")),
       accuracy_max_mm(schema.Value("accuracy_max_mm", "mm", "max distance, reconstruction to the true surface")),
       completeness_mm(
@@ -202,23 +202,15 @@ Status AggregateSurfaceRows(const std::vector<ResultRow>& rows, const SurfaceRep
     sink.AddMeanTiming("reconstruct_ms_mean/" + m, kit::Collect(index.AllOk(m), f.reconstruct));
   }
   AddTraces(rows, index, in, &sink, report);
-  auto add_curves = [&](std::vector<reports::LineChartFigure> charts) {
-    for (auto& c : charts) report->line_charts.push_back(std::move(c));
-  };
-  if (!in.params->sweep_values.empty()) {
-    // p14 Fig. 4: the swept method param (the paper's curve is a paper.curves entry on sweep_eps_g_final).
-    const std::string& param = in.params->sweep_param;
-    add_curves(kit::MeanCurvesOverGroups(
-        index, methods, {&f.trace_final[0], &f.eps_mm, &f.nodes, &f.edges, &f.triangles, &f.chamfer_mm},
-        f.sweep_value.At("sweep." + param), "sweep_", " vs " + param + " (mean over instances)", param));
-  }
   if (in.params->added_sigma_mm.size() > 1) {
-    add_curves(kit::MeanCurvesOverGroups(index, methods,
-                                         {&f.chamfer_mm, &f.hausdorff_mm, &f.accuracy_mm, &f.completeness_mm,
-                                          &f.coverage, &f.triangles, &f.radius_ratio, &f.eps_mm},
-                                         f.added_sigma_mm, "noise_",
-                                         " vs added isotropic noise on top of the sensor model (mean over instances)",
-                                         "added sigma (mm)"));
+    for (auto& c : kit::MeanCurvesOverGroups(
+             index, methods,
+             {&f.chamfer_mm, &f.hausdorff_mm, &f.accuracy_mm, &f.completeness_mm, &f.coverage, &f.triangles,
+              &f.radius_ratio, &f.eps_mm},
+             f.added_sigma_mm, "noise_", " vs added isotropic noise on top of the sensor model (mean over instances)",
+             "added sigma (mm)")) {
+      report->line_charts.push_back(std::move(c));
+    }
   }
   AddPictures(rows, report);
   return Status::Ok();

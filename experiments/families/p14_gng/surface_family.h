@@ -3,7 +3,6 @@
 // (surface_params.cpp) and the report (surface_aggregate.cpp).
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
@@ -33,8 +32,6 @@ struct SurfaceParams {
   std::string noise = "kinect";     // none | kinect | gaussian
   double gaussian_sigma_mm = 1.0;
   std::vector<double> added_sigma_mm;  // empty = no dimension (0)
-  std::string sweep_param;             // one method param overridden per trial group
-  std::vector<double> sweep_values;
   std::vector<int> trace_epochs;  // 1-based epochs at which traces are recorded
   bool ground_truth = false;
   bool score_input = false;               // also score the input points themselves (row "input_points")
@@ -45,12 +42,9 @@ struct SurfaceParams {
   std::vector<MethodSpec> methods;
 };
 
-/// Reads and validates the family's keys; every method is created once per sweep value so a bad
-/// param fails before any work. Errors name file:line:col.
+/// Reads and validates the family's keys; every method is created once so a bad param fails before
+/// any work. Errors name file:line:col.
 Status ReadSurfaceParams(const ExperimentSpec& spec, const Registries& registries, SurfaceParams* p);
-
-/// `m`'s params with the swept param set to its value at `sweep_index` (integers stay integers).
-nlohmann::json ParamsFor(const MethodSpec& m, const SurfaceParams& p, size_t sweep_index);
 
 /// Trace names the methods report (SurfaceReconstructor::traces) that rows record.
 inline const std::vector<std::string>& TraceNames() {
@@ -67,7 +61,6 @@ struct SurfaceRows {
   kit::RowSchema schema;
   kit::LabelField method_name, category, model, group, picture;
   kit::ValueField points, added_sigma_mm, nodes, edges, triangles, eps_mm, eps_rel, epochs;
-  kit::KeyedField<kit::ValueField> sweep_value;            // "sweep.<param>"
   std::vector<kit::ValueField> trace_final;                // "<trace>_final", one per TraceNames()
   std::vector<kit::KeyedField<kit::ValueField>> trace_at;  // "<trace>@e<epoch>"
   // Ground truth (surface_metrics.h), millimetres unless stated.
@@ -87,7 +80,7 @@ struct SurfaceReportInput {
   const std::vector<std::string>* groups;      // distinct trial groups in plan order
 };
 
-/// Metrics, the summary table, trace / sweep / noise charts and the pictures (p14 Figs. 3-6).
+/// Metrics, the summary table, trace and noise charts and the pictures (p14 Figs. 3, 5, 6).
 Status AggregateSurfaceRows(const std::vector<reports::ResultRow>& rows, const SurfaceReportInput& in,
                             reports::ExperimentReport* report);
 

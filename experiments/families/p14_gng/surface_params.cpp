@@ -51,15 +51,7 @@ Status ReadSensor(const ConfigNode& root, SurfaceParams* p) {
   return CheckDistinct(p->added_sigma_mm, noise->Child("added_sigma_mm").value());
 }
 
-Status ReadSweepAndTraces(const ConfigNode& root, SurfaceParams* p) {
-  if (auto sweep = root.OptionalChild("sweep")) {
-    PB_ASSIGN_OR_RETURN(ConfigNode param, sweep->Child("param"));
-    PB_ASSIGN_OR_RETURN(p->sweep_param, param.AsString());
-    PB_ASSIGN_OR_RETURN(ConfigNode values, sweep->Child("values"));
-    PB_ASSIGN_OR_RETURN(p->sweep_values, values.AsDoubleList());
-    if (p->sweep_values.empty()) return values.Error("list at least one value");
-    PB_RETURN_IF_ERROR(CheckDistinct(p->sweep_values, values));
-  }
+Status ReadTraceEpochs(const ConfigNode& root, SurfaceParams* p) {
   auto epochs = root.OptionalChild("trace_epochs");
   if (!epochs) return Status::Ok();
   PB_ASSIGN_OR_RETURN(auto list, epochs->AsDoubleList());
@@ -101,12 +93,7 @@ Status ReadGroundTruthAndPictures(const ConfigNode& root, SurfaceParams* p) {
 Status ReadMethods(const ConfigNode& root, const Registries& registries, SurfaceParams* p) {
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
   PB_ASSIGN_OR_RETURN(p->methods, ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {
-                        // Once per sweep value, so a bad (swept) param fails before any work.
-                        for (size_t s = 0; s < std::max<size_t>(1, p->sweep_values.size()); ++s) {
-                          const nlohmann::json params = ParamsFor(*m, *p, s);
-                          PB_RETURN_IF_ERROR(CheckCreatable(registries.surface_reconstructors, *m, item, &params));
-                        }
-                        return Status::Ok();
+                        return CheckCreatable(registries.surface_reconstructors, *m, item);
                       }));
   for (const auto& label : p->picture_methods) {
     bool found = false;
@@ -118,23 +105,11 @@ Status ReadMethods(const ConfigNode& root, const Registries& registries, Surface
 
 }  // namespace
 
-nlohmann::json ParamsFor(const MethodSpec& m, const SurfaceParams& p, size_t sweep_index) {
-  nlohmann::json j = m.params;
-  if (p.sweep_param.empty()) return j;
-  const double v = p.sweep_values[sweep_index];
-  if (v == std::floor(v) && std::abs(v) < 1e9) {
-    j[p.sweep_param] = static_cast<long long>(v);
-  } else {
-    j[p.sweep_param] = v;
-  }
-  return j;
-}
-
 Status ReadSurfaceParams(const ExperimentSpec& spec, const Registries& registries, SurfaceParams* p) {
   const ConfigNode& root = spec.root;
   PB_RETURN_IF_ERROR(ReadDataset(root, p));
   PB_RETURN_IF_ERROR(ReadSensor(root, p));
-  PB_RETURN_IF_ERROR(ReadSweepAndTraces(root, p));
+  PB_RETURN_IF_ERROR(ReadTraceEpochs(root, p));
   PB_RETURN_IF_ERROR(ReadGroundTruthAndPictures(root, p));
   return ReadMethods(root, registries, p);
 }

@@ -86,13 +86,8 @@ class SurfaceReconstruction final : public PlannedExperiment {
     row_methods_ = p_.methods;
     if (p_.score_input) row_methods_.push_back(MethodSpec{"-", p14::kInputLabel, {}});
     poses_ = SampleViews(p_.view).value();
-    const size_t sweeps = std::max<size_t>(1, p_.sweep_values.size());
-    for (size_t s = 0; s < sweeps; ++s) {
-      std::vector<std::unique_ptr<SurfaceReconstructor>> ms;
-      for (const auto& m : p_.methods) {
-        ms.push_back(methods_->surface_reconstructors.Create(m.name, ParamsFor(m, p_, s)).value());
-      }
-      reconstructors_.push_back(std::move(ms));
+    for (const auto& m : p_.methods) {
+      reconstructors_.push_back(methods_->surface_reconstructors.Create(m.name, m.params).value());
     }
     PlanTrials();
   }
@@ -106,7 +101,8 @@ class SurfaceReconstruction final : public PlannedExperiment {
                                       {f.model.key(), procedural::CadModelId(t.category, t.variant)},
                                       {f.group.key(), t.group}});
     SurfaceInput in;
-    if (Status s = MakeInput(t, ids_[index], context, &in); !s.ok()) {
+    // Seeded by the trial id as the runner planned it (with a protocol sweep's prefix, "max_epochs=10/...").
+    if (Status s = MakeInput(t, context.TrialId(ids_[index]), context, &in); !s.ok()) {
       for (const auto& m : row_methods_) {
         ResultRow row = StartRow(rows, m);
         kit::MarkFailed(&row, s);
@@ -122,10 +118,8 @@ class SurfaceReconstruction final : public PlannedExperiment {
     }
     const evaluators::NearestNeighborIndex input_index(input_d);
     const double diagonal = in.points.empty() ? 0.0 : double(box.diagonal().norm());
-    for (size_t m = 0; m < p_.methods.size(); ++m) {
-      rows.Add(RunMethod(t, m, in, input_index, diagonal, rows, context));
-    }
-    if (p_.score_input) rows.Add(ScoreInput(t, in, rows));
+    for (size_t m = 0; m < p_.methods.size(); ++m) rows.Add(RunMethod(m, in, input_index, diagonal, rows, context));
+    if (p_.score_input) rows.Add(ScoreInput(in, rows));
     return rows.Take();
   }
 
@@ -139,30 +133,21 @@ class SurfaceReconstruction final : public PlannedExperiment {
   struct Trial {
     std::string category;
     int variant;
-    size_t noise_index, sweep_index;
-    std::string group;  // "added_sigma_mm=2/max_epochs=10", "" without either dimension
+    size_t noise_index;
+    std::string group;  // "added_sigma_mm=2", "" without added noise levels
   };
 
   void PlanTrials() {
-    const size_t noises = std::max<size_t>(1, p_.added_sigma_mm.size());
-    const size_t sweeps = std::max<size_t>(1, p_.sweep_values.size());
-    for (size_t n = 0; n < noises; ++n) {
-      for (size_t s = 0; s < sweeps; ++s) {
-        for (const auto& category : p_.categories) {
-          for (int v = 0; v < p_.instances_per_category; ++v) {
-            Trial t{category, v, n, s, ""};
-            if (!p_.added_sigma_mm.empty())
-              t.group += "added_sigma_mm=" + reports::FormatGeneralC(p_.added_sigma_mm[n]);
-            if (!p_.sweep_values.empty()) {
-              t.group +=
-                  (t.group.empty() ? "" : "/") + p_.sweep_param + "=" + reports::FormatGeneralC(p_.sweep_values[s]);
-            }
-            trials_.push_back(t);
-            ids_.push_back((t.group.empty() ? "" : t.group + "/") + "model=" + procedural::CadModelId(category, v));
-          }
+    for (size_t n = 0; n < std::max<size_t>(1, p_.added_sigma_mm.size()); ++n) {
+      const std::string group =
+          p_.added_sigma_mm.empty() ? "" : "added_sigma_mm=" + reports::FormatGeneralC(p_.added_sigma_mm[n]);
+      for (const auto& category : p_.categories) {
+        for (int v = 0; v < p_.instances_per_category; ++v) {
+          trials_.push_back(Trial{category, v, n, group});
+          ids_.push_back((group.empty() ? "" : group + "/") + "model=" + procedural::CadModelId(category, v));
         }
-        groups_.push_back(trials_.back().group);
       }
+      groups_.push_back(group);
     }
   }
 
@@ -172,16 +157,14 @@ class SurfaceReconstruction final : public PlannedExperiment {
     return row;
   }
 
-  void SetInputValues(const Trial& t, const SurfaceInput& in, ResultRow* row) const {
+  static void SetInputValues(const SurfaceInput& in, ResultRow* row) {
     Rows().points.Set(row, double(in.points.size()));
     Rows().added_sigma_mm.Set(row, in.added_sigma_mm);
-    if (!p_.sweep_values.empty())
-      Rows().sweep_value.At("sweep." + p_.sweep_param).Set(row, p_.sweep_values[t.sweep_index]);
   }
 
   /// One partial view, sensor noise, added noise, at most max_points points. The data streams depend
-  /// only on the instance, not on the sweep value (p14 Fig. 4 grows one network from one cloud) nor on
-  /// the noise level: every level sees the same Kinect noise and subset, and the added noise is the same
+  /// only on the instance, not on a protocol's sweep value (p14 Fig. 4 grows one network from one cloud)
+  /// nor on the noise level: every level sees the same Kinect noise and subset, and the added noise is the same
   /// standard-normal draws scaled by its sigma (common random numbers), so a curve over the levels shows
   /// the effect of the level, not of a new draw.
   Status MakeInput(const Trial& t, const std::string& id, WorkerContext& context, SurfaceInput* in) const {
@@ -224,15 +207,15 @@ class SurfaceReconstruction final : public PlannedExperiment {
     return Status::Ok();
   }
 
-  ResultRow RunMethod(const Trial& t, size_t m, const SurfaceInput& in,
+  ResultRow RunMethod(size_t m, const SurfaceInput& in,
                       const evaluators::NearestNeighborIndex& input_index, double diagonal, const kit::TrialRows& rows,
                       WorkerContext& context) const {
     const auto& f = Rows();
     const MethodSpec& spec_m = p_.methods[m];
     ResultRow row = StartRow(rows, spec_m);
-    SetInputValues(t, in, &row);
+    SetInputValues(in, &row);
     const auto t0 = Clock::now();
-    const ReconstructionResult r = reconstructors_[t.sweep_index][m]->Reconstruct(in.sample);
+    const ReconstructionResult r = reconstructors_[m]->Reconstruct(in.sample);
     f.reconstruct.Set(&row, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     for (const auto& stage : r.times.stages) f.stage.At("stage." + stage.stage).Set(&row, stage.ms);
     if (!r.status.ok()) {
@@ -282,9 +265,9 @@ class SurfaceReconstruction final : public PlannedExperiment {
   }
 
   /// The noisy input points scored as a vertex-only "reconstruction": what no denoising gives.
-  ResultRow ScoreInput(const Trial& t, const SurfaceInput& in, const kit::TrialRows& rows) const {
+  ResultRow ScoreInput(const SurfaceInput& in, const kit::TrialRows& rows) const {
     ResultRow row = StartRow(rows, MethodSpec{"-", p14::kInputLabel, {}});
-    SetInputValues(t, in, &row);
+    SetInputValues(in, &row);
     Rows().nodes.Set(&row, double(in.points.size()));
     Mesh input_mesh;
     input_mesh.vertices = in.points;
@@ -315,7 +298,7 @@ class SurfaceReconstruction final : public PlannedExperiment {
   std::shared_ptr<const Registries> methods_;
   std::vector<Pose> poses_;
   std::vector<MethodSpec> row_methods_;  // p_.methods (+ the input_points row)
-  std::vector<std::vector<std::unique_ptr<SurfaceReconstructor>>> reconstructors_;  // [sweep][method]
+  std::vector<std::unique_ptr<SurfaceReconstructor>> reconstructors_;  // one per p_.methods entry
   std::vector<Trial> trials_;
   std::vector<std::string> ids_;
   std::vector<std::string> groups_;  // distinct groups in plan order

@@ -8,14 +8,14 @@
 // visible part (surface_metrics.h) and an off-screen picture of the result (renderers/views/graph_picture.h),
 // written as a per-trial artifact (WorkerContext::WriteArtifact) and named in the row's `picture` column.
 //
-// The paper's curve of Fig. 4 is a paper.curves entry drawn on figure sweep_eps_g_final.
+// p14 Fig. 4 (a method param over values) is protocol.sweep (experiments/protocols/protocol.h) on
+// methods[0].params.max_epochs: one variant per value, each aggregated here, the curves drawn there.
 //
 // Experiment keys (besides the common ones):
 //   dataset: {kind: procedural, categories: [...], instances_per_category: N}
 //   view: {kind: yaw_ring, count, elevation_deg, radius_m}   instance v uses view v % count
 //   camera: {width, height}           max_points: 1000
 //   noise: {model: none|kinect|gaussian, sigma_mm, added_sigma_mm: [..]}   added_sigma_mm = trial dimension
-//   sweep: {param, values: [..]}      one method param overridden per trial (trial dimension)
 //   trace_epochs: [..]                epochs (1-based) at which traces are recorded into rows
 //   ground_truth: {enabled, coverage_tolerance_mm, sample_spacing_mm}
 //   pictures: {methods: [labels], width, height, yaw_deg, points}

@@ -30,11 +30,11 @@ view: {kind: yaw_ring, count: 3, elevation_deg: 35, radius_m: 0.9}
 camera: {width: 320, height: 240}
 max_points: 600
 noise: {model: kinect, added_sigma_mm: [0, 3]}
-sweep: {param: search_radius_m, values: [0.02, 0.04]}
+protocol: {sweep: {key: "methods[0].params.search_radius_m", values: [0.02, 0.04], label: radius, metrics: [chamfer_mm]}}
 ground_truth: {coverage_tolerance_mm: 5}
 pictures: {methods: [gp3], width: 160, height: 120}
 methods:
-  - {name: pcl_greedy_projection, label: gp3}
+  - {name: pcl_greedy_projection, label: gp3, params: {search_radius_m: 0.03}}
 )";
 
 class SurfaceReconstructionTest : public ::testing::Test {
@@ -70,7 +70,7 @@ class SurfaceReconstructionTest : public ::testing::Test {
 TEST_F(SurfaceReconstructionTest, ReconstructsScoresAndDrawsEveryTrial) {
   auto outcome = RunExperiment(Write(kSpec), families_, Options("one"));
   ASSERT_TRUE(outcome.ok()) << outcome.status().message();
-  EXPECT_EQ(outcome->planned, 8u);  // 2 noise levels x 2 sweep values x 2 models
+  EXPECT_EQ(outcome->planned, 8u);  // 2 sweep values (protocol.sweep) x 2 noise levels x 2 models
   EXPECT_EQ(outcome->failed_rows, 0u);
   auto report = reports::ReadExperimentDir((dir_ / "one" / "tiny_surface").string());
   ASSERT_TRUE(report.ok()) << report.status().message();
@@ -79,6 +79,7 @@ TEST_F(SurfaceReconstructionTest, ReconstructsScoresAndDrawsEveryTrial) {
   for (const auto& row : report->rows) {
     EXPECT_EQ(row.method, "gp3");
     EXPECT_EQ(row.labels.at("method_name"), "pcl_greedy_projection");
+    EXPECT_EQ(row.trial_id.rfind("search_radius_m=" + row.labels.at("sweep.search_radius_m") + "/added_sigma_mm=", 0), 0u);
     EXPECT_LE(row.values.at("points"), 600.0) << row.trial_id;
     EXPECT_GT(row.values.at("points"), 100.0) << row.trial_id;
     EXPECT_GT(row.values.at("triangles"), 0.0) << row.trial_id;
@@ -100,9 +101,12 @@ TEST_F(SurfaceReconstructionTest, ReconstructsScoresAndDrawsEveryTrial) {
   std::map<std::string, double> metrics;
   for (const auto& m : report->metrics) metrics[m.name] = m.value;
   // Added noise makes every ground-truth error worse.
-  EXPECT_GT(metrics.at("accuracy_mm/added_sigma_mm=3/search_radius_m=0.02/gp3"),
-            metrics.at("accuracy_mm/added_sigma_mm=0/search_radius_m=0.02/gp3"));
-  EXPECT_GT(metrics.at("reconstruct_ms_mean/gp3"), 0.0);
+  EXPECT_GT(metrics.at("accuracy_mm/added_sigma_mm=3/gp3@search_radius_m=0.02"),
+            metrics.at("accuracy_mm/added_sigma_mm=0/gp3@search_radius_m=0.02"));
+  EXPECT_GT(metrics.at("reconstruct_ms_mean/gp3@search_radius_m=0.04"), 0.0);
+  // The sweep's chart of the one metric group it names (protocol.sweep.metrics), none of the others.
+  EXPECT_NE(html.find("<h3>chamfer_mm vs radius</h3>"), std::string::npos) << "no sweep chart";
+  EXPECT_EQ(html.find("<h3>eps_mm vs radius</h3>"), std::string::npos) << "an unnamed group is charted";
   EXPECT_NE(html.find("chamfer_mm vs added isotropic noise"), std::string::npos) << "no noise chart";
 }
 
@@ -121,7 +125,7 @@ TEST_F(SurfaceReconstructionTest, BadSpecsAreRejectedBeforeWork) {
     EXPECT_NE(r.status().message().find(msg), std::string::npos) << r.status().message();
   };
   expect_error(kSpec, "name: pcl_greedy_projection", "name: gng_nope", "unknown surface_reconstruction method");
-  expect_error(kSpec, "param: search_radius_m", "param: no_such_param", "no_such_param");
+  expect_error(kSpec, "params.search_radius_m\"", "params.no_such_param\"", "no_such_param");
   expect_error(kSpec, "methods: [gp3]", "methods: [nobody]", "unknown label 'nobody'");
   expect_error(kSpec, "added_sigma_mm: [0, 3]", "added_sigma_mm: [0, 0]", "duplicate value");
   expect_error(kSpec, "categories: [box, bowl]", "categories: [box, spaceship]", "spaceship");
