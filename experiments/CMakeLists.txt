@@ -25,6 +25,7 @@ add_library(pb_experiments STATIC
   families/kit/metric_sink.cpp
   families/kit/row_index.cpp
   families/kit/row_schema.cpp
+  families/kit/trace_summaries.cpp
   families/kit/trial_rows.cpp
   families/method_specs.cpp
   families/register_builtin_families.cpp

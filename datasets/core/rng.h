@@ -1,9 +1,12 @@
 // Deterministic random streams: every draw is seeded by (experiment seed, stable trial id).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace perceptbench {
 
@@ -33,5 +36,22 @@ inline uint64_t StreamSeed(uint64_t experiment_seed, std::string_view trial_id, 
 /// The engine every component uses (std::mt19937_64 is specified bit-exactly by the standard).
 /// Note: std distributions are not bit-exact across standard libraries; we pin libstdc++ (Debian 12).
 using Rng = std::mt19937_64;
+
+/// `k` elements of `items` drawn uniformly without replacement (a partial Fisher-Yates shuffle of the
+/// indices, from `rng`), kept in their order in `items`. Requires k <= items.size().
+template <class T>
+std::vector<T> RandomSubset(const std::vector<T>& items, size_t k, Rng& rng) {
+  std::vector<size_t> order(items.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  for (size_t i = 0; i < k; ++i) {
+    std::uniform_int_distribution<size_t> pick(i, order.size() - 1);
+    std::swap(order[i], order[pick(rng)]);
+  }
+  order.resize(k);
+  std::sort(order.begin(), order.end());
+  std::vector<T> kept;
+  for (size_t i : order) kept.push_back(items[i]);
+  return kept;
+}
 
 }  // namespace perceptbench

@@ -31,6 +31,13 @@ struct MethodSpec {
 Result<std::vector<MethodSpec>> ReadMethodSpecs(
     const ConfigNode& methods, const std::function<Status(const ConfigNode& item, MethodSpec* spec)>& per_item);
 
+/// The labels of `specs`, in order (the rows' method column).
+inline std::vector<std::string> MethodLabels(const std::vector<MethodSpec>& specs) {
+  std::vector<std::string> labels;
+  for (const MethodSpec& m : specs) labels.push_back(m.label);
+  return labels;
+}
+
 /// Creates `spec` with `params` (default: spec.params) from `registry` and discards it; an error
 /// (unknown name, bad param) is reported at `item`.
 template <class Interface>

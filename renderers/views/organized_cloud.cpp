@@ -73,4 +73,19 @@ void ToOrganizedCloud(const RenderedView& view, pcl::PointCloud<pcl::PointXYZ>* 
   Fill(view, cloud, [](pcl::PointXYZ&, size_t) {});
 }
 
+std::shared_ptr<pcl::PointCloud<pcl::PointXYZRGB>> PointsToCloud(const std::vector<Eigen::Vector3f>& points,
+                                                                 uint8_t grey) {
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
+  for (const auto& q : points) {
+    pcl::PointXYZRGB pt;
+    pt.x = q.x();
+    pt.y = q.y();
+    pt.z = q.z();
+    pt.r = pt.g = pt.b = grey;
+    cloud->push_back(pt);
+  }
+  cloud->is_dense = true;
+  return cloud;
+}
+
 }  // namespace perceptbench

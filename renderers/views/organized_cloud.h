@@ -3,6 +3,11 @@
 // <pcl/point_types.h> where the cloud is used (unproject.h has the PCL-free variant).
 #pragma once
 
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
 #include "renderers/renderer.h"
 
 namespace pcl {
@@ -23,5 +28,10 @@ pcl::PointCloud<pcl::PointXYZRGB> ToOrganizedCloud(const RenderedView& view);
 
 /// Same without colour.
 void ToOrganizedCloud(const RenderedView& view, pcl::PointCloud<pcl::PointXYZ>* cloud);
+
+/// An unorganized cloud of `points` (camera frame, metres, all finite), every point coloured grey
+/// `grey`; is_dense true.
+std::shared_ptr<pcl::PointCloud<pcl::PointXYZRGB>> PointsToCloud(const std::vector<Eigen::Vector3f>& points,
+                                                                 uint8_t grey = 128);
 
 }  // namespace perceptbench

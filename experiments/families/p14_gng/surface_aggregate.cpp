@@ -2,10 +2,11 @@
 // table, the traces at the recorded epochs (p14 Fig. 3), the added noise level (beyond the paper) and
 // the network pictures (Figs. 4-6). A swept method param (Fig. 4) is protocol.sweep's
 // (experiments/protocols/protocol_plan.h): it aggregates each value's rows here and draws the curves.
-#include <algorithm>
+#include <map>
 
 #include "experiments/families/kit/group_summaries.h"
 #include "experiments/families/kit/row_index.h"
+#include "experiments/families/kit/trace_summaries.h"
 #include "experiments/families/p14_gng/surface_family.h"
 #include "reports/text_format.h"
 
@@ -61,12 +62,6 @@ namespace {
 using reports::Direction;
 using reports::ResultRow;
 
-std::string Slug(const std::string& s) {
-  std::string out;
-  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
-  return out;
-}
-
 /// The per-(group, method) headline metrics, in the summary table's column order.
 std::vector<kit::Headline> Headlines() {
   const SurfaceRows& f = Rows();
@@ -80,87 +75,19 @@ std::vector<kit::Headline> Headlines() {
           {&f.min_angle_deg, Direction::kHigherIsBetter}, {&f.skinny_fraction, Direction::kLowerIsBetter}};
 }
 
-std::vector<std::string> Labels(const std::vector<MethodSpec>& methods) {
-  std::vector<std::string> out;
-  for (const auto& m : methods) out.push_back(m.label);
-  return out;
-}
-
-/// One trace of one (method, group): mean and std charts over epochs per category, and the table.
-void AddTrace(size_t trace_index, const kit::RowRefs& rs, const std::string& label, const std::string& g,
-              const SurfaceReportInput& in, kit::MetricSink* sink, reports::ExperimentReport* report) {
-  const std::string& trace = TraceNames()[trace_index];
-  const std::string suffix = (g.empty() ? "" : "/" + g) + "/" + label;
-  const std::string tail = label + (g.empty() ? "" : "_" + Slug(g));
-  reports::LineChartFigure mean_fig, sd_fig;
-  mean_fig.id = "trace_mean_" + trace + "_" + tail;
-  mean_fig.title = trace + " mean over instances vs epoch, " + label + (g.empty() ? "" : ", " + g);
-  mean_fig.x_label = "epoch";
-  mean_fig.y_label = trace + " (method units; eps_g: metres)";
-  sd_fig = mean_fig;
-  sd_fig.id = "trace_std_" + trace + "_" + tail;
-  sd_fig.title = trace + " standard deviation over instances vs epoch, " + label + (g.empty() ? "" : ", " + g);
-  reports::Table table{"trace_" + trace + "_" + tail,
-                       trace + " mean (std) per category at the recorded epochs, " + label,
-                       {"category"},
-                       {}};
-  for (int e : in.params->trace_epochs) table.columns.push_back("epoch_" + std::to_string(e));
-  std::vector<std::string> categories = in.params->categories;
-  categories.push_back("all");
-  for (const std::string& c : categories) {
-    const kit::RowRefs cat_rows = c == "all" ? rs : kit::Where(rs, Rows().category, c);
-    reports::LineSeries ms{c, {}, {}}, ss{c, {}, {}};
-    std::vector<std::string> line{c};
-    for (int e : in.params->trace_epochs) {
-      const std::string key = EpochKey(trace, e);
-      const auto s = kit::Summarize(cat_rows, Rows().trace_at[trace_index].At(key));
-      if (!s) {
-        line.push_back("");
-        continue;
-      }
-      ms.x.push_back(e);
-      ms.y.push_back(s->mean);
-      ss.x.push_back(e);
-      ss.y.push_back(s->sd);
-      line.push_back(reports::FormatFixed(s->mean, 5) + " (" + reports::FormatFixed(s->sd, 5) + ")");
-      if (c == "all") {
-        sink->Add(key + suffix, s->mean, Direction::kLowerIsBetter);
-        sink->Add(key + "_std" + suffix, s->sd, Direction::kLowerIsBetter);
-      }
-    }
-    if (!ms.x.empty()) {
-      mean_fig.series.push_back(ms);
-      sd_fig.series.push_back(ss);
-    }
-    table.rows.push_back(std::move(line));
-  }
-  if (mean_fig.series.empty()) return;
-  report->line_charts.push_back(std::move(mean_fig));
-  report->line_charts.push_back(std::move(sd_fig));
-  report->tables.push_back(std::move(table));
-}
-
-/// Traces recorded at epochs (p14 Fig. 3): every trace some row holds, per method and group.
-void AddTraces(const std::vector<ResultRow>& rows, const kit::RowIndex& index, const SurfaceReportInput& in,
-               kit::MetricSink* sink, reports::ExperimentReport* report) {
-  std::set<std::string> recorded;
-  for (const auto& r : rows) {
-    for (const auto& [key, v] : r.values) {
-      const auto at = key.find("@e");
-      if (at != std::string::npos) recorded.insert(key.substr(0, at));
-    }
-  }
-  std::vector<size_t> traces;  // in name order
-  for (const std::string& name : recorded) {
-    const auto& names = TraceNames();
-    const auto it = std::find(names.begin(), names.end(), name);
-    if (it != names.end()) traces.push_back(size_t(it - names.begin()));
-  }
-  for (size_t t : traces) {
+/// Traces recorded at epochs (p14 Fig. 3), in name order, per method and group.
+void AddTraces(const kit::RowIndex& index, const SurfaceReportInput& in, kit::MetricSink* sink,
+               reports::ExperimentReport* report) {
+  std::map<std::string, size_t> traces;  // name -> index in TraceNames()
+  for (size_t t = 0; t < TraceNames().size(); ++t) traces[TraceNames()[t]] = t;
+  for (const auto& [trace, t] : traces) {
+    kit::TraceSummarySpec spec{trace, "epoch", trace + " (method units; eps_g: metres)", {}, &Rows().category,
+                               in.params->categories};
+    for (int e : in.params->trace_epochs) spec.steps.emplace_back(e, Rows().trace_at[t].At(EpochKey(trace, e)));
     for (const auto& m : *in.row_methods) {
       for (const std::string& g : *in.groups) {
         const kit::RowRefs& rs = index.Ok(m.label, g);
-        if (!rs.empty()) AddTrace(t, rs, m.label, g, in, sink, report);
+        if (!rs.empty()) kit::AddTraceSummary(spec, rs, m.label, g, sink, report);
       }
     }
   }
@@ -171,7 +98,7 @@ void AddPictures(const std::vector<ResultRow>& rows, reports::ExperimentReport* 
   for (const auto& r : rows) {
     if (f.picture.Get(r).empty()) continue;
     reports::ImageFigure img;
-    img.id = "picture_" + Slug(r.trial_id + "_" + r.method);
+    img.id = "picture_" + kit::IdSlug(r.trial_id + "_" + r.method);
     img.title = r.trial_id + ", " + r.method;
     auto v = [&](const kit::ValueField& field) {
       const auto x = field.Get(r);
@@ -193,7 +120,7 @@ Status AggregateSurfaceRows(const std::vector<ResultRow>& rows, const SurfaceRep
                             reports::ExperimentReport* report) {
   const SurfaceRows& f = Rows();
   const kit::RowIndex index(rows, &f.group);
-  const std::vector<std::string> methods = Labels(*in.row_methods);
+  const std::vector<std::string> methods = MethodLabels(*in.row_methods);
   kit::MetricSink sink(report);
   report->tables.push_back(kit::MeansByMethodAndGroup("summary", "Means per method and group (ok rows)", index, methods,
                                                       *in.groups, Headlines(), f.reconstruct, &sink));
@@ -201,7 +128,7 @@ Status AggregateSurfaceRows(const std::vector<ResultRow>& rows, const SurfaceRep
   for (const std::string& m : methods) {
     sink.AddMeanTiming("reconstruct_ms_mean/" + m, kit::Collect(index.AllOk(m), f.reconstruct));
   }
-  AddTraces(rows, index, in, &sink, report);
+  AddTraces(index, in, &sink, report);
   if (in.params->added_sigma_mm.size() > 1) {
     for (auto& c : kit::MeanCurvesOverGroups(
              index, methods,

@@ -1,8 +1,5 @@
 #include "experiments/families/p14_gng/surface_reconstruction.h"
 
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-
 #include <algorithm>
 #include <chrono>
 
@@ -14,6 +11,7 @@
 #include "experiments/families/p14_gng/surface_family.h"
 #include "methods/register_builtin.h"
 #include "renderers/sensors/kinect_model.h"
+#include "renderers/views/organized_cloud.h"
 #include "renderers/views/unproject.h"
 #include "reports/text_format.h"
 
@@ -33,36 +31,6 @@ struct SurfaceInput {
   std::vector<Eigen::Vector3d> visible;  // ground truth: the noise-free render's points
   Mesh truth;                            // ground truth: the CAD mesh in the camera frame
 };
-
-/// A uniform random subset of `n` points (partial Fisher-Yates), kept in image order.
-std::vector<Eigen::Vector3f> Subsample(const std::vector<Eigen::Vector3f>& points, size_t n, uint64_t seed) {
-  Rng rng(seed);
-  std::vector<size_t> order(points.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  for (size_t i = 0; i < n; ++i) {
-    std::uniform_int_distribution<size_t> pick(i, order.size() - 1);
-    std::swap(order[i], order[pick(rng)]);
-  }
-  order.resize(n);
-  std::sort(order.begin(), order.end());
-  std::vector<Eigen::Vector3f> kept;
-  for (size_t i : order) kept.push_back(points[i]);
-  return kept;
-}
-
-std::shared_ptr<pcl::PointCloud<pcl::PointXYZRGB>> GreyCloud(const std::vector<Eigen::Vector3f>& points) {
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
-  for (const auto& q : points) {
-    pcl::PointXYZRGB pt;
-    pt.x = q.x();
-    pt.y = q.y();
-    pt.z = q.z();
-    pt.r = pt.g = pt.b = 128;
-    cloud->push_back(pt);
-  }
-  cloud->is_dense = true;
-  return cloud;
-}
 
 void SetGroundTruth(const evaluators::SurfaceScore& score, bool with_quality, ResultRow* row) {
   const auto& f = Rows();
@@ -188,14 +156,15 @@ class SurfaceReconstruction final : public PlannedExperiment {
     }
     in->points = UnprojectValid(noisy);
     if (in->points.size() > size_t(p_.max_points)) {
-      in->points = Subsample(in->points, p_.max_points, StreamSeed(spec_.seed, data_id, "subsample"));
+      Rng rng(StreamSeed(spec_.seed, data_id, "subsample"));  // a uniform subset, kept in image order
+      in->points = RandomSubset(in->points, p_.max_points, rng);
     }
     in->added_sigma_mm = p_.added_sigma_mm.empty() ? 0.0 : p_.added_sigma_mm[t.noise_index];
     if (in->added_sigma_mm > 0) {
       AddIsotropicNoise(in->points, in->added_sigma_mm * 1e-3, StreamSeed(spec_.seed, data_id, "added_noise"));
     }
     in->sample.id = id;
-    in->sample.cloud = GreyCloud(in->points);
+    in->sample.cloud = PointsToCloud(in->points);
     in->sample.seed = StreamSeed(spec_.seed, id, "method");
     if (!p_.ground_truth) return Status::Ok();
     // The object sits at the world origin and the camera at T_obj_cam: the mesh moves into the camera frame.
