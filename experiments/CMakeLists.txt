@@ -8,6 +8,7 @@ add_library(pb_experiments STATIC
   protocols/protocol.cpp
   protocols/protocol_plan.cpp
   protocols/stratified_folds.cpp
+  runner/artifact_store.cpp
   runner/catalog.cpp
   runner/commands.cpp
   runner/render_command.cpp
@@ -27,6 +28,7 @@ add_library(pb_experiments STATIC
   families/kit/row_index.cpp
   families/kit/row_schema.cpp
   families/kit/trained_classifiers.cpp
+  families/kit/trace_summaries.cpp
   families/kit/trial_rows.cpp
   families/method_specs.cpp
   families/register_builtin_families.cpp

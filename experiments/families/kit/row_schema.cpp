@@ -55,6 +55,11 @@ LabelField RowSchema::Label(const std::string& name, const std::string& descript
   return LabelField(name);
 }
 
+LabelField RowSchema::Artifact(const std::string& name, const std::string& description) {
+  Declare({name, FieldKind::kLabel, "", description, false, "", true});
+  return LabelField(name);
+}
+
 ValueField RowSchema::Value(const std::string& name, const std::string& unit, const std::string& description) {
   Declare({name, FieldKind::kValue, unit, description, false, ""});
   return ValueField(name);
@@ -75,6 +80,10 @@ KeyedField<TimingField> RowSchema::TimingFamily(const std::string& prefix, const
                                                 const std::string& description) {
   Declare({pattern, FieldKind::kTiming, "ms", description, true, prefix});
   return KeyedField<TimingField>(prefix);
+}
+
+void RowSchema::Include(const RowSchema& other) {
+  for (const FieldSpec& f : other.fields()) Declare(f);
 }
 
 bool RowSchema::Declared(const std::string& key, FieldKind kind) const {

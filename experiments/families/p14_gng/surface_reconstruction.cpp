@@ -1,18 +1,17 @@
 #include "experiments/families/p14_gng/surface_reconstruction.h"
 
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-
 #include <algorithm>
 #include <chrono>
 
 #include "datasets/core/rng.h"
+#include "datasets/image_png.h"
 #include "datasets/procedural/cad_library.h"
 #include "experiments/evaluators/nearest_neighbor.h"
 #include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/p14_gng/surface_family.h"
 #include "methods/register_builtin.h"
 #include "renderers/sensors/kinect_model.h"
+#include "renderers/views/organized_cloud.h"
 #include "renderers/views/unproject.h"
 #include "reports/text_format.h"
 
@@ -32,36 +31,6 @@ struct SurfaceInput {
   std::vector<Eigen::Vector3d> visible;  // ground truth: the noise-free render's points
   Mesh truth;                            // ground truth: the CAD mesh in the camera frame
 };
-
-/// A uniform random subset of `n` points (partial Fisher-Yates), kept in image order.
-std::vector<Eigen::Vector3f> Subsample(const std::vector<Eigen::Vector3f>& points, size_t n, uint64_t seed) {
-  Rng rng(seed);
-  std::vector<size_t> order(points.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  for (size_t i = 0; i < n; ++i) {
-    std::uniform_int_distribution<size_t> pick(i, order.size() - 1);
-    std::swap(order[i], order[pick(rng)]);
-  }
-  order.resize(n);
-  std::sort(order.begin(), order.end());
-  std::vector<Eigen::Vector3f> kept;
-  for (size_t i : order) kept.push_back(points[i]);
-  return kept;
-}
-
-std::shared_ptr<pcl::PointCloud<pcl::PointXYZRGB>> GreyCloud(const std::vector<Eigen::Vector3f>& points) {
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
-  for (const auto& q : points) {
-    pcl::PointXYZRGB pt;
-    pt.x = q.x();
-    pt.y = q.y();
-    pt.z = q.z();
-    pt.r = pt.g = pt.b = 128;
-    cloud->push_back(pt);
-  }
-  cloud->is_dense = true;
-  return cloud;
-}
 
 void SetGroundTruth(const evaluators::SurfaceScore& score, bool with_quality, ResultRow* row) {
   const auto& f = Rows();
@@ -85,13 +54,8 @@ class SurfaceReconstruction final : public PlannedExperiment {
     row_methods_ = p_.methods;
     if (p_.score_input) row_methods_.push_back(MethodSpec{"-", p14::kInputLabel, {}});
     poses_ = SampleViews(p_.view).value();
-    const size_t sweeps = std::max<size_t>(1, p_.sweep_values.size());
-    for (size_t s = 0; s < sweeps; ++s) {
-      std::vector<std::unique_ptr<SurfaceReconstructor>> ms;
-      for (const auto& m : p_.methods) {
-        ms.push_back(methods_->surface_reconstructors.Create(m.name, ParamsFor(m, p_, s)).value());
-      }
-      reconstructors_.push_back(std::move(ms));
+    for (const auto& m : p_.methods) {
+      reconstructors_.push_back(methods_->surface_reconstructors.Create(m.name, m.params).value());
     }
     PlanTrials();
   }
@@ -105,7 +69,8 @@ class SurfaceReconstruction final : public PlannedExperiment {
                                       {f.model.key(), procedural::CadModelId(t.category, t.variant)},
                                       {f.group.key(), t.group}});
     SurfaceInput in;
-    if (Status s = MakeInput(t, ids_[index], context, &in); !s.ok()) {
+    // Seeded by the trial id as the runner planned it (with a protocol sweep's prefix, "max_epochs=10/...").
+    if (Status s = MakeInput(t, context.TrialId(ids_[index]), context, &in); !s.ok()) {
       for (const auto& m : row_methods_) {
         ResultRow row = StartRow(rows, m);
         kit::MarkFailed(&row, s);
@@ -121,10 +86,8 @@ class SurfaceReconstruction final : public PlannedExperiment {
     }
     const evaluators::NearestNeighborIndex input_index(input_d);
     const double diagonal = in.points.empty() ? 0.0 : double(box.diagonal().norm());
-    for (size_t m = 0; m < p_.methods.size(); ++m) {
-      rows.Add(RunMethod(t, m, in, input_index, diagonal, rows, context));
-    }
-    if (p_.score_input) rows.Add(ScoreInput(t, in, rows));
+    for (size_t m = 0; m < p_.methods.size(); ++m) rows.Add(RunMethod(m, in, input_index, diagonal, rows, context));
+    if (p_.score_input) rows.Add(ScoreInput(in, rows));
     return rows.Take();
   }
 
@@ -138,30 +101,21 @@ class SurfaceReconstruction final : public PlannedExperiment {
   struct Trial {
     std::string category;
     int variant;
-    size_t noise_index, sweep_index;
-    std::string group;  // "added_sigma_mm=2/max_epochs=10", "" without either dimension
+    size_t noise_index;
+    std::string group;  // "added_sigma_mm=2", "" without added noise levels
   };
 
   void PlanTrials() {
-    const size_t noises = std::max<size_t>(1, p_.added_sigma_mm.size());
-    const size_t sweeps = std::max<size_t>(1, p_.sweep_values.size());
-    for (size_t n = 0; n < noises; ++n) {
-      for (size_t s = 0; s < sweeps; ++s) {
-        for (const auto& category : p_.categories) {
-          for (int v = 0; v < p_.instances_per_category; ++v) {
-            Trial t{category, v, n, s, ""};
-            if (!p_.added_sigma_mm.empty())
-              t.group += "added_sigma_mm=" + reports::FormatGeneralC(p_.added_sigma_mm[n]);
-            if (!p_.sweep_values.empty()) {
-              t.group +=
-                  (t.group.empty() ? "" : "/") + p_.sweep_param + "=" + reports::FormatGeneralC(p_.sweep_values[s]);
-            }
-            trials_.push_back(t);
-            ids_.push_back((t.group.empty() ? "" : t.group + "/") + "model=" + procedural::CadModelId(category, v));
-          }
+    for (size_t n = 0; n < std::max<size_t>(1, p_.added_sigma_mm.size()); ++n) {
+      const std::string group =
+          p_.added_sigma_mm.empty() ? "" : "added_sigma_mm=" + reports::FormatGeneralC(p_.added_sigma_mm[n]);
+      for (const auto& category : p_.categories) {
+        for (int v = 0; v < p_.instances_per_category; ++v) {
+          trials_.push_back(Trial{category, v, n, group});
+          ids_.push_back((group.empty() ? "" : group + "/") + "model=" + procedural::CadModelId(category, v));
         }
-        groups_.push_back(trials_.back().group);
       }
+      groups_.push_back(group);
     }
   }
 
@@ -171,16 +125,14 @@ class SurfaceReconstruction final : public PlannedExperiment {
     return row;
   }
 
-  void SetInputValues(const Trial& t, const SurfaceInput& in, ResultRow* row) const {
+  static void SetInputValues(const SurfaceInput& in, ResultRow* row) {
     Rows().points.Set(row, double(in.points.size()));
     Rows().added_sigma_mm.Set(row, in.added_sigma_mm);
-    if (!p_.sweep_values.empty())
-      Rows().sweep_value.At("sweep." + p_.sweep_param).Set(row, p_.sweep_values[t.sweep_index]);
   }
 
   /// One partial view, sensor noise, added noise, at most max_points points. The data streams depend
-  /// only on the instance, not on the sweep value (p14 Fig. 4 grows one network from one cloud) nor on
-  /// the noise level: every level sees the same Kinect noise and subset, and the added noise is the same
+  /// only on the instance, not on a protocol's sweep value (p14 Fig. 4 grows one network from one cloud)
+  /// nor on the noise level: every level sees the same Kinect noise and subset, and the added noise is the same
   /// standard-normal draws scaled by its sigma (common random numbers), so a curve over the levels shows
   /// the effect of the level, not of a new draw.
   Status MakeInput(const Trial& t, const std::string& id, WorkerContext& context, SurfaceInput* in) const {
@@ -204,14 +156,15 @@ class SurfaceReconstruction final : public PlannedExperiment {
     }
     in->points = UnprojectValid(noisy);
     if (in->points.size() > size_t(p_.max_points)) {
-      in->points = Subsample(in->points, p_.max_points, StreamSeed(spec_.seed, data_id, "subsample"));
+      Rng rng(StreamSeed(spec_.seed, data_id, "subsample"));  // a uniform subset, kept in image order
+      in->points = RandomSubset(in->points, p_.max_points, rng);
     }
     in->added_sigma_mm = p_.added_sigma_mm.empty() ? 0.0 : p_.added_sigma_mm[t.noise_index];
     if (in->added_sigma_mm > 0) {
       AddIsotropicNoise(in->points, in->added_sigma_mm * 1e-3, StreamSeed(spec_.seed, data_id, "added_noise"));
     }
     in->sample.id = id;
-    in->sample.cloud = GreyCloud(in->points);
+    in->sample.cloud = PointsToCloud(in->points);
     in->sample.seed = StreamSeed(spec_.seed, id, "method");
     if (!p_.ground_truth) return Status::Ok();
     // The object sits at the world origin and the camera at T_obj_cam: the mesh moves into the camera frame.
@@ -223,15 +176,15 @@ class SurfaceReconstruction final : public PlannedExperiment {
     return Status::Ok();
   }
 
-  ResultRow RunMethod(const Trial& t, size_t m, const SurfaceInput& in,
+  ResultRow RunMethod(size_t m, const SurfaceInput& in,
                       const evaluators::NearestNeighborIndex& input_index, double diagonal, const kit::TrialRows& rows,
                       WorkerContext& context) const {
     const auto& f = Rows();
     const MethodSpec& spec_m = p_.methods[m];
     ResultRow row = StartRow(rows, spec_m);
-    SetInputValues(t, in, &row);
+    SetInputValues(in, &row);
     const auto t0 = Clock::now();
-    const ReconstructionResult r = reconstructors_[t.sweep_index][m]->Reconstruct(in.sample);
+    const ReconstructionResult r = reconstructors_[m]->Reconstruct(in.sample);
     f.reconstruct.Set(&row, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     for (const auto& stage : r.times.stages) f.stage.At("stage." + stage.stage).Set(&row, stage.ms);
     if (!r.status.ok()) {
@@ -258,9 +211,9 @@ class SurfaceReconstruction final : public PlannedExperiment {
       SetGroundTruth(*score, true, &row);
     }
     if (p_.picture_methods.count(spec_m.label)) {
-      auto png = Picture(context, r, in.points, in.sample.id + "/" + spec_m.label);
-      f.picture_png.Set(&row, png.ok() ? p14::Base64Encode(*png) : "");
-      if (!png.ok()) row.message = "picture: " + png.status().message();
+      auto path = Picture(context, r, in.points, spec_m.label, in.sample.id);
+      f.picture.Set(&row, path.ok() ? *path : "");
+      if (!path.ok()) row.message = "picture: " + path.status().message();
     }
     return row;
   }
@@ -281,9 +234,9 @@ class SurfaceReconstruction final : public PlannedExperiment {
   }
 
   /// The noisy input points scored as a vertex-only "reconstruction": what no denoising gives.
-  ResultRow ScoreInput(const Trial& t, const SurfaceInput& in, const kit::TrialRows& rows) const {
+  ResultRow ScoreInput(const SurfaceInput& in, const kit::TrialRows& rows) const {
     ResultRow row = StartRow(rows, MethodSpec{"-", p14::kInputLabel, {}});
-    SetInputValues(t, in, &row);
+    SetInputValues(in, &row);
     Rows().nodes.Set(&row, double(in.points.size()));
     Mesh input_mesh;
     input_mesh.vertices = in.points;
@@ -296,13 +249,17 @@ class SurfaceReconstruction final : public PlannedExperiment {
     return row;
   }
 
+  /// The network picture as the trial's artifact "<label>.png"; returns its path for the row.
   Result<std::string> Picture(WorkerContext& context, const ReconstructionResult& r,
-                              const std::vector<Eigen::Vector3f>& points, const std::string& key) const {
+                              const std::vector<Eigen::Vector3f>& points, const std::string& label,
+                              const std::string& sample_id) const {
     PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
-    const Mesh scene = p14::MakeNetworkPictureMesh(r, p_.picture_points ? points : std::vector<Eigen::Vector3f>{},
-                                                   p_.picture);
-    PB_ASSIGN_OR_RETURN(MeshHandle handle, context.UploadOnce("p14_picture/" + key, scene));
-    return p14::RenderPicturePng(*renderer, handle, scene, p_.picture);
+    const Mesh scene = MakeGraphPictureMesh(r.mesh, r.edges, r.vertex_values,
+                                            p_.picture_points ? points : std::vector<Eigen::Vector3f>{}, p_.picture);
+    PB_ASSIGN_OR_RETURN(MeshHandle handle, context.UploadOnce("p14_picture/" + sample_id + "/" + label, scene));
+    PB_ASSIGN_OR_RETURN(RgbImage image, RenderGraphPicture(*renderer, handle, scene, p_.picture));
+    PB_ASSIGN_OR_RETURN(std::string png, EncodeRgbPng(image));
+    return context.WriteArtifact(label + ".png", png);
   }
 
   ExperimentSpec spec_;
@@ -310,7 +267,7 @@ class SurfaceReconstruction final : public PlannedExperiment {
   std::shared_ptr<const Registries> methods_;
   std::vector<Pose> poses_;
   std::vector<MethodSpec> row_methods_;  // p_.methods (+ the input_points row)
-  std::vector<std::vector<std::unique_ptr<SurfaceReconstructor>>> reconstructors_;  // [sweep][method]
+  std::vector<std::unique_ptr<SurfaceReconstructor>> reconstructors_;  // one per p_.methods entry
   std::vector<Trial> trials_;
   std::vector<std::string> ids_;
   std::vector<std::string> groups_;  // distinct groups in plan order
