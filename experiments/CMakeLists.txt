@@ -20,6 +20,7 @@ add_library(pb_experiments STATIC
   runner/worker_context.cpp
   families/classification.cpp
   families/kit/claims.cpp
+  families/kit/confusion.cpp
   families/kit/group_summaries.cpp
   families/kit/metric_sink.cpp
   families/kit/row_index.cpp

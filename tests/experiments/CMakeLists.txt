@@ -14,6 +14,7 @@ add_executable(experiments_test
   families/classification_test.cpp
   families/family_conformance_test.cpp
   families/kit/claims_test.cpp
+  families/kit/confusion_test.cpp
   families/kit/row_schema_test.cpp
   families/kit/trained_classifiers_test.cpp
   families/method_specs_test.cpp

@@ -23,4 +23,14 @@ void MetricSink::AddMeanTiming(const std::string& name, const std::vector<double
   report_->metrics.push_back(std::move(t));
 }
 
+void MetricSink::AddTiming(const std::string& name, double value, std::vector<double> samples) {
+  reports::Metric t;
+  t.name = name;
+  t.value = value;
+  t.direction = reports::Direction::kLowerIsBetter;
+  t.is_timing = true;
+  t.repeats = std::move(samples);
+  report_->metrics.push_back(std::move(t));
+}
+
 }  // namespace perceptbench::experiments::kit

@@ -16,6 +16,9 @@ class MetricSink {
   void Add(const std::string& name, double value, reports::Direction direction);
   /// A timing metric (lower is better) whose value is the mean of `samples_ms`; nothing when empty.
   void AddMeanTiming(const std::string& name, const std::vector<double>& samples_ms);
+  /// A timing metric (lower is better) of `value` with its per-sample values `samples` (same unit as
+  /// `value`; compare tests timings by ratio of medians over them), for a value that is not their mean.
+  void AddTiming(const std::string& name, double value, std::vector<double> samples);
 
  private:
   reports::ExperimentReport* report_;

@@ -51,22 +51,45 @@ RowRefs Where(const RowRefs& rows, const LabelField& label, const std::string& v
   return out;
 }
 
+RowRefs Where(const RowRefs& rows, const ValueField& field, double value) {
+  RowRefs out;
+  for (const reports::ResultRow* r : rows) {
+    const std::optional<double> v = field.Get(*r);
+    if (v && *v == value) out.push_back(r);
+  }
+  return out;
+}
+
 RowIndex::RowIndex(const std::vector<reports::ResultRow>& rows, const LabelField* group) {
   for (const reports::ResultRow& r : rows) {
     if (r.status == reports::RowStatus::kOk) {
       ok_[r.method][group ? group->Get(r) : ""].push_back(&r);
     } else if (r.status == reports::RowStatus::kFailed) {
       ++failed_[r.method];
+      failed_rows_[r.method][group ? group->Get(r) : ""].push_back(&r);
     }
   }
 }
 
-const RowRefs& RowIndex::Ok(const std::string& method, const std::string& group) const {
+namespace {
+
+const RowRefs& Find(const std::map<std::string, std::map<std::string, RowRefs>>& rows, const std::string& method,
+                    const std::string& group) {
   static const RowRefs kNone;
-  auto m = ok_.find(method);
-  if (m == ok_.end()) return kNone;
+  auto m = rows.find(method);
+  if (m == rows.end()) return kNone;
   auto g = m->second.find(group);
   return g == m->second.end() ? kNone : g->second;
+}
+
+}  // namespace
+
+const RowRefs& RowIndex::Ok(const std::string& method, const std::string& group) const {
+  return Find(ok_, method, group);
+}
+
+const RowRefs& RowIndex::FailedRows(const std::string& method, const std::string& group) const {
+  return Find(failed_rows_, method, group);
 }
 
 RowRefs RowIndex::AllOk(const std::string& method) const {

@@ -29,6 +29,8 @@ std::optional<FieldSummary> Summarize(const RowRefs& rows, const TimingField& fi
 std::vector<double> Collect(const RowRefs& rows, const TimingField& field);
 /// The rows of `rows` whose `label` equals `value`.
 RowRefs Where(const RowRefs& rows, const LabelField& label, const std::string& value);
+/// The rows of `rows` whose `field` holds exactly `value`.
+RowRefs Where(const RowRefs& rows, const ValueField& field, double value);
 
 /// Ok rows by method and by the value of a group label ("" without one), in plan order.
 class RowIndex {
@@ -43,9 +45,12 @@ class RowIndex {
   std::vector<std::string> Groups(const std::string& method) const;
   /// Failed rows of `method` (skipped rows are not counted).
   int Failed(const std::string& method) const;
+  /// The failed rows of `method` in `group`, in plan order (empty when there are none).
+  const RowRefs& FailedRows(const std::string& method, const std::string& group = "") const;
 
  private:
   std::map<std::string, std::map<std::string, RowRefs>> ok_;
+  std::map<std::string, std::map<std::string, RowRefs>> failed_rows_;
   std::map<std::string, int> failed_;
 };
 

@@ -108,5 +108,33 @@ TEST(RowIndexTest, GroupsOkRowsAndSummarises) {
   EXPECT_FALSE(Summarize({}, x).has_value());
 }
 
+TEST(RowIndexTest, KeepsFailedRowsPerGroupAndSelectsByValue) {
+  RowSchema schema;
+  const LabelField group = schema.Label("group", "");
+  const ValueField sigma = schema.Value("sigma_mm", "mm", "");
+  std::vector<reports::ResultRow> rows(5);
+  const char* groups[] = {"g1", "g1", "g2", "g2", "g2"};
+  const double sigmas[] = {0.5, 1.0, 0.5, 0.5, 1.0};
+  for (int i = 0; i < 5; ++i) {
+    rows[i].trial_id = "t" + std::to_string(i);
+    rows[i].method = "m";
+    group.Set(&rows[i], groups[i]);
+    sigma.Set(&rows[i], sigmas[i]);
+  }
+  rows[1].status = reports::RowStatus::kFailed;
+  rows[3].status = reports::RowStatus::kFailed;
+  rows[4].status = reports::RowStatus::kSkipped;
+  const RowIndex index(rows, &group);
+  ASSERT_EQ(index.FailedRows("m", "g1").size(), 1u);
+  EXPECT_EQ(index.FailedRows("m", "g1")[0]->trial_id, "t1");
+  ASSERT_EQ(index.FailedRows("m", "g2").size(), 1u);  // the skipped row is neither ok nor failed
+  EXPECT_EQ(index.FailedRows("m", "g2")[0]->trial_id, "t3");
+  EXPECT_TRUE(index.FailedRows("other").empty());
+  const RowRefs ok_half = Where(index.Ok("m", "g2"), sigma, 0.5);
+  ASSERT_EQ(ok_half.size(), 1u);
+  EXPECT_EQ(ok_half[0]->trial_id, "t2");
+  EXPECT_TRUE(Where(index.Ok("m", "g2"), sigma, 1.0).empty());
+}
+
 }  // namespace
 }  // namespace perceptbench::experiments::kit
