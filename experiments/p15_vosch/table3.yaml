@@ -6,14 +6,8 @@ task: p15_novel_views
 paper:
   citation: "Kanezaki, Marton, Pangercic, Harada, Kuniyoshi, Beetz, Rusu: Voxelized Shape and Color Histograms for RGB-D, IROS 2011 Workshop on Active Semantic Perception"
   source: "Table III"
-  table:
-    columns: [GRSD2, C3-HLAC, ConVOSCH, VOSCH]
-    "(a) texture": {LSM: [16.7, 75, 91.7, 83.3], SVM: [50, 75, 83.3, 66.7]}
-    "(b) no texture": {LSM: [16.7, 44.4, 61.1, 44.4], SVM: [44.4, 66.7, 61.1, 61.1]}
-    "(c) sim. shape": {LSM: [5.6, 33.3, 44.4, 55.6], SVM: [22.2, 61.1, 72.2, 77.8]}
-    "(d) diff. light": {LSM: [5.6, 50, 50, 61.1], SVM: [22.2, 88.9, 88.9, 72.2]}
-    "(e) arb. rotation": {LSM: [16.7, 16.7, 16.7, 100], SVM: [0, 16.7, 33.3, 50]}
-    Total: {LSM: [11.1, 45.8, 55.6, 63.9], SVM: [30.6, 68.1, 72.2, 68.1]}
+  # "Table III <condition | total>, <descriptor> + <classifier>": the paper's cell, shown next to ours
+  # in tables/table3_vs_paper.csv (p15_novel_views reads the cells by these quantities).
   published:
     - {quantity: "Table III a_texture, GRSD2 + LSM", value: 16.7, unit: "%", note: "see tables/table3_vs_paper.csv"}
     - {quantity: "Table III a_texture, C3-HLAC + LSM", value: 75, unit: "%", note: "see tables/table3_vs_paper.csv"}

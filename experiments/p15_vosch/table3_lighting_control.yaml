@@ -9,10 +9,14 @@ task: p15_novel_views
 paper:
   citation: "Kanezaki, Marton, Pangercic, Harada, Kuniyoshi, Beetz, Rusu: Voxelized Shape and Color Histograms for RGB-D, IROS 2011 Workshop on Active Semantic Perception"
   source: "Table III, row (d); the control row is ours"
-  table:
-    columns: [GRSD2, C3-HLAC, ConVOSCH, VOSCH]
-    "(d) diff. light": {LSM: [5.6, 50, 50, 61.1], SVM: [22.2, 88.9, 88.9, 72.2]}
+  # "Table III <condition | total>, <descriptor> + <classifier>": the paper's cell, shown next to ours
+  # in tables/table3_vs_paper.csv (p15_novel_views reads the cells by these quantities).
   published:
+    - {quantity: "Table III d_lighting, GRSD2 + LSM", value: 5.6, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, C3-HLAC + LSM", value: 50, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, ConVOSCH + LSM", value: 50, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, GRSD2 + SVM", value: 22.2, unit: "%", note: "see tables/table3_vs_paper.csv"}
+    - {quantity: "Table III d_lighting, C3-HLAC + SVM", value: 88.9, unit: "%", note: "see tables/table3_vs_paper.csv"}
     - {quantity: "Table III d_lighting, VOSCH + LSM", value: 61.1, unit: "%", metric: "accuracy_pct/vosch_lsm_c50/d_lighting", note: "the paper's value is its best c; ours is c = 50 fixed"}
     - {quantity: "Table III d_lighting, VOSCH + SVM", value: 72.2, unit: "%", metric: "accuracy_pct/vosch_svm/d_lighting"}
     - {quantity: "Table III d_lighting, ConVOSCH + SVM", value: 88.9, unit: "%", metric: "accuracy_pct/convosch_svm/d_lighting"}

@@ -1,5 +1,6 @@
 #include "experiments/families/p15_vosch/p15_common.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "experiments/families/method_specs.h"
@@ -34,12 +35,30 @@ std::string Fixed(double v, int digits) {
   return std::isfinite(v) ? reports::FormatFixedC(v, digits) : std::string("n/a");
 }
 
-void AddPctMetric(const std::string& name, double value, reports::ExperimentReport* report) {
-  reports::Metric m;
-  m.name = name;
-  m.value = value;
-  m.direction = reports::Direction::kHigherIsBetter;
-  report->metrics.push_back(std::move(m));
+std::vector<std::string> Labels(const std::vector<MethodEntry>& methods) {
+  std::vector<std::string> out;
+  for (const auto& m : methods) out.push_back(m.label);
+  return out;
+}
+
+namespace {
+
+std::vector<std::string> Distinct(const std::vector<MethodEntry>& methods, std::string MethodEntry::*field) {
+  std::vector<std::string> out;
+  for (const auto& m : methods) {
+    if (std::find(out.begin(), out.end(), m.*field) == out.end()) out.push_back(m.*field);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> Descriptors(const std::vector<MethodEntry>& methods) {
+  return Distinct(methods, &MethodEntry::descriptor);
+}
+
+std::vector<std::string> Classifiers(const std::vector<MethodEntry>& methods) {
+  return Distinct(methods, &MethodEntry::classifier);
 }
 
 }  // namespace perceptbench::experiments::p15

@@ -55,6 +55,13 @@ Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry,
   return made;
 }
 
+TrainedClassifierSets::MakeMethod MethodMaker(const std::vector<MethodEntry>& methods, const Registries& registries,
+                                              std::shared_ptr<DescriptorCache> cache) {
+  return [&methods, &registries, cache = std::move(cache)](size_t m) {
+    return CreateMethod(methods[m], registries, cache);
+  };
+}
+
 namespace {
 
 // The p15 classifier `name` made from `params` by its registered factory, or null.

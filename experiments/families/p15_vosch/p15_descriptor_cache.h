@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "datasets/core/status.h"
+#include "experiments/families/kit/trained_classifiers.h"
 #include "experiments/families/p15_vosch/p15_common.h"
 #include "methods/api/extraction_cache.h"
 #include "methods/api/object_classifier.h"
@@ -82,6 +83,11 @@ class DescriptorCache {
 /// descriptors through extractors (ExtractionCacheUser), it is handed the cache.
 Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry, const Registries& registries,
                                                        const std::shared_ptr<DescriptorCache>& cache);
+
+/// Method m of `methods` (CreateMethod with `cache`), for kit::TrainedClassifierSets. `methods` and
+/// `registries` must outlive the returned function.
+TrainedClassifierSets::MakeMethod MethodMaker(const std::vector<MethodEntry>& methods, const Registries& registries,
+                                              std::shared_ptr<DescriptorCache> cache);
 
 /// The feature params of every p15 entry of `methods` (deduplicated), for DescriptorCache::Prefetch.
 std::vector<VoschFeatureParams> FeatureParamsOf(const std::vector<MethodEntry>& methods);

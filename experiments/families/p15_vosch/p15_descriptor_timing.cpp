@@ -10,15 +10,17 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <mutex>
 
 #include "datasets/core/rng.h"
 #include "experiments/evaluators/timing_stats.h"
-#include "experiments/families/method_specs.h"
+#include "experiments/families/kit/metric_sink.h"
+#include "experiments/families/kit/row_index.h"
+#include "experiments/families/kit/trained_classifiers.h"
+#include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/p15_vosch/p15_common.h"
+#include "experiments/families/p15_vosch/p15_descriptor_cache.h"
 #include "experiments/families/p15_vosch/p15_database.h"
 #include "experiments/families/p15_vosch/p15_families.h"
 #include "experiments/families/p15_vosch/p15_synthetic.h"
@@ -27,7 +29,25 @@ namespace perceptbench::experiments {
 namespace {
 
 using reports::ResultRow;
-using Clock = std::chrono::steady_clock;
+
+// Every column of the family's rows.
+struct TimingRows {
+  TimingRows()
+      : set(schema.Label("set", "synthetic (Fig. 4's whole shapes) | real (turntable views)")),
+        points(schema.Value("points", "points", "points of the classified cloud")),
+        total(schema.Timing("total", "wall time of Classify()")),
+        descriptor(schema.Timing("descriptor", "the method's descriptor stage (total where it reports none)")),
+        classify(schema.Timing("classify", "the method's classify stage (total where it reports none)")) {}
+  kit::RowSchema schema;
+  kit::LabelField set;
+  kit::ValueField points;
+  kit::TimingField total, descriptor, classify;
+};
+
+const TimingRows& Rows() {
+  static const TimingRows kRows;
+  return kRows;
+}
 
 struct TimingParams {
   int synthetic_points = 19124;  // paper Table I: 19124 points per synthetic object on average
@@ -63,8 +83,11 @@ class DescriptorTiming final : public PlannedExperiment {
  public:
   DescriptorTiming(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, TimingParams params,
                    std::vector<p15::DatabaseObject> objects)
-      : spec_(spec), params_(std::move(params)), objects_(std::move(objects)) {
-    methods_ = std::move(methods);
+      : spec_(spec),
+        params_(std::move(params)),
+        objects_(std::move(objects)),
+        methods_(std::move(methods)),
+        trained_(p15::Labels(params_.methods), p15::MethodMaker(params_.methods, *methods_, nullptr)) {
     for (const auto& shape : p15::SyntheticShapes()) {
       for (const auto& colour : p15::SyntheticColours()) {
         for (int e = 0; e < params_.synthetic_examples; ++e) {
@@ -84,95 +107,80 @@ class DescriptorTiming final : public PlannedExperiment {
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
 
+  const kit::RowSchema* RowFields() const override { return &Rows().schema; }
+
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
+    const TimingRows& f = Rows();
     const Test& test = tests_[index];
-    Status ready = EnsureTrained(context);
-    Result<p15::Cloud::Ptr> cloud = !ready.ok() ? Result<p15::Cloud::Ptr>(ready)
-                                    : test.synthetic ? Synthetic(test, ids_[index])
-                                                     : Real(context, test, ids_[index]);
-    std::vector<ResultRow> rows;
+    kit::TrialRows rows(ids_[index], {{f.set.key(), test.synthetic ? "synthetic" : "real"}});
+    const Result<const ClassifierSet*> trained = Trained(context);
+    const Result<p15::Cloud::Ptr> cloud = !trained.ok()  ? Result<p15::Cloud::Ptr>(trained.status())
+                                          : test.synthetic ? Synthetic(test, ids_[index])
+                                                           : Real(context, test);
+    if (!cloud.ok()) return rows.FailAll(p15::Labels(params_.methods), cloud.status());
     for (size_t m = 0; m < params_.methods.size(); ++m) {
-      ResultRow row;
-      row.trial_id = ids_[index];
-      row.method = params_.methods[m].label;
-      row.labels["set"] = test.synthetic ? "synthetic" : "real";
-      if (!cloud.ok()) {
-        row.status = reports::RowStatus::kFailed;
-        row.message = cloud.status().message();
-        rows.push_back(row);
-        continue;
-      }
+      ResultRow row = rows.Start(params_.methods[m].label);
       Sample sample;
       sample.id = ids_[index];
       sample.cloud = *cloud;
       sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
-      const auto t0 = Clock::now();
-      const ClassificationResult result = trained_[m]->Classify(sample);
-      const double total_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      row.values["points"] = sample.cloud->size();
-      row.timings_ms["total"] = total_ms;
-      row.timings_ms["descriptor"] = result.times.Has(params_.descriptor_stage) ? result.times.Get(params_.descriptor_stage) : total_ms;
-      row.timings_ms["classify"] = result.times.Has(params_.classify_stage) ? result.times.Get(params_.classify_stage) : total_ms;
-      if (!result.status.ok()) {
-        row.status = reports::RowStatus::kFailed;
-        row.message = result.status.message();
-      }
-      rows.push_back(row);
+      const TimedClassification c = ClassifyTimed(*(**trained)[m], sample);
+      const StageTimes& times = c.result.times;
+      f.points.Set(&row, sample.cloud->size());
+      f.total.Set(&row, c.classify_ms);
+      f.descriptor.Set(&row, times.Has(params_.descriptor_stage) ? times.Get(params_.descriptor_stage) : c.classify_ms);
+      f.classify.Set(&row, times.Has(params_.classify_stage) ? times.Get(params_.classify_stage) : c.classify_ms);
+      if (!c.ok()) kit::MarkFailed(&row, c.result.status);
+      rows.Add(std::move(row));
     }
-    return rows;
+    return rows.Take();
   }
 
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
+    const kit::RowIndex index(rows, &Rows().set);
+    kit::MetricSink sink(report);
     reports::Table table{"table1", "Table I: descriptor estimation time (this machine) and classification time",
                          {"method", "set", "views", "mean points", "t_point (us)", "t_object (s, median)",
                           "classify (ms, median)"},
                          {}};
     for (const auto& m : params_.methods) {
-      for (const std::string set : {"synthetic", "real"}) {
-        std::vector<double> desc_ms, per_point_us, classify_ms;
-        double points = 0;
-        for (const auto& r : rows) {
-          if (r.method != m.label || r.labels.at("set") != set || r.status != reports::RowStatus::kOk) continue;
-          const double n = r.values.at("points");
-          points += n;
-          desc_ms.push_back(r.timings_ms.at("descriptor"));
-          per_point_us.push_back(1000.0 * r.timings_ms.at("descriptor") / std::max(1.0, n));
-          classify_ms.push_back(r.timings_ms.at("classify"));
-        }
-        if (desc_ms.empty()) continue;
-        // t_point as the paper: the average time per point = total time / total points.
-        double total_ms = 0;
-        for (double d : desc_ms) total_ms += d;
-        const double t_point_us = 1000.0 * total_ms / std::max(1.0, points);
-        const double t_object_s = evaluators::Median(desc_ms) / 1000.0;
-        const double classify = evaluators::Median(classify_ms);
-        table.rows.push_back({m.label, set, std::to_string(desc_ms.size()), p15::Fixed(points / desc_ms.size(), 0),
-                              p15::Fixed(t_point_us, 2), p15::Fixed(t_object_s, 4), p15::Fixed(classify, 4)});
-        auto timing = [&](const std::string& name, double value, const std::vector<double>& repeats) {
-          reports::Metric metric;
-          metric.name = name;
-          metric.value = value;
-          metric.direction = reports::Direction::kLowerIsBetter;
-          metric.is_timing = true;
-          metric.repeats = repeats;
-          report->metrics.push_back(metric);
-        };
-        timing("t_point_us/" + m.label + "/" + set, t_point_us, per_point_us);
-        std::vector<double> desc_s;
-        for (double d : desc_ms) desc_s.push_back(d / 1000.0);
-        timing("t_object_s/" + m.label + "/" + set, t_object_s, desc_s);
-        timing("classify_ms/" + m.label + "/" + set, classify, classify_ms);
-        reports::Metric pts;
-        pts.name = "mean_points/" + m.label + "/" + set;
-        pts.value = points / desc_ms.size();
-        report->metrics.push_back(pts);
-      }
+      for (const std::string set : {"synthetic", "real"}) AddTimes(m.label, set, index.Ok(m.label, set), &table, &sink);
     }
     report->tables.push_back(std::move(table));
     return Status::Ok();
   }
 
  private:
+  // One line of Table I and its metrics, over the ok rows of one method and set.
+  static void AddTimes(const std::string& label, const std::string& set, const kit::RowRefs& ok, reports::Table* table,
+                       kit::MetricSink* sink) {
+    const TimingRows& f = Rows();
+    std::vector<double> desc_ms, per_point_us, classify_ms;
+    double points = 0;
+    for (const ResultRow* r : ok) {
+      const double n = *f.points.Get(*r);
+      points += n;
+      desc_ms.push_back(*f.descriptor.Get(*r));
+      per_point_us.push_back(1000.0 * desc_ms.back() / std::max(1.0, n));
+      classify_ms.push_back(*f.classify.Get(*r));
+    }
+    if (desc_ms.empty()) return;
+    // t_point as the paper: the average time per point = total time / total points.
+    double total_ms = 0;
+    for (double d : desc_ms) total_ms += d;
+    const double t_point_us = 1000.0 * total_ms / std::max(1.0, points);
+    const double t_object_s = evaluators::Median(desc_ms) / 1000.0;
+    const double classify = evaluators::Median(classify_ms);
+    table->rows.push_back({label, set, std::to_string(desc_ms.size()), p15::Fixed(points / desc_ms.size(), 0),
+                           p15::Fixed(t_point_us, 2), p15::Fixed(t_object_s, 4), p15::Fixed(classify, 4)});
+    sink->AddTiming("t_point_us/" + label + "/" + set, t_point_us, per_point_us);
+    std::vector<double> desc_s;
+    for (double d : desc_ms) desc_s.push_back(d / 1000.0);
+    sink->AddTiming("t_object_s/" + label + "/" + set, t_object_s, desc_s);
+    sink->AddTiming("classify_ms/" + label + "/" + set, classify, classify_ms);
+    sink->Add("mean_points/" + label + "/" + set, points / desc_ms.size(), reports::Direction::kHigherIsBetter);
+  }
+
   struct Test {
     bool synthetic;
     std::string shape;
@@ -184,22 +192,10 @@ class DescriptorTiming final : public PlannedExperiment {
   Result<p15::Cloud::Ptr> Synthetic(const Test& test, const std::string& id) const {
     PB_ASSIGN_OR_RETURN(auto points, p15::SampleShapeSurface(test.shape, params_.synthetic_points,
                                                              StreamSeed(spec_.seed, id, "surface_sampling")));
-    auto cloud = std::make_shared<p15::Cloud>();
-    for (const auto& p : points) {
-      pcl::PointXYZRGB q;
-      q.getVector3fMap() = p + Eigen::Vector3f(0, 0, 1);
-      q.r = test.rgb[0];
-      q.g = test.rgb[1];
-      q.b = test.rgb[2];
-      cloud->push_back(q);
-    }
-    cloud->width = cloud->size();
-    cloud->height = 1;
-    cloud->is_dense = true;
-    return cloud;
+    return p15::ColouredCloud(points, test.rgb, 1.0f);  // 1 m in front of the sensor
   }
 
-  Result<p15::Cloud::Ptr> Real(WorkerContext& context, const Test& test, const std::string& id) const {
+  Result<p15::Cloud::Ptr> Real(WorkerContext& context, const Test& test) const {
     return p15::RenderTurntableView(context, objects_[test.object], params_.turntable, test.view, spec_.seed, TrainId(test.object, test.view));
   }
 
@@ -207,11 +203,12 @@ class DescriptorTiming final : public PlannedExperiment {
     return "angle_deg=" + std::to_string(static_cast<int>(std::lround(k * params_.turntable.step_deg))) + "/object=" + objects_[o].id;
   }
 
-  Status EnsureTrained(WorkerContext& context) const {
-    return train_once_.Run([&] { return Train(context); });
+  // Every method trained once on every turntable view of the database.
+  Result<const ClassifierSet*> Trained(WorkerContext& context) const {
+    return trained_.Get("all", [&] { return TrainingSamples(context); });
   }
 
-  Status Train(WorkerContext& context) const {
+  Result<std::vector<LabeledSample>> TrainingSamples(WorkerContext& context) const {
     std::vector<LabeledSample> training;
     for (int k = 0; k < params_.turntable.ViewCount(); ++k) {
       for (size_t o = 0; o < objects_.size(); ++o) {
@@ -225,24 +222,16 @@ class DescriptorTiming final : public PlannedExperiment {
         training.push_back(std::move(s));
       }
     }
-    for (const auto& m : params_.methods) {
-      auto made = p15::CreateMethod(m, *methods_);
-      if (!made.ok()) return made.status();
-      const Status s = (*made)->Train(training);
-      if (!s.ok()) return s.WithContext("training " + m.label);
-      trained_.push_back(std::move(made).value());
-    }
-    return Status::Ok();
+    return training;
   }
 
   ExperimentSpec spec_;
   TimingParams params_;
   std::vector<p15::DatabaseObject> objects_;
   std::shared_ptr<const Registries> methods_;  // the run's method registries
+  TrainedClassifierSets trained_;              // one set, "all": every turntable view
   std::vector<Test> tests_;
   std::vector<std::string> ids_;
-  RunOnce train_once_;
-  mutable std::vector<std::unique_ptr<ObjectClassifier>> trained_;
 };
 
 }  // namespace

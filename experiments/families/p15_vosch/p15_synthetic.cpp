@@ -154,6 +154,26 @@ Result<std::vector<Eigen::Vector3f>> SampleShapeSurface(const std::string& shape
   return points;
 }
 
+pcl::PointCloud<pcl::PointXYZRGB>::Ptr ColouredCloud(const std::vector<Eigen::Vector3f>& points,
+                                                     const std::array<uint8_t, 3>& rgb, float z_offset_m) {
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
+  cloud->reserve(points.size());
+  for (const auto& p : points) {
+    pcl::PointXYZRGB q;
+    q.x = p.x();
+    q.y = p.y();
+    q.z = p.z() + z_offset_m;
+    q.r = rgb[0];
+    q.g = rgb[1];
+    q.b = rgb[2];
+    cloud->push_back(q);
+  }
+  cloud->width = cloud->size();
+  cloud->height = 1;
+  cloud->is_dense = true;
+  return cloud;
+}
+
 Eigen::Matrix3f UniformRotation(uint64_t seed) {
   Sampler s(seed);
   // Shoemake 1992, "Uniform random rotations" (Graphics Gems III).

@@ -12,6 +12,9 @@
 // Frame: model frame, metres, the shape's bounding-box centre at the origin, z up.
 #pragma once
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
@@ -36,6 +39,11 @@ std::vector<SyntheticColour> SyntheticColours();
 /// `n` points drawn uniformly (by area) on the surface of `shape`, from Rng(seed). InvalidInput for an
 /// unknown shape (listing the valid ones) or n < 1.
 Result<std::vector<Eigen::Vector3f>> SampleShapeSurface(const std::string& shape, int n, uint64_t seed);
+
+/// The unorganized cloud of `points` in one colour, each moved `z_offset_m` along +z (e.g. in front of
+/// the sensor: camera frame, z forward).
+pcl::PointCloud<pcl::PointXYZRGB>::Ptr ColouredCloud(const std::vector<Eigen::Vector3f>& points,
+                                                     const std::array<uint8_t, 3>& rgb, float z_offset_m);
 
 /// A rotation drawn uniformly from SO(3) (Shoemake's uniform unit quaternion), from Rng(seed).
 Eigen::Matrix3f UniformRotation(uint64_t seed);

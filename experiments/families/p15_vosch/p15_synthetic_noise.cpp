@@ -2,16 +2,20 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
-#include <mutex>
+#include <map>
 #include <set>
 
 #include "datasets/core/rng.h"
-#include "experiments/families/method_specs.h"
+#include "experiments/families/kit/confusion.h"
+#include "experiments/families/kit/metric_sink.h"
+#include "experiments/families/kit/row_index.h"
+#include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/p15_vosch/p15_common.h"
 #include "experiments/families/p15_vosch/p15_descriptor_cache.h"
 #include "experiments/families/p15_vosch/p15_families.h"
+#include "experiments/families/p15_vosch/p15_rows.h"
 #include "experiments/families/p15_vosch/p15_synthetic.h"
 #include "renderers/sensors/kinect_model.h"
 #include "reports/text_format.h"
@@ -21,7 +25,27 @@ namespace {
 
 using reports::FormatGeneralC;
 using reports::ResultRow;
-using Clock = std::chrono::steady_clock;
+using Cloud = pcl::PointCloud<pcl::PointXYZRGB>;
+
+// Every column of the family's rows.
+struct SyntheticRows {
+  SyntheticRows()
+      : common(&schema),
+        shape(schema.Label("shape", "the object's shape (paper Fig. 2)")),
+        rotation(schema.Label("rotation", "none | random: the test cloud randomly rotated (Fig. 4)")),
+        sigma_mm(schema.Value("sigma_mm", "mm", "Gaussian noise sigma added to the test cloud")),
+        classify(schema.Timing("classify", "wall time of Classify()")) {}
+  kit::RowSchema schema;
+  p15::ClassifiedFields common;
+  kit::LabelField shape, rotation;
+  kit::ValueField sigma_mm;
+  kit::TimingField classify;
+};
+
+const SyntheticRows& Rows() {
+  static const SyntheticRows kRows;
+  return kRows;
+}
 
 struct SyntheticParams {
   std::vector<std::string> shapes = p15::SyntheticShapes();
@@ -95,9 +119,11 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Synt
 class SyntheticNoise final : public PlannedExperiment {
  public:
   SyntheticNoise(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, SyntheticParams params)
-      : spec_(spec), params_(std::move(params)) {
-    methods_ = std::move(methods);
-    if (params_.descriptor_cache) cache_ = std::make_shared<p15::DescriptorCache>();
+      : spec_(spec),
+        params_(std::move(params)),
+        methods_(std::move(methods)),
+        cache_(params_.descriptor_cache ? std::make_shared<p15::DescriptorCache>() : nullptr),
+        trained_(p15::Labels(params_.methods), p15::MethodMaker(params_.methods, *methods_, cache_)) {
     for (const auto& shape : params_.shapes) {
       for (const auto& colour : params_.colours) objects_.push_back({shape + "_" + colour.name, shape, colour.rgb});
     }
@@ -115,59 +141,107 @@ class SyntheticNoise final : public PlannedExperiment {
   }
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
+  const kit::RowSchema* RowFields() const override { return &Rows().schema; }
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext&) const override {
+    const SyntheticRows& f = Rows();
     const TestCase& test = tests_[index];
     const Object& object = objects_[test.object];
-    std::vector<ResultRow> rows;
-    auto base_row = [&](const p15::MethodEntry& m) {
-      ResultRow row;
-      row.trial_id = ids_[index];
-      row.method = m.label;
-      row.labels["truth"] = object.id;
-      row.labels["shape"] = object.shape;
-      row.labels["rotation"] = test.rotation;
-      row.labels["descriptor"] = m.descriptor;
-      row.labels["classifier"] = m.classifier;
-      row.values["sigma_mm"] = test.sigma_mm;
-      return row;
-    };
-    const Status trained = EnsureTrained();
-    auto cloud = trained.ok() ? MakeCloud(object, ids_[index], test.sigma_mm, test.rotation == "random")
-                              : Result<pcl::PointCloud<pcl::PointXYZRGB>::Ptr>(trained);
+    kit::TrialRows rows(ids_[index], {{f.common.truth.key(), object.id},
+                                      {f.shape.key(), object.shape},
+                                      {f.rotation.key(), test.rotation}});
+    const Result<const ClassifierSet*> trained = Trained();
+    const Result<Cloud::Ptr> cloud = trained.ok() ? MakeCloud(object, ids_[index], test.sigma_mm, test.rotation == "random")
+                                                  : Result<Cloud::Ptr>(trained.status());
     for (size_t m = 0; m < params_.methods.size(); ++m) {
-      ResultRow row = base_row(params_.methods[m]);
+      ResultRow row = rows.Start(params_.methods[m].label);
+      f.common.descriptor.Set(&row, params_.methods[m].descriptor);
+      f.common.classifier.Set(&row, params_.methods[m].classifier);
+      f.sigma_mm.Set(&row, test.sigma_mm);
       if (!cloud.ok()) {
-        row.status = reports::RowStatus::kFailed;
-        row.message = cloud.status().message();
-        rows.push_back(row);
+        kit::MarkFailed(&row, cloud.status());
+        rows.Add(std::move(row));
         continue;
       }
       Sample sample;
       sample.id = ids_[index];
       sample.cloud = *cloud;
       sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
-      const auto t0 = Clock::now();
-      const ClassificationResult result = trained_[m]->Classify(sample);
-      row.timings_ms["classify"] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      for (const auto& stage : result.times.stages) row.timings_ms["stage." + stage.stage] = stage.ms;
-      if (!result.status.ok()) {
-        row.status = reports::RowStatus::kFailed;
-        row.message = result.status.message();
-      } else {
-        row.labels["predicted"] = result.TopLabel();
-        row.values["correct"] = result.TopLabel() == object.id ? 1.0 : 0.0;
-        row.values["points"] = sample.cloud->size();
-      }
-      rows.push_back(row);
+      const TimedClassification c = ClassifyTimed(*(**trained)[m], sample);
+      f.classify.Set(&row, c.classify_ms);
+      if (p15::RecordOutcome(f.common, c, object.id, &row)) f.common.points.Set(&row, sample.cloud->size());
+      rows.Add(std::move(row));
     }
-    return rows;
+    return rows.Take();
   }
 
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
-    std::vector<std::string> labels;
-    for (const auto& o : objects_) labels.push_back(o.id);
-    // Fig. 4 in the paper's layout: accuracy (%) vs noise sigma, one column per method and rotation.
+    const kit::RowIndex by_rotation(rows, &Rows().rotation), all(rows);
+    kit::MetricSink sink(report);
+    AddFig4Table(by_rotation, report);
+    AddFig4Charts(by_rotation, report);
+    const std::map<std::string, double> mean_acc = AddMethodMetrics(by_rotation, all, &sink, report);
+    AddDescriptorClaims(mean_acc, report);
+    AddVoschClaims(by_rotation, report);
+    AddLsmVersusSvm(by_rotation, report);
+    return Status::Ok();
+  }
+
+ private:
+  struct Object {
+    std::string id, shape;
+    std::array<uint8_t, 3> rgb;
+  };
+  struct TestCase {
+    std::string rotation;
+    double sigma_mm;
+    size_t object;
+    int example;
+  };
+
+  Result<Cloud::Ptr> MakeCloud(const Object& object, const std::string& stream_id, double sigma_mm, bool rotate) const {
+    PB_ASSIGN_OR_RETURN(auto points, p15::SampleShapeSurface(object.shape, params_.points_per_object,
+                                                             StreamSeed(spec_.seed, stream_id, "surface_sampling")));
+    if (rotate) {
+      const Eigen::Matrix3f R = p15::UniformRotation(StreamSeed(spec_.seed, stream_id, "rotation"));
+      for (auto& p : points) p = R * p;
+    }
+    if (sigma_mm > 0) AddIsotropicNoise(points, sigma_mm * 1e-3, StreamSeed(spec_.seed, stream_id, "gaussian_noise"));
+    return p15::ColouredCloud(points, object.rgb, static_cast<float>(params_.distance_m));
+  }
+
+  // One training example per object (paper Sec. VI-B), trained once on the first trial; the others wait.
+  Result<const ClassifierSet*> Trained() const {
+    return trained_.Get("all", [&] { return TrainingSamples(); });
+  }
+
+  Result<std::vector<LabeledSample>> TrainingSamples() const {
+    std::vector<LabeledSample> training;
+    for (const auto& object : objects_) {
+      const std::string id = "train/object=" + object.id;
+      auto cloud = MakeCloud(object, id, params_.train_sigma_mm, false);
+      if (!cloud.ok()) return cloud.status();
+      Sample s;
+      s.id = id;
+      s.cloud = *cloud;
+      s.seed = StreamSeed(spec_.seed, id, "method");
+      training.push_back({s, object.id});
+    }
+    if (cache_) cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2);
+    return training;
+  }
+
+  // Accuracy (%) of `label` on the rows of one rotation and noise level; NaN without rows.
+  double AccuracyAt(const kit::RowIndex& by_rotation, const std::string& label, const std::string& rotation,
+                    double sigma) const {
+    const kit::ValueField& s = Rows().sigma_mm;
+    return p15::CountCorrect(kit::Where(by_rotation.Ok(label, rotation), s, sigma),
+                             kit::Where(by_rotation.FailedRows(label, rotation), s, sigma), Rows().common.correct)
+        .Pct();
+  }
+
+  // Fig. 4 in the paper's layout: accuracy (%) vs noise sigma, one column per method and rotation.
+  void AddFig4Table(const kit::RowIndex& by_rotation, reports::ExperimentReport* report) const {
     reports::Table table{"fig4_accuracy", "Fig. 4: accuracy (%) vs. Gaussian noise sigma (mm)", {"sigma_mm"}, {}};
     for (const auto& rotation : params_.rotations) {
       for (const auto& m : params_.methods) table.columns.push_back(m.label + " (rotation=" + rotation + ")");
@@ -175,14 +249,14 @@ class SyntheticNoise final : public PlannedExperiment {
     for (double sigma : params_.sigmas_mm) {
       std::vector<std::string> line = {FormatGeneralC(sigma)};
       for (const auto& rotation : params_.rotations) {
-        for (const auto& m : params_.methods) {
-          line.push_back(p15::Fixed(AccuracyAt(rows, m.label, rotation, sigma), 2));
-        }
+        for (const auto& m : params_.methods) line.push_back(p15::Fixed(AccuracyAt(by_rotation, m.label, rotation, sigma), 2));
       }
       table.rows.push_back(line);
     }
     report->tables.push_back(std::move(table));
+  }
 
+  void AddFig4Charts(const kit::RowIndex& by_rotation, reports::ExperimentReport* report) const {
     for (const auto& rotation : params_.rotations) {
       reports::LineChartFigure chart;
       chart.id = "fig4_accuracy_rotation_" + rotation;
@@ -194,7 +268,7 @@ class SyntheticNoise final : public PlannedExperiment {
         reports::LineSeries series;
         series.name = m.label;
         for (double sigma : params_.sigmas_mm) {
-          const double acc = AccuracyAt(rows, m.label, rotation, sigma);
+          const double acc = AccuracyAt(by_rotation, m.label, rotation, sigma);
           if (!std::isfinite(acc)) continue;
           series.x.push_back(sigma);
           series.y.push_back(acc);
@@ -203,41 +277,51 @@ class SyntheticNoise final : public PlannedExperiment {
       }
       report->line_charts.push_back(std::move(chart));
     }
+  }
 
-    // Metrics: mean over noise levels per method and rotation, and each level.
-    std::map<std::string, double> mean_acc;  // "<label>/<rotation>"
+  // Metrics: mean over noise levels per method and rotation, and each level; shape-only accuracy;
+  // confusion matrices. Returns the mean accuracy per "<label>/<rotation>".
+  std::map<std::string, double> AddMethodMetrics(const kit::RowIndex& by_rotation, const kit::RowIndex& all,
+                                                 kit::MetricSink* sink, reports::ExperimentReport* report) const {
+    const SyntheticRows& f = Rows();
+    std::vector<std::string> labels;
+    for (const auto& o : objects_) labels.push_back(o.id);
+    std::map<std::string, double> mean_acc;
     for (const auto& m : params_.methods) {
       for (const auto& rotation : params_.rotations) {
-        int n = 0;
-        const double acc = p15::AccuracyPct(rows, m.label, [&](const ResultRow& r) { return r.labels.at("rotation") == rotation; }, &n);
-        if (n == 0) continue;
-        mean_acc[m.label + "/" + rotation] = acc;
-        p15::AddPctMetric("accuracy_pct/" + m.label + "/rotation=" + rotation, acc, report);
+        const p15::AccuracyCount acc =
+            p15::CountCorrect(by_rotation.Ok(m.label, rotation), by_rotation.FailedRows(m.label, rotation), f.common.correct);
+        if (acc.n == 0) continue;
+        mean_acc[m.label + "/" + rotation] = acc.Pct();
+        sink->Add("accuracy_pct/" + m.label + "/rotation=" + rotation, acc.Pct(), reports::Direction::kHigherIsBetter);
         for (double sigma : params_.sigmas_mm) {
-          const double a = AccuracyAt(rows, m.label, rotation, sigma);
+          const double a = AccuracyAt(by_rotation, m.label, rotation, sigma);
           if (std::isfinite(a)) {
-            p15::AddPctMetric("accuracy_pct/" + m.label + "/rotation=" + rotation + "/sigma_mm=" + FormatGeneralC(sigma), a, report);
+            sink->Add("accuracy_pct/" + m.label + "/rotation=" + rotation + "/sigma_mm=" + FormatGeneralC(sigma), a,
+                      reports::Direction::kHigherIsBetter);
           }
         }
       }
       // Shape-only accuracy: right shape regardless of colour (shows GRSD2's colour blindness).
-      int n = 0, right_shape = 0;
-      for (const auto& r : rows) {
-        if (r.method != m.label) continue;
-        ++n;
-        if (r.status != reports::RowStatus::kOk) continue;
-        const std::string& predicted = r.labels.at("predicted");
-        right_shape += predicted.substr(0, predicted.find('_')) == r.labels.at("shape");
+      const kit::RowRefs& ok = all.Ok(m.label);
+      const size_t n = ok.size() + all.FailedRows(m.label).size();
+      int right_shape = 0;
+      for (const ResultRow* r : ok) {
+        const std::string& predicted = f.common.predicted.Get(*r);
+        right_shape += predicted.substr(0, predicted.find('_')) == f.shape.Get(*r);
       }
-      if (n) p15::AddPctMetric("shape_accuracy_pct/" + m.label, 100.0 * right_shape / n, report);
-      report->confusion_matrices.push_back(p15::MakeConfusion(
+      if (n) sink->Add("shape_accuracy_pct/" + m.label, 100.0 * right_shape / n, reports::Direction::kHigherIsBetter);
+      report->confusion_matrices.push_back(kit::ConfusionFigure(
           "confusion_" + m.label, "Confusion matrix, " + m.label + " (all noise levels and rotations; rows: truth)", labels,
-          rows, m.label, [](const ResultRow&) { return true; }));
+          p15::Concat(ok, all.FailedRows(m.label)), f.common.truth, f.common.predicted));
     }
+    return mean_acc;
+  }
 
-    // The paper's claims, checked per classifier and rotation: VOSCH has the best mean accuracy of the
-    // four descriptors; GRSD2 stays near 1/7 (it is blind to colour: at most one of the colours of each
-    // shape, 1 / number of colours; the check allows 2 points of slack).
+  // The paper's claims, checked per classifier and rotation: VOSCH has the best mean accuracy of the
+  // four descriptors; GRSD2 stays near 1/7 (it is blind to colour: at most one of the colours of each
+  // shape, 1 / number of colours; the check allows 2 points of slack).
+  void AddDescriptorClaims(const std::map<std::string, double>& mean_acc, reports::ExperimentReport* report) const {
     const double grsd_cap = 100.0 / params_.colours.size();
     reports::Table claims{"fig4_claims", "Fig. 4 claims (mean accuracy over noise levels, %)",
                           {"classifier", "rotation", "best descriptor", "best %", "VOSCH %", "GRSD2 %",
@@ -264,10 +348,35 @@ class SyntheticNoise final : public PlannedExperiment {
       }
     }
     report->tables.push_back(std::move(claims));
+  }
 
-    // Sec. VI-B: "LSM [is] slightly better than SVM at low noise levels, superseded by SVM as the noise
-    // increases". Per descriptor and rotation: LSM - SVM (percentage points) at the lowest and the
-    // highest noise level; the claim holds when LSM >= SVM at the lowest and SVM > LSM at the highest.
+  // "VOSCH best" with the kit's verdict (report claims): per classifier and rotation, VOSCH's accuracy
+  // over every noise level above each other descriptor's.
+  void AddVoschClaims(const kit::RowIndex& by_rotation, reports::ExperimentReport* report) const {
+    auto count = [&](const std::string& label, const std::string& rotation) {
+      return p15::CountCorrect(by_rotation.Ok(label, rotation), by_rotation.FailedRows(label, rotation),
+                               Rows().common.correct);
+    };
+    for (const auto& vosch : params_.methods) {
+      if (vosch.descriptor != "VOSCH") continue;
+      for (const auto& other : params_.methods) {
+        if (other.classifier != vosch.classifier || other.descriptor == "VOSCH") continue;
+        for (const auto& rotation : params_.rotations) {
+          report->claims.push_back(p15::ClaimHigherAccuracy(
+              "fig4_vosch_above_" + p15::IdPart(other.descriptor) + "_" + p15::IdPart(vosch.classifier) + "_rotation_" +
+                  rotation,
+              "Fig. 4, Sec. VI-B: VOSCH is more accurate than " + other.descriptor + " (" + vosch.classifier +
+                  ", rotation " + rotation + ", all noise levels)",
+              vosch.label, count(vosch.label, rotation), other.label, count(other.label, rotation)));
+        }
+      }
+    }
+  }
+
+  // Sec. VI-B: "LSM [is] slightly better than SVM at low noise levels, superseded by SVM as the noise
+  // increases". Per descriptor and rotation: LSM - SVM (percentage points) at the lowest and the
+  // highest noise level; the claim holds when LSM >= SVM at the lowest and SVM > LSM at the highest.
+  void AddLsmVersusSvm(const kit::RowIndex& by_rotation, reports::ExperimentReport* report) const {
     const double sigma_low = *std::min_element(params_.sigmas_mm.begin(), params_.sigmas_mm.end());
     const double sigma_high = *std::max_element(params_.sigmas_mm.begin(), params_.sigmas_mm.end());
     reports::Table versus{"fig4_lsm_vs_svm",
@@ -276,109 +385,35 @@ class SyntheticNoise final : public PlannedExperiment {
                           {"descriptor", "rotation", "sigma low (mm)", "LSM - SVM at low", "sigma high (mm)",
                            "LSM - SVM at high", "claim"},
                           {}};
+    auto difference = [&](const p15::MethodEntry& lsm, const p15::MethodEntry& svm, const std::string& rotation,
+                          double sigma) {
+      return AccuracyAt(by_rotation, lsm.label, rotation, sigma) - AccuracyAt(by_rotation, svm.label, rotation, sigma);
+    };
     for (const auto& lsm : params_.methods) {
       if (lsm.classifier != "LSM") continue;
       for (const auto& svm : params_.methods) {
         if (svm.classifier != "SVM" || svm.descriptor != lsm.descriptor) continue;
         for (const auto& rotation : params_.rotations) {
-          const double low = AccuracyAt(rows, lsm.label, rotation, sigma_low) - AccuracyAt(rows, svm.label, rotation, sigma_low);
-          const double high =
-              AccuracyAt(rows, lsm.label, rotation, sigma_high) - AccuracyAt(rows, svm.label, rotation, sigma_high);
+          const double low = difference(lsm, svm, rotation, sigma_low), high = difference(lsm, svm, rotation, sigma_high);
           const std::string verdict = !std::isfinite(low) || !std::isfinite(high) ? "n/a"
                                       : low >= 0 && high < 0                       ? "holds"
                                                                                    : "refuted";
-          versus.rows.push_back({lsm.descriptor, rotation, FormatGeneralC(sigma_low), p15::Fixed(low, 2), FormatGeneralC(sigma_high),
-                                 p15::Fixed(high, 2), verdict});
+          versus.rows.push_back({lsm.descriptor, rotation, FormatGeneralC(sigma_low), p15::Fixed(low, 2),
+                                 FormatGeneralC(sigma_high), p15::Fixed(high, 2), verdict});
         }
       }
     }
     if (!versus.rows.empty()) report->tables.push_back(std::move(versus));
-    return Status::Ok();
-  }
-
- private:
-  struct Object {
-    std::string id, shape;
-    std::array<uint8_t, 3> rgb;
-  };
-  struct TestCase {
-    std::string rotation;
-    double sigma_mm;
-    size_t object;
-    int example;
-  };
-
-  Result<pcl::PointCloud<pcl::PointXYZRGB>::Ptr> MakeCloud(const Object& object, const std::string& stream_id,
-                                                          double sigma_mm, bool rotate) const {
-    PB_ASSIGN_OR_RETURN(auto points, p15::SampleShapeSurface(object.shape, params_.points_per_object,
-                                                             StreamSeed(spec_.seed, stream_id, "surface_sampling")));
-    if (rotate) {
-      const Eigen::Matrix3f R = p15::UniformRotation(StreamSeed(spec_.seed, stream_id, "rotation"));
-      for (auto& p : points) p = R * p;
-    }
-    if (sigma_mm > 0) AddIsotropicNoise(points, sigma_mm * 1e-3, StreamSeed(spec_.seed, stream_id, "gaussian_noise"));
-    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
-    cloud->reserve(points.size());
-    for (const auto& p : points) {
-      pcl::PointXYZRGB q;
-      q.x = p.x();
-      q.y = p.y();
-      q.z = p.z() + static_cast<float>(params_.distance_m);
-      q.r = object.rgb[0];
-      q.g = object.rgb[1];
-      q.b = object.rgb[2];
-      cloud->push_back(q);
-    }
-    cloud->width = cloud->size();
-    cloud->height = 1;
-    cloud->is_dense = true;
-    return cloud;
-  }
-
-  double AccuracyAt(const std::vector<ResultRow>& rows, const std::string& label, const std::string& rotation,
-                    double sigma) const {
-    return p15::AccuracyPct(rows, label, [&](const ResultRow& r) {
-      return r.labels.at("rotation") == rotation && r.values.at("sigma_mm") == sigma;
-    });
-  }
-
-  // One training example per object (paper Sec. VI-B), trained once on the first trial; the others wait.
-  Status EnsureTrained() const {
-    return train_once_.Run([&] { return Train(); });
-  }
-
-  Status Train() const {
-    std::vector<LabeledSample> training;
-    for (const auto& object : objects_) {
-      const std::string id = "train/object=" + object.id;
-      auto cloud = MakeCloud(object, id, params_.train_sigma_mm, false);
-      if (!cloud.ok()) return cloud.status();
-      Sample s;
-      s.id = id;
-      s.cloud = *cloud;
-      s.seed = StreamSeed(spec_.seed, id, "method");
-      training.push_back({s, object.id});
-    }
-    if (cache_) cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2);
-    for (const auto& m : params_.methods) {
-      auto made = p15::CreateMethod(m, *methods_, cache_);
-      if (!made.ok()) return made.status();
-      const Status s = (*made)->Train(training);
-      if (!s.ok()) return s.WithContext("training " + m.label);
-      trained_.push_back(std::move(made).value());
-    }
-    return Status::Ok();
   }
 
   ExperimentSpec spec_;
   SyntheticParams params_;
   std::shared_ptr<const Registries> methods_;    // the run's method registries
   std::shared_ptr<p15::DescriptorCache> cache_;  // null when descriptor_cache: false
+  TrainedClassifierSets trained_;                // one set, "all": one training example per object
   std::vector<Object> objects_;
   std::vector<TestCase> tests_;
   std::vector<std::string> ids_;
-  RunOnce train_once_;
-  mutable std::vector<std::unique_ptr<ObjectClassifier>> trained_;
 };
 
 }  // namespace

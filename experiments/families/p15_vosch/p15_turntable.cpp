@@ -13,24 +13,27 @@
 // Trials are ordered angle-major, so with leave_out: angle each fold model is trained once and used by
 // the trials that follow.
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <mutex>
-#include <set>
-#include <thread>
 
 #include "datasets/core/rng.h"
+#include "experiments/families/kit/confusion.h"
+#include "experiments/families/kit/metric_sink.h"
+#include "experiments/families/kit/row_index.h"
+#include "experiments/families/kit/trial_rows.h"
+#include "experiments/families/method_specs.h"
 #include "experiments/families/p15_vosch/p15_common.h"
 #include "experiments/families/p15_vosch/p15_database.h"
 #include "experiments/families/p15_vosch/p15_descriptor_cache.h"
 #include "experiments/families/p15_vosch/p15_families.h"
+#include "experiments/families/p15_vosch/p15_rows.h"
 
 namespace perceptbench::experiments {
 namespace {
 
 using reports::ResultRow;
-using Clock = std::chrono::steady_clock;
 // Threads that voxelise the rendered views up front (the other trial workers wait for them anyway).
 constexpr int kPrefetchThreads = 2;
 
@@ -72,15 +75,46 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Turn
   return Status::Ok();
 }
 
+// The columns of one of a row's two classifications: "train" (the model of every view) or "loo"
+// (the model without the trial's fold).
+struct OutcomeFields {
+  OutcomeFields(kit::RowSchema* schema, const std::string& key)
+      : predicted(schema->Label("predicted_" + key, "top-ranked object id, " + key + " model")),
+        correct(schema->Value("correct_" + key, "", "1 when the " + key + " model's top label is the truth")),
+        classify(schema->Timing("classify_" + key, "wall time of Classify(), " + key + " model")) {}
+  kit::LabelField predicted;
+  kit::ValueField correct;
+  kit::TimingField classify;
+};
+
+// Every column of the family's rows; `predicted` / `correct` are the leave-one-out outcome where there
+// is one, else the training one.
+struct TurntableRows {
+  TurntableRows() : common(&schema), train(&schema, "train"), loo(&schema, "loo") {}
+  kit::RowSchema schema;
+  p15::ClassifiedFields common;
+  OutcomeFields train, loo;
+};
+
+const TurntableRows& Rows() {
+  static const TurntableRows kRows;
+  return kRows;
+}
+
 class Turntable final : public PlannedExperiment {
  public:
   Turntable(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, TurntableParams params,
             std::vector<p15::DatabaseObject> objects, std::vector<std::string> notes)
-      : spec_(spec), params_(std::move(params)), objects_(std::move(objects)), notes_(std::move(notes)) {
-    methods_ = std::move(methods);
-    if (params_.descriptor_cache) cache_ = std::make_shared<p15::DescriptorCache>();
-    views_ = params_.turntable.ViewCount();
-    for (int k = 0; k < views_; ++k) {
+      : spec_(spec),
+        params_(std::move(params)),
+        objects_(std::move(objects)),
+        notes_(std::move(notes)),
+        methods_(std::move(methods)),
+        cache_(params_.descriptor_cache ? std::make_shared<p15::DescriptorCache>() : nullptr),
+        trained_(p15::Labels(params_.methods), p15::MethodMaker(params_.methods, *methods_, cache_),
+                 params_.training_threads) {
+    const int views = params_.turntable.ViewCount();
+    for (int k = 0; k < views; ++k) {
       for (size_t o = 0; o < objects_.size(); ++o) {
         char id[200];
         std::snprintf(id, sizeof(id), "angle_deg=%03d/object=%s", static_cast<int>(std::lround(k * params_.turntable.step_deg)),
@@ -89,130 +123,185 @@ class Turntable final : public PlannedExperiment {
         ids_.push_back(id);
       }
     }
-    folds_.resize(params_.leave_out == "view" ? ids_.size() : params_.leave_out == "angle" ? views_ : 0);
-    for (size_t f = 0; f < folds_.size(); ++f) {
-      folds_[f] = std::make_unique<Fold>();
-      folds_[f]->pending_trials = params_.leave_out == "view" ? 1 : objects_.size();
-    }
+    const size_t folds = params_.leave_out == "view" ? ids_.size() : params_.leave_out == "angle" ? views : 0;
+    pending_trials_ = std::vector<std::atomic<size_t>>(folds);
+    for (auto& p : pending_trials_) p = params_.leave_out == "view" ? 1 : objects_.size();
   }
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
+  const kit::RowSchema* RowFields() const override { return &Rows().schema; }
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
-    const size_t object = index % objects_.size();
-    std::vector<ResultRow> rows;
+    const TurntableRows& f = Rows();
+    const std::string& truth = objects_[index % objects_.size()].id;
+    kit::TrialRows rows(ids_[index], {{f.common.truth.key(), truth}});
     Status ready = EnsureViews(context);
-    const Fold* all = ready.ok() ? TrainedFold(&full_, -1, &ready) : nullptr;
-    Fold* fold = nullptr;
-    const int angle = static_cast<int>(index / objects_.size());
-    if (ready.ok() && !folds_.empty() && angle % params_.loo_angle_stride == 0) {
-      const size_t f = params_.leave_out == "view" ? index : index / objects_.size();
-      fold = TrainedFold(folds_[f].get(), static_cast<int>(f), &ready);
-    }
+    const ClassifierSet* all = nullptr;
+    const ClassifierSet* fold = nullptr;
+    if (ready.ok()) ready = Get(-1, &all);
+    const int f_index = ready.ok() ? FoldOf(index) : -1;
+    if (f_index >= 0) ready = Get(f_index, &fold);
     for (size_t m = 0; m < params_.methods.size(); ++m) {
-      const auto& method = params_.methods[m];
-      ResultRow row;
-      row.trial_id = ids_[index];
-      row.method = method.label;
-      row.labels["truth"] = objects_[object].id;
-      row.labels["descriptor"] = method.descriptor;
-      row.labels["classifier"] = method.classifier;
+      ResultRow row = rows.Start(params_.methods[m].label);
+      f.common.descriptor.Set(&row, params_.methods[m].descriptor);
+      f.common.classifier.Set(&row, params_.methods[m].classifier);
       if (!ready.ok()) {
-        row.status = reports::RowStatus::kFailed;
-        row.message = ready.message();
-        rows.push_back(row);
+        kit::MarkFailed(&row, ready);
+        rows.Add(std::move(row));
         continue;
       }
       Sample sample = samples_[index].sample;
       sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
-      row.values["points"] = sample.cloud->size();
-      auto classify = [&](const Fold& f, const std::string& key) {
-        const auto t0 = Clock::now();
-        const ClassificationResult result = f.methods[m]->Classify(sample);
-        row.timings_ms["classify_" + key] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        for (const auto& stage : result.times.stages) row.timings_ms["stage." + stage.stage] = stage.ms;
-        if (!result.status.ok()) {
-          row.status = reports::RowStatus::kFailed;
-          row.message = key + ": " + result.status.message();
-          return;
-        }
-        row.labels["predicted_" + key] = result.TopLabel();
-        row.values["correct_" + key] = result.TopLabel() == objects_[object].id ? 1.0 : 0.0;
-      };
-      classify(*all, "train");
-      if (fold) classify(*fold, "loo");
-      // "predicted" / "correct": the leave-one-out outcome when there is one, else the training one.
-      const std::string key = fold ? "loo" : "train";
-      if (row.labels.count("predicted_" + key)) row.labels["predicted"] = row.labels["predicted_" + key];
-      if (row.values.count("correct_" + key)) row.values["correct"] = row.values["correct_" + key];
-      rows.push_back(row);
+      f.common.points.Set(&row, sample.cloud->size());
+      Classify(*(*all)[m], sample, truth, f.train, "train", &row);
+      if (fold) Classify(*(*fold)[m], sample, truth, f.loo, "loo", &row);
+      const OutcomeFields& outcome = fold ? f.loo : f.train;
+      if (outcome.predicted.Has(row)) f.common.predicted.Set(&row, outcome.predicted.Get(row));
+      if (const auto correct = outcome.correct.Get(row)) f.common.correct.Set(&row, *correct);
+      rows.Add(std::move(row));
     }
-    if (fold) ReleaseWhenDone(fold);
-    return rows;
+    if (f_index >= 0) ReleaseWhenDone(f_index);
+    return rows.Take();
   }
 
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
+    const kit::RowIndex index(rows);
+    kit::MetricSink sink(report);
+    AddTable2(index, report);
     std::vector<std::string> labels;
     for (const auto& o : objects_) labels.push_back(o.id);
-    auto acc = [&](const std::string& method, const std::string& key) {
-      int n = 0, correct = 0;
-      for (const auto& r : rows) {
-        if (r.method != method) continue;
-        if (key == "loo" && !LooEvaluated(r.trial_id)) continue;
-        ++n;
-        auto it = r.values.find("correct_" + key);
-        correct += r.status == reports::RowStatus::kOk && it != r.values.end() && it->second == 1.0;
-      }
-      return n ? 100.0 * correct / n : NAN;
-    };
-    // Table II layout: classifiers as rows, descriptors as columns, "train (leave-one-out)" per cell.
-    std::vector<std::string> descriptors, classifiers;
     for (const auto& m : params_.methods) {
-      if (std::find(descriptors.begin(), descriptors.end(), m.descriptor) == descriptors.end()) descriptors.push_back(m.descriptor);
-      if (std::find(classifiers.begin(), classifiers.end(), m.classifier) == classifiers.end()) classifiers.push_back(m.classifier);
+      const double train = Accuracy(index, m.label, false);
+      if (std::isfinite(train)) sink.Add("train_accuracy_pct/" + m.label, train, reports::Direction::kHigherIsBetter);
+      if (!pending_trials_.empty()) {
+        const double loo = Accuracy(index, m.label, true);
+        if (std::isfinite(loo)) sink.Add("loo_accuracy_pct/" + m.label, loo, reports::Direction::kHigherIsBetter);
+      }
+      report->confusion_matrices.push_back(kit::ConfusionFigure(
+          "confusion_" + m.label,
+          "Confusion matrix, " + m.label + (pending_trials_.empty() ? " (training data)" : " (leave-one-out)") +
+              "; rows: truth",
+          labels, p15::Concat(index.Ok(m.label), index.FailedRows(m.label)), Rows().common.truth,
+          Rows().common.predicted));
     }
+    AddDatabase(index, &sink, report);
+    return Status::Ok();
+  }
+
+ private:
+  // The leave-one-out fold of trial `index`, or -1 when it gets no leave-one-out classification.
+  int FoldOf(size_t index) const {
+    const int angle = static_cast<int>(index / objects_.size());
+    if (pending_trials_.empty() || angle % params_.loo_angle_stride != 0) return -1;
+    return params_.leave_out == "view" ? static_cast<int>(index) : angle;
+  }
+
+  // Whether the training set of fold `fold` holds view `i` (fold -1: every view).
+  bool InFold(int fold, size_t i) const {
+    if (fold < 0) return false;
+    return params_.leave_out == "view" ? static_cast<int>(i) == fold : static_cast<int>(i / objects_.size()) == fold;
+  }
+
+  static std::string Key(int fold) { return fold < 0 ? "all" : "fold=" + std::to_string(fold); }
+
+  // The methods trained without fold `fold`'s views (-1: on every view), trained on first use.
+  Status Get(int fold, const ClassifierSet** out) const {
+    const auto set = trained_.Get(
+        Key(fold),
+        [&]() -> Result<std::vector<LabeledSample>> {
+          std::vector<LabeledSample> training;
+          for (size_t i = 0; i < samples_.size(); ++i) {
+            if (!InFold(fold, i)) training.push_back(samples_[i]);
+          }
+          return training;
+        },
+        fold >= 0 ? " (fold " + std::to_string(fold) + ")" : "");
+    if (!set.ok()) return set.status();
+    *out = *set;
+    return Status::Ok();
+  }
+
+  // Called by every trial of fold `fold`: the last one frees the fold's models, so at most the folds in
+  // use hold models (the run's memory peak is the descriptor cache's training rows, see
+  // p15_descriptor_cache.h, not the models). A resumed run skips finished trials, so a fold begun
+  // before the interruption keeps its models to the end.
+  void ReleaseWhenDone(int fold) const {
+    if (pending_trials_[fold].fetch_sub(1) == 1) trained_.Release(Key(fold));
+  }
+
+  // One classification of the row's sample with one model, into `out`'s columns; a failure marks the
+  // row failed with `key` before the method's message.
+  static void Classify(const ObjectClassifier& method, const Sample& sample, const std::string& truth,
+                       const OutcomeFields& out, const std::string& key, ResultRow* row) {
+    const TimedClassification c = ClassifyTimed(method, sample);
+    out.classify.Set(row, c.classify_ms);
+    p15::RecordStages(Rows().common, c, row);
+    if (!c.ok()) {
+      kit::MarkFailed(row, c.result.status, key);
+      return;
+    }
+    out.predicted.Set(row, c.result.TopLabel());
+    out.correct.Set(row, c.Correct(truth) ? 1.0 : 0.0);
+  }
+
+  // Whether the trial with this id gets a leave-one-out classification.
+  bool LooEvaluated(const std::string& trial_id) const {
+    auto it = index_of_.find(trial_id);
+    return it != index_of_.end() && FoldOf(it->second) >= 0;
+  }
+
+  // Accuracy (%) of `label` with the training model, or leave-one-out (`loo`, over the evaluated trials).
+  double Accuracy(const kit::RowIndex& index, const std::string& label, bool loo) const {
+    auto keep = [&](const kit::RowRefs& rows) {
+      if (!loo) return rows;
+      kit::RowRefs out;
+      for (const ResultRow* r : rows) {
+        if (LooEvaluated(r->trial_id)) out.push_back(r);
+      }
+      return out;
+    };
+    return p15::CountCorrect(keep(index.Ok(label)), keep(index.FailedRows(label)),
+                             loo ? Rows().loo.correct : Rows().train.correct)
+        .Pct();
+  }
+
+  // Table II layout: classifiers as rows, descriptors as columns, "train (leave-one-out)" per cell.
+  void AddTable2(const kit::RowIndex& index, reports::ExperimentReport* report) const {
     reports::Table table{"table2", "Table II: accuracy (%) on the training data and, in parentheses, leave-one-out (leave_out: " +
                                        params_.leave_out + ", every " + std::to_string(params_.loo_angle_stride) +
                                        ". angle)",
                          {"classifier"}, {}};
+    const std::vector<std::string> descriptors = p15::Descriptors(params_.methods);
     for (const auto& d : descriptors) table.columns.push_back(d);
-    for (const auto& c : classifiers) {
+    for (const auto& c : p15::Classifiers(params_.methods)) {
       std::vector<std::string> line = {c};
       for (const auto& d : descriptors) {
         std::string cell = "-";
         for (const auto& m : params_.methods) {
           if (m.descriptor != d || m.classifier != c) continue;
-          cell = p15::Fixed(acc(m.label, "train"), 2);
-          if (!folds_.empty()) cell += " (" + p15::Fixed(acc(m.label, "loo"), 2) + ")";
+          cell = p15::Fixed(Accuracy(index, m.label, false), 2);
+          if (!pending_trials_.empty()) cell += " (" + p15::Fixed(Accuracy(index, m.label, true), 2) + ")";
         }
         line.push_back(cell);
       }
       table.rows.push_back(line);
     }
     report->tables.push_back(std::move(table));
-    for (const auto& m : params_.methods) {
-      const double train = acc(m.label, "train");
-      if (std::isfinite(train)) p15::AddPctMetric("train_accuracy_pct/" + m.label, train, report);
-      if (!folds_.empty()) {
-        const double loo = acc(m.label, "loo");
-        if (std::isfinite(loo)) p15::AddPctMetric("loo_accuracy_pct/" + m.label, loo, report);
-      }
-      report->confusion_matrices.push_back(p15::MakeConfusion(
-          "confusion_" + m.label,
-          "Confusion matrix, " + m.label + (folds_.empty() ? " (training data)" : " (leave-one-out)") + "; rows: truth",
-          labels, rows, m.label, [](const ResultRow&) { return true; }));
-    }
-    // The database as built, with points per view (paper Table I: 4632 on average).
+  }
+
+  // The database as built, with points per view (paper Table I: 4632 on average).
+  void AddDatabase(const kit::RowIndex& index, kit::MetricSink* sink, reports::ExperimentReport* report) const {
+    const p15::ClassifiedFields& f = Rows().common;
+    const std::string& first = params_.methods.front().label;
+    const kit::RowRefs rows = p15::Concat(index.Ok(first), index.FailedRows(first));
     reports::Table db{"database", "Database objects (mean points per view over the turntable views)", {"object", "source", "mean points"}, {}};
     double total_points = 0;
     int total_views = 0;
     for (const auto& o : objects_) {
       double sum = 0;
       int n = 0;
-      for (const auto& r : rows) {
-        if (r.method != params_.methods.front().label || r.labels.at("truth") != o.id || !r.values.count("points")) continue;
-        sum += r.values.at("points");
-        ++n;
+      for (const ResultRow* r : kit::Where(rows, f.truth, o.id)) {
+        if (const auto points = f.points.Get(*r)) sum += *points, ++n;
       }
       total_points += sum;
       total_views += n;
@@ -220,111 +309,27 @@ class Turntable final : public PlannedExperiment {
     }
     for (const auto& note : notes_) db.rows.push_back({"(note)", note, ""});
     report->tables.push_back(std::move(db));
-    if (total_views) {
-      reports::Metric m;
-      m.name = "mean_points_per_view";
-      m.value = total_points / total_views;
-      m.direction = reports::Direction::kHigherIsBetter;
-      report->metrics.push_back(m);
-    }
-    return Status::Ok();
-  }
-
- private:
-  struct Fold {
-    std::mutex mutex;
-    bool done = false;
-    Status status;
-    std::vector<std::unique_ptr<ObjectClassifier>> methods;
-    // Trials still to classify with this fold's models; at 0 the models are freed, so at most the
-    // folds in use hold models (the run's memory peak is the descriptor cache's training rows, see
-    // p15_descriptor_cache.h, not the models). A resumed run skips finished trials, so a fold begun
-    // before the interruption keeps its models to the end.
-    std::atomic<size_t> pending_trials{0};
-  };
-
-  // Called by every trial that classified with `fold`: the last one frees the fold's models.
-  static void ReleaseWhenDone(Fold* fold) {
-    if (fold->pending_trials.fetch_sub(1) != 1) return;
-    std::lock_guard<std::mutex> lock(fold->mutex);
-    fold->methods.clear();
-    fold->methods.shrink_to_fit();
-  }
-
-  // Whether the trial with this id gets a leave-one-out classification.
-  bool LooEvaluated(const std::string& trial_id) const {
-    if (folds_.empty()) return false;
-    auto it = index_of_.find(trial_id);
-    if (it == index_of_.end()) return false;
-    return static_cast<int>(it->second / objects_.size()) % params_.loo_angle_stride == 0;
+    if (total_views) sink->Add("mean_points_per_view", total_points / total_views, reports::Direction::kHigherIsBetter);
   }
 
   // Renders every view once (the first worker; the others wait): the training set of every model.
   Status EnsureViews(WorkerContext& context) const {
-    std::lock_guard<std::mutex> lock(views_mutex_);
-    if (views_done_) return views_status_;
-    views_done_ = true;
-    samples_.resize(ids_.size());
-    for (size_t i = 0; i < ids_.size(); ++i) {
-      const size_t o = i % objects_.size();
-      const int k = static_cast<int>(i / objects_.size());
-      auto cloud = p15::RenderTurntableView(context, objects_[o], params_.turntable, k, spec_.seed, ids_[i]);
-      if (!cloud.ok()) return views_status_ = cloud.status().WithContext(ids_[i]);
-      if ((*cloud)->empty()) return views_status_ = InvalidInput(ids_[i] + ": the object is not in view");
-      samples_[i].sample.id = ids_[i];
-      samples_[i].sample.cloud = *cloud;
-      samples_[i].sample.seed = StreamSeed(spec_.seed, ids_[i], "method");
-      samples_[i].label = objects_[o].id;
-    }
-    if (cache_) cache_->Prefetch(samples_, p15::FeatureParamsOf(params_.methods), kPrefetchThreads);
-    return views_status_ = Status::Ok();
-  }
-
-  // Trains `fold` once: fold -1 = every view; else without the fold's views.
-  Fold* TrainedFold(Fold* fold, int f, Status* status) const {
-    std::lock_guard<std::mutex> lock(fold->mutex);
-    if (!fold->done) {
-      fold->done = true;
-      std::vector<LabeledSample> training;
-      for (size_t i = 0; i < samples_.size(); ++i) {
-        const bool held_out = f >= 0 && (params_.leave_out == "view" ? static_cast<int>(i) == f
-                                                                       : static_cast<int>(i / objects_.size()) == f);
-        if (!held_out) training.push_back(samples_[i]);
+    return views_once_.Run([&]() -> Status {
+      samples_.resize(ids_.size());
+      for (size_t i = 0; i < ids_.size(); ++i) {
+        const size_t o = i % objects_.size();
+        const int k = static_cast<int>(i / objects_.size());
+        auto cloud = p15::RenderTurntableView(context, objects_[o], params_.turntable, k, spec_.seed, ids_[i]);
+        if (!cloud.ok()) return cloud.status().WithContext(ids_[i]);
+        if ((*cloud)->empty()) return InvalidInput(ids_[i] + ": the object is not in view");
+        samples_[i].sample.id = ids_[i];
+        samples_[i].sample.cloud = *cloud;
+        samples_[i].sample.seed = StreamSeed(spec_.seed, ids_[i], "method");
+        samples_[i].label = objects_[o].id;
       }
-      std::vector<std::unique_ptr<ObjectClassifier>> methods;
-      for (const auto& m : params_.methods) {
-        auto made = p15::CreateMethod(m, *methods_, cache_);
-        if (!made.ok()) {
-          fold->status = made.status();
-          break;
-        }
-        methods.push_back(std::move(made).value());
-      }
-      if (fold->status.ok()) {
-        // Methods train independently (the descriptor cache is thread-safe); the first failure in
-        // method order is reported.
-        std::vector<Status> trained(methods.size());
-        std::atomic<size_t> next{0};
-        auto work = [&]() {
-          for (size_t k = next++; k < methods.size(); k = next++) trained[k] = methods[k]->Train(training);
-        };
-        std::vector<std::thread> pool;
-        for (int t = 1; t < std::min<int>(params_.training_threads, static_cast<int>(methods.size())); ++t) {
-          pool.emplace_back(work);
-        }
-        work();
-        for (auto& t : pool) t.join();
-        for (size_t k = 0; k < methods.size() && fold->status.ok(); ++k) {
-          if (!trained[k].ok()) {
-            fold->status = trained[k].WithContext("training " + params_.methods[k].label +
-                                                  (f >= 0 ? " (fold " + std::to_string(f) + ")" : ""));
-          }
-        }
-        if (fold->status.ok()) fold->methods = std::move(methods);
-      }
-    }
-    *status = fold->status;
-    return fold;
+      if (cache_) cache_->Prefetch(samples_, p15::FeatureParamsOf(params_.methods), kPrefetchThreads);
+      return Status::Ok();
+    });
   }
 
   ExperimentSpec spec_;
@@ -333,15 +338,13 @@ class Turntable final : public PlannedExperiment {
   std::vector<std::string> notes_;
   std::shared_ptr<const Registries> methods_;    // the run's method registries
   std::shared_ptr<p15::DescriptorCache> cache_;  // null when descriptor_cache: false
-  int views_ = 0;
+  // Sets "all" (every view) and "fold=<f>" (without fold f's views); a fold is released after its last trial.
+  TrainedClassifierSets trained_;
   std::vector<std::string> ids_;
   std::map<std::string, size_t> index_of_;
-  mutable std::mutex views_mutex_;
-  mutable bool views_done_ = false;
-  mutable Status views_status_;
-  mutable std::vector<LabeledSample> samples_;
-  mutable Fold full_;
-  std::vector<std::unique_ptr<Fold>> folds_;
+  mutable std::vector<std::atomic<size_t>> pending_trials_;  // per fold: trials still to classify with it
+  RunOnce views_once_;
+  mutable std::vector<LabeledSample> samples_;  // every view, in trial order (filled by EnsureViews)
 };
 
 }  // namespace

@@ -34,23 +34,9 @@ Sample ShapeSample(const std::string& id, const std::string& shape, std::array<u
   PB_CHECK(surface.ok());
   std::vector<Eigen::Vector3f> p = *surface;
   if (sigma_m > 0) AddIsotropicNoise(p, sigma_m, StreamSeed(seed, id, "noise"));
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
-  for (const auto& v : p) {
-    pcl::PointXYZRGB q;
-    q.x = v.x();
-    q.y = v.y();
-    q.z = v.z() + 1.0f;
-    q.r = rgb[0];
-    q.g = rgb[1];
-    q.b = rgb[2];
-    cloud->push_back(q);
-  }
-  cloud->width = cloud->size();
-  cloud->height = 1;
-  cloud->is_dense = true;
   Sample s;
   s.id = id;
-  s.cloud = cloud;
+  s.cloud = ColouredCloud(p, rgb, 1.0f);
   s.seed = seed;
   return s;
 }

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "datasets/core/atomic_file.h"
+#include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/runner.h"
 #include "reports/report_writer.h"
 
@@ -47,6 +48,17 @@ class P15FamiliesTest : public ::testing::Test {
     o.threads = 2;
     o.progress = Progress::Mode::kQuiet;
     return o;
+  }
+  /// Every row of <out>/<id>/results.csv is within the family's declared row schema.
+  void ExpectRowsDeclared(const std::string& path, const std::string& out, const std::string& id) {
+    auto plan = Plan(path);
+    ASSERT_TRUE(plan.ok()) << plan.status().message();
+    const kit::RowSchema* schema = (*plan)->RowFields();
+    ASSERT_NE(schema, nullptr);
+    auto report = reports::ReadExperimentDir((dir_ / out / id).string());
+    ASSERT_TRUE(report.ok()) << report.status().message();
+    ASSERT_FALSE(report->rows.empty());
+    for (const auto& row : report->rows) EXPECT_TRUE(schema->CheckRow(row).ok()) << schema->CheckRow(row).message();
   }
   std::map<std::string, double> Metrics(const std::string& out, const std::string& id) {
     auto report = reports::ReadExperimentDir((dir_ / out / id).string());
@@ -121,6 +133,7 @@ methods:
   EXPECT_EQ(report->line_charts[0].series[0].x.size(), 2u);
   ASSERT_EQ(report->confusion_matrices.size(), 1u);
   EXPECT_EQ(report->confusion_matrices[0].labels.size(), 5u);  // 4 objects + "(none)"
+  ExpectRowsDeclared(path, "out", "fig4_tiny");
 }
 
 // The LSM-vs-SVM claim table: one row per descriptor with both classifiers and rotation, its verdict
@@ -161,6 +174,35 @@ methods:
   EXPECT_EQ(row[6], low >= 0 && high < 0 ? "holds" : "refuted");
 }
 
+// "VOSCH best" also as the kit's claims (report claims with a verdict from the 95 % interval), one per
+// other descriptor of the same classifier and rotation, with the accuracies of the metrics.
+TEST_F(P15FamiliesTest, Fig4VoschClaimsCarryTheKitsVerdict) {
+  const std::string path = Write("fig4_claims", std::string("id: fig4_claims\n") + kFig4Header + R"(dataset:
+  shapes: [cube, sphere]
+  colours: [red, blue]
+  points_per_object: 1500
+protocol:
+  examples_per_object: 2
+  sigmas_mm: [0.5]
+  rotations: [none]
+methods:
+  - {name: p15_grsd2_svm, label: grsd2_svm, descriptor: GRSD2, classifier: SVM}
+  - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}
+)");
+  auto outcome = RunExperiment(path, families_, Options("out"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  auto m = Metrics("out", "fig4_claims");
+  auto report = reports::ReadExperimentDir((dir_ / "out" / "fig4_claims").string());
+  ASSERT_TRUE(report.ok());
+  ASSERT_EQ(report->claims.size(), 1u);
+  const reports::Claim& c = report->claims[0];
+  EXPECT_EQ(c.id, "fig4_vosch_above_grsd2_svm_rotation_none");
+  ASSERT_TRUE(c.deciding_value.has_value());
+  EXPECT_NEAR(*c.deciding_value,
+              m.at("accuracy_pct/vosch_svm/rotation=none") - m.at("accuracy_pct/grsd2_svm/rotation=none"), 1e-9);
+  EXPECT_NE(c.evidence.find("vosch_svm"), std::string::npos) << c.evidence;
+}
+
 constexpr const char* kTurntable = R"(id: turntable_tiny
 title: tiny
 task: p15_turntable
@@ -194,6 +236,38 @@ TEST_F(P15FamiliesTest, TurntablePlansAngleMajorIdsAndRunsEndToEnd) {
   EXPECT_EQ(m.at("train_accuracy_pct/pcl_vfh_nn"), 100.0);
   EXPECT_LE(m.at("loo_accuracy_pct/pcl_vfh_nn"), 100.0);
   EXPECT_GT(m.at("mean_points_per_view"), 50.0);
+  ExpectRowsDeclared(path, "tt", "turntable_tiny");
+}
+
+// Leave-one-out per view: one fold per trial, each trained without its own view and released after
+// it; training two methods side by side gives the same rows as one at a time.
+TEST_F(P15FamiliesTest, TurntableViewFoldsDoNotDependOnTrainingThreads) {
+  std::string text = kTurntable;
+  text.replace(text.find("leave_out: angle"), 16, "leave_out: view");
+  text.replace(text.find("  - {name: pcl_vfh_nn}"), 22,
+               "  - {name: pcl_vfh_nn}\n  - {name: p15_grsd2_svm, label: grsd2_svm, descriptor: GRSD2, classifier: SVM}");
+  std::string one = text, two = text;
+  one.replace(one.find("id: turntable_tiny"), 18, "id: tt_one");
+  two.replace(two.find("id: turntable_tiny"), 18, "id: tt_two");
+  one += "training_threads: 1\n";
+  two += "training_threads: 2\n";
+  auto a = RunExperiment(Write("tt_one", one), families_, Options("threads"));
+  auto b = RunExperiment(Write("tt_two", two), families_, Options("threads"));
+  ASSERT_TRUE(a.ok()) << a.status().message();
+  ASSERT_TRUE(b.ok()) << b.status().message();
+  EXPECT_EQ(a->failed_rows, 0u);
+  auto ra = reports::ReadExperimentDir((dir_ / "threads" / "tt_one").string());
+  auto rb = reports::ReadExperimentDir((dir_ / "threads" / "tt_two").string());
+  ASSERT_TRUE(ra.ok() && rb.ok());
+  ASSERT_EQ(ra->rows.size(), 3u * 4 * 2);
+  for (size_t i = 0; i < ra->rows.size(); ++i) {
+    EXPECT_EQ(ra->rows[i].labels, rb->rows[i].labels) << ra->rows[i].trial_id;
+    EXPECT_EQ(ra->rows[i].values, rb->rows[i].values) << ra->rows[i].trial_id;
+  }
+  // Every view is its own fold: the nearest training view of a held-out view is never itself.
+  auto m = Metrics("threads", "tt_one");
+  EXPECT_EQ(m.at("train_accuracy_pct/pcl_vfh_nn"), 100.0);
+  EXPECT_TRUE(m.count("loo_accuracy_pct/grsd2_svm"));
 }
 
 // Table III conditions: "scene_of" reuses another condition's scene layout and sensor noise, so a
@@ -232,12 +306,39 @@ TEST_F(P15FamiliesTest, NovelViewsSceneOfSharesTheSceneAndTheNoise) {
   EXPECT_EQ(points["first"], points["again"]);   // same poses, same noise: the same clusters
   EXPECT_NE(points["first"], points["other"]);   // its own streams: another scene
 
+  ExpectRowsDeclared(Write("novel", kNovelViews), "nv", "novel_tiny");
+
   std::string bad = kNovelViews;
   bad.replace(bad.find("scene_of: first"), 15, "scene_of: later");
   auto plan = Plan(Write("novel_bad", bad));
   ASSERT_FALSE(plan.ok());
   EXPECT_NE(plan.status().message().find("scene_of: 'later' is not a condition listed before this one"), std::string::npos)
       << plan.status().message();
+}
+
+// Table III's paper column comes from paper.published, one entry per cell named "Table III <condition |
+// total>, <descriptor> + <classifier>"; a cell without an entry is n/a.
+TEST_F(P15FamiliesTest, NovelViewsComparesCellsWithPaperPublished) {
+  std::string text = kNovelViews;
+  text.replace(text.find("paper: {citation: none}"), 23, R"(paper:
+  citation: none
+  published:
+    - {quantity: "Table III first, VFH + NN", value: 42, unit: "%"}
+    - {quantity: "Table III total, VFH + NN", value: 12.5, unit: "%", metric: "table3_pct/VFH/NN/total"})");
+  auto outcome = RunExperiment(Write("novel_paper", text), families_, Options("np"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  auto report = reports::ReadExperimentDir((dir_ / "np" / "novel_tiny").string());
+  ASSERT_TRUE(report.ok());
+  std::map<std::string, std::string> paper;  // condition -> the paper column of table3_vs_paper
+  for (const auto& t : report->tables) {
+    if (t.id != "table3_vs_paper") continue;
+    for (const auto& row : t.rows) paper[row[0]] = row[3];
+  }
+  EXPECT_EQ(paper["first"], "42.0");
+  EXPECT_EQ(paper["again"], "n/a");
+  EXPECT_EQ(paper["Total"], "12.5");
+  ASSERT_EQ(report->comparisons.size(), 2u);
+  EXPECT_TRUE(report->comparisons[1].ours.has_value());
 }
 
 TEST_F(P15FamiliesTest, TurntableRejectsBadLookalikes) {

@@ -61,5 +61,19 @@ TEST(P15Synthetic, UniformRotationIsARotation) {
   EXPECT_FALSE(UniformRotation(1).isApprox(UniformRotation(2)));
 }
 
+TEST(P15Synthetic, ColouredCloudMovesAlongZAndColoursEveryPoint) {
+  const std::vector<Eigen::Vector3f> points = {{0.1f, -0.2f, 0.0f}, {0.0f, 0.0f, -0.05f}};
+  const auto cloud = ColouredCloud(points, {{220, 40, 40}}, 1.0f);
+  ASSERT_EQ(cloud->size(), 2u);
+  EXPECT_EQ(cloud->width, 2u);
+  EXPECT_EQ(cloud->height, 1u);
+  EXPECT_TRUE(cloud->is_dense);
+  EXPECT_EQ((*cloud)[0].x, 0.1f);
+  EXPECT_EQ((*cloud)[0].y, -0.2f);
+  EXPECT_EQ((*cloud)[0].z, 1.0f);
+  EXPECT_EQ((*cloud)[1].z, -0.05f + 1.0f);
+  for (const auto& p : cloud->points) EXPECT_EQ(int(p.r) * 1000000 + int(p.g) * 1000 + int(p.b), 220040040);
+}
+
 }  // namespace
 }  // namespace perceptbench::experiments::p15

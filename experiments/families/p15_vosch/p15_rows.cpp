@@ -1,0 +1,69 @@
+#include "experiments/families/p15_vosch/p15_rows.h"
+
+#include <cctype>
+#include <limits>
+
+#include "experiments/families/kit/claims.h"
+#include "experiments/families/kit/trial_rows.h"
+
+namespace perceptbench::experiments::p15 {
+
+ClassifiedFields::ClassifiedFields(kit::RowSchema* schema)
+    : truth(schema->Label("truth", "true object id (the paper classifies object instances)")),
+      descriptor(schema->Label("descriptor", "the paper's descriptor column of the method entry")),
+      classifier(schema->Label("classifier", "the paper's classifier row of the method entry")),
+      predicted(schema->Label("predicted", "top-ranked object id")),
+      correct(schema->Value("correct", "", "1 when the top-ranked object is the true one, else 0")),
+      points(schema->Value("points", "points", "points of the classified cloud")),
+      stage(schema->TimingFamily("stage.", "stage.<name>", "the method's own stage times")) {}
+
+void RecordStages(const ClassifiedFields& f, const TimedClassification& c, reports::ResultRow* row) {
+  for (const auto& stage : c.result.times.stages) f.stage.At("stage." + stage.stage).Set(row, stage.ms);
+}
+
+bool RecordOutcome(const ClassifiedFields& f, const TimedClassification& c, const std::string& truth,
+                   reports::ResultRow* row) {
+  RecordStages(f, c, row);
+  if (!c.ok()) {
+    kit::MarkFailed(row, c.result.status);
+    return false;
+  }
+  f.predicted.Set(row, c.result.TopLabel());
+  f.correct.Set(row, c.Correct(truth) ? 1.0 : 0.0);
+  return true;
+}
+
+double AccuracyCount::Pct() const {
+  return n ? 100.0 * correct / n : std::numeric_limits<double>::quiet_NaN();
+}
+
+AccuracyCount CountCorrect(const kit::RowRefs& ok, const kit::RowRefs& failed, const kit::ValueField& correct) {
+  AccuracyCount out;
+  out.n = static_cast<int>(ok.size() + failed.size());
+  for (const reports::ResultRow* r : ok) out.correct += correct.Get(*r) == 1.0;
+  return out;
+}
+
+reports::Claim ClaimHigherAccuracy(const std::string& id, const std::string& statement, const std::string& higher_name,
+                                   const AccuracyCount& higher, const std::string& lower_name,
+                                   const AccuracyCount& lower) {
+  return kit::ClaimHigherProportion(id, statement, {higher_name, higher.correct, higher.n},
+                                    {lower_name, lower.correct, lower.n});
+}
+
+std::string IdPart(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    out += std::isalnum(u) ? static_cast<char>(std::tolower(u)) : '_';
+  }
+  return out;
+}
+
+kit::RowRefs Concat(const kit::RowRefs& a, const kit::RowRefs& b) {
+  kit::RowRefs out = a;
+  out.insert(out.end(), b.begin(), b.end());
+  return out;
+}
+
+}  // namespace perceptbench::experiments::p15
