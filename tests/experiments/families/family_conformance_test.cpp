@@ -113,6 +113,13 @@ methods:
   return kSpecs;
 }
 
+/// Families whose rows are not on the kit yet (no kit::RowSchema): the row-schema check skips only them.
+const std::set<std::string>& FamiliesWithoutRowSchema() {
+  static const std::set<std::string> kFamilies = {"classification", "render_check", "p01_tabletop_recognition",
+                                                  "p01_osd_segmentation", "p03_lidar_classification"};
+  return kFamilies;
+}
+
 std::vector<std::string> RegisteredFamilies() {
   FamilyRegistry registry;
   RegisterBuiltinFamilies(registry);
@@ -236,7 +243,10 @@ TEST_P(FamilyConformanceTest, RowsHoldOnlyDeclaredFields) {
   auto plan = families_.Plan(*LoadExperimentSpec(path, false));
   ASSERT_TRUE(plan.ok()) << plan.status().message();
   const kit::RowSchema* schema = (*plan)->RowFields();
-  if (schema == nullptr) GTEST_SKIP() << GetParam() << " does not declare its row fields (kit::RowSchema) yet";
+  if (schema == nullptr && FamiliesWithoutRowSchema().count(GetParam())) {
+    GTEST_SKIP() << GetParam() << " does not declare its row fields (kit::RowSchema) yet";
+  }
+  ASSERT_NE(schema, nullptr) << GetParam() << " must declare its row fields (PlannedExperiment::RowFields)";
   WorkerContext context(0);
   const auto rows = (*plan)->RunTrial(0, context);
   ASSERT_FALSE(rows.empty());
