@@ -10,18 +10,20 @@ add_executable(experiments_test
   runner/commands_test.cpp
   runner/progress_test.cpp
   runner/render_command_test.cpp
+  runner/thread_budget_test.cpp
   runner/report_output_test.cpp
   families/classification_test.cpp
   families/family_conformance_test.cpp
   families/kit/claims_test.cpp
-  families/kit/confusion_test.cpp
+  families/kit/classification_summary_test.cpp
+  families/kit/metric_sink_test.cpp
   families/kit/row_schema_test.cpp
   families/kit/trained_classifiers_test.cpp
   families/method_specs_test.cpp
   families/render_check_test.cpp
   families/spec_readers_test.cpp
 )
-target_link_libraries(experiments_test PRIVATE pb_experiments GTest::gtest_main)
+target_link_libraries(experiments_test PRIVATE pb_experiments TBB::tbb GTest::gtest_main)
 pb_pcl_precompiled_headers(experiments_test)
 
 # One sub-folder per paper's families (tests/experiments/families/<pNN_name>/CMakeLists.txt adds its

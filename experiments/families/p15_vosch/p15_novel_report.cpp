@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 
-#include "experiments/families/kit/confusion.h"
 #include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/row_index.h"
 #include "experiments/families/p15_vosch/p15_novel_views.h"
@@ -41,7 +40,7 @@ struct Group {
 class NovelReport {
  public:
   NovelReport(const std::vector<ResultRow>& rows, const NovelReportInput& in)
-      : in_(in), by_condition_(rows, &Rows().condition), all_(rows) {
+      : in_(in), rows_(rows), by_condition_(rows, &Rows().condition), all_(rows) {
     const NovelParams& p = *in_.params;
     for (const auto& m : p.methods) {
       Group& g = groups_[{m.descriptor, m.classifier}];
@@ -55,7 +54,7 @@ class NovelReport {
 
   void AddTable3(kit::MetricSink* sink, reports::ExperimentReport* report) const;
   void AddClaims(reports::ExperimentReport* report) const;
-  void AddEntries(kit::MetricSink* sink, reports::ExperimentReport* report) const;
+  Status AddEntries(kit::MetricSink* sink, reports::ExperimentReport* report) const;
   void AddSegmentation(kit::MetricSink* sink) const;
 
  private:
@@ -106,6 +105,7 @@ class NovelReport {
   }
 
   const NovelReportInput& in_;
+  const std::vector<ResultRow>& rows_;
   const kit::RowIndex by_condition_, all_;
   std::map<std::pair<std::string, std::string>, Group> groups_;  // (descriptor, classifier) -> entries
 };
@@ -224,7 +224,7 @@ void NovelReport::AddRotationClaims(const std::string& cond, reports::Experiment
 }
 
 // Every entry's accuracy per condition and in total, and its confusion matrix over all conditions.
-void NovelReport::AddEntries(kit::MetricSink* sink, reports::ExperimentReport* report) const {
+Status NovelReport::AddEntries(kit::MetricSink* sink, reports::ExperimentReport* report) const {
   std::vector<std::string> labels;
   for (const auto& o : *in_.objects) labels.push_back(o.id);
   for (const auto& m : in_.params->methods) {
@@ -234,10 +234,13 @@ void NovelReport::AddEntries(kit::MetricSink* sink, reports::ExperimentReport* r
     }
     const double total = Acc(m.label, "");
     if (std::isfinite(total)) sink->Add("accuracy_pct/" + m.label + "/total", total, reports::Direction::kHigherIsBetter);
-    report->confusion_matrices.push_back(kit::ConfusionFigure(
-        "confusion_" + m.label, "Confusion matrix, " + m.label + " (all conditions; rows: truth)", labels,
-        Concat(all_.Ok(m.label), all_.FailedRows(m.label)), Rows().common.truth, Rows().common.predicted));
+    PB_ASSIGN_OR_RETURN(reports::ConfusionMatrixFigure fig,
+                        ConfusionOf("confusion_" + m.label,
+                                    "Confusion matrix, " + m.label + " (all conditions; rows: truth)", labels, rows_,
+                                    m.label, Rows().common));
+    report->confusion_matrices.push_back(std::move(fig));
   }
+  return Status::Ok();
 }
 
 // The share of tested objects (not skipped) that got a cluster of their own.
@@ -259,7 +262,7 @@ Status AggregateNovelViews(const std::vector<ResultRow>& rows, const NovelReport
   kit::MetricSink sink(report);
   r.AddTable3(&sink, report);
   r.AddClaims(report);
-  r.AddEntries(&sink, report);
+  PB_RETURN_IF_ERROR(r.AddEntries(&sink, report));
   r.AddSegmentation(&sink);
   if (!in.notes->empty()) {
     reports::Table n{"database_notes", "Database notes", {"note"}, {}};

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "experiments/families/kit/claims.h"
+#include "experiments/families/kit/classification_summary.h"
 #include "experiments/families/kit/trial_rows.h"
 
 namespace perceptbench::experiments::p15 {
@@ -64,6 +65,16 @@ kit::RowRefs Concat(const kit::RowRefs& a, const kit::RowRefs& b) {
   kit::RowRefs out = a;
   out.insert(out.end(), b.begin(), b.end());
   return out;
+}
+
+Result<reports::ConfusionMatrixFigure> ConfusionOf(const std::string& id, const std::string& title,
+                                                   const std::vector<std::string>& labels,
+                                                   const std::vector<reports::ResultRow>& rows,
+                                                   const std::string& method, const ClassifiedFields& f) {
+  const kit::ScoredLabels scored = kit::CollectScored(rows, method, f.truth, f.predicted);
+  PB_ASSIGN_OR_RETURN(const evaluators::ConfusionMatrix matrix,
+                      evaluators::MakeConfusionMatrix(labels, scored.truth, scored.predicted));
+  return kit::ConfusionFigure(id, title, matrix);
 }
 
 }  // namespace perceptbench::experiments::p15

@@ -55,4 +55,11 @@ std::string IdPart(const std::string& s);
 /// `a` followed by `b`.
 kit::RowRefs Concat(const kit::RowRefs& a, const kit::RowRefs& b);
 
+/// The confusion matrix figure of `method` over all its scored rows (kit::CollectScored: failed rows in
+/// the "(none)" column, skipped rows left out); classes in the order of `labels`.
+Result<reports::ConfusionMatrixFigure> ConfusionOf(const std::string& id, const std::string& title,
+                                                   const std::vector<std::string>& labels,
+                                                   const std::vector<reports::ResultRow>& rows,
+                                                   const std::string& method, const ClassifiedFields& f);
+
 }  // namespace perceptbench::experiments::p15

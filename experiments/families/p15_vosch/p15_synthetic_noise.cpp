@@ -8,7 +8,6 @@
 #include <set>
 
 #include "datasets/core/rng.h"
-#include "experiments/families/kit/confusion.h"
 #include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/row_index.h"
 #include "experiments/families/kit/trial_rows.h"
@@ -180,7 +179,17 @@ class SyntheticNoise final : public PlannedExperiment {
     kit::MetricSink sink(report);
     AddFig4Table(by_rotation, report);
     AddFig4Charts(by_rotation, report);
-    const std::map<std::string, double> mean_acc = AddMethodMetrics(by_rotation, all, &sink, report);
+    const std::map<std::string, double> mean_acc = AddMethodMetrics(by_rotation, all, &sink);
+    std::vector<std::string> labels;
+    for (const auto& o : objects_) labels.push_back(o.id);
+    for (const auto& m : params_.methods) {
+      PB_ASSIGN_OR_RETURN(
+          reports::ConfusionMatrixFigure fig,
+          p15::ConfusionOf("confusion_" + m.label,
+                           "Confusion matrix, " + m.label + " (all noise levels and rotations; rows: truth)", labels,
+                           rows, m.label, Rows().common));
+      report->confusion_matrices.push_back(std::move(fig));
+    }
     AddDescriptorClaims(mean_acc, report);
     AddVoschClaims(by_rotation, report);
     AddLsmVersusSvm(by_rotation, report);
@@ -279,13 +288,11 @@ class SyntheticNoise final : public PlannedExperiment {
     }
   }
 
-  // Metrics: mean over noise levels per method and rotation, and each level; shape-only accuracy;
-  // confusion matrices. Returns the mean accuracy per "<label>/<rotation>".
+  // Metrics: mean over noise levels per method and rotation, and each level; shape-only accuracy.
+  // Returns the mean accuracy per "<label>/<rotation>".
   std::map<std::string, double> AddMethodMetrics(const kit::RowIndex& by_rotation, const kit::RowIndex& all,
-                                                 kit::MetricSink* sink, reports::ExperimentReport* report) const {
+                                                 kit::MetricSink* sink) const {
     const SyntheticRows& f = Rows();
-    std::vector<std::string> labels;
-    for (const auto& o : objects_) labels.push_back(o.id);
     std::map<std::string, double> mean_acc;
     for (const auto& m : params_.methods) {
       for (const auto& rotation : params_.rotations) {
@@ -311,9 +318,6 @@ class SyntheticNoise final : public PlannedExperiment {
         right_shape += predicted.substr(0, predicted.find('_')) == f.shape.Get(*r);
       }
       if (n) sink->Add("shape_accuracy_pct/" + m.label, 100.0 * right_shape / n, reports::Direction::kHigherIsBetter);
-      report->confusion_matrices.push_back(kit::ConfusionFigure(
-          "confusion_" + m.label, "Confusion matrix, " + m.label + " (all noise levels and rotations; rows: truth)", labels,
-          p15::Concat(ok, all.FailedRows(m.label)), f.common.truth, f.common.predicted));
     }
     return mean_acc;
   }

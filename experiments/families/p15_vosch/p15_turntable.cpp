@@ -19,7 +19,6 @@
 #include <mutex>
 
 #include "datasets/core/rng.h"
-#include "experiments/families/kit/confusion.h"
 #include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/row_index.h"
 #include "experiments/families/kit/trial_rows.h"
@@ -177,12 +176,13 @@ class Turntable final : public PlannedExperiment {
         const double loo = Accuracy(index, m.label, true);
         if (std::isfinite(loo)) sink.Add("loo_accuracy_pct/" + m.label, loo, reports::Direction::kHigherIsBetter);
       }
-      report->confusion_matrices.push_back(kit::ConfusionFigure(
-          "confusion_" + m.label,
-          "Confusion matrix, " + m.label + (pending_trials_.empty() ? " (training data)" : " (leave-one-out)") +
-              "; rows: truth",
-          labels, p15::Concat(index.Ok(m.label), index.FailedRows(m.label)), Rows().common.truth,
-          Rows().common.predicted));
+      PB_ASSIGN_OR_RETURN(
+          reports::ConfusionMatrixFigure fig,
+          p15::ConfusionOf("confusion_" + m.label,
+                           "Confusion matrix, " + m.label +
+                               (pending_trials_.empty() ? " (training data)" : " (leave-one-out)") + "; rows: truth",
+                           labels, rows, m.label, Rows().common));
+      report->confusion_matrices.push_back(std::move(fig));
     }
     AddDatabase(index, &sink, report);
     return Status::Ok();

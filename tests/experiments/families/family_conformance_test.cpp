@@ -115,8 +115,7 @@ methods:
 
 /// Families whose rows are not on the kit yet (no kit::RowSchema): the row-schema check skips only them.
 const std::set<std::string>& FamiliesWithoutRowSchema() {
-  static const std::set<std::string> kFamilies = {"classification", "render_check", "p01_tabletop_recognition",
-                                                  "p01_osd_segmentation", "p03_lidar_classification"};
+  static const std::set<std::string> kFamilies = {"p03_lidar_classification"};
   return kFamilies;
 }
 
