@@ -44,4 +44,8 @@ void MetricSink::AddMedianTiming(const std::string& name, const std::vector<doub
   report_->metrics.push_back(TimingMetric(name, evaluators::Median(samples_ms), samples_ms));
 }
 
+void MetricSink::AddTiming(const std::string& name, double value, const std::vector<double>& samples) {
+  report_->metrics.push_back(TimingMetric(name, value, samples));
+}
+
 }  // namespace perceptbench::experiments::kit

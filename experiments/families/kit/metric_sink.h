@@ -21,6 +21,9 @@ class MetricSink {
   void AddMeanTiming(const std::string& name, const std::vector<double>& samples_ms);
   /// The same with the median of `samples_ms` as the value (robust to a first-call warm-up).
   void AddMedianTiming(const std::string& name, const std::vector<double>& samples_ms);
+  /// A timing metric (lower is better) of `value` with its per-sample values `samples` (same unit as
+  /// `value`), for a value that is neither their mean nor their median (e.g. total time / total points).
+  void AddTiming(const std::string& name, double value, const std::vector<double>& samples);
 
  private:
   reports::ExperimentReport* report_;

@@ -51,6 +51,15 @@ RowRefs Where(const RowRefs& rows, const LabelField& label, const std::string& v
   return out;
 }
 
+RowRefs Where(const RowRefs& rows, const ValueField& field, double value) {
+  RowRefs out;
+  for (const reports::ResultRow* r : rows) {
+    const std::optional<double> v = field.Get(*r);
+    if (v && *v == value) out.push_back(r);
+  }
+  return out;
+}
+
 RowIndex::RowIndex(const std::vector<reports::ResultRow>& rows, const LabelField* group) {
   for (const reports::ResultRow& r : rows) {
     if (r.status == reports::RowStatus::kOk) {

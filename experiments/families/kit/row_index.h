@@ -29,6 +29,8 @@ std::optional<FieldSummary> Summarize(const RowRefs& rows, const TimingField& fi
 std::vector<double> Collect(const RowRefs& rows, const TimingField& field);
 /// The rows of `rows` whose `label` equals `value`.
 RowRefs Where(const RowRefs& rows, const LabelField& label, const std::string& value);
+/// The rows of `rows` whose `field` holds exactly `value`.
+RowRefs Where(const RowRefs& rows, const ValueField& field, double value);
 
 /// Ok rows by method and by the value of a group label ("" without one), in plan order.
 class RowIndex {
@@ -49,8 +51,8 @@ class RowIndex {
 
  private:
   std::map<std::string, std::map<std::string, RowRefs>> ok_;
-  std::map<std::string, int> failed_;
   std::map<std::string, std::map<std::string, RowRefs>> failed_rows_;
+  std::map<std::string, int> failed_;
 };
 
 }  // namespace perceptbench::experiments::kit

@@ -236,12 +236,7 @@ TEST_P(FamilyConformanceTest, RowsHoldOnlyDeclaredFields) {
   auto plan = families_.Plan(*LoadExperimentSpec(path, false));
   ASSERT_TRUE(plan.ok()) << plan.status().message();
   const kit::RowSchema* schema = (*plan)->RowFields();
-  // Families on the kit must declare their fields; the others are skipped until they move onto it.
-  static const std::set<std::string> kOnTheKit = {"classification",           "p01_osd_segmentation",
-                                                  "p01_tabletop_recognition", "p03_lidar_classification",
-                                                  "render_check",             "surface_reconstruction"};
-  if (schema == nullptr && kOnTheKit.count(GetParam())) FAIL() << GetParam() << " declares no row fields";
-  if (schema == nullptr) GTEST_SKIP() << GetParam() << " does not declare its row fields (kit::RowSchema) yet";
+  ASSERT_NE(schema, nullptr) << GetParam() << " must declare its row fields (PlannedExperiment::RowFields)";
   WorkerContext context(0);
   const auto rows = (*plan)->RunTrial(0, context);
   ASSERT_FALSE(rows.empty());

@@ -25,5 +25,17 @@ TEST(MetricSinkTest, TimingMetricsKeepTheirSamplesAndTakeTheMeanOrMedian) {
   EXPECT_EQ(median.repeats, (std::vector<double>{1.0, 9.0, 2.0, 4.0}));
 }
 
+TEST(MetricSinkTest, ATimingOfItsOwnValueKeepsItsSamples) {
+  reports::ExperimentReport report;
+  MetricSink sink(&report);
+  sink.AddTiming("t_point_us/m", 2.5, std::vector<double>{1.0, 4.0});  // e.g. total time / total points
+  ASSERT_EQ(report.metrics.size(), 1u);
+  const reports::Metric& m = report.metrics[0];
+  EXPECT_EQ(m.value, 2.5);
+  EXPECT_TRUE(m.is_timing);
+  EXPECT_EQ(m.direction, reports::Direction::kLowerIsBetter);
+  EXPECT_EQ(m.repeats, (std::vector<double>{1.0, 4.0}));
+}
+
 }  // namespace
 }  // namespace perceptbench::experiments::kit
