@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "datasets/core/params_codec.h"
+#include "experiments/runner/thread_budget.h"
 #include "methods/p15_vosch/vosch_classifier.h"
 
 namespace perceptbench::experiments::p15 {
@@ -42,10 +43,13 @@ void DescriptorCache::Prefetch(const std::vector<LabeledSample>& samples,
       (void)View(samples[k % samples.size()].sample, features[k / samples.size()], "p15 descriptor cache");
     }
   };
+  // Extra threads only from the run's budget (--threads is the ceiling, runner/thread_budget.h).
+  const int extra = ThreadBudget::AcquireExtra(std::max(1, threads) - 1);
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
+  for (int t = 0; t < extra; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
+  ThreadBudget::Release(extra);
 }
 
 Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry, const Registries& registries,

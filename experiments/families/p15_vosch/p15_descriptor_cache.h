@@ -65,7 +65,8 @@ class DescriptorCache {
   Result<RowsPtr> TrainingRows(const Sample& sample, const VoschFeatureParams& features, DescriptorKind kind,
                                const ColorThresholds& thresholds, const BlockSpec* blocks, const std::string& method);
 
-  /// Computes the missing views of `samples` under each of `features` on `threads` threads.
+  /// Computes the missing views of `samples` under each of `features` on up to `threads` threads (the
+  /// caller's and extras the run's ThreadBudget grants).
   void Prefetch(const std::vector<LabeledSample>& samples, const std::vector<VoschFeatureParams>& features,
                 int threads);
 
