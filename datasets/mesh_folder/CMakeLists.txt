@@ -1,0 +1,5 @@
+# A folder of the user's own meshes (plus an optional models.yaml sidecar) as CAD models.
+target_sources(pb_datasets PRIVATE
+  mesh_folder.cpp
+)
+target_link_libraries(pb_datasets PRIVATE yaml-cpp)

@@ -1,0 +1,3 @@
+target_sources(datasets_test PRIVATE
+  mesh_folder_test.cpp
+)
