@@ -150,10 +150,13 @@ struct Entry {
   fs::path file;
 };
 
-// Mesh files at the top level and sub-folders holding exactly one; sorted by path.
+// Mesh files at the top level and sub-folders holding exactly one; sorted by path. Hidden entries (".git",
+// ".DS_Store") are skipped.
 Result<std::vector<Entry>> ListModels(const fs::path& dir) {
   std::vector<fs::path> paths;
-  for (const auto& e : fs::directory_iterator(dir)) paths.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename().string().rfind('.', 0) != 0) paths.push_back(e.path());  // hidden entries skipped
+  }
   std::sort(paths.begin(), paths.end());
   std::vector<Entry> out;
   for (const fs::path& p : paths) {

@@ -1,8 +1,8 @@
 // A folder of the user's own meshes as CAD models ("bring your own data", dataset kind `mesh_folder`).
 //
 // Layout: mesh files (SupportedMeshExtensions(): OBJ, PLY, STL, OFF, glTF, GLB) at the top level, one model
-// each, and/or one sub-folder per object holding exactly one mesh file. Everything else is ignored except an
-// optional sidecar `models.yaml` at the top level:
+// each, and/or one sub-folder per object holding exactly one mesh file. Other files and hidden entries
+// (".git") are ignored; an optional sidecar `models.yaml` at the top level says how to read the models:
 //
 //   units: millimetres        # default for every model: metres (default), centimetres, millimetres, inches
 //   # scale: 0.001            # or metres per file unit (not together with units)

@@ -5,12 +5,16 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iostream>
 #include <iterator>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 
 #include "datasets/core/rng.h"
+#include "datasets/mesh_folder/mesh_folder.h"
 #include "datasets/procedural/cad_library.h"
 #include "experiments/evaluators/classification_metrics.h"
 #include "experiments/evaluators/timing_stats.h"
@@ -58,7 +62,11 @@ std::string TestNoiseChoices() {
 
 struct ClassificationParams {
   std::vector<std::string> categories;
-  int instances_per_category = 3;  // variants 0..n-1 per category
+  int instances_per_category = 3;  // procedural: variants 0..n-1 per category
+  // dataset kind mesh_folder: the user's models; instance v of category c is folder->models[by_category[c][v]]
+  // (models of a category in id order). Null for kind procedural.
+  std::shared_ptr<const MeshFolder> folder;
+  std::vector<std::vector<size_t>> by_category;
   int train_instances = 1;         // variants [0, train_instances) train, the rest test
   // protocol.folds (k-fold over instances, protocols/protocol.h): instance v of every category is in
   // fold v % folds; fold `fold` is held out, the others train. folds = 0: train_instances split.
@@ -71,19 +79,68 @@ struct ClassificationParams {
   std::vector<MethodSpec> methods;
 };
 
-Status ReadParams(const ExperimentSpec& spec, const Registries& registries, ClassificationParams* p) {
-  const ConfigNode& root = spec.root;
-  PB_ASSIGN_OR_RETURN(ConfigNode dataset, root.Child("dataset"));
-  std::string kind = "procedural";
-  PB_RETURN_IF_ERROR(dataset.Read("kind", &kind));
-  if (kind != "procedural") return dataset.Child("kind").value().Error("classification supports dataset kind 'procedural' only");
+// Kind procedural: categories of the procedural CAD library, instances_per_category seeded variants each.
+Status ReadProceduralDataset(const ConfigNode& dataset, ClassificationParams* p) {
   PB_ASSIGN_OR_RETURN(ConfigNode categories, dataset.Child("categories"));
   PB_ASSIGN_OR_RETURN(p->categories, ReadCategories(categories));
   if (p->categories.size() < 2) return categories.Error("need at least two categories to classify");
   PB_RETURN_IF_ERROR(dataset.Read("instances_per_category", &p->instances_per_category, 2, 1000));
+  return Status::Ok();
+}
+
+// Kind mesh_folder: the user's meshes (datasets/mesh_folder/mesh_folder.h); categories from the sidecar's
+// labels, instances = the models of a category. The units warnings go to stderr here and to the report's
+// dataset_models table.
+Status ReadMeshFolderDataset(const ConfigNode& dataset, ClassificationParams* p) {
+  PB_ASSIGN_OR_RETURN(ConfigNode path_node, dataset.Child("path"));
+  PB_ASSIGN_OR_RETURN(const std::string path, path_node.AsString());
+  auto folder = LoadMeshFolder(path);
+  if (!folder.ok()) return path_node.Error(folder.status().message());
+  std::map<std::string, std::vector<size_t>> by_category;
+  for (size_t i = 0; i < folder->models.size(); ++i) {
+    by_category[folder->models[i].model.category].push_back(i);
+    if (!folder->models[i].warning.empty()) std::cerr << "warning: " << folder->models[i].warning << "\n";
+  }
+  if (by_category.size() < 2) {
+    return path_node.Error(folder->path + ": need at least two categories to classify, found " +
+                           std::to_string(by_category.size()) + " (set each model's category in models.yaml)");
+  }
+  p->instances_per_category = 1000;
+  for (auto& [category, models] : by_category) {
+    p->categories.push_back(category);
+    p->by_category.push_back(models);
+    p->instances_per_category = std::min(p->instances_per_category, int(models.size()));
+  }
+  p->folder = std::make_shared<const MeshFolder>(std::move(*folder));
+  return Status::Ok();
+}
+
+// "category 'box' has 1 model(s) (box_a)" for the smallest category of a mesh folder.
+std::string SmallestCategory(const ClassificationParams& p) {
+  size_t c = 0;
+  for (size_t k = 0; k < p.by_category.size(); ++k) c = p.by_category[k].size() < p.by_category[c].size() ? k : c;
+  std::string ids;
+  for (size_t i : p.by_category[c]) ids += (ids.empty() ? "" : ", ") + p.folder->models[i].model.id;
+  return "category '" + p.categories[c] + "' has " + std::to_string(p.by_category[c].size()) + " model(s) (" + ids + ")";
+}
+
+Status ReadDataset(const ConfigNode& root, ClassificationParams* p) {
+  PB_ASSIGN_OR_RETURN(ConfigNode dataset, root.Child("dataset"));
+  std::string kind = "procedural";
+  PB_RETURN_IF_ERROR(dataset.Read("kind", &kind));
+  if (kind == "procedural") {
+    PB_RETURN_IF_ERROR(ReadProceduralDataset(dataset, p));
+  } else if (kind == "mesh_folder") {
+    PB_RETURN_IF_ERROR(ReadMeshFolderDataset(dataset, p));
+  } else {
+    return dataset.Child("kind").value().Error("classification supports dataset kinds 'procedural' and 'mesh_folder', got '" + kind + "'");
+  }
+  const std::string smallest = p->folder ? ": " + SmallestCategory(*p) : "";
   PB_RETURN_IF_ERROR(dataset.Read("train_instances", &p->train_instances, 1, 999));
   if (p->train_instances >= p->instances_per_category) {
-    return dataset.Child("train_instances").value().Error("must be smaller than instances_per_category (some instances must be held out)");
+    const std::string what = p->folder ? "every category needs more models than train_instances" : "must be smaller than instances_per_category";
+    return (dataset.Has("train_instances") ? dataset.Child("train_instances").value() : dataset)
+        .Error(what + " (some instances must be held out)" + smallest);
   }
   if (auto protocol = root.OptionalChild("protocol")) {
     PB_RETURN_IF_ERROR(protocol->Read("folds", &p->folds, 2, 1000));
@@ -93,10 +150,17 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Clas
         return dataset.Child("train_instances").value().Error("not used with protocol.folds (each fold of instances is held out in turn)");
       }
       if (p->instances_per_category < p->folds) {
+        if (p->folder) return protocol->Child("folds").value().Error("every category needs at least protocol.folds models" + smallest);
         return dataset.Child("instances_per_category").value().Error("must be at least protocol.folds (every fold needs an instance)");
       }
     }
   }
+  return Status::Ok();
+}
+
+Status ReadParams(const ExperimentSpec& spec, const Registries& registries, ClassificationParams* p) {
+  const ConfigNode& root = spec.root;
+  PB_RETURN_IF_ERROR(ReadDataset(root, p));
   p->train_views.subdivision_level = 1;
   p->test_views.subdivision_level = 0;
   if (auto v = root.OptionalChild("train_views")) PB_RETURN_IF_ERROR(ReadViewSampling(*v, &p->train_views));
@@ -121,6 +185,30 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Clas
 bool IsTrainingInstance(const ClassificationParams& p, int variant) {
   if (p.folds > 0) return variant % p.folds != p.fold;
   return variant < p.train_instances;
+}
+
+// Instances of category `c`: its models (mesh_folder) or instances_per_category variants (procedural).
+int InstanceCount(const ClassificationParams& p, size_t c) {
+  return p.folder ? int(p.by_category[c].size()) : p.instances_per_category;
+}
+
+// Instance `variant` of category `c`.
+Result<CadModel> InstanceModel(const ClassificationParams& p, size_t c, int variant, uint64_t seed) {
+  if (p.folder) return p.folder->models[p.by_category[c][variant]].model;
+  return procedural::MakeCadModel(p.categories[c], variant, seed);
+}
+
+// The dataset_models table of a mesh_folder run: how every name was mapped and read.
+reports::Table DatasetModelsTable(const MeshFolder& folder) {
+  reports::Table table{"dataset_models",
+                       "Models read from " + folder.path + " (name -> id, category, units; warnings)",
+                       {"name", "id", "category", "source_file", "units", "unit_scale_m", "largest_extent_m", "up_axis", "warning"},
+                       {}};
+  for (const MeshFolderModel& m : folder.models) {
+    table.rows.push_back({m.name, m.model.id, m.model.category, m.source_file, m.units, FormatFixedC(m.unit_scale_m, 6),
+                          FormatFixedC(m.largest_extent_m, 4), m.up_axis, m.warning});
+  }
+  return table;
 }
 
 // Every column of the family's rows.
@@ -151,13 +239,16 @@ class Classification final : public PlannedExperiment {
           return methods_->classifiers.Create(params_.methods[m].name, params_.methods[m].params);
         }) {
     test_poses_ = SampleViews(params_.test_views).value();
-    for (const auto& category : params_.categories) {
-      for (int v = 0; v < params_.instances_per_category; ++v) {
+    for (size_t c = 0; c < params_.categories.size(); ++c) {
+      const std::string& category = params_.categories[c];
+      for (int v = 0; v < InstanceCount(params_, c); ++v) {
         if (IsTrainingInstance(params_, v)) continue;
+        const std::string model_id = params_.folder ? params_.folder->models[params_.by_category[c][v]].model.id
+                                                    : procedural::CadModelId(category, v);
         for (size_t k = 0; k < test_poses_.size(); ++k) {
-          tests_.push_back({category, v, k});
+          tests_.push_back({category, c, v, k});
           char id[160];
-          std::snprintf(id, sizeof(id), "model=%s/view=%03zu", procedural::CadModelId(category, v).c_str(), k);
+          std::snprintf(id, sizeof(id), "model=%s/view=%03zu", model_id.c_str(), k);
           ids_.push_back(id);
         }
       }
@@ -175,7 +266,7 @@ class Classification final : public PlannedExperiment {
     const std::vector<std::string> labels = MethodLabels(params_.methods);
     auto trained = Trained(context);
     if (!trained.ok()) return rows.FailAll(labels, trained.status());
-    auto model = procedural::MakeCadModel(test.category, test.variant, spec_.seed);
+    auto model = InstanceModel(params_, test.category_index, test.variant, spec_.seed);
     if (!model.ok()) return rows.FailAll(labels, model.status());
     auto sample = TestSample(context, *model, index);
     if (!sample.ok()) return rows.FailAll(labels, sample.status());
@@ -231,12 +322,14 @@ class Classification final : public PlannedExperiment {
       report->tables.push_back(kit::PerClassTable("per_class_" + method.label,
                                                   "Per-class precision, recall and F1, " + method.label, cr));
     }
+    if (params_.folder) report->tables.push_back(DatasetModelsTable(*params_.folder));
     return Status::Ok();
   }
 
  private:
   struct TestCase {
     std::string category;
+    size_t category_index;
     int variant;
     size_t view;
   };
@@ -287,10 +380,11 @@ class Classification final : public PlannedExperiment {
     std::vector<LabeledSample> training;
     auto poses = SampleViews(params_.train_views);
     if (!poses.ok()) return poses.status();
-    for (const auto& category : params_.categories) {
-      for (int v = 0; v < params_.instances_per_category; ++v) {
+    for (size_t c = 0; c < params_.categories.size(); ++c) {
+      const std::string& category = params_.categories[c];
+      for (int v = 0; v < InstanceCount(params_, c); ++v) {
         if (!IsTrainingInstance(params_, v)) continue;
-        auto model = procedural::MakeCadModel(category, v, spec_.seed);
+        auto model = InstanceModel(params_, c, v, spec_.seed);
         if (!model.ok()) return model.status();
         for (size_t k = 0; k < poses->size(); ++k) {
           auto view = RenderView(context, *model, (*poses)[k]);

@@ -13,6 +13,7 @@ add_executable(experiments_test
   runner/thread_budget_test.cpp
   runner/report_output_test.cpp
   families/classification_test.cpp
+  families/classification_mesh_folder_test.cpp
   families/family_conformance_test.cpp
   families/kit/claims_test.cpp
   families/kit/classification_summary_test.cpp
