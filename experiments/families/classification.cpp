@@ -235,9 +235,7 @@ class Classification final : public PlannedExperiment {
       : spec_(spec),
         params_(std::move(params)),
         methods_(std::move(methods)),
-        trained_(MethodLabels(params_.methods), [this](size_t m) {
-          return methods_->classifiers.Create(params_.methods[m].name, params_.methods[m].params);
-        }) {
+        trained_(MethodLabels(params_.methods), MethodsFromSpecs(methods_->classifiers, params_.methods)) {
     test_poses_ = SampleViews(params_.test_views).value();
     for (size_t c = 0; c < params_.categories.size(); ++c) {
       const std::string& category = params_.categories[c];

@@ -75,6 +75,11 @@ void TrainedClassifierSets::Release(const std::string& key) const {
   entry->methods.clear();
 }
 
+TrainedClassifierSets::MakeMethod MethodsFromSpecs(const MethodRegistry<ObjectClassifier>& registry,
+                                                   const std::vector<MethodSpec>& specs) {
+  return [&registry, &specs](size_t m) { return registry.Create(specs[m].name, specs[m].params); };
+}
+
 int TimedClassification::TruthRank(const std::string& truth) const {
   for (size_t r = 0; r < result.ranking.size(); ++r) {
     if (result.ranking[r].label == truth) return static_cast<int>(r) + 1;

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "datasets/core/status.h"
+#include "experiments/families/method_specs.h"
+#include "methods/api/method_registry.h"
 #include "methods/api/object_classifier.h"
 
 namespace perceptbench::experiments {
@@ -62,6 +64,11 @@ class TrainedClassifierSets {
   mutable std::mutex map_mutex_;
   mutable std::map<std::string, std::shared_ptr<Entry>> entries_;
 };
+
+/// The MakeMethod of an experiment's `methods:` list: method m is specs[m] created from `registry`.
+/// Both are held by reference and must outlive the sets (a plan's own members).
+TrainedClassifierSets::MakeMethod MethodsFromSpecs(const MethodRegistry<ObjectClassifier>& registry,
+                                                   const std::vector<MethodSpec>& specs);
 
 /// One classification of one test sample: the method's result and its wall-clock time.
 struct TimedClassification {

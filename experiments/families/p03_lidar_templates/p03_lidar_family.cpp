@@ -122,9 +122,7 @@ class P03LidarClassification final : public PlannedExperiment {
       : spec_(spec),
         params_(std::move(params)),
         methods_(std::move(methods)),
-        trained_(MethodLabels(params_.methods), [this](size_t m) {
-          return methods_->classifiers.Create(params_.methods[m].name, params_.methods[m].params);
-        }) {
+        trained_(MethodLabels(params_.methods), MethodsFromSpecs(methods_->classifiers, params_.methods)) {
     PlanSegments();
     PlanTrials();
   }
