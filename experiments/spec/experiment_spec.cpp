@@ -53,17 +53,25 @@ Status ReadClaimSide(const ConfigNode& item, const std::string& key, ClaimSide* 
   return Status::Ok();
 }
 
+// The `id` of list entry `item`: snake_case and not among the ids of the entries before it
+// (`what`: "claim", "table" in messages).
+template <class Entry>
+Result<std::string> ReadEntryId(const ConfigNode& item, const std::string& what, const std::vector<Entry>& before) {
+  PB_ASSIGN_OR_RETURN(ConfigNode id, item.Child("id"));
+  PB_ASSIGN_OR_RETURN(std::string text, id.AsString());
+  if (!std::regex_match(text, std::regex("[a-z0-9][a-z0-9_]*"))) return id.Error(what + " id must be snake_case");
+  for (const auto& other : before) {
+    if (other.id == text) return id.Error("duplicate " + what + " id '" + text + "'");
+  }
+  return text;
+}
+
 Result<std::vector<PaperClaim>> ReadClaims(const ConfigNode& claims) {
   std::vector<PaperClaim> out;
   PB_ASSIGN_OR_RETURN(auto items, claims.Elements());
   for (const auto& item : items) {
     PaperClaim c;
-    PB_ASSIGN_OR_RETURN(ConfigNode id, item.Child("id"));
-    PB_ASSIGN_OR_RETURN(c.id, id.AsString());
-    if (!std::regex_match(c.id, std::regex("[a-z0-9][a-z0-9_]*"))) return id.Error("claim id must be snake_case");
-    for (const auto& other : out) {
-      if (other.id == c.id) return id.Error("duplicate claim id '" + c.id + "'");
-    }
+    PB_ASSIGN_OR_RETURN(c.id, ReadEntryId(item, "claim", out));
     PB_ASSIGN_OR_RETURN(ConfigNode statement, item.Child("statement"));
     PB_ASSIGN_OR_RETURN(c.statement, statement.AsString());
     PB_RETURN_IF_ERROR(ReadClaimSide(item, "higher", &c.higher));
@@ -92,12 +100,7 @@ Result<std::vector<PaperTable>> ReadPaperTables(const ConfigNode& tables) {
   PB_ASSIGN_OR_RETURN(auto items, tables.Elements());
   for (const auto& item : items) {
     PaperTable t;
-    PB_ASSIGN_OR_RETURN(ConfigNode id, item.Child("id"));
-    PB_ASSIGN_OR_RETURN(t.id, id.AsString());
-    if (!std::regex_match(t.id, std::regex("[a-z0-9][a-z0-9_]*"))) return id.Error("table id must be snake_case");
-    for (const auto& other : out) {
-      if (other.id == t.id) return id.Error("duplicate table id '" + t.id + "'");
-    }
+    PB_ASSIGN_OR_RETURN(t.id, ReadEntryId(item, "table", out));
     PB_RETURN_IF_ERROR(item.Read("title", &t.title));
     PB_ASSIGN_OR_RETURN(ConfigNode columns, item.Child("columns"));
     PB_ASSIGN_OR_RETURN(auto column_items, columns.Elements());
