@@ -10,19 +10,13 @@
 #include "datasets/bop/bop_writer.h"
 #include "datasets/core/atomic_file.h"
 #include "datasets/procedural/primitives.h"
+#include "tests/support/test_support.h"
 
 namespace perceptbench {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-fs::path TempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("pb_bop_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 json LoadJson(const fs::path& p) { return json::parse(ReadFile(p.string()).value()); }
 
@@ -108,7 +102,7 @@ std::vector<CadModel> Models() {
 }
 
 TEST(BopTest, RoundTripFramePosesDepthAndInfo) {
-  const fs::path root = TempDir("rt");
+  const fs::path root = test_support::FreshTempDir("bop_rt");
   const SyntheticFrame f = MakeFrame();
   {
     auto w = BopWriter::Create(root.string(), "synth", "test");
@@ -191,7 +185,7 @@ TEST(BopTest, RoundTripFramePosesDepthAndInfo) {
 
 // Field names and units exactly as bop_toolkit docs/bop_datasets_format.md specifies.
 TEST(BopTest, JsonFieldNamesAndUnitsAreBops) {
-  const fs::path root = TempDir("fields");
+  const fs::path root = test_support::FreshTempDir("bop_fields");
   const SyntheticFrame f = MakeFrame();
   {
     auto w = BopWriter::Create(root.string(), "synth", "train");
@@ -268,7 +262,7 @@ TEST(BopTest, JsonFieldNamesAndUnitsAreBops) {
 }
 
 TEST(BopTest, ExportedModelPlySaysItsUnitsAreMillimetres) {
-  const fs::path root = TempDir("ply_units");
+  const fs::path root = test_support::FreshTempDir("bop_ply_units");
   {
     auto w = BopWriter::Create(root.string(), "synth", "train");
     ASSERT_TRUE(w.ok());
@@ -283,7 +277,7 @@ TEST(BopTest, ExportedModelPlySaysItsUnitsAreMillimetres) {
 }
 
 TEST(BopTest, WithoutAmodalMasksBboxObjComesFromTheModelProjection) {
-  const fs::path root = TempDir("proj");
+  const fs::path root = test_support::FreshTempDir("bop_proj");
   SyntheticFrame f = MakeFrame();
   f.gts[0].px_count_all = 400;
   f.gts[1].px_count_all = 625;
@@ -310,7 +304,7 @@ TEST(BopTest, WithoutAmodalMasksBboxObjComesFromTheModelProjection) {
 }
 
 TEST(BopTest, SecondRunKeepsEarlierFramesAndReplacesSameImage) {
-  const fs::path root = TempDir("merge");
+  const fs::path root = test_support::FreshTempDir("bop_merge");
   const SyntheticFrame f = MakeFrame();
   for (int run = 0; run < 2; ++run) {
     auto w = BopWriter::Create(root.string(), "synth", "test");
@@ -330,7 +324,7 @@ TEST(BopTest, SecondRunKeepsEarlierFramesAndReplacesSameImage) {
 }
 
 TEST(BopTest, BadFramesAreRejected) {
-  const fs::path root = TempDir("badframe");
+  const fs::path root = test_support::FreshTempDir("bop_badframe");
   auto w = BopWriter::Create(root.string(), "synth", "test");
   ASSERT_TRUE(w.ok());
   SyntheticFrame f = MakeFrame();
@@ -353,7 +347,7 @@ TEST(BopTest, BadFramesAreRejected) {
 }
 
 TEST(BopTest, MalformedJsonGivesErrorNamingFileAndKey) {
-  const fs::path root = TempDir("badjson");
+  const fs::path root = test_support::FreshTempDir("bop_badjson");
   const SyntheticFrame f = MakeFrame();
   {
     auto w = BopWriter::Create(root.string(), "synth", "test");

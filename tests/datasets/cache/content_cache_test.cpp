@@ -12,18 +12,12 @@
 #include "datasets/cache/view_codec.h"
 #include "datasets/core/atomic_file.h"
 #include "datasets/procedural/primitives.h"
+#include "tests/support/test_support.h"
 
 namespace perceptbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path TempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("pb_cache_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 RenderedView MakeView() {
   RenderedView v;
@@ -55,7 +49,7 @@ std::string KeyFor(const std::string& model_file, const RenderOptions& options, 
 }
 
 TEST(ContentCacheTest, HitAfterPutAndMissOnAnyChangedInput) {
-  const fs::path d = TempDir("keys");
+  const fs::path d = test_support::FreshTempDir("cache_keys");
   const std::string model = (d / "model.obj").string();
   ASSERT_TRUE(WriteFileAtomic(model, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").ok());
   ContentCache cache((d / "cache").string());
@@ -107,7 +101,7 @@ TEST(ContentCacheTest, MeshDigestSeesEveryCoordinateBit) {
 }
 
 TEST(ContentCacheTest, CorruptOrTruncatedBlobIsAMissAndIsRecomputed) {
-  const fs::path d = TempDir("corrupt");
+  const fs::path d = test_support::FreshTempDir("cache_corrupt");
   ContentCache cache(d.string());
   const std::string key(64, 'a');
   const std::string payload = SerializeRenderedView(MakeView());
@@ -146,7 +140,7 @@ TEST(ContentCacheTest, CorruptOrTruncatedBlobIsAMissAndIsRecomputed) {
 }
 
 TEST(ContentCacheTest, TwoProcessesWritingOneKeyLeaveOneValidEntry) {
-  const fs::path d = TempDir("concurrent");
+  const fs::path d = test_support::FreshTempDir("cache_concurrent");
   const std::string key(64, 'c');
   std::string payload(1 << 18, '\0');
   for (size_t i = 0; i < payload.size(); ++i) payload[i] = static_cast<char>(i * 31);

@@ -13,18 +13,12 @@
 
 #include "datasets/core/atomic_file.h"
 #include "datasets/core/data_root.h"
+#include "tests/support/test_support.h"
 
 namespace perceptbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path TempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("pb_clouds_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 // 4 x 3 organized cloud with labels, colours and two invalid points (NaN and Inf).
 pcl::PointCloud<pcl::PointXYZRGBL> MakeOrganized() {
@@ -53,7 +47,7 @@ bool SameFloat(float a, float b) { return (std::isnan(a) && std::isnan(b)) || a 
 class CloudRoundTrip : public ::testing::TestWithParam<PcdEncoding> {};
 
 TEST_P(CloudRoundTrip, OrganizedXyzrgblWithNanRoundTripsExactly) {
-  const fs::path d = TempDir("rt" + std::to_string(int(GetParam())));
+  const fs::path d = test_support::FreshTempDir("clouds_rt" + std::to_string(int(GetParam())));
   const std::string path = (d / "c.pcd").string();
   const auto in = MakeOrganized();
   ASSERT_TRUE(SavePcd(in, path, GetParam()).ok());
@@ -94,7 +88,7 @@ INSTANTIATE_TEST_SUITE_P(AllEncodings, CloudRoundTrip,
                                            PcdEncoding::kBinaryCompressed));
 
 TEST(CloudLoaderTest, XyzOnlyCloudHasNoColourOrLabel) {
-  const fs::path d = TempDir("xyz");
+  const fs::path d = test_support::FreshTempDir("clouds_xyz");
   pcl::PointCloud<pcl::PointXYZ> c;
   for (int i = 0; i < 5; ++i) c.push_back(pcl::PointXYZ(0.1f * i, 0.0f, 1.0f));
   const std::string path = (d / "xyz.pcd").string();
@@ -112,7 +106,7 @@ TEST(CloudLoaderTest, XyzOnlyCloudHasNoColourOrLabel) {
 }
 
 TEST(CloudLoaderTest, OsdStyleLabelFirstAsciiAndDoubleCoordinates) {
-  const fs::path d = TempDir("osd");
+  const fs::path d = test_support::FreshTempDir("clouds_osd");
   const std::string path = (d / "osd.pcd").string();
   ASSERT_TRUE(WriteFileAtomic(path,
                               "# .PCD v0.7\nVERSION 0.7\nFIELDS label x y z rgba\nSIZE 4 8 8 8 4\n"
@@ -140,7 +134,7 @@ TEST(CloudLoaderTest, OsdStyleLabelFirstAsciiAndDoubleCoordinates) {
 }
 
 TEST(CloudLoaderTest, PlyAsciiAndBinaryWithColour) {
-  const fs::path d = TempDir("ply");
+  const fs::path d = test_support::FreshTempDir("clouds_ply");
   const std::string ascii = (d / "a.ply").string();
   ASSERT_TRUE(WriteFileAtomic(ascii,
                               "ply\nformat ascii 1.0\ncomment test\nelement vertex 3\nproperty float x\n"
@@ -189,7 +183,7 @@ TEST(CloudLoaderTest, PlyAsciiAndBinaryWithColour) {
 // load cleanly here: partial colour sets are ignored, vertex list properties and elements before the
 // vertex element are skipped, obj_info gives the organisation, big-endian binary is decoded.
 TEST(CloudLoaderTest, PlyLayoutsPclMishandles) {
-  const fs::path d = TempDir("plyodd");
+  const fs::path d = test_support::FreshTempDir("clouds_plyodd");
   const std::string path = (d / "odd.ply").string();
   ASSERT_TRUE(WriteFileAtomic(path,
                               "ply\nformat ascii 1.0\nobj_info num_cols 2\nobj_info num_rows 2\n"
@@ -264,7 +258,7 @@ std::string Header(const std::string& fields, const std::string& size, const std
 }
 
 TEST(CloudLoaderTest, MalformedFilesGiveCleanErrorsNamingTheFile) {
-  const fs::path d = TempDir("bad");
+  const fs::path d = test_support::FreshTempDir("clouds_bad");
   std::string body12(12, '\0');
   const std::vector<Malformed> cases = {
       {"empty.pcd", "", "empty"},
@@ -328,7 +322,7 @@ TEST(CloudLoaderTest, EmptyCloudFileLoadsAsEmpty) {
 // Every truncation and a few thousand byte flips of valid files in each encoding must give either a
 // cloud or an error, never a crash (the failure modes of PCL #2122, #2138, #4958).
 TEST(CloudLoaderTest, TruncatedAndCorruptedFilesNeverCrash) {
-  const fs::path d = TempDir("flip");
+  const fs::path d = test_support::FreshTempDir("clouds_flip");
   const auto in = MakeOrganized();
   std::mt19937 rng(7);
   // PCL logs every rejected body; keep the test output readable.

@@ -5,21 +5,15 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include "tests/support/test_support.h"
 
 namespace perceptbench {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("pb_atomic_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 TEST(AtomicFileTest, WritesAndReplacesWholeFileCreatingParents) {
-  const fs::path d = TempDir("write");
+  const fs::path d = test_support::FreshTempDir("atomic_write");
   const std::string path = (d / "a" / "b" / "out.txt").string();
   ASSERT_TRUE(WriteFileAtomic(path, "first").ok());
   ASSERT_TRUE(WriteFileAtomic(path, "second, longer").ok());
@@ -39,7 +33,7 @@ TEST(AtomicFileTest, MissingFileIsNotFoundAndUnwritableDirIsIoError) {
 
 // A writer killed at random points leaves either the old complete file or the new one, never a mix.
 TEST(AtomicFileTest, KilledWriterNeverLeavesTornFile) {
-  const fs::path d = TempDir("kill");
+  const fs::path d = test_support::FreshTempDir("atomic_kill");
   const std::string path = (d / "result.csv").string();
   const std::string old_contents(1 << 20, 'a'), new_contents(1 << 20, 'b');
   ASSERT_TRUE(WriteFileAtomic(path, old_contents).ok());

@@ -9,11 +9,12 @@
 #include "datasets/scenes/tabletop.h"
 #include "renderers/sensors/lidar_model.h"
 #include "tests/datasets/scenes/scene_test_util.h"
+#include "tests/support/test_support.h"
 
 namespace perceptbench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 using testing::ModelFromMesh;
 using testing::PrimitiveModels;
 

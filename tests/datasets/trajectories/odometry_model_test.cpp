@@ -3,11 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include "tests/support/test_support.h"
 
 namespace perceptbench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 TEST(OdometryModelTest, DeltasDecomposeAMotionAsTable56) {
   // From (0, 0, 0) to (1, 1, pi/2): turn 45 degrees, drive sqrt(2), turn 45 degrees.

@@ -9,6 +9,7 @@
 #include "datasets/worlds/occupancy_grid.h"
 #include "datasets/worlds/path_planner.h"
 #include "tests/datasets/worlds/world_test_util.h"
+#include "tests/support/test_support.h"
 
 namespace perceptbench::worlds {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 using testing::DefaultBuilding;
 using testing::ShearedBuilding;
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 TEST(RoutesTest, TourKeepsClearOfWallsAndFurnitureAndVisitsEveryRoom) {
   for (const Building* b : {&DefaultBuilding(), &ShearedBuilding()}) {

@@ -10,11 +10,12 @@
 
 #include "datasets/core/rng.h"
 #include "experiments/evaluators/nearest_neighbor.h"
+#include "tests/support/test_support.h"
 
 namespace perceptbench::evaluators {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 double Deg(double d) { return d * kPi / 180.0; }
 

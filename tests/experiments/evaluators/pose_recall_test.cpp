@@ -6,12 +6,13 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include "tests/support/test_support.h"
 
 namespace perceptbench::evaluators {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kNaN;
 
 TEST(PoseRecallTest, BopThresholdsAreNumpyAranges) {
   const std::vector<double> mssd = BopMssdThresholds();

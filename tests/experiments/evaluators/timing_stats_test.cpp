@@ -5,11 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include "tests/support/test_support.h"
 
 namespace perceptbench::evaluators {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kNaN;
 
 TEST(TimingStatsTest, QuantileUsesNumpyLinearInterpolation) {
   // {1, 2, 3, 4}: q = 0.5 -> h = 3 * 0.5 = 1.5 -> x[1] + 0.5 (x[2] - x[1]) = 2 + 0.5 = 2.5.

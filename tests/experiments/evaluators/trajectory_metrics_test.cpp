@@ -3,11 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include "tests/support/test_support.h"
 
 namespace perceptbench::evaluators {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 // A wavy 3D path at `rate` Hz whose heading turns as it goes.
 Trajectory Wavy(int n, double rate) {

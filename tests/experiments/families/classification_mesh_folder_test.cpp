@@ -18,8 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// kSpec with <PATH> replaced by the mesh folder.
-constexpr const char* kSpec = R"(id: own_meshes
+// kMeshFolderSpec with <PATH> replaced by the mesh folder.
+constexpr const char* kMeshFolderSpec = R"(id: own_meshes
 title: own meshes
 task: classification
 paper: {citation: none}
@@ -69,7 +69,7 @@ class ClassificationMeshFolderTest : public ::testing::Test {
     ASSERT_TRUE(WriteFileAtomic((folder_ / "models.yaml").string(), text).ok());
   }
   std::string WriteSpec(const std::string& path) {
-    std::string text = kSpec;
+    std::string text = kMeshFolderSpec;
     text.replace(text.find("<PATH>"), 6, "\"" + path + "\"");
     const std::string spec = (dir_ / "spec.yaml").string();
     EXPECT_TRUE(WriteFileAtomic(spec, text).ok());

@@ -17,7 +17,7 @@ std::string WriteSpec(const std::string& name, const std::string& text) {
   return path;
 }
 
-constexpr const char* kSpec = R"(id: demo_table
+constexpr const char* kExampleSpec = R"(id: demo_table
 title: Demo
 task: render_check
 paper:
@@ -36,7 +36,7 @@ quick:
 )";
 
 TEST(ExperimentSpecTest, ReadsCommonKeysAndPublishedValues) {
-  auto spec = LoadExperimentSpec(WriteSpec("a.yaml", kSpec), false);
+  auto spec = LoadExperimentSpec(WriteSpec("a.yaml", kExampleSpec), false);
   ASSERT_TRUE(spec.ok()) << spec.status().message();
   EXPECT_EQ(spec->id, "demo_table");
   EXPECT_EQ(spec->seed, 7u);
@@ -48,7 +48,7 @@ TEST(ExperimentSpecTest, ReadsCommonKeysAndPublishedValues) {
 }
 
 TEST(ExperimentSpecTest, ReadsPaperMatricesWithEmptyCellsAndNamedValues) {
-  const std::string text = std::string(kSpec) +
+  const std::string text = std::string(kExampleSpec) +
                            "grid: [[0.42, x, null], [0.61, 0.71, 0.73]]\n"
                            "counts: {car: 8, pole: 2}\n"
                            "bad_counts: {car: 8, tractor: 1}\n";
@@ -81,7 +81,7 @@ TEST(ExperimentSpecTest, ReadsPaperMatricesWithEmptyCellsAndNamedValues) {
 }
 
 TEST(ExperimentSpecTest, QuickOverridesMergeAndChangeTheHash) {
-  const std::string path = WriteSpec("b.yaml", kSpec);
+  const std::string path = WriteSpec("b.yaml", kExampleSpec);
   auto full = LoadExperimentSpec(path, false);
   auto quick = LoadExperimentSpec(path, true);
   ASSERT_TRUE(full.ok() && quick.ok());
@@ -93,13 +93,13 @@ TEST(ExperimentSpecTest, QuickOverridesMergeAndChangeTheHash) {
 }
 
 TEST(ExperimentSpecTest, HashIgnoresKeyOrderAndCommentsButNotValuesOrSeed) {
-  auto a = LoadExperimentSpec(WriteSpec("c1.yaml", kSpec), false);
-  std::string reordered = std::string("# a comment\n") + kSpec;
+  auto a = LoadExperimentSpec(WriteSpec("c1.yaml", kExampleSpec), false);
+  std::string reordered = std::string("# a comment\n") + kExampleSpec;
   auto b = LoadExperimentSpec(WriteSpec("c2.yaml", reordered), false);
-  std::string changed = kSpec;
+  std::string changed = kExampleSpec;
   changed.replace(changed.find("repeats: 3"), 10, "repeats: 4");
   auto c = LoadExperimentSpec(WriteSpec("c3.yaml", changed), false);
-  auto d = LoadExperimentSpec(WriteSpec("c4.yaml", kSpec), false, 8);
+  auto d = LoadExperimentSpec(WriteSpec("c4.yaml", kExampleSpec), false, 8);
   ASSERT_TRUE(a.ok() && b.ok() && c.ok() && d.ok());
   EXPECT_EQ(a->config_hash, b->config_hash);
   EXPECT_NE(a->config_hash, c->config_hash);
@@ -107,8 +107,8 @@ TEST(ExperimentSpecTest, HashIgnoresKeyOrderAndCommentsButNotValuesOrSeed) {
 }
 
 TEST(ExperimentSpecTest, HashIgnoresReportOnlyKeys) {
-  auto a = LoadExperimentSpec(WriteSpec("r1.yaml", kSpec), false);
-  std::string retitled = kSpec;  // a corrected published value, another title, a note added later
+  auto a = LoadExperimentSpec(WriteSpec("r1.yaml", kExampleSpec), false);
+  std::string retitled = kExampleSpec;  // a corrected published value, another title, a note added later
   retitled.replace(retitled.find("value: 92.5"), 11, "value: 93.0");
   retitled.replace(retitled.find("title: Demo"), 11, "title: Another\nstand_in_note: a note added later");
   auto b = LoadExperimentSpec(WriteSpec("r2.yaml", retitled), false);
@@ -118,7 +118,7 @@ TEST(ExperimentSpecTest, HashIgnoresReportOnlyKeys) {
 }
 
 TEST(ExperimentSpecTest, StaleQuickOverrideIsAnError) {
-  std::string text = std::string(kSpec) + "  views: {level: 0}\n";
+  std::string text = std::string(kExampleSpec) + "  views: {level: 0}\n";
   auto spec = LoadExperimentSpec(WriteSpec("d.yaml", text), false);
   ASSERT_FALSE(spec.ok());
   EXPECT_NE(spec.status().message().find("quick.views: overrides a key the experiment does not have"), std::string::npos)
@@ -126,7 +126,7 @@ TEST(ExperimentSpecTest, StaleQuickOverrideIsAnError) {
 }
 
 TEST(ExperimentSpecTest, OversizedFileIsRejectedFromItsSizeBeforeReading) {
-  const std::string path = WriteSpec("huge.yaml", kSpec);
+  const std::string path = WriteSpec("huge.yaml", kExampleSpec);
   std::filesystem::resize_file(path, 256ull << 20);  // 256 MiB, sparse
   auto spec = LoadExperimentSpec(path, false);
   std::filesystem::remove(path);
@@ -136,14 +136,14 @@ TEST(ExperimentSpecTest, OversizedFileIsRejectedFromItsSizeBeforeReading) {
 }
 
 TEST(ExperimentSpecTest, SecondYamlDocumentIsAnError) {
-  auto spec = LoadExperimentSpec(WriteSpec("two_docs.yaml", std::string(kSpec) + "---\nid: other\n"), false);
+  auto spec = LoadExperimentSpec(WriteSpec("two_docs.yaml", std::string(kExampleSpec) + "---\nid: other\n"), false);
   ASSERT_FALSE(spec.ok());
   EXPECT_NE(spec.status().message().find("two_docs.yaml:18:1: a second YAML document"), std::string::npos)
       << spec.status().message();
 }
 
 TEST(ExperimentSpecTest, OverlongIdIsRejectedBeforeItNamesAFolder) {
-  std::string text = kSpec;
+  std::string text = kExampleSpec;
   text.replace(text.find("demo_table"), 10, std::string(300, 'a'));
   auto spec = LoadExperimentSpec(WriteSpec("long_id.yaml", text), false);
   ASSERT_FALSE(spec.ok());
@@ -163,7 +163,7 @@ TEST(ExperimentSpecTest, DeepNestingIsReportedAsSuch) {
 }
 
 TEST(ExperimentSpecTest, MergeKeyIsReportedAsUnsupported) {
-  const std::string text = std::string(kSpec) + "defaults: &d {instances_per_category: 5}\nmore:\n  <<: *d\n";
+  const std::string text = std::string(kExampleSpec) + "defaults: &d {instances_per_category: 5}\nmore:\n  <<: *d\n";
   auto spec = LoadExperimentSpec(WriteSpec("merge_key.yaml", text), false);
   ASSERT_FALSE(spec.ok());
   EXPECT_NE(spec.status().message().find("merge_key.yaml:19:3: more.<<: YAML merge keys ('<<') are not supported"),
@@ -173,7 +173,7 @@ TEST(ExperimentSpecTest, MergeKeyIsReportedAsUnsupported) {
 
 // paper.tables: a table the paper prints, column by column; the family that lays it out checks the keys.
 TEST(ExperimentSpecTest, ReadsPaperTablesColumnByColumn) {
-  std::string text = kSpec;
+  std::string text = kExampleSpec;
   const std::string tables = R"(  tables:
     - id: table1
       title: "Table I"
@@ -196,7 +196,7 @@ TEST(ExperimentSpecTest, ReadsPaperTablesColumnByColumn) {
 
   // A duplicate table id is reported at its position.
   const std::string twice = tables + "    - {id: table1, columns: [{key: a, values: [1]}]}\n";
-  text = kSpec;
+  text = kExampleSpec;
   text.insert(text.find("seed: 7"), twice);
   auto dup = LoadExperimentSpec(WriteSpec("tables_dup.yaml", text), false);
   ASSERT_FALSE(dup.ok());
@@ -205,7 +205,7 @@ TEST(ExperimentSpecTest, ReadsPaperTablesColumnByColumn) {
 }
 
 TEST(ExperimentSpecTest, BadIdAndMissingFileAreClear) {
-  std::string text = kSpec;
+  std::string text = kExampleSpec;
   text.replace(0, 14, "id: Demo-Table");
   auto spec = LoadExperimentSpec(WriteSpec("e.yaml", text), false);
   ASSERT_FALSE(spec.ok());

@@ -12,7 +12,7 @@
 namespace perceptbench {
 namespace {
 
-Sample CloudSample(const std::string& id, int points) {
+Sample CacheCloudSample(const std::string& id, int points) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
   for (int i = 0; i < points; ++i) {
     pcl::PointXYZRGB p;
@@ -72,7 +72,7 @@ TEST(DescriptorTest, RowsAreRowMajorWithOptionalKeypoints) {
 TEST(ExtractionCacheTest, ComputesOncePerSampleAndParams) {
   ExtractionCache cache;
   CountingExtractor a(1.0f, 4), b(2.0f, 4);
-  const Sample s = CloudSample("s", 5), t = CloudSample("t", 7);
+  const Sample s = CacheCloudSample("s", 5), t = CacheCloudSample("t", 7);
   StageTimes first, second;
   auto a1 = cache.Get(a, s, &first);
   auto a2 = cache.Get(a, s, &second);
@@ -93,7 +93,7 @@ TEST(ExtractionCacheTest, ComputesOncePerSampleAndParams) {
 TEST(ExtractionCacheTest, FailuresAreCachedWithTheirMessage) {
   ExtractionCache cache;
   CountingExtractor a(1.0f, 4);
-  const Sample tiny = CloudSample("tiny", 1);
+  const Sample tiny = CacheCloudSample("tiny", 1);
   auto once = cache.Get(a, tiny, nullptr);
   auto twice = cache.Get(a, tiny, nullptr);
   ASSERT_FALSE(once.ok());
@@ -111,7 +111,7 @@ TEST(ExtractionCacheTest, CachingExtractorServesTheInnerValues) {
   EXPECT_EQ(cached->ParamsKey(), inner->ParamsKey());
   EXPECT_EQ(WithCache(cached, cache), cached);  // not wrapped twice
   EXPECT_EQ(WithCache<Descriptor>(inner, nullptr), inner);
-  const Sample s = CloudSample("s", 4);
+  const Sample s = CacheCloudSample("s", 4);
   for (int i = 0; i < 3; ++i) {
     auto d = cached->Extract(s, nullptr);
     ASSERT_TRUE(d.ok());
@@ -125,7 +125,7 @@ TEST(ExtractionCacheTest, ConcurrentLookupsOfOneKeyComputeOnce) {
   ExtractionCache cache;
   CountingExtractor a(1.0f, 64);
   std::vector<Sample> samples;
-  for (int i = 0; i < 8; ++i) samples.push_back(CloudSample("s" + std::to_string(i), 10 + i));
+  for (int i = 0; i < 8; ++i) samples.push_back(CacheCloudSample("s" + std::to_string(i), 10 + i));
   std::vector<std::thread> threads;
   for (int t = 0; t < 4; ++t) {
     threads.emplace_back([&]() {
@@ -142,7 +142,7 @@ TEST(ExtractionCacheTest, ConcurrentLookupsOfOneKeyComputeOnce) {
 
 TEST(ExtractionCacheTest, TheMemoryBoundDropsTheLeastRecentlyUsed) {
   CountingExtractor a(1.0f, 1000);  // ~4 kB per value
-  const Sample s0 = CloudSample("s0", 2), s1 = CloudSample("s1", 3), s2 = CloudSample("s2", 4);
+  const Sample s0 = CacheCloudSample("s0", 2), s1 = CacheCloudSample("s1", 3), s2 = CacheCloudSample("s2", 4);
   ExtractionCache::Options options;
   options.max_bytes = 10000;  // room for two values
   ExtractionCache cache(options);

@@ -28,7 +28,7 @@ std::vector<std::string> EstimatorNames() { return testing::BuiltinRegistries().
 /// proper is measured by the experiments (p01: MSSD <= 0.1 d).
 constexpr double kAdiFractionOfDiameter = 0.2;
 
-void ExpectSameResult(const RecognitionResult& a, const RecognitionResult& b, const std::string& what) {
+void ExpectSamePoseResult(const RecognitionResult& a, const RecognitionResult& b, const std::string& what) {
   EXPECT_EQ(a.status.code(), b.status.code()) << what;
   EXPECT_EQ(a.status.message(), b.status.message()) << what;
   ASSERT_EQ(a.hypotheses.size(), b.hypotheses.size()) << what;
@@ -133,8 +133,8 @@ TEST_P(PoseEstimatorConformanceTest, IsDeterministic) {
   ASSERT_NE(b, nullptr);
   for (const testing::ConformanceView& test : data_->held_out) {
     const RecognitionResult first = a->Recognize(test.labeled.sample);
-    ExpectSameResult(first, a->Recognize(test.labeled.sample), test.labeled.sample.id + " twice");
-    ExpectSameResult(first, b->Recognize(test.labeled.sample), test.labeled.sample.id + " other instance");
+    ExpectSamePoseResult(first, a->Recognize(test.labeled.sample), test.labeled.sample.id + " twice");
+    ExpectSamePoseResult(first, b->Recognize(test.labeled.sample), test.labeled.sample.id + " other instance");
   }
 }
 
@@ -152,7 +152,7 @@ TEST_P(PoseEstimatorConformanceTest, ConcurrentRecognizeMatchesSequential) {
     });
   }
   for (auto& t : threads) t.join();
-  for (size_t i = 0; i < tests.size(); ++i) ExpectSameResult(sequential[i], parallel[i], tests[i].labeled.sample.id);
+  for (size_t i = 0; i < tests.size(); ++i) ExpectSamePoseResult(sequential[i], parallel[i], tests[i].labeled.sample.id);
 }
 
 TEST_P(PoseEstimatorConformanceTest, UnusableCloudsGiveAnErrorStatusNotACrash) {
@@ -191,7 +191,7 @@ TEST_P(PoseEstimatorConformanceTest, BadTrainingSetsAreRejectedAndKeepThePreviou
   duplicate.models.push_back(duplicate.models.front());
   EXPECT_FALSE(m->Train(duplicate).ok()) << "duplicate model ids were accepted";
 
-  ExpectSameResult(before, m->Recognize(probe), "after rejected Train calls");
+  ExpectSamePoseResult(before, m->Recognize(probe), "after rejected Train calls");
 }
 
 TEST_P(PoseEstimatorApiConformanceTest, ParamsSurviveAJsonRoundTrip) {
@@ -232,11 +232,11 @@ TEST_P(PoseEstimatorApiConformanceTest, UnknownMethodNamesListTheValidOnes) {
   }
 }
 
-std::string ParamName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+std::string PoseParamName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 INSTANTIATE_TEST_SUITE_P(AllPoseEstimators, PoseEstimatorApiConformanceTest, ::testing::ValuesIn(EstimatorNames()),
-                         ParamName);
+                         PoseParamName);
 INSTANTIATE_TEST_SUITE_P(AllPoseEstimators, PoseEstimatorConformanceTest, ::testing::ValuesIn(EstimatorNames()),
-                         ParamName);
+                         PoseParamName);
 
 }  // namespace
 }  // namespace perceptbench

@@ -28,7 +28,7 @@ constexpr double kMaxMeanVertexToSurfaceM = 0.003;   // accuracy: mean vertex-to
 constexpr double kMaxMeanSurfaceToVertexM = 0.015;   // completeness: mean surface-to-nearest-vertex, 15 mm
                                                      // (admits a GNG with ~1-2 cm neuron spacing)
 
-void ExpectSameResult(const ReconstructionResult& a, const ReconstructionResult& b, const std::string& what) {
+void ExpectSameSurfaceResult(const ReconstructionResult& a, const ReconstructionResult& b, const std::string& what) {
   EXPECT_EQ(a.status.code(), b.status.code()) << what;
   EXPECT_EQ(a.status.message(), b.status.message()) << what;
   EXPECT_EQ(a.mesh.vertices, b.mesh.vertices) << what;
@@ -110,8 +110,8 @@ TEST_P(SurfaceReconstructorConformanceTest, IsDeterministic) {
   ASSERT_NE(b, nullptr);
   for (const Sample& view : views_) {
     const ReconstructionResult first = a->Reconstruct(view);
-    ExpectSameResult(first, a->Reconstruct(view), view.id + " twice");
-    ExpectSameResult(first, b->Reconstruct(view), view.id + " other instance");
+    ExpectSameSurfaceResult(first, a->Reconstruct(view), view.id + " twice");
+    ExpectSameSurfaceResult(first, b->Reconstruct(view), view.id + " other instance");
   }
 }
 
@@ -128,7 +128,7 @@ TEST_P(SurfaceReconstructorConformanceTest, ConcurrentReconstructMatchesSequenti
     });
   }
   for (auto& t : threads) t.join();
-  for (size_t i = 0; i < views_.size(); ++i) ExpectSameResult(sequential[i], parallel[i], views_[i].id);
+  for (size_t i = 0; i < views_.size(); ++i) ExpectSameSurfaceResult(sequential[i], parallel[i], views_[i].id);
 }
 
 TEST_P(SurfaceReconstructorApiConformanceTest, UnusableCloudsGiveAnErrorStatusNotACrash) {
@@ -183,11 +183,11 @@ TEST_P(SurfaceReconstructorApiConformanceTest, UnknownMethodNamesListTheValidOne
   }
 }
 
-std::string ParamName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+std::string SurfaceParamName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 INSTANTIATE_TEST_SUITE_P(AllSurfaceReconstructors, SurfaceReconstructorApiConformanceTest,
-                         ::testing::ValuesIn(ReconstructorNames()), ParamName);
+                         ::testing::ValuesIn(ReconstructorNames()), SurfaceParamName);
 INSTANTIATE_TEST_SUITE_P(AllSurfaceReconstructors, SurfaceReconstructorConformanceTest,
-                         ::testing::ValuesIn(ReconstructorNames()), ParamName);
+                         ::testing::ValuesIn(ReconstructorNames()), SurfaceParamName);
 
 }  // namespace
 }  // namespace perceptbench

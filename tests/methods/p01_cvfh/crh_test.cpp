@@ -10,11 +10,12 @@
 #include "methods/api/oriented_cloud.h"
 #include "methods/p01_cvfh/cvfh.h"
 #include "tests/methods/conformance/conformance_data.h"
+#include "tests/support/test_support.h"
 
 namespace perceptbench::p01 {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 double AngleDiffDeg(double a_rad, double b_rad) {
   double d = std::fmod(std::abs(a_rad - b_rad), 2 * kPi);

@@ -12,12 +12,13 @@
 #include "experiments/evaluators/pose_metrics.h"
 #include "methods/register_builtin.h"
 #include "tests/methods/conformance/conformance_data.h"
+#include "tests/support/test_support.h"
 
 namespace perceptbench::p01 {
 namespace {
 
 using nlohmann::json;
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 const testing::ConformanceData& Data() {
   const auto& data = testing::ConformanceViews();

@@ -18,11 +18,12 @@
 #include "renderers/osmesa/osmesa_renderer.h"
 #include "renderers/views/organized_cloud.h"
 #include "renderers/views/view_sampling.h"
+#include "tests/support/test_support.h"
 
 namespace perceptbench::p01 {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 /// Views of `category` variant 0 from an icosahedron (vertices or faces) at 0.8 m, 320 x 240.
 struct Views {

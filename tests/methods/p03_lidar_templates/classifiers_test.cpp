@@ -20,12 +20,12 @@ using p03::testing::Apply;
 using p03::testing::SegmentSample;
 using p03::testing::YawOffset;
 
-struct Shape {
+struct P03Shape {
   std::string label;
   Cloud cloud;  // world frame, ground at z = 0
 };
 
-std::vector<Shape> Shapes() {
+std::vector<P03Shape> Shapes() {
   return {{"car", p03::testing::CarLike(0.15)},
           {"pole", p03::testing::Pole()},
           {"wall", p03::testing::Wall(0.2)},
@@ -33,9 +33,9 @@ std::vector<Shape> Shapes() {
 }
 
 /// Templates: each shape at 3 yaws (0, 120, 240 deg), seen by a sensor 10 m away, with pose.
-std::vector<LabeledSample> Training() {
+std::vector<LabeledSample> P03Training() {
   std::vector<LabeledSample> out;
-  for (const Shape& s : Shapes()) {
+  for (const P03Shape& s : Shapes()) {
     for (int k = 0; k < 3; ++k) {
       const Cloud world = Apply(s.cloud, YawOffset(k * 2 * M_PI / 3, Eigen::Vector3d(10, 0, 0)));
       const Eigen::Isometry3d T_world_sensor = YawOffset(0.0, Eigen::Vector3d(0, 0, 1.8));
@@ -49,7 +49,7 @@ std::vector<LabeledSample> Training() {
 /// sensor with another pose.
 std::vector<LabeledSample> Tests() {
   std::vector<LabeledSample> out;
-  for (const Shape& s : Shapes()) {
+  for (const P03Shape& s : Shapes()) {
     const Cloud world = Apply(s.cloud, YawOffset(2 * M_PI / 3 + 8 * M_PI / 180, Eigen::Vector3d(25, -6, 0.5)));
     const Eigen::Isometry3d T_world_sensor = YawOffset(0.5, Eigen::Vector3d(14, -2, 2.3));
     out.push_back({SegmentSample(s.label + "/test", world, T_world_sensor, true, 0.5), s.label});
@@ -57,7 +57,7 @@ std::vector<LabeledSample> Tests() {
   return out;
 }
 
-std::unique_ptr<ObjectClassifier> Make(const std::string& name, const json& params) {
+std::unique_ptr<ObjectClassifier> MakeP03Classifier(const std::string& name, const json& params) {
   Registries registries;
   RegisterBuiltinMethods(registries);
   auto made = registries.classifiers.Create(name, params);
@@ -66,7 +66,7 @@ std::unique_ptr<ObjectClassifier> Make(const std::string& name, const json& para
 }
 
 void ExpectAllCorrect(ObjectClassifier& m, const std::vector<std::string>& stages) {
-  ASSERT_TRUE(m.Train(Training()).ok());
+  ASSERT_TRUE(m.Train(P03Training()).ok());
   for (const LabeledSample& t : Tests()) {
     const ClassificationResult r = m.Classify(t.sample);
     ASSERT_TRUE(r.status.ok()) << t.sample.id << ": " << r.status.message();
@@ -81,7 +81,7 @@ class P03TemplateIcpVariantTest : public ::testing::TestWithParam<std::pair<std:
 
 TEST_P(P03TemplateIcpVariantTest, ClassifiesTheToySet) {
   const auto [alignment, residual] = GetParam();
-  auto m = Make("p03_template_icp", json{{"alignment", alignment}, {"residual", residual}, {"voxel_leaf_m", 0.2}});
+  auto m = MakeP03Classifier("p03_template_icp", json{{"alignment", alignment}, {"residual", residual}, {"voxel_leaf_m", 0.2}});
   ASSERT_NE(m, nullptr);
   std::vector<std::string> stages = {"prealign", "score", "search"};
   if (alignment != "none") stages.push_back("icp");
@@ -96,9 +96,9 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return info.param.first + "_" + info.param.second; });
 
 TEST(P03TemplateIcpTest, NearestTemplateAndResidualAreReported) {
-  auto m = Make("p03_template_icp", json::object());
+  auto m = MakeP03Classifier("p03_template_icp", json::object());
   ASSERT_NE(m, nullptr);
-  ASSERT_TRUE(m->Train(Training()).ok());
+  ASSERT_TRUE(m->Train(P03Training()).ok());
   const ClassificationResult r = m->Classify(Tests()[0].sample);  // the car
   ASSERT_TRUE(r.status.ok()) << r.status.message();
   EXPECT_EQ(r.ranking[0].nearest_id, "car/train_1");  // 8 deg from the 120 deg template
@@ -110,9 +110,9 @@ TEST(P03TemplateIcpTest, Icp2dUsesTheGivenGroundHeight) {
   // Same test segment, ground height off by 1 m: the ICP 2D residual to the right template grows
   // (z is not optimised), while ICP 2.5D absorbs it.
   auto residual = [](const std::string& alignment, double ground) {
-    auto m = Make("p03_template_icp", json{{"alignment", alignment}, {"voxel_leaf_m", 0.2}});
-    EXPECT_TRUE(m->Train(Training()).ok());
-    const Shape car = Shapes()[0];
+    auto m = MakeP03Classifier("p03_template_icp", json{{"alignment", alignment}, {"voxel_leaf_m", 0.2}});
+    EXPECT_TRUE(m->Train(P03Training()).ok());
+    const P03Shape car = Shapes()[0];
     const Cloud world = Apply(car.cloud, YawOffset(2 * M_PI / 3, Eigen::Vector3d(25, -6, 0.5)));
     const ClassificationResult r =
         m->Classify(SegmentSample("car", world, YawOffset(0.5, Eigen::Vector3d(14, -2, 2.3)), true, ground));
@@ -127,14 +127,14 @@ TEST(P03TemplateIcpTest, Icp2dUsesTheGivenGroundHeight) {
 }
 
 TEST(P03GlobalPcaTest, ClassifiesTheToySet) {
-  auto m = Make("p03_global_pca", json::object());
+  auto m = MakeP03Classifier("p03_global_pca", json::object());
   ASSERT_NE(m, nullptr);
   ExpectAllCorrect(*m, {"descriptor", "search"});
 }
 
 TEST(P03SpinImagesTest, ClassifiesTheToySetAtThePaperScale) {
   // Sec. V-B.2: 16 x 16 over 5 m, regions 30 cm apart, K = 3.
-  auto m = Make("p03_spin_images", json{{"support_m", 5.0}, {"keypoint_spacing_m", 0.3}});
+  auto m = MakeP03Classifier("p03_spin_images", json{{"support_m", 5.0}, {"keypoint_spacing_m", 0.3}});
   ASSERT_NE(m, nullptr);
   ExpectAllCorrect(*m, {"descriptor", "search"});
   auto* spin = dynamic_cast<SpinImagesClassifier*>(m.get());
@@ -146,7 +146,7 @@ TEST(P03SpinImagesTest, ClassifiesTheToySetAtThePaperScale) {
 }
 
 TEST(P03SpinImagesTest, DefaultScaleComesFromTheTrainingSet) {
-  auto m = Make("p03_spin_images", json::object());
+  auto m = MakeP03Classifier("p03_spin_images", json::object());
   ASSERT_NE(m, nullptr);
   ExpectAllCorrect(*m, {"descriptor", "search"});
   auto* spin = dynamic_cast<SpinImagesClassifier*>(m.get());
@@ -156,7 +156,7 @@ TEST(P03SpinImagesTest, DefaultScaleComesFromTheTrainingSet) {
 
 TEST(P03FpfhTest, ClassifiesTheToySetAtThePaperScale) {
   // Sec. V-B.3: 5 m spheres on the cloud subsampled to 30 cm, K = 3.
-  auto m = Make("p03_fpfh", json{{"radius_m", 5.0}, {"subsample_spacing_m", 0.3}});
+  auto m = MakeP03Classifier("p03_fpfh", json{{"radius_m", 5.0}, {"subsample_spacing_m", 0.3}});
   ASSERT_NE(m, nullptr);
   ExpectAllCorrect(*m, {"descriptor", "search"});
 }

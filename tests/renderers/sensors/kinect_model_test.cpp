@@ -7,13 +7,14 @@
 
 #include "datasets/procedural/primitives.h"
 #include "datasets/raycast/ray_caster.h"
+#include "tests/support/test_support.h"
 
 namespace perceptbench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
-Pose Translation(double x, double y, double z) {
+Pose KinectTranslation(double x, double y, double z) {
   Pose T = Pose::Identity();
   T.translation() = Eigen::Vector3d(x, y, z);
   return T;
@@ -33,7 +34,7 @@ RenderedView CleanView(const std::vector<std::pair<const Mesh*, Pose>>& items, c
 
 RenderedView PlaneAt(double z, const CameraIntrinsics& K, double tilt_rad = 0.0) {
   static const Mesh plane = procedural::MakePlane(40, 40);
-  Pose T = Translation(0, 0, z);
+  Pose T = KinectTranslation(0, 0, z);
   T.rotate(Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitY()));
   return CleanView({{&plane, T}}, K);
 }
@@ -229,7 +230,7 @@ TEST(KinectModelTest, ProjectorShadowFallsOnTheCorrectSide) {
   const Mesh box = procedural::MakeBox(0.3, 0.3, 0.2);
   const Mesh wall = procedural::MakePlane(10, 10);
   const CameraIntrinsics K = CameraIntrinsics::KinectV1();
-  const RenderedView clean = CleanView({{&box, Translation(0, 0, 1.0)}, {&wall, Translation(0, 0, 2.0)}}, K);
+  const RenderedView clean = CleanView({{&box, KinectTranslation(0, 0, 1.0)}, {&wall, KinectTranslation(0, 0, 2.0)}}, K);
   KinectNoiseParams p;
   p.lateral_noise = p.axial_noise = p.quantize_disparity = false;
   const auto out = ApplyKinectNoise(clean, p, 9);
@@ -271,7 +272,7 @@ TEST(KinectModelTest, DeterministicForASeedAndSeedsDiffer) {
   const Mesh sphere = procedural::MakeIcosphere(0.3, 4);
   const Mesh wall = procedural::MakePlane(10, 10);
   const CameraIntrinsics K = CameraIntrinsics::KinectV1(320, 240);
-  const RenderedView clean = CleanView({{&sphere, Translation(0.1, 0, 1.2)}, {&wall, Translation(0, 0, 2.5)}}, K);
+  const RenderedView clean = CleanView({{&sphere, KinectTranslation(0.1, 0, 1.2)}, {&wall, KinectTranslation(0, 0, 2.5)}}, K);
   const auto a = ApplyKinectNoise(clean, KinectNoiseParams(), 123);
   const auto b = ApplyKinectNoise(clean, KinectNoiseParams(), 123);
   const auto c = ApplyKinectNoise(clean, KinectNoiseParams(), 124);

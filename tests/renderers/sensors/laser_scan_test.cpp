@@ -5,11 +5,12 @@
 #include <cmath>
 
 #include "datasets/procedural/primitives.h"
+#include "tests/support/test_support.h"
 
 namespace perceptbench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 // A closed 4 m x 6 m x 3 m box around the origin: from the centre, the wall at angle a is
 // min(2 / |cos a|, 3 / |sin a|) away.

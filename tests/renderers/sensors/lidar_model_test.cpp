@@ -7,13 +7,14 @@
 #include <set>
 
 #include "datasets/procedural/primitives.h"
+#include "tests/support/test_support.h"
 
 namespace perceptbench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
-Pose Translation(double x, double y, double z) {
+Pose LidarTranslation(double x, double y, double z) {
   Pose T = Pose::Identity();
   T.translation() = Eigen::Vector3d(x, y, z);
   return T;
@@ -81,7 +82,7 @@ TEST(LidarModelTest, Hdl64eBeamTables) {
 // Inside a closed room every beam returns: 64 rings, the specified elevations, full azimuth coverage.
 TEST(LidarModelTest, RingCountAndElevationsAsSpecified) {
   const Mesh room = procedural::MakeBox(60, 60, 30);  // walls seen from inside (two-sided hits)
-  const RayCaster rc = Build({{&room, Translation(0, 0, 0)}});
+  const RayCaster rc = Build({{&room, LidarTranslation(0, 0, 0)}});
   for (auto layout : {LidarParams::BeamLayout::kHdl64eUniformBlocks, LidarParams::BeamLayout::kHdl64eUtexasCalibration}) {
     LidarParams p = Noiseless(0.5);
     p.layout = layout;
@@ -118,7 +119,7 @@ TEST(LidarModelTest, GroundRangesMatchAnalyticValuesAndMaxRange) {
   const double h = 1.73;
   LidarParams p = Noiseless(2.0);
   const auto beams = LidarBeamTable(p);
-  Pose T = Translation(3, -2, h);
+  Pose T = LidarTranslation(3, -2, h);
   T.rotate(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ()));  // yaw does not matter on flat ground
   const auto scan = ScanLidar(rc, T, p, 1);
   ASSERT_TRUE(scan.ok());
@@ -149,7 +150,7 @@ TEST(LidarModelTest, GroundRangesMatchAnalyticValuesAndMaxRange) {
 
 TEST(LidarModelTest, RangeNoiseSigmaAndInstanceIds) {
   const Mesh wall = procedural::MakeBox(0.2, 40, 40);
-  const RayCaster rc = Build({{&wall, Translation(10.1, 0, 0)}});  // wall face at x = 10
+  const RayCaster rc = Build({{&wall, LidarTranslation(10.1, 0, 0)}});  // wall face at x = 10
   LidarParams p;
   p.azimuth_step_deg = 0.09;
   const auto scan = ScanLidar(rc, Pose::Identity(), p, 77);
@@ -176,8 +177,8 @@ TEST(LidarModelTest, RangeNoiseSigmaAndInstanceIds) {
 TEST(LidarModelTest, DeterministicAndIndependentOfThreadCount) {
   const Mesh ground = procedural::MakePlane(300, 300);
   const Mesh car = procedural::MakeBox(4.0, 1.8, 1.5);
-  const RayCaster rc = Build({{&ground, Pose::Identity()}, {&car, Translation(8, 3, 0.75)}});
-  const Pose T = Translation(0, 0, 1.73);
+  const RayCaster rc = Build({{&ground, Pose::Identity()}, {&car, LidarTranslation(8, 3, 0.75)}});
+  const Pose T = LidarTranslation(0, 0, 1.73);
   const LidarParams p;  // defaults, with noise
   const auto a = ScanLidar(rc, T, p, 5);
   std::vector<LidarPoint> single;

@@ -18,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kSpec = R"(id: tiny_p03
+constexpr const char* kP03Spec = R"(id: tiny_p03
 title: tiny
 task: p03_lidar_classification
 paper: {citation: none}
@@ -60,7 +60,7 @@ class P03FamilyTest : public ::testing::Test {
 };
 
 TEST_F(P03FamilyTest, PlansOneTrialPerSegmentWithFoldsInTheIds) {
-  auto plan = Plan(Write(kSpec, "field"));
+  auto plan = Plan(Write(kP03Spec, "field"));
   ASSERT_TRUE(plan.ok()) << plan.status().message();
   const auto& ids = (*plan)->TrialIds();
   ASSERT_EQ(ids.size(), 12u);
@@ -72,7 +72,7 @@ TEST_F(P03FamilyTest, PlansOneTrialPerSegmentWithFoldsInTheIds) {
 }
 
 TEST_F(P03FamilyTest, SweepPrefixesTheTrainingConditionAndRealCloudsAddTrials) {
-  auto plan = Plan(Write(kSpec, "cad",
+  auto plan = Plan(Write(kP03Spec, "cad",
                          "sweep: {gap: [0, 1], components: [density]}\nreal_clouds: [{name: car6, label: car}]\n"));
   ASSERT_TRUE(plan.ok()) << plan.status().message();
   const auto& ids = (*plan)->TrialIds();
@@ -83,17 +83,17 @@ TEST_F(P03FamilyTest, SweepPrefixesTheTrainingConditionAndRealCloudsAddTrials) {
 }
 
 TEST_F(P03FamilyTest, RejectsBadKeys) {
-  EXPECT_FALSE(Plan(Write(kSpec, "web")).ok());
-  auto bad_class = Plan(Write(kSpec, "field", "real_clouds: [{name: car6, label: tractor}]\n"));
+  EXPECT_FALSE(Plan(Write(kP03Spec, "web")).ok());
+  auto bad_class = Plan(Write(kP03Spec, "field", "real_clouds: [{name: car6, label: tractor}]\n"));
   ASSERT_FALSE(bad_class.ok());
   EXPECT_NE(bad_class.status().message().find("unknown class"), std::string::npos) << bad_class.status().message();
-  std::string unknown_method = kSpec;
+  std::string unknown_method = kP03Spec;
   unknown_method.replace(unknown_method.find("label: vfh"), 10, "label: zzz");
   EXPECT_FALSE(Plan(Write(unknown_method, "field")).ok());  // the confusion table names 'vfh'
 }
 
 TEST_F(P03FamilyTest, RowsHoldOnlyTheDeclaredFields) {
-  auto plan = Plan(Write(kSpec, "cad", "real_clouds: [{name: car6, label: car}]\n"));
+  auto plan = Plan(Write(kP03Spec, "cad", "real_clouds: [{name: car6, label: car}]\n"));
   ASSERT_TRUE(plan.ok()) << plan.status().message();
   const kit::RowSchema* schema = (*plan)->RowFields();
   ASSERT_NE(schema, nullptr);
@@ -114,7 +114,7 @@ TEST_F(P03FamilyTest, CadTrainedRunEndToEnd) {
   o.out_root = (dir_ / "out").string();
   o.threads = 2;
   o.progress = Progress::Mode::kQuiet;
-  auto outcome = RunExperiment(Write(kSpec, "cad"), families_, o);
+  auto outcome = RunExperiment(Write(kP03Spec, "cad"), families_, o);
   ASSERT_TRUE(outcome.ok()) << outcome.status().message();
   EXPECT_EQ(outcome->planned, 12u);
   EXPECT_EQ(outcome->failed_rows, 0u);
@@ -143,7 +143,7 @@ TEST_F(P03FamilyTest, ClassifiesTheRealOutdoorClouds) {
   o.out_root = (dir_ / "real").string();
   o.progress = Progress::Mode::kQuiet;
   auto outcome = RunExperiment(
-      Write(kSpec, "cad", "real_clouds: [{name: car6, label: car}, {name: lamppost, label: pole}]\n"), families_, o);
+      Write(kP03Spec, "cad", "real_clouds: [{name: car6, label: car}, {name: lamppost, label: pole}]\n"), families_, o);
   ASSERT_TRUE(outcome.ok()) << outcome.status().message();
   EXPECT_EQ(outcome->planned, 14u);
   EXPECT_EQ(outcome->failed_rows, 0u);

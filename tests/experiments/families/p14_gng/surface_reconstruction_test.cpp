@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kSpec = R"(id: tiny_surface
+constexpr const char* kP14Spec = R"(id: tiny_surface
 title: tiny
 task: surface_reconstruction
 paper: {citation: none}
@@ -68,7 +68,7 @@ class SurfaceReconstructionTest : public ::testing::Test {
 };
 
 TEST_F(SurfaceReconstructionTest, ReconstructsScoresAndDrawsEveryTrial) {
-  auto outcome = RunExperiment(Write(kSpec), families_, Options("one"));
+  auto outcome = RunExperiment(Write(kP14Spec), families_, Options("one"));
   ASSERT_TRUE(outcome.ok()) << outcome.status().message();
   EXPECT_EQ(outcome->planned, 8u);  // 2 sweep values (protocol.sweep) x 2 noise levels x 2 models
   EXPECT_EQ(outcome->failed_rows, 0u);
@@ -111,7 +111,7 @@ TEST_F(SurfaceReconstructionTest, ReconstructsScoresAndDrawsEveryTrial) {
 }
 
 TEST_F(SurfaceReconstructionTest, ResultsDoNotDependOnThreads) {
-  const std::string spec = Write(kSpec);
+  const std::string spec = Write(kP14Spec);
   ASSERT_TRUE(RunExperiment(spec, families_, Options("one", 1)).ok());
   ASSERT_TRUE(RunExperiment(spec, families_, Options("two", 2)).ok());
   EXPECT_EQ(RowsWithoutTimings("one"), RowsWithoutTimings("two"));
@@ -124,11 +124,11 @@ TEST_F(SurfaceReconstructionTest, BadSpecsAreRejectedBeforeWork) {
     ASSERT_FALSE(r.ok()) << to;
     EXPECT_NE(r.status().message().find(msg), std::string::npos) << r.status().message();
   };
-  expect_error(kSpec, "name: pcl_greedy_projection", "name: gng_nope", "unknown surface_reconstruction method");
-  expect_error(kSpec, "params.search_radius_m\"", "params.no_such_param\"", "no_such_param");
-  expect_error(kSpec, "methods: [gp3]", "methods: [nobody]", "unknown label 'nobody'");
-  expect_error(kSpec, "added_sigma_mm: [0, 3]", "added_sigma_mm: [0, 0]", "duplicate value");
-  expect_error(kSpec, "categories: [box, bowl]", "categories: [box, spaceship]", "spaceship");
+  expect_error(kP14Spec, "name: pcl_greedy_projection", "name: gng_nope", "unknown surface_reconstruction method");
+  expect_error(kP14Spec, "params.search_radius_m\"", "params.no_such_param\"", "no_such_param");
+  expect_error(kP14Spec, "methods: [gp3]", "methods: [nobody]", "unknown label 'nobody'");
+  expect_error(kP14Spec, "added_sigma_mm: [0, 3]", "added_sigma_mm: [0, 0]", "duplicate value");
+  expect_error(kP14Spec, "categories: [box, bowl]", "categories: [box, spaceship]", "spaceship");
 }
 
 }  // namespace

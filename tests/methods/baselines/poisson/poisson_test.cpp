@@ -14,7 +14,7 @@ namespace {
 using nlohmann::json;
 
 /// A 10 cm square facing the camera at 0.8 m, tilted 0.3 rad about y, sampled every `step` metres.
-Sample PlaneSample(double step = 0.002) {
+Sample PoissonPlaneSample(double step = 0.002) {
   pcl::PointCloud<pcl::PointXYZRGB> cloud;
   for (double x = -0.05; x <= 0.05 + 1e-9; x += step) {
     for (double y = -0.05; y <= 0.05 + 1e-9; y += step) {
@@ -31,7 +31,7 @@ Sample PlaneSample(double step = 0.002) {
   return s;
 }
 
-double PlaneDistance(const Eigen::Vector3f& v) {
+double PoissonPlaneDistance(const Eigen::Vector3f& v) {
   const Eigen::Vector3f n(-std::sin(0.3f), 0.0f, std::cos(0.3f));
   return std::abs(n.dot(v - Eigen::Vector3f(0, 0, 0.8f)));
 }
@@ -39,13 +39,13 @@ double PlaneDistance(const Eigen::Vector3f& v) {
 TEST(PoissonTest, TrimmedSurfaceLiesOnThePlanePatch) {
   Result<std::unique_ptr<SurfaceReconstructor>> m = PoissonReconstructor::Create(json::object());
   ASSERT_TRUE(m.ok()) << m.status().message();
-  const ReconstructionResult r = m.value()->Reconstruct(PlaneSample());
+  const ReconstructionResult r = m.value()->Reconstruct(PoissonPlaneSample());
   ASSERT_TRUE(r.status.ok()) << r.status.message();
   ASSERT_TRUE(r.mesh.Validate().ok()) << r.mesh.Validate().message();
   EXPECT_GT(r.mesh.triangles.size(), 100u);
   double mean = 0;
   for (const auto& v : r.mesh.vertices) {
-    mean += PlaneDistance(v);
+    mean += PoissonPlaneDistance(v);
     // Trimmed to 5 mm of the samples: nothing beyond the patch's rim.
     EXPECT_LT(std::abs(v.y()), 0.05f + 0.007f);
   }
@@ -54,7 +54,7 @@ TEST(PoissonTest, TrimmedSurfaceLiesOnThePlanePatch) {
 }
 
 /// Points on the front half of a 4 cm sphere at 0.8 m (the half a camera at the origin sees).
-Sample HemisphereSample() {
+Sample PoissonHemisphereSample() {
   pcl::PointCloud<pcl::PointXYZRGB> cloud;
   for (int i = 0; i < 60; ++i) {
     for (int j = 0; j < 120; ++j) {
@@ -73,8 +73,8 @@ Sample HemisphereSample() {
 }
 
 TEST(PoissonTest, TrimmingRemovesTheInventedBackOfAPartialView) {
-  auto trimmed = PoissonReconstructor::Create(json::object()).value()->Reconstruct(HemisphereSample());
-  auto closed = PoissonReconstructor::Create(json{{"trim_distance_m", 0.0}}).value()->Reconstruct(HemisphereSample());
+  auto trimmed = PoissonReconstructor::Create(json::object()).value()->Reconstruct(PoissonHemisphereSample());
+  auto closed = PoissonReconstructor::Create(json{{"trim_distance_m", 0.0}}).value()->Reconstruct(PoissonHemisphereSample());
   ASSERT_TRUE(trimmed.status.ok() && closed.status.ok()) << closed.status.message();
   EXPECT_GT(closed.mesh.triangles.size(), trimmed.mesh.triangles.size());
   float back_closed = 0, back_trimmed = 0;  // deepest z behind the sphere's equator (z = 0.8)

@@ -36,7 +36,7 @@ pcl::PointCloud<pcl::PointXYZRGB> Blob(const Eigen::Vector3f& c, float r = 0.04f
   return cloud;
 }
 
-Sample MakeSample(const std::string& id, pcl::PointCloud<pcl::PointXYZRGB> cloud) {
+Sample MakePoseSample(const std::string& id, pcl::PointCloud<pcl::PointXYZRGB> cloud) {
   Sample s;
   s.id = id;
   s.cloud = std::make_shared<const pcl::PointCloud<pcl::PointXYZRGB>>(std::move(cloud));
@@ -72,12 +72,12 @@ TEST(VfhNnPoseTest, RecoversTheTrainingPoseAndFollowsATranslation) {
   T_cam_obj.translation() = Eigen::Vector3d(0.01, -0.02, 0.8);
   PoseTrainingSet training;
   training.models = {Model("blob"), Model("ball")};
-  training.views.push_back({"blob", MakeSample("blob/view_0", Blob({0, 0, 0.8f})), T_cam_obj});
+  training.views.push_back({"blob", MakePoseSample("blob/view_0", Blob({0, 0, 0.8f})), T_cam_obj});
   pcl::PointCloud<pcl::PointXYZRGB> ball;
   for (const auto& p : Blob({0, 0, 0.8f}, 0.06f)) {
     if (p.z < 0.8f - 1e-4f) ball.push_back(p);  // only the cap: a different shape
   }
-  training.views.push_back({"ball", MakeSample("ball/view_0", ball), Pose::Identity()});
+  training.views.push_back({"ball", MakePoseSample("ball/view_0", ball), Pose::Identity()});
 
   Result<std::unique_ptr<PoseEstimator>> made = VfhNnPoseEstimator::Create(json{{"max_hypotheses", 1}});
   ASSERT_TRUE(made.ok());
@@ -85,7 +85,7 @@ TEST(VfhNnPoseTest, RecoversTheTrainingPoseAndFollowsATranslation) {
   ASSERT_TRUE(m.Train(training).ok());
 
   // The same view again: the training pose exactly (up to float rounding of the centroid).
-  RecognitionResult same = m.Recognize(MakeSample("query_same", Blob({0, 0, 0.8f})));
+  RecognitionResult same = m.Recognize(MakePoseSample("query_same", Blob({0, 0, 0.8f})));
   ASSERT_TRUE(same.status.ok()) << same.status.message();
   ASSERT_EQ(same.hypotheses.size(), 1u);  // max_hypotheses
   EXPECT_EQ(same.hypotheses[0].model_id, "blob");
@@ -99,7 +99,7 @@ TEST(VfhNnPoseTest, RecoversTheTrainingPoseAndFollowsATranslation) {
 
   // Shifted sideways by 5 cm: VFH barely changes (viewpoint component only), the translation
   // follows the centroid.
-  RecognitionResult shifted = m.Recognize(MakeSample("query_shifted", Blob({0.05f, 0, 0.8f})));
+  RecognitionResult shifted = m.Recognize(MakePoseSample("query_shifted", Blob({0.05f, 0, 0.8f})));
   ASSERT_TRUE(shifted.status.ok()) << shifted.status.message();
   EXPECT_EQ(shifted.hypotheses[0].model_id, "blob");
   EXPECT_NEAR((shifted.hypotheses[0].T_cam_obj.translation() - T_cam_obj.translation()).x(), 0.05, 1e-5);
@@ -117,7 +117,7 @@ TEST(VfhNnPoseTest, TrainingErrorsNameTheViewOrModel) {
   bad_pose.models = {Model("blob")};
   Pose nan_pose = Pose::Identity();
   nan_pose.translation().x() = std::nan("");
-  bad_pose.views.push_back({"blob", MakeSample("v0", Blob({0, 0, 0.8f})), nan_pose});
+  bad_pose.views.push_back({"blob", MakePoseSample("v0", Blob({0, 0, 0.8f})), nan_pose});
   EXPECT_EQ(made.value()->Train(bad_pose).message(),
             "pcl_vfh_nn_pose: training view 0 of 1 (\"v0\", model \"blob\"): non-finite T_cam_obj");
 }

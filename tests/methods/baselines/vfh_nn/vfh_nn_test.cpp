@@ -58,7 +58,7 @@ Sample MakeSample(const std::string& id, pcl::PointCloud<pcl::PointXYZRGB> cloud
   return s;
 }
 
-double BlockSum(const std::vector<float>& h, int begin, int end) {
+double VfhBlockSum(const std::vector<float>& h, int begin, int end) {
   return std::accumulate(h.begin() + begin, h.begin() + end, 0.0);
 }
 
@@ -117,9 +117,9 @@ TEST(ComputeVfhTest, HasPclsBinLayoutAndNormalisation) {
   ASSERT_EQ(h.value().size(), 308u);
   // normalize_bins: f1, f2, f3 each sum to 100 * n / (n - 1) (PCL divides by n - 1), the viewpoint
   // block to exactly 100; without fill_size_component the shape-distribution block stays 0.
-  for (int block = 0; block < 3; ++block) EXPECT_NEAR(BlockSum(h.value(), 45 * block, 45 * block + 45), 100.0, 1.0);
-  EXPECT_EQ(BlockSum(h.value(), 135, 180), 0.0);
-  EXPECT_NEAR(BlockSum(h.value(), 180, 308), 100.0, 1e-3);
+  for (int block = 0; block < 3; ++block) EXPECT_NEAR(VfhBlockSum(h.value(), 45 * block, 45 * block + 45), 100.0, 1.0);
+  EXPECT_EQ(VfhBlockSum(h.value(), 135, 180), 0.0);
+  EXPECT_NEAR(VfhBlockSum(h.value(), 180, 308), 100.0, 1e-3);
   for (const char* stage : {"sanitize", "downsample", "normals", "descriptor"}) {
     EXPECT_TRUE(times.Has(stage)) << stage;
   }
@@ -128,7 +128,7 @@ TEST(ComputeVfhTest, HasPclsBinLayoutAndNormalisation) {
   with_size.fill_size_component = true;
   Result<std::vector<float>> hs = ComputeVfh(MakeSample("sphere", SphereCap()), with_size, nullptr);
   ASSERT_TRUE(hs.ok());
-  EXPECT_NEAR(BlockSum(hs.value(), 135, 180), 100.0, 1.0);
+  EXPECT_NEAR(VfhBlockSum(hs.value(), 135, 180), 100.0, 1.0);
 }
 
 TEST(ComputeVfhTest, NanPaddingAndAWrongIsDenseFlagDoNotChangeTheDescriptor) {
