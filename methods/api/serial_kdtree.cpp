@@ -119,6 +119,18 @@ float SerialKdTree<PointT>::NearestSquaredDistance(const Eigen::Vector3f& query)
   return result.worstDist();
 }
 
+template <typename PointT>
+bool SerialKdTree<PointT>::Nearest(const Eigen::Vector3f& query, int* index, float* squared_distance) const {
+  if (index_ == nullptr || index_->tree == nullptr || !query.allFinite()) return false;
+  flann::KNNSimpleResultSet<float> result(1);
+  index_->tree->findNeighbors(result, query.data(), index_->params);
+  if (!result.full()) return false;
+  size_t row = 0;
+  result.copy(&row, squared_distance, 1);
+  *index = index_->cloud_index[row];
+  return true;
+}
+
 template class SerialKdTree<pcl::PointXYZ>;
 template class SerialKdTree<pcl::PointNormal>;
 

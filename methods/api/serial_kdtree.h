@@ -56,6 +56,11 @@ class SerialKdTree : public pcl::search::KdTree<PointT> {
   /// scoring: no vectors).
   float NearestSquaredDistance(const Eigen::Vector3f& query) const;
 
+  /// The nearest indexed point: its index into the input cloud and squared distance (m^2). False for an
+  /// empty index or a non-finite query. The same neighbour as nearestKSearch with k = 1 and as
+  /// pcl::KdTreeFLANN (FLANN keeps the first point found at the smallest distance), without vectors.
+  bool Nearest(const Eigen::Vector3f& query, int* index, float* squared_distance) const;
+
   /// Number of indexed points.
   size_t size() const;
 
