@@ -1,7 +1,6 @@
 // Template alignment of paper p03, Sec. IV-A (pre-alignment + ICP with 6, 4, 3 or 0 DOF) and the shape
 // metrics of Sec. IV-B (Eq. 1 ICP residual, Eq. 2 symmetric point-count-normalised residual).
-// PCL-light header: the registration code (pcl::registration::TransformationEstimationLM with
-// WarpPointRigid6D / a 4-DOF warp / WarpPointRigid3D) is in alignment.cpp.
+// PCL-light header: the ICP itself is methods/common/icp.h (LM over 6 / 4 / 3-DOF warps).
 #pragma once
 
 #include <Eigen/Core>
@@ -9,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "methods/common/icp.h"
 #include "methods/p03_lidar_templates/segment.h"
 
 namespace perceptbench::p03 {
@@ -42,18 +42,13 @@ inline std::vector<std::pair<Residual, const char*>> EnumNames(Residual) {
 Eigen::Vector3d PrealignOffset(const Cloud& cloud, double ground_z_m, Alignment alignment);
 /// `cloud` translated by `offset` (metres).
 Cloud::Ptr Translated(const Cloud& cloud, const Eigen::Vector3d& offset);
-/// `cloud` mapped by the rigid transform T (4x4, metres).
-Cloud::Ptr Transformed(const Cloud& cloud, const Eigen::Matrix4d& T);
 
 /// ICP settings the paper leaves open (Sec. IV-A lists selection / matching / weighting / rejection /
-/// error metric / minimisation, but no iteration count or convergence test).
+/// error metric / minimisation, but no iteration count or convergence test). The criteria's defaults
+/// are p03's (30 iterations, 0.1 mm / 1e-4 rad steps, 1e-3 relative MSE, every pair kept: the paper's
+/// "rejection: none").
 struct IcpSettings {
-  int max_iterations = 30;              // outer ICP iterations (nearest neighbours re-found each time)
-  double translation_epsilon_m = 1e-4;  // converged when an iteration moves less than this ...
-  double rotation_epsilon_rad = 1e-4;   // ... and rotates less than this
-  double mse_relative_epsilon = 1e-3;   // ... or the mean squared pair distance changed by less than
-                                        // this fraction since the previous iteration (scale-free)
-  double max_correspondence_m = 0.0;    // 0 = keep every pair (paper: "rejection: none")
+  IcpCriteria criteria;
   std::vector<double> initial_yaws_rad = {0.0};  // starts (rotation about z); the lowest objective wins
 };
 
@@ -65,15 +60,16 @@ struct AlignmentOutcome {
   double objective = 0.0;
   int iterations = 0;  // outer iterations of the winning start
   bool converged = false;
+  IcpStop stop = IcpStop::kConverged;  // why the winning start stopped (kNone: kConverged)
 };
 
-/// ICP of `test` onto `tmpl` with the DOF of `alignment` (kNone: identity, no iterations). Point-to-
-/// point nearest neighbours (L2), no weighting; each iteration's increment is solved by
-/// Levenberg-Marquardt (pcl::registration::TransformationEstimationLM, float, i.e. Eigen's MINPACK
-/// tolerances sqrt(float eps); the outer loop refines) over the
-/// warp of the variant: WarpPointRigid6D (icp_3d), a 4-parameter x, y, z, yaw warp (icp_2_5d),
-/// WarpPointRigid3D (icp_2d: tx, ty, yaw; rows/columns of z stay exactly identity). The paper's
-/// minimiser is numpy/scipy leastsq, i.e. MINPACK LM as Eigen's. Both clouds are already pre-aligned.
+/// ICP of `test` onto `tmpl` with the DOF of `alignment` (kNone: identity, no iterations), once per
+/// initial yaw: AlignIcp (methods/common/icp.h) with point-to-point nearest neighbours (L2), no
+/// weighting, each increment solved by Levenberg-Marquardt (float, Eigen's MINPACK tolerances
+/// sqrt(float eps); the outer loop refines) over the warp of the variant: 6 DOF (icp_3d, kLm6Dof),
+/// x, y, z, yaw (icp_2_5d, kLmXyzYaw), x, y, yaw (icp_2d, kLmXyYaw: rows/columns of z stay exactly
+/// identity). The paper's minimiser is numpy/scipy leastsq, i.e. MINPACK LM as Eigen's. Both clouds
+/// are already pre-aligned.
 /// REQUIRES: test non-empty (checked).
 AlignmentOutcome AlignToTemplate(const Cloud& test, const PointIndex& tmpl, Alignment alignment,
                                  const IcpSettings& settings);

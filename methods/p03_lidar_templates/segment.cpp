@@ -1,9 +1,8 @@
 // Input handling shared by the p03 classifiers (see segment.h). The one p03 translation unit with
-// pcl::VoxelGrid and pcl::KdTreeFLANN (precompiled PointXYZ instantiations).
+// pcl::VoxelGrid (precompiled PointXYZ instantiation); the kd-tree is methods/api's SerialKdTree.
 #include "methods/p03_lidar_templates/segment.h"
 
 #include <pcl/filters/voxel_grid.h>
-#include <pcl/kdtree/kdtree_flann.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,42 +10,31 @@
 
 #include "datasets/core/check.h"
 #include "methods/api/input_check.h"
+#include "methods/api/serial_kdtree.h"
 
 namespace perceptbench::p03 {
 
-struct PointIndex::Tree {
-  pcl::KdTreeFLANN<pcl::PointXYZ> kdtree{/*sorted=*/false};
-};
-
 PointIndex::PointIndex(Cloud::ConstPtr cloud) : cloud_(std::move(cloud)) {
   PB_CHECK(cloud_ != nullptr && !cloud_->empty()) << "PointIndex needs a non-empty cloud";
-  auto tree = std::make_shared<Tree>();
-  tree->kdtree.setInputCloud(cloud_);
-  tree_ = std::move(tree);
+  tree_ = std::make_shared<SerialKdTree<pcl::PointXYZ>>(/*sorted=*/false);
+  tree_->setInputCloud(cloud_);
 }
 
 void PointIndex::Nearest(float x, float y, float z, int* index, float* squared_distance) const {
-  pcl::PointXYZ q(x, y, z);
-  pcl::Indices k_indices(1);
-  std::vector<float> k_distances(1);
-  if (tree_->kdtree.nearestKSearch(q, 1, k_indices, k_distances) < 1) {
-    // Cannot happen for a finite query on a non-empty tree; fall back to a linear scan.
-    float best = std::numeric_limits<float>::infinity();
-    int best_i = 0;
-    for (size_t i = 0; i < cloud_->size(); ++i) {
-      const auto& p = (*cloud_)[i];
-      const float d = (p.x - x) * (p.x - x) + (p.y - y) * (p.y - y) + (p.z - z) * (p.z - z);
-      if (d < best) {
-        best = d;
-        best_i = static_cast<int>(i);
-      }
+  if (tree_->Nearest(Eigen::Vector3f(x, y, z), index, squared_distance)) return;
+  // Only for a non-finite query (the tree is non-empty): a linear scan.
+  float best = std::numeric_limits<float>::infinity();
+  int best_i = 0;
+  for (size_t i = 0; i < cloud_->size(); ++i) {
+    const auto& p = (*cloud_)[i];
+    const float d = (p.x - x) * (p.x - x) + (p.y - y) * (p.y - y) + (p.z - z) * (p.z - z);
+    if (d < best) {
+      best = d;
+      best_i = static_cast<int>(i);
     }
-    *index = best_i;
-    *squared_distance = best;
-    return;
   }
-  *index = k_indices[0];
-  *squared_distance = k_distances[0];
+  *index = best_i;
+  *squared_distance = best;
 }
 
 double BoundingBoxDiagonal(const Cloud& cloud) {

@@ -13,6 +13,7 @@
 
 #include "datasets/core/status.h"
 #include "methods/api/sample.h"
+#include "methods/common/icp.h"
 
 namespace perceptbench::p03 {
 
@@ -47,8 +48,8 @@ double BoundingBoxDiagonal(const Cloud& cloud);
 /// non-empty input.
 Cloud::Ptr VoxelDownsample(const Cloud& cloud, double leaf_m, int max_points);
 
-/// Exact nearest-neighbour queries on a fixed cloud (pcl::KdTreeFLANN, built once; queries are
-/// const and safe to run concurrently). Copyable (shares the tree).
+/// Exact nearest-neighbour queries on a fixed cloud (a SerialKdTree, built once: pcl::KdTreeFLANN's
+/// neighbours; queries are const and safe to run concurrently). Copyable (shares the tree).
 class PointIndex {
  public:
   /// REQUIRES: cloud non-null and non-empty (checked).
@@ -57,11 +58,12 @@ class PointIndex {
   void Nearest(float x, float y, float z, int* index, float* squared_distance) const;
   const Cloud& cloud() const { return *cloud_; }
   Cloud::ConstPtr cloud_ptr() const { return cloud_; }
+  /// The cloud and its tree as an ICP target (AlignIcp, methods/common/icp.h).
+  IcpTarget icp_target() const { return IcpTarget{cloud_, tree_}; }
 
  private:
-  struct Tree;
   Cloud::ConstPtr cloud_;
-  std::shared_ptr<const Tree> tree_;
+  std::shared_ptr<SerialKdTree<pcl::PointXYZ>> tree_;
 };
 
 }  // namespace perceptbench::p03

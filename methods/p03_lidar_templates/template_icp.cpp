@@ -39,11 +39,11 @@ nlohmann::json TemplateIcpClassifier::ParamsJson() const { return params::ToJson
 
 p03::IcpSettings TemplateIcpClassifier::Settings() const {
   p03::IcpSettings s;
-  s.max_iterations = params_.max_iterations;
-  s.translation_epsilon_m = params_.translation_epsilon_m;
-  s.rotation_epsilon_rad = params_.rotation_epsilon_rad;
-  s.mse_relative_epsilon = params_.mse_relative_epsilon;
-  s.max_correspondence_m = params_.max_correspondence_m;
+  s.criteria.max_iterations = params_.max_iterations;
+  s.criteria.translation_epsilon_m = params_.translation_epsilon_m;
+  s.criteria.rotation_epsilon_rad = params_.rotation_epsilon_rad;
+  s.criteria.mse_relative_epsilon = params_.mse_relative_epsilon;
+  s.criteria.max_correspondence_m = params_.max_correspondence_m;
   s.initial_yaws_rad.clear();
   for (int k = 0; k < params_.yaw_starts; ++k) s.initial_yaws_rad.push_back(2.0 * M_PI * k / params_.yaw_starts);
   return s;

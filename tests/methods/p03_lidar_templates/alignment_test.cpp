@@ -65,7 +65,7 @@ TEST(P03AlignmentTest, Icp2dLeavesZUntouched) {
   EXPECT_EQ(out.T_template_test(2, 3), 0.0);
   EXPECT_EQ(out.T_template_test(0, 2), 0.0);
   EXPECT_EQ(out.T_template_test(1, 2), 0.0);
-  const Cloud::Ptr moved = Transformed(test_shifted, out.T_template_test);
+  const Cloud::Ptr moved = TransformedCloud(test_shifted, out.T_template_test);
   for (size_t i = 0; i < moved->size(); ++i) ASSERT_EQ((*moved)[i].z, test_shifted[i].z) << i;
 }
 
