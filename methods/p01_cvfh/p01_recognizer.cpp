@@ -1,9 +1,8 @@
-// The p01 recognition pipeline (see p01_recognizer.h). PCL ICP and kd-tree through their precompiled
-// instantiations; descriptors in cvfh.cpp / pcl_descriptors.cpp / esf_descriptor.cpp.
+// The p01 recognition pipeline (see p01_recognizer.h). ICP is methods/common/icp.h (pcl::IterativeClosestPoint);
+// the kd-tree is SerialKdTree; descriptors in cvfh.cpp / pcl_descriptors.cpp / esf_descriptor.cpp.
 #include "methods/p01_cvfh/p01_recognizer.h"
 
 #include <pcl/common/transforms.h>
-#include <pcl/registration/icp.h>
 #include <pcl/search/kdtree.h>
 
 #include <algorithm>
@@ -22,6 +21,7 @@
 #include "methods/p01_cvfh/histogram_metric.h"
 #include "methods/p01_cvfh/pcl_descriptors.h"
 #include "methods/api/serial_kdtree.h"
+#include "methods/common/icp.h"
 #include "methods/p01_cvfh/view_symmetry.h"
 
 namespace perceptbench::p01 {
@@ -101,6 +101,16 @@ Result<std::vector<DescriptorRegion>> ComputeDescriptors(const pcl::PointCloud<p
       return ComputeEsf(cloud, static_cast<uint32_t>(params.esf_seed));
   }
   return InternalError("unknown descriptor");
+}
+
+IcpCriteria P01IcpCriteria(const P01Params& params) {
+  IcpCriteria c;
+  c.max_iterations = params.icp_iterations;
+  c.translation_epsilon_m = params.icp_step_epsilon_m;
+  c.rotation_epsilon_rad = std::acos(1.0 - params.icp_step_epsilon_m * params.icp_step_epsilon_m);
+  c.mse_relative_epsilon = 0.0;
+  c.max_correspondence_m = params.icp_max_correspondence_m;
+  return c;
 }
 
 namespace {
@@ -388,21 +398,10 @@ RecognitionResult P01Recognizer::Recognize(const Sample& sample) const {
         const Database::View& view = db.views[dr.view];
         auto source = pcl::make_shared<Xyz>();
         pcl::transformPointCloud(*view.points, *source, aligned[c].T_scene_view.matrix().cast<float>());
-        Eigen::Matrix4f refine = Eigen::Matrix4f::Identity();
-        if (params_.icp_iterations > 0) {
-          pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
-          icp.setInputSource(source);
-          icp.setInputTarget(scene_points);
-          icp.setSearchMethodTarget(tree, /*force_no_recompute=*/true);
-          icp.setMaximumIterations(params_.icp_iterations);
-          icp.setMaxCorrespondenceDistance(params_.icp_max_correspondence_m);
-          // PCL's DefaultConvergenceCriteria compares the squared translation step with this.
-          icp.setTransformationEpsilon(params_.icp_step_epsilon_m * params_.icp_step_epsilon_m);
-          Xyz aligned_source;
-          icp.align(aligned_source);
-          const Eigen::Matrix4f final_T = icp.getFinalTransformation();
-          if (final_T.allFinite()) refine = final_T;
-        }
+        const IcpOutcome icp =
+            AlignIcp(*source, IcpTarget{scene_points, tree}, IcpEstimator::kSvdPointToPoint, P01IcpCriteria(params_));
+        // The identity when ICP does not run (icp_iterations 0) or ends not finite.
+        const Eigen::Matrix4f refine = icp.T_target_source.cast<float>();
         // Inliers on the observation's side: observed points the aligned view explains. (Counting the
         // view's points instead favours large views: a bigger view of another object near the
         // observation collects more "inliers" than the right, smaller one.)
@@ -426,6 +425,8 @@ RecognitionResult P01Recognizer::Recognize(const Sample& sample) const {
         s.h.attributes["inliers"] = std::to_string(inliers);
         s.h.attributes["view_inliers"] = std::to_string(view_inliers);
         s.h.attributes["scene_region"] = std::to_string(candidates[c].scene_region);
+        s.h.attributes["icp_iterations"] = std::to_string(icp.iterations);
+        s.h.attributes["icp_stop"] = IcpStopName(icp.stop);
         scored.push_back(std::move(s));
       }
     }

@@ -20,7 +20,8 @@
 //      observed points with an aligned view point within 2 x voxel (README: why not view points)
 // Every hypothesis: segment -1, score = inlier count, attributes nearest_view, distance (Eq. 7),
 // roll_deg, inliers (observed points explained), view_inliers (view points near the observation),
-// scene_region.
+// scene_region, icp_iterations (ICP steps taken) and icp_stop (why ICP stopped: IcpStopName of
+// methods/common/icp.h; "converged" or "iteration_cap", ...).
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
@@ -34,6 +35,7 @@
 
 #include "datasets/core/status.h"
 #include "methods/api/pose_estimator.h"
+#include "methods/common/icp.h"
 #include "methods/p01_cvfh/cvfh.h"
 
 namespace perceptbench::p01 {
@@ -96,8 +98,10 @@ struct P01Params {
   int icp_iterations = 20;
   /// Correspondences farther than this are ignored, metres (a choice: 3 x voxel).
   double icp_max_correspondence_m = 0.015;
-  /// ICP stops early once an iteration moves the view by less than this, metres (and less than
-  /// PCL's default 0.26-degree rotation threshold). A choice: 0.1 mm, far below the 5 mm voxel.
+  /// ICP stops early once an iteration moves the view by at most this, metres, and its rotation cosine
+  /// is at least 1 - icp_step_epsilon_m^2 (PCL's rotation test when none is set; the cosine comes from
+  /// the float step, so this passes for a rotation below ~3e-4 rad, 0.02 deg). A choice: 0.1 mm, far
+  /// below the 5 mm voxel.
   double icp_step_epsilon_m = 1e-4;
   /// Inlier distance for ranking, metres: 2 x voxel (paper step 6).
   double inlier_distance_m = 0.01;
@@ -132,6 +136,13 @@ struct P01Params {
 /// The registered name of each descriptor's pipeline ("p01_cvfh", "p01_vfh", "p01_our_cvfh",
 /// "p01_esf").
 const char* P01MethodName(P01Descriptor descriptor);
+
+/// The ICP step (Sec. IV-B step 5; AlignIcp with kSvdPointToPoint, i.e. pcl::IterativeClosestPoint)
+/// of `params`: icp_iterations, icp_max_correspondence_m and the step test icp_step_epsilon_m; PCL's
+/// rotation test when none is set (step rotation cosine >= 1 - icp_step_epsilon_m^2, so
+/// rotation_epsilon_rad = acos of that: 1.4e-4 rad for 0.1 mm) and no relative MSE test (PCL's
+/// default; its fixed 1e-12 m^2 absolute test stays). Exposed for tests.
+IcpCriteria P01IcpCriteria(const P01Params& params);
 
 /// Descriptor set of one oriented cloud (shared by Train and Recognize; exposed for tests and the
 /// benchmark). REQUIRES params valid.

@@ -7,12 +7,14 @@
 #include <gtest/gtest.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <pcl/registration/icp.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 
 #include "methods/api/serial_kdtree.h"
+#include "methods/p01_cvfh/p01_recognizer.h"
 
 namespace perceptbench {
 namespace {
@@ -200,6 +202,77 @@ TEST(IcpTest, StopNames) {
   EXPECT_STREQ(IcpStopName(IcpStop::kTooFewCorrespondences),
                "too_few_correspondences");
   EXPECT_STREQ(IcpStopName(IcpStop::kNotFinite), "not_finite");
+}
+
+/// A noisy, partial target (every other point, 1 mm noise) so that ICP takes
+/// several iterations.
+Pair NoisyPair(const Eigen::Matrix4d& T_true) {
+  Pair p = MakePair(T_true);
+  std::mt19937 rng(3);
+  std::normal_distribution<float> noise(0.0f, 0.001f);
+  auto target = pcl::make_shared<Cloud>();
+  for (size_t i = 0; i < p.target.cloud->size(); i += 2) {
+    const auto& q = (*p.target.cloud)[i];
+    target->push_back(
+        pcl::PointXYZ(q.x + noise(rng), q.y + noise(rng), q.z + noise(rng)));
+  }
+  p.target.cloud = target;
+  return p;
+}
+
+TEST(IcpTest, SvdIsPclIcpAsP01SetsItUp) {
+  // pcl::IterativeClosestPoint set by hand as p01 sets it (Sec. IV-B step 5)
+  // against AlignIcp with P01IcpCriteria: the same float transform, bit for
+  // bit, with a shared prebuilt SerialKdTree.
+  p01::P01Params params;
+  const IcpCriteria criteria = p01::P01IcpCriteria(params);
+  EXPECT_EQ(
+      std::cos(criteria.rotation_epsilon_rad),
+      1.0 - params.icp_step_epsilon_m *
+                params.icp_step_epsilon_m);  // PCL's implied rotation test
+  for (const int iterations : {2, 20}) {
+    params.icp_iterations = iterations;
+    Pair p =
+        NoisyPair(Rigid(4 * kDeg, -3 * kDeg, 6 * kDeg, {0.008, -0.006, 0.004}));
+    auto tree = std::make_shared<SerialKdTree<pcl::PointXYZ>>();
+    tree->setInputCloud(p.target.cloud);
+    p.target.tree = tree;
+    pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
+    icp.setInputSource(p.source);
+    icp.setInputTarget(p.target.cloud);
+    icp.setSearchMethodTarget(tree, /*force_no_recompute=*/true);
+    icp.setMaximumIterations(params.icp_iterations);
+    icp.setMaxCorrespondenceDistance(params.icp_max_correspondence_m);
+    icp.setTransformationEpsilon(params.icp_step_epsilon_m *
+                                 params.icp_step_epsilon_m);
+    Cloud aligned;
+    icp.align(aligned);
+    const IcpOutcome out =
+        AlignIcp(*p.source, p.target, IcpEstimator::kSvdPointToPoint,
+                 p01::P01IcpCriteria(params));
+    const Eigen::Matrix4f expected = icp.getFinalTransformation();
+    EXPECT_FALSE(expected.isIdentity());
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c)
+        EXPECT_EQ(static_cast<float>(out.T_target_source(r, c)),
+                  expected(r, c));
+    }
+    using Criteria = pcl::registration::DefaultConvergenceCriteria<float>;
+    const Criteria::ConvergenceState state =
+        icp.getConvergeCriteria()->getConvergenceState();
+    if (iterations == 2) {
+      EXPECT_EQ(state, Criteria::CONVERGENCE_CRITERIA_ITERATIONS);
+      EXPECT_TRUE(icp.hasConverged());  // PCL says converged at its cap ...
+      EXPECT_EQ(out.stop, IcpStop::kIterationCap);  // ... the outcome does not
+      EXPECT_FALSE(out.converged);
+      EXPECT_EQ(out.iterations, 2);
+    } else {
+      EXPECT_EQ(out.stop, state == Criteria::CONVERGENCE_CRITERIA_ITERATIONS
+                              ? IcpStop::kIterationCap
+                              : IcpStop::kConverged);
+    }
+    EXPECT_GT(out.mse_m2, 0.0);
+  }
 }
 
 }  // namespace
