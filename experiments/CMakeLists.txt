@@ -22,6 +22,7 @@ add_library(pb_experiments STATIC
   runner/worker_context.cpp
   families/classification.cpp
   families/kit/claims.cpp
+  families/kit/classified_fields.cpp
   families/kit/classification_summary.cpp
   families/kit/group_summaries.cpp
   families/kit/metric_sink.cpp

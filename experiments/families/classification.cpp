@@ -19,6 +19,7 @@
 #include "experiments/evaluators/classification_metrics.h"
 #include "experiments/evaluators/timing_stats.h"
 #include "experiments/families/kit/classification_summary.h"
+#include "experiments/families/kit/classified_fields.h"
 #include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/row_index.h"
 #include "experiments/families/kit/row_schema.h"
@@ -52,12 +53,20 @@ std::optional<TestNoise> ParseTestNoise(const std::string& name) {
   return std::nullopt;
 }
 
+// "a, b <last> c" for items {a, b, c}.
+std::string Enumerate(const std::vector<std::string>& items, const std::string& last) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == items.size() ? " " + last + " " : ", ") + items[i];
+  }
+  return out;
+}
+
 // "none, kinect or gaussian".
 std::string TestNoiseChoices() {
-  std::string out;
-  const size_t n = std::size(kTestNoiseNames);
-  for (size_t i = 0; i < n; ++i) out += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string(kTestNoiseNames[i].second);
-  return out;
+  std::vector<std::string> names;
+  for (const auto& entry : kTestNoiseNames) names.push_back(entry.second);
+  return Enumerate(names, "or");
 }
 
 struct ClassificationParams {
@@ -115,6 +124,14 @@ Status ReadMeshFolderDataset(const ConfigNode& dataset, ClassificationParams* p)
   return Status::Ok();
 }
 
+// Each dataset kind's name in experiment files (dataset.kind) and its reader.
+struct DatasetKind {
+  const char* name;
+  Status (*read)(const ConfigNode& dataset, ClassificationParams* p);
+};
+constexpr DatasetKind kDatasetKinds[] = {{"procedural", ReadProceduralDataset},
+                                         {"mesh_folder", ReadMeshFolderDataset}};
+
 // "category 'box' has 1 model(s) (box_a)" for the smallest category of a mesh folder.
 std::string SmallestCategory(const ClassificationParams& p) {
   size_t c = 0;
@@ -128,13 +145,15 @@ Status ReadDataset(const ConfigNode& root, ClassificationParams* p) {
   PB_ASSIGN_OR_RETURN(ConfigNode dataset, root.Child("dataset"));
   std::string kind = "procedural";
   PB_RETURN_IF_ERROR(dataset.Read("kind", &kind));
-  if (kind == "procedural") {
-    PB_RETURN_IF_ERROR(ReadProceduralDataset(dataset, p));
-  } else if (kind == "mesh_folder") {
-    PB_RETURN_IF_ERROR(ReadMeshFolderDataset(dataset, p));
-  } else {
-    return dataset.Child("kind").value().Error("classification supports dataset kinds 'procedural' and 'mesh_folder', got '" + kind + "'");
+  const auto reader = std::find_if(std::begin(kDatasetKinds), std::end(kDatasetKinds),
+                                   [&](const DatasetKind& k) { return kind == k.name; });
+  if (reader == std::end(kDatasetKinds)) {
+    std::vector<std::string> kinds;
+    for (const DatasetKind& k : kDatasetKinds) kinds.push_back("'" + std::string(k.name) + "'");
+    return dataset.Child("kind").value().Error("classification supports dataset kinds " + Enumerate(kinds, "and") +
+                                               ", got '" + kind + "'");
   }
+  PB_RETURN_IF_ERROR(reader->read(dataset, p));
   const std::string smallest = p->folder ? ": " + SmallestCategory(*p) : "";
   PB_RETURN_IF_ERROR(dataset.Read("train_instances", &p->train_instances, 1, 999));
   if (p->train_instances >= p->instances_per_category) {
@@ -214,14 +233,12 @@ reports::Table DatasetModelsTable(const MeshFolder& folder) {
 // Every column of the family's rows.
 struct ClassificationRows {
   kit::RowSchema schema;
-  kit::LabelField truth = schema.Label("truth", "the test object's category");
+  kit::ClassifiedFields common{&schema,
+                               {"the test object's category", "the method's top label; empty when it failed",
+                                "points in the test cloud (NaN depth pixels included)", /*classify=*/true,
+                                /*empty_predicted_on_failure=*/true}};
   kit::LabelField model = schema.Label("model", "the test object's CAD model id");
-  kit::LabelField predicted = schema.Label("predicted", "the method's top label; empty when it failed");
-  kit::ValueField correct = schema.Value("correct", "", "1 when predicted equals truth, else 0");
   kit::ValueField truth_rank = schema.Value("truth_rank", "", "rank of the true category in the method's ranking (1 = top; -1 = not ranked)");
-  kit::ValueField points = schema.Value("points", "points", "points in the test cloud (NaN depth pixels included)");
-  kit::TimingField classify = schema.Timing("classify", "wall time of Classify()");
-  kit::KeyedField<kit::TimingField> stage = schema.TimingFamily("stage.", "stage.<name>", "the method's own stage times");
 };
 
 const ClassificationRows& Rows() {
@@ -269,7 +286,7 @@ class Classification final : public PlannedExperiment {
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const ClassificationRows& f = Rows();
     const TestCase& test = tests_[index];
-    kit::TrialRows rows(ids_[index], {{f.truth.key(), test.category}});
+    kit::TrialRows rows(ids_[index], {{f.common.truth.key(), test.category}});
     const std::vector<std::string> labels = MethodLabels(params_.methods);
     auto trained = Trained(context);
     if (!trained.ok()) return rows.FailAll(labels, trained.status());
@@ -282,18 +299,10 @@ class Classification final : public PlannedExperiment {
       ResultRow row = rows.Start(labels[m]);
       f.model.Set(&row, model->id);
       const TimedClassification c = ClassifyTimed(*(**trained)[m], *sample);
-      f.classify.Set(&row, c.classify_ms);
-      for (const auto& stage : c.result.times.stages) f.stage.At("stage." + stage.stage).Set(&row, stage.ms);
-      if (!c.ok()) {
-        kit::MarkFailed(&row, c.result.status);
-        f.predicted.Set(&row, "");
-        rows.Add(std::move(row));
-        continue;
+      if (kit::RecordOutcome(f.common, c, test.category, &row)) {
+        f.truth_rank.Set(&row, c.TruthRank(test.category));
+        f.common.points.Set(&row, sample->cloud->size());
       }
-      f.predicted.Set(&row, c.result.TopLabel());
-      f.correct.Set(&row, c.Correct(test.category) ? 1.0 : 0.0);
-      f.truth_rank.Set(&row, c.TruthRank(test.category));
-      f.points.Set(&row, sample->cloud->size());
       rows.Add(std::move(row));
     }
     return rows.Take();
@@ -304,7 +313,7 @@ class Classification final : public PlannedExperiment {
     const kit::RowIndex index(rows);
     kit::MetricSink sink(report);
     for (const auto& method : params_.methods) {
-      const kit::ScoredLabels scored = kit::CollectScored(rows, method.label, f.truth, f.predicted);
+      const kit::ScoredLabels scored = kit::CollectScored(rows, method.label, f.common.truth, f.common.predicted);
       if (scored.truth.empty()) continue;
       const kit::RowRefs& ok = index.Ok(method.label);
       int top2 = 0;
@@ -317,7 +326,7 @@ class Classification final : public PlannedExperiment {
       sink.Add("accuracy/" + method.label, cr.accuracy, reports::Direction::kHigherIsBetter);
       sink.Add("top2_accuracy/" + method.label, double(top2) / scored.truth.size(), reports::Direction::kHigherIsBetter);
       sink.Add("macro_f1/" + method.label, cr.macro.f1, reports::Direction::kHigherIsBetter);
-      const std::vector<double> classify_ms = kit::Collect(ok, f.classify);
+      const std::vector<double> classify_ms = kit::Collect(ok, *f.common.classify);
       if (!classify_ms.empty()) sink.AddMedianTiming("classify_ms/" + method.label, classify_ms);
 
       reports::BarChartFigure bars = kit::StageTimesChart(

@@ -16,6 +16,7 @@ add_executable(experiments_test
   families/classification_mesh_folder_test.cpp
   families/family_conformance_test.cpp
   families/kit/claims_test.cpp
+  families/kit/classified_fields_test.cpp
   families/kit/classification_summary_test.cpp
   families/kit/metric_sink_test.cpp
   families/kit/row_schema_test.cpp

@@ -75,9 +75,11 @@ void TrainedClassifierSets::Release(const std::string& key) const {
   entry->methods.clear();
 }
 
-TrainedClassifierSets::MakeMethod MethodsFromSpecs(const MethodRegistry<ObjectClassifier>& registry,
-                                                   const std::vector<MethodSpec>& specs) {
-  return [&registry, &specs](size_t m) { return registry.Create(specs[m].name, specs[m].params); };
+Result<std::unique_ptr<ObjectClassifier>> CreateDecorated(const MethodRegistry<ObjectClassifier>& registry,
+                                                          const MethodSpec& spec, const DecorateMethod& decorate) {
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<ObjectClassifier> made, registry.Create(spec.name, spec.params));
+  if (decorate) decorate(made.get());
+  return made;
 }
 
 int TimedClassification::TruthRank(const std::string& truth) const {

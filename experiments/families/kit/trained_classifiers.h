@@ -9,6 +9,8 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "datasets/core/status.h"
@@ -65,10 +67,26 @@ class TrainedClassifierSets {
   mutable std::map<std::string, std::shared_ptr<Entry>> entries_;
 };
 
-/// The MakeMethod of an experiment's `methods:` list: method m is specs[m] created from `registry`.
-/// Both are held by reference and must outlive the sets (a plan's own members).
+/// Applied to each method MethodsFromSpecs creates, before it trains (e.g. handing it a per-run
+/// descriptor cache).
+using DecorateMethod = std::function<void(ObjectClassifier* method)>;
+
+/// `spec` created from `registry`, then passed to `decorate` when it is set.
+Result<std::unique_ptr<ObjectClassifier>> CreateDecorated(const MethodRegistry<ObjectClassifier>& registry,
+                                                          const MethodSpec& spec, const DecorateMethod& decorate);
+
+/// The MakeMethod of an experiment's `methods:` list: method m is specs[m] created from `registry`
+/// and passed to `decorate` when it is set. `Spec` is MethodSpec or a family's entry type derived
+/// from it. `registry` and `specs` are held by reference and must outlive the sets (a plan's own
+/// members).
+template <class Spec>
 TrainedClassifierSets::MakeMethod MethodsFromSpecs(const MethodRegistry<ObjectClassifier>& registry,
-                                                   const std::vector<MethodSpec>& specs);
+                                                   const std::vector<Spec>& specs, DecorateMethod decorate = nullptr) {
+  static_assert(std::is_base_of_v<MethodSpec, Spec>, "a method spec is a MethodSpec");
+  return [&registry, &specs, decorate = std::move(decorate)](size_t m) {
+    return CreateDecorated(registry, specs[m], decorate);
+  };
+}
 
 /// One classification of one test sample: the method's result and its wall-clock time.
 struct TimedClassification {

@@ -1,5 +1,5 @@
 // The rows of one trial: one per method, each carrying the trial id and the trial's common labels
-// (category, model, scene, ...). Replaces the base-row / failed-rows lambdas every family wrote.
+// (category, model, scene, ...), so a family writes no base-row or failed-rows code of its own.
 //
 //   TrialRows rows(trial_id, {{"category", category}, {"model", model_id}});
 //   if (!data.ok()) return rows.FailAll(method_labels, data.status());

@@ -12,6 +12,7 @@
 #include "datasets/procedural/mesh_ops.h"
 #include "datasets/procedural/primitives.h"
 #include "datasets/raycast/ray_caster.h"
+#include "reports/text_format.h"
 
 namespace perceptbench::p03 {
 namespace {
@@ -313,9 +314,7 @@ pcl::PointCloud<pcl::PointXYZRGB>::Ptr ScanFrom(double xs, size_t k, const Place
     }
   }
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
-  char purpose[64];
-  std::snprintf(purpose, sizeof(purpose), "p03_range_noise_x%.2f", xs);
-  Rng noise(StreamSeed(seed, segment_id, purpose));
+  Rng noise(StreamSeed(seed, segment_id, "p03_range_noise_x" + reports::FormatFixedC(xs, 2)));
   const double dist = (p.centre - origin.head<2>()).norm();
   CastBeams(caster, origin, scan, static_cast<uint16_t>(k + 1),
             std::min(params.lidar.max_range_m, std::hypot(dist + p.radius, p.top_z) + 1.0),

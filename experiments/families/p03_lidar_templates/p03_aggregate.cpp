@@ -34,15 +34,15 @@ std::map<GroupKey, Group> MakeGroups(const std::vector<ResultRow>& rows, const P
       if (ok.empty() && failed.empty()) continue;
       Group& g = groups[{c.name, m.label}];
       for (const ResultRow* r : ok) {
-        g.truth.push_back(f.truth.Get(*r));
-        g.predicted.push_back(f.predicted.Get(*r));
+        g.truth.push_back(f.common.truth.Get(*r));
+        g.predicted.push_back(f.common.predicted.Get(*r));
         g.fold.push_back(std::stoi(f.fold.Get(*r)));
-        const double ms = *f.classify.Get(*r);
+        const double ms = *f.common.classify->Get(*r);
         g.classify_ms.push_back(ms);
-        g.ms_by_class[f.truth.Get(*r)].push_back(ms);
+        g.ms_by_class[f.common.truth.Get(*r)].push_back(ms);
       }
       for (const ResultRow* r : failed) {
-        g.truth.push_back(f.truth.Get(*r));
+        g.truth.push_back(f.common.truth.Get(*r));
         g.predicted.push_back("");
         g.fold.push_back(std::stoi(f.fold.Get(*r)));
       }
@@ -170,7 +170,7 @@ std::vector<std::string> RealCloudLine(const RealCloudSpec& rc, const std::vecto
   std::vector<std::string> row = {rc.name, rc.label, "", ""};
   for (const ResultRow* r : mine) {
     if (!f.extent_x_m.Get(*r)) continue;
-    row[2] = FormatFixedC(*f.points.Get(*r), 0);
+    row[2] = FormatFixedC(*f.common.points.Get(*r), 0);
     row[3] = FormatFixedC(*f.extent_x_m.Get(*r), 2) + " " + FormatFixedC(*f.extent_y_m.Get(*r), 2) + " " +
              FormatFixedC(*f.extent_z_m.Get(*r), 2);
   }
@@ -179,7 +179,7 @@ std::vector<std::string> RealCloudLine(const RealCloudSpec& rc, const std::vecto
     for (const ResultRow* r : mine) {
       if (r->method != m.label) continue;
       if (r->status == reports::RowStatus::kOk) {
-        cell = f.predicted.Get(*r);
+        cell = f.common.predicted.Get(*r);
       } else {
         cell = reports::ToString(r->status);
         note = r->message;

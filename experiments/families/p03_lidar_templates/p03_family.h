@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/families/kit/classified_fields.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/method_specs.h"
 #include "experiments/families/p03_lidar_templates/lidar_segments.h"
@@ -73,10 +74,9 @@ Status ReadP03Params(const ExperimentSpec& spec, const Registries& registries, P
 struct P03Rows {
   P03Rows();
   kit::RowSchema schema;
-  kit::LabelField truth, fold, train, segment, predicted, nearest;
-  kit::ValueField correct, points, distance_m, extent_x_m, extent_y_m, extent_z_m;
-  kit::TimingField classify;
-  kit::KeyedField<kit::TimingField> stage;  // "stage.<name>": the method's own stage times
+  kit::ClassifiedFields common;  // truth, predicted, correct, points, classify, stage.<name>
+  kit::LabelField fold, train, segment, nearest;
+  kit::ValueField distance_m, extent_x_m, extent_y_m, extent_z_m;
 };
 
 /// The family's row fields (built once).

@@ -28,20 +28,17 @@ namespace perceptbench::experiments {
 namespace p03 {
 
 P03Rows::P03Rows()
-    : truth(schema.Label("truth", "true class of the segment (one of the seven urban classes)")),
+    : common(&schema, {"true class of the segment (one of the seven urban classes)",
+                       "top-ranked class; '' when the method failed", "points of the segment handed to the method",
+                       /*classify=*/true, /*empty_predicted_on_failure=*/true}),
       fold(schema.Label("fold", "test fold of the segment (0-based; real clouds: 0)")),
       train(schema.Label("train", "training condition: field, cad or cad_gap<g>")),
       segment(schema.Label("segment", "field segment id (<class>_<NNN>) or real cloud name")),
-      predicted(schema.Label("predicted", "top-ranked class; '' when the method failed")),
       nearest(schema.Label("nearest", "id of the nearest training sample / template ('' when the method has none)")),
-      correct(schema.Value("correct", "", "1 when predicted equals truth, else 0")),
-      points(schema.Value("points", "points", "points of the segment handed to the method")),
       distance_m(schema.Value("distance_m", "m", "horizontal sensor to object centre distance (field segments)")),
       extent_x_m(schema.Value("extent_x_m", "m", "real clouds: bounding-box extent along x")),
       extent_y_m(schema.Value("extent_y_m", "m", "real clouds: bounding-box extent along y")),
-      extent_z_m(schema.Value("extent_z_m", "m", "real clouds: bounding-box extent along z")),
-      classify(schema.Timing("classify", "wall time of Classify()")),
-      stage(schema.TimingFamily("stage.", "stage.<name>", "the method's own stage times")) {}
+      extent_z_m(schema.Value("extent_z_m", "m", "real clouds: bounding-box extent along z")) {}
 
 const P03Rows& Rows() {
   static const P03Rows kRows;
@@ -104,7 +101,7 @@ std::vector<ResultRow> StatusRows(kit::TrialRows* rows, const std::vector<Method
     } else {
       kit::MarkFailed(&row, status);
     }
-    Rows().predicted.Set(&row, "");
+    Rows().common.predicted.Set(&row, "");
     rows->Add(std::move(row));
   }
   return rows->Take();
@@ -257,7 +254,7 @@ std::vector<ResultRow> P03LidarClassification::RunTrial(size_t index, WorkerCont
   const bool real = trial.real >= 0;
   const std::string truth = real ? params_.real_clouds[trial.real].label : segment_labels_[trial.segment];
   const int fold = real ? 0 : folds_[trial.segment];
-  kit::TrialRows rows(ids_[index], {{f.truth.key(), truth},
+  kit::TrialRows rows(ids_[index], {{f.common.truth.key(), truth},
                                     {f.fold.key(), std::to_string(fold)},
                                     {f.train.key(), params_.conditions[trial.condition].name},
                                     {f.segment.key(), real ? params_.real_clouds[trial.real].name
@@ -285,20 +282,12 @@ std::vector<ResultRow> P03LidarClassification::RunTrial(size_t index, WorkerCont
   for (size_t m = 0; m < params_.methods.size(); ++m) {
     ResultRow row = rows.Start(params_.methods[m].label);
     const TimedClassification c = ClassifyTimed(*(**trained)[m], sample);
-    f.classify.Set(&row, c.classify_ms);
-    for (const auto& stage : c.result.times.stages) f.stage.At("stage." + stage.stage).Set(&row, stage.ms);
-    f.points.Set(&row, sample.cloud ? sample.cloud->size() : 0);
+    f.common.points.Set(&row, sample.cloud ? sample.cloud->size() : 0);
     if (distance_m) f.distance_m.Set(&row, *distance_m);
     if (real && sample.cloud && !sample.cloud->empty()) SetExtents(*sample.cloud, &row);
-    if (!c.ok()) {
-      kit::MarkFailed(&row, c.result.status);
-      f.predicted.Set(&row, "");
-      rows.Add(std::move(row));
-      continue;
+    if (kit::RecordOutcome(f.common, c, truth, &row) && !c.result.ranking.empty()) {
+      f.nearest.Set(&row, c.result.ranking.front().nearest_id);
     }
-    f.predicted.Set(&row, c.result.TopLabel());
-    if (!c.result.ranking.empty()) f.nearest.Set(&row, c.result.ranking.front().nearest_id);
-    f.correct.Set(&row, c.Correct(truth) ? 1.0 : 0.0);
     rows.Add(std::move(row));
   }
   return rows.Take();

@@ -13,9 +13,7 @@ Result<std::vector<MethodEntry>> ReadMethods(const ConfigNode& methods, const Re
   PB_ASSIGN_OR_RETURN(const std::vector<MethodSpec> specs,
                       ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {
                         MethodEntry e;
-                        e.name = m->name;
-                        e.label = m->label;
-                        e.params = m->params;
+                        static_cast<MethodSpec&>(e) = *m;
                         PB_RETURN_IF_ERROR(item.Read("descriptor", &e.descriptor));
                         PB_RETURN_IF_ERROR(item.Read("classifier", &e.classifier));
                         if (e.descriptor.empty()) e.descriptor = e.label;
@@ -25,10 +23,6 @@ Result<std::vector<MethodEntry>> ReadMethods(const ConfigNode& methods, const Re
                       }));
   (void)specs;  // `out` holds the same entries plus the paper's layout coordinates
   return out;
-}
-
-Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry, const Registries& registries) {
-  return registries.classifiers.Create(entry.name, entry.params);
 }
 
 std::string Fixed(double v, int digits) {

@@ -3,34 +3,27 @@
 // a registered ObjectClassifier) and small formatting helpers.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "datasets/core/status.h"
+#include "experiments/families/method_specs.h"
 #include "experiments/spec/config_node.h"
 #include "methods/register_builtin.h"
 
 namespace perceptbench::experiments::p15 {
 
-/// One entry of the `methods:` list: a registered classifier with params, plus the paper's layout
-/// coordinates (descriptor column, classifier row) it fills.
-struct MethodEntry {
-  std::string label;       // row key in results.csv (unique); default = name
-  std::string name;        // registered classifier name (methods/register_builtin.cpp)
+/// One entry of the `methods:` list: a registered classifier with params and its row label
+/// (MethodSpec), plus the paper's layout coordinates (descriptor column, classifier row) it fills.
+struct MethodEntry : MethodSpec {
   std::string descriptor;  // paper's column: GRSD2, C3-HLAC, ConVOSCH, VOSCH (or e.g. VFH for head-to-head)
   std::string classifier;  // paper's row: LSM, SVM (or e.g. NN)
-  nlohmann::json params = nlohmann::json::object();
 };
 
 /// Reads `methods:`: [{name, label?, descriptor?, classifier?, params?}]; each is created once so an
 /// unknown name or bad param fails at planning time, at that list element.
 Result<std::vector<MethodEntry>> ReadMethods(const ConfigNode& methods, const Registries& registries);
-
-/// Creates the classifier of `entry` (already validated by ReadMethods).
-Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry, const Registries& registries);
 
 /// reports::FormatFixedC (exactly "%.*f" in the C locale), or "n/a" for NaN and infinities.
 std::string Fixed(double v, int digits);

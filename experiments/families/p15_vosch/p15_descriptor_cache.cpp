@@ -52,17 +52,10 @@ void DescriptorCache::Prefetch(const std::vector<LabeledSample>& samples,
   ThreadBudget::Release(extra);
 }
 
-Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry, const Registries& registries,
-                                                       const std::shared_ptr<DescriptorCache>& cache) {
-  PB_ASSIGN_OR_RETURN(std::unique_ptr<ObjectClassifier> made, CreateMethod(entry, registries));
-  if (cache) HandExtractionCache(made.get(), cache->extraction_cache());
-  return made;
-}
-
-TrainedClassifierSets::MakeMethod MethodMaker(const std::vector<MethodEntry>& methods, const Registries& registries,
-                                              std::shared_ptr<DescriptorCache> cache) {
-  return [&methods, &registries, cache = std::move(cache)](size_t m) {
-    return CreateMethod(methods[m], registries, cache);
+DecorateMethod HandCache(std::shared_ptr<DescriptorCache> cache) {
+  if (!cache) return nullptr;
+  return [cache = std::move(cache)](ObjectClassifier* method) {
+    HandExtractionCache(method, cache->extraction_cache());
   };
 }
 

@@ -80,15 +80,9 @@ class DescriptorCache {
   std::shared_ptr<ExtractionCache> cache_;
 };
 
-/// The classifier of `entry` (CreateMethod); when `cache` is non-null and the method takes its
-/// descriptors through extractors (ExtractionCacheUser), it is handed the cache.
-Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry, const Registries& registries,
-                                                       const std::shared_ptr<DescriptorCache>& cache);
-
-/// Method m of `methods` (CreateMethod with `cache`), for kit::TrainedClassifierSets. `methods` and
-/// `registries` must outlive the returned function.
-TrainedClassifierSets::MakeMethod MethodMaker(const std::vector<MethodEntry>& methods, const Registries& registries,
-                                              std::shared_ptr<DescriptorCache> cache);
+/// The kit::MethodsFromSpecs decorator that hands `cache` to every method that takes its descriptors
+/// through extractors (ExtractionCacheUser); none (no decoration) when `cache` is null.
+DecorateMethod HandCache(std::shared_ptr<DescriptorCache> cache);
 
 /// The feature params of every p15 entry of `methods` (deduplicated), for DescriptorCache::Prefetch.
 std::vector<VoschFeatureParams> FeatureParamsOf(const std::vector<MethodEntry>& methods);

@@ -87,7 +87,7 @@ class DescriptorTiming final : public PlannedExperiment {
         params_(std::move(params)),
         objects_(std::move(objects)),
         methods_(std::move(methods)),
-        trained_(p15::Labels(params_.methods), p15::MethodMaker(params_.methods, *methods_, nullptr)) {
+        trained_(p15::Labels(params_.methods), MethodsFromSpecs(methods_->classifiers, params_.methods)) {
     for (const auto& shape : p15::SyntheticShapes()) {
       for (const auto& colour : p15::SyntheticColours()) {
         for (int e = 0; e < params_.synthetic_examples; ++e) {

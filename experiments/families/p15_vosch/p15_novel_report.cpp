@@ -13,9 +13,9 @@
 namespace perceptbench::experiments::p15 {
 
 NovelRows::NovelRows()
-    : common(&schema),
-      condition(schema.Label("condition", "the condition's name (paper Table III row)")),
-      classify(schema.Timing("classify", "wall time of Classify()")) {}
+    : common(&schema, ClassifiedOptions(/*classify=*/true)),
+      entry(&schema),
+      condition(schema.Label("condition", "the condition's name (paper Table III row)")) {}
 
 const NovelRows& Rows() {
   static const NovelRows kRows;

@@ -37,7 +37,8 @@ class NovelViews final : public PlannedExperiment {
         notes_(std::move(notes)),
         methods_(std::move(methods)),
         cache_(params_.descriptor_cache ? std::make_shared<p15::DescriptorCache>() : nullptr),
-        trained_(p15::Labels(params_.methods), p15::MethodMaker(params_.methods, *methods_, cache_)) {
+        trained_(p15::Labels(params_.methods),
+                 MethodsFromSpecs(methods_->classifiers, params_.methods, p15::HandCache(cache_))) {
     for (size_t c = 0; c < params_.conditions.size(); ++c) {
       for (size_t v = 0; v < params_.viewpoints.size(); ++v) {
         for (const auto& o : params_.conditions[c].objects) {
@@ -65,8 +66,7 @@ class NovelViews final : public PlannedExperiment {
     for (size_t m = 0; m < params_.methods.size(); ++m) {
       const auto& method = params_.methods[m];
       ResultRow row = rows.Start(method.label);
-      f.common.descriptor.Set(&row, method.descriptor);
-      f.common.classifier.Set(&row, method.classifier);
+      f.entry.Set(method, &row);
       if (!ready.ok() || !skipped.empty()) {
         if (ready.ok()) kit::MarkSkipped(&row, skipped);
         else kit::MarkFailed(&row, ready);
@@ -79,8 +79,7 @@ class NovelViews final : public PlannedExperiment {
       sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
       f.common.points.Set(&row, cluster->size());
       const TimedClassification c = ClassifyTimed(*(**trained)[m], sample);
-      f.classify.Set(&row, c.classify_ms);
-      p15::RecordOutcome(f.common, c, test.object, &row);
+      kit::RecordOutcome(f.common, c, test.object, &row);
       rows.Add(std::move(row));
     }
     return rows.Take();

@@ -99,9 +99,9 @@ SegmentedView MakeSegmentedView(WorkerContext& context, const SceneInput& in, si
 struct NovelRows {
   NovelRows();
   kit::RowSchema schema;
-  ClassifiedFields common;
+  kit::ClassifiedFields common;
+  EntryFields entry;
   kit::LabelField condition;  // the condition's name
-  kit::TimingField classify;
 };
 
 /// The family's row fields (built once).

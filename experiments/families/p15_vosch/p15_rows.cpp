@@ -5,33 +5,25 @@
 
 #include "experiments/families/kit/claims.h"
 #include "experiments/families/kit/classification_summary.h"
-#include "experiments/families/kit/trial_rows.h"
 
 namespace perceptbench::experiments::p15 {
 
-ClassifiedFields::ClassifiedFields(kit::RowSchema* schema)
-    : truth(schema->Label("truth", "true object id (the paper classifies object instances)")),
-      descriptor(schema->Label("descriptor", "the paper's descriptor column of the method entry")),
-      classifier(schema->Label("classifier", "the paper's classifier row of the method entry")),
-      predicted(schema->Label("predicted", "top-ranked object id")),
-      correct(schema->Value("correct", "", "1 when the top-ranked object is the true one, else 0")),
-      points(schema->Value("points", "points", "points of the classified cloud")),
-      stage(schema->TimingFamily("stage.", "stage.<name>", "the method's own stage times")) {}
-
-void RecordStages(const ClassifiedFields& f, const TimedClassification& c, reports::ResultRow* row) {
-  for (const auto& stage : c.result.times.stages) f.stage.At("stage." + stage.stage).Set(row, stage.ms);
+kit::ClassifiedFieldsOptions ClassifiedOptions(bool classify) {
+  kit::ClassifiedFieldsOptions options;
+  options.truth = "true object id (the paper classifies object instances)";
+  options.predicted = "top-ranked object id";
+  options.points = "points of the classified cloud";
+  options.classify = classify;
+  return options;
 }
 
-bool RecordOutcome(const ClassifiedFields& f, const TimedClassification& c, const std::string& truth,
-                   reports::ResultRow* row) {
-  RecordStages(f, c, row);
-  if (!c.ok()) {
-    kit::MarkFailed(row, c.result.status);
-    return false;
-  }
-  f.predicted.Set(row, c.result.TopLabel());
-  f.correct.Set(row, c.Correct(truth) ? 1.0 : 0.0);
-  return true;
+EntryFields::EntryFields(kit::RowSchema* schema)
+    : descriptor(schema->Label("descriptor", "the paper's descriptor column of the method entry")),
+      classifier(schema->Label("classifier", "the paper's classifier row of the method entry")) {}
+
+void EntryFields::Set(const MethodEntry& entry, reports::ResultRow* row) const {
+  descriptor.Set(row, entry.descriptor);
+  classifier.Set(row, entry.classifier);
 }
 
 double AccuracyCount::Pct() const {
@@ -70,7 +62,7 @@ kit::RowRefs Concat(const kit::RowRefs& a, const kit::RowRefs& b) {
 Result<reports::ConfusionMatrixFigure> ConfusionOf(const std::string& id, const std::string& title,
                                                    const std::vector<std::string>& labels,
                                                    const std::vector<reports::ResultRow>& rows,
-                                                   const std::string& method, const ClassifiedFields& f) {
+                                                   const std::string& method, const kit::ClassifiedFields& f) {
   const kit::ScoredLabels scored = kit::CollectScored(rows, method, f.truth, f.predicted);
   PB_ASSIGN_OR_RETURN(const evaluators::ConfusionMatrix matrix,
                       evaluators::MakeConfusionMatrix(labels, scored.truth, scored.predicted));

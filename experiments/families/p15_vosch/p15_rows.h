@@ -1,36 +1,31 @@
 // Row columns and accuracy counting shared by the p15 classification families (Fig. 4, Tables II and
-// III): each family declares these once in its own kit::RowSchema (ClassifiedFields) next to its own
-// columns, records each classification through RecordOutcome and counts accuracy typed.
+// III): each family declares the kit's classification columns (kit::ClassifiedFields with
+// ClassifiedOptions) and the method entry's columns (EntryFields) in its own kit::RowSchema next to
+// its own columns, records each classification through kit::RecordOutcome and counts accuracy typed.
 #pragma once
 
 #include <string>
 
+#include "experiments/families/kit/classified_fields.h"
 #include "experiments/families/kit/row_index.h"
 #include "experiments/families/kit/row_schema.h"
-#include "experiments/families/kit/trained_classifiers.h"
+#include "experiments/families/p15_vosch/p15_common.h"
 #include "reports/result_model.h"
 
 namespace perceptbench::experiments::p15 {
 
-/// The columns every p15 classification row holds.
-struct ClassifiedFields {
-  explicit ClassifiedFields(kit::RowSchema* schema);
-  kit::LabelField truth;       // the true object id (class label)
+/// The kit's classification columns as p15 describes them: truth and predicted are object ids.
+/// `classify`: declare the "classify" timing (false where a row holds several classifications).
+kit::ClassifiedFieldsOptions ClassifiedOptions(bool classify);
+
+/// The paper's layout coordinates of a row's method entry.
+struct EntryFields {
+  explicit EntryFields(kit::RowSchema* schema);
+  /// Writes `entry`'s descriptor and classifier into `row`.
+  void Set(const MethodEntry& entry, reports::ResultRow* row) const;
   kit::LabelField descriptor;  // the paper's column of the method entry (GRSD2, C3-HLAC, ConVOSCH, VOSCH, ...)
   kit::LabelField classifier;  // the paper's row of the method entry (LSM, SVM, NN)
-  kit::LabelField predicted;   // the top-ranked object id
-  kit::ValueField correct;     // 1 when predicted == truth, else 0
-  kit::ValueField points;      // points of the classified cloud
-  kit::KeyedField<kit::TimingField> stage;  // "stage.<name>": the method's own stage times
 };
-
-/// Writes the method's stage times of `c` into `row`.
-void RecordStages(const ClassifiedFields& f, const TimedClassification& c, reports::ResultRow* row);
-
-/// Writes the outcome of `c` for a sample of class `truth`: its stage times, then `predicted` and
-/// `correct` when it succeeded, else marks the row failed with the method's message. Returns c.ok().
-bool RecordOutcome(const ClassifiedFields& f, const TimedClassification& c, const std::string& truth,
-                   reports::ResultRow* row);
 
 /// Correct rows among counted rows: failed rows count as wrong, skipped rows are not counted.
 struct AccuracyCount {
@@ -60,6 +55,6 @@ kit::RowRefs Concat(const kit::RowRefs& a, const kit::RowRefs& b);
 Result<reports::ConfusionMatrixFigure> ConfusionOf(const std::string& id, const std::string& title,
                                                    const std::vector<std::string>& labels,
                                                    const std::vector<reports::ResultRow>& rows,
-                                                   const std::string& method, const ClassifiedFields& f);
+                                                   const std::string& method, const kit::ClassifiedFields& f);
 
 }  // namespace perceptbench::experiments::p15

@@ -29,16 +29,16 @@ using Cloud = pcl::PointCloud<pcl::PointXYZRGB>;
 // Every column of the family's rows.
 struct SyntheticRows {
   SyntheticRows()
-      : common(&schema),
+      : common(&schema, p15::ClassifiedOptions(/*classify=*/true)),
+        entry(&schema),
         shape(schema.Label("shape", "the object's shape (paper Fig. 2)")),
         rotation(schema.Label("rotation", "none | random: the test cloud randomly rotated (Fig. 4)")),
-        sigma_mm(schema.Value("sigma_mm", "mm", "Gaussian noise sigma added to the test cloud")),
-        classify(schema.Timing("classify", "wall time of Classify()")) {}
+        sigma_mm(schema.Value("sigma_mm", "mm", "Gaussian noise sigma added to the test cloud")) {}
   kit::RowSchema schema;
-  p15::ClassifiedFields common;
+  kit::ClassifiedFields common;
+  p15::EntryFields entry;
   kit::LabelField shape, rotation;
   kit::ValueField sigma_mm;
-  kit::TimingField classify;
 };
 
 const SyntheticRows& Rows() {
@@ -122,7 +122,8 @@ class SyntheticNoise final : public PlannedExperiment {
         params_(std::move(params)),
         methods_(std::move(methods)),
         cache_(params_.descriptor_cache ? std::make_shared<p15::DescriptorCache>() : nullptr),
-        trained_(p15::Labels(params_.methods), p15::MethodMaker(params_.methods, *methods_, cache_)) {
+        trained_(p15::Labels(params_.methods),
+                 MethodsFromSpecs(methods_->classifiers, params_.methods, p15::HandCache(cache_))) {
     for (const auto& shape : params_.shapes) {
       for (const auto& colour : params_.colours) objects_.push_back({shape + "_" + colour.name, shape, colour.rgb});
     }
@@ -154,8 +155,7 @@ class SyntheticNoise final : public PlannedExperiment {
                                                   : Result<Cloud::Ptr>(trained.status());
     for (size_t m = 0; m < params_.methods.size(); ++m) {
       ResultRow row = rows.Start(params_.methods[m].label);
-      f.common.descriptor.Set(&row, params_.methods[m].descriptor);
-      f.common.classifier.Set(&row, params_.methods[m].classifier);
+      f.entry.Set(params_.methods[m], &row);
       f.sigma_mm.Set(&row, test.sigma_mm);
       if (!cloud.ok()) {
         kit::MarkFailed(&row, cloud.status());
@@ -167,8 +167,7 @@ class SyntheticNoise final : public PlannedExperiment {
       sample.cloud = *cloud;
       sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
       const TimedClassification c = ClassifyTimed(*(**trained)[m], sample);
-      f.classify.Set(&row, c.classify_ms);
-      if (p15::RecordOutcome(f.common, c, object.id, &row)) f.common.points.Set(&row, sample.cloud->size());
+      if (kit::RecordOutcome(f.common, c, object.id, &row)) f.common.points.Set(&row, sample.cloud->size());
       rows.Add(std::move(row));
     }
     return rows.Take();

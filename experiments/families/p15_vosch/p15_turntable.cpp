@@ -89,9 +89,12 @@ struct OutcomeFields {
 // Every column of the family's rows; `predicted` / `correct` are the leave-one-out outcome where there
 // is one, else the training one.
 struct TurntableRows {
-  TurntableRows() : common(&schema), train(&schema, "train"), loo(&schema, "loo") {}
+  TurntableRows()
+      : common(&schema, p15::ClassifiedOptions(/*classify=*/false)), entry(&schema), train(&schema, "train"),
+        loo(&schema, "loo") {}
   kit::RowSchema schema;
-  p15::ClassifiedFields common;
+  kit::ClassifiedFields common;
+  p15::EntryFields entry;
   OutcomeFields train, loo;
 };
 
@@ -110,7 +113,8 @@ class Turntable final : public PlannedExperiment {
         notes_(std::move(notes)),
         methods_(std::move(methods)),
         cache_(params_.descriptor_cache ? std::make_shared<p15::DescriptorCache>() : nullptr),
-        trained_(p15::Labels(params_.methods), p15::MethodMaker(params_.methods, *methods_, cache_),
+        trained_(p15::Labels(params_.methods),
+                 MethodsFromSpecs(methods_->classifiers, params_.methods, p15::HandCache(cache_)),
                  params_.training_threads) {
     const int views = params_.turntable.ViewCount();
     for (int k = 0; k < views; ++k) {
@@ -142,8 +146,7 @@ class Turntable final : public PlannedExperiment {
     if (f_index >= 0) ready = Get(f_index, &fold);
     for (size_t m = 0; m < params_.methods.size(); ++m) {
       ResultRow row = rows.Start(params_.methods[m].label);
-      f.common.descriptor.Set(&row, params_.methods[m].descriptor);
-      f.common.classifier.Set(&row, params_.methods[m].classifier);
+      f.entry.Set(params_.methods[m], &row);
       if (!ready.ok()) {
         kit::MarkFailed(&row, ready);
         rows.Add(std::move(row));
@@ -235,7 +238,7 @@ class Turntable final : public PlannedExperiment {
                        const OutcomeFields& out, const std::string& key, ResultRow* row) {
     const TimedClassification c = ClassifyTimed(method, sample);
     out.classify.Set(row, c.classify_ms);
-    p15::RecordStages(Rows().common, c, row);
+    kit::RecordStages(Rows().common, c, row);
     if (!c.ok()) {
       kit::MarkFailed(row, c.result.status, key);
       return;
@@ -291,7 +294,7 @@ class Turntable final : public PlannedExperiment {
 
   // The database as built, with points per view (paper Table I: 4632 on average).
   void AddDatabase(const kit::RowIndex& index, kit::MetricSink* sink, reports::ExperimentReport* report) const {
-    const p15::ClassifiedFields& f = Rows().common;
+    const kit::ClassifiedFields& f = Rows().common;
     const std::string& first = params_.methods.front().label;
     const kit::RowRefs rows = p15::Concat(index.Ok(first), index.FailedRows(first));
     reports::Table db{"database", "Database objects (mean points per view over the turntable views)", {"object", "source", "mean points"}, {}};

@@ -119,5 +119,36 @@ TEST(TrainedClassifierSetsTest, AMethodThatCannotBeCreatedFailsTheKey) {
   EXPECT_EQ(set.status().message(), "unknown method 'm'");
 }
 
+// A family's entry type with a column of its own, as p15's MethodEntry.
+struct LabelledSpec : MethodSpec {
+  std::string column;
+};
+
+TEST(MethodsFromSpecsTest, CreatesEachSpecFromTheRegistryAndPassesItToTheDecorator) {
+  std::atomic<int> trainings{0};
+  MethodRegistry<ObjectClassifier> registry("classification");
+  registry.Add("majority", "test classifier", [&](const nlohmann::json&) -> Result<std::unique_ptr<ObjectClassifier>> {
+    return std::unique_ptr<ObjectClassifier>(new MajorityClassifier("", &trainings));
+  });
+  std::vector<LabelledSpec> specs(2);
+  specs[0].name = specs[1].name = "majority";
+  specs[0].label = "first";
+  specs[1].label = "second";
+  std::vector<const ObjectClassifier*> decorated;
+  TrainedClassifierSets sets({"first", "second"}, MethodsFromSpecs(registry, specs, [&](ObjectClassifier* m) {
+                               decorated.push_back(m);
+                             }));
+  auto set = sets.Get("k", [] () -> Result<std::vector<LabeledSample>> { return Samples({"cup"}); });
+  ASSERT_TRUE(set.ok());
+  ASSERT_EQ(decorated.size(), 2u);
+  EXPECT_EQ(decorated[0], (**set)[0].get());
+  EXPECT_EQ(decorated[1], (**set)[1].get());
+
+  specs[1].name = "unknown";
+  auto made = MethodsFromSpecs(registry, specs)(1);
+  ASSERT_FALSE(made.ok());
+  EXPECT_NE(made.status().message().find("unknown"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace perceptbench::experiments

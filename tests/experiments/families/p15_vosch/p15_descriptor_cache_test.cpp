@@ -98,8 +98,8 @@ TEST(P15DescriptorCache, CachedClassifiersMatchTheRegisteredOnes) {
     MethodEntry entry;
     entry.name = entry.label = name;
     entry.params = params;
-    auto plain = CreateMethod(entry, registries);
-    auto cached = CreateMethod(entry, registries, cache);
+    auto plain = CreateDecorated(registries.classifiers, entry, nullptr);
+    auto cached = CreateDecorated(registries.classifiers, entry, HandCache(cache));
     ASSERT_TRUE(plain.ok() && cached.ok()) << name;
     EXPECT_EQ((*cached)->Name(), name);
     EXPECT_EQ((*cached)->ParamsJson(), (*plain)->ParamsJson()) << name;
@@ -131,7 +131,7 @@ TEST(P15DescriptorCache, EachCloudIsVoxelisedOnce) {
   cache->Prefetch(set.training, features, 2);
   EXPECT_EQ(cache->misses(), set.training.size());
   for (const auto& e : entries) {
-    auto m = CreateMethod(e, registries, cache);
+    auto m = CreateDecorated(registries.classifiers, e, HandCache(cache));
     ASSERT_TRUE(m.ok());
     ASSERT_TRUE((*m)->Train(set.training).ok());
     for (const Sample& t : set.tests) EXPECT_TRUE((*m)->Classify(t).status.ok());
@@ -184,7 +184,7 @@ TEST(P15DescriptorCache, AFailedViewIsReportedAsTheUncachedOne) {
   RegisterBuiltinMethods(registries);
   MethodEntry e;
   e.name = e.label = "p15_vosch_lsm";
-  auto plain = CreateMethod(e, registries);
+  auto plain = CreateDecorated(registries.classifiers, e, nullptr);
   ASSERT_TRUE(plain.ok());
   ASSERT_TRUE((*plain)->Train(MakeToySet().training).ok());
   EXPECT_EQ((*plain)->Classify(tiny).status.code(), once.status().code());
