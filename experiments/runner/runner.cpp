@@ -461,113 +461,158 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   return outcome;
 }
 
-Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inputs, const FamilyRegistry& families,
-                                            const std::string& out_root, const std::string& command_line) {
-  PB_RETURN_IF_ERROR(CheckOutRoot(out_root));
-  // Collect shard folders: an input may be an output root, an experiment folder or a shard folder.
-  std::map<std::string, std::vector<std::pair<fs::path, json>>> by_id;
-  auto consider = [&](const fs::path& d) -> Status {
-    const fs::path manifest = d / "run.json";
-    if (!fs::exists(manifest) || d.filename().string().rfind("shard_", 0) != 0) return Status::Ok();
-    PB_ASSIGN_OR_RETURN(std::string text, ReadFile(manifest.string()));
-    try {
-      json j = json::parse(text);
-      // Every key the merge reads, with its type, is checked here: a manifest that lacks one or has
-      // another type is corrupt input, never an exception escaping the merge.
-      j.at("shard").at("index").get<int>();
-      j.at("shard").at("count").get<int>();
-      j.at("config_hash").get<std::string>();
-      j.at("git_commit").get<std::string>();
-      j.at("seed").get<uint64_t>();
-      j.at("quick").get<bool>();
-      j.at("spec_file").get<std::string>();
-      j.at("complete").get<bool>();
-      j.at("trial_ids").get<std::vector<std::string>>();
-      by_id[j.at("id").get<std::string>()].emplace_back(d, j);
-    } catch (const json::exception& e) {
-      return InvalidInput(manifest.string() + ": corrupt manifest: " + e.what());
-    }
-    return Status::Ok();
-  };
+namespace {
+
+// One shard folder and its run.json.
+using ShardManifest = std::pair<fs::path, json>;
+
+// The shard folder `d`'s manifest into `by_id` (keyed by experiment id) when `d` is a shard folder
+// (shard_I_of_N/run.json); other folders are left alone.
+Status ConsiderShardFolder(const fs::path& d, std::map<std::string, std::vector<ShardManifest>>* by_id) {
+  const fs::path manifest = d / "run.json";
+  if (!fs::exists(manifest) || d.filename().string().rfind("shard_", 0) != 0) return Status::Ok();
+  PB_ASSIGN_OR_RETURN(std::string text, ReadFile(manifest.string()));
+  try {
+    json j = json::parse(text);
+    // Every key the merge reads, with its type, is checked here: a manifest that lacks one or has
+    // another type is corrupt input, never an exception escaping the merge.
+    j.at("shard").at("index").get<int>();
+    j.at("shard").at("count").get<int>();
+    j.at("config_hash").get<std::string>();
+    j.at("git_commit").get<std::string>();
+    j.at("seed").get<uint64_t>();
+    j.at("quick").get<bool>();
+    j.at("spec_file").get<std::string>();
+    j.at("complete").get<bool>();
+    j.at("trial_ids").get<std::vector<std::string>>();
+    (*by_id)[j.at("id").get<std::string>()].emplace_back(d, j);
+  } catch (const json::exception& e) {
+    return InvalidInput(manifest.string() + ": corrupt manifest: " + e.what());
+  }
+  return Status::Ok();
+}
+
+// The shard folders under `inputs` by experiment id: an input may be an output root, an experiment
+// folder or a shard folder.
+Result<std::map<std::string, std::vector<ShardManifest>>> CollectShards(const std::vector<std::string>& inputs) {
+  std::map<std::string, std::vector<ShardManifest>> by_id;
   for (const auto& input : inputs) {
     if (!fs::is_directory(input)) return NotFound(input + ": not a directory");
-    PB_RETURN_IF_ERROR(consider(input));
+    PB_RETURN_IF_ERROR(ConsiderShardFolder(input, &by_id));
     for (const auto& e : fs::recursive_directory_iterator(input)) {
-      if (e.is_directory() && e.path().filename() != "trials") PB_RETURN_IF_ERROR(consider(e.path()));
+      if (e.is_directory() && e.path().filename() != "trials") PB_RETURN_IF_ERROR(ConsiderShardFolder(e.path(), &by_id));
     }
   }
   if (by_id.empty()) return NotFound("merge: no shard folders (shard_I_of_N/run.json) under the given paths");
+  return by_id;
+}
 
+// Ok when the shards of experiment `id` come from one run (same config, commit, seed, quick, spec
+// file, split), are all complete and are each there once; returns the shard count.
+Result<int> CheckShardSet(const std::string& id, const std::vector<ShardManifest>& shards) {
+  const json& first = shards.front().second;
+  const int count = first.at("shard").at("count").get<int>();
+  std::map<int, fs::path> seen;
+  for (const auto& [dir, j] : shards) {
+    for (const char* key : {"config_hash", "git_commit", "seed", "quick", "spec_file"}) {
+      if (j.at(key) != first.at(key)) {
+        return InvalidInput("merge: " + id + ": " + dir.string() + " has " + key + " " + j.at(key).dump() + ", but " +
+                            shards.front().first.string() + " has " + first.at(key).dump());
+      }
+    }
+    if (j.at("shard").at("count").get<int>() != count) {
+      return InvalidInput("merge: " + id + ": shards split " + std::to_string(count) + " and " +
+                          j.at("shard").at("count").dump() + " ways");
+    }
+    if (!j.at("complete").get<bool>()) return InvalidInput("merge: " + id + ": " + dir.string() + " is not complete (run it with --resume)");
+    const int index = j.at("shard").at("index").get<int>();
+    if (!seen.emplace(index, dir).second) {
+      return InvalidInput("merge: " + id + ": shard " + std::to_string(index) + "/" + std::to_string(count) +
+                          " appears twice: " + seen[index].string() + " and " + dir.string());
+    }
+  }
+  for (int i = 0; i < count; ++i) {
+    if (!seen.count(i)) return InvalidInput("merge: " + id + ": shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing");
+  }
+  return count;
+}
+
+// The shard folder holding each trial of the shards; a trial in two shards is an error.
+Result<std::map<std::string, fs::path>> TrialOwners(const std::string& id, const std::vector<ShardManifest>& shards) {
+  std::map<std::string, fs::path> owner;
+  for (const auto& [dir, j] : shards) {
+    for (const auto& t : j.at("trial_ids")) {
+      const std::string tid = t.get<std::string>();
+      if (!owner.emplace(tid, dir).second) return InvalidInput("merge: " + id + ": trial '" + tid + "' is in two shards");
+    }
+  }
+  return owner;
+}
+
+// The stored rows of every trial of the plan (`ids`), in plan order, read from the shard that owns it.
+Result<std::vector<reports::ResultRow>> ReadShardRows(const std::string& id, const ExperimentSpec& spec,
+                                                      const std::vector<std::string>& ids,
+                                                      const std::map<std::string, fs::path>& owner) {
+  std::vector<reports::ResultRow> rows;
+  for (const auto& tid : ids) {
+    auto it = owner.find(tid);
+    if (it == owner.end()) return InvalidInput("merge: " + id + ": trial '" + tid + "' is missing from every shard");
+    PB_ASSIGN_OR_RETURN(auto stored, TrialStore((it->second / "trials").string()).Read(tid));
+    if (!stored || stored->config_hash != spec.config_hash) {
+      return InvalidInput("merge: " + id + ": trial '" + tid + "' has no result in " + it->second.string());
+    }
+    rows.insert(rows.end(), stored->rows.begin(), stored->rows.end());
+  }
+  if (owner.size() != ids.size()) return InvalidInput("merge: " + id + ": shards hold trials the plan does not have");
+  return rows;
+}
+
+// Merges the shards of experiment `id` into `out_root`/<id>: rows, artifacts and the report.
+Result<RunOutcome> MergeExperiment(const std::string& id, const std::vector<ShardManifest>& shards,
+                                   const FamilyRegistry& families, const std::string& out_root,
+                                   const std::string& command_line) {
+  PB_ASSIGN_OR_RETURN(const int count, CheckShardSet(id, shards));
+  const json& first = shards.front().second;
+  PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(first.at("spec_file").get<std::string>(),
+                                                              first.at("quick").get<bool>(), first.at("seed").get<uint64_t>()));
+  if (spec.config_hash != first.at("config_hash").get<std::string>()) {
+    return InvalidInput("merge: " + id + ": " + spec.file + " changed since the shards ran (config hash differs)");
+  }
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
+  const auto& ids = plan->TrialIds();
+  PB_ASSIGN_OR_RETURN(const auto owner, TrialOwners(id, shards));
+  PB_ASSIGN_OR_RETURN(const std::vector<reports::ResultRow> rows, ReadShardRows(id, spec, ids, owner));
+  const fs::path exp_dir = fs::path(out_root) / id;
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(exp_dir));
+  const ArtifactStore artifacts((exp_dir / "artifacts").string());  // the shards' folders, copied
+  PB_RETURN_IF_ERROR(artifacts.Clear());
+  for (const auto& tid : ids) {
+    PB_RETURN_IF_ERROR(artifacts.Import(ArtifactStore((owner.at(tid) / "artifacts").string()), tid));
+  }
+  RunContext context{UtcNowIso8601(), UtcNowIso8601(), 0, command_line, ""};
+  context.merged_shards = count;
+  PB_RETURN_IF_ERROR(WithFirstFailure(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()), rows));
+  RunOutcome o;
+  o.experiment_id = id;
+  o.dir = exp_dir.string();
+  o.planned = ids.size();
+  o.resumed = ids.size();
+  o.failed_rows = CountFailed(rows);
+  o.first_failure = FirstFailure(rows);
+  o.report_written = true;
+  return o;
+}
+
+}  // namespace
+
+Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inputs, const FamilyRegistry& families,
+                                            const std::string& out_root, const std::string& command_line) {
+  PB_RETURN_IF_ERROR(CheckOutRoot(out_root));
+  PB_ASSIGN_OR_RETURN(const auto by_id, CollectShards(inputs));
   std::vector<RunOutcome> outcomes;
-  for (auto& [id, shards] : by_id) {
-    const json& first = shards.front().second;
-    const int count = first.at("shard").at("count").get<int>();
-    std::map<int, fs::path> seen;
-    for (const auto& [dir, j] : shards) {
-      for (const char* key : {"config_hash", "git_commit", "seed", "quick", "spec_file"}) {
-        if (j.at(key) != first.at(key)) {
-          return InvalidInput("merge: " + id + ": " + dir.string() + " has " + key + " " + j.at(key).dump() + ", but " +
-                              shards.front().first.string() + " has " + first.at(key).dump());
-        }
-      }
-      if (j.at("shard").at("count").get<int>() != count) {
-        return InvalidInput("merge: " + id + ": shards split " + std::to_string(count) + " and " +
-                            j.at("shard").at("count").dump() + " ways");
-      }
-      if (!j.at("complete").get<bool>()) return InvalidInput("merge: " + id + ": " + dir.string() + " is not complete (run it with --resume)");
-      const int index = j.at("shard").at("index").get<int>();
-      if (!seen.emplace(index, dir).second) {
-        return InvalidInput("merge: " + id + ": shard " + std::to_string(index) + "/" + std::to_string(count) +
-                            " appears twice: " + seen[index].string() + " and " + dir.string());
-      }
-    }
-    for (int i = 0; i < count; ++i) {
-      if (!seen.count(i)) return InvalidInput("merge: " + id + ": shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing");
-    }
-    PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(first.at("spec_file").get<std::string>(),
-                                                                first.at("quick").get<bool>(), first.at("seed").get<uint64_t>()));
-    if (spec.config_hash != first.at("config_hash").get<std::string>()) {
-      return InvalidInput("merge: " + id + ": " + spec.file + " changed since the shards ran (config hash differs)");
-    }
-    PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
-    const auto& ids = plan->TrialIds();
-    std::map<std::string, fs::path> owner;
-    for (const auto& [dir, j] : shards) {
-      for (const auto& t : j.at("trial_ids")) {
-        const std::string tid = t.get<std::string>();
-        if (!owner.emplace(tid, dir).second) return InvalidInput("merge: " + id + ": trial '" + tid + "' is in two shards");
-      }
-    }
-    std::vector<reports::ResultRow> rows;
-    for (const auto& tid : ids) {
-      auto it = owner.find(tid);
-      if (it == owner.end()) return InvalidInput("merge: " + id + ": trial '" + tid + "' is missing from every shard");
-      PB_ASSIGN_OR_RETURN(auto stored, TrialStore((it->second / "trials").string()).Read(tid));
-      if (!stored || stored->config_hash != spec.config_hash) {
-        return InvalidInput("merge: " + id + ": trial '" + tid + "' has no result in " + it->second.string());
-      }
-      rows.insert(rows.end(), stored->rows.begin(), stored->rows.end());
-    }
-    if (owner.size() != ids.size()) return InvalidInput("merge: " + id + ": shards hold trials the plan does not have");
-    const fs::path exp_dir = fs::path(out_root) / id;
-    PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(exp_dir));
-    const ArtifactStore artifacts((exp_dir / "artifacts").string());  // the shards' folders, copied
-    PB_RETURN_IF_ERROR(artifacts.Clear());
-    for (const auto& tid : ids) {
-      PB_RETURN_IF_ERROR(artifacts.Import(ArtifactStore((owner.at(tid) / "artifacts").string()), tid));
-    }
-    RunContext context{UtcNowIso8601(), UtcNowIso8601(), 0, command_line, ""};
-    context.merged_shards = count;
-    PB_RETURN_IF_ERROR(WithFirstFailure(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()), rows));
-    RunOutcome o;
-    o.experiment_id = id;
-    o.dir = exp_dir.string();
-    o.planned = ids.size();
-    o.resumed = ids.size();
-    o.failed_rows = CountFailed(rows);
-    o.first_failure = FirstFailure(rows);
-    o.report_written = true;
-    outcomes.push_back(o);
+  for (const auto& [id, shards] : by_id) {
+    PB_ASSIGN_OR_RETURN(RunOutcome o, MergeExperiment(id, shards, families, out_root, command_line));
+    outcomes.push_back(std::move(o));
   }
   return outcomes;
 }
