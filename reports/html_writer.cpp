@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "reports/chart_assets.h"
@@ -349,13 +350,13 @@ BarChartFigure MakeTimingBarChart(const std::vector<Metric>& metrics, const std:
   return f;
 }
 
-Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::string& results_sha256) {
-  PB_RETURN_IF_ERROR(ValidateReportParts(report));
-  PB_RETURN_IF_ERROR(ValidateRows(report.rows));
-  const ChartAssets& assets = EmbeddedChartAssets();
-  ChartSet charts;
+namespace {
+
+// The page header (title, source, results.csv hash, navigation), the provenance warnings (e.g. "Debug
+// build: timings are not representative", reliability.md G10) and the stand-in note.
+std::string ReportHeaderHtml(const ExperimentReport& report, const std::string& title,
+                             const std::string& results_sha256) {
   std::string b;
-  const std::string title = report.title.empty() ? report.id : report.title;
   b += "<header>\n<h1>" + H(title) + "</h1>\n";
   b += "<p class=\"meta\">Experiment <code>" + H(report.id) + "</code>";
   if (!report.task_family.empty()) b += " &middot; task family " + H(report.task_family);
@@ -369,7 +370,6 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
        "<a href=\"#tables\">Tables</a><a href=\"#figures\">Figures</a><a href=\"#rows\">Rows</a>"
        "<a href=\"#provenance\">Provenance</a></nav>\n</header>\n";
 
-  // Provenance warnings (e.g. "Debug build: timings are not representative", reliability.md G10).
   const auto warnings = report.provenance->find("warnings");
   if (warnings != report.provenance->end() && warnings->is_array() && !warnings->empty()) {
     b += "<div class=\"note warn\"><b>Warnings</b><ul>";
@@ -382,9 +382,13 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
        (report.stand_in_note.empty() ? std::string("No note on how the data differs from the paper's.")
                                      : H(report.stand_in_note)) +
        "</div>\n";
-  if (!assets.available) b += ChartsMissingNote();
+  if (!EmbeddedChartAssets().available) b += ChartsMissingNote();
+  return b;
+}
 
-  // Published vs ours.
+// Published vs ours: one row per published value, and its charts.
+std::string PublishedHtml(const ExperimentReport& report, ChartSet* charts) {
+  std::string b;
   b += "<h2 id=\"published\">Published vs ours</h2>\n";
   if (report.comparisons.empty()) {
     b += "<p>This experiment has no published values to compare with.</p>\n";
@@ -405,10 +409,14 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
            H(c.unit) + "</td><td>" + H(c.note) + "</td></tr>\n";
     }
     b += "</table>\n";
-    for (auto& [unit, spec] : ComparisonSpecs(report.comparisons)) b += charts.Add(spec, "comparison");
+    for (auto& [unit, spec] : ComparisonSpecs(report.comparisons)) b += charts->Add(spec, "comparison");
   }
+  return b;
+}
 
-  // Claims of the paper and what our numbers say.
+// The claims of the paper and what our numbers say.
+std::string ClaimsHtml(const ExperimentReport& report) {
+  std::string b;
   if (!report.claims.empty()) {
     b +=
         "<h2 id=\"claims\">Claims</h2>\n<table>\n" + Th({"claim", "verdict", "evidence", "deciding value", "interval"});
@@ -421,8 +429,12 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
     }
     b += "</table>\n";
   }
+  return b;
+}
 
-  // Metrics.
+// The metrics table.
+std::string MetricsHtml(const ExperimentReport& report) {
+  std::string b;
   b += "<h2 id=\"metrics\">Metrics</h2>\n";
   if (report.metrics.empty()) {
     b += "<p>No metrics.</p>\n";
@@ -438,8 +450,12 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
     }
     b += "</table>\n";
   }
+  return b;
+}
 
-  // Tables in the paper's layout.
+// The tables in the paper's layout, each linked to its CSV.
+std::string TablesHtml(const ExperimentReport& report) {
+  std::string b;
   b += "<h2 id=\"tables\">Tables</h2>\n";
   if (report.tables.empty()) b += "<p>No tables.</p>\n";
   for (const Table& t : report.tables) {
@@ -456,25 +472,29 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
     }
     b += "</table>\n";
   }
+  return b;
+}
 
-  // Figures.
+// Confusion matrices, line and bar charts (through `charts`) and pictures.
+std::string FiguresHtml(const ExperimentReport& report, ChartSet* charts) {
+  std::string b;
   b += "<h2 id=\"figures\">Figures</h2>\n";
   if (report.confusion_matrices.empty() && report.line_charts.empty() && report.bar_charts.empty() &&
       report.images.empty()) {
     b += "<p>No figures.</p>\n";
   }
   for (const ConfusionMatrixFigure& f : report.confusion_matrices) {
-    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n" + charts.Add(ConfusionSpec(f), "confusion_matrix");
+    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n" + charts->Add(ConfusionSpec(f), "confusion_matrix");
   }
   for (const LineChartFigure& f : report.line_charts) {
     b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n";
     if (!f.published.empty()) b += "<p class=\"meta\">Dashed: the paper's curve.</p>\n";
-    b += charts.Add(LineSpec(f), "line_chart");
+    b += charts->Add(LineSpec(f), "line_chart");
   }
   for (const BarChartFigure& f : report.bar_charts) {
     b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n";
     if (!f.upper.empty()) b += "<p class=\"meta\">Bars: value; whisker: upper bound (e.g. p90).</p>\n";
-    b += charts.Add(BarSpec(f), "bar_chart");
+    b += charts->Add(BarSpec(f), "bar_chart");
   }
   for (const ImageFigure& f : report.images) {
     b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n<figure class=\"picture\"><img alt=\"" + H(f.id) +
@@ -482,8 +502,12 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
     if (!f.caption.empty()) b += "<figcaption class=\"meta\">" + H(f.caption) + "</figcaption>";
     b += "</figure>\n";
   }
+  return b;
+}
 
-  // Rows: counts per method and the failures.
+// Row counts, per method when there are several, and the first failed and skipped rows.
+std::string RowsHtml(const ExperimentReport& report) {
+  std::string b;
   const RowCounts all = CountRows(report);
   b += "<h2 id=\"rows\">Rows</h2>\n<p>" + std::to_string(all.total) + " rows: " + std::to_string(all.ok) +
        " ok, " + (all.failed ? "<span class=\"bad\">" : "<span>") + std::to_string(all.failed) +
@@ -523,20 +547,34 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
       b += "<p>Only the first " + std::to_string(kMaxListedFailures) + " are listed; see results.csv.</p>\n";
     }
   }
+  return b;
+}
 
+}  // namespace
+
+Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::string& results_sha256) {
+  PB_RETURN_IF_ERROR(ValidateReportParts(report));
+  PB_RETURN_IF_ERROR(ValidateRows(report.rows));
+  ChartSet charts;  // chart ids in page order: comparisons, then figures
+  const std::string title = report.title.empty() ? report.id : report.title;
+  std::string b = ReportHeaderHtml(report, title, results_sha256);
+  b += PublishedHtml(report, &charts);
+  b += ClaimsHtml(report);
+  b += MetricsHtml(report);
+  b += TablesHtml(report);
+  b += FiguresHtml(report, &charts);
+  b += RowsHtml(report);
   b += ArtifactLinks(report);
   b += "<h2 id=\"provenance\">Provenance</h2>\n" + ProvenanceBlock(*report.provenance);
-  b += "<p class=\"meta\">Chart library: " + H(assets.versions) + ".</p>\n";
+  b += "<p class=\"meta\">Chart library: " + H(EmbeddedChartAssets().versions) + ".</p>\n";
   return RenderPage(title + " | perceptbench", b, charts.specs());
 }
 
-Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports,
-                                    const std::vector<HistoryRow>& history, const IndexOptions& options) {
-  ChartSet charts;
-  std::string b = "<h1>" + H(options.title) + "</h1>\n";
-  b += "<p class=\"meta\">" + std::to_string(reports.size()) + " experiment" + (reports.size() == 1 ? "" : "s") +
-       ".</p>\n";
-  if (!EmbeddedChartAssets().available && !history.empty()) b += ChartsMissingNote();
+namespace {
+
+// One row per experiment (sorted by id): link, source, task family, headline numbers, row counts.
+std::string IndexTableHtml(const std::vector<ExperimentReport>& reports, const IndexOptions& options) {
+  std::string b;
   std::vector<const ExperimentReport*> sorted;
   for (const ExperimentReport& r : reports) sorted.push_back(&r);
   std::stable_sort(sorted.begin(), sorted.end(),
@@ -568,52 +606,70 @@ Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports
          (c.failed ? "<span class=\"bad\">" + std::to_string(c.failed) + "</span>" : "0") + "</td></tr>\n";
   }
   b += "</table>\n";
+  return b;
+}
 
-  if (!history.empty()) {
-    b += "<h2 id=\"history\">Nightly history</h2>\n";
-    std::map<std::string, std::set<std::string>> metrics_of;  // experiment -> non-timing metric names
-    std::set<std::string> timing;
-    for (const ExperimentReport& r : reports) {
-      for (const Metric& m : r.metrics) {
-        if (m.is_timing) timing.insert(r.id + "\n" + m.name);
-      }
-    }
-    for (const HistoryRow& h : history) {
-      if (timing.count(h.experiment + "\n" + h.metric)) continue;
-      auto& names = metrics_of[h.experiment];
-      if (names.count(h.metric) || static_cast<int>(names.size()) < options.max_history_metrics) {
-        names.insert(h.metric);
-      }
-    }
-    for (const auto& [experiment, names] : metrics_of) {
-      json values = json::array();
-      for (const HistoryRow& h : history) {
-        if (h.experiment != experiment || !names.count(h.metric) || !std::isfinite(h.value)) continue;
-        values.push_back({{"date", h.date}, {"commit", h.commit}, {"metric", h.metric}, {"value", h.value}});
-      }
-      if (values.empty()) continue;
-      // One panel per metric with its own y scale (accuracy and errors in mm do not share an axis).
-      json spec = {{"title", experiment},
-                   {"data", {{"values", values}}},
-                   {"facet", {{"row", {{"field", "metric"}, {"type", "nominal"}, {"title", nullptr},
-                                       {"header", {{"labelAngle", 0}, {"labelAlign", "left"}}}}}}},
-                   {"resolve", {{"scale", {{"y", "independent"}}}}},
-                   {"spec",
-                    {{"width", 560},
-                     {"height", 90},
-                     {"mark", {{"type", "line"}, {"point", true}}},
-                     {"encoding",
-                      {{"x", {{"field", "date"}, {"type", "ordinal"}, {"title", "night"}, {"sort", "ascending"}}},
-                       {"y", {{"field", "value"}, {"type", "quantitative"}, {"scale", {{"zero", false}}},
-                              {"title", nullptr}}},
-                       {"tooltip",
-                        {{{"field", "date"}, {"type", "ordinal"}},
-                         {{"field", "commit"}, {"type", "nominal"}},
-                         {{"field", "metric"}, {"type", "nominal"}},
-                         {{"field", "value"}, {"type", "quantitative"}}}}}}}}};
-      b += charts.Add(spec, "history");
+// The nightly history: one chart per experiment (through `charts`), one panel per non-timing metric.
+std::string HistoryHtml(const std::vector<ExperimentReport>& reports, const std::vector<HistoryRow>& history,
+                        const IndexOptions& options, ChartSet* charts) {
+  std::string b;
+  b += "<h2 id=\"history\">Nightly history</h2>\n";
+  std::map<std::string, std::set<std::string>> metrics_of;  // experiment -> non-timing metric names
+  std::set<std::string> timing;
+  for (const ExperimentReport& r : reports) {
+    for (const Metric& m : r.metrics) {
+      if (m.is_timing) timing.insert(r.id + "\n" + m.name);
     }
   }
+  for (const HistoryRow& h : history) {
+    if (timing.count(h.experiment + "\n" + h.metric)) continue;
+    auto& names = metrics_of[h.experiment];
+    if (names.count(h.metric) || static_cast<int>(names.size()) < options.max_history_metrics) {
+      names.insert(h.metric);
+    }
+  }
+  for (const auto& [experiment, names] : metrics_of) {
+    json values = json::array();
+    for (const HistoryRow& h : history) {
+      if (h.experiment != experiment || !names.count(h.metric) || !std::isfinite(h.value)) continue;
+      values.push_back({{"date", h.date}, {"commit", h.commit}, {"metric", h.metric}, {"value", h.value}});
+    }
+    if (values.empty()) continue;
+    // One panel per metric with its own y scale (accuracy and errors in mm do not share an axis).
+    json spec = {{"title", experiment},
+                 {"data", {{"values", values}}},
+                 {"facet", {{"row", {{"field", "metric"}, {"type", "nominal"}, {"title", nullptr},
+                                     {"header", {{"labelAngle", 0}, {"labelAlign", "left"}}}}}}},
+                 {"resolve", {{"scale", {{"y", "independent"}}}}},
+                 {"spec",
+                  {{"width", 560},
+                   {"height", 90},
+                   {"mark", {{"type", "line"}, {"point", true}}},
+                   {"encoding",
+                    {{"x", {{"field", "date"}, {"type", "ordinal"}, {"title", "night"}, {"sort", "ascending"}}},
+                     {"y", {{"field", "value"}, {"type", "quantitative"}, {"scale", {{"zero", false}}},
+                            {"title", nullptr}}},
+                     {"tooltip",
+                      {{{"field", "date"}, {"type", "ordinal"}},
+                       {{"field", "commit"}, {"type", "nominal"}},
+                       {{"field", "metric"}, {"type", "nominal"}},
+                       {{"field", "value"}, {"type", "quantitative"}}}}}}}}};
+    b += charts->Add(spec, "history");
+  }
+  return b;
+}
+
+}  // namespace
+
+Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports,
+                                    const std::vector<HistoryRow>& history, const IndexOptions& options) {
+  ChartSet charts;
+  std::string b = "<h1>" + H(options.title) + "</h1>\n";
+  b += "<p class=\"meta\">" + std::to_string(reports.size()) + " experiment" + (reports.size() == 1 ? "" : "s") +
+       ".</p>\n";
+  if (!EmbeddedChartAssets().available && !history.empty()) b += ChartsMissingNote();
+  b += IndexTableHtml(reports, options);
+  if (!history.empty()) b += HistoryHtml(reports, history, options, &charts);
   return RenderPage(options.title, b, charts.specs());
 }
 
