@@ -1,6 +1,7 @@
 #include "reports/json_writer.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "reports/file_io.h"

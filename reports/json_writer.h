@@ -14,7 +14,7 @@
 //     "provenance": {...as given by the runner...} }
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "datasets/core/status.h"

@@ -3,7 +3,7 @@
 // numbers go through std::to_chars / std::from_chars, which are locale-independent by specification.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <string_view>

@@ -2,7 +2,7 @@
 // result came. Collected once per run.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 namespace perceptbench::experiments {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <locale>
 
+#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>

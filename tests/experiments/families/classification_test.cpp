@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "datasets/core/atomic_file.h"
 #include "experiments/runner/runner.h"
