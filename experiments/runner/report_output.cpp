@@ -127,6 +127,11 @@ Result<reports::ExperimentReport> BuildReport(const ExperimentSpec& spec, const 
                        {"render_cache", {{"dir", context.cache_dir}, {"hits", context.cache_hits}, {"misses", context.cache_misses}}},
                        {"peak_memory_mib", evaluators::PeakMemoryMiB()}};
   provenance["renderer"] = context.renderer;
+  // What the family's Aggregate put there (e.g. "warnings" about its data) is kept; on a clash the
+  // runner's key wins.
+  for (const auto& item : report.provenance->items()) {
+    if (!provenance.contains(item.key())) provenance[item.key()] = item.value();
+  }
   report.provenance = std::move(provenance);
   return report;
 }

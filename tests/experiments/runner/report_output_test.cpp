@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "datasets/core/atomic_file.h"
 #include "reports/json_writer.h"
@@ -27,6 +28,8 @@ class FixedReport final : public PlannedExperiment {
       report->metrics.push_back({name, value, reports::Direction::kHigherIsBetter, 0.0, false, {}});
     }
     report->line_charts.push_back({"curve", "ours", "x", "y", {{"ours", {1, 2}, {3, 4}}}, {}});
+    (*report->provenance)["warnings"] = {"model 'mug': it looks like millimetres"};
+    (*report->provenance)["git"] = "the family's";  // a runner key: the runner's value wins
     return Status::Ok();
   }
 
@@ -72,6 +75,19 @@ TEST_F(ReportOutputTest, PaperClaimsGetTheirVerdictFromOurMetrics) {
   ASSERT_EQ(back->claims.size(), 2u);
   EXPECT_EQ(back->claims[1].verdict, reports::ClaimVerdict::kRefuted);
   EXPECT_EQ(back->claims[0].statement, "A beats B");
+}
+
+TEST_F(ReportOutputTest, ProvenanceTheFamilySetKeepsItsWarningsBesideTheRunnersKeys) {
+  auto report = Build("");
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  const nlohmann::json& provenance = *report->provenance;
+  ASSERT_TRUE(provenance.contains("warnings")) << provenance.dump();
+  EXPECT_EQ(provenance["warnings"], nlohmann::json::array({"model 'mug': it looks like millimetres"}));
+  EXPECT_TRUE(provenance["git"].is_object()) << provenance.dump();
+  EXPECT_TRUE(provenance.contains("run"));
+  auto json = reports::FormatSummaryJson(*report, std::string(64, '0'));
+  ASSERT_TRUE(json.ok());
+  EXPECT_NE(json->find("it looks like millimetres"), std::string::npos);
 }
 
 TEST_F(ReportOutputTest, AClaimOnAnUnreportedMetricIsAnErrorAtItsEntry) {
