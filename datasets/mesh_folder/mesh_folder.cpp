@@ -316,6 +316,9 @@ Result<MeshFolder> LoadMeshFolder(const std::string& path) {
     ToModelFrame(settings.up_axis, &m.model);
     m.largest_extent_m = m.model.mesh->Bounds().sizes().maxCoeff();
     m.warning = UnitsWarning(m);
+    if (auto load = m.model.metadata.find("load_warnings"); load != m.model.metadata.end()) {
+      m.warning += (m.warning.empty() ? "" : "; ") + ("model '" + m.model.id + "' (" + m.source_file + "): " + load->second);
+    }
     m.model.metadata["source_name"] = m.name;
     folder.models.push_back(std::move(m));
   }

@@ -21,7 +21,8 @@
 // with no or several meshes, an unreadable mesh, a malformed sidecar or unknown key (file:line:col), and a
 // sidecar naming a model that is not in the folder.
 // Warnings (MeshFolderModel::warning): units left at the default metres while the largest bounding-box side
-// exceeds kSuspiciousExtentM; the warning names the model and the likely units.
+// exceeds kSuspiciousExtentM (the warning names the model and the likely units), and the mesh loader's
+// warnings (mesh_loader.h MeshLoadInfo::warnings: an OBJ's missing .mtl, a missing or unreadable texture).
 #pragma once
 
 #include <string>
@@ -45,7 +46,7 @@ struct MeshFolderModel {
   std::string up_axis = "+z";
   bool units_from_sidecar = false;
   double largest_extent_m = 0;  // after scaling
-  std::string warning;          // empty, or the suspicious-units warning
+  std::string warning;          // empty, or the suspicious-units and load warnings, "; "-separated
 };
 
 /// A loaded mesh folder, models sorted by id.

@@ -227,6 +227,27 @@ Status CollectInstances(const aiScene* scene, const aiNode* node, const aiMatrix
 }
 
 // The path-free part of LoadMesh; the caller prefixes the path to every message.
+// A warning per material library an OBJ names ("mtllib NAME", the rest of the line as assimp reads it)
+// that is not a file beside it: assimp then reads the mesh without its materials, in the default grey.
+void WarnMissingMaterialLibraries(const std::string& obj_bytes, const std::string& dir, std::vector<std::string>* warnings) {
+  std::istringstream lines(obj_bytes);
+  std::string line;
+  while (std::getline(lines, line)) {
+    const size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line.compare(start, 6, "mtllib") != 0) continue;
+    const size_t name_start = line.find_first_not_of(" \t", start + 6);
+    if (name_start == std::string::npos || name_start == start + 6) continue;
+    const size_t name_end = line.find_last_not_of(" \t\r");
+    std::string name = line.substr(name_start, name_end + 1 - name_start);
+    std::replace(name.begin(), name.end(), '\\', '/');
+    const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(dir) / name;
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec)) continue;
+    warnings->push_back("material library '" + p.string() + "' (mtllib) not found; its materials and textures are " +
+                        "missing and the mesh is read in the default grey");
+  }
+}
+
 Result<Mesh> LoadMeshImpl(const std::string& path, const MeshLoadOptions& options, MeshLoadInfo* info) {
   const std::string ext = LowerExtension(path);
   info->format = ext;
@@ -248,6 +269,7 @@ Result<Mesh> LoadMeshImpl(const std::string& path, const MeshLoadOptions& option
   PB_ASSIGN_OR_RETURN(const std::string bytes, ReadFile(path));
   const std::string dir = fs::path(path).parent_path().string();
   PB_RETURN_IF_ERROR(mesh_io_internal::PrescreenMeshBytes(bytes, ext, dir.empty() ? "." : dir, options.max_file_bytes));
+  if (ext == "obj") WarnMissingMaterialLibraries(bytes, dir.empty() ? "." : dir, &info->warnings);
 
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

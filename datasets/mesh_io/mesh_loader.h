@@ -22,7 +22,8 @@
 // relative to the file's folder or from the GLB's embedded image, becomes Mesh::texture + Mesh::uvs when every
 // mesh uses that one texture; vertex colours are then sampled from it too (so renderers and descriptors that
 // read colours per vertex see the texture). Meshes with several different textures keep baked vertex colours
-// only. A texture that cannot be read is a warning, not an error (the diffuse colour is used).
+// only. A texture that cannot be read is a warning, not an error (the diffuse colour is used), and so is an
+// OBJ's material library ("mtllib") that is not a file beside it (the mesh is then read in the default grey).
 // UVs follow the OpenGL / OBJ convention: (0, 0) is the bottom-left of the image (image row = (1 - v) * h).
 //
 // Thread safety: LoadMesh and SaveMeshPly are reentrant (one assimp Importer per call). Isolated loads fork;
@@ -80,7 +81,7 @@ struct MeshLoadInfo {
   int source_meshes = 0;              // assimp meshes merged (node instances counted once each)
   bool normals_from_file = false;     // else computed (area-weighted)
   std::string texture;                // texture file path (or "<embedded N>") when Mesh::texture is set
-  std::vector<std::string> warnings;  // validation warnings, unreadable textures, ignored attributes
+  std::vector<std::string> warnings;  // validation warnings, missing .mtl, unreadable textures, ignored attributes
   // With MeshLoadOptions::isolate: "ok", "error" (the loader's own rejection), "crashed" (signal),
   // "timeout" or "out_of_memory"; empty when not isolated.
   std::string isolation;

@@ -97,6 +97,27 @@ TEST(MeshLoaderTest, EveryFormatLoadsTheTetrahedron) {
   }
 }
 
+TEST(MeshLoaderTest, AnObjWhoseMtlIsMissingLoadsGreyWithAWarningNamingIt) {
+  const std::string dir = FixtureDir();
+  const std::string obj = Write(dir, "tet.obj", TetObj());  // mtllib tet.mtl, not written
+  MeshLoadInfo info;
+  auto r = LoadMesh(obj, {}, &info);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_EQ(info.warnings.size(), 1u);
+  EXPECT_EQ(info.warnings[0], "material library '" + (fs::path(dir) / "tet.mtl").string() +
+                                  "' (mtllib) not found; its materials and textures are missing and the mesh is read "
+                                  "in the default grey");
+  EXPECT_NE(r->colors[0].y(), 0.4f) << "no Kd without the .mtl";
+  auto model = LoadCadModel(obj, "tet", "tet");
+  ASSERT_TRUE(model.ok()) << model.status().message();
+  EXPECT_NE(model->metadata.at("load_warnings").find("(mtllib) not found"), std::string::npos);
+
+  Write(dir, "tet.mtl", kTetMtl);  // with it: no warning
+  MeshLoadInfo with_mtl;
+  ASSERT_TRUE(LoadMesh(obj, {}, &with_mtl).ok());
+  EXPECT_TRUE(with_mtl.warnings.empty()) << with_mtl.warnings.front();
+}
+
 TEST(MeshLoaderTest, UnitsFixedAndAuto) {
   const std::string dir = FixtureDir();
   Write(dir, "tet.mtl", kTetMtl);
