@@ -105,27 +105,15 @@ int CommandList(const CliOptions& o) {
   return kExitOk;
 }
 
-int CommandRun(const CliOptions& o) {
-  std::vector<std::string> files;
-  if (o.all) {
-    for (const auto& e : ListExperiments(o.experiments_dir)) files.push_back(e.path);
-  }
-  for (const auto& name : o.experiments) {
-    auto path = ResolveExperiment(name, o.experiments_dir);
-    if (!path.ok()) return ExitFor(path.status());
-    files.push_back(*path);
-  }
-  if (files.empty()) {
-    std::cerr << "error: run: name experiment files or ids, or pass --all (see `perceptbench list`)\n";
-    return kExitBadInput;
-  }
+namespace {
+
+// RunOptions from the command line; a bad --seed or --shard (or Slurm variables) is the status.
+Result<RunOptions> RunOptionsFor(const CliOptions& o) {
   RunOptions options;
   options.out_root = o.out_root;
   options.threads = o.threads;
   if (!o.seed_text.empty()) {
-    auto seed = ParseSeed(o.seed_text);
-    if (!seed.ok()) return ExitFor(seed.status());
-    options.seed = *seed;
+    PB_ASSIGN_OR_RETURN(options.seed, ParseSeed(o.seed_text));
   }
   options.quick = o.quick;
   options.resume = o.resume;
@@ -135,18 +123,44 @@ int CommandRun(const CliOptions& o) {
   options.progress = ParseProgress(o.progress);
   options.stop = o.stop;
   if (!o.shard_text.empty()) {
-    auto shard = ParseShard(o.shard_text);
-    if (!shard.ok()) return ExitFor(shard.status());
-    options.shard = *shard;
+    PB_ASSIGN_OR_RETURN(options.shard, ParseShard(o.shard_text));
   } else {
     auto slurm = ShardFromSlurmEnvironment();
-    if (!slurm.ok()) return ExitFor(slurm.status().WithContext("SLURM_ARRAY_TASK_ID/COUNT"));
+    if (!slurm.ok()) return slurm.status().WithContext("SLURM_ARRAY_TASK_ID/COUNT");
     if (*slurm) options.shard = **slurm;
   }
+  return options;
+}
+
+// One experiment file of a run and whether `run --all` listed it (else it was named).
+struct RunFile {
+  std::string path;
+  bool from_all = false;
+};
+
+}  // namespace
+
+int CommandRun(const CliOptions& o) {
+  std::vector<RunFile> files;
+  if (o.all) {
+    for (const auto& e : ListExperiments(o.experiments_dir)) files.push_back({e.path, true});
+  }
+  for (const auto& name : o.experiments) {
+    auto path = ResolveExperiment(name, o.experiments_dir);
+    if (!path.ok()) return ExitFor(path.status());
+    files.push_back({*path, false});
+  }
+  if (files.empty()) {
+    std::cerr << "error: run: name experiment files or ids, or pass --all (see `perceptbench list`)\n";
+    return kExitBadInput;
+  }
+  auto options = RunOptionsFor(o);
+  if (!options.ok()) return ExitFor(options.status());
   const FamilyRegistry families = BuiltinFamilies();
-  size_t failed = 0;
+  size_t failed = 0, named_all_skipped = 0;
+  std::vector<std::string> skipped;  // "<id>: <first skip>" of every all-skipped experiment
   for (const auto& file : files) {
-    auto outcome = RunExperiment(file, families, options);
+    auto outcome = RunExperiment(file.path, families, *options);
     if (!outcome.ok()) return ExitFor(outcome.status());
     failed += outcome->failed_rows;
     std::fprintf(stderr, "%s: %zu trials (%zu run, %zu resumed), %zu failed rows -> %s\n", outcome->experiment_id.c_str(),
@@ -156,13 +170,22 @@ int CommandRun(const CliOptions& o) {
       std::fprintf(stderr, "interrupted: finished trials are stored; rerun with --resume to continue\n");
       return kExitInterrupted;
     }
+    if (outcome->AllSkipped()) {
+      std::fprintf(stderr, "  every trial was skipped, nothing measured; the first: %s\n", outcome->first_skip.c_str());
+      skipped.push_back(outcome->experiment_id + ": " + outcome->first_skip);
+      named_all_skipped += file.from_all ? 0 : 1;
+    }
   }
-  if (options.shard.count == 1) {
+  if (!skipped.empty()) {
+    std::fprintf(stderr, "skipped (every trial skipped%s):\n", o.all ? "; not a failure of run --all" : "");
+    for (const auto& s : skipped) std::fprintf(stderr, "  %s\n", s.c_str());
+  }
+  if (options->shard.count == 1) {
     const Status index = WriteIndex(o.out_root);
     if (!index.ok()) return ExitFor(index);
     std::printf("%s\n", fs::absolute(fs::path(o.out_root) / "index.html").lexically_normal().c_str());
   }
-  return failed > 0 ? kExitFailed : kExitOk;
+  return failed > 0 || named_all_skipped > 0 ? kExitFailed : kExitOk;
 }
 
 int CommandMerge(const CliOptions& o) {

@@ -337,12 +337,23 @@ size_t CountFailed(const std::vector<reports::ResultRow>& rows) {
   return std::count_if(rows.begin(), rows.end(), [](const auto& r) { return r.status == reports::RowStatus::kFailed; });
 }
 
-// RunOutcome::first_failure of `rows` (in plan order).
-std::string FirstFailure(const std::vector<reports::ResultRow>& rows) {
+// RunOutcome::first_failure (first_skip) of `rows` (in plan order): the first row of that status.
+std::string FirstFailure(const std::vector<reports::ResultRow>& rows,
+                         reports::RowStatus status = reports::RowStatus::kFailed) {
   for (const auto& r : rows) {
-    if (r.status == reports::RowStatus::kFailed) return "trial " + r.trial_id + " (" + r.method + "): " + r.message;
+    if (r.status == status) return "trial " + r.trial_id + " (" + r.method + "): " + r.message;
   }
   return "";
+}
+
+// The row counts of a RunOutcome.
+void SetRowCounts(const std::vector<reports::ResultRow>& rows, RunOutcome* outcome) {
+  outcome->rows = rows.size();
+  outcome->failed_rows = CountFailed(rows);
+  outcome->first_failure = FirstFailure(rows);
+  outcome->skipped_rows =
+      std::count_if(rows.begin(), rows.end(), [](const auto& r) { return r.status == reports::RowStatus::kSkipped; });
+  outcome->first_skip = FirstFailure(rows, reports::RowStatus::kSkipped);
 }
 
 // A report that cannot be written after failed rows mostly fails because of them (no metric to
@@ -446,8 +457,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   for (size_t i : indices) {
     rows.insert(rows.end(), executed.rows_by_index[i].begin(), executed.rows_by_index[i].end());
   }
-  outcome.failed_rows = CountFailed(rows);
-  outcome.first_failure = FirstFailure(rows);
+  SetRowCounts(rows, &outcome);
   if (executed.interrupted) return outcome;  // finished trials are stored; --resume continues
   PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifest(spec, options.shard, shard_ids, true).dump(1)));
   if (sharded) return outcome;  // `perceptbench merge` writes the report
@@ -564,8 +574,7 @@ Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inpu
     o.dir = exp_dir.string();
     o.planned = ids.size();
     o.resumed = ids.size();
-    o.failed_rows = CountFailed(rows);
-    o.first_failure = FirstFailure(rows);
+    SetRowCounts(rows, &o);
     o.report_written = true;
     outcomes.push_back(o);
   }

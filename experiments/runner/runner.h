@@ -50,10 +50,15 @@ struct RunOutcome {
   size_t computed = 0;      // trials run now
   size_t resumed = 0;       // trials reused from an earlier run
   size_t stale = 0;         // --resume: stored trials of another config hash, recomputed
+  size_t rows = 0;  // result rows of the trials run or resumed
   size_t failed_rows = 0;
   std::string first_failure;  // "trial <id> (<method>): <message>" of the first failed row; empty when none
+  size_t skipped_rows = 0;
+  std::string first_skip;  // "trial <id> (<method>): <reason>" of the first skipped row; empty when none
   bool interrupted = false;
   bool report_written = false;  // unsharded runs and merges write the report
+  /// Every row skipped (e.g. the real data is absent): nothing was measured.
+  bool AllSkipped() const { return rows > 0 && skipped_rows == rows; }
 };
 
 /// Runs one experiment file. Bad spec -> InvalidInput naming file:line:col before any work starts; so is
