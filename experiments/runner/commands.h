@@ -34,6 +34,8 @@ struct CliOptions {
   std::string render_out = "render_out";
   int render_level = 1, render_count = 8, render_width = 640, render_height = 480;
   double render_radius_m = 1.0;
+  std::string render_units;  // --mesh file units: m, cm, mm or in ("" = metres unless --scale)
+  double render_scale = 0;   // --mesh metres per file unit (0 = not given)
 };
 
 /// SIGINT/SIGTERM for long commands: the first signal sets *stop (work stops after the trials or views

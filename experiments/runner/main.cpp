@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
   auto* render = app.add_subcommand("render", "Dump rendered views of a model as PNG and PCD for inspection");
   render->add_option("--model", o.render_model, "procedural category[:variant], e.g. mug:2");
   render->add_option("--mesh", o.render_mesh, "a mesh file (OBJ, PLY, STL, OFF, glTF)");
+  render->add_option("--units", o.render_units, "units of the --mesh file: m (default), cm, mm or in");
+  render->add_option("--scale", o.render_scale, "or metres per --mesh file unit, e.g. 0.001");
   render->add_option("--views", o.render_views, "icosahedron_vertices | icosahedron_faces | yaw_ring | turntable");
   render->add_option("--level", o.render_level, "icosahedron subdivision level (default 1)");
   render->add_option("--count", o.render_count, "views for yaw_ring (default 8)");

@@ -2,13 +2,14 @@
 // PCD, for looking at what the experiments see.
 #include <pcl/io/pcd_io.h>
 
-#include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "datasets/mesh_folder/mesh_folder.h"
 #include "datasets/mesh_io/mesh_loader.h"
 #include "datasets/procedural/cad_library.h"
 #include "experiments/runner/commands.h"
@@ -22,29 +23,44 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A snake_case model id from a mesh file's stem: "Bunny-v2" -> "bunny_v2" ("model" when nothing is left).
-std::string ModelIdFromStem(const std::string& stem) {
-  std::string id;
-  for (const char c : stem) {
-    const char lower = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    const bool ok = (lower >= 'a' && lower <= 'z') || (lower >= '0' && lower <= '9');
-    if (ok) {
-      id += lower;
-    } else if (!id.empty() && id.back() != '_') {
-      id += '_';
-    }
+// Metres per file unit of --mesh from --units (m, cm, mm, in) or --scale (not both; default 1).
+Result<double> MeshScale(const CliOptions& o) {
+  if (!o.render_units.empty() && o.render_scale != 0) return InvalidInput("render: give --units or --scale, not both");
+  if (o.render_scale != 0) {
+    if (!(o.render_scale > 0) || !std::isfinite(o.render_scale)) return InvalidInput("--scale: expected a positive number (metres per file unit)");
+    return o.render_scale;
   }
-  while (!id.empty() && id.back() == '_') id.pop_back();
-  return id.empty() ? "model" : id;
+  constexpr std::pair<const char*, double> kUnits[] = {{"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", 0.0254}};
+  if (o.render_units.empty()) return 1.0;
+  for (const auto& [name, scale] : kUnits) {
+    if (o.render_units == name) return scale;
+  }
+  return InvalidInput("--units: expected m, cm, mm or in, got '" + o.render_units + "'");
+}
+
+// --mesh read with its units; the load warnings and a suspicious size (mesh_folder.h kSuspiciousExtentM at
+// default metres) are printed on stderr.
+Result<CadModel> MeshModel(const CliOptions& o) {
+  const std::string stem = fs::path(o.render_mesh).stem().string(), id = MapNamesToIds({stem}).front();
+  if (id != stem) std::fprintf(stderr, "render: model id '%s' (from the file name '%s')\n", id.c_str(), stem.c_str());
+  MeshLoadOptions options;
+  PB_ASSIGN_OR_RETURN(options.unit_scale_m, MeshScale(o));
+  PB_ASSIGN_OR_RETURN(CadModel model, LoadCadModel(o.render_mesh, id, "mesh", options));
+  if (auto w = model.metadata.find("load_warnings"); w != model.metadata.end()) {
+    std::fprintf(stderr, "warning: %s: %s\n", o.render_mesh.c_str(), w->second.c_str());
+  }
+  const double extent = model.mesh->Bounds().sizes().maxCoeff();
+  if (o.render_units.empty() && o.render_scale == 0 && extent > kSuspiciousExtentM) {
+    std::fprintf(stderr, "warning: %s: largest bounding-box side is %.4g m at the default units (metres); "
+                 "pass --units mm (or cm, in) or --scale\n", o.render_mesh.c_str(), extent);
+  }
+  return model;
 }
 
 Result<CadModel> ModelFor(const CliOptions& o) {
   if (!o.render_mesh.empty() && !o.render_model.empty()) return InvalidInput("render: give --model or --mesh, not both");
-  if (!o.render_mesh.empty()) {
-    const std::string stem = fs::path(o.render_mesh).stem().string(), id = ModelIdFromStem(stem);
-    if (id != stem) std::fprintf(stderr, "render: model id '%s' (from the file name '%s')\n", id.c_str(), stem.c_str());
-    return LoadCadModel(o.render_mesh, id, "mesh");
-  }
+  if (!o.render_mesh.empty()) return MeshModel(o);
+  if (!o.render_units.empty() || o.render_scale != 0) return InvalidInput("render: --units and --scale apply to --mesh");
   if (o.render_model.empty()) return InvalidInput("render: give --model CATEGORY[:VARIANT] or --mesh FILE");
   std::string category = o.render_model;
   int variant = 0;
