@@ -24,6 +24,7 @@ add_library(pb_experiments STATIC
   families/kit/claims.cpp
   families/kit/classification_summary.cpp
   families/kit/group_summaries.cpp
+  families/kit/mesh_folder_dataset.cpp
   families/kit/metric_sink.cpp
   families/kit/row_index.cpp
   families/kit/row_schema.cpp

@@ -5,9 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <iostream>
 #include <iterator>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,6 +17,7 @@
 #include "experiments/evaluators/classification_metrics.h"
 #include "experiments/evaluators/timing_stats.h"
 #include "experiments/families/kit/classification_summary.h"
+#include "experiments/families/kit/mesh_folder_dataset.h"
 #include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/row_index.h"
 #include "experiments/families/kit/row_schema.h"
@@ -30,12 +29,10 @@
 #include "renderers/sensors/kinect_model.h"
 #include "renderers/views/organized_cloud.h"
 #include "renderers/views/view_sampling.h"
-#include "reports/text_format.h"
 
 namespace perceptbench::experiments {
 namespace {
 
-using reports::FormatFixedC;
 using reports::ResultRow;
 
 
@@ -88,30 +85,20 @@ Status ReadProceduralDataset(const ConfigNode& dataset, ClassificationParams* p)
   return Status::Ok();
 }
 
-// Kind mesh_folder: the user's meshes (datasets/mesh_folder/mesh_folder.h); categories from the sidecar's
-// labels, instances = the models of a category. The units warnings go to stderr here and to the report's
-// dataset_models table.
+// Kind mesh_folder: the user's meshes (kit/mesh_folder_dataset.h); categories from the sidecar's labels,
+// instances = the models of a category.
 Status ReadMeshFolderDataset(const ConfigNode& dataset, ClassificationParams* p) {
-  PB_ASSIGN_OR_RETURN(ConfigNode path_node, dataset.Child("path"));
-  PB_ASSIGN_OR_RETURN(const std::string path, path_node.AsString());
-  auto folder = LoadMeshFolder(path);
-  if (!folder.ok()) return path_node.Error(folder.status().message());
-  std::map<std::string, std::vector<size_t>> by_category;
-  for (size_t i = 0; i < folder->models.size(); ++i) {
-    by_category[folder->models[i].model.category].push_back(i);
-    if (!folder->models[i].warning.empty()) std::cerr << "warning: " << folder->models[i].warning << "\n";
-  }
-  if (by_category.size() < 2) {
-    return path_node.Error(folder->path + ": need at least two categories to classify, found " +
-                           std::to_string(by_category.size()) + " (set each model's category in models.yaml)");
+  PB_ASSIGN_OR_RETURN(p->folder, kit::ReadMeshFolderDataset(dataset));
+  kit::MeshFolderCategories grouped = kit::GroupByCategory(*p->folder);
+  if (grouped.categories.size() < 2) {
+    return dataset.Child("path").value().Error(p->folder->path + ": need at least two categories to classify, found " +
+                                               std::to_string(grouped.categories.size()) +
+                                               " (set each model's category in models.yaml)");
   }
   p->instances_per_category = 1000;
-  for (auto& [category, models] : by_category) {
-    p->categories.push_back(category);
-    p->by_category.push_back(models);
-    p->instances_per_category = std::min(p->instances_per_category, int(models.size()));
-  }
-  p->folder = std::make_shared<const MeshFolder>(std::move(*folder));
+  for (const auto& models : grouped.models) p->instances_per_category = std::min(p->instances_per_category, int(models.size()));
+  p->categories = std::move(grouped.categories);
+  p->by_category = std::move(grouped.models);
   return Status::Ok();
 }
 
@@ -196,19 +183,6 @@ int InstanceCount(const ClassificationParams& p, size_t c) {
 Result<CadModel> InstanceModel(const ClassificationParams& p, size_t c, int variant, uint64_t seed) {
   if (p.folder) return p.folder->models[p.by_category[c][variant]].model;
   return procedural::MakeCadModel(p.categories[c], variant, seed);
-}
-
-// The dataset_models table of a mesh_folder run: how every name was mapped and read.
-reports::Table DatasetModelsTable(const MeshFolder& folder) {
-  reports::Table table{"dataset_models",
-                       "Models read from " + folder.path + " (name -> id, category, units; warnings)",
-                       {"name", "id", "category", "source_file", "units", "unit_scale_m", "largest_extent_m", "up_axis", "warning"},
-                       {}};
-  for (const MeshFolderModel& m : folder.models) {
-    table.rows.push_back({m.name, m.model.id, m.model.category, m.source_file, m.units, FormatFixedC(m.unit_scale_m, 6),
-                          FormatFixedC(m.largest_extent_m, 4), m.up_axis, m.warning});
-  }
-  return table;
 }
 
 // Every column of the family's rows.
@@ -329,7 +303,7 @@ class Classification final : public PlannedExperiment {
       report->tables.push_back(kit::PerClassTable("per_class_" + method.label,
                                                   "Per-class precision, recall and F1, " + method.label, cr));
     }
-    if (params_.folder) report->tables.push_back(DatasetModelsTable(*params_.folder));
+    if (params_.folder) kit::AddMeshFolderReport(*params_.folder, report);
     return Status::Ok();
   }
 

@@ -1,6 +1,9 @@
 #include "experiments/families/spec_readers.h"
 
 #include <algorithm>
+#include <filesystem>
+
+#include "datasets/core/data_root.h"
 
 #include "datasets/procedural/cad_library.h"
 #include "methods/common/tabletop_segmentation.h"
@@ -38,6 +41,26 @@ Result<std::vector<std::string>> ReadCategories(const ConfigNode& list) {
     }
   }
   return categories;
+}
+
+Result<std::vector<std::string>> ReadDataFolderNames(const ConfigNode& list, const std::string& dataset) {
+  namespace fs = std::filesystem;
+  PB_ASSIGN_OR_RETURN(std::vector<std::string> names, list.AsStringList());
+  const auto root = FindDataPath(dataset);
+  if (!root.ok() || !fs::is_directory(*root)) return names;
+  PB_ASSIGN_OR_RETURN(const std::vector<ConfigNode> items, list.Elements());
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (fs::is_directory(fs::path(*root) / names[i])) continue;
+    std::vector<std::string> there;
+    for (const auto& e : fs::directory_iterator(*root)) {
+      if (e.is_directory()) there.push_back(e.path().filename().string());
+    }
+    std::sort(there.begin(), there.end());
+    std::string joined;
+    for (const auto& n : there) joined += (joined.empty() ? "" : ", ") + n;
+    return items[i].Error("'" + names[i] + "' is not an object in " + *root + " (objects there: " + joined + ")");
+  }
+  return names;
 }
 
 Status ReadTabletopSegmentationParams(const ConfigNode& node, TabletopSegmentationParams* params) {

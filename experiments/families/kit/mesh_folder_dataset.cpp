@@ -1,0 +1,58 @@
+#include "experiments/families/kit/mesh_folder_dataset.h"
+
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+#include <map>
+#include <utility>
+
+#include "reports/text_format.h"
+
+namespace perceptbench::experiments::kit {
+
+Result<std::shared_ptr<const MeshFolder>> ReadMeshFolderDataset(const ConfigNode& dataset) {
+  PB_ASSIGN_OR_RETURN(ConfigNode path_node, dataset.Child("path"));
+  PB_ASSIGN_OR_RETURN(const std::string path, path_node.AsString());
+  auto folder = LoadMeshFolder(path);
+  if (!folder.ok()) return path_node.Error(folder.status().message());
+  for (const MeshFolderModel& m : folder->models) {
+    if (!m.warning.empty()) std::cerr << "warning: " << m.warning << "\n";
+  }
+  return std::make_shared<const MeshFolder>(std::move(folder).value());
+}
+
+MeshFolderCategories GroupByCategory(const MeshFolder& folder) {
+  std::map<std::string, std::vector<size_t>> by_category;
+  for (size_t i = 0; i < folder.models.size(); ++i) by_category[folder.models[i].model.category].push_back(i);
+  MeshFolderCategories out;
+  for (auto& [category, models] : by_category) {
+    out.categories.push_back(category);
+    out.models.push_back(std::move(models));
+  }
+  return out;
+}
+
+reports::Table DatasetModelsTable(const MeshFolder& folder) {
+  using reports::FormatFixedC;
+  reports::Table table{"dataset_models",
+                       "Models read from " + folder.path + " (name -> id, category, units; warnings)",
+                       {"name", "id", "category", "source_file", "units", "unit_scale_m", "largest_extent_m", "up_axis", "warning"},
+                       {}};
+  for (const MeshFolderModel& m : folder.models) {
+    table.rows.push_back({m.name, m.model.id, m.model.category, m.source_file, m.units, FormatFixedC(m.unit_scale_m, 6),
+                          FormatFixedC(m.largest_extent_m, 4), m.up_axis, m.warning});
+  }
+  return table;
+}
+
+void AddMeshFolderReport(const MeshFolder& folder, reports::ExperimentReport* report) {
+  report->tables.push_back(DatasetModelsTable(folder));
+  nlohmann::json& provenance = *report->provenance;
+  for (const MeshFolderModel& m : folder.models) {
+    if (m.warning.empty()) continue;
+    if (!provenance.contains("warnings")) provenance["warnings"] = nlohmann::json::array();
+    provenance["warnings"].push_back(m.warning);
+  }
+}
+
+}  // namespace perceptbench::experiments::kit
