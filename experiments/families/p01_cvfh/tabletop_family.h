@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "datasets/mesh_folder/mesh_folder.h"
 #include "datasets/scenes/tabletop.h"
 #include "experiments/evaluators/pose_metrics.h"
 #include "experiments/families/kit/row_schema.h"
@@ -42,10 +43,11 @@ struct PaperColumn {
 
 struct TabletopParams {
   // --- models ---
-  std::string dataset_kind = "procedural";  // procedural | ycb
+  std::string dataset_kind = "procedural";  // procedural | ycb | mesh_folder
   std::vector<std::string> categories;      // procedural
   int variant = 0;                          // procedural variant of every category
   std::vector<std::string> ycb_objects;     // ycb: folder names under <data>/ycb
+  std::shared_ptr<const MeshFolder> folder;  // mesh_folder: the user's models, every one in the model set
   std::string affordance_labels;            // path to the labels file ("" = none)
   // --- scenes ---
   std::vector<int> objects_per_scene;    // explicit list (Table I), or empty
@@ -108,7 +110,9 @@ struct PreparedModel {
   aff::AffordanceModel affordances;
 };
 
-/// Loads the model set (procedural or YCB) and prepares every model. NotFound for absent YCB data.
+/// Loads the model set (procedural, YCB or mesh folder) and prepares every model. NotFound when the YCB
+/// data is absent (no data root or no <data root>/ycb); IoError naming the file when an object's mesh is
+/// missing from a YCB folder that exists.
 Result<std::vector<PreparedModel>> PrepareModels(const TabletopParams& p, uint64_t seed);
 
 /// The methods' training set: noise-free CAD renders from the view sphere (paper Sec. IV-A: 42 views).

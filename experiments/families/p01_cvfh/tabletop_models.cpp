@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 
 #include "datasets/core/data_root.h"
 #include "datasets/core/rng.h"
@@ -37,11 +38,16 @@ Result<std::vector<CadModel>> LoadModels(const TabletopParams& p, uint64_t seed)
     }
     return models;
   }
+  if (p.dataset_kind == "mesh_folder") {
+    for (const MeshFolderModel& m : p.folder->models) models.push_back(m.model);
+    return models;
+  }
+  PB_ASSIGN_OR_RETURN(const std::string ycb, FindDataPath("ycb"));  // NotFound: the real data is absent
   for (const auto& name : p.ycb_objects) {
-    auto path = FindDataPath("ycb/" + name + "/textured_simple_reoriented.obj");
-    if (!path.ok()) return path.status();
+    const std::string path = ycb + "/" + name + "/textured_simple_reoriented.obj";
+    if (!std::filesystem::is_regular_file(path)) return IoError("missing input: " + path + " does not exist");
     const std::string id = YcbModelId(name);
-    PB_ASSIGN_OR_RETURN(CadModel m, LoadCadModel(*path, id, id));
+    PB_ASSIGN_OR_RETURN(CadModel m, LoadCadModel(path, id, id));
     models.push_back(std::move(m));
   }
   return models;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "experiments/families/kit/mesh_folder_dataset.h"
 #include "experiments/families/p01_cvfh/tabletop_family.h"
 #include "experiments/families/spec_readers.h"
 #include "methods/register_builtin.h"
@@ -14,6 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 size_t ModelCount(const TabletopParams& p) {
+  if (p.folder) return p.folder->models.size();
   return p.dataset_kind == "ycb" ? p.ycb_objects.size() : p.categories.size();
 }
 
@@ -28,10 +30,16 @@ Status ReadDataset(const ExperimentSpec& spec, TabletopParams* p) {
     PB_RETURN_IF_ERROR(dataset.Read("variant", &p->variant, 0, 999));
   } else if (p->dataset_kind == "ycb") {
     PB_ASSIGN_OR_RETURN(ConfigNode objects, dataset.Child("objects"));
-    PB_ASSIGN_OR_RETURN(p->ycb_objects, objects.AsStringList());
+    PB_ASSIGN_OR_RETURN(p->ycb_objects, ReadDataFolderNames(objects, "ycb"));
     if (p->ycb_objects.size() < 2) return objects.Error("need at least two objects");
+  } else if (p->dataset_kind == "mesh_folder") {
+    PB_ASSIGN_OR_RETURN(p->folder, kit::ReadMeshFolderDataset(dataset));
+    if (p->folder->models.size() < 2) {
+      return dataset.Child("path").value().Error(p->folder->path + ": need at least two models, found " +
+                                                 std::to_string(p->folder->models.size()));
+    }
   } else {
-    return dataset.Child("kind").value().Error("expected procedural or ycb, got '" + p->dataset_kind + "'");
+    return dataset.Child("kind").value().Error("expected procedural, ycb or mesh_folder, got '" + p->dataset_kind + "'");
   }
   if (auto labels = root.OptionalChild("affordance_labels")) {
     PB_ASSIGN_OR_RETURN(std::string rel, labels->AsString());

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "datasets/core/rng.h"
+#include "experiments/families/kit/mesh_folder_dataset.h"
 #include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/p01_cvfh/tabletop_family.h"
 #include "methods/register_builtin.h"
@@ -74,20 +75,22 @@ class TabletopRecognition final : public PlannedExperiment {
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
     p01::TabletopReportInput in{&params_, &trials_, {}};
     for (const auto& pm : prepared_) in.categories.push_back(pm.model.category);
-    return p01::AggregateTabletopRows(rows, in, report);
+    PB_RETURN_IF_ERROR(p01::AggregateTabletopRows(rows, in, report));
+    if (params_.folder) kit::AddMeshFolderReport(*params_.folder, report);
+    return Status::Ok();
   }
 
   const kit::RowSchema* RowFields() const override { return &p01::Rows().schema; }
 
  private:
-  /// One row per method for a trial that could not run: skipped when real data (YCB) is absent (the
-  /// message names the missing path), failed otherwise.
+  /// One row per method for a trial that could not run: skipped when the real data (YCB) is absent
+  /// (NotFound; the message names the missing path), failed otherwise (e.g. a missing input file).
   std::vector<ResultRow> FailTrial(const TrialPlan& trial, const Status& s) const {
     kit::TrialRows rows(trial.id, {});
     for (const auto& m : params_.methods) {
       ResultRow row = rows.Start(m.label);
       if (s.code() == StatusCode::kNotFound) {
-        kit::MarkSkipped(&row, s.message());
+        kit::MarkSkipped(&row, "real data absent: " + s.message());
       } else {
         kit::MarkFailed(&row, s);
       }

@@ -12,6 +12,7 @@
 //
 // Experiment keys (besides the common ones):
 //   dataset: {kind: procedural, categories: [...], variant} | {kind: ycb, objects: [...]}
+//            | {kind: mesh_folder, path: FOLDER}   every model of the folder (kit/mesh_folder_dataset.h)
 //   affordance_labels: affordances.json       relative to the experiment file
 //   scenes: exactly one of {objects_per_scene: [..]}, {count, min_objects, max_objects},
 //           {visible_fraction_bins: [[low, high], ..], scenes_per_bin}; plus num_occluders,

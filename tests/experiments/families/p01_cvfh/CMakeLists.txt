@@ -1,1 +1,1 @@
-target_sources(experiments_test PRIVATE tabletop_recognition_test.cpp)
+target_sources(experiments_test PRIVATE tabletop_recognition_test.cpp tabletop_own_data_test.cpp)
