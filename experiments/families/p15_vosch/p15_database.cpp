@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 #include "datasets/core/data_root.h"
@@ -10,6 +11,7 @@
 #include "datasets/mesh_io/mesh_loader.h"
 #include "datasets/procedural/cad_library.h"
 #include "datasets/procedural/mesh_ops.h"
+#include "experiments/families/kit/mesh_folder_dataset.h"
 #include "experiments/families/spec_readers.h"
 #include "renderers/sensors/kinect_model.h"
 #include "renderers/views/organized_cloud.h"
@@ -59,20 +61,39 @@ Mesh Permuted(const Mesh& base, const std::string& perm) {
   return m;
 }
 
-}  // namespace
-
-Status ReadDatabaseSpec(const ConfigNode& node, DatabaseSpec* spec) {
+// The object sources of `node`: procedural and ycb, or (kind mesh_folder) the user's folder.
+Status ReadDatabaseSources(const ConfigNode& node, DatabaseSpec* spec) {
+  if (node.Has("kind")) {
+    std::string kind;
+    PB_RETURN_IF_ERROR(node.Read("kind", &kind));
+    if (kind != "mesh_folder") {
+      return node.Child("kind").value().Error("expected mesh_folder (or no kind: procedural and ycb objects), got '" +
+                                              kind + "'");
+    }
+    PB_ASSIGN_OR_RETURN(spec->folder, kit::ReadMeshFolderDataset(node));
+    for (const MeshFolderModel& m : spec->folder->models) spec->ids.push_back(m.model.id);
+    return Status::Ok();
+  }
   if (auto procedural = node.OptionalChild("procedural")) {
     PB_ASSIGN_OR_RETURN(ConfigNode categories, procedural->Child("categories"));
     PB_ASSIGN_OR_RETURN(spec->procedural_categories, ReadCategories(categories));
     PB_RETURN_IF_ERROR(procedural->Read("variants", &spec->procedural_variants, 1, 100));
   }
-  PB_RETURN_IF_ERROR(node.Read("ycb", &spec->ycb));
-  std::set<std::string> ids;
-  for (const auto& c : spec->procedural_categories) {
-    for (int v = 0; v < spec->procedural_variants; ++v) ids.insert(procedural::CadModelId(c, v));
+  if (auto ycb = node.OptionalChild("ycb")) {
+    PB_ASSIGN_OR_RETURN(spec->ycb, ReadDataFolderNames(*ycb, "ycb"));
   }
-  for (const auto& y : spec->ycb) ids.insert(SnakeCase(y));
+  for (const auto& c : spec->procedural_categories) {
+    for (int v = 0; v < spec->procedural_variants; ++v) spec->ids.push_back(procedural::CadModelId(c, v));
+  }
+  for (const auto& y : spec->ycb) spec->ids.push_back(SnakeCase(y));
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status ReadDatabaseSpec(const ConfigNode& node, DatabaseSpec* spec) {
+  PB_RETURN_IF_ERROR(ReadDatabaseSources(node, spec));
+  std::set<std::string> ids(spec->ids.begin(), spec->ids.end());
   if (auto lookalikes = node.OptionalChild("lookalikes")) {
     PB_ASSIGN_OR_RETURN(auto items, lookalikes->Elements());
     for (const auto& item : items) {
@@ -86,6 +107,7 @@ Status ReadDatabaseSpec(const ConfigNode& node, DatabaseSpec* spec) {
       const std::string id = l.base + "_" + l.permutation;
       if (!ids.insert(id).second) return item.Error("look-alike '" + id + "' listed twice");
       spec->lookalikes.push_back(l);
+      spec->ids.push_back(id);
     }
   }
   if (ids.size() < 2) return node.Error("the database needs at least two objects");
@@ -100,15 +122,20 @@ Result<std::vector<DatabaseObject>> BuildDatabase(const DatabaseSpec& spec, uint
       out.push_back({model.id, "procedural:" + c + ":" + std::to_string(v), model.mesh});
     }
   }
+  const auto ycb = spec.ycb.empty() ? Result<std::string>(std::string()) : FindDataPath("ycb");
   for (const auto& name : spec.ycb) {
-    auto path = FindDataPath("ycb/" + name + "/textured_simple_reoriented.obj");
-    if (!path.ok()) {
-      if (notes) notes->push_back("left out " + name + ": " + path.status().message());
+    if (!ycb.ok()) {
+      if (notes) notes->push_back("left out " + name + ": real data absent: " + ycb.status().message());
       continue;
     }
-    PB_ASSIGN_OR_RETURN(Mesh mesh, LoadMesh(*path));
+    const std::string path = *ycb + "/" + name + "/textured_simple_reoriented.obj";
+    if (!std::filesystem::is_regular_file(path)) return IoError("missing input: " + path + " does not exist");
+    PB_ASSIGN_OR_RETURN(Mesh mesh, LoadMesh(path));
     procedural::CenterOnBounds(mesh);
     out.push_back({SnakeCase(name), "ycb:" + name, std::make_shared<const Mesh>(std::move(mesh))});
+  }
+  if (spec.folder) {
+    for (const MeshFolderModel& m : spec.folder->models) out.push_back({m.model.id, "mesh_folder:" + m.name, m.model.mesh});
   }
   for (const auto& l : spec.lookalikes) {
     auto base = std::find_if(out.begin(), out.end(), [&](const DatabaseObject& o) { return o.id == l.base; });

@@ -17,6 +17,7 @@
 
 #include "datasets/core/status.h"
 #include "datasets/mesh.h"
+#include "datasets/mesh_folder/mesh_folder.h"
 #include "experiments/runner/worker_context.h"
 #include "experiments/spec/config_node.h"
 
@@ -32,9 +33,13 @@ struct DatabaseSpec {
   std::vector<std::string> procedural_categories;  // procedural CAD categories (cad_library.h)
   int procedural_variants = 3;                     // variants 0..n-1 of each: ids "<category>_<vv>"
   std::vector<std::string> ycb;                    // YCB folder names, e.g. YcbMustardBottle
+  std::shared_ptr<const MeshFolder> folder;        // kind mesh_folder: the user's models (ids from the folder)
   std::vector<LookalikeSpec> lookalikes;           // ids "<base>_<permutation>"
+  std::vector<std::string> ids;                    // every object id the spec names, in build order
 };
-/// Reads {procedural: {categories, variants}, ycb: [..], lookalikes: [{base, permutation}]}.
+/// Reads {procedural: {categories, variants}, ycb: [..], lookalikes: [{base, permutation}]} or, for the
+/// user's models, {kind: mesh_folder, path: FOLDER, lookalikes: [..]} (kit/mesh_folder_dataset.h). A YCB
+/// name that is not a folder of <data root>/ycb (when that exists) is an error at its list element.
 Status ReadDatabaseSpec(const ConfigNode& node, DatabaseSpec* spec);
 
 struct DatabaseObject {
@@ -43,8 +48,9 @@ struct DatabaseObject {
   std::shared_ptr<const Mesh> mesh;
 };
 
-/// Builds the objects in spec order (procedural, ycb, lookalikes). A YCB mesh whose file is absent is
-/// left out and named in *notes (the experiment runs on the rest); a malformed one is an error.
+/// Builds the objects in spec order (procedural, ycb, mesh folder, lookalikes). Without the YCB data (no
+/// <data root>/ycb) the YCB objects are left out and named in *notes (the experiment runs on the rest); a
+/// YCB mesh missing from a YCB folder that exists (IoError naming it) or a malformed one is an error.
 Result<std::vector<DatabaseObject>> BuildDatabase(const DatabaseSpec& spec, uint64_t seed, std::vector<std::string>* notes);
 
 /// The turntable acquisition (paper Sec. VI-C1): a Kinect at `radius_m` from the object centre,

@@ -15,6 +15,7 @@
 
 #include "datasets/core/rng.h"
 #include "experiments/evaluators/timing_stats.h"
+#include "experiments/families/kit/mesh_folder_dataset.h"
 #include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/row_index.h"
 #include "experiments/families/kit/trained_classifiers.h"
@@ -147,6 +148,7 @@ class DescriptorTiming final : public PlannedExperiment {
       for (const std::string set : {"synthetic", "real"}) AddTimes(m.label, set, index.Ok(m.label, set), &table, &sink);
     }
     report->tables.push_back(std::move(table));
+    if (params_.database.folder) kit::AddMeshFolderReport(*params_.database.folder, report);
     return Status::Ok();
   }
 

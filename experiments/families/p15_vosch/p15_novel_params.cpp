@@ -35,8 +35,22 @@ Status ReadLighting(const ConfigNode& node, Lighting* l) {
   return Status::Ok();
 }
 
-// One `conditions:` element; `before` are the conditions listed before it.
-Status ReadCondition(const ConfigNode& item, const std::vector<Condition>& before, Condition* c) {
+// Every name of `objects` (a list) is an id of the database (`ids`); else an error at its element.
+Status CheckDatabaseIds(const ConfigNode& objects, const std::vector<std::string>& ids) {
+  PB_ASSIGN_OR_RETURN(const std::vector<ConfigNode> items, objects.Elements());
+  for (const ConfigNode& item : items) {
+    PB_ASSIGN_OR_RETURN(const std::string id, item.AsString());
+    if (std::find(ids.begin(), ids.end(), id) != ids.end()) continue;
+    std::string known;
+    for (const auto& k : ids) known += (known.empty() ? "" : ", ") + k;
+    return item.Error("'" + id + "' is not an object of the database (its objects: " + known + ")");
+  }
+  return Status::Ok();
+}
+
+// One `conditions:` element; `before` are the conditions listed before it, `ids` the database's objects.
+Status ReadCondition(const ConfigNode& item, const std::vector<Condition>& before, const std::vector<std::string>& ids,
+                     Condition* c) {
   PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
   PB_ASSIGN_OR_RETURN(c->name, name.AsString());
   c->label = c->name;
@@ -44,6 +58,7 @@ Status ReadCondition(const ConfigNode& item, const std::vector<Condition>& befor
   PB_ASSIGN_OR_RETURN(ConfigNode objects, item.Child("objects"));
   PB_ASSIGN_OR_RETURN(c->objects, objects.AsStringList());
   if (c->objects.empty()) return objects.Error("list at least one object");
+  PB_RETURN_IF_ERROR(CheckDatabaseIds(objects, ids));
   PB_RETURN_IF_ERROR(item.Read("upright", &c->upright));
   if (auto l = item.OptionalChild("lighting")) PB_RETURN_IF_ERROR(ReadLighting(*l, &c->lighting));
   c->scene_of = c->name;
@@ -56,16 +71,16 @@ Status ReadCondition(const ConfigNode& item, const std::vector<Condition>& befor
   for (const auto& other : before) {
     if (other.name == c->name) return name.Error("condition listed twice");
   }
-  // Objects absent from the database (a YCB mesh whose file is missing) are reported at run time.
+  // Objects the spec names but the database lacks (YCB objects without the YCB data) are reported at run time.
   return Status::Ok();
 }
 
-Status ReadConditions(const ConfigNode& conditions, std::vector<Condition>* out) {
+Status ReadConditions(const ConfigNode& conditions, const std::vector<std::string>& ids, std::vector<Condition>* out) {
   PB_ASSIGN_OR_RETURN(auto items, conditions.Elements());
   if (items.empty()) return conditions.Error("list at least one condition");
   for (const auto& item : items) {
     Condition c;
-    PB_RETURN_IF_ERROR(ReadCondition(item, *out, &c));
+    PB_RETURN_IF_ERROR(ReadCondition(item, *out, ids, &c));
     out->push_back(std::move(c));
   }
   return Status::Ok();
@@ -148,7 +163,7 @@ Status ReadNovelParams(const ExperimentSpec& spec, const Registries& registries,
   PB_RETURN_IF_ERROR(ReadDatabaseSpec(database, &p->database));
   if (auto t = root.OptionalChild("turntable")) PB_RETURN_IF_ERROR(ReadTurntableSpec(*t, &p->turntable));
   PB_ASSIGN_OR_RETURN(ConfigNode conditions, root.Child("conditions"));
-  PB_RETURN_IF_ERROR(ReadConditions(conditions, &p->conditions));
+  PB_RETURN_IF_ERROR(ReadConditions(conditions, p->database.ids, &p->conditions));
   if (auto viewpoints = root.OptionalChild("viewpoints")) PB_RETURN_IF_ERROR(ReadViewpoints(*viewpoints, &p->viewpoints));
   if (auto camera = root.OptionalChild("camera")) PB_RETURN_IF_ERROR(ReadCamera(*camera, p));
   if (auto s = root.OptionalChild("segmentation")) PB_RETURN_IF_ERROR(ReadSegmentation(*s, &p->segmentation));

@@ -15,6 +15,7 @@
 #include <mutex>
 
 #include "datasets/core/rng.h"
+#include "experiments/families/kit/mesh_folder_dataset.h"
 #include "experiments/families/kit/trained_classifiers.h"
 #include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/p15_vosch/p15_descriptor_cache.h"
@@ -87,7 +88,9 @@ class NovelViews final : public PlannedExperiment {
   }
 
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
-    return p15::AggregateNovelViews(rows, {&spec_, &params_, &objects_, &notes_}, report);
+    PB_RETURN_IF_ERROR(p15::AggregateNovelViews(rows, {&spec_, &params_, &objects_, &notes_}, report));
+    if (params_.database.folder) kit::AddMeshFolderReport(*params_.database.folder, report);
+    return Status::Ok();
   }
 
  private:
@@ -112,7 +115,7 @@ class NovelViews final : public PlannedExperiment {
   // database, or hidden in the view), and a segmentation failure or a missing cluster is the status.
   Status FindCluster(WorkerContext& context, const Test& test, Cloud::Ptr* cluster, std::string* skipped) const {
     if (Find(test.object) == nullptr) {
-      *skipped = "object not in the database (a YCB mesh whose file is absent?)";
+      *skipped = "real data absent: the object is a YCB object and the YCB data is not installed";
       return Status::Ok();
     }
     const p15::SegmentedView* view = Segmented(context, test.condition, test.viewpoint);

@@ -19,6 +19,7 @@
 #include <mutex>
 
 #include "datasets/core/rng.h"
+#include "experiments/families/kit/mesh_folder_dataset.h"
 #include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/row_index.h"
 #include "experiments/families/kit/trial_rows.h"
@@ -185,6 +186,7 @@ class Turntable final : public PlannedExperiment {
       report->confusion_matrices.push_back(std::move(fig));
     }
     AddDatabase(index, &sink, report);
+    if (params_.database.folder) kit::AddMeshFolderReport(*params_.database.folder, report);
     return Status::Ok();
   }
 
