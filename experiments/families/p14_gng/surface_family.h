@@ -3,10 +3,12 @@
 // (surface_params.cpp) and the report (surface_aggregate.cpp).
 #pragma once
 
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "datasets/mesh_folder/mesh_folder.h"
 #include "experiments/evaluators/surface_metrics.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/method_specs.h"
@@ -25,7 +27,11 @@ inline constexpr const char* kInputLabel = "input_points";
 
 struct SurfaceParams {
   std::vector<std::string> categories;
-  int instances_per_category = 10;  // p14 Sec. IV-A: 10 instances per category
+  int instances_per_category = 10;  // procedural; p14 Sec. IV-A: 10 instances per category
+  // dataset kind mesh_folder: the user's models; instance v of category c is folder->models[by_category[c][v]]
+  // (a category's models in id order). Null for kind procedural.
+  std::shared_ptr<const MeshFolder> folder;
+  std::vector<std::vector<size_t>> by_category;
   ViewSamplingParams view;          // instance v uses pose v % view.count
   int width = 640, height = 480;    // Kinect v1 native resolution
   int max_points = 1000;            // p14 Sec. IV-A: "not more than 1000 points"

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "experiments/families/kit/mesh_folder_dataset.h"
 #include "experiments/families/p14_gng/surface_family.h"
 #include "experiments/families/spec_readers.h"
 #include "methods/register_builtin.h"
@@ -18,8 +19,15 @@ Status ReadDataset(const ConfigNode& root, SurfaceParams* p) {
   PB_ASSIGN_OR_RETURN(ConfigNode dataset, root.Child("dataset"));
   std::string kind = "procedural";
   PB_RETURN_IF_ERROR(dataset.Read("kind", &kind));
+  if (kind == "mesh_folder") {  // categories from the sidecar's labels, instances = a category's models
+    PB_ASSIGN_OR_RETURN(p->folder, kit::ReadMeshFolderDataset(dataset));
+    kit::MeshFolderCategories grouped = kit::GroupByCategory(*p->folder);
+    p->categories = std::move(grouped.categories);
+    p->by_category = std::move(grouped.models);
+    return Status::Ok();
+  }
   if (kind != "procedural") {
-    return dataset.Child("kind").value().Error("surface_reconstruction supports dataset kind 'procedural' only");
+    return dataset.Child("kind").value().Error("surface_reconstruction supports dataset kinds 'procedural' and 'mesh_folder', got '" + kind + "'");
   }
   PB_ASSIGN_OR_RETURN(ConfigNode categories, dataset.Child("categories"));
   PB_ASSIGN_OR_RETURN(p->categories, ReadCategories(categories));

@@ -7,6 +7,7 @@
 #include "datasets/image_png.h"
 #include "datasets/procedural/cad_library.h"
 #include "experiments/evaluators/nearest_neighbor.h"
+#include "experiments/families/kit/mesh_folder_dataset.h"
 #include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/p14_gng/surface_family.h"
 #include "methods/register_builtin.h"
@@ -65,9 +66,7 @@ class SurfaceReconstruction final : public PlannedExperiment {
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const Trial& t = trials_[index];
     const p14::SurfaceRows& f = Rows();
-    kit::TrialRows rows(ids_[index], {{f.category.key(), t.category},
-                                      {f.model.key(), procedural::CadModelId(t.category, t.variant)},
-                                      {f.group.key(), t.group}});
+    kit::TrialRows rows(ids_[index], {{f.category.key(), t.category}, {f.model.key(), t.model_id}, {f.group.key(), t.group}});
     SurfaceInput in;
     // Seeded by the trial id as the runner planned it (with a protocol sweep's prefix, "max_epochs=10/...").
     if (Status s = MakeInput(t, context.TrialId(ids_[index]), context, &in); !s.ok()) {
@@ -92,7 +91,9 @@ class SurfaceReconstruction final : public PlannedExperiment {
   }
 
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
-    return p14::AggregateSurfaceRows(rows, {&p_, &row_methods_, &groups_}, report);
+    PB_RETURN_IF_ERROR(p14::AggregateSurfaceRows(rows, {&p_, &row_methods_, &groups_}, report));
+    if (p_.folder) kit::AddMeshFolderReport(*p_.folder, report);
+    return Status::Ok();
   }
 
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
@@ -100,19 +101,25 @@ class SurfaceReconstruction final : public PlannedExperiment {
  private:
   struct Trial {
     std::string category;
-    int variant;
+    int variant;  // instance of the category
     size_t noise_index;
     std::string group;  // "added_sigma_mm=2", "" without added noise levels
+    std::string model_id;
+    const CadModel* folder_model;  // kind mesh_folder: the instance's model; null for procedural
   };
 
   void PlanTrials() {
     for (size_t n = 0; n < std::max<size_t>(1, p_.added_sigma_mm.size()); ++n) {
       const std::string group =
           p_.added_sigma_mm.empty() ? "" : "added_sigma_mm=" + reports::FormatGeneralC(p_.added_sigma_mm[n]);
-      for (const auto& category : p_.categories) {
-        for (int v = 0; v < p_.instances_per_category; ++v) {
-          trials_.push_back(Trial{category, v, n, group});
-          ids_.push_back((group.empty() ? "" : group + "/") + "model=" + procedural::CadModelId(category, v));
+      for (size_t c = 0; c < p_.categories.size(); ++c) {
+        const std::string& category = p_.categories[c];
+        const int instances = p_.folder ? int(p_.by_category[c].size()) : p_.instances_per_category;
+        for (int v = 0; v < instances; ++v) {
+          const CadModel* model = p_.folder ? &p_.folder->models[p_.by_category[c][v]].model : nullptr;
+          const std::string id = model ? model->id : procedural::CadModelId(category, v);
+          trials_.push_back(Trial{category, v, n, group, id, model});
+          ids_.push_back((group.empty() ? "" : group + "/") + "model=" + id);
         }
       }
       groups_.push_back(group);
@@ -136,7 +143,8 @@ class SurfaceReconstruction final : public PlannedExperiment {
   /// standard-normal draws scaled by its sigma (common random numbers), so a curve over the levels shows
   /// the effect of the level, not of a new draw.
   Status MakeInput(const Trial& t, const std::string& id, WorkerContext& context, SurfaceInput* in) const {
-    PB_ASSIGN_OR_RETURN(CadModel model, procedural::MakeCadModel(t.category, t.variant, spec_.seed));
+    PB_ASSIGN_OR_RETURN(CadModel model, t.folder_model ? Result<CadModel>(*t.folder_model)
+                                                       : procedural::MakeCadModel(t.category, t.variant, spec_.seed));
     const Pose& T_obj_cam = poses_[t.variant % poses_.size()];
     RenderOptions ro;
     ro.normals = true;  // the Kinect model needs incidence angles

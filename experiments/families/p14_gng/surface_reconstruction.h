@@ -13,6 +13,7 @@
 //
 // Experiment keys (besides the common ones):
 //   dataset: {kind: procedural, categories: [...], instances_per_category: N}
+//            | {kind: mesh_folder, path: FOLDER}   categories from models.yaml, instances = their models
 //   view: {kind: yaw_ring, count, elevation_deg, radius_m}   instance v uses view v % count
 //   camera: {width, height}           max_points: 1000
 //   noise: {model: none|kinect|gaussian, sigma_mm, added_sigma_mm: [..]}   added_sigma_mm = trial dimension

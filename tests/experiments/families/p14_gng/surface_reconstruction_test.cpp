@@ -11,6 +11,8 @@
 #include <map>
 
 #include "datasets/core/atomic_file.h"
+#include "datasets/mesh_io/mesh_loader.h"
+#include "datasets/procedural/primitives.h"
 #include "experiments/runner/runner.h"
 #include "reports/csv_writer.h"
 #include "reports/report_writer.h"
@@ -115,6 +117,39 @@ TEST_F(SurfaceReconstructionTest, ResultsDoNotDependOnThreads) {
   ASSERT_TRUE(RunExperiment(spec, families_, Options("one", 1)).ok());
   ASSERT_TRUE(RunExperiment(spec, families_, Options("two", 2)).ok());
   EXPECT_EQ(RowsWithoutTimings("one"), RowsWithoutTimings("two"));
+}
+
+// dataset kind mesh_folder: categories from models.yaml, one trial per model, ground truth against the
+// user's mesh read in millimetres.
+TEST_F(SurfaceReconstructionTest, MillimetreMeshFolderReconstructsEveryModel) {
+  const fs::path folder = dir_ / "meshes";
+  fs::create_directories(folder);
+  Mesh box = procedural::MakeBox(0.20, 0.14, 0.10), can = procedural::MakeCylinder(0.05, 0.15);
+  for (Mesh* m : {&box, &can}) {
+    for (auto& v : m->vertices) v *= 1000.0f;
+  }
+  ASSERT_TRUE(SaveMeshPly(box, (folder / "Big Box.ply").string(), PlyEncoding::kBinaryLittleEndian, PlyUnits::kMillimetres).ok());
+  ASSERT_TRUE(SaveMeshPly(can, (folder / "can.ply").string(), PlyEncoding::kBinaryLittleEndian, PlyUnits::kMillimetres).ok());
+  ASSERT_TRUE(WriteFileAtomic((folder / "models.yaml").string(),
+                              "units: millimetres\nmodels:\n  Big Box: {category: box}\n  can: {category: can}\n").ok());
+  std::string text = kSpec;
+  const std::string procedural = "{kind: procedural, categories: [box, bowl], instances_per_category: 1}";
+  text.replace(text.find(procedural), procedural.size(), "{kind: mesh_folder, path: \"" + folder.string() + "\"}");
+  text.replace(text.find("protocol:"), text.find("ground_truth:") - text.find("protocol:"), "");
+  auto outcome = RunExperiment(Write(text), families_, Options("folder"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->planned, 2u * 2);  // 2 models x 2 added-noise levels
+  EXPECT_EQ(outcome->failed_rows, 0u) << outcome->first_failure;
+  auto report = reports::ReadExperimentDir((dir_ / "folder" / "tiny_surface").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  std::map<std::string, std::string> category_of;
+  for (const auto& r : report->rows) {
+    category_of[r.labels.at("model")] = r.labels.at("category");
+    // A reconstruction of the 10-20 cm objects lies within centimetres of the true surface (not metres).
+    if (r.method == "gp3") EXPECT_LT(r.values.at("chamfer_mm"), 30.0) << r.trial_id;
+  }
+  EXPECT_EQ(category_of, (std::map<std::string, std::string>{{"big_box", "box"}, {"can", "can"}}));
+  EXPECT_TRUE(fs::exists(dir_ / "folder" / "tiny_surface" / "tables" / "dataset_models.csv"));
 }
 
 TEST_F(SurfaceReconstructionTest, BadSpecsAreRejectedBeforeWork) {
