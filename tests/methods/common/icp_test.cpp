@@ -20,7 +20,7 @@ namespace perceptbench {
 namespace {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kIcpDeg = M_PI / 180.0;
 
 /// 400 points uniform in a 20 cm cube around the origin (fixed seed): ~3 cm
 /// apart, so a motion of a few millimetres keeps every nearest neighbour right.
@@ -90,31 +90,31 @@ void ExpectRecovers(IcpEstimator estimator, const Eigen::Matrix4d& T_true) {
 TEST(IcpTest, SvdPointToPointRecoversA6DofTransform) {
   ExpectRecovers(
       IcpEstimator::kSvdPointToPoint,
-      Rigid(2 * kDeg, -1.5 * kDeg, 3 * kDeg, {0.004, -0.003, 0.002}));
+      Rigid(2 * kIcpDeg, -1.5 * kIcpDeg, 3 * kIcpDeg, {0.004, -0.003, 0.002}));
 }
 
 TEST(IcpTest, Lm6DofRecoversA6DofTransform) {
-  ExpectRecovers(IcpEstimator::kLm6Dof, Rigid(2 * kDeg, -1.5 * kDeg, 3 * kDeg,
+  ExpectRecovers(IcpEstimator::kLm6Dof, Rigid(2 * kIcpDeg, -1.5 * kIcpDeg, 3 * kIcpDeg,
                                               {0.004, -0.003, 0.002}));
 }
 
 TEST(IcpTest, LmXyzYawRecoversAnXyzYawTransform) {
   ExpectRecovers(IcpEstimator::kLmXyzYaw,
-                 Rigid(0, 0, 3 * kDeg, {0.004, -0.003, 0.002}));
+                 Rigid(0, 0, 3 * kIcpDeg, {0.004, -0.003, 0.002}));
 }
 
 TEST(IcpTest, LmXyYawRecoversAnXyYawTransform) {
   ExpectRecovers(IcpEstimator::kLmXyYaw,
-                 Rigid(0, 0, 3 * kDeg, {0.004, -0.003, 0.0}));
+                 Rigid(0, 0, 3 * kIcpDeg, {0.004, -0.003, 0.0}));
 }
 
 TEST(IcpTest, TheInitialGuessIsPartOfTheResult) {
   // A 40-degree yaw is out of reach from the identity; from a 38-degree guess
   // it is recovered.
-  const Eigen::Matrix4d T_true = Rigid(0, 0, 40 * kDeg, {0.004, -0.003, 0.0});
+  const Eigen::Matrix4d T_true = Rigid(0, 0, 40 * kIcpDeg, {0.004, -0.003, 0.0});
   const Pair p = MakePair(T_true);
   const IcpOutcome out = AlignIcp(*p.source, p.target, IcpEstimator::kLmXyYaw,
-                                  Tight(), Rigid(0, 0, 38 * kDeg, {0, 0, 0}));
+                                  Tight(), Rigid(0, 0, 38 * kIcpDeg, {0, 0, 0}));
   EXPECT_TRUE(out.converged);
   EXPECT_LT((out.T_target_source - T_true).cwiseAbs().maxCoeff(), 1e-6);
 }
@@ -123,8 +123,8 @@ TEST(IcpTest, LockedDofStayExactlyUntouched) {
   // The true motion has a roll, a pitch and a z offset the restricted warps
   // cannot represent.
   const Pair p =
-      MakePair(Rigid(3 * kDeg, 2 * kDeg, 5 * kDeg, {0.004, -0.003, 0.01}));
-  const Eigen::Matrix4d guess = Rigid(0, 0, 1 * kDeg, {0.001, 0.0, 0.0});
+      MakePair(Rigid(3 * kIcpDeg, 2 * kIcpDeg, 5 * kIcpDeg, {0.004, -0.003, 0.01}));
+  const Eigen::Matrix4d guess = Rigid(0, 0, 1 * kIcpDeg, {0.001, 0.0, 0.0});
   for (const IcpEstimator estimator :
        {IcpEstimator::kLmXyYaw, IcpEstimator::kLmXyzYaw}) {
     const IcpOutcome out =
@@ -151,7 +151,7 @@ TEST(IcpTest, LockedDofStayExactlyUntouched) {
 
 TEST(IcpTest, TheIterationCapIsNotConvergence) {
   const Pair p =
-      MakePair(Rigid(2 * kDeg, -1.5 * kDeg, 3 * kDeg, {0.004, -0.003, 0.002}));
+      MakePair(Rigid(2 * kIcpDeg, -1.5 * kIcpDeg, 3 * kIcpDeg, {0.004, -0.003, 0.002}));
   IcpCriteria one = Tight();
   one.max_iterations = 1;
   for (const IcpEstimator estimator :
@@ -233,7 +233,7 @@ TEST(IcpTest, SvdIsPclIcpAsP01SetsItUp) {
   for (const int iterations : {2, 20}) {
     params.icp_iterations = iterations;
     Pair p =
-        NoisyPair(Rigid(4 * kDeg, -3 * kDeg, 6 * kDeg, {0.008, -0.006, 0.004}));
+        NoisyPair(Rigid(4 * kIcpDeg, -3 * kIcpDeg, 6 * kIcpDeg, {0.008, -0.006, 0.004}));
     auto tree = std::make_shared<SerialKdTree<pcl::PointXYZ>>();
     tree->setInputCloud(p.target.cloud);
     p.target.tree = tree;

@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 using test_util::Millimetres;
 
 // The experiment file with <DATASET> replaced by the dataset block.
-constexpr const char* kSpec = R"(id: own_p01
+constexpr const char* kP01OwnDataSpec = R"(id: own_p01
 title: own data
 task: p01_tabletop_recognition
 paper: {citation: none}
@@ -74,7 +74,7 @@ class P01OwnDataTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string WriteSpec(const std::string& dataset, const fs::path& path) {
-    std::string text = kSpec;
+    std::string text = kP01OwnDataSpec;
     text.replace(text.find("<DATASET>"), 9, dataset);
     fs::create_directories(path.parent_path());
     EXPECT_TRUE(WriteFileAtomic(path.string(), text).ok());

@@ -132,7 +132,7 @@ TEST_F(SurfaceReconstructionTest, MillimetreMeshFolderReconstructsEveryModel) {
   ASSERT_TRUE(SaveMeshPly(can, (folder / "can.ply").string(), PlyEncoding::kBinaryLittleEndian, PlyUnits::kMillimetres).ok());
   ASSERT_TRUE(WriteFileAtomic((folder / "models.yaml").string(),
                               "units: millimetres\nmodels:\n  Big Box: {category: box}\n  can: {category: can}\n").ok());
-  std::string text = kSpec;
+  std::string text = kP14Spec;
   const std::string procedural = "{kind: procedural, categories: [box, bowl], instances_per_category: 1}";
   text.replace(text.find(procedural), procedural.size(), "{kind: mesh_folder, path: \"" + folder.string() + "\"}");
   text.replace(text.find("protocol:"), text.find("ground_truth:") - text.find("protocol:"), "");

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 using test_util::Millimetres;
 
 // <PATH>: the mesh folder.
-constexpr const char* kTurntable = R"(id: own_turntable
+constexpr const char* kOwnTurntable = R"(id: own_turntable
 title: own data
 task: p15_turntable
 paper: {citation: none}
@@ -37,7 +37,7 @@ methods:
   - {name: pcl_vfh_nn}
 )";
 
-constexpr const char* kNovelViews = R"(id: own_novel
+constexpr const char* kOwnNovelViews = R"(id: own_novel
 title: own data
 task: p15_novel_views
 paper: {citation: none}
@@ -91,7 +91,7 @@ TEST_F(P15OwnDataTest, MillimetreMeshFolderIsTheTurntableDatabase) {
   ASSERT_TRUE(SaveMeshPly(Millimetres(procedural::MakeBox(0.18, 0.12, 0.06)), (folder / "flat-box.ply").string(),
                           PlyEncoding::kBinaryLittleEndian, PlyUnits::kMillimetres).ok());
   ASSERT_TRUE(WriteFileAtomic((folder / "models.yaml").string(), "units: millimetres\n").ok());
-  auto outcome = RunExperiment(Write(Replace(kTurntable, "<PATH>", "\"" + folder.string() + "\"")), families_, Options("tt"));
+  auto outcome = RunExperiment(Write(Replace(kOwnTurntable, "<PATH>", "\"" + folder.string() + "\"")), families_, Options("tt"));
   ASSERT_TRUE(outcome.ok()) << outcome.status().message();
   EXPECT_EQ(outcome->planned, 3u * 3);  // (flat_box, tall_can, tall_can_gbr) x 3 turntable angles
   EXPECT_EQ(outcome->failed_rows, 0u) << outcome->first_failure;
@@ -121,7 +121,7 @@ TEST_F(P15OwnDataTest, MillimetreMeshFolderIsTheTurntableDatabase) {
 }
 
 TEST_F(P15OwnDataTest, AConditionObjectNotInTheDatabaseIsAnErrorAtItsElementBeforeWork) {
-  const std::string text = Replace(Replace(kNovelViews, "<YCB>", "[]"), "<OBJECT>", "box_0");
+  const std::string text = Replace(Replace(kOwnNovelViews, "<YCB>", "[]"), "<OBJECT>", "box_0");
   auto outcome = RunExperiment(Write(text), families_, Options("typo"));
   ASSERT_FALSE(outcome.ok());
   EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
@@ -135,7 +135,7 @@ TEST_F(P15OwnDataTest, AConditionObjectNotInTheDatabaseIsAnErrorAtItsElementBefo
 TEST_F(P15OwnDataTest, AYcbNameNotInThePresentYcbDataIsAnErrorAtItsElement) {
   fs::create_directories(dir_ / "data" / "ycb" / "YcbMustardBottle");
   data_root_.Set((dir_ / "data").string());
-  const std::string text = Replace(Replace(kNovelViews, "<YCB>", "[YcbMustardBotle]"), "<OBJECT>", "box_00");
+  const std::string text = Replace(Replace(kOwnNovelViews, "<YCB>", "[YcbMustardBotle]"), "<OBJECT>", "box_00");
   auto outcome = RunExperiment(Write(text), families_, Options("typo"));
   ASSERT_FALSE(outcome.ok());
   EXPECT_NE(outcome.status().message().find("spec.yaml:8:9: "), std::string::npos) << outcome.status().message();
