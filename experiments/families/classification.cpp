@@ -380,7 +380,7 @@ class Classification final : public PlannedExperiment {
   // Every method trained once, on the first worker that needs it (it renders with that worker's
   // context); the others wait. Deterministic: training depends only on the spec.
   Result<const ClassifierSet*> Trained(WorkerContext& context) const {
-    return trained_.Get("all", [&] { return TrainingSamples(context); });
+    return trained_.Get("all", [&] { return TrainingSamples(context); }, "", context.stop());
   }
 
   Result<std::vector<LabeledSample>> TrainingSamples(WorkerContext& context) const {
@@ -394,6 +394,7 @@ class Classification final : public PlannedExperiment {
         auto model = InstanceModel(params_, c, v, spec_.seed);
         if (!model.ok()) return model.status();
         for (size_t k = 0; k < poses->size(); ++k) {
+          PB_RETURN_IF_ERROR(context.stop().Check("rendering the training views"));
           auto view = RenderView(context, *model, (*poses)[k]);
           if (!view.ok()) return view.status();
           char id[160];

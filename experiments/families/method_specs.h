@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "datasets/core/status.h"
+#include "datasets/core/stop_token.h"
 #include "experiments/runner/thread_budget.h"
 #include "experiments/spec/config_node.h"
 #include "methods/api/method_registry.h"
@@ -50,14 +51,17 @@ Status CheckCreatable(const MethodRegistry<Interface>& registry, const MethodSpe
 }
 
 /// Creates every method of `specs` from `registry` and trains it on `training` (Interface::Train).
-/// A training error names the method's label ("training <label>: ...").
+/// A training error names the method's label ("training <label>: ..."). `stop` is checked before each
+/// method trains (Stopped() on a stop request).
 template <class Interface, class Training>
 Result<std::vector<std::unique_ptr<Interface>>> CreateAndTrain(const MethodRegistry<Interface>& registry,
                                                                const std::vector<MethodSpec>& specs,
-                                                               const Training& training) {
+                                                               const Training& training,
+                                                               const StopToken& stop = StopToken()) {
   std::vector<std::unique_ptr<Interface>> trained;
   for (const MethodSpec& m : specs) {
     PB_ASSIGN_OR_RETURN(std::unique_ptr<Interface> made, registry.Create(m.name, m.params));
+    PB_RETURN_IF_ERROR(stop.Check("training " + m.label));
     const Status s = made->Train(training);
     if (!s.ok()) return s.WithContext("training " + m.label);
     trained.push_back(std::move(made));
@@ -69,16 +73,18 @@ Result<std::vector<std::unique_ptr<Interface>>> CreateAndTrain(const MethodRegis
 /// worker that needs it; concurrent callers wait and all see the same status. Thread-safe.
 class RunOnce {
  public:
-  /// Runs `work` if no call has run it yet; returns its status (also on every later call).
-  Status Run(const std::function<Status()>& work) const {
+  /// Runs `work` if no call has run it yet; returns its status (also on every later call). Work that
+  /// fails after a stop request (`stop`, the trial's WorkerContext::stop()) is not kept: it was given
+  /// up, not done, and a later call runs it again.
+  Status Run(const std::function<Status()>& work, const StopToken& stop = StopToken()) const {
     std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
     if (!lock.owns_lock()) {  // another worker is running it: lend our thread while we wait
       const ThreadBudget::Lend lend;
       lock.lock();
     }
     if (!done_) {
-      done_ = true;
       status_ = work();
+      done_ = status_.ok() || !stop.stop_requested();
     }
     return status_;
   }

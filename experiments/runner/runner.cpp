@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "datasets/core/atomic_file.h"
+#include "datasets/core/stop_token.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/artifact_store.h"
 #include "experiments/runner/provenance.h"
@@ -217,61 +218,86 @@ struct ExecuteResult {
   std::string renderer_description;
 };
 
+// Trial `i` of `plan` in `context`: its rows checked against the family's schema, or one failed row
+// when it throws (a method that throws fails its sample, not the run).
+std::vector<reports::ResultRow> RunGuarded(const PlannedExperiment& plan, size_t i, WorkerContext& context) {
+  try {
+    std::vector<reports::ResultRow> rows = plan.RunTrial(i, context);
+    CheckRowFields(plan, rows);
+    return rows;
+  } catch (const std::exception& e) {
+    reports::ResultRow row;
+    row.trial_id = plan.TrialIds()[i];
+    row.method = "-";
+    row.status = reports::RowStatus::kFailed;
+    row.message = std::string("exception: ") + e.what();
+    return {row};
+  }
+}
+
+// Whether a trial that has just ended may have been cut short by a stop request (WorkerContext::stop:
+// a training given up half way fails its rows): it has a failed row and a stop was requested. Such a
+// trial is not stored, so --resume computes it again (trials are deterministic, so a real failure
+// comes back as it was).
+bool CutShortByStop(const std::vector<reports::ResultRow>& rows, const RunOptions& options) {
+  if (options.stop == nullptr || !options.stop->load()) return false;
+  return std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.status == reports::RowStatus::kFailed; });
+}
+
+// With --resume, moves the stored rows of `indices` whose config hash matches into `out` and returns
+// the indices still to run (stale ones included).
+Result<std::vector<size_t>> ResumeStored(const ExperimentSpec& spec, const std::vector<std::string>& ids,
+                                         const std::vector<size_t>& indices, const TrialStore& store,
+                                         const RunOptions& options, ExecuteResult* out) {
+  std::vector<size_t> todo;
+  for (size_t i : indices) {
+    if (options.resume) {
+      PB_ASSIGN_OR_RETURN(auto stored, store.Read(ids[i]));
+      if (stored && stored->config_hash == spec.config_hash) {
+        out->rows_by_index[i] = std::move(stored->rows);
+        ++out->resumed;
+        continue;
+      }
+      if (stored) ++out->stale;
+    }
+    todo.push_back(i);
+  }
+  if (out->stale > 0 && options.progress != Progress::Mode::kQuiet) {
+    // Said before the work starts, so that a user who edited the file by mistake can stop here: the
+    // stale trials stay stored until each is recomputed.
+    std::fprintf(stderr,
+                 "%s: --resume: %zu stored trial(s) were computed with another configuration (config hash "
+                 "differs: a key the trials depend on changed) and will be recomputed\n",
+                 spec.id.c_str(), out->stale);
+  }
+  return todo;
+}
+
 Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperiment& plan,
                               const std::vector<size_t>& indices, const TrialStore& store,
                               const ArtifactStore& artifacts, const RunOptions& options) {
   const auto& ids = plan.TrialIds();
   ExecuteResult out;
   out.rows_by_index.resize(ids.size());
-  std::vector<size_t> todo;
-  for (size_t i : indices) {
-    if (options.resume) {
-      PB_ASSIGN_OR_RETURN(auto stored, store.Read(ids[i]));
-      if (stored && stored->config_hash == spec.config_hash) {
-        out.rows_by_index[i] = std::move(stored->rows);
-        ++out.resumed;
-        continue;
-      }
-      if (stored) ++out.stale;
-    }
-    todo.push_back(i);
-  }
+  PB_ASSIGN_OR_RETURN(const std::vector<size_t> todo, ResumeStored(spec, ids, indices, store, options, &out));
   std::atomic<size_t> next{0};
   std::mutex mutex;
   Status first_error;
-  if (out.stale > 0 && options.progress != Progress::Mode::kQuiet) {
-    // Said before the work starts, so that a user who edited the file by mistake can stop here: the
-    // stale trials stay stored until each is recomputed.
-    std::fprintf(stderr,
-                 "%s: --resume: %zu stored trial(s) were computed with another configuration (config hash "
-                 "differs: a key the trials depend on changed) and will be recomputed\n",
-                 spec.id.c_str(), out.stale);
-  }
   Progress progress(spec.id, todo.size(), options.progress);
   // --threads is the ceiling for every thread of the run, helper pools and TBB loops included.
   const ThreadBudget::Scope budget(options.threads);
   auto worker = [&](int worker_index) {
     const ThreadBudget::Worker held;
-    WorkerContext context(worker_index, options.cache_dir);
+    WorkerContext context(worker_index, options.cache_dir, StopToken(options.stop));
     for (;;) {
-      if (options.stop && options.stop->load()) return;
+      if (options.stop && options.stop->load()) break;
       const size_t k = next++;
       if (k >= todo.size()) break;
       const size_t i = todo[k];
-      std::vector<reports::ResultRow> rows;
       context.BeginTrial(ids[i], artifacts.StagingFor(ids[i]));
-      try {
-        rows = plan.RunTrial(i, context);
-        CheckRowFields(plan, rows);
-      } catch (const std::exception& e) {  // a method that throws fails its sample, not the run
-        reports::ResultRow row;
-        row.trial_id = ids[i];
-        row.method = "-";
-        row.status = reports::RowStatus::kFailed;
-        row.message = std::string("exception: ") + e.what();
-        rows.push_back(row);
-      }
+      std::vector<reports::ResultRow> rows = RunGuarded(plan, i, context);
       context.EndTrial();
+      if (CutShortByStop(rows, options)) break;  // its staged artifacts go with RemoveStaging
       Status written = artifacts.Commit(ids[i]);
       if (written.ok()) written = store.Write({ids[i], spec.config_hash, rows});
       std::lock_guard<std::mutex> lock(mutex);

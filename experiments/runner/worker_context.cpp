@@ -9,7 +9,8 @@
 
 namespace perceptbench::experiments {
 
-WorkerContext::WorkerContext(int worker_index, std::string cache_dir) : worker_index_(worker_index) {
+WorkerContext::WorkerContext(int worker_index, std::string cache_dir, StopToken stop)
+    : worker_index_(worker_index), stop_(stop) {
   if (!cache_dir.empty()) cache_ = std::make_unique<ContentCache>(std::move(cache_dir));
 }
 

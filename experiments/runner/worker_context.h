@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "datasets/core/status.h"
+#include "datasets/core/stop_token.h"
 #include "renderers/renderer.h"
 
 namespace perceptbench {
@@ -19,13 +20,17 @@ namespace perceptbench::experiments {
 
 class WorkerContext {
  public:
-  /// `cache_dir` empty = no render cache.
-  explicit WorkerContext(int worker_index, std::string cache_dir = "");
+  /// `cache_dir` empty = no render cache. `stop`: the run's stop request (default: never).
+  explicit WorkerContext(int worker_index, std::string cache_dir = "", StopToken stop = StopToken());
   ~WorkerContext();
   WorkerContext(const WorkerContext&) = delete;
   WorkerContext& operator=(const WorkerContext&) = delete;
 
   int worker_index() const { return worker_index_; }
+  /// The run's stop request, for a trial's long loops (training, rendering many views): once it is
+  /// set, a trial returns early with failed rows (their status Stopped()), which the runner does not
+  /// store. Polling every view or sample keeps a stop within a fraction of a second.
+  const StopToken& stop() const { return stop_; }
   /// This thread's renderer (OSMesa), created on first use. Must be called from the owning thread.
   Result<Renderer*> GetRenderer();
   /// The renderer if GetRenderer() created one, else nullptr (for provenance).
@@ -57,6 +62,7 @@ class WorkerContext {
 
  private:
   int worker_index_;
+  StopToken stop_;
   std::unique_ptr<Renderer> renderer_;
   std::map<std::string, MeshHandle> uploaded_;
   std::map<std::string, std::string> mesh_digests_;

@@ -22,6 +22,8 @@ pb_integration_test(slurm_array slurm_array_test.sh 300 PROCESSORS 2)
 # Shards run three at once (GNU parallel) when it is installed.
 pb_integration_test(shard_merge_cli shard_merge_cli_test.sh 300 PROCESSORS 2)
 pb_integration_test(cli_exit_codes cli_exit_codes_test.sh 300)
+# Signals a real run 3 s into a long training (about 10 s).
+pb_integration_test(stop_during_training stop_during_training_test.sh 120)
 
 # Every experiment file, run through the real CLI in its `quick:` configuration (the same code paths
 # as the full run, small sizes): a file that no longer parses, a failing row or a report that cannot

@@ -14,7 +14,7 @@ TrainedClassifierSets::TrainedClassifierSets(std::vector<std::string> labels, Ma
     : labels_(std::move(labels)), make_(std::move(make)), training_threads_(std::max(1, training_threads)) {}
 
 Result<const ClassifierSet*> TrainedClassifierSets::Get(const std::string& key, const MakeTraining& training,
-                                                        const std::string& context) const {
+                                                        const std::string& context, const StopToken& stop) const {
   std::shared_ptr<Entry> entry;
   {
     std::lock_guard<std::mutex> lock(map_mutex_);
@@ -28,16 +28,19 @@ Result<const ClassifierSet*> TrainedClassifierSets::Get(const std::string& key, 
     lock.lock();
   }
   if (!entry->done) {
-    entry->done = true;
+    PB_RETURN_IF_ERROR(stop.Check("training" + context));
     Result<std::vector<LabeledSample>> samples = training();
-    entry->status = samples.ok() ? Train(*samples, context, &entry->methods) : samples.status();
+    entry->status = samples.ok() ? Train(*samples, context, stop, &entry->methods) : samples.status();
+    // A training given up on a stop request is not kept: its status says nothing about the set.
+    if (!entry->status.ok() && stop.stop_requested()) return entry->status;
+    entry->done = true;
   }
   if (!entry->status.ok()) return entry->status;
   return &entry->methods;
 }
 
 Status TrainedClassifierSets::Train(const std::vector<LabeledSample>& training, const std::string& context,
-                                    ClassifierSet* out) const {
+                                    const StopToken& stop, ClassifierSet* out) const {
   ClassifierSet methods;
   for (size_t m = 0; m < labels_.size(); ++m) {
     PB_ASSIGN_OR_RETURN(std::unique_ptr<ObjectClassifier> made, make_(m));
@@ -47,7 +50,9 @@ Status TrainedClassifierSets::Train(const std::vector<LabeledSample>& training, 
   std::vector<Status> trained(methods.size());
   std::atomic<size_t> next{0};
   auto work = [&]() {
-    for (size_t k = next++; k < methods.size(); k = next++) trained[k] = methods[k]->Train(training);
+    for (size_t k = next++; k < methods.size(); k = next++) {
+      trained[k] = stop.stop_requested() ? Stopped("training " + labels_[k]) : methods[k]->Train(training);
+    }
   };
   std::vector<std::thread> pool;
   const int extra = ThreadBudget::AcquireExtra(std::min<int>(training_threads_, static_cast<int>(methods.size())) - 1);

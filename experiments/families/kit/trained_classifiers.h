@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "datasets/core/status.h"
+#include "datasets/core/stop_token.h"
 #include "experiments/families/method_specs.h"
 #include "methods/api/method_registry.h"
 #include "methods/api/object_classifier.h"
@@ -42,9 +43,11 @@ class TrainedClassifierSets {
 
   /// The set of `key`, trained on its first call. A training error says "training <label>" plus
   /// `context` when not empty (e.g. " (fold 3)"); the first failing method in method order is the one
-  /// reported.
+  /// reported. `stop` (the trial's WorkerContext::stop(), which `training` should poll too) is checked
+  /// before the training samples are made and before each method trains: on a stop request Get
+  /// returns Stopped() and keeps nothing for `key`, so a later Get trains it anew.
   Result<const ClassifierSet*> Get(const std::string& key, const MakeTraining& training,
-                                   const std::string& context = "") const;
+                                   const std::string& context = "", const StopToken& stop = StopToken()) const;
 
   /// Frees the set of `key` (its memory) once no trial needs it again; a later Get trains it anew.
   void Release(const std::string& key) const;
@@ -56,7 +59,8 @@ class TrainedClassifierSets {
     Status status;
     ClassifierSet methods;
   };
-  Status Train(const std::vector<LabeledSample>& training, const std::string& context, ClassifierSet* out) const;
+  Status Train(const std::vector<LabeledSample>& training, const std::string& context, const StopToken& stop,
+               ClassifierSet* out) const;
 
   std::vector<std::string> labels_;
   MakeMethod make_;

@@ -114,6 +114,7 @@ Result<PoseTrainingSet> RenderTrainingSet(const std::vector<PreparedModel>& mode
   for (const auto& pm : models) {
     training.models.push_back(pm.model);
     for (size_t k = 0; k < poses.size(); ++k) {
+      PB_RETURN_IF_ERROR(context.stop().Check("rendering the training views"));
       PB_ASSIGN_OR_RETURN(RenderedView view, context.RenderCached(pm.model.id, *pm.model.mesh, K, poses[k], options));
       auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
       ToOrganizedCloud(view, cloud.get());

@@ -102,9 +102,9 @@ class TabletopRecognition final : public PlannedExperiment {
     return train_once_.Run([&]() -> Status {
       PB_ASSIGN_OR_RETURN(prepared_, p01::PrepareModels(params_, spec_.seed));
       PB_ASSIGN_OR_RETURN(PoseTrainingSet training, p01::RenderTrainingSet(prepared_, params_, spec_.seed, context));
-      PB_ASSIGN_OR_RETURN(trained_, CreateAndTrain(methods_->pose_estimators, params_.methods, training));
+      PB_ASSIGN_OR_RETURN(trained_, CreateAndTrain(methods_->pose_estimators, params_.methods, training, context.stop()));
       return Status::Ok();
-    });
+    }, context.stop());
   }
 
   ExperimentSpec spec_;

@@ -130,7 +130,7 @@ class P03LidarClassification final : public PlannedExperiment {
   const std::vector<std::string>& TrialIds() const override { return ids_; }
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
 
-  std::vector<ResultRow> RunTrial(size_t index, WorkerContext& /*context*/) const override;
+  std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override;
 
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
     P03ReportInput in{&params_, &folds_, &segment_labels_, {}};
@@ -226,12 +226,12 @@ class P03LidarClassification final : public PlannedExperiment {
 
   // The trained classifiers of (condition, test fold); fold -1 = real clouds (CAD: the templates;
   // field: the segments of every fold but 0).
-  Result<const ClassifierSet*> Trained(size_t condition, int fold) const {
+  Result<const ClassifierSet*> Trained(size_t condition, int fold, const StopToken& stop) const {
     const Condition& c = params_.conditions[condition];
     const int test_fold = std::max(fold, 0);
     const std::string key = c.cad ? c.name : c.name + "/" + std::to_string(test_fold);
     return trained_.Get(
-        key, [&] { return TrainingSamples(c, test_fold); }, " (" + key + ")");
+        key, [&] { return TrainingSamples(c, test_fold); }, " (" + key + ")", stop);
   }
 
   ExperimentSpec spec_;
@@ -251,7 +251,7 @@ class P03LidarClassification final : public PlannedExperiment {
   mutable std::map<std::string, std::map<std::string, int>> template_counts_;
 };
 
-std::vector<ResultRow> P03LidarClassification::RunTrial(size_t index, WorkerContext& /*context*/) const {
+std::vector<ResultRow> P03LidarClassification::RunTrial(size_t index, WorkerContext& context) const {
   const P03Rows& f = Rows();
   const Trial& trial = trials_[index];
   const bool real = trial.real >= 0;
@@ -279,7 +279,7 @@ std::vector<ResultRow> P03LidarClassification::RunTrial(size_t index, WorkerCont
     distance_m = (**field)[trial.segment].distance_m;
   }
   sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
-  auto trained = Trained(trial.condition, real ? -1 : fold);
+  auto trained = Trained(trial.condition, real ? -1 : fold, context.stop());
   if (!trained.ok()) return StatusRows(&rows, params_.methods, trained.status(), reports::RowStatus::kFailed);
 
   for (size_t m = 0; m < params_.methods.size(); ++m) {

@@ -33,13 +33,13 @@ Result<DescriptorCache::RowsPtr> DescriptorCache::TrainingRows(const Sample& sam
   return cache_->Get(vp::TrainingRowsExtractor(views, kind, thresholds, blocks), sample, nullptr);
 }
 
-void DescriptorCache::Prefetch(const std::vector<LabeledSample>& samples,
-                               const std::vector<VoschFeatureParams>& features, int threads) {
-  if (samples.empty() || features.empty()) return;
+Status DescriptorCache::Prefetch(const std::vector<LabeledSample>& samples,
+                                 const std::vector<VoschFeatureParams>& features, int threads, const StopToken& stop) {
+  if (samples.empty() || features.empty()) return Status::Ok();
   const size_t total = samples.size() * features.size();
   std::atomic<size_t> next{0};
   auto work = [&]() {
-    for (size_t k = next++; k < total; k = next++) {
+    for (size_t k = next++; k < total && !stop.stop_requested(); k = next++) {
       (void)View(samples[k % samples.size()].sample, features[k / samples.size()], "p15 descriptor cache");
     }
   };
@@ -50,6 +50,7 @@ void DescriptorCache::Prefetch(const std::vector<LabeledSample>& samples,
   work();
   for (auto& t : pool) t.join();
   ThreadBudget::Release(extra);
+  return stop.Check("computing the training views' descriptors");
 }
 
 Result<std::unique_ptr<ObjectClassifier>> CreateMethod(const MethodEntry& entry, const Registries& registries,

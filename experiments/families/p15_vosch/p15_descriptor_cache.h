@@ -66,9 +66,10 @@ class DescriptorCache {
                                const ColorThresholds& thresholds, const BlockSpec* blocks, const std::string& method);
 
   /// Computes the missing views of `samples` under each of `features` on up to `threads` threads (the
-  /// caller's and extras the run's ThreadBudget grants).
-  void Prefetch(const std::vector<LabeledSample>& samples, const std::vector<VoschFeatureParams>& features,
-                int threads);
+  /// caller's and extras the run's ThreadBudget grants). On a stop request (`stop`) it ends after the
+  /// views in flight and returns Stopped().
+  Status Prefetch(const std::vector<LabeledSample>& samples, const std::vector<VoschFeatureParams>& features,
+                  int threads, const StopToken& stop = StopToken());
 
   /// The cache handed to the methods.
   const std::shared_ptr<ExtractionCache>& extraction_cache() const { return cache_; }

@@ -205,7 +205,7 @@ class DescriptorTiming final : public PlannedExperiment {
 
   // Every method trained once on every turntable view of the database.
   Result<const ClassifierSet*> Trained(WorkerContext& context) const {
-    return trained_.Get("all", [&] { return TrainingSamples(context); });
+    return trained_.Get("all", [&] { return TrainingSamples(context); }, "", context.stop());
   }
 
   Result<std::vector<LabeledSample>> TrainingSamples(WorkerContext& context) const {
@@ -213,6 +213,7 @@ class DescriptorTiming final : public PlannedExperiment {
     for (int k = 0; k < params_.turntable.ViewCount(); ++k) {
       for (size_t o = 0; o < objects_.size(); ++o) {
         const std::string id = TrainId(o, k);
+        PB_RETURN_IF_ERROR(context.stop().Check("rendering the turntable views"));
         auto cloud = p15::RenderTurntableView(context, objects_[o], params_.turntable, k, spec_.seed, id);
         if (!cloud.ok()) return cloud.status().WithContext(id);
         LabeledSample s;

@@ -135,7 +135,7 @@ class NovelViews final : public PlannedExperiment {
 
   // Every method trained once on all turntable views of the database.
   Result<const ClassifierSet*> Trained(WorkerContext& context) const {
-    return trained_.Get("all", [&] { return TrainingSamples(context); });
+    return trained_.Get("all", [&] { return TrainingSamples(context); }, "", context.stop());
   }
 
   Result<std::vector<LabeledSample>> TrainingSamples(WorkerContext& context) const {
@@ -145,6 +145,7 @@ class NovelViews final : public PlannedExperiment {
         char id[200];
         std::snprintf(id, sizeof(id), "angle_deg=%03d/object=%s",
                       static_cast<int>(std::lround(k * params_.turntable.step_deg)), o.id.c_str());
+        PB_RETURN_IF_ERROR(context.stop().Check("rendering the turntable views"));
         auto cloud = p15::RenderTurntableView(context, o, params_.turntable, k, spec_.seed, id);
         if (!cloud.ok()) return cloud.status().WithContext(id);
         LabeledSample s;
@@ -155,7 +156,7 @@ class NovelViews final : public PlannedExperiment {
         training.push_back(std::move(s));
       }
     }
-    if (cache_) cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2);
+    if (cache_) PB_RETURN_IF_ERROR(cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2, context.stop()));
     return training;
   }
 

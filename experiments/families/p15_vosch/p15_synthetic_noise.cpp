@@ -142,14 +142,14 @@ class SyntheticNoise final : public PlannedExperiment {
   const std::vector<std::string>& TrialIds() const override { return ids_; }
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
 
-  std::vector<ResultRow> RunTrial(size_t index, WorkerContext&) const override {
+  std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const SyntheticRows& f = Rows();
     const TestCase& test = tests_[index];
     const Object& object = objects_[test.object];
     kit::TrialRows rows(ids_[index], {{f.common.truth.key(), object.id},
                                       {f.shape.key(), object.shape},
                                       {f.rotation.key(), test.rotation}});
-    const Result<const ClassifierSet*> trained = Trained();
+    const Result<const ClassifierSet*> trained = Trained(context.stop());
     const Result<Cloud::Ptr> cloud = trained.ok() ? MakeCloud(object, ids_[index], test.sigma_mm, test.rotation == "random")
                                                   : Result<Cloud::Ptr>(trained.status());
     for (size_t m = 0; m < params_.methods.size(); ++m) {
@@ -220,11 +220,11 @@ class SyntheticNoise final : public PlannedExperiment {
   }
 
   // One training example per object (paper Sec. VI-B), trained once on the first trial; the others wait.
-  Result<const ClassifierSet*> Trained() const {
-    return trained_.Get("all", [&] { return TrainingSamples(); });
+  Result<const ClassifierSet*> Trained(const StopToken& stop) const {
+    return trained_.Get("all", [&] { return TrainingSamples(stop); }, "", stop);
   }
 
-  Result<std::vector<LabeledSample>> TrainingSamples() const {
+  Result<std::vector<LabeledSample>> TrainingSamples(const StopToken& stop) const {
     std::vector<LabeledSample> training;
     for (const auto& object : objects_) {
       const std::string id = "train/object=" + object.id;
@@ -236,7 +236,7 @@ class SyntheticNoise final : public PlannedExperiment {
       s.seed = StreamSeed(spec_.seed, id, "method");
       training.push_back({s, object.id});
     }
-    if (cache_) cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2);
+    if (cache_) PB_RETURN_IF_ERROR(cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2, stop));
     return training;
   }
 

@@ -137,9 +137,9 @@ class Turntable final : public PlannedExperiment {
     Status ready = EnsureViews(context);
     const ClassifierSet* all = nullptr;
     const ClassifierSet* fold = nullptr;
-    if (ready.ok()) ready = Get(-1, &all);
+    if (ready.ok()) ready = Get(-1, context.stop(), &all);
     const int f_index = ready.ok() ? FoldOf(index) : -1;
-    if (f_index >= 0) ready = Get(f_index, &fold);
+    if (f_index >= 0) ready = Get(f_index, context.stop(), &fold);
     for (size_t m = 0; m < params_.methods.size(); ++m) {
       ResultRow row = rows.Start(params_.methods[m].label);
       f.common.descriptor.Set(&row, params_.methods[m].descriptor);
@@ -205,7 +205,7 @@ class Turntable final : public PlannedExperiment {
   static std::string Key(int fold) { return fold < 0 ? "all" : "fold=" + std::to_string(fold); }
 
   // The methods trained without fold `fold`'s views (-1: on every view), trained on first use.
-  Status Get(int fold, const ClassifierSet** out) const {
+  Status Get(int fold, const StopToken& stop, const ClassifierSet** out) const {
     const auto set = trained_.Get(
         Key(fold),
         [&]() -> Result<std::vector<LabeledSample>> {
@@ -215,7 +215,7 @@ class Turntable final : public PlannedExperiment {
           }
           return training;
         },
-        fold >= 0 ? " (fold " + std::to_string(fold) + ")" : "");
+        fold >= 0 ? " (fold " + std::to_string(fold) + ")" : "", stop);
     if (!set.ok()) return set.status();
     *out = *set;
     return Status::Ok();
@@ -319,6 +319,7 @@ class Turntable final : public PlannedExperiment {
       for (size_t i = 0; i < ids_.size(); ++i) {
         const size_t o = i % objects_.size();
         const int k = static_cast<int>(i / objects_.size());
+        PB_RETURN_IF_ERROR(context.stop().Check("rendering the turntable views"));
         auto cloud = p15::RenderTurntableView(context, objects_[o], params_.turntable, k, spec_.seed, ids_[i]);
         if (!cloud.ok()) return cloud.status().WithContext(ids_[i]);
         if ((*cloud)->empty()) return InvalidInput(ids_[i] + ": the object is not in view");
@@ -327,9 +328,9 @@ class Turntable final : public PlannedExperiment {
         samples_[i].sample.seed = StreamSeed(spec_.seed, ids_[i], "method");
         samples_[i].label = objects_[o].id;
       }
-      if (cache_) cache_->Prefetch(samples_, p15::FeatureParamsOf(params_.methods), kPrefetchThreads);
+      if (cache_) return cache_->Prefetch(samples_, p15::FeatureParamsOf(params_.methods), kPrefetchThreads, context.stop());
       return Status::Ok();
-    });
+    }, context.stop());
   }
 
   ExperimentSpec spec_;

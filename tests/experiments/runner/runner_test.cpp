@@ -37,8 +37,15 @@ const DrawRows& Draws() {
   return kRows;
 }
 
+// The stop flag a test hands the runner (RunOptions::stop), and the trial that sets it, as a signal
+// arriving during that trial would (none when empty).
+std::atomic<bool> g_stop_flag{false};
+std::string g_stop_in_trial;
+
 // Each trial draws three numbers from its own seeded stream; trials named in fail_trials fail. With
-// `artifacts`, each trial also writes its draws as the artifact "draws.txt".
+// `artifacts`, each trial also writes its draws as the artifact "draws.txt". The trial g_stop_in_trial
+// requests a stop (g_stop_flag), sees it through WorkerContext::stop() and gives up, as a long training
+// does.
 class SeededDraws final : public PlannedExperiment {
  public:
   // Trial ids are "draw=<i>" for i < trials, or "draw=<name>" for each of `names` when given.
@@ -54,6 +61,13 @@ class SeededDraws final : public PlannedExperiment {
     ResultRow row;
     row.trial_id = ids_[index];
     row.method = "uniform";
+    if (ids_[index] == g_stop_in_trial) {
+      g_stop_flag = true;
+      EXPECT_TRUE(context.stop().stop_requested());
+      row.status = reports::RowStatus::kFailed;
+      row.message = context.stop().Check("drawing").message();
+      return {row};
+    }
     if (std::find(fail_.begin(), fail_.end(), ids_[index]) != fail_.end()) {
       row.status = reports::RowStatus::kFailed;
       row.message = "planted failure";
@@ -363,6 +377,35 @@ TEST_F(RunnerTest, StopFlagLeavesAResumableRun) {
   ASSERT_TRUE(outcome.ok());
   EXPECT_TRUE(outcome->interrupted);
   EXPECT_FALSE(outcome->report_written);
+}
+
+// A trial that gives up on a stop request (a training cut short) is not stored: the run stops with the
+// trials before it, and --resume computes it to the same results as an uninterrupted run.
+TEST_F(RunnerTest, TrialCutShortByAStopIsNotStoredAndResumeComputesIt) {
+  const std::string spec = Spec("");
+  ASSERT_TRUE(RunExperiment(spec, families_, Options("ref")).ok());
+  g_stop_flag = false;
+  g_stop_in_trial = "draw=3";
+  RunOptions o = Options("cut");
+  o.stop = &g_stop_flag;
+  auto outcome = RunExperiment(spec, families_, o);
+  g_stop_in_trial.clear();
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_TRUE(outcome->interrupted);
+  EXPECT_EQ(outcome->computed, 3u);
+  EXPECT_EQ(outcome->failed_rows, 0u) << "the cut-short trial's row was counted";
+  size_t stored = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "cut" / "draws" / "trials")) stored += e.path().extension() == ".json";
+  EXPECT_EQ(stored, 3u);
+
+  g_stop_flag = false;
+  RunOptions resume = Options("cut");
+  resume.resume = true;
+  auto resumed = RunExperiment(spec, families_, resume);
+  ASSERT_TRUE(resumed.ok()) << resumed.status().message();
+  EXPECT_EQ(resumed->resumed, 3u);
+  EXPECT_EQ(resumed->computed, 20u);
+  EXPECT_EQ(Results("ref"), Results("cut"));
 }
 
 TEST_F(RunnerTest, InterruptedRerunLeavesNoReportOfTheEarlierRun) {

@@ -110,6 +110,38 @@ TEST(TrainedClassifierSetsTest, KeepsTheFirstFailureInMethodOrderForEveryCallerO
   EXPECT_EQ(no_samples.status().message(), "no training views");
 }
 
+// A stop request gives the training up between methods (and before the samples are made), returns
+// Stopped() and keeps nothing for the key: without the request, the next Get trains it to the end.
+TEST(TrainedClassifierSetsTest, AStopRequestGivesTheTrainingUpAndKeepsNothingForTheKey) {
+  std::atomic<bool> flag{false};
+  const StopToken stop(&flag);
+  std::atomic<int> trainings{0}, samples_made{0};
+  TrainedClassifierSets sets({"first", "second", "third"}, [&](size_t) -> Result<std::unique_ptr<ObjectClassifier>> {
+    return std::unique_ptr<ObjectClassifier>(new MajorityClassifier("", &trainings));
+  });
+  // The training samples set the stop flag as they are made, as a signal arriving mid-training would.
+  auto training = [&]() -> Result<std::vector<LabeledSample>> {
+    ++samples_made;
+    flag = true;
+    return Samples({"cup", "box"});
+  };
+  auto stopped = sets.Get("k", training, " (fold 1)", stop);
+  ASSERT_FALSE(stopped.ok());
+  EXPECT_EQ(stopped.status().code(), StatusCode::kUnavailable);
+  EXPECT_EQ(stopped.status().message(), "training first: stopped (the run was asked to stop)");
+  EXPECT_EQ(trainings, 0) << "a method trained after the stop request";
+
+  auto before = sets.Get("k", training, " (fold 1)", stop);  // flag still set: not even the samples
+  ASSERT_FALSE(before.ok());
+  EXPECT_EQ(before.status().message(), "training (fold 1): stopped (the run was asked to stop)");
+  EXPECT_EQ(samples_made, 1);
+
+  auto trained = sets.Get("k", [] () -> Result<std::vector<LabeledSample>> { return Samples({"cup", "cup"}); });
+  ASSERT_TRUE(trained.ok()) << trained.status().message();
+  EXPECT_EQ(trainings, 3);
+  EXPECT_EQ(ClassifyTimed(*(**trained)[2], Sample{}).result.TopLabel(), "cup");
+}
+
 TEST(TrainedClassifierSetsTest, AMethodThatCannotBeCreatedFailsTheKey) {
   TrainedClassifierSets sets({"m"}, [](size_t) -> Result<std::unique_ptr<ObjectClassifier>> {
     return InvalidInput("unknown method 'm'");
