@@ -5,6 +5,8 @@
 
 #include <atomic>
 #include <cerrno>
+#include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +19,35 @@ Status Errno(const std::string& what, const std::string& path) {
   return IoError(path + ": " + what + ": " + std::strerror(errno));
 }
 
+// Fault injection for the kill test (tests/integration/kill_resume_test.sh): with
+// PERCEPTBENCH_TEST_KILL_AT_WRITE=<n> the process kills itself with SIGKILL (as an out-of-memory killer
+// or a scheduler's time limit would) right after its n-th atomic write (1-based) is in place, and with
+// <n>:mid when half of that write's bytes are in its temp file. Unset or malformed: no effect.
+struct KillPoint {
+  unsigned long write = 0;  // 0: never
+  bool mid = false;
+};
+
+const KillPoint& TestKillPoint() {
+  static const KillPoint point = [] {
+    KillPoint p;
+    const char* text = std::getenv("PERCEPTBENCH_TEST_KILL_AT_WRITE");
+    if (text == nullptr) return p;
+    char* end = nullptr;
+    p.write = std::strtoul(text, &end, 10);
+    p.mid = std::strcmp(end, ":mid") == 0;
+    if (*end != '\0' && !p.mid) p.write = 0;
+    return p;
+  }();
+  return point;
+}
+
+// Counts this process's atomic writes; the number of the one starting now.
+unsigned long NextWriteNumber() {
+  static std::atomic<unsigned long> writes{0};
+  return ++writes;
+}
+
 }  // namespace
 
 Status WriteFileAtomic(const std::string& path, std::string_view contents) {
@@ -27,13 +58,18 @@ Status WriteFileAtomic(const std::string& path, std::string_view contents) {
     fs::create_directories(target.parent_path(), ec);
     if (ec) return IoError(path + ": cannot create directory: " + ec.message());
   }
+  const unsigned long write_number = NextWriteNumber();
+  const bool killed_here = TestKillPoint().write == write_number;
   static std::atomic<unsigned> counter{0};
   const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return Errno("cannot create temp file", tmp);
+  // At the kill test's mid-write point only the first half of the bytes is written (then SIGKILL).
+  const bool kill_mid = killed_here && TestKillPoint().mid;
+  const size_t end = kill_mid ? contents.size() / 2 : contents.size();
   size_t written = 0;
-  while (written < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
+  while (written < end) {
+    const ssize_t n = ::write(fd, contents.data() + written, end - written);
     if (n < 0) {
       if (errno == EINTR) continue;
       Status s = Errno("write failed", tmp);
@@ -43,6 +79,7 @@ Status WriteFileAtomic(const std::string& path, std::string_view contents) {
     }
     written += static_cast<size_t>(n);
   }
+  if (kill_mid) ::raise(SIGKILL);
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     Status s = Errno("fsync/close failed", tmp);
     ::unlink(tmp.c_str());
@@ -59,6 +96,7 @@ Status WriteFileAtomic(const std::string& path, std::string_view contents) {
     ::fsync(dfd);  // best effort: some file systems refuse directory fsync
     ::close(dfd);
   }
+  if (killed_here) ::raise(SIGKILL);
   return Status::Ok();
 }
 

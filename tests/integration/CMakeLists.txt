@@ -24,6 +24,8 @@ pb_integration_test(shard_merge_cli shard_merge_cli_test.sh 300 PROCESSORS 2)
 pb_integration_test(cli_exit_codes cli_exit_codes_test.sh 300)
 # Signals a real run 3 s into a long training (about 10 s).
 pb_integration_test(stop_during_training stop_during_training_test.sh 120)
+# 20 SIGKILLs at seeded atomic-write points of a quick run, each resumed (about 20 s).
+pb_integration_test(kill_resume kill_resume_test.sh 300)
 
 # Every experiment file, run through the real CLI in its `quick:` configuration (the same code paths
 # as the full run, small sizes): a file that no longer parses, a failing row or a report that cannot
