@@ -15,6 +15,7 @@ add_library(pb_experiments STATIC
   runner/progress.cpp
   runner/provenance.cpp
   runner/report_output.cpp
+  runner/run_manifest.cpp
   runner/runner.cpp
   runner/task_family.cpp
   runner/thread_budget.cpp

@@ -24,6 +24,7 @@
 #include "experiments/runner/artifact_store.h"
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/report_output.h"
+#include "experiments/runner/run_manifest.h"
 #include "experiments/runner/thread_budget.h"
 #include "experiments/runner/trial_store.h"
 #include "reports/history.h"
@@ -192,20 +193,23 @@ void RemoveStaleTempFiles(const fs::path& dir, bool recursive, std::chrono::seco
   }
 }
 
-// Everything a merge needs to re-plan and check a shard.
-json RunManifest(const ExperimentSpec& spec, const ShardSpec& shard, const std::vector<std::string>& trial_ids,
-                 bool complete) {
+// The run.json of a run of `spec` (shard `shard`, its `trial_ids`).
+RunManifest ManifestOf(const ExperimentSpec& spec, const ShardSpec& shard, const std::vector<std::string>& trial_ids,
+                       bool complete) {
   const GitState git = ReadGitState();
-  return {{"id", spec.id},
-          {"spec_file", Absolute(spec.file)},
-          {"quick", spec.quick},
-          {"seed", spec.seed},
-          {"config_hash", spec.config_hash},
-          {"git_commit", git.commit},
-          {"git_dirty", git.dirty},
-          {"shard", {{"index", shard.index}, {"count", shard.count}}},
-          {"trial_ids", trial_ids},
-          {"complete", complete}};
+  RunManifest m;
+  m.id = spec.id;
+  m.spec_file = Absolute(spec.file);
+  m.quick = spec.quick;
+  m.seed = spec.seed;
+  m.config_hash = spec.config_hash;
+  m.git_commit = git.commit;
+  m.git_dirty = git.dirty;
+  m.shard_index = shard.index;
+  m.shard_count = shard.count;
+  m.trial_ids = trial_ids;
+  m.complete = complete;
+  return m;
 }
 
 // Runs `indices` of the plan on `threads` workers; each finished trial's artifacts are moved in place,
@@ -454,7 +458,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   const std::vector<size_t> indices = ShardIndices(ids.size(), options.shard);
   std::vector<std::string> shard_ids;
   for (size_t i : indices) shard_ids.push_back(ids[i]);
-  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifest(spec, options.shard, shard_ids, false).dump(1)));
+  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifestJson(ManifestOf(spec, options.shard, shard_ids, false))));
 
   const std::string started = UtcNowIso8601();
   PB_ASSIGN_OR_RETURN(ExecuteResult executed, Execute(spec, *plan, indices, store, artifacts, options));
@@ -475,7 +479,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   outcome.failed_rows = CountFailed(rows);
   outcome.first_failure = FirstFailure(rows);
   if (executed.interrupted) return outcome;  // finished trials are stored; --resume continues
-  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifest(spec, options.shard, shard_ids, true).dump(1)));
+  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifestJson(ManifestOf(spec, options.shard, shard_ids, true))));
   if (sharded) return outcome;  // `perceptbench merge` writes the report
 
   RunContext context{started, UtcNowIso8601(), options.threads, options.command_line, executed.renderer_description};
@@ -487,32 +491,24 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   return outcome;
 }
 
-Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inputs, const FamilyRegistry& families,
-                                            const std::string& out_root, const std::string& command_line) {
-  PB_RETURN_IF_ERROR(CheckOutRoot(out_root));
-  // Collect shard folders: an input may be an output root, an experiment folder or a shard folder.
-  std::map<std::string, std::vector<std::pair<fs::path, json>>> by_id;
+namespace {
+
+// A shard folder a merge found, with its manifest.
+struct FoundShard {
+  fs::path dir;
+  RunManifest manifest;
+};
+
+// The shard folders (shard_*/run.json) under `inputs` (output roots, experiment folders or shard
+// folders), by experiment id.
+Result<std::map<std::string, std::vector<FoundShard>>> FindShards(const std::vector<std::string>& inputs) {
+  std::map<std::string, std::vector<FoundShard>> by_id;
   auto consider = [&](const fs::path& d) -> Status {
-    const fs::path manifest = d / "run.json";
-    if (!fs::exists(manifest) || d.filename().string().rfind("shard_", 0) != 0) return Status::Ok();
-    PB_ASSIGN_OR_RETURN(std::string text, ReadFile(manifest.string()));
-    try {
-      json j = json::parse(text);
-      // Every key the merge reads, with its type, is checked here: a manifest that lacks one or has
-      // another type is corrupt input, never an exception escaping the merge.
-      j.at("shard").at("index").get<int>();
-      j.at("shard").at("count").get<int>();
-      j.at("config_hash").get<std::string>();
-      j.at("git_commit").get<std::string>();
-      j.at("seed").get<uint64_t>();
-      j.at("quick").get<bool>();
-      j.at("spec_file").get<std::string>();
-      j.at("complete").get<bool>();
-      j.at("trial_ids").get<std::vector<std::string>>();
-      by_id[j.at("id").get<std::string>()].emplace_back(d, j);
-    } catch (const json::exception& e) {
-      return InvalidInput(manifest.string() + ": corrupt manifest: " + e.what());
-    }
+    const fs::path path = d / "run.json";
+    if (!fs::exists(path) || d.filename().string().rfind("shard_", 0) != 0) return Status::Ok();
+    PB_ASSIGN_OR_RETURN(std::string text, ReadFile(path.string()));
+    PB_ASSIGN_OR_RETURN(RunManifest manifest, ParseRunManifest(text, path.string()));
+    by_id[manifest.id].push_back({d, std::move(manifest)});
     return Status::Ok();
   };
   for (const auto& input : inputs) {
@@ -523,77 +519,117 @@ Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inpu
     }
   }
   if (by_id.empty()) return NotFound("merge: no shard folders (shard_I_of_N/run.json) under the given paths");
+  return by_id;
+}
 
+// What the shards of one experiment must share, key -> value as JSON text.
+std::vector<std::pair<const char*, std::string>> SharedKeys(const RunManifest& m) {
+  return {{"config_hash", json(m.config_hash).dump()}, {"git_commit", json(m.git_commit).dump()},
+          {"seed", json(m.seed).dump()}, {"quick", json(m.quick).dump()}, {"spec_file", json(m.spec_file).dump()}};
+}
+
+// `shards` are shards 0..N-1 of experiment `id`, each once, all complete and of one configuration.
+Status CheckShardSet(const std::string& id, const std::vector<FoundShard>& shards) {
+  const RunManifest& first = shards.front().manifest;
+  const auto first_keys = SharedKeys(first);
+  std::map<int, fs::path> seen;
+  for (const auto& [dir, m] : shards) {
+    const auto keys = SharedKeys(m);
+    for (size_t k = 0; k < keys.size(); ++k) {
+      if (keys[k].second != first_keys[k].second) {
+        return InvalidInput("merge: " + id + ": " + dir.string() + " has " + keys[k].first + " " + keys[k].second +
+                            ", but " + shards.front().dir.string() + " has " + first_keys[k].second);
+      }
+    }
+    if (m.shard_count != first.shard_count) {
+      return InvalidInput("merge: " + id + ": shards split " + std::to_string(first.shard_count) + " and " +
+                          std::to_string(m.shard_count) + " ways");
+    }
+    if (!m.complete) return InvalidInput("merge: " + id + ": " + dir.string() + " is not complete (run it with --resume)");
+    if (!seen.emplace(m.shard_index, dir).second) {
+      return InvalidInput("merge: " + id + ": shard " + std::to_string(m.shard_index) + "/" +
+                          std::to_string(first.shard_count) + " appears twice: " + seen[m.shard_index].string() +
+                          " and " + dir.string());
+    }
+  }
+  for (int i = 0; i < first.shard_count; ++i) {
+    if (!seen.count(i)) {
+      return InvalidInput("merge: " + id + ": shard " + std::to_string(i) + "/" + std::to_string(first.shard_count) +
+                          " is missing");
+    }
+  }
+  return Status::Ok();
+}
+
+// The rows of every planned trial (`ids`, in plan order) from the one shard that holds it; `owner`
+// receives each trial's shard folder.
+Result<std::vector<reports::ResultRow>> ShardRows(const std::string& id, const std::vector<FoundShard>& shards,
+                                                 const std::vector<std::string>& ids, const std::string& config_hash,
+                                                 std::map<std::string, fs::path>* owner) {
+  for (const auto& [dir, m] : shards) {
+    for (const auto& tid : m.trial_ids) {
+      if (!owner->emplace(tid, dir).second) return InvalidInput("merge: " + id + ": trial '" + tid + "' is in two shards");
+    }
+  }
+  std::vector<reports::ResultRow> rows;
+  for (const auto& tid : ids) {
+    auto it = owner->find(tid);
+    if (it == owner->end()) return InvalidInput("merge: " + id + ": trial '" + tid + "' is missing from every shard");
+    PB_ASSIGN_OR_RETURN(auto stored, TrialStore((it->second / "trials").string()).Read(tid));
+    if (!stored || stored->config_hash != config_hash) {
+      return InvalidInput("merge: " + id + ": trial '" + tid + "' has no result in " + it->second.string());
+    }
+    rows.insert(rows.end(), stored->rows.begin(), stored->rows.end());
+  }
+  if (owner->size() != ids.size()) return InvalidInput("merge: " + id + ": shards hold trials the plan does not have");
+  return rows;
+}
+
+// Merges the shards of experiment `id` into <out_root>/<id>/.
+Result<RunOutcome> MergeExperiment(const std::string& id, const std::vector<FoundShard>& shards,
+                                   const FamilyRegistry& families, const std::string& out_root,
+                                   const std::string& command_line) {
+  PB_RETURN_IF_ERROR(CheckShardSet(id, shards));
+  const RunManifest& first = shards.front().manifest;
+  PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(first.spec_file, first.quick, first.seed));
+  if (spec.config_hash != first.config_hash) {
+    return InvalidInput("merge: " + id + ": " + spec.file + " changed since the shards ran (config hash differs)");
+  }
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
+  const auto& ids = plan->TrialIds();
+  std::map<std::string, fs::path> owner;
+  PB_ASSIGN_OR_RETURN(const std::vector<reports::ResultRow> rows, ShardRows(id, shards, ids, spec.config_hash, &owner));
+  const fs::path exp_dir = fs::path(out_root) / id;
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(exp_dir));
+  const ArtifactStore artifacts((exp_dir / "artifacts").string());  // the shards' folders, copied
+  PB_RETURN_IF_ERROR(artifacts.Clear());
+  for (const auto& tid : ids) {
+    PB_RETURN_IF_ERROR(artifacts.Import(ArtifactStore((owner.at(tid) / "artifacts").string()), tid));
+  }
+  RunContext context{UtcNowIso8601(), UtcNowIso8601(), 0, command_line, ""};
+  context.merged_shards = first.shard_count;
+  PB_RETURN_IF_ERROR(WithFirstFailure(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()), rows));
+  RunOutcome o;
+  o.experiment_id = id;
+  o.dir = exp_dir.string();
+  o.planned = ids.size();
+  o.resumed = ids.size();
+  o.failed_rows = CountFailed(rows);
+  o.first_failure = FirstFailure(rows);
+  o.report_written = true;
+  return o;
+}
+
+}  // namespace
+
+Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inputs, const FamilyRegistry& families,
+                                            const std::string& out_root, const std::string& command_line) {
+  PB_RETURN_IF_ERROR(CheckOutRoot(out_root));
+  PB_ASSIGN_OR_RETURN(const auto by_id, FindShards(inputs));
   std::vector<RunOutcome> outcomes;
-  for (auto& [id, shards] : by_id) {
-    const json& first = shards.front().second;
-    const int count = first.at("shard").at("count").get<int>();
-    std::map<int, fs::path> seen;
-    for (const auto& [dir, j] : shards) {
-      for (const char* key : {"config_hash", "git_commit", "seed", "quick", "spec_file"}) {
-        if (j.at(key) != first.at(key)) {
-          return InvalidInput("merge: " + id + ": " + dir.string() + " has " + key + " " + j.at(key).dump() + ", but " +
-                              shards.front().first.string() + " has " + first.at(key).dump());
-        }
-      }
-      if (j.at("shard").at("count").get<int>() != count) {
-        return InvalidInput("merge: " + id + ": shards split " + std::to_string(count) + " and " +
-                            j.at("shard").at("count").dump() + " ways");
-      }
-      if (!j.at("complete").get<bool>()) return InvalidInput("merge: " + id + ": " + dir.string() + " is not complete (run it with --resume)");
-      const int index = j.at("shard").at("index").get<int>();
-      if (!seen.emplace(index, dir).second) {
-        return InvalidInput("merge: " + id + ": shard " + std::to_string(index) + "/" + std::to_string(count) +
-                            " appears twice: " + seen[index].string() + " and " + dir.string());
-      }
-    }
-    for (int i = 0; i < count; ++i) {
-      if (!seen.count(i)) return InvalidInput("merge: " + id + ": shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing");
-    }
-    PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(first.at("spec_file").get<std::string>(),
-                                                                first.at("quick").get<bool>(), first.at("seed").get<uint64_t>()));
-    if (spec.config_hash != first.at("config_hash").get<std::string>()) {
-      return InvalidInput("merge: " + id + ": " + spec.file + " changed since the shards ran (config hash differs)");
-    }
-    PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
-    const auto& ids = plan->TrialIds();
-    std::map<std::string, fs::path> owner;
-    for (const auto& [dir, j] : shards) {
-      for (const auto& t : j.at("trial_ids")) {
-        const std::string tid = t.get<std::string>();
-        if (!owner.emplace(tid, dir).second) return InvalidInput("merge: " + id + ": trial '" + tid + "' is in two shards");
-      }
-    }
-    std::vector<reports::ResultRow> rows;
-    for (const auto& tid : ids) {
-      auto it = owner.find(tid);
-      if (it == owner.end()) return InvalidInput("merge: " + id + ": trial '" + tid + "' is missing from every shard");
-      PB_ASSIGN_OR_RETURN(auto stored, TrialStore((it->second / "trials").string()).Read(tid));
-      if (!stored || stored->config_hash != spec.config_hash) {
-        return InvalidInput("merge: " + id + ": trial '" + tid + "' has no result in " + it->second.string());
-      }
-      rows.insert(rows.end(), stored->rows.begin(), stored->rows.end());
-    }
-    if (owner.size() != ids.size()) return InvalidInput("merge: " + id + ": shards hold trials the plan does not have");
-    const fs::path exp_dir = fs::path(out_root) / id;
-    PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(exp_dir));
-    const ArtifactStore artifacts((exp_dir / "artifacts").string());  // the shards' folders, copied
-    PB_RETURN_IF_ERROR(artifacts.Clear());
-    for (const auto& tid : ids) {
-      PB_RETURN_IF_ERROR(artifacts.Import(ArtifactStore((owner.at(tid) / "artifacts").string()), tid));
-    }
-    RunContext context{UtcNowIso8601(), UtcNowIso8601(), 0, command_line, ""};
-    context.merged_shards = count;
-    PB_RETURN_IF_ERROR(WithFirstFailure(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()), rows));
-    RunOutcome o;
-    o.experiment_id = id;
-    o.dir = exp_dir.string();
-    o.planned = ids.size();
-    o.resumed = ids.size();
-    o.failed_rows = CountFailed(rows);
-    o.first_failure = FirstFailure(rows);
-    o.report_written = true;
-    outcomes.push_back(o);
+  for (const auto& [id, shards] : by_id) {
+    PB_ASSIGN_OR_RETURN(RunOutcome o, MergeExperiment(id, shards, families, out_root, command_line));
+    outcomes.push_back(std::move(o));
   }
   return outcomes;
 }

@@ -6,6 +6,7 @@ add_executable(experiments_test
   spec/experiment_spec_test.cpp
   protocols/protocol_test.cpp
   protocols/stratified_folds_test.cpp
+  runner/run_manifest_test.cpp
   runner/runner_test.cpp
   runner/commands_test.cpp
   runner/progress_test.cpp

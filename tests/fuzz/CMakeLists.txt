@@ -5,10 +5,15 @@
 # anywhere (assimp included) are still caught.
 #
 #   pb_add_fuzzer(<name> <source>... [ARCHIVES <static-library-target>...] [LINK <target-or-library>...]
-#                 [INCLUDE_DIRS <dir>...] [DEFINES <macro>...] [MAX_LEN <bytes>] [SMOKE_SECONDS <s>])
+#                 [CMAKE_LINK <target>...] [INCLUDE_DIRS <dir>...] [DEFINES <macro>...] [MAX_LEN <bytes>]
+#                 [SMOKE_SECONDS <s>])
 #
 # ARCHIVES are our g++-built static libraries, linked uninstrumented after the clang objects: for code
 # the fuzzer only calls to make its seeds (e.g. the procedural CAD library), not code under test.
+# CMAKE_LINK: the fuzzer is a CMake executable of the clang objects linked against these targets with
+# their whole transitive link line (PCL, VTK, OpenCV, ...), through clang_link.sh, which links with
+# clang++ -fsanitize=fuzzer,address: for a target that needs most of the project (the experiment-file
+# fuzzer plans every task family). The targets' own code is uninstrumented, as ARCHIVES.
 #
 # builds ${CMAKE_CURRENT_BINARY_DIR}/bin/<name> (target <name>, part of ALL) and adds the ctest `fuzz_<name>` that runs it for
 # SMOKE_SECONDS (default PB_FUZZ_SECONDS) with OSS-Fuzz's limits (-rss_limit_mb=2560 -timeout=25). Sources are
@@ -52,7 +57,7 @@ function(pb_add_fuzzer name)
   if(NOT PB_FUZZ_AVAILABLE)
     return()
   endif()
-  cmake_parse_arguments(PARSE_ARGV 1 FZ "" "MAX_LEN;SMOKE_SECONDS" "ARCHIVES;LINK;INCLUDE_DIRS;DEFINES")
+  cmake_parse_arguments(PARSE_ARGV 1 FZ "" "MAX_LEN;SMOKE_SECONDS" "ARCHIVES;LINK;CMAKE_LINK;INCLUDE_DIRS;DEFINES")
   set(sources ${FZ_UNPARSED_ARGUMENTS})
   if(NOT sources)
     message(FATAL_ERROR "pb_add_fuzzer(${name}): no sources")
@@ -101,11 +106,23 @@ function(pb_add_fuzzer name)
     list(APPEND objects ${obj})
   endforeach()
 
+  if(FZ_CMAKE_LINK)
+    _pb_fuzzer_cmake_link(${name} "${objects}" "${FZ_CMAKE_LINK}")
+  else()
+    _pb_fuzzer_custom_link(${name} "${objects}" "${FZ_ARCHIVES}" "${FZ_LINK}")
+  endif()
+  set(exe ${CMAKE_CURRENT_BINARY_DIR}/bin/${name})
+  _pb_fuzzer_smoke_test(${name} ${exe} "${FZ_SMOKE_SECONDS}" "${FZ_MAX_LEN}")
+endfunction()
+
+# The fuzzer linked by custom commands: objects, ARCHIVES, LINK (see the top of this file).
+function(_pb_fuzzer_custom_link name objects archives links)
+  set(flags -fsanitize=fuzzer,address)
   set(libs)
-  foreach(archive IN LISTS FZ_ARCHIVES)
+  foreach(archive IN LISTS archives)
     list(APPEND libs $<TARGET_FILE:${archive}>)
   endforeach()
-  foreach(lib IN ITEMS assimp::assimp opencv_imgcodecs opencv_imgproc opencv_core OpenSSL::Crypto ${FZ_LINK})
+  foreach(lib IN ITEMS assimp::assimp opencv_imgcodecs opencv_imgproc opencv_core OpenSSL::Crypto ${links})
     if(TARGET ${lib})
       list(APPEND libs $<TARGET_LINKER_FILE:${lib}>)
     elseif(lib MATCHES "^-|/")
@@ -119,21 +136,35 @@ function(pb_add_fuzzer name)
   add_custom_command(
     OUTPUT ${exe}
     COMMAND ${PB_CLANGXX} ${flags} ${objects} ${libs} -lpthread -o ${exe}
-    DEPENDS ${objects} ${FZ_ARCHIVES}
+    DEPENDS ${objects} ${archives}
     COMMENT "Linking libFuzzer target ${name}"
     COMMAND_EXPAND_LISTS VERBATIM)
   add_custom_target(${name} ALL DEPENDS ${exe})
+endfunction()
 
+# The fuzzer as a CMake executable of `objects` linked against `targets` with clang (CMAKE_LINK).
+function(_pb_fuzzer_cmake_link name objects targets)
+  set_source_files_properties(${objects} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
+  add_executable(${name} ${objects})
+  target_link_libraries(${name} PRIVATE ${targets})
+  set_target_properties(${name} PROPERTIES
+    LINKER_LANGUAGE CXX
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bin
+    RULE_LAUNCH_LINK "${CMAKE_CURRENT_SOURCE_DIR}/clang_link.sh ${PB_CLANGXX}")
+endfunction()
+
+# The ctest `fuzz_<name>`: `exe` for `seconds` on its corpus folder.
+function(_pb_fuzzer_smoke_test name exe seconds max_len)
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/${name}_corpus)
-  set(args -max_total_time=${FZ_SMOKE_SECONDS} -rss_limit_mb=2560 -timeout=25 -detect_leaks=0
+  set(args -max_total_time=${seconds} -rss_limit_mb=2560 -timeout=25 -detect_leaks=0
            -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}-)
-  if(FZ_MAX_LEN)
-    list(APPEND args -max_len=${FZ_MAX_LEN})
+  if(max_len)
+    list(APPEND args -max_len=${max_len})
   endif()
   add_test(NAME fuzz_${name}
            COMMAND ${CMAKE_COMMAND} -E env PB_FUZZ_CORPUS=${corpus} ASAN_OPTIONS=detect_leaks=0
                    ${exe} ${args} ${corpus})
-  math(EXPR timeout "${FZ_SMOKE_SECONDS} + 120")
+  math(EXPR timeout "${seconds} + 120")
   set_tests_properties(fuzz_${name} PROPERTIES LABELS "fuzz" TIMEOUT ${timeout})
 endfunction()
 
@@ -150,3 +181,21 @@ pb_add_fuzzer(mesh_loader_fuzzer
   MAX_LEN 65536)
 
 pb_add_fuzzer(cloud_loader_fuzzer tests/fuzz/cloud_loader_fuzzer.cpp datasets/clouds/cloud_header_scan.cpp datasets/clouds/cloud_io.cpp datasets/clouds/cloud_check.cpp datasets/core/atomic_file.cpp LINK pcl_io pcl_io_ply pcl_common boost_system INCLUDE_DIRS ${PCL_CONF_INCLUDE_DIR} MAX_LEN 200000)
+
+# The JSON files of a run folder that merge, --resume and compare read back (summary.json, trials/*.json,
+# run.json); seeds from tests/fuzz/seeds/run_json and the reports tests' sample reports.
+pb_add_fuzzer(run_json_fuzzer
+  tests/fuzz/run_json_fuzzer.cpp
+  experiments/runner/run_manifest.cpp
+  experiments/runner/trial_store.cpp
+  reports/json_writer.cpp
+  reports/json_value.cpp
+  reports/result_model.cpp
+  reports/compare.cpp
+  tests/reports/sample_report.cpp
+  ARCHIVES pb_reports pb_core
+  LINK fmt::fmt
+  DEFINES "PB_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
+  MAX_LEN 262144
+  SMOKE_SECONDS 15)
+
