@@ -410,8 +410,8 @@ Status CheckOutRoot(const std::string& out_root) {
 
 }  // namespace
 
-Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
-  PB_RETURN_IF_ERROR(CheckOutRoot(options.out_root));
+Result<CheckedPlan> PlanExperiment(const std::string& spec_path, const FamilyRegistry& families,
+                                   const RunOptions& options) {
   PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.quick, options.seed));
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
@@ -431,15 +431,23 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
       PB_RETURN_IF_ERROR(in_view(CheckUniqueTrialIds(*other, **other_plan)));
     }
   }
-
   const auto& ids = plan->TrialIds();
-  const bool sharded = options.shard.count > 1;
-  if (sharded && static_cast<size_t>(options.shard.count) > ids.size()) {  // some shards would be empty
+  if (options.shard.count > 1 && static_cast<size_t>(options.shard.count) > ids.size()) {  // some shards would be empty
     return InvalidInput(spec.file + ": shard " + std::to_string(options.shard.index) + "/" +
                         std::to_string(options.shard.count) + ": the plan has " + std::to_string(ids.size()) +
                         (ids.size() == 1 ? " trial, so at most 1 shard" : " trials, so at most " +
                                                                              std::to_string(ids.size()) + " shards"));
   }
+  return CheckedPlan{std::move(spec), std::move(plan)};
+}
+
+Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
+  PB_RETURN_IF_ERROR(CheckOutRoot(options.out_root));
+  PB_ASSIGN_OR_RETURN(CheckedPlan checked, PlanExperiment(spec_path, families, options));
+  const ExperimentSpec& spec = checked.spec;
+  const std::unique_ptr<PlannedExperiment>& plan = checked.plan;
+  const auto& ids = plan->TrialIds();
+  const bool sharded = options.shard.count > 1;
   const fs::path exp_dir = fs::path(options.out_root) / spec.id;
   const fs::path dir = sharded ? exp_dir / options.shard.DirName() : exp_dir;
   // Shards lock their own folders, so the shards of one experiment still run in parallel.

@@ -56,8 +56,22 @@ struct RunOutcome {
   bool report_written = false;  // unsharded runs and merges write the report
 };
 
-/// Runs one experiment file. Bad spec -> InvalidInput naming file:line:col before any work starts; so is
-/// a shard count over the plan's number of trials (some shards would be empty).
+/// An experiment file planned and checked as RunExperiment checks it before any work.
+struct CheckedPlan {
+  ExperimentSpec spec;
+  std::unique_ptr<PlannedExperiment> plan;
+};
+
+/// Loads and plans `spec_path` in the view `options` asks for (quick or not, seed) and checks what can
+/// be checked before any work: the family's keys, unknown keys and duplicate trial ids in both views
+/// (as written and with its quick: overrides), metric names where the family lists them, and a shard
+/// count over the plan's number of trials (some shards would be empty). Writes nothing. Errors are
+/// InvalidInput naming file:line:col.
+Result<CheckedPlan> PlanExperiment(const std::string& spec_path, const FamilyRegistry& families,
+                                   const RunOptions& options);
+
+/// Runs one experiment file. Bad spec -> InvalidInput naming file:line:col before any work starts
+/// (PlanExperiment).
 Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options);
 
 /// Merges shard folders found under `inputs` (experiment roots or shard folders) into

@@ -199,3 +199,14 @@ pb_add_fuzzer(run_json_fuzzer
   MAX_LEN 262144
   SMOKE_SECONDS 15)
 
+# The experiment-file reader: spec, quick merge and every family's planning (no trials run); seeds are
+# the repository's experiment files. The families' own code links uninstrumented from pb_experiments.
+pb_add_fuzzer(experiment_file_fuzzer
+  tests/fuzz/experiment_file_fuzzer.cpp
+  experiments/spec/config_node.cpp
+  experiments/spec/experiment_spec.cpp
+  experiments/protocols/protocol.cpp
+  CMAKE_LINK pb_experiments
+  DEFINES "PB_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
+  MAX_LEN 65536
+  SMOKE_SECONDS 15)
