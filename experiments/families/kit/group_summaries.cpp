@@ -16,6 +16,26 @@ void SortByX(reports::LineSeries* s) {
 
 }  // namespace
 
+namespace {
+
+// "<field>/[<group>/]<method>".
+std::string MeanMetricName(const ValueField& field, const std::string& group, const std::string& method) {
+  return field.key() + "/" + (group.empty() ? "" : group + "/") + method;
+}
+
+}  // namespace
+
+std::vector<std::string> MeansMetricNames(const std::vector<std::string>& methods, const std::vector<std::string>& groups,
+                                          const std::vector<Headline>& headlines) {
+  std::vector<std::string> names;
+  for (const std::string& m : methods) {
+    for (const std::string& g : groups) {
+      for (const Headline& h : headlines) names.push_back(MeanMetricName(*h.field, g, m));
+    }
+  }
+  return names;
+}
+
 reports::Table MeansByMethodAndGroup(const std::string& id, const std::string& title, const RowIndex& index,
                                      const std::vector<std::string>& methods, const std::vector<std::string>& groups,
                                      const std::vector<Headline>& headlines, const TimingField& timing,
@@ -30,7 +50,7 @@ reports::Table MeansByMethodAndGroup(const std::string& id, const std::string& t
                                     std::to_string(index.Failed(m))};
       for (const Headline& h : headlines) {
         const auto s = Summarize(rs, *h.field);
-        if (s) sink->Add(h.field->key() + "/" + (g.empty() ? "" : g + "/") + m, s->mean, h.direction);
+        if (s) sink->Add(MeanMetricName(*h.field, g, m), s->mean, h.direction);
         line.push_back(s ? reports::FormatFixed(s->mean, 4) : "");
       }
       const auto ms = Summarize(rs, timing);

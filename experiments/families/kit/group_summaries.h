@@ -25,6 +25,11 @@ reports::Table MeansByMethodAndGroup(const std::string& id, const std::string& t
                                      const std::vector<Headline>& headlines, const TimingField& timing,
                                      MetricSink* sink);
 
+/// Every metric name MeansByMethodAndGroup reports for these methods, groups and headlines (a name
+/// is left out of a report when its rows hold no value), for PlannedExperiment::MetricNames.
+std::vector<std::string> MeansMetricNames(const std::vector<std::string>& methods, const std::vector<std::string>& groups,
+                                          const std::vector<Headline>& headlines);
+
 /// One line chart per field: for each method a series of (x, mean of the field over the group's ok
 /// rows) with x read from the group's first row (`x_field`), sorted by x. Id "<id_prefix><field>",
 /// title "<field><title_tail>". Charts without any point are left out.

@@ -12,10 +12,29 @@ std::string IdSlug(const std::string& s) {
   return out;
 }
 
+namespace {
+
+// "[/<group>]/<method>": what a step's metric names end in.
+std::string MetricSuffix(const std::string& method, const std::string& group) {
+  return (group.empty() ? "" : "/" + group) + "/" + method;
+}
+
+}  // namespace
+
+std::vector<std::string> TraceSummaryMetricNames(const TraceSummarySpec& spec, const std::string& method,
+                                                 const std::string& group) {
+  std::vector<std::string> names;
+  for (const auto& step : spec.steps) {
+    names.push_back(step.second.key() + MetricSuffix(method, group));
+    names.push_back(step.second.key() + "_std" + MetricSuffix(method, group));
+  }
+  return names;
+}
+
 void AddTraceSummary(const TraceSummarySpec& spec, const RowRefs& rows, const std::string& method,
                      const std::string& group, MetricSink* sink, reports::ExperimentReport* report) {
   const std::string& trace = spec.trace;
-  const std::string suffix = (group.empty() ? "" : "/" + group) + "/" + method;
+  const std::string suffix = MetricSuffix(method, group);
   const std::string tail = method + (group.empty() ? "" : "_" + IdSlug(group));
   const std::string of = ", " + method + (group.empty() ? "" : ", " + group);
   reports::LineChartFigure mean_fig, sd_fig;

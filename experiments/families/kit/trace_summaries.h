@@ -30,6 +30,11 @@ struct TraceSummarySpec {
 void AddTraceSummary(const TraceSummarySpec& spec, const RowRefs& rows, const std::string& method,
                      const std::string& group, MetricSink* sink, reports::ExperimentReport* report);
 
+/// Every metric name AddTraceSummary reports for `method` in `group` (each step's mean and sd), for
+/// PlannedExperiment::MetricNames.
+std::vector<std::string> TraceSummaryMetricNames(const TraceSummarySpec& spec, const std::string& method,
+                                                 const std::string& group);
+
 /// `s` with every character outside [A-Za-z0-9_] replaced by '_', for table and figure ids.
 std::string IdSlug(const std::string& s);
 

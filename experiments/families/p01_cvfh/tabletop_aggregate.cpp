@@ -104,6 +104,14 @@ MethodTally Tally(const kit::RowRefs& ok_rows, int failed, const std::vector<std
   return t;
 }
 
+// Every metric AddMethodMetrics can report for a method label L, "<name>/<L>" (the conditional ones
+// too: rotation errors need a recognised object, affordances a scored stable pose).
+constexpr const char* kMethodMetrics[] = {
+    "recognition_rate", "recognition_pct",   "recognition_ci95_low", "recognition_ci95_high", "correct_count",
+    "objects",          "topn_rate",         "segmented_rate",       "failed_rows",           "not_in_view",
+    "not_segmentable",  "not_segmented",     "median_rot_err_deg",   "median_trans_err_mm",   "recognize_ms",
+    "stable_pose_accuracy", "affordance_accuracy", "affordance_pct"};
+
 void AddMethodMetrics(const std::string& L, const MethodTally& t, kit::MetricSink* sink) {
   const double rate = t.Rate(t.correct);
   const auto ci = evaluators::WilsonInterval(t.correct, t.n);
@@ -182,6 +190,13 @@ reports::BarChartFigure StageBars(const std::string& L, const MethodTally& t) {
 
 double BinMiddle(const TabletopParams& p, size_t b) { return 0.5 * (p.visible_bins[b].first + p.visible_bins[b].second); }
 
+// "target_rate_visib_<bin middle, 2 decimals>/<L>": the target's recognition rate in one visibility bin.
+std::string VisibilityMetricName(double x, const std::string& L) {
+  char name[64];
+  std::snprintf(name, sizeof(name), "target_rate_visib_%.2f/", x);
+  return name + L;
+}
+
 /// The target's recognition rate per visibility bin, with a metric per bin.
 reports::LineSeries SweepSeries(const std::string& L, const MethodTally& t, const TabletopParams& p,
                                 kit::MetricSink* sink) {
@@ -194,9 +209,7 @@ reports::LineSeries SweepSeries(const std::string& L, const MethodTally& t, cons
     const double y = double(it->second.first) / it->second.second;
     series.x.push_back(x);
     series.y.push_back(y);
-    char name[64];
-    std::snprintf(name, sizeof(name), "target_rate_visib_%.2f/%s", x, L.c_str());
-    sink->Add(name, y, Direction::kHigherIsBetter);
+    sink->Add(VisibilityMetricName(x, L), y, Direction::kHigherIsBetter);
   }
   return series;
 }
@@ -327,6 +340,15 @@ MethodTables EmptyTables(const TabletopParams& p, const std::vector<std::string>
 }
 
 }  // namespace
+
+std::vector<std::string> TabletopMetricNames(const TabletopParams& p) {
+  std::vector<std::string> names;
+  for (const auto& method : p.methods) {
+    for (const char* metric : kMethodMetrics) names.push_back(std::string(metric) + "/" + method.label);
+    for (size_t b = 0; b < p.visible_bins.size(); ++b) names.push_back(VisibilityMetricName(BinMiddle(p, b), method.label));
+  }
+  return names;
+}
 
 Status AggregateTabletopRows(const std::vector<ResultRow>& rows, const TabletopReportInput& in,
                              reports::ExperimentReport* report) {

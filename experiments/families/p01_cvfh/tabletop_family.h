@@ -182,6 +182,9 @@ struct TabletopReportInput {
 
 /// Metrics, the recognition / affordance / per-category tables, stage times, the occlusion sweep and
 /// the paper's Table I layout.
+/// Every metric name AggregateTabletopRows reports (PlannedExperiment::MetricNames).
+std::vector<std::string> TabletopMetricNames(const TabletopParams& p);
+
 Status AggregateTabletopRows(const std::vector<reports::ResultRow>& rows, const TabletopReportInput& in,
                              reports::ExperimentReport* report);
 

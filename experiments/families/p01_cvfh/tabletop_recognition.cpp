@@ -78,6 +78,7 @@ class TabletopRecognition final : public PlannedExperiment {
   }
 
   const kit::RowSchema* RowFields() const override { return &p01::Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override { return p01::TabletopMetricNames(params_); }
 
  private:
   /// One row per method for a trial that could not run: skipped when real data (YCB) is absent (the

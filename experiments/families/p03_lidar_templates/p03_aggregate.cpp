@@ -62,13 +62,22 @@ reports::ConfusionMatrixFigure ConfusionFigure(const std::string& label, const e
   return fig;
 }
 
+// "<method>[/<condition>]": what the headline metrics of a group end in.
+std::string GroupSuffix(const P03Params& params, const std::string& condition, const std::string& label) {
+  return label + (params.conditions.size() > 1 ? "/" + condition : "");
+}
+
+// The headline metrics of a group, in the order ScoreGroups adds them.
+constexpr const char* kGroupMetrics[] = {"accuracy", "accuracy_std", "pooled_accuracy", "merged_accuracy", "macro_f1",
+                                         "classify_ms"};
+
 // The headline metrics of every group ("<metric>/<method>[/<condition>]"), and the confusion
 // matrices as figures when the experiment has one condition.
 Status ScoreGroups(const P03Params& params, kit::MetricSink* sink, Scores* scores, reports::ExperimentReport* report) {
   const bool sweep = params.conditions.size() > 1;
   for (const auto& [key, g] : scores->groups) {
     const auto& [condition, label] = key;
-    const std::string suffix = label + (sweep ? "/" + condition : "");
+    const std::string suffix = GroupSuffix(params, condition, label);
     PB_ASSIGN_OR_RETURN(auto cm, evaluators::MakeConfusionMatrix(d::UrbanClasses(), g.truth, g.predicted));
     const auto cr = evaluators::MakeClassificationReport(cm);
     const evaluators::FoldStats fs = evaluators::ComputeFoldStats(g.fold, g.truth, g.predicted, params.folds);
@@ -205,6 +214,20 @@ reports::Table RealCloudsTable(const P03Params& params, const std::vector<Result
 }
 
 }  // namespace
+
+std::vector<std::string> P03MetricNames(const P03Params& params) {
+  std::vector<std::string> names;
+  for (const auto& c : params.conditions) {
+    for (const auto& m : params.methods) {
+      for (const char* metric : kGroupMetrics) names.push_back(std::string(metric) + "/" + GroupSuffix(params, c.name, m.label));
+    }
+  }
+  for (const TableSpec& ts : params.tables) {
+    if (ts.kind != "time_ratio") continue;
+    for (const auto& m : ts.methods) names.push_back("time_ratio/" + m);  // TimeRatioTable
+  }
+  return names;
+}
 
 Status AggregateP03Rows(const std::vector<ResultRow>& rows, const P03ReportInput& in,
                         reports::ExperimentReport* report) {

@@ -92,6 +92,9 @@ struct P03ReportInput {
 };
 
 /// Metrics, confusion matrices, the paper's tables, the summary, the gap sweep and the real clouds.
+/// Every metric name AggregateP03Rows reports (PlannedExperiment::MetricNames).
+std::vector<std::string> P03MetricNames(const P03Params& params);
+
 Status AggregateP03Rows(const std::vector<reports::ResultRow>& rows, const P03ReportInput& in,
                         reports::ExperimentReport* report);
 

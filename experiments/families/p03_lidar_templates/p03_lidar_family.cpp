@@ -129,6 +129,7 @@ class P03LidarClassification final : public PlannedExperiment {
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override { return P03MetricNames(params_); }
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override;
 

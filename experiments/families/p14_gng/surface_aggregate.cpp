@@ -75,15 +75,24 @@ std::vector<kit::Headline> Headlines() {
           {&f.min_angle_deg, Direction::kHigherIsBetter}, {&f.skinny_fraction, Direction::kLowerIsBetter}};
 }
 
-/// Traces recorded at epochs (p14 Fig. 3), in name order, per method and group.
-void AddTraces(const kit::RowIndex& index, const SurfaceReportInput& in, kit::MetricSink* sink,
-               reports::ExperimentReport* report) {
+/// The summary of each trace recorded at epochs (p14 Fig. 3), in name order.
+std::vector<kit::TraceSummarySpec> TraceSpecs(const SurfaceReportInput& in) {
   std::map<std::string, size_t> traces;  // name -> index in TraceNames()
   for (size_t t = 0; t < TraceNames().size(); ++t) traces[TraceNames()[t]] = t;
+  std::vector<kit::TraceSummarySpec> specs;
   for (const auto& [trace, t] : traces) {
     kit::TraceSummarySpec spec{trace, "epoch", trace + " (method units; eps_g: metres)", {}, &Rows().category,
                                in.params->categories};
     for (int e : in.params->trace_epochs) spec.steps.emplace_back(e, Rows().trace_at[t].At(EpochKey(trace, e)));
+    specs.push_back(std::move(spec));
+  }
+  return specs;
+}
+
+/// Traces recorded at epochs (p14 Fig. 3), in name order, per method and group.
+void AddTraces(const kit::RowIndex& index, const SurfaceReportInput& in, kit::MetricSink* sink,
+               reports::ExperimentReport* report) {
+  for (const kit::TraceSummarySpec& spec : TraceSpecs(in)) {
     for (const auto& m : *in.row_methods) {
       for (const std::string& g : *in.groups) {
         const kit::RowRefs& rs = index.Ok(m.label, g);
@@ -115,6 +124,20 @@ void AddPictures(const std::vector<ResultRow>& rows, reports::ExperimentReport* 
 }
 
 }  // namespace
+
+std::vector<std::string> SurfaceMetricNames(const SurfaceReportInput& in) {
+  const std::vector<std::string> methods = MethodLabels(*in.row_methods);
+  std::vector<std::string> names = kit::MeansMetricNames(methods, *in.groups, Headlines());
+  for (const std::string& m : methods) names.push_back("reconstruct_ms_mean/" + m);
+  for (const kit::TraceSummarySpec& spec : TraceSpecs(in)) {
+    for (const std::string& m : methods) {
+      for (const std::string& g : *in.groups) {
+        for (auto& name : kit::TraceSummaryMetricNames(spec, m, g)) names.push_back(std::move(name));
+      }
+    }
+  }
+  return names;
+}
 
 Status AggregateSurfaceRows(const std::vector<ResultRow>& rows, const SurfaceReportInput& in,
                             reports::ExperimentReport* report) {

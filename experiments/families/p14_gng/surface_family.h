@@ -80,6 +80,9 @@ struct SurfaceReportInput {
   const std::vector<std::string>* groups;      // distinct trial groups in plan order
 };
 
+/// Every metric name AggregateSurfaceRows reports (PlannedExperiment::MetricNames).
+std::vector<std::string> SurfaceMetricNames(const SurfaceReportInput& in);
+
 /// Metrics, the summary table, trace and noise charts and the pictures (p14 Figs. 3, 5, 6).
 Status AggregateSurfaceRows(const std::vector<reports::ResultRow>& rows, const SurfaceReportInput& in,
                             reports::ExperimentReport* report);

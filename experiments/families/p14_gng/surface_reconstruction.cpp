@@ -96,6 +96,9 @@ class SurfaceReconstruction final : public PlannedExperiment {
   }
 
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override {
+    return p14::SurfaceMetricNames({&p_, &row_methods_, &groups_});
+  }
 
  private:
   struct Trial {

@@ -79,6 +79,9 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Timi
   return Status::Ok();
 }
 
+// The metrics AddTimes reports per (method, set): "<metric>/<method>/<set>".
+constexpr const char* kTimesMetrics[] = {"t_point_us", "t_object_s", "classify_ms", "mean_points"};
+
 class DescriptorTiming final : public PlannedExperiment {
  public:
   DescriptorTiming(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, TimingParams params,
@@ -108,6 +111,15 @@ class DescriptorTiming final : public PlannedExperiment {
   const std::vector<std::string>& TrialIds() const override { return ids_; }
 
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override {
+    std::vector<std::string> names;
+    for (const auto& m : params_.methods) {
+      for (const char* set : {"synthetic", "real"}) {
+        for (const char* metric : kTimesMetrics) names.push_back(std::string(metric) + "/" + m.label + "/" + set);
+      }
+    }
+    return names;
+  }
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const TimingRows& f = Rows();

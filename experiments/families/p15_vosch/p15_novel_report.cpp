@@ -27,6 +27,11 @@ namespace {
 using reports::ResultRow;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// "<descriptor>/<classifier>/<condition | total>": what a Table III cell's metrics end in.
+std::string Table3Suffix(const std::string& d, const std::string& cl, const std::string& cond) {
+  return d + "/" + cl + "/" + (cond.empty() ? std::string("total") : cond);
+}
+
 // The entries of one (descriptor, classifier) cell. LSM's c (Sec. VI-C3): "we tested all the choices
 // with a break for ten (10, 20, ...) as the dimension of subspace c in LSM, and set the best one" --
 // the selection uses the TEST data. Each cell (condition x classifier x descriptor, and the Total row
@@ -134,7 +139,7 @@ void NovelReport::AddCells(const std::string& cond, const std::string& cond_labe
     t->versus.rows.push_back({cond_label, cl, d, Fixed(paper, 1), Fixed(ours_best, 1), best.empty() ? "-" : best,
                               Fixed(ours_best - paper, 1), Fixed(ours_fixed, 1), fixed.empty() ? "-" : fixed,
                               Fixed(ours_fixed - paper, 1), std::to_string(n)});
-    const std::string suffix = d + "/" + cl + "/" + (cond.empty() ? std::string("total") : cond);
+    const std::string suffix = Table3Suffix(d, cl, cond);
     if (std::isfinite(ours_best)) sink->Add("table3_pct/" + suffix, ours_best, reports::Direction::kHigherIsBetter);
     if (std::isfinite(ours_fixed)) {
       sink->Add("table3_fixed_pct/" + suffix, ours_fixed, reports::Direction::kHigherIsBetter);
@@ -255,6 +260,26 @@ void NovelReport::AddSegmentation(kit::MetricSink* sink) const {
 }
 
 }  // namespace
+
+std::vector<std::string> NovelMetricNames(const NovelParams& params) {
+  std::vector<std::string> conditions;
+  for (const auto& c : params.conditions) conditions.push_back(c.name);
+  std::vector<std::string> names = {"segmented_pct"};
+  for (const auto& m : params.methods) {
+    for (const auto& c : conditions) names.push_back("accuracy_pct/" + m.label + "/" + c);
+    names.push_back("accuracy_pct/" + m.label + "/total");
+  }
+  conditions.push_back("");  // total
+  for (const auto& cond : conditions) {
+    for (const auto& cl : Classifiers(params.methods)) {
+      for (const auto& d : Descriptors(params.methods)) {
+        names.push_back("table3_pct/" + Table3Suffix(d, cl, cond));
+        names.push_back("table3_fixed_pct/" + Table3Suffix(d, cl, cond));
+      }
+    }
+  }
+  return names;
+}
 
 Status AggregateNovelViews(const std::vector<ResultRow>& rows, const NovelReportInput& in,
                            reports::ExperimentReport* report) {

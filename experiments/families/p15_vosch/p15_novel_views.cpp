@@ -52,6 +52,7 @@ class NovelViews final : public PlannedExperiment {
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
   const kit::RowSchema* RowFields() const override { return &p15::Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override { return p15::NovelMetricNames(params_); }
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const p15::NovelRows& f = p15::Rows();

@@ -115,6 +115,9 @@ struct NovelReportInput {
   const std::vector<std::string>* notes;  // database notes (absent YCB meshes)
 };
 
+/// Every metric name AggregateNovelViews reports (PlannedExperiment::MetricNames).
+std::vector<std::string> NovelMetricNames(const NovelParams& params);
+
 /// Table III (best c per cell, fixed c, cell by cell against the paper), its claims, per-entry
 /// metrics and confusion matrices, the segmentation rate and the database notes.
 Status AggregateNovelViews(const std::vector<reports::ResultRow>& rows, const NovelReportInput& in,

@@ -141,6 +141,17 @@ class SyntheticNoise final : public PlannedExperiment {
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override {
+    std::vector<std::string> names;
+    for (const auto& m : params_.methods) {
+      for (const auto& rotation : params_.rotations) {
+        names.push_back(AccuracyName(m.label, rotation));
+        for (double sigma : params_.sigmas_mm) names.push_back(AccuracyName(m.label, rotation, sigma));
+      }
+      names.push_back("shape_accuracy_pct/" + m.label);
+    }
+    return names;
+  }
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const SyntheticRows& f = Rows();
@@ -288,6 +299,14 @@ class SyntheticNoise final : public PlannedExperiment {
     }
   }
 
+  // "accuracy_pct/<label>/rotation=<rotation>[/sigma_mm=<sigma>]": over every noise level, or at one.
+  static std::string AccuracyName(const std::string& label, const std::string& rotation) {
+    return "accuracy_pct/" + label + "/rotation=" + rotation;
+  }
+  static std::string AccuracyName(const std::string& label, const std::string& rotation, double sigma) {
+    return AccuracyName(label, rotation) + "/sigma_mm=" + FormatGeneralC(sigma);
+  }
+
   // Metrics: mean over noise levels per method and rotation, and each level; shape-only accuracy.
   // Returns the mean accuracy per "<label>/<rotation>".
   std::map<std::string, double> AddMethodMetrics(const kit::RowIndex& by_rotation, const kit::RowIndex& all,
@@ -300,12 +319,11 @@ class SyntheticNoise final : public PlannedExperiment {
             p15::CountCorrect(by_rotation.Ok(m.label, rotation), by_rotation.FailedRows(m.label, rotation), f.common.correct);
         if (acc.n == 0) continue;
         mean_acc[m.label + "/" + rotation] = acc.Pct();
-        sink->Add("accuracy_pct/" + m.label + "/rotation=" + rotation, acc.Pct(), reports::Direction::kHigherIsBetter);
+        sink->Add(AccuracyName(m.label, rotation), acc.Pct(), reports::Direction::kHigherIsBetter);
         for (double sigma : params_.sigmas_mm) {
           const double a = AccuracyAt(by_rotation, m.label, rotation, sigma);
           if (std::isfinite(a)) {
-            sink->Add("accuracy_pct/" + m.label + "/rotation=" + rotation + "/sigma_mm=" + FormatGeneralC(sigma), a,
-                      reports::Direction::kHigherIsBetter);
+            sink->Add(AccuracyName(m.label, rotation, sigma), a, reports::Direction::kHigherIsBetter);
           }
         }
       }

@@ -129,6 +129,14 @@ class Turntable final : public PlannedExperiment {
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override {
+    std::vector<std::string> names = {"mean_points_per_view"};  // AddDatabase
+    for (const auto& m : params_.methods) {
+      names.push_back("train_accuracy_pct/" + m.label);
+      if (!pending_trials_.empty()) names.push_back("loo_accuracy_pct/" + m.label);
+    }
+    return names;
+  }
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const TurntableRows& f = Rows();
