@@ -333,7 +333,7 @@ Result<ExperimentReport> ParseSummaryJson(const std::string& text, const std::st
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 1e999
     return InvalidInput(source + ": not valid JSON: " + e.what());
   }
   const Reader rd(source);

@@ -131,6 +131,8 @@ Result<Json> ParseJsonFile(const std::string& path) {
     return Json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     return InvalidInput(path + ": JSON parse error at byte " + std::to_string(e.byte) + ": " + e.what());
+  } catch (const nlohmann::json::exception& e) {  // out_of_range: a number like 1e999
+    return InvalidInput(path + ": JSON parse error: " + e.what());
   }
 }
 

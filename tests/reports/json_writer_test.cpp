@@ -122,6 +122,21 @@ TEST(SummaryJsonTest, RejectsMalformedDocuments) {
   EXPECT_EQ(ParseSummaryJson("[]", "s.json").status().message(), "s.json: $: expected an object");
 }
 
+// A number past double's range is a parse error of the file, not an exception escaping compare
+// (found by tests/fuzz/run_json_fuzzer.cpp).
+TEST(SummaryJsonTest, NumberOutOfRangeIsAnErrorNamingTheFile) {
+  auto text = FormatSummaryJson(TinyReport(), "h");
+  ASSERT_TRUE(text.ok());
+  const size_t at = text->find("\"schema_version\": 1");
+  ASSERT_NE(at, std::string::npos);
+  std::string huge = *text;
+  huge.replace(at, std::string("\"schema_version\": 1").size(), "\"schema_version\": 1e999");
+  auto parsed = ParseSummaryJson(huge, "s.json");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_EQ(parsed.status().code(), StatusCode::kInvalidInput);
+  EXPECT_EQ(parsed.status().message().rfind("s.json: not valid JSON: ", 0), 0u) << parsed.status().message();
+}
+
 TEST(SummaryJsonTest, ValidationNamesTheFault) {
   ExperimentReport r = TinyReport();
   r.metrics.push_back(r.metrics[0]);

@@ -80,6 +80,8 @@ Result<AffordanceLabels> ParseAffordanceLabels(const std::string& json_text, con
     root = json::parse(json_text);
   } catch (const json::parse_error& e) {
     return InvalidInput(source + ": JSON parse error at byte " + std::to_string(e.byte));
+  } catch (const json::exception& e) {  // out_of_range: a number like 1e999
+    return InvalidInput(source + ": JSON parse error: " + e.what());
   }
   PB_RETURN_IF_ERROR(CheckKeys(root, source, {"affordances", "models", "note"}));
   if (!root.contains("affordances") || !root.contains("models")) {

@@ -62,6 +62,7 @@ TEST(RunManifestTest, UntrustworthyManifestsAreCorruptNamingTheFile) {
       with("\"count\": 3", "\"count\": 0"),                      // no shards
       with("\"index\": 1", "\"index\": -1"),                     // negative index
       with("angle_deg=015/object=cup", "angle_deg=000/object=cup"),  // a trial listed twice
+      with("\"index\": 1", "\"index\": 1e999"),                    // a number past double's range
   };
   for (const std::string& text : cases) {
     auto m = ParseRunManifest(text, "out/e/shard_1_of_3/run.json");
