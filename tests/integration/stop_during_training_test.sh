@@ -38,6 +38,8 @@ trials=$out/long_training/trials
 
 # now_ms: milliseconds since the epoch.
 now_ms() { date +%s%3N; }
+# stored_trials: how many trial files the run has stored (0 before trials/ exists).
+stored_trials() { find "$trials" -name '*.json' 2>/dev/null | wc -l || true; }
 
 # run_signalled LABEL SIGNAL...: starts the run, waits 3 s, checks that it is still training, sends the
 # signals back to back and waits for the exit. Sets rc, elapsed_ms (signal to exit) and err (stderr).
@@ -50,7 +52,7 @@ run_signalled() {
   sleep 3
   kill -0 "$pid" 2>/dev/null || { cat "$err" >&2; fail "$label: the run ended within 3 s"; }
   local stored
-  stored=$(find "$trials" -name '*.json' 2>/dev/null | wc -l)
+  stored=$(stored_trials)
   [ "$stored" -eq 0 ] || fail "$label: $stored trial(s) finished within 3 s: the training is too short for this test"
   local start
   start=$(now_ms)
@@ -68,7 +70,7 @@ run_signalled first_signal INT
 grep -q "stopping after the current trials" "$err" || { cat "$err" >&2; fail "first SIGINT: no 'stopping after the current trials'"; }
 grep -q "interrupted: finished trials are stored" "$err" || { cat "$err" >&2; fail "first SIGINT: no 'interrupted' notice"; }
 [ "$elapsed_ms" -lt 8000 ] || fail "first SIGINT: the run took ${elapsed_ms} ms to stop (bound 8000 ms)"
-[ "$(find "$trials" -name '*.json' | wc -l)" -eq 0 ] || fail "first SIGINT: the trial cut short was stored"
+[ "$(stored_trials)" -eq 0 ] || fail "first SIGINT: the trial cut short was stored"
 grep -q '"complete": false' "$out/long_training/run.json" || fail "first SIGINT: run.json does not say the run is incomplete"
 
 # 2. A second signal while the first is being honoured stops at once.

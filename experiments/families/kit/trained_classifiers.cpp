@@ -51,7 +51,7 @@ Status TrainedClassifierSets::Train(const std::vector<LabeledSample>& training, 
   std::atomic<size_t> next{0};
   auto work = [&]() {
     for (size_t k = next++; k < methods.size(); k = next++) {
-      trained[k] = stop.stop_requested() ? Stopped("training " + labels_[k]) : methods[k]->Train(training);
+      if (!stop.stop_requested()) trained[k] = methods[k]->Train(training);  // else left untrained
     }
   };
   std::vector<std::thread> pool;
@@ -60,6 +60,7 @@ Status TrainedClassifierSets::Train(const std::vector<LabeledSample>& training, 
   work();
   for (auto& t : pool) t.join();
   ThreadBudget::Release(extra);
+  if (stop.stop_requested()) return Stopped("training" + context);  // some methods may be untrained
   for (size_t k = 0; k < methods.size(); ++k) {
     if (!trained[k].ok()) return trained[k].WithContext("training " + labels_[k] + context);
   }

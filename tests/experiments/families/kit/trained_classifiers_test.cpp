@@ -128,7 +128,7 @@ TEST(TrainedClassifierSetsTest, AStopRequestGivesTheTrainingUpAndKeepsNothingFor
   auto stopped = sets.Get("k", training, " (fold 1)", stop);
   ASSERT_FALSE(stopped.ok());
   EXPECT_EQ(stopped.status().code(), StatusCode::kUnavailable);
-  EXPECT_EQ(stopped.status().message(), "training first: stopped (the run was asked to stop)");
+  EXPECT_EQ(stopped.status().message(), "training (fold 1): stopped (the run was asked to stop)");
   EXPECT_EQ(trainings, 0) << "a method trained after the stop request";
 
   auto before = sets.Get("k", training, " (fold 1)", stop);  // flag still set: not even the samples
