@@ -1,7 +1,9 @@
 // libFuzzer target over the experiment-file reader: the whole check a run does before any work
 // (PlanExperiment: YAML limits and parsing, the common keys and paper block, the quick: merge, the
-// task family's own keys and planning, unknown keys and duplicate trial ids in both views), with and
-// without --quick. No trial runs and nothing is written.
+// task family's own keys and planning, unknown keys and duplicate trial ids in both views: as written
+// and with its quick: overrides). No trial runs and nothing is written. PERCEPTBENCH_DATA points at an
+// empty folder, so planning reads no real data set (large meshes and clouds, whose loaders the mesh and
+// cloud fuzzers cover): a family that needs one takes its not-found path.
 //
 // Beyond "no crash, no hang, no OOM" it checks the reader's contract: a rejected file gets a one-line
 // message that names the file; an accepted one has a snake_case id and a non-empty plan of unique trial
@@ -58,10 +60,8 @@ const FamilyRegistry& Families() {
   return *families;
 }
 
-void Check(bool quick) {
-  RunOptions options;
-  options.quick = quick;
-  auto checked = PlanExperiment(g_path, Families(), options);
+void Check() {
+  auto checked = PlanExperiment(g_path, Families(), RunOptions());
   if (!checked.ok()) {
     const std::string& m = checked.status().message();
     if (m.rfind(g_path, 0) != 0 || m.find('\n') != std::string::npos) {
@@ -87,6 +87,8 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
   g_dir = pattern;
   g_path = g_dir + "/experiment.yaml";
   std::atexit(Cleanup);
+  fs::create_directories(g_dir + "/no_data");
+  ::setenv("PERCEPTBENCH_DATA", (g_dir + "/no_data").c_str(), 1);
   if (const char* corpus = std::getenv("PB_FUZZ_CORPUS"); corpus && *corpus) WriteSeeds(corpus);
   (void)Families();
   return 0;
@@ -97,7 +99,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::ofstream out(g_path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
-  Check(false);
-  Check(true);
+  Check();  // plans both views of the file
   return 0;
 }
