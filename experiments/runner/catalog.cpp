@@ -40,8 +40,9 @@ Result<std::string> ResolveExperiment(const std::string& name, const std::string
     if (e.id == name || stem == name) return e.path;
   }
   std::string valid;
-  for (const auto& e : entries) valid += "\n  " + e.id;
-  return NotFound(name + ": not a file and not a known experiment id; known ids:" + valid);
+  for (const auto& e : entries) valid += (valid.empty() ? "" : ", ") + e.id;
+  return NotFound(name + ": not a file and not a known experiment id (known ids: " + valid +
+                  "; `perceptbench list experiments` describes them)");
 }
 
 }  // namespace perceptbench::experiments

@@ -26,6 +26,8 @@ pb_integration_test(cli_exit_codes cli_exit_codes_test.sh 300)
 pb_integration_test(stop_during_training stop_during_training_test.sh 120)
 # 20 SIGKILLs at seeded atomic-write points of a quick run, each resumed (about 20 s).
 pb_integration_test(kill_resume kill_resume_test.sh 300)
+# About 50 adversarial inputs through the CLI, each refused with exit 2 and one line (a few seconds).
+pb_integration_test(adversarial_inputs adversarial_inputs_test.sh 300)
 
 # Every experiment file, run through the real CLI in its `quick:` configuration (the same code paths
 # as the full run, small sizes): a file that no longer parses, a failing row or a report that cannot
