@@ -37,8 +37,19 @@ std::string ElementPath(const std::string& parent, size_t i) { return parent + "
 // Experiment files nest a few levels (methods[1].params.x); deeper is hostile or broken input.
 constexpr int kMaxNesting = 64;
 
+// Whether `s` is UTF-8 text as nlohmann::json requires of every string it writes (ToJsonText and the
+// config hash write every scalar; yaml-cpp passes any bytes through).
+bool IsUtf8(const std::string& s) {
+  try {
+    (void)nlohmann::json(s).dump();
+    return true;
+  } catch (const nlohmann::json::type_error&) {
+    return false;
+  }
+}
+
 // Walks the document once: rejects duplicate keys and non-scalar keys, nesting deeper than kMaxNesting,
-// counts nodes (alias expansion).
+// keys and values that are not UTF-8 text, counts nodes (alias expansion).
 Status CheckStructure(const std::string& file, const YAML::Node& node, const std::string& path, size_t* count,
                       size_t max_nodes, int depth = 0) {
   if (++*count > max_nodes) {
@@ -48,11 +59,18 @@ Status CheckStructure(const std::string& file, const YAML::Node& node, const std
     return InvalidInput(Location(file, node.Mark()) + ": " + path + ": nesting deeper than " +
                         std::to_string(kMaxNesting) + " levels");
   }
+  if (node.IsScalar() && !IsUtf8(node.Scalar())) {
+    return InvalidInput(Location(file, node.Mark()) + ": " + (path.empty() ? "" : path + ": ") + "not UTF-8 text");
+  }
   if (node.IsMap()) {
     std::set<std::string> seen;
     for (const auto& kv : node) {
       if (!kv.first.IsScalar()) return InvalidInput(Location(file, kv.first.Mark()) + ": " + path + ": keys must be scalars");
       const std::string key = kv.first.Scalar();
+      if (!IsUtf8(key)) {
+        return InvalidInput(Location(file, kv.first.Mark()) + ": " + (path.empty() ? "" : path + ": ") +
+                            "a key that is not UTF-8 text");
+      }
       if (key == "<<" && kv.first.Tag() != "!") {  // yaml-cpp would keep it as an ordinary key
         return InvalidInput(Location(file, kv.first.Mark()) + ": " + ChildPath(path, key) +
                             ": YAML merge keys ('<<') are not supported; write the keys out");

@@ -61,6 +61,8 @@ ok_spec=$(spec ok "$(valid)")
 refused yaml "syntax error" run_file "$(spec syntax "id: [unclosed")"
 printf 'id: \001\002\377\376 x\n\000\000\n' >"$scratch/binary.yaml"
 refused yaml "binary bytes" run_file "$scratch/binary.yaml"
+printf 'id: adv\ntitle: "caf\351"\n' >"$scratch/latin1.yaml"
+refused yaml "text that is not UTF-8" run_file "$scratch/latin1.yaml"
 refused yaml "empty file" run_file "$(spec empty "")"
 refused yaml "a list document" run_file "$(spec list "[1, 2, 3]")"
 refused yaml "a second document" run_file "$(spec second "$(valid $'---\nid: other\n')")"

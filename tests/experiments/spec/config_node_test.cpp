@@ -85,6 +85,16 @@ TEST(ConfigNodeTest, DeepNestingFailsCleanly) {
   EXPECT_FALSE(n.ok());
 }
 
+// Bytes that are not UTF-8 (yaml-cpp passes them through; the JSON view and the config hash cannot
+// write them) are refused at their position, without echoing them (found by experiment_file_fuzzer).
+TEST(ConfigNodeTest, TextThatIsNotUtf8IsRejectedAtItsPosition) {
+  EXPECT_EQ(ConfigNode::LoadString("id: x\ntitle: \"caf\xe9\"\n", "latin1.yaml").status().message(),
+            "latin1.yaml:2:8: title: not UTF-8 text");
+  EXPECT_EQ(ConfigNode::LoadString("id: x\nm\xff: 1\n", "key.yaml").status().message(),
+            "key.yaml:2:1: a key that is not UTF-8 text");
+  EXPECT_TRUE(ConfigNode::LoadString("id: x\ntitle: \"caf\xc3\xa9 \xe2\x80\x94 ok\"\n", "utf8.yaml").ok());
+}
+
 TEST(ConfigNodeTest, NonMappingDocumentIsRejected) {
   EXPECT_EQ(ConfigNode::LoadString("- 1\n- 2\n", "list.yaml").status().message(),
             "list.yaml: the document must be a mapping of keys");
