@@ -6,7 +6,7 @@
 // cloud fuzzers cover): a family that needs one takes its not-found path.
 //
 // Beyond "no crash, no hang, no OOM" it checks the reader's contract: a rejected file gets a one-line
-// message that names the file; an accepted one has a snake_case id and a non-empty plan of unique trial
+// message that names the file (most start with it); an accepted one has a snake_case id and a non-empty plan of unique trial
 // ids.
 //
 // Seeds: when PB_FUZZ_CORPUS names a folder, LLVMFuzzerInitialize copies every experiment file of the
@@ -64,7 +64,8 @@ void Check() {
   auto checked = PlanExperiment(g_path, Families(), RunOptions());
   if (!checked.ok()) {
     const std::string& m = checked.status().message();
-    if (m.rfind(g_path, 0) != 0 || m.find('\n') != std::string::npos) {
+    // Names the file (a protocol variant's error starts "protocol variant '<v>': <file>:line:col: ...").
+    if (m.find(g_path) == std::string::npos || m.find('\n') != std::string::npos) {
       std::fprintf(stderr, "bad message: %s\n", m.c_str());
       __builtin_trap();
     }
