@@ -19,10 +19,12 @@
 #include <thread>
 
 #include "datasets/core/atomic_file.h"
+#include "datasets/core/stop_token.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/artifact_store.h"
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/report_output.h"
+#include "experiments/runner/run_manifest.h"
 #include "experiments/runner/thread_budget.h"
 #include "experiments/runner/trial_store.h"
 #include "reports/history.h"
@@ -191,20 +193,23 @@ void RemoveStaleTempFiles(const fs::path& dir, bool recursive, std::chrono::seco
   }
 }
 
-// Everything a merge needs to re-plan and check a shard.
-json RunManifest(const ExperimentSpec& spec, const ShardSpec& shard, const std::vector<std::string>& trial_ids,
-                 bool complete) {
+// The run.json of a run of `spec` (shard `shard`, its `trial_ids`).
+RunManifest ManifestOf(const ExperimentSpec& spec, const ShardSpec& shard, const std::vector<std::string>& trial_ids,
+                       bool complete) {
   const GitState git = ReadGitState();
-  return {{"id", spec.id},
-          {"spec_file", Absolute(spec.file)},
-          {"quick", spec.quick},
-          {"seed", spec.seed},
-          {"config_hash", spec.config_hash},
-          {"git_commit", git.commit},
-          {"git_dirty", git.dirty},
-          {"shard", {{"index", shard.index}, {"count", shard.count}}},
-          {"trial_ids", trial_ids},
-          {"complete", complete}};
+  RunManifest m;
+  m.id = spec.id;
+  m.spec_file = Absolute(spec.file);
+  m.quick = spec.quick;
+  m.seed = spec.seed;
+  m.config_hash = spec.config_hash;
+  m.git_commit = git.commit;
+  m.git_dirty = git.dirty;
+  m.shard_index = shard.index;
+  m.shard_count = shard.count;
+  m.trial_ids = trial_ids;
+  m.complete = complete;
+  return m;
 }
 
 // Runs `indices` of the plan on `threads` workers; each finished trial's artifacts are moved in place,
@@ -217,61 +222,86 @@ struct ExecuteResult {
   std::string renderer_description;
 };
 
+// Trial `i` of `plan` in `context`: its rows checked against the family's schema, or one failed row
+// when it throws (a method that throws fails its sample, not the run).
+std::vector<reports::ResultRow> RunGuarded(const PlannedExperiment& plan, size_t i, WorkerContext& context) {
+  try {
+    std::vector<reports::ResultRow> rows = plan.RunTrial(i, context);
+    CheckRowFields(plan, rows);
+    return rows;
+  } catch (const std::exception& e) {
+    reports::ResultRow row;
+    row.trial_id = plan.TrialIds()[i];
+    row.method = "-";
+    row.status = reports::RowStatus::kFailed;
+    row.message = std::string("exception: ") + e.what();
+    return {row};
+  }
+}
+
+// Whether a trial that has just ended may have been cut short by a stop request (WorkerContext::stop:
+// a training given up half way fails its rows): it has a failed row and a stop was requested. Such a
+// trial is not stored, so --resume computes it again (trials are deterministic, so a real failure
+// comes back as it was).
+bool CutShortByStop(const std::vector<reports::ResultRow>& rows, const RunOptions& options) {
+  if (options.stop == nullptr || !options.stop->load()) return false;
+  return std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.status == reports::RowStatus::kFailed; });
+}
+
+// With --resume, moves the stored rows of `indices` whose config hash matches into `out` and returns
+// the indices still to run (stale ones included).
+Result<std::vector<size_t>> ResumeStored(const ExperimentSpec& spec, const std::vector<std::string>& ids,
+                                         const std::vector<size_t>& indices, const TrialStore& store,
+                                         const RunOptions& options, ExecuteResult* out) {
+  std::vector<size_t> todo;
+  for (size_t i : indices) {
+    if (options.resume) {
+      PB_ASSIGN_OR_RETURN(auto stored, store.Read(ids[i]));
+      if (stored && stored->config_hash == spec.config_hash) {
+        out->rows_by_index[i] = std::move(stored->rows);
+        ++out->resumed;
+        continue;
+      }
+      if (stored) ++out->stale;
+    }
+    todo.push_back(i);
+  }
+  if (out->stale > 0 && options.progress != Progress::Mode::kQuiet) {
+    // Said before the work starts, so that a user who edited the file by mistake can stop here: the
+    // stale trials stay stored until each is recomputed.
+    std::fprintf(stderr,
+                 "%s: --resume: %zu stored trial(s) were computed with another configuration (config hash "
+                 "differs: a key the trials depend on changed) and will be recomputed\n",
+                 spec.id.c_str(), out->stale);
+  }
+  return todo;
+}
+
 Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperiment& plan,
                               const std::vector<size_t>& indices, const TrialStore& store,
                               const ArtifactStore& artifacts, const RunOptions& options) {
   const auto& ids = plan.TrialIds();
   ExecuteResult out;
   out.rows_by_index.resize(ids.size());
-  std::vector<size_t> todo;
-  for (size_t i : indices) {
-    if (options.resume) {
-      PB_ASSIGN_OR_RETURN(auto stored, store.Read(ids[i]));
-      if (stored && stored->config_hash == spec.config_hash) {
-        out.rows_by_index[i] = std::move(stored->rows);
-        ++out.resumed;
-        continue;
-      }
-      if (stored) ++out.stale;
-    }
-    todo.push_back(i);
-  }
+  PB_ASSIGN_OR_RETURN(const std::vector<size_t> todo, ResumeStored(spec, ids, indices, store, options, &out));
   std::atomic<size_t> next{0};
   std::mutex mutex;
   Status first_error;
-  if (out.stale > 0 && options.progress != Progress::Mode::kQuiet) {
-    // Said before the work starts, so that a user who edited the file by mistake can stop here: the
-    // stale trials stay stored until each is recomputed.
-    std::fprintf(stderr,
-                 "%s: --resume: %zu stored trial(s) were computed with another configuration (config hash "
-                 "differs: a key the trials depend on changed) and will be recomputed\n",
-                 spec.id.c_str(), out.stale);
-  }
   Progress progress(spec.id, todo.size(), options.progress);
   // --threads is the ceiling for every thread of the run, helper pools and TBB loops included.
   const ThreadBudget::Scope budget(options.threads);
   auto worker = [&](int worker_index) {
     const ThreadBudget::Worker held;
-    WorkerContext context(worker_index, options.cache_dir);
+    WorkerContext context(worker_index, options.cache_dir, StopToken(options.stop));
     for (;;) {
-      if (options.stop && options.stop->load()) return;
+      if (options.stop && options.stop->load()) break;
       const size_t k = next++;
       if (k >= todo.size()) break;
       const size_t i = todo[k];
-      std::vector<reports::ResultRow> rows;
       context.BeginTrial(ids[i], artifacts.StagingFor(ids[i]));
-      try {
-        rows = plan.RunTrial(i, context);
-        CheckRowFields(plan, rows);
-      } catch (const std::exception& e) {  // a method that throws fails its sample, not the run
-        reports::ResultRow row;
-        row.trial_id = ids[i];
-        row.method = "-";
-        row.status = reports::RowStatus::kFailed;
-        row.message = std::string("exception: ") + e.what();
-        rows.push_back(row);
-      }
+      std::vector<reports::ResultRow> rows = RunGuarded(plan, i, context);
       context.EndTrial();
+      if (CutShortByStop(rows, options)) break;  // its staged artifacts go with RemoveStaging
       Status written = artifacts.Commit(ids[i]);
       if (written.ok()) written = store.Write({ids[i], spec.config_hash, rows});
       std::lock_guard<std::mutex> lock(mutex);
@@ -391,8 +421,8 @@ Status CheckOutRoot(const std::string& out_root) {
 
 }  // namespace
 
-Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
-  PB_RETURN_IF_ERROR(CheckOutRoot(options.out_root));
+Result<CheckedPlan> PlanExperiment(const std::string& spec_path, const FamilyRegistry& families,
+                                   const RunOptions& options) {
   PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.quick, options.seed));
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
@@ -412,15 +442,23 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
       PB_RETURN_IF_ERROR(in_view(CheckUniqueTrialIds(*other, **other_plan)));
     }
   }
-
   const auto& ids = plan->TrialIds();
-  const bool sharded = options.shard.count > 1;
-  if (sharded && static_cast<size_t>(options.shard.count) > ids.size()) {  // some shards would be empty
+  if (options.shard.count > 1 && static_cast<size_t>(options.shard.count) > ids.size()) {  // some shards would be empty
     return InvalidInput(spec.file + ": shard " + std::to_string(options.shard.index) + "/" +
                         std::to_string(options.shard.count) + ": the plan has " + std::to_string(ids.size()) +
                         (ids.size() == 1 ? " trial, so at most 1 shard" : " trials, so at most " +
                                                                              std::to_string(ids.size()) + " shards"));
   }
+  return CheckedPlan{std::move(spec), std::move(plan)};
+}
+
+Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
+  PB_RETURN_IF_ERROR(CheckOutRoot(options.out_root));
+  PB_ASSIGN_OR_RETURN(CheckedPlan checked, PlanExperiment(spec_path, families, options));
+  const ExperimentSpec& spec = checked.spec;
+  const std::unique_ptr<PlannedExperiment>& plan = checked.plan;
+  const auto& ids = plan->TrialIds();
+  const bool sharded = options.shard.count > 1;
   const fs::path exp_dir = fs::path(options.out_root) / spec.id;
   const fs::path dir = sharded ? exp_dir / options.shard.DirName() : exp_dir;
   // Shards lock their own folders, so the shards of one experiment still run in parallel.
@@ -439,7 +477,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   const std::vector<size_t> indices = ShardIndices(ids.size(), options.shard);
   std::vector<std::string> shard_ids;
   for (size_t i : indices) shard_ids.push_back(ids[i]);
-  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifest(spec, options.shard, shard_ids, false).dump(1)));
+  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifestJson(ManifestOf(spec, options.shard, shard_ids, false))));
 
   const std::string started = UtcNowIso8601();
   PB_ASSIGN_OR_RETURN(ExecuteResult executed, Execute(spec, *plan, indices, store, artifacts, options));
@@ -459,7 +497,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   }
   SetRowCounts(rows, &outcome);
   if (executed.interrupted) return outcome;  // finished trials are stored; --resume continues
-  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifest(spec, options.shard, shard_ids, true).dump(1)));
+  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifestJson(ManifestOf(spec, options.shard, shard_ids, true))));
   if (sharded) return outcome;  // `perceptbench merge` writes the report
 
   RunContext context{started, UtcNowIso8601(), options.threads, options.command_line, executed.renderer_description};
@@ -473,125 +511,112 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
 
 namespace {
 
-// One shard folder and its run.json.
-using ShardManifest = std::pair<fs::path, json>;
+// A shard folder a merge found, with its manifest.
+struct FoundShard {
+  fs::path dir;
+  RunManifest manifest;
+};
 
-// The shard folder `d`'s manifest into `by_id` (keyed by experiment id) when `d` is a shard folder
-// (shard_I_of_N/run.json); other folders are left alone.
-Status ConsiderShardFolder(const fs::path& d, std::map<std::string, std::vector<ShardManifest>>* by_id) {
-  const fs::path manifest = d / "run.json";
-  if (!fs::exists(manifest) || d.filename().string().rfind("shard_", 0) != 0) return Status::Ok();
-  PB_ASSIGN_OR_RETURN(std::string text, ReadFile(manifest.string()));
-  try {
-    json j = json::parse(text);
-    // Every key the merge reads, with its type, is checked here: a manifest that lacks one or has
-    // another type is corrupt input, never an exception escaping the merge.
-    j.at("shard").at("index").get<int>();
-    j.at("shard").at("count").get<int>();
-    j.at("config_hash").get<std::string>();
-    j.at("git_commit").get<std::string>();
-    j.at("seed").get<uint64_t>();
-    j.at("quick").get<bool>();
-    j.at("spec_file").get<std::string>();
-    j.at("complete").get<bool>();
-    j.at("trial_ids").get<std::vector<std::string>>();
-    (*by_id)[j.at("id").get<std::string>()].emplace_back(d, j);
-  } catch (const json::exception& e) {
-    return InvalidInput(manifest.string() + ": corrupt manifest: " + e.what());
-  }
-  return Status::Ok();
-}
-
-// The shard folders under `inputs` by experiment id: an input may be an output root, an experiment
-// folder or a shard folder.
-Result<std::map<std::string, std::vector<ShardManifest>>> CollectShards(const std::vector<std::string>& inputs) {
-  std::map<std::string, std::vector<ShardManifest>> by_id;
+// The shard folders (shard_*/run.json) under `inputs` (output roots, experiment folders or shard
+// folders), by experiment id.
+Result<std::map<std::string, std::vector<FoundShard>>> FindShards(const std::vector<std::string>& inputs) {
+  std::map<std::string, std::vector<FoundShard>> by_id;
+  auto consider = [&](const fs::path& d) -> Status {
+    const fs::path path = d / "run.json";
+    if (!fs::exists(path) || d.filename().string().rfind("shard_", 0) != 0) return Status::Ok();
+    PB_ASSIGN_OR_RETURN(std::string text, ReadFile(path.string()));
+    PB_ASSIGN_OR_RETURN(RunManifest manifest, ParseRunManifest(text, path.string()));
+    by_id[manifest.id].push_back({d, std::move(manifest)});
+    return Status::Ok();
+  };
   for (const auto& input : inputs) {
     if (!fs::is_directory(input)) return NotFound(input + ": not a directory");
-    PB_RETURN_IF_ERROR(ConsiderShardFolder(input, &by_id));
+    PB_RETURN_IF_ERROR(consider(input));
     for (const auto& e : fs::recursive_directory_iterator(input)) {
-      if (e.is_directory() && e.path().filename() != "trials") PB_RETURN_IF_ERROR(ConsiderShardFolder(e.path(), &by_id));
+      if (e.is_directory() && e.path().filename() != "trials") PB_RETURN_IF_ERROR(consider(e.path()));
     }
   }
   if (by_id.empty()) return NotFound("merge: no shard folders (shard_I_of_N/run.json) under the given paths");
   return by_id;
 }
 
-// Ok when the shards of experiment `id` come from one run (same config, commit, seed, quick, spec
-// file, split), are all complete and are each there once; returns the shard count.
-Result<int> CheckShardSet(const std::string& id, const std::vector<ShardManifest>& shards) {
-  const json& first = shards.front().second;
-  const int count = first.at("shard").at("count").get<int>();
+// What the shards of one experiment must share, key -> value as JSON text.
+std::vector<std::pair<const char*, std::string>> SharedKeys(const RunManifest& m) {
+  return {{"config_hash", json(m.config_hash).dump()}, {"git_commit", json(m.git_commit).dump()},
+          {"seed", json(m.seed).dump()}, {"quick", json(m.quick).dump()}, {"spec_file", json(m.spec_file).dump()}};
+}
+
+// `shards` are shards 0..N-1 of experiment `id`, each once, all complete and of one configuration.
+Status CheckShardSet(const std::string& id, const std::vector<FoundShard>& shards) {
+  const RunManifest& first = shards.front().manifest;
+  const auto first_keys = SharedKeys(first);
   std::map<int, fs::path> seen;
-  for (const auto& [dir, j] : shards) {
-    for (const char* key : {"config_hash", "git_commit", "seed", "quick", "spec_file"}) {
-      if (j.at(key) != first.at(key)) {
-        return InvalidInput("merge: " + id + ": " + dir.string() + " has " + key + " " + j.at(key).dump() + ", but " +
-                            shards.front().first.string() + " has " + first.at(key).dump());
+  for (const auto& [dir, m] : shards) {
+    const auto keys = SharedKeys(m);
+    for (size_t k = 0; k < keys.size(); ++k) {
+      if (keys[k].second != first_keys[k].second) {
+        return InvalidInput("merge: " + id + ": " + dir.string() + " has " + keys[k].first + " " + keys[k].second +
+                            ", but " + shards.front().dir.string() + " has " + first_keys[k].second);
       }
     }
-    if (j.at("shard").at("count").get<int>() != count) {
-      return InvalidInput("merge: " + id + ": shards split " + std::to_string(count) + " and " +
-                          j.at("shard").at("count").dump() + " ways");
+    if (m.shard_count != first.shard_count) {
+      return InvalidInput("merge: " + id + ": shards split " + std::to_string(first.shard_count) + " and " +
+                          std::to_string(m.shard_count) + " ways");
     }
-    if (!j.at("complete").get<bool>()) return InvalidInput("merge: " + id + ": " + dir.string() + " is not complete (run it with --resume)");
-    const int index = j.at("shard").at("index").get<int>();
-    if (!seen.emplace(index, dir).second) {
-      return InvalidInput("merge: " + id + ": shard " + std::to_string(index) + "/" + std::to_string(count) +
-                          " appears twice: " + seen[index].string() + " and " + dir.string());
+    if (!m.complete) return InvalidInput("merge: " + id + ": " + dir.string() + " is not complete (run it with --resume)");
+    if (!seen.emplace(m.shard_index, dir).second) {
+      return InvalidInput("merge: " + id + ": shard " + std::to_string(m.shard_index) + "/" +
+                          std::to_string(first.shard_count) + " appears twice: " + seen[m.shard_index].string() +
+                          " and " + dir.string());
     }
   }
-  for (int i = 0; i < count; ++i) {
-    if (!seen.count(i)) return InvalidInput("merge: " + id + ": shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing");
+  for (int i = 0; i < first.shard_count; ++i) {
+    if (!seen.count(i)) {
+      return InvalidInput("merge: " + id + ": shard " + std::to_string(i) + "/" + std::to_string(first.shard_count) +
+                          " is missing");
+    }
   }
-  return count;
+  return Status::Ok();
 }
 
-// The shard folder holding each trial of the shards; a trial in two shards is an error.
-Result<std::map<std::string, fs::path>> TrialOwners(const std::string& id, const std::vector<ShardManifest>& shards) {
-  std::map<std::string, fs::path> owner;
-  for (const auto& [dir, j] : shards) {
-    for (const auto& t : j.at("trial_ids")) {
-      const std::string tid = t.get<std::string>();
-      if (!owner.emplace(tid, dir).second) return InvalidInput("merge: " + id + ": trial '" + tid + "' is in two shards");
+// The rows of every planned trial (`ids`, in plan order) from the one shard that holds it; `owner`
+// receives each trial's shard folder.
+Result<std::vector<reports::ResultRow>> ShardRows(const std::string& id, const std::vector<FoundShard>& shards,
+                                                 const std::vector<std::string>& ids, const std::string& config_hash,
+                                                 std::map<std::string, fs::path>* owner) {
+  for (const auto& [dir, m] : shards) {
+    for (const auto& tid : m.trial_ids) {
+      if (!owner->emplace(tid, dir).second) return InvalidInput("merge: " + id + ": trial '" + tid + "' is in two shards");
     }
   }
-  return owner;
-}
-
-// The stored rows of every trial of the plan (`ids`), in plan order, read from the shard that owns it.
-Result<std::vector<reports::ResultRow>> ReadShardRows(const std::string& id, const ExperimentSpec& spec,
-                                                      const std::vector<std::string>& ids,
-                                                      const std::map<std::string, fs::path>& owner) {
   std::vector<reports::ResultRow> rows;
   for (const auto& tid : ids) {
-    auto it = owner.find(tid);
-    if (it == owner.end()) return InvalidInput("merge: " + id + ": trial '" + tid + "' is missing from every shard");
+    auto it = owner->find(tid);
+    if (it == owner->end()) return InvalidInput("merge: " + id + ": trial '" + tid + "' is missing from every shard");
     PB_ASSIGN_OR_RETURN(auto stored, TrialStore((it->second / "trials").string()).Read(tid));
-    if (!stored || stored->config_hash != spec.config_hash) {
+    if (!stored || stored->config_hash != config_hash) {
       return InvalidInput("merge: " + id + ": trial '" + tid + "' has no result in " + it->second.string());
     }
     rows.insert(rows.end(), stored->rows.begin(), stored->rows.end());
   }
-  if (owner.size() != ids.size()) return InvalidInput("merge: " + id + ": shards hold trials the plan does not have");
+  if (owner->size() != ids.size()) return InvalidInput("merge: " + id + ": shards hold trials the plan does not have");
   return rows;
 }
 
-// Merges the shards of experiment `id` into `out_root`/<id>: rows, artifacts and the report.
-Result<RunOutcome> MergeExperiment(const std::string& id, const std::vector<ShardManifest>& shards,
+// Merges the shards of experiment `id` into <out_root>/<id>/.
+Result<RunOutcome> MergeExperiment(const std::string& id, const std::vector<FoundShard>& shards,
                                    const FamilyRegistry& families, const std::string& out_root,
                                    const std::string& command_line) {
-  PB_ASSIGN_OR_RETURN(const int count, CheckShardSet(id, shards));
-  const json& first = shards.front().second;
-  PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(first.at("spec_file").get<std::string>(),
-                                                              first.at("quick").get<bool>(), first.at("seed").get<uint64_t>()));
-  if (spec.config_hash != first.at("config_hash").get<std::string>()) {
+  PB_RETURN_IF_ERROR(CheckShardSet(id, shards));
+  const RunManifest& first = shards.front().manifest;
+  PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(first.spec_file, first.quick, first.seed));
+  if (spec.config_hash != first.config_hash) {
     return InvalidInput("merge: " + id + ": " + spec.file + " changed since the shards ran (config hash differs)");
   }
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   const auto& ids = plan->TrialIds();
-  PB_ASSIGN_OR_RETURN(const auto owner, TrialOwners(id, shards));
-  PB_ASSIGN_OR_RETURN(const std::vector<reports::ResultRow> rows, ReadShardRows(id, spec, ids, owner));
+  std::map<std::string, fs::path> owner;
+  PB_ASSIGN_OR_RETURN(const std::vector<reports::ResultRow> rows, ShardRows(id, shards, ids, spec.config_hash, &owner));
   const fs::path exp_dir = fs::path(out_root) / id;
   PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(exp_dir));
   const ArtifactStore artifacts((exp_dir / "artifacts").string());  // the shards' folders, copied
@@ -600,7 +625,7 @@ Result<RunOutcome> MergeExperiment(const std::string& id, const std::vector<Shar
     PB_RETURN_IF_ERROR(artifacts.Import(ArtifactStore((owner.at(tid) / "artifacts").string()), tid));
   }
   RunContext context{UtcNowIso8601(), UtcNowIso8601(), 0, command_line, ""};
-  context.merged_shards = count;
+  context.merged_shards = first.shard_count;
   PB_RETURN_IF_ERROR(WithFirstFailure(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()), rows));
   RunOutcome o;
   o.experiment_id = id;
@@ -617,7 +642,7 @@ Result<RunOutcome> MergeExperiment(const std::string& id, const std::vector<Shar
 Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inputs, const FamilyRegistry& families,
                                             const std::string& out_root, const std::string& command_line) {
   PB_RETURN_IF_ERROR(CheckOutRoot(out_root));
-  PB_ASSIGN_OR_RETURN(const auto by_id, CollectShards(inputs));
+  PB_ASSIGN_OR_RETURN(const auto by_id, FindShards(inputs));
   std::vector<RunOutcome> outcomes;
   for (const auto& [id, shards] : by_id) {
     PB_ASSIGN_OR_RETURN(RunOutcome o, MergeExperiment(id, shards, families, out_root, command_line));

@@ -80,6 +80,9 @@ Status ReadParams(const ExperimentSpec& spec, const Registries& registries, Timi
   return Status::Ok();
 }
 
+// The metrics AddTimes reports per (method, set): "<metric>/<method>/<set>".
+constexpr const char* kTimesMetrics[] = {"t_point_us", "t_object_s", "classify_ms", "mean_points"};
+
 class DescriptorTiming final : public PlannedExperiment {
  public:
   DescriptorTiming(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, TimingParams params,
@@ -109,6 +112,15 @@ class DescriptorTiming final : public PlannedExperiment {
   const std::vector<std::string>& TrialIds() const override { return ids_; }
 
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override {
+    std::vector<std::string> names;
+    for (const auto& m : params_.methods) {
+      for (const char* set : {"synthetic", "real"}) {
+        for (const char* metric : kTimesMetrics) names.push_back(std::string(metric) + "/" + m.label + "/" + set);
+      }
+    }
+    return names;
+  }
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const TimingRows& f = Rows();
@@ -207,7 +219,7 @@ class DescriptorTiming final : public PlannedExperiment {
 
   // Every method trained once on every turntable view of the database.
   Result<const ClassifierSet*> Trained(WorkerContext& context) const {
-    return trained_.Get("all", [&] { return TrainingSamples(context); });
+    return trained_.Get("all", [&] { return TrainingSamples(context); }, "", context.stop());
   }
 
   Result<std::vector<LabeledSample>> TrainingSamples(WorkerContext& context) const {
@@ -215,6 +227,7 @@ class DescriptorTiming final : public PlannedExperiment {
     for (int k = 0; k < params_.turntable.ViewCount(); ++k) {
       for (size_t o = 0; o < objects_.size(); ++o) {
         const std::string id = TrainId(o, k);
+        PB_RETURN_IF_ERROR(context.stop().Check("rendering the turntable views"));
         auto cloud = p15::RenderTurntableView(context, objects_[o], params_.turntable, k, spec_.seed, id);
         if (!cloud.ok()) return cloud.status().WithContext(id);
         LabeledSample s;

@@ -142,15 +142,26 @@ class SyntheticNoise final : public PlannedExperiment {
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override {
+    std::vector<std::string> names;
+    for (const auto& m : params_.methods) {
+      for (const auto& rotation : params_.rotations) {
+        names.push_back(AccuracyName(m.label, rotation));
+        for (double sigma : params_.sigmas_mm) names.push_back(AccuracyName(m.label, rotation, sigma));
+      }
+      names.push_back("shape_accuracy_pct/" + m.label);
+    }
+    return names;
+  }
 
-  std::vector<ResultRow> RunTrial(size_t index, WorkerContext&) const override {
+  std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const SyntheticRows& f = Rows();
     const TestCase& test = tests_[index];
     const Object& object = objects_[test.object];
     kit::TrialRows rows(ids_[index], {{f.common.truth.key(), object.id},
                                       {f.shape.key(), object.shape},
                                       {f.rotation.key(), test.rotation}});
-    const Result<const ClassifierSet*> trained = Trained();
+    const Result<const ClassifierSet*> trained = Trained(context.stop());
     const Result<Cloud::Ptr> cloud = trained.ok() ? MakeCloud(object, ids_[index], test.sigma_mm, test.rotation == "random")
                                                   : Result<Cloud::Ptr>(trained.status());
     for (size_t m = 0; m < params_.methods.size(); ++m) {
@@ -219,11 +230,11 @@ class SyntheticNoise final : public PlannedExperiment {
   }
 
   // One training example per object (paper Sec. VI-B), trained once on the first trial; the others wait.
-  Result<const ClassifierSet*> Trained() const {
-    return trained_.Get("all", [&] { return TrainingSamples(); });
+  Result<const ClassifierSet*> Trained(const StopToken& stop) const {
+    return trained_.Get("all", [&] { return TrainingSamples(stop); }, "", stop);
   }
 
-  Result<std::vector<LabeledSample>> TrainingSamples() const {
+  Result<std::vector<LabeledSample>> TrainingSamples(const StopToken& stop) const {
     std::vector<LabeledSample> training;
     for (const auto& object : objects_) {
       const std::string id = "train/object=" + object.id;
@@ -235,7 +246,7 @@ class SyntheticNoise final : public PlannedExperiment {
       s.seed = StreamSeed(spec_.seed, id, "method");
       training.push_back({s, object.id});
     }
-    if (cache_) cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2);
+    if (cache_) PB_RETURN_IF_ERROR(cache_->Prefetch(training, p15::FeatureParamsOf(params_.methods), 2, stop));
     return training;
   }
 
@@ -287,6 +298,14 @@ class SyntheticNoise final : public PlannedExperiment {
     }
   }
 
+  // "accuracy_pct/<label>/rotation=<rotation>[/sigma_mm=<sigma>]": over every noise level, or at one.
+  static std::string AccuracyName(const std::string& label, const std::string& rotation) {
+    return "accuracy_pct/" + label + "/rotation=" + rotation;
+  }
+  static std::string AccuracyName(const std::string& label, const std::string& rotation, double sigma) {
+    return AccuracyName(label, rotation) + "/sigma_mm=" + FormatGeneralC(sigma);
+  }
+
   // Metrics: mean over noise levels per method and rotation, and each level; shape-only accuracy.
   // Returns the mean accuracy per "<label>/<rotation>".
   std::map<std::string, double> AddMethodMetrics(const kit::RowIndex& by_rotation, const kit::RowIndex& all,
@@ -299,12 +318,11 @@ class SyntheticNoise final : public PlannedExperiment {
             p15::CountCorrect(by_rotation.Ok(m.label, rotation), by_rotation.FailedRows(m.label, rotation), f.common.correct);
         if (acc.n == 0) continue;
         mean_acc[m.label + "/" + rotation] = acc.Pct();
-        sink->Add("accuracy_pct/" + m.label + "/rotation=" + rotation, acc.Pct(), reports::Direction::kHigherIsBetter);
+        sink->Add(AccuracyName(m.label, rotation), acc.Pct(), reports::Direction::kHigherIsBetter);
         for (double sigma : params_.sigmas_mm) {
           const double a = AccuracyAt(by_rotation, m.label, rotation, sigma);
           if (std::isfinite(a)) {
-            sink->Add("accuracy_pct/" + m.label + "/rotation=" + rotation + "/sigma_mm=" + FormatGeneralC(sigma), a,
-                      reports::Direction::kHigherIsBetter);
+            sink->Add(AccuracyName(m.label, rotation, sigma), a, reports::Direction::kHigherIsBetter);
           }
         }
       }
