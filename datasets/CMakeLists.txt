@@ -5,6 +5,7 @@
 add_library(pb_core STATIC
   core/atomic_file.cpp
   core/camera.cpp
+  core/data_files.cpp
   core/data_root.cpp
   core/sha256.cpp
 )

@@ -11,6 +11,7 @@ add_library(pb_experiments STATIC
   runner/artifact_store.cpp
   runner/catalog.cpp
   runner/commands.cpp
+  runner/data_provenance.cpp
   runner/render_command.cpp
   runner/progress.cpp
   runner/provenance.cpp

@@ -12,6 +12,7 @@ add_library(pb_reports STATIC
   html_writer.cpp
   report_writer.cpp
   compare.cpp
+  data_compare.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/chart_assets_data.cpp
 )
 target_link_libraries(pb_reports PUBLIC pb_core nlohmann_json::nlohmann_json fmt::fmt)

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "reports/data_compare.h"
 #include "reports/file_io.h"
 #include "reports/html_writer.h"
 #include "reports/text_format.h"
@@ -244,6 +245,7 @@ CompareResult Compare(const ExperimentReport& base, const ExperimentReport& next
     if (ni != np.end()) nv = ni->second;
     if (bv != nv) result.provenance_changes.push_back({k, bv, nv});
   }
+  result.data_note = DataDifference(*base.provenance, *next.provenance);
   return result;
 }
 
@@ -262,7 +264,10 @@ std::vector<CompareResult> CompareAll(const std::vector<ExperimentReport>& base,
     const ExperimentReport* nr = n.count(id) ? n[id] : nullptr;
     CompareResult r = Compare(br ? *br : empty, nr ? *nr : empty, options);
     r.experiment_id = id;
-    if (!br || !nr) r.provenance_changes.clear();  // one side has none: not informative
+    if (!br || !nr) {  // one side has none: not informative
+      r.provenance_changes.clear();
+      r.data_note.clear();
+    }
     results.push_back(std::move(r));
   }
   return results;
@@ -301,6 +306,9 @@ std::string FormatCompareTable(const std::vector<CompareResult>& results) {
                          w_metric, Opt(m->base), Opt(m->next), delta, ToString(m->verdict), m->note);
     }
   }
+  for (const auto& r : results) {
+    if (!r.data_note.empty()) out += r.experiment_id + ": " + r.data_note + "\n";
+  }
   out += fmt::format("compare: {} regressed, {} improved, {} ok, {} missing, {} new\n",
                      counts[static_cast<int>(Verdict::kRegressed)], counts[static_cast<int>(Verdict::kImproved)],
                      counts[static_cast<int>(Verdict::kOk)], counts[static_cast<int>(Verdict::kMissing)],
@@ -328,6 +336,9 @@ std::string RenderCompareHtml(const std::vector<CompareResult>& results, const s
          ".</p>\n";
   }
   if (!HasRegression(results)) b += "<p class=\"good\">No regression.</p>\n";
+  for (const auto& r : results) {
+    if (!r.data_note.empty()) b += "<p class=\"warn\">" + H(r.experiment_id) + ": " + H(r.data_note) + "</p>\n";
+  }
   // Regressions first across experiments, then the rest by experiment.
   std::vector<std::pair<const CompareResult*, const MetricComparison*>> rows;
   for (const auto& r : results) {

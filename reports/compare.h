@@ -72,6 +72,8 @@ struct CompareResult {
   std::string experiment_id;
   std::vector<MetricComparison> metrics;  // baseline order, then metrics new in `next`
   std::vector<ProvenanceChange> provenance_changes;
+  // Non-empty when the two sides read different data (reports/data_compare.h): one line saying how.
+  std::string data_note;
   bool missing_is_regression = true;  // copied from CompareOptions
   /// Any "regressed" metric, or any "missing" one when missing_is_regression.
   bool HasRegression() const;
@@ -92,8 +94,9 @@ bool HasRegression(const std::vector<CompareResult>& results);
 /// correction and continuity correction); 1 when either sample is empty or all values tie.
 double MannWhitneyUPValue(const std::vector<double>& a, const std::vector<double>& b);
 
-/// Plain-text table (one line per metric, regressions first within each experiment) and a closing
-/// summary line "compare: N regressed, N improved, N ok, N missing, N new".
+/// Plain-text table (one line per metric, regressions first within each experiment), one line
+/// "<experiment>: <data_note>" per experiment whose sides read different data, and a closing summary
+/// line "compare: N regressed, N improved, N ok, N missing, N new".
 std::string FormatCompareTable(const std::vector<CompareResult>& results);
 /// Self-contained compare.html (regressions first, provenance changes listed).
 std::string RenderCompareHtml(const std::vector<CompareResult>& results, const std::string& base_label,

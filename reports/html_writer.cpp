@@ -260,12 +260,24 @@ std::string ChartsMissingNote() {
          "and rebuild.</p>\n";
 }
 
+constexpr size_t kMaxListedDataFiles = 50;  // provenance.data.files rows shown; summary.json has all
+
 std::string ProvenanceBlock(const json& provenance) {
   std::string s;
   const auto flat = FlattenJson(provenance);
   if (provenance.empty() || flat.empty()) return "<p class=\"warn\">No provenance recorded.</p>\n";
   s += "<table>\n" + Th({"key", "value"});
-  for (const auto& [k, v] : flat) s += "<tr><td><code>" + H(k) + "</code></td><td>" + H(v) + "</td></tr>\n";
+  const auto data = provenance.find("data");
+  const bool many_files = data != provenance.end() && data->is_object() && data->contains("files") &&
+                          (*data)["files"].is_array() && (*data)["files"].size() > kMaxListedDataFiles;
+  if (many_files) {
+    s += "<tr><td><code>data.files</code></td><td>" + std::to_string((*data)["files"].size()) +
+         " files: see summary.json</td></tr>\n";
+  }
+  for (const auto& [k, v] : flat) {
+    if (many_files && k.rfind("data.files[", 0) == 0) continue;
+    s += "<tr><td><code>" + H(k) + "</code></td><td>" + H(v) + "</td></tr>\n";
+  }
   s += "</table>\n";
   return s;
 }

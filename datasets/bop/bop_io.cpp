@@ -11,6 +11,7 @@
 
 #include "datasets/bop/bop_io_internal.h"
 #include "datasets/core/atomic_file.h"
+#include "datasets/core/data_files.h"
 #include "datasets/image_png.h"
 
 namespace perceptbench::bop_internal {
@@ -127,6 +128,7 @@ Result<std::vector<double>> NumbersKey(const At& a, const std::string& k, size_t
 
 Result<Json> ParseJsonFile(const std::string& path) {
   PB_ASSIGN_OR_RETURN(const std::string text, ReadFile(path));
+  RecordDataFileRead(path);
   try {
     return Json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
@@ -189,6 +191,7 @@ Status WriteEncoded(const std::string& path, const cv::Mat& m) {
 
 Result<cv::Mat> ReadDecoded(const std::string& path, int flags) {
   PB_ASSIGN_OR_RETURN(const std::string bytes, ReadFile(path));
+  RecordDataFileRead(path);
   cv::Mat m;
   try {
     m = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data())), flags);

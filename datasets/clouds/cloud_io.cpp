@@ -23,6 +23,7 @@
 #include <limits>
 #include <sstream>
 
+#include "datasets/core/data_files.h"
 #include "datasets/clouds/cloud_header_scan.h"
 #include "datasets/clouds/cloud_loader.h"
 #include "datasets/core/atomic_file.h"
@@ -480,6 +481,7 @@ Result<LoadedCloud> LoadPcdFromMemory(std::string_view bytes, const std::string&
 Result<LoadedCloud> LoadCloud(const std::string& path, const CloudLoadOptions& options) {
   if (fs::is_directory(path)) return InvalidInput(path + ": is a directory, not a cloud file");
   PB_ASSIGN_OR_RETURN(const std::string bytes, ReadFile(path));
+  RecordDataFileRead(path);
   const std::string ext = LowerExtension(path);
   const bool is_ply = ext == ".ply" || (ext != ".pcd" && bytes.compare(0, 3, "ply") == 0);
   Result<LoadedCloud> r = is_ply ? LoadPly(bytes, options) : LoadPcdBytes(bytes, options);

@@ -25,6 +25,7 @@
 #include <tuple>
 
 #include "datasets/core/atomic_file.h"
+#include "datasets/core/data_files.h"
 #include "datasets/core/sha256.h"
 #include "datasets/mesh_io/isolated_call.h"
 #include "datasets/mesh_io/prescreen.h"
@@ -646,6 +647,8 @@ Result<Mesh> LoadMesh(const std::string& path, const MeshLoadOptions& options, M
   PB_RETURN_IF_ERROR(options.Validate().WithContext(path + ": MeshLoadOptions"));
   Result<Mesh> r = options.isolate ? LoadMeshIsolated(path, options, i) : LoadMeshImpl(path, options, i);
   if (!r.ok()) return r.status().WithContext(path);
+  RecordDataFileRead(path);
+  if (!i->texture.empty() && i->texture.front() != '<') RecordDataFileRead(i->texture);  // not "<embedded N>"
   return r;
 }
 

@@ -8,6 +8,7 @@
 #include "experiments/evaluators/timing_stats.h"
 #include "experiments/families/kit/claims.h"
 #include "experiments/families/kit/row_schema.h"
+#include "experiments/runner/data_provenance.h"
 #include "experiments/runner/provenance.h"
 #include "reports/report_writer.h"
 
@@ -127,6 +128,7 @@ Result<reports::ExperimentReport> BuildReport(const ExperimentSpec& spec, const 
                        {"render_cache", {{"dir", context.cache_dir}, {"hits", context.cache_hits}, {"misses", context.cache_misses}}},
                        {"peak_memory_mib", evaluators::PeakMemoryMiB()}};
   provenance["renderer"] = context.renderer;
+  provenance["data"] = CollectDataProvenance();
   report.provenance = std::move(provenance);
   return report;
 }

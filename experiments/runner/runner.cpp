@@ -19,8 +19,10 @@
 #include <thread>
 
 #include "datasets/core/atomic_file.h"
+#include "datasets/core/data_files.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/artifact_store.h"
+#include "experiments/runner/data_provenance.h"
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/report_output.h"
 #include "experiments/runner/thread_budget.h"
@@ -204,7 +206,15 @@ json RunManifest(const ExperimentSpec& spec, const ShardSpec& shard, const std::
           {"git_dirty", git.dirty},
           {"shard", {{"index", shard.index}, {"count", shard.count}}},
           {"trial_ids", trial_ids},
-          {"complete", complete}};
+          {"complete", complete},
+          {"data_files", DataFilesManifest()}};
+}
+
+// A resumed run keeps the data files its earlier part read (run.json "data_files").
+void RecordEarlierDataFiles(const fs::path& manifest) {
+  auto text = ReadFile(manifest.string());
+  if (!text.ok()) return;
+  RecordManifestDataFiles(json::parse(*text, nullptr, /*allow_exceptions=*/false));
 }
 
 // Runs `indices` of the plan on `threads` workers; each finished trial's artifacts are moved in place,
@@ -382,6 +392,7 @@ Status CheckOutRoot(const std::string& out_root) {
 
 Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
   PB_RETURN_IF_ERROR(CheckOutRoot(options.out_root));
+  ResetDataFileLog();  // summary.json reports the data files this experiment reads
   PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.quick, options.seed));
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
@@ -424,6 +435,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   RemoveStaleTempFiles(dir / "trials", false, std::chrono::seconds(0));
   if (!options.cache_dir.empty()) RemoveStaleTempFiles(options.cache_dir, true, std::chrono::minutes(10));
   if (!sharded) PB_RETURN_IF_ERROR(RemoveReportFiles(exp_dir));  // rewritten when the run completes
+  if (options.resume) RecordEarlierDataFiles(dir / "run.json");
 
   const std::vector<size_t> indices = ShardIndices(ids.size(), options.shard);
   std::vector<std::string> shard_ids;
@@ -448,7 +460,11 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   }
   outcome.failed_rows = CountFailed(rows);
   outcome.first_failure = FirstFailure(rows);
-  if (executed.interrupted) return outcome;  // finished trials are stored; --resume continues
+  if (executed.interrupted) {  // finished trials are stored; --resume continues
+    PB_RETURN_IF_ERROR(
+        WriteFileAtomic((dir / "run.json").string(), RunManifest(spec, options.shard, shard_ids, false).dump(1)));
+    return outcome;
+  }
   PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifest(spec, options.shard, shard_ids, true).dump(1)));
   if (sharded) return outcome;  // `perceptbench merge` writes the report
 
@@ -549,6 +565,8 @@ Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inpu
       rows.insert(rows.end(), stored->rows.begin(), stored->rows.end());
     }
     if (owner.size() != ids.size()) return InvalidInput("merge: " + id + ": shards hold trials the plan does not have");
+    ResetDataFileLog();
+    for (const auto& [dir, j] : shards) RecordManifestDataFiles(j);
     const fs::path exp_dir = fs::path(out_root) / id;
     PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(exp_dir));
     const ArtifactStore artifacts((exp_dir / "artifacts").string());  // the shards' folders, copied

@@ -2,6 +2,7 @@ add_executable(datasets_test
   mesh_test.cpp
   core/atomic_file_test.cpp
   core/camera_test.cpp
+  core/data_files_test.cpp
   core/params_codec_test.cpp
   core/sha256_test.cpp
   procedural/primitives_test.cpp

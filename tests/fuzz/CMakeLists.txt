@@ -149,4 +149,4 @@ pb_add_fuzzer(mesh_loader_fuzzer
   ARCHIVES pb_datasets pb_core  # the seed models (procedural CAD library)
   MAX_LEN 65536)
 
-pb_add_fuzzer(cloud_loader_fuzzer tests/fuzz/cloud_loader_fuzzer.cpp datasets/clouds/cloud_header_scan.cpp datasets/clouds/cloud_io.cpp datasets/clouds/cloud_check.cpp datasets/core/atomic_file.cpp LINK pcl_io pcl_io_ply pcl_common boost_system INCLUDE_DIRS ${PCL_CONF_INCLUDE_DIR} MAX_LEN 200000)
+pb_add_fuzzer(cloud_loader_fuzzer tests/fuzz/cloud_loader_fuzzer.cpp datasets/clouds/cloud_header_scan.cpp datasets/clouds/cloud_io.cpp datasets/clouds/cloud_check.cpp datasets/core/atomic_file.cpp datasets/core/data_files.cpp datasets/core/sha256.cpp LINK pcl_io pcl_io_ply pcl_common boost_system INCLUDE_DIRS ${PCL_CONF_INCLUDE_DIR} MAX_LEN 200000)
