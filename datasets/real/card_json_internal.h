@@ -20,6 +20,7 @@ class CardReader {
   Result<int> Int(const std::string& key) const;
   Result<bool> Bool(const std::string& key) const;
   Result<std::vector<int>> IntArray(const std::string& key) const;
+  Result<std::vector<std::string>> StringArray(const std::string& key) const;
   Result<CardReader> Object(const std::string& key) const;
   Result<size_t> ArraySize(const std::string& key) const;
   Result<CardReader> Element(const std::string& key, size_t i) const;  // key[i], an object

@@ -59,6 +59,17 @@ Result<std::vector<int>> CardReader::IntArray(const std::string& key) const {
   return out;
 }
 
+Result<std::vector<std::string>> CardReader::StringArray(const std::string& key) const {
+  PB_ASSIGN_OR_RETURN(const nlohmann::json* v, Get(key));
+  if (!v->is_array()) return InvalidInput(Where(key) + ": expected an array of strings");
+  std::vector<std::string> out;
+  for (size_t i = 0; i < v->size(); ++i) {
+    if (!(*v)[i].is_string()) return InvalidInput(Where(key) + "[" + std::to_string(i) + "]: expected a string");
+    out.push_back((*v)[i].get<std::string>());
+  }
+  return out;
+}
+
 Result<CardReader> CardReader::Object(const std::string& key) const {
   PB_ASSIGN_OR_RETURN(const nlohmann::json* v, Get(key));
   if (!v->is_object()) return InvalidInput(Where(key) + ": expected an object");

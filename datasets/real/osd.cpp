@@ -4,12 +4,16 @@
 #include <pcl/point_types.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
 
 #include "datasets/core/atomic_file.h"
+#include "datasets/core/data_files.h"
 #include "datasets/real/card_json_internal.h"
 #include "datasets/real/cards.h"
 
@@ -17,30 +21,15 @@ namespace perceptbench {
 
 namespace fs = std::filesystem;
 
-std::string OsdCard::SceneType(int index) const {
-  for (const auto& r : scene_types) {
-    if (index >= r.first && index <= r.last) return r.name;
-  }
-  return "";
-}
-
 uint32_t OsdCard::MergedLabel(uint32_t raw) const {
   if (raw == nan_label) return nan_label;
   if (raw >= table_first && raw <= table_last) return table_merged_label;
   return raw / part_divisor;
 }
 
-Result<OsdCard> LoadOsdCard(const std::string& path_in) {
-  const std::string path = path_in.empty() ? DatasetCardPath("osd.json") : path_in;
-  PB_ASSIGN_OR_RETURN(const nlohmann::json j, card_internal::ParseCard(path));
-  card_internal::CardReader r(j, path);
-  OsdCard c;
-  PB_ASSIGN_OR_RETURN(c.name, r.String("name"));
-  PB_ASSIGN_OR_RETURN(c.data_path, r.String("data_path"));
-  PB_ASSIGN_OR_RETURN(c.file_prefix, r.String("file_prefix"));
-  PB_ASSIGN_OR_RETURN(c.file_extension, r.String("file_extension"));
-  PB_ASSIGN_OR_RETURN(c.width, r.Int("width"));
-  PB_ASSIGN_OR_RETURN(c.height, r.Int("height"));
+namespace {
+
+Status ReadLabelScheme(const card_internal::CardReader& r, const std::string& path, OsdCard* c) {
   PB_ASSIGN_OR_RETURN(const card_internal::CardReader ls, r.Object("label_scheme"));
   PB_ASSIGN_OR_RETURN(const int nan_label, ls.Int("nan_label"));
   PB_ASSIGN_OR_RETURN(const int table_first, ls.Int("table_first"));
@@ -52,47 +41,138 @@ Result<OsdCard> LoadOsdCard(const std::string& path_in) {
       first_object <= table_merged) {
     return InvalidInput(path + ": label_scheme: inconsistent values");
   }
-  c.nan_label = nan_label;
-  c.table_first = table_first;
-  c.table_last = table_last;
-  c.part_divisor = divisor;
-  c.table_merged_label = table_merged;
-  c.first_object_merged_label = first_object;
-  PB_ASSIGN_OR_RETURN(const size_t n_types, r.ArraySize("scene_types"));
-  for (size_t i = 0; i < n_types; ++i) {
-    PB_ASSIGN_OR_RETURN(const card_internal::CardReader t, r.Element("scene_types", i));
-    OsdSceneTypeRange range;
-    PB_ASSIGN_OR_RETURN(range.name, t.String("name"));
-    PB_ASSIGN_OR_RETURN(range.first, t.Int("first"));
-    PB_ASSIGN_OR_RETURN(range.last, t.Int("last"));
-    if (range.last < range.first) return InvalidInput(path + ": scene_types[" + std::to_string(i) + "]: last < first");
-    c.scene_types.push_back(range);
+  c->nan_label = nan_label;
+  c->table_first = table_first;
+  c->table_last = table_last;
+  c->part_divisor = divisor;
+  c->table_merged_label = table_merged;
+  c->first_object_merged_label = first_object;
+  return Status::Ok();
+}
+
+Status ReadCardSceneTypes(const card_internal::CardReader& r, const std::string& path, OsdCard* c) {
+  PB_ASSIGN_OR_RETURN(const card_internal::CardReader types, r.Object("scene_types"));
+  for (const std::string& split : c->splits) {
+    PB_ASSIGN_OR_RETURN(const size_t n, types.ArraySize(split));
+    for (size_t i = 0; i < n; ++i) {
+      PB_ASSIGN_OR_RETURN(const card_internal::CardReader t, types.Element(split, i));
+      OsdSceneTypeRange range;
+      PB_ASSIGN_OR_RETURN(range.name, t.String("name"));
+      PB_ASSIGN_OR_RETURN(range.first, t.Int("first"));
+      PB_ASSIGN_OR_RETURN(range.last, t.Int("last"));
+      if (range.last < range.first) {
+        return InvalidInput(path + ": scene_types." + split + "[" + std::to_string(i) + "]: last < first");
+      }
+      c->scene_types[split].push_back(range);
+    }
   }
-  PB_ASSIGN_OR_RETURN(c.scenes_present, r.IntArray("scenes_present"));
+  return Status::Ok();
+}
+
+std::string SnakeCase(const std::string& name) {
+  std::string id;
+  for (char ch : name) {
+    const char c = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9')) {
+      id += c;
+    } else if (!id.empty() && id.back() != '_') {
+      id += '_';
+    }
+  }
+  while (!id.empty() && id.back() == '_') id.pop_back();
+  return id;
+}
+
+}  // namespace
+
+Result<OsdCard> LoadOsdCard(const std::string& path_in) {
+  const std::string path = path_in.empty() ? DatasetCardPath("osd.json") : path_in;
+  PB_ASSIGN_OR_RETURN(const nlohmann::json j, card_internal::ParseCard(path));
+  card_internal::CardReader r(j, path);
+  OsdCard c;
+  PB_ASSIGN_OR_RETURN(c.name, r.String("name"));
+  PB_ASSIGN_OR_RETURN(c.data_path, r.String("data_path"));
+  PB_ASSIGN_OR_RETURN(c.readme, r.String("readme"));
+  PB_ASSIGN_OR_RETURN(c.splits, r.StringArray("splits"));
+  PB_ASSIGN_OR_RETURN(c.file_extension, r.String("file_extension"));
+  PB_ASSIGN_OR_RETURN(c.width, r.Int("width"));
+  PB_ASSIGN_OR_RETURN(c.height, r.Int("height"));
+  if (c.splits.empty()) return InvalidInput(path + ": splits: list at least one");
+  PB_RETURN_IF_ERROR(ReadLabelScheme(r, path, &c));
+  PB_RETURN_IF_ERROR(ReadCardSceneTypes(r, path, &c));
   return c;
 }
 
-Result<std::vector<OsdSceneInfo>> ListOsdScenes(const std::string& dir, const OsdCard& card) {
+OsdSceneTypeRanges ParseOsdReadmeSceneTypes(const std::string& text, const std::vector<std::string>& splits) {
+  // "  - learn  0-16 => Boxes", possibly quoted with "> ".
+  static const std::regex kLine(R"(^[\s>*-]*([A-Za-z]+)\s+(\d+)\s*-\s*(\d+)\s*=>\s*(.*\S)\s*$)");
+  OsdSceneTypeRanges out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (!std::regex_match(line, m, kLine)) continue;
+    const std::string split = m[1].str();
+    if (std::find(splits.begin(), splits.end(), split) == splits.end() || m[2].length() > 6 || m[3].length() > 6) continue;
+    OsdSceneTypeRange range{SnakeCase(m[4].str()), std::stoi(m[2].str()), std::stoi(m[3].str())};
+    if (range.name.empty() || range.last < range.first) continue;
+    out[split].push_back(range);
+  }
+  return out;
+}
+
+Result<OsdSceneTypeRanges> ReadOsdSceneTypes(const std::string& dir, const OsdCard& card,
+                                             std::map<std::string, std::string>* source) {
+  const std::string readme = (fs::path(dir) / card.readme).string();
+  OsdSceneTypeRanges from_readme;
+  if (fs::exists(readme)) {
+    PB_ASSIGN_OR_RETURN(const std::string text, ReadFile(readme));
+    RecordDataFileRead(readme);
+    from_readme = ParseOsdReadmeSceneTypes(text, card.splits);
+  }
+  OsdSceneTypeRanges types;
+  for (const std::string& split : card.splits) {
+    const bool own = from_readme.count(split) > 0;
+    types[split] = own ? from_readme.at(split) : (card.scene_types.count(split) ? card.scene_types.at(split)
+                                                                               : std::vector<OsdSceneTypeRange>{});
+    if (source != nullptr) (*source)[split] = own ? readme : DatasetCardPath("osd.json");
+  }
+  return types;
+}
+
+std::string OsdSceneType(const OsdSceneTypeRanges& types, const std::string& split, int index) {
+  const auto it = types.find(split);
+  if (it == types.end()) return "";
+  for (const auto& r : it->second) {
+    if (index >= r.first && index <= r.last) return r.name;
+  }
+  return "";
+}
+
+Result<std::vector<OsdSceneInfo>> ListOsdScenes(const std::string& dir_in, const std::string& split,
+                                                const OsdSceneTypeRanges& types, const OsdCard& card) {
+  const std::string dir = (fs::path(dir_in) / split).string();
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return NotFound(dir + ": no such directory");
+  const std::string& prefix = split;
+  const std::string& ext = card.file_extension;
   std::vector<OsdSceneInfo> out;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (!e.is_regular_file() || name.size() <= card.file_prefix.size() + card.file_extension.size() ||
-        name.compare(0, card.file_prefix.size(), card.file_prefix) != 0 ||
-        name.compare(name.size() - card.file_extension.size(), card.file_extension.size(), card.file_extension) != 0) {
+    if (!e.is_regular_file() || name.size() <= prefix.size() + ext.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - ext.size(), ext.size(), ext) != 0) {
       continue;
     }
-    const std::string digits = name.substr(card.file_prefix.size(),
-                                           name.size() - card.file_prefix.size() - card.file_extension.size());
+    const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - ext.size());
     if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
     OsdSceneInfo info;
+    info.split = split;
     info.index = std::stoi(digits);
     info.path = e.path().string();
-    info.type = card.SceneType(info.index);
+    info.type = OsdSceneType(types, split, info.index);
     if (info.type.empty()) {
-      return InvalidInput(info.path + ": scene index " + std::to_string(info.index) +
-                          " is outside every scene_types range of card '" + card.name + "'");
+      return InvalidInput(info.path + ": scene index " + std::to_string(info.index) + " is outside every " + split +
+                          " scene-type range (the database's " + card.readme + ", else card '" + card.name + "')");
     }
     out.push_back(info);
   }
@@ -101,14 +181,20 @@ Result<std::vector<OsdSceneInfo>> ListOsdScenes(const std::string& dir, const Os
   return out;
 }
 
-Result<OsdScene> LoadOsdScene(const OsdSceneInfo& info, const OsdCard& card) {
+Result<OsdScene> LoadOsdScene(const OsdSceneInfo& info, const OsdCard& card, bool allow_unorganized) {
   OsdScene s;
   s.info = info;
   PB_ASSIGN_OR_RETURN(s.cloud, LoadCloud(info.path));
-  if (s.cloud.width != uint32_t(card.width) || s.cloud.height != uint32_t(card.height)) {
+  s.organized = s.cloud.height > 1;
+  if (s.organized && (s.cloud.width != uint32_t(card.width) || s.cloud.height != uint32_t(card.height))) {
     return InvalidInput(info.path + ": cloud is " + std::to_string(s.cloud.width) + "x" +
                         std::to_string(s.cloud.height) + ", card '" + card.name + "' says " +
                         std::to_string(card.width) + "x" + std::to_string(card.height));
+  }
+  if (!s.organized && !allow_unorganized) {
+    return InvalidInput(info.path + ": cloud is unorganized (" + std::to_string(s.cloud.width) +
+                        " x 1); this use needs the card's " + std::to_string(card.width) + "x" +
+                        std::to_string(card.height) + " image grid");
   }
   if (!s.cloud.fields.label) return InvalidInput(info.path + ": no 'label' field (not an OSD ground-truth cloud)");
   const auto& cloud = *s.cloud.cloud;

@@ -12,6 +12,7 @@ add_executable(experiments_test
   runner/render_command_test.cpp
   runner/thread_budget_test.cpp
   runner/report_output_test.cpp
+  runner/data_provenance_test.cpp
   families/classification_test.cpp
   families/classification_mesh_folder_test.cpp
   families/family_conformance_test.cpp

@@ -6,7 +6,11 @@
 // precision = matched clusters / clusters, recall = matched objects / objects. An object is
 // over-segmented when >= 2 clusters each hold >= overlap_fraction of its points; a cluster is
 // under-segmented when >= 2 objects each have >= overlap_fraction of their points in it.
-// Absent data: every trial is a skipped row whose message names the missing path.
+// Keys: `split: learn | test | all` (default learn), `scenes: [0, 3]` (indices of the one split, or
+// names such as test12) to pick scenes, else every scene of the split(s) found in <data root>/osd;
+// scene types from the database's README.md. Unorganized clouds (two published test scenes) are
+// segmented as they are (the row's message says so). Absent data (no data root, or no folder for a
+// split): that split's trials are skipped rows whose message names the missing path.
 #include "experiments/families/p01_cvfh/osd_segmentation.h"
 
 #include <algorithm>
@@ -37,7 +41,12 @@ struct OsdParams {
   TabletopSegmentationParams segmentation;
   double iou_threshold = 0.5;     // issue #4: objects found at IoU >= 0.5
   double overlap_fraction = 0.1;  // over/under-segmentation share (a choice; not in the paper)
-  std::vector<int> scenes;        // scene indices to use; empty = every scene present
+};
+
+/// The trials: the scenes of the selected split(s) found in the data root, or the listed ones.
+struct OsdPlan {
+  std::vector<OsdSceneInfo> scenes;            // path empty when the split's data is absent
+  std::map<std::string, std::string> missing;  // per split whose data is absent: the missing path
 };
 
 /// Every column of the family's rows: one row per real scene.
@@ -150,12 +159,12 @@ struct OsdTotals {
 
 class OsdSegmentation final : public PlannedExperiment {
  public:
-  OsdSegmentation(const ExperimentSpec& spec, OsdParams params, OsdCard card, std::vector<int> scene_indices)
-      : spec_(spec), params_(std::move(params)), card_(std::move(card)), scenes_(std::move(scene_indices)) {
-    for (int s : scenes_) {
+  OsdSegmentation(const ExperimentSpec& spec, OsdParams params, OsdCard card, OsdPlan plan)
+      : spec_(spec), params_(std::move(params)), card_(std::move(card)), plan_(std::move(plan)) {
+    for (const OsdSceneInfo& info : plan_.scenes) {
       char id[64];
-      std::snprintf(id, sizeof(id), "scene=learn%02d", s);
-      ids_.push_back(id);
+      std::snprintf(id, sizeof(id), "scene=%s%02d", info.split.c_str(), info.index);
+      ids_.push_back(info.index < 0 ? "split=" + info.split : id);
     }
   }
 
@@ -164,17 +173,14 @@ class OsdSegmentation final : public PlannedExperiment {
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext&) const override {
     const kit::TrialRows rows(ids_[index], {});
     ResultRow row = rows.Start(kMethod);
-    auto dir = FindDataPath(card_.data_path);
-    if (!dir.ok()) {
-      kit::MarkSkipped(&row, "real data absent: " + dir.status().message());
+    const OsdSceneInfo& info = plan_.scenes[index];
+    if (info.path.empty()) {
+      kit::MarkSkipped(&row, "real data absent: " + plan_.missing.at(info.split));
       return {row};
     }
-    OsdSceneInfo info;
-    info.index = scenes_[index];
-    info.type = card_.SceneType(info.index);
-    info.path = *dir + "/" + card_.file_prefix + std::to_string(info.index) + card_.file_extension;
     Rows().scene_type.Set(&row, info.type);
-    auto scene = LoadOsdScene(info, card_);
+    // The segmentation needs no image grid: unorganized clouds are segmented as they are.
+    auto scene = LoadOsdScene(info, card_, /*allow_unorganized=*/true);
     if (!scene.ok()) {
       if (scene.status().code() == StatusCode::kNotFound) {
         kit::MarkSkipped(&row, scene.status().message());
@@ -192,6 +198,7 @@ class OsdSegmentation final : public PlannedExperiment {
     Rows().segmentation_plane.Set(&row, seg->plane_ms);
     Rows().segmentation_cluster.Set(&row, seg->cluster_ms);
     ScoreSegmentation(*scene, *seg, cloud.size(), params_, &row);
+    if (!scene->organized) row.message = "unorganized cloud (" + std::to_string(cloud.size()) + " x 1)";
     return {row};
   }
 
@@ -259,9 +266,102 @@ class OsdSegmentation final : public PlannedExperiment {
   ExperimentSpec spec_;
   OsdParams params_;
   OsdCard card_;
-  std::vector<int> scenes_;
+  OsdPlan plan_;
   std::vector<std::string> ids_;
 };
+
+}  // namespace
+
+namespace {
+
+/// `split: learn | test | all` (default learn): the card's splits to read.
+Result<std::vector<std::string>> ReadSplits(const ConfigNode& root, const OsdCard& card) {
+  std::string split = "learn";
+  PB_RETURN_IF_ERROR(root.Read("split", &split));
+  if (split == "all") return card.splits;
+  if (std::find(card.splits.begin(), card.splits.end(), split) != card.splits.end()) return std::vector<std::string>{split};
+  std::string valid;
+  for (const auto& s : card.splits) valid += s + " | ";
+  return root.Child("split").value().Error("expected " + valid + "all, got '" + split + "'");
+}
+
+/// A `scenes:` entry: an index of the one split read, or a name such as "test12" (any split read).
+Result<OsdSceneInfo> ReadSceneEntry(const ConfigNode& item, const std::vector<std::string>& splits) {
+  OsdSceneInfo info;
+  PB_ASSIGN_OR_RETURN(const std::string text, item.AsString());
+  for (const std::string& split : splits) {
+    const bool named = text.rfind(split, 0) == 0 && text.size() > split.size() && text.size() - split.size() <= 6 &&
+                       text.find_first_not_of("0123456789", split.size()) == std::string::npos;
+    if (named) info.split = split;
+  }
+  if (!info.split.empty()) {
+    info.index = std::stoi(text.substr(info.split.size()));
+    return info;
+  }
+  if (splits.size() != 1) return item.Error("with split: all, name scenes with their split (learn0, test12)");
+  PB_ASSIGN_OR_RETURN(const long long index, item.AsInt(0, 999999));
+  info.split = splits[0];
+  info.index = static_cast<int>(index);
+  return info;
+}
+
+/// The scenes of `split` present in the data root; a split without data is noted in plan->missing.
+Result<std::vector<OsdSceneInfo>> PresentScenes(const Result<std::string>& dir, const std::string& split,
+                                                const OsdSceneTypeRanges& types, const OsdCard& card,
+                                                OsdPlan* plan) {
+  if (!dir.ok()) {
+    plan->missing[split] = dir.status().message();
+    return std::vector<OsdSceneInfo>{};
+  }
+  auto listed = ListOsdScenes(*dir, split, types, card);
+  if (listed.ok() || listed.status().code() != StatusCode::kNotFound) return listed;
+  plan->missing[split] = listed.status().message();
+  return std::vector<OsdSceneInfo>{};
+}
+
+/// The trials: the listed scenes (each must exist when its split's data is present) or every scene of
+/// the splits in the data root, plus one skipped trial per split whose data is absent.
+Result<OsdPlan> PlanOsdScenes(const ConfigNode& root, const OsdCard& card) {
+  PB_ASSIGN_OR_RETURN(const std::vector<std::string> splits, ReadSplits(root, card));
+  OsdPlan plan;
+  const Result<std::string> dir = FindDataPath(card.data_path);
+  OsdSceneTypeRanges types = card.scene_types;
+  if (dir.ok()) {
+    auto readme_types = ReadOsdSceneTypes(*dir, card);
+    if (!readme_types.ok()) return root.Error(readme_types.status().message());
+    types = std::move(readme_types).value();
+  }
+  std::vector<OsdSceneInfo> present;
+  for (const std::string& split : splits) {
+    auto listed = PresentScenes(dir, split, types, card, &plan);
+    if (!listed.ok()) return root.Error(listed.status().message());
+    present.insert(present.end(), listed->begin(), listed->end());
+  }
+  const auto list = root.OptionalChild("scenes");
+  if (!list) {
+    plan.scenes = present;
+    for (const auto& [split, why] : plan.missing) plan.scenes.push_back({split, -1, "", ""});
+    if (plan.scenes.empty()) return root.Error("no " + card.name + " scenes of the selected split under " + *dir);
+    return plan;
+  }
+  PB_ASSIGN_OR_RETURN(const std::vector<ConfigNode> items, list->Elements());
+  for (const ConfigNode& item : items) {
+    PB_ASSIGN_OR_RETURN(OsdSceneInfo info, ReadSceneEntry(item, splits));
+    info.type = OsdSceneType(types, info.split, info.index);
+    if (!plan.missing.count(info.split)) {
+      const auto it = std::find_if(present.begin(), present.end(), [&](const OsdSceneInfo& p) {
+        return p.split == info.split && p.index == info.index;
+      });
+      if (it == present.end()) {
+        return item.Error("scene " + info.Name() + " is not in " + *dir + "/" + info.split + " (no " + info.Name() +
+                          card.file_extension + ")");
+      }
+      info = *it;
+    }
+    plan.scenes.push_back(info);
+  }
+  return plan;
+}
 
 }  // namespace
 
@@ -277,19 +377,8 @@ Result<std::unique_ptr<PlannedExperiment>> PlanP01OsdSegmentation(const Experime
     PB_RETURN_IF_ERROR(eval->Read("overlap_fraction", &p.overlap_fraction, 0.0, 1.0));
   }
   PB_ASSIGN_OR_RETURN(OsdCard card, LoadOsdCard());
-  std::vector<int> scenes = card.scenes_present;
-  if (auto list = root.OptionalChild("scenes")) {
-    PB_ASSIGN_OR_RETURN(auto values, list->AsDoubleList());
-    scenes.clear();
-    for (double v : values) {
-      const int s = static_cast<int>(v);
-      if (std::find(card.scenes_present.begin(), card.scenes_present.end(), s) == card.scenes_present.end()) {
-        return list->Error("scene " + std::to_string(s) + " is not in the data card's scenes_present");
-      }
-      scenes.push_back(s);
-    }
-  }
-  return std::unique_ptr<PlannedExperiment>(new OsdSegmentation(spec, std::move(p), std::move(card), std::move(scenes)));
+  PB_ASSIGN_OR_RETURN(OsdPlan plan, PlanOsdScenes(root, card));
+  return std::unique_ptr<PlannedExperiment>(new OsdSegmentation(spec, std::move(p), std::move(card), std::move(plan)));
 }
 
 }  // namespace perceptbench::experiments

@@ -1,1 +1,4 @@
-target_sources(experiments_test PRIVATE tabletop_recognition_test.cpp)
+target_sources(experiments_test PRIVATE
+  osd_segmentation_test.cpp
+  tabletop_recognition_test.cpp
+)

@@ -1,0 +1,122 @@
+// The p01 OSD segmentation family on a folder laid out like the published mOSD (README.md, learn/,
+// test/), written by the test: `split` selects learn, test or both; scene types come from the README;
+// the unorganized test scene is segmented as it is.
+#include "experiments/families/p01_cvfh/osd_segmentation.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+
+#include "datasets/core/atomic_file.h"
+#include "experiments/runner/runner.h"
+#include "reports/report_writer.h"
+#include "tests/datasets/real/synthetic_osd.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Spec(const std::string& keys) {
+  return R"(id: tiny_osd
+title: tiny
+task: p01_osd_segmentation
+paper: {citation: none}
+seed: 1
+segmentation: {plane_distance_m: 0.01, cluster_tolerance_m: 0.02, min_cluster_points: 150}
+)" + keys;
+}
+
+class OsdSegmentationTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("pb_osd_family_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    ASSERT_TRUE(testing_osd::WriteDatabase(dir_ / "data"));
+    data_root_.Set(dir_ / "data");
+    RegisterBuiltinFamilies(families_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  Result<RunOutcome> Run(const std::string& keys) {
+    const std::string path = (dir_ / "spec.yaml").string();
+    EXPECT_TRUE(WriteFileAtomic(path, Spec(keys)).ok());
+    RunOptions o;
+    o.out_root = (dir_ / "out").string();
+    o.threads = 1;
+    o.progress = Progress::Mode::kQuiet;
+    return RunExperiment(path, families_, o);
+  }
+  fs::path dir_;
+  testing_osd::ScopedDataRoot data_root_;
+  FamilyRegistry families_;
+};
+
+TEST_F(OsdSegmentationTest, SplitTestReadsTheTestScenesWithReadmeTypes) {
+  auto outcome = Run("split: test\n");
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "out" / "tiny_osd").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 2u);
+  EXPECT_EQ(report->rows[0].trial_id, "scene=test03");
+  EXPECT_EQ(report->rows[0].labels.at("scene_type"), "boxes");
+  EXPECT_EQ(report->rows[1].trial_id, "scene=test16");
+  EXPECT_EQ(report->rows[1].labels.at("scene_type"), "stacked_boxes");
+  EXPECT_EQ(report->rows[1].message, "unorganized cloud (224000 x 1)");
+  for (const auto& r : report->rows) {
+    EXPECT_EQ(r.status, reports::RowStatus::kOk) << r.trial_id << ": " << r.message;
+    EXPECT_EQ(r.values.at("objects"), 2) << r.trial_id;
+    EXPECT_EQ(r.values.at("recall"), 1.0) << r.trial_id;
+    EXPECT_EQ(r.values.at("precision"), 1.0) << r.trial_id;
+  }
+  std::map<std::string, double> metrics;
+  for (const auto& m : report->metrics) metrics[m.name] = m.value;
+  EXPECT_EQ(metrics.at("scenes_scored"), 2);
+  EXPECT_EQ(metrics.at("recall/stacked_boxes"), 1.0);
+}
+
+TEST_F(OsdSegmentationTest, SplitAllReadsBothAndScenesNameTheirSplit) {
+  auto all = Run("split: all\n");
+  ASSERT_TRUE(all.ok()) << all.status().message();
+  EXPECT_EQ(all->planned, 3u);  // learn0, test3, test16
+  auto named = Run("split: all\nscenes: [test16, learn0]\n");
+  ASSERT_TRUE(named.ok()) << named.status().message();
+  EXPECT_EQ(named->planned, 2u);
+  auto report = reports::ReadExperimentDir((dir_ / "out" / "tiny_osd").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 2u);
+  EXPECT_EQ(report->rows[0].trial_id, "scene=test16");
+  EXPECT_EQ(report->rows[1].trial_id, "scene=learn00");
+}
+
+TEST_F(OsdSegmentationTest, BadSplitOrSceneIsBadInputBeforeAnyWork) {
+  auto ambiguous = Run("split: all\nscenes: [3]\n");
+  ASSERT_FALSE(ambiguous.ok());
+  EXPECT_NE(ambiguous.status().message().find("name scenes with their split"), std::string::npos)
+      << ambiguous.status().message();
+  auto absent = Run("split: test\nscenes: [4]\n");
+  ASSERT_FALSE(absent.ok());
+  EXPECT_NE(absent.status().message().find("scene test4 is not in"), std::string::npos) << absent.status().message();
+  auto bad = Run("split: train\n");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("expected learn | test | all"), std::string::npos) << bad.status().message();
+}
+
+// A split whose folder the data root lacks is skipped with the missing path, not an error.
+TEST_F(OsdSegmentationTest, AbsentSplitFolderIsSkippedWithThePath) {
+  fs::remove_all(dir_ / "data" / "osd" / "test");
+  auto outcome = Run("split: test\n");
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  auto report = reports::ReadExperimentDir((dir_ / "out" / "tiny_osd").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 1u);
+  EXPECT_EQ(report->rows[0].trial_id, "split=test");
+  EXPECT_EQ(report->rows[0].status, reports::RowStatus::kSkipped);
+  EXPECT_NE(report->rows[0].message.find((dir_ / "data" / "osd" / "test").string()), std::string::npos)
+      << report->rows[0].message;
+}
+
+}  // namespace
+}  // namespace perceptbench::experiments
