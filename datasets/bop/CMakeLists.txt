@@ -2,6 +2,7 @@
 # stay inside bop_io.cpp (bop_io_internal.h exposes neither).
 target_sources(pb_datasets PRIVATE
   bop_io.cpp
+  bop_models.cpp
   bop_reader.cpp
   bop_writer.cpp
 )

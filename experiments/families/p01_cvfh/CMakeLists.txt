@@ -4,6 +4,7 @@
 target_sources(pb_experiments PRIVATE
   osd_segmentation.cpp
   tabletop_aggregate.cpp
+  tabletop_bop.cpp
   tabletop_models.cpp
   tabletop_params.cpp
   tabletop_recognition.cpp

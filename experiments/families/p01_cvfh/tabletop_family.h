@@ -6,11 +6,13 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "datasets/bop/bop_reader.h"
 #include "datasets/scenes/tabletop.h"
 #include "experiments/evaluators/pose_metrics.h"
 #include "experiments/families/kit/row_schema.h"
@@ -40,13 +42,33 @@ struct PaperColumn {
   std::vector<int> per_scene;  // objects recognised per scene (paper Table I)
 };
 
+/// One image of a BOP data set that a trial scores.
+struct BopFrameRef {
+  int scene_id = 0;
+  int im_id = 0;
+  int objects = 0;  // ground-truth instances of the model set in the image
+};
+
+/// Dataset kind "bop" (tabletop_bop.cpp): a BOP data set on disk, read through datasets/bop. The
+/// models are the data set's (metres, models_info.json symmetries), every selected image is a trial
+/// and its scene_gt.json instances are the objects; the image's own depth is the sensor data.
+struct BopSource {
+  BopReader reader;                      // <path> and its split
+  std::vector<int> obj_ids;              // the model set, ascending (default: all of models_info.json)
+  std::map<int, BopModelInfo> infos;     // models_info.json (metres)
+  std::map<int, BopScene> scenes;        // parsed scene files of the selected scenes, by scene id
+  std::vector<BopFrameRef> frames;       // the trials, in plan order (scene id, then image id)
+  CameraIntrinsics camera;               // camera.json, else the first frame's: the training renders
+};
+
 struct TabletopParams {
   // --- models ---
-  std::string dataset_kind = "procedural";  // procedural | ycb
+  std::string dataset_kind = "procedural";  // procedural | ycb | bop
   std::vector<std::string> categories;      // procedural
   int variant = 0;                          // procedural variant of every category
   std::vector<std::string> ycb_objects;     // ycb: folder names under <data>/ycb
   std::string affordance_labels;            // path to the labels file ("" = none)
+  BopSource bop;                            // bop
   // --- scenes ---
   std::vector<int> objects_per_scene;    // explicit list (Table I), or empty
   int scene_count = 0;                   // randomized: this many scenes ...
@@ -75,6 +97,16 @@ struct TabletopParams {
   std::string paper_table_title;
   std::vector<PaperColumn> paper_columns;
 };
+
+/// Dataset kind bop (tabletop_bop.cpp): reads the `dataset` block (path, split, objects, scene_ids,
+/// image_step, max_images_per_scene), opens the data set and lists the trials' frames. Errors name
+/// file:line:col of the key, or the data set's file.
+Status ReadBopDataset(const ConfigNode& dataset, TabletopParams* p);
+/// The optional `scenes` block of a bop experiment (min_in_frame_fraction, min_visible_px only) and the
+/// keys a bop experiment cannot have (camera, noise other than none, affordance_labels).
+Status ReadBopScenes(const ConfigNode& root, TabletopParams* p);
+/// The model set of a bop experiment (datasets/bop/bop_models.h).
+Result<std::vector<CadModel>> LoadBopModelSet(const TabletopParams& p);
 
 /// Reads and validates the family's keys and the paper's Table I (paper.tables); every method is
 /// created once so a bad name or param fails before any work. Errors name file:line:col.
@@ -141,6 +173,18 @@ struct TrialInputs {
 
 /// Composes, renders and redraws the trial's scene until every object is in view (TabletopParams).
 Status DrawScene(const TrialPlan& trial, const TrialInputs& in, WorkerContext& context, SceneDraw* out);
+
+/// The trial's BOP image as a draw (tabletop_bop.cpp): depth and rgb as the data set holds them, the
+/// ground-truth instances of the model set as objects 1..n (instance id = position + 1), the mask from
+/// mask_visib/ (else rendered from the ground-truth poses), and the in-view data (MeasureInView).
+Status ReadBopFrame(const TrialPlan& trial, const TrialInputs& in, WorkerContext& context, SceneDraw* out);
+
+/// The per-object view data of a draw whose scene, camera pose and view (intrinsics, mask) are set:
+/// in_frame, visible_px, in_view and num_in_view (TabletopParams: scene acceptance).
+void MeasureInView(const TrialInputs& in, SceneDraw* d);
+
+/// The camera of the training renders: the BOP data set's, else Kinect v1 at camera.width x height.
+CameraIntrinsics TrainingCamera(const TabletopParams& p);
 
 /// Segments the accepted draw (Sec. IV-B) and recognises every scored object with every method: one
 /// row per (object, method). An error when the segmentation fails.

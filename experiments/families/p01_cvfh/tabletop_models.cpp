@@ -29,6 +29,7 @@ std::string YcbModelId(const std::string& name) {
 }
 
 Result<std::vector<CadModel>> LoadModels(const TabletopParams& p, uint64_t seed) {
+  if (p.dataset_kind == "bop") return LoadBopModelSet(p);
   std::vector<CadModel> models;
   if (p.dataset_kind == "procedural") {
     for (const auto& c : p.categories) {
@@ -108,7 +109,7 @@ Result<PoseTrainingSet> RenderTrainingSet(const std::vector<PreparedModel>& mode
                                           uint64_t seed, WorkerContext& context) {
   PB_ASSIGN_OR_RETURN(std::vector<Pose> poses, SampleViews(p.train_views));
   PoseTrainingSet training;
-  const CameraIntrinsics K = CameraIntrinsics::KinectV1(p.width, p.height);
+  const CameraIntrinsics K = TrainingCamera(p);
   RenderOptions options;
   options.mask = false;
   for (const auto& pm : models) {

@@ -14,6 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 size_t ModelCount(const TabletopParams& p) {
+  if (p.dataset_kind == "bop") return p.bop.obj_ids.size();
   return p.dataset_kind == "ycb" ? p.ycb_objects.size() : p.categories.size();
 }
 
@@ -30,8 +31,10 @@ Status ReadDataset(const ExperimentSpec& spec, TabletopParams* p) {
     PB_ASSIGN_OR_RETURN(ConfigNode objects, dataset.Child("objects"));
     PB_ASSIGN_OR_RETURN(p->ycb_objects, objects.AsStringList());
     if (p->ycb_objects.size() < 2) return objects.Error("need at least two objects");
+  } else if (p->dataset_kind == "bop") {
+    PB_RETURN_IF_ERROR(ReadBopDataset(dataset, p));
   } else {
-    return dataset.Child("kind").value().Error("expected procedural or ycb, got '" + p->dataset_kind + "'");
+    return dataset.Child("kind").value().Error("expected procedural, ycb or bop, got '" + p->dataset_kind + "'");
   }
   if (auto labels = root.OptionalChild("affordance_labels")) {
     PB_ASSIGN_OR_RETURN(std::string rel, labels->AsString());
@@ -161,9 +164,10 @@ Status FinishScenes(const ConfigNode& root, TabletopParams* p) {
 
 Status ReadTabletopParams(const ExperimentSpec& spec, const Registries& registries, TabletopParams* p) {
   PB_RETURN_IF_ERROR(ReadDataset(spec, p));
-  PB_RETURN_IF_ERROR(ReadScenes(spec.root, p));
+  if (p->dataset_kind != "bop") PB_RETURN_IF_ERROR(ReadScenes(spec.root, p));
   PB_RETURN_IF_ERROR(ReadSensingAndPipeline(spec.root, registries, p));
   PB_RETURN_IF_ERROR(ReadPaperTable(spec, p));
+  if (p->dataset_kind == "bop") return ReadBopScenes(spec.root, p);
   return FinishScenes(spec.root, p);
 }
 

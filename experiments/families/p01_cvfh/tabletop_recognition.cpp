@@ -15,7 +15,12 @@ namespace p01 {
 std::vector<TrialPlan> PlanTrials(const TabletopParams& p, uint64_t seed) {
   std::vector<TrialPlan> trials;
   char id[96];
-  if (!p.objects_per_scene.empty()) {
+  if (p.dataset_kind == "bop") {
+    for (size_t f = 0; f < p.bop.frames.size(); ++f) {
+      std::snprintf(id, sizeof(id), "scene=%06d/im=%06d", p.bop.frames[f].scene_id, p.bop.frames[f].im_id);
+      trials.push_back({id, p.bop.frames[f].objects, -1, static_cast<int>(f)});
+    }
+  } else if (!p.objects_per_scene.empty()) {
     for (size_t s = 0; s < p.objects_per_scene.size(); ++s) {
       std::snprintf(id, sizeof(id), "scene=%02zu", s + 1);
       trials.push_back({id, p.objects_per_scene[s], -1, static_cast<int>(s)});
@@ -65,7 +70,9 @@ class TabletopRecognition final : public PlannedExperiment {
     if (Status ready = EnsureTrained(context); !ready.ok()) return FailTrial(trial, ready);
     const p01::TrialInputs in{&params_, &prepared_, &trained_, spec_.seed};
     p01::SceneDraw draw;
-    if (Status s = p01::DrawScene(trial, in, context, &draw); !s.ok()) return FailTrial(trial, s);
+    const bool bop = params_.dataset_kind == "bop";
+    const Status drawn = bop ? p01::ReadBopFrame(trial, in, context, &draw) : p01::DrawScene(trial, in, context, &draw);
+    if (!drawn.ok()) return FailTrial(trial, drawn);
     auto rows = p01::RecognizeScene(trial, in, draw);
     if (!rows.ok()) return FailTrial(trial, rows.status());
     return std::move(rows).value();

@@ -8,10 +8,14 @@
 // Correct = right model and MSSD <= correct_mssd_fraction x diameter under the model's symmetries
 // (BOP19 MSSD, experiments/evaluators/pose_metrics.h). Scenes: an explicit list of object counts
 // (Table I), a randomized count (with Wilson 95% intervals), or an occlusion sweep over the visible
-// fraction of a target object. Model sets: the procedural CAD library or YCB meshes.
+// fraction of a target object. Model sets: the procedural CAD library or YCB meshes; or a BOP data
+// set's models with its own test images as the scenes.
 //
 // Experiment keys (besides the common ones):
 //   dataset: {kind: procedural, categories: [...], variant} | {kind: ycb, objects: [...]}
+//            | {kind: bop, path, split, objects, scene_ids, image_step, max_images_per_scene}
+//            (bop: the images of a BOP data set are the scenes, tabletop_bop.cpp; no camera, noise none,
+//            scenes holds only min_in_frame_fraction and min_visible_px)
 //   affordance_labels: affordances.json       relative to the experiment file
 //   scenes: exactly one of {objects_per_scene: [..]}, {count, min_objects, max_objects},
 //           {visible_fraction_bins: [[low, high], ..], scenes_per_bin}; plus num_occluders,
@@ -24,7 +28,8 @@
 //   paper.tables: [{id: table1, title, columns: [{key: <method label>, header, values: [per scene]}]}]
 //                                             the paper's Table I, laid out next to ours (table1)
 // Code: tabletop_family.h (internals), tabletop_params.cpp, tabletop_models.cpp, tabletop_scene.cpp,
-// tabletop_scoring.cpp (recognition of one scene), tabletop_rows.cpp, tabletop_aggregate.cpp.
+// tabletop_scoring.cpp (recognition of one scene), tabletop_rows.cpp, tabletop_aggregate.cpp,
+// tabletop_bop.cpp (dataset kind bop).
 #pragma once
 
 #include "experiments/runner/task_family.h"

@@ -79,17 +79,15 @@ struct DrawSetup {
 };
 
 /// Renders `scene` (objects + table) from camera 0 with the sensor model and fills the draw's
-/// per-object view data (in-frame fraction, visible pixels, in view). Adds the render time.
+/// per-object view data (MeasureInView). Adds the render time.
 Status RenderDraw(const TrialPlan& trial, const TrialInputs& in, const DrawSetup& setup, WorkerContext& context,
                   Scene scene, SceneDraw* d) {
   const TabletopParams& p = *in.params;
-  const Pose T_cam_world = scene.T_world_cams[0].inverse();
   std::vector<RenderItem> items;
   for (const auto& o : scene.objects) {
     const PreparedModel& pm = FindModel(*in.models, o.model_id);
     PB_ASSIGN_OR_RETURN(MeshHandle handle, context.UploadOnce(o.model_id, *pm.model.mesh));
     items.push_back({handle, o.T_world_obj, o.instance_id});
-    d->in_frame.push_back(InFrameFraction(pm.points, T_cam_world * o.T_world_obj, setup.K));
   }
   PB_ASSIGN_OR_RETURN(MeshHandle table, context.UploadOnce("p01_table", *setup.table.mesh));
   items.push_back({table, scene.supports[0].T_world_obj, scene.supports[0].instance_id});
@@ -100,6 +98,21 @@ Status RenderDraw(const TrialPlan& trial, const TrialInputs& in, const DrawSetup
                                                   StreamSeed(in.seed, trial.id, "kinect_noise")));
   }
   d->render_ms += MsSince(t_render);
+  d->scene = std::move(scene);
+  MeasureInView(in, d);
+  return Status::Ok();
+}
+
+}  // namespace
+
+void MeasureInView(const TrialInputs& in, SceneDraw* d) {
+  const TabletopParams& p = *in.params;
+  const Scene& scene = d->scene;
+  const Pose T_cam_world = scene.T_world_cams[0].inverse();
+  for (const auto& o : scene.objects) {
+    const PreparedModel& pm = FindModel(*in.models, o.model_id);
+    d->in_frame.push_back(InFrameFraction(pm.points, T_cam_world * o.T_world_obj, d->view.intrinsics));
+  }
   const int n_obj = static_cast<int>(scene.objects.size());
   std::vector<int> px(n_obj + 2, 0);
   for (const uint16_t id : d->view.mask.data) {
@@ -113,11 +126,7 @@ Status RenderDraw(const TrialPlan& trial, const TrialInputs& in, const DrawSetup
     d->in_view.push_back(in_view);
     d->num_in_view += in_view;
   }
-  d->scene = std::move(scene);
-  return Status::Ok();
 }
-
-}  // namespace
 
 Status DrawScene(const TrialPlan& trial, const TrialInputs& in, WorkerContext& context, SceneDraw* out) {
   const TabletopParams& p = *in.params;

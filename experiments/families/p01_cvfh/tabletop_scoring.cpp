@@ -86,7 +86,7 @@ Sample ClusterSample(const TrialPlan& trial, const TrialInputs& in, const SceneD
   std::snprintf(sid, sizeof(sid), "%s/cluster=%d", trial.id.c_str(), c);
   sample.id = sid;
   sample.cloud = part;
-  sample.intrinsics = CameraIntrinsics::KinectV1(in.params->width, in.params->height);
+  sample.intrinsics = draw.view.intrinsics;
   sample.T_world_sensor = draw.scene.T_world_cams[0];
   sample.ground_z_m = draw.params.table_height_m;
   sample.seed = StreamSeed(in.seed, sample.id, "method");

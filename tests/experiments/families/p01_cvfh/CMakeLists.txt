@@ -1,4 +1,5 @@
 target_sources(experiments_test PRIVATE
   osd_segmentation_test.cpp
+  tabletop_bop_test.cpp
   tabletop_recognition_test.cpp
 )
