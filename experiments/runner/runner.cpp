@@ -388,6 +388,22 @@ Status CheckOutRoot(const std::string& out_root) {
   return Status::Ok();
 }
 
+// The other view of the file (as written, or with its quick: overrides merged) is planned too, so a bad
+// value in a key that --quick overrides is not hidden from CI's quick runs, nor one in quick: from full
+// runs.
+Status CheckOtherView(const std::string& spec_path, const ExperimentSpec& spec, const FamilyRegistry& families,
+                      const RunOptions& options) {
+  const char* view = options.quick ? "without --quick" : "with --quick";
+  auto in_view = [&](const Status& s) { return s.ok() ? s : Status(s.code(), s.message() + " (" + view + ")"); };
+  auto other = LoadExperimentSpec(spec_path, !options.quick, options.seed);
+  if (!other.ok()) return in_view(other.status());
+  if (other->config_hash == spec.config_hash) return Status::Ok();
+  auto other_plan = families.Plan(*other);
+  if (!other_plan.ok()) return in_view(other_plan.status());
+  PB_RETURN_IF_ERROR(in_view(other->root.CheckAllKeysUsed()));
+  return in_view(CheckUniqueTrialIds(*other, **other_plan));
+}
+
 }  // namespace
 
 Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
@@ -397,21 +413,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
   PB_RETURN_IF_ERROR(CheckUniqueTrialIds(spec, *plan));
-  {
-    // The other view of the file (as written, or with its quick: overrides merged) is planned too, so a
-    // bad value in a key that --quick overrides is not hidden from CI's quick runs, nor one in quick:
-    // from full runs.
-    const char* view = options.quick ? "without --quick" : "with --quick";
-    auto in_view = [&](const Status& s) { return s.ok() ? s : Status(s.code(), s.message() + " (" + view + ")"); };
-    auto other = LoadExperimentSpec(spec_path, !options.quick, options.seed);
-    if (!other.ok()) return in_view(other.status());
-    if (other->config_hash != spec.config_hash) {
-      auto other_plan = families.Plan(*other);
-      if (!other_plan.ok()) return in_view(other_plan.status());
-      PB_RETURN_IF_ERROR(in_view(other->root.CheckAllKeysUsed()));
-      PB_RETURN_IF_ERROR(in_view(CheckUniqueTrialIds(*other, **other_plan)));
-    }
-  }
+  PB_RETURN_IF_ERROR(CheckOtherView(spec_path, spec, families, options));
 
   const auto& ids = plan->TrialIds();
   const bool sharded = options.shard.count > 1;
