@@ -31,7 +31,8 @@ std::string RunManifestJson(const RunManifest& m) {
                   {"git_dirty", m.git_dirty},
                   {"shard", {{"index", m.shard_index}, {"count", m.shard_count}}},
                   {"trial_ids", m.trial_ids},
-                  {"complete", m.complete}};
+                  {"complete", m.complete},
+                  {"data_files", m.data_files}};
   return j.dump(1);
 }
 
@@ -53,6 +54,7 @@ Result<RunManifest> ParseRunManifest(const std::string& text, const std::string&
     m.shard_count = j.at("shard").at("count").get<int>();
     m.trial_ids = j.at("trial_ids").get<std::vector<std::string>>();
     m.complete = j.at("complete").get<bool>();
+    if (j.contains("data_files")) m.data_files = j.at("data_files").get<std::vector<std::string>>();
   } catch (const json::exception& e) {
     return corrupt(e.what());
   }

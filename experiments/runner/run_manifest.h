@@ -23,6 +23,9 @@ struct RunManifest {
   int shard_count = 1;
   std::vector<std::string> trial_ids;  // the shard's trials, in plan order
   bool complete = false;
+  // Every data file the run read (datasets/core/data_files.h paths), so a merge or a resumed run that
+  // does not read them again still reports them in summary.json; absent in older run.json files.
+  std::vector<std::string> data_files;
 };
 
 /// The manifest as JSON text (sorted keys, one per line).
@@ -30,7 +33,7 @@ std::string RunManifestJson(const RunManifest& manifest);
 
 /// Parses run.json text; `source` (its path) starts every error message ("<source>: corrupt
 /// manifest: ..."): a missing key, a value of another type, an id that is not a folder name, a shard
-/// outside 0 <= index < count, or a repeated trial id.
+/// outside 0 <= index < count, a repeated trial id, or a data_files entry that is not a string.
 Result<RunManifest> ParseRunManifest(const std::string& text, const std::string& source);
 
 }  // namespace perceptbench::experiments

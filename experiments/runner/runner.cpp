@@ -19,9 +19,11 @@
 #include <thread>
 
 #include "datasets/core/atomic_file.h"
+#include "datasets/core/data_files.h"
 #include "datasets/core/stop_token.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/artifact_store.h"
+#include "experiments/runner/data_provenance.h"
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/report_output.h"
 #include "experiments/runner/run_manifest.h"
@@ -209,7 +211,18 @@ RunManifest ManifestOf(const ExperimentSpec& spec, const ShardSpec& shard, const
   m.shard_count = shard.count;
   m.trial_ids = trial_ids;
   m.complete = complete;
+  m.data_files = DataFilesRead();
   return m;
+}
+
+// A resumed run keeps the data files its earlier part read (run.json "data_files"); an unreadable or
+// corrupt run.json adds none.
+void RecordEarlierDataFiles(const fs::path& manifest) {
+  auto text = ReadFile(manifest.string());
+  if (!text.ok()) return;
+  auto m = ParseRunManifest(*text, manifest.string());
+  if (!m.ok()) return;
+  for (const auto& path : m->data_files) RecordDataFileRead(path);
 }
 
 // Runs `indices` of the plan on `threads` workers; each finished trial's artifacts are moved in place,
@@ -419,6 +432,22 @@ Status CheckOutRoot(const std::string& out_root) {
   return Status::Ok();
 }
 
+// The other view of the file (as written, or with its quick: overrides merged) is planned too, so a bad
+// value in a key that --quick overrides is not hidden from CI's quick runs, nor one in quick: from full
+// runs.
+Status CheckOtherView(const std::string& spec_path, const ExperimentSpec& spec, const FamilyRegistry& families,
+                      const RunOptions& options) {
+  const char* view = options.quick ? "without --quick" : "with --quick";
+  auto in_view = [&](const Status& s) { return s.ok() ? s : Status(s.code(), s.message() + " (" + view + ")"); };
+  auto other = LoadExperimentSpec(spec_path, !options.quick, options.seed);
+  if (!other.ok()) return in_view(other.status());
+  if (other->config_hash == spec.config_hash) return Status::Ok();
+  auto other_plan = families.Plan(*other);
+  if (!other_plan.ok()) return in_view(other_plan.status());
+  PB_RETURN_IF_ERROR(in_view(other->root.CheckAllKeysUsed()));
+  return in_view(CheckUniqueTrialIds(*other, **other_plan));
+}
+
 }  // namespace
 
 Result<CheckedPlan> PlanExperiment(const std::string& spec_path, const FamilyRegistry& families,
@@ -427,21 +456,7 @@ Result<CheckedPlan> PlanExperiment(const std::string& spec_path, const FamilyReg
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
   PB_RETURN_IF_ERROR(CheckUniqueTrialIds(spec, *plan));
-  {
-    // The other view of the file (as written, or with its quick: overrides merged) is planned too, so a
-    // bad value in a key that --quick overrides is not hidden from CI's quick runs, nor one in quick:
-    // from full runs.
-    const char* view = options.quick ? "without --quick" : "with --quick";
-    auto in_view = [&](const Status& s) { return s.ok() ? s : Status(s.code(), s.message() + " (" + view + ")"); };
-    auto other = LoadExperimentSpec(spec_path, !options.quick, options.seed);
-    if (!other.ok()) return in_view(other.status());
-    if (other->config_hash != spec.config_hash) {
-      auto other_plan = families.Plan(*other);
-      if (!other_plan.ok()) return in_view(other_plan.status());
-      PB_RETURN_IF_ERROR(in_view(other->root.CheckAllKeysUsed()));
-      PB_RETURN_IF_ERROR(in_view(CheckUniqueTrialIds(*other, **other_plan)));
-    }
-  }
+  PB_RETURN_IF_ERROR(CheckOtherView(spec_path, spec, families, options));
   const auto& ids = plan->TrialIds();
   if (options.shard.count > 1 && static_cast<size_t>(options.shard.count) > ids.size()) {  // some shards would be empty
     return InvalidInput(spec.file + ": shard " + std::to_string(options.shard.index) + "/" +
@@ -454,6 +469,7 @@ Result<CheckedPlan> PlanExperiment(const std::string& spec_path, const FamilyReg
 
 Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
   PB_RETURN_IF_ERROR(CheckOutRoot(options.out_root));
+  ResetDataFileLog();  // summary.json reports the data files this experiment reads (planning included)
   PB_ASSIGN_OR_RETURN(CheckedPlan checked, PlanExperiment(spec_path, families, options));
   const ExperimentSpec& spec = checked.spec;
   const std::unique_ptr<PlannedExperiment>& plan = checked.plan;
@@ -473,6 +489,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   RemoveStaleTempFiles(dir / "trials", false, std::chrono::seconds(0));
   if (!options.cache_dir.empty()) RemoveStaleTempFiles(options.cache_dir, true, std::chrono::minutes(10));
   if (!sharded) PB_RETURN_IF_ERROR(RemoveReportFiles(exp_dir));  // rewritten when the run completes
+  if (options.resume) RecordEarlierDataFiles(dir / "run.json");
 
   const std::vector<size_t> indices = ShardIndices(ids.size(), options.shard);
   std::vector<std::string> shard_ids;
@@ -496,7 +513,11 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
     rows.insert(rows.end(), executed.rows_by_index[i].begin(), executed.rows_by_index[i].end());
   }
   SetRowCounts(rows, &outcome);
-  if (executed.interrupted) return outcome;  // finished trials are stored; --resume continues
+  if (executed.interrupted) {  // finished trials are stored; --resume continues
+    PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(),
+                                       RunManifestJson(ManifestOf(spec, options.shard, shard_ids, false))));
+    return outcome;
+  }
   PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifestJson(ManifestOf(spec, options.shard, shard_ids, true))));
   if (sharded) return outcome;  // `perceptbench merge` writes the report
 
@@ -617,6 +638,10 @@ Result<RunOutcome> MergeExperiment(const std::string& id, const std::vector<Foun
   const auto& ids = plan->TrialIds();
   std::map<std::string, fs::path> owner;
   PB_ASSIGN_OR_RETURN(const std::vector<reports::ResultRow> rows, ShardRows(id, shards, ids, spec.config_hash, &owner));
+  ResetDataFileLog();  // summary.json reports the data files the shards read
+  for (const auto& shard : shards) {
+    for (const auto& path : shard.manifest.data_files) RecordDataFileRead(path);
+  }
   const fs::path exp_dir = fs::path(out_root) / id;
   PB_ASSIGN_OR_RETURN(std::unique_ptr<FolderLock> lock, FolderLock::Acquire(exp_dir));
   const ArtifactStore artifacts((exp_dir / "artifacts").string());  // the shards' folders, copied

@@ -16,6 +16,7 @@ namespace fs = std::filesystem;
 
 size_t ModelCount(const TabletopParams& p) {
   if (p.folder) return p.folder->models.size();
+  if (p.dataset_kind == "bop") return p.bop.obj_ids.size();
   return p.dataset_kind == "ycb" ? p.ycb_objects.size() : p.categories.size();
 }
 
@@ -38,8 +39,11 @@ Status ReadDataset(const ExperimentSpec& spec, TabletopParams* p) {
       return dataset.Child("path").value().Error(p->folder->path + ": need at least two models, found " +
                                                  std::to_string(p->folder->models.size()));
     }
+  } else if (p->dataset_kind == "bop") {
+    PB_RETURN_IF_ERROR(ReadBopDataset(dataset, p));
   } else {
-    return dataset.Child("kind").value().Error("expected procedural, ycb or mesh_folder, got '" + p->dataset_kind + "'");
+    return dataset.Child("kind").value().Error("expected procedural, ycb, mesh_folder or bop, got '" + p->dataset_kind +
+                                               "'");
   }
   if (auto labels = root.OptionalChild("affordance_labels")) {
     PB_ASSIGN_OR_RETURN(std::string rel, labels->AsString());
@@ -169,9 +173,10 @@ Status FinishScenes(const ConfigNode& root, TabletopParams* p) {
 
 Status ReadTabletopParams(const ExperimentSpec& spec, const Registries& registries, TabletopParams* p) {
   PB_RETURN_IF_ERROR(ReadDataset(spec, p));
-  PB_RETURN_IF_ERROR(ReadScenes(spec.root, p));
+  if (p->dataset_kind != "bop") PB_RETURN_IF_ERROR(ReadScenes(spec.root, p));
   PB_RETURN_IF_ERROR(ReadSensingAndPipeline(spec.root, registries, p));
   PB_RETURN_IF_ERROR(ReadPaperTable(spec, p));
+  if (p->dataset_kind == "bop") return ReadBopScenes(spec.root, p);
   return FinishScenes(spec.root, p);
 }
 

@@ -1,1 +1,6 @@
-target_sources(experiments_test PRIVATE tabletop_recognition_test.cpp tabletop_own_data_test.cpp)
+target_sources(experiments_test PRIVATE
+  osd_segmentation_test.cpp
+  tabletop_bop_test.cpp
+  tabletop_own_data_test.cpp
+  tabletop_recognition_test.cpp
+)
