@@ -140,7 +140,7 @@ Result<std::vector<ProtocolVariant>> ExpandProtocol(const ExperimentSpec& spec, 
   for (int s = 0; s < sweep_count; ++s) {
     for (int f = 0; f < fold_count; ++f) {
       ProtocolVariant v;
-      PB_ASSIGN_OR_RETURN(v.spec, LoadExperimentSpec(spec.file, spec.quick, spec.seed));
+      PB_ASSIGN_OR_RETURN(v.spec, LoadExperimentSpec(spec.file, spec.size, spec.seed));
       YAML::Node root = v.spec.root.yaml();  // shares storage with v.spec.root
       YAML::Node prot = root["protocol"];
       if (protocol.sweep) {

@@ -127,7 +127,17 @@ int CommandRun(const CliOptions& o) {
     if (!seed.ok()) return ExitFor(seed.status());
     options.seed = *seed;
   }
-  options.quick = o.quick;
+  if (o.quick && !o.size.empty() && o.size != "quick") {
+    std::cerr << "error: run: --quick is --size quick; it contradicts --size " << o.size << "\n";
+    return kExitBadInput;
+  }
+  const std::optional<RunSize> size =
+      o.quick ? std::optional<RunSize>(RunSize::kQuick) : ParseRunSize(o.size.empty() ? "full" : o.size);
+  if (!size) {
+    std::cerr << "error: run: --size " << o.size << ": expected quick, default or full\n";
+    return kExitBadInput;
+  }
+  options.size = *size;
   options.resume = o.resume;
   options.cache_dir = o.cache_dir.empty() ? (fs::path(o.out_root) / ".cache").string() : o.cache_dir;
   if (o.cache_dir == "none") options.cache_dir.clear();

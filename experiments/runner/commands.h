@@ -17,7 +17,8 @@ struct CliOptions {
   std::string list_what = "all";
   // run
   std::vector<std::string> experiments;
-  bool all = false, quick = false, resume = false;
+  bool all = false, quick = false, resume = false;  // --quick: the same as --size quick
+  std::string size;                                 // --size quick|default|full (empty: full)
   std::string out_root = "reports/out";
   std::string cache_dir;
   int threads = 1;

@@ -42,7 +42,11 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "Run experiment files or ids and write their reports");
   run->add_option("experiments", o.experiments, "experiment files, ids, or <paper>/<table> names");
   run->add_flag("--all", o.all, "run every experiment under experiments/");
-  run->add_flag("--quick", o.quick, "apply each file's quick: overrides (small, fast configuration)");
+  run->add_option("--size", o.size,
+                  "quick (CI smoke, the file's quick: overrides) | default (scripts/run.sh: the default: "
+                  "overrides, meaningful numbers) | full (the file as written, the paper's sizes; the default)")
+      ->check(CLI::IsMember({"quick", "default", "full"}));
+  run->add_flag("--quick", o.quick, "the same as --size quick");
   run->add_option("--out", o.out_root, "output root (default reports/out)");
   run->add_option("--cache", o.cache_dir, "render cache directory (default <out>/.cache; 'none' disables it)");
   run->add_option("--threads", o.threads, "worker threads (default 1)")->check(CLI::Range(1, 256));

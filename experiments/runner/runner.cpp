@@ -197,7 +197,8 @@ json RunManifest(const ExperimentSpec& spec, const ShardSpec& shard, const std::
   const GitState git = ReadGitState();
   return {{"id", spec.id},
           {"spec_file", Absolute(spec.file)},
-          {"quick", spec.quick},
+          {"quick", spec.size == RunSize::kQuick},
+          {"size", ToString(spec.size)},
           {"seed", spec.seed},
           {"config_hash", spec.config_hash},
           {"git_commit", git.commit},
@@ -205,6 +206,14 @@ json RunManifest(const ExperimentSpec& spec, const ShardSpec& shard, const std::
           {"shard", {{"index", shard.index}, {"count", shard.count}}},
           {"trial_ids", trial_ids},
           {"complete", complete}};
+}
+
+// The size a shard ran at: run.json's `size`, or from `quick` in manifests written before sizes had names.
+RunSize ManifestSize(const json& manifest) {
+  if (manifest.contains("size")) {
+    if (auto size = ParseRunSize(manifest.at("size").get<std::string>())) return *size;
+  }
+  return manifest.at("quick").get<bool>() ? RunSize::kQuick : RunSize::kFull;
 }
 
 // Runs `indices` of the plan on `threads` workers; each finished trial's artifacts are moved in place,
@@ -378,29 +387,35 @@ Status CheckOutRoot(const std::string& out_root) {
   return Status::Ok();
 }
 
+// The file's other sizes (quick, default, full) are planned too, so a bad value in a key that one
+// size overrides is not hidden from runs at the others (CI runs quick, scripts/run.sh default).
+Status CheckOtherSizes(const std::string& spec_path, const ExperimentSpec& spec, const FamilyRegistry& families,
+                       const RunOptions& options) {
+  std::set<std::string> planned = {spec.config_hash};
+  for (RunSize size : kAllRunSizes) {
+    if (size == spec.size) continue;
+    const std::string view = std::string("at --size ") + ToString(size);
+    auto in_view = [&](const Status& s) { return s.ok() ? s : Status(s.code(), s.message() + " (" + view + ")"); };
+    auto other = LoadExperimentSpec(spec_path, size, options.seed);
+    if (!other.ok()) return in_view(other.status());
+    if (!planned.insert(other->config_hash).second) continue;
+    auto other_plan = families.Plan(*other);
+    if (!other_plan.ok()) return in_view(other_plan.status());
+    PB_RETURN_IF_ERROR(in_view(other->root.CheckAllKeysUsed()));
+    PB_RETURN_IF_ERROR(in_view(CheckUniqueTrialIds(*other, **other_plan)));
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegistry& families, const RunOptions& options) {
   PB_RETURN_IF_ERROR(CheckOutRoot(options.out_root));
-  PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.quick, options.seed));
+  PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.size, options.seed));
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
   PB_RETURN_IF_ERROR(CheckUniqueTrialIds(spec, *plan));
-  {
-    // The other view of the file (as written, or with its quick: overrides merged) is planned too, so a
-    // bad value in a key that --quick overrides is not hidden from CI's quick runs, nor one in quick:
-    // from full runs.
-    const char* view = options.quick ? "without --quick" : "with --quick";
-    auto in_view = [&](const Status& s) { return s.ok() ? s : Status(s.code(), s.message() + " (" + view + ")"); };
-    auto other = LoadExperimentSpec(spec_path, !options.quick, options.seed);
-    if (!other.ok()) return in_view(other.status());
-    if (other->config_hash != spec.config_hash) {
-      auto other_plan = families.Plan(*other);
-      if (!other_plan.ok()) return in_view(other_plan.status());
-      PB_RETURN_IF_ERROR(in_view(other->root.CheckAllKeysUsed()));
-      PB_RETURN_IF_ERROR(in_view(CheckUniqueTrialIds(*other, **other_plan)));
-    }
-  }
+  PB_RETURN_IF_ERROR(CheckOtherSizes(spec_path, spec, families, options));
 
   const auto& ids = plan->TrialIds();
   const bool sharded = options.shard.count > 1;
@@ -461,39 +476,85 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   return outcome;
 }
 
+namespace {
+
+// Shard folders by experiment id, each with its run.json.
+using ShardsById = std::map<std::string, std::vector<std::pair<fs::path, json>>>;
+
+// Adds folder `d` to `by_id` when it is a shard folder (shard_I_of_N with a run.json).
+Status CollectShard(const fs::path& d, ShardsById* by_id) {
+  const fs::path manifest = d / "run.json";
+  if (!fs::exists(manifest) || d.filename().string().rfind("shard_", 0) != 0) return Status::Ok();
+  PB_ASSIGN_OR_RETURN(std::string text, ReadFile(manifest.string()));
+  try {
+    json j = json::parse(text);
+    // Every key the merge reads, with its type, is checked here: a manifest that lacks one or has
+    // another type is corrupt input, never an exception escaping the merge.
+    j.at("shard").at("index").get<int>();
+    j.at("shard").at("count").get<int>();
+    j.at("config_hash").get<std::string>();
+    j.at("git_commit").get<std::string>();
+    j.at("seed").get<uint64_t>();
+    j.at("quick").get<bool>();
+    if (j.contains("size") && !ParseRunSize(j.at("size").get<std::string>())) {
+      return InvalidInput(manifest.string() + ": corrupt manifest: size " + j.at("size").dump());
+    }
+    j.at("spec_file").get<std::string>();
+    j.at("complete").get<bool>();
+    j.at("trial_ids").get<std::vector<std::string>>();
+    (*by_id)[j.at("id").get<std::string>()].emplace_back(d, j);
+  } catch (const json::exception& e) {
+    return InvalidInput(manifest.string() + ": corrupt manifest: " + e.what());
+  }
+  return Status::Ok();
+}
+
+// The shards of experiment `id` agree (size, config hash, commit, seed, spec file, shard count), are
+// complete, and each part of the split appears once.
+Status CheckShardSet(const std::string& id, const std::vector<std::pair<fs::path, json>>& shards) {
+  const json& first = shards.front().second;
+  const int count = first.at("shard").at("count").get<int>();
+  std::map<int, fs::path> seen;
+  for (const auto& [dir, j] : shards) {
+    if (ManifestSize(j) != ManifestSize(first)) {
+      return InvalidInput("merge: " + id + ": " + dir.string() + " ran at size " + ToString(ManifestSize(j)) +
+                          ", but " + shards.front().first.string() + " at " + ToString(ManifestSize(first)));
+    }
+    for (const char* key : {"config_hash", "git_commit", "seed", "quick", "spec_file"}) {
+      if (j.at(key) != first.at(key)) {
+        return InvalidInput("merge: " + id + ": " + dir.string() + " has " + key + " " + j.at(key).dump() + ", but " +
+                            shards.front().first.string() + " has " + first.at(key).dump());
+      }
+    }
+    if (j.at("shard").at("count").get<int>() != count) {
+      return InvalidInput("merge: " + id + ": shards split " + std::to_string(count) + " and " +
+                          j.at("shard").at("count").dump() + " ways");
+    }
+    if (!j.at("complete").get<bool>()) return InvalidInput("merge: " + id + ": " + dir.string() + " is not complete (run it with --resume)");
+    const int index = j.at("shard").at("index").get<int>();
+    if (!seen.emplace(index, dir).second) {
+      return InvalidInput("merge: " + id + ": shard " + std::to_string(index) + "/" + std::to_string(count) +
+                          " appears twice: " + seen[index].string() + " and " + dir.string());
+    }
+  }
+  for (int i = 0; i < count; ++i) {
+    if (!seen.count(i)) return InvalidInput("merge: " + id + ": shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
 Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inputs, const FamilyRegistry& families,
                                             const std::string& out_root, const std::string& command_line) {
   PB_RETURN_IF_ERROR(CheckOutRoot(out_root));
   // Collect shard folders: an input may be an output root, an experiment folder or a shard folder.
-  std::map<std::string, std::vector<std::pair<fs::path, json>>> by_id;
-  auto consider = [&](const fs::path& d) -> Status {
-    const fs::path manifest = d / "run.json";
-    if (!fs::exists(manifest) || d.filename().string().rfind("shard_", 0) != 0) return Status::Ok();
-    PB_ASSIGN_OR_RETURN(std::string text, ReadFile(manifest.string()));
-    try {
-      json j = json::parse(text);
-      // Every key the merge reads, with its type, is checked here: a manifest that lacks one or has
-      // another type is corrupt input, never an exception escaping the merge.
-      j.at("shard").at("index").get<int>();
-      j.at("shard").at("count").get<int>();
-      j.at("config_hash").get<std::string>();
-      j.at("git_commit").get<std::string>();
-      j.at("seed").get<uint64_t>();
-      j.at("quick").get<bool>();
-      j.at("spec_file").get<std::string>();
-      j.at("complete").get<bool>();
-      j.at("trial_ids").get<std::vector<std::string>>();
-      by_id[j.at("id").get<std::string>()].emplace_back(d, j);
-    } catch (const json::exception& e) {
-      return InvalidInput(manifest.string() + ": corrupt manifest: " + e.what());
-    }
-    return Status::Ok();
-  };
+  ShardsById by_id;
   for (const auto& input : inputs) {
     if (!fs::is_directory(input)) return NotFound(input + ": not a directory");
-    PB_RETURN_IF_ERROR(consider(input));
+    PB_RETURN_IF_ERROR(CollectShard(input, &by_id));
     for (const auto& e : fs::recursive_directory_iterator(input)) {
-      if (e.is_directory() && e.path().filename() != "trials") PB_RETURN_IF_ERROR(consider(e.path()));
+      if (e.is_directory() && e.path().filename() != "trials") PB_RETURN_IF_ERROR(CollectShard(e.path(), &by_id));
     }
   }
   if (by_id.empty()) return NotFound("merge: no shard folders (shard_I_of_N/run.json) under the given paths");
@@ -501,31 +562,9 @@ Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inpu
   std::vector<RunOutcome> outcomes;
   for (auto& [id, shards] : by_id) {
     const json& first = shards.front().second;
-    const int count = first.at("shard").at("count").get<int>();
-    std::map<int, fs::path> seen;
-    for (const auto& [dir, j] : shards) {
-      for (const char* key : {"config_hash", "git_commit", "seed", "quick", "spec_file"}) {
-        if (j.at(key) != first.at(key)) {
-          return InvalidInput("merge: " + id + ": " + dir.string() + " has " + key + " " + j.at(key).dump() + ", but " +
-                              shards.front().first.string() + " has " + first.at(key).dump());
-        }
-      }
-      if (j.at("shard").at("count").get<int>() != count) {
-        return InvalidInput("merge: " + id + ": shards split " + std::to_string(count) + " and " +
-                            j.at("shard").at("count").dump() + " ways");
-      }
-      if (!j.at("complete").get<bool>()) return InvalidInput("merge: " + id + ": " + dir.string() + " is not complete (run it with --resume)");
-      const int index = j.at("shard").at("index").get<int>();
-      if (!seen.emplace(index, dir).second) {
-        return InvalidInput("merge: " + id + ": shard " + std::to_string(index) + "/" + std::to_string(count) +
-                            " appears twice: " + seen[index].string() + " and " + dir.string());
-      }
-    }
-    for (int i = 0; i < count; ++i) {
-      if (!seen.count(i)) return InvalidInput("merge: " + id + ": shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing");
-    }
+    PB_RETURN_IF_ERROR(CheckShardSet(id, shards));
     PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(first.at("spec_file").get<std::string>(),
-                                                                first.at("quick").get<bool>(), first.at("seed").get<uint64_t>()));
+                                                                ManifestSize(first), first.at("seed").get<uint64_t>()));
     if (spec.config_hash != first.at("config_hash").get<std::string>()) {
       return InvalidInput("merge: " + id + ": " + spec.file + " changed since the shards ran (config hash differs)");
     }
@@ -557,7 +596,7 @@ Result<std::vector<RunOutcome>> MergeShards(const std::vector<std::string>& inpu
       PB_RETURN_IF_ERROR(artifacts.Import(ArtifactStore((owner.at(tid) / "artifacts").string()), tid));
     }
     RunContext context{UtcNowIso8601(), UtcNowIso8601(), 0, command_line, ""};
-    context.merged_shards = count;
+    context.merged_shards = first.at("shard").at("count").get<int>();
     PB_RETURN_IF_ERROR(WithFirstFailure(WriteExperimentOutputs(spec, *plan, rows, context, exp_dir.string()), rows));
     RunOutcome o;
     o.experiment_id = id;

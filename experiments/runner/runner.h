@@ -11,6 +11,7 @@
 #include "datasets/core/status.h"
 #include "experiments/runner/progress.h"
 #include "experiments/runner/task_family.h"
+#include "experiments/spec/experiment_spec.h"
 
 namespace perceptbench::experiments {
 
@@ -35,7 +36,7 @@ struct RunOptions {
   int threads = 1;
   ShardSpec shard;
   std::optional<uint64_t> seed;          // overrides the file's seed
-  bool quick = false;
+  RunSize size = RunSize::kFull;         // which override block of each file is merged (--size)
   bool resume = false;                   // reuse finished trials of the same config hash
   std::string cache_dir;                 // render cache; empty = none (see WorkerContext::RenderCached)
   std::string command_line;

@@ -12,19 +12,20 @@
 namespace perceptbench::experiments {
 namespace {
 
-// Deep-merges `overrides` into `base`; every overridden key must already exist in base.
-Status MergeQuick(YAML::Node base, const YAML::Node& overrides, const std::string& path, const std::string& file) {
+// Deep-merges `overrides` into `base`; every overridden key must already exist in base. `path` starts
+// with the block's name ("quick", "default") for messages.
+Status MergeOverrides(YAML::Node base, const YAML::Node& overrides, const std::string& path, const std::string& file) {
   for (const auto& kv : overrides) {
     const std::string key = kv.first.Scalar();
-    const std::string p = path.empty() ? key : path + "." + key;
+    const std::string p = path + "." + key;
     YAML::Node target = base[key];
     if (!target) {
       return InvalidInput(file + ":" + std::to_string(kv.first.Mark().line + 1) + ":" +
-                          std::to_string(kv.first.Mark().column + 1) + ": quick." + p +
+                          std::to_string(kv.first.Mark().column + 1) + ": " + p +
                           ": overrides a key the experiment does not have");
     }
     if (target.IsMap() && kv.second.IsMap()) {
-      PB_RETURN_IF_ERROR(MergeQuick(target, kv.second, p, file));
+      PB_RETURN_IF_ERROR(MergeOverrides(target, kv.second, p, file));
     } else {
       base[key] = kv.second;
     }
@@ -115,30 +116,103 @@ Result<std::vector<PaperTable>> ReadPaperTables(const ConfigNode& tables) {
   return out;
 }
 
+// paper.published: [{quantity, value (null where the paper gives none), unit, metric, note}].
+Result<std::vector<PublishedValue>> ReadPublished(const ConfigNode& published) {
+  std::vector<PublishedValue> out;
+  PB_ASSIGN_OR_RETURN(auto items, published.Elements());
+  for (const auto& item : items) {
+    PublishedValue v;
+    PB_ASSIGN_OR_RETURN(ConfigNode quantity, item.Child("quantity"));
+    PB_ASSIGN_OR_RETURN(v.quantity, quantity.AsString());
+    if (auto value = item.OptionalChild("value")) {
+      if (!value->yaml().IsNull()) {
+        PB_ASSIGN_OR_RETURN(double d, value->AsDouble());
+        v.value = d;
+      }
+    }
+    PB_RETURN_IF_ERROR(item.Read("unit", &v.unit));
+    PB_RETURN_IF_ERROR(item.Read("metric", &v.metric));
+    PB_RETURN_IF_ERROR(item.Read("note", &v.note));
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+// paper.curves: [{name, figure, x: [..], y: [..]}], x and y of one length.
+Result<std::vector<PublishedCurve>> ReadCurves(const ConfigNode& curves) {
+  std::vector<PublishedCurve> out;
+  PB_ASSIGN_OR_RETURN(auto items, curves.Elements());
+  for (const auto& item : items) {
+    PublishedCurve c;
+    PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
+    PB_ASSIGN_OR_RETURN(c.name, name.AsString());
+    PB_ASSIGN_OR_RETURN(ConfigNode figure, item.Child("figure"));
+    PB_ASSIGN_OR_RETURN(c.figure, figure.AsString());
+    PB_ASSIGN_OR_RETURN(ConfigNode x, item.Child("x"));
+    PB_ASSIGN_OR_RETURN(c.x, x.AsDoubleList());
+    PB_ASSIGN_OR_RETURN(ConfigNode y, item.Child("y"));
+    PB_ASSIGN_OR_RETURN(c.y, y.AsDoubleList());
+    if (c.x.size() != c.y.size()) return y.Error("x and y differ in length");
+    c.node = item;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+// The document of `text` at `size`: the file without its override blocks, with the size's block merged
+// over it. Every block is merged into a probe whatever the size, so a stale override is an error at any
+// size. Loaded from the text each time, since YAML::Clone drops the line/column marks errors quote.
+Result<YAML::Node> ResolveSize(const std::string& text, const ConfigNode& loaded, RunSize size,
+                               const std::string& path) {
+  constexpr const char* kBlocks[] = {"quick", "default"};
+  auto without_blocks = [&]() {
+    YAML::Node doc = YAML::Load(text);
+    for (const char* block : kBlocks) {
+      if (doc[block]) doc.remove(block);
+    }
+    return doc;
+  };
+  YAML::Node doc = without_blocks();
+  const YAML::Node all = YAML::Load(text);
+  for (const char* block : kBlocks) {
+    if (!all[block]) continue;
+    if (!all[block].IsMap()) return loaded.Child(block).value().Error("expected a mapping of overrides");
+    YAML::Node probe = without_blocks();
+    PB_RETURN_IF_ERROR(MergeOverrides(probe, all[block], block, path));
+    if (ToString(size) == std::string(block)) doc = probe;
+  }
+  return doc;
+}
+
 }  // namespace
 
-Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, std::optional<uint64_t> seed_override) {
-  // Loaded once to check structure (syntax, duplicate keys, size); loaded again for the resolved
-  // document and the override probe, since YAML::Clone drops the line/column marks errors quote.
+const char* ToString(RunSize size) {
+  switch (size) {
+    case RunSize::kQuick: return "quick";
+    case RunSize::kDefault: return "default";
+    case RunSize::kFull: return "full";
+  }
+  return "full";
+}
+
+std::optional<RunSize> ParseRunSize(const std::string& text) {
+  for (RunSize size : kAllRunSizes) {
+    if (text == ToString(size)) return size;
+  }
+  return std::nullopt;
+}
+
+Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, RunSize size, std::optional<uint64_t> seed_override) {
+  // Loaded once to check structure (syntax, duplicate keys, size), then resolved at `size`.
   PB_ASSIGN_OR_RETURN(std::string text, ReadFileAtMost(path, ConfigLimits{}.max_file_bytes));
   PB_ASSIGN_OR_RETURN(ConfigNode loaded, ConfigNode::LoadString(text, path));
-  YAML::Node doc = YAML::Load(text);
-  if (doc["quick"]) {
-    if (!doc["quick"].IsMap()) return loaded.Child("quick").value().Error("expected a mapping of overrides");
-    const YAML::Node overrides = doc["quick"];
-    doc.remove("quick");
-    // Validated in both modes, so a stale override is caught without --quick too.
-    YAML::Node probe = YAML::Load(text);
-    probe.remove("quick");
-    PB_RETURN_IF_ERROR(MergeQuick(probe, overrides, "", path));
-    if (quick) doc = probe;
-  }
+  PB_ASSIGN_OR_RETURN(YAML::Node doc, ResolveSize(text, loaded, size, path));
   PB_ASSIGN_OR_RETURN(ConfigNode root, ConfigNode::FromYaml(doc, path));
 
   ExperimentSpec spec;
   spec.file = path;
   spec.root = root;
-  spec.quick = quick;
+  spec.size = size;
   PB_ASSIGN_OR_RETURN(ConfigNode id, root.Child("id"));
   PB_ASSIGN_OR_RETURN(spec.id, id.AsString());
   if (!std::regex_match(spec.id, std::regex("[a-z0-9][a-z0-9_]*"))) {
@@ -160,39 +234,10 @@ Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick, s
   PB_RETURN_IF_ERROR(paper.Read("source", &spec.source));
   if (auto table = paper.OptionalChild("table")) table->AcceptSubtree();  // free-form: the paper's own layout
   if (auto published = paper.OptionalChild("published")) {
-    PB_ASSIGN_OR_RETURN(auto items, published->Elements());
-    for (const auto& item : items) {
-      PublishedValue v;
-      PB_ASSIGN_OR_RETURN(ConfigNode quantity, item.Child("quantity"));
-      PB_ASSIGN_OR_RETURN(v.quantity, quantity.AsString());
-      if (auto value = item.OptionalChild("value")) {
-        if (!value->yaml().IsNull()) {
-          PB_ASSIGN_OR_RETURN(double d, value->AsDouble());
-          v.value = d;
-        }
-      }
-      PB_RETURN_IF_ERROR(item.Read("unit", &v.unit));
-      PB_RETURN_IF_ERROR(item.Read("metric", &v.metric));
-      PB_RETURN_IF_ERROR(item.Read("note", &v.note));
-      spec.published.push_back(std::move(v));
-    }
+    PB_ASSIGN_OR_RETURN(spec.published, ReadPublished(*published));
   }
   if (auto curves = paper.OptionalChild("curves")) {
-    PB_ASSIGN_OR_RETURN(auto items, curves->Elements());
-    for (const auto& item : items) {
-      PublishedCurve c;
-      PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
-      PB_ASSIGN_OR_RETURN(c.name, name.AsString());
-      PB_ASSIGN_OR_RETURN(ConfigNode figure, item.Child("figure"));
-      PB_ASSIGN_OR_RETURN(c.figure, figure.AsString());
-      PB_ASSIGN_OR_RETURN(ConfigNode x, item.Child("x"));
-      PB_ASSIGN_OR_RETURN(c.x, x.AsDoubleList());
-      PB_ASSIGN_OR_RETURN(ConfigNode y, item.Child("y"));
-      PB_ASSIGN_OR_RETURN(c.y, y.AsDoubleList());
-      if (c.x.size() != c.y.size()) return y.Error("x and y differ in length");
-      c.node = item;
-      spec.published_curves.push_back(std::move(c));
-    }
+    PB_ASSIGN_OR_RETURN(spec.published_curves, ReadCurves(*curves));
   }
   if (auto claims = paper.OptionalChild("claims")) {
     PB_ASSIGN_OR_RETURN(spec.claims, ReadClaims(*claims));

@@ -64,6 +64,19 @@ struct PaperTable {
   ConfigNode node;    // the entry, for errors the family finds
 };
 
+/// The size an experiment file is run at (`perceptbench run --size`). Each is the file as written with
+/// one override block merged over it:
+///   kQuick    `quick:`   CI smoke: seconds per file; its numbers are not comparable with the paper's.
+///   kDefault  `default:` what scripts/run.sh runs: numbers that mean something (enough samples for 95 %
+///                        intervals of about +-10 points) within the suite's budget (<= 20 min on 2 cores);
+///                        a file without a `default:` block runs as written.
+///   kFull     none       the paper's sizes (nightly).
+enum class RunSize { kQuick, kDefault, kFull };
+const char* ToString(RunSize size);  // "quick", "default", "full"
+/// "quick" | "default" | "full"; nullopt for anything else.
+std::optional<RunSize> ParseRunSize(const std::string& text);
+inline constexpr RunSize kAllRunSizes[] = {RunSize::kQuick, RunSize::kDefault, RunSize::kFull};
+
 struct ExperimentSpec {
   std::string file;       // path as given
   std::string id;         // snake_case, unique across experiments; output folder name
@@ -80,7 +93,7 @@ struct ExperimentSpec {
   int repeats = 1;        // timing repeats (timing metrics report the median over repeats)
   std::map<std::string, double> tolerances;  // metric -> absolute regression tolerance
   double timing_noise_ratio = 1.25;          // timings regress past this ratio of medians
-  bool quick = false;     // the `quick:` overrides were applied
+  RunSize size = RunSize::kFull;  // which override block (if any) was merged over the file
   // sha256 of the canonical (key-sorted JSON) resolved document + seed, without the report-only keys
   // (paper, title, stand_in_note, tolerances, timing_noise_ratio): what the trials depend on.
   std::string config_hash;
@@ -101,9 +114,10 @@ Result<std::map<std::string, double>> ReadPublishedByName(const ConfigNode& node
                                                           const std::vector<std::string>& names,
                                                           const std::string& what, double min, double max);
 
-/// Loads and validates the common keys. `quick` merges the file's `quick:` block over the document
-/// (each override must target an existing key). `seed_override` replaces `seed`.
-Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, bool quick,
+/// Loads and validates the common keys. `size` picks the override block (`quick:` or `default:`) merged
+/// over the document; both blocks are checked whatever the size (each override must target an existing
+/// key). `seed_override` replaces `seed`.
+Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, RunSize size,
                                           std::optional<uint64_t> seed_override = std::nullopt);
 
 }  // namespace perceptbench::experiments

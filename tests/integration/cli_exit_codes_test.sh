@@ -2,7 +2,8 @@
 # The CLI's exit-code contract: `compare` of identical runs exits 0; a metric moved within its
 # tolerance exits 0; a planted regression (one summary.json metric moved past its tolerance in the bad
 # direction) exits 1 and names the metric; a missing run exits 2. `--help` on the program and on each
-# subcommand exits 0; no subcommand or an unknown one exits 2.
+# subcommand exits 0; no subcommand or an unknown one exits 2, and so do an unknown --size and --quick
+# beside another --size.
 # Usage: cli_exit_codes_test.sh PERCEPTBENCH_BINARY SOURCE_ROOT
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -26,6 +27,10 @@ expect_output_has "run --help documents --shard" "--shard"
 expect_exit 2 "no subcommand" "$PB"
 expect_exit 2 "unknown subcommand" "$PB" frobnicate
 expect_exit 2 "unknown flag" "$PB" run "$experiment" --no-such-flag
+expect_exit 0 "run --help" "$PB" run --help
+expect_output_has "run --help documents --size" "--size"
+expect_exit 2 "unknown size" "$PB" run "$experiment" --size medium --out "$scratch/bad_size" --progress quiet
+expect_exit 2 "--quick contradicts --size full" "$PB" run "$experiment" --quick --size full --out "$scratch/bad_size"
 
 # 2. One real run, copied: NEW starts identical to BASE.
 expect_exit 0 "base run" "$PB" run "$experiment" --quick --out "$scratch/base" --progress quiet

@@ -168,10 +168,10 @@ TEST_P(FamilyConformanceTest, HasATinySpec) {
 TEST_P(FamilyConformanceTest, TrialIdsAreStableAndUnique) {
   const std::string path = WriteSpec();
   ASSERT_FALSE(path.empty());
-  auto spec = LoadExperimentSpec(path, false);
+  auto spec = LoadExperimentSpec(path, RunSize::kFull);
   ASSERT_TRUE(spec.ok()) << spec.status().message();
   auto first = families_.Plan(*spec);
-  auto second = families_.Plan(*LoadExperimentSpec(path, false));
+  auto second = families_.Plan(*LoadExperimentSpec(path, RunSize::kFull));
   ASSERT_TRUE(first.ok()) << first.status().message();
   ASSERT_TRUE(second.ok()) << second.status().message();
   const auto& ids = (*first)->TrialIds();
@@ -212,7 +212,7 @@ TEST_P(FamilyConformanceTest, ThreadsShardsAndResumeGiveIdenticalRows) {
   EXPECT_EQ(Rows("merged"), expected);
 
   // Resume: every other trial file is gone (a run killed part-way); only those are recomputed.
-  auto spec = LoadExperimentSpec(path, false);
+  auto spec = LoadExperimentSpec(path, RunSize::kFull);
   auto plan = families_.Plan(*spec);
   ASSERT_TRUE(plan.ok());
   const TrialStore store((dir_ / "whole" / "tiny" / "trials").string());
@@ -233,7 +233,7 @@ TEST_P(FamilyConformanceTest, ThreadsShardsAndResumeGiveIdenticalRows) {
 TEST_P(FamilyConformanceTest, RowsHoldOnlyDeclaredFields) {
   const std::string path = WriteSpec();
   ASSERT_FALSE(path.empty());
-  auto plan = families_.Plan(*LoadExperimentSpec(path, false));
+  auto plan = families_.Plan(*LoadExperimentSpec(path, RunSize::kFull));
   ASSERT_TRUE(plan.ok()) << plan.status().message();
   const kit::RowSchema* schema = (*plan)->RowFields();
   ASSERT_NE(schema, nullptr) << GetParam() << " must declare its row fields (PlannedExperiment::RowFields)";
@@ -246,7 +246,7 @@ TEST_P(FamilyConformanceTest, RowsHoldOnlyDeclaredFields) {
 TEST_P(FamilyConformanceTest, ListedMetricNamesCoverEveryReportedMetric) {
   const std::string path = WriteSpec();
   ASSERT_FALSE(path.empty());
-  auto spec = LoadExperimentSpec(path, false);
+  auto spec = LoadExperimentSpec(path, RunSize::kFull);
   ASSERT_TRUE(spec.ok()) << spec.status().message();
   auto plan = families_.Plan(*spec);
   ASSERT_TRUE(plan.ok()) << plan.status().message();

@@ -54,7 +54,7 @@ class ProtocolTest : public ::testing::Test {
     return path;
   }
   Result<std::unique_ptr<PlannedExperiment>> Plan(const std::string& text) {
-    PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(Write(text), false));
+    PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(Write(text), RunSize::kFull));
     PB_ASSIGN_OR_RETURN(auto plan, families_.Plan(spec));
     PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());
     return plan;

@@ -45,7 +45,7 @@ class ReportOutputTest : public ::testing::Test {
   Result<reports::ExperimentReport> Build(const std::string& paper_extra) {
     const std::string path = (dir_ / "spec.yaml").string();
     EXPECT_TRUE(WriteFileAtomic(path, "id: fixed\ntitle: t\ntask: fixed\npaper:\n  citation: none\n" + paper_extra).ok());
-    auto spec = LoadExperimentSpec(path, false);
+    auto spec = LoadExperimentSpec(path, RunSize::kFull);
     if (!spec.ok()) return spec.status();
     return BuildReport(*spec, FixedReport(), {}, RunContext{});
   }

@@ -277,17 +277,20 @@ TEST_F(RunnerTest, BadSpecIsRejectedBeforeAnyWork) {
       << family.status().message();
 }
 
-TEST_F(RunnerTest, BadValueHiddenByQuickOverrideIsRejectedInBothModes) {
+TEST_F(RunnerTest, BadValueHiddenByAnOverrideIsRejectedAtEverySize) {
   const std::string head = "id: draws\ntitle: Draws\ntask: seeded_draws\npaper: {citation: none}\n";
   const std::string written = (dir_ / "written.yaml").string(), quick = (dir_ / "quick.yaml").string();
-  ASSERT_TRUE(WriteFileAtomic(written, head + "trials: four\nquick: {trials: 3}\n").ok());
+  const std::string fallback = (dir_ / "default.yaml").string();
+  ASSERT_TRUE(WriteFileAtomic(written, head + "trials: four\nquick: {trials: 3}\ndefault: {trials: 3}\n").ok());
   ASSERT_TRUE(WriteFileAtomic(quick, head + "trials: 3\nquick: {trials: four}\n").ok());
-  for (bool with_quick : {true, false}) {
-    for (const auto& [path, line_col] : {std::pair{written, ":5:9: trials"}, std::pair{quick, ":6:17: trials"}}) {
+  ASSERT_TRUE(WriteFileAtomic(fallback, head + "trials: 3\nquick: {trials: 2}\ndefault: {trials: four}\n").ok());
+  for (RunSize size : kAllRunSizes) {
+    for (const auto& [path, line_col] : {std::pair{written, ":5:9: trials"}, std::pair{quick, ":6:17: trials"},
+                                         std::pair{fallback, ":7:19: trials"}}) {
       RunOptions o = Options("q");
-      o.quick = with_quick;
+      o.size = size;
       auto outcome = RunExperiment(path, families_, o);
-      ASSERT_FALSE(outcome.ok()) << path << " quick=" << with_quick;
+      ASSERT_FALSE(outcome.ok()) << path << " size=" << ToString(size);
       EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
       EXPECT_NE(outcome.status().message().find(path + line_col + ": expected an integer, got 'four'"),
                 std::string::npos)
@@ -445,7 +448,7 @@ TEST_F(RunnerTest, RepeatedListElementIsReportedAtItsFileLineCol) {
 
   // Also in the view of the file that is not run (here: the full list, under --quick).
   RunOptions quick = Options("dup");
-  quick.quick = true;
+  quick.size = RunSize::kQuick;
   auto hidden = RunExperiment(Spec("names: [can, can, mug]\nquick: {names: [can]}\n"), families_, quick);
   ASSERT_FALSE(hidden.ok());
   EXPECT_NE(hidden.status().message().find("exp.yaml:7:14: names[1]: 'can' repeats names[0]"), std::string::npos)

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
 
 #include "datasets/core/atomic_file.h"
 
@@ -36,7 +37,7 @@ quick:
 )";
 
 TEST(ExperimentSpecTest, ReadsCommonKeysAndPublishedValues) {
-  auto spec = LoadExperimentSpec(WriteSpec("a.yaml", kSpec), false);
+  auto spec = LoadExperimentSpec(WriteSpec("a.yaml", kSpec), RunSize::kFull);
   ASSERT_TRUE(spec.ok()) << spec.status().message();
   EXPECT_EQ(spec->id, "demo_table");
   EXPECT_EQ(spec->seed, 7u);
@@ -52,7 +53,7 @@ TEST(ExperimentSpecTest, ReadsPaperMatricesWithEmptyCellsAndNamedValues) {
                            "grid: [[0.42, x, null], [0.61, 0.71, 0.73]]\n"
                            "counts: {car: 8, pole: 2}\n"
                            "bad_counts: {car: 8, tractor: 1}\n";
-  auto spec = LoadExperimentSpec(WriteSpec("m.yaml", text), false);
+  auto spec = LoadExperimentSpec(WriteSpec("m.yaml", text), RunSize::kFull);
   ASSERT_TRUE(spec.ok()) << spec.status().message();
   const ConfigNode grid = spec->root.Child("grid").value();
   auto m = ReadPublishedMatrix(grid, 2, 3);
@@ -82,8 +83,8 @@ TEST(ExperimentSpecTest, ReadsPaperMatricesWithEmptyCellsAndNamedValues) {
 
 TEST(ExperimentSpecTest, QuickOverridesMergeAndChangeTheHash) {
   const std::string path = WriteSpec("b.yaml", kSpec);
-  auto full = LoadExperimentSpec(path, false);
-  auto quick = LoadExperimentSpec(path, true);
+  auto full = LoadExperimentSpec(path, RunSize::kFull);
+  auto quick = LoadExperimentSpec(path, RunSize::kQuick);
   ASSERT_TRUE(full.ok() && quick.ok());
   EXPECT_EQ(quick->repeats, 1);
   int n = 0;
@@ -92,14 +93,47 @@ TEST(ExperimentSpecTest, QuickOverridesMergeAndChangeTheHash) {
   EXPECT_NE(full->config_hash, quick->config_hash);
 }
 
+TEST(ExperimentSpecTest, EachSizeMergesItsOwnBlockOverTheFileAsWritten) {
+  const std::string text = std::string(kSpec) + "default:\n  dataset: {instances_per_category: 3}\n";
+  const std::string path = WriteSpec("sizes.yaml", text);
+  std::map<RunSize, ExperimentSpec> specs;
+  for (RunSize size : kAllRunSizes) {
+    auto spec = LoadExperimentSpec(path, size);
+    ASSERT_TRUE(spec.ok()) << ToString(size) << ": " << spec.status().message();
+    EXPECT_EQ(spec->size, size);
+    specs.emplace(size, *spec);
+  }
+  auto instances = [&](RunSize size) {
+    int n = 0;
+    EXPECT_TRUE(specs.at(size).root.Child("dataset").value().Read("instances_per_category", &n).ok());
+    return n;
+  };
+  EXPECT_EQ(instances(RunSize::kQuick), 1);
+  EXPECT_EQ(instances(RunSize::kDefault), 3);
+  EXPECT_EQ(instances(RunSize::kFull), 5);
+  EXPECT_EQ(specs.at(RunSize::kDefault).repeats, 3);  // default: leaves repeats as written; quick: sets 1
+  EXPECT_EQ(specs.at(RunSize::kQuick).repeats, 1);
+  EXPECT_NE(specs.at(RunSize::kDefault).config_hash, specs.at(RunSize::kFull).config_hash);
+  // No default: block: the default size is the file as written.
+  auto plain = LoadExperimentSpec(WriteSpec("plain.yaml", kSpec), RunSize::kDefault);
+  ASSERT_TRUE(plain.ok()) << plain.status().message();
+  EXPECT_EQ(plain->config_hash, specs.at(RunSize::kFull).config_hash);
+}
+
+TEST(ExperimentSpecTest, RunSizeNamesRoundTrip) {
+  for (RunSize size : kAllRunSizes) EXPECT_EQ(ParseRunSize(ToString(size)), size);
+  EXPECT_FALSE(ParseRunSize("medium").has_value());
+  EXPECT_FALSE(ParseRunSize("").has_value());
+}
+
 TEST(ExperimentSpecTest, HashIgnoresKeyOrderAndCommentsButNotValuesOrSeed) {
-  auto a = LoadExperimentSpec(WriteSpec("c1.yaml", kSpec), false);
+  auto a = LoadExperimentSpec(WriteSpec("c1.yaml", kSpec), RunSize::kFull);
   std::string reordered = std::string("# a comment\n") + kSpec;
-  auto b = LoadExperimentSpec(WriteSpec("c2.yaml", reordered), false);
+  auto b = LoadExperimentSpec(WriteSpec("c2.yaml", reordered), RunSize::kFull);
   std::string changed = kSpec;
   changed.replace(changed.find("repeats: 3"), 10, "repeats: 4");
-  auto c = LoadExperimentSpec(WriteSpec("c3.yaml", changed), false);
-  auto d = LoadExperimentSpec(WriteSpec("c4.yaml", kSpec), false, 8);
+  auto c = LoadExperimentSpec(WriteSpec("c3.yaml", changed), RunSize::kFull);
+  auto d = LoadExperimentSpec(WriteSpec("c4.yaml", kSpec), RunSize::kFull, 8);
   ASSERT_TRUE(a.ok() && b.ok() && c.ok() && d.ok());
   EXPECT_EQ(a->config_hash, b->config_hash);
   EXPECT_NE(a->config_hash, c->config_hash);
@@ -107,11 +141,11 @@ TEST(ExperimentSpecTest, HashIgnoresKeyOrderAndCommentsButNotValuesOrSeed) {
 }
 
 TEST(ExperimentSpecTest, HashIgnoresReportOnlyKeys) {
-  auto a = LoadExperimentSpec(WriteSpec("r1.yaml", kSpec), false);
+  auto a = LoadExperimentSpec(WriteSpec("r1.yaml", kSpec), RunSize::kFull);
   std::string retitled = kSpec;  // a corrected published value, another title, a note added later
   retitled.replace(retitled.find("value: 92.5"), 11, "value: 93.0");
   retitled.replace(retitled.find("title: Demo"), 11, "title: Another\nstand_in_note: a note added later");
-  auto b = LoadExperimentSpec(WriteSpec("r2.yaml", retitled), false);
+  auto b = LoadExperimentSpec(WriteSpec("r2.yaml", retitled), RunSize::kFull);
   ASSERT_TRUE(a.ok()) << a.status().message();
   ASSERT_TRUE(b.ok()) << b.status().message();
   EXPECT_EQ(a->config_hash, b->config_hash);
@@ -119,16 +153,28 @@ TEST(ExperimentSpecTest, HashIgnoresReportOnlyKeys) {
 
 TEST(ExperimentSpecTest, StaleQuickOverrideIsAnError) {
   std::string text = std::string(kSpec) + "  views: {level: 0}\n";
-  auto spec = LoadExperimentSpec(WriteSpec("d.yaml", text), false);
+  auto spec = LoadExperimentSpec(WriteSpec("d.yaml", text), RunSize::kFull);
   ASSERT_FALSE(spec.ok());
   EXPECT_NE(spec.status().message().find("quick.views: overrides a key the experiment does not have"), std::string::npos)
       << spec.status().message();
 }
 
+TEST(ExperimentSpecTest, StaleDefaultOverrideIsAnErrorAtEverySize) {
+  const std::string text = std::string(kSpec) + "default:\n  views: {level: 0}\n";
+  const std::string path = WriteSpec("stale_default.yaml", text);
+  for (RunSize size : kAllRunSizes) {
+    auto spec = LoadExperimentSpec(path, size);
+    ASSERT_FALSE(spec.ok()) << ToString(size);
+    EXPECT_NE(spec.status().message().find(":18:3: default.views: overrides a key the experiment does not have"),
+              std::string::npos)
+        << spec.status().message();
+  }
+}
+
 TEST(ExperimentSpecTest, OversizedFileIsRejectedFromItsSizeBeforeReading) {
   const std::string path = WriteSpec("huge.yaml", kSpec);
   std::filesystem::resize_file(path, 256ull << 20);  // 256 MiB, sparse
-  auto spec = LoadExperimentSpec(path, false);
+  auto spec = LoadExperimentSpec(path, RunSize::kFull);
   std::filesystem::remove(path);
   ASSERT_FALSE(spec.ok());
   EXPECT_EQ(spec.status().code(), StatusCode::kInvalidInput);
@@ -136,7 +182,7 @@ TEST(ExperimentSpecTest, OversizedFileIsRejectedFromItsSizeBeforeReading) {
 }
 
 TEST(ExperimentSpecTest, SecondYamlDocumentIsAnError) {
-  auto spec = LoadExperimentSpec(WriteSpec("two_docs.yaml", std::string(kSpec) + "---\nid: other\n"), false);
+  auto spec = LoadExperimentSpec(WriteSpec("two_docs.yaml", std::string(kSpec) + "---\nid: other\n"), RunSize::kFull);
   ASSERT_FALSE(spec.ok());
   EXPECT_NE(spec.status().message().find("two_docs.yaml:18:1: a second YAML document"), std::string::npos)
       << spec.status().message();
@@ -145,7 +191,7 @@ TEST(ExperimentSpecTest, SecondYamlDocumentIsAnError) {
 TEST(ExperimentSpecTest, OverlongIdIsRejectedBeforeItNamesAFolder) {
   std::string text = kSpec;
   text.replace(text.find("demo_table"), 10, std::string(300, 'a'));
-  auto spec = LoadExperimentSpec(WriteSpec("long_id.yaml", text), false);
+  auto spec = LoadExperimentSpec(WriteSpec("long_id.yaml", text), RunSize::kFull);
   ASSERT_FALSE(spec.ok());
   EXPECT_NE(spec.status().message().find("long_id.yaml:1:5: id: id is 300 characters long, over the limit of 100"),
             std::string::npos)
@@ -155,7 +201,7 @@ TEST(ExperimentSpecTest, OverlongIdIsRejectedBeforeItNamesAFolder) {
 TEST(ExperimentSpecTest, DeepNestingIsReportedAsSuch) {
   for (int levels : {70, 500, 5000}) {
     const std::string text = "id: deep\nx: " + std::string(levels, '[') + std::string(levels, ']') + "\n";
-    auto spec = LoadExperimentSpec(WriteSpec("deep.yaml", text), false);
+    auto spec = LoadExperimentSpec(WriteSpec("deep.yaml", text), RunSize::kFull);
     ASSERT_FALSE(spec.ok()) << levels;
     EXPECT_NE(spec.status().message().find("nesting deeper than 64 levels"), std::string::npos)
         << levels << ": " << spec.status().message();
@@ -164,7 +210,7 @@ TEST(ExperimentSpecTest, DeepNestingIsReportedAsSuch) {
 
 TEST(ExperimentSpecTest, MergeKeyIsReportedAsUnsupported) {
   const std::string text = std::string(kSpec) + "defaults: &d {instances_per_category: 5}\nmore:\n  <<: *d\n";
-  auto spec = LoadExperimentSpec(WriteSpec("merge_key.yaml", text), false);
+  auto spec = LoadExperimentSpec(WriteSpec("merge_key.yaml", text), RunSize::kFull);
   ASSERT_FALSE(spec.ok());
   EXPECT_NE(spec.status().message().find("merge_key.yaml:19:3: more.<<: YAML merge keys ('<<') are not supported"),
             std::string::npos)
@@ -182,7 +228,7 @@ TEST(ExperimentSpecTest, ReadsPaperTablesColumnByColumn) {
         - {key: vfh_n5, values: [1, 1, 2]}
 )";
   text.insert(text.find("seed: 7"), tables);
-  auto spec = LoadExperimentSpec(WriteSpec("tables.yaml", text), false);
+  auto spec = LoadExperimentSpec(WriteSpec("tables.yaml", text), RunSize::kFull);
   ASSERT_TRUE(spec.ok()) << spec.status().message();
   ASSERT_EQ(spec->paper_tables.size(), 1u);
   const PaperTable& t = spec->paper_tables[0];
@@ -198,7 +244,7 @@ TEST(ExperimentSpecTest, ReadsPaperTablesColumnByColumn) {
   const std::string twice = tables + "    - {id: table1, columns: [{key: a, values: [1]}]}\n";
   text = kSpec;
   text.insert(text.find("seed: 7"), twice);
-  auto dup = LoadExperimentSpec(WriteSpec("tables_dup.yaml", text), false);
+  auto dup = LoadExperimentSpec(WriteSpec("tables_dup.yaml", text), RunSize::kFull);
   ASSERT_FALSE(dup.ok());
   EXPECT_NE(dup.status().message().find("tables_dup.yaml:16:12: "), std::string::npos) << dup.status().message();
   EXPECT_NE(dup.status().message().find("duplicate table id 'table1'"), std::string::npos) << dup.status().message();
@@ -207,11 +253,11 @@ TEST(ExperimentSpecTest, ReadsPaperTablesColumnByColumn) {
 TEST(ExperimentSpecTest, BadIdAndMissingFileAreClear) {
   std::string text = kSpec;
   text.replace(0, 14, "id: Demo-Table");
-  auto spec = LoadExperimentSpec(WriteSpec("e.yaml", text), false);
+  auto spec = LoadExperimentSpec(WriteSpec("e.yaml", text), RunSize::kFull);
   ASSERT_FALSE(spec.ok());
   EXPECT_NE(spec.status().message().find("e.yaml:1:5: id: id must be snake_case"), std::string::npos)
       << spec.status().message();
-  auto missing = LoadExperimentSpec("/nonexistent/x.yaml", false);
+  auto missing = LoadExperimentSpec("/nonexistent/x.yaml", RunSize::kFull);
   EXPECT_EQ(missing.status().code(), StatusCode::kNotFound);
   EXPECT_EQ(missing.status().message(), "/nonexistent/x.yaml: no such file");
 }

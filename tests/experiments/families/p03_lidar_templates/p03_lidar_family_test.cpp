@@ -52,7 +52,7 @@ class P03FamilyTest : public ::testing::Test {
     return path;
   }
   Result<std::unique_ptr<PlannedExperiment>> Plan(const std::string& path) {
-    PB_ASSIGN_OR_RETURN(auto spec, LoadExperimentSpec(path, false));
+    PB_ASSIGN_OR_RETURN(auto spec, LoadExperimentSpec(path, RunSize::kFull));
     return families_.Plan(spec);
   }
   fs::path dir_;

@@ -39,7 +39,7 @@ class P15FamiliesTest : public ::testing::Test {
     return path;
   }
   Result<std::unique_ptr<PlannedExperiment>> Plan(const std::string& path) {
-    PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(path, false));
+    PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(path, RunSize::kFull));
     return families_.Plan(spec);
   }
   RunOptions Options(const std::string& out) {
