@@ -10,7 +10,7 @@ PB_CMAKE_ARGS="-DPB_BUILD_BENCHMARKS=ON ${PB_CMAKE_ARGS:-}" "$root/scripts/setup
 export LP_NUM_THREADS=${LP_NUM_THREADS:-0}
 pb="$build/experiments/perceptbench"
 status=0
-"$pb" run --all --out "$out" --threads "$(nproc)" --progress log || status=$?
+"$pb" run --all --size full --out "$out" --threads "$(nproc)" --progress log || status=$?
 if [ -d "$root/experiments/baselines" ]; then
   "$pb" compare "$root/experiments/baselines" "$out" --history "$root/reports/nightly/history.csv" || status=1
 fi

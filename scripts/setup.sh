@@ -2,6 +2,7 @@
 # Installs what is missing (Debian packages, npm chart assets) and configures + builds Release.
 # Usage: scripts/setup.sh [BUILD_DIR]   (default: build). Idempotent: a second run only rebuilds.
 # PB_CMAKE_ARGS (e.g. "-DPB_BUILD_BENCHMARKS=ON", as scripts/nightly.sh sets) is passed to cmake.
+# PB_BUILD_TARGETS (e.g. "perceptbench", as scripts/run.sh sets) builds only those targets; default all.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
@@ -43,5 +44,10 @@ if [ ! -f "$build/build.ninja" ] || [ ${#cmake_args[@]} -gt 0 ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${cmake_args[@]}" >/dev/null
 fi
 start=$(date +%s)
-cmake --build "$build" -j "$(nproc)"
+read -r -a targets <<< "${PB_BUILD_TARGETS:-}"
+if [ ${#targets[@]} -gt 0 ]; then
+  cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
+else
+  cmake --build "$build" -j "$(nproc)"
+fi
 echo "setup: build finished in $(( $(date +%s) - start )) s"
