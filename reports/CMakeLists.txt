@@ -10,6 +10,8 @@ add_library(pb_reports STATIC
   json_writer.cpp
   history.cpp
   html_writer.cpp
+  html_parts.cpp
+  index_html.cpp
   report_writer.cpp
   compare.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/chart_assets_data.cpp

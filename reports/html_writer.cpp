@@ -7,6 +7,7 @@
 #include "reports/chart_assets.h"
 #include "reports/csv_writer.h"
 #include "reports/file_io.h"
+#include "reports/html_parts.h"
 #include "reports/json_writer.h"
 #include "reports/text_format.h"
 
@@ -15,9 +16,11 @@ namespace {
 
 using nlohmann::json;
 
-std::string H(std::string_view s) { return HtmlEscape(s); }
-std::string N(double v) { return FormatNumber(v); }
-std::string N(const std::optional<double>& v) { return v ? FormatNumber(*v) : "&ndash;"; }
+using html::ChartSet;
+using html::ChartsMissingNote;
+using html::H;
+using html::People;
+using html::Th;
 
 // A JSON number for chart data, or null for non-finite values (Vega treats null as missing).
 json ChartNum(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
@@ -49,6 +52,18 @@ pre { background: var(--soft); padding: 8px; overflow-x: auto; }
 details summary { cursor: pointer; color: var(--muted); }
 .verdict-regressed { background: #fde8e6; } .verdict-improved { background: #e6f4ea; }
 .verdict-missing { background: #fff4d6; } .verdict-new { background: #eef3fd; }
+.size-banner { margin: 12px 0; padding: 8px 12px; border-radius: 4px; border: 1px solid var(--line);
+               background: var(--soft); }
+.size-banner.size-quick { background: #eeeeee; border-color: #b8b8b8; color: #444; }
+.size { font-size: 12px; padding: 1px 6px; border-radius: 8px; background: var(--soft); white-space: nowrap; }
+.size-quick { color: #666; } span.size-quick { background: #e4e4e4; }
+tr.smoke td { color: #8a8f98; background: #f5f5f5; }
+.smoke-label { color: #6b7078; font-style: italic; }
+td.verdict.confirmed, .verdict-badge.confirmed { color: var(--good); font-weight: 600; }
+td.verdict.refuted, .verdict-badge.refuted { color: var(--bad); font-weight: 600; }
+td.verdict.inconclusive, .verdict-badge.inconclusive { color: var(--warn); }
+.summary-line { font-size: 15px; margin: 8px 0 16px; }
+details.raw { margin: 6px 0; }
 )css";
 
 // Runs every chart; marks <body data-charts> when all settled so tests can wait for it.
@@ -82,20 +97,6 @@ std::string ScriptSafe(std::string_view js) {
   }
   return s;
 }
-
-class ChartSet {
- public:
-  // Returns the container for `spec`, registering it.
-  std::string Add(json spec, const std::string& kind) {
-    const std::string id = "chart-" + std::to_string(specs_.size());
-    specs_[id] = std::move(spec);
-    return "<div class=\"chart\" id=\"" + id + "\" data-chart=\"" + H(kind) + "\"></div>\n";
-  }
-  const std::map<std::string, json>& specs() const { return specs_; }
-
- private:
-  std::map<std::string, json> specs_;
-};
 
 json ConfusionSpec(const ConfusionMatrixFigure& f) {
   json values = json::array();
@@ -248,18 +249,6 @@ std::map<std::string, json> ComparisonSpecs(const std::vector<Comparison>& compa
   return specs;
 }
 
-std::string Th(std::initializer_list<const char*> names) {
-  std::string s = "<tr>";
-  for (const char* n : names) s += std::string("<th>") + n + "</th>";
-  return s + "</tr>\n";
-}
-
-std::string ChartsMissingNote() {
-  return "<p class=\"charts-missing\">Charts are unavailable: the chart library was not embedded at build "
-         "time. Run <code>npm ci</code> in <code>reports/assets</code> (or <code>scripts/setup.sh</code>) "
-         "and rebuild.</p>\n";
-}
-
 std::string ProvenanceBlock(const json& provenance) {
   std::string s;
   const auto flat = FlattenJson(provenance);
@@ -297,6 +286,195 @@ std::string ArtifactLinks(const ExperimentReport& report) {
          "</tr>\n" + t + "</table>\n";
 }
 
+// Title, what it reproduces, the size banner, provenance warnings and the stand-in note.
+std::string ReportHeader(const ExperimentReport& report, const std::string& results_sha256) {
+  const std::string title = report.title.empty() ? report.id : report.title;
+  std::string b = "<header>\n<h1>" + H(title) + "</h1>\n";
+  b += "<p class=\"meta\">Experiment <code>" + H(report.id) + "</code>";
+  if (!report.task_family.empty()) b += " &middot; task family " + H(report.task_family);
+  b += "</p>\n";
+  if (!report.citation.empty() || !report.source.empty()) {
+    b += "<p class=\"meta\">Reproduces " + H(report.source) + (report.source.empty() ? "" : " of ") +
+         H(report.citation) + "</p>\n";
+  }
+  b += "<p class=\"meta\">Built from <code>results.csv</code> sha256 <code>" + H(results_sha256) + "</code></p>\n";
+  b += "<nav><a href=\"#published\">Published vs ours</a><a href=\"#metrics\">Metrics</a>"
+       "<a href=\"#tables\">Tables</a><a href=\"#figures\">Figures</a><a href=\"#rows\">Rows</a>"
+       "<a href=\"#provenance\">Provenance</a></nav>\n</header>\n";
+  b += html::SizeBanner(RunSizeOf(report));
+  // Provenance warnings (e.g. "Debug build: timings are not representative", reliability.md G10).
+  const auto warnings = report.provenance->find("warnings");
+  if (warnings != report.provenance->end() && warnings->is_array() && !warnings->empty()) {
+    b += "<div class=\"note warn\"><b>Warnings</b><ul>";
+    for (const auto& w : *warnings) {
+      b += "<li>" + H(w.is_string() ? w.get<std::string>() : w.dump()) + "</li>";
+    }
+    b += "</ul></div>\n";
+  }
+  b += "<h2 id=\"stand-in\">Stand-in data</h2>\n<div class=\"note\">" +
+       (report.stand_in_note.empty() ? std::string("No note on how the data differs from the paper's.")
+                                     : H(report.stand_in_note)) +
+       "</div>\n";
+  return b;
+}
+
+// Published vs ours: one row per value, numbers with their unit. In a quick (smoke) run the rows are
+// greyed and say they are not comparable, and no chart draws them.
+std::string PublishedSection(const std::vector<Comparison>& comparisons, bool smoke, ChartSet* charts) {
+  std::string b = "<h2 id=\"published\">Published vs ours</h2>\n";
+  if (comparisons.empty()) return b + "<p>This experiment has no published values to compare with.</p>\n";
+  if (smoke) {
+    b += "<p class=\"smoke-label\">Quick run: " + std::string(html::kSmokeLabel) +
+         ". The paper's values are listed for reference only.</p>\n";
+  }
+  b += std::string("<table class=\"published") + (smoke ? " smoke" : "") + "\">\n" +
+       Th({"quantity", "paper", "ours", "difference (ours &minus; paper)", "relative", "note"});
+  for (const Comparison& c : comparisons) {
+    std::string diff = "&ndash;", rel = "&ndash;";
+    if (smoke) {
+      diff = std::string("<span class=\"smoke-label\">") + html::kSmokeLabel + "</span>";
+    } else if (c.published && c.ours) {
+      const double d = *c.ours - *c.published;
+      diff = html::SignedPeople(d, c.unit);
+      if (*c.published != 0 && std::isfinite(d)) rel = html::SignedPeople(100.0 * d / std::fabs(*c.published), "%");
+    }
+    b += std::string("<tr") + (smoke ? " class=\"smoke\"" : "") + "><td>" + H(c.quantity) + "</td><td class=\"num\">" +
+         People(c.published, c.unit) + "</td><td class=\"num\">" + People(c.ours, c.unit) + "</td><td class=\"num\">" +
+         diff + "</td><td class=\"num\">" + rel + "</td><td>" + H(c.note) + "</td></tr>\n";
+  }
+  b += "</table>\n";
+  if (!smoke) {
+    for (auto& [unit, spec] : ComparisonSpecs(comparisons)) b += charts->Add(spec, "comparison");
+  }
+  return b;
+}
+
+// Claims of the paper and what our numbers say: the verdict, the deciding value and its interval.
+std::string ClaimsSection(const std::vector<Claim>& claims, bool smoke) {
+  if (claims.empty()) return "";
+  std::string b = "<h2 id=\"claims\">Claims</h2>\n";
+  if (smoke) b += "<p class=\"smoke-label\">Quick run: " + std::string(html::kSmokeLabel) + ".</p>\n";
+  b += std::string("<table class=\"claims") + (smoke ? " smoke" : "") + "\">\n" +
+       Th({"claim", "verdict", "deciding value", "95 % interval", "evidence"});
+  for (const Claim& c : claims) {
+    const std::string interval = c.interval_low && c.interval_high
+                                     ? html::Interval(*c.interval_low, *c.interval_high, c.unit)
+                                     : std::string("&ndash;");
+    b += std::string("<tr") + (smoke ? " class=\"smoke\"" : "") + "><td>" + H(c.statement) +
+         "</td><td class=\"verdict " + ToString(c.verdict) + "\">" + ToString(c.verdict) + "</td><td class=\"num\">" +
+         (c.deciding_value ? html::SignedPeople(*c.deciding_value, c.unit) : "&ndash;") + "</td><td class=\"num\">" +
+         interval + "</td><td>" + H(c.evidence) + "</td></tr>\n";
+  }
+  return b + "</table>\n";
+}
+
+std::string MetricsSection(const std::vector<Metric>& metrics) {
+  std::string b = "<h2 id=\"metrics\">Metrics</h2>\n";
+  if (metrics.empty()) return b + "<p>No metrics.</p>\n";
+  b += "<table>\n" + Th({"metric", "value", "better", "tolerance", "kind", "repeats", "p90 of repeats"});
+  for (const Metric& m : metrics) {
+    const std::string unit = html::MetricUnit(m);
+    const double p90 = Percentile(m.repeats, 90.0);
+    b += "<tr><td>" + H(m.name) + "</td><td class=\"num\">" + People(m.value, unit) + "</td><td>" +
+         (m.direction == Direction::kHigherIsBetter ? "higher" : "lower") + "</td><td class=\"num\">" +
+         (m.is_timing ? People(m.tolerance) + " (ratio gate)" : People(m.tolerance, unit)) + "</td><td>" +
+         (m.is_timing ? "timing" : "accuracy") + "</td><td class=\"num\">" + std::to_string(m.repeats.size()) +
+         "</td><td class=\"num\">" + (m.repeats.empty() ? "&ndash;" : People(p90, unit)) + "</td></tr>\n";
+  }
+  return b + "</table>\n";
+}
+
+// Tables in the paper's layout; numeric cells in people's numbers (tables/<id>.csv keeps them raw).
+std::string TablesSection(const std::vector<Table>& tables) {
+  std::string b = "<h2 id=\"tables\">Tables</h2>\n";
+  if (tables.empty()) b += "<p>No tables.</p>\n";
+  for (const Table& t : tables) {
+    b += "<h3>" + H(t.title.empty() ? t.id : t.title) + " <small>(<a href=\"tables/" + H(t.id) +
+         ".csv\">tables/" + H(t.id) + ".csv</a>)</small></h3>\n<table>\n<tr>";
+    for (const auto& c : t.columns) b += "<th>" + H(c) + "</th>";
+    b += "</tr>\n";
+    for (const auto& row : t.rows) {
+      b += "<tr>";
+      for (const auto& cell : row) {
+        const auto number = ParseNumber(cell);
+        b += number ? "<td class=\"num\">" + People(*number) + "</td>" : "<td>" + H(cell) + "</td>";
+      }
+      b += "</tr>\n";
+    }
+    b += "</table>\n";
+  }
+  return b;
+}
+
+std::string FiguresSection(const ExperimentReport& report, ChartSet* charts) {
+  std::string b = "<h2 id=\"figures\">Figures</h2>\n";
+  if (report.confusion_matrices.empty() && report.line_charts.empty() && report.bar_charts.empty() &&
+      report.images.empty()) {
+    b += "<p>No figures.</p>\n";
+  }
+  for (const ConfusionMatrixFigure& f : report.confusion_matrices) {
+    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n" + charts->Add(ConfusionSpec(f), "confusion_matrix");
+  }
+  for (const LineChartFigure& f : report.line_charts) {
+    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n";
+    if (!f.published.empty()) b += "<p class=\"meta\">Dashed: the paper's curve.</p>\n";
+    b += charts->Add(LineSpec(f), "line_chart");
+  }
+  for (const BarChartFigure& f : report.bar_charts) {
+    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n";
+    if (!f.upper.empty()) b += "<p class=\"meta\">Bars: value; whisker: upper bound (e.g. p90).</p>\n";
+    b += charts->Add(BarSpec(f), "bar_chart");
+  }
+  for (const ImageFigure& f : report.images) {
+    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n<figure class=\"picture\"><img alt=\"" + H(f.id) +
+         "\" src=\"" + H(f.path) + "\">";
+    if (!f.caption.empty()) b += "<figcaption class=\"meta\">" + H(f.caption) + "</figcaption>";
+    b += "</figure>\n";
+  }
+  return b;
+}
+
+// Rows: counts per method and the failures.
+std::string RowsSection(const ExperimentReport& report) {
+  const RowCounts all = CountRows(report);
+  std::string b = "<h2 id=\"rows\">Rows</h2>\n<p>" + std::to_string(all.total) + " rows: " + std::to_string(all.ok) +
+                  " ok, " + (all.failed ? "<span class=\"bad\">" : "<span>") + std::to_string(all.failed) +
+                  " failed</span>, " + std::to_string(all.skipped) +
+                  " skipped. Per-sample values are in <a href=\"results.csv\">results.csv</a>.</p>\n";
+  std::map<std::string, RowCounts> by_method;
+  for (const ResultRow& r : report.rows) {
+    RowCounts& c = by_method[r.method];
+    ++c.total;
+    c.ok += r.status == RowStatus::kOk;
+    c.failed += r.status == RowStatus::kFailed;
+    c.skipped += r.status == RowStatus::kSkipped;
+  }
+  if (by_method.size() > 1) {
+    b += "<table>\n" + Th({"method", "rows", "ok", "failed", "skipped"});
+    for (const auto& [method, c] : by_method) {
+      b += "<tr><td>" + H(method) + "</td><td class=\"num\">" + std::to_string(c.total) + "</td><td class=\"num\">" +
+           std::to_string(c.ok) + "</td><td class=\"num\">" + std::to_string(c.failed) + "</td><td class=\"num\">" +
+           std::to_string(c.skipped) + "</td></tr>\n";
+    }
+    b += "</table>\n";
+  }
+  if (all.failed + all.skipped == 0) return b;
+  b += "<h3>Failed and skipped rows</h3>\n<table>\n" + Th({"trial", "method", "status", "message"});
+  size_t listed = 0;
+  for (const ResultRow& r : report.rows) {
+    if (r.status == RowStatus::kOk) continue;
+    if (listed++ == kMaxListedFailures) break;
+    b += "<tr><td><code>" + H(r.trial_id) + "</code></td><td>" + H(r.method) + "</td><td" +
+         (r.status == RowStatus::kFailed ? " class=\"bad\"" : "") + ">" + ToString(r.status) + "</td><td>" +
+         H(r.message) + "</td></tr>\n";
+  }
+  b += "</table>\n";
+  if (listed > kMaxListedFailures) {
+    b += "<p>Only the first " + std::to_string(kMaxListedFailures) + " are listed; see results.csv.</p>\n";
+  }
+  return b;
+}
+
 }  // namespace
 
 std::string RenderPage(const std::string& title, const std::string& body_html,
@@ -314,7 +492,13 @@ std::string RenderPage(const std::string& title, const std::string& body_html,
   s += body_html;
   if (!chart_specs.empty() && assets.available) {
     json specs = json::object();
-    for (const auto& [id, spec] : chart_specs) specs[id] = spec;
+    for (const auto& [id, spec] : chart_specs) {
+      specs[id] = spec;
+      // Axis, legend and text labels in people's numbers: 4 significant digits at most, no exponent
+      // (Vega's own tick labels of a narrow domain otherwise print "3.750000").
+      json& config = specs[id]["config"];
+      if (!config.contains("numberFormat")) config["numberFormat"] = ".4~r";
+    }
     s += "<script type=\"application/json\" id=\"pb-chart-specs\">" + JsonForScript(specs) + "</script>\n";
     s += "<!-- chart library: " + H(assets.versions) + " (inlined; see reports/assets) -->\n";
     s += "<script>" + ScriptSafe(assets.vega_js) + "\n</script>\n";
@@ -353,274 +537,23 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
   PB_RETURN_IF_ERROR(ValidateReportParts(report));
   PB_RETURN_IF_ERROR(ValidateRows(report.rows));
   const ChartAssets& assets = EmbeddedChartAssets();
+  const bool smoke = RunSizeOf(report) == "quick";
   ChartSet charts;
-  std::string b;
-  const std::string title = report.title.empty() ? report.id : report.title;
-  b += "<header>\n<h1>" + H(title) + "</h1>\n";
-  b += "<p class=\"meta\">Experiment <code>" + H(report.id) + "</code>";
-  if (!report.task_family.empty()) b += " &middot; task family " + H(report.task_family);
-  b += "</p>\n";
-  if (!report.citation.empty() || !report.source.empty()) {
-    b += "<p class=\"meta\">Reproduces " + H(report.source) + (report.source.empty() ? "" : " of ") +
-         H(report.citation) + "</p>\n";
-  }
-  b += "<p class=\"meta\">Built from <code>results.csv</code> sha256 <code>" + H(results_sha256) + "</code></p>\n";
-  b += "<nav><a href=\"#published\">Published vs ours</a><a href=\"#metrics\">Metrics</a>"
-       "<a href=\"#tables\">Tables</a><a href=\"#figures\">Figures</a><a href=\"#rows\">Rows</a>"
-       "<a href=\"#provenance\">Provenance</a></nav>\n</header>\n";
-
-  // Provenance warnings (e.g. "Debug build: timings are not representative", reliability.md G10).
-  const auto warnings = report.provenance->find("warnings");
-  if (warnings != report.provenance->end() && warnings->is_array() && !warnings->empty()) {
-    b += "<div class=\"note warn\"><b>Warnings</b><ul>";
-    for (const auto& w : *warnings) {
-      b += "<li>" + H(w.is_string() ? w.get<std::string>() : w.dump()) + "</li>";
-    }
-    b += "</ul></div>\n";
-  }
-  b += "<h2 id=\"stand-in\">Stand-in data</h2>\n<div class=\"note\">" +
-       (report.stand_in_note.empty() ? std::string("No note on how the data differs from the paper's.")
-                                     : H(report.stand_in_note)) +
-       "</div>\n";
+  std::string b = ReportHeader(report, results_sha256);
   if (!assets.available) b += ChartsMissingNote();
-
-  // Published vs ours.
-  b += "<h2 id=\"published\">Published vs ours</h2>\n";
-  if (report.comparisons.empty()) {
-    b += "<p>This experiment has no published values to compare with.</p>\n";
-  } else {
-    b += "<table>\n" + Th({"quantity", "paper", "ours", "difference (ours &minus; paper)", "relative", "unit", "note"});
-    for (const Comparison& c : report.comparisons) {
-      std::string diff = "&ndash;", rel = "&ndash;";
-      if (c.published && c.ours) {
-        const double d = *c.ours - *c.published;
-        diff = (d > 0 ? "+" : "") + N(d);
-        if (*c.published != 0 && std::isfinite(d)) {
-          const double r = 100.0 * d / std::fabs(*c.published);
-          rel = (r > 0 ? "+" : "") + FormatFixed(r, 1) + "%";
-        }
-      }
-      b += "<tr><td>" + H(c.quantity) + "</td><td class=\"num\">" + N(c.published) + "</td><td class=\"num\">" +
-           N(c.ours) + "</td><td class=\"num\">" + diff + "</td><td class=\"num\">" + rel + "</td><td>" +
-           H(c.unit) + "</td><td>" + H(c.note) + "</td></tr>\n";
-    }
-    b += "</table>\n";
-    for (auto& [unit, spec] : ComparisonSpecs(report.comparisons)) b += charts.Add(spec, "comparison");
-  }
-
-  // Claims of the paper and what our numbers say.
-  if (!report.claims.empty()) {
-    b +=
-        "<h2 id=\"claims\">Claims</h2>\n<table>\n" + Th({"claim", "verdict", "evidence", "deciding value", "interval"});
-    for (const Claim& c : report.claims) {
-      std::string interval = "&ndash;";
-      if (c.interval_low && c.interval_high) interval = "[" + N(c.interval_low) + ", " + N(c.interval_high) + "]";
-      b += "<tr><td>" + H(c.statement) + "</td><td class=\"verdict " + ToString(c.verdict) + "\">" +
-           ToString(c.verdict) + "</td><td>" + H(c.evidence) + "</td><td class=\"num\">" + N(c.deciding_value) +
-           (c.unit.empty() ? "" : " " + H(c.unit)) + "</td><td class=\"num\">" + interval + "</td></tr>\n";
-    }
-    b += "</table>\n";
-  }
-
-  // Metrics.
-  b += "<h2 id=\"metrics\">Metrics</h2>\n";
-  if (report.metrics.empty()) {
-    b += "<p>No metrics.</p>\n";
-  } else {
-    b += "<table>\n" + Th({"metric", "value", "better", "tolerance", "kind", "repeats", "p90 of repeats"});
-    for (const Metric& m : report.metrics) {
-      const double p90 = Percentile(m.repeats, 90.0);
-      b += "<tr><td>" + H(m.name) + "</td><td class=\"num\">" + N(m.value) + "</td><td>" +
-           (m.direction == Direction::kHigherIsBetter ? "higher" : "lower") + "</td><td class=\"num\">" +
-           N(m.tolerance) + (m.is_timing ? " (ratio gate)" : "") + "</td><td>" +
-           (m.is_timing ? "timing" : "accuracy") + "</td><td class=\"num\">" + std::to_string(m.repeats.size()) +
-           "</td><td class=\"num\">" + (m.repeats.empty() ? "&ndash;" : N(p90)) + "</td></tr>\n";
-    }
-    b += "</table>\n";
-  }
-
-  // Tables in the paper's layout.
-  b += "<h2 id=\"tables\">Tables</h2>\n";
-  if (report.tables.empty()) b += "<p>No tables.</p>\n";
-  for (const Table& t : report.tables) {
-    b += "<h3>" + H(t.title.empty() ? t.id : t.title) + " <small>(<a href=\"tables/" + H(t.id) +
-         ".csv\">tables/" + H(t.id) + ".csv</a>)</small></h3>\n<table>\n<tr>";
-    for (const auto& c : t.columns) b += "<th>" + H(c) + "</th>";
-    b += "</tr>\n";
-    for (const auto& row : t.rows) {
-      b += "<tr>";
-      for (const auto& cell : row) {
-        b += (ParseNumber(cell) ? "<td class=\"num\">" : "<td>") + H(cell) + "</td>";
-      }
-      b += "</tr>\n";
-    }
-    b += "</table>\n";
-  }
-
-  // Figures.
-  b += "<h2 id=\"figures\">Figures</h2>\n";
-  if (report.confusion_matrices.empty() && report.line_charts.empty() && report.bar_charts.empty() &&
-      report.images.empty()) {
-    b += "<p>No figures.</p>\n";
-  }
-  for (const ConfusionMatrixFigure& f : report.confusion_matrices) {
-    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n" + charts.Add(ConfusionSpec(f), "confusion_matrix");
-  }
-  for (const LineChartFigure& f : report.line_charts) {
-    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n";
-    if (!f.published.empty()) b += "<p class=\"meta\">Dashed: the paper's curve.</p>\n";
-    b += charts.Add(LineSpec(f), "line_chart");
-  }
-  for (const BarChartFigure& f : report.bar_charts) {
-    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n";
-    if (!f.upper.empty()) b += "<p class=\"meta\">Bars: value; whisker: upper bound (e.g. p90).</p>\n";
-    b += charts.Add(BarSpec(f), "bar_chart");
-  }
-  for (const ImageFigure& f : report.images) {
-    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n<figure class=\"picture\"><img alt=\"" + H(f.id) +
-         "\" src=\"" + H(f.path) + "\">";
-    if (!f.caption.empty()) b += "<figcaption class=\"meta\">" + H(f.caption) + "</figcaption>";
-    b += "</figure>\n";
-  }
-
-  // Rows: counts per method and the failures.
-  const RowCounts all = CountRows(report);
-  b += "<h2 id=\"rows\">Rows</h2>\n<p>" + std::to_string(all.total) + " rows: " + std::to_string(all.ok) +
-       " ok, " + (all.failed ? "<span class=\"bad\">" : "<span>") + std::to_string(all.failed) +
-       " failed</span>, " + std::to_string(all.skipped) +
-       " skipped. Per-sample values are in <a href=\"results.csv\">results.csv</a>.</p>\n";
-  {
-    std::map<std::string, RowCounts> by_method;
-    for (const ResultRow& r : report.rows) {
-      RowCounts& c = by_method[r.method];
-      ++c.total;
-      c.ok += r.status == RowStatus::kOk;
-      c.failed += r.status == RowStatus::kFailed;
-      c.skipped += r.status == RowStatus::kSkipped;
-    }
-    if (by_method.size() > 1) {
-      b += "<table>\n" + Th({"method", "rows", "ok", "failed", "skipped"});
-      for (const auto& [method, c] : by_method) {
-        b += "<tr><td>" + H(method) + "</td><td class=\"num\">" + std::to_string(c.total) +
-             "</td><td class=\"num\">" + std::to_string(c.ok) + "</td><td class=\"num\">" +
-             std::to_string(c.failed) + "</td><td class=\"num\">" + std::to_string(c.skipped) + "</td></tr>\n";
-      }
-      b += "</table>\n";
-    }
-  }
-  if (all.failed + all.skipped > 0) {
-    b += "<h3>Failed and skipped rows</h3>\n<table>\n" + Th({"trial", "method", "status", "message"});
-    size_t listed = 0;
-    for (const ResultRow& r : report.rows) {
-      if (r.status == RowStatus::kOk) continue;
-      if (listed++ == kMaxListedFailures) break;
-      b += "<tr><td><code>" + H(r.trial_id) + "</code></td><td>" + H(r.method) + "</td><td" +
-           (r.status == RowStatus::kFailed ? " class=\"bad\"" : "") + ">" + ToString(r.status) + "</td><td>" +
-           H(r.message) + "</td></tr>\n";
-    }
-    b += "</table>\n";
-    if (listed > kMaxListedFailures) {
-      b += "<p>Only the first " + std::to_string(kMaxListedFailures) + " are listed; see results.csv.</p>\n";
-    }
-  }
-
+  b += PublishedSection(report.comparisons, smoke, &charts);
+  b += ClaimsSection(report.claims, smoke);
+  b += MetricsSection(report.metrics);
+  b += TablesSection(report.tables);
+  b += FiguresSection(report, &charts);
+  b += RowsSection(report);
   b += ArtifactLinks(report);
-  b += "<h2 id=\"provenance\">Provenance</h2>\n" + ProvenanceBlock(*report.provenance);
+  b += "<h2 id=\"provenance\">Provenance</h2>\n<details class=\"raw\" open><summary>Recorded as written to "
+       "<code>summary.json</code> (full precision)</summary>\n" +
+       ProvenanceBlock(*report.provenance) + "</details>\n";
   b += "<p class=\"meta\">Chart library: " + H(assets.versions) + ".</p>\n";
+  const std::string title = report.title.empty() ? report.id : report.title;
   return RenderPage(title + " | perceptbench", b, charts.specs());
-}
-
-Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports,
-                                    const std::vector<HistoryRow>& history, const IndexOptions& options) {
-  ChartSet charts;
-  std::string b = "<h1>" + H(options.title) + "</h1>\n";
-  b += "<p class=\"meta\">" + std::to_string(reports.size()) + " experiment" + (reports.size() == 1 ? "" : "s") +
-       ".</p>\n";
-  if (!EmbeddedChartAssets().available && !history.empty()) b += ChartsMissingNote();
-  std::vector<const ExperimentReport*> sorted;
-  for (const ExperimentReport& r : reports) sorted.push_back(&r);
-  std::stable_sort(sorted.begin(), sorted.end(),
-                   [](const ExperimentReport* a, const ExperimentReport* b) { return a->id < b->id; });
-  b += "<table>\n" + Th({"experiment", "reproduces", "task family", "headline numbers", "rows", "failed"});
-  for (const ExperimentReport* r : sorted) {
-    auto link = options.links.find(r->id);
-    const std::string href = link != options.links.end() ? link->second : r->id + "/report.html";
-    std::string headline;
-    int shown = 0;
-    for (const Comparison& c : r->comparisons) {
-      if (shown >= options.max_headline_numbers) break;
-      if (!c.ours) continue;
-      headline += (shown ? "<br>" : "") + H(c.quantity) + ": <b>" + N(c.ours) + "</b>" +
-                  (c.published ? " (paper " + N(c.published) + ")" : "") + (c.unit.empty() ? "" : " " + H(c.unit));
-      ++shown;
-    }
-    for (const Metric& m : r->metrics) {
-      if (shown >= options.max_headline_numbers) break;
-      if (m.is_timing || !r->comparisons.empty()) continue;
-      headline += (shown ? "<br>" : "") + H(m.name) + ": <b>" + N(m.value) + "</b>";
-      ++shown;
-    }
-    const RowCounts c = CountRows(*r);
-    b += "<tr><td><a href=\"" + H(href) + "\">" + H(r->id) + "</a><br><small>" + H(r->title) + "</small></td><td>" +
-         H(r->source) + (r->source.empty() ? "" : ", ") + H(r->citation) + "</td><td>" + H(r->task_family) +
-         "</td><td>" + (headline.empty() ? "&ndash;" : headline) + "</td><td class=\"num\">" +
-         std::to_string(c.total) + "</td><td class=\"num\">" +
-         (c.failed ? "<span class=\"bad\">" + std::to_string(c.failed) + "</span>" : "0") + "</td></tr>\n";
-  }
-  b += "</table>\n";
-
-  if (!history.empty()) {
-    b += "<h2 id=\"history\">Nightly history</h2>\n";
-    std::map<std::string, std::set<std::string>> metrics_of;  // experiment -> non-timing metric names
-    std::set<std::string> timing;
-    for (const ExperimentReport& r : reports) {
-      for (const Metric& m : r.metrics) {
-        if (m.is_timing) timing.insert(r.id + "\n" + m.name);
-      }
-    }
-    for (const HistoryRow& h : history) {
-      if (timing.count(h.experiment + "\n" + h.metric)) continue;
-      auto& names = metrics_of[h.experiment];
-      if (names.count(h.metric) || static_cast<int>(names.size()) < options.max_history_metrics) {
-        names.insert(h.metric);
-      }
-    }
-    for (const auto& [experiment, names] : metrics_of) {
-      json values = json::array();
-      for (const HistoryRow& h : history) {
-        if (h.experiment != experiment || !names.count(h.metric) || !std::isfinite(h.value)) continue;
-        values.push_back({{"date", h.date}, {"commit", h.commit}, {"metric", h.metric}, {"value", h.value}});
-      }
-      if (values.empty()) continue;
-      // One panel per metric with its own y scale (accuracy and errors in mm do not share an axis).
-      json spec = {{"title", experiment},
-                   {"data", {{"values", values}}},
-                   {"facet", {{"row", {{"field", "metric"}, {"type", "nominal"}, {"title", nullptr},
-                                       {"header", {{"labelAngle", 0}, {"labelAlign", "left"}}}}}}},
-                   {"resolve", {{"scale", {{"y", "independent"}}}}},
-                   {"spec",
-                    {{"width", 560},
-                     {"height", 90},
-                     {"mark", {{"type", "line"}, {"point", true}}},
-                     {"encoding",
-                      {{"x", {{"field", "date"}, {"type", "ordinal"}, {"title", "night"}, {"sort", "ascending"}}},
-                       {"y", {{"field", "value"}, {"type", "quantitative"}, {"scale", {{"zero", false}}},
-                              {"title", nullptr}}},
-                       {"tooltip",
-                        {{{"field", "date"}, {"type", "ordinal"}},
-                         {{"field", "commit"}, {"type", "nominal"}},
-                         {{"field", "metric"}, {"type", "nominal"}},
-                         {{"field", "value"}, {"type", "quantitative"}}}}}}}}};
-      b += charts.Add(spec, "history");
-    }
-  }
-  return RenderPage(options.title, b, charts.specs());
-}
-
-Status WriteIndexHtml(const std::string& out_dir, const std::vector<ExperimentReport>& reports,
-                      const std::vector<HistoryRow>& history, const IndexOptions& options) {
-  PB_ASSIGN_OR_RETURN(std::string html, RenderIndexHtml(reports, history, options));
-  return AtomicWriteText(out_dir + "/index.html", html);
 }
 
 }  // namespace perceptbench::reports

@@ -18,7 +18,10 @@
 namespace perceptbench::reports {
 
 /// The report.html text. `results_sha256` is the hash of the results.csv it was built from (shown in
-/// the page, reliability.md G12). A provenance member "warnings" (array of strings, e.g. a Debug-build
+/// the page, reliability.md G12). A banner states the run size (RunSizeOf); in a quick run the
+/// published-vs-ours and claim rows are greyed and labelled "smoke configuration, not comparable".
+/// Numbers are for people (FormatForPeople, with units); results.csv, tables/*.csv and summary.json
+/// keep full precision. A provenance member "warnings" (array of strings, e.g. a Debug-build
 /// warning) is shown at the top of the page; all other provenance is listed as a key/value table.
 Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::string& results_sha256);
 
@@ -32,9 +35,12 @@ struct IndexOptions {
   int max_history_metrics = 8;
 };
 
-/// The index.html text: every experiment with its headline numbers (published vs ours where the report
-/// has comparisons, else its first non-timing metrics), row counts and a link; plus one nightly
-/// history chart per experiment when `history` is non-empty.
+/// The index.html text, a dashboard (reports/index_html.cpp): a summary line (tables, papers, sizes,
+/// claims by verdict, failed rows, run time), the run size's banner, then one table per paper (the id's
+/// first part) with a row per experiment: its size, the paper-vs-ours differences of its headline
+/// numbers (not in a quick run: "smoke configuration, not comparable"; its first non-timing metrics
+/// where it has no published values), each claim's verdict with its deciding value and interval, run
+/// time, rows and failed rows; plus one nightly history chart per experiment when `history` is non-empty.
 Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports,
                                     const std::vector<HistoryRow>& history, const IndexOptions& options = {});
 /// Writes <out_dir>/index.html atomically.

@@ -1,5 +1,9 @@
 #include "reports/result_model.h"
 
+#include <cstdio>
+#include <ctime>
+#include <nlohmann/json.hpp>
+
 namespace perceptbench::reports {
 
 const char* ToString(RowStatus s) {
@@ -66,6 +70,50 @@ RowCounts CountRows(const ExperimentReport& report) {
     c.skipped += r.status == RowStatus::kSkipped;
   }
   return c;
+}
+
+namespace {
+
+// provenance.run, or null when the report has none.
+const nlohmann::json* RunProvenance(const ExperimentReport& report) {
+  const nlohmann::json& p = *report.provenance;
+  if (!p.is_object()) return nullptr;
+  auto run = p.find("run");
+  return run != p.end() && run->is_object() ? &*run : nullptr;
+}
+
+// Seconds since 1970 of "YYYY-MM-DDTHH:MM:SSZ" (what provenance records), or nullopt.
+std::optional<double> ParseUtcSeconds(const nlohmann::json& value) {
+  if (!value.is_string()) return std::nullopt;
+  std::tm tm{};
+  char zone = 0;
+  if (std::sscanf(value.get<std::string>().c_str(), "%4d-%2d-%2dT%2d:%2d:%2d%c", &tm.tm_year, &tm.tm_mon, &tm.tm_mday,
+                  &tm.tm_hour, &tm.tm_min, &tm.tm_sec, &zone) != 7 || zone != 'Z') {
+    return std::nullopt;
+  }
+  tm.tm_year -= 1900;
+  tm.tm_mon -= 1;
+  return static_cast<double>(timegm(&tm));
+}
+
+}  // namespace
+
+std::string RunSizeOf(const ExperimentReport& report) {
+  const nlohmann::json* run = RunProvenance(report);
+  if (!run) return "";
+  if (auto size = run->find("size"); size != run->end() && size->is_string()) return size->get<std::string>();
+  if (auto quick = run->find("quick"); quick != run->end() && quick->is_boolean()) {
+    return quick->get<bool>() ? "quick" : "full";
+  }
+  return "";
+}
+
+std::optional<double> RunSecondsOf(const ExperimentReport& report) {
+  const nlohmann::json* run = RunProvenance(report);
+  if (!run || !run->contains("started_utc") || !run->contains("finished_utc")) return std::nullopt;
+  const auto start = ParseUtcSeconds(run->at("started_utc")), end = ParseUtcSeconds(run->at("finished_utc"));
+  if (!start || !end || *end < *start) return std::nullopt;
+  return *end - *start;
 }
 
 }  // namespace perceptbench::reports

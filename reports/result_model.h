@@ -141,4 +141,12 @@ struct ExperimentReport {
 /// Counts of `rows`; when `rows` is empty and summary_row_counts is set, those instead.
 RowCounts CountRows(const ExperimentReport& report);
 
+/// The size the experiment ran at (perceptbench run --size): provenance run.size ("quick", "default",
+/// "full"), or "quick" / "full" from run.quick where a summary predates named sizes; "" when neither
+/// is recorded.
+std::string RunSizeOf(const ExperimentReport& report);
+/// Wall time of the run in seconds, from provenance run.started_utc and run.finished_utc (ISO 8601,
+/// whole seconds); nullopt when either is missing or unreadable.
+std::optional<double> RunSecondsOf(const ExperimentReport& report);
+
 }  // namespace perceptbench::reports

@@ -64,6 +64,23 @@ std::string FormatGeneralC(double v, int significant) {
   return std::string(buf, r.ptr);
 }
 
+std::string FormatForPeople(double v) {
+  if (auto s = NonFinite(v)) return *s;
+  if (v == 0.0) return "0";
+  if (std::fabs(v) < 1e4 && v == std::round(v)) return FormatFixed(v, 0);
+  // Rounded to three significant digits: `scale` is the place value of the third digit.
+  const int third_digit = static_cast<int>(std::floor(std::log10(std::fabs(v)))) - 2;
+  const double scale = std::pow(10.0, third_digit);
+  const double rounded = std::round(v / scale) * scale;
+  if (std::fabs(rounded) >= 1e6 || std::fabs(rounded) < 1e-3) return FormatGeneralC(v, 3);
+  std::string s = FormatFixed(rounded, std::max(0, -third_digit));
+  if (s.find('.') != std::string::npos) {
+    s.erase(s.find_last_not_of('0') + 1);
+    if (s.back() == '.') s.pop_back();
+  }
+  return s == "-0" ? "0" : s;
+}
+
 double CanonicalNumber(double v) {
   if (!std::isfinite(v)) return v;
   return *ParseNumber(FormatNumber(v));

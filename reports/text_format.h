@@ -30,6 +30,11 @@ std::string FormatFixedC(double v, int decimals);
 /// Exactly what "%.*g" prints in the C locale ("%g" for the default 6 significant digits): 0.25, 1e-05,
 /// 1.23457e+06, "-0", "nan"/"-nan", "inf"/"-inf". significant in [1, 17] (0 means 1, as in printf).
 std::string FormatGeneralC(double v, int significant = 6);
+/// A number for people (HTML pages; CSV and JSON keep FormatNumber's precision): three significant
+/// digits, plain notation from 0.001 to 10^6 ("0.0945", "8.57", "12.3", "1230"), whole numbers below
+/// 10^4 in full (counts such as 1512 views), "1.23e+06" / "4.5e-05" outside, "-0" as "0", and
+/// "nan" / "inf" / "-inf".
+std::string FormatForPeople(double v);
 /// The double FormatNumber(v) denotes: what a writer stores so the JSON matches the CSV.
 double CanonicalNumber(double v);
 /// Parses a whole string as a number ("0.5", "-1e-3", "nan", "inf", "-inf"); nullopt on any junk,

@@ -60,6 +60,39 @@ TEST(ReportHtmlTest, HasEverySection) {
   EXPECT_EQ(before_scripts.find("://"), std::string::npos);
 }
 
+TEST(ReportHtmlTest, NumbersForPeopleWithUnitsAndIntervals) {
+  auto html = RenderReportHtml(FullReport(), "cafe");
+  ASSERT_TRUE(html.ok());
+  for (const char* s : {"<b>Size: default</b>", "data-size=\"default\"", ">0.833</td>",  // accuracy 0.8333333333
+                        ">3.75\u00b0</td>", ">5.75 ms</td>", ">91.5 %</td>", ">-3.5 %</td>", ">-3.68 %</td>",
+                        ">+16.1 points</td>", ">[1.23, 30.1] points</td>", ">confirmed</td>", ">refuted</td>",
+                        ">inconclusive</td>", "<details class=\"raw\""}) {
+    EXPECT_NE(html->find(s), std::string::npos) << s;
+  }
+  EXPECT_EQ(html->find(">0.8333333333"), std::string::npos);  // (chart data keep full precision)
+  EXPECT_EQ(html->find("16.129"), std::string::npos);
+  EXPECT_EQ(html->find("smoke configuration"), std::string::npos);  // not a quick run
+}
+
+TEST(ReportHtmlTest, QuickRunGreysPublishedRowsAndDrawsNoComparisonChart) {
+  ExperimentReport r = FullReport();
+  (*r.provenance)["run"]["size"] = "quick";
+  auto html = RenderReportHtml(r, "cafe");
+  ASSERT_TRUE(html.ok());
+  EXPECT_NE(html->find("<b>Size: quick</b>"), std::string::npos);
+  EXPECT_NE(html->find("<table class=\"published smoke\">"), std::string::npos);
+  EXPECT_EQ(Count(*html, "<tr class=\"smoke\"><td>Table II"), r.comparisons.size());
+  EXPECT_GE(Count(*html, "smoke configuration, not comparable"), r.comparisons.size());
+  EXPECT_EQ(html->find(">-3.5 %</td>"), std::string::npos);  // no difference shown
+  EXPECT_EQ(Count(*html, "data-chart=\"comparison\""), 0u);
+  // A summary from before sizes had names: run.quick.
+  EXPECT_EQ(RunSizeOf(TinyReport()), "quick");
+  ExperimentReport unknown = TinyReport();
+  unknown.provenance->erase("run");
+  EXPECT_EQ(RunSizeOf(unknown), "");
+  EXPECT_NE(RenderReportHtml(unknown, "h")->find("<b>Size: unknown</b>"), std::string::npos);
+}
+
 TEST(ReportHtmlTest, ChartLibraryIsEmbedded) {
   const ChartAssets& a = EmbeddedChartAssets();
   if (!a.available) GTEST_SKIP() << "chart library not embedded (npm ci in reports/assets, then rebuild)";
@@ -67,7 +100,7 @@ TEST(ReportHtmlTest, ChartLibraryIsEmbedded) {
   EXPECT_GT(a.vega_lite_js.size(), 50000u);
   EXPECT_GT(a.vega_embed_js.size(), 10000u);
   EXPECT_NE(std::string(a.versions).find("vega-lite 6.5.0"), std::string::npos);
-  auto html = RenderReportHtml(TinyReport(), "h");
+  auto html = RenderReportHtml(FullReport(), "h");
   ASSERT_TRUE(html.ok());
   EXPECT_NE(html->find(std::string(a.vega_embed_js.substr(0, 200))), std::string::npos);
   EXPECT_EQ(html->find("sourceMappingURL"), std::string::npos);
@@ -100,9 +133,44 @@ TEST(IndexHtmlTest, ListsExperimentsWithLinksAndHistory) {
   EXPECT_NE(html->find("href=\"sample_all_figures/report.html\""), std::string::npos);
   EXPECT_NE(html->find("href=\"b&lt;script&gt;/report.html\""), std::string::npos);
   EXPECT_EQ(html->find("b<script>"), std::string::npos);
-  EXPECT_NE(html->find("Table II, box, recognition rate: <b>91.5</b> (paper 95) %"), std::string::npos);
+  EXPECT_NE(html->find("Table II, box, recognition rate: <b>91.5 %</b> (paper 95 %, -3.5 %)"), std::string::npos)
+      << *html;
   EXPECT_EQ(Count(*html, "data-chart=\"history\""), 2u);  // one per experiment in the history
   EXPECT_LT(html->find("b&lt;script&gt;"), html->find(">sample_all_figures<"));  // sorted by id
+}
+
+TEST(IndexHtmlTest, DashboardGroupsByPaperWithSummaryVerdictsAndRunTime) {
+  ExperimentReport a = FullReport(), b = TinyReport(), c = FullReport();
+  a.id = "p01_table2";
+  c.id = "p01_fig5";
+  b.id = "p03_field";
+  (*b.provenance)["run"] = {{"size", "default"}};
+  auto html = RenderIndexHtml({a, b, c}, {});
+  ASSERT_TRUE(html.ok());
+  EXPECT_NE(html->find("3 tables from 2 papers at size default; 6 claims: 2 confirmed, 2 refuted, 2 inconclusive; "
+                       "<span class=\"bad\">3 failed rows</span>; run time 4 min 10 s."),
+            std::string::npos)
+      << *html;
+  EXPECT_EQ(Count(*html, "<table class=\"dashboard\">"), 2u);  // p01, p03
+  EXPECT_LT(html->find("id=\"paper-p01\""), html->find("id=\"paper-p03\""));
+  EXPECT_LT(html->find("<code>p01_fig5</code>"), html->find("<code>p01_table2</code>"));
+  EXPECT_NE(html->find("data-verdict=\"confirmed\">confirmed</span> cvfh_beats_vfh: +16.1 points [1.23, 30.1]"),
+            std::string::npos);
+  EXPECT_NE(html->find("<td class=\"num\">2 min 05 s</td>"), std::string::npos);
+  EXPECT_NE(html->find("<b>Size: default</b>"), std::string::npos);
+  EXPECT_EQ(html->find("smoke configuration"), std::string::npos);
+}
+
+TEST(IndexHtmlTest, QuickRunsAreNotHeadlined) {
+  ExperimentReport a = FullReport();
+  (*a.provenance)["run"]["size"] = "quick";
+  auto html = RenderIndexHtml({a}, {});
+  ASSERT_TRUE(html.ok());
+  EXPECT_NE(html->find("at size quick;"), std::string::npos);
+  EXPECT_NE(html->find("<b>Size: quick</b>"), std::string::npos);
+  EXPECT_NE(html->find("<tr class=\"smoke\">"), std::string::npos);
+  EXPECT_NE(html->find("<span class=\"smoke-label\">smoke configuration, not comparable</span>"), std::string::npos);
+  EXPECT_EQ(html->find("91.5"), std::string::npos);
 }
 
 TEST(IndexHtmlTest, RowCountsFromSummaryWhenRowsAreNotRead) {

@@ -41,9 +41,24 @@ ExperimentReport TinyReport() {
   r.comparisons = {{"Table I, accuracy", 0.9, 0.5, "", "stand-in data"},
                    {"Table I, recall", std::nullopt, 0.25, "", ""}};
   r.tables = {{"table_1", "Table I", {"method", "accuracy"}, {{"cvfh", "0.5"}, {"vfh", ""}}}};
-  *r.provenance = {{"git", {{"commit", "abc123"}, {"dirty", false}}}, {"seed", 7}};
+  *r.provenance = {{"git", {{"commit", "abc123"}, {"dirty", false}}}, {"seed", 7}, {"run", {{"quick", true}}}};
   return r;
 }
+
+namespace {
+
+// A confirmed, a refuted and an inconclusive claim (numbers with more digits than a page shows).
+std::vector<Claim> SampleClaims() {
+  return {{"cvfh_beats_vfh", "Sec. V: CVFH recognises more objects than VFH (26 vs 21 of 31)",
+               ClaimVerdict::kConfirmed, "CVFH 26/31 vs VFH 21/31: +16.1 points", 16.129032258, 1.2345678,
+               30.1234567, "points"},
+              {"esf_beats_cvfh", "Sec. V: ESF recognises more objects than CVFH", ClaimVerdict::kRefuted,
+               "ESF 6/31 vs CVFH 26/31: -64.5 points", -64.516129032, -78.0123456, -44.4444444, "points"},
+              {"mug_handle", "Sec. VI: the handle decides the mug's pose", ClaimVerdict::kInconclusive,
+               "metric 'handle_hits' missing (failed rows)", std::nullopt, std::nullopt, std::nullopt, ""}};
+}
+
+}  // namespace
 
 ExperimentReport FullReport() {
   ExperimentReport r;
@@ -118,7 +133,10 @@ ExperimentReport FullReport() {
                   {"seeds", {7, 8}},
                   {"config_hash", "feedbeef"},
                   {"command_line", {"perceptbench", "run", "sample"}},
+                  {"run", {{"size", "default"}, {"started_utc", "2026-01-01T10:00:00Z"},
+                           {"finished_utc", "2026-01-01T10:02:05Z"}, {"peak_memory_mib", 413.12890625}}},
                   {"warnings", {"Debug build <test>: timings are not representative"}}};
+  r.claims = SampleClaims();
   return r;
 }
 

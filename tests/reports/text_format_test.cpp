@@ -36,6 +36,27 @@ TEST(FormatNumberTest, StableThroughParse) {
   }
 }
 
+TEST(FormatForPeopleTest, ThreeSignificantDigitsPlainWherePossible) {
+  EXPECT_EQ(FormatForPeople(0.09453120573), "0.0945");  // issue 16's examples
+  EXPECT_EQ(FormatForPeople(8.568215167), "8.57");
+  EXPECT_EQ(FormatForPeople(12.34), "12.3");
+  EXPECT_EQ(FormatForPeople(-12.34), "-12.3");
+  EXPECT_EQ(FormatForPeople(0.5), "0.5");       // no trailing zeros
+  EXPECT_EQ(FormatForPeople(0.99996), "1");
+  EXPECT_EQ(FormatForPeople(999.96), "1000");
+  EXPECT_EQ(FormatForPeople(1234.5), "1230");
+  EXPECT_EQ(FormatForPeople(19124.0), "19100");
+  EXPECT_EQ(FormatForPeople(1512.0), "1512");  // whole numbers below 10^4: counts, in full
+  EXPECT_EQ(FormatForPeople(31.0), "31");
+  EXPECT_EQ(FormatForPeople(0.0012345), "0.00123");
+  EXPECT_EQ(FormatForPeople(4.5e-5), "4.5e-05");
+  EXPECT_EQ(FormatForPeople(1.2345e7), "1.23e+07");
+  EXPECT_EQ(FormatForPeople(-0.0), "0");
+  EXPECT_EQ(FormatForPeople(-0.00001), "-1e-05");
+  EXPECT_EQ(FormatForPeople(std::nan("")), "nan");
+  EXPECT_EQ(FormatForPeople(-INFINITY), "-inf");
+}
+
 TEST(FormatFixedTest, Decimals) {
   EXPECT_EQ(FormatFixed(12.34567, 3), "12.346");
   EXPECT_EQ(FormatFixed(1000.0, 3), "1000.000");
