@@ -12,8 +12,9 @@ gtest_discover_tests(reports_test DISCOVERY_TIMEOUT 120)
 
 # Headless-browser check of generated reports: write_sample_report writes a report with every figure
 # type, an index with history and a compare.html; check_report_in_browser.js opens them in Debian's
-# chromium through playwright-core (reports/assets devDependency) and fails on any console/page error
-# or a chart container without a rendered <svg>/<canvas>. Exit code 77 = skipped (no node/chromium/
+# chromium through playwright-core (reports/assets devDependency) and fails on any console/page error,
+# a chart container without a rendered <svg>/<canvas>, a report or index without its size banner or
+# verdicts, a quick run's published rows not greyed, or a number with more than four significant digits. Exit code 77 = skipped (no node/chromium/
 # playwright-core).
 add_executable(write_sample_report write_sample_report.cpp sample_report.cpp)
 target_link_libraries(write_sample_report PRIVATE pb_reports)
@@ -32,6 +33,7 @@ if(PB_NODE_EXECUTABLE)
                    --assets ${PB_CHART_ASSETS_DIR}
                    --chromium ${_pb_chromium}
                    ${PB_SAMPLE_REPORT_DIR}/sample_all_figures/report.html
+                   ${PB_SAMPLE_REPORT_DIR}/sample_quick/report.html
                    ${PB_SAMPLE_REPORT_DIR}/index.html
                    ${PB_SAMPLE_REPORT_DIR}/compare.html)
 else()

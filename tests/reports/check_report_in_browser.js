@@ -1,7 +1,11 @@
 #!/usr/bin/env node
 // Opens generated perceptbench pages in headless Chromium (Debian `chromium`) through playwright-core
 // and fails when a page logs a console error, throws, tries the network, or leaves a chart container
-// (<div data-chart>) without a rendered <svg> or <canvas>.
+// (<div data-chart>) without a rendered <svg> or <canvas>. A report.html or index.html must also state
+// the run size in a banner (.size-banner[data-size]), show a verdict for every claim (report: a Claims
+// table with a "verdict" column; index: a "claims" column of verdict badges), grey and label every
+// published-vs-ours row of a quick run, and print no number with more than four significant digits
+// outside the raw records (<code>, <pre>, .raw: provenance, hashes, ids).
 //
 // Usage: node check_report_in_browser.js [--assets DIR] [--chromium PATH] PAGE.html...
 //   --assets    folder holding node_modules/playwright-core (default: reports/assets of this checkout)
@@ -61,6 +65,10 @@ async function checkPage(context, file) {
     });
     return { state: document.body.getAttribute('data-charts'), charts };
   });
+  const base = path.basename(file);
+  if (base === 'report.html' || base === 'index.html') {
+    for (const msg of await checkForPeople(page, base === 'index.html')) problems.push(msg);
+  }
   if (result.state === 'unavailable') {
     problems.push('the chart library was not embedded in pb_reports (npm ci in reports/assets, then rebuild)');
   } else if (result.state !== 'done') {
@@ -73,6 +81,66 @@ async function checkPage(context, file) {
   }
   await page.close();
   return { problems, charts: result.charts.length };
+}
+
+// Significant digits of a number as printed: leading zeros never count, trailing zeros of a whole
+// number neither ("19100" has 3).
+function significantDigits(text) {
+  const mantissa = text.replace(/^[-+\u2212]/, '').replace(/e[-+]?\d+$/i, '');
+  let digits = mantissa.replace('.', '').replace(/^0+/, '');
+  if (!mantissa.includes('.')) digits = digits.replace(/0+$/, '');
+  return digits.length;
+}
+
+// The size banner, the verdicts, quick runs' greyed rows and numbers for people (see the header).
+async function checkForPeople(page, isIndex) {
+  const found = await page.evaluate((isIndex) => {
+    const skip = 'script, style, code, pre, .raw';
+    const numbers = [];
+    const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+      if (n.parentElement && n.parentElement.closest(skip)) continue;
+      // A number not glued to letters or other digits (ids such as "view=17" or "e001" are not numbers).
+      const re = /(?<![\w.])[-+\u2212]?\d+(?:\.\d+)?(?:e[-+]?\d+)?(?![\w.])/gi;
+      for (const m of n.textContent.matchAll(re)) numbers.push(m[0]);
+    }
+    const banner = document.querySelector('.size-banner[data-size]');
+    const size = banner ? banner.getAttribute('data-size') : null;
+    let verdicts = [];
+    let verdictColumn = false;
+    if (isIndex) {
+      verdictColumn = Array.from(document.querySelectorAll('table.dashboard th'))
+                          .some((th) => th.textContent.startsWith('claims'));
+      verdicts = Array.from(document.querySelectorAll('[data-verdict]')).map((e) => e.textContent);
+    } else {
+      const table = document.querySelector('table.claims');
+      if (table) {
+        const heads = Array.from(table.querySelectorAll('th')).map((th) => th.textContent);
+        const col = heads.indexOf('verdict');
+        verdictColumn = col >= 0;
+        verdicts = Array.from(table.querySelectorAll('tr')).slice(1).map((tr) => tr.children[col].textContent);
+      }
+    }
+    const published = Array.from(document.querySelectorAll('table.published tr')).slice(1);
+    const ungreyed = published.filter((tr) => !tr.classList.contains('smoke') ||
+                                              !tr.textContent.includes('smoke configuration, not comparable')).length;
+    const smokeRows = document.querySelectorAll('tr.smoke').length;
+    return { numbers, size, verdictColumn, verdicts, published: published.length, ungreyed, smokeRows };
+  }, isIndex);
+  const problems = [];
+  if (!found.size) problems.push('no size banner (.size-banner[data-size])');
+  if (!found.verdictColumn) problems.push('no verdict column');
+  for (const v of found.verdicts) {
+    if (!['confirmed', 'refuted', 'inconclusive'].includes(v)) problems.push(`verdict "${v}" is not one of confirmed/refuted/inconclusive`);
+  }
+  if (found.verdictColumn && found.verdicts.length === 0) problems.push('the verdict column is empty');
+  if (found.size === 'quick') {
+    if (!isIndex && found.ungreyed > 0) problems.push(`${found.ungreyed} published-vs-ours row(s) of a quick run not greyed and labelled`);
+    if (isIndex && found.smokeRows === 0) problems.push('a quick run\'s rows are not greyed in the index');
+  }
+  const long = found.numbers.filter((n) => significantDigits(n) > 4);
+  if (long.length) problems.push(`${long.length} number(s) with more than four significant digits, e.g. ${long.slice(0, 5).join(', ')}`);
+  return problems;
 }
 
 async function main() {

@@ -1,6 +1,7 @@
 // Writes sample outputs with every figure type for the headless-browser check:
 //   <dir>/sample_all_figures/{report.html,summary.json,results.csv,tables/*}   (testing::FullReport)
 //   <dir>/tiny/...                                                             (testing::TinyReport)
+//   <dir>/sample_quick/...        (FullReport as a quick run: greyed published-vs-ours rows)
 //   <dir>/index.html  (both, with a three-night history chart)
 //   <dir>/compare.html (a planted regression)
 // Usage: write_sample_report DIR      |   write_sample_report --skip MESSAGE  (prints, exits 77)
@@ -28,7 +29,10 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1];
   const ExperimentReport full = testing::FullReport();
   const ExperimentReport tiny = testing::TinyReport();
-  for (const auto* r : {&full, &tiny}) {
+  ExperimentReport quick = testing::FullReport();
+  quick.id = "sample_quick";
+  (*quick.provenance)["run"]["size"] = "quick";
+  for (const ExperimentReport* r : {&full, &tiny, static_cast<const ExperimentReport*>(&quick)}) {
     auto w = WriteExperimentReport(dir + "/" + r->id, *r);
     if (!w.ok()) {
       std::fprintf(stderr, "%s\n", w.status().message().c_str());
@@ -43,7 +47,7 @@ int main(int argc, char** argv) {
     auto rows = HistoryRowsFromReports({f, t}, "2026-01-0" + std::to_string(night + 1), "commit" + std::to_string(night));
     history.insert(history.end(), rows.begin(), rows.end());
   }
-  perceptbench::Status s = WriteIndexHtml(dir, {full, tiny}, history);
+  perceptbench::Status s = WriteIndexHtml(dir, {full, tiny, quick}, history);
   if (!s.ok()) {
     std::fprintf(stderr, "%s\n", s.message().c_str());
     return 1;
