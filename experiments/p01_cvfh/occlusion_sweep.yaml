@@ -60,3 +60,5 @@ quick:
   train_views: {level: 0}
   camera: {width: 320, height: 240}
   segmentation: {min_cluster_points: 40}
+# Size `default` (scripts/run.sh): as written (15 targets per bin, 90 pooled per method).
+default: {}

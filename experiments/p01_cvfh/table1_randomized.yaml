@@ -72,3 +72,7 @@ quick:
   train_views: {level: 0}
   camera: {width: 320, height: 240}
   segmentation: {min_cluster_points: 40}
+# Size `default` (scripts/run.sh): 30 of the 200 scenes (~120 objects per method: 95 % Wilson
+# half-width <= 9 points), to fit the 20-minute default suite.
+default:
+  scenes: {count: 30}

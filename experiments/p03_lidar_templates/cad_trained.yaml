@@ -148,3 +148,5 @@ quick:
     templates:
       car: {models: 1, views: 4}
       pedestrian: {models: 1, views: 4}
+# Size `default` (scripts/run.sh): as written (374 segments, 4 folds).
+default: {}

@@ -76,3 +76,5 @@ quick:
     class_counts: {car: 8, pedestrian: 4, tree: 4, building: 4, trunk: 4, pole: 4, traffic_sign: 4}
   sweep:
     gap: [0.0, 1.0]
+# Size `default` (scripts/run.sh): as written (374 segments per gap value).
+default: {}

@@ -128,3 +128,5 @@ tables:
 quick:
   field:
     class_counts: {car: 8, pedestrian: 4, tree: 4, building: 4, trunk: 4, pole: 4, traffic_sign: 4}
+# Size `default` (scripts/run.sh): as written (374 segments, 4 folds).
+default: {}

@@ -61,3 +61,5 @@ quick:
     templates:
       car: {models: 1, views: 4}
       pedestrian: {models: 1, views: 4}
+# Size `default` (scripts/run.sh): as written (374 segments per point cap).
+default: {}

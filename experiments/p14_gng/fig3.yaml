@@ -39,3 +39,5 @@ quick:
   dataset: {categories: [cup, box, ball], instances_per_category: 2}
   camera: {width: 320, height: 240}
   trace_epochs: [1, 2, 5, 10, 20, 100]
+# Size `default` (scripts/run.sh): as written (7 categories x 10 instances).
+default: {}

@@ -50,3 +50,5 @@ methods:
 quick:
   camera: {width: 320, height: 240}
   pictures: {width: 240, height: 180}
+# Size `default` (scripts/run.sh): as written (one cup, 7 retraining budgets).
+default: {}

@@ -41,3 +41,5 @@ quick:
   dataset: {instances_per_category: 2}
   camera: {width: 320, height: 240}
   pictures: {width: 200, height: 150}
+# Size `default` (scripts/run.sh): as written (10 cups).
+default: {}

@@ -36,3 +36,5 @@ methods:
 quick:
   camera: {width: 320, height: 240}
   pictures: {width: 240, height: 180}
+# Size `default` (scripts/run.sh): as written (one cup, 5 noise levels).
+default: {}

@@ -63,3 +63,7 @@ quick:
     lookalikes: []
   turntable: {step_deg: 90, width: 160, height: 120}
   timing: {real_view_stride: 1}
+# Size `default` (scripts/run.sh): the 63-object database at 45-degree turntable steps (504 views
+# timed and trained on instead of 1512), to fit the 20-minute default suite.
+default:
+  turntable: {step_deg: 45}

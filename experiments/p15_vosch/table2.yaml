@@ -98,3 +98,9 @@ quick:
   turntable: {step_deg: 90, width: 160, height: 120}
   protocol:
     loo_angle_stride: 2
+# Size `default` (scripts/run.sh): the 63-object database at 45-degree turntable steps (8 views per
+# object, 8 leave-one-angle-out folds: 504 test views per method, 95 % Wilson half-width <= 5
+# points), to fit the 20-minute default suite. Neighbouring training views are 45 degrees apart
+# instead of 15, so leave-one-out accuracies are lower than at full size.
+default:
+  turntable: {step_deg: 45}

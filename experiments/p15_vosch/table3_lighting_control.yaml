@@ -110,3 +110,7 @@ quick:
   viewpoints:
     - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
   camera: {width: 320, height: 240}
+# Size `default` (scripts/run.sh): all test views; the database trained at 45-degree turntable steps
+# (504 views instead of 1512), to fit the 20-minute default suite.
+default:
+  turntable: {step_deg: 45}

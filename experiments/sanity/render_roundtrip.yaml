@@ -48,3 +48,5 @@ quick:
   dataset:
     categories: [box, mug, bowl, bottle, torus]
     instances_per_category: 1
+# Size `default` (scripts/run.sh): as written.
+default: {}

@@ -33,3 +33,5 @@ quick:
     categories: [can, box, mug, torus]
     instances_per_category: 3
   camera: {width: 320, height: 240}
+# Size `default` (scripts/run.sh): as written (8 classes x 2 held-out instances x 12 views).
+default: {}

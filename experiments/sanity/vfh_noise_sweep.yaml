@@ -37,3 +37,5 @@ quick:
   protocol:
     sweep:
       values: [0.0, 5.0, 20.0]
+# Size `default` (scripts/run.sh): as written.
+default: {}
