@@ -115,7 +115,17 @@ Result<RunOptions> RunOptionsFor(const CliOptions& o) {
   if (!o.seed_text.empty()) {
     PB_ASSIGN_OR_RETURN(options.seed, ParseSeed(o.seed_text));
   }
-  options.quick = o.quick;
+  if (o.quick && !o.size.empty() && o.size != "quick") {
+    std::cerr << "error: run: --quick is --size quick; it contradicts --size " << o.size << "\n";
+    return kExitBadInput;
+  }
+  const std::optional<RunSize> size =
+      o.quick ? std::optional<RunSize>(RunSize::kQuick) : ParseRunSize(o.size.empty() ? "full" : o.size);
+  if (!size) {
+    std::cerr << "error: run: --size " << o.size << ": expected quick, default or full\n";
+    return kExitBadInput;
+  }
+  options.size = *size;
   options.resume = o.resume;
   options.cache_dir = o.cache_dir.empty() ? (fs::path(o.out_root) / ".cache").string() : o.cache_dir;
   if (o.cache_dir == "none") options.cache_dir.clear();

@@ -25,6 +25,7 @@ std::string RunManifestJson(const RunManifest& m) {
   const json j = {{"id", m.id},
                   {"spec_file", m.spec_file},
                   {"quick", m.quick},
+                  {"size", m.size},
                   {"seed", m.seed},
                   {"config_hash", m.config_hash},
                   {"git_commit", m.git_commit},
@@ -46,6 +47,7 @@ Result<RunManifest> ParseRunManifest(const std::string& text, const std::string&
     m.id = j.at("id").get<std::string>();
     m.spec_file = j.at("spec_file").get<std::string>();
     m.quick = j.at("quick").get<bool>();
+    m.size = j.contains("size") ? j.at("size").get<std::string>() : (m.quick ? "quick" : "full");
     m.seed = j.at("seed").get<uint64_t>();
     m.config_hash = j.at("config_hash").get<std::string>();
     m.git_commit = j.at("git_commit").get<std::string>();
@@ -59,6 +61,9 @@ Result<RunManifest> ParseRunManifest(const std::string& text, const std::string&
     return corrupt(e.what());
   }
   if (!IsExperimentId(m.id)) return corrupt("id '" + m.id.substr(0, 120) + "' is not an experiment id ([a-z0-9_]+)");
+  if (m.size != "quick" && m.size != "default" && m.size != "full") {
+    return corrupt("size '" + m.size.substr(0, 120) + "' is not quick, default or full");
+  }
   if (m.shard_count < 1 || m.shard_index < 0 || m.shard_index >= m.shard_count) {
     return corrupt("shard " + std::to_string(m.shard_index) + "/" + std::to_string(m.shard_count) +
                    " is not 0 <= index < count");

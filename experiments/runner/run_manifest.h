@@ -14,7 +14,10 @@ namespace perceptbench::experiments {
 struct RunManifest {
   std::string id;           // the experiment id (snake_case, at most 100 characters: it names a folder)
   std::string spec_file;    // absolute path of the experiment file
-  bool quick = false;
+  bool quick = false;       // size == "quick" (kept for readers of run.json files without `size`)
+  // The run size (ExperimentSpec::size as ToString gives it): "quick" | "default" | "full"; parsed from
+  // `quick` (quick or full) in run.json files written before sizes had names.
+  std::string size = "full";
   uint64_t seed = 0;
   std::string config_hash;  // ExperimentSpec::config_hash
   std::string git_commit;
@@ -33,7 +36,7 @@ std::string RunManifestJson(const RunManifest& manifest);
 
 /// Parses run.json text; `source` (its path) starts every error message ("<source>: corrupt
 /// manifest: ..."): a missing key, a value of another type, an id that is not a folder name, a shard
-/// outside 0 <= index < count, a repeated trial id, or a data_files entry that is not a string.
+/// outside 0 <= index < count, a size that is not quick, default or full, a repeated trial id, or a data_files entry that is not a string.
 Result<RunManifest> ParseRunManifest(const std::string& text, const std::string& source);
 
 }  // namespace perceptbench::experiments

@@ -14,6 +14,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
@@ -202,7 +203,8 @@ RunManifest ManifestOf(const ExperimentSpec& spec, const ShardSpec& shard, const
   RunManifest m;
   m.id = spec.id;
   m.spec_file = Absolute(spec.file);
-  m.quick = spec.quick;
+  m.quick = spec.size == RunSize::kQuick;
+  m.size = ToString(spec.size);
   m.seed = spec.seed;
   m.config_hash = spec.config_hash;
   m.git_commit = git.commit;
@@ -224,6 +226,7 @@ void RecordEarlierDataFiles(const fs::path& manifest) {
   if (!m.ok()) return;
   for (const auto& path : m->data_files) RecordDataFileRead(path);
 }
+
 
 // Runs `indices` of the plan on `threads` workers; each finished trial's artifacts are moved in place,
 // then the trial is stored.
@@ -432,31 +435,35 @@ Status CheckOutRoot(const std::string& out_root) {
   return Status::Ok();
 }
 
-// The other view of the file (as written, or with its quick: overrides merged) is planned too, so a bad
-// value in a key that --quick overrides is not hidden from CI's quick runs, nor one in quick: from full
-// runs.
-Status CheckOtherView(const std::string& spec_path, const ExperimentSpec& spec, const FamilyRegistry& families,
-                      const RunOptions& options) {
-  const char* view = options.quick ? "without --quick" : "with --quick";
-  auto in_view = [&](const Status& s) { return s.ok() ? s : Status(s.code(), s.message() + " (" + view + ")"); };
-  auto other = LoadExperimentSpec(spec_path, !options.quick, options.seed);
-  if (!other.ok()) return in_view(other.status());
-  if (other->config_hash == spec.config_hash) return Status::Ok();
-  auto other_plan = families.Plan(*other);
-  if (!other_plan.ok()) return in_view(other_plan.status());
-  PB_RETURN_IF_ERROR(in_view(other->root.CheckAllKeysUsed()));
-  return in_view(CheckUniqueTrialIds(*other, **other_plan));
+// The file's other sizes (quick, default, full) are planned too, so a bad value in a key that one
+// size overrides is not hidden from runs at the others (CI runs quick, scripts/run.sh default).
+Status CheckOtherSizes(const std::string& spec_path, const ExperimentSpec& spec, const FamilyRegistry& families,
+                       const RunOptions& options) {
+  std::set<std::string> planned = {spec.config_hash};
+  for (RunSize size : kAllRunSizes) {
+    if (size == spec.size) continue;
+    const std::string view = std::string("at --size ") + ToString(size);
+    auto in_view = [&](const Status& s) { return s.ok() ? s : Status(s.code(), s.message() + " (" + view + ")"); };
+    auto other = LoadExperimentSpec(spec_path, size, options.seed);
+    if (!other.ok()) return in_view(other.status());
+    if (!planned.insert(other->config_hash).second) continue;
+    auto other_plan = families.Plan(*other);
+    if (!other_plan.ok()) return in_view(other_plan.status());
+    PB_RETURN_IF_ERROR(in_view(other->root.CheckAllKeysUsed()));
+    PB_RETURN_IF_ERROR(in_view(CheckUniqueTrialIds(*other, **other_plan)));
+  }
+  return Status::Ok();
 }
 
 }  // namespace
 
 Result<CheckedPlan> PlanExperiment(const std::string& spec_path, const FamilyRegistry& families,
                                    const RunOptions& options) {
-  PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.quick, options.seed));
+  PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(spec_path, options.size, options.seed));
   PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, families.Plan(spec));
   PB_RETURN_IF_ERROR(spec.root.CheckAllKeysUsed());  // unknown keys: rejected before any work
   PB_RETURN_IF_ERROR(CheckUniqueTrialIds(spec, *plan));
-  PB_RETURN_IF_ERROR(CheckOtherView(spec_path, spec, families, options));
+  PB_RETURN_IF_ERROR(CheckOtherSizes(spec_path, spec, families, options));
   const auto& ids = plan->TrialIds();
   if (options.shard.count > 1 && static_cast<size_t>(options.shard.count) > ids.size()) {  // some shards would be empty
     return InvalidInput(spec.file + ": shard " + std::to_string(options.shard.index) + "/" +
@@ -563,11 +570,13 @@ Result<std::map<std::string, std::vector<FoundShard>>> FindShards(const std::vec
 
 // What the shards of one experiment must share, key -> value as JSON text.
 std::vector<std::pair<const char*, std::string>> SharedKeys(const RunManifest& m) {
-  return {{"config_hash", json(m.config_hash).dump()}, {"git_commit", json(m.git_commit).dump()},
-          {"seed", json(m.seed).dump()}, {"quick", json(m.quick).dump()}, {"spec_file", json(m.spec_file).dump()}};
+  return {{"size", json(m.size).dump()},       {"config_hash", json(m.config_hash).dump()},
+          {"git_commit", json(m.git_commit).dump()}, {"seed", json(m.seed).dump()},
+          {"quick", json(m.quick).dump()},     {"spec_file", json(m.spec_file).dump()}};
 }
 
-// `shards` are shards 0..N-1 of experiment `id`, each once, all complete and of one configuration.
+// `shards` are shards 0..N-1 of experiment `id`, each once, all complete and of one configuration
+// (size, config hash, commit, seed, spec file).
 Status CheckShardSet(const std::string& id, const std::vector<FoundShard>& shards) {
   const RunManifest& first = shards.front().manifest;
   const auto first_keys = SharedKeys(first);
@@ -630,7 +639,8 @@ Result<RunOutcome> MergeExperiment(const std::string& id, const std::vector<Foun
                                    const std::string& command_line) {
   PB_RETURN_IF_ERROR(CheckShardSet(id, shards));
   const RunManifest& first = shards.front().manifest;
-  PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(first.spec_file, first.quick, first.seed));
+  const std::optional<RunSize> size = ParseRunSize(first.size);  // ParseRunManifest checked the name
+  PB_ASSIGN_OR_RETURN(ExperimentSpec spec, LoadExperimentSpec(first.spec_file, size.value_or(RunSize::kFull), first.seed));
   if (spec.config_hash != first.config_hash) {
     return InvalidInput("merge: " + id + ": " + spec.file + " changed since the shards ran (config hash differs)");
   }

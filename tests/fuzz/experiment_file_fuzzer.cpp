@@ -1,7 +1,7 @@
 // libFuzzer target over the experiment-file reader: the whole check a run does before any work
-// (PlanExperiment: YAML limits and parsing, the common keys and paper block, the quick: merge, the
-// task family's own keys and planning, unknown keys and duplicate trial ids in both views: as written
-// and with its quick: overrides). No trial runs and nothing is written. PERCEPTBENCH_DATA points at an
+// (PlanExperiment: YAML limits and parsing, the common keys and paper block, the quick: and default:
+// merges, the task family's own keys and planning, unknown keys and duplicate trial ids at every run
+// size: quick, default and full). No trial runs and nothing is written. PERCEPTBENCH_DATA points at an
 // empty folder, so planning reads no real data set (large meshes and clouds, whose loaders the mesh and
 // cloud fuzzers cover): a family that needs one takes its not-found path.
 //

@@ -80,7 +80,7 @@ class P01BopTest : public ::testing::Test {
   /// Draws every trial's scene as the procedural run does and writes them as BOP scene 1, image k
   /// (trial k); model i of the set is obj_id i + 1. Returns the procedural model id per obj_id.
   std::map<std::string, int> WriteBopFromProcedural(const std::string& spec_path, const std::string& bop_root) {
-    auto spec = LoadExperimentSpec(spec_path, false);
+    auto spec = LoadExperimentSpec(spec_path, RunSize::kFull);
     EXPECT_TRUE(spec.ok()) << spec.status().message();
     Registries registries;
     RegisterBuiltinMethods(registries);
