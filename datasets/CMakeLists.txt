@@ -6,6 +6,7 @@ add_library(pb_core STATIC
   core/atomic_file.cpp
   core/camera.cpp
   core/data_root.cpp
+  core/rendered_view.cpp
   core/sha256.cpp
 )
 target_link_libraries(pb_core PUBLIC pb_options PRIVATE OpenSSL::Crypto)
@@ -19,7 +20,7 @@ target_link_libraries(pb_datasets PRIVATE opencv_core opencv_imgcodecs)  # image
 # PCL only inside clouds/ and real/ (3 of ~25 sources; the headers forward-declare PCL types): PRIVATE,
 # and no precompiled header.
 target_link_libraries(pb_datasets PUBLIC pb_core PRIVATE pb_pcl)
-foreach(sub procedural mesh_io mesh_folder clouds real bop cache raycast scenes trajectories worlds)
+foreach(sub procedural textures mesh_io mesh_folder clouds real bop cache raycast scenes trajectories worlds)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
