@@ -31,6 +31,8 @@ class Renderer {
   virtual ~Renderer() = default;
   /// Backend name and GL strings, e.g. "osmesa (llvmpipe (LLVM 15.0.6, 256 bits), 4.5 Mesa 22.3.6)".
   virtual std::string Description() const = 0;
+  /// Largest RenderOptions::max_anisotropy that has an effect (1 = no anisotropic texture filtering).
+  virtual float MaxTextureAnisotropy() const { return 1.0f; }
   /// Uploads a mesh (validated) into GPU buffers.
   virtual Result<MeshHandle> Upload(const Mesh& mesh) = 0;
   /// Renders the items seen by a camera at T_world_cam.

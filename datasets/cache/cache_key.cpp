@@ -97,6 +97,18 @@ std::string CanonicalRenderRequest(const CameraIntrinsics& k, const Pose& T_worl
   for (int i = 0; i < 3; ++i) AppendNumber(&s, o.light_dir_cam[i]);
   s += "ambient ";
   AppendNumber(&s, o.ambient);
+  // Fields added after render.v1 appear only when not at their defaults, so the keys of requests that
+  // do not use them (and the cache entries under those keys) stay as they were.
+  const RenderOptions defaults;
+  if (o.light_rgb != defaults.light_rgb) {
+    s += "light_rgb ";
+    for (int i = 0; i < 3; ++i) AppendNumber(&s, o.light_rgb[i]);
+  }
+  if (o.texture_filter != defaults.texture_filter) s += "texture_filter=" + std::to_string(int(o.texture_filter)) + " ";
+  if (o.max_anisotropy != defaults.max_anisotropy) {
+    s += "max_anisotropy ";
+    AppendNumber(&s, o.max_anisotropy);
+  }
   return s;
 }
 

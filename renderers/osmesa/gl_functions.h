@@ -64,6 +64,9 @@ typedef void(APIENTRYP DrawElementsProc)(GLenum mode, GLsizei count, GLenum type
   X(ActiveTexture, PFNGLACTIVETEXTUREPROC)                        \
   X(TexImage2D, PFNGLTEXIMAGE2DPROC)                              \
   X(TexParameteri, PFNGLTEXPARAMETERIPROC)                        \
+  X(TexParameterf, PFNGLTEXPARAMETERFPROC)                        \
+  X(GetStringi, PFNGLGETSTRINGIPROC)                              \
+  X(GetFloatv, PFNGLGETFLOATVPROC)                                \
   X(GenerateMipmap, PFNGLGENERATEMIPMAPPROC)                      \
   X(CreateShader, PFNGLCREATESHADERPROC)                          \
   X(ShaderSource, PFNGLSHADERSOURCEPROC)                          \

@@ -1,5 +1,6 @@
 #include "renderers/osmesa/gl_rasterizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -13,7 +14,8 @@ constexpr int kFloatsPerVertex = 11;
 // Shaders run in the OpenCV camera frame (x right, y down, z forward, metres); the projection maps
 // image rows top-down onto GL rows bottom-up, so glReadPixels returns rows already in image order.
 // One source, specialised by #defines (see ProgramKey): SHADE (rgb or normals wanted), MESH_NORMALS,
-// COLOR_MODE (0 flat, 1 vertex colours, 2 texture), OUT_RGB, OUT_NORMALS.
+// COLOR_MODE (0 flat, 1 vertex colours, 2 texture), OUT_RGB, OUT_NORMALS, TINTED (a light colour other
+// than white; a white light compiles without the multiplication, so its shading is bit-exact albedo * shade).
 constexpr const char* kVertexShader = R"(
 layout(location = 0) in vec3 a_position;
 uniform mat4 u_cam_obj;
@@ -62,6 +64,9 @@ in vec3 v_normal_cam;
 uniform vec3 u_light_dir_cam;
 uniform float u_ambient;
 uniform vec3 u_flat_color;
+#if TINTED
+uniform vec3 u_light_rgb;
+#endif
 layout(location = 0) out vec4 o_rgb;
 #if COLOR_MODE == 1
 in vec3 v_color;
@@ -99,7 +104,11 @@ void main() {
   vec3 albedo = u_flat_color;
 #endif
   float shade = u_ambient + (1.0 - u_ambient) * max(0.0, dot(n, -u_light_dir_cam));
+#if TINTED
+  o_rgb = vec4(clamp(albedo * shade * u_light_rgb, 0.0, 1.0), 1.0);
+#else
   o_rgb = vec4(clamp(albedo * shade, 0.0, 1.0), 1.0);
+#endif
 #endif
 #if OUT_NORMALS
   o_normal = vec4(n, 0.0);
@@ -122,6 +131,22 @@ const char* GlErrorName(GLenum e) {
 }
 
 bool IsFinitePose(const Pose& T) { return T.matrix().allFinite(); }
+
+// GL_MAX_TEXTURE_MAX_ANISOTROPY (0x84FF) when GL_EXT_texture_filter_anisotropic is listed or the GL is
+// 4.6 (where it is core), else 1 (isotropic only).
+float QueryMaxAnisotropy(const Functions& gl, int version) {
+  bool listed = version >= 46;
+  GLint count = 0;
+  gl.GetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count && !listed; ++i) {
+    const auto* name = reinterpret_cast<const char*>(gl.GetStringi(GL_EXTENSIONS, GLuint(i)));
+    listed = name != nullptr && std::strcmp(name, "GL_EXT_texture_filter_anisotropic") == 0;
+  }
+  if (!listed) return 1.0f;
+  GLfloat max_anisotropy = 1.0f;
+  gl.GetFloatv(0x84FF, &max_anisotropy);
+  return std::max(1.0f, max_anisotropy);
+}
 
 }  // namespace
 
@@ -158,6 +183,7 @@ Status Rasterizer::Init() {
   if (max_width_ <= 0 || max_height_ <= 0) return Unavailable("GL reports no usable viewport size");
   // glClipControl is core in 4.5; a stub pointer may exist on older contexts, so check the version.
   reversed_z_ = gl_.ClipControl != nullptr && major * 10 + minor >= 45;
+  max_anisotropy_ = QueryMaxAnisotropy(gl_, major * 10 + minor);
 
   gl_.GenFramebuffers(1, &fbo_);
   gl_.GenRenderbuffers(4, color_rb_);
@@ -192,6 +218,7 @@ Status Rasterizer::Init() {
 
 Result<const Rasterizer::Program*> Rasterizer::GetProgram(ProgramKey key) {
   if (!key.rgb) key.color_mode = 0;
+  if (!key.rgb) key.tinted = false;
   if (!key.rgb && !key.normals) key.has_normals = false;
   auto it = programs_.find(key.Packed());
   if (it != programs_.end()) return &it->second;
@@ -199,7 +226,8 @@ Result<const Rasterizer::Program*> Rasterizer::GetProgram(ProgramKey key) {
                               "\n#define MESH_NORMALS " + std::to_string(int(key.has_normals)) +
                               "\n#define COLOR_MODE " + std::to_string(key.color_mode) +
                               "\n#define OUT_RGB " + std::to_string(int(key.rgb)) +
-                              "\n#define OUT_NORMALS " + std::to_string(int(key.normals)) + "\n";
+                              "\n#define OUT_NORMALS " + std::to_string(int(key.normals)) +
+                              "\n#define TINTED " + std::to_string(int(key.tinted)) + "\n";
   auto compile = [&](GLenum type, const char* body, GLuint* out) -> Status {
     const GLuint shader = gl_.CreateShader(type);
     const char* sources[2] = {defines.c_str(), body};
@@ -247,6 +275,7 @@ Result<const Rasterizer::Program*> Rasterizer::GetProgram(ProgramKey key) {
   p.u_light_dir = gl_.GetUniformLocation(p.id, "u_light_dir_cam");
   p.u_ambient = gl_.GetUniformLocation(p.id, "u_ambient");
   p.u_flat_color = gl_.GetUniformLocation(p.id, "u_flat_color");
+  p.u_light_rgb = gl_.GetUniformLocation(p.id, "u_light_rgb");
   PB_RETURN_IF_ERROR(CheckGlError("compiling shaders"));
   return &programs_.emplace(key.Packed(), p).first->second;
 }
@@ -365,9 +394,8 @@ Result<MeshHandle> Rasterizer::Upload(const Mesh& mesh) {
   return static_cast<MeshHandle>(meshes_.size() - 1);
 }
 
-Result<RenderedView> Rasterizer::Render(const CameraIntrinsics& k, const Pose& T_world_cam,
-                                        const std::vector<RenderItem>& items, const RenderOptions& options) {
-  // ---- validate ----
+Status Rasterizer::ValidateRequest(const CameraIntrinsics& k, const Pose& T_world_cam,
+                                   const std::vector<RenderItem>& items, const RenderOptions& options) const {
   if (k.width <= 0 || k.height <= 0 || k.width > max_width_ || k.height > max_height_) {
     return InvalidInput("Render: intrinsics.width/height " + std::to_string(k.width) + "x" +
                         std::to_string(k.height) + " outside [1, " + std::to_string(max_width_) + "]x[1, " +
@@ -386,6 +414,12 @@ Result<RenderedView> Rasterizer::Render(const CameraIntrinsics& k, const Pose& T
   if (!options.light_dir_cam.allFinite() || options.light_dir_cam.norm() < 1e-6f) {
     return InvalidInput("Render: options.light_dir_cam must be a finite non-zero vector");
   }
+  if (!options.light_rgb.allFinite() || options.light_rgb.minCoeff() < 0.0f) {
+    return InvalidInput("Render: options.light_rgb must be finite and >= 0");
+  }
+  if (!(std::isfinite(options.max_anisotropy) && options.max_anisotropy >= 1.0f)) {
+    return InvalidInput("Render: options.max_anisotropy must be finite and >= 1");
+  }
   if (!IsFinitePose(T_world_cam)) return InvalidInput("Render: T_world_cam is not finite");
   for (size_t i = 0; i < items.size(); ++i) {
     if (items[i].mesh < 0 || items[i].mesh >= static_cast<int>(meshes_.size())) {
@@ -397,18 +431,22 @@ Result<RenderedView> Rasterizer::Render(const CameraIntrinsics& k, const Pose& T
       return InvalidInput("Render: items[" + std::to_string(i) + "].T_world_obj is not finite");
     }
   }
-  PB_RETURN_IF_ERROR(ResizeTargets(k.width, k.height));
+  return Status::Ok();
+}
 
-  // ---- projection: OpenCV camera frame -> GL clip space ----
-  // Pixel (u, v) has its centre at integer coordinates (camera.h) and GL pixel j at window
-  // coordinate j + 0.5, so x_window = fx X / Z + cx + 0.5 (likewise y, with image row v on GL row v).
+namespace {
+
+// OpenCV camera frame -> GL clip space. Pixel (u, v) has its centre at integer coordinates
+// (camera.h) and GL pixel j at window coordinate j + 0.5, so x_window = fx X / Z + cx + 0.5
+// (likewise y, with image row v on GL row v).
+Eigen::Matrix4f Projection(const CameraIntrinsics& k, const RenderOptions& options, bool reversed_z) {
   const double W = k.width, H = k.height, n = options.z_near_m, f = options.z_far_m;
   Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
   P(0, 0) = 2.0 * k.fx / W;
   P(0, 2) = 2.0 * (k.cx + 0.5) / W - 1.0;
   P(1, 1) = 2.0 * k.fy / H;
   P(1, 2) = 2.0 * (k.cy + 0.5) / H - 1.0;
-  if (reversed_z_) {  // depth 1 at z_near, 0 at z_far (glClipControl GL_ZERO_TO_ONE)
+  if (reversed_z) {  // depth 1 at z_near, 0 at z_far (glClipControl GL_ZERO_TO_ONE)
     P(2, 2) = -n / (f - n);
     P(2, 3) = n * f / (f - n);
   } else {  // NDC z -1 at z_near, +1 at z_far
@@ -416,11 +454,34 @@ Result<RenderedView> Rasterizer::Render(const CameraIntrinsics& k, const Pose& T
     P(2, 3) = -2.0 * f * n / (f - n);
   }
   P(3, 2) = 1.0;
-  const Eigen::Matrix4f Pf = P.cast<float>();
+  return P.cast<float>();
+}
 
-  // ---- draw ----
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  gl_.Viewport(0, 0, k.width, k.height);
+// GL_EXT_texture_filter_anisotropic's token (core in GL 4.6 as GL_TEXTURE_MAX_ANISOTROPY).
+constexpr GLenum kTextureMaxAnisotropy = 0x84FE;
+
+}  // namespace
+
+void Rasterizer::SetSampling(GpuMesh* m, const RenderOptions& options) {
+  if (m->texture == 0) return;
+  const bool trilinear = options.texture_filter == TextureFilter::kTrilinear;
+  const float anisotropy = trilinear ? std::min(options.max_anisotropy, max_anisotropy_) : 1.0f;
+  // State = filter * 1024 + anisotropy in 1/16 steps (Upload leaves trilinear, isotropic).
+  const int state = int(options.texture_filter) * 1024 + int(std::lround(anisotropy * 16));
+  const int uploaded = int(TextureFilter::kTrilinear) * 1024 + 16;
+  if (state == (m->sampling < 0 ? uploaded : m->sampling)) return;
+  const GLint min_filter = options.texture_filter == TextureFilter::kNearest    ? GL_NEAREST
+                           : options.texture_filter == TextureFilter::kBilinear ? GL_LINEAR
+                                                                                : GL_LINEAR_MIPMAP_LINEAR;
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER,
+                    options.texture_filter == TextureFilter::kNearest ? GL_NEAREST : GL_LINEAR);
+  if (max_anisotropy_ > 1.0f) gl_.TexParameterf(GL_TEXTURE_2D, kTextureMaxAnisotropy, anisotropy);
+  m->sampling = state;
+}
+
+Status Rasterizer::DrawItems(const CameraIntrinsics& k, const Pose& T_world_cam, const std::vector<RenderItem>& items,
+                             const RenderOptions& options) {
   const GLenum buffers[4] = {options.rgb ? GLenum(GL_COLOR_ATTACHMENT0) : GLenum(GL_NONE), GL_COLOR_ATTACHMENT1,
                              options.mask ? GLenum(GL_COLOR_ATTACHMENT2) : GLenum(GL_NONE),
                              options.normals ? GLenum(GL_COLOR_ATTACHMENT3) : GLenum(GL_NONE)};
@@ -436,17 +497,19 @@ Result<RenderedView> Rasterizer::Render(const CameraIntrinsics& k, const Pose& T
   const float clear_depth = reversed_z_ ? 0.0f : 1.0f;
   gl_.ClearBufferfv(GL_DEPTH, 0, &clear_depth);
 
+  const Eigen::Matrix4f Pf = Projection(k, options, reversed_z_);
   const Eigen::Vector3f light = options.light_dir_cam.normalized();
   const Pose T_cam_world = T_world_cam.inverse();
   const Program* bound = nullptr;
   gl_.ActiveTexture(GL_TEXTURE0);
   for (const RenderItem& item : items) {
-    const GpuMesh& m = meshes_[item.mesh];
+    GpuMesh& m = meshes_[item.mesh];
     ProgramKey key;
     key.color_mode = m.color_mode;
     key.has_normals = m.has_normals;
     key.rgb = options.rgb;
     key.normals = options.normals;
+    key.tinted = options.rgb && options.light_rgb != Eigen::Vector3f::Ones();
     PB_ASSIGN_OR_RETURN(const Program* program, GetProgram(key));
     if (program != bound) {  // per-frame uniforms (uniform values live in the program object)
       bound = program;
@@ -457,6 +520,7 @@ Result<RenderedView> Rasterizer::Render(const CameraIntrinsics& k, const Pose& T
       gl_.Uniform3f(program->u_light_dir, light.x(), light.y(), light.z());
       gl_.Uniform1f(program->u_ambient, options.ambient);
       gl_.Uniform3f(program->u_flat_color, kDefaultGrey, kDefaultGrey, kDefaultGrey);
+      gl_.Uniform3f(program->u_light_rgb, options.light_rgb.x(), options.light_rgb.y(), options.light_rgb.z());
       gl_.Uniform1i(program->u_texture, 0);
     }
     const Eigen::Matrix4d T_cam_obj = (T_cam_world * item.T_world_obj).matrix();
@@ -466,13 +530,17 @@ Result<RenderedView> Rasterizer::Render(const CameraIntrinsics& k, const Pose& T
     gl_.UniformMatrix3fv(program->u_normal_cam_obj, 1, GL_FALSE, Nf.data());
     gl_.Uniform1ui(program->u_instance_id, item.instance_id);
     gl_.BindTexture(GL_TEXTURE_2D, m.texture);
+    if (options.rgb) SetSampling(&m, options);
     gl_.BindVertexArray(m.vao);
     gl_.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
   }
   gl_.BindVertexArray(0);
   gl_.BindTexture(GL_TEXTURE_2D, 0);
+  return Status::Ok();
+}
 
-  // ---- read back (GL row j = image row j, see the projection above) ----
+// GL row j = image row j (see Projection).
+RenderedView Rasterizer::ReadBack(const CameraIntrinsics& k, const Pose& T_world_cam, const RenderOptions& options) {
   RenderedView view;
   view.intrinsics = k;
   view.T_world_cam = T_world_cam;
@@ -494,6 +562,17 @@ Result<RenderedView> Rasterizer::Render(const CameraIntrinsics& k, const Pose& T
     gl_.ReadBuffer(GL_COLOR_ATTACHMENT3);
     gl_.ReadPixels(0, 0, k.width, k.height, GL_RGB, GL_FLOAT, view.normals.data.data());
   }
+  return view;
+}
+
+Result<RenderedView> Rasterizer::Render(const CameraIntrinsics& k, const Pose& T_world_cam,
+                                        const std::vector<RenderItem>& items, const RenderOptions& options) {
+  PB_RETURN_IF_ERROR(ValidateRequest(k, T_world_cam, items, options));
+  PB_RETURN_IF_ERROR(ResizeTargets(k.width, k.height));
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  gl_.Viewport(0, 0, k.width, k.height);
+  PB_RETURN_IF_ERROR(DrawItems(k, T_world_cam, items, options));
+  RenderedView view = ReadBack(k, T_world_cam, options);
   PB_RETURN_IF_ERROR(CheckGlError("Render"));
   return view;
 }

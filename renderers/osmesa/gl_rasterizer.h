@@ -31,6 +31,8 @@ class Rasterizer {
   /// Largest render size in pixels (min of GL_MAX_VIEWPORT_DIMS and GL_MAX_RENDERBUFFER_SIZE).
   int max_width() const { return max_width_; }
   int max_height() const { return max_height_; }
+  /// GL_MAX_TEXTURE_MAX_ANISOTROPY when the GL has GL_EXT_texture_filter_anisotropic (or GL 4.6), else 1.
+  float max_anisotropy() const { return max_anisotropy_; }
 
   Result<MeshHandle> Upload(const Mesh& mesh);
   Result<RenderedView> Render(const CameraIntrinsics& intrinsics, const Pose& T_world_cam,
@@ -42,32 +44,43 @@ class Rasterizer {
     int index_count = 0;
     bool has_normals = false;
     int color_mode = 0;  // 0 flat grey, 1 vertex colours, 2 texture
+    int sampling = -1;   // the texture's current filter state (SamplingState), -1 = as uploaded
   };
   // A shader variant: only the varyings a render needs are interpolated (llvmpipe's per-triangle
   // setup cost grows with them), e.g. depth + mask needs none.
   struct Program {
     unsigned id = 0;
     int u_cam_obj = -1, u_normal_cam_obj = -1, u_proj = -1, u_pixel_to_ray = -1, u_texture = -1,
-        u_instance_id = -1, u_light_dir = -1, u_ambient = -1, u_flat_color = -1;
+        u_instance_id = -1, u_light_dir = -1, u_ambient = -1, u_flat_color = -1, u_light_rgb = -1;
   };
   struct ProgramKey {
     int color_mode = 0;  // 0 flat grey, 1 vertex colours, 2 texture; ignored unless rgb
     bool has_normals = false;
     bool rgb = false;
     bool normals = false;
-    int Packed() const { return color_mode | (has_normals << 2) | (rgb << 3) | (normals << 4); }
+    bool tinted = false;  // RenderOptions::light_rgb is not white; ignored unless rgb
+    int Packed() const { return color_mode | (has_normals << 2) | (rgb << 3) | (normals << 4) | (tinted << 5); }
   };
   Rasterizer(const Functions& functions, const Config& config) : gl_(functions), config_(config) {}
   Status Init();
   Result<const Program*> GetProgram(ProgramKey key);
   Status ResizeTargets(int width, int height);
+  Status ValidateRequest(const CameraIntrinsics& intrinsics, const Pose& T_world_cam,
+                         const std::vector<RenderItem>& items, const RenderOptions& options) const;
+  /// Clears the targets and draws the items (framebuffer bound, viewport set).
+  Status DrawItems(const CameraIntrinsics& intrinsics, const Pose& T_world_cam, const std::vector<RenderItem>& items,
+                   const RenderOptions& options);
+  /// Sets the bound texture's filters for `options` when they differ from its current state.
+  void SetSampling(GpuMesh* mesh, const RenderOptions& options);
+  RenderedView ReadBack(const CameraIntrinsics& intrinsics, const Pose& T_world_cam, const RenderOptions& options);
   Status CheckGlError(const char* where) const;
 
   Functions gl_;
   Config config_;
   std::string gl_strings_;
   int max_width_ = 0, max_height_ = 0;
-  bool reversed_z_ = false;  // glClipControl available: [0, 1] depth with 1 at z_near, GL_GREATER
+  bool reversed_z_ = false;
+  float max_anisotropy_ = 1.0f;  // glClipControl available: [0, 1] depth with 1 at z_near, GL_GREATER
   std::map<int, Program> programs_;  // by ProgramKey::Packed()
   unsigned fbo_ = 0;
   unsigned color_rb_[4] = {0, 0, 0, 0};  // 0 RGBA8 rgb, 1 R32F eye z, 2 R16UI mask, 3 RGBA32F normals

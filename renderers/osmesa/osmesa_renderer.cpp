@@ -55,6 +55,7 @@ class OsmesaRenderer final : public Renderer {
   }
 
   std::string Description() const override { return description_; }
+  float MaxTextureAnisotropy() const override { return rasterizer_->max_anisotropy(); }
 
   Result<MeshHandle> Upload(const Mesh& mesh) override {
     PB_RETURN_IF_ERROR(MakeCurrent());

@@ -5,7 +5,9 @@
 //           precision; not from a 16/24-bit depth buffer), 0 = no return (background or outside
 //           [z_near, z_far]);
 //   rgb     RGBA8, albedo (vertex colours, texture, or grey 0.8) * Lambert shading
-//           (ambient + (1 - ambient) * max(0, n . -l)), two-sided; no gamma applied;
+//           (ambient + (1 - ambient) * max(0, n . -l)) * light_rgb, two-sided; no gamma applied;
+//           textures sampled as RenderOptions::texture_filter says (mipmaps built at Upload;
+//           anisotropic filtering where the GL offers GL_EXT_texture_filter_anisotropic);
 //   mask    R16UI instance id (RenderItem::instance_id; items with id 0 occlude but leave 0);
 //   normals RGBA32F unit normals in the camera frame, facing the camera (0 where depth is 0).
 // Camera: OpenCV frame (x right, y down, z forward, metres), pinhole CameraIntrinsics with pixel

@@ -1,6 +1,8 @@
 #include "datasets/cache/content_cache.h"
 
 #include <gtest/gtest.h>
+
+#include <set>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -93,6 +95,23 @@ TEST(ContentCacheTest, HitAfterPutAndMissOnAnyChangedInput) {
     EXPECT_FALSE(r->has_value());
   }
   fs::remove_all(d);
+}
+
+TEST(ContentCacheTest, LightColourAndTextureFilteringChangeTheRequestOnlyWhenSet) {
+  const CanonicalRenderItem item{std::string(64, 'a'), Pose::Identity(), 1};
+  auto text = [&](const RenderOptions& o) {
+    return CanonicalRenderRequest(CameraIntrinsics::KinectV1(), Pose::Identity(), {item}, o);
+  };
+  const std::string plain = text({});
+  EXPECT_EQ(plain.find("light_rgb"), std::string::npos) << "defaults keep the keys of earlier requests";
+  EXPECT_EQ(plain.find_first_not_of("0123456789.e+- ", plain.rfind("ambient ") + 8), std::string::npos)
+      << "the ambient value ends the text: " << plain;
+  RenderOptions tinted, nearest, anisotropic;
+  tinted.light_rgb.z() = 0.5f;
+  nearest.texture_filter = TextureFilter::kNearest;
+  anisotropic.max_anisotropy = 8;
+  const std::set<std::string> texts = {plain, text(tinted), text(nearest), text(anisotropic)};
+  EXPECT_EQ(texts.size(), 4u);
 }
 
 TEST(ContentCacheTest, MeshDigestSeesEveryCoordinateBit) {

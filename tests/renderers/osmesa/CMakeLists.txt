@@ -1,5 +1,6 @@
 target_sources(renderers_test PRIVATE
   osmesa_renderer_test.cpp
+  texture_sampling_test.cpp
 )
 
 # Peer test against PCL's own renderer (pcl::apps::RenderViewsTesselatedSphere: libpcl_apps, VTK, X).
