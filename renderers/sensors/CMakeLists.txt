@@ -1,9 +1,11 @@
 # Sensor models applied after rendering: Kinect v1 structured light, rotating multi-beam LIDAR,
-# planar laser scanner.
+# planar laser scanner; camera effects on RGB (blur, exposure, noise, gamma, JPEG).
 target_sources(pb_renderers PRIVATE
+  camera_effects.cpp
   kinect_model.cpp
   laser_scan.cpp
   lidar_model.cpp
   sensor_params_json.cpp
 )
 target_link_libraries(pb_renderers PRIVATE TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(pb_renderers PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
