@@ -1,7 +1,8 @@
-# View sampling (camera poses around an object) and depth-image unprojection.
+# View sampling (camera poses around an object), depth-image unprojection and 2D ground truth.
 target_sources(pb_renderers PRIVATE
   graph_picture.cpp
   view_sampling.cpp
+  image_truth.cpp
   unproject.cpp
   organized_cloud.cpp
 )
