@@ -14,6 +14,7 @@
 
 #include "datasets/core/atomic_file.h"
 #include "datasets/core/data_root.h"
+#include "datasets/mesh_folder/sidecar_annotations.h"
 #include "datasets/mesh_io/mesh_loader.h"
 
 namespace perceptbench {
@@ -34,17 +35,14 @@ struct ModelSettings {
   bool units_given = false;
   std::string up_axis = "+z";
   std::string category;  // empty: the id
+  std::vector<Symmetry> symmetries;       // file frame, translations in file units (sidecar_annotations.h)
+  std::vector<std::string> affordances;
 };
 
 struct Sidecar {
   ModelSettings defaults;
   std::map<std::string, std::pair<ModelSettings, YAML::Mark>> models;  // by name as written
 };
-
-std::string At(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": ";
-}
 
 std::string Lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -60,7 +58,7 @@ bool IsMeshFile(const fs::path& p) {
 
 std::string Scalar(const std::string& file, const YAML::Node& node, const char* key, Status* error) {
   if (!node.IsScalar()) {
-    *error = InvalidInput(At(file, node) + key + ": expected a scalar");
+    *error = InvalidInput(SidecarAt(file, node) + key + ": expected a scalar");
     return "";
   }
   return node.as<std::string>();
@@ -69,26 +67,34 @@ std::string Scalar(const std::string& file, const YAML::Node& node, const char* 
 // Reads units / scale / up_axis / category keys of `node` (a map) into *s; other keys are errors except
 // `models` where `allow_models`.
 Status ReadSettings(const std::string& file, const YAML::Node& node, bool allow_models, ModelSettings* s) {
-  if (!node.IsMap()) return InvalidInput(At(file, node) + "expected a map");
+  if (!node.IsMap()) return InvalidInput(SidecarAt(file, node) + "expected a map");
   bool have_scale = false;
   for (const auto& entry : node) {
     const std::string key = entry.first.as<std::string>();
     Status error = Status::Ok();
     const YAML::Node& value = entry.second;
     if (key == "models" && allow_models) continue;
+    if (!allow_models && (key == "symmetries_discrete" || key == "symmetries_continuous")) {
+      PB_RETURN_IF_ERROR(ReadSidecarSymmetries(file, value, key == "symmetries_continuous", &s->symmetries));
+      continue;
+    }
+    if (!allow_models && key == "affordances") {
+      PB_RETURN_IF_ERROR(ReadSidecarAffordances(file, value, &s->affordances));
+      continue;
+    }
     if (key == "units") {
       const std::string u = Lower(Scalar(file, value, "units", &error));
       PB_RETURN_IF_ERROR(error);
       const auto* it = std::find_if(std::begin(kUnits), std::end(kUnits), [&](const auto& k) { return u == k.first; });
       if (it == std::end(kUnits)) {
-        return InvalidInput(At(file, value) + "units: expected metres, centimetres, millimetres or inches, got '" + u + "'");
+        return InvalidInput(SidecarAt(file, value) + "units: expected metres, centimetres, millimetres or inches, got '" + u + "'");
       }
       s->units = it->first;
       s->scale_m = it->second;
     } else if (key == "scale") {
       double v = 0;
       if (!value.IsScalar() || !YAML::convert<double>::decode(value, v) || !(v > 0) || !std::isfinite(v)) {
-        return InvalidInput(At(file, value) + "scale: expected a positive number (metres per file unit)");
+        return InvalidInput(SidecarAt(file, value) + "scale: expected a positive number (metres per file unit)");
       }
       s->units = "scale";
       s->scale_m = v;
@@ -97,19 +103,19 @@ Status ReadSettings(const std::string& file, const YAML::Node& node, bool allow_
       const std::string a = Lower(Scalar(file, value, "up_axis", &error));
       PB_RETURN_IF_ERROR(error);
       static const std::set<std::string> kAxes = {"+x", "-x", "+y", "-y", "+z", "-z"};
-      if (!kAxes.count(a)) return InvalidInput(At(file, value) + "up_axis: expected +x, -x, +y, -y, +z or -z, got '" + a + "'");
+      if (!kAxes.count(a)) return InvalidInput(SidecarAt(file, value) + "up_axis: expected +x, -x, +y, -y, +z or -z, got '" + a + "'");
       s->up_axis = a;
     } else if (key == "category" && !allow_models) {
       s->category = Scalar(file, value, "category", &error);
       PB_RETURN_IF_ERROR(error);
-      if (s->category.empty()) return InvalidInput(At(file, value) + "category: must not be empty");
+      if (s->category.empty()) return InvalidInput(SidecarAt(file, value) + "category: must not be empty");
     } else {
-      return InvalidInput(At(file, entry.first) + "unknown key '" + key + "' (expected units, scale, up_axis" +
-                          (allow_models ? ", models)" : ", category)"));
+      return InvalidInput(SidecarAt(file, entry.first) + "unknown key '" + key + "' (expected units, scale, up_axis" +
+                          (allow_models ? ", models)" : ", category, symmetries_discrete, symmetries_continuous, affordances)"));
     }
     if (key == "units" || key == "scale") s->units_given = true;
   }
-  if (have_scale && node["units"]) return InvalidInput(At(file, node["scale"]) + "scale: give units or scale, not both");
+  if (have_scale && node["units"]) return InvalidInput(SidecarAt(file, node["scale"]) + "scale: give units or scale, not both");
   return Status::Ok();
 }
 
@@ -135,7 +141,7 @@ Result<std::optional<Sidecar>> ParseSidecar(const std::string& file) {
   PB_RETURN_IF_ERROR(ReadSettings(file, root, /*allow_models=*/true, &sidecar.defaults));
   const YAML::Node models = root["models"];
   if (!models) return std::optional<Sidecar>(sidecar);
-  if (!models.IsMap()) return InvalidInput(At(file, models) + "models: expected a map of model name -> settings");
+  if (!models.IsMap()) return InvalidInput(SidecarAt(file, models) + "models: expected a map of model name -> settings");
   for (const auto& entry : models) {
     ModelSettings s = sidecar.defaults;
     if (!entry.second.IsNull()) PB_RETURN_IF_ERROR(ReadSettings(file, entry.second, false, &s));
@@ -192,8 +198,9 @@ Eigen::Matrix3f UpToZ(const std::string& up) {
   return Eigen::Matrix3f::Identity();
 }
 
-// Rotates the up axis onto +z and moves the bounding-box centre to the origin.
-void ToModelFrame(const std::string& up_axis, CadModel* model) {
+// Rotates the up axis onto +z and moves the bounding-box centre to the origin. Returns that motion A
+// (metres, the scaled file frame -> the loaded model frame).
+Eigen::Isometry3d ToModelFrame(const std::string& up_axis, CadModel* model) {
   auto mesh = std::make_shared<Mesh>(*model->mesh);
   const Eigen::Matrix3f R = UpToZ(up_axis);
   for (auto& v : mesh->vertices) v = R * v;
@@ -207,6 +214,18 @@ void ToModelFrame(const std::string& up_axis, CadModel* model) {
   model->metadata["dimensions_m"] = dims;
   model->metadata["up_axis"] = up_axis;
   model->mesh = std::move(mesh);
+  Eigen::Isometry3d A = Eigen::Isometry3d::Identity();
+  A.linear() = R.cast<double>();
+  A.translation() = -centre.cast<double>();
+  return A;
+}
+
+// "a,b,c": the names sorted and comma-joined (the procedural library's metadata format).
+std::string JoinSorted(std::vector<std::string> names) {
+  std::sort(names.begin(), names.end());
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ",") + n;
+  return out;
 }
 
 // The suspicious-units warning for a model read at the default metres, or "".
@@ -313,7 +332,10 @@ Result<MeshFolder> LoadMeshFolder(const std::string& path) {
     options.isolate = true;  // user files are untrusted (mesh_loader.h, reliability.md G1)
     const std::string category = settings.category.empty() ? ids[i] : settings.category;
     PB_ASSIGN_OR_RETURN(m.model, LoadCadModel(m.source_file, ids[i], category, options));
-    ToModelFrame(settings.up_axis, &m.model);
+    const Eigen::Isometry3d file_to_model = ToModelFrame(settings.up_axis, &m.model);
+    m.model.symmetries = SymmetriesToLoadedFrame(settings.symmetries, settings.scale_m, file_to_model);
+    m.affordances = settings.affordances;
+    if (!m.affordances.empty()) m.model.metadata["affordances"] = JoinSorted(m.affordances);
     m.largest_extent_m = m.model.mesh->Bounds().sizes().maxCoeff();
     m.warning = UnitsWarning(m);
     if (auto load = m.model.metadata.find("load_warnings"); load != m.model.metadata.end()) {

@@ -9,13 +9,18 @@
 //   up_axis: +z               # default for every model: +z (default), -z, +x, -x, +y, -y
 //   models:                   # optional; keyed by the model's name (file stem, file name or sub-folder name)
 //     Coffee Mug: {category: mug, units: centimetres, up_axis: +y}
+//       # per model only, BOP notation (sidecar_annotations.h): symmetries_discrete (4x4 row-major,
+//       # translation in file units), symmetries_continuous ({axis, offset}), affordances (names)
 //
 // Names become ids: lower-case, every run of characters outside [a-z0-9] becomes one `_`, leading and
 // trailing `_` dropped ("Coffee Mug (2)" -> "coffee_mug_2"; an empty result is "model"); a collision gets a
 // numeric suffix "_2", "_3", ... in name order. Category defaults to the id.
 //
 // Model frame after loading: metres; the sidecar's up axis rotated onto +z; origin at the centre of the
-// axis-aligned bounding box (the procedural library's convention, cad_library.h).
+// axis-aligned bounding box (the procedural library's convention, cad_library.h). The sidecar's symmetries
+// are carried into that frame (CadModel::symmetries, translations in metres: T' = A T A^-1, A the scaled
+// file frame -> model frame), so pose metrics (MSSD, evaluators/pose_metrics.h) see them as they do the
+// procedural models'.
 //
 // Errors (InvalidInput / NotFound, message starting with the path): a missing or empty folder, a sub-folder
 // with no or several meshes, an unreadable mesh, a malformed sidecar or unknown key (file:line:col), and a
@@ -47,6 +52,7 @@ struct MeshFolderModel {
   bool units_from_sidecar = false;
   double largest_extent_m = 0;  // after scaling
   std::string warning;          // empty, or the suspicious-units and load warnings, "; "-separated
+  std::vector<std::string> affordances;  // the sidecar's, in its order (also model.metadata "affordances")
 };
 
 /// A loaded mesh folder, models sorted by id.
