@@ -6,9 +6,20 @@
 #include <map>
 #include <utility>
 
+#include "datasets/mesh_folder/sidecar_annotations.h"
 #include "reports/text_format.h"
 
 namespace perceptbench::experiments::kit {
+namespace {
+
+// "a, b" in the sidecar's order, "" when there are none.
+std::string JoinAffordances(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
 
 Result<std::shared_ptr<const MeshFolder>> ReadMeshFolderDataset(const ConfigNode& dataset) {
   PB_ASSIGN_OR_RETURN(ConfigNode path_node, dataset.Child("path"));
@@ -36,11 +47,13 @@ reports::Table DatasetModelsTable(const MeshFolder& folder) {
   using reports::FormatFixedC;
   reports::Table table{"dataset_models",
                        "Models read from " + folder.path + " (name -> id, category, units; warnings)",
-                       {"name", "id", "category", "source_file", "units", "unit_scale_m", "largest_extent_m", "up_axis", "warning"},
+                       {"name", "id", "category", "source_file", "units", "unit_scale_m", "largest_extent_m", "up_axis",
+                        "symmetries", "affordances", "warning"},
                        {}};
   for (const MeshFolderModel& m : folder.models) {
     table.rows.push_back({m.name, m.model.id, m.model.category, m.source_file, m.units, FormatFixedC(m.unit_scale_m, 6),
-                          FormatFixedC(m.largest_extent_m, 4), m.up_axis, m.warning});
+                          FormatFixedC(m.largest_extent_m, 4), m.up_axis, DescribeSymmetries(m.model.symmetries),
+                          JoinAffordances(m.affordances), m.warning});
   }
   return table;
 }

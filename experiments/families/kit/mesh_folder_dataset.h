@@ -29,7 +29,7 @@ struct MeshFolderCategories {
 MeshFolderCategories GroupByCategory(const MeshFolder& folder);
 
 /// The table "dataset_models": name, id, category, source_file, units, unit_scale_m, largest_extent_m,
-/// up_axis, warning; one row per model in id order.
+/// up_axis, symmetries ("1 discrete, 1 continuous" or "none"), affordances, warning; one row per model in id order.
 reports::Table DatasetModelsTable(const MeshFolder& folder);
 
 /// Adds DatasetModelsTable and every model's warning (provenance "warnings", shown at the top of

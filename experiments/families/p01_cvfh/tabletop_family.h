@@ -119,6 +119,11 @@ Result<std::vector<PreparedModel>> PrepareModels(const TabletopParams& p, uint64
 Result<PoseTrainingSet> RenderTrainingSet(const std::vector<PreparedModel>& models, const TabletopParams& p,
                                           uint64_t seed, WorkerContext& context);
 
+/// MSSD (evaluators::Mssd over the model's symmetry transforms; closed form for a spherical model) of
+/// the estimate against the true pose (both camera <- model, metres), over the model's diameter: the
+/// number a recognition is judged by (correct when <= TabletopParams::correct_mssd_fraction).
+double MssdOverDiameter(const PreparedModel& m, const Pose& T_est, const Pose& T_true);
+
 /// The prepared model `id` (a programmer error when absent).
 const PreparedModel& FindModel(const std::vector<PreparedModel>& models, const std::string& id);
 

@@ -138,6 +138,11 @@ Result<PoseTrainingSet> RenderTrainingSet(const std::vector<PreparedModel>& mode
   return training;
 }
 
+double MssdOverDiameter(const PreparedModel& m, const Pose& T_est, const Pose& T_true) {
+  if (m.spherical) return (T_est * m.centre - T_true * m.centre).norm() / m.diameter;
+  return evaluators::Mssd(T_est, T_true, m.points, m.syms) / m.diameter;
+}
+
 const PreparedModel& FindModel(const std::vector<PreparedModel>& models, const std::string& id) {
   for (const auto& pm : models) {
     if (pm.model.id == id) return pm;

@@ -142,11 +142,7 @@ void SetNotRecognised(const std::string& predicted, ResultRow* row) {
 }
 
 /// MSSD of hypothesis pose `T` over the model's diameter (closed form for a spherical model).
-double MssdFraction(const Pose& T, const ObjectTruth& t) {
-  const PreparedModel& m = *t.model;
-  if (m.spherical) return (T * m.centre - t.T_cam_obj * m.centre).norm() / m.diameter;
-  return evaluators::Mssd(T, t.T_cam_obj, m.points, m.syms) / m.diameter;
-}
+double MssdFraction(const Pose& T, const ObjectTruth& t) { return MssdOverDiameter(*t.model, T, t.T_cam_obj); }
 
 /// Sec. IV-C: the hidden 0-order affordances from the estimated pose and the segmentation's plane
 /// normal, against the truth (true pose + true table normal).

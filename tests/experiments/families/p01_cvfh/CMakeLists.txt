@@ -1,1 +1,2 @@
-target_sources(experiments_test PRIVATE tabletop_recognition_test.cpp tabletop_own_data_test.cpp)
+target_sources(experiments_test PRIVATE tabletop_recognition_test.cpp tabletop_own_data_test.cpp
+                 tabletop_symmetry_test.cpp)
