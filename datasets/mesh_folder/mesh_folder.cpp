@@ -64,8 +64,9 @@ std::string Scalar(const std::string& file, const YAML::Node& node, const char* 
   return node.as<std::string>();
 }
 
-// Reads units / scale / up_axis / category keys of `node` (a map) into *s; other keys are errors except
-// `models` where `allow_models`.
+// Reads units / scale / up_axis keys of `node` (a map) into *s, and per model (!allow_models) also category,
+// symmetries_discrete, symmetries_continuous and affordances; other keys are errors except `models` where
+// `allow_models`.
 Status ReadSettings(const std::string& file, const YAML::Node& node, bool allow_models, ModelSettings* s) {
   if (!node.IsMap()) return InvalidInput(SidecarAt(file, node) + "expected a map");
   bool have_scale = false;

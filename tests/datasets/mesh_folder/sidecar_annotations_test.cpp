@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "datasets/core/atomic_file.h"
@@ -47,7 +48,8 @@ class SidecarSymmetryTest : public ::testing::Test {
 double LargestVertexMismatch(const Mesh& mesh, const Eigen::Matrix4d& T) {
   double worst = 0;
   for (const auto& v : mesh.vertices) {
-    const Eigen::Vector3d moved = (T * v.cast<double>().homogeneous()).head<3>();
+    const Eigen::Vector4d moved4 = T * v.cast<double>().homogeneous();
+    const Eigen::Vector3d moved = moved4.head<3>();
     double nearest = 1e9;
     for (const auto& w : mesh.vertices) nearest = std::min(nearest, (moved - w.cast<double>()).norm());
     worst = std::max(worst, nearest);
