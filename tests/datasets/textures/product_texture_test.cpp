@@ -11,7 +11,7 @@
 namespace perceptbench::textures {
 namespace {
 
-constexpr uint64_t kSeed = 20110509;
+constexpr uint64_t kTextureSeed = 20110509;
 
 // The map from a triangle (in its own plane, metres) to texels: singular values = texels per metre
 // along the two principal directions; `orientation` > 0 when it keeps the triangle's winding (the
@@ -61,7 +61,7 @@ TEST(ProductTextureTest, EveryFaceMapsUndistortedAtOneTexelDensity) {
   for (const std::string& category : TexturableCategories()) {
     for (int variant = 0; variant < 4; ++variant) {
       SCOPED_TRACE(category + " " + std::to_string(variant));
-      auto plain = procedural::MakeCadModel(category, variant, kSeed);
+      auto plain = procedural::MakeCadModel(category, variant, kTextureSeed);
       ASSERT_TRUE(plain.ok());
       auto model = ApplyProductTexture(*plain, params, 3);
       ASSERT_TRUE(model.ok()) << model.status().message();
@@ -99,7 +99,7 @@ TEST(ProductTextureTest, EveryFaceMapsUndistortedAtOneTexelDensity) {
 TEST(ProductTextureTest, ArtworkIsUprightOnSideFaces) {
   for (const std::string& category : TexturableCategories()) {
     SCOPED_TRACE(category);
-    auto model = ApplyProductTexture(procedural::MakeCadModel(category, 1, kSeed).value(), {}, 5);
+    auto model = ApplyProductTexture(procedural::MakeCadModel(category, 1, kTextureSeed).value(), {}, 5);
     ASSERT_TRUE(model.ok());
     const Mesh& m = *model->mesh;
     int checked = 0;
@@ -132,7 +132,7 @@ double MeanAbsDifference(const RgbImage& a, const RgbImage& b) {
 TEST(ProductTextureTest, LibraryInstancesAreDistinctAndDeterministic) {
   ProductLibrarySpec spec;
   spec.instances_per_category = 5;
-  spec.seed = kSeed;
+  spec.seed = kTextureSeed;
   auto a = MakeProductLibrary(spec);
   auto b = MakeProductLibrary(spec);
   ASSERT_TRUE(a.ok() && b.ok()) << a.status().message();
@@ -168,7 +168,7 @@ TEST(ProductTextureTest, MinimalSubsetHasFarFewerEdges) {
 }
 
 TEST(ProductTextureTest, BadInputNamesTheProblem) {
-  auto mug = procedural::MakeCadModel("mug", 0, kSeed);
+  auto mug = procedural::MakeCadModel("mug", 0, kTextureSeed);
   ASSERT_TRUE(mug.ok());
   auto r = ApplyProductTexture(*mug, {}, 1);
   ASSERT_FALSE(r.ok());
@@ -176,7 +176,7 @@ TEST(ProductTextureTest, BadInputNamesTheProblem) {
   EXPECT_NE(r.status().message().find("box, can, bottle"), std::string::npos);
   ProductTextureParams bad;
   bad.texels_per_m = 5;
-  auto box = procedural::MakeCadModel("box", 0, kSeed);
+  auto box = procedural::MakeCadModel("box", 0, kTextureSeed);
   auto s = ApplyProductTexture(*box, bad, 1);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.status().message().rfind("texels_per_m", 0), 0u) << s.status().message();

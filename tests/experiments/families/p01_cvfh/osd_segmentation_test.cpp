@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Spec(const std::string& keys) {
+std::string OsdSpec(const std::string& keys) {
   return R"(id: tiny_osd
 title: tiny
 task: p01_osd_segmentation
@@ -41,7 +41,7 @@ class OsdSegmentationTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   Result<RunOutcome> Run(const std::string& keys) {
     const std::string path = (dir_ / "spec.yaml").string();
-    EXPECT_TRUE(WriteFileAtomic(path, Spec(keys)).ok());
+    EXPECT_TRUE(WriteFileAtomic(path, OsdSpec(keys)).ok());
     RunOptions o;
     o.out_root = (dir_ / "out").string();
     o.threads = 1;
