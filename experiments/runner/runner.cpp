@@ -14,8 +14,8 @@
 #include <limits>
 #include <map>
 #include <mutex>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -24,7 +24,6 @@
 #include "datasets/core/stop_token.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/artifact_store.h"
-#include "experiments/runner/data_provenance.h"
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/report_output.h"
 #include "experiments/runner/run_manifest.h"
@@ -226,7 +225,6 @@ void RecordEarlierDataFiles(const fs::path& manifest) {
   if (!m.ok()) return;
   for (const auto& path : m->data_files) RecordDataFileRead(path);
 }
-
 
 // Runs `indices` of the plan on `threads` workers; each finished trial's artifacts are moved in place,
 // then the trial is stored.
