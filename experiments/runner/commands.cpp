@@ -107,7 +107,7 @@ int CommandList(const CliOptions& o) {
 
 namespace {
 
-// RunOptions from the command line; a bad --seed or --shard (or Slurm variables) is the status.
+// RunOptions from the command line; a bad --seed, --size or --shard (or Slurm variables) is the status.
 Result<RunOptions> RunOptionsFor(const CliOptions& o) {
   RunOptions options;
   options.out_root = o.out_root;
@@ -116,14 +116,12 @@ Result<RunOptions> RunOptionsFor(const CliOptions& o) {
     PB_ASSIGN_OR_RETURN(options.seed, ParseSeed(o.seed_text));
   }
   if (o.quick && !o.size.empty() && o.size != "quick") {
-    std::cerr << "error: run: --quick is --size quick; it contradicts --size " << o.size << "\n";
-    return kExitBadInput;
+    return InvalidInput("run: --quick is --size quick; it contradicts --size " + o.size);
   }
   const std::optional<RunSize> size =
       o.quick ? std::optional<RunSize>(RunSize::kQuick) : ParseRunSize(o.size.empty() ? "full" : o.size);
   if (!size) {
-    std::cerr << "error: run: --size " << o.size << ": expected quick, default or full\n";
-    return kExitBadInput;
+    return InvalidInput("run: --size " + o.size + ": expected quick, default or full");
   }
   options.size = *size;
   options.resume = o.resume;
