@@ -7,6 +7,7 @@
 // Usage: write_sample_report DIR      |   write_sample_report --skip MESSAGE  (prints, exits 77)
 #include <cstdio>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "reports/compare.h"
