@@ -8,6 +8,8 @@
 #include <cstring>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "reports/compare.h"
 #include "reports/history.h"
 #include "reports/html_writer.h"
