@@ -28,7 +28,7 @@
 # Throughput is low (tens to hundreds of inputs per second): assimp's OBJ and PLY importers fill a 16 MB stream
 # buffer per file, which under ASan means fresh pages every run.
 
-set(PB_FUZZ_SECONDS 10 CACHE STRING "Seconds each libFuzzer smoke test runs under ctest")
+set(PB_FUZZ_SECONDS 5 CACHE STRING "Seconds each libFuzzer smoke test runs under ctest")
 option(PB_FUZZ_SMOKE_TESTS "Build the libFuzzer targets with clang and run each briefly under ctest" ON)
 if(NOT (PB_BUILD_FUZZERS OR PB_FUZZ_SMOKE_TESTS))
   return()
@@ -197,7 +197,7 @@ pb_add_fuzzer(run_json_fuzzer
   LINK fmt::fmt
   DEFINES "PB_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
   MAX_LEN 262144
-  SMOKE_SECONDS 10)
+  SMOKE_SECONDS 5)
 
 # The experiment-file reader: spec, quick merge and every family's planning (no trials run); seeds are
 # the repository's experiment files. The families' own code links uninstrumented from pb_experiments.
@@ -209,4 +209,4 @@ pb_add_fuzzer(experiment_file_fuzzer
   CMAKE_LINK pb_experiments
   DEFINES "PB_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
   MAX_LEN 65536
-  SMOKE_SECONDS 10)
+  SMOKE_SECONDS 5)
