@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "reports/compare.h"
 #include "reports/history.h"
 #include "reports/html_writer.h"
