@@ -78,7 +78,7 @@ TEST_F(SidecarSymmetryTest, SymmetriesAreCarriedIntoTheLoadedFrame) {
   EXPECT_GT(LargestVertexMismatch(*m.model.mesh, unconverted), 0.01);
   const Symmetry& spin = m.model.symmetries[1];
   ASSERT_EQ(spin.kind, Symmetry::Kind::kContinuous);
-  EXPECT_LT((spin.axis - Eigen::Vector3d::UnitZ()).norm(), 1e-9);  // normalized, file +y -> +z
+  EXPECT_LT((spin.axis - Eigen::Vector3d::UnitZ()).norm(), 1e-6);  // normalized, file +y -> +z (float up-axis rotation)
   EXPECT_LT(spin.offset.head<2>().norm(), 1e-6);                   // a point of the loaded z axis (m)
   EXPECT_EQ(m.affordances, (std::vector<std::string>{"stackable_onto", "graspable"}));
   EXPECT_EQ(m.model.metadata.at("affordances"), "graspable,stackable_onto");

@@ -20,10 +20,10 @@ namespace fs = std::filesystem;
 
 TEST(TabletopSymmetryScoringTest, PoseOffByTheSidecarSymmetryIsCorrect) {
   const fs::path dir = test_support::FreshTempDir("p01_sidecar_symmetry");
-  // 80 x 120 x 50 mm boxes in metres lying with +y up in the file: the half turn about the file's y axis
+  // 90 x 120 x 50 mm boxes in metres lying with +y up in the file: the half turn about the file's y axis
   // (the vertical once loaded) maps them onto themselves.
   for (const char* name : {"symmetric.ply", "plain.ply"}) {
-    ASSERT_TRUE(SaveMeshPly(procedural::MakeBox(0.08, 0.12, 0.05), (dir / name).string()).ok());
+    ASSERT_TRUE(SaveMeshPly(procedural::MakeBox(0.09, 0.12, 0.05), (dir / name).string()).ok());
   }
   ASSERT_TRUE(WriteFileAtomic((dir / "models.yaml").string(),
                               "up_axis: +y\nmodels:\n  symmetric:\n    symmetries_discrete:\n"
@@ -53,7 +53,7 @@ TEST(TabletopSymmetryScoringTest, PoseOffByTheSidecarSymmetryIsCorrect) {
   const double plain_score = MssdOverDiameter(plain, T_est, T_true);
   EXPECT_LT(sym_score, 1e-6);
   EXPECT_LE(sym_score, p.correct_mssd_fraction);
-  EXPECT_GT(plain_score, 0.5);  // a corner moves 94 mm (the 80 x 50 mm cross-section diagonal) / 152 mm = 0.62
+  EXPECT_GT(plain_score, 0.5);  // a corner moves 103 mm (the 90 x 50 mm cross-section diagonal) / 158 mm = 0.65
   EXPECT_GT(plain_score, p.correct_mssd_fraction);
   fs::remove_all(dir);
 }
