@@ -269,6 +269,11 @@ std::vector<CompareResult> CompareAll(const std::vector<ExperimentReport>& base,
       r.provenance_changes.clear();
       r.data_note.clear();
     }
+    r.no_baseline = !br;
+    if (br && nr && RunSizeOf(*br) != RunSizeOf(*nr)) {
+      auto size = [](const ExperimentReport& e) { return RunSizeOf(e).empty() ? "not recorded" : RunSizeOf(e); };
+      r.size_note = "base size " + size(*br) + ", new size " + size(*nr);
+    }
     results.push_back(std::move(r));
   }
   return results;
@@ -276,6 +281,15 @@ std::vector<CompareResult> CompareAll(const std::vector<ExperimentReport>& base,
 
 bool HasRegression(const std::vector<CompareResult>& results) {
   return std::any_of(results.begin(), results.end(), [](const CompareResult& r) { return r.HasRegression(); });
+}
+
+std::vector<std::string> ExperimentsWithoutBaseline(const std::vector<CompareResult>& results) {
+  std::vector<std::string> ids;
+  for (const auto& r : results) {
+    if (r.no_baseline) ids.push_back(r.experiment_id);
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
 }
 
 namespace {
@@ -309,12 +323,21 @@ std::string FormatCompareTable(const std::vector<CompareResult>& results) {
   }
   for (const auto& r : results) {
     if (!r.data_note.empty()) out += r.experiment_id + ": " + r.data_note + "\n";
+    if (!r.size_note.empty()) out += r.experiment_id + ": run sizes differ (" + r.size_note + ")\n";
   }
-  out += fmt::format("compare: {} regressed, {} improved, {} ok, {} missing, {} new\n",
+  const std::vector<std::string> no_baseline = ExperimentsWithoutBaseline(results);
+  if (!no_baseline.empty()) {
+    out += fmt::format("NO BASELINE: {} experiment{} of the new run {} no baseline (nothing of {} was compared):\n",
+                       no_baseline.size(), no_baseline.size() == 1 ? "" : "s",
+                       no_baseline.size() == 1 ? "has" : "have", no_baseline.size() == 1 ? "it" : "them");
+    for (const std::string& id : no_baseline) out += "  " + id + "\n";
+  }
+  out += fmt::format("compare: {} regressed, {} improved, {} ok, {} missing, {} new",
                      counts[static_cast<int>(Verdict::kRegressed)], counts[static_cast<int>(Verdict::kImproved)],
                      counts[static_cast<int>(Verdict::kOk)], counts[static_cast<int>(Verdict::kMissing)],
                      counts[static_cast<int>(Verdict::kNew)]);
-  return out;
+  if (!no_baseline.empty()) out += fmt::format(", {} without a baseline", no_baseline.size());
+  return out + "\n";
 }
 
 std::string RenderCompareHtml(const std::vector<CompareResult>& results, const std::string& base_label,
@@ -337,8 +360,19 @@ std::string RenderCompareHtml(const std::vector<CompareResult>& results, const s
          ".</p>\n";
   }
   if (!HasRegression(results)) b += "<p class=\"good\">No regression.</p>\n";
+  const std::vector<std::string> no_baseline = ExperimentsWithoutBaseline(results);
+  if (!no_baseline.empty()) {
+    b += "<h2 id=\"no-baseline\">No baseline</h2>\n<p class=\"bad\">" + std::to_string(no_baseline.size()) +
+         " experiment" + (no_baseline.size() == 1 ? " has" : "s have") +
+         " no baseline; nothing of " + (no_baseline.size() == 1 ? "it" : "them") + " was compared:</p>\n<ul>\n";
+    for (const std::string& id : no_baseline) b += "<li><code>" + H(id) + "</code></li>\n";
+    b += "</ul>\n";
+  }
   for (const auto& r : results) {
     if (!r.data_note.empty()) b += "<p class=\"warn\">" + H(r.experiment_id) + ": " + H(r.data_note) + "</p>\n";
+    if (!r.size_note.empty()) {
+      b += "<p class=\"warn\">" + H(r.experiment_id) + ": run sizes differ (" + H(r.size_note) + ")</p>\n";
+    }
   }
   // Regressions first across experiments, then the rest by experiment.
   std::vector<std::pair<const CompareResult*, const MetricComparison*>> rows;

@@ -11,7 +11,12 @@
 //    reject "same distribution" at timing_utest_alpha (compare.py / benchstat practice).
 //  * "missing": in the baseline, not in the new run (a regression unless !missing_is_regression);
 //    "new": only in the new run (never a regression).
-// Exit-code policy is the caller's: 1 when HasRegression(), else 0.
+//  * an experiment of the new run that has no baseline at all is "without a baseline"
+//    (CompareResult::no_baseline): nothing of it was compared, so FormatCompareTable and the HTML list
+//    it in a section of its own. A baseline of another run size (quick / default / full) is compared
+//    but noted (CompareResult::size_note): its numbers are not expected to agree.
+// Exit-code policy is the caller's: `perceptbench compare` exits 1 when HasRegression() or when an
+// experiment has no baseline (unless --allow-no-baseline), else 0.
 #pragma once
 
 #include <optional>
@@ -74,6 +79,10 @@ struct CompareResult {
   std::vector<ProvenanceChange> provenance_changes;
   // Non-empty when the two sides read different data (reports/data_compare.h): one line saying how.
   std::string data_note;
+  // The new run has this experiment and the baseline does not: every metric is "new".
+  bool no_baseline = false;
+  // Non-empty when both sides ran at different sizes: "base size full, new size default".
+  std::string size_note;
   bool missing_is_regression = true;  // copied from CompareOptions
   /// Any "regressed" metric, or any "missing" one when missing_is_regression.
   bool HasRegression() const;
@@ -90,13 +99,18 @@ std::vector<CompareResult> CompareAll(const std::vector<ExperimentReport>& base,
 
 bool HasRegression(const std::vector<CompareResult>& results);
 
+/// Ids of the experiments of the new run without a baseline (CompareResult::no_baseline), sorted.
+std::vector<std::string> ExperimentsWithoutBaseline(const std::vector<CompareResult>& results);
+
 /// Two-sided p-value of the Mann-Whitney U test for samples a and b (normal approximation with tie
 /// correction and continuity correction); 1 when either sample is empty or all values tie.
 double MannWhitneyUPValue(const std::vector<double>& a, const std::vector<double>& b);
 
 /// Plain-text table (one line per metric, regressions first within each experiment), one line
-/// "<experiment>: <data_note>" per experiment whose sides read different data, and a closing summary
-/// line "compare: N regressed, N improved, N ok, N missing, N new".
+/// "<experiment>: <data_note>" per experiment whose sides read different data or ran at different
+/// sizes, a section "NO BASELINE: K experiments ..." listing one id per line when some experiment has
+/// no baseline, and a closing summary line "compare: N regressed, N improved, N ok, N missing, N new"
+/// (followed by ", K experiments without a baseline" when K > 0).
 std::string FormatCompareTable(const std::vector<CompareResult>& results);
 /// Self-contained compare.html (regressions first, provenance changes listed).
 std::string RenderCompareHtml(const std::vector<CompareResult>& results, const std::string& base_label,

@@ -252,7 +252,13 @@ int CommandCompare(const CliOptions& o) {
       if (!index.ok()) return ExitFor(index);
     }
   }
-  return reports::HasRegression(results) ? kExitFailed : kExitOk;
+  const size_t no_baseline = reports::ExperimentsWithoutBaseline(results).size();
+  if (no_baseline > 0) {
+    std::fprintf(stderr, "compare: %zu experiment%s without a baseline (listed under NO BASELINE)%s\n", no_baseline,
+                 no_baseline == 1 ? "" : "s", o.allow_no_baseline ? "; allowed by --allow-no-baseline" : "; exit 1");
+  }
+  const bool failed = reports::HasRegression(results) || (no_baseline > 0 && !o.allow_no_baseline);
+  return failed ? kExitFailed : kExitOk;
 }
 
 }  // namespace perceptbench::experiments

@@ -30,6 +30,7 @@ struct CliOptions {
   // compare
   std::string compare_base, compare_new, compare_html, history_csv;
   double timing_noise_ratio = 1.25;
+  bool allow_no_baseline = false;  // --allow-no-baseline: an experiment without a baseline does not fail
   // render
   std::string render_model, render_mesh, render_views = "icosahedron_vertices", render_noise = "none";
   std::string render_out = "render_out";

@@ -60,12 +60,15 @@ int main(int argc, char** argv) {
   merge->add_option("dirs", o.merge_inputs, "output roots or shard folders")->required();
   merge->add_option("--out", o.out_root, "output root (default reports/out)");
 
-  auto* compare = app.add_subcommand("compare", "Compare two runs; exit 1 when a metric regressed");
+  auto* compare = app.add_subcommand(
+      "compare", "Compare two runs; exit 1 when a metric regressed or an experiment of NEW has no baseline");
   compare->add_option("base", o.compare_base, "baseline: summary.json, experiment folder or output root")->required();
   compare->add_option("new", o.compare_new, "new run: same forms as base")->required();
   compare->add_option("--html", o.compare_html, "write compare.html here (default: beside NEW)");
   compare->add_option("--timing-ratio", o.timing_noise_ratio, "timings regress past this new/base ratio of medians (default 1.25)");
   compare->add_option("--history", o.history_csv, "append NEW's metrics to this history CSV and chart it in NEW's index");
+  compare->add_flag("--allow-no-baseline", o.allow_no_baseline,
+                    "an experiment of NEW without a baseline is listed (NO BASELINE) but does not make the exit 1");
 
   auto* render = app.add_subcommand("render", "Dump rendered views of a model as PNG and PCD for inspection");
   render->add_option("--model", o.render_model, "procedural category[:variant], e.g. mug:2");

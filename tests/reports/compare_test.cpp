@@ -194,6 +194,37 @@ TEST(CompareTest, PlantedRegressionThroughFilesTableAndHtml) {
   EXPECT_FALSE(HasRegression(same));
 }
 
+TEST(CompareTest, ExperimentWithoutBaselineIsListedAndSizesAreNoted) {
+  ExperimentReport base = FullReport();
+  ExperimentReport next = FullReport();
+  (*base.provenance)["run"]["size"] = "full";
+  (*next.provenance)["run"]["size"] = "default";
+  ExperimentReport unbaselined = FullReport();
+  unbaselined.id = "zz_only_in_new";
+  const std::vector<CompareResult> results = CompareAll({base}, {next, unbaselined});
+  ASSERT_EQ(results.size(), 2u);
+  EXPECT_FALSE(results[0].no_baseline);
+  EXPECT_EQ(results[0].size_note, "base size full, new size default");
+  EXPECT_TRUE(results[1].no_baseline);
+  EXPECT_EQ(results[1].Count(Verdict::kNew), static_cast<int>(unbaselined.metrics.size()));
+  EXPECT_FALSE(HasRegression(results));  // no baseline is not a regression; the CLI's exit says it
+  EXPECT_EQ(ExperimentsWithoutBaseline(results), std::vector<std::string>{"zz_only_in_new"});
+
+  const std::string table = FormatCompareTable(results);
+  EXPECT_NE(table.find("NO BASELINE: 1 experiment of the new run has no baseline"), std::string::npos) << table;
+  EXPECT_NE(table.find("\n  zz_only_in_new\n"), std::string::npos) << table;
+  EXPECT_NE(table.find(", 1 without a baseline\n"), std::string::npos) << table;
+  EXPECT_NE(table.find(base.id + ": run sizes differ (base size full, new size default)"), std::string::npos) << table;
+  const std::string html = RenderCompareHtml(results, "base", "new");
+  EXPECT_NE(html.find("id=\"no-baseline\""), std::string::npos);
+  EXPECT_NE(html.find("<li><code>zz_only_in_new</code></li>"), std::string::npos);
+
+  // Every experiment with a baseline: no section, the summary line as before.
+  const std::string covered = FormatCompareTable(CompareAll({base}, {next}));
+  EXPECT_EQ(covered.find("NO BASELINE"), std::string::npos) << covered;
+  EXPECT_EQ(covered.find("without a baseline"), std::string::npos) << covered;
+}
+
 TEST(CompareOptionsTest, Validate) {
   CompareOptions o;
   EXPECT_TRUE(o.Validate().ok());
