@@ -116,7 +116,9 @@ std::string DashboardRow(const ExperimentReport& r, const IndexOptions& options)
          "</td></tr>\n";
 }
 
-// One panel per experiment of the nightly history, for its first non-timing metrics.
+// One panel per experiment of the nightly history: every headline metric of the experiment (the
+// metrics its paper-vs-ours comparisons name), then its first other non-timing metrics up to
+// options.max_history_metrics.
 std::string HistorySection(const std::vector<ExperimentReport>& reports, const std::vector<HistoryRow>& history,
                            const IndexOptions& options, html::ChartSet* charts) {
   std::string b = "<h2 id=\"history\">Nightly history</h2>\n";
@@ -125,6 +127,9 @@ std::string HistorySection(const std::vector<ExperimentReport>& reports, const s
   for (const ExperimentReport& r : reports) {
     for (const Metric& m : r.metrics) {
       if (m.is_timing) timing.insert(r.id + "\n" + m.name);
+    }
+    for (const Comparison& c : r.comparisons) {
+      if (!c.metric.empty()) metrics_of[r.id].insert(c.metric);
     }
   }
   for (const HistoryRow& h : history) {

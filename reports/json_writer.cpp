@@ -249,7 +249,7 @@ Result<json> SummaryToJson(const ExperimentReport& report, const std::string& re
                            {"ours", OptNum(c.ours)},
                            {"difference", OptNum(diff)},
                            {"unit", c.unit},
-                           {"note", c.note}});
+                           {"note", c.note}, {"metric", c.metric}});
   }
   j["comparisons"] = comparisons;
 
@@ -373,13 +373,14 @@ Result<ExperimentReport> ParseSummaryJson(const std::string& text, const std::st
   }));
 
   PB_RETURN_IF_ERROR(rd.Each(j, "$", "comparisons", [&](const json& c, const std::string& p) -> Status {
-    PB_RETURN_IF_ERROR(rd.Keys(c, p, {"quantity", "published", "ours", "difference", "unit", "note"}));
+    PB_RETURN_IF_ERROR(rd.Keys(c, p, {"quantity", "published", "ours", "difference", "unit", "note", "metric"}));
     Comparison cmp;
     PB_RETURN_IF_ERROR(rd.String(c, p, "quantity", &cmp.quantity));
     PB_RETURN_IF_ERROR(rd.OptNumber(c, p, "published", &cmp.published));
     PB_RETURN_IF_ERROR(rd.OptNumber(c, p, "ours", &cmp.ours));
     PB_RETURN_IF_ERROR(rd.String(c, p, "unit", &cmp.unit));
     PB_RETURN_IF_ERROR(rd.String(c, p, "note", &cmp.note));
+    PB_RETURN_IF_ERROR(rd.String(c, p, "metric", &cmp.metric, /*required=*/false));
     r.comparisons.push_back(std::move(cmp));
     return Status::Ok();
   }));

@@ -4,7 +4,7 @@
 // non-finite numbers are the strings "nan", "inf", "-inf". Schema (schema_version 1):
 //   { "schema_version": 1, "id", "title", "citation", "source", "task_family", "stand_in_note",
 //     "metrics": [{"name","value","direction","tolerance","is_timing","repeats":[..]}],
-//     "comparisons": [{"quantity","published"|null,"ours"|null,"difference"|null,"unit","note"}],
+//     "comparisons": [{"quantity","published"|null,"ours"|null,"difference"|null,"unit","note","metric"}],
 //     "tables": [{"id","title","file":"tables/<id>.csv","columns":[..],"rows":[[..]]}],
 //     "figures": {"confusion_matrices":[{"id","title","labels","counts"}],
 //                 "line_charts":[{"id","title","x_label","y_label","series":[{"name","x","y"}],"published":[..]}],

@@ -49,6 +49,7 @@ struct Comparison {
   std::optional<double> ours;        // absent where we could not measure it
   std::string unit;                  // "%", "ms", "mm", ...
   std::string note;                  // what our stand-in data changes, per row if needed
+  std::string metric;                // the metric `ours` is (paper.published's `metric`); "" when none
 };
 
 /// A CSV table in the paper's own layout (tables/<id>.csv).

@@ -88,6 +88,7 @@ Result<reports::ExperimentReport> BuildReport(const ExperimentSpec& spec, const 
     c.published = p.value;
     c.unit = p.unit;
     c.note = p.note;
+    c.metric = p.metric;
     for (const auto& m : report.metrics) {
       if (m.name == p.metric) c.ours = m.value;
     }

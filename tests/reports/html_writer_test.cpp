@@ -139,6 +139,27 @@ TEST(IndexHtmlTest, ListsExperimentsWithLinksAndHistory) {
   EXPECT_LT(html->find("b&lt;script&gt;"), html->find(">sample_all_figures<"));  // sorted by id
 }
 
+TEST(IndexHtmlTest, HistoryChartsEveryHeadlineMetric) {
+  ExperimentReport r = TinyReport();
+  r.id = "p99_many_metrics";
+  r.metrics.clear();
+  for (int i = 0; i < 12; ++i) {
+    r.metrics.push_back({"filler_" + std::to_string(10 + i), 0.5, Direction::kHigherIsBetter, 0.0, false, {}});
+  }
+  r.metrics.push_back({"headline_rate", 0.6, Direction::kHigherIsBetter, 0.0, false, {}});
+  r.comparisons = {{"Table IX, total", 50.0, 60.0, "%", "", "headline_rate"}};
+  std::vector<HistoryRow> history = HistoryRowsFromReports({r}, "2026-01-01", "c1");
+  IndexOptions options;
+  options.max_history_metrics = 3;
+  auto html = RenderIndexHtml({r}, history, options);
+  ASSERT_TRUE(html.ok());
+  // The headline metric is last in the report and still charted; two fillers complete the cap of 3.
+  EXPECT_NE(html->find("\"headline_rate\""), std::string::npos);
+  EXPECT_NE(html->find("\"filler_10\""), std::string::npos);
+  EXPECT_NE(html->find("\"filler_11\""), std::string::npos);
+  EXPECT_EQ(html->find("\"filler_12\""), std::string::npos);
+}
+
 TEST(IndexHtmlTest, DashboardGroupsByPaperWithSummaryVerdictsAndRunTime) {
   ExperimentReport a = FullReport(), b = TinyReport(), c = FullReport();
   a.id = "p01_table2";

@@ -71,6 +71,8 @@ TEST(SummaryJsonTest, RoundTripOfEveryPart) {
   EXPECT_EQ(back->confusion_matrices[0].counts, full.confusion_matrices[0].counts);
   EXPECT_TRUE(std::isnan(back->bar_charts[1].values[3]));
   EXPECT_FALSE(back->comparisons[2].published.has_value());
+  EXPECT_EQ(back->comparisons[0].metric, "accuracy");
+  EXPECT_EQ(back->comparisons[1].metric, "");
 }
 
 TEST(SummaryJsonTest, NonFiniteNumbersAreStrings) {

@@ -95,7 +95,7 @@ ExperimentReport FullReport() {
                {"rotation_error_deg", 3.75, Direction::kLowerIsBetter, 0.5, false, {}},
                {"time_ms/describe", 5.75, Direction::kLowerIsBetter, 0.0, true, {5.0, 5.5, 6.0, 9.0}},
                {"time_ms/match", 0.6, Direction::kLowerIsBetter, 0.0, true, {0.5, 0.6, 0.7}}};
-  r.comparisons = {{"Table II, box, recognition rate", 95.0, 91.5, "%", "fewer views than the paper"},
+  r.comparisons = {{"Table II, box, recognition rate", 95.0, 91.5, "%", "fewer views than the paper", "accuracy"},
                    {"Table II, mug, recognition rate", 88.0, 90.0, "%", ""},
                    {"Table II, sphere <odd>", std::nullopt, 50.0, "%", "paper gives no number"},
                    {"Table II, mean rotation error", 4.0, 3.75, "deg", ""},
