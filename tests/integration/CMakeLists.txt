@@ -26,6 +26,9 @@ pb_integration_test(cli_exit_codes cli_exit_codes_test.sh 300)
 pb_integration_test(stop_during_training stop_during_training_test.sh 120)
 # 20 SIGKILLs at seeded atomic-write points of a quick run, each resumed (about 20 s).
 pb_integration_test(kill_resume kill_resume_test.sh 300)
+# scripts/nightly.sh at quick size on two experiments, three nights: no baseline, baseline, planted
+# regression in p14's GNG (about 10 s).
+pb_integration_test(nightly_regression nightly_regression_test.sh 300 PROCESSORS 2)
 # About 50 adversarial inputs through the CLI, each refused with exit 2 and one line (a few seconds).
 pb_integration_test(adversarial_inputs adversarial_inputs_test.sh 300)
 
