@@ -60,5 +60,7 @@ quick:
   train_views: {level: 0}
   camera: {width: 320, height: 240}
   segmentation: {min_cluster_points: 40}
-# Size `default` (scripts/run.sh): as written (15 targets per bin, 90 pooled per method).
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written
+# although it takes over 60 s: its sample (15 targets per bin, 90 pooled per method) is at the floor of
+# 93 already.
 default: {}

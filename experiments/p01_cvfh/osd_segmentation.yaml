@@ -18,5 +18,6 @@ scenes: [0, 3, 6, 9, 12, 15, 17, 19, 21, 23, 25, 27, 29, 31, 33, 35, 37, 39, 41,
 evaluation: {iou_threshold: 0.5, overlap_fraction: 0.1}
 quick:
   scenes: [0, 25, 33]
-# Size `default` (scripts/run.sh): as written (the 20 mOSD scenes).
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written (the
+# 20 mOSD scenes); it runs in under 60 s (README, Measured).
 default: {}

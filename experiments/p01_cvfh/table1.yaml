@@ -92,6 +92,6 @@ quick:
   train_views: {level: 0}
   camera: {width: 320, height: 240}
   segmentation: {min_cluster_points: 40}
-# Size `default` (scripts/run.sh): the paper's own table, 8 scenes / 31 objects, is small enough to run
-# as written.
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written (the
+# paper's own table, 8 scenes / 31 objects); it runs in under 60 s (README, Measured).
 default: {}

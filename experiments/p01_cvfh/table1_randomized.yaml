@@ -72,7 +72,8 @@ quick:
   train_views: {level: 0}
   camera: {width: 320, height: 240}
   segmentation: {min_cluster_points: 40}
-# Size `default` (scripts/run.sh): 30 of the 200 scenes (~120 objects per method: 95 % Wilson
-# half-width <= 9 points), to fit the 20-minute default suite.
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): 25 of the
+# 200 scenes (the third halving: 2-6 objects per scene, ~100 objects per method, 95 % Wilson half-width
+# ~9.8 points; a fourth halving, ~48 objects, would fall below the floor of 93).
 default:
-  scenes: {count: 30}
+  scenes: {count: 25}

@@ -52,5 +52,6 @@ quick:
   train_views: {level: 0}
   camera: {width: 320, height: 240}
   segmentation: {min_cluster_points: 40}
-# Size `default` (scripts/run.sh): as written (30 scenes, 104 objects).
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written (30
+# scenes, 104 objects); it runs in under 60 s (README, Measured).
 default: {}

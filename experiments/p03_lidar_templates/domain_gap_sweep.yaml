@@ -76,5 +76,9 @@ quick:
     class_counts: {car: 8, pedestrian: 4, tree: 4, building: 4, trunk: 4, pole: 4, traffic_sign: 4}
   sweep:
     gap: [0.0, 1.0]
-# Size `default` (scripts/run.sh): as written (374 segments per gap value).
-default: {}
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): half of each
+# class's field segments (189 of 374 per gap value, every class, gap value and component kept): 95 %
+# Wilson half-width <= 7.1 points per method and gap value.
+default:
+  field:
+    class_counts: {car: 67, pedestrian: 24, tree: 26, building: 7, trunk: 16, pole: 25, traffic_sign: 24}

@@ -128,5 +128,9 @@ tables:
 quick:
   field:
     class_counts: {car: 8, pedestrian: 4, tree: 4, building: 4, trunk: 4, pole: 4, traffic_sign: 4}
-# Size `default` (scripts/run.sh): as written (374 segments, 4 folds).
-default: {}
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): half of each
+# class's segments (189 of 374, every class kept, 4 folds): 189 classified segments per method, 95 %
+# Wilson half-width <= 7.1 points; the next halving (95) would be the last above the floor of 93.
+default:
+  field:
+    class_counts: {car: 67, pedestrian: 24, tree: 26, building: 7, trunk: 16, pole: 25, traffic_sign: 24}

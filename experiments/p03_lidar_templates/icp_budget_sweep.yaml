@@ -61,5 +61,6 @@ quick:
     templates:
       car: {models: 1, views: 4}
       pedestrian: {models: 1, views: 4}
-# Size `default` (scripts/run.sh): as written (374 segments per point cap).
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written (374
+# segments per point cap); it runs in under 60 s (README, Measured).
 default: {}

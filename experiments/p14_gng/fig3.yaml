@@ -39,5 +39,6 @@ quick:
   dataset: {categories: [cup, box, ball], instances_per_category: 2}
   camera: {width: 320, height: 240}
   trace_epochs: [1, 2, 5, 10, 20, 100]
-# Size `default` (scripts/run.sh): as written (7 categories x 10 instances).
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written (7
+# categories x 10 instances); it runs in under 60 s (README, Measured).
 default: {}

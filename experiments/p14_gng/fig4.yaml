@@ -50,5 +50,6 @@ methods:
 quick:
   camera: {width: 320, height: 240}
   pictures: {width: 240, height: 180}
-# Size `default` (scripts/run.sh): as written (one cup, 7 retraining budgets).
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written (one
+# cup, 7 retraining budgets); it runs in under 60 s (README, Measured).
 default: {}

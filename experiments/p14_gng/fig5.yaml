@@ -41,5 +41,6 @@ quick:
   dataset: {instances_per_category: 2}
   camera: {width: 320, height: 240}
   pictures: {width: 200, height: 150}
-# Size `default` (scripts/run.sh): as written (10 cups).
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written (10
+# cups); it runs in under 60 s (README, Measured).
 default: {}

@@ -36,5 +36,6 @@ methods:
 quick:
   camera: {width: 320, height: 240}
   pictures: {width: 240, height: 180}
-# Size `default` (scripts/run.sh): as written (one cup, 5 noise levels).
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written (one
+# cup, 5 noise levels); it runs in under 60 s (README, Measured).
 default: {}

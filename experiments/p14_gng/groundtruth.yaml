@@ -46,5 +46,6 @@ quick:
   dataset: {categories: [cup, box], instances_per_category: 1}
   noise: {added_sigma_mm: [0, 4]}
   camera: {width: 320, height: 240}
-# Size `default` (scripts/run.sh): as written (7 categories x 3 instances x 5 noise levels).
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written (7
+# categories x 3 instances x 5 noise levels); it runs in under 60 s (README, Measured).
 default: {}

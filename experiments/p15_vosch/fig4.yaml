@@ -57,8 +57,9 @@ quick:
   protocol:
     examples_per_object: 1
     sigmas_mm: [0.5, 5.0]
-# Size `default` (scripts/run.sh): 1 of the 5 test examples per object, noise level and rotation
-# condition (980 test clouds: 98 per method and noise level, 95 % Wilson half-width <= 10 points),
-# every shape, colour, noise level and method kept, to fit the 20-minute default suite.
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): 1 of the 5
+# test examples per object, noise level and rotation condition (980 test clouds: 98 per method and
+# noise level, 95 % Wilson half-width <= 9.8 points), every shape, colour, noise level and method kept;
+# 2 of 5 would be the next size and 1 is the smallest, so it runs at the floor although it takes over 60 s.
 default:
   protocol: {examples_per_object: 1}

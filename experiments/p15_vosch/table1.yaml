@@ -63,7 +63,8 @@ quick:
     lookalikes: []
   turntable: {step_deg: 90, width: 160, height: 120}
   timing: {real_view_stride: 1}
-# Size `default` (scripts/run.sh): the 63-object database at 45-degree turntable steps (504 views
-# timed and trained on instead of 1512), to fit the 20-minute default suite.
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): the 63-object
+# database at 90-degree turntable steps (4 views per object: 252 views timed and trained on instead of
+# 1512); every synthetic cloud, real view and method kept. Table I reports times, not proportions.
 default:
-  turntable: {step_deg: 45}
+  turntable: {step_deg: 90}

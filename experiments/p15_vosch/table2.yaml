@@ -98,9 +98,12 @@ quick:
   turntable: {step_deg: 90, width: 160, height: 120}
   protocol:
     loo_angle_stride: 2
-# Size `default` (scripts/run.sh): the 63-object database at 45-degree turntable steps (8 views per
-# object, 8 leave-one-angle-out folds: 504 test views per method, 95 % Wilson half-width <= 5
-# points), to fit the 20-minute default suite. Neighbouring training views are 45 degrees apart
-# instead of 15, so leave-one-out accuracies are lower than at full size.
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): the 63-object
+# database at 45-degree turntable steps (8 views per object, 504 views; training accuracy on all of
+# them) and leave-one-out at every 4th angle (0 and 180 degrees: 2 fold models, 126 held-out views per
+# method, the first count >= 93 of the stride steps 8, 4, 2, 1: 95 % Wilson half-width <= 8.6 points).
+# Neighbouring training views are 45 degrees apart instead of 15, so leave-one-out accuracies are lower
+# than at full size.
 default:
   turntable: {step_deg: 45}
+  protocol: {loo_angle_stride: 4}

@@ -110,7 +110,9 @@ quick:
   viewpoints:
     - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
   camera: {width: 320, height: 240}
-# Size `default` (scripts/run.sh): all test views; the database trained at 45-degree turntable steps
-# (504 views instead of 1512), to fit the 20-minute default suite.
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): all 5 x 18
+# test views (the size of table3.yaml's (d), below 93) and every method; the database trained at
+# 90-degree turntable steps (4 views per object, 252 views instead of 1512, the training floor), so
+# accuracies are lower than at full size.
 default:
-  turntable: {step_deg: 45}
+  turntable: {step_deg: 90}

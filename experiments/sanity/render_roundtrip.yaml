@@ -48,5 +48,6 @@ quick:
   dataset:
     categories: [box, mug, bowl, bottle, torus]
     instances_per_category: 1
-# Size `default` (scripts/run.sh): as written.
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written; it
+# runs in under 60 s (README, Measured).
 default: {}

@@ -37,5 +37,6 @@ quick:
   protocol:
     sweep:
       values: [0.0, 5.0, 20.0]
-# Size `default` (scripts/run.sh): as written.
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written; it
+# runs in under 60 s (README, Measured).
 default: {}
