@@ -181,6 +181,6 @@ quick:
 # Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): all 72 test
 # views of the paper's split (its own sample, below 93) and every method entry; the database trained at
 # 90-degree turntable steps (4 views per object, 252 views instead of 1512, the training floor), so
-# accuracies are lower than at full size.
+# accuracies are lower than at full size. At the floor it still takes over 60 s (README, Measured).
 default:
   turntable: {step_deg: 90}
