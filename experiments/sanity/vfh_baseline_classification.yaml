@@ -35,6 +35,7 @@ quick:
   camera: {width: 320, height: 240}
 # Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): one held-out
 # instance per class instead of two (8 classes x 1 instance x 12 views = 96 test views, 95 % Wilson
-# half-width <= 9.8 points; the floor is 93), training (2 instances per class) as written.
+# half-width <= 9.8 points; the floor is 93), training (2 instances per class) as written. At the floor
+# it still takes over 60 s (README, Measured).
 default:
   dataset: {instances_per_category: 3}
