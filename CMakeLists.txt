@@ -50,6 +50,7 @@ find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # render cache compression (datasets/cache/view_codec)
 
 # PCL exports its flags as plain variables; wrap them once in an interface target that only the
 # modules whose sources include PCL headers link (datasets, scenes and renderers PRIVATE; methods

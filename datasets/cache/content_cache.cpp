@@ -6,9 +6,12 @@
 
 #include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 
+#include "datasets/cache/cache_maintenance.h"
 #include "datasets/core/atomic_file.h"
 #include "datasets/core/sha256.h"
 
@@ -88,7 +91,23 @@ Status ReadWithIdentity(const std::string& path, std::string* out, struct stat* 
 
 }  // namespace
 
-ContentCache::ContentCache(std::string dir) : dir_(std::move(dir)) {}
+ContentCache::ContentCache(std::string dir, uint64_t max_bytes) : dir_(std::move(dir)), max_bytes_(max_bytes) {}
+
+ContentCache::~ContentCache() {
+  if (hits_ + misses_ + evicted_ == 0) return;
+  char when[32];
+  const std::time_t now = std::time(nullptr);
+  std::tm tm {};
+  std::strftime(when, sizeof(when), "%Y-%m-%dT%H:%M:%SZ", gmtime_r(&now, &tm));
+  const std::string line = std::string(when) + " pid=" + std::to_string(::getpid()) + " hits=" + std::to_string(hits_) +
+                           " misses=" + std::to_string(misses_) + " corrupt=" + std::to_string(corrupt_) +
+                           " evicted=" + std::to_string(evicted_) + " evicted_bytes=" + std::to_string(evicted_bytes_) + "\n";
+  // One write(2) of a short line with O_APPEND: lines of concurrent processes do not interleave.
+  const int fd = ::open((dir_ + "/" + kCacheAccessLog).c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) return;  // counters are informational; a read-only cache keeps none
+  [[maybe_unused]] const ssize_t n = ::write(fd, line.data(), line.size());
+  ::close(fd);
+}
 
 std::string ContentCache::PathFor(const std::string& key_hex) const {
   return dir_ + "/" + key_hex.substr(0, 2) + "/" + key_hex + ".blob";
@@ -108,6 +127,8 @@ Result<std::optional<std::string>> ContentCache::Get(const std::string& key_hex)
   std::string payload;
   if (Verify(blob, key_hex, &payload)) {
     ++hits_;
+    // Last access for eviction (cache_maintenance.h); a read-only cache keeps its old order.
+    ::utimensat(AT_FDCWD, path.c_str(), nullptr, 0);
     return std::optional<std::string>(std::move(payload));
   }
   // Corrupt: remove it unless another writer has meanwhile renamed a fresh entry into place.
@@ -132,9 +153,58 @@ Status ContentCache::Put(const std::string& key_hex, std::string_view bytes) {
       return Status::Ok();
     }
   }
+  PB_RETURN_IF_ERROR(EnsureTag());
   std::string blob = HeaderLine(key_hex, bytes.size(), Sha256Hex(bytes));
   blob.append(bytes.data(), bytes.size());
-  return WriteFileAtomic(path, blob);
+  PB_RETURN_IF_ERROR(WriteFileAtomic(path, blob));
+  AccountWrite(blob.size(), path);
+  return Status::Ok();
+}
+
+Status ContentCache::EnsureTag() {
+  {
+    std::lock_guard<std::mutex> lock(size_mutex_);
+    if (tagged_) return Status::Ok();
+  }
+  const std::string tag = dir_ + "/" + kCacheTagFile;
+  struct stat st {};
+  if (::stat(tag.c_str(), &st) != 0) {
+    PB_RETURN_IF_ERROR(WriteFileAtomic(tag,
+                                       "Signature: 8a477f597d28d172789f06886806bc55\n"
+                                       "# This file is a cache directory tag created by perceptbench (render cache).\n"
+                                       "# For information about cache directory tags see https://bford.info/cachedir/\n"));
+  }
+  std::lock_guard<std::mutex> lock(size_mutex_);
+  tagged_ = true;
+  return Status::Ok();
+}
+
+void ContentCache::AccountWrite(uint64_t added, const std::string& path) {
+  if (max_bytes_ == 0) return;
+  std::lock_guard<std::mutex> lock(size_mutex_);
+  estimated_bytes_ += added;
+  written_since_walk_ += added;
+  if (!measured_ || written_since_walk_ > max_bytes_ / 16) {
+    auto listing = ListCacheEntries(dir_);
+    if (listing.ok()) {
+      estimated_bytes_ = listing->bytes;
+      written_since_walk_ = 0;
+      measured_ = true;
+    }
+  }
+  if (estimated_bytes_ <= max_bytes_) return;
+  PruneOptions prune;
+  prune.max_bytes = max_bytes_ - max_bytes_ / 10;
+  prune.wait_for_lock = false;  // another process is evicting: the next Put looks again
+  prune.keep_path = path;
+  // An eviction that fails (a folder turned unreadable) leaves the cache over its cap; the next Put
+  // tries again, and the write that was asked for has succeeded, so it is not an error of this Put.
+  const auto pruned = PruneCache(dir_, prune);
+  if (!pruned.ok() || pruned->skipped_locked) return;
+  evicted_ += pruned->removed;
+  evicted_bytes_ += pruned->removed_bytes;
+  estimated_bytes_ = pruned->kept_bytes;
+  written_since_walk_ = 0;
 }
 
 }  // namespace perceptbench

@@ -6,9 +6,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <thread>
 
 #include "datasets/cache/cache_key.h"
 #include "datasets/cache/view_codec.h"
@@ -197,7 +199,8 @@ TEST(ContentCacheTest, TwoProcessesWritingOneKeyLeaveOneValidEntry) {
   EXPECT_EQ(**r, payload);
   size_t files = 0;
   for (const auto& e : fs::recursive_directory_iterator(d)) {
-    if (e.is_regular_file()) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && name != "CACHEDIR.TAG" && name != "access.log") {
       ++files;
       EXPECT_EQ(e.path().extension(), ".blob") << "temp file left: " << e.path();
     }
@@ -227,6 +230,66 @@ TEST(ViewCodecTest, RoundTripIsExactAndBadBytesAreRejected) {
   const int32_t big = 1 << 30;
   std::memcpy(&huge[4 + 4 + 8 + 32 + 128], &big, 4);  // depth width
   EXPECT_FALSE(DeserializeRenderedView(huge).ok());
+}
+
+// Sum of the sizes of every *.blob file under `dir`, by a plain directory walk.
+uint64_t BlobBytesOnDisk(const fs::path& dir) {
+  uint64_t bytes = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file() && e.path().extension() == ".blob") bytes += e.file_size();
+  }
+  return bytes;
+}
+
+// A 64-digit key for entry `i` of an eviction test.
+std::string EvictionKey(int i) {
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016x", i);
+  return std::string(48, 'e') + buf;
+}
+
+TEST(ContentCacheTest, EvictionKeepsTheCapAndDropsTheLeastRecentlyUsedFirst) {
+  const fs::path d = test_support::FreshTempDir("cache_evict");
+  constexpr uint64_t kCap = 1 << 20;                 // 1 MiB
+  const std::string payload(100 * 1024, 'p');       // ~10 entries fit
+  ContentCache cache(d.string(), kCap);
+  ASSERT_TRUE(cache.Put(EvictionKey(0), payload).ok());
+  ASSERT_TRUE(cache.Put(EvictionKey(1), payload).ok());
+  for (int i = 2; i < 40; ++i) {
+    // Entry 0 is read before every Put: it stays the most recently used and must survive. The pauses
+    // order the mtimes: file timestamps advance in kernel ticks (up to 10 ms), not nanoseconds.
+    std::this_thread::sleep_for(std::chrono::milliseconds(12));
+    ASSERT_TRUE(cache.Get(EvictionKey(0))->has_value()) << "entry 0 evicted before Put " << i;
+    std::this_thread::sleep_for(std::chrono::milliseconds(12));
+    ASSERT_TRUE(cache.Put(EvictionKey(i), payload).ok());
+    EXPECT_LE(BlobBytesOnDisk(d), kCap) << "after Put " << i;
+    EXPECT_TRUE(fs::exists(cache.PathFor(EvictionKey(i)))) << "the entry just written was evicted";
+  }
+  EXPECT_GT(cache.evicted(), 0u);
+  EXPECT_FALSE(fs::exists(cache.PathFor(EvictionKey(1)))) << "the least recently used entry is still there";
+  EXPECT_TRUE(fs::exists(d / "CACHEDIR.TAG"));
+  // Unbounded (0) never evicts.
+  const fs::path u = test_support::FreshTempDir("cache_unbounded");
+  ContentCache unbounded(u.string());
+  for (int i = 0; i < 15; ++i) ASSERT_TRUE(unbounded.Put(EvictionKey(i), payload).ok());
+  EXPECT_GT(BlobBytesOnDisk(u), kCap);
+  EXPECT_EQ(unbounded.evicted(), 0u);
+  fs::remove_all(d);
+  fs::remove_all(u);
+}
+
+TEST(ContentCacheTest, DestroyedCacheAppendsItsCountersToTheAccessLog) {
+  const fs::path d = test_support::FreshTempDir("cache_access_log");
+  {
+    ContentCache cache(d.string());
+    ASSERT_TRUE(cache.Put(EvictionKey(1), "one").ok());
+    (void)cache.Get(EvictionKey(1));
+    (void)cache.Get(EvictionKey(1));
+    (void)cache.Get(EvictionKey(2));
+  }
+  const std::string log = ReadFile((d / "access.log").string()).value();
+  EXPECT_NE(log.find(" hits=2 misses=1 corrupt=0 evicted=0 "), std::string::npos) << log;
+  fs::remove_all(d);
 }
 
 }  // namespace
