@@ -9,9 +9,11 @@ add_library(pb_experiments STATIC
   protocols/protocol_plan.cpp
   protocols/stratified_folds.cpp
   runner/artifact_store.cpp
+  runner/cache_command.cpp
   runner/catalog.cpp
   runner/commands.cpp
   runner/data_provenance.cpp
+  runner/library_output.cpp
   runner/render_command.cpp
   runner/progress.cpp
   runner/provenance.cpp

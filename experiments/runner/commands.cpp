@@ -11,6 +11,7 @@
 #include "datasets/core/data_root.h"
 #include "datasets/procedural/cad_library.h"
 #include "experiments/runner/catalog.h"
+#include "experiments/runner/library_output.h"
 #include "experiments/runner/provenance.h"
 #include "reports/history.h"
 #include "experiments/runner/runner.h"
@@ -48,7 +49,7 @@ std::atomic<int> g_signals{0};
 
 // Async-signal-safe: only atomics, write(2) and _exit(2).
 void OnStopSignal(int) {
-  auto say = [](const char* text) { [[maybe_unused]] ssize_t n = ::write(STDERR_FILENO, text, std::strlen(text)); };
+  auto say = [](const char* text) { [[maybe_unused]] ssize_t n = ::write(TerminalErrorFd(), text, std::strlen(text)); };
   if (g_signals.fetch_add(1) == 0) {
     say("\nperceptbench: stopping after the current trials (signal again to stop now)\n");
     if (g_stop != nullptr) g_stop->store(true);
@@ -127,6 +128,8 @@ Result<RunOptions> RunOptionsFor(const CliOptions& o) {
   options.resume = o.resume;
   options.cache_dir = o.cache_dir.empty() ? (fs::path(o.out_root) / ".cache").string() : o.cache_dir;
   if (o.cache_dir == "none") options.cache_dir.clear();
+  PB_ASSIGN_OR_RETURN(options.cache_max_bytes, CacheMaxBytes(o.cache_max_size));
+  options.capture_library_output = !o.verbose;
   options.command_line = o.command_line;
   options.progress = ParseProgress(o.progress);
   options.stop = o.stop;

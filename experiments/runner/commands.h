@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "datasets/core/status.h"
+
 namespace perceptbench::experiments {
 
 struct CliOptions {
@@ -21,6 +23,8 @@ struct CliOptions {
   std::string size;                                 // --size quick|default|full (empty: full)
   std::string out_root = "reports/out";
   std::string cache_dir;
+  std::string cache_max_size;  // --cache-max-size (empty: PERCEPTBENCH_CACHE_MAX, else the default cap)
+  bool verbose = false;        // --verbose: library console output stays on the terminal
   int threads = 1;
   std::string shard_text;
   std::string seed_text;  // --seed, parsed by ParseSeed (empty: the file's seed)
@@ -30,6 +34,11 @@ struct CliOptions {
   // compare
   std::string compare_base, compare_new, compare_html, history_csv;
   double timing_noise_ratio = 1.25;
+  // cache stats|prune
+  std::string cache_action;                     // "stats" or "prune"
+  std::string cache_command_dir = "reports/out/.cache";
+  std::string cache_prune_max_size, cache_prune_older_than;
+  bool cache_prune_all = false;
   // render
   std::string render_model, render_mesh, render_views = "icosahedron_vertices", render_noise = "none";
   std::string render_out = "render_out";
@@ -50,5 +59,11 @@ int CommandRun(const CliOptions& o);
 int CommandMerge(const CliOptions& o);
 int CommandCompare(const CliOptions& o);
 int CommandRender(const CliOptions& o);
+int CommandCache(const CliOptions& o);  // experiments/runner/cache_command.cpp
+
+/// The render cache's size cap of a run in bytes (0 = unlimited): `flag` (--cache-max-size), else
+/// PERCEPTBENCH_CACHE_MAX, else kDefaultCacheMaxBytes. "unlimited" is accepted; InvalidInput naming the
+/// source for a bad size or 0.
+Result<uint64_t> CacheMaxBytes(const std::string& flag);
 
 }  // namespace perceptbench::experiments

@@ -49,6 +49,12 @@ int main(int argc, char** argv) {
   run->add_flag("--quick", o.quick, "the same as --size quick");
   run->add_option("--out", o.out_root, "output root (default reports/out)");
   run->add_option("--cache", o.cache_dir, "render cache directory (default <out>/.cache; 'none' disables it)");
+  run->add_option("--cache-max-size", o.cache_max_size,
+                  "render cache size cap, e.g. 2G (K, M, G, T: powers of 1024; 'unlimited'); least recently used "
+                  "entries go first (default $PERCEPTBENCH_CACHE_MAX, else 4G)");
+  run->add_flag("--verbose", o.verbose,
+                "show the libraries' own console output (PCL, VTK warnings) on the terminal instead of only in "
+                "each trial's artifacts/<trial>/log.txt");
   run->add_option("--threads", o.threads, "worker threads (default 1)")->check(CLI::Range(1, 256));
   run->add_option("--shard", o.shard_text, "run part I of N (0-based I/N); also read from SLURM_ARRAY_TASK_ID/COUNT");
   run->add_option("--seed", o.seed_text, "override the experiment seed (a whole number >= 0)");
@@ -81,6 +87,17 @@ int main(int argc, char** argv) {
   render->add_option("--noise", o.render_noise, "none | kinect (default none)");
   render->add_option("--out", o.render_out, "output folder (default render_out)");
 
+  auto* cache = app.add_subcommand("cache", "Inspect or shrink a render cache");
+  cache->require_subcommand(1);
+  auto* cache_stats = cache->add_subcommand("stats", "Entries, size by kind, oldest/newest access, recorded hits and misses");
+  cache_stats->add_option("dir", o.cache_command_dir, "cache directory (default reports/out/.cache)");
+  auto* cache_prune = cache->add_subcommand(
+      "prune", "Remove entries, least recently used first (no option: down to the cap runs use)");
+  cache_prune->add_option("dir", o.cache_command_dir, "cache directory (default reports/out/.cache)");
+  cache_prune->add_option("--max-size", o.cache_prune_max_size, "keep at most this much, e.g. 2G or 500M (0 empties it)");
+  cache_prune->add_option("--older-than", o.cache_prune_older_than, "remove entries not used for this long, e.g. 30d, 12h");
+  cache_prune->add_flag("--all", o.cache_prune_all, "remove every entry (the directory stays a working cache)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -92,5 +109,9 @@ int main(int argc, char** argv) {
   if (merge->parsed()) return ex::CommandMerge(o);
   if (compare->parsed()) return ex::CommandCompare(o);
   if (render->parsed()) return ex::CommandRender(o);
+  if (cache->parsed()) {
+    o.cache_action = cache_stats->parsed() ? "stats" : "prune";
+    return ex::CommandCache(o);
+  }
   return 2;
 }

@@ -24,6 +24,7 @@
 #include "datasets/core/stop_token.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/artifact_store.h"
+#include "experiments/runner/library_output.h"
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/report_output.h"
 #include "experiments/runner/run_manifest.h"
@@ -301,12 +302,13 @@ Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperimen
   std::atomic<size_t> next{0};
   std::mutex mutex;
   Status first_error;
-  Progress progress(spec.id, todo.size(), options.progress);
+  const LibraryOutputCapture capture(options.capture_library_output);  // before the workers start
+  Progress progress(spec.id, todo.size(), options.progress, capture.terminal());
   // --threads is the ceiling for every thread of the run, helper pools and TBB loops included.
   const ThreadBudget::Scope budget(options.threads);
   auto worker = [&](int worker_index) {
     const ThreadBudget::Worker held;
-    WorkerContext context(worker_index, options.cache_dir, StopToken(options.stop));
+    WorkerContext context(worker_index, options.cache_dir, StopToken(options.stop), options.cache_max_bytes);
     for (;;) {
       if (options.stop && options.stop->load()) break;
       const size_t k = next++;

@@ -39,6 +39,9 @@ struct RunOptions {
   RunSize size = RunSize::kFull;         // which override block of each file is merged (--size)
   bool resume = false;                   // reuse finished trials of the same config hash
   std::string cache_dir;                 // render cache; empty = none (see WorkerContext::RenderCached)
+  uint64_t cache_max_bytes = 0;          // its size cap, 0 = unbounded (datasets/cache/content_cache.h)
+  /// Libraries' console output goes to each trial's log, not the terminal (experiments/runner/library_output.h).
+  bool capture_library_output = false;
   std::string command_line;
   Progress::Mode progress = Progress::Mode::kAuto;
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after trials in flight

@@ -9,9 +9,9 @@
 
 namespace perceptbench::experiments {
 
-WorkerContext::WorkerContext(int worker_index, std::string cache_dir, StopToken stop)
+WorkerContext::WorkerContext(int worker_index, std::string cache_dir, StopToken stop, uint64_t cache_max_bytes)
     : worker_index_(worker_index), stop_(stop) {
-  if (!cache_dir.empty()) cache_ = std::make_unique<ContentCache>(std::move(cache_dir));
+  if (!cache_dir.empty()) cache_ = std::make_unique<ContentCache>(std::move(cache_dir), cache_max_bytes);
 }
 
 WorkerContext::~WorkerContext() = default;
@@ -63,9 +63,14 @@ Result<MeshHandle> WorkerContext::UploadOnce(const std::string& key, const Mesh&
 void WorkerContext::BeginTrial(std::string trial_id, std::string artifact_staging_dir) {
   trial_id_ = std::move(trial_id);
   artifact_staging_dir_ = std::move(artifact_staging_dir);
+  output_mark_ = BeginTrialOutput();
 }
 
 void WorkerContext::EndTrial() {
+  const std::string log = EndTrialOutput(output_mark_);
+  output_mark_ = TrialOutputMark();
+  // A log that cannot be written is lost, not a failure of the trial: its rows are already final.
+  if (!log.empty() && !trial_id_.empty()) (void)WriteArtifactFile(artifact_staging_dir_, "log.txt", log);
   trial_id_.clear();
   artifact_staging_dir_.clear();
 }

@@ -10,6 +10,7 @@
 
 #include "datasets/core/status.h"
 #include "datasets/core/stop_token.h"
+#include "experiments/runner/library_output.h"
 #include "renderers/renderer.h"
 
 namespace perceptbench {
@@ -20,8 +21,10 @@ namespace perceptbench::experiments {
 
 class WorkerContext {
  public:
-  /// `cache_dir` empty = no render cache. `stop`: the run's stop request (default: never).
-  explicit WorkerContext(int worker_index, std::string cache_dir = "", StopToken stop = StopToken());
+  /// `cache_dir` empty = no render cache; `cache_max_bytes` its size cap (0 = unbounded). `stop`: the
+  /// run's stop request (default: never).
+  explicit WorkerContext(int worker_index, std::string cache_dir = "", StopToken stop = StopToken(),
+                         uint64_t cache_max_bytes = 0);
   ~WorkerContext();
   WorkerContext(const WorkerContext&) = delete;
   WorkerContext& operator=(const WorkerContext&) = delete;
@@ -48,7 +51,9 @@ class WorkerContext {
   uint64_t cache_misses() const { return cache_misses_; }
 
   /// The trial this context runs, set by the runner around each RunTrial: its planned id and the
-  /// staging folder of its artifacts (experiments/runner/artifact_store.h).
+  /// staging folder of its artifacts (experiments/runner/artifact_store.h). EndTrial stores the
+  /// libraries' console output of the trial, if any was captured, as its artifact "log.txt"
+  /// (experiments/runner/library_output.h).
   void BeginTrial(std::string trial_id, std::string artifact_staging_dir);
   void EndTrial();
   /// The id of the trial in flight as the runner planned it, with any protocol prefix
@@ -69,6 +74,7 @@ class WorkerContext {
   std::unique_ptr<ContentCache> cache_;
   uint64_t cache_hits_ = 0, cache_misses_ = 0;
   std::string trial_id_, artifact_staging_dir_;
+  TrialOutputMark output_mark_;
 };
 
 }  // namespace perceptbench::experiments

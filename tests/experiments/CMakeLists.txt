@@ -26,6 +26,7 @@ add_executable(experiments_test
   families/method_specs_test.cpp
   families/render_check_test.cpp
   families/spec_readers_test.cpp
+  runner/library_output_test.cpp
 )
 target_link_libraries(experiments_test PRIVATE pb_experiments TBB::tbb GTest::gtest_main)
 pb_pcl_precompiled_headers(experiments_test)

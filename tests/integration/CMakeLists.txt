@@ -28,6 +28,10 @@ pb_integration_test(stop_during_training stop_during_training_test.sh 120)
 pb_integration_test(kill_resume kill_resume_test.sh 300)
 # About 50 adversarial inputs through the CLI, each refused with exit 2 and one line (a few seconds).
 pb_integration_test(adversarial_inputs adversarial_inputs_test.sh 300)
+# Four quick runs of the sanity VFH experiment with the render cache, stats and prunes (about 20 s).
+pb_integration_test(cache_cli cache_cli_test.sh 300)
+# Four quick runs of p14 ground truth / p01 occlusion sweep, whose PCL calls print (about 10 s).
+pb_integration_test(library_console library_console_test.sh 300)
 
 # Every experiment file, run through the real CLI in its `quick:` configuration (the same code paths
 # as the full run, small sizes): a file that no longer parses, a failing row or a report that cannot
