@@ -21,9 +21,11 @@
 
 namespace perceptbench {
 
-/// Default size cap of a render cache: 4 GiB. Criterion: it holds the measured working set of the
-/// default suite (README, Measured) with room to spare, so a second default run is served from the
-/// cache, while a full run no longer grows the cache without bound (9.3 GB before the cap).
+/// Default size cap of a render cache: 4 GiB. Criterion: a bound a forgotten cache may take on any
+/// disk this runs on (a few GB), far above the compressed working sets measured (README, Measured:
+/// 4.7 MiB for the quick suite, 5.3 MiB for p01 Table I's 322 default-size 640x480 views), so runs
+/// of the suite are served from the cache and eviction starts only with full-size runs or after many
+/// configurations have accumulated.
 inline constexpr uint64_t kDefaultCacheMaxBytes = uint64_t{4} << 30;
 /// Environment variable that sets the cap of runs (a size, as ParseByteSize reads it).
 inline constexpr const char* kCacheMaxEnv = "PERCEPTBENCH_CACHE_MAX";

@@ -31,7 +31,7 @@ void PrintStats(const std::string& dir, const CacheStats& s) {
   std::printf("  entries        %zu\n", s.entries);
   std::printf("  size           %s (%llu bytes)\n", FormatBytes(s.bytes).c_str(), static_cast<unsigned long long>(s.bytes));
   for (const auto& [kind, count_bytes] : s.by_kind) {
-    std::printf("    %-12s %zu entries, %s\n", kind.c_str(), count_bytes.first, FormatBytes(count_bytes.second).c_str());
+    std::printf("    %-14s %zu entries, %s\n", kind.c_str(), count_bytes.first, FormatBytes(count_bytes.second).c_str());
   }
   std::printf("  last access    oldest %s, newest %s\n", UtcTime(s.oldest_access_ns).c_str(), UtcTime(s.newest_access_ns).c_str());
   if (s.temp_files > 0) std::printf("  temp files     %zu (%s): writes in flight or left by killed runs\n", s.temp_files, FormatBytes(s.temp_bytes).c_str());
