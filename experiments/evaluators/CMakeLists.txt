@@ -1,13 +1,17 @@
 # pb_evaluators: metrics as pure free functions (classification, 6-DoF pose incl. BOP MSSD/MSPD/VSD,
-# geometry, curves, timing, trajectories). Eigen only (no PCL/OpenCV) so it compiles in seconds.
+# geometry, curves, timing, trajectories, retrieval, 2D detection, keypoints). Eigen only (no PCL/OpenCV)
+# so it compiles in seconds.
 add_library(pb_evaluators STATIC
   classification_metrics.cpp
   curve_metrics.cpp
+  detection_metrics.cpp
   geometry_metrics.cpp
+  keypoint_metrics.cpp
   nearest_neighbor.cpp
   pose_metrics.cpp
   pose_recall.cpp
   proportion_intervals.cpp
+  retrieval_metrics.cpp
   surface_metrics.cpp
   timing_stats.cpp
   trajectory_metrics.cpp

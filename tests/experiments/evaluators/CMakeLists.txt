@@ -1,10 +1,13 @@
 add_executable(evaluators_test
   classification_metrics_test.cpp
   curve_metrics_test.cpp
+  detection_metrics_test.cpp
   geometry_metrics_test.cpp
+  keypoint_metrics_test.cpp
   nearest_neighbor_test.cpp
   pose_metrics_test.cpp
   pose_recall_test.cpp
+  retrieval_metrics_test.cpp
   surface_metrics_test.cpp
   timing_stats_test.cpp
   trajectory_metrics_test.cpp
