@@ -110,6 +110,7 @@ class VocabularyTree {
 
   /// The database images sorted by score (ascending; ties by image index), at most max_results of them
   /// (0 = all). Images sharing no word with the query score the maximum (2 in L1, sqrt(2) in L2).
+  /// Const and free of shared scratch state: threads may query one tree at once (not during AddImages).
   Result<std::vector<VocabularyMatch>> Query(const cv::Mat& descriptors, size_t max_results = 0) const;
 
   const VocabularyTreeParams& params() const { return params_; }

@@ -2,10 +2,11 @@
 // label artwork (datasets/textures) seen under a similarity warp, the tree's top-1 equals brute-force
 // matching's top-1 for SIFT (float) and ORB (binary) descriptors; an image scores best against itself;
 // save -> load gives identical scores and bytes; incremental adds equal one batch; a seed fixes the
-// tree; bad params, descriptors and files are errors.
+// tree; params round-trip through JSON; bad params, descriptors and files are errors.
 #include "methods/common/vocabulary_tree.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "datasets/core/atomic_file.h"
+#include "datasets/core/params_codec.h"
 #include "datasets/textures/label_artwork.h"
 #include "tests/support/test_support.h"
 
@@ -245,6 +247,20 @@ TEST(VocabularyTreeTest, BadParamsAndDescriptorsAreErrors) {
   EXPECT_FALSE(tree.Query(cv::Mat(3, 1, CV_8U, cv::Scalar(0))).ok());
   EXPECT_FALSE(tree.AddImages({rows, cv::Mat(1, 3, CV_32F, cv::Scalar(0))}).ok());
   EXPECT_EQ(tree.num_images(), 0);
+}
+
+TEST(VocabularyTreeTest, ParamsRoundTripThroughJson) {
+  const auto parsed = params::FromJson<VocabularyTreeParams>(
+      nlohmann::json{{"branching", 5}, {"depth", 4}, {"scoring_levels", 2}, {"norm", "l2"}, {"weighting", "tf"}});
+  ASSERT_TRUE(parsed.ok()) << parsed.status().message();
+  EXPECT_EQ(parsed->branching, 5);
+  EXPECT_EQ(parsed->norm, VocabularyNorm::kL2);
+  EXPECT_EQ(parsed->weighting, VocabularyWeighting::kTf);
+  EXPECT_EQ(params::ToJson(*parsed)["norm"], "l2");
+  EXPECT_EQ(params::FromJson<VocabularyTreeParams>(params::ToJson(*parsed))->scoring_levels, 2);
+  EXPECT_FALSE(params::FromJson<VocabularyTreeParams>(nlohmann::json{{"norm", "l3"}}).ok());
+  EXPECT_FALSE(params::FromJson<VocabularyTreeParams>(nlohmann::json{{"branchng", 5}}).ok());
+  EXPECT_FALSE(params::FromJson<VocabularyTreeParams>(nlohmann::json{{"scoring_levels", 7}}).ok());
 }
 
 TEST(VocabularyTreeTest, BadFilesAreClearErrors) {
