@@ -2,6 +2,7 @@
 
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/config.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -28,6 +29,7 @@
 #include "datasets/core/data_files.h"
 #include "datasets/core/sha256.h"
 #include "datasets/mesh_io/isolated_call.h"
+#include "datasets/mesh_io/ply_ascii.h"
 #include "datasets/mesh_io/prescreen.h"
 #include "datasets/procedural/mesh_ops.h"
 
@@ -149,9 +151,18 @@ Eigen::Vector3f SampleTexture(const RgbImage& img, const Eigen::Vector2f& uv) {
 class RegularFileIOSystem : public Assimp::DefaultIOSystem {
  public:
   explicit RegularFileIOSystem(int64_t max_bytes) : max_bytes_(max_bytes) {}
-  bool Exists(const char* file) const override { return Allowed(file); }
+  /// Serves `bytes` in place of the file at `path` (the main file rewritten before import).
+  void Substitute(std::string path, std::string bytes) {
+    substitute_path_ = std::move(path);
+    substitute_bytes_ = std::move(bytes);
+  }
+  bool Exists(const char* file) const override { return IsSubstitute(file) || Allowed(file); }
   Assimp::IOStream* Open(const char* file, const char* mode) override {
     if (mode == nullptr || std::strchr(mode, 'w') || std::strchr(mode, 'a') || std::strchr(mode, '+')) return nullptr;
+    if (IsSubstitute(file)) {
+      return new Assimp::MemoryIOStream(reinterpret_cast<const uint8_t*>(substitute_bytes_.data()),
+                                        substitute_bytes_.size(), /*own=*/false);
+    }
     if (!Allowed(file)) return nullptr;
     return Assimp::DefaultIOSystem::Open(file, mode);
   }
@@ -163,7 +174,9 @@ class RegularFileIOSystem : public Assimp::DefaultIOSystem {
     const uintmax_t size = fs::file_size(file, ec);
     return !ec && size <= static_cast<uintmax_t>(max_bytes_);
   }
+  bool IsSubstitute(const char* file) const { return file != nullptr && !substitute_path_.empty() && substitute_path_ == file; }
   int64_t max_bytes_;
+  std::string substitute_path_, substitute_bytes_;
 };
 
 // Merges vertices whose position, normal, colour, uv and texture are all bitwise equal (importers such as
@@ -277,7 +290,12 @@ Result<Mesh> LoadMeshImpl(const std::string& path, const MeshLoadOptions& option
   // Keep tiny but valid triangles (scanned models in metres have many below 1e-6 m^2); FindDegenerates still
   // turns triangles with repeated vertices into lines/points, which SortByPType then removes.
   importer.SetPropertyBool(AI_CONFIG_PP_FD_CHECKAREA, false);
-  importer.SetIOHandler(new RegularFileIOSystem(options.max_file_bytes));  // the importer owns it
+  auto* io = new RegularFileIOSystem(options.max_file_bytes);
+  importer.SetIOHandler(io);  // the importer owns it
+  if (ext == "ply" && mesh_io_internal::AssimpMisreadsBinaryPly(bytes)) {
+    PB_ASSIGN_OR_RETURN(std::string ascii, mesh_io_internal::BinaryPlyToAscii(bytes));
+    io->Substitute(path, std::move(ascii));
+  }
   // JoinIdenticalVertices runs as a second step, and only on colourless scenes: assimp 5.2's JoinVertices
   // compares vertex colours only when a mesh has more than one colour channel, so with the usual single
   // channel it merges vertices that differ only in colour and smears colour seams. Coloured scenes are
