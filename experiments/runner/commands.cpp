@@ -199,15 +199,19 @@ int CommandRun(const CliOptions& o) {
 int CommandMerge(const CliOptions& o) {
   auto outcomes = MergeShards(o.merge_inputs, BuiltinFamilies(), o.out_root, o.command_line);
   if (!outcomes.ok()) return ExitFor(outcomes.status());
-  size_t failed = 0;
+  size_t failed = 0, all_skipped = 0;
   for (const auto& m : *outcomes) {
     failed += m.failed_rows;
     std::fprintf(stderr, "%s: merged %zu trials -> %s\n", m.experiment_id.c_str(), m.planned, m.dir.c_str());
     if (!m.first_failure.empty()) std::fprintf(stderr, "  first failure: %s\n", m.first_failure.c_str());
+    if (m.AllSkipped()) {  // as `run` of a named experiment: nothing was measured
+      std::fprintf(stderr, "  every trial was skipped, nothing measured; the first: %s\n", m.first_skip.c_str());
+      ++all_skipped;
+    }
   }
   const Status index = WriteIndex(o.out_root);
   if (!index.ok()) return ExitFor(index);
-  return failed > 0 ? kExitFailed : kExitOk;
+  return failed > 0 || all_skipped > 0 ? kExitFailed : kExitOk;
 }
 
 namespace {

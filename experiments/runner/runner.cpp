@@ -435,8 +435,8 @@ Status CheckOutRoot(const std::string& out_root) {
 
 // The file's other sizes (quick, default, full) are planned too, so a bad value in a key that one
 // size overrides is not hidden from runs at the others (CI runs quick, scripts/run.sh default).
-Status CheckOtherSizes(const std::string& spec_path, const ExperimentSpec& spec, const FamilyRegistry& families,
-                       const RunOptions& options) {
+Status PlanOtherSizes(const std::string& spec_path, const ExperimentSpec& spec, const FamilyRegistry& families,
+                      const RunOptions& options) {
   std::set<std::string> planned = {spec.config_hash};
   for (RunSize size : kAllRunSizes) {
     if (size == spec.size) continue;
@@ -451,6 +451,17 @@ Status CheckOtherSizes(const std::string& spec_path, const ExperimentSpec& spec,
     PB_RETURN_IF_ERROR(in_view(CheckUniqueTrialIds(*other, **other_plan)));
   }
   return Status::Ok();
+}
+
+// Plans the other sizes of the file too, so that a typo in a block the run does not use is caught now. The
+// data files those plans read are not files this run reads: the log is put back as it was.
+Status CheckOtherSizes(const std::string& spec_path, const ExperimentSpec& spec, const FamilyRegistry& families,
+                       const RunOptions& options) {
+  const std::vector<std::string> read_by_this_size = DataFilesRead();
+  const Status status = PlanOtherSizes(spec_path, spec, families, options);
+  ResetDataFileLog();
+  for (const std::string& path : read_by_this_size) RecordDataFileRead(path);
+  return status;
 }
 
 }  // namespace

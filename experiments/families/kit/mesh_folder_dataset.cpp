@@ -4,6 +4,8 @@
 
 #include <iostream>
 #include <map>
+#include <mutex>
+#include <set>
 #include <utility>
 
 #include "datasets/mesh_folder/sidecar_annotations.h"
@@ -19,6 +21,15 @@ std::string JoinAffordances(const std::vector<std::string>& names) {
   return out;
 }
 
+// The terminal gets each distinct warning once per process: a run plans every size of its file, and several
+// experiments may read one folder. The dataset_models table and summary.json keep them per experiment.
+void PrintWarningOnce(const std::string& warning) {
+  static std::mutex mutex;
+  static std::set<std::string> printed;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (printed.insert(warning).second) std::cerr << "warning: " << warning << "\n";
+}
+
 }  // namespace
 
 Result<std::shared_ptr<const MeshFolder>> ReadMeshFolderDataset(const ConfigNode& dataset) {
@@ -27,7 +38,7 @@ Result<std::shared_ptr<const MeshFolder>> ReadMeshFolderDataset(const ConfigNode
   auto folder = LoadMeshFolder(path);
   if (!folder.ok()) return path_node.Error(folder.status().message());
   for (const MeshFolderModel& m : folder->models) {
-    if (!m.warning.empty()) std::cerr << "warning: " << m.warning << "\n";
+    if (!m.warning.empty()) PrintWarningOnce(m.warning);
   }
   return std::make_shared<const MeshFolder>(std::move(folder).value());
 }

@@ -218,5 +218,60 @@ TEST_F(P01OwnDataTest, WithoutTheRealDataEveryTrialIsSkippedNamedRunFailsRunAllD
       << err;
 }
 
+// A run plans the file's other sizes to check them, but the data files it reports are the ones its own size
+// read: the quick block's mesh folder is not in a full run's provenance.data, and its warning is printed once.
+TEST_F(P01OwnDataTest, DataFilesOfTheOtherSizesAreNotReported) {
+  for (const char* name : {"default_folder", "quick_folder"}) {
+    fs::create_directories(dir_ / name);
+    ASSERT_TRUE(SaveMeshPly(procedural::MakeBox(0.09, 0.07, 0.05), (dir_ / name / "box.ply").string()).ok());
+    ASSERT_TRUE(SaveMeshPly(procedural::MakeCylinder(0.04, 0.16), (dir_ / name / "can.ply").string()).ok());
+    ASSERT_TRUE(WriteFileAtomic((dir_ / name / "cup.obj").string(), kObjWithoutMtl).ok());
+  }
+  const std::string spec = WriteSpec("{kind: mesh_folder, path: \"" + (dir_ / "default_folder").string() + "\"}",
+                                     dir_ / "spec.yaml");
+  auto text = ReadFile(spec);
+  ASSERT_TRUE(text.ok());
+  ASSERT_TRUE(WriteFileAtomic(spec, *text + "quick:\n  dataset: {kind: mesh_folder, path: \"" +
+                                        (dir_ / "quick_folder").string() + "\"}\n").ok());
+  testing::internal::CaptureStderr();
+  auto outcome = RunExperiment(spec, families_, Options("out"));  // full size
+  const std::string err = testing::internal::GetCapturedStderr();
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  auto report = reports::ReadExperimentDir((dir_ / "out" / "own_p01").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  const std::string files = (*report->provenance)["data"]["files"].dump();
+  EXPECT_NE(files.find("default_folder/box.ply"), std::string::npos) << files;
+  EXPECT_EQ(files.find("quick_folder"), std::string::npos) << files;
+  const std::string warning = "material library '" + (dir_ / "default_folder" / "box.mtl").string() + "'";
+  ASSERT_NE(err.find(warning), std::string::npos) << err;
+  EXPECT_EQ(err.find(warning, err.find(warning) + 1), std::string::npos) << "printed twice:\n" << err;
+}
+
+// `merge` of shards whose every trial was skipped exits 1 like a named run, saying nothing was measured.
+TEST_F(P01OwnDataTest, MergingShardsWhoseEveryTrialWasSkippedFails) {
+  fs::create_directories(dir_ / "empty_root");
+  data_root_.Set((dir_ / "empty_root").string());
+  const std::string spec = WriteSpec("{kind: ycb, objects: [YcbMustardBottle, YcbTomatoSoupCan]}", dir_ / "spec.yaml");
+  auto text = ReadFile(spec);
+  ASSERT_TRUE(text.ok());
+  std::string two_scenes = *text;  // two scenes, so that there are two shards
+  two_scenes.replace(two_scenes.find("objects_per_scene: [2]"), 22, "objects_per_scene: [2, 2]");
+  ASSERT_TRUE(WriteFileAtomic(spec, two_scenes).ok());
+  for (int i = 0; i < 2; ++i) {
+    RunOptions shard = Options("shards");
+    shard.shard = {i, 2};
+    auto outcome = RunExperiment(spec, families_, shard);
+    ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+    EXPECT_TRUE(outcome->AllSkipped());
+  }
+  CliOptions merge;
+  merge.merge_inputs = {(dir_ / "shards").string()};
+  merge.out_root = (dir_ / "merged").string();
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(CommandMerge(merge), 1);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("every trial was skipped, nothing measured; the first: trial "), std::string::npos) << err;
+}
+
 }  // namespace
 }  // namespace perceptbench::experiments
