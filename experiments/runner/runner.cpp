@@ -24,6 +24,7 @@
 #include "datasets/core/stop_token.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/artifact_store.h"
+#include "experiments/runner/library_output.h"
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/report_output.h"
 #include "experiments/runner/run_manifest.h"
@@ -301,12 +302,13 @@ Result<ExecuteResult> Execute(const ExperimentSpec& spec, const PlannedExperimen
   std::atomic<size_t> next{0};
   std::mutex mutex;
   Status first_error;
-  Progress progress(spec.id, todo.size(), options.progress);
+  const LibraryOutputCapture capture(options.capture_library_output);  // before the workers start
+  Progress progress(spec.id, todo.size(), options.progress, capture.terminal());
   // --threads is the ceiling for every thread of the run, helper pools and TBB loops included.
   const ThreadBudget::Scope budget(options.threads);
   auto worker = [&](int worker_index) {
     const ThreadBudget::Worker held;
-    WorkerContext context(worker_index, options.cache_dir, StopToken(options.stop));
+    WorkerContext context(worker_index, options.cache_dir, StopToken(options.stop), options.cache_max_bytes);
     for (;;) {
       if (options.stop && options.stop->load()) break;
       const size_t k = next++;
@@ -435,8 +437,8 @@ Status CheckOutRoot(const std::string& out_root) {
 
 // The file's other sizes (quick, default, full) are planned too, so a bad value in a key that one
 // size overrides is not hidden from runs at the others (CI runs quick, scripts/run.sh default).
-Status CheckOtherSizes(const std::string& spec_path, const ExperimentSpec& spec, const FamilyRegistry& families,
-                       const RunOptions& options) {
+Status PlanOtherSizes(const std::string& spec_path, const ExperimentSpec& spec, const FamilyRegistry& families,
+                      const RunOptions& options) {
   std::set<std::string> planned = {spec.config_hash};
   for (RunSize size : kAllRunSizes) {
     if (size == spec.size) continue;
@@ -451,6 +453,17 @@ Status CheckOtherSizes(const std::string& spec_path, const ExperimentSpec& spec,
     PB_RETURN_IF_ERROR(in_view(CheckUniqueTrialIds(*other, **other_plan)));
   }
   return Status::Ok();
+}
+
+// Plans the other sizes of the file too, so that a typo in a block the run does not use is caught now. The
+// data files those plans read are not files this run reads: the log is put back as it was.
+Status CheckOtherSizes(const std::string& spec_path, const ExperimentSpec& spec, const FamilyRegistry& families,
+                       const RunOptions& options) {
+  const std::vector<std::string> read_by_this_size = DataFilesRead();
+  const Status status = PlanOtherSizes(spec_path, spec, families, options);
+  ResetDataFileLog();
+  for (const std::string& path : read_by_this_size) RecordDataFileRead(path);
+  return status;
 }
 
 }  // namespace
