@@ -6,6 +6,7 @@ add_library(pb_methods STATIC
   register_builtin.cpp
   api/extraction_cache.cpp
   api/input_check.cpp
+  api/local_features.cpp
   api/oriented_cloud.cpp
   api/serial_kdtree.cpp
 )

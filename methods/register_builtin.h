@@ -2,7 +2,10 @@
 // is explicit"). Names appear verbatim in experiment files and CSV columns: never rename one.
 #pragma once
 
+#include "methods/api/image_retriever.h"
+#include "methods/api/local_features.h"
 #include "methods/api/method_registry.h"
+#include "methods/api/object_detector_2d.h"
 #include "methods/api/object_classifier.h"
 #include "methods/api/pose_estimator.h"
 #include "methods/api/surface_reconstructor.h"
@@ -10,11 +13,14 @@
 namespace perceptbench {
 
 /// One registry per task family. Family names (used in messages): "classification", "recognition",
-/// "surface_reconstruction".
+/// "surface_reconstruction", and for images "local_features", "image_retrieval", "detection_2d".
 struct Registries {
   MethodRegistry<ObjectClassifier> classifiers{"classification"};
   MethodRegistry<PoseEstimator> pose_estimators{"recognition"};
   MethodRegistry<SurfaceReconstructor> surface_reconstructors{"surface_reconstruction"};
+  MethodRegistry<LocalFeatureDetector> local_features{"local_features"};
+  MethodRegistry<ImageRetriever> image_retrievers{"image_retrieval"};
+  MethodRegistry<ObjectDetector2d> detectors_2d{"detection_2d"};
 };
 
 /// Adds every built-in method to `registries`. Call once per Registries object (adding a name twice
