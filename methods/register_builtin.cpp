@@ -4,6 +4,10 @@
 
 #include "methods/baselines/greedy_projection/greedy_projection.h"
 #include "methods/baselines/marching_cubes/marching_cubes.h"
+#include "methods/baselines/opencv_images/bf_ratio_retriever.h"
+#include "methods/baselines/opencv_images/opencv_features.h"
+#include "methods/baselines/opencv_images/template_matching.h"
+#include "methods/baselines/opencv_images/vocabulary_tree_retriever.h"
 #include "methods/baselines/poisson/poisson.h"
 #include "methods/baselines/vfh_nn/vfh_nn.h"
 #include "methods/baselines/vfh_nn/vfh_nn_pose.h"
@@ -25,6 +29,28 @@ MethodRegistry<ObjectClassifier>::Factory P15(p15::DescriptorKind descriptor, p1
     return [descriptor](const nlohmann::json& j) { return p15::VoschClassifier::CreateLsm(descriptor, j); };
   }
   return [descriptor](const nlohmann::json& j) { return p15::VoschClassifier::CreateSvm(descriptor, j); };
+}
+
+// The image task families (issue 15): OpenCV 4.6 features2d / imgproc baselines.
+void RegisterImageMethods(Registries& registries) {
+  registries.local_features.Add("opencv_sift", "baseline: OpenCV SIFT (Lowe 2004), 128 floats",
+                                &CreateOpenCvSift);
+  registries.local_features.Add("opencv_orb", "baseline: OpenCV ORB (Rublee 2011), 32 bytes (Hamming)",
+                                &CreateOpenCvOrb);
+  registries.local_features.Add("opencv_akaze", "baseline: OpenCV AKAZE (Alcantarilla 2013), MLDB 61 bytes (Hamming)",
+                                &CreateOpenCvAkaze);
+  registries.image_retrievers.Add(BfRatioRetriever::kName,
+                                  "baseline: OpenCV features (SIFT, ORB or AKAZE) + brute-force matching with Lowe's "
+                                  "ratio test per database image; label score = best image's match count",
+                                  &BfRatioRetriever::Create);
+  registries.image_retrievers.Add(VocabularyTreeRetriever::kName,
+                                  "Nister and Stewenius 2006 vocabulary tree (methods/common/vocabulary_tree.h; k = 10, "
+                                  "L = 6, TF-IDF, L1) over OpenCV features; label score = -s(q, d) of its best image",
+                                  &VocabularyTreeRetriever::Create);
+  registries.detectors_2d.Add(TemplateMatchingDetector::kName,
+                              "baseline: OpenCV template matching (normalised correlation, optional scale steps) "
+                              "+ per-label greedy NMS",
+                              &TemplateMatchingDetector::Create);
 }
 
 }  // namespace
@@ -118,6 +144,8 @@ void RegisterBuiltinMethods(Registries& registries) {
                                         "p14: modified GNG (Alg. 2: t_gamma insertion, epochs, consistency check, "
                                         "curvature refinement, per-epoch noise; stop at eps(G) < t_alpha)",
                                         &p14::ModifiedGngReconstructor::Create);
+
+  RegisterImageMethods(registries);
 }
 
 }  // namespace perceptbench

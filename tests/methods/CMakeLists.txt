@@ -9,8 +9,13 @@ add_executable(methods_test
   api/stage_times_test.cpp
   api/serial_kdtree_test.cpp
   baselines/vfh_nn/vfh_nn_test.cpp
+  baselines/opencv_images/opencv_images_test.cpp
   conformance/classifier_conformance_test.cpp
   conformance/conformance_data.cpp
+  conformance/image_conformance_data.cpp
+  conformance/image_retriever_conformance_test.cpp
+  conformance/local_feature_conformance_test.cpp
+  conformance/object_detector_2d_conformance_test.cpp
   conformance/pose_estimator_conformance_test.cpp
   conformance/surface_reconstructor_conformance_test.cpp
   baselines/greedy_projection/greedy_projection_test.cpp

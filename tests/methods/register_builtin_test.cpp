@@ -33,7 +33,11 @@ TEST(RegisterBuiltinMethodsTest, MethodsReadmeNamesEveryRegisteredMethod) {
   check(registries.classifiers.Names());
   check(registries.pose_estimators.Names());
   check(registries.surface_reconstructors.Names());
-  EXPECT_EQ(count, 26u);  // 16 classifiers, 5 pose estimators, 5 surface reconstructors
+  check(registries.local_features.Names());
+  check(registries.image_retrievers.Names());
+  check(registries.detectors_2d.Names());
+  // 16 classifiers, 5 pose estimators, 5 surface reconstructors, 3 local features, 2 retrievers, 1 detector
+  EXPECT_EQ(count, 32u);
 }
 
 }  // namespace
