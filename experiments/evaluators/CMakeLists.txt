@@ -1,10 +1,11 @@
 # pb_evaluators: metrics as pure free functions (classification, 6-DoF pose incl. BOP MSSD/MSPD/VSD,
-# geometry, curves, timing, trajectories). Eigen only (no PCL/OpenCV) so it compiles in seconds.
+# geometry, curves, timing, trajectories, paired tests). Eigen only (no PCL/OpenCV) so it compiles in seconds.
 add_library(pb_evaluators STATIC
   classification_metrics.cpp
   curve_metrics.cpp
   geometry_metrics.cpp
   nearest_neighbor.cpp
+  paired_tests.cpp
   pose_metrics.cpp
   pose_recall.cpp
   proportion_intervals.cpp

@@ -3,6 +3,7 @@ add_executable(evaluators_test
   curve_metrics_test.cpp
   geometry_metrics_test.cpp
   nearest_neighbor_test.cpp
+  paired_tests_test.cpp
   pose_metrics_test.cpp
   pose_recall_test.cpp
   surface_metrics_test.cpp
