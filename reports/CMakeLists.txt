@@ -11,6 +11,9 @@ add_library(pb_reports STATIC
   history.cpp
   html_writer.cpp
   html_parts.cpp
+  chart_specs.cpp
+  metric_tables.cpp
+  head_to_head_html.cpp
   index_html.cpp
   report_writer.cpp
   compare.cpp

@@ -96,4 +96,10 @@ std::string ChartSet::Add(nlohmann::json spec, const std::string& kind) {
   return "<div class=\"chart\" id=\"" + id + "\" data-chart=\"" + H(kind) + "\"></div>\n";
 }
 
+std::string MaybeFolded(const std::string& title_html, const std::string& table_html, size_t rows) {
+  if (rows <= kFoldRows) return "<h3>" + title_html + "</h3>\n" + table_html;
+  return "<details class=\"long-table\"><summary>" + title_html + " <span class=\"meta\">(" + std::to_string(rows) +
+         " rows, folded)</span></summary>\n" + table_html + "</details>\n";
+}
+
 }  // namespace perceptbench::reports::html

@@ -1,5 +1,7 @@
 // Pieces report.html and index.html share: escaping, numbers for people (three significant digits with
-// their unit, intervals as [low, high]), table headers, chart containers and the run-size banner.
+// their unit, intervals as [low, high]), table headers, chart containers and the run-size banner; the
+// Vega-Lite specs of the typed figures (chart_specs.cpp) and report.html's method x metric tables
+// (metric_tables.cpp) and head-to-head section (head_to_head_html.cpp).
 // Internal to pb_reports: the public entry points are in html_writer.h.
 #pragma once
 
@@ -9,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "reports/result_model.h"
 
@@ -52,5 +55,30 @@ class ChartSet {
  private:
   std::map<std::string, nlohmann::json> specs_;
 };
+
+/// Vega-Lite specs of the typed figures (chart_specs.cpp).
+nlohmann::json ConfusionSpec(const ConfusionMatrixFigure& f);
+nlohmann::json LineSpec(const LineChartFigure& f);
+nlohmann::json BarSpec(const BarChartFigure& f);
+/// Published vs ours as a dot plot, one spec per unit (mixed units would share an axis otherwise).
+std::map<std::string, nlohmann::json> ComparisonSpecs(const std::vector<Comparison>& comparisons);
+
+/// Above this many rows a table of report.html is folded into <details> (charts come first).
+inline constexpr size_t kFoldRows = 20;
+/// `table_html` (a <table> of `rows` body rows) under an <h3> of `title_html` (inline HTML) up to
+/// kFoldRows rows, else folded into <details> whose summary gives the title and the row count.
+std::string MaybeFolded(const std::string& title_html, const std::string& table_html, size_t rows);
+
+/// The metrics as method x metric tables (metric_tables.cpp): a name "<metric>/<row>[@<condition>]"
+/// puts its value in column <metric> of row <row> in the table of <condition>; columns "<x>_low" and
+/// "<x>_high" of one table become one interval column "<x>" shown as [low, high]; names without '/'
+/// form a table of their own; per-epoch trace columns (a '@' in <metric>) a folded one. Units in the
+/// column headers (MetricUnit), values in people's numbers.
+std::string MethodMetricTables(const std::vector<Metric>& metrics);
+
+/// report.html's head-to-head section (head_to_head_html.cpp): an accuracy (or median error) chart,
+/// the methods' table, the paired tests with their p-values (raw and Holm-adjusted) and the per-class
+/// rows (folded when long).
+std::string HeadToHeadSection(const HeadToHead& h, ChartSet* charts);
 
 }  // namespace perceptbench::reports::html

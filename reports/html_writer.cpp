@@ -16,14 +16,15 @@ namespace {
 
 using nlohmann::json;
 
+using html::BarSpec;
 using html::ChartSet;
 using html::ChartsMissingNote;
+using html::ComparisonSpecs;
+using html::ConfusionSpec;
+using html::LineSpec;
 using html::H;
 using html::People;
 using html::Th;
-
-// A JSON number for chart data, or null for non-finite values (Vega treats null as missing).
-json ChartNum(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 constexpr const char* kCss = R"css(
 :root { --fg:#1d2330; --muted:#5b6474; --line:#d9dee7; --bg:#ffffff; --soft:#f4f6fa; --bad:#b3261e;
@@ -64,6 +65,9 @@ td.verdict.refuted, .verdict-badge.refuted { color: var(--bad); font-weight: 600
 td.verdict.inconclusive, .verdict-badge.inconclusive { color: var(--warn); }
 .summary-line { font-size: 15px; margin: 8px 0 16px; }
 details.raw { margin: 6px 0; }
+details.long-table, details.metric-details { margin: 10px 0; }
+details.long-table > summary { font-weight: 600; color: var(--fg); }
+table.metric-grid th small { color: var(--muted); font-weight: 400; }
 )css";
 
 // Runs every chart; marks <body data-charts> when all settled so tests can wait for it.
@@ -96,157 +100,6 @@ std::string ScriptSafe(std::string_view js) {
     pos += 3;
   }
   return s;
-}
-
-json ConfusionSpec(const ConfusionMatrixFigure& f) {
-  json values = json::array();
-  for (size_t r = 0; r < f.labels.size(); ++r) {
-    double total = 0;
-    for (double c : f.counts[r]) total += std::isfinite(c) ? c : 0;
-    for (size_t c = 0; c < f.labels.size(); ++c) {
-      const double count = f.counts[r][c];
-      values.push_back({{"truth", f.labels[r]},
-                        {"predicted", f.labels[c]},
-                        {"count", ChartNum(count)},
-                        {"fraction", ChartNum(total > 0 ? count / total : 0.0)}});
-    }
-  }
-  const size_t n = std::max<size_t>(f.labels.size(), 1);
-  const int step = std::clamp(static_cast<int>(420 / n), 10, 44);
-  json layers = json::array();
-  layers.push_back({{"mark", "rect"},
-                    {"encoding",
-                     {{"color",
-                       {{"field", "fraction"},
-                        {"type", "quantitative"},
-                        {"title", "Fraction of row"},
-                        {"scale", {{"scheme", "blues"}, {"domain", {0, 1}}}}}},
-                      {"tooltip",
-                       {{{"field", "truth"}, {"type", "nominal"}, {"title", "Truth"}},
-                        {{"field", "predicted"}, {"type", "nominal"}, {"title", "Predicted"}},
-                        {{"field", "count"}, {"type", "quantitative"}, {"title", "Count"}},
-                        {{"field", "fraction"}, {"type", "quantitative"}, {"format", ".3f"}}}}}}});
-  if (f.labels.size() <= 20) {
-    layers.push_back(
-        {{"mark", {{"type", "text"}, {"fontSize", 10}}},
-         {"encoding",
-          {{"text", {{"field", "count"}, {"type", "quantitative"}}},
-           {"color", {{"condition", {{"test", "datum.fraction > 0.5"}, {"value", "white"}}},
-                      {"value", "black"}}}}}});
-  }
-  return {{"data", {{"values", values}}},
-          {"width", {{"step", step}}},
-          {"height", {{"step", step}}},
-          {"encoding",
-           {{"x", {{"field", "predicted"}, {"type", "nominal"}, {"sort", f.labels}, {"title", "Predicted"}}},
-            {"y", {{"field", "truth"}, {"type", "nominal"}, {"sort", f.labels}, {"title", "Truth"}}}}},
-          {"layer", layers}};
-}
-
-json LineSpec(const LineChartFigure& f) {
-  json values = json::array();
-  auto add = [&](const std::vector<LineSeries>& list, const char* source) {
-    for (const LineSeries& s : list) {
-      for (size_t i = 0; i < s.x.size(); ++i) {
-        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-        values.push_back({{"series", s.name}, {"source", source}, {"x", s.x[i]}, {"y", s.y[i]}});
-      }
-    }
-  };
-  add(f.series, "ours");
-  add(f.published, "paper");
-  return {{"width", 560},
-          {"height", 300},
-          {"data", {{"values", values}}},
-          {"mark", {{"type", "line"}, {"point", true}}},
-          {"encoding",
-           {{"x", {{"field", "x"}, {"type", "quantitative"}, {"title", f.x_label}}},
-            {"y", {{"field", "y"}, {"type", "quantitative"}, {"title", f.y_label}}},
-            {"color", {{"field", "series"}, {"type", "nominal"}, {"title", "Series"}}},
-            {"strokeDash",
-             {{"field", "source"},
-              {"type", "nominal"},
-              {"title", "Source"},
-              {"scale", {{"domain", {"ours", "paper"}}, {"range", {{1, 0}, {6, 4}}}}}}},
-            {"tooltip",
-             {{{"field", "series"}, {"type", "nominal"}},
-              {{"field", "source"}, {"type", "nominal"}},
-              {{"field", "x"}, {"type", "quantitative"}, {"title", f.x_label}},
-              {{"field", "y"}, {"type", "quantitative"}, {"title", f.y_label}}}}}}};
-}
-
-json BarSpec(const BarChartFigure& f) {
-  json values = json::array();
-  bool any_upper = false;
-  for (size_t i = 0; i < f.labels.size(); ++i) {
-    json v = {{"label", f.labels[i]}, {"value", ChartNum(f.values[i])}};
-    if (!f.upper.empty() && std::isfinite(f.upper[i])) {
-      v["upper"] = f.upper[i];
-      any_upper = true;
-    }
-    values.push_back(v);
-  }
-  json tooltip = json::array({{{"field", "label"}, {"type", "nominal"}},
-                              {{"field", "value"}, {"type", "quantitative"}, {"title", f.value_label}}});
-  if (any_upper) tooltip.push_back({{"field", "upper"}, {"type", "quantitative"}, {"title", "whisker"}});
-  json layers = json::array();
-  layers.push_back({{"mark", "bar"},
-                    {"encoding",
-                     {{"x", {{"field", "value"}, {"type", "quantitative"}, {"title", f.value_label}}},
-                      {"tooltip", tooltip}}}});
-  if (any_upper) {
-    const json valid = {{"filter", "isValid(datum.upper)"}};
-    layers.push_back({{"transform", {valid}},
-                      {"mark", {{"type", "rule"}, {"color", "#333"}}},
-                      {"encoding",
-                       {{"x", {{"field", "value"}, {"type", "quantitative"}}}, {"x2", {{"field", "upper"}}}}}});
-    layers.push_back({{"transform", {valid}},
-                      {"mark", {{"type", "tick"}, {"color", "#333"}, {"thickness", 2}}},
-                      {"encoding", {{"x", {{"field", "upper"}, {"type", "quantitative"}}}}}});
-  }
-  return {{"width", 480},
-          {"height", {{"step", 22}}},
-          {"data", {{"values", values}}},
-          {"encoding", {{"y", {{"field", "label"}, {"type", "nominal"}, {"sort", nullptr}, {"title", nullptr}}}}},
-          {"layer", layers}};
-}
-
-// Published vs ours as a dot plot, one chart per unit (mixed units would share an axis otherwise).
-std::map<std::string, json> ComparisonSpecs(const std::vector<Comparison>& comparisons) {
-  std::map<std::string, json> values_by_unit;
-  for (const Comparison& c : comparisons) {
-    if (!c.published && !c.ours) continue;
-    json& values = values_by_unit[c.unit];
-    if (values.is_null()) values = json::array();
-    if (c.published && std::isfinite(*c.published)) {
-      values.push_back({{"quantity", c.quantity}, {"source", "paper"}, {"value", *c.published}});
-    }
-    if (c.ours && std::isfinite(*c.ours)) {
-      values.push_back({{"quantity", c.quantity}, {"source", "ours"}, {"value", *c.ours}});
-    }
-  }
-  std::map<std::string, json> specs;
-  for (auto& [unit, values] : values_by_unit) {
-    if (values.empty()) continue;
-    specs[unit] = {{"title", unit.empty() ? std::string("Published vs ours")
-                                          : "Published vs ours (" + unit + ")"},
-                   {"width", 480},
-                   {"height", {{"step", 22}}},
-                   {"data", {{"values", values}}},
-                   {"mark", {{"type", "point"}, {"filled", true}, {"size", 80}}},
-                   {"encoding",
-                    {{"y", {{"field", "quantity"}, {"type", "nominal"}, {"sort", nullptr}, {"title", nullptr}}},
-                     {"x", {{"field", "value"}, {"type", "quantitative"}, {"title", unit.empty() ? "value" : unit},
-                            {"scale", {{"zero", false}}}}},
-                     {"color", {{"field", "source"}, {"type", "nominal"}, {"title", "Source"},
-                                {"scale", {{"domain", {"paper", "ours"}}}}}},
-                     {"shape", {{"field", "source"}, {"type", "nominal"}}},
-                     {"tooltip",
-                      {{{"field", "quantity"}, {"type", "nominal"}},
-                       {{"field", "source"}, {"type", "nominal"}},
-                       {{"field", "value"}, {"type", "quantitative"}}}}}}};
-  }
-  return specs;
 }
 
 constexpr size_t kMaxListedDataFiles = 50;  // provenance.data.files rows shown; summary.json has all
@@ -310,9 +163,10 @@ std::string ReportHeader(const ExperimentReport& report, const std::string& resu
          H(report.citation) + "</p>\n";
   }
   b += "<p class=\"meta\">Built from <code>results.csv</code> sha256 <code>" + H(results_sha256) + "</code></p>\n";
-  b += "<nav><a href=\"#published\">Published vs ours</a><a href=\"#metrics\">Metrics</a>"
-       "<a href=\"#tables\">Tables</a><a href=\"#figures\">Figures</a><a href=\"#rows\">Rows</a>"
-       "<a href=\"#provenance\">Provenance</a></nav>\n</header>\n";
+  b += std::string("<nav>") + (report.head_to_head ? "<a href=\"#head-to-head\">Head-to-head</a>" : "") +
+       "<a href=\"#published\">Published vs ours</a><a href=\"#figures\">Figures</a><a href=\"#metrics\">Metrics</a>"
+       "<a href=\"#tables\">Tables</a><a href=\"#rows\">Rows</a><a href=\"#provenance\">Provenance</a></nav>\n"
+       "</header>\n";
   b += html::SizeBanner(RunSizeOf(report));
   // Provenance warnings (e.g. "Debug build: timings are not representative", reliability.md G10).
   const auto warnings = report.provenance->find("warnings");
@@ -380,10 +234,14 @@ std::string ClaimsSection(const std::vector<Claim>& claims, bool smoke) {
   return b + "</table>\n";
 }
 
+// Metrics: method x metric tables, then every metric with its direction, tolerance and repeats (folded).
 std::string MetricsSection(const std::vector<Metric>& metrics) {
   std::string b = "<h2 id=\"metrics\">Metrics</h2>\n";
   if (metrics.empty()) return b + "<p>No metrics.</p>\n";
-  b += "<table>\n" + Th({"metric", "value", "better", "tolerance", "kind", "repeats", "p90 of repeats"});
+  b += html::MethodMetricTables(metrics);
+  b += "<details class=\"metric-details\"><summary>All " + std::to_string(metrics.size()) +
+       " metrics, one row each (direction, regression tolerance, repeats)</summary>\n<table>\n" +
+       Th({"metric", "value", "better", "tolerance", "kind", "repeats", "p90 of repeats"});
   for (const Metric& m : metrics) {
     const std::string unit = html::MetricUnit(m);
     const double p90 = Percentile(m.repeats, 90.0);
@@ -393,28 +251,34 @@ std::string MetricsSection(const std::vector<Metric>& metrics) {
          (m.is_timing ? "timing" : "accuracy") + "</td><td class=\"num\">" + std::to_string(m.repeats.size()) +
          "</td><td class=\"num\">" + (m.repeats.empty() ? "&ndash;" : People(p90, unit)) + "</td></tr>\n";
   }
-  return b + "</table>\n";
+  return b + "</table>\n</details>\n";
 }
 
 // Tables in the paper's layout; numeric cells in people's numbers (tables/<id>.csv keeps them raw).
-std::string TablesSection(const std::vector<Table>& tables) {
+// Long tables are folded; the head-to-head tables have their own section.
+std::string TablesSection(const ExperimentReport& report) {
   std::string b = "<h2 id=\"tables\">Tables</h2>\n";
-  if (tables.empty()) b += "<p>No tables.</p>\n";
-  for (const Table& t : tables) {
-    b += "<h3>" + H(t.title.empty() ? t.id : t.title) + " <small>(<a href=\"tables/" + H(t.id) +
-         ".csv\">tables/" + H(t.id) + ".csv</a>)</small></h3>\n<table>\n<tr>";
-    for (const auto& c : t.columns) b += "<th>" + H(c) + "</th>";
-    b += "</tr>\n";
+  size_t shown = 0;
+  for (const Table& t : report.tables) {
+    if (report.head_to_head && t.id.rfind("head_to_head_", 0) == 0) continue;
+    ++shown;
+    std::string table = "<table>\n<tr>";
+    for (const auto& c : t.columns) table += "<th>" + H(c) + "</th>";
+    table += "</tr>\n";
     for (const auto& row : t.rows) {
-      b += "<tr>";
+      table += "<tr>";
       for (const auto& cell : row) {
         const auto number = ParseNumber(cell);
-        b += number ? "<td class=\"num\">" + People(*number) + "</td>" : "<td>" + H(cell) + "</td>";
+        table += number ? "<td class=\"num\">" + People(*number) + "</td>" : "<td>" + H(cell) + "</td>";
       }
-      b += "</tr>\n";
+      table += "</tr>\n";
     }
-    b += "</table>\n";
+    table += "</table>\n";
+    const std::string title = H(t.title.empty() ? t.id : t.title) + " <small>(<a href=\"tables/" + H(t.id) +
+                              ".csv\">tables/" + H(t.id) + ".csv</a>)</small>";
+    b += html::MaybeFolded(title, table, t.rows.size());
   }
+  if (shown == 0) b += "<p>No tables.</p>\n";
   return b;
 }
 
@@ -471,16 +335,16 @@ std::string RowsSection(const ExperimentReport& report) {
     b += "</table>\n";
   }
   if (all.failed + all.skipped == 0) return b;
-  b += "<h3>Failed and skipped rows</h3>\n<table>\n" + Th({"trial", "method", "status", "message"});
+  std::string table = "<table>\n" + Th({"trial", "method", "status", "message"});
   size_t listed = 0;
   for (const ResultRow& r : report.rows) {
     if (r.status == RowStatus::kOk) continue;
     if (listed++ == kMaxListedFailures) break;
-    b += "<tr><td><code>" + H(r.trial_id) + "</code></td><td>" + H(r.method) + "</td><td" +
-         (r.status == RowStatus::kFailed ? " class=\"bad\"" : "") + ">" + ToString(r.status) + "</td><td>" +
-         H(r.message) + "</td></tr>\n";
+    table += "<tr><td><code>" + H(r.trial_id) + "</code></td><td>" + H(r.method) + "</td><td" +
+             (r.status == RowStatus::kFailed ? " class=\"bad\"" : "") + ">" + ToString(r.status) + "</td><td>" +
+             H(r.message) + "</td></tr>\n";
   }
-  b += "</table>\n";
+  b += html::MaybeFolded("Failed and skipped rows", table + "</table>\n", std::min(listed, kMaxListedFailures));
   if (listed > kMaxListedFailures) {
     b += "<p>Only the first " + std::to_string(kMaxListedFailures) + " are listed; see results.csv.</p>\n";
   }
@@ -553,11 +417,13 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
   ChartSet charts;
   std::string b = ReportHeader(report, results_sha256);
   if (!assets.available) b += ChartsMissingNote();
+  // Charts first (head-to-head, published vs ours, figures), then the numbers, long tables folded.
+  if (report.head_to_head) b += html::HeadToHeadSection(*report.head_to_head, &charts);
   b += PublishedSection(report.comparisons, smoke, &charts);
   b += ClaimsSection(report.claims, smoke);
-  b += MetricsSection(report.metrics);
-  b += TablesSection(report.tables);
   b += FiguresSection(report, &charts);
+  b += MetricsSection(report.metrics);
+  b += TablesSection(report);
   b += RowsSection(report);
   b += ArtifactLinks(report);
   b += "<h2 id=\"provenance\">Provenance</h2>\n<details class=\"raw\" open><summary>Recorded as written to "

@@ -105,6 +105,56 @@ struct Claim {
   std::string unit;
 };
 
+/// One method of a head-to-head comparison (experiments/families/kit/head_to_head.h) over its paired
+/// trials.
+struct HeadToHeadMethod {
+  std::string method;
+  int trials = 0;                                      // paired trials (rows ok or failed)
+  std::optional<double> accuracy;                      // correct / trials, a failed row counts as wrong
+  std::optional<double> accuracy_low, accuracy_high;   // Wilson 95 % interval of the accuracy
+  std::vector<std::optional<double>> median_errors;    // one per HeadToHead::error_fields, over ok rows
+};
+
+/// One class (value of HeadToHead::class_field) of a head-to-head: every quantity for every method.
+struct HeadToHeadClass {
+  std::string label;
+  int trials = 0;
+  // values[q][m]: quantity q (HeadToHead::quantities) of method m; absent where it has no ok row.
+  std::vector<std::vector<std::optional<double>>> values;
+};
+
+/// A paired test of two methods on one quantity over the trials both have.
+struct PairedTest {
+  std::string quantity;  // the correctness field or an error field of the rows
+  std::string method_a, method_b;
+  std::string test;      // "McNemar exact", "Wilcoxon signed-rank exact" or "... normal approx."
+  int pairs = 0;         // McNemar: paired trials; Wilcoxon: pairs with a non-zero difference
+  // McNemar: b, c = trials only A / only B got right; Wilcoxon: W+, W- = rank sums of the pairs where
+  // A's / B's error is the larger.
+  double stat_a = 0.0, stat_b = 0.0;
+  double effect = 0.0;   // McNemar: accuracy A - accuracy B; Wilcoxon: median of error A - error B
+  std::string effect_unit;
+  double p = 1.0;        // two-sided
+  double p_holm = 1.0;   // Holm-adjusted over the tests of the same quantity
+  std::string favours;   // the better method where p_holm < 0.05, else ""
+};
+
+/// Methods side by side on identical trials: summary per method, per-class rows, paired tests. Built
+/// from the rows when the report is; its numbers are also written as tables/head_to_head_*.csv.
+struct HeadToHead {
+  std::vector<std::string> methods;
+  std::string correct_field;              // "" when correctness is not compared
+  std::vector<std::string> error_fields;  // per-trial errors, lower is better
+  std::vector<std::string> error_units;   // one per error field ("deg", "mm", "")
+  std::string class_field;                // the row label of the per-class rows; "" for none
+  int trials = 0;                         // trials with a row of every method
+  std::vector<HeadToHeadMethod> summary;  // in `methods` order
+  std::vector<std::string> quantities;    // "accuracy" (with a correctness field), then "median <error>"
+  std::vector<std::string> quantity_units;
+  std::vector<HeadToHeadClass> classes;   // sorted by label
+  std::vector<PairedTest> tests;          // every pair of methods, per quantity
+};
+
 /// How many rows of each status an experiment has.
 struct RowCounts {
   int total = 0, ok = 0, failed = 0, skipped = 0;
@@ -127,6 +177,9 @@ struct ExperimentReport {
   std::vector<LineChartFigure> line_charts;
   std::vector<BarChartFigure> bar_charts;
   std::vector<ImageFigure> images;
+  // From the experiment file's `head_to_head:` block; shown first in report.html. Not in summary.json
+  // (its numbers are in the head_to_head_* tables).
+  std::optional<HeadToHead> head_to_head;
   // Row label columns that hold artifact paths (relative to the experiment folder); report.html links
   // them. Set from the family's row schema when the report is built; not in summary.json.
   std::vector<std::string> artifact_columns;

@@ -14,8 +14,9 @@ gtest_discover_tests(reports_test DISCOVERY_TIMEOUT 120)
 # type, an index with history and a compare.html; check_report_in_browser.js opens them in Debian's
 # chromium through playwright-core (reports/assets devDependency) and fails on any console/page error,
 # a chart container without a rendered <svg>/<canvas>, a report or index without its size banner or
-# verdicts, a quick run's published rows not greyed, or a number with more than four significant digits. Exit code 77 = skipped (no node/chromium/
-# playwright-core).
+# verdicts, a quick run's published rows not greyed, or a number with more than four significant digits,
+# a report whose metrics have no method x metric table, or a head-to-head section without its p-value
+# columns. Exit code 77 = skipped (no node/chromium/playwright-core).
 add_executable(write_sample_report write_sample_report.cpp sample_report.cpp)
 target_link_libraries(write_sample_report PRIVATE pb_reports)
 set(PB_SAMPLE_REPORT_DIR ${CMAKE_CURRENT_BINARY_DIR}/sample_report_out)
@@ -34,6 +35,7 @@ if(PB_NODE_EXECUTABLE)
                    --chromium ${_pb_chromium}
                    ${PB_SAMPLE_REPORT_DIR}/sample_all_figures/report.html
                    ${PB_SAMPLE_REPORT_DIR}/sample_quick/report.html
+                   ${PB_SAMPLE_REPORT_DIR}/sample_head_to_head/report.html
                    ${PB_SAMPLE_REPORT_DIR}/index.html
                    ${PB_SAMPLE_REPORT_DIR}/compare.html)
 else()

@@ -5,7 +5,10 @@
 // the run size in a banner (.size-banner[data-size]), show a verdict for every claim (report: a Claims
 // table with a "verdict" column; index: a "claims" column of verdict badges), grey and label every
 // published-vs-ours row of a quick run, and print no number with more than four significant digits
-// outside the raw records (<code>, <pre>, .raw: provenance, hashes, ids).
+// outside the raw records (<code>, <pre>, .raw: provenance, hashes, ids). A report with metrics shows
+// them as method x metric tables (table.metric-grid, or table.metric-list for names without a method);
+// a report with a head-to-head section (#head-to-head; required for a page under a folder named
+// *head_to_head*) has a paired-tests table whose "p" and "p (Holm)" columns hold numbers in [0, 1].
 //
 // Usage: node check_report_in_browser.js [--assets DIR] [--chromium PATH] PAGE.html...
 //   --assets    folder holding node_modules/playwright-core (default: reports/assets of this checkout)
@@ -68,6 +71,10 @@ async function checkPage(context, file) {
   const base = path.basename(file);
   if (base === 'report.html' || base === 'index.html') {
     for (const msg of await checkForPeople(page, base === 'index.html')) problems.push(msg);
+  }
+  if (base === 'report.html') {
+    const wantHeadToHead = path.basename(path.dirname(path.resolve(file))).includes('head_to_head');
+    for (const msg of await checkMetricTablesAndHeadToHead(page, wantHeadToHead)) problems.push(msg);
   }
   if (result.state === 'unavailable') {
     problems.push('the chart library was not embedded in pb_reports (npm ci in reports/assets, then rebuild)');
@@ -140,6 +147,37 @@ async function checkForPeople(page, isIndex) {
   }
   const long = found.numbers.filter((n) => significantDigits(n) > 4);
   if (long.length) problems.push(`${long.length} number(s) with more than four significant digits, e.g. ${long.slice(0, 5).join(', ')}`);
+  return problems;
+}
+
+// The method x metric tables and the head-to-head's p-value columns (see the header).
+async function checkMetricTablesAndHeadToHead(page, wantHeadToHead) {
+  const found = await page.evaluate(() => {
+    const metricRows = document.querySelectorAll('details.metric-details tr').length;
+    const grids = document.querySelectorAll('table.metric-grid, table.metric-list').length;
+    const section = document.getElementById('head-to-head') !== null;
+    const table = document.querySelector('table.head-to-head-tests');
+    let pColumns = [];
+    let pCells = [];
+    if (table) {
+      const heads = Array.from(table.querySelectorAll('tr:first-child th')).map((th) => th.textContent.trim());
+      pColumns = ['p', 'p (Holm)'].map((name) => heads.indexOf(name));
+      for (const tr of Array.from(table.querySelectorAll('tr')).slice(1)) {
+        for (const col of pColumns) if (col >= 0) pCells.push(tr.children[col].textContent.trim());
+      }
+    }
+    return { metricRows, grids, section, hasTable: table !== null, pColumns, pCells };
+  });
+  const problems = [];
+  if (found.metricRows > 1 && found.grids === 0) problems.push('metrics without a method x metric table');
+  if (wantHeadToHead && !found.section) problems.push('no head-to-head section (#head-to-head)');
+  if (found.section) {
+    if (!found.hasTable) problems.push('head-to-head without a paired-tests table');
+    else if (found.pColumns.some((c) => c < 0)) problems.push('head-to-head tests lack a "p" or "p (Holm)" column');
+    else if (found.pCells.length === 0) problems.push('head-to-head tests table is empty');
+    const bad = found.pCells.filter((t) => !(Number(t) >= 0 && Number(t) <= 1));
+    if (bad.length) problems.push(`p-values that are not numbers in [0, 1]: ${bad.slice(0, 5).join(', ')}`);
+  }
   return problems;
 }
 

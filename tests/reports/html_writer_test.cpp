@@ -12,6 +12,7 @@ namespace perceptbench::reports {
 namespace {
 
 using testing::FullReport;
+using testing::HeadToHeadReport;
 using testing::TempDir;
 using testing::TinyReport;
 
@@ -72,6 +73,61 @@ TEST(ReportHtmlTest, NumbersForPeopleWithUnitsAndIntervals) {
   EXPECT_EQ(html->find(">0.8333333333"), std::string::npos);  // (chart data keep full precision)
   EXPECT_EQ(html->find("16.129"), std::string::npos);
   EXPECT_EQ(html->find("smoke configuration"), std::string::npos);  // not a quick run
+}
+
+TEST(ReportHtmlTest, MetricsSharingAMethodAreOneTableWithIntervals) {
+  auto html = RenderReportHtml(HeadToHeadReport(), "cafe");
+  ASSERT_TRUE(html.ok()) << html.status().message();
+  // Two conditions (none, sigma_mm=2), one table each: methods as rows, metrics as columns.
+  EXPECT_EQ(Count(*html, "<table class=\"metric-grid\">"), 2u);
+  EXPECT_NE(html->find("Methods \u00d7 metrics, sigma_mm=2"), std::string::npos);
+  const size_t grid = html->find("<table class=\"metric-grid\">");
+  const std::string first = html->substr(grid, html->find("</table>", grid) - grid);
+  for (const char* s : {"<th>recognition_rate</th>", "<th>recognition_ci95</th>", "<th>median_rot_err_deg <small>(\u00b0)</small></th>",
+                        "<th>recognize_ms <small>(ms)</small></th>", "<tr><td>cvfh</td>", "<tr><td>vfh</td>",
+                        ">[0.674, 0.929]</td>", ">0.839</td>"}) {
+    EXPECT_NE(first.find(s), std::string::npos) << s;
+  }
+  EXPECT_EQ(first.find("recognition_ci95_low"), std::string::npos);  // merged into the interval column
+  EXPECT_EQ(Count(first, "<tr>"), 4u);  // header + 3 methods
+  // A name without '/' has its own table; every metric is still listed once, folded.
+  EXPECT_NE(html->find("Experiment-wide metrics"), std::string::npos);
+  EXPECT_NE(html->find("<details class=\"metric-details\"><summary>All 31 metrics"), std::string::npos);
+  // Charts come before the metric tables.
+  EXPECT_LT(html->find("id=\"figures\""), html->find("id=\"metrics\""));
+}
+
+TEST(ReportHtmlTest, HeadToHeadSectionComesFirstWithPValues) {
+  auto html = RenderReportHtml(HeadToHeadReport(), "cafe");
+  ASSERT_TRUE(html.ok()) << html.status().message();
+  EXPECT_LT(html->find("id=\"head-to-head\""), html->find("id=\"published\""));
+  EXPECT_EQ(Count(*html, "data-chart=\"head_to_head\""), 1u);
+  for (const char* s : {"<th>p</th><th>p (Holm)</th>", "<td class=\"num p-value\">0.0386</td>",
+                        "<td class=\"num p-value\">0.000123</td>", ">b = 10, c = 2</td>",
+                        ">W+ = 871, W&minus; = 960</td>", "<td class=\"good\">cvfh</td>",
+                        "<table class=\"head-to-head-classes\">", "<th colspan=\"3\">median rot_err_deg (deg)</th>",
+                        ">[0.674, 0.929]</td>", "3 methods on the same 31 trials"}) {
+    EXPECT_NE(html->find(s), std::string::npos) << s;
+  }
+  EXPECT_EQ(html->find("0.03857421875"), std::string::npos);
+  // The head-to-head tables are not repeated among the paper's tables.
+  ExperimentReport r = HeadToHeadReport();
+  r.tables.push_back({"head_to_head_tests", "t", {"p"}, {{"0.5"}}});
+  EXPECT_EQ(Count(*RenderReportHtml(r, "cafe"), "tables/head_to_head_tests.csv\">"), 0u);
+  // Without a head-to-head there is no such section.
+  EXPECT_EQ(RenderReportHtml(FullReport(), "cafe")->find("id=\"head-to-head\""), std::string::npos);
+}
+
+TEST(ReportHtmlTest, LongTablesAreFolded) {
+  ExperimentReport r = FullReport();
+  Table long_table{"long", "Long table", {"i"}, {}};
+  for (int i = 0; i < 30; ++i) long_table.rows.push_back({std::to_string(i)});
+  r.tables.push_back(long_table);
+  auto html = RenderReportHtml(r, "cafe");
+  ASSERT_TRUE(html.ok());
+  EXPECT_NE(html->find("<details class=\"long-table\"><summary>Long table"), std::string::npos);
+  EXPECT_NE(html->find("(30 rows, folded)"), std::string::npos);
+  EXPECT_NE(html->find("<h3>Table II: recognition rate (%)"), std::string::npos);  // 3 rows: not folded
 }
 
 TEST(ReportHtmlTest, QuickRunGreysPublishedRowsAndDrawsNoComparisonChart) {

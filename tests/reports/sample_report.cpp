@@ -140,4 +140,62 @@ ExperimentReport FullReport() {
   return r;
 }
 
+namespace {
+
+// Per-method metrics of one condition ("" or "@sigma_mm=2"), numbers with more digits than a person reads.
+void AddMethodMetrics(const std::string& condition, double shift, ExperimentReport* r) {
+  const std::vector<std::string> methods = {"cvfh", "our_cvfh", "vfh"};
+  for (size_t i = 0; i < methods.size(); ++i) {
+    const std::string key = methods[i] + condition;
+    const double rate = 0.8387096774 - 0.0967741935 * static_cast<double>(i) - shift;
+    r->metrics.push_back({"recognition_rate/" + key, rate, Direction::kHigherIsBetter, 0.0, false, {}});
+    r->metrics.push_back({"recognition_ci95_low/" + key, rate - 0.1651234567, Direction::kHigherIsBetter, 0.0, false, {}});
+    r->metrics.push_back({"recognition_ci95_high/" + key, rate + 0.0904321987, Direction::kHigherIsBetter, 0.0, false, {}});
+    r->metrics.push_back({"median_rot_err_deg/" + key, 2.3456789 + static_cast<double>(i), Direction::kLowerIsBetter,
+                          0.0, false, {}});
+    r->metrics.push_back({"recognize_ms/" + key, 12.306267 * static_cast<double>(i + 1), Direction::kLowerIsBetter,
+                          0.0, true, {12.1, 12.306267, 13.9}});
+  }
+}
+
+}  // namespace
+
+ExperimentReport HeadToHeadReport() {
+  ExperimentReport r = FullReport();
+  r.id = "sample_head_to_head";
+  r.title = "Sample head-to-head: CVFH vs our CVFH vs VFH";
+  r.metrics.clear();
+  AddMethodMetrics("", 0.0, &r);
+  AddMethodMetrics("@sigma_mm=2", 0.1234567, &r);
+  r.metrics.push_back({"scenes_scored", 8, Direction::kHigherIsBetter, 0.0, false, {}});
+  r.bar_charts = {MakeTimingBarChart(r.metrics)};
+  HeadToHead h;
+  h.methods = {"cvfh", "our_cvfh", "vfh"};
+  h.correct_field = "correct";
+  h.error_fields = {"rot_err_deg"};
+  h.error_units = {"deg"};
+  h.class_field = "class";
+  h.trials = 31;
+  h.quantities = {"accuracy", "median rot_err_deg"};
+  h.quantity_units = {"", "deg"};
+  for (size_t i = 0; i < h.methods.size(); ++i) {
+    const double acc = (26.0 - 2.0 * static_cast<double>(i)) / 31.0;
+    h.summary.push_back({h.methods[i], 31, acc, acc - 0.1651234567, acc + 0.0904321987, {1.23456789 * (i + 1)}});
+  }
+  for (const char* label : {"box", "cylinder", "mug"}) {
+    h.classes.push_back({label, 10, {{0.9, 0.8333333333, 0.7}, {1.111111111, 2.2345678, std::nullopt}}});
+  }
+  h.tests = {{"correct", "cvfh", "our_cvfh", "McNemar exact", 31, 6, 4, 0.0645161290, "", 0.7539062500, 1.0, ""},
+             {"correct", "cvfh", "vfh", "McNemar exact", 31, 10, 2, 0.2580645161, "", 0.0385742188, 0.1157226563, ""},
+             {"correct", "our_cvfh", "vfh", "McNemar exact", 31, 7, 5, 0.0645161290, "", 0.7744140625, 1.0, ""},
+             {"rot_err_deg", "cvfh", "our_cvfh", "Wilcoxon signed-rank exact", 9, 5, 40, -1.23456789, "deg",
+              0.0390625, 0.1171875, ""},
+             {"rot_err_deg", "cvfh", "vfh", "Wilcoxon signed-rank normal approx.", 60, 870.5, 959.5, -2.469135,
+              "deg", 0.00012345678, 0.00037037034, "cvfh"},
+             {"rot_err_deg", "our_cvfh", "vfh", "Wilcoxon signed-rank exact", 12, 30, 48, -1.23456789, "deg",
+              0.4697265625, 0.4697265625, ""}};
+  r.head_to_head = h;
+  return r;
+}
+
 }  // namespace perceptbench::reports::testing

@@ -14,4 +14,9 @@ ExperimentReport TinyReport();
 /// method name, quotes, commas, non-ASCII) for the HTML and browser checks.
 ExperimentReport FullReport();
 
+/// FullReport as a head-to-head of cvfh, our_cvfh and vfh: p01-style per-method metrics
+/// ("recognition_rate/<method>", "recognition_ci95_low/<method>", "recognize_ms/<method>", two
+/// conditions "@sigma_mm=<s>") for the method x metric tables, and a HeadToHead with per-class rows and
+/// paired tests (hand-made numbers, awkward precision).
+ExperimentReport HeadToHeadReport();
 }  // namespace perceptbench::reports::testing

@@ -2,6 +2,7 @@
 //   <dir>/sample_all_figures/{report.html,summary.json,results.csv,tables/*}   (testing::FullReport)
 //   <dir>/tiny/...                                                             (testing::TinyReport)
 //   <dir>/sample_quick/...        (FullReport as a quick run: greyed published-vs-ours rows)
+//   <dir>/sample_head_to_head/... (testing::HeadToHeadReport: method x metric tables, paired tests)
 //   <dir>/index.html  (both, with a three-night history chart)
 //   <dir>/compare.html (a planted regression)
 // Usage: write_sample_report DIR      |   write_sample_report --skip MESSAGE  (prints, exits 77)
@@ -35,7 +36,8 @@ int main(int argc, char** argv) {
   ExperimentReport quick = testing::FullReport();
   quick.id = "sample_quick";
   (*quick.provenance)["run"]["size"] = "quick";
-  for (const ExperimentReport* r : {&full, &tiny, static_cast<const ExperimentReport*>(&quick)}) {
+  const ExperimentReport head_to_head = testing::HeadToHeadReport();
+  for (const ExperimentReport* r : {&full, &tiny, static_cast<const ExperimentReport*>(&quick), &head_to_head}) {
     auto w = WriteExperimentReport(dir + "/" + r->id, *r);
     if (!w.ok()) {
       std::fprintf(stderr, "%s\n", w.status().message().c_str());
