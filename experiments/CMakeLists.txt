@@ -27,6 +27,7 @@ add_library(pb_experiments STATIC
   families/kit/classified_fields.cpp
   families/kit/classification_summary.cpp
   families/kit/group_summaries.cpp
+  families/kit/head_to_head.cpp
   families/kit/mesh_folder_dataset.cpp
   families/kit/metric_sink.cpp
   families/kit/row_index.cpp

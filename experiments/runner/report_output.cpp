@@ -8,6 +8,7 @@
 
 #include "experiments/evaluators/timing_stats.h"
 #include "experiments/families/kit/claims.h"
+#include "experiments/families/kit/head_to_head.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/runner/data_provenance.h"
 #include "experiments/runner/provenance.h"
@@ -70,6 +71,11 @@ Result<reports::ExperimentReport> BuildReport(const ExperimentSpec& spec, const 
     }
   }
   PB_RETURN_IF_ERROR(plan.Aggregate(rows, &report).WithContext(spec.file));
+  if (spec.head_to_head) {
+    PB_ASSIGN_OR_RETURN(reports::HeadToHead h, kit::BuildHeadToHead(*spec.head_to_head, rows, plan.RowFields()));
+    for (reports::Table& t : kit::HeadToHeadTables(h)) report.tables.push_back(std::move(t));
+    report.head_to_head = std::move(h);
+  }
 
   std::set<std::string> names;
   for (auto& m : report.metrics) {

@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "experiments/families/kit/head_to_head.h"
 #include "experiments/protocols/protocol_plan.h"
 #include "methods/register_builtin.h"
 
@@ -70,9 +71,14 @@ Result<std::unique_ptr<PlannedExperiment>> FamilyRegistry::Plan(const Experiment
   }
   // protocol.sweep / protocol.folds expand into one variant per value and fold (protocols/).
   PB_ASSIGN_OR_RETURN(std::optional<ProtocolSpec> protocol, ReadProtocol(spec));
-  if (protocol) return PlanWithProtocol(spec, *protocol, it->second.factory, context_);
-  PB_ASSIGN_OR_RETURN(std::unique_ptr<PlannedExperiment> plan, it->second.factory(spec, context_));
-  PB_RETURN_IF_ERROR(CheckMetricNames(spec, *plan));
+  std::unique_ptr<PlannedExperiment> plan;
+  if (protocol) {
+    PB_ASSIGN_OR_RETURN(plan, PlanWithProtocol(spec, *protocol, it->second.factory, context_));
+  } else {
+    PB_ASSIGN_OR_RETURN(plan, it->second.factory(spec, context_));
+    PB_RETURN_IF_ERROR(CheckMetricNames(spec, *plan));
+  }
+  if (spec.head_to_head) PB_RETURN_IF_ERROR(kit::CheckHeadToHeadFields(*spec.head_to_head, plan->RowFields()));
   return plan;
 }
 

@@ -39,7 +39,9 @@ Status MergeOverrides(YAML::Node base, const YAML::Node& overrides, const std::s
 // correcting a published number or a note keeps the finished trials of a run resumable.
 std::string TrialConfigText(const ConfigNode& root) {
   nlohmann::json j = nlohmann::json::parse(root.ToJsonText());
-  for (const char* key : {"paper", "title", "stand_in_note", "tolerances", "timing_noise_ratio"}) j.erase(key);
+  for (const char* key : {"paper", "title", "stand_in_note", "tolerances", "timing_noise_ratio", "head_to_head"}) {
+    j.erase(key);
+  }
   return j.dump();
 }
 
@@ -159,6 +161,28 @@ Result<std::vector<PublishedCurve>> ReadCurves(const ConfigNode& curves) {
   return out;
 }
 
+// head_to_head: {correct?, errors?, class?, methods?}; at least one of correct and errors, no name twice.
+Result<HeadToHeadSpec> ReadHeadToHead(const ConfigNode& node) {
+  HeadToHeadSpec h;
+  h.node = node;
+  if (!node.IsMap()) return node.Error("expected a mapping {correct, errors, class, methods}");
+  PB_RETURN_IF_ERROR(node.Read("correct", &h.correct));
+  PB_RETURN_IF_ERROR(node.Read("errors", &h.errors));
+  PB_RETURN_IF_ERROR(node.Read("class", &h.class_label));
+  PB_RETURN_IF_ERROR(node.Read("methods", &h.methods));
+  if (h.correct.empty() && h.errors.empty()) return node.Error("name a `correct` field, `errors` fields or both");
+  auto has_duplicate = [](std::vector<std::string> v) {
+    std::sort(v.begin(), v.end());
+    return std::adjacent_find(v.begin(), v.end()) != v.end();
+  };
+  if (has_duplicate(h.errors)) return node.Child("errors").value().Error("a field is listed twice");
+  if (has_duplicate(h.methods)) return node.Child("methods").value().Error("a method is listed twice");
+  if (node.Has("methods") && h.methods.size() < 2) {
+    return node.Child("methods").value().Error("list at least two methods to compare");
+  }
+  return h;
+}
+
 // The document of `text` at `size`: the file without its override blocks, with the size's block merged
 // over it. Every block is merged into a probe whatever the size, so a stale override is an error at any
 // size. Loaded from the text each time, since YAML::Clone drops the line/column marks errors quote.
@@ -244,6 +268,9 @@ Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, RunSize size,
   }
   if (auto tables = paper.OptionalChild("tables")) {
     PB_ASSIGN_OR_RETURN(spec.paper_tables, ReadPaperTables(*tables));
+  }
+  if (auto head_to_head = root.OptionalChild("head_to_head")) {
+    PB_ASSIGN_OR_RETURN(spec.head_to_head, ReadHeadToHead(*head_to_head));
   }
   PB_RETURN_IF_ERROR(root.Read("stand_in_note", &spec.stand_in_note));
   long long seed = 1;

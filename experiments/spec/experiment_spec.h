@@ -64,6 +64,23 @@ struct PaperTable {
   ConfigNode node;    // the entry, for errors the family finds
 };
 
+/// The `head_to_head:` block: the methods of the file compared side by side on the same trials
+/// (experiments/families/kit/head_to_head.h builds the comparison; experiments/head_to_head/README.md).
+///   head_to_head:
+///     correct: correct                     # row value, 1 = correct: accuracies, McNemar's exact test
+///     errors: [rot_err_deg, trans_err_mm]  # row values, lower is better: Wilcoxon signed-rank test
+///     class: category                      # row label for the per-class rows (optional)
+///     methods: [cvfh_n10, vfh_n10]         # the row `method` names compared (optional: all, in row order)
+/// At least one of `correct` and `errors`. The family's row schema must declare the fields (checked
+/// when the experiment is planned).
+struct HeadToHeadSpec {
+  std::string correct;              // "" = correctness not compared
+  std::vector<std::string> errors;
+  std::string class_label;          // "" = no per-class rows
+  std::vector<std::string> methods; // empty = every method of the rows
+  ConfigNode node;                  // the block, for errors found when planning or reporting
+};
+
 /// The size an experiment file is run at (`perceptbench run --size`). Each is the file as written with
 /// one override block merged over it:
 ///   kQuick    `quick:`   CI smoke: seconds per file; its numbers are not comparable with the paper's.
@@ -87,6 +104,7 @@ struct ExperimentSpec {
   std::vector<PublishedCurve> published_curves;  // paper.curves
   std::vector<PaperClaim> claims;                // paper.claims
   std::vector<PaperTable> paper_tables;          // paper.tables
+  std::optional<HeadToHeadSpec> head_to_head;    // head_to_head (report only: not in config_hash)
   std::string task;       // task family name (registry key)
   std::string stand_in_note;  // how our stand-in data differs from the paper's
   uint64_t seed = 1;      // experiment seed; every trial stream derives from (seed, trial id)

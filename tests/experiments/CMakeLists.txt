@@ -20,6 +20,7 @@ add_executable(experiments_test
   families/kit/claims_test.cpp
   families/kit/classified_fields_test.cpp
   families/kit/classification_summary_test.cpp
+  families/kit/head_to_head_test.cpp
   families/kit/metric_sink_test.cpp
   families/kit/row_schema_test.cpp
   families/kit/trained_classifiers_test.cpp

@@ -151,6 +151,37 @@ TEST(ExperimentSpecTest, HashIgnoresReportOnlyKeys) {
   EXPECT_EQ(a->config_hash, b->config_hash);
 }
 
+TEST(ExperimentSpecTest, ReadsHeadToHeadOutsideTheHash) {
+  auto plain = LoadExperimentSpec(WriteSpec("h0.yaml", kExampleSpec), RunSize::kFull);
+  const std::string block = "head_to_head:\n  correct: correct\n  errors: [rot_err_deg, trans_err_mm]\n"
+                            "  class: truth\n  methods: [a, b]\n";
+  auto spec = LoadExperimentSpec(WriteSpec("h1.yaml", std::string(kExampleSpec) + block), RunSize::kFull);
+  ASSERT_TRUE(plain.ok()) << plain.status().message();
+  ASSERT_TRUE(spec.ok()) << spec.status().message();
+  ASSERT_TRUE(spec->head_to_head.has_value());
+  EXPECT_EQ(spec->head_to_head->correct, "correct");
+  EXPECT_EQ(spec->head_to_head->errors, (std::vector<std::string>{"rot_err_deg", "trans_err_mm"}));
+  EXPECT_EQ(spec->head_to_head->class_label, "truth");
+  EXPECT_EQ(spec->head_to_head->methods, (std::vector<std::string>{"a", "b"}));
+  EXPECT_FALSE(plain->head_to_head.has_value());
+  EXPECT_EQ(spec->config_hash, plain->config_hash);  // report only: finished trials stay resumable
+}
+
+TEST(ExperimentSpecTest, HeadToHeadErrorsNameTheKey) {
+  const std::map<std::string, std::string> cases = {
+      {"head_to_head: {class: truth}\n", "name a `correct` field, `errors` fields or both"},
+      {"head_to_head: {correct: correct, methods: [a]}\n", "head_to_head.methods: list at least two methods"},
+      {"head_to_head: {errors: [e, e]}\n", "head_to_head.errors: a field is listed twice"},
+      {"head_to_head: [correct]\n", "head_to_head: expected a mapping"}};
+  int i = 0;
+  for (const auto& [block, message] : cases) {
+    auto spec = LoadExperimentSpec(WriteSpec("he" + std::to_string(i++) + ".yaml", std::string(kExampleSpec) + block),
+                                   RunSize::kFull);
+    ASSERT_FALSE(spec.ok()) << block;
+    EXPECT_NE(spec.status().message().find(message), std::string::npos) << spec.status().message();
+  }
+}
+
 TEST(ExperimentSpecTest, StaleQuickOverrideIsAnError) {
   std::string text = std::string(kExampleSpec) + "  views: {level: 0}\n";
   auto spec = LoadExperimentSpec(WriteSpec("d.yaml", text), RunSize::kFull);
