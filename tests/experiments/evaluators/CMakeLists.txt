@@ -5,6 +5,7 @@ add_executable(evaluators_test
   geometry_metrics_test.cpp
   keypoint_metrics_test.cpp
   nearest_neighbor_test.cpp
+  paired_tests_test.cpp
   pose_metrics_test.cpp
   pose_recall_test.cpp
   retrieval_metrics_test.cpp
