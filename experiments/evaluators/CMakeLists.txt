@@ -1,5 +1,6 @@
 # pb_evaluators: metrics as pure free functions (classification, 6-DoF pose incl. BOP MSSD/MSPD/VSD,
-# geometry, curves, timing, trajectories). Eigen only (no PCL/OpenCV) so it compiles in seconds.
+# geometry, curves, timing, trajectories). Eigen and header-only nanoflann (no PCL/OpenCV) so it compiles in
+# seconds.
 add_library(pb_evaluators STATIC
   classification_metrics.cpp
   curve_metrics.cpp
@@ -13,4 +14,4 @@ add_library(pb_evaluators STATIC
   trajectory_metrics.cpp
   vsd.cpp
 )
-target_link_libraries(pb_evaluators PUBLIC pb_options)
+target_link_libraries(pb_evaluators PUBLIC pb_options PRIVATE nanoflann::nanoflann)

@@ -1,15 +1,15 @@
-// Exact nearest-neighbour queries over a fixed 3D point set, Eigen only.
+// Exact nearest-neighbour queries over a fixed 3D point set: a nanoflann kd-tree (header-only,
+// Debian libnanoflann-dev), exact search (eps = 0).
 //
-// Why not a library kd-tree: nanoflann is not a dependency, and PCL's KdTreeFLANN would pull PCL headers
-// (20-60 s per translation unit) into a module that must compile in seconds. A uniform grid with
-// shell-by-shell search is exact, needs ~100 lines, and is fast for the point sets metrics see (model
-// points: 10^3-10^5 surface samples; reconstructions of similar size). Worst case (all points in one cell,
-// or queries very far from the set) degrades to brute force, never to a wrong answer.
+// Why a kd-tree: the metrics query it with points far from the set (ADI and VSD-related scoring of a
+// wrong pose, Chamfer distances of a bad reconstruction); a kd-tree's branch-and-bound stays
+// logarithmic there, where a uniform grid has to visit every cell. nanoflann keeps this module free
+// of PCL (PCL's KdTreeFLANN would pull 20-60 s of headers into every translation unit here).
 // ADI (bop_toolkit_lib/pose_error.py adi) uses scipy's cKDTree for the same exact query.
 #pragma once
 
 #include <Eigen/Core>
-#include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace perceptbench::evaluators {
@@ -18,29 +18,26 @@ namespace perceptbench::evaluators {
 /// The index copies the points; it is immutable after construction and safe to query from many threads.
 class NearestNeighborIndex {
  public:
-  /// Builds the grid. `points` may be empty (then every query returns index -1 and distance +inf).
+  /// Builds the tree. `points` may be empty (then every query returns index -1 and distance +inf).
   /// REQUIRES: all points finite (checked; a non-finite point is a programmer error upstream).
   explicit NearestNeighborIndex(const std::vector<Eigen::Vector3d>& points);
+  ~NearestNeighborIndex();
+  NearestNeighborIndex(NearestNeighborIndex&&) noexcept;
+  NearestNeighborIndex& operator=(NearestNeighborIndex&&) noexcept;
 
   /// Index into the constructor's `points` of the closest point to `query`, or -1 if the set is empty
-  /// (distance +inf) or the query is not finite (distance NaN). The distance is exact; which of several
-  /// equidistant points is returned is unspecified.
+  /// (distance +inf) or the query is not finite (distance NaN). The distance is exact (the Euclidean
+  /// norm of the difference, in double); which of several equidistant points is returned is unspecified.
   int Nearest(const Eigen::Vector3d& query, double* distance = nullptr) const;
 
   /// Distance to the closest point; +inf for an empty set, NaN for a non-finite query.
   double NearestDistance(const Eigen::Vector3d& query) const;
 
-  size_t size() const { return points_.size(); }
+  size_t size() const;
 
  private:
-  int64_t CellIndex(int ix, int iy, int iz) const;
-
-  std::vector<Eigen::Vector3d> points_;  // sorted by cell, see cell_start_
-  std::vector<int> original_index_;      // points_[i] was input point original_index_[i]
-  std::vector<int> cell_start_;          // points of cell c: [cell_start_[c], cell_start_[c + 1])
-  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
-  double cell_size_ = 1.0;
-  int dims_[3] = {1, 1, 1};
+  struct Tree;  // nanoflann's types stay in nearest_neighbor.cpp
+  std::unique_ptr<Tree> tree_;
 };
 
 }  // namespace perceptbench::evaluators

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -51,6 +52,27 @@ TEST(NearestNeighborTest, MatchesBruteForceOnSurfaceAndVolumeClouds) {
         EXPECT_DOUBLE_EQ((cloud[expected_index] - q).norm(), d);  // an exact tie
       }
     }
+  }
+}
+
+// ADI on a wrong pose: every query is the model surface moved far away (a half-turn and 0.5 m), the case a
+// grid index answers by visiting every cell. The kd-tree's answers equal brute force.
+TEST(NearestNeighborTest, FarQueriesOfAWrongPoseMatchBruteForce) {
+  Rng rng(StreamSeed(11, "nearest_neighbor", "wrong_pose"));
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Eigen::Vector3d> model;
+  for (int i = 0; i < 3000; ++i) model.push_back(Eigen::Vector3d(g(rng), 0.5 * g(rng), 0.2 * g(rng)).normalized() * 0.08);
+  const NearestNeighborIndex index(model);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(3.14159265358979323846, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Vector3d t(0.5, -0.2, 0.3);
+  for (const Eigen::Vector3d& p : model) {
+    const Eigen::Vector3d q = R * p + t;
+    const auto [expected_index, expected_d] = BruteForce(model, q);
+    double d = -1.0;
+    const int i = index.Nearest(q, &d);
+    ASSERT_GE(i, 0);
+    EXPECT_DOUBLE_EQ(d, expected_d);
+    if (i != expected_index) EXPECT_DOUBLE_EQ((model[expected_index] - q).norm(), d);  // an exact tie
   }
 }
 
