@@ -53,6 +53,7 @@ Result<std::vector<PreparedModel>> PrepareModels(const std::vector<CadModel>& mo
     p.obj_id = static_cast<int>(i) + 1;
     if (!upright) {
       PB_ASSIGN_OR_RETURN(p.resting, ComputeStableRestingPoses(m, resting));
+      p.weighting = resting.weighting;
     }
     out.push_back(std::move(p));
   }
@@ -63,7 +64,7 @@ Eigen::Matrix3d DrawOrientation(const PreparedModel& m, Rng& rng) {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   if (!m.resting.empty()) {
     std::vector<double> w;
-    for (const auto& r : m.resting) w.push_back(r.face_area_m2);
+    for (const auto& r : m.resting) w.push_back(RestingPoseWeight(r, m.weighting));
     std::discrete_distribution<int> pick(w.begin(), w.end());
     R = m.resting[pick(rng)].R_support_obj;
   }

@@ -45,6 +45,7 @@ struct PreparedModel {
   const CadModel* model = nullptr;
   int obj_id = 0;                    // 1-based index in the input list
   std::vector<RestingPose> resting;  // empty when upright
+  RestingPoseWeighting weighting = RestingPoseWeighting::kFaceArea;  // how a pose is drawn from `resting`
 };
 Result<std::vector<PreparedModel>> PrepareModels(const std::vector<CadModel>& models, bool upright,
                                                  const RestingPoseOptions& resting,
