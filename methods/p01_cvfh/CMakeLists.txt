@@ -6,6 +6,7 @@ target_sources(pb_methods PRIVATE
   pcl_descriptors.cpp
   esf_descriptor.cpp
   p01_recognizer.cpp
+  roll_refinement.cpp
   view_symmetry.cpp
   p01_classifier.cpp
 )

@@ -2,7 +2,6 @@
 // the kd-tree is SerialKdTree; descriptors in cvfh.cpp / pcl_descriptors.cpp / esf_descriptor.cpp.
 #include "methods/p01_cvfh/p01_recognizer.h"
 
-#include <pcl/common/transforms.h>
 #include <pcl/search/kdtree.h>
 
 #include <algorithm>
@@ -20,6 +19,7 @@
 #include "methods/p01_cvfh/crh.h"
 #include "methods/p01_cvfh/histogram_metric.h"
 #include "methods/p01_cvfh/pcl_descriptors.h"
+#include "methods/p01_cvfh/roll_refinement.h"
 #include "methods/api/serial_kdtree.h"
 #include "methods/common/icp.h"
 #include "methods/p01_cvfh/view_symmetry.h"
@@ -125,26 +125,26 @@ Xyz::Ptr PointsOf(const pcl::PointCloud<pcl::PointNormal>& cloud) {
   return xyz;
 }
 
-/// Points of `source` (after `T`) with a neighbour in `tree` within `distance` metres.
-int CountInliers(const Xyz& source, const Eigen::Matrix4f& T, const XyzTree& tree, double distance) {
-  const float max_sq = static_cast<float>(distance * distance);
-  const Eigen::Matrix3f R = T.topLeftCorner<3, 3>();
-  const Eigen::Vector3f t = T.topRightCorner<3, 1>();
-  int inliers = 0;
-  for (const auto& p : source) {
-    if (tree.NearestSquaredDistance(R * p.getVector3fMap() + t) <= max_sq) ++inliers;
+/// The hypothesis attributes of p01_recognizer.h from the candidate and its kept roll.
+void SetHypothesisAttributes(const std::string& view_id, double distance, int scene_region, const RefinedRoll& best,
+                             Hypothesis* h) {
+  int converged = 0, iterations = 0;
+  for (const IcpOutcome& run : best.runs) {
+    converged += run.converged;
+    iterations += run.iterations;
   }
-  return inliers;
-}
-
-/// Nearest rotation (double precision) of a float ICP result.
-Eigen::Isometry3d ToIsometry(const Eigen::Matrix4f& m) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  Eigen::Quaterniond q(m.topLeftCorner<3, 3>().cast<double>());
-  q.normalize();
-  T.linear() = q.toRotationMatrix();
-  T.translation() = m.topRightCorner<3, 1>().cast<double>();
-  return T;
+  h->attributes["nearest_view"] = view_id;
+  h->attributes["distance"] = params::FormatNumber(distance);
+  h->attributes["roll_deg"] = params::FormatNumber(best.roll_rad * 180.0 / 3.14159265358979323846);
+  h->attributes["roll_peak_kept"] = std::to_string(best.peak);
+  h->attributes["inliers"] = std::to_string(best.inliers);
+  h->attributes["view_inliers"] = std::to_string(best.view_inliers);
+  h->attributes["scene_region"] = std::to_string(scene_region);
+  h->attributes["icp_iterations"] = std::to_string(best.icp.iterations);
+  h->attributes["icp_stop"] = IcpStopName(best.icp.stop);
+  h->attributes["icp_runs"] = std::to_string(best.runs.size());
+  h->attributes["icp_runs_converged"] = std::to_string(converged);
+  h->attributes["icp_runs_iterations"] = std::to_string(iterations);
 }
 
 Eigen::Isometry3d Orthonormalised(const Eigen::Isometry3d& T) {
@@ -350,12 +350,8 @@ RecognitionResult P01Recognizer::Recognize(const Sample& sample) const {
     auto tree = std::make_shared<XyzTree>();
     tree->setInputCloud(scene_points);
 
-    // ---- 3. roll from the CRH (best peak by un-refined inliers) ----
-    struct Aligned {
-      Eigen::Isometry3d T_scene_view;
-      double roll_rad;
-    };
-    std::vector<Aligned> aligned(candidates.size());
+    // ---- 3. roll peaks from the CRH ----
+    std::vector<std::vector<double>> rolls(candidates.size());
     {
       ScopedStageTimer timer(&result.times, "crh");
       std::vector<std::vector<float>> scene_crh(scene_regions.size());
@@ -365,25 +361,13 @@ RecognitionResult P01Recognizer::Recognize(const Sample& sample) const {
         const Database::Region& dr = db.regions[cand.db_region];
         if (scene_crh[cand.scene_region].empty()) scene_crh[cand.scene_region] = ComputeCrh(cloud, sr.centroid);
         const std::vector<double> R = CrossPowerSpectrum(scene_crh[cand.scene_region], dr.crh);
-        std::vector<double> rolls =
-            SelectRollPeaks(R, params_.roll_peak_fraction, params_.roll_band_deg, params_.max_roll_peaks,
-                            params_.roll_refine_peaks);
-        if (rolls.empty()) rolls.push_back(0.0);
-        int best_inliers = -1;
-        for (double roll : rolls) {
-          const Eigen::Isometry3d T = RollAlignment(sr.centroid.cast<double>(), dr.centroid, roll);
-          const int inliers = rolls.size() == 1 ? 0
-                                                : CountInliers(*db.views[dr.view].points, T.matrix().cast<float>(),
-                                                               *tree, params_.inlier_distance_m);
-          if (inliers > best_inliers) {
-            best_inliers = inliers;
-            aligned[c] = {T, roll};
-          }
-        }
+        rolls[c] = SelectRollPeaks(R, params_.roll_peak_fraction, params_.roll_band_deg, params_.max_roll_peaks,
+                                   params_.roll_refine_peaks);
+        if (rolls[c].empty()) rolls[c].push_back(0.0);
       }
     }
 
-    // ---- 4. ICP refinement and 5. ranking by inliers ----
+    // ---- 4. ICP from every roll peak, the peaks pruned by inliers, and 5. ranking by inliers ----
     struct Scored {
       Hypothesis h;
       int inliers;
@@ -393,40 +377,24 @@ RecognitionResult P01Recognizer::Recognize(const Sample& sample) const {
     std::vector<Scored> scored;
     {
       ScopedStageTimer timer(&result.times, "icp");
+      const IcpCriteria criteria = P01IcpCriteria(params_);
       for (size_t c = 0; c < candidates.size(); ++c) {
         const Database::Region& dr = db.regions[candidates[c].db_region];
         const Database::View& view = db.views[dr.view];
-        auto source = pcl::make_shared<Xyz>();
-        pcl::transformPointCloud(*view.points, *source, aligned[c].T_scene_view.matrix().cast<float>());
-        const IcpOutcome icp =
-            AlignIcp(*source, IcpTarget{scene_points, tree}, IcpEstimator::kSvdPointToPoint, P01IcpCriteria(params_));
-        // The identity when ICP does not run (icp_iterations 0) or ends not finite.
-        const Eigen::Matrix4f refine = icp.T_target_source.cast<float>();
-        // Inliers on the observation's side: observed points the aligned view explains. (Counting the
-        // view's points instead favours large views: a bigger view of another object near the
-        // observation collects more "inliers" than the right, smaller one.)
-        const int view_inliers = CountInliers(*source, refine, *tree, params_.inlier_distance_m);
-        // Observed points near the aligned view, searched in the view's own (training-time) tree:
-        // the observation is moved into the view's frame by the inverse alignment.
-        const Eigen::Matrix4f T_view_scene =
-            (refine * aligned[c].T_scene_view.matrix().cast<float>()).inverse();
-        const int inliers = CountInliers(*scene_points, T_view_scene, *view.tree, params_.inlier_distance_m);
+        const RollCandidate roll_candidate{view.points.get(), view.tree.get(),
+                                           scene_regions[candidates[c].scene_region].centroid.cast<double>(),
+                                           dr.centroid};
+        const RefinedRoll best = RefineRollPeaks(roll_candidate, rolls[c], IcpTarget{scene_points, tree}, criteria,
+                                                 params_.inlier_distance_m);
         Scored s;
-        s.inliers = inliers;
-        s.view_inliers = view_inliers;
+        s.inliers = best.inliers;
+        s.view_inliers = best.view_inliers;
         s.candidate = c;
         s.h.model_id = view.model_id;
-        s.h.T_cam_obj = Orthonormalised(ToIsometry(refine) * aligned[c].T_scene_view * view.T_cam_obj);
-        s.h.score = inliers;
+        s.h.T_cam_obj = Orthonormalised(best.T_scene_view * view.T_cam_obj);
+        s.h.score = best.inliers;
         s.h.segment = -1;
-        s.h.attributes["nearest_view"] = view.view_id;
-        s.h.attributes["distance"] = params::FormatNumber(candidates[c].distance);
-        s.h.attributes["roll_deg"] = params::FormatNumber(aligned[c].roll_rad * 180.0 / 3.14159265358979323846);
-        s.h.attributes["inliers"] = std::to_string(inliers);
-        s.h.attributes["view_inliers"] = std::to_string(view_inliers);
-        s.h.attributes["scene_region"] = std::to_string(candidates[c].scene_region);
-        s.h.attributes["icp_iterations"] = std::to_string(icp.iterations);
-        s.h.attributes["icp_stop"] = IcpStopName(icp.stop);
+        SetHypothesisAttributes(view.view_id, candidates[c].distance, candidates[c].scene_region, best, &s.h);
         scored.push_back(std::move(s));
       }
     }

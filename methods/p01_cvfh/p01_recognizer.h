@@ -12,16 +12,20 @@
 //   1. normals, descriptor set H and CRHs of the observation       (stages sanitize, downsample, normals, descriptor)
 //   2. Eq. 7 distance of every h in H to every database histogram; the best N (region, view-region)
 //      pairs over all regions (exact linear scan, see README)       (stage search)
-//   3. per candidate: roll peaks of the CRH cross power spectrum (>= 0.9 max, 12 deg apart, <= 5);
-//      each roll gives an alignment of the view to the observation; the roll whose alignment has the
-//      most inliers (2 x voxel) is kept (the paper's "pruned in a subsequent test")  (stage crh)
-//   4. pcl::IterativeClosestPoint view -> observation from that alignment  (stage icp)
+//   3. per candidate: roll peaks of the CRH cross power spectrum (>= 0.9 max, 12 deg apart, <= 5)
+//                                                                    (stage crh)
+//   4. per candidate and roll peak: the CRH alignment of the view, refined by pcl::IterativeClosestPoint
+//      view -> observation; the peaks are pruned after ICP (the paper's "set of orientations that can be
+//      pruned in a subsequent test"): the refined alignment with the most inliers is kept (roll_refinement.h)
+//                                                                    (stage icp)
 //   5. candidates ranked by ICP inliers at 2 x voxel size (paper step 6), counted on the observation:
 //      observed points with an aligned view point within 2 x voxel (README: why not view points)
 // Every hypothesis: segment -1, score = inlier count, attributes nearest_view, distance (Eq. 7),
-// roll_deg, inliers (observed points explained), view_inliers (view points near the observation),
-// scene_region, icp_iterations (ICP steps taken) and icp_stop (why ICP stopped: IcpStopName of
-// methods/common/icp.h; "converged" or "iteration_cap", ...).
+// roll_deg (the kept peak), roll_peak_kept (its index, 0 = highest), inliers (observed points
+// explained), view_inliers (view points near the observation), scene_region, icp_iterations and icp_stop
+// of the kept peak's ICP (IcpStopName of methods/common/icp.h: "converged", "iteration_cap", ...), and
+// over the candidate's ICP runs (one per roll peak) icp_runs, icp_runs_converged and icp_runs_iterations
+// (their sum of iterations).
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
@@ -50,8 +54,12 @@ struct P01Params {
   // ---- preprocessing ----
   /// pcl::VoxelGrid leaf, metres: 5 mm "for all our experiments" (paper Sec. III-A).
   double voxel_leaf_m = 0.005;
-  /// pcl::NormalEstimation radius, metres. Not given by the paper; 3 x voxel as
-  /// pcl::CVFHEstimation's radius_normals default.
+  /// pcl::NormalEstimation radius, metres. Not given by the paper. Criterion: the radius of the sweep
+  /// 10-40 mm (5 mm steps) whose normals have the smallest mean angular error against the renderer's
+  /// true camera-frame normals on the noisy validation views (tests/methods/p01_cvfh/
+  /// p01_validation_views.h; checked by p01_settings_validation_test.cpp). Measured on 24 views: 8.89,
+  /// 6.16, 6.16, 6.93, 8.00, 9.25, 10.52 deg for 10, 15, ..., 40 mm (15 mm lowest, 20 mm within 0.003
+  /// deg). experiments/p01_cvfh/normal_radius_sweep.yaml publishes recognition against the radius.
   double normal_radius_m = 0.015;
   /// Fewer usable points fail the sample (a choice; descriptors need a handful).
   int min_points = 20;
@@ -94,10 +102,19 @@ struct P01Params {
   /// paper: its rolls are multiples of the 4-degree bin; ICP follows either way).
   bool roll_refine_peaks = true;
   // ---- ICP (Sec. IV-B step 5; the paper gives no settings) ----
-  /// pcl::IterativeClosestPoint iterations (a choice).
-  int icp_iterations = 20;
-  /// Correspondences farther than this are ignored, metres (a choice: 3 x voxel).
-  double icp_max_correspondence_m = 0.015;
+  // Criterion for the two values below: ICP must converge (stop by the step test icp_step_epsilon_m, not
+  // by the cap) on >= 99 % of the ICP runs of recognition on the validation views (tests/methods/
+  // p01_cvfh/p01_validation_views.h: 18 views, N = 10, every roll peak; checked for p01_cvfh and p01_vfh
+  // by p01_settings_validation_test.cpp). Hypotheses report icp_runs / icp_runs_converged /
+  // icp_runs_iterations, the experiments' scores table the converged fraction and the mean iterations.
+  /// The iteration cap: the smallest of {300, 1000} that keeps >= 99 % converged at the distance below
+  /// (measured: 300 gives 99.5 % for CVFH, 100 % for VFH; the median run takes ~45 iterations).
+  int icp_iterations = 300;
+  /// Correspondences farther than this are ignored, metres: the smallest of {1.5, 2, 3, 4, 5} cm at
+  /// which >= 99 % converge with a cap of 1000 (measured, CVFH / VFH: 100 / 95.3, 100 / 97.3,
+  /// 100 / 98.9, 100 / 100, 100 / 100 %; the shorter distances abort with too few correspondences or
+  /// reach the cap when the nearest training view is far from the observed one).
+  double icp_max_correspondence_m = 0.04;
   /// ICP stops early once an iteration moves the view by at most this, metres, and its rotation cosine
   /// is at least 1 - icp_step_epsilon_m^2 (PCL's rotation test when none is set; the cosine comes from
   /// the float step, so this passes for a rotation below ~3e-4 rad, 0.02 deg). A choice: 0.1 mm, far

@@ -5,5 +5,8 @@ target_sources(methods_test PRIVATE
   p01_recognizer_test.cpp
   our_cvfh_test.cpp
   p01_training_views_test.cpp
+  roll_refinement_test.cpp
+  p01_validation_views.cpp
+  p01_settings_validation_test.cpp
 )
 add_subdirectory(affordances)
