@@ -11,5 +11,6 @@ target_sources(pb_experiments PRIVATE
   tabletop_rows.cpp
   tabletop_scene.cpp
   tabletop_scoring.cpp
+  tabletop_vsd.cpp
 )
 target_link_libraries(pb_experiments PUBLIC pb_scenes)

@@ -44,7 +44,8 @@ std::string Ratio(const Count& c) { return std::to_string(c.first) + "/" + std::
 
 /// Everything the report needs of one method's ok rows.
 struct MethodTally {
-  int n = 0, correct = 0, topn = 0, model_ok = 0, segmented = 0, failed = 0;
+  int n = 0, correct = 0, visual = 0, topn = 0, model_ok = 0, segmented = 0, failed = 0;
+  double icp_runs = 0, icp_converged = 0, icp_iterations = 0;  // over every recognition's ICP runs
   int not_in_view = 0, not_segmentable = 0;
   std::vector<double> rot, trans, rec_ms;
   std::map<std::string, std::vector<double>> stage_ms;  // stage -> ms per recognised object
@@ -86,6 +87,10 @@ MethodTally Tally(const kit::RowRefs& ok_rows, int failed, const std::vector<std
     if (!segmentable && f.scene.Has(*r)) ++t.not_segmentable_per_scene[f.scene.Get(*r)];
     t.correct += ok;
     t.topn += Yes(*r, f.topn_correct);
+    t.visual += Yes(*r, f.visual_correct);
+    t.icp_runs += f.icp_runs.Get(*r).value_or(0.0);
+    t.icp_converged += f.icp_runs_converged.Get(*r).value_or(0.0);
+    t.icp_iterations += f.icp_runs_iterations.Get(*r).value_or(0.0);
     t.model_ok += Yes(*r, f.model_correct);
     t.segmented += Yes(*r, f.segmented);
     if (ok) {
@@ -110,7 +115,9 @@ constexpr const char* kMethodMetrics[] = {
     "recognition_rate", "recognition_pct",   "recognition_ci95_low", "recognition_ci95_high", "correct_count",
     "objects",          "topn_rate",         "segmented_rate",       "failed_rows",           "not_in_view",
     "not_segmentable",  "not_segmented",     "median_rot_err_deg",   "median_trans_err_mm",   "recognize_ms",
-    "stable_pose_accuracy", "affordance_accuracy", "affordance_pct"};
+    "stable_pose_accuracy", "affordance_accuracy", "affordance_pct", "model_rate", "visual_rate", "visual_pct",
+    "visual_count", "visual_ci95_low", "visual_ci95_high", "topn_count", "icp_runs", "icp_converged_fraction",
+    "icp_mean_iterations"};
 
 void AddMethodMetrics(const std::string& L, const MethodTally& t, kit::MetricSink* sink) {
   const double rate = t.Rate(t.correct);
@@ -132,6 +139,20 @@ void AddMethodMetrics(const std::string& L, const MethodTally& t, kit::MetricSin
     sink->Add("median_trans_err_mm/" + L, evaluators::Median(t.trans), Direction::kLowerIsBetter);
   }
   sink->AddMedianTiming("recognize_ms/" + L, t.rec_ms);
+  // The scores beside the strict one (TabletopParams): model right, visual, top-N.
+  const auto visual_ci = evaluators::WilsonInterval(t.visual, t.n);
+  sink->Add("model_rate/" + L, t.Rate(t.model_ok), Direction::kHigherIsBetter);
+  sink->Add("visual_rate/" + L, t.Rate(t.visual), Direction::kHigherIsBetter);
+  sink->Add("visual_pct/" + L, 100.0 * t.Rate(t.visual), Direction::kHigherIsBetter);
+  sink->Add("visual_count/" + L, t.visual, Direction::kHigherIsBetter);
+  sink->Add("visual_ci95_low/" + L, visual_ci.low, Direction::kHigherIsBetter);
+  sink->Add("visual_ci95_high/" + L, visual_ci.high, Direction::kHigherIsBetter);
+  sink->Add("topn_count/" + L, t.topn, Direction::kHigherIsBetter);
+  if (t.icp_runs > 0) {
+    sink->Add("icp_runs/" + L, t.icp_runs, Direction::kLowerIsBetter);
+    sink->Add("icp_converged_fraction/" + L, t.icp_converged / t.icp_runs, Direction::kHigherIsBetter);
+    sink->Add("icp_mean_iterations/" + L, t.icp_iterations / t.icp_runs, Direction::kLowerIsBetter);
+  }
   if (t.aff_n > 0) {
     sink->Add("stable_pose_accuracy/" + L, static_cast<double>(t.pose_right) / t.aff_n, Direction::kHigherIsBetter);
     sink->Add("affordance_accuracy/" + L, static_cast<double>(t.all_right) / t.aff_n, Direction::kHigherIsBetter);
@@ -159,6 +180,23 @@ std::vector<std::string> SummaryLine(const std::string& L, const MethodTally& t)
           median(t.rot, 2),
           median(t.trans, 2),
           median(t.rec_ms, 1)};
+}
+
+/// "k/n" and the rate of one score.
+void AddScore(int k, const MethodTally& t, std::vector<std::string>* line) {
+  line->push_back(std::to_string(k) + "/" + std::to_string(t.n));
+  line->push_back(FormatFixedC(t.Rate(k), 4));
+}
+
+std::vector<std::string> ScoresLine(const std::string& L, const MethodTally& t) {
+  std::vector<std::string> line = {L};
+  AddScore(t.model_ok, t, &line);
+  AddScore(t.visual, t, &line);
+  AddScore(t.correct, t, &line);
+  AddScore(t.topn, t, &line);
+  line.push_back(t.icp_runs > 0 ? FormatFixedC(t.icp_converged / t.icp_runs, 4) : "");
+  line.push_back(t.icp_runs > 0 ? FormatFixedC(t.icp_iterations / t.icp_runs, 1) : "");
+  return line;
 }
 
 std::vector<std::string> AffordanceLine(const std::string& L, const MethodTally& t,
@@ -311,7 +349,7 @@ reports::Table PaperTable1(const TabletopReportInput& in, const std::map<std::st
 
 /// The tables filled per method, in the report's order.
 struct MethodTables {
-  reports::Table summary, afford, per_category;
+  reports::Table summary, scores, afford, per_category;
   reports::LineChartFigure sweep;
 };
 
@@ -320,11 +358,23 @@ MethodTables EmptyTables(const TabletopParams& p, const std::vector<std::string>
   MethodTables t;
   t.summary = {"recognition",
                "Recognition with a correct pose (right model, MSSD <= " + FormatFixedC(p.correct_mssd_fraction, 2) +
-                   " x diameter)",
+                   " x diameter, " + p.scoring_symmetries + " symmetries)",
                {"method", "correct", "objects", "rate", "wilson95_low", "wilson95_high", "topn_rate", "model_rate",
                 "segmented_rate", "not_segmentable", "not_segmented", "not_in_view", "median_rot_err_deg",
                 "median_trans_err_mm", "median_recognize_ms"},
                {}};
+  t.scores = {"scores",
+              "Scores per method, poses under the " + p.scoring_symmetries +
+                  " symmetries: model right; visual (model right, e_VSD < " + FormatFixedC(p.vsd_threshold, 2) +
+                  " at tau " + FormatFixedC(1000.0 * p.vsd_tau_m, 0) + " mm, delta " +
+                  FormatFixedC(1000.0 * p.vsd_delta_m, 0) + " mm, and MSSD <= " +
+                  FormatFixedC(p.visual_mssd_fraction, 2) + " x diameter); strict (MSSD <= " +
+                  FormatFixedC(p.correct_mssd_fraction, 2) +
+                  " x diameter); top-N (a strict-correct pose among the N hypotheses); ICP runs converged and "
+                  "their mean iterations",
+              {"method", "model_right", "model_rate", "visual", "visual_rate", "strict", "strict_rate", "topn",
+               "topn_rate", "icp_converged_fraction", "icp_mean_iterations"},
+              {}};
   t.afford = {"hidden_affordances",
               "Hidden 0-order affordances of correctly recognised objects (fraction right)",
               {"method", "correct_recognitions", "stable_pose_right", "all_affordances_right"},
@@ -365,6 +415,7 @@ Status AggregateTabletopRows(const std::vector<ResultRow>& rows, const TabletopR
     const MethodTally& t = tallies[L] = Tally(index.Ok(L), index.Failed(L), vocab);
     AddMethodMetrics(L, t, &sink);
     tables.summary.rows.push_back(SummaryLine(L, t));
+    tables.scores.rows.push_back(ScoresLine(L, t));
     if (t.aff_n > 0) tables.afford.rows.push_back(AffordanceLine(L, t, vocab));
     std::vector<std::string> cat_line = {L};
     for (const auto& c : cats) {
@@ -377,6 +428,7 @@ Status AggregateTabletopRows(const std::vector<ResultRow>& rows, const TabletopR
     if (!p.visible_bins.empty()) tables.sweep.series.push_back(SweepSeries(L, t, p, &sink));
   }
   report->tables.push_back(std::move(tables.summary));
+  report->tables.push_back(std::move(tables.scores));
   if (!tables.afford.rows.empty()) report->tables.push_back(std::move(tables.afford));
   report->tables.push_back(std::move(tables.per_category));
   if (!p.visible_bins.empty()) {

@@ -93,7 +93,23 @@ struct TabletopParams {
   ViewSamplingParams train_views;
   // --- pipeline and evaluation ---
   TabletopSegmentationParams segmentation;
-  double correct_mssd_fraction = 0.1;       // paper-style "correct pose": MSSD <= 0.1 x diameter
+  // Scores (issue 19 point 2; all need the right model): strict = MSSD <= correct_mssd_fraction x
+  // diameter (BOP19 MSSD); visual = a pose a visual check accepts: BOP18's VSD test (Hodan et al., ECCV
+  // 2018, Sec. 2.4: e_VSD < vsd_threshold at misalignment tolerance vsd_tau_m and visibility tolerance
+  // vsd_delta_m, step cost) on the scene's depth AND MSSD <= visual_mssd_fraction x diameter; top-N = a
+  // strict-correct pose among the N hypotheses (the paper: post-processing "is always able to retrieve
+  // the good match if available").
+  double correct_mssd_fraction = 0.1;   // strict "correct pose": MSSD <= 0.1 x diameter
+  double visual_mssd_fraction = 0.2;    // visual: MSSD <= 0.2 x diameter (issue 19)
+  double vsd_tau_m = 0.020;             // BOP18: tau = 20 mm
+  double vsd_delta_m = 0.015;           // BOP18/19: delta = 15 mm
+  double vsd_threshold = 0.3;           // BOP18: e_VSD < 0.3
+  // Symmetries the poses are scored under: "geometric" (the shape's: the declared ones plus the half and
+  // quarter turns about the bounding-box axes that map the mesh's vertices onto its vertices; the book is
+  // a box) for shape-only methods, which cannot tell appearance apart; "appearance" (the declared
+  // CadModel::symmetries: the book only its cover-swapping half turn) for RGB methods. Every method of
+  // this family reads depth only, so the default is geometric.
+  std::string scoring_symmetries = "geometric";
   double stable_pose_tolerance_deg = 15.0;  // RetrieveAffordances tolerance
   std::vector<MethodSpec> methods;
   std::string paper_table_title;
@@ -129,7 +145,8 @@ std::vector<TrialPlan> PlanTrials(const TabletopParams& p, uint64_t seed);
 struct PreparedModel {
   CadModel model;
   evaluators::ModelPoints points;
-  evaluators::SymmetryTransforms syms;
+  std::vector<Symmetry> scoring_symmetries;  // TabletopParams::scoring_symmetries of the model
+  evaluators::SymmetryTransforms syms;       // their transforms (evaluators::SymmetryTransformations)
   // A model with two continuous symmetries about non-parallel axes through one point (the ball) is
   // symmetric under every rotation about that point. evaluators::SymmetryTransformations lists the
   // rotations about each axis separately (not their compositions), which misses most of SO(3), so
@@ -141,6 +158,13 @@ struct PreparedModel {
   bool has_affordances = false;
   aff::AffordanceModel affordances;
 };
+
+/// The model's geometric symmetries: its declared ones plus every half turn about a bounding-box axis
+/// (through the box centre) and, where the two other sides are equal, the quarter turns, kept when the
+/// symmetries so far do not imply them and they map every mesh vertex to within 10 um of a mesh vertex
+/// (a conservative test: a shape symmetry that the tessellation does not share is missed, never the
+/// converse).
+std::vector<Symmetry> GeometricSymmetries(const CadModel& model);
 
 /// Loads the model set (procedural, YCB or mesh folder) and prepares every model. NotFound when the YCB
 /// data is absent (no data root or no <data root>/ycb); IoError naming the file when an object's mesh is
@@ -195,10 +219,16 @@ void MeasureInView(const TrialInputs& in, SceneDraw* d);
 /// The camera of the training renders: the BOP data set's, else Kinect v1 at camera.width x height.
 CameraIntrinsics TrainingCamera(const TabletopParams& p);
 
+/// e_VSD (experiments/evaluators/vsd.h, step cost, TabletopParams' vsd_tau_m and vsd_delta_m in
+/// metres) of the estimate against the truth (camera <- model) on the draw's depth: the model rendered
+/// alone at both poses with the draw's intrinsics (tabletop_vsd.cpp).
+Result<double> VsdError(const PreparedModel& m, const Pose& T_est, const Pose& T_true, const SceneDraw& draw,
+                        const TabletopParams& p, WorkerContext& context);
+
 /// Segments the accepted draw (Sec. IV-B) and recognises every scored object with every method: one
-/// row per (object, method). An error when the segmentation fails.
+/// row per (object, method). An error when the segmentation or a VSD render fails.
 Result<std::vector<reports::ResultRow>> RecognizeScene(const TrialPlan& trial, const TrialInputs& in,
-                                                       const SceneDraw& draw);
+                                                       const SceneDraw& draw, WorkerContext& context);
 
 /// Every column of the family's rows.
 struct TabletopRows {
@@ -211,7 +241,11 @@ struct TabletopRows {
   // Segmentation.
   kit::ValueField points_above_plane, segmentable, segmented, clusters_in_scene, cluster_points, cluster_purity;
   // Recognition.
-  kit::ValueField correct, model_correct, topn_correct, hypotheses, mssd_over_diameter, rot_err_deg, trans_err_mm;
+  kit::ValueField correct, model_correct, visual_correct, topn_correct, hypotheses, mssd_over_diameter, vsd,
+      rot_err_deg, trans_err_mm;
+  // The method's ICP runs over all its hypotheses (hypothesis attributes icp_runs, icp_runs_converged,
+  // icp_runs_iterations; methods without them leave these unset).
+  kit::ValueField icp_runs, icp_runs_converged, icp_runs_iterations;
   // Affordances of a correct recognition.
   kit::ValueField stable_pose_correct, affordances_correct;
   kit::KeyedField<kit::ValueField> aff_correct;      // "aff.<affordance>_correct"

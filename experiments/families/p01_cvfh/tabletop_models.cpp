@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -13,6 +14,7 @@
 #include "datasets/core/rng.h"
 #include "datasets/mesh_io/mesh_loader.h"
 #include "datasets/procedural/cad_library.h"
+#include "experiments/evaluators/nearest_neighbor.h"
 #include "experiments/families/p01_cvfh/tabletop_family.h"
 #include "renderers/views/organized_cloud.h"
 
@@ -74,14 +76,41 @@ void DetectSphericalSymmetry(PreparedModel* pm) {
   }
 }
 
+/// Vertex distance within which a candidate rotation counts as mapping the mesh onto itself, metres
+/// (float vertices of models up to ~1 m: rounding is ~1e-7 m; 10 um is far below any tessellation).
+constexpr double kSymmetryVertexTolerance = 1e-5;
+
+/// Whether T maps every vertex of `mesh` to within kSymmetryVertexTolerance of a vertex.
+bool MapsVerticesOntoVertices(const Mesh& mesh, const evaluators::NearestNeighborIndex& index, const Eigen::Isometry3d& T) {
+  for (const Eigen::Vector3f& v : mesh.vertices) {
+    if (!(index.NearestDistance(T * v.cast<double>()) <= kSymmetryVertexTolerance)) return false;
+  }
+  return true;
+}
+
+/// Whether `symmetries` already imply `T`: one of their transforms (SymmetryTransformations, continuous
+/// axes discretised in steps of ~1.1 degrees) is within 1 degree and 1 mm of it.
+bool Implied(const std::vector<Symmetry>& symmetries, const Eigen::Isometry3d& T) {
+  const auto transforms = evaluators::SymmetryTransformations(symmetries);
+  if (!transforms.ok()) return false;
+  for (const Eigen::Isometry3d& S : transforms.value()) {
+    if (evaluators::RotationErrorDeg(S.rotation(), T.rotation()) < 1.0 &&
+        (S.translation() - T.translation()).norm() < 1e-3) {
+      return true;
+    }
+  }
+  return false;
+}
+
 /// `labels`: the affordance labels file, nullptr without one.
-Result<PreparedModel> PrepareModel(const CadModel& m, const aff::AffordanceLabels* labels) {
+Result<PreparedModel> PrepareModel(const CadModel& m, const aff::AffordanceLabels* labels, bool geometric) {
   PreparedModel pm;
   pm.model = m;
   const auto& verts = m.mesh->vertices;
   const size_t stride = std::max<size_t>(1, verts.size() / 1500);  // about 1500 evaluation points
   for (size_t i = 0; i < verts.size(); i += stride) pm.points.push_back(verts[i].cast<double>());
-  auto syms = evaluators::SymmetryTransformations(m.symmetries);
+  pm.scoring_symmetries = geometric ? GeometricSymmetries(m) : m.symmetries;
+  auto syms = evaluators::SymmetryTransformations(pm.scoring_symmetries);
   if (!syms.ok()) return syms.status().WithContext(m.id);
   pm.syms = std::move(syms).value();
   DetectSphericalSymmetry(&pm);
@@ -96,6 +125,35 @@ Result<PreparedModel> PrepareModel(const CadModel& m, const aff::AffordanceLabel
 
 }  // namespace
 
+std::vector<Symmetry> GeometricSymmetries(const CadModel& model) {
+  std::vector<Symmetry> out = model.symmetries;
+  if (model.mesh == nullptr || model.mesh->vertices.empty()) return out;
+  std::vector<Eigen::Vector3d> vertices;
+  vertices.reserve(model.mesh->vertices.size());
+  for (const Eigen::Vector3f& v : model.mesh->vertices) vertices.push_back(v.cast<double>());
+  const evaluators::NearestNeighborIndex index(vertices);
+  const Eigen::AlignedBox3f box = model.mesh->Bounds();
+  const Eigen::Vector3d centre = box.center().cast<double>();
+  const Eigen::Vector3d sides = box.sizes().cast<double>();
+  const double pi = 3.14159265358979323846;
+  for (int a = 0; a < 3; ++a) {
+    std::vector<double> angles = {pi};
+    const double s1 = sides[(a + 1) % 3], s2 = sides[(a + 2) % 3];
+    if (std::abs(s1 - s2) <= kSymmetryVertexTolerance) angles = {pi, pi / 2, -pi / 2};
+    for (double angle : angles) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(a)).toRotationMatrix();
+      T.translation() = centre - T.linear() * centre;
+      if (Implied(out, T) || !MapsVerticesOntoVertices(*model.mesh, index, T)) continue;
+      Symmetry s;
+      s.kind = Symmetry::Kind::kDiscrete;
+      s.transform = T.matrix();
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
 Result<std::vector<PreparedModel>> PrepareModels(const TabletopParams& p, uint64_t seed) {
   PB_ASSIGN_OR_RETURN(std::vector<CadModel> models, LoadModels(p, seed));
   aff::AffordanceLabels labels;
@@ -105,7 +163,8 @@ Result<std::vector<PreparedModel>> PrepareModels(const TabletopParams& p, uint64
   }
   std::vector<PreparedModel> prepared;
   for (const auto& m : models) {
-    PB_ASSIGN_OR_RETURN(PreparedModel pm, PrepareModel(m, with_labels ? &labels : nullptr));
+    PB_ASSIGN_OR_RETURN(PreparedModel pm,
+                        PrepareModel(m, with_labels ? &labels : nullptr, p.scoring_symmetries == "geometric"));
     prepared.push_back(std::move(pm));
   }
   return prepared;

@@ -99,6 +99,20 @@ Status ReadScenes(const ConfigNode& root, TabletopParams* p) {
   PB_RETURN_IF_ERROR(scenes.Read("occluder_max_gap_m", &p->scene.occluder_max_gap_m, 0.0, 2.0));
   PB_RETURN_IF_ERROR(scenes.Read("min_gap_m", &p->scene.min_gap_m, 0.0, 1.0));
   PB_RETURN_IF_ERROR(scenes.Read("upright", &p->scene.upright));
+  if (scenes.Has("resting_weighting")) {
+    std::string weighting;
+    PB_RETURN_IF_ERROR(scenes.Read("resting_weighting", &weighting));
+    bool known = false;
+    for (const auto& [value, name] : EnumNames(RestingPoseWeighting{})) {
+      if (weighting == name) {
+        p->scene.resting.weighting = value;
+        known = true;
+      }
+    }
+    if (!known) {
+      return scenes.Child("resting_weighting").value().Error("expected face_area or quasi_static, got '" + weighting + "'");
+    }
+  }
   PB_RETURN_IF_ERROR(scenes.Read("max_scene_attempts", &p->scene.max_scene_attempts, 1, 100000));
   PB_RETURN_IF_ERROR(scenes.Read("table_size_x_m", &p->scene.table_size_x_m, 0.1, 10.0));
   PB_RETURN_IF_ERROR(scenes.Read("table_size_y_m", &p->scene.table_size_y_m, 0.1, 10.0));
@@ -123,6 +137,15 @@ Status ReadSensingAndPipeline(const ConfigNode& root, const Registries& registri
   if (auto eval = root.OptionalChild("evaluation")) {
     PB_RETURN_IF_ERROR(eval->Read("correct_mssd_fraction", &p->correct_mssd_fraction, 1e-6, 10.0));
     PB_RETURN_IF_ERROR(eval->Read("stable_pose_tolerance_deg", &p->stable_pose_tolerance_deg, 0.0, 90.0));
+    PB_RETURN_IF_ERROR(eval->Read("visual_mssd_fraction", &p->visual_mssd_fraction, 1e-6, 10.0));
+    PB_RETURN_IF_ERROR(eval->Read("vsd_tau_m", &p->vsd_tau_m, 1e-6, 10.0));
+    PB_RETURN_IF_ERROR(eval->Read("vsd_delta_m", &p->vsd_delta_m, 0.0, 10.0));
+    PB_RETURN_IF_ERROR(eval->Read("vsd_threshold", &p->vsd_threshold, 1e-6, 1.0));
+    PB_RETURN_IF_ERROR(eval->Read("symmetries", &p->scoring_symmetries));
+    if (p->scoring_symmetries != "geometric" && p->scoring_symmetries != "appearance") {
+      return eval->Child("symmetries").value().Error("expected geometric or appearance, got '" +
+                                                     p->scoring_symmetries + "'");
+    }
   }
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
   PB_ASSIGN_OR_RETURN(p->methods, ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {

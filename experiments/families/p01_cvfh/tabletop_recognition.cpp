@@ -74,7 +74,7 @@ class TabletopRecognition final : public PlannedExperiment {
     const bool bop = params_.dataset_kind == "bop";
     const Status drawn = bop ? p01::ReadBopFrame(trial, in, context, &draw) : p01::DrawScene(trial, in, context, &draw);
     if (!drawn.ok()) return FailTrial(trial, drawn);
-    auto rows = p01::RecognizeScene(trial, in, draw);
+    auto rows = p01::RecognizeScene(trial, in, draw, context);
     if (!rows.ok()) return FailTrial(trial, rows.status());
     return std::move(rows).value();
   }

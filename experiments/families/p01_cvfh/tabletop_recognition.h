@@ -5,8 +5,11 @@
 // views (42 icosahedron vertices by default), and the hidden 0-order affordances of every
 // correctly recognised object retrieved from its stable poses (methods/p01_cvfh/affordances).
 //
-// Correct = right model and MSSD <= correct_mssd_fraction x diameter under the model's symmetries
-// (BOP19 MSSD, experiments/evaluators/pose_metrics.h). Scenes: an explicit list of object counts
+// Scores per method (tabletop_family.h TabletopParams): model right; visual = model right, BOP18 VSD
+// test on the scene's depth and MSSD <= visual_mssd_fraction x diameter; correct (strict) = model right
+// and MSSD <= correct_mssd_fraction x diameter (BOP19 MSSD, experiments/evaluators/pose_metrics.h);
+// top-N = a strict-correct pose among the method's N hypotheses. Poses are scored under the geometric
+// symmetries (the shape's, for these depth-only methods) or the declared appearance ones. Scenes: an explicit list of object counts
 // (Table I), a randomized count (with Wilson 95% intervals), or an occlusion sweep over the visible
 // fraction of a target object. Model sets: the procedural CAD library or YCB meshes; or a BOP data
 // set's models with its own test images as the scenes.
@@ -20,11 +23,13 @@
 //   affordance_labels: affordances.json       relative to the experiment file
 //   scenes: exactly one of {objects_per_scene: [..]}, {count, min_objects, max_objects},
 //           {visible_fraction_bins: [[low, high], ..], scenes_per_bin}; plus num_occluders,
-//           occluder_max_gap_m, min_gap_m, upright, max_scene_attempts, table_size_x_m / _y_m,
+//           occluder_max_gap_m, min_gap_m, upright, resting_weighting (face_area | quasi_static:
+//           how a stable resting face is drawn, datasets/scenes/resting_poses.h), max_scene_attempts, table_size_x_m / _y_m,
 //           min_in_frame_fraction, min_visible_px, max_view_redraws (tabletop_family.h)
 //   train_views: {kind, level, radius_m}      camera: {width, height}   noise: {model: none|kinect}
 //   segmentation: {...} (methods/common/tabletop_segmentation.h)
-//   evaluation: {correct_mssd_fraction, stable_pose_tolerance_deg}
+//   evaluation: {correct_mssd_fraction, visual_mssd_fraction, vsd_tau_m, vsd_delta_m, vsd_threshold,
+//                symmetries: geometric|appearance, stable_pose_tolerance_deg}
 //   methods: [{name, label, params}]          registered PoseEstimators
 //   paper.tables: [{id: table1, title, columns: [{key: <method label>, header, values: [per scene]}]}]
 //                                             the paper's Table I, laid out next to ours (table1)

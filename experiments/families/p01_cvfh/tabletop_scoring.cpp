@@ -1,7 +1,8 @@
 // Recognition of one "p01_tabletop_recognition" scene: the paper's segmentation (Sec. IV-B), every
 // cluster matched to its ground-truth object by the mask, every scored object recognised by every
-// method and judged (right model and MSSD <= correct_mssd_fraction x diameter under the model's
-// symmetries), and the hidden 0-order affordances of a correct recognition (Sec. IV-C).
+// method and judged (model right; visual: VSD and MSSD <= visual_mssd_fraction x diameter; strict:
+// MSSD <= correct_mssd_fraction x diameter; top-N; under the scoring symmetries, tabletop_family.h), and
+// the hidden 0-order affordances of a strict-correct recognition (Sec. IV-C).
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <map>
 #include <optional>
+#include <string>
 
 #include "datasets/core/rng.h"
 #include "experiments/families/kit/trial_rows.h"
@@ -137,6 +139,7 @@ void SetNotRecognised(const std::string& predicted, ResultRow* row) {
   const TabletopRows& f = Rows();
   f.correct.Set(row, 0.0);
   f.model_correct.Set(row, 0.0);
+  f.visual_correct.Set(row, 0.0);
   f.topn_correct.Set(row, 0.0);
   f.predicted.Set(row, predicted);
 }
@@ -172,9 +175,31 @@ void RecordAffordances(const Hypothesis& best, const ObjectTruth& t, const Eigen
   }
 }
 
-/// Judges the method's hypotheses for object `t` (best first) into `row`.
-void ScoreHypotheses(const RecognitionResult& result, const ObjectTruth& t, const TrialInputs& in,
-                     const Segmented& s, ResultRow* row) {
+/// The method's ICP runs over all its hypotheses (attributes of p01_recognizer.h), when it reports them.
+void RecordIcpRuns(const RecognitionResult& result, ResultRow* row) {
+  const TabletopRows& f = Rows();
+  double runs = 0, converged = 0, iterations = 0;
+  bool any = false;
+  for (const auto& h : result.hypotheses) {
+    const auto r = h.attributes.find("icp_runs");
+    const auto c = h.attributes.find("icp_runs_converged");
+    const auto i = h.attributes.find("icp_runs_iterations");
+    if (r == h.attributes.end() || c == h.attributes.end() || i == h.attributes.end()) continue;
+    any = true;
+    runs += std::stod(r->second);
+    converged += std::stod(c->second);
+    iterations += std::stod(i->second);
+  }
+  if (!any) return;
+  f.icp_runs.Set(row, runs);
+  f.icp_runs_converged.Set(row, converged);
+  f.icp_runs_iterations.Set(row, iterations);
+}
+
+/// Judges the method's hypotheses for object `t` (best first) into `row`: strict, visual (VSD on the
+/// draw's depth, rendered through `context`) and top-N (TabletopParams).
+Status ScoreHypotheses(const RecognitionResult& result, const ObjectTruth& t, const TrialInputs& in,
+                       const Segmented& s, const SceneDraw& draw, WorkerContext& context, ResultRow* row) {
   const TabletopRows& f = Rows();
   const TabletopParams& p = *in.params;
   const Hypothesis& best = result.hypotheses.front();
@@ -182,12 +207,16 @@ void ScoreHypotheses(const RecognitionResult& result, const ObjectTruth& t, cons
   f.predicted.Set(row, best.model_id);
   f.model_correct.Set(row, model_ok ? 1.0 : 0.0);
   f.hypotheses.Set(row, static_cast<double>(result.hypotheses.size()));
-  bool correct = false;
+  RecordIcpRuns(result, row);
+  bool correct = false, visual = false;
   if (model_ok) {
     const double frac = MssdFraction(best.T_cam_obj, t);
     correct = frac <= p.correct_mssd_fraction;
     f.mssd_over_diameter.Set(row, frac);
-    // Rotation error up to the model's symmetries: the smallest over the symmetry transforms.
+    PB_ASSIGN_OR_RETURN(const double vsd, VsdError(*t.model, best.T_cam_obj, t.T_cam_obj, draw, p, context));
+    f.vsd.Set(row, vsd);
+    visual = vsd < p.vsd_threshold && frac <= p.visual_mssd_fraction;
+    // Rotation error up to the scoring symmetries: the smallest over the symmetry transforms.
     double re = t.model->spherical ? 0.0 : 180.0;
     for (const auto& S : t.model->syms) {
       re = std::min(re, evaluators::RotationErrorDeg(best.T_cam_obj.rotation(), (t.T_cam_obj * S).rotation()));
@@ -203,13 +232,15 @@ void ScoreHypotheses(const RecognitionResult& result, const ObjectTruth& t, cons
     }
   }
   f.correct.Set(row, correct ? 1.0 : 0.0);
+  f.visual_correct.Set(row, visual ? 1.0 : 0.0);
   f.topn_correct.Set(row, topn ? 1.0 : 0.0);
   if (correct && t.model->has_affordances) RecordAffordances(best, t, s.seg.normal, p.stable_pose_tolerance_deg, row);
+  return Status::Ok();
 }
 
 /// Method `m` on object `t`'s cluster (`sample`, none when the object was not segmented).
-ResultRow RecognizeObject(size_t m, const ObjectTruth& t, const Sample* sample, const TrialInputs& in,
-                          const Segmented& s, ResultRow row) {
+Result<ResultRow> RecognizeObject(size_t m, const ObjectTruth& t, const Sample* sample, const TrialInputs& in,
+                                  const Segmented& s, const SceneDraw& draw, WorkerContext& context, ResultRow row) {
   const TabletopRows& f = Rows();
   if (sample == nullptr) {
     SetNotRecognised("(not segmented)", &row);
@@ -227,13 +258,14 @@ ResultRow RecognizeObject(size_t m, const ObjectTruth& t, const Sample* sample, 
     SetNotRecognised("(none)", &row);
     return row;
   }
-  ScoreHypotheses(result, t, in, s, &row);
+  PB_RETURN_IF_ERROR(ScoreHypotheses(result, t, in, s, draw, context, &row));
   return row;
 }
 
 }  // namespace
 
-Result<std::vector<ResultRow>> RecognizeScene(const TrialPlan& trial, const TrialInputs& in, const SceneDraw& draw) {
+Result<std::vector<ResultRow>> RecognizeScene(const TrialPlan& trial, const TrialInputs& in, const SceneDraw& draw,
+                                              WorkerContext& context) {
   const TabletopRows& f = Rows();
   const TabletopParams& p = *in.params;
   Segmented s;
@@ -266,7 +298,9 @@ Result<std::vector<ResultRow>> RecognizeScene(const TrialPlan& trial, const Tria
                               {f.scene.key(), trial.id}});
     for (size_t m = 0; m < p.methods.size(); ++m) {
       ResultRow row = StartObjectRow(rows, p.methods[m].label, trial, in, draw, s, t);
-      out.push_back(RecognizeObject(m, t, sample ? &*sample : nullptr, in, s, std::move(row)));
+      PB_ASSIGN_OR_RETURN(ResultRow scored,
+                          RecognizeObject(m, t, sample ? &*sample : nullptr, in, s, draw, context, std::move(row)));
+      out.push_back(std::move(scored));
     }
   }
   return out;

@@ -87,6 +87,31 @@ TEST_F(P01TabletopTest, ScenesAreSegmentedAndEveryObjectIsScoredWithTable1Layout
   EXPECT_GE(metrics.at("topn_rate/vfh_b"), metrics.at("recognition_rate/vfh_b"));
   EXPECT_LE(metrics.at("recognition_ci95_low/vfh_a"), metrics.at("recognition_rate/vfh_a"));
   EXPECT_GE(metrics.at("recognition_ci95_high/vfh_a"), metrics.at("recognition_rate/vfh_a"));
+  // The scores beside the strict one: visual and strict both need the right model.
+  for (const char* L : {"vfh_a", "vfh_b"}) {
+    const std::string l = L;
+    EXPECT_GE(metrics.at("model_rate/" + l), metrics.at("visual_rate/" + l)) << L;
+    EXPECT_GE(metrics.at("model_rate/" + l), metrics.at("recognition_rate/" + l)) << L;
+    EXPECT_LE(metrics.at("visual_ci95_low/" + l), metrics.at("visual_rate/" + l)) << L;
+  }
+  for (const auto& r : report->rows) {
+    if (r.values.count("model_correct") && r.values.at("model_correct") > 0.5) {
+      ASSERT_TRUE(r.values.count("vsd")) << r.trial_id;
+      EXPECT_GE(r.values.at("vsd"), 0.0) << r.trial_id;
+      EXPECT_LE(r.values.at("vsd"), 1.0) << r.trial_id;
+      const bool visual = r.values.at("vsd") < 0.3 && r.values.at("mssd_over_diameter") <= 0.2;
+      EXPECT_EQ(r.values.at("visual_correct"), visual ? 1.0 : 0.0) << r.trial_id;
+    } else {
+      EXPECT_EQ(r.values.at("visual_correct"), 0.0) << r.trial_id;
+    }
+  }
+  const reports::Table* scores = nullptr;
+  for (const auto& t : report->tables) {
+    if (t.id == "scores") scores = &t;
+  }
+  ASSERT_NE(scores, nullptr);
+  EXPECT_EQ(scores->rows.size(), 2u);
+  EXPECT_NE(scores->title.find("geometric symmetries"), std::string::npos) << scores->title;
   for (const auto& r : report->rows) {
     // The ground-truth pose always rests on one of the model's stable planes (the scene generator
     // drops objects onto stable hull faces; our stable planes must contain them).
