@@ -39,7 +39,7 @@ add_link_options(LINKER:--as-needed)
 # ---- dependencies (Debian 12 packages; scripts/setup.sh installs them) ----
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree features filters segmentation sample_consensus surface registration)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -51,6 +51,7 @@ find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # render cache compression (datasets/cache/view_codec)
 
 # PCL exports its flags as plain variables; wrap them once in an interface target that only the
 # modules whose sources include PCL headers link (datasets, scenes and renderers PRIVATE; methods
