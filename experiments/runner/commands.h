@@ -34,6 +34,7 @@ struct CliOptions {
   // compare
   std::string compare_base, compare_new, compare_html, history_csv;
   double timing_noise_ratio = 1.25;
+  bool allow_no_baseline = false;  // --allow-no-baseline: an experiment without a baseline does not fail
   // cache stats|prune
   std::string cache_action;                     // "stats" or "prune"
   std::string cache_command_dir = "reports/out/.cache";
