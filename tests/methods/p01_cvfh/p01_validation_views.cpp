@@ -31,7 +31,7 @@ Eigen::Vector3d UniformDirection(Rng& rng) {
 }
 
 /// The finite points of `view` as a dense sample cloud.
-std::shared_ptr<const pcl::PointCloud<pcl::PointXYZRGB>> FinitePoints(const RenderedView& view) {
+std::shared_ptr<const pcl::PointCloud<pcl::PointXYZRGB>> FiniteValidationPoints(const RenderedView& view) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
   for (const auto& p : ToOrganizedCloud(view)) {
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) cloud->push_back(p);
@@ -42,7 +42,7 @@ std::shared_ptr<const pcl::PointCloud<pcl::PointXYZRGB>> FinitePoints(const Rend
   return cloud;
 }
 
-Result<P01ValidationSet> Render(int views_per_model) {
+Result<P01ValidationSet> RenderValidationSet(int views_per_model) {
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);  // llvmpipe on the calling thread (reliability.md 1.4)
   PB_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, CreateOsmesaRenderer());
   const CameraIntrinsics K = CameraIntrinsics::KinectV1(640, 480);
@@ -88,7 +88,7 @@ Result<P01ValidationSet> Render(int views_per_model) {
       PB_ASSIGN_OR_RETURN(const RenderedView noisy,
                           ApplyKinectNoise(v.clean, KinectNoiseParams{}, StreamSeed(kP01ValidationSeed, id, "kinect")));
       v.sample.id = id;
-      v.sample.cloud = FinitePoints(noisy);
+      v.sample.cloud = FiniteValidationPoints(noisy);
       v.sample.intrinsics = K;
       v.sample.seed = StreamSeed(kP01ValidationSeed, id, "method");
       set.views.push_back(std::move(v));
@@ -102,7 +102,7 @@ Result<P01ValidationSet> Render(int views_per_model) {
 const Result<P01ValidationSet>& P01ValidationViews(int views_per_model) {
   static std::map<int, Result<P01ValidationSet>> sets;  // tests run on one thread
   auto it = sets.find(views_per_model);
-  if (it == sets.end()) it = sets.emplace(views_per_model, Render(views_per_model)).first;
+  if (it == sets.end()) it = sets.emplace(views_per_model, RenderValidationSet(views_per_model)).first;
   return it->second;
 }
 
