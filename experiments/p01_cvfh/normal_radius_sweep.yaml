@@ -56,7 +56,10 @@ quick:
   train_views: {level: 0}
   camera: {width: 320, height: 240}
   segmentation: {min_cluster_points: 40}
-# Size `default`: 15 of the 100 scenes (~60 objects per row: 95 % Wilson half-width <= 13 points), a
-# trend, not a decision.
+# Size `default` (criterion: README, "Three sizes"): this file is the exception to the floor of 93 per
+# proportion. Twelve methods per scene make ~25 s a scene on 2 cores (13 scenes took 6 min), so the
+# floor (~24 scenes, ~94 objects per row) alone would take ~10 min, half the default suite. The
+# default run shows the trend on 2 scenes (~8 objects per row, 95 % Wilson half-width ~30 points);
+# the figure is the full run's 100 scenes.
 default:
-  scenes: {count: 15}
+  scenes: {count: 2}
