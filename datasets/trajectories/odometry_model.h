@@ -12,7 +12,7 @@
 
 #include "datasets/core/rng.h"
 #include "datasets/core/status.h"
-#include "datasets/trajectories/trajectory.h"
+#include "datasets/core/trajectory.h"
 
 namespace perceptbench {
 

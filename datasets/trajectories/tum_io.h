@@ -5,7 +5,7 @@
 #include <string>
 
 #include "datasets/core/status.h"
-#include "datasets/trajectories/trajectory.h"
+#include "datasets/core/trajectory.h"
 
 namespace perceptbench {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "datasets/core/status.h"
-#include "datasets/trajectories/trajectory.h"
+#include "datasets/core/trajectory.h"
 #include "datasets/worlds/building.h"
 
 namespace perceptbench::worlds {

@@ -4,7 +4,7 @@
 // is Horn's with an optional scale: SE(3), or Sim(3) for monocular methods whose scale is free) and
 // the relative pose error over a fixed interval, in frames or seconds.
 //
-// Poses are T_world_sensor (datasets/trajectories/trajectory.h); estimate and ground truth may use
+// Poses are T_world_sensor (datasets/core/trajectory.h); estimate and ground truth may use
 // different world frames (ATE aligns them; RPE does not need to). Metres, degrees, seconds.
 #pragma once
 
@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "datasets/core/status.h"
-#include "datasets/trajectories/trajectory.h"
+#include "datasets/core/trajectory.h"
 
 namespace perceptbench::evaluators {
 

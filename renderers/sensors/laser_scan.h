@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "datasets/core/camera.h"
+#include "datasets/core/laser_scan.h"
 #include "datasets/core/status.h"
 #include "datasets/raycast/ray_caster.h"
 
@@ -34,16 +35,6 @@ struct LaserScanParams {
     f("range_max_m", range_max_m);
     f("range_noise_sigma_m", range_noise_sigma_m);
   }
-};
-
-/// One scan, sensor_msgs/LaserScan style (radians, metres).
-struct LaserScan {
-  double angle_min_rad = 0.0;
-  double angle_increment_rad = 0.0;
-  double range_min_m = 0.0;
-  double range_max_m = 0.0;
-  std::vector<float> ranges;  // per beam; +infinity = no return within [range_min_m, range_max_m] (REP 117)
-  double AngleOf(size_t beam) const { return angle_min_rad + beam * angle_increment_rad; }
 };
 
 /// Beams: round((angle_max - angle_min) / angle_increment) + 1 (1081 for the defaults).

@@ -4,6 +4,7 @@ add_executable(datasets_test
   core/camera_test.cpp
   core/data_files_test.cpp
   core/params_codec_test.cpp
+  core/sequence_test.cpp
   core/sha256_test.cpp
   procedural/primitives_test.cpp
 )
