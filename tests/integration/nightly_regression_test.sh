@@ -31,8 +31,8 @@ nightly() {
 # The sanity experiment's baseline exists from the start; the GNG experiment has none.
 expect_exit 0 "quick run of $id for its baseline" "$PB" run "$experiment" --size quick --out "$scratch/seed" \
   --threads 2 --progress quiet
-mkdir -p "$scratch/baselines/$id"
-cp "$scratch/seed/$id/summary.json" "$scratch/baselines/$id/"
+expect_exit 0 "make_baseline.py of $id" python3 "$root/scripts/make_baseline.py" --allow-dirty "$scratch/seed/$id" \
+  "$scratch/baselines"
 
 # 1. An experiment without a baseline fails the night and is listed.
 expect_exit 1 "nightly with no baseline for $gng_id" nightly night1 "$experiment" "$gng_file"
@@ -43,8 +43,9 @@ per_night=$(awk -F, -v id="$gng_id" '$3 == id' "$scratch/history.csv" | wc -l)
 [ "$per_night" -gt 0 ] || fail "history.csv has no rows of $gng_id after the first night"
 
 # 2. The night's summary as the baseline (refreshed deliberately), the file unchanged: exit 0.
-mkdir -p "$scratch/baselines/$gng_id"
-cp "$scratch/night1/$gng_id/summary.json" "$scratch/baselines/$gng_id/"
+expect_exit 0 "make_baseline.py of $gng_id" python3 "$root/scripts/make_baseline.py" --allow-dirty \
+  "$scratch/night1/$gng_id" "$scratch/baselines"
+grep -q '"tables": \[\]' "$scratch/baselines/$gng_id/summary.json" || fail "make_baseline.py kept the tables"
 expect_exit 0 "nightly with every baseline and nothing changed" nightly night2 "$experiment" "$gng_file"
 expect_output_has "no regression" "compare: 0 regressed"
 
