@@ -20,10 +20,14 @@ foreach(extra integration peer fuzz bench)
   endif()
 endforeach()
 
+# Every experiment file has a default-size regression baseline (experiments/baselines/README.md).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME experiments_have_baselines
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_baselines.py ${CMAKE_SOURCE_DIR})
+
 # Any batching of a test executable's sources compiles: no two of its files define the same
 # file-scope name (scripts/check_test_unity_names.py reads the unity sources CMake generated).
 if(PB_TEST_UNITY_BATCH GREATER 0)
-  find_package(Python3 COMPONENTS Interpreter REQUIRED)
   add_test(NAME test_sources_have_unity_safe_names
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_test_unity_names.py ${CMAKE_BINARY_DIR})
 endif()
