@@ -4,13 +4,15 @@
 # (sorted), so a new paper folder needs no edit here (re-run cmake after adding one).
 add_library(pb_methods STATIC
   register_builtin.cpp
+  api/active_searcher.cpp
   api/extraction_cache.cpp
   api/input_check.cpp
   api/local_features.cpp
   api/oriented_cloud.cpp
+  api/sequence_runs.cpp
   api/serial_kdtree.cpp
 )
-target_link_libraries(pb_methods PUBLIC pb_options pb_datasets pb_renderers pb_pcl nlohmann_json::nlohmann_json)
+target_link_libraries(pb_methods PUBLIC pb_options pb_datasets pb_renderers pb_trajectories pb_worlds pb_pcl nlohmann_json::nlohmann_json)
 pb_pcl_precompiled_headers(pb_methods)
 
 file(GLOB pb_methods_subdirs LIST_DIRECTORIES false CONFIGURE_DEPENDS

@@ -10,12 +10,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double Wrap(double a) {
-  a = std::fmod(a + kPi, 2 * kPi);
-  if (a <= 0) a += 2 * kPi;
-  return a - kPi;
-}
-
 // sample(b): zero-mean normal with variance b (Table 5.4's sample_normal_distribution).
 double SampleVariance(double variance, Rng& rng) {
   if (!(variance > 0)) return 0.0;
@@ -23,6 +17,12 @@ double SampleVariance(double variance, Rng& rng) {
 }
 
 }  // namespace
+
+double WrapAngle(double a) {
+  a = std::fmod(a + kPi, 2 * kPi);
+  if (a <= 0) a += 2 * kPi;
+  return a - kPi;
+}
 
 Status OdometryNoiseParams::Validate() const {
   PB_RETURN_IF_ERROR(params::RequireInRange("alpha1", alpha1, 0.0, 100.0));
@@ -34,8 +34,8 @@ Status OdometryNoiseParams::Validate() const {
 OdometryDeltas OdometryDeltasOf(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   OdometryDeltas d;
   d.trans = std::hypot(b.x() - a.x(), b.y() - a.y());
-  d.rot1 = d.trans < 1e-9 ? 0.0 : Wrap(std::atan2(b.y() - a.y(), b.x() - a.x()) - a.z());
-  d.rot2 = Wrap(b.z() - a.z() - d.rot1);
+  d.rot1 = d.trans < 1e-9 ? 0.0 : WrapAngle(std::atan2(b.y() - a.y(), b.x() - a.x()) - a.z());
+  d.rot2 = WrapAngle(b.z() - a.z() - d.rot1);
   return d;
 }
 
@@ -46,7 +46,7 @@ Eigen::Vector3d SampleMotionModelOdometry(const Eigen::Vector3d& odom_prev, cons
   const double rot1 = d.rot1 - SampleVariance(a.alpha1 * r1 + a.alpha2 * t2, rng);
   const double trans = d.trans - SampleVariance(a.alpha3 * t2 + a.alpha4 * r1 + a.alpha4 * r2, rng);
   const double rot2 = d.rot2 - SampleVariance(a.alpha1 * r2 + a.alpha2 * t2, rng);
-  return {x.x() + trans * std::cos(x.z() + rot1), x.y() + trans * std::sin(x.z() + rot1), Wrap(x.z() + rot1 + rot2)};
+  return {x.x() + trans * std::cos(x.z() + rot1), x.y() + trans * std::sin(x.z() + rot1), WrapAngle(x.z() + rot1 + rot2)};
 }
 
 Eigen::Vector3d PlanarPose(const Pose& T, bool forward_is_z) {

@@ -33,6 +33,9 @@ struct OdometryNoiseParams {
   }
 };
 
+/// `a` (radians) wrapped to (-pi, pi], the convention of every planar heading here.
+double WrapAngle(double a);
+
 /// The three relative-motion parameters of an odometry reading (Table 5.6, lines 2-4). When the
 /// translation is below 1e-9 m, delta_rot1 = 0 and delta_rot2 carries the whole turn.
 struct OdometryDeltas {
