@@ -2,13 +2,17 @@
 
 #include <string>
 
+#include "methods/baselines/fixed_order_search/fixed_order_search.h"
+#include "methods/baselines/gicp_odometry/gicp_odometry.h"
 #include "methods/baselines/greedy_projection/greedy_projection.h"
 #include "methods/baselines/marching_cubes/marching_cubes.h"
+#include "methods/baselines/mcl/mcl_localizer.h"
 #include "methods/baselines/opencv_images/bf_ratio_retriever.h"
 #include "methods/baselines/opencv_images/opencv_features.h"
 #include "methods/baselines/opencv_images/template_matching.h"
 #include "methods/baselines/opencv_images/vocabulary_tree_retriever.h"
 #include "methods/baselines/poisson/poisson.h"
+#include "methods/baselines/thumbnail_nn/thumbnail_nn.h"
 #include "methods/baselines/vfh_nn/vfh_nn.h"
 #include "methods/baselines/vfh_nn/vfh_nn_pose.h"
 #include "methods/p01_cvfh/p01_classifier.h"
@@ -51,6 +55,26 @@ void RegisterImageMethods(Registries& registries) {
                               "baseline: OpenCV template matching (normalised correlation, optional scale steps) "
                               "+ per-label greedy NMS",
                               &TemplateMatchingDetector::Create);
+}
+
+// The sequence task families (issue 14): stateful, one instance per trial.
+void RegisterSequenceMethods(Registries& registries) {
+  registries.odometry.Add(GicpOdometry::kName,
+                          "baseline: frame-to-frame PCL GICP (Segal 2009) on voxel-downsampled depth clouds, "
+                          "constant-velocity guess; map = registered points averaged per 5 cm voxel",
+                          &GicpOdometry::Create);
+  registries.localizers.Add(MclLocalizer::kName,
+                            "baseline: MCL (Probabilistic Robotics Table 8.2) with the odometry motion model, the "
+                            "likelihood-field laser model on the occupancy grid, low-variance resampling",
+                            &MclLocalizer::Create);
+  registries.place_recognizers.Add(ThumbnailNn::kName,
+                                   "baseline: zero-mean unit-norm 32 x 24 grey thumbnail (tiny images), nearest "
+                                   "database frames by L2",
+                                   &ThumbnailNn::Create);
+  registries.searchers.Add(FixedOrderSearch::kName,
+                           "baseline: start room, then rooms by ascending id; 7 headings from each room's centre; "
+                           "found at the first sighting of the target",
+                           &FixedOrderSearch::Create);
 }
 
 }  // namespace
@@ -146,6 +170,7 @@ void RegisterBuiltinMethods(Registries& registries) {
                                         &p14::ModifiedGngReconstructor::Create);
 
   RegisterImageMethods(registries);
+  RegisterSequenceMethods(registries);
 }
 
 }  // namespace perceptbench

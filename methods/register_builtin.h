@@ -2,18 +2,24 @@
 // is explicit"). Names appear verbatim in experiment files and CSV columns: never rename one.
 #pragma once
 
+#include "methods/api/active_searcher.h"
 #include "methods/api/image_retriever.h"
 #include "methods/api/local_features.h"
+#include "methods/api/localizer.h"
 #include "methods/api/method_registry.h"
 #include "methods/api/object_detector_2d.h"
 #include "methods/api/object_classifier.h"
+#include "methods/api/odometry_estimator.h"
+#include "methods/api/place_recognizer.h"
 #include "methods/api/pose_estimator.h"
 #include "methods/api/surface_reconstructor.h"
 
 namespace perceptbench {
 
 /// One registry per task family. Family names (used in messages): "classification", "recognition",
-/// "surface_reconstruction", and for images "local_features", "image_retrieval", "detection_2d".
+/// "surface_reconstruction", for images "local_features", "image_retrieval", "detection_2d", and for
+/// sequences (stateful, one instance per trial) "odometry", "localization", "place_recognition",
+/// "active_search".
 struct Registries {
   MethodRegistry<ObjectClassifier> classifiers{"classification"};
   MethodRegistry<PoseEstimator> pose_estimators{"recognition"};
@@ -21,6 +27,10 @@ struct Registries {
   MethodRegistry<LocalFeatureDetector> local_features{"local_features"};
   MethodRegistry<ImageRetriever> image_retrievers{"image_retrieval"};
   MethodRegistry<ObjectDetector2d> detectors_2d{"detection_2d"};
+  MethodRegistry<OdometryEstimator> odometry{"odometry"};
+  MethodRegistry<Localizer> localizers{"localization"};
+  MethodRegistry<PlaceRecognizer> place_recognizers{"place_recognition"};
+  MethodRegistry<ActiveSearcher> searchers{"active_search"};
 };
 
 /// Adds every built-in method to `registries`. Call once per Registries object (adding a name twice

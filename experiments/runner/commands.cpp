@@ -95,6 +95,10 @@ int CommandList(const CliOptions& o) {
     list("classification", registries.classifiers.List());
     list("recognition", registries.pose_estimators.List());
     list("surface_reconstruction", registries.surface_reconstructors.List());
+    list("odometry", registries.odometry.List());
+    list("localization", registries.localizers.List());
+    list("place_recognition", registries.place_recognizers.List());
+    list("active_search", registries.searchers.List());
   }
   if (all || o.list_what == "datasets") {
     std::printf("datasets:\n  procedural CAD library: ");

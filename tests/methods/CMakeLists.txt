@@ -8,15 +8,25 @@ add_executable(methods_test
   api/method_registry_test.cpp
   api/stage_times_test.cpp
   api/serial_kdtree_test.cpp
+  api/sequence_runs_test.cpp
   baselines/vfh_nn/vfh_nn_test.cpp
+  baselines/fixed_order_search/fixed_order_search_test.cpp
+  baselines/gicp_odometry/gicp_odometry_test.cpp
+  baselines/mcl/mcl_localizer_test.cpp
+  baselines/thumbnail_nn/thumbnail_nn_test.cpp
   baselines/opencv_images/opencv_images_test.cpp
+  conformance/active_searcher_conformance_test.cpp
   conformance/classifier_conformance_test.cpp
   conformance/conformance_data.cpp
   conformance/image_conformance_data.cpp
   conformance/image_retriever_conformance_test.cpp
   conformance/local_feature_conformance_test.cpp
+  conformance/localizer_conformance_test.cpp
   conformance/object_detector_2d_conformance_test.cpp
+  conformance/odometry_conformance_test.cpp
+  conformance/place_recognizer_conformance_test.cpp
   conformance/pose_estimator_conformance_test.cpp
+  conformance/sequence_conformance_data.cpp
   conformance/surface_reconstructor_conformance_test.cpp
   baselines/greedy_projection/greedy_projection_test.cpp
   baselines/marching_cubes/marching_cubes_test.cpp

@@ -36,8 +36,13 @@ TEST(RegisterBuiltinMethodsTest, MethodsReadmeNamesEveryRegisteredMethod) {
   check(registries.local_features.Names());
   check(registries.image_retrievers.Names());
   check(registries.detectors_2d.Names());
-  // 16 classifiers, 5 pose estimators, 5 surface reconstructors, 3 local features, 2 retrievers, 1 detector
-  EXPECT_EQ(count, 32u);
+  check(registries.odometry.Names());
+  check(registries.localizers.Names());
+  check(registries.place_recognizers.Names());
+  check(registries.searchers.Names());
+  // 16 classifiers, 5 pose estimators, 5 surface reconstructors, 3 local features, 2 retrievers, 1 detector,
+  // one each of odometry, localization, place recognition and active search
+  EXPECT_EQ(count, 36u);
 }
 
 }  // namespace

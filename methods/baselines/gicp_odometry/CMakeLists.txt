@@ -1,0 +1,1 @@
+target_sources(pb_methods PRIVATE gicp_odometry.cpp)

@@ -1,0 +1,1 @@
+target_sources(pb_methods PRIVATE likelihood_field.cpp mcl_localizer.cpp)

@@ -1,0 +1,1 @@
+target_sources(pb_methods PRIVATE thumbnail_nn.cpp)
