@@ -24,6 +24,14 @@ struct RenderItem {
   uint16_t instance_id = 1;             // written into the mask; 0 is reserved for background
 };
 
+/// What one Render drew (for benchmarks and the culling tests; no effect on the images).
+struct RenderStats {
+  int64_t triangles_total = 0;      // triangles of every item's mesh
+  int64_t triangles_submitted = 0;  // triangles drawn after view-frustum culling
+  int items_drawn = 0;              // items with at least one triangle drawn
+  int draw_ranges = 0;              // runs of consecutive triangles submitted
+};
+
 /// Thread safety: a Renderer instance is NOT thread-safe and must be used only by the thread that
 /// created it (it owns a GL context). Use one renderer per worker thread.
 class Renderer {
@@ -39,6 +47,8 @@ class Renderer {
   virtual Result<RenderedView> Render(const CameraIntrinsics& intrinsics, const Pose& T_world_cam,
                                       const std::vector<RenderItem>& items,
                                       const RenderOptions& options = {}) = 0;
+  /// What the last successful Render drew; zeros for a backend that does not count.
+  virtual RenderStats LastRenderStats() const { return {}; }
 };
 
 }  // namespace perceptbench

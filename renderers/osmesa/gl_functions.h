@@ -89,7 +89,8 @@ typedef void(APIENTRYP DrawElementsProc)(GLenum mode, GLsizei count, GLenum type
   X(Uniform4f, PFNGLUNIFORM4FPROC)                                \
   X(UniformMatrix3fv, PFNGLUNIFORMMATRIX3FVPROC)                  \
   X(UniformMatrix4fv, PFNGLUNIFORMMATRIX4FVPROC)                  \
-  X(DrawElements, DrawElementsProc)
+  X(DrawElements, DrawElementsProc)                               \
+  X(MultiDrawElements, PFNGLMULTIDRAWELEMENTSPROC)
 
 // GL 4.5 / ARB_clip_control: enables reversed-z depth testing (better precision far away).
 #define PB_GL_OPTIONAL_FUNCTIONS(X) X(ClipControl, PFNGLCLIPCONTROLPROC)

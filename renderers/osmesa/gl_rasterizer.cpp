@@ -5,116 +5,13 @@
 #include <cstring>
 #include <string>
 
+#include "renderers/osmesa/gl_shaders.h"
+
 namespace perceptbench::gl {
 namespace {
 
 // Vertex layout: position (3), normal (3), colour (3), uv (2) floats, interleaved.
 constexpr int kFloatsPerVertex = 11;
-
-// Shaders run in the OpenCV camera frame (x right, y down, z forward, metres); the projection maps
-// image rows top-down onto GL rows bottom-up, so glReadPixels returns rows already in image order.
-// One source, specialised by #defines (see ProgramKey): SHADE (rgb or normals wanted), MESH_NORMALS,
-// COLOR_MODE (0 flat, 1 vertex colours, 2 texture), OUT_RGB, OUT_NORMALS, TINTED (a light colour other
-// than white; a white light compiles without the multiplication, so its shading is bit-exact albedo * shade).
-constexpr const char* kVertexShader = R"(
-layout(location = 0) in vec3 a_position;
-uniform mat4 u_cam_obj;
-uniform mat4 u_proj;
-#if SHADE && MESH_NORMALS
-layout(location = 1) in vec3 a_normal;
-uniform mat3 u_normal_cam_obj;
-out vec3 v_normal_cam;
-#endif
-#if OUT_RGB && COLOR_MODE == 1
-layout(location = 2) in vec3 a_color;
-out vec3 v_color;
-#elif OUT_RGB && COLOR_MODE == 2
-layout(location = 3) in vec2 a_uv;
-out vec2 v_uv;
-#endif
-void main() {
-  vec4 p = u_cam_obj * vec4(a_position, 1.0);
-#if SHADE && MESH_NORMALS
-  v_normal_cam = u_normal_cam_obj * a_normal;
-#endif
-#if OUT_RGB && COLOR_MODE == 1
-  v_color = a_color;
-#elif OUT_RGB && COLOR_MODE == 2
-  v_uv = a_uv;
-#endif
-  gl_Position = u_proj * p;
-}
-)";
-
-// Depth: w_clip = z_cam, and gl_FragCoord.w = 1 / w_clip is interpolated linearly in screen space,
-// so 1 / gl_FragCoord.w is the exact eye-space z of the ray/triangle intersection at the pixel
-// centre (float precision); no 16/24-bit depth buffer is involved.
-// Normals: interpolated vertex normals, or the exact face normal from screen-space derivatives of the
-// pixel's 3D point when the mesh has none; always turned to face the camera (two-sided shading).
-// Texture: uvs follow the OBJ/OpenGL convention (v = 0 at the image's bottom row).
-constexpr const char* kFragmentShader = R"(
-uniform uint u_instance_id;
-uniform vec4 u_pixel_to_ray;  // (1 / fx, 1 / fy, cx + 0.5, cy + 0.5): window coordinates -> ray
-layout(location = 1) out float o_depth;
-layout(location = 2) out uint o_mask;
-#if SHADE && MESH_NORMALS
-in vec3 v_normal_cam;
-#endif
-#if OUT_RGB
-uniform vec3 u_light_dir_cam;
-uniform float u_ambient;
-uniform vec3 u_flat_color;
-#if TINTED
-uniform vec3 u_light_rgb;
-#endif
-layout(location = 0) out vec4 o_rgb;
-#if COLOR_MODE == 1
-in vec3 v_color;
-#elif COLOR_MODE == 2
-in vec2 v_uv;
-uniform sampler2D u_texture;
-#endif
-#endif
-#if OUT_NORMALS
-layout(location = 3) out vec4 o_normal;
-#endif
-void main() {
-  float z = 1.0 / gl_FragCoord.w;
-  o_depth = z;
-  o_mask = u_instance_id;
-#if SHADE
-  vec3 ray = vec3((gl_FragCoord.xy - u_pixel_to_ray.zw) * u_pixel_to_ray.xy, 1.0);
-  vec3 position = ray * z;
-  vec3 face = cross(dFdx(position), dFdy(position));
-#if MESH_NORMALS
-  vec3 n = v_normal_cam;
-#else
-  vec3 n = face;
-#endif
-  float len = length(n);
-  n = len > 0.0 ? n / len : -normalize(ray);
-  if (dot(n, ray) > 0.0) n = -n;
-#endif
-#if OUT_RGB
-#if COLOR_MODE == 1
-  vec3 albedo = v_color;
-#elif COLOR_MODE == 2
-  vec3 albedo = texture(u_texture, vec2(v_uv.x, 1.0 - v_uv.y)).rgb;
-#else
-  vec3 albedo = u_flat_color;
-#endif
-  float shade = u_ambient + (1.0 - u_ambient) * max(0.0, dot(n, -u_light_dir_cam));
-#if TINTED
-  o_rgb = vec4(clamp(albedo * shade * u_light_rgb, 0.0, 1.0), 1.0);
-#else
-  o_rgb = vec4(clamp(albedo * shade, 0.0, 1.0), 1.0);
-#endif
-#endif
-#if OUT_NORMALS
-  o_normal = vec4(n, 0.0);
-#endif
-}
-)";
 
 // Flat albedo of meshes without colours or texture.
 constexpr float kDefaultGrey = 0.8f;
@@ -352,6 +249,8 @@ Result<MeshHandle> Rasterizer::Upload(const Mesh& mesh) {
     for (int k = 0; k < 3; ++k) indices[i * 3 + k] = static_cast<GLuint>(mesh.triangles[i][k]);
   }
   g.index_count = static_cast<int>(indices.size());
+  g.chunks = SplitIntoChunks(mesh);
+  for (const MeshChunk& c : g.chunks) g.box.extend(c.box);
 
   gl_.GenVertexArrays(1, &g.vao);
   gl_.GenBuffers(1, &g.vbo);
@@ -500,10 +399,16 @@ Status Rasterizer::DrawItems(const CameraIntrinsics& k, const Pose& T_world_cam,
   const Eigen::Matrix4f Pf = Projection(k, options, reversed_z_);
   const Eigen::Vector3f light = options.light_dir_cam.normalized();
   const Pose T_cam_world = T_world_cam.inverse();
+  const ViewFrustum frustum_cam = MakeViewFrustum(k, options.z_near_m, options.z_far_m);
   const Program* bound = nullptr;
   gl_.ActiveTexture(GL_TEXTURE0);
+  last_stats_ = RenderStats();
   for (const RenderItem& item : items) {
     GpuMesh& m = meshes_[item.mesh];
+    last_stats_.triangles_total += m.index_count / 3;
+    const Pose T_cam_obj_pose = T_cam_world * item.T_world_obj;
+    const ViewFrustum frustum_model = frustum_cam.ToModelFrame(T_cam_obj_pose);
+    if (config_.frustum_culling && frustum_model.Excludes(m.box)) continue;
     ProgramKey key;
     key.color_mode = m.color_mode;
     key.has_normals = m.has_normals;
@@ -523,7 +428,7 @@ Status Rasterizer::DrawItems(const CameraIntrinsics& k, const Pose& T_world_cam,
       gl_.Uniform3f(program->u_light_rgb, options.light_rgb.x(), options.light_rgb.y(), options.light_rgb.z());
       gl_.Uniform1i(program->u_texture, 0);
     }
-    const Eigen::Matrix4d T_cam_obj = (T_cam_world * item.T_world_obj).matrix();
+    const Eigen::Matrix4d T_cam_obj = T_cam_obj_pose.matrix();
     const Eigen::Matrix4f Mf = T_cam_obj.cast<float>();
     const Eigen::Matrix3f Nf = T_cam_obj.topLeftCorner<3, 3>().inverse().transpose().cast<float>();
     gl_.UniformMatrix4fv(program->u_cam_obj, 1, GL_FALSE, Mf.data());
@@ -532,11 +437,35 @@ Status Rasterizer::DrawItems(const CameraIntrinsics& k, const Pose& T_world_cam,
     gl_.BindTexture(GL_TEXTURE_2D, m.texture);
     if (options.rgb) SetSampling(&m, options);
     gl_.BindVertexArray(m.vao);
-    gl_.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+    DrawMesh(m, frustum_model);
   }
   gl_.BindVertexArray(0);
   gl_.BindTexture(GL_TEXTURE_2D, 0);
   return Status::Ok();
+}
+
+void Rasterizer::DrawMesh(const GpuMesh& m, const ViewFrustum& frustum_model) {
+  if (!config_.frustum_culling || m.chunks.size() <= 1) {
+    gl_.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+    last_stats_.triangles_submitted += m.index_count / 3;
+    last_stats_.items_drawn += m.index_count > 0 ? 1 : 0;
+    last_stats_.draw_ranges += m.index_count > 0 ? 1 : 0;
+    return;
+  }
+  const std::vector<TriangleRange> ranges = VisibleRanges(m.chunks, frustum_model);
+  if (ranges.empty()) return;
+  range_offsets_.clear();
+  range_counts_.clear();
+  for (const TriangleRange& r : ranges) {
+    range_offsets_.push_back(reinterpret_cast<const void*>(size_t(r.first_triangle) * 3 * sizeof(GLuint)));
+    range_counts_.push_back(GLsizei(r.triangle_count * 3));
+    last_stats_.triangles_submitted += r.triangle_count;
+  }
+  // In index order, so depth-test ties resolve as in one draw of the whole mesh.
+  gl_.MultiDrawElements(GL_TRIANGLES, range_counts_.data(), GL_UNSIGNED_INT, range_offsets_.data(),
+                        GLsizei(ranges.size()));
+  last_stats_.items_drawn += 1;
+  last_stats_.draw_ranges += int(ranges.size());
 }
 
 // GL row j = image row j (see Projection).

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "renderers/osmesa/gl_functions.h"
+#include "renderers/osmesa/mesh_chunks.h"
 #include "renderers/renderer.h"
 
 namespace perceptbench::gl {
@@ -18,6 +19,7 @@ class Rasterizer {
  public:
   struct Config {
     bool cull_back_faces = false;  // see OsmesaOptions::cull_back_faces
+    bool frustum_culling = true;   // see OsmesaOptions::frustum_culling
   };
   /// Compiles the shaders and queries limits. Requires a current GL >= 3.3 core context.
   static Result<std::unique_ptr<Rasterizer>> Create(const Functions& functions, const Config& config);
@@ -37,6 +39,8 @@ class Rasterizer {
   Result<MeshHandle> Upload(const Mesh& mesh);
   Result<RenderedView> Render(const CameraIntrinsics& intrinsics, const Pose& T_world_cam,
                               const std::vector<RenderItem>& items, const RenderOptions& options);
+  /// What the last Render drew.
+  const RenderStats& last_stats() const { return last_stats_; }
 
  private:
   struct GpuMesh {
@@ -45,6 +49,8 @@ class Rasterizer {
     bool has_normals = false;
     int color_mode = 0;  // 0 flat grey, 1 vertex colours, 2 texture
     int sampling = -1;   // the texture's current filter state (SamplingState), -1 = as uploaded
+    std::vector<MeshChunk> chunks;  // runs of triangles in index order with their boxes (model frame)
+    Eigen::AlignedBox3f box;        // of the whole mesh, model frame
   };
   // A shader variant: only the varyings a render needs are interpolated (llvmpipe's per-triangle
   // setup cost grows with them), e.g. depth + mask needs none.
@@ -72,6 +78,8 @@ class Rasterizer {
                    const RenderOptions& options);
   /// Sets the bound texture's filters for `options` when they differ from its current state.
   void SetSampling(GpuMesh* mesh, const RenderOptions& options);
+  /// Draws the parts of `mesh` that may meet `frustum_model` (every triangle when culling is off).
+  void DrawMesh(const GpuMesh& mesh, const ViewFrustum& frustum_model);
   RenderedView ReadBack(const CameraIntrinsics& intrinsics, const Pose& T_world_cam, const RenderOptions& options);
   Status CheckGlError(const char* where) const;
 
@@ -87,6 +95,9 @@ class Rasterizer {
   unsigned depth_rb_ = 0;                // DEPTH_COMPONENT32F, for the depth test only
   int target_width_ = 0, target_height_ = 0;
   std::vector<GpuMesh> meshes_;
+  RenderStats last_stats_;
+  std::vector<const void*> range_offsets_;  // scratch for glMultiDrawElements
+  std::vector<GLsizei> range_counts_;
 };
 
 }  // namespace perceptbench::gl

@@ -47,10 +47,12 @@ class OsmesaRenderer final : public Renderer {
     PB_ASSIGN_OR_RETURN(const gl::Functions functions, gl::LoadFunctions(&OsmesaProcLoader));
     gl::Rasterizer::Config config;
     config.cull_back_faces = options_.cull_back_faces;
+    config.frustum_culling = options_.frustum_culling;
     PB_ASSIGN_OR_RETURN(rasterizer_, gl::Rasterizer::Create(functions, config));
     description_ = "osmesa (" + rasterizer_->gl_strings() + "; max " + std::to_string(rasterizer_->max_width()) +
                    "x" + std::to_string(rasterizer_->max_height()) +
-                   (options_.cull_back_faces ? "; back faces culled" : "") + ")";
+                   (options_.cull_back_faces ? "; back faces culled" : "") +
+                   (options_.frustum_culling ? "" : "; no frustum culling") + ")";
     return Status::Ok();
   }
 
@@ -67,6 +69,8 @@ class OsmesaRenderer final : public Renderer {
     PB_RETURN_IF_ERROR(MakeCurrent());
     return rasterizer_->Render(intrinsics, T_world_cam, items, options);
   }
+
+  RenderStats LastRenderStats() const override { return rasterizer_->last_stats(); }
 
  private:
   // OSMesaMakeCurrent binds per thread; called at the start of every call so renderers can be used

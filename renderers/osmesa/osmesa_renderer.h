@@ -42,6 +42,11 @@ struct OsmesaOptions {
   /// outside and not cut by z_near; open meshes, planes seen from behind, or a camera inside a mesh
   /// lose surfaces. Off by default (two-sided rendering).
   bool cull_back_faces = false;
+  /// Draw only the parts of each mesh whose bounding box meets the view frustum (mesh_chunks.h:
+  /// runs of consecutive triangles, boxes computed at Upload). Lossless: the chunks keep the mesh's
+  /// triangle order and the test is conservative, so the images are bit-identical to drawing all
+  /// (tests/renderers/osmesa/frustum_culling_test.cpp); off only to measure what it saves.
+  bool frustum_culling = true;
   /// Checks the version is >= 3.3; names the bad field.
   Status Validate() const;
 };

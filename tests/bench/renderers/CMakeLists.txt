@@ -1,3 +1,6 @@
 # textured_render_bench: textured RGB-D views/s of the OSMesa renderer at 640 x 480, one core (issue 15).
 add_executable(textured_render_bench textured_render_bench.cpp)
 target_link_libraries(textured_render_bench PRIVATE pb_renderers benchmark::benchmark)
+# culling_bench: building-floor RGB-D and depth-only views/s with and without frustum culling (issue 14).
+add_executable(culling_bench culling_bench.cpp)
+target_link_libraries(culling_bench PRIVATE pb_renderers pb_worlds benchmark::benchmark)

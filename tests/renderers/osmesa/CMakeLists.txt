@@ -1,4 +1,5 @@
 target_sources(renderers_test PRIVATE
+  frustum_culling_test.cpp
   osmesa_renderer_test.cpp
   texture_sampling_test.cpp
 )
