@@ -109,4 +109,11 @@ using ProcLoader = void* (*)(const char* name);
 /// Loads every entry point; Unavailable naming the first required function that is missing.
 Result<Functions> LoadFunctions(ProcLoader loader);
 
+/// "GL_INVALID_ENUM", ... for a glGetError code.
+const char* ErrorName(GLenum error);
+
+/// GL_MAX_TEXTURE_MAX_ANISOTROPY (0x84FF) when GL_EXT_texture_filter_anisotropic is listed or the GL
+/// is 4.6 (where it is core), else 1 (isotropic only). `version` = major * 10 + minor.
+float QueryMaxAnisotropy(const Functions& gl, int version);
+
 }  // namespace perceptbench::gl

@@ -16,34 +16,7 @@ constexpr int kFloatsPerVertex = 11;
 // Flat albedo of meshes without colours or texture.
 constexpr float kDefaultGrey = 0.8f;
 
-const char* GlErrorName(GLenum e) {
-  switch (e) {
-    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
-    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-    default: return "unknown GL error";
-  }
-}
-
 bool IsFinitePose(const Pose& T) { return T.matrix().allFinite(); }
-
-// GL_MAX_TEXTURE_MAX_ANISOTROPY (0x84FF) when GL_EXT_texture_filter_anisotropic is listed or the GL is
-// 4.6 (where it is core), else 1 (isotropic only).
-float QueryMaxAnisotropy(const Functions& gl, int version) {
-  bool listed = version >= 46;
-  GLint count = 0;
-  gl.GetIntegerv(GL_NUM_EXTENSIONS, &count);
-  for (GLint i = 0; i < count && !listed; ++i) {
-    const auto* name = reinterpret_cast<const char*>(gl.GetStringi(GL_EXTENSIONS, GLuint(i)));
-    listed = name != nullptr && std::strcmp(name, "GL_EXT_texture_filter_anisotropic") == 0;
-  }
-  if (!listed) return 1.0f;
-  GLfloat max_anisotropy = 1.0f;
-  gl.GetFloatv(0x84FF, &max_anisotropy);
-  return std::max(1.0f, max_anisotropy);
-}
 
 }  // namespace
 
@@ -59,7 +32,7 @@ Status Rasterizer::CheckGlError(const char* where) const {
     if (first == GL_NO_ERROR) first = e;
   }
   if (first == GL_NO_ERROR) return Status::Ok();
-  const std::string message = std::string("OpenGL error ") + GlErrorName(first) + " in " + where;
+  const std::string message = std::string("OpenGL error ") + ErrorName(first) + " in " + where;
   return first == GL_OUT_OF_MEMORY ? Unavailable(message) : InternalError(message);
 }
 

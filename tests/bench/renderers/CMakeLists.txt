@@ -3,7 +3,7 @@ add_executable(textured_render_bench textured_render_bench.cpp)
 target_link_libraries(textured_render_bench PRIVATE pb_renderers benchmark::benchmark)
 # culling_bench: building-floor RGB-D and depth-only views/s with and without frustum culling (issue 14).
 add_executable(culling_bench culling_bench.cpp)
-target_link_libraries(culling_bench PRIVATE pb_renderers pb_worlds benchmark::benchmark)
+target_link_libraries(culling_bench PRIVATE pb_renderers pb_worlds pb_lod benchmark::benchmark)
 # lod_bench: the YCB mustard bottle's 80 training views at 150x150, full mesh vs picked level of detail (issue 14).
 add_executable(lod_bench lod_bench.cpp)
 target_link_libraries(lod_bench PRIVATE pb_renderers pb_lod benchmark::benchmark)

@@ -7,16 +7,22 @@
 //                     Nguyen 2012 model): frames/s at 320x240 and 640x480 (goals >= 300 and >= 100).
 //   BM_RouteRgbdStage the same views, render only or noise only, to split the frame time.
 //   BM_DepthViews     depth-only 80x60 views at the route poses, each its own Render and read-back
-//                     (the particle filter's case, goal >= 3000 views/s), of the furnished floor and of
-//                     the planes-only model a localizer gets.
+//                     (the particle filter's case, goal >= 3000 views/s), of the furnished floor as one
+//                     mesh, of the planes-only model a localizer gets, and of the furnished floor as
+//                     the structure plus one item per object at the level of detail
+//                     lod::PickLodLevel picks for the view (datasets/lod; depth within the LOD budget
+//                     of the full mesh, not identical).
 // Run on a quiet machine with one llvmpipe thread:
 //   LP_NUM_THREADS=0 build/tests/bench/renderers/culling_bench
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "datasets/lod/lod_chain.h"
 #include "datasets/worlds/building.h"
 #include "datasets/worlds/building_export.h"
 #include "datasets/worlds/routes.h"
@@ -27,7 +33,9 @@ namespace perceptbench {
 namespace {
 
 struct Floor {
-  Mesh furnished, planes;
+  Mesh furnished, planes, structure;
+  std::map<std::string, lod::LodChain> chains;         // per model id
+  std::vector<std::pair<std::string, Pose>> objects;  // model id, T_world_obj
   std::vector<Pose> route;  // every pose of the route trajectory
   int rooms = 0;
 };
@@ -40,6 +48,9 @@ const Floor& TheFloor() {
     Floor f;
     f.furnished = worlds::BuildingMesh(b);
     f.planes = worlds::StructureMesh(b, /*planes_only=*/true);
+    f.structure = worlds::StructureMesh(b, /*planes_only=*/false);
+    for (const auto& [id, model] : b.models) f.chains[id] = lod::BuildLodChain(*model.mesh).value();
+    for (const worlds::WorldObject& o : b.objects) f.objects.emplace_back(o.model_id, o.T_world_obj);
     const Trajectory route =
         worlds::MakeRouteTrajectory(b, 0, worlds::RoomTour(b, 0), worlds::RouteParams{}, 1).value();
     for (const StampedPose& p : route) f.route.push_back(p.pose());
@@ -68,6 +79,36 @@ Setup& GetSetup(bool culled, bool planes_only) {
     s.mesh = s.renderer->Upload(planes_only ? TheFloor().planes : TheFloor().furnished).value();
   }
   return s;
+}
+
+// The structure and every object's levels of detail in one renderer (culled).
+struct LodSetup {
+  std::unique_ptr<Renderer> renderer;
+  MeshHandle structure = -1;
+  std::map<std::string, std::vector<MeshHandle>> levels;  // per model id
+};
+
+LodSetup& GetLodSetup() {
+  static auto* s = new LodSetup;
+  if (!s->renderer) {
+    s->renderer = CreateOsmesaRenderer().value();
+    s->structure = s->renderer->Upload(TheFloor().structure).value();
+    for (const auto& [id, chain] : TheFloor().chains) {
+      for (const Mesh& level : chain.levels) s->levels[id].push_back(s->renderer->Upload(level).value());
+    }
+  }
+  return *s;
+}
+
+// The structure plus each object at the level picked for this view.
+std::vector<RenderItem> LodItems(const LodSetup& s, const CameraIntrinsics& k, const Pose& T_world_cam) {
+  std::vector<RenderItem> items = {{s.structure, Pose::Identity(), 1}};
+  const Pose T_cam_world = T_world_cam.inverse();
+  for (const auto& [id, T_world_obj] : TheFloor().objects) {
+    const int level = lod::PickLodLevel(TheFloor().chains.at(id), k, T_cam_world * T_world_obj, lod::kLodMaxErrorPx);
+    items.push_back({s.levels.at(id)[level], T_world_obj, 1});
+  }
+  return items;
 }
 
 // Poses at which a benchmark iterates: `count` evenly along the route.
@@ -122,41 +163,47 @@ BENCHMARK(BM_RouteRgbd)
     ->Args({640, 1, 0})
     ->Args({640, 0, 0})
     ->Args({320, 1, 1})
+    ->Args({320, 0, 1})
     ->Args({320, 1, 2})
     ->Args({640, 1, 1})
+    ->Args({640, 0, 1})
     ->Args({640, 1, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime()
     ->MinTime(2.0);
 
-// Args: culled (0/1), planes_only (0/1).
+// Args: culled (0/1), scene (0 furnished one mesh, 1 planes only, 2 structure + objects at their LOD;
+// the level pick is timed with the render).
 void BM_DepthViews(benchmark::State& state) {
-  const bool planes_only = state.range(1) != 0;
-  Setup& s = GetSetup(state.range(0) != 0, planes_only);
+  const int scene = int(state.range(1));
+  Setup& s = GetSetup(state.range(0) != 0, scene == 1);
   const CameraIntrinsics k = CameraIntrinsics::KinectV1(80, 60);
   const std::vector<Pose> poses = RouteSample(500);
-  const std::vector<RenderItem> items = {{s.mesh, Pose::Identity(), 1}};
+  Renderer* renderer = scene == 2 ? GetLodSetup().renderer.get() : s.renderer.get();
+  std::vector<RenderItem> items = {{s.mesh, Pose::Identity(), 1}};
   RenderOptions options;
   options.rgb = false;
   options.mask = false;
   int64_t views = 0, submitted = 0;
   for (auto _ : state) {
     for (const Pose& T_world_cam : poses) {
-      const RenderedView view = s.renderer->Render(k, T_world_cam, items, options).value();
-      submitted += s.renderer->LastRenderStats().triangles_submitted;
+      if (scene == 2) items = LodItems(GetLodSetup(), k, T_world_cam);
+      const RenderedView view = renderer->Render(k, T_world_cam, items, options).value();
+      submitted += renderer->LastRenderStats().triangles_submitted;
       benchmark::DoNotOptimize(view.depth.data.data());
     }
     views += int64_t(poses.size());
   }
-  Report(state, views, submitted, s, planes_only ? TheFloor().planes : TheFloor().furnished);
+  Report(state, views, submitted, s, scene == 1 ? TheFloor().planes : TheFloor().furnished);
 }
 BENCHMARK(BM_DepthViews)
-    ->ArgNames({"culled", "planes_only"})
+    ->ArgNames({"culled", "scene"})
     ->Args({1, 0})
     ->Args({0, 0})
     ->Args({1, 1})
     ->Args({0, 1})
+    ->Args({1, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime()
