@@ -89,7 +89,8 @@ typedef void(APIENTRYP DrawElementsProc)(GLenum mode, GLsizei count, GLenum type
   X(Uniform4f, PFNGLUNIFORM4FPROC)                                \
   X(UniformMatrix3fv, PFNGLUNIFORMMATRIX3FVPROC)                  \
   X(UniformMatrix4fv, PFNGLUNIFORMMATRIX4FVPROC)                  \
-  X(DrawElements, DrawElementsProc)
+  X(DrawElements, DrawElementsProc)                               \
+  X(MultiDrawElements, PFNGLMULTIDRAWELEMENTSPROC)
 
 // GL 4.5 / ARB_clip_control: enables reversed-z depth testing (better precision far away).
 #define PB_GL_OPTIONAL_FUNCTIONS(X) X(ClipControl, PFNGLCLIPCONTROLPROC)
@@ -107,5 +108,12 @@ using ProcLoader = void* (*)(const char* name);
 
 /// Loads every entry point; Unavailable naming the first required function that is missing.
 Result<Functions> LoadFunctions(ProcLoader loader);
+
+/// "GL_INVALID_ENUM", ... for a glGetError code.
+const char* ErrorName(GLenum error);
+
+/// GL_MAX_TEXTURE_MAX_ANISOTROPY (0x84FF) when GL_EXT_texture_filter_anisotropic is listed or the GL
+/// is 4.6 (where it is core), else 1 (isotropic only). `version` = major * 10 + minor.
+float QueryMaxAnisotropy(const Functions& gl, int version);
 
 }  // namespace perceptbench::gl
