@@ -14,6 +14,7 @@ add_library(pb_reports STATIC
   chart_specs.cpp
   metric_tables.cpp
   head_to_head_html.cpp
+  gallery_html.cpp
   index_html.cpp
   report_writer.cpp
   compare.cpp

@@ -7,6 +7,7 @@
 #include "reports/chart_assets.h"
 #include "reports/csv_writer.h"
 #include "reports/file_io.h"
+#include "reports/gallery.h"
 #include "reports/html_parts.h"
 #include "reports/json_writer.h"
 #include "reports/text_format.h"
@@ -68,6 +69,9 @@ details.raw { margin: 6px 0; }
 details.long-table, details.metric-details { margin: 10px 0; }
 details.long-table > summary { font-weight: 600; color: var(--fg); }
 table.metric-grid th small { color: var(--muted); font-weight: 400; }
+.gallery { display: flex; flex-wrap: wrap; gap: 10px; }
+figure.thumb { margin: 0; width: 204px; font-size: 12px; }
+figure.thumb img { width: 200px; border: 1px solid var(--line); }
 )css";
 
 // Runs every chart; marks <body data-charts> when all settled so tests can wait for it.
@@ -130,7 +134,7 @@ constexpr size_t kMaxListedFailures = 200;
 // any, paths relative to the experiment folder (where report.html is).
 std::string ArtifactLinks(const ExperimentReport& report) {
   std::string t;
-  size_t files = 0;
+  size_t files = 0, rows = 0;
   for (const ResultRow& r : report.rows) {
     std::string cells;
     bool any = false;
@@ -141,14 +145,15 @@ std::string ArtifactLinks(const ExperimentReport& report) {
       any = any || has;
       cells += "<td>" + (has ? "<a href=\"" + H(it->second) + "\">" + H(column) + "</a>" : std::string()) + "</td>";
     }
+    rows += any;
     if (any) t += "<tr><td><code>" + H(r.trial_id) + "</code></td><td>" + H(r.method) + "</td>" + cells + "</tr>\n";
   }
   if (files == 0) return "";
   std::string head = "<tr><th>trial</th><th>method</th>";
   for (const std::string& column : report.artifact_columns) head += "<th>" + H(column) + "</th>";
-  return "<h3>Artifacts</h3>\n<p>" + std::to_string(files) +
-         " files written by the trials, one folder per trial under <code>artifacts/</code>.</p>\n<table>\n" + head +
-         "</tr>\n" + t + "</table>\n";
+  return html::MaybeFolded("Artifacts <small>(" + std::to_string(files) +
+                               " files written by the trials, one folder per trial under <code>artifacts/</code>)</small>",
+                           "<table>\n" + head + "</tr>\n" + t + "</table>\n", rows);
 }
 
 // Title, what it reproduces, the size banner, provenance warnings and the stand-in note.
@@ -164,7 +169,8 @@ std::string ReportHeader(const ExperimentReport& report, const std::string& resu
   }
   b += "<p class=\"meta\">Built from <code>results.csv</code> sha256 <code>" + H(results_sha256) + "</code></p>\n";
   b += std::string("<nav>") + (report.head_to_head ? "<a href=\"#head-to-head\">Head-to-head</a>" : "") +
-       "<a href=\"#published\">Published vs ours</a><a href=\"#figures\">Figures</a><a href=\"#metrics\">Metrics</a>"
+       "<a href=\"#published\">Published vs ours</a><a href=\"#figures\">Figures</a>" +
+       (report.galleries.empty() ? "" : "<a href=\"#gallery\">Gallery</a>") + "<a href=\"#metrics\">Metrics</a>"
        "<a href=\"#tables\">Tables</a><a href=\"#rows\">Rows</a><a href=\"#provenance\">Provenance</a></nav>\n"
        "</header>\n";
   b += html::SizeBanner(RunSizeOf(report));
@@ -269,7 +275,14 @@ std::string TablesSection(const ExperimentReport& report) {
       table += "<tr>";
       for (const auto& cell : row) {
         const auto number = ParseNumber(cell);
-        table += number ? "<td class=\"num\">" + People(*number) + "</td>" : "<td>" + H(cell) + "</td>";
+        const auto pair = number ? std::nullopt : ParseNumberPair(cell);
+        if (number) {
+          table += "<td class=\"num\">" + People(*number) + "</td>";
+        } else if (pair) {
+          table += "<td class=\"num\">" + People(pair->first) + " (" + People(pair->second) + ")</td>";
+        } else {
+          table += "<td>" + H(cell) + "</td>";
+        }
       }
       table += "</tr>\n";
     }
@@ -362,7 +375,7 @@ std::string RenderPage(const std::string& title, const std::string& body_html,
   // No network at all: everything the page needs is inline. Vega compiles expressions with Function(),
   // hence 'unsafe-eval'.
   s += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src 'unsafe-inline' "
-       "'unsafe-eval'; style-src 'unsafe-inline'; img-src data: blob:; font-src data:\">\n";
+       "'unsafe-eval'; style-src 'unsafe-inline'; img-src 'self' data: blob:; font-src data:\">\n";
   s += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   s += "<title>" + H(title) + "</title>\n<style>" + std::string(kCss) + "</style>\n</head>\n<body>\n";
   s += body_html;
@@ -422,10 +435,12 @@ Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::
   b += PublishedSection(report.comparisons, smoke, &charts);
   b += ClaimsSection(report.claims, smoke);
   b += FiguresSection(report, &charts);
+  b += GallerySection(report.galleries);
   b += MetricsSection(report.metrics);
   b += TablesSection(report);
   b += RowsSection(report);
   b += ArtifactLinks(report);
+  b += TrialLogsSection(report.trial_logs);
   b += "<h2 id=\"provenance\">Provenance</h2>\n<details class=\"raw\" open><summary>Recorded as written to "
        "<code>summary.json</code> (full precision)</summary>\n" +
        ProvenanceBlock(*report.provenance) + "</details>\n";

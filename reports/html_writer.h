@@ -23,6 +23,8 @@ namespace perceptbench::reports {
 /// Numbers are for people (FormatForPeople, with units); results.csv, tables/*.csv and summary.json
 /// keep full precision. A provenance member "warnings" (array of strings, e.g. a Debug-build
 /// warning) is shown at the top of the page; all other provenance is listed as a key/value table.
+/// The galleries (reports/gallery.h) show thumbnails worst first, linking to the full-size pictures, and
+/// the trials' log.txt files are linked; images load only from the page's own folder (CSP img-src 'self').
 Result<std::string> RenderReportHtml(const ExperimentReport& report, const std::string& results_sha256);
 
 struct IndexOptions {

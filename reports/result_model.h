@@ -89,6 +89,30 @@ struct ImageFigure {
   std::string path;  // the image file, relative to the experiment folder ("artifacts/<trial>/x.png")
 };
 
+/// One picture of a gallery: a trial's scene with the estimates drawn over it (a per-trial artifact).
+struct GalleryItem {
+  std::string title;      // e.g. "scene=03, cvfh_n5"
+  std::string caption;    // the numbers of the picture ("2 of 5 objects correct")
+  std::string picture;    // full-size image, relative to the experiment folder ("artifacts/<trial>/x.png")
+  std::string thumbnail;  // its small copy, the same way
+  double badness = 0.0;   // larger = worse; the gallery shows the worst first (Gallery::order)
+};
+
+/// Pictures of the trials, worst first (reports/gallery.h draws it in report.html). Not in
+/// summary.json (families rebuild it from rows when they aggregate).
+struct Gallery {
+  std::string id, title;
+  std::string order;   // how badness is defined, shown on the page ("most objects not recognised first")
+  std::string legend;  // what the colours mean
+  std::vector<GalleryItem> items;  // in plan order; the page sorts them by badness (stable)
+};
+
+/// A trial's log of library console output (artifacts/<trial>/log.txt), linked from report.html.
+struct TrialLog {
+  std::string trial_id;
+  std::string path;  // relative to the experiment folder
+};
+
 /// What our numbers say about a claim of the paper.
 enum class ClaimVerdict { kConfirmed, kRefuted, kInconclusive };
 const char* ToString(ClaimVerdict v);  // "confirmed", "refuted", "inconclusive"
@@ -178,12 +202,16 @@ struct ExperimentReport {
   std::vector<LineChartFigure> line_charts;
   std::vector<BarChartFigure> bar_charts;
   std::vector<ImageFigure> images;
+  std::vector<Gallery> galleries;
   // From the experiment file's `head_to_head:` block; shown first in report.html. Not in summary.json
   // (its numbers are in the head_to_head_* tables).
   std::optional<HeadToHead> head_to_head;
   // Row label columns that hold artifact paths (relative to the experiment folder); report.html links
   // them. Set from the family's row schema when the report is built; not in summary.json.
   std::vector<std::string> artifact_columns;
+  // The trials that wrote a log.txt artifact, in plan order; set by the runner when it writes the
+  // report (it looks in the experiment folder); not in summary.json.
+  std::vector<TrialLog> trial_logs;
   // A JSON object: git, build, libraries, GL, CPU, seeds, config hash, argv (*provenance is the json).
   JsonValue provenance;
   // Row counts recorded in summary.json, set by ReadSummaryJson so readers that skip results.csv

@@ -97,6 +97,15 @@ std::optional<double> ParseNumber(std::string_view s) {
   return v;
 }
 
+std::optional<std::pair<double, double>> ParseNumberPair(std::string_view s) {
+  const size_t open = s.find(" (");
+  if (open == std::string_view::npos || s.size() < open + 4 || s.back() != ')') return std::nullopt;
+  const auto a = ParseNumber(s.substr(0, open));
+  const auto b = ParseNumber(s.substr(open + 2, s.size() - open - 3));
+  if (!a || !b) return std::nullopt;
+  return std::make_pair(*a, *b);
+}
+
 std::string CsvField(std::string_view s) {
   const bool needs_quotes = s.empty() || s.find_first_of(",\"\r\n") != std::string_view::npos ||
                             s.front() == ' ' || s.front() == '\t' || s.back() == ' ' ||

@@ -41,6 +41,10 @@ double CanonicalNumber(double v);
 /// including leading/trailing spaces or a decimal comma.
 std::optional<double> ParseNumber(std::string_view s);
 
+/// A table cell holding a number and a second one in parentheses, "<a> (<b>)" with one space (p15
+/// Table II's "100.00 (37.50)": training and leave-one-out accuracy), as (a, b); nullopt otherwise.
+std::optional<std::pair<double, double>> ParseNumberPair(std::string_view s);
+
 /// One CSV field (RFC 4180): quoted when it holds a comma, quote, CR/LF, leading/trailing blank, or is
 /// empty (an empty *value* is written `""` so it reads back distinct from an absent cell, written as
 /// nothing); inner quotes are doubled.

@@ -10,6 +10,7 @@
 #include "experiments/families/kit/claims.h"
 #include "experiments/families/kit/head_to_head.h"
 #include "experiments/families/kit/row_schema.h"
+#include "experiments/runner/artifact_store.h"
 #include "experiments/runner/data_provenance.h"
 #include "experiments/runner/provenance.h"
 #include "reports/report_writer.h"
@@ -151,6 +152,12 @@ Status WriteExperimentOutputs(const ExperimentSpec& spec, const PlannedExperimen
                               const std::vector<reports::ResultRow>& rows, const RunContext& context,
                               const std::string& dir) {
   PB_ASSIGN_OR_RETURN(reports::ExperimentReport report, BuildReport(spec, plan, rows, context));
+  // The trials' logs of library console output (WorkerContext::EndTrial), for report.html to link.
+  for (const std::string& id : plan.TrialIds()) {
+    const std::string log = ArtifactStore::RelativeFolder(id) + "/log.txt";
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(std::filesystem::path(dir) / log, ec)) report.trial_logs.push_back({id, log});
+  }
   return reports::WriteExperimentReport(dir, report).status();
 }
 

@@ -5,6 +5,7 @@ add_executable(reports_test
   csv_writer_test.cpp
   json_writer_test.cpp
   html_writer_test.cpp
+  gallery_test.cpp
   compare_test.cpp
 )
 target_link_libraries(reports_test PRIVATE pb_reports GTest::gtest_main)
@@ -16,7 +17,9 @@ gtest_discover_tests(reports_test DISCOVERY_TIMEOUT 120)
 # a chart container without a rendered <svg>/<canvas>, a report or index without its size banner or
 # verdicts, a quick run's published rows not greyed, or a number with more than four significant digits,
 # a report whose metrics have no method x metric table, or a head-to-head section without its p-value
-# columns. Exit code 77 = skipped (no node/chromium/playwright-core).
+# columns, or an image that does not load. A report's claims are checked against its summary.json (no
+# Claims table where it lists none); tests/integration/real_report_browser_test.sh runs the same check
+# on reports the CLI generates. Exit code 77 = skipped (no node/chromium/playwright-core).
 add_executable(write_sample_report write_sample_report.cpp sample_report.cpp)
 target_link_libraries(write_sample_report PRIVATE pb_reports)
 set(PB_SAMPLE_REPORT_DIR ${CMAKE_CURRENT_BINARY_DIR}/sample_report_out)
