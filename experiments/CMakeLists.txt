@@ -31,6 +31,7 @@ add_library(pb_experiments STATIC
   families/kit/group_summaries.cpp
   families/kit/head_to_head.cpp
   families/kit/mesh_folder_dataset.cpp
+  families/kit/overlay_picture.cpp
   families/kit/metric_sink.cpp
   families/kit/row_index.cpp
   families/kit/row_schema.cpp

@@ -22,6 +22,7 @@ add_executable(experiments_test
   families/kit/classification_summary_test.cpp
   families/kit/head_to_head_test.cpp
   families/kit/metric_sink_test.cpp
+  families/kit/overlay_picture_test.cpp
   families/kit/row_schema_test.cpp
   families/kit/trained_classifiers_test.cpp
   families/method_specs_test.cpp
