@@ -57,6 +57,8 @@ struct MethodTally {
   std::map<std::string, int> not_segmentable_per_scene;
 
   double Rate(int k) const { return n > 0 ? static_cast<double>(k) / n : 0.0; }
+  /// A table cell: the rate to 4 decimals, "n/a" without a scored object.
+  std::string RateText(int k) const { return n > 0 ? FormatFixedC(Rate(k), 4) : "n/a"; }
 };
 
 void TallyAffordances(const ResultRow& r, const std::vector<std::string>& vocab, MethodTally* t) {
@@ -119,17 +121,24 @@ constexpr const char* kMethodMetrics[] = {
     "visual_count", "visual_ci95_low", "visual_ci95_high", "topn_count", "icp_runs", "icp_converged_fraction",
     "icp_mean_iterations"};
 
+// Rates, shares and their intervals exist only over at least one scored object (n > 0): a method whose
+// rows were all skipped or failed reports its counts (0 objects) and no rate.
 void AddMethodMetrics(const std::string& L, const MethodTally& t, kit::MetricSink* sink) {
+  const bool rated = t.n > 0;
   const double rate = t.Rate(t.correct);
   const auto ci = evaluators::WilsonInterval(t.correct, t.n);
-  sink->Add("recognition_rate/" + L, rate, Direction::kHigherIsBetter);
-  sink->Add("recognition_pct/" + L, 100.0 * rate, Direction::kHigherIsBetter);  // the paper's unit
-  sink->Add("recognition_ci95_low/" + L, ci.low, Direction::kHigherIsBetter);
-  sink->Add("recognition_ci95_high/" + L, ci.high, Direction::kHigherIsBetter);
+  if (rated) {
+    sink->Add("recognition_rate/" + L, rate, Direction::kHigherIsBetter);
+    sink->Add("recognition_pct/" + L, 100.0 * rate, Direction::kHigherIsBetter);  // the paper's unit
+    sink->Add("recognition_ci95_low/" + L, ci.low, Direction::kHigherIsBetter);
+    sink->Add("recognition_ci95_high/" + L, ci.high, Direction::kHigherIsBetter);
+  }
   sink->Add("correct_count/" + L, t.correct, Direction::kHigherIsBetter);
   sink->Add("objects/" + L, t.n, Direction::kHigherIsBetter);
-  sink->Add("topn_rate/" + L, t.Rate(t.topn), Direction::kHigherIsBetter);
-  sink->Add("segmented_rate/" + L, t.Rate(t.segmented), Direction::kHigherIsBetter);
+  if (rated) {
+    sink->Add("topn_rate/" + L, t.Rate(t.topn), Direction::kHigherIsBetter);
+    sink->Add("segmented_rate/" + L, t.Rate(t.segmented), Direction::kHigherIsBetter);
+  }
   sink->Add("failed_rows/" + L, t.failed, Direction::kLowerIsBetter);
   sink->Add("not_in_view/" + L, t.not_in_view, Direction::kLowerIsBetter);
   sink->Add("not_segmentable/" + L, t.not_segmentable, Direction::kLowerIsBetter);
@@ -141,12 +150,16 @@ void AddMethodMetrics(const std::string& L, const MethodTally& t, kit::MetricSin
   sink->AddMedianTiming("recognize_ms/" + L, t.rec_ms);
   // The scores beside the strict one (TabletopParams): model right, visual, top-N.
   const auto visual_ci = evaluators::WilsonInterval(t.visual, t.n);
-  sink->Add("model_rate/" + L, t.Rate(t.model_ok), Direction::kHigherIsBetter);
-  sink->Add("visual_rate/" + L, t.Rate(t.visual), Direction::kHigherIsBetter);
-  sink->Add("visual_pct/" + L, 100.0 * t.Rate(t.visual), Direction::kHigherIsBetter);
+  if (rated) {
+    sink->Add("model_rate/" + L, t.Rate(t.model_ok), Direction::kHigherIsBetter);
+    sink->Add("visual_rate/" + L, t.Rate(t.visual), Direction::kHigherIsBetter);
+    sink->Add("visual_pct/" + L, 100.0 * t.Rate(t.visual), Direction::kHigherIsBetter);
+  }
   sink->Add("visual_count/" + L, t.visual, Direction::kHigherIsBetter);
-  sink->Add("visual_ci95_low/" + L, visual_ci.low, Direction::kHigherIsBetter);
-  sink->Add("visual_ci95_high/" + L, visual_ci.high, Direction::kHigherIsBetter);
+  if (rated) {
+    sink->Add("visual_ci95_low/" + L, visual_ci.low, Direction::kHigherIsBetter);
+    sink->Add("visual_ci95_high/" + L, visual_ci.high, Direction::kHigherIsBetter);
+  }
   sink->Add("topn_count/" + L, t.topn, Direction::kHigherIsBetter);
   if (t.icp_runs > 0) {
     sink->Add("icp_runs/" + L, t.icp_runs, Direction::kLowerIsBetter);
@@ -168,12 +181,12 @@ std::vector<std::string> SummaryLine(const std::string& L, const MethodTally& t)
   return {L,
           std::to_string(t.correct),
           std::to_string(t.n),
-          FormatFixedC(t.Rate(t.correct), 4),
-          FormatFixedC(ci.low, 4),
-          FormatFixedC(ci.high, 4),
-          FormatFixedC(t.Rate(t.topn), 4),
-          FormatFixedC(t.Rate(t.model_ok), 4),
-          FormatFixedC(t.Rate(t.segmented), 4),
+          t.RateText(t.correct),
+          t.n > 0 ? FormatFixedC(ci.low, 4) : "n/a",
+          t.n > 0 ? FormatFixedC(ci.high, 4) : "n/a",
+          t.RateText(t.topn),
+          t.RateText(t.model_ok),
+          t.RateText(t.segmented),
           std::to_string(t.not_segmentable),
           std::to_string(t.n - t.segmented),
           std::to_string(t.not_in_view),
@@ -185,7 +198,7 @@ std::vector<std::string> SummaryLine(const std::string& L, const MethodTally& t)
 /// "k/n" and the rate of one score.
 void AddScore(int k, const MethodTally& t, std::vector<std::string>* line) {
   line->push_back(std::to_string(k) + "/" + std::to_string(t.n));
-  line->push_back(FormatFixedC(t.Rate(k), 4));
+  line->push_back(t.RateText(k));
 }
 
 std::vector<std::string> ScoresLine(const std::string& L, const MethodTally& t) {

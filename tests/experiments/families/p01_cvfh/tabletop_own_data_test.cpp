@@ -191,6 +191,26 @@ TEST_F(P01OwnDataTest, WithoutTheRealDataEveryTrialIsSkippedNamedRunFailsRunAllD
   EXPECT_NE(outcome->first_skip.find("real data absent: " + (dir_ / "empty_root" / "ycb").string() + " does not exist"),
             std::string::npos)
       << outcome->first_skip;
+  // No object scored: the counts are 0 and no rate exists (a rate over 0 objects is not 0 %).
+  auto report = reports::ReadExperimentDir((dir_ / "absent" / "own_p01").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  std::set<std::string> names;
+  for (const auto& m : report->metrics) names.insert(m.name);
+  EXPECT_TRUE(names.count("objects/vfh"));
+  EXPECT_TRUE(names.count("correct_count/vfh"));
+  for (const char* rate : {"recognition_rate/vfh", "recognition_pct/vfh", "recognition_ci95_low/vfh",
+                           "visual_pct/vfh", "model_rate/vfh", "topn_rate/vfh", "segmented_rate/vfh"}) {
+    EXPECT_FALSE(names.count(rate)) << rate;
+  }
+  bool recognition_table = false;
+  for (const auto& t : report->tables) {
+    if (t.id != "recognition") continue;
+    recognition_table = true;
+    ASSERT_EQ(t.rows.size(), 1u);
+    EXPECT_EQ(t.rows[0][2], "0");    // objects
+    EXPECT_EQ(t.rows[0][3], "n/a");  // rate
+  }
+  EXPECT_TRUE(recognition_table);
 
   CliOptions named;
   named.experiments = {spec};
