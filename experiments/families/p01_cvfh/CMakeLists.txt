@@ -7,6 +7,7 @@ target_sources(pb_experiments PRIVATE
   tabletop_bop.cpp
   tabletop_models.cpp
   tabletop_params.cpp
+  tabletop_pictures.cpp
   tabletop_recognition.cpp
   tabletop_rows.cpp
   tabletop_scene.cpp

@@ -21,6 +21,7 @@
 #include "datasets/core/data_root.h"
 #include "datasets/real/osd.h"
 #include "experiments/families/kit/metric_sink.h"
+#include "experiments/families/kit/overlay_picture.h"
 #include "experiments/families/kit/row_index.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/kit/trial_rows.h"
@@ -62,12 +63,14 @@ struct OsdRows {
         over_segmented(schema.Value("over_segmented", "objects", "objects split over >= 2 clusters")),
         under_segmented(schema.Value("under_segmented", "clusters", "clusters holding >= 2 objects")),
         plane_inliers(schema.Value("plane_inliers", "points", "points within plane_distance_m of the plane")),
+        picture(schema.Artifact("picture", "PNG of the scene with the clusters coloured by match (organized clouds)")),
         segmentation_plane(schema.Timing("stage.segmentation_plane", "dominant plane of the scene")),
         segmentation_cluster(schema.Timing("stage.segmentation_cluster", "Euclidean clustering of the scene")) {}
   kit::RowSchema schema;
   kit::LabelField scene_type;
   kit::ValueField objects, clusters, objects_found, clusters_matched, precision, recall, over_segmented,
       under_segmented, plane_inliers;
+  kit::LabelField picture;
   kit::TimingField segmentation_plane, segmentation_cluster;
 };
 
@@ -94,9 +97,14 @@ pcl::PointCloud<pcl::PointXYZRGB> SceneCloud(const OsdScene& scene) {
   return cloud;
 }
 
+/// Which objects a cluster found and which clusters match an object (IoU >= iou_threshold).
+struct SegmentMatches {
+  std::vector<bool> object_found, cluster_matched;
+};
+
 /// Scores `seg` against the scene's objects (the rules of the file comment) into `row`.
-void ScoreSegmentation(const OsdScene& scene, const TabletopSegmentation& seg, size_t points, const OsdParams& p,
-                       ResultRow* row) {
+SegmentMatches ScoreSegmentation(const OsdScene& scene, const TabletopSegmentation& seg, size_t points,
+                                 const OsdParams& p, ResultRow* row) {
   // Overlaps: object o (index into scene.objects) x cluster c.
   std::vector<int> object_of(points, -1);
   for (size_t o = 0; o < scene.objects.size(); ++o) {
@@ -145,6 +153,64 @@ void ScoreSegmentation(const OsdScene& scene, const TabletopSegmentation& seg, s
   f.over_segmented.Set(row, over);
   f.under_segmented.Set(row, under);
   f.plane_inliers.Set(row, seg.plane_inliers);
+  return {object_found, cluster_matched};
+}
+
+// Drawing choices (not from the paper): segments tinted at 45 % over the scene's colours, outlines 2 px.
+constexpr double kSegmentTint = 0.45;
+constexpr int kSegmentOutlinePx = 2;
+
+/// The organized scene's colours with every cluster tinted and outlined green when it matches an
+/// object, red when not, and every object no cluster found outlined yellow.
+RgbImage SegmentationPicture(const OsdScene& scene, const TabletopSegmentation& seg, const SegmentMatches& m) {
+  const auto& cloud = *scene.cloud.cloud;
+  const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
+  RgbImage picture(w, h, 3, 0);
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    picture.data[3 * i] = cloud[i].r;
+    picture.data[3 * i + 1] = cloud[i].g;
+    picture.data[3 * i + 2] = cloud[i].b;
+  }
+  MaskImage clusters(w, h, 1, 0), objects(w, h, 1, 0);  // cluster c -> c + 1, object o -> o + 1
+  for (size_t c = 0; c < seg.clusters.size(); ++c) {
+    for (int i : seg.clusters[c]) clusters.data[i] = static_cast<uint16_t>(c + 1);
+  }
+  for (size_t o = 0; o < scene.objects.size(); ++o) {
+    for (int i : scene.objects[o].indices) objects.data[i] = static_cast<uint16_t>(o + 1);
+  }
+  for (size_t c = 0; c < seg.clusters.size(); ++c) {
+    const kit::Rgb colour = m.cluster_matched[c] ? kit::kCorrectColour : kit::kWrongColour;
+    kit::TintRegion(clusters, static_cast<uint16_t>(c + 1), colour, kSegmentTint, &picture);
+    kit::OutlineRegion(clusters, static_cast<uint16_t>(c + 1), colour, kSegmentOutlinePx, &picture);
+  }
+  for (size_t o = 0; o < scene.objects.size(); ++o) {
+    if (!m.object_found[o]) {
+      kit::OutlineRegion(objects, static_cast<uint16_t>(o + 1), kit::kMissedColour, kSegmentOutlinePx, &picture);
+    }
+  }
+  return picture;
+}
+
+/// The gallery of the rows' pictures, worst first: most missed objects plus unmatched clusters.
+void AddSegmentationGallery(const kit::RowRefs& ok_rows, reports::ExperimentReport* report) {
+  const OsdRows& f = Rows();
+  reports::Gallery g{"segmentation", "Scenes with the clusters coloured by match",
+                     "worst first: most errors, i.e. objects no cluster found (objects - objects_found) plus "
+                     "clusters matching no object (clusters - clusters_matched); ties in plan order",
+                     "Green: a cluster matching an object (IoU >= threshold); red: a cluster matching none; yellow "
+                     "outline: an object no cluster found.",
+                     {}};
+  for (const ResultRow* r : ok_rows) {
+    const std::string& path = f.picture.Get(*r);
+    if (path.empty()) continue;
+    const double objects = f.objects.Get(*r).value_or(0), found = f.objects_found.Get(*r).value_or(0);
+    const double clusters = f.clusters.Get(*r).value_or(0), matched = f.clusters_matched.Get(*r).value_or(0);
+    g.items.push_back({r->trial_id + " (" + f.scene_type.Get(*r) + ")",
+                       FormatFixedC(found, 0) + " of " + FormatFixedC(objects, 0) + " objects found, " +
+                           FormatFixedC(matched, 0) + " of " + FormatFixedC(clusters, 0) + " clusters match",
+                       path, kit::ThumbnailPath(path), (objects - found) + (clusters - matched)});
+  }
+  if (!g.items.empty()) report->galleries.push_back(std::move(g));
 }
 
 /// A value every ok row holds (a programmer error, as an exception, where one does not).
@@ -170,7 +236,7 @@ class OsdSegmentation final : public PlannedExperiment {
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
 
-  std::vector<ResultRow> RunTrial(size_t index, WorkerContext&) const override {
+  std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const kit::TrialRows rows(ids_[index], {});
     ResultRow row = rows.Start(kMethod);
     const OsdSceneInfo& info = plan_.scenes[index];
@@ -197,8 +263,15 @@ class OsdSegmentation final : public PlannedExperiment {
     }
     Rows().segmentation_plane.Set(&row, seg->plane_ms);
     Rows().segmentation_cluster.Set(&row, seg->cluster_ms);
-    ScoreSegmentation(*scene, *seg, cloud.size(), params_, &row);
-    if (!scene->organized) row.message = "unorganized cloud (" + std::to_string(cloud.size()) + " x 1)";
+    const SegmentMatches matches = ScoreSegmentation(*scene, *seg, cloud.size(), params_, &row);
+    if (!scene->organized) {
+      row.message = "unorganized cloud (" + std::to_string(cloud.size()) + " x 1)";
+      return {row};
+    }
+    // Outside a run (no trial in flight) there is no picture; another failure is noted in the row.
+    auto path = kit::WritePicture(context, "segments", SegmentationPicture(*scene, *seg, matches));
+    if (path.ok()) Rows().picture.Set(&row, *path);
+    if (!path.ok() && path.status().code() != StatusCode::kUnavailable) row.message = "picture: " + path.status().message();
     return {row};
   }
 
@@ -216,6 +289,7 @@ class OsdSegmentation final : public PlannedExperiment {
     }
     OsdTotals totals;
     report->tables.push_back(SceneTable(index.Ok(kMethod), &totals));
+    AddSegmentationGallery(index.Ok(kMethod), report);
     kit::MetricSink sink(report);
     sink.Add("precision", totals.clusters ? totals.matched / totals.clusters : 0, Direction::kHigherIsBetter);
     sink.Add("recall", totals.objects ? totals.found / totals.objects : 0, Direction::kHigherIsBetter);

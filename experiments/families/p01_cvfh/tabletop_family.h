@@ -230,12 +230,32 @@ Result<double> VsdError(const PreparedModel& m, const Pose& T_est, const Pose& T
 Result<std::vector<reports::ResultRow>> RecognizeScene(const TrialPlan& trial, const TrialInputs& in,
                                                        const SceneDraw& draw, WorkerContext& context);
 
+/// One method's estimate of one scored object, as the trial's picture draws it.
+struct DrawnEstimate {
+  int k = 0;                 // the object's index in the scene
+  bool has_estimate = false; // the method returned a hypothesis for the object's cluster
+  std::string model_id;      // the best hypothesis's model
+  Pose T_cam_obj = Pose::Identity();
+  bool correct = false;      // the row's `correct` (strict score)
+};
+
+/// The trial's picture of one method (tabletop_pictures.cpp): the scene (RGB, else shaded depth) with
+/// each estimated model's silhouette at its estimated pose (the draw's intrinsics) tinted and outlined
+/// green when correct, red when not, and each object without an estimate outlined yellow; written as
+/// the artifact "<method label>.png" with its thumbnail. Returns the picture's path.
+Result<std::string> WriteRecognitionPicture(const std::string& method_label, const std::vector<DrawnEstimate>& drawn,
+                                            const SceneDraw& draw, const TrialInputs& in, WorkerContext& context);
+/// The gallery of the rows' pictures: one item per (scene, method), worst first = most objects whose
+/// `correct` is 0.
+void AddRecognitionGallery(const std::vector<reports::ResultRow>& rows, reports::ExperimentReport* report);
+
 /// Every column of the family's rows.
 struct TabletopRows {
   TabletopRows();
   kit::RowSchema schema;
   // Labels: the object, the scene, the prediction and the affordances (Sec. IV-C).
   kit::LabelField model, category, role, scene, true_pose, predicted, predicted_pose, usable, hidden, hint;
+  kit::LabelField picture;  // artifact: the scene with the method's estimates drawn (tabletop_pictures.cpp)
   // The scene and the object's view.
   kit::ValueField bin, visible_fraction_mid, scene_objects, visible_px, in_frame_fraction, in_view, scene_draws;
   // Segmentation.

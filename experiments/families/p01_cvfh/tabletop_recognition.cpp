@@ -83,6 +83,7 @@ class TabletopRecognition final : public PlannedExperiment {
     p01::TabletopReportInput in{&params_, &trials_, {}};
     for (const auto& pm : prepared_) in.categories.push_back(pm.model.category);
     PB_RETURN_IF_ERROR(p01::AggregateTabletopRows(rows, in, report));
+    p01::AddRecognitionGallery(rows, report);
     if (params_.folder) kit::AddMeshFolderReport(*params_.folder, report);
     return Status::Ok();
   }

@@ -14,6 +14,7 @@ TabletopRows::TabletopRows()
       usable(schema.Label("usable", "affordances usable in the estimated pose, comma-joined")),
       hidden(schema.Label("hidden", "pose-dependent affordances hidden in the estimated pose, comma-joined")),
       hint(schema.Label("hint", "Sec. IV-D: hidden affordance -> stable pose that makes it usable (rotation)")),
+      picture(schema.Artifact("picture", "PNG of the scene with the method's estimates drawn over it (per trial)")),
       bin(schema.Value("bin", "", "occlusion-sweep bin index of the scene")),
       visible_fraction_mid(schema.Value("visible_fraction_mid", "fraction", "middle of the scene's visibility bin")),
       scene_objects(schema.Value("scene_objects", "objects", "objects in the scene")),

@@ -238,10 +238,13 @@ Status ScoreHypotheses(const RecognitionResult& result, const ObjectTruth& t, co
   return Status::Ok();
 }
 
-/// Method `m` on object `t`'s cluster (`sample`, none when the object was not segmented).
+/// Method `m` on object `t`'s cluster (`sample`, none when the object was not segmented); the estimate
+/// goes into `drawn` for the trial's picture.
 Result<ResultRow> RecognizeObject(size_t m, const ObjectTruth& t, const Sample* sample, const TrialInputs& in,
-                                  const Segmented& s, const SceneDraw& draw, WorkerContext& context, ResultRow row) {
+                                  const Segmented& s, const SceneDraw& draw, WorkerContext& context, ResultRow row,
+                                  DrawnEstimate* drawn) {
   const TabletopRows& f = Rows();
+  drawn->k = t.k;
   if (sample == nullptr) {
     SetNotRecognised("(not segmented)", &row);
     return row;
@@ -259,7 +262,30 @@ Result<ResultRow> RecognizeObject(size_t m, const ObjectTruth& t, const Sample* 
     return row;
   }
   PB_RETURN_IF_ERROR(ScoreHypotheses(result, t, in, s, draw, context, &row));
+  drawn->has_estimate = true;
+  drawn->model_id = result.hypotheses.front().model_id;
+  drawn->T_cam_obj = result.hypotheses.front().T_cam_obj;
+  drawn->correct = f.correct.Get(row) == 1.0;
   return row;
+}
+
+/// Each method's picture of the trial into its rows' `picture` column (out[i] of method i % methods).
+/// Outside a run (no trial in flight) there is no picture; another failure is noted in the rows.
+void AddPictures(const std::vector<std::vector<DrawnEstimate>>& drawn, const SceneDraw& draw, const TrialInputs& in,
+                 WorkerContext& context, std::vector<ResultRow>* out) {
+  const size_t n_methods = in.params->methods.size();
+  for (size_t m = 0; m < n_methods; ++m) {
+    auto path = WriteRecognitionPicture(in.params->methods[m].label, drawn[m], draw, in, context);
+    if (!path.ok() && path.status().code() == StatusCode::kUnavailable) continue;
+    for (size_t i = m; i < out->size(); i += n_methods) {
+      ResultRow& row = (*out)[i];
+      if (path.ok()) {
+        Rows().picture.Set(&row, *path);
+      } else {
+        row.message += (row.message.empty() ? "" : "; ") + ("picture: " + path.status().message());
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -278,6 +304,7 @@ Result<std::vector<ResultRow>> RecognizeScene(const TrialPlan& trial, const Tria
   const Pose T_world_cam = draw.scene.T_world_cams[0];
   const Eigen::Vector3d up_true = T_world_cam.rotation().transpose() * Eigen::Vector3d::UnitZ();
   std::vector<ResultRow> out;
+  std::vector<std::vector<DrawnEstimate>> drawn(p.methods.size());
   // The occlusion sweep scores only its target (object 0); other modes score every object.
   const int n_scored = trial.bin >= 0 ? 1 : n_obj;
   for (int k = 0; k < n_scored; ++k) {
@@ -298,11 +325,13 @@ Result<std::vector<ResultRow>> RecognizeScene(const TrialPlan& trial, const Tria
                               {f.scene.key(), trial.id}});
     for (size_t m = 0; m < p.methods.size(); ++m) {
       ResultRow row = StartObjectRow(rows, p.methods[m].label, trial, in, draw, s, t);
-      PB_ASSIGN_OR_RETURN(ResultRow scored,
-                          RecognizeObject(m, t, sample ? &*sample : nullptr, in, s, draw, context, std::move(row)));
+      drawn[m].emplace_back();
+      PB_ASSIGN_OR_RETURN(ResultRow scored, RecognizeObject(m, t, sample ? &*sample : nullptr, in, s, draw, context,
+                                                            std::move(row), &drawn[m].back()));
       out.push_back(std::move(scored));
     }
   }
+  AddPictures(drawn, draw, in, context, &out);
   return out;
 }
 
