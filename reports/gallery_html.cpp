@@ -19,7 +19,7 @@ namespace {
 
 std::string Thumbnail(const GalleryItem& item) {
   std::string b = "<figure class=\"thumb\"><a href=\"" + H(item.picture) + "\"><img alt=\"" + H(item.title) +
-                  "\" src=\"" + H(item.thumbnail) + "\" loading=\"lazy\"></a><figcaption><b>" + H(item.title) +
+                  "\" src=\"" + H(item.thumbnail) + "\"></a><figcaption><b>" + H(item.title) +
                   "</b>";
   if (!item.caption.empty()) b += "<br>" + H(item.caption);
   return b + "</figcaption></figure>\n";

@@ -1,15 +1,19 @@
 // The p01 OSD segmentation family on a folder laid out like the published mOSD (README.md, learn/,
 // test/), written by the test: `split` selects learn, test or both; scene types come from the README;
-// the unorganized test scene is segmented as it is.
+// the unorganized test scene is segmented as it is; the organized scene's picture colours its clusters
+// by match.
 #include "experiments/families/p01_cvfh/osd_segmentation.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <opencv2/imgcodecs.hpp>
 
 #include "datasets/core/atomic_file.h"
+#include "experiments/families/kit/overlay_picture.h"
 #include "experiments/runner/runner.h"
 #include "reports/report_writer.h"
 #include "tests/datasets/real/synthetic_osd.h"
@@ -75,6 +79,29 @@ TEST_F(OsdSegmentationTest, SplitTestReadsTheTestScenesWithReadmeTypes) {
   for (const auto& m : report->metrics) metrics[m.name] = m.value;
   EXPECT_EQ(metrics.at("scenes_scored"), 2);
   EXPECT_EQ(metrics.at("recall/stacked_boxes"), 1.0);
+  // The organized scene's picture: both clusters match (precision 1), so their outlines are green and
+  // nothing is red or yellow; the unorganized scene has no image grid and no picture.
+  const fs::path exp = dir_ / "out" / "tiny_osd";
+  ASSERT_TRUE(report->rows[0].labels.count("picture"));
+  const cv::Mat picture = cv::imread((exp / report->rows[0].labels.at("picture")).string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(picture.empty());
+  std::map<std::string, int> colours;
+  for (int v = 0; v < picture.rows; ++v) {
+    for (int u = 0; u < picture.cols; ++u) {
+      const cv::Vec3b p = picture.at<cv::Vec3b>(v, u);
+      const kit::Rgb c{p[2], p[1], p[0]};
+      colours["green"] += c == kit::kCorrectColour;
+      colours["red"] += c == kit::kWrongColour;
+      colours["yellow"] += c == kit::kMissedColour;
+    }
+  }
+  EXPECT_GT(colours["green"], 100);
+  EXPECT_EQ(colours["red"], 0);
+  EXPECT_EQ(colours["yellow"], 0);
+  EXPECT_FALSE(report->rows[1].labels.count("picture") && !report->rows[1].labels.at("picture").empty());
+  std::ifstream html(exp / "report.html");
+  const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("<a href=\"" + report->rows[0].labels.at("picture") + "\"><img"), std::string::npos);
 }
 
 TEST_F(OsdSegmentationTest, SplitAllReadsBothAndScenesNameTheirSplit) {
