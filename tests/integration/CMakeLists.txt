@@ -35,6 +35,9 @@ pb_integration_test(adversarial_inputs adversarial_inputs_test.sh 300)
 pb_integration_test(cache_cli cache_cli_test.sh 300)
 # Four quick runs of p14 ground truth / p01 occlusion sweep, whose PCL calls print (about 10 s).
 pb_integration_test(library_console library_console_test.sh 300)
+# Quick runs of p01 Table I (claims, gallery), p01 mOSD (no claims) and p15 Table II, each report and
+# their index opened in headless Chromium (about 30 s).
+pb_integration_test(real_report_browser real_report_browser_test.sh 300 PROCESSORS 2)
 
 # Every experiment file, run through the real CLI in its `quick:` configuration (the same code paths
 # as the full run, small sizes): a file that no longer parses, a failing row or a report that cannot

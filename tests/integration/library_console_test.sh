@@ -3,7 +3,8 @@
 # ground-truth experiment (PCL's bundled Poisson code printf()s "Vertex pair not in list" to stdout)
 # and p01's occlusion sweep (OUR-CVFH's PCL_WARN "Both axes are equally easy/difficult to
 # disambiguate" on stderr). Without --verbose neither line reaches the run's stdout or stderr, and
-# each is in a trial's artifacts/<trial>/log.txt; with --verbose the line is on the terminal again.
+# each is in a trial's artifacts/<trial>/log.txt, which report.html links; with --verbose the line is
+# on the terminal again.
 # Usage: library_console_test.sh PERCEPTBENCH_BINARY SOURCE_ROOT
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -24,6 +25,11 @@ check_quiet() {
   local logs
   logs=$(grep -lF "$line" "$out/$id"/artifacts/*/log.txt 2>/dev/null | wc -l)
   [ "$logs" -ge 1 ] || fail "$name: no artifacts/*/log.txt holds '$line'"
+  # report.html links every trial log there is.
+  local links files
+  links=$(grep -o 'href="artifacts/[^"]*/log.txt"' "$out/$id/report.html" | sort -u | wc -l)
+  files=$(ls "$out/$id"/artifacts/*/log.txt | wc -l)
+  [ "$links" -eq "$files" ] || fail "$name: report.html links $links of the $files trial logs"
   echo "$name: '$line' in $logs trial log(s), not on the terminal"
 }
 

@@ -2,13 +2,16 @@
 // Opens generated perceptbench pages in headless Chromium (Debian `chromium`) through playwright-core
 // and fails when a page logs a console error, throws, tries the network, or leaves a chart container
 // (<div data-chart>) without a rendered <svg> or <canvas>. A report.html or index.html must also state
-// the run size in a banner (.size-banner[data-size]), show a verdict for every claim (report: a Claims
-// table with a "verdict" column; index: a "claims" column of verdict badges), grey and label every
+// the run size in a banner (.size-banner[data-size]), show a verdict for every claim (index: a "claims"
+// column of verdict badges; report: where its summary.json beside it lists claims, a Claims table with a
+// "verdict" column holding one verdict per claim, and no Claims table where it lists none; without a
+// summary.json, a Claims table on the page must have the column), grey and label every
 // published-vs-ours row of a quick run, and print no number with more than four significant digits
 // outside the raw records (<code>, <pre>, .raw: provenance, hashes, ids). A report with metrics shows
 // them as method x metric tables (table.metric-grid, or table.metric-list for names without a method);
 // a report with a head-to-head section (#head-to-head; required for a page under a folder named
 // *head_to_head*) has a paired-tests table whose "p" and "p (Holm)" columns hold numbers in [0, 1].
+// Images (a gallery's thumbnails) may load from the page's own folder and must load.
 //
 // Usage: node check_report_in_browser.js [--assets DIR] [--chromium PATH] PAGE.html...
 //   --assets    folder holding node_modules/playwright-core (default: reports/assets of this checkout)
@@ -45,9 +48,11 @@ async function checkPage(context, file) {
   page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
   // The page must be self-contained: any request other than the page itself is a failure.
   const url = pathToFileURL(path.resolve(file)).href;
+  const folder = url.slice(0, url.lastIndexOf('/') + 1);
   await page.route('**/*', (route) => {
     const u = route.request().url();
     if (u === url) return route.continue();
+    if (route.request().resourceType() === 'image' && u.startsWith(folder)) return route.continue();
     problems.push(`network request: ${u}`);
     return route.abort();
   });
@@ -66,11 +71,14 @@ async function checkPage(context, file) {
       return { id: el.id, kind: el.getAttribute('data-chart'), tag: g ? g.tagName.toLowerCase() : null,
                width: box.width, height: box.height, marks };
     });
-    return { state: document.body.getAttribute('data-charts'), charts };
+    const brokenImages = Array.from(document.images).filter((img) => !(img.complete && img.naturalWidth > 0))
+                             .map((img) => img.getAttribute('src'));
+    return { state: document.body.getAttribute('data-charts'), charts, brokenImages };
   });
+  for (const src of result.brokenImages) problems.push(`image ${src} did not load`);
   const base = path.basename(file);
   if (base === 'report.html' || base === 'index.html') {
-    for (const msg of await checkForPeople(page, base === 'index.html')) problems.push(msg);
+    for (const msg of await checkForPeople(page, base === 'index.html', claimsOf(file))) problems.push(msg);
   }
   if (base === 'report.html') {
     const wantHeadToHead = path.basename(path.dirname(path.resolve(file))).includes('head_to_head');
@@ -99,8 +107,17 @@ function significantDigits(text) {
   return digits.length;
 }
 
+// How many claims the report's summary.json (beside report.html) lists; null without a summary.json.
+function claimsOf(file) {
+  const summary = path.join(path.dirname(path.resolve(file)), 'summary.json');
+  if (path.basename(file) !== 'report.html' || !fs.existsSync(summary)) return null;
+  const claims = JSON.parse(fs.readFileSync(summary, 'utf8')).claims;
+  return Array.isArray(claims) ? claims.length : 0;
+}
+
 // The size banner, the verdicts, quick runs' greyed rows and numbers for people (see the header).
-async function checkForPeople(page, isIndex) {
+// expectedClaims: the report's claims per its summary.json, null when unknown (see the header).
+async function checkForPeople(page, isIndex, expectedClaims) {
   const found = await page.evaluate((isIndex) => {
     const skip = 'script, style, code, pre, .raw';
     const numbers = [];
@@ -115,12 +132,14 @@ async function checkForPeople(page, isIndex) {
     const size = banner ? banner.getAttribute('data-size') : null;
     let verdicts = [];
     let verdictColumn = false;
+    let claimsTable = false;
     if (isIndex) {
       verdictColumn = Array.from(document.querySelectorAll('table.dashboard th'))
                           .some((th) => th.textContent.startsWith('claims'));
       verdicts = Array.from(document.querySelectorAll('[data-verdict]')).map((e) => e.textContent);
     } else {
       const table = document.querySelector('table.claims');
+      claimsTable = table !== null;
       if (table) {
         const heads = Array.from(table.querySelectorAll('th')).map((th) => th.textContent);
         const col = heads.indexOf('verdict');
@@ -132,11 +151,22 @@ async function checkForPeople(page, isIndex) {
     const ungreyed = published.filter((tr) => !tr.classList.contains('smoke') ||
                                               !tr.textContent.includes('smoke configuration, not comparable')).length;
     const smokeRows = document.querySelectorAll('tr.smoke').length;
-    return { numbers, size, verdictColumn, verdicts, published: published.length, ungreyed, smokeRows };
+    return { numbers, size, verdictColumn, claimsTable, verdicts, published: published.length, ungreyed, smokeRows };
   }, isIndex);
   const problems = [];
   if (!found.size) problems.push('no size banner (.size-banner[data-size])');
-  if (!found.verdictColumn) problems.push('no verdict column');
+  if (isIndex) {
+    if (!found.verdictColumn) problems.push('no verdict column');
+  } else if (expectedClaims === null) {
+    if (found.claimsTable && !found.verdictColumn) problems.push('a Claims table without a verdict column');
+  } else if (expectedClaims > 0) {
+    if (!found.verdictColumn) problems.push(`no verdict column for the ${expectedClaims} claim(s) of summary.json`);
+    else if (found.verdicts.length !== expectedClaims) {
+      problems.push(`${found.verdicts.length} verdict(s) for the ${expectedClaims} claim(s) of summary.json`);
+    }
+  } else if (found.claimsTable) {
+    problems.push('a Claims table, but summary.json lists no claims');
+  }
   for (const v of found.verdicts) {
     if (!['confirmed', 'refuted', 'inconclusive'].includes(v)) problems.push(`verdict "${v}" is not one of confirmed/refuted/inconclusive`);
   }
