@@ -20,6 +20,7 @@ add_library(pb_experiments STATIC
   runner/report_output.cpp
   runner/run_manifest.cpp
   runner/runner.cpp
+  runner/sequence_command.cpp
   runner/task_family.cpp
   runner/thread_budget.cpp
   runner/trial_store.cpp
@@ -45,6 +46,7 @@ add_library(pb_experiments STATIC
 target_link_libraries(pb_experiments PUBLIC pb_options pb_datasets pb_renderers pb_methods pb_reports pb_evaluators
   yaml-cpp nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads)
 target_link_libraries(pb_experiments PRIVATE TBB::tbb)  # runner/thread_budget.cpp: tbb::global_control
+target_link_libraries(pb_experiments PRIVATE pb_sequences)  # runner/sequence_command.cpp
 pb_pcl_precompiled_headers(pb_experiments)
 
 # One sub-folder per paper's families (experiments/families/<pNN_name>/CMakeLists.txt adds its sources

@@ -47,6 +47,10 @@ struct CliOptions {
   double render_radius_m = 1.0;
   std::string render_units;  // --mesh file units: m, cm, mm or in ("" = metres unless --scale)
   double render_scale = 0;   // --mesh metres per file unit (0 = not given)
+  // sequence (experiments/runner/sequence_command.cpp)
+  std::string sequence_building, sequence_route, sequence_trajectory, sequence_out = "sequence_out";
+  std::string sequence_seed = "0", sequence_noise = "kinect";
+  int sequence_frames = 0, sequence_floor = 0, sequence_width = 640, sequence_height = 480;
 };
 
 /// SIGINT/SIGTERM for long commands: the first signal sets *stop (work stops after the trials or views
@@ -61,6 +65,7 @@ int CommandMerge(const CliOptions& o);
 int CommandCompare(const CliOptions& o);
 int CommandRender(const CliOptions& o);
 int CommandCache(const CliOptions& o);  // experiments/runner/cache_command.cpp
+int CommandSequence(const CliOptions& o);  // experiments/runner/sequence_command.cpp
 
 /// The render cache's size cap of a run in bytes (0 = unlimited): `flag` (--cache-max-size), else
 /// PERCEPTBENCH_CACHE_MAX, else kDefaultCacheMaxBytes. "unlimited" is accepted; InvalidInput naming the

@@ -90,6 +90,18 @@ int main(int argc, char** argv) {
   render->add_option("--noise", o.render_noise, "none | kinect (default none)");
   render->add_option("--out", o.render_out, "output folder (default render_out)");
 
+  auto* sequence = app.add_subcommand("sequence", "Render an RGB-D tour of a procedural building into a TUM RGB-D folder");
+  sequence->add_option("--building", o.sequence_building, "BuildingParams as YAML or JSON (datasets/worlds/building_params.h)")->required();
+  sequence->add_option("--seed", o.sequence_seed, "building, route and noise seed (default 0)");
+  sequence->add_option("--route", o.sequence_route, "RouteParams as YAML or JSON (speed, rate, sensor height and pitch, ...)");
+  sequence->add_option("--trajectory", o.sequence_trajectory, "render along this TUM trajectory (T_world_camera) instead of the floor tour");
+  sequence->add_option("--floor", o.sequence_floor, "the floor to tour (default 0)");
+  sequence->add_option("--frames", o.sequence_frames, "at most this many frames (default 0: the whole route)");
+  sequence->add_option("--width", o.sequence_width, "pixels (default 640)");
+  sequence->add_option("--height", o.sequence_height, "pixels (default 480)");
+  sequence->add_option("--noise", o.sequence_noise, "kinect (default) | none");
+  sequence->add_option("--out", o.sequence_out, "the TUM folder to write (default sequence_out)");
+
   auto* cache = app.add_subcommand("cache", "Inspect or shrink a render cache");
   cache->require_subcommand(1);
   auto* cache_stats = cache->add_subcommand("stats", "Entries, size by kind, oldest/newest access, recorded hits and misses");
@@ -112,6 +124,7 @@ int main(int argc, char** argv) {
   if (merge->parsed()) return ex::CommandMerge(o);
   if (compare->parsed()) return ex::CommandCompare(o);
   if (render->parsed()) return ex::CommandRender(o);
+  if (sequence->parsed()) return ex::CommandSequence(o);
   if (cache->parsed()) {
     o.cache_action = cache_stats->parsed() ? "stats" : "prune";
     return ex::CommandCache(o);
