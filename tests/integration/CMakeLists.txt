@@ -35,6 +35,8 @@ pb_integration_test(adversarial_inputs adversarial_inputs_test.sh 300)
 pb_integration_test(cache_cli cache_cli_test.sh 300)
 # Four quick runs of p14 ground truth / p01 occlusion sweep, whose PCL calls print (about 10 s).
 pb_integration_test(library_console library_console_test.sh 300)
+# `perceptbench sequence`: a 12-frame 80 x 60 tour as a TUM folder, and six bad inputs (a few seconds).
+pb_integration_test(sequence_cli sequence_cli_test.sh 300)
 
 # Every experiment file, run through the real CLI in its `quick:` configuration (the same code paths
 # as the full run, small sizes): a file that no longer parses, a failing row or a report that cannot
