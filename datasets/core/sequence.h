@@ -48,7 +48,9 @@ class FrameSource {
   /// the wrong bit depth): the message names the file; the caller records a failed row and goes on.
   virtual Result<SequenceFrame> Frame(size_t i) = 0;
   /// T_world_camera at every frame's timestamp (index-aligned with the frames), for evaluation only;
-  /// empty when the sequence has no ground truth.
+  /// empty when the sequence has no ground truth. A source whose ground truth does not cover every
+  /// frame (a TUM folder whose groundtruth.txt starts after the first image) holds the covered frames
+  /// only, at their timestamps: match by timestamp then (evaluators' AssociateByTimestamp).
   virtual const Trajectory& GroundTruth() const = 0;
 };
 

@@ -3,16 +3,23 @@
 // building (BuildingParams{}, seed 7: furnished, 6 x 3 cells), its room tour at the default route
 // params; 600 consecutive poses (20 s at 30 Hz) cycled, so the 4-frame window never serves a frame.
 // No render cache: every frame is drawn, read back and (with noise) passed through the Kinect model.
+// Beside it: the Kinect model alone on one view, and frames served by a warm render cache.
 // Run on an idle machine with one llvmpipe thread:
 //   LP_NUM_THREADS=0 build/tests/bench/datasets/sequence_bench
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 
+#include "datasets/cache/content_cache.h"
+#include "datasets/core/rng.h"
 #include "datasets/sequences/rendered_sequence.h"
 #include "datasets/worlds/building_export.h"
 #include "datasets/worlds/routes.h"
+#include "renderers/osmesa/osmesa_renderer.h"
 
 namespace perceptbench {
 namespace {
@@ -65,6 +72,67 @@ BENCHMARK(BM_RenderedSequenceFrames)
     ->Args({640, 480, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The Kinect model alone on one clean 640 x 480 (or 320 x 240) view of the tour (with normals), to
+// separate its share of a noisy frame from the render's. Args: width, height.
+void BM_KinectNoiseOnTourView(benchmark::State& state) {
+  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+  RenderedSequenceParams p;
+  p.intrinsics = CameraIntrinsics::KinectV1(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  p.kinect_noise = false;
+  auto renderer = CreateOsmesaRenderer();
+  if (!renderer.ok()) {
+    state.SkipWithError(renderer.status().message().c_str());
+    return;
+  }
+  const MeshHandle mesh = (*renderer)->Upload(worlds::BuildingMesh(*TourInput().building)).value();
+  RenderOptions options;
+  options.mask = false;
+  options.normals = true;
+  const RenderedView clean = (*renderer)->Render(p.intrinsics, TourInput().T_world_camera[0].pose(),
+                                                 {RenderItem{mesh, Pose::Identity(), 1}}, options).value();
+  uint64_t i = 0;
+  for (auto _ : state) {
+    auto noisy = ApplyKinectNoise(clean, p.kinect, StreamSeed(1, "bench", std::to_string(i++)));
+    benchmark::DoNotOptimize(noisy->depth.data.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_KinectNoiseOnTourView)->ArgNames({"width", "height"})->Args({320, 240})->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Frames served by a warm render cache (30 poses, filled before timing; the window holds 4): the
+// cache read, verification and zstd decode of a 640 x 480 noisy frame.
+void BM_RenderedSequenceFramesWarmCache(benchmark::State& state) {
+  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("pb_sequence_bench_cache_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  RenderedSequenceInput in = TourInput();
+  in.T_world_camera.resize(30);
+  RenderedSequenceParams p;
+  {
+    ContentCache cache(dir.string());
+    auto sequence = RenderedSequence::Create(in, p, nullptr, &cache);
+    for (size_t i = 0; sequence.ok() && i < (*sequence)->size(); ++i) (void)(*sequence)->Frame(i);
+    ContentCache reader(dir.string());
+    auto warm = RenderedSequence::Create(in, p, nullptr, &reader);
+    if (!warm.ok()) {
+      state.SkipWithError(warm.status().message().c_str());
+      return;
+    }
+    size_t i = 0;
+    for (auto _ : state) {
+      auto frame = (*warm)->Frame(i);
+      benchmark::DoNotOptimize(frame->depth.data.data());
+      i = (i + 1) % (*warm)->size();
+    }
+    state.counters["cache_hits"] = static_cast<double>((*warm)->cache_hits());
+  }
+  state.SetItemsProcessed(state.iterations());
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_RenderedSequenceFramesWarmCache)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace perceptbench
