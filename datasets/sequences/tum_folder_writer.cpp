@@ -100,7 +100,8 @@ Status WriteTumFolder(FrameSource& source, const std::string& dir_text, const Tu
   constexpr double kUnitsPerM = 5000.0;  // the benchmark's depth factor
   if (dir_text.empty()) return InvalidInput("TUM folder: empty output path");
   if (source.size() == 0) return InvalidInput(source.Name() + ": no frames to write");
-  const fs::path dir = fs::absolute(dir_text).lexically_normal();
+  fs::path dir = fs::absolute(dir_text).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();  // "out/" names the folder "out"
   PB_RETURN_IF_ERROR(CheckReplaceable(dir));
   std::error_code ec;
   fs::create_directories(dir.parent_path(), ec);

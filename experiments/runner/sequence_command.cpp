@@ -88,7 +88,8 @@ Status Sequence(const CliOptions& o, bool* interrupted) {
   in.mount = {route.sensor_height_m, route.sensor_pitch_deg};
   in.seed = seed;
   in.trial_id = "sequence";
-  in.name = std::filesystem::path(o.sequence_out).filename().string();
+  const std::filesystem::path out = std::filesystem::absolute(o.sequence_out).lexically_normal();
+  in.name = (out.filename().empty() ? out.parent_path() : out).filename().string();
   RenderedSequenceParams params;
   params.intrinsics = CameraIntrinsics::KinectV1(o.sequence_width, o.sequence_height);
   params.kinect_noise = o.sequence_noise == "kinect";

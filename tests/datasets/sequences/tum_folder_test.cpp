@@ -8,9 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 
-#include "datasets/core/atomic_file.h"
 #include "datasets/sequences/tum_files_internal.h"
 #include "tests/support/test_support.h"
 
@@ -242,7 +242,8 @@ TEST(TumFolderTest, WriterLeavesNothingBehindOnAFailedFrameAndKeepsForeignFolder
   ASSERT_FALSE(foreign.ok());
   EXPECT_TRUE(fs::exists(parent / "mine" / "notes.txt"));
   ASSERT_TRUE(WriteTumFolder(good, (parent / "tum").string()).ok());
-  ASSERT_TRUE(WriteTumFolder(good, (parent / "tum").string()).ok()) << "a TUM folder is replaced";
+  ASSERT_TRUE(WriteTumFolder(good, (parent / "tum").string() + "/").ok()) << "a TUM folder is replaced";
+  EXPECT_EQ(std::distance(fs::directory_iterator(parent), fs::directory_iterator()), 2) << "mine and tum only";
   EXPECT_EQ(TumFolderSource::Open((parent / "tum").string()).value()->size(), 1u);
 }
 
