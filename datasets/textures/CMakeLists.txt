@@ -3,5 +3,6 @@
 target_sources(pb_datasets PRIVATE
   label_artwork.cpp
   product_texture.cpp
+  surface_textures.cpp
 )
 target_link_libraries(pb_datasets PRIVATE opencv_core opencv_imgproc)

@@ -12,5 +12,6 @@ add_library(pb_worlds STATIC
   path_planner.cpp
   routes.cpp
   structure.cpp
+  surface_textures.cpp
 )
 target_link_libraries(pb_worlds PUBLIC pb_scenes pb_trajectories PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

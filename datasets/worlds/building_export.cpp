@@ -97,8 +97,8 @@ Mesh StructureMesh(const Building& b, bool planes_only) {
   return mesh;
 }
 
-Mesh BuildingMesh(const Building& b) {
-  Mesh mesh = StructureMesh(b, /*planes_only=*/false);
+Mesh ObjectsMesh(const Building& b) {
+  Mesh mesh;
   for (const WorldObject& o : b.objects) {
     Mesh part = *b.models.at(o.model_id).mesh;
     const Eigen::Matrix3f R = o.T_world_obj.linear().cast<float>();
@@ -109,6 +109,13 @@ Mesh BuildingMesh(const Building& b) {
     if (part.colors.empty()) part.colors.assign(part.vertices.size(), Eigen::Vector3f(0.7f, 0.7f, 0.7f));
     mesh.Append(part);
   }
+  return mesh;
+}
+
+Mesh BuildingMesh(const Building& b) {
+  Mesh mesh = StructureMesh(b, /*planes_only=*/false);
+  const Mesh objects = ObjectsMesh(b);
+  if (!objects.vertices.empty()) mesh.Append(objects);
   return mesh;
 }
 

@@ -15,7 +15,9 @@ namespace perceptbench::worlds {
 /// The structure's quads as triangles (two per quad, flat normals, a colour per label); with
 /// `planes_only` without the stairs. World frame, metres.
 Mesh StructureMesh(const Building& building, bool planes_only);
-/// The structure with stairs plus every object's mesh posed in the world.
+/// Every object's mesh posed in the world (vertex colours; light grey where a model has none).
+Mesh ObjectsMesh(const Building& building);
+/// The structure with stairs plus ObjectsMesh.
 Mesh BuildingMesh(const Building& building);
 
 /// The description: generator, seed, params, floors (z, occupancy file), rooms (id, name, floor, type,

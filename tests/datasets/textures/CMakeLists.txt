@@ -2,4 +2,5 @@
 target_sources(datasets_test PRIVATE
   label_artwork_test.cpp
   product_texture_test.cpp
+  surface_textures_test.cpp
 )
