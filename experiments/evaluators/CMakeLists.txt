@@ -7,12 +7,15 @@ add_library(pb_evaluators STATIC
   detection_metrics.cpp
   geometry_metrics.cpp
   keypoint_metrics.cpp
+  localization_metrics.cpp
   nearest_neighbor.cpp
   paired_tests.cpp
+  place_recognition_metrics.cpp
   pose_metrics.cpp
   pose_recall.cpp
   proportion_intervals.cpp
   retrieval_metrics.cpp
+  search_metrics.cpp
   surface_metrics.cpp
   timing_stats.cpp
   trajectory_metrics.cpp

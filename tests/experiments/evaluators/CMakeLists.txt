@@ -4,11 +4,14 @@ add_executable(evaluators_test
   detection_metrics_test.cpp
   geometry_metrics_test.cpp
   keypoint_metrics_test.cpp
+  localization_metrics_test.cpp
   nearest_neighbor_test.cpp
   paired_tests_test.cpp
+  place_recognition_metrics_test.cpp
   pose_metrics_test.cpp
   pose_recall_test.cpp
   retrieval_metrics_test.cpp
+  search_metrics_test.cpp
   surface_metrics_test.cpp
   timing_stats_test.cpp
   trajectory_metrics_test.cpp
