@@ -5,11 +5,13 @@ add_library(pb_worlds STATIC
   building.cpp
   building_export.cpp
   building_params.cpp
+  building_params_io.cpp
   furnish.cpp
   layout.cpp
   map_server_reader.cpp
   occupancy_grid.cpp
   path_planner.cpp
+  route_lighting.cpp
   routes.cpp
   structure.cpp
   surface_textures.cpp

@@ -57,6 +57,10 @@ Status ValidateStairs(const BuildingParams& p) {
   const double band_depth = (p.cells_y / 2) * p.cell_size_m;
   const double run = band_depth - p.stair_landing_m - p.wall_thickness_m;
   const int steps = static_cast<int>(std::ceil(p.floor_height_m / p.stair_max_riser_m - 1e-9));
+  if (!(run > 0.0)) {
+    return FieldError("stair_landing_m", "leaves no run for the flight in the " + FormatNumber(band_depth) +
+                                             " m deep stairwell (cells_y / 2 * cell_size_m)");
+  }
   if (!(run / steps >= p.stair_min_tread_m)) {
     return FieldError("cell_size_m", "the stairwell (" + FormatNumber(band_depth) + " m deep) leaves a tread of " +
                                          FormatNumber(run / steps) + " m for " + std::to_string(steps) +

@@ -126,4 +126,11 @@ struct BuildingParams {
   }
 };
 
+/// Building params from YAML or JSON text (a mapping; missing keys keep their defaults), validated.
+/// Errors (InvalidInput) start with `source` and name the key: "<source>: cells_y: must be in ...",
+/// "<source>: cell_size: unknown key", or the YAML line: "<source>:<line>: ...". A CLI exits 2 on them.
+Result<BuildingParams> ParseBuildingParams(const std::string& text, const std::string& source);
+/// ParseBuildingParams of the file at `path` (source = path); IoError when it cannot be read.
+Result<BuildingParams> ReadBuildingParams(const std::string& path);
+
 }  // namespace perceptbench::worlds

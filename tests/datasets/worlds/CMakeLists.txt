@@ -6,7 +6,9 @@ add_executable(worlds_test
   laser_scan_grid_test.cpp
   occupancy_grid_test.cpp
   routes_test.cpp
+  building_params_io_test.cpp
   building_textures_test.cpp
+  route_revisits_test.cpp
 )
 target_link_libraries(worlds_test PRIVATE pb_worlds pb_renderers nlohmann_json::nlohmann_json yaml-cpp GTest::gtest_main)
 gtest_discover_tests(worlds_test DISCOVERY_TIMEOUT 120)
