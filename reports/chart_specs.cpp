@@ -1,6 +1,7 @@
 // Vega-Lite specs of the typed figures of the result model (html_parts.h).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "reports/html_parts.h"
 
@@ -162,6 +163,55 @@ std::map<std::string, json> ComparisonSpecs(const std::vector<Comparison>& compa
                        {{"field", "value"}, {"type", "quantitative"}}}}}}};
   }
   return specs;
+}
+
+json TrajectoryPlotSpec(const TrajectoryPlotFigure& f) {
+  // Points carry their index within the series ("i"), so lines follow the path's order.
+  json plan = json::array(), paths = json::array();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lo_x = kInf, lo_y = kInf, hi_x = -kInf, hi_y = -kInf;
+  auto add = [&](const std::vector<LineSeries>& list, bool close, json* out) {
+    for (size_t s = 0; s < list.size(); ++s) {
+      const LineSeries& series = list[s];
+      const size_t n = series.x.size() + (close && !series.x.empty() ? 1 : 0);
+      for (size_t i = 0; i < n; ++i) {
+        const size_t k = i % series.x.size();
+        if (!std::isfinite(series.x[k]) || !std::isfinite(series.y[k])) continue;
+        lo_x = std::min(lo_x, series.x[k]), hi_x = std::max(hi_x, series.x[k]);
+        lo_y = std::min(lo_y, series.y[k]), hi_y = std::max(hi_y, series.y[k]);
+        out->push_back({{"series", series.name}, {"outline", static_cast<int>(s)}, {"i", static_cast<int>(i)},
+                        {"x", series.x[k]}, {"y", series.y[k]}});
+      }
+    }
+  };
+  add(f.floor_plan, true, &plan);
+  add(f.paths, false, &paths);
+  // Equal scales: the longer side 560 px, the other in proportion (at least 120 px).
+  if (!(lo_x <= hi_x)) lo_x = lo_y = 0.0, hi_x = hi_y = 1.0;  // nothing to draw
+  const double size_x = hi_x - lo_x, size_y = hi_y - lo_y;
+  const double px_per_m = 560.0 / std::max({size_x, size_y, 1e-9});
+  const int width = std::max(120, static_cast<int>(std::lround(size_x * px_per_m)));
+  const int height = std::max(120, static_cast<int>(std::lround(size_y * px_per_m)));
+  const json domain_x = json::array({lo_x, hi_x}), domain_y = json::array({lo_y, hi_y});
+  const json x = {{"field", "x"}, {"type", "quantitative"}, {"title", "x (m)"}, {"scale", {{"domain", domain_x}, {"nice", false}}}};
+  const json y = {{"field", "y"}, {"type", "quantitative"}, {"title", "y (m)"}, {"scale", {{"domain", domain_y}, {"nice", false}}}};
+  const json order = {{"field", "i"}, {"type", "quantitative"}};
+  json layers = json::array();
+  layers.push_back({{"data", {{"values", plan}}},
+                    {"mark", {{"type", "line"}, {"color", "#999"}, {"strokeWidth", 1}}},
+                    {"encoding", {{"x", x}, {"y", y}, {"order", order}, {"detail", {{"field", "outline"}, {"type", "nominal"}}}}}});
+  layers.push_back({{"data", {{"values", paths}}},
+                    {"mark", {{"type", "line"}, {"strokeWidth", 2}}},
+                    {"encoding",
+                     {{"x", x},
+                      {"y", y},
+                      {"order", order},
+                      {"color", {{"field", "series"}, {"type", "nominal"}, {"title", "Path"}}},
+                      {"tooltip",
+                       {{{"field", "series"}, {"type", "nominal"}},
+                        {{"field", "x"}, {"type", "quantitative"}, {"format", ".2f"}},
+                        {{"field", "y"}, {"type", "quantitative"}, {"format", ".2f"}}}}}}});
+  return {{"width", width}, {"height", height}, {"layer", layers}};
 }
 
 }  // namespace perceptbench::reports::html

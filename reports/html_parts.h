@@ -60,6 +60,7 @@ class ChartSet {
 nlohmann::json ConfusionSpec(const ConfusionMatrixFigure& f);
 nlohmann::json LineSpec(const LineChartFigure& f);
 nlohmann::json BarSpec(const BarChartFigure& f);
+nlohmann::json TrajectoryPlotSpec(const TrajectoryPlotFigure& f);
 /// Published vs ours as a dot plot, one spec per unit (mixed units would share an axis otherwise).
 std::map<std::string, nlohmann::json> ComparisonSpecs(const std::vector<Comparison>& comparisons);
 

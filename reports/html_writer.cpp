@@ -285,7 +285,7 @@ std::string TablesSection(const ExperimentReport& report) {
 std::string FiguresSection(const ExperimentReport& report, ChartSet* charts) {
   std::string b = "<h2 id=\"figures\">Figures</h2>\n";
   if (report.confusion_matrices.empty() && report.line_charts.empty() && report.bar_charts.empty() &&
-      report.images.empty()) {
+      report.images.empty() && report.trajectory_plots.empty()) {
     b += "<p>No figures.</p>\n";
   }
   for (const ConfusionMatrixFigure& f : report.confusion_matrices) {
@@ -300,6 +300,9 @@ std::string FiguresSection(const ExperimentReport& report, ChartSet* charts) {
     b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n";
     if (!f.upper.empty()) b += "<p class=\"meta\">Bars: value; whisker: upper bound (e.g. p90).</p>\n";
     b += charts->Add(BarSpec(f), "bar_chart");
+  }
+  for (const TrajectoryPlotFigure& f : report.trajectory_plots) {
+    b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n" + charts->Add(html::TrajectoryPlotSpec(f), "trajectory_plot");
   }
   for (const ImageFigure& f : report.images) {
     b += "<h3>" + H(f.title.empty() ? f.id : f.title) + "</h3>\n<figure class=\"picture\"><img alt=\"" + H(f.id) +

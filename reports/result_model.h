@@ -82,6 +82,17 @@ struct BarChartFigure {
   std::vector<double> upper;             // optional whisker (e.g. p90); empty or sized like values
 };
 
+/// A top-down plot of trajectories over a floor plan (world x, y in metres, equal axis scales): the
+/// plan's outlines drawn thin and grey beneath (room polygons, or occupied-cell outlines of an
+/// occupancy grid), each path as a line through its points in their order (time order, not sorted by
+/// x), e.g. "ground truth" and "estimate". Not written to summary.json (families rebuild it from their
+/// trajectory files, as they do images).
+struct TrajectoryPlotFigure {
+  std::string id, title;
+  std::vector<LineSeries> floor_plan;  // one closed outline per series (first point repeated or not)
+  std::vector<LineSeries> paths;
+};
+
 /// A picture a trial wrote as an artifact (e.g. a reconstructed network), shown in report.html. Not
 /// written to summary.json (families rebuild it from rows when they aggregate).
 struct ImageFigure {
@@ -178,6 +189,7 @@ struct ExperimentReport {
   std::vector<LineChartFigure> line_charts;
   std::vector<BarChartFigure> bar_charts;
   std::vector<ImageFigure> images;
+  std::vector<TrajectoryPlotFigure> trajectory_plots;
   // From the experiment file's `head_to_head:` block; shown first in report.html. Not in summary.json
   // (its numbers are in the head_to_head_* tables).
   std::optional<HeadToHead> head_to_head;

@@ -4,6 +4,7 @@
 
 #include "reports/chart_assets.h"
 #include "reports/file_io.h"
+#include "reports/html_parts.h"
 #include "reports/report_writer.h"
 #include "tests/reports/sample_report.h"
 #include "tests/reports/test_util.h"
@@ -164,6 +165,26 @@ TEST(ReportHtmlTest, ChartLibraryIsEmbedded) {
 
 TEST(ReportHtmlTest, DeterministicForTheSameReport) {
   EXPECT_EQ(*RenderReportHtml(FullReport(), "h"), *RenderReportHtml(FullReport(), "h"));
+}
+
+TEST(ReportHtmlTest, TrajectoryPlotIsDrawnWithEqualScalesInPathOrder) {
+  const ExperimentReport r = testing::TrajectoryReport();
+  auto html = RenderReportHtml(r, "cafe");
+  ASSERT_TRUE(html.ok()) << html.status().message();
+  EXPECT_EQ(Count(*html, "data-chart=\"trajectory_plot\""), 1u);
+  EXPECT_EQ(Count(*html, "data-chart=\"line_chart\""), 2u);
+  const nlohmann::json spec = html::TrajectoryPlotSpec(r.trajectory_plots[0]);
+  // The plan spans 8 m x 6 m: 560 x 420 px, the same metres per pixel on both axes.
+  EXPECT_EQ(spec["width"], 560);
+  EXPECT_EQ(spec["height"], 420);
+  const nlohmann::json& plan = spec["layer"][0]["data"]["values"];
+  ASSERT_EQ(plan.size(), 10u);  // two outlines of 4 corners, each closed by repeating its first corner
+  EXPECT_EQ(plan[4]["x"], plan[0]["x"]);
+  EXPECT_EQ(plan[4]["i"], 4);
+  const nlohmann::json& paths = spec["layer"][1]["data"]["values"];
+  EXPECT_EQ(paths.size(), 11u);  // the estimate's NaN point is left out
+  EXPECT_EQ(spec["layer"][1]["encoding"]["order"]["field"], "i");  // drawn in path order, not sorted by x
+  EXPECT_EQ(spec["layer"][1]["encoding"]["x"]["scale"]["domain"], nlohmann::json::array({0, 8}));
 }
 
 TEST(TimingBarChartTest, MedianWithP90Whisker) {

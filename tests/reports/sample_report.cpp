@@ -198,4 +198,31 @@ ExperimentReport HeadToHeadReport() {
   return r;
 }
 
+ExperimentReport TrajectoryReport() {
+  ExperimentReport r = TinyReport();
+  r.id = "sample_trajectories";
+  r.title = "Sequence figures";
+  TrajectoryPlotFigure plot;
+  plot.id = "trajectory_top_down";
+  plot.title = "Ground truth vs estimate, floor 0";
+  plot.floor_plan = {{"f0_corridor_0", {0, 8, 8, 0}, {0, 0, 2, 2}}, {"f0_office_1", {0, 4, 4, 0}, {2, 2, 6, 6}}};
+  plot.paths = {{"ground truth", {1, 4, 7, 7, 2, 2}, {1, 1, 1, 1.5, 1.5, 4}},
+                {"estimate", {1.1, 4.2, 7.1, 6.8, 2.2, 2.1}, {0.9, 1.2, 1.1, 1.6, 1.4, std::nan("")}}};
+  r.trajectory_plots = {plot};
+  LineChartFigure error;
+  error.id = "error_over_time";
+  error.title = "Translation error over time";
+  error.x_label = "time (s)";
+  error.y_label = "error (m)";
+  error.series = {{"mcl", {0, 1, 2, 3, 4}, {3.0, 0.2, 1.0, 0.3, 0.1}}};
+  LineChartFigure pr;
+  pr.id = "place_recognition_pr";
+  pr.title = "Place recognition: precision vs recall (2 m)";
+  pr.x_label = "recall";
+  pr.y_label = "precision";
+  pr.series = {{"nearest_descriptor", {0.25, 0.25, 0.5, 0.5}, {1.0, 0.5, 2.0 / 3.0, 0.5}}};
+  r.line_charts = {error, pr};
+  return r;
+}
+
 }  // namespace perceptbench::reports::testing

@@ -19,4 +19,8 @@ ExperimentReport FullReport();
 /// conditions "@sigma_mm=<s>") for the method x metric tables, and a HeadToHead with per-class rows and
 /// paired tests (hand-made numbers, awkward precision).
 ExperimentReport HeadToHeadReport();
+
+/// TinyReport with the sequence figures (issue 14): a top-down plot of ground truth and estimate over
+/// two room outlines, translation error over time and a place-recognition precision-recall curve.
+ExperimentReport TrajectoryReport();
 }  // namespace perceptbench::reports::testing

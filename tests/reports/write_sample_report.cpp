@@ -3,6 +3,7 @@
 //   <dir>/tiny/...                                                             (testing::TinyReport)
 //   <dir>/sample_quick/...        (FullReport as a quick run: greyed published-vs-ours rows)
 //   <dir>/sample_head_to_head/... (testing::HeadToHeadReport: method x metric tables, paired tests)
+//   <dir>/sample_trajectories/... (testing::TrajectoryReport: top-down plot, error over time, PR curve)
 //   <dir>/index.html  (both, with a three-night history chart)
 //   <dir>/compare.html (a planted regression)
 // Usage: write_sample_report DIR      |   write_sample_report --skip MESSAGE  (prints, exits 77)
@@ -37,7 +38,9 @@ int main(int argc, char** argv) {
   quick.id = "sample_quick";
   (*quick.provenance)["run"]["size"] = "quick";
   const ExperimentReport head_to_head = testing::HeadToHeadReport();
-  for (const ExperimentReport* r : {&full, &tiny, static_cast<const ExperimentReport*>(&quick), &head_to_head}) {
+  const ExperimentReport trajectories = testing::TrajectoryReport();
+  for (const ExperimentReport* r :
+       {&full, &tiny, static_cast<const ExperimentReport*>(&quick), &head_to_head, &trajectories}) {
     auto w = WriteExperimentReport(dir + "/" + r->id, *r);
     if (!w.ok()) {
       std::fprintf(stderr, "%s\n", w.status().message().c_str());

@@ -52,8 +52,10 @@ TEST(BuildingTexturesTest, UniqueShareIsExactAndRepeatedDesignsAlias) {
     EXPECT_EQ(unique_materials, t.unique_faces);
     // Perceptual aliasing: one repeated design covers many quads, in several rooms.
     EXPECT_GT(max_repeated, 40) << share;
-    if (share == 1.0) EXPECT_GT(signs, 0);
-    if (share == 1.0) EXPECT_LT(signs, unique_materials);
+    if (share == 1.0) {
+      EXPECT_GT(signs, 0);
+      EXPECT_LT(signs, unique_materials);
+    }
   }
 }
 
