@@ -5,6 +5,7 @@
 #include "experiments/families/p14_gng/surface_reconstruction.h"
 #include "experiments/families/p15_vosch/p15_families.h"
 #include "experiments/families/render_check.h"
+#include "experiments/families/sequence_odometry/sequence_odometry.h"
 #include "experiments/runner/task_family.h"
 
 namespace perceptbench::experiments {
@@ -30,6 +31,11 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
                "surface reconstruction of single partial views (Kinect noise, <= N points): method traces per "
                "epoch, network size, run time, ground truth vs the true mesh, pictures",
                PlanSurfaceReconstruction);
+  // Issue 14's sanity experiment: experiments/families/sequence_odometry/.
+  registry.Add("sequence_odometry",
+               "an OdometryEstimator over Kinect RGB-D sequences rendered along routes through procedural "
+               "buildings: ATE (SE(3)), RPE per frame and per second, time per frame, trajectory files and plots",
+               PlanSequenceOdometry);
   registry.Add("render_check",
                "renderer sanity: GL depth vs analytic ray casting over the procedural CAD library, and throughput",
                PlanRenderCheck);

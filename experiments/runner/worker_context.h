@@ -48,6 +48,9 @@ class WorkerContext {
                                     const Pose& T_obj_cam, const RenderOptions& options);
   /// Render-cache hits and misses of this worker (0 without a cache).
   uint64_t cache_hits() const { return cache_hits_; }
+  /// The render cache itself (null without one), for sources that cache their own frames
+  /// (datasets/sequences/rendered_sequence.h). Owned by this context; used from the owning thread.
+  ContentCache* render_cache() const { return cache_.get(); }
   uint64_t cache_misses() const { return cache_misses_; }
 
   /// The trial this context runs, set by the runner around each RunTrial: its planned id and the

@@ -102,6 +102,16 @@ camera: {width: 320, height: 240, noise: kinect}
 methods:
   - {name: pcl_vfh_nn, label: vfh_nn, descriptor: VFH, classifier: NN}
 )"},
+      {"sequence_odometry", R"(sequences:
+  - {name: tour, building: {num_floors: 1, cells_x: 3, cells_y: 3, furnished: false}, building_seed: 2, frames: 8}
+  - {name: hand_held, building: {num_floors: 1, cells_x: 3, cells_y: 3}, building_seed: 3, tour_rooms: 2,
+     route: {hand_held: true}, frames: 8}
+camera: {width: 80, height: 60}
+rpe: {delta_s: 0.1}
+plots: {size_px: 128, error_samples: 4}
+methods:
+  - {name: pcl_gicp_odometry}
+)"},
       {"p15_descriptor_timing", R"(synthetic: {points_per_object: 300, examples_per_object: 1}
 database:
   procedural: {categories: [can, box], variants: 1}

@@ -1,0 +1,95 @@
+// Internals of the "sequence_odometry" family (sequence_odometry.h): its params and planned sequences,
+// its row schema, the trajectory plot and the report, shared by the params reader
+// (odometry_params.cpp), the trials (sequence_odometry.cpp), the plot (odometry_plot.cpp) and the
+// report (odometry_aggregate.cpp).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "datasets/core/trajectory.h"
+#include "datasets/worlds/building.h"
+#include "datasets/worlds/routes.h"
+#include "experiments/families/kit/row_schema.h"
+#include "experiments/families/method_specs.h"
+#include "experiments/spec/experiment_spec.h"
+#include "reports/result_model.h"
+
+namespace perceptbench {
+struct Registries;
+}
+
+namespace perceptbench::experiments::odometry {
+
+/// One sequence of the experiment file (sequences[i]).
+struct SequenceSpec {
+  std::string name;                 // trial id "sequence=<name>", the rows' group
+  worlds::BuildingParams building;  // datasets/worlds/building_params.h defaults
+  uint64_t building_seed = 1;
+  int floor = 0;
+  int tour_rooms = 0;               // the first N rooms of RoomTour(floor); 0 = all
+  worlds::RouteParams route;        // datasets/worlds/routes.h defaults
+  int frames = 0;                   // the first N poses of the route; 0 = all
+};
+
+/// A sequence generated at planning time: the building and the camera's true trajectory.
+struct PlannedSequence {
+  std::shared_ptr<const worlds::Building> building;
+  Trajectory T_world_camera;  // the first `frames` poses of the route
+};
+
+/// Builds the sequence's building (GenerateBuilding(building, building_seed)) and route
+/// (MakeRouteTrajectory, stream StreamSeed(seed, "sequence=<name>", "route")). Errors name the failing
+/// part ("building: ...", "route: ...", "floor: ...").
+Result<PlannedSequence> PlanSequence(const SequenceSpec& s, uint64_t seed);
+
+struct OdometryParams {
+  std::vector<SequenceSpec> sequences;
+  int width = 640, height = 480;  // Kinect v1 native resolution
+  bool kinect_noise = true;       // the Nguyen 2012 model (renderers/sensors/kinect_model.h)
+  // RPE interval in seconds besides one frame: 1 s is the TUM benchmark's choice for its RPE per
+  // second (Sturm et al. 2012, Sec. VI-A: "drift per second").
+  double rpe_delta_s = 1.0;
+  int plot_size_px = 640;   // long side of the top-down plot (a readable size in report.html)
+  int error_samples = 50;   // frames sampled evenly for the error-over-time chart (a chart's readable density)
+  std::vector<MethodSpec> methods;
+};
+
+/// Reads and validates the family's keys; every method is created once and every sequence planned
+/// (PlanSequence) so bad input fails before any work. Errors name file:line:col.
+Status ReadOdometryParams(const ExperimentSpec& spec, const Registries& registries, OdometryParams* p);
+
+/// "ate_m@f00010": the ATE error of frame 10 (error-over-time samples).
+std::string FrameKey(size_t frame);
+
+/// Every column of the family's rows.
+struct OdometryRows {
+  OdometryRows();
+  kit::RowSchema schema;
+  kit::LabelField method_name, group, ate_alignment, estimate_tum, truth_tum, plot;
+  kit::ValueField frames, failed_frames, path_length_m, duration_s, ate_rmse_m, ate_mean_m, ate_median_m, ate_max_m,
+      rpe_frame_m, rpe_frame_deg, rpe_second_m, rpe_second_deg;
+  kit::KeyedField<kit::ValueField> ate_at;  // "ate_m@f<frame, 5 digits>"
+  kit::TimingField method_ms_per_frame, frame_ms_per_frame;
+  kit::KeyedField<kit::TimingField> stage;  // "stage.<name>": the method's stage times per frame
+};
+
+/// The family's row fields (built once).
+const OdometryRows& Rows();
+
+/// The top-down plot (PNG bytes): the floor's occupancy grid as background (free white, walls black,
+/// unknown grey), the true camera path in green, the estimate in red, the start as a blue circle.
+/// Positions are world xy (the estimate starts at the true first pose).
+Result<std::string> TrajectoryPlotPng(const worlds::Building& building, int floor, const Trajectory& truth,
+                                      const Trajectory& estimate, int size_px);
+
+/// Every metric name AggregateOdometryRows reports.
+std::vector<std::string> OdometryMetricNames(const OdometryParams& p);
+
+/// Metrics, the summary table, the error-over-time charts and the plots.
+Status AggregateOdometryRows(const std::vector<reports::ResultRow>& rows, const OdometryParams& p,
+                             reports::ExperimentReport* report);
+
+}  // namespace perceptbench::experiments::odometry
