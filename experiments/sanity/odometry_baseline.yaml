@@ -63,7 +63,8 @@ quick:
   rpe: {delta_s: 0.5}
   plots: {size_px: 320, error_samples: 20}
 # Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes": <= 60 s on 2
-# cores): the frame count and resolution chosen by that cap, measured below.
+# cores): 150 frames per sequence at 160x120, to be confirmed against the cap by a measured run
+# (the quick size, 20 frames at 80x60 for all three, takes 2.6 s).
 default:
   sequences:
     - {name: office_floor, building: {num_floors: 1, cells_x: 6, cells_y: 3}, building_seed: 11, frames: 150}
