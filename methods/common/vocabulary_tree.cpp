@@ -218,11 +218,12 @@ void VocabularyTree::UpdateWeights() {
       weights_[w] = n_w > 0 ? std::log(n / n_w) : 0.0;
     }
   }
+  db_weights_ = params_.idf_on_db_vectors ? weights_ : std::vector<double>(weights_.size(), 1.0);
   image_norms_.assign(image_words_.size(), 0.0);
   for (size_t image = 0; image < image_words_.size(); ++image) {
     double norm = 0.0;
     for (const auto& [word, count] : image_words_[image]) {
-      const double v = weights_[word] * count;
+      const double v = db_weights_[word] * count;
       norm += params_.norm == VocabularyNorm::kL1 ? std::abs(v) : v * v;
     }
     image_norms_[image] = params_.norm == VocabularyNorm::kL1 ? norm : std::sqrt(norm);
@@ -244,11 +245,11 @@ Result<std::vector<VocabularyMatch>> VocabularyTree::Query(const cv::Mat& descri
   std::vector<double> shared(image_words_.size(), 0.0);
   if (q_norm > 0.0) {
     for (const auto& [word, count] : counts) {
-      const double w = weights_[word];
-      const double q = w * count / q_norm;
+      const double q = weights_[word] * count / q_norm;
       if (q == 0.0) continue;
+      const double w_db = db_weights_[word];
       for (const Posting& posting : inverted_[word]) {
-        const double d = w * posting.count / image_norms_[posting.image];
+        const double d = w_db * posting.count / image_norms_[posting.image];
         shared[posting.image] += l1 ? std::abs(q - d) - q - d : q * d;
       }
     }

@@ -14,7 +14,9 @@
 //    have (Sec. 4, Eq. 5: ||q - d||_p^p = 2 + sum_{i: q_i != 0, d_i != 0} (|q_i - d_i|^p - |q_i|^p - |d_i|^p)
 //    for unit vectors);
 //  - database images are added incrementally (weights and norms are recomputed after each AddImages);
-//  - Save / Load: a versioned binary file (magic "PBVOCTR1").
+//  - with idf_on_db_vectors = false the database vectors keep w_i = 1 (d_i = count; ODUfinder's
+//    reference code) while the query is weighted, d's norm is taken over those unweighted counts;
+//  - Save / Load: a versioned binary file (magic "PBVOCTRE", version 2).
 // Deterministic for a seed: every random draw comes from an Rng seeded by the caller's seed (experiment
 // seed + stable trial id, datasets/core/rng.h StreamSeed) and the node's position in the tree.
 // OpenCV stays in the .cpp files: cv::Mat is forward-declared.
@@ -59,6 +61,10 @@ struct VocabularyTreeParams {
   int scoring_levels = 1;
   VocabularyNorm norm = VocabularyNorm::kL1;
   VocabularyWeighting weighting = VocabularyWeighting::kTfIdf;
+  // With kTfIdf: whether database vectors carry the weights too (d_i = w_i x count, Sec. 4, Eq. 2), or
+  // only the query does (d_i = count, i.e. w_i = 1 on database vectors), as ODUfinder's reference code
+  // (issue 22, p07): the query side always has q_i = w_i x count. No effect with kTf.
+  bool idf_on_db_vectors = true;
 
   /// Names the bad field.
   Status Validate() const;
@@ -71,6 +77,7 @@ struct VocabularyTreeParams {
     f("scoring_levels", scoring_levels);
     f("norm", norm);
     f("weighting", weighting);
+    f("idf_on_db_vectors", idf_on_db_vectors);
   }
 };
 
@@ -161,7 +168,8 @@ class VocabularyTree {
   // Database.
   std::vector<std::vector<std::pair<int32_t, float>>> image_words_;  // per image: sorted (word, count)
   std::vector<std::vector<Posting>> inverted_;                       // per word: images in index order
-  std::vector<double> weights_;                                      // per word
+  std::vector<double> weights_;                                      // per word: w_i of the query side
+  std::vector<double> db_weights_;                                   // per word: w_i of the database side
   std::vector<double> image_norms_;                                  // per image: |d| in the params' norm
 };
 

@@ -1,9 +1,10 @@
 // The vocabulary tree file (VocabularyTree::Save / Load). Layout, little-endian (the byte order of the
 // x86-64 and AArch64 hosts the harness runs on):
 //   char[8]  "PBVOCTRE"            magic
-//   uint32   1                     format version
+//   uint32   2                     format version (version 1 files, without the idf flag, are read too)
 //   int32    branching, depth, kmeans_iterations, scoring_levels
 //   uint8    norm, weighting, kind (0 float, 1 binary)
+//   uint8    idf_on_db_vectors (0 or 1; absent in version 1, which means 1)
 //   int32    columns               floats or bytes per descriptor row
 //   int32    num_nodes             then per node: int32 first_child, num_children, depth
 //   centres                        num_nodes x columns float32 (kind 0) or uint8 (kind 1); row 0 unused
@@ -21,7 +22,8 @@ namespace perceptbench {
 namespace {
 
 constexpr char kMagic[8] = {'P', 'B', 'V', 'O', 'C', 'T', 'R', 'E'};
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;
+constexpr uint32_t kOldestVersion = 1;  // without idf_on_db_vectors
 
 template <class T>
 void Put(std::string* out, const T& value) {
@@ -161,6 +163,7 @@ Status VocabularyTree::Save(const std::string& path) const {
   Put(&out, static_cast<uint8_t>(params_.norm));
   Put(&out, static_cast<uint8_t>(params_.weighting));
   Put(&out, static_cast<uint8_t>(kind_));
+  Put(&out, static_cast<uint8_t>(params_.idf_on_db_vectors ? 1 : 0));
   Put(&out, static_cast<int32_t>(columns_));
   Put(&out, static_cast<int32_t>(nodes_.size()));
   for (const Node& node : nodes_) {
@@ -192,8 +195,9 @@ Result<VocabularyTree> VocabularyTree::Load(const std::string& path) {
   if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0) return in.Error("no PBVOCTRE magic");
   uint32_t version = 0;
   PB_RETURN_IF_ERROR(in.Get(&version, "version"));
-  if (version != kVersion) {
-    return in.Error("format version " + std::to_string(version) + ", this build reads " + std::to_string(kVersion));
+  if (version < kOldestVersion || version > kVersion) {
+    return in.Error("format version " + std::to_string(version) + ", this build reads " +
+                    std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
   }
   VocabularyTree tree;
   VocabularyTreeParams& p = tree.params_;
@@ -203,6 +207,12 @@ Result<VocabularyTree> VocabularyTree::Load(const std::string& path) {
   PB_RETURN_IF_ERROR(GetEnum(&in, &p.norm, 2, "norm"));
   PB_RETURN_IF_ERROR(GetEnum(&in, &p.weighting, 2, "weighting"));
   PB_RETURN_IF_ERROR(GetEnum(&in, &tree.kind_, 2, "descriptor kind"));
+  if (version >= 2) {
+    uint8_t idf_on_db = 0;
+    PB_RETURN_IF_ERROR(in.Get(&idf_on_db, "idf_on_db_vectors"));
+    if (idf_on_db > 1) return in.Error("idf_on_db_vectors: " + std::to_string(idf_on_db) + " is not 0 or 1");
+    p.idf_on_db_vectors = idf_on_db == 1;
+  }
   const Status valid = p.Validate();
   if (!valid.ok()) return in.Error("params: " + valid.message());
   PB_RETURN_IF_ERROR(VocabularyTreeFile::ReadNodes(&in, &tree));

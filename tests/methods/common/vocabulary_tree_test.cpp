@@ -1,7 +1,8 @@
 // methods/common/vocabulary_tree.h: the scores of a hand-computed 3-word case (L1 and L2); on seeded
 // label artwork (datasets/textures) seen under a similarity warp, the tree's top-1 equals brute-force
 // matching's top-1 for SIFT (float) and ORB (binary) descriptors; an image scores best against itself;
-// save -> load gives identical scores and bytes; incremental adds equal one batch; a seed fixes the
+// idf_on_db_vectors = false weights the query only (hand-computed) and is saved; save -> load gives
+// identical scores and bytes; incremental adds equal one batch; a seed fixes the
 // tree; params round-trip through JSON; bad params, descriptors and files are errors.
 #include "methods/common/vocabulary_tree.h"
 
@@ -258,9 +259,77 @@ TEST(VocabularyTreeTest, ParamsRoundTripThroughJson) {
   EXPECT_EQ(parsed->weighting, VocabularyWeighting::kTf);
   EXPECT_EQ(params::ToJson(*parsed)["norm"], "l2");
   EXPECT_EQ(params::FromJson<VocabularyTreeParams>(params::ToJson(*parsed))->scoring_levels, 2);
+  EXPECT_FALSE(params::FromJson<VocabularyTreeParams>(nlohmann::json{{"idf_on_db_vectors", false}})->idf_on_db_vectors);
   EXPECT_FALSE(params::FromJson<VocabularyTreeParams>(nlohmann::json{{"norm", "l3"}}).ok());
   EXPECT_FALSE(params::FromJson<VocabularyTreeParams>(nlohmann::json{{"branchng", 5}}).ok());
   EXPECT_FALSE(params::FromJson<VocabularyTreeParams>(nlohmann::json{{"scoring_levels", 7}}).ok());
+}
+
+VocabularyTreeParams VocHandParams() {
+  VocabularyTreeParams params;
+  params.branching = 3;
+  params.depth = 1;
+  return params;
+}
+
+// The hand-computed case's tree: words at 0, 10, 20; database A = {0, 0, 10}, B = {10, 20}, C = {20}.
+VocabularyTree VocHandTree(const VocabularyTreeParams& params) {
+  VocabularyTree tree = VocabularyTree::Train(VocOneColumn({0, 10, 20}), params, 1).value();
+  EXPECT_TRUE(tree.AddImages({VocOneColumn({0, 0, 10}), VocOneColumn({10, 20}), VocOneColumn({20})}).ok());
+  return tree;
+}
+
+// The case above with idf_on_db_vectors = false (ODUfinder's reference code): the query keeps
+// q = (w_0, w_1, 0) / |q|_1 = (0.730423, 0.269577, 0), the database vectors are plain counts:
+// A = (2, 1, 0) / 3: s = 2 x (0.730423 - 0.666667) = 0.127513 (0.227581 with idf on A);
+// B = (0, 0.5, 0.5) and C = (0, 0, 1) as before (their words have equal weights).
+TEST(VocabularyTreeTest, IdfOffOnDatabaseVectorsWeightsOnlyTheQuery) {
+  VocabularyTreeParams params = VocHandParams();
+  params.idf_on_db_vectors = false;
+  VocabularyTree tree = VocHandTree(params);
+  double largest_weight = 0;  // the query side keeps the idf: ln 3 for the word of value 0
+  for (int w = 0; w < tree.num_words(); ++w) largest_weight = std::max(largest_weight, tree.word_weight(w));
+  EXPECT_NEAR(largest_weight, std::log(3.0), 1e-12);
+  const auto ranking = tree.Query(VocOneColumn({0, 10})).value();
+  ASSERT_EQ(ranking.size(), 3u);
+  EXPECT_EQ(ranking[0].image, 0);
+  EXPECT_NEAR(ranking[0].score, 0.127513, 1e-5);
+  EXPECT_EQ(ranking[1].image, 1);
+  EXPECT_NEAR(ranking[1].score, 1.460845, 1e-5);
+  EXPECT_NEAR(ranking[2].score, 2.0, 1e-12);
+  // With weighting tf every weight is 1 on both sides: the switch changes nothing.
+  params.weighting = VocabularyWeighting::kTf;
+  for (bool idf_on_db : {true, false}) {
+    params.idf_on_db_vectors = idf_on_db;
+    VocabularyTree tf = VocabularyTree::Train(VocOneColumn({0, 10, 20}), params, 1).value();
+    ASSERT_TRUE(tf.AddImages({VocOneColumn({0, 0, 10}), VocOneColumn({10, 20})}).ok());
+    // q = (0.5, 0.5, 0), A = (2/3, 1/3, 0): s = 1/3; B = (0, 0.5, 0.5): s = 0.5 + 0 + 0.5 = 1.
+    const auto r = tf.Query(VocOneColumn({0, 10})).value();
+    EXPECT_NEAR(r[0].score, 1.0 / 3.0, 1e-9) << idf_on_db;
+    EXPECT_NEAR(r[1].score, 1.0, 1e-9) << idf_on_db;
+  }
+}
+
+// The switch is saved; a version-1 file (written before the switch existed) loads with it on.
+TEST(VocabularyTreeTest, IdfSwitchIsSavedAndVersionOneFilesLoadWithItOn) {
+  const auto dir = test_support::FreshTempDir("vocabulary_tree_idf_switch");
+  VocabularyTreeParams params = VocHandParams();
+  params.idf_on_db_vectors = false;
+  VocabularyTree tree = VocHandTree(params);
+  const std::string path = (dir / "off.pbvt").string();
+  ASSERT_TRUE(tree.Save(path).ok());
+  const VocabularyTree loaded = VocabularyTree::Load(path).value();
+  EXPECT_FALSE(loaded.params().idf_on_db_vectors);
+  EXPECT_NEAR(loaded.Query(VocOneColumn({0, 10})).value()[0].score, 0.127513, 1e-5);
+  // Version 1: magic (8), version (4), 4 int32 params (16), norm, weighting, kind (3), then columns.
+  std::string v1 = ReadFile(path).value();
+  v1[8] = 1;
+  v1.erase(8 + 4 + 16 + 3, 1);
+  const std::string v1_path = (dir / "v1.pbvt").string();
+  ASSERT_TRUE(WriteFileAtomic(v1_path, v1).ok());
+  const VocabularyTree old = VocabularyTree::Load(v1_path).value();
+  EXPECT_TRUE(old.params().idf_on_db_vectors);
+  EXPECT_NEAR(old.Query(VocOneColumn({0, 10})).value()[0].score, 0.227581, 1e-5);
 }
 
 TEST(VocabularyTreeTest, BadFilesAreClearErrors) {
@@ -283,8 +352,11 @@ TEST(VocabularyTreeTest, BadFilesAreClearErrors) {
   };
   EXPECT_NE(load_error("text.pbvt", "hello, world").find("magic"), std::string::npos);
   std::string version = bytes;
-  version[8] = 2;
-  EXPECT_NE(load_error("version.pbvt", version).find("format version 2"), std::string::npos);
+  version[8] = 3;
+  EXPECT_NE(load_error("version.pbvt", version).find("format version 3"), std::string::npos);
+  std::string flag = bytes;
+  flag[8 + 4 + 16 + 3] = 2;  // idf_on_db_vectors neither 0 nor 1
+  EXPECT_NE(load_error("flag.pbvt", flag).find("idf_on_db_vectors"), std::string::npos);
   for (size_t cut : {size_t{20}, bytes.size() / 2, bytes.size() - 1}) {
     EXPECT_NE(load_error("cut.pbvt", bytes.substr(0, cut)).find("truncated"), std::string::npos) << cut;
   }
