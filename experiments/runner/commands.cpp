@@ -95,6 +95,9 @@ int CommandList(const CliOptions& o) {
     list("classification", registries.classifiers.List());
     list("recognition", registries.pose_estimators.List());
     list("surface_reconstruction", registries.surface_reconstructors.List());
+    list("local_features", registries.local_features.List());
+    list("image_retrieval", registries.image_retrievers.List());
+    list("detection_2d", registries.detectors_2d.List());
   }
   if (all || o.list_what == "datasets") {
     std::printf("datasets:\n  procedural CAD library: ");
