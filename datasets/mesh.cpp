@@ -62,6 +62,15 @@ Status Mesh::Validate() const {
   PB_RETURN_IF_ERROR(check_size(colors.size(), "colors"));
   PB_RETURN_IF_ERROR(check_size(uvs.size(), "uvs"));
   if (!uvs.empty() && !texture) return InvalidInput("mesh has uvs but no texture");
+  if (texture && uvs.empty()) return InvalidInput("mesh has a texture but no uvs (texture coordinates)");
+  if (texture) {
+    const RgbImage& t = *texture;
+    if (t.width <= 0 || t.height <= 0 || t.channels != 3 || t.data.size() != size_t(t.width) * t.height * 3) {
+      return InvalidInput("texture is " + std::to_string(t.width) + "x" + std::to_string(t.height) + "x" +
+                          std::to_string(t.channels) + " with " + std::to_string(t.data.size()) +
+                          " bytes; expected a non-empty 3-channel RGB image");
+    }
+  }
   return Status::Ok();
 }
 

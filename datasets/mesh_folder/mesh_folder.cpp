@@ -34,6 +34,7 @@ struct ModelSettings {
   double scale_m = 1.0;
   bool units_given = false;
   std::string up_axis = "+z";
+  TextureFallback textures = TextureFallback::kFlatColour;  // an unusable texture: flat colour or error
   std::string category;  // empty: the id
   std::vector<Symmetry> symmetries;       // file frame, translations in file units (sidecar_annotations.h)
   std::vector<std::string> affordances;
@@ -106,12 +107,19 @@ Status ReadSettings(const std::string& file, const YAML::Node& node, bool allow_
       static const std::set<std::string> kAxes = {"+x", "-x", "+y", "-y", "+z", "-z"};
       if (!kAxes.count(a)) return InvalidInput(SidecarAt(file, value) + "up_axis: expected +x, -x, +y, -y, +z or -z, got '" + a + "'");
       s->up_axis = a;
+    } else if (key == "textures") {
+      const std::string t = Lower(Scalar(file, value, "textures", &error));
+      PB_RETURN_IF_ERROR(error);
+      if (t != "flat_colour" && t != "error") {
+        return InvalidInput(SidecarAt(file, value) + "textures: expected flat_colour or error, got '" + t + "'");
+      }
+      s->textures = t == "error" ? TextureFallback::kError : TextureFallback::kFlatColour;
     } else if (key == "category" && !allow_models) {
       s->category = Scalar(file, value, "category", &error);
       PB_RETURN_IF_ERROR(error);
       if (s->category.empty()) return InvalidInput(SidecarAt(file, value) + "category: must not be empty");
     } else {
-      return InvalidInput(SidecarAt(file, entry.first) + "unknown key '" + key + "' (expected units, scale, up_axis" +
+      return InvalidInput(SidecarAt(file, entry.first) + "unknown key '" + key + "' (expected units, scale, up_axis, textures" +
                           (allow_models ? ", models)" : ", category, symmetries_discrete, symmetries_continuous, affordances)"));
     }
     if (key == "units" || key == "scale") s->units_given = true;
@@ -331,6 +339,7 @@ Result<MeshFolder> LoadMeshFolder(const std::string& path) {
     MeshLoadOptions options;
     options.unit_scale_m = settings.scale_m;
     options.isolate = true;  // user files are untrusted (mesh_loader.h, reliability.md G1)
+    options.texture_fallback = settings.textures;
     const std::string category = settings.category.empty() ? ids[i] : settings.category;
     PB_ASSIGN_OR_RETURN(m.model, LoadCadModel(m.source_file, ids[i], category, options));
     const Eigen::Isometry3d file_to_model = ToModelFrame(settings.up_axis, &m.model);

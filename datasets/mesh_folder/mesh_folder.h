@@ -7,8 +7,11 @@
 //   units: millimetres        # default for every model: metres (default), centimetres, millimetres, inches
 //   # scale: 0.001            # or metres per file unit (not together with units)
 //   up_axis: +z               # default for every model: +z (default), -z, +x, -x, +y, -y
+//   textures: flat_colour     # default for every model: a texture that cannot be used (missing, empty,
+//                             # undecodable, too large, or a mesh without UVs) is a warning and the flat
+//                             # diffuse colour (flat_colour, default), or an error naming the texture (error)
 //   models:                   # optional; keyed by the model's name (file stem, file name or sub-folder name)
-//     Coffee Mug: {category: mug, units: centimetres, up_axis: +y}
+//     Coffee Mug: {category: mug, units: centimetres, up_axis: +y, textures: error}
 //       # per model only, BOP notation (sidecar_annotations.h): symmetries_discrete (4x4 row-major,
 //       # translation in file units), symmetries_continuous ({axis, offset}), affordances (names)
 //
@@ -27,7 +30,8 @@
 // sidecar naming a model that is not in the folder.
 // Warnings (MeshFolderModel::warning): units left at the default metres while the largest bounding-box side
 // exceeds kSuspiciousExtentM (the warning names the model and the likely units), and the mesh loader's
-// warnings (mesh_loader.h MeshLoadInfo::warnings: an OBJ's missing .mtl, a missing or unreadable texture).
+// warnings (mesh_loader.h MeshLoadInfo::warnings: an OBJ's missing .mtl, a texture used as a flat colour),
+// which the reports show in the model's row of the table "dataset_models".
 #pragma once
 
 #include <string>

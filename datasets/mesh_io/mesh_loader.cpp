@@ -95,17 +95,17 @@ std::shared_ptr<RgbImage> ToRgbImage(const cv::Mat& bgr) {
   return img;
 }
 
-// Loads one material texture (external file or embedded); null with a warning when it cannot be read.
+// Loads one material texture (external file or embedded); null with `*problem` saying why when it cannot
+// be used (missing, empty, undecodable, over max_texture_pixels).
 std::shared_ptr<RgbImage> LoadTexture(const aiScene* scene, const std::string& ref, const std::string& dir,
-                                      const MeshLoadOptions& options, std::string* label,
-                                      std::vector<std::string>* warnings) {
+                                      const MeshLoadOptions& options, std::string* label, std::string* problem) {
   const auto [embedded, index] = scene->GetEmbeddedTextureAndIndex(ref.c_str());
   cv::Mat bgr;
   if (embedded != nullptr) {
     *label = "<embedded " + std::to_string(index) + ">";
     if (embedded->mHeight == 0) {  // compressed (PNG, JPEG, ...): mWidth bytes
       const cv::Mat buf(1, static_cast<int>(embedded->mWidth), CV_8UC1, embedded->pcData);
-      bgr = cv::imdecode(buf, cv::IMREAD_COLOR);
+      if (embedded->mWidth > 0) bgr = cv::imdecode(buf, cv::IMREAD_COLOR);
     } else if (int64_t(embedded->mWidth) * embedded->mHeight <= options.max_texture_pixels) {
       bgr.create(static_cast<int>(embedded->mHeight), static_cast<int>(embedded->mWidth), CV_8UC3);
       for (unsigned y = 0; y < embedded->mHeight; ++y) {
@@ -114,6 +114,10 @@ std::shared_ptr<RgbImage> LoadTexture(const aiScene* scene, const std::string& r
           bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(t.b, t.g, t.r);
         }
       }
+    } else {
+      *problem = "texture " + *label + " (" + std::to_string(embedded->mWidth) + "x" +
+                 std::to_string(embedded->mHeight) + ") exceeds max_texture_pixels";
+      return nullptr;
     }
   } else {
     std::string rel = ref;
@@ -122,17 +126,22 @@ std::shared_ptr<RgbImage> LoadTexture(const aiScene* scene, const std::string& r
     *label = p.string();
     std::error_code ec;
     if (!fs::is_regular_file(p, ec)) {
-      warnings->push_back("texture '" + p.string() + "' not found; using the diffuse colour");
+      *problem = "texture '" + p.string() + "' not found";
+      return nullptr;
+    }
+    if (fs::file_size(p, ec) == 0 && !ec) {
+      *problem = "texture '" + p.string() + "' is an empty file (0 bytes)";
       return nullptr;
     }
     bgr = cv::imread(p.string(), cv::IMREAD_COLOR);
   }
   if (bgr.empty()) {
-    warnings->push_back("texture " + *label + " could not be decoded; using the diffuse colour");
+    *problem = "texture " + *label + " could not be decoded";
     return nullptr;
   }
   if (int64_t(bgr.cols) * bgr.rows > options.max_texture_pixels) {
-    warnings->push_back("texture " + *label + " exceeds max_texture_pixels; using the diffuse colour");
+    *problem = "texture " + *label + " (" + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
+               ") exceeds max_texture_pixels";
     return nullptr;
   }
   return ToRgbImage(bgr);
@@ -358,18 +367,25 @@ Result<Mesh> LoadMeshImpl(const std::string& path, const MeshLoadOptions& option
     diffuse = diffuse.cwiseMax(0.0f).cwiseMin(1.0f);
     std::shared_ptr<RgbImage> tex;
     aiString tex_path;
-    if (options.load_texture && mat && m->HasTextureCoords(0) &&
+    if (options.load_texture && mat &&
         (mat->GetTexture(aiTextureType_BASE_COLOR, 0, &tex_path) == AI_SUCCESS ||
          mat->GetTexture(aiTextureType_DIFFUSE, 0, &tex_path) == AI_SUCCESS)) {
       const std::string ref = tex_path.C_Str();
+      std::string problem;
       auto it = texture_cache.find(ref);
-      if (it == texture_cache.end()) {
+      if (!m->HasTextureCoords(0)) {
+        problem = "the material names texture '" + ref + "' but the mesh has no texture coordinates (UVs)";
+      } else if (it == texture_cache.end()) {
         std::string label;
-        auto loaded = LoadTexture(scene, ref, dir.empty() ? "." : dir, options, &label, &info->warnings);
+        auto loaded = LoadTexture(scene, ref, dir.empty() ? "." : dir, options, &label, &problem);
         it = texture_cache.emplace(ref, loaded).first;
         if (loaded) texture_label[loaded.get()] = label;
       }
-      tex = it->second;
+      if (!problem.empty()) {
+        if (options.texture_fallback == TextureFallback::kError) return InvalidInput(problem);
+        info->warnings.push_back(problem + "; using the diffuse colour");
+      }
+      if (m->HasTextureCoords(0)) tex = it->second;
     }
     const aiMatrix4x4& T = inst.transform;
     Eigen::Matrix4d t4;
@@ -674,6 +690,9 @@ Status MeshLoadOptions::Validate() const {
   if (!(min_extent_m > 0)) return InvalidInput("min_extent_m must be positive");
   if (!(max_extent_m > min_extent_m)) return InvalidInput("max_extent_m must exceed min_extent_m");
   if (max_texture_pixels <= 0) return InvalidInput("max_texture_pixels must be positive");
+  if (texture_fallback != TextureFallback::kFlatColour && texture_fallback != TextureFallback::kError) {
+    return InvalidInput("texture_fallback must be flat_colour or error");
+  }
   if (!(isolate_timeout_s > 0)) return InvalidInput("isolate_timeout_s must be positive");
   return Status::Ok();
 }

@@ -22,8 +22,11 @@
 // relative to the file's folder or from the GLB's embedded image, becomes Mesh::texture + Mesh::uvs when every
 // mesh uses that one texture; vertex colours are then sampled from it too (so renderers and descriptors that
 // read colours per vertex see the texture). Meshes with several different textures keep baked vertex colours
-// only. A texture that cannot be read is a warning, not an error (the diffuse colour is used), and so is an
-// OBJ's material library ("mtllib") that is not a file beside it (the mesh is then read in the default grey).
+// only. A texture the material names that cannot be used (missing, an empty file, undecodable, over
+// max_texture_pixels, or named for a mesh without texture coordinates) is, by MeshLoadOptions::texture_fallback,
+// a warning naming the texture file (kFlatColour: the diffuse colour is used) or an error naming it (kError).
+// Non-power-of-two textures are used as they are (OpenGL >= 2 samples them; the renderer mipmaps them). An
+// OBJ's material library ("mtllib") that is not a file beside it is a warning (the mesh is read in the default grey).
 // UVs follow the OpenGL / OBJ convention: (0, 0) is the bottom-left of the image (image row = (1 - v) * h).
 //
 // Thread safety: LoadMesh and SaveMeshPly are reentrant (one assimp Importer per call). Isolated loads fork;
@@ -32,7 +35,9 @@
 // happen, the deadline kills the child and the call reports a timeout.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -40,6 +45,15 @@
 #include "datasets/mesh.h"
 
 namespace perceptbench {
+
+/// What LoadMesh does with a texture the material names that cannot be used (see the file comment).
+enum class TextureFallback {
+  kFlatColour,  // a warning (MeshLoadInfo::warnings) naming the texture; the material's diffuse colour is used
+  kError,       // InvalidInput naming the mesh file and the texture
+};
+inline std::array<std::pair<TextureFallback, const char*>, 2> EnumNames(TextureFallback) {
+  return {{{TextureFallback::kFlatColour, "flat_colour"}, {TextureFallback::kError, "error"}}};
+}
 
 /// How LoadMesh turns file units into metres.
 enum class MeshUnits {
@@ -58,7 +72,8 @@ struct MeshLoadOptions {
   double max_extent_m = 2000.0;         // largest bounding-box side after scaling; beyond is "absurdly large"
   double min_extent_m = 1e-5;           // 10 micrometres: a largest side below is a degenerate bounding box
   bool load_texture = true;             // read the diffuse texture (else vertex colours only)
-  int64_t max_texture_pixels = 1ll << 26;  // 64 Mpixel; larger textures are skipped with a warning
+  int64_t max_texture_pixels = 1ll << 26;  // 64 Mpixel; larger textures are unusable (texture_fallback)
+  TextureFallback texture_fallback = TextureFallback::kFlatColour;
 
   // Process isolation (reliability.md G1): parse in a forked child with an address-space limit and a
   // wall-clock deadline, so a crash, hang or memory blow-up inside an importer becomes an error Status of this

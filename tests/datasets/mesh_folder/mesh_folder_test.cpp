@@ -72,6 +72,32 @@ TEST_F(MeshFolderTest, DefaultMetresOnACentimetreModelWarnsWithCentimetres) {
   EXPECT_TRUE(folder->models[1].warning.empty());
 }
 
+// An OBJ whose material names a texture that is not there: by default the model is read in its flat
+// diffuse colour and its warning (the dataset_models row) says so; `textures: error` (for every model or
+// for one) makes it an error naming the texture.
+TEST_F(MeshFolderTest, AMissingTextureIsAFlatColourWarningOrAnErrorBySidecar) {
+  fs::create_directories(dir_ / "Label");
+  Write(dir_ / "Label" / "label.obj",
+        "mtllib label.mtl\nusemtl paint\nv 0 0 0\nv 0.1 0 0\nv 0.1 0.1 0\nvt 0 0\nvt 1 0\nvt 1 1\nf 1/1 2/2 3/3\n");
+  Write(dir_ / "Label" / "label.mtl", "newmtl paint\nKd 0.5 0.5 0.5\nmap_Kd label.png\n");
+  auto flat = LoadMeshFolder(dir_.string());
+  ASSERT_TRUE(flat.ok()) << flat.status().message();
+  ASSERT_EQ(flat->models.size(), 1u);
+  EXPECT_EQ(flat->models[0].model.mesh->texture, nullptr);
+  EXPECT_NE(flat->models[0].warning.find("label.png' not found; using the diffuse colour"), std::string::npos)
+      << flat->models[0].warning;
+  for (const char* sidecar : {"textures: error\n", "models:\n  Label: {textures: error}\n"}) {
+    Write(dir_ / "models.yaml", sidecar);
+    const Status error = LoadMeshFolder(dir_.string()).status();
+    EXPECT_EQ(error.code(), StatusCode::kInvalidInput) << sidecar;
+    EXPECT_NE(error.message().find("label.obj"), std::string::npos) << error.message();
+    EXPECT_NE(error.message().find("label.png' not found"), std::string::npos) << error.message();
+  }
+  Write(dir_ / "models.yaml", "textures: grey\n");
+  EXPECT_NE(LoadMeshFolder(dir_.string()).status().message().find("textures: expected flat_colour or error"),
+            std::string::npos);
+}
+
 TEST_F(MeshFolderTest, ErrorsNameThePath) {
   auto empty = LoadMeshFolder(dir_.string());
   ASSERT_FALSE(empty.ok());
