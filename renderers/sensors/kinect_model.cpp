@@ -30,6 +30,7 @@ Status KinectNoiseParams::Validate() const {
   if (!(max_range_m > min_range_m)) return bad("max_range_m", "must be > min_range_m");
   if (!(max_incidence_deg > 0.0 && max_incidence_deg <= 90.0)) return bad("max_incidence_deg", "must be in (0, 90]");
   if (!std::isfinite(projector_offset_x_m)) return bad("projector_offset_x_m", "must be finite");
+  if (!std::isfinite(rgb_to_ir_offset_x_m)) return bad("rgb_to_ir_offset_x_m", "must be finite");
   if (!(shadow_depth_tolerance > 0.0 && shadow_depth_tolerance < 1.0)) {
     return bad("shadow_depth_tolerance", "must be in (0, 1)");
   }
@@ -150,6 +151,28 @@ MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics
   return shadow;
 }
 
+namespace {
+
+// Pixels without a return because the projector does not light them (projector_shadow) or, with
+// registered_to_rgb, because the IR camera does not see them; offsets in the render camera's frame.
+MaskImage RegistrationShadow(const DepthImage& depth, const CameraIntrinsics& K, const KinectNoiseParams& p) {
+  const double ir_x = p.registered_to_rgb ? p.rgb_to_ir_offset_x_m : 0.0;
+  KinectNoiseParams from = p;
+  MaskImage shadow;
+  if (p.projector_shadow) {
+    from.projector_offset_x_m = ir_x + p.projector_offset_x_m;
+    shadow = ComputeProjectorShadow(depth, K, from);
+  }
+  if (!p.registered_to_rgb) return shadow;
+  from.projector_offset_x_m = ir_x;
+  const MaskImage unseen = ComputeProjectorShadow(depth, K, from);
+  if (shadow.empty()) return unseen;
+  for (size_t i = 0; i < shadow.data.size(); ++i) shadow.data[i] = shadow.data[i] | unseen.data[i];
+  return shadow;
+}
+
+}  // namespace
+
 Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed) {
   PB_RETURN_IF_ERROR(params.Validate());
   const CameraIntrinsics& K = clean.intrinsics;
@@ -188,7 +211,7 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
   // 1. Incidence and dropouts, from the clean geometry.
   const Image<float> theta = ComputeIncidenceAngles(clean, params.tear_relative_jump);
   MaskImage shadow;
-  if (params.projector_shadow) shadow = ComputeProjectorShadow(depth, K, params);
+  if (params.projector_shadow || params.registered_to_rgb) shadow = RegistrationShadow(depth, K, params);
   Image<uint8_t> valid(W, H, 1, 0);
   const double max_theta = params.max_incidence_deg * kDeg;
   for (int v = 0; v < H; ++v) {
@@ -197,7 +220,7 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
       if (!(z > 0.0f)) continue;
       if (params.range_cutoff && (z < params.min_range_m || z > params.max_range_m)) continue;
       if (params.incidence_cutoff && theta.at(u, v) > max_theta) continue;
-      if (params.projector_shadow && shadow.at(u, v)) continue;
+      if (!shadow.empty() && shadow.at(u, v)) continue;
       valid.at(u, v) = 1;
     }
   }

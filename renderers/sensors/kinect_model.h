@@ -12,6 +12,13 @@
 //  4. disparity quantisation: d = f b / z px rounded to 1/8 px (Kinect v1 sub-pixel refinement;
 //     Khoshelham & Oude Elberink, Sensors 2012; ROS kinect_calibration), so the depth step at z is
 //     z^2 / (8 f b). f = 580 px, b = 0.075 m.
+// Registration (registered_to_rgb): by default the render is the IR (depth) camera's view and the RGB image
+// shares its pixels, an ideal registration. With registered_to_rgb the render is the RGB camera's view, as
+// the Kinect's registered mode (OpenNI depth registration) delivers depth: measured by the IR camera, which
+// sits rgb_to_ir_offset_x_m along the RGB camera's x axis, and reprojected into the RGB camera's pixels.
+// A pixel the IR camera cannot see (occluded from it) then has no depth, and the projector's shadow is cast
+// from the projector's position in the RGB frame (rgb_to_ir_offset_x_m + projector_offset_x_m); both
+// through ComputeProjectorShadow's visibility test. RGB, depth and mask stay pixel-aligned.
 // Or, in the isotropic Gaussian mode, only: z += N(0, sigma^2) (paper p15, Kanezaki et al., used
 // sigma = 0.5-5.0 mm on point coordinates; see AddIsotropicNoise for the 3D-point version).
 //
@@ -57,6 +64,11 @@ struct KinectNoiseParams {
                                      // depth map is torn (not one surface): used for the projector z-buffer,
                                      // depth-gradient normals and bilinear resampling (5% ~ 87 deg at 525 px)
 
+  // --- registration ---
+  bool registered_to_rgb = false;  // the render is the RGB camera's view (see the file comment)
+  double rgb_to_ir_offset_x_m = -0.025;  // IR camera position along the RGB camera's +x, metres: Kinect v1's
+                                         // IR camera sits ~2.5 cm from the RGB camera, on the side away from
+                                         // the projector (Smisek, Jancosek, Pajdla, ICCV-W 2011: 2.5 cm)
   // --- noise ---
   bool lateral_noise = true;  // sigma_L(theta) px, Nguyen 2012
   // sigma_L is in pixels of the Kinect's own 640x480 depth image; a render with another focal length
@@ -91,6 +103,8 @@ struct KinectNoiseParams {
     f("projector_offset_x_m", projector_offset_x_m);
     f("shadow_depth_tolerance", shadow_depth_tolerance);
     f("tear_relative_jump", tear_relative_jump);
+    f("registered_to_rgb", registered_to_rgb);
+    f("rgb_to_ir_offset_x_m", rgb_to_ir_offset_x_m);
     f("lateral_noise", lateral_noise);
     f("lateral_reference_fx_px", lateral_reference_fx_px);
     f("axial_noise", axial_noise);
