@@ -1,4 +1,5 @@
 #include "experiments/families/classification.h"
+#include "experiments/families/image_retrieval/textured_retrieval.h"
 #include "experiments/families/p01_cvfh/osd_segmentation.h"
 #include "experiments/families/p01_cvfh/tabletop_recognition.h"
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
@@ -30,6 +31,11 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
                "surface reconstruction of single partial views (Kinect noise, <= N points): method traces per "
                "epoch, network size, run time, ground truth vs the true mesh, pictures",
                PlanSurfaceReconstruction);
+  // Issue 15's sanity experiment (textured products, the set-up of p07 / p11): experiments/families/image_retrieval/.
+  registry.Add("image_retrieval",
+               "object identification by image retrieval: textured products, database views vs query views "
+               "under a camera-effects and lighting condition; top-1, top-k, mAP, time per query",
+               PlanImageRetrieval);
   registry.Add("render_check",
                "renderer sanity: GL depth vs analytic ray casting over the procedural CAD library, and throughput",
                PlanRenderCheck);

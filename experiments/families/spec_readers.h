@@ -16,7 +16,7 @@ struct TabletopSegmentationParams;  // methods/common/tabletop_segmentation.h
 
 namespace perceptbench::experiments {
 
-/// A views block: {kind, level, radius_m, count, elevation_deg}; keys absent keep *views' values.
+/// A views block: {kind, level, radius_m, count, elevation_deg, yaw_offset_deg}; keys absent keep *views' values.
 Status ReadViewSampling(const ConfigNode& node, ViewSamplingParams* views);
 
 /// A camera block: {width, height} in pixels (Kinect v1 field of view at that size).

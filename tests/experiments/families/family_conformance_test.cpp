@@ -53,6 +53,16 @@ ground_truth: {coverage_tolerance_mm: 5}
 methods:
   - {name: p14_gng_modified, params: {max_epochs: 2, t_alpha_spacing: 0}}
 )"},
+      {"image_retrieval", R"(dataset: {kind: product_textures, categories: [box, can], instances_per_category: 1}
+database_views: {kind: icosahedron_vertices, level: 0, radius_m: 0.6}
+query_views: {kind: yaw_ring, count: 2, elevation_deg: 20, yaw_offset_deg: 15, radius_m: 0.6}
+camera: {width: 160, height: 120}
+conditions: {sharp: {}, blurred: {camera_effects: {defocus_radius_px: 1.5}, lighting: {intensity: 0.5}}}
+query_condition: blurred
+methods:
+  - {name: opencv_bf_ratio}
+  - {name: vocabulary_tree, params: {tree: {branching: 3, depth: 2}}}
+)"},
       {"p01_tabletop_recognition", R"(dataset: {kind: procedural, categories: [cylinder, ball, book]}
 affordance_labels: )" + std::string(PB_SOURCE_DIR) +
                                        R"(/experiments/p01_cvfh/affordances.json

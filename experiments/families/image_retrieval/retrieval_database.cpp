@@ -1,0 +1,88 @@
+// The "image_retrieval" family's database: textured objects rendered from the database views and
+// learnt by every method once per experiment (retrieval_family.h, TrainedRetrievers).
+#include "datasets/core/rng.h"
+#include "experiments/families/image_retrieval/retrieval_family.h"
+#include "experiments/runner/worker_context.h"
+
+namespace perceptbench::experiments::retrieval {
+
+Result<std::vector<CadModel>> MakeLibrary(const RetrievalParams& p) { return textures::MakeProductLibrary(p.library); }
+
+RenderOptions ImageRenderOptions(const LightingParams& lighting) {
+  RenderOptions ro;
+  ro.rgb = true;
+  ro.mask = false;
+  ro.normals = false;
+  lighting.ApplyTo(&ro);
+  return ro;
+}
+
+TrainedRetrievers::TrainedRetrievers(const RetrievalParams& params,
+                                     std::vector<std::unique_ptr<ImageRetriever>> methods, uint64_t seed)
+    : p_(params), seed_(seed), methods_(std::move(methods)), cache_(std::make_shared<ExtractionCache>()) {
+  for (auto& m : methods_) {
+    HandExtractionCache(m.get(), cache_);
+    slots_.push_back(std::make_unique<Slot>());
+  }
+}
+
+Result<std::shared_ptr<const std::vector<CadModel>>> TrainedRetrievers::Library() {
+  std::lock_guard<std::mutex> lock(library_mutex_);
+  if (!library_ && library_status_.ok()) {
+    auto made = MakeLibrary(p_);
+    if (made.ok()) {
+      library_ = std::make_shared<const std::vector<CadModel>>(std::move(made).value());
+    } else {
+      library_status_ = made.status();
+    }
+  }
+  if (!library_status_.ok()) return library_status_;
+  return library_;
+}
+
+Result<std::shared_ptr<const std::vector<LabeledSample>>> TrainedRetrievers::Database(WorkerContext& context) {
+  std::lock_guard<std::mutex> lock(database_mutex_);
+  if (database_) return database_;
+  PB_ASSIGN_OR_RETURN(std::shared_ptr<const std::vector<CadModel>> library, Library());
+  PB_ASSIGN_OR_RETURN(std::vector<Pose> poses, SampleViews(p_.database_views));
+  const CameraIntrinsics intrinsics = CameraIntrinsics::KinectV1(p_.width, p_.height);
+  const RenderOptions ro = ImageRenderOptions(p_.database_lighting);
+  auto database = std::make_shared<std::vector<LabeledSample>>();
+  database->reserve(library->size() * poses.size());
+  for (const CadModel& model : *library) {
+    for (size_t v = 0; v < poses.size(); ++v) {
+      PB_RETURN_IF_ERROR(context.stop().Check("rendering the retrieval database"));
+      PB_ASSIGN_OR_RETURN(RenderedView view, context.RenderCached(model.id, *model.mesh, intrinsics, poses[v], ro));
+      LabeledSample s;
+      s.label = model.id;
+      s.sample.id = "database/" + model.id + "/view_" + std::to_string(v);
+      s.sample.rgb = std::move(view.rgb);
+      // One seed for the whole database (the vocabulary tree seeds its k-means from the first image's).
+      s.sample.seed = StreamSeed(seed_, "database", "method");
+      database->push_back(std::move(s));
+    }
+  }
+  database_ = std::move(database);
+  return database_;
+}
+
+Result<const ImageRetriever*> TrainedRetrievers::Trained(size_t m, WorkerContext& context) {
+  Slot& slot = *slots_.at(m);
+  std::lock_guard<std::mutex> lock(slot.mutex);
+  if (!slot.done) {
+    auto database = Database(context);
+    Status s = database.ok() ? methods_[m]->Train(**database) : database.status();
+    if (!context.stop().stop_requested()) {
+      slot.done = true;
+      slot.status = s;
+      std::lock_guard<std::mutex> db_lock(database_mutex_);
+      if (++trained_ == methods_.size()) database_.reset();  // every method has its own copy of what it needs
+    } else if (!s.ok()) {
+      return s;
+    }
+  }
+  if (!slot.status.ok()) return slot.status;
+  return methods_[m].get();
+}
+
+}  // namespace perceptbench::experiments::retrieval
