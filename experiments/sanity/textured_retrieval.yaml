@@ -59,8 +59,9 @@ quick:
     - name: vocabulary_tree
       label: sift_vocabulary_tree
       params: {detector: {features: sift}, tree: {branching: 4, depth: 3}}
-# Size `default` (criterion: README, "Three sizes"): every category, method and condition; fewer
-# objects per category and query views, so the file runs in under 60 s on 2 cores.
+# Size `default` (criterion: README, "Three sizes"): every category, method and condition and the 42
+# database views; 2 objects per category and 3 query views, so the file runs in under 60 s on 2 cores
+# (3 objects per category and 2 query views took 74 s; the database's SIFT features dominate).
 default:
-  dataset: {instances_per_category: 3}
-  query_views: {count: 2}
+  dataset: {instances_per_category: 2}
+  query_views: {count: 3}
