@@ -51,7 +51,7 @@ reports::Table PerCategory(const kit::RowIndex& index, const RetrievalReportInpu
   t.columns = {"method", "category", "queries", "top1"};
   for (const MethodSpec& m : in.params->methods) {
     const kit::RowRefs& rows = index.Ok(m.label);
-    for (const std::string& c : in.params->library.categories) {
+    for (const std::string& c : in.params->categories) {
       const auto s = kit::Summarize(kit::Where(rows, f.category, c), f.top1);
       t.rows.push_back({m.label, c, std::to_string(s ? s->n : 0), s ? reports::FormatFixed(s->mean, 4) : "-"});
     }

@@ -6,7 +6,12 @@
 
 namespace perceptbench::experiments::retrieval {
 
-Result<std::vector<CadModel>> MakeLibrary(const RetrievalParams& p) { return textures::MakeProductLibrary(p.library); }
+Result<std::vector<CadModel>> MakeLibrary(const RetrievalParams& p) {
+  if (!p.folder) return textures::MakeProductLibrary(p.library);
+  std::vector<CadModel> models;
+  for (const MeshFolderModel& m : p.folder->models) models.push_back(m.model);
+  return models;
+}
 
 RenderOptions ImageRenderOptions(const LightingParams& lighting) {
   RenderOptions ro;

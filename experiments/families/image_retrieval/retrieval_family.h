@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "datasets/core/rendered_view.h"
+#include "datasets/mesh_folder/mesh_folder.h"
 #include "datasets/textures/product_texture.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/method_specs.h"
@@ -36,8 +37,16 @@ struct QueryCondition {
   LightingParams lighting;
 };
 
+/// One object of the library: its category and id (the right answer to its queries).
+struct RetrievalObject {
+  std::string category, id;
+};
+
 struct RetrievalParams {
-  textures::ProductLibrarySpec library;  // the textured objects (library.seed = the experiment seed)
+  textures::ProductLibrarySpec library;  // kind product_textures: the objects (library.seed = the experiment seed)
+  std::shared_ptr<const MeshFolder> folder;  // kind mesh_folder: the user's (textured) models; else null
+  std::vector<RetrievalObject> objects;      // every object in library order (category-major / folder id order)
+  std::vector<std::string> categories;       // distinct categories of `objects`, in order
   ViewSamplingParams database_views;     // every object's database images
   ViewSamplingParams query_views;        // every object's query images
   int width = 320, height = 240;         // pixels, Kinect v1 field of view at that size
@@ -103,7 +112,7 @@ class TrainedRetrievers {
   size_t trained_ = 0;  // methods done (under database_mutex_)
 };
 
-/// The textured library of `p` (one CadModel per object, category-major).
+/// The library of `p`: one CadModel per entry of p.objects, in that order.
 Result<std::vector<CadModel>> MakeLibrary(const RetrievalParams& p);
 
 /// The render options of the family's images: RGB only, under `lighting`.

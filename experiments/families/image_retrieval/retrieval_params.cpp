@@ -2,7 +2,9 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/core/params_codec.h"
+#include "datasets/procedural/cad_library.h"
 #include "experiments/families/image_retrieval/retrieval_family.h"
+#include "experiments/families/kit/mesh_folder_dataset.h"
 #include "experiments/families/spec_readers.h"
 #include "methods/register_builtin.h"
 
@@ -27,14 +29,27 @@ Status ReadDataset(const ConfigNode& root, uint64_t seed, RetrievalParams* p) {
   std::string kind;
   PB_ASSIGN_OR_RETURN(ConfigNode kind_node, dataset.Child("kind"));
   PB_ASSIGN_OR_RETURN(kind, kind_node.AsString());
+  if (kind == "mesh_folder") {  // the user's models, textured through their OBJ + MTL (mesh_folder.h)
+    PB_ASSIGN_OR_RETURN(p->folder, kit::ReadMeshFolderDataset(dataset));
+    for (const MeshFolderModel& m : p->folder->models) p->objects.push_back({m.model.category, m.model.id});
+    p->categories = kit::GroupByCategory(*p->folder).categories;
+    return Status::Ok();
+  }
   if (kind != "product_textures") {
-    return kind_node.Error("image_retrieval supports dataset kind 'product_textures', got '" + kind + "'");
+    return kind_node.Error("image_retrieval supports dataset kinds 'product_textures' and 'mesh_folder', got '" +
+                           kind + "'");
   }
   PB_RETURN_IF_ERROR(dataset.Read("categories", &p->library.categories));
   PB_RETURN_IF_ERROR(dataset.Read("instances_per_category", &p->library.instances_per_category, 1, 1000));
   if (auto texture = dataset.OptionalChild("texture")) PB_RETURN_IF_ERROR(ReadCodecBlock(*texture, &p->library.texture));
   p->library.seed = seed;
   if (Status s = p->library.Validate(); !s.ok()) return dataset.Error(s.message());
+  p->categories = p->library.categories;
+  for (const std::string& category : p->library.categories) {
+    for (int v = 0; v < p->library.instances_per_category; ++v) {
+      p->objects.push_back({category, procedural::CadModelId(category, v)});
+    }
+  }
   return Status::Ok();
 }
 

@@ -5,9 +5,9 @@
 #include <optional>
 
 #include "datasets/core/rng.h"
-#include "datasets/procedural/cad_library.h"
 #include "experiments/evaluators/retrieval_metrics.h"
 #include "experiments/families/image_retrieval/retrieval_family.h"
+#include "experiments/families/kit/mesh_folder_dataset.h"
 #include "experiments/families/kit/trial_rows.h"
 #include "methods/register_builtin.h"
 
@@ -28,16 +28,13 @@ class ImageRetrievalPlan final : public PlannedExperiment {
     std::vector<std::unique_ptr<ImageRetriever>> made;
     for (const auto& m : p_->methods) made.push_back(methods_->image_retrievers.Create(m.name, m.params).value());
     trained_ = std::make_unique<retrieval::TrainedRetrievers>(*p_, std::move(made), spec_.seed);
-    size_t object = 0;
-    for (const std::string& category : p_->library.categories) {
-      for (int v = 0; v < p_->library.instances_per_category; ++v, ++object) {
-        for (size_t q = 0; q < query_poses_.size(); ++q) {
-          trials_.push_back({category, procedural::CadModelId(category, v), object, q});
-          ids_.push_back("object=" + trials_.back().object_id + "/view=" + std::to_string(q));
-        }
+    for (size_t object = 0; object < p_->objects.size(); ++object) {
+      for (size_t q = 0; q < query_poses_.size(); ++q) {
+        trials_.push_back({p_->objects[object].category, p_->objects[object].id, object, q});
+        ids_.push_back("object=" + trials_.back().object_id + "/view=" + std::to_string(q));
       }
     }
-    objects_ = object;
+    objects_ = p_->objects.size();
   }
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
@@ -63,7 +60,9 @@ class ImageRetrievalPlan final : public PlannedExperiment {
   }
 
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
-    return retrieval::AggregateRetrievalRows(rows, {p_.get(), objects_}, report);
+    PB_RETURN_IF_ERROR(retrieval::AggregateRetrievalRows(rows, {p_.get(), objects_}, report));
+    if (p_->folder) kit::AddMeshFolderReport(*p_->folder, report);
+    return Status::Ok();
   }
 
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }

@@ -20,6 +20,10 @@
 // Experiment keys (besides the common ones):
 //   dataset: {kind: product_textures, categories: [box, can, bottle], instances_per_category: N,
 //             texture: {style, texels_per_m, gutter_texels}}
+//          | {kind: mesh_folder, path: FOLDER}   the user's models (OBJ + MTL + texture, ...; mesh_folder.h),
+//             absolute or under the data root ($PERCEPTBENCH_DATA/ycb holds two textured YCB objects);
+//             a model whose texture cannot be used is read in its flat colour (its dataset_models row
+//             says so) unless the folder's models.yaml says `textures: error`
 //   database_views / query_views: a views block (spec_readers.h), e.g. {kind: icosahedron_vertices, level: 1}
 //   camera: {width, height}           Kinect v1 field of view at that size
 //   database_lighting: LightingParams (direction_cam, intensity, colour, ambient)

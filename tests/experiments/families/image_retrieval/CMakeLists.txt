@@ -1,0 +1,3 @@
+target_sources(experiments_test PRIVATE
+  textured_retrieval_test.cpp
+)
