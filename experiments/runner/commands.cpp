@@ -99,6 +99,9 @@ int CommandList(const CliOptions& o) {
     list("localization", registries.localizers.List());
     list("place_recognition", registries.place_recognizers.List());
     list("active_search", registries.searchers.List());
+    list("local_features", registries.local_features.List());
+    list("image_retrieval", registries.image_retrievers.List());
+    list("detection_2d", registries.detectors_2d.List());
   }
   if (all || o.list_what == "datasets") {
     std::printf("datasets:\n  procedural CAD library: ");
