@@ -40,7 +40,10 @@ Result<std::vector<float>> GreyThumbnail(const RgbImage& rgb, const ThumbnailNnP
     for (double c : cells) mean += c;
     mean /= double(cells.size());
     double norm = 0.0;
-    for (double& c : cells) norm += (c -= mean) * c;
+    for (double& c : cells) {
+      c -= mean;
+      norm += c * c;
+    }
     norm = std::sqrt(norm);
     if (!(norm > 1e-9)) return InvalidInput("the image is uniform (no contrast to normalise)");
     for (double& c : cells) c /= norm;
