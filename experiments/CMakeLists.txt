@@ -47,7 +47,7 @@ add_library(pb_experiments STATIC
 target_link_libraries(pb_experiments PUBLIC pb_options pb_datasets pb_renderers pb_methods pb_reports pb_evaluators
   yaml-cpp nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads)
 target_link_libraries(pb_experiments PRIVATE TBB::tbb)  # runner/thread_budget.cpp: tbb::global_control
-target_link_libraries(pb_experiments PRIVATE pb_sequences)  # runner/sequence_command.cpp
+target_link_libraries(pb_experiments PRIVATE pb_sequences pb_rendered_sequences)  # runner/sequence_command.cpp, families/sequence_odometry
 pb_pcl_precompiled_headers(pb_experiments)
 
 # One sub-folder per paper's families (experiments/families/<pNN_name>/CMakeLists.txt adds its sources

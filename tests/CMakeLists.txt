@@ -31,3 +31,7 @@ if(PB_TEST_UNITY_BATCH GREATER 0)
   add_test(NAME test_sources_have_unity_safe_names
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_test_unity_names.py ${CMAKE_BINARY_DIR})
 endif()
+
+# Every project include points down the layers of DESIGN.md's data flow (scripts/check_layers.py).
+add_test(NAME includes_point_down_the_layers
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py ${CMAKE_SOURCE_DIR})

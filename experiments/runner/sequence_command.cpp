@@ -9,7 +9,7 @@
 
 #include "datasets/core/params_codec.h"
 #include "datasets/core/rng.h"
-#include "datasets/sequences/rendered_sequence.h"
+#include "renderers/sequences/rendered_sequence.h"
 #include "datasets/sequences/tum_folder.h"
 #include "datasets/trajectories/tum_io.h"
 #include "datasets/worlds/routes.h"

@@ -49,7 +49,7 @@ class WorkerContext {
   /// Render-cache hits and misses of this worker (0 without a cache).
   uint64_t cache_hits() const { return cache_hits_; }
   /// The render cache itself (null without one), for sources that cache their own frames
-  /// (datasets/sequences/rendered_sequence.h). Owned by this context; used from the owning thread.
+  /// (renderers/sequences/rendered_sequence.h). Owned by this context; used from the owning thread.
   ContentCache* render_cache() const { return cache_.get(); }
   uint64_t cache_misses() const { return cache_misses_; }
 

@@ -4,7 +4,7 @@
 #include <chrono>
 
 #include "datasets/core/rng.h"
-#include "datasets/sequences/rendered_sequence.h"
+#include "renderers/sequences/rendered_sequence.h"
 #include "datasets/trajectories/tum_io.h"
 #include "experiments/evaluators/trajectory_metrics.h"
 #include "experiments/families/kit/trace_summaries.h"

@@ -1,6 +1,6 @@
 // Task family "sequence_odometry" (issue 14, "Sanity experiment"): any registered OdometryEstimator
 // (methods/api/odometry_estimator.h) on Kinect v1 RGB-D sequences rendered along routes through
-// procedural buildings (datasets/sequences/rendered_sequence.h). Per trial one sequence; per (trial,
+// procedural buildings (renderers/sequences/rendered_sequence.h). Per trial one sequence; per (trial,
 // method) one fresh estimator fed every frame (RunOdometry, methods/api/sequence_runs.h), then the TUM
 // benchmark's ATE (SE(3) Umeyama alignment) and RPE over one frame and over one second
 // (experiments/evaluators/trajectory_metrics.h), the method's time per frame, failed frames counted,

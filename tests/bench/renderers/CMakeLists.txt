@@ -7,3 +7,6 @@ target_link_libraries(culling_bench PRIVATE pb_renderers pb_worlds pb_lod benchm
 # lod_bench: the YCB mustard bottle's 80 training views at 150x150, full mesh vs picked level of detail (issue 14).
 add_executable(lod_bench lod_bench.cpp)
 target_link_libraries(lod_bench PRIVATE pb_renderers pb_lod benchmark::benchmark)
+# sequence_bench: RenderedSequence frames/s along a floor tour (render + Kinect noise), one core.
+add_executable(sequence_bench sequence_bench.cpp)
+target_link_libraries(sequence_bench PRIVATE pb_rendered_sequences benchmark::benchmark)

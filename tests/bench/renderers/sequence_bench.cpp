@@ -16,10 +16,10 @@
 
 #include "datasets/cache/content_cache.h"
 #include "datasets/core/rng.h"
-#include "datasets/sequences/rendered_sequence.h"
 #include "datasets/worlds/building_export.h"
 #include "datasets/worlds/routes.h"
 #include "renderers/osmesa/osmesa_renderer.h"
+#include "renderers/sequences/rendered_sequence.h"
 
 namespace perceptbench {
 namespace {

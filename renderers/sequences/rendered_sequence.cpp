@@ -1,4 +1,4 @@
-#include "datasets/sequences/rendered_sequence.h"
+#include "renderers/sequences/rendered_sequence.h"
 
 #include <cmath>
 #include <string>

@@ -1,6 +1,6 @@
-// RenderedSequence (datasets/sequences/rendered_sequence.h) with the real OSMesa renderer: small
+// RenderedSequence (renderers/sequences/rendered_sequence.h) with the real OSMesa renderer: small
 // images (80 x 60), a few frames of a tour through a one-floor building.
-#include "datasets/sequences/rendered_sequence.h"
+#include "renderers/sequences/rendered_sequence.h"
 
 #include <gtest/gtest.h>
 
