@@ -3,6 +3,7 @@
 # nlohmann_json and fmt -- never on pb_datasets or later modules (DESIGN.md "Dependencies point one way").
 add_library(pb_reports STATIC
   result_model.cpp
+  gap_audit.cpp
   json_value.cpp
   text_format.cpp
   file_io.cpp

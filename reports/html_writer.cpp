@@ -8,6 +8,7 @@
 #include "reports/csv_writer.h"
 #include "reports/file_io.h"
 #include "reports/gallery.h"
+#include "reports/gap_audit.h"
 #include "reports/html_parts.h"
 #include "reports/json_writer.h"
 #include "reports/text_format.h"
@@ -65,6 +66,7 @@ td.verdict.confirmed, .verdict-badge.confirmed { color: var(--good); font-weight
 td.verdict.refuted, .verdict-badge.refuted { color: var(--bad); font-weight: 600; }
 td.verdict.inconclusive, .verdict-badge.inconclusive { color: var(--warn); }
 .summary-line { font-size: 15px; margin: 8px 0 16px; }
+.why-kind { font-weight: 600; }
 details.raw { margin: 6px 0; }
 details.long-table, details.metric-details { margin: 10px 0; }
 details.long-table > summary { font-weight: 600; color: var(--fg); }
@@ -190,8 +192,27 @@ std::string ReportHeader(const ExperimentReport& report, const std::string& resu
   return b;
 }
 
-// Published vs ours: one row per value, numbers with their unit. In a quick (smoke) run the rows are
-// greyed and say they are not comparable, and no chart draws them.
+// The "why" cell of a published-vs-ours row (reports/gap_audit.h): the experiment file's why with its
+// kind, "large gap" in front where the rule calls the difference large, "unexplained gap" where it is
+// large and the file says nothing. A quick run assesses no gap.
+std::string WhyCell(const Comparison& c, bool smoke) {
+  const bool large = !smoke && IsLargeGap(c);
+  if (c.why_kind.empty()) {
+    return large ? "<span class=\"bad\" data-gap=\"unexplained\">unexplained gap</span>" : "&ndash;";
+  }
+  return std::string(large ? "<span class=\"warn\" data-gap=\"explained\">large gap</span> " : "") +
+         "<span class=\"why-kind\" data-why=\"" + H(c.why_kind) + "\">" + H(c.why_kind) + "</span>: " + H(c.why);
+}
+
+// Ours with our 95 % interval below it where the family reports one.
+std::string OursCell(const Comparison& c) {
+  std::string s = People(c.ours, c.unit);
+  if (c.ours_low && c.ours_high) s += "<br><small>" + html::Interval(*c.ours_low, *c.ours_high, c.unit) + "</small>";
+  return s;
+}
+
+// Published vs ours: one row per value, numbers with their unit, and why they differ. In a quick (smoke)
+// run the rows are greyed and say they are not comparable, and no chart draws them.
 std::string PublishedSection(const std::vector<Comparison>& comparisons, bool smoke, ChartSet* charts) {
   std::string b = "<h2 id=\"published\">Published vs ours</h2>\n";
   if (comparisons.empty()) return b + "<p>This experiment has no published values to compare with.</p>\n";
@@ -200,7 +221,7 @@ std::string PublishedSection(const std::vector<Comparison>& comparisons, bool sm
          ". The paper's values are listed for reference only.</p>\n";
   }
   b += std::string("<table class=\"published") + (smoke ? " smoke" : "") + "\">\n" +
-       Th({"quantity", "paper", "ours", "difference (ours &minus; paper)", "relative", "note"});
+       Th({"quantity", "paper", "ours", "difference (ours &minus; paper)", "relative", "note", "why"});
   for (const Comparison& c : comparisons) {
     std::string diff = "&ndash;", rel = "&ndash;";
     if (smoke) {
@@ -211,8 +232,8 @@ std::string PublishedSection(const std::vector<Comparison>& comparisons, bool sm
       if (*c.published != 0 && std::isfinite(d)) rel = html::SignedPeople(100.0 * d / std::fabs(*c.published), "%");
     }
     b += std::string("<tr") + (smoke ? " class=\"smoke\"" : "") + "><td>" + H(c.quantity) + "</td><td class=\"num\">" +
-         People(c.published, c.unit) + "</td><td class=\"num\">" + People(c.ours, c.unit) + "</td><td class=\"num\">" +
-         diff + "</td><td class=\"num\">" + rel + "</td><td>" + H(c.note) + "</td></tr>\n";
+         People(c.published, c.unit) + "</td><td class=\"num\">" + OursCell(c) + "</td><td class=\"num\">" + diff +
+         "</td><td class=\"num\">" + rel + "</td><td>" + H(c.note) + "</td><td>" + WhyCell(c, smoke) + "</td></tr>\n";
   }
   b += "</table>\n";
   if (!smoke) {

@@ -1,7 +1,8 @@
 // index.html: the dashboard over every experiment of an output root. One row per paper table, grouped
 // by paper (the experiment id's first part: p01, p03, ..., sanity), with its size, the paper-vs-ours
-// differences of its headline numbers, the verdict of each claim with the number that decides it, run
-// time and failed rows; a summary line on top; the nightly history charts below.
+// differences of its headline numbers, the verdict of each claim with the number that decides it, the
+// count of large gaps the experiment file does not explain (reports/gap_audit.h), run time and failed
+// rows; a summary line on top; the nightly history charts below.
 #include "reports/html_writer.h"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 
 #include "reports/chart_assets.h"
 #include "reports/file_io.h"
+#include "reports/gap_audit.h"
 #include "reports/html_parts.h"
 
 namespace perceptbench::reports {
@@ -38,15 +40,16 @@ std::string SizesText(const std::vector<const ExperimentReport*>& reports) {
   return s;
 }
 
-// "22 tables from 5 papers at size default; 9 claims confirmed, 5 refuted, 2 inconclusive; 0 failed rows;
-// run time 12 min 03 s".
+// "22 tables from 5 papers at size default; 9 claims: 2 confirmed, 5 refuted, 2 inconclusive; 0 unexplained
+// gaps; 0 failed rows; run time 12 min 03 s".
 std::string SummaryLine(const std::vector<const ExperimentReport*>& reports) {
   std::set<std::string> papers;
   std::map<ClaimVerdict, int> verdicts;
-  int failed = 0;
+  int failed = 0, unexplained = 0;
   double seconds = 0;
   for (const ExperimentReport* r : reports) {
     papers.insert(PaperKey(*r));
+    unexplained += CountUnexplainedGaps(*r);
     for (const Claim& c : r->claims) ++verdicts[c.verdict];
     failed += CountRows(*r).failed;
     seconds += RunSecondsOf(*r).value_or(0);
@@ -59,6 +62,8 @@ std::string SummaryLine(const std::vector<const ExperimentReport*>& reports) {
        std::to_string(verdicts[ClaimVerdict::kConfirmed]) + " confirmed, " +
        std::to_string(verdicts[ClaimVerdict::kRefuted]) + " refuted, " +
        std::to_string(verdicts[ClaimVerdict::kInconclusive]) + " inconclusive; ";
+  s += unexplained ? "<span class=\"bad\">" + plural(unexplained, "unexplained gap") + "</span>; "
+                   : std::string("0 unexplained gaps; ");
   s += failed ? "<span class=\"bad\">" + plural(failed, "failed row") + "</span>" : std::string("0 failed rows");
   return "<p class=\"summary-line\" data-summary>" + s + "; run time " + html::Duration(seconds) + ".</p>\n";
 }
@@ -101,6 +106,14 @@ std::string ClaimsCell(const ExperimentReport& r) {
   return s;
 }
 
+// The large gaps without a why (reports/gap_audit.h), red when any; "&ndash;" in a quick run.
+std::string UnexplainedGapsCell(const ExperimentReport& r) {
+  if (!GapsAssessed(r)) return "&ndash;";
+  const int n = CountUnexplainedGaps(r);
+  return "<span data-unexplained-gaps=\"" + std::to_string(n) + "\"" + (n ? " class=\"bad\">" : ">") +
+         std::to_string(n) + "</span>";
+}
+
 std::string DashboardRow(const ExperimentReport& r, const IndexOptions& options) {
   auto link = options.links.find(r.id);
   const std::string href = link != options.links.end() ? link->second : r.id + "/report.html";
@@ -111,6 +124,7 @@ std::string DashboardRow(const ExperimentReport& r, const IndexOptions& options)
          H(r.source.empty() ? r.id : r.source) + "</a><br><small>" + H(r.title) + "<br><code>" + H(r.id) +
          "</code></small></td><td>" + html::SizeBadge(size) + "</td><td>" +
          HeadlineCell(r, options.max_headline_numbers) + "</td><td>" + ClaimsCell(r) + "</td><td class=\"num\">" +
+         UnexplainedGapsCell(r) + "</td><td class=\"num\">" +
          (seconds ? html::Duration(*seconds) : "&ndash;") + "</td><td class=\"num\">" + std::to_string(c.total) +
          "</td><td class=\"num\">" + (c.failed ? "<span class=\"bad\">" + std::to_string(c.failed) + "</span>" : "0") +
          "</td></tr>\n";
@@ -197,7 +211,7 @@ Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports
     b += "<h2 id=\"paper-" + H(paper) + "\">" + H(paper) + " <small class=\"meta\">" + H(group.front()->citation) +
          "</small></h2>\n<table class=\"dashboard\">\n" +
          Th({"table", "size", "paper vs ours (difference)", "claims (verdict: deciding value [95 % interval])",
-             "run time", "rows", "failed"});
+             "unexplained gaps", "run time", "rows", "failed"});
     for (const ExperimentReport* r : group) b += DashboardRow(*r, options);
     b += "</table>\n";
   }

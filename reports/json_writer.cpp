@@ -5,6 +5,7 @@
 #include <set>
 
 #include "reports/file_io.h"
+#include "reports/gap_audit.h"
 #include "reports/text_format.h"
 
 namespace perceptbench::reports {
@@ -241,17 +242,18 @@ Result<json> SummaryToJson(const ExperimentReport& report, const std::string& re
   j["metrics"] = metrics;
 
   json comparisons = json::array();
+  const bool assessed = GapsAssessed(report);  // large_gap is null in a quick run (reports/gap_audit.h)
   for (const Comparison& c : report.comparisons) {
     std::optional<double> diff;
     if (c.published && c.ours) diff = *c.ours - *c.published;
-    comparisons.push_back({{"quantity", c.quantity},
-                           {"published", OptNum(c.published)},
-                           {"ours", OptNum(c.ours)},
-                           {"difference", OptNum(diff)},
-                           {"unit", c.unit},
-                           {"note", c.note}, {"metric", c.metric}});
+    comparisons.push_back({{"quantity", c.quantity}, {"published", OptNum(c.published)}, {"ours", OptNum(c.ours)},
+                           {"ours_low", OptNum(c.ours_low)}, {"ours_high", OptNum(c.ours_high)},
+                           {"difference", OptNum(diff)}, {"unit", c.unit}, {"note", c.note}, {"metric", c.metric},
+                           {"why_kind", c.why_kind}, {"why", c.why},
+                           {"large_gap", assessed ? json(IsLargeGap(c)) : json(nullptr)}});
   }
   j["comparisons"] = comparisons;
+  j["unexplained_gaps"] = CountUnexplainedGaps(report);
 
   json claims = json::array();
   for (const Claim& c : report.claims) {
@@ -340,7 +342,8 @@ Result<ExperimentReport> ParseSummaryJson(const std::string& text, const std::st
   const Reader rd(source);
   PB_RETURN_IF_ERROR(rd.Keys(j, "$",
                              {"schema_version", "id", "title", "citation", "source", "task_family", "stand_in_note",
-                              "metrics", "comparisons", "claims", "tables", "figures", "results_csv", "provenance"}));
+                              "metrics", "comparisons", "unexplained_gaps", "claims", "tables", "figures", "results_csv",
+                              "provenance"}));
   int version = 0;
   PB_RETURN_IF_ERROR(rd.Int(j, "$", "schema_version", &version));
   if (version != kSummarySchemaVersion) {
@@ -373,7 +376,8 @@ Result<ExperimentReport> ParseSummaryJson(const std::string& text, const std::st
   }));
 
   PB_RETURN_IF_ERROR(rd.Each(j, "$", "comparisons", [&](const json& c, const std::string& p) -> Status {
-    PB_RETURN_IF_ERROR(rd.Keys(c, p, {"quantity", "published", "ours", "difference", "unit", "note", "metric"}));
+    PB_RETURN_IF_ERROR(rd.Keys(c, p, {"quantity", "published", "ours", "ours_low", "ours_high", "difference", "unit",
+                                      "note", "metric", "why_kind", "why", "large_gap"}));
     Comparison cmp;
     PB_RETURN_IF_ERROR(rd.String(c, p, "quantity", &cmp.quantity));
     PB_RETURN_IF_ERROR(rd.OptNumber(c, p, "published", &cmp.published));
@@ -381,6 +385,10 @@ Result<ExperimentReport> ParseSummaryJson(const std::string& text, const std::st
     PB_RETURN_IF_ERROR(rd.String(c, p, "unit", &cmp.unit));
     PB_RETURN_IF_ERROR(rd.String(c, p, "note", &cmp.note));
     PB_RETURN_IF_ERROR(rd.String(c, p, "metric", &cmp.metric, /*required=*/false));
+    PB_RETURN_IF_ERROR(rd.OptNumber(c, p, "ours_low", &cmp.ours_low));
+    PB_RETURN_IF_ERROR(rd.OptNumber(c, p, "ours_high", &cmp.ours_high));
+    PB_RETURN_IF_ERROR(rd.String(c, p, "why_kind", &cmp.why_kind, /*required=*/false));
+    PB_RETURN_IF_ERROR(rd.String(c, p, "why", &cmp.why, /*required=*/false));
     r.comparisons.push_back(std::move(cmp));
     return Status::Ok();
   }));

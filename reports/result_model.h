@@ -50,6 +50,12 @@ struct Comparison {
   std::string unit;                  // "%", "ms", "mm", ...
   std::string note;                  // what our stand-in data changes, per row if needed
   std::string metric;                // the metric `ours` is (paper.published's `metric`); "" when none
+  // Our 95 % interval of `ours`, in `unit`, where the family reports one for the metric (reports/gap_audit.h).
+  std::optional<double> ours_low, ours_high;
+  // Why ours differs from the paper (the experiment file's `why:`): kind bug_fixed | protocol | stand_in |
+  // open, "" when the file gives none; `why` is the line that says it.
+  std::string why_kind;
+  std::string why;
 };
 
 /// A CSV table in the paper's own layout (tables/<id>.csv).

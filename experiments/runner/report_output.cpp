@@ -54,6 +54,60 @@ Status AddPaperClaims(const ExperimentSpec& spec, reports::ExperimentReport* rep
   return Status::Ok();
 }
 
+/// Our 95 % interval of a compared rate, where the family reports one beside it by name: metric
+/// "<stem>_pct/<rest>" or "<stem>_rate/<rest>" pairs with the rates "<stem>_ci95_low/<rest>" and
+/// "<stem>_ci95_high/<rest>" (in [0, 1]; x 100 for a _pct metric), as p01's recognition_pct/cvfh_n5
+/// with recognition_ci95_low/cvfh_n5 (experiments/families/p01_cvfh). Other metrics have none.
+void SetOursInterval(const std::map<std::string, double>& metrics, reports::Comparison* c) {
+  if (c->metric.empty()) return;
+  const size_t slash = c->metric.find('/');
+  std::string stem = c->metric.substr(0, slash);
+  const std::string rest = slash == std::string::npos ? "" : c->metric.substr(slash);
+  double scale = 1.0;
+  auto strip = [&stem](const std::string& suffix) {
+    const bool has =
+        stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0;
+    if (has) stem.resize(stem.size() - suffix.size());
+    return has;
+  };
+  if (strip("_pct")) {
+    scale = 100.0;
+  } else if (!strip("_rate")) {
+    return;
+  }
+  auto low = metrics.find(stem + "_ci95_low" + rest), high = metrics.find(stem + "_ci95_high" + rest);
+  if (low == metrics.end() || high == metrics.end()) return;
+  c->ours_low = scale * low->second;
+  c->ours_high = scale * high->second;
+}
+
+/// paper.published: each published value next to our metric it names, with its interval and why. A
+/// metric the experiment does not report is an error.
+Status AddComparisons(const ExperimentSpec& spec, reports::ExperimentReport* report) {
+  std::map<std::string, double> metric_values;
+  for (const auto& m : report->metrics) metric_values[m.name] = m.value;
+  for (const auto& p : spec.published) {
+    reports::Comparison c;
+    c.quantity = p.quantity;
+    c.published = p.value;
+    c.unit = p.unit;
+    c.note = p.note;
+    c.metric = p.metric;
+    if (auto it = metric_values.find(p.metric); it != metric_values.end()) c.ours = it->second;
+    SetOursInterval(metric_values, &c);
+    if (p.why) {
+      c.why_kind = p.why->kind;
+      c.why = p.why->text;
+    }
+    if (!p.metric.empty() && !metric_values.count(p.metric)) {
+      return InvalidInput(spec.file + ": paper.published: '" + p.quantity + "' names metric '" + p.metric +
+                          "' that this experiment does not report");
+    }
+    report->comparisons.push_back(std::move(c));
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Result<reports::ExperimentReport> BuildReport(const ExperimentSpec& spec, const PlannedExperiment& plan,
@@ -89,22 +143,7 @@ Result<reports::ExperimentReport> BuildReport(const ExperimentSpec& spec, const 
           "tolerance for a metric this experiment does not report");
     }
   }
-  for (const auto& p : spec.published) {
-    reports::Comparison c;
-    c.quantity = p.quantity;
-    c.published = p.value;
-    c.unit = p.unit;
-    c.note = p.note;
-    c.metric = p.metric;
-    for (const auto& m : report.metrics) {
-      if (m.name == p.metric) c.ours = m.value;
-    }
-    if (!p.metric.empty() && !names.count(p.metric)) {
-      return InvalidInput(spec.file + ": paper.published: '" + p.quantity + "' names metric '" + p.metric +
-                          "' that this experiment does not report");
-    }
-    report.comparisons.push_back(std::move(c));
-  }
+  PB_RETURN_IF_ERROR(AddComparisons(spec, &report));
 
   for (const auto& curve : spec.published_curves) {
     reports::LineChartFigure* figure = nullptr;

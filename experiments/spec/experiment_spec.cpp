@@ -118,7 +118,25 @@ Result<std::vector<PaperTable>> ReadPaperTables(const ConfigNode& tables) {
   return out;
 }
 
-// paper.published: [{quantity, value (null where the paper gives none), unit, metric, note}].
+// why: {kind: bug_fixed | protocol | stand_in | open, text: "..."}; an unknown kind is an error at the kind.
+Result<GapWhy> ReadGapWhy(const ConfigNode& node) {
+  GapWhy why;
+  PB_ASSIGN_OR_RETURN(ConfigNode kind, node.Child("kind"));
+  PB_ASSIGN_OR_RETURN(why.kind, kind.AsString());
+  std::string kinds;
+  bool known = false;
+  for (const char* k : kGapWhyKinds) {
+    known = known || why.kind == k;
+    kinds += (kinds.empty() ? "" : ", ") + std::string(k);
+  }
+  if (!known) return kind.Error("unknown why kind '" + why.kind + "'; expected one of " + kinds);
+  PB_ASSIGN_OR_RETURN(ConfigNode text, node.Child("text"));
+  PB_ASSIGN_OR_RETURN(why.text, text.AsString());
+  if (why.text.empty()) return text.Error("say why in a line");
+  return why;
+}
+
+// paper.published: [{quantity, value (null where the paper gives none), unit, metric, note, why}].
 Result<std::vector<PublishedValue>> ReadPublished(const ConfigNode& published) {
   std::vector<PublishedValue> out;
   PB_ASSIGN_OR_RETURN(auto items, published.Elements());
@@ -135,6 +153,9 @@ Result<std::vector<PublishedValue>> ReadPublished(const ConfigNode& published) {
     PB_RETURN_IF_ERROR(item.Read("unit", &v.unit));
     PB_RETURN_IF_ERROR(item.Read("metric", &v.metric));
     PB_RETURN_IF_ERROR(item.Read("note", &v.note));
+    if (auto why = item.OptionalChild("why")) {
+      PB_ASSIGN_OR_RETURN(v.why, ReadGapWhy(*why));
+    }
     out.push_back(std::move(v));
   }
   return out;

@@ -14,13 +14,24 @@
 
 namespace perceptbench::experiments {
 
+/// Why ours differs from the paper's number (issue 19's gap audit), an entry's optional `why:`
+///   why: {kind: protocol, text: "the paper trains on ..."}
+/// kind: bug_fixed (a bug of ours found and fixed), protocol (the paper's protocol differs from ours, stated),
+/// stand_in (our stand-in data, with the measurement that shows it), open (not established: what is known).
+struct GapWhy {
+  std::string kind;  // one of kGapWhyKinds
+  std::string text;  // one line
+};
+inline constexpr const char* kGapWhyKinds[] = {"bug_fixed", "protocol", "stand_in", "open"};
+
 /// A number the paper prints (or a goal the issue sets), shown next to ours in the report.
 struct PublishedValue {
   std::string quantity;          // e.g. "Table I / mug / recognition rate"
   std::optional<double> value;   // null where the paper gives none
-  std::string unit;              // "%", "mm", "views/s"
+  std::string unit;              // "%", "fraction" (a proportion in [0, 1]), "mm", "views/s"
   std::string metric;            // our metric name it compares to (summary.json), may be empty
   std::string note;
+  std::optional<GapWhy> why;     // report only (paper.* is not in config_hash)
 };
 
 /// A curve the paper draws (a figure's points read off the paper), drawn dashed on our figure `figure`.

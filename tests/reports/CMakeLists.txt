@@ -7,6 +7,7 @@ add_executable(reports_test
   html_writer_test.cpp
   gallery_test.cpp
   compare_test.cpp
+  gap_audit_test.cpp
 )
 target_link_libraries(reports_test PRIVATE pb_reports GTest::gtest_main)
 gtest_discover_tests(reports_test DISCOVERY_TIMEOUT 120)

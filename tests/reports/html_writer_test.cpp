@@ -245,8 +245,10 @@ TEST(IndexHtmlTest, DashboardGroupsByPaperWithSummaryVerdictsAndRunTime) {
   (*b.provenance)["run"] = {{"size", "default"}};
   auto html = RenderIndexHtml({a, b, c}, {});
   ASSERT_TRUE(html.ok());
+  // b's "Table I, accuracy" (paper 0.9, ours 0.5, no unit: over 25 % of the paper's) is a gap it does not explain.
   EXPECT_NE(html->find("3 tables from 2 papers at size default; 6 claims: 2 confirmed, 2 refuted, 2 inconclusive; "
-                       "<span class=\"bad\">3 failed rows</span>; run time 4 min 10 s."),
+                       "<span class=\"bad\">1 unexplained gap</span>; <span class=\"bad\">3 failed rows</span>; "
+                       "run time 4 min 10 s."),
             std::string::npos)
       << *html;
   EXPECT_EQ(Count(*html, "<table class=\"dashboard\">"), 2u);  // p01, p03

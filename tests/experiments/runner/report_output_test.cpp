@@ -24,7 +24,8 @@ class FixedReport final : public PlannedExperiment {
   std::vector<reports::ResultRow> RunTrial(size_t, WorkerContext&) const override { return {}; }
   Status Aggregate(const std::vector<reports::ResultRow>&, reports::ExperimentReport* report) const override {
     for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
-             {"hits/a", 56}, {"n/a", 70}, {"hits/b", 48}, {"n/b", 80}}) {
+             {"hits/a", 56}, {"n/a", 70}, {"hits/b", 48}, {"n/b", 80}, {"hits_pct/a", 80},
+             {"hits_ci95_low/a", 0.69}, {"hits_ci95_high/a", 0.88}}) {
       report->metrics.push_back({name, value, reports::Direction::kHigherIsBetter, 0.0, false, {}});
     }
     report->line_charts.push_back({"curve", "ours", "x", "y", {{"ours", {1, 2}, {3, 4}}}, {}});
@@ -97,6 +98,24 @@ TEST_F(ReportOutputTest, AClaimOnAnUnreportedMetricIsAnErrorAtItsEntry) {
   ASSERT_FALSE(report.ok());
   EXPECT_NE(report.status().message().find("spec.yaml:7:7"), std::string::npos) << report.status().message();
   EXPECT_NE(report.status().message().find("'hits/c' is not reported"), std::string::npos);
+}
+
+TEST_F(ReportOutputTest, ComparisonsCarryTheWhyAndTheIntervalOfTheirMetric) {
+  auto report = Build(R"(  published:
+    - {quantity: "A, percent", value: 95, unit: "%", metric: hits_pct/a, why: {kind: open, text: "not established"}}
+    - {quantity: "A, count", value: 60, metric: hits/a}
+)");
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->comparisons.size(), 2u);
+  const reports::Comparison& pct = report->comparisons[0];
+  EXPECT_EQ(pct.why_kind, "open");
+  EXPECT_EQ(pct.why, "not established");
+  ASSERT_TRUE(pct.ours_low && pct.ours_high);  // hits_ci95_low/a and _high/a, rates x 100
+  EXPECT_DOUBLE_EQ(*pct.ours_low, 69.0);
+  EXPECT_DOUBLE_EQ(*pct.ours_high, 88.0);
+  const reports::Comparison& count = report->comparisons[1];
+  EXPECT_DOUBLE_EQ(*count.ours, 56.0);
+  EXPECT_FALSE(count.ours_low.has_value());  // a count: only _pct and _rate metrics pair with an interval
 }
 
 TEST_F(ReportOutputTest, PaperCurvesAreDrawnOnTheirFigure) {

@@ -151,6 +151,37 @@ TEST(ExperimentSpecTest, HashIgnoresReportOnlyKeys) {
   EXPECT_EQ(a->config_hash, b->config_hash);
 }
 
+TEST(ExperimentSpecTest, ReadsAGapWhyOutsideTheHash) {
+  std::string with_why = kExampleSpec;
+  with_why.replace(with_why.find("metric: accuracy}"), 17,
+                   "metric: accuracy, why: {kind: stand_in, text: \"flat colours: 38 of 63 classes below rank 50\"}}");
+  auto plain = LoadExperimentSpec(WriteSpec("w0.yaml", kExampleSpec), RunSize::kFull);
+  auto spec = LoadExperimentSpec(WriteSpec("w1.yaml", with_why), RunSize::kFull);
+  ASSERT_TRUE(plain.ok()) << plain.status().message();
+  ASSERT_TRUE(spec.ok()) << spec.status().message();
+  ASSERT_TRUE(spec->published[0].why.has_value());
+  EXPECT_EQ(spec->published[0].why->kind, "stand_in");
+  EXPECT_EQ(spec->published[0].why->text, "flat colours: 38 of 63 classes below rank 50");
+  EXPECT_FALSE(spec->published[1].why.has_value());
+  EXPECT_FALSE(plain->published[0].why.has_value());
+  EXPECT_EQ(spec->config_hash, plain->config_hash);  // the baselines stay valid
+}
+
+TEST(ExperimentSpecTest, AnUnknownWhyKindIsAnErrorAtTheKind) {
+  const std::map<std::string, std::string> cases = {
+      {"why: {kind: guess, text: t}", "w2.yaml:8:80: paper.published[0].why.kind: unknown why kind 'guess'; "
+                                      "expected one of bug_fixed, protocol, stand_in, open"},
+      {"why: {kind: open}", "paper.published[0].why: missing required key 'text'"},
+      {"why: {kind: open, text: \"\"}", "paper.published[0].why.text: say why in a line"}};
+  for (const auto& [why, expected] : cases) {
+    std::string text = kExampleSpec;
+    text.replace(text.find("metric: accuracy}"), 17, "metric: accuracy, " + why + "}");
+    auto spec = LoadExperimentSpec(WriteSpec("w2.yaml", text), RunSize::kFull);
+    ASSERT_FALSE(spec.ok()) << why;
+    EXPECT_NE(spec.status().message().find(expected), std::string::npos) << spec.status().message();
+  }
+}
+
 TEST(ExperimentSpecTest, ReadsHeadToHeadOutsideTheHash) {
   auto plain = LoadExperimentSpec(WriteSpec("h0.yaml", kExampleSpec), RunSize::kFull);
   const std::string block = "head_to_head:\n  correct: correct\n  errors: [rot_err_deg, trans_err_mm]\n"
