@@ -7,21 +7,26 @@ paper:
   citation: "Can a 3D Classifier Be Trained Without Field Samples? (ICRA 2011 workshop era; authors not printed in our copy)"
   source: "Tables VII-XIII"
   published:
-    - {quantity: "Table VIII, global PCA + 1-NN, CAD-trained, accuracy", value: 0.61, metric: accuracy/global_pca}
-    - {quantity: "Table VIII, global PCA, std across folds", value: 0.03, metric: accuracy_std/global_pca}
-    - {quantity: "Table IX, spin images, CAD-trained, accuracy (printed)", value: 0.46, metric: accuracy/spin_images,
+    - {quantity: "Table VIII, global PCA + 1-NN, CAD-trained, accuracy", value: 0.61, unit: fraction, metric: accuracy/global_pca,
+      why: {kind: stand_in, text: "our CAD-vs-field gap stands in for the paper's web-model gap, size unknown: p03_domain_gap_sweep measures global PCA at 0.58 with gap 0 falling to 0.47 at gap 1 (full size, README)"}}
+    - {quantity: "Table VIII, global PCA, std across folds", value: 0.03, unit: fraction, metric: accuracy_std/global_pca}
+    - {quantity: "Table IX, spin images, CAD-trained, accuracy (printed)", value: 0.46, unit: fraction, metric: accuracy/spin_images,
        note: "the printed matrix's pooled diagonal gives 181/355 = 0.51"}
-    - {quantity: "Table X, FPFH, CAD-trained, accuracy (printed)", value: 0.41, metric: accuracy/fpfh,
-       note: "the printed matrix's pooled diagonal gives 163/355 = 0.46"}
-    - {quantity: "Table XI, ICP 3D, ICP residual (Eq. 1)", value: 0.42, metric: accuracy/icp_3d_eq1}
-    - {quantity: "Table XI, ICP 2.5D, ICP residual (Eq. 1)", value: 0.45, metric: accuracy/icp_2_5d_eq1}
-    - {quantity: "Table XI, ICP 2D, ICP residual (Eq. 1)", value: 0.44, metric: accuracy/icp_2d_eq1}
-    - {quantity: "Table XI, ICP 3D, symmetric residual (Eq. 2)", value: 0.61, metric: accuracy/icp_3d_eq2}
-    - {quantity: "Table XI, ICP 2.5D, symmetric residual (Eq. 2)", value: 0.71, metric: accuracy/icp_2_5d_eq2}
-    - {quantity: "Table XI, ICP 2D, symmetric residual (Eq. 2)", value: 0.73, metric: accuracy/icp_2d_eq2}
-    - {quantity: "Table XI, no ICP, symmetric residual (Eq. 2)", value: 0.61, metric: accuracy/no_icp_eq2}
-    - {quantity: "Table XIII, ICP 2D symmetric, pooled accuracy", value: 0.730, metric: pooled_accuracy/icp_2d_eq2}
-    - {quantity: "Table XIII text, ICP 2D symmetric, trunk+pole+sign merged", value: 0.90,
+    - {quantity: "Table X, FPFH, CAD-trained, accuracy (printed)", value: 0.41, unit: fraction, metric: accuracy/fpfh,
+       note: "the printed matrix's pooled diagonal gives 163/355 = 0.46",
+      why: {kind: open, text: "not established. Known: our gap takes FPFH only from 0.66 (gap 0) to 0.58 (gap 1) in p03_domain_gap_sweep (full size), not to the paper's collapse; the paper's printed 0.41 disagrees with its own Table X matrix (0.46; notes, risk 8)"}}
+    - {quantity: "Table XI, ICP 3D, ICP residual (Eq. 1)", value: 0.42, unit: fraction, metric: accuracy/icp_3d_eq1,
+      why: {kind: open, text: "not established. Known: the paper's Eq. 1 is garbled (squared norm or not; notes, risk 1) and its Eq. 1 rows are below its Eq. 2 rows by 0.15-0.29, ours within 0.06 of them (README); ICP is capped at 64 points and 10 iterations (stand_in_note)"}}
+    - {quantity: "Table XI, ICP 2.5D, ICP residual (Eq. 1)", value: 0.45, unit: fraction, metric: accuracy/icp_2_5d_eq1,
+      why: {kind: open, text: "not established. Known: the paper's Eq. 1 is garbled (squared norm or not; notes, risk 1) and its Eq. 1 rows are below its Eq. 2 rows by 0.15-0.29, ours within 0.06 of them (README); ICP is capped at 64 points and 10 iterations (stand_in_note)"}}
+    - {quantity: "Table XI, ICP 2D, ICP residual (Eq. 1)", value: 0.44, unit: fraction, metric: accuracy/icp_2d_eq1,
+      why: {kind: open, text: "not established. Known: the paper's Eq. 1 is garbled (squared norm or not; notes, risk 1) and its Eq. 1 rows are below its Eq. 2 rows by 0.15-0.29, ours within 0.06 of them (README); ICP is capped at 64 points and 10 iterations (stand_in_note)"}}
+    - {quantity: "Table XI, ICP 3D, symmetric residual (Eq. 2)", value: 0.61, unit: fraction, metric: accuracy/icp_3d_eq2}
+    - {quantity: "Table XI, ICP 2.5D, symmetric residual (Eq. 2)", value: 0.71, unit: fraction, metric: accuracy/icp_2_5d_eq2}
+    - {quantity: "Table XI, ICP 2D, symmetric residual (Eq. 2)", value: 0.73, unit: fraction, metric: accuracy/icp_2d_eq2}
+    - {quantity: "Table XI, no ICP, symmetric residual (Eq. 2)", value: 0.61, unit: fraction, metric: accuracy/no_icp_eq2}
+    - {quantity: "Table XIII, ICP 2D symmetric, pooled accuracy", value: 0.730, unit: fraction, metric: pooled_accuracy/icp_2d_eq2}
+    - {quantity: "Table XIII text, ICP 2D symmetric, trunk+pole+sign merged", value: 0.90, unit: fraction,
        metric: merged_accuracy/icp_2d_eq2}
 stand_in_note: >-
   Template ICP runs on 0.2 m voxels with at most 64 points per cloud and at most 10 ICP iterations

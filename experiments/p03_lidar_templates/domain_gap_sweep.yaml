@@ -11,18 +11,23 @@ paper:
   citation: "Can a 3D Classifier Be Trained Without Field Samples? (ICRA 2011 workshop era; authors not printed in our copy)"
   source: "Sec. V-C claim (Tables VI vs XIII, II/III vs IX/X, I vs VIII)"
   published:
-    - {quantity: "ICP 2D symmetric, CAD-trained (gap 1 analogue), Table XIII", value: 0.73,
+    - {quantity: "ICP 2D symmetric, CAD-trained (gap 1 analogue), Table XIII", value: 0.73, unit: fraction,
        metric: "accuracy/icp_2d_eq2/cad_gap1.00"}
-    - {quantity: "ICP 2D symmetric, field-trained, Table VI", value: 0.73, metric: "accuracy/icp_2d_eq2/field"}
-    - {quantity: "global PCA, CAD-trained, Table VIII", value: 0.61, metric: "accuracy/global_pca/cad_gap1.00"}
-    - {quantity: "global PCA, field-trained, Table I", value: 0.68, metric: "accuracy/global_pca/field"}
-    - {quantity: "spin images, CAD-trained, Table IX (printed)", value: 0.46, metric: "accuracy/spin_images/cad_gap1.00"}
-    - {quantity: "spin images, field-trained, Table II", value: 0.66, metric: "accuracy/spin_images/field"}
-    - {quantity: "FPFH, CAD-trained, Table X (printed)", value: 0.41, metric: "accuracy/fpfh/cad_gap1.00"}
-    - {quantity: "FPFH, field-trained, Table III", value: 0.66, metric: "accuracy/fpfh/field"}
+    - {quantity: "ICP 2D symmetric, field-trained, Table VI", value: 0.73, unit: fraction, metric: "accuracy/icp_2d_eq2/field",
+      why: {kind: open, text: "not established. Known: our field segments are procedural objects (seeded variants, +/-15 % size variety) cut perfectly from ray-hit ids with the ground height known (stand_in_note), the paper's manually corrected real street segments; field-trained ICP, FPFH and spin images are above the paper at full size too, global PCA is not (README)"}}
+    - {quantity: "global PCA, CAD-trained, Table VIII", value: 0.61, unit: fraction, metric: "accuracy/global_pca/cad_gap1.00",
+      why: {kind: stand_in, text: "our CAD-vs-field gap stands in for the paper's web-model gap, size unknown: global PCA is 0.58 at gap 0 and 0.47 at gap 1 in this sweep (full size, README)"}}
+    - {quantity: "global PCA, field-trained, Table I", value: 0.68, unit: fraction, metric: "accuracy/global_pca/field"}
+    - {quantity: "spin images, CAD-trained, Table IX (printed)", value: 0.46, unit: fraction, metric: "accuracy/spin_images/cad_gap1.00"}
+    - {quantity: "spin images, field-trained, Table II", value: 0.66, unit: fraction, metric: "accuracy/spin_images/field"}
+    - {quantity: "FPFH, CAD-trained, Table X (printed)", value: 0.41, unit: fraction, metric: "accuracy/fpfh/cad_gap1.00",
+      why: {kind: open, text: "not established. Known: FPFH falls only from 0.66 (gap 0) to 0.58 (gap 1) in this sweep (full size), not to the paper's collapse; the paper's printed 0.41 disagrees with its Table X matrix (0.46; notes, risk 8)"}}
+    - {quantity: "FPFH, field-trained, Table III", value: 0.66, unit: fraction, metric: "accuracy/fpfh/field",
+      why: {kind: open, text: "not established. Known: our field segments are procedural objects (seeded variants, +/-15 % size variety) cut perfectly from ray-hit ids with the ground height known (stand_in_note), the paper's manually corrected real street segments; field-trained ICP, FPFH and spin images are above the paper at full size too, global PCA is not (README)"}}
     - {quantity: "Tables XII / V, ICP 2D symmetric, class-mean time ratio CAD / field (paper: 77% less time)",
        value: 0.237, metric: "time_ratio/icp_2d_eq2",
-       note: "paper: 9.0 / 38.0 min summed over classes, Python on two different CPUs (2.6 vs 2.2 GHz)"}
+       note: "paper: 9.0 / 38.0 min summed over classes, Python on two different CPUs (2.6 vs 2.2 GHz)",
+      why: {kind: protocol, text: "the paper's Tables V and XII were timed on different CPUs (notes, risk 10) and in Python; ours on one machine in C++ with ICP capped at 64 points, so only the direction (CAD faster) compares"}}
 stand_in_note: >-
   Template ICP runs on 0.2 m voxels with at most 64 points per cloud and at most 10 ICP iterations
   (the paper aligned full segments and gives no iteration count or voxel size), to fit the nightly

@@ -7,23 +7,32 @@ paper:
   citation: "Can a 3D Classifier Be Trained Without Field Samples? (ICRA 2011 workshop era; authors not printed in our copy)"
   source: "Tables I-VI"
   published:
-    - {quantity: "Table I, global PCA + 1-NN, accuracy (fold mean)", value: 0.68, metric: accuracy/global_pca}
-    - {quantity: "Table I, global PCA, std across folds", value: 0.04, metric: accuracy_std/global_pca}
-    - {quantity: "Table I text, global PCA, trunk+pole+sign merged", value: 0.86, metric: merged_accuracy/global_pca}
-    - {quantity: "Table II, spin images + KNN(3), accuracy", value: 0.66, metric: accuracy/spin_images,
+    - {quantity: "Table I, global PCA + 1-NN, accuracy (fold mean)", value: 0.68, unit: fraction, metric: accuracy/global_pca}
+    - {quantity: "Table I, global PCA, std across folds", value: 0.04, unit: fraction, metric: accuracy_std/global_pca}
+    - {quantity: "Table I text, global PCA, trunk+pole+sign merged", value: 0.86, unit: fraction, metric: merged_accuracy/global_pca}
+    - {quantity: "Table II, spin images + KNN(3), accuracy", value: 0.66, unit: fraction, metric: accuracy/spin_images,
        note: "the paper's matrix covers 354 objects (15 buildings), not 374"}
-    - {quantity: "Table III, FPFH + KNN(3), accuracy", value: 0.66, metric: accuracy/fpfh,
-       note: "the paper's matrix covers 355 objects (15 buildings)"}
-    - {quantity: "Table IV, ICP 3D, ICP residual (Eq. 1)", value: 0.51, metric: accuracy/icp_3d_eq1}
-    - {quantity: "Table IV, ICP 2.5D, ICP residual (Eq. 1)", value: 0.56, metric: accuracy/icp_2_5d_eq1}
-    - {quantity: "Table IV, ICP 2D, ICP residual (Eq. 1)", value: 0.57, metric: accuracy/icp_2d_eq1}
-    - {quantity: "Table IV, ICP 3D, symmetric residual (Eq. 2)", value: 0.66, metric: accuracy/icp_3d_eq2}
-    - {quantity: "Table IV, ICP 2.5D, symmetric residual (Eq. 2)", value: 0.72, metric: accuracy/icp_2_5d_eq2}
-    - {quantity: "Table IV, ICP 2D, symmetric residual (Eq. 2)", value: 0.73, metric: accuracy/icp_2d_eq2}
-    - {quantity: "Table IV, no ICP, symmetric residual (Eq. 2)", value: 0.65, metric: accuracy/no_icp_eq2}
-    - {quantity: "Table VI, ICP 2D symmetric, pooled accuracy (corrected pedestrian row)", value: 0.727,
+    - {quantity: "Table III, FPFH + KNN(3), accuracy", value: 0.66, unit: fraction, metric: accuracy/fpfh,
+       note: "the paper's matrix covers 355 objects (15 buildings)",
+      why: {kind: open, text: "not established. Known: our field segments are procedural objects (seeded variants, +/-15 % size variety) cut perfectly from ray-hit ids with the ground height known (stand_in_note), the paper's manually corrected real street segments; field-trained ICP, FPFH and spin images are above the paper at full size too, global PCA is not (README)"}}
+    - {quantity: "Table IV, ICP 3D, ICP residual (Eq. 1)", value: 0.51, unit: fraction, metric: accuracy/icp_3d_eq1,
+      why: {kind: open, text: "not established. Known: the paper's Eq. 1 is garbled (squared norm or not; notes, risk 1) and its Eq. 1 rows are below its Eq. 2 rows by 0.15-0.29, ours within 0.06 of them (README); ICP is capped at 64 points and 10 iterations (stand_in_note)"}}
+    - {quantity: "Table IV, ICP 2.5D, ICP residual (Eq. 1)", value: 0.56, unit: fraction, metric: accuracy/icp_2_5d_eq1,
+      why: {kind: open, text: "not established. Known: the paper's Eq. 1 is garbled (squared norm or not; notes, risk 1) and its Eq. 1 rows are below its Eq. 2 rows by 0.15-0.29, ours within 0.06 of them (README); ICP is capped at 64 points and 10 iterations (stand_in_note)"}}
+    - {quantity: "Table IV, ICP 2D, ICP residual (Eq. 1)", value: 0.57, unit: fraction, metric: accuracy/icp_2d_eq1,
+      why: {kind: open, text: "not established. Known: the paper's Eq. 1 is garbled (squared norm or not; notes, risk 1) and its Eq. 1 rows are below its Eq. 2 rows by 0.15-0.29, ours within 0.06 of them (README); ICP is capped at 64 points and 10 iterations (stand_in_note)"}}
+    - {quantity: "Table IV, ICP 3D, symmetric residual (Eq. 2)", value: 0.66, unit: fraction, metric: accuracy/icp_3d_eq2,
+      why: {kind: open, text: "not established. Known: our field segments are procedural objects (seeded variants, +/-15 % size variety) cut perfectly from ray-hit ids with the ground height known (stand_in_note), the paper's manually corrected real street segments; field-trained ICP, FPFH and spin images are above the paper at full size too, global PCA is not (README)"}}
+    - {quantity: "Table IV, ICP 2.5D, symmetric residual (Eq. 2)", value: 0.72, unit: fraction, metric: accuracy/icp_2_5d_eq2,
+      why: {kind: open, text: "not established. Known: our field segments are procedural objects (seeded variants, +/-15 % size variety) cut perfectly from ray-hit ids with the ground height known (stand_in_note), the paper's manually corrected real street segments; field-trained ICP, FPFH and spin images are above the paper at full size too, global PCA is not (README)"}}
+    - {quantity: "Table IV, ICP 2D, symmetric residual (Eq. 2)", value: 0.73, unit: fraction, metric: accuracy/icp_2d_eq2,
+      why: {kind: open, text: "not established. Known: our field segments are procedural objects (seeded variants, +/-15 % size variety) cut perfectly from ray-hit ids with the ground height known (stand_in_note), the paper's manually corrected real street segments; field-trained ICP, FPFH and spin images are above the paper at full size too, global PCA is not (README)"}}
+    - {quantity: "Table IV, no ICP, symmetric residual (Eq. 2)", value: 0.65, unit: fraction, metric: accuracy/no_icp_eq2,
+      why: {kind: open, text: "not established. Known: our field segments are procedural objects (seeded variants, +/-15 % size variety) cut perfectly from ray-hit ids with the ground height known (stand_in_note), the paper's manually corrected real street segments; field-trained ICP, FPFH and spin images are above the paper at full size too, global PCA is not (README)"}}
+    - {quantity: "Table VI, ICP 2D symmetric, pooled accuracy (corrected pedestrian row)", value: 0.727, unit: fraction,
        metric: pooled_accuracy/icp_2d_eq2,
-       note: "printed pedestrian row sums to 37; the note's reconstruction 1 36 0 0 0 8 2 gives 272/374"}
+       note: "printed pedestrian row sums to 37; the note's reconstruction 1 36 0 0 0 8 2 gives 272/374",
+      why: {kind: open, text: "not established. Known: our field segments are procedural objects (seeded variants, +/-15 % size variety) cut perfectly from ray-hit ids with the ground height known (stand_in_note), the paper's manually corrected real street segments; field-trained ICP, FPFH and spin images are above the paper at full size too, global PCA is not (README)"}}
 stand_in_note: >-
   Template ICP runs on 0.2 m voxels with at most 64 points per cloud and at most 10 ICP iterations
   (the paper aligned full segments and gives no iteration count or voxel size), to fit the nightly

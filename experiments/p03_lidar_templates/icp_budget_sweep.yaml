@@ -9,7 +9,7 @@ paper:
   citation: "Can a 3D Classifier Be Trained Without Field Samples? (ICRA 2011 workshop era; authors not printed in our copy)"
   source: "Table XI (ICP 2D, symmetric residual), a setting the paper does not give"
   published:
-    - {quantity: "Table XI, ICP 2D, symmetric residual (Eq. 2), full segments", value: 0.73, metric: "accuracy/icp_2d_eq2@max_points=200"}
+    - {quantity: "Table XI, ICP 2D, symmetric residual (Eq. 2), full segments", value: 0.73, unit: fraction, metric: "accuracy/icp_2d_eq2@max_points=200"}
 stand_in_note: >-
   Sweep of the ICP point cap (32 / 64 / 120 / 200 points per cloud after 0.2 m voxels, 10 iterations)
   on the CAD-trained protocol below; the paper aligned whole segments, so its value is drawn at the

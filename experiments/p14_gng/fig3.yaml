@@ -11,8 +11,10 @@ paper:
   citation: "C. A. Mueller, N. Hochgeschwender, P. G. Ploeger: Surface Reconstruction with Growing Neural Gas (2011)"
   source: "Fig. 3, Sec. IV-B (run time)"
   published:
-    - {quantity: "Sec. IV-B: average response time per cloud, 70 clouds (7 categories x 10)", value: 115, unit: "ms", metric: "reconstruct_ms_mean/p14_gng_modified", note: "paper hardware not stated (2011); ours one trial per worker thread, see provenance"}
-    - {quantity: "Issue goal: modified GNG on 1000 points to eps < t_alpha, one core", value: 50, unit: "ms", metric: "reconstruct_ms_mean/p14_gng_modified", note: "the issue's speed goal, not a paper number"}
+    - {quantity: "Sec. IV-B: average response time per cloud, 70 clouds (7 categories x 10)", value: 115, unit: "ms", metric: "reconstruct_ms_mean/p14_gng_modified", note: "paper hardware not stated (2011); ours one trial per worker thread, see provenance",
+      why: {kind: protocol, text: "a time on the paper's 2011 machine, which it does not name; ours is this machine (one trial per worker thread)"}}
+    - {quantity: "Issue goal: modified GNG on 1000 points to eps < t_alpha, one core", value: 50, unit: "ms", metric: "reconstruct_ms_mean/p14_gng_modified", note: "the issue's speed goal, not a paper number",
+      why: {kind: protocol, text: "not a paper number: the issue's upper bound of 50 ms, met"}}
     - {quantity: "Fig. 3(a): mean eps(G) after 1 epoch (curve only, no printed value)", unit: "m", metric: "eps_g@e001/gng_modified_100_epochs"}
     - {quantity: "Fig. 3(a): mean eps(G) after 100 epochs (curve only, no printed value)", unit: "m", metric: "eps_g@e100/gng_modified_100_epochs"}
 stand_in_note: >-

@@ -9,15 +9,24 @@ paper:
   citation: "C. A. Mueller, N. Hochgeschwender, P. G. Ploeger: Surface Reconstruction with Growing Neural Gas (2011)"
   source: "Fig. 4"
   published:
-    - {quantity: "Fig. 4(a) eps(G) after i = 1", value: 0.082, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=1", note: "unit not given by the paper; ours is metres (Eq. 1 on a cloud in metres)"}
-    - {quantity: "Fig. 4(b) eps(G) after i = 5", value: 0.05, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=5"}
-    - {quantity: "Fig. 4(c) eps(G) after i = 10", value: 0.045, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=10"}
-    - {quantity: "Fig. 4(d) eps(G) after i = 20", value: 0.043, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=20"}
-    - {quantity: "Fig. 4(e) eps(G) after i = 30", value: 0.041, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=30"}
-    - {quantity: "Fig. 4(f) eps(G) after i = 50", value: 0.04, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=50"}
-    - {quantity: "Fig. 4(g) eps(G) after i = 100", value: 0.041, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=100"}
-    - {quantity: "Fig. 4(a) eps(G) after i = 1, relative to the cloud's bounding-box diagonal", value: 0.082, unit: "fraction of diagonal", metric: "eps_rel/p14_gng_modified@max_epochs=1", note: "a hypothesis only: IF the paper's cloud was scaled to unit size, its eps would be this"}
-    - {quantity: "Fig. 4(g) eps(G) after i = 100, relative to the cloud's bounding-box diagonal", value: 0.041, unit: "fraction of diagonal", metric: "eps_rel/p14_gng_modified@max_epochs=100", note: "a hypothesis only (see above)"}
+    - {quantity: "Fig. 4(a) eps(G) after i = 1", value: 0.082, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=1", note: "unit not given by the paper; ours is metres (Eq. 1 on a cloud in metres)",
+      why: {kind: protocol, text: "the paper prints eps(G) without a unit; ours is in metres (Eq. 1 on a cloud in metres), so the numbers do not compare, only the shape of the curve"}}
+    - {quantity: "Fig. 4(b) eps(G) after i = 5", value: 0.05, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=5",
+      why: {kind: protocol, text: "the paper prints eps(G) without a unit; ours is in metres (Eq. 1 on a cloud in metres), so the numbers do not compare, only the shape of the curve"}}
+    - {quantity: "Fig. 4(c) eps(G) after i = 10", value: 0.045, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=10",
+      why: {kind: protocol, text: "the paper prints eps(G) without a unit; ours is in metres (Eq. 1 on a cloud in metres), so the numbers do not compare, only the shape of the curve"}}
+    - {quantity: "Fig. 4(d) eps(G) after i = 20", value: 0.043, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=20",
+      why: {kind: protocol, text: "the paper prints eps(G) without a unit; ours is in metres (Eq. 1 on a cloud in metres), so the numbers do not compare, only the shape of the curve"}}
+    - {quantity: "Fig. 4(e) eps(G) after i = 30", value: 0.041, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=30",
+      why: {kind: protocol, text: "the paper prints eps(G) without a unit; ours is in metres (Eq. 1 on a cloud in metres), so the numbers do not compare, only the shape of the curve"}}
+    - {quantity: "Fig. 4(f) eps(G) after i = 50", value: 0.04, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=50",
+      why: {kind: protocol, text: "the paper prints eps(G) without a unit; ours is in metres (Eq. 1 on a cloud in metres), so the numbers do not compare, only the shape of the curve"}}
+    - {quantity: "Fig. 4(g) eps(G) after i = 100", value: 0.041, unit: "paper: none; ours: m", metric: "eps_g_final/p14_gng_modified@max_epochs=100",
+      why: {kind: protocol, text: "the paper prints eps(G) without a unit; ours is in metres (Eq. 1 on a cloud in metres), so the numbers do not compare, only the shape of the curve"}}
+    - {quantity: "Fig. 4(a) eps(G) after i = 1, relative to the cloud's bounding-box diagonal", value: 0.082, unit: "fraction of diagonal", metric: "eps_rel/p14_gng_modified@max_epochs=1", note: "a hypothesis only: IF the paper's cloud was scaled to unit size, its eps would be this",
+      why: {kind: open, text: "the paper's unit is not established: as a fraction of the bounding-box diagonal (this row's hypothesis) ours is still 6.6x below the paper, as metres 41x"}}
+    - {quantity: "Fig. 4(g) eps(G) after i = 100, relative to the cloud's bounding-box diagonal", value: 0.041, unit: "fraction of diagonal", metric: "eps_rel/p14_gng_modified@max_epochs=100", note: "a hypothesis only (see above)",
+      why: {kind: open, text: "the paper's unit is not established: as a fraction of the bounding-box diagonal (this row's hypothesis) ours is still 4x below the paper"}}
 stand_in_note: >-
   The paper's cup is one real Kinect view (Fig. 1, left) of at most 1000 points; ours is the nominal
   procedural cup (cup_00) rendered at 640x480 from 1.0 m at 35 degrees elevation, with the Kinect v1

@@ -8,10 +8,14 @@ paper:
   citation: "C. A. Mueller, N. Hochgeschwender, P. G. Ploeger: Surface Reconstruction with Growing Neural Gas (2011)"
   source: "Fig. 5, Sec. IV-B"
   published:
-    - {quantity: "Fig. 5 nodes after 100 epochs, without per-epoch noise", value: 97, unit: "neurons", metric: "nodes/no_epoch_noise", note: "paper: one cup; ours: mean over 10 cups"}
-    - {quantity: "Fig. 5 nodes after 100 epochs, with per-epoch noise", value: 107, unit: "neurons", metric: "nodes/with_epoch_noise", note: "paper: one cup; ours: mean over 10 cups"}
-    - {quantity: "Fig. 5 edges after 100 epochs, without per-epoch noise", value: 158, unit: "edges", metric: "edges/no_epoch_noise"}
-    - {quantity: "Fig. 5 edges after 100 epochs, with per-epoch noise", value: 237, unit: "edges", metric: "edges/with_epoch_noise"}
+    - {quantity: "Fig. 5 nodes after 100 epochs, without per-epoch noise", value: 97, unit: "neurons", metric: "nodes/no_epoch_noise", note: "paper: one cup; ours: mean over 10 cups",
+      why: {kind: open, text: "not established (issue 19 lists it open). Known: the paper does not give t_gamma, which sets the network size; ours (10 h) was calibrated on synthetic spheres and planes to 103-130 neurons per 1000 points (p14_gng.h) and gives ~154 on the cups; edges follow the nodes"}}
+    - {quantity: "Fig. 5 nodes after 100 epochs, with per-epoch noise", value: 107, unit: "neurons", metric: "nodes/with_epoch_noise", note: "paper: one cup; ours: mean over 10 cups",
+      why: {kind: open, text: "not established (issue 19 lists it open). Known: the paper does not give t_gamma, which sets the network size; ours (10 h) was calibrated on synthetic spheres and planes to 103-130 neurons per 1000 points (p14_gng.h) and gives ~154 on the cups; edges follow the nodes"}}
+    - {quantity: "Fig. 5 edges after 100 epochs, without per-epoch noise", value: 158, unit: "edges", metric: "edges/no_epoch_noise",
+      why: {kind: open, text: "not established (issue 19 lists it open). Known: the paper does not give t_gamma, which sets the network size; ours (10 h) was calibrated on synthetic spheres and planes to 103-130 neurons per 1000 points (p14_gng.h) and gives ~154 on the cups; edges follow the nodes"}}
+    - {quantity: "Fig. 5 edges after 100 epochs, with per-epoch noise", value: 237, unit: "edges", metric: "edges/with_epoch_noise",
+      why: {kind: open, text: "not established (issue 19 lists it open). Known: the paper does not give t_gamma, which sets the network size; ours (10 h) was calibrated on synthetic spheres and planes to 103-130 neurons per 1000 points (p14_gng.h) and gives ~154 on the cups; edges follow the nodes"}}
     - {quantity: "Fig. 5 triangles (3-cliques), without per-epoch noise (not printed)", unit: "triangles", metric: "triangles/no_epoch_noise"}
     - {quantity: "Fig. 5 triangles (3-cliques), with per-epoch noise (not printed; 'more distinctive')", unit: "triangles", metric: "triangles/with_epoch_noise"}
 stand_in_note: >-

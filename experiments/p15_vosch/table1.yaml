@@ -12,13 +12,20 @@ paper:
     "real data (1512 views of 63 objects)": [4632, "57 us", "0.26 s"]
   published:
     - {quantity: "Table I synthetic: nrpoints", value: 19124, unit: "points", metric: "mean_points/vosch_lsm/synthetic"}
-    - {quantity: "Table I synthetic: t_point", value: 36, unit: "us", metric: "t_point_us/vosch_lsm/synthetic", note: "2011 hardware"}
-    - {quantity: "Table I synthetic: t_object", value: 0.69, unit: "s", metric: "t_object_s/vosch_lsm/synthetic"}
-    - {quantity: "Table I real: nrpoints", value: 4632, unit: "points", metric: "mean_points/vosch_lsm/real"}
-    - {quantity: "Table I real: t_point", value: 57, unit: "us", metric: "t_point_us/vosch_lsm/real"}
-    - {quantity: "Table I real: t_object", value: 0.26, unit: "s", metric: "t_object_s/vosch_lsm/real"}
-    - {quantity: "Sec. III: LSM classification time (63 objects)", value: 0.1, unit: "ms", metric: "classify_ms/vosch_lsm/real"}
-    - {quantity: "Sec. III: SVM classification time (63 objects), upper bound", value: 50, unit: "ms", metric: "classify_ms/vosch_svm/real"}
+    - {quantity: "Table I synthetic: t_point", value: 36, unit: "us", metric: "t_point_us/vosch_lsm/synthetic", note: "2011 hardware",
+      why: {kind: protocol, text: "a time on the paper's 2011 machine, which it does not name; ours is this machine"}}
+    - {quantity: "Table I synthetic: t_object", value: 0.69, unit: "s", metric: "t_object_s/vosch_lsm/synthetic",
+      why: {kind: protocol, text: "a time on the paper's 2011 machine, which it does not name; ours is this machine"}}
+    - {quantity: "Table I real: nrpoints", value: 4632, unit: "points", metric: "mean_points/vosch_lsm/real",
+      why: {kind: stand_in, text: "our rendered turntable views (0.8 m, 640 x 480, no table to segment) hold ~1.9x the paper's points per real Kinect cluster: 8875 measured here, 9069 at full size (README)"}}
+    - {quantity: "Table I real: t_point", value: 57, unit: "us", metric: "t_point_us/vosch_lsm/real",
+      why: {kind: protocol, text: "a time on the paper's 2011 machine, which it does not name; ours is this machine"}}
+    - {quantity: "Table I real: t_object", value: 0.26, unit: "s", metric: "t_object_s/vosch_lsm/real",
+      why: {kind: protocol, text: "a time on the paper's 2011 machine, which it does not name; ours is this machine"}}
+    - {quantity: "Sec. III: LSM classification time (63 objects)", value: 0.1, unit: "ms", metric: "classify_ms/vosch_lsm/real",
+      why: {kind: protocol, text: "a time on the paper's 2011 machine, which it does not name; ours is this machine"}}
+    - {quantity: "Sec. III: SVM classification time (63 objects), upper bound", value: 50, unit: "ms", metric: "classify_ms/vosch_svm/real",
+      why: {kind: protocol, text: "the paper gives an upper bound (under 50 ms); ours is below it"}}
 stand_in_note: >-
   Synthetic set: the 49 whole-shape clouds of fig4.yaml (19124 points each, the paper's mean).
   Real-like set: the turntable views of the table2.yaml database (rendered, Kinect noise; our mean

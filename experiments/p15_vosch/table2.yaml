@@ -11,16 +11,22 @@ paper:
     LSM: ["43.65 (39.48)", "99.67 (99.6)", "99.8 (99.74)", "99.8 (99.67)"]
     SVM: ["99.07 (73.81)", "99.87 (99.6)", "99.87 (99.67)", "99.8 (98.94)"]
   published:
-    - {quantity: "Table II, GRSD2 + LSM, training data", value: 43.65, unit: "%", metric: "train_accuracy_pct/grsd2_lsm"}
+    - {quantity: "Table II, GRSD2 + LSM, training data", value: 43.65, unit: "%", metric: "train_accuracy_pct/grsd2_lsm",
+      why: {kind: protocol, text: "size default trains on 4 views per object (90-degree steps) instead of 24; at full size training accuracy is 52.4 (README), within 10 points of the paper"}}
     - {quantity: "Table II, GRSD2 + LSM, leave-one-out", value: 39.48, unit: "%", metric: "loo_accuracy_pct/grsd2_lsm"}
     - {quantity: "Table II, C3-HLAC + LSM, training data", value: 99.67, unit: "%", metric: "train_accuracy_pct/c3hlac_lsm"}
-    - {quantity: "Table II, C3-HLAC + LSM, leave-one-out", value: 99.6, unit: "%", metric: "loo_accuracy_pct/c3hlac_lsm"}
+    - {quantity: "Table II, C3-HLAC + LSM, leave-one-out", value: 99.6, unit: "%", metric: "loo_accuracy_pct/c3hlac_lsm",
+      why: {kind: open, text: "not established: 88.7 at full size too (README), training accuracy matches (99.6). Known: size default's 90-degree steps lower leave-one-out; issue 19's c-above-rank diagnosis is measured for VOSCH only"}}
     - {quantity: "Table II, ConVOSCH + LSM, training data", value: 99.8, unit: "%", metric: "train_accuracy_pct/convosch_lsm"}
-    - {quantity: "Table II, ConVOSCH + LSM, leave-one-out", value: 99.74, unit: "%", metric: "loo_accuracy_pct/convosch_lsm"}
-    - {quantity: "Table II, VOSCH + LSM, training data", value: 99.8, unit: "%", metric: "train_accuracy_pct/vosch_lsm"}
-    - {quantity: "Table II, VOSCH + LSM, leave-one-out", value: 99.67, unit: "%", metric: "loo_accuracy_pct/vosch_lsm"}
+    - {quantity: "Table II, ConVOSCH + LSM, leave-one-out", value: 99.74, unit: "%", metric: "loo_accuracy_pct/convosch_lsm",
+      why: {kind: open, text: "not established: 90.3 at full size too (README), training accuracy matches (99.6). Known: size default's 90-degree steps lower leave-one-out; issue 19's c-above-rank diagnosis is measured for VOSCH only"}}
+    - {quantity: "Table II, VOSCH + LSM, training data", value: 99.8, unit: "%", metric: "train_accuracy_pct/vosch_lsm",
+      why: {kind: stand_in, text: "noise-free rendered colour and flat YCB material colours leave 38 of 63 classes below rank 50, so c = 50 lets noise directions in (issue 19): at 45-degree steps c = 10 / 30 / 50 gives 97.6 / 97.8 / 82.3, colour noise of sigma 5 levels 97.0, a 1e-6 eigenvalue cut 97.2"}}
+    - {quantity: "Table II, VOSCH + LSM, leave-one-out", value: 99.67, unit: "%", metric: "loo_accuracy_pct/vosch_lsm",
+      why: {kind: stand_in, text: "as training: c = 50 above our classes' rank (issue 19; measured on training accuracy, 82.3 -> 97.6 at c = 10); size default's 90-degree steps lower leave-one-out further (full size 79.7, README)"}}
     - {quantity: "Table II, GRSD2 + SVM, training data", value: 99.07, unit: "%", metric: "train_accuracy_pct/grsd2_svm"}
-    - {quantity: "Table II, GRSD2 + SVM, leave-one-out", value: 73.81, unit: "%", metric: "loo_accuracy_pct/grsd2_svm"}
+    - {quantity: "Table II, GRSD2 + SVM, leave-one-out", value: 73.81, unit: "%", metric: "loo_accuracy_pct/grsd2_svm",
+      why: {kind: protocol, text: "size default trains on 4 views per object (90-degree steps) instead of 24; at full size leave-one-out is 75.3 (README), within 10 points of the paper"}}
     - {quantity: "Table II, C3-HLAC + SVM, training data", value: 99.87, unit: "%", metric: "train_accuracy_pct/c3hlac_svm"}
     - {quantity: "Table II, C3-HLAC + SVM, leave-one-out", value: 99.6, unit: "%", metric: "loo_accuracy_pct/c3hlac_svm"}
     - {quantity: "Table II, ConVOSCH + SVM, training data", value: 99.87, unit: "%", metric: "train_accuracy_pct/convosch_svm"}

@@ -19,6 +19,7 @@ paper:
       unit: "views/s"
       metric: views_per_second
       note: "Goal from issue 3 (PCL's VTK renderer: ~42 views/s on the same machine, ~24 ms a view). Our library meshes are smaller than the 16k-triangle YCB mustard bottle the goal names; see tests/bench for that mesh."
+      why: {kind: protocol, text: "not a paper number: issue 3's lower bound of 300 views/s, exceeded (and on smaller meshes than the goal names)"}
 stand_in_note: >-
   Procedural meshes stand in for CAD models; the reference is our own CPU ray caster (double
   precision, Moller-Trumbore), so this checks the GL path against independent geometry code, not
