@@ -45,11 +45,12 @@ std::string SizesText(const std::vector<const ExperimentReport*>& reports) {
 std::string SummaryLine(const std::vector<const ExperimentReport*>& reports) {
   std::set<std::string> papers;
   std::map<ClaimVerdict, int> verdicts;
-  int failed = 0, unexplained = 0;
+  int failed = 0, unexplained = 0, assessed = 0;
   double seconds = 0;
   for (const ExperimentReport* r : reports) {
     papers.insert(PaperKey(*r));
     unexplained += CountUnexplainedGaps(*r);
+    assessed += GapsAssessed(*r) ? 1 : 0;
     for (const Claim& c : r->claims) ++verdicts[c.verdict];
     failed += CountRows(*r).failed;
     seconds += RunSecondsOf(*r).value_or(0);
@@ -62,8 +63,11 @@ std::string SummaryLine(const std::vector<const ExperimentReport*>& reports) {
        std::to_string(verdicts[ClaimVerdict::kConfirmed]) + " confirmed, " +
        std::to_string(verdicts[ClaimVerdict::kRefuted]) + " refuted, " +
        std::to_string(verdicts[ClaimVerdict::kInconclusive]) + " inconclusive; ";
-  s += unexplained ? "<span class=\"bad\">" + plural(unexplained, "unexplained gap") + "</span>; "
-                   : std::string("0 unexplained gaps; ");
+  if (unexplained) {
+    s += "<span class=\"bad\">" + plural(unexplained, "unexplained gap") + "</span>; ";
+  } else {
+    s += assessed || reports.empty() ? "0 unexplained gaps; " : "gaps not assessed (quick run); ";
+  }
   s += failed ? "<span class=\"bad\">" + plural(failed, "failed row") + "</span>" : std::string("0 failed rows");
   return "<p class=\"summary-line\" data-summary>" + s + "; run time " + html::Duration(seconds) + ".</p>\n";
 }

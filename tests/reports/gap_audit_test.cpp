@@ -157,6 +157,9 @@ TEST(GapAuditTest, TheIndexCountsUnexplainedGapsPerExperiment) {
   EXPECT_NE(html->find("<span data-unexplained-gaps=\"1\" class=\"bad\">1</span>"), std::string::npos);
   EXPECT_EQ(html->find("data-unexplained-gaps=\"0\""), std::string::npos);  // the quick row shows none
   EXPECT_NE(html->find("1 unexplained gap</span>;"), std::string::npos);
+  auto only_quick = RenderIndexHtml({quick}, {}, IndexOptions{});
+  ASSERT_TRUE(only_quick.ok());
+  EXPECT_NE(only_quick->find("inconclusive; gaps not assessed (quick run); "), std::string::npos);
 }
 
 }  // namespace
