@@ -52,6 +52,14 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # render cache compression (datasets/cache/view_codec)
+# MILP / LP solvers of p09's search planners (methods/p09_milp_search, CPLEX substitutes): COIN-OR CBC
+# through its .pc file; GLPK has none.
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+add_library(pb_glpk INTERFACE)
+target_include_directories(pb_glpk SYSTEM INTERFACE ${GLPK_INCLUDE_DIR})
+target_link_libraries(pb_glpk INTERFACE ${GLPK_LIBRARY})
 
 # PCL exports its flags as plain variables; wrap them once in an interface target that only the
 # modules whose sources include PCL headers link (datasets, scenes and renderers PRIVATE; methods

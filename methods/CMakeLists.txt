@@ -8,6 +8,7 @@ add_library(pb_methods STATIC
   api/input_check.cpp
   api/local_features.cpp
   api/oriented_cloud.cpp
+  api/search_planner.cpp
   api/serial_kdtree.cpp
 )
 target_link_libraries(pb_methods PUBLIC pb_options pb_datasets pb_renderers pb_pcl nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@
 #include "methods/p03_lidar_templates/global_pca.h"
 #include "methods/p03_lidar_templates/local_descriptors.h"
 #include "methods/p03_lidar_templates/template_icp.h"
+#include "methods/p09_milp_search/p09_planners.h"
 #include "methods/p14_gng/p14_gng.h"
 #include "methods/p15_vosch/vosch_classifier.h"
 
@@ -146,6 +147,9 @@ void RegisterBuiltinMethods(Registries& registries) {
                                         &p14::ModifiedGngReconstructor::Create);
 
   RegisterImageMethods(registries);
+
+  // ---- search planning ----
+  p09::RegisterP09Planners(registries.search_planners);
 }
 
 }  // namespace perceptbench

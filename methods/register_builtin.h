@@ -8,12 +8,14 @@
 #include "methods/api/object_detector_2d.h"
 #include "methods/api/object_classifier.h"
 #include "methods/api/pose_estimator.h"
+#include "methods/api/search_planner.h"
 #include "methods/api/surface_reconstructor.h"
 
 namespace perceptbench {
 
 /// One registry per task family. Family names (used in messages): "classification", "recognition",
-/// "surface_reconstruction", and for images "local_features", "image_retrieval", "detection_2d".
+/// "surface_reconstruction", and for images "local_features", "image_retrieval", "detection_2d";
+/// "search_planning" (p09).
 struct Registries {
   MethodRegistry<ObjectClassifier> classifiers{"classification"};
   MethodRegistry<PoseEstimator> pose_estimators{"recognition"};
@@ -21,6 +23,7 @@ struct Registries {
   MethodRegistry<LocalFeatureDetector> local_features{"local_features"};
   MethodRegistry<ImageRetriever> image_retrievers{"image_retrieval"};
   MethodRegistry<ObjectDetector2d> detectors_2d{"detection_2d"};
+  MethodRegistry<SearchPlanner> search_planners{"search_planning"};
 };
 
 /// Adds every built-in method to `registries`. Call once per Registries object (adding a name twice

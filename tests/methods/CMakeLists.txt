@@ -17,6 +17,7 @@ add_executable(methods_test
   conformance/local_feature_conformance_test.cpp
   conformance/object_detector_2d_conformance_test.cpp
   conformance/pose_estimator_conformance_test.cpp
+  conformance/search_planner_conformance_test.cpp
   conformance/surface_reconstructor_conformance_test.cpp
   baselines/greedy_projection/greedy_projection_test.cpp
   baselines/marching_cubes/marching_cubes_test.cpp

@@ -36,8 +36,10 @@ TEST(RegisterBuiltinMethodsTest, MethodsReadmeNamesEveryRegisteredMethod) {
   check(registries.local_features.Names());
   check(registries.image_retrievers.Names());
   check(registries.detectors_2d.Names());
-  // 16 classifiers, 5 pose estimators, 5 surface reconstructors, 3 local features, 2 retrievers, 1 detector
-  EXPECT_EQ(count, 32u);
+  check(registries.search_planners.Names());
+  // 16 classifiers, 5 pose estimators, 5 surface reconstructors, 3 local features, 2 retrievers, 1 detector,
+  // 7 search planners
+  EXPECT_EQ(count, 39u);
 }
 
 }  // namespace
