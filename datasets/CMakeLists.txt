@@ -21,7 +21,7 @@ target_link_libraries(pb_datasets PRIVATE opencv_core opencv_imgcodecs)  # image
 # PCL only inside clouds/ and real/ (3 of ~25 sources; the headers forward-declare PCL types): PRIVATE,
 # and no precompiled header.
 target_link_libraries(pb_datasets PUBLIC pb_core PRIVATE pb_pcl)
-foreach(sub procedural textures mesh_io mesh_folder clouds real bop cache raycast scenes trajectories worlds)
+foreach(sub procedural textures mesh_io mesh_folder clouds real bop cache raycast scenes trajectories worlds search_worlds)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

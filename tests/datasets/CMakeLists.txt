@@ -9,7 +9,7 @@ add_executable(datasets_test
   procedural/primitives_test.cpp
 )
 target_link_libraries(datasets_test PRIVATE pb_datasets pb_pcl GTest::gtest_main)
-foreach(sub procedural textures mesh_io mesh_folder clouds real bop cache raycast scenes trajectories worlds)
+foreach(sub procedural textures mesh_io mesh_folder clouds real bop cache raycast scenes trajectories worlds search_worlds)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
