@@ -13,6 +13,7 @@ add_library(pb_evaluators STATIC
   pose_recall.cpp
   proportion_intervals.cpp
   retrieval_metrics.cpp
+  search_plan_metrics.cpp
   surface_metrics.cpp
   timing_stats.cpp
   trajectory_metrics.cpp

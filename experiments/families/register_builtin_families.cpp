@@ -2,6 +2,7 @@
 #include "experiments/families/p01_cvfh/osd_segmentation.h"
 #include "experiments/families/p01_cvfh/tabletop_recognition.h"
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
+#include "experiments/families/p09_milp_search/search_planning.h"
 #include "experiments/families/p14_gng/surface_reconstruction.h"
 #include "experiments/families/p15_vosch/p15_families.h"
 #include "experiments/families/render_check.h"
@@ -25,6 +26,11 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
   registry.Add("p03_lidar_classification",
                "paper p03: 7-class LIDAR segments (HDL-64E street scans), field- or CAD-template-trained, 4-fold CV",
                PlanP03LidarClassification);
+  // Paper p09 (time-limited object search, MILP.7, Alg. 1): experiments/families/p09_milp_search/.
+  registry.Add("p09_milp_search",
+               "p09: seeded grid worlds planned by search planners (MILP.7 on CBC / GLPK, [13], LP, Alg. 1, DP, "
+               "greedy): solve time vs R_min, route maps, formulations, Alg. 1 under t_max",
+               PlanP09MilpSearch);
   // Paper p14 (Mueller et al., modified GNG): experiments/families/p14_gng/.
   registry.Add("surface_reconstruction",
                "surface reconstruction of single partial views (Kinect noise, <= N points): method traces per "

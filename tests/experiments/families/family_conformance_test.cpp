@@ -43,6 +43,14 @@ methods:
 views: {kind: icosahedron_vertices, level: 0, radius_m: 0.8}
 camera: {width: 64, height: 48}
 )"},
+      {"p09_milp_search", R"(mode: solve_time
+objects: [3]
+viewpoints: [1]
+worlds_per_config: 2
+methods:
+  - {name: p09_milp7_cbc, params: {time_limit_s: 5}}
+  - {name: p09_dp}
+)"},
       {"surface_reconstruction", R"(dataset: {kind: procedural, categories: [box], instances_per_category: 2}
 view: {kind: yaw_ring, count: 2, elevation_deg: 35, radius_m: 0.9}
 camera: {width: 160, height: 120}
