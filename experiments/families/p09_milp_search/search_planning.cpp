@@ -14,6 +14,7 @@
 #include "experiments/families/kit/trace_summaries.h"
 #include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/p09_milp_search/search_family.h"
+#include "experiments/families/p09_milp_search/search_problem.h"
 #include "methods/p09_milp_search/dmdp.h"
 #include "methods/p09_milp_search/exact_plans.h"
 #include "methods/register_builtin.h"
@@ -29,15 +30,6 @@ using reports::ResultRow;
 using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-SearchProblem ProblemOf(const search_worlds::SearchWorld& w) {
-  SearchProblem problem;
-  problem.num_objects = static_cast<int>(w.objects.size());
-  problem.viewpoint_object = w.viewpoint_object;
-  problem.travel_s = w.travel_s;
-  problem.recognition_s = w.recognition_s;
-  return problem;
-}
 
 // The trial's reference: the DP over the DMDP (every T*(k)) and its time.
 struct Reference {
@@ -65,7 +57,7 @@ class P09MilpSearch final : public PlannedExperiment {
     kit::TrialRows rows(ids_[index], {{f.config.key(), t.config}, {f.group.key(), t.group}});
     Result<std::shared_ptr<const search_worlds::SearchWorld>> world = World(t);
     if (!world.ok()) return rows.FailAll(MethodLabels(p_.methods), world.status());
-    SearchProblem problem = ProblemOf(**world);
+    SearchProblem problem = p09::ProblemOfWorld(**world);
     Reference ref;
     const auto t0 = Clock::now();
     Result<::perceptbench::p09::Dmdp> dmdp = ::perceptbench::p09::BuildDmdp(problem);

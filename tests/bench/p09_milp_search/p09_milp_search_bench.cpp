@@ -7,6 +7,7 @@
 
 #include "datasets/core/rng.h"
 #include "datasets/search_worlds/search_world.h"
+#include "experiments/families/p09_milp_search/search_problem.h"
 #include "methods/p09_milp_search/dmdp.h"
 #include "methods/p09_milp_search/exact_plans.h"
 #include "methods/p09_milp_search/formulations.h"
@@ -23,14 +24,7 @@ search_worlds::SearchWorld World(int n, int m) {
   return search_worlds::MakeSearchWorld(p, StreamSeed(9, "bench", "search_world")).value();
 }
 
-SearchProblem Problem(const search_worlds::SearchWorld& w) {
-  SearchProblem problem;
-  problem.num_objects = static_cast<int>(w.objects.size());
-  problem.viewpoint_object = w.viewpoint_object;
-  problem.travel_s = w.travel_s;
-  problem.recognition_s = w.recognition_s;
-  return problem;
-}
+SearchProblem Problem(const search_worlds::SearchWorld& w) { return experiments::p09::ProblemOfWorld(w); }
 
 void BM_TravelMatrix(benchmark::State& state) {
   const search_worlds::SearchWorld w = World(7, 5);
