@@ -1,0 +1,3 @@
+target_sources(experiments_test PRIVATE
+  search_planning_test.cpp
+)
