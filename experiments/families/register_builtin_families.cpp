@@ -1,4 +1,5 @@
 #include "experiments/families/classification.h"
+#include "experiments/families/image_retrieval/textured_retrieval.h"
 #include "experiments/families/p01_cvfh/osd_segmentation.h"
 #include "experiments/families/p01_cvfh/tabletop_recognition.h"
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
@@ -6,6 +7,7 @@
 #include "experiments/families/p14_gng/surface_reconstruction.h"
 #include "experiments/families/p15_vosch/p15_families.h"
 #include "experiments/families/render_check.h"
+#include "experiments/families/sequence_odometry/sequence_odometry.h"
 #include "experiments/runner/task_family.h"
 
 namespace perceptbench::experiments {
@@ -36,6 +38,16 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
                "surface reconstruction of single partial views (Kinect noise, <= N points): method traces per "
                "epoch, network size, run time, ground truth vs the true mesh, pictures",
                PlanSurfaceReconstruction);
+  // Issue 14's sanity experiment: experiments/families/sequence_odometry/.
+  registry.Add("sequence_odometry",
+               "an OdometryEstimator over Kinect RGB-D sequences rendered along routes through procedural "
+               "buildings: ATE (SE(3)), RPE per frame and per second, time per frame, trajectory files and plots",
+               PlanSequenceOdometry);
+  // Issue 15's sanity experiment (textured products, the set-up of p07 / p11): experiments/families/image_retrieval/.
+  registry.Add("image_retrieval",
+               "object identification by image retrieval: textured products, database views vs query views "
+               "under a camera-effects and lighting condition; top-1, top-k, mAP, time per query",
+               PlanImageRetrieval);
   registry.Add("render_check",
                "renderer sanity: GL depth vs analytic ray casting over the procedural CAD library, and throughput",
                PlanRenderCheck);

@@ -8,6 +8,7 @@ add_executable(experiments_test
   protocols/stratified_folds_test.cpp
   runner/run_manifest_test.cpp
   runner/runner_test.cpp
+  runner/command_list_test.cpp
   runner/commands_test.cpp
   runner/progress_test.cpp
   runner/render_command_test.cpp
@@ -22,6 +23,7 @@ add_executable(experiments_test
   families/kit/classification_summary_test.cpp
   families/kit/head_to_head_test.cpp
   families/kit/metric_sink_test.cpp
+  families/kit/overlay_picture_test.cpp
   families/kit/row_schema_test.cpp
   families/kit/trained_classifiers_test.cpp
   families/method_specs_test.cpp

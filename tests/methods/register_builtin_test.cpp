@@ -36,10 +36,14 @@ TEST(RegisterBuiltinMethodsTest, MethodsReadmeNamesEveryRegisteredMethod) {
   check(registries.local_features.Names());
   check(registries.image_retrievers.Names());
   check(registries.detectors_2d.Names());
+  check(registries.odometry.Names());
+  check(registries.localizers.Names());
+  check(registries.place_recognizers.Names());
+  check(registries.searchers.Names());
   check(registries.search_planners.Names());
   // 16 classifiers, 5 pose estimators, 5 surface reconstructors, 3 local features, 2 retrievers, 1 detector,
-  // 7 search planners
-  EXPECT_EQ(count, 39u);
+  // one each of odometry, localization, place recognition and active search, 7 search planners
+  EXPECT_EQ(count, 43u);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "methods/p09_milp_search/exact_plans.h"
@@ -51,7 +52,9 @@ TEST(P09IterativeTest, ReturnsTheLastPlanWithinTmaxUnderEverySchedule) {
         if (schedule == RminSchedule::kLinear) {
           EXPECT_EQ(static_cast<int>(run->r_min_tried.size()), std::min(expected + 1, n));
         }
-        if (schedule == RminSchedule::kTopFirst && expected == n) EXPECT_EQ(run->r_min_tried.size(), 1u);
+        if (schedule == RminSchedule::kTopFirst && expected == n) {
+          EXPECT_EQ(run->r_min_tried.size(), 1u);
+        }
       }
     }
   }
@@ -81,7 +84,10 @@ TEST(P09IterativeTest, RegisteredPlannerWithCbcMatchesTheDpUnderEachSchedule) {
   const int expected = DpMaxObjectsWithin(table, problem.t_max_s);
   for (const char* schedule : {"linear", "top_first", "binary"}) {
     for (const char* solver : {"cbc", "glpk"}) {
-      auto planner = registries.search_planners.Create("p09_iterative", {{"schedule", schedule}, {"solver", solver}});
+      nlohmann::json params;
+      params["schedule"] = schedule;
+      params["solver"] = solver;
+      auto planner = registries.search_planners.Create("p09_iterative", params);
       ASSERT_TRUE(planner.ok()) << planner.status().message();
       const SearchPlan plan = planner.value()->Plan(problem);
       ASSERT_TRUE(plan.status.ok()) << plan.status.message();
