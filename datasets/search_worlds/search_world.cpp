@@ -153,33 +153,54 @@ std::vector<double> GridTravelTimes(const OccupancyGrid& grid, const std::vector
   return travel;
 }
 
-Result<SearchWorld> MakeSearchWorld(const SearchWorldParams& p, uint64_t seed) {
-  PB_RETURN_IF_ERROR(p.Validate());
-  Rng rng(seed);
-  SearchWorld world;
-  world.seed = seed;
-  world.recognition_s = p.recognition_s;
-  world.grid = MakeGrid(p, rng);
-  world.start = Eigen::Vector2d(p.start_x_m, p.start_y_m);
+namespace {
+
+// The grid, the start and the objects of `world` (the first draws of Rng(world->seed)); the
+// viewpoints and travel times come after, from the same generator.
+Status LayOut(const SearchWorldParams& p, Rng& rng, SearchWorld* world) {
+  world->recognition_s = p.recognition_s;
+  world->grid = MakeGrid(p, rng);
+  world->start = Eigen::Vector2d(p.start_x_m, p.start_y_m);
   int ix = 0, iy = 0;
-  if (!FreeCell(world.grid, world.start, &ix, &iy)) return InvalidInput("start_x_m: the start is not on a free cell");
-  const std::vector<double> from_start = GridDistances(world.grid, ix, iy);
+  if (!FreeCell(world->grid, world->start, &ix, &iy)) return InvalidInput("start_x_m: the start is not on a free cell");
   std::uniform_real_distribution<double> ux(0.0, p.width_m), uy(0.0, p.height_m);
   for (int o = 0; o < p.num_objects; ++o) {
     bool placed = false;
     for (int tr = 0; tr < p.max_tries && !placed; ++tr) {
       const Eigen::Vector2d c(ux(rng), uy(rng));
-      if (!FreeCell(world.grid, c, &ix, &iy)) continue;
+      if (!FreeCell(world->grid, c, &ix, &iy)) continue;
       placed = true;
-      for (const Eigen::Vector2d& other : world.objects) placed = placed && (c - other).norm() >= p.min_object_spacing_m;
-      if (placed) world.objects.push_back(c);
+      for (const Eigen::Vector2d& other : world->objects) placed = placed && (c - other).norm() >= p.min_object_spacing_m;
+      if (placed) world->objects.push_back(c);
     }
     if (!placed) {
       return InvalidInput("min_object_spacing_m: cannot place " + std::to_string(p.num_objects) + " objects " +
                           params::FormatNumber(p.min_object_spacing_m) + " m apart on the free cells (world seed " +
-                          std::to_string(seed) + ")");
+                          std::to_string(world->seed) + ")");
     }
   }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status CheckSearchWorldLayout(const SearchWorldParams& params, uint64_t seed) {
+  PB_RETURN_IF_ERROR(params.Validate());
+  Rng rng(seed);
+  SearchWorld world;
+  world.seed = seed;
+  return LayOut(params, rng, &world);
+}
+
+Result<SearchWorld> MakeSearchWorld(const SearchWorldParams& p, uint64_t seed) {
+  PB_RETURN_IF_ERROR(p.Validate());
+  Rng rng(seed);
+  SearchWorld world;
+  world.seed = seed;
+  PB_RETURN_IF_ERROR(LayOut(p, rng, &world));
+  int ix = 0, iy = 0;
+  FreeCell(world.grid, world.start, &ix, &iy);
+  const std::vector<double> from_start = GridDistances(world.grid, ix, iy);
   std::uniform_real_distribution<double> radius(p.viewpoint_min_radius_m, p.viewpoint_max_radius_m);
   std::uniform_real_distribution<double> bearing(0.0, 2.0 * M_PI);
   for (int o = 0; o < p.num_objects; ++o) {

@@ -85,6 +85,11 @@ struct SearchWorld {
 /// reachable viewpoint (Unavailable naming the seed and the object).
 Result<SearchWorld> MakeSearchWorld(const SearchWorldParams& params, uint64_t seed);
 
+/// The layout part of MakeSearchWorld(params, seed) (grid, start, objects; the same draws), without
+/// viewpoints or travel times: a cheap check that the world of `seed` can be laid out. Errors: those
+/// of MakeSearchWorld except the viewpoint one.
+Status CheckSearchWorldLayout(const SearchWorldParams& params, uint64_t seed);
+
 /// Shortest 8-connected path lengths over free cells from `source` to every cell, metres (infinity
 /// where unreachable). Dijkstra with a binary heap.
 std::vector<double> GridDistances(const worlds::OccupancyGrid& grid, int source_ix, int source_iy);

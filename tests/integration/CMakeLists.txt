@@ -33,7 +33,7 @@ pb_integration_test(nightly_regression nightly_regression_test.sh 300 PROCESSORS
 pb_integration_test(adversarial_inputs adversarial_inputs_test.sh 300)
 # Four quick runs of the sanity VFH experiment with the render cache, stats and prunes (about 20 s).
 pb_integration_test(cache_cli cache_cli_test.sh 300)
-# Seven bad p09_milp_search files, each refused with exit 2 naming the key (a few seconds).
+# Eight bad p09_milp_search files, each refused with exit 2 naming the key (a few seconds).
 pb_integration_test(p09_bad_input p09_bad_input_test.sh 120)
 # Four quick runs of p14 ground truth / p01 occlusion sweep, whose PCL calls print (about 10 s).
 pb_integration_test(library_console library_console_test.sh 300)

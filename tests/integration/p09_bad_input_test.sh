@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Bad input of the p09_milp_search family through the real CLI (issue 23): n or m < 1, R_min < 1, an
-# unknown mode or schedule, a solve cap <= 0 and objects that cannot be placed min_object_spacing_m
+# unknown mode, solver or schedule, a solve cap <= 0 and objects that cannot be placed min_object_spacing_m
 # apart each exit 2 with one "error: " line naming the file (file:line:col for keys of the file) and
 # the key. A valid base file (n = 3, m = 1, the DP) exits 0, so each refusal is the edit's doing.
 # Usage: p09_bad_input_test.sh PERCEPTBENCH_BINARY SOURCE_ROOT
@@ -72,8 +72,12 @@ t_max_fractions: [0.5]' '  - {name: p09_iterative, params: {schedule: sideways}}
 WANT_LINE=1 refused zero_cap time_limit_s "$(base 'mode: solve_time
 objects: [3]
 viewpoints: [1]' '  - {name: p09_milp7_glpk, params: {time_limit_s: 0}}')"
-refused crowded min_object_spacing_m "$(base 'mode: solve_time
+WANT_LINE=1 refused unknown_solver solver "$(base 'mode: iterative
+objects: [3]
+viewpoints: [1]
+t_max_fractions: [0.5]' '  - {name: p09_iterative, params: {solver: gurobi}}')"
+WANT_LINE=1 refused crowded min_object_spacing_m "$(base 'mode: solve_time
 objects: [7]
 viewpoints: [1]
 world: {min_object_spacing_m: 30}' "$dp_methods")"
-echo "p09 bad input: 7 refusals, exit 2 each, the key named"
+echo "p09 bad input: 8 refusals, exit 2 each, the key named"

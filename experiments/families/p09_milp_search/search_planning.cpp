@@ -51,6 +51,28 @@ class P09MilpSearch final : public PlannedExperiment {
     return p09::AggregateSearchRows(rows, p_, groups_, report);
   }
 
+  // Objects that cannot be placed min_object_spacing_m apart are bad input (exit 2, before any
+  // trial runs): the layout of every world of the plan is made (grid and objects, no travel times).
+  Status CheckLayouts(const ConfigNode& root) const {
+    std::string last;
+    for (const Trial& t : trials_) {
+      if (t.world_id == last) continue;
+      last = t.world_id;
+      const Status laid_out = search_worlds::CheckSearchWorldLayout(WorldParams(t), WorldSeed(t));
+      if (laid_out.ok() || laid_out.code() != StatusCode::kInvalidInput) continue;
+      // The message starts with its key ("min_object_spacing_m: ..."); a key's node names it itself.
+      const std::string what = laid_out.message() + " (" + t.world_id + ")";
+      const std::string spacing_key = "min_object_spacing_m: ";
+      auto world = root.OptionalChild("world");
+      auto spacing = world ? world->OptionalChild("min_object_spacing_m") : std::nullopt;
+      if (spacing && what.rfind(spacing_key, 0) == 0) return spacing->Error(what.substr(spacing_key.size()));
+      if (world) return world->Error(what);
+      auto objects = root.OptionalChild("objects");  // the default spacing: the object count is the cause
+      return (objects ? *objects : root).Error("world." + what);
+    }
+    return Status::Ok();
+  }
+
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const Trial& t = trials_[index];
     const auto& f = Rows();
@@ -108,6 +130,14 @@ class P09MilpSearch final : public PlannedExperiment {
     }
   }
 
+  search_worlds::SearchWorldParams WorldParams(const Trial& t) const {
+    search_worlds::SearchWorldParams wp = p_.world;
+    wp.num_objects = t.n;
+    wp.viewpoints_per_object = t.m;
+    return wp;
+  }
+  uint64_t WorldSeed(const Trial& t) const { return StreamSeed(spec_.seed, t.world_id, "search_world"); }
+
   // The world of a trial, made once per process and shared by its R_min / t_max trials.
   Result<std::shared_ptr<const search_worlds::SearchWorld>> World(const Trial& t) const {
     {
@@ -115,11 +145,7 @@ class P09MilpSearch final : public PlannedExperiment {
       auto it = worlds_.find(t.world_id);
       if (it != worlds_.end()) return it->second;
     }
-    search_worlds::SearchWorldParams wp = p_.world;
-    wp.num_objects = t.n;
-    wp.viewpoints_per_object = t.m;
-    PB_ASSIGN_OR_RETURN(search_worlds::SearchWorld w,
-                        search_worlds::MakeSearchWorld(wp, StreamSeed(spec_.seed, t.world_id, "search_world")));
+    PB_ASSIGN_OR_RETURN(search_worlds::SearchWorld w, search_worlds::MakeSearchWorld(WorldParams(t), WorldSeed(t)));
     auto shared = std::make_shared<const search_worlds::SearchWorld>(std::move(w));
     std::lock_guard<std::mutex> lock(worlds_mutex_);
     return worlds_.emplace(t.world_id, shared).first->second;
@@ -237,18 +263,9 @@ class P09MilpSearch final : public PlannedExperiment {
 Result<std::unique_ptr<PlannedExperiment>> PlanP09MilpSearch(const ExperimentSpec& spec, const FamilyContext& context) {
   SearchFamilyParams params;
   PB_RETURN_IF_ERROR(p09::ReadSearchParams(spec, *context.methods, &params));
-  // Objects that cannot be placed min_object_spacing_m apart are bad input (exit 2): checked on the
-  // first world of every configuration when planning.
-  for (int n : params.objects) {
-    search_worlds::SearchWorldParams wp = params.world;
-    wp.num_objects = n;
-    wp.viewpoints_per_object = 1;
-    Result<search_worlds::SearchWorld> w = search_worlds::MakeSearchWorld(wp, StreamSeed(spec.seed, "spacing_check"));
-    if (!w.ok() && w.status().code() == StatusCode::kInvalidInput) {
-      return spec.root.Error("world." + w.status().message());
-    }
-  }
-  return std::unique_ptr<PlannedExperiment>(new P09MilpSearch(context.methods, spec, std::move(params)));
+  auto planned = std::make_unique<P09MilpSearch>(context.methods, spec, std::move(params));
+  PB_RETURN_IF_ERROR(planned->CheckLayouts(spec.root));
+  return std::unique_ptr<PlannedExperiment>(std::move(planned));
 }
 
 }  // namespace perceptbench::experiments

@@ -85,6 +85,29 @@ TEST(SearchWorldTest, ImpossibleSpacingAndBadParamsNameTheKey) {
   EXPECT_EQ(MakeSearchWorld(p, 1).status().message().rfind("num_objects", 0), 0u);
 }
 
+TEST(SearchWorldTest, LayoutCheckAgreesWithMakeSearchWorldAtTheSpacingMargin) {
+  // Spacings from easy to impossible for 7 objects on the 20 x 20 m floor: some seeds lay out, some
+  // do not, and the cheap check gives MakeSearchWorld's verdict for each.
+  SearchWorldParams p;
+  p.num_objects = 7;
+  p.viewpoints_per_object = 1;
+  p.max_tries = 100;
+  int laid_out = 0, refused = 0;
+  for (double spacing : {4.0, 5.0, 6.0, 7.0, 8.0}) {
+    p.min_object_spacing_m = spacing;
+    for (uint64_t seed = 0; seed < 8; ++seed) {
+      const Status check = CheckSearchWorldLayout(p, seed);
+      const Result<SearchWorld> world = MakeSearchWorld(p, seed);
+      const bool made = world.ok() || world.status().code() != StatusCode::kInvalidInput;
+      EXPECT_EQ(check.ok(), made) << "spacing " << spacing << " seed " << seed << ": " << check.message();
+      (check.ok() ? laid_out : refused)++;
+      if (!check.ok()) EXPECT_EQ(check.message(), world.status().message());
+    }
+  }
+  EXPECT_GT(laid_out, 0);
+  EXPECT_GT(refused, 0);
+}
+
 TEST(SearchWorldTest, AnObjectWithoutAReachableViewpointNamesTheSeed) {
   SearchWorldParams p;
   p.num_objects = 1;
