@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "datasets/core/check.h"
+#include "methods/p09_milp_search/iterative.h"
 
 namespace perceptbench::p09 {
 namespace {
@@ -75,7 +76,7 @@ std::vector<int> DpRoute(const Dmdp& dmdp, const DpTable& table, int r_min) {
 int DpMaxObjectsWithin(const DpTable& table, double t_max_s) {
   int best = 0;
   for (int k = 0; k < static_cast<int>(table.best_time_s.size()); ++k) {
-    if (table.best_time_s[k] <= t_max_s) best = k;
+    if (FitsTimeLimit(table.best_time_s[k], t_max_s)) best = k;
   }
   return best;
 }
@@ -90,7 +91,7 @@ std::vector<int> GreedyRoute(const SearchProblem& problem, double t_max_s) {
     for (int v = 0; v < problem.num_viewpoints(); ++v) {
       if (mask & (1u << problem.viewpoint_object[v])) continue;
       const double done = elapsed + problem.Travel(at, 1 + v) + problem.recognition_s + problem.Travel(1 + v, 0);
-      if (!(done <= t_max_s)) continue;
+      if (!FitsTimeLimit(done, t_max_s)) continue;
       if (next < 0 || problem.Travel(at, 1 + v) < problem.Travel(at, 1 + next)) next = v;
     }
     if (next < 0) return route;

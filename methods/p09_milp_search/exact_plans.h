@@ -25,12 +25,13 @@ DpTable SolveDp(const Dmdp& dmdp, int num_objects);
 /// The route (viewpoints) of the DP's best plan with at least `r_min` objects; empty if none.
 std::vector<int> DpRoute(const Dmdp& dmdp, const DpTable& table, int r_min);
 
-/// Largest k with T*(k) <= t_max_s (0 when even one object does not fit).
+/// Largest k with FitsTimeLimit(T*(k), t_max_s) (0 when even one object does not fit).
 int DpMaxObjectsWithin(const DpTable& table, double t_max_s);
 
 /// Greedy baseline (p09 Sec. I, "best next viewpoint"): from the current location go to the nearest
 /// viewpoint (travel time; ties: lowest index) of an unidentified object whose observation and the
-/// return to the start still fit t_max_s; stop when none fits. Never exceeds t_max_s.
+/// return to the start still fit t_max_s (FitsTimeLimit); stop when none fits. Never exceeds t_max_s
+/// beyond FitsTimeLimit's rounding tolerance.
 std::vector<int> GreedyRoute(const SearchProblem& problem, double t_max_s);
 
 /// Exhaustive oracle: minimal mission time over every ordered choice of >= r_min objects and one

@@ -12,7 +12,7 @@ Status Try(int r_min, double t_max_s, const ConstrainedSolve& solve, IterativeRe
   out->r_min_tried.push_back(r_min);
   out->nodes += plan->nodes;
   if (plan->status == "time_limit") out->any_time_limit = true;
-  *fits = plan->has_plan && plan->time_s <= t_max_s;
+  *fits = plan->has_plan && FitsTimeLimit(plan->time_s, t_max_s);
   if (*fits) {
     out->route = plan->route;
     out->time_s = plan->time_s;

@@ -4,6 +4,7 @@
 // "stop" (the empty plan) when already R_min = 1 does not fit (p09 note Sec. 2.8).
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -11,6 +12,22 @@
 #include "datasets/core/status.h"
 
 namespace perceptbench::p09 {
+
+/// Relative tolerance of the time-limit test (not in the paper; a harness choice). Criterion: two
+/// routes of equal real time, summed in different orders (a route and its reverse; the MILP cannot
+/// tell them apart), differ by rounding only, ~1e-16 per addition, < 1e-13 relative for the <= 25
+/// legs and the few hundred grid steps of a travel time; two grid travel times that really differ
+/// (integer numbers of 0.1 m and 0.1 sqrt(2) m steps; |p + q sqrt(2)| >= ~1 / (3 q)) differ by
+/// ~1e-7 relative or more for the routes of issue 23's worlds (<= ~3000 diagonal steps, <= ~300 s).
+/// 1e-9 lies between the two.
+inline constexpr double kTimeLimitRelTolerance = 1e-9;
+
+/// Whether a plan of mission time `time_s` fits the limit `t_max_s` (Alg. 1's test "time > t_max"
+/// negated), seconds: time_s <= t_max_s up to kTimeLimitRelTolerance, so a plan whose time equals
+/// t_max up to rounding fits. Used by Alg. 1, the DP's count within t_max and the greedy baseline.
+inline bool FitsTimeLimit(double time_s, double t_max_s) {
+  return time_s <= t_max_s + kTimeLimitRelTolerance * std::abs(t_max_s);
+}
 
 /// Order of the R_min values (T*(R_min) never decreases, so every schedule finds the same largest
 /// feasible R_min when every solve is exact):

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "methods/p09_milp_search/exact_plans.h"
+#include "methods/p09_milp_search/iterative.h"
 #include "methods/p09_milp_search/lp_solvers.h"
 #include "tests/methods/p09_milp_search/p09_test_problems.h"
 #include "tests/support/test_support.h"
@@ -142,7 +143,7 @@ TEST(P09FormulationsTest, GreedyNeverExceedsTmaxAndNeverBeatsTheDp) {
     for (double fraction : {0.05, 0.2, 0.5, 0.8, 1.0, 1.2}) {
       const double t_max = fraction * all;
       const std::vector<int> route = GreedyRoute(problem, t_max);
-      EXPECT_LE(RouteTime(problem, route), t_max);
+      EXPECT_TRUE(FitsTimeLimit(RouteTime(problem, route), t_max)) << RouteTime(problem, route) << " > " << t_max;
       EXPECT_LE(static_cast<int>(route.size()), DpMaxObjectsWithin(table, t_max));
     }
   }

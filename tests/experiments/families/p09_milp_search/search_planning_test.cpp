@@ -10,6 +10,7 @@
 
 #include "datasets/core/atomic_file.h"
 #include "experiments/runner/runner.h"
+#include "methods/p09_milp_search/iterative.h"
 #include "reports/csv_writer.h"
 #include "reports/report_writer.h"
 
@@ -41,7 +42,7 @@ mode: iterative
 objects: [4]
 viewpoints: [1]
 worlds_per_config: 2
-t_max_fractions: [0.3, 0.7]
+t_max_fractions: [0.3, 0.7, 1.0]
 methods:
   - {name: p09_iterative, label: alg1_binary, params: {schedule: binary, time_limit_s: 30}}
   - {name: p09_greedy}
@@ -94,17 +95,18 @@ TEST_F(P09SearchPlanningTest, Milp7RowsAreTheDpOptimumWithExactlyRMinObjects) {
 TEST_F(P09SearchPlanningTest, MissionPlannersStayWithinTmaxAndTheDpObjectCount) {
   auto report = Run(kP09IterativeSpec, "iterative");
   ASSERT_TRUE(report.ok()) << report.status().message();
-  ASSERT_EQ(report->rows.size(), 12u);  // 2 worlds x 2 t_max fractions x 3 methods
+  ASSERT_EQ(report->rows.size(), 18u);  // 2 worlds x 3 t_max fractions x 3 methods
   int alg1_below_dp = 0;
   for (const auto& row : report->rows) {
     const double t_max = row.values.at("t_max_s");
     EXPECT_GT(t_max, 0.0) << row.trial_id;
-    EXPECT_LE(row.values.at("mission_time_s"), t_max) << row.trial_id << " " << row.method;
+    EXPECT_TRUE(::perceptbench::p09::FitsTimeLimit(row.values.at("mission_time_s"), t_max))
+        << row.trial_id << " " << row.method;
     EXPECT_LE(row.values.at("objects"), row.values.at("dp_objects")) << row.trial_id << " " << row.method;
     if (row.method == "p09_dp") EXPECT_EQ(row.values.at("objects"), row.values.at("dp_objects")) << row.trial_id;
     if (row.method == "alg1_binary" && row.values.at("objects") < row.values.at("dp_objects")) ++alg1_below_dp;
   }
-  // Strictly inside (0, T*(n)) the fractions leave no tie at t_max: Alg. 1 finds the DP's count.
+  // Alg. 1 over exact solves finds the DP's count, also at t_max = T*(n) where its plan ties with the DP's.
   EXPECT_EQ(alg1_below_dp, 0);
 }
 
