@@ -9,6 +9,7 @@ add_library(pb_methods STATIC
   api/input_check.cpp
   api/local_features.cpp
   api/oriented_cloud.cpp
+  api/search_planner.cpp
   api/sequence_runs.cpp
   api/serial_kdtree.cpp
 )

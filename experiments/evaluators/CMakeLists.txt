@@ -16,6 +16,7 @@ add_library(pb_evaluators STATIC
   proportion_intervals.cpp
   retrieval_metrics.cpp
   search_metrics.cpp
+  search_plan_metrics.cpp
   surface_metrics.cpp
   timing_stats.cpp
   trajectory_metrics.cpp

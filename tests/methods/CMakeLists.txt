@@ -26,6 +26,7 @@ add_executable(methods_test
   conformance/odometry_conformance_test.cpp
   conformance/place_recognizer_conformance_test.cpp
   conformance/pose_estimator_conformance_test.cpp
+  conformance/search_planner_conformance_test.cpp
   conformance/sequence_conformance_data.cpp
   conformance/surface_reconstructor_conformance_test.cpp
   baselines/greedy_projection/greedy_projection_test.cpp

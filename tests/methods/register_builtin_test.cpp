@@ -40,9 +40,10 @@ TEST(RegisterBuiltinMethodsTest, MethodsReadmeNamesEveryRegisteredMethod) {
   check(registries.localizers.Names());
   check(registries.place_recognizers.Names());
   check(registries.searchers.Names());
+  check(registries.search_planners.Names());
   // 16 classifiers, 5 pose estimators, 5 surface reconstructors, 3 local features, 2 retrievers, 1 detector,
-  // one each of odometry, localization, place recognition and active search
-  EXPECT_EQ(count, 36u);
+  // one each of odometry, localization, place recognition and active search, 7 search planners
+  EXPECT_EQ(count, 43u);
 }
 
 }  // namespace
