@@ -61,22 +61,26 @@ Image<float> ComputeIncidenceAngles(const RenderedView& view, double rel_jump) {
   const int W = depth.width, H = depth.height;
   Image<float> theta(W, H, 1, -1.0f);
   const bool have_normals = view.normals.width == W && view.normals.height == H && view.normals.channels == 3;
-  auto point = [&](int u, int v) { return K.Unproject(u, v, depth.at(u, v)); };
+  const float* d = depth.data.data();  // raw row-major access: (u, v) -> d[v * W + u], in range by the loops
+  const float* nrm = have_normals ? view.normals.data.data() : nullptr;
+  float* out = theta.data.data();
+  auto point = [&](int u, int v) { return K.Unproject(u, v, d[size_t(v) * W + u]); };
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
-      const float z = depth.at(u, v);
+      const size_t i = size_t(v) * W + u;
+      const float z = d[i];
       if (!(z > 0.0f)) continue;
       const Eigen::Vector3d p = point(u, v);
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
-      if (have_normals) {
-        n = Eigen::Vector3d(view.normals.at(u, v, 0), view.normals.at(u, v, 1), view.normals.at(u, v, 2));
-      }
+      if (have_normals) n = Eigen::Vector3d(nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]);
       if (n.squaredNorm() < 1e-12) {
         // Tangents from neighbours on the same surface: central difference, else one-sided.
         auto tangent = [&](int du, int dv, Eigen::Vector3d* t) {
           const int u0 = u - du, v0 = v - dv, u1 = u + du, v1 = v + dv;
-          const bool ok0 = u0 >= 0 && v0 >= 0 && depth.at(u0, v0) > 0 && Connected(depth.at(u0, v0), z, rel_jump);
-          const bool ok1 = u1 < W && v1 < H && depth.at(u1, v1) > 0 && Connected(depth.at(u1, v1), z, rel_jump);
+          const bool ok0 = u0 >= 0 && v0 >= 0 && d[size_t(v0) * W + u0] > 0 &&
+                           Connected(d[size_t(v0) * W + u0], z, rel_jump);
+          const bool ok1 = u1 < W && v1 < H && d[size_t(v1) * W + u1] > 0 &&
+                           Connected(d[size_t(v1) * W + u1], z, rel_jump);
           if (ok0 && ok1) {
             *t = point(u1, v1) - point(u0, v0);
           } else if (ok1) {
@@ -94,7 +98,7 @@ Image<float> ComputeIncidenceAngles(const RenderedView& view, double rel_jump) {
         if (n.squaredNorm() < 1e-30) continue;
       }
       const double c = std::abs(n.normalized().dot(p.normalized()));
-      theta.at(u, v) = static_cast<float>(std::acos(std::min(1.0, c)));
+      out[i] = static_cast<float>(std::acos(std::min(1.0, c)));
     }
   }
   return theta;
@@ -103,6 +107,8 @@ Image<float> ComputeIncidenceAngles(const RenderedView& view, double rel_jump) {
 MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics& K, const KinectNoiseParams& p) {
   const int W = depth.width, H = depth.height;
   MaskImage shadow(W, H, 1, 0);
+  const float* dz = depth.data.data();  // raw row-major access, in range by the loops
+  uint16_t* sh = shadow.data.data();
   constexpr int kSuper = 2;  // z-buffer cells per projector pixel
   const double shift = K.fx * p.projector_offset_x_m;  // projector column = u - shift / z
   std::vector<double> xp(W);
@@ -110,7 +116,7 @@ MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics
   for (int v = 0; v < H; ++v) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (int u = 0; u < W; ++u) {
-      const float z = depth.at(u, v);
+      const float z = dz[size_t(v) * W + u];
       if (!(z > 0.0f)) continue;
       xp[u] = u - shift / z;
       lo = std::min(lo, xp[u]);
@@ -124,12 +130,12 @@ MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics
     // Rasterise the row as seen from the projector: every connected pair of neighbours is a segment
     // (inverse depth is linear in the image coordinate along a planar segment), plus each point.
     for (int u = 0; u < W; ++u) {
-      const float z0 = depth.at(u, v);
+      const float z0 = dz[size_t(v) * W + u];
       if (!(z0 > 0.0f)) continue;
       float& own = zbuf[cell_of(xp[u])];
       own = std::min(own, z0);
       if (u + 1 >= W) continue;
-      const float z1 = depth.at(u + 1, v);
+      const float z1 = dz[size_t(v) * W + u + 1];
       if (!(z1 > 0.0f) || !Connected(z0, z1, p.tear_relative_jump)) continue;
       const double x0 = xp[u], x1 = xp[u + 1];
       const double xa = std::min(x0, x1), xb = std::max(x0, x1);
@@ -142,9 +148,9 @@ MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics
       }
     }
     for (int u = 0; u < W; ++u) {
-      const float z = depth.at(u, v);
+      const float z = dz[size_t(v) * W + u];
       if (!(z > 0.0f)) continue;
-      if (z > zbuf[cell_of(xp[u])] * (1.0 + p.shadow_depth_tolerance)) shadow.at(u, v) = 1;
+      if (z > zbuf[cell_of(xp[u])] * (1.0 + p.shadow_depth_tolerance)) sh[size_t(v) * W + u] = 1;
     }
   }
   return shadow;
@@ -170,13 +176,16 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
     return InvalidInput("ApplyKinectNoise: normals size differs from depth");
   }
   RenderedView out = clean;
+  // Raw row-major access below: pixel (u, v) -> [v * W + u]; every index is in range by its loop or test.
+  const float* dz = depth.data.data();
+  float* oz = out.depth.data.data();
 
   if (params.mode == KinectNoiseParams::Mode::kIsotropicGaussian) {
     Rng rng(StreamSeed(seed, "", "kinect_gaussian"));
     std::normal_distribution<double> gauss(0.0, params.gaussian_sigma_mm * 1e-3);
     for (int v = 0; v < H; ++v) {
       for (int u = 0; u < W; ++u) {
-        float& z = out.depth.at(u, v);
+        float& z = oz[size_t(v) * W + u];
         if (!(z > 0.0f)) continue;
         const double zn = z + gauss(rng);
         z = zn > 0.0 ? static_cast<float>(zn) : 0.0f;
@@ -190,20 +199,23 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
   MaskImage shadow;
   if (params.projector_shadow) shadow = ComputeProjectorShadow(depth, K, params);
   Image<uint8_t> valid(W, H, 1, 0);
+  const float* th = theta.data.data();
+  const uint16_t* sh = shadow.data.data();
+  uint8_t* ok = valid.data.data();
   const double max_theta = params.max_incidence_deg * kDeg;
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
-      const float z = depth.at(u, v);
+      const float z = dz[size_t(v) * W + u];
       if (!(z > 0.0f)) continue;
       if (params.range_cutoff && (z < params.min_range_m || z > params.max_range_m)) continue;
-      if (params.incidence_cutoff && theta.at(u, v) > max_theta) continue;
-      if (params.projector_shadow && shadow.at(u, v)) continue;
-      valid.at(u, v) = 1;
+      if (params.incidence_cutoff && th[size_t(v) * W + u] > max_theta) continue;
+      if (params.projector_shadow && sh[size_t(v) * W + u]) continue;
+      ok[size_t(v) * W + u] = 1;
     }
   }
   const double theta_clamp = params.max_theta_for_noise_deg * kDeg;
   auto noise_theta = [&](int u, int v) {
-    const float t = theta.at(u, v);
+    const float t = th[size_t(v) * W + u];
     return t < 0.0f ? 0.0 : std::min<double>(t, theta_clamp);
   };
 
@@ -214,24 +226,27 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
   std::normal_distribution<double> unit(0.0, 1.0);
   const double lateral_scale = clean.intrinsics.fx / params.lateral_reference_fx_px;
   Image<int> source(W, H, 1, -1);  // linear index of the nearest source pixel, -1 = no return
+  int* src_of = source.data.data();
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
       float z_out = 0.0f;
       int src = -1;
       if (params.lateral_noise) {
-        const double sigma_l = lateral_scale * KinectLateralSigmaPx(depth.at(u, v) > 0.0f ? noise_theta(u, v) : 0.0);
+        const double theta_l = dz[size_t(v) * W + u] > 0.0f ? noise_theta(u, v) : 0.0;
+        const double sigma_l = lateral_scale * KinectLateralSigmaPx(theta_l);
         const double su = u + sigma_l * unit(rng_lateral);
         const double sv = v + sigma_l * unit(rng_lateral);
         const int nu = static_cast<int>(std::lround(su)), nv = static_cast<int>(std::lround(sv));
-        if (nu >= 0 && nu < W && nv >= 0 && nv < H && valid.at(nu, nv)) {
+        if (nu >= 0 && nu < W && nv >= 0 && nv < H && ok[size_t(nv) * W + nu]) {
           src = nv * W + nu;
-          z_out = depth.at(nu, nv);
+          z_out = dz[size_t(nv) * W + nu];
           // Bilinear when the four neighbours are valid and on one surface (no mixing across edges).
           const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
-          if (u0 >= 0 && v0 >= 0 && u0 + 1 < W && v0 + 1 < H && valid.at(u0, v0) && valid.at(u0 + 1, v0) &&
-              valid.at(u0, v0 + 1) && valid.at(u0 + 1, v0 + 1)) {
-            const float z00 = depth.at(u0, v0), z10 = depth.at(u0 + 1, v0);
-            const float z01 = depth.at(u0, v0 + 1), z11 = depth.at(u0 + 1, v0 + 1);
+          const size_t i00 = size_t(v0) * W + u0;
+          if (u0 >= 0 && v0 >= 0 && u0 + 1 < W && v0 + 1 < H && ok[i00] && ok[i00 + 1] && ok[i00 + W] &&
+              ok[i00 + W + 1]) {
+            const float z00 = dz[size_t(v0) * W + u0], z10 = dz[size_t(v0) * W + u0 + 1];
+            const float z01 = dz[size_t(v0 + 1) * W + u0], z11 = dz[size_t(v0 + 1) * W + u0 + 1];
             const double r = params.tear_relative_jump;
             if (Connected(z00, z10, r) && Connected(z00, z01, r) && Connected(z00, z11, r) &&
                 Connected(z10, z01, r) && Connected(z10, z11, r) && Connected(z01, z11, r)) {
@@ -241,12 +256,12 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
             }
           }
         }
-      } else if (valid.at(u, v)) {
+      } else if (ok[size_t(v) * W + u]) {
         src = v * W + u;
-        z_out = depth.at(u, v);
+        z_out = dz[size_t(v) * W + u];
       }
-      source.at(u, v) = src;
-      out.depth.at(u, v) = z_out;
+      src_of[size_t(v) * W + u] = src;
+      oz[size_t(v) * W + u] = z_out;
     }
   }
 
@@ -254,11 +269,11 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
   const double fb = params.disparity_focal_px * params.baseline_m;
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
-      const int src = source.at(u, v);
-      float& z = out.depth.at(u, v);
+      const int src = src_of[size_t(v) * W + u];
+      float& z = oz[size_t(v) * W + u];
       if (src < 0 || !(z > 0.0f)) {
         z = 0.0f;
-        source.at(u, v) = -1;
+        src_of[size_t(v) * W + u] = -1;
         continue;
       }
       double zn = z;
@@ -270,7 +285,7 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
       }
       if (!(zn > 0.0)) {
         z = 0.0f;
-        source.at(u, v) = -1;
+        src_of[size_t(v) * W + u] = -1;
         continue;
       }
       z = static_cast<float>(zn);
@@ -278,13 +293,13 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
   }
 
   // Mask and normals follow the depth's source pixel.
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const int src = source.at(u, v);
-      const int su = src < 0 ? 0 : src % W, sv = src < 0 ? 0 : src / W;
-      if (has_mask) out.mask.at(u, v) = src < 0 ? 0 : clean.mask.at(su, sv);
-      if (has_normals) {
-        for (int c = 0; c < 3; ++c) out.normals.at(u, v, c) = src < 0 ? 0.0f : clean.normals.at(su, sv, c);
+  const size_t mc = has_mask ? clean.mask.channels : 0;
+  for (size_t i = 0; i < size_t(W) * H; ++i) {
+    const int src = src_of[i];
+    if (has_mask) out.mask.data[i * mc] = src < 0 ? 0 : clean.mask.data[size_t(src) * mc];
+    if (has_normals) {
+      for (int c = 0; c < 3; ++c) {
+        out.normals.data[i * 3 + c] = src < 0 ? 0.0f : clean.normals.data[size_t(src) * 3 + c];
       }
     }
   }
