@@ -26,14 +26,14 @@ inline bool RefConnected(float za, float zb, double rel_jump) {
   return std::abs(za - zb) <= rel_jump * std::min(za, zb);
 }
 
-double KinectAxialSigma(double z_m, double theta_rad) {
+double RefKinectAxialSigma(double z_m, double theta_rad) {
   const double a = theta_rad / (kRefPi / 2 - theta_rad);
   return 0.0012 + 0.0019 * (z_m - 0.4) * (z_m - 0.4) + 0.0001 / std::sqrt(z_m) * a * a;
 }
 
-double KinectLateralSigmaPx(double theta_rad) { return 0.8 + 0.035 * theta_rad / (kRefPi / 2 - theta_rad); }
+double RefKinectLateralSigmaPx(double theta_rad) { return 0.8 + 0.035 * theta_rad / (kRefPi / 2 - theta_rad); }
 
-Image<float> ComputeIncidenceAngles(const RenderedView& view, double rel_jump) {
+Image<float> RefComputeIncidenceAngles(const RenderedView& view, double rel_jump) {
   const DepthImage& depth = view.depth;
   const CameraIntrinsics& K = view.intrinsics;
   const int W = depth.width, H = depth.height;
@@ -78,7 +78,7 @@ Image<float> ComputeIncidenceAngles(const RenderedView& view, double rel_jump) {
   return theta;
 }
 
-MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics& K, const KinectNoiseParams& p) {
+MaskImage RefComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics& K, const KinectNoiseParams& p) {
   const int W = depth.width, H = depth.height;
   MaskImage shadow(W, H, 1, 0);
   constexpr int kSuper = 2;  // z-buffer cells per projector pixel
@@ -128,7 +128,7 @@ MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics
   return shadow;
 }
 
-Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed) {
+Result<RenderedView> RefApplyKinectNoise(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed) {
   PB_RETURN_IF_ERROR(params.Validate());
   const CameraIntrinsics& K = clean.intrinsics;
   const DepthImage& depth = clean.depth;
@@ -164,9 +164,9 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
   }
 
   // 1. Incidence and dropouts, from the clean geometry.
-  const Image<float> theta = ComputeIncidenceAngles(clean, params.tear_relative_jump);
+  const Image<float> theta = RefComputeIncidenceAngles(clean, params.tear_relative_jump);
   MaskImage shadow;
-  if (params.projector_shadow) shadow = ComputeProjectorShadow(depth, K, params);
+  if (params.projector_shadow) shadow = RefComputeProjectorShadow(depth, K, params);
   Image<uint8_t> valid(W, H, 1, 0);
   const double max_theta = params.max_incidence_deg * kRefDeg;
   for (int v = 0; v < H; ++v) {
@@ -197,7 +197,7 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
       float z_out = 0.0f;
       int src = -1;
       if (params.lateral_noise) {
-        const double sigma_l = lateral_scale * KinectLateralSigmaPx(depth.at(u, v) > 0.0f ? noise_theta(u, v) : 0.0);
+        const double sigma_l = lateral_scale * RefKinectLateralSigmaPx(depth.at(u, v) > 0.0f ? noise_theta(u, v) : 0.0);
         const double su = u + sigma_l * unit(rng_lateral);
         const double sv = v + sigma_l * unit(rng_lateral);
         const int nu = static_cast<int>(std::lround(su)), nv = static_cast<int>(std::lround(sv));
@@ -240,7 +240,7 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
         continue;
       }
       double zn = z;
-      if (params.axial_noise) zn += KinectAxialSigma(zn, noise_theta(src % W, src / W)) * unit(rng_axial);
+      if (params.axial_noise) zn += RefKinectAxialSigma(zn, noise_theta(src % W, src / W)) * unit(rng_axial);
       if (params.quantize_disparity && zn > 0.0) {
         const double d = fb / zn;
         const double dq = std::round(d * params.disparity_subpixel) / params.disparity_subpixel;
@@ -356,13 +356,13 @@ TEST(KinectModelEquivalenceTest, StagesMatchTheReferenceBitForBit) {
   for (const RenderedView& view : EqViews()) {
     for (double jump : {0.05, 0.01}) {
       const Image<float> theta = ComputeIncidenceAngles(view, jump);
-      const Image<float> ref_theta = kinect_reference::ComputeIncidenceAngles(view, jump);
+      const Image<float> ref_theta = kinect_reference::RefComputeIncidenceAngles(view, jump);
       EXPECT_TRUE(SameBits(theta, ref_theta)) << view.depth.width << " px, differing: "
                                               << CountDifferences(theta, ref_theta);
     }
     for (const KinectNoiseParams& p : EqParamSets()) {
       const MaskImage shadow = ComputeProjectorShadow(view.depth, view.intrinsics, p);
-      const MaskImage ref_shadow = kinect_reference::ComputeProjectorShadow(view.depth, view.intrinsics, p);
+      const MaskImage ref_shadow = kinect_reference::RefComputeProjectorShadow(view.depth, view.intrinsics, p);
       EXPECT_TRUE(SameBits(shadow, ref_shadow)) << CountDifferences(shadow, ref_shadow);
     }
   }
@@ -375,7 +375,7 @@ TEST(KinectModelEquivalenceTest, NoisyViewsMatchTheReferenceBitForBit) {
     for (size_t s = 0; s < sets.size(); ++s) {
       for (uint64_t seed : {1ull, 2ull, 0x9e3779b97f4a7c15ull}) {
         const auto fast = ApplyKinectNoise(view, sets[s], seed);
-        const auto ref = kinect_reference::ApplyKinectNoise(view, sets[s], seed);
+        const auto ref = kinect_reference::RefApplyKinectNoise(view, sets[s], seed);
         ASSERT_TRUE(fast.ok() && ref.ok());
         const std::string where = std::to_string(view.depth.width) + " px, set " + std::to_string(s) + ", seed " +
                                   std::to_string(seed);
