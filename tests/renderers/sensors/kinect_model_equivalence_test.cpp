@@ -128,6 +128,23 @@ MaskImage RefComputeProjectorShadow(const DepthImage& depth, const CameraIntrins
   return shadow;
 }
 
+// Projector shadow and, with registered_to_rgb, IR-camera occlusion; offsets in the render camera's frame.
+MaskImage RefRegistrationShadow(const DepthImage& depth, const CameraIntrinsics& K, const KinectNoiseParams& p) {
+  const double ir_x = p.registered_to_rgb ? p.rgb_to_ir_offset_x_m : 0.0;
+  KinectNoiseParams from = p;
+  MaskImage shadow;
+  if (p.projector_shadow) {
+    from.projector_offset_x_m = ir_x + p.projector_offset_x_m;
+    shadow = RefComputeProjectorShadow(depth, K, from);
+  }
+  if (!p.registered_to_rgb) return shadow;
+  from.projector_offset_x_m = ir_x;
+  const MaskImage unseen = RefComputeProjectorShadow(depth, K, from);
+  if (shadow.empty()) return unseen;
+  for (size_t i = 0; i < shadow.data.size(); ++i) shadow.data[i] = shadow.data[i] | unseen.data[i];
+  return shadow;
+}
+
 Result<RenderedView> RefApplyKinectNoise(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed) {
   PB_RETURN_IF_ERROR(params.Validate());
   const CameraIntrinsics& K = clean.intrinsics;
@@ -166,7 +183,7 @@ Result<RenderedView> RefApplyKinectNoise(const RenderedView& clean, const Kinect
   // 1. Incidence and dropouts, from the clean geometry.
   const Image<float> theta = RefComputeIncidenceAngles(clean, params.tear_relative_jump);
   MaskImage shadow;
-  if (params.projector_shadow) shadow = RefComputeProjectorShadow(depth, K, params);
+  if (params.projector_shadow || params.registered_to_rgb) shadow = RefRegistrationShadow(depth, K, params);
   Image<uint8_t> valid(W, H, 1, 0);
   const double max_theta = params.max_incidence_deg * kRefDeg;
   for (int v = 0; v < H; ++v) {
@@ -175,7 +192,7 @@ Result<RenderedView> RefApplyKinectNoise(const RenderedView& clean, const Kinect
       if (!(z > 0.0f)) continue;
       if (params.range_cutoff && (z < params.min_range_m || z > params.max_range_m)) continue;
       if (params.incidence_cutoff && theta.at(u, v) > max_theta) continue;
-      if (params.projector_shadow && shadow.at(u, v)) continue;
+      if (!shadow.empty() && shadow.at(u, v)) continue;
       valid.at(u, v) = 1;
     }
   }
@@ -321,7 +338,7 @@ std::vector<RenderedView> EqViews() {
 
 // Stage switches and parameter values that take every branch of the model.
 std::vector<KinectNoiseParams> EqParamSets() {
-  std::vector<KinectNoiseParams> sets(8);
+  std::vector<KinectNoiseParams> sets(10);
   sets[1].lateral_noise = false;
   sets[2].axial_noise = false;
   sets[3].quantize_disparity = false;
@@ -335,6 +352,9 @@ std::vector<KinectNoiseParams> EqParamSets() {
   sets[7].lateral_reference_fx_px = 200.0;  // sigma_L > 2 px: jitter leaves the image at the borders
   sets[7].max_theta_for_noise_deg = 60.0;
   sets[7].shadow_depth_tolerance = 0.002;
+  sets[8].registered_to_rgb = true;
+  sets[9].registered_to_rgb = true;
+  sets[9].projector_shadow = false;
   return sets;
 }
 
@@ -389,7 +409,7 @@ TEST(KinectModelEquivalenceTest, NoisyViewsMatchTheReferenceBitForBit) {
       }
     }
   }
-  EXPECT_EQ(compared, 4 * 8 * 3);
+  EXPECT_EQ(compared, 4 * 10 * 3);
   EXPECT_GT(with_returns, compared / 2);  // the comparison covers views with many returns, not empty ones
 }
 
