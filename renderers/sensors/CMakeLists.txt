@@ -2,6 +2,7 @@
 # planar laser scanner; camera effects on RGB (blur, exposure, noise, gamma, JPEG).
 target_sources(pb_renderers PRIVATE
   camera_effects.cpp
+  fast_normal.cpp
   kinect_model.cpp
   laser_scan.cpp
   lidar_model.cpp

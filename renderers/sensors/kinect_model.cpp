@@ -7,6 +7,7 @@
 #include <string>
 
 #include "datasets/core/rng.h"
+#include "renderers/sensors/fast_normal.h"
 
 namespace perceptbench {
 namespace {
@@ -179,8 +180,161 @@ MaskImage RegistrationShadow(const DepthImage& depth, const CameraIntrinsics& K,
 
 }  // namespace
 
-Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed) {
-  PB_RETURN_IF_ERROR(params.Validate());
+namespace {
+
+// The model's normal draws, N(0, 1): two streams (lateral, axial) from the engine `params.generator`
+// names. The std engine shares one std::normal_distribution between its streams, as the lateral stage
+// always makes an even number of draws (its cached second value is spent before the axial stage).
+class StdDraws {
+ public:
+  explicit StdDraws(uint64_t seed)
+      : lateral_(StreamSeed(seed, "", "kinect_lateral")), axial_(StreamSeed(seed, "", "kinect_axial")) {}
+  double Lateral() { return unit_(lateral_); }
+  double Axial() { return unit_(axial_); }
+
+ private:
+  Rng lateral_, axial_;
+  std::normal_distribution<double> unit_{0.0, 1.0};
+};
+
+class FastDraws {
+ public:
+  explicit FastDraws(uint64_t seed)
+      : lateral_(StreamSeed(seed, "", "kinect_lateral")), axial_(StreamSeed(seed, "", "kinect_axial")) {}
+  double Lateral() { return lateral_.Normal(); }
+  double Axial() { return axial_.Normal(); }
+
+ private:
+  FastNormalRng lateral_, axial_;
+};
+
+// What the noise stages read: the clean depth, its valid returns and incidence angles (row-major,
+// pixel (u, v) at [v * W + u]; every index is in range by its loop or test).
+struct NoiseInputs {
+  int W, H;
+  const float* dz;       // clean depth, metres
+  const uint8_t* ok;     // 1 = a return survives the dropouts
+  const float* th;       // incidence angle, radians (-1 = none)
+  double theta_clamp;    // max_theta_for_noise_deg in radians
+  double noise_theta(int u, int v) const {
+    const float t = th[size_t(v) * W + u];
+    return t < 0.0f ? 0.0 : std::min<double>(t, theta_clamp);
+  }
+};
+
+// Isotropic Gaussian mode: z += N(0, sigma^2) on every return.
+template <class Gauss>
+void IsotropicStage(Gauss&& gauss, float* oz, size_t n) {
+  for (size_t i = 0; i < n; ++i) {
+    float& z = oz[i];
+    if (!(z > 0.0f)) continue;
+    const double zn = z + gauss();
+    z = zn > 0.0 ? static_cast<float>(zn) : 0.0f;
+  }
+}
+
+// The depth at a jittered position: the nearest valid source pixel's, bilinear when the four
+// neighbours are valid and on one surface (no mixing across edges); -1 = no return there.
+inline int Resample(const NoiseInputs& in, double su, double sv, double rel_jump, float* z_out) {
+  const int W = in.W, H = in.H;
+  const int nu = static_cast<int>(std::lround(su)), nv = static_cast<int>(std::lround(sv));
+  if (!(nu >= 0 && nu < W && nv >= 0 && nv < H && in.ok[size_t(nv) * W + nu])) return -1;
+  *z_out = in.dz[size_t(nv) * W + nu];
+  const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
+  const size_t i00 = size_t(v0) * W + u0;
+  if (u0 >= 0 && v0 >= 0 && u0 + 1 < W && v0 + 1 < H && in.ok[i00] && in.ok[i00 + 1] && in.ok[i00 + W] &&
+      in.ok[i00 + W + 1]) {
+    const float z00 = in.dz[i00], z10 = in.dz[i00 + 1], z01 = in.dz[i00 + W], z11 = in.dz[i00 + W + 1];
+    const double r = rel_jump;
+    if (Connected(z00, z10, r) && Connected(z00, z01, r) && Connected(z00, z11, r) && Connected(z10, z01, r) &&
+        Connected(z10, z11, r) && Connected(z01, z11, r)) {
+      const double a = su - u0, b = sv - v0;
+      *z_out = static_cast<float>((1 - a) * (1 - b) * z00 + a * (1 - b) * z10 + (1 - a) * b * z01 + a * b * z11);
+    }
+  }
+  return nv * W + nu;
+}
+
+// 2. Lateral noise: resample at (u, v) + N(0, sigma_L^2) px per axis; src_of = the source pixel.
+template <class Draws>
+void LateralStage(const NoiseInputs& in, const KinectNoiseParams& params, double lateral_scale, Draws& draws,
+                  float* oz, int* src_of) {
+  const int W = in.W, H = in.H;
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const size_t i = size_t(v) * W + u;
+      float z_out = 0.0f;
+      int src = -1;
+      if (params.lateral_noise) {
+        const double theta_l = in.dz[i] > 0.0f ? in.noise_theta(u, v) : 0.0;
+        const double sigma_l = lateral_scale * KinectLateralSigmaPx(theta_l);
+        const double su = u + sigma_l * draws.Lateral();
+        const double sv = v + sigma_l * draws.Lateral();
+        src = Resample(in, su, sv, params.tear_relative_jump, &z_out);
+      } else if (in.ok[i]) {
+        src = v * W + u;
+        z_out = in.dz[i];
+      }
+      src_of[i] = src;
+      oz[i] = src < 0 ? 0.0f : z_out;
+    }
+  }
+}
+
+// 3. Axial noise and 4. disparity quantisation; pixels left without a return get src_of = -1.
+template <class Draws>
+void AxialStage(const NoiseInputs& in, const KinectNoiseParams& params, Draws& draws, float* oz, int* src_of) {
+  const double fb = params.disparity_focal_px * params.baseline_m;
+  const size_t n = size_t(in.W) * in.H;
+  for (size_t i = 0; i < n; ++i) {
+    const int src = src_of[i];
+    float& z = oz[i];
+    if (src < 0 || !(z > 0.0f)) {
+      z = 0.0f;
+      src_of[i] = -1;
+      continue;
+    }
+    double zn = z;
+    if (params.axial_noise) zn += KinectAxialSigma(zn, in.noise_theta(src % in.W, src / in.W)) * draws.Axial();
+    if (params.quantize_disparity && zn > 0.0) {
+      const double d = fb / zn;
+      const double dq = std::round(d * params.disparity_subpixel) / params.disparity_subpixel;
+      zn = dq > 0.0 ? fb / dq : 0.0;
+    }
+    if (!(zn > 0.0)) {
+      z = 0.0f;
+      src_of[i] = -1;
+      continue;
+    }
+    z = static_cast<float>(zn);
+  }
+}
+
+// 1. Dropouts from the clean geometry: 1 where a return survives range, incidence and shadows.
+Image<uint8_t> ValidReturns(const RenderedView& clean, const KinectNoiseParams& params, const Image<float>& theta) {
+  const int W = clean.depth.width, H = clean.depth.height;
+  MaskImage shadow;
+  if (params.projector_shadow || params.registered_to_rgb) {
+    shadow = RegistrationShadow(clean.depth, clean.intrinsics, params);
+  }
+  Image<uint8_t> valid(W, H, 1, 0);
+  const float* dz = clean.depth.data.data();
+  const float* th = theta.data.data();
+  const uint16_t* sh = shadow.empty() ? nullptr : shadow.data.data();
+  uint8_t* ok = valid.data.data();
+  const double max_theta = params.max_incidence_deg * kDeg;
+  for (size_t i = 0; i < size_t(W) * H; ++i) {
+    const float z = dz[i];
+    if (!(z > 0.0f)) continue;
+    if (params.range_cutoff && (z < params.min_range_m || z > params.max_range_m)) continue;
+    if (params.incidence_cutoff && th[i] > max_theta) continue;
+    if (sh != nullptr && sh[i]) continue;
+    ok[i] = 1;
+  }
+  return valid;
+}
+
+Status CheckNoiseInput(const RenderedView& clean) {
   const CameraIntrinsics& K = clean.intrinsics;
   const DepthImage& depth = clean.depth;
   if (depth.empty()) return InvalidInput("ApplyKinectNoise: empty depth image");
@@ -190,141 +344,79 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
                         " but intrinsics are " + std::to_string(K.width) + "x" + std::to_string(K.height));
   }
   const int W = depth.width, H = depth.height;
-  const bool has_mask = !clean.mask.empty();
-  const bool has_normals = !clean.normals.empty();
-  if (has_mask && (clean.mask.width != W || clean.mask.height != H)) {
+  if (!clean.mask.empty() && (clean.mask.width != W || clean.mask.height != H)) {
     return InvalidInput("ApplyKinectNoise: mask size differs from depth");
   }
-  if (has_normals && (clean.normals.width != W || clean.normals.height != H || clean.normals.channels != 3)) {
+  if (!clean.normals.empty() && (clean.normals.width != W || clean.normals.height != H || clean.normals.channels != 3)) {
     return InvalidInput("ApplyKinectNoise: normals size differs from depth");
   }
-  RenderedView out = clean;
-  // Raw row-major access below: pixel (u, v) -> [v * W + u]; every index is in range by its loop or test.
-  const float* dz = depth.data.data();
-  float* oz = out.depth.data.data();
+  return Status::Ok();
+}
 
-  if (params.mode == KinectNoiseParams::Mode::kIsotropicGaussian) {
-    Rng rng(StreamSeed(seed, "", "kinect_gaussian"));
-    std::normal_distribution<double> gauss(0.0, params.gaussian_sigma_mm * 1e-3);
-    for (int v = 0; v < H; ++v) {
-      for (int u = 0; u < W; ++u) {
-        float& z = oz[size_t(v) * W + u];
-        if (!(z > 0.0f)) continue;
-        const double zn = z + gauss(rng);
-        z = zn > 0.0 ? static_cast<float>(zn) : 0.0f;
-      }
+// Mask and normals follow the depth's source pixel (cleared where it has none).
+void FollowSources(const RenderedView& clean, const int* src_of, RenderedView* out) {
+  const size_t n = size_t(clean.depth.width) * clean.depth.height;
+  if (!clean.mask.empty()) {
+    const size_t mc = clean.mask.channels;
+    for (size_t i = 0; i < n; ++i) out->mask.data[i * mc] = src_of[i] < 0 ? 0 : clean.mask.data[size_t(src_of[i]) * mc];
+  }
+  if (!clean.normals.empty()) {
+    out->normals = NormalImage(clean.normals.width, clean.normals.height, 3);
+    for (size_t i = 0; i < n; ++i) {
+      if (src_of[i] < 0) continue;
+      for (int c = 0; c < 3; ++c) out->normals.data[i * 3 + c] = clean.normals.data[size_t(src_of[i]) * 3 + c];
     }
+  }
+}
+
+template <class Draws>
+void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,
+                           RenderedView* out) {
+  const int W = clean.depth.width, H = clean.depth.height;
+  const Image<float> theta = ComputeIncidenceAngles(clean, params.tear_relative_jump);
+  const Image<uint8_t> valid = ValidReturns(clean, params, theta);
+  const NoiseInputs in{W, H, clean.depth.data.data(), valid.data.data(), theta.data.data(),
+                       params.max_theta_for_noise_deg * kDeg};
+  // Separate streams per stage, so switching one stage off does not change the draws of another.
+  Draws draws(seed);
+  std::vector<int> src_of(size_t(W) * H, -1);  // linear index of the source pixel, -1 = no return
+  LateralStage(in, params, clean.intrinsics.fx / params.lateral_reference_fx_px, draws, out->depth.data.data(),
+               src_of.data());
+  AxialStage(in, params, draws, out->depth.data.data(), src_of.data());
+  FollowSources(clean, src_of.data(), out);
+}
+
+}  // namespace
+
+Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed) {
+  PB_RETURN_IF_ERROR(params.Validate());
+  PB_RETURN_IF_ERROR(CheckNoiseInput(clean));
+  RenderedView out;  // every field of `clean`; normals are written by FollowSources, not copied
+  out.intrinsics = clean.intrinsics;
+  out.T_world_cam = clean.T_world_cam;
+  out.depth = clean.depth;
+  out.rgb = clean.rgb;
+  out.mask = clean.mask;
+  const bool fast = params.generator == KinectNoiseParams::Generator::kXoshiroZiggurat;
+  if (params.mode == KinectNoiseParams::Mode::kIsotropicGaussian) {
+    const uint64_t stream = StreamSeed(seed, "", "kinect_gaussian");
+    const double sigma_m = params.gaussian_sigma_mm * 1e-3;
+    float* oz = out.depth.data.data();
+    if (fast) {
+      FastNormalRng rng(stream);
+      IsotropicStage([&] { return sigma_m * rng.Normal(); }, oz, out.depth.data.size());
+    } else {
+      Rng rng(stream);
+      std::normal_distribution<double> gauss(0.0, sigma_m);
+      IsotropicStage([&] { return gauss(rng); }, oz, out.depth.data.size());
+    }
+    out.normals = clean.normals;
     return out;
   }
-
-  // 1. Incidence and dropouts, from the clean geometry.
-  const Image<float> theta = ComputeIncidenceAngles(clean, params.tear_relative_jump);
-  MaskImage shadow;
-  if (params.projector_shadow || params.registered_to_rgb) shadow = RegistrationShadow(depth, K, params);
-  Image<uint8_t> valid(W, H, 1, 0);
-  const float* th = theta.data.data();
-  const uint16_t* sh = shadow.empty() ? nullptr : shadow.data.data();
-  uint8_t* ok = valid.data.data();
-  const double max_theta = params.max_incidence_deg * kDeg;
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const float z = dz[size_t(v) * W + u];
-      if (!(z > 0.0f)) continue;
-      if (params.range_cutoff && (z < params.min_range_m || z > params.max_range_m)) continue;
-      if (params.incidence_cutoff && th[size_t(v) * W + u] > max_theta) continue;
-      if (sh != nullptr && sh[size_t(v) * W + u]) continue;
-      ok[size_t(v) * W + u] = 1;
-    }
-  }
-  const double theta_clamp = params.max_theta_for_noise_deg * kDeg;
-  auto noise_theta = [&](int u, int v) {
-    const float t = th[size_t(v) * W + u];
-    return t < 0.0f ? 0.0 : std::min<double>(t, theta_clamp);
-  };
-
-  // 2. Lateral noise: resample at a jittered position (separate streams per stage, so switching one
-  //    stage off does not change the draws of another).
-  Rng rng_lateral(StreamSeed(seed, "", "kinect_lateral"));
-  Rng rng_axial(StreamSeed(seed, "", "kinect_axial"));
-  std::normal_distribution<double> unit(0.0, 1.0);
-  const double lateral_scale = clean.intrinsics.fx / params.lateral_reference_fx_px;
-  Image<int> source(W, H, 1, -1);  // linear index of the nearest source pixel, -1 = no return
-  int* src_of = source.data.data();
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      float z_out = 0.0f;
-      int src = -1;
-      if (params.lateral_noise) {
-        const double theta_l = dz[size_t(v) * W + u] > 0.0f ? noise_theta(u, v) : 0.0;
-        const double sigma_l = lateral_scale * KinectLateralSigmaPx(theta_l);
-        const double su = u + sigma_l * unit(rng_lateral);
-        const double sv = v + sigma_l * unit(rng_lateral);
-        const int nu = static_cast<int>(std::lround(su)), nv = static_cast<int>(std::lround(sv));
-        if (nu >= 0 && nu < W && nv >= 0 && nv < H && ok[size_t(nv) * W + nu]) {
-          src = nv * W + nu;
-          z_out = dz[size_t(nv) * W + nu];
-          // Bilinear when the four neighbours are valid and on one surface (no mixing across edges).
-          const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
-          const size_t i00 = size_t(v0) * W + u0;
-          if (u0 >= 0 && v0 >= 0 && u0 + 1 < W && v0 + 1 < H && ok[i00] && ok[i00 + 1] && ok[i00 + W] &&
-              ok[i00 + W + 1]) {
-            const float z00 = dz[size_t(v0) * W + u0], z10 = dz[size_t(v0) * W + u0 + 1];
-            const float z01 = dz[size_t(v0 + 1) * W + u0], z11 = dz[size_t(v0 + 1) * W + u0 + 1];
-            const double r = params.tear_relative_jump;
-            if (Connected(z00, z10, r) && Connected(z00, z01, r) && Connected(z00, z11, r) &&
-                Connected(z10, z01, r) && Connected(z10, z11, r) && Connected(z01, z11, r)) {
-              const double a = su - u0, b = sv - v0;
-              z_out = static_cast<float>((1 - a) * (1 - b) * z00 + a * (1 - b) * z10 + (1 - a) * b * z01 +
-                                         a * b * z11);
-            }
-          }
-        }
-      } else if (ok[size_t(v) * W + u]) {
-        src = v * W + u;
-        z_out = dz[size_t(v) * W + u];
-      }
-      src_of[size_t(v) * W + u] = src;
-      oz[size_t(v) * W + u] = z_out;
-    }
-  }
-
-  // 3. Axial noise and 4. disparity quantisation.
-  const double fb = params.disparity_focal_px * params.baseline_m;
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const int src = src_of[size_t(v) * W + u];
-      float& z = oz[size_t(v) * W + u];
-      if (src < 0 || !(z > 0.0f)) {
-        z = 0.0f;
-        src_of[size_t(v) * W + u] = -1;
-        continue;
-      }
-      double zn = z;
-      if (params.axial_noise) zn += KinectAxialSigma(zn, noise_theta(src % W, src / W)) * unit(rng_axial);
-      if (params.quantize_disparity && zn > 0.0) {
-        const double d = fb / zn;
-        const double dq = std::round(d * params.disparity_subpixel) / params.disparity_subpixel;
-        zn = dq > 0.0 ? fb / dq : 0.0;
-      }
-      if (!(zn > 0.0)) {
-        z = 0.0f;
-        src_of[size_t(v) * W + u] = -1;
-        continue;
-      }
-      z = static_cast<float>(zn);
-    }
-  }
-
-  // Mask and normals follow the depth's source pixel.
-  const size_t mc = has_mask ? clean.mask.channels : 0;
-  for (size_t i = 0; i < size_t(W) * H; ++i) {
-    const int src = src_of[i];
-    if (has_mask) out.mask.data[i * mc] = src < 0 ? 0 : clean.mask.data[size_t(src) * mc];
-    if (has_normals) {
-      for (int c = 0; c < 3; ++c) {
-        out.normals.data[i * 3 + c] = src < 0 ? 0.0f : clean.normals.data[size_t(src) * 3 + c];
-      }
-    }
+  if (fast) {
+    StructuredLightStages<FastDraws>(clean, params, seed, &out);
+  } else {
+    StructuredLightStages<StdDraws>(clean, params, seed, &out);
   }
   return out;
 }

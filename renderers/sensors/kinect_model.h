@@ -79,6 +79,15 @@ struct KinectNoiseParams {
   double max_theta_for_noise_deg = 85.0;  // theta is clamped to this in sigma_z / sigma_L (their
                                           // theta / (pi/2 - theta) terms diverge at 90 deg); not in the paper
 
+  // --- draws ---
+  // The engine of every normal draw of the model. kMt19937_64: std::normal_distribution over the
+  // harness's Rng (datasets/core/rng.h), the default and what every experiment file without this key
+  // gets. kXoshiroZiggurat: xoshiro256++ and the ziggurat (renderers/sensors/fast_normal.h), the same
+  // distribution N(0, 1) with other draws, ~10x cheaper per draw; for long rendered sequences
+  // (renderers/sequences/rendered_sequence.h), where the draws dominate the model's cost.
+  enum class Generator { kMt19937_64, kXoshiroZiggurat };
+  Generator generator = Generator::kMt19937_64;
+
   // --- quantisation ---
   bool quantize_disparity = true;
   double disparity_focal_px = 580.0;   // IR camera focal length used for disparity (ROS kinect_calibration)
@@ -114,6 +123,7 @@ struct KinectNoiseParams {
     f("baseline_m", baseline_m);
     f("disparity_subpixel", disparity_subpixel);
     f("gaussian_sigma_mm", gaussian_sigma_mm);
+    f("generator", generator);
   }
 };
 
@@ -121,6 +131,12 @@ struct KinectNoiseParams {
 inline std::array<std::pair<KinectNoiseParams::Mode, const char*>, 2> EnumNames(KinectNoiseParams::Mode) {
   return {{{KinectNoiseParams::Mode::kNguyen2012, "nguyen2012"},
            {KinectNoiseParams::Mode::kIsotropicGaussian, "isotropic_gaussian"}}};
+}
+
+/// The names of KinectNoiseParams::Generator in experiment files and JSON (params codec).
+inline std::array<std::pair<KinectNoiseParams::Generator, const char*>, 2> EnumNames(KinectNoiseParams::Generator) {
+  return {{{KinectNoiseParams::Generator::kMt19937_64, "mt19937_64"},
+           {KinectNoiseParams::Generator::kXoshiroZiggurat, "xoshiro256pp_ziggurat"}}};
 }
 
 /// Axial sigma (metres) of the Nguyen 2012 model at depth z (m) and incidence theta (rad).

@@ -36,12 +36,23 @@ namespace perceptbench {
 
 class ContentCache;  // datasets/cache/content_cache.h
 
+/// KinectNoiseParams{} with generator = kXoshiroZiggurat (the sequences' engine, see `kinect` below).
+inline KinectNoiseParams SequenceKinectDefaults() {
+  KinectNoiseParams k;
+  k.generator = KinectNoiseParams::Generator::kXoshiroZiggurat;
+  return k;
+}
+
 /// What the sensors of a rendered sequence are and where they sit on the robot. No paper gives these:
 /// each default says its criterion.
 struct RenderedSequenceParams {
   CameraIntrinsics intrinsics = CameraIntrinsics::KinectV1(640, 480);  // Kinect v1 at its native size
   bool kinect_noise = true;     // the Nguyen 2012 model on the depth (off: the exact render)
-  KinectNoiseParams kinect;     // renderers/sensors/kinect_model.h defaults
+  // renderers/sensors/kinect_model.h defaults, but for the draws: the xoshiro256++ / ziggurat engine,
+  // the same N(0, 1) at a tenth of std::normal_distribution's cost per draw (three draws per pixel make
+  // the model's cost; issue 14 asks >= 300 noisy frames/s at 320 x 240). `generator: mt19937_64` in the
+  // sequence's kinect params gives the engine of the single-view experiments.
+  KinectNoiseParams kinect = SequenceKinectDefaults();
   double z_far_m = 20.0;        // renders beyond this are no return; the Kinect's own cutoff (4 m) is in `kinect`
   // Camera on the base: height and pitch come from the route; this is the horizontal offset (metres,
   // base frame). 0: the camera above the base origin, the mount the route planner's clearance assumes.

@@ -1,5 +1,6 @@
 target_sources(renderers_test PRIVATE
   camera_effects_test.cpp
+  fast_normal_test.cpp
   kinect_model_equivalence_test.cpp
   kinect_model_test.cpp
   kinect_registration_test.cpp
