@@ -12,6 +12,7 @@
 #include "renderers/sequences/rendered_sequence.h"
 #include "datasets/sequences/tum_folder.h"
 #include "datasets/trajectories/tum_io.h"
+#include "datasets/worlds/building_params.h"
 #include "datasets/worlds/routes.h"
 #include "experiments/runner/commands.h"
 #include "experiments/runner/runner.h"
@@ -40,9 +41,19 @@ Result<P> ParamsFromFile(const std::string& path) {
   return InvalidInput(KeyLocation(path, root, p.status().message()) + p.status().message());
 }
 
-Result<Trajectory> SequenceTrajectory(const CliOptions& o, const worlds::Building& building,
-                                      const worlds::RouteParams& route, uint64_t seed) {
-  Trajectory t;
+// worlds::ReadBuildingParams, the reader of every building file: errors name the file and the key
+// ("<file>: cells_y: must be in ...") or the YAML line; a file that cannot be opened is bad input too.
+Result<worlds::BuildingParams> BuildingParamsFromFile(const std::string& path) {
+  Result<worlds::BuildingParams> p = worlds::ReadBuildingParams(path);
+  if (!p.ok() && p.status().code() == StatusCode::kIoError) return NotFound(p.status().message());
+  return p;
+}
+
+// The poses (and, along a route, their lap lighting) into `in`: the given TUM trajectory, else the
+// floor's room tour.
+Status SequencePoses(const CliOptions& o, const worlds::Building& building, const worlds::RouteParams& route,
+                     uint64_t seed, RenderedSequenceInput* in) {
+  Trajectory& t = in->T_world_camera;
   if (!o.sequence_trajectory.empty()) {
     PB_ASSIGN_OR_RETURN(t, ReadTumTrajectory(o.sequence_trajectory));
     if (t.empty()) return InvalidInput(o.sequence_trajectory + ": no poses");
@@ -51,11 +62,15 @@ Result<Trajectory> SequenceTrajectory(const CliOptions& o, const worlds::Buildin
       return InvalidInput("--floor: the building has floors 0.." + std::to_string(building.params.num_floors - 1));
     }
     const std::vector<int> rooms = worlds::RoomTour(building, o.sequence_floor);
-    PB_ASSIGN_OR_RETURN(t, worlds::MakeRouteTrajectory(building, o.sequence_floor, rooms, route,
-                                                       StreamSeed(seed, "sequence", "route")));
+    PB_ASSIGN_OR_RETURN(worlds::Route r, worlds::MakeRoute(building, rooms, route, StreamSeed(seed, "sequence", "route")));
+    t = std::move(r.trajectory);
+    in->lighting = std::move(r.lighting);
   }
-  if (o.sequence_frames > 0 && t.size() > static_cast<size_t>(o.sequence_frames)) t.resize(o.sequence_frames);
-  return t;
+  if (o.sequence_frames > 0 && t.size() > static_cast<size_t>(o.sequence_frames)) {
+    t.resize(o.sequence_frames);
+    if (!in->lighting.empty()) in->lighting.resize(o.sequence_frames);
+  }
+  return Status::Ok();
 }
 
 // Progress on stderr at most once a second, and at the end.
@@ -75,7 +90,7 @@ Status Sequence(const CliOptions& o, bool* interrupted) {
   if (o.sequence_frames < 0) return InvalidInput("--frames: expected a number >= 0 (0 = the whole route)");
   if (o.sequence_noise != "kinect" && o.sequence_noise != "none") return InvalidInput("--noise: expected kinect or none");
   PB_ASSIGN_OR_RETURN(const uint64_t seed, ParseSeed(o.sequence_seed));
-  PB_ASSIGN_OR_RETURN(const worlds::BuildingParams bp, ParamsFromFile<worlds::BuildingParams>(o.sequence_building));
+  PB_ASSIGN_OR_RETURN(const worlds::BuildingParams bp, BuildingParamsFromFile(o.sequence_building));
   worlds::RouteParams route;
   if (!o.sequence_route.empty()) {
     PB_ASSIGN_OR_RETURN(route, ParamsFromFile<worlds::RouteParams>(o.sequence_route));
@@ -84,7 +99,7 @@ Status Sequence(const CliOptions& o, bool* interrupted) {
   if (!generated.ok()) return InvalidInput(o.sequence_building + ": " + generated.status().message());
   RenderedSequenceInput in;
   in.building = std::make_shared<const worlds::Building>(std::move(*generated));
-  PB_ASSIGN_OR_RETURN(in.T_world_camera, SequenceTrajectory(o, *in.building, route, seed));
+  PB_RETURN_IF_ERROR(SequencePoses(o, *in.building, route, seed, &in));
   in.mount = {route.sensor_height_m, route.sensor_pitch_deg};
   in.seed = seed;
   in.trial_id = "sequence";

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # `perceptbench sequence`: a small floor tour written as a TUM RGB-D folder (rgb/, depth/, the three
 # lists, camera.yaml; one line per frame in each list); bad building params, an unknown key, a
-# malformed trajectory file and a missing file each exit 2 with one line naming the file and line
-# (or key), and write nothing.
+# malformed trajectory file and a missing file each exit 2 with one line naming the file and the key
+# (building files, read by worlds::ReadBuildingParams) or the line, and write nothing.
 # Usage: sequence_cli_test.sh PERCEPTBENCH_BINARY SOURCE_ROOT
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -45,10 +45,14 @@ expect_one_line_error() {
   [ ! -e bad_out ] || fail "$what: bad_out was written"
 }
 printf 'num_floors: 1\ncells_y: 2\n' > cannot_lay_out.yaml
-expect_one_line_error "building that cannot be laid out" "cannot_lay_out.yaml:2: cells_y: must be in" \
+expect_one_line_error "building that cannot be laid out" "cannot_lay_out.yaml: cells_y: must be in" \
   --building cannot_lay_out.yaml
 printf '{"num_floors": 1,\n "cell_sise_m": 4}\n' > typo.json
-expect_one_line_error "unknown key" "typo.json:2: cell_sise_m: unknown key" --building typo.json
+expect_one_line_error "unknown key" "typo.json: cell_sise_m: unknown key" --building typo.json
+printf 'num_floors: 1\ncells_x: [2\n' > broken.yaml
+expect_one_line_error "YAML syntax error" "broken.yaml:" --building broken.yaml
+printf 'num_floors: 1\ncooccurrence:\n  - {object_class: car}\n' > bad_class.yaml
+expect_one_line_error "bad nested value" "bad_class.yaml: cooccurrence[0].object_class:" --building bad_class.yaml
 printf '0.0 0 0 1 0 0 0 1\n0.1 0 0 1 0 0 0\n' > short.txt
 expect_one_line_error "trajectory line of 7 columns" "short.txt:2: expected 8 columns" \
   --building building.yaml --trajectory short.txt
@@ -56,5 +60,5 @@ printf '0.0 0 0 1 0 0 0 1\n0.0 0 0 1 0 0 0 1\n' > repeated.txt
 expect_one_line_error "repeated timestamp" "repeated.txt:2: timestamp" --building building.yaml --trajectory repeated.txt
 printf 'speed_mps: -1\n' > bad_route.yaml
 expect_one_line_error "bad route params" "bad_route.yaml:1: speed_mps" --building building.yaml --route bad_route.yaml
-expect_one_line_error "missing building file" "missing.yaml" --building missing.yaml
+expect_one_line_error "missing building file" "missing.yaml: cannot open" --building missing.yaml
 echo "PASS"
