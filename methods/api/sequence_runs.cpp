@@ -12,13 +12,21 @@ StepResult FailedFrame(FrameSource& source, size_t i, const Status& status) {
   return step;
 }
 
+// Stopped() naming the frame the loop gives up before, or Ok.
+Status CheckStop(const StopToken& stop, FrameSource& source, size_t i) {
+  return stop.Check(source.Name() + ": frame " + std::to_string(i) + " of " + std::to_string(source.size()));
+}
+
 }  // namespace
 
-OdometryRun RunOdometry(OdometryEstimator& method, FrameSource& source, const OdometrySetup& setup) {
+OdometryRun RunOdometry(OdometryEstimator& method, FrameSource& source, const OdometrySetup& setup,
+                        const StopToken& stop) {
   OdometryRun run;
   run.begin = method.Begin(setup);
   if (!run.begin.ok()) return run;
   for (size_t i = 0; i < source.size(); ++i) {
+    run.stopped = CheckStop(stop, source, i);
+    if (!run.stopped.ok()) return run;
     Result<SequenceFrame> frame = source.Frame(i);
     run.steps.push_back(frame.ok() ? method.Step(frame.value())
                                    : FailedFrame<OdometryStepResult>(source, i, frame.status()));
@@ -27,11 +35,14 @@ OdometryRun RunOdometry(OdometryEstimator& method, FrameSource& source, const Od
   return run;
 }
 
-LocalizationRun RunLocalization(Localizer& method, FrameSource& source, const LocalizationSetup& setup) {
+LocalizationRun RunLocalization(Localizer& method, FrameSource& source, const LocalizationSetup& setup,
+                                const StopToken& stop) {
   LocalizationRun run;
   run.begin = method.Begin(setup);
   if (!run.begin.ok()) return run;
   for (size_t i = 0; i < source.size(); ++i) {
+    run.stopped = CheckStop(stop, source, i);
+    if (!run.stopped.ok()) return run;
     Result<SequenceFrame> frame = source.Frame(i);
     run.steps.push_back(frame.ok() ? method.Step(frame.value())
                                    : FailedFrame<LocalizationStepResult>(source, i, frame.status()));

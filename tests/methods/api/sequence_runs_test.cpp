@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <limits>
 #include <string>
 #include <utility>
@@ -45,6 +46,48 @@ TEST(SequenceRunsTest, AFrameTheSourceCannotProduceIsAFailedStepAndTheRunGoesOn)
     if (i != 2) EXPECT_TRUE(run.steps[i].status.ok()) << i << ": " << run.steps[i].status.message();
   }
   EXPECT_EQ(run.result.trajectory.size(), source.size() - 1);
+}
+
+// The drive whose Frame(i) raises the stop flag, as a Ctrl-C while frame i is being rendered.
+class StopAtFrameSource final : public FrameSource {
+ public:
+  StopAtFrameSource(InMemoryFrameSource inner, size_t at, std::atomic<bool>* flag)
+      : inner_(std::move(inner)), at_(at), flag_(flag) {}
+  std::string Name() const override { return "stopping"; }
+  size_t size() const override { return inner_.size(); }
+  Result<SequenceFrame> Frame(size_t i) override {
+    if (i == at_) flag_->store(true);
+    return inner_.Frame(i);
+  }
+  const Trajectory& GroundTruth() const override { return inner_.GroundTruth(); }
+
+ private:
+  InMemoryFrameSource inner_;
+  size_t at_;
+  std::atomic<bool>* flag_;
+};
+
+TEST(SequenceRunsTest, AStopRequestEndsTheLoopBeforeTheNextFrame) {
+  std::atomic<bool> flag{false};
+  StopAtFrameSource source(testing::RoomSequence("drive", testing::ConformanceRoom(), testing::ForwardPath(),
+                                                 testing::SmallCamera()),
+                           2, &flag);
+  ASSERT_GT(source.size(), 4u);
+  GicpOdometry odometry{GicpOdometryParams()};
+  const OdometryRun run = RunOdometry(odometry, source, {}, StopToken(&flag));
+  EXPECT_TRUE(run.begin.ok());
+  EXPECT_EQ(run.steps.size(), 3u);  // frames 0, 1 and 2 (whose rendering saw the request)
+  EXPECT_EQ(run.stopped.code(), StatusCode::kUnavailable);
+  EXPECT_NE(run.stopped.message().find("stopping: frame 3 of"), std::string::npos) << run.stopped.message();
+  EXPECT_TRUE(run.result.trajectory.empty());  // End was not called
+  flag = false;
+  StopAtFrameSource unstopped(testing::RoomSequence("drive", testing::ConformanceRoom(), testing::ForwardPath(),
+                                                    testing::SmallCamera()),
+                              source.size(), &flag);
+  const OdometryRun full = RunOdometry(odometry, unstopped, {}, StopToken(&flag));
+  EXPECT_TRUE(full.stopped.ok());
+  EXPECT_EQ(full.steps.size(), source.size());
+  EXPECT_EQ(full.result.trajectory.size(), source.size());
 }
 
 TEST(SequenceRunsTest, ABeginErrorRunsNoStep) {
