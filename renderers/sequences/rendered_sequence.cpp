@@ -35,6 +35,18 @@ Status ValidateTrajectory(const Trajectory& trajectory) {
   return Status::Ok();
 }
 
+Status ValidateLighting(const std::vector<LightingParams>& lighting, size_t poses) {
+  if (lighting.empty()) return Status::Ok();
+  if (lighting.size() != poses) {
+    return InvalidInput("lighting: " + std::to_string(lighting.size()) + " entries for " + std::to_string(poses) +
+                        " poses (one per pose, or none)");
+  }
+  for (size_t k = 0; k < lighting.size(); ++k) {
+    PB_RETURN_IF_ERROR(lighting[k].Validate().WithContext("lighting[" + std::to_string(k) + "]"));
+  }
+  return Status::Ok();
+}
+
 RenderOptions SequenceRenderOptions(const RenderedSequenceParams& p) {
   RenderOptions options;
   options.rgb = true;
@@ -62,6 +74,7 @@ Status RenderedSequenceParams::Validate() const {
   PB_RETURN_IF_ERROR(params::RequireInRange("laser_height_m", laser_height_m, 0.0, 10.0));
   PB_RETURN_IF_ERROR(params::RequireInRange("laser_yaw_deg", laser_yaw_deg, -180.0, 180.0));
   PB_RETURN_IF_ERROR(params::Nested("odometry_noise", odometry_noise.Validate()));
+  PB_RETURN_IF_ERROR(params::Nested("textures", textures.Validate()));
   if (window_frames < 1 || window_frames > 1000) return InvalidInput("window_frames: must be in [1, 1000]");
   return Status::Ok();
 }
@@ -99,6 +112,7 @@ Result<std::unique_ptr<RenderedSequence>> RenderedSequence::Create(RenderedSeque
   PB_RETURN_IF_ERROR(ValidateTrajectory(input.T_world_camera));
   PB_RETURN_IF_ERROR(params::RequireInRange("mount.height_m", input.mount.height_m, 0.0, 10.0));
   PB_RETURN_IF_ERROR(params::RequireInRange("mount.pitch_deg", input.mount.pitch_deg, -90.0, 90.0));
+  PB_RETURN_IF_ERROR(ValidateLighting(input.lighting, input.T_world_camera.size()));
   std::unique_ptr<RenderedSequence> s(new RenderedSequence(std::move(input), params));
   if (renderer == nullptr) {
     PB_ASSIGN_OR_RETURN(s->own_renderer_, CreateOsmesaRenderer());
@@ -107,8 +121,7 @@ Result<std::unique_ptr<RenderedSequence>> RenderedSequence::Create(RenderedSeque
   s->renderer_ = renderer;
   s->cache_ = cache;
   const Mesh mesh = worlds::BuildingMesh(*s->input_.building);
-  PB_ASSIGN_OR_RETURN(s->building_mesh_, renderer->Upload(mesh));
-  if (cache != nullptr) s->building_digest_ = MeshDigest(mesh);
+  PB_RETURN_IF_ERROR(s->UploadBuilding(mesh));
   s->T_base_camera_ = BaseToCamera(s->input_.mount, params);
   s->T_base_laser_ = BaseToLaser(params);
   const Pose T_camera_base = s->T_base_camera_.inverse();
@@ -126,14 +139,45 @@ Result<std::unique_ptr<RenderedSequence>> RenderedSequence::Create(RenderedSeque
   return s;
 }
 
-// Everything the noisy view of frame i depends on: the building (its mesh digest, which its params and
-// seed determine, and those too), the camera pose and render options, the noise model and its seed,
+// The structure as textured meshes (or the label-coloured structure) and the objects, each uploaded
+// once; `building_mesh` is BuildingMesh (everything, untextured).
+Status RenderedSequence::UploadBuilding(const Mesh& building_mesh) {
+  std::vector<Mesh> meshes;
+  if (params_.textured) {
+    const worlds::Building& b = *input_.building;
+    PB_ASSIGN_OR_RETURN(worlds::TexturedStructure structure,
+                        worlds::TextureStructure(b, params_.textures, StreamSeed(b.seed, "", "surface_textures")));
+    for (Mesh& m : structure.meshes) {
+      if (!m.triangles.empty()) meshes.push_back(std::move(m));
+    }
+    Mesh objects = worlds::ObjectsMesh(b);
+    if (!objects.triangles.empty()) meshes.push_back(std::move(objects));
+  } else {
+    meshes.push_back(building_mesh);
+  }
+  for (const Mesh& m : meshes) {
+    PB_ASSIGN_OR_RETURN(const MeshHandle handle, renderer_->Upload(m));
+    meshes_.push_back(handle);
+    if (cache_ != nullptr) mesh_digests_.push_back(MeshDigest(m));
+  }
+  return Status::Ok();
+}
+
+RenderOptions RenderedSequence::OptionsOf(size_t i) const {
+  RenderOptions options = SequenceRenderOptions(params_);
+  if (!input_.lighting.empty()) input_.lighting[i].ApplyTo(&options);
+  return options;
+}
+
+// Everything the noisy view of frame i depends on: the building (its meshes' digests, which its params
+// and seed determine, and those too), the camera pose and render options (with the frame's lighting), the noise model and its seed,
 // the frame's index, the renderer and the harness version.
 std::string RenderedSequence::CacheKeyOf(size_t i) const {
   CacheKey key;
-  key.model_digests = {building_digest_};
-  key.render_params = CanonicalRenderRequest(params_.intrinsics, input_.T_world_camera[i].pose(),
-                                             {{building_digest_, Pose::Identity(), 1}}, SequenceRenderOptions(params_));
+  key.model_digests = mesh_digests_;
+  std::vector<CanonicalRenderItem> items;
+  for (const std::string& digest : mesh_digests_) items.push_back({digest, Pose::Identity(), 1});
+  key.render_params = CanonicalRenderRequest(params_.intrinsics, input_.T_world_camera[i].pose(), items, OptionsOf(i));
   if (params_.kinect_noise) {
     key.sensor_params = params::ToJson(params_.kinect).dump();
     key.seed = StreamSeed(input_.seed, input_.trial_id, "kinect_noise/" + std::to_string(i));
@@ -146,9 +190,10 @@ std::string RenderedSequence::CacheKeyOf(size_t i) const {
 }
 
 Result<RenderedView> RenderedSequence::RenderNoisy(size_t i) {
-  const std::vector<RenderItem> items = {RenderItem{building_mesh_, Pose::Identity(), 1}};
-  PB_ASSIGN_OR_RETURN(RenderedView view, renderer_->Render(params_.intrinsics, input_.T_world_camera[i].pose(), items,
-                                                           SequenceRenderOptions(params_)));
+  std::vector<RenderItem> items;
+  for (const MeshHandle mesh : meshes_) items.push_back(RenderItem{mesh, Pose::Identity(), 1});
+  PB_ASSIGN_OR_RETURN(RenderedView view,
+                      renderer_->Render(params_.intrinsics, input_.T_world_camera[i].pose(), items, OptionsOf(i)));
   ++renders_;
   if (params_.kinect_noise) {
     const uint64_t seed = StreamSeed(input_.seed, input_.trial_id, "kinect_noise/" + std::to_string(i));

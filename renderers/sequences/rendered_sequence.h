@@ -4,6 +4,11 @@
 // StreamSeed(seed, trial id, "kinect_noise/<i>")), optionally with a planar laser scan ray cast in the
 // building (renderers/sensors/laser_scan.h, StreamSeed(seed, trial id, "laser/<i>")) and wheel
 // odometry (datasets/trajectories/odometry_model.h, StreamSeed(seed, trial id, "odometry")).
+// The building's structure is drawn textured (worlds::TextureStructure: repeated designs and unique
+// panels, SurfaceTextureParams::unique_share) unless `textured` is off (then the structure's label
+// colours), and its objects with their vertex colours; a pose's lighting comes from
+// RenderedSequenceInput::lighting (worlds::Route::lighting, one per pose), else RenderOptions' defaults.
+// Neither changes the depth.
 // Rendered views go through the content cache (datasets/cache) when one is given; a bounded window of
 // the most recent frames stays in memory, so a 10,000-frame sequence never does.
 //
@@ -20,6 +25,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "datasets/core/camera.h"
 #include "datasets/core/rendered_view.h"
@@ -28,6 +34,7 @@
 #include "datasets/raycast/ray_caster.h"
 #include "datasets/trajectories/odometry_model.h"
 #include "datasets/worlds/building.h"
+#include "datasets/worlds/surface_textures.h"
 #include "renderers/renderer.h"
 #include "renderers/sensors/kinect_model.h"
 #include "renderers/sensors/laser_scan.h"
@@ -54,6 +61,11 @@ struct RenderedSequenceParams {
   // sequence's kinect params gives the engine of the single-view experiments.
   KinectNoiseParams kinect = SequenceKinectDefaults();
   double z_far_m = 20.0;        // renders beyond this are no return; the Kinect's own cutoff (4 m) is in `kinect`
+  // The structure textured (the building's look as place recognition meets it: aliasing designs and
+  // distinctive panels); seeded by StreamSeed(building seed, "", "surface_textures"), so a building
+  // looks the same in every sequence through it.
+  bool textured = true;
+  worlds::SurfaceTextureParams textures;  // datasets/worlds/surface_textures.h defaults
   // Camera on the base: height and pitch come from the route; this is the horizontal offset (metres,
   // base frame). 0: the camera above the base origin, the mount the route planner's clearance assumes.
   double camera_x_m = 0.0;
@@ -80,6 +92,8 @@ struct RenderedSequenceParams {
     f("kinect_noise", kinect_noise);
     f("kinect", kinect);
     f("z_far_m", z_far_m);
+    f("textured", textured);
+    f("textures", textures);
     f("camera_x_m", camera_x_m);
     f("camera_y_m", camera_y_m);
     f("laser", laser);
@@ -114,6 +128,9 @@ struct RenderedSequenceInput {
   uint64_t seed = 0;          // the experiment's seed
   std::string trial_id;       // the trial's stable id (streams are StreamSeed(seed, trial_id, ...))
   std::string name = "rendered_sequence";  // FrameSource::Name()
+  /// The lighting of every pose (index-aligned with T_world_camera, as worlds::Route::lighting), or
+  /// empty: RenderOptions' default light on every frame.
+  std::vector<LightingParams> lighting;
 };
 
 class RenderedSequence : public FrameSource {
@@ -144,14 +161,16 @@ class RenderedSequence : public FrameSource {
   Result<RenderedView> View(size_t i);
   Result<RenderedView> RenderNoisy(size_t i);
   std::string CacheKeyOf(size_t i) const;
+  RenderOptions OptionsOf(size_t i) const;
+  Status UploadBuilding(const Mesh& building_mesh);
 
   RenderedSequenceInput input_;
   RenderedSequenceParams params_;
   std::unique_ptr<Renderer> own_renderer_;
   Renderer* renderer_ = nullptr;
   ContentCache* cache_ = nullptr;
-  MeshHandle building_mesh_ = -1;
-  std::string building_digest_;  // MeshDigest of the building mesh (cache keys)
+  std::vector<MeshHandle> meshes_;        // what every frame draws: the structure's meshes, the objects
+  std::vector<std::string> mesh_digests_;  // MeshDigest of each (cache keys; filled with a cache only)
   std::optional<RayCaster> laser_scene_;
   Pose T_base_camera_ = Pose::Identity(), T_base_laser_ = Pose::Identity();
   Trajectory base_truth_, odometry_;

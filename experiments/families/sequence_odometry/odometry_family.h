@@ -38,10 +38,11 @@ struct SequenceSpec {
 struct PlannedSequence {
   std::shared_ptr<const worlds::Building> building;
   Trajectory T_world_camera;  // the first `frames` poses of the route
+  std::vector<LightingParams> lighting;  // per pose: the route's lap lighting (worlds::Route::lighting)
 };
 
 /// Builds the sequence's building (GenerateBuilding(building, building_seed)) and route
-/// (MakeRouteTrajectory, stream StreamSeed(seed, "sequence=<name>", "route")). Errors name the failing
+/// (MakeRoute, stream StreamSeed(seed, "sequence=<name>", "route")). Errors name the failing
 /// part ("building: ...", "route: ...", "floor: ...").
 Result<PlannedSequence> PlanSequence(const SequenceSpec& s, uint64_t seed);
 

@@ -95,11 +95,15 @@ Result<PlannedSequence> PlanSequence(const SequenceSpec& s, uint64_t seed) {
   }
   PlannedSequence out;
   out.building = std::make_shared<const worlds::Building>(std::move(*building));
-  Result<Trajectory> route = worlds::MakeRouteTrajectory(*out.building, s.floor, rooms, s.route,
-                                                        StreamSeed(seed, "sequence=" + s.name, "route"));
+  Result<worlds::Route> route =
+      worlds::MakeRoute(*out.building, rooms, s.route, StreamSeed(seed, "sequence=" + s.name, "route"));
   if (!route.ok()) return InvalidInput("route: " + route.status().message());
-  out.T_world_camera = std::move(*route);
-  if (s.frames > 0 && out.T_world_camera.size() > size_t(s.frames)) out.T_world_camera.resize(s.frames);
+  out.T_world_camera = std::move(route->trajectory);
+  out.lighting = std::move(route->lighting);
+  if (s.frames > 0 && out.T_world_camera.size() > size_t(s.frames)) {
+    out.T_world_camera.resize(s.frames);
+    out.lighting.resize(s.frames);
+  }
   if (out.T_world_camera.size() < 3) return InvalidInput("frames: the sequence needs at least 3 poses (ATE)");
   return out;
 }

@@ -134,6 +134,7 @@ class SequenceOdometry final : public PlannedExperiment {
     RenderedSequenceInput in;
     in.building = planned_[index].building;
     in.T_world_camera = planned_[index].T_world_camera;
+    in.lighting = planned_[index].lighting;
     in.mount = {p_.sequences[index].route.sensor_height_m, p_.sequences[index].route.sensor_pitch_deg};
     in.seed = spec_.seed;
     in.trial_id = trial_id;
@@ -154,9 +155,10 @@ class SequenceOdometry final : public PlannedExperiment {
     setup.T_world_first_camera = planned_[index].T_world_camera.front().pose();
     setup.seed = StreamSeed(spec_.seed, trial_id, "odometry_method");
     const auto t0 = Clock::now();
-    const OdometryRun run = RunOdometry(**method, source, setup);
+    const OdometryRun run = RunOdometry(**method, source, setup, context.stop());
     const double loop_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     if (!run.begin.ok()) return kit::MarkFailed(row, run.begin, "begin");
+    if (!run.stopped.ok()) return kit::MarkFailed(row, run.stopped, "stopped");
     size_t failed = 0;
     for (const auto& step : run.steps) failed += step.status.ok() ? 0 : 1;
     f.failed_frames.Set(row, double(failed));

@@ -93,7 +93,8 @@ TEST(RenderedSequenceTest, FramesAreIdenticalFromWindowCacheAndFreshRender) {
 
 TEST(RenderedSequenceTest, KinectNoiseIsSeededPerFrameFromTheTrialStream) {
   const RenderedSequenceInput in = SequenceTestInput(2);
-  const RenderedSequenceParams p = SmallSequenceParams();
+  RenderedSequenceParams p = SmallSequenceParams();
+  p.textured = false;  // the sequence draws the plain BuildingMesh, as the reference render below
   auto s = RenderedSequence::Create(in, p);
   ASSERT_TRUE(s.ok());
   auto renderer = CreateOsmesaRenderer().value();
