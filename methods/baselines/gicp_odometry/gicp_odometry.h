@@ -52,8 +52,11 @@ struct GicpOdometryParams {
   /// inter-frame motions up to ~0.2 m (1 m/s at 5 Hz) and keeps far pairings out.
   double max_correspondence_m = 0.2;
   int max_iterations = 200;             // outer ICP iterations
-  double transformation_epsilon = 5e-4; // squared translation change (m^2) that counts as converged
-  double rotation_epsilon = 2e-3;       // rotation change (1 - cos angle) that counts as converged
+  // PCL's GICP stops when an iteration changes every translation component by less than
+  // transformation_epsilon (metres, not squared) and every rotation-matrix entry by less than
+  // rotation_epsilon (pcl/registration/impl/gicp.hpp, computeTransformation's delta < 1).
+  double transformation_epsilon = 5e-4; // 0.5 mm per iteration
+  double rotation_epsilon = 2e-3;       // ~0.11 degrees per iteration
   int correspondence_randomness = 20;   // neighbours per point for the covariances (Segal 2009: 20)
   int max_optimizer_iterations = 20;    // BFGS iterations per outer iteration
   OdometryGuess initial_guess = OdometryGuess::kConstantVelocity;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -88,6 +89,17 @@ TEST(MclLocalizerTest, ConvergesFromAGlobalStart) {
     ASSERT_EQ(run.steps.size(), 40u);
     const LocalizationStepResult& last = run.steps.back();
     ASSERT_TRUE(last.status.ok()) << last.status.message();
+    std::printf("[ measured ] seed %d: effective particles after updates 1-3: ", int(seed));
+    int shown = 0;
+    for (const auto& step : run.steps) {
+      for (const auto& [key, value] : step.diagnostics) {
+        if (key == "effective_particles" && shown < 3 && value < MclParams().particles) {
+          std::printf("%.1f ", value);
+          ++shown;
+        }
+      }
+    }
+    std::printf("of %d\n", MclParams().particles);
     RecordProperty("seed_" + std::to_string(seed) + "_error_m",
                    std::to_string((last.pose.head<2>() - path.back().head<2>()).norm()));
     EXPECT_LT((last.pose.head<2>() - path.back().head<2>()).norm(), 0.2)
