@@ -3,8 +3,9 @@
 // ziggurat of Marsaglia & Tsang (J. Stat. Softw. 2000) in Doornik's form (ZIGNOR, "An improved
 // ziggurat method to generate normal random samples", 2005): one 64-bit draw per sample in ~99% of
 // the cases (the layer index from its low 7 bits, the abscissa from its top 53 bits).
-// Deterministic for a seed on every platform (integer engine, tables computed once with std::exp /
-// std::log / std::sqrt); the draws differ from std::normal_distribution over std::mt19937_64.
+// Deterministic for a seed with one libm (the engine is integer arithmetic; the tables and the rare
+// slow path use std::exp / std::log / std::sqrt), as std::normal_distribution is with one libstdc++
+// (datasets/core/rng.h); the draws differ from std::normal_distribution over std::mt19937_64.
 #pragma once
 
 #include <cmath>
