@@ -7,6 +7,7 @@
 #include <string>
 
 #include "datasets/core/rng.h"
+#include "renderers/sensors/fast_normal.h"
 
 namespace perceptbench {
 namespace {
@@ -62,22 +63,26 @@ Image<float> ComputeIncidenceAngles(const RenderedView& view, double rel_jump) {
   const int W = depth.width, H = depth.height;
   Image<float> theta(W, H, 1, -1.0f);
   const bool have_normals = view.normals.width == W && view.normals.height == H && view.normals.channels == 3;
-  auto point = [&](int u, int v) { return K.Unproject(u, v, depth.at(u, v)); };
+  const float* d = depth.data.data();  // raw row-major access: (u, v) -> d[v * W + u], in range by the loops
+  const float* nrm = have_normals ? view.normals.data.data() : nullptr;
+  float* out = theta.data.data();
+  auto point = [&](int u, int v) { return K.Unproject(u, v, d[size_t(v) * W + u]); };
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
-      const float z = depth.at(u, v);
+      const size_t i = size_t(v) * W + u;
+      const float z = d[i];
       if (!(z > 0.0f)) continue;
       const Eigen::Vector3d p = point(u, v);
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
-      if (have_normals) {
-        n = Eigen::Vector3d(view.normals.at(u, v, 0), view.normals.at(u, v, 1), view.normals.at(u, v, 2));
-      }
+      if (have_normals) n = Eigen::Vector3d(nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]);
       if (n.squaredNorm() < 1e-12) {
         // Tangents from neighbours on the same surface: central difference, else one-sided.
         auto tangent = [&](int du, int dv, Eigen::Vector3d* t) {
           const int u0 = u - du, v0 = v - dv, u1 = u + du, v1 = v + dv;
-          const bool ok0 = u0 >= 0 && v0 >= 0 && depth.at(u0, v0) > 0 && Connected(depth.at(u0, v0), z, rel_jump);
-          const bool ok1 = u1 < W && v1 < H && depth.at(u1, v1) > 0 && Connected(depth.at(u1, v1), z, rel_jump);
+          const bool ok0 = u0 >= 0 && v0 >= 0 && d[size_t(v0) * W + u0] > 0 &&
+                           Connected(d[size_t(v0) * W + u0], z, rel_jump);
+          const bool ok1 = u1 < W && v1 < H && d[size_t(v1) * W + u1] > 0 &&
+                           Connected(d[size_t(v1) * W + u1], z, rel_jump);
           if (ok0 && ok1) {
             *t = point(u1, v1) - point(u0, v0);
           } else if (ok1) {
@@ -95,7 +100,7 @@ Image<float> ComputeIncidenceAngles(const RenderedView& view, double rel_jump) {
         if (n.squaredNorm() < 1e-30) continue;
       }
       const double c = std::abs(n.normalized().dot(p.normalized()));
-      theta.at(u, v) = static_cast<float>(std::acos(std::min(1.0, c)));
+      out[i] = static_cast<float>(std::acos(std::min(1.0, c)));
     }
   }
   return theta;
@@ -104,6 +109,8 @@ Image<float> ComputeIncidenceAngles(const RenderedView& view, double rel_jump) {
 MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics& K, const KinectNoiseParams& p) {
   const int W = depth.width, H = depth.height;
   MaskImage shadow(W, H, 1, 0);
+  const float* dz = depth.data.data();  // raw row-major access, in range by the loops
+  uint16_t* sh = shadow.data.data();
   constexpr int kSuper = 2;  // z-buffer cells per projector pixel
   const double shift = K.fx * p.projector_offset_x_m;  // projector column = u - shift / z
   std::vector<double> xp(W);
@@ -111,7 +118,7 @@ MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics
   for (int v = 0; v < H; ++v) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (int u = 0; u < W; ++u) {
-      const float z = depth.at(u, v);
+      const float z = dz[size_t(v) * W + u];
       if (!(z > 0.0f)) continue;
       xp[u] = u - shift / z;
       lo = std::min(lo, xp[u]);
@@ -125,12 +132,12 @@ MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics
     // Rasterise the row as seen from the projector: every connected pair of neighbours is a segment
     // (inverse depth is linear in the image coordinate along a planar segment), plus each point.
     for (int u = 0; u < W; ++u) {
-      const float z0 = depth.at(u, v);
+      const float z0 = dz[size_t(v) * W + u];
       if (!(z0 > 0.0f)) continue;
       float& own = zbuf[cell_of(xp[u])];
       own = std::min(own, z0);
       if (u + 1 >= W) continue;
-      const float z1 = depth.at(u + 1, v);
+      const float z1 = dz[size_t(v) * W + u + 1];
       if (!(z1 > 0.0f) || !Connected(z0, z1, p.tear_relative_jump)) continue;
       const double x0 = xp[u], x1 = xp[u + 1];
       const double xa = std::min(x0, x1), xb = std::max(x0, x1);
@@ -143,9 +150,9 @@ MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics
       }
     }
     for (int u = 0; u < W; ++u) {
-      const float z = depth.at(u, v);
+      const float z = dz[size_t(v) * W + u];
       if (!(z > 0.0f)) continue;
-      if (z > zbuf[cell_of(xp[u])] * (1.0 + p.shadow_depth_tolerance)) shadow.at(u, v) = 1;
+      if (z > zbuf[cell_of(xp[u])] * (1.0 + p.shadow_depth_tolerance)) sh[size_t(v) * W + u] = 1;
     }
   }
   return shadow;
@@ -173,8 +180,161 @@ MaskImage RegistrationShadow(const DepthImage& depth, const CameraIntrinsics& K,
 
 }  // namespace
 
-Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed) {
-  PB_RETURN_IF_ERROR(params.Validate());
+namespace {
+
+// The model's normal draws, N(0, 1): two streams (lateral, axial) from the engine `params.generator`
+// names. The std engine shares one std::normal_distribution between its streams, as the lateral stage
+// always makes an even number of draws (its cached second value is spent before the axial stage).
+class StdDraws {
+ public:
+  explicit StdDraws(uint64_t seed)
+      : lateral_(StreamSeed(seed, "", "kinect_lateral")), axial_(StreamSeed(seed, "", "kinect_axial")) {}
+  double Lateral() { return unit_(lateral_); }
+  double Axial() { return unit_(axial_); }
+
+ private:
+  Rng lateral_, axial_;
+  std::normal_distribution<double> unit_{0.0, 1.0};
+};
+
+class FastDraws {
+ public:
+  explicit FastDraws(uint64_t seed)
+      : lateral_(StreamSeed(seed, "", "kinect_lateral")), axial_(StreamSeed(seed, "", "kinect_axial")) {}
+  double Lateral() { return lateral_.Normal(); }
+  double Axial() { return axial_.Normal(); }
+
+ private:
+  FastNormalRng lateral_, axial_;
+};
+
+// What the noise stages read: the clean depth, its valid returns and incidence angles (row-major,
+// pixel (u, v) at [v * W + u]; every index is in range by its loop or test).
+struct NoiseInputs {
+  int W, H;
+  const float* dz;       // clean depth, metres
+  const uint8_t* ok;     // 1 = a return survives the dropouts
+  const float* th;       // incidence angle, radians (-1 = none)
+  double theta_clamp;    // max_theta_for_noise_deg in radians
+  double noise_theta(int u, int v) const {
+    const float t = th[size_t(v) * W + u];
+    return t < 0.0f ? 0.0 : std::min<double>(t, theta_clamp);
+  }
+};
+
+// Isotropic Gaussian mode: z += N(0, sigma^2) on every return.
+template <class Gauss>
+void IsotropicStage(Gauss&& gauss, float* oz, size_t n) {
+  for (size_t i = 0; i < n; ++i) {
+    float& z = oz[i];
+    if (!(z > 0.0f)) continue;
+    const double zn = z + gauss();
+    z = zn > 0.0 ? static_cast<float>(zn) : 0.0f;
+  }
+}
+
+// The depth at a jittered position: the nearest valid source pixel's, bilinear when the four
+// neighbours are valid and on one surface (no mixing across edges); -1 = no return there.
+inline int Resample(const NoiseInputs& in, double su, double sv, double rel_jump, float* z_out) {
+  const int W = in.W, H = in.H;
+  const int nu = static_cast<int>(std::lround(su)), nv = static_cast<int>(std::lround(sv));
+  if (!(nu >= 0 && nu < W && nv >= 0 && nv < H && in.ok[size_t(nv) * W + nu])) return -1;
+  *z_out = in.dz[size_t(nv) * W + nu];
+  const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
+  const size_t i00 = size_t(v0) * W + u0;
+  if (u0 >= 0 && v0 >= 0 && u0 + 1 < W && v0 + 1 < H && in.ok[i00] && in.ok[i00 + 1] && in.ok[i00 + W] &&
+      in.ok[i00 + W + 1]) {
+    const float z00 = in.dz[i00], z10 = in.dz[i00 + 1], z01 = in.dz[i00 + W], z11 = in.dz[i00 + W + 1];
+    const double r = rel_jump;
+    if (Connected(z00, z10, r) && Connected(z00, z01, r) && Connected(z00, z11, r) && Connected(z10, z01, r) &&
+        Connected(z10, z11, r) && Connected(z01, z11, r)) {
+      const double a = su - u0, b = sv - v0;
+      *z_out = static_cast<float>((1 - a) * (1 - b) * z00 + a * (1 - b) * z10 + (1 - a) * b * z01 + a * b * z11);
+    }
+  }
+  return nv * W + nu;
+}
+
+// 2. Lateral noise: resample at (u, v) + N(0, sigma_L^2) px per axis; src_of = the source pixel.
+template <class Draws>
+void LateralStage(const NoiseInputs& in, const KinectNoiseParams& params, double lateral_scale, Draws& draws,
+                  float* oz, int* src_of) {
+  const int W = in.W, H = in.H;
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const size_t i = size_t(v) * W + u;
+      float z_out = 0.0f;
+      int src = -1;
+      if (params.lateral_noise) {
+        const double theta_l = in.dz[i] > 0.0f ? in.noise_theta(u, v) : 0.0;
+        const double sigma_l = lateral_scale * KinectLateralSigmaPx(theta_l);
+        const double su = u + sigma_l * draws.Lateral();
+        const double sv = v + sigma_l * draws.Lateral();
+        src = Resample(in, su, sv, params.tear_relative_jump, &z_out);
+      } else if (in.ok[i]) {
+        src = v * W + u;
+        z_out = in.dz[i];
+      }
+      src_of[i] = src;
+      oz[i] = src < 0 ? 0.0f : z_out;
+    }
+  }
+}
+
+// 3. Axial noise and 4. disparity quantisation; pixels left without a return get src_of = -1.
+template <class Draws>
+void AxialStage(const NoiseInputs& in, const KinectNoiseParams& params, Draws& draws, float* oz, int* src_of) {
+  const double fb = params.disparity_focal_px * params.baseline_m;
+  const size_t n = size_t(in.W) * in.H;
+  for (size_t i = 0; i < n; ++i) {
+    const int src = src_of[i];
+    float& z = oz[i];
+    if (src < 0 || !(z > 0.0f)) {
+      z = 0.0f;
+      src_of[i] = -1;
+      continue;
+    }
+    double zn = z;
+    if (params.axial_noise) zn += KinectAxialSigma(zn, in.noise_theta(src % in.W, src / in.W)) * draws.Axial();
+    if (params.quantize_disparity && zn > 0.0) {
+      const double d = fb / zn;
+      const double dq = std::round(d * params.disparity_subpixel) / params.disparity_subpixel;
+      zn = dq > 0.0 ? fb / dq : 0.0;
+    }
+    if (!(zn > 0.0)) {
+      z = 0.0f;
+      src_of[i] = -1;
+      continue;
+    }
+    z = static_cast<float>(zn);
+  }
+}
+
+// 1. Dropouts from the clean geometry: 1 where a return survives range, incidence and shadows.
+Image<uint8_t> ValidReturns(const RenderedView& clean, const KinectNoiseParams& params, const Image<float>& theta) {
+  const int W = clean.depth.width, H = clean.depth.height;
+  MaskImage shadow;
+  if (params.projector_shadow || params.registered_to_rgb) {
+    shadow = RegistrationShadow(clean.depth, clean.intrinsics, params);
+  }
+  Image<uint8_t> valid(W, H, 1, 0);
+  const float* dz = clean.depth.data.data();
+  const float* th = theta.data.data();
+  const uint16_t* sh = shadow.empty() ? nullptr : shadow.data.data();
+  uint8_t* ok = valid.data.data();
+  const double max_theta = params.max_incidence_deg * kDeg;
+  for (size_t i = 0; i < size_t(W) * H; ++i) {
+    const float z = dz[i];
+    if (!(z > 0.0f)) continue;
+    if (params.range_cutoff && (z < params.min_range_m || z > params.max_range_m)) continue;
+    if (params.incidence_cutoff && th[i] > max_theta) continue;
+    if (sh != nullptr && sh[i]) continue;
+    ok[i] = 1;
+  }
+  return valid;
+}
+
+Status CheckNoiseInput(const RenderedView& clean) {
   const CameraIntrinsics& K = clean.intrinsics;
   const DepthImage& depth = clean.depth;
   if (depth.empty()) return InvalidInput("ApplyKinectNoise: empty depth image");
@@ -184,132 +344,79 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
                         " but intrinsics are " + std::to_string(K.width) + "x" + std::to_string(K.height));
   }
   const int W = depth.width, H = depth.height;
-  const bool has_mask = !clean.mask.empty();
-  const bool has_normals = !clean.normals.empty();
-  if (has_mask && (clean.mask.width != W || clean.mask.height != H)) {
+  if (!clean.mask.empty() && (clean.mask.width != W || clean.mask.height != H)) {
     return InvalidInput("ApplyKinectNoise: mask size differs from depth");
   }
-  if (has_normals && (clean.normals.width != W || clean.normals.height != H || clean.normals.channels != 3)) {
+  if (!clean.normals.empty() && (clean.normals.width != W || clean.normals.height != H || clean.normals.channels != 3)) {
     return InvalidInput("ApplyKinectNoise: normals size differs from depth");
   }
-  RenderedView out = clean;
+  return Status::Ok();
+}
 
-  if (params.mode == KinectNoiseParams::Mode::kIsotropicGaussian) {
-    Rng rng(StreamSeed(seed, "", "kinect_gaussian"));
-    std::normal_distribution<double> gauss(0.0, params.gaussian_sigma_mm * 1e-3);
-    for (int v = 0; v < H; ++v) {
-      for (int u = 0; u < W; ++u) {
-        float& z = out.depth.at(u, v);
-        if (!(z > 0.0f)) continue;
-        const double zn = z + gauss(rng);
-        z = zn > 0.0 ? static_cast<float>(zn) : 0.0f;
-      }
+// Mask and normals follow the depth's source pixel (cleared where it has none).
+void FollowSources(const RenderedView& clean, const int* src_of, RenderedView* out) {
+  const size_t n = size_t(clean.depth.width) * clean.depth.height;
+  if (!clean.mask.empty()) {
+    const size_t mc = clean.mask.channels;
+    for (size_t i = 0; i < n; ++i) out->mask.data[i * mc] = src_of[i] < 0 ? 0 : clean.mask.data[size_t(src_of[i]) * mc];
+  }
+  if (!clean.normals.empty()) {
+    out->normals = NormalImage(clean.normals.width, clean.normals.height, 3);
+    for (size_t i = 0; i < n; ++i) {
+      if (src_of[i] < 0) continue;
+      for (int c = 0; c < 3; ++c) out->normals.data[i * 3 + c] = clean.normals.data[size_t(src_of[i]) * 3 + c];
     }
+  }
+}
+
+template <class Draws>
+void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,
+                           RenderedView* out) {
+  const int W = clean.depth.width, H = clean.depth.height;
+  const Image<float> theta = ComputeIncidenceAngles(clean, params.tear_relative_jump);
+  const Image<uint8_t> valid = ValidReturns(clean, params, theta);
+  const NoiseInputs in{W, H, clean.depth.data.data(), valid.data.data(), theta.data.data(),
+                       params.max_theta_for_noise_deg * kDeg};
+  // Separate streams per stage, so switching one stage off does not change the draws of another.
+  Draws draws(seed);
+  std::vector<int> src_of(size_t(W) * H, -1);  // linear index of the source pixel, -1 = no return
+  LateralStage(in, params, clean.intrinsics.fx / params.lateral_reference_fx_px, draws, out->depth.data.data(),
+               src_of.data());
+  AxialStage(in, params, draws, out->depth.data.data(), src_of.data());
+  FollowSources(clean, src_of.data(), out);
+}
+
+}  // namespace
+
+Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed) {
+  PB_RETURN_IF_ERROR(params.Validate());
+  PB_RETURN_IF_ERROR(CheckNoiseInput(clean));
+  RenderedView out;  // every field of `clean`; normals are written by FollowSources, not copied
+  out.intrinsics = clean.intrinsics;
+  out.T_world_cam = clean.T_world_cam;
+  out.depth = clean.depth;
+  out.rgb = clean.rgb;
+  out.mask = clean.mask;
+  const bool fast = params.generator == KinectNoiseParams::Generator::kXoshiroZiggurat;
+  if (params.mode == KinectNoiseParams::Mode::kIsotropicGaussian) {
+    const uint64_t stream = StreamSeed(seed, "", "kinect_gaussian");
+    const double sigma_m = params.gaussian_sigma_mm * 1e-3;
+    float* oz = out.depth.data.data();
+    if (fast) {
+      FastNormalRng rng(stream);
+      IsotropicStage([&] { return sigma_m * rng.Normal(); }, oz, out.depth.data.size());
+    } else {
+      Rng rng(stream);
+      std::normal_distribution<double> gauss(0.0, sigma_m);
+      IsotropicStage([&] { return gauss(rng); }, oz, out.depth.data.size());
+    }
+    out.normals = clean.normals;
     return out;
   }
-
-  // 1. Incidence and dropouts, from the clean geometry.
-  const Image<float> theta = ComputeIncidenceAngles(clean, params.tear_relative_jump);
-  MaskImage shadow;
-  if (params.projector_shadow || params.registered_to_rgb) shadow = RegistrationShadow(depth, K, params);
-  Image<uint8_t> valid(W, H, 1, 0);
-  const double max_theta = params.max_incidence_deg * kDeg;
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const float z = depth.at(u, v);
-      if (!(z > 0.0f)) continue;
-      if (params.range_cutoff && (z < params.min_range_m || z > params.max_range_m)) continue;
-      if (params.incidence_cutoff && theta.at(u, v) > max_theta) continue;
-      if (!shadow.empty() && shadow.at(u, v)) continue;
-      valid.at(u, v) = 1;
-    }
-  }
-  const double theta_clamp = params.max_theta_for_noise_deg * kDeg;
-  auto noise_theta = [&](int u, int v) {
-    const float t = theta.at(u, v);
-    return t < 0.0f ? 0.0 : std::min<double>(t, theta_clamp);
-  };
-
-  // 2. Lateral noise: resample at a jittered position (separate streams per stage, so switching one
-  //    stage off does not change the draws of another).
-  Rng rng_lateral(StreamSeed(seed, "", "kinect_lateral"));
-  Rng rng_axial(StreamSeed(seed, "", "kinect_axial"));
-  std::normal_distribution<double> unit(0.0, 1.0);
-  const double lateral_scale = clean.intrinsics.fx / params.lateral_reference_fx_px;
-  Image<int> source(W, H, 1, -1);  // linear index of the nearest source pixel, -1 = no return
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      float z_out = 0.0f;
-      int src = -1;
-      if (params.lateral_noise) {
-        const double sigma_l = lateral_scale * KinectLateralSigmaPx(depth.at(u, v) > 0.0f ? noise_theta(u, v) : 0.0);
-        const double su = u + sigma_l * unit(rng_lateral);
-        const double sv = v + sigma_l * unit(rng_lateral);
-        const int nu = static_cast<int>(std::lround(su)), nv = static_cast<int>(std::lround(sv));
-        if (nu >= 0 && nu < W && nv >= 0 && nv < H && valid.at(nu, nv)) {
-          src = nv * W + nu;
-          z_out = depth.at(nu, nv);
-          // Bilinear when the four neighbours are valid and on one surface (no mixing across edges).
-          const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
-          if (u0 >= 0 && v0 >= 0 && u0 + 1 < W && v0 + 1 < H && valid.at(u0, v0) && valid.at(u0 + 1, v0) &&
-              valid.at(u0, v0 + 1) && valid.at(u0 + 1, v0 + 1)) {
-            const float z00 = depth.at(u0, v0), z10 = depth.at(u0 + 1, v0);
-            const float z01 = depth.at(u0, v0 + 1), z11 = depth.at(u0 + 1, v0 + 1);
-            const double r = params.tear_relative_jump;
-            if (Connected(z00, z10, r) && Connected(z00, z01, r) && Connected(z00, z11, r) &&
-                Connected(z10, z01, r) && Connected(z10, z11, r) && Connected(z01, z11, r)) {
-              const double a = su - u0, b = sv - v0;
-              z_out = static_cast<float>((1 - a) * (1 - b) * z00 + a * (1 - b) * z10 + (1 - a) * b * z01 +
-                                         a * b * z11);
-            }
-          }
-        }
-      } else if (valid.at(u, v)) {
-        src = v * W + u;
-        z_out = depth.at(u, v);
-      }
-      source.at(u, v) = src;
-      out.depth.at(u, v) = z_out;
-    }
-  }
-
-  // 3. Axial noise and 4. disparity quantisation.
-  const double fb = params.disparity_focal_px * params.baseline_m;
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const int src = source.at(u, v);
-      float& z = out.depth.at(u, v);
-      if (src < 0 || !(z > 0.0f)) {
-        z = 0.0f;
-        source.at(u, v) = -1;
-        continue;
-      }
-      double zn = z;
-      if (params.axial_noise) zn += KinectAxialSigma(zn, noise_theta(src % W, src / W)) * unit(rng_axial);
-      if (params.quantize_disparity && zn > 0.0) {
-        const double d = fb / zn;
-        const double dq = std::round(d * params.disparity_subpixel) / params.disparity_subpixel;
-        zn = dq > 0.0 ? fb / dq : 0.0;
-      }
-      if (!(zn > 0.0)) {
-        z = 0.0f;
-        source.at(u, v) = -1;
-        continue;
-      }
-      z = static_cast<float>(zn);
-    }
-  }
-
-  // Mask and normals follow the depth's source pixel.
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const int src = source.at(u, v);
-      const int su = src < 0 ? 0 : src % W, sv = src < 0 ? 0 : src / W;
-      if (has_mask) out.mask.at(u, v) = src < 0 ? 0 : clean.mask.at(su, sv);
-      if (has_normals) {
-        for (int c = 0; c < 3; ++c) out.normals.at(u, v, c) = src < 0 ? 0.0f : clean.normals.at(su, sv, c);
-      }
-    }
+  if (fast) {
+    StructuredLightStages<FastDraws>(clean, params, seed, &out);
+  } else {
+    StructuredLightStages<StdDraws>(clean, params, seed, &out);
   }
   return out;
 }
