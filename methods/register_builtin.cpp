@@ -20,6 +20,7 @@
 #include "methods/p03_lidar_templates/global_pca.h"
 #include "methods/p03_lidar_templates/local_descriptors.h"
 #include "methods/p03_lidar_templates/template_icp.h"
+#include "methods/p10_rgbd_mcl/p10_localizer.h"
 #include "methods/p14_gng/p14_gng.h"
 #include "methods/p15_vosch/vosch_classifier.h"
 
@@ -67,6 +68,13 @@ void RegisterSequenceMethods(Registries& registries) {
                             "baseline: MCL (Probabilistic Robotics Table 8.2) with the odometry motion model, the "
                             "likelihood-field laser model on the occupancy grid, low-variance resampling",
                             &MclLocalizer::Create);
+  registries.localizers.Add(p10::P10MclLocalizer::kPlanesName,
+                            "p10 Fallon 2012: RGB-D MCL, VO propagation (Eqs. 3-8), point-to-plane likelihood (Eqs. "
+                            "9-11) on a 16 x 12 depth grid vs the planar map, residual resampling",
+                            &p10::P10MclLocalizer::CreatePlanes);
+  registries.localizers.Add(p10::P10MclLocalizer::kVoOnlyName,
+                            "p10 baseline: the particle propagation of Eqs. 3-8 on visual odometry alone (no map)",
+                            &p10::P10MclLocalizer::CreateVoOnly);
   registries.place_recognizers.Add(ThumbnailNn::kName,
                                    "baseline: zero-mean unit-norm 32 x 24 grey thumbnail (tiny images), nearest "
                                    "database frames by L2",

@@ -34,6 +34,9 @@ struct SequenceFrame {
   /// Wheel odometry, T_world_base as the odometer reports it: exact at the first frame, drifting after
   /// (datasets/trajectories/odometry_model.h); empty when the sequence has no odometry.
   std::optional<Pose> odometry;
+  /// The odometer lost tracking over the step into this frame (visual odometry with too few feature
+  /// matches, p10 Sec. III-B): `odometry` then repeats the previous reading and carries no motion.
+  bool odometry_outage = false;
 };
 
 /// A lazy sequence of frames. Not thread-safe: one source per trial, used by that trial's thread

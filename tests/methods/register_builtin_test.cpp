@@ -41,8 +41,9 @@ TEST(RegisterBuiltinMethodsTest, MethodsReadmeNamesEveryRegisteredMethod) {
   check(registries.place_recognizers.Names());
   check(registries.searchers.Names());
   // 16 classifiers, 5 pose estimators, 5 surface reconstructors, 3 local features, 2 retrievers, 1 detector,
-  // one each of odometry, localization, place recognition and active search
-  EXPECT_EQ(count, 36u);
+  // one odometry, three localizers (the MCL baseline, p10_mcl_planes, p10_vo_only), one each of place
+  // recognition and active search
+  EXPECT_EQ(count, 38u);
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 #include "methods/baselines/mcl/mcl_localizer.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -12,6 +11,7 @@
 #include "datasets/core/params_codec.h"
 #include "datasets/core/rng.h"
 #include "methods/baselines/mcl/likelihood_field.h"
+#include "methods/common/planar_particles.h"
 
 namespace perceptbench {
 namespace {
@@ -49,25 +49,6 @@ struct MclLocalizer::State {
 
 namespace {
 
-// Weighted mean (circular in theta) and covariance (theta differences wrapped) of the particles.
-void Estimate(const std::vector<Eigen::Vector3d>& p, const std::vector<double>& w, Eigen::Vector3d* mean,
-              Eigen::Matrix3d* covariance) {
-  double x = 0, y = 0, s = 0, c = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    x += w[i] * p[i].x();
-    y += w[i] * p[i].y();
-    s += w[i] * std::sin(p[i].z());
-    c += w[i] * std::cos(p[i].z());
-  }
-  *mean = Eigen::Vector3d(x, y, std::atan2(s, c));
-  covariance->setZero();
-  for (size_t i = 0; i < p.size(); ++i) {
-    Eigen::Vector3d d = p[i] - *mean;
-    d.z() = WrapAngle(d.z());
-    *covariance += w[i] * d * d.transpose();
-  }
-}
-
 // Uniform over the free cells, uniform heading.
 Status SpreadGlobally(const worlds::OccupancyGrid& grid, int n, Rng& rng, std::vector<Eigen::Vector3d>* out) {
   std::vector<int> free;
@@ -83,24 +64,6 @@ Status SpreadGlobally(const worlds::OccupancyGrid& grid, int n, Rng& rng, std::v
     const double x = corner.x() + unit(rng) * grid.resolution_m;
     const double y = corner.y() + unit(rng) * grid.resolution_m;
     out->push_back({x, y, WrapAngle(-kPi + unit(rng) * 2 * kPi)});
-  }
-  return Status::Ok();
-}
-
-// Draws from N(mean, covariance) via its eigen decomposition (a PSD covariance may be singular).
-Status SpreadGaussian(const PoseBelief& belief, int n, Rng& rng, std::vector<Eigen::Vector3d>* out) {
-  const Eigen::Matrix3d& cov = belief.covariance;
-  if (!belief.mean.allFinite() || !cov.allFinite()) return InvalidInput("the initial belief is not finite");
-  if (!cov.isApprox(cov.transpose(), 1e-9)) return InvalidInput("the initial covariance is not symmetric");
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  if (eig.eigenvalues().minCoeff() < -1e-12) return InvalidInput("the initial covariance is not positive semi-definite");
-  const Eigen::Matrix3d L = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
-  std::normal_distribution<double> normal(0.0, 1.0);
-  for (int k = 0; k < n; ++k) {
-    const Eigen::Vector3d z(normal(rng), normal(rng), normal(rng));
-    Eigen::Vector3d p = belief.mean + L * z;
-    p.z() = WrapAngle(p.z());
-    out->push_back(p);
   }
   return Status::Ok();
 }
@@ -166,11 +129,11 @@ Status MclLocalizer::Begin(const LocalizationSetup& setup) {
   state->rng.seed(setup.seed);
   const Status spread = setup.initial.global
                             ? SpreadGlobally(*grid, params_.particles, state->rng, &state->particles)
-                            : SpreadGaussian(setup.initial, params_.particles, state->rng, &state->particles);
+                            : DrawFromGaussianBelief(setup.initial, params_.particles, state->rng, &state->particles);
   if (!spread.ok()) return spread.WithContext(std::string(kName));
   state->field = std::make_unique<LikelihoodField>(*grid, params_.likelihood_max_distance_m);
   state->weights.assign(state->particles.size(), 1.0 / double(state->particles.size()));
-  Estimate(state->particles, state->weights, &state->mean, &state->covariance);
+  WeightedPlanarEstimate(state->particles, state->weights, &state->mean, &state->covariance);
   state_ = std::move(state);
   return Status::Ok();
 }
@@ -232,7 +195,7 @@ LocalizationStepResult MclLocalizer::Step(const SequenceFrame& frame) {
     s.particles = LowVarianceResample(s.particles, s.weights, s.rng);
     s.weights.assign(s.particles.size(), 1.0 / double(s.particles.size()));
   }
-  Estimate(s.particles, s.weights, &s.mean, &s.covariance);
+  WeightedPlanarEstimate(s.particles, s.weights, &s.mean, &s.covariance);
   step.pose = s.mean;
   step.covariance = s.covariance;
   step.diagnostics = {{"updated", update ? 1.0 : 0.0}, {"effective_particles", effective}};

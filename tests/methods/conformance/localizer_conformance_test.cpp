@@ -36,10 +36,11 @@ class LocalizerConformanceTest : public ::testing::TestWithParam<std::string> {
     EXPECT_TRUE(m.ok()) << m.status().message();
     return m.ok() ? std::move(m).value() : nullptr;
   }
-  // The map (grid and no planes), a belief 10 cm / 3 degrees (1 sigma) around the true start.
+  // The map (grid and planes), a belief 10 cm / 3 degrees (1 sigma) around the true start.
   LocalizationSetup Setup(const Eigen::Vector3d& start, uint64_t seed = 7) const {
     LocalizationSetup setup;
     setup.map.grid = std::make_shared<const worlds::OccupancyGrid>(testing::RoomGrid(testing::ConformanceRoom()));
+    setup.map.planes = std::make_shared<const Mesh>(testing::RoomPlanesMesh(testing::ConformanceRoom()));
     const Eigen::Vector3d sigma(0.1, 0.1, 0.05);
     setup.initial = PoseBelief::Gaussian(start, sigma.cwiseAbs2().asDiagonal());
     setup.seed = seed;
@@ -85,7 +86,8 @@ TEST_P(LocalizerConformanceTest, BadInputGivesAnErrorStatusNotACrash) {
   EXPECT_FALSE(m->End().status.ok()) << "End before Begin";
   LocalizationSetup no_map = Setup(path.front());
   no_map.map = LocalizationMap();
-  EXPECT_FALSE(m->Begin(no_map).ok());
+  // p10_vo_only is dead reckoning: it uses no map, so an empty one is valid for it.
+  if (GetParam() != "p10_vo_only") EXPECT_FALSE(m->Begin(no_map).ok());
   LocalizationSetup nan_belief = Setup(path.front());
   nan_belief.initial.mean.x() = std::nan("");
   EXPECT_FALSE(m->Begin(nan_belief).ok());
@@ -93,13 +95,16 @@ TEST_P(LocalizerConformanceTest, BadInputGivesAnErrorStatusNotACrash) {
   not_psd.initial.covariance(0, 0) = -1.0;
   EXPECT_FALSE(m->Begin(not_psd).ok());
   ASSERT_TRUE(m->Begin(Setup(path.front())).ok());
-  SequenceFrame no_laser = good;
-  no_laser.laser.reset();
-  SequenceFrame empty_laser = good;
-  empty_laser.laser->ranges.clear();
+  // Every method needs odometry and a range sensor (the laser or the depth image).
+  SequenceFrame no_range = good;
+  no_range.laser.reset();
+  no_range.depth = DepthImage();
+  SequenceFrame empty_range = good;
+  empty_range.laser->ranges.clear();
+  empty_range.depth = DepthImage();
   SequenceFrame no_odometry = good;
   no_odometry.odometry.reset();
-  for (const SequenceFrame& bad : {no_laser, empty_laser, no_odometry}) {
+  for (const SequenceFrame& bad : {no_range, empty_range, no_odometry}) {
     const LocalizationStepResult r = m->Step(bad);
     EXPECT_FALSE(r.status.ok());
     EXPECT_TRUE(r.pose.allFinite()) << "the belief before the frame";

@@ -142,6 +142,40 @@ worlds::OccupancyGrid RoomGrid(const BoxRoom& world) {
   return grid;
 }
 
+namespace {
+
+// The quad a, b, c, d (in order around it) with its own vertices.
+void AddQuad(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+             Mesh* mesh) {
+  const int base = int(mesh->vertices.size());
+  for (const Eigen::Vector3d* p : {&a, &b, &c, &d}) mesh->vertices.push_back(p->cast<float>());
+  mesh->triangles.emplace_back(base, base + 1, base + 2);
+  mesh->triangles.emplace_back(base, base + 2, base + 3);
+}
+
+// The faces of a box (the bottom one only when `with_bottom`).
+void AddBoxFaces(const Eigen::AlignedBox3d& box, bool with_bottom, Mesh* mesh) {
+  using Corner = Eigen::AlignedBox3d::CornerType;
+  auto c = [&](Corner k) { return box.corner(k); };
+  AddQuad(c(Corner::TopLeftFloor), c(Corner::TopRightFloor), c(Corner::TopRightCeil), c(Corner::TopLeftCeil), mesh);
+  AddQuad(c(Corner::BottomLeftFloor), c(Corner::BottomRightFloor), c(Corner::BottomRightCeil), c(Corner::BottomLeftCeil), mesh);
+  AddQuad(c(Corner::BottomLeftFloor), c(Corner::TopLeftFloor), c(Corner::TopLeftCeil), c(Corner::BottomLeftCeil), mesh);
+  AddQuad(c(Corner::BottomRightFloor), c(Corner::TopRightFloor), c(Corner::TopRightCeil), c(Corner::BottomRightCeil), mesh);
+  AddQuad(c(Corner::BottomLeftCeil), c(Corner::BottomRightCeil), c(Corner::TopRightCeil), c(Corner::TopLeftCeil), mesh);
+  if (with_bottom) {
+    AddQuad(c(Corner::BottomLeftFloor), c(Corner::BottomRightFloor), c(Corner::TopRightFloor), c(Corner::TopLeftFloor), mesh);
+  }
+}
+
+}  // namespace
+
+Mesh RoomPlanesMesh(const BoxRoom& world) {
+  Mesh mesh;
+  AddBoxFaces(world.room, /*with_bottom=*/true, &mesh);
+  for (const Eigen::AlignedBox3d& b : world.boxes) AddBoxFaces(b, /*with_bottom=*/false, &mesh);
+  return mesh;
+}
+
 SequenceFrame RoomFrame(const BoxRoom& world, size_t index, const Eigen::Vector3d& xytheta, const CameraIntrinsics& k) {
   SequenceFrame frame;
   frame.index = index;

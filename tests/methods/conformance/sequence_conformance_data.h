@@ -16,6 +16,7 @@
 #include "datasets/core/image.h"
 #include "datasets/core/laser_scan.h"
 #include "datasets/core/sequence.h"
+#include "datasets/mesh.h"
 #include "datasets/worlds/occupancy_grid.h"
 #include "methods/api/active_searcher.h"
 
@@ -50,6 +51,10 @@ LaserScan RoomScan(const BoxRoom& world, const Pose& T_world_laser);
 /// 5 cm cells over [-0.5, 6.5] x [-0.5, 4.5]: box footprints and a 0.2 m wall band around the room
 /// occupied, the rest of the room free, beyond the walls unknown.
 worlds::OccupancyGrid RoomGrid(const BoxRoom& world);
+
+/// The room's six inner faces and every box's five faces above the floor as quads (two triangles with
+/// their own four vertices each): the planes-only map of the room.
+Mesh RoomPlanesMesh(const BoxRoom& world);
 
 /// Frame `index` at time 0.1 * index s with the base at `xytheta`: depth + rgb at `k`, laser, exact
 /// odometry (T_world_base), the mounting poses.

@@ -1,0 +1,9 @@
+# Paper p10: Fallon and Leonard 2012, RGB-D Monte Carlo localization in a planar building model.
+target_sources(pb_methods PRIVATE
+  likelihood.cpp
+  p10_localizer.cpp
+  particle_filter.cpp
+  plane_extraction.cpp
+  plane_merging.cpp
+  planes.cpp
+)
