@@ -57,13 +57,32 @@ PlaneRows PlaneRowsOf(const std::vector<PlanarPolygon>& planes, const std::vecto
 double LogLikelihood(const Eigen::Matrix3Xf& points, const std::vector<PlanarPolygon>& planes,
                      const std::vector<size_t>& subset, const LikelihoodParams& params) {
   const LikelihoodTerms terms(params);
+  // Each polygon's basis and 2D hull once, not per point.
+  struct Flat {
+    Eigen::Vector3d u, v;
+    std::vector<Eigen::Vector2d> hull;  // the hull's corners in (u, v)
+  };
+  std::vector<Flat> flat;
+  if (params.distance == DistanceKind::kPolygon) {
+    for (size_t k : subset) {
+      Flat f;
+      PlaneBasis(planes[k].normal, &f.u, &f.v);
+      for (const Eigen::Vector3d& h : planes[k].hull) f.hull.emplace_back(f.u.dot(h), f.v.dot(h));
+      flat.push_back(std::move(f));
+    }
+  }
   double sum = 0.0;
   for (Eigen::Index i = 0; i < points.cols(); ++i) {
     const Eigen::Vector3d p = points.col(i).cast<double>();
     double best = params.r_max_m;
-    for (size_t k : subset) {
-      const double d = params.distance == DistanceKind::kPolygon ? PolygonDistance(planes[k], p)
-                                                                  : PlaneDistance(planes[k], p);
+    for (size_t j = 0; j < subset.size(); ++j) {
+      const PlanarPolygon& plane = planes[subset[j]];
+      const double along = plane.normal.dot(p) - plane.offset;
+      double d = std::abs(along);
+      if (params.distance == DistanceKind::kPolygon && d < best) {
+        const double across = DistanceToConvex2d(flat[j].hull, Eigen::Vector2d(flat[j].u.dot(p), flat[j].v.dot(p)));
+        d = std::sqrt(across * across + along * along);
+      }
       best = std::min(best, d);
     }
     sum += terms.LogP(best);

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <map>
 #include <tuple>
+#include <cstdint>
 #include <unordered_map>
 
 #include "datasets/core/param_checks.h"
@@ -35,6 +36,9 @@ struct Cloud {
 Cloud BackProject(const DepthImage& depth, const RgbImage& rgb, const CameraIntrinsics& k,
                   const PlaneExtractionParams& p) {
   Cloud c;
+  const size_t pixels = size_t((depth.width + p.pixel_stride - 1) / p.pixel_stride) *
+                        size_t((depth.height + p.pixel_stride - 1) / p.pixel_stride);
+  c.xyz.reserve(pixels);
   const bool colour = !rgb.empty() && rgb.width == depth.width && rgb.height == depth.height && rgb.channels >= 3;
   for (int v = 0; v < depth.height; v += p.pixel_stride) {
     for (int u = 0; u < depth.width; u += p.pixel_stride) {
@@ -42,6 +46,7 @@ Cloud BackProject(const DepthImage& depth, const RgbImage& rgb, const CameraIntr
       if (!(z > 0) || !std::isfinite(z) || z > p.max_depth_m) continue;
       c.xyz.push_back(k.Unproject(u, v, z));
       if (colour) {
+        if (c.rgb.capacity() < pixels) c.rgb.reserve(pixels);
         c.rgb.emplace_back(rgb.at(u, v, 0) / 255.f, rgb.at(u, v, 1) / 255.f, rgb.at(u, v, 2) / 255.f);
       }
     }
@@ -51,12 +56,14 @@ Cloud BackProject(const DepthImage& depth, const RgbImage& rgb, const CameraIntr
 
 // Voxels in key order (deterministic), each with its centroid and its points.
 std::vector<Voxel> Voxelise(const Cloud& c, double leaf) {
-  std::map<VoxelKey, size_t> index;
+  std::unordered_map<uint64_t, size_t> index;  // 21 bits per coordinate (+-1e6 voxels)
   std::vector<Voxel> voxels;
   for (size_t i = 0; i < c.xyz.size(); ++i) {
     const Eigen::Vector3d& p = c.xyz[i];
     const VoxelKey key{int(std::floor(p.x() / leaf)), int(std::floor(p.y() / leaf)), int(std::floor(p.z() / leaf))};
-    auto [it, fresh] = index.emplace(key, voxels.size());
+    const uint64_t packed = (uint64_t(std::get<0>(key) + (1 << 20)) << 42) |
+                            (uint64_t(std::get<1>(key) + (1 << 20)) << 21) | uint64_t(std::get<2>(key) + (1 << 20));
+    auto [it, fresh] = index.emplace(packed, voxels.size());
     if (fresh) voxels.push_back({key, Eigen::Vector3d::Zero(), {}});
     voxels[it->second].points.push_back(i);
   }
@@ -180,6 +187,9 @@ Result<PlaneExtraction> ExtractPlanes(const DepthImage& depth, const RgbImage& r
     const std::vector<size_t> part = LargestComponent(voxels, ids);
     std::vector<size_t> support;  // full-resolution points of the part near the plane
     std::vector<bool> taken(voxels.size(), false);
+    size_t candidates = 0;
+    for (size_t k2 : part) candidates += voxels[ids[k2]].points.size();
+    support.reserve(candidates);
     for (size_t k2 : part) {
       taken[ids[k2]] = true;
       for (size_t i : voxels[ids[k2]].points) {

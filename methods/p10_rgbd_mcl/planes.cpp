@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numeric>
 
@@ -57,7 +58,31 @@ void FitPlane(const std::vector<Eigen::Vector3d>& points, const std::vector<doub
   *centroid = mean;
 }
 
+// Akl-Toussaint: drops the points strictly inside the polygon of the eight extreme points (along x,
+// x + y, y, y - x and their negatives, counter-clockwise); none of them is a hull vertex.
+void DropInteriorPoints(std::vector<Eigen::Vector2d>* p) {
+  if (p->size() < 64) return;
+  const Eigen::Vector2d dirs[8] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+  std::vector<Eigen::Vector2d> octagon;
+  for (const Eigen::Vector2d& d : dirs) {
+    const auto best = std::max_element(p->begin(), p->end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return d.dot(a) < d.dot(b);
+    });
+    if (octagon.empty() || *best != octagon.back()) octagon.push_back(*best);
+  }
+  while (octagon.size() > 1 && octagon.front() == octagon.back()) octagon.pop_back();
+  if (octagon.size() < 3) return;
+  auto strictly_inside = [&](const Eigen::Vector2d& q) {
+    for (size_t i = 0; i < octagon.size(); ++i) {
+      if (Cross2d(octagon[i], octagon[(i + 1) % octagon.size()], q) <= 0) return false;
+    }
+    return true;
+  };
+  p->erase(std::remove_if(p->begin(), p->end(), strictly_inside), p->end());
+}
+
 std::vector<Eigen::Vector2d> ConvexHull2d(std::vector<Eigen::Vector2d> p) {
+  DropInteriorPoints(&p);
   std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
@@ -121,11 +146,7 @@ PlanarPolygon PolygonOnPlane(const std::vector<Eigen::Vector3d>& points, const E
   return poly;
 }
 
-double DistanceToPolygonXy(const PlanarPolygon& poly, const Eigen::Vector2d& p) {
-  Eigen::Vector3d u, v;
-  PlaneBasis(poly.normal, &u, &v);
-  std::vector<Eigen::Vector2d> hull;
-  for (const Eigen::Vector3d& h : poly.hull) hull.emplace_back(u.dot(h), v.dot(h));
+double DistanceToConvex2d(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p) {
   if (InsideConvex2d(hull, p)) return 0.0;
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < hull.size(); ++i) best = std::min(best, SegmentDistance2d(hull[i], hull[(i + 1) % hull.size()], p));
@@ -135,7 +156,9 @@ double DistanceToPolygonXy(const PlanarPolygon& poly, const Eigen::Vector2d& p) 
 double PolygonDistance(const PlanarPolygon& poly, const Eigen::Vector3d& p) {
   Eigen::Vector3d u, v;
   PlaneBasis(poly.normal, &u, &v);
-  const double across = DistanceToPolygonXy(poly, Eigen::Vector2d(u.dot(p), v.dot(p)));
+  std::vector<Eigen::Vector2d> hull;
+  for (const Eigen::Vector3d& h : poly.hull) hull.emplace_back(u.dot(h), v.dot(h));
+  const double across = DistanceToConvex2d(hull, Eigen::Vector2d(u.dot(p), v.dot(p)));
   const double along = poly.normal.dot(p) - poly.offset;
   return std::sqrt(across * across + along * along);
 }

@@ -53,8 +53,8 @@ inline double PlaneDistance(const PlanarPolygon& poly, const Eigen::Vector3d& p)
 /// Distance from p to the bounded polygon (its hull): to the plane when p projects inside the hull,
 /// else to the nearest hull edge.
 double PolygonDistance(const PlanarPolygon& poly, const Eigen::Vector3d& p);
-/// Distance from the point p (2D) to the hull's border, 0 inside; the hull's corners as given.
-double DistanceToPolygonXy(const PlanarPolygon& poly, const Eigen::Vector2d& p);
+/// Distance from p to a convex counter-clockwise polygon (2D), 0 inside or on it.
+double DistanceToConvex2d(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p);
 
 /// The polygons of a mesh: triangles joined when they share a vertex index (a quad's two triangles,
 /// a fan's triangles; worlds::StructureMesh gives every quad its own vertices) and lie on one plane (normals within `angle_tolerance_rad`, offsets within `offset_tolerance_m`);

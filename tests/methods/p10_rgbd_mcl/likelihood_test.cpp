@@ -49,6 +49,22 @@ TEST(P10Likelihood, Eq11SumsLogsAtTheNearestPlane) {
   EXPECT_NEAR(LogLikelihoodInfinite(level, pose, 0.5, PlaneRowsOf(planes, {0, 1}), LikelihoodTerms(p)), expected, 1e-5);
 }
 
+// The bounded reading of Eq. 9: beyond the polygon's edge the distance runs to that edge.
+TEST(P10Likelihood, PolygonDistanceRunsToTheEdge) {
+  const std::vector<Eigen::Vector3d> corners = {{2, 0, 0}, {2, 1, 0}, {2, 1, 1}, {2, 0, 1}};
+  const PlanarPolygon wall = PolygonOnPlane(corners, Eigen::Vector3d::UnitX(), 2.0, 0);
+  Eigen::Matrix3Xf pts(3, 2);
+  pts.col(0) << 1.5f, 2.0f, 0.5f;  // 0.5 in front of the plane, 1 m beside the polygon
+  pts.col(1) << 1.5f, 0.5f, 0.5f;  // in front of the polygon
+  LikelihoodParams p;
+  p.distance = DistanceKind::kPolygon;
+  EXPECT_NEAR(PolygonDistance(wall, pts.col(0).cast<double>()), std::sqrt(1.25), 1e-9);
+  EXPECT_NEAR(LogLikelihood(pts, {wall}, {0}, p),
+              std::log(PointLikelihood(std::sqrt(1.25), p)) + std::log(PointLikelihood(0.5, p)), 1e-6);
+  p.distance = DistanceKind::kInfinitePlane;
+  EXPECT_NEAR(LogLikelihood(pts, {wall}, {0}, p), 2 * std::log(PointLikelihood(0.5, p)), 1e-6);
+}
+
 TEST(P10Likelihood, ValidateNamesTheBadField) {
   LikelihoodParams p;
   p.beta = 1.5;
