@@ -20,11 +20,8 @@
 #include "methods/p03_lidar_templates/global_pca.h"
 #include "methods/p03_lidar_templates/local_descriptors.h"
 #include "methods/p03_lidar_templates/template_icp.h"
-<<<<<<< HEAD
 #include "methods/p09_milp_search/p09_planners.h"
-=======
 #include "methods/p10_rgbd_mcl/p10_localizer.h"
->>>>>>> s10-p10
 #include "methods/p14_gng/p14_gng.h"
 #include "methods/p15_vosch/vosch_classifier.h"
 
