@@ -3,6 +3,7 @@
 target_sources(pb_renderers PRIVATE
   gl_functions.cpp
   gl_rasterizer.cpp
+  gl_read_back.cpp
   mesh_chunks.cpp
   osmesa_renderer.cpp
 )

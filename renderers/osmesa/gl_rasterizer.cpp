@@ -441,32 +441,6 @@ void Rasterizer::DrawMesh(const GpuMesh& m, const ViewFrustum& frustum_model) {
   last_stats_.draw_ranges += int(ranges.size());
 }
 
-// GL row j = image row j (see Projection).
-RenderedView Rasterizer::ReadBack(const CameraIntrinsics& k, const Pose& T_world_cam, const RenderOptions& options) {
-  RenderedView view;
-  view.intrinsics = k;
-  view.T_world_cam = T_world_cam;
-  view.depth = DepthImage(k.width, k.height, 1);
-  gl_.ReadBuffer(GL_COLOR_ATTACHMENT1);
-  gl_.ReadPixels(0, 0, k.width, k.height, GL_RED, GL_FLOAT, view.depth.data.data());
-  if (options.rgb) {
-    view.rgb = RgbImage(k.width, k.height, 3);
-    gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
-    gl_.ReadPixels(0, 0, k.width, k.height, GL_RGB, GL_UNSIGNED_BYTE, view.rgb.data.data());
-  }
-  if (options.mask) {
-    view.mask = MaskImage(k.width, k.height, 1);
-    gl_.ReadBuffer(GL_COLOR_ATTACHMENT2);
-    gl_.ReadPixels(0, 0, k.width, k.height, GL_RED_INTEGER, GL_UNSIGNED_SHORT, view.mask.data.data());
-  }
-  if (options.normals) {
-    view.normals = NormalImage(k.width, k.height, 3);
-    gl_.ReadBuffer(GL_COLOR_ATTACHMENT3);
-    gl_.ReadPixels(0, 0, k.width, k.height, GL_RGB, GL_FLOAT, view.normals.data.data());
-  }
-  return view;
-}
-
 Result<RenderedView> Rasterizer::Render(const CameraIntrinsics& k, const Pose& T_world_cam,
                                         const std::vector<RenderItem>& items, const RenderOptions& options) {
   PB_RETURN_IF_ERROR(ValidateRequest(k, T_world_cam, items, options));

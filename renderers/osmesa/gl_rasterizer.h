@@ -80,6 +80,7 @@ class Rasterizer {
   void SetSampling(GpuMesh* mesh, const RenderOptions& options);
   /// Draws the parts of `mesh` that may meet `frustum_model` (every triangle when culling is off).
   void DrawMesh(const GpuMesh& mesh, const ViewFrustum& frustum_model);
+  /// Reads the targets `options` asks for into a new view.
   RenderedView ReadBack(const CameraIntrinsics& intrinsics, const Pose& T_world_cam, const RenderOptions& options);
   Status CheckGlError(const char* where) const;
 
@@ -98,6 +99,7 @@ class Rasterizer {
   RenderStats last_stats_;
   std::vector<const void*> range_offsets_;  // scratch for glMultiDrawElements
   std::vector<GLsizei> range_counts_;
+  std::vector<uint8_t> rgba_scratch_;  // RGBA8 read-back of the colour target (GL's memcpy path), then packed to RGB
 };
 
 }  // namespace perceptbench::gl

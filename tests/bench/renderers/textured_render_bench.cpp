@@ -14,6 +14,7 @@
 
 #include "datasets/textures/label_artwork.h"
 #include "renderers/osmesa/osmesa_renderer.h"
+#include "tests/renderers/osmesa/mesh_test_util.h"
 
 namespace perceptbench {
 namespace {
@@ -21,24 +22,7 @@ namespace {
 constexpr int kRings = 51, kSegments = 100;  // 2 * 100 pole triangles + 49 * 200 = 10,000
 
 Mesh TexturedSphere(double radius_m) {
-  Mesh m;
-  for (int i = 0; i <= kRings; ++i) {
-    const double lat = M_PI * i / kRings;   // 0 at +z
-    for (int j = 0; j <= kSegments; ++j) {  // the seam column is duplicated (u = 0 and 1)
-      const double lon = 2 * M_PI * j / kSegments;
-      const Eigen::Vector3f n(std::sin(lat) * std::cos(lon), std::sin(lat) * std::sin(lon), std::cos(lat));
-      m.vertices.push_back(float(radius_m) * n);
-      m.normals.push_back(n);
-      m.uvs.emplace_back(float(j) / kSegments, 1.0f - float(i) / kRings);
-    }
-  }
-  auto id = [](int i, int j) { return i * (kSegments + 1) + j; };
-  for (int i = 0; i < kRings; ++i) {
-    for (int j = 0; j < kSegments; ++j) {
-      if (i > 0) m.triangles.emplace_back(id(i, j), id(i + 1, j), id(i, j + 1));
-      if (i < kRings - 1) m.triangles.emplace_back(id(i, j + 1), id(i + 1, j), id(i + 1, j + 1));
-    }
-  }
+  Mesh m = testing::LatLongSphere(radius_m, kRings, kSegments);
   auto art = textures::MakeLabelArtwork(textures::ArtworkStyle::kRich, 1024, 512, 15);
   m.texture = std::make_shared<RgbImage>(std::move(art).value());
   return m;

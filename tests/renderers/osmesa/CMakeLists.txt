@@ -2,6 +2,7 @@ target_sources(renderers_test PRIVATE
   frustum_culling_test.cpp
   lod_render_test.cpp
   osmesa_renderer_test.cpp
+  render_bytes_test.cpp
   texture_sampling_test.cpp
 )
 

@@ -1,7 +1,9 @@
-// Small mesh helpers shared by the renderer benchmark and the PCL peer test.
+// Small mesh helpers shared by the renderer tests and benchmarks.
 #pragma once
 
 #include <Eigen/Core>
+
+#include <cmath>
 
 #include "datasets/mesh.h"
 
@@ -19,6 +21,31 @@ inline Eigen::Vector3d AreaWeightedCentroid(const Mesh& mesh) {
     area += ar;
   }
   return sum / area;
+}
+
+/// A latitude-longitude sphere centred at the origin with outward unit normals and uvs (u along the
+/// longitude, v = 1 at the +z pole; the seam column is duplicated): 2 * segments pole triangles plus
+/// 2 * segments * (rings - 2) others.
+inline Mesh LatLongSphere(double radius_m, int rings, int segments) {
+  Mesh m;
+  for (int i = 0; i <= rings; ++i) {
+    const double lat = M_PI * i / rings;  // 0 at +z
+    for (int j = 0; j <= segments; ++j) {
+      const double lon = 2 * M_PI * j / segments;
+      const Eigen::Vector3f n(std::sin(lat) * std::cos(lon), std::sin(lat) * std::sin(lon), std::cos(lat));
+      m.vertices.push_back(float(radius_m) * n);
+      m.normals.push_back(n);
+      m.uvs.emplace_back(float(j) / segments, 1.0f - float(i) / rings);
+    }
+  }
+  auto id = [segments](int i, int j) { return i * (segments + 1) + j; };
+  for (int i = 0; i < rings; ++i) {
+    for (int j = 0; j < segments; ++j) {
+      if (i > 0) m.triangles.emplace_back(id(i, j), id(i + 1, j), id(i, j + 1));
+      if (i < rings - 1) m.triangles.emplace_back(id(i, j + 1), id(i + 1, j), id(i + 1, j + 1));
+    }
+  }
+  return m;
 }
 
 }  // namespace perceptbench::testing
