@@ -4,15 +4,14 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <tuple>
 
 #include "datasets/core/data_root.h"
-#include "datasets/image_png.h"
 #include "datasets/mesh_io/mesh_loader.h"
 #include "datasets/procedural/cad_library.h"
 #include "datasets/textures/product_texture.h"
+#include "tests/support/textured_obj.h"
 
 namespace perceptbench {
 namespace {
@@ -25,20 +24,6 @@ std::tuple<long, long, long, long, long> Key(const Eigen::Vector3f& p, const Eig
           std::lround(uv.y() * 1e5)};
 }
 
-void WriteObj(const Mesh& m, const std::string& dir) {
-  std::ofstream obj(dir + "/product.obj");
-  obj << "mtllib product.mtl\nusemtl label\n";
-  for (const auto& v : m.vertices) obj << "v " << v.x() << " " << v.y() << " " << v.z() << "\n";
-  for (const auto& uv : m.uvs) obj << "vt " << uv.x() << " " << uv.y() << "\n";
-  for (const auto& t : m.triangles) {
-    obj << "f";
-    for (int k = 0; k < 3; ++k) obj << " " << t[k] + 1 << "/" << t[k] + 1;
-    obj << "\n";
-  }
-  std::ofstream(dir + "/product.mtl") << "newmtl label\nKd 1 1 1\nmap_Kd product_texture.png\n";
-  std::ofstream(dir + "/product_texture.png", std::ios::binary) << EncodeRgbPng(*m.texture).value();
-}
-
 TEST(TexturedObjTest, ProductBoxRoundTripsItsUvsAndTexture) {
   const fs::path dir = fs::path(::testing::TempDir()) / "pb_textured_obj";
   fs::remove_all(dir);
@@ -46,7 +31,7 @@ TEST(TexturedObjTest, ProductBoxRoundTripsItsUvsAndTexture) {
   auto box = textures::ApplyProductTexture(procedural::MakeCadModel("box", 2, 7).value(), {}, 11);
   ASSERT_TRUE(box.ok()) << box.status().message();
   const Mesh& original = *box->mesh;
-  WriteObj(original, dir.string());
+  test_support::WriteTexturedObj(original, dir, "product", "product_texture.png");
   MeshLoadInfo info;
   auto loaded = LoadMesh((dir / "product.obj").string(), {}, &info);
   ASSERT_TRUE(loaded.ok()) << loaded.status().message();

@@ -18,61 +18,8 @@ using test_support::kPi;
 using testing::ModelFromMesh;
 using testing::PrimitiveModels;
 
-std::vector<Eigen::Vector3d> WorldVertices(const CadModel& m, const Pose& T) {
-  std::vector<Eigen::Vector3d> out;
-  for (const auto& v : m.mesh->vertices) out.push_back(T * v.cast<double>());
-  return out;
-}
-
-// Point-in-closed-mesh by ray parity (an odd number of crossings along a generic direction).
-bool InsideMesh(const RayCaster& rc, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d d = Eigen::Vector3d(0.123, 0.345, 0.93).normalized();
-  int crossings = 0;
-  double t = 0.0;
-  while (auto hit = rc.Cast(p, d, std::numeric_limits<double>::infinity(), t)) {
-    ++crossings;
-    t = hit->t_m + 1e-9;
-  }
-  return crossings % 2 == 1;
-}
-
-// Checks that objects rest on the support plane z = support_z and do not interpenetrate.
-void ExpectPhysicallyPlausible(const Scene& scene, const std::vector<CadModel>& models, double support_z) {
-  std::vector<RayCaster> casters;
-  for (const auto& o : scene.objects) {
-    const CadModel* m = FindModel(models, o.model_id);
-    ASSERT_NE(m, nullptr);
-    casters.push_back(RayCaster::Build({{m->mesh.get(), o.T_world_obj}}, {o.instance_id}).value());
-  }
-  for (size_t i = 0; i < scene.objects.size(); ++i) {
-    const auto& o = scene.objects[i];
-    const CadModel* m = FindModel(models, o.model_id);
-    const auto verts = WorldVertices(*m, o.T_world_obj);
-    double min_z = 1e9;
-    for (const auto& v : verts) min_z = std::min(min_z, v.z());
-    EXPECT_NEAR(min_z, support_z, 1e-3) << o.model_id;
-    // The centre of mass is above the support polygon (convex hull of the contact points).
-    const Eigen::Vector3d com = o.T_world_obj * m->center_of_mass.cast<double>();
-    EXPECT_GT(com.z(), support_z);
-    std::vector<Eigen::Vector2d> contact;
-    for (const auto& v : verts) {
-      if (v.z() < support_z + 1e-3) contact.push_back(v.head<2>());
-    }
-    const auto hull = testing::ConvexHull2(contact);
-    ASSERT_GE(hull.size(), 3u) << o.model_id << " rests on fewer than 3 contact points";
-    EXPECT_GT(testing::InsideMargin(hull, com.head<2>()), 0.0) << o.model_id;
-    // No vertex of object i inside object j.
-    for (size_t j = 0; j < scene.objects.size(); ++j) {
-      if (j == i) continue;
-      for (const auto& v : verts) {
-        ASSERT_FALSE(InsideMesh(casters[j], v)) << o.model_id << " penetrates " << scene.objects[j].model_id;
-      }
-      ASSERT_FALSE(casters[j].bounds().intersection(casters[i].bounds()).volume() > 1e-12 &&
-                   InsideMesh(casters[j], casters[i].bounds().center()))
-          << "centre of " << o.model_id << " inside " << scene.objects[j].model_id;
-    }
-  }
-}
+using testing::ExpectPhysicallyPlausible;
+using testing::WorldVertices;
 
 TEST(TabletopSceneTest, ValidateNamesTheField) {
   EXPECT_TRUE(TabletopSceneParams().Validate().ok());
