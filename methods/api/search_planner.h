@@ -57,6 +57,9 @@ struct SearchSolverStats {
   /// States of the model whose action distribution puts positive mass on two or more actions (the
   /// LP's stochastic policy, Eq. 3); 0 for deterministic plans.
   int stochastic_states = 0;
+  /// False when a capped solve ("time_limit") ended without an incumbent: the plan's route, objects
+  /// and time_s are empty / 0 and mean nothing, and gap is undefined.
+  bool has_incumbent = true;
 };
 
 /// What Plan returns. `route` lists viewpoint indices in visit order (the robot returns to the start

@@ -113,6 +113,7 @@ class ModelPlanner : public PlannerWithParams<MilpPlannerParams> {
       if (!path.reaches_final) plan.status = InternalError(Name() + ": x does not lead from s0 to the final state");
     }
     plan.stats.solve_status = solved.status;
+    plan.stats.has_incumbent = solved.has_solution;
     plan.stats.objective = solved.objective;
     plan.stats.best_bound = solved.best_bound;
     plan.stats.gap = solved.has_solution ? std::abs(solved.objective - solved.best_bound) /

@@ -8,6 +8,7 @@
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/method_specs.h"
 #include "experiments/spec/experiment_spec.h"
+#include "methods/api/search_planner.h"
 
 namespace perceptbench {
 struct Registries;
@@ -45,6 +46,12 @@ struct SearchRows {
   kit::KeyedField<kit::TimingField> stage;
 };
 const SearchRows& Rows();
+
+/// Records the solver outcome of a plan on `row` (status, time_limit / infeasible flags, nodes, model
+/// size, and the gap when there is an incumbent) and returns whether the row carries a plan. No plan:
+/// "infeasible", or a capped solve ("time_limit") without an incumbent; such a row leaves objects,
+/// route, mission time, gap and the optimum error empty and its message says so.
+bool RecordSolverOutcome(const SearchSolverStats& stats, reports::ResultRow* row);
 
 /// The report per mode: tables, charts, maps and claims.
 Status AggregateSearchRows(const std::vector<reports::ResultRow>& rows, const SearchFamilyParams& p,

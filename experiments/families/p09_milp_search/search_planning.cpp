@@ -21,6 +21,28 @@
 #include "reports/text_format.h"
 
 namespace perceptbench::experiments {
+
+bool p09::RecordSolverOutcome(const SearchSolverStats& s, reports::ResultRow* row) {
+  const auto& f = p09::Rows();
+  f.solve_status.Set(row, s.solve_status);
+  f.infeasible.Set(row, s.solve_status == "infeasible" ? 1 : 0);
+  f.time_limit.Set(row, s.solve_status == "time_limit" ? 1 : 0);
+  f.nodes.Set(row, double(s.nodes));
+  f.variables.Set(row, s.variables);
+  f.binaries.Set(row, s.binaries);
+  f.model_rows.Set(row, s.rows);
+  f.solver_calls.Set(row, s.solver_calls);
+  f.stochastic_states.Set(row, s.stochastic_states);
+  if (s.solve_status == "infeasible") return false;
+  if (s.solve_status == "time_limit" && !s.has_incumbent) {
+    row->message = "time_limit without an incumbent: no plan when the cap was reached (objects, mission time, "
+                   "gap and optimum error are empty)";
+    return false;
+  }
+  f.gap.Set(row, s.gap);
+  return true;
+}
+
 namespace {
 
 using p09::Rows;
@@ -216,17 +238,7 @@ class P09MilpSearch final : public PlannedExperiment {
                          ResultRow* row) {
     const auto& f = Rows();
     const SearchSolverStats& s = plan.stats;
-    f.solve_status.Set(row, s.solve_status);
-    f.infeasible.Set(row, s.solve_status == "infeasible" ? 1 : 0);
-    f.time_limit.Set(row, s.solve_status == "time_limit" ? 1 : 0);
-    f.nodes.Set(row, double(s.nodes));
-    f.gap.Set(row, s.gap);
-    f.variables.Set(row, s.variables);
-    f.binaries.Set(row, s.binaries);
-    f.model_rows.Set(row, s.rows);
-    f.solver_calls.Set(row, s.solver_calls);
-    f.stochastic_states.Set(row, s.stochastic_states);
-    if (s.solve_status == "infeasible") return;
+    if (!p09::RecordSolverOutcome(s, row)) return;
     f.objects.Set(row, double(plan.route.size()));
     std::string route;
     for (int v : plan.route) route += (route.empty() ? "" : " ") + std::to_string(v);

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "datasets/core/atomic_file.h"
+#include "experiments/families/p09_milp_search/search_family.h"
 #include "experiments/runner/runner.h"
 #include "methods/p09_milp_search/iterative.h"
 #include "reports/csv_writer.h"
@@ -116,6 +117,35 @@ TEST_F(P09SearchPlanningTest, RowsDoNotDependOnThreads) {
   ASSERT_TRUE(one.ok() && two.ok());
   EXPECT_EQ(reports::FormatResultsCsv(one->rows, /*include_timings=*/false).value(),
             reports::FormatResultsCsv(two->rows, /*include_timings=*/false).value());
+}
+
+TEST(P09SolverOutcome, TimeLimitWithoutIncumbentLeavesThePlanColumnsEmptyAndSaysSo) {
+  const auto& f = p09::Rows();
+  SearchSolverStats s;
+  s.solve_status = "time_limit";
+  s.has_incumbent = false;
+  s.nodes = 120;
+  reports::ResultRow row;
+  EXPECT_FALSE(p09::RecordSolverOutcome(s, &row));
+  EXPECT_EQ(f.time_limit.Get(row), 1.0);
+  EXPECT_EQ(f.nodes.Get(row), 120.0);
+  EXPECT_FALSE(f.gap.Get(row).has_value());
+  EXPECT_FALSE(f.objects.Get(row).has_value());
+  EXPECT_FALSE(f.mission_time_s.Get(row).has_value());
+  EXPECT_FALSE(f.optimum_error_s.Get(row).has_value());
+  EXPECT_NE(row.message.find("without an incumbent"), std::string::npos) << row.message;
+}
+
+TEST(P09SolverOutcome, TimeLimitWithIncumbentKeepsItsGap) {
+  const auto& f = p09::Rows();
+  SearchSolverStats s;
+  s.solve_status = "time_limit";
+  s.gap = 0.25;
+  reports::ResultRow row;
+  EXPECT_TRUE(p09::RecordSolverOutcome(s, &row));
+  EXPECT_EQ(f.time_limit.Get(row), 1.0);
+  EXPECT_EQ(f.gap.Get(row), 0.25);
+  EXPECT_TRUE(row.message.empty());
 }
 
 }  // namespace
