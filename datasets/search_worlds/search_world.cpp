@@ -1,9 +1,7 @@
 #include "datasets/search_worlds/search_world.h"
 
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <queue>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,7 +13,6 @@ namespace perceptbench::search_worlds {
 namespace {
 
 using worlds::OccupancyGrid;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Marks the cells whose centres lie in [x0, x1] x [y0, y1] (metres) as `value`.
 void Fill(OccupancyGrid* grid, double x0, double y0, double x1, double y1, int8_t value) {
@@ -101,56 +98,6 @@ Status SearchWorldParams::Validate() const {
   PB_RETURN_IF_ERROR(params::RequireInRange("start_y_m", start_y_m, 0.0, height_m));
   if (max_tries < 1) return FieldError("max_tries", "must be >= 1");
   return Status::Ok();
-}
-
-std::vector<double> GridDistances(const OccupancyGrid& grid, int source_ix, int source_iy) {
-  const int w = grid.width, h = grid.height;
-  std::vector<double> dist(static_cast<size_t>(w) * h, kInf);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-  const int source = source_iy * w + source_ix;
-  dist[source] = 0.0;
-  heap.push({0.0, source});
-  const double r = grid.resolution_m, diagonal = std::sqrt(2.0) * grid.resolution_m;
-  constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  while (!heap.empty()) {
-    const auto [d, cell] = heap.top();
-    heap.pop();
-    if (d > dist[cell]) continue;
-    const int x = cell % w, y = cell / w;
-    for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx[k], ny = y + kDy[k];
-      if (nx < 0 || ny < 0 || nx >= w || ny >= h || grid.at(nx, ny) != OccupancyGrid::kFree) continue;
-      // A diagonal step needs both side cells free (no corner cutting through a wall).
-      if (k >= 4 && (grid.at(nx, y) != OccupancyGrid::kFree || grid.at(x, ny) != OccupancyGrid::kFree)) continue;
-      const double nd = d + (k < 4 ? r : diagonal);
-      const int next = ny * w + nx;
-      if (nd < dist[next]) {
-        dist[next] = nd;
-        heap.push({nd, next});
-      }
-    }
-  }
-  return dist;
-}
-
-std::vector<double> GridTravelTimes(const OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points,
-                                    double speed_m_s) {
-  const size_t n = points.size();
-  std::vector<double> travel(n * n, kInf);
-  std::vector<int> cells(n, -1);
-  for (size_t i = 0; i < n; ++i) {
-    int ix = 0, iy = 0;
-    if (grid.CellOf(points[i], &ix, &iy)) cells[i] = iy * grid.width + ix;
-  }
-  for (size_t a = 0; a < n; ++a) {
-    if (cells[a] < 0) continue;
-    const std::vector<double> dist = GridDistances(grid, cells[a] % grid.width, cells[a] / grid.width);
-    for (size_t b = 0; b < n; ++b) {
-      if (cells[b] >= 0) travel[a * n + b] = dist[cells[b]] / speed_m_s;
-    }
-  }
-  return travel;
 }
 
 namespace {

@@ -91,7 +91,7 @@ Result<SearchWorld> MakeSearchWorld(const SearchWorldParams& params, uint64_t se
 Status CheckSearchWorldLayout(const SearchWorldParams& params, uint64_t seed);
 
 /// Shortest 8-connected path lengths over free cells from `source` to every cell, metres (infinity
-/// where unreachable). Dijkstra with a binary heap.
+/// where unreachable). Label-setting with a bucket queue (grid_paths.cpp).
 std::vector<double> GridDistances(const worlds::OccupancyGrid& grid, int source_ix, int source_iy);
 
 /// Travel-time matrix between `points` (world xy): one GridDistances per point, / speed_m_s.

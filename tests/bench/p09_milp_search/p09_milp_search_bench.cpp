@@ -1,5 +1,5 @@
 // Issue 23 speed goals (one core; n = 7 objects, m = 5 viewpoints each): travel matrix (a grid
-// Dijkstra per location) <= 100 ms, MILP.7 build <= 50 ms, DP <= 2 ms; binary-search Alg. 1 uses
+// shortest-path search per location) <= 100 ms, MILP.7 build <= 50 ms, DP <= 2 ms; binary-search Alg. 1 uses
 // <= ceil(log2 n) + 1 solves (counter "solves"). MILP.7 solves per R_min give the MILP / DP factor.
 #include <benchmark/benchmark.h>
 
