@@ -348,9 +348,16 @@ class Classification final : public PlannedExperiment {
     return sample;
   }
 
-  static Sample ToSample(const RenderedView& view, const std::string& id) {
+  // `organized`: the test views keep the pixel grid; the training views keep only the points with a
+  // return (ToFiniteCloud; every classifier drops the rest first), which bounds a 640x480 training
+  // set's memory by its object points instead of 9.8 MB a view.
+  static Sample ToSample(const RenderedView& view, const std::string& id, bool organized = true) {
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
-    ToOrganizedCloud(view, cloud.get());
+    if (organized) {
+      ToOrganizedCloud(view, cloud.get());
+    } else {
+      ToFiniteCloud(view, cloud.get());
+    }
     Sample s;
     s.id = id;
     s.cloud = cloud;
@@ -382,7 +389,7 @@ class Classification final : public PlannedExperiment {
           if (!view.ok()) return view.status();
           char id[160];
           std::snprintf(id, sizeof(id), "%s/view_%03zu", model->id.c_str(), k);
-          training.push_back({ToSample(*view, id), category});
+          training.push_back({ToSample(*view, id, /*organized=*/false), category});
         }
       }
     }

@@ -32,8 +32,9 @@ struct Sample {
   std::string id;
   /// The points (shared, immutable). Null or empty is bad input, reported in the result's status.
   std::shared_ptr<const pcl::PointCloud<pcl::PointXYZRGB>> cloud;  // pcl::PointCloud<>::ConstPtr
-  /// Optional images aligned with an organized `cloud` (empty when absent): RGB 8-bit, depth metres
-  /// (0 = no return), and the intrinsics they were taken with.
+  /// Optional images of the same view (empty when absent): RGB 8-bit, depth metres (0 = no return),
+  /// and the intrinsics they were taken with. Pixel (u, v) is point (u, v) of `cloud` when the cloud
+  /// is organized; an unorganized cloud holds the returns of those pixels.
   RgbImage rgb;
   DepthImage depth;
   std::optional<CameraIntrinsics> intrinsics;

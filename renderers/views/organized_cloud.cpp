@@ -73,6 +73,43 @@ void ToOrganizedCloud(const RenderedView& view, pcl::PointCloud<pcl::PointXYZ>* 
   Fill(view, cloud, [](pcl::PointXYZ&, size_t) {});
 }
 
+void ToFiniteCloud(const RenderedView& view, pcl::PointCloud<pcl::PointXYZRGB>* cloud) {
+  PB_CHECK(cloud != nullptr);
+  const DepthImage& d = view.depth;
+  const CameraIntrinsics& k = view.intrinsics;
+  PB_CHECK(d.channels == 1 && d.data.size() == size_t(d.width) * d.height) << "ToFiniteCloud: malformed depth";
+  const bool has_rgb = view.rgb.channels == 3 && view.rgb.width == d.width && view.rgb.height == d.height &&
+                       !view.rgb.empty();
+  size_t finite = 0;
+  for (float z : d.data) finite += (z > 0.0f && std::isfinite(z)) ? 1 : 0;
+  cloud->clear();
+  cloud->reserve(finite);
+  for (int v = 0; v < d.height; ++v) {
+    // The same float expressions as Fill, so each point equals its organized twin bit for bit.
+    const float y = static_cast<float>((v - k.cy) / k.fy);
+    const size_t row = size_t(v) * d.width;
+    for (int u = 0; u < d.width; ++u) {
+      const float z = d.data[row + u];
+      if (!(z > 0.0f && std::isfinite(z))) continue;
+      pcl::PointXYZRGB p;
+      p.x = static_cast<float>((u - k.cx) / k.fx) * z;
+      p.y = y * z;
+      p.z = z;
+      const uint8_t* c = has_rgb ? &view.rgb.data[3 * (row + u)] : nullptr;
+      p.r = c ? c[0] : 0;
+      p.g = c ? c[1] : 0;
+      p.b = c ? c[2] : 0;
+      p.a = 255;
+      cloud->push_back(p);
+    }
+  }
+  cloud->width = static_cast<uint32_t>(cloud->size());
+  cloud->height = 1;
+  cloud->is_dense = true;
+  cloud->sensor_origin_.setZero();
+  cloud->sensor_orientation_.setIdentity();
+}
+
 std::shared_ptr<pcl::PointCloud<pcl::PointXYZRGB>> PointsToCloud(const std::vector<Eigen::Vector3f>& points,
                                                                  uint8_t grey) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();

@@ -29,6 +29,11 @@ pcl::PointCloud<pcl::PointXYZRGB> ToOrganizedCloud(const RenderedView& view);
 /// Same without colour.
 void ToOrganizedCloud(const RenderedView& view, pcl::PointCloud<pcl::PointXYZ>* cloud);
 
+/// The points of ToOrganizedCloud that have a return, in the same row-major order, as an unorganized
+/// cloud (width = point count, height 1, is_dense true). A 640x480 view of one object keeps a few
+/// per cent of its 307,200 pixels, so a training set of hundreds of views fits in memory this way.
+void ToFiniteCloud(const RenderedView& view, pcl::PointCloud<pcl::PointXYZRGB>* cloud);
+
 /// An unorganized cloud of `points` (camera frame, metres, all finite), every point coloured grey
 /// `grey`; is_dense true.
 std::shared_ptr<pcl::PointCloud<pcl::PointXYZRGB>> PointsToCloud(const std::vector<Eigen::Vector3f>& points,

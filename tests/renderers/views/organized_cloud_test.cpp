@@ -127,5 +127,36 @@ TEST(OrganizedCloudTest, OrganizedCloudMatchesDepthWithNanAndColour) {
   EXPECT_EQ(dense.at(3, 3).r, 0);
 }
 
+
+TEST(OrganizedCloudTest, FiniteCloudIsTheOrganizedCloudsReturnsInRowOrder) {
+  auto renderer = testing::MakeRenderer();
+  ASSERT_NE(renderer, nullptr);
+  Mesh box = procedural::MakeBox(0.2, 0.1, 0.3);
+  box.colors.assign(box.vertices.size(), Eigen::Vector3f(0.2f, 0.7f, 0.5f));
+  const MeshHandle h = renderer->Upload(box).value();
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(-0.03, 0.02, 0.9);
+  const RenderedView view = renderer->Render(CameraIntrinsics::KinectV1(160, 120), Pose::Identity(), {{h, T, 1}}).value();
+  const pcl::PointCloud<pcl::PointXYZRGB> organized = ToOrganizedCloud(view);
+  pcl::PointCloud<pcl::PointXYZRGB> finite;
+  finite.resize(7);  // stale content is replaced
+  ToFiniteCloud(view, &finite);
+  EXPECT_EQ(finite.height, 1u);
+  EXPECT_EQ(finite.width, finite.size());
+  EXPECT_TRUE(finite.is_dense);
+  size_t next = 0;
+  for (const pcl::PointXYZRGB& p : organized) {
+    if (!std::isfinite(p.z)) continue;
+    ASSERT_LT(next, finite.size());
+    const pcl::PointXYZRGB& q = finite[next++];
+    EXPECT_EQ(q.getVector3fMap(), p.getVector3fMap());  // bit for bit, not within a tolerance
+    EXPECT_EQ(q.rgba, p.rgba);
+  }
+  EXPECT_EQ(next, finite.size());
+  EXPECT_GT(finite.size(), 500u);
+  EXPECT_LT(finite.size(), organized.size());
+}
+
 }  // namespace
 }  // namespace perceptbench
