@@ -9,6 +9,7 @@ add_library(pb_reports STATIC
   file_io.cpp
   csv_writer.cpp
   json_writer.cpp
+  json_reader.cpp
   history.cpp
   html_writer.cpp
   html_parts.cpp
