@@ -42,10 +42,12 @@ reports::Claim ClaimMeanDifference(const std::string& id, const std::string& sta
   c.interval_high = d.high;
   c.unit = unit;
   c.verdict = VerdictFromInterval(d.low, d.high, higher);
-  c.evidence = a.name + " " + reports::FormatNumber(a.summary.mean) + " (n " + std::to_string(a.summary.n) + ") vs " +
-               b.name + " " + reports::FormatNumber(b.summary.mean) + " (n " + std::to_string(b.summary.n) +
-               "): difference " + reports::FormatNumber(*c.deciding_value) + " " + unit + ", 95 % interval [" +
-               reports::FormatNumber(d.low) + ", " + reports::FormatNumber(d.high) + "]";
+  // Evidence is text for people (the page); deciding_value and the interval keep full precision.
+  const auto people = [](double v) { return reports::FormatForPeople(v); };
+  c.evidence = a.name + " " + people(a.summary.mean) + " (n " + std::to_string(a.summary.n) + ") vs " + b.name + " " +
+               people(b.summary.mean) + " (n " + std::to_string(b.summary.n) + "): difference " +
+               people(*c.deciding_value) + " " + unit + ", 95 % interval [" + people(d.low) + ", " +
+               people(d.high) + "]";
   return c;
 }
 

@@ -62,7 +62,7 @@ using reports::ClaimVerdict;
 using reports::Direction;
 using reports::ResultRow;
 
-std::string Num(double v) { return reports::FormatGeneralC(v); }
+std::string Num(double v) { return reports::FormatForPeople(v); }  // report tables and captions
 
 double Median(std::vector<double> v) {
   if (v.empty()) return NAN;

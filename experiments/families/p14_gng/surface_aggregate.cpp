@@ -111,7 +111,7 @@ void AddPictures(const std::vector<ResultRow>& rows, reports::ExperimentReport* 
     img.title = r.trial_id + ", " + r.method;
     auto v = [&](const kit::ValueField& field) {
       const auto x = field.Get(r);
-      return x ? reports::FormatGeneralC(*x) : std::string("-");
+      return x ? reports::FormatForPeople(*x) : std::string("-");
     };
     img.caption = "nodes " + v(f.nodes) + ", edges " + v(f.edges) + ", triangles " + v(f.triangles) +
                   ", eps_g (method) " + v(f.trace_final[0]) + " m, eps (harness) " + v(f.eps_mm) + " mm" +

@@ -95,7 +95,7 @@ void AddPlots(const std::vector<ResultRow>& rows, reports::ExperimentReport* rep
     if (f.plot.Get(r).empty()) continue;
     auto v = [&](const kit::ValueField& field) {
       const auto x = field.Get(r);
-      return x ? reports::FormatGeneralC(*x) : std::string("-");
+      return x ? reports::FormatForPeople(*x) : std::string("-");
     };
     reports::ImageFigure img;
     img.id = "plot_" + kit::IdSlug(r.trial_id + "_" + r.method);
