@@ -12,6 +12,7 @@ add_library(pb_methods STATIC
   api/search_planner.cpp
   api/sequence_runs.cpp
   api/serial_kdtree.cpp
+  api/nearest_point_tree.cpp
 )
 target_link_libraries(pb_methods PUBLIC pb_options pb_datasets pb_renderers pb_trajectories pb_worlds pb_pcl nlohmann_json::nlohmann_json)
 pb_pcl_precompiled_headers(pb_methods)

@@ -1,7 +1,10 @@
 // SerialKdTree (serial_kdtree.h): FLANN's KDTreeSingleIndex searched through findNeighbors, which has
 // no OpenMP region (flann::NNIndex::knnSearch / radiusSearch, used by pcl::KdTreeFLANN, open one per
-// call).
+// call); single nearest neighbours from NearestPointTree (nearest_point_tree.h), FLANN's tree and answers
+// without its per-query allocation.
 #include "methods/api/serial_kdtree.h"
+
+#include "methods/api/nearest_point_tree.h"
 
 #include <flann/algorithms/dist.h>
 #include <flann/algorithms/kdtree_single_index.h>
@@ -20,6 +23,7 @@ struct SerialKdTree<PointT>::Index {
   std::vector<float> xyz;       // row-major n x 3 (FLANN reorders a copy; kept for its lifetime anyway)
   std::vector<int> cloud_index;  // row -> index into the input cloud
   std::unique_ptr<FlannTree> tree;
+  std::unique_ptr<NearestPointTree> nearest;  // single nearest neighbours (k = 1, Nearest*)
   flann::SearchParams params;  // exact (eps 0), unlimited checks, as pcl::KdTreeFLANN
 };
 
@@ -53,6 +57,7 @@ void SerialKdTree<PointT>::setInputCloud(const PointCloudConstPtr& cloud, const 
         flann::Matrix<float>(index->xyz.data(), index->cloud_index.size(), 3),
         flann::KDTreeSingleIndexParams(15));  // pcl::KdTreeFLANN's 15 points per leaf
     index->tree->buildIndex();
+    index->nearest = std::make_unique<NearestPointTree>(index->xyz);
   }
   index_ = std::move(index);
 }
@@ -70,6 +75,14 @@ int SerialKdTree<PointT>::nearestKSearch(const PointT& point, int k, pcl::Indice
   if (index_ == nullptr || index_->tree == nullptr || k <= 0) return 0;
   if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z)) return 0;
   const float q[3] = {point.x, point.y, point.z};
+  if (k == 1) {  // ICP's correspondence search
+    int row = 0;
+    float sq = 0.0f;
+    index_->nearest->Nearest(q, &row, &sq);
+    k_indices.assign(1, index_->cloud_index[row]);
+    k_sqr_distances.assign(1, sq);
+    return 1;
+  }
   const size_t n = std::min(static_cast<size_t>(k), index_->cloud_index.size());
   flann::KNNResultSet<float> result(static_cast<int>(n));
   index_->tree->findNeighbors(result, q, index_->params);
@@ -114,19 +127,17 @@ int SerialKdTree<PointT>::radiusSearch(const PointT& point, double radius, pcl::
 template <typename PointT>
 float SerialKdTree<PointT>::NearestSquaredDistance(const Eigen::Vector3f& query) const {
   if (index_ == nullptr || index_->tree == nullptr || !query.allFinite()) return std::numeric_limits<float>::infinity();
-  flann::KNNSimpleResultSet<float> result(1);
-  index_->tree->findNeighbors(result, query.data(), index_->params);
-  return result.worstDist();
+  int row = 0;
+  float sq = 0.0f;
+  index_->nearest->Nearest(query.data(), &row, &sq);
+  return sq;
 }
 
 template <typename PointT>
 bool SerialKdTree<PointT>::Nearest(const Eigen::Vector3f& query, int* index, float* squared_distance) const {
   if (index_ == nullptr || index_->tree == nullptr || !query.allFinite()) return false;
-  flann::KNNSimpleResultSet<float> result(1);
-  index_->tree->findNeighbors(result, query.data(), index_->params);
-  if (!result.full()) return false;
-  size_t row = 0;
-  result.copy(&row, squared_distance, 1);
+  int row = 0;
+  if (!index_->nearest->Nearest(query.data(), &row, squared_distance)) return false;
   *index = index_->cloud_index[row];
   return true;
 }

@@ -1,4 +1,6 @@
 // A drop-in pcl::search::KdTree whose single-point searches skip PCL's OpenMP wrapper.
+// Single nearest neighbours (k = 1, Nearest, NearestSquaredDistance) use NearestPointTree, the same
+// tree and answers at about twice the speed (nearest_point_tree.h).
 //
 // Why: PCL 1.13's KdTreeFLANN answers every single-point nearestKSearch / radiusSearch through
 // flann::Index::knnSearch / radiusSearch, which opens `#pragma omp parallel num_threads(1)` per

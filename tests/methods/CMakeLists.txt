@@ -8,6 +8,7 @@ add_executable(methods_test
   api/method_registry_test.cpp
   api/stage_times_test.cpp
   api/serial_kdtree_test.cpp
+  api/nearest_point_tree_test.cpp
   api/sequence_runs_test.cpp
   baselines/vfh_nn/vfh_nn_test.cpp
   baselines/fixed_order_search/fixed_order_search_test.cpp

@@ -1,0 +1,54 @@
+// Exact single nearest neighbour in 3D, the hot path of ICP (every iteration pairs each source point
+// with its nearest target point) and of inlier counting.
+//
+// The tree is FLANN's KDTreeSingleIndex as pcl::KdTreeFLANN builds it (15 points per leaf, split
+// by FLANN's middleSplit and planeSplit, points reordered by leaf), searched in FLANN's order with
+// FLANN's incremental cell distances and its float arithmetic, so every query returns the same point
+// (ties included: the first found at the smallest distance) and the same squared distance as
+// KDTreeSingleIndex::findNeighbors with a one-point result set. What differs is the cost: no heap
+// allocation, virtual call or result-set bookkeeping per query (FLANN allocates its per-axis
+// distance vector on every call), x / y / z stored together per point.
+#pragma once
+
+#include <array>
+#include <vector>
+
+namespace perceptbench {
+
+class NearestPointTree {
+ public:
+  static constexpr int kLeafSize = 15;  // pcl::KdTreeFLANN's KDTreeSingleIndexParams(15)
+
+  /// Indexes the rows of `xyz` (row-major n x 3: x0 y0 z0 x1 ...; all finite).
+  explicit NearestPointTree(const std::vector<float>& xyz);
+
+  /// The nearest row to `query` and its squared distance (m^2 for metres). False when empty.
+  bool Nearest(const float query[3], int* row, float* squared_distance) const;
+
+  int size() const { return static_cast<int>(row_.size()); }
+
+ private:
+  struct Interval {
+    float low, high;
+  };
+  using Box = std::array<Interval, 3>;
+  struct Node {
+    int child1 = -1, child2 = -1;  // -1: a leaf over [left, right) of the reordered points
+    int left = 0, right = 0;
+    int divfeat = 0;
+    float divlow = 0.0f, divhigh = 0.0f;  // child1's upper bound and child2's lower bound along divfeat
+  };
+  int DivideTree(int left, int right, Box* box);
+  void MiddleSplit(int* ind, int count, int* index, int* cutfeat, float* cutval, const Box& box) const;
+  void PlaneSplit(int* ind, int count, int cutfeat, float cutval, int* lim1, int* lim2) const;
+  void ComputeMinMax(const int* ind, int count, int dim, float* min_elem, float* max_elem) const;
+  void SearchLevel(int node, const float q[3], float mindistsq, float dists[3], float* best, int* best_index) const;
+
+  const std::vector<float>* input_ = nullptr;  // only while building
+  std::vector<int> row_;                       // tree order -> row of the input (FLANN's vind_)
+  std::vector<float> points_;                  // reordered rows, 3 floats each
+  std::vector<Node> nodes_;
+  Box root_box_{};
+};
+
+}  // namespace perceptbench
