@@ -66,7 +66,7 @@ struct RetrievalRows {
   RetrievalRows();
   kit::RowSchema schema;
   kit::LabelField method_name, category, object, query_view, predicted, nearest_id;
-  kit::ValueField top1, top_k_hit, truth_rank, average_precision;
+  kit::ValueField top1, tied_at_top, top_k_hit, truth_rank, average_precision;
   kit::TimingField query, search;
   kit::KeyedField<kit::TimingField> stage;  // "stage.<name>": the method's own stage times
 };

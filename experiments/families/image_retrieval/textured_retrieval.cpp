@@ -117,9 +117,11 @@ class ImageRetrievalPlan final : public PlannedExperiment {
       return row;
     }
     f.search.Set(&row, search_ms);
+    // Only the labels the query gave evidence for are ranked (image_retriever.h with_evidence): a query
+    // that matched nothing predicts nothing, whatever the label order.
     evaluators::RankedQuery ranked;
     ranked.relevant = {t.object_id};
-    for (const auto& entry : r.ranking) ranked.ranking.push_back(entry.label);
+    for (size_t i = 0; i < r.with_evidence && i < r.ranking.size(); ++i) ranked.ranking.push_back(r.ranking[i].label);
     const auto top1 = evaluators::RetrievalTopK({ranked}, 1);
     const auto topk = evaluators::RetrievalTopK({ranked}, p_->top_k);
     const auto ap = evaluators::AveragePrecisionOfRanking(ranked);
@@ -127,13 +129,20 @@ class ImageRetrievalPlan final : public PlannedExperiment {
       kit::MarkFailed(&row, !top1.ok() ? top1.status() : !topk.ok() ? topk.status() : ap.status(), "ranking");
       return row;
     }
-    f.top1.Set(&row, *top1);
+    // Labels tied at the best score share the top-1 credit (the expected top-1 of a random tie-break).
+    const auto tied_end = ranked.ranking.begin() + static_cast<std::ptrdiff_t>(std::min(r.tied_at_top, ranked.ranking.size()));
+    const bool truth_tied = std::find(ranked.ranking.begin(), tied_end, t.object_id) != tied_end;
+    f.top1.Set(&row, truth_tied && r.tied_at_top > 1 ? 1.0 / static_cast<double>(r.tied_at_top) : *top1);
+    f.tied_at_top.Set(&row, static_cast<double>(r.tied_at_top));
     f.top_k_hit.Set(&row, *topk);
     f.average_precision.Set(&row, *ap);
     f.predicted.Set(&row, r.TopLabel());
-    f.nearest_id.Set(&row, r.ranking.empty() ? "" : r.ranking.front().nearest_id);
+    f.nearest_id.Set(&row, r.with_evidence == 0 ? "" : r.ranking.front().nearest_id);
+    // The truth's rank; a truth without evidence takes the mean rank of the unranked labels.
     const auto it = std::find(ranked.ranking.begin(), ranked.ranking.end(), t.object_id);
-    if (it != ranked.ranking.end()) f.truth_rank.Set(&row, double(it - ranked.ranking.begin() + 1));
+    const double unranked = static_cast<double>(r.ranking.size() - ranked.ranking.size());
+    f.truth_rank.Set(&row, it != ranked.ranking.end() ? double(it - ranked.ranking.begin() + 1)
+                                                      : double(ranked.ranking.size()) + (unranked + 1.0) / 2.0);
     return row;
   }
 

@@ -72,7 +72,7 @@ RetrievalResult BfRatioRetriever::Query(const Sample& query) const {
     result.status = InternalError(std::string(kName) + ": sample \"" + query.id + "\": OpenCV: " + ex.what());
     return result;
   }
-  result.ranking = SortedRanking(best);
+  FillRanking(best, 0.0, &result);  // 0 matches: no evidence
   return result;
 }
 

@@ -31,13 +31,24 @@ int RatioTestMatches(const LocalFeatures& query, const LocalFeatures& train, dou
   return good;
 }
 
-std::vector<LabelScore> SortedRanking(const std::map<std::string, LabelScore>& per_label) {
-  std::vector<LabelScore> ranking;
+void FillRanking(const std::map<std::string, LabelScore>& per_label, double no_evidence_score,
+                 RetrievalResult* result) {
+  std::vector<LabelScore>& ranking = result->ranking;
+  ranking.clear();
   ranking.reserve(per_label.size());
   for (const auto& [label, score] : per_label) ranking.push_back(score);
+  // std::map order + stable sort: ties stay in label order, which is deterministic but not evidence;
+  // tied_at_top says how many share the best score.
   std::stable_sort(ranking.begin(), ranking.end(),
                    [](const LabelScore& a, const LabelScore& b) { return a.score > b.score; });
-  return ranking;  // std::map order + stable sort: ties stay in label order
+  result->with_evidence = 0;
+  while (result->with_evidence < ranking.size() && ranking[result->with_evidence].score > no_evidence_score) {
+    ++result->with_evidence;
+  }
+  result->tied_at_top = 0;
+  while (result->tied_at_top < result->with_evidence && ranking[result->tied_at_top].score == ranking[0].score) {
+    ++result->tied_at_top;
+  }
 }
 
 }  // namespace perceptbench

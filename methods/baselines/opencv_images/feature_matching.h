@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "methods/api/image_retriever.h"
 #include "methods/api/local_features.h"
 #include "methods/api/object_classifier.h"
 
@@ -22,7 +23,11 @@ cv::Mat DescriptorRows(const LocalFeatures& f);
 /// are non-empty (checked). May throw cv::Exception.
 int RatioTestMatches(const LocalFeatures& query, const LocalFeatures& train, double ratio);
 
-/// The values of `per_label`, highest score first, ties by label (ascending).
-std::vector<LabelScore> SortedRanking(const std::map<std::string, LabelScore>& per_label);
+/// Fills result->ranking with the values of `per_label`, highest score first, ties by label
+/// (ascending), and counts them (image_retriever.h): a label scoring `no_evidence_score` or less is
+/// one the query gave no evidence for (0 ratio-test matches; -2, no shared word, in the tree's L1),
+/// and the labels tied at the best score are counted in tied_at_top.
+void FillRanking(const std::map<std::string, LabelScore>& per_label, double no_evidence_score,
+                 RetrievalResult* result);
 
 }  // namespace perceptbench

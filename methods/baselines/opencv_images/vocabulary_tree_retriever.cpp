@@ -2,6 +2,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <cmath>
 #include <exception>
 #include <limits>
 #include <map>
@@ -89,7 +90,8 @@ RetrievalResult VocabularyTreeRetriever::Query(const Sample& query) const {
     s.nearest_id = e.id;
     best.emplace(e.label, s);
   }
-  result.ranking = SortedRanking(best);
+  // A label whose best image shares no word with the query scores the maximum distance: no evidence.
+  FillRanking(best, params_.tree.norm == VocabularyNorm::kL1 ? -2.0 : -std::sqrt(2.0), &result);
   return result;
 }
 

@@ -66,6 +66,10 @@ TEST_P(ImageRetrieverConformanceTest, FindsTheRightArtworkUnderAWarp) {
     ASSERT_TRUE(r.status.ok()) << q.sample.id << ": " << r.status.message();
     EXPECT_EQ(r.TopLabel(), q.label) << q.sample.id;
     EXPECT_EQ(r.ranking.size(), database_.size()) << "one entry per trained label";
+    EXPECT_GE(r.with_evidence, 1u) << q.sample.id;
+    EXPECT_LE(r.with_evidence, r.ranking.size()) << q.sample.id;
+    EXPECT_GE(r.tied_at_top, 1u) << q.sample.id;
+    EXPECT_LE(r.tied_at_top, r.with_evidence) << q.sample.id;
     for (size_t i = 1; i < r.ranking.size(); ++i) EXPECT_GE(r.ranking[i - 1].score, r.ranking[i].score);
     EXPECT_FALSE(r.times.stages.empty());
     evaluators::RankedQuery rq;

@@ -3,6 +3,7 @@
 // matching.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -111,6 +112,34 @@ TEST(BfRatioRetrieverTest, BinaryFeaturesFindTheRightArtworkToo) {
       // wrong one (wrong artworks share only chance matches).
       EXPECT_GE(r.ranking[0].score, 2 * r.ranking[1].score) << features << " " << q.sample.id;
     }
+  }
+}
+
+// A blank query has no keypoint, so it matches nothing: neither retriever may predict a label (the
+// ranking still lists every label, in label order, with_evidence 0); a real query has evidence and
+// a single best label.
+TEST(RetrievalRankingTest, ANoMatchQueryPredictsNoLabel) {
+  const WarpedQueries w = MakeWarpedQueries();
+  Sample blank = w.queries[0].sample;
+  blank.id = "blank/query";
+  std::fill(blank.rgb.data.begin(), blank.rgb.data.end(), uint8_t{128});
+  for (const char* name : {"opencv_bf_ratio", "vocabulary_tree"}) {
+    const json params = std::string(name) == "vocabulary_tree" ? json{{"tree", {{"branching", 4}, {"depth", 3}}}}
+                                                              : json::object();
+    auto m = ImageMethods().image_retrievers.Create(name, params);
+    ASSERT_TRUE(m.ok()) << m.status().message();
+    ASSERT_TRUE(m.value()->Train(w.database).ok());
+    const RetrievalResult none = m.value()->Query(blank);
+    ASSERT_TRUE(none.status.ok()) << none.status.message();
+    EXPECT_EQ(none.with_evidence, 0u) << name;
+    EXPECT_EQ(none.tied_at_top, 0u) << name;
+    EXPECT_EQ(none.TopLabel(), "") << name << " predicted a label for a query without keypoints";
+    EXPECT_EQ(none.ranking.size(), w.database.size()) << name;
+    const RetrievalResult real = m.value()->Query(w.queries[1].sample);
+    ASSERT_TRUE(real.status.ok());
+    EXPECT_GE(real.with_evidence, 1u) << name;
+    EXPECT_EQ(real.tied_at_top, 1u) << name;
+    EXPECT_EQ(real.TopLabel(), w.queries[1].label) << name;
   }
 }
 
