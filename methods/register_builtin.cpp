@@ -20,6 +20,7 @@
 #include "methods/p03_lidar_templates/global_pca.h"
 #include "methods/p03_lidar_templates/local_descriptors.h"
 #include "methods/p03_lidar_templates/template_icp.h"
+#include "methods/p07_odufinder/odufinder.h"
 #include "methods/p09_milp_search/p09_planners.h"
 #include "methods/p10_rgbd_mcl/p10_localizer.h"
 #include "methods/p14_gng/p14_gng.h"
@@ -53,6 +54,10 @@ void RegisterImageMethods(Registries& registries) {
                                   "Nister and Stewenius 2006 vocabulary tree (methods/common/vocabulary_tree.h; k = 10, "
                                   "L = 6, TF-IDF, L1) over OpenCV features; label score = -s(q, d) of its best image",
                                   &VocabularyTreeRetriever::Create);
+  registries.image_retrievers.Add(p07::OduFinder::kName,
+                                  "p07 ODUfinder: SIFT + vocabulary tree (K = L = 5, TF-IDF, L1) with keypoint "
+                                  "over-segmentation (corrected Eq. 1) and (2 - s) votes of each cluster's top 10",
+                                  &p07::OduFinder::Create);
   registries.detectors_2d.Add(TemplateMatchingDetector::kName,
                               "baseline: OpenCV template matching (normalised correlation, optional scale steps) "
                               "+ per-label greedy NMS",

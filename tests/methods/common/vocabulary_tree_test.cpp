@@ -367,5 +367,79 @@ TEST(VocabularyTreeTest, BadFilesAreClearErrors) {
   EXPECT_EQ(VocabularyTree::Load((dir / "absent.pbvt").string()).status().code(), StatusCode::kNotFound);
 }
 
+// Issue 22 (p07): Query's inverted-file score equals the L1 distance of the L1-normalised TF-IDF
+// vectors computed by brute force from QuantizeToLeaves (idf = ln(N / N_w) by hand), with and without
+// idf on the database vectors, and lies in [0, 2].
+TEST(VocabularyTreeTest, InvertedFileScoreEqualsBruteForceAndIsIn0To2) {
+  cv::RNG rng(2022);
+  std::vector<cv::Mat> images;
+  for (int i = 0; i < 7; ++i) {
+    cv::Mat rows(40 + 10 * i, 8, CV_32F);
+    rng.fill(rows, cv::RNG::UNIFORM, 0.0, 1.0);
+    images.push_back(rows);
+  }
+  cv::Mat query(60, 8, CV_32F);
+  rng.fill(query, cv::RNG::UNIFORM, 0.0, 1.0);
+  for (bool idf_on_db : {true, false}) {
+    VocabularyTreeParams params;
+    params.branching = 3;
+    params.depth = 3;
+    params.idf_on_db_vectors = idf_on_db;
+    const VocabularyTree tree = VocTrainOn(images, params, 11);
+    const int words = tree.num_leaves();
+    std::vector<std::vector<double>> counts(images.size(), std::vector<double>(words, 0.0));
+    std::vector<double> holders(words, 0.0);
+    for (size_t i = 0; i < images.size(); ++i) {
+      const std::vector<int> leaves = tree.QuantizeToLeaves(images[i]).value();
+      for (int w : leaves) counts[i][w] += 1;
+      for (int w = 0; w < words; ++w) holders[w] += counts[i][w] > 0;
+    }
+    std::vector<double> idf(words, 0.0);
+    for (int w = 0; w < words; ++w) idf[w] = holders[w] > 0 ? std::log(images.size() / holders[w]) : 0.0;
+    const auto normalised = [&](const std::vector<double>& c, bool weighted) {
+      std::vector<double> v(words);
+      double sum = 0;
+      for (int w = 0; w < words; ++w) sum += v[w] = c[w] * (weighted ? idf[w] : 1.0);
+      for (double& x : v) x = sum > 0 ? x / sum : 0.0;
+      return v;
+    };
+    std::vector<double> q_counts(words, 0.0);
+    const std::vector<int> query_leaves = tree.QuantizeToLeaves(query).value();
+    for (int w : query_leaves) q_counts[w] += 1;
+    const std::vector<double> q = normalised(q_counts, true);
+    const auto ranking = tree.Query(query).value();
+    ASSERT_EQ(ranking.size(), images.size());
+    for (const VocabularyMatch& m : ranking) {
+      const std::vector<double> d = normalised(counts[m.image], idf_on_db);
+      double l1 = 0;
+      for (int w = 0; w < words; ++w) l1 += std::abs(q[w] - d[w]);
+      EXPECT_NEAR(m.score, l1, 1e-9) << "image " << m.image << " idf_on_db " << idf_on_db;
+      EXPECT_GE(m.score, 0.0);
+      EXPECT_LE(m.score, 2.0);
+    }
+  }
+}
+
+// Issue 22 (p07): the trained tree and its database do not depend on OpenCV's thread count (the
+// distance kernels may run vectorised, the clustering order is fixed).
+TEST(VocabularyTreeTest, TreeSameForAnyThreadCount) {
+  const VocImageSet set = VocDescribe(cv::SIFT::create(200));
+  VocabularyTreeParams params;
+  params.branching = 5;
+  params.depth = 3;
+  const auto dir = test_support::FreshTempDir("vocabulary_tree_threads");
+  const int before = cv::getNumThreads();
+  std::vector<std::string> bytes;
+  for (int threads : {1, 2, 4}) {
+    cv::setNumThreads(threads);
+    const std::string path = (dir / ("threads" + std::to_string(threads))).string();
+    ASSERT_TRUE(VocTrainOn(set.database, params, 3).Save(path).ok());
+    bytes.push_back(ReadFile(path).value());
+  }
+  cv::setNumThreads(before);
+  EXPECT_EQ(bytes[0], bytes[1]);
+  EXPECT_EQ(bytes[0], bytes[2]);
+}
+
 }  // namespace
 }  // namespace perceptbench
