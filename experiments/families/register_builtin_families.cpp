@@ -3,6 +3,7 @@
 #include "experiments/families/p01_cvfh/osd_segmentation.h"
 #include "experiments/families/p01_cvfh/tabletop_recognition.h"
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
+#include "experiments/families/p07_odufinder/p07_family.h"
 #include "experiments/families/p09_milp_search/search_planning.h"
 #include "experiments/families/p14_gng/surface_reconstruction.h"
 #include "experiments/families/p15_vosch/p15_families.h"
@@ -28,6 +29,11 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
   registry.Add("p03_lidar_classification",
                "paper p03: 7-class LIDAR segments (HDL-64E street scans), field- or CAD-template-trained, 4-fold CV",
                PlanP03LidarClassification);
+  // Paper p07 (ODUfinder, vocabulary tree + over-segmentation): experiments/families/p07_odufinder/.
+  registry.Add("p07_retrieval",
+               "p07 Tables II-III: kitchen table-top scenes (Kinect noise), plane + clusters projected to ROIs, each "
+               "ROI crop queried by image retrievers (ODUfinder), views failed per scene, unknown flag, learning",
+               PlanP07Retrieval);
   // Paper p09 (time-limited object search, MILP.7, Alg. 1): experiments/families/p09_milp_search/.
   registry.Add("p09_milp_search",
                "p09: seeded grid worlds planned by search planners (MILP.7 on CBC / GLPK, [13], LP, Alg. 1, DP, "

@@ -71,6 +71,19 @@ methods:
   - {name: opencv_bf_ratio}
   - {name: vocabulary_tree, params: {tree: {branching: 3, depth: 2}}}
 )"},
+      {"p07_retrieval", R"(dataset: {kind: product_textures, categories: [box, can], instances_per_category: 1}
+unknown_objects: {categories: [box], instances_per_category: 1, seed: 5}
+database_views: {kind: yaw_ring, count: 2, elevation_deg: 10, radius_m: 0.6}
+camera: {width: 160, height: 120}
+scenes:
+  - {name: s1, objects: [box_00, can_00, unknown_box_00], cameras: 2}
+  - {name: s2, objects: [box_00], cameras: 1}
+segmentation: {min_cluster_points: 20}
+learn: {methods: [odu], views: {kind: yaw_ring, count: 2}}
+methods:
+  - {name: p07_odufinder, label: odu, params: {s_cluster: 5, tree: {branching: 3, depth: 2}}}
+  - {name: opencv_bf_ratio}
+)"},
       {"p01_tabletop_recognition", R"(dataset: {kind: procedural, categories: [cylinder, ball, book]}
 affordance_labels: )" + std::string(PB_SOURCE_DIR) +
                                        R"(/experiments/p01_cvfh/affordances.json

@@ -87,12 +87,17 @@ TEST_F(ImageRetrievalFamilyTest, ProductsAreRankedByBothRetrievers) {
   ASSERT_EQ(report->rows.size(), 16u);
   double bf_top1 = 0;
   for (const auto& row : report->rows) {
-    // Every object is ranked (top_k = 4 of 4), the truth's rank agrees with top-1 and AP = 1 / rank.
-    EXPECT_EQ(row.values.at("top_k"), 1.0) << row.trial_id;
+    // A truth the query gave evidence for is ranked (top_k = 4 of 4) with AP = 1 / rank; top-1 is 1
+    // for a lone best, 1 / n when the truth is among n labels tied at the top, else 0.
     const double rank = row.values.at("truth_rank");
-    EXPECT_EQ(row.values.at("top1"), rank == 1 ? 1.0 : 0.0) << row.trial_id;
-    EXPECT_NEAR(row.values.at("average_precision"), 1.0 / rank, 1e-9) << row.trial_id;  // results.csv: 10 digits
-    EXPECT_EQ(row.values.at("top1") == 1.0, row.labels.at("predicted") == row.labels.at("object")) << row.trial_id;
+    const double tied = row.values.at("tied_at_top");
+    const double ap = row.values.at("average_precision");
+    if (ap > 0) {
+      EXPECT_EQ(row.values.at("top_k"), 1.0) << row.trial_id;
+      EXPECT_NEAR(ap, 1.0 / rank, 1e-9) << row.trial_id;  // results.csv: 10 digits
+    }
+    EXPECT_NEAR(row.values.at("top1"), ap > 0 && rank <= tied ? 1.0 / tied : 0.0, 1e-9) << row.trial_id;
+    EXPECT_EQ(row.labels.at("predicted") == row.labels.at("object"), ap > 0 && rank == 1) << row.trial_id;
     EXPECT_GE(row.timings_ms.at("query"), row.timings_ms.at("search")) << row.trial_id;
     if (row.method == "bf") bf_top1 += row.values.at("top1") / 8;
   }

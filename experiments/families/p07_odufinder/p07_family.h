@@ -1,0 +1,90 @@
+// Task family "p07_retrieval" (paper p07, ODUfinder, Sec. IV-A and VII-C, Tables II and III): object
+// recognition on a kitchen table from combined 2D-3D candidates ("Mode A"). The database is the
+// image_retrieval family's (retrieval_family.h, TrainedRetrievers): procedurally textured products
+// rendered from the database views, learnt once per experiment by every image retriever. A trial is
+// one camera view of one scene: the products of the scene (plus objects the database does not hold,
+// the paper's "unknown green coffee box") stand on a table (datasets/scenes/tabletop.h, upright, one
+// seeded arrangement per scene, its cameras placed like a robot head), rendered with the Kinect model
+// (renderers/sensors/kinect_model.h); the noisy cloud is segmented (methods/common/
+// tabletop_segmentation.h, plane + Euclidean clusters), each cluster's pixels give its ROI (their
+// bounding box, padded), the ROI crop of the RGB image is queried, and the cluster's truth is the
+// majority object of the clean render's mask under its pixels.
+//
+// Per (view, method) row: the ROIs, how many got the right answer (a known object: its id as top-1
+// and not flagged unknown; an unknown object: flagged unknown), and the view's verdict: it fails when
+// any ROI is wrong or when no object was segmented (Table II's "#Failures"; the paper's rule for an
+// empty view is not given, ours counts it as a failure). Learning (Table III): `learn` lists method
+// labels whose copy (label + "_learned") also adds in-hand renders of every unknown object (the
+// object alone, upright, at yaw steps) as documents after training, with the tree unchanged.
+//
+// Experiment keys (besides the common ones):
+//   dataset: {kind: product_textures, categories: [...], instances_per_category: N}   the database
+//   unknown_objects: {categories: [...], instances_per_category: N, seed: S}   not in the database;
+//                    ids "unknown_<category>_<nn>"
+//   database_views: a views block (spec_readers.h)      camera: {width, height}
+//   scenes: [{name, objects: [ids], cameras: n}, ...]    table: TabletopSceneParams keys (codec)
+//   segmentation: TabletopSegmentationParams keys        roi_padding_px: 8
+//   learn: {methods: [labels], views: {kind: yaw_ring, ...}}   (optional)
+//   methods: [{name, label, params}]                      image retrievers
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "datasets/scenes/tabletop.h"
+#include "experiments/families/image_retrieval/retrieval_family.h"
+#include "experiments/families/kit/row_schema.h"
+#include "experiments/runner/task_family.h"
+#include "methods/common/tabletop_segmentation.h"
+
+namespace perceptbench::experiments::p07 {
+
+struct KitchenScene {
+  std::string name;                  // "scene_1": the group of its rows
+  std::vector<std::string> objects;  // model ids: database products and unknown objects
+  int cameras = 1;                   // views of the scene (Table II: 52 / 11 / 24 / 12)
+};
+
+struct P07Params {
+  retrieval::RetrievalParams db;  // library, database views, camera size, methods (query keys unused)
+  textures::ProductLibrarySpec unknown_library;  // objects not in the database
+  bool has_unknown = false;
+  std::vector<KitchenScene> scenes;
+  TabletopSceneParams table;                // table size and camera placement (num_cameras per scene)
+  TabletopSegmentationParams segmentation;  // Mode A's plane + clusters (the paper delegates to its [8])
+  // Pixels added on every side of a cluster's box: the Kinect's depth edges fall ~1-3 px inside the
+  // object's silhouette, and SIFT needs a border (a choice, not from the paper).
+  int roi_padding_px = 8;
+  std::vector<std::string> learn_methods;  // labels that get a "_learned" copy (Table III)
+  ViewSamplingParams learn_views;          // the in-hand renders of each unknown object
+};
+
+Status ReadP07Params(const ExperimentSpec& spec, const Registries& registries, P07Params* p);
+
+/// The unknown objects' models, ids prefixed "unknown_" (none without unknown_objects).
+Result<std::vector<CadModel>> MakeUnknownModels(const P07Params& p);
+
+struct P07Rows {
+  P07Rows();
+  kit::RowSchema schema;
+  kit::LabelField method_name, scene, view, outcomes;
+  kit::ValueField rois, rois_correct, rois_top1, unknown_rois, unknown_flagged, known_flagged_unknown, segmented_objects,
+      view_failed;
+  kit::TimingField query;  // all ROIs of the view
+};
+const P07Rows& Rows();
+
+/// The methods' labels as rows carry them: every methods entry, then "<label>_learned" per learn entry.
+std::vector<std::string> RowMethodLabels(const P07Params& p);
+
+std::vector<std::string> P07MetricNames(const P07Params& p);
+Status AggregateP07Rows(const std::vector<reports::ResultRow>& rows, const P07Params& p,
+                        reports::ExperimentReport* report);
+
+}  // namespace perceptbench::experiments::p07
+
+namespace perceptbench::experiments {
+Result<std::unique_ptr<PlannedExperiment>> PlanP07Retrieval(const ExperimentSpec& spec, const FamilyContext& context);
+}

@@ -1,0 +1,43 @@
+# Paper p07 (ODUfinder) Table III and Sec. VII-C: the unknown object of scene 1 (the "green coffee
+# box") is flagged unknown (best fused score below 0.5), then learnt and scene 1 is run again. Rows
+# of `odufinder` give the unknown flag's precision and recall (Table III (a)); `odufinder_learned` is
+# the same method after its database learnt in-hand renders of the unknown object (the object alone,
+# upright, every 30 degrees of yaw, quantised with the unchanged tree: Sec. VI's in-hand loop, the
+# clean variant (b) of issue 22). The paper instead added the templates of the very views it then
+# re-tested (test-set contamination); that variant is not run here.
+id: p07_table3
+title: "p07 Table III: scene 1 before and after learning the unknown object (in-hand renders, tree unchanged)"
+task: p07_retrieval
+paper:
+  citation: "D. Pangercic, V. Haltakov, M. Beetz: Fast and Robust Object Detection in Household Environments Using Vocabulary Trees with SIFT Descriptors (IROS 2011 workshop; title and authors not in the collection's text)"
+  source: "Table III, Table II (scene 1), Sec. VII-C"
+  published:
+    - {quantity: "Table II scene 1 before learning: 52 views, 10 failures", value: 80.7, unit: "%", metric: "success_rate_pct/odufinder/scene_1"}
+    - {quantity: "Table III scene 1 after learning: 52 views, 2 failures", value: 96.0, unit: "%", metric: "success_rate_pct/odufinder_learned/scene_1", note: "50 / 52 = 96.15; the paper prints 96.0"}
+stand_in_note: >-
+  Scene 1 of p07_table2 (p07_table2's stand-in note describes the data), with its unknown object
+  learnt from 12 in-hand renders (yaw steps of 30 degrees at 10 degrees elevation and 0.6 m; the paper
+  gives no step) added as documents without rebuilding the tree. A ROI of the unknown object is right
+  before learning when flagged unknown, after learning when named. Default (criterion "<= 60 s on 2
+  cores", a protocol difference): 12 database products and 8 views; full: 51 products and 52 views.
+seed: 7
+dataset: {kind: product_textures, categories: [box, can, bottle], instances_per_category: 17}
+unknown_objects: {categories: [box], instances_per_category: 1, seed: 1001}
+database_views: {kind: yaw_ring, count: 4, elevation_deg: 10, radius_m: 0.6}
+camera: {width: 640, height: 480}
+scenes:
+  - {name: scene_1, objects: [box_00, can_00, bottle_00, unknown_box_00], cameras: 52}
+learn: {methods: [odufinder], views: {kind: yaw_ring, count: 12, elevation_deg: 10, radius_m: 0.6}}
+methods:
+  - name: p07_odufinder
+    label: odufinder
+quick:
+  dataset: {categories: [box, can], instances_per_category: 2}
+  camera: {width: 320, height: 240}
+  scenes:
+    - {name: scene_1, objects: [box_00, can_00, unknown_box_00], cameras: 1}
+  learn: {views: {count: 4}}
+default:
+  dataset: {instances_per_category: 4}
+  scenes:
+    - {name: scene_1, objects: [box_00, can_00, bottle_00, unknown_box_00], cameras: 8}
