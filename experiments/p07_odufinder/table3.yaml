@@ -12,8 +12,10 @@ paper:
   citation: "D. Pangercic, V. Haltakov, M. Beetz: Fast and Robust Object Detection in Household Environments Using Vocabulary Trees with SIFT Descriptors (IROS 2011 workshop; title and authors not in the collection's text)"
   source: "Table III, Table II (scene 1), Sec. VII-C"
   published:
-    - {quantity: "Table II scene 1 before learning: 52 views, 10 failures", value: 80.7, unit: "%", metric: "success_rate_pct/odufinder/scene_1"}
-    - {quantity: "Table III scene 1 after learning: 52 views, 2 failures", value: 96.0, unit: "%", metric: "success_rate_pct/odufinder_learned/scene_1", note: "50 / 52 = 96.15; the paper prints 96.0"}
+    - {quantity: "Table II scene 1 before learning: 52 views, 10 failures", value: 80.7, unit: "%", metric: "success_rate_pct/odufinder/scene_1",
+      why: {kind: open, text: "not established. Known at size default: as p07_table2, every ROI of a known product is flagged unknown, so every view fails before learning"}}
+    - {quantity: "Table III scene 1 after learning: 52 views, 2 failures", value: 96.0, unit: "%", metric: "success_rate_pct/odufinder_learned/scene_1", note: "50 / 52 = 96.15; the paper prints 96.0",
+      why: {kind: open, text: "not established. Known at size default: after learning the unknown box is still unknown (its 3 ROIs), and every known product too (p07_table2: most ROIs hold no cluster of >= 30 keypoints, the rest score below 0.5); learning cannot help while no ROI passes"}}
 stand_in_note: >-
   Scene 1 of p07_table2 (p07_table2's stand-in note describes the data), with its unknown object
   learnt from 12 in-hand renders (yaw steps of 30 degrees at 10 degrees elevation and 0.6 m; the paper
