@@ -41,10 +41,10 @@ TEST(RegisterBuiltinMethodsTest, MethodsReadmeNamesEveryRegisteredMethod) {
   check(registries.place_recognizers.Names());
   check(registries.searchers.Names());
   check(registries.search_planners.Names());
-  // 16 classifiers, 5 pose estimators, 5 surface reconstructors, 3 local features, 2 retrievers, 1 detector,
+  // 16 classifiers, 5 pose estimators, 5 surface reconstructors, 3 local features, 3 retrievers, 1 detector,
   // one odometry, three localizers (the MCL baseline, p10_mcl_planes, p10_vo_only), one each of place
   // recognition and active search, 7 search planners
-  EXPECT_EQ(count, 45u);
+  EXPECT_EQ(count, 46u);
 }
 
 }  // namespace
