@@ -52,7 +52,7 @@ LocalizationRun RunLocalization(Localizer& method, FrameSource& source, const Lo
 }
 
 SearchEpisode RunSearchEpisode(ActiveSearcher& searcher, SearchWorld& world, const SearchTask& task,
-                               size_t max_actions) {
+                               size_t max_actions, const StopToken& stop) {
   SearchEpisode episode;
   episode.begin = searcher.Begin(task);
   if (!episode.begin.ok()) return episode;
@@ -71,6 +71,9 @@ SearchEpisode RunSearchEpisode(ActiveSearcher& searcher, SearchWorld& world, con
       episode.budget_spent = true;
       break;
     }
+    episode.stopped = stop.Check("search episode: world action " + std::to_string(episode.views + 1) + " of at most " +
+                                 std::to_string(max_actions));
+    if (!episode.stopped.ok()) return episode;
     episode.observations.push_back(world.Act(decision.action));
     ++episode.views;
     episode.path_length_m += episode.observations.back().travelled_m;

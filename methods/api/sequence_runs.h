@@ -1,9 +1,10 @@
 // The trial loops of the sequence families, written once: Begin, Step over a FrameSource (or an
 // episode against a SearchWorld), End. A frame the source cannot produce is a failed step (its
 // status names the frame) and the loop goes on (DESIGN.md: one bad frame is a failed row). A stop
-// request (`stop`, the trial's WorkerContext::stop()) is checked before every frame: the loop ends
-// there, End is not called, and the run's `stopped` says so (the family fails its row with it, and the
-// runner does not keep a trial cut short that way).
+// request (`stop`, the trial's WorkerContext::stop()) is checked before every frame (an episode:
+// before every world action): the loop ends there, End is not called, the steps so far are kept, and
+// the run's `stopped` says so (the family fails its row with it, and the runner does not keep a trial
+// cut short that way).
 #pragma once
 
 #include <cstddef>
@@ -41,6 +42,7 @@ LocalizationRun RunLocalization(Localizer& method, FrameSource& source, const Lo
 /// (decisions[i] answers observations[i]).
 struct SearchEpisode {
   Status begin;
+  Status stopped;  // as OdometryRun::stopped: the last decision's action was not carried out, no End
   std::vector<SearchObservation> observations;
   std::vector<SearchDecision> decisions;
   SearchSummary summary;
@@ -51,7 +53,8 @@ struct SearchEpisode {
 };
 /// Runs searcher and world for at most `max_actions` world actions (the searcher's decision after the
 /// last one is still asked for, so it may claim "found"). A decision with a non-ok status ends the episode.
+/// `stop` is checked before every world action.
 SearchEpisode RunSearchEpisode(ActiveSearcher& searcher, SearchWorld& world, const SearchTask& task,
-                               size_t max_actions);
+                               size_t max_actions, const StopToken& stop = StopToken());
 
 }  // namespace perceptbench

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "methods/baselines/fixed_order_search/fixed_order_search.h"
 #include "methods/baselines/gicp_odometry/gicp_odometry.h"
 #include "tests/methods/conformance/sequence_conformance_data.h"
 
@@ -88,6 +89,55 @@ TEST(SequenceRunsTest, AStopRequestEndsTheLoopBeforeTheNextFrame) {
   EXPECT_TRUE(full.stopped.ok());
   EXPECT_EQ(full.steps.size(), source.size());
   EXPECT_EQ(full.result.trajectory.size(), source.size());
+}
+
+// The row of rooms whose world action `at` (1-based) raises the stop flag, as a Ctrl-C while the
+// robot carries it out.
+class StopAtActionWorld final : public SearchWorld {
+ public:
+  StopAtActionWorld(testing::RoomRowWorld inner, size_t at, std::atomic<bool>* flag)
+      : inner_(std::move(inner)), at_(at), flag_(flag) {}
+  SearchObservation Start() override { return inner_.Start(); }
+  SearchObservation Act(const SearchAction& action) override {
+    if (++acted_ == at_) flag_->store(true);
+    return inner_.Act(action);
+  }
+  size_t acted() const { return acted_; }
+
+ private:
+  testing::RoomRowWorld inner_;
+  size_t at_;
+  std::atomic<bool>* flag_;
+  size_t acted_ = 0;
+};
+
+// The mug in room 12 takes 21 views unstopped (fixed_order_search_test); a stop during view 5 ends
+// the episode before view 6 with the five observations and six decisions so far.
+TEST(SequenceRunsTest, AStopRequestEndsTheEpisodeBeforeTheNextWorldActionAndKeepsItsSteps) {
+  std::atomic<bool> flag{false};
+  StopAtActionWorld world(testing::RoomRowWorld(4, {{"mug", {10.5, 1.0, 0.75}}}), 5, &flag);
+  FixedOrderSearch searcher{FixedOrderSearchParams()};
+  const SearchEpisode e = RunSearchEpisode(searcher, world, testing::RoomRowWorld(4, {}).Task("mug"), 100,
+                                           StopToken(&flag));
+  EXPECT_TRUE(e.begin.ok());
+  EXPECT_EQ(e.stopped.code(), StatusCode::kUnavailable);
+  EXPECT_NE(e.stopped.message().find("world action 6 of at most 100"), std::string::npos) << e.stopped.message();
+  EXPECT_EQ(world.acted(), 5u);
+  EXPECT_EQ(e.views, 5u);
+  EXPECT_EQ(e.observations.size(), 6u);  // the start and five views
+  EXPECT_EQ(e.decisions.size(), 6u);     // the sixth decision's view was not carried out
+  EXPECT_EQ(e.decisions.back().action.kind, SearchAction::Kind::kView);
+  EXPECT_FALSE(e.claimed);
+  EXPECT_FALSE(e.budget_spent);
+
+  flag = false;
+  StopAtActionWorld unstopped(testing::RoomRowWorld(4, {{"mug", {10.5, 1.0, 0.75}}}), 1000, &flag);
+  FixedOrderSearch again{FixedOrderSearchParams()};
+  const SearchEpisode full = RunSearchEpisode(again, unstopped, testing::RoomRowWorld(4, {}).Task("mug"), 100,
+                                              StopToken(&flag));
+  EXPECT_TRUE(full.stopped.ok());
+  EXPECT_TRUE(full.claimed);
+  EXPECT_EQ(full.views, 21u);
 }
 
 TEST(SequenceRunsTest, ABeginErrorRunsNoStep) {
