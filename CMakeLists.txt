@@ -39,7 +39,7 @@ add_link_options(LINKER:--as-needed)
 # ---- dependencies (Debian 12 packages; scripts/setup.sh installs them) ----
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree features filters segmentation sample_consensus surface registration)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)  # calib3d: cv::findHomography (p09 perception)
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -4,6 +4,8 @@ target_sources(pb_experiments PRIVATE
   search_aggregate.cpp
   search_map.cpp
   search_params.cpp
+  search_perception.cpp
+  search_perception_report.cpp
   search_planning.cpp
 )
 target_link_libraries(pb_experiments PUBLIC pb_search_worlds)

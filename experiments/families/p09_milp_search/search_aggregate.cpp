@@ -46,6 +46,16 @@ SearchRows::SearchRows()
       time_limit(schema.Value("time_limit", "0/1", "a solve hit its cap (incumbent kept)")),
       infeasible(schema.Value("infeasible", "0/1", "no plan reaches r_min objects")),
       exact_r_min(schema.Value("exact_r_min", "0/1", "route observes exactly r_min distinct objects")),
+      found_mean(schema.Value("found_mean", "objects", "perception: objects found per drawn execution of the route (mean)")),
+      found_sd(schema.Value("found_sd", "objects", "perception: sample sd of the objects found over the executions")),
+      found_expected(schema.Value("found_expected", "objects", "perception: sum of p(success) over the route")),
+      stochastic_gap(schema.Value("stochastic_gap", "objects", "perception: planned objects - found_mean")),
+      all_found(schema.Value("all_found", "fraction", "perception: executions that find every planned object")),
+      p_route_mean(schema.Value("p_route_mean", "fraction", "perception: mean p(success) over the route's viewpoints")),
+      executions(schema.Value("executions", "executions", "perception: drawn executions of the route")),
+      p_world_mean(schema.Value("p_world_mean", "fraction", "perception: mean p(success) over the world's viewpoints")),
+      candidate_rate(schema.Value("candidate_rate", "fraction", "perception: views with a candidate blob")),
+      false_id_rate(schema.Value("false_id_rate", "fraction", "perception: views identified off the target")),
       plan(schema.Timing("plan", "wall time of Plan() (DMDP + model build + solve + optional LP relaxation)")),
       solve(schema.Timing("solve", "the planner's solve stage: MILP / LP solves (summed over Alg. 1's calls), or the DP")),
       dp(schema.Timing("dp", "wall time of the family's DP reference (DMDP + DP)")),
@@ -350,6 +360,32 @@ void AddIterative(const kit::RowIndex& index, const SearchFamilyParams& p, kit::
 
 }  // namespace
 
+std::vector<std::string> SearchMetricNames(const SearchFamilyParams& p) {
+  std::vector<std::string> names;
+  for (const auto& method : MethodLabels(p.methods)) {
+    names.push_back("failed_rows/" + method);
+    names.push_back("time_limit_rows/" + method);
+    switch (p.mode) {
+      case SearchMode::kSolveTime:
+        for (int n : p.objects) {
+          if (n >= 3) names.push_back("peak_r_min/" + method + "/n=" + std::to_string(n));
+        }
+        break;
+      case SearchMode::kPolicies: break;
+      case SearchMode::kFormulations:
+        names.push_back("solve_ms_median/" + method);
+        names.push_back("stochastic_fraction/" + method);
+        break;
+      case SearchMode::kIterative: names.push_back("objects_mean/" + method); break;
+      case SearchMode::kPerception: break;
+    }
+  }
+  if (p.mode == SearchMode::kPerception) {
+    for (auto& name : PerceptionMetricNames(p)) names.push_back(std::move(name));
+  }
+  return names;
+}
+
 Status AggregateSearchRows(const std::vector<ResultRow>& rows, const SearchFamilyParams& p,
                            const std::vector<std::string>& groups, reports::ExperimentReport* report) {
   const kit::RowIndex index(rows, &Rows().group);
@@ -366,6 +402,7 @@ Status AggregateSearchRows(const std::vector<ResultRow>& rows, const SearchFamil
     case SearchMode::kPolicies: AddPolicies(rows, index, p, report); break;
     case SearchMode::kFormulations: AddFormulations(index, p, &sink, report); break;
     case SearchMode::kIterative: AddIterative(index, p, &sink, report); break;
+    case SearchMode::kPerception: AddPerception(index, p, &sink, report); break;
   }
   (void)groups;
   return Status::Ok();

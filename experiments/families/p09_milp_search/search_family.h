@@ -4,20 +4,26 @@
 #include <string>
 #include <vector>
 
+#include "datasets/search_worlds/search_building.h"
 #include "datasets/search_worlds/search_world.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/method_specs.h"
+#include "experiments/families/p09_milp_search/search_perception.h"
 #include "experiments/spec/experiment_spec.h"
 #include "methods/api/search_planner.h"
 
 namespace perceptbench {
 struct Registries;
 }
+namespace perceptbench::experiments::kit {
+class MetricSink;
+class RowIndex;
+}  // namespace perceptbench::experiments::kit
 
 namespace perceptbench::experiments::p09 {
 
-/// What the experiment file measures (one file per mode, issue 23 experiments 1-4).
-enum class SearchMode { kSolveTime, kPolicies, kFormulations, kIterative };
+/// What the experiment file measures (one file per mode, issue 23 experiments 1-5).
+enum class SearchMode { kSolveTime, kPolicies, kFormulations, kIterative, kPerception };
 
 struct SearchFamilyParams {
   SearchMode mode = SearchMode::kSolveTime;
@@ -29,6 +35,8 @@ struct SearchFamilyParams {
   std::vector<double> t_max_fractions;     // iterative: t_max as fractions of T*(n), the all-object tour
   bool save_lp = false;  // each MILP / LP planner's model as a CPLEX-LP artifact of the trial
   bool maps = false;     // each row's route drawn on the world map (PNG artifact; p09 Fig. 3)
+  PerceptionParams perception;               // mode perception: camera, jitter, detector
+  search_worlds::SearchBuildingParams building;  // mode perception: the rendered room and products
   std::vector<MethodSpec> methods;
 };
 
@@ -41,7 +49,8 @@ struct SearchRows {
   kit::LabelField method_name, config, group, world_seed, solve_status, route, map, lp_file;
   kit::ValueField n, m, r_min, t_max_fraction, t_max_s, objects, mission_time_s, dp_time_s, dp_objects,
       optimum_error_s, matches_dp, nodes, gap, root_gap, variables, binaries, model_rows, solver_calls,
-      stochastic_states, time_limit, infeasible, exact_r_min;
+      stochastic_states, time_limit, infeasible, exact_r_min, found_mean, found_sd, found_expected, stochastic_gap,
+      all_found, p_route_mean, executions, p_world_mean, candidate_rate, false_id_rate;
   kit::TimingField plan, solve, dp;
   kit::KeyedField<kit::TimingField> stage;
 };
@@ -56,6 +65,18 @@ bool RecordSolverOutcome(const SearchSolverStats& stats, reports::ResultRow* row
 /// The report per mode: tables, charts, maps and claims.
 Status AggregateSearchRows(const std::vector<reports::ResultRow>& rows, const SearchFamilyParams& p,
                            const std::vector<std::string>& groups, reports::ExperimentReport* report);
+
+/// Every metric name AggregateSearchRows can report for `p` (PlannedExperiment::MetricNames).
+std::vector<std::string> SearchMetricNames(const SearchFamilyParams& p);
+
+/// Mode perception: `route` executed perception.executions times with draws from Rng(draw_seed)
+/// (ExecuteRoute), and the world's camera odds, on `row`.
+void RecordExecution(const std::vector<int>& route, const WorldPerception& perception, int executions,
+                     uint64_t draw_seed, reports::ResultRow* row);
+/// Mode perception's report (search_perception_report.cpp) and its metric names.
+void AddPerception(const kit::RowIndex& index, const SearchFamilyParams& p, kit::MetricSink* sink,
+                   reports::ExperimentReport* report);
+std::vector<std::string> PerceptionMetricNames(const SearchFamilyParams& p);
 
 /// The route of `plan_route` on `world` as a PNG (objects coloured, circles per viewpoint, the start
 /// as a black square, the route as straight segments between the visited locations).

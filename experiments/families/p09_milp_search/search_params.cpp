@@ -28,14 +28,15 @@ Status ReadMode(const ConfigNode& root, SearchFamilyParams* p) {
   const std::vector<std::pair<std::string, SearchMode>> modes = {{"solve_time", SearchMode::kSolveTime},
                                                                  {"policies", SearchMode::kPolicies},
                                                                  {"formulations", SearchMode::kFormulations},
-                                                                 {"iterative", SearchMode::kIterative}};
+                                                                 {"iterative", SearchMode::kIterative},
+                                                                 {"perception", SearchMode::kPerception}};
   for (const auto& [name, value] : modes) {
     if (mode == name) {
       p->mode = value;
       return Status::Ok();
     }
   }
-  return root.Child("mode").value().Error("expected solve_time, policies, formulations or iterative, got '" +
+  return root.Child("mode").value().Error("expected solve_time, policies, formulations, iterative or perception, got '" +
                                           mode + "'");
 }
 
@@ -76,6 +77,53 @@ Status ReadSizes(const ConfigNode& root, SearchFamilyParams* p) {
   return root.Read("maps", &p->maps);
 }
 
+// Mode perception's keys: `perception: {views_per_viewpoint, width, ...}` (PerceptionParams) and
+// `building: {categories, stand_height_m, stand_side_m, wall_height_m}` (SearchBuildingParams).
+Status ReadPerception(const ConfigNode& root, SearchFamilyParams* p) {
+  PerceptionParams& c = p->perception;
+  if (auto n = root.OptionalChild("perception")) {
+    for (auto [key, field] : std::vector<std::pair<const char*, int*>>{
+             {"views_per_viewpoint", &c.views_per_viewpoint}, {"width", &c.width}, {"height", &c.height},
+             {"reference_views", &c.reference_views}, {"hue_bins", &c.hue_bins},
+             {"saturation_bins", &c.saturation_bins}, {"min_saturation", &c.min_saturation},
+             {"min_value", &c.min_value}, {"backprojection_threshold", &c.backprojection_threshold},
+             {"min_blob_px", &c.min_blob_px}, {"max_candidates", &c.max_candidates},
+             {"min_inliers", &c.min_inliers}, {"executions", &c.executions}}) {
+      PB_RETURN_IF_ERROR(n->Read(key, field));
+    }
+    for (auto [key, field] : std::vector<std::pair<const char*, double*>>{
+             {"camera_height_m", &c.camera_height_m}, {"jitter_position_m", &c.jitter_position_m},
+             {"jitter_yaw_deg", &c.jitter_yaw_deg}, {"jitter_pitch_deg", &c.jitter_pitch_deg},
+             {"reference_distance_m", &c.reference_distance_m}, {"crop_margin", &c.crop_margin},
+             {"ratio", &c.ratio}, {"ransac_px", &c.ransac_px}}) {
+      PB_RETURN_IF_ERROR(n->Read(key, field));
+    }
+    if (Status valid = c.Validate(); !valid.ok()) return n->Error(valid.message());
+  }
+  search_worlds::SearchBuildingParams& b = p->building;
+  if (auto n = root.OptionalChild("building")) {
+    PB_RETURN_IF_ERROR(n->Read("categories", &b.categories));
+    for (auto [key, field] : std::vector<std::pair<const char*, double*>>{{"stand_height_m", &b.stand_height_m},
+                                                                         {"stand_side_m", &b.stand_side_m},
+                                                                         {"wall_height_m", &b.wall_height_m}}) {
+      PB_RETURN_IF_ERROR(n->Read(key, field));
+    }
+    if (Status valid = b.Validate(); !valid.ok()) return n->Error(valid.message());
+    for (const auto& category : b.categories) {
+      const auto known = textures::TexturableCategories();
+      if (std::find(known.begin(), known.end(), category) == known.end()) {
+        return n->Child("categories").value().Error("'" + category + "' is not a textured product (box, can, bottle)");
+      }
+    }
+  }
+  if (p->mode != SearchMode::kPerception) {
+    for (const char* key : {"perception", "building"}) {
+      if (root.OptionalChild(key)) return root.Child(key).value().Error("only mode perception reads this key");
+    }
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status ReadSearchParams(const ExperimentSpec& spec, const Registries& registries, SearchFamilyParams* p) {
@@ -83,6 +131,7 @@ Status ReadSearchParams(const ExperimentSpec& spec, const Registries& registries
   PB_RETURN_IF_ERROR(ReadMode(root, p));
   PB_RETURN_IF_ERROR(ReadWorld(root, p));
   PB_RETURN_IF_ERROR(ReadSizes(root, p));
+  PB_RETURN_IF_ERROR(ReadPerception(root, p));
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
   PB_ASSIGN_OR_RETURN(p->methods, ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {
                         return CheckCreatable(registries.search_planners, *m, item);

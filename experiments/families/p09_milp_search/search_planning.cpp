@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -69,6 +70,7 @@ class P09MilpSearch final : public PlannedExperiment {
 
   const std::vector<std::string>& TrialIds() const override { return ids_; }
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override { return p09::SearchMetricNames(p_); }
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
     return p09::AggregateSearchRows(rows, p_, groups_, report);
   }
@@ -110,7 +112,15 @@ class P09MilpSearch final : public PlannedExperiment {
     ref.ms = MsSince(t0);
     problem.r_min = t.r_min > 0 ? t.r_min : 1;
     if (t.t_max_fraction > 0) problem.t_max_s = t.t_max_fraction * ref.table.best_time_s[problem.num_objects];
-    for (size_t m = 0; m < p_.methods.size(); ++m) rows.Add(RunMethod(m, t, **world, problem, ref, rows, context));
+    std::shared_ptr<const p09::WorldPerception> perception;
+    if (p_.mode == SearchMode::kPerception) {
+      auto seen = perception_.Get(**world, p_.building, p_.perception, spec_.seed, t.world_id, context);
+      if (!seen.ok()) return rows.FailAll(MethodLabels(p_.methods), seen.status());
+      perception = *seen;
+    }
+    for (size_t m = 0; m < p_.methods.size(); ++m) {
+      rows.Add(RunMethod(m, t, **world, problem, ref, rows, context, perception.get()));
+    }
     return rows.Take();
   }
 
@@ -127,7 +137,8 @@ class P09MilpSearch final : public PlannedExperiment {
       for (int m : p_.viewpoints) {
         const std::string config = "n=" + std::to_string(n) + "/m=" + std::to_string(m);
         std::vector<Trial> per_world_values;
-        if (p_.mode == SearchMode::kIterative) {
+        // Mode perception plans like iterative when it lists t_max fractions, else like solve_time.
+        if (p_.mode == SearchMode::kIterative || (p_.mode == SearchMode::kPerception && !p_.t_max_fractions.empty())) {
           for (double f : p_.t_max_fractions) per_world_values.push_back({n, m, 0, 0, f, config, "", ""});
         } else {
           std::vector<int> rs = p_.r_min;
@@ -200,7 +211,8 @@ class P09MilpSearch final : public PlannedExperiment {
   }
 
   ResultRow RunMethod(size_t m, const Trial& t, const search_worlds::SearchWorld& world, const SearchProblem& problem,
-                      const Reference& ref, const kit::TrialRows& rows, WorkerContext& context) const {
+                      const Reference& ref, const kit::TrialRows& rows, WorkerContext& context,
+                      const p09::WorldPerception* perception) const {
     const auto& f = Rows();
     ResultRow row = rows.Start(p_.methods[m].label);
     f.method_name.Set(&row, p_.methods[m].name);
@@ -227,6 +239,10 @@ class P09MilpSearch final : public PlannedExperiment {
       return row;
     }
     RecordPlan(plan, t, problem, ref, &row);
+    if (perception && f.objects.Get(row)) {
+      p09::RecordExecution(plan.route, *perception, p_.perception.executions,
+                           StreamSeed(spec_.seed, row.trial_id, "execution"), &row);
+    }
     if (p_.maps) {
       auto path = context.WriteArtifact("map_" + kit::IdSlug(row.method) + ".png", p09::DrawSearchMap(world, plan.route));
       f.map.Set(&row, path.ok() ? *path : "");
@@ -268,6 +284,7 @@ class P09MilpSearch final : public PlannedExperiment {
   std::vector<std::string> groups_;
   mutable std::mutex worlds_mutex_;
   mutable std::map<std::string, std::shared_ptr<const search_worlds::SearchWorld>> worlds_;
+  p09::PerceptionCache perception_;  // mode perception: each world's camera odds, made once
 };
 
 }  // namespace

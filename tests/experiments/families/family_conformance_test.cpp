@@ -21,6 +21,7 @@
 #include "experiments/runner/trial_store.h"
 #include "reports/csv_writer.h"
 #include "reports/report_writer.h"
+#include "tests/experiments/families/listed_metrics_check.h"
 
 namespace perceptbench::experiments {
 namespace {
@@ -280,16 +281,7 @@ TEST_P(FamilyConformanceTest, ListedMetricNamesCoverEveryReportedMetric) {
   ASSERT_TRUE(plan.ok()) << plan.status().message();
   const std::optional<std::vector<std::string>> listed = (*plan)->MetricNames();
   if (!listed) GTEST_SKIP() << GetParam() << " does not list its metrics before the run";
-  const std::set<std::string> names(listed->begin(), listed->end());
-  std::vector<reports::ResultRow> rows;
-  WorkerContext context(0);
-  for (size_t i = 0; i < (*plan)->TrialIds().size(); ++i) {
-    for (auto& row : (*plan)->RunTrial(i, context)) rows.push_back(std::move(row));
-  }
-  reports::ExperimentReport report;
-  ASSERT_TRUE((*plan)->Aggregate(rows, &report).ok());
-  ASSERT_FALSE(report.metrics.empty());
-  for (const auto& m : report.metrics) EXPECT_TRUE(names.count(m.name)) << m.name << " is reported but not listed";
+  test_util::ExpectListedMetricsCoverTheReport(**plan, *listed);
 
   // A tolerance naming a metric the family does not report fails before any work.
   const std::string bad = WriteSpec("tolerances:\n  no_such_metric: 0.1\n");

@@ -1,3 +1,4 @@
 target_sources(experiments_test PRIVATE
+  search_perception_test.cpp
   search_planning_test.cpp
 )

@@ -14,6 +14,7 @@
 #include "methods/p09_milp_search/iterative.h"
 #include "reports/csv_writer.h"
 #include "reports/report_writer.h"
+#include "tests/experiments/families/listed_metrics_check.h"
 
 namespace perceptbench::experiments {
 namespace {
@@ -117,6 +118,36 @@ TEST_F(P09SearchPlanningTest, RowsDoNotDependOnThreads) {
   ASSERT_TRUE(one.ok() && two.ok());
   EXPECT_EQ(reports::FormatResultsCsv(one->rows, /*include_timings=*/false).value(),
             reports::FormatResultsCsv(two->rows, /*include_timings=*/false).value());
+}
+
+// The family conformance suite checks the listed metric names on a solve_time spec; these are the
+// other modes' (a metric reported but not listed would escape the tolerance check before the run).
+TEST_F(P09SearchPlanningTest, ListedMetricNamesCoverEveryModesReport) {
+  const std::string formulations = R"(id: tiny_search
+title: tiny
+task: p09_milp_search
+paper: {citation: none}
+seed: 9
+mode: formulations
+objects: [3]
+viewpoints: [1]
+worlds_per_config: 1
+methods:
+  - {name: p09_milp7_cbc, params: {time_limit_s: 30}}
+  - {name: p09_milp13_cbc, params: {time_limit_s: 30}}
+  - {name: p09_lp}
+)";
+  std::string policies = kP09SolveTimeSpec;
+  policies.replace(policies.find("solve_time"), std::string("solve_time").size(), "policies");
+  for (const std::string& text : {std::string(kP09IterativeSpec), formulations, policies}) {
+    auto spec = LoadExperimentSpec(WriteSpec(text), RunSize::kFull);
+    ASSERT_TRUE(spec.ok()) << spec.status().message();
+    auto plan = families_.Plan(*spec);
+    ASSERT_TRUE(plan.ok()) << plan.status().message();
+    const auto listed = (*plan)->MetricNames();
+    ASSERT_TRUE(listed.has_value());
+    test_util::ExpectListedMetricsCoverTheReport(**plan, *listed);
+  }
 }
 
 TEST(P09SolverOutcome, TimeLimitWithoutIncumbentLeavesThePlanColumnsEmptyAndSaysSo) {
