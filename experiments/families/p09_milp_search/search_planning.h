@@ -6,13 +6,16 @@
 // Trials: for each n in `objects`, m in `viewpoints`, world k < worlds_per_config (seed
 // StreamSeed(seed, "n=<n>/m=<m>/world=<k>", "search_world")) and each R_min (modes solve_time,
 // policies, formulations; `r_min`, default 1..n) or each t_max fraction of the all-object tour T*(n)
-// (mode iterative): one row per method.
+// (mode iterative; mode perception with t_max_fractions): one row per method. Mode perception also
+// renders every world and executes each plan with the camera's odds (search_perception.h).
 //
 // Experiment keys (besides the common ones):
-//   mode: solve_time | policies | formulations | iterative
+//   mode: solve_time | policies | formulations | iterative | perception
 //   world: {rooms_x, rooms_y, num_obstacles, min_object_spacing_m, speed_m_s, recognition_s, ...}
 //   objects: [6, 7]   viewpoints: [1, 2, 3]   worlds_per_config: 10   r_min: [..]   t_max_fractions: [..]
 //   save_lp: false (CPLEX-LP model artifacts)   maps: false (route maps, p09 Fig. 3)
+//   perception: {views_per_viewpoint, width, height, jitter_*, ..., executions} (PerceptionParams)
+//   building: {categories, stand_height_m, stand_side_m, wall_height_m} (SearchBuildingParams)
 //   methods: [{name, label, params}]   search planners; the solve cap is each method's time_limit_s
 #pragma once
 
