@@ -150,6 +150,24 @@ methods:
   }
 }
 
+// Mode perception's keys are bad input before any work: a value out of range names its key and
+// position, and the keys in another mode are an error.
+TEST_F(P09SearchPlanningTest, PerceptionKeysAreCheckedBeforeAnyWork) {
+  std::string perception = kP09IterativeSpec;
+  perception.replace(perception.find("mode: iterative"), std::string("mode: iterative").size(),
+                     "mode: perception\nperception: {ratio: 1.5}");
+  auto bad = families_.Plan(LoadExperimentSpec(WriteSpec(perception), RunSize::kFull).value());
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("spec.yaml:7:"), std::string::npos) << bad.status().message();
+  EXPECT_NE(bad.status().message().find("ratio: in (0, 1]"), std::string::npos) << bad.status().message();
+  std::string elsewhere = kP09IterativeSpec;
+  elsewhere += "building: {categories: [box]}\n";
+  auto misplaced = families_.Plan(LoadExperimentSpec(WriteSpec(elsewhere), RunSize::kFull).value());
+  ASSERT_FALSE(misplaced.ok());
+  EXPECT_NE(misplaced.status().message().find("only mode perception reads this key"), std::string::npos)
+      << misplaced.status().message();
+}
+
 TEST(P09SolverOutcome, TimeLimitWithoutIncumbentLeavesThePlanColumnsEmptyAndSaysSo) {
   const auto& f = p09::Rows();
   SearchSolverStats s;
