@@ -165,13 +165,31 @@ void AddOptimumClaim(const kit::RowIndex& index, const SearchFamilyParams& p, re
   report->claims.push_back(std::move(c));
 }
 
+// The deterministic case needs no MILP: the DP over the same DMDP gives every T*(R_min) at once; the
+// MILP's solve time as a multiple of the DP's (DMDP + DP, the family's reference; both medians over
+// each planner's ok rows; the DP planner itself left out).
+void AddDpNote(const kit::RowIndex& index, const SearchFamilyParams& p, reports::ExperimentReport* report) {
+  const auto& f = Rows();
+  reports::Table notes{"notes", "The deterministic case needs no MILP", {"note"}, {}};
+  for (const auto& spec : p.methods) {
+    const std::string& method = spec.label;
+    const kit::RowRefs rs = index.AllOk(method);
+    if (rs.empty() || spec.name == "p09_dp") continue;
+    const double solve = Median(kit::Collect(rs, f.solve)), dp = Median(kit::Collect(rs, f.dp));
+    notes.rows.push_back({method + ": median solve " + Num(solve) + " ms = " + Num(solve / std::max(dp, 1e-6)) +
+                          " x the DP's " + Num(dp) + " ms (the DP over the same DMDP, in topological order, gives "
+                          "T*(R_min) for every R_min in one pass; every MILP optimum is checked against it)"});
+  }
+  report->tables.push_back(std::move(notes));
+}
+
 // p09 Fig. 2: median plan time over R_min, one curve per (n, m) and method; the peak per (method, n).
 void AddSolveTime(const kit::RowIndex& index, const SearchFamilyParams& p, kit::MetricSink* sink,
                   reports::ExperimentReport* report) {
   const auto& f = Rows();
   reports::Table table{"solve_time", "Solve time per method, n, m, R_min (median over worlds; ok rows)",
-                       {"method", "n", "m", "r_min", "worlds", "median_solve_ms", "max_solve_ms", "time_limit", "nodes_median",
-                        "root_gap_mean", "matches_dp"}, {}};
+                       {"method", "n", "m", "r_min", "worlds", "median_solve_ms", "max_solve_ms", "x_dp", "time_limit",
+                        "nodes_median", "root_gap_mean", "matches_dp"}, {}};
   for (const auto& method : MethodLabels(p.methods)) {
     for (int n : p.objects) {
       reports::LineChartFigure chart{"solve_time_" + kit::IdSlug(method) + "_n" + std::to_string(n),
@@ -192,7 +210,7 @@ void AddSolveTime(const kit::RowIndex& index, const SearchFamilyParams& p, kit::
           const auto gap = kit::Summarize(rs, f.root_gap);
           table.rows.push_back({method, std::to_string(n), std::to_string(m), std::to_string(r), std::to_string(rs.size()),
                                 Num(Median(ms)), Num(*std::max_element(ms.begin(), ms.end())),
-                                Num(Sum(rs, f.time_limit)), Num(Median(nodes)), gap ? Num(gap->mean) : "-",
+                                Num(Median(ms) / std::max(Median(kit::Collect(rs, f.dp)), 1e-6)), Num(Sum(rs, f.time_limit)), Num(Median(nodes)), gap ? Num(gap->mean) : "-",
                                 Num(Sum(rs, f.matches_dp))});
           series.x.push_back(r);
           series.y.push_back(Median(ms));
@@ -204,6 +222,7 @@ void AddSolveTime(const kit::RowIndex& index, const SearchFamilyParams& p, kit::
     }
   }
   report->tables.push_back(std::move(table));
+  AddDpNote(index, p, report);
 }
 
 // p09 Fig. 3: one map per (R_min, method); each route identifies exactly R_min objects and returns.

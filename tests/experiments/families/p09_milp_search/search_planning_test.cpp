@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "datasets/core/atomic_file.h"
@@ -92,6 +93,13 @@ TEST_F(P09SearchPlanningTest, Milp7RowsAreTheDpOptimumWithExactlyRMinObjects) {
     EXPECT_NEAR(row.values.at("mission_time_s"), dp, 1e-6 * dp) << row.trial_id << " " << row.method;
     EXPECT_FALSE(row.labels.at("route").empty()) << row.trial_id << " " << row.method;
   }
+  // The report gives the MILP's time as a multiple of the DP's, for the MILP planner only.
+  const auto notes = std::find_if(report->tables.begin(), report->tables.end(),
+                                  [](const reports::Table& t) { return t.id == "notes"; });
+  ASSERT_NE(notes, report->tables.end());
+  ASSERT_EQ(notes->rows.size(), 1u);
+  EXPECT_EQ(notes->rows[0][0].rfind("p09_milp7_glpk: median solve ", 0), 0u) << notes->rows[0][0];
+  EXPECT_NE(notes->rows[0][0].find(" x the DP's "), std::string::npos) << notes->rows[0][0];
 }
 
 TEST_F(P09SearchPlanningTest, MissionPlannersStayWithinTmaxAndTheDpObjectCount) {
