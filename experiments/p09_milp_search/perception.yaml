@@ -37,7 +37,8 @@ quick:
   worlds_per_config: 1
   t_max_fractions: [0.7, 1.0]
   perception: {views_per_viewpoint: 4, width: 320, height: 240}
-# Size `default` (criterion: README, "Three sizes"): K = 10 worlds (issue 23) took ~85 s on 2 cores
-# (2 worlds: 17 s); halved to 5 worlds, every planner and t_max kept: 5 x 12 viewpoints x 20 renders.
+# Size `default` (criterion: README, "Three sizes"): K = 10 worlds (issue 23) take 63 s on 2 cores
+# (84 s CPU), over 60 s; halved to 5 worlds (31 s), every planner and t_max kept: 5 x 12 viewpoints x
+# 20 renders, 15 plans per planner.
 default:
   worlds_per_config: 5
