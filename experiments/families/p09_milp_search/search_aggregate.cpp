@@ -46,6 +46,16 @@ SearchRows::SearchRows()
       time_limit(schema.Value("time_limit", "0/1", "a solve hit its cap (incumbent kept)")),
       infeasible(schema.Value("infeasible", "0/1", "no plan reaches r_min objects")),
       exact_r_min(schema.Value("exact_r_min", "0/1", "route observes exactly r_min distinct objects")),
+      found_mean(schema.Value("found_mean", "objects", "perception: objects found per drawn execution of the route (mean)")),
+      found_sd(schema.Value("found_sd", "objects", "perception: sample sd of the objects found over the executions")),
+      found_expected(schema.Value("found_expected", "objects", "perception: sum of p(success) over the route")),
+      stochastic_gap(schema.Value("stochastic_gap", "objects", "perception: planned objects - found_mean")),
+      all_found(schema.Value("all_found", "fraction", "perception: executions that find every planned object")),
+      p_route_mean(schema.Value("p_route_mean", "fraction", "perception: mean p(success) over the route's viewpoints")),
+      executions(schema.Value("executions", "executions", "perception: drawn executions of the route")),
+      p_world_mean(schema.Value("p_world_mean", "fraction", "perception: mean p(success) over the world's viewpoints")),
+      candidate_rate(schema.Value("candidate_rate", "fraction", "perception: views with a candidate blob")),
+      false_id_rate(schema.Value("false_id_rate", "fraction", "perception: views identified off the target")),
       plan(schema.Timing("plan", "wall time of Plan() (DMDP + model build + solve + optional LP relaxation)")),
       solve(schema.Timing("solve", "the planner's solve stage: MILP / LP solves (summed over Alg. 1's calls), or the DP")),
       dp(schema.Timing("dp", "wall time of the family's DP reference (DMDP + DP)")),
@@ -155,13 +165,31 @@ void AddOptimumClaim(const kit::RowIndex& index, const SearchFamilyParams& p, re
   report->claims.push_back(std::move(c));
 }
 
+// The deterministic case needs no MILP: the DP over the same DMDP gives every T*(R_min) at once; the
+// MILP's solve time as a multiple of the DP's (DMDP + DP, the family's reference; both medians over
+// each planner's ok rows; the DP planner itself left out).
+void AddDpNote(const kit::RowIndex& index, const SearchFamilyParams& p, reports::ExperimentReport* report) {
+  const auto& f = Rows();
+  reports::Table notes{"notes", "The deterministic case needs no MILP", {"note"}, {}};
+  for (const auto& spec : p.methods) {
+    const std::string& method = spec.label;
+    const kit::RowRefs rs = index.AllOk(method);
+    if (rs.empty() || spec.name == "p09_dp") continue;
+    const double solve = Median(kit::Collect(rs, f.solve)), dp = Median(kit::Collect(rs, f.dp));
+    notes.rows.push_back({method + ": median solve " + Num(solve) + " ms = " + Num(solve / std::max(dp, 1e-6)) +
+                          " x the DP's " + Num(dp) + " ms (the DP over the same DMDP, in topological order, gives "
+                          "T*(R_min) for every R_min in one pass; every MILP optimum is checked against it)"});
+  }
+  report->tables.push_back(std::move(notes));
+}
+
 // p09 Fig. 2: median plan time over R_min, one curve per (n, m) and method; the peak per (method, n).
 void AddSolveTime(const kit::RowIndex& index, const SearchFamilyParams& p, kit::MetricSink* sink,
                   reports::ExperimentReport* report) {
   const auto& f = Rows();
   reports::Table table{"solve_time", "Solve time per method, n, m, R_min (median over worlds; ok rows)",
-                       {"method", "n", "m", "r_min", "worlds", "median_solve_ms", "max_solve_ms", "time_limit", "nodes_median",
-                        "root_gap_mean", "matches_dp"}, {}};
+                       {"method", "n", "m", "r_min", "worlds", "median_solve_ms", "max_solve_ms", "x_dp", "time_limit",
+                        "nodes_median", "root_gap_mean", "matches_dp"}, {}};
   for (const auto& method : MethodLabels(p.methods)) {
     for (int n : p.objects) {
       reports::LineChartFigure chart{"solve_time_" + kit::IdSlug(method) + "_n" + std::to_string(n),
@@ -182,7 +210,7 @@ void AddSolveTime(const kit::RowIndex& index, const SearchFamilyParams& p, kit::
           const auto gap = kit::Summarize(rs, f.root_gap);
           table.rows.push_back({method, std::to_string(n), std::to_string(m), std::to_string(r), std::to_string(rs.size()),
                                 Num(Median(ms)), Num(*std::max_element(ms.begin(), ms.end())),
-                                Num(Sum(rs, f.time_limit)), Num(Median(nodes)), gap ? Num(gap->mean) : "-",
+                                Num(Median(ms) / std::max(Median(kit::Collect(rs, f.dp)), 1e-6)), Num(Sum(rs, f.time_limit)), Num(Median(nodes)), gap ? Num(gap->mean) : "-",
                                 Num(Sum(rs, f.matches_dp))});
           series.x.push_back(r);
           series.y.push_back(Median(ms));
@@ -194,6 +222,7 @@ void AddSolveTime(const kit::RowIndex& index, const SearchFamilyParams& p, kit::
     }
   }
   report->tables.push_back(std::move(table));
+  AddDpNote(index, p, report);
 }
 
 // p09 Fig. 3: one map per (R_min, method); each route identifies exactly R_min objects and returns.
@@ -350,6 +379,32 @@ void AddIterative(const kit::RowIndex& index, const SearchFamilyParams& p, kit::
 
 }  // namespace
 
+std::vector<std::string> SearchMetricNames(const SearchFamilyParams& p) {
+  std::vector<std::string> names;
+  for (const auto& method : MethodLabels(p.methods)) {
+    names.push_back("failed_rows/" + method);
+    names.push_back("time_limit_rows/" + method);
+    switch (p.mode) {
+      case SearchMode::kSolveTime:
+        for (int n : p.objects) {
+          if (n >= 3) names.push_back("peak_r_min/" + method + "/n=" + std::to_string(n));
+        }
+        break;
+      case SearchMode::kPolicies: break;
+      case SearchMode::kFormulations:
+        names.push_back("solve_ms_median/" + method);
+        names.push_back("stochastic_fraction/" + method);
+        break;
+      case SearchMode::kIterative: names.push_back("objects_mean/" + method); break;
+      case SearchMode::kPerception: break;
+    }
+  }
+  if (p.mode == SearchMode::kPerception) {
+    for (auto& name : PerceptionMetricNames(p)) names.push_back(std::move(name));
+  }
+  return names;
+}
+
 Status AggregateSearchRows(const std::vector<ResultRow>& rows, const SearchFamilyParams& p,
                            const std::vector<std::string>& groups, reports::ExperimentReport* report) {
   const kit::RowIndex index(rows, &Rows().group);
@@ -366,6 +421,7 @@ Status AggregateSearchRows(const std::vector<ResultRow>& rows, const SearchFamil
     case SearchMode::kPolicies: AddPolicies(rows, index, p, report); break;
     case SearchMode::kFormulations: AddFormulations(index, p, &sink, report); break;
     case SearchMode::kIterative: AddIterative(index, p, &sink, report); break;
+    case SearchMode::kPerception: AddPerception(index, p, &sink, report); break;
   }
   (void)groups;
   return Status::Ok();

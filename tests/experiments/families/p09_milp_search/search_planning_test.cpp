@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "datasets/core/atomic_file.h"
@@ -14,6 +15,7 @@
 #include "methods/p09_milp_search/iterative.h"
 #include "reports/csv_writer.h"
 #include "reports/report_writer.h"
+#include "tests/experiments/families/listed_metrics_check.h"
 
 namespace perceptbench::experiments {
 namespace {
@@ -91,6 +93,13 @@ TEST_F(P09SearchPlanningTest, Milp7RowsAreTheDpOptimumWithExactlyRMinObjects) {
     EXPECT_NEAR(row.values.at("mission_time_s"), dp, 1e-6 * dp) << row.trial_id << " " << row.method;
     EXPECT_FALSE(row.labels.at("route").empty()) << row.trial_id << " " << row.method;
   }
+  // The report gives the MILP's time as a multiple of the DP's, for the MILP planner only.
+  const auto notes = std::find_if(report->tables.begin(), report->tables.end(),
+                                  [](const reports::Table& t) { return t.id == "notes"; });
+  ASSERT_NE(notes, report->tables.end());
+  ASSERT_EQ(notes->rows.size(), 1u);
+  EXPECT_EQ(notes->rows[0][0].rfind("p09_milp7_glpk: median solve ", 0), 0u) << notes->rows[0][0];
+  EXPECT_NE(notes->rows[0][0].find(" x the DP's "), std::string::npos) << notes->rows[0][0];
 }
 
 TEST_F(P09SearchPlanningTest, MissionPlannersStayWithinTmaxAndTheDpObjectCount) {
@@ -117,6 +126,54 @@ TEST_F(P09SearchPlanningTest, RowsDoNotDependOnThreads) {
   ASSERT_TRUE(one.ok() && two.ok());
   EXPECT_EQ(reports::FormatResultsCsv(one->rows, /*include_timings=*/false).value(),
             reports::FormatResultsCsv(two->rows, /*include_timings=*/false).value());
+}
+
+// The family conformance suite checks the listed metric names on a solve_time spec; these are the
+// other modes' (a metric reported but not listed would escape the tolerance check before the run).
+TEST_F(P09SearchPlanningTest, ListedMetricNamesCoverEveryModesReport) {
+  const std::string formulations = R"(id: tiny_search
+title: tiny
+task: p09_milp_search
+paper: {citation: none}
+seed: 9
+mode: formulations
+objects: [3]
+viewpoints: [1]
+worlds_per_config: 1
+methods:
+  - {name: p09_milp7_cbc, params: {time_limit_s: 30}}
+  - {name: p09_milp13_cbc, params: {time_limit_s: 30}}
+  - {name: p09_lp}
+)";
+  std::string policies = kP09SolveTimeSpec;
+  policies.replace(policies.find("solve_time"), std::string("solve_time").size(), "policies");
+  for (const std::string& text : {std::string(kP09IterativeSpec), formulations, policies}) {
+    auto spec = LoadExperimentSpec(WriteSpec(text), RunSize::kFull);
+    ASSERT_TRUE(spec.ok()) << spec.status().message();
+    auto plan = families_.Plan(*spec);
+    ASSERT_TRUE(plan.ok()) << plan.status().message();
+    const auto listed = (*plan)->MetricNames();
+    ASSERT_TRUE(listed.has_value());
+    test_util::ExpectListedMetricsCoverTheReport(**plan, *listed);
+  }
+}
+
+// Mode perception's keys are bad input before any work: a value out of range names its key and
+// position, and the keys in another mode are an error.
+TEST_F(P09SearchPlanningTest, PerceptionKeysAreCheckedBeforeAnyWork) {
+  std::string perception = kP09IterativeSpec;
+  perception.replace(perception.find("mode: iterative"), std::string("mode: iterative").size(),
+                     "mode: perception\nperception: {ratio: 1.5}");
+  auto bad = families_.Plan(LoadExperimentSpec(WriteSpec(perception), RunSize::kFull).value());
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("spec.yaml:7:"), std::string::npos) << bad.status().message();
+  EXPECT_NE(bad.status().message().find("ratio: in (0, 1]"), std::string::npos) << bad.status().message();
+  std::string elsewhere = kP09IterativeSpec;
+  elsewhere += "building: {categories: [box]}\n";
+  auto misplaced = families_.Plan(LoadExperimentSpec(WriteSpec(elsewhere), RunSize::kFull).value());
+  ASSERT_FALSE(misplaced.ok());
+  EXPECT_NE(misplaced.status().message().find("only mode perception reads this key"), std::string::npos)
+      << misplaced.status().message();
 }
 
 TEST(P09SolverOutcome, TimeLimitWithoutIncumbentLeavesThePlanColumnsEmptyAndSaysSo) {
