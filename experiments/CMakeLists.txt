@@ -36,6 +36,7 @@ add_library(pb_experiments STATIC
   families/kit/metric_sink.cpp
   families/kit/row_index.cpp
   families/kit/row_schema.cpp
+  families/kit/stage_times_per_frame.cpp
   families/kit/trained_classifiers.cpp
   families/kit/trace_summaries.cpp
   families/kit/trial_rows.cpp

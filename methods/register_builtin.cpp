@@ -76,6 +76,14 @@ void RegisterSequenceMethods(Registries& registries) {
   registries.localizers.Add(p10::P10MclLocalizer::kVoOnlyName,
                             "p10 baseline: the particle propagation of Eqs. 3-8 on visual odometry alone (no map)",
                             &p10::P10MclLocalizer::CreateVoOnly);
+  registries.localizers.Add(p10::P10MclLocalizer::kPointsName,
+                            "p10 beyond: the same filter, Eq. 9 to the nearest point of the planar map sampled "
+                            "every 5 cm into a PCL k-d tree (dense point map)",
+                            &p10::P10MclLocalizer::CreatePoints);
+  registries.localizers.Add(p10::P10MclLocalizer::kProjectiveName,
+                            "p10 future work: the same filter, the map rendered depth-only (OSMesa) from every "
+                            "particle at the grid's size, Eq. 10 on the depth differences",
+                            &p10::P10MclLocalizer::CreateProjective);
   registries.place_recognizers.Add(ThumbnailNn::kName,
                                    "baseline: zero-mean unit-norm 32 x 24 grey thumbnail (tiny images), nearest "
                                    "database frames by L2",

@@ -4,6 +4,7 @@
 #include "experiments/families/p01_cvfh/tabletop_recognition.h"
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
 #include "experiments/families/p09_milp_search/search_planning.h"
+#include "experiments/families/p10_rgbd_mcl/p10_rgbd_mcl.h"
 #include "experiments/families/p14_gng/surface_reconstruction.h"
 #include "experiments/families/p15_vosch/p15_families.h"
 #include "experiments/families/render_check.h"
@@ -33,6 +34,12 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
                "p09: seeded grid worlds planned by search planners (MILP.7 on CBC / GLPK, [13], LP, Alg. 1, DP, "
                "greedy): solve time vs R_min, route maps, formulations, Alg. 1 under t_max",
                PlanP09MilpSearch);
+  // Paper p10 (Fallon and Leonard, RGB-D MCL): experiments/families/p10_rgbd_mcl/.
+  registry.Add("p10_rgbd_mcl",
+               "a Localizer on Kinect RGB-D runs rendered along waypoint paths through one procedural building, "
+               "simulated visual odometry with outages, the planes-only map: 2D RMS / max error vs the exact "
+               "truth over seeds, time within, divergence, Table I beside the paper, claims",
+               PlanP10RgbdMcl);
   // Paper p14 (Mueller et al., modified GNG): experiments/families/p14_gng/.
   registry.Add("surface_reconstruction",
                "surface reconstruction of single partial views (Kinect noise, <= N points): method traces per "

@@ -1,6 +1,7 @@
 # Paper p10: Fallon and Leonard 2012, RGB-D Monte Carlo localization in a planar building model.
 target_sources(pb_methods PRIVATE
   likelihood.cpp
+  map_likelihoods.cpp
   p10_localizer.cpp
   particle_filter.cpp
   plane_extraction.cpp

@@ -20,6 +20,7 @@
 #include "datasets/core/rng.h"
 #include "datasets/trajectories/odometry_model.h"
 #include "methods/common/planar_particles.h"
+#include "methods/p10_rgbd_mcl/map_likelihoods.h"
 
 namespace perceptbench::p10 {
 namespace {
@@ -76,6 +77,7 @@ Status P10MclParams::Validate() const {
   PB_RETURN_IF_ERROR(params::RequireInRange("floor_max_tilt_deg", floor_max_tilt_deg, 0.0, 90.0));
   PB_RETURN_IF_ERROR(params::RequireInRange("floor_pixel_stride", floor_pixel_stride, 1, 256));
   PB_RETURN_IF_ERROR(params::RequireInRange("floor_min_inliers", floor_min_inliers, 3, 1000000));
+  PB_RETURN_IF_ERROR(params::RequireInRange("point_spacing_m", point_spacing_m, 0.005, 10.0));
   return Status::Ok();
 }
 
@@ -123,6 +125,8 @@ Pose LevelFromCamera(const DepthImage& depth, const CameraIntrinsics& k, const P
 struct P10MclLocalizer::State {
   Rng rng;
   std::vector<PlanarPolygon> planes;
+  std::unique_ptr<PointMapLikelihood> point_map;     // p10_mcl_points
+  std::unique_ptr<ProjectiveLikelihood> projective;  // p10_mcl_projective
   std::vector<Particle> particles;
   std::vector<double> weights;  // normalised
   std::optional<Eigen::Vector3d> last_odometry;
@@ -133,16 +137,10 @@ struct P10MclLocalizer::State {
   StageTimes times;
 };
 
-Result<std::unique_ptr<Localizer>> P10MclLocalizer::CreatePlanes(const nlohmann::json& j) {
+Result<std::unique_ptr<Localizer>> P10MclLocalizer::Create(const nlohmann::json& j, Variant variant) {
   Result<P10MclParams> p = params::FromJson<P10MclParams>(j);
   if (!p.ok()) return p.status();
-  return std::unique_ptr<Localizer>(std::make_unique<P10MclLocalizer>(p.value(), Variant::kPlanes));
-}
-
-Result<std::unique_ptr<Localizer>> P10MclLocalizer::CreateVoOnly(const nlohmann::json& j) {
-  Result<P10MclParams> p = params::FromJson<P10MclParams>(j);
-  if (!p.ok()) return p.status();
-  return std::unique_ptr<Localizer>(std::make_unique<P10MclLocalizer>(p.value(), Variant::kVoOnly));
+  return std::unique_ptr<Localizer>(std::make_unique<P10MclLocalizer>(p.value(), variant));
 }
 
 P10MclLocalizer::P10MclLocalizer(const P10MclParams& params, Variant variant) : params_(params), variant_(variant) {
@@ -150,18 +148,35 @@ P10MclLocalizer::P10MclLocalizer(const P10MclParams& params, Variant variant) : 
 }
 P10MclLocalizer::~P10MclLocalizer() = default;
 
-std::string P10MclLocalizer::Name() const { return variant_ == Variant::kPlanes ? kPlanesName : kVoOnlyName; }
+std::string P10MclLocalizer::Name() const {
+  switch (variant_) {
+    case Variant::kPlanes: return kPlanesName;
+    case Variant::kVoOnly: return kVoOnlyName;
+    case Variant::kPoints: return kPointsName;
+    case Variant::kProjective: return kProjectiveName;
+  }
+  return kPlanesName;
+}
 nlohmann::json P10MclLocalizer::ParamsJson() const { return params::ToJson(params_); }
 
 Status P10MclLocalizer::Begin(const LocalizationSetup& setup) {
   state_.reset();
   auto state = std::make_unique<State>();
-  if (variant_ == Variant::kPlanes) {
+  if (variant_ != Variant::kVoOnly) {
     if (setup.map.planes == nullptr || setup.map.planes->triangles.empty()) {
       return InvalidInput(Name() + ": the map has no planes");
     }
     state->planes = PolygonsFromMesh(*setup.map.planes);
     if (state->planes.empty()) return InvalidInput(Name() + ": the map's mesh has no planar polygon");
+  }
+  if (variant_ == Variant::kPoints) {
+    auto map = PointMapLikelihood::Create(state->planes, params_.point_spacing_m);
+    if (!map.ok()) return map.status().WithContext(Name());
+    state->point_map = std::move(*map);
+  } else if (variant_ == Variant::kProjective) {
+    auto projective = ProjectiveLikelihood::Create(*setup.map.planes);
+    if (!projective.ok()) return projective.status().WithContext(Name());
+    state->projective = std::move(*projective);
   }
   state->rng.seed(setup.seed);
   const Status spread = SpreadGaussian(setup.initial, params_.particles, state->rng, &state->particles);
@@ -202,22 +217,32 @@ struct Measurement {
   size_t points = 0, planes = 0;
   double effective = 0.0;  // ESS after the reweighting
   bool floor_found = false;
+  Status status;
 };
 
-// Eqs. 9-12 on every particle: the frame's grid points against the submap, the weights updated.
-Measurement Measure(const SequenceFrame& frame, const P10MclParams& p, const std::vector<PlanarPolygon>& planes,
-                    const Eigen::Vector3d& mean, const std::vector<Particle>& particles, std::vector<double>* weights) {
-  Measurement m;
-  m.effective = EffectiveSampleSize(*weights);
-  const Pose T_level_camera = LevelFromCamera(frame.depth, frame.intrinsics, frame.T_base_camera, p, &m.floor_found);
-  const Eigen::Matrix4Xf grid = GridPoints(frame.depth, frame.intrinsics, T_level_camera, p);
-  m.points = size_t(grid.cols());
-  if (grid.cols() == 0) return m;
-  const std::vector<size_t> subset = Submap(planes, mean, p.floor_z_m, p.submap_radius_m);
-  m.planes = subset.size();
+// The map models a measurement weighs against: planes (Eqs. 9-11), or one of map_likelihoods.h's.
+struct MapModels {
+  const std::vector<PlanarPolygon>& planes;
+  const PointMapLikelihood* point_map;  // null unless p10_mcl_points
+  ProjectiveLikelihood* projective;     // null unless p10_mcl_projective
+};
+
+// Eq. 11 of every particle on the planes of the submap around `mean` (Eq. 9 to the infinite plane or
+// the polygon), or on the dense point map.
+std::vector<double> PlanarLogLikelihoods(const Eigen::Matrix4Xf& grid, const P10MclParams& p, const MapModels& map,
+                                         const Eigen::Vector3d& mean, const std::vector<Particle>& particles,
+                                         size_t* planes) {
   std::vector<double> log_p(particles.size());
   const LikelihoodTerms terms(p.likelihood);
-  const PlaneRows rows = PlaneRowsOf(planes, subset);
+  if (map.point_map != nullptr) {
+    for (size_t i = 0; i < particles.size(); ++i) {
+      log_p[i] = map.point_map->LogLikelihood(grid, particles[i].pose, p.floor_z_m, terms);
+    }
+    return log_p;
+  }
+  const std::vector<size_t> subset = Submap(map.planes, mean, p.floor_z_m, p.submap_radius_m);
+  *planes = subset.size();
+  const PlaneRows rows = PlaneRowsOf(map.planes, subset);
   for (size_t i = 0; i < particles.size(); ++i) {
     const Eigen::Vector3d& x = particles[i].pose;
     if (p.likelihood.distance == DistanceKind::kInfinitePlane) {
@@ -227,9 +252,36 @@ Measurement Measure(const SequenceFrame& frame, const P10MclParams& p, const std
       T.linear() = Eigen::AngleAxisf(float(x.z()), Eigen::Vector3f::UnitZ()).toRotationMatrix();
       T.translation() = Eigen::Vector3f(float(x.x()), float(x.y()), float(p.floor_z_m));
       const Eigen::Matrix3Xf world = T * grid.topRows<3>();
-      log_p[i] = LogLikelihood(world, planes, subset, p.likelihood);
+      log_p[i] = LogLikelihood(world, map.planes, subset, p.likelihood);
     }
   }
+  return log_p;
+}
+
+// Eqs. 9-12 on every particle: the frame's grid points against the map, the weights updated.
+Measurement Measure(const SequenceFrame& frame, const P10MclParams& p, const MapModels& map,
+                    const Eigen::Vector3d& mean, const std::vector<Particle>& particles, std::vector<double>* weights) {
+  Measurement m;
+  m.effective = EffectiveSampleSize(*weights);
+  const Pose T_level_camera = LevelFromCamera(frame.depth, frame.intrinsics, frame.T_base_camera, p, &m.floor_found);
+  std::vector<double> log_p;
+  if (map.projective != nullptr) {
+    std::vector<Eigen::Vector3d> poses;
+    for (const Particle& q : particles) poses.push_back(q.pose);
+    auto projective = map.projective->LogLikelihoods(frame.depth, frame.intrinsics, T_level_camera.matrix(),
+                                                     p.grid_columns, p.grid_rows, poses, p.floor_z_m,
+                                                     LikelihoodTerms(p.likelihood), &m.points);
+    if (!projective.ok()) {
+      m.status = projective.status();
+      return m;
+    }
+    log_p = std::move(*projective);
+  } else {
+    const Eigen::Matrix4Xf grid = GridPoints(frame.depth, frame.intrinsics, T_level_camera, p);
+    m.points = size_t(grid.cols());
+    if (grid.cols() > 0) log_p = PlanarLogLikelihoods(grid, p, map, mean, particles, &m.planes);
+  }
+  if (m.points == 0) return m;
   Reweight(log_p, weights);
   m.effective = EffectiveSampleSize(*weights);
   return m;
@@ -276,10 +328,14 @@ LocalizationStepResult P10MclLocalizer::Step(const SequenceFrame& frame) {
   Measurement m;
   m.effective = double(s.particles.size());
   double resampled = 0;
-  if (variant_ == Variant::kPlanes) {
+  if (variant_ != Variant::kVoOnly) {
     {
       ScopedStageTimer timer(&step.times, "measurement");
-      m = Measure(frame, params_, s.planes, s.mean, s.particles, &s.weights);
+      m = Measure(frame, params_, {s.planes, s.point_map.get(), s.projective.get()}, s.mean, s.particles, &s.weights);
+    }
+    if (!m.status.ok()) {
+      step.status = m.status.WithContext(Name() + ": frame " + std::to_string(frame.index));
+      return step;
     }
     if (m.points > 0 && m.effective / double(s.particles.size()) < params_.resample_ess_fraction) {
       ScopedStageTimer resample_timer(&step.times, "resample");

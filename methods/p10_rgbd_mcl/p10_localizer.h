@@ -3,7 +3,12 @@
 //  - p10_mcl_planes: the particle filter over (x, y, yaw, rates) propagated with the frame's visual
 //    odometry (Eqs. 3-7; Eq. 8 on SequenceFrame::odometry_outage), weighted by Eqs. 9-11 on a pixel
 //    grid of the depth image against the planar map, residual resampling at ESS / N below 0.5;
-//  - p10_vo_only: the same propagation with no measurement (visual odometry dead reckoning).
+//  - p10_vo_only: the same propagation with no measurement (visual odometry dead reckoning);
+//  - p10_mcl_points: Eq. 9's distance to the nearest point of the planar map sampled densely into a
+//    PCL k-d tree (map_likelihoods.h: "do planes suffice?");
+//  - p10_mcl_projective: the rendered likelihood of the paper's future work (Sec. V): the map drawn
+//    depth-only from every particle at the grid's size, Eq. 10 on the depth differences (its own
+//    OSMesa renderer, created in Begin on the calling thread).
 // Height, pitch and roll come from a floor-plane fit in the depth (Sec. III-A), or from the mount.
 //
 // Needs LocalizationMap::planes (the planar polygons as a mesh: worlds' planes-only model, or
@@ -58,6 +63,9 @@ struct P10MclParams {
   double floor_max_tilt_deg = 15.0;
   int floor_pixel_stride = 8;
   int floor_min_inliers = 50;
+  // p10_mcl_points only (not in the paper): the point map's grid spacing. 5 cm: a nearest sample is
+  // then within 3.5 cm (half the cell's diagonal) of the plane, about Algorithm 1's 3 cm RANSAC band.
+  double point_spacing_m = 0.05;
 
   Status Validate() const;
   template <class F>
@@ -76,6 +84,7 @@ struct P10MclParams {
     f("floor_max_tilt_deg", floor_max_tilt_deg);
     f("floor_pixel_stride", floor_pixel_stride);
     f("floor_min_inliers", floor_min_inliers);
+    f("point_spacing_m", point_spacing_m);
   }
 };
 
@@ -87,11 +96,24 @@ Pose LevelFromCamera(const DepthImage& depth, const CameraIntrinsics& k, const P
 
 class P10MclLocalizer final : public Localizer {
  public:
-  enum class Variant { kPlanes, kVoOnly };
+  enum class Variant { kPlanes, kVoOnly, kPoints, kProjective };
   static constexpr const char* kPlanesName = "p10_mcl_planes";
   static constexpr const char* kVoOnlyName = "p10_vo_only";
-  static Result<std::unique_ptr<Localizer>> CreatePlanes(const nlohmann::json& params);
-  static Result<std::unique_ptr<Localizer>> CreateVoOnly(const nlohmann::json& params);
+  static constexpr const char* kPointsName = "p10_mcl_points";
+  static constexpr const char* kProjectiveName = "p10_mcl_projective";
+  static Result<std::unique_ptr<Localizer>> Create(const nlohmann::json& params, Variant variant);
+  static Result<std::unique_ptr<Localizer>> CreatePlanes(const nlohmann::json& params) {
+    return Create(params, Variant::kPlanes);
+  }
+  static Result<std::unique_ptr<Localizer>> CreateVoOnly(const nlohmann::json& params) {
+    return Create(params, Variant::kVoOnly);
+  }
+  static Result<std::unique_ptr<Localizer>> CreatePoints(const nlohmann::json& params) {
+    return Create(params, Variant::kPoints);
+  }
+  static Result<std::unique_ptr<Localizer>> CreateProjective(const nlohmann::json& params) {
+    return Create(params, Variant::kProjective);
+  }
   /// REQUIRES: params.Validate().ok() (checked).
   P10MclLocalizer(const P10MclParams& params, Variant variant);
   ~P10MclLocalizer() override;
@@ -102,7 +124,7 @@ class P10MclLocalizer final : public Localizer {
   /// rates 0, weights 1 / N.
   Status Begin(const LocalizationSetup& setup) override;
   /// Stages "motion", "measurement", "resample". Diagnostics: "points" (grid points used), "planes"
-  /// (in the submap), "effective_particles" (before resampling), "resampled", "vo_outage",
+  /// (in the submap; 0 for the points and projective variants), "effective_particles" (before resampling), "resampled", "vo_outage",
   /// "floor_found". A frame without valid depth is predicted only ("points" 0).
   LocalizationStepResult Step(const SequenceFrame& frame) override;
   LocalizationResult End() override;

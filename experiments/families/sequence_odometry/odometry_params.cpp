@@ -5,24 +5,12 @@
 #include "datasets/core/params_codec.h"
 #include "datasets/core/rng.h"
 #include "experiments/families/sequence_odometry/odometry_family.h"
+#include "experiments/families/params_block.h"
 #include "experiments/families/spec_readers.h"
 #include "methods/register_builtin.h"
 
 namespace perceptbench::experiments::odometry {
 namespace {
-
-/// A params struct from a map node (its whole subtree is this reader's); a bad field is an error at
-/// the node naming the field (params::FromJson's message starts with it).
-template <class P>
-Status ReadParamsBlock(const std::optional<ConfigNode>& node, P* out) {
-  if (!node) return Status::Ok();
-  if (!node->IsMap()) return node->Error("expected a map of params");
-  node->AcceptSubtree();
-  Result<P> p = params::FromJson<P>(nlohmann::json::parse(node->ToJsonText()));
-  if (!p.ok()) return node->Error(p.status().message());
-  *out = std::move(*p);
-  return Status::Ok();
-}
 
 Status ReadSequence(const ConfigNode& item, uint64_t seed, SequenceSpec* s) {
   PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));

@@ -7,6 +7,7 @@
 #include "renderers/sequences/rendered_sequence.h"
 #include "datasets/trajectories/tum_io.h"
 #include "experiments/evaluators/trajectory_metrics.h"
+#include "experiments/families/kit/stage_times_per_frame.h"
 #include "experiments/families/kit/trace_summaries.h"
 #include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/sequence_odometry/odometry_family.h"
@@ -77,12 +78,9 @@ Status SetErrors(const Trajectory& truth, const Trajectory& estimate, const Odom
 /// Per-frame times: the method's own (its steps' stage sums) and the whole loop's (render included).
 void SetTimes(const OdometryRun& run, double loop_ms, ResultRow* row) {
   const auto& f = Rows();
-  const double frames = double(std::max<size_t>(1, run.steps.size()));
-  StageTimes stages;
-  for (const auto& step : run.steps) stages.Merge(step.times);
-  f.method_ms_per_frame.Set(row, stages.TotalMs() / frames);
-  f.frame_ms_per_frame.Set(row, loop_ms / frames);
-  for (const auto& s : stages.stages) f.stage.At("stage." + s.stage).Set(row, s.ms / frames);
+  std::vector<StageTimes> steps;
+  for (const auto& step : run.steps) steps.push_back(step.times);
+  kit::SetPerFrameTimes(steps, loop_ms, {&f.method_ms_per_frame, &f.frame_ms_per_frame, &f.stage}, row);
 }
 
 class SequenceOdometry final : public PlannedExperiment {

@@ -130,6 +130,18 @@ plots: {size_px: 128, error_samples: 4}
 methods:
   - {name: pcl_gicp_odometry}
 )"},
+      {"p10_rgbd_mcl", R"(building: {num_floors: 1, cells_x: 3, cells_y: 3, furnished: false}
+building_seed: 2
+waypoints: {A: 1, B: 4}
+runs:
+  - {name: cart, path: AB, frames: 6, vo: {outages: [{start_s: 0.2, end_s: 0.3}]}}
+seeds: 2
+camera: {width: 80, height: 60}
+plots: {size_px: 128}
+methods:
+  - {name: p10_mcl_planes, params: {particles: 20}}
+  - {name: p10_vo_only, params: {particles: 20}}
+)"},
       {"p15_descriptor_timing", R"(synthetic: {points_per_object: 300, examples_per_object: 1}
 database:
   procedural: {categories: [can, box], variants: 1}

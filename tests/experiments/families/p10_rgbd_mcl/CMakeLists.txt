@@ -1,0 +1,3 @@
+target_sources(experiments_test PRIVATE
+  p10_rgbd_mcl_test.cpp
+)
