@@ -45,8 +45,9 @@ seed: 10
 building: {num_floors: 1, cells_x: 10, cells_y: 3}
 building_seed: 7
 floor: 0
-# The paper's path letters (its Fig. 2) as rooms of the floor: two ends of the floor, its middle and
-# two rooms between (the paths then run the corridor's length as the paper's do).
+# The paper's path letters (its Fig. 2; the text defines none) as five of the floor's 13 rooms (ids
+# 1-13, 0 is the corridor), picked so the runs cover the corridor's length; the distances they give
+# are in Table I's columns.
 waypoints: {A: 1, B: 5, C: 7, D: 13, E: 10}
 # Speeds: Table I's distance / duration (0.62, 0.87, 0.73 m/s); frames: Table I's duration at 10 Hz
 # (a route longer than that is cut there).

@@ -1,5 +1,7 @@
 #include "methods/api/sequence_runs.h"
 
+#include <chrono>
+
 namespace perceptbench {
 namespace {
 
@@ -49,6 +51,39 @@ LocalizationRun RunLocalization(Localizer& method, FrameSource& source, const Lo
   }
   run.result = method.End();
   return run;
+}
+
+LockstepLocalizationRuns RunLocalizationLockstep(const std::vector<Localizer*>& methods, FrameSource& source,
+                                                 const LocalizationSetup& setup, const StopToken& stop) {
+  using Clock = std::chrono::steady_clock;
+  auto ms_since = [](Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
+  LockstepLocalizationRuns out;
+  out.runs.resize(methods.size());
+  out.step_ms.assign(methods.size(), 0.0);
+  for (size_t k = 0; k < methods.size(); ++k) out.runs[k].begin = methods[k]->Begin(setup);
+  for (size_t i = 0; i < source.size(); ++i) {
+    const Status stopped = CheckStop(stop, source, i);
+    if (!stopped.ok()) {
+      for (LocalizationRun& run : out.runs) run.stopped = stopped;
+      return out;
+    }
+    const auto t0 = Clock::now();
+    Result<SequenceFrame> frame = source.Frame(i);
+    out.frame_ms += ms_since(t0);
+    for (size_t k = 0; k < methods.size(); ++k) {
+      if (!out.runs[k].begin.ok()) continue;
+      const auto t1 = Clock::now();
+      out.runs[k].steps.push_back(frame.ok() ? methods[k]->Step(frame.value())
+                                             : FailedFrame<LocalizationStepResult>(source, i, frame.status()));
+      out.step_ms[k] += ms_since(t1);
+    }
+  }
+  for (size_t k = 0; k < methods.size(); ++k) {
+    if (out.runs[k].begin.ok()) out.runs[k].result = methods[k]->End();
+  }
+  return out;
 }
 
 SearchEpisode RunSearchEpisode(ActiveSearcher& searcher, SearchWorld& world, const SearchTask& task,

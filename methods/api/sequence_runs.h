@@ -37,6 +37,17 @@ struct LocalizationRun {
 LocalizationRun RunLocalization(Localizer& method, FrameSource& source, const LocalizationSetup& setup,
                                 const StopToken& stop = StopToken());
 
+/// Several localizers over one pass of the frames: each frame is produced once and handed to every
+/// method in turn (what RunLocalization gives each alone, as instances share no state), each from the
+/// same setup. A method whose Begin fails is left out of the loop; a stop request stops every run.
+struct LockstepLocalizationRuns {
+  std::vector<LocalizationRun> runs;  // one per method, in order
+  double frame_ms = 0.0;              // wall time producing the frames (rendering, noise)
+  std::vector<double> step_ms;        // per method: wall time of its Step calls
+};
+LockstepLocalizationRuns RunLocalizationLockstep(const std::vector<Localizer*>& methods, FrameSource& source,
+                                                 const LocalizationSetup& setup, const StopToken& stop = StopToken());
+
 /// One episode: every observation the searcher saw and every action it chose, index-aligned
 /// (decisions[i] answers observations[i]).
 struct SearchEpisode {

@@ -43,7 +43,9 @@ MclRows::MclRows()
       mean_effective_particles(schema.Value("mean_effective_particles", "particles", "ESS before resampling")),
       floor_found_fraction(schema.Value("floor_found_fraction", "fraction", "frames whose floor fit succeeded")),
       method_ms_per_frame(schema.Timing("method_ms_per_frame", "the method's stage times per frame")),
-      frame_ms_per_frame(schema.Timing("frame_ms_per_frame", "the whole loop per frame (rendering included)")),
+      frame_ms_per_frame(schema.Timing("frame_ms_per_frame",
+                                       "producing the frames (rendering, noise: one pass shared by the trial's "
+                                       "methods) plus the method's steps, per frame")),
       stage(schema.TimingFamily("stage.", "stage.<name>", "the method's own stage times per frame")) {}
 
 const MclRows& Rows() {

@@ -65,8 +65,8 @@ struct MclFamilyParams {
 
 /// Builds the building once (shared by every run).
 Result<std::shared_ptr<const worlds::Building>> PlanBuilding(const MclFamilyParams& p);
-/// The run's route through its waypoints (MakeRoute, stream StreamSeed(seed, "run=<name>", "route")),
-/// cut at `frames`. Errors name the failing key ("path: ...", "route: ...", "frames: ...").
+/// The run's route through its waypoints (MakeRoute, stream StreamSeed(seed, "path=<letters>/route=<route
+/// params as JSON>", "route")), cut at `frames`. Errors name the failing key ("path: ...", "route: ...", "frames: ...").
 Result<PlannedRun> PlanRun(const worlds::Building& building, const MclFamilyParams& p, const RunSpec& run,
                            uint64_t seed);
 

@@ -137,7 +137,12 @@ Result<PlannedRun> PlanRun(const worlds::Building& building, const MclFamilyPara
                            uint64_t seed) {
   std::vector<int> rooms;
   for (const std::string& letter : run.path) rooms.push_back(p.waypoints.at(letter));
-  Result<worlds::Route> route = worlds::MakeRoute(building, rooms, run.route, StreamSeed(seed, "run=" + run.name, "route"));
+  // Seeded by the path and the route params, not the run's name: runs that differ in their odometer
+  // only (outages.yaml) walk the same trajectory and share its renders.
+  std::string path;
+  for (const std::string& letter : run.path) path += letter;
+  const std::string key = "path=" + path + "/route=" + params::ToJson(run.route).dump();
+  Result<worlds::Route> route = worlds::MakeRoute(building, rooms, run.route, StreamSeed(seed, key, "route"));
   if (!route.ok()) return InvalidInput("route: " + route.status().message());
   PlannedRun out{std::move(route->trajectory), std::move(route->lighting)};
   if (run.frames > 0 && out.T_world_camera.size() > size_t(run.frames)) {

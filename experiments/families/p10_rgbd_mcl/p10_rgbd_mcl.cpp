@@ -1,6 +1,5 @@
 #include "experiments/families/p10_rgbd_mcl/p10_rgbd_mcl.h"
 
-#include <chrono>
 #include <cmath>
 
 #include "datasets/core/rng.h"
@@ -21,7 +20,6 @@ namespace {
 using p10mcl::MclFamilyParams;
 using p10mcl::Rows;
 using reports::ResultRow;
-using Clock = std::chrono::steady_clock;
 
 /// The rendered frames with the simulated visual odometer's readings in place of wheel odometry.
 class VoFrameSource final : public FrameSource {
@@ -116,19 +114,18 @@ class P10RgbdMcl final : public PlannedExperiment {
     auto frames = MakeFrames(r, trial_id, context);
     std::string path;
     for (const auto& letter : run.path) path += letter;
+    std::vector<ResultRow> started;
     for (const auto& m : p_.methods) {
       ResultRow row = rows.Start(m.label);
       f.method_name.Set(&row, m.name);
       f.platform.Set(&row, run.platform);
       f.path.Set(&row, path);
       f.seed.Set(&row, double(seed));
-      if (!frames.ok()) {
-        kit::MarkFailed(&row, frames.status(), "sequence");
-      } else {
-        RunMethod(seed, m, trial_id, **frames, context, &row);
-      }
-      rows.Add(std::move(row));
+      if (!frames.ok()) kit::MarkFailed(&row, frames.status(), "sequence");
+      started.push_back(std::move(row));
     }
+    if (frames.ok()) RunMethods(seed, trial_id, **frames, context, &started);
+    for (ResultRow& row : started) rows.Add(std::move(row));
     return rows.Take();
   }
 
@@ -183,22 +180,45 @@ class P10RgbdMcl final : public PlannedExperiment {
     return setup;
   }
 
-  void RunMethod(int seed, const MethodSpec& m, const std::string& trial_id, Frames& frames,
-                 WorkerContext& context, ResultRow* row) const {
+  /// Every method over one pass of the frames (RunLocalizationLockstep), a row each.
+  void RunMethods(int seed, const std::string& trial_id, Frames& frames, WorkerContext& context,
+                  std::vector<ResultRow>* rows) const {
     const auto& f = Rows();
     const Trajectory& truth = frames.base_truth;
-    f.frames.Set(row, double(truth.size()));
-    f.duration_s.Set(row, truth.back().timestamp_s - truth.front().timestamp_s);
-    f.distance_m.Set(row, PathLength(truth));
-    if (frames.outage_at_start) {
-      return kit::MarkFailed(row, InvalidInput("an outage covers frame 0: the filter has no first reading"),
-                             "visual odometry");
+    std::vector<std::unique_ptr<Localizer>> made;
+    std::vector<Localizer*> methods;
+    std::vector<size_t> row_of;  // methods[k] fills (*rows)[row_of[k]]
+    for (size_t i = 0; i < p_.methods.size(); ++i) {
+      ResultRow* row = &(*rows)[i];
+      f.frames.Set(row, double(truth.size()));
+      f.duration_s.Set(row, truth.back().timestamp_s - truth.front().timestamp_s);
+      f.distance_m.Set(row, PathLength(truth));
+      if (frames.outage_at_start) {
+        kit::MarkFailed(row, InvalidInput("an outage covers frame 0: the filter has no first reading"),
+                        "visual odometry");
+        continue;
+      }
+      auto method = methods_->localizers.Create(p_.methods[i].name, p_.methods[i].params);
+      if (!method.ok()) {
+        kit::MarkFailed(row, method.status(), "method");
+        continue;
+      }
+      made.push_back(std::move(*method));
+      methods.push_back(made.back().get());
+      row_of.push_back(i);
     }
-    auto method = methods_->localizers.Create(m.name, m.params);
-    if (!method.ok()) return kit::MarkFailed(row, method.status(), "method");
-    const auto t0 = Clock::now();
-    const LocalizationRun run = RunLocalization(**method, *frames.source, Setup(frames, trial_id), context.stop());
-    const double loop_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    if (methods.empty()) return;
+    const LockstepLocalizationRuns runs =
+        RunLocalizationLockstep(methods, *frames.source, Setup(frames, trial_id), context.stop());
+    for (size_t k = 0; k < methods.size(); ++k) {
+      FillRow(runs.runs[k], runs.frame_ms + runs.step_ms[k], seed, p_.methods[row_of[k]].label, truth, context,
+              &(*rows)[row_of[k]]);
+    }
+  }
+
+  void FillRow(const LocalizationRun& run, double loop_ms, int seed, const std::string& label, const Trajectory& truth,
+               WorkerContext& context, ResultRow* row) const {
+    const auto& f = Rows();
     if (!run.begin.ok()) return kit::MarkFailed(row, run.begin, "begin");
     if (!run.stopped.ok()) return kit::MarkFailed(row, run.stopped, "stopped");
     SetTimes(run, loop_ms, row);
@@ -222,7 +242,7 @@ class P10RgbdMcl final : public PlannedExperiment {
       estimate.push_back(StampedPose::FromPose(step.timestamp_s, step.T_world_base()));
     }
     SetErrors(p10mcl::ComputePlanarErrors(times, truth_xy, estimate_xy, p_), row);
-    const std::string stem = kit::IdSlug(m.label);
+    const std::string stem = kit::IdSlug(label);
     auto tum = context.WriteArtifact(stem + ".estimate.txt", FormatTumTrajectory(estimate));
     f.estimate_tum.Set(row, tum.ok() ? *tum : "");
     if (seed != 0) return;
