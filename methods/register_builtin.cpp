@@ -4,6 +4,7 @@
 
 #include "methods/baselines/fixed_order_search/fixed_order_search.h"
 #include "methods/baselines/gicp_odometry/gicp_odometry.h"
+#include "methods/baselines/opencv_rgbd_odometry/opencv_rgbd_odometry.h"
 #include "methods/baselines/greedy_projection/greedy_projection.h"
 #include "methods/baselines/marching_cubes/marching_cubes.h"
 #include "methods/baselines/mcl/mcl_localizer.h"
@@ -65,6 +66,11 @@ void RegisterSequenceMethods(Registries& registries) {
                           "baseline: frame-to-frame PCL GICP (Segal 2009) on voxel-downsampled depth clouds, "
                           "constant-velocity guess; map = registered points averaged per 5 cm voxel",
                           &GicpOdometry::Create);
+  registries.odometry.Add(OpencvRgbdOdometry::kName,
+                          "baseline: OpenCV contrib cv::rgbd::RgbdICPOdometry (Steinbruecker 2011 dense photometric "
+                          "RGB-D plus ICP; algorithm: rgbd for the photometric alone), frame to frame; p10's FOVIS "
+                          "substitute on rendered frames",
+                          &OpencvRgbdOdometry::Create);
   registries.localizers.Add(MclLocalizer::kName,
                             "baseline: MCL (Probabilistic Robotics Table 8.2) with the odometry motion model, the "
                             "likelihood-field laser model on the occupancy grid, low-variance resampling",

@@ -3,7 +3,8 @@
 # against the exact truth of the rendered runs, over 10 seeds per run (Kinect noise, odometer noise,
 # initial belief and the filter's draws differ; the path does not), with the 95 % interval of the mean,
 # the max error, the time within 0.5 m and divergence (> 3 m for 5 s) beside the paper's values. The
-# visual-odometry dead reckoning of the same propagation (p10_vo_only) is the row without a map.
+# visual-odometry dead reckoning of the same propagation (p10_vo_only) is the row without a map; each
+# run is there twice, once per VO substitute (simulated, OpenCV's RGB-D odometry on the frames).
 id: p10_table1
 title: "p10 Table I: RGB-D MCL 2D RMS error per platform run, 10 seeds, vs exact truth"
 task: p10_rgbd_mcl
@@ -38,7 +39,9 @@ stand_in_note: >-
   model (max range 8 m) at 10 Hz along waypoint paths between five rooms named A-E; the map is the
   building's exact planes-only model (walls, floors, ceilings: the furniture and objects are clutter the
   map leaves out, as the paper's does); FOVIS is replaced by simulated visual odometry (the truth's planar
-  motion with the paper's 0.08 m/s mean velocity error) with outages on the man-portable run; the errors
+  motion with the paper's 0.08 m/s mean velocity error) with outages on the man-portable run, and in the
+  "_rgbd" runs by OpenCV contrib's dense RGB-D odometry (cv::rgbd::RgbdICPOdometry) on the rendered
+  frames; the errors
   are against the exact truth of the base. The initial belief (the paper: "assumed known") is a Gaussian
   of 0.3 m and 10 degrees around the true first pose, its mean drawn from it per seed.
 seed: 10
@@ -77,6 +80,17 @@ runs:
     path: ACDBC
     route: {speed_mps: 0.62, sensor_height_m: 1.0}
     frames: 1530
+  # The second VO substitute (issue 24): OpenCV contrib's dense RGB-D odometry (RgbdICPOdometry, the
+  # method's default) on the rendered frames themselves (its failures are the outages), on the same
+  # three trajectories.
+  - {name: man_portable_rgbd, platform: "Man Portable, RGB-D odometry VO", path: ECDBCE, frames: 1010,
+     route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0},
+     vo_method: {name: opencv_rgbd_odometry}}
+  - {name: quad_rotor_rgbd, platform: "Quad Rotor, RGB-D odometry VO", path: ECDC, frames: 480,
+     route: {speed_mps: 0.73, sensor_height_m: 1.4, hand_held: true, sway_translation_m: 0.15, sway_rotation_deg: 5.0},
+     vo_method: {name: opencv_rgbd_odometry}}
+  - {name: push_cart_rgbd, platform: "Push Cart, RGB-D odometry VO", path: ACDBC, frames: 1530,
+     route: {speed_mps: 0.62, sensor_height_m: 1.0}, vo_method: {name: opencv_rgbd_odometry}}
 seeds: 10
 camera: {width: 640, height: 480}
 initial: {sigma_xy_m: 0.3, sigma_yaw_deg: 10.0}
@@ -87,7 +101,8 @@ methods:
   - name: p10_vo_only
 tolerances: {}
 timing_noise_ratio: 1.5
-# CI smoke test: seconds; 2 seeds, 20 frames (2 s) of each run at 80 x 60.
+# CI smoke test: seconds; 2 seeds, 20 frames (2 s) of each run at 80 x 60 (the RGB-D odometry VO on the
+# push cart's run only).
 quick:
   seeds: 2
   camera: {width: 80, height: 60}
@@ -98,16 +113,26 @@ quick:
     - {name: quad_rotor, platform: "Quad Rotor", path: ECDC, frames: 20,
        route: {speed_mps: 0.73, sensor_height_m: 1.4, hand_held: true, sway_translation_m: 0.15, sway_rotation_deg: 5.0}}
     - {name: push_cart, platform: "Push Cart", path: ACDBC, frames: 20, route: {speed_mps: 0.62, sensor_height_m: 1.0}}
+    - {name: push_cart_rgbd, platform: "Push Cart, RGB-D odometry VO", path: ACDBC, frames: 20,
+       route: {speed_mps: 0.62, sensor_height_m: 1.0}, vo_method: {name: opencv_rgbd_odometry}}
   plots: {size_px: 320}
 # Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes": <= 60 s on 2
-# cores): the first 30 s (300 frames) of each run at 160 x 120, 10 seeds. The filter reads a 16 x 12
+# cores): the first 20 s (200 frames) of each run at 160 x 120, 10 seeds. The filter reads a 16 x 12
 # grid at any size; the floor fit (every 8th pixel) sees a sixteenth of the full size's pixels.
 default:
   camera: {width: 160, height: 120}
   runs:
-    - {name: man_portable, platform: "Man Portable", path: ECDBCE, frames: 300,
+    - {name: man_portable, platform: "Man Portable", path: ECDBCE, frames: 200,
        route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0},
-       vo: {outages: [{start_s: 20.0, end_s: 21.0}]}}
-    - {name: quad_rotor, platform: "Quad Rotor", path: ECDC, frames: 300,
+       vo: {outages: [{start_s: 15.0, end_s: 16.0}]}}
+    - {name: quad_rotor, platform: "Quad Rotor", path: ECDC, frames: 200,
        route: {speed_mps: 0.73, sensor_height_m: 1.4, hand_held: true, sway_translation_m: 0.15, sway_rotation_deg: 5.0}}
-    - {name: push_cart, platform: "Push Cart", path: ACDBC, frames: 300, route: {speed_mps: 0.62, sensor_height_m: 1.0}}
+    - {name: push_cart, platform: "Push Cart", path: ACDBC, frames: 200, route: {speed_mps: 0.62, sensor_height_m: 1.0}}
+    - {name: man_portable_rgbd, platform: "Man Portable, RGB-D odometry VO", path: ECDBCE, frames: 200,
+       route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0},
+       vo_method: {name: opencv_rgbd_odometry}}
+    - {name: quad_rotor_rgbd, platform: "Quad Rotor, RGB-D odometry VO", path: ECDC, frames: 200,
+       route: {speed_mps: 0.73, sensor_height_m: 1.4, hand_held: true, sway_translation_m: 0.15, sway_rotation_deg: 5.0},
+       vo_method: {name: opencv_rgbd_odometry}}
+    - {name: push_cart_rgbd, platform: "Push Cart, RGB-D odometry VO", path: ACDBC, frames: 200,
+       route: {speed_mps: 0.62, sensor_height_m: 1.0}, vo_method: {name: opencv_rgbd_odometry}}

@@ -12,6 +12,7 @@ add_executable(methods_test
   baselines/vfh_nn/vfh_nn_test.cpp
   baselines/fixed_order_search/fixed_order_search_test.cpp
   baselines/gicp_odometry/gicp_odometry_test.cpp
+  baselines/opencv_rgbd_odometry/opencv_rgbd_odometry_test.cpp
   baselines/mcl/mcl_localizer_test.cpp
   baselines/thumbnail_nn/thumbnail_nn_test.cpp
   baselines/opencv_images/opencv_images_test.cpp

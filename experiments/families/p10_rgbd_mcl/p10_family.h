@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct RunSpec {
   std::vector<std::string> path;     // waypoint letters, Table I's "Path" ("ACDBC")
   worlds::RouteParams route;         // datasets/worlds/routes.h, with the family's 10 Hz
   VisualOdometryNoiseParams vo;      // the simulated odometer and its outages
+  // Instead of the simulated odometer: a registered OdometryEstimator run frame to frame on the
+  // rendered frames (opencv_rgbd_odometry: cv::rgbd::RgbdICPOdometry); a failed step is an outage.
+  std::optional<MethodSpec> vo_method;
   int frames = 0;                    // the first N poses of the route; 0 = all
 };
 

@@ -58,8 +58,25 @@ Status CheckOutages(const ConfigNode& item, const RunSpec& run, const PlannedRun
   return Status::Ok();
 }
 
+/// vo_method: {name, params}: an odometry method (registries.odometry), created once here.
+Status ReadVoMethod(const ConfigNode& item, const Registries& registries, RunSpec* run) {
+  auto node = item.OptionalChild("vo_method");
+  if (!node) return Status::Ok();
+  MethodSpec m;
+  PB_RETURN_IF_ERROR(node->Read("name", &m.name));
+  if (auto params = node->OptionalChild("params")) {
+    params->AcceptSubtree();
+    m.params = nlohmann::json::parse(params->ToJsonText());
+  }
+  if (item.Has("vo")) return node->Error("give vo (the simulated odometer) or vo_method, not both");
+  m.label = m.name;
+  PB_RETURN_IF_ERROR(CheckCreatable(registries.odometry, m, *node));
+  run->vo_method = std::move(m);
+  return Status::Ok();
+}
+
 Status ReadRun(const ConfigNode& item, const worlds::Building& building, uint64_t seed, const MclFamilyParams& p,
-               RunSpec* run) {
+               const Registries& registries, RunSpec* run) {
   PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
   PB_ASSIGN_OR_RETURN(run->name, name.AsString());
   if (run->name.empty() || run->name.find_first_of("/= ") != std::string::npos) {
@@ -78,6 +95,7 @@ Status ReadRun(const ConfigNode& item, const worlds::Building& building, uint64_
   run->route.sensor_rate_hz = 10.0;  // Sec. III-B: dT = 0.1 s
   PB_RETURN_IF_ERROR(UpdateParamsBlock(item.OptionalChild("route"), &run->route));
   PB_RETURN_IF_ERROR(UpdateParamsBlock(item.OptionalChild("vo"), &run->vo));
+  PB_RETURN_IF_ERROR(ReadVoMethod(item, registries, run));
   PB_RETURN_IF_ERROR(item.Read("frames", &run->frames, 0, 1000000));
   Result<PlannedRun> planned = PlanRun(building, p, *run, seed);
   if (!planned.ok()) {
@@ -88,7 +106,7 @@ Status ReadRun(const ConfigNode& item, const worlds::Building& building, uint64_
   return CheckOutages(item, *run, *planned);
 }
 
-Status ReadRuns(const ConfigNode& root, uint64_t seed, MclFamilyParams* p) {
+Status ReadRuns(const ConfigNode& root, uint64_t seed, const Registries& registries, MclFamilyParams* p) {
   PB_ASSIGN_OR_RETURN(auto building, PlanBuilding(*p));
   PB_ASSIGN_OR_RETURN(ConfigNode list, root.Child("runs"));
   PB_ASSIGN_OR_RETURN(std::vector<ConfigNode> items, list.Elements());
@@ -96,7 +114,7 @@ Status ReadRuns(const ConfigNode& root, uint64_t seed, MclFamilyParams* p) {
   std::set<std::string> names;
   for (const ConfigNode& item : items) {
     RunSpec run;
-    PB_RETURN_IF_ERROR(ReadRun(item, *building, seed, *p, &run));
+    PB_RETURN_IF_ERROR(ReadRun(item, *building, seed, *p, registries, &run));
     if (!names.insert(run.name).second) return item.Child("name").value().Error("duplicate run name '" + run.name + "'");
     p->runs.push_back(std::move(run));
   }
@@ -157,7 +175,7 @@ Status ReadMclParams(const ExperimentSpec& spec, const Registries& registries, M
   const ConfigNode& root = spec.root;
   PB_RETURN_IF_ERROR(ReadWorld(root, p));
   PB_RETURN_IF_ERROR(ReadSensorAndFilter(root, p));
-  PB_RETURN_IF_ERROR(ReadRuns(root, spec.seed, p));
+  PB_RETURN_IF_ERROR(ReadRuns(root, spec.seed, registries, p));
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
   PB_ASSIGN_OR_RETURN(p->methods, ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {
                         return CheckCreatable(registries.localizers, *m, item);

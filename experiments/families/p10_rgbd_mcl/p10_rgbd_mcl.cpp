@@ -21,17 +21,36 @@ using p10mcl::MclFamilyParams;
 using p10mcl::Rows;
 using reports::ResultRow;
 
-/// The rendered frames with the simulated visual odometer's readings in place of wheel odometry.
+/// The rendered frames with visual odometry in place of wheel odometry: the simulated odometer's
+/// readings, or an odometry method run on the frames as they are asked for (in order; a failed step
+/// is an outage: the reading repeats the last one).
 class VoFrameSource final : public FrameSource {
  public:
   VoFrameSource(std::unique_ptr<RenderedSequence> frames, VisualOdometryReadings vo)
       : frames_(std::move(frames)), vo_(std::move(vo)) {}
+  VoFrameSource(std::unique_ptr<RenderedSequence> frames, std::unique_ptr<OdometryEstimator> odometer)
+      : frames_(std::move(frames)), odometer_(std::move(odometer)) {}
   std::string Name() const override { return frames_->Name(); }
   size_t size() const override { return frames_->size(); }
   Result<SequenceFrame> Frame(size_t i) override {
     PB_ASSIGN_OR_RETURN(SequenceFrame f, frames_->Frame(i));
-    f.odometry = vo_.poses[i].pose();
-    f.odometry_outage = vo_.outage[i];
+    if (odometer_ == nullptr) {
+      f.odometry = vo_.poses[i].pose();
+      f.odometry_outage = vo_.outage[i];
+      return f;
+    }
+    if (i != next_) return InvalidInput(Name() + ": frame " + std::to_string(i) + " out of order for the odometer");
+    if (i == 0) {
+      OdometrySetup setup;
+      setup.T_world_first_camera = frames_->GroundTruth().front().pose();
+      PB_RETURN_IF_ERROR(odometer_->Begin(setup));
+    }
+    const OdometryStepResult step = odometer_->Step(f);
+    const bool outage = i > 0 && !step.status.ok();
+    if (!outage) last_ = step.T_world_camera * f.T_base_camera.inverse();
+    f.odometry = last_;
+    f.odometry_outage = outage;
+    ++next_;
     return f;
   }
   const Trajectory& GroundTruth() const override { return frames_->GroundTruth(); }
@@ -39,6 +58,9 @@ class VoFrameSource final : public FrameSource {
  private:
   std::unique_ptr<RenderedSequence> frames_;
   VisualOdometryReadings vo_;
+  std::unique_ptr<OdometryEstimator> odometer_;
+  size_t next_ = 0;
+  Pose last_ = Pose::Identity();  // T_world_base of the last reading
 };
 
 double PathLength(const Trajectory& t) {
@@ -156,6 +178,11 @@ class P10RgbdMcl final : public PlannedExperiment {
                         RenderedSequence::Create(std::move(in), p_.sensor, renderer, context.render_cache()));
     auto out = std::make_unique<Frames>();
     out->base_truth = seq->BaseGroundTruth();
+    if (const auto& m = p_.runs[r].vo_method) {
+      PB_ASSIGN_OR_RETURN(std::unique_ptr<OdometryEstimator> odometer, methods_->odometry.Create(m->name, m->params));
+      out->source = std::make_unique<VoFrameSource>(std::move(seq), std::move(odometer));
+      return out;
+    }
     VisualOdometryReadings vo =
         SimulateVisualOdometry(out->base_truth, p_.runs[r].vo, StreamSeed(spec_.seed, trial_id, "visual_odometry"));
     out->outage_at_start = !vo.outage.empty() && vo.outage.front();

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -106,12 +107,32 @@ TEST_F(P10RgbdMclTest, OutageOverFrameZeroFailsTheRowsAndTheRunGoesOn) {
   EXPECT_EQ(outcome->failed_rows, 4u);
 }
 
+// The OpenCV RGB-D odometry as the odometer: every frame gets a reading, the rows are complete.
+TEST_F(P10RgbdMclTest, RgbdOdometryFeedsTheFilter) {
+  std::string text = std::string(kP10SpecHead) + kP10Methods;
+  const std::string from = "vo: {mean_velocity_error_mps: 0, yaw_rate_sigma_radps: 0}}";
+  text.replace(text.find(from), from.size(), "vo_method: {name: opencv_rgbd_odometry}}");
+  auto outcome = RunExperiment(Write(text), *families_, Options("rgbd"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "rgbd" / "tiny_p10").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 4u);
+  for (const auto& row : report->rows) {
+    EXPECT_GE(row.values.at("vo_outage_frames"), 0.0);
+    EXPECT_LT(row.values.at("vo_outage_frames"), 15.0) << "the odometer tracks some of the frames";
+    EXPECT_TRUE(std::isfinite(row.values.at("rms_2d_m")));
+  }
+}
+
 TEST_F(P10RgbdMclTest, BadInputFailsBeforeWorkNamingTheKey) {
   struct Case {
     std::string from, to, line, expect;
   };
   const std::vector<Case> cases = {
       {"path: AB", "path: AZ", "spec.yaml:10:", "unknown waypoint 'Z'"},
+      {"vo: {mean_velocity_error_mps: 0, yaw_rate_sigma_radps: 0}}", "vo_method: {name: no_such_odometry}}",
+       "spec.yaml:10:", "no_such_odometry"},
       {"B: 4}", "B: 999}", "spec.yaml:8:", "not a room of floor 0"},
       {"yaw_rate_sigma_radps: 0}", "yaw_rate_sigma_radps: 0, outages: [{start_s: 1, end_s: 60}]}", "spec.yaml:10:",
        "not inside the run"},
