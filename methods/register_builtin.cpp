@@ -4,6 +4,7 @@
 
 #include "methods/baselines/fixed_order_search/fixed_order_search.h"
 #include "methods/baselines/gicp_odometry/gicp_odometry.h"
+#include "methods/baselines/opencv_rgbd_odometry/opencv_rgbd_odometry.h"
 #include "methods/baselines/greedy_projection/greedy_projection.h"
 #include "methods/baselines/marching_cubes/marching_cubes.h"
 #include "methods/baselines/mcl/mcl_localizer.h"
@@ -70,6 +71,11 @@ void RegisterSequenceMethods(Registries& registries) {
                           "baseline: frame-to-frame PCL GICP (Segal 2009) on voxel-downsampled depth clouds, "
                           "constant-velocity guess; map = registered points averaged per 5 cm voxel",
                           &GicpOdometry::Create);
+  registries.odometry.Add(OpencvRgbdOdometry::kName,
+                          "baseline: OpenCV contrib cv::rgbd::RgbdICPOdometry (Steinbruecker 2011 dense photometric "
+                          "RGB-D plus ICP; algorithm: rgbd for the photometric alone), frame to frame; p10's FOVIS "
+                          "substitute on rendered frames",
+                          &OpencvRgbdOdometry::Create);
   registries.localizers.Add(MclLocalizer::kName,
                             "baseline: MCL (Probabilistic Robotics Table 8.2) with the odometry motion model, the "
                             "likelihood-field laser model on the occupancy grid, low-variance resampling",
@@ -81,6 +87,14 @@ void RegisterSequenceMethods(Registries& registries) {
   registries.localizers.Add(p10::P10MclLocalizer::kVoOnlyName,
                             "p10 baseline: the particle propagation of Eqs. 3-8 on visual odometry alone (no map)",
                             &p10::P10MclLocalizer::CreateVoOnly);
+  registries.localizers.Add(p10::P10MclLocalizer::kPointsName,
+                            "p10 beyond: the same filter, Eq. 9 to the nearest point of the planar map sampled "
+                            "every 5 cm into a PCL k-d tree (dense point map)",
+                            &p10::P10MclLocalizer::CreatePoints);
+  registries.localizers.Add(p10::P10MclLocalizer::kProjectiveName,
+                            "p10 future work: the same filter, the map rendered depth-only (OSMesa) from every "
+                            "particle at the grid's size, Eq. 10 on the depth differences",
+                            &p10::P10MclLocalizer::CreateProjective);
   registries.place_recognizers.Add(ThumbnailNn::kName,
                                    "baseline: zero-mean unit-norm 32 x 24 grey thumbnail (tiny images), nearest "
                                    "database frames by L2",
