@@ -115,7 +115,7 @@ void RegisterBuiltinMethods(Registries& registries) {
     using p15::ClassifierKind;
     using p15::DescriptorKind;
     const std::string lsm = ", linear subspace method on 7 cm subdivisions (PCA d, subspace c)";
-    const std::string svm = ", RBF C-SVC (cv::ml::SVM)";
+    const std::string svm = ", RBF C-SVC (LIBSVM)";
     const std::string grsd2 = "p15 Kanezaki 2011: GRSD2 (20 bins: additive surface-type transitions of 1 cm voxels)";
     const std::string c3hlac = "p15 Kanezaki 2011: C3-HLAC (981 bins: colour auto-correlation of 1 cm voxels)";
     const std::string convosch = "p15 Kanezaki 2011: ConVOSCH (1001 bins: GRSD2 + C3-HLAC)";

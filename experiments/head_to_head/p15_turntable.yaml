@@ -10,7 +10,8 @@ paper:
   source: "Head-to-head"
 stand_in_note: >-
   A smaller object database than p15_table2 (8 procedural categories, 2 variants, two colour
-  look-alikes, no YCB models), turntable views every 30 degrees with Kinect noise. Every method
+  look-alikes, no YCB models), turntable views every 30 degrees with Kinect depth and colour noise
+  (the colour camera model as in p15_table2: real Kinect colour is what the paper's descriptors saw). Every method
   classifies the same views, trained on the same views minus the left-out angle.
 seed: 1
 database:
@@ -20,7 +21,7 @@ database:
   lookalikes:
     - {base: box_00, permutation: gbr}
     - {base: can_00, permutation: gbr}
-turntable: {step_deg: 30, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+turntable: {step_deg: 30, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect, rgb_noise: kinect}
 protocol:
   leave_out: angle
   loo_angle_stride: 1

@@ -21,7 +21,7 @@ paper:
     - {quantity: "Sec. III: SVM classification time (63 objects), upper bound", value: 50, unit: "ms", metric: "classify_ms/vosch_svm/real"}
 stand_in_note: >-
   Synthetic set: the 49 whole-shape clouds of fig4.yaml (19124 points each, the paper's mean).
-  Real-like set: the turntable views of the table2.yaml database (rendered, Kinect noise; our mean
+  Real-like set: the turntable views of the table2.yaml database (rendered, Kinect depth and colour noise as in table2.yaml; our mean
   point count is reported next to the paper's 4632), the paper's size: 1512 views (15 degree
   steps at 640 x 480), every view timed. Times are this
   machine's wall clock (run with --threads 1 for uncontended numbers); the paper's are 2011
@@ -48,7 +48,7 @@ database:
     - {base: ycb_cracker_box, permutation: gbr}
     - {base: ycb_gelatin_box, permutation: brg}
     - {base: ycb_tomato_soup_can, permutation: gbr}
-turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect, rgb_noise: kinect}
 timing: {real_view_stride: 1}
 methods:
   - {name: p15_vosch_lsm, label: vosch_lsm, descriptor: VOSCH, classifier: LSM}

@@ -33,6 +33,14 @@ paper:
     - {quantity: "Table II, CVFH + NN (head-to-head), leave-one-out", value: null, unit: "%", metric: "loo_accuracy_pct/cvfh_nn", note: "not in the paper: baseline on the same views"}
     - {quantity: "Table II, ESF + NN (head-to-head), training", value: null, unit: "%", metric: "train_accuracy_pct/esf_nn", note: "not in the paper: baseline on the same views"}
     - {quantity: "Table II, ESF + NN (head-to-head), leave-one-out", value: null, unit: "%", metric: "loo_accuracy_pct/esf_nn", note: "not in the paper: baseline on the same views"}
+    - {quantity: "Table II, VOSCH + LSM c = 10 (c-sensitivity), training", value: null, unit: "%", metric: "train_accuracy_pct/vosch_lsm_c10", note: "not in the paper: the paper uses c = 50"}
+    - {quantity: "Table II, VOSCH + LSM c = 10 (c-sensitivity), leave-one-out", value: null, unit: "%", metric: "loo_accuracy_pct/vosch_lsm_c10", note: "not in the paper: the paper uses c = 50"}
+    - {quantity: "Table II, VOSCH + LSM c = 20 (c-sensitivity), training", value: null, unit: "%", metric: "train_accuracy_pct/vosch_lsm_c20", note: "not in the paper: the paper uses c = 50"}
+    - {quantity: "Table II, VOSCH + LSM c = 20 (c-sensitivity), leave-one-out", value: null, unit: "%", metric: "loo_accuracy_pct/vosch_lsm_c20", note: "not in the paper: the paper uses c = 50"}
+    - {quantity: "Table II, VOSCH + LSM c = 30 (c-sensitivity), training", value: null, unit: "%", metric: "train_accuracy_pct/vosch_lsm_c30", note: "not in the paper: the paper uses c = 50"}
+    - {quantity: "Table II, VOSCH + LSM c = 30 (c-sensitivity), leave-one-out", value: null, unit: "%", metric: "loo_accuracy_pct/vosch_lsm_c30", note: "not in the paper: the paper uses c = 50"}
+    - {quantity: "Table II, VOSCH + LSM c = 40 (c-sensitivity), training", value: null, unit: "%", metric: "train_accuracy_pct/vosch_lsm_c40", note: "not in the paper: the paper uses c = 50"}
+    - {quantity: "Table II, VOSCH + LSM c = 40 (c-sensitivity), leave-one-out", value: null, unit: "%", metric: "loo_accuracy_pct/vosch_lsm_c40", note: "not in the paper: the paper uses c = 50"}
 stand_in_note: >-
   The paper's 63 real objects and its Kinect scans are not published. Ours: 14 procedural household
   categories x 3 seeded variants (42), the 10 YCB meshes of /work/shared/data/ycb (flat material
@@ -40,7 +48,14 @@ stand_in_note: >-
   its RGB channels permuted (same pattern, other hues), standing in for the paper's
   "different brands of milk boxes". Each object is rendered alone (no turntable or table to segment)
   at 24 yaw steps of 15 degrees from 0.8 m at 40 degrees elevation (the paper gives neither) with the
-  Kinect v1 noise model (Nguyen 2012). Leave-one-out holds out one turntable angle at a time (for
+  Kinect v1 noise model (Nguyen 2012). Colour: the paper's views are real Kinect colour, so ours pass
+  the Kinect v1 colour camera model (renderers/sensors/kinect_rgb_model.h: shot and read noise on a
+  GRBG mosaic, bilinear demosaicing, unity white balance; rgb_noise: kinect): noise-free rendered
+  colour on flat-coloured meshes leaves most classes fewer non-zero autocorrelation eigenvalues than
+  c = 50 (issue 19: 38 of 63 at 45-degree steps), so c spanned each class's whole range. The LSM eigenvalue cut is the float
+  descriptors' numerical rank (LsmParams::input_unit_roundoff), and the rows "LSM c=10" .. "LSM c=40"
+  (VOSCH only, not in the paper) show how the VOSCH + LSM accuracy depends on the paper's c = 50.
+  Leave-one-out holds out one turntable angle at a time (for
   the held-out view's own object the training set is exactly the paper's "remaining views"; the
   other objects also lack that angle) instead of the paper's one-view retrainings (1512 x 9
   retrainings do not fit; 24 fold models do). Sizes are the paper's: 63 objects x 24 views of 15
@@ -71,7 +86,7 @@ database:
     - {base: ycb_cracker_box, permutation: gbr}
     - {base: ycb_gelatin_box, permutation: brg}
     - {base: ycb_tomato_soup_can, permutation: gbr}
-turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect, rgb_noise: kinect}
 protocol:
   leave_out: angle
   loo_angle_stride: 1
@@ -80,6 +95,10 @@ methods:
   - {name: p15_c3hlac_lsm, label: c3hlac_lsm, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
   - {name: p15_convosch_lsm, label: convosch_lsm, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
   - {name: p15_vosch_lsm, label: vosch_lsm, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c10, descriptor: VOSCH, classifier: "LSM c=10", params: {pca_dims: 100, subspace_dims: 10}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c20, descriptor: VOSCH, classifier: "LSM c=20", params: {pca_dims: 100, subspace_dims: 20}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c30, descriptor: VOSCH, classifier: "LSM c=30", params: {pca_dims: 100, subspace_dims: 30}}
+  - {name: p15_vosch_lsm, label: vosch_lsm_c40, descriptor: VOSCH, classifier: "LSM c=40", params: {pca_dims: 100, subspace_dims: 40}}
   - {name: p15_grsd2_svm, label: grsd2_svm, descriptor: GRSD2, classifier: SVM}
   - {name: p15_c3hlac_svm, label: c3hlac_svm, descriptor: C3-HLAC, classifier: SVM}
   - {name: p15_convosch_svm, label: convosch_svm, descriptor: ConVOSCH, classifier: SVM}

@@ -67,7 +67,9 @@ stand_in_note: >-
   table2.yaml) trained on all its turntable views; one table-top scene per condition
   (MakeTabletopScene: objects upright with random yaw, or on a random stable face for (e)), seen
   from three robot-head viewpoints (0/125/235 degrees azimuth, 1.25-1.55 m eye height, 0.8-1.0 m
-  away), Kinect v1 noise. The paper's 72 test views split as 12/18/18/18/6 (from its percentages):
+  away), Kinect v1 depth noise and, as the paper's data is real Kinect colour, the Kinect colour
+  camera model (rgb_noise: kinect, applied after the condition's light; see table2.yaml), in the
+  training views and the scenes alike. The paper's 72 test views split as 12/18/18/18/6 (from its percentages):
   (a) 4 objects, (b)-(d) 6 objects, (e) 2 objects, each seen 3 times. Segmentation: RANSAC plane
   (1 cm), points more than 1 cm above it, Euclidean clusters (2 cm); an object without a cluster
   of its own counts as a miss. (d) changes the light direction (from the side), ambient 0.15, and
@@ -103,7 +105,7 @@ database:
     - {base: ycb_cracker_box, permutation: gbr}
     - {base: ycb_gelatin_box, permutation: brg}
     - {base: ycb_tomato_soup_can, permutation: gbr}
-turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect, rgb_noise: kinect}
 conditions:
   - {name: a_texture, label: "(a) texture", objects: [die_00, can_00, book_00, ycb_banana]}
   - {name: b_no_texture, label: "(b) no texture", objects: [ball_00, bowl_00, cup_00, cone_00, torus_00, ycb_foam_brick]}
@@ -117,7 +119,7 @@ viewpoints:
   - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
   - {azimuth_deg: 125, height_m: 1.25, distance_m: 1.0}
   - {azimuth_deg: 235, height_m: 1.55, distance_m: 0.8}
-camera: {width: 640, height: 480, noise: kinect}
+camera: {width: 640, height: 480, noise: kinect, rgb_noise: kinect}
 methods:
   # LSM: d = 100 (GRSD2 uncompressed, 20 bins); c = 10, 20, ..., 90 per descriptor as the paper tested
   # ("with a break for ten"; c = 100 = d would span the whole space); GRSD2 only c = 10 (c = 20 spans

@@ -23,7 +23,8 @@ paper:
 stand_in_note: >-
   As table3.yaml (the same database, viewpoints, camera, segmentation and models), with two
   conditions: d_lighting exactly as table3.yaml's (d), and d_control, the same objects in the same
-  poses with the same Kinect noise (scene_of: d_lighting) lit as the turntable training views. The
+  poses with the same Kinect depth and colour noise (scene_of: d_lighting; the colour noise comes
+  from the same stream and is applied after each condition's light) lit as the turntable training views. The
   difference between the rows is the effect of the lighting change alone. Three more conditions
   apply one part of table3.yaml's change each, on the same scene: d_direction (light from the side,
   ambient 0.15, white, full intensity), d_colour (the warm colour [1.0, 0.8, 0.55] only), d_intensity
@@ -48,7 +49,7 @@ database:
     - {base: ycb_cracker_box, permutation: gbr}
     - {base: ycb_gelatin_box, permutation: brg}
     - {base: ycb_tomato_soup_can, permutation: gbr}
-turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect, rgb_noise: kinect}
 conditions:
   - name: d_lighting
     label: "(d) diff. light"
@@ -77,7 +78,7 @@ viewpoints:
   - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
   - {azimuth_deg: 125, height_m: 1.25, distance_m: 1.0}
   - {azimuth_deg: 235, height_m: 1.55, distance_m: 0.8}
-camera: {width: 640, height: 480, noise: kinect}
+camera: {width: 640, height: 480, noise: kinect, rgb_noise: kinect}
 methods:
   - {name: p15_grsd2_lsm, label: grsd2_lsm_c10, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 10}}
   - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c50, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}

@@ -1,13 +1,13 @@
 #include "methods/p15_vosch/subspace_models.h"
 
 #include <Eigen/Eigenvalues>
-#include <opencv2/core.hpp>
-#include <opencv2/ml.hpp>
+#include <pcl/ml/svm.h>
 
 #include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <mutex>
 #include <string>
 
 #include "datasets/core/check.h"
@@ -52,15 +52,15 @@ Eigen::VectorXd MinMaxScaler::Apply(const std::vector<float>& x) const {
 namespace {
 
 /// Top-k eigenvectors (columns, largest eigenvalue first) of a symmetric matrix, dropping those whose
-/// eigenvalue is <= 1e-12 x the largest (or <= 0).
-Eigen::MatrixXd TopEigenvectors(const Eigen::MatrixXd& sym, int k) {
+/// eigenvalue is <= relative_cut x the largest (or <= 0).
+Eigen::MatrixXd TopEigenvectors(const Eigen::MatrixXd& sym, int k, double relative_cut) {
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(sym);
   const Eigen::VectorXd& values = solver.eigenvalues();  // ascending
   const int n = static_cast<int>(values.size());
   const double largest = n > 0 ? values[n - 1] : 0.0;
   std::vector<int> keep;
   for (int i = n - 1; i >= 0 && static_cast<int>(keep.size()) < k; --i) {
-    if (!(values[i] > 1e-12 * largest) || !(values[i] > 0.0)) break;
+    if (!(values[i] > relative_cut * largest) || !(values[i] > 0.0)) break;
     keep.push_back(i);
   }
   Eigen::MatrixXd out(sym.rows(), keep.size());
@@ -94,9 +94,16 @@ Status CheckTrainingSet(const std::vector<std::vector<float>>& vectors, const st
 
 }  // namespace
 
+double EigenvalueCutForFloatInput(int bins, double unit_roundoff) {
+  PB_CHECK(bins >= 1 && unit_roundoff >= 0.0) << "bins " << bins << ", unit roundoff " << unit_roundoff;
+  return 2.0 * unit_roundoff * std::sqrt(double(bins));
+}
+
 Status LinearSubspaceModel::Train(const std::vector<std::vector<float>>& vectors, const std::vector<int>& classes,
-                                  int num_classes, const MinMaxScaler& scaler, int pca_dims, int subspace_dims) {
+                                  int num_classes, const MinMaxScaler& scaler, int pca_dims, int subspace_dims,
+                                  double relative_eigenvalue_cut) {
   PB_CHECK(pca_dims >= 0 && subspace_dims >= 1) << "pca_dims " << pca_dims << ", subspace_dims " << subspace_dims;
+  PB_CHECK(relative_eigenvalue_cut >= 0.0 && relative_eigenvalue_cut < 1.0) << "cut " << relative_eigenvalue_cut;
   PB_RETURN_IF_ERROR(CheckTrainingSet(vectors, classes, num_classes, "LSM"));
   const int input_dims = static_cast<int>(vectors.front().size());
   compress_ = pca_dims > 0 && pca_dims < input_dims;
@@ -115,7 +122,7 @@ Status LinearSubspaceModel::Train(const std::vector<std::vector<float>>& vectors
     }
     auto_corr = auto_corr.selfadjointView<Eigen::Lower>();
     auto_corr /= double(vectors.size());
-    projection_ = TopEigenvectors(auto_corr, d);
+    projection_ = TopEigenvectors(auto_corr, d, relative_eigenvalue_cut);
     if (projection_.cols() == 0) return InvalidInput("LSM: the training vectors are all zero");
   } else {
     projection_ = Eigen::MatrixXd::Identity(input_dims, input_dims);
@@ -138,7 +145,7 @@ Status LinearSubspaceModel::Train(const std::vector<std::vector<float>>& vectors
   for (int c = 0; c < num_classes; ++c) {
     Eigen::MatrixXd r = corr[c].selfadjointView<Eigen::Lower>();
     r /= double(count[c]);
-    bases[c] = TopEigenvectors(r, std::min(subspace_dims, used_d));
+    bases[c] = TopEigenvectors(r, std::min(subspace_dims, used_d), relative_eigenvalue_cut);
     class_offset_[c] = total;
     class_dims_[c] = static_cast<int>(bases[c].cols());
     total += class_dims_[c];
@@ -168,72 +175,154 @@ std::vector<double> LinearSubspaceModel::Similarities(const Eigen::VectorXd& x) 
 // ---------------------------------------------------------------------------------------------------
 // RbfSvmModel
 
-struct RbfSvmModel::OpenCvModel {
-  cv::Ptr<cv::ml::SVM> svm;
+namespace {
+
+// LIBSVM reports through one global print function; each training thread collects its own output.
+thread_local std::string* libsvm_output = nullptr;
+void CollectLibsvmOutput(const char* text) {
+  if (libsvm_output != nullptr) *libsvm_output += text;
+}
+
+// The per-problem "optimization finished, #iter = N" lines of svm_train (and cap warnings, which
+// LIBSVM 3.11 does not have: it iterates until the tolerance is met).
+RbfSvmModel::TrainingStats ParseLibsvmOutput(const std::string& text, int rows) {
+  RbfSvmModel::TrainingStats stats;
+  const std::string iter = "#iter = ", cap = "reaching max number of iterations";
+  for (size_t at = text.find(iter); at != std::string::npos; at = text.find(iter, at + 1)) {
+    const long long n = std::stoll(text.substr(at + iter.size()));
+    stats.binary_problems += 1;
+    stats.total_iterations += n;
+    stats.max_iterations = std::max(stats.max_iterations, n);
+  }
+  for (size_t at = text.find(cap); at != std::string::npos; at = text.find(cap, at + 1)) stats.capped_problems += 1;
+  (void)rows;
+  return stats;
+}
+
+}  // namespace
+
+// The trained LIBSVM model with its own copy of the support vectors (svm_train points model->SV into
+// the training problem, which does not outlive Train).
+struct RbfSvmModel::LibsvmModel {
+  svm_model* model = nullptr;
+  std::vector<svm_node> nodes;  // every support vector, index -1 terminated
+  ~LibsvmModel() {
+    if (model != nullptr) svm_free_and_destroy_model(&model);
+  }
 };
+
+namespace {
+
+std::vector<svm_node> SparseNodes(const Eigen::VectorXd& x) {
+  std::vector<svm_node> out;
+  for (int b = 0; b < x.size(); ++b) {
+    if (x[b] != 0.0) out.push_back({b + 1, x[b]});
+  }
+  out.push_back({-1, 0.0});
+  return out;
+}
+
+svm_parameter LibsvmParameter(const RbfSvmModel::Options& options) {
+  svm_parameter p{};
+  p.svm_type = C_SVC;
+  p.kernel_type = RBF;
+  p.degree = 3;
+  p.gamma = options.gamma;
+  p.coef0 = 0.0;
+  p.cache_size = options.cache_mb;
+  p.eps = options.tolerance;
+  p.C = options.cost;
+  p.nr_weight = 0;
+  p.nu = 0.5;
+  p.p = 0.1;
+  p.shrinking = options.shrinking ? 1 : 0;
+  p.probability = 0;
+  return p;
+}
+
+}  // namespace
 
 Status RbfSvmModel::Train(const std::vector<std::vector<float>>& vectors, const std::vector<int>& classes,
                           int num_classes, const MinMaxScaler& scaler, const Options& options) {
   PB_RETURN_IF_ERROR(CheckTrainingSet(vectors, classes, num_classes, "SVM"));
   const int dims = static_cast<int>(vectors.front().size());
+  num_classes_ = 0;
+  gamma_ = options.gamma;
+  stats_ = {};
+  pairs_.clear();
+  libsvm_.reset();
   if (num_classes == 1) {
-    num_classes_ = 1;
-    gamma_ = options.gamma;
     support_.resize(0, dims);
-    pairs_.clear();
-    opencv_.reset();
+    num_classes_ = 1;
     return Status::Ok();
   }
-  try {
-    cv::Mat samples(static_cast<int>(vectors.size()), dims, CV_32F);
-    cv::Mat responses(static_cast<int>(vectors.size()), 1, CV_32S);
-    for (size_t k = 0; k < vectors.size(); ++k) {
-      const Eigen::VectorXd x = scaler.Apply(vectors[k]);
-      for (int b = 0; b < dims; ++b) samples.at<float>(int(k), b) = static_cast<float>(x[b]);
-      responses.at<int>(int(k)) = classes[k];
-    }
-    cv::Ptr<cv::ml::SVM> svm = cv::ml::SVM::create();
-    svm->setType(cv::ml::SVM::C_SVC);
-    svm->setKernel(cv::ml::SVM::RBF);
-    svm->setGamma(options.gamma);
-    svm->setC(options.cost);
-    svm->setTermCriteria(
-        cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, options.max_iterations, options.epsilon));
-    if (!svm->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses))) {
-      return InternalError("SVM: cv::ml::SVM::train failed");
-    }
-    const cv::Mat sv = svm->getSupportVectors();
-    Eigen::MatrixXd support(sv.rows, dims);
-    for (int r = 0; r < sv.rows; ++r) {
-      for (int b = 0; b < dims; ++b) support(r, b) = sv.at<float>(r, b);
-    }
-    std::vector<Pair> pairs;
-    int df = 0;
-    for (int i = 0; i < num_classes; ++i) {
-      for (int j = i + 1; j < num_classes; ++j, ++df) {
-        cv::Mat alpha, svidx;
-        Pair p;
-        p.i = i;
-        p.j = j;
-        p.rho = svm->getDecisionFunction(df, alpha, svidx);
-        for (int k = 0; k < static_cast<int>(svidx.total()); ++k) {
-          p.sv.push_back(svidx.at<int>(k));
-          p.alpha.push_back(alpha.at<double>(k));
-        }
-        pairs.push_back(std::move(p));
-      }
-    }
-    auto model = std::make_shared<OpenCvModel>();
-    model->svm = svm;
-    num_classes_ = num_classes;
-    gamma_ = options.gamma;
-    support_ = std::move(support);
-    pairs_ = std::move(pairs);
-    opencv_ = std::move(model);
-  } catch (const std::exception& e) {
-    return InternalError(std::string("SVM: OpenCV threw: ") + e.what());
+  // The problem: sparse rows of the scaled vectors, labels = class indices.
+  std::vector<std::vector<svm_node>> rows(vectors.size());
+  std::vector<svm_node*> row_ptrs(vectors.size());
+  std::vector<double> labels(vectors.size());
+  for (size_t k = 0; k < vectors.size(); ++k) {
+    rows[k] = SparseNodes(scaler.Apply(vectors[k]));
+    row_ptrs[k] = rows[k].data();
+    labels[k] = classes[k];
   }
+  svm_problem problem{static_cast<int>(vectors.size()), labels.data(), row_ptrs.data()};
+  const svm_parameter param = LibsvmParameter(options);
+  if (const char* error = svm_check_parameter(&problem, &param)) return InvalidInput(std::string("SVM: ") + error);
+  static std::once_flag print_once;
+  std::call_once(print_once, [] { svm_set_print_string_function(&CollectLibsvmOutput); });
+  std::string output;
+  libsvm_output = &output;
+  svm_model* model = svm_train(&problem, &param);
+  libsvm_output = nullptr;
+  auto owned = std::make_shared<LibsvmModel>();
+  owned->model = model;
+  stats_ = ParseLibsvmOutput(output, static_cast<int>(vectors.size()));
+  ExtractModel(dims, owned.get());
+  num_classes_ = num_classes;
+  libsvm_ = std::move(owned);
   return Status::Ok();
+}
+
+// Copies the support vectors (dense, for Scores, and as nodes the model points to) and the pairwise
+// decision functions, each stored with i < j (LIBSVM orders classes by first appearance; a pair in the
+// other order is negated: the decision value for (j, i) is minus that for (i, j)).
+void RbfSvmModel::ExtractModel(int dims, LibsvmModel* owned) {
+  svm_model* m = owned->model;
+  const int total = m->l, nr = m->nr_class;
+  support_ = Eigen::MatrixXd::Zero(total, dims);
+  for (int r = 0; r < total; ++r) {
+    for (const svm_node* n = m->SV[r]; n->index != -1; ++n) support_(r, n->index - 1) = n->value;
+  }
+  for (int r = 0; r < total; ++r) {
+    for (const svm_node* n = m->SV[r]; n->index != -1; ++n) owned->nodes.push_back(*n);
+    owned->nodes.push_back({-1, 0.0});
+  }
+  for (int r = 0, at = 0; r < total; ++r) {
+    m->SV[r] = owned->nodes.data() + at;
+    while (owned->nodes[at].index != -1) ++at;
+    ++at;
+  }
+  std::vector<int> start(nr, 0);
+  for (int c = 1; c < nr; ++c) start[c] = start[c - 1] + m->nSV[c - 1];
+  for (int a = 0, p = 0; a < nr; ++a) {
+    for (int b = a + 1; b < nr; ++b, ++p) {
+      Pair pair;
+      const bool swap = m->label[a] > m->label[b];
+      const double sign = swap ? -1.0 : 1.0;
+      pair.i = swap ? m->label[b] : m->label[a];
+      pair.j = swap ? m->label[a] : m->label[b];
+      pair.rho = sign * m->rho[p];
+      for (int k = 0; k < m->nSV[a]; ++k) {
+        pair.sv.push_back(start[a] + k);
+        pair.alpha.push_back(sign * m->sv_coef[b - 1][start[a] + k]);
+      }
+      for (int k = 0; k < m->nSV[b]; ++k) {
+        pair.sv.push_back(start[b] + k);
+        pair.alpha.push_back(sign * m->sv_coef[a][start[b] + k]);
+      }
+      pairs_.push_back(std::move(pair));
+    }
+  }
 }
 
 std::vector<double> RbfSvmModel::Scores(const Eigen::VectorXd& x) const {
@@ -257,12 +346,11 @@ std::vector<double> RbfSvmModel::Scores(const Eigen::VectorXd& x) const {
   return scores;
 }
 
-int RbfSvmModel::PredictWithOpenCv(const Eigen::VectorXd& x) const {
+int RbfSvmModel::PredictWithLibsvm(const Eigen::VectorXd& x) const {
   PB_CHECK(trained()) << "RbfSvmModel used before Train";
   if (num_classes_ == 1) return 0;
-  cv::Mat sample(1, static_cast<int>(x.size()), CV_32F);
-  for (int b = 0; b < sample.cols; ++b) sample.at<float>(0, b) = static_cast<float>(x[b]);
-  return static_cast<int>(std::lround(opencv_->svm->predict(sample)));
+  const std::vector<svm_node> nodes = SparseNodes(x);
+  return static_cast<int>(std::lround(svm_predict(libsvm_->model, nodes.data())));
 }
 
 }  // namespace perceptbench::p15

@@ -20,6 +20,7 @@ Status LsmParams::Validate() const {
   PB_RETURN_IF_ERROR(params::RequireInRange("block_voxels", block_voxels, 1, 1000));
   PB_RETURN_IF_ERROR(params::RequireInRange("block_stride_voxels", block_stride_voxels, 1, block_voxels));
   PB_RETURN_IF_ERROR(params::RequireInRange("min_block_voxels", min_block_voxels, 1, 1e9));
+  PB_RETURN_IF_ERROR(params::RequireInRange("input_unit_roundoff", input_unit_roundoff, 0, 1e-3));
   return Status::Ok();
 }
 
@@ -27,8 +28,7 @@ Status SvmParams::Validate() const {
   PB_RETURN_IF_ERROR(params::Nested("features", features.Validate()));
   PB_RETURN_IF_ERROR(params::RequireGreater("gamma", gamma, 0.0));
   PB_RETURN_IF_ERROR(params::RequireGreater("cost", cost, 0.0));
-  PB_RETURN_IF_ERROR(params::RequireInRange("max_iterations", max_iterations, 1, 1e9));
-  PB_RETURN_IF_ERROR(params::RequireGreater("epsilon", epsilon, 0.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("tolerance", tolerance, 1e-12, 1.0));
   return Status::Ok();
 }
 
@@ -177,14 +177,15 @@ Status VoschClassifier::Train(const std::vector<LabeledSample>& training) {
   const int num_classes = static_cast<int>(next.labels.size());
   if (classifier_ == ClassifierKind::kLsm) {
     const Status s =
-        next.lsm.Train(rows, classes, num_classes, next.scaler, lsm_params_.pca_dims, lsm_params_.subspace_dims);
+        next.lsm.Train(rows, classes, num_classes, next.scaler, lsm_params_.pca_dims, lsm_params_.subspace_dims,
+                       EigenvalueCutForFloatInput(DescriptorBins(descriptor_), lsm_params_.input_unit_roundoff));
     if (!s.ok()) return s.WithContext(name);
   } else {
     RbfSvmModel::Options options;
     options.gamma = svm_params_.gamma;
     options.cost = svm_params_.cost;
-    options.max_iterations = svm_params_.max_iterations;
-    options.epsilon = svm_params_.epsilon;
+    options.tolerance = svm_params_.tolerance;
+    options.shrinking = svm_params_.shrinking;
     const Status s = next.svm.Train(rows, classes, num_classes, next.scaler, options);
     if (!s.ok()) return s.WithContext(name);
   }

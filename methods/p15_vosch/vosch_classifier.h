@@ -62,6 +62,12 @@ struct LsmParams {
   /// dominated by large bins, and GRSD2 is not compressed by PCA (its 20 bins all count transitions);
   /// with min-max scaling GRSD2 + LSM gets 11/12 conformance views right, unscaled 12/12.
   FeatureScaling scaling = FeatureScaling::kMinMax;
+  /// Relative precision of the descriptor entries the LSM is trained on: 2^-24, the unit roundoff of
+  /// the float the descriptors are stored in. Sets the eigenvalue cut of the PCA and class subspaces
+  /// (EigenvalueCutForFloatInput: 2 u sqrt(bins), 1.4e-6 for VOSCH's 137 bins): the numerical rank of
+  /// the autocorrelations at the data's precision. Not in the paper; the criterion is that precision,
+  /// not a test score.
+  double input_unit_roundoff = 5.9604644775390625e-08;
 
   Status Validate() const;
   template <class F>
@@ -73,6 +79,7 @@ struct LsmParams {
     f("block_stride_voxels", block_stride_voxels);
     f("min_block_voxels", min_block_voxels);
     f("scaling", scaling);
+    f("input_unit_roundoff", input_unit_roundoff);
   }
 };
 /// The paper's LSM defaults for `kind` (Fig. 4's d and c; see the fields).
@@ -84,9 +91,10 @@ struct SvmParams {
   double gamma = 0.0078125;
   /// C: 128 ("cost values higher than 128 did not further improve", Sec. V-B).
   double cost = 128.0;
-  /// cv::ml::SVM termination (OpenCV's defaults; the paper does not give LIBSVM's).
-  int max_iterations = 1000;
-  double epsilon = 1.1920929e-07;
+  /// LIBSVM's stopping tolerance and shrinking (svm-train's defaults -e 0.001 -h 1; the paper uses
+  /// LIBSVM, ref. [21], and gives no other): training runs to that tolerance, not to an iteration cap.
+  double tolerance = 1e-3;
+  bool shrinking = true;
   FeatureScaling scaling = FeatureScaling::kMinMax;
 
   Status Validate() const;
@@ -95,8 +103,8 @@ struct SvmParams {
     f("features", features);
     f("gamma", gamma);
     f("cost", cost);
-    f("max_iterations", max_iterations);
-    f("epsilon", epsilon);
+    f("tolerance", tolerance);
+    f("shrinking", shrinking);
     f("scaling", scaling);
   }
 };

@@ -3,6 +3,7 @@
 target_sources(pb_renderers PRIVATE
   camera_effects.cpp
   kinect_model.cpp
+  kinect_rgb_model.cpp
   laser_scan.cpp
   lidar_model.cpp
   sensor_params_json.cpp

@@ -14,6 +14,7 @@
 #include "experiments/families/kit/mesh_folder_dataset.h"
 #include "experiments/families/spec_readers.h"
 #include "renderers/sensors/kinect_model.h"
+#include "renderers/sensors/kinect_rgb_model.h"
 #include "renderers/views/organized_cloud.h"
 #include "renderers/views/view_sampling.h"
 
@@ -156,6 +157,7 @@ Status TurntableSpec::Validate() const {
   if (!(std::abs(elevation_deg) < 90)) return InvalidInput("turntable.elevation_deg must be in (-90, 90)");
   if (!(radius_m > 0.05)) return InvalidInput("turntable.radius_m must exceed 0.05 m");
   if (noise != "kinect" && noise != "none") return InvalidInput("turntable.noise must be kinect or none");
+  if (rgb_noise != "kinect" && rgb_noise != "none") return InvalidInput("turntable.rgb_noise must be kinect or none");
   return Status::Ok();
 }
 
@@ -166,6 +168,7 @@ Status ReadTurntableSpec(const ConfigNode& node, TurntableSpec* spec) {
   PB_RETURN_IF_ERROR(node.Read("width", &spec->width, 16, 4096));
   PB_RETURN_IF_ERROR(node.Read("height", &spec->height, 16, 4096));
   PB_RETURN_IF_ERROR(node.Read("noise", &spec->noise));
+  PB_RETURN_IF_ERROR(node.Read("rgb_noise", &spec->rgb_noise));
   const Status s = spec->Validate();
   return s.ok() ? s : node.Error(s.message());
 }
@@ -187,6 +190,10 @@ Result<Cloud::Ptr> RenderTurntableView(WorkerContext& context, const DatabaseObj
                                            poses[view], options));
   if (spec.noise == "kinect") {
     PB_ASSIGN_OR_RETURN(rendered, ApplyKinectNoise(rendered, KinectNoiseParams{}, StreamSeed(seed, stream_id, "kinect_noise")));
+  }
+  if (spec.rgb_noise == "kinect") {
+    PB_ASSIGN_OR_RETURN(rendered.rgb,
+                        ApplyKinectRgbNoise(rendered.rgb, KinectRgbParams{}, StreamSeed(seed, stream_id, "kinect_rgb_noise")));
   }
   Cloud organized;
   ToOrganizedCloud(rendered, &organized);

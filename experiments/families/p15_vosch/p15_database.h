@@ -61,17 +61,21 @@ struct TurntableSpec {
   double radius_m = 0.8;       // not given; chosen so views have a few thousand points (paper Table I: 4632)
   int width = 640, height = 480;  // Kinect v1 resolution
   std::string noise = "kinect";   // kinect (Nguyen 2012 model) | none
+  // Colour camera noise: kinect (kinect_rgb_model.h at its default KinectRgbParams: shot and read noise
+  // on a GRBG mosaic, bilinear demosaicing) | none (the render's noise-free colour).
+  std::string rgb_noise = "none";
   int ViewCount() const;
   /// Names the bad field.
   Status Validate() const;
 };
-/// Reads {step_deg, elevation_deg, radius_m, width, height, noise}.
+/// Reads {step_deg, elevation_deg, radius_m, width, height, noise, rgb_noise}.
 Status ReadTurntableSpec(const ConfigNode& node, TurntableSpec* spec);
 
 using Cloud = pcl::PointCloud<pcl::PointXYZRGB>;
 
 /// View `view` (0-based, yaw = view * step_deg) of `object` alone, rendered (through the worker's
-/// render cache), Kinect noise from StreamSeed(seed, stream_id, "kinect_noise"), returned as the
+/// render cache), Kinect noise from StreamSeed(seed, stream_id, "kinect_noise") and colour noise from
+/// StreamSeed(seed, stream_id, "kinect_rgb_noise"), returned as the
 /// unorganized cloud of its valid points in the camera frame (x right, y down, z forward, metres).
 Result<Cloud::Ptr> RenderTurntableView(WorkerContext& context, const DatabaseObject& object, const TurntableSpec& spec,
                                        int view, uint64_t seed, const std::string& stream_id);

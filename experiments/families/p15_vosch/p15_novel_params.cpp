@@ -105,6 +105,10 @@ Status ReadCamera(const ConfigNode& camera, NovelParams* p) {
   PB_RETURN_IF_ERROR(camera.Read("height", &p->height, 16, 4096));
   PB_RETURN_IF_ERROR(camera.Read("noise", &p->noise));
   if (p->noise != "kinect" && p->noise != "none") return camera.Child("noise").value().Error("expected kinect or none");
+  PB_RETURN_IF_ERROR(camera.Read("rgb_noise", &p->rgb_noise));
+  if (p->rgb_noise != "kinect" && p->rgb_noise != "none") {
+    return camera.Child("rgb_noise").value().Error("expected kinect or none");
+  }
   return Status::Ok();
 }
 

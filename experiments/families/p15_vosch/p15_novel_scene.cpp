@@ -11,6 +11,7 @@
 #include "datasets/scenes/tabletop.h"
 #include "experiments/families/p15_vosch/p15_novel_views.h"
 #include "renderers/sensors/kinect_model.h"
+#include "renderers/sensors/kinect_rgb_model.h"
 #include "renderers/views/organized_cloud.h"
 
 namespace perceptbench::experiments::p15 {
@@ -91,6 +92,10 @@ Result<RenderedScene> RenderScene(WorkerContext& context, const SceneInput& in, 
                         ApplyKinectNoise(out.view, KinectNoiseParams{}, StreamSeed(in.seed, stream, "kinect_noise")));
   }
   ApplyLightColour(cond.lighting.colour, cond.lighting.intensity, &out.view.rgb);
+  if (in.params->rgb_noise == "kinect") {
+    PB_ASSIGN_OR_RETURN(out.view.rgb,
+                        ApplyKinectRgbNoise(out.view.rgb, KinectRgbParams{}, StreamSeed(in.seed, stream, "kinect_rgb_noise")));
+  }
   return out;
 }
 

@@ -62,6 +62,7 @@ struct NovelParams {
   std::vector<Viewpoint> viewpoints = {{0, 1.4, 0.9}, {125, 1.25, 1.0}, {235, 1.55, 0.8}};
   int width = 640, height = 480;
   std::string noise = "kinect";
+  std::string rgb_noise = "none";  // as TurntableSpec::rgb_noise, applied after the condition's light
   SegmentationParams segmentation;
   // Voxelise each training view and test cluster once for all methods (p15_descriptor_cache.h).
   bool descriptor_cache = true;

@@ -131,7 +131,7 @@ void BM_LsmClassify63Classes(benchmark::State& state) {
   LinearSubspaceModel lsm;
   const int d = bins > 100 ? 100 : 0;  // Table II: d = 100 (GRSD2 uncompressed), c = 50 (10 for GRSD2)
   const int c = bins > 100 ? 50 : 10;
-  if (!lsm.Train(data.rows, data.classes, 63, data.scaler, d, c).ok()) {
+  if (!lsm.Train(data.rows, data.classes, 63, data.scaler, d, c, 1e-12).ok()) {
     state.SkipWithError("LSM training failed");
     return;
   }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -38,7 +40,7 @@ TEST(P15LsmTest, SeparatesClassesLivingInDifferentSubspaces) {
   identity.SetIdentity(10);
   for (int d : {0, 6}) {
     LinearSubspaceModel lsm;
-    ASSERT_TRUE(lsm.Train(rows, classes, 3, identity, d, 2).ok());
+    ASSERT_TRUE(lsm.Train(rows, classes, 3, identity, d, 2, 1e-12).ok());
     EXPECT_EQ(lsm.pca_dims(), d == 0 ? 10 : 6);
     for (size_t i = 0; i < test_rows.size(); ++i) {
       const std::vector<double> sims = lsm.Similarities(identity.Apply(test_rows[i]));
@@ -54,7 +56,7 @@ TEST(P15LsmTest, SeparatesClassesLivingInDifferentSubspaces) {
   // Scale invariance: ||P^T z|| / ||z|| of 10 x a vector is unchanged (why additive histograms of
   // partial objects can be matched against whole-object subspaces, Sec. V-A).
   LinearSubspaceModel lsm;
-  ASSERT_TRUE(lsm.Train(rows, classes, 3, identity, 0, 2).ok());
+  ASSERT_TRUE(lsm.Train(rows, classes, 3, identity, 0, 2, 1e-12).ok());
   std::vector<float> big = test_rows[0];
   for (auto& v : big) v *= 10.0f;
   const auto a = lsm.Similarities(identity.Apply(test_rows[0]));
@@ -70,13 +72,29 @@ TEST(P15LsmTest, SubspaceDimsAreCappedAtTheClassRank) {
   MinMaxScaler identity;
   identity.SetIdentity(3);
   LinearSubspaceModel lsm;
-  ASSERT_TRUE(lsm.Train(rows, classes, 2, identity, 0, 3).ok());
+  ASSERT_TRUE(lsm.Train(rows, classes, 2, identity, 0, 3, 1e-12).ok());
   EXPECT_EQ(lsm.subspace_dims(), (std::vector<int>{1, 1}));
-  EXPECT_FALSE(lsm.Train({}, {}, 1, identity, 0, 3).ok());
-  EXPECT_FALSE(lsm.Train(rows, {0, 0, 0}, 2, identity, 0, 3).ok()) << "a class without vectors";
+  EXPECT_FALSE(lsm.Train({}, {}, 1, identity, 0, 3, 1e-12).ok());
+  EXPECT_FALSE(lsm.Train(rows, {0, 0, 0}, 2, identity, 0, 3, 1e-12).ok()) << "a class without vectors";
 }
 
-TEST(P15SvmTest, SeparatesGaussianClustersAndAgreesWithOpenCv) {
+TEST(P15LsmTest, EigenvalueCutDropsDirectionsBelowTheDataPrecision) {
+  // 2 u sqrt(bins): 2 x 2^-24 x sqrt(137) for VOSCH.
+  EXPECT_NEAR(EigenvalueCutForFloatInput(137, std::ldexp(1.0, -24)), 1.39532e-6, 1e-10);
+  EXPECT_EQ(EigenvalueCutForFloatInput(4, 0.0), 0.0);
+  // One class: a strong direction e0 and a weak one e1 whose eigenvalue is 1e-8 of e0's (entries 1 and
+  // 1e-4: autocorrelation diag(1, 1e-8) over the two rows).
+  const std::vector<std::vector<float>> rows = {{1, 1e-4f, 0}, {1, -1e-4f, 0}};
+  MinMaxScaler identity;
+  identity.SetIdentity(3);
+  LinearSubspaceModel lsm;
+  ASSERT_TRUE(lsm.Train(rows, {0, 0}, 1, identity, 0, 3, 1e-12).ok());
+  EXPECT_EQ(lsm.subspace_dims(), (std::vector<int>{2})) << "1e-8 > 1e-12: kept";
+  ASSERT_TRUE(lsm.Train(rows, {0, 0}, 1, identity, 0, 3, EigenvalueCutForFloatInput(3, std::ldexp(1.0, -24))).ok());
+  EXPECT_EQ(lsm.subspace_dims(), (std::vector<int>{1})) << "1e-8 < 2.1e-7: below the float precision";
+}
+
+TEST(P15SvmTest, SeparatesGaussianClustersAndAgreesWithLibsvm) {
   Rng rng(StreamSeed(3, "svm_toy", "rows"));
   std::normal_distribution<double> noise(0.0, 0.05);
   const double centres[4][5] = {{0.2, 0.2, 0.2, 0.2, 0.2}, {0.8, 0.2, 0.5, 0.2, 0.2}, {0.2, 0.8, 0.5, 0.8, 0.2},
@@ -105,9 +123,16 @@ TEST(P15SvmTest, SeparatesGaussianClustersAndAgreesWithOpenCv) {
     const std::vector<double> scores = svm.Scores(x);
     const int best = int(std::max_element(scores.begin(), scores.end()) - scores.begin());
     EXPECT_EQ(best, test_classes[i]) << "row " << i;
-    EXPECT_EQ(best, svm.PredictWithOpenCv(x)) << "row " << i;
+    EXPECT_EQ(best, svm.PredictWithLibsvm(x)) << "row " << i;
     EXPECT_NEAR(scores[best], 3.0, 0.5) << "the winner takes all 3 of its pairwise votes";
   }
+  // Trained to LIBSVM's tolerance: 6 binary problems, each converged in fewer iterations than the
+  // 1000 of OpenCV's default cap.
+  const RbfSvmModel::TrainingStats& stats = svm.stats();
+  EXPECT_EQ(stats.binary_problems, 6);
+  EXPECT_EQ(stats.capped_problems, 0);
+  EXPECT_GT(stats.max_iterations, 0);
+  EXPECT_LT(stats.max_iterations, 1000);
 }
 
 // ---- the registered classifiers on synthetic coloured shapes ----

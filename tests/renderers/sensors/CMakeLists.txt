@@ -2,6 +2,7 @@ target_sources(renderers_test PRIVATE
   camera_effects_test.cpp
   kinect_model_test.cpp
   kinect_registration_test.cpp
+  kinect_rgb_model_test.cpp
   laser_scan_test.cpp
   lidar_model_test.cpp
   sensor_params_json_test.cpp
