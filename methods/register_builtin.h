@@ -12,14 +12,15 @@
 #include "methods/api/odometry_estimator.h"
 #include "methods/api/place_recognizer.h"
 #include "methods/api/pose_estimator.h"
+#include "methods/api/search_planner.h"
 #include "methods/api/surface_reconstructor.h"
 
 namespace perceptbench {
 
 /// One registry per task family. Family names (used in messages): "classification", "recognition",
-/// "surface_reconstruction", for images "local_features", "image_retrieval", "detection_2d", and for
+/// "surface_reconstruction", for images "local_features", "image_retrieval", "detection_2d", for
 /// sequences (stateful, one instance per trial) "odometry", "localization", "place_recognition",
-/// "active_search".
+/// "active_search", and "search_planning" (p09).
 struct Registries {
   MethodRegistry<ObjectClassifier> classifiers{"classification"};
   MethodRegistry<PoseEstimator> pose_estimators{"recognition"};
@@ -31,6 +32,7 @@ struct Registries {
   MethodRegistry<Localizer> localizers{"localization"};
   MethodRegistry<PlaceRecognizer> place_recognizers{"place_recognition"};
   MethodRegistry<ActiveSearcher> searchers{"active_search"};
+  MethodRegistry<SearchPlanner> search_planners{"search_planning"};
 };
 
 /// Adds every built-in method to `registries`. Call once per Registries object (adding a name twice
