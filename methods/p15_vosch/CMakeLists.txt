@@ -5,6 +5,7 @@ target_sources(pb_methods PRIVATE
   vosch_descriptor.cpp
   vosch_voxelize.cpp
   vosch_extractors.cpp
+  lsm_moments.cpp
   subspace_models.cpp
   vosch_classifier.cpp
 )

@@ -102,49 +102,69 @@ double EigenvalueCutForFloatInput(int bins, double unit_roundoff) {
 Status LinearSubspaceModel::Train(const std::vector<std::vector<float>>& vectors, const std::vector<int>& classes,
                                   int num_classes, const MinMaxScaler& scaler, int pca_dims, int subspace_dims,
                                   double relative_eigenvalue_cut) {
+  PB_RETURN_IF_ERROR(CheckTrainingSet(vectors, classes, num_classes, "LSM"));
+  const LsmClassMoments moments =
+      LsmClassMoments::Of(vectors, classes, num_classes, static_cast<int>(vectors.front().size()));
+  return TrainFromMoments(moments, scaler, pca_dims, subspace_dims, relative_eigenvalue_cut);
+}
+
+namespace {
+
+// D (S - s m^T - m s^T + n m m^T) D with m the scaler's minima relative to the moments' origin: the
+// sum of outer products of the scaled vectors D (x - m).
+Eigen::MatrixXd ScaledOuter(const Eigen::MatrixXd& outer, const Eigen::VectorXd& sum, double count,
+                            const Eigen::VectorXd& m, const MinMaxScaler& scaler) {
+  Eigen::MatrixXd r = outer - sum * m.transpose() - m * sum.transpose() + count * m * m.transpose();
+  return scaler.inv_range().asDiagonal() * r * scaler.inv_range().asDiagonal();
+}
+
+}  // namespace
+
+Status LinearSubspaceModel::TrainFromMoments(const LsmClassMoments& moments, const MinMaxScaler& scaler,
+                                             int pca_dims, int subspace_dims, double relative_eigenvalue_cut) {
   PB_CHECK(pca_dims >= 0 && subspace_dims >= 1) << "pca_dims " << pca_dims << ", subspace_dims " << subspace_dims;
   PB_CHECK(relative_eigenvalue_cut >= 0.0 && relative_eigenvalue_cut < 1.0) << "cut " << relative_eigenvalue_cut;
-  PB_RETURN_IF_ERROR(CheckTrainingSet(vectors, classes, num_classes, "LSM"));
-  const int input_dims = static_cast<int>(vectors.front().size());
+  const int num_classes = moments.num_classes(), input_dims = moments.dims();
+  PB_CHECK(num_classes >= 1 && scaler.dims() == input_dims) << "scaler of " << scaler.dims() << ", moments of " << input_dims;
+  for (int c = 0; c < num_classes; ++c) {
+    if (!(moments.count[c] >= 0.5)) return InvalidInput("LSM: class " + std::to_string(c) + " has no vectors");
+  }
   compress_ = pca_dims > 0 && pca_dims < input_dims;
   const int d = compress_ ? pca_dims : input_dims;
+  const Eigen::VectorXd m = scaler.min() - moments.origin;  // the scaling's minima about the origin
 
-  // ---- PCA over every training vector (autocorrelation, accumulated in chunks) ----
+  // ---- PCA over every training vector: the autocorrelation of all classes' scaled vectors ----
   if (compress_) {
-    Eigen::MatrixXd auto_corr = Eigen::MatrixXd::Zero(input_dims, input_dims);
-    constexpr size_t kChunk = 1024;
-    Eigen::MatrixXd chunk;
-    for (size_t start = 0; start < vectors.size(); start += kChunk) {
-      const size_t rows = std::min(kChunk, vectors.size() - start);
-      chunk.resize(rows, input_dims);
-      for (size_t r = 0; r < rows; ++r) chunk.row(r) = scaler.Apply(vectors[start + r]).transpose();
-      auto_corr.selfadjointView<Eigen::Lower>().rankUpdate(chunk.transpose());
+    Eigen::MatrixXd outer = Eigen::MatrixXd::Zero(input_dims, input_dims);
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(input_dims);
+    double count = 0.0;
+    for (int c = 0; c < num_classes; ++c) {
+      outer += moments.outer[c];
+      sum += moments.sum[c];
+      count += moments.count[c];
     }
-    auto_corr = auto_corr.selfadjointView<Eigen::Lower>();
-    auto_corr /= double(vectors.size());
-    projection_ = TopEigenvectors(auto_corr, d, relative_eigenvalue_cut);
+    projection_ = TopEigenvectors(ScaledOuter(outer, sum, count, m, scaler) / count, d, relative_eigenvalue_cut);
     if (projection_.cols() == 0) return InvalidInput("LSM: the training vectors are all zero");
   } else {
     projection_ = Eigen::MatrixXd::Identity(input_dims, input_dims);
   }
   const int used_d = static_cast<int>(projection_.cols());
 
-  // ---- per-class subspaces ----
-  std::vector<Eigen::MatrixXd> corr(num_classes, Eigen::MatrixXd::Zero(used_d, used_d));
-  std::vector<int> count(num_classes, 0);
-  for (size_t k = 0; k < vectors.size(); ++k) {
-    const Eigen::VectorXd x = scaler.Apply(vectors[k]);
-    const Eigen::VectorXd z = compress_ ? Eigen::VectorXd(projection_.transpose() * x) : x;
-    corr[classes[k]].selfadjointView<Eigen::Lower>().rankUpdate(z);
-    count[classes[k]] += 1;
-  }
+  // ---- per-class subspaces: R_i = W^T D (S_i - s_i m^T - m s_i^T + N_i m m^T) D W / N_i ----
+  // (S_i, s_i about the origin, m relative to it)
+  const Eigen::MatrixXd u = scaler.inv_range().asDiagonal() * projection_;  // U = D W
+  const Eigen::VectorXd g = u.transpose() * m;                              // U^T m
   std::vector<Eigen::MatrixXd> bases(num_classes);
   int total = 0;
   class_dims_.assign(num_classes, 0);
   class_offset_.assign(num_classes, 0);
   for (int c = 0; c < num_classes; ++c) {
-    Eigen::MatrixXd r = corr[c].selfadjointView<Eigen::Lower>();
-    r /= double(count[c]);
+    const Eigen::MatrixXd su = moments.outer[c].selfadjointView<Eigen::Lower>() * u;
+    const Eigen::VectorXd a = u.transpose() * moments.sum[c];
+    Eigen::MatrixXd r = u.transpose() * su;
+    r -= a * g.transpose() + g * a.transpose();
+    r += moments.count[c] * g * g.transpose();
+    r = (0.5 / moments.count[c]) * (r + r.transpose());  // exactly symmetric
     bases[c] = TopEigenvectors(r, std::min(subspace_dims, used_d), relative_eigenvalue_cut);
     class_offset_[c] = total;
     class_dims_[c] = static_cast<int>(bases[c].cols());

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "datasets/core/status.h"
+#include "methods/p15_vosch/lsm_moments.h"
 
 namespace perceptbench::p15 {
 
@@ -25,6 +26,9 @@ class MinMaxScaler {
   /// Identity scaling of `dims` bins (scaling disabled).
   void SetIdentity(int dims);
   int dims() const { return static_cast<int>(min_.size()); }
+  /// Per bin: the training minimum m and 1 / (max - min) (0 for a constant bin); Apply(x) = (x - m) * that.
+  const Eigen::VectorXd& min() const { return min_; }
+  const Eigen::VectorXd& inv_range() const { return inv_range_; }
 
  private:
   Eigen::VectorXd min_, inv_range_;
@@ -53,6 +57,14 @@ class LinearSubspaceModel {
   /// pca_dims >= 0, subspace_dims >= 1, relative_eigenvalue_cut in [0, 1).
   Status Train(const std::vector<std::vector<float>>& rows, const std::vector<int>& classes, int num_classes,
                const MinMaxScaler& scaler, int pca_dims, int subspace_dims, double relative_eigenvalue_cut);
+  /// The same from the unscaled moments of the rows (lsm_moments.h; Train = this on
+  /// LsmClassMoments::Of(rows)): the scaled autocorrelations follow from them, the PCA's as
+  /// D (S - s m^T - m s^T + N m m^T) D / N over all classes (sums and minima m about the moments'
+  /// origin), each class's projected as U^T (...) U with
+  /// U = D W, then eigen-solved. Errors: a class of zero count, all vectors zero. REQUIRES: the
+  /// scaler's length = moments.dims(), the rest as Train.
+  Status TrainFromMoments(const LsmClassMoments& moments, const MinMaxScaler& scaler, int pca_dims, int subspace_dims,
+                          double relative_eigenvalue_cut);
   /// Similarity to each class (0 for all when x is zero). REQUIRES: trained, x of the trained length.
   std::vector<double> Similarities(const Eigen::VectorXd& x) const;
   bool trained() const { return num_classes_ > 0; }

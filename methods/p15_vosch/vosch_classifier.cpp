@@ -94,9 +94,30 @@ const VoschFeatureParams& VoschClassifier::features() const {
   return classifier_ == ClassifierKind::kLsm ? lsm_params_.features : svm_params_.features;
 }
 
+namespace {
+
+// The run's one LsmMomentsStore, kept in its extraction cache under a fixed key.
+class MomentsStoreExtractor final : public Extractor<LsmMomentsStore> {
+ public:
+  std::string Name() const override { return "p15_lsm_moments_store"; }
+  std::string ParamsKey() const override { return ""; }
+  Result<std::shared_ptr<const LsmMomentsStore>> Extract(const Sample&, StageTimes*) const override {
+    return std::shared_ptr<const LsmMomentsStore>(std::make_shared<const LsmMomentsStore>());
+  }
+};
+
+}  // namespace
+
 void VoschClassifier::UseExtractionCache(std::shared_ptr<ExtractionCache> cache) {
   PB_CHECK(cache != nullptr);
   views_ = WithCache(views_, cache);
+  if (classifier_ == ClassifierKind::kLsm) {
+    Sample key;
+    key.id = "p15_lsm_moments_store";
+    Result<std::shared_ptr<const LsmMomentsStore>> store = cache->Get(MomentsStoreExtractor(), key, nullptr);
+    PB_CHECK(store.ok()) << store.status().message();
+    moments_ = std::move(store).value();
+  }
   cache_ = std::move(cache);
 }
 
@@ -115,6 +136,13 @@ std::string TrainingContext(const std::string& name, const std::vector<LabeledSa
   const LabeledSample& s = training[i];
   return name + ": training sample " + std::to_string(i) + " of " + std::to_string(training.size()) + " (\"" +
          s.sample.id + "\", label \"" + s.label + "\")";
+}
+
+std::vector<int> ViewClasses(const std::vector<LabeledSample>& training, const std::map<std::string, int>& label_index) {
+  std::vector<int> out;
+  out.reserve(training.size());
+  for (const LabeledSample& s : training) out.push_back(label_index.at(s.label));
+  return out;
 }
 
 }  // namespace
@@ -176,9 +204,12 @@ Status VoschClassifier::Train(const std::vector<LabeledSample>& training) {
   }
   const int num_classes = static_cast<int>(next.labels.size());
   if (classifier_ == ClassifierKind::kLsm) {
-    const Status s =
-        next.lsm.Train(rows, classes, num_classes, next.scaler, lsm_params_.pca_dims, lsm_params_.subspace_dims,
-                       EigenvalueCutForFloatInput(DescriptorBins(descriptor_), lsm_params_.input_unit_roundoff));
+    Result<std::shared_ptr<const LsmClassMoments>> moments =
+        LsmMoments(training, ViewClasses(training, label_index), next.labels, rows, classes, cached_rows.get());
+    if (!moments.ok()) return moments.status().WithContext(name);
+    const Status s = next.lsm.TrainFromMoments(
+        *moments.value(), next.scaler, lsm_params_.pca_dims, lsm_params_.subspace_dims,
+        EigenvalueCutForFloatInput(DescriptorBins(descriptor_), lsm_params_.input_unit_roundoff));
     if (!s.ok()) return s.WithContext(name);
   } else {
     RbfSvmModel::Options options;
@@ -191,6 +222,22 @@ Status VoschClassifier::Train(const std::vector<LabeledSample>& training) {
   }
   trained_ = std::move(next);
   return Status::Ok();
+}
+
+Result<std::shared_ptr<const LsmClassMoments>> VoschClassifier::LsmMoments(
+    const std::vector<LabeledSample>& training, const std::vector<int>& view_classes,
+    const std::vector<std::string>& labels, const std::vector<std::vector<float>>& rows,
+    const std::vector<int>& classes, const DescriptorExtractor* cached_rows) const {
+  const auto accumulate = [&] {
+    return LsmClassMoments::Of(rows, classes, static_cast<int>(labels.size()), DescriptorBins(descriptor_));
+  };
+  if (!moments_) return std::shared_ptr<const LsmClassMoments>(std::make_shared<const LsmClassMoments>(accumulate()));
+  PB_CHECK(cached_rows != nullptr);
+  return moments_->Moments(cached_rows->ParamsKey(), training, view_classes, labels, accumulate,
+                           [&](const Sample& s) -> Result<std::vector<std::vector<float>>> {
+                             PB_ASSIGN_OR_RETURN(DescriptorPtr r, cached_rows->Extract(s, nullptr));
+                             return r->ToRows();
+                           });
 }
 
 std::vector<double> VoschClassifier::Score(const std::vector<float>& descriptor) const {

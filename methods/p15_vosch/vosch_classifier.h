@@ -24,6 +24,7 @@
 #include "methods/api/extraction_cache.h"
 #include "methods/api/method_registry.h"
 #include "methods/api/object_classifier.h"
+#include "methods/p15_vosch/lsm_moments.h"
 #include "methods/p15_vosch/subspace_models.h"
 #include "methods/p15_vosch/vosch_descriptor.h"
 #include "methods/p15_vosch/vosch_extractors.h"
@@ -140,7 +141,9 @@ class VoschClassifier final : public ObjectClassifier, public ExtractionCacheUse
   const VoschFeatureParams& feature_params() const { return features(); }
   /// Takes the voxelised views and the training rows from `cache` (ExtractionCacheUser): a view is
   /// shared by every p15 classifier with the same feature params, training rows by every training
-  /// with the same descriptor, blocks and Otsu thresholds.
+  /// with the same descriptor, blocks and Otsu thresholds; an LSM's training moments by trainings on
+  /// the same rows (LsmMomentsStore: a leave-one-out fold subtracts its held-out views' from the full
+  /// set's).
   void UseExtractionCache(std::shared_ptr<ExtractionCache> cache) override;
 
  private:
@@ -149,6 +152,15 @@ class VoschClassifier final : public ObjectClassifier, public ExtractionCacheUse
   /// The rows a training view contributes under `thresholds`: LSM, the 7 cm subdivisions (Sec. V-A)
   /// or, when none has min_block_voxels, the whole view; SVM, the whole view.
   TrainingRowsExtractor RowsExtractor(const ColorThresholds& thresholds) const;
+  /// The LSM moments of the training rows (`classes`: per row; `view_classes`: per training sample):
+  /// from the run's moments store when there is one (`cached_rows` then serves a lacking view's rows),
+  /// else accumulated.
+  Result<std::shared_ptr<const LsmClassMoments>> LsmMoments(const std::vector<LabeledSample>& training,
+                                                            const std::vector<int>& view_classes,
+                                                            const std::vector<std::string>& labels,
+                                                            const std::vector<std::vector<float>>& rows,
+                                                            const std::vector<int>& classes,
+                                                            const DescriptorExtractor* cached_rows) const;
 
   struct Trained {
     std::vector<std::string> labels;  // sorted; class index = position
@@ -163,6 +175,7 @@ class VoschClassifier final : public ObjectClassifier, public ExtractionCacheUse
   SvmParams svm_params_;
   std::shared_ptr<const Extractor<VoxelizedView>> views_;  // a VoxelViewExtractor of features()
   std::shared_ptr<ExtractionCache> cache_;                 // null: rows computed by every Train
+  std::shared_ptr<const LsmMomentsStore> moments_;        // LSM with a cache: the run's shared moments
   Trained trained_;
 };
 

@@ -193,11 +193,12 @@ TEST(P15ClassifierExtractorsTest, AnExtractionCacheGivesIdenticalRankingsAndScor
     cached.UseExtractionCache(cache);
     ASSERT_TRUE(direct.Train(training).ok());
     ASSERT_TRUE(cached.Train(training).ok());
-    // One view and one set of rows per training view.
-    EXPECT_EQ(cache->misses(), 2 * training.size());
+    // One view and one set of rows per training view (and, LSM, the run's moments store).
+    const size_t store = classifier == ClassifierKind::kLsm ? 1 : 0;
+    EXPECT_EQ(cache->misses(), 2 * training.size() + store);
     EXPECT_EQ(cached.color_thresholds().rgb, direct.color_thresholds().rgb);
     ASSERT_TRUE(cached.Train(training).ok());
-    EXPECT_EQ(cache->misses(), 2 * training.size());
+    EXPECT_EQ(cache->misses(), 2 * training.size() + store);
     for (const auto& t : tests) {
       const ClassificationResult a = direct.Classify(t.sample);
       const ClassificationResult b = cached.Classify(t.sample);
@@ -209,7 +210,7 @@ TEST(P15ClassifierExtractorsTest, AnExtractionCacheGivesIdenticalRankingsAndScor
         EXPECT_EQ(a.ranking[k].score, b.ranking[k].score);
       }
     }
-    EXPECT_EQ(cache->misses(), 2 * training.size() + tests.size());
+    EXPECT_EQ(cache->misses(), 2 * training.size() + store + tests.size());
   }
 }
 

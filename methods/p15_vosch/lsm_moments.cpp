@@ -1,0 +1,126 @@
+#include "methods/p15_vosch/lsm_moments.h"
+
+#include <algorithm>
+#include <set>
+#include <utility>
+
+#include "datasets/core/check.h"
+
+namespace perceptbench::p15 {
+
+LsmClassMoments LsmClassMoments::Of(const std::vector<std::vector<float>>& rows, const std::vector<int>& classes,
+                                    int num_classes, int dims, const Eigen::VectorXd* origin) {
+  PB_CHECK(rows.size() == classes.size()) << rows.size() << " rows, " << classes.size() << " classes";
+  PB_CHECK(num_classes >= 1 && dims >= 1) << "classes " << num_classes << ", dims " << dims;
+  LsmClassMoments m;
+  if (origin != nullptr) {
+    PB_CHECK(origin->size() == dims) << "origin of " << origin->size() << " values, expected " << dims;
+    m.origin = *origin;
+  } else {
+    m.origin = Eigen::VectorXd::Zero(dims);
+    for (size_t k = 0; k < rows.size(); ++k) {
+      PB_CHECK(rows[k].size() == size_t(dims)) << "row of " << rows[k].size() << " values, expected " << dims;
+      for (int b = 0; b < dims; ++b) m.origin[b] = k == 0 ? double(rows[k][b]) : std::min(m.origin[b], double(rows[k][b]));
+    }
+  }
+  m.count.assign(num_classes, 0.0);
+  m.sum.assign(num_classes, Eigen::VectorXd::Zero(dims));
+  m.outer.assign(num_classes, Eigen::MatrixXd::Zero(dims, dims));
+  std::vector<std::vector<size_t>> members(num_classes);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    PB_CHECK(classes[k] >= 0 && classes[k] < num_classes) << "class " << classes[k];
+    PB_CHECK(rows[k].size() == size_t(dims)) << "row of " << rows[k].size() << " values, expected " << dims;
+    members[classes[k]].push_back(k);
+  }
+  constexpr size_t kChunk = 256;
+  Eigen::MatrixXd chunk;
+  for (int c = 0; c < num_classes; ++c) {
+    const std::vector<size_t>& of = members[c];
+    for (size_t start = 0; start < of.size(); start += kChunk) {
+      const size_t n = std::min(kChunk, of.size() - start);
+      chunk.resize(dims, n);  // one row per column
+      for (size_t r = 0; r < n; ++r) {
+        const std::vector<float>& x = rows[of[start + r]];
+        for (int b = 0; b < dims; ++b) chunk(b, r) = double(x[b]) - m.origin[b];
+      }
+      m.outer[c].selfadjointView<Eigen::Lower>().rankUpdate(chunk);
+      m.sum[c] += chunk.rowwise().sum();
+    }
+    m.count[c] = double(of.size());
+    m.outer[c] = m.outer[c].selfadjointView<Eigen::Lower>();
+  }
+  return m;
+}
+
+void LsmClassMoments::Subtract(const LsmClassMoments& other) {
+  PB_CHECK(other.num_classes() == num_classes() && other.dims() == dims())
+      << other.num_classes() << " x " << other.dims() << " moments from " << num_classes() << " x " << dims();
+  PB_CHECK(other.origin == origin) << "moments about different origins";
+  for (int c = 0; c < num_classes(); ++c) {
+    count[c] -= other.count[c];
+    sum[c] -= other.sum[c];
+    outer[c] -= other.outer[c];
+  }
+}
+
+size_t ApproxBytes(const LsmClassMoments& m) {
+  const size_t d = size_t(m.dims());
+  return sizeof(m) + d * sizeof(double) + m.count.size() * (sizeof(double) * (1 + d + d * d) + 2 * sizeof(Eigen::MatrixXd));
+}
+
+size_t ApproxBytes(const LsmMomentsStore&) { return sizeof(LsmMomentsStore); }
+
+Result<std::shared_ptr<const LsmClassMoments>> LsmMomentsStore::Moments(
+    const std::string& rows_key, const std::vector<LabeledSample>& training, const std::vector<int>& classes,
+    const std::vector<std::string>& labels, const std::function<LsmClassMoments()>& accumulate,
+    const RowsOf& rows_of) const {
+  PB_CHECK(training.size() == classes.size());
+  std::shared_ptr<Slot> slot;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::shared_ptr<Slot>& s = slots_[rows_key];
+    if (!s) s = std::make_shared<Slot>();
+    slot = s;
+  }
+  std::shared_ptr<const Reference> reference;
+  {
+    std::lock_guard<std::mutex> lock(slot->mutex);
+    if (!slot->reference) {
+      auto made = std::make_shared<Reference>();
+      for (size_t k = 0; k < training.size(); ++k) made->members.emplace(training[k].sample.id, std::make_pair(training[k].sample, classes[k]));
+      made->labels = labels;
+      made->moments = std::make_shared<const LsmClassMoments>(accumulate());
+      slot->reference = made;
+      return made->moments;
+    }
+    reference = slot->reference;
+  }
+  // A subset of the reference with the same labels (and each view in its reference class)?
+  bool subset = reference->labels == labels;
+  std::set<std::string> ids;
+  for (size_t k = 0; subset && k < training.size(); ++k) {
+    const auto it = reference->members.find(training[k].sample.id);
+    subset = it != reference->members.end() && it->second.second == classes[k] && ids.insert(it->first).second;
+  }
+  if (!subset) return std::make_shared<const LsmClassMoments>(accumulate());
+  if (ids.size() == reference->members.size()) return reference->moments;
+  // The reference's moments minus those of the views this set lacks.
+  std::vector<std::vector<float>> lacking;
+  std::vector<int> lacking_classes;
+  for (const auto& [id, member] : reference->members) {
+    if (ids.count(id)) continue;
+    PB_ASSIGN_OR_RETURN(std::vector<std::vector<float>> rows, rows_of(member.first));
+    for (auto& r : rows) {
+      lacking.push_back(std::move(r));
+      lacking_classes.push_back(member.second);
+    }
+  }
+  auto moments = std::make_shared<LsmClassMoments>(*reference->moments);
+  if (!lacking.empty()) {
+    moments->Subtract(
+        LsmClassMoments::Of(lacking, lacking_classes, moments->num_classes(), moments->dims(), &moments->origin));
+  }
+  return std::shared_ptr<const LsmClassMoments>(std::move(moments));
+}
+
+}  // namespace perceptbench::p15

@@ -1,0 +1,94 @@
+// The sufficient statistics of p15's Linear Subspace Method (subspace_models.h) and their reuse across
+// trainings on overlapping sets (leave-one-out folds, Table III's c = 10..90 entries).
+//
+// The LSM needs, of the min-max-scaled training vectors x' = D (x - m) (D = diag(1 / range)), the
+// autocorrelation of all of them (PCA) and of each class. Both follow from the unscaled per-class
+// count N_i, sum s_i and sum of outer products S_i: sum x' x'^T = D (S_i - s_i m^T - m s_i^T + N_i m m^T) D.
+// Unscaled sums are additive over views, so the sums of a fold are those of a larger set minus those
+// of the views it lacks, whatever the fold's scaling.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "datasets/core/status.h"
+#include "methods/api/sample.h"
+
+namespace perceptbench::p15 {
+
+/// Per class i: count N_i, sum s_i and sum of outer products S_i (symmetric, both triangles) of the
+/// unscaled training vectors taken about a per-bin `origin` o (x - o): with o at the bins' minima the
+/// centring at a fold's scaler minima m subtracts D (m - o) terms that are small next to the spread,
+/// where about 0 it would cancel the large common part of histogram bins.
+struct LsmClassMoments {
+  Eigen::VectorXd origin;
+  std::vector<double> count;
+  std::vector<Eigen::VectorXd> sum;
+  std::vector<Eigen::MatrixXd> outer;
+
+  int num_classes() const { return static_cast<int>(count.size()); }
+  int dims() const { return sum.empty() ? 0 : static_cast<int>(sum.front().size()); }
+  /// The moments of `rows` (each of `dims` entries) of classes `classes[k]` in [0, num_classes) about
+  /// `origin` (null: the rows' per-bin minima); outer products by blocked rank updates (256 rows at a
+  /// time), in row order within a class. REQUIRES: rows.size() == classes.size(), rows and origin of
+  /// length dims (checked).
+  static LsmClassMoments Of(const std::vector<std::vector<float>>& rows, const std::vector<int>& classes,
+                            int num_classes, int dims, const Eigen::VectorXd* origin = nullptr);
+  /// this -= other, class by class. REQUIRES: same classes, dims and origin (checked).
+  void Subtract(const LsmClassMoments& other);
+};
+
+/// Approximate heap footprint, bytes.
+size_t ApproxBytes(const LsmClassMoments& m);
+
+/// Moments of training sets, reused across trainings that share their training rows (the same
+/// descriptor rows extractor: descriptor kind, Otsu thresholds, subdivisions; `rows_key`). Per rows key
+/// the first training set whose moments are asked for becomes the reference: a later set with the
+/// same labels that is a subset of it gets the reference's moments minus those of the views it lacks
+/// (the same set: the reference's moments themselves); any other set gets its own, not kept.
+/// The p15 families train the model of every view before its leave-one-out folds, so the reference is
+/// the full set and each fold's moments are the full set's minus its held-out views'. A subtracted sum
+/// equals the directly accumulated one up to floating-point rounding (similarities within 1e-9 on
+/// the tested sets). Thread-safe; trainings of one rows key wait for the first one's reference.
+/// Memory: the references' outer products (num_classes x bins^2 doubles per rows key: 63 x 981^2 x 8
+/// bytes = 485 MB for C3-HLAC) live as long as the store.
+class LsmMomentsStore {
+ public:
+  /// The rows one training sample contributes (its cached training rows).
+  using RowsOf = std::function<Result<std::vector<std::vector<float>>>(const Sample&)>;
+  /// The moments of `training` (class of sample k: `classes[k]`, index into the sorted `labels`).
+  /// `accumulate` computes them directly from the training rows; `rows_of` gives the rows of a
+  /// reference view the set lacks. Errors: those of `rows_of`.
+  Result<std::shared_ptr<const LsmClassMoments>> Moments(const std::string& rows_key,
+                                                         const std::vector<LabeledSample>& training,
+                                                         const std::vector<int>& classes,
+                                                         const std::vector<std::string>& labels,
+                                                         const std::function<LsmClassMoments()>& accumulate,
+                                                         const RowsOf& rows_of) const;
+
+ private:
+  struct Reference {
+    std::map<std::string, std::pair<Sample, int>> members;  // sample id -> (sample, class index)
+    std::vector<std::string> labels;
+    std::shared_ptr<const LsmClassMoments> moments;
+  };
+  struct Slot {
+    std::mutex mutex;  // held while the reference is computed
+    std::shared_ptr<const Reference> reference;
+  };
+  // Internally synchronised: a store is shared as a const value of the run's extraction cache.
+  mutable std::mutex mutex_;  // guards slots_
+  mutable std::map<std::string, std::shared_ptr<Slot>> slots_;
+};
+
+/// Approximate heap footprint of the store's bookkeeping (not its references' moments, which are
+/// shared with the trainings that hold them), bytes.
+size_t ApproxBytes(const LsmMomentsStore& store);
+
+}  // namespace perceptbench::p15
