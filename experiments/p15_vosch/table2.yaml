@@ -16,14 +16,14 @@ paper:
     - {quantity: "Table II, GRSD2 + LSM, leave-one-out", value: 39.48, unit: "%", metric: "loo_accuracy_pct/grsd2_lsm"}
     - {quantity: "Table II, C3-HLAC + LSM, training data", value: 99.67, unit: "%", metric: "train_accuracy_pct/c3hlac_lsm"}
     - {quantity: "Table II, C3-HLAC + LSM, leave-one-out", value: 99.6, unit: "%", metric: "loo_accuracy_pct/c3hlac_lsm",
-      why: {kind: open, text: "not established: 88.7 at full size too (README), training accuracy matches (99.6). Known: size default's 90-degree steps lower leave-one-out; issue 19's c-above-rank diagnosis is measured for VOSCH only"}}
+      why: {kind: open, text: "not established: 83.3 at size default (training 98.4), 88.7 at full size before the Kinect colour model (README). Known: size default's 90-degree steps hold out a view 90 degrees from its neighbours; the c-sensitivity rows below are measured for VOSCH only"}}
     - {quantity: "Table II, ConVOSCH + LSM, training data", value: 99.8, unit: "%", metric: "train_accuracy_pct/convosch_lsm"}
     - {quantity: "Table II, ConVOSCH + LSM, leave-one-out", value: 99.74, unit: "%", metric: "loo_accuracy_pct/convosch_lsm",
-      why: {kind: open, text: "not established: 90.3 at full size too (README), training accuracy matches (99.6). Known: size default's 90-degree steps lower leave-one-out; issue 19's c-above-rank diagnosis is measured for VOSCH only"}}
+      why: {kind: open, text: "not established: 88.1 at size default (training 100), 90.3 at full size before the Kinect colour model (README). Known: size default's 90-degree steps hold out a view 90 degrees from its neighbours; the c-sensitivity rows below are measured for VOSCH only"}}
     - {quantity: "Table II, VOSCH + LSM, training data", value: 99.8, unit: "%", metric: "train_accuracy_pct/vosch_lsm",
-      why: {kind: stand_in, text: "noise-free rendered colour and flat YCB material colours leave 38 of 63 classes below rank 50, so c = 50 lets noise directions in (issue 19): at 45-degree steps c = 10 / 30 / 50 gives 97.6 / 97.8 / 82.3, colour noise of sigma 5 levels 97.0, a 1e-6 eigenvalue cut 97.2"}}
+      why: {kind: stand_in, text: "within 1 point since the Kinect colour model and the float-precision eigenvalue cut (issue 19: noise-free colour and flat YCB materials left 38 of 63 classes below rank 50): 99.2 at size default, 82.9 without them"}}
     - {quantity: "Table II, VOSCH + LSM, leave-one-out", value: 99.67, unit: "%", metric: "loo_accuracy_pct/vosch_lsm",
-      why: {kind: stand_in, text: "as training: c = 50 above our classes' rank (issue 19; measured on training accuracy, 82.3 -> 97.6 at c = 10); size default's 90-degree steps lower leave-one-out further (full size 79.7, README)"}}
+      why: {kind: stand_in, text: "c = 50 is above what our classes support: the c-sensitivity rows of this file give leave-one-out 91.3 / 84.9 / 82.5 / 81.0 / 81.0 at c = 10 / 20 / 30 / 40 / 50 (training 98.0 - 99.6 at every c), measured at size default, whose 90-degree steps lower leave-one-out further (full size 79.7 before the colour model, README)"}}
     - {quantity: "Table II, GRSD2 + SVM, training data", value: 99.07, unit: "%", metric: "train_accuracy_pct/grsd2_svm"}
     - {quantity: "Table II, GRSD2 + SVM, leave-one-out", value: 73.81, unit: "%", metric: "loo_accuracy_pct/grsd2_svm",
       why: {kind: protocol, text: "size default trains on 4 views per object (90-degree steps) instead of 24; at full size leave-one-out is 75.3 (README), within 10 points of the paper"}}

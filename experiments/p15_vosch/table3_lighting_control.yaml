@@ -18,11 +18,11 @@ paper:
     - {quantity: "Table III d_lighting, GRSD2 + SVM", value: 22.2, unit: "%", note: "see tables/table3_vs_paper.csv"}
     - {quantity: "Table III d_lighting, C3-HLAC + SVM", value: 88.9, unit: "%", note: "see tables/table3_vs_paper.csv"}
     - {quantity: "Table III d_lighting, VOSCH + LSM", value: 61.1, unit: "%", metric: "accuracy_pct/vosch_lsm_c50/d_lighting", note: "the paper's value is its best c; ours is c = 50 fixed",
-      why: {kind: open, text: "not established. Known: not the light (16.7 under the training light, d_control); c = 50 is fixed here while the paper's value is its best c, and c = 50 is above our classes' rank (issue 19)"}}
+      why: {kind: stand_in, text: "our altered light (side direction, ambient 0.15, warm, 80 %) for the paper's undescribed change: the same views give 50.0 under the training light (d_control, within 11 points of the paper) and 38.9 under the light direction alone (d_direction), at size default with c = 50 fixed"}}
     - {quantity: "Table III d_lighting, VOSCH + SVM", value: 72.2, unit: "%", metric: "accuracy_pct/vosch_svm/d_lighting",
-      why: {kind: open, text: "not established. Known: the altered light costs 22 points (55.6 under the training light, d_control; 44.4 at full size, README); the rest is not explained"}}
+      why: {kind: open, text: "not established. Known: the altered light costs 28 points (55.6 under the training light, d_control, at size default; 44.4 at full size before the Kinect colour model, README); the remaining 17 points are not explained"}}
     - {quantity: "Table III d_lighting, ConVOSCH + SVM", value: 88.9, unit: "%", metric: "accuracy_pct/convosch_svm/d_lighting",
-      why: {kind: stand_in, text: "our altered light (side direction, ambient 0.15, warm, 80 %) for the paper's undescribed change: the same views give 66.7 under the training light and 27.8 under the light direction alone (d_control, d_direction; 83.3 and 38.9 at full size, README)"}}
+      why: {kind: stand_in, text: "our altered light (side direction, ambient 0.15, warm, 80 %) for the paper's undescribed change: the same views give 55.6 under the training light and 22.2 under the light direction alone (d_control, d_direction, size default; 83.3 and 38.9 at full size before the Kinect colour model, README)"}}
 stand_in_note: >-
   As table3.yaml (the same database, viewpoints, camera, segmentation and models), with two
   conditions: d_lighting exactly as table3.yaml's (d), and d_control, the same objects in the same
