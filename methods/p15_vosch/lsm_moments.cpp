@@ -91,6 +91,8 @@ Result<std::shared_ptr<const LsmClassMoments>> LsmMomentsStore::Moments(
       made->labels = labels;
       made->moments = std::make_shared<const LsmClassMoments>(accumulate());
       slot->reference = made;
+      std::lock_guard<std::mutex> store_lock(mutex_);  // lock order: a slot's, then the store's
+      references_.insert(made->moments.get());
       return made->moments;
     }
     reference = slot->reference;
@@ -121,6 +123,42 @@ Result<std::shared_ptr<const LsmClassMoments>> LsmMomentsStore::Moments(
         LsmClassMoments::Of(lacking, lacking_classes, moments->num_classes(), moments->dims(), &moments->origin));
   }
   return std::shared_ptr<const LsmClassMoments>(std::move(moments));
+}
+
+Result<std::shared_ptr<const LsmBasis>> LsmMomentsStore::Basis(
+    const std::shared_ptr<const LsmClassMoments>& moments, const Eigen::VectorXd& min,
+    const Eigen::VectorXd& inv_range, int pca_dims, double cut,
+    const std::function<Result<LsmBasis>()>& compute) const {
+  const auto made = [&]() -> Result<std::shared_ptr<const LsmBasis>> {
+    PB_ASSIGN_OR_RETURN(LsmBasis basis, compute());
+    return std::shared_ptr<const LsmBasis>(std::make_shared<const LsmBasis>(std::move(basis)));
+  };
+  std::shared_ptr<std::mutex> entry_mutex;
+  size_t at = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!references_.count(moments.get())) return made();
+    for (at = 0; at < bases_.size(); ++at) {
+      const KeptBasis& k = bases_[at];
+      if (k.moments == moments.get() && k.pca_dims == pca_dims && k.cut == cut && k.min == min &&
+          k.inv_range == inv_range) {
+        break;
+      }
+    }
+    if (at == bases_.size()) {
+      bases_.push_back({moments.get(), min, inv_range, pca_dims, cut, std::make_shared<std::mutex>(), nullptr});
+    }
+    entry_mutex = bases_[at].mutex;
+  }
+  std::lock_guard<std::mutex> entry_lock(*entry_mutex);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (bases_[at].basis) return bases_[at].basis;
+  }
+  PB_ASSIGN_OR_RETURN(std::shared_ptr<const LsmBasis> basis, made());
+  std::lock_guard<std::mutex> lock(mutex_);
+  bases_[at].basis = basis;
+  return basis;
 }
 
 }  // namespace perceptbench::p15

@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,16 @@ struct LsmClassMoments {
 /// Approximate heap footprint, bytes.
 size_t ApproxBytes(const LsmClassMoments& m);
 
+/// The part of an LSM training that does not depend on the subspace dimension c: the PCA projection
+/// W (input dims x d; the identity when not compressed) and, per class, every eigenvector of its
+/// autocorrelation above the eigenvalue cut (columns, largest eigenvalue first, at most d). A model
+/// with dimension c keeps the first min(c, columns) of each class.
+struct LsmBasis {
+  bool compress = false;
+  Eigen::MatrixXd projection;
+  std::vector<Eigen::MatrixXd> class_vectors;
+};
+
 /// Moments of training sets, reused across trainings that share their training rows (the same
 /// descriptor rows extractor: descriptor kind, Otsu thresholds, subdivisions; `rows_key`). Per rows key
 /// the first training set whose moments are asked for becomes the reference: a later set with the
@@ -71,6 +82,13 @@ class LsmMomentsStore {
                                                          const std::vector<std::string>& labels,
                                                          const std::function<LsmClassMoments()>& accumulate,
                                                          const RowsOf& rows_of) const;
+  /// The basis of `moments` under the scaling (min, inv_range), PCA dimension and cut. For moments
+  /// this store returned as a reference (the same set: Table III's c = 10..90 entries) it is computed
+  /// by `compute` once per scaling, d and cut and kept; otherwise `compute` runs every time.
+  Result<std::shared_ptr<const LsmBasis>> Basis(const std::shared_ptr<const LsmClassMoments>& moments,
+                                                const Eigen::VectorXd& min, const Eigen::VectorXd& inv_range,
+                                                int pca_dims, double cut,
+                                                const std::function<Result<LsmBasis>()>& compute) const;
 
  private:
   struct Reference {
@@ -83,8 +101,18 @@ class LsmMomentsStore {
     std::shared_ptr<const Reference> reference;
   };
   // Internally synchronised: a store is shared as a const value of the run's extraction cache.
-  mutable std::mutex mutex_;  // guards slots_
+  mutable std::mutex mutex_;  // guards slots_, bases_, references_
   mutable std::map<std::string, std::shared_ptr<Slot>> slots_;
+  struct KeptBasis {
+    const LsmClassMoments* moments;
+    Eigen::VectorXd min, inv_range;
+    int pca_dims;
+    double cut;
+    std::shared_ptr<std::mutex> mutex;  // held while the basis is computed
+    std::shared_ptr<const LsmBasis> basis;
+  };
+  mutable std::vector<KeptBasis> bases_;                      // guarded by mutex_
+  mutable std::set<const LsmClassMoments*> references_;  // the references' moments; guarded by mutex_
 };
 
 /// Approximate heap footprint of the store's bookkeeping (not its references' moments, which are

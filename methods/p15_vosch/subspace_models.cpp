@@ -122,19 +122,28 @@ Eigen::MatrixXd ScaledOuter(const Eigen::MatrixXd& outer, const Eigen::VectorXd&
 
 Status LinearSubspaceModel::TrainFromMoments(const LsmClassMoments& moments, const MinMaxScaler& scaler,
                                              int pca_dims, int subspace_dims, double relative_eigenvalue_cut) {
-  PB_CHECK(pca_dims >= 0 && subspace_dims >= 1) << "pca_dims " << pca_dims << ", subspace_dims " << subspace_dims;
+  PB_CHECK(subspace_dims >= 1) << "subspace_dims " << subspace_dims;
+  PB_ASSIGN_OR_RETURN(const LsmBasis basis, ComputeBasis(moments, scaler, pca_dims, relative_eigenvalue_cut));
+  TrainFromBasis(basis, subspace_dims);
+  return Status::Ok();
+}
+
+Result<LsmBasis> LinearSubspaceModel::ComputeBasis(const LsmClassMoments& moments, const MinMaxScaler& scaler,
+                                                   int pca_dims, double relative_eigenvalue_cut) {
+  PB_CHECK(pca_dims >= 0) << "pca_dims " << pca_dims;
   PB_CHECK(relative_eigenvalue_cut >= 0.0 && relative_eigenvalue_cut < 1.0) << "cut " << relative_eigenvalue_cut;
   const int num_classes = moments.num_classes(), input_dims = moments.dims();
   PB_CHECK(num_classes >= 1 && scaler.dims() == input_dims) << "scaler of " << scaler.dims() << ", moments of " << input_dims;
   for (int c = 0; c < num_classes; ++c) {
     if (!(moments.count[c] >= 0.5)) return InvalidInput("LSM: class " + std::to_string(c) + " has no vectors");
   }
-  compress_ = pca_dims > 0 && pca_dims < input_dims;
-  const int d = compress_ ? pca_dims : input_dims;
+  LsmBasis basis;
+  basis.compress = pca_dims > 0 && pca_dims < input_dims;
+  const int d = basis.compress ? pca_dims : input_dims;
   const Eigen::VectorXd m = scaler.min() - moments.origin;  // the scaling's minima about the origin
 
   // ---- PCA over every training vector: the autocorrelation of all classes' scaled vectors ----
-  if (compress_) {
+  if (basis.compress) {
     Eigen::MatrixXd outer = Eigen::MatrixXd::Zero(input_dims, input_dims);
     Eigen::VectorXd sum = Eigen::VectorXd::Zero(input_dims);
     double count = 0.0;
@@ -143,21 +152,18 @@ Status LinearSubspaceModel::TrainFromMoments(const LsmClassMoments& moments, con
       sum += moments.sum[c];
       count += moments.count[c];
     }
-    projection_ = TopEigenvectors(ScaledOuter(outer, sum, count, m, scaler) / count, d, relative_eigenvalue_cut);
-    if (projection_.cols() == 0) return InvalidInput("LSM: the training vectors are all zero");
+    basis.projection = TopEigenvectors(ScaledOuter(outer, sum, count, m, scaler) / count, d, relative_eigenvalue_cut);
+    if (basis.projection.cols() == 0) return InvalidInput("LSM: the training vectors are all zero");
   } else {
-    projection_ = Eigen::MatrixXd::Identity(input_dims, input_dims);
+    basis.projection = Eigen::MatrixXd::Identity(input_dims, input_dims);
   }
-  const int used_d = static_cast<int>(projection_.cols());
+  const int used_d = static_cast<int>(basis.projection.cols());
 
   // ---- per-class subspaces: R_i = W^T D (S_i - s_i m^T - m s_i^T + N_i m m^T) D W / N_i ----
-  // (S_i, s_i about the origin, m relative to it)
-  const Eigen::MatrixXd u = scaler.inv_range().asDiagonal() * projection_;  // U = D W
-  const Eigen::VectorXd g = u.transpose() * m;                              // U^T m
-  std::vector<Eigen::MatrixXd> bases(num_classes);
-  int total = 0;
-  class_dims_.assign(num_classes, 0);
-  class_offset_.assign(num_classes, 0);
+  // (S_i, s_i about the origin, m relative to it); every eigenvector above the cut
+  const Eigen::MatrixXd u = scaler.inv_range().asDiagonal() * basis.projection;  // U = D W
+  const Eigen::VectorXd g = u.transpose() * m;                                   // U^T m
+  basis.class_vectors.resize(num_classes);
   for (int c = 0; c < num_classes; ++c) {
     const Eigen::MatrixXd su = moments.outer[c].selfadjointView<Eigen::Lower>() * u;
     const Eigen::VectorXd a = u.transpose() * moments.sum[c];
@@ -165,17 +171,32 @@ Status LinearSubspaceModel::TrainFromMoments(const LsmClassMoments& moments, con
     r -= a * g.transpose() + g * a.transpose();
     r += moments.count[c] * g * g.transpose();
     r = (0.5 / moments.count[c]) * (r + r.transpose());  // exactly symmetric
-    bases[c] = TopEigenvectors(r, std::min(subspace_dims, used_d), relative_eigenvalue_cut);
+    basis.class_vectors[c] = TopEigenvectors(r, used_d, relative_eigenvalue_cut);
+  }
+  return basis;
+}
+
+void LinearSubspaceModel::TrainFromBasis(const LsmBasis& basis, int subspace_dims) {
+  PB_CHECK(subspace_dims >= 1 && !basis.class_vectors.empty()) << "subspace_dims " << subspace_dims;
+  const int num_classes = static_cast<int>(basis.class_vectors.size());
+  const int used_d = static_cast<int>(basis.projection.cols());
+  compress_ = basis.compress;
+  projection_ = basis.projection;
+  int total = 0;
+  class_dims_.assign(num_classes, 0);
+  class_offset_.assign(num_classes, 0);
+  for (int c = 0; c < num_classes; ++c) {
     class_offset_[c] = total;
-    class_dims_[c] = static_cast<int>(bases[c].cols());
+    class_dims_[c] = std::min(subspace_dims, static_cast<int>(basis.class_vectors[c].cols()));
     total += class_dims_[c];
   }
   stacked_.resize(total, used_d);
   for (int c = 0; c < num_classes; ++c) {
-    if (class_dims_[c] > 0) stacked_.middleRows(class_offset_[c], class_dims_[c]) = bases[c].transpose();
+    if (class_dims_[c] > 0) {
+      stacked_.middleRows(class_offset_[c], class_dims_[c]) = basis.class_vectors[c].leftCols(class_dims_[c]).transpose();
+    }
   }
   num_classes_ = num_classes;
-  return Status::Ok();
 }
 
 std::vector<double> LinearSubspaceModel::Similarities(const Eigen::VectorXd& x) const {

@@ -65,6 +65,12 @@ class LinearSubspaceModel {
   /// scaler's length = moments.dims(), the rest as Train.
   Status TrainFromMoments(const LsmClassMoments& moments, const MinMaxScaler& scaler, int pca_dims, int subspace_dims,
                           double relative_eigenvalue_cut);
+  /// The c-independent part of TrainFromMoments (lsm_moments.h's LsmBasis); errors as there.
+  static Result<LsmBasis> ComputeBasis(const LsmClassMoments& moments, const MinMaxScaler& scaler, int pca_dims,
+                                       double relative_eigenvalue_cut);
+  /// The model of dimension c = subspace_dims from a basis: TrainFromMoments = ComputeBasis, then this
+  /// (identical results). REQUIRES: subspace_dims >= 1, a basis of at least one class.
+  void TrainFromBasis(const LsmBasis& basis, int subspace_dims);
   /// Similarity to each class (0 for all when x is zero). REQUIRES: trained, x of the trained length.
   std::vector<double> Similarities(const Eigen::VectorXd& x) const;
   bool trained() const { return num_classes_ > 0; }

@@ -204,13 +204,11 @@ Status VoschClassifier::Train(const std::vector<LabeledSample>& training) {
   }
   const int num_classes = static_cast<int>(next.labels.size());
   if (classifier_ == ClassifierKind::kLsm) {
-    Result<std::shared_ptr<const LsmClassMoments>> moments =
-        LsmMoments(training, ViewClasses(training, label_index), next.labels, rows, classes, cached_rows.get());
-    if (!moments.ok()) return moments.status().WithContext(name);
-    const Status s = next.lsm.TrainFromMoments(
-        *moments.value(), next.scaler, lsm_params_.pca_dims, lsm_params_.subspace_dims,
-        EigenvalueCutForFloatInput(DescriptorBins(descriptor_), lsm_params_.input_unit_roundoff));
-    if (!s.ok()) return s.WithContext(name);
+    Result<std::shared_ptr<const LsmBasis>> basis = LsmBasisOf(training, ViewClasses(training, label_index),
+                                                               next.labels, rows, classes, next.scaler,
+                                                               cached_rows.get());
+    if (!basis.ok()) return basis.status().WithContext(name);
+    next.lsm.TrainFromBasis(*basis.value(), lsm_params_.subspace_dims);
   } else {
     RbfSvmModel::Options options;
     options.gamma = svm_params_.gamma;
@@ -224,20 +222,26 @@ Status VoschClassifier::Train(const std::vector<LabeledSample>& training) {
   return Status::Ok();
 }
 
-Result<std::shared_ptr<const LsmClassMoments>> VoschClassifier::LsmMoments(
+Result<std::shared_ptr<const LsmBasis>> VoschClassifier::LsmBasisOf(
     const std::vector<LabeledSample>& training, const std::vector<int>& view_classes,
     const std::vector<std::string>& labels, const std::vector<std::vector<float>>& rows,
-    const std::vector<int>& classes, const DescriptorExtractor* cached_rows) const {
+    const std::vector<int>& classes, const MinMaxScaler& scaler, const DescriptorExtractor* cached_rows) const {
   const auto accumulate = [&] {
     return LsmClassMoments::Of(rows, classes, static_cast<int>(labels.size()), DescriptorBins(descriptor_));
   };
-  if (!moments_) return std::shared_ptr<const LsmClassMoments>(std::make_shared<const LsmClassMoments>(accumulate()));
+  const double cut = EigenvalueCutForFloatInput(DescriptorBins(descriptor_), lsm_params_.input_unit_roundoff);
+  if (!moments_) {
+    return Share(LinearSubspaceModel::ComputeBasis(accumulate(), scaler, lsm_params_.pca_dims, cut));
+  }
   PB_CHECK(cached_rows != nullptr);
-  return moments_->Moments(cached_rows->ParamsKey(), training, view_classes, labels, accumulate,
-                           [&](const Sample& s) -> Result<std::vector<std::vector<float>>> {
-                             PB_ASSIGN_OR_RETURN(DescriptorPtr r, cached_rows->Extract(s, nullptr));
-                             return r->ToRows();
-                           });
+  PB_ASSIGN_OR_RETURN(std::shared_ptr<const LsmClassMoments> moments,
+                      moments_->Moments(cached_rows->ParamsKey(), training, view_classes, labels, accumulate,
+                                        [&](const Sample& s) -> Result<std::vector<std::vector<float>>> {
+                                          PB_ASSIGN_OR_RETURN(DescriptorPtr r, cached_rows->Extract(s, nullptr));
+                                          return r->ToRows();
+                                        }));
+  return moments_->Basis(moments, scaler.min(), scaler.inv_range(), lsm_params_.pca_dims, cut,
+                         [&] { return LinearSubspaceModel::ComputeBasis(*moments, scaler, lsm_params_.pca_dims, cut); });
 }
 
 std::vector<double> VoschClassifier::Score(const std::vector<float>& descriptor) const {

@@ -152,15 +152,15 @@ class VoschClassifier final : public ObjectClassifier, public ExtractionCacheUse
   /// The rows a training view contributes under `thresholds`: LSM, the 7 cm subdivisions (Sec. V-A)
   /// or, when none has min_block_voxels, the whole view; SVM, the whole view.
   TrainingRowsExtractor RowsExtractor(const ColorThresholds& thresholds) const;
-  /// The LSM moments of the training rows (`classes`: per row; `view_classes`: per training sample):
-  /// from the run's moments store when there is one (`cached_rows` then serves a lacking view's rows),
-  /// else accumulated.
-  Result<std::shared_ptr<const LsmClassMoments>> LsmMoments(const std::vector<LabeledSample>& training,
-                                                            const std::vector<int>& view_classes,
-                                                            const std::vector<std::string>& labels,
-                                                            const std::vector<std::vector<float>>& rows,
-                                                            const std::vector<int>& classes,
-                                                            const DescriptorExtractor* cached_rows) const;
+  /// The LSM basis (LsmBasis) of the training rows (`classes`: per row; `view_classes`: per training
+  /// sample) under `scaler`: moments and basis from the run's moments store when there is one
+  /// (`cached_rows` then serves a lacking view's rows), else computed here.
+  Result<std::shared_ptr<const LsmBasis>> LsmBasisOf(const std::vector<LabeledSample>& training,
+                                                     const std::vector<int>& view_classes,
+                                                     const std::vector<std::string>& labels,
+                                                     const std::vector<std::vector<float>>& rows,
+                                                     const std::vector<int>& classes, const MinMaxScaler& scaler,
+                                                     const DescriptorExtractor* cached_rows) const;
 
   struct Trained {
     std::vector<std::string> labels;  // sorted; class index = position

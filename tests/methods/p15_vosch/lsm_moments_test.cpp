@@ -128,67 +128,81 @@ TEST(P15LsmMomentsTest, FoldFromFullMomentsMinusHeldOutMatchesTheDefinition) {
   EXPECT_LT(wrong, compared / 10);
 }
 
-TEST(P15LsmMomentsTest, StoreSubtractsLackingViewsOfItsReferenceOnly) {
-  const std::vector<std::string> labels = {"a", "b", "c", "d", "e"};
-  std::vector<LabeledSample> training;
-  std::vector<int> view_classes;
-  std::map<std::string, std::vector<std::vector<float>>> rows_of_view;
-  for (int v = 0; v < kMomentsViews; ++v) {
-    for (int c = 0; c < kMomentsClasses; ++c) {
-      LabeledSample s;
-      s.sample.id = labels[c] + "/" + std::to_string(v);
-      s.label = labels[c];
-      rows_of_view[s.sample.id] = ViewRows(c, v);
-      training.push_back(s);
-      view_classes.push_back(c);
+// Views "<label>/<v>" of the five classes, their rows, and one store.
+class P15LsmStoreTest : public ::testing::Test {
+ protected:
+  P15LsmStoreTest() {
+    for (int v = 0; v < kMomentsViews; ++v) {
+      for (int c = 0; c < kMomentsClasses; ++c) {
+        LabeledSample s;
+        s.sample.id = labels_[c] + "/" + std::to_string(v);
+        s.label = labels_[c];
+        rows_of_view_[s.sample.id] = ViewRows(c, v);
+        training_.push_back(s);
+        view_classes_.push_back(c);
+      }
     }
   }
   // The moments of a set's rows about `origin` (null: the rows' minima).
-  const auto moments_of = [&rows_of_view](const std::vector<LabeledSample>& set, const std::vector<int>& classes,
-                                          const Eigen::VectorXd* origin) {
+  LsmClassMoments MomentsOf(const std::vector<LabeledSample>& set, const std::vector<int>& classes,
+                            const Eigen::VectorXd* origin) const {
     std::vector<std::vector<float>> rows;
     std::vector<int> row_classes;
     for (size_t k = 0; k < set.size(); ++k) {
-      for (const auto& r : rows_of_view.at(set[k].sample.id)) {
+      for (const auto& r : rows_of_view_.at(set[k].sample.id)) {
         rows.push_back(r);
         row_classes.push_back(classes[k]);
       }
     }
     return LsmClassMoments::Of(rows, row_classes, kMomentsClasses, kMomentsDims, origin);
-  };
-  const auto accumulate_of = [&](const std::vector<LabeledSample>& set, const std::vector<int>& classes,
-                                 int* calls) {
-    return [&set, &classes, &moments_of, calls] {
-      ++*calls;
-      return moments_of(set, classes, nullptr);
-    };
-  };
-  const LsmMomentsStore::RowsOf rows_of = [&](const Sample& s) -> Result<std::vector<std::vector<float>>> {
-    return rows_of_view.at(s.id);
-  };
-  LsmMomentsStore store;
-  int calls = 0;
-  const auto full = store.Moments("rows", training, view_classes, labels, accumulate_of(training, view_classes, &calls), rows_of);
+  }
+  // store_.Moments of a set, counting direct accumulations in accumulated_.
+  Result<std::shared_ptr<const LsmClassMoments>> Moments(const std::string& key, const std::vector<LabeledSample>& set,
+                                                         const std::vector<int>& classes,
+                                                         const std::vector<std::string>& labels) {
+    return store_.Moments(
+        key, set, classes, labels,
+        [&] {
+          ++accumulated_;
+          return MomentsOf(set, classes, nullptr);
+        },
+        [this](const Sample& s) -> Result<std::vector<std::vector<float>>> { return rows_of_view_.at(s.id); });
+  }
+  // Every view but view 2.
+  void Fold(std::vector<LabeledSample>* fold, std::vector<int>* classes) const {
+    for (size_t k = 0; k < training_.size(); ++k) {
+      if (training_[k].sample.id.back() == '2') continue;
+      fold->push_back(training_[k]);
+      classes->push_back(view_classes_[k]);
+    }
+  }
+
+  const std::vector<std::string> labels_ = {"a", "b", "c", "d", "e"};
+  std::vector<LabeledSample> training_;
+  std::vector<int> view_classes_;
+  std::map<std::string, std::vector<std::vector<float>>> rows_of_view_;
+  LsmMomentsStore store_;
+  int accumulated_ = 0;
+};
+
+TEST_F(P15LsmStoreTest, SubtractsLackingViewsFromItsReferenceOnly) {
+  const auto full = Moments("rows", training_, view_classes_, labels_);
   ASSERT_TRUE(full.ok());
-  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(accumulated_, 1);
   // The same set again: the reference itself.
-  const auto again = store.Moments("rows", training, view_classes, labels, accumulate_of(training, view_classes, &calls), rows_of);
+  const auto again = Moments("rows", training_, view_classes_, labels_);
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(again.value().get(), full.value().get());
-  EXPECT_EQ(calls, 1);
-  // A fold (view 2 held out): subtracted, equal to its direct moments up to rounding.
+  EXPECT_EQ(accumulated_, 1);
+  // A fold (view 2 held out): subtracted, equal to its direct moments (about the reference's origin,
+  // the subtracted moments' own) up to rounding.
   std::vector<LabeledSample> fold;
   std::vector<int> fold_classes;
-  for (size_t k = 0; k < training.size(); ++k) {
-    if (training[k].sample.id.back() == '2') continue;
-    fold.push_back(training[k]);
-    fold_classes.push_back(view_classes[k]);
-  }
-  const auto sub = store.Moments("rows", fold, fold_classes, labels, accumulate_of(fold, fold_classes, &calls), rows_of);
+  Fold(&fold, &fold_classes);
+  const auto sub = Moments("rows", fold, fold_classes, labels_);
   ASSERT_TRUE(sub.ok());
-  EXPECT_EQ(calls, 1) << "subtracted, not accumulated";
-  // About the reference's origin (the subtracted moments' own).
-  const LsmClassMoments direct = moments_of(fold, fold_classes, &full.value()->origin);
+  EXPECT_EQ(accumulated_, 1) << "subtracted, not accumulated";
+  const LsmClassMoments direct = MomentsOf(fold, fold_classes, &full.value()->origin);
   for (int c = 0; c < kMomentsClasses; ++c) {
     EXPECT_EQ(sub.value()->count[c], direct.count[c]);
     EXPECT_LT((sub.value()->outer[c] - direct.outer[c]).norm(), 1e-10 * direct.outer[c].norm());
@@ -199,16 +213,52 @@ TEST(P15LsmMomentsTest, StoreSubtractsLackingViewsOfItsReferenceOnly) {
   other.push_back({});
   other.back().sample.id = "a/new";
   other.back().label = "a";
-  rows_of_view["a/new"] = ViewRows(0, 9);
+  rows_of_view_["a/new"] = ViewRows(0, 9);
   std::vector<int> other_classes = fold_classes;
   other_classes.push_back(0);
-  ASSERT_TRUE(store.Moments("rows", other, other_classes, labels, accumulate_of(other, other_classes, &calls), rows_of).ok());
-  EXPECT_EQ(calls, 2);
-  const std::vector<std::string> renamed = {"a", "b", "c", "d", "z"};
-  ASSERT_TRUE(store.Moments("rows", fold, fold_classes, renamed, accumulate_of(fold, fold_classes, &calls), rows_of).ok());
-  EXPECT_EQ(calls, 3);
-  ASSERT_TRUE(store.Moments("other rows", fold, fold_classes, labels, accumulate_of(fold, fold_classes, &calls), rows_of).ok());
-  EXPECT_EQ(calls, 4) << "a new rows key: its first set becomes its reference";
+  ASSERT_TRUE(Moments("rows", other, other_classes, labels_).ok());
+  EXPECT_EQ(accumulated_, 2);
+  ASSERT_TRUE(Moments("rows", fold, fold_classes, {"a", "b", "c", "d", "z"}).ok());
+  EXPECT_EQ(accumulated_, 3);
+  ASSERT_TRUE(Moments("other rows", fold, fold_classes, labels_).ok());
+  EXPECT_EQ(accumulated_, 4) << "a new rows key: its first set becomes its reference";
+}
+
+TEST_F(P15LsmStoreTest, KeepsBasesOfItsReferenceMomentsOnly) {
+  const auto full = Moments("rows", training_, view_classes_, labels_);
+  std::vector<LabeledSample> fold;
+  std::vector<int> fold_classes;
+  Fold(&fold, &fold_classes);
+  const auto sub = Moments("rows", fold, fold_classes, labels_);
+  ASSERT_TRUE(full.ok() && sub.ok());
+  std::vector<std::vector<float>> all_rows;
+  std::vector<int> all_classes;
+  FoldRows(-1, &all_rows, &all_classes);
+  MinMaxScaler scaler;
+  scaler.Fit(all_rows);
+  int bases = 0;
+  const auto basis = [&](const std::shared_ptr<const LsmClassMoments>& m, int d) {
+    return store_.Basis(m, scaler.min(), scaler.inv_range(), d, 1e-9, [&, d] {
+      ++bases;
+      return LinearSubspaceModel::ComputeBasis(*m, scaler, d, 1e-9);
+    });
+  };
+  for (int d : {8, 8, 12}) ASSERT_TRUE(basis(full.value(), d).ok());
+  EXPECT_EQ(bases, 2) << "d = 8 once, d = 12 once";
+  for (int k = 0; k < 2; ++k) ASSERT_TRUE(basis(sub.value(), 8).ok());
+  EXPECT_EQ(bases, 4) << "a subtracted set's basis is not kept";
+  const auto kept = basis(full.value(), 12);
+  ASSERT_TRUE(kept.ok());
+  EXPECT_EQ(bases, 4);
+  // A model of dimension c from the kept basis is the one TrainFromMoments gives.
+  for (int c : {2, 8}) {
+    LinearSubspaceModel from_basis, from_moments;
+    from_basis.TrainFromBasis(*kept.value(), c);
+    ASSERT_TRUE(from_moments.TrainFromMoments(*full.value(), scaler, 12, c, 1e-9).ok());
+    EXPECT_EQ(from_basis.subspace_dims(), from_moments.subspace_dims());
+    const Eigen::VectorXd x = scaler.Apply(all_rows[7]);
+    EXPECT_EQ(from_basis.Similarities(x), from_moments.Similarities(x));
+  }
 }
 
 }  // namespace
