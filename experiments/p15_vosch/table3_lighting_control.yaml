@@ -18,15 +18,16 @@ paper:
     - {quantity: "Table III d_lighting, GRSD2 + SVM", value: 22.2, unit: "%", note: "see tables/table3_vs_paper.csv"}
     - {quantity: "Table III d_lighting, C3-HLAC + SVM", value: 88.9, unit: "%", note: "see tables/table3_vs_paper.csv"}
     - {quantity: "Table III d_lighting, VOSCH + LSM", value: 61.1, unit: "%", metric: "accuracy_pct/vosch_lsm_c50/d_lighting", note: "the paper's value is its best c; ours is c = 50 fixed",
-      why: {kind: open, text: "not established. Known: not the light (16.7 under the training light, d_control); c = 50 is fixed here while the paper's value is its best c, and c = 50 is above our classes' rank (issue 19)"}}
+      why: {kind: stand_in, text: "our altered light (side direction, ambient 0.15, warm, 80 %) for the paper's undescribed change: the same views give 50.0 under the training light (d_control, within 11 points of the paper) and 38.9 under the light direction alone (d_direction), at size default with c = 50 fixed"}}
     - {quantity: "Table III d_lighting, VOSCH + SVM", value: 72.2, unit: "%", metric: "accuracy_pct/vosch_svm/d_lighting",
-      why: {kind: open, text: "not established. Known: the altered light costs 22 points (55.6 under the training light, d_control; 44.4 at full size, README); the rest is not explained"}}
+      why: {kind: open, text: "not established. Known: the altered light costs 28 points (55.6 under the training light, d_control, at size default; 44.4 at full size before the Kinect colour model, README); the remaining 17 points are not explained"}}
     - {quantity: "Table III d_lighting, ConVOSCH + SVM", value: 88.9, unit: "%", metric: "accuracy_pct/convosch_svm/d_lighting",
-      why: {kind: stand_in, text: "our altered light (side direction, ambient 0.15, warm, 80 %) for the paper's undescribed change: the same views give 66.7 under the training light and 27.8 under the light direction alone (d_control, d_direction; 83.3 and 38.9 at full size, README)"}}
+      why: {kind: stand_in, text: "our altered light (side direction, ambient 0.15, warm, 80 %) for the paper's undescribed change: the same views give 55.6 under the training light and 22.2 under the light direction alone (d_control, d_direction, size default; 83.3 and 38.9 at full size before the Kinect colour model, README)"}}
 stand_in_note: >-
   As table3.yaml (the same database, viewpoints, camera, segmentation and models), with two
   conditions: d_lighting exactly as table3.yaml's (d), and d_control, the same objects in the same
-  poses with the same Kinect noise (scene_of: d_lighting) lit as the turntable training views. The
+  poses with the same Kinect depth and colour noise (scene_of: d_lighting; the colour noise comes
+  from the same stream and is applied after each condition's light) lit as the turntable training views. The
   difference between the rows is the effect of the lighting change alone. Three more conditions
   apply one part of table3.yaml's change each, on the same scene: d_direction (light from the side,
   ambient 0.15, white, full intensity), d_colour (the warm colour [1.0, 0.8, 0.55] only), d_intensity
@@ -51,7 +52,7 @@ database:
     - {base: ycb_cracker_box, permutation: gbr}
     - {base: ycb_gelatin_box, permutation: brg}
     - {base: ycb_tomato_soup_can, permutation: gbr}
-turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect}
+turntable: {step_deg: 15, elevation_deg: 40, radius_m: 0.8, width: 640, height: 480, noise: kinect, rgb_noise: kinect}
 conditions:
   - name: d_lighting
     label: "(d) diff. light"
@@ -80,7 +81,7 @@ viewpoints:
   - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
   - {azimuth_deg: 125, height_m: 1.25, distance_m: 1.0}
   - {azimuth_deg: 235, height_m: 1.55, distance_m: 0.8}
-camera: {width: 640, height: 480, noise: kinect}
+camera: {width: 640, height: 480, noise: kinect, rgb_noise: kinect}
 methods:
   - {name: p15_grsd2_lsm, label: grsd2_lsm_c10, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 10}}
   - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c50, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}

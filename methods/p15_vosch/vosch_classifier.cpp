@@ -20,6 +20,7 @@ Status LsmParams::Validate() const {
   PB_RETURN_IF_ERROR(params::RequireInRange("block_voxels", block_voxels, 1, 1000));
   PB_RETURN_IF_ERROR(params::RequireInRange("block_stride_voxels", block_stride_voxels, 1, block_voxels));
   PB_RETURN_IF_ERROR(params::RequireInRange("min_block_voxels", min_block_voxels, 1, 1e9));
+  PB_RETURN_IF_ERROR(params::RequireInRange("input_unit_roundoff", input_unit_roundoff, 0, 1e-3));
   return Status::Ok();
 }
 
@@ -27,8 +28,7 @@ Status SvmParams::Validate() const {
   PB_RETURN_IF_ERROR(params::Nested("features", features.Validate()));
   PB_RETURN_IF_ERROR(params::RequireGreater("gamma", gamma, 0.0));
   PB_RETURN_IF_ERROR(params::RequireGreater("cost", cost, 0.0));
-  PB_RETURN_IF_ERROR(params::RequireInRange("max_iterations", max_iterations, 1, 1e9));
-  PB_RETURN_IF_ERROR(params::RequireGreater("epsilon", epsilon, 0.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("tolerance", tolerance, 1e-12, 1.0));
   return Status::Ok();
 }
 
@@ -94,9 +94,30 @@ const VoschFeatureParams& VoschClassifier::features() const {
   return classifier_ == ClassifierKind::kLsm ? lsm_params_.features : svm_params_.features;
 }
 
+namespace {
+
+// The run's one LsmMomentsStore, kept in its extraction cache under a fixed key.
+class MomentsStoreExtractor final : public Extractor<LsmMomentsStore> {
+ public:
+  std::string Name() const override { return "p15_lsm_moments_store"; }
+  std::string ParamsKey() const override { return ""; }
+  Result<std::shared_ptr<const LsmMomentsStore>> Extract(const Sample&, StageTimes*) const override {
+    return std::shared_ptr<const LsmMomentsStore>(std::make_shared<const LsmMomentsStore>());
+  }
+};
+
+}  // namespace
+
 void VoschClassifier::UseExtractionCache(std::shared_ptr<ExtractionCache> cache) {
   PB_CHECK(cache != nullptr);
   views_ = WithCache(views_, cache);
+  if (classifier_ == ClassifierKind::kLsm) {
+    Sample key;
+    key.id = "p15_lsm_moments_store";
+    Result<std::shared_ptr<const LsmMomentsStore>> store = cache->Get(MomentsStoreExtractor(), key, nullptr);
+    PB_CHECK(store.ok()) << store.status().message();
+    moments_ = std::move(store).value();
+  }
   cache_ = std::move(cache);
 }
 
@@ -115,6 +136,13 @@ std::string TrainingContext(const std::string& name, const std::vector<LabeledSa
   const LabeledSample& s = training[i];
   return name + ": training sample " + std::to_string(i) + " of " + std::to_string(training.size()) + " (\"" +
          s.sample.id + "\", label \"" + s.label + "\")";
+}
+
+std::vector<int> ViewClasses(const std::vector<LabeledSample>& training, const std::map<std::string, int>& label_index) {
+  std::vector<int> out;
+  out.reserve(training.size());
+  for (const LabeledSample& s : training) out.push_back(label_index.at(s.label));
+  return out;
 }
 
 }  // namespace
@@ -176,20 +204,44 @@ Status VoschClassifier::Train(const std::vector<LabeledSample>& training) {
   }
   const int num_classes = static_cast<int>(next.labels.size());
   if (classifier_ == ClassifierKind::kLsm) {
-    const Status s =
-        next.lsm.Train(rows, classes, num_classes, next.scaler, lsm_params_.pca_dims, lsm_params_.subspace_dims);
-    if (!s.ok()) return s.WithContext(name);
+    Result<std::shared_ptr<const LsmBasis>> basis = LsmBasisOf(training, ViewClasses(training, label_index),
+                                                               next.labels, rows, classes, next.scaler,
+                                                               cached_rows.get());
+    if (!basis.ok()) return basis.status().WithContext(name);
+    next.lsm.TrainFromBasis(*basis.value(), lsm_params_.subspace_dims);
   } else {
     RbfSvmModel::Options options;
     options.gamma = svm_params_.gamma;
     options.cost = svm_params_.cost;
-    options.max_iterations = svm_params_.max_iterations;
-    options.epsilon = svm_params_.epsilon;
+    options.tolerance = svm_params_.tolerance;
+    options.shrinking = svm_params_.shrinking;
     const Status s = next.svm.Train(rows, classes, num_classes, next.scaler, options);
     if (!s.ok()) return s.WithContext(name);
   }
   trained_ = std::move(next);
   return Status::Ok();
+}
+
+Result<std::shared_ptr<const LsmBasis>> VoschClassifier::LsmBasisOf(
+    const std::vector<LabeledSample>& training, const std::vector<int>& view_classes,
+    const std::vector<std::string>& labels, const std::vector<std::vector<float>>& rows,
+    const std::vector<int>& classes, const MinMaxScaler& scaler, const DescriptorExtractor* cached_rows) const {
+  const auto accumulate = [&] {
+    return LsmClassMoments::Of(rows, classes, static_cast<int>(labels.size()), DescriptorBins(descriptor_));
+  };
+  const double cut = EigenvalueCutForFloatInput(DescriptorBins(descriptor_), lsm_params_.input_unit_roundoff);
+  if (!moments_) {
+    return Share(LinearSubspaceModel::ComputeBasis(accumulate(), scaler, lsm_params_.pca_dims, cut));
+  }
+  PB_CHECK(cached_rows != nullptr);
+  PB_ASSIGN_OR_RETURN(std::shared_ptr<const LsmClassMoments> moments,
+                      moments_->Moments(cached_rows->ParamsKey(), training, view_classes, labels, accumulate,
+                                        [&](const Sample& s) -> Result<std::vector<std::vector<float>>> {
+                                          PB_ASSIGN_OR_RETURN(DescriptorPtr r, cached_rows->Extract(s, nullptr));
+                                          return r->ToRows();
+                                        }));
+  return moments_->Basis(moments, scaler.min(), scaler.inv_range(), lsm_params_.pca_dims, cut,
+                         [&] { return LinearSubspaceModel::ComputeBasis(*moments, scaler, lsm_params_.pca_dims, cut); });
 }
 
 std::vector<double> VoschClassifier::Score(const std::vector<float>& descriptor) const {

@@ -24,6 +24,7 @@
 #include "methods/api/extraction_cache.h"
 #include "methods/api/method_registry.h"
 #include "methods/api/object_classifier.h"
+#include "methods/p15_vosch/lsm_moments.h"
 #include "methods/p15_vosch/subspace_models.h"
 #include "methods/p15_vosch/vosch_descriptor.h"
 #include "methods/p15_vosch/vosch_extractors.h"
@@ -62,6 +63,12 @@ struct LsmParams {
   /// dominated by large bins, and GRSD2 is not compressed by PCA (its 20 bins all count transitions);
   /// with min-max scaling GRSD2 + LSM gets 11/12 conformance views right, unscaled 12/12.
   FeatureScaling scaling = FeatureScaling::kMinMax;
+  /// Relative precision of the descriptor entries the LSM is trained on: 2^-24, the unit roundoff of
+  /// the float the descriptors are stored in. Sets the eigenvalue cut of the PCA and class subspaces
+  /// (EigenvalueCutForFloatInput: 2 u sqrt(bins), 1.4e-6 for VOSCH's 137 bins): the numerical rank of
+  /// the autocorrelations at the data's precision. Not in the paper; the criterion is that precision,
+  /// not a test score.
+  double input_unit_roundoff = 5.9604644775390625e-08;
 
   Status Validate() const;
   template <class F>
@@ -73,6 +80,7 @@ struct LsmParams {
     f("block_stride_voxels", block_stride_voxels);
     f("min_block_voxels", min_block_voxels);
     f("scaling", scaling);
+    f("input_unit_roundoff", input_unit_roundoff);
   }
 };
 /// The paper's LSM defaults for `kind` (Fig. 4's d and c; see the fields).
@@ -84,9 +92,10 @@ struct SvmParams {
   double gamma = 0.0078125;
   /// C: 128 ("cost values higher than 128 did not further improve", Sec. V-B).
   double cost = 128.0;
-  /// cv::ml::SVM termination (OpenCV's defaults; the paper does not give LIBSVM's).
-  int max_iterations = 1000;
-  double epsilon = 1.1920929e-07;
+  /// LIBSVM's stopping tolerance and shrinking (svm-train's defaults -e 0.001 -h 1; the paper uses
+  /// LIBSVM, ref. [21], and gives no other): training runs to that tolerance, not to an iteration cap.
+  double tolerance = 1e-3;
+  bool shrinking = true;
   FeatureScaling scaling = FeatureScaling::kMinMax;
 
   Status Validate() const;
@@ -95,8 +104,8 @@ struct SvmParams {
     f("features", features);
     f("gamma", gamma);
     f("cost", cost);
-    f("max_iterations", max_iterations);
-    f("epsilon", epsilon);
+    f("tolerance", tolerance);
+    f("shrinking", shrinking);
     f("scaling", scaling);
   }
 };
@@ -132,7 +141,9 @@ class VoschClassifier final : public ObjectClassifier, public ExtractionCacheUse
   const VoschFeatureParams& feature_params() const { return features(); }
   /// Takes the voxelised views and the training rows from `cache` (ExtractionCacheUser): a view is
   /// shared by every p15 classifier with the same feature params, training rows by every training
-  /// with the same descriptor, blocks and Otsu thresholds.
+  /// with the same descriptor, blocks and Otsu thresholds; an LSM's training moments by trainings on
+  /// the same rows (LsmMomentsStore: a leave-one-out fold subtracts its held-out views' from the full
+  /// set's).
   void UseExtractionCache(std::shared_ptr<ExtractionCache> cache) override;
 
  private:
@@ -141,6 +152,15 @@ class VoschClassifier final : public ObjectClassifier, public ExtractionCacheUse
   /// The rows a training view contributes under `thresholds`: LSM, the 7 cm subdivisions (Sec. V-A)
   /// or, when none has min_block_voxels, the whole view; SVM, the whole view.
   TrainingRowsExtractor RowsExtractor(const ColorThresholds& thresholds) const;
+  /// The LSM basis (LsmBasis) of the training rows (`classes`: per row; `view_classes`: per training
+  /// sample) under `scaler`: moments and basis from the run's moments store when there is one
+  /// (`cached_rows` then serves a lacking view's rows), else computed here.
+  Result<std::shared_ptr<const LsmBasis>> LsmBasisOf(const std::vector<LabeledSample>& training,
+                                                     const std::vector<int>& view_classes,
+                                                     const std::vector<std::string>& labels,
+                                                     const std::vector<std::vector<float>>& rows,
+                                                     const std::vector<int>& classes, const MinMaxScaler& scaler,
+                                                     const DescriptorExtractor* cached_rows) const;
 
   struct Trained {
     std::vector<std::string> labels;  // sorted; class index = position
@@ -155,6 +175,7 @@ class VoschClassifier final : public ObjectClassifier, public ExtractionCacheUse
   SvmParams svm_params_;
   std::shared_ptr<const Extractor<VoxelizedView>> views_;  // a VoxelViewExtractor of features()
   std::shared_ptr<ExtractionCache> cache_;                 // null: rows computed by every Train
+  std::shared_ptr<const LsmMomentsStore> moments_;        // LSM with a cache: the run's shared moments
   Trained trained_;
 };
 
