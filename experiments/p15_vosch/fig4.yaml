@@ -24,7 +24,7 @@ stand_in_note: >-
   The paper's 49 synthetic objects are not published. Ours are analytic shapes of household size
   (cylinder r 3.5 cm h 12 cm, cube 8 cm, cone r 5 cm h 12 cm, a single-sided 20 cm square plane,
   sphere r 5 cm, torus R 6 cm r 2 cm, and the die as the 8 cm cube with 1 cm rounded edges, same
-  colour, no pips) in 7 uniform colours, sampled uniformly by area. Sizes are the paper's: 19124
+  colour, no pips) in 7 uniform colours, sampled uniformly by area. Sizes are the paper's: 19,124
   points per cloud (Table I's mean) and 5 test examples per object, noise level and rotation
   condition (4900 test clouds x 8 methods); each cloud is voxelised once for all eight methods
   (descriptor_cache). Every example is a fresh surface sampling plus isotropic Gaussian noise on

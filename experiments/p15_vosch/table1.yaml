@@ -27,7 +27,7 @@ paper:
     - {quantity: "Sec. III: SVM classification time (63 objects), upper bound", value: 50, unit: "ms", metric: "classify_ms/vosch_svm/real",
       why: {kind: protocol, text: "the paper gives an upper bound (under 50 ms); ours is below it"}}
 stand_in_note: >-
-  Synthetic set: the 49 whole-shape clouds of fig4.yaml (19124 points each, the paper's mean).
+  Synthetic set: the 49 whole-shape clouds of fig4.yaml (19,124 points each, the paper's mean).
   Real-like set: the turntable views of the table2.yaml database (rendered, Kinect depth and colour noise as in table2.yaml; our mean
   point count is reported next to the paper's 4632), the paper's size: 1512 views (15 degree
   steps at 640 x 480), every view timed. Times are this
