@@ -51,4 +51,8 @@ class Renderer {
   virtual RenderStats LastRenderStats() const { return {}; }
 };
 
+/// The project's off-screen renderer with default options (OSMesa, renderers/osmesa/osmesa_renderer.h;
+/// defined there): for code that may see only this interface (methods/). Errors as CreateOsmesaRenderer.
+Result<std::unique_ptr<Renderer>> CreateOffscreenRenderer();
+
 }  // namespace perceptbench

@@ -8,7 +8,6 @@
 #include <cmath>
 
 #include "datasets/core/check.h"
-#include "renderers/osmesa/osmesa_renderer.h"
 
 namespace perceptbench::p10 {
 namespace {
@@ -99,7 +98,7 @@ ProjectiveLikelihood::~ProjectiveLikelihood() = default;
 
 Result<std::unique_ptr<ProjectiveLikelihood>> ProjectiveLikelihood::Create(const Mesh& map) {
   std::unique_ptr<ProjectiveLikelihood> out(new ProjectiveLikelihood());
-  PB_ASSIGN_OR_RETURN(out->renderer_, CreateOsmesaRenderer());
+  PB_ASSIGN_OR_RETURN(out->renderer_, CreateOffscreenRenderer());
   PB_ASSIGN_OR_RETURN(out->mesh_, out->renderer_->Upload(map));
   return out;
 }

@@ -99,6 +99,8 @@ Status OsmesaOptions::Validate() const {
   return Status::Ok();
 }
 
+Result<std::unique_ptr<Renderer>> CreateOffscreenRenderer() { return CreateOsmesaRenderer(); }
+
 Result<std::unique_ptr<Renderer>> CreateOsmesaRenderer(const OsmesaOptions& options) {
   PB_RETURN_IF_ERROR(options.Validate());
   OSMesaContext context = CreateContext(options.gl_major, options.gl_minor);

@@ -64,12 +64,19 @@ ToySet MakeToySet() {
   return set;
 }
 
-void ExpectSameResult(const ClassificationResult& a, const ClassificationResult& b, const std::string& what) {
+// score_tolerance: 0 (bit-identical) except for the LSM classifiers, whose cached path trains from the
+// cache's per-class moments (methods/p15_vosch/lsm_moments.h: within 1e-9 of training by definition).
+void ExpectSameResult(const ClassificationResult& a, const ClassificationResult& b, const std::string& what,
+                      double score_tolerance = 0.0) {
   ASSERT_EQ(a.status.ok(), b.status.ok()) << what << ": " << a.status.message() << " / " << b.status.message();
   ASSERT_EQ(a.ranking.size(), b.ranking.size()) << what;
   for (size_t k = 0; k < a.ranking.size(); ++k) {
     EXPECT_EQ(a.ranking[k].label, b.ranking[k].label) << what << " rank " << k;
-    EXPECT_EQ(a.ranking[k].score, b.ranking[k].score) << what << " rank " << k;  // bit-identical
+    if (score_tolerance == 0.0) {
+      EXPECT_EQ(a.ranking[k].score, b.ranking[k].score) << what << " rank " << k;
+    } else {
+      EXPECT_NEAR(a.ranking[k].score, b.ranking[k].score, score_tolerance) << what << " rank " << k;
+    }
     EXPECT_EQ(a.ranking[k].nearest_id, b.ranking[k].nearest_id) << what << " rank " << k;
   }
 }
@@ -107,13 +114,17 @@ TEST(P15DescriptorCache, CachedClassifiersMatchTheRegisteredOnes) {
     ASSERT_TRUE((*plain)->Train(set.training).ok()) << name;
     ASSERT_TRUE((*cached)->Train(set.training).ok()) << name;
     EXPECT_GT(cache->misses(), misses_before) << name << " does not use the cache";
-    for (const Sample& t : set.tests) ExpectSameResult((*plain)->Classify(t), (*cached)->Classify(t), name + " " + t.id);
+    const bool lsm = name.size() > 4 && name.compare(name.size() - 4, 4, "_lsm") == 0;
+    const double tolerance = lsm ? 1e-9 : 0.0;
+    for (const Sample& t : set.tests) {
+      ExpectSameResult((*plain)->Classify(t), (*cached)->Classify(t), name + " " + t.id, tolerance);
+    }
     // A training subset (a leave-one-out fold) retrains from the cache and still matches.
     std::vector<LabeledSample> fold(set.training.begin() + 1, set.training.end());
     ASSERT_TRUE((*plain)->Train(fold).ok()) << name;
     ASSERT_TRUE((*cached)->Train(fold).ok()) << name;
     ExpectSameResult((*plain)->Classify(set.training.front().sample), (*cached)->Classify(set.training.front().sample),
-                     name + " held out");
+                     name + " held out", tolerance);
     EXPECT_GT(cache->hits(), hits_before) << name << " retrained without the cache";
   }
 }
@@ -137,8 +148,9 @@ TEST(P15DescriptorCache, EachCloudIsVoxelisedOnce) {
     for (const Sample& t : set.tests) EXPECT_TRUE((*m)->Classify(t).status.ok());
   }
   // Views: one per training cloud (prefetched) and one per test cloud (first classification); rows:
-  // one set per training cloud and classifier kind (LSM blocks, SVM whole view).
-  EXPECT_EQ(cache->misses(), set.training.size() + set.tests.size() + 2 * set.training.size());
+  // one set per training cloud and classifier kind (LSM blocks, SVM whole view); and the LSM's moments
+  // store (one per run).
+  EXPECT_EQ(cache->misses(), set.training.size() + set.tests.size() + 2 * set.training.size() + 1);
   EXPECT_GT(cache->hits(), 0u);
 }
 
