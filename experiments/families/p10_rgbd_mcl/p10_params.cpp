@@ -161,7 +161,8 @@ Result<PlannedRun> PlanRun(const worlds::Building& building, const MclFamilyPara
   for (const std::string& letter : run.path) path += letter;
   const std::string key = "path=" + path + "/route=" + params::ToJson(run.route).dump();
   Result<worlds::Route> route = worlds::MakeRoute(building, rooms, run.route, StreamSeed(seed, key, "route"));
-  if (!route.ok()) return InvalidInput("route: " + route.status().message());
+  // MakeRoute's messages start with "route: " already.
+  if (!route.ok()) return InvalidInput(route.status().message());
   PlannedRun out{std::move(route->trajectory), std::move(route->lighting)};
   if (run.frames > 0 && out.T_world_camera.size() > size_t(run.frames)) {
     out.T_world_camera.resize(run.frames);

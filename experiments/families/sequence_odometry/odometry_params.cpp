@@ -85,7 +85,8 @@ Result<PlannedSequence> PlanSequence(const SequenceSpec& s, uint64_t seed) {
   out.building = std::make_shared<const worlds::Building>(std::move(*building));
   Result<worlds::Route> route =
       worlds::MakeRoute(*out.building, rooms, s.route, StreamSeed(seed, "sequence=" + s.name, "route"));
-  if (!route.ok()) return InvalidInput("route: " + route.status().message());
+  // MakeRoute's messages start with "route: " already.
+  if (!route.ok()) return InvalidInput(route.status().message());
   out.T_world_camera = std::move(route->trajectory);
   out.lighting = std::move(route->lighting);
   if (s.frames > 0 && out.T_world_camera.size() > size_t(s.frames)) {
