@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "datasets/core/check.h"
+#include "renderers/renderer.h"
 
 namespace perceptbench::p10 {
 namespace {
