@@ -1,6 +1,8 @@
 #include "methods/p15_vosch/lsm_moments.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <utility>
 
@@ -68,7 +70,25 @@ size_t ApproxBytes(const LsmClassMoments& m) {
   return sizeof(m) + d * sizeof(double) + m.count.size() * (sizeof(double) * (1 + d + d * d) + 2 * sizeof(Eigen::MatrixXd));
 }
 
-size_t ApproxBytes(const LsmMomentsStore&) { return sizeof(LsmMomentsStore); }
+// The kept references' bytes at the time of the call. The extraction cache measures its entries once,
+// when they are made (an empty store), so the store bounds its references itself (max_reference_bytes).
+size_t ApproxBytes(const LsmMomentsStore& store) { return sizeof(LsmMomentsStore) + store.stats().reference_bytes; }
+
+LsmMomentsStore::LsmMomentsStore(size_t max_reference_bytes) : max_reference_bytes_(max_reference_bytes) {}
+
+LsmMomentsStore::~LsmMomentsStore() {
+  if (std::getenv("PERCEPTBENCH_LSM_STORE_LOG") == nullptr) return;
+  const Stats s = stats();
+  std::fprintf(stderr,
+               "p15 LSM moments store: %d references (%.1f MB), %d keys over the bound, %d same set, %d subtracted, "
+               "%d accumulated\n",
+               s.references, double(s.reference_bytes) / 1e6, s.not_kept, s.same_set, s.subtracted, s.accumulated);
+}
+
+LsmMomentsStore::Stats LsmMomentsStore::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
 
 Result<std::shared_ptr<const LsmClassMoments>> LsmMomentsStore::Moments(
     const std::string& rows_key, const std::vector<LabeledSample>& training, const std::vector<int>& classes,
@@ -85,17 +105,34 @@ Result<std::shared_ptr<const LsmClassMoments>> LsmMomentsStore::Moments(
   std::shared_ptr<const Reference> reference;
   {
     std::lock_guard<std::mutex> lock(slot->mutex);
-    if (!slot->reference) {
+    if (!slot->decided) {
+      slot->decided = true;
+      auto moments = std::make_shared<const LsmClassMoments>(accumulate());
+      const size_t bytes = ApproxBytes(*moments);
+      std::lock_guard<std::mutex> store_lock(mutex_);  // lock order: a slot's, then the store's
+      if (stats_.reference_bytes + bytes > max_reference_bytes_) {
+        ++stats_.not_kept;
+        return std::shared_ptr<const LsmClassMoments>(std::move(moments));
+      }
       auto made = std::make_shared<Reference>();
       for (size_t k = 0; k < training.size(); ++k) made->members.emplace(training[k].sample.id, std::make_pair(training[k].sample, classes[k]));
       made->labels = labels;
-      made->moments = std::make_shared<const LsmClassMoments>(accumulate());
+      made->moments = std::move(moments);
       slot->reference = made;
-      std::lock_guard<std::mutex> store_lock(mutex_);  // lock order: a slot's, then the store's
+      ++stats_.references;
+      stats_.reference_bytes += bytes;
       references_.insert(made->moments.get());
       return made->moments;
     }
     reference = slot->reference;
+  }
+  const auto count = [this](int Stats::*field) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++(stats_.*field);
+  };
+  if (!reference) {
+    count(&Stats::accumulated);
+    return std::make_shared<const LsmClassMoments>(accumulate());
   }
   // A subset of the reference with the same labels (and each view in its reference class)?
   bool subset = reference->labels == labels;
@@ -104,8 +141,15 @@ Result<std::shared_ptr<const LsmClassMoments>> LsmMomentsStore::Moments(
     const auto it = reference->members.find(training[k].sample.id);
     subset = it != reference->members.end() && it->second.second == classes[k] && ids.insert(it->first).second;
   }
-  if (!subset) return std::make_shared<const LsmClassMoments>(accumulate());
-  if (ids.size() == reference->members.size()) return reference->moments;
+  if (!subset) {
+    count(&Stats::accumulated);
+    return std::make_shared<const LsmClassMoments>(accumulate());
+  }
+  if (ids.size() == reference->members.size()) {
+    count(&Stats::same_set);
+    return reference->moments;
+  }
+  count(&Stats::subtracted);
   // The reference's moments minus those of the views this set lacks.
   std::vector<std::vector<float>> lacking;
   std::vector<int> lacking_classes;

@@ -67,10 +67,32 @@ struct LsmBasis {
 /// the full set and each fold's moments are the full set's minus its held-out views'. A subtracted sum
 /// equals the directly accumulated one up to floating-point rounding (similarities within 1e-9 on
 /// the tested sets). Thread-safe; trainings of one rows key wait for the first one's reference.
-/// Memory: the references' outer products (num_classes x bins^2 doubles per rows key: 63 x 981^2 x 8
-/// bytes = 485 MB for C3-HLAC) live as long as the store.
+/// Memory: the kept references' moments (num_classes x bins^2 doubles per rows key: 63 x 981^2 x 8
+/// bytes = 485 MB for C3-HLAC) live as long as the store, at most `max_reference_bytes` of them
+/// (ApproxBytes): a rows key's first set that would exceed it gets its own moments, not kept, and the
+/// key's later sets are accumulated directly. The earliest references (the full sets) are kept, so the
+/// bound changes which later sets are recomputed, not their moments.
 class LsmMomentsStore {
  public:
+  /// Half the run's extraction cache bound (4 GiB), on top of it: room for the full-set references of
+  /// Table II's LSM descriptors (C3-HLAC, ConVOSCH, VOSCH, GRSD2). The cache counts the store when it
+  /// is made (empty), so a run's descriptor memory is at most the cache bound plus this bound.
+  static constexpr size_t kDefaultMaxReferenceBytes = size_t(2) << 30;
+  /// How the store answered Moments calls.
+  struct Stats {
+    int references = 0;    // rows keys whose first set became a kept reference
+    int not_kept = 0;      // rows keys whose first set was over the byte bound
+    int same_set = 0;      // the reference's own set again
+    int subtracted = 0;    // a subset: reference minus the lacking views
+    int accumulated = 0;   // anything else (not a subset, other labels, a key over the bound)
+    size_t reference_bytes = 0;  // ApproxBytes of the kept references' moments
+  };
+
+  explicit LsmMomentsStore(size_t max_reference_bytes = kDefaultMaxReferenceBytes);
+  /// With PERCEPTBENCH_LSM_STORE_LOG set, writes stats() to stderr.
+  ~LsmMomentsStore();
+  Stats stats() const;
+
   /// The rows one training sample contributes (its cached training rows).
   using RowsOf = std::function<Result<std::vector<std::vector<float>>>(const Sample&)>;
   /// The moments of `training` (class of sample k: `classes[k]`, index into the sorted `labels`).
@@ -98,10 +120,13 @@ class LsmMomentsStore {
   };
   struct Slot {
     std::mutex mutex;  // held while the reference is computed
+    bool decided = false;  // the first set came: `reference` is set, or null when over the bound
     std::shared_ptr<const Reference> reference;
   };
+  const size_t max_reference_bytes_;
+  mutable Stats stats_;  // guarded by mutex_
   // Internally synchronised: a store is shared as a const value of the run's extraction cache.
-  mutable std::mutex mutex_;  // guards slots_, bases_, references_
+  mutable std::mutex mutex_;  // guards slots_, bases_, references_, stats_
   mutable std::map<std::string, std::shared_ptr<Slot>> slots_;
   struct KeptBasis {
     const LsmClassMoments* moments;

@@ -261,5 +261,51 @@ TEST_F(P15LsmStoreTest, KeepsBasesOfItsReferenceMomentsOnly) {
   }
 }
 
+TEST_F(P15LsmStoreTest, KeepsReferencesWithinItsByteBound) {
+  // Room for two references: of five rows keys (thresholds differing per fold), the first two are kept.
+  const size_t one = ApproxBytes(MomentsOf(training_, view_classes_, nullptr));
+  LsmMomentsStore store(2 * one + one / 2);
+  int accumulated = 0;
+  const auto moments = [&](const std::string& key, const std::vector<LabeledSample>& set,
+                           const std::vector<int>& classes) {
+    return store.Moments(
+        key, set, classes, labels_,
+        [&] {
+          ++accumulated;
+          return MomentsOf(set, classes, nullptr);
+        },
+        [this](const Sample& s) -> Result<std::vector<std::vector<float>>> { return rows_of_view_.at(s.id); });
+  };
+  std::vector<LabeledSample> fold;
+  std::vector<int> fold_classes;
+  Fold(&fold, &fold_classes);
+  for (int key = 0; key < 5; ++key) {
+    ASSERT_TRUE(moments("rows " + std::to_string(key), training_, view_classes_).ok());
+  }
+  EXPECT_EQ(accumulated, 5);
+  LsmMomentsStore::Stats stats = store.stats();
+  EXPECT_EQ(stats.references, 2);
+  EXPECT_EQ(stats.not_kept, 3);
+  EXPECT_EQ(stats.reference_bytes, 2 * one);
+  EXPECT_LE(stats.reference_bytes, 2 * one + one / 2);
+  EXPECT_EQ(ApproxBytes(store), sizeof(LsmMomentsStore) + 2 * one);
+  // A kept key subtracts; a key over the bound accumulates its fold directly, the same moments as
+  // the direct ones.
+  const auto kept = moments("rows 0", fold, fold_classes);
+  const auto over = moments("rows 4", fold, fold_classes);
+  ASSERT_TRUE(kept.ok() && over.ok());
+  EXPECT_EQ(accumulated, 6);
+  stats = store.stats();
+  EXPECT_EQ(stats.subtracted, 1);
+  EXPECT_EQ(stats.accumulated, 1);
+  EXPECT_EQ(stats.references, 2);
+  const LsmClassMoments direct = MomentsOf(fold, fold_classes, nullptr);
+  for (int c = 0; c < kMomentsClasses; ++c) {
+    EXPECT_EQ(over.value()->outer[c], direct.outer[c]);
+    EXPECT_LT((kept.value()->outer[c] - MomentsOf(fold, fold_classes, &kept.value()->origin).outer[c]).norm(),
+              1e-10 * direct.outer[c].norm());
+  }
+}
+
 }  // namespace
 }  // namespace perceptbench::p15
