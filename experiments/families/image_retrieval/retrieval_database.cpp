@@ -1,5 +1,9 @@
 // The "image_retrieval" family's database: textured objects rendered from the database views and
 // learnt by every method once per experiment (retrieval_family.h, TrainedRetrievers).
+#include <algorithm>
+#include <cmath>
+#include <map>
+
 #include "datasets/core/rng.h"
 #include "experiments/families/image_retrieval/retrieval_family.h"
 #include "experiments/runner/worker_context.h"
@@ -12,6 +16,60 @@ Result<std::vector<CadModel>> MakeLibrary(const RetrievalParams& p) {
   for (const MeshFolderModel& m : p.folder->models) models.push_back(m.model);
   return models;
 }
+
+std::vector<Pose> FramedPoses(const std::vector<Pose>& poses, const Mesh& mesh, const CameraIntrinsics& intrinsics,
+                              double fill) {
+  if (fill <= 0.0 || mesh.vertices.empty()) return poses;
+  const Eigen::AlignedBox3f box = mesh.Bounds();
+  const Eigen::Vector3d centre = box.center().cast<double>();   // model frame, metres
+  const double radius = 0.5 * double(box.diagonal().norm());    // bounding sphere about the box centre
+  // A sphere of radius R at distance d projects to a disc of radius f R / sqrt(d^2 - R^2) pixels:
+  // solve for the disc's diameter = fill x the image's shorter side (focal length of that side).
+  const bool rows_shorter = intrinsics.height <= intrinsics.width;
+  const double side_px = rows_shorter ? intrinsics.height : intrinsics.width;
+  const double focal_px = rows_shorter ? intrinsics.fy : intrinsics.fx;
+  const double ratio = 2.0 * focal_px / (fill * side_px);
+  const double distance = radius * std::sqrt(1.0 + ratio * ratio);
+  std::vector<Pose> framed = poses;
+  for (Pose& pose : framed) {
+    const Eigen::Vector3d back = -pose.linear().col(2);  // from the looked-at point towards the camera
+    pose.translation() = centre + distance * back;
+  }
+  return framed;
+}
+
+namespace {
+
+// Mean keypoints per image of each category (labels are model ids); empty when an image fails.
+std::vector<std::pair<std::string, double>> MeanKeypoints(const LocalFeatureDetector& detector,
+                                                          const std::vector<CadModel>& library,
+                                                          const std::vector<LabeledSample>& database) {
+  std::map<std::string, std::string> category_of;
+  std::vector<std::string> order;
+  for (const CadModel& m : library) {
+    category_of[m.id] = m.category;
+    if (std::find(order.begin(), order.end(), m.category) == order.end()) order.push_back(m.category);
+  }
+  std::map<std::string, std::pair<double, int>> sums;  // category -> (keypoints, images)
+  for (const LabeledSample& s : database) {
+    const LocalFeatureResult r = detector.Detect(s.sample);
+    if (!r.status.ok()) return {};
+    auto& [keypoints, images] = sums[category_of[s.label]];
+    keypoints += r.features ? double(r.features->size()) : 0.0;
+    ++images;
+  }
+  std::vector<std::pair<std::string, double>> means;
+  double all_keypoints = 0.0;
+  for (const std::string& c : order) {
+    const auto& [keypoints, images] = sums[c];
+    if (images > 0) means.emplace_back(c, keypoints / images);
+    all_keypoints += keypoints;
+  }
+  if (!database.empty()) means.emplace_back("all", all_keypoints / double(database.size()));
+  return means;
+}
+
+}  // namespace
 
 RenderOptions ImageRenderOptions(const LightingParams& lighting) {
   RenderOptions ro;
@@ -55,9 +113,11 @@ Result<std::shared_ptr<const std::vector<LabeledSample>>> TrainedRetrievers::Dat
   auto database = std::make_shared<std::vector<LabeledSample>>();
   database->reserve(library->size() * poses.size());
   for (const CadModel& model : *library) {
-    for (size_t v = 0; v < poses.size(); ++v) {
+    const std::vector<Pose> model_poses = FramedPoses(poses, *model.mesh, intrinsics, p_.database_frame_fill);
+    for (size_t v = 0; v < model_poses.size(); ++v) {
       PB_RETURN_IF_ERROR(context.stop().Check("rendering the retrieval database"));
-      PB_ASSIGN_OR_RETURN(RenderedView view, context.RenderCached(model.id, *model.mesh, intrinsics, poses[v], ro));
+      PB_ASSIGN_OR_RETURN(RenderedView view,
+                          context.RenderCached(model.id, *model.mesh, intrinsics, model_poses[v], ro));
       LabeledSample s;
       s.label = model.id;
       s.sample.id = "database/" + model.id + "/view_" + std::to_string(v);
@@ -67,8 +127,14 @@ Result<std::shared_ptr<const std::vector<LabeledSample>>> TrainedRetrievers::Dat
       database->push_back(std::move(s));
     }
   }
+  if (counter_) database_keypoints_ = MeanKeypoints(*counter_, *library, *database);
   database_ = std::move(database);
   return database_;
+}
+
+std::vector<std::pair<std::string, double>> TrainedRetrievers::DatabaseKeypoints() {
+  std::lock_guard<std::mutex> lock(database_mutex_);
+  return database_keypoints_;
 }
 
 Result<const ImageRetriever*> TrainedRetrievers::Trained(size_t m, WorkerContext& context) {

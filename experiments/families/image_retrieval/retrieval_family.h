@@ -18,6 +18,7 @@
 #include "experiments/spec/experiment_spec.h"
 #include "methods/api/extraction_cache.h"
 #include "methods/api/image_retriever.h"
+#include "methods/api/local_features.h"
 #include "renderers/sensors/camera_effects.h"
 #include "renderers/views/view_sampling.h"
 
@@ -48,6 +49,9 @@ struct RetrievalParams {
   std::vector<RetrievalObject> objects;      // every object in library order (category-major / folder id order)
   std::vector<std::string> categories;       // distinct categories of `objects`, in order
   ViewSamplingParams database_views;     // every object's database images
+  // > 0: each object's database cameras move along their viewing rays until its bounding sphere spans
+  // this share of the image's shorter side (a catalogue photo); 0: at database_views.radius_m.
+  double database_frame_fill = 0.0;
   ViewSamplingParams query_views;        // every object's query images
   int width = 320, height = 240;         // pixels, Kinect v1 field of view at that size
   LightingParams database_lighting;      // the database renders' lighting (no camera effects)
@@ -90,6 +94,12 @@ class TrainedRetrievers {
   size_t size() const { return methods_.size(); }
   /// The textured library (MakeLibrary), made on first use and kept for the queries.
   Result<std::shared_ptr<const std::vector<CadModel>>> Library();
+  /// Counts `detector`'s keypoints on every database image when the database is rendered (call before
+  /// the first Trained): how dense the stand-in database is, whatever the methods extract.
+  void CountKeypointsWith(std::shared_ptr<const LocalFeatureDetector> detector) { counter_ = std::move(detector); }
+  /// Mean keypoints per database image by category, in category order, then "all" over every image;
+  /// empty until the database was rendered with a counter, or when the counter failed on an image.
+  std::vector<std::pair<std::string, double>> DatabaseKeypoints();
 
  private:
   struct Slot {
@@ -109,6 +119,8 @@ class TrainedRetrievers {
   Status library_status_;
   std::mutex database_mutex_;
   std::shared_ptr<const std::vector<LabeledSample>> database_;
+  std::shared_ptr<const LocalFeatureDetector> counter_;
+  std::vector<std::pair<std::string, double>> database_keypoints_;  // under database_mutex_
   size_t trained_ = 0;  // methods done (under database_mutex_)
 };
 
@@ -117,6 +129,12 @@ Result<std::vector<CadModel>> MakeLibrary(const RetrievalParams& p);
 
 /// The render options of the family's images: RGB only, under `lighting`.
 RenderOptions ImageRenderOptions(const LightingParams& lighting);
+
+/// `poses` (T_obj_cam, each looking at the object origin) moved along their viewing rays so that the
+/// mesh's bounding sphere (centre: its box centre; radius: half the box diagonal) spans `fill` of the
+/// image's shorter side, looking at the sphere's centre; `fill` <= 0 returns them unchanged.
+std::vector<Pose> FramedPoses(const std::vector<Pose>& poses, const Mesh& mesh, const CameraIntrinsics& intrinsics,
+                              double fill);
 
 /// What the report is built from besides the rows.
 struct RetrievalReportInput {

@@ -96,6 +96,7 @@ Status ReadRetrievalParams(const ExperimentSpec& spec, const Registries& registr
   PB_RETURN_IF_ERROR(ReadDataset(root, spec.seed, p));
   PB_RETURN_IF_ERROR(ReadViews(root, "database_views", &p->database_views));
   PB_RETURN_IF_ERROR(ReadViews(root, "query_views", &p->query_views));
+  PB_RETURN_IF_ERROR(root.Read("database_frame_fill", &p->database_frame_fill, 0.0, 1.0));
   if (auto camera = root.OptionalChild("camera")) PB_RETURN_IF_ERROR(ReadCameraSize(*camera, &p->width, &p->height));
   if (auto lighting = root.OptionalChild("database_lighting")) {
     PB_RETURN_IF_ERROR(ReadCodecBlock(*lighting, &p->database_lighting));

@@ -25,6 +25,8 @@
 //             a model whose texture cannot be used is read in its flat colour (its dataset_models row
 //             says so) unless the folder's models.yaml says `textures: error`
 //   database_views / query_views: a views block (spec_readers.h), e.g. {kind: icosahedron_vertices, level: 1}
+//   database_frame_fill: optional, 0 (default: cameras at database_views' radius) or the share of the
+//     image's shorter side each object's bounding sphere spans (FramedPoses)
 //   camera: {width, height}           Kinect v1 field of view at that size
 //   database_lighting: LightingParams (direction_cam, intensity, colour, ambient)
 //   conditions: {<name>: {camera_effects: CameraEffectsParams, lighting: LightingParams}, ...}

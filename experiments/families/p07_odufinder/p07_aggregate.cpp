@@ -2,6 +2,7 @@
 // scene and in total) per method, per-ROI accuracy, the unknown flag's precision and recall (Table
 // III (a)) and the query time per view.
 #include <cmath>
+#include <sstream>
 
 #include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/row_index.h"
@@ -24,6 +25,8 @@ P07Rows::P07Rows()
       known_flagged_unknown(schema.Value("known_flagged_unknown", "ROIs", "ROIs of known objects flagged unknown")),
       segmented_objects(schema.Value("segmented_objects", "objects", "distinct objects under the view's ROIs")),
       view_failed(schema.Value("view_failed", "0/1", "a ROI is wrong, or no object was segmented (Table II)")),
+      database_keypoints_by_category(schema.Label("database_keypoints_by_category", "category=mean keypoints per database image;... (cv::SIFT defaults; the same in every row)")),
+      database_keypoints(schema.Value("database_keypoints", "keypoints", "mean cv::SIFT (OpenCV defaults) keypoints per database image, over all of them (the same in every row)")),
       query(schema.Timing("query", "wall time of every ROI's Query() in the view")) {}
 
 const P07Rows& Rows() {
@@ -106,10 +109,32 @@ void AddUnknownMetrics(const kit::RowIndex& index, const std::string& label, kit
                      reports::FormatFixed(precision, 4), reports::FormatFixed(recall, 4)});
 }
 
+/// The stand-in database's density: keypoints per database image by category (the paper's Table I:
+/// 65,000 features over 170 Semantic3D images, ~382 each). Every row carries the same counts.
+void AddDatabaseDensity(const std::vector<ResultRow>& rows, kit::MetricSink* sink, reports::ExperimentReport* report) {
+  const P07Rows& f = Rows();
+  for (const ResultRow& r : rows) {
+    const std::optional<double> all = f.database_keypoints.Get(r);
+    if (!all) continue;
+    sink->Add("database_keypoints_per_image", *all, Direction::kHigherIsBetter);
+    reports::Table t;
+    t.id = "database_density";
+    t.title = "Keypoints per database image (cv::SIFT, OpenCV defaults); the paper's Semantic3D database: ~382 (65,000 / 170)";
+    t.columns = {"category", "keypoints_per_image"};
+    std::stringstream entries(f.database_keypoints_by_category.Get(r));
+    for (std::string entry; std::getline(entries, entry, ';');) {
+      const size_t eq = entry.find('=');
+      if (eq != std::string::npos) t.rows.push_back({entry.substr(0, eq), entry.substr(eq + 1)});
+    }
+    report->tables.push_back(std::move(t));
+    return;
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> P07MetricNames(const P07Params& p) {
-  std::vector<std::string> names;
+  std::vector<std::string> names{"database_keypoints_per_image"};
   const size_t plain = p.db.methods.size();
   const std::vector<std::string> labels = RowMethodLabels(p);
   for (size_t m = 0; m < labels.size(); ++m) {
@@ -141,6 +166,7 @@ Status AggregateP07Rows(const std::vector<ResultRow>& rows, const P07Params& p, 
     sink.AddMeanTiming("query_ms_mean/" + labels[m], kit::Collect(index.AllOk(labels[m]), f.query));
   }
   if (!unknown.rows.empty()) report->tables.push_back(std::move(unknown));
+  AddDatabaseDensity(rows, &sink, report);
   return Status::Ok();
 }
 

@@ -22,6 +22,8 @@
 //   unknown_objects: {categories: [...], instances_per_category: N, seed: S}   not in the database;
 //                    ids "unknown_<category>_<nn>"
 //   database_views: a views block (spec_readers.h)      camera: {width, height}
+//   database_frame_fill: 0 (cameras at database_views' radius) or the share of the image's shorter
+//                    side each object's bounding sphere spans (retrieval_family.h, FramedPoses)
 //   scenes: [{name, objects: [ids], cameras: n}, ...]    table: TabletopSceneParams keys (codec)
 //   segmentation: TabletopSegmentationParams keys        roi_padding_px: 8
 //   learn: {methods: [labels], views: {kind: yaw_ring, ...}}   (optional)
@@ -69,9 +71,9 @@ Result<std::vector<CadModel>> MakeUnknownModels(const P07Params& p);
 struct P07Rows {
   P07Rows();
   kit::RowSchema schema;
-  kit::LabelField method_name, scene, view, outcomes;
+  kit::LabelField method_name, scene, view, outcomes, database_keypoints_by_category;
   kit::ValueField rois, rois_correct, rois_top1, unknown_rois, unknown_flagged, known_flagged_unknown, segmented_objects,
-      view_failed;
+      view_failed, database_keypoints;
   kit::TimingField query;  // all ROIs of the view
 };
 const P07Rows& Rows();

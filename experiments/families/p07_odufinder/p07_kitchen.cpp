@@ -16,6 +16,7 @@
 #include "methods/register_builtin.h"
 #include "renderers/sensors/kinect_model.h"
 #include "renderers/views/organized_cloud.h"
+#include "reports/text_format.h"
 
 namespace perceptbench::experiments {
 namespace {
@@ -87,6 +88,7 @@ class P07Plan final : public PlannedExperiment {
     }
     labels_ = p07::RowMethodLabels(*p_);
     trained_ = std::make_unique<retrieval::TrainedRetrievers>(p_->db, std::move(made), spec_.seed);
+    trained_->CountKeypointsWith(methods_->local_features.Create("opencv_sift", nlohmann::json::object()).value());
     for (size_t s = 0; s < p_->scenes.size(); ++s) {
       for (int c = 0; c < p_->scenes[s].cameras; ++c) {
         trials_.push_back({s, c});
@@ -204,6 +206,19 @@ class P07Plan final : public PlannedExperiment {
                   int* segmented, std::string* note) const;
   ResultRow RunMethod(size_t m, const std::vector<Roi>& rois, WorkerContext& context, const kit::TrialRows& rows) const;
 
+  /// The database's keypoint counts (TrainedRetrievers::DatabaseKeypoints) into the row.
+  void SetDatabaseKeypoints(ResultRow* row) const {
+    std::string by_category;
+    for (const auto& [category, mean] : trained_->DatabaseKeypoints()) {
+      if (category == "all") {
+        Rows().database_keypoints.Set(row, mean);
+      } else {
+        by_category += (by_category.empty() ? "" : ";") + category + "=" + reports::FormatFixed(mean, 1);
+      }
+    }
+    if (!by_category.empty()) Rows().database_keypoints_by_category.Set(row, by_category);
+  }
+
   ExperimentSpec spec_;
   std::unique_ptr<p07::P07Params> p_;
   std::shared_ptr<const Registries> methods_;
@@ -291,6 +306,7 @@ ResultRow P07Plan::RunMethod(size_t m, const std::vector<Roi>& rois, WorkerConte
     kit::MarkFailed(&row, method.status(), "training");
     return row;
   }
+  SetDatabaseKeypoints(&row);
   int correct = 0, top1 = 0, unknown_rois = 0, unknown_flagged = 0, known_flagged = 0;
   std::string outcomes;
   const auto t0 = Clock::now();

@@ -41,6 +41,7 @@ Status ReadDatabase(const ConfigNode& root, uint64_t seed, P07Params* p) {
   p->db.database_views.elevation_deg = 10.0;
   p->db.database_views.radius_m = 0.6;
   if (auto views = root.OptionalChild("database_views")) PB_RETURN_IF_ERROR(ReadViewSampling(*views, &p->db.database_views));
+  PB_RETURN_IF_ERROR(root.Read("database_frame_fill", &p->db.database_frame_fill, 0.0, 1.0));
   p->db.width = 640;
   p->db.height = 480;
   if (auto camera = root.OptionalChild("camera")) PB_RETURN_IF_ERROR(ReadCameraSize(*camera, &p->db.width, &p->db.height));
