@@ -7,6 +7,7 @@ add_library(pb_core STATIC
   core/camera.cpp
   core/data_files.cpp
   core/data_root.cpp
+  core/process_memory.cpp
   core/rendered_view.cpp
   core/sha256.cpp
 )

@@ -1,13 +1,13 @@
 // perceptbench: the command-line front end. Exit codes: 0 success, 1 failed samples or a
 // regression, 2 bad input (config, file, parameter), 130 interrupted (finished trials are kept).
 #include <CLI/CLI.hpp>
-#include <malloc.h>
 
 #include <cstdlib>
 
 #include <filesystem>
 #include <iostream>
 
+#include "datasets/core/process_memory.h"
 #include "experiments/runner/catalog.h"
 #include "experiments/runner/commands.h"
 
@@ -17,18 +17,6 @@ namespace ex = perceptbench::experiments;
 namespace {
 
 std::atomic<bool> g_stop{false};
-
-// Rendered frames are large (a 640 x 480 organized PointXYZRGB cloud is 9.8 MB) and are allocated and
-// freed per view. With glibc's defaults such blocks above the dynamic mmap threshold are mapped and
-// unmapped each time, and freed heap tops are trimmed, so every view pays its page faults again
-// (measured on sanity_vfh_baseline_classification --size default, 2 threads: 27.0 s user + 18.1 s
-// system CPU with the defaults, 21.5 s + 11.6 s with these two settings; peak RSS the same 8.1 GB).
-// Blocks up to 32 MiB (glibc's upper bound for the threshold on 64-bit) come from the heap, and up to
-// 1 GiB of freed memory stays mapped for the next view. Allocation placement only: no result changes.
-void KeepLargeFrameBlocksMapped() {
-  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
-  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
-}
 
 std::string JoinArgs(int argc, char** argv) {
   std::string s;
@@ -42,7 +30,7 @@ int main(int argc, char** argv) {
   // llvmpipe renders on the calling worker thread, so --threads bounds rendering too (and no extra
   // llvmpipe threads hang at exit); a user's own LP_NUM_THREADS wins.
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
-  KeepLargeFrameBlocksMapped();
+  pb::KeepLargeFrameBlocksMapped();
   CLI::App app{"perceptbench: reproduce 2011 robot-perception papers on rendered stand-in data"};
   app.require_subcommand(1);
   ex::CliOptions o;

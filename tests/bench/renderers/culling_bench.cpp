@@ -212,4 +212,4 @@ BENCHMARK(BM_DepthViews)
 }  // namespace
 }  // namespace perceptbench
 
-BENCHMARK_MAIN();
+// main(): tests/bench/common/bench_main.cpp (perceptbench's allocator settings).

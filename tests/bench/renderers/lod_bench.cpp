@@ -90,4 +90,4 @@ BENCHMARK(BM_MustardTrainingViews)
 }  // namespace
 }  // namespace perceptbench
 
-BENCHMARK_MAIN();
+// main(): tests/bench/common/bench_main.cpp (perceptbench's allocator settings).

@@ -5,7 +5,7 @@
 // No render cache: every frame is drawn, read back and (with noise) passed through the Kinect model.
 // Beside it: the Kinect model alone on one view, and frames served by a warm render cache.
 // Run on an idle machine with one llvmpipe thread:
-//   LP_NUM_THREADS=0 build/tests/bench/datasets/sequence_bench
+//   LP_NUM_THREADS=0 build/tests/bench/renderers/sequence_bench
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
@@ -137,4 +137,4 @@ BENCHMARK(BM_RenderedSequenceFramesWarmCache)->Unit(benchmark::kMillisecond)->Us
 }  // namespace
 }  // namespace perceptbench
 
-BENCHMARK_MAIN();
+// main(): tests/bench/common/bench_main.cpp (perceptbench's allocator settings).

@@ -82,4 +82,4 @@ BENCHMARK(BM_TexturedRgbdViews)
 }  // namespace
 }  // namespace perceptbench
 
-BENCHMARK_MAIN();
+// main(): tests/bench/common/bench_main.cpp (perceptbench's allocator settings).
