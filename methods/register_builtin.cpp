@@ -21,6 +21,7 @@
 #include "methods/p03_lidar_templates/global_pca.h"
 #include "methods/p03_lidar_templates/local_descriptors.h"
 #include "methods/p03_lidar_templates/template_icp.h"
+#include "methods/p04_edgelets/p04_edgelets.h"
 #include "methods/p07_odufinder/odufinder.h"
 #include "methods/p09_milp_search/p09_planners.h"
 #include "methods/p10_rgbd_mcl/p10_localizer.h"
@@ -63,6 +64,10 @@ void RegisterImageMethods(Registries& registries) {
                               "baseline: OpenCV template matching (normalised correlation, optional scale steps) "
                               "+ per-label greedy NMS",
                               &TemplateMatchingDetector::Create);
+  registries.detectors_2d.Add(p04::EdgeletDetector::kName,
+                              "p04 edgelet constellations (n = 5) over 6 of 100 random fixed paths, FLD (or LSD) edgelets, "
+                              "hashed (Phi, Delta) library with prefix early stop, ICE + Eq. 3 cost, greedy removal",
+                              &p04::EdgeletDetector::Create);
 }
 
 // The sequence task families (issue 14): stateful, one instance per trial.

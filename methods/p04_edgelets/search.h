@@ -1,0 +1,85 @@
+// p04 detection in clutter (Sec. III-D): per fixed path, test edgelet pairs meeting theta0 +- eps in
+// seeded random order, each grown one edgelet a step along the path while its quantised prefix is in
+// the library; a full match is verified against every library entry of its key (least-squares affine,
+// ICE, Eq. 3) and the best entry is accepted when E < alpha, its explained test edgelets then removed
+// from further searches (greedy; optional). The search stops when every pair was tried or a budget
+// (pairs tried, milliseconds) is spent.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "datasets/core/rng.h"
+#include "methods/p04_edgelets/ice.h"
+#include "methods/p04_edgelets/library.h"
+
+namespace perceptbench::p04 {
+
+/// One training view as the search uses it.
+struct ViewModel {
+  std::string label, id;
+  std::vector<Edgelet> edgelets;
+  /// Points whose image under a detection's affine bounds its box (the view's object outline).
+  std::vector<std::array<double, 2>> outline;
+};
+
+/// Which wedge candidate extends the chain (Fig. 4b: "one is selected"; the rule is not given).
+enum class StepChoice { kNearest, kNearestInLibrary };
+inline std::array<std::pair<StepChoice, const char*>, 2> EnumNames(StepChoice) {
+  return {{{StepChoice::kNearest, "nearest"}, {StepChoice::kNearestInLibrary, "nearest_in_library"}}};
+}
+
+/// What the search needs from the detector's params (p04_edgelets.h documents each value).
+struct SearchSettings {
+  double eps = 0.02;
+  double min_step_px = 10;
+  double phi_bin_rad = M_PI / 18;
+  double log_delta_bin = 0.15;
+  StepChoice step_choice = StepChoice::kNearestInLibrary;
+  IceSettings ice;
+  double alpha = 4;
+  int max_entries_per_key = 32;
+  double min_scale = 0.3, max_scale = 3.0;
+  double max_anisotropy = 2.0;
+  bool greedy_removal = true;
+  int64_t max_pairs = 0;        // 0: no limit
+  double time_budget_ms = 0;    // 0: no limit
+};
+
+/// One accepted detection.
+struct FrameMatch {
+  int view = 0;
+  Affine H;                    // view pixels -> test pixels, after ICE
+  double cost = 0;             // Eq. 3
+  std::vector<int> explained;  // distinct test edgelets matched under H
+};
+
+struct SearchStats {
+  int64_t pairs_tried = 0;
+  int64_t full_matches = 0;  // chains of n edgelets whose key is in the library
+  int64_t verified = 0;      // library entries verified by ICE
+  int64_t extensions = 0;    // edgelets appended to chains after their first pair
+  int64_t prefix_stops = 0;  // chains ended because no candidate kept a library prefix
+  bool budget_spent = false;
+};
+
+struct SearchOutcome {
+  std::vector<FrameMatch> matches;  // in acceptance order
+  SearchStats stats;
+};
+
+/// Searches `test` (the image's edgelets) for the views of `libraries`. The paths take turns: each
+/// round tries the next start edgelet of every path's own shuffled order, its theta0 partners in
+/// shuffled order (so a budget cut leaves every path a share, and the pairs of each path are visited in
+/// random order as in the paper). Random draws from `rng` only.
+SearchOutcome SearchFrame(const std::vector<Edgelet>& test, const std::vector<PathLibrary>& libraries,
+                          const std::vector<ViewModel>& views, const SearchSettings& settings, Rng& rng);
+
+/// The test edgelets j (not in `skip`, at least min_step_px away) whose direction from `from` lies
+/// within eps of `direction` (both_ways: or of direction + pi), nearest first (ties by index).
+std::vector<int> WedgeCandidates(const std::vector<Edgelet>& test, int from, double direction, double eps,
+                                 double min_step_px, bool both_ways, const std::vector<char>& skip);
+
+}  // namespace perceptbench::p04
