@@ -23,6 +23,7 @@ Status EdgeletDetectorParams::Validate() const {
   PB_RETURN_IF_ERROR(params::RequireInRange("n", n, 4, KeyCodec::kMaxEdgelets));
   if (!(eps > 0)) return params::FieldError("eps", "must be > 0 radians, got " + params::FormatNumber(eps));
   PB_RETURN_IF_ERROR(params::RequireInRange("eps", eps, 0.0, M_PI / 4));
+  PB_RETURN_IF_ERROR(params::RequireInRange("search_eps", search_eps, 0.0, M_PI / 4));
   PB_RETURN_IF_ERROR(params::RequireInRange("paths_drawn", paths_drawn, 1, 100000));
   if (paths_kept > paths_drawn) {
     return params::FieldError("paths_kept", "keeps more paths (" + std::to_string(paths_kept) +
@@ -55,7 +56,8 @@ LibrarySettings EdgeletDetectorParams::Library() const {
 
 SearchSettings EdgeletDetectorParams::Search() const {
   SearchSettings s;
-  s.eps = eps, s.min_step_px = min_step_px, s.phi_bin_rad = phi_bin_rad, s.log_delta_bin = log_delta_bin;
+  s.eps = search_eps > 0 ? search_eps : eps;
+  s.min_step_px = min_step_px, s.phi_bin_rad = phi_bin_rad, s.log_delta_bin = log_delta_bin;
   s.step_choice = step_choice;
   s.ice = {lambda_px_per_rad, beta_px, ice_steps, cost_ratio};
   s.alpha = alpha, s.max_entries_per_key = max_entries_per_key;

@@ -38,6 +38,10 @@ struct EdgeletDetectorParams {
   double min_edgelet_px = 5;
   int n = 5;                   // edgelets per constellation (Sec. IV, "preliminary tests"); 4..6
   double eps = 0.02;           // path angle tolerance, radians (Sec. IV; the unit is not printed)
+  // The tolerance of the test-time wedges, radians; 0 means eps (the paper uses one eps for both).
+  // A wider search wedge admits test edgelets displaced along their lines (cut positions follow the
+  // segments' end points, which move by 1-2 px between a view and a test image).
+  double search_eps = 0;
   int paths_drawn = 100;       // random paths ranked (Sec. III-C)
   int paths_kept = 6;          // best paths kept (Sec. III-C, "up to 6")
   // Quantisation of the key (not given): phi in bins of pi/18 (10 deg, about 4x the orientation noise
@@ -98,6 +102,7 @@ struct EdgeletDetectorParams {
     f("min_edgelet_px", min_edgelet_px);
     f("n", n);
     f("eps", eps);
+    f("search_eps", search_eps);
     f("paths_drawn", paths_drawn);
     f("paths_kept", paths_kept);
     f("phi_bin_rad", phi_bin_rad);

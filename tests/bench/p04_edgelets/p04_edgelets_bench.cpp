@@ -84,10 +84,12 @@ const BenchData& Data(int view_count) {
     }
   }
   for (int k = 0; k < 6; ++k) {
-    Fill(frame, shapes[size_t(k) % shapes.size()], angle(rng), 1.0, x(rng), y(rng), 50);
+    const double a = angle(rng), px = x(rng), py = y(rng);
+    Fill(frame, shapes[size_t(k) % shapes.size()], a, 1.0, px, py, 50);
   }
   cv::Mat noise(frame.size(), CV_16SC3);
-  cv::randn(noise, 0, 3);
+  cv::RNG noise_rng(7);
+  noise_rng.fill(noise, cv::RNG::NORMAL, 0, 3);
   frame.convertTo(frame, CV_16SC3);
   frame += noise;
   frame.convertTo(frame, CV_8UC3);
@@ -132,11 +134,15 @@ void BM_Train(benchmark::State& state) {
 }
 BENCHMARK(BM_Train)->Arg(10)->Arg(80)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// The search on the frame's edgelets (default budget: 20000 pairs), 80 views in the library.
+// The search on the frame's edgelets, 80 views in the library; range(1): the pair budget (20000 is
+// the default, 0 searches every pair of every path); range(2): search_eps in milliradians (0: eps).
 void BM_Search(benchmark::State& state) {
   const LineDetector line = state.range(0) == 0 ? LineDetector::kLsd : LineDetector::kFld;
   const BenchData& d = Data(80);
-  EdgeletDetector detector(BenchParams(line));
+  EdgeletDetectorParams params = BenchParams(line);
+  params.max_pairs = int(state.range(1));
+  params.search_eps = state.range(2) * 1e-3;
+  EdgeletDetector detector(params);
   if (!detector.Train(d.views).ok()) state.SkipWithError("training failed");
   const std::vector<Edgelet> edgelets = ExtractEdgelets(d.frame_grey, line, 10, 5).value();
   SearchOutcome out;
@@ -151,7 +157,12 @@ void BM_Search(benchmark::State& state) {
   state.counters["detections"] = double(out.matches.size());
   state.SetLabel(line == LineDetector::kLsd ? "lsd" : "fld");
 }
-BENCHMARK(BM_Search)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Search)
+    ->Args({0, 20000, 0})
+    ->Args({1, 20000, 0})
+    ->Args({1, 0, 0})
+    ->Args({1, 20000, 60})
+    ->Unit(benchmark::kMillisecond);
 
 // The whole Detect (line detector + search + boxes) on the frame, 80 views.
 void BM_DetectFrame(benchmark::State& state) {
