@@ -8,6 +8,7 @@ add_library(pb_evaluators STATIC
   geometry_metrics.cpp
   keypoint_metrics.cpp
   localization_metrics.cpp
+  manhattan_metrics.cpp
   nearest_neighbor.cpp
   paired_tests.cpp
   place_recognition_metrics.cpp

@@ -5,6 +5,7 @@ add_executable(evaluators_test
   geometry_metrics_test.cpp
   keypoint_metrics_test.cpp
   localization_metrics_test.cpp
+  manhattan_metrics_test.cpp
   nearest_neighbor_test.cpp
   paired_tests_test.cpp
   place_recognition_metrics_test.cpp
