@@ -24,6 +24,8 @@ add_executable(methods_test
   conformance/image_retriever_conformance_test.cpp
   conformance/local_feature_conformance_test.cpp
   conformance/localizer_conformance_test.cpp
+  conformance/manhattan_conformance_data.cpp
+  conformance/manhattan_estimator_conformance_test.cpp
   conformance/object_detector_2d_conformance_test.cpp
   conformance/odometry_conformance_test.cpp
   conformance/place_recognizer_conformance_test.cpp

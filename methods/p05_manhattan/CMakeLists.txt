@@ -1,0 +1,11 @@
+# Paper p05: Olufs and Vincze 2011, Manhattan-frame MSAC from normals and label-constrained ICP mapping.
+target_sources(pb_methods PRIVATE
+  manhattan_msac.cpp
+  msac_estimator.cpp
+  normals.cpp
+  register_p05.cpp
+)
+# The scorer's inner loop vectorises only when sqrt need not set errno (its argument is >= 0).
+set_source_files_properties(manhattan_msac.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+find_package(OpenCV 4 REQUIRED COMPONENTS photo)  # cv::inpaint (hole_fill: inpaint)
+target_link_libraries(pb_methods PRIVATE opencv_photo)

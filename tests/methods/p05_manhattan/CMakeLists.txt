@@ -1,0 +1,5 @@
+# Paper p05 tests (Sec. III: normals, the Manhattan hypotheses and scorers, constrained ICP, label maps).
+target_sources(methods_test PRIVATE
+  manhattan_msac_test.cpp
+  normals_test.cpp
+)

@@ -1,0 +1,135 @@
+#include "methods/p05_manhattan/normals.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "experiments/evaluators/manhattan_metrics.h"
+#include "methods/p05_manhattan/register_p05.h"
+#include "renderers/renderer.h"
+#include "tests/methods/conformance/manhattan_conformance_data.h"
+#include "tests/methods/conformance/sequence_conformance_data.h"
+
+namespace perceptbench::p05 {
+namespace {
+
+// A fronto-parallel plane at 2 m with a 20-pixel-wide vertical gap of no return (columns 30..49).
+DepthImage PlaneWithGap() {
+  DepthImage depth(80, 60, 1, 2.0f);
+  for (int v = 0; v < depth.height; ++v) {
+    for (int u = 30; u < 50; ++u) depth.at(u, v) = 0.0f;
+  }
+  return depth;
+}
+
+TEST(P05Normals, FillsHolesOnlyAsFarAsTheWindowReaches) {
+  const DepthImage depth = PlaneWithGap();
+  for (HoleFill fill : {HoleFill::kDiffusion, HoleFill::kInpaint}) {
+    const DepthImage filled = FillDepthHoles(depth, fill, 5);
+    for (int u = 0; u < depth.width; ++u) {
+      const bool in_reach = u < 35 || u >= 45;  // within 5 columns of known depth
+      EXPECT_EQ(filled.at(u, 30) > 0.0f, in_reach) << "column " << u;
+      if (in_reach) EXPECT_NEAR(filled.at(u, 30), 2.0f, 3e-3) << "column " << u;  // inpaint: millimetre steps
+    }
+  }
+  EXPECT_EQ(FillDepthHoles(depth, HoleFill::kNone, 5).data, depth.data);
+}
+
+TEST(P05Normals, FilledPixelsStayOutOfTheGrid) {
+  const DepthImage depth = PlaneWithGap();
+  const CameraIntrinsics k = CameraIntrinsics::KinectV1(80, 60);
+  StageTimes times;
+  Result<OrientedGrid> grid = EstimateIntegralNormals(depth, k, NormalParams(), &times);
+  ASSERT_TRUE(grid.ok()) << grid.status().message();
+  EXPECT_TRUE(times.Has("hole_fill") && times.Has("normals"));
+  int normals = 0;
+  for (int v = 0; v < 60; ++v) {
+    for (int u = 0; u < 80; ++u) {
+      const size_t i = size_t(v) * 80 + u;
+      const bool hole = u >= 30 && u < 50;
+      EXPECT_EQ(grid.value().points[i].allFinite(), !hole) << u << "," << v;
+      if (grid.value().normals[i].allFinite()) {
+        ++normals;
+        EXPECT_GT(-grid.value().normals[i].z(), std::cos(1.0 * 3.14159265 / 180)) << "faces the camera";
+      }
+    }
+  }
+  EXPECT_GT(normals, 1000);
+  CameraIntrinsics other = k;
+  other.width = 81;
+  EXPECT_FALSE(EstimateIntegralNormals(depth, other, NormalParams(), nullptr).ok());
+  EXPECT_FALSE(EstimateIntegralNormals(DepthImage(), k, NormalParams(), nullptr).ok());
+}
+
+// Truth labels from the renderer's exact normals and the true rotation; "planar" pixels are those
+// whose whole normal window ((window + 1)^2 pixels, inside the image) carries one truth label.
+std::vector<bool> PlanarPixels(const std::vector<ManhattanLabel>& truth, int width, int height, int half) {
+  std::vector<bool> planar(truth.size(), false);
+  for (int v = half; v < height - half; ++v) {
+    for (int u = half; u < width - half; ++u) {
+      const ManhattanLabel l = truth[size_t(v) * width + u];
+      bool same = l != ManhattanLabel::kNone;
+      for (int dv = -half; dv <= half && same; ++dv) {
+        for (int du = -half; du <= half && same; ++du) same = truth[size_t(v + dv) * width + u + du] == l;
+      }
+      planar[size_t(v) * width + u] = same;
+    }
+  }
+  return planar;
+}
+
+TEST(P05Normals, LabelsMatchTruthOn95PercentOfPlanarPixels) {
+  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+  auto renderer = CreateOffscreenRenderer();
+  ASSERT_TRUE(renderer.ok()) << renderer.status().message();
+  const testing::BoxRoom& room = testing::ConformanceRoom();
+  auto mesh = renderer.value()->Upload(testing::RoomPlanesMesh(room));
+  ASSERT_TRUE(mesh.ok()) << mesh.status().message();
+  const CameraIntrinsics k = CameraIntrinsics::KinectV1(640, 480);
+  const Pose view = testing::BasePose(Eigen::Vector3d(1.5, 1.2, 0.4)) * testing::BaseToCamera();
+  RenderOptions options;
+  options.rgb = false;
+  options.mask = false;
+  options.normals = true;
+  auto rendered = renderer.value()->Render(k, view, {RenderItem{mesh.value(), Pose::Identity(), 1}}, options);
+  ASSERT_TRUE(rendered.ok()) << rendered.status().message();
+  const NormalParams normal_params;
+  Result<OrientedGrid> grid = EstimateIntegralNormals(rendered.value().depth, k, normal_params, nullptr);
+  ASSERT_TRUE(grid.ok()) << grid.status().message();
+
+  const Eigen::Matrix3d R_true = testing::TrueRCamWorld(view);
+  OrientedGrid exact = grid.value();
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      const size_t i = size_t(v) * k.width + u;
+      for (int c = 0; c < 3; ++c) exact.normals[i][c] = rendered.value().normals.at(u, v, c);
+      if (!(rendered.value().depth.at(u, v) > 0)) exact.normals[i].setConstant(std::nanf(""));
+    }
+  }
+  const std::vector<ManhattanLabel> truth = testing::TrueLabels(exact, R_true);
+  const std::vector<bool> planar = PlanarPixels(truth, k.width, k.height, int(normal_params.window_px / 2) + 1);
+
+  auto estimator = BuiltinManhattanRegistry().Create("p05_manhattan_msac", nlohmann::json::object());
+  ASSERT_TRUE(estimator.ok());
+  ManhattanPrior prior;
+  prior.seed = 2;
+  prior.previous_R_cam_world = R_true;  // names the axes as the truth does
+  const ManhattanResult r = estimator.value()->Estimate(grid.value(), prior);
+  ASSERT_TRUE(r.status.ok()) << r.status.message();
+  EXPECT_LT(ManhattanFrameError(R_true, r.R_cam_world).angle_deg, 1.0);
+  size_t planar_count = 0, matched = 0;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    if (!planar[i]) continue;
+    ++planar_count;
+    matched += r.labels[i] == truth[i];
+  }
+  ASSERT_GT(planar_count, truth.size() / 2) << "most of the view is planar interior";
+  EXPECT_GE(double(matched), 0.95 * double(planar_count)) << matched << " of " << planar_count;
+}
+
+}  // namespace
+}  // namespace perceptbench::p05
