@@ -1,5 +1,7 @@
 # Paper p05: Olufs and Vincze 2011, Manhattan-frame MSAC from normals and label-constrained ICP mapping.
 target_sources(pb_methods PRIVATE
+  constrained_icp.cpp
+  label_map.cpp
   manhattan_msac.cpp
   msac_estimator.cpp
   normals.cpp
@@ -9,3 +11,4 @@ target_sources(pb_methods PRIVATE
 set_source_files_properties(manhattan_msac.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 find_package(OpenCV 4 REQUIRED COMPONENTS photo)  # cv::inpaint (hole_fill: inpaint)
 target_link_libraries(pb_methods PRIVATE opencv_photo)
+target_link_libraries(pb_methods PRIVATE octomap)  # per-label maps (label_map.cpp)

@@ -1,0 +1,132 @@
+#include "methods/p05_manhattan/constrained_icp.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "datasets/core/param_checks.h"
+
+namespace perceptbench::p05 {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+// The rigid motion that best maps `from` onto `to` (least squares): rotation by SVD of the centred
+// cross-covariance, translation = mean(to) - R mean(from).
+Pose KabschUpdate(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to) {
+  Eigen::Vector3d mean_from = Eigen::Vector3d::Zero(), mean_to = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < from.size(); ++i) {
+    mean_from += from[i];
+    mean_to += to[i];
+  }
+  mean_from /= double(from.size());
+  mean_to /= double(to.size());
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < from.size(); ++i) H += (from[i] - mean_from) * (to[i] - mean_to).transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0) D(2, 2) = -1.0;
+  Pose update = Pose::Identity();
+  update.linear() = svd.matrixV() * D * svd.matrixU().transpose();
+  update.translation() = mean_to - update.linear() * mean_from;
+  return update;
+}
+
+}  // namespace
+
+LabeledPoints LabeledPointsOf(const OrientedGrid& grid, const std::vector<ManhattanLabel>& labels, bool keep_none) {
+  LabeledPoints out;
+  const size_t n = std::min(grid.points.size(), labels.size());
+  for (size_t i = 0; i < n; ++i) {
+    if (!grid.points[i].allFinite()) continue;
+    if (labels[i] == ManhattanLabel::kNone && !keep_none) continue;
+    out.points.push_back(grid.points[i]);
+    out.labels.push_back(labels[i]);
+  }
+  return out;
+}
+
+LabeledIndex::LabeledIndex(const LabeledPoints& map) {
+  for (size_t l = 0; l < per_label_.size(); ++l) {
+    auto entry = std::make_unique<PerLabel>();
+    entry->cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    for (size_t i = 0; i < map.size(); ++i) {
+      if (static_cast<size_t>(map.labels[i]) != l) continue;
+      pcl::PointXYZ p;
+      p.getVector3fMap() = map.points[i];
+      entry->cloud->push_back(p);
+    }
+    if (!entry->cloud->empty()) entry->tree.setInputCloud(entry->cloud);
+    per_label_[l] = std::move(entry);
+  }
+}
+
+bool LabeledIndex::Nearest(ManhattanLabel label, const Eigen::Vector3f& query, Eigen::Vector3f* point,
+                           float* squared_m2) const {
+  const PerLabel& entry = *per_label_[static_cast<size_t>(label)];
+  if (entry.cloud->empty()) return false;
+  int index = -1;
+  if (!entry.tree.Nearest(query, &index, squared_m2)) return false;
+  *point = (*entry.cloud)[index].getVector3fMap();
+  return true;
+}
+
+size_t LabeledIndex::size(ManhattanLabel label) const { return per_label_[static_cast<size_t>(label)]->cloud->size(); }
+
+Status ConstrainedIcpParams::Validate() const {
+  PB_RETURN_IF_ERROR(params::RequireInRange("max_iterations", max_iterations, 1, 1000));
+  PB_RETURN_IF_ERROR(params::RequireGreater("max_correspondence_m", max_correspondence_m, 0.0));
+  PB_RETURN_IF_ERROR(params::RequireAtLeast("converged_translation_m", converged_translation_m, 0.0));
+  PB_RETURN_IF_ERROR(params::RequireAtLeast("converged_rotation_deg", converged_rotation_deg, 0.0));
+  PB_RETURN_IF_ERROR(params::RequireAtLeast("min_correspondences", min_correspondences, 3));
+  return Status::Ok();
+}
+
+ConstrainedIcpResult ConstrainedIcp(const LabeledIndex& map, const LabeledPoints& frame, const Pose& T_map_camera_start,
+                                    const ConstrainedIcpParams& params) {
+  ConstrainedIcpResult result;
+  result.T_map_camera = T_map_camera_start;
+  Pose T = T_map_camera_start;
+  const float max_sq = float(params.max_correspondence_m * params.max_correspondence_m);
+  std::vector<Eigen::Vector3d> from, to;
+  for (int it = 0; it < params.max_iterations; ++it) {
+    from.clear();
+    to.clear();
+    double sum_sq = 0.0;
+    const Eigen::Matrix3f R = T.linear().cast<float>();
+    const Eigen::Vector3f t = T.translation().cast<float>();
+    for (size_t i = 0; i < frame.size(); ++i) {
+      if (frame.labels[i] == ManhattanLabel::kNone && !params.use_none) continue;
+      const Eigen::Vector3f q = R * frame.points[i] + t;
+      Eigen::Vector3f m;
+      float sq = 0.0f;
+      if (!map.Nearest(frame.labels[i], q, &m, &sq) || sq > max_sq) continue;
+      from.push_back(q.cast<double>());
+      to.push_back(m.cast<double>());
+      sum_sq += sq;
+    }
+    result.iterations = it + 1;
+    result.correspondences = int(from.size());
+    if (from.size() < size_t(params.min_correspondences)) {
+      result.status = InvalidInput("constrained ICP: " + std::to_string(from.size()) + " same-label pairs within " +
+                                   std::to_string(params.max_correspondence_m) + " m at iteration " +
+                                   std::to_string(it + 1) + " (min_correspondences " +
+                                   std::to_string(params.min_correspondences) + ")");
+      return result;
+    }
+    result.rms_m = std::sqrt(sum_sq / double(from.size()));
+    const Pose update = KabschUpdate(from, to);
+    T = update * T;
+    const double moved_deg = Eigen::AngleAxisd(update.linear()).angle() * kDegPerRad;
+    if (update.translation().norm() < params.converged_translation_m && moved_deg < params.converged_rotation_deg) {
+      result.converged = true;
+      break;
+    }
+  }
+  result.T_map_camera = T;
+  return result;
+}
+
+}  // namespace perceptbench::p05
