@@ -15,38 +15,32 @@ constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 bool FiniteVector(const Eigen::Vector3f& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
-// Sums of e (radians) and inlier counts over pixels [begin, end), in 8 independent lanes so the
-// compiler vectorises the loop without reassociating a single float sum.
+// Sums of e (radians) and inlier counts over pixels [begin, end). The float sum vectorises because
+// this file is compiled with -fassociative-math (CMakeLists.txt): the order of the additions is
+// the compiler's, fixed for a build, so results stay deterministic.
 void ScoreRange(const ScoringSet& set, const float (&a)[9], float cos_t, size_t begin, size_t end, double* err_rad,
                 int64_t* inliers) {
-  constexpr int kLanes = 8;
-  float err[kLanes] = {};
-  int32_t count[kLanes] = {};
   const float* nx = set.nx.data();
   const float* ny = set.ny.data();
   const float* nz = set.nz.data();
-  auto pixel = [&](size_t i, float* e_out, int32_t* in_out) {
+  float err = 0.0f;
+  int32_t count = 0;
+  for (size_t i = begin; i < end; ++i) {
     const float d0 = std::fabs(nx[i] * a[0] + ny[i] * a[1] + nz[i] * a[2]);
     const float d1 = std::fabs(nx[i] * a[3] + ny[i] * a[4] + nz[i] * a[5]);
     const float d2 = std::fabs(nx[i] * a[6] + ny[i] * a[7] + nz[i] * a[8]);
-    const float c = std::max(d0, std::max(d1, d2));
+    const float c01 = d0 > d1 ? d0 : d1;
+    const float c = c01 > d2 ? c01 : d2;
     // e = acos(c) = 2 asin(s), s = sqrt((1 - c) / 2); asin(s) = s (1 + h/6 + 3h^2/40 + 5h^3/112), h = s^2.
-    const float h = std::max(0.0f, 0.5f * (1.0f - c));
-    const float s = std::sqrt(h);
-    const float e = 2.0f * s * (1.0f + h * (1.0f / 6.0f + h * (3.0f / 40.0f + h * (5.0f / 112.0f))));
+    const float h0 = 0.5f * (1.0f - c);
+    const float h = h0 > 0.0f ? h0 : 0.0f;
+    const float e = 2.0f * std::sqrt(h) * (1.0f + h * (1.0f / 6.0f + h * (3.0f / 40.0f + h * (5.0f / 112.0f))));
     const bool in = c >= cos_t;
-    *e_out += in ? e : 0.0f;
-    *in_out += in ? 1 : 0;
-  };
-  size_t i = begin;
-  for (; i + kLanes <= end; i += kLanes) {
-    for (int j = 0; j < kLanes; ++j) pixel(i + j, &err[j], &count[j]);
+    err += in ? e : 0.0f;
+    count += in ? 1 : 0;
   }
-  for (; i < end; ++i) pixel(i, &err[0], &count[0]);
-  for (int j = 0; j < kLanes; ++j) {
-    *err_rad += err[j];
-    *inliers += count[j];
-  }
+  *err_rad += err;
+  *inliers += count;
 }
 
 }  // namespace

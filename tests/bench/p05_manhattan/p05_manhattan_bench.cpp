@@ -1,0 +1,154 @@
+// p05 (Olufs and Vincze) speed, issue 21 "Speed" (one core, CPU time), on 640 x 480 exact depth of an
+// empty 6 x 4 x 2.5 m box room seen from (1.5, 1.2, 1.2 m) turned 0.4 rad, pitched 15 degrees down:
+//   BM_Normals             hole fill + PCL integral-image normals (defaults; Arg 0 no fill, 1 diffusion,
+//                          2 inpaint over a 5 % band of holes). The paper: 100 ms (PCL 0.9.0).
+//   BM_Variant192          the variant's 192 hypotheses over every valid pixel (goal <= 50 ms; the
+//                          paper: 305 ms threaded on a 2.2 GHz dual core).
+//   BM_ConstrainedIcp      constrained ICP of the frame's labelled pixels (every pixel: ~300 k) against
+//                          the per-label map of the previous frame's 2.5 cm cells, from a start 3 cm
+//                          and 0.5 degrees away (goal <= 50 ms; the paper: 250 ms). Arg: pixel stride.
+//   BM_MapInsert           one frame's labelled pixels into the per-label OctoMap (the paper: 5 ms).
+// Run on a quiet machine:  build/tests/bench/p05_manhattan/p05_manhattan_bench
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "datasets/core/camera.h"
+#include "datasets/core/check.h"
+#include "methods/p05_manhattan/constrained_icp.h"
+#include "methods/p05_manhattan/label_map.h"
+#include "methods/p05_manhattan/manhattan_msac.h"
+#include "methods/p05_manhattan/normals.h"
+
+namespace perceptbench::p05 {
+namespace {
+
+constexpr double kBenchPi = 3.14159265358979323846;
+
+Pose BenchCamera(double x, double y, double yaw) {
+  const double pitch = 15.0 * kBenchPi / 180.0;
+  const Eigen::Vector3d eye(x, y, 1.2);
+  const Eigen::Vector3d forward(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), -std::sin(pitch));
+  return LookAt(eye, eye + forward, Eigen::Vector3d::UnitZ());
+}
+
+// Exact depth of the inside of the room [0, 6] x [0, 4] x [0, 2.5] m.
+DepthImage RoomDepth(const CameraIntrinsics& k, const Pose& T_world_camera) {
+  DepthImage depth(k.width, k.height, 1, 0.0f);
+  const Eigen::Vector3d lo(0, 0, 0), hi(6, 4, 2.5);
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      const Eigen::Vector3d d = T_world_camera.linear() * k.Unproject(u, v, 1.0);  // unit camera z
+      double t = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < 3; ++a) {
+        if (d[a] > 1e-12) t = std::min(t, (hi[a] - T_world_camera.translation()[a]) / d[a]);
+        if (d[a] < -1e-12) t = std::min(t, (lo[a] - T_world_camera.translation()[a]) / d[a]);
+      }
+      depth.at(u, v) = float(t);
+    }
+  }
+  return depth;
+}
+
+struct BenchFrame {
+  CameraIntrinsics k = CameraIntrinsics::KinectV1(640, 480);
+  Pose T_world_camera = BenchCamera(1.5, 1.2, 0.4);
+  DepthImage depth;
+  OrientedGrid grid;
+  ScoringSet set;
+  LabeledPoints labelled;  // camera frame, labels from the true rotation
+};
+
+const BenchFrame& TheFrame() {
+  static const BenchFrame frame = [] {
+    BenchFrame f;
+    f.depth = RoomDepth(f.k, f.T_world_camera);
+    Result<OrientedGrid> grid = EstimateIntegralNormals(f.depth, f.k, NormalParams(), nullptr);
+    PB_CHECK(grid.ok()) << grid.status().message();
+    f.grid = std::move(grid).value();
+    f.set = CollectValidPixels(f.grid);
+    const Eigen::Matrix3d R_cam_world = f.T_world_camera.linear().transpose();
+    f.labelled = LabeledPointsOf(f.grid, LabelPixels(f.grid, R_cam_world, 5.0), false);
+    return f;
+  }();
+  return frame;
+}
+
+void BM_Normals(benchmark::State& state) {
+  const BenchFrame& f = TheFrame();
+  DepthImage depth = f.depth;
+  // Arg > 0: knock out every 20th row (5 % holes, 1 px tall) for the fill to work on.
+  if (state.range(0) > 0) {
+    for (int v = 0; v < depth.height; v += 20) {
+      for (int u = 0; u < depth.width; ++u) depth.at(u, v) = 0.0f;
+    }
+  }
+  NormalParams params;
+  params.hole_fill = state.range(0) == 0 ? HoleFill::kNone : state.range(0) == 1 ? HoleFill::kDiffusion : HoleFill::kInpaint;
+  for (auto _ : state) {
+    Result<OrientedGrid> grid = EstimateIntegralNormals(depth, f.k, params, nullptr);
+    benchmark::DoNotOptimize(grid);
+  }
+}
+BENCHMARK(BM_Normals)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_Variant192(benchmark::State& state) {
+  const BenchFrame& f = TheFrame();
+  uint64_t seed = 1;
+  for (auto _ : state) {
+    auto best = BestAtBudgets(f.set, {192}, {Scorer::kVariant}, ScoringParams(), 0.01, seed++);
+    benchmark::DoNotOptimize(best);
+  }
+  state.counters["valid_pixels"] = double(f.set.size());
+}
+BENCHMARK(BM_Variant192)->Unit(benchmark::kMillisecond);
+
+void BM_ConstrainedIcp(benchmark::State& state) {
+  const BenchFrame& f = TheFrame();
+  const Pose T_prev = BenchCamera(1.45, 1.18, 0.39);
+  const CameraIntrinsics k = f.k;
+  const DepthImage prev_depth = RoomDepth(k, T_prev);
+  Result<OrientedGrid> prev = EstimateIntegralNormals(prev_depth, k, NormalParams(), nullptr);
+  PB_CHECK(prev.ok());
+  LabelOctreeMap map(0.025);
+  map.Insert(LabeledPointsOf(prev.value(), LabelPixels(prev.value(), T_prev.linear().transpose(), 5.0), false), T_prev);
+  const LabeledIndex index(map.OccupiedCells());
+  LabeledPoints frame;
+  for (size_t i = 0; i < f.labelled.size(); i += size_t(state.range(0))) {
+    frame.points.push_back(f.labelled.points[i]);
+    frame.labels.push_back(f.labelled.labels[i]);
+  }
+  Pose start = f.T_world_camera;
+  start.translation() += Eigen::Vector3d(0.02, -0.02, 0.01);
+  start.linear() = Eigen::AngleAxisd(0.5 * kBenchPi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.linear();
+  int iterations = 0;
+  double error_m = 0.0;
+  for (auto _ : state) {
+    const ConstrainedIcpResult r = ConstrainedIcp(index, frame, start, ConstrainedIcpParams());
+    iterations = r.iterations;
+    error_m = (r.T_map_camera.translation() - f.T_world_camera.translation()).norm();
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["frame_points"] = double(frame.size());
+  state.counters["map_cells"] = double(index.size(ManhattanLabel::kX) + index.size(ManhattanLabel::kY) +
+                                       index.size(ManhattanLabel::kZ));
+  state.counters["iterations"] = iterations;
+  state.counters["error_m"] = error_m;
+}
+BENCHMARK(BM_ConstrainedIcp)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
+
+void BM_MapInsert(benchmark::State& state) {
+  const BenchFrame& f = TheFrame();
+  LabelOctreeMap map(0.025);
+  for (auto _ : state) map.Insert(f.labelled, f.T_world_camera);
+  state.counters["cells"] = double(map.OccupiedCells().size());
+}
+BENCHMARK(BM_MapInsert)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace perceptbench::p05
+
+BENCHMARK_MAIN();
