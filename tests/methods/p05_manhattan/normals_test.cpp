@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "datasets/core/check.h"
 #include "experiments/evaluators/manhattan_metrics.h"
 #include "methods/p05_manhattan/register_p05.h"
 #include "renderers/renderer.h"
@@ -82,23 +83,67 @@ std::vector<bool> PlanarPixels(const std::vector<ManhattanLabel>& truth, int wid
   return planar;
 }
 
+// The conformance room's planes mesh on an OSMesa renderer, rendered with exact normals.
+struct RenderedRoom {
+  std::unique_ptr<Renderer> renderer;
+  MeshHandle mesh = -1;
+  static RenderedRoom Make() {
+    setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+    RenderedRoom room;
+    auto renderer = CreateOffscreenRenderer();
+    PB_CHECK(renderer.ok()) << renderer.status().message();
+    room.renderer = std::move(renderer).value();
+    auto mesh = room.renderer->Upload(testing::RoomPlanesMesh(testing::ConformanceRoom()));
+    PB_CHECK(mesh.ok()) << mesh.status().message();
+    room.mesh = mesh.value();
+    return room;
+  }
+  RenderedView View(const CameraIntrinsics& k, const Pose& T_world_camera) {
+    RenderOptions options;
+    options.rgb = false;
+    options.mask = false;
+    options.normals = true;
+    auto view = renderer->Render(k, T_world_camera, {RenderItem{mesh, Pose::Identity(), 1}}, options);
+    PB_CHECK(view.ok()) << view.status().message();
+    return std::move(view).value();
+  }
+};
+
+// Through a full turn in 15-degree steps (160 x 120 renders, integral-image normals), each frame given
+// the previous estimate: the frame within 2 degrees, Z up, and the axes keep their names (the same
+// symmetry against the truth throughout), so a wall keeps its label.
+TEST(P05Normals, LabelsStableThroughRendered360Turn) {
+  RenderedRoom room = RenderedRoom::Make();
+  const CameraIntrinsics k = CameraIntrinsics::KinectV1(160, 120);
+  auto estimator = BuiltinManhattanRegistry().Create("p05_manhattan_msac", nlohmann::json::object());
+  ASSERT_TRUE(estimator.ok());
+  ManhattanPrior prior;
+  int first_symmetry = -1;
+  for (int step = 0; step <= 24; ++step) {
+    const Pose view = testing::BasePose(Eigen::Vector3d(2.5, 1.8, step * 15.0 * 3.14159265358979 / 180.0)) *
+                      testing::BaseToCamera();
+    Result<OrientedGrid> grid = EstimateIntegralNormals(room.View(k, view).depth, k, NormalParams(), nullptr);
+    ASSERT_TRUE(grid.ok()) << grid.status().message();
+    prior.seed = 50 + step;
+    const ManhattanResult r = estimator.value()->Estimate(grid.value(), prior);
+    ASSERT_TRUE(r.status.ok()) << step << ": " << r.status.message();
+    const Eigen::Matrix3d truth = testing::TrueRCamWorld(view);
+    const ManhattanError e = ManhattanFrameError(truth, r.R_cam_world);
+    EXPECT_LT(e.angle_deg, 2.0) << "step " << step;
+    EXPECT_GT(r.R_cam_world.col(2).dot(truth.col(2)), 0.99) << "Z is up at step " << step;
+    if (step == 0) first_symmetry = e.symmetry;
+    EXPECT_EQ(e.symmetry, first_symmetry) << "axes renamed at step " << step;
+    prior.previous_R_cam_world = r.R_cam_world;
+  }
+}
+
 TEST(P05Normals, LabelsMatchTruthOn95PercentOfPlanarPixels) {
-  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
-  auto renderer = CreateOffscreenRenderer();
-  ASSERT_TRUE(renderer.ok()) << renderer.status().message();
-  const testing::BoxRoom& room = testing::ConformanceRoom();
-  auto mesh = renderer.value()->Upload(testing::RoomPlanesMesh(room));
-  ASSERT_TRUE(mesh.ok()) << mesh.status().message();
+  RenderedRoom room = RenderedRoom::Make();
   const CameraIntrinsics k = CameraIntrinsics::KinectV1(640, 480);
   const Pose view = testing::BasePose(Eigen::Vector3d(1.5, 1.2, 0.4)) * testing::BaseToCamera();
-  RenderOptions options;
-  options.rgb = false;
-  options.mask = false;
-  options.normals = true;
-  auto rendered = renderer.value()->Render(k, view, {RenderItem{mesh.value(), Pose::Identity(), 1}}, options);
-  ASSERT_TRUE(rendered.ok()) << rendered.status().message();
+  const RenderedView rendered = room.View(k, view);
   const NormalParams normal_params;
-  Result<OrientedGrid> grid = EstimateIntegralNormals(rendered.value().depth, k, normal_params, nullptr);
+  Result<OrientedGrid> grid = EstimateIntegralNormals(rendered.depth, k, normal_params, nullptr);
   ASSERT_TRUE(grid.ok()) << grid.status().message();
 
   const Eigen::Matrix3d R_true = testing::TrueRCamWorld(view);
@@ -106,8 +151,8 @@ TEST(P05Normals, LabelsMatchTruthOn95PercentOfPlanarPixels) {
   for (int v = 0; v < k.height; ++v) {
     for (int u = 0; u < k.width; ++u) {
       const size_t i = size_t(v) * k.width + u;
-      for (int c = 0; c < 3; ++c) exact.normals[i][c] = rendered.value().normals.at(u, v, c);
-      if (!(rendered.value().depth.at(u, v) > 0)) exact.normals[i].setConstant(std::nanf(""));
+      for (int c = 0; c < 3; ++c) exact.normals[i][c] = rendered.normals.at(u, v, c);
+      if (!(rendered.depth.at(u, v) > 0)) exact.normals[i].setConstant(std::nanf(""));
     }
   }
   const std::vector<ManhattanLabel> truth = testing::TrueLabels(exact, R_true);
