@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <unordered_map>
 
 #include "datasets/core/param_checks.h"
 
@@ -75,17 +76,45 @@ bool LabeledIndex::Nearest(ManhattanLabel label, const Eigen::Vector3f& query, E
 
 size_t LabeledIndex::size(ManhattanLabel label) const { return per_label_[static_cast<size_t>(label)]->cloud->size(); }
 
+LabeledPoints ThinToCells(const LabeledPoints& points, double cell_m) {
+  std::unordered_map<uint64_t, size_t> cell_of;  // (label, ix, iy, iz) -> output index
+  std::vector<Eigen::Vector3d> sums;
+  std::vector<int> counts;
+  LabeledPoints out;
+  for (size_t i = 0; i < points.size(); ++i) {
+    // 2 label bits and 20 bits per axis (cells wrap beyond +-2^19 cells: +-13 km at 2.5 cm).
+    uint64_t key = static_cast<uint64_t>(points.labels[i]);
+    for (int a = 0; a < 3; ++a) {
+      const int64_t cell = static_cast<int64_t>(std::floor(points.points[i][a] / cell_m)) + (int64_t(1) << 19);
+      key = (key << 20) | (static_cast<uint64_t>(cell) & ((uint64_t(1) << 20) - 1));
+    }
+    const auto [it, added] = cell_of.emplace(key, sums.size());
+    if (added) {
+      sums.push_back(Eigen::Vector3d::Zero());
+      counts.push_back(0);
+      out.labels.push_back(points.labels[i]);
+    }
+    sums[it->second] += points.points[i].cast<double>();
+    ++counts[it->second];
+  }
+  for (size_t c = 0; c < sums.size(); ++c) out.points.push_back((sums[c] / counts[c]).cast<float>());
+  return out;
+}
+
 Status ConstrainedIcpParams::Validate() const {
   PB_RETURN_IF_ERROR(params::RequireInRange("max_iterations", max_iterations, 1, 1000));
   PB_RETURN_IF_ERROR(params::RequireGreater("max_correspondence_m", max_correspondence_m, 0.0));
   PB_RETURN_IF_ERROR(params::RequireAtLeast("converged_translation_m", converged_translation_m, 0.0));
   PB_RETURN_IF_ERROR(params::RequireAtLeast("converged_rotation_deg", converged_rotation_deg, 0.0));
   PB_RETURN_IF_ERROR(params::RequireAtLeast("min_correspondences", min_correspondences, 3));
+  PB_RETURN_IF_ERROR(params::RequireAtLeast("frame_cell_m", frame_cell_m, 0.0));
   return Status::Ok();
 }
 
-ConstrainedIcpResult ConstrainedIcp(const LabeledIndex& map, const LabeledPoints& frame, const Pose& T_map_camera_start,
+ConstrainedIcpResult ConstrainedIcp(const LabeledIndex& map, const LabeledPoints& all_points, const Pose& T_map_camera_start,
                                     const ConstrainedIcpParams& params) {
+  const LabeledPoints thinned = params.frame_cell_m > 0.0 ? ThinToCells(all_points, params.frame_cell_m) : LabeledPoints();
+  const LabeledPoints& frame = params.frame_cell_m > 0.0 ? thinned : all_points;
   ConstrainedIcpResult result;
   result.T_map_camera = T_map_camera_start;
   Pose T = T_map_camera_start;

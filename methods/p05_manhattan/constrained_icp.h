@@ -63,6 +63,10 @@ struct ConstrainedIcpParams {
   /// Not in the paper: fewer pairs in an iteration fail the frame (6 independent constraints, with
   /// a margin of 10x for noise).
   int min_correspondences = 60;
+  /// Not in the paper (it registers "all Kinect points"): > 0 replaces the frame's points by their
+  /// per-label centroids in cubic cells of this edge (metres) before the ICP, for speed (the map's
+  /// 2.5 cm cells hold nothing finer); 0 keeps every point.
+  double frame_cell_m = 0.0;
 
   Status Validate() const;
   template <class F>
@@ -73,6 +77,7 @@ struct ConstrainedIcpParams {
     f("converged_rotation_deg", converged_rotation_deg);
     f("use_none", use_none);
     f("min_correspondences", min_correspondences);
+    f("frame_cell_m", frame_cell_m);
   }
 };
 
@@ -84,6 +89,10 @@ struct ConstrainedIcpResult {
   bool converged = false;   // the convergence test held before max_iterations
   Status status;
 };
+
+/// Per label, the centroid of the points in each cubic cell of edge `cell_m` (metres, > 0), in the
+/// order the cells are first met (deterministic).
+LabeledPoints ThinToCells(const LabeledPoints& points, double cell_m);
 
 /// Aligns `frame` (camera frame) to `map` from `T_map_camera_start`. Errors (status): too few pairs.
 ConstrainedIcpResult ConstrainedIcp(const LabeledIndex& map, const LabeledPoints& frame, const Pose& T_map_camera_start,

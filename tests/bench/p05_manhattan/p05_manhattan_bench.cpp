@@ -6,7 +6,8 @@
 //                          paper: 305 ms threaded on a 2.2 GHz dual core).
 //   BM_ConstrainedIcp      constrained ICP of the frame's labelled pixels (every pixel: ~300 k) against
 //                          the per-label map of the previous frame's 2.5 cm cells, from a start 3 cm
-//                          and 0.5 degrees away (goal <= 50 ms; the paper: 250 ms). Arg: pixel stride.
+//                          and 0.5 degrees away (goal <= 50 ms; the paper: 250 ms). Args: pixel stride,
+//                          frame_cell_m in mm (0: every point; 25: per-label centroids of 2.5 cm cells).
 //   BM_MapInsert           one frame's labelled pixels into the per-label OctoMap (the paper: 5 ms).
 // Run on a quiet machine:  build/tests/bench/p05_manhattan/p05_manhattan_bench
 #include <benchmark/benchmark.h>
@@ -124,10 +125,12 @@ void BM_ConstrainedIcp(benchmark::State& state) {
   Pose start = f.T_world_camera;
   start.translation() += Eigen::Vector3d(0.02, -0.02, 0.01);
   start.linear() = Eigen::AngleAxisd(0.5 * kBenchPi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.linear();
+  ConstrainedIcpParams params;
+  params.frame_cell_m = state.range(1) / 1000.0;
   int iterations = 0;
   double error_m = 0.0;
   for (auto _ : state) {
-    const ConstrainedIcpResult r = ConstrainedIcp(index, frame, start, ConstrainedIcpParams());
+    const ConstrainedIcpResult r = ConstrainedIcp(index, frame, start, params);
     iterations = r.iterations;
     error_m = (r.T_map_camera.translation() - f.T_world_camera.translation()).norm();
     benchmark::DoNotOptimize(r);
@@ -138,7 +141,7 @@ void BM_ConstrainedIcp(benchmark::State& state) {
   state.counters["iterations"] = iterations;
   state.counters["error_m"] = error_m;
 }
-BENCHMARK(BM_ConstrainedIcp)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ConstrainedIcp)->Args({1, 0})->Args({4, 0})->Args({16, 0})->Args({1, 25})->Unit(benchmark::kMillisecond);
 
 void BM_MapInsert(benchmark::State& state) {
   const BenchFrame& f = TheFrame();

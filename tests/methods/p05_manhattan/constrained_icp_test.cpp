@@ -59,6 +59,26 @@ TEST(P05ConstrainedIcp, ConstrainedIcpRecoversKnownOffset) {
   EXPECT_LT(error.translation().norm(), 0.01) << "iterations " << r.iterations << " converged " << r.converged;
   EXPECT_LT(Eigen::AngleAxisd(error.linear()).angle() / kIcpRad, 0.2) << "iterations " << r.iterations;
   EXPECT_LT(r.rms_m, 0.01);
+  // The frame thinned to per-label centroids of 2.5 cm cells: the centroids of planar cells lie on the
+  // planes, so the same accuracy.
+  ConstrainedIcpParams thin;
+  thin.frame_cell_m = 0.025;
+  const ConstrainedIcpResult t = ConstrainedIcp(map, frame, T0, thin);
+  ASSERT_TRUE(t.status.ok()) << t.status.message();
+  const Pose thin_error = T1.inverse() * t.T_map_camera;
+  EXPECT_LT(thin_error.translation().norm(), 0.01);
+  EXPECT_LT(Eigen::AngleAxisd(thin_error.linear()).angle() / kIcpRad, 0.2);
+}
+
+TEST(P05ConstrainedIcp, ThinToCellsKeepsOneCentroidPerCellAndLabel) {
+  LabeledPoints points;
+  points.points = {{0.001f, 0.001f, 0.001f}, {0.003f, 0.001f, 0.001f}, {0.002f, 0.002f, 0.002f}, {0.03f, 0.0f, 0.0f}};
+  points.labels = {ManhattanLabel::kX, ManhattanLabel::kX, ManhattanLabel::kZ, ManhattanLabel::kX};
+  const LabeledPoints thin = ThinToCells(points, 0.025);
+  ASSERT_EQ(thin.size(), 3u);
+  EXPECT_EQ(thin.labels, (std::vector<ManhattanLabel>{ManhattanLabel::kX, ManhattanLabel::kZ, ManhattanLabel::kX}));
+  EXPECT_TRUE(thin.points[0].isApprox(Eigen::Vector3f(0.002f, 0.001f, 0.001f)));
+  EXPECT_TRUE(thin.points[2].isApprox(Eigen::Vector3f(0.03f, 0.0f, 0.0f)));
 }
 
 TEST(P05ConstrainedIcp, PairsOnlySameLabelPointsAndFailsWithoutThem) {
