@@ -60,16 +60,17 @@ Result<std::vector<PreparedModel>> PrepareModels(const std::vector<CadModel>& mo
   return out;
 }
 
-Eigen::Matrix3d DrawOrientation(const PreparedModel& m, Rng& rng) {
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  if (!m.resting.empty()) {
-    std::vector<double> w;
-    for (const auto& r : m.resting) w.push_back(RestingPoseWeight(r, m.weighting));
-    std::discrete_distribution<int> pick(w.begin(), w.end());
-    R = m.resting[pick(rng)].R_support_obj;
-  }
+Eigen::Matrix3d DrawRestingFace(const PreparedModel& m, Rng& rng) {
+  if (m.resting.empty()) return Eigen::Matrix3d::Identity();
+  std::vector<double> w;
+  for (const auto& r : m.resting) w.push_back(RestingPoseWeight(r, m.weighting));
+  std::discrete_distribution<int> pick(w.begin(), w.end());
+  return m.resting[pick(rng)].R_support_obj;
+}
+
+Eigen::Matrix3d WithRandomYaw(const Eigen::Matrix3d& R_rest, Rng& rng) {
   const double yaw = std::uniform_real_distribution<double>(0.0, 2 * kPi)(rng);
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
+  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_rest;
 }
 
 std::vector<int> ChooseModels(int num_models, int num_objects, Rng& rng) {

@@ -51,9 +51,16 @@ Result<std::vector<PreparedModel>> PrepareModels(const std::vector<CadModel>& mo
                                                  const RestingPoseOptions& resting,
                                                  const std::string& reserved_id);
 
-/// Rotation for one placement: a resting face drawn with probability proportional to its area (or
-/// the upright pose), followed by a uniform random yaw about world z.
-Eigen::Matrix3d DrawOrientation(const PreparedModel& m, Rng& rng);
+/// The resting face of one object: drawn by the model's weighting (RestingPoseWeight), or the
+/// upright pose (no draw) when the model has no resting poses. Drawn once per object, before its
+/// positions are tried: redrawing the face with every rejected position would
+/// favour faces with small footprints on a crowded table (measured on p01_table1_randomized's 0.7 x
+/// 0.5 m table: 17 of 17 books on an edge and 17 of 17 open boxes on a side, against 78 % and 0 % +
+/// 30 % of face area for those faces).
+Eigen::Matrix3d DrawRestingFace(const PreparedModel& m, Rng& rng);
+
+/// `R_rest` followed by a uniform random yaw about world z (one draw).
+Eigen::Matrix3d WithRandomYaw(const Eigen::Matrix3d& R_rest, Rng& rng);
 
 /// Which prepared model each object uses: -1 = each model once, in order; else n objects, object 0
 /// is models[0] and the others are drawn uniformly.

@@ -63,9 +63,10 @@ Result<Scene> MakeStreetScene(const std::vector<CadModel>& models, const StreetS
   for (size_t i = 0; i < choice.size(); ++i) {
     const auto& pm = prepared[choice[i]];
     bool ok = false;
+    const Eigen::Matrix3d R_rest = scenes_internal::DrawRestingFace(pm, rng);
     for (int t = 0; t < params.max_placement_attempts && !ok; ++t) {
       const scenes_internal::Oriented o =
-          scenes_internal::Orient(*pm.model->mesh, scenes_internal::DrawOrientation(pm, rng));
+          scenes_internal::Orient(*pm.model->mesh, scenes_internal::WithRandomYaw(R_rest, rng));
       const double d = params.min_distance_m + unit(rng) * (params.max_distance_m - params.min_distance_m);
       const double az = unit(rng) * 2 * kPi;
       const Eigen::Vector2d c(d * std::cos(az), d * std::sin(az));

@@ -98,6 +98,10 @@ Result<Scene> MakeTabletopScene(const std::vector<CadModel>& models, const Table
   const bool check_visibility = params.target_visib_fract_min > 0.0 || params.target_visib_fract_max < 1.0;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
 
+  // Each object's resting face, drawn once for all scene attempts (DrawRestingFace: a face redrawn on
+  // rejection would favour small footprints); positions and yaws are redrawn.
+  std::vector<Eigen::Matrix3d> faces;
+  for (int i = 0; i < n; ++i) faces.push_back(scenes_internal::DrawRestingFace(prepared[choice[i]], rng));
   std::string last_failure;
   for (int attempt = 0; attempt < params.max_scene_attempts; ++attempt) {
     Scene scene;
@@ -107,7 +111,7 @@ Result<Scene> MakeTabletopScene(const std::vector<CadModel>& models, const Table
     auto place = [&](int i, const std::function<Eigen::Vector2d(double radius)>& where) {
       const PreparedModel& pm = prepared[choice[i]];
       for (int t = 0; t < params.max_placement_attempts; ++t) {
-        const Oriented o = scenes_internal::Orient(*pm.model->mesh, scenes_internal::DrawOrientation(pm, rng));
+        const Oriented o = scenes_internal::Orient(*pm.model->mesh, scenes_internal::WithRandomYaw(faces[i], rng));
         const Eigen::Vector2d c = where(o.radius);
         if (std::abs(c.x()) + o.radius > hx || std::abs(c.y()) + o.radius > hy) continue;
         const Footprint f{c, o.radius};

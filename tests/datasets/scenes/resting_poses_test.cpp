@@ -116,7 +116,8 @@ TEST(RestingPosesTest, ScenesDrawPosesByTheChosenWeighting) {
   const int draws = 20000;
   std::vector<int> counts(m.resting.size(), 0);
   for (int i = 0; i < draws; ++i) {
-    const Eigen::Vector3d down_obj = scenes_internal::DrawOrientation(m, rng).transpose() * Eigen::Vector3d(0, 0, -1);
+    const Eigen::Matrix3d R = scenes_internal::WithRandomYaw(scenes_internal::DrawRestingFace(m, rng), rng);
+    const Eigen::Vector3d down_obj = R.transpose() * Eigen::Vector3d(0, 0, -1);
     for (size_t k = 0; k < m.resting.size(); ++k) {
       if (down_obj.dot(m.resting[k].face_normal_obj) > 0.999) ++counts[k];
     }

@@ -199,7 +199,7 @@ TEST(TabletopSceneTest, TargetVisibilityIsControllable) {
   std::vector<CadModel> all = models;
   TabletopSceneParams p;
   all.push_back(MakeTableModel(p));
-  p.num_objects = 4;
+  p.num_objects = 5;
   p.num_occluders = 2;
   p.upright = true;
   p.target_visib_fract_max = 0.6;
@@ -282,6 +282,41 @@ TEST(TabletopSceneTest, CadLibraryModelsRestStably) {
   bool base = false;
   for (const auto& r : *poses) base |= r.face_normal_obj.z() < -0.999;
   EXPECT_TRUE(base);
+}
+
+TEST(TabletopSceneTest, CrowdedTableKeepsTheRestingFaceWeights) {
+  // p01_table1_randomized's table (0.7 x 0.5 m) with a book as the target and four other objects: a
+  // flat book's footprint circle (radius 0.13 m) fits fewer positions than one on an edge (0.11 m),
+  // so the faces must be drawn before positions are tried, not again with every rejected position.
+  // Scenes with no arrangement in 100 attempts (their faces leave no room) are not counted.
+  std::vector<CadModel> models;
+  for (const char* category : {"book", "mug", "bowl", "cylinder"}) {
+    models.push_back(procedural::MakeCadModel(category, 0, 0).value());
+  }
+  const auto poses = ComputeStableRestingPoses(models[0]).value();
+  double flat_weight = 0.0, total_weight = 0.0;
+  for (const auto& r : poses) {
+    total_weight += r.face_area_m2;
+    if (std::abs(r.face_normal_obj.z()) > 0.999) flat_weight += r.face_area_m2;
+  }
+  const double expected = flat_weight / total_weight;  // 0.78: the two covers
+  TabletopSceneParams p;
+  p.table_size_x_m = 0.7;
+  p.table_size_y_m = 0.5;
+  p.num_objects = 5;
+  p.min_gap_m = 0.03;
+  const int scenes = 200;
+  int flat = 0, made = 0;
+  for (int seed = 1; seed <= scenes; ++seed) {
+    const auto scene = MakeTabletopScene(models, p, seed);
+    if (!scene.ok()) continue;
+    ++made;
+    const Eigen::Vector3d up_obj = scene->objects[0].T_world_obj.rotation().transpose() * Eigen::Vector3d::UnitZ();
+    flat += std::abs(up_obj.z()) > 0.999;
+  }
+  ASSERT_GE(made, scenes / 2);
+  const double sigma = std::sqrt(expected * (1 - expected) / made);
+  EXPECT_NEAR(double(flat) / made, expected, 4 * sigma) << flat << " of " << made << " books flat";
 }
 
 TEST(StreetSceneTest, CadLibraryStreetModels) {

@@ -79,6 +79,7 @@ TEST(TexturedTabletopTest, ProductsRestAmongDistractorsAndRenderWithArtworkAndTr
   p.table_size_x_m = 0.9;
   p.table_size_y_m = 0.6;
   int textured_checked = 0;
+  double textured_px = 0, textured_artwork_px = 0;
   for (uint64_t seed : {1u, 2u}) {
     SCOPED_TRACE(seed);
     const Scene scene = MakeTabletopScene(models, p, seed).value();
@@ -131,12 +132,17 @@ TEST(TexturedTabletopTest, ProductsRestAmongDistractorsAndRenderWithArtworkAndTr
       if (!IsTextured(m)) {
         EXPECT_EQ(differing, 0);
       } else if (t.px_visible >= 300) {
+        // A product lying on a resting face may turn its plain cap or base to the camera: some artwork
+        // in view per product, and a tenth of the textured products' pixels over both scenes.
         ++textured_checked;
-        EXPECT_GT(differing, 0.1 * t.px_visible) << differing << " of " << t.px_visible << " pixels show artwork";
+        EXPECT_GT(differing, 0) << "no artwork in " << t.px_visible << " pixels";
+        textured_px += t.px_visible;
+        textured_artwork_px += differing;
       }
     }
   }
   EXPECT_GE(textured_checked, 4) << "enough textured products in view to test their artwork";
+  EXPECT_GT(textured_artwork_px, 0.1 * textured_px) << textured_artwork_px << " of " << textured_px << " pixels show artwork";
 }
 
 }  // namespace
