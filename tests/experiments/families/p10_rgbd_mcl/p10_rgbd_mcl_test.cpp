@@ -141,6 +141,10 @@ TEST_F(P10RgbdMclTest, BadInputFailsBeforeWorkNamingTheKey) {
        "likelihood.beta"},
       {"{name: p10_mcl_planes}", "{name: p10_mcl_planes, params: {likelihood: {sigma_r2: 0}}}", "spec.yaml:16:",
        "likelihood.sigma_r2"},
+      // Room A keeps 1 m of clearance but no door does: the key, then MakeRoute's own message (one
+      // "route: " of its own, not two).
+      {"sensor_height_m: 1.0}", "sensor_height_m: 1.0, clearance_m: 1.0}", "spec.yaml:10:",
+       "runs[0].route: route: f0_office_1 to the next room: no path keeps the clearance"},
   };
   for (const Case& c : cases) {
     std::string text = std::string(kP10SpecHead) + kP10Methods;

@@ -158,6 +158,10 @@ TEST_F(SequenceOdometryTest, BadBuildingOrRouteFailsBeforeWorkNamingTheKey) {
       {"cells_x: 3,", "cells_x: 3, no_such_field: 1,", "no_such_field"},
       {"frames: 30}", "frames: 30, route: {speed_mps: -1}}", "speed_mps"},
       {"frames: 30}", "frames: 30, floor: 3}", "floor"},
+      // The corridor keeps 1 m of clearance but no door does: the key, then MakeRoute's own message (one
+      // "route: " of its own, not two).
+      {"frames: 30}", "frames: 30, route: {clearance_m: 1.0}}",
+       "sequences[0].route: route: f0_corridor_0 to the next room: no path keeps the clearance"},
   };
   for (const Case& c : cases) {
     std::string text = std::string(kOdometrySpecHead) + methods;
