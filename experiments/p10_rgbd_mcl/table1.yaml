@@ -117,9 +117,13 @@ quick:
        route: {speed_mps: 0.62, sensor_height_m: 1.0}, vo_method: {name: opencv_rgbd_odometry}}
   plots: {size_px: 320}
 # Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes": <= 60 s on 2
-# cores): the first 20 s (200 frames) of each run at 160 x 120, 10 seeds. The filter reads a 16 x 12
+# cores): the first 20 s (200 frames) of each run at 160 x 120, 7 seeds. The filter reads a 16 x 12
 # grid at any size; the floor fit (every 8th pixel) sees a sixteenth of the full size's pixels.
+# Seeds: 10 took 70 s (2026-12-24, f9e1589), and the time is linear in the trials; 7 is the most that
+# fits 85 % of the cap (51 s, a margin for a loaded machine): floor(10 x 51 / 70). The 95 % interval
+# of a mean over 7 seeds is ~1.3x as wide as over 10 (t_6 / sqrt(7) vs t_9 / sqrt(10)).
 default:
+  seeds: 7
   camera: {width: 160, height: 120}
   runs:
     - {name: man_portable, platform: "Man Portable", path: ECDBCE, frames: 200,
