@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "datasets/core/check.h"
-#include "renderers/renderer.h"
+#include "renderers/depth_views.h"
 
 namespace perceptbench::p10 {
 namespace {
@@ -99,7 +99,7 @@ ProjectiveLikelihood::~ProjectiveLikelihood() = default;
 
 Result<std::unique_ptr<ProjectiveLikelihood>> ProjectiveLikelihood::Create(const Mesh& map) {
   std::unique_ptr<ProjectiveLikelihood> out(new ProjectiveLikelihood());
-  PB_ASSIGN_OR_RETURN(out->renderer_, CreateOffscreenRenderer());
+  PB_ASSIGN_OR_RETURN(out->renderer_, CreateOffscreenDepthViewRenderer());
   PB_ASSIGN_OR_RETURN(out->mesh_, out->renderer_->Upload(map));
   return out;
 }
@@ -125,21 +125,25 @@ Result<std::vector<double>> ProjectiveLikelihood::LogLikelihoods(const DepthImag
   RenderOptions options;
   options.rgb = false;
   options.mask = false;
-  const std::vector<RenderItem> items = {{mesh_, Pose::Identity(), 1}};
   Pose T_level_cam = Pose::Identity();
   T_level_cam.matrix() = T_level_camera;
+  std::vector<Pose> T_world_cams;
+  T_world_cams.reserve(particles.size());
+  for (const Eigen::Vector3d& x : particles) {
+    T_world_cams.push_back(LevelToWorld(x, floor_z_m).cast<double>() * T_level_cam);
+  }
+  PB_RETURN_IF_ERROR(
+      renderer_->RenderDepthViews(g, T_world_cams, mesh_, DepthViewsMethod::kOnePerDraw, &rendered_, options));
+  const size_t pixels = size_t(grid_columns) * grid_rows;
   std::vector<double> log_p(particles.size(), 0.0);
   for (size_t i = 0; i < particles.size(); ++i) {
-    const Pose T_world_cam = LevelToWorld(particles[i], floor_z_m).cast<double>() * T_level_cam;
-    PB_ASSIGN_OR_RETURN(RenderedView view, renderer_->Render(g, T_world_cam, items, options));
+    const float* view = rendered_.data() + i * pixels;
     double sum = 0.0;
-    for (int r = 0; r < grid_rows; ++r) {
-      for (int c = 0; c < grid_columns; ++c) {
-        const float zm = measured[size_t(r) * grid_columns + c];
-        if (!(zm > 0)) continue;
-        const float zr = view.depth.at(c, r);
-        sum += terms.LogP(zr > 0 ? double(std::abs(zm - zr)) : terms.r_max);
-      }
+    for (size_t p = 0; p < pixels; ++p) {
+      const float zm = measured[p];
+      if (!(zm > 0)) continue;
+      const float zr = view[p];
+      sum += terms.LogP(zr > 0 ? double(std::abs(zm - zr)) : terms.r_max);
     }
     log_p[i] = sum;
   }

@@ -20,7 +20,7 @@
 #include "methods/p10_rgbd_mcl/planes.h"
 
 namespace perceptbench {
-class Renderer;
+class DepthViewRenderer;
 }
 
 namespace perceptbench::p10 {
@@ -49,7 +49,8 @@ class PointMapLikelihood {
 };
 
 /// The map rendered depth-only from each particle (its own OSMesa renderer: use it on the thread that
-/// created it).
+/// created it), one view per draw: the fastest of renderers/depth_views.h's methods at 150 and 1000
+/// particles (README, p10_rgbd_mcl_bench), and bit for bit a Renderer::Render of each view.
 class ProjectiveLikelihood {
  public:
   /// Creates the renderer and uploads the map's mesh. Errors: no renderer, a mesh it rejects.
@@ -66,8 +67,9 @@ class ProjectiveLikelihood {
 
  private:
   ProjectiveLikelihood() = default;
-  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<DepthViewRenderer> renderer_;
   int mesh_ = -1;
+  std::vector<float> rendered_;  // the views' depth, view-major (reused across frames)
 };
 
 /// The intrinsics of a columns x rows image over the same field of view as `k` (pixel centres of the

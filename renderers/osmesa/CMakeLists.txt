@@ -1,6 +1,7 @@
 # OSMesa backend: an off-screen GL 4.5 (>= 3.3) core context on Mesa's llvmpipe.
 # GL entry points are loaded through OSMesaGetProcAddress (gl_functions.h), so nothing links libGL.
 target_sources(pb_renderers PRIVATE
+  gl_depth_views.cpp
   gl_functions.cpp
   gl_rasterizer.cpp
   gl_read_back.cpp

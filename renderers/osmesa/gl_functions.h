@@ -31,6 +31,7 @@ typedef void(APIENTRYP DrawElementsProc)(GLenum mode, GLsizei count, GLenum type
   X(Disable, PFNGLDISABLEPROC)                                    \
   X(CullFace, PFNGLCULLFACEPROC)                                  \
   X(Viewport, PFNGLVIEWPORTPROC)                                  \
+  X(Scissor, PFNGLSCISSORPROC)                                    \
   X(DepthFunc, PFNGLDEPTHFUNCPROC)                                \
   X(DepthMask, PFNGLDEPTHMASKPROC)                                \
   X(ClearBufferfv, PFNGLCLEARBUFFERFVPROC)                        \
@@ -53,6 +54,10 @@ typedef void(APIENTRYP DrawElementsProc)(GLenum mode, GLsizei count, GLenum type
   X(DeleteBuffers, PFNGLDELETEBUFFERSPROC)                        \
   X(BindBuffer, PFNGLBINDBUFFERPROC)                              \
   X(BufferData, PFNGLBUFFERDATAPROC)                              \
+  X(BufferSubData, PFNGLBUFFERSUBDATAPROC)                        \
+  X(BindBufferBase, PFNGLBINDBUFFERBASEPROC)                      \
+  X(GetUniformBlockIndex, PFNGLGETUNIFORMBLOCKINDEXPROC)          \
+  X(UniformBlockBinding, PFNGLUNIFORMBLOCKBINDINGPROC)            \
   X(GenVertexArrays, PFNGLGENVERTEXARRAYSPROC)                    \
   X(DeleteVertexArrays, PFNGLDELETEVERTEXARRAYSPROC)              \
   X(BindVertexArray, PFNGLBINDVERTEXARRAYPROC)                    \
@@ -83,6 +88,7 @@ typedef void(APIENTRYP DrawElementsProc)(GLenum mode, GLsizei count, GLenum type
   X(UseProgram, PFNGLUSEPROGRAMPROC)                              \
   X(GetUniformLocation, PFNGLGETUNIFORMLOCATIONPROC)              \
   X(Uniform1i, PFNGLUNIFORM1IPROC)                                \
+  X(Uniform2i, PFNGLUNIFORM2IPROC)                                \
   X(Uniform1ui, PFNGLUNIFORM1UIPROC)                              \
   X(Uniform1f, PFNGLUNIFORM1FPROC)                                \
   X(Uniform3f, PFNGLUNIFORM3FPROC)                                \
@@ -90,6 +96,7 @@ typedef void(APIENTRYP DrawElementsProc)(GLenum mode, GLsizei count, GLenum type
   X(UniformMatrix3fv, PFNGLUNIFORMMATRIX3FVPROC)                  \
   X(UniformMatrix4fv, PFNGLUNIFORMMATRIX4FVPROC)                  \
   X(DrawElements, DrawElementsProc)                               \
+  X(DrawElementsInstanced, PFNGLDRAWELEMENTSINSTANCEDPROC)        \
   X(MultiDrawElements, PFNGLMULTIDRAWELEMENTSPROC)
 
 // GL 4.5 / ARB_clip_control: enables reversed-z depth testing (better precision far away).

@@ -86,18 +86,8 @@ Status Rasterizer::Init() {
   return GetProgram(key).status();
 }
 
-Result<const Rasterizer::Program*> Rasterizer::GetProgram(ProgramKey key) {
-  if (!key.rgb) key.color_mode = 0;
-  if (!key.rgb) key.tinted = false;
-  if (!key.rgb && !key.normals) key.has_normals = false;
-  auto it = programs_.find(key.Packed());
-  if (it != programs_.end()) return &it->second;
-  const std::string defines = "#version 330 core\n#define SHADE " + std::to_string(int(key.rgb || key.normals)) +
-                              "\n#define MESH_NORMALS " + std::to_string(int(key.has_normals)) +
-                              "\n#define COLOR_MODE " + std::to_string(key.color_mode) +
-                              "\n#define OUT_RGB " + std::to_string(int(key.rgb)) +
-                              "\n#define OUT_NORMALS " + std::to_string(int(key.normals)) +
-                              "\n#define TINTED " + std::to_string(int(key.tinted)) + "\n";
+Result<unsigned> Rasterizer::LinkProgram(const std::string& defines, const char* vertex_body,
+                                         const char* fragment_body) {
   auto compile = [&](GLenum type, const char* body, GLuint* out) -> Status {
     const GLuint shader = gl_.CreateShader(type);
     const char* sources[2] = {defines.c_str(), body};
@@ -115,27 +105,43 @@ Result<const Rasterizer::Program*> Rasterizer::GetProgram(ProgramKey key) {
     return Status::Ok();
   };
   GLuint vs = 0, fs = 0;
-  PB_RETURN_IF_ERROR(compile(GL_VERTEX_SHADER, kVertexShader, &vs));
-  const Status fs_status = compile(GL_FRAGMENT_SHADER, kFragmentShader, &fs);
+  PB_RETURN_IF_ERROR(compile(GL_VERTEX_SHADER, vertex_body, &vs));
+  const Status fs_status = compile(GL_FRAGMENT_SHADER, fragment_body, &fs);
   if (!fs_status.ok()) {
     gl_.DeleteShader(vs);
     return fs_status;
   }
-  Program p;
-  p.id = gl_.CreateProgram();
-  gl_.AttachShader(p.id, vs);
-  gl_.AttachShader(p.id, fs);
-  gl_.LinkProgram(p.id);
+  const GLuint id = gl_.CreateProgram();
+  gl_.AttachShader(id, vs);
+  gl_.AttachShader(id, fs);
+  gl_.LinkProgram(id);
   gl_.DeleteShader(vs);
   gl_.DeleteShader(fs);
   GLint linked = 0;
-  gl_.GetProgramiv(p.id, GL_LINK_STATUS, &linked);
+  gl_.GetProgramiv(id, GL_LINK_STATUS, &linked);
   if (!linked) {
     char log[2048] = {0};
-    gl_.GetProgramInfoLog(p.id, sizeof(log) - 1, nullptr, log);
-    gl_.DeleteProgram(p.id);
+    gl_.GetProgramInfoLog(id, sizeof(log) - 1, nullptr, log);
+    gl_.DeleteProgram(id);
     return InternalError(std::string("shader link failed: ") + log);
   }
+  return unsigned(id);
+}
+
+Result<const Rasterizer::Program*> Rasterizer::GetProgram(ProgramKey key) {
+  if (!key.rgb) key.color_mode = 0;
+  if (!key.rgb) key.tinted = false;
+  if (!key.rgb && !key.normals) key.has_normals = false;
+  auto it = programs_.find(key.Packed());
+  if (it != programs_.end()) return &it->second;
+  const std::string defines = "#version 330 core\n#define SHADE " + std::to_string(int(key.rgb || key.normals)) +
+                              "\n#define MESH_NORMALS " + std::to_string(int(key.has_normals)) +
+                              "\n#define COLOR_MODE " + std::to_string(key.color_mode) +
+                              "\n#define OUT_RGB " + std::to_string(int(key.rgb)) +
+                              "\n#define OUT_NORMALS " + std::to_string(int(key.normals)) +
+                              "\n#define TINTED " + std::to_string(int(key.tinted)) + "\n";
+  Program p;
+  PB_ASSIGN_OR_RETURN(p.id, LinkProgram(defines, kVertexShader, kFragmentShader));
   p.u_cam_obj = gl_.GetUniformLocation(p.id, "u_cam_obj");
   p.u_normal_cam_obj = gl_.GetUniformLocation(p.id, "u_normal_cam_obj");
   p.u_proj = gl_.GetUniformLocation(p.id, "u_proj");
@@ -161,6 +167,8 @@ Rasterizer::~Rasterizer() {
   gl_.DeleteRenderbuffers(4, color_rb_);
   if (depth_rb_ != 0) gl_.DeleteRenderbuffers(1, &depth_rb_);
   for (const auto& [key, program] : programs_) gl_.DeleteProgram(program.id);
+  if (instanced_.id != 0) gl_.DeleteProgram(instanced_.id);
+  if (instanced_.ubo != 0) gl_.DeleteBuffers(1, &instanced_.ubo);
 }
 
 Status Rasterizer::ResizeTargets(int width, int height) {
@@ -306,11 +314,8 @@ Status Rasterizer::ValidateRequest(const CameraIntrinsics& k, const Pose& T_worl
   return Status::Ok();
 }
 
-namespace {
-
-// OpenCV camera frame -> GL clip space. Pixel (u, v) has its centre at integer coordinates
-// (camera.h) and GL pixel j at window coordinate j + 0.5, so x_window = fx X / Z + cx + 0.5
-// (likewise y, with image row v on GL row v).
+// Pixel (u, v) has its centre at integer coordinates (camera.h) and GL pixel j at window coordinate
+// j + 0.5, so x_window = fx X / Z + cx + 0.5 (likewise y, with image row v on GL row v).
 Eigen::Matrix4f Projection(const CameraIntrinsics& k, const RenderOptions& options, bool reversed_z) {
   const double W = k.width, H = k.height, n = options.z_near_m, f = options.z_far_m;
   Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
@@ -328,6 +333,8 @@ Eigen::Matrix4f Projection(const CameraIntrinsics& k, const RenderOptions& optio
   P(3, 2) = 1.0;
   return P.cast<float>();
 }
+
+namespace {
 
 // GL_EXT_texture_filter_anisotropic's token (core in GL 4.6 as GL_TEXTURE_MAX_ANISOTROPY).
 constexpr GLenum kTextureMaxAnisotropy = 0x84FE;

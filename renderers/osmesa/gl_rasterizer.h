@@ -10,10 +10,15 @@
 #include <vector>
 
 #include "renderers/osmesa/gl_functions.h"
+#include "renderers/depth_views.h"
 #include "renderers/osmesa/mesh_chunks.h"
 #include "renderers/renderer.h"
 
 namespace perceptbench::gl {
+
+/// OpenCV camera frame -> GL clip space for `intrinsics` (image row v on GL row v; w_clip = z_cam),
+/// depth [z_near, z_far] to NDC [-1, 1], or to [1, 0] when reversed_z (glClipControl GL_ZERO_TO_ONE).
+Eigen::Matrix4f Projection(const CameraIntrinsics& intrinsics, const RenderOptions& options, bool reversed_z);
 
 class Rasterizer {
  public:
@@ -41,6 +46,9 @@ class Rasterizer {
                               const std::vector<RenderItem>& items, const RenderOptions& options);
   /// What the last Render drew.
   const RenderStats& last_stats() const { return last_stats_; }
+  /// DepthViewRenderer::RenderDepthViews (renderers/depth_views.h; gl_depth_views.cpp).
+  Status RenderDepthViews(const CameraIntrinsics& intrinsics, const std::vector<Pose>& T_world_cams, MeshHandle mesh,
+                          DepthViewsMethod method, const RenderOptions& options, std::vector<float>* depth);
 
  private:
   struct GpuMesh {
@@ -83,6 +91,28 @@ class Rasterizer {
   /// Reads the targets `options` asks for into a new view.
   RenderedView ReadBack(const CameraIntrinsics& intrinsics, const Pose& T_world_cam, const RenderOptions& options);
   Status CheckGlError(const char* where) const;
+  /// Compiles and links `defines` + each body. Errors carry the GL's log.
+  Result<unsigned> LinkProgram(const std::string& defines, const char* vertex_body, const char* fragment_body);
+
+  // gl_depth_views.cpp.
+  struct InstancedProgram {
+    unsigned id = 0, ubo = 0;
+    int u_proj = -1, u_first = -1, u_tiles = -1;
+  };
+  Status ValidateDepthViews(const CameraIntrinsics& k, const std::vector<Pose>& T_world_cams, MeshHandle mesh,
+                            const RenderOptions& options) const;
+  /// Binds the depth-only program with the frame's uniforms and sets the depth target alone.
+  Result<const Program*> BeginDepthViews(const Eigen::Matrix4f& projection);
+  /// Clears the bound framebuffer's depth targets (eye z to 0, the depth buffer to far).
+  void ClearDepthTargets();
+  /// Draws what of `mesh` the view from T_world_cam may see (its frustum), with `program` bound.
+  void DrawDepthView(const GpuMesh& mesh, const Program& program, const Pose& T_world_cam,
+                     const ViewFrustum& frustum_cam);
+  Status DrawTiles(const CameraIntrinsics& k, const std::vector<Pose>& T_world_cams, size_t first, size_t count,
+                   int columns, const GpuMesh& mesh, const RenderOptions& options);
+  Status DrawInstanced(const CameraIntrinsics& k, const std::vector<Pose>& T_world_cams, size_t first, size_t count,
+                       int columns, int rows, const GpuMesh& mesh, const RenderOptions& options);
+  Result<const InstancedProgram*> GetInstancedProgram();
 
   Functions gl_;
   Config config_;
@@ -99,6 +129,8 @@ class Rasterizer {
   RenderStats last_stats_;
   std::vector<const void*> range_offsets_;  // scratch for glMultiDrawElements
   std::vector<GLsizei> range_counts_;
+  InstancedProgram instanced_;                 // id 0 until first used
+  std::vector<float> atlas_scratch_;           // the atlas read-back of RenderDepthViews
   std::vector<uint8_t> rgba_scratch_;  // RGBA8 read-back of the colour target (GL's memcpy path), then packed to RGB
 };
 

@@ -108,4 +108,29 @@ void main() {
 }
 )";
 
+// Instanced depth views (depth_views.h, kInstanced): instance i of a draw is view u_first + i of the
+// atlas, a u_tiles.x x u_tiles.y grid of tiles. Its camera's clip coordinates c are squeezed into the
+// tile (window x = tile column * width + the view's own window x, likewise y), and the four clip
+// distances are the view's own side planes (c.w +- c.x, c.w +- c.y), so nothing leaves the tile. w is
+// the view's own, so the fragment shader's 1 / gl_FragCoord.w is the view's eye z. Compiled with
+// kFragmentShader at SHADE 0, OUT_RGB 0, OUT_NORMALS 0; MAX_VIEWS is the uniform block's length.
+constexpr const char* kInstancedDepthVertexShader = R"(
+layout(location = 0) in vec3 a_position;
+layout(std140) uniform Views { mat4 u_cam_obj_views[MAX_VIEWS]; };
+uniform mat4 u_proj;
+uniform int u_first;
+uniform ivec2 u_tiles;
+void main() {
+  vec4 c = u_proj * (u_cam_obj_views[gl_InstanceID] * vec4(a_position, 1.0));
+  gl_ClipDistance[0] = c.w + c.x;
+  gl_ClipDistance[1] = c.w - c.x;
+  gl_ClipDistance[2] = c.w + c.y;
+  gl_ClipDistance[3] = c.w - c.y;
+  int t = u_first + gl_InstanceID;
+  vec2 scale = 1.0 / vec2(u_tiles);
+  vec2 tile = vec2(float(t % u_tiles.x), float(t / u_tiles.x));
+  gl_Position = vec4(c.xy * scale + ((2.0 * tile + 1.0) * scale - 1.0) * c.w, c.z, c.w);
+}
+)";
+
 }  // namespace perceptbench::gl

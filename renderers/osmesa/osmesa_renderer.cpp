@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "renderers/depth_views.h"
 #include "renderers/osmesa/gl_rasterizer.h"
 
 namespace perceptbench {
@@ -31,7 +32,8 @@ OSMesaContext CreateContext(int major, int minor) {
   return OSMesaCreateContextAttribs(attribs, nullptr);
 }
 
-class OsmesaRenderer final : public Renderer {
+// Both interfaces on one context: Upload serves either.
+class OsmesaRenderer final : public Renderer, public DepthViewRenderer {
  public:
   OsmesaRenderer(OSMesaContext context, std::unique_ptr<uint8_t[]> dummy, const OsmesaOptions& options)
       : context_(context), dummy_(std::move(dummy)), options_(options) {}
@@ -70,6 +72,12 @@ class OsmesaRenderer final : public Renderer {
     return rasterizer_->Render(intrinsics, T_world_cam, items, options);
   }
 
+  Status RenderDepthViews(const CameraIntrinsics& intrinsics, const std::vector<Pose>& T_world_cams, MeshHandle mesh,
+                          DepthViewsMethod method, std::vector<float>* depth, const RenderOptions& options) override {
+    PB_RETURN_IF_ERROR(MakeCurrent());
+    return rasterizer_->RenderDepthViews(intrinsics, T_world_cams, mesh, method, options, depth);
+  }
+
   RenderStats LastRenderStats() const override { return rasterizer_->last_stats(); }
 
  private:
@@ -101,7 +109,9 @@ Status OsmesaOptions::Validate() const {
 
 Result<std::unique_ptr<Renderer>> CreateOffscreenRenderer() { return CreateOsmesaRenderer(); }
 
-Result<std::unique_ptr<Renderer>> CreateOsmesaRenderer(const OsmesaOptions& options) {
+namespace {
+
+Result<std::unique_ptr<OsmesaRenderer>> MakeOsmesaRenderer(const OsmesaOptions& options) {
   PB_RETURN_IF_ERROR(options.Validate());
   OSMesaContext context = CreateContext(options.gl_major, options.gl_minor);
   if (context == nullptr && options.fallback_to_gl33) context = CreateContext(3, 3);
@@ -113,7 +123,19 @@ Result<std::unique_ptr<Renderer>> CreateOsmesaRenderer(const OsmesaOptions& opti
   auto dummy = std::make_unique<uint8_t[]>(4);
   auto renderer = std::make_unique<OsmesaRenderer>(context, std::move(dummy), options);
   PB_RETURN_IF_ERROR(renderer->Init());
+  return renderer;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Renderer>> CreateOsmesaRenderer(const OsmesaOptions& options) {
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<OsmesaRenderer> renderer, MakeOsmesaRenderer(options));
   return std::unique_ptr<Renderer>(std::move(renderer));
+}
+
+Result<std::unique_ptr<DepthViewRenderer>> CreateOffscreenDepthViewRenderer() {
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<OsmesaRenderer> renderer, MakeOsmesaRenderer(OsmesaOptions()));
+  return std::unique_ptr<DepthViewRenderer>(std::move(renderer));
 }
 
 }  // namespace perceptbench

@@ -9,6 +9,10 @@
 //                        seed 3), each its own Render and read-back (the one-view-per-draw candidate of
 //                        the many-views path), at 16x12, 32x24, 64x48 and 80x60 (goal >= 6000 views/s
 //                        at 16x12).
+//   BM_DepthViews        the three candidates of renderers/depth_views.h on the same floor: one view per
+//                        draw, an atlas of tiles in one framebuffer, instanced tiles (gl_InstanceID);
+//                        args: method (0 one per draw, 1 atlas, 2 instanced), width (16, 32, 64; height
+//                        3/4 of it), views per call (150 particles, 1000 particles).
 // Run on a quiet machine:  LP_NUM_THREADS=0 build/tests/bench/p10_rgbd_mcl/p10_rgbd_mcl_bench
 #include <benchmark/benchmark.h>
 
@@ -24,6 +28,7 @@
 #include "methods/p10_rgbd_mcl/likelihood.h"
 #include "methods/p10_rgbd_mcl/plane_extraction.h"
 #include "methods/p10_rgbd_mcl/plane_merging.h"
+#include "renderers/depth_views.h"
 #include "renderers/osmesa/osmesa_renderer.h"
 
 namespace perceptbench::p10 {
@@ -149,8 +154,10 @@ BENCHMARK(BM_Algorithms1and2)->Unit(benchmark::kMillisecond);
 struct FloorViews {
   std::unique_ptr<Renderer> renderer;
   MeshHandle mesh = -1;
+  std::unique_ptr<DepthViewRenderer> views;
+  MeshHandle views_mesh = -1;
   size_t triangles = 0;
-  std::vector<Pose> poses;  // 500 evenly along the room tour
+  std::vector<Pose> poses;  // 1000 evenly along the room tour
 };
 
 // Created on first use and never destroyed (OSMesa teardown from static destructors crashes llvmpipe).
@@ -165,8 +172,10 @@ FloorViews& TheFloorViews() {
     f->triangles = planes.triangles.size();
     f->renderer = CreateOsmesaRenderer().value();
     f->mesh = f->renderer->Upload(planes).value();
+    f->views = CreateOffscreenDepthViewRenderer().value();
+    f->views_mesh = f->views->Upload(planes).value();
     const Trajectory route = worlds::MakeRouteTrajectory(b, 0, worlds::RoomTour(b, 0), worlds::RouteParams{}, 1).value();
-    for (int i = 0; i < 500; ++i) f->poses.push_back(route[size_t(i) * route.size() / 500].pose());
+    for (int i = 0; i < 1000; ++i) f->poses.push_back(route[size_t(i) * route.size() / 1000].pose());
   }
   return *f;
 }
@@ -194,6 +203,32 @@ void BM_DepthViewsOnePerDraw(benchmark::State& state) {
   state.counters["tris_submitted"] = views > 0 ? double(submitted) / double(views) : 0.0;
 }
 BENCHMARK(BM_DepthViewsOnePerDraw)->Arg(16)->Arg(32)->Arg(64)->Arg(80)->Unit(benchmark::kMillisecond);
+
+void BM_DepthViews(benchmark::State& state) {
+  FloorViews& f = TheFloorViews();
+  const auto method = DepthViewsMethod(state.range(0));
+  const int width = int(state.range(1));
+  const size_t batch = size_t(state.range(2));
+  const CameraIntrinsics k = CameraIntrinsics::KinectV1(width, width * 3 / 4);
+  std::vector<Pose> poses;  // evenly over the 1000
+  for (size_t i = 0; i < batch; ++i) poses.push_back(f.poses[i * f.poses.size() / batch]);
+  RenderOptions options;
+  options.rgb = false;
+  options.mask = false;
+  std::vector<float> depth;
+  int64_t views = 0;
+  for (auto _ : state) {
+    const Status s = f.views->RenderDepthViews(k, poses, f.views_mesh, method, &depth, options);
+    if (!s.ok()) return state.SkipWithError(s.message().c_str());
+    benchmark::DoNotOptimize(depth.data());
+    views += int64_t(batch);
+  }
+  state.SetLabel(DepthViewsMethodName(method));
+  state.counters["views_per_s"] = benchmark::Counter(double(views), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_DepthViews)
+    ->ArgsProduct({{0, 1, 2}, {16, 32, 64}, {150, 1000}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace perceptbench::p10

@@ -1,4 +1,5 @@
 target_sources(renderers_test PRIVATE
+  depth_views_test.cpp
   frustum_culling_test.cpp
   lod_render_test.cpp
   osmesa_renderer_test.cpp
