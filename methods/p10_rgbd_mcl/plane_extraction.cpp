@@ -33,9 +33,19 @@ struct Cloud {
   std::vector<Eigen::Vector3f> rgb;
 };
 
-Cloud BackProject(const DepthImage& depth, const RgbImage& rgb, const CameraIntrinsics& k,
-                  const PlaneExtractionParams& p) {
-  Cloud c;
+// ExtractPlanes' large buffers (contents meaningless between calls).
+struct Scratch {
+  Cloud cloud;
+  std::vector<size_t> voxel_of, support;
+  std::vector<Eigen::Vector3d> pts;
+};
+
+// Fills `c` (cleared first; its capacity is kept).
+void BackProject(const DepthImage& depth, const RgbImage& rgb, const CameraIntrinsics& k,
+                 const PlaneExtractionParams& p, Cloud* out) {
+  Cloud& c = *out;
+  c.xyz.clear();
+  c.rgb.clear();
   const size_t pixels = size_t((depth.width + p.pixel_stride - 1) / p.pixel_stride) *
                         size_t((depth.height + p.pixel_stride - 1) / p.pixel_stride);
   c.xyz.reserve(pixels);
@@ -51,22 +61,33 @@ Cloud BackProject(const DepthImage& depth, const RgbImage& rgb, const CameraIntr
       }
     }
   }
-  return c;
 }
 
-// Voxels in key order (deterministic), each with its centroid and its points.
-std::vector<Voxel> Voxelise(const Cloud& c, double leaf) {
+// Voxels in key order (deterministic), each with its centroid and its points (ascending).
+// `voxel_of`: scratch (resized to the cloud).
+std::vector<Voxel> Voxelise(const Cloud& c, double leaf, std::vector<size_t>* voxel_of_scratch) {
   std::unordered_map<uint64_t, size_t> index;  // 21 bits per coordinate (+-1e6 voxels)
   std::vector<Voxel> voxels;
+  std::vector<size_t>& voxel_of = *voxel_of_scratch;
+  voxel_of.resize(c.xyz.size());
+  std::vector<size_t> count;
+  uint64_t last = ~uint64_t(0);  // neighbouring pixels mostly share a voxel: skip the lookup then
+  size_t last_voxel = 0;
   for (size_t i = 0; i < c.xyz.size(); ++i) {
     const Eigen::Vector3d& p = c.xyz[i];
     const VoxelKey key{int(std::floor(p.x() / leaf)), int(std::floor(p.y() / leaf)), int(std::floor(p.z() / leaf))};
     const uint64_t packed = (uint64_t(std::get<0>(key) + (1 << 20)) << 42) |
                             (uint64_t(std::get<1>(key) + (1 << 20)) << 21) | uint64_t(std::get<2>(key) + (1 << 20));
-    auto [it, fresh] = index.emplace(packed, voxels.size());
-    if (fresh) voxels.push_back({key, Eigen::Vector3d::Zero(), {}});
-    voxels[it->second].points.push_back(i);
+    if (packed != last) {
+      auto [it, fresh] = index.emplace(packed, voxels.size());
+      if (fresh) voxels.push_back({key, Eigen::Vector3d::Zero(), {}}), count.push_back(0);
+      last = packed, last_voxel = it->second;
+    }
+    voxel_of[i] = last_voxel;
+    ++count[last_voxel];
   }
+  for (size_t v = 0; v < voxels.size(); ++v) voxels[v].points.reserve(count[v]);
+  for (size_t i = 0; i < c.xyz.size(); ++i) voxels[voxel_of[i]].points.push_back(i);
   std::sort(voxels.begin(), voxels.end(), [](const Voxel& a, const Voxel& b) { return a.key < b.key; });
   for (Voxel& v : voxels) {
     for (size_t i : v.points) v.centroid += c.xyz[i];
@@ -166,8 +187,12 @@ Result<PlaneExtraction> ExtractPlanes(const DepthImage& depth, const RgbImage& r
   if (depth.width != k.width || depth.height != k.height || depth.channels != 1) {
     return InvalidInput("ExtractPlanes: the depth image's size differs from the intrinsics'");
   }
-  const Cloud cloud = BackProject(depth, rgb, k, p);
-  const std::vector<Voxel> voxels = Voxelise(cloud, p.voxel_m);
+  // Per-thread buffers reused across frames: a 640 x 480 frame's cloud and point lists are several MB,
+  // which malloc maps and unmaps afresh each frame (page faults) when they are per call.
+  thread_local Scratch scratch;
+  BackProject(depth, rgb, k, p, &scratch.cloud);
+  const Cloud& cloud = scratch.cloud;
+  const std::vector<Voxel> voxels = Voxelise(cloud, p.voxel_m, &scratch.voxel_of);
   PlaneExtraction out;
   out.voxels = voxels.size();
   std::vector<size_t> remaining(voxels.size());
@@ -185,7 +210,8 @@ Result<PlaneExtraction> ExtractPlanes(const DepthImage& depth, const RgbImage& r
     std::vector<size_t> ids;
     for (size_t i : inliers) ids.push_back(remaining[i]);
     const std::vector<size_t> part = LargestComponent(voxels, ids);
-    std::vector<size_t> support;  // full-resolution points of the part near the plane
+    std::vector<size_t>& support = scratch.support;  // full-resolution points of the part near the plane
+    support.clear();
     std::vector<bool> taken(voxels.size(), false);
     size_t candidates = 0;
     for (size_t k2 : part) candidates += voxels[ids[k2]].points.size();
@@ -200,7 +226,8 @@ Result<PlaneExtraction> ExtractPlanes(const DepthImage& depth, const RgbImage& r
                     remaining.end());
     last_area = 0.0;
     if (support.size() < 3) continue;
-    std::vector<Eigen::Vector3d> pts;
+    std::vector<Eigen::Vector3d>& pts = scratch.pts;
+    pts.clear();
     pts.reserve(support.size());
     for (size_t i : support) pts.push_back(cloud.xyz[i]);
     Eigen::Vector3d fn, centroid;

@@ -47,10 +47,23 @@ void FitPlane(const std::vector<Eigen::Vector3d>& points, const std::vector<doub
     total += w;
   }
   mean /= total;
+  // The lower triangle only: SelfAdjointEigenSolver reads no other entry.
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector3d d = points[i] - mean;
-    cov += (weights.empty() ? 1.0 : weights[i]) * d * d.transpose();
+  auto add = [&cov](const Eigen::Vector3d& wd, const Eigen::Vector3d& d) {
+    for (int c = 0; c < 3; ++c) {
+      for (int r = c; r < 3; ++r) cov(r, c) += wd(r) * d(c);
+    }
+  };
+  if (weights.empty()) {
+    for (const Eigen::Vector3d& p : points) {
+      const Eigen::Vector3d d = p - mean;
+      add(d, d);
+    }
+  } else {
+    for (size_t i = 0; i < points.size(); ++i) {
+      const Eigen::Vector3d d = points[i] - mean;
+      add(weights[i] * d, d);
+    }
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   *normal = eig.eigenvectors().col(0).normalized();
@@ -62,21 +75,35 @@ void FitPlane(const std::vector<Eigen::Vector3d>& points, const std::vector<doub
 // x + y, y, y - x and their negatives, counter-clockwise); none of them is a hull vertex.
 void DropInteriorPoints(std::vector<Eigen::Vector2d>* p) {
   if (p->size() < 64) return;
-  const Eigen::Vector2d dirs[8] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+  // One pass for the eight extremes: the first point of largest d . q per direction d (as
+  // max_element), d = (1, 0), (1, 1), (0, 1), (-1, 1) and their negatives; d . q written out (the
+  // products by +-1 and 0 are exact, so the sums are d . q's).
+  auto projections = [](const Eigen::Vector2d& q, double* t) {
+    const double x = q.x(), y = q.y();
+    t[0] = x, t[1] = x + y, t[2] = y, t[3] = y - x;
+    t[4] = -x, t[5] = -x - y, t[6] = -y, t[7] = x - y;
+  };
+  size_t best[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  double top[8], t[8];
+  projections((*p)[0], top);
+  for (size_t i = 1; i < p->size(); ++i) {
+    projections((*p)[i], t);
+    for (int k = 0; k < 8; ++k) {
+      if (top[k] < t[k]) top[k] = t[k], best[k] = i;
+    }
+  }
   std::vector<Eigen::Vector2d> octagon;
-  for (const Eigen::Vector2d& d : dirs) {
-    const auto best = std::max_element(p->begin(), p->end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-      return d.dot(a) < d.dot(b);
-    });
-    if (octagon.empty() || *best != octagon.back()) octagon.push_back(*best);
+  for (size_t i : best) {
+    if (octagon.empty() || (*p)[i] != octagon.back()) octagon.push_back((*p)[i]);
   }
   while (octagon.size() > 1 && octagon.front() == octagon.back()) octagon.pop_back();
   if (octagon.size() < 3) return;
+  const size_t m = octagon.size();
   auto strictly_inside = [&](const Eigen::Vector2d& q) {
-    for (size_t i = 0; i < octagon.size(); ++i) {
-      if (Cross2d(octagon[i], octagon[(i + 1) % octagon.size()], q) <= 0) return false;
+    for (size_t i = 0; i + 1 < m; ++i) {
+      if (Cross2d(octagon[i], octagon[i + 1], q) <= 0) return false;
     }
-    return true;
+    return !(Cross2d(octagon[m - 1], octagon[0], q) <= 0);
   };
   p->erase(std::remove_if(p->begin(), p->end(), strictly_inside), p->end());
 }
@@ -138,7 +165,7 @@ PlanarPolygon PolygonOnPlane(const std::vector<Eigen::Vector3d>& points, const E
   }
   mean /= double(points.size());
   poly.centroid = mean - (poly.normal.dot(mean) - offset) * poly.normal;
-  const std::vector<Eigen::Vector2d> hull = ConvexHull2d(flat);
+  const std::vector<Eigen::Vector2d> hull = ConvexHull2d(std::move(flat));
   for (const Eigen::Vector2d& h : hull) poly.hull.push_back(h.x() * u + h.y() * v + offset * poly.normal);
   poly.area_m2 = hull.size() >= 3 ? PolygonArea2d(hull) : 0.0;
   const size_t keep = std::min(points.size(), std::max<size_t>(max_support, 1));

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
+#include <thread>
 #include <vector>
 
 #include "tests/methods/conformance/sequence_conformance_data.h"
@@ -76,6 +79,47 @@ TEST(P10PlaneExtraction, FindsTheFacesOfABoxRoom) {
   }
   EXPECT_GE(matched, 3) << "the far wall, the floor and a side wall at least";
   EXPECT_LE(got.value().planes.size(), 8u) << "the paper's 3-8 planes a frame";
+}
+
+// Every number of every plane, bit for bit.
+bool SamePlanes(const PlaneExtraction& a, const PlaneExtraction& b) {
+  if (a.planes.size() != b.planes.size() || a.iterations != b.iterations || a.voxels != b.voxels) return false;
+  auto same = [](const Eigen::Vector3d& x, const Eigen::Vector3d& y) { return std::memcmp(&x, &y, sizeof(x)) == 0; };
+  for (size_t i = 0; i < a.planes.size(); ++i) {
+    const PlanarPolygon &p = a.planes[i], &q = b.planes[i];
+    if (!same(p.normal, q.normal) || !same(p.centroid, q.centroid) || p.hull.size() != q.hull.size() ||
+        std::memcmp(&p.offset, &q.offset, sizeof(double)) != 0 ||
+        std::memcmp(&p.area_m2, &q.area_m2, sizeof(double)) != 0 || p.point_count != q.point_count) {
+      return false;
+    }
+    for (size_t k = 0; k < p.hull.size(); ++k) {
+      if (!same(p.hull[k], q.hull[k])) return false;
+    }
+  }
+  return true;
+}
+
+// The per-thread buffers ExtractPlanes reuses carry nothing from one frame to the next: a frame gives
+// the same planes first, after another frame, and on another thread.
+TEST(P10PlaneExtraction, RepeatedAndThreadedCallsGiveTheSamePlanes) {
+  const ExtractionRoom r;
+  DepthImage a = testing::RoomDepth(r.world, r.k, r.T_world_camera);
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.0f, 0.01f);  // 1 cm, so the hulls see ragged edges
+  for (float& z : a.data) z = z > 0 ? z + noise(rng) : z;
+  const Pose other = testing::BasePose(Eigen::Vector3d(4.0, 1.5, 2.0)) * testing::BaseToCamera();
+  const DepthImage b = testing::RoomDepth(r.world, r.k, other);
+  const PlaneExtractionParams p;
+  const PlaneExtraction first = ExtractPlanes(a, RgbImage(), r.k, p).value();
+  ASSERT_GE(first.planes.size(), 3u);
+  const PlaneExtraction between = ExtractPlanes(b, RgbImage(), r.k, p).value();
+  EXPECT_FALSE(SamePlanes(first, between)) << "another view, other planes";
+  const PlaneExtraction again = ExtractPlanes(a, RgbImage(), r.k, p).value();
+  PlaneExtraction threaded;
+  std::thread t([&] { threaded = ExtractPlanes(a, RgbImage(), r.k, p).value(); });
+  t.join();
+  EXPECT_TRUE(SamePlanes(first, again));
+  EXPECT_TRUE(SamePlanes(first, threaded));
 }
 
 TEST(P10PlaneExtraction, BadInputIsAnError) {
