@@ -2,9 +2,12 @@
 target_sources(pb_methods PRIVATE
   likelihood.cpp
   map_likelihoods.cpp
+  map_size.cpp
   p10_localizer.cpp
   particle_filter.cpp
   plane_extraction.cpp
   plane_merging.cpp
   planes.cpp
 )
+# OctoMap for the map-size comparison (map_size.cpp only).
+target_link_libraries(pb_methods PRIVATE octomap)

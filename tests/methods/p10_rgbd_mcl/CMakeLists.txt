@@ -2,6 +2,7 @@
 target_sources(methods_test PRIVATE
   likelihood_test.cpp
   map_likelihoods_test.cpp
+  map_size_test.cpp
   p10_localizer_test.cpp
   particle_filter_test.cpp
   plane_extraction_test.cpp
