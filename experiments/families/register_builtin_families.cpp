@@ -5,6 +5,7 @@
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
 #include "experiments/families/p07_odufinder/p07_family.h"
 #include "experiments/families/p09_milp_search/search_planning.h"
+#include "experiments/families/p10_rgbd_mcl/p10_map.h"
 #include "experiments/families/p10_rgbd_mcl/p10_rgbd_mcl.h"
 #include "experiments/families/p14_gng/surface_reconstruction.h"
 #include "experiments/families/p15_vosch/p15_families.h"
@@ -46,6 +47,11 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
                "simulated visual odometry with outages, the planes-only map: 2D RMS / max error vs the exact "
                "truth over seeds, time within, divergence, Table I beside the paper, claims",
                PlanP10RgbdMcl);
+  registry.Add("p10_planar_map",
+               "the planar map of Algorithms 1 and 2 from Kinect frames rendered along a mapping run (true "
+               "poses): planes per frame and per submap, errors vs the true planes, clutter, bytes per m^2 "
+               "beside an OctoMap of the same frames",
+               PlanP10PlanarMap);
   // Paper p14 (Mueller et al., modified GNG): experiments/families/p14_gng/.
   registry.Add("surface_reconstruction",
                "surface reconstruction of single partial views (Kinect noise, <= N points): method traces per "

@@ -2,6 +2,7 @@
 # (params, trials, report).
 target_sources(pb_experiments PRIVATE
   p10_aggregate.cpp
+  p10_map.cpp
   p10_params.cpp
   p10_rgbd_mcl.cpp
 )

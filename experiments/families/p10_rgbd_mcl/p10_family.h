@@ -74,6 +74,12 @@ Result<std::shared_ptr<const worlds::Building>> PlanBuilding(const MclFamilyPara
 Result<PlannedRun> PlanRun(const worlds::Building& building, const MclFamilyParams& p, const RunSpec& run,
                            uint64_t seed);
 
+/// The blocks of ReadMclParams, for the families that share them (p10_planar_map): building,
+/// building_seed, floor, waypoints; camera, sensor, seeds, initial, errors, plots; runs.
+Status ReadWorld(const ConfigNode& root, MclFamilyParams* p);
+Status ReadSensorAndFilter(const ConfigNode& root, MclFamilyParams* p);
+Status ReadRuns(const ConfigNode& root, uint64_t seed, const Registries& registries, MclFamilyParams* p);
+
 /// Reads and validates the family's keys; every method is created once, the building built and every
 /// run planned, so bad input fails before any work. Errors name file:line:col.
 Status ReadMclParams(const ExperimentSpec& spec, const Registries& registries, MclFamilyParams* p);

@@ -9,7 +9,6 @@
 #include "methods/register_builtin.h"
 
 namespace perceptbench::experiments::p10mcl {
-namespace {
 
 Status ReadWorld(const ConfigNode& root, MclFamilyParams* p) {
   PB_RETURN_IF_ERROR(ReadParamsBlock(root.OptionalChild("building"), &p->building));
@@ -43,6 +42,8 @@ Status ReadWorld(const ConfigNode& root, MclFamilyParams* p) {
   }
   return Status::Ok();
 }
+
+namespace {
 
 /// An outage must lie inside the run: [start_s, end_s) within [0, duration].
 Status CheckOutages(const ConfigNode& item, const RunSpec& run, const PlannedRun& planned) {
@@ -106,6 +107,8 @@ Status ReadRun(const ConfigNode& item, const worlds::Building& building, uint64_
   return CheckOutages(item, *run, *planned);
 }
 
+}  // namespace
+
 Status ReadRuns(const ConfigNode& root, uint64_t seed, const Registries& registries, MclFamilyParams* p) {
   PB_ASSIGN_OR_RETURN(auto building, PlanBuilding(*p));
   PB_ASSIGN_OR_RETURN(ConfigNode list, root.Child("runs"));
@@ -142,8 +145,6 @@ Status ReadSensorAndFilter(const ConfigNode& root, MclFamilyParams* p) {
   if (auto plots = root.OptionalChild("plots")) PB_RETURN_IF_ERROR(plots->Read("size_px", &p->plot_size_px, 64, 4096));
   return Status::Ok();
 }
-
-}  // namespace
 
 Result<std::shared_ptr<const worlds::Building>> PlanBuilding(const MclFamilyParams& p) {
   Result<worlds::Building> building = worlds::GenerateBuilding(p.building, p.building_seed);

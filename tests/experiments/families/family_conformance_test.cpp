@@ -156,6 +156,15 @@ methods:
   - {name: p10_mcl_planes, params: {particles: 20}}
   - {name: p10_vo_only, params: {particles: 20}}
 )"},
+      {"p10_planar_map", R"(building: {num_floors: 1, cells_x: 3, cells_y: 3}
+building_seed: 2
+waypoints: {A: 1, B: 4}
+runs:
+  - {name: pass, path: AB, frames: 6}
+seeds: 2
+camera: {width: 80, height: 60}
+mapping: {octomap_frame_stride: 3, octomap_resolution_m: 0.2}
+)"},
       {"p15_descriptor_timing", R"(synthetic: {points_per_object: 300, examples_per_object: 1}
 database:
   procedural: {categories: [can, box], variants: 1}
