@@ -24,6 +24,9 @@
 namespace perceptbench {
 struct Registries;
 }
+namespace perceptbench::experiments {
+class WorkerContext;
+}
 
 namespace perceptbench::experiments::p10mcl {
 
@@ -73,6 +76,13 @@ Result<std::shared_ptr<const worlds::Building>> PlanBuilding(const MclFamilyPara
 /// params as JSON>", "route")), cut at `frames`. Errors name the failing key ("path: ...", "route: ...", "frames: ...").
 Result<PlannedRun> PlanRun(const worlds::Building& building, const MclFamilyParams& p, const RunSpec& run,
                            uint64_t seed);
+
+/// The run's frames as a rendered sequence (the building, the planned trajectory and lighting, the
+/// route's mount; streams seeded by (seed, trial_id)), drawn by the worker's renderer and cache.
+Result<std::unique_ptr<RenderedSequence>> RenderRun(std::shared_ptr<const worlds::Building> building,
+                                                    const PlannedRun& planned, const RunSpec& run,
+                                                    const MclFamilyParams& p, uint64_t seed,
+                                                    const std::string& trial_id, WorkerContext& context);
 
 /// The blocks of ReadMclParams, for the families that share them (p10_planar_map): building,
 /// building_seed, floor, waypoints; camera, sensor, seeds, initial, errors, plots; runs.

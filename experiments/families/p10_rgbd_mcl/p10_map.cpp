@@ -178,17 +178,8 @@ class P10PlanarMap final : public PlannedExperiment {
   /// Algorithm 1 on the frames, Algorithm 2 per submap, the errors and the sizes, into `row`.
   Status Map(size_t r, const std::string& trial_id, WorkerContext& context, ResultRow* row) const {
     const MapRows& f = Fields();
-    RenderedSequenceInput in;
-    in.building = building_;
-    in.T_world_camera = planned_[r].T_world_camera;
-    in.lighting = planned_[r].lighting;
-    in.mount = {p_.runs[r].route.sensor_height_m, p_.runs[r].route.sensor_pitch_deg};
-    in.seed = spec_.seed;
-    in.trial_id = trial_id;
-    in.name = p_.runs[r].name;
-    PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
     PB_ASSIGN_OR_RETURN(std::unique_ptr<RenderedSequence> seq,
-                        RenderedSequence::Create(std::move(in), p_.sensor, renderer, context.render_cache()));
+                        p10mcl::RenderRun(building_, planned_[r], p_.runs[r], p_, spec_.seed, trial_id, context));
     const Trajectory& truth = seq->GroundTruth();
     std::vector<p10::PlanarPolygon> observed;  // world frame
     std::vector<std::vector<Eigen::Vector3f>> scans;

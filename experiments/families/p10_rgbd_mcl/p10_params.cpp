@@ -6,6 +6,7 @@
 #include "experiments/families/p10_rgbd_mcl/p10_family.h"
 #include "experiments/families/params_block.h"
 #include "experiments/families/spec_readers.h"
+#include "experiments/runner/worker_context.h"
 #include "methods/register_builtin.h"
 
 namespace perceptbench::experiments::p10mcl {
@@ -171,6 +172,22 @@ Result<PlannedRun> PlanRun(const worlds::Building& building, const MclFamilyPara
   }
   if (out.T_world_camera.size() < 2) return InvalidInput("frames: a run needs at least 2 poses");
   return out;
+}
+
+Result<std::unique_ptr<RenderedSequence>> RenderRun(std::shared_ptr<const worlds::Building> building,
+                                                    const PlannedRun& planned, const RunSpec& run,
+                                                    const MclFamilyParams& p, uint64_t seed,
+                                                    const std::string& trial_id, WorkerContext& context) {
+  RenderedSequenceInput in;
+  in.building = std::move(building);
+  in.T_world_camera = planned.T_world_camera;
+  in.lighting = planned.lighting;
+  in.mount = {run.route.sensor_height_m, run.route.sensor_pitch_deg};
+  in.seed = seed;
+  in.trial_id = trial_id;
+  in.name = run.name;
+  PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
+  return RenderedSequence::Create(std::move(in), p.sensor, renderer, context.render_cache());
 }
 
 Status ReadMclParams(const ExperimentSpec& spec, const Registries& registries, MclFamilyParams* p) {
