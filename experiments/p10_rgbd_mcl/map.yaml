@@ -13,10 +13,10 @@ paper:
   published:
     - {quantity: "planes per submap (Sec. II-B: 'typically about 30')", value: 30, unit: "planes",
        metric: "planes_per_submap/mapping/p10_algorithms_1_2",
-       why: {kind: stand_in, text: "our floor's rooms are 4 m cells with few walls within 5 m of a centre; Stata's submaps see more structure"}}
+       why: {kind: open, text: "not explained yet: ours keep ~4x as many (118); to test: whether Algorithm 2's 80 % overlap (candidate inside seed, the printed reading) rarely holds between partial views of one wall, which then stay apart"}}
     - {quantity: "map size: 2 MB for 70,000 m^2 (MB as 10^6 bytes)", value: 28.6, unit: "bytes/m^2",
        metric: "map_bytes_per_m2/mapping/p10_algorithms_1_2",
-       why: {kind: stand_in, text: "the paper gives no encoding; ours is map_size.h's, per m^2 of one floor's footprint, every submap counted"}}
+       why: {kind: open, text: "the paper gives no encoding (ours: map_size.h's); ours counts every one of 17 overlapping submaps per m^2 of one 405 m^2 floor, with ~4x the paper's planes a submap (the gap above)"}}
     - {quantity: "planes per frame (Sec. II-A: 3-8, a range)", unit: "planes",
        metric: "planes_per_frame/mapping/p10_algorithms_1_2"}
 stand_in_note: >-
