@@ -4,7 +4,7 @@
 Layers, bottom to top: datasets/core/ (the shared vocabulary: Status, Pose, images, frames,
 trajectories; every module may include it); the rest of datasets/; renderers/ and methods/
 (siblings: both above datasets, neither includes the other, except that a method may take the
-renderer interface renderers/renderer.h); reports/ (the result model: it includes only the core
+renderer interfaces renderers/renderer.h and renderers/depth_views.h); reports/ (the result model: it includes only the core
 vocabulary); experiments/ (everything). tests/ and scripts/ may include anything.
 Usage: scripts/check_layers.py SOURCE_DIR (exit 1 and one line per upward include, file:line).
 """
@@ -22,8 +22,8 @@ ALLOWED = {
     "experiments": {"datasets", "renderers", "methods", "reports"},
 }
 # Single headers a module may include from a module it otherwise may not (an interface, not an
-# implementation): a method with a rendered likelihood takes a Renderer.
-ALLOWED_HEADERS = {"methods": {"renderers/renderer.h"}}
+# implementation): a method with a rendered likelihood takes a Renderer or a DepthViewRenderer.
+ALLOWED_HEADERS = {"methods": {"renderers/renderer.h", "renderers/depth_views.h"}}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 SOURCE_SUFFIXES = {".h", ".hpp", ".cpp", ".cc"}
 
