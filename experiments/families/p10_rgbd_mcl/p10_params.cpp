@@ -6,10 +6,10 @@
 #include "experiments/families/p10_rgbd_mcl/p10_family.h"
 #include "experiments/families/params_block.h"
 #include "experiments/families/spec_readers.h"
+#include "experiments/runner/worker_context.h"
 #include "methods/register_builtin.h"
 
 namespace perceptbench::experiments::p10mcl {
-namespace {
 
 Status ReadWorld(const ConfigNode& root, MclFamilyParams* p) {
   PB_RETURN_IF_ERROR(ReadParamsBlock(root.OptionalChild("building"), &p->building));
@@ -43,6 +43,8 @@ Status ReadWorld(const ConfigNode& root, MclFamilyParams* p) {
   }
   return Status::Ok();
 }
+
+namespace {
 
 /// An outage must lie inside the run: [start_s, end_s) within [0, duration].
 Status CheckOutages(const ConfigNode& item, const RunSpec& run, const PlannedRun& planned) {
@@ -106,6 +108,8 @@ Status ReadRun(const ConfigNode& item, const worlds::Building& building, uint64_
   return CheckOutages(item, *run, *planned);
 }
 
+}  // namespace
+
 Status ReadRuns(const ConfigNode& root, uint64_t seed, const Registries& registries, MclFamilyParams* p) {
   PB_ASSIGN_OR_RETURN(auto building, PlanBuilding(*p));
   PB_ASSIGN_OR_RETURN(ConfigNode list, root.Child("runs"));
@@ -143,8 +147,6 @@ Status ReadSensorAndFilter(const ConfigNode& root, MclFamilyParams* p) {
   return Status::Ok();
 }
 
-}  // namespace
-
 Result<std::shared_ptr<const worlds::Building>> PlanBuilding(const MclFamilyParams& p) {
   Result<worlds::Building> building = worlds::GenerateBuilding(p.building, p.building_seed);
   if (!building.ok()) return InvalidInput("building: " + building.status().message());
@@ -170,6 +172,22 @@ Result<PlannedRun> PlanRun(const worlds::Building& building, const MclFamilyPara
   }
   if (out.T_world_camera.size() < 2) return InvalidInput("frames: a run needs at least 2 poses");
   return out;
+}
+
+Result<std::unique_ptr<RenderedSequence>> RenderRun(std::shared_ptr<const worlds::Building> building,
+                                                    const PlannedRun& planned, const RunSpec& run,
+                                                    const MclFamilyParams& p, uint64_t seed,
+                                                    const std::string& trial_id, WorkerContext& context) {
+  RenderedSequenceInput in;
+  in.building = std::move(building);
+  in.T_world_camera = planned.T_world_camera;
+  in.lighting = planned.lighting;
+  in.mount = {run.route.sensor_height_m, run.route.sensor_pitch_deg};
+  in.seed = seed;
+  in.trial_id = trial_id;
+  in.name = run.name;
+  PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
+  return RenderedSequence::Create(std::move(in), p.sensor, renderer, context.render_cache());
 }
 
 Status ReadMclParams(const ExperimentSpec& spec, const Registries& registries, MclFamilyParams* p) {
