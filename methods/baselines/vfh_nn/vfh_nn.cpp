@@ -38,6 +38,16 @@ double HistogramDistance(HistogramMetric metric, const float* a, const float* b,
         }
       }
       break;
+    case HistogramMetric::kHistogramIntersection: {
+      double mass = 0.0, mass_b = 0.0;
+      for (size_t i = 0; i < bins; ++i) {
+        sum += std::min(double(a[i]), double(b[i]));
+        mass += double(a[i]);
+        mass_b += double(b[i]);
+      }
+      if (mass <= 0.0) return mass_b <= 0.0 ? 0.0 : 1.0;
+      return 1.0 - sum / mass;
+    }
   }
   return sum;
 }

@@ -29,13 +29,20 @@ namespace perceptbench {
 enum class HistogramMetric {
   kL1,         // sum_i |a_i - b_i|
   kChiSquare,  // sum_i (a_i - b_i)^2 / (a_i + b_i), bins with a_i + b_i = 0 skipped (flann::ChiSquareDistance)
+  // 1 - sum_i min(a_i, b_i) / sum_i a_i: the histogram-intersection mismatch of paper p04 (Sec. IV-D, "histogram
+  // intersection distance"). PCL's HIK_Norm and flann::HistIntersectionDistance give the similarity sum_i min;
+  // dividing by the query's mass a makes it 0 for equal histograms and 1 for disjoint ones. Not symmetric
+  // when the masses differ. A query of zero mass gives 0 against a zero-mass b, else 1.
+  kHistogramIntersection,
 };
-/// Stable names: "l1", "chi_square".
+/// Stable names: "l1", "chi_square", "histogram_intersection".
 inline std::vector<std::pair<HistogramMetric, const char*>> EnumNames(HistogramMetric) {
-  return {{HistogramMetric::kL1, "l1"}, {HistogramMetric::kChiSquare, "chi_square"}};
+  return {{HistogramMetric::kL1, "l1"},
+          {HistogramMetric::kChiSquare, "chi_square"},
+          {HistogramMetric::kHistogramIntersection, "histogram_intersection"}};
 }
 
-/// Distance between two histograms of equal length (REQUIRES a.size() == b.size(), checked).
+/// Distance between two histograms of equal length, `a` the query (REQUIRES a.size() == b.size(), checked).
 double HistogramDistance(HistogramMetric metric, const std::vector<float>& a, const std::vector<float>& b);
 /// The same over `bins` values at `a` and `b` (descriptor rows).
 double HistogramDistance(HistogramMetric metric, const float* a, const float* b, size_t bins);

@@ -71,6 +71,26 @@ TEST(HistogramDistanceTest, HandComputed) {
   EXPECT_DOUBLE_EQ(HistogramDistance(HistogramMetric::kChiSquare, b, a), 3.0);  // symmetric
 }
 
+TEST(HistogramDistanceTest, IntersectionZeroForEqualHistograms) {
+  const std::vector<float> a = {1, 2, 0, 5};
+  EXPECT_DOUBLE_EQ(HistogramDistance(HistogramMetric::kHistogramIntersection, a, a), 0.0);
+  const std::vector<float> disjoint = {0, 0, 3, 0};
+  EXPECT_DOUBLE_EQ(HistogramDistance(HistogramMetric::kHistogramIntersection, a, disjoint), 1.0);
+}
+
+TEST(HistogramDistanceTest, IntersectionHandComputed) {
+  const std::vector<float> a = {1, 2, 0, 5}, b = {3, 0, 0, 5};
+  // sum min = 1 + 0 + 0 + 5 = 6; sum a = 8, sum b = 8 + 0 = 8: 1 - 6 / 8 = 0.25 both ways.
+  EXPECT_DOUBLE_EQ(HistogramDistance(HistogramMetric::kHistogramIntersection, a, b), 0.25);
+  const std::vector<float> c = {2, 2, 0, 0};
+  // a vs c: sum min = 1 + 2 = 3, sum a = 8 -> 0.625; c vs a: sum c = 4 -> 0.25 (normalised by the query).
+  EXPECT_DOUBLE_EQ(HistogramDistance(HistogramMetric::kHistogramIntersection, a, c), 0.625);
+  EXPECT_DOUBLE_EQ(HistogramDistance(HistogramMetric::kHistogramIntersection, c, a), 0.25);
+  const std::vector<float> zero = {0, 0, 0, 0};
+  EXPECT_DOUBLE_EQ(HistogramDistance(HistogramMetric::kHistogramIntersection, zero, zero), 0.0);
+  EXPECT_DOUBLE_EQ(HistogramDistance(HistogramMetric::kHistogramIntersection, zero, a), 1.0);
+}
+
 TEST(VfhNnParamsTest, DefaultsAreValidAndDocumentedValues) {
   const VfhNnParams p;
   EXPECT_TRUE(p.Validate().ok());
@@ -92,7 +112,7 @@ TEST(VfhNnParamsTest, ValidateNamesTheBadField) {
       {{{"normal_radius_m", 2.0}}, "normal_radius_m: must be in [0, 1]"},
       {{{"voxel_leaf_m", 0.02}, {"normal_radius_m", 0.01}}, "normal_radius_m: must be > voxel_leaf_m (0.02)"},
       {{{"min_points", 2}}, "min_points: must be >= 3 (got 2)"},
-      {{{"metric", "l2"}}, "metric: unknown value \"l2\"; valid values: l1, chi_square"},
+      {{{"metric", "l2"}}, "metric: unknown value \"l2\"; valid values: l1, chi_square, histogram_intersection"},
   };
   for (const Case& c : cases) {
     Result<std::unique_ptr<ObjectClassifier>> r = VfhNnClassifier::Create(c.j);
