@@ -23,6 +23,7 @@ Status ReadViewSampling(const ConfigNode& node, ViewSamplingParams* views) {
   PB_RETURN_IF_ERROR(node.Read("count", &views->count, 1, 100000));
   PB_RETURN_IF_ERROR(node.Read("elevation_deg", &views->elevation_deg, -89.0, 89.0));
   PB_RETURN_IF_ERROR(node.Read("yaw_offset_deg", &views->yaw_offset_deg, -360.0, 360.0));
+  PB_RETURN_IF_ERROR(node.Read("min_elevation_deg", &views->min_elevation_deg, 0.0, 89.0));
   const Status valid = views->Validate();
   return valid.ok() ? valid : node.Error(valid.message());
 }

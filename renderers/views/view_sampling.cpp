@@ -1,5 +1,6 @@
 #include "renderers/views/view_sampling.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "datasets/procedural/primitives.h"
@@ -20,7 +21,8 @@ constexpr KindName kKindNames[] = {{ViewKind::kIcosahedronVertices, "icosahedron
                                    {ViewKind::kIcosahedronFaces, "icosahedron_faces"},
                                    {ViewKind::kYawRing, "yaw_ring"},
                                    {ViewKind::kTurntable, "turntable"},
-                                   {ViewKind::kRobotHead, "robot_head"}};
+                                   {ViewKind::kRobotHead, "robot_head"},
+                                   {ViewKind::kHemisphere, "hemisphere"}};
 
 // Camera at `eye` (object frame) looking at the origin, object +z up (+y when looking nearly vertically).
 Pose LookAtOrigin(const Eigen::Vector3d& eye) {
@@ -42,6 +44,21 @@ std::vector<Pose> Ring(double radius, double elevation_deg, int count, double st
     const Eigen::Vector3d eye(radius * std::cos(el) * std::cos(yaw), radius * std::cos(el) * std::sin(yaw),
                               radius * std::sin(el));
     poses.push_back(LookAtOrigin(eye));
+  }
+  return poses;
+}
+
+// Fibonacci spiral on the spherical cap above `min_elevation_deg`: view i at height sin(elevation) =
+// s0 + (1 - s0) (i + 1/2) / count (equal cap area per view) and azimuth yaw0 + i times the golden angle.
+std::vector<Pose> Hemisphere(double radius, double min_elevation_deg, int count, double yaw0_deg) {
+  const double s0 = std::sin(min_elevation_deg * kDegToRad);
+  const double golden = kPi * (3.0 - std::sqrt(5.0));
+  std::vector<Pose> poses;
+  for (int i = 0; i < count; ++i) {
+    const double z = s0 + (1.0 - s0) * (i + 0.5) / count;
+    const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double yaw = yaw0_deg * kDegToRad + i * golden;
+    poses.push_back(LookAtOrigin(radius * Eigen::Vector3d(rho * std::cos(yaw), rho * std::sin(yaw), z)));
   }
   return poses;
 }
@@ -89,6 +106,12 @@ Status ViewSamplingParams::Validate() const {
         return bad("step_deg", "must be in (0, 360] with at most " + std::to_string(kMaxViews) + " views");
       }
       break;
+    case ViewKind::kHemisphere:
+      if (!(min_elevation_deg >= 0.0 && min_elevation_deg < 90.0)) return bad("min_elevation_deg", "must be in [0, 90)");
+      if (count < 1 || count > kMaxViews) {
+        return bad("count", std::to_string(count) + " outside [1, " + std::to_string(kMaxViews) + "]");
+      }
+      break;
     case ViewKind::kRobotHead:
       if (!std::isfinite(table_height_m)) return bad("table_height_m", "not finite");
       if (!(head_height_min_m > table_height_m && head_height_max_m >= head_height_min_m &&
@@ -121,6 +144,7 @@ int ViewCount(const ViewSamplingParams& p) {
     case ViewKind::kYawRing: return p.count;
     case ViewKind::kTurntable: return TurntableCount(p.step_deg);
     case ViewKind::kRobotHead: return p.head_height_steps * p.tilt_steps * p.count;
+    case ViewKind::kHemisphere: return p.count;
   }
   return 0;
 }
@@ -150,6 +174,9 @@ Result<std::vector<Pose>> SampleViews(const ViewSamplingParams& p) {
       break;
     case ViewKind::kTurntable:
       poses = Ring(p.radius_m, p.elevation_deg, TurntableCount(p.step_deg), p.step_deg, p.yaw_offset_deg);
+      break;
+    case ViewKind::kHemisphere:
+      poses = Hemisphere(p.radius_m, p.min_elevation_deg, p.count, p.yaw_offset_deg);
       break;
     case ViewKind::kRobotHead:
       for (int h = 0; h < p.head_height_steps; ++h) {

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <set>
+
+#include "tests/support/test_support.h"
 
 namespace perceptbench {
 namespace {
@@ -135,9 +138,43 @@ TEST(ViewSamplingTest, RobotHeadLooksDownAtTheTablePoint) {
   ExpectLooksAtOrigin(SampleViews(p).value());
 }
 
+TEST(ViewSamplingTest, HemisphereGivesFig5CountsAboveTheTableAllDistinct) {
+  ViewSamplingParams p;
+  p.kind = ViewKind::kHemisphere;
+  p.radius_m = 0.6;
+  const double min_sin = std::sin(p.min_elevation_deg * test_support::kPi / 180.0);
+  for (int count : {72, 111, 73, 84, 107, 79, 53, 46, 101, 60}) {  // paper p04, Fig. 5
+    SCOPED_TRACE(count);
+    p.count = count;
+    EXPECT_EQ(ViewCount(p), count);
+    const auto poses = SampleViews(p);
+    ASSERT_TRUE(poses.ok()) << poses.status().message();
+    ASSERT_EQ(static_cast<int>(poses->size()), count);
+    ExpectLooksAtOrigin(*poses);
+    EXPECT_EQ(DistinctDirections(*poses), count);
+    double lowest = 1.0, highest = 0.0;
+    Eigen::Vector2d mean_xy = Eigen::Vector2d::Zero();
+    for (const Pose& T : *poses) {
+      EXPECT_NEAR(T.translation().norm(), 0.6, 1e-9);
+      const double s = T.translation().z() / 0.6;
+      lowest = std::min(lowest, s);
+      highest = std::max(highest, s);
+      mean_xy += T.translation().head<2>() / 0.6;
+    }
+    EXPECT_GE(lowest, min_sin);  // every camera above the table plane, at least min_elevation_deg up
+    EXPECT_GT(highest, 0.99);    // and the cap reaches up to the zenith
+    EXPECT_LT(mean_xy.norm() / count, 0.05);  // spread around the object, not on one side
+  }
+  p.count = 0;
+  EXPECT_NE(p.Validate().message().find("count"), std::string::npos);
+  p.count = 10;
+  p.min_elevation_deg = 90;
+  EXPECT_NE(p.Validate().message().find("min_elevation_deg"), std::string::npos);
+}
+
 TEST(ViewSamplingTest, KindNamesRoundTripAndUnknownNameListsValidOnes) {
   for (ViewKind k : {ViewKind::kIcosahedronVertices, ViewKind::kIcosahedronFaces, ViewKind::kYawRing,
-                     ViewKind::kTurntable, ViewKind::kRobotHead}) {
+                     ViewKind::kTurntable, ViewKind::kRobotHead, ViewKind::kHemisphere}) {
     EXPECT_EQ(ParseViewKind(ToString(k)).value(), k);
   }
   const auto bad = ParseViewKind("icosphere");
