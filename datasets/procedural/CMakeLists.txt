@@ -2,5 +2,6 @@
 target_sources(pb_datasets PRIVATE
   builders.cpp
   cad_library.cpp
+  cad_tools.cpp
   mesh_ops.cpp
 )

@@ -9,53 +9,16 @@
 
 #include "datasets/core/rng.h"
 #include "datasets/procedural/builders.h"
+#include "datasets/procedural/cad_internal.h"
 #include "datasets/procedural/mesh_ops.h"
 #include "datasets/procedural/primitives.h"
 
 namespace perceptbench::procedural {
-namespace {
+namespace cad_internal {
 
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 using Eigen::Vector3f;
-
-constexpr int kMaxInstancesPerCategory = 1000;
-
-// ---------------------------------------------------------------------------------------------------------
-// Random draws. Variant 0 returns the nominal value of every parameter without drawing; other variants draw
-// uniformly in [lo, hi] from the model's own stream (bit-exact: no std distributions). Shape details that are
-// always random (canopy lumps, bark) use Uniform01(); for variant 0 that stream ignores the seed, so the
-// nominal model is the same for every seed.
-class Draw {
- public:
-  Draw(uint64_t seed, const std::string& model_id, bool nominal)
-      : rng_(StreamSeed(nominal ? 0 : seed, model_id, "procedural_cad")), nominal_(nominal) {}
-
-  double Uniform01() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
-  double U(double nominal, double lo, double hi) { return nominal_ ? nominal : lo + (hi - lo) * Uniform01(); }
-  int Int(int nominal, int lo, int hi) {  // inclusive range
-    if (nominal_) return nominal;
-    return lo + static_cast<int>(std::min<double>(hi - lo, std::floor(Uniform01() * (hi - lo + 1))));
-  }
-  bool Chance(double p) { return !nominal_ && Uniform01() < p; }
-  template <typename T>
-  const T& Pick(const std::vector<T>& options) {  // nominal: the first option
-    return options[Int(0, 0, static_cast<int>(options.size()) - 1)];
-  }
-  // A palette colour, jittered a little in brightness and hue for random variants.
-  Vector3f Color(const std::vector<Vector3f>& palette) {
-    Vector3f c = Pick(palette);
-    if (nominal_) return c;
-    const float gain = static_cast<float>(U(1.0, 0.88, 1.12));
-    for (int k = 0; k < 3; ++k) c[k] = std::clamp(c[k] * gain * static_cast<float>(U(1.0, 0.96, 1.04)), 0.0f, 1.0f);
-    return c;
-  }
-  bool nominal() const { return nominal_; }
-
- private:
-  Rng rng_;
-  bool nominal_;
-};
 
 // sRGB 8-bit to linear RGB in [0, 1] (IEC 61966-2-1 transfer function).
 Vector3f Srgb(int r, int g, int b) {
@@ -134,18 +97,13 @@ Mesh Colored(Mesh m, const Vector3f& c) {
   return m;
 }
 
-// What a category generator returns, in its own construction frame (later centred on the bounding box).
-struct Built {
-  Mesh mesh;
-  std::vector<Symmetry> symmetries;  // in the construction frame
-  std::vector<std::string> affordances;
-  std::vector<std::string> pose_dependent;
-  std::string description;
-  bool interpenetrating = false;
-  std::map<std::string, std::string> extra;  // category-specific metadata
-};
+}  // namespace cad_internal
 
-using Generator = std::function<Built(Draw&)>;
+namespace {
+
+using namespace cad_internal;  // NOLINT(build/namespaces): the generators share these helpers
+
+constexpr int kMaxInstancesPerCategory = 1000;
 
 // Palettes (sRGB -> linear).
 const std::vector<Vector3f>& PaintPalette() {
@@ -803,22 +761,27 @@ struct CategoryInfo {
   const char* name;
   bool indoor;
   Generator make;
+  bool tool = false;  // one of paper p04's tools (CadEnvironment::kTools; indoor)
 };
 
 const std::vector<CategoryInfo>& Registry() {
-  static const std::vector<CategoryInfo> r = {
-      {"cylinder", true, Cylinder},     {"can", true, Can},
-      {"ball", true, Ball},             {"box", true, Box},
-      {"book", true, Book},             {"open_box", true, OpenBox},
-      {"mug", true, Mug},               {"cup", true, Cup},
-      {"bowl", true, Bowl},             {"plate", true, Plate},
-      {"bottle", true, Bottle},         {"cone", true, Cone},
-      {"torus", true, Torus},           {"die", true, Die},
-      {"plane_patch", true, PlanePatch}, {"car", false, Car},
-      {"pedestrian", false, Pedestrian}, {"tree", false, Tree},
-      {"building", false, Building},    {"trunk", false, Trunk},
-      {"pole", false, Pole},            {"traffic_sign", false, TrafficSign},
-  };
+  static const std::vector<CategoryInfo> r = [] {
+    std::vector<CategoryInfo> c = {
+        {"cylinder", true, Cylinder},     {"can", true, Can},
+        {"ball", true, Ball},             {"box", true, Box},
+        {"book", true, Book},             {"open_box", true, OpenBox},
+        {"mug", true, Mug},               {"cup", true, Cup},
+        {"bowl", true, Bowl},             {"plate", true, Plate},
+        {"bottle", true, Bottle},         {"cone", true, Cone},
+        {"torus", true, Torus},           {"die", true, Die},
+        {"plane_patch", true, PlanePatch}, {"car", false, Car},
+        {"pedestrian", false, Pedestrian}, {"tree", false, Tree},
+        {"building", false, Building},    {"trunk", false, Trunk},
+        {"pole", false, Pole},            {"traffic_sign", false, TrafficSign},
+    };
+    for (const auto& t : ToolCategories()) c.push_back({t.name, true, t.make, true});
+    return c;
+  }();
   return r;
 }
 
@@ -836,9 +799,10 @@ std::string ValidNames() { return Join(CadCategories(), false); }
 std::vector<std::string> CadCategories(CadEnvironment environment) {
   std::vector<std::string> out;
   for (const auto& c : Registry()) {
-    if (environment == CadEnvironment::kAll || (environment == CadEnvironment::kIndoor) == c.indoor) {
-      out.push_back(c.name);
-    }
+    const bool listed = environment == CadEnvironment::kAll ||
+                        (environment == CadEnvironment::kTools ? c.tool
+                                                               : !c.tool && (environment == CadEnvironment::kIndoor) == c.indoor);
+    if (listed) out.push_back(c.name);
   }
   return out;
 }

@@ -1,7 +1,7 @@
 // Procedural CAD library: parameterised, watertight, coloured triangle meshes of household (indoor) and street
 // (outdoor) object classes at real-world sizes, in many seeded variants per class. It stands in for the CAD
 // model sets the 2011 papers downloaded (p01's household objects with 0-order affordances, p03's 43 street
-// models of car/pedestrian/tree/building/trunk/pole/traffic sign).
+// models of car/pedestrian/tree/building/trunk/pole/traffic sign, p04's ten textureless tools).
 //
 // Model frame (every model): metres; origin at the centre of the axis-aligned bounding box; +z up in the
 // model's upright (canonical) pose; objects with a front (car, pedestrian, mug handle, traffic sign face) face
@@ -41,11 +41,15 @@
 namespace perceptbench::procedural {
 
 /// Which category list CadCategories returns.
-enum class CadEnvironment { kAll, kIndoor, kOutdoor };
+/// kTools: the ten textureless tools of paper p04 (environment "indoor", but not in the kIndoor list, which
+/// holds the household classes that worlds and p01's tabletops draw from).
+enum class CadEnvironment { kAll, kIndoor, kOutdoor, kTools };
 
-/// Category names (stable snake_case): indoor ones first, then outdoor ones, each in a fixed order.
+/// Category names (stable snake_case): indoor ones first, then outdoor ones, then the tools, each in a fixed order.
 /// Indoor: cylinder can ball box book open_box mug cup bowl plate bottle cone torus die plane_patch.
 /// Outdoor: car pedestrian tree building trunk pole traffic_sign.
+/// Tools (paper p04, Fig. 5; cad_tools.cpp): parts_box plier wood driver wrench stapler e_driver charger hammer
+/// block.
 std::vector<std::string> CadCategories(CadEnvironment environment = CadEnvironment::kAll);
 
 /// What MakeCadLibrary builds.

@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "datasets/procedural/mesh_ops.h"
 #include "tests/datasets/procedural/mesh_checks.h"
@@ -30,6 +33,11 @@ const std::map<std::string, std::pair<double, double>>& SizeRange() {
       {"car", {3.5, 5.1}},          {"pedestrian", {1.5, 2.0}}, {"tree", {3.0, 16.0}},
       {"building", {6.0, 31.0}},    {"trunk", {1.4, 4.1}},      {"pole", {2.9, 10.3}},
       {"traffic_sign", {2.0, 3.5}},
+      // Paper p04's tools (sizes of cad_tools.cpp, scaled by 0.85-1.15).
+      {"parts_box", {0.10, 0.14}},  {"plier", {0.15, 0.21}},    {"wood", {0.25, 0.35}},
+      {"driver", {0.17, 0.23}},     {"wrench", {0.14, 0.20}},   {"stapler", {0.13, 0.19}},
+      {"e_driver", {0.15, 0.21}},   {"charger", {0.11, 0.17}},  {"hammer", {0.27, 0.37}},
+      {"block", {0.05, 0.07}},
   };
   return r;
 }
@@ -47,10 +55,14 @@ TEST(CadLibraryTest, CategoryListsAreFixedAndSnakeCase) {
   const auto outdoor = CadCategories(CadEnvironment::kOutdoor);
   EXPECT_EQ(indoor.size(), 15u);
   EXPECT_EQ(outdoor.size(), 7u);
-  ASSERT_EQ(all.size(), indoor.size() + outdoor.size());
+  const auto tools = CadCategories(CadEnvironment::kTools);
+  EXPECT_EQ(tools, (std::vector<std::string>{"parts_box", "plier", "wood", "driver", "wrench", "stapler", "e_driver",
+                                             "charger", "hammer", "block"}));
+  ASSERT_EQ(all.size(), indoor.size() + outdoor.size() + tools.size());
   EXPECT_EQ(all.front(), "cylinder");
   EXPECT_EQ(outdoor.front(), "car");
-  EXPECT_EQ(all.back(), "traffic_sign");
+  EXPECT_EQ(outdoor.back(), "traffic_sign");
+  EXPECT_EQ(all.back(), "block");
   EXPECT_EQ(std::set<std::string>(all.begin(), all.end()).size(), all.size());
   for (const auto& c : all) {
     EXPECT_EQ(c.find_first_not_of("abcdefghijklmnopqrstuvwxyz_"), std::string::npos) << c;
@@ -98,7 +110,9 @@ TEST(CadLibraryTest, EveryCategoryAndVariantIsValidWatertightAndRealSized) {
         EXPECT_TRUE(m.metadata.count(key)) << key;
       }
       const auto indoor_names = CadCategories(CadEnvironment::kIndoor);
-      const bool listed_indoor = std::count(indoor_names.begin(), indoor_names.end(), category) == 1;
+      const auto tool_names = CadCategories(CadEnvironment::kTools);
+      const bool listed_indoor = std::count(indoor_names.begin(), indoor_names.end(), category) == 1 ||
+                                 std::count(tool_names.begin(), tool_names.end(), category) == 1;
       EXPECT_EQ(m.metadata.at("environment"), listed_indoor ? "indoor" : "outdoor");
       std::set<std::string> afford;
       for (const char* key : {"affordances", "pose_dependent_affordances"}) {
@@ -163,6 +177,34 @@ TEST(CadLibraryTest, VariantsAreDeterministicAndDiffer) {
     // Variant 0 is the nominal model for every seed.
     EXPECT_EQ(MakeCadModel(category, 0, 1).value().mesh->vertices, MakeCadModel(category, 0, 2).value().mesh->vertices);
   }
+}
+
+TEST(CadLibraryTest, PaperP04ToolsAreClosedTexturelessAndLieFlat) {
+  for (const auto& category : CadCategories(CadEnvironment::kTools)) {
+    for (int v = 0; v < kVariants; ++v) {
+      SCOPED_TRACE(category + " variant " + std::to_string(v));
+      const CadModel m = MakeCadModel(category, v, kSeed).value();
+      const Mesh& mesh = *m.mesh;
+      EXPECT_TRUE(IsWatertight(mesh));
+      EXPECT_TRUE(m.mesh->texture == nullptr);
+      // One albedo: every vertex has the first vertex's colour.
+      for (const auto& c : mesh.colors) ASSERT_TRUE(c.isApprox(mesh.colors.front(), 1e-6f));
+      // Hand-held sizes: longest side 5-37 cm, and the shortest at least 5 mm (no degenerate sheet).
+      const auto dims = Dimensions(m);
+      EXPECT_GE(*std::min_element(dims.begin(), dims.end()), 0.005);
+      EXPECT_LE(*std::max_element(dims.begin(), dims.end()), 0.37);
+      EXPECT_EQ(m.metadata.at("environment"), "indoor");
+    }
+  }
+  // The rectangular ones are cuboids: the volume is the bounding box's.
+  for (const char* category : {"parts_box", "wood", "block"}) {
+    const CadModel m = MakeCadModel(category, 1, kSeed).value();
+    const auto d = Dimensions(m);
+    EXPECT_NEAR(SignedVolume(*m.mesh) / (d[0] * d[1] * d[2]), 1.0, 1e-4) << category;  // metadata: 5 digits
+  }
+  // The tools are not household classes: the indoor list (worlds, p01 tabletops) does not grow.
+  const auto indoor = CadCategories(CadEnvironment::kIndoor);
+  EXPECT_EQ(std::count(indoor.begin(), indoor.end(), "plier"), 0);
 }
 
 TEST(CadLibraryTest, KnownShapesHaveAnalyticVolumesAndCentres) {
