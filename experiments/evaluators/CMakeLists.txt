@@ -5,6 +5,7 @@ add_library(pb_evaluators STATIC
   classification_metrics.cpp
   curve_metrics.cpp
   detection_metrics.cpp
+  fppi_metrics.cpp
   geometry_metrics.cpp
   keypoint_metrics.cpp
   localization_metrics.cpp

@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <utility>
 
 namespace perceptbench::evaluators {
 namespace {
@@ -16,6 +17,13 @@ Status CheckBox(const Box2d& b, const std::string& what) {
     if (!std::isfinite(v)) return InvalidInput(what + ": a coordinate is not finite");
   }
   if (b.x_max < b.x_min || b.y_max < b.y_min) return InvalidInput(what + ": x_max < x_min or y_max < y_min");
+  return Status::Ok();
+}
+
+Status CheckIouThreshold(const std::string& function, double iou_threshold) {
+  if (!(iou_threshold > 0 && iou_threshold <= 1)) {
+    return InvalidInput(function + ": iou_threshold must be in (0, 1] (got " + std::to_string(iou_threshold) + ")");
+  }
   return Status::Ok();
 }
 
@@ -48,15 +56,13 @@ void SortByScore(std::vector<const DetectionBox*>* detections) {
                    [](const DetectionBox* a, const DetectionBox* b) { return a->score > b->score; });
 }
 
-// VOCevaldet.m's matching and VOCap.m's all-point AP for one class.
-ClassAveragePrecision VocClass(const std::string& label, ClassBoxes boxes, double iou_threshold) {
-  ClassAveragePrecision out;
+// VOCevaldet.m's matching for one class: the detections in decreasing score order with their outcomes.
+ClassMatches VocMatchClass(const std::string& label, ClassBoxes boxes, double iou_threshold) {
+  ClassMatches out;
   out.label = label;
-  out.num_detections = boxes.detections.size();
   for (const GroundTruthBox* g : boxes.truth) out.num_positive += g->ignore ? 0 : 1;
   SortByScore(&boxes.detections);
   std::vector<bool> taken(boxes.truth.size(), false);
-  double tp = 0, fp = 0;
   for (const DetectionBox* d : boxes.detections) {
     double best = -1.0;
     int best_g = -1;
@@ -65,18 +71,31 @@ ClassAveragePrecision VocClass(const std::string& label, ClassBoxes boxes, doubl
       const double iou = IntersectionOverUnion(d->box, boxes.truth[g]->box);
       if (iou > best) best = iou, best_g = static_cast<int>(g);
     }
+    MatchOutcome outcome = MatchOutcome::kFalsePositive;
     if (best_g >= 0 && best >= iou_threshold) {
-      if (!boxes.truth[best_g]->ignore) {
-        if (!taken[best_g]) {
-          taken[best_g] = true;
-          ++tp;
-        } else {
-          ++fp;
-        }
+      if (boxes.truth[best_g]->ignore) {
+        outcome = MatchOutcome::kIgnored;
+      } else if (!taken[best_g]) {
+        taken[best_g] = true;
+        outcome = MatchOutcome::kTruePositive;
       }
-    } else {
-      ++fp;
     }
+    out.matches.push_back({d->score, d->image, outcome});
+  }
+  return out;
+}
+
+// VOCevaldet.m's matching and VOCap.m's all-point AP for one class.
+ClassAveragePrecision VocClass(const std::string& label, ClassBoxes boxes, double iou_threshold) {
+  ClassAveragePrecision out;
+  out.label = label;
+  out.num_detections = boxes.detections.size();
+  const ClassMatches matches = VocMatchClass(label, std::move(boxes), iou_threshold);
+  out.num_positive = matches.num_positive;
+  double tp = 0, fp = 0;
+  for (const ScoredMatch& m : matches.matches) {
+    if (m.outcome == MatchOutcome::kTruePositive) ++tp;
+    if (m.outcome == MatchOutcome::kFalsePositive) ++fp;
     out.precision.push_back(tp + fp > 0 ? tp / (tp + fp) : 0.0);
     out.recall.push_back(out.num_positive > 0 ? tp / static_cast<double>(out.num_positive) : kNaN);
   }
@@ -187,12 +206,18 @@ double IntersectionOverUnion(const Box2d& a, const Box2d& b) {
   return uni > 0 ? inter / uni : 0.0;
 }
 
+Result<std::vector<ClassMatches>> VocMatches(const std::vector<GroundTruthBox>& truth,
+                                             const std::vector<DetectionBox>& detections, double iou_threshold) {
+  PB_RETURN_IF_ERROR(CheckIouThreshold("VocMatches", iou_threshold));
+  PB_ASSIGN_OR_RETURN(auto classes, GroupByClass(truth, detections));
+  std::vector<ClassMatches> out;
+  for (auto& [label, boxes] : classes) out.push_back(VocMatchClass(label, std::move(boxes), iou_threshold));
+  return out;
+}
+
 Result<DetectionSummary> VocAveragePrecision(const std::vector<GroundTruthBox>& truth,
                                              const std::vector<DetectionBox>& detections, double iou_threshold) {
-  if (!(iou_threshold > 0 && iou_threshold <= 1)) {
-    return InvalidInput("VocAveragePrecision: iou_threshold must be in (0, 1] (got " + std::to_string(iou_threshold) +
-                        ")");
-  }
+  PB_RETURN_IF_ERROR(CheckIouThreshold("VocAveragePrecision", iou_threshold));
   PB_ASSIGN_OR_RETURN(auto classes, GroupByClass(truth, detections));
   DetectionSummary summary;
   double sum = 0;

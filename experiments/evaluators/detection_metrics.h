@@ -70,6 +70,24 @@ Result<DetectionSummary> VocAveragePrecision(const std::vector<GroundTruthBox>& 
                                              const std::vector<DetectionBox>& detections,
                                              double iou_threshold = 0.5);
 
+/// What VOC's matching made of one detection.
+enum class MatchOutcome { kTruePositive, kFalsePositive, kIgnored };
+struct ScoredMatch {
+  double score = 0;
+  int image = 0;
+  MatchOutcome outcome = MatchOutcome::kFalsePositive;
+};
+/// One class's detections in decreasing score order (ties in input order) after VOC's matching.
+struct ClassMatches {
+  std::string label;
+  size_t num_positive = 0;  // non-ignored ground-truth boxes
+  std::vector<ScoredMatch> matches;
+};
+
+/// The matching VocAveragePrecision scores, per class (sorted by label). Status as VocAveragePrecision.
+Result<std::vector<ClassMatches>> VocMatches(const std::vector<GroundTruthBox>& truth,
+                                             const std::vector<DetectionBox>& detections, double iou_threshold = 0.5);
+
 struct CocoSummary {
   double ap = 0;    // mean over IoU 0.50:0.05:0.95, 101 recall points and the defined classes
   double ap50 = 0;  // the same at IoU 0.50 only

@@ -2,6 +2,7 @@ add_executable(evaluators_test
   classification_metrics_test.cpp
   curve_metrics_test.cpp
   detection_metrics_test.cpp
+  fppi_metrics_test.cpp
   geometry_metrics_test.cpp
   keypoint_metrics_test.cpp
   localization_metrics_test.cpp
