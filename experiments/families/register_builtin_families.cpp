@@ -3,6 +3,7 @@
 #include "experiments/families/p01_cvfh/osd_segmentation.h"
 #include "experiments/families/p01_cvfh/tabletop_recognition.h"
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
+#include "experiments/families/p04_edgelets/p04_detection.h"
 #include "experiments/families/p07_odufinder/p07_family.h"
 #include "experiments/families/p09_milp_search/search_planning.h"
 #include "experiments/families/p10_rgbd_mcl/p10_rgbd_mcl.h"
@@ -46,6 +47,11 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
                "simulated visual odometry with outages, the planes-only map: 2D RMS / max error vs the exact "
                "truth over seeds, time within, divergence, Table I beside the paper, claims",
                PlanP10RgbdMcl);
+  // Paper p04 (edgelet constellations): experiments/families/p04_edgelets/.
+  registry.Add("p04_edgelet_detection",
+               "any ObjectDetector2d on seeded table-top images of textureless tools (hemisphere training views, "
+               "distractors, occluders, camera noise): per-object VOC AP, FPPI vs detection rate, time per frame",
+               PlanP04EdgeletDetection);
   // Paper p14 (Mueller et al., modified GNG): experiments/families/p14_gng/.
   registry.Add("surface_reconstruction",
                "surface reconstruction of single partial views (Kinect noise, <= N points): method traces per "

@@ -52,6 +52,13 @@ methods:
   - {name: p09_milp7_cbc, params: {time_limit_s: 5}}
   - {name: p09_dp}
 )"},
+      {"p04_edgelet_detection", R"(objects: [block, wood]
+distractors: [can]
+training: {views: {kind: hemisphere, count: 2}}
+images: {count: 3, width: 96, height: 72, targets: [1, 2], distractors: [0, 1]}
+methods:
+  - {name: opencv_template_matching, params: {min_score: 0.3, max_per_template: 1}}
+)"},
       {"surface_reconstruction", R"(dataset: {kind: procedural, categories: [box], instances_per_category: 2}
 view: {kind: yaw_ring, count: 2, elevation_deg: 35, radius_m: 0.9}
 camera: {width: 160, height: 120}

@@ -1,0 +1,6 @@
+# Paper p04 (edgelet constellations): the p04_edgelet_detection family (params, trials, report).
+target_sources(pb_experiments PRIVATE
+  p04_aggregate.cpp
+  p04_detection.cpp
+  p04_params.cpp
+)

@@ -1,0 +1,284 @@
+#include "experiments/families/p04_edgelets/p04_detection.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cstdio>
+
+#include "datasets/core/rng.h"
+#include "datasets/procedural/cad_library.h"
+#include "experiments/evaluators/detection_metrics.h"
+#include "experiments/evaluators/fppi_metrics.h"
+#include "experiments/families/kit/trial_rows.h"
+#include "experiments/families/p04_edgelets/p04_family.h"
+#include "experiments/runner/worker_context.h"
+#include "methods/register_builtin.h"
+#include "renderers/views/image_truth.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+using p04::BoxRecord;
+using p04::P04Params;
+using p04::Rows;
+using reports::ResultRow;
+using Clock = std::chrono::steady_clock;
+
+// Variants of a distractor category an image draws from (0 = nominal; a choice giving ten shapes per category).
+constexpr int kDistractorVariants = 10;
+
+int UniformInt(Rng& rng, int lo, int hi) { return lo + int(rng() % uint64_t(hi - lo + 1)); }
+
+// A grey view background and floor: mid-grey (linear 0.2, sRGB ~124) so silhouettes of light and dark objects
+// both show an edge (a choice; the paper's views are "a plain background").
+RenderOptions ViewOptions() {
+  RenderOptions o;
+  o.background_rgb = Eigen::Vector3f::Constant(0.2f);
+  return o;
+}
+
+/// One test image with its truth.
+struct TestImage {
+  Sample sample;
+  std::vector<BoxRecord> truth;  // score = the target's visible fraction; flag = ignored
+  int targets = 0, ignored = 0, distractors = 0;
+  double clutter_share = 0, distance_m = 0, min_visible = 1;
+};
+
+class P04Detection final : public PlannedExperiment {
+ public:
+  P04Detection(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, P04Params params)
+      : spec_(spec), p_(std::move(params)), methods_(std::move(methods)) {
+    for (const auto& m : p_.methods) detectors_.push_back(methods_->detectors_2d.Create(m.name, m.params).value());
+    labels_ = MethodLabels(p_.methods);
+    for (int i = 0; i < p_.images; ++i) {
+      char id[32];
+      std::snprintf(id, sizeof(id), "image=%03d", i);
+      ids_.push_back(id);
+    }
+  }
+
+  const std::vector<std::string>& TrialIds() const override { return ids_; }
+
+  std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
+    kit::TrialRows rows(ids_[index], {});
+    const Status trained = training_.Run([&] { return Train(context); }, context.stop());
+    if (!trained.ok()) return rows.FailAll(labels_, trained);
+    TestImage image;
+    if (Status s = MakeImage(context.TrialId(ids_[index]), context, &image); !s.ok()) return rows.FailAll(labels_, s);
+    for (size_t m = 0; m < detectors_.size(); ++m) rows.Add(RunMethod(m, image, rows));
+    return rows.Take();
+  }
+
+  Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
+    return p04::AggregateP04Rows(rows, p_, report);
+  }
+  const kit::RowSchema* RowFields() const override { return &Rows().schema; }
+  std::optional<std::vector<std::string>> MetricNames() const override { return p04::P04MetricNames(p_); }
+
+ private:
+  CameraIntrinsics Intrinsics() const { return CameraIntrinsics::KinectV1(p_.width, p_.height); }
+
+  /// Hemisphere views of every object (variant 0, the model the images hold), each cut to its mask's box plus
+  /// the margin: rgb on the grey background, depth 0 off the object (the view's segmentation), intrinsics of
+  /// the crop. Every detector learns all of them; a view whose mask is empty is left out.
+  Status Train(WorkerContext& context) const {
+    std::vector<LabeledSample> views;
+    for (const std::string& object : p_.objects) {
+      PB_ASSIGN_OR_RETURN(CadModel model, procedural::MakeCadModel(object, 0, spec_.seed));
+      ViewSamplingParams vp = p_.views;
+      if (p_.paper_view_counts) vp.count = p04::PaperViewCount(object);
+      PB_ASSIGN_OR_RETURN(std::vector<Pose> poses, SampleViews(vp));
+      for (size_t v = 0; v < poses.size(); ++v) {
+        PB_ASSIGN_OR_RETURN(RenderedView view,
+                            context.RenderCached("p04/" + model.id, *model.mesh, Intrinsics(), poses[v], ViewOptions()));
+        char id[64];
+        std::snprintf(id, sizeof(id), "%s/view_%03zu", object.c_str(), v);
+        if (auto crop = CropView(view, id)) views.push_back({std::move(*crop), object});
+      }
+    }
+    for (size_t m = 0; m < detectors_.size(); ++m) {
+      PB_RETURN_IF_ERROR(context.stop().Check("training"));
+      if (Status s = detectors_[m]->Train(views); !s.ok()) return s.WithContext("training " + labels_[m]);
+    }
+    return Status::Ok();
+  }
+
+  std::optional<Sample> CropView(const RenderedView& view, const std::string& id) const {
+    BinaryMask mask(view.mask.width, view.mask.height, 1, 0);
+    for (size_t i = 0; i < view.mask.data.size(); ++i) mask.data[i] = view.mask.data[i] != 0;
+    const PixelBox b = BoundingBox(mask);
+    if (b.empty()) return std::nullopt;
+    const int m = p_.crop_margin_px;
+    const int u0 = std::max(0, b.u_min - m), v0 = std::max(0, b.v_min - m);
+    const int u1 = std::min(view.rgb.width - 1, b.u_max + m), v1 = std::min(view.rgb.height - 1, b.v_max + m);
+    Sample s;
+    s.id = id;
+    s.rgb = RgbImage(u1 - u0 + 1, v1 - v0 + 1, 3);
+    s.depth = DepthImage(u1 - u0 + 1, v1 - v0 + 1, 1, 0.0f);
+    for (int v = v0; v <= v1; ++v) {
+      for (int u = u0; u <= u1; ++u) {
+        for (int c = 0; c < 3; ++c) s.rgb.at(u - u0, v - v0, c) = view.rgb.at(u, v, c);
+        if (mask.at(u, v)) s.depth.at(u - u0, v - v0) = view.depth.at(u, v);
+      }
+    }
+    CameraIntrinsics k = view.intrinsics;
+    k.width = s.rgb.width;
+    k.height = s.rgb.height;
+    k.cx -= u0;
+    k.cy -= v0;
+    s.intrinsics = k;
+    return s;
+  }
+
+  /// The image's objects: target 0, the distractors (so the scene's occluders, objects 1..n, are clutter), the
+  /// other targets. Drawn from the image's own stream.
+  Result<std::vector<CadModel>> DrawModels(const std::string& trial_id, std::vector<size_t>* targets) const {
+    Rng rng(StreamSeed(spec_.seed, trial_id, "p04_objects"));
+    const int k = UniformInt(rng, p_.targets_min, p_.targets_max);
+    std::vector<std::string> chosen = p_.objects;
+    for (int i = 0; i < k; ++i) std::swap(chosen[i], chosen[UniformInt(rng, i, int(chosen.size()) - 1)]);
+    const int d = p_.distractors.empty() ? 0 : UniformInt(rng, p_.distractors_min, p_.distractors_max);
+    std::vector<CadModel> models;
+    PB_ASSIGN_OR_RETURN(CadModel first, procedural::MakeCadModel(chosen[0], 0, spec_.seed));
+    models.push_back(std::move(first));
+    targets->push_back(0);
+    for (int i = 0; i < d; ++i) {
+      const std::string& category = p_.distractors[UniformInt(rng, 0, int(p_.distractors.size()) - 1)];
+      PB_ASSIGN_OR_RETURN(CadModel m,
+                          procedural::MakeCadModel(category, UniformInt(rng, 0, kDistractorVariants - 1), spec_.seed));
+      models.push_back(std::move(m));
+    }
+    for (int i = 1; i < k; ++i) {
+      targets->push_back(models.size());
+      PB_ASSIGN_OR_RETURN(CadModel m, procedural::MakeCadModel(chosen[i], 0, spec_.seed));
+      models.push_back(std::move(m));
+    }
+    return models;
+  }
+
+  Status MakeImage(const std::string& trial_id, WorkerContext& context, TestImage* out) const {
+    std::vector<size_t> targets;
+    PB_ASSIGN_OR_RETURN(std::vector<CadModel> models, DrawModels(trial_id, &targets));
+    TabletopSceneParams sp = p_.scene;
+    sp.num_objects = -1;
+    sp.num_cameras = 1;
+    sp.num_occluders = std::min<int>(sp.num_occluders, int(models.size() - targets.size()));
+    PB_ASSIGN_OR_RETURN(Scene scene, MakeTabletopScene(models, sp, StreamSeed(spec_.seed, trial_id, "p04_scene")));
+    PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
+    std::vector<RenderItem> items;
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+      const std::string key = "p04/" + models[i].id + "/" + std::to_string(spec_.seed);
+      PB_ASSIGN_OR_RETURN(MeshHandle h, context.UploadOnce(key, *models[i].mesh));
+      items.push_back({h, scene.objects[i].T_world_obj, scene.objects[i].instance_id});
+    }
+    const CadModel table = MakeTableModel(sp);
+    PB_ASSIGN_OR_RETURN(MeshHandle th, context.UploadOnce("p04_table/" + std::to_string(spec_.seed), *table.mesh));
+    items.push_back({th, scene.supports[0].T_world_obj, scene.supports[0].instance_id});
+    const Pose& T_world_cam = scene.T_world_cams[0];
+    PB_ASSIGN_OR_RETURN(RenderedView view, renderer->Render(Intrinsics(), T_world_cam, items, ViewOptions()));
+    PB_ASSIGN_OR_RETURN(std::vector<ObjectImageTruth> truth,
+                        ComputeImageTruth(*renderer, Intrinsics(), T_world_cam, items, ViewOptions()));
+    PB_ASSIGN_OR_RETURN(out->sample.rgb,
+                        ApplyCameraEffects(view.rgb, p_.effects, StreamSeed(spec_.seed, trial_id, "camera_effects")));
+    out->sample.id = trial_id;
+    out->sample.depth = view.depth;
+    out->sample.intrinsics = Intrinsics();
+    out->sample.seed = StreamSeed(spec_.seed, trial_id, "method");
+    out->distractors = int(models.size() - targets.size());
+    BinaryMask target_mask(p_.width, p_.height, 1, 0);
+    double distance = 0;
+    for (size_t t : targets) {
+      const ObjectImageTruth& gt = truth[t];
+      distance += (T_world_cam.inverse() * scene.objects[t].T_world_obj).translation().norm() / targets.size();
+      for (size_t i = 0; i < gt.mask_visible.data.size(); ++i) target_mask.data[i] |= gt.mask_visible.data[i];
+      if (gt.box_visible.empty()) continue;
+      const bool ignore = gt.visible_fraction < p_.ignore_visible_below;
+      out->truth.push_back({models[t].category, gt.visible_fraction, double(gt.box_visible.u_min),
+                            double(gt.box_visible.v_min), double(gt.box_visible.u_max + 1),
+                            double(gt.box_visible.v_max + 1), ignore});
+      out->targets += ignore ? 0 : 1;
+      out->ignored += ignore ? 1 : 0;
+      out->min_visible = std::min(out->min_visible, gt.visible_fraction);
+    }
+    out->distance_m = distance;
+    return ClutterOf(out->sample.rgb, target_mask, &out->clutter_share);
+  }
+
+  /// Fig. 11's clutter share of the image: Canny edges of its grey image off the targets' visible masks.
+  Status ClutterOf(const RgbImage& rgb, const BinaryMask& targets, double* share) const {
+    cv::Mat colour(rgb.height, rgb.width, CV_8UC3, const_cast<uint8_t*>(rgb.data.data()));
+    cv::Mat grey, edges;
+    cv::cvtColor(colour, grey, cv::COLOR_RGB2GRAY);
+    cv::Canny(grey, edges, p_.canny_low, p_.canny_high);
+    Image<uint8_t> edge_image(rgb.width, rgb.height, 1);
+    std::copy(edges.datastart, edges.dataend, edge_image.data.begin());
+    PB_ASSIGN_OR_RETURN(*share, evaluators::ClutterShare(edge_image, targets, 1));
+    return Status::Ok();
+  }
+
+  ResultRow RunMethod(size_t m, const TestImage& image, const kit::TrialRows& rows) const {
+    const p04::P04Rows& f = Rows();
+    ResultRow row = rows.Start(labels_[m]);
+    f.method_name.Set(&row, p_.methods[m].name);
+    f.truth.Set(&row, p04::EncodeBoxes(image.truth));
+    f.targets.Set(&row, image.targets);
+    f.ignored.Set(&row, image.ignored);
+    f.distractors.Set(&row, image.distractors);
+    f.clutter_share.Set(&row, image.clutter_share);
+    f.distance_m.Set(&row, image.distance_m);
+    f.min_visible_fraction.Set(&row, image.min_visible);
+    const auto t0 = Clock::now();
+    const DetectionResult r = detectors_[m]->Detect(image.sample);
+    f.detect.Set(&row, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    for (const auto& stage : r.times.stages) f.stage.At("stage." + stage.stage).Set(&row, stage.ms);
+    if (!r.status.ok()) {
+      kit::MarkFailed(&row, r.status);
+      return row;
+    }
+    std::vector<BoxRecord> found;
+    std::vector<evaluators::DetectionBox> boxes;
+    for (const Detection2d& d : r.detections) {
+      found.push_back({d.label, d.score, d.box.x_min, d.box.y_min, d.box.x_max, d.box.y_max, false});
+      boxes.push_back({0, d.label, {d.box.x_min, d.box.y_min, d.box.x_max, d.box.y_max}, d.score});
+    }
+    std::vector<evaluators::GroundTruthBox> truth;
+    for (const BoxRecord& t : image.truth) truth.push_back({0, t.label, {t.x0, t.y0, t.x1, t.y1}, t.flag});
+    f.detections.Set(&row, p04::EncodeBoxes(found));
+    f.num_detections.Set(&row, double(found.size()));
+    auto matches = evaluators::VocMatches(truth, boxes, p_.iou_threshold);
+    if (!matches.ok()) {
+      kit::MarkFailed(&row, matches.status(), "scoring");
+      return row;
+    }
+    double tp = 0, fp = 0;
+    for (const auto& c : *matches) {
+      for (const auto& mt : c.matches) {
+        tp += mt.outcome == evaluators::MatchOutcome::kTruePositive;
+        fp += mt.outcome == evaluators::MatchOutcome::kFalsePositive;
+      }
+    }
+    f.true_positives.Set(&row, tp);
+    f.false_positives.Set(&row, fp);
+    return row;
+  }
+
+  ExperimentSpec spec_;
+  P04Params p_;
+  std::shared_ptr<const Registries> methods_;
+  std::vector<std::unique_ptr<ObjectDetector2d>> detectors_;  // one per p_.methods entry, trained once
+  std::vector<std::string> labels_;
+  std::vector<std::string> ids_;
+  RunOnce training_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<PlannedExperiment>> PlanP04EdgeletDetection(const ExperimentSpec& spec,
+                                                                   const FamilyContext& context) {
+  P04Params params;
+  PB_RETURN_IF_ERROR(p04::ReadP04Params(spec, *context.methods, &params));
+  return std::unique_ptr<PlannedExperiment>(new P04Detection(context.methods, spec, std::move(params)));
+}
+
+}  // namespace perceptbench::experiments

@@ -1,0 +1,88 @@
+// Internals of the "p04_edgelet_detection" family (p04_detection.h): its params, its row schema and its report,
+// shared by the planner (p04_detection.cpp), the params reader (p04_params.cpp) and the report
+// (p04_aggregate.cpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "datasets/scenes/tabletop.h"
+#include "experiments/families/kit/row_schema.h"
+#include "experiments/families/method_specs.h"
+#include "experiments/spec/experiment_spec.h"
+#include "renderers/sensors/camera_effects.h"
+#include "renderers/views/view_sampling.h"
+
+namespace perceptbench {
+struct Registries;
+}
+
+namespace perceptbench::experiments::p04 {
+
+/// Paper p04, Fig. 5: training views per object (786 in all), by CAD category.
+int PaperViewCount(const std::string& object);
+
+struct P04Params {
+  std::vector<std::string> objects;      // CAD categories the detectors learn and the images hold (targets)
+  std::vector<std::string> distractors;  // CAD categories of the untrained clutter objects
+  // ---- training views (paper Sec. IV: "coarsely sampled around the viewing hemisphere") ----
+  ViewSamplingParams views;       // kind hemisphere; count per object unless paper_view_counts
+  bool paper_view_counts = false;  // Fig. 5's count per object (PaperViewCount) instead of views.count
+  // Pixels kept around the object's mask in a training crop: the silhouette edge stays inside the crop with a
+  // few pixels of background for gradient-based edges (a choice; the paper does not say how views are cut).
+  int crop_margin_px = 4;
+  // ---- test images (Sec. IV-A: 100 images, 1-4 objects, 0.5-1.2 m, clutter and occlusion) ----
+  int images = 100;
+  int width = 640, height = 480;  // Kinect v1 RGB (the paper gives no resolution)
+  int targets_min = 1, targets_max = 4;
+  int distractors_min = 0, distractors_max = 3;
+  TabletopSceneParams scene;    // table, placement, occluders of target 0, robot-head cameras
+  CameraEffectsParams effects;  // blur and sensor noise on each test image, seeded per image
+  // A target whose visible fraction is below this is "difficult" (ignored: neither a miss nor a hit, VOC
+  // semantics): under ~10 % visible no part-based detector can be asked to find it (a choice).
+  double ignore_visible_below = 0.1;
+  double iou_threshold = 0.5;  // PASCAL overlap criterion (the paper: "PASCAL"; VOC's 0.5)
+  // The FPPI values at which the report gives each object's detection rate (Fig. 7 has no printed points).
+  std::vector<double> fppi_points = {0.1, 0.5, 1.0};
+  // Canny thresholds (grey levels) of the edge map behind the clutter share (Fig. 11's "edge pixels"): the
+  // 1:3 ratio of Canny's recommendation at a level that keeps shading edges of the textureless tools.
+  double canny_low = 40.0, canny_high = 120.0;
+  std::vector<MethodSpec> methods;  // registered ObjectDetector2d methods
+};
+
+/// Reads and validates the family's keys; every method is created once so a bad param fails before any work.
+/// Errors name file:line:col.
+Status ReadP04Params(const ExperimentSpec& spec, const Registries& registries, P04Params* p);
+
+/// Every column of the family's rows.
+struct P04Rows {
+  P04Rows();
+  kit::RowSchema schema;
+  kit::LabelField method_name, truth, detections;
+  kit::ValueField targets, ignored, distractors, num_detections, true_positives, false_positives, clutter_share,
+      distance_m, min_visible_fraction;
+  kit::TimingField detect;
+  kit::KeyedField<kit::TimingField> stage;  // "stage.<name>": the method's own stage times
+};
+const P04Rows& Rows();
+
+/// A box of the truth / detections columns: "label score x0 y0 x1 y1 flag" joined by ';' (flag: ignore for the
+/// truth, unused 0 for detections; pixels, continuous coordinates). Lossless for the report's needs (%.6g).
+struct BoxRecord {
+  std::string label;
+  double score = 0;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool flag = false;
+};
+std::string EncodeBoxes(const std::vector<BoxRecord>& boxes);
+Result<std::vector<BoxRecord>> DecodeBoxes(const std::string& text);
+
+/// Every metric name AggregateP04Rows reports.
+std::vector<std::string> P04MetricNames(const P04Params& p);
+
+/// Per method and object: AP (VOC), detection rate at the FPPI points, the FPPI-vs-detection-rate curves
+/// (Fig. 7), time per frame; recall against the visible fraction.
+Status AggregateP04Rows(const std::vector<reports::ResultRow>& rows, const P04Params& p,
+                        reports::ExperimentReport* report);
+
+}  // namespace perceptbench::experiments::p04

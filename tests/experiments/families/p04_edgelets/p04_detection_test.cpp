@@ -1,0 +1,146 @@
+// The p04_edgelet_detection family (paper p04) end to end on a tiny configuration: hemisphere training views
+// of two tools, seeded table-top test images, the registered template matcher as the detector, every image's
+// truth and detections in its rows, the Fig. 7 report, and spec errors at their file:line:col before any work.
+#include "experiments/families/p04_edgelets/p04_detection.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+
+#include "datasets/core/atomic_file.h"
+#include "experiments/families/p04_edgelets/p04_family.h"
+#include "experiments/runner/runner.h"
+#include "reports/csv_writer.h"
+#include "reports/report_writer.h"
+#include "tests/support/test_support.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kP04Spec = R"(id: tiny_p04
+title: tiny
+task: p04_edgelet_detection
+paper: {citation: none}
+seed: 7
+objects: [wood, block]
+distractors: [can]
+training:
+  views: {kind: hemisphere, count: 2, radius_m: 0.85}
+images: {count: 3, width: 160, height: 120, targets: [1, 2], distractors: [0, 1]}
+methods:
+  - {name: opencv_template_matching, label: tm, params: {min_score: 0.3, max_per_template: 2}}
+)";
+
+class P04DetectionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test_support::FreshTempDir("p04_detection");
+    RegisterBuiltinFamilies(families_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& text) {
+    const std::string path = (dir_ / "spec.yaml").string();
+    EXPECT_TRUE(WriteFileAtomic(path, text).ok());
+    return path;
+  }
+  RunOptions Options(const std::string& out) {
+    RunOptions o;
+    o.out_root = (dir_ / out).string();
+    o.threads = 1;
+    o.progress = Progress::Mode::kQuiet;
+    return o;
+  }
+  std::string Error(const std::string& from, const std::string& to) {
+    std::string text = kP04Spec;
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    auto outcome = RunExperiment(Write(text), families_, Options("bad"));
+    EXPECT_FALSE(outcome.ok()) << to;
+    EXPECT_FALSE(fs::exists(dir_ / "bad" / "tiny_p04")) << "work started for " << to;
+    return outcome.ok() ? "" : outcome.status().message();
+  }
+
+  fs::path dir_;
+  FamilyRegistry families_;
+};
+
+TEST_F(P04DetectionTest, ScoresEveryImageFromItsTruthAndDetections) {
+  auto outcome = RunExperiment(Write(kP04Spec), families_, Options("one"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->planned, 3u);
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "one" / "tiny_p04").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 3u);
+  int boxes = 0;
+  for (const auto& row : report->rows) {
+    EXPECT_EQ(row.labels.at("method_name"), "opencv_template_matching");
+    const auto truth = p04::DecodeBoxes(row.labels.at("truth")).value();
+    const double targets = row.values.at("targets") + row.values.at("ignored");
+    EXPECT_LE(truth.size(), 2u) << row.trial_id;  // at most targets.max boxes, one per visible target
+    EXPECT_EQ(double(truth.size()), targets) << row.trial_id;
+    for (const auto& b : truth) {
+      EXPECT_TRUE(b.label == "wood" || b.label == "block") << b.label;
+      EXPECT_GE(b.x0, 0);
+      EXPECT_LE(b.x1, 160);
+      EXPECT_LT(b.y0, b.y1);
+      EXPECT_GT(b.score, 0);  // the visible fraction
+      EXPECT_LE(b.score, 1);
+    }
+    boxes += int(truth.size());
+    const auto found = p04::DecodeBoxes(row.labels.at("detections")).value();
+    EXPECT_EQ(double(found.size()), row.values.at("detections_count"));
+    EXPECT_EQ(row.values.at("true_positives") + row.values.at("false_positives") <= found.size(), true);
+    EXPECT_GE(row.values.at("clutter_share"), 0.0);
+    EXPECT_LE(row.values.at("clutter_share"), 1.0);
+    EXPECT_GT(row.values.at("distance_m"), 0.45) << row.trial_id;  // robot-head cameras, 0.5-1.1 m
+    EXPECT_LT(row.values.at("distance_m"), 1.2) << row.trial_id;
+  }
+  EXPECT_GE(boxes, 3);  // every image holds at least one target
+  std::map<std::string, double> metrics;
+  for (const auto& m : report->metrics) metrics[m.name] = m.value;
+  EXPECT_TRUE(metrics.count("ap_mean/tm"));
+  EXPECT_TRUE(metrics.count("detect_ms_median/tm"));
+  bool per_object = false;
+  for (const auto& t : report->tables) per_object = per_object || (t.id == "per_object" && !t.rows.empty());
+  EXPECT_TRUE(per_object);
+}
+
+TEST_F(P04DetectionTest, SpecErrorsNameTheirPositionBeforeAnyWork) {
+  const std::string unknown = Error("objects: [wood, block]", "objects: [wood, spanner]");
+  EXPECT_NE(unknown.find("spec.yaml:6:17: objects[1]: unknown category 'spanner'"), std::string::npos) << unknown;
+  const std::string bad_param = Error("min_score: 0.3", "min_score: 7");
+  EXPECT_NE(bad_param.find("spec.yaml:12:5:"), std::string::npos) << bad_param;
+  EXPECT_NE(bad_param.find("min_score"), std::string::npos) << bad_param;
+  const std::string targets = Error("targets: [1, 2]", "targets: [1, 3]");
+  EXPECT_NE(targets.find("spec.yaml:10:"), std::string::npos) << targets;
+  EXPECT_NE(targets.find("more targets than objects"), std::string::npos) << targets;
+  std::string text = kP04Spec;
+  text.replace(text.find("objects: [wood, block]"), 22, "objects: [wood, cup]");
+  text.replace(text.find("radius_m: 0.85}"), 15, "radius_m: 0.85}\n  paper_view_counts: true");
+  auto no_count = RunExperiment(Write(text), families_, Options("bad"));
+  ASSERT_FALSE(no_count.ok());
+  EXPECT_NE(no_count.status().message().find("gives no view count for 'cup'"), std::string::npos)
+      << no_count.status().message();
+}
+
+TEST(P04BoxRecordsTest, EncodeDecodeRoundTripAndBadText) {
+  const std::vector<p04::BoxRecord> boxes = {{"plier", 0.75, 1.5, 2, 30.25, 40, true}, {"wood", -0.5, 0, 0, 1, 1, false}};
+  const auto back = p04::DecodeBoxes(p04::EncodeBoxes(boxes)).value();
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].label, "plier");
+  EXPECT_DOUBLE_EQ(back[0].score, 0.75);
+  EXPECT_DOUBLE_EQ(back[0].x1, 30.25);
+  EXPECT_TRUE(back[0].flag);
+  EXPECT_DOUBLE_EQ(back[1].score, -0.5);
+  EXPECT_FALSE(back[1].flag);
+  EXPECT_TRUE(p04::DecodeBoxes("").value().empty());
+  EXPECT_FALSE(p04::DecodeBoxes("plier 1 2 3").ok());
+}
+
+}  // namespace
+}  // namespace perceptbench::experiments
