@@ -35,7 +35,7 @@ training:
   paper_view_counts: true
 images: {count: 100, width: 640, height: 480, targets: [1, 4], distractors: [0, 3]}
 scene: {num_occluders: 1}
-evaluation: {iou_threshold: 0.5, fppi_points: [0.1, 0.5, 1]}
+evaluation: {iou_threshold: 0.5, fppi_points: [0.1, 0.5, 1], pictures: {images: 2, detections: 5}}
 methods:
   - name: opencv_template_matching
     label: template_matching

@@ -12,6 +12,7 @@
 #include "experiments/evaluators/fppi_metrics.h"
 #include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/row_index.h"
+#include "experiments/families/kit/trace_summaries.h"
 #include "experiments/families/p04_edgelets/p04_family.h"
 #include "reports/text_format.h"
 
@@ -21,6 +22,7 @@ P04Rows::P04Rows()
     : method_name(schema.Label("method_name", "registered method name (the method column is its label)")),
       truth(schema.Label("truth", "the image's target boxes: 'label visible_fraction x0 y0 x1 y1 ignored;...'")),
       detections(schema.Label("detections", "the method's boxes: 'label score x0 y0 x1 y1 0;...' (pixels)")),
+      picture(schema.Artifact("picture", "PNG of the image with truth and best detections (evaluation.pictures)")),
       targets(schema.Value("targets", "objects", "target boxes scored (visible, not ignored)")),
       ignored(schema.Value("ignored", "objects", "targets below ignore_visible_below (neither hit nor miss)")),
       distractors(schema.Value("distractors", "objects", "untrained clutter objects in the image")),
@@ -167,6 +169,20 @@ Status AddMethod(const std::string& label, const Scored& s, const P04Params& p, 
   return Status::Ok();
 }
 
+void AddPictures(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) {
+  const P04Rows& f = Rows();
+  for (const ResultRow& r : rows) {
+    if (f.picture.Get(r).empty()) continue;
+    reports::ImageFigure img;
+    img.id = "picture_" + kit::IdSlug(r.trial_id + "_" + r.method);
+    img.title = r.trial_id + ", " + r.method;
+    img.caption = "Yellow: target boxes (thin: ignored, below ignore_visible_below). Green / red: the method's "
+                  "highest-scoring boxes on / off a target of their label at the IoU threshold.";
+    img.path = f.picture.Get(r);
+    report->images.push_back(std::move(img));
+  }
+}
+
 reports::Table ObjectTable(const P04Params& p) {
   reports::Table t{"per_object", "Per object: VOC AP, detection rate at FPPI points, rate and FPPI at the lowest score",
                    {"method", "object", "occurrences", "detections", "ap"}, {}};
@@ -223,6 +239,7 @@ Status AggregateP04Rows(const std::vector<ResultRow>& rows, const P04Params& p, 
   report->tables.push_back(std::move(images));
   report->tables.push_back(RecallByVisibility(scored, p.iou_threshold));
   report->tables.push_back(std::move(curves));
+  AddPictures(rows, report);
   return Status::Ok();
 }
 

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -9,6 +10,7 @@
 #include "datasets/procedural/cad_library.h"
 #include "experiments/evaluators/detection_metrics.h"
 #include "experiments/evaluators/fppi_metrics.h"
+#include "experiments/families/kit/overlay_picture.h"
 #include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/p04_edgelets/p04_family.h"
 #include "experiments/runner/worker_context.h"
@@ -66,7 +68,15 @@ class P04Detection final : public PlannedExperiment {
     if (!trained.ok()) return rows.FailAll(labels_, trained);
     TestImage image;
     if (Status s = MakeImage(context.TrialId(ids_[index]), context, &image); !s.ok()) return rows.FailAll(labels_, s);
-    for (size_t m = 0; m < detectors_.size(); ++m) rows.Add(RunMethod(m, image, rows));
+    for (size_t m = 0; m < detectors_.size(); ++m) {
+      ResultRow row = RunMethod(m, image, rows);
+      if (int(index) < p_.picture_images && row.status == reports::RowStatus::kOk) {
+        auto path = Picture(context, image, p04::DecodeBoxes(Rows().detections.Get(row)).value(), labels_[m]);
+        Rows().picture.Set(&row, path.ok() ? *path : "");
+        if (!path.ok()) row.message = "picture: " + path.status().message();
+      }
+      rows.Add(std::move(row));
+    }
     return rows.Take();
   }
 
@@ -261,6 +271,30 @@ class P04Detection final : public PlannedExperiment {
     f.true_positives.Set(&row, tp);
     f.false_positives.Set(&row, fp);
     return row;
+  }
+
+  /// The image with its truth boxes (yellow; thin when ignored) and the method's best `picture_detections` boxes
+  /// (green: on a truth box of its label at the IoU threshold, red: not), as the trial's artifact "<label>.png".
+  Result<std::string> Picture(WorkerContext& context, const TestImage& image, const std::vector<BoxRecord>& found,
+                              const std::string& label) const {
+    RgbImage picture = image.sample.rgb;
+    cv::Mat m(picture.height, picture.width, CV_8UC3, picture.data.data());  // our RGB order: Scalar(r, g, b)
+    auto draw = [&](const BoxRecord& b, const kit::Rgb& c, int thickness) {
+      cv::rectangle(m, cv::Point(int(b.x0), int(b.y0)), cv::Point(int(b.x1) - 1, int(b.y1) - 1),
+                    cv::Scalar(c.r, c.g, c.b), thickness);
+    };
+    for (const BoxRecord& t : image.truth) draw(t, kit::kMissedColour, t.flag ? 1 : 2);
+    for (size_t i = 0; i < found.size() && int(i) < p_.picture_detections; ++i) {
+      bool hit = false;
+      for (const BoxRecord& t : image.truth) {
+        hit = hit || (!t.flag && t.label == found[i].label &&
+                      evaluators::IntersectionOverUnion({t.x0, t.y0, t.x1, t.y1},
+                                                        {found[i].x0, found[i].y0, found[i].x1, found[i].y1}) >=
+                          p_.iou_threshold);
+      }
+      draw(found[i], hit ? kit::kCorrectColour : kit::kWrongColour, 1);
+    }
+    return kit::WritePicture(context, label, picture);
   }
 
   ExperimentSpec spec_;

@@ -14,7 +14,7 @@
 //   training: {views: {kind: hemisphere, count, radius_m, min_elevation_deg}, paper_view_counts, crop_margin_px}
 //   images: {count, width, height, targets: [min, max], distractors: [min, max], ignore_visible_below}
 //   scene: {TabletopSceneParams fields}    camera_effects: {CameraEffectsParams fields}
-//   evaluation: {iou_threshold, fppi_points: [..], canny_low, canny_high}
+//   evaluation: {iou_threshold, fppi_points: [..], canny_low, canny_high, pictures: {images, detections}}
 //   methods: [{name, label, params}]   any ObjectDetector2d; its own params are checked when planning
 #pragma once
 

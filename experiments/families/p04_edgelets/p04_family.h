@@ -47,6 +47,10 @@ struct P04Params {
   // Canny thresholds (grey levels) of the edge map behind the clutter share (Fig. 11's "edge pixels"): the
   // 1:3 ratio of Canny's recommendation at a level that keeps shading edges of the textureless tools.
   double canny_low = 40.0, canny_high = 120.0;
+  // Pictures (artifacts) of the first `picture_images` images per method: truth boxes and the method's
+  // `picture_detections` highest-scoring boxes.
+  int picture_images = 0;
+  int picture_detections = 5;
   std::vector<MethodSpec> methods;  // registered ObjectDetector2d methods
 };
 
@@ -58,7 +62,7 @@ Status ReadP04Params(const ExperimentSpec& spec, const Registries& registries, P
 struct P04Rows {
   P04Rows();
   kit::RowSchema schema;
-  kit::LabelField method_name, truth, detections;
+  kit::LabelField method_name, truth, detections, picture;
   kit::ValueField targets, ignored, distractors, num_detections, true_positives, false_positives, clutter_share,
       distance_m, min_visible_fraction;
   kit::TimingField detect;

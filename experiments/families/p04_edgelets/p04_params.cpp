@@ -113,6 +113,10 @@ Status ReadEvaluation(const ConfigNode& root, P04Params* p) {
   }
   PB_RETURN_IF_ERROR(e->Read("canny_low", &p->canny_low, 0.0, 1000.0));
   PB_RETURN_IF_ERROR(e->Read("canny_high", &p->canny_high, p->canny_low, 1000.0));
+  if (auto pictures = e->OptionalChild("pictures")) {
+    PB_RETURN_IF_ERROR(pictures->Read("images", &p->picture_images, 0, 1000));
+    PB_RETURN_IF_ERROR(pictures->Read("detections", &p->picture_detections, 0, 1000));
+  }
   return Status::Ok();
 }
 

@@ -30,6 +30,7 @@ distractors: [can]
 training:
   views: {kind: hemisphere, count: 2, radius_m: 0.85}
 images: {count: 3, width: 160, height: 120, targets: [1, 2], distractors: [0, 1]}
+evaluation: {pictures: {images: 1}}
 methods:
   - {name: opencv_template_matching, label: tm, params: {min_score: 0.3, max_per_template: 2}}
 )";
@@ -101,6 +102,13 @@ TEST_F(P04DetectionTest, ScoresEveryImageFromItsTruthAndDetections) {
     EXPECT_LT(row.values.at("distance_m"), 1.2) << row.trial_id;
   }
   EXPECT_GE(boxes, 3);  // every image holds at least one target
+  // The first image's picture (evaluation.pictures.images = 1) is a PNG artifact, the others have none.
+  const std::string picture = report->rows[0].labels.at("picture");
+  EXPECT_EQ(picture.rfind("artifacts/", 0), 0u) << picture;
+  const auto png = ReadFile((dir_ / "one" / "tiny_p04" / picture).string());
+  ASSERT_TRUE(png.ok()) << picture;
+  EXPECT_EQ(png->substr(0, 8), "\x89PNG\r\n\x1a\n");
+  EXPECT_EQ(report->rows[1].labels.count("picture") ? report->rows[1].labels.at("picture") : "", "");
   std::map<std::string, double> metrics;
   for (const auto& m : report->metrics) metrics[m.name] = m.value;
   EXPECT_TRUE(metrics.count("ap_mean/tm"));
@@ -114,7 +122,7 @@ TEST_F(P04DetectionTest, SpecErrorsNameTheirPositionBeforeAnyWork) {
   const std::string unknown = Error("objects: [wood, block]", "objects: [wood, spanner]");
   EXPECT_NE(unknown.find("spec.yaml:6:17: objects[1]: unknown category 'spanner'"), std::string::npos) << unknown;
   const std::string bad_param = Error("min_score: 0.3", "min_score: 7");
-  EXPECT_NE(bad_param.find("spec.yaml:12:5:"), std::string::npos) << bad_param;
+  EXPECT_NE(bad_param.find("spec.yaml:13:5:"), std::string::npos) << bad_param;
   EXPECT_NE(bad_param.find("min_score"), std::string::npos) << bad_param;
   const std::string targets = Error("targets: [1, 2]", "targets: [1, 3]");
   EXPECT_NE(targets.find("spec.yaml:10:"), std::string::npos) << targets;
