@@ -4,9 +4,10 @@
 # (experiments/evaluators/fppi_metrics.h), the same curve as an alpha sweep when a detector's score is monotone
 # in its cost. Greedy removal of explained edgelets is a detector param (off for this figure in the paper).
 #
-# THE DETECTOR IS A STAND-IN: the edgelet-constellation detector (methods/p04_edgelets/, "p04_edgelets") is
-# not registered yet, so this file runs OpenCV template matching ("opencv_template_matching", multi-scale
-# ZNCC over the training views) through the same family. Switching is a change of the `methods:` entry.
+# THE DETECTOR IS A STAND-IN: this file runs OpenCV template matching ("opencv_template_matching", multi-scale
+# ZNCC over the training views) through the family. The edgelet-constellation detector ("p04_edgelets",
+# methods/p04_edgelets/, score -E) is a change of the `methods:` entry, with alpha permissive and
+# greedy_removal false (Fig. 7's protocol) so the score sweep is the alpha sweep.
 id: p04_fig7
 title: "p04 Fig. 7: per-object FPPI vs detection rate, 10 textureless tools (template-matching stand-in detector)"
 task: p04_edgelet_detection
@@ -25,8 +26,8 @@ stand_in_note: >-
   seeded 640x480 table-top scenes with 1-4 of the tools at 0.5-1.1 m from a robot-head camera, 0-3 household
   distractors (one of them occluding the first target where present), 0.7 px defocus and Gaussian noise of
   2.55 grey levels. The occurrence counts are not matched to Fig. 5 (targets are drawn uniformly). The
-  detector is OpenCV template matching until the edgelet detector is registered, so these curves are not
-  the paper's method.
+  detector is OpenCV template matching, a stand-in for the edgelet detector, so these curves are not the
+  paper's method.
 seed: 4
 objects: [parts_box, plier, wood, driver, wrench, stapler, e_driver, charger, hammer, block]
 distractors: [box, book, can, cylinder, mug, bottle]
