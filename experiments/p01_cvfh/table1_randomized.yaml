@@ -9,9 +9,9 @@ paper:
   source: "Table I (protocol), randomized scenes"
   published:
     - {quantity: "Table I, CVFH N=5, total", value: 83.9, unit: "%", metric: "recognition_pct/cvfh_n5",
-      why: {kind: open, text: "not established. Known at size default: the model is right for 79.8 %, a correct pose is among the N hypotheses for 63.8 %, the visual-check score is 63.8 %; the random scenes put objects on sampled resting poses the paper's 8 arranged scenes lack (issue 19: 20 of 25 books on an edge, resting_poses.cpp not yet checked); on the 8 scenes of p01_table1 the gap is within our interval"}}
+      why: {kind: open, text: "not established. Known at size default: the model is right for 82.4 %, a correct pose is among the N hypotheses for 70.3 %, the visual-check score is 73.6 %; the random scenes put objects on sampled resting faces (face-area weights, drawn before positions are tried; redrawing them with every rejected position had put every book on an edge and cost CVFH N = 10 14 points) that the paper's 8 arranged scenes lack; on the 8 scenes of p01_table1 the gap is within our interval"}}
     - {quantity: "Table I, CVFH N=10, total", value: 100.0, unit: "%", metric: "recognition_pct/cvfh_n10",
-      why: {kind: open, text: "not established. Known at size default: the model is right for 86.2 %, a correct pose is among the N hypotheses for 73.4 %, the visual-check score is 72.3 %; the random scenes put objects on sampled resting poses the paper's 8 arranged scenes lack (issue 19: 20 of 25 books on an edge, resting_poses.cpp not yet checked); on the 8 scenes of p01_table1 the gap is within our interval"}}
+      why: {kind: open, text: "not established. Known at size default: the model is right for 94.5 %, a correct pose is among the N hypotheses for 84.6 %, the visual-check score is 89.0 %; the random scenes put objects on sampled resting faces (face-area weights, drawn before positions are tried; redrawing them with every rejected position had put every book on an edge and cost CVFH N = 10 14 points) that the paper's 8 arranged scenes lack; on the 8 scenes of p01_table1 the gap is within our interval"}}
     - {quantity: "Table I, VFH N=5, total", value: 67.7, unit: "%", metric: "recognition_pct/vfh_n5"}
     - {quantity: "Table I, VFH N=10, total", value: 77.4, unit: "%", metric: "recognition_pct/vfh_n10"}
   claims:

@@ -33,7 +33,7 @@ paper:
     - {quantity: "Table III total, C3-HLAC + LSM", value: 45.8, unit: "%", metric: "table3_pct/C3-HLAC/LSM/total"}
     - {quantity: "Table III total, ConVOSCH + LSM", value: 55.6, unit: "%", metric: "table3_pct/ConVOSCH/LSM/total"}
     - {quantity: "Table III total, VOSCH + LSM", value: 63.9, unit: "%", metric: "table3_pct/VOSCH/LSM/total",
-      why: {kind: open, text: "not established: 49.3 at size default (best c, chosen per cell on the test views as the paper); every c >= 40 gives 41.8, as the eigenvalue cut keeps each class at its numerical rank. Known: size default trains on 4 views per object; C3-HLAC and ConVOSCH + LSM are within 10 points of the paper on the same views (46.3, 49.3)"}}
+      why: {kind: open, text: "not established: 49.3 at size default (best c, chosen per cell on the test views as the paper); every c >= 40 gives 40.3, as the eigenvalue cut keeps each class at its numerical rank. Known: size default trains on 4 views per object; C3-HLAC and ConVOSCH + LSM are within 10 points of the paper on the same views (46.3, 49.3)"}}
     - {quantity: "Table III a_texture, GRSD2 + SVM", value: 50, unit: "%", note: "see tables/table3_vs_paper.csv"}
     - {quantity: "Table III a_texture, C3-HLAC + SVM", value: 75, unit: "%", note: "see tables/table3_vs_paper.csv"}
     - {quantity: "Table III a_texture, ConVOSCH + SVM", value: 83.3, unit: "%", note: "see tables/table3_vs_paper.csv"}
@@ -61,13 +61,13 @@ paper:
     - {quantity: "Table III total, ConVOSCH + SVM", value: 72.2, unit: "%", metric: "table3_pct/ConVOSCH/SVM/total",
       why: {kind: protocol, text: "size default trains on 4 views per object (90-degree steps) instead of 24; at full size 65.7 (README), within 10 points of the paper"}}
     - {quantity: "Table III total, VOSCH + SVM", value: 68.1, unit: "%", metric: "table3_pct/VOSCH/SVM/total",
-      why: {kind: open, text: "not established: LIBSVM trained to convergence (tolerance 1e-3) gives 49.3 at size default, the same as OpenCV's capped SVM gave; 53.7 at full size before (README). Known: size default trains on 4 views per object; C3-HLAC and ConVOSCH + SVM are 55.2 and 56.7 on the same views"}}
+      why: {kind: open, text: "not established: LIBSVM trained to convergence (tolerance 1e-3) gives 49.3 at size default, the same as OpenCV's capped SVM gave; 53.7 at full size before (README). Known: size default trains on 4 views per object; C3-HLAC and ConVOSCH + SVM are 56.7 and 61.2 on the same views"}}
     - {quantity: "Table III total, GRSD2 + LSM with c = 10 fixed in advance (no selection on the test views)", value: 11.1, unit: "%", metric: "table3_fixed_pct/GRSD2/LSM/total", note: "the paper's value is its best c, chosen on the test data"}
     - {quantity: "Table III total, C3-HLAC + LSM with c = 50 fixed in advance (no selection on the test views)", value: 45.8, unit: "%", metric: "table3_fixed_pct/C3-HLAC/LSM/total", note: "the paper's value is its best c, chosen on the test data"}
     - {quantity: "Table III total, ConVOSCH + LSM with c = 50 fixed in advance (no selection on the test views)", value: 55.6, unit: "%", metric: "table3_fixed_pct/ConVOSCH/LSM/total", note: "the paper's value is its best c, chosen on the test data",
-      why: {kind: protocol, text: "the paper's value is its best c per cell, chosen on the test views; ours is c = 50 fixed in advance (40.3); the paper's selection on the same views gives 49.3 (this file's table3_pct row), within 10 points"}}
+      why: {kind: protocol, text: "the paper's value is its best c per cell, chosen on the test views; ours is c = 50 fixed in advance (41.8); the paper's selection on the same views gives 49.3 (this file's table3_pct row), within 10 points"}}
     - {quantity: "Table III total, VOSCH + LSM with c = 50 fixed in advance (no selection on the test views)", value: 63.9, unit: "%", metric: "table3_fixed_pct/VOSCH/LSM/total", note: "the paper's value is its best c, chosen on the test data",
-      why: {kind: protocol, text: "the paper's value is its best c per cell, chosen on the test views; ours is c = 50 fixed in advance (41.8); the paper's selection on the same views gives 49.3 (this file's table3_pct row)"}}
+      why: {kind: protocol, text: "the paper's value is its best c per cell, chosen on the test views; ours is c = 50 fixed in advance (40.3); the paper's selection on the same views gives 49.3 (this file's table3_pct row)"}}
     - {quantity: "Table III total, VFH + NN (head-to-head)", value: null, unit: "%", metric: "table3_pct/VFH/NN/total", note: "not in the paper: baseline on the same clusters"}
 stand_in_note: >-
   The paper's novel-view Kinect scenes are not published. Ours: the Table II database stand-in (see
