@@ -3,6 +3,7 @@
 #include "experiments/families/p01_cvfh/osd_segmentation.h"
 #include "experiments/families/p01_cvfh/tabletop_recognition.h"
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
+#include "experiments/families/p05_manhattan/p05_manhattan.h"
 #include "experiments/families/p07_odufinder/p07_family.h"
 #include "experiments/families/p09_milp_search/search_planning.h"
 #include "experiments/families/p10_rgbd_mcl/p10_rgbd_mcl.h"
@@ -30,6 +31,11 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
   registry.Add("p03_lidar_classification",
                "paper p03: 7-class LIDAR segments (HDL-64E street scans), field- or CAD-template-trained, 4-fold CV",
                PlanP03LidarClassification);
+  // Paper p05 (Olufs and Vincze, Manhattan frame from normals): experiments/families/p05_manhattan/.
+  registry.Add("p05_manhattan",
+               "p05 Fig. 8: Manhattan-frame error vs hypotheses K for RANSAC, MSAC and the paper's variant on "
+               "Kinect frames rendered along routes through procedural buildings, integral-image normals, seeds",
+               PlanP05Manhattan);
   // Paper p07 (ODUfinder, vocabulary tree + over-segmentation): experiments/families/p07_odufinder/.
   registry.Add("p07_retrieval",
                "p07 Tables II-III: kitchen table-top scenes (Kinect noise), plane + clusters projected to ROIs, each "

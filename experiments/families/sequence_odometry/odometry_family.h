@@ -46,6 +46,10 @@ struct PlannedSequence {
 /// part ("building: ...", "route: ...", "floor: ...").
 Result<PlannedSequence> PlanSequence(const SequenceSpec& s, uint64_t seed);
 
+/// Reads one `sequences:` item (the keys of SequenceSpec) and plans it (PlanSequence), so a building or
+/// route that cannot be made fails at its key (file:line:col). Shared with the p05_manhattan family.
+Status ReadSequence(const ConfigNode& item, uint64_t seed, SequenceSpec* s);
+
 struct OdometryParams {
   std::vector<SequenceSpec> sequences;
   int width = 640, height = 480;  // Kinect v1 native resolution

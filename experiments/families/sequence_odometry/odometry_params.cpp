@@ -10,8 +10,6 @@
 #include "methods/register_builtin.h"
 
 namespace perceptbench::experiments::odometry {
-namespace {
-
 Status ReadSequence(const ConfigNode& item, uint64_t seed, SequenceSpec* s) {
   PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
   PB_ASSIGN_OR_RETURN(s->name, name.AsString());
@@ -35,6 +33,8 @@ Status ReadSequence(const ConfigNode& item, uint64_t seed, SequenceSpec* s) {
   if (auto at = item.OptionalChild(key)) return at->Error(message);
   return item.Error(message);
 }
+
+namespace {
 
 Status ReadSequences(const ConfigNode& root, uint64_t seed, OdometryParams* p) {
   PB_ASSIGN_OR_RETURN(ConfigNode list, root.Child("sequences"));

@@ -1,0 +1,159 @@
+// The report of the "p05_manhattan" family (Fig. 8): per scorer and budget the mean Manhattan error
+// over every (frame, seed) sample of every sequence, its roll / pitch / yaw parts and the share within
+// share_deg, as a table, a curve per scorer and headline metrics; the budget at which each scorer's
+// mean error first drops to 2 degrees (the paper's read-off).
+#include <map>
+#include <string>
+
+#include "experiments/families/kit/metric_sink.h"
+#include "experiments/families/kit/row_index.h"
+#include "experiments/families/p05_manhattan/p05_family.h"
+#include "reports/text_format.h"
+
+namespace perceptbench::experiments::p05fam {
+
+P05Rows::P05Rows()
+    : group(schema.Label("group", "the sequence's name (sequences[i].name)")),
+      frames(schema.Value("frames", "frames", "processed frames (every frame_step-th pose)")),
+      failed_frames(schema.Value("failed_frames", "frames", "frames with fewer than min_valid_pixels normals")),
+      samples(schema.Value("samples", "samples", "(frame, seed) sample sequences scored")),
+      valid_pixels(schema.Value("valid_pixels", "pixels", "mean valid normals per scored frame")),
+      error_deg(schema.ValueFamily("error_deg@K", "error_deg@K<budget, 5 digits>", "deg",
+                                   "mean Manhattan error (min over the 24 cube symmetries) after K draws")),
+      roll_deg(schema.ValueFamily("roll_deg@K", "roll_deg@K<budget>", "deg", "mean |roll| of the residual")),
+      pitch_deg(schema.ValueFamily("pitch_deg@K", "pitch_deg@K<budget>", "deg", "mean |pitch| of the residual")),
+      yaw_deg(schema.ValueFamily("yaw_deg@K", "yaw_deg@K<budget>", "deg", "mean |yaw| mod 90 of the residual")),
+      share(schema.ValueFamily("share_within@K", "share_within@K<budget>", "1",
+                               "share of samples whose error is <= share_deg")),
+      found(schema.ValueFamily("found@K", "found@K<budget>", "1", "share of samples with a hypothesis")),
+      normals_ms_per_frame(schema.Timing("normals_ms_per_frame", "integral-image normals per frame")),
+      sampling_ms_per_frame(schema.Timing("sampling_ms_per_frame",
+                                          "all seeds' sample sequences (largest budget, every scorer) per frame")) {}
+
+const P05Rows& Rows() {
+  static const P05Rows kRows;
+  return kRows;
+}
+
+namespace {
+
+using reports::Direction;
+using reports::ResultRow;
+
+// The paper reads each scorer's budget off Fig. 8 where its mean error reaches 2 degrees (Sec. IV).
+constexpr double kReadOffDeg = 2.0;
+
+std::string ErrorMetric(int budget, const std::string& scorer) {
+  return "mean_error_deg@K" + std::to_string(budget) + "/" + scorer;
+}
+std::string ShareMetric(int budget, const std::string& scorer) {
+  return "share_within@K" + std::to_string(budget) + "/" + scorer;
+}
+std::string ReadOffMetric(const std::string& scorer) { return "budget_to_2deg/" + scorer; }
+
+/// Per budget: the sample-weighted mean of a keyed field over `rows` (nullopt without samples).
+std::vector<std::optional<double>> WeightedMeans(const kit::RowRefs& rows, const kit::KeyedField<kit::ValueField>& field,
+                                                 const std::vector<int>& budgets) {
+  std::vector<std::optional<double>> out;
+  for (int k : budgets) {
+    double sum = 0, weight = 0;
+    for (const ResultRow* row : rows) {
+      const auto v = field.At(field.prefix() + BudgetKey(k)).Get(*row);
+      const double n = Rows().samples.Get(*row).value_or(0.0);
+      if (!v || n <= 0) continue;
+      sum += *v * n;
+      weight += n;
+    }
+    out.push_back(weight > 0 ? std::optional<double>(sum / weight) : std::nullopt);
+  }
+  return out;
+}
+
+std::string Cell(const std::optional<double>& v, int decimals) {
+  return v ? reports::FormatFixed(*v, decimals) : std::string("-");
+}
+
+struct ScorerCurves {
+  std::vector<std::optional<double>> error, roll, pitch, yaw, share;
+};
+
+void AddMetricsAndChart(const std::vector<int>& budgets, const std::vector<std::string>& scorers,
+                        const std::vector<ScorerCurves>& curves, kit::MetricSink* sink,
+                        reports::ExperimentReport* report) {
+  reports::LineChartFigure chart;
+  chart.id = "fig8_error_vs_budget";
+  chart.title = "Fig. 8: mean Manhattan error vs hypotheses K";
+  chart.x_label = "hypotheses K";
+  chart.y_label = "mean error (deg)";
+  for (size_t s = 0; s < scorers.size(); ++s) {
+    reports::LineSeries series{scorers[s], {}, {}};
+    std::optional<int> read_off;
+    for (size_t b = 0; b < budgets.size(); ++b) {
+      if (curves[s].error[b]) {
+        sink->Add(ErrorMetric(budgets[b], scorers[s]), *curves[s].error[b], Direction::kLowerIsBetter);
+        series.x.push_back(budgets[b]);
+        series.y.push_back(*curves[s].error[b]);
+        if (!read_off && *curves[s].error[b] <= kReadOffDeg) read_off = budgets[b];
+      }
+      if (curves[s].share[b]) sink->Add(ShareMetric(budgets[b], scorers[s]), *curves[s].share[b], Direction::kHigherIsBetter);
+    }
+    if (read_off) sink->Add(ReadOffMetric(scorers[s]), *read_off, Direction::kLowerIsBetter);
+    if (!series.x.empty()) chart.series.push_back(std::move(series));
+  }
+  if (!chart.series.empty()) report->line_charts.push_back(std::move(chart));
+}
+
+reports::Table Fig8Table(const std::vector<int>& budgets, const std::vector<std::string>& scorers,
+                         const std::vector<ScorerCurves>& curves, double share_deg) {
+  reports::Table t;
+  t.id = "fig8";
+  t.title = "Fig. 8: per budget K, each scorer's mean error, |roll| / |pitch| / |yaw mod 90| (deg) and share <= " +
+            reports::FormatNumber(share_deg) + " deg";
+  t.columns = {"K"};
+  for (const auto& s : scorers) {
+    for (const char* c : {"error_deg", "roll_deg", "pitch_deg", "yaw_deg", "share_within"}) t.columns.push_back(s + " " + c);
+  }
+  for (size_t b = 0; b < budgets.size(); ++b) {
+    std::vector<std::string> line = {std::to_string(budgets[b])};
+    for (const ScorerCurves& c : curves) {
+      for (const auto* v : {&c.error, &c.roll, &c.pitch, &c.yaw}) line.push_back(Cell((*v)[b], 3));
+      line.push_back(Cell(c.share[b], 3));
+    }
+    t.rows.push_back(std::move(line));
+  }
+  return t;
+}
+
+}  // namespace
+
+std::vector<std::string> P05MetricNames(const P05Params& p) {
+  std::vector<std::string> names;
+  for (p05::Scorer s : p.scorers) {
+    for (int k : p.budgets) {
+      names.push_back(ErrorMetric(k, ScorerName(s)));
+      names.push_back(ShareMetric(k, ScorerName(s)));
+    }
+    names.push_back(ReadOffMetric(ScorerName(s)));
+  }
+  return names;
+}
+
+Status AggregateP05Rows(const std::vector<ResultRow>& rows, const P05Params& p, reports::ExperimentReport* report) {
+  const P05Rows& f = Rows();
+  const kit::RowIndex index(rows, &f.group);
+  std::vector<std::string> scorers;
+  std::vector<ScorerCurves> curves;
+  for (p05::Scorer s : p.scorers) {
+    scorers.push_back(ScorerName(s));
+    const kit::RowRefs ok = index.AllOk(scorers.back());
+    curves.push_back({WeightedMeans(ok, f.error_deg, p.budgets), WeightedMeans(ok, f.roll_deg, p.budgets),
+                      WeightedMeans(ok, f.pitch_deg, p.budgets), WeightedMeans(ok, f.yaw_deg, p.budgets),
+                      WeightedMeans(ok, f.share, p.budgets)});
+  }
+  kit::MetricSink sink(report);
+  AddMetricsAndChart(p.budgets, scorers, curves, &sink, report);
+  report->tables.push_back(Fig8Table(p.budgets, scorers, curves, p.share_deg));
+  return Status::Ok();
+}
+
+}  // namespace perceptbench::experiments::p05fam

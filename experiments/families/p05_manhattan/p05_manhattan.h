@@ -1,0 +1,32 @@
+// Task family "p05_manhattan" (paper p05, Olufs and Vincze 2011, issue 21), Fig. 8: the Manhattan
+// frame's mean error against the sampling budget K for the three scorers of Sec. III-A (RANSAC, MSAC,
+// the paper's variant), over Kinect v1 sequences rendered along routes through procedural buildings
+// (renderers/sequences/rendered_sequence.h), every `frame_step`-th frame processed.
+//
+// Per trial one sequence. Per processed frame: the noisy depth -> the paper's integral-image normals
+// (methods/p05_manhattan/normals.h) -> for each of `seeds` sample sequences, every scorer's best
+// hypothesis after each budget of one pass (p05::BestAtBudgets) -> ManhattanFrameError against the true
+// rotation (the buildings' walls are axis-aligned, so R_cam_world is the camera pose's rotation
+// transposed; experiments/evaluators/manhattan_metrics.h). One row per (trial, scorer) with the means
+// over its (frame, seed) samples per budget.
+//
+// Experiment keys (besides the common ones):
+//   sequences: [{name, building, building_seed, floor, tour_rooms, route, frames}]  (as sequence_odometry)
+//   frame_step: N                    every N-th pose of the route is processed (paper: every 4th)
+//   camera: {width, height}          Kinect v1 intrinsics scaled to the size
+//   noise: {model: kinect|none, max_range_m}
+//   normals: {NormalParams}          methods/p05_manhattan/normals.h
+//   msac: {threshold_deg, outlier_multiplier, min_n2_norm_m, min_valid_pixels}
+//   budgets: [K, ...]                strictly ascending, >= 1
+//   scorers: [ransac | msac | variant, ...]
+//   seeds: N                         sample sequences per frame
+//   share_deg: D                     the "share of samples within D degrees" column
+#pragma once
+
+#include "experiments/runner/task_family.h"
+
+namespace perceptbench::experiments {
+
+Result<std::unique_ptr<PlannedExperiment>> PlanP05Manhattan(const ExperimentSpec& spec, const FamilyContext& context);
+
+}  // namespace perceptbench::experiments

@@ -1,0 +1,3 @@
+target_sources(experiments_test PRIVATE
+  p05_manhattan_test.cpp
+)

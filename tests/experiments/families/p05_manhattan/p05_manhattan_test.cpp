@@ -1,0 +1,114 @@
+// The p05_manhattan family end to end on a tiny rendered tour with exact depth: every scorer finds
+// the room's frame within T at the largest budget, MSAC and the variant within 1 degree, and the
+// Fig. 8 table lists every budget; bad input (budgets not ascending, T <= 0, multiplier < 1, unknown scorer) fails before any
+// work at file:line:col naming the key.
+#include "experiments/families/p05_manhattan/p05_manhattan.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "datasets/core/atomic_file.h"
+#include "experiments/runner/runner.h"
+#include "methods/register_builtin.h"
+#include "reports/report_writer.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Line 9 is `budgets`, line 10 `scorers`, line 11 `msac` (where the bad-input cases expect errors).
+constexpr const char* kP05Spec = R"(id: tiny_p05
+title: tiny
+task: p05_manhattan
+paper: {citation: none}
+seed: 3
+sequences:
+  - {name: tour, building: {num_floors: 1, cells_x: 3, cells_y: 3, furnished: false}, building_seed: 2, frames: 9}
+camera: {width: 160, height: 120}
+budgets: [16, 64, 256]
+scorers: [ransac, msac, variant]
+msac: {threshold_deg: 5, outlier_multiplier: 10}
+noise: {model: none}
+seeds: 2
+)";
+
+class P05ManhattanTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("pb_p05_manhattan_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    auto registries = std::make_shared<Registries>();
+    RegisterBuiltinMethods(*registries);
+    families_ = std::make_unique<FamilyRegistry>(registries);
+    RegisterBuiltinFamilies(*families_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& text) {
+    const std::string path = (dir_ / "spec.yaml").string();
+    EXPECT_TRUE(WriteFileAtomic(path, text).ok());
+    return path;
+  }
+  RunOptions Options(const std::string& out) {
+    RunOptions o;
+    o.out_root = (dir_ / out).string();
+    o.threads = 1;
+    o.progress = Progress::Mode::kQuiet;
+    return o;
+  }
+
+  fs::path dir_;
+  std::unique_ptr<FamilyRegistry> families_;
+};
+
+TEST_F(P05ManhattanTest, ExactDepthFindsTheRoomFrameAtTheLargestBudget) {
+  auto outcome = RunExperiment(Write(kP05Spec), *families_, Options("run"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  const fs::path exp = dir_ / "run" / "tiny_p05";
+  auto report = reports::ReadExperimentDir(exp.string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 3u);  // 1 sequence x 3 scorers
+  for (const auto& row : report->rows) {
+    EXPECT_EQ(row.values.at("frames"), 3.0) << "poses 0, 4 and 8 of 9";
+    EXPECT_EQ(row.values.at("samples"), 6.0) << "3 frames x 2 seeds";
+    EXPECT_EQ(row.values.at("found@K00256"), 1.0);
+    // Every scorer's best frame holds the room's pixels within T = 5 deg of its axes.
+    EXPECT_LT(row.values.at("error_deg@K00256"), 5.0) << row.method;
+    if (row.method == "ransac") continue;
+    // Exact depth: only the integral-image normals' smoothing at edges separates the truth from the
+    // best cost of MSAC and the variant; RANSAC's count is flat within T, so it is not held to this.
+    EXPECT_LT(row.values.at("error_deg@K00256"), 1.0) << row.method;
+    EXPECT_GE(row.values.at("share_within@K00256"), 0.9) << row.method;
+  }
+  const std::string csv = ReadFile((exp / "tables" / "fig8.csv").string()).value();
+  for (const char* k : {"\n16,", "\n64,", "\n256,"}) EXPECT_NE(csv.find(k), std::string::npos) << csv;
+}
+
+TEST_F(P05ManhattanTest, BadInputFailsBeforeWorkNamingTheKey) {
+  struct Case {
+    std::string from, to, line, expect;
+  };
+  const std::vector<Case> cases = {
+      {"[16, 64, 256]", "[16, 256, 64]", "spec.yaml:9:", "strictly ascending"},
+      {"threshold_deg: 5", "threshold_deg: 0", "spec.yaml:11:", "threshold_deg"},
+      {"outlier_multiplier: 10", "outlier_multiplier: 0.5", "spec.yaml:11:", "outlier_multiplier"},
+      {"[ransac, msac, variant]", "[ransac, lmeds]", "spec.yaml:10:", "unknown scorer 'lmeds'"},
+  };
+  for (const Case& c : cases) {
+    std::string text = kP05Spec;
+    text.replace(text.find(c.from), c.from.size(), c.to);
+    auto outcome = RunExperiment(Write(text), *families_, Options("bad"));
+    ASSERT_FALSE(outcome.ok()) << c.to;
+    EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput) << c.to;
+    EXPECT_NE(outcome.status().message().find(c.line), std::string::npos) << outcome.status().message();
+    EXPECT_NE(outcome.status().message().find(c.expect), std::string::npos) << outcome.status().message();
+    EXPECT_FALSE(fs::exists(dir_ / "bad" / "tiny_p05" / "trials")) << c.to;
+  }
+}
+
+}  // namespace
+}  // namespace perceptbench::experiments
