@@ -64,12 +64,12 @@ quick:
   camera: {width: 80, height: 60}
   seeds: 2
 # Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes": <= 60 s on 2
-# cores): both tours' first 96 poses (24 processed frames each, one trial per core) at 320 x 240,
-# 5 seeds.
+# cores): both tours' first 192 poses (48 processed frames each, one trial per core) at 320 x 240,
+# 5 seeds (measured: 96 poses each take 15 s).
 default:
   sequences:
     - {name: office_tour, building: {num_floors: 1, cells_x: 4, cells_y: 3}, building_seed: 21,
-       route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}, frames: 96}
+       route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}, frames: 192}
     - {name: long_tour, building: {num_floors: 1, cells_x: 6, cells_y: 3}, building_seed: 22,
-       route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}, frames: 96}
+       route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}, frames: 192}
   camera: {width: 320, height: 240}

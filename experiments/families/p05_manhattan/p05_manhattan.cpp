@@ -86,20 +86,11 @@ class P05Manhattan final : public PlannedExperiment {
 
   Result<std::unique_ptr<RenderedSequence>> MakeSource(size_t index, const std::string& trial_id,
                                                        WorkerContext& context) const {
-    RenderedSequenceInput in;
-    in.building = planned_[index].building;
-    in.T_world_camera = planned_[index].T_world_camera;
-    in.lighting = planned_[index].lighting;
-    in.mount = {p_.sequences[index].route.sensor_height_m, p_.sequences[index].route.sensor_pitch_deg};
-    in.seed = spec_.seed;
-    in.trial_id = trial_id;
-    in.name = p_.sequences[index].name;
     RenderedSequenceParams params;
     params.intrinsics = CameraIntrinsics::KinectV1(p_.width, p_.height);
     params.kinect_noise = p_.kinect_noise;
     params.kinect.max_range_m = p_.max_range_m;
-    PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
-    return RenderedSequence::Create(std::move(in), params, renderer, context.render_cache());
+    return odometry::RenderPlannedSequence(p_.sequences[index], planned_[index], params, spec_.seed, trial_id, context);
   }
 
   /// Every processed frame: normals, then `seeds` sample sequences scored by every scorer. A frame

@@ -1,6 +1,5 @@
 // The "p05_manhattan" family's experiment keys (p05_manhattan.h lists them).
 #include <cstdio>
-#include <set>
 
 #include "experiments/families/p05_manhattan/p05_family.h"
 #include "experiments/families/params_block.h"
@@ -8,20 +7,6 @@
 
 namespace perceptbench::experiments::p05fam {
 namespace {
-
-Status ReadSequences(const ConfigNode& root, uint64_t seed, P05Params* p) {
-  PB_ASSIGN_OR_RETURN(ConfigNode list, root.Child("sequences"));
-  PB_ASSIGN_OR_RETURN(std::vector<ConfigNode> items, list.Elements());
-  if (items.empty()) return list.Error("list at least one sequence");
-  std::set<std::string> names;
-  for (const ConfigNode& item : items) {
-    odometry::SequenceSpec s;
-    PB_RETURN_IF_ERROR(odometry::ReadSequence(item, seed, &s));
-    if (!names.insert(s.name).second) return item.Child("name").value().Error("duplicate sequence name '" + s.name + "'");
-    p->sequences.push_back(std::move(s));
-  }
-  return Status::Ok();
-}
 
 Status ReadSensor(const ConfigNode& root, P05Params* p) {
   PB_RETURN_IF_ERROR(root.Read("frame_step", &p->frame_step, 1, 1000));
@@ -103,7 +88,7 @@ std::string BudgetKey(int budget) {
 
 Status ReadP05Params(const ExperimentSpec& spec, P05Params* p) {
   const ConfigNode& root = spec.root;
-  PB_RETURN_IF_ERROR(ReadSequences(root, spec.seed, p));
+  PB_RETURN_IF_ERROR(odometry::ReadSequences(root, spec.seed, &p->sequences));
   PB_RETURN_IF_ERROR(ReadSensor(root, p));
   PB_RETURN_IF_ERROR(ReadMsac(root, p));
   PB_RETURN_IF_ERROR(ReadBudgets(root, p));

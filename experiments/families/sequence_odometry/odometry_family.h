@@ -19,6 +19,11 @@
 
 namespace perceptbench {
 struct Registries;
+class RenderedSequence;
+struct RenderedSequenceParams;
+namespace experiments {
+class WorkerContext;
+}
 }
 
 namespace perceptbench::experiments::odometry {
@@ -46,9 +51,16 @@ struct PlannedSequence {
 /// part ("building: ...", "route: ...", "floor: ...").
 Result<PlannedSequence> PlanSequence(const SequenceSpec& s, uint64_t seed);
 
-/// Reads one `sequences:` item (the keys of SequenceSpec) and plans it (PlanSequence), so a building or
-/// route that cannot be made fails at its key (file:line:col). Shared with the p05_manhattan family.
-Status ReadSequence(const ConfigNode& item, uint64_t seed, SequenceSpec* s);
+/// Reads the `sequences:` list of `root` (the keys of SequenceSpec; at least one, unique names) and
+/// plans each (PlanSequence), so a building or route that cannot be made fails at its key
+/// (file:line:col). Shared with the p05_manhattan family.
+Status ReadSequences(const ConfigNode& root, uint64_t seed, std::vector<SequenceSpec>* out);
+
+/// The rendered frames of a planned sequence: `planned`'s poses and lighting, `s`'s route mount,
+/// streams seeded by (seed, trial_id), on the worker's renderer and render cache.
+Result<std::unique_ptr<RenderedSequence>> RenderPlannedSequence(const SequenceSpec& s, const PlannedSequence& planned,
+                                                                const RenderedSequenceParams& params, uint64_t seed,
+                                                                const std::string& trial_id, WorkerContext& context);
 
 struct OdometryParams {
   std::vector<SequenceSpec> sequences;

@@ -10,6 +10,8 @@
 #include "methods/register_builtin.h"
 
 namespace perceptbench::experiments::odometry {
+namespace {
+
 Status ReadSequence(const ConfigNode& item, uint64_t seed, SequenceSpec* s) {
   PB_ASSIGN_OR_RETURN(ConfigNode name, item.Child("name"));
   PB_ASSIGN_OR_RETURN(s->name, name.AsString());
@@ -34,9 +36,9 @@ Status ReadSequence(const ConfigNode& item, uint64_t seed, SequenceSpec* s) {
   return item.Error(message);
 }
 
-namespace {
+}  // namespace
 
-Status ReadSequences(const ConfigNode& root, uint64_t seed, OdometryParams* p) {
+Status ReadSequences(const ConfigNode& root, uint64_t seed, std::vector<SequenceSpec>* out) {
   PB_ASSIGN_OR_RETURN(ConfigNode list, root.Child("sequences"));
   PB_ASSIGN_OR_RETURN(std::vector<ConfigNode> items, list.Elements());
   if (items.empty()) return list.Error("list at least one sequence");
@@ -45,10 +47,12 @@ Status ReadSequences(const ConfigNode& root, uint64_t seed, OdometryParams* p) {
     SequenceSpec s;
     PB_RETURN_IF_ERROR(ReadSequence(item, seed, &s));
     if (!names.insert(s.name).second) return item.Child("name").value().Error("duplicate sequence name '" + s.name + "'");
-    p->sequences.push_back(std::move(s));
+    out->push_back(std::move(s));
   }
   return Status::Ok();
 }
+
+namespace {
 
 Status ReadSensorAndReport(const ConfigNode& root, OdometryParams* p) {
   if (auto camera = root.OptionalChild("camera")) PB_RETURN_IF_ERROR(ReadCameraSize(*camera, &p->width, &p->height));
@@ -99,7 +103,7 @@ Result<PlannedSequence> PlanSequence(const SequenceSpec& s, uint64_t seed) {
 
 Status ReadOdometryParams(const ExperimentSpec& spec, const Registries& registries, OdometryParams* p) {
   const ConfigNode& root = spec.root;
-  PB_RETURN_IF_ERROR(ReadSequences(root, spec.seed, p));
+  PB_RETURN_IF_ERROR(ReadSequences(root, spec.seed, &p->sequences));
   PB_RETURN_IF_ERROR(ReadSensorAndReport(root, p));
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
   PB_ASSIGN_OR_RETURN(p->methods, ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {

@@ -129,19 +129,10 @@ class SequenceOdometry final : public PlannedExperiment {
  private:
   Result<std::unique_ptr<RenderedSequence>> MakeSource(size_t index, const std::string& trial_id,
                                                        WorkerContext& context) const {
-    RenderedSequenceInput in;
-    in.building = planned_[index].building;
-    in.T_world_camera = planned_[index].T_world_camera;
-    in.lighting = planned_[index].lighting;
-    in.mount = {p_.sequences[index].route.sensor_height_m, p_.sequences[index].route.sensor_pitch_deg};
-    in.seed = spec_.seed;
-    in.trial_id = trial_id;
-    in.name = p_.sequences[index].name;
     RenderedSequenceParams params;
     params.intrinsics = CameraIntrinsics::KinectV1(p_.width, p_.height);
     params.kinect_noise = p_.kinect_noise;
-    PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
-    return RenderedSequence::Create(std::move(in), params, renderer, context.render_cache());
+    return odometry::RenderPlannedSequence(p_.sequences[index], planned_[index], params, spec_.seed, trial_id, context);
   }
 
   void RunMethod(size_t index, const MethodSpec& m, const std::string& trial_id, FrameSource& source,
@@ -188,6 +179,25 @@ class SequenceOdometry final : public PlannedExperiment {
 };
 
 }  // namespace
+
+namespace odometry {
+
+Result<std::unique_ptr<RenderedSequence>> RenderPlannedSequence(const SequenceSpec& s, const PlannedSequence& planned,
+                                                                const RenderedSequenceParams& params, uint64_t seed,
+                                                                const std::string& trial_id, WorkerContext& context) {
+  RenderedSequenceInput in;
+  in.building = planned.building;
+  in.T_world_camera = planned.T_world_camera;
+  in.lighting = planned.lighting;
+  in.mount = {s.route.sensor_height_m, s.route.sensor_pitch_deg};
+  in.seed = seed;
+  in.trial_id = trial_id;
+  in.name = s.name;
+  PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
+  return RenderedSequence::Create(std::move(in), params, renderer, context.render_cache());
+}
+
+}  // namespace odometry
 
 Result<std::unique_ptr<PlannedExperiment>> PlanSequenceOdometry(const ExperimentSpec& spec,
                                                                 const FamilyContext& context) {

@@ -5,14 +5,12 @@
 #include "experiments/families/p05_manhattan/p05_manhattan.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 
 #include "datasets/core/atomic_file.h"
-#include "experiments/runner/runner.h"
-#include "methods/register_builtin.h"
 #include "reports/report_writer.h"
+#include "tests/experiments/families/family_run_fixture.h"
 
 namespace perceptbench::experiments {
 namespace {
@@ -35,33 +33,9 @@ noise: {model: none}
 seeds: 2
 )";
 
-class P05ManhattanTest : public ::testing::Test {
+class P05ManhattanTest : public FamilyRunTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("pb_p05_manhattan_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    auto registries = std::make_shared<Registries>();
-    RegisterBuiltinMethods(*registries);
-    families_ = std::make_unique<FamilyRegistry>(registries);
-    RegisterBuiltinFamilies(*families_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Write(const std::string& text) {
-    const std::string path = (dir_ / "spec.yaml").string();
-    EXPECT_TRUE(WriteFileAtomic(path, text).ok());
-    return path;
-  }
-  RunOptions Options(const std::string& out) {
-    RunOptions o;
-    o.out_root = (dir_ / out).string();
-    o.threads = 1;
-    o.progress = Progress::Mode::kQuiet;
-    return o;
-  }
-
-  fs::path dir_;
-  std::unique_ptr<FamilyRegistry> families_;
+  P05ManhattanTest() : FamilyRunTest("pb_p05_manhattan") {}
 };
 
 TEST_F(P05ManhattanTest, ExactDepthFindsTheRoomFrameAtTheLargestBudget) {
