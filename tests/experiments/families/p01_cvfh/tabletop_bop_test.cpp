@@ -142,13 +142,15 @@ TEST_F(P01BopTest, BopSetWrittenByOurWriterScoresLikeTheProceduralPath) {
     EXPECT_EQ(b.method, a.method);
     EXPECT_EQ(b.labels.at("model"), bop_id(a.labels.at("model")));
     EXPECT_EQ(b.labels.at("predicted"), bop_id(a.labels.at("predicted")));
-    for (const char* exact : {"visible_px", "in_view", "segmentable", "segmented", "clusters_in_scene",
-                              "cluster_points", "correct", "model_correct", "topn_correct", "hypotheses"}) {
+    for (const char* exact : {"visible_px", "in_view", "segmentable", "segmented", "clusters_in_scene", "correct",
+                              "model_correct", "topn_correct", "hypotheses"}) {
       ASSERT_EQ(b.values.count(exact), a.values.count(exact)) << exact;
       if (a.values.count(exact)) EXPECT_EQ(b.values.at(exact), a.values.at(exact)) << exact;
     }
-    // Depth quantised to 0.1 mm and models through mm PLY: the continuous scores agree closely.
-    for (const char* close : {"in_frame_fraction", "mssd_over_diameter", "points_above_plane"}) {
+    // Depth quantised to 0.1 mm and models through mm PLY: the continuous scores agree closely, and so
+    // do the point counts, since a point at the plane's 1 cm band or the cluster tolerance may fall
+    // either side once quantised (measured: 513 vs 512 cluster points).
+    for (const char* close : {"in_frame_fraction", "mssd_over_diameter", "points_above_plane", "cluster_points"}) {
       ASSERT_EQ(b.values.count(close), a.values.count(close)) << close;
       if (a.values.count(close)) EXPECT_NEAR(b.values.at(close), a.values.at(close), 0.01 * std::max(1.0, a.values.at(close))) << close;
     }
