@@ -8,12 +8,11 @@
 #include <filesystem>
 #include <map>
 
-#include "datasets/core/atomic_file.h"
 #include "experiments/families/p04_edgelets/p04_family.h"
 #include "experiments/runner/runner.h"
 #include "reports/csv_writer.h"
 #include "reports/report_writer.h"
-#include "tests/support/test_support.h"
+#include "tests/experiments/families/family_run_fixture.h"
 
 namespace perceptbench::experiments {
 namespace {
@@ -35,42 +34,23 @@ methods:
   - {name: opencv_template_matching, label: tm, params: {min_score: 0.3, max_per_template: 2}}
 )";
 
-class P04DetectionTest : public ::testing::Test {
+class P04DetectionTest : public FamilyRunTest {
  protected:
-  void SetUp() override {
-    dir_ = test_support::FreshTempDir("p04_detection");
-    RegisterBuiltinFamilies(families_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Write(const std::string& text) {
-    const std::string path = (dir_ / "spec.yaml").string();
-    EXPECT_TRUE(WriteFileAtomic(path, text).ok());
-    return path;
-  }
-  RunOptions Options(const std::string& out) {
-    RunOptions o;
-    o.out_root = (dir_ / out).string();
-    o.threads = 1;
-    o.progress = Progress::Mode::kQuiet;
-    return o;
-  }
+  P04DetectionTest() : FamilyRunTest("p04_detection") {}
   std::string Error(const std::string& from, const std::string& to) {
     std::string text = kP04Spec;
     const size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);
-    auto outcome = RunExperiment(Write(text), families_, Options("bad"));
+    auto outcome = RunExperiment(Write(text), *families_, Options("bad"));
     EXPECT_FALSE(outcome.ok()) << to;
     EXPECT_FALSE(fs::exists(dir_ / "bad" / "tiny_p04")) << "work started for " << to;
     return outcome.ok() ? "" : outcome.status().message();
   }
-
-  fs::path dir_;
-  FamilyRegistry families_;
 };
 
 TEST_F(P04DetectionTest, ScoresEveryImageFromItsTruthAndDetections) {
-  auto outcome = RunExperiment(Write(kP04Spec), families_, Options("one"));
+  auto outcome = RunExperiment(Write(kP04Spec), *families_, Options("one"));
   ASSERT_TRUE(outcome.ok()) << outcome.status().message();
   EXPECT_EQ(outcome->planned, 3u);
   EXPECT_EQ(outcome->failed_rows, 0u);
@@ -130,7 +110,7 @@ TEST_F(P04DetectionTest, SpecErrorsNameTheirPositionBeforeAnyWork) {
   std::string text = kP04Spec;
   text.replace(text.find("objects: [wood, block]"), 22, "objects: [wood, cup]");
   text.replace(text.find("radius_m: 0.85}"), 15, "radius_m: 0.85}\n  paper_view_counts: true");
-  auto no_count = RunExperiment(Write(text), families_, Options("bad"));
+  auto no_count = RunExperiment(Write(text), *families_, Options("bad"));
   ASSERT_FALSE(no_count.ok());
   EXPECT_NE(no_count.status().message().find("gives no view count for 'cup'"), std::string::npos)
       << no_count.status().message();
