@@ -6,17 +6,15 @@
 #include "experiments/families/p10_rgbd_mcl/p10_rgbd_mcl.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <map>
 
-#include "datasets/core/atomic_file.h"
 #include "experiments/families/p10_rgbd_mcl/p10_family.h"
 #include "experiments/runner/runner.h"
-#include "methods/register_builtin.h"
 #include "reports/report_writer.h"
+#include "tests/experiments/families/family_run_fixture.h"
 
 namespace perceptbench::experiments {
 namespace {
@@ -43,33 +41,9 @@ plots: {size_px: 128}
 
 constexpr const char* kP10Methods = "methods:\n  - {name: p10_mcl_planes}\n  - {name: p10_vo_only}\n";
 
-class P10RgbdMclTest : public ::testing::Test {
+class P10RgbdMclTest : public FamilyRunTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("pb_p10_rgbd_mcl_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    auto registries = std::make_shared<Registries>();
-    RegisterBuiltinMethods(*registries);
-    families_ = std::make_unique<FamilyRegistry>(registries);
-    RegisterBuiltinFamilies(*families_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Write(const std::string& text) {
-    const std::string path = (dir_ / "spec.yaml").string();
-    EXPECT_TRUE(WriteFileAtomic(path, text).ok());
-    return path;
-  }
-  RunOptions Options(const std::string& out) {
-    RunOptions o;
-    o.out_root = (dir_ / out).string();
-    o.threads = 1;
-    o.progress = Progress::Mode::kQuiet;
-    return o;
-  }
-
-  fs::path dir_;
-  std::unique_ptr<FamilyRegistry> families_;
+  P10RgbdMclTest() : FamilyRunTest("pb_p10_rgbd_mcl") {}
 };
 
 TEST_F(P10RgbdMclTest, ExactOdometryTracksWithin10cmAndTableOneIsReported) {
