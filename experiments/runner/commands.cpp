@@ -224,22 +224,6 @@ int CommandMerge(const CliOptions& o) {
   return failed > 0 || all_skipped > 0 ? kExitFailed : kExitOk;
 }
 
-int CommandIndex(const CliOptions& o) {
-  std::error_code ec;
-  bool any = false;
-  for (const auto& entry : fs::directory_iterator(o.out_root, ec)) {
-    if (fs::exists(entry.path() / "summary.json")) any = true;
-  }
-  if (ec || !any) {
-    std::cerr << "error: index: no experiment folder (<id>/summary.json) under '" << o.out_root << "'\n";
-    return kExitBadInput;
-  }
-  const Status index = WriteIndex(o.out_root);
-  if (!index.ok()) return ExitFor(index);
-  std::printf("%s\n", fs::absolute(fs::path(o.out_root) / "index.html").lexically_normal().c_str());
-  return kExitOk;
-}
-
 namespace {
 
 // BASE/NEW may be a summary.json, an experiment folder or an output root.

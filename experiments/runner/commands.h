@@ -62,9 +62,6 @@ void InstallStopSignalHandlers(std::atomic<bool>* stop);
 int CommandList(const CliOptions& o);
 int CommandRun(const CliOptions& o);
 int CommandMerge(const CliOptions& o);
-/// `index [OUT]`: rewrites OUT/index.html from every OUT/*/summary.json (scripts/run.sh runs the suite
-/// as parallel lanes into one root, then this); a root without any experiment folder is an error.
-int CommandIndex(const CliOptions& o);
 int CommandCompare(const CliOptions& o);
 int CommandRender(const CliOptions& o);
 int CommandCache(const CliOptions& o);  // experiments/runner/cache_command.cpp

@@ -69,10 +69,6 @@ int main(int argc, char** argv) {
   merge->add_option("dirs", o.merge_inputs, "output roots or shard folders")->required();
   merge->add_option("--out", o.out_root, "output root (default reports/out)");
 
-  auto* index = app.add_subcommand(
-      "index", "Rewrite <out>/index.html from the experiment folders under <out> (e.g. after runs in parallel)");
-  index->add_option("out", o.out_root, "output root (default reports/out)");
-
   auto* compare = app.add_subcommand(
       "compare", "Compare two runs; exit 1 when a metric regressed or an experiment of NEW has no baseline");
   compare->add_option("base", o.compare_base, "baseline: summary.json, experiment folder or output root")->required();
@@ -129,7 +125,6 @@ int main(int argc, char** argv) {
   if (list->parsed()) return ex::CommandList(o);
   if (run->parsed()) return ex::CommandRun(o);
   if (merge->parsed()) return ex::CommandMerge(o);
-  if (index->parsed()) return ex::CommandIndex(o);
   if (compare->parsed()) return ex::CommandCompare(o);
   if (render->parsed()) return ex::CommandRender(o);
   if (sequence->parsed()) return ex::CommandSequence(o);

@@ -42,9 +42,6 @@ pb_integration_test(library_console library_console_test.sh 300)
 pb_integration_test(real_report_browser real_report_browser_test.sh 300 PROCESSORS 2)
 # `perceptbench sequence`: a 12-frame 80 x 60 tour as a TUM folder, and six bad inputs (a few seconds).
 pb_integration_test(sequence_cli sequence_cli_test.sh 300)
-# scripts/suite_lanes.py's split, two single-threaded lanes of quick runs into one root against one
-# two-threaded run, and `perceptbench index` (about 10 s).
-pb_integration_test(suite_lanes suite_lanes_test.sh 300 PROCESSORS 2)
 
 # Every experiment file, run through the real CLI in its `quick:` configuration (the same code paths
 # as the full run, small sizes): a file that no longer parses, a failing row or a report that cannot
