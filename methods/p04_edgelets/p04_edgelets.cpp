@@ -166,6 +166,35 @@ SearchOutcome EdgeletDetector::SearchEdgelets(const std::vector<Edgelet>& edgele
   return SearchFrame(edgelets, libraries_, views_, params_.Search(), rng);
 }
 
+SearchOutcome EdgeletDetector::SearchEdgelets(const std::vector<Edgelet>& edgelets, uint64_t seed,
+                                              const SearchControl& control) const {
+  PB_CHECK(!libraries_.empty());
+  SearchSettings settings = params_.Search();
+  settings.max_pairs = control.max_pairs, settings.time_budget_ms = control.time_budget_ms;
+  settings.stop_after = control.stop_after;
+  Rng rng(StreamSeed(seed, kName, "search"));
+  return SearchFrame(edgelets, libraries_, views_, settings, rng);
+}
+
+Result<std::vector<Edgelet>> EdgeletDetector::ImageEdgelets(const Sample& image) const {
+  PB_ASSIGN_OR_RETURN(cv::Mat grey, GreyImage(image, kName));
+  return ExtractEdgelets(grey, params_.line_detector, params_.edgelet_px, params_.min_edgelet_px);
+}
+
+std::optional<ImageBox> EdgeletDetector::MatchBox(const FrameMatch& m, int width, int height) const {
+  const ViewModel& view = views_[size_t(m.view)];
+  ImageBox box{1e300, 1e300, -1e300, -1e300};
+  for (const auto& p : view.outline) {
+    const Edgelet q = m.H.Map({p[0], p[1], 0});
+    box.x_min = std::min(box.x_min, q.x), box.y_min = std::min(box.y_min, q.y);
+    box.x_max = std::max(box.x_max, q.x), box.y_max = std::max(box.y_max, q.y);
+  }
+  box.x_min = std::max(box.x_min, 0.0), box.y_min = std::max(box.y_min, 0.0);
+  box.x_max = std::min(box.x_max, double(width)), box.y_max = std::min(box.y_max, double(height));
+  if (!(box.x_max > box.x_min && box.y_max > box.y_min)) return std::nullopt;
+  return box;
+}
+
 DetectionResult EdgeletDetector::Detect(const Sample& image) const {
   DetectionResult result;
   if (libraries_.empty()) {
@@ -191,17 +220,10 @@ DetectionResult EdgeletDetector::Detect(const Sample& image) const {
   ScopedStageTimer box_timer(&result.times, "boxes");
   std::vector<Detection2d> all;
   for (const FrameMatch& m : outcome.matches) {
+    const std::optional<ImageBox> box = MatchBox(m, grey->cols, grey->rows);
+    if (!box) continue;
     const ViewModel& view = views_[size_t(m.view)];
-    ImageBox box{1e300, 1e300, -1e300, -1e300};
-    for (const auto& p : view.outline) {
-      const Edgelet q = m.H.Map({p[0], p[1], 0});
-      box.x_min = std::min(box.x_min, q.x), box.y_min = std::min(box.y_min, q.y);
-      box.x_max = std::max(box.x_max, q.x), box.y_max = std::max(box.y_max, q.y);
-    }
-    box.x_min = std::max(box.x_min, 0.0), box.y_min = std::max(box.y_min, 0.0);
-    box.x_max = std::min(box.x_max, double(grey->cols)), box.y_max = std::min(box.y_max, double(grey->rows));
-    if (!(box.x_max > box.x_min && box.y_max > box.y_min)) continue;
-    all.push_back({view.label, box, -m.cost, view.id, std::nullopt});
+    all.push_back({view.label, *box, -m.cost, view.id, std::nullopt});
   }
   std::sort(all.begin(), all.end(), [](const Detection2d& a, const Detection2d& b) {
     return std::make_tuple(-a.score, a.label, a.box.x_min, a.box.y_min, a.template_id) <

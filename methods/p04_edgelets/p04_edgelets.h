@@ -8,7 +8,9 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <array>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -147,6 +149,22 @@ class EdgeletDetector final : public ObjectDetector2d {
 
   /// The search itself with its counters (for benchmarks and tests); REQUIRES: trained.
   SearchOutcome SearchEdgelets(const std::vector<Edgelet>& edgelets, uint64_t seed) const;
+
+  /// Per-call budgets and stop rule in place of the params' (the time-budget experiments, Figs. 6, 8, 10).
+  struct SearchControl {
+    int64_t max_pairs = 0;       // 0: no limit
+    double time_budget_ms = 0;   // 0: no limit
+    std::function<bool(const FrameMatch&)> stop_after;  // SearchSettings::stop_after
+  };
+  /// SearchEdgelets under `control`; the same random draws as without it. REQUIRES: trained.
+  SearchOutcome SearchEdgelets(const std::vector<Edgelet>& edgelets, uint64_t seed, const SearchControl& control) const;
+  /// The first stage of Detect: the image's edgelets.
+  Result<std::vector<Edgelet>> ImageEdgelets(const Sample& image) const;
+  /// The box Detect reports for `match` in a width x height image: the matched view's outline through
+  /// match.H, clipped to the image; nullopt when nothing of it is inside.
+  std::optional<ImageBox> MatchBox(const FrameMatch& match, int width, int height) const;
+  /// The label of the view `match` found.
+  const std::string& MatchLabel(const FrameMatch& match) const { return views_[size_t(match.view)].label; }
   const std::vector<PathLibrary>& Libraries() const { return libraries_; }
   const std::vector<ViewModel>& Views() const { return views_; }
   int SkippedViews() const { return skipped_views_; }

@@ -57,23 +57,24 @@ class Search {
   }
 
  private:
+  double ElapsedMs() const { return std::chrono::duration<double, std::milli>(Clock::now() - start_).count(); }
+
   bool BudgetLeft() {
     if (s_.max_pairs > 0 && out_.stats.pairs_tried >= s_.max_pairs) return false;
-    if (s_.time_budget_ms > 0 &&
-        std::chrono::duration<double, std::milli>(Clock::now() - start_).count() >= s_.time_budget_ms) {
-      return false;
-    }
+    if (s_.time_budget_ms > 0 && ElapsedMs() >= s_.time_budget_ms) return false;
     return true;
   }
 
   // Tries every theta0 partner of start edgelet i along path k; false when the budget is spent.
   bool TryStart(size_t k, int i) {
+    if (out_.stats.stopped) return false;
     if (removed_[size_t(i)]) return true;
     const FixedPath& path = libraries_[k].path;
     std::vector<int> partners = WedgeCandidates(test_, i, test_[size_t(i)].ori + path.angles[0], s_.eps,
                                                 s_.min_step_px, /*both_ways=*/true, removed_);
     std::shuffle(partners.begin(), partners.end(), rng_);
     for (int j : partners) {
+      if (out_.stats.stopped) return false;
       if (!BudgetLeft()) {
         out_.stats.budget_spent = true;
         return false;
@@ -183,7 +184,9 @@ class Search {
     if (s_.greedy_removal) {
       for (int m : best.explained) removed_[size_t(m)] = 1;
     }
+    best.pairs_tried = out_.stats.pairs_tried, best.search_ms = ElapsedMs();
     out_.matches.push_back(std::move(best));
+    if (s_.stop_after && s_.stop_after(out_.matches.back())) out_.stats.stopped = true;
   }
 
   const std::vector<Edgelet>& test_;

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ inline std::array<std::pair<StepChoice, const char*>, 2> EnumNames(StepChoice) {
   return {{{StepChoice::kNearest, "nearest"}, {StepChoice::kNearestInLibrary, "nearest_in_library"}}};
 }
 
+struct FrameMatch;
+
 /// What the search needs from the detector's params (p04_edgelets.h documents each value).
 struct SearchSettings {
   double eps = 0.02;
@@ -46,6 +49,9 @@ struct SearchSettings {
   bool greedy_removal = true;
   int64_t max_pairs = 0;        // 0: no limit
   double time_budget_ms = 0;    // 0: no limit
+  // Called on every accepted match, in acceptance order; true stops the search there (time to the first
+  // correct detection, Fig. 10). Empty: the search runs to its end or budget.
+  std::function<bool(const FrameMatch&)> stop_after;
 };
 
 /// One accepted detection.
@@ -54,6 +60,9 @@ struct FrameMatch {
   Affine H;                    // view pixels -> test pixels, after ICE
   double cost = 0;             // Eq. 3
   std::vector<int> explained;  // distinct test edgelets matched under H
+  // The search's counters when the match was accepted: pairs tried and wall time since the search began.
+  int64_t pairs_tried = 0;
+  double search_ms = 0;
 };
 
 struct SearchStats {
@@ -63,6 +72,7 @@ struct SearchStats {
   int64_t extensions = 0;    // edgelets appended to chains after their first pair
   int64_t prefix_stops = 0;  // chains ended because no candidate kept a library prefix
   bool budget_spent = false;
+  bool stopped = false;      // SearchSettings::stop_after ended the search
 };
 
 struct SearchOutcome {

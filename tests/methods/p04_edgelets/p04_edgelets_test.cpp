@@ -11,62 +11,18 @@
 #include <string>
 #include <vector>
 
+#include "tests/methods/p04_edgelets/p04_drawing.h"
 #include "tests/support/test_support.h"
 
 namespace perceptbench::p04 {
 namespace {
 
+using p04_drawing::P04Drawing;
+using p04_drawing::P04Iou;
+using p04_drawing::P04ShapeBox;
+using p04_drawing::P04Similarity;
+
 using test_support::kPi;
-
-// An asymmetric filled polygon (view pixels) drawn dark on a light background.
-const std::vector<cv::Point2d> kP04Shape = {{30, 30}, {160, 30}, {160, 60}, {100, 60}, {100, 90},
-                                            {130, 90}, {130, 130}, {50, 130}, {50, 60}, {30, 60}};
-
-// A similarity about the origin then a translation, view pixels -> scene pixels.
-struct P04Similarity {
-  double angle = 0, scale = 1, tx = 0, ty = 0;
-  cv::Point2d Apply(const cv::Point2d& p) const {
-    return {scale * (std::cos(angle) * p.x - std::sin(angle) * p.y) + tx,
-            scale * (std::sin(angle) * p.x + std::cos(angle) * p.y) + ty};
-  }
-};
-
-// A width x height grey image (as 3-channel RGB) with `shape` mapped by `t` filled at grey 60 on 200,
-// plus the given distractor rectangles at grey 120.
-Sample P04Drawing(const std::string& id, int width, int height, const P04Similarity& t,
-                  const std::vector<cv::Rect>& distractors) {
-  cv::Mat img(height, width, CV_8UC3, cv::Scalar(200, 200, 200));
-  for (const cv::Rect& r : distractors) cv::rectangle(img, r, cv::Scalar(120, 120, 120), cv::FILLED);
-  std::vector<cv::Point> poly;
-  // 8 fractional bits keep the anti-aliased polygon exact to 1/256 px.
-  for (const cv::Point2d& p : kP04Shape) {
-    const cv::Point2d q = t.Apply(p);
-    poly.emplace_back(int(std::lround(q.x * 256)), int(std::lround(q.y * 256)));
-  }
-  cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(60, 60, 60), cv::LINE_AA, 8);
-  Sample s;
-  s.id = id;
-  s.rgb = RgbImage(width, height, 3);
-  std::copy(img.datastart, img.dataend, s.rgb.data.begin());
-  return s;
-}
-
-ImageBox P04ShapeBox(const P04Similarity& t) {
-  ImageBox b{1e9, 1e9, -1e9, -1e9};
-  for (const cv::Point2d& p : kP04Shape) {
-    const cv::Point2d q = t.Apply(p);
-    b.x_min = std::min(b.x_min, q.x), b.y_min = std::min(b.y_min, q.y);
-    b.x_max = std::max(b.x_max, q.x), b.y_max = std::max(b.y_max, q.y);
-  }
-  return b;
-}
-
-double P04Iou(const ImageBox& a, const ImageBox& b) {
-  const double w = std::min(a.x_max, b.x_max) - std::max(a.x_min, b.x_min);
-  const double h = std::min(a.y_max, b.y_max) - std::max(a.y_min, b.y_min);
-  if (w <= 0 || h <= 0) return 0;
-  return w * h / (a.width() * a.height() + b.width() * b.height() - w * h);
-}
 
 std::vector<LabeledSample> P04TrainingViews() {
   return {{P04Drawing("shape/view", 200, 160, {}, {}), "shape"}};
@@ -199,6 +155,46 @@ TEST(P04EdgeletDetector, LsdEdgeletsAlsoFindTheShape) {
   ASSERT_TRUE(r.status.ok()) << r.status.message();
   ASSERT_FALSE(r.detections.empty());
   EXPECT_GE(P04Iou(r.detections.front().box, P04ShapeBox(kP04Warp)), 0.8);
+}
+
+
+TEST(P04EdgeletDetector, SearchControlStopsAtAnAcceptedMatchAndKeepsItsCounters) {
+  EdgeletDetector detector{P04ForegroundParams()};
+  ASSERT_TRUE(detector.Train(P04TrainingViews()).ok());
+  const Sample scene = P04Drawing("scene", 400, 300, kP04Warp, kP04Distractors);
+  const Result<std::vector<Edgelet>> edgelets = detector.ImageEdgelets(scene);
+  ASSERT_TRUE(edgelets.ok()) << edgelets.status().message();
+  // Without a budget every pair is tried; the matches carry the counters of their acceptance, in order.
+  const SearchOutcome all = detector.SearchEdgelets(edgelets.value(), 5, EdgeletDetector::SearchControl{});
+  ASSERT_FALSE(all.matches.empty());
+  EXPECT_FALSE(all.stats.budget_spent);
+  EXPECT_FALSE(all.stats.stopped);
+  for (size_t i = 0; i < all.matches.size(); ++i) {
+    EXPECT_GE(all.matches[i].pairs_tried, 1);
+    EXPECT_LE(all.matches[i].pairs_tried, all.stats.pairs_tried);
+    EXPECT_GE(all.matches[i].search_ms, 0.0);
+    if (i > 0) EXPECT_GE(all.matches[i].pairs_tried, all.matches[i - 1].pairs_tried);
+  }
+  const std::optional<ImageBox> box = detector.MatchBox(all.matches.front(), 400, 300);
+  ASSERT_TRUE(box.has_value());
+  EXPECT_GE(P04Iou(*box, P04ShapeBox(kP04Warp)), 0.8);
+  EXPECT_EQ(detector.MatchLabel(all.matches.front()), "shape");
+  // Stopping at the first accepted match ends the search right there: the same first match, no later pair.
+  EdgeletDetector::SearchControl stop;
+  int calls = 0;
+  stop.stop_after = [&](const FrameMatch&) { return ++calls == 1; };
+  const SearchOutcome first = detector.SearchEdgelets(edgelets.value(), 5, stop);
+  EXPECT_EQ(calls, 1);
+  ASSERT_EQ(first.matches.size(), 1u);
+  EXPECT_TRUE(first.stats.stopped);
+  EXPECT_EQ(first.matches[0].pairs_tried, all.matches[0].pairs_tried);
+  EXPECT_EQ(first.stats.pairs_tried, first.matches[0].pairs_tried);
+  EXPECT_EQ(first.matches[0].view, all.matches[0].view);
+  // A pair budget in the control replaces the params' (20000 pairs).
+  EdgeletDetector::SearchControl few;
+  few.max_pairs = 7;
+  const SearchOutcome capped = detector.SearchEdgelets(edgelets.value(), 5, few);
+  EXPECT_EQ(capped.stats.pairs_tried, std::min<int64_t>(7, all.stats.pairs_tried));
 }
 
 }  // namespace
