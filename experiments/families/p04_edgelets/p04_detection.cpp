@@ -13,6 +13,7 @@
 #include "experiments/families/kit/overlay_picture.h"
 #include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/p04_edgelets/p04_family.h"
+#include "experiments/families/p04_edgelets/p04_scenes.h"
 #include "experiments/runner/worker_context.h"
 #include "methods/register_builtin.h"
 #include "renderers/views/image_truth.h"
@@ -30,14 +31,6 @@ using Clock = std::chrono::steady_clock;
 constexpr int kDistractorVariants = 10;
 
 int UniformInt(Rng& rng, int lo, int hi) { return lo + int(rng() % uint64_t(hi - lo + 1)); }
-
-// A grey view background and floor: mid-grey (linear 0.2, sRGB ~124) so silhouettes of light and dark objects
-// both show an edge (a choice; the paper's views are "a plain background").
-RenderOptions ViewOptions() {
-  RenderOptions o;
-  o.background_rgb = Eigen::Vector3f::Constant(0.2f);
-  return o;
-}
 
 /// One test image with its truth.
 struct TestImage {
@@ -89,56 +82,16 @@ class P04Detection final : public PlannedExperiment {
  private:
   CameraIntrinsics Intrinsics() const { return CameraIntrinsics::KinectV1(p_.width, p_.height); }
 
-  /// Hemisphere views of every object (variant 0, the model the images hold), each cut to its mask's box plus
-  /// the margin: rgb on the grey background, depth 0 off the object (the view's segmentation), intrinsics of
-  /// the crop. Every detector learns all of them; a view whose mask is empty is left out.
+  /// Every detector learns the hemisphere views of every object (p04_scenes.h, RenderTrainingViews).
   Status Train(WorkerContext& context) const {
-    std::vector<LabeledSample> views;
-    for (const std::string& object : p_.objects) {
-      PB_ASSIGN_OR_RETURN(CadModel model, procedural::MakeCadModel(object, 0, spec_.seed));
-      ViewSamplingParams vp = p_.views;
-      if (p_.paper_view_counts) vp.count = p04::PaperViewCount(object);
-      PB_ASSIGN_OR_RETURN(std::vector<Pose> poses, SampleViews(vp));
-      for (size_t v = 0; v < poses.size(); ++v) {
-        PB_ASSIGN_OR_RETURN(RenderedView view,
-                            context.RenderCached("p04/" + model.id, *model.mesh, Intrinsics(), poses[v], ViewOptions()));
-        char id[64];
-        std::snprintf(id, sizeof(id), "%s/view_%03zu", object.c_str(), v);
-        if (auto crop = CropView(view, id)) views.push_back({std::move(*crop), object});
-      }
-    }
+    PB_ASSIGN_OR_RETURN(std::vector<LabeledSample> views,
+                        p04::RenderTrainingViews(p_.objects, {p_.views, p_.paper_view_counts, p_.crop_margin_px},
+                                                 Intrinsics(), spec_.seed, context));
     for (size_t m = 0; m < detectors_.size(); ++m) {
       PB_RETURN_IF_ERROR(context.stop().Check("training"));
       if (Status s = detectors_[m]->Train(views); !s.ok()) return s.WithContext("training " + labels_[m]);
     }
     return Status::Ok();
-  }
-
-  std::optional<Sample> CropView(const RenderedView& view, const std::string& id) const {
-    BinaryMask mask(view.mask.width, view.mask.height, 1, 0);
-    for (size_t i = 0; i < view.mask.data.size(); ++i) mask.data[i] = view.mask.data[i] != 0;
-    const PixelBox b = BoundingBox(mask);
-    if (b.empty()) return std::nullopt;
-    const int m = p_.crop_margin_px;
-    const int u0 = std::max(0, b.u_min - m), v0 = std::max(0, b.v_min - m);
-    const int u1 = std::min(view.rgb.width - 1, b.u_max + m), v1 = std::min(view.rgb.height - 1, b.v_max + m);
-    Sample s;
-    s.id = id;
-    s.rgb = RgbImage(u1 - u0 + 1, v1 - v0 + 1, 3);
-    s.depth = DepthImage(u1 - u0 + 1, v1 - v0 + 1, 1, 0.0f);
-    for (int v = v0; v <= v1; ++v) {
-      for (int u = u0; u <= u1; ++u) {
-        for (int c = 0; c < 3; ++c) s.rgb.at(u - u0, v - v0, c) = view.rgb.at(u, v, c);
-        if (mask.at(u, v)) s.depth.at(u - u0, v - v0) = view.depth.at(u, v);
-      }
-    }
-    CameraIntrinsics k = view.intrinsics;
-    k.width = s.rgb.width;
-    k.height = s.rgb.height;
-    k.cx -= u0;
-    k.cy -= v0;
-    s.intrinsics = k;
-    return s;
   }
 
   /// The image's objects: target 0, the distractors (so the scene's occluders, objects 1..n, are clutter), the
@@ -175,20 +128,11 @@ class P04Detection final : public PlannedExperiment {
     sp.num_cameras = 1;
     sp.num_occluders = std::min<int>(sp.num_occluders, int(models.size() - targets.size()));
     PB_ASSIGN_OR_RETURN(Scene scene, MakeTabletopScene(models, sp, StreamSeed(spec_.seed, trial_id, "p04_scene")));
-    PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
-    std::vector<RenderItem> items;
-    for (size_t i = 0; i < scene.objects.size(); ++i) {
-      const std::string key = "p04/" + models[i].id + "/" + std::to_string(spec_.seed);
-      PB_ASSIGN_OR_RETURN(MeshHandle h, context.UploadOnce(key, *models[i].mesh));
-      items.push_back({h, scene.objects[i].T_world_obj, scene.objects[i].instance_id});
-    }
-    const CadModel table = MakeTableModel(sp);
-    PB_ASSIGN_OR_RETURN(MeshHandle th, context.UploadOnce("p04_table/" + std::to_string(spec_.seed), *table.mesh));
-    items.push_back({th, scene.supports[0].T_world_obj, scene.supports[0].instance_id});
     const Pose& T_world_cam = scene.T_world_cams[0];
-    PB_ASSIGN_OR_RETURN(RenderedView view, renderer->Render(Intrinsics(), T_world_cam, items, ViewOptions()));
-    PB_ASSIGN_OR_RETURN(std::vector<ObjectImageTruth> truth,
-                        ComputeImageTruth(*renderer, Intrinsics(), T_world_cam, items, ViewOptions()));
+    PB_ASSIGN_OR_RETURN(p04::SceneImage rendered,
+                        p04::RenderSceneImage(models, scene, sp, T_world_cam, Intrinsics(), spec_.seed, context));
+    const RenderedView& view = rendered.view;
+    const std::vector<ObjectImageTruth>& truth = rendered.truth;
     PB_ASSIGN_OR_RETURN(out->sample.rgb,
                         ApplyCameraEffects(view.rgb, p_.effects, StreamSeed(spec_.seed, trial_id, "camera_effects")));
     out->sample.id = trial_id;
@@ -212,18 +156,7 @@ class P04Detection final : public PlannedExperiment {
       out->min_visible = std::min(out->min_visible, gt.visible_fraction);
     }
     out->distance_m = distance;
-    return ClutterOf(out->sample.rgb, target_mask, &out->clutter_share);
-  }
-
-  /// Fig. 11's clutter share of the image: Canny edges of its grey image off the targets' visible masks.
-  Status ClutterOf(const RgbImage& rgb, const BinaryMask& targets, double* share) const {
-    cv::Mat colour(rgb.height, rgb.width, CV_8UC3, const_cast<uint8_t*>(rgb.data.data()));
-    cv::Mat grey, edges;
-    cv::cvtColor(colour, grey, cv::COLOR_RGB2GRAY);
-    cv::Canny(grey, edges, p_.canny_low, p_.canny_high);
-    Image<uint8_t> edge_image(rgb.width, rgb.height, 1);
-    std::copy(edges.datastart, edges.dataend, edge_image.data.begin());
-    PB_ASSIGN_OR_RETURN(*share, evaluators::ClutterShare(edge_image, targets, 1));
+    PB_ASSIGN_OR_RETURN(out->clutter_share, p04::EdgeClutterShare(out->sample.rgb, target_mask, p_.canny_low, p_.canny_high));
     return Status::Ok();
   }
 

@@ -58,6 +58,10 @@ struct P04Params {
 /// Errors name file:line:col.
 Status ReadP04Params(const ExperimentSpec& spec, const Registries& registries, P04Params* p);
 
+/// The keys the p04_edgelet_timing family shares with this one: objects, distractors, training, images.width /
+/// height, scene, camera_effects (with the same defaults). Errors name file:line:col.
+Status ReadP04SceneKeys(const ConfigNode& root, P04Params* p);
+
 /// Every column of the family's rows.
 struct P04Rows {
   P04Rows();

@@ -71,7 +71,8 @@ Status ReadRange(const ConfigNode& node, const std::string& key, int lo, int hi,
   return Status::Ok();
 }
 
-Status ReadImages(const ConfigNode& root, P04Params* p) {
+// The scene and camera defaults of every p04 image (Fig. 7's test images, the timing family's frames).
+void SetSceneDefaults(P04Params* p) {
   // Robot-head cameras at 1.2-1.4 m above the floor, 35-60 degrees down onto the 0.75 m table: 0.5-1.1 m to the
   // target, the paper's 0.5-1.2 m (Sec. IV-A) without cameras beyond it.
   p->scene.camera_height_min_m = 1.2;
@@ -83,6 +84,10 @@ Status ReadImages(const ConfigNode& root, P04Params* p) {
   // Kinect-era RGB camera (notes on p04, Sec. 4), at its low end.
   p->effects.read_noise = 0.01;
   p->effects.defocus_radius_px = 0.7;
+}
+
+Status ReadImages(const ConfigNode& root, P04Params* p) {
+  SetSceneDefaults(p);
   if (p->distractors.empty()) p->distractors_min = p->distractors_max = 0;
   if (auto images = root.OptionalChild("images")) {
     PB_RETURN_IF_ERROR(images->Read("count", &p->images, 1, 100000));
@@ -121,6 +126,15 @@ Status ReadEvaluation(const ConfigNode& root, P04Params* p) {
 }
 
 }  // namespace
+
+Status ReadP04SceneKeys(const ConfigNode& root, P04Params* p) {
+  PB_RETURN_IF_ERROR(ReadObjects(root, p));
+  PB_RETURN_IF_ERROR(ReadTraining(root, p));
+  SetSceneDefaults(p);
+  if (auto images = root.OptionalChild("images")) PB_RETURN_IF_ERROR(ReadCameraSize(*images, &p->width, &p->height));
+  PB_RETURN_IF_ERROR(UpdateParamsBlock(root.OptionalChild("scene"), &p->scene));
+  return UpdateParamsBlock(root.OptionalChild("camera_effects"), &p->effects);
+}
 
 Status ReadP04Params(const ExperimentSpec& spec, const Registries& registries, P04Params* p) {
   const ConfigNode& root = spec.root;
