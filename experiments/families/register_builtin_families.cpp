@@ -4,6 +4,7 @@
 #include "experiments/families/p01_cvfh/tabletop_recognition.h"
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
 #include "experiments/families/p04_edgelets/p04_detection.h"
+#include "experiments/families/p04_edgelets/p04_timing_family.h"
 #include "experiments/families/p05_manhattan/p05_manhattan.h"
 #include "experiments/families/p07_odufinder/p07_family.h"
 #include "experiments/families/p09_milp_search/search_planning.h"
@@ -64,6 +65,10 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
                "any ObjectDetector2d on seeded table-top images of textureless tools (hemisphere training views, "
                "distractors, occluders, camera noise): per-object VOC AP, FPPI vs detection rate, time per frame",
                PlanP04EdgeletDetection);
+  registry.Add("p04_edgelet_timing",
+               "p04_edgelets searched with per-call budgets: time and pairs to the first correct detection against "
+               "the library size (Fig. 10), recall and precision of a clip against 1000 / f ms a frame (Figs. 6, 8)",
+               PlanP04EdgeletTiming);
   // Paper p14 (Mueller et al., modified GNG): experiments/families/p14_gng/.
   registry.Add("surface_reconstruction",
                "surface reconstruction of single partial views (Kinect noise, <= N points): method traces per "

@@ -3,4 +3,9 @@ target_sources(pb_experiments PRIVATE
   p04_aggregate.cpp
   p04_detection.cpp
   p04_params.cpp
+  p04_scenes.cpp
+  p04_timing.cpp
+  p04_timing_aggregate.cpp
+  p04_timing_family.cpp
+  p04_timing_params.cpp
 )

@@ -59,6 +59,13 @@ images: {count: 3, width: 96, height: 72, targets: [1, 2], distractors: [0, 1]}
 methods:
   - {name: opencv_template_matching, params: {min_score: 0.3, max_per_template: 1}}
 )"},
+      {"p04_edgelet_timing", R"(objects: [block, wood]
+training: {views: {kind: hemisphere, count: 3}}
+mode: first_detection
+first_detection: {targets: [block, wood], library_sizes: [1, 2], seeds: 1}
+methods:
+  - {name: p04_edgelets}
+)"},
       {"surface_reconstruction", R"(dataset: {kind: procedural, categories: [box], instances_per_category: 2}
 view: {kind: yaw_ring, count: 2, elevation_deg: 35, radius_m: 0.9}
 camera: {width: 160, height: 120}
