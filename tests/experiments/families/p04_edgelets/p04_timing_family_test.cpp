@@ -22,12 +22,12 @@ title: tiny
 task: p04_edgelet_timing
 paper: {citation: none}
 seed: 5
-objects: [block, wood]
+objects: [wrench, parts_box]
 training:
-  views: {kind: hemisphere, count: 3, radius_m: 0.85}
+  views: {kind: hemisphere, count: 6, radius_m: 0.85}
 images: {width: 640, height: 480}
 mode: first_detection
-first_detection: {targets: [block], library_sizes: [1, 2], seeds: 2}
+first_detection: {targets: [wrench], library_sizes: [1, 2], seeds: 2}
 methods:
   - {name: p04_edgelets}
 )";
@@ -37,10 +37,10 @@ title: tiny
 task: p04_edgelet_timing
 paper: {citation: none}
 seed: 5
-objects: [block, wood]
+objects: [wrench, parts_box]
 distractors: [can]
 training:
-  views: {kind: hemisphere, count: 3, radius_m: 0.85}
+  views: {kind: hemisphere, count: 6, radius_m: 0.85}
 images: {width: 640, height: 480}
 mode: budget
 budget:
@@ -80,10 +80,10 @@ TEST_F(P04TimingFamilyTest, GrowsTheLibraryAroundTheTargetAndReportsFig10) {
   ASSERT_EQ(report->rows.size(), 4u);
   std::set<std::string> libraries;
   for (const auto& row : report->rows) {
-    EXPECT_EQ(row.labels.at("focus"), "block");
+    EXPECT_EQ(row.labels.at("focus"), "wrench");
     const double k = row.values.at("library_objects");
     libraries.insert(row.labels.at("library"));
-    EXPECT_EQ(row.labels.at("library"), k == 1 ? "block" : "block+wood") << row.trial_id;
+    EXPECT_EQ(row.labels.at("library"), k == 1 ? "wrench" : "parts_box+wrench") << row.trial_id;
     EXPECT_GT(row.values.at("library_entries"), 0);
     EXPECT_GT(row.values.at("library_mb"), 0);
     EXPECT_GT(row.values.at("library_views"), 0);
@@ -104,7 +104,7 @@ TEST_F(P04TimingFamilyTest, GrowsTheLibraryAroundTheTargetAndReportsFig10) {
   EXPECT_TRUE(table);
   int claims = 0;
   for (const auto& c : report->claims)
-    claims += c.id.rfind("time_ratio_at_most_2_7_block", 0) == 0 || c.id.rfind("pairs_ratio_at_most_2_7_block", 0) == 0;
+    claims += c.id == "time_ratio_at_most_2_7_wrench" || c.id == "pairs_ratio_at_most_2_7_wrench";
   EXPECT_EQ(claims, 2);
   // The larger library holds more entries than the target's own.
   double small = 0, large = 0;
@@ -122,10 +122,10 @@ TEST_F(P04TimingFamilyTest, ScoresEveryBudgetFromOneSearchPerFrame) {
   ASSERT_TRUE(report.ok()) << report.status().message();
   for (const auto& row : report->rows) {
     const double k = row.values.at("library_objects");
-    // The frame's focus object alternates over the clip's objects: block on frame 0, wood on frame 1.
-    const std::string focus = row.values.at("frame") == 0 ? "block" : "wood";
+    // The frame's focus object alternates over the clip's objects: wrench on frame 0, parts_box on frame 1.
+    const std::string focus = row.values.at("frame") == 0 ? "wrench" : "parts_box";
     EXPECT_EQ(row.labels.at("focus"), focus) << row.trial_id;
-    EXPECT_EQ(row.labels.at("library"), k == 2 ? "block+wood" : focus) << row.trial_id;
+    EXPECT_EQ(row.labels.at("library"), k == 2 ? "parts_box+wrench" : focus) << row.trial_id;
     EXPECT_LE(row.values.at("targets"), k);
     EXPECT_LE(row.timings_ms.at("search_ms"),
               500.0 + 50.0);  // 1000 / 2 fps, less the line detector
@@ -141,7 +141,7 @@ TEST_F(P04TimingFamilyTest, ScoresEveryBudgetFromOneSearchPerFrame) {
 
 TEST_F(P04TimingFamilyTest, SpecErrorsNameTheirPositionBeforeAnyWork) {
   EXPECT_NE(Error(kP04FirstSpec, "mode: first_detection", "mode: fastest").find("spec.yaml:"), std::string::npos);
-  EXPECT_NE(Error(kP04FirstSpec, "targets: [block]", "targets: [hammer]").find("'hammer' is not one of objects"),
+  EXPECT_NE(Error(kP04FirstSpec, "targets: [wrench]", "targets: [hammer]").find("'hammer' is not one of objects"),
             std::string::npos);
   EXPECT_NE(Error(kP04FirstSpec, "library_sizes: [1, 2]", "library_sizes: [1, 3]").find("library_sizes"),
             std::string::npos);
