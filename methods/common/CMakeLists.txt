@@ -2,6 +2,8 @@
 # methods, not experiment code, so they depend only on datasets' types, PCL and OpenCV's core.
 target_sources(pb_methods PRIVATE
   icp.cpp
+  lccp_segmentation.cpp
+  organized_segmentation.cpp
   planar_particles.cpp
   tabletop_segmentation.cpp
   vocabulary_kmeans.cpp

@@ -9,14 +9,12 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <string>
 
 namespace perceptbench {
 namespace {
 using Clock = std::chrono::steady_clock;
-double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 }  // namespace
 
 Status TabletopSegmentationParams::Validate() const {
@@ -37,11 +35,25 @@ Status TabletopSegmentationParams::Validate() const {
   return Status::Ok();
 }
 
-Result<TabletopSegmentation> SegmentTabletop(const pcl::PointCloud<pcl::PointXYZRGB>& cloud,
-                                             const TabletopSegmentationParams& params) {
-  PB_RETURN_IF_ERROR(params.Validate());
+void OrderClusters(std::vector<std::vector<int>>* clusters) {
+  for (auto& c : *clusters) std::sort(c.begin(), c.end());
+  std::stable_sort(clusters->begin(), clusters->end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+}
+
+TabletopSegmentation WithPlaneStage(const DominantPlane& plane) {
   TabletopSegmentation out;
-  auto t0 = Clock::now();
+  out.normal = plane.normal;
+  out.d = plane.d;
+  out.plane_inliers = plane.plane_inliers;
+  out.plane_ms = plane.plane_ms;
+  return out;
+}
+
+Result<DominantPlane> FindDominantPlane(const pcl::PointCloud<pcl::PointXYZRGB>& cloud,
+                                        const TabletopSegmentationParams& params) {
+  PB_RETURN_IF_ERROR(params.Validate());
+  DominantPlane out;
+  const auto t0 = Clock::now();
   // Finite points only (PCL's SAC and k-d tree misbehave on NaN), with their input indices.
   std::vector<int> finite;
   finite.reserve(cloud.size());
@@ -87,21 +99,29 @@ Result<TabletopSegmentation> SegmentTabletop(const pcl::PointCloud<pcl::PointXYZ
   out.d = d;
   const bool in_float = params.height_arithmetic == PlaneHeightArithmetic::kFloat;
   // Object candidates: above the plane (towards the camera side) within (min, max] height.
-  pcl::PointCloud<pcl::PointXYZ>::Ptr above(new pcl::PointCloud<pcl::PointXYZ>);
-  std::vector<int> above_index;
   for (int i : finite) {
     const auto& p = cloud[i];
     const double h = in_float ? static_cast<double>(plane_f.head<3>().dot(p.getVector3fMap()) + plane_f[3])
                               : n.dot(Eigen::Vector3d(p.x, p.y, p.z)) + d;
     if (std::abs(h) <= params.plane_distance_m) ++out.plane_inliers;
-    if (h > params.min_height_m && h <= params.max_height_m) {
-      above->push_back(pcl::PointXYZ(p.x, p.y, p.z));
-      above_index.push_back(i);
-    }
+    if (h > params.min_height_m && h <= params.max_height_m) out.above.push_back(i);
+  }
+  out.plane_ms = ElapsedMs(t0);
+  return out;
+}
+
+Result<TabletopSegmentation> SegmentTabletop(const pcl::PointCloud<pcl::PointXYZRGB>& cloud,
+                                             const TabletopSegmentationParams& params) {
+  PB_ASSIGN_OR_RETURN(const DominantPlane plane, FindDominantPlane(cloud, params));
+  TabletopSegmentation out = WithPlaneStage(plane);
+  const auto t0 = Clock::now();
+  pcl::PointCloud<pcl::PointXYZ>::Ptr above(new pcl::PointCloud<pcl::PointXYZ>);
+  for (int i : plane.above) {
+    const auto& p = cloud[i];
+    above->push_back(pcl::PointXYZ(p.x, p.y, p.z));
   }
   above->is_dense = true;
-  out.plane_ms = MsSince(t0);
-  t0 = Clock::now();
+  const std::vector<int>& above_index = plane.above;
   if (!above->empty()) {
     pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
     tree->setInputCloud(above);
@@ -117,13 +137,11 @@ Result<TabletopSegmentation> SegmentTabletop(const pcl::PointCloud<pcl::PointXYZ
       std::vector<int> idx;
       idx.reserve(c.indices.size());
       for (int k : c.indices) idx.push_back(above_index[k]);
-      std::sort(idx.begin(), idx.end());
       out.clusters.push_back(std::move(idx));
     }
-    std::stable_sort(out.clusters.begin(), out.clusters.end(),
-                     [](const auto& a, const auto& b) { return a.size() > b.size(); });
+    OrderClusters(&out.clusters);
   }
-  out.cluster_ms = MsSince(t0);
+  out.cluster_ms = ElapsedMs(t0);
   return out;
 }
 

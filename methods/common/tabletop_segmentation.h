@@ -13,6 +13,7 @@
 #include <pcl/point_types.h>
 
 #include <Eigen/Core>
+#include <chrono>
 #include <vector>
 
 #include "datasets/core/status.h"
@@ -51,6 +52,32 @@ struct TabletopSegmentation {
   std::vector<std::vector<int>> clusters;  // input-cloud indices, each ascending; largest cluster first
   double plane_ms = 0.0, cluster_ms = 0.0;  // wall time of the two stages
 };
+
+/// Milliseconds of steady clock from `start` to now (the segmenters' stage times).
+inline double ElapsedMs(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// Puts `clusters` in TabletopSegmentation's order: each ascending, largest first (stable for ties).
+void OrderClusters(std::vector<std::vector<int>>* clusters);
+
+/// The first stage alone: the dominant plane and the points above it, for segmenters that group those
+/// points another way (lccp_segmentation.h).
+struct DominantPlane {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // as TabletopSegmentation::normal
+  double d = 0.0;
+  int plane_inliers = 0;
+  std::vector<int> above;  // input-cloud indices, ascending, of the points min_height_m < h <= max_height_m
+  double plane_ms = 0.0;   // wall time
+};
+
+/// The result of a segmentation with `plane`'s plane stage filled in and no clusters yet.
+TabletopSegmentation WithPlaneStage(const DominantPlane& plane);
+
+/// The dominant plane of `cloud` by the params' plane and height fields (the cluster fields are not
+/// used). Errors (InvalidInput): bad params, fewer than 100 finite points, or no plane found.
+Result<DominantPlane> FindDominantPlane(const pcl::PointCloud<pcl::PointXYZRGB>& cloud,
+                                        const TabletopSegmentationParams& params);
 
 /// Segments `cloud` (non-finite points are skipped; is_dense is not trusted). Errors (InvalidInput):
 /// bad params, fewer than 100 finite points, or no plane found.
