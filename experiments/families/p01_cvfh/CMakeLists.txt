@@ -3,6 +3,7 @@
 # segmentation scoring (OSD).
 target_sources(pb_experiments PRIVATE
   osd_segmentation.cpp
+  osd_segmenters.cpp
   tabletop_aggregate.cpp
   tabletop_bop.cpp
   tabletop_models.cpp

@@ -1,6 +1,8 @@
 // Task family "p01_osd_segmentation": the p01 segmentation stage (dominant plane + Euclidean
-// clustering, tabletop_segmentation.h) scored on real Kinect v1 scenes of the Object Segmentation
-// Database (mOSD, datasets/real/osd.h) against their ground-truth object segments.
+// clustering, tabletop_segmentation.h) and other segmenters (`segmenters:`, osd_segmenters.h: PCL's
+// organized multi-plane + connected components, supervoxels + LCCP) scored on real Kinect v1 scenes of
+// the Object Segmentation Database (mOSD, datasets/real/osd.h) against their ground-truth object
+// segments: one row per (scene, segmenter), the segmenter in the method column.
 //
 // Per scene: a cluster and an object match when their point-index IoU >= iou_threshold (0.5);
 // precision = matched clusters / clusters, recall = matched objects / objects. An object is
@@ -9,7 +11,9 @@
 // Keys: `split: learn | test | all` (default learn), `scenes: [0, 3]` (indices of the one split, or
 // names such as test12) to pick scenes, else every scene of the split(s) found in <data root>/osd;
 // scene types from the database's README.md. Unorganized clouds (two published test scenes) are
-// segmented as they are (the row's message says so). Absent data (no data root, or no folder for a
+// segmented as they are (the row's message says so) by the segmenters that take them; the organized one
+// skips them. Per segmenter: a table per scene, the metrics, per-type recall and a gallery; across them
+// a head-to-head table segmenter x scene type. Absent data (no data root, or no folder for a
 // split): that split's trials are skipped rows whose message names the missing path.
 #include "experiments/families/p01_cvfh/osd_segmentation.h"
 
@@ -20,13 +24,13 @@
 
 #include "datasets/core/data_root.h"
 #include "datasets/real/osd.h"
+#include "experiments/evaluators/proportion_intervals.h"
 #include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/overlay_picture.h"
 #include "experiments/families/kit/row_index.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/kit/trial_rows.h"
-#include "experiments/families/spec_readers.h"
-#include "methods/common/tabletop_segmentation.h"
+#include "experiments/families/p01_cvfh/osd_segmenters.h"
 #include "reports/text_format.h"
 
 namespace perceptbench::experiments {
@@ -36,10 +40,8 @@ using reports::Direction;
 using reports::FormatFixedC;
 using reports::ResultRow;
 
-constexpr const char* kMethod = "p01_tabletop_segmentation";  // the rows' method column
-
 struct OsdParams {
-  TabletopSegmentationParams segmentation;
+  OsdSegmenters segmenters;
   double iou_threshold = 0.5;     // issue #4: objects found at IoU >= 0.5
   double overlap_fraction = 0.1;  // over/under-segmentation share (a choice; not in the paper)
 };
@@ -64,8 +66,11 @@ struct OsdRows {
         under_segmented(schema.Value("under_segmented", "clusters", "clusters holding >= 2 objects")),
         plane_inliers(schema.Value("plane_inliers", "points", "points within plane_distance_m of the plane")),
         picture(schema.Artifact("picture", "PNG of the scene with the clusters coloured by match (organized clouds)")),
-        segmentation_plane(schema.Timing("stage.segmentation_plane", "dominant plane of the scene")),
-        segmentation_cluster(schema.Timing("stage.segmentation_cluster", "Euclidean clustering of the scene")) {}
+        segmentation_plane(schema.Timing("stage.segmentation_plane",
+                                         "dominant plane of the scene (organized: normals and planar regions)")),
+        segmentation_cluster(schema.Timing("stage.segmentation_cluster",
+                                           "grouping the points above it (Euclidean, connected components, "
+                                           "supervoxels + LCCP)")) {}
   kit::RowSchema schema;
   kit::LabelField scene_type;
   kit::ValueField objects, clusters, objects_found, clusters_matched, precision, recall, over_segmented,
@@ -192,9 +197,10 @@ RgbImage SegmentationPicture(const OsdScene& scene, const TabletopSegmentation& 
 }
 
 /// The gallery of the rows' pictures, worst first: most missed objects plus unmatched clusters.
-void AddSegmentationGallery(const kit::RowRefs& ok_rows, reports::ExperimentReport* report) {
+void AddSegmentationGallery(const std::string& method, const kit::RowRefs& ok_rows,
+                            reports::ExperimentReport* report) {
   const OsdRows& f = Rows();
-  reports::Gallery g{"segmentation", "Scenes with the clusters coloured by match",
+  reports::Gallery g{"segmentation_" + method, method + ": scenes with the clusters coloured by match",
                      "worst first: most errors, i.e. objects no cluster found (objects - objects_found) plus "
                      "clusters matching no object (clusters - clusters_matched); ties in plan order",
                      "Green: a cluster matching an object (IoU >= threshold); red: a cluster matching none; yellow "
@@ -216,11 +222,28 @@ void AddSegmentationGallery(const kit::RowRefs& ok_rows, reports::ExperimentRepo
 /// A value every ok row holds (a programmer error, as an exception, where one does not).
 double Value(const ResultRow& r, const kit::ValueField& field) { return field.Get(r).value(); }
 
-/// Sums over the scored scenes.
-struct OsdTotals {
+/// Sums over scored scenes.
+struct OsdCounts {
   double objects = 0, clusters = 0, found = 0, matched = 0, over = 0, under = 0;
-  int scored = 0;
-  std::map<std::string, std::pair<double, double>> by_type;  // type -> (found, objects)
+  int scenes = 0;
+  void Add(const ResultRow& r) {
+    const OsdRows& f = Rows();
+    ++scenes;
+    objects += Value(r, f.objects);
+    clusters += Value(r, f.clusters);
+    found += Value(r, f.objects_found);
+    matched += Value(r, f.clusters_matched);
+    over += Value(r, f.over_segmented);
+    under += Value(r, f.under_segmented);
+  }
+  double Precision() const { return clusters ? matched / clusters : 0; }
+  double Recall() const { return objects ? found / objects : 0; }
+};
+
+/// One segmenter's sums: over every scored scene and per scene type.
+struct OsdTotals {
+  OsdCounts all;
+  std::map<std::string, OsdCounts> by_type;
 };
 
 class OsdSegmentation final : public PlannedExperiment {
@@ -238,46 +261,46 @@ class OsdSegmentation final : public PlannedExperiment {
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
     const kit::TrialRows rows(ids_[index], {});
-    ResultRow row = rows.Start(kMethod);
+    std::vector<ResultRow> out;
     const OsdSceneInfo& info = plan_.scenes[index];
+    auto all_rows = [&](auto mark) {
+      for (OsdSegmenterKind kind : params_.segmenters.kinds) {
+        ResultRow row = rows.Start(OsdSegmenterName(kind));
+        if (!info.type.empty()) Rows().scene_type.Set(&row, info.type);
+        mark(&row);
+        out.push_back(std::move(row));
+      }
+      return out;
+    };
     if (info.path.empty()) {
-      kit::MarkSkipped(&row, "real data absent: " + plan_.missing.at(info.split));
-      return {row};
+      return all_rows([&](ResultRow* r) { kit::MarkSkipped(r, "real data absent: " + plan_.missing.at(info.split)); });
     }
-    Rows().scene_type.Set(&row, info.type);
-    // The segmentation needs no image grid: unorganized clouds are segmented as they are.
+    // The Euclidean and LCCP segmenters need no image grid: unorganized clouds are segmented as they are.
     auto scene = LoadOsdScene(info, card_, /*allow_unorganized=*/true);
     if (!scene.ok()) {
       if (scene.status().code() == StatusCode::kNotFound) {
-        kit::MarkSkipped(&row, scene.status().message());
-      } else {
-        kit::MarkFailed(&row, scene.status());
+        return all_rows([&](ResultRow* r) { kit::MarkSkipped(r, scene.status().message()); });
       }
-      return {row};
+      return all_rows([&](ResultRow* r) { kit::MarkFailed(r, scene.status()); });
     }
     const pcl::PointCloud<pcl::PointXYZRGB> cloud = SceneCloud(*scene);
-    auto seg = SegmentTabletop(cloud, params_.segmentation);
-    if (!seg.ok()) {
-      kit::MarkFailed(&row, seg.status());
-      return {row};
+    for (OsdSegmenterKind kind : params_.segmenters.kinds) {
+      ResultRow row = rows.Start(OsdSegmenterName(kind));
+      Rows().scene_type.Set(&row, info.type);
+      SegmentScene(kind, *scene, cloud, context, &row);
+      out.push_back(std::move(row));
     }
-    Rows().segmentation_plane.Set(&row, seg->plane_ms);
-    Rows().segmentation_cluster.Set(&row, seg->cluster_ms);
-    const SegmentMatches matches = ScoreSegmentation(*scene, *seg, cloud.size(), params_, &row);
-    if (!scene->organized) {
-      row.message = "unorganized cloud (" + std::to_string(cloud.size()) + " x 1)";
-      return {row};
-    }
-    // Outside a run (no trial in flight) there is no picture; another failure is noted in the row.
-    auto path = kit::WritePicture(context, "segments", SegmentationPicture(*scene, *seg, matches));
-    if (path.ok()) Rows().picture.Set(&row, *path);
-    if (!path.ok() && path.status().code() != StatusCode::kUnavailable) row.message = "picture: " + path.status().message();
-    return {row};
+    return out;
   }
 
   Status Aggregate(const std::vector<ResultRow>& rows, reports::ExperimentReport* report) const override {
     const kit::RowIndex index(rows);
-    if (index.Ok(kMethod).empty()) {
+    std::vector<std::pair<std::string, OsdTotals>> totals;  // per segmenter with scored scenes, file order
+    for (OsdSegmenterKind kind : params_.segmenters.kinds) {
+      const std::string method = OsdSegmenterName(kind);
+      if (!index.Ok(method).empty()) totals.push_back({method, {}});
+    }
+    if (totals.empty()) {
       // No data: the report says so (skipped rows carry the missing path); no metrics to compare.
       std::string skip_message;
       for (const auto& r : rows) {
@@ -287,53 +310,106 @@ class OsdSegmentation final : public PlannedExperiment {
       report->tables.push_back(std::move(note));
       return Status::Ok();
     }
-    OsdTotals totals;
-    report->tables.push_back(SceneTable(index.Ok(kMethod), &totals));
-    AddSegmentationGallery(index.Ok(kMethod), report);
     kit::MetricSink sink(report);
-    sink.Add("precision", totals.clusters ? totals.matched / totals.clusters : 0, Direction::kHigherIsBetter);
-    sink.Add("recall", totals.objects ? totals.found / totals.objects : 0, Direction::kHigherIsBetter);
-    sink.Add("over_segmented", totals.over, Direction::kLowerIsBetter);
-    sink.Add("under_segmented", totals.under, Direction::kLowerIsBetter);
-    sink.Add("scenes_scored", totals.scored, Direction::kHigherIsBetter);
-    for (const auto& [type, fo] : totals.by_type) {
-      if (fo.second > 0) sink.Add("recall/" + type, fo.first / fo.second, Direction::kHigherIsBetter);
+    for (auto& [method, t] : totals) {
+      report->tables.push_back(SceneTable(method, index.Ok(method), &t));
+      AddSegmentationGallery(method, index.Ok(method), report);
+      sink.Add("precision/" + method, t.all.Precision(), Direction::kHigherIsBetter);
+      sink.Add("recall/" + method, t.all.Recall(), Direction::kHigherIsBetter);
+      sink.Add("over_segmented/" + method, t.all.over, Direction::kLowerIsBetter);
+      sink.Add("under_segmented/" + method, t.all.under, Direction::kLowerIsBetter);
+      sink.Add("scenes_scored/" + method, t.all.scenes, Direction::kHigherIsBetter);
+      for (const auto& [type, c] : t.by_type) {
+        if (c.objects > 0) sink.Add("recall/" + type + "/" + method, c.Recall(), Direction::kHigherIsBetter);
+      }
     }
+    report->tables.push_back(HeadToHeadTable(totals));
     return Status::Ok();
   }
 
   const kit::RowSchema* RowFields() const override { return &Rows().schema; }
 
  private:
-  /// One line per scored scene and the totals, summed into `totals`.
-  reports::Table SceneTable(const kit::RowRefs& ok_rows, OsdTotals* totals) const {
+  /// Segments the loaded scene with one segmenter and scores it into `row`, with its picture.
+  void SegmentScene(OsdSegmenterKind kind, const OsdScene& scene, const pcl::PointCloud<pcl::PointXYZRGB>& cloud,
+                    WorkerContext& context, ResultRow* row) const {
+    if (!scene.organized && OsdSegmenterNeedsOrganized(kind)) {
+      kit::MarkSkipped(row, "unorganized cloud (" + std::to_string(cloud.size()) + " x 1): " +
+                                OsdSegmenterName(kind) + " needs an image grid");
+      return;
+    }
+    auto seg = RunOsdSegmenter(kind, params_.segmenters, cloud);
+    if (!seg.ok()) {
+      kit::MarkFailed(row, seg.status());
+      return;
+    }
+    Rows().segmentation_plane.Set(row, seg->plane_ms);
+    Rows().segmentation_cluster.Set(row, seg->cluster_ms);
+    const SegmentMatches matches = ScoreSegmentation(scene, *seg, cloud.size(), params_, row);
+    if (!scene.organized) {
+      row->message = "unorganized cloud (" + std::to_string(cloud.size()) + " x 1)";
+      return;
+    }
+    // Outside a run (no trial in flight) there is no picture; another failure is noted in the row.
+    const std::string stem = std::string("segments_") + OsdSegmenterName(kind);
+    auto path = kit::WritePicture(context, stem, SegmentationPicture(scene, *seg, matches));
+    if (path.ok()) Rows().picture.Set(row, *path);
+    if (!path.ok() && path.status().code() != StatusCode::kUnavailable) row->message = "picture: " + path.status().message();
+  }
+
+  /// One line per scored scene of `method` and its totals, summed into `totals`.
+  reports::Table SceneTable(const std::string& method, const kit::RowRefs& ok_rows, OsdTotals* totals) const {
     const OsdRows& f = Rows();
-    reports::Table t{"osd_segmentation",
-                     "Segmentation per real scene (IoU >= " + FormatFixedC(params_.iou_threshold, 2) + ")",
+    reports::Table t{"osd_segmentation_" + method,
+                     method + ": segmentation per real scene (IoU >= " + FormatFixedC(params_.iou_threshold, 2) + ")",
                      {"scene", "type", "objects", "clusters", "found", "precision", "recall", "over_segmented",
                       "under_segmented"},
                      {}};
     for (const ResultRow* r : ok_rows) {
-      ++totals->scored;
-      totals->objects += Value(*r, f.objects);
-      totals->clusters += Value(*r, f.clusters);
-      totals->found += Value(*r, f.objects_found);
-      totals->matched += Value(*r, f.clusters_matched);
-      totals->over += Value(*r, f.over_segmented);
-      totals->under += Value(*r, f.under_segmented);
+      totals->all.Add(*r);
       const std::string& type = f.scene_type.Get(*r);
-      totals->by_type[type].first += Value(*r, f.objects_found);
-      totals->by_type[type].second += Value(*r, f.objects);
+      totals->by_type[type].Add(*r);
       t.rows.push_back({r->trial_id, type, FormatFixedC(Value(*r, f.objects), 0),
                         FormatFixedC(Value(*r, f.clusters), 0), FormatFixedC(Value(*r, f.objects_found), 0),
                         FormatFixedC(Value(*r, f.precision), 3), FormatFixedC(Value(*r, f.recall), 3),
                         FormatFixedC(Value(*r, f.over_segmented), 0), FormatFixedC(Value(*r, f.under_segmented), 0)});
     }
-    const OsdTotals& s = *totals;
+    const OsdCounts& s = totals->all;
     t.rows.push_back({"all", "", FormatFixedC(s.objects, 0), FormatFixedC(s.clusters, 0), FormatFixedC(s.found, 0),
-                      FormatFixedC(s.clusters ? s.matched / s.clusters : 0, 3),
-                      FormatFixedC(s.objects ? s.found / s.objects : 0, 3), FormatFixedC(s.over, 0),
+                      FormatFixedC(s.Precision(), 3), FormatFixedC(s.Recall(), 3), FormatFixedC(s.over, 0),
                       FormatFixedC(s.under, 0)});
+    return t;
+  }
+
+  /// Segmenter x scene type: per type (then all scenes) one line per segmenter, recall with its 95 %
+  /// Wilson interval over the objects.
+  static reports::Table HeadToHeadTable(const std::vector<std::pair<std::string, OsdTotals>>& totals) {
+    reports::Table t{"osd_head_to_head",
+                     "Segmenters head to head per scene type (recall: objects found / objects, 95 % Wilson interval)",
+                     {"type", "segmenter", "scenes", "objects", "found", "recall", "recall_ci95", "clusters",
+                      "precision", "over_segmented", "under_segmented"},
+                     {}};
+    auto line = [&](const std::string& type, const std::string& method, const OsdCounts& c) {
+      const auto ci = evaluators::WilsonInterval(static_cast<int>(c.found), static_cast<int>(c.objects));
+      t.rows.push_back({type, method, std::to_string(c.scenes), FormatFixedC(c.objects, 0), FormatFixedC(c.found, 0),
+                        FormatFixedC(c.Recall(), 3), "[" + FormatFixedC(ci.low, 3) + ", " + FormatFixedC(ci.high, 3) + "]",
+                        FormatFixedC(c.clusters, 0), FormatFixedC(c.Precision(), 3), FormatFixedC(c.over, 0),
+                        FormatFixedC(c.under, 0)});
+    };
+    std::vector<std::string> types;
+    for (const auto& [method, tot] : totals) {
+      for (const auto& [type, c] : tot.by_type) {
+        if (std::find(types.begin(), types.end(), type) == types.end()) types.push_back(type);
+      }
+    }
+    std::sort(types.begin(), types.end());
+    for (const std::string& type : types) {
+      for (const auto& [method, tot] : totals) {
+        const auto it = tot.by_type.find(type);
+        if (it != tot.by_type.end()) line(type, method, it->second);
+      }
+    }
+    for (const auto& [method, tot] : totals) line("all", method, tot.all);
     return t;
   }
 
@@ -443,9 +519,7 @@ Result<std::unique_ptr<PlannedExperiment>> PlanP01OsdSegmentation(const Experime
                                                                   const FamilyContext& context) {
   const ConfigNode& root = spec.root;
   OsdParams p;
-  if (auto seg = root.OptionalChild("segmentation")) {
-    PB_RETURN_IF_ERROR(ReadTabletopSegmentationParams(*seg, &p.segmentation));
-  }
+  PB_ASSIGN_OR_RETURN(p.segmenters, ReadOsdSegmenters(root));
   if (auto eval = root.OptionalChild("evaluation")) {
     PB_RETURN_IF_ERROR(eval->Read("iou_threshold", &p.iou_threshold, 0.01, 1.0));
     PB_RETURN_IF_ERROR(eval->Read("overlap_fraction", &p.overlap_fraction, 0.0, 1.0));
