@@ -105,6 +105,7 @@ methods:
 )"},
       {"p01_osd_segmentation",
        R"(segmentation: {plane_distance_m: 0.01, cluster_tolerance_m: 0.02, min_cluster_points: 150}
+segmenters: [p01_tabletop_segmentation, pcl_organized_segmentation, pcl_lccp_segmentation]
 scenes: [0, 25]
 evaluation: {iou_threshold: 0.5, overlap_fraction: 0.1}
 )"},

@@ -1,6 +1,8 @@
 # Shared algorithms of methods/common/.
 target_sources(methods_test PRIVATE
   icp_test.cpp
+  lccp_segmentation_test.cpp
+  organized_segmentation_test.cpp
   tabletop_segmentation_test.cpp
   vocabulary_tree_test.cpp
 )

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 
@@ -77,8 +78,8 @@ TEST_F(OsdSegmentationTest, SplitTestReadsTheTestScenesWithReadmeTypes) {
   }
   std::map<std::string, double> metrics;
   for (const auto& m : report->metrics) metrics[m.name] = m.value;
-  EXPECT_EQ(metrics.at("scenes_scored"), 2);
-  EXPECT_EQ(metrics.at("recall/stacked_boxes"), 1.0);
+  EXPECT_EQ(metrics.at("scenes_scored/p01_tabletop_segmentation"), 2);
+  EXPECT_EQ(metrics.at("recall/stacked_boxes/p01_tabletop_segmentation"), 1.0);
   // The organized scene's picture: both clusters match (precision 1), so their outlines are green and
   // nothing is red or yellow; the unorganized scene has no image grid and no picture.
   const fs::path exp = dir_ / "out" / "tiny_osd";
@@ -129,6 +130,56 @@ TEST_F(OsdSegmentationTest, BadSplitOrSceneIsBadInputBeforeAnyWork) {
   auto bad = Run("split: train\n");
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.status().message().find("expected learn | test | all"), std::string::npos) << bad.status().message();
+}
+
+// Every listed segmenter has a row per scene, its method column naming it; the organized one skips the
+// unorganized scene; each finds both boxes of the others, and the head-to-head table has a line per
+// (type, segmenter).
+TEST_F(OsdSegmentationTest, RowsCarryEachSegmenter) {
+  auto outcome = Run("split: all\nsegmenters: [p01_tabletop_segmentation, pcl_organized_segmentation, "
+                     "pcl_lccp_segmentation]\n");
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "out" / "tiny_osd").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 9u);  // learn0, test3, test16 x 3 segmenters
+  std::map<std::string, int> rows_of;
+  for (const auto& r : report->rows) {
+    ++rows_of[r.method];
+    if (r.method == "pcl_organized_segmentation" && r.trial_id == "scene=test16") {
+      EXPECT_EQ(r.status, reports::RowStatus::kSkipped);
+      EXPECT_NE(r.message.find("needs an image grid"), std::string::npos) << r.message;
+      continue;
+    }
+    ASSERT_EQ(r.status, reports::RowStatus::kOk) << r.method << " " << r.trial_id << ": " << r.message;
+    EXPECT_EQ(r.values.at("recall"), 1.0) << r.method << " " << r.trial_id;
+    EXPECT_EQ(r.values.at("precision"), 1.0) << r.method << " " << r.trial_id;
+  }
+  EXPECT_EQ(rows_of["p01_tabletop_segmentation"], 3);
+  EXPECT_EQ(rows_of["pcl_organized_segmentation"], 3);
+  EXPECT_EQ(rows_of["pcl_lccp_segmentation"], 3);
+  std::map<std::string, double> metrics;
+  for (const auto& m : report->metrics) metrics[m.name] = m.value;
+  EXPECT_EQ(metrics.at("scenes_scored/pcl_organized_segmentation"), 2);
+  EXPECT_EQ(metrics.at("scenes_scored/pcl_lccp_segmentation"), 3);
+  EXPECT_EQ(metrics.at("recall/pcl_lccp_segmentation"), 1.0);
+  const auto h2h = std::find_if(report->tables.begin(), report->tables.end(),
+                                [](const reports::Table& t) { return t.id == "osd_head_to_head"; });
+  ASSERT_NE(h2h, report->tables.end());
+  // boxes: 3 segmenters; stacked_boxes (test16, unorganized): 2, the organized one skipped it; all: 3.
+  EXPECT_EQ(h2h->rows.size(), 8u);
+}
+
+TEST_F(OsdSegmentationTest, UnknownSegmenterIsBadInputAtItsPosition) {
+  auto bad = Run("segmenters: [p01_tabletop_segmentation, watershed]\n");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.status().code(), StatusCode::kInvalidInput);
+  const std::string& m = bad.status().message();
+  EXPECT_NE(m.find("spec.yaml:7:41:"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown segmenter 'watershed'"), std::string::npos) << m;
+  auto twice = Run("segmenters: [pcl_lccp_segmentation, pcl_lccp_segmentation]\n");
+  ASSERT_FALSE(twice.ok());
+  EXPECT_NE(twice.status().message().find("listed twice"), std::string::npos) << twice.status().message();
 }
 
 // A split whose folder the data root lacks is skipped with the missing path, not an error.
