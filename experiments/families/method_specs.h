@@ -50,22 +50,27 @@ Status CheckCreatable(const MethodRegistry<Interface>& registry, const MethodSpe
   return Status::Ok();
 }
 
-/// Creates every method of `specs` from `registry` and trains it on `training` (Interface::Train).
-/// A training error names the method's label ("training <label>: ..."). `stop` is checked before each
-/// method trains (Stopped() on a stop request).
+/// Creates every method of `specs` from `registry` and trains it on `training` (Interface::Train),
+/// up to `threads` methods at a time (ThreadBudget::ForEach: the extra threads come from the run's
+/// budget; the methods must be safe to train concurrently, sharing only `training`, which they read).
+/// A training error names the method's label ("training <label>: ..."); of several, the first in
+/// method order. `stop` is checked before each method trains (Stopped() on a stop request).
 template <class Interface, class Training>
 Result<std::vector<std::unique_ptr<Interface>>> CreateAndTrain(const MethodRegistry<Interface>& registry,
                                                                const std::vector<MethodSpec>& specs,
                                                                const Training& training,
-                                                               const StopToken& stop = StopToken()) {
+                                                               const StopToken& stop = StopToken(), int threads = 1) {
   std::vector<std::unique_ptr<Interface>> trained;
   for (const MethodSpec& m : specs) {
     PB_ASSIGN_OR_RETURN(std::unique_ptr<Interface> made, registry.Create(m.name, m.params));
-    PB_RETURN_IF_ERROR(stop.Check("training " + m.label));
-    const Status s = made->Train(training);
-    if (!s.ok()) return s.WithContext("training " + m.label);
     trained.push_back(std::move(made));
   }
+  std::vector<Status> status(specs.size());
+  ThreadBudget::ForEach(specs.size(), threads, [&](size_t k) {
+    status[k] = stop.Check("training " + specs[k].label);
+    if (status[k].ok()) status[k] = trained[k]->Train(training).WithContext("training " + specs[k].label);
+  });
+  for (const Status& s : status) PB_RETURN_IF_ERROR(s);
   return trained;
 }
 

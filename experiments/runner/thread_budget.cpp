@@ -4,8 +4,11 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
+#include <thread>
+#include <vector>
 
 namespace perceptbench::experiments {
 namespace {
@@ -81,6 +84,20 @@ ThreadBudget::Lend::~Lend() { Take(1, /*wait=*/true); }
 
 int ThreadBudget::AcquireExtra(int wanted) { return Take(std::max(0, wanted), /*wait=*/false); }
 void ThreadBudget::Release(int threads) { Give(threads); }
+
+void ThreadBudget::ForEach(size_t count, int max_threads, const std::function<void(size_t k)>& work) {
+  std::atomic<size_t> next{0};
+  auto loop = [&]() {
+    for (size_t k = next++; k < count; k = next++) work(k);
+  };
+  const int wanted = static_cast<int>(std::min<size_t>(static_cast<size_t>(std::max(1, max_threads)), count)) - 1;
+  const int extra = AcquireExtra(wanted);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < extra; ++t) pool.emplace_back(loop);
+  loop();
+  for (auto& t : pool) t.join();
+  Release(extra);
+}
 
 int ThreadBudget::InUse() {
   Budget& b = TheBudget();

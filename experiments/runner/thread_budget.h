@@ -6,6 +6,8 @@
 // not depend on the grant: pools only change how fast the same work is done.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <memory>
 
 namespace perceptbench::experiments {
@@ -49,6 +51,10 @@ class ThreadBudget {
   /// Unlimited budget: `wanted`.
   static int AcquireExtra(int wanted);
   static void Release(int threads);
+  /// Runs work(k) once for every k in [0, count): on the calling thread and on up to max_threads - 1
+  /// extra threads granted now by AcquireExtra (released when all are done). Which thread runs which
+  /// k is not fixed, so work(k) must not depend on it. Returns when every call has returned.
+  static void ForEach(size_t count, int max_threads, const std::function<void(size_t k)>& work);
   /// Threads in use (workers + extras) and the most ever in use under the current Scope (tests).
   static int InUse();
   static int PeakInUse();

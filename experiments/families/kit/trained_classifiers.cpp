@@ -1,9 +1,7 @@
 #include "experiments/families/kit/trained_classifiers.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <thread>
 #include <utility>
 
 #include "experiments/runner/thread_budget.h"
@@ -48,18 +46,9 @@ Status TrainedClassifierSets::Train(const std::vector<LabeledSample>& training, 
   }
   // Methods train independently; `training_threads` of them at a time.
   std::vector<Status> trained(methods.size());
-  std::atomic<size_t> next{0};
-  auto work = [&]() {
-    for (size_t k = next++; k < methods.size(); k = next++) {
-      if (!stop.stop_requested()) trained[k] = methods[k]->Train(training);  // else left untrained
-    }
-  };
-  std::vector<std::thread> pool;
-  const int extra = ThreadBudget::AcquireExtra(std::min<int>(training_threads_, static_cast<int>(methods.size())) - 1);
-  for (int t = 0; t < extra; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  ThreadBudget::Release(extra);
+  ThreadBudget::ForEach(methods.size(), training_threads_, [&](size_t k) {
+    if (!stop.stop_requested()) trained[k] = methods[k]->Train(training);  // else left untrained
+  });
   if (stop.stop_requested()) return Stopped("training" + context);  // some methods may be untrained
   for (size_t k = 0; k < methods.size(); ++k) {
     if (!trained[k].ok()) return trained[k].WithContext("training " + labels_[k] + context);

@@ -194,6 +194,7 @@ struct SceneDraw {
   int num_in_view = -1;
   int draws = 0;                                // draws made until this one was accepted
   double scene_ms = 0.0, render_ms = 0.0;       // wall time of all draws' composition and rendering
+  std::string composition_note;  // set when the scene holds fewer objects than the trial drew (DrawScene)
 };
 
 /// What every trial reads: the params, the prepared models and the trained methods.
@@ -204,7 +205,9 @@ struct TrialInputs {
   uint64_t seed;                                               // the experiment seed
 };
 
-/// Composes, renders and redraws the trial's scene until every object is in view (TabletopParams).
+/// Composes, renders and redraws the trial's scene until every object is in view (TabletopParams). When
+/// no draw of the trial's objects can be arranged on the table at all, the scene is drawn with one
+/// object fewer (down to 2, or 1 without occluder and bin), and composition_note says so.
 Status DrawScene(const TrialPlan& trial, const TrialInputs& in, WorkerContext& context, SceneDraw* out);
 
 /// The trial's BOP image as a draw (tabletop_bop.cpp): depth and rgb as the data set holds them, the

@@ -109,12 +109,14 @@ class TabletopRecognition final : public PlannedExperiment {
   }
 
   // Prepares the models and trains every method once, on the first worker that needs it (it renders
-  // the training views with that worker's context); the others wait. Depends only on the spec.
+  // the training views with that worker's context); the others wait, lending their threads to the
+  // methods' training (one method a thread). Depends only on the spec.
   Status EnsureTrained(WorkerContext& context) const {
     return train_once_.Run([&]() -> Status {
       PB_ASSIGN_OR_RETURN(prepared_, p01::PrepareModels(params_, spec_.seed));
       PB_ASSIGN_OR_RETURN(PoseTrainingSet training, p01::RenderTrainingSet(prepared_, params_, spec_.seed, context));
-      PB_ASSIGN_OR_RETURN(trained_, CreateAndTrain(methods_->pose_estimators, params_.methods, training, context.stop()));
+      PB_ASSIGN_OR_RETURN(trained_, CreateAndTrain(methods_->pose_estimators, params_.methods, training, context.stop(),
+                                                    static_cast<int>(params_.methods.size())));
       return Status::Ok();
     }, context.stop());
   }

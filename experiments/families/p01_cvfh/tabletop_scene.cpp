@@ -33,24 +33,25 @@ double InFrameFraction(const evaluators::ModelPoints& points, const Pose& T_cam_
   return static_cast<double>(inside) / points.size();
 }
 
-/// The trial's scene params: the sweep's visibility bin and at most one occluder fewer than objects.
-TabletopSceneParams SceneParamsFor(const TrialPlan& trial, const TabletopParams& p) {
+/// The trial's scene params for `num_objects` objects: the sweep's visibility bin and at most one
+/// occluder fewer than objects.
+TabletopSceneParams SceneParamsFor(const TrialPlan& trial, const TabletopParams& p, int num_objects) {
   TabletopSceneParams sp = p.scene;
   if (trial.bin >= 0) {
     sp.target_visib_fract_min = p.visible_bins[trial.bin].first;
     sp.target_visib_fract_max = p.visible_bins[trial.bin].second;
-    sp.num_occluders = std::max(1, std::min(sp.num_occluders, trial.num_objects - 1));
+    sp.num_occluders = std::max(1, std::min(sp.num_occluders, num_objects - 1));
   } else {
-    sp.num_occluders = std::min(sp.num_occluders, trial.num_objects - 1);
+    sp.num_occluders = std::min(sp.num_occluders, num_objects - 1);
   }
   return sp;
 }
 
-/// The trial's models: a seeded shuffle of the model set, the first num_objects of it.
+/// The trial's models: a seeded shuffle of the model set, the first `count` of it.
 class ModelDraw {
  public:
-  ModelDraw(const TrialPlan& trial, const TrialInputs& in)
-      : trial_(trial), in_(in), order_(in.models->size()), pick_(StreamSeed(in.seed, trial.id, "models")) {
+  ModelDraw(const TrialPlan& trial, const TrialInputs& in, int count, const std::string& stream)
+      : count_(count), in_(in), order_(in.models->size()), pick_(StreamSeed(in.seed, trial.id, stream)) {
     std::iota(order_.begin(), order_.end(), size_t{0});
     Reshuffle();
   }
@@ -58,12 +59,12 @@ class ModelDraw {
   void Reshuffle() {
     std::shuffle(order_.begin(), order_.end(), pick_);
     models_.clear();
-    for (int k = 0; k < trial_.num_objects; ++k) models_.push_back((*in_.models)[order_[k]].model);
+    for (int k = 0; k < count_; ++k) models_.push_back((*in_.models)[order_[k]].model);
   }
   const std::vector<CadModel>& models() const { return models_; }
 
  private:
-  const TrialPlan& trial_;
+  int count_;
   const TrialInputs& in_;
   std::vector<size_t> order_;
   Rng pick_;
@@ -128,51 +129,79 @@ void MeasureInView(const TrialInputs& in, SceneDraw* d) {
   }
 }
 
-Status DrawScene(const TrialPlan& trial, const TrialInputs& in, WorkerContext& context, SceneDraw* out) {
+namespace {
+
+/// The draws of one object count (DrawObjects): the kept one, the last composition error, totals.
+struct DrawRound {
+  std::optional<SceneDraw> kept;
+  Status last_error = Status::Ok();
+  int draws = 0;
+  double scene_ms = 0.0, render_ms = 0.0;
+};
+/// Up to max_view_redraws draws of `count` objects into `round` (DrawScene); round->kept stays empty
+/// when none could be arranged. `prefix` names the draws' random streams.
+Status DrawObjects(const TrialPlan& trial, const TrialInputs& in, WorkerContext& context, int count,
+                   const std::string& prefix, DrawRound* round) {
   const TabletopParams& p = *in.params;
-  ModelDraw models(trial, in);
-  const TabletopSceneParams sp = SceneParamsFor(trial, p);
+  ModelDraw models(trial, in, count, prefix == "scene" ? "models" : prefix + "/models");
+  const TabletopSceneParams sp = SceneParamsFor(trial, p, count);
   PB_ASSIGN_OR_RETURN(Renderer * renderer, context.GetRenderer());
   RenderOptions options;
   options.normals = p.noise == "kinect";
   options.mask = true;
   const DrawSetup setup{renderer, MakeTableModel(sp), CameraIntrinsics::KinectV1(p.width, p.height), options};
-  std::optional<SceneDraw> kept;
-  Status last_error = Status::Ok();
-  int draws = 0;
-  double scene_ms = 0.0, render_ms = 0.0;
   for (int attempt = 0; attempt < p.max_view_redraws; ++attempt) {
-    ++draws;
-    // The first draw uses the "scene" stream, redraw k the "scene#k" stream: a scene accepted at its
-    // first draw does not depend on max_view_redraws.
-    const std::string stream = attempt == 0 ? "scene" : "scene#" + std::to_string(attempt);
+    ++round->draws;
+    // The first draw uses the "<prefix>" stream, redraw k the "<prefix>#k" stream: a scene accepted at
+    // its first draw does not depend on max_view_redraws.
+    const std::string stream = attempt == 0 ? prefix : prefix + "#" + std::to_string(attempt);
     const auto t_scene = Clock::now();
     auto scene = MakeTabletopScene(models.models(), sp, StreamSeed(in.seed, trial.id, stream));
-    scene_ms += MsSince(t_scene);
+    round->scene_ms += MsSince(t_scene);
     if (!scene.ok()) {
       // A draw of models that cannot be arranged (e.g. a large open box as the occluder of a
       // visibility bin): the next draw also reshuffles the models.
-      last_error = scene.status();
+      round->last_error = scene.status();
       models.Reshuffle();
       continue;
     }
     SceneDraw d;
     PB_RETURN_IF_ERROR(RenderDraw(trial, in, setup, context, std::move(scene).value(), &d));
-    render_ms += d.render_ms;
+    d.params = sp;
+    round->render_ms += d.render_ms;
     const bool all_in_view = d.num_in_view == static_cast<int>(d.scene.objects.size());
-    if (!kept || d.num_in_view > kept->num_in_view) kept = std::move(d);
+    if (!round->kept || d.num_in_view > round->kept->num_in_view) round->kept = std::move(d);
     if (all_in_view) break;
     // Some model draws cannot be arranged with all in view (e.g. a large open box as the occluder
     // hides a mug behind it): after every kReshuffleEvery rejected draws the models are reshuffled.
     constexpr int kReshuffleEvery = 8;
     if ((attempt + 1) % kReshuffleEvery == 0) models.Reshuffle();
   }
-  if (!kept) return last_error;
-  *out = std::move(*kept);
-  out->params = sp;
-  out->draws = draws;
-  out->scene_ms = scene_ms;
-  out->render_ms = render_ms;
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status DrawScene(const TrialPlan& trial, const TrialInputs& in, WorkerContext& context, SceneDraw* out) {
+  DrawRound round;
+  PB_RETURN_IF_ERROR(DrawObjects(trial, in, context, trial.num_objects, "scene", &round));
+  // No draw of the planned objects could be arranged on the table (e.g. six objects on faces with
+  // large footprints): one object fewer, on streams of its own, down to the fewest a scene needs (two
+  // with an occluder or a visibility bin, else one). The rows say so in their message.
+  const int fewest = trial.bin >= 0 || in.params->scene.num_occluders > 0 ? 2 : 1;
+  std::string dropped;
+  for (int count = trial.num_objects - 1; !round.kept && count >= fewest; --count) {
+    dropped = "composed with " + std::to_string(count) + " of the " + std::to_string(trial.num_objects) +
+              " drawn objects: no arrangement of all of them in " + std::to_string(in.params->max_view_redraws) +
+              " draws (" + round.last_error.message() + ")";
+    PB_RETURN_IF_ERROR(DrawObjects(trial, in, context, count, "scene/objects=" + std::to_string(count), &round));
+  }
+  if (!round.kept) return round.last_error;
+  *out = std::move(*round.kept);
+  out->draws = round.draws;
+  out->scene_ms = round.scene_ms;
+  out->render_ms = round.render_ms;
+  out->composition_note = dropped;
   return Status::Ok();
 }
 

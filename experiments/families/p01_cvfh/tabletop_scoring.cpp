@@ -123,6 +123,7 @@ ResultRow StartObjectRow(const kit::TrialRows& rows, const std::string& method, 
   f.in_frame_fraction.Set(&row, draw.in_frame[t.k]);
   f.in_view.Set(&row, draw.in_view[t.k] ? 1.0 : 0.0);
   f.scene_draws.Set(&row, draw.draws);
+  row.message = draw.composition_note;  // empty unless the scene holds fewer objects than drawn
   f.points_above_plane.Set(&row, s.above_plane[id]);
   f.segmentable.Set(&row, s.above_plane[id] >= p.segmentation.min_cluster_points ? 1.0 : 0.0);
   f.segmented.Set(&row, s.cluster_of[id] >= 0 ? 1.0 : 0.0);
@@ -257,7 +258,7 @@ Result<ResultRow> RecognizeObject(size_t m, const ObjectTruth& t, const Sample* 
   for (const auto& stage : result.times.stages) f.stage.At("stage." + stage.stage).Set(&row, stage.ms);
   if (!result.status.ok() || result.hypotheses.empty()) {
     // A method that finds nothing: a recognition failure (an ok row).
-    row.message = result.status.ok() ? "no hypothesis" : result.status.message();
+    row.message += (row.message.empty() ? "" : "; ") + (result.status.ok() ? "no hypothesis" : result.status.message());
     SetNotRecognised("(none)", &row);
     return row;
   }

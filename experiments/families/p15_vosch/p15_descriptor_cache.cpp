@@ -1,8 +1,6 @@
 #include "experiments/families/p15_vosch/p15_descriptor_cache.h"
 
 #include <algorithm>
-#include <atomic>
-#include <thread>
 
 #include "datasets/core/params_codec.h"
 #include "experiments/runner/thread_budget.h"
@@ -37,19 +35,11 @@ Status DescriptorCache::Prefetch(const std::vector<LabeledSample>& samples,
                                  const std::vector<VoschFeatureParams>& features, int threads, const StopToken& stop) {
   if (samples.empty() || features.empty()) return Status::Ok();
   const size_t total = samples.size() * features.size();
-  std::atomic<size_t> next{0};
-  auto work = [&]() {
-    for (size_t k = next++; k < total && !stop.stop_requested(); k = next++) {
-      (void)View(samples[k % samples.size()].sample, features[k / samples.size()], "p15 descriptor cache");
-    }
-  };
   // Extra threads only from the run's budget (--threads is the ceiling, runner/thread_budget.h).
-  const int extra = ThreadBudget::AcquireExtra(std::max(1, threads) - 1);
-  std::vector<std::thread> pool;
-  for (int t = 0; t < extra; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  ThreadBudget::Release(extra);
+  ThreadBudget::ForEach(total, threads, [&](size_t k) {
+    if (stop.stop_requested()) return;
+    (void)View(samples[k % samples.size()].sample, features[k / samples.size()], "p15 descriptor cache");
+  });
   return stop.Check("computing the training views' descriptors");
 }
 

@@ -34,6 +34,25 @@ TEST(ThreadBudgetTest, ExtrasAreGrantedOnlyUpToTheCeilingAndTbbRunsOnTheCaller) 
   ThreadBudget::Release(4);
 }
 
+TEST(ThreadBudgetTest, ForEachRunsEveryIndexOnceOnNoMoreThreadsThanGranted) {
+  const ThreadBudget::Scope budget(2);
+  const ThreadBudget::Worker worker;
+  std::vector<std::atomic<int>> calls(7);
+  std::atomic<int> running{0}, peak{0};
+  ThreadBudget::ForEach(calls.size(), /*max_threads=*/4, [&](size_t k) {
+    const int now = ++running;
+    for (int seen = peak; now > seen && !peak.compare_exchange_weak(seen, now);) {
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ++calls[k];
+    --running;
+  });
+  for (const auto& c : calls) EXPECT_EQ(c.load(), 1);
+  EXPECT_EQ(peak.load(), 2);  // the caller and the one extra thread the budget of 2 has
+  EXPECT_EQ(ThreadBudget::InUse(), 1);  // the extra thread is given back
+  ThreadBudget::ForEach(0, 4, [&](size_t) { ADD_FAILURE() << "no index to run"; });
+}
+
 // Trains for a while, recording how many trainings run at once.
 class SlowClassifier final : public ObjectClassifier {
  public:

@@ -185,6 +185,25 @@ TEST_F(P01TabletopTest, EveryScoredObjectIsInViewOfTheCamera) {
   EXPECT_NE(std::find(summary->columns.begin(), summary->columns.end(), "not_segmentable"), summary->columns.end());
 }
 
+TEST_F(P01TabletopTest, ObjectsThatCannotBeArrangedOnTheTableAreDrawnOneFewerAndSaidSo) {
+  // Six objects with their gaps do not fit on a 0.4 x 0.3 m table in any of the 3 draws: the scene is
+  // drawn again with one object fewer until it fits, and every row of it names the drop.
+  auto report = Run(Spec("{objects_per_scene: [6], min_gap_m: 0.03, table_size_x_m: 0.4, table_size_y_m: 0.3, "
+                         "max_view_redraws: 3}"));
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_FALSE(report->rows.empty());
+  const double placed = report->rows.front().values.at("scene_objects");
+  EXPECT_LT(placed, 6);
+  EXPECT_GE(placed, 1);
+  EXPECT_EQ(report->rows.size(), 2 * static_cast<size_t>(placed));  // every placed object x 2 methods
+  const std::string said = "composed with " + std::to_string(static_cast<int>(placed)) + " of the 6 drawn objects";
+  for (const auto& r : report->rows) {
+    EXPECT_EQ(r.status, reports::RowStatus::kOk) << r.trial_id << ": " << r.message;
+    EXPECT_EQ(r.values.at("scene_objects"), placed) << r.trial_id;
+    EXPECT_NE(r.message.find(said), std::string::npos) << r.trial_id << ": " << r.message;
+  }
+}
+
 TEST_F(P01TabletopTest, OcclusionSweepDrawsALineChart) {
   auto report = Run(Spec("{visible_fraction_bins: [[0.5, 0.8], [0.8, 1.0]], scenes_per_bin: 1, min_objects: 2, "
                          "max_objects: 2, num_occluders: 1, min_gap_m: 0.03, occluder_max_gap_m: 0.05}"));
