@@ -6,6 +6,7 @@ target_sources(pb_methods PRIVATE
   ice.cpp
   library.cpp
   p04_edgelets.cpp
+  recall_stages.cpp
   search.cpp
 )
 target_link_libraries(pb_methods PRIVATE opencv_core opencv_imgproc opencv_ximgproc)

@@ -42,21 +42,61 @@ KeyCodec::KeyCodec(double phi_bin_rad, double log_delta_bin) : phi_bin_rad_(phi_
   PB_CHECK(phi_bin_rad >= M_PI / 64 - 1e-12 && log_delta_bin > 0);
 }
 
-uint64_t KeyCodec::Extend(uint64_t prefix, int k, double phi, double delta) const {
-  PB_CHECK(k >= 1 && k < kMaxEdgelets);
-  // Bit offset of the values of edgelet k + 1: 3 + 6 (edgelet 2) + 13 per later edgelet.
-  const int shift = k == 1 ? 3 : 3 + 6 + 13 * (k - 2);
+namespace {
+
+// The bin of `value` among bins of `width` centred on multiples of it, and the neighbour when value lies
+// within margin (a fraction of a bin) of the bin's lower or upper edge.
+void SoftBin(double value, double width, double margin, int* bin, int* neighbour) {
+  const double u = value / width + 0.5;
+  *bin = int(std::floor(u));
+  const double frac = u - *bin;
+  *neighbour = frac < margin ? *bin - 1 : frac > 1 - margin ? *bin + 1 : *bin;
+}
+
+}  // namespace
+
+KeyCodec::Bins KeyCodec::PhiBins(double phi, double margin) const {
   // Bins are centred on 0 (parallel edgelets, equal steps: frequent in man-made outlines, which a bin
   // edge at 0 would split by noise); the phi bins wrap around at +-pi/2.
   const int phi_bins = std::clamp(int(std::lround(M_PI / phi_bin_rad_)), 1, 64);
-  int phi_bin = int(std::floor(WrapHalfPi(phi) / phi_bin_rad_ + 0.5)) % phi_bins;
-  if (phi_bin < 0) phi_bin += phi_bins;
+  int bin = 0, neighbour = 0;
+  SoftBin(WrapHalfPi(phi), phi_bin_rad_, margin, &bin, &neighbour);
+  auto wrap = [&](int b) { return ((b % phi_bins) + phi_bins) % phi_bins; };
+  Bins out{{wrap(bin), wrap(neighbour)}, 1};
+  if (out.bin[1] != out.bin[0]) out.count = 2;
+  return out;
+}
+
+KeyCodec::Bins KeyCodec::DeltaBins(double delta, double margin) const {
+  int bin = 0, neighbour = 0;
+  SoftBin(std::log(delta), log_delta_bin_, margin, &bin, &neighbour);
+  auto clamp = [](int b) { return std::clamp(b, -64, 63) + 64; };
+  Bins out{{clamp(bin), clamp(neighbour)}, 1};
+  if (out.bin[1] != out.bin[0]) out.count = 2;
+  return out;
+}
+
+uint64_t KeyCodec::Compose(uint64_t prefix, int k, int phi_bin, int delta_bin) const {
+  PB_CHECK(k >= 1 && k < kMaxEdgelets);
+  // Bit offset of the values of edgelet k + 1: 3 + 6 (edgelet 2) + 13 per later edgelet.
+  const int shift = k == 1 ? 3 : 3 + 6 + 13 * (k - 2);
   uint64_t bits = (prefix & ~uint64_t(7)) | (uint64_t(phi_bin) << shift);
-  if (k >= 2) {
-    const int delta_bin = std::clamp(int(std::floor(std::log(delta) / log_delta_bin_ + 0.5)), -64, 63) + 64;
-    bits |= uint64_t(delta_bin) << (shift + 6);
-  }
+  if (k >= 2) bits |= uint64_t(delta_bin) << (shift + 6);
   return bits | uint64_t(k - 1);
+}
+
+uint64_t KeyCodec::Extend(uint64_t prefix, int k, double phi, double delta) const {
+  return Compose(prefix, k, PhiBins(phi, 0).bin[0], k >= 2 ? DeltaBins(delta, 0).bin[0] : 0);
+}
+
+void KeyCodec::ExtendSoft(uint64_t prefix, int k, double phi, double delta, double margin,
+                          std::vector<uint64_t>* out) const {
+  PB_CHECK(margin >= 0 && margin <= 0.5);
+  const Bins phis = PhiBins(phi, margin);
+  const Bins deltas = k >= 2 ? DeltaBins(delta, margin) : Bins{{0, 0}, 1};
+  for (int p = 0; p < phis.count; ++p) {
+    for (int d = 0; d < deltas.count; ++d) out->push_back(Compose(prefix, k, phis.bin[p], deltas.bin[d]));
+  }
 }
 
 uint64_t KeyCodec::KeyOf(const std::vector<Edgelet>& tuple) const {

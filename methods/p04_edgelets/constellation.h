@@ -55,10 +55,22 @@ class KeyCodec {
   /// edgelet k + 1: phi = its orientation change, delta = the new vector's length over the previous
   /// one's (ignored when k = 1). `k` is the prefix's edgelet count.
   uint64_t Extend(uint64_t prefix, int k, double phi, double delta) const;
+  /// Extend with soft bins (multi-probe): the extension's key in the values' own bins and, for a value
+  /// within `margin` bins (0 <= margin <= 0.5, a fraction of one bin) of its bin's edge, also the key
+  /// with that value in the neighbouring bin; 1-4 distinct keys appended to *out. margin 0 is Extend.
+  void ExtendSoft(uint64_t prefix, int k, double phi, double delta, double margin, std::vector<uint64_t>* out) const;
   /// The key of a whole tuple (REQUIRES: 2 <= size <= kMaxEdgelets, distinct consecutive centres).
   uint64_t KeyOf(const std::vector<Edgelet>& tuple) const;
 
  private:
+  // The value's bin (centred on multiples of the bin width) and, within margin of an edge, its neighbour.
+  struct Bins {
+    int bin[2];
+    int count;
+  };
+  Bins PhiBins(double phi, double margin) const;
+  Bins DeltaBins(double delta, double margin) const;
+  uint64_t Compose(uint64_t prefix, int k, int phi_bin, int delta_bin) const;
   double phi_bin_rad_, log_delta_bin_;
 };
 

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/fast_line_detector.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <string>
@@ -11,7 +12,27 @@
 
 namespace perceptbench::p04 {
 
-std::vector<Edgelet> CutSegments(const std::vector<cv::Vec4f>& segments, double edgelet_px, double min_px) {
+namespace {
+
+// The fractions along a segment of length L where its edgelets sit (CutMode).
+std::vector<double> CutFractions(double length, double edgelet_px, CutMode mode) {
+  std::vector<double> t;
+  if (mode == CutMode::kEqual) {
+    const int pieces = std::max(1, int(std::ceil(length / edgelet_px - 1e-9)));
+    for (int k = 0; k < pieces; ++k) t.push_back((k + 0.5) / pieces);
+    return t;
+  }
+  int parts = 1;  // 2^m
+  while (length / (2 * parts) >= edgelet_px) parts *= 2;
+  if (parts == 1) return {0.5};
+  for (int j = 1; j < parts; ++j) t.push_back(double(j) / parts);
+  return t;
+}
+
+}  // namespace
+
+std::vector<Edgelet> CutSegments(const std::vector<cv::Vec4f>& segments, double edgelet_px, double min_px,
+                                 CutMode mode) {
   PB_CHECK(edgelet_px > 0);
   std::vector<Edgelet> out;
   for (const cv::Vec4f& s : segments) {
@@ -21,11 +42,7 @@ std::vector<Edgelet> CutSegments(const std::vector<cv::Vec4f>& segments, double 
     double ori = std::atan2(dy, dx);
     if (ori < 0) ori += M_PI;
     if (ori >= M_PI) ori -= M_PI;
-    const int pieces = std::max(1, int(std::ceil(length / edgelet_px - 1e-9)));
-    for (int k = 0; k < pieces; ++k) {
-      const double t = (k + 0.5) / pieces;
-      out.push_back({s[0] + t * dx, s[1] + t * dy, ori});
-    }
+    for (double t : CutFractions(length, edgelet_px, mode)) out.push_back({s[0] + t * dx, s[1] + t * dy, ori});
   }
   return out;
 }
@@ -48,10 +65,10 @@ Result<std::vector<cv::Vec4f>> DetectSegments(const cv::Mat& grey, LineDetector 
 }
 
 Result<std::vector<Edgelet>> ExtractEdgelets(const cv::Mat& grey, LineDetector detector, double edgelet_px,
-                                             double min_px) {
+                                             double min_px, CutMode mode) {
   Result<std::vector<cv::Vec4f>> segments = DetectSegments(grey, detector, min_px);
   if (!segments.ok()) return segments.status();
-  return CutSegments(segments.value(), edgelet_px, min_px);
+  return CutSegments(segments.value(), edgelet_px, min_px, mode);
 }
 
 }  // namespace perceptbench::p04

@@ -32,6 +32,7 @@ Status EdgeletDetectorParams::Validate() const {
   PB_RETURN_IF_ERROR(params::RequireInRange("paths_kept", paths_kept, 1, paths_drawn));
   PB_RETURN_IF_ERROR(params::RequireInRange("phi_bin_rad", phi_bin_rad, M_PI / 64, M_PI));
   PB_RETURN_IF_ERROR(params::RequireInRange("log_delta_bin", log_delta_bin, 0.01, 10.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("bin_margin", bin_margin, 0.0, 0.5));
   PB_RETURN_IF_ERROR(params::RequireInRange("min_step_px", min_step_px, 0.0, 10000.0));
   PB_RETURN_IF_ERROR(params::RequireInRange("max_per_view", max_per_view, 1, 10000000));
   PB_RETURN_IF_ERROR(params::RequireInRange("path_seed", path_seed, 0, 2147483647));
@@ -58,9 +59,10 @@ SearchSettings EdgeletDetectorParams::Search() const {
   SearchSettings s;
   s.eps = search_eps > 0 ? search_eps : eps;
   s.min_step_px = min_step_px, s.phi_bin_rad = phi_bin_rad, s.log_delta_bin = log_delta_bin;
+  s.bin_margin = bin_margin;
   s.step_choice = step_choice;
   s.ice = {lambda_px_per_rad, beta_px, ice_steps, cost_ratio};
-  s.alpha = alpha, s.max_entries_per_key = max_entries_per_key;
+  s.alpha = alpha, s.max_entries_per_key = max_entries_per_key, s.verify_order = verify_order;
   s.min_scale = min_scale, s.max_scale = max_scale, s.max_anisotropy = max_anisotropy;
   s.greedy_removal = greedy_removal, s.max_pairs = max_pairs, s.time_budget_ms = time_budget_ms;
   return s;
@@ -137,7 +139,8 @@ Status EdgeletDetector::Train(const std::vector<LabeledSample>& views) {
     if (!grey.ok()) return grey.status();
     Result<std::vector<cv::Vec4f>> segments = DetectSegments(grey.value(), params_.line_detector, params_.min_edgelet_px);
     if (!segments.ok()) return InternalError(std::string(kName) + ": sample \"" + v.sample.id + "\": " + segments.status().message());
-    ViewModel m{v.label, v.sample.id, CutSegments(segments.value(), params_.edgelet_px, params_.min_edgelet_px), {}};
+    ViewModel m{v.label, v.sample.id,
+                CutSegments(segments.value(), params_.edgelet_px, params_.min_edgelet_px, params_.cut), {}};
     if (int(m.edgelets.size()) < params_.n) {
       ++skipped;
       continue;
@@ -160,25 +163,33 @@ Status EdgeletDetector::Train(const std::vector<LabeledSample>& views) {
   return Status::Ok();
 }
 
-SearchOutcome EdgeletDetector::SearchEdgelets(const std::vector<Edgelet>& edgelets, uint64_t seed) const {
-  PB_CHECK(!libraries_.empty());
-  Rng rng(StreamSeed(seed, kName, "search"));
-  return SearchFrame(edgelets, libraries_, views_, params_.Search(), rng);
+SearchOutcome EdgeletDetector::SearchEdgelets(const std::vector<Edgelet>& edgelets, uint64_t seed,
+                                              SearchTrace* trace) const {
+  return RunSearch(edgelets, seed, params_.Search(), trace);
 }
 
 SearchOutcome EdgeletDetector::SearchEdgelets(const std::vector<Edgelet>& edgelets, uint64_t seed,
-                                              const SearchControl& control) const {
-  PB_CHECK(!libraries_.empty());
+                                              const SearchControl& control, SearchTrace* trace) const {
   SearchSettings settings = params_.Search();
   settings.max_pairs = control.max_pairs, settings.time_budget_ms = control.time_budget_ms;
   settings.stop_after = control.stop_after;
+  return RunSearch(edgelets, seed, settings, trace);
+}
+
+SearchOutcome EdgeletDetector::RunSearch(const std::vector<Edgelet>& edgelets, uint64_t seed,
+                                         const SearchSettings& settings, SearchTrace* trace) const {
+  PB_CHECK(!libraries_.empty());
   Rng rng(StreamSeed(seed, kName, "search"));
-  return SearchFrame(edgelets, libraries_, views_, settings, rng);
+  return SearchFrame(edgelets, libraries_, views_, settings, rng, trace);
+}
+
+Result<std::vector<Edgelet>> EdgeletDetector::Edgelets(const cv::Mat& grey) const {
+  return ExtractEdgelets(grey, params_.line_detector, params_.edgelet_px, params_.min_edgelet_px, params_.cut);
 }
 
 Result<std::vector<Edgelet>> EdgeletDetector::ImageEdgelets(const Sample& image) const {
   PB_ASSIGN_OR_RETURN(cv::Mat grey, GreyImage(image, kName));
-  return ExtractEdgelets(grey, params_.line_detector, params_.edgelet_px, params_.min_edgelet_px);
+  return Edgelets(grey);
 }
 
 std::optional<ImageBox> EdgeletDetector::MatchBox(const FrameMatch& m, int width, int height) const {
@@ -207,8 +218,7 @@ DetectionResult EdgeletDetector::Detect(const Sample& image) const {
     result.status = grey.status();
     return result;
   }
-  Result<std::vector<Edgelet>> edgelets =
-      ExtractEdgelets(grey.value(), params_.line_detector, params_.edgelet_px, params_.min_edgelet_px);
+  Result<std::vector<Edgelet>> edgelets = Edgelets(grey.value());
   edgelet_timer.Stop();
   if (!edgelets.ok()) {
     result.status = InternalError(std::string(kName) + ": sample \"" + image.id + "\": " + edgelets.status().message());

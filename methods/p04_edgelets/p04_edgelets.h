@@ -38,8 +38,20 @@ struct EdgeletDetectorParams {
   double edgelet_px = 10;      // edgelet length, px (Sec. IV)
   // Shortest segment cut into edgelets, px. Not given: half an edgelet, so every piece is 5-10 px.
   double min_edgelet_px = 5;
+  // edgelets.h: where a segment's edgelets sit. Default kEqual (the paper's cut). kDyadic keeps 82-100 %
+  // of a view's edgelets as twins at scales 0.75-1.4 against 43 % for kEqual (recall_stages on a drawn
+  // shape, p04_edgelets_test), but halves the edgelets and with them the constellations: on p04 validation
+  // images (fig7's set-up, seed 1001, 8 images, 786 views) it found no target at eps 0.02-0.06.
+  CutMode cut = CutMode::kEqual;
   int n = 5;                   // edgelets per constellation (Sec. IV, "preliminary tests"); 4..6
-  double eps = 0.02;           // path angle tolerance, radians (Sec. IV; the unit is not printed)
+  // Path angle tolerance, radians (Sec. IV: "0.02"; the unit is not printed). Read as 0.02 rad, a view of
+  // p04_fig7's procedural tools (20-100 edgelets) holds ~0.1 constellation of a kept path, and the twins
+  // of a view constellation in a test image follow the path within 0.02 rad in none of 124 cases (0.5-1 px
+  // noise over 20-50 px steps; recall_stages). Validation (fig7's set-up on seed 1001, 16 images, 20 views
+  // per object; criterion: mean detection rate at 1 FPPI over the objects): 0.02 rad 0.017, 0.0628
+  // (0.02 pi, the paper's value read in units of the orientation range pi) 0.183-0.256 (bin_margin and
+  // view effects varied). p04_fig7 runs eps 0.0628; the default stays the printed value read as radians.
+  double eps = 0.02;
   // The tolerance of the test-time wedges, radians; 0 means eps (the paper uses one eps for both).
   // A wider search wedge admits test edgelets displaced along their lines (cut positions follow the
   // segments' end points, which move by 1-2 px between a view and a test image).
@@ -50,6 +62,12 @@ struct EdgeletDetectorParams {
   // of LSD on 10-px pieces) and log(delta) in bins of 0.15 (a 16 % length ratio step).
   double phi_bin_rad = M_PI / 18;
   double log_delta_bin = 0.15;
+  // Soft bins at test time (KeyCodec::ExtendSoft): a value within bin_margin bins of its bin's edge also
+  // looks up the neighbouring bin. Not in the paper; 0 is its hard quantisation (the default). The bins
+  // split 34 % of the view constellations whose twins follow the path (drawn shape, scale 1, search_eps
+  // 0.06). Validation as for eps (at eps 0.0628): margin 0.25 0.256 vs 0 0.192 (clean views), 0.167 vs
+  // 0.183 (views with the camera effects), search 1.4-2x slower; p04_fig7 runs 0.25 with clean views.
+  double bin_margin = 0;
   // Shortest vector between consecutive constellation edgelets, px. Not given: one edgelet length;
   // closer centres are neighbouring pieces of one line, whose direction (0.5 px noise over < 10 px)
   // is far less certain than eps.
@@ -72,6 +90,9 @@ struct EdgeletDetectorParams {
   // Library entries verified per full match (not given): bins holding more are ambiguous structure;
   // an even stride over the bin is verified.
   int max_entries_per_key = 32;
+  // Which entries are verified when a match's keys hold more (search.h): an even stride, or the best
+  // fits of the 5-point affine. Not validated yet: the stride, as before the choice existed.
+  VerifyOrder verify_order = VerifyOrder::kStride;
   // Plausible view-to-image maps (not given): views at one distance against test objects at 0.5-1.2 m
   // stay within scale 0.3-3; a singular-value ratio over 2 is a degenerate fit, not foreshortening
   // between neighbouring hemisphere views.
@@ -102,6 +123,7 @@ struct EdgeletDetectorParams {
     f("line_detector", line_detector);
     f("edgelet_px", edgelet_px);
     f("min_edgelet_px", min_edgelet_px);
+    f("cut", cut);
     f("n", n);
     f("eps", eps);
     f("search_eps", search_eps);
@@ -109,6 +131,7 @@ struct EdgeletDetectorParams {
     f("paths_kept", paths_kept);
     f("phi_bin_rad", phi_bin_rad);
     f("log_delta_bin", log_delta_bin);
+    f("bin_margin", bin_margin);
     f("min_step_px", min_step_px);
     f("max_per_view", max_per_view);
     f("path_seed", path_seed);
@@ -119,6 +142,7 @@ struct EdgeletDetectorParams {
     f("cost_ratio", cost_ratio);
     f("alpha", alpha);
     f("max_entries_per_key", max_entries_per_key);
+    f("verify_order", verify_order);
     f("min_scale", min_scale);
     f("max_scale", max_scale);
     f("max_anisotropy", max_anisotropy);
@@ -147,8 +171,9 @@ class EdgeletDetector final : public ObjectDetector2d {
   /// Stages: edgelets, search, boxes. Random draws from Rng(StreamSeed(image.seed, name, "search")).
   DetectionResult Detect(const Sample& image) const override;
 
-  /// The search itself with its counters (for benchmarks and tests); REQUIRES: trained.
-  SearchOutcome SearchEdgelets(const std::vector<Edgelet>& edgelets, uint64_t seed) const;
+  /// The search itself with its counters (for benchmarks and tests); REQUIRES: trained. `trace` as in
+  /// SearchFrame.
+  SearchOutcome SearchEdgelets(const std::vector<Edgelet>& edgelets, uint64_t seed, SearchTrace* trace = nullptr) const;
 
   /// Per-call budgets and stop rule in place of the params' (the time-budget experiments, Figs. 6, 8, 10).
   struct SearchControl {
@@ -157,19 +182,26 @@ class EdgeletDetector final : public ObjectDetector2d {
     std::function<bool(const FrameMatch&)> stop_after;  // SearchSettings::stop_after
   };
   /// SearchEdgelets under `control`; the same random draws as without it. REQUIRES: trained.
-  SearchOutcome SearchEdgelets(const std::vector<Edgelet>& edgelets, uint64_t seed, const SearchControl& control) const;
+  SearchOutcome SearchEdgelets(const std::vector<Edgelet>& edgelets, uint64_t seed, const SearchControl& control,
+                               SearchTrace* trace = nullptr) const;
   /// The first stage of Detect: the image's edgelets.
   Result<std::vector<Edgelet>> ImageEdgelets(const Sample& image) const;
+  /// The edgelets of an 8-bit grey image as Train and Detect extract them.
+  Result<std::vector<Edgelet>> Edgelets(const cv::Mat& grey) const;
   /// The box Detect reports for `match` in a width x height image: the matched view's outline through
   /// match.H, clipped to the image; nullopt when nothing of it is inside.
   std::optional<ImageBox> MatchBox(const FrameMatch& match, int width, int height) const;
   /// The label of the view `match` found.
   const std::string& MatchLabel(const FrameMatch& match) const { return views_[size_t(match.view)].label; }
+  const EdgeletDetectorParams& Params() const { return params_; }
   const std::vector<PathLibrary>& Libraries() const { return libraries_; }
   const std::vector<ViewModel>& Views() const { return views_; }
   int SkippedViews() const { return skipped_views_; }
 
  private:
+  // SearchFrame with `settings` and the image's seeded stream.
+  SearchOutcome RunSearch(const std::vector<Edgelet>& edgelets, uint64_t seed, const SearchSettings& settings,
+                          SearchTrace* trace) const;
   EdgeletDetectorParams params_;
   std::vector<ViewModel> views_;
   std::vector<PathLibrary> libraries_;

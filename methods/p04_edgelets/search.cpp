@@ -6,9 +6,54 @@
 #include <numeric>
 #include <random>
 
+#include "datasets/core/check.h"
 #include "methods/p04_edgelets/constellation.h"
 
 namespace perceptbench::p04 {
+
+namespace {
+
+// True when t lies within eps of the ray from o along `direction` (both_ways: or its opposite), at least
+// min_step_px away.
+bool InWedge(const Edgelet& o, const Edgelet& t, double rx, double ry, double tan_eps, double min_sq, bool both_ways) {
+  const double dx = t.x - o.x, dy = t.y - o.y;
+  const double dot = dx * rx + dy * ry, cross = dx * ry - dy * rx;
+  const double sq = dx * dx + dy * dy;
+  if (sq < min_sq || sq == 0) return false;
+  return std::abs(cross) < tan_eps * (both_ways ? std::abs(dot) : dot);
+}
+
+// The values of appending edgelet j to chain: phi (orientation change) and delta (the new vector's length
+// over the previous one's; 1 for the first pair).
+void StepValues(const std::vector<Edgelet>& test, const std::vector<int>& chain, int j, double* phi, double* delta) {
+  const Edgelet& last = test[size_t(chain.back())];
+  const Edgelet& next = test[size_t(j)];
+  *phi = next.ori - last.ori;
+  *delta = 1;
+  if (chain.size() >= 2) {
+    const Edgelet& before = test[size_t(chain[chain.size() - 2])];
+    *delta = std::hypot(next.x - last.x, next.y - last.y) / std::hypot(last.x - before.x, last.y - before.y);
+  }
+}
+
+// The keys of chain + j from `keys` (those of chain; {0} for one edgelet), soft-binned, kept when in the
+// library: the prefix set, or the table when j completes the path. Sorted, distinct.
+void ExtendKeys(const std::vector<Edgelet>& test, const std::vector<int>& chain, const std::vector<uint64_t>& keys,
+                int j, const PathLibrary& lib, const KeyCodec& codec, double margin, std::vector<uint64_t>* out) {
+  const bool last = int(chain.size()) + 1 == lib.path.size();
+  double phi = 0, delta = 1;
+  StepValues(test, chain, j, &phi, &delta);
+  std::vector<uint64_t> raw;
+  for (uint64_t key : keys) codec.ExtendSoft(key, int(chain.size()), phi, delta, margin, &raw);
+  out->clear();
+  for (uint64_t k : raw) {
+    if (last ? lib.table.count(k) > 0 : lib.prefixes.count(k) > 0) out->push_back(k);
+  }
+  std::sort(out->begin(), out->end());
+  out->erase(std::unique(out->begin(), out->end()), out->end());
+}
+
+}  // namespace
 
 std::vector<int> WedgeCandidates(const std::vector<Edgelet>& test, int from, double direction, double eps,
                                  double min_step_px, bool both_ways, const std::vector<char>& skip) {
@@ -18,16 +63,48 @@ std::vector<int> WedgeCandidates(const std::vector<Edgelet>& test, int from, dou
   std::vector<std::pair<double, int>> found;
   for (size_t j = 0; j < test.size(); ++j) {
     if (skip[j] || int(j) == from) continue;
+    if (!InWedge(o, test[j], rx, ry, tan_eps, min_sq, both_ways)) continue;
     const double dx = test[j].x - o.x, dy = test[j].y - o.y;
-    const double dot = dx * rx + dy * ry, cross = dx * ry - dy * rx;
-    const double sq = dx * dx + dy * dy;
-    if (sq < min_sq || sq == 0) continue;
-    if (std::abs(cross) < tan_eps * (both_ways ? std::abs(dot) : dot)) found.push_back({sq, int(j)});
+    found.push_back({dx * dx + dy * dy, int(j)});
   }
   std::sort(found.begin(), found.end());
   std::vector<int> out;
   for (const auto& f : found) out.push_back(f.second);
   return out;
+}
+
+std::vector<uint64_t> ChainKeys(const std::vector<Edgelet>& test, const std::vector<int>& tuple, const PathLibrary& lib,
+                                const KeyCodec& codec, double bin_margin) {
+  PB_CHECK(tuple.size() >= 2 && int(tuple.size()) <= lib.path.size());
+  std::vector<uint64_t> keys = {0}, next;
+  std::vector<int> chain = {tuple[0]};
+  for (size_t q = 1; q < tuple.size(); ++q) {
+    ExtendKeys(test, chain, keys, tuple[q], lib, codec, bin_margin, &next);
+    if (next.empty()) return {};
+    keys.swap(next);
+    chain.push_back(tuple[q]);
+  }
+  return keys;
+}
+
+bool FollowsPath(const std::vector<Edgelet>& test, const std::vector<int>& tuple, const FixedPath& path, double eps,
+                 double min_step_px) {
+  PB_CHECK(int(tuple.size()) == path.size());
+  const double tan_eps = std::tan(eps), min_sq = min_step_px * min_step_px;
+  const Edgelet& e1 = test[size_t(tuple[0])];
+  double direction = e1.ori + path.angles[0];
+  if (!InWedge(e1, test[size_t(tuple[1])], std::cos(direction), std::sin(direction), tan_eps, min_sq, true)) {
+    return false;
+  }
+  for (size_t q = 2; q < tuple.size(); ++q) {
+    const Edgelet& a = test[size_t(tuple[q - 2])];
+    const Edgelet& b = test[size_t(tuple[q - 1])];
+    direction = std::atan2(b.y - a.y, b.x - a.x) + path.angles[q - 1];
+    if (!InWedge(b, test[size_t(tuple[q])], std::cos(direction), std::sin(direction), tan_eps, min_sq, false)) {
+      return false;
+    }
+  }
+  return true;
 }
 
 namespace {
@@ -37,8 +114,9 @@ using Clock = std::chrono::steady_clock;
 class Search {
  public:
   Search(const std::vector<Edgelet>& test, const std::vector<PathLibrary>& libraries,
-         const std::vector<ViewModel>& views, const SearchSettings& s, Rng& rng)
-      : test_(test), libraries_(libraries), views_(views), s_(s), rng_(rng), codec_(s.phi_bin_rad, s.log_delta_bin),
+         const std::vector<ViewModel>& views, const SearchSettings& s, Rng& rng, SearchTrace* trace)
+      : test_(test), libraries_(libraries), views_(views), s_(s), rng_(rng), trace_(trace),
+        codec_(s.phi_bin_rad, s.log_delta_bin),
         grid_(test, s.ice.beta), removed_(test.size(), 0), start_(Clock::now()) {}
 
   SearchOutcome Run() {
@@ -87,45 +165,40 @@ class Search {
     return true;
   }
 
-  // The key of chain + j (chain has k edgelets, prefix its key).
-  uint64_t ExtendKey(const std::vector<int>& chain, uint64_t prefix, int j) const {
-    const Edgelet& last = test_[size_t(chain.back())];
-    const Edgelet& next = test_[size_t(j)];
-    const double length = std::hypot(next.x - last.x, next.y - last.y);
-    double delta = 1;
-    if (chain.size() >= 2) {
-      const Edgelet& before = test_[size_t(chain[chain.size() - 2])];
-      delta = length / std::hypot(last.x - before.x, last.y - before.y);
-    }
-    return codec_.Extend(prefix, int(chain.size()), next.ori - last.ori, delta);
-  }
-
   void TryPair(size_t k, int i, int j) {
     const PathLibrary& lib = libraries_[k];
     const int n = lib.path.size();
     std::vector<int> chain = {i};
-    uint64_t key = ExtendKey(chain, 0, j);
-    if (!lib.prefixes.count(key)) {
+    TriedPair* traced = nullptr;
+    if (trace_ != nullptr) {
+      trace_->pairs.push_back({int(k), {i, j}, 1});
+      traced = &trace_->pairs.back();
+    }
+    std::vector<uint64_t> keys, next;
+    ExtendKeys(test_, chain, {0}, j, lib, codec_, s_.bin_margin, &keys);
+    if (keys.empty()) {
       ++out_.stats.prefix_stops;
       return;
     }
     chain.push_back(j);
+    if (traced != nullptr) traced->accepted = 2;
     std::vector<char> skip = removed_;
     skip[size_t(i)] = skip[size_t(j)] = 1;
     while (int(chain.size()) < n) {
       const Edgelet& a = test_[size_t(chain[chain.size() - 2])];
       const Edgelet& b = test_[size_t(chain.back())];
       const double direction = std::atan2(b.y - a.y, b.x - a.x) + lib.path.angles[chain.size() - 1];
-      const bool last_step = int(chain.size()) + 1 == n;
       int chosen = -1;
-      uint64_t chosen_key = 0;
       for (int c : WedgeCandidates(test_, chain.back(), direction, s_.eps, s_.min_step_px, false, skip)) {
-        const uint64_t next = ExtendKey(chain, key, c);
-        if (last_step ? lib.table.count(next) > 0 : lib.prefixes.count(next) > 0) {
-          chosen = c, chosen_key = next;
+        ExtendKeys(test_, chain, keys, c, lib, codec_, s_.bin_margin, &next);
+        if (!next.empty()) {
+          chosen = c;
           break;
         }
-        if (s_.step_choice == StepChoice::kNearest) break;
+        if (s_.step_choice == StepChoice::kNearest) {
+          if (traced != nullptr) traced->tuple.push_back(c);
+          break;
+        }
       }
       if (chosen < 0) {
         ++out_.stats.prefix_stops;
@@ -133,11 +206,12 @@ class Search {
       }
       chain.push_back(chosen);
       skip[size_t(chosen)] = 1;
-      key = chosen_key;
+      keys.swap(next);
       ++out_.stats.extensions;
+      if (traced != nullptr) traced->tuple.push_back(chosen), traced->accepted = int(chain.size());
     }
     ++out_.stats.full_matches;
-    Verify(lib, chain, key);
+    Verify(int(k), chain, keys);
   }
 
   // True when H is a plausible view-to-image map: orientation kept, scale and anisotropy in range.
@@ -148,27 +222,62 @@ class Search {
     return scale >= s_.min_scale && scale <= s_.max_scale && s1 <= s_.max_anisotropy * s2;
   }
 
-  void Verify(const PathLibrary& lib, const std::vector<int>& chain, uint64_t key) {
-    const std::vector<LibraryEntry>& entries = lib.table.at(key);
+  // Verifies library entries of the chain's keys and keeps the cheapest. Which entries, when the keys hold
+  // more than max_entries_per_key: an even stride over them in key order (kStride), or those whose tuple
+  // the least-squares affine takes closest to the chain (kFit, RMS over the n edgelets).
+  void Verify(int k, const std::vector<int>& chain, const std::vector<uint64_t>& keys) {
+    const PathLibrary& lib = libraries_[size_t(k)];
+    struct Fitted {
+      const LibraryEntry* entry;
+      Affine H;
+      double rms;
+    };
+    std::vector<const LibraryEntry*> entries;
+    for (uint64_t key : keys) {
+      for (const LibraryEntry& entry : lib.table.at(key)) entries.push_back(&entry);
+    }
+    std::vector<std::array<double, 2>> src(chain.size()), dst(chain.size());
+    for (size_t q = 0; q < chain.size(); ++q) dst[q] = {test_[size_t(chain[q])].x, test_[size_t(chain[q])].y};
+    // The plausible least-squares fit of an entry's tuple to the chain, with its RMS residual (px).
+    auto fit = [&](const LibraryEntry* entry) -> std::optional<Fitted> {
+      const ViewModel& view = views_[size_t(entry->view)];
+      for (size_t q = 0; q < chain.size(); ++q) {
+        const Edgelet& v = view.edgelets[size_t(lib.TupleOf(*entry)[q])];
+        src[q] = {v.x, v.y};
+      }
+      const std::optional<Affine> H = LeastSquaresAffine(src, dst);
+      if (!H || !Plausible(*H)) return std::nullopt;
+      double sq = 0;
+      for (size_t q = 0; q < chain.size(); ++q) {
+        const Edgelet m = H->Map({src[q][0], src[q][1], 0});
+        sq += (m.x - dst[q][0]) * (m.x - dst[q][0]) + (m.y - dst[q][1]) * (m.y - dst[q][1]);
+      }
+      return Fitted{entry, *H, std::sqrt(sq / chain.size())};
+    };
     const size_t count = std::min(entries.size(), size_t(s_.max_entries_per_key));
+    std::vector<Fitted> chosen;
+    if (s_.verify_order == VerifyOrder::kFit) {
+      for (const LibraryEntry* e : entries) {
+        if (auto f = fit(e)) chosen.push_back(*f);
+      }
+      std::stable_sort(chosen.begin(), chosen.end(), [](const Fitted& a, const Fitted& b) { return a.rms < b.rms; });
+      if (chosen.size() > count) chosen.resize(count);
+    } else {
+      for (size_t e = 0; e < count; ++e) {
+        if (auto f = fit(entries[e * entries.size() / count])) chosen.push_back(*f);
+      }
+    }
     bool have = false;
     FrameMatch best;
     std::vector<int> best_match;
-    for (size_t e = 0; e < count; ++e) {
-      // An even stride over the bin when it holds more entries than are verified.
-      const LibraryEntry& entry = entries[e * entries.size() / count];
+    for (const Fitted& f : chosen) {
+      const LibraryEntry& entry = *f.entry;
       const ViewModel& view = views_[size_t(entry.view)];
-      std::vector<std::array<double, 2>> src, dst;
-      for (size_t q = 0; q < chain.size(); ++q) {
-        const Edgelet& v = view.edgelets[size_t(lib.TupleOf(entry)[q])];
-        src.push_back({v.x, v.y});
-        dst.push_back({test_[size_t(chain[q])].x, test_[size_t(chain[q])].y});
-      }
-      const std::optional<Affine> H = LeastSquaresAffine(src, dst);
-      if (!H || !Plausible(*H)) continue;
+      const Affine* H = &f.H;
       ++out_.stats.verified;
       IceResult r = RefineIce(view.edgelets, grid_, *H, s_.ice, &removed_);
       if (!Plausible(r.H)) continue;
+      if (trace_ != nullptr) trace_->candidates.push_back({k, entry.view, r.H, r.cost});
       if (!have || r.cost < best.cost) {
         have = true;
         best.view = entry.view, best.H = r.H, best.cost = r.cost;
@@ -194,6 +303,7 @@ class Search {
   const std::vector<ViewModel>& views_;
   const SearchSettings& s_;
   Rng& rng_;
+  SearchTrace* trace_;
   KeyCodec codec_;
   EdgeletGrid grid_;
   std::vector<char> removed_;
@@ -204,8 +314,9 @@ class Search {
 }  // namespace
 
 SearchOutcome SearchFrame(const std::vector<Edgelet>& test, const std::vector<PathLibrary>& libraries,
-                          const std::vector<ViewModel>& views, const SearchSettings& settings, Rng& rng) {
-  return Search(test, libraries, views, settings, rng).Run();
+                          const std::vector<ViewModel>& views, const SearchSettings& settings, Rng& rng,
+                          SearchTrace* trace) {
+  return Search(test, libraries, views, settings, rng, trace).Run();
 }
 
 }  // namespace perceptbench::p04

@@ -32,6 +32,12 @@ inline std::array<std::pair<StepChoice, const char*>, 2> EnumNames(StepChoice) {
   return {{{StepChoice::kNearest, "nearest"}, {StepChoice::kNearestInLibrary, "nearest_in_library"}}};
 }
 
+/// Which library entries of a full match's keys are verified when they are more than the cap.
+enum class VerifyOrder { kStride, kFit };
+inline std::array<std::pair<VerifyOrder, const char*>, 2> EnumNames(VerifyOrder) {
+  return {{{VerifyOrder::kStride, "stride"}, {VerifyOrder::kFit, "fit"}}};
+}
+
 struct FrameMatch;
 
 /// What the search needs from the detector's params (p04_edgelets.h documents each value).
@@ -40,10 +46,12 @@ struct SearchSettings {
   double min_step_px = 10;
   double phi_bin_rad = M_PI / 18;
   double log_delta_bin = 0.15;
+  double bin_margin = 0;  // soft bins: KeyCodec::ExtendSoft's margin, a fraction of a bin
   StepChoice step_choice = StepChoice::kNearestInLibrary;
   IceSettings ice;
   double alpha = 4;
   int max_entries_per_key = 32;
+  VerifyOrder verify_order = VerifyOrder::kStride;
   double min_scale = 0.3, max_scale = 3.0;
   double max_anisotropy = 2.0;
   bool greedy_removal = true;
@@ -75,6 +83,22 @@ struct SearchStats {
   bool stopped = false;      // SearchSettings::stop_after ended the search
 };
 
+/// What one search did, for diagnostics (SearchFrame's optional output).
+struct TriedPair {
+  int path = 0;
+  std::vector<int> tuple;  // the test edgelets tried: the pair, then each appended edgelet
+  int accepted = 0;        // leading edgelets of tuple whose prefix (the whole tuple: key) is in the library
+};
+struct VerifiedCandidate {
+  int path = 0, view = 0;
+  Affine H;         // after ICE
+  double cost = 0;  // Eq. 3
+};
+struct SearchTrace {
+  std::vector<TriedPair> pairs;
+  std::vector<VerifiedCandidate> candidates;  // every plausible verified library entry
+};
+
 struct SearchOutcome {
   std::vector<FrameMatch> matches;  // in acceptance order
   SearchStats stats;
@@ -84,8 +108,22 @@ struct SearchOutcome {
 /// round tries the next start edgelet of every path's own shuffled order, its theta0 partners in
 /// shuffled order (so a budget cut leaves every path a share, and the pairs of each path are visited in
 /// random order as in the paper). Random draws from `rng` only.
+/// `trace`, when not null, receives every tried pair and verified candidate.
 SearchOutcome SearchFrame(const std::vector<Edgelet>& test, const std::vector<PathLibrary>& libraries,
-                          const std::vector<ViewModel>& views, const SearchSettings& settings, Rng& rng);
+                          const std::vector<ViewModel>& views, const SearchSettings& settings, Rng& rng,
+                          SearchTrace* trace = nullptr);
+
+/// The keys the search looks up for the chain `tuple` of test edgelets (2..n of them; soft bins with
+/// settings.bin_margin), prefixes kept only while in `lib` (the last step: keys in lib.table). Empty
+/// when some prefix is not in the library.
+std::vector<uint64_t> ChainKeys(const std::vector<Edgelet>& test, const std::vector<int>& tuple, const PathLibrary& lib,
+                                const KeyCodec& codec, double bin_margin);
+
+/// True when the chain `tuple` (n test edgelets) follows `path` as the search's wedges test it: its first
+/// pair meets theta0 within eps either way, each later edgelet lies in the wedge of its turn, every step at
+/// least min_step_px.
+bool FollowsPath(const std::vector<Edgelet>& test, const std::vector<int>& tuple, const FixedPath& path, double eps,
+                 double min_step_px);
 
 /// The test edgelets j (not in `skip`, at least min_step_px away) whose direction from `from` lies
 /// within eps of `direction` (both_ways: or of direction + pi), nearest first (ties by index).

@@ -3,6 +3,7 @@ target_sources(pb_experiments PRIVATE
   p04_aggregate.cpp
   p04_detection.cpp
   p04_params.cpp
+  p04_recall_stages.cpp
   p04_scenes.cpp
   p04_timing.cpp
   p04_timing_aggregate.cpp

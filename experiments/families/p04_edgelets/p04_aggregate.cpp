@@ -33,7 +33,9 @@ P04Rows::P04Rows()
       distance_m(schema.Value("distance_m", "m", "mean camera-to-target distance")),
       min_visible_fraction(schema.Value("min_visible_fraction", "fraction", "least visible target of the image")),
       detect(schema.Timing("detect", "wall time of Detect() per image")),
-      stage(schema.TimingFamily("stage.", "stage.<name>", "the method's own stage times")) {}
+      stage(schema.TimingFamily("stage.", "stage.<name>", "the method's own stage times")),
+      recall(schema.ValueFamily("recall.", "recall.<stage>/<object>", "count",
+                                "recall diagnostics of p04_edgelets (evaluation.recall_stages)")) {}
 
 const P04Rows& Rows() {
   static const P04Rows kRows;
@@ -144,11 +146,15 @@ Status AddMethod(const std::string& label, const Scored& s, const P04Params& p, 
     const double ap = a->average_precision;
     ap_sum += ap, ++ap_n;
     sink->Add("ap/" + object + "/" + label, ap, Direction::kHigherIsBetter);
+    sink->Add("occurrences/" + object + "/" + label, c->num_positive, Direction::kHigherIsBetter);
     std::vector<std::string> row = {label, object, std::to_string(c->num_positive), std::to_string(a->num_detections),
                                     Num(ap)};
     for (double x : p.fppi_points) {
       const double rate = evaluators::DetectionRateAtFppi(*c, x);
       sink->Add("rate_at_fppi_" + Fppi(x) + "/" + object + "/" + label, rate, Direction::kHigherIsBetter);
+      // The targets found at that FPPI (a count, for the claims' proportions).
+      sink->Add("found_at_fppi_" + Fppi(x) + "/" + object + "/" + label, std::round(rate * c->num_positive),
+                Direction::kHigherIsBetter);
       row.push_back(Num(rate));
     }
     const evaluators::FppiPoint& last = c->points.back();
@@ -202,7 +208,11 @@ std::vector<std::string> P04MetricNames(const P04Params& p) {
     names.push_back("clutter_share_mean/" + m.label);
     for (const std::string& o : p.objects) {
       names.push_back("ap/" + o + "/" + m.label);
-      for (double x : p.fppi_points) names.push_back("rate_at_fppi_" + Fppi(x) + "/" + o + "/" + m.label);
+      names.push_back("occurrences/" + o + "/" + m.label);
+      for (double x : p.fppi_points) {
+        names.push_back("rate_at_fppi_" + Fppi(x) + "/" + o + "/" + m.label);
+        names.push_back("found_at_fppi_" + Fppi(x) + "/" + o + "/" + m.label);
+      }
     }
   }
   return names;
@@ -239,6 +249,7 @@ Status AggregateP04Rows(const std::vector<ResultRow>& rows, const P04Params& p, 
   report->tables.push_back(std::move(images));
   report->tables.push_back(RecallByVisibility(scored, p.iou_threshold));
   report->tables.push_back(std::move(curves));
+  if (p.recall_stages) report->tables.push_back(RecallStagesTable(rows, p));
   AddPictures(rows, report);
   return Status::Ok();
 }

@@ -38,6 +38,7 @@ struct TestImage {
   std::vector<BoxRecord> truth;  // score = the target's visible fraction; flag = ignored
   int targets = 0, ignored = 0, distractors = 0;
   double clutter_share = 0, distance_m = 0, min_visible = 1;
+  std::vector<p04::TargetPlacement> placements;  // the scored targets (recall diagnostics)
 };
 
 class P04Detection final : public PlannedExperiment {
@@ -84,9 +85,10 @@ class P04Detection final : public PlannedExperiment {
 
   /// Every detector learns the hemisphere views of every object (p04_scenes.h, RenderTrainingViews).
   Status Train(WorkerContext& context) const {
+    p04::TrainingViewSettings settings{p_.views, p_.paper_view_counts, p_.crop_margin_px, std::nullopt};
+    if (p_.view_camera_effects) settings.camera_effects = p_.effects;
     PB_ASSIGN_OR_RETURN(std::vector<LabeledSample> views,
-                        p04::RenderTrainingViews(p_.objects, {p_.views, p_.paper_view_counts, p_.crop_margin_px},
-                                                 Intrinsics(), spec_.seed, context));
+                        p04::RenderTrainingViews(p_.objects, settings, Intrinsics(), spec_.seed, context, &placements_));
     for (size_t m = 0; m < detectors_.size(); ++m) {
       PB_RETURN_IF_ERROR(context.stop().Check("training"));
       if (Status s = detectors_[m]->Train(views); !s.ok()) return s.WithContext("training " + labels_[m]);
@@ -154,6 +156,9 @@ class P04Detection final : public PlannedExperiment {
       out->targets += ignore ? 0 : 1;
       out->ignored += ignore ? 1 : 0;
       out->min_visible = std::min(out->min_visible, gt.visible_fraction);
+      if (!ignore) {
+        out->placements.push_back({models[t].category, models[t].mesh, T_world_cam.inverse() * scene.objects[t].T_world_obj});
+      }
     }
     out->distance_m = distance;
     PB_ASSIGN_OR_RETURN(out->clutter_share, p04::EdgeClutterShare(out->sample.rgb, target_mask, p_.canny_low, p_.canny_high));
@@ -203,6 +208,11 @@ class P04Detection final : public PlannedExperiment {
     }
     f.true_positives.Set(&row, tp);
     f.false_positives.Set(&row, fp);
+    if (p_.recall_stages) {
+      const Status s = p04::RecordRecallStages(*detectors_[m], image.sample, image.placements, placements_,
+                                               Intrinsics(), &row);
+      if (!s.ok()) row.message = "recall_stages: " + s.message();
+    }
     return row;
   }
 
@@ -237,6 +247,7 @@ class P04Detection final : public PlannedExperiment {
   std::vector<std::string> labels_;
   std::vector<std::string> ids_;
   RunOnce training_;
+  mutable std::map<std::string, p04::ViewPlacement> placements_;  // by view id; written once, by Train
 };
 
 }  // namespace

@@ -11,10 +11,12 @@
 // Experiment keys (besides the common ones):
 //   objects: [plier, wrench, ...]      CAD categories (the tools: CadEnvironment::kTools); unknown = error
 //   distractors: [box, book, ...]      CAD categories of untrained clutter (variants 0-9)
-//   training: {views: {kind: hemisphere, count, radius_m, min_elevation_deg}, paper_view_counts, crop_margin_px}
+//   training: {views: {kind: hemisphere, count, radius_m, min_elevation_deg}, paper_view_counts, crop_margin_px,
+//              camera_effects (the test images' blur and noise on the views too)}
 //   images: {count, width, height, targets: [min, max], distractors: [min, max], ignore_visible_below}
 //   scene: {TabletopSceneParams fields}    camera_effects: {CameraEffectsParams fields}
-//   evaluation: {iou_threshold, fppi_points: [..], canny_low, canny_high, pictures: {images, detections}}
+//   evaluation: {iou_threshold, fppi_points: [..], canny_low, canny_high, pictures: {images, detections},
+//                recall_stages (per-object recall diagnostics of p04_edgelets methods)}
 //   methods: [{name, label, params}]   any ObjectDetector2d; its own params are checked when planning
 #pragma once
 

@@ -3,13 +3,17 @@
 // (p04_aggregate.cpp).
 #pragma once
 
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "datasets/scenes/tabletop.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/method_specs.h"
+#include "experiments/families/p04_edgelets/p04_scenes.h"
 #include "experiments/spec/experiment_spec.h"
+#include "methods/api/object_detector_2d.h"
 #include "renderers/sensors/camera_effects.h"
 #include "renderers/views/view_sampling.h"
 
@@ -31,6 +35,11 @@ struct P04Params {
   // Pixels kept around the object's mask in a training crop: the silhouette edge stays inside the crop with a
   // few pixels of background for gradient-based edges (a choice; the paper does not say how views are cut).
   int crop_margin_px = 4;
+  // The test images' camera effects (blur, noise) on the training crops too, seeded per view (the paper's
+  // views are images of the same camera). Off by default: on p04 validation images (seed 1001, 16 images,
+  // 20 views per object, p04_edgelets at eps 0.0628) the mean detection rate at 1 FPPI was 0.167 / 0.183
+  // with them (bin_margin 0.25 / 0) against 0.256 / 0.192 without.
+  bool view_camera_effects = false;
   // ---- test images (Sec. IV-A: 100 images, 1-4 objects, 0.5-1.2 m, clutter and occlusion) ----
   int images = 100;
   int width = 640, height = 480;  // Kinect v1 RGB (the paper gives no resolution)
@@ -51,6 +60,8 @@ struct P04Params {
   // `picture_detections` highest-scoring boxes.
   int picture_images = 0;
   int picture_detections = 5;
+  // Recall diagnostics of p04_edgelets methods per image (p04_recall_stages.cpp): a second, traced search.
+  bool recall_stages = false;
   std::vector<MethodSpec> methods;  // registered ObjectDetector2d methods
 };
 
@@ -71,6 +82,7 @@ struct P04Rows {
       distance_m, min_visible_fraction;
   kit::TimingField detect;
   kit::KeyedField<kit::TimingField> stage;  // "stage.<name>": the method's own stage times
+  kit::KeyedField<kit::ValueField> recall;  // "recall.<stage>/<object>": recall diagnostics (recall_stages)
 };
 const P04Rows& Rows();
 
@@ -84,6 +96,23 @@ struct BoxRecord {
 };
 std::string EncodeBoxes(const std::vector<BoxRecord>& boxes);
 Result<std::vector<BoxRecord>> DecodeBoxes(const std::string& text);
+
+/// One scored target of a test image: its object, mesh and pose in the camera frame.
+struct TargetPlacement {
+  std::string object;
+  std::shared_ptr<const Mesh> mesh;
+  Pose T_cam_obj;
+};
+
+/// The recall diagnostics of one image for `detector` when it is a p04_edgelets detector (else nothing): per
+/// target object the stages of methods/p04_edgelets/recall_stages.h into the row's "recall.<stage>/<object>"
+/// values. `placements` by view sample id; view_k: the intrinsics the views were rendered with (uncropped).
+Status RecordRecallStages(const ObjectDetector2d& detector, const Sample& image,
+                          const std::vector<TargetPlacement>& targets,
+                          const std::map<std::string, ViewPlacement>& placements, const CameraIntrinsics& view_k,
+                          reports::ResultRow* row);
+/// The table recall_stages: per method and object the stage counts summed over the images.
+reports::Table RecallStagesTable(const std::vector<reports::ResultRow>& rows, const P04Params& p);
 
 /// Every metric name AggregateP04Rows reports.
 std::vector<std::string> P04MetricNames(const P04Params& p);

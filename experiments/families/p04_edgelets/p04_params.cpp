@@ -49,6 +49,7 @@ Status ReadTraining(const ConfigNode& root, P04Params* p) {
   if (auto v = training->OptionalChild("views")) PB_RETURN_IF_ERROR(ReadViewSampling(*v, &p->views));
   PB_RETURN_IF_ERROR(training->Read("paper_view_counts", &p->paper_view_counts));
   PB_RETURN_IF_ERROR(training->Read("crop_margin_px", &p->crop_margin_px, 0, 64));
+  PB_RETURN_IF_ERROR(training->Read("camera_effects", &p->view_camera_effects));
   if (!p->paper_view_counts) return Status::Ok();
   for (const auto& o : p->objects) {
     if (PaperViewCount(o) == 0) {
@@ -122,6 +123,7 @@ Status ReadEvaluation(const ConfigNode& root, P04Params* p) {
     PB_RETURN_IF_ERROR(pictures->Read("images", &p->picture_images, 0, 1000));
     PB_RETURN_IF_ERROR(pictures->Read("detections", &p->picture_detections, 0, 1000));
   }
+  PB_RETURN_IF_ERROR(e->Read("recall_stages", &p->recall_stages));
   return Status::Ok();
 }
 

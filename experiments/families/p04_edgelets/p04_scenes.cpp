@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "datasets/core/rng.h"
 #include "datasets/procedural/cad_library.h"
 #include "experiments/evaluators/fppi_metrics.h"
 #include "experiments/families/p04_edgelets/p04_family.h"
@@ -20,7 +21,8 @@ RenderOptions ViewOptions() {
 Result<std::vector<LabeledSample>> RenderTrainingViews(const std::vector<std::string>& objects,
                                                        const TrainingViewSettings& settings,
                                                        const CameraIntrinsics& intrinsics, uint64_t seed,
-                                                       WorkerContext& context) {
+                                                       WorkerContext& context,
+                                                       std::map<std::string, ViewPlacement>* placements) {
   std::vector<LabeledSample> views;
   for (const std::string& object : objects) {
     PB_ASSIGN_OR_RETURN(CadModel model, procedural::MakeCadModel(object, 0, seed));
@@ -33,13 +35,22 @@ Result<std::vector<LabeledSample>> RenderTrainingViews(const std::vector<std::st
                           context.RenderCached("p04/" + model.id, *model.mesh, intrinsics, poses[v], ViewOptions()));
       char id[64];
       std::snprintf(id, sizeof(id), "%s/view_%03zu", object.c_str(), v);
-      if (auto crop = CropView(view, id, settings.crop_margin_px)) views.push_back({std::move(*crop), object});
+      ViewPlacement placement{poses[v], 0, 0};
+      std::optional<Sample> crop = CropView(view, id, settings.crop_margin_px, &placement.u0, &placement.v0);
+      if (!crop) continue;
+      if (settings.camera_effects) {
+        PB_ASSIGN_OR_RETURN(crop->rgb, ApplyCameraEffects(crop->rgb, *settings.camera_effects,
+                                                          StreamSeed(seed, id, "view_camera_effects")));
+      }
+      if (placements != nullptr) (*placements)[id] = placement;
+      views.push_back({std::move(*crop), object});
     }
   }
   return views;
 }
 
-std::optional<Sample> CropView(const RenderedView& view, const std::string& id, int margin_px) {
+std::optional<Sample> CropView(const RenderedView& view, const std::string& id, int margin_px, int* crop_u0,
+                               int* crop_v0) {
   BinaryMask mask(view.mask.width, view.mask.height, 1, 0);
   for (size_t i = 0; i < view.mask.data.size(); ++i) mask.data[i] = view.mask.data[i] != 0;
   const PixelBox b = BoundingBox(mask);
@@ -47,6 +58,8 @@ std::optional<Sample> CropView(const RenderedView& view, const std::string& id, 
   const int m = margin_px;
   const int u0 = std::max(0, b.u_min - m), v0 = std::max(0, b.v_min - m);
   const int u1 = std::min(view.rgb.width - 1, b.u_max + m), v1 = std::min(view.rgb.height - 1, b.v_max + m);
+  if (crop_u0 != nullptr) *crop_u0 = u0;
+  if (crop_v0 != nullptr) *crop_v0 = v0;
   Sample s;
   s.id = id;
   s.rgb = RgbImage(u1 - u0 + 1, v1 - v0 + 1, 3);

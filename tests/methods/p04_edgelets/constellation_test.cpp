@@ -62,6 +62,38 @@ TEST(P04Constellation, KeyInvariantToSimilarityNotToMirror) {
   EXPECT_NE(codec.KeyOf({tuple[0], tuple[1], tuple[2]}), codec.KeyOf(tuple));
 }
 
+TEST(P04Constellation, SoftBinsProbeTheNeighbourNearAnEdge) {
+  const KeyCodec codec(kPi / 18, 0.15);
+  const double w = kPi / 18;
+  std::vector<uint64_t> keys;
+  // Mid-bin values: one key, the hard one, whatever the margin.
+  codec.ExtendSoft(0, 1, 2 * w, 1.0, 0.25, &keys);
+  ASSERT_EQ(keys.size(), 1u);
+  EXPECT_EQ(keys[0], codec.Extend(0, 1, 2 * w, 1.0));
+  // phi 0.45 bins above a bin centre: within 0.25 of the edge at 0.5, so the next bin too; margin 0 is Extend.
+  keys.clear();
+  codec.ExtendSoft(0, 1, 2.45 * w, 1.0, 0.25, &keys);
+  ASSERT_EQ(keys.size(), 2u);
+  EXPECT_EQ(keys[0], codec.Extend(0, 1, 2.45 * w, 1.0));
+  EXPECT_EQ(keys[1], codec.Extend(0, 1, 2.55 * w, 1.0));
+  keys.clear();
+  codec.ExtendSoft(0, 1, 2.45 * w, 1.0, 0.0, &keys);
+  EXPECT_EQ(keys, std::vector<uint64_t>{codec.Extend(0, 1, 2.45 * w, 1.0)});
+  // Both values near an edge: phi 0.05 bins above the edge between the bin at -pi/2 + w and the bin at
+  // -pi/2 (the same as +pi/2: the bins wrap), log delta 0.05 bins under the edge at -0.5 bins; four keys.
+  const uint64_t prefix = codec.Extend(0, 1, 0.3, 1.0);
+  const double phi = -kPi / 2 + 0.55 * w, delta = std::exp(-0.55 * 0.15);
+  keys.clear();
+  codec.ExtendSoft(prefix, 2, phi, delta, 0.1, &keys);
+  ASSERT_EQ(keys.size(), 4u);
+  std::sort(keys.begin(), keys.end());
+  for (double p : {phi, kPi / 2 - 0.2 * w}) {
+    for (double d : {delta, std::exp(-0.45 * 0.15)}) {
+      EXPECT_TRUE(std::binary_search(keys.begin(), keys.end(), codec.Extend(prefix, 2, p, d))) << p << " " << d;
+    }
+  }
+}
+
 TEST(P04Constellation, EnumerationFindsPlantedConstellation) {
   const FixedPath path{{0.8, 1.1, -0.6, 2.0}};
   std::mt19937_64 rng(5);
@@ -184,6 +216,36 @@ TEST(P04Edgelets, CutsSegmentsIntoEqualPieces) {
   const std::vector<Edgelet> diag = CutSegments({{0, 10, 10, 0}}, 10, 5);
   ASSERT_EQ(diag.size(), 2u);
   EXPECT_NEAR(diag[0].ori, 3 * kPi / 4, 1e-6);
+}
+
+TEST(P04Edgelets, DyadicCutsAreNestedUnderScale) {
+  // 60 px: spacing 15 px (level 2), the points at 1/4, 1/2, 3/4; 14 px and 30 px: the midpoint only.
+  const std::vector<Edgelet> e = CutSegments({{0, 0, 60, 0}, {0, 20, 14, 20}, {0, 40, 30, 40}}, 10, 5, CutMode::kDyadic);
+  ASSERT_EQ(e.size(), 5u);
+  EXPECT_NEAR(e[0].x, 15, 1e-5);
+  EXPECT_NEAR(e[1].x, 30, 1e-5);
+  EXPECT_NEAR(e[2].x, 45, 1e-5);
+  EXPECT_NEAR(e[3].x, 7, 1e-5);
+  EXPECT_NEAR(e[4].x, 15, 1e-5);
+  // The same segment at scales 0.7-1.9: every fraction of the coarser cut is a fraction of the finer one
+  // (equal pieces change their count, 6 -> 8-12 pieces, and with it every place but the midpoint).
+  for (const double scale : {0.7, 1.3, 1.5, 1.9}) {
+    const double lengths[2] = {60, 60 * scale};
+    std::vector<double> fractions[2];
+    for (int k = 0; k < 2; ++k) {
+      for (const Edgelet& x : CutSegments({{0, 0, float(lengths[k]), 0}}, 10, 5, CutMode::kDyadic)) {
+        fractions[k].push_back(x.x / lengths[k]);
+      }
+    }
+    const int coarse = fractions[0].size() <= fractions[1].size() ? 0 : 1;
+    for (double t : fractions[coarse]) {
+      const std::vector<double>& fine = fractions[1 - coarse];
+      EXPECT_TRUE(std::any_of(fine.begin(), fine.end(), [&](double f) { return std::abs(f - t) < 1e-5; }))
+          << scale << " " << t;
+    }
+    EXPECT_NE(CutSegments({{0, 0, 60, 0}}, 10, 5).size(), CutSegments({{0, 0, float(60 * scale), 0}}, 10, 5).size())
+        << scale;
+  }
 }
 
 }  // namespace

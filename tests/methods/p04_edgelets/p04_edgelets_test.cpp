@@ -7,10 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "methods/p04_edgelets/recall_stages.h"
 #include "tests/methods/p04_edgelets/p04_drawing.h"
 #include "tests/support/test_support.h"
 
@@ -36,6 +38,81 @@ EdgeletDetectorParams P04ForegroundParams() {
   EdgeletDetectorParams p;
   p.view_box = ViewBox::kForeground;
   return p;
+}
+
+// The drawn shape centred in a 400 x 300 scene at `scale` and 0.5 rad, with the distractors, then the
+// stand-in camera's effects: a 0.7 px Gaussian blur and Gaussian noise of 2.55 grey levels (seeded).
+struct P04ScaledScene {
+  Sample scene;
+  P04Similarity warp;
+};
+P04ScaledScene P04NoisyScene(double scale, uint64_t seed) {
+  P04Similarity t{0.5, scale, 0, 0};
+  const cv::Point2d c = t.Apply({95, 80});
+  t.tx = 200 - c.x, t.ty = 150 - c.y;
+  Sample s = P04Drawing("scene", 400, 300, t, kP04Distractors);
+  cv::Mat img(300, 400, CV_8UC3, s.rgb.data.data());
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 0.7);
+  cv::Mat noisy;
+  img.convertTo(noisy, CV_32FC3);
+  cv::Mat noise(noisy.size(), CV_32FC3);
+  cv::RNG rng(seed);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 2.55);
+  noisy += noise;
+  noisy.convertTo(img, CV_8UC3);
+  s.seed = seed;
+  return {s, t};
+}
+
+Affine P04AffineOf(const P04Similarity& t) {
+  Affine h;
+  h.a = t.scale * std::cos(t.angle), h.b = -t.scale * std::sin(t.angle), h.tx = t.tx;
+  h.c = t.scale * std::sin(t.angle), h.d = t.scale * std::cos(t.angle), h.ty = t.ty;
+  return h;
+}
+
+// Where the search loses the drawn shape at scales 0.75-1.4 against its one view (recall_stages.h), summed
+// over 4 noise seeds per scale.
+RecallStages P04StagesAtScale(const EdgeletDetectorParams& params, double scale) {
+  EdgeletDetector detector{params};
+  EXPECT_TRUE(detector.Train(P04TrainingViews()).ok());
+  RecallStages sum;
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    const P04ScaledScene s = P04NoisyScene(scale, seed);
+    cv::Mat grey;
+    cv::cvtColor(cv::Mat(300, 400, CV_8UC3, const_cast<uint8_t*>(s.scene.rgb.data.data())), grey, cv::COLOR_RGB2GRAY);
+    const std::vector<Edgelet> test = detector.Edgelets(grey).value();
+    SearchTrace trace;
+    detector.SearchEdgelets(test, seed, &trace);
+    sum += MeasureRecallStages(detector, test, {0, P04AffineOf(s.warp)}, trace);
+  }
+  return sum;
+}
+
+// Measured (4 seeds per scale): equal pieces keep 80 % of the view's edgelets as twins at scale 1 and 43 %
+// at 0.75 and 1.4, where no constellation keeps all five; dyadic cuts keep 82-100 % at every scale (with half
+// the edgelets). At scale 1, the twins of 124 view constellations follow the path within 0.06 rad but none
+// within the library's 0.02: 0.5-1 px of noise over 20-50 px steps.
+TEST(P04EdgeletDetector, RecallStagesOfDrawnShapeUnderScale) {
+  EdgeletDetectorParams equal = P04ForegroundParams(), dyadic = P04ForegroundParams(), wide = P04ForegroundParams();
+  dyadic.cut = CutMode::kDyadic;
+  wide.search_eps = 0.06;
+  for (const double scale : {0.75, 1.0, 1.4}) {
+    const RecallStages e = P04StagesAtScale(equal, scale), d = P04StagesAtScale(dyadic, scale);
+    std::cout << "equal cuts, scale " << scale << ": " << FormatStages(e) << "\ndyadic cuts, scale " << scale << ": "
+              << FormatStages(d) << "\n";
+    EXPECT_GE(d.twins, 0.8 * d.view_edgelets) << scale;
+    if (scale != 1.0) {
+      EXPECT_LT(e.twins, 0.6 * e.view_edgelets) << scale;
+      EXPECT_EQ(e.all_twins, 0) << scale;
+    }
+  }
+  const RecallStages narrow = P04StagesAtScale(equal, 1.0), w = P04StagesAtScale(wide, 1.0);
+  std::cout << "search_eps 0.06, scale 1: " << FormatStages(w) << "\n";
+  EXPECT_GT(narrow.all_twins, 0);
+  EXPECT_EQ(narrow.on_path, 0);
+  EXPECT_GT(w.on_path, 0);
+  EXPECT_LE(w.same_key, w.on_path);
 }
 
 TEST(P04EdgeletDetector, FindsDrawnShapeAfterKnownSimilarity) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -114,6 +115,41 @@ TEST_F(P04DetectionTest, SpecErrorsNameTheirPositionBeforeAnyWork) {
   ASSERT_FALSE(no_count.ok());
   EXPECT_NE(no_count.status().message().find("gives no view count for 'cup'"), std::string::npos)
       << no_count.status().message();
+}
+
+TEST_F(P04DetectionTest, RecallStagesOfTheEdgeletDetectorNestAndCoverEveryTarget) {
+  std::string text = kP04Spec;
+  text.replace(text.find("radius_m: 0.85}"), 15, "radius_m: 0.85}\n  camera_effects: true");
+  text.replace(text.find("evaluation: {pictures: {images: 1}}"), 35, "evaluation: {recall_stages: true}");
+  text.replace(text.find("  - {name: opencv_template_matching"), std::string::npos,
+               "  - {name: p04_edgelets, label: edgelets, params: {alpha: 8, greedy_removal: false}}\n");
+  auto outcome = RunExperiment(Write(text), *families_, Options("stages"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "stages" / "tiny_p04").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  const reports::Table* table = nullptr;
+  for (const auto& t : report->tables) table = t.id == "recall_stages" ? &t : table;
+  ASSERT_NE(table, nullptr);
+  ASSERT_FALSE(table->rows.empty());
+  auto column = [&](const std::string& name) {
+    const auto it = std::find(table->columns.begin(), table->columns.end(), name);
+    EXPECT_NE(it, table->columns.end()) << name;
+    return size_t(it - table->columns.begin());
+  };
+  // Each stage counts a subset of the one before it.
+  const std::vector<std::pair<std::string, std::string>> nested = {
+      {"twins", "view_edgelets"},        {"all_twins", "constellations"}, {"on_path", "all_twins"},
+      {"same_key", "on_path"},           {"crowded", "same_key"}, {"pairs_on_instance", "pairs_tried"}, {"prefix_3", "pairs_on_instance"},
+      {"prefix_4", "prefix_3"},          {"full_on_instance", "prefix_4"}, {"accepted_right", "verified_right"}};
+  for (const auto& row : table->rows) {
+    EXPECT_EQ(row[column("method")], "edgelets");
+    EXPECT_GT(std::stod(row[column("view_edgelets")]), 0) << row[column("object")];
+    EXPECT_GT(std::stod(row[column("pairs_tried")]), 0) << row[column("object")];
+    for (const auto& [part, whole] : nested) {
+      EXPECT_LE(std::stod(row[column(part)]), std::stod(row[column(whole)])) << part << " " << row[column("object")];
+    }
+  }
 }
 
 TEST(P04BoxRecordsTest, EncodeDecodeRoundTripAndBadText) {
