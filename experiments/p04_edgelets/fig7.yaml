@@ -60,9 +60,9 @@ methods:
     # the score sweep spans the whole curve (the threshold is what the curve varies); 2 peaks per template.
     params: {min_score: 0.3, scale_min: 0.75, scale_max: 1.7, scale_steps: 4, max_per_template: 2}
 quick:
-  objects: [plier, wood, driver]
+  objects: [plier, wood, driver, stapler]
   training: {views: {count: 3}, paper_view_counts: false}
-  images: {count: 2, width: 320, height: 240, targets: [3, 3], distractors: [0, 1]}
+  images: {count: 2, width: 320, height: 240, targets: [4, 4], distractors: [0, 1]}
   methods:
     - name: p04_edgelets
       label: edgelets
