@@ -118,11 +118,20 @@ TEST_F(P04DetectionTest, SpecErrorsNameTheirPositionBeforeAnyWork) {
 }
 
 TEST_F(P04DetectionTest, RecallStagesOfTheEdgeletDetectorNestAndCoverEveryTarget) {
+  // Two tools whose 6 views hold constellations (wood and block at 2 views hold none), at 320 x 240 and
+  // p04_fig7's operating point, with the camera effects on the views too.
   std::string text = kP04Spec;
-  text.replace(text.find("radius_m: 0.85}"), 15, "radius_m: 0.85}\n  camera_effects: true");
-  text.replace(text.find("evaluation: {pictures: {images: 1}}"), 35, "evaluation: {recall_stages: true}");
-  text.replace(text.find("  - {name: opencv_template_matching"), std::string::npos,
-               "  - {name: p04_edgelets, label: edgelets, params: {alpha: 8, greedy_removal: false}}\n");
+  auto swap = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  swap("objects: [wood, block]", "objects: [wrench, parts_box]");
+  swap("count: 2, radius_m: 0.85}", "count: 6, radius_m: 0.85}\n  camera_effects: true");
+  swap("width: 160, height: 120", "width: 320, height: 240");
+  swap("evaluation: {pictures: {images: 1}}", "evaluation: {recall_stages: true}");
+  swap("{name: opencv_template_matching, label: tm, params: {min_score: 0.3, max_per_template: 2}}",
+       "{name: p04_edgelets, label: edgelets, params: {alpha: 8, greedy_removal: false, eps: 0.0628, bin_margin: 0.25}}");
   auto outcome = RunExperiment(Write(text), *families_, Options("stages"));
   ASSERT_TRUE(outcome.ok()) << outcome.status().message();
   EXPECT_EQ(outcome->failed_rows, 0u);
