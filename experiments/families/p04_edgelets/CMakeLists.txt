@@ -7,6 +7,9 @@ target_sources(pb_experiments PRIVATE
   p04_scenes.cpp
   p04_timing.cpp
   p04_timing_aggregate.cpp
+  p04_timing_budget.cpp
+  p04_timing_clips.cpp
   p04_timing_family.cpp
+  p04_timing_first_detection.cpp
   p04_timing_params.cpp
 )
