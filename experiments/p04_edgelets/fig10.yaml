@@ -36,7 +36,8 @@ stand_in_note: >-
   p04_fig7. The test image per target: the target alone on the table (upright, random yaw) from a robot-head
   camera 0.5-1.1 m away, 640x480, 0.7 px defocus and 2.55 grey levels of noise. The paper's times are a 2011
   laptop's ("non-optimised C code"); ours this machine's, so the ratio, not the milliseconds, is compared.
-  The detector is p04_edgelets at its current defaults (contrib FLD segments; issue 20 fixes its recall).
+  The detector is p04_edgelets (contrib FLD segments) at p04_fig7's operating point, eps 0.0628 and soft bins 0.25
+  (validated on images of another seed; the `methods:` comment).
 seed: 10
 # The order in which objects join a library (after the target): Fig. 5's order.
 objects: [parts_box, plier, wood, driver, wrench, stapler, e_driver, charger, hammer, block]
@@ -53,7 +54,11 @@ first_detection:
   seeds: 100
 evaluation: {iou_threshold: 0.5}
 methods:
-  - {name: p04_edgelets}
+  # eps and bin_margin: p04_fig7's operating point (methods/README.md, p04_edgelets.h), chosen on validation
+  # images of another seed (1001) by the mean detection rate at 1 FPPI, never on these images. The paper sets eps
+  # once for all of Sec. IV ("the edgelet length is set to 10 pixels and eps is set to 0.02"), so every p04 figure
+  # runs the one detector; alpha and greedy removal stay the detector's (Sec. III-D; only Fig. 7 sweeps alpha).
+  - {name: p04_edgelets, params: {eps: 0.0628, bin_margin: 0.25}}
 tolerances: {}
 timing_noise_ratio: 1.5
 # CI smoke test: seconds; 6 views per object, the figure's 3 targets, libraries of 1 and 2, 2 seeds.

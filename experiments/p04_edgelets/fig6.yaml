@@ -24,8 +24,8 @@ stand_in_note: >-
   The paper's image is a photograph of its tools in clutter; ours is one rendered table-top scene (seeded) with
   the block, the stapler and 4 more of the tools (Fig. 5's order) among 3 household distractors, 640x480 from a
   robot-head camera, 0.7 px defocus and 2.55 grey levels of noise; training views as p04_fig7 (Fig. 5's 786
-  views). The 200 ms are this machine's, not the paper's 2.53 GHz laptop's. The detector is p04_edgelets at its
-  current defaults (issue 20 fixes its recall).
+  views). The 200 ms are this machine's, not the paper's 2.53 GHz laptop's. The detector is p04_edgelets at
+  p04_fig7's operating point (eps 0.0628, soft bins 0.25; the `methods:` comment).
 seed: 6
 # The block and the stapler first (the two objects the paper reports), then Fig. 5's order.
 objects: [block, stapler, parts_box, plier, wood, driver, wrench, e_driver, charger, hammer]
@@ -44,7 +44,11 @@ budget:
   clip: {objects: 6, distractors: 3, sweep_deg: 0}
 evaluation: {iou_threshold: 0.5}
 methods:
-  - {name: p04_edgelets}
+  # eps and bin_margin: p04_fig7's operating point (methods/README.md, p04_edgelets.h), chosen on validation
+  # images of another seed (1001) by the mean detection rate at 1 FPPI, never on these images. The paper sets eps
+  # once for all of Sec. IV ("the edgelet length is set to 10 pixels and eps is set to 0.02"), so every p04 figure
+  # runs the one detector; alpha and greedy removal stay the detector's (Sec. III-D; only Fig. 7 sweeps alpha).
+  - {name: p04_edgelets, params: {eps: 0.0628, bin_margin: 0.25}}
 tolerances: {}
 timing_noise_ratio: 1.5
 # CI smoke test: seconds; 6 views per object, the block and the stapler and a distractor, 2 seeds.

@@ -34,7 +34,8 @@ stand_in_note: >-
   objects below (Fig. 5's order) and 3 household distractors on a table, a robot-head camera 0.5-1.1 m from the
   first object circling it by 30 degrees over the clip, 640x480 with 0.7 px defocus and 2.55 grey levels of
   noise; training views as p04_fig7 (Fig. 5's 786 hemisphere views). Times are this machine's, not the paper's
-  2.53 GHz laptop's. The detector is p04_edgelets at its current defaults (issue 20 fixes its recall).
+  2.53 GHz laptop's. The detector is p04_edgelets at p04_fig7's operating point
+  (eps 0.0628, soft bins 0.25; the `methods:` comment).
 seed: 8
 objects: [parts_box, plier, wood, driver, wrench, stapler, e_driver, charger, hammer, block]
 distractors: [box, book, can, cylinder, mug, bottle]
@@ -55,7 +56,11 @@ budget:
   recall_claims: [{library_size: 10, frame_rate: 7}, {library_size: 1, frame_rate: 11}]
 evaluation: {iou_threshold: 0.5, recall_level: 0.5}
 methods:
-  - {name: p04_edgelets}
+  # eps and bin_margin: p04_fig7's operating point (methods/README.md, p04_edgelets.h), chosen on validation
+  # images of another seed (1001) by the mean detection rate at 1 FPPI, never on these images. The paper sets eps
+  # once for all of Sec. IV ("the edgelet length is set to 10 pixels and eps is set to 0.02"), so every p04 figure
+  # runs the one detector; alpha and greedy removal stay the detector's (Sec. III-D; only Fig. 7 sweeps alpha).
+  - {name: p04_edgelets, params: {eps: 0.0628, bin_margin: 0.25}}
 tolerances: {}
 timing_noise_ratio: 1.5
 # CI smoke test: seconds; 6 views per object, 2 frames of 2 objects and a distractor, 2 frame rates.

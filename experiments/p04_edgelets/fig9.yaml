@@ -47,7 +47,11 @@ budget:
   clip: {distractors: 3, sweep_deg: 30, per_object: [parts_box, plier, wood, driver, wrench, stapler, e_driver, charger, hammer, block]}
 evaluation: {iou_threshold: 0.5, gap_within_frames: 3}
 methods:
-  - {name: p04_edgelets}
+  # eps and bin_margin: p04_fig7's operating point (methods/README.md, p04_edgelets.h), chosen on validation
+  # images of another seed (1001) by the mean detection rate at 1 FPPI, never on these images. The paper sets eps
+  # once for all of Sec. IV ("the edgelet length is set to 10 pixels and eps is set to 0.02"), so every p04 figure
+  # runs the one detector; alpha and greedy removal stay the detector's (Sec. III-D; only Fig. 7 sweeps alpha).
+  - {name: p04_edgelets, params: {eps: 0.0628, bin_margin: 0.25}}
 tolerances: {}
 timing_noise_ratio: 1.5
 # CI smoke test: seconds; 6 views per object, 3 frames of the plier's and the driver's clips.
