@@ -24,7 +24,7 @@ paper:
   source: "Fig. 10, Sec. IV-C"
   published:
     - {quantity: "Fig. 10 text: wrench, detection time at 10 objects / at 1 object", value: 2.7, unit: "ratio", metric: "time_ratio/wrench",
-       why: {kind: open, text: "the detector's recall is being fixed (issue 20, p04a): until then few searches find a target, and the ratio rests on those; re-run when the fix lands"}}
+       why: {kind: stand_in, text: "no search finds the procedural wrench in its uncluttered image at any library size (nor the driver); parts_box is found in 31-56 % of the searches"}}
     - {quantity: "Fig. 10 text: driver, detection time at 10 objects / at 1 object ('nearly linear average time'; no value printed)", unit: "ratio", metric: "time_ratio/driver",
        why: {kind: open, text: "the paper prints no value; 'nearly linear' may mean flat or proportional (notes, Sec. 10.12)"}}
     - {quantity: "Fig. 10 caption: detection time ratio for 10x the library, lower end (1.7x-2.7x for 3 objects)", value: 1.7, unit: "ratio", metric: "time_ratio/parts_box",

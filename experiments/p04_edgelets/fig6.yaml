@@ -17,9 +17,9 @@ paper:
   source: "Fig. 6, Sec. IV"
   published:
     - {quantity: "Fig. 6: block detected in runs (of 5)", value: 4, unit: "runs", metric: "found_runs/block/objects=10/fps=5",
-       why: {kind: open, text: "the detector's recall is being fixed (issue 20, p04a); one rendered image, not the paper's photograph"}}
+       why: {kind: stand_in, text: "at the validated operating point no object of this rendered image is found in 200 ms (searches end on the budget); one rendered image of procedural tools of 20-100 edgelets a view, not the paper's photograph; the 200 ms are this machine's"}}
     - {quantity: "Fig. 6: stapler detected in runs (of 5)", value: 3, unit: "runs", metric: "found_runs/stapler/objects=10/fps=5",
-       why: {kind: open, text: "the detector's recall is being fixed (issue 20, p04a); one rendered image, not the paper's photograph"}}
+       why: {kind: stand_in, text: "at the validated operating point no object of this rendered image is found in 200 ms (searches end on the budget); one rendered image of procedural tools of 20-100 edgelets a view, not the paper's photograph; the 200 ms are this machine's"}}
 stand_in_note: >-
   The paper's image is a photograph of its tools in clutter; ours is one rendered table-top scene (seeded) with
   the block, the stapler and 4 more of the tools (Fig. 5's order) among 3 household distractors, 640x480 from a

@@ -22,11 +22,11 @@ paper:
   source: "Fig. 8, Sec. IV-B, Sec. V"
   published:
     - {quantity: "Sec. IV-B: frame rate with 50 % recall, 10 objects", value: 7, unit: "fps", metric: "fps_at_recall/objects=10",
-       why: {kind: open, text: "the detector's recall is being fixed (issue 20, p04a); a 2011 laptop vs this machine: compare the budget ratio"}}
+       why: {kind: stand_in, text: "recall never reaches 50 % at any budget (1 object 0.34 at 1 fps, 10 objects 0.23): the procedural tools' views hold 20-100 edgelets (p04_fig7's recall_stages), the paper's photographed tools more; rates are this machine's, not a 2011 laptop's"}}
     - {quantity: "Sec. IV-B: frame rate with 50 % recall, 1 object", value: 11, unit: "fps", metric: "fps_at_recall/objects=1",
-       why: {kind: open, text: "the detector's recall is being fixed (issue 20, p04a); a 2011 laptop vs this machine: compare the budget ratio"}}
+       why: {kind: stand_in, text: "recall never reaches 50 % at any budget (1 object 0.34 at 1 fps, 10 objects 0.23): the procedural tools' views hold 20-100 edgelets (p04_fig7's recall_stages), the paper's photographed tools more; rates are this machine's, not a 2011 laptop's"}}
     - {quantity: "Sec. V: 50 % chance of detection under clutter within 140 ms (10 objects)", value: 140, unit: "ms", metric: "ms_at_recall/objects=10",
-       why: {kind: open, text: "the detector's recall is being fixed (issue 20, p04a)"}}
+       why: {kind: stand_in, text: "recall never reaches 50 % (0.23 at 1 fps with 10 objects): the procedural tools' views hold 20-100 edgelets (p04_fig7's recall_stages)"}}
     - {quantity: "Sec. IV-B: budget ratio 10 vs 1 objects at 50 % recall (11 / 7 fps)", value: 1.571, unit: "ratio", metric: "budget_ratio",
        why: {kind: open, text: "undefined until both libraries reach 50 % recall at some budget"}}
 stand_in_note: >-

@@ -19,11 +19,11 @@ paper:
   source: "Fig. 9, Sec. IV-B"
   published:
     - {quantity: "Sec. IV-B: detections within 3 processed frames of the previous correct one, mean over the 10 objects", value: 0.65, unit: "fraction", metric: "gap_within_mean/objects=10/fps=5",
-       why: {kind: open, text: "the detector's recall is being fixed (issue 20, p04a); our clips are rendered, the paper's real videos"}}
+       why: {kind: stand_in, text: "rendered clips of procedural tools (20-100 edgelets a view), the paper's real videos: 5 of the 10 clips have a detection, 3 of them two or more, so the mean rests on 3-4 objects; 16 of 300 frames a clip at this size"}}
     - {quantity: "Sec. IV-B: plier", value: 0.86, unit: "fraction", metric: "gap_within/plier/objects=10/fps=5",
-       why: {kind: open, text: "the detector's recall is being fixed (issue 20, p04a)"}}
+       why: {kind: stand_in, text: "rendered clip of a procedural plier: found in 8 of 16 frames at this size, every gap within 3 frames"}}
     - {quantity: "Sec. IV-B: driver", value: 0.33, unit: "fraction", metric: "gap_within/driver/objects=10/fps=5",
-       why: {kind: open, text: "the detector's recall is being fixed (issue 20, p04a)"}}
+       why: {kind: stand_in, text: "the procedural driver is never found (as in p04_fig7 and p04_fig10): no gap to measure"}}
 stand_in_note: >-
   The paper's ten videos are real recordings of each tool on a desk; ours are rendered clips: the tool and 3
   household distractors (one occluding it in the first camera) on a table, a robot-head camera 0.5-1.1 m away
@@ -59,7 +59,7 @@ quick:
   training: {views: {count: 6}, paper_view_counts: false}
   budget: {frame_rates: [5], library_sizes: [10], frames: 3, seeds: 1, clip: {distractors: 1, sweep_deg: 30, per_object: [plier, driver]}}
 # Size `default` (criterion: README, "Three sizes"): all 10 clips, 16 of their 300 frames each (160 searches; the
-# gaps' shares rest on fewer samples than the floor: the file runs near 60 s already, and recall is ~0 until
-# issue 20's fix).
+# gaps' shares rest on fewer samples than the floor: the file runs near 60 s already; recall 0.2 at the operating
+# point).
 default:
   budget: {frame_rates: [5], library_sizes: [10], frames: 16, seeds: 1, clip: {distractors: 3, sweep_deg: 30, per_object: [parts_box, plier, wood, driver, wrench, stapler, e_driver, charger, hammer, block]}}
