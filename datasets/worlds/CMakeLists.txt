@@ -6,6 +6,7 @@ add_library(pb_worlds STATIC
   building_export.cpp
   building_params.cpp
   building_params_io.cpp
+  clutter_boxes.cpp
   furnish.cpp
   layout.cpp
   map_server_reader.cpp

@@ -10,6 +10,7 @@ add_library(pb_evaluators STATIC
   keypoint_metrics.cpp
   localization_metrics.cpp
   manhattan_metrics.cpp
+  normal_metrics.cpp
   nearest_neighbor.cpp
   paired_tests.cpp
   place_recognition_metrics.cpp

@@ -6,6 +6,7 @@
 #include "experiments/families/p04_edgelets/p04_detection.h"
 #include "experiments/families/p04_edgelets/p04_timing_family.h"
 #include "experiments/families/p05_manhattan/p05_manhattan.h"
+#include "experiments/families/p05_manhattan/p05_normals.h"
 #include "experiments/families/p07_odufinder/p07_family.h"
 #include "experiments/families/p09_milp_search/search_planning.h"
 #include "experiments/families/p10_rgbd_mcl/p10_map.h"
@@ -39,6 +40,10 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
                "p05 Fig. 8: Manhattan-frame error vs hypotheses K for RANSAC, MSAC and the paper's variant on "
                "Kinect frames rendered along routes through procedural buildings, integral-image normals, seeds",
                PlanP05Manhattan);
+  registry.Add("p05_normals",
+               "p05 Fig. 3: integral-image vs kd-tree vs FALS normals of rendered Kinect frames against the exact "
+               "normals: time, error on planar / edge / border pixels, label precision and recall",
+               PlanP05Normals);
   // Paper p07 (ODUfinder, vocabulary tree + over-segmentation): experiments/families/p07_odufinder/.
   registry.Add("p07_retrieval",
                "p07 Tables II-III: kitchen table-top scenes (Kinect noise), plane + clusters projected to ROIs, each "

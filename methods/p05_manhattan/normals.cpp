@@ -151,6 +151,18 @@ Result<OrientedGrid> EstimateIntegralNormals(const DepthImage& depth, const Came
   } catch (const std::exception& e) {
     return InternalError(std::string("p05 normals: PCL threw: ") + e.what());
   }
+  OrientedGrid grid = DepthPointGrid(depth, k);  // filled pixels stay out of the grid
+  for (size_t i = 0; i < grid.size(); ++i) {
+    if (!grid.points[i].allFinite()) continue;
+    const Eigen::Vector3f n = normals[i].getNormalVector3fMap();
+    if (std::isfinite(n.x()) && std::isfinite(n.y()) && std::isfinite(n.z()) && n.norm() > 0.5f) {
+      grid.normals[i] = n.normalized();
+    }
+  }
+  return grid;
+}
+
+OrientedGrid DepthPointGrid(const DepthImage& depth, const CameraIntrinsics& k) {
   OrientedGrid grid;
   grid.width = depth.width;
   grid.height = depth.height;
@@ -160,13 +172,7 @@ Result<OrientedGrid> EstimateIntegralNormals(const DepthImage& depth, const Came
   for (int v = 0; v < depth.height; ++v) {
     for (int u = 0; u < depth.width; ++u) {
       const float z = depth.at(u, v);
-      if (!(z > 0.0f) || !std::isfinite(z)) continue;  // filled pixels stay out of the grid
-      const size_t i = size_t(v) * depth.width + u;
-      grid.points[i] = BackProject(k, u, v, z);
-      const Eigen::Vector3f n = normals[i].getNormalVector3fMap();
-      if (std::isfinite(n.x()) && std::isfinite(n.y()) && std::isfinite(n.z()) && n.norm() > 0.5f) {
-        grid.normals[i] = n.normalized();
-      }
+      if (z > 0.0f && std::isfinite(z)) grid.points[size_t(v) * depth.width + u] = BackProject(k, u, v, z);
     }
   }
   return grid;

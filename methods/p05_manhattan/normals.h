@@ -71,6 +71,10 @@ struct NormalParams {
 /// holes farther away stay 0.
 DepthImage FillDepthHoles(const DepthImage& depth, HoleFill fill, int reach_px);
 
+/// The grid of a depth image's points (back-projected at intrinsics `k`; NaN where the depth has no
+/// return) with every normal NaN: what each normal method fills.
+OrientedGrid DepthPointGrid(const DepthImage& depth, const CameraIntrinsics& k);
+
 /// The oriented grid of a depth image (metres along z, 0 = no return) at intrinsics `k`: points by
 /// back-projection, normals from PCL's integral images on the filled depth, flipped towards the
 /// camera; NaN point and normal where the input has no return or PCL gives no normal. `times` (may

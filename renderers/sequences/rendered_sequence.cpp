@@ -47,11 +47,26 @@ Status ValidateLighting(const std::vector<LightingParams>& lighting, size_t pose
   return Status::Ok();
 }
 
+Status ValidateFrameObjects(const std::vector<std::vector<FrameObject>>& objects, size_t poses) {
+  if (objects.empty()) return Status::Ok();
+  if (objects.size() != poses) {
+    return InvalidInput("frame_objects: " + std::to_string(objects.size()) + " lists for " + std::to_string(poses) +
+                        " poses (one per pose, or none)");
+  }
+  for (size_t k = 0; k < objects.size(); ++k) {
+    if (objects[k].size() > 65533) return InvalidInput("frame_objects[" + std::to_string(k) + "]: too many objects");
+    for (const FrameObject& o : objects[k]) {
+      if (o.mesh == nullptr) return InvalidInput("frame_objects[" + std::to_string(k) + "]: an object without a mesh");
+    }
+  }
+  return Status::Ok();
+}
+
 RenderOptions SequenceRenderOptions(const RenderedSequenceParams& p) {
   RenderOptions options;
   options.rgb = true;
-  options.mask = false;
-  options.normals = p.kinect_noise;  // the noise model's incidence angles
+  options.mask = p.truth_images;
+  options.normals = p.kinect_noise || p.truth_images;  // the noise model's incidence angles, or truth
   options.z_far_m = p.z_far_m;
   return options;
 }
@@ -113,6 +128,7 @@ Result<std::unique_ptr<RenderedSequence>> RenderedSequence::Create(RenderedSeque
   PB_RETURN_IF_ERROR(params::RequireInRange("mount.height_m", input.mount.height_m, 0.0, 10.0));
   PB_RETURN_IF_ERROR(params::RequireInRange("mount.pitch_deg", input.mount.pitch_deg, -90.0, 90.0));
   PB_RETURN_IF_ERROR(ValidateLighting(input.lighting, input.T_world_camera.size()));
+  PB_RETURN_IF_ERROR(ValidateFrameObjects(input.frame_objects, input.T_world_camera.size()));
   std::unique_ptr<RenderedSequence> s(new RenderedSequence(std::move(input), params));
   if (renderer == nullptr) {
     PB_ASSIGN_OR_RETURN(s->own_renderer_, CreateOsmesaRenderer());
@@ -177,6 +193,14 @@ std::string RenderedSequence::CacheKeyOf(size_t i) const {
   key.model_digests = mesh_digests_;
   std::vector<CanonicalRenderItem> items;
   for (const std::string& digest : mesh_digests_) items.push_back({digest, Pose::Identity(), 1});
+  if (!input_.frame_objects.empty()) {
+    for (size_t k = 0; k < input_.frame_objects[i].size(); ++k) {
+      const FrameObject& o = input_.frame_objects[i][k];
+      const std::string digest = MeshDigest(*o.mesh);
+      key.model_digests.push_back(digest);
+      items.push_back({digest, o.T_world_obj, uint16_t(2 + k)});
+    }
+  }
   key.render_params = CanonicalRenderRequest(params_.intrinsics, input_.T_world_camera[i].pose(), items, OptionsOf(i));
   if (params_.kinect_noise) {
     key.sensor_params = params::ToJson(params_.kinect).dump();
@@ -192,6 +216,14 @@ std::string RenderedSequence::CacheKeyOf(size_t i) const {
 Result<RenderedView> RenderedSequence::RenderNoisy(size_t i) {
   std::vector<RenderItem> items;
   for (const MeshHandle mesh : meshes_) items.push_back(RenderItem{mesh, Pose::Identity(), 1});
+  if (!input_.frame_objects.empty()) {
+    // Uploaded when the frame is rendered (a cache hit needs none); a few boxes a frame.
+    for (size_t k = 0; k < input_.frame_objects[i].size(); ++k) {
+      const FrameObject& o = input_.frame_objects[i][k];
+      PB_ASSIGN_OR_RETURN(const MeshHandle handle, renderer_->Upload(*o.mesh));
+      items.push_back(RenderItem{handle, o.T_world_obj, uint16_t(2 + k)});
+    }
+  }
   PB_ASSIGN_OR_RETURN(RenderedView view,
                       renderer_->Render(params_.intrinsics, input_.T_world_camera[i].pose(), items, OptionsOf(i)));
   ++renders_;
@@ -199,8 +231,10 @@ Result<RenderedView> RenderedSequence::RenderNoisy(size_t i) {
     const uint64_t seed = StreamSeed(input_.seed, input_.trial_id, "kinect_noise/" + std::to_string(i));
     PB_ASSIGN_OR_RETURN(view, ApplyKinectNoise(view, params_.kinect, seed));
   }
-  view.mask = MaskImage();  // a sequence frame carries depth and colour only
-  view.normals = NormalImage();
+  if (!params_.truth_images) {
+    view.mask = MaskImage();  // a sequence frame carries depth and colour only
+    view.normals = NormalImage();
+  }
   return view;
 }
 
@@ -243,7 +277,24 @@ Result<SequenceFrame> RenderedSequence::Frame(size_t i) {
   if (!odometry_.empty()) frame.odometry = odometry_[i].pose();
   window_.push_back(frame);
   while (window_.size() > static_cast<size_t>(params_.window_frames)) window_.pop_front();
+  if (params_.truth_images) {
+    truth_window_.push_back(FrameTruth{i, std::move(view.mask), std::move(view.normals)});
+    while (truth_window_.size() > static_cast<size_t>(params_.window_frames)) truth_window_.pop_front();
+  }
   return frame;
+}
+
+Result<FrameTruth> RenderedSequence::Truth(size_t i) {
+  if (!params_.truth_images) return InvalidInput(Name() + ": truth images are off (truth_images)");
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const FrameTruth& t : truth_window_) {
+      if (t.index == i) return t;
+    }
+    // Frame(i) renders or reads it (a frame still in the window is rendered again only if its truth
+    // left the window first, which the equal window sizes rule out).
+    PB_RETURN_IF_ERROR(Frame(i).status());
+  }
+  return InternalError(Name() + ": frame " + std::to_string(i) + "'s truth is not in the window");
 }
 
 }  // namespace perceptbench

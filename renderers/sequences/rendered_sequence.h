@@ -83,6 +83,9 @@ struct RenderedSequenceParams {
   // Frames kept in memory (most recent first out): 4 covers a method that looks back a few frames
   // (frame-to-frame odometry needs 1) at ~2 MB a frame at 640 x 480.
   int window_frames = 4;
+  // Keep the render's truth images of each frame (RenderedSequence::Truth): off by default, a
+  // sequence frame is what the sensor gives.
+  bool truth_images = false;
 
   /// Ok, or InvalidInput whose message starts with the bad key.
   Status Validate() const;
@@ -105,6 +108,7 @@ struct RenderedSequenceParams {
     f("odometry", odometry);
     f("odometry_noise", odometry_noise);
     f("window_frames", window_frames);
+    f("truth_images", truth_images);
   }
 };
 
@@ -120,6 +124,13 @@ Pose BaseToCamera(const CameraMount& mount, const RenderedSequenceParams& params
 /// T_base_laser of the params.
 Pose BaseToLaser(const RenderedSequenceParams& params);
 
+/// An object drawn into one frame only (a clutter box placed for that view, worlds::OffAxisBox), with
+/// instance id 2 + its index in the frame's list in FrameTruth::mask (the building is 1).
+struct FrameObject {
+  std::shared_ptr<const Mesh> mesh;
+  Pose T_world_obj = Pose::Identity();  // model frame -> world frame
+};
+
 /// Where a rendered sequence's frames come from and what seeds them.
 struct RenderedSequenceInput {
   std::shared_ptr<const worlds::Building> building;
@@ -131,6 +142,16 @@ struct RenderedSequenceInput {
   /// The lighting of every pose (index-aligned with T_world_camera, as worlds::Route::lighting), or
   /// empty: RenderOptions' default light on every frame.
   std::vector<LightingParams> lighting;
+  /// Objects of each pose's frame alone (index-aligned with T_world_camera), or empty: none.
+  std::vector<std::vector<FrameObject>> frame_objects;
+};
+
+/// The render's truth of one frame (RenderedSequenceParams::truth_images), at the frame's depth
+/// pixels (with Kinect noise: each pixel's source, cleared where the depth was dropped).
+struct FrameTruth {
+  size_t index = 0;
+  MaskImage mask;       // instance ids: 0 none, 1 the building, 2 + k the frame's k-th FrameObject
+  NormalImage normals;  // exact unit normals, camera frame, 3 channels; 0 where there is no return
 };
 
 class RenderedSequence : public FrameSource {
@@ -149,6 +170,9 @@ class RenderedSequence : public FrameSource {
   /// The same frame is bit-identical whichever way it comes.
   Result<SequenceFrame> Frame(size_t i) override;
   const Trajectory& GroundTruth() const override { return input_.T_world_camera; }
+  /// Frame i's truth images, from the window or as Frame(i) gets them. kInvalidInput without
+  /// params.truth_images, or i out of range.
+  Result<FrameTruth> Truth(size_t i);
 
   /// T_world_base at every frame (ground truth of the base; index-aligned with the frames).
   const Trajectory& BaseGroundTruth() const { return base_truth_; }
@@ -175,6 +199,7 @@ class RenderedSequence : public FrameSource {
   Pose T_base_camera_ = Pose::Identity(), T_base_laser_ = Pose::Identity();
   Trajectory base_truth_, odometry_;
   std::deque<SequenceFrame> window_;  // most recent last
+  std::deque<FrameTruth> truth_window_;  // with truth_images: the same frames' truth
   uint64_t cache_hits_ = 0, renders_ = 0;
 };
 

@@ -26,6 +26,15 @@ P05Rows::P05Rows()
       share(schema.ValueFamily("share_within@K", "share_within@K<budget>", "1",
                                "share of samples whose error is <= share_deg")),
       found(schema.ValueFamily("found@K", "found@K<budget>", "1", "share of samples with a hypothesis")),
+      box_frames(schema.Value("box_frames", "frames", "frames given an off-axis box (clutter only)")),
+      unplaced_frames(schema.Value("unplaced_frames", "frames", "frames no box of the set share fitted (clutter only; not scored)")),
+      box_pixel_share(schema.Value("box_pixel_share", "1", "mean share of the image the box covers in the render (clutter only)")),
+      box_normal_share(schema.Value("box_normal_share", "1", "mean share of the scored normals on the box (clutter only)")),
+      box_side_m(schema.Value("box_side_m", "m", "mean side of the frames' boxes (clutter only)")),
+      locked_box(schema.ValueFamily("locked_box@K", "locked_box@K<budget>", "1",
+                                    "share of samples whose estimate is nearer the box's frame than the room's")),
+      locked_box_count(schema.ValueFamily("locked_box_count@K", "locked_box_count@K<budget>", "samples",
+                                          "samples whose estimate is nearer the box's frame than the room's")),
       normals_ms_per_frame(schema.Timing("normals_ms_per_frame", "integral-image normals per frame")),
       sampling_ms_per_frame(schema.Timing("sampling_ms_per_frame",
                                           "all seeds' sample sequences (largest budget, every scorer) per frame")) {}
@@ -124,6 +133,64 @@ reports::Table Fig8Table(const std::vector<int>& budgets, const std::vector<std:
   return t;
 }
 
+/// The sum of a field over `rows` (0 without values).
+double Sum(const kit::RowRefs& rows, const kit::ValueField& field) {
+  double sum = 0;
+  for (const ResultRow* row : rows) sum += field.Get(*row).value_or(0.0);
+  return sum;
+}
+
+/// The box-weighted mean of a per-row clutter mean over `rows`.
+std::optional<double> BoxWeightedMean(const kit::RowRefs& rows, const kit::ValueField& field) {
+  double sum = 0, weight = 0;
+  for (const ResultRow* row : rows) {
+    const auto v = field.Get(*row);
+    const double n = Rows().box_frames.Get(*row).value_or(0.0);
+    if (!v || n <= 0) continue;
+    sum += *v * n;
+    weight += n;
+  }
+  return weight > 0 ? std::optional<double>(sum / weight) : std::nullopt;
+}
+
+/// Clutter metrics: per scorer and budget the share and count of samples locked on the box, the
+/// samples (the claims' n), and over all rows the box's mean shares and the frames without a box.
+reports::Table ClutterReport(const kit::RowIndex& index, const P05Params& p, const std::vector<std::string>& scorers,
+                             const std::vector<ScorerCurves>& curves, kit::MetricSink* sink) {
+  const P05Rows& f = Rows();
+  reports::Table t;
+  t.id = "clutter";
+  t.title = "Off-axis box at a target share " + reports::FormatNumber(p.clutter.box_share) +
+            " of the image: per scorer and budget K the share of samples nearer the box's frame than the room's, "
+            "and the mean error to the room's frame (deg)";
+  t.columns = {"scorer", "K", "samples", "locked_box", "locked_box_count", "error_deg (room)"};
+  kit::RowRefs all;
+  for (size_t s = 0; s < scorers.size(); ++s) {
+    const kit::RowRefs ok = index.AllOk(scorers[s]);
+    if (s == 0) all = ok;
+    const double samples = Sum(ok, f.samples);
+    sink->Add("samples/" + scorers[s], samples, Direction::kHigherIsBetter);
+    const auto locked = WeightedMeans(ok, f.locked_box, p.budgets);
+    for (size_t b = 0; b < p.budgets.size(); ++b) {
+      const std::string key = BudgetKey(p.budgets[b]);
+      double count = 0;
+      for (const ResultRow* row : ok) count += f.locked_box_count.At(f.locked_box_count.prefix() + key).Get(*row).value_or(0.0);
+      const std::string k = "@K" + std::to_string(p.budgets[b]) + "/" + scorers[s];
+      if (locked[b]) sink->Add("locked_box" + k, *locked[b], Direction::kLowerIsBetter);
+      sink->Add("locked_box_count" + k, count, Direction::kLowerIsBetter);
+      t.rows.push_back({scorers[s], std::to_string(p.budgets[b]), reports::FormatFixed(samples, 0), Cell(locked[b], 3),
+                        reports::FormatFixed(count, 0), Cell(curves[s].error[b], 3)});
+    }
+  }
+  // Box columns are the trial's, repeated on each scorer's row: read them from one scorer's rows.
+  sink->Add("box_frames", Sum(all, f.box_frames), Direction::kHigherIsBetter);
+  sink->Add("unplaced_frames", Sum(all, f.unplaced_frames), Direction::kLowerIsBetter);
+  for (const auto* field : {&f.box_pixel_share, &f.box_normal_share, &f.box_side_m}) {
+    if (const auto v = BoxWeightedMean(all, *field)) sink->Add(field->key(), *v, Direction::kHigherIsBetter);
+  }
+  return t;
+}
+
 }  // namespace
 
 std::vector<std::string> P05MetricNames(const P05Params& p) {
@@ -134,6 +201,15 @@ std::vector<std::string> P05MetricNames(const P05Params& p) {
       names.push_back(ShareMetric(k, ScorerName(s)));
     }
     names.push_back(ReadOffMetric(ScorerName(s)));
+    if (!p.clutter.enabled) continue;
+    names.push_back("samples/" + ScorerName(s));
+    for (int k : p.budgets) {
+      names.push_back("locked_box@K" + std::to_string(k) + "/" + ScorerName(s));
+      names.push_back("locked_box_count@K" + std::to_string(k) + "/" + ScorerName(s));
+    }
+  }
+  if (p.clutter.enabled) {
+    for (const char* n : {"box_frames", "unplaced_frames", "box_pixel_share", "box_normal_share", "box_side_m"}) names.push_back(n);
   }
   return names;
 }
@@ -153,6 +229,7 @@ Status AggregateP05Rows(const std::vector<ResultRow>& rows, const P05Params& p, 
   kit::MetricSink sink(report);
   AddMetricsAndChart(p.budgets, scorers, curves, &sink, report);
   report->tables.push_back(Fig8Table(p.budgets, scorers, curves, p.share_deg));
+  if (p.clutter.enabled) report->tables.push_back(ClutterReport(index, p, scorers, curves, &sink));
   return Status::Ok();
 }
 

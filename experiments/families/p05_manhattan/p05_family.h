@@ -6,7 +6,8 @@
 #include <vector>
 
 #include "experiments/families/kit/row_schema.h"
-#include "experiments/families/sequence_odometry/odometry_family.h"
+#include "experiments/families/p05_manhattan/p05_sequences.h"
+#include "datasets/worlds/clutter_boxes.h"
 #include "experiments/spec/experiment_spec.h"
 #include "methods/p05_manhattan/manhattan_msac.h"
 #include "methods/p05_manhattan/normals.h"
@@ -14,14 +15,18 @@
 
 namespace perceptbench::experiments::p05fam {
 
+/// The `clutter:` block: one off-axis box per processed frame (worlds::PlaceOffAxisBox), the case
+/// the paper's variant is for (Sec. III-B: "favor the dominant system rather than a valid random one
+/// as long the dominant one is also the largest one in the data").
+struct ClutterParams {
+  bool enabled = false;       // the block is present
+  double box_share = 0.0;     // target share of the image the box's silhouette covers; 0 = no box
+  worlds::OffAxisBoxParams box;
+};
+
 struct P05Params {
   std::vector<odometry::SequenceSpec> sequences;
-  int frame_step = 4;             // paper Sec. IV: "every 4th frame" of the 25 fps stream is processed
-  int width = 640, height = 480;  // Kinect v1 native resolution (the paper's sensor)
-  bool kinect_noise = true;       // the Nguyen 2012 model (renderers/sensors/kinect_model.h)
-  // Issue 21: the Kinect model's 4 m cutoff raised to 7 m, so the far, noisy returns whose normals
-  // the paper calls bogus at 5 m reach the estimator.
-  double max_range_m = 7.0;
+  P05Sensor sensor;
   p05::NormalParams normals;      // PCL's defaults (the paper gives none; normals.h)
   p05::ScoringParams scoring;     // T = 5 deg, multiplier 10 (paper Sec. III-A)
   double min_n2_norm_m = 0.01;    // ManhattanMsacParams' default (methods/p05_manhattan/README.md)
@@ -31,6 +36,7 @@ struct P05Params {
   int seeds = 5;                  // issue 21: 5 seeds
   // Issue 21's "share <= 2 deg": 2 degrees is where the paper reads off each scorer's budget.
   double share_deg = 2.0;
+  ClutterParams clutter;
 };
 
 /// Reads and validates the family's keys; every sequence is planned so bad input fails before any
@@ -49,6 +55,11 @@ struct P05Rows {
   kit::LabelField group;
   kit::ValueField frames, failed_frames, samples, valid_pixels;
   kit::KeyedField<kit::ValueField> error_deg, roll_deg, pitch_deg, yaw_deg, share, found;
+  // With `clutter:` only: frames given a box, frames no box fitted (not scored), the box's mean share
+  // of the image (rendered mask) and of the scored normals, and per budget the samples whose estimate
+  // is nearer the box's frame than the room's (count, to decide claims on).
+  kit::ValueField box_frames, unplaced_frames, box_pixel_share, box_normal_share, box_side_m;
+  kit::KeyedField<kit::ValueField> locked_box, locked_box_count;
   kit::TimingField normals_ms_per_frame, sampling_ms_per_frame;
 };
 const P05Rows& Rows();

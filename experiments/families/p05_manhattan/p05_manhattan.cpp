@@ -1,6 +1,7 @@
 #include "experiments/families/p05_manhattan/p05_manhattan.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "datasets/core/rng.h"
 #include "experiments/evaluators/manhattan_metrics.h"
@@ -22,45 +23,41 @@ double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 struct ScorerSums {
   struct AtBudget {
     double error = 0, roll = 0, pitch = 0, yaw = 0;
-    int64_t within = 0, found = 0;
+    int64_t within = 0, found = 0, locked = 0;
   };
   std::vector<AtBudget> at;
 };
 
-/// The processed poses: every `step`-th of the planned sequence (with their lighting).
-odometry::PlannedSequence EveryNth(const odometry::PlannedSequence& s, int step) {
-  odometry::PlannedSequence out;
-  out.building = s.building;
-  for (size_t i = 0; i < s.T_world_camera.size(); i += size_t(step)) {
-    out.T_world_camera.push_back(s.T_world_camera[i]);
-    if (i < s.lighting.size()) out.lighting.push_back(s.lighting[i]);
-  }
-  return out;
-}
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+/// The clutter of one processed frame: its box (none at box_share 0 or when none fitted) and the yaw
+/// of the box's frame off the room's, degrees; at box_share 0 the yaw is drawn as a box's would be,
+/// so the lock share there is the control (estimates nearer a frame that nothing in the view holds).
+struct FrameClutter {
+  std::optional<worlds::OffAxisBox> box;
+  double yaw_off_deg = 0.0;
+};
 
 class P05Manhattan final : public PlannedExperiment {
  public:
-  P05Manhattan(const ExperimentSpec& spec, P05Params params) : spec_(spec), p_(std::move(params)) {
-    for (const auto& s : p_.sequences) {
-      // Checked by ReadP05Params.
-      planned_.push_back(EveryNth(odometry::PlanSequence(s, spec_.seed).value(), p_.frame_step));
-      ids_.push_back("sequence=" + s.name);
-    }
-  }
+  P05Manhattan(const ExperimentSpec& spec, P05Params params) : spec_(spec), p_(std::move(params)),
+        tours_(p_.sequences, spec_.seed, p_.sensor.frame_step) {}
 
-  const std::vector<std::string>& TrialIds() const override { return ids_; }
+  const std::vector<std::string>& TrialIds() const override { return tours_.ids; }
 
   std::vector<ResultRow> RunTrial(size_t index, WorkerContext& context) const override {
-    const std::string trial_id = context.TrialId(ids_[index]);
-    kit::TrialRows rows(ids_[index], {{Rows().group.key(), p_.sequences[index].name}});
+    const std::string trial_id = context.TrialId(tours_.ids[index]);
+    kit::TrialRows rows(tours_.ids[index], {{Rows().group.key(), p_.sequences[index].name}});
     std::vector<std::string> labels;
     for (p05::Scorer s : p_.scorers) labels.push_back(p05fam::ScorerName(s));
-    auto source = MakeSource(index, trial_id, context);
+    auto clutter = PlanClutter(index, trial_id);
+    if (!clutter.ok()) return rows.FailAll(labels, clutter.status());
+    auto source = MakeSource(index, trial_id, *clutter, context);
     if (!source.ok()) return rows.FailAll(labels, source.status());
     std::vector<ScorerSums> sums(p_.scorers.size());
     for (auto& s : sums) s.at.resize(p_.budgets.size());
     Counts counts;
-    if (Status s = RunFrames(index, trial_id, **source, context, &sums, &counts); !s.ok()) {
+    if (Status s = RunFrames(index, trial_id, *clutter, **source, context, &sums, &counts); !s.ok()) {
       return rows.FailAll(labels, s);
     }
     for (size_t k = 0; k < p_.scorers.size(); ++k) {
@@ -79,26 +76,76 @@ class P05Manhattan final : public PlannedExperiment {
 
  private:
   struct Counts {
-    int64_t frames = 0, failed = 0, samples = 0;
+    int64_t frames = 0, failed = 0, samples = 0, box_frames = 0, unplaced = 0;
     double valid_pixels = 0, normals_ms = 0, sampling_ms = 0;
-    std::string first_failure;
+    double box_pixel_share = 0, box_normal_share = 0, box_side_m = 0;  // sums over box frames
   };
 
+  /// Per processed frame its clutter (empty without a `clutter:` block), each box from the stream
+  /// StreamSeed(seed, trial id, "clutter_box/<frame>").
+  Result<std::vector<FrameClutter>> PlanClutter(size_t index, const std::string& trial_id) const {
+    std::vector<FrameClutter> out;
+    if (!p_.clutter.enabled) return out;
+    const CameraIntrinsics k = p_.sensor.Intrinsics();
+    const worlds::OffAxisBoxParams& bp = p_.clutter.box;
+    for (size_t j = 0; j < tours_.planned[index].T_world_camera.size(); ++j) {
+      const uint64_t seed = StreamSeed(spec_.seed, trial_id, "clutter_box/" + std::to_string(j));
+      FrameClutter c;
+      if (p_.clutter.box_share > 0) {
+        PB_ASSIGN_OR_RETURN(c.box, worlds::PlaceOffAxisBox(*tours_.planned[index].building, p_.sequences[index].floor,
+                                                           tours_.planned[index].T_world_camera[j].pose(), k,
+                                                           p_.clutter.box_share, bp, seed));
+        if (c.box) c.yaw_off_deg = c.box->yaw_off_deg;
+      } else {
+        Rng rng(seed);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        const double off = bp.yaw_off_min_deg + unit(rng) * (bp.yaw_off_max_deg - bp.yaw_off_min_deg);
+        c.yaw_off_deg = unit(rng) < 0.5 ? -off : off;
+      }
+      out.push_back(std::move(c));
+    }
+    return out;
+  }
+
   Result<std::unique_ptr<RenderedSequence>> MakeSource(size_t index, const std::string& trial_id,
+                                                       const std::vector<FrameClutter>& clutter,
                                                        WorkerContext& context) const {
-    RenderedSequenceParams params;
-    params.intrinsics = CameraIntrinsics::KinectV1(p_.width, p_.height);
-    params.kinect_noise = p_.kinect_noise;
-    params.kinect.max_range_m = p_.max_range_m;
-    return odometry::RenderPlannedSequence(p_.sequences[index], planned_[index], params, spec_.seed, trial_id, context);
+    // With clutter the truth mask tells which pixels show the box.
+    const RenderedSequenceParams params = p_.sensor.RenderParams(/*truth_images=*/p_.clutter.enabled);
+    std::vector<std::vector<FrameObject>> objects;
+    for (const FrameClutter& c : clutter) {
+      objects.emplace_back();
+      if (c.box) objects.back().push_back({std::make_shared<Mesh>(worlds::OffAxisBoxMesh(*c.box)), c.box->T_world_box});
+    }
+    return odometry::RenderPlannedSequence(p_.sequences[index], tours_.planned[index], params, spec_.seed, trial_id, context,
+                                           std::move(objects));
+  }
+
+  /// The box's share of the image and of the scored normals (mask ids >= 2: frame objects).
+  static void AddBoxShares(const FrameTruth& truth, const p05::ScoringSet& set, const worlds::OffAxisBox& box,
+                           Counts* counts) {
+    const auto& mask = truth.mask.data;
+    int64_t on_box = 0, set_on_box = 0;
+    for (size_t i = 0; i < mask.size(); ++i) on_box += mask[i] >= 2 ? 1 : 0;
+    for (uint32_t pixel : set.pixel) set_on_box += mask[pixel] >= 2 ? 1 : 0;
+    ++counts->box_frames;
+    counts->box_pixel_share += mask.empty() ? 0.0 : double(on_box) / double(mask.size());
+    counts->box_normal_share += double(set_on_box) / double(set.size());
+    counts->box_side_m += box.side_m;
   }
 
   /// Every processed frame: normals, then `seeds` sample sequences scored by every scorer. A frame
   /// with fewer than min_valid_pixels normals counts as failed and is skipped.
-  Status RunFrames(size_t index, const std::string& trial_id, RenderedSequence& source, WorkerContext& context,
-                   std::vector<ScorerSums>* sums, Counts* counts) const {
+  Status RunFrames(size_t index, const std::string& trial_id, const std::vector<FrameClutter>& clutter,
+                   RenderedSequence& source, WorkerContext& context, std::vector<ScorerSums>* sums,
+                   Counts* counts) const {
     for (size_t j = 0; j < source.size(); ++j) {
       PB_RETURN_IF_ERROR(context.stop().Check("p05 frames"));
+      const FrameClutter* c = clutter.empty() ? nullptr : &clutter[j];
+      if (c != nullptr && p_.clutter.box_share > 0 && !c->box) {
+        ++counts->unplaced;
+        continue;
+      }
       PB_ASSIGN_OR_RETURN(SequenceFrame frame, source.Frame(j));
       ++counts->frames;
       const auto t0 = Clock::now();
@@ -111,13 +158,20 @@ class P05Manhattan final : public PlannedExperiment {
         continue;
       }
       counts->valid_pixels += double(set.size());
+      if (c != nullptr && c->box) {
+        PB_ASSIGN_OR_RETURN(const FrameTruth truth, source.Truth(j));
+        AddBoxShares(truth, set, *c->box, counts);
+      }
       // Columns of R_cam_world: the world axes (the buildings' wall and floor normals) in the camera.
-      const Eigen::Matrix3d R_gt = planned_[index].T_world_camera[j].rotation.toRotationMatrix().transpose();
+      const Eigen::Matrix3d R_gt = tours_.planned[index].T_world_camera[j].rotation.toRotationMatrix().transpose();
+      // The box's axes in the camera: the room's turned by its yaw about world z.
+      std::optional<Eigen::Matrix3d> R_box;
+      if (c != nullptr) R_box = R_gt * Eigen::AngleAxisd(c->yaw_off_deg * kDegToRad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       const auto t1 = Clock::now();
       for (int s = 0; s < p_.seeds; ++s) {
         const uint64_t seed = StreamSeed(spec_.seed, trial_id, "msac/" + std::to_string(j) + "/" + std::to_string(s));
         const auto best = p05::BestAtBudgets(set, p_.budgets, p_.scorers, p_.scoring, p_.min_n2_norm_m, seed);
-        Accumulate(best, R_gt, sums);
+        Accumulate(best, R_gt, R_box, sums);
         ++counts->samples;
       }
       counts->sampling_ms += MsSince(t1);
@@ -125,8 +179,9 @@ class P05Manhattan final : public PlannedExperiment {
     return Status::Ok();
   }
 
+  /// `R_box` (clutter only): the box's frame; an estimate nearer it than the room's is locked on it.
   void Accumulate(const std::vector<std::vector<p05::BudgetBest>>& best, const Eigen::Matrix3d& R_gt,
-                  std::vector<ScorerSums>* sums) const {
+                  const std::optional<Eigen::Matrix3d>& R_box, std::vector<ScorerSums>* sums) const {
     for (size_t k = 0; k < best.size(); ++k) {
       for (size_t b = 0; b < best[k].size(); ++b) {
         if (!best[k][b].found) continue;
@@ -138,6 +193,7 @@ class P05Manhattan final : public PlannedExperiment {
         a.yaw += e.yaw_mod90_deg;
         a.within += e.angle_deg <= p_.share_deg ? 1 : 0;
         ++a.found;
+        if (R_box) a.locked += ManhattanFrameError(*R_box, best[k][b].axes).angle_deg < e.angle_deg ? 1 : 0;
       }
     }
   }
@@ -147,6 +203,7 @@ class P05Manhattan final : public PlannedExperiment {
     f.frames.Set(row, double(counts.frames));
     f.failed_frames.Set(row, double(counts.failed));
     f.samples.Set(row, double(counts.samples));
+    if (p_.clutter.enabled) SetClutterColumns(counts, row);
     if (counts.samples == 0) return kit::MarkFailed(row, InvalidInput("no frame has min_valid_pixels normals"), "frames");
     const int64_t ok_frames = counts.frames - counts.failed;
     f.valid_pixels.Set(row, counts.valid_pixels / double(ok_frames));
@@ -163,13 +220,26 @@ class P05Manhattan final : public PlannedExperiment {
       f.pitch_deg.At(f.pitch_deg.prefix() + key).Set(row, a.pitch / n);
       f.yaw_deg.At(f.yaw_deg.prefix() + key).Set(row, a.yaw / n);
       f.share.At(f.share.prefix() + key).Set(row, double(a.within) / n);
+      if (!p_.clutter.enabled) continue;
+      f.locked_box.At(f.locked_box.prefix() + key).Set(row, double(a.locked) / n);
+      f.locked_box_count.At(f.locked_box_count.prefix() + key).Set(row, double(a.locked));
     }
+  }
+
+  static void SetClutterColumns(const Counts& counts, ResultRow* row) {
+    const auto& f = Rows();
+    f.box_frames.Set(row, double(counts.box_frames));
+    f.unplaced_frames.Set(row, double(counts.unplaced));
+    if (counts.box_frames == 0) return;
+    const double n = double(counts.box_frames);
+    f.box_pixel_share.Set(row, counts.box_pixel_share / n);
+    f.box_normal_share.Set(row, counts.box_normal_share / n);
+    f.box_side_m.Set(row, counts.box_side_m / n);
   }
 
   ExperimentSpec spec_;
   P05Params p_;
-  std::vector<odometry::PlannedSequence> planned_;
-  std::vector<std::string> ids_;
+  p05fam::ProcessedTours tours_;
 };
 
 }  // namespace

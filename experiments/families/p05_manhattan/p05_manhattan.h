@@ -21,6 +21,9 @@
 //   scorers: [ransac | msac | variant, ...]
 //   seeds: N                         sample sequences per frame
 //   share_deg: D                     the "share of samples within D degrees" column
+//   clutter: {box_share, box: {OffAxisBoxParams}}   one off-axis box per processed frame at a share
+//                                    of the image (datasets/worlds/clutter_boxes.h); rows then count
+//                                    the samples nearer the box's frame than the room's, per budget
 #pragma once
 
 #include "experiments/runner/task_family.h"

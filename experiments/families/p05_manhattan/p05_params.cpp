@@ -3,23 +3,12 @@
 
 #include "experiments/families/p05_manhattan/p05_family.h"
 #include "experiments/families/params_block.h"
-#include "experiments/families/spec_readers.h"
 
 namespace perceptbench::experiments::p05fam {
 namespace {
 
 Status ReadSensor(const ConfigNode& root, P05Params* p) {
-  PB_RETURN_IF_ERROR(root.Read("frame_step", &p->frame_step, 1, 1000));
-  if (auto camera = root.OptionalChild("camera")) PB_RETURN_IF_ERROR(ReadCameraSize(*camera, &p->width, &p->height));
-  if (auto noise = root.OptionalChild("noise")) {
-    std::string model = "kinect";
-    PB_RETURN_IF_ERROR(noise->Read("model", &model));
-    if (model != "kinect" && model != "none") {
-      return noise->Child("model").value().Error("expected kinect or none, got '" + model + "'");
-    }
-    p->kinect_noise = model == "kinect";
-    PB_RETURN_IF_ERROR(noise->Read("max_range_m", &p->max_range_m, 0.5, 20.0));
-  }
+  PB_RETURN_IF_ERROR(ReadP05Sensor(root, &p->sensor));
   return UpdateParamsBlock(root.OptionalChild("normals"), &p->normals);
 }
 
@@ -71,6 +60,15 @@ Status ReadScorers(const ConfigNode& root, P05Params* p) {
   return Status::Ok();
 }
 
+Status ReadClutter(const ConfigNode& root, P05Params* p) {
+  auto clutter = root.OptionalChild("clutter");
+  if (!clutter) return Status::Ok();
+  p->clutter.enabled = true;
+  // Up to 90 %: a box that fills the whole view leaves no room frame to find.
+  PB_RETURN_IF_ERROR(clutter->Read("box_share", &p->clutter.box_share, 0.0, 0.9));
+  return UpdateParamsBlock(clutter->OptionalChild("box"), &p->clutter.box);
+}
+
 }  // namespace
 
 std::string ScorerName(p05::Scorer s) {
@@ -93,6 +91,7 @@ Status ReadP05Params(const ExperimentSpec& spec, P05Params* p) {
   PB_RETURN_IF_ERROR(ReadMsac(root, p));
   PB_RETURN_IF_ERROR(ReadBudgets(root, p));
   PB_RETURN_IF_ERROR(ReadScorers(root, p));
+  PB_RETURN_IF_ERROR(ReadClutter(root, p));
   PB_RETURN_IF_ERROR(root.Read("seeds", &p->seeds, 1, 1000));
   return root.Read("share_deg", &p->share_deg, 1e-6, 90.0);
 }

@@ -21,6 +21,7 @@ namespace perceptbench {
 struct Registries;
 class RenderedSequence;
 struct RenderedSequenceParams;
+struct FrameObject;
 namespace experiments {
 class WorkerContext;
 }
@@ -57,10 +58,12 @@ Result<PlannedSequence> PlanSequence(const SequenceSpec& s, uint64_t seed);
 Status ReadSequences(const ConfigNode& root, uint64_t seed, std::vector<SequenceSpec>* out);
 
 /// The rendered frames of a planned sequence: `planned`'s poses and lighting, `s`'s route mount,
-/// streams seeded by (seed, trial_id), on the worker's renderer and render cache.
+/// streams seeded by (seed, trial_id), on the worker's renderer and render cache; `frame_objects`
+/// (one list per pose, or empty) are drawn into their frame alone (RenderedSequenceInput).
 Result<std::unique_ptr<RenderedSequence>> RenderPlannedSequence(const SequenceSpec& s, const PlannedSequence& planned,
                                                                 const RenderedSequenceParams& params, uint64_t seed,
-                                                                const std::string& trial_id, WorkerContext& context);
+                                                                const std::string& trial_id, WorkerContext& context,
+                                                                std::vector<std::vector<FrameObject>> frame_objects = {});
 
 struct OdometryParams {
   std::vector<SequenceSpec> sequences;

@@ -184,8 +184,10 @@ namespace odometry {
 
 Result<std::unique_ptr<RenderedSequence>> RenderPlannedSequence(const SequenceSpec& s, const PlannedSequence& planned,
                                                                 const RenderedSequenceParams& params, uint64_t seed,
-                                                                const std::string& trial_id, WorkerContext& context) {
+                                                                const std::string& trial_id, WorkerContext& context,
+                                                                std::vector<std::vector<FrameObject>> frame_objects) {
   RenderedSequenceInput in;
+  in.frame_objects = std::move(frame_objects);
   in.building = planned.building;
   in.T_world_camera = planned.T_world_camera;
   in.lighting = planned.lighting;

@@ -2,6 +2,7 @@
 # pb_renderers only for the laser scanner checked against the grid).
 add_executable(worlds_test
   building_test.cpp
+  clutter_boxes_test.cpp
   building_export_test.cpp
   laser_scan_grid_test.cpp
   occupancy_grid_test.cpp

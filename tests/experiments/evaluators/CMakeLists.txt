@@ -7,6 +7,7 @@ add_executable(evaluators_test
   keypoint_metrics_test.cpp
   localization_metrics_test.cpp
   manhattan_metrics_test.cpp
+  normal_metrics_test.cpp
   nearest_neighbor_test.cpp
   paired_tests_test.cpp
   place_recognition_metrics_test.cpp

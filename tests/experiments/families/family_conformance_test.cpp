@@ -168,6 +168,15 @@ budgets: [8, 16]
 scorers: [ransac, variant]
 seeds: 2
 )"},
+      {"p05_normals", R"(sequences:
+  - {name: tour, building: {num_floors: 1, cells_x: 3, cells_y: 3, furnished: false}, building_seed: 2, frames: 8}
+  - {name: other, building: {num_floors: 1, cells_x: 3, cells_y: 3, furnished: false}, building_seed: 3, frames: 8}
+frame_step: 4
+camera: {width: 80, height: 60}
+normal_methods:
+  - {name: integral, kind: integral}
+  - {name: fals, kind: fals}
+)"},
       {"p10_rgbd_mcl", R"(building: {num_floors: 1, cells_x: 3, cells_y: 3, furnished: false}
 building_seed: 2
 waypoints: {A: 1, B: 4}

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "datasets/core/atomic_file.h"
 #include "experiments/runner/runner.h"
@@ -42,6 +43,28 @@ class FamilyRunTest : public ::testing::Test {
     o.threads = 1;
     o.progress = Progress::Mode::kQuiet;
     return o;
+  }
+
+  /// An edit of a valid spec (`from` replaced by `to`) that must fail before any work: kInvalidInput
+  /// whose message holds `line` ("spec.yaml:9:") and `expect`.
+  struct BadEdit {
+    std::string from, to, line, expect;
+  };
+  /// Runs each edit of `spec` and checks it fails so, leaving no trials of `experiment_id`.
+  void ExpectBadEditsFailBeforeWork(const std::string& spec, const std::string& experiment_id,
+                                    const std::vector<BadEdit>& edits) {
+    for (const BadEdit& e : edits) {
+      std::string text = spec;
+      const size_t at = text.find(e.from);
+      ASSERT_NE(at, std::string::npos) << e.from;
+      text.replace(at, e.from.size(), e.to);
+      auto outcome = RunExperiment(Write(text), *families_, Options("bad"));
+      ASSERT_FALSE(outcome.ok()) << e.to;
+      EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput) << e.to;
+      EXPECT_NE(outcome.status().message().find(e.line), std::string::npos) << outcome.status().message();
+      EXPECT_NE(outcome.status().message().find(e.expect), std::string::npos) << outcome.status().message();
+      EXPECT_FALSE(std::filesystem::exists(dir_ / "bad" / experiment_id / "trials")) << e.to;
+    }
   }
 
   std::string stem_;

@@ -2,5 +2,6 @@
 target_sources(methods_test PRIVATE
   constrained_icp_test.cpp
   manhattan_msac_test.cpp
+  normal_baselines_test.cpp
   normals_test.cpp
 )

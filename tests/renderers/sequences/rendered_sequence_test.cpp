@@ -10,6 +10,7 @@
 #include "datasets/core/rng.h"
 #include "datasets/sequences/tum_folder.h"
 #include "datasets/worlds/building_export.h"
+#include "datasets/worlds/clutter_boxes.h"
 #include "datasets/worlds/routes.h"
 #include "renderers/osmesa/osmesa_renderer.h"
 #include "tests/support/test_support.h"
@@ -171,6 +172,69 @@ TEST(RenderedSequenceTest, RenderedSequenceRoundTripsThroughATumFolder) {
     EXPECT_TRUE((*back)->GroundTruthAt(i)->isApprox((*s)->GroundTruth()[i].pose(), 1e-12));
     EXPECT_EQ(b.intrinsics.fx, a.intrinsics.fx);
   }
+}
+
+// A box placed for one frame shows in that frame alone, with instance id 2 in the truth mask, over
+// the share its silhouette predicts (the building is bare: nothing stands in front of the box).
+TEST(RenderedSequenceTest, FrameObjectsShowInTheirFrameAloneWithTruthImages) {
+  RenderedSequenceInput in = SequenceTestInput(3);
+  RenderedSequenceParams p = SmallSequenceParams();
+  p.intrinsics = CameraIntrinsics::KinectV1(160, 120);
+  p.kinect_noise = false;
+  p.truth_images = true;
+  std::optional<worlds::OffAxisBox> box;
+  size_t with_box = 0;
+  for (; with_box < in.T_world_camera.size() && !box; ++with_box) {
+    box = worlds::PlaceOffAxisBox(*in.building, 0, in.T_world_camera[with_box].pose(), p.intrinsics, 0.25, {}, 9).value();
+  }
+  ASSERT_TRUE(box.has_value()) << "no view of the tour has room for a box";
+  --with_box;
+  in.frame_objects.resize(in.T_world_camera.size());
+  in.frame_objects[with_box].push_back({std::make_shared<Mesh>(worlds::OffAxisBoxMesh(*box)), box->T_world_box});
+  const std::string cache_dir = (FreshTempDir("seq_objects") / "cache").string();
+  ContentCache cache(cache_dir);
+  auto s = RenderedSequence::Create(in, p, nullptr, &cache);
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  for (size_t i = 0; i < in.T_world_camera.size(); ++i) {
+    const SequenceFrame f = (*s)->Frame(i).value();
+    const FrameTruth t = (*s)->Truth(i).value();
+    EXPECT_EQ(t.index, i);
+    ASSERT_EQ(t.mask.data.size(), f.depth.data.size());
+    ASSERT_EQ(t.normals.channels, 3);
+    int on_box = 0, unit_normals = 0, valid = 0;
+    for (size_t q = 0; q < t.mask.data.size(); ++q) {
+      on_box += t.mask.data[q] == 2;
+      if (f.depth.data[q] <= 0) continue;
+      ++valid;
+      const Eigen::Vector3f n(t.normals.data[3 * q], t.normals.data[3 * q + 1], t.normals.data[3 * q + 2]);
+      unit_normals += std::abs(n.norm() - 1.0f) < 1e-3f;
+    }
+    EXPECT_EQ(unit_normals, valid) << "frame " << i;
+    if (i != with_box) {
+      EXPECT_EQ(on_box, 0) << "frame " << i;
+      continue;
+    }
+    EXPECT_NEAR(double(on_box) / double(t.mask.data.size()), box->silhouette_share, 0.02);
+  }
+  // The box is part of the frame's cache key: the same poses without it are rendered afresh.
+  RenderedSequenceInput bare = SequenceTestInput(3);
+  auto plain = RenderedSequence::Create(bare, p, nullptr, &cache);
+  ASSERT_TRUE(plain.ok());
+  const FrameTruth t = (*plain)->Truth(with_box).value();
+  EXPECT_EQ((*plain)->cache_hits(), 0u);
+  int on_box = 0;
+  for (uint16_t id : t.mask.data) on_box += id == 2;
+  EXPECT_EQ(on_box, 0);
+  // Without truth_images there is no truth to ask for.
+  p.truth_images = false;
+  auto sensor_only = RenderedSequence::Create(in, p);
+  ASSERT_TRUE(sensor_only.ok());
+  EXPECT_FALSE((*sensor_only)->Truth(0).ok());
+  // One list per pose, or none.
+  in.frame_objects.pop_back();
+  auto short_list = RenderedSequence::Create(in, p);
+  ASSERT_FALSE(short_list.ok());
+  EXPECT_EQ(short_list.status().message().rfind("frame_objects: 2 lists for 3 poses", 0), 0u) << short_list.status().message();
 }
 
 TEST(RenderedSequenceTest, BadInputIsNamed) {

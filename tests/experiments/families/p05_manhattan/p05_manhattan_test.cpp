@@ -17,7 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Line 9 is `budgets`, line 10 `scorers`, line 11 `msac` (where the bad-input cases expect errors).
+// Line 9 is `budgets`, line 10 `scorers`, line 11 `msac`, line 14 an added `clutter` (where the bad-input
+// cases expect errors).
 constexpr const char* kP05Spec = R"(id: tiny_p05
 title: tiny
 task: p05_manhattan
@@ -62,26 +63,44 @@ TEST_F(P05ManhattanTest, ExactDepthFindsTheRoomFrameAtTheLargestBudget) {
   for (const char* k : {"\n16,", "\n64,", "\n256,"}) EXPECT_NE(csv.find(k), std::string::npos) << csv;
 }
 
+// With `clutter:` every scored frame holds an off-axis box near the set share of the image, the rows
+// count the samples nearer the box's frame, and the report has the clutter table.
+TEST_F(P05ManhattanTest, ClutterPutsABoxOfTheSetShareInEveryScoredFrame) {
+  std::string text = kP05Spec;
+  text += "clutter: {box_share: 0.3}\n";
+  auto outcome = RunExperiment(Write(text), *families_, Options("clutter"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  const fs::path exp = dir_ / "clutter" / "tiny_p05";
+  auto report = reports::ReadExperimentDir(exp.string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 3u);
+  for (const auto& row : report->rows) {
+    const double boxes = row.values.at("box_frames");
+    EXPECT_EQ(boxes + row.values.at("unplaced_frames"), 3.0) << "poses 0, 4 and 8: a box or none fitted";
+    ASSERT_GE(boxes, 1.0);
+    EXPECT_EQ(row.values.at("frames"), boxes) << "frames without a box are not scored";
+    // Exact depth: the rendered box covers its silhouette's share (0.3) but where furniture or the
+    // image's clipping by the near plane differ; the scored normals hold a similar share.
+    EXPECT_NEAR(row.values.at("box_pixel_share"), 0.3, 0.03) << row.method;
+    EXPECT_GT(row.values.at("box_normal_share"), 0.15) << row.method;
+    const double locked = row.values.at("locked_box_count@K00256");
+    EXPECT_LE(locked, row.values.at("samples"));
+    EXPECT_DOUBLE_EQ(row.values.at("locked_box@K00256"), locked / row.values.at("samples"));
+  }
+  const std::string csv = ReadFile((exp / "tables" / "clutter.csv").string()).value();
+  EXPECT_NE(csv.find("variant,256,"), std::string::npos) << csv;
+}
+
 TEST_F(P05ManhattanTest, BadInputFailsBeforeWorkNamingTheKey) {
-  struct Case {
-    std::string from, to, line, expect;
-  };
-  const std::vector<Case> cases = {
+  ExpectBadEditsFailBeforeWork(kP05Spec, "tiny_p05", {
       {"[16, 64, 256]", "[16, 256, 64]", "spec.yaml:9:", "strictly ascending"},
       {"threshold_deg: 5", "threshold_deg: 0", "spec.yaml:11:", "threshold_deg"},
       {"outlier_multiplier: 10", "outlier_multiplier: 0.5", "spec.yaml:11:", "outlier_multiplier"},
       {"[ransac, msac, variant]", "[ransac, lmeds]", "spec.yaml:10:", "unknown scorer 'lmeds'"},
-  };
-  for (const Case& c : cases) {
-    std::string text = kP05Spec;
-    text.replace(text.find(c.from), c.from.size(), c.to);
-    auto outcome = RunExperiment(Write(text), *families_, Options("bad"));
-    ASSERT_FALSE(outcome.ok()) << c.to;
-    EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput) << c.to;
-    EXPECT_NE(outcome.status().message().find(c.line), std::string::npos) << outcome.status().message();
-    EXPECT_NE(outcome.status().message().find(c.expect), std::string::npos) << outcome.status().message();
-    EXPECT_FALSE(fs::exists(dir_ / "bad" / "tiny_p05" / "trials")) << c.to;
-  }
+      {"seeds: 2", "seeds: 2\nclutter: {box_share: 0.95}", "spec.yaml:14:", "box_share"},
+      {"seeds: 2", "seeds: 2\nclutter: {box_share: 0.2, box: {yaw_off_min_deg: 50}}", "spec.yaml:14:", "yaw_off_min_deg"},
+  });
 }
 
 }  // namespace
