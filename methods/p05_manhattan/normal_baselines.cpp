@@ -8,6 +8,7 @@
 #include <exception>
 #include <limits>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/rgbd.hpp>
 #include <string>
 
@@ -97,10 +98,22 @@ Result<OrientedGrid> EstimateFalsNormals(const DepthImage& depth, const CameraIn
   } catch (const std::exception& e) {
     return InternalError(std::string("p05 FALS normals: OpenCV threw: ") + e.what());
   }
+  // RgbdNormals does not leave missing points out of its window (its documentation says nothing of
+  // them; beside a hole it returns normals 85-95 deg off): every normal whose window_px x window_px
+  // window holds a pixel without a return is left out, as the integral image and the kd-tree give
+  // none from points they do not have.
+  cv::Mat missing(depth.height, depth.width, CV_8U);
+  for (int v = 0; v < depth.height; ++v) {
+    for (int u = 0; u < depth.width; ++u) {
+      missing.at<uint8_t>(v, u) = grid.points[size_t(v) * depth.width + u].allFinite() ? 0 : 255;
+    }
+  }
+  cv::Mat near_missing;
+  cv::dilate(missing, near_missing, cv::Mat::ones(window_px, window_px, CV_8U));
   for (int v = 0; v < depth.height; ++v) {
     for (int u = 0; u < depth.width; ++u) {
       const size_t i = size_t(v) * depth.width + u;
-      if (!grid.points[i].allFinite()) continue;
+      if (!grid.points[i].allFinite() || near_missing.at<uint8_t>(v, u) != 0) continue;
       const cv::Vec3f n = normals.at<cv::Vec3f>(v, u);
       grid.normals[i] = TowardsCamera(Eigen::Vector3f(n[0], n[1], n[2]), grid.points[i]);
     }

@@ -23,8 +23,8 @@ namespace perceptbench::p05 {
 Result<OrientedGrid> EstimateKdTreeNormals(const DepthImage& depth, const CameraIntrinsics& k, double radius_m,
                                            StageTimes* times);
 
-/// FALS normals over a `window_px` window (1, 3, 5 or 7: what RgbdNormals accepts). `times` receives
-/// "normals". Errors as EstimateKdTreeNormals, and a window RgbdNormals rejects (kInvalidInput).
+/// FALS normals over a `window_px` window (1, 3, 5 or 7: what RgbdNormals accepts); NaN where the
+/// window holds a pixel without a return. `times` receives "normals". Errors as EstimateKdTreeNormals, and a window RgbdNormals rejects (kInvalidInput).
 Result<OrientedGrid> EstimateFalsNormals(const DepthImage& depth, const CameraIntrinsics& k, int window_px,
                                          StageTimes* times);
 

@@ -56,8 +56,13 @@ TEST(P05NormalBaselines, KdTreeNormalsOfATiltedPlane) {
 
 TEST(P05NormalBaselines, FalsNormalsOfATiltedPlane) {
   const TiltedPlane plane;
-  // FALS fits over the window: the plane is exact, so every normal it gives is the plane's.
-  ExpectPlaneNormals(EstimateFalsNormals(plane.depth, plane.k, 5, nullptr), plane, 0.5, 60 * 60);
+  // FALS fits over the window: the plane is exact, so every normal it gives is the plane's. The two
+  // columns each side of the hole (within the 5 px window's half-size) have none: 66 x 60 normals.
+  const Result<OrientedGrid> grid = EstimateFalsNormals(plane.depth, plane.k, 5, nullptr);
+  ExpectPlaneNormals(grid, plane, 0.5, 66 * 60);
+  for (int v = 0; v < 60; ++v) {
+    for (int u : {28, 29, 40, 41}) EXPECT_FALSE(grid->normals[size_t(v) * 80 + u].allFinite()) << u << "," << v;
+  }
 }
 
 TEST(P05NormalBaselines, BadInputIsNamed) {
