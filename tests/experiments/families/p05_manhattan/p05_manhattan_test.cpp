@@ -86,7 +86,8 @@ TEST_F(P05ManhattanTest, ClutterPutsABoxOfTheSetShareInEveryScoredFrame) {
     EXPECT_GT(row.values.at("box_normal_share"), 0.15) << row.method;
     const double locked = row.values.at("locked_box_count@K00256");
     EXPECT_LE(locked, row.values.at("samples"));
-    EXPECT_DOUBLE_EQ(row.values.at("locked_box@K00256"), locked / row.values.at("samples"));
+    // The report keeps 10 significant digits of a share.
+    EXPECT_NEAR(row.values.at("locked_box@K00256"), locked / row.values.at("samples"), 1e-9);
   }
   const std::string csv = ReadFile((exp / "tables" / "clutter.csv").string()).value();
   EXPECT_NE(csv.find("variant,256,"), std::string::npos) << csv;
