@@ -17,9 +17,14 @@ namespace perceptbench {
 enum class NormalPixelClass : uint8_t { kNoTruth = 0, kPlanar = 1, kEdge = 2, kBorder = 3 };
 
 struct NormalClassParams {
-  int planar_radius_px = 5;         // the integral window's half-size (normals.h: window_px 10 / 2)
+  // How far the integral image's window reads (normals.h: window_px 10): PCL 1.13's average 3D
+  // gradient sums central differences (+-1 px) over a window from -5 to +4 px.
+  int planar_radius_px = 6;
   double planar_angle_deg = 1.0;    // a truth bend below this is the same plane
-  int border_px = 5;                // the margin the paper sees (the window's half-size)
+  // The margin the paper sees: PCL 1.13's BORDER_POLICY_IGNORE leaves int(normal smoothing size)
+  // pixels (the whole 10 px window, not its half) without normals (integral_image_normal.hpp,
+  // computeFeatureFull).
+  int border_px = 10;
 };
 
 /// The class of each pixel (row-major, width x height) from its true unit normal (NaN or zero: none).

@@ -51,9 +51,11 @@ normal_methods:
   - {name: kdtree_20cm, kind: kdtree, params: {radius_m: 0.2}}
   # RgbdNormals' default window (5 px).
   - {name: fals, kind: fals, params: {window_px: 5}}
-# Planar: the 10 px window's half-size around a pixel holds one true normal within 1 degree; border:
-# that half-size from the image's edge (normal_metrics.h defaults).
-classes: {planar_radius_px: 5, planar_angle_deg: 1.0, border_px: 5}
+# Planar: every pixel the integral image's 10 px window reads (6 px either side: its central
+# differences reach one pixel past the window's half-size) holds one true normal within 1 degree;
+# border: the whole window from the image's edge, the margin PCL's BORDER_POLICY_IGNORE leaves
+# without normals (normal_metrics.h defaults).
+classes: {planar_radius_px: 6, planar_angle_deg: 1.0, border_px: 10}
 within_deg: 5.0
 label_deg: 5.0
 tolerances: {}

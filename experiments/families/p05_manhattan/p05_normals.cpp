@@ -16,11 +16,16 @@ using p05fam::P05NormalsParams;
 using reports::ResultRow;
 using Clock = std::chrono::steady_clock;
 
+/// Label counts of one pixel class (pixels with a true normal).
+struct LabelCounts {
+  int64_t true_positive = 0, predicted = 0, truth = 0;
+};
+
 /// One method's sums over a trial's frames.
 struct MethodSums {
   int64_t frames = 0, depth_pixels = 0, estimated_pixels = 0;
   std::vector<NormalErrorSums> by_class = std::vector<NormalErrorSums>(4);
-  int64_t label_true_positive = 0, label_predicted = 0, label_truth = 0;
+  std::vector<LabelCounts> labels_by_class = std::vector<LabelCounts>(4);
   double normals_ms = 0.0;
 };
 
@@ -116,12 +121,13 @@ class P05Normals final : public PlannedExperiment {
         if (!grid.points[i].allFinite()) continue;
         ++s.depth_pixels;
         s.estimated_pixels += grid.normals[i].allFinite() ? 1 : 0;
-        if (!truth.normals[i].allFinite()) continue;
+        if (classes[i] == NormalPixelClass::kNoTruth) continue;
+        LabelCounts& c = s.labels_by_class[size_t(classes[i])];
         const bool predicted = labels[i] != ManhattanLabel::kNone;
         const bool labelled = true_labels[i] != ManhattanLabel::kNone;
-        s.label_predicted += predicted ? 1 : 0;
-        s.label_truth += labelled ? 1 : 0;
-        s.label_true_positive += predicted && labels[i] == true_labels[i] ? 1 : 0;
+        c.predicted += predicted ? 1 : 0;
+        c.truth += labelled ? 1 : 0;
+        c.true_positive += predicted && labels[i] == true_labels[i] ? 1 : 0;
       }
     }
     return Status::Ok();
@@ -138,10 +144,11 @@ class P05Normals final : public PlannedExperiment {
       f.estimated.At(f.estimated.prefix() + name).Set(row, double(e.estimated));
       f.within.At(f.within.prefix() + name).Set(row, double(e.within));
       f.error_sum_deg.At(f.error_sum_deg.prefix() + name).Set(row, e.error_deg);
+      const LabelCounts& l = s.labels_by_class[size_t(c)];
+      f.label_true_positive.At(f.label_true_positive.prefix() + name).Set(row, double(l.true_positive));
+      f.label_predicted.At(f.label_predicted.prefix() + name).Set(row, double(l.predicted));
+      f.label_truth.At(f.label_truth.prefix() + name).Set(row, double(l.truth));
     }
-    f.label_true_positive.Set(row, double(s.label_true_positive));
-    f.label_predicted.Set(row, double(s.label_predicted));
-    f.label_truth.Set(row, double(s.label_truth));
     if (s.frames > 0) f.normals_ms_per_frame.Set(row, s.normals_ms / double(s.frames));
   }
 

@@ -49,7 +49,8 @@ struct P05NormalsRows {
   kit::ValueField frames, depth_pixels, estimated_pixels;
   // Per class: pixels, with an estimate, within within_deg, and the sum of errors (deg).
   kit::KeyedField<kit::ValueField> pixels, estimated, within, error_sum_deg;
-  kit::ValueField label_true_positive, label_predicted, label_truth;
+  // Per class: pixels labelled as the truth labels them, given a label, labelled by the truth.
+  kit::KeyedField<kit::ValueField> label_true_positive, label_predicted, label_truth;
   kit::TimingField normals_ms_per_frame;
 };
 const P05NormalsRows& NormalsRows();

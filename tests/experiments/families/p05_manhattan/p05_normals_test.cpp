@@ -17,7 +17,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Line 11 is the FALS method (where the bad-input cases expect errors).
+// Line 11 is the FALS method (where the bad-input cases expect errors). Planar pixels here are those
+// whose every method's neighbourhood lies on one plane: the kd-tree's 10 cm ball spans 13 px at 1 m
+// (fx = 131 px at 160 x 120). At the integral window's 6 px (the family's default) the ball reaches
+// across creases from "planar" pixels nearer than 2.2 m, and the kd-tree's error there is 1.3 deg,
+// a property of the method that fig3 reports, not an error of its normals.
 constexpr const char* kNormalsSpec = R"(id: tiny_p05_normals
 title: tiny
 task: p05_normals
@@ -31,6 +35,7 @@ normal_methods:
   - {name: fals, kind: fals, params: {window_px: 5}}
   - {name: kdtree, kind: kdtree, params: {radius_m: 0.1}}
 noise: {model: none}
+classes: {planar_radius_px: 13}
 )";
 
 class P05NormalsTest : public FamilyRunTest {
@@ -58,8 +63,10 @@ TEST_F(P05NormalsTest, ExactDepthGivesTrueNormalsOnPlanes) {
     EXPECT_GT(edge_error, planar_error) << row.method;
     EXPECT_GT(row.values.at("within.planar") / planar, 0.9) << row.method;
     if (row.method != "integral") continue;
-    EXPECT_GT(row.values.at("label_true_positive") / row.values.at("label_truth"), 0.9) << "recall";
-    EXPECT_GT(row.values.at("label_true_positive") / row.values.at("label_predicted"), 0.95) << "precision";
+    // On planar pixels the labels of near-exact normals are the true labels.
+    const double true_positive = row.values.at("label_true_positive.planar");
+    EXPECT_GT(true_positive / row.values.at("label_truth.planar"), 0.9) << "recall";
+    EXPECT_GT(true_positive / row.values.at("label_predicted.planar"), 0.95) << "precision";
   }
   const std::string csv = ReadFile((exp / "tables" / "fig3.csv").string()).value();
   for (const char* m : {"\nintegral,", "\nfals,", "\nkdtree,"}) EXPECT_NE(csv.find(m), std::string::npos) << csv;
