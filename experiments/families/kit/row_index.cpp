@@ -35,6 +35,12 @@ std::optional<FieldSummary> Summarize(const RowRefs& rows, const TimingField& fi
   return SummarizeField(rows, field);
 }
 
+double Sum(const RowRefs& rows, const ValueField& field) {
+  double s = 0;
+  for (const reports::ResultRow* r : rows) s += field.Get(*r).value_or(0.0);
+  return s;
+}
+
 std::vector<double> Collect(const RowRefs& rows, const TimingField& field) {
   std::vector<double> out;
   for (const reports::ResultRow* r : rows) {

@@ -25,6 +25,8 @@ struct FieldSummary {
 /// Mean and sample standard deviation of `field` over the rows that hold it; nullopt when none does.
 std::optional<FieldSummary> Summarize(const RowRefs& rows, const ValueField& field);
 std::optional<FieldSummary> Summarize(const RowRefs& rows, const TimingField& field);
+/// The sum of `field` over `rows` (a row without it counts 0).
+double Sum(const RowRefs& rows, const ValueField& field);
 /// The values of `field` over the rows that hold it, in row order.
 std::vector<double> Collect(const RowRefs& rows, const TimingField& field);
 /// The rows of `rows` whose `label` equals `value`.

@@ -133,13 +133,6 @@ reports::Table Fig8Table(const std::vector<int>& budgets, const std::vector<std:
   return t;
 }
 
-/// The sum of a field over `rows` (0 without values).
-double Sum(const kit::RowRefs& rows, const kit::ValueField& field) {
-  double sum = 0;
-  for (const ResultRow* row : rows) sum += field.Get(*row).value_or(0.0);
-  return sum;
-}
-
 /// The box-weighted mean of a per-row clutter mean over `rows`.
 std::optional<double> BoxWeightedMean(const kit::RowRefs& rows, const kit::ValueField& field) {
   double sum = 0, weight = 0;
@@ -168,7 +161,7 @@ reports::Table ClutterReport(const kit::RowIndex& index, const P05Params& p, con
   for (size_t s = 0; s < scorers.size(); ++s) {
     const kit::RowRefs ok = index.AllOk(scorers[s]);
     if (s == 0) all = ok;
-    const double samples = Sum(ok, f.samples);
+    const double samples = kit::Sum(ok, f.samples);
     sink->Add("samples/" + scorers[s], samples, Direction::kHigherIsBetter);
     const auto locked = WeightedMeans(ok, f.locked_box, p.budgets);
     for (size_t b = 0; b < p.budgets.size(); ++b) {
@@ -183,8 +176,8 @@ reports::Table ClutterReport(const kit::RowIndex& index, const P05Params& p, con
     }
   }
   // Box columns are the trial's, repeated on each scorer's row: read them from one scorer's rows.
-  sink->Add("box_frames", Sum(all, f.box_frames), Direction::kHigherIsBetter);
-  sink->Add("unplaced_frames", Sum(all, f.unplaced_frames), Direction::kLowerIsBetter);
+  sink->Add("box_frames", kit::Sum(all, f.box_frames), Direction::kHigherIsBetter);
+  sink->Add("unplaced_frames", kit::Sum(all, f.unplaced_frames), Direction::kLowerIsBetter);
   for (const auto* field : {&f.box_pixel_share, &f.box_normal_share, &f.box_side_m}) {
     if (const auto v = BoxWeightedMean(all, *field)) sink->Add(field->key(), *v, Direction::kHigherIsBetter);
   }

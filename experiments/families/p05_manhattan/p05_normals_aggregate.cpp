@@ -41,14 +41,8 @@ namespace {
 using reports::Direction;
 using reports::ResultRow;
 
-double Sum(const kit::RowRefs& rows, const kit::ValueField& f) {
-  double s = 0;
-  for (const ResultRow* r : rows) s += f.Get(*r).value_or(0.0);
-  return s;
-}
-
 double KeyedSum(const kit::RowRefs& rows, const kit::KeyedField<kit::ValueField>& f, const std::string& key) {
-  return Sum(rows, f.At(f.prefix() + key));
+  return kit::Sum(rows, f.At(f.prefix() + key));
 }
 
 std::optional<double> Ratio(double a, double b) { return b > 0 ? std::optional<double>(a / b) : std::nullopt; }
@@ -77,7 +71,7 @@ MethodSummary Summarise(const kit::RowRefs& rows) {
     predicted += pr;
     truth += tr;
   }
-  m.estimated_share = Ratio(Sum(rows, f.estimated_pixels), Sum(rows, f.depth_pixels));
+  m.estimated_share = Ratio(kit::Sum(rows, f.estimated_pixels), kit::Sum(rows, f.depth_pixels));
   m.precision["all"] = Ratio(true_positive, predicted);
   m.recall["all"] = Ratio(true_positive, truth);
   return m;

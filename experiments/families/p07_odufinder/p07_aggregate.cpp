@@ -39,12 +39,6 @@ namespace {
 using reports::Direction;
 using reports::ResultRow;
 
-double Sum(const kit::RowRefs& rows, const kit::ValueField& field) {
-  double s = 0;
-  for (const ResultRow* r : rows) s += field.Get(*r).value_or(0.0);
-  return s;
-}
-
 // The paper prints success rates truncated to one decimal (42 / 52 = 80.77 -> 80.7).
 std::string Truncated(double pct) { return reports::FormatFixed(std::floor(pct * 10.0 + 1e-9) / 10.0, 1); }
 
@@ -58,10 +52,10 @@ SceneCount CountScene(const kit::RowIndex& index, const std::string& label, cons
   const kit::RowRefs& ok = index.Ok(label, scene);
   SceneCount c;
   c.views = static_cast<int>(ok.size() + index.FailedRows(label, scene).size());
-  c.failures = static_cast<int>(Sum(ok, f.view_failed) + index.FailedRows(label, scene).size());
-  c.rois = Sum(ok, f.rois);
-  c.correct = Sum(ok, f.rois_correct);
-  c.top1 = Sum(ok, f.rois_top1);
+  c.failures = static_cast<int>(kit::Sum(ok, f.view_failed) + index.FailedRows(label, scene).size());
+  c.rois = kit::Sum(ok, f.rois);
+  c.correct = kit::Sum(ok, f.rois_correct);
+  c.top1 = kit::Sum(ok, f.rois_top1);
   return c;
 }
 
@@ -99,8 +93,8 @@ void AddUnknownMetrics(const kit::RowIndex& index, const std::string& label, kit
                        reports::Table* t) {
   const P07Rows& f = Rows();
   const kit::RowRefs rows = index.AllOk(label);
-  const double truth = Sum(rows, f.unknown_rois), hit = Sum(rows, f.unknown_flagged),
-               false_flags = Sum(rows, f.known_flagged_unknown);
+  const double truth = kit::Sum(rows, f.unknown_rois), hit = kit::Sum(rows, f.unknown_flagged),
+               false_flags = kit::Sum(rows, f.known_flagged_unknown);
   const double recall = truth > 0 ? hit / truth : 0.0;
   const double precision = hit + false_flags > 0 ? hit / (hit + false_flags) : 0.0;
   sink->Add("unknown_recall/" + label, recall, Direction::kHigherIsBetter);

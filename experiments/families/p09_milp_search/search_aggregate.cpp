@@ -80,12 +80,6 @@ double Median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-double Sum(const kit::RowRefs& rows, const kit::ValueField& field) {
-  double s = 0;
-  for (const ResultRow* r : rows) s += field.Get(*r).value_or(0.0);
-  return s;
-}
-
 std::string Config(int n, int m) { return "n=" + std::to_string(n) + "/m=" + std::to_string(m); }
 
 kit::FieldSummary SummaryOf(const std::vector<double>& v) {
@@ -210,8 +204,8 @@ void AddSolveTime(const kit::RowIndex& index, const SearchFamilyParams& p, kit::
           const auto gap = kit::Summarize(rs, f.root_gap);
           table.rows.push_back({method, std::to_string(n), std::to_string(m), std::to_string(r), std::to_string(rs.size()),
                                 Num(Median(ms)), Num(*std::max_element(ms.begin(), ms.end())),
-                                Num(Median(ms) / std::max(Median(kit::Collect(rs, f.dp)), 1e-6)), Num(Sum(rs, f.time_limit)), Num(Median(nodes)), gap ? Num(gap->mean) : "-",
-                                Num(Sum(rs, f.matches_dp))});
+                                Num(Median(ms) / std::max(Median(kit::Collect(rs, f.dp)), 1e-6)), Num(kit::Sum(rs, f.time_limit)), Num(Median(nodes)), gap ? Num(gap->mean) : "-",
+                                Num(kit::Sum(rs, f.matches_dp))});
           series.x.push_back(r);
           series.y.push_back(Median(ms));
         }
@@ -303,7 +297,7 @@ void AddFormulations(const kit::RowIndex& index, const SearchFamilyParams& p, ki
     for (const ResultRow* r : rs) stochastic += f.stochastic_states.Get(*r).value_or(0) > 0 ? 1 : 0;
     const double median_ms = Median(kit::Collect(rs, f.solve));
     table.rows.push_back({method, std::to_string(rs.size()), mean(f.variables), mean(f.binaries), mean(f.model_rows),
-                          Num(median_ms), Num(Sum(rs, f.matches_dp)), std::to_string(stochastic)});
+                          Num(median_ms), Num(kit::Sum(rs, f.matches_dp)), std::to_string(stochastic)});
     sink->AddMedianTiming("solve_ms_median/" + method, kit::Collect(rs, f.solve));
     sink->Add("stochastic_fraction/" + method, double(stochastic) / rs.size(), Direction::kLowerIsBetter);
   }
