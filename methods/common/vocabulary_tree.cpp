@@ -232,8 +232,16 @@ void VocabularyTree::UpdateWeights() {
 
 Result<std::vector<VocabularyMatch>> VocabularyTree::Query(const cv::Mat& descriptors, size_t max_results) const {
   PB_RETURN_IF_ERROR(CheckRows(descriptors, "VocabularyTree::Query"));
+  return Find(WordCounts(descriptors), max_results);
+}
+
+Result<VocabularyTree::WordHistogram> VocabularyTree::QuantizeToWords(const cv::Mat& descriptors) const {
+  PB_RETURN_IF_ERROR(CheckRows(descriptors, "VocabularyTree::QuantizeToWords"));
+  return WordCounts(descriptors);
+}
+
+std::vector<VocabularyMatch> VocabularyTree::Find(const WordHistogram& counts, size_t max_results) const {
   const bool l1 = params_.norm == VocabularyNorm::kL1;
-  const std::vector<std::pair<int32_t, float>> counts = WordCounts(descriptors);
   double q_norm = 0.0;
   for (const auto& [word, count] : counts) {
     const double v = weights_[word] * count;

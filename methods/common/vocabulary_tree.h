@@ -118,7 +118,16 @@ class VocabularyTree {
   /// The database images sorted by score (ascending; ties by image index), at most max_results of them
   /// (0 = all). Images sharing no word with the query score the maximum (2 in L1, sqrt(2) in L2).
   /// Const and free of shared scratch state: threads may query one tree at once (not during AddImages).
+  /// The same as Find(QuantizeToWords(descriptors), max_results).
   Result<std::vector<VocabularyMatch>> Query(const cv::Mat& descriptors, size_t max_results = 0) const;
+
+  /// A document's words: sorted (word index, occurrences) pairs.
+  using WordHistogram = std::vector<std::pair<int32_t, float>>;
+  /// Query's first half, the quantisation: every row's path down the tree, its words counted.
+  /// InvalidInput as QuantizeToLeaves.
+  Result<WordHistogram> QuantizeToWords(const cv::Mat& descriptors) const;
+  /// Query's second half, the database search over the inverted files (words from QuantizeToWords).
+  std::vector<VocabularyMatch> Find(const WordHistogram& words, size_t max_results = 0) const;
 
   const VocabularyTreeParams& params() const { return params_; }
   DescriptorKind kind() const { return kind_; }

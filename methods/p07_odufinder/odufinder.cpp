@@ -2,6 +2,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <chrono>
 #include <exception>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -59,7 +60,9 @@ Status OduFinder::Train(const std::vector<LabeledSample>& database) {
   return TrainOnFeatures(documents, StreamSeed(database.front().sample.seed, kName, "tree"));
 }
 
-Status OduFinder::TrainOnFeatures(const std::vector<Document>& documents, uint64_t seed) {
+Status OduFinder::TrainOnFeatures(const std::vector<Document>& documents, uint64_t seed, TrainTimes* times) {
+  using Clock = std::chrono::steady_clock;
+  using Ms = std::chrono::duration<double, std::milli>;
   std::vector<Entry> entries;
   std::vector<cv::Mat> images;
   cv::Mat all;
@@ -70,11 +73,14 @@ Status OduFinder::TrainOnFeatures(const std::vector<Document>& documents, uint64
   }
   if (all.empty()) return InvalidInput(std::string(kName) + ": no database image has a local feature");
   try {
+    const auto t0 = Clock::now();
     Result<VocabularyTree> tree = VocabularyTree::Train(all, params_.tree, seed);
     if (!tree.ok()) return tree.status().WithContext(kName);
     all.release();
+    const auto t1 = Clock::now();
     Result<int> added = tree->AddImages(images);
     if (!added.ok()) return added.status().WithContext(kName);
+    if (times != nullptr) *times = TrainTimes{Ms(t1 - t0).count(), Ms(Clock::now() - t1).count()};
     tree_ = std::make_shared<VocabularyTree>(std::move(tree).value());
   } catch (const std::exception& e) {
     return InternalError(std::string(kName) + ": OpenCV: " + e.what());
@@ -87,11 +93,30 @@ Status OduFinder::AddDocuments(const std::vector<LabeledSample>& more) {
   if (tree_ == nullptr) return InvalidInput(std::string(kName) + ": AddDocuments before a successful Train");
   Result<std::vector<FeatureEntry>> extracted = ExtractDatabase(more);
   if (!extracted.ok()) return extracted.status();
+  std::vector<Document> documents;
+  for (const FeatureEntry& e : extracted.value()) documents.push_back({e.label, e.id, e.features});
+  return AddDocumentFeatures(documents);
+}
+
+Status OduFinder::AddDocumentFeatures(const std::vector<Document>& more) {
+  if (tree_ == nullptr) return InvalidInput(std::string(kName) + ": AddDocuments before a successful Train");
+  if (tree_.use_count() > 1) return InvalidInput(std::string(kName) + ": AddDocuments on a tree shared by ShareTreeOf");
   std::vector<cv::Mat> images;
-  for (const FeatureEntry& e : extracted.value()) images.push_back(DescriptorRows(*e.features));
+  for (const Document& e : more) images.push_back(DescriptorRows(*e.features));
   Result<int> added = tree_->AddImages(images);
   if (!added.ok()) return added.status().WithContext(kName);
-  for (const FeatureEntry& e : extracted.value()) database_.push_back({e.label, e.id});
+  for (const Document& e : more) database_.push_back({e.label, e.id});
+  return Status::Ok();
+}
+
+Status OduFinder::ShareTreeOf(const OduFinder& trained) {
+  if (trained.tree_ == nullptr) return InvalidInput(std::string(kName) + ": ShareTreeOf an untrained finder");
+  if (params::ToJson(trained.params_.tree) != params::ToJson(params_.tree) ||
+      params::ToJson(trained.params_.detector) != params::ToJson(params_.detector)) {
+    return InvalidInput(std::string(kName) + ": ShareTreeOf a finder with other tree or detector params");
+  }
+  tree_ = trained.tree_;
+  database_ = trained.database_;
   return Status::Ok();
 }
 
@@ -185,16 +210,24 @@ void OduFinder::QueryFeatures(const LocalFeatures& f, const std::string& query_i
       ScopedStageTimer timer(&result.times, "clustering");
       docs = QueryDocuments(f, rows, d);
     }
-    ScopedStageTimer timer(&result.times, "tree_query");
     const bool single = params_.scoring == OduScoring::kSingleDocument;
-    for (const cv::Mat& doc : docs) {
-      Result<std::vector<VocabularyMatch>> m =
-          tree_->Query(doc, single ? 0 : static_cast<size_t>(params_.votes_per_query));
-      if (!m.ok()) {
-        result.status = m.status().WithContext(std::string(kName) + ": sample \"" + query_id + "\"");
-        return;
+    std::vector<VocabularyTree::WordHistogram> words;
+    {
+      ScopedStageTimer timer(&result.times, "quantise");
+      for (const cv::Mat& doc : docs) {
+        Result<VocabularyTree::WordHistogram> w = tree_->QuantizeToWords(doc);
+        if (!w.ok()) {
+          result.status = w.status().WithContext(std::string(kName) + ": sample \"" + query_id + "\"");
+          return;
+        }
+        words.push_back(std::move(w).value());
       }
-      for (const VocabularyMatch& match : m.value()) totals[match.image] += 2.0 - match.score;
+    }
+    ScopedStageTimer timer(&result.times, "find");
+    for (const VocabularyTree::WordHistogram& w : words) {
+      for (const VocabularyMatch& match : tree_->Find(w, single ? 0 : static_cast<size_t>(params_.votes_per_query))) {
+        totals[match.image] += 2.0 - match.score;
+      }
     }
   } catch (const std::exception& e) {
     result.status = InternalError(std::string(kName) + ": sample \"" + query_id + "\": OpenCV: " + e.what());

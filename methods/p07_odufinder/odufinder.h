@@ -17,8 +17,8 @@
 //    the database; the tree recomputes the idf weights.
 // Protocol differences: cv::SIFT (OpenCV 4.6, float descriptors) stands in for libsiftfast; a word no
 // database image holds has idf 0 here (1 in [ref-code]: it only enlarges the query's norm there).
-// Stages of Query: image, features (on a cache miss), clustering, tree_query (quantise + find of every
-// query document).
+// Stages of Query: image, features (on a cache miss), clustering, quantise (every query document's
+// words) and find (the database search of every query document), Table I's split of a query.
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
@@ -108,8 +108,18 @@ class OduFinder final : public LocalFeatureRetriever {
     std::string label, id;
     std::shared_ptr<const LocalFeatures> features;
   };
-  Status TrainOnFeatures(const std::vector<Document>& documents, uint64_t seed);
-  /// Stages clustering and tree_query are added to detail->result.times.
+  /// Table I's training time, split: the hierarchical k-means, then the documents and idf weights.
+  struct TrainTimes {
+    double tree_ms = 0.0, index_ms = 0.0;
+  };
+  Status TrainOnFeatures(const std::vector<Document>& documents, uint64_t seed, TrainTimes* times = nullptr);
+  /// AddDocuments on features already extracted (the tree unchanged, idf recomputed). Error before Train.
+  Status AddDocumentFeatures(const std::vector<Document>& more);
+  /// Takes `trained`'s tree and documents instead of training (variants that differ only in how they
+  /// query share one tree; AddDocuments on a shared tree is then an error for both). InvalidInput when
+  /// `trained` is untrained or its tree params or detector differ from this one's.
+  Status ShareTreeOf(const OduFinder& trained);
+  /// Stages clustering, quantise and find are added to detail->result.times.
   void QueryFeatures(const LocalFeatures& features, const std::string& query_id, OduQueryDetail* detail) const;
   const OduFinderParams& params() const { return params_; }
   /// The trained tree (null before Train).

@@ -159,6 +159,30 @@ TEST(VocabularyTreeTest, SiftTop1EqualsBruteForceAndSelfIsBest) {
   }
 }
 
+// Table I's split of a query (issue 22): quantisation, then the database search, give Query's ranking.
+TEST(VocabularyTreeTest, QuantizeThenFindEqualsQuery) {
+  const VocImageSet set = VocDescribe(cv::SIFT::create(300));
+  VocabularyTreeParams params;
+  params.branching = 6;
+  params.depth = 3;
+  const VocabularyTree tree = VocTrainOn(set.database, params, 5);
+  for (int i = 0; i < kVocImages; ++i) {
+    const auto words = tree.QuantizeToWords(set.queries[i]).value();
+    ASSERT_FALSE(words.empty());
+    double occurrences = 0;
+    for (const auto& [word, count] : words) occurrences += count;
+    EXPECT_EQ(occurrences, set.queries[i].rows) << "one leaf word per row";
+    const auto split = tree.Find(words, 4);
+    const auto whole = tree.Query(set.queries[i], 4).value();
+    ASSERT_EQ(split.size(), whole.size());
+    for (size_t k = 0; k < split.size(); ++k) {
+      EXPECT_EQ(split[k].image, whole[k].image);
+      EXPECT_EQ(split[k].score, whole[k].score);
+    }
+  }
+  EXPECT_FALSE(tree.QuantizeToWords(cv::Mat(3, 2, CV_32F, cv::Scalar(0))).ok());
+}
+
 TEST(VocabularyTreeTest, OrbTop1EqualsBruteForce) {
   const VocImageSet set = VocDescribe(cv::ORB::create(500));
   ASSERT_EQ(set.database[0].type(), CV_8UC1);

@@ -81,6 +81,11 @@ TEST(OduFinderTest, ClusterMatchingImageRaisesItsTotal) {
   EXPECT_EQ(top2_of(ten.result), (std::set<std::string>{db[0].label, db[1].label}));
   EXPECT_GT(ten.radius_px, 14.0);
   EXPECT_LT(ten.radius_px, 24.6);
+  for (const char* stage : {"clustering", "quantise", "find"}) {
+    EXPECT_TRUE(std::any_of(ten.result.times.stages.begin(), ten.result.times.stages.end(),
+                            [&](const StageTime& t) { return t.stage == stage; }))
+        << "stage " << stage << " (Table I's split of a query)";
+  }
   // The plain tree (one document of the whole image) scores 2 - s of one image, at most 2.
   auto single = MakeOdu({{"scoring", "single_document"}});
   ASSERT_TRUE(single->Train(db).ok());
@@ -169,6 +174,31 @@ TEST(OduFinderTest, AddingDocumentsKeepsTreeAndUpdatesIdf) {
     EXPECT_NEAR(tree->word_weight(w), expected, 1e-12) << "word " << w;
   }
   EXPECT_EQ(odu->Query(new_view).TopLabel(), all[5].label) << "the added document is found";
+}
+
+// Query variants on one tree (p07_shelf's ablations): a shared tree answers as the variant's own.
+TEST(OduFinderTest, SharedTreeAnswersAsItsOwnAndRefusesAdding) {
+  const std::vector<LabeledSample> db = testing::ArtworkDatabase(6, 401, 320, 240);
+  auto fused = MakeOdu();
+  auto single_own = MakeOdu({{"scoring", "single_document"}});
+  auto single_shared = MakeOdu({{"scoring", "single_document"}});
+  EXPECT_FALSE(single_shared->ShareTreeOf(*fused).ok()) << "untrained";
+  ASSERT_TRUE(fused->Train(db).ok());
+  ASSERT_TRUE(single_own->Train(db).ok());
+  ASSERT_TRUE(single_shared->ShareTreeOf(*fused).ok());
+  EXPECT_EQ(single_shared->tree(), fused->tree());
+  Sample q = db[3].sample;
+  q.id = "shared/query";
+  q.rgb = testing::WarpedImage(q.rgb, {10.0, 0.9, 1.0});
+  const RetrievalResult own = single_own->Query(q), shared = single_shared->Query(q);
+  ASSERT_EQ(own.ranking.size(), shared.ranking.size());
+  for (size_t k = 0; k < own.ranking.size(); ++k) {
+    EXPECT_EQ(own.ranking[k].label, shared.ranking[k].label);
+    EXPECT_DOUBLE_EQ(own.ranking[k].score, shared.ranking[k].score);
+  }
+  EXPECT_FALSE(fused->AddDocuments({db[0]}).ok()) << "the tree is shared";
+  auto other_tree = MakeOdu({{"tree", {{"branching", 4}}}});
+  EXPECT_FALSE(other_tree->ShareTreeOf(*fused).ok());
 }
 
 TEST(OduFinderTest, BadParamsNameTheirKey) {
