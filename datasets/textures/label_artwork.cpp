@@ -202,9 +202,26 @@ void DrawMinimal(cv::Mat& img, cv::RNG& rng) {
   cv::rectangle(img, cv::Rect(0, y, img.cols, h), ContrastingColour(rng, base), cv::FILLED);
 }
 
+// A flavour panel (p07 Fig. 7's juice family): a third of the width and a fifth of the height, in the
+// lower middle, in its own colour, with a drawing (a logo shape) and a word, all drawn from `rng`.
+void DrawFlavourPanel(cv::Mat& img, cv::RNG& rng) {
+  const cv::Size size = img.size();
+  const cv::Rect panel(size.width / 3, size.height * 3 / 5, std::max(1, size.width / 3), std::max(1, size.height / 5));
+  const cv::Scalar colour = PickColour(rng);
+  cv::rectangle(img, panel, colour, cv::FILLED);
+  const int r = std::max(2, std::min(panel.width / 4, panel.height) * 2 / 5);
+  DrawLogo(img, cv::Point(panel.x + panel.width / 4, panel.y + panel.height / 2), r, rng, colour);
+  const cv::Rect word(panel.x + panel.width / 2, panel.y + panel.height / 4, panel.width / 2 - 2, std::max(3, panel.height / 2));
+  DrawFittedText(img, RandomWord(rng, rng.uniform(2, 4), true), word, ContrastingColour(rng, colour), rng);
+}
+
 }  // namespace
 
 Result<RgbImage> MakeLabelArtwork(ArtworkStyle style, int width, int height, uint64_t seed) {
+  return MakeFlavouredArtwork(style, width, height, seed, 0);
+}
+
+Result<RgbImage> MakeFlavouredArtwork(ArtworkStyle style, int width, int height, uint64_t seed, uint64_t flavour_seed) {
   if (width < kMinSide || height < kMinSide || width > kMaxSide || height > kMaxSide) {
     return InvalidInput("label artwork size " + std::to_string(width) + "x" + std::to_string(height) + " is outside [" +
                         std::to_string(kMinSide) + ", " + std::to_string(kMaxSide) + "]^2 pixels");
@@ -215,6 +232,10 @@ Result<RgbImage> MakeLabelArtwork(ArtworkStyle style, int width, int height, uin
     DrawMinimal(bgr, rng);
   } else {
     DrawRich(bgr, rng);
+  }
+  if (flavour_seed != 0) {
+    cv::RNG flavour(flavour_seed);
+    DrawFlavourPanel(bgr, flavour);
   }
   RgbImage out(width, height, 3);
   cv::Mat rgb(height, width, CV_8UC3, out.data.data());

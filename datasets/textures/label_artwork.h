@@ -32,6 +32,12 @@ inline std::array<std::pair<ArtworkStyle, const char*>, 2> EnumNames(ArtworkStyl
 /// another design (other colours, words, shapes and layout).
 Result<RgbImage> MakeLabelArtwork(ArtworkStyle style, int width, int height, uint64_t seed);
 
+/// MakeLabelArtwork(style, width, height, seed) with a flavour panel painted over it when flavour_seed
+/// != 0 (paper p07 Fig. 7: juices of one make share logo and top and differ in a small text and a
+/// drawing): a panel of a third of the width and a fifth of the height in the lower middle, holding a
+/// drawing and a word drawn from flavour_seed. Outside the panel the bytes are MakeLabelArtwork's.
+Result<RgbImage> MakeFlavouredArtwork(ArtworkStyle style, int width, int height, uint64_t seed, uint64_t flavour_seed);
+
 /// Fraction of pixels on an edge (OpenCV Canny, hysteresis thresholds 50 / 150 on the grey image):
 /// the measure that separates the two styles (a rich label is ~5-20% edges, a minimal one < 1%).
 double EdgePixelFraction(const RgbImage& image);

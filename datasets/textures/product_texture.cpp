@@ -24,7 +24,7 @@ constexpr double kGeomEps = 1e-5;          // metres: vertices this close share 
 constexpr double kAxisAligned = 1 - 1e-6;  // |n . axis| above this: a plane chart's normal
 constexpr int kSwatchTexels = 4;           // side of a swatch's uniform patch, texels
 constexpr int kMaxAtlasSide = 8192;        // texels
-constexpr int kMaxInstances = 1000;
+constexpr int kMaxInstances = 2000;  // a 3500-product catalogue in three categories (p07 Table I)
 
 enum class ChartKind { kPlane, kCylinder, kSwatch };
 
@@ -241,7 +241,7 @@ namespace {
 // A chart's content (no gutter), RGB: its triangles in their vertex colours, and artwork over
 // `label` = (v_lo, v_hi) metres when label.first < label.second (the whole chart for a plane).
 cv::Mat PaintChart(const Mesh& m, const Charting& ch, const Chart& c, std::pair<double, double> label,
-                   const ProductTextureParams& p, uint64_t seed) {
+                   const ProductTextureParams& p, uint64_t seed, uint64_t flavour_seed) {
   const double d = p.texels_per_m;
   cv::Mat content(c.height - 2 * p.gutter_texels, c.width - 2 * p.gutter_texels, CV_8UC3,
                   ColourBytes(TriangleColour(m, c.triangles.front())));
@@ -259,7 +259,7 @@ cv::Mat PaintChart(const Mesh& m, const Charting& ch, const Chart& c, std::pair<
   // A cylinder's artwork spans one turn (its columns past 2 pi r are the wrap margin).
   const int art_w = c.kind == ChartKind::kCylinder ? int(std::lround(2 * M_PI * c.radius * d)) : content.cols;
   if (row1 - row0 < 8 || art_w < 8) return content;  // too small to carry artwork
-  Result<RgbImage> art = MakeLabelArtwork(p.style, art_w, row1 - row0, seed);
+  Result<RgbImage> art = MakeFlavouredArtwork(p.style, art_w, row1 - row0, seed, flavour_seed);
   PB_CHECK(art.ok()) << art.status().message();
   const cv::Mat art_mat(art->height, art->width, CV_8UC3, art->data.data());
   for (int x = 0; x < content.cols; ++x) {
@@ -279,7 +279,7 @@ int LabelChart(const std::vector<Chart>& charts) {
 }
 
 std::shared_ptr<RgbImage> BuildAtlas(const Mesh& m, const Charting& ch, bool artwork_on_planes, int width, int height,
-                                     const ProductTextureParams& p, uint64_t seed) {
+                                     const ProductTextureParams& p, uint64_t seed, uint64_t flavour_seed) {
   auto atlas = std::make_shared<RgbImage>(width, height, 3, uint8_t{128});
   cv::Mat out(height, width, CV_8UC3, atlas->data.data());
   const int label_chart = artwork_on_planes ? -1 : LabelChart(ch.charts);
@@ -294,7 +294,8 @@ std::shared_ptr<RgbImage> BuildAtlas(const Mesh& m, const Charting& ch, bool art
     std::pair<double, double> label(0, 0);
     if (c.kind == ChartKind::kPlane && artwork_on_planes) label = {c.v_min, c.v_max};
     if (int(i) == label_chart) label = LabelBand(m, ch, c);
-    const cv::Mat content = PaintChart(m, ch, c, label, p, SplitMix64(seed ^ SplitMix64(i + 1)));
+    const uint64_t chart_flavour = flavour_seed == 0 ? 0 : SplitMix64(flavour_seed ^ SplitMix64(i + 1)) | 1;
+    const cv::Mat content = PaintChart(m, ch, c, label, p, SplitMix64(seed ^ SplitMix64(i + 1)), chart_flavour);
     cv::Mat padded;
     cv::copyMakeBorder(content, padded, g, g, g, g, cv::BORDER_REPLICATE);
     padded.copyTo(out(rect));
@@ -339,7 +340,8 @@ Status ProductTextureParams::Validate() const {
 
 std::vector<std::string> TexturableCategories() { return {"box", "can", "bottle"}; }
 
-Result<CadModel> ApplyProductTexture(const CadModel& model, const ProductTextureParams& params, uint64_t seed) {
+Result<CadModel> ApplyProductTexture(const CadModel& model, const ProductTextureParams& params, uint64_t seed,
+                                     uint64_t flavour_seed) {
   PB_RETURN_IF_ERROR(params.Validate());
   const std::vector<std::string> categories = TexturableCategories();
   if (std::find(categories.begin(), categories.end(), model.category) == categories.end()) {
@@ -352,7 +354,7 @@ Result<CadModel> ApplyProductTexture(const CadModel& model, const ProductTexture
   int width = 0, height = 0;
   PB_RETURN_IF_ERROR(PackCharts(params, &charting.charts, &width, &height).WithContext(model.id));
   auto textured = std::make_shared<Mesh>(WeldTextured(mesh, charting, width, height, params));
-  textured->texture = BuildAtlas(mesh, charting, model.category == "box", width, height, params, seed);
+  textured->texture = BuildAtlas(mesh, charting, model.category == "box", width, height, params, seed, flavour_seed);
   PB_RETURN_IF_ERROR(textured->Validate().WithContext("product texture of " + model.id));
   CadModel out = model;
   out.mesh = std::move(textured);
@@ -373,21 +375,50 @@ Status ProductLibrarySpec::Validate() const {
   }
   if (categories.empty()) return params::FieldError("categories", "must not be empty");
   PB_RETURN_IF_ERROR(params::RequireInRange("instances_per_category", instances_per_category, 1, kMaxInstances));
+  PB_RETURN_IF_ERROR(params::RequireInRange("flavours_per_family", flavours_per_family, 1, 50));
   return params::Nested("texture", texture.Validate());
 }
+
+namespace {
+
+Result<CadModel> MakeValidatedProduct(const ProductLibrarySpec& spec, const std::string& category, int variant) {
+  const int flavours = spec.flavours_per_family;
+  if (flavours == 1) {
+    PB_ASSIGN_OR_RETURN(const CadModel plain, procedural::MakeCadModel(category, variant, spec.seed));
+    return ApplyProductTexture(plain, spec.texture, StreamSeed(spec.seed, plain.id, "product_texture"));
+  }
+  // A family: the shape and artwork of its first member's procedural variant, a flavour panel of its own.
+  PB_ASSIGN_OR_RETURN(const CadModel shape, procedural::MakeCadModel(category, variant / flavours, spec.seed));
+  const std::string id = procedural::CadModelId(category, variant);
+  PB_ASSIGN_OR_RETURN(CadModel textured, ApplyProductTexture(shape, spec.texture,
+                                                             StreamSeed(spec.seed, shape.id, "product_texture"),
+                                                             StreamSeed(spec.seed, id, "flavour") | 1));
+  textured.metadata["family"] = ProductFamily(spec, category, variant);
+  textured.id = id;
+  return textured;
+}
+
+}  // namespace
 
 Result<std::vector<CadModel>> MakeProductLibrary(const ProductLibrarySpec& spec) {
   PB_RETURN_IF_ERROR(spec.Validate().WithContext("ProductLibrarySpec"));
   std::vector<CadModel> models;
   for (const std::string& category : spec.categories) {
     for (int v = 0; v < spec.instances_per_category; ++v) {
-      PB_ASSIGN_OR_RETURN(const CadModel plain, procedural::MakeCadModel(category, v, spec.seed));
-      PB_ASSIGN_OR_RETURN(CadModel textured,
-                          ApplyProductTexture(plain, spec.texture, StreamSeed(spec.seed, plain.id, "product_texture")));
+      PB_ASSIGN_OR_RETURN(CadModel textured, MakeValidatedProduct(spec, category, v));
       models.push_back(std::move(textured));
     }
   }
   return models;
+}
+
+std::string ProductFamily(const ProductLibrarySpec& spec, const std::string& category, int variant) {
+  return category + "_family_" + std::to_string(variant / spec.flavours_per_family);
+}
+
+Result<CadModel> MakeProduct(const ProductLibrarySpec& spec, const std::string& category, int variant) {
+  PB_RETURN_IF_ERROR(spec.Validate().WithContext("ProductLibrarySpec"));
+  return MakeValidatedProduct(spec, category, variant);
 }
 
 }  // namespace perceptbench::textures

@@ -56,14 +56,22 @@ std::vector<std::string> TexturableCategories();
 /// "texture" = "product_<style>", "texels_per_m", "texture_charts". A pure function of (model, params,
 /// seed). InvalidInput for a category outside TexturableCategories() (listing them), invalid params,
 /// or an atlas over 8192 texels a side (lower texels_per_m).
-Result<CadModel> ApplyProductTexture(const CadModel& model, const ProductTextureParams& params, uint64_t seed);
+/// flavour_seed != 0 paints a flavour panel over every artwork (MakeFlavouredArtwork; each chart's
+/// panel seeded from it), the rest of the texture unchanged.
+Result<CadModel> ApplyProductTexture(const CadModel& model, const ProductTextureParams& params, uint64_t seed,
+                                     uint64_t flavour_seed = 0);
 
 /// A library of textured products: variants 0 .. n-1 of each category (procedural::MakeCadModel with
 /// `seed`), each textured with ApplyProductTexture(StreamSeed(seed, model id, "product_texture")), so
 /// every instance has its own artwork.
 struct ProductLibrarySpec {
   std::vector<std::string> categories = {"box", "can", "bottle"};  // each in TexturableCategories()
-  int instances_per_category = 10;                                 // [1, 1000]
+  int instances_per_category = 10;                                 // [1, 2000]
+  // Product families (paper p07 Fig. 7: juices of one make in several flavours): variants v of a
+  // category form families of this many consecutive products, each with the shape and artwork of
+  // procedural variant v / flavours_per_family and a flavour panel of its own (seeded by its id);
+  // id "box_0007" as always, metadata "family" (ProductFamily). 1 = every product its own design. [1, 50]
+  int flavours_per_family = 1;
   uint64_t seed = 0;
   ProductTextureParams texture;
   /// Names the bad field.
@@ -72,6 +80,7 @@ struct ProductLibrarySpec {
   void VisitFields(F&& f) {
     f("categories", categories);
     f("instances_per_category", instances_per_category);
+    f("flavours_per_family", flavours_per_family);
     f("seed", seed);
     f("texture", texture);
   }
@@ -79,5 +88,12 @@ struct ProductLibrarySpec {
 
 /// Category-major, like procedural::MakeCadLibrary; model ids as there ("box_03").
 Result<std::vector<CadModel>> MakeProductLibrary(const ProductLibrarySpec& spec);
+
+/// The family of variant `variant` of `category`: "<category>_family_<variant / flavours_per_family>".
+std::string ProductFamily(const ProductLibrarySpec& spec, const std::string& category, int variant);
+
+/// One entry of MakeProductLibrary(spec): variant `variant` of `category`, the same bytes, made alone
+/// (a catalogue of thousands of products holds one textured model at a time). Spec errors as there.
+Result<CadModel> MakeProduct(const ProductLibrarySpec& spec, const std::string& category, int variant);
 
 }  // namespace perceptbench::textures

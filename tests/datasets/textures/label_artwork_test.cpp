@@ -41,6 +41,32 @@ TEST(LabelArtworkTest, RichIsEdgeRichAndMinimalHasFewEdges) {
   EXPECT_GT(rich_min, 0.015);
 }
 
+// p07 Fig. 7's flavours: the panel (a third of the width, a fifth of the height, lower middle) is the
+// only difference from the plain artwork, and two flavours differ inside it.
+TEST(LabelArtworkTest, FlavourPanelChangesOnlyItsRectangle) {
+  const int w = 300, h = 200;
+  const RgbImage plain = MakeLabelArtwork(ArtworkStyle::kRich, w, h, 17).value();
+  EXPECT_EQ(MakeFlavouredArtwork(ArtworkStyle::kRich, w, h, 17, 0).value().data, plain.data) << "0 = no panel";
+  const RgbImage a = MakeFlavouredArtwork(ArtworkStyle::kRich, w, h, 17, 5).value();
+  const RgbImage b = MakeFlavouredArtwork(ArtworkStyle::kRich, w, h, 17, 6).value();
+  int inside_changed = 0, flavours_differ = 0;
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const bool inside = u >= w / 3 && u < w / 3 + w / 3 && v >= h * 3 / 5 && v < h * 3 / 5 + h / 5;
+      for (int c = 0; c < 3; ++c) {
+        if (!inside) {
+          ASSERT_EQ(a.at(u, v, c), plain.at(u, v, c)) << "outside the panel at " << u << "," << v;
+        } else {
+          inside_changed += a.at(u, v, c) != plain.at(u, v, c);
+          flavours_differ += a.at(u, v, c) != b.at(u, v, c);
+        }
+      }
+    }
+  }
+  EXPECT_GT(inside_changed, 100);
+  EXPECT_GT(flavours_differ, 100);
+}
+
 TEST(LabelArtworkTest, SizeOutOfRangeIsAnErrorNamingIt) {
   auto small = MakeLabelArtwork(ArtworkStyle::kRich, 4, 100, 1);
   ASSERT_FALSE(small.ok());

@@ -148,6 +148,47 @@ TEST(ProductTextureTest, LibraryInstancesAreDistinctAndDeterministic) {
   }
 }
 
+TEST(ProductTextureTest, OneProductEqualsItsLibraryEntry) {
+  ProductLibrarySpec spec;
+  spec.instances_per_category = 3;
+  spec.seed = kTextureSeed;
+  const auto library = MakeProductLibrary(spec);
+  ASSERT_TRUE(library.ok()) << library.status().message();
+  const auto can = MakeProduct(spec, "can", 2);
+  ASSERT_TRUE(can.ok()) << can.status().message();
+  EXPECT_EQ(can->id, (*library)[5].id);
+  EXPECT_EQ(can->mesh->texture->data, (*library)[5].mesh->texture->data);
+  EXPECT_EQ(can->mesh->vertices.size(), (*library)[5].mesh->vertices.size());
+  EXPECT_FALSE(MakeProduct(spec, "mug", 0).ok());
+}
+
+// p07 Fig. 7's product families: members share the shape and most of the artwork, their flavour
+// panels differ; another family differs as much as any two designs.
+TEST(ProductTextureTest, FlavoursOfAFamilyShareShapeAndMostArtwork) {
+  ProductLibrarySpec spec;
+  spec.categories = {"box"};
+  spec.instances_per_category = 4;
+  spec.flavours_per_family = 2;
+  spec.seed = kTextureSeed;
+  const auto lib = MakeProductLibrary(spec);
+  ASSERT_TRUE(lib.ok()) << lib.status().message();
+  ASSERT_EQ(lib->size(), 4u);
+  EXPECT_EQ((*lib)[1].id, "box_01");
+  EXPECT_EQ((*lib)[0].metadata.at("family"), "box_family_0");
+  EXPECT_EQ((*lib)[1].metadata.at("family"), "box_family_0");
+  EXPECT_EQ((*lib)[2].metadata.at("family"), "box_family_1");
+  EXPECT_EQ(ProductFamily(spec, "box", 3), "box_family_1");
+  EXPECT_EQ((*lib)[0].mesh->vertices, (*lib)[1].mesh->vertices) << "one shape per family";
+  const double flavours = MeanAbsDifference(*(*lib)[0].mesh->texture, *(*lib)[1].mesh->texture);
+  EXPECT_GT(flavours, 0.0);
+  spec.flavours_per_family = 1;
+  const auto designs = MakeProductLibrary(spec).value();
+  const double other_design = MeanAbsDifference(*designs[0].mesh->texture, *designs[1].mesh->texture);
+  EXPECT_LT(flavours, other_design / 3) << "flavours differ in their panels only";
+  spec.flavours_per_family = 0;
+  EXPECT_FALSE(MakeProductLibrary(spec).ok());
+}
+
 TEST(ProductTextureTest, MinimalSubsetHasFarFewerEdges) {
   ProductLibrarySpec spec;
   spec.instances_per_category = 3;
