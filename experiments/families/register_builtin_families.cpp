@@ -7,7 +7,9 @@
 #include "experiments/families/p04_edgelets/p04_timing_family.h"
 #include "experiments/families/p05_manhattan/p05_manhattan.h"
 #include "experiments/families/p05_manhattan/p05_normals.h"
+#include "experiments/families/p07_odufinder/p07_database.h"
 #include "experiments/families/p07_odufinder/p07_family.h"
+#include "experiments/families/p07_odufinder/p07_shelf.h"
 #include "experiments/families/p09_milp_search/search_planning.h"
 #include "experiments/families/p10_rgbd_mcl/p10_map.h"
 #include "experiments/families/p10_rgbd_mcl/p10_rgbd_mcl.h"
@@ -49,6 +51,15 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
                "p07 Tables II-III: kitchen table-top scenes (Kinect noise), plane + clusters projected to ROIs, each "
                "ROI crop queried by image retrievers (ODUfinder), views failed per scene, unknown flag, learning",
                PlanP07Retrieval);
+  registry.Add("p07_database",
+               "p07 Table I and Sec. VI: product databases rendered like catalogue photos, cv::SIFT, the vocabulary "
+               "tree trained (k-means, index) and queried (SIFT, clustering, quantise, find), objects added without a "
+               "rebuild vs with one",
+               PlanP07Database);
+  registry.Add("p07_shelf",
+               "p07 Fig. 7: catalogue products on rendered shelves (neighbours beside the target, an occluding "
+               "board), the whole image queried by ODUfinder variants: instance top-1/5/10, products in view found",
+               PlanP07Shelf);
   // Paper p09 (time-limited object search, MILP.7, Alg. 1): experiments/families/p09_milp_search/.
   registry.Add("p09_milp_search",
                "p09: seeded grid worlds planned by search planners (MILP.7 on CBC / GLPK, [13], LP, Alg. 1, DP, "

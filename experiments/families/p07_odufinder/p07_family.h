@@ -65,6 +65,10 @@ struct P07Params {
 
 Status ReadP07Params(const ExperimentSpec& spec, const Registries& registries, P07Params* p);
 
+/// {categories, instances_per_category, flavours_per_family} of a product library (the seed is the
+/// caller's), validated.
+Status ReadProductLibrary(const ConfigNode& node, textures::ProductLibrarySpec* spec);
+
 /// The unknown objects' models, ids prefixed "unknown_" (none without unknown_objects).
 Result<std::vector<CadModel>> MakeUnknownModels(const P07Params& p);
 

@@ -7,21 +7,23 @@
 #include "methods/register_builtin.h"
 
 namespace perceptbench::experiments::p07 {
-namespace {
 
-Status ReadLibrary(const ConfigNode& node, textures::ProductLibrarySpec* spec) {
+Status ReadProductLibrary(const ConfigNode& node, textures::ProductLibrarySpec* spec) {
   PB_RETURN_IF_ERROR(node.Read("categories", &spec->categories));
-  PB_RETURN_IF_ERROR(node.Read("instances_per_category", &spec->instances_per_category, 1, 1000));
+  PB_RETURN_IF_ERROR(node.Read("instances_per_category", &spec->instances_per_category, 1, 2000));
+  PB_RETURN_IF_ERROR(node.Read("flavours_per_family", &spec->flavours_per_family, 1, 50));
   if (Status s = spec->Validate(); !s.ok()) return node.Error(s.message());
   return Status::Ok();
 }
+
+namespace {
 
 Status ReadDatabase(const ConfigNode& root, uint64_t seed, P07Params* p) {
   PB_ASSIGN_OR_RETURN(ConfigNode dataset, root.Child("dataset"));
   PB_ASSIGN_OR_RETURN(ConfigNode kind_node, dataset.Child("kind"));
   PB_ASSIGN_OR_RETURN(std::string kind, kind_node.AsString());
   if (kind != "product_textures") return kind_node.Error("p07_retrieval supports dataset kind 'product_textures'");
-  PB_RETURN_IF_ERROR(ReadLibrary(dataset, &p->db.library));
+  PB_RETURN_IF_ERROR(ReadProductLibrary(dataset, &p->db.library));
   p->db.library.seed = seed;
   p->db.categories = p->db.library.categories;
   for (const std::string& category : p->db.library.categories) {
@@ -31,7 +33,7 @@ Status ReadDatabase(const ConfigNode& root, uint64_t seed, P07Params* p) {
   }
   if (auto unknown = root.OptionalChild("unknown_objects")) {
     p->has_unknown = true;
-    PB_RETURN_IF_ERROR(ReadLibrary(*unknown, &p->unknown_library));
+    PB_RETURN_IF_ERROR(ReadProductLibrary(*unknown, &p->unknown_library));
     int unknown_seed = 1;
     PB_RETURN_IF_ERROR(unknown->Read("seed", &unknown_seed, 0, 1 << 30));
     p->unknown_library.seed = static_cast<uint64_t>(unknown_seed);

@@ -99,6 +99,28 @@ methods:
   - {name: p07_odufinder, label: odu, params: {s_cluster: 5, tree: {branching: 3, depth: 2}}}
   - {name: opencv_bf_ratio}
 )"},
+      {"p07_database", R"(camera: {width: 160, height: 120}
+databases:
+  small:
+    products: {categories: [box, can], instances_per_category: 2}
+    views: {kind: yaw_ring, count: 2, elevation_deg: 10, radius_m: 0.6}
+    added_objects: 1
+    methods:
+      - {name: p07_odufinder, label: rebuilt, params: {s_cluster: 5, tree: {branching: 3, depth: 2}}}
+      - {name: p07_odufinder, label: added, adding: add_without_rebuild, params: {s_cluster: 5, tree: {branching: 3, depth: 2}}}
+queries: {views: {kind: yaw_ring, count: 1, elevation_deg: 20, radius_m: 0.6}}
+)"},
+      {"p07_shelf", R"(camera: {width: 160, height: 120}
+catalogue: {products: {categories: [box], instances_per_category: 3}}
+methods:
+  - {name: p07_odufinder, label: fused, params: {s_cluster: 5, tree: {branching: 3, depth: 2}}}
+  - {name: p07_odufinder, label: single, params: {scoring: single_document, tree: {branching: 3, depth: 2}}}
+shelf: {targets: 2}
+conditions:
+  - {name: alone}
+  - {name: pair, neighbours: 1, occlusion: 0.3}
+compare: {fused: fused, single: single}
+)"},
       {"p01_tabletop_recognition", R"(dataset: {kind: procedural, categories: [cylinder, ball, book]}
 affordance_labels: )" + std::string(PB_SOURCE_DIR) +
                                        R"(/experiments/p01_cvfh/affordances.json

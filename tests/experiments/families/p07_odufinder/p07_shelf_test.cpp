@@ -1,0 +1,76 @@
+// The p07_shelf family (experiments/families/p07_odufinder/p07_shelf.h) end to end on a tiny
+// catalogue: the target alone is fully visible and carries keypoints, a board over half its width
+// hides part of it, a neighbour is counted in view, the two compared methods get one claim per
+// condition other than "alone"; a compare label that names no method fails at its position.
+#include "experiments/families/p07_odufinder/p07_shelf.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "experiments/runner/runner.h"
+#include "reports/report_writer.h"
+#include "tests/experiments/families/family_run_fixture.h"
+
+namespace perceptbench::experiments {
+namespace {
+
+constexpr const char* kP07ShelfSpec = R"(id: tiny_p07_shelf
+title: tiny
+task: p07_shelf
+paper: {citation: none}
+seed: 5
+camera: {width: 320, height: 240}
+catalogue: {products: {categories: [box], instances_per_category: 3}}
+methods:
+  - {name: p07_odufinder, label: fused, params: {s_cluster: 10, tree: {branching: 4, depth: 3}}}
+  - {name: p07_odufinder, label: single, params: {scoring: single_document, tree: {branching: 4, depth: 3}}}
+shelf: {targets: 3, distance_min_m: 0.5, distance_max_m: 0.6}
+conditions:
+  - {name: alone}
+  - {name: pair, neighbours: 1}
+  - {name: half_hidden, occlusion: 0.5}
+compare: {fused: fused, single: single}
+)";
+
+class P07ShelfTest : public FamilyRunTest {
+ protected:
+  P07ShelfTest() : FamilyRunTest("pb_p07_shelf") {}
+};
+
+TEST_F(P07ShelfTest, BoardHidesTheTargetAndNeighboursAreInView) {
+  auto outcome = RunExperiment(Write(kP07ShelfSpec), *families_, Options("run"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "run" / "tiny_p07_shelf").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 6u) << "3 targets x 2 methods";
+  for (const auto& row : report->rows) {
+    EXPECT_EQ(row.values.at("visible.alone"), 1.0);
+    EXPECT_EQ(row.values.at("in_view.alone"), 1.0);
+    EXPECT_GT(row.values.at("target_keypoints.alone"), 0.0) << row.trial_id;
+    EXPECT_LT(row.values.at("visible.half_hidden"), 0.9) << row.trial_id;
+    EXPECT_GT(row.values.at("visible.half_hidden"), 0.1) << row.trial_id;
+    EXPECT_EQ(row.values.at("in_view.pair"), 2.0) << row.trial_id << ": the neighbour stands 1 cm beside it";
+    EXPECT_GE(row.values.at("distance_m"), 0.5);
+    EXPECT_LE(row.values.at("distance_m"), 0.6);
+  }
+  ASSERT_EQ(report->claims.size(), 2u);
+  EXPECT_EQ(report->claims[0].id, "fusion_beats_single_pair");
+  EXPECT_EQ(report->claims[1].id, "fusion_beats_single_half_hidden");
+}
+
+TEST_F(P07ShelfTest, CompareLabelMustNameAMethod) {
+  std::string text = kP07ShelfSpec;
+  const std::string from = "single: single}";
+  text.replace(text.find(from), from.size(), "single: plain}");
+  auto outcome = RunExperiment(Write(text), *families_, Options("bad"));
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(outcome.status().message().find("spec.yaml:16:"), std::string::npos) << outcome.status().message();
+  EXPECT_NE(outcome.status().message().find("no method labelled 'plain'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace perceptbench::experiments
