@@ -196,7 +196,11 @@ Result<ShelfTrial> ShelfPlan::RenderViews(int target, const std::string& trial_i
   RenderOptions ro = p07::OnBackground(p_->background_grey);
   ro.mask = true;
   std::vector<ShelfView>& views = trial.views;
-  const auto detector = MakeOpenCvDetector(trained_->methods.front()->params().detector);
+  // The methods' own extractor through their cache: the keypoints counted here are the ones they query.
+  const std::shared_ptr<const Extractor<LocalFeatures>> extractor = WithCache<LocalFeatures>(
+      std::make_shared<const LocalFeatureExtractor>(
+          std::shared_ptr<const LocalFeatureDetector>(MakeOpenCvDetector(trained_->methods.front()->params().detector))),
+      trained_->cache);
   double alone_pixels = 0;
   for (size_t c = 0; c < p_->conditions.size(); ++c) {
     const p07::ShelfCondition& cond = p_->conditions[c];
@@ -228,9 +232,8 @@ Result<ShelfTrial> ShelfPlan::RenderViews(int target, const std::string& trial_i
     for (int k = 1; k <= cond.neighbours; ++k) {
       if (pixels[static_cast<size_t>(k)] > 0) sv.in_view.push_back(models[static_cast<size_t>(k)].id);
     }
-    const LocalFeatureResult kp = detector->Detect(sv.sample);
-    PB_RETURN_IF_ERROR(kp.status);
-    for (const Keypoint& k : kp.features->keypoints) {
+    PB_ASSIGN_OR_RETURN(const std::shared_ptr<const LocalFeatures> kp, extractor->Extract(sv.sample, nullptr));
+    for (const Keypoint& k : kp->keypoints) {
       const int u = std::clamp(static_cast<int>(k.u), 0, view.mask.width - 1);
       const int v = std::clamp(static_cast<int>(k.v), 0, view.mask.height - 1);
       sv.target_keypoints += view.mask.at(u, v) == kTargetId;
