@@ -3,12 +3,18 @@
 #include "experiments/families/p07_odufinder/p07_database.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <functional>
+#include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "datasets/core/rng.h"
 #include "experiments/families/image_retrieval/retrieval_family.h"
 #include "experiments/families/kit/trial_rows.h"
+#include "experiments/runner/thread_budget.h"
 #include "experiments/runner/worker_context.h"
 #include "methods/p07_odufinder/odufinder.h"
 #include "methods/register_builtin.h"
@@ -30,8 +36,14 @@ class DatabasePlan final : public PlannedExperiment {
       : spec_(spec), p_(std::move(p)), methods_(std::move(methods)) {
     for (size_t d = 0; d < p_->databases.size(); ++d) {
       for (size_t m = 0; m < p_->databases[d].methods.size(); ++m) {
-        trials_.push_back({d, m});
-        ids_.push_back("database=" + p_->databases[d].name + "/method=" + p_->databases[d].methods[m].spec.label);
+        // One build per (database, detector): methods that share both share the images' features.
+        const p07::DatabaseMethod& method = p_->databases[d].methods[m];
+        const std::string key = p_->databases[d].name + "\n" + method.spec.params.value("detector", nlohmann::json()).dump();
+        std::unique_ptr<SharedBuild>& build = builds_[key];
+        if (!build) build = std::make_unique<SharedBuild>();
+        ++build->users;
+        trials_.push_back({d, m, build.get()});
+        ids_.push_back("database=" + p_->databases[d].name + "/method=" + method.spec.label);
       }
     }
   }
@@ -47,7 +59,8 @@ class DatabasePlan final : public PlannedExperiment {
     ResultRow row = rows.Start(method.spec.label);
     f.method_name.Set(&row, method.spec.name);
     f.adding.Set(&row, method.adding == p07::Adding::kAllAtOnce ? "all_at_once" : "add_without_rebuild");
-    if (Status s = RunMethod(db, method, context, &row); !s.ok()) kit::MarkFailed(&row, s);
+    if (Status s = RunMethod(t, context, &row); !s.ok()) kit::MarkFailed(&row, s);
+    Done(t.build);
     rows.Add(std::move(row));
     return rows.Take();
   }
@@ -59,12 +72,28 @@ class DatabasePlan final : public PlannedExperiment {
   std::optional<std::vector<std::string>> MetricNames() const override { return p07::DatabaseMetricNames(*p_); }
 
  private:
+  /// A database built once for the trials that use it (the others wait), released after the last.
+  struct SharedBuild {
+    RunOnce once;
+    std::mutex mutex;  // guards built and users
+    std::shared_ptr<const p07::BuiltDatabase> built;
+    int users = 0;  // trials that have not finished with it
+  };
   struct Trial {
     size_t database, method;
+    SharedBuild* build;
   };
 
-  Status RunMethod(const p07::DatabaseSpec& db, const p07::DatabaseMethod& method, WorkerContext& context,
-                   ResultRow* row) const;
+  /// The trial's database, built by the first trial that asks (`detector` on its images).
+  Result<std::shared_ptr<const p07::BuiltDatabase>> Built(const Trial& t, const LocalFeatureDetector& detector,
+                                                          WorkerContext& context) const;
+  /// The trial is done with its database; the last one frees it.
+  static void Done(SharedBuild* build) {
+    std::lock_guard<std::mutex> lock(build->mutex);
+    if (--build->users == 0) build->built.reset();
+  }
+
+  Status RunMethod(const Trial& t, WorkerContext& context, ResultRow* row) const;
   Status Query(const p07::OduFinder& odu, const p07::BuiltDatabase& built, ResultRow* row) const;
 
   ExperimentSpec spec_;
@@ -72,18 +101,38 @@ class DatabasePlan final : public PlannedExperiment {
   std::shared_ptr<const Registries> methods_;
   std::vector<Trial> trials_;
   std::vector<std::string> ids_;
+  std::map<std::string, std::unique_ptr<SharedBuild>> builds_;  // by database name + detector params
 };
 
-Status DatabasePlan::RunMethod(const p07::DatabaseSpec& db, const p07::DatabaseMethod& method, WorkerContext& context,
-                               ResultRow* row) const {
+Result<std::shared_ptr<const p07::BuiltDatabase>> DatabasePlan::Built(const Trial& t, const LocalFeatureDetector& detector,
+                                                                      WorkerContext& context) const {
+  const p07::DatabaseSpec& db = p_->databases[t.database];
+  SharedBuild& b = *t.build;
+  PB_RETURN_IF_ERROR(b.once.Run(
+      [&]() -> Status {
+        PB_ASSIGN_OR_RETURN(p07::BuiltDatabase built, p07::BuildDatabase(db, &p_->queries, p_->width, p_->height,
+                                                                          detector, context.stop(), spec_.seed));
+        std::lock_guard<std::mutex> lock(b.mutex);
+        b.built = std::make_shared<const p07::BuiltDatabase>(std::move(built));
+        return Status::Ok();
+      },
+      context.stop()));
+  std::lock_guard<std::mutex> lock(b.mutex);
+  if (b.built == nullptr) return InternalError("p07_database: database '" + db.name + "' used after its last trial");
+  return b.built;
+}
+
+Status DatabasePlan::RunMethod(const Trial& t, WorkerContext& context, ResultRow* row) const {
+  const p07::DatabaseSpec& db = p_->databases[t.database];
+  const p07::DatabaseMethod& method = db.methods[t.method];
   const p07::DatabaseRows& f = DbRows();
   PB_ASSIGN_OR_RETURN(std::unique_ptr<ImageRetriever> made,
                       methods_->image_retrievers.Create(method.spec.name, method.spec.params));
   auto* odu = dynamic_cast<p07::OduFinder*>(made.get());
   if (odu == nullptr) return InvalidInput("p07_database: method '" + method.spec.label + "' is not a p07_odufinder");
   const std::unique_ptr<LocalFeatureDetector> detector = MakeOpenCvDetector(odu->params().detector);
-  PB_ASSIGN_OR_RETURN(const p07::BuiltDatabase built,
-                      p07::BuildDatabase(db, &p_->queries, p_->width, p_->height, *detector, context.stop(), spec_.seed));
+  PB_ASSIGN_OR_RETURN(const std::shared_ptr<const p07::BuiltDatabase> shared, Built(t, *detector, context));
+  const p07::BuiltDatabase& built = *shared;
   const bool later = method.adding == p07::Adding::kAddWithoutRebuild;
   std::vector<p07::OduFinder::Document> first, more;
   for (size_t i = 0; i < built.documents.size(); ++i) {
@@ -116,10 +165,11 @@ Status DatabasePlan::Query(const p07::OduFinder& odu, const p07::BuiltDatabase& 
   double sift = 0, clustering = 0, quantise = 0, find = 0, keypoints = 0, clusters = 0;
   int top1 = 0, top5 = 0, added = 0, top1_added = 0;
   for (const p07::QueryImage& q : built.queries) {
-    const p07::OduQueryDetail d = odu.QueryDetailed(q.sample);
+    p07::OduQueryDetail d;
+    odu.QueryFeatures(*q.features, q.id, &d);
     if (!d.result.status.ok()) return d.result.status;
     const StageTimes& t = d.result.times;
-    sift += t.Get("features");
+    sift += q.sift_ms;
     clustering += t.Get("clustering");
     quantise += t.Get("quantise");
     find += t.Get("find");
@@ -162,6 +212,128 @@ namespace {
 // a fresh one every this many products bounds the memory of a 3500-product catalogue.
 constexpr int kProductsPerRenderer = 32;
 
+/// One product's share of a BuiltDatabase.
+struct ProductPart {
+  std::vector<OduFinder::Document> documents;
+  std::vector<QueryImage> queries;
+  double features = 0, render_ms = 0, sift_ms = 0;
+};
+
+/// What every product of one BuildDatabase call shares: the views, the options and the detector.
+struct BuildInputs {
+  const DatabaseSpec& db;
+  const QuerySpec* queries;
+  CameraIntrinsics K;
+  std::vector<Pose> db_poses, query_poses;
+  RenderOptions db_options, query_options;
+  const LocalFeatureDetector& detector;
+  uint64_t seed;
+};
+
+/// The features of `sample` by `detector`, timed (ms added to *ms); an error names the sample.
+Result<std::shared_ptr<const LocalFeatures>> Describe(const LocalFeatureDetector& detector, const Sample& sample,
+                                                      double* ms) {
+  const auto t0 = Clock::now();
+  LocalFeatureResult r = detector.Detect(sample);
+  *ms += MsSince(t0);
+  if (!r.status.ok()) return r.status.WithContext(sample.id);
+  return std::move(r.features);
+}
+
+/// Renders `views` of one uploaded product, framed at `fill`, as samples "<prefix>/view_<i>".
+Result<std::vector<Sample>> RenderSamples(const BuildInputs& in, const CadModel& model, const MeshHandle& mesh,
+                                          const std::vector<Pose>& views, double fill, const RenderOptions& options,
+                                          const std::string& prefix, Renderer& renderer) {
+  const std::vector<RenderItem> items = {RenderItem{mesh, Pose::Identity(), 1}};
+  std::vector<Sample> samples;
+  for (const Pose& pose : retrieval::FramedPoses(views, *model.mesh, in.K, fill)) {
+    PB_ASSIGN_OR_RETURN(RenderedView view, renderer.Render(in.K, pose, items, options));
+    Sample s;
+    s.id = prefix + "/view_" + std::to_string(samples.size());
+    s.rgb = std::move(view.rgb);
+    s.seed = StreamSeed(in.seed, s.id, "method");
+    samples.push_back(std::move(s));
+  }
+  return samples;
+}
+
+/// Makes, renders and describes product `variant` of `category` on `renderer`: its database images
+/// and, when it is `queried`, its query renders (their features; the images are not kept).
+Result<ProductPart> BuildProduct(const BuildInputs& in, const std::string& category, int variant, bool added,
+                                 bool queried, Renderer& renderer) {
+  ProductPart part;
+  const auto t_render = Clock::now();
+  PB_ASSIGN_OR_RETURN(const CadModel model, textures::MakeProduct(in.db.products, category, variant));
+  PB_ASSIGN_OR_RETURN(const MeshHandle mesh, renderer.Upload(*model.mesh));
+  PB_ASSIGN_OR_RETURN(const std::vector<Sample> images,
+                      RenderSamples(in, model, mesh, in.db_poses, in.db.frame_fill, in.db_options,
+                                    "database/" + in.db.name + "/" + model.id, renderer));
+  std::vector<Sample> query_images;
+  if (in.queries != nullptr && queried) {
+    PB_ASSIGN_OR_RETURN(query_images, RenderSamples(in, model, mesh, in.query_poses, in.queries->frame_fill,
+                                                    in.query_options, "query/" + in.db.name + "/" + model.id, renderer));
+  }
+  part.render_ms = MsSince(t_render);
+  for (const Sample& s : images) {
+    PB_ASSIGN_OR_RETURN(std::shared_ptr<const LocalFeatures> f, Describe(in.detector, s, &part.sift_ms));
+    part.features += double(f->size());
+    part.documents.push_back({model.id, s.id, std::move(f)});
+  }
+  for (const Sample& s : query_images) {
+    QueryImage q;
+    q.id = s.id;
+    q.label = model.id;
+    q.added = added;
+    PB_ASSIGN_OR_RETURN(q.features, Describe(in.detector, s, &q.sift_ms));
+    part.queries.push_back(std::move(q));
+  }
+  return part;
+}
+
+/// Runs work(k) for k = 0 .. n - 1 on the calling thread and on helper threads from the run's budget
+/// (--threads is the ceiling, runner/thread_budget.h), each thread with its own `State` (e.g. a
+/// renderer: a GL context is bound to its thread). The budget is asked again before each item: a
+/// worker that starts waiting for this work (RunOnce) lends its thread, and a helper joins. Stops
+/// taking items once work returns false.
+template <class State>
+void ForEachOnThreads(int n, const std::function<bool(int, State&)>& work) {
+  std::atomic<int> next{0};
+  std::atomic<bool> go{true};
+  auto loop = [&](bool recruiting, const std::function<void()>& recruit) {
+    State state;
+    for (int k = next++; k < n && go; k = next++) {
+      if (recruiting) recruit();
+      if (!work(k, state)) go = false;
+    }
+  };
+  const int max_helpers = std::min(n, static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))) - 1;
+  std::vector<std::thread> helpers;
+  const std::function<void()> recruit = [&]() {
+    while (static_cast<int>(helpers.size()) < max_helpers && next < n && go && ThreadBudget::AcquireExtra(1) == 1) {
+      helpers.emplace_back(loop, false, recruit);
+    }
+  };
+  loop(true, recruit);
+  for (std::thread& t : helpers) t.join();
+  ThreadBudget::Release(static_cast<int>(helpers.size()));
+}
+
+/// A thread's renderer, replaced every kProductsPerRenderer products.
+struct RendererSlot {
+  std::unique_ptr<Renderer> renderer;
+  int uploaded = 0;
+
+  Result<Renderer*> Next() {
+    if (!renderer || uploaded == kProductsPerRenderer) {
+      renderer.reset();
+      PB_ASSIGN_OR_RETURN(renderer, CreateOffscreenRenderer());
+      uploaded = 0;
+    }
+    ++uploaded;
+    return renderer.get();
+  }
+};
+
 }  // namespace
 
 RenderOptions OnBackground(double grey) {
@@ -172,66 +344,56 @@ RenderOptions OnBackground(double grey) {
 
 Result<BuiltDatabase> BuildDatabase(const DatabaseSpec& db, const QuerySpec* queries, int width, int height,
                                     const LocalFeatureDetector& detector, const StopToken& stop, uint64_t seed) {
-  const CameraIntrinsics K = CameraIntrinsics::KinectV1(width, height);
-  PB_ASSIGN_OR_RETURN(const std::vector<Pose> db_poses, SampleViews(db.views));
-  std::vector<Pose> query_poses;
+  BuildInputs in{db,
+                 queries,
+                 CameraIntrinsics::KinectV1(width, height),
+                 {},
+                 {},
+                 OnBackground(db.background_grey),
+                 OnBackground(queries != nullptr ? queries->background_grey : 0.0),
+                 detector,
+                 seed};
+  PB_ASSIGN_OR_RETURN(in.db_poses, SampleViews(db.views));
   if (queries != nullptr) {
-    PB_ASSIGN_OR_RETURN(query_poses, SampleViews(queries->views));
+    PB_ASSIGN_OR_RETURN(in.query_poses, SampleViews(queries->views));
   }
-  const RenderOptions db_options = OnBackground(db.background_grey);
-  const RenderOptions query_options = OnBackground(queries != nullptr ? queries->background_grey : 0.0);
   BuiltDatabase built;
   built.objects = static_cast<int>(db.products.categories.size()) * db.products.instances_per_category;
   const std::vector<bool> added =
       db.added_objects > 0 ? EvenlySpread(built.objects, db.added_objects) : std::vector<bool>(built.objects, false);
-  std::vector<bool> queried = EvenlySpread(built.objects, db.query_objects);
-  std::unique_ptr<Renderer> renderer;
-  int uploaded = 0, object = 0;
-  for (const std::string& category : db.products.categories) {
-    for (int variant = 0; variant < db.products.instances_per_category; ++variant, ++object) {
+  const std::vector<bool> queried = EvenlySpread(built.objects, db.query_objects);
+  // Products are independent; the parts are assembled in library order, so the database does not
+  // depend on the thread count.
+  std::vector<ProductPart> parts(static_cast<size_t>(built.objects));
+  std::vector<Status> failures(static_cast<size_t>(built.objects));
+  ForEachOnThreads<RendererSlot>(built.objects, [&](int k, RendererSlot& slot) {
+    const size_t i = static_cast<size_t>(k);
+    Result<ProductPart> part = [&]() -> Result<ProductPart> {
       PB_RETURN_IF_ERROR(stop.Check("building the p07 database"));
-      const auto t_render = Clock::now();
-      if (!renderer || uploaded == kProductsPerRenderer) {
-        renderer.reset();
-        PB_ASSIGN_OR_RETURN(renderer, CreateOffscreenRenderer());
-        uploaded = 0;
-      }
-      PB_ASSIGN_OR_RETURN(const CadModel model, textures::MakeProduct(db.products, category, variant));
-      PB_ASSIGN_OR_RETURN(const MeshHandle mesh, renderer->Upload(*model.mesh));
-      ++uploaded;
-      const std::vector<RenderItem> items = {RenderItem{mesh, Pose::Identity(), 1}};
-      const std::vector<Pose> poses = retrieval::FramedPoses(db_poses, *model.mesh, K, db.frame_fill);
-      std::vector<RgbImage> images;
-      for (const Pose& pose : poses) {
-        PB_ASSIGN_OR_RETURN(RenderedView view, renderer->Render(K, pose, items, db_options));
-        images.push_back(std::move(view.rgb));
-      }
-      built.added_objects += added[object];
-      if (queries != nullptr && (queried[object] || added[object])) {
-        const std::vector<Pose> q = retrieval::FramedPoses(query_poses, *model.mesh, K, queries->frame_fill);
-        for (size_t v = 0; v < q.size(); ++v) {
-          PB_ASSIGN_OR_RETURN(RenderedView view, renderer->Render(K, q[v], items, query_options));
-          QueryImage query{{}, model.id, added[object]};
-          query.sample.id = "query/" + db.name + "/" + model.id + "/view_" + std::to_string(v);
-          query.sample.rgb = std::move(view.rgb);
-          query.sample.seed = StreamSeed(seed, query.sample.id, "method");
-          built.queries.push_back(std::move(query));
-        }
-      }
-      built.render_ms += MsSince(t_render);
-      for (size_t v = 0; v < images.size(); ++v) {
-        Sample s;
-        s.id = "database/" + db.name + "/" + model.id + "/view_" + std::to_string(v);
-        s.rgb = std::move(images[v]);
-        const auto t_sift = Clock::now();
-        const LocalFeatureResult r = detector.Detect(s);
-        built.sift_ms += MsSince(t_sift);
-        if (!r.status.ok()) return r.status.WithContext(s.id);
-        built.features += double(r.features->size());
-        built.documents.push_back({model.id, s.id, r.features});
-        built.document_added.push_back(added[object]);
-      }
+      PB_ASSIGN_OR_RETURN(Renderer* const renderer, slot.Next());
+      const int per = db.products.instances_per_category;
+      return BuildProduct(in, db.products.categories[i / static_cast<size_t>(per)], k % per, added[i],
+                          queried[i] || added[i], *renderer);
+    }();
+    if (!part.ok()) {
+      failures[i] = part.status();
+      return false;
     }
+    parts[i] = std::move(part).value();
+    return true;
+  });
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (!failures[i].ok()) return failures[i];
+    ProductPart& part = parts[i];
+    built.added_objects += added[i];
+    built.features += part.features;
+    built.render_ms += part.render_ms;
+    built.sift_ms += part.sift_ms;
+    for (OduFinder::Document& d : part.documents) {
+      built.documents.push_back(std::move(d));
+      built.document_added.push_back(added[i]);
+    }
+    for (QueryImage& q : part.queries) built.queries.push_back(std::move(q));
   }
   return built;
 }

@@ -1,12 +1,14 @@
 // Task family "p07_database" (paper p07, ODUfinder, Sec. V-B, VI, VII-A, Table I): how a database is
 // built and what it costs. A trial is one (database, method) pair of the experiment file: the
-// database's products (datasets/textures, MakeProduct: one textured model at a time, so a 3500-image
-// catalogue never holds more than one) are rendered from its views, each framed like a catalogue
-// photo (retrieval_family.h FramedPoses) on a uniform background; cv::SIFT runs on every image
-// (timed: Table I's SIFT share); the method's vocabulary tree is trained on the descriptors and the
-// documents and idf weights are added (timed apart: k-means, then the index); then query renders of
-// some objects from other views are recognised one by one (QueryDetailed: SIFT, clustering,
-// quantisation and find timed apart, Table I's "cluster query time").
+// database's products (datasets/textures, MakeProduct: one textured model per thread at a time, so a
+// 3500-image catalogue never holds more than a few) are rendered from its views, each framed like a
+// catalogue photo (retrieval_family.h FramedPoses) on a uniform background; cv::SIFT runs on every
+// image (timed: Table I's SIFT share) and on the query renders of some objects from other views
+// (timed: a query's SIFT). The database is built once for all the trials that use it with the same
+// detector. Then the method's vocabulary tree is trained on the descriptors and the documents and
+// idf weights are added (timed apart: k-means, then the index), and the queries are recognised one
+// by one (QueryFeatures: clustering, quantisation and find timed apart, Table I's "cluster query
+// time").
 //
 // Sec. VI's claim that a few new objects need no tree rebuild: with `adding: add_without_rebuild`
 // the tree is trained without the database's `added_objects` objects, whose images are then added
@@ -108,11 +110,13 @@ Status ReadOduMethods(const ConfigNode& methods, const Registries& registries, D
 /// count / n)); every index when count <= 0 or count >= n.
 std::vector<bool> EvenlySpread(int n, int count);
 
-/// A query render of one database object.
+/// A query render of one database object, described (the image itself is not kept).
 struct QueryImage {
-  Sample sample;
+  std::string id;      // the render's sample id
   std::string label;   // the object's id
   bool added = false;  // the object is one of the database's added_objects
+  std::shared_ptr<const LocalFeatures> features;
+  double sift_ms = 0;  // the detector on this render
 };
 
 /// A database rendered and described: every image's features (library order) and the query renders.
@@ -122,16 +126,18 @@ struct BuiltDatabase {
   std::vector<QueryImage> queries;
   int objects = 0, added_objects = 0;
   double features = 0;   // keypoints over every document
-  double render_ms = 0;  // making (texturing) and rendering the products, and the query renders
-  double sift_ms = 0;    // `detector` over every database image
+  double render_ms = 0;  // making (texturing) and rendering the products, and the query renders (summed over threads)
+  double sift_ms = 0;    // `detector` over every database image (summed over threads)
 };
 
 /// The render options of the family's images: RGB under the default light on a uniform grey.
 RenderOptions OnBackground(double grey);
 
 /// Renders `db`'s products from its framed views (one textured model at a time, a fresh renderer every
-/// few dozen products) and describes each image with `detector`; with `queries`, also renders every
-/// added object and the query_objects from the query views (sample seeds from `seed`). Stops on `stop`.
+/// few dozen products) and describes each image with `detector`; with `queries`, also renders and
+/// describes every added object and the query_objects from the query views (sample seeds from
+/// `seed`). Products are built on the calling thread and on helper threads the run's budget grants
+/// (the result does not depend on how many). Stops on `stop`.
 Result<BuiltDatabase> BuildDatabase(const DatabaseSpec& db, const QuerySpec* queries, int width, int height,
                                     const LocalFeatureDetector& detector, const StopToken& stop, uint64_t seed);
 
