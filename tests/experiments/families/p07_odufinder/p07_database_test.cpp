@@ -20,8 +20,10 @@
 namespace perceptbench::experiments {
 namespace {
 
-// Queries rendered exactly as the database images (same views, framing and background): with one
-// document per query (single_document) each query's own database image scores 0, the best.
+// Queries rendered exactly as the database images (same views, framing and background; the query
+// views' yaw offset, 25 degrees unless set, at 0): with one document per query (single_document) and
+// the idf weights on both sides (idf_on_db_vectors; the default weights the query only, so a copy is
+// not at distance 0) each query's own database image scores 0, the best.
 constexpr const char* kP07DatabaseSpec = R"(id: tiny_p07_database
 title: tiny
 task: p07_database
@@ -36,9 +38,9 @@ databases:
     background_grey: 1.0
     added_objects: 1
     methods:
-      - {name: p07_odufinder, label: rebuilt, params: {scoring: single_document, tree: {branching: 4, depth: 3}}}
-      - {name: p07_odufinder, label: added, adding: add_without_rebuild, params: {scoring: single_document, tree: {branching: 4, depth: 3}}}
-queries: {views: {kind: yaw_ring, count: 2, elevation_deg: 10, radius_m: 0.6}, frame_fill: 0.9, background_grey: 1.0}
+      - {name: p07_odufinder, label: rebuilt, params: {scoring: single_document, tree: {branching: 4, depth: 3, idf_on_db_vectors: true}}}
+      - {name: p07_odufinder, label: added, adding: add_without_rebuild, params: {scoring: single_document, tree: {branching: 4, depth: 3, idf_on_db_vectors: true}}}
+queries: {views: {kind: yaw_ring, count: 2, elevation_deg: 10, yaw_offset_deg: 0, radius_m: 0.6}, frame_fill: 0.9, background_grey: 1.0}
 speed_goals:
   - {quantity: "small build", metric: "train_s/small/rebuilt", at_most: 100, unit: "s"}
 )";
@@ -86,9 +88,10 @@ TEST_F(P07DatabaseTest, BadInputFailsAtItsPosition) {
   const std::vector<Case> cases = {
       {"    added_objects: 1\n", "    added_objects: 0\n", "spec.yaml:16:", "add_without_rebuild needs"},
       {"adding: add_without_rebuild", "adding: sometimes", "spec.yaml:16:", "adding must be"},
-      {"{name: p07_odufinder, label: rebuilt, params: {scoring: single_document, tree: {branching: 4, depth: 3}}}",
+      {"{name: p07_odufinder, label: rebuilt, params: {scoring: single_document, tree: {branching: 4, depth: 3, idf_on_db_vectors: true}}}",
        "{name: opencv_bf_ratio, label: rebuilt}", "spec.yaml:15:", "builds p07_odufinder databases"},
-      {"tree: {branching: 4, depth: 3}}}\n      - {name", "tree: {branching: 1, depth: 3}}}\n      - {name",
+      {"tree: {branching: 4, depth: 3, idf_on_db_vectors: true}}}\n      - {name",
+       "tree: {branching: 1, depth: 3, idf_on_db_vectors: true}}}\n      - {name",
        "spec.yaml:15:", "branching"},
       {"train_s/small/rebuilt", "train_s/small/nothing", "spec.yaml:19:", "not a metric of this experiment"},
   };
