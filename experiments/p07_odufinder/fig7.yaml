@@ -50,7 +50,16 @@ methods:
   - {name: p07_odufinder, label: components_rule, params: {segmentation: {core_rule: components}, tree: {branching: 6, depth: 6}}}
   - {name: p07_odufinder, label: s_cluster_20, params: {s_cluster: 20, tree: {branching: 6, depth: 6}}}
   - {name: p07_odufinder, label: idf_on_database_vectors, params: {tree: {branching: 6, depth: 6, idf_on_db_vectors: true}}}
-shelf: {targets: 300, distance_min_m: 0.5, distance_max_m: 0.9, yaw_max_deg: 30, elevation_max_deg: 15, gap_m: 0.01, background_grey: 0.5}
+# Camera distance 0.4-0.5 m, chosen by the target's keypoint count (not by any recognition result):
+# distance_min_m = 0.4, the issue's nearest hand-held distance, where the tallest catalogue product
+# (a 0.35 m box) still fits the image height (0.36 m at 0.4 m); distance_max_m = 0.5, the farthest
+# probed distance at which three quarters of the targets alone carry >= s_cluster = 30 SIFT
+# keypoints, so that a cluster of s_cluster can form. Probe (2026-12-25, 96 catalogue products as
+# targets, alone, at a fixed distance): lower quartile / median of the target's keypoints 55 / 76 at
+# 0.3 m, 42 / 58 at 0.4 m, 30 / 42 at 0.5 m, 21 / 30 at 0.7 m. A median >= 100 (the margin wanted for
+# s_cluster = 30) is reached at no distance from 0.3 m: the procedural artwork carries 119 keypoints
+# in a whole catalogue photo.
+shelf: {targets: 300, distance_min_m: 0.4, distance_max_m: 0.5, yaw_max_deg: 30, elevation_max_deg: 15, gap_m: 0.01, background_grey: 0.5}
 conditions:
   - {name: alone, neighbours: 0, occlusion: 0}
   - {name: three_products, neighbours: 2, occlusion: 0}
@@ -63,6 +72,14 @@ quick:
   camera: {width: 320, height: 240}
   catalogue: {products: {instances_per_category: 3}}
   shelf: {targets: 3}
+# default: 150 products, 96 targets (the floor: 95 % half-width <= 10 points at p = 0.5) and, because
+# all six conditions at the floor take about twice the 30-s cap of an idle machine, three of them:
+# the target alone (the reference), with 4 neighbours (the larger neighbour count) and 40 % occluded
+# (the middle of the occlusion sweep); every method. The full size runs all six conditions.
 default:
   catalogue: {products: {instances_per_category: 50}}
   shelf: {targets: 96}
+  conditions:
+    - {name: alone, neighbours: 0, occlusion: 0}
+    - {name: five_products, neighbours: 4, occlusion: 0}
+    - {name: occluded_40, neighbours: 0, occlusion: 0.4}
