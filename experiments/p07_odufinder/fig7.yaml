@@ -17,18 +17,20 @@ paper:
   source: "Fig. 7, Sec. V-C, Sec. VII-B"
   published:
     - {quantity: "Fig. 7 rows 1-3: first match right in 11 of the 12 views shown (a figure, not a test set)", value: 0.9167, unit: "fraction", metric: "top1/alone/odufinder",
-       why: {kind: stand_in, text: "measured at size default: a target on our shelf carries 48 cv::SIFT keypoints at 0.5-0.9 m (its rendered artwork holds 119 per catalogue photo), so few keypoint clusters reach s_cluster = 30 and ODUfinder finds 21.9 % of the targets alone, the plain tree 52.1 %, the tree with the whole-image vote 51.0 %; the paper's shelf photos are real packaging at hand-held range, and its figure shows 12 views, not a test set"}}
+       why: {kind: stand_in, text: "measured at size default: a target alone on our shelf carries 79 cv::SIFT keypoints at 0.4-0.5 m (its rendered artwork holds 116-119 per catalogue photo), so few keypoint clusters reach s_cluster = 30 and ODUfinder finds 38.5 % of the targets alone, the plain tree 69.8 %, the tree with the whole-image vote 71.9 %; the paper's shelf photos are real packaging at hand-held range, and its figure shows 12 views, not a test set"}}
 stand_in_note: >-
   The paper's test images are hand-held photos in a German grocery store against 3500 Germandeli
   web-shop photos. Ours: the catalogue as p07_table1's (procedurally textured boxes, cans and bottles,
   one frontal photo each on white, framed at 90 % of the 640 x 480 image height); a shelf view is the
   target with its neighbours (other catalogue products, 1 cm apart, bottoms aligned, fronts towards
   the catalogue camera) or behind a plain board covering 20-60 % of its width, on mid-grey, seen from
-  0.5-0.9 m, +-30 degrees of yaw and 0-15 degrees of elevation (seeded per target); Lambert shading,
-  no highlights, blur or noise. Measured at size default: 48 SIFT keypoints on the target (alone),
-  158 / 248 in the image with 2 / 4 neighbours. Full size: 3501 products, 300 targets; default
-  (criterion <= 60 s, a protocol difference): 150 products, 96 targets (the floor: 95 % half-width
-  <= 10 points), which still takes 415 s on 2 threads on the shared machine (other jobs building).
+  0.4-0.5 m (the distance criterion is beside shelf:), +-30 degrees of yaw and 0-15 degrees of
+  elevation (seeded per target); Lambert shading, no highlights, blur or noise. Measured at size
+  default: 79 SIFT keypoints on the target alone, 77 with 4 neighbours, 57 with 40 % of it covered.
+  Full size: 3501 products, 300 targets, six conditions; default (criterion <= 30 s on 2 idle cores,
+  a protocol difference): 150 products, 96 targets (the floor: 95 % half-width <= 10 points) and three
+  conditions (alone, five_products, occluded_40): 50 s on 2 threads on the shared machine (other jobs
+  building).
 seed: 7
 camera: {width: 640, height: 480}
 catalogue:
@@ -73,7 +75,9 @@ quick:
   catalogue: {products: {instances_per_category: 3}}
   shelf: {targets: 3}
 # default: 150 products, 96 targets (the floor: 95 % half-width <= 10 points at p = 0.5) and, because
-# all six conditions at the floor take about twice the 30-s cap of an idle machine, three of them:
+# all six conditions at the floor are over the 30-s cap of an idle machine (415 s on the loaded
+# machine of 2026-12-24 with a one-thread catalogue build; three take 50 s on a loaded machine, 29 s
+# of CPU), three of them:
 # the target alone (the reference), with 4 neighbours (the larger neighbour count) and 40 % occluded
 # (the middle of the occlusion sweep); every method. The full size runs all six conditions.
 default:

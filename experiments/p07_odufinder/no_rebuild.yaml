@@ -24,7 +24,8 @@ stand_in_note: >-
   views (offset 25 degrees, 20 degrees elevation), framed at 60 % of the image height on mid-grey: 100
   queries of the added objects (95 % half-width <= 10 points) and 100 of 10 others (query_objects 20
   spread evenly, 10 of them among the added). The same queries, seeds and tree seed for both variants.
-  Default = full (the paper's sizes; 98 s on a shared machine, other jobs building).
+  Default = full (the paper's sizes; 27 s on 2 threads on a shared machine, other jobs building: the
+  database is built once for both methods).
 seed: 7
 camera: {width: 640, height: 480}
 databases:

@@ -16,21 +16,21 @@ paper:
   source: "Table I, Sec. VII-A"
   published:
     - {quantity: "Table I Germandeli: nr. images", value: 3500, unit: "images", metric: "images/catalogue/odufinder",
-       why: {kind: protocol, text: "size default renders a 300-product catalogue (criterion <= 60 s on 2 cores); full renders 3501 (three categories of 1167)"}}
+       why: {kind: protocol, text: "size default renders a 120-product catalogue (Table I's quantities are counts and times, cut by time: README Three sizes); full renders 3501 (three categories of 1167)"}}
     - {quantity: "Table I Germandeli: nr. features", value: 2500000, unit: "keypoints", metric: "features/catalogue/odufinder",
-       why: {kind: stand_in, text: "measured at size default: 119 cv::SIFT keypoints per rendered catalogue photo (35,678 over 300) vs the paper's ~714 per web-shop photo: procedural label artwork, rendered once, carries ~6x fewer keypoints; and the default catalogue holds 300 images, not 3500"}}
+       why: {kind: stand_in, text: "measured at size default: 116 cv::SIFT keypoints per rendered catalogue photo (13,927 over 120) vs the paper's ~714 per web-shop photo: procedural label artwork, rendered once, carries ~6x fewer keypoints; and the default catalogue holds 120 images, not 3500"}}
     - {quantity: "Table I Germandeli: training time", value: 3600, unit: "s", metric: "train_with_sift_s/catalogue/odufinder", note: "1 h as printed; ours: SIFT + k-means + index, on one core",
-       why: {kind: stand_in, text: "measured at size default on a shared machine (other jobs building): 59.0 s of SIFT (197 ms a 640 x 480 image under that load) + 0.8 s of k-means and index for 300 images and 35,678 features, not the paper's 3500 images and 2.5 M features on 2011 PR2 computers; p07_odufinder_bench times the 2.5 M-row build alone (55 s)"}}
+       why: {kind: stand_in, text: "measured at size default on a shared machine (other jobs building): 22.3 s of SIFT (186 ms a 640 x 480 image under that load) + 0.25 s of k-means and index for 120 images and 13,927 features, not the paper's 3500 images and 2.5 M features on 2011 PR2 computers; p07_odufinder_bench times the 2.5 M-row build alone (55 s)"}}
     - {quantity: "Table I Germandeli: cluster query time", value: 90, unit: "ms", metric: "cluster_query_ms/catalogue/odufinder", note: "the paper does not say what it covers; ours: clustering + quantise + find of one query image's clusters (with SIFT: query_with_sift_ms)",
-       why: {kind: stand_in, text: "measured at size default: 0.39 ms for a query image of 75 keypoints against 300 documents (with SIFT 77 ms on a shared machine); the paper's 90 ms is for 3500 documents and real shelf images of ~700+ keypoints on 2011 hardware, and it does not say whether SIFT is in it"}}
+       why: {kind: stand_in, text: "measured at size default: 0.26 ms a query image against 120 documents (with SIFT 153 ms on a shared machine); the paper's 90 ms is for 3500 documents and real shelf images of ~700+ keypoints on 2011 hardware, and it does not say whether SIFT is in it"}}
     - {quantity: "Table I Semantic3D: nr. images", value: 170, unit: "images", metric: "images/small/odufinder",
        why: {kind: protocol, text: "42 products x 4 yaw views (three categories of 14), the nearest the product grid gets to 170"}}
     - {quantity: "Table I Semantic3D: nr. features", value: 65000, unit: "keypoints", metric: "features/small/odufinder",
        why: {kind: stand_in, text: "measured: 100 cv::SIFT keypoints per rendered database image (16,807 over 168) vs the paper's ~382 (65,000 / 170): procedural label artwork, as p07_table2's database_density"}}
     - {quantity: "Table I Semantic3D: training time", value: 60, unit: "s", metric: "train_with_sift_s/small/odufinder", note: "1 min as printed",
-       why: {kind: stand_in, text: "measured on a shared machine (other jobs building): 48.1 s of SIFT (286 ms an image under that load) + 0.6 s of k-means and index; p07_odufinder_bench on one core of the idle machine: 15.9 s for 170 artwork images"}}
+       why: {kind: stand_in, text: "measured on a shared machine (other jobs building): 21.2 s of SIFT (126 ms an image under that load) + 0.20 s of k-means and index; p07_odufinder_bench on one core of the idle machine: 15.9 s for 170 artwork images"}}
     - {quantity: "Table I Semantic3D: cluster query time", value: 50, unit: "ms", metric: "cluster_query_ms/small/odufinder",
-       why: {kind: stand_in, text: "measured: 1.0 ms for a query image of 78 keypoints against 168 documents (with SIFT 163 ms on a shared machine); the paper's 50 ms on 2011 hardware, SIFT in it or not unsaid"}}
+       why: {kind: stand_in, text: "measured: 0.07 ms a query image against 168 documents (with SIFT 143 ms on a shared machine); the paper's 50 ms on 2011 hardware, SIFT in it or not unsaid"}}
 stand_in_note: >-
   The paper's catalogue is 3500 Germandeli web-shop photos (about 714 libsiftfast features each) and its
   small database 170 photos of 50 objects (about 382 each), trained on the PR2's 2011 computers. Ours are
