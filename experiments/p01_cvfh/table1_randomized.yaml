@@ -9,9 +9,9 @@ paper:
   source: "Table I (protocol), randomized scenes"
   published:
     - {quantity: "Table I, CVFH N=5, total", value: 83.9, unit: "%", metric: "recognition_pct/cvfh_n5",
-      why: {kind: open, text: "not established. Known at size default: the model is right for 82.4 %, a correct pose is among the N hypotheses for 70.3 %, the visual-check score is 73.6 %; the random scenes put objects on sampled resting faces (face-area weights, drawn before positions are tried; redrawing them with every rejected position had put every book on an edge and cost CVFH N = 10 14 points) that the paper's 8 arranged scenes lack; on the 8 scenes of p01_table1 the gap is within our interval"}}
+      why: {kind: open, text: "not established. Known at full size (200 scenes, 738 objects): the model is right for 85.8 %, a correct pose is among the N hypotheses for 73.2 %, the visual-check score is 76.2 % (at size default, 91 objects: 82.4, 70.3 and 73.6 %); the random scenes put objects on sampled resting faces (face-area weights, drawn before positions are tried; redrawing them with every rejected position had put every book on an edge and cost CVFH N = 10 14 points) that the paper's 8 arranged scenes lack; on those 8 scenes (p01_table1: 22 of 31) the gap is within our interval"}}
     - {quantity: "Table I, CVFH N=10, total", value: 100.0, unit: "%", metric: "recognition_pct/cvfh_n10",
-      why: {kind: open, text: "not established. Known at size default: the model is right for 94.5 %, a correct pose is among the N hypotheses for 84.6 %, the visual-check score is 89.0 %; the random scenes put objects on sampled resting faces (face-area weights, drawn before positions are tried; redrawing them with every rejected position had put every book on an edge and cost CVFH N = 10 14 points) that the paper's 8 arranged scenes lack; on the 8 scenes of p01_table1 the gap is within our interval"}}
+      why: {kind: open, text: "not established. Known at full size (200 scenes, 738 objects): the model is right for 93.6 %, a correct pose is among the N hypotheses for 83.9 %, the visual-check score is 85.9 % (at size default, 91 objects: 94.5, 84.6 and 89.0 %); the random scenes put objects on sampled resting faces (face-area weights, drawn before positions are tried; redrawing them with every rejected position had put every book on an edge and cost CVFH N = 10 14 points) that the paper's 8 arranged scenes lack; on those 8 scenes (p01_table1: 26 of 31, 95 % interval 67-93 %) the paper's 31 of 31 stays outside our interval"}}
     - {quantity: "Table I, VFH N=5, total", value: 67.7, unit: "%", metric: "recognition_pct/vfh_n5"}
     - {quantity: "Table I, VFH N=10, total", value: 77.4, unit: "%", metric: "recognition_pct/vfh_n10"}
   claims:
@@ -27,12 +27,13 @@ stand_in_note: >-
   As table1.yaml (procedural stand-ins of the 6 objects, Kinect v1 noise model, MSSD <= 0.1 x
   diameter as the correctness criterion), but 200 scenes whose object count is uniform in [2, 6]
   (about 750 objects); the recognition table gives the Wilson 95% interval of every rate. Measured:
-  a 100-scene run (375 objects x 4 methods, 5 shards) takes 471 s of CPU in all (0.31 s per object
-  and method, training and rendering included), so 200 scenes need ~8 min on 2 idle cores, within
-  the ~15 min nightly budget.
+  the 200 scenes (762 objects x 4 methods) take 1200-1250 s of CPU in all (0.4 s per object and
+  method, training and rendering included): ~10 min on 2 idle cores.
   Every object of a scene lies wholly inside the image (all sampled model points) with >=
   min_cluster_points visible pixels, else the scene is redrawn (up to 40 draws, models reshuffled
   every 8; the table top is 0.7 x 0.5 m, small enough for every object on it to fit in the image).
+  A draw whose objects fit the table in none of the 40 draws is drawn with one object fewer (4 of the
+  200 scenes: 6 objects drawn, 5 placed; their rows say so).
   Counting: the denominator is the objects in view (every object of an accepted draw); an object with
   fewer than min_cluster_points points above the table plane is reported as not segmentable (its own
   column) and stays in the denominator as a failure; objects out of view (only if no draw had all in
