@@ -55,8 +55,7 @@ GitState ReadGitState() {
   return g;
 }
 
-nlohmann::json CollectProvenance() {
-  const GitState git = ReadGitState();
+nlohmann::json CollectProvenance(const GitState& git) {
   char host[256] = {0};
   ::gethostname(host, sizeof(host) - 1);
   const char* lp = std::getenv("LP_NUM_THREADS");

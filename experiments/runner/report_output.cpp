@@ -162,7 +162,7 @@ Result<reports::ExperimentReport> BuildReport(const ExperimentSpec& spec, const 
 
   PB_RETURN_IF_ERROR(AddPaperClaims(spec, &report));
 
-  nlohmann::json provenance = CollectProvenance();
+  nlohmann::json provenance = CollectProvenance(context.git);
   provenance["run"] = {{"experiment_file", spec.file},
                        {"config_hash", spec.config_hash},
                        {"seed", spec.seed},

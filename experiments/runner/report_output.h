@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "datasets/core/status.h"
+#include "experiments/runner/provenance.h"
 #include "experiments/runner/task_family.h"
 
 namespace perceptbench::experiments {
@@ -21,6 +22,7 @@ struct RunContext {
   int merged_shards = 0;  // > 0 when written by `merge`
   std::string cache_dir;  // render cache, empty = none
   uint64_t cache_hits = 0, cache_misses = 0;
+  GitState git = ReadGitState();  // the source tree's state when the run started
 };
 
 /// Builds the report (family aggregation + common parts) without writing anything.

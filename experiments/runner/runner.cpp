@@ -196,10 +196,9 @@ void RemoveStaleTempFiles(const fs::path& dir, bool recursive, std::chrono::seco
   }
 }
 
-// The run.json of a run of `spec` (shard `shard`, its `trial_ids`).
+// The run.json of a run of `spec` (shard `shard`, its `trial_ids`) from the source tree in state `git`.
 RunManifest ManifestOf(const ExperimentSpec& spec, const ShardSpec& shard, const std::vector<std::string>& trial_ids,
-                       bool complete) {
-  const GitState git = ReadGitState();
+                       const GitState& git, bool complete) {
   RunManifest m;
   m.id = spec.id;
   m.spec_file = Absolute(spec.file);
@@ -489,6 +488,8 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   PB_RETURN_IF_ERROR(CheckOutRoot(options.out_root));
   ResetDataFileLog();  // summary.json reports the data files this experiment reads (planning included)
   PB_ASSIGN_OR_RETURN(CheckedPlan checked, PlanExperiment(spec_path, families, options));
+  // Read once, before any work: a tracked file edited or committed while the run goes on is not what ran.
+  const GitState git = ReadGitState();
   const ExperimentSpec& spec = checked.spec;
   const std::unique_ptr<PlannedExperiment>& plan = checked.plan;
   const auto& ids = plan->TrialIds();
@@ -512,7 +513,7 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   const std::vector<size_t> indices = ShardIndices(ids.size(), options.shard);
   std::vector<std::string> shard_ids;
   for (size_t i : indices) shard_ids.push_back(ids[i]);
-  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifestJson(ManifestOf(spec, options.shard, shard_ids, false))));
+  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifestJson(ManifestOf(spec, options.shard, shard_ids, git, false))));
 
   const std::string started = UtcNowIso8601();
   PB_ASSIGN_OR_RETURN(ExecuteResult executed, Execute(spec, *plan, indices, store, artifacts, options));
@@ -533,13 +534,14 @@ Result<RunOutcome> RunExperiment(const std::string& spec_path, const FamilyRegis
   SetRowCounts(rows, &outcome);
   if (executed.interrupted) {  // finished trials are stored; --resume continues
     PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(),
-                                       RunManifestJson(ManifestOf(spec, options.shard, shard_ids, false))));
+                                       RunManifestJson(ManifestOf(spec, options.shard, shard_ids, git, false))));
     return outcome;
   }
-  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifestJson(ManifestOf(spec, options.shard, shard_ids, true))));
+  PB_RETURN_IF_ERROR(WriteFileAtomic((dir / "run.json").string(), RunManifestJson(ManifestOf(spec, options.shard, shard_ids, git, true))));
   if (sharded) return outcome;  // `perceptbench merge` writes the report
 
   RunContext context{started, UtcNowIso8601(), options.threads, options.command_line, executed.renderer_description};
+  context.git = git;
   context.cache_dir = options.cache_dir;
   context.cache_hits = executed.cache_hits;
   context.cache_misses = executed.cache_misses;

@@ -46,15 +46,27 @@ class ReportOutputTest : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
-  Result<reports::ExperimentReport> Build(const std::string& paper_extra) {
+  Result<reports::ExperimentReport> Build(const std::string& paper_extra, const RunContext& context = RunContext{}) {
     const std::string path = (dir_ / "spec.yaml").string();
     EXPECT_TRUE(WriteFileAtomic(path, "id: fixed\ntitle: t\ntask: fixed\npaper:\n  citation: none\n" + paper_extra).ok());
     auto spec = LoadExperimentSpec(path, RunSize::kFull);
     if (!spec.ok()) return spec.status();
-    return BuildReport(*spec, FixedReport(), {}, RunContext{});
+    return BuildReport(*spec, FixedReport(), {}, context);
   }
   fs::path dir_;
 };
+
+TEST_F(ReportOutputTest, ProvenanceGivesTheGitStateTheRunStartedFrom) {
+  // The runner reads the tree's state before any work; what the tree holds when the report is written
+  // (edited or committed meanwhile) is not what ran.
+  RunContext context;
+  context.git = {"0123abc", true};
+  auto report = Build("", context);
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  const nlohmann::json& git = (*report->provenance)["git"];
+  EXPECT_EQ(git.at("commit"), "0123abc");
+  EXPECT_EQ(git.at("dirty"), true);
+}
 
 TEST_F(ReportOutputTest, PaperClaimsGetTheirVerdictFromOurMetrics) {
   auto report = Build(R"(  claims:
