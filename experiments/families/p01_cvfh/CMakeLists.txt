@@ -2,6 +2,7 @@
 # occlusion sweep, YCB: params, models, scene, recognition of one scene, rows, report) and real-data
 # segmentation scoring (OSD).
 target_sources(pb_experiments PRIVATE
+  osd_scene_plan.cpp
   osd_segmentation.cpp
   osd_segmenters.cpp
   tabletop_aggregate.cpp
