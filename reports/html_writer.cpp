@@ -164,6 +164,7 @@ std::string ReportHeader(const ExperimentReport& report, const std::string& resu
   std::string b = "<header>\n<h1>" + H(title) + "</h1>\n";
   b += "<p class=\"meta\">Experiment <code>" + H(report.id) + "</code>";
   if (!report.task_family.empty()) b += " &middot; task family " + H(report.task_family);
+  if (report.suite == "nightly") b += " &middot; nightly suite (not one of the paper's tables: a check or study beyond it)";
   b += "</p>\n";
   if (!report.citation.empty() || !report.source.empty()) {
     b += "<p class=\"meta\">Reproduces " + H(report.source) + (report.source.empty() ? "" : " of ") +

@@ -126,7 +126,7 @@ std::string DashboardRow(const ExperimentReport& r, const IndexOptions& options)
   const auto seconds = RunSecondsOf(r);
   return std::string("<tr") + (size == "quick" ? " class=\"smoke\"" : "") + "><td><a href=\"" + H(href) + "\">" +
          H(r.source.empty() ? r.id : r.source) + "</a><br><small>" + H(r.title) + "<br><code>" + H(r.id) +
-         "</code></small></td><td>" + html::SizeBadge(size) + "</td><td>" +
+         "</code>" + (r.suite == "nightly" ? " &middot; nightly suite" : "") + "</small></td><td>" + html::SizeBadge(size) + "</td><td>" +
          HeadlineCell(r, options.max_headline_numbers) + "</td><td>" + ClaimsCell(r) + "</td><td class=\"num\">" +
          UnexplainedGapsCell(r) + "</td><td class=\"num\">" +
          (seconds ? html::Duration(*seconds) : "&ndash;") + "</td><td class=\"num\">" + std::to_string(c.total) +

@@ -159,7 +159,7 @@ Result<ExperimentReport> ParseSummaryJson(const std::string& text, const std::st
   }
   const Reader rd(source);
   PB_RETURN_IF_ERROR(rd.Keys(j, "$",
-                             {"schema_version", "id", "title", "citation", "source", "task_family", "stand_in_note",
+                             {"schema_version", "id", "title", "citation", "source", "task_family", "suite", "stand_in_note",
                               "metrics", "comparisons", "unexplained_gaps", "claims", "tables", "figures", "results_csv",
                               "provenance"}));
   int version = 0;
@@ -174,6 +174,7 @@ Result<ExperimentReport> ParseSummaryJson(const std::string& text, const std::st
   PB_RETURN_IF_ERROR(rd.String(j, "$", "citation", &r.citation));
   PB_RETURN_IF_ERROR(rd.String(j, "$", "source", &r.source));
   PB_RETURN_IF_ERROR(rd.String(j, "$", "task_family", &r.task_family));
+  PB_RETURN_IF_ERROR(rd.String(j, "$", "suite", &r.suite, /*required=*/false));  // absent before suites existed
   PB_RETURN_IF_ERROR(rd.String(j, "$", "stand_in_note", &r.stand_in_note));
 
   PB_RETURN_IF_ERROR(rd.Each(j, "$", "metrics", [&](const json& m, const std::string& p) -> Status {

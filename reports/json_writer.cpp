@@ -93,6 +93,7 @@ Result<json> SummaryToJson(const ExperimentReport& report, const std::string& re
   j["citation"] = report.citation;
   j["source"] = report.source;
   j["task_family"] = report.task_family;
+  if (!report.suite.empty()) j["suite"] = report.suite;
   j["stand_in_note"] = report.stand_in_note;
 
   json metrics = json::array();

@@ -2,7 +2,7 @@
 // SHA-256 and column layout of results.csv so a reader can check it was built from exactly that file
 // (reliability.md G12). Keys are sorted, numbers canonical (FormatNumber's 10 significant digits),
 // non-finite numbers are the strings "nan", "inf", "-inf". Schema (schema_version 1):
-//   { "schema_version": 1, "id", "title", "citation", "source", "task_family", "stand_in_note",
+//   { "schema_version": 1, "id", "title", "citation", "source", "task_family", "suite" (optional), "stand_in_note",
 //     "metrics": [{"name","value","direction","tolerance","is_timing","repeats":[..]}],
 //     "comparisons": [{"quantity","published"|null,"ours"|null,"difference"|null,"unit","note","metric"}],
 //     "tables": [{"id","title","file":"tables/<id>.csv","columns":[..],"rows":[[..]]}],

@@ -209,6 +209,7 @@ struct ExperimentReport {
   std::string citation;      // paper citation
   std::string source;        // "Table I", "Fig. 5", ...
   std::string task_family;
+  std::string suite;         // "default" (a paper's table, figure or claim) or "nightly" (beyond); "" if unrecorded
   std::string stand_in_note; // how our data differs from the paper's
   std::vector<ResultRow> rows;
   std::vector<Metric> metrics;

@@ -6,7 +6,7 @@
 #   --rev REV    the commit to compare against (default HEAD~1)
 #   --full       full-size configurations (default: --quick, the CI smoke sizes)
 #   --keep DIR   write both runs under DIR (base/, new/) and keep them (default: a temporary folder)
-#   ids          experiments to run (default: --all)
+#   ids          experiments to run (default: every file, --all --suite nightly)
 # Exit 0 when every experiment is the same, 1 when one differs.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,7 +22,7 @@ while [ $# -gt 0 ]; do
     *) ids+=("$1"); shift ;;
   esac
 done
-[ ${#ids[@]} -gt 0 ] || ids=(--all)
+[ ${#ids[@]} -gt 0 ] || ids=(--all --suite nightly)
 out=${keep:-$(mktemp -d)}
 mkdir -p "$out"
 base_tree="$out/base_tree"

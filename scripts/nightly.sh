@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Nightly: every experiment at size `default`, regression verdict against experiments/baselines/ (made
+# Nightly: every experiment (the nightly suite: the papers' tables and every study, head-to-head
+# example and sanity check beside them) at size `default`, regression verdict against experiments/baselines/ (made
 # at that size), history append, longer fuzzing. The full size does not fit a night on 2 cores (p15
 # Table II alone takes ~58 min); full-size runs go through the Slurm array (scripts/slurm_submit.sh,
 # experiments/baselines/README.md).
@@ -7,7 +8,7 @@
 # Exit 1 on a regression, on an experiment without a baseline or on a fuzzer crash.
 # Environment [default]:
 #   PB_NIGHTLY_SIZE          run size [default]; the baselines must be of the same size
-#   PB_NIGHTLY_EXPERIMENTS   experiment files or ids, space-separated [every file: --all]
+#   PB_NIGHTLY_EXPERIMENTS   experiment files or ids, space-separated [every file: --all --suite nightly]
 #   PB_NIGHTLY_BASELINES     baseline folder [experiments/baselines]
 #   PB_NIGHTLY_HISTORY       history CSV the night's metrics are appended to [reports/nightly/history.csv]
 #   PB_NIGHTLY_BUILD         1: build first with scripts/setup.sh (benchmarks included); 0: use the
@@ -28,7 +29,7 @@ if [ "${PB_NIGHTLY_BUILD:-1}" != 0 ]; then
 fi
 export LP_NUM_THREADS=${LP_NUM_THREADS:-0}
 pb=${PERCEPTBENCH:-$build/experiments/perceptbench}
-read -r -a experiments <<<"${PB_NIGHTLY_EXPERIMENTS:---all}"
+read -r -a experiments <<<"${PB_NIGHTLY_EXPERIMENTS:---all --suite nightly}"
 status=0
 "$pb" run "${experiments[@]}" --size "$size" --out "$out" --threads "${PB_NIGHTLY_THREADS:-$(nproc)}" \
   --progress log || status=$?

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Set-up (scripts/setup.sh, building only the perceptbench CLI: tests, fuzzers and benchmarks are
-# scripts/test.sh's and nightly's), then the default suite: every experiment under experiments/ at
-# `--size default` (each file's default: overrides: numbers that mean something, <= 20 minutes on 2
-# cores), written to reports/out/ with index.html. --quick runs the CI smoke sizes (about a minute; not
+# scripts/test.sh's and nightly's), then the default suite: the papers' tables, figures and claims
+# (every experiment file without `suite: nightly`) at `--size default` (each file's default: overrides:
+# numbers that mean something, <= 20 minutes on 2 cores), written to reports/out/ with index.html. --quick runs the CI smoke sizes (about a minute; not
 # comparable with the papers), --full the papers' sizes (what scripts/nightly.sh runs, hours).
 # Usage: scripts/run.sh [--quick|--full] [extra `perceptbench run` flags, e.g. --threads 2]
 set -euo pipefail

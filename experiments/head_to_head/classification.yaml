@@ -4,6 +4,7 @@
 # McNemar's exact test for every pair (Holm-adjusted over the three pairs). See README.md here.
 id: h2h_classification
 title: "Head-to-head: VFH vs CVFH vs ESF (nearest neighbour), CAD-trained, held-out instances, Kinect noise"
+suite: nightly  # a head-to-head example, not one of the papers' tables
 task: classification
 paper:
   citation: "Methods of p01 (Aldoma et al. 2011: CVFH; PCL's ESF) and Rusu et al. IROS 2010 (VFH); no paper table"

@@ -4,6 +4,7 @@
 # and translation errors with the Wilcoxon signed-rank test (Holm over the three pairs). README.md here.
 id: h2h_p01_recognition
 title: "Head-to-head: CVFH vs VFH vs ESF (p01 pipeline, N = 10) on table-top scenes"
+suite: nightly  # a head-to-head example, not one of the papers' tables
 task: p01_tabletop_recognition
 paper:
   citation: "A. Aldoma, M. Vincze, R. B. Rusu: 0-Order Affordances through CAD-Model Recognition and 6DOF Pose Estimation (2011), methods only"

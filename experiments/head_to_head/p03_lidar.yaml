@@ -4,6 +4,7 @@
 # README.md here.
 id: h2h_p03_lidar
 title: "Head-to-head: global PCA vs spin images vs FPFH vs template ICP 2D (field-trained LIDAR segments)"
+suite: nightly  # a head-to-head example, not one of the papers' tables
 task: p03_lidar_classification
 paper:
   citation: "Can a 3D Classifier Be Trained Without Field Samples? (ICRA 2011 workshop era), methods only"

@@ -4,6 +4,7 @@
 # and the medians per category. There is no per-view correctness, so no McNemar test. README.md here.
 id: h2h_p14_surface
 title: "Head-to-head: modified GNG with vs without per-epoch noise, single Kinect views (errors to the true mesh)"
+suite: nightly  # a head-to-head example, not one of the papers' tables
 task: surface_reconstruction
 paper:
   citation: "C. A. Mueller, N. Hochgeschwender, P. G. Ploeger: Surface Reconstruction with Growing Neural Gas (2011), methods only"

@@ -4,6 +4,7 @@
 # accuracy per object. README.md here.
 id: h2h_p15_turntable
 title: "Head-to-head: GRSD2 vs C3-HLAC vs VOSCH (LSM) vs VFH (NN), turntable leave-one-out"
+suite: nightly  # a head-to-head example, not one of the papers' tables
 task: p15_turntable
 paper:
   citation: "Kanezaki, Marton, Pangercic, Harada, Kuniyoshi, Beetz, Rusu: Voxelized Shape and Color Histograms for RGB-D, IROS 2011 Workshop on Active Semantic Perception (methods only)"

@@ -7,6 +7,7 @@
 # recognition; it does not choose it.
 id: p01_normal_radius_sweep
 title: "p01: recognition vs normal radius (CVFH, VFH, N = 10) on randomized table-top scenes"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p01_tabletop_recognition
 paper:
   citation: "A. Aldoma, M. Vincze, R. B. Rusu: 0-Order Affordances through CAD-Model Recognition and 6DOF Pose Estimation (2011)"

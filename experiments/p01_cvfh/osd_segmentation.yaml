@@ -2,6 +2,7 @@
 # scored on real Kinect v1 table-top scenes with ground-truth object segments (mOSD).
 id: p01_osd_segmentation
 title: "p01 segmentation stage on 20 real Kinect scenes (mOSD): precision/recall at IoU >= 0.5"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p01_osd_segmentation
 paper:
   citation: "A. Aldoma, M. Vincze, R. B. Rusu: 0-Order Affordances through CAD-Model Recognition and 6DOF Pose Estimation (2011)"

@@ -3,6 +3,7 @@
 # separate 84% from 68% with confidence).
 id: p01_table1_randomized
 title: "p01 Table I, randomized: 200 table-top scenes, CVFH vs VFH (N = 5, 10) with 95% Wilson intervals"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p01_tabletop_recognition
 paper:
   citation: "A. Aldoma, M. Vincze, R. B. Rusu: 0-Order Affordances through CAD-Model Recognition and 6DOF Pose Estimation (2011)"

@@ -2,6 +2,7 @@
 # the procedural stand-ins: CVFH vs VFH (N = 10) on randomized table-top scenes.
 id: p01_ycb_recognition
 title: "p01 protocol with YCB meshes as the model set: CVFH vs VFH (N = 10)"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p01_tabletop_recognition
 paper:
   citation: "A. Aldoma, M. Vincze, R. B. Rusu: 0-Order Affordances through CAD-Model Recognition and 6DOF Pose Estimation (2011)"

@@ -6,6 +6,7 @@
 # Each method's field-trained accuracy is the flat reference line.
 id: p03_domain_gap_sweep
 title: "p03 claim: CAD-trained accuracy vs size of the field-vs-CAD gap (shape style, sampling density, noise)"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p03_lidar_classification
 paper:
   citation: "Can a 3D Classifier Be Trained Without Field Samples? (ICRA 2011 workshop era; authors not printed in our copy)"

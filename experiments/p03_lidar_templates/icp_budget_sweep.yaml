@@ -4,6 +4,7 @@
 # Table XI / XIII) so the choice is visible instead of hidden.
 id: p03_icp_budget_sweep
 title: "p03 unspecified setting: ICP 2D + Eq. 2 accuracy (CAD templates) vs the ICP point cap"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p03_lidar_classification
 paper:
   citation: "Can a 3D Classifier Be Trained Without Field Samples? (ICRA 2011 workshop era; authors not printed in our copy)"

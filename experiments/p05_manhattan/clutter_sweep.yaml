@@ -9,6 +9,7 @@
 # no box is drawn and the lock share is the control: estimates nearer a frame turned as a box would be.
 id: p05_clutter_sweep
 title: "p05 clutter sweep: off-axis box at 0-50 % of the image, frames locked on the box per scorer"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p05_manhattan
 paper:
   citation: "S. Olufs, M. Vincze (2011): semantic mapping of Manhattan-like structure with a Kinect (the title is not in the supplied text; working title in papers/notes/p05)"

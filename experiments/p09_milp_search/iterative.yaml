@@ -3,6 +3,7 @@
 # is plentiful; bisection), against the greedy best-next-viewpoint strategy (Sec. I) and the DP.
 id: p09_iterative
 title: "p09 Alg. 1 under t_max = 10-120 % of the all-object tour: schedules, greedy, DP"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p09_milp_search
 paper:
   citation: "p09 (title and authors not in the extraction): object search under a time limit as a constrained deterministic MDP solved by an iterative MILP (2011)"

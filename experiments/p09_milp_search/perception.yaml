@@ -7,6 +7,7 @@
 # found vs planned objects, the "stochastic gap".
 id: p09_perception
 title: "p09 beyond the paper: plans executed with a rendered SIFT detector (found vs planned objects)"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p09_milp_search
 paper:
   citation: "p09 (title and authors not in the extraction): object search under a time limit as a constrained deterministic MDP solved by an iterative MILP (2011)"

@@ -6,6 +6,7 @@
 # where furniture stands.
 id: p10_clutter
 title: "p10 clutter: Table I's runs through the bare vs the furnished building (the map holds neither's clutter)"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p10_rgbd_mcl
 paper:
   citation: "M. Fallon, J. Leonard: Robust 3D Monte Carlo Localization using an RGB-D Camera and a Semantic Building Model"

@@ -7,6 +7,7 @@
 # no Algorithm 1 + 2 errors).
 id: p10_projective
 title: "p10 beyond: planar (Eqs. 9-11) vs rendered vs dense-point likelihood vs VO alone, identical runs"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p10_rgbd_mcl
 paper:
   citation: "M. Fallon, J. Leonard: Robust 3D Monte Carlo Localization using an RGB-D Camera and a Semantic Building Model"

@@ -8,6 +8,7 @@
 # the filter.
 id: p10_sweeps
 title: "p10 sweeps: particles, grid points, the unset choices, beta printed vs swapped (push cart run)"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p10_rgbd_mcl
 paper:
   citation: "M. Fallon, J. Leonard: Robust 3D Monte Carlo Localization using an RGB-D Camera and a Semantic Building Model"

@@ -6,6 +6,7 @@
 # Noise: the Kinect v1 model, plus isotropic Gaussian noise of added_sigma_mm per axis on the 3D points.
 id: p14_groundtruth_vs_noise
 title: "p14 beyond the paper: reconstructions vs the true surface, GNG vs PCL triangulations, over noise"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: surface_reconstruction
 paper:
   citation: "C. A. Mueller, N. Hochgeschwender, P. G. Ploeger: Surface Reconstruction with Growing Neural Gas (2011)"

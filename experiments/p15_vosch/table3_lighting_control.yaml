@@ -5,6 +5,7 @@
 # each part of the change alone (direction + ambient, colour, intensity), to see which part matters.
 id: p15_table3_lighting_control
 title: "p15 Table III (d) control: the altered-lighting scene vs the same scene in standard light"
+suite: nightly  # a study beyond the paper's own tables (README, "Three sizes")
 task: p15_novel_views
 paper:
   citation: "Kanezaki, Marton, Pangercic, Harada, Kuniyoshi, Beetz, Rusu: Voxelized Shape and Color Histograms for RGB-D, IROS 2011 Workshop on Active Semantic Perception"

@@ -72,7 +72,7 @@ bool ParseNumber(const std::string& text, double* out) {
 // Keys read by LoadExperimentSpec itself: changing them per variant would not take effect.
 const std::set<std::string>& CommonKeys() {
   static const std::set<std::string> keys = {"id", "title", "task", "paper", "stand_in_note", "seed", "repeats",
-                                             "tolerances", "timing_noise_ratio", "quick", "protocol"};
+                                             "tolerances", "timing_noise_ratio", "quick", "protocol", "suite"};
   return keys;
 }
 

@@ -21,6 +21,7 @@ std::vector<CatalogEntry> ListExperiments(const std::string& experiments_dir) {
         const YAML::Node doc = YAML::LoadFile(e.path);
         e.id = doc["id"] ? doc["id"].as<std::string>() : "";
         e.title = doc["title"] ? doc["title"].as<std::string>() : "";
+        e.suite = doc["suite"] ? doc["suite"].as<std::string>() : "default";
       } catch (const YAML::Exception& err) {
         e.title = std::string("(unreadable: ") + err.what() + ")";
       }
@@ -28,6 +29,14 @@ std::vector<CatalogEntry> ListExperiments(const std::string& experiments_dir) {
     }
   }
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.path < b.path; });
+  return out;
+}
+
+std::vector<CatalogEntry> SuiteExperiments(const std::vector<CatalogEntry>& entries, const std::string& suite) {
+  std::vector<CatalogEntry> out;
+  for (const auto& e : entries) {
+    if (suite == "nightly" || e.suite != "nightly") out.push_back(e);
+  }
   return out;
 }
 

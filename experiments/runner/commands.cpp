@@ -76,7 +76,7 @@ int CommandList(const CliOptions& o) {
   if (all || o.list_what == "experiments") {
     std::printf("experiments (%s):\n", o.experiments_dir.c_str());
     for (const auto& e : ListExperiments(o.experiments_dir)) {
-      std::printf("  %-34s %s\n", e.id.c_str(), e.title.c_str());
+      std::printf("  %-34s %-7s %s\n", e.id.c_str(), e.suite.c_str(), e.title.c_str());
     }
   }
   if (all || o.list_what == "families") {
@@ -161,7 +161,7 @@ struct RunFile {
 int CommandRun(const CliOptions& o) {
   std::vector<RunFile> files;
   if (o.all) {
-    for (const auto& e : ListExperiments(o.experiments_dir)) files.push_back({e.path, true});
+    for (const auto& e : SuiteExperiments(ListExperiments(o.experiments_dir), o.suite)) files.push_back({e.path, true});
   }
   for (const auto& name : o.experiments) {
     auto path = ResolveExperiment(name, o.experiments_dir);

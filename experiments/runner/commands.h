@@ -21,6 +21,7 @@ struct CliOptions {
   std::vector<std::string> experiments;
   bool all = false, quick = false, resume = false;  // --quick: the same as --size quick
   std::string size;                                 // --size quick|default|full (empty: full)
+  std::string suite = "default";                    // --suite default|nightly: which files --all runs
   std::string out_root = "reports/out";
   std::string cache_dir;
   std::string cache_max_size;  // --cache-max-size (empty: PERCEPTBENCH_CACHE_MAX, else the default cap)

@@ -44,7 +44,14 @@ int main(int argc, char** argv) {
 
   auto* run = app.add_subcommand("run", "Run experiment files or ids and write their reports");
   run->add_option("experiments", o.experiments, "experiment files, ids, or <paper>/<table> names");
-  run->add_flag("--all", o.all, "run every experiment under experiments/");
+  run->add_flag("--all", o.all,
+                "run the experiments under experiments/ of one suite (--suite; default: the papers' tables, figures "
+                "and claims)");
+  run->add_option("--suite", o.suite,
+                  "with --all: default (the papers' tables, figures and claims; scripts/run.sh) | nightly (every "
+                  "file: also head-to-head examples, sanity checks and studies beyond the papers; "
+                  "scripts/nightly.sh)")
+      ->check(CLI::IsMember({"default", "nightly"}));
   run->add_option("--size", o.size,
                   "quick (CI smoke, the file's quick: overrides) | default (scripts/run.sh: the default: "
                   "overrides, meaningful numbers) | full (the file as written, the paper's sizes; the default)")

@@ -118,6 +118,7 @@ Result<reports::ExperimentReport> BuildReport(const ExperimentSpec& spec, const 
   report.citation = spec.citation;
   report.source = spec.source;
   report.task_family = spec.task;
+  report.suite = ToString(spec.suite);
   report.stand_in_note = spec.stand_in_note;
   report.rows = rows;
   if (const kit::RowSchema* schema = plan.RowFields()) {

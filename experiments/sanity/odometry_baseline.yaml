@@ -7,6 +7,7 @@
 # No paper: no published values; the baseline records what the harness measures.
 id: sanity_odometry_baseline
 title: "Odometry baseline: frame-to-frame PCL GICP on rendered building sequences (ATE, RPE)"
+suite: nightly  # a sanity check of the shared pieces, no paper table
 task: sequence_odometry
 paper:
   citation: "perceptbench sanity check (no paper); metrics of Sturm, Engelhard, Endres, Burgard, Cremers, IROS 2012"

@@ -4,6 +4,7 @@
 # are the goals the issue sets.
 id: sanity_render_roundtrip
 title: "Renderer round trip: OSMesa depth vs analytic ray casting, and throughput"
+suite: nightly  # a sanity check of the shared pieces, no paper table
 task: render_check
 paper:
   citation: "perceptbench sanity check (no paper); goals from issue 3"

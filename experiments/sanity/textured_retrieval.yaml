@@ -6,6 +6,7 @@
 # paper table: nothing is "published".
 id: sanity_textured_retrieval
 title: "Textured retrieval: SIFT brute force vs vocabulary tree, 30 products x 42 views, blur x lighting"
+suite: nightly  # a sanity check of the shared pieces, no paper table
 task: image_retrieval
 paper:
   citation: "perceptbench sanity check (no paper); set-up of p07 (ODUfinder) and issue 15"

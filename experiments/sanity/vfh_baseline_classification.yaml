@@ -4,6 +4,7 @@
 # the paper descriptors (p01 CVFH, p15 VOSCH) are compared against on identical data.
 id: sanity_vfh_baseline_classification
 title: "Baseline: PCL VFH + nearest neighbour, CAD-trained, held-out instances, Kinect noise"
+suite: nightly  # a sanity check of the shared pieces, no paper table
 task: classification
 paper:
   citation: "Rusu, Bradski, Thibaux, Hsu: Fast 3D Recognition and Pose Using the Viewpoint Feature Histogram, IROS 2010 (method only; no table reproduced)"

@@ -4,6 +4,7 @@
 # pooled confusion matrices per sigma, a per-fold table and an accuracy-vs-sigma line chart.
 id: sanity_vfh_noise_sweep
 title: "Baseline: PCL VFH + nearest neighbour vs Gaussian depth noise (3-fold over instances)"
+suite: nightly  # a sanity check of the shared pieces, no paper table
 task: classification
 paper:
   citation: "Rusu, Bradski, Thibaux, Hsu: Fast 3D Recognition and Pose Using the Viewpoint Feature Histogram, IROS 2010 (method only; no table reproduced)"

@@ -39,7 +39,8 @@ Status MergeOverrides(YAML::Node base, const YAML::Node& overrides, const std::s
 // correcting a published number or a note keeps the finished trials of a run resumable.
 std::string TrialConfigText(const ConfigNode& root) {
   nlohmann::json j = nlohmann::json::parse(root.ToJsonText());
-  for (const char* key : {"paper", "title", "stand_in_note", "tolerances", "timing_noise_ratio", "head_to_head"}) {
+  for (const char* key :
+       {"paper", "title", "stand_in_note", "tolerances", "timing_noise_ratio", "head_to_head", "suite"}) {
     j.erase(key);
   }
   return j.dump();
@@ -247,6 +248,15 @@ std::optional<RunSize> ParseRunSize(const std::string& text) {
   return std::nullopt;
 }
 
+const char* ToString(Suite suite) { return suite == Suite::kNightly ? "nightly" : "default"; }
+
+std::optional<Suite> ParseSuite(const std::string& text) {
+  for (Suite suite : {Suite::kDefault, Suite::kNightly}) {
+    if (text == ToString(suite)) return suite;
+  }
+  return std::nullopt;
+}
+
 Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, RunSize size, std::optional<uint64_t> seed_override) {
   // Loaded once to check structure (syntax, duplicate keys, size), then resolved at `size`.
   PB_ASSIGN_OR_RETURN(std::string text, ReadFileAtMost(path, ConfigLimits{}.max_file_bytes));
@@ -294,6 +304,12 @@ Result<ExperimentSpec> LoadExperimentSpec(const std::string& path, RunSize size,
     PB_ASSIGN_OR_RETURN(spec.head_to_head, ReadHeadToHead(*head_to_head));
   }
   PB_RETURN_IF_ERROR(root.Read("stand_in_note", &spec.stand_in_note));
+  if (auto suite = root.OptionalChild("suite")) {
+    PB_ASSIGN_OR_RETURN(std::string name, suite->AsString());
+    const auto parsed = ParseSuite(name);
+    if (!parsed) return suite->Error("suite must be default or nightly, got '" + name + "'");
+    spec.suite = *parsed;
+  }
   long long seed = 1;
   PB_RETURN_IF_ERROR(root.Read("seed", &seed));
   if (seed < 0) return root.Child("seed").value().Error("seed must be >= 0");

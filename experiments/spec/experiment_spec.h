@@ -105,6 +105,16 @@ const char* ToString(RunSize size);  // "quick", "default", "full"
 std::optional<RunSize> ParseRunSize(const std::string& text);
 inline constexpr RunSize kAllRunSizes[] = {RunSize::kQuick, RunSize::kDefault, RunSize::kFull};
 
+/// The smallest suite that runs a file (top-level `suite:`, default `default`; README "Three sizes"):
+///   kDefault  the papers' own tables, figures and stated claims: `run --all` and scripts/run.sh,
+///             each paper's files together within its share of the 20-minute budget.
+///   kNightly  head-to-head examples, sanity checks and studies beyond the paper: only
+///             `run --all --suite nightly` (scripts/nightly.sh), which runs every file.
+enum class Suite { kDefault, kNightly };
+const char* ToString(Suite suite);  // "default", "nightly"
+/// "default" | "nightly"; nullopt for anything else.
+std::optional<Suite> ParseSuite(const std::string& text);
+
 struct ExperimentSpec {
   std::string file;       // path as given
   std::string id;         // snake_case, unique across experiments; output folder name
@@ -123,8 +133,9 @@ struct ExperimentSpec {
   std::map<std::string, double> tolerances;  // metric -> absolute regression tolerance
   double timing_noise_ratio = 1.25;          // timings regress past this ratio of medians
   RunSize size = RunSize::kFull;  // which override block (if any) was merged over the file
+  Suite suite = Suite::kDefault;  // suite: (report only: not in config_hash)
   // sha256 of the canonical (key-sorted JSON) resolved document + seed, without the report-only keys
-  // (paper, title, stand_in_note, tolerances, timing_noise_ratio): what the trials depend on.
+  // (paper, title, stand_in_note, tolerances, timing_noise_ratio, head_to_head, suite): what the trials depend on.
   std::string config_hash;
   ConfigNode root;        // the resolved document, for the family's own keys
 };

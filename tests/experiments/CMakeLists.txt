@@ -9,6 +9,7 @@ add_executable(experiments_test
   runner/run_manifest_test.cpp
   runner/runner_test.cpp
   runner/command_list_test.cpp
+  runner/catalog_test.cpp
   runner/commands_test.cpp
   runner/progress_test.cpp
   runner/render_command_test.cpp

@@ -75,6 +75,24 @@ TEST(SummaryJsonTest, RoundTripOfEveryPart) {
   EXPECT_EQ(back->comparisons[1].metric, "");
 }
 
+TEST(SummaryJsonTest, TheSuiteIsWrittenWhenKnownAndOptionalOnRead) {
+  ExperimentReport r = TinyReport();
+  r.suite = "nightly";
+  auto text = FormatSummaryJson(r, "h");
+  ASSERT_TRUE(text.ok());
+  EXPECT_EQ(json::parse(*text)["suite"], "nightly");
+  auto back = ParseSummaryJson(*text, "s.json");
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(back->suite, "nightly");
+  r.suite.clear();  // a summary written before suites existed (the committed baselines) has no key
+  auto old = FormatSummaryJson(r, "h");
+  ASSERT_TRUE(old.ok());
+  EXPECT_FALSE(json::parse(*old).contains("suite"));
+  auto read_old = ParseSummaryJson(*old, "s.json");
+  ASSERT_TRUE(read_old.ok()) << read_old.status().message();
+  EXPECT_EQ(read_old->suite, "");
+}
+
 TEST(SummaryJsonTest, NonFiniteNumbersAreStrings) {
   ExperimentReport r = TinyReport();
   r.metrics[0].value = std::nan("");

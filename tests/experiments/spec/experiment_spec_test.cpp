@@ -151,6 +151,27 @@ TEST(ExperimentSpecTest, HashIgnoresReportOnlyKeys) {
   EXPECT_EQ(a->config_hash, b->config_hash);
 }
 
+TEST(ExperimentSpecTest, ReadsTheSuiteOutsideTheHash) {
+  std::string nightly = kExampleSpec;
+  nightly.replace(nightly.find("title: Demo"), 11, "title: Demo\nsuite: nightly");
+  auto plain = LoadExperimentSpec(WriteSpec("s0.yaml", kExampleSpec), RunSize::kFull);
+  auto spec = LoadExperimentSpec(WriteSpec("s1.yaml", nightly), RunSize::kFull);
+  ASSERT_TRUE(plain.ok()) << plain.status().message();
+  ASSERT_TRUE(spec.ok()) << spec.status().message();
+  EXPECT_EQ(plain->suite, Suite::kDefault);
+  EXPECT_EQ(spec->suite, Suite::kNightly);
+  EXPECT_EQ(spec->config_hash, plain->config_hash);  // moving a file between suites keeps its trials resumable
+  for (Suite suite : {Suite::kDefault, Suite::kNightly}) EXPECT_EQ(ParseSuite(ToString(suite)), suite);
+
+  std::string bad = kExampleSpec;
+  bad.replace(bad.find("title: Demo"), 11, "title: Demo\nsuite: weekly");
+  auto error = LoadExperimentSpec(WriteSpec("s2.yaml", bad), RunSize::kFull);
+  ASSERT_FALSE(error.ok());
+  EXPECT_NE(error.status().message().find("s2.yaml:3:8: suite: suite must be default or nightly, got 'weekly'"),
+            std::string::npos)
+      << error.status().message();
+}
+
 TEST(ExperimentSpecTest, ReadsAGapWhyOutsideTheHash) {
   std::string with_why = kExampleSpec;
   with_why.replace(with_why.find("metric: accuracy}"), 17,
