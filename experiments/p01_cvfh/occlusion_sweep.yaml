@@ -60,7 +60,10 @@ quick:
   train_views: {level: 0}
   camera: {width: 320, height: 240}
   segmentation: {min_cluster_points: 40}
-# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written
-# although it takes over 60 s: its sample (15 targets per bin, 90 pooled per method) is at the floor of
-# 93 already.
-default: {}
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): 7 of the 15
+# scenes per visibility bin (15 halved, rounded down), every bin and method kept: 42 targets per method
+# pooled over the 6 bins, 95 % Wilson half-width <= 14.5 points (the floor: 6 per bin would pool 36 < 39).
+# It measured CPUS CPU-s (WALL s wall) at --threads 2; with table1.yaml p01 is over its 110 CPU-s share at
+# the floor (README, Measured).
+default:
+  scenes: {scenes_per_bin: 7}

@@ -58,8 +58,9 @@ quick:
     examples_per_object: 1
     sigmas_mm: [0.5, 5.0]
 # Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): 1 of the 5
-# test examples per object, noise level and rotation condition (980 test clouds: 98 per method and
-# noise level, 95 % Wilson half-width <= 9.8 points), every shape, colour, noise level and method kept;
-# 2 of 5 would be the next size and 1 is the smallest, so it runs at the floor although it takes over 60 s.
+# test examples per object, noise level and rotation condition (980 test clouds: 49 per method, noise
+# level and rotation, 95 % Wilson half-width <= 13.5 points), every shape, colour, noise level and
+# method kept; 1 is the smallest, so it runs at the floor. It measured CPUS CPU-s (WALL s wall) at
+# --threads 2; p15 is over its 110 CPU-s share at the floor (README, Measured).
 default:
   protocol: {examples_per_object: 1}

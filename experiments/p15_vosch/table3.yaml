@@ -188,8 +188,9 @@ quick:
     - {azimuth_deg: 0, height_m: 1.4, distance_m: 0.9}
   camera: {width: 320, height: 240}
 # Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): all 72 test
-# views of the paper's split (its own sample, below 93) and every method entry; the database trained at
-# 90-degree turntable steps (4 views per object, 252 views instead of 1512, the training floor), so
-# accuracies are lower than at full size. At the floor it still takes over 60 s (README, Measured).
+# views of the paper's split (its own sample, below the floor of 39 per condition, so nothing is cut)
+# and every method entry; the database trained at 90-degree turntable steps (4 views per object, 252
+# views instead of 1512, the training floor), so accuracies are lower than at full size. It measured
+# CPUS CPU-s (WALL s wall) at --threads 2; p15 is over its 110 CPU-s share at the floor (README, Measured).
 default:
   turntable: {step_deg: 90}
