@@ -62,8 +62,8 @@ quick:
   segmentation: {min_cluster_points: 40}
 # Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): 7 of the 15
 # scenes per visibility bin (15 halved, rounded down), every bin and method kept: 42 targets per method
-# pooled over the 6 bins, 95 % Wilson half-width <= 14.5 points (the floor: 6 per bin would pool 36 < 39).
-# It measured CPUS CPU-s (WALL s wall) at --threads 2; with table1.yaml p01 is over its 110 CPU-s share at
-# the floor (README, Measured).
+# pooled over the 6 bins, 95 % Wilson half-width <= 14.5 points (the floor: 6 per bin would pool 36).
+# It measured 129 CPU-s (319 s wall on the shared machine) at --threads 2; with table1.yaml p01 is over
+# its 110 CPU-s share at the floor.
 default:
   scenes: {scenes_per_bin: 7}

@@ -94,6 +94,6 @@ quick:
   segmentation: {min_cluster_points: 40}
 # Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written, the
 # paper's own table (8 scenes, 31 objects: below the floor of 39, so nothing is cut; 95 % Wilson
-# half-width <= 16.6 points). It measured CPUS CPU-s (WALL s wall) at --threads 2, so with
-# occlusion_sweep.yaml p01 is over its 110 CPU-s share at the floor (README, Measured).
+# half-width <= 16.6 points). It measured 96 CPU-s (445 s wall on the shared machine) at --threads 2,
+# so with occlusion_sweep.yaml p01 is over its 110 CPU-s share at the floor.
 default: {}

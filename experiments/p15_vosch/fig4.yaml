@@ -60,7 +60,7 @@ quick:
 # Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): 1 of the 5
 # test examples per object, noise level and rotation condition (980 test clouds: 49 per method, noise
 # level and rotation, 95 % Wilson half-width <= 13.5 points), every shape, colour, noise level and
-# method kept; 1 is the smallest, so it runs at the floor. It measured CPUS CPU-s (WALL s wall) at
-# --threads 2; p15 is over its 110 CPU-s share at the floor (README, Measured).
+# method kept; 1 is the smallest, so it runs at the floor. It measured 149 CPU-s (527 s wall on the
+# shared machine) at --threads 2; p15 is over its 110 CPU-s share at the floor.
 default:
   protocol: {examples_per_object: 1}

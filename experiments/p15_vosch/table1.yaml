@@ -73,8 +73,8 @@ quick:
 # Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): the 63-object
 # database at 90-degree turntable steps (4 views per object, 252 views trained on instead of 1512, the
 # training floor) and every 2nd of them timed (real_view_stride 2: 126 views); every synthetic cloud and
-# method kept. Table I reports times, not proportions. It measured CPUS CPU-s (WALL s wall) at
-# --threads 2; p15 is over its 110 CPU-s share at the floor (README, Measured).
+# method kept. Table I reports times, not proportions. It measured 56 CPU-s (189 s wall on the shared
+# machine, so its times are ~4x the idle ones) at --threads 2; p15 is over its 110 CPU-s share at the floor.
 default:
   turntable: {step_deg: 90}
   timing: {real_view_stride: 2}

@@ -127,8 +127,8 @@ quick:
 # database at 90-degree turntable steps (4 views per object, 252 views, the training floor; training
 # accuracy on all of them) and leave-one-out at every 4th angle (0 degrees: 1 fold model, 63 held-out
 # views per method, 95 % Wilson half-width <= 12.0 points). Neighbouring training views are 90 degrees
-# apart instead of 15, so leave-one-out accuracies are lower than at full size. It measured CPUS CPU-s
-# (WALL s wall) at --threads 2; p15 is over its 110 CPU-s share at the floor (README, Measured).
+# apart instead of 15, so leave-one-out accuracies are lower than at full size. It measured 64 CPU-s
+# (116 s wall on the shared machine) at --threads 2; p15 is over its 110 CPU-s share at the floor.
 default:
   turntable: {step_deg: 90}
   protocol: {loo_angle_stride: 4}

@@ -191,6 +191,7 @@ quick:
 # views of the paper's split (its own sample, below the floor of 39 per condition, so nothing is cut)
 # and every method entry; the database trained at 90-degree turntable steps (4 views per object, 252
 # views instead of 1512, the training floor), so accuracies are lower than at full size. It measured
-# CPUS CPU-s (WALL s wall) at --threads 2; p15 is over its 110 CPU-s share at the floor (README, Measured).
+# 56 CPU-s (99 s wall on the shared machine, renders shared with table1.yaml and table2.yaml) at
+# --threads 2; p15 is over its 110 CPU-s share at the floor.
 default:
   turntable: {step_deg: 90}
