@@ -60,10 +60,13 @@ quick:
   train_views: {level: 0}
   camera: {width: 320, height: 240}
   segmentation: {min_cluster_points: 40}
-# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): 7 of the 15
-# scenes per visibility bin (15 halved, rounded down), every bin and method kept: 42 targets per method
-# pooled over the 6 bins, 95 % Wilson half-width <= 14.5 points (the floor: 6 per bin would pool 36).
-# It measured 129 CPU-s (319 s wall on the shared machine) at --threads 2; with table1.yaml p01 is over
-# its 110 CPU-s share at the floor.
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): the claim's
+# methods only (OUR-CVFH, a head-to-head row without a paper number, runs at size full), and 7 of the 15
+# scenes per visibility bin (15 halved, rounded down), every bin kept: 42 targets per method pooled over
+# the 6 bins, 95 % Wilson half-width <= 14.5 points (the floor: 6 per bin would pool 36). With
+# OUR-CVFH it measured 129 CPU-s at --threads 2.
 default:
   scenes: {scenes_per_bin: 7}
+  methods:
+    - {name: p01_cvfh, label: cvfh_n10, params: {num_candidates: 10}}
+    - {name: p01_vfh, label: vfh_n10, params: {num_candidates: 10}}

@@ -92,8 +92,14 @@ quick:
   train_views: {level: 0}
   camera: {width: 320, height: 240}
   segmentation: {min_cluster_points: 40}
-# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): as written, the
-# paper's own table (8 scenes, 31 objects: below the floor of 39, so nothing is cut; 95 % Wilson
-# half-width <= 16.6 points). It measured 96 CPU-s (445 s wall on the shared machine) at --threads 2,
-# so with occlusion_sweep.yaml p01 is over its 110 CPU-s share at the floor.
-default: {}
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes"): the paper's
+# own table (8 scenes, 31 objects: below the floor of 39, so no scene is cut; 95 % Wilson half-width
+# <= 16.6 points) with the paper's methods only: OUR-CVFH and ESF, head-to-head rows without a paper
+# number, are left out (they run at size full and in head_to_head/p01_recognition.yaml). With all six
+# methods it measured 96 CPU-s at --threads 2 (one ESF recognition costs ~2.5x a CVFH one).
+default:
+  methods:
+    - {name: p01_cvfh, label: cvfh_n5, params: {num_candidates: 5}}
+    - {name: p01_cvfh, label: cvfh_n10, params: {num_candidates: 10}}
+    - {name: p01_vfh, label: vfh_n5, params: {num_candidates: 5}}
+    - {name: p01_vfh, label: vfh_n10, params: {num_candidates: 10}}
