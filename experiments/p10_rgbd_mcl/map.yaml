@@ -43,6 +43,10 @@ quick:
   camera: {width: 80, height: 60}
   runs:
     - {name: mapping, platform: "Push Cart (mapping pass)", path: ACDBC, frames: 40, route: {speed_mps: 0.62, sensor_height_m: 1.0}}
-# Size `default` (README, "Three sizes": <= 60 s on 2 cores): the whole route at 160 x 120.
+# Size `default` (README, "Three sizes": p10's default-suite files share 110 CPU-s): one seed (of
+# 3; the seeds differ in the Kinect noise only) of the whole route at 160 x 120: 1399 frames, 17
+# submaps; the matched fraction rests on the submaps' ~2000 planes (>= 39, the floor).
+# Measured: CPU_PLACEHOLDER.
 default:
+  seeds: 1
   camera: {width: 160, height: 120}
