@@ -54,24 +54,24 @@ quick:
        route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0}, vo: {outages: [{start_s: 0.5, end_s: 1.5}]}}
   plots: {size_px: 320}
 # Size `default` (criterion: README, "Three sizes": p10's default-suite files share 110 CPU-s): 5
-# seeds of the run's first 30 s (300 frames: the longest outage ends at the run's end, the 3 s one 7 s
-# before it) at 160 x 120, the outage from 20 s as in the full size. Seeds stay at 5: "no divergence"
-# rests on 6 lengths x 5 seeds = 30 trials, already under the floor of 39 (95 % Wilson half-width
-# <= 15 points), so only frames are cut (400 -> 300: 10 s after the longest outage -> none).
+# seeds of the run's first 35 s (350 frames: 5 s, the divergence criterion's span, after the longest
+# outage ends) at 160 x 120, the outage from 20 s as in the full size. This is the floor: seeds stay
+# at 5 because "no divergence" rests on 6 lengths x 5 seeds = 30 trials, already under the floor of 39
+# (95 % Wilson half-width <= 15 points), and the run must hold the longest outage and 5 s after it.
 # Measured: CPU_PLACEHOLDER.
 default:
   seeds: 5
   camera: {width: 160, height: 120}
   runs:
-    - {name: outage_0s, platform: "Man Portable, 0 s outage", path: ECDBCE, frames: 300,
+    - {name: outage_0s, platform: "Man Portable, 0 s outage", path: ECDBCE, frames: 350,
        route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0}}
-    - {name: outage_1s, platform: "Man Portable, 1 s outage", path: ECDBCE, frames: 300,
+    - {name: outage_1s, platform: "Man Portable, 1 s outage", path: ECDBCE, frames: 350,
        route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0}, vo: {outages: [{start_s: 20.0, end_s: 21.0}]}}
-    - {name: outage_2s, platform: "Man Portable, 2 s outage", path: ECDBCE, frames: 300,
+    - {name: outage_2s, platform: "Man Portable, 2 s outage", path: ECDBCE, frames: 350,
        route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0}, vo: {outages: [{start_s: 20.0, end_s: 22.0}]}}
-    - {name: outage_3s, platform: "Man Portable, 3 s outage", path: ECDBCE, frames: 300,
+    - {name: outage_3s, platform: "Man Portable, 3 s outage", path: ECDBCE, frames: 350,
        route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0}, vo: {outages: [{start_s: 20.0, end_s: 23.0}]}}
-    - {name: outage_5s, platform: "Man Portable, 5 s outage", path: ECDBCE, frames: 300,
+    - {name: outage_5s, platform: "Man Portable, 5 s outage", path: ECDBCE, frames: 350,
        route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0}, vo: {outages: [{start_s: 20.0, end_s: 25.0}]}}
-    - {name: outage_10s, platform: "Man Portable, 10 s outage", path: ECDBCE, frames: 300,
+    - {name: outage_10s, platform: "Man Portable, 10 s outage", path: ECDBCE, frames: 350,
        route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0}, vo: {outages: [{start_s: 20.0, end_s: 30.0}]}}
