@@ -117,28 +117,30 @@ quick:
        route: {speed_mps: 0.62, sensor_height_m: 1.0}, vo_method: {name: opencv_rgbd_odometry}}
   plots: {size_px: 320}
 # Size `default` (scripts/run.sh; criterion: README, "Three sizes": p10's default-suite files share
-# 110 CPU-s, Table I the most): the first 10 s (100 frames) of each run at 160 x 120, 7 seeds, the
-# man-portable run's VO outage (1 s) at 5 s. Seeds stay at 7: "no divergence" is a proportion over the
-# trials, 6 runs x 7 seeds = 42 >= 39 (the floor: 95 % Wilson half-width <= 15 points; 6 seeds would be
-# 36), so the frames are cut (200 -> 100), and the outage moves inside the 10 s. The filter reads a
-# 16 x 12 grid at any size; the floor fit (every 8th pixel) sees a sixteenth of the full size's pixels.
-# The 95 % interval of a mean over 7 seeds is ~1.3x as wide as over 10 (t_6 / sqrt(7) vs t_9 / sqrt(10)).
-# Measured: CPU_PLACEHOLDER.
+# 110 CPU-s, Table I the most): the first 20 s (200 frames) of each run at 160 x 120, 7 seeds; 89 CPU-s
+# (194 s wall on the loaded machine of 2026-12-25, load 6-8 on 2 cores). This is the floor: seeds stay
+# at 7 because "no divergence" is a proportion over the trials, 6 runs x 7 seeds = 42 >= 39 (95 % Wilson
+# half-width <= 15 points; 6 seeds would be 36); frames stay at 200 because a run must be long enough
+# to diverge by the criterion (> 3 m for 5 s): the first 10 s (100 frames, 51 CPU-s) gave 0 of 42
+# diverged where 20 s gives 14 of 42 (the RGB-D-odometry man-portable and quad-rotor runs reach 3 m
+# only after ~10 s), so a 10 s run cannot test the claim. The filter reads a 16 x 12 grid at any size;
+# the floor fit (every 8th pixel) sees a sixteenth of the full size's pixels. The 95 % interval of a
+# mean over 7 seeds is ~1.3x as wide as over 10 (t_6 / sqrt(7) vs t_9 / sqrt(10)).
 default:
   seeds: 7
   camera: {width: 160, height: 120}
   runs:
-    - {name: man_portable, platform: "Man Portable", path: ECDBCE, frames: 100,
+    - {name: man_portable, platform: "Man Portable", path: ECDBCE, frames: 200,
        route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0},
-       vo: {outages: [{start_s: 5.0, end_s: 6.0}]}}
-    - {name: quad_rotor, platform: "Quad Rotor", path: ECDC, frames: 100,
+       vo: {outages: [{start_s: 15.0, end_s: 16.0}]}}
+    - {name: quad_rotor, platform: "Quad Rotor", path: ECDC, frames: 200,
        route: {speed_mps: 0.73, sensor_height_m: 1.4, hand_held: true, sway_translation_m: 0.15, sway_rotation_deg: 5.0}}
-    - {name: push_cart, platform: "Push Cart", path: ACDBC, frames: 100, route: {speed_mps: 0.62, sensor_height_m: 1.0}}
-    - {name: man_portable_rgbd, platform: "Man Portable, RGB-D odometry VO", path: ECDBCE, frames: 100,
+    - {name: push_cart, platform: "Push Cart", path: ACDBC, frames: 200, route: {speed_mps: 0.62, sensor_height_m: 1.0}}
+    - {name: man_portable_rgbd, platform: "Man Portable, RGB-D odometry VO", path: ECDBCE, frames: 200,
        route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0},
        vo_method: {name: opencv_rgbd_odometry}}
-    - {name: quad_rotor_rgbd, platform: "Quad Rotor, RGB-D odometry VO", path: ECDC, frames: 100,
+    - {name: quad_rotor_rgbd, platform: "Quad Rotor, RGB-D odometry VO", path: ECDC, frames: 200,
        route: {speed_mps: 0.73, sensor_height_m: 1.4, hand_held: true, sway_translation_m: 0.15, sway_rotation_deg: 5.0},
        vo_method: {name: opencv_rgbd_odometry}}
-    - {name: push_cart_rgbd, platform: "Push Cart, RGB-D odometry VO", path: ACDBC, frames: 100,
+    - {name: push_cart_rgbd, platform: "Push Cart, RGB-D odometry VO", path: ACDBC, frames: 200,
        route: {speed_mps: 0.62, sensor_height_m: 1.0}, vo_method: {name: opencv_rgbd_odometry}}
