@@ -185,9 +185,10 @@ RenderOptions RenderedSequence::OptionsOf(size_t i) const {
   return options;
 }
 
-// Everything the noisy view of frame i depends on: the building (its meshes' digests, which its params
-// and seed determine, and those too), the camera pose and render options (with the frame's lighting), the noise model and its seed,
-// the frame's index, the renderer and the harness version.
+// Everything the render of frame i (before the Kinect noise) depends on: the building (its meshes'
+// digests, which its params and seed determine, and those too), the camera pose and render options
+// (with the frame's lighting), the frame's objects, the frame's index, the renderer and the harness
+// version. Not the trial's noise seed: trials along the same poses (the seeds of one run) share it.
 std::string RenderedSequence::CacheKeyOf(size_t i) const {
   CacheKey key;
   key.model_digests = mesh_digests_;
@@ -202,18 +203,14 @@ std::string RenderedSequence::CacheKeyOf(size_t i) const {
     }
   }
   key.render_params = CanonicalRenderRequest(params_.intrinsics, input_.T_world_camera[i].pose(), items, OptionsOf(i));
-  if (params_.kinect_noise) {
-    key.sensor_params = params::ToJson(params_.kinect).dump();
-    key.seed = StreamSeed(input_.seed, input_.trial_id, "kinect_noise/" + std::to_string(i));
-  }
   key.renderer_version = renderer_->Description() + "; perceptbench " PB_VERSION;
-  key.extra = {{"kind", "rendered_sequence_frame"},
+  key.extra = {{"kind", "rendered_sequence_render"},
                {"building", params::ToJson(input_.building->params).dump() + " seed " + std::to_string(input_.building->seed)},
                {"frame_index", std::to_string(i)}};
   return key.Hex();
 }
 
-Result<RenderedView> RenderedSequence::RenderNoisy(size_t i) {
+Result<RenderedView> RenderedSequence::Render(size_t i) {
   std::vector<RenderItem> items;
   for (const MeshHandle mesh : meshes_) items.push_back(RenderItem{mesh, Pose::Identity(), 1});
   if (!input_.frame_objects.empty()) {
@@ -227,6 +224,31 @@ Result<RenderedView> RenderedSequence::RenderNoisy(size_t i) {
   PB_ASSIGN_OR_RETURN(RenderedView view,
                       renderer_->Render(params_.intrinsics, input_.T_world_camera[i].pose(), items, OptionsOf(i)));
   ++renders_;
+  return view;
+}
+
+// The render of frame i comes from the cache when it holds it (rendered and stored otherwise); the
+// noise is drawn after, so a frame is bit-identical whichever way its render came (the codec is
+// lossless).
+Result<RenderedView> RenderedSequence::View(size_t i) {
+  std::optional<RenderedView> rendered;
+  std::string key;
+  if (cache_ != nullptr) {
+    key = CacheKeyOf(i);
+    PB_ASSIGN_OR_RETURN(std::optional<std::string> bytes, cache_->Get(key));
+    if (bytes) {
+      Result<RenderedView> cached = DeserializeRenderedView(*bytes);
+      if (cached.ok()) {
+        ++cache_hits_;
+        rendered = std::move(cached).value();
+      }
+    }
+  }
+  if (!rendered) {
+    PB_ASSIGN_OR_RETURN(rendered, Render(i));
+    if (cache_ != nullptr) PB_RETURN_IF_ERROR(cache_->Put(key, SerializeRenderedView(*rendered)));
+  }
+  RenderedView view = std::move(*rendered);
   if (params_.kinect_noise) {
     const uint64_t seed = StreamSeed(input_.seed, input_.trial_id, "kinect_noise/" + std::to_string(i));
     PB_ASSIGN_OR_RETURN(view, ApplyKinectNoise(view, params_.kinect, seed));
@@ -235,22 +257,6 @@ Result<RenderedView> RenderedSequence::RenderNoisy(size_t i) {
     view.mask = MaskImage();  // a sequence frame carries depth and colour only
     view.normals = NormalImage();
   }
-  return view;
-}
-
-Result<RenderedView> RenderedSequence::View(size_t i) {
-  if (cache_ == nullptr) return RenderNoisy(i);
-  const std::string key = CacheKeyOf(i);
-  PB_ASSIGN_OR_RETURN(std::optional<std::string> bytes, cache_->Get(key));
-  if (bytes) {
-    Result<RenderedView> cached = DeserializeRenderedView(*bytes);
-    if (cached.ok()) {
-      ++cache_hits_;
-      return cached;
-    }
-  }
-  PB_ASSIGN_OR_RETURN(RenderedView view, RenderNoisy(i));
-  PB_RETURN_IF_ERROR(cache_->Put(key, SerializeRenderedView(view)));
   return view;
 }
 

@@ -9,8 +9,9 @@
 // colours), and its objects with their vertex colours; a pose's lighting comes from
 // RenderedSequenceInput::lighting (worlds::Route::lighting, one per pose), else RenderOptions' defaults.
 // Neither changes the depth.
-// Rendered views go through the content cache (datasets/cache) when one is given; a bounded window of
-// the most recent frames stays in memory, so a 10,000-frame sequence never does.
+// Renders go through the content cache (datasets/cache) when one is given, before the noise, so the
+// trials along the same poses (a run's seeds) render each pose once; a bounded window of the most
+// recent frames stays in memory, so a 10,000-frame sequence never does.
 //
 // Frames: the trajectory is T_world_camera (camera x right, y down, z forward; world z up, metres), as
 // worlds::MakeRouteTrajectory makes it. The robot base (x forward, y left, z up, on the floor) carries
@@ -166,7 +167,8 @@ class RenderedSequence : public FrameSource {
 
   std::string Name() const override { return input_.name; }
   size_t size() const override { return input_.T_world_camera.size(); }
-  /// Frame i: from the in-memory window, else the cache, else rendered (and stored in the cache).
+  /// Frame i: from the in-memory window, else its render from the cache or the renderer (stored in
+  /// the cache), with the noise drawn on it.
   /// The same frame is bit-identical whichever way it comes.
   Result<SequenceFrame> Frame(size_t i) override;
   const Trajectory& GroundTruth() const override { return input_.T_world_camera; }
@@ -183,7 +185,7 @@ class RenderedSequence : public FrameSource {
  private:
   RenderedSequence(RenderedSequenceInput input, const RenderedSequenceParams& params);
   Result<RenderedView> View(size_t i);
-  Result<RenderedView> RenderNoisy(size_t i);
+  Result<RenderedView> Render(size_t i);  // the renderer's view of frame i, before the noise
   std::string CacheKeyOf(size_t i) const;
   RenderOptions OptionsOf(size_t i) const;
   Status UploadBuilding(const Mesh& building_mesh);

@@ -87,9 +87,13 @@ TEST(RenderedSequenceTest, FramesAreIdenticalFromWindowCacheAndFreshRender) {
   auto other_seed = RenderedSequence::Create(SequenceTestInput(3, 4), SmallSequenceParams(), nullptr, &cache);
   ASSERT_TRUE(other_seed.ok());
   const SequenceFrame reseeded = (*other_seed)->Frame(0).value();
-  EXPECT_EQ((*other_seed)->cache_hits(), 0u) << "the noise seed is part of the key";
-  EXPECT_NE(reseeded.depth.data, frames[0].depth.data);
+  EXPECT_EQ((*other_seed)->cache_hits(), 1u) << "the render before the noise is shared across noise seeds";
+  EXPECT_EQ((*other_seed)->renders(), 0u);
+  EXPECT_NE(reseeded.depth.data, frames[0].depth.data) << "the noise is drawn after the cache";
   EXPECT_EQ(reseeded.rgb.data, frames[0].rgb.data) << "noise is on depth only";
+  auto other_seed_fresh = RenderedSequence::Create(SequenceTestInput(3, 4), SmallSequenceParams());
+  ASSERT_TRUE(other_seed_fresh.ok());
+  ExpectSameFrame(reseeded, (*other_seed_fresh)->Frame(0).value());
 }
 
 TEST(RenderedSequenceTest, KinectNoiseIsSeededPerFrameFromTheTrialStream) {
