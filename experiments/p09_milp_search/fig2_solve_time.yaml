@@ -37,14 +37,12 @@ quick:
 # it drops the sweep values m = 3, 4, 5. Even at the fewest samples, K = 1 world per (n, m), with a 10 s
 # cap, the full sweep took 393 s on 2 cores (2026-12-24, under the build lock, 65 trials; solver time
 # per world: m = 3 102 s, m = 4 194 s, m = 5 383 s over n = 6 and 7, 16 of the 130 solves capped),
-# so m = 1-3 alone would need 141 s of solver time, over p09's share of the default suite (110 CPU-s
-# for its three files, README "Three sizes"). So m <= 2 with the 10 s cap, and K = 1 world per (n, m)
-# (of the full 10): every (n, R_min) point of the figure at m = 1 and 2, 2 samples each (one world per
-# m); the optimum check rests on 78 proven optima (>= 39, the floor). m = 3-5 run at full size only.
-# Measured: CPU_PLACEHOLDER.
+# so m = 1-3 alone would need 141 s of solver time (~70 s on 2 cores). So m <= 2 with K = 2 worlds and
+# the 10 s cap: 42 CPU-s, and p09's three default-suite files 91 CPU-s, inside p09's share (110 CPU-s,
+# README "Three sizes"), so no sample is cut; m = 3-5 run at full size only.
 default:
   viewpoints: [1, 2]
-  worlds_per_config: 1
+  worlds_per_config: 2
   methods:
     - {name: p09_milp7_cbc, params: {time_limit_s: 10, lp_relaxation: true}}
     - {name: p09_milp7_glpk, params: {time_limit_s: 10, lp_relaxation: true}}
