@@ -27,10 +27,9 @@ stand_in_note: >-
   0.4-0.5 m (the distance criterion is beside shelf:), +-30 degrees of yaw and 0-15 degrees of
   elevation (seeded per target); Lambert shading, no highlights, blur or noise. Measured at size
   default: 79 SIFT keypoints on the target alone, 77 with 4 neighbours, 57 with 40 % of it covered.
-  Full size: 3501 products, 300 targets, six conditions; default (criterion <= 30 s on 2 idle cores,
-  a protocol difference): 150 products, 96 targets (the floor: 95 % half-width <= 10 points) and three
-  conditions (alone, five_products, occluded_40): 50 s on 2 threads on the shared machine (other jobs
-  building).
+  Full size: 3501 products, 300 targets, six conditions; default (p07's share of the default suite,
+  a protocol difference): 150 products, 48 targets (the floor: 95 % half-width <= 15 points) and three
+  conditions (alone, five_products, occluded_40).
 seed: 7
 camera: {width: 640, height: 480}
 catalogue:
@@ -74,15 +73,14 @@ quick:
   camera: {width: 320, height: 240}
   catalogue: {products: {instances_per_category: 3}}
   shelf: {targets: 3}
-# default: 150 products, 96 targets (the floor: 95 % half-width <= 10 points at p = 0.5) and, because
-# all six conditions at the floor are over the 30-s cap of an idle machine (415 s on the loaded
-# machine of 2026-12-24 with a one-thread catalogue build; three take 50 s on a loaded machine, 29 s
-# of CPU), three of them:
-# the target alone (the reference), with 4 neighbours (the larger neighbour count) and 40 % occluded
-# (the middle of the occlusion sweep); every method. The full size runs all six conditions.
+# default (README "Three sizes": p07's six default-suite files share 110 CPU-s): 150 products, 48
+# targets (the floor: 95 % Wilson half-width <= 15 points at p = 0.5 needs >= 39; halved from 96) and
+# three of the six conditions: the target alone (the reference), with 4 neighbours (the larger
+# neighbour count) and 40 % occluded (the middle of the occlusion sweep); every method. The full size
+# runs all six conditions. Measured: CPU_PLACEHOLDER.
 default:
   catalogue: {products: {instances_per_category: 50}}
-  shelf: {targets: 96}
+  shelf: {targets: 48}
   conditions:
     - {name: alone, neighbours: 0, occlusion: 0}
     - {name: five_products, neighbours: 4, occlusion: 0}

@@ -23,8 +23,8 @@ stand_in_note: >-
   degrees of elevation; Lambert shading, no highlights, blur or noise) with the whole catalogue in
   families of 6 flavours that share the shape and artwork and differ in a panel of a third of the
   width and a fifth of the height (a word and a drawing). Full size: 3501 products (583 families and
-  a partial one), 300 targets; default (criterion <= 30 s on 2 idle cores, a protocol difference): 144
-  products (24 families), 96 targets (the floor: 95 % half-width <= 10 points).
+  a partial one), 300 targets; default (p07's share of the default suite, a protocol difference): 144
+  products (24 families), 48 targets (the floor: 95 % half-width <= 15 points).
 seed: 7
 camera: {width: 640, height: 480}
 catalogue:
@@ -45,8 +45,9 @@ quick:
   camera: {width: 320, height: 240}
   catalogue: {products: {instances_per_category: 6}}
   shelf: {targets: 3}
-# default: 144 products (8 families of 6 per category) and 96 targets (the floor: 95 % half-width
-# <= 10 points at p = 0.5); both conditions and methods.
+# default (README "Three sizes": p07's six default-suite files share 110 CPU-s): 144 products (8
+# families of 6 per category) and 48 targets (the floor: 95 % Wilson half-width <= 15 points at
+# p = 0.5 needs >= 39; halved from 96); both conditions and methods. Measured: CPU_PLACEHOLDER.
 default:
   catalogue: {products: {instances_per_category: 48}}
-  shelf: {targets: 96}
+  shelf: {targets: 48}

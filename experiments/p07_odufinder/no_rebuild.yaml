@@ -24,8 +24,8 @@ stand_in_note: >-
   views (offset 25 degrees, 20 degrees elevation), framed at 60 % of the image height on mid-grey: 100
   queries of the added objects (95 % half-width <= 10 points) and 100 of 10 others (query_objects 20
   spread evenly, 10 of them among the added). The same queries, seeds and tree seed for both variants.
-  Default = full (the paper's sizes; 27 s on 2 threads on a shared machine, other jobs building: the
-  database is built once for both methods).
+  Default (p07's share of the default suite): the database whole, 5 query views per object (50 queries
+  of the added objects, 95 % half-width <= 15 points); the database is built once for both methods.
 seed: 7
 camera: {width: 640, height: 480}
 databases:
@@ -45,3 +45,9 @@ quick:
   databases:
     small: {products: {instances_per_category: 3}, added_objects: 2, query_objects: 2}
   queries: {views: {count: 2}}
+# default (README "Three sizes": p07's six default-suite files share 110 CPU-s): the whole database
+# (51 products x 4 views, the paper's 40 + 10 objects), 5 query views per queried object (halved from
+# 10): 50 queries of the added objects and 50 of the others (the floor: 95 % Wilson half-width <= 15
+# points at p = 0.5 needs >= 39). Measured: CPU_PLACEHOLDER.
+default:
+  queries: {views: {count: 5}}

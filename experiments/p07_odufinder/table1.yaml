@@ -41,7 +41,7 @@ stand_in_note: >-
   of libsiftfast, timed on this 2-core machine (each trial on one thread; other jobs may share it: see
   the provenance). Queries: the product alone from other views (yaw +25 degrees, 20 degrees elevation),
   framed at 60 % of the image height on mid-grey. Full size: the paper's 3500 (3501) and 170 (168)
-  images; default (criterion "<= 30 s on 2 idle cores", a protocol difference): a 120-image catalogue
+  images; default (p07's share of the default suite, a protocol difference): a 60-image catalogue
   with 40 queries and the full small database.
 seed: 7
 camera: {width: 640, height: 480}
@@ -74,12 +74,12 @@ quick:
   databases:
     catalogue: {products: {instances_per_category: 4}, query_objects: 4}
     small: {products: {instances_per_category: 2}, views: {count: 2}}
-# default: Table I's quantities are counts and times, not proportions, so the catalogue is cut by time
-# (README "Three sizes"): 120 products and 40 query images (about as many images as the small
-# database's 168 + 42 queries, so the two trials, one per thread, end together within the cap). What
-# this changes: the catalogue's nr. images, nr. features and training time are for 120 images, not
-# 3500 (their per-image rates are comparable), and its cluster query time searches 120 documents; the
-# catalogue top-1 / top-5 (not in the paper) rest on 40 queries. The small database runs whole.
+# default (README "Three sizes": p07's six default-suite files share 110 CPU-s): Table I's quantities
+# are counts and times, not proportions, so the catalogue is cut by time: 60 products (halved from 120)
+# and 40 query images (the catalogue top-1 / top-5, not in the paper, rest on them: 95 % half-width
+# <= 15 points). What this changes: the catalogue's nr. images, nr. features and training time are
+# for 60 images, not 3500 (their per-image rates are comparable), and its cluster query time searches
+# 60 documents. The small database runs whole. Measured: CPU_PLACEHOLDER.
 default:
   databases:
-    catalogue: {products: {instances_per_category: 40}, query_objects: 40}
+    catalogue: {products: {instances_per_category: 20}, query_objects: 40}
