@@ -17,7 +17,7 @@ paper:
   source: "Fig. 7, Sec. V-C, Sec. VII-B"
   published:
     - {quantity: "Fig. 7 rows 1-3: first match right in 11 of the 12 views shown (a figure, not a test set)", value: 0.9167, unit: "fraction", metric: "top1/alone/odufinder",
-       why: {kind: stand_in, text: "measured at size default: a target alone on our shelf carries 79 cv::SIFT keypoints at 0.4-0.5 m (its rendered artwork holds 116-119 per catalogue photo), so few keypoint clusters reach s_cluster = 30 and ODUfinder finds 38.5 % of the targets alone, the plain tree 69.8 %, the tree with the whole-image vote 71.9 %; the paper's shelf photos are real packaging at hand-held range, and its figure shows 12 views, not a test set"}}
+       why: {kind: stand_in, text: "measured at size default: a target alone on our shelf carries 91 cv::SIFT keypoints at 0.4-0.5 m (its rendered artwork holds 116-119 per catalogue photo), so few keypoint clusters reach s_cluster = 30 and ODUfinder finds 45.8 % of the 48 targets alone, the plain tree 75.0 %, the tree with the whole-image vote 77.1 %; the paper's shelf photos are real packaging at hand-held range, and its figure shows 12 views, not a test set"}}
 stand_in_note: >-
   The paper's test images are hand-held photos in a German grocery store against 3500 Germandeli
   web-shop photos. Ours: the catalogue as p07_table1's (procedurally textured boxes, cans and bottles,
@@ -26,7 +26,7 @@ stand_in_note: >-
   the catalogue camera) or behind a plain board covering 20-60 % of its width, on mid-grey, seen from
   0.4-0.5 m (the distance criterion is beside shelf:), +-30 degrees of yaw and 0-15 degrees of
   elevation (seeded per target); Lambert shading, no highlights, blur or noise. Measured at size
-  default: 79 SIFT keypoints on the target alone, 77 with 4 neighbours, 57 with 40 % of it covered.
+  default: 91 SIFT keypoints on the target alone, 89 with 4 neighbours, 65 with 40 % of it covered.
   Full size: 3501 products, 300 targets, six conditions; default (p07's share of the default suite,
   a protocol difference): 150 products, 48 targets (the floor: 95 % half-width <= 15 points) and three
   conditions (alone, five_products, occluded_40).
@@ -77,7 +77,8 @@ quick:
 # targets (the floor: 95 % Wilson half-width <= 15 points at p = 0.5 needs >= 39; halved from 96) and
 # three of the six conditions: the target alone (the reference), with 4 neighbours (the larger
 # neighbour count) and 40 % occluded (the middle of the occlusion sweep); every method. The full size
-# runs all six conditions. Measured: CPU_PLACEHOLDER.
+# runs all six conditions. Measured
+# (2026-12-25, a machine at load ~14 on 2 cores): 22 CPU-s, 162 s wall.
 default:
   catalogue: {products: {instances_per_category: 50}}
   shelf: {targets: 48}

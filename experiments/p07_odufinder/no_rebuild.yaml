@@ -48,6 +48,7 @@ quick:
 # default (README "Three sizes": p07's six default-suite files share 110 CPU-s): the whole database
 # (51 products x 4 views, the paper's 40 + 10 objects), 5 query views per queried object (halved from
 # 10): 50 queries of the added objects and 50 of the others (the floor: 95 % Wilson half-width <= 15
-# points at p = 0.5 needs >= 39). Measured: CPU_PLACEHOLDER.
+# points at p = 0.5 needs >= 39). Measured (2026-12-25,
+# a machine at load ~8 on 2 cores, a cold render cache): 27 CPU-s, 42 s wall.
 default:
   queries: {views: {count: 5}}

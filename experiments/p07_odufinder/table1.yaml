@@ -16,13 +16,13 @@ paper:
   source: "Table I, Sec. VII-A"
   published:
     - {quantity: "Table I Germandeli: nr. images", value: 3500, unit: "images", metric: "images/catalogue/odufinder",
-       why: {kind: protocol, text: "size default renders a 120-product catalogue (Table I's quantities are counts and times, cut by time: README Three sizes); full renders 3501 (three categories of 1167)"}}
+       why: {kind: protocol, text: "size default renders a 60-product catalogue (Table I's quantities are counts and times, cut by time: README Three sizes); full renders 3501 (three categories of 1167)"}}
     - {quantity: "Table I Germandeli: nr. features", value: 2500000, unit: "keypoints", metric: "features/catalogue/odufinder",
-       why: {kind: stand_in, text: "measured at size default: 116 cv::SIFT keypoints per rendered catalogue photo (13,927 over 120) vs the paper's ~714 per web-shop photo: procedural label artwork, rendered once, carries ~6x fewer keypoints; and the default catalogue holds 120 images, not 3500"}}
+       why: {kind: stand_in, text: "measured at size default: 121 cv::SIFT keypoints per rendered catalogue photo (7,252 over 60) vs the paper's ~714 per web-shop photo: procedural label artwork, rendered once, carries ~6x fewer keypoints; and the default catalogue holds 60 images, not 3500"}}
     - {quantity: "Table I Germandeli: training time", value: 3600, unit: "s", metric: "train_with_sift_s/catalogue/odufinder", note: "1 h as printed; ours: SIFT + k-means + index, on one core",
-       why: {kind: stand_in, text: "measured at size default on a shared machine (other jobs building): 22.3 s of SIFT (186 ms a 640 x 480 image under that load) + 0.25 s of k-means and index for 120 images and 13,927 features, not the paper's 3500 images and 2.5 M features on 2011 PR2 computers; p07_odufinder_bench times the 2.5 M-row build alone (55 s)"}}
+       why: {kind: stand_in, text: "measured at size default on a shared machine (load ~10 on 2 cores): 28.1 s of SIFT (468 ms a 640 x 480 image under that load) + 0.22 s of k-means and index for 60 images and 7,252 features, not the paper's 3500 images and 2.5 M features on 2011 PR2 computers; p07_odufinder_bench times the 2.5 M-row build alone (55 s)"}}
     - {quantity: "Table I Germandeli: cluster query time", value: 90, unit: "ms", metric: "cluster_query_ms/catalogue/odufinder", note: "the paper does not say what it covers; ours: clustering + quantise + find of one query image's clusters (with SIFT: query_with_sift_ms)",
-       why: {kind: stand_in, text: "measured at size default: 0.26 ms a query image against 120 documents (with SIFT 153 ms on a shared machine); the paper's 90 ms is for 3500 documents and real shelf images of ~700+ keypoints on 2011 hardware, and it does not say whether SIFT is in it"}}
+       why: {kind: stand_in, text: "measured at size default: 0.58 ms a query image against 60 documents (with SIFT 342 ms on a shared machine at load ~10); the paper's 90 ms is for 3500 documents and real shelf images of ~700+ keypoints on 2011 hardware, and it does not say whether SIFT is in it"}}
     - {quantity: "Table I Semantic3D: nr. images", value: 170, unit: "images", metric: "images/small/odufinder",
        why: {kind: protocol, text: "42 products x 4 yaw views (three categories of 14), the nearest the product grid gets to 170"}}
     - {quantity: "Table I Semantic3D: nr. features", value: 65000, unit: "keypoints", metric: "features/small/odufinder",
@@ -79,7 +79,8 @@ quick:
 # and 40 query images (the catalogue top-1 / top-5, not in the paper, rest on them: 95 % half-width
 # <= 15 points). What this changes: the catalogue's nr. images, nr. features and training time are
 # for 60 images, not 3500 (their per-image rates are comparable), and its cluster query time searches
-# 60 documents. The small database runs whole. Measured: CPU_PLACEHOLDER.
+# 60 documents. The small database runs whole. Measured
+# (2026-12-25, a machine at load ~10 on 2 cores): 19 CPU-s, 72 s wall.
 default:
   databases:
     catalogue: {products: {instances_per_category: 20}, query_objects: 40}

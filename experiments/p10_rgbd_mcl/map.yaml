@@ -46,7 +46,7 @@ quick:
 # Size `default` (README, "Three sizes": p10's default-suite files share 110 CPU-s): one seed (of
 # 3; the seeds differ in the Kinect noise only) of the whole route at 160 x 120: 1399 frames, 17
 # submaps; the matched fraction rests on the submaps' ~2000 planes (>= 39, the floor).
-# Measured: CPU_PLACEHOLDER.
+# Measured (2026-12-25, a machine at load ~8 on 2 cores): 21 CPU-s, 39 s wall.
 default:
   seeds: 1
   camera: {width: 160, height: 120}
