@@ -102,7 +102,7 @@ BENCHMARK(BM_KinectNoiseOnTourView)->ArgNames({"width", "height"})->Args({320, 2
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Frames served by a warm render cache (30 poses, filled before timing; the window holds 4): the
-// cache read, verification and zstd decode of a 640 x 480 noisy frame.
+// cache read, verification and zstd decode of a 640 x 480 render, and the Kinect noise drawn on it.
 void BM_RenderedSequenceFramesWarmCache(benchmark::State& state) {
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
   const std::filesystem::path dir =
