@@ -73,7 +73,7 @@ quick:
   camera: {width: 320, height: 240}
   catalogue: {products: {instances_per_category: 3}}
   shelf: {targets: 3}
-# default (README "Three sizes": p07's six default-suite files share 110 CPU-s): 150 products, 48
+# default (README "Three sizes": p07's six default-suite files share 70 s (110 CPU-s)): 150 products, 48
 # targets (the floor: 95 % Wilson half-width <= 15 points at p = 0.5 needs >= 39; halved from 96) and
 # three of the six conditions: the target alone (the reference), with 4 neighbours (the larger
 # neighbour count) and 40 % occluded (the middle of the occlusion sweep); every method. The full size

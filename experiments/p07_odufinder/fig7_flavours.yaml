@@ -45,7 +45,7 @@ quick:
   camera: {width: 320, height: 240}
   catalogue: {products: {instances_per_category: 6}}
   shelf: {targets: 3}
-# default (README "Three sizes": p07's six default-suite files share 110 CPU-s): 144 products (8
+# default (README "Three sizes": p07's six default-suite files share 70 s (110 CPU-s)): 144 products (8
 # families of 6 per category) and 48 targets (the floor: 95 % Wilson half-width <= 15 points at
 # p = 0.5 needs >= 39; halved from 96); both conditions and methods. Measured
 # (2026-12-25, a machine at load ~14 on 2 cores): 19 CPU-s, 158 s wall.

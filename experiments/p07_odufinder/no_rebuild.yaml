@@ -45,7 +45,7 @@ quick:
   databases:
     small: {products: {instances_per_category: 3}, added_objects: 2, query_objects: 2}
   queries: {views: {count: 2}}
-# default (README "Three sizes": p07's six default-suite files share 110 CPU-s): the whole database
+# default (README "Three sizes": p07's six default-suite files share 70 s (110 CPU-s)): the whole database
 # (51 products x 4 views, the paper's 40 + 10 objects), 5 query views per queried object (halved from
 # 10): 50 queries of the added objects and 50 of the others (the floor: 95 % Wilson half-width <= 15
 # points at p = 0.5 needs >= 39). Measured (2026-12-25,

@@ -74,7 +74,7 @@ quick:
   databases:
     catalogue: {products: {instances_per_category: 4}, query_objects: 4}
     small: {products: {instances_per_category: 2}, views: {count: 2}}
-# default (README "Three sizes": p07's six default-suite files share 110 CPU-s): Table I's quantities
+# default (README "Three sizes": p07's six default-suite files share 70 s (110 CPU-s)): Table I's quantities
 # are counts and times, not proportions, so the catalogue is cut by time: 60 products (halved from 120)
 # and 40 query images (the catalogue top-1 / top-5, not in the paper, rest on them: 95 % half-width
 # <= 15 points). What this changes: the catalogue's nr. images, nr. features and training time are

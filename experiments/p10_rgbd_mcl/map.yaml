@@ -43,7 +43,7 @@ quick:
   camera: {width: 80, height: 60}
   runs:
     - {name: mapping, platform: "Push Cart (mapping pass)", path: ACDBC, frames: 40, route: {speed_mps: 0.62, sensor_height_m: 1.0}}
-# Size `default` (README, "Three sizes": p10's default-suite files share 110 CPU-s): one seed (of
+# Size `default` (README, "Three sizes": p10's default-suite files share 70 s (110 CPU-s)): one seed (of
 # 3; the seeds differ in the Kinect noise only) of the whole route at 160 x 120: 1399 frames, 17
 # submaps; the matched fraction rests on the submaps' ~2000 planes (>= 39, the floor).
 # Measured (2026-12-25, a machine at load ~8 on 2 cores): 21 CPU-s, 39 s wall.

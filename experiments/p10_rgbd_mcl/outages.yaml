@@ -53,7 +53,7 @@ quick:
     - {name: outage_1s, platform: "Man Portable, 1 s outage", path: ECDBCE, frames: 20,
        route: {speed_mps: 0.87, sensor_height_m: 1.3, hand_held: true, sway_translation_m: 0.05, sway_rotation_deg: 3.0, sway_frequency_hz: 2.0}, vo: {outages: [{start_s: 0.5, end_s: 1.5}]}}
   plots: {size_px: 320}
-# Size `default` (criterion: README, "Three sizes": p10's default-suite files share 110 CPU-s): 5
+# Size `default` (criterion: README, "Three sizes": p10's default-suite files share 70 s (110 CPU-s)): 5
 # seeds of the run's first 35 s (350 frames: 5 s, the divergence criterion's span, after the longest
 # outage ends) at 160 x 120, the outage from 20 s as in the full size. This is the floor: seeds stay
 # at 5 because "no divergence" rests on 6 lengths x 5 seeds = 30 trials, already under the floor of 39
