@@ -116,16 +116,16 @@ quick:
     - {name: push_cart_rgbd, platform: "Push Cart, RGB-D odometry VO", path: ACDBC, frames: 20,
        route: {speed_mps: 0.62, sensor_height_m: 1.0}, vo_method: {name: opencv_rgbd_odometry}}
   plots: {size_px: 320}
-# Size `default` (scripts/run.sh; criterion: README, "Three sizes": p10's default-suite files share
-# 70 s (110 CPU-s), Table I the most): the first 20 s (200 frames) of each run at 160 x 120, 7 seeds; 58 CPU-s
-# (106 s wall on the shared machine of 2026-12-25, load ~8 on 2 cores; the seeds share each pose's render). This is the floor: seeds stay
-# at 7 because "no divergence" is a proportion over the trials, 6 runs x 7 seeds = 42 >= 39 (95 % Wilson
-# half-width <= 15 points; 6 seeds would be 36); frames stay at 200 because a run must be long enough
-# to diverge by the criterion (> 3 m for 5 s): the first 10 s (100 frames) gave 0 of 42
-# diverged where 20 s gives 14 of 42 (the RGB-D-odometry man-portable and quad-rotor runs reach 3 m
-# only after ~10 s), so a 10 s run cannot test the claim. The filter reads a 16 x 12 grid at any size;
-# the floor fit (every 8th pixel) sees a sixteenth of the full size's pixels. The 95 % interval of a
-# mean over 7 seeds is ~1.3x as wide as over 10 (t_6 / sqrt(7) vs t_9 / sqrt(10)).
+# Size `default` (scripts/run.sh; criterion: README, "Three sizes": p10's default-suite files share 70 s
+# (110 CPU-s), Table I the most): the first 20 s (200 frames) of each run at 160 x 120, 7 seeds; 58 CPU-s
+# (106 s wall on the shared machine of 2026-12-25, load ~8 on 2 cores; the seeds share each pose's
+# render). This is the floor: seeds stay at 7 because "no divergence" is a proportion over the trials, 6
+# runs x 7 seeds = 42 >= 39 (95 % Wilson half-width <= 15 points; 6 seeds would be 36); frames stay at
+# 200 because a run must be long enough to diverge by the criterion (> 3 m for 5 s): the first 10 s (100
+# frames) gave 0 of 42 diverged where 20 s gives 14 of 42 (the RGB-D-odometry man-portable and quad-rotor
+# runs reach 3 m only after ~10 s), so a 10 s run cannot test the claim. The filter reads a 16 x 12 grid
+# at any size; the floor fit (every 8th pixel) sees a sixteenth of the full size's pixels. The 95 %
+# interval of a mean over 7 seeds is ~1.3x as wide as over 10 (t_6 / sqrt(7) vs t_9 / sqrt(10)).
 default:
   seeds: 7
   camera: {width: 160, height: 120}
