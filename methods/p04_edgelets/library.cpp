@@ -31,28 +31,85 @@ std::vector<FoundConstellation> ViewConstellations(const PairTable& table, const
 
 namespace {
 
-// Constellations each path finds in all views (capped per view as in ViewConstellations).
-std::vector<int64_t> RankCounts(const std::vector<std::vector<Edgelet>>& views, const std::vector<FixedPath>& paths,
-                                const LibrarySettings& settings, const KeyCodec& codec) {
+template <typename T>
+void AppendBytes(const T& value, std::string* out) {
+  out->append(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+
+// Constellations each path finds in one view (capped as in ViewConstellations).
+std::vector<int64_t> ViewRankCounts(const std::vector<Edgelet>& view, const std::vector<FixedPath>& paths,
+                                    const LibrarySettings& settings, const KeyCodec& codec) {
   std::vector<int64_t> counts(paths.size(), 0);
   const int64_t limit = int64_t(settings.max_per_view);
+  const PairTable table(view, settings.min_step_px);
+  for (size_t p = 0; p < paths.size(); ++p) {
+    counts[p] = EnumerateConstellations(table, paths[p], settings.eps, codec, limit, [](const FoundConstellation&) {});
+  }
+  return counts;
+}
+
+// Constellations each path finds in all views (capped per view as in ViewConstellations).
+std::vector<int64_t> RankCounts(const std::vector<std::vector<Edgelet>>& views, const std::vector<FixedPath>& paths,
+                                const LibrarySettings& settings, const KeyCodec& codec, RankCountCache* cache) {
+  std::vector<int64_t> counts(paths.size(), 0);
   for (const std::vector<Edgelet>& view : views) {
-    const PairTable table(view, settings.min_step_px);
-    for (size_t p = 0; p < paths.size(); ++p) {
-      counts[p] += EnumerateConstellations(table, paths[p], settings.eps, codec, limit, [](const FoundConstellation&) {});
-    }
+    auto compute = [&] { return ViewRankCounts(view, paths, settings, codec); };
+    const std::vector<int64_t> own = cache ? cache->Get(view, paths, settings, compute) : compute();
+    for (size_t p = 0; p < paths.size(); ++p) counts[p] += own[p];
   }
   return counts;
 }
 
 }  // namespace
 
+std::vector<int64_t> RankCountCache::Get(const std::vector<Edgelet>& view, const std::vector<FixedPath>& paths,
+                                         const LibrarySettings& settings,
+                                         const std::function<std::vector<int64_t>()>& compute) {
+  std::string inputs;
+  for (double v : {double(settings.n), settings.eps, double(settings.paths_drawn), double(settings.paths_kept),
+                   settings.phi_bin_rad, settings.log_delta_bin, settings.min_step_px, double(settings.max_per_view)}) {
+    AppendBytes(v, &inputs);
+  }
+  for (const FixedPath& path : paths) {
+    AppendBytes(path.angles.size(), &inputs);
+    for (double a : path.angles) AppendBytes(a, &inputs);
+  }
+  std::string edgelets;
+  for (const Edgelet& e : view) AppendBytes(e.x, &edgelets), AppendBytes(e.y, &edgelets), AppendBytes(e.ori, &edgelets);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto by_inputs = counts_.find(inputs);
+    if (by_inputs != counts_.end()) {
+      const auto found = by_inputs->second.find(edgelets);
+      if (found != by_inputs->second.end()) {
+        ++reused_;
+        return found->second;
+      }
+    }
+  }
+  std::vector<int64_t> counts = compute();
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++computed_;
+  counts_[inputs].emplace(std::move(edgelets), counts);
+  return counts;
+}
+
+int64_t RankCountCache::Computed() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return computed_;
+}
+
+int64_t RankCountCache::Reused() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return reused_;
+}
+
 Result<std::vector<PathLibrary>> TrainLibraries(const std::vector<std::vector<Edgelet>>& views,
-                                                const LibrarySettings& settings, Rng& rng) {
+                                                const LibrarySettings& settings, Rng& rng, RankCountCache* cache) {
   const KeyCodec codec(settings.phi_bin_rad, settings.log_delta_bin);
   std::vector<FixedPath> drawn;
   for (int i = 0; i < settings.paths_drawn; ++i) drawn.push_back(RandomPath(settings.n, rng));
-  const std::vector<int64_t> counts = RankCounts(views, drawn, settings, codec);
+  const std::vector<int64_t> counts = RankCounts(views, drawn, settings, codec, cache);
   std::vector<size_t> order(drawn.size());
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return counts[a] > counts[b]; });

@@ -4,6 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <map>
+#include <mutex>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -58,10 +61,33 @@ FixedPath RandomPath(int n, Rng& rng);
 std::vector<FoundConstellation> ViewConstellations(const PairTable& table, const FixedPath& path,
                                                    const LibrarySettings& settings, const KeyCodec& codec);
 
+/// The ranking's counts per view (the constellations each drawn path finds in it), shared by trainings
+/// whose libraries hold the same views (p04 Fig. 10: 17 libraries over 10 objects). An entry is keyed by
+/// the settings, the drawn paths and the view's edgelets (their exact bytes), so it is only reused for the
+/// same input and a training ranks exactly as without the cache. Thread-safe: two trainings may compute
+/// one view at once (the same counts); entries live as long as the cache.
+class RankCountCache {
+ public:
+  /// The counts of `view` for `paths`: the stored ones, else `compute()`'s, stored.
+  std::vector<int64_t> Get(const std::vector<Edgelet>& view, const std::vector<FixedPath>& paths,
+                           const LibrarySettings& settings, const std::function<std::vector<int64_t>()>& compute);
+  /// Views whose counts were computed / found stored (for tests).
+  int64_t Computed() const;
+  int64_t Reused() const;
+
+ private:
+  mutable std::mutex mutex_;
+  // settings and paths -> view edgelets -> counts
+  std::map<std::string, std::map<std::string, std::vector<int64_t>>> counts_;
+  int64_t computed_ = 0, reused_ = 0;
+};
+
 /// Draws settings.paths_drawn paths from `rng`, ranks them by the constellations found in all views
 /// (ties: the earlier draw), keeps the best settings.paths_kept that found any, and fills their
-/// libraries. InvalidInput when no drawn path finds a constellation in any view.
+/// libraries. InvalidInput when no drawn path finds a constellation in any view. With `cache`, a view's
+/// counts come from it when it holds them (the same libraries as without).
 Result<std::vector<PathLibrary>> TrainLibraries(const std::vector<std::vector<Edgelet>>& views,
-                                                const LibrarySettings& settings, Rng& rng);
+                                                const LibrarySettings& settings, Rng& rng,
+                                                RankCountCache* cache = nullptr);
 
 }  // namespace perceptbench::p04

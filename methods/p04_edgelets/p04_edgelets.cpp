@@ -155,7 +155,7 @@ Status EdgeletDetector::Train(const std::vector<LabeledSample>& views) {
   std::vector<std::vector<Edgelet>> edgelets;
   for (const ViewModel& m : models) edgelets.push_back(m.edgelets);
   Rng rng(StreamSeed(uint64_t(params_.path_seed), kName, "paths"));
-  Result<std::vector<PathLibrary>> libraries = TrainLibraries(edgelets, params_.Library(), rng);
+  Result<std::vector<PathLibrary>> libraries = TrainLibraries(edgelets, params_.Library(), rng, rank_counts_.get());
   if (!libraries.ok()) return InvalidInput(std::string(kName) + ": " + libraries.status().message());
   views_ = std::move(models);
   libraries_ = std::move(libraries).value();

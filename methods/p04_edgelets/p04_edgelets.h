@@ -193,6 +193,9 @@ class EdgeletDetector final : public ObjectDetector2d {
   std::optional<ImageBox> MatchBox(const FrameMatch& match, int width, int height) const;
   /// The label of the view `match` found.
   const std::string& MatchLabel(const FrameMatch& match) const { return views_[size_t(match.view)].label; }
+  /// Rank counts shared with other detectors of the same params (library.h RankCountCache): a training
+  /// over views another one ranked reuses their counts; the library is the same as without.
+  void ShareRankCounts(std::shared_ptr<RankCountCache> cache) { rank_counts_ = std::move(cache); }
   const EdgeletDetectorParams& Params() const { return params_; }
   const std::vector<PathLibrary>& Libraries() const { return libraries_; }
   const std::vector<ViewModel>& Views() const { return views_; }
@@ -206,6 +209,7 @@ class EdgeletDetector final : public ObjectDetector2d {
   std::vector<ViewModel> views_;
   std::vector<PathLibrary> libraries_;
   int skipped_views_ = 0;
+  std::shared_ptr<RankCountCache> rank_counts_;  // nullptr: rank every view
 };
 
 }  // namespace perceptbench::p04

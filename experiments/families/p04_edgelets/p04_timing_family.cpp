@@ -191,6 +191,8 @@ class P04Timing final : public PlannedExperiment {
     PB_RETURN_IF_ERROR(context.stop().Check("training"));
     PB_ASSIGN_OR_RETURN(std::unique_ptr<ObjectDetector2d> made,
                         methods_->detectors_2d.Create(p_.method.name, p_.method.params));
+    // Libraries of one run share their views' rank counts (the same libraries, each view ranked once).
+    if (auto* edgelets = dynamic_cast<EdgeletDetector*>(made.get())) edgelets->ShareRankCounts(rank_counts_);
     PB_RETURN_IF_ERROR(made->Train(views).WithContext("training the library " + LibraryKey(objects)));
     TrainedLibrary out;
     out.owner = std::move(made);
@@ -360,6 +362,8 @@ class P04Timing final : public PlannedExperiment {
   CountedCache<std::vector<LabeledSample>> views_;  // per object
   CountedCache<TrainedLibrary> libraries_;          // per library key
   CountedCache<TimingImage> images_;                // per image key
+  std::shared_ptr<::perceptbench::p04::RankCountCache> rank_counts_ =
+      std::make_shared<::perceptbench::p04::RankCountCache>();  // every library's training
 };
 
 }  // namespace

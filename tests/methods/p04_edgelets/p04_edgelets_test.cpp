@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -202,6 +203,30 @@ TEST(P04EdgeletDetector, SearchStopsOnMissingPrefix) {
   EXPECT_EQ(stopped.stats.verified, 0);
   EXPECT_GE(stopped.stats.prefix_stops, 1);
   EXPECT_GE(stopped.stats.pairs_tried, 1);
+}
+
+TEST(P04EdgeletDetector, SharedRankCountsGiveTheSameLibraries) {
+  const std::vector<LabeledSample> one = P04TrainingViews();
+  std::vector<LabeledSample> two = one;
+  two.push_back({P04Drawing("other/view", 400, 300, kP04Warp, kP04Distractors), "other"});
+  auto cache = std::make_shared<RankCountCache>();
+  EdgeletDetector first{P04ForegroundParams()}, shared{P04ForegroundParams()}, alone{P04ForegroundParams()};
+  first.ShareRankCounts(cache);
+  shared.ShareRankCounts(cache);
+  ASSERT_TRUE(first.Train(one).ok());
+  ASSERT_TRUE(shared.Train(two).ok());
+  ASSERT_TRUE(alone.Train(two).ok());
+  EXPECT_EQ(cache->Computed(), 2);  // each view ranked once
+  EXPECT_EQ(cache->Reused(), 1);    // the shape's view, ranked for `first`
+  ASSERT_EQ(shared.Libraries().size(), alone.Libraries().size());
+  for (size_t i = 0; i < alone.Libraries().size(); ++i) {
+    const PathLibrary& a = shared.Libraries()[i];
+    const PathLibrary& b = alone.Libraries()[i];
+    EXPECT_EQ(a.path.angles, b.path.angles) << i;
+    EXPECT_EQ(a.ranked_count, b.ranked_count) << i;
+    EXPECT_EQ(a.tuples, b.tuples) << i;
+    EXPECT_EQ(a.prefixes, b.prefixes) << i;
+  }
 }
 
 TEST(P04EdgeletDetector, BadParamsNameTheKey) {
