@@ -129,8 +129,11 @@ reports::Table RecallByVisibility(const std::vector<std::pair<std::string, Score
 }
 
 /// Fig. 7 for one method: the per-object table rows, curve points, metrics and the chart.
+/// `rate_means` gets, per FPPI point, the mean over the objects with occurrences of their detection rate there.
 Status AddMethod(const std::string& label, const Scored& s, const P04Params& p, kit::MetricSink* sink,
-                 reports::Table* objects, reports::Table* curves, reports::ExperimentReport* report) {
+                 reports::Table* objects, reports::Table* curves, reports::ExperimentReport* report,
+                 std::map<double, double>* rate_means) {
+  std::map<double, double> rate_sums;
   PB_ASSIGN_OR_RETURN(const auto fppi, evaluators::FppiCurves(s.truth, s.detections, s.images, p.iou_threshold));
   PB_ASSIGN_OR_RETURN(const auto voc, evaluators::VocAveragePrecision(s.truth, s.detections, p.iou_threshold));
   reports::LineChartFigure chart{"fppi_" + label, "Fig. 7: FPPI vs detection rate per object, " + label,
@@ -156,6 +159,7 @@ Status AddMethod(const std::string& label, const Scored& s, const P04Params& p, 
       sink->Add("found_at_fppi_" + Fppi(x) + "/" + object + "/" + label, std::round(rate * c->num_positive),
                 Direction::kHigherIsBetter);
       row.push_back(Num(rate));
+      rate_sums[x] += rate;
     }
     const evaluators::FppiPoint& last = c->points.back();
     row.push_back(Num(last.detection_rate));
@@ -171,6 +175,11 @@ Status AddMethod(const std::string& label, const Scored& s, const P04Params& p, 
     chart.series.push_back(std::move(series));
   }
   if (ap_n > 0) sink->Add("ap_mean/" + label, ap_sum / ap_n, Direction::kHigherIsBetter);
+  for (double x : p.fppi_points) {
+    if (ap_n == 0) break;
+    (*rate_means)[x] = rate_sums[x] / ap_n;
+    sink->Add("rate_at_fppi_" + Fppi(x) + "_mean/" + label, rate_sums[x] / ap_n, Direction::kHigherIsBetter);
+  }
   if (!chart.series.empty()) report->line_charts.push_back(std::move(chart));
   return Status::Ok();
 }
@@ -206,6 +215,7 @@ std::vector<std::string> P04MetricNames(const P04Params& p) {
     names.push_back("ap_mean/" + m.label);
     names.push_back("detect_ms_median/" + m.label);
     names.push_back("clutter_share_mean/" + m.label);
+    for (double x : p.fppi_points) names.push_back("rate_at_fppi_" + Fppi(x) + "_mean/" + m.label);
     for (const std::string& o : p.objects) {
       names.push_back("ap/" + o + "/" + m.label);
       names.push_back("occurrences/" + o + "/" + m.label);
@@ -229,6 +239,13 @@ Status AggregateP04Rows(const std::vector<ResultRow>& rows, const P04Params& p, 
                         {"method", "images", "failed", "detect_ms_median", "detections_per_image", "clutter_share_mean"},
                         {}};
   std::vector<std::pair<std::string, Scored>> scored;
+  reports::Table selection{"operating_point",
+                           "Operating point: the methods by their mean detection rate over the objects at the selection FPPI "
+                           "(ties: the first listed); chosen: the highest",
+                           {"method", "fppi", "objects", "occurrences", "rate_mean", "ap_mean", "chosen"},
+                           {}};
+  std::optional<size_t> best;
+  double best_rate = -1;
   for (const MethodSpec& m : p.methods) {
     const kit::RowRefs ok = index.AllOk(m.label);
     PB_ASSIGN_OR_RETURN(Scored s, Collect(ok));
@@ -242,9 +259,25 @@ Status AggregateP04Rows(const std::vector<ResultRow>& rows, const P04Params& p, 
     const double median = sorted.empty() ? NAN : sorted[sorted.size() / 2];
     images.rows.push_back({m.label, std::to_string(s.images), std::to_string(index.Failed(m.label)), Num(median, 2),
                            Num(dets ? dets->mean : NAN, 2), Num(clutter ? clutter->mean : NAN)});
-    if (s.images > 0) PB_RETURN_IF_ERROR(AddMethod(m.label, s, p, &sink, &objects, &curves, report));
+    std::map<double, double> rate_means;
+    if (s.images > 0) PB_RETURN_IF_ERROR(AddMethod(m.label, s, p, &sink, &objects, &curves, report, &rate_means));
+    if (p.select_at_fppi) {
+      const double rate = rate_means.count(*p.select_at_fppi) ? rate_means.at(*p.select_at_fppi) : NAN;
+      int object_count = 0, occurrences = 0;
+      double ap_sum = 0;
+      for (const auto& r : objects.rows) {
+        if (r[0] != m.label) continue;
+        ++object_count, occurrences += std::stoi(r[2]), ap_sum += std::stod(r[4]);
+      }
+      if (!std::isnan(rate) && rate > best_rate) best_rate = rate, best = selection.rows.size();
+      selection.rows.push_back({m.label, Fppi(*p.select_at_fppi), std::to_string(object_count),
+                                std::to_string(occurrences), Num(rate), Num(object_count ? ap_sum / object_count : NAN),
+                                ""});
+    }
     scored.emplace_back(m.label, std::move(s));
   }
+  if (best) selection.rows[*best].back() = "yes";
+  if (p.select_at_fppi) report->tables.push_back(std::move(selection));
   report->tables.push_back(std::move(objects));
   report->tables.push_back(std::move(images));
   report->tables.push_back(RecallByVisibility(scored, p.iou_threshold));

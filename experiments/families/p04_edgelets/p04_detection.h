@@ -16,7 +16,8 @@
 //   images: {count, width, height, targets: [min, max], distractors: [min, max], ignore_visible_below}
 //   scene: {TabletopSceneParams fields}    camera_effects: {CameraEffectsParams fields}
 //   evaluation: {iou_threshold, fppi_points: [..], canny_low, canny_high, pictures: {images, detections},
-//                recall_stages (per-object recall diagnostics of p04_edgelets methods)}
+//                recall_stages (per-object recall diagnostics of p04_edgelets methods),
+//                select_at_fppi (one of fppi_points: the table operating_point ranks the methods there)}
 //   methods: [{name, label, params}]   any ObjectDetector2d; its own params are checked when planning
 #pragma once
 

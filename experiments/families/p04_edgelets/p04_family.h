@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,9 @@ struct P04Params {
   int picture_detections = 5;
   // Recall diagnostics of p04_edgelets methods per image (p04_recall_stages.cpp): a second, traced search.
   bool recall_stages = false;
+  // Selection of an operating point among the methods (a validation file): the table operating_point ranks
+  // them by the mean over objects of the detection rate at this FPPI (one of fppi_points) and marks the best.
+  std::optional<double> select_at_fppi;
   std::vector<MethodSpec> methods;  // registered ObjectDetector2d methods
 };
 
@@ -117,8 +121,9 @@ reports::Table RecallStagesTable(const std::vector<reports::ResultRow>& rows, co
 /// Every metric name AggregateP04Rows reports.
 std::vector<std::string> P04MetricNames(const P04Params& p);
 
-/// Per method and object: AP (VOC), detection rate at the FPPI points, the FPPI-vs-detection-rate curves
-/// (Fig. 7), time per frame; recall against the visible fraction.
+/// Per method and object: AP (VOC), detection rate at the FPPI points and its mean over the objects, the
+/// FPPI-vs-detection-rate curves (Fig. 7), time per frame; recall against the visible fraction; with
+/// select_at_fppi, the methods ranked by their mean rate there (table operating_point).
 Status AggregateP04Rows(const std::vector<reports::ResultRow>& rows, const P04Params& p,
                         reports::ExperimentReport* report);
 

@@ -124,6 +124,14 @@ Status ReadEvaluation(const ConfigNode& root, P04Params* p) {
     PB_RETURN_IF_ERROR(pictures->Read("detections", &p->picture_detections, 0, 1000));
   }
   PB_RETURN_IF_ERROR(e->Read("recall_stages", &p->recall_stages));
+  if (e->OptionalChild("select_at_fppi")) {
+    double f = 0;
+    PB_RETURN_IF_ERROR(e->Read("select_at_fppi", &f, 0.0, 1000.0));
+    if (std::find(p->fppi_points.begin(), p->fppi_points.end(), f) == p->fppi_points.end()) {
+      return e->Child("select_at_fppi").value().Error("must be one of fppi_points");
+    }
+    p->select_at_fppi = f;
+  }
   return Status::Ok();
 }
 
