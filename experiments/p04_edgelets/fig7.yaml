@@ -70,9 +70,11 @@ quick:
     - name: opencv_template_matching
       label: template_matching
       params: {min_score: 0.3, scale_min: 0.75, scale_max: 1.7, scale_steps: 2, max_per_template: 2}
-# Size `default` (criterion: README, "Three sizes"): every object and both methods kept, 8 views per object
-# instead of Fig. 5's counts and 12 of the 100 images, so the two detectors (template matching linear in
-# templates x scales x images) stay near 60 s.
+# Size `default` (criterion: README, "Three sizes"; p04's share of the default suite, issue 16): every object and
+# both methods kept; 4 views per object (the training database's floor) instead of Fig. 5's counts, and 12 of the 100
+# images (29 target occurrences, 2-4 per object: each object's detection rate has a Wilson half-width of 35-41
+# points; the paper's own sample, 149 occurrences over 10 objects, is also under the floor of 39 per object, and the
+# images were not cut further). 18 CPU-s (28 s wall at --threads 2 on the shared machine, load ~11).
 default:
-  training: {views: {count: 8}, paper_view_counts: false}
+  training: {views: {count: 4}, paper_view_counts: false}
   images: {count: 12}
