@@ -61,7 +61,9 @@ class P04Detection final : public PlannedExperiment {
     const Status trained = training_.Run([&] { return Train(context); }, context.stop());
     if (!trained.ok()) return rows.FailAll(labels_, trained);
     TestImage image;
-    if (Status s = MakeImage(context.TrialId(ids_[index]), context, &image); !s.ok()) return rows.FailAll(labels_, s);
+    // Seeded by the family's own id, without a protocol prefix: every variant of a sweep sees the same images
+    // (p04_validation compares its settings on common images).
+    if (Status s = MakeImage(ids_[index], context, &image); !s.ok()) return rows.FailAll(labels_, s);
     for (size_t m = 0; m < detectors_.size(); ++m) {
       ResultRow row = RunMethod(m, image, rows);
       if (int(index) < p_.picture_images && row.status == reports::RowStatus::kOk) {
