@@ -65,9 +65,12 @@ timing_noise_ratio: 1.5
 quick:
   training: {views: {count: 6}, paper_view_counts: false}
   first_detection: {targets: [parts_box, driver, wrench], library_sizes: [1, 2], seeds: 2}
-# Size `default` (criterion: README, "Three sizes"): the figure's 3 targets (driver and wrench, which the paper
-# names, and parts_box, the first of Fig. 5's list) instead of all 10, every library size, the paper's 100 seeds
-# and Fig. 5's views (3000 searches, 28 libraries).
+# Size `default` (criterion: README, "Three sizes"; p04's share of the default suite, issue 16): the figure's 3
+# targets (driver and wrench, which the paper names, and parts_box, the first of Fig. 5's list) instead of all 10,
+# every library size, the paper's 100 seeds and Fig. 5's views (3000 searches; 28 (target, size) libraries, 17 of
+# them distinct, each trained once with its views' rank counts shared). Nothing is cut: each found share rests on
+# 100 searches (Wilson half-width <= 9.6 points). 32 CPU-s, the largest part of p04's 110 (62 s wall at --threads 2
+# on the shared machine, load ~12).
 default:
   first_detection:
     targets: [parts_box, driver, wrench]
