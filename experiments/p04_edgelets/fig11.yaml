@@ -53,7 +53,9 @@ timing_noise_ratio: 1.5
 quick:
   training: {views: {count: 6}, paper_view_counts: false}
   budget: {frame_rates: [5], library_sizes: [10], frames: 3, seeds: 1, clip: {distractors: 2, sweep_deg: 30, per_object: [wrench], add_distractors: true}}
-# Size `default` (criterion: README, "Three sizes"): the three clips, 30 of their 100 frames each (90 searches,
-# the distractors still appearing from 0 to 8).
+# Size `default` (criterion: README, "Three sizes"; p04's share of the default suite, issue 16): the three clips, 30
+# of their 100 frames each (90 searches, the distractors still appearing from 0 to 8); the claim's 17 frames at
+# 60-70 % clutter are under the floor of 39, so nothing more is cut. 9.5 CPU-s (47 s wall at --threads 2 on the
+# shared machine, load ~11).
 default:
   budget: {frame_rates: [5], library_sizes: [10], frames: 30, seeds: 1, clip: {distractors: 8, sweep_deg: 30, per_object: [wrench, parts_box, plier], add_distractors: true}}

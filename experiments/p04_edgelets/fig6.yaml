@@ -55,5 +55,5 @@ timing_noise_ratio: 1.5
 quick:
   training: {views: {count: 6}, paper_view_counts: false}
   budget: {frame_rates: [5], library_sizes: [10], frames: 1, seeds: 2, clip: {objects: 2, distractors: 1, sweep_deg: 0}}
-# No `default:` block: the file as written takes ~25 s on 2 cores (README, "Three sizes": a file under 60 s runs as
-# written).
+# No `default:` block: the file as written (the paper's one image and 5 runs) takes 6 CPU-s (37 s wall at --threads 2
+# on the shared machine, load ~11), within p04's share of the default suite (issue 16).

@@ -73,9 +73,10 @@ quick:
     seeds: 1
     clip: {objects: 2, distractors: 1, sweep_deg: 30}
     recall_claims: [{library_size: 10, frame_rate: 7}, {library_size: 1, frame_rate: 11}]
-# Size `default` (criterion: README, "Three sizes"): every frame rate and both libraries; 120 of the 300 frames, the
-# floor: the one-object arm scores ~0.8 targets a frame (80 in 96 frames), so 120 frames give it >= 93 (half-width
-# <= 10 points at p = 0.5), the ten-object arm ~600.
+# Size `default` (criterion: README, "Three sizes"; p04's share of the default suite, issue 16): every frame rate
+# and both libraries; 120 of the 300 frames: the one-object arm scores ~0.8 targets a frame (100 in 120 frames,
+# half-width <= 9.6 points at p = 0.5), the ten-object arm ~600 (<= 4 points). Not cut further: p04's six files
+# fit their 110 CPU-s with it. 27 CPU-s (40 s wall at --threads 2 on the shared machine, load ~7).
 default:
   budget:
     frame_rates: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17]

@@ -58,8 +58,9 @@ timing_noise_ratio: 1.5
 quick:
   training: {views: {count: 6}, paper_view_counts: false}
   budget: {frame_rates: [5], library_sizes: [10], frames: 3, seeds: 1, clip: {distractors: 1, sweep_deg: 30, per_object: [plier, driver]}}
-# Size `default` (criterion: README, "Three sizes"): all 10 clips, 16 of their 300 frames each (160 searches; the
-# gaps' shares rest on fewer samples than the floor: the file runs near 60 s already; recall 0.2 at the operating
-# point).
+# Size `default` (criterion: README, "Three sizes"; p04's share of the default suite, issue 16): all 10 clips, 16 of
+# their 300 frames each (160 searches; the gaps' shares rest on 0-10 gaps per object, under the floor of 39, so
+# nothing more is cut; recall 0.2 at the operating point). 14 CPU-s (67 s wall at --threads 2 on the shared
+# machine, load ~11).
 default:
   budget: {frame_rates: [5], library_sizes: [10], frames: 16, seeds: 1, clip: {distractors: 3, sweep_deg: 30, per_object: [parts_box, plier, wood, driver, wrench, stapler, e_driver, charger, hammer, block]}}
