@@ -13,6 +13,7 @@
 # The first sweep (session 13) did not run eps 0.02 with clean views; it is here for a full 2 x 2 x 2 grid.
 id: p04_validation
 title: "p04 validation: the operating point of p04_edgelets (eps x soft bins x view camera effects, seed 1001)"
+suite: nightly  # the choice of an operating point, not a paper table (README, "Three sizes")
 task: p04_edgelet_detection
 paper:
   citation: "Edgelet constellations for scalable detection of multiple texture-minimal objects (p04; title and authors not printed in our copy)"
