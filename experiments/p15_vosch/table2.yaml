@@ -128,21 +128,7 @@ quick:
 # accuracy on all of them) and leave-one-out at every 4th angle (0 degrees: 1 fold model, 63 held-out
 # views per method, 95 % Wilson half-width <= 12.0 points). Neighbouring training views are 90 degrees
 # apart instead of 15, so leave-one-out accuracies are lower than at full size. It measured 64 CPU-s
-# (116 s wall on the shared machine) at --threads 2. The three nearest-neighbour rows (VFH, CVFH, ESF:
-# head-to-head, no paper number) run at size full only; p15 is over its share at the floor.
+# (116 s wall on the shared machine) at --threads 2; p15 is over its 110 CPU-s share at the floor.
 default:
   turntable: {step_deg: 90}
   protocol: {loo_angle_stride: 4}
-  methods:
-    - {name: p15_grsd2_lsm, label: grsd2_lsm, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 10}}
-    - {name: p15_c3hlac_lsm, label: c3hlac_lsm, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
-    - {name: p15_convosch_lsm, label: convosch_lsm, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
-    - {name: p15_vosch_lsm, label: vosch_lsm, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c10, descriptor: VOSCH, classifier: "LSM c=10", params: {pca_dims: 100, subspace_dims: 10}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c20, descriptor: VOSCH, classifier: "LSM c=20", params: {pca_dims: 100, subspace_dims: 20}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c30, descriptor: VOSCH, classifier: "LSM c=30", params: {pca_dims: 100, subspace_dims: 30}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c40, descriptor: VOSCH, classifier: "LSM c=40", params: {pca_dims: 100, subspace_dims: 40}}
-    - {name: p15_grsd2_svm, label: grsd2_svm, descriptor: GRSD2, classifier: SVM}
-    - {name: p15_c3hlac_svm, label: c3hlac_svm, descriptor: C3-HLAC, classifier: SVM}
-    - {name: p15_convosch_svm, label: convosch_svm, descriptor: ConVOSCH, classifier: SVM}
-    - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}

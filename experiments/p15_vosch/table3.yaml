@@ -192,40 +192,6 @@ quick:
 # and every method entry; the database trained at 90-degree turntable steps (4 views per object, 252
 # views instead of 1512, the training floor), so accuracies are lower than at full size. It measured
 # 56 CPU-s (99 s wall on the shared machine, renders shared with table1.yaml and table2.yaml) at
-# --threads 2. The three nearest-neighbour rows (VFH, CVFH, ESF: head-to-head, no paper number) run at
-# size full only; p15 is over its share at the floor.
+# --threads 2; p15 is over its 110 CPU-s share at the floor.
 default:
   turntable: {step_deg: 90}
-  methods:
-    - {name: p15_grsd2_lsm, label: grsd2_lsm_c10, descriptor: GRSD2, classifier: LSM, params: {pca_dims: 0, subspace_dims: 10}}
-    - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c10, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 10}}
-    - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c20, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 20}}
-    - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c30, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 30}}
-    - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c40, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 40}}
-    - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c50, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
-    - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c60, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 60}}
-    - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c70, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 70}}
-    - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c80, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 80}}
-    - {name: p15_c3hlac_lsm, label: c3hlac_lsm_c90, descriptor: C3-HLAC, classifier: LSM, params: {pca_dims: 100, subspace_dims: 90}}
-    - {name: p15_convosch_lsm, label: convosch_lsm_c10, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 10}}
-    - {name: p15_convosch_lsm, label: convosch_lsm_c20, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 20}}
-    - {name: p15_convosch_lsm, label: convosch_lsm_c30, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 30}}
-    - {name: p15_convosch_lsm, label: convosch_lsm_c40, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 40}}
-    - {name: p15_convosch_lsm, label: convosch_lsm_c50, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
-    - {name: p15_convosch_lsm, label: convosch_lsm_c60, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 60}}
-    - {name: p15_convosch_lsm, label: convosch_lsm_c70, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 70}}
-    - {name: p15_convosch_lsm, label: convosch_lsm_c80, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 80}}
-    - {name: p15_convosch_lsm, label: convosch_lsm_c90, descriptor: ConVOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 90}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c10, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 10}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c20, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 20}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c30, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 30}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c40, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 40}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c50, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 50}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c60, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 60}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c70, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 70}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c80, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 80}}
-    - {name: p15_vosch_lsm, label: vosch_lsm_c90, descriptor: VOSCH, classifier: LSM, params: {pca_dims: 100, subspace_dims: 90}}
-    - {name: p15_grsd2_svm, label: grsd2_svm, descriptor: GRSD2, classifier: SVM}
-    - {name: p15_c3hlac_svm, label: c3hlac_svm, descriptor: C3-HLAC, classifier: SVM}
-    - {name: p15_convosch_svm, label: convosch_svm, descriptor: ConVOSCH, classifier: SVM}
-    - {name: p15_vosch_svm, label: vosch_svm, descriptor: VOSCH, classifier: SVM}
