@@ -10,7 +10,7 @@
 # clean or with the test images' camera effects (the sweep). The criterion, fixed before the sweep: the
 # mean over the objects of the detection rate at 1 FPPI (table operating_point; the metric
 # rate_at_fppi_1_mean/<label>). The highest over both view settings is the operating point.
-# The first sweep (session 13) did not run eps 0.02 with clean views; it is here for a full 2 x 2 x 2 grid.
+# Every combination of the three is run: a full 2 x 2 x 2 grid.
 id: p04_validation
 title: "p04 validation: the operating point of p04_edgelets (eps x soft bins x view camera effects, seed 1001)"
 suite: nightly  # the choice of an operating point, not a paper table (README, "Three sizes")
