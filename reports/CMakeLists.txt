@@ -18,6 +18,7 @@ add_library(pb_reports STATIC
   head_to_head_html.cpp
   gallery_html.cpp
   index_html.cpp
+  paper_claims.cpp
   report_writer.cpp
   compare.cpp
   data_compare.cpp

@@ -42,10 +42,12 @@ struct IndexOptions {
 /// first part) with a row per experiment: its size, the paper-vs-ours differences of its headline
 /// numbers (not in a quick run: "smoke configuration, not comparable"; its first non-timing metrics
 /// where it has no published values), each claim's verdict with its deciding value and interval, run
-/// time, rows and failed rows; plus one nightly history chart per experiment when `history` is non-empty.
+/// time, rows and failed rows, and under it the paper's claims folded (statement, verdict, evidence; the
+/// rows of claims/<paper>_claims.csv); plus one nightly history chart per experiment when `history` is non-empty.
 Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports,
                                     const std::vector<HistoryRow>& history, const IndexOptions& options = {});
-/// Writes <out_dir>/index.html atomically.
+/// Writes <out_dir>/index.html atomically, and each paper's claims table (reports/paper_claims.h) to
+/// <out_dir>/claims/<paper>_claims.csv.
 Status WriteIndexHtml(const std::string& out_dir, const std::vector<ExperimentReport>& reports,
                       const std::vector<HistoryRow>& history = {}, const IndexOptions& options = {});
 

@@ -2,7 +2,8 @@
 // by paper (the experiment id's first part: p01, p03, ..., sanity), with its size, the paper-vs-ours
 // differences of its headline numbers, the verdict of each claim with the number that decides it, the
 // count of large gaps the experiment file does not explain (reports/gap_audit.h), run time and failed
-// rows; a summary line on top; the nightly history charts below.
+// rows, with the paper's claims folded under its table (reports/paper_claims.h); a summary line on top; the
+// nightly history charts below.
 #include "reports/html_writer.h"
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "reports/file_io.h"
 #include "reports/gap_audit.h"
 #include "reports/html_parts.h"
+#include "reports/paper_claims.h"
 
 namespace perceptbench::reports {
 namespace {
@@ -23,8 +25,7 @@ using html::People;
 using html::Th;
 using nlohmann::json;
 
-// The paper an experiment belongs to: its id up to the first '_' ("p01_table1" -> "p01").
-std::string PaperKey(const ExperimentReport& r) { return r.id.substr(0, r.id.find('_')); }
+std::string PaperKey(const ExperimentReport& r) { return PaperKeyOf(r.id); }
 
 // The sizes of `reports` with their counts, as "default" or "quick (3), default (19)".
 std::string SizesText(const std::vector<const ExperimentReport*>& reports) {
@@ -108,6 +109,34 @@ std::string ClaimsCell(const ExperimentReport& r) {
     if (c.interval_low && c.interval_high) s += " " + html::Interval(*c.interval_low, *c.interval_high);
   }
   return s;
+}
+
+// A paper's claims over all its experiments (PaperClaimTables), folded under its dashboard table: each
+// claim's statement, verdict, evidence and deciding value, and a link to claims/<paper>_claims.csv.
+std::string PaperClaimsSection(const std::string& paper, const std::vector<const ExperimentReport*>& group) {
+  std::map<ClaimVerdict, int> verdicts;
+  std::string rows;
+  for (const ExperimentReport* r : group) {
+    for (const Claim& c : r->claims) {
+      ++verdicts[c.verdict];
+      std::string value = c.deciding_value ? html::SignedPeople(*c.deciding_value, c.unit) : std::string("&ndash;");
+      if (c.interval_low && c.interval_high) value += " " + html::Interval(*c.interval_low, *c.interval_high);
+      rows += "<tr><td>" + H(r->id) + "</td><td>" + H(c.statement) + "</td><td><span class=\"verdict-badge " +
+              ToString(c.verdict) + "\" data-verdict=\"" + ToString(c.verdict) + "\">" + ToString(c.verdict) +
+              "</span></td><td>" + H(c.evidence) + "</td><td>" + value + "</td></tr>\n";
+    }
+  }
+  if (rows.empty()) return "";
+  const int n = verdicts[ClaimVerdict::kConfirmed] + verdicts[ClaimVerdict::kRefuted] +
+                verdicts[ClaimVerdict::kInconclusive];
+  const std::string csv = "claims/" + paper + "_claims.csv";
+  return "<details class=\"paper-claims\" data-paper-claims=\"" + H(paper) + "\"><summary>" + H(paper) +
+         " claims: " + std::to_string(n) + " (" + std::to_string(verdicts[ClaimVerdict::kConfirmed]) +
+         " confirmed, " + std::to_string(verdicts[ClaimVerdict::kRefuted]) + " refuted, " +
+         std::to_string(verdicts[ClaimVerdict::kInconclusive]) + " inconclusive) &mdash; <a href=\"" + H(csv) +
+         "\">" + H(csv) + "</a></summary>\n<table class=\"paper-claims-table\">\n" +
+         Th({"table", "claim (paper)", "verdict", "evidence", "deciding value [95 % interval]"}) + rows +
+         "</table></details>\n";
 }
 
 // The large gaps without a why (reports/gap_audit.h), red when any; "&ndash;" in a quick run.
@@ -218,6 +247,7 @@ Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports
              "unexplained gaps", "run time", "rows", "failed"});
     for (const ExperimentReport* r : group) b += DashboardRow(*r, options);
     b += "</table>\n";
+    b += PaperClaimsSection(paper, group);
   }
   if (!history.empty()) b += HistorySection(reports, history, options, &charts);
   return RenderPage(options.title, b, charts.specs());
@@ -226,6 +256,7 @@ Result<std::string> RenderIndexHtml(const std::vector<ExperimentReport>& reports
 Status WriteIndexHtml(const std::string& out_dir, const std::vector<ExperimentReport>& reports,
                       const std::vector<HistoryRow>& history, const IndexOptions& options) {
   PB_ASSIGN_OR_RETURN(std::string html, RenderIndexHtml(reports, history, options));
+  PB_RETURN_IF_ERROR(WritePaperClaimTables(out_dir, reports));
   return AtomicWriteText(out_dir + "/index.html", html);
 }
 

@@ -8,6 +8,7 @@ add_executable(reports_test
   gallery_test.cpp
   compare_test.cpp
   gap_audit_test.cpp
+  paper_claims_test.cpp
 )
 target_link_libraries(reports_test PRIVATE pb_reports GTest::gtest_main)
 gtest_discover_tests(reports_test DISCOVERY_TIMEOUT 120)
