@@ -215,6 +215,9 @@ std::vector<std::string> P04MetricNames(const P04Params& p) {
     names.push_back("ap_mean/" + m.label);
     names.push_back("detect_ms_median/" + m.label);
     names.push_back("clutter_share_mean/" + m.label);
+    names.push_back("true_positives/" + m.label);
+    names.push_back("detections/" + m.label);
+    names.push_back("targets/" + m.label);
     for (double x : p.fppi_points) names.push_back("rate_at_fppi_" + Fppi(x) + "_mean/" + m.label);
     for (const std::string& o : p.objects) {
       names.push_back("ap/" + o + "/" + m.label);
@@ -254,6 +257,11 @@ Status AggregateP04Rows(const std::vector<ResultRow>& rows, const P04Params& p, 
     const std::optional<kit::FieldSummary> clutter = kit::Summarize(ok, f.clutter_share);
     if (clutter) sink.Add("clutter_share_mean/" + m.label, clutter->mean, Direction::kLowerIsBetter);
     const std::optional<kit::FieldSummary> dets = kit::Summarize(ok, f.num_detections);
+    // Pooled over the method's scored images at its own acceptance threshold (all its boxes): precision =
+    // true_positives / detections, recall = true_positives / targets (the claims' proportions, sweeps.yaml).
+    sink.Add("true_positives/" + m.label, kit::Sum(ok, f.true_positives), Direction::kHigherIsBetter);
+    sink.Add("detections/" + m.label, kit::Sum(ok, f.num_detections), Direction::kLowerIsBetter);
+    sink.Add("targets/" + m.label, kit::Sum(ok, f.targets), Direction::kHigherIsBetter);
     std::vector<double> sorted = ms;
     std::sort(sorted.begin(), sorted.end());
     const double median = sorted.empty() ? NAN : sorted[sorted.size() / 2];

@@ -59,7 +59,11 @@ TEST_F(P04DetectionTest, ScoresEveryImageFromItsTruthAndDetections) {
   ASSERT_TRUE(report.ok()) << report.status().message();
   ASSERT_EQ(report->rows.size(), 3u);
   int boxes = 0;
+  double targets_sum = 0, detections_sum = 0, true_positives_sum = 0;
   for (const auto& row : report->rows) {
+    targets_sum += row.values.at("targets");
+    detections_sum += row.values.at("detections_count");
+    true_positives_sum += row.values.at("true_positives");
     EXPECT_EQ(row.labels.at("method_name"), "opencv_template_matching");
     const auto truth = p04::DecodeBoxes(row.labels.at("truth")).value();
     const double targets = row.values.at("targets") + row.values.at("ignored");
@@ -94,6 +98,11 @@ TEST_F(P04DetectionTest, ScoresEveryImageFromItsTruthAndDetections) {
   for (const auto& m : report->metrics) metrics[m.name] = m.value;
   EXPECT_TRUE(metrics.count("ap_mean/tm"));
   EXPECT_TRUE(metrics.count("detect_ms_median/tm"));
+  // The pooled counts behind precision and recall (p04_sweeps' claims): sums over the scored images.
+  EXPECT_EQ(metrics.at("targets/tm"), targets_sum);
+  EXPECT_EQ(metrics.at("detections/tm"), detections_sum);
+  EXPECT_EQ(metrics.at("true_positives/tm"), true_positives_sum);
+  EXPECT_GT(targets_sum, 0);
   bool per_object = false;
   for (const auto& t : report->tables) per_object = per_object || (t.id == "per_object" && !t.rows.empty());
   EXPECT_TRUE(per_object);
