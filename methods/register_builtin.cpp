@@ -10,6 +10,7 @@
 #include "methods/baselines/mcl/mcl_localizer.h"
 #include "methods/baselines/opencv_images/bf_ratio_retriever.h"
 #include "methods/baselines/opencv_images/opencv_features.h"
+#include "methods/baselines/opencv_images/linemod_detector.h"
 #include "methods/baselines/opencv_images/template_matching.h"
 #include "methods/baselines/opencv_images/vocabulary_tree_retriever.h"
 #include "methods/baselines/poisson/poisson.h"
@@ -64,6 +65,10 @@ void RegisterImageMethods(Registries& registries) {
                               "baseline: OpenCV template matching (normalised correlation, optional scale steps) "
                               "+ per-label greedy NMS",
                               &TemplateMatchingDetector::Create);
+  registries.detectors_2d.Add(LinemodDetector::kName,
+                              "baseline: OpenCV LINE-2D / LINEMOD (cv::linemod; quantised colour gradients, optional "
+                              "depth normals), templates at scale steps, + per-label greedy NMS",
+                              &LinemodDetector::Create);
   registries.detectors_2d.Add(p04::EdgeletDetector::kName,
                               "p04 edgelet constellations (n = 5) over 6 of 100 random fixed paths, FLD (or LSD) edgelets, "
                               "hashed (Phi, Delta) library with prefix early stop, ICE + Eq. 3 cost, greedy removal",

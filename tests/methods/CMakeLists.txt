@@ -16,6 +16,8 @@ add_executable(methods_test
   baselines/opencv_rgbd_odometry/opencv_rgbd_odometry_test.cpp
   baselines/mcl/mcl_localizer_test.cpp
   baselines/thumbnail_nn/thumbnail_nn_test.cpp
+  baselines/opencv_images/box_suppression_test.cpp
+  baselines/opencv_images/linemod_detector_test.cpp
   baselines/opencv_images/opencv_images_test.cpp
   conformance/active_searcher_conformance_test.cpp
   conformance/classifier_conformance_test.cpp

@@ -9,13 +9,13 @@
 #include <exception>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "datasets/core/check.h"
 #include "datasets/core/param_checks.h"
 #include "datasets/core/params_codec.h"
+#include "methods/baselines/opencv_images/box_suppression.h"
 #include "methods/baselines/opencv_images/image_input.h"
 
 namespace perceptbench {
@@ -32,14 +32,6 @@ Status TemplateMatchingParams::Validate() const {
 
 namespace {
 
-double Iou(const ImageBox& a, const ImageBox& b) {
-  const double w = std::min(a.x_max, b.x_max) - std::max(a.x_min, b.x_min);
-  const double h = std::min(a.y_max, b.y_max) - std::max(a.y_min, b.y_min);
-  if (w <= 0 || h <= 0) return 0.0;
-  const double inter = w * h;
-  return inter / (a.width() * a.height() + b.width() * b.height() - inter);
-}
-
 int CvMode(TemplateMatchMode mode) {
   switch (mode) {
     case TemplateMatchMode::kCcoeffNormed:
@@ -50,16 +42,6 @@ int CvMode(TemplateMatchMode mode) {
       return cv::TM_SQDIFF_NORMED;
   }
   return cv::TM_CCOEFF_NORMED;
-}
-
-// The scales of the params: geometric steps from scale_min to scale_max.
-std::vector<double> Scales(const TemplateMatchingParams& p) {
-  if (p.scale_steps == 1) return {p.scale_min};
-  std::vector<double> scales;
-  for (int i = 0; i < p.scale_steps; ++i) {
-    scales.push_back(p.scale_min * std::pow(p.scale_max / p.scale_min, double(i) / (p.scale_steps - 1)));
-  }
-  return scales;
 }
 
 // The peaks of one template at one size in `image` (see the header), appended to `out`.
@@ -83,23 +65,6 @@ void MatchOne(const cv::Mat& image, const cv::Mat& templ, const TemplateMatching
     const cv::Rect window(at.x - templ.cols / 2, at.y - templ.rows / 2, templ.cols, templ.rows);
     response(window & cv::Rect(0, 0, response.cols, response.rows)).setTo(-FLT_MAX);
   }
-}
-
-// Greedy per-label non-maximum suppression; the kept detections in the result order of
-// object_detector_2d.h.
-std::vector<Detection2d> Suppress(std::vector<Detection2d> all, double nms_iou) {
-  std::sort(all.begin(), all.end(), [](const Detection2d& a, const Detection2d& b) {
-    return std::make_tuple(-a.score, a.label, a.box.x_min, a.box.y_min, a.template_id) <
-           std::make_tuple(-b.score, b.label, b.box.x_min, b.box.y_min, b.template_id);
-  });
-  std::vector<Detection2d> kept;
-  for (Detection2d& d : all) {
-    const bool overlaps = std::any_of(kept.begin(), kept.end(), [&](const Detection2d& k) {
-      return k.label == d.label && Iou(k.box, d.box) > nms_iou;
-    });
-    if (!overlaps) kept.push_back(std::move(d));
-  }
-  return kept;
 }
 
 }  // namespace
@@ -147,7 +112,7 @@ DetectionResult TemplateMatchingDetector::Detect(const Sample& image) const {
     ScopedStageTimer timer(&result.times, "matching");
     for (const Template& t : templates_) {
       const cv::Mat templ(t.grey.height, t.grey.width, CV_8UC1, const_cast<uint8_t*>(t.grey.data.data()));
-      for (double s : Scales(params_)) {
+      for (double s : GeometricScales(params_.scale_min, params_.scale_max, params_.scale_steps)) {
         const cv::Size size(int(std::lround(templ.cols * s)), int(std::lround(templ.rows * s)));
         if (size.width < kMinImageSide || size.height < kMinImageSide || size.width > grey->cols ||
             size.height > grey->rows) {
@@ -163,7 +128,7 @@ DetectionResult TemplateMatchingDetector::Detect(const Sample& image) const {
     return result;
   }
   ScopedStageTimer nms_timer(&result.times, "nms");
-  result.detections = Suppress(std::move(all), params_.nms_iou);
+  result.detections = SuppressPerLabel(std::move(all), params_.nms_iou);
   return result;
 }
 
