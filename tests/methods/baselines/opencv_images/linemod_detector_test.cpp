@@ -19,7 +19,7 @@ double Iou(const ImageBox& b, const evaluators::Box2d& truth) {
   return evaluators::IntersectionOverUnion({b.x_min, b.y_min, b.x_max, b.y_max}, truth);
 }
 
-std::unique_ptr<ObjectDetector2d> Make(const json& params) {
+std::unique_ptr<ObjectDetector2d> MakeLinemod(const json& params) {
   auto m = LinemodDetector::Create(params);
   EXPECT_TRUE(m.ok()) << m.status().message();
   return m.ok() ? std::move(m).value() : nullptr;
@@ -33,7 +33,7 @@ TEST(LinemodDetectorTest, ScaleStepsFindAScaledObject) {
   scene.id = "scene";
   scene.rgb = testing::PastedImage(background.rgb, testing::ResizedImage(view.sample.rgb, 77, 58), 120, 70);
   const evaluators::Box2d truth{120, 70, 197, 128};
-  auto multi = Make(json{{"scale_min", 0.7}, {"scale_max", 1.1}, {"scale_steps", 9}});
+  auto multi = MakeLinemod(json{{"scale_min", 0.7}, {"scale_max", 1.1}, {"scale_steps", 9}});
   ASSERT_NE(multi, nullptr);
   const Status trained = multi->Train({view});
   ASSERT_TRUE(trained.ok()) << trained.message();
@@ -52,7 +52,7 @@ TEST(LinemodDetectorTest, PositionsAreRefinedToThePixelWithinTheSpreading) {
   // at every offset modulo T.
   const LabeledSample view = testing::ArtworkDatabase(1, 201, 80, 60).front();
   const Sample background = testing::ArtworkImageSample("background", 299, 320, 240);
-  auto m = Make(json::object());
+  auto m = MakeLinemod(json::object());
   ASSERT_NE(m, nullptr);
   ASSERT_TRUE(m->Train({view}).ok());
   for (int k = 0; k < 5; ++k) {
@@ -79,7 +79,7 @@ TEST(LinemodDetectorTest, TheViewsDepthMaskMakesTheBoxTheObjects) {
   Sample scene;
   scene.id = "scene";
   scene.rgb = testing::PastedImage(background.rgb, view.sample.rgb, 100, 60);
-  auto m = Make(json::object());
+  auto m = MakeLinemod(json::object());
   ASSERT_NE(m, nullptr);
   ASSERT_TRUE(m->Train({view}).ok());
   const DetectionResult found = m->Detect(scene);
@@ -97,7 +97,7 @@ TEST(LinemodDetectorTest, ViewsWithoutGradientAreCountedAndALabelWithoutTemplate
   flat.sample.id = "flat_view";
   flat.sample.rgb = RgbImage(96, 72, 3, 128);  // one grey: no gradient, no template
   views.push_back(flat);
-  auto m = Make(json::object());
+  auto m = MakeLinemod(json::object());
   ASSERT_NE(m, nullptr);
   ASSERT_TRUE(m->Train(views).ok());
   EXPECT_EQ(static_cast<LinemodDetector*>(m.get())->templates(), 2);
@@ -113,7 +113,7 @@ TEST(LinemodDetectorTest, ViewsWithoutGradientAreCountedAndALabelWithoutTemplate
 
 TEST(LinemodDetectorTest, DepthNormalsNeedDepth) {
   const std::vector<LabeledSample> views = testing::ArtworkDatabase(1, 407, 96, 72);
-  auto m = Make(json{{"modalities", "color_gradient_depth_normal"}});
+  auto m = MakeLinemod(json{{"modalities", "color_gradient_depth_normal"}});
   ASSERT_NE(m, nullptr);
   const Status s = m->Train(views);
   EXPECT_FALSE(s.ok());
