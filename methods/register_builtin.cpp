@@ -49,6 +49,10 @@ void RegisterImageMethods(Registries& registries) {
                                 &CreateOpenCvOrb);
   registries.local_features.Add("opencv_akaze", "baseline: OpenCV AKAZE (Alcantarilla 2013), MLDB 61 bytes (Hamming)",
                                 &CreateOpenCvAkaze);
+  if (LibSiftFastAvailable()) {  // built with Debian's libotbsiftfast-8.1-1 (scripts/setup.sh installs it)
+    registries.local_features.Add("libsiftfast", "libsiftfast (paper p07's SIFT; Lowe's program re-implemented), 128 floats",
+                                  &CreateLibSiftFast);
+  }
   registries.image_retrievers.Add(BfRatioRetriever::kName,
                                   "baseline: OpenCV features (SIFT, ORB or AKAZE) + brute-force matching with Lowe's "
                                   "ratio test per database image; label score = best image's match count",

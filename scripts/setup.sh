@@ -10,7 +10,7 @@ build=${1:-$root/build}
 packages=(build-essential cmake ninja-build ccache pkg-config git
   libpcl-dev libopencv-dev libopencv-contrib-dev libvtk9-dev mpi-default-dev libeigen3-dev libflann-dev libnanoflann-dev libboost-dev
   libosmesa6-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
-  libtbb-dev libssl-dev libzstd-dev coinor-libcbc-dev libglpk-dev liboctomap-dev libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev lld
+  libtbb-dev libssl-dev libzstd-dev coinor-libcbc-dev libglpk-dev liboctomap-dev libotbsiftfast-8.1-1 libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev lld
   chromium xvfb xauth slurm-wlm munge parallel)
 missing=()
 for p in "${packages[@]}"; do

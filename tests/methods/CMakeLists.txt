@@ -17,6 +17,7 @@ add_executable(methods_test
   baselines/mcl/mcl_localizer_test.cpp
   baselines/thumbnail_nn/thumbnail_nn_test.cpp
   baselines/opencv_images/box_suppression_test.cpp
+  baselines/opencv_images/libsiftfast_test.cpp
   baselines/opencv_images/linemod_detector_test.cpp
   baselines/opencv_images/opencv_images_test.cpp
   conformance/active_searcher_conformance_test.cpp

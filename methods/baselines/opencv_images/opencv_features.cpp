@@ -17,6 +17,7 @@
 #include "datasets/core/param_checks.h"
 #include "datasets/core/params_codec.h"
 #include "methods/baselines/opencv_images/image_input.h"
+#include "methods/baselines/opencv_images/libsiftfast.h"
 
 namespace perceptbench {
 
@@ -45,10 +46,18 @@ Status OpenCvAkazeParams::Validate() const {
   return Status::Ok();
 }
 
+Status LibSiftFastChoice::Validate() const {
+  return params::RequireInRange("scales_per_octave", scales_per_octave, 1, 10);
+}
+
 Status OpenCvFeatureChoice::Validate() const {
   PB_RETURN_IF_ERROR(params::Nested("sift", sift.Validate()));
   PB_RETURN_IF_ERROR(params::Nested("orb", orb.Validate()));
   PB_RETURN_IF_ERROR(params::Nested("akaze", akaze.Validate()));
+  PB_RETURN_IF_ERROR(params::Nested("libsiftfast", libsiftfast.Validate()));
+  if (features == OpenCvFeatureKind::kLibSiftFast) {
+    PB_RETURN_IF_ERROR(params::Nested("libsiftfast", LibSiftFastParams{libsiftfast.scales_per_octave}.Validate()));
+  }
   return Status::Ok();
 }
 
@@ -69,6 +78,28 @@ cv::Ptr<cv::Feature2D> MakeFeature2D(const OpenCvAkazeParams& p) {
 const char* NameOf(const OpenCvSiftParams&) { return "opencv_sift"; }
 const char* NameOf(const OpenCvOrbParams&) { return "opencv_orb"; }
 const char* NameOf(const OpenCvAkazeParams&) { return "opencv_akaze"; }
+const char* NameOf(const LibSiftFastParams&) { return "libsiftfast"; }
+
+// Descriptor element and row length of a detector's results.
+template <class P>
+std::pair<DescriptorElement, int> FormatOf(const P& p) {
+  const cv::Ptr<cv::Feature2D> detector = MakeFeature2D(p);
+  return {detector->descriptorType() == CV_32F ? DescriptorElement::kFloat : DescriptorElement::kBinary,
+          detector->descriptorSize()};
+}
+std::pair<DescriptorElement, int> FormatOf(const LibSiftFastParams&) { return {DescriptorElement::kFloat, 128}; }
+
+// Keypoints and descriptors of a grey image. A detector per call: cv::Feature2D objects are not documented as
+// safe for concurrent use.
+template <class P>
+Status DetectAndCompute(const P& p, const cv::Mat& grey, std::vector<cv::KeyPoint>* keypoints, cv::Mat* descriptors) {
+  MakeFeature2D(p)->detectAndCompute(grey, cv::noArray(), *keypoints, *descriptors);
+  return Status::Ok();
+}
+Status DetectAndCompute(const LibSiftFastParams& p, const cv::Mat& grey, std::vector<cv::KeyPoint>* keypoints,
+                        cv::Mat* descriptors) {
+  return LibSiftFastDetectAndCompute(grey, p, keypoints, descriptors);
+}
 
 // Keypoints + descriptor rows in the canonical order of the header.
 LocalFeatures CanonicalFeatures(const Sample& sample, const std::vector<cv::KeyPoint>& keypoints,
@@ -111,15 +142,13 @@ LocalFeatures CanonicalFeatures(const Sample& sample, const std::vector<cv::KeyP
   return f;
 }
 
-// One OpenCV detector behind LocalFeatureDetector; P is one of the three params structs.
+// One detector behind LocalFeatureDetector; P is one of the three OpenCV params structs or libsiftfast's.
 template <class P>
 class OpenCvFeatures final : public LocalFeatureDetector {
  public:
   explicit OpenCvFeatures(const P& params) : params_(params) {
     PB_CHECK(params_.Validate().ok()) << params_.Validate().message();
-    const cv::Ptr<cv::Feature2D> detector = MakeFeature2D(params_);
-    element_ = detector->descriptorType() == CV_32F ? DescriptorElement::kFloat : DescriptorElement::kBinary;
-    dims_ = detector->descriptorSize();
+    std::tie(element_, dims_) = FormatOf(params_);
   }
   std::string Name() const override { return NameOf(params_); }
   nlohmann::json ParamsJson() const override { return params::ToJson(params_); }
@@ -139,8 +168,11 @@ class OpenCvFeatures final : public LocalFeatureDetector {
     try {
       std::vector<cv::KeyPoint> keypoints;
       cv::Mat descriptors;
-      // A detector per call: cv::Feature2D objects are not documented as safe for concurrent use.
-      MakeFeature2D(params_)->detectAndCompute(grey.value(), cv::noArray(), keypoints, descriptors);
+      const Status detected = DetectAndCompute(params_, grey.value(), &keypoints, &descriptors);
+      if (!detected.ok()) {
+        result.status = detected;
+        return result;
+      }
       if (keypoints.empty()) {
         result.features = std::make_shared<const LocalFeatures>(LocalFeatures{element_, dims_, {}, {}, {}});
         return result;
@@ -175,6 +207,10 @@ Result<std::unique_ptr<LocalFeatureDetector>> CreateOpenCvAkaze(const nlohmann::
   return params::CreateMethod<LocalFeatureDetector, OpenCvFeatures<OpenCvAkazeParams>, OpenCvAkazeParams>(j);
 }
 
+Result<std::unique_ptr<LocalFeatureDetector>> CreateLibSiftFast(const nlohmann::json& j) {
+  return params::CreateMethod<LocalFeatureDetector, OpenCvFeatures<LibSiftFastParams>, LibSiftFastParams>(j);
+}
+
 std::unique_ptr<LocalFeatureDetector> MakeOpenCvDetector(const OpenCvFeatureChoice& choice) {
   PB_CHECK(choice.Validate().ok()) << choice.Validate().message();
   switch (choice.features) {
@@ -184,6 +220,8 @@ std::unique_ptr<LocalFeatureDetector> MakeOpenCvDetector(const OpenCvFeatureChoi
       return std::make_unique<OpenCvFeatures<OpenCvOrbParams>>(choice.orb);
     case OpenCvFeatureKind::kAkaze:
       return std::make_unique<OpenCvFeatures<OpenCvAkazeParams>>(choice.akaze);
+    case OpenCvFeatureKind::kLibSiftFast:
+      return std::make_unique<OpenCvFeatures<LibSiftFastParams>>(LibSiftFastParams{choice.libsiftfast.scales_per_octave});
   }
   PB_CHECK(false) << "unknown OpenCvFeatureKind";
   return nullptr;

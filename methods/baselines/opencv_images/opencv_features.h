@@ -1,5 +1,6 @@
 // Local feature baselines from OpenCV 4.6 features2d (issue 15): opencv_sift (Lowe 2004, 128 floats),
-// opencv_orb (Rublee et al. 2011, 32 bytes) and opencv_akaze (Alcantarilla et al. 2013, MLDB 61 bytes).
+// opencv_orb (Rublee et al. 2011, 32 bytes) and opencv_akaze (Alcantarilla et al. 2013, MLDB 61 bytes); and
+// libsiftfast (the SIFT of paper p07's code, 128 floats; libsiftfast.h), where it was found at build time.
 // Every default is OpenCV's own (its create() defaults, which for SIFT are Lowe's Sec. 3-4 values).
 // Keypoints are listed in a canonical order (v, u, scale, angle, response, then descriptor bytes), so
 // the result does not depend on OpenCV's thread count. With depth and intrinsics in the sample each
@@ -71,19 +72,36 @@ struct OpenCvAkazeParams {
   }
 };
 
-/// Which OpenCV detector a method that owns one uses (opencv_bf_ratio's `features`).
-enum class OpenCvFeatureKind { kSift, kOrb, kAkaze };
-inline std::array<std::pair<OpenCvFeatureKind, const char*>, 3> EnumNames(OpenCvFeatureKind) {
-  return {{{OpenCvFeatureKind::kSift, "sift"}, {OpenCvFeatureKind::kOrb, "orb"}, {OpenCvFeatureKind::kAkaze, "akaze"}}};
+/// Which detector a method that owns one uses (opencv_bf_ratio's `features`): OpenCV's three, or
+/// libsiftfast (libsiftfast.h), the SIFT of paper p07's code.
+enum class OpenCvFeatureKind { kSift, kOrb, kAkaze, kLibSiftFast };
+inline std::array<std::pair<OpenCvFeatureKind, const char*>, 4> EnumNames(OpenCvFeatureKind) {
+  return {{{OpenCvFeatureKind::kSift, "sift"},
+           {OpenCvFeatureKind::kOrb, "orb"},
+           {OpenCvFeatureKind::kAkaze, "akaze"},
+           {OpenCvFeatureKind::kLibSiftFast, "libsiftfast"}}};
 }
 
-/// The three detectors' params and the choice among them, for methods that own a detector.
+/// libsiftfast's parameter (libsiftfast.h; repeated here so this header stays free of OpenCV).
+struct LibSiftFastChoice {
+  int scales_per_octave = 3;  // Lowe's s = 3 (2004, Sec. 3.2)
+
+  Status Validate() const;
+  template <class F>
+  void VisitFields(F&& f) {
+    f("scales_per_octave", scales_per_octave);
+  }
+};
+
+/// The detectors' params and the choice among them, for methods that own a detector.
 struct OpenCvFeatureChoice {
   OpenCvFeatureKind features = OpenCvFeatureKind::kSift;
   OpenCvSiftParams sift;
   OpenCvOrbParams orb;
   OpenCvAkazeParams akaze;
+  LibSiftFastChoice libsiftfast;
 
+  /// Also Unavailable when `features` is libsiftfast and perceptbench was built without it.
   Status Validate() const;
   template <class F>
   void VisitFields(F&& f) {
@@ -91,13 +109,18 @@ struct OpenCvFeatureChoice {
     f("sift", sift);
     f("orb", orb);
     f("akaze", akaze);
+    f("libsiftfast", libsiftfast);
   }
 };
 
-/// The registered factories ("opencv_sift", "opencv_orb", "opencv_akaze").
+/// The registered factories ("opencv_sift", "opencv_orb", "opencv_akaze", "libsiftfast").
 Result<std::unique_ptr<LocalFeatureDetector>> CreateOpenCvSift(const nlohmann::json& params);
 Result<std::unique_ptr<LocalFeatureDetector>> CreateOpenCvOrb(const nlohmann::json& params);
 Result<std::unique_ptr<LocalFeatureDetector>> CreateOpenCvAkaze(const nlohmann::json& params);
+/// Unavailable when perceptbench was built without libsiftfast.
+Result<std::unique_ptr<LocalFeatureDetector>> CreateLibSiftFast(const nlohmann::json& params);
+/// True when perceptbench was built with libsiftfast (libsiftfast.h).
+bool LibSiftFastAvailable();
 /// The detector `choice` names, with its params. REQUIRES: choice.Validate().ok() (checked).
 std::unique_ptr<LocalFeatureDetector> MakeOpenCvDetector(const OpenCvFeatureChoice& choice);
 
