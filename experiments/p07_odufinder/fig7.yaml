@@ -51,6 +51,9 @@ methods:
   - {name: p07_odufinder, label: components_rule, params: {segmentation: {core_rule: components}, tree: {branching: 6, depth: 6}}}
   - {name: p07_odufinder, label: s_cluster_20, params: {s_cluster: 20, tree: {branching: 6, depth: 6}}}
   - {name: p07_odufinder, label: idf_on_database_vectors, params: {tree: {branching: 6, depth: 6, idf_on_db_vectors: true}}}
+  # The paper's SIFT: libsiftfast (Debian's libotbsiftfast-8.1-1) instead of cv::SIFT, everything else as
+  # `odufinder` (its own catalogue features and tree); Eq. 1's A = 800 was set for libsiftfast's counts.
+  - {name: p07_odufinder, label: libsiftfast, params: {detector: {features: libsiftfast}, tree: {branching: 6, depth: 6}}}
 # Camera distance 0.4-0.5 m, chosen by the target's keypoint count (not by any recognition result):
 # distance_min_m = 0.4, the issue's nearest hand-held distance, where the tallest catalogue product
 # (a 0.35 m box) still fits the image height (0.36 m at 0.4 m); distance_max_m = 0.5, the farthest

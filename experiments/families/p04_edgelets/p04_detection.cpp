@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <set>
 
 #include "datasets/core/rng.h"
 #include "datasets/procedural/cad_library.h"
@@ -110,10 +111,16 @@ class P04Detection final : public PlannedExperiment {
     PB_ASSIGN_OR_RETURN(CadModel first, procedural::MakeCadModel(chosen[0], 0, spec_.seed));
     models.push_back(std::move(first));
     targets->push_back(0);
-    for (int i = 0; i < d; ++i) {
-      const std::string& category = p_.distractors[UniformInt(rng, 0, int(p_.distractors.size()) - 1)];
-      PB_ASSIGN_OR_RETURN(CadModel m,
-                          procedural::MakeCadModel(category, UniformInt(rng, 0, kDistractorVariants - 1), spec_.seed));
+    // Distinct distractors (a scene holds each model once): a (category, variant) drawn before is drawn again.
+    std::set<std::pair<std::string, int>> drawn;
+    const int distinct = int(p_.distractors.size()) * kDistractorVariants;
+    for (int i = 0; i < std::min(d, distinct); ++i) {
+      std::pair<std::string, int> pick;
+      do {
+        pick.first = p_.distractors[UniformInt(rng, 0, int(p_.distractors.size()) - 1)];
+        pick.second = UniformInt(rng, 0, kDistractorVariants - 1);
+      } while (!drawn.insert(pick).second);
+      PB_ASSIGN_OR_RETURN(CadModel m, procedural::MakeCadModel(pick.first, pick.second, spec_.seed));
       models.push_back(std::move(m));
     }
     for (int i = 1; i < k; ++i) {

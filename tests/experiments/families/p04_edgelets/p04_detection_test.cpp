@@ -108,6 +108,21 @@ TEST_F(P04DetectionTest, ScoresEveryImageFromItsTruthAndDetections) {
   EXPECT_TRUE(per_object);
 }
 
+TEST_F(P04DetectionTest, DistractorsAreDistinctModels) {
+  // Four distractors of one category (10 variants) per image: drawn with repetition, about half the images
+  // would hold a model twice, which the scene composer refuses ("duplicate id").
+  std::string text = kP04Spec;
+  text.replace(text.find("distractors: [0, 1]"), 19, "distractors: [4, 4]");
+  text.replace(text.find("count: 3, width"), 8, "count: 6");
+  auto outcome = RunExperiment(Write(text), *families_, Options("distinct"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "distinct" / "tiny_p04").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 6u);
+  for (const auto& row : report->rows) EXPECT_EQ(row.values.at("distractors"), 4.0) << row.trial_id;
+}
+
 TEST_F(P04DetectionTest, SpecErrorsNameTheirPositionBeforeAnyWork) {
   const std::string unknown = Error("objects: [wood, block]", "objects: [wood, spanner]");
   EXPECT_NE(unknown.find("spec.yaml:6:17: objects[1]: unknown category 'spanner'"), std::string::npos) << unknown;
