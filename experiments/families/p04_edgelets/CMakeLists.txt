@@ -4,6 +4,7 @@ target_sources(pb_experiments PRIVATE
   p04_detection.cpp
   p04_params.cpp
   p04_recall_stages.cpp
+  p04_osd.cpp
   p04_scenes.cpp
   p04_timing.cpp
   p04_timing_aggregate.cpp

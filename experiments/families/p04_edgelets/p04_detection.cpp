@@ -48,7 +48,10 @@ class P04Detection final : public PlannedExperiment {
       : spec_(spec), p_(std::move(params)), methods_(std::move(methods)) {
     for (const auto& m : p_.methods) detectors_.push_back(methods_->detectors_2d.Create(m.name, m.params).value());
     labels_ = MethodLabels(p_.methods);
-    for (int i = 0; i < p_.images; ++i) {
+    if (p_.osd) {
+      for (const OsdSceneInfo& scene : p_.osd->test) ids_.push_back("scene=" + scene.Name());
+    }
+    for (int i = 0; i < p_.images && !p_.osd; ++i) {
       char id[32];
       std::snprintf(id, sizeof(id), "image=%03d", i);
       ids_.push_back(id);
@@ -64,7 +67,8 @@ class P04Detection final : public PlannedExperiment {
     TestImage image;
     // Seeded by the family's own id, without a protocol prefix: every variant of a sweep sees the same images
     // (p04_validation compares its settings on common images).
-    if (Status s = MakeImage(ids_[index], context, &image); !s.ok()) return rows.FailAll(labels_, s);
+    const Status made = p_.osd ? OsdImage(index, &image) : MakeImage(ids_[index], context, &image);
+    if (!made.ok()) return rows.FailAll(labels_, made);
     for (size_t m = 0; m < detectors_.size(); ++m) {
       ResultRow row = RunMethod(m, image, rows);
       if (int(index) < p_.picture_images && row.status == reports::RowStatus::kOk) {
@@ -87,11 +91,14 @@ class P04Detection final : public PlannedExperiment {
   CameraIntrinsics Intrinsics() const { return CameraIntrinsics::KinectV1(p_.width, p_.height); }
 
   /// Every detector learns the hemisphere views of every object (p04_scenes.h, RenderTrainingViews).
+  /// With `osd:`, the objects of the training scenes (p04_osd.h).
   Status Train(WorkerContext& context) const {
     p04::TrainingViewSettings settings{p_.views, p_.paper_view_counts, p_.crop_margin_px, std::nullopt};
     if (p_.view_camera_effects) settings.camera_effects = p_.effects;
     PB_ASSIGN_OR_RETURN(std::vector<LabeledSample> views,
-                        p04::RenderTrainingViews(p_.objects, settings, Intrinsics(), spec_.seed, context, &placements_));
+                        p_.osd ? p04::OsdTrainingViews(*p_.osd, p_.crop_margin_px)
+                               : p04::RenderTrainingViews(p_.objects, settings, Intrinsics(), spec_.seed, context,
+                                                          &placements_));
     for (size_t m = 0; m < detectors_.size(); ++m) {
       PB_RETURN_IF_ERROR(context.stop().Check("training"));
       if (Status s = detectors_[m]->Train(views); !s.ok()) return s.WithContext("training " + labels_[m]);
@@ -171,6 +178,20 @@ class P04Detection final : public PlannedExperiment {
     }
     out->distance_m = distance;
     PB_ASSIGN_OR_RETURN(out->clutter_share, p04::EdgeClutterShare(out->sample.rgb, target_mask, p_.canny_low, p_.canny_high));
+    return Status::Ok();
+  }
+
+  /// A test scene of `osd:` (p04_osd.h): its image, every object's box as a target, no distractor count.
+  Status OsdImage(size_t index, TestImage* out) const {
+    PB_ASSIGN_OR_RETURN(p04::OsdTestImage scene, p04::LoadOsdTestImage(*p_.osd, p_.osd->test[index]));
+    out->sample = std::move(scene.sample);
+    out->sample.id = ids_[index];
+    out->sample.seed = StreamSeed(spec_.seed, ids_[index], "method");
+    out->truth = std::move(scene.truth);
+    out->targets = int(out->truth.size());
+    out->distance_m = scene.distance_m;
+    PB_ASSIGN_OR_RETURN(out->clutter_share,
+                        p04::EdgeClutterShare(out->sample.rgb, scene.objects, p_.canny_low, p_.canny_high));
     return Status::Ok();
   }
 

@@ -12,6 +12,7 @@
 #include "datasets/scenes/tabletop.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/method_specs.h"
+#include "experiments/families/p04_edgelets/p04_osd.h"
 #include "experiments/families/p04_edgelets/p04_scenes.h"
 #include "experiments/spec/experiment_spec.h"
 #include "methods/api/object_detector_2d.h"
@@ -67,6 +68,9 @@ struct P04Params {
   // them by the mean over objects of the detection rate at this FPPI (one of fppi_points) and marks the best.
   std::optional<double> select_at_fppi;
   std::vector<MethodSpec> methods;  // registered ObjectDetector2d methods
+  // Real scenes instead of rendered images (`osd:`, p04_osd.h): objects = {kOsdObjectLabel}, one trial per test
+  // scene; the keys of the rendered images (objects, distractors, images, scene) are then errors.
+  std::optional<P04OsdData> osd;
 };
 
 /// Reads and validates the family's keys; every method is created once so a bad param fails before any work.

@@ -146,12 +146,38 @@ Status ReadP04SceneKeys(const ConfigNode& root, P04Params* p) {
   return UpdateParamsBlock(root.OptionalChild("camera_effects"), &p->effects);
 }
 
+namespace {
+
+// `osd:` instead of the rendered images: the real scenes' keys, and no key of the rendered ones.
+Status ReadOsd(const ConfigNode& root, const ConfigNode& osd, P04Params* p) {
+  for (const char* key : {"objects", "distractors", "images", "scene", "camera_effects"}) {
+    if (root.Has(key)) return root.Child(key).value().Error(std::string("not with osd: (the real scenes set it)"));
+  }
+  P04OsdData data;
+  PB_RETURN_IF_ERROR(ReadP04Osd(osd, &data));
+  p->objects = {kOsdObjectLabel};
+  p->images = int(data.test.size());
+  p->osd = std::move(data);
+  if (auto training = root.OptionalChild("training")) {
+    PB_RETURN_IF_ERROR(training->Read("crop_margin_px", &p->crop_margin_px, 0, 64));
+  }
+  PB_RETURN_IF_ERROR(ReadEvaluation(root, p));
+  if (p->recall_stages) return root.Child("evaluation").value().Error("recall_stages needs rendered images, not osd:");
+  return Status::Ok();
+}
+
+}  // namespace
+
 Status ReadP04Params(const ExperimentSpec& spec, const Registries& registries, P04Params* p) {
   const ConfigNode& root = spec.root;
-  PB_RETURN_IF_ERROR(ReadObjects(root, p));
-  PB_RETURN_IF_ERROR(ReadTraining(root, p));
-  PB_RETURN_IF_ERROR(ReadImages(root, p));
-  PB_RETURN_IF_ERROR(ReadEvaluation(root, p));
+  if (auto osd = root.OptionalChild("osd")) {
+    PB_RETURN_IF_ERROR(ReadOsd(root, *osd, p));
+  } else {
+    PB_RETURN_IF_ERROR(ReadObjects(root, p));
+    PB_RETURN_IF_ERROR(ReadTraining(root, p));
+    PB_RETURN_IF_ERROR(ReadImages(root, p));
+    PB_RETURN_IF_ERROR(ReadEvaluation(root, p));
+  }
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
   PB_ASSIGN_OR_RETURN(p->methods, ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {
                         return CheckCreatable(registries.detectors_2d, *m, item);

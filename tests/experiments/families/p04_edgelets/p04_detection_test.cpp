@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <map>
 
+#include "datasets/core/data_root.h"
+#include "datasets/real/osd.h"
 #include "experiments/families/p04_edgelets/p04_family.h"
 #include "experiments/runner/runner.h"
 #include "reports/csv_writer.h"
@@ -121,6 +123,61 @@ TEST_F(P04DetectionTest, DistractorsAreDistinctModels) {
   ASSERT_TRUE(report.ok()) << report.status().message();
   ASSERT_EQ(report->rows.size(), 6u);
   for (const auto& row : report->rows) EXPECT_EQ(row.values.at("distractors"), 4.0) << row.trial_id;
+}
+
+constexpr const char* kP04OsdSpec = R"(id: tiny_p04_osd
+title: tiny
+task: p04_edgelet_detection
+paper: {citation: none}
+seed: 7
+osd: {split: learn, train: [33], test: [35, 37]}
+methods:
+  - {name: opencv_template_matching, label: tm, params: {min_score: 0.3, max_per_template: 2}}
+)";
+
+TEST_F(P04DetectionTest, OsdScenesAreTheImagesAndTheirSegmentsTheTruth) {
+  const auto dir = FindDataPath("osd");
+  if (!dir.ok()) GTEST_SKIP() << dir.status().message();
+  auto outcome = RunExperiment(Write(kP04OsdSpec), *families_, Options("osd"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->planned, 2u);
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "osd" / "tiny_p04_osd").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 2u);
+  const auto card = LoadOsdCard().value();
+  for (const auto& row : report->rows) {
+    // Every ground-truth object of the scene is one truth box of the one class, inside the 640 x 480 image.
+    const std::string scene = row.trial_id.substr(row.trial_id.find('=') + 1);
+    OsdSceneInfo info{"learn", std::stoi(scene.substr(5)), "", *dir + "/learn/" + scene + ".pcd"};
+    const auto loaded = LoadOsdScene(info, card);
+    ASSERT_TRUE(loaded.ok()) << loaded.status().message();
+    const auto truth = p04::DecodeBoxes(row.labels.at("truth")).value();
+    EXPECT_EQ(truth.size(), loaded->objects.size()) << row.trial_id;
+    EXPECT_EQ(row.values.at("targets"), double(loaded->objects.size()));
+    for (const auto& b : truth) {
+      EXPECT_EQ(b.label, p04::kOsdObjectLabel);
+      EXPECT_TRUE(b.x0 >= 0 && b.x1 <= 640 && b.y0 >= 0 && b.y1 <= 480 && b.x0 < b.x1 && b.y0 < b.y1);
+    }
+    EXPECT_GT(row.values.at("distance_m"), 0.5) << row.trial_id;  // the objects stand about 1 m away
+    EXPECT_LT(row.values.at("distance_m"), 2.0) << row.trial_id;
+  }
+}
+
+TEST_F(P04DetectionTest, OsdSpecErrorsNameTheirPosition) {
+  const auto dir = FindDataPath("osd");
+  if (!dir.ok()) GTEST_SKIP() << dir.status().message();
+  auto error = [&](const std::string& from, const std::string& to) {
+    std::string text = kP04OsdSpec;
+    text.replace(text.find(from), from.size(), to);
+    auto outcome = RunExperiment(Write(text), *families_, Options("bad_osd"));
+    EXPECT_FALSE(outcome.ok()) << to;
+    return outcome.ok() ? std::string() : outcome.status().message();
+  };
+  EXPECT_NE(error("test: [35, 37]", "test: [36]").find("scene learn36 is not in"), std::string::npos);
+  EXPECT_NE(error("test: [35, 37]", "test: [33]").find("also a training scene"), std::string::npos);
+  EXPECT_NE(error("seed: 7", "seed: 7\nobjects: [wood]").find("not with osd:"), std::string::npos);
+  EXPECT_NE(error("split: learn", "split: tests").find("expected one of the database's splits"), std::string::npos);
 }
 
 TEST_F(P04DetectionTest, SpecErrorsNameTheirPositionBeforeAnyWork) {
