@@ -22,6 +22,7 @@
 #include "methods/p03_lidar_templates/local_descriptors.h"
 #include "methods/p03_lidar_templates/template_icp.h"
 #include "methods/p04_edgelets/p04_edgelets.h"
+#include "methods/p05_manhattan/manhattan_mapper.h"
 #include "methods/p07_odufinder/odufinder.h"
 #include "methods/p09_milp_search/p09_planners.h"
 #include "methods/p10_rgbd_mcl/p10_localizer.h"
@@ -81,6 +82,27 @@ void RegisterSequenceMethods(Registries& registries) {
                           "RGB-D plus ICP; algorithm: rgbd for the photometric alone), frame to frame; p10's FOVIS "
                           "substitute on rendered frames",
                           &OpencvRgbdOdometry::Create);
+  // p05 Fig. 6 (Olufs 2011): the label-constrained ICP mapper and its PCL ICP baselines, frame to map.
+  using p05::ManhattanMapper;
+  using p05::MapperRegistration;
+  const auto mapper = [](MapperRegistration r) -> MethodRegistry<OdometryEstimator>::Factory {
+    return [r](const nlohmann::json& j) { return ManhattanMapper::Create(r, j); };
+  };
+  registries.odometry.Add(ManhattanMapper::kConstrainedName,
+                          "p05 (c): MSAC-variant de-rotation, X/Y/Z/None labels at 5 deg, ICP pairing same-label "
+                          "points only against per-label 2.5 cm OctoMaps, frame to map, <= 20 iterations",
+                          mapper(MapperRegistration::kConstrainedIcp));
+  registries.odometry.Add(ManhattanMapper::kRawName,
+                          "p05 baseline (a): pcl::IterativeClosestPoint on raw points, frame to a 2.5 cm OctoMap, "
+                          "previous pose as start, <= 20 iterations",
+                          mapper(MapperRegistration::kPclIcpRaw));
+  registries.odometry.Add(ManhattanMapper::kDerotatedName,
+                          "p05 baseline (b): the same PCL ICP started from the MSAC-variant de-rotation",
+                          mapper(MapperRegistration::kPclIcpDerotated));
+  registries.odometry.Add(ManhattanMapper::kPointToPlaneName,
+                          "p05 beyond (d): pcl::IterativeClosestPointWithNormals (point to plane, map normals = "
+                          "mean frame normal per cell), frame to a 2.5 cm OctoMap",
+                          mapper(MapperRegistration::kPclPointToPlane));
   registries.localizers.Add(MclLocalizer::kName,
                             "baseline: MCL (Probabilistic Robotics Table 8.2) with the odometry motion model, the "
                             "likelihood-field laser model on the occupancy grid, low-variance resampling",

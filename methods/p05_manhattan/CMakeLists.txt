@@ -2,6 +2,7 @@
 target_sources(pb_methods PRIVATE
   constrained_icp.cpp
   label_map.cpp
+  manhattan_mapper.cpp
   manhattan_msac.cpp
   msac_estimator.cpp
   normal_baselines.cpp

@@ -37,6 +37,21 @@ LabeledPoints LabelOctreeMap::OccupiedCells() const {
   return cells;
 }
 
+LabeledPoints LabelOctreeMap::OccupiedCellsIn(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) const {
+  LabeledPoints cells;
+  const octomap::point3d min(lo.x(), lo.y(), lo.z()), max(hi.x(), hi.y(), hi.z());
+  for (size_t l = 0; l < trees_.size(); ++l) {
+    const octomap::OcTree& tree = *trees_[l];
+    for (auto it = tree.begin_leafs_bbx(min, max), end = tree.end_leafs_bbx(); it != end; ++it) {
+      if (!tree.isNodeOccupied(*it)) continue;
+      const octomap::point3d c = it.getCoordinate();
+      cells.points.emplace_back(c.x(), c.y(), c.z());
+      cells.labels.push_back(static_cast<ManhattanLabel>(l));
+    }
+  }
+  return cells;
+}
+
 size_t LabelOctreeMap::Cells(ManhattanLabel label) const {
   const octomap::OcTree& tree = *trees_[static_cast<size_t>(label)];
   size_t n = 0;

@@ -31,6 +31,9 @@ class LabelOctreeMap {
   void Insert(const LabeledPoints& frame, const Pose& T_map_camera);
   /// Centres of the occupied cells of every label, with their labels (map frame, metres).
   LabeledPoints OccupiedCells() const;
+  /// Centres of the occupied cells (every label) inside the axis-aligned box [lo, hi] (map frame):
+  /// the ICP's local map.
+  LabeledPoints OccupiedCellsIn(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) const;
   /// Occupied cells of one label.
   size_t Cells(ManhattanLabel label) const;
   double resolution_m() const { return resolution_m_; }

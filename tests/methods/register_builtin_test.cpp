@@ -45,7 +45,7 @@ TEST(RegisterBuiltinMethodsTest, MethodsReadmeNamesEveryRegisteredMethod) {
   // two odometry (pcl_gicp_odometry, opencv_rgbd_odometry), five localizers (the MCL baseline,
   // p10_mcl_planes, p10_vo_only, p10_mcl_points, p10_mcl_projective), one each of place recognition
   // and active search, 7 search planners
-  EXPECT_EQ(count, 50u);
+  EXPECT_EQ(count, 54u);
 }
 
 }  // namespace
