@@ -23,7 +23,7 @@ Status ManhattanMapperParams::Validate() const {
   PB_RETURN_IF_ERROR(msac.Validate().WithContext("msac"));
   PB_RETURN_IF_ERROR(icp.Validate().WithContext("icp"));
   PB_RETURN_IF_ERROR(params::RequireInRange("map_resolution_m", map_resolution_m, 0.001, 1.0));
-  PB_RETURN_IF_ERROR(params::RequireGreater("local_map_m", local_map_m, 0.0));
+  PB_RETURN_IF_ERROR(params::RequireAtLeast("local_map_margin_m", local_map_margin_m, 0.0));
   return Status::Ok();
 }
 
@@ -264,9 +264,11 @@ OdometryStepResult ManhattanMapper::Step(const SequenceFrame& frame) {
   Pose T_map_camera = start;
   if (s.started) {
     ScopedStageTimer local_timer(&step.times, "local_map");
-    const Eigen::Vector3f centre = s.T_map_prev.translation().cast<float>();
-    const Eigen::Vector3f reach = Eigen::Vector3f::Constant(float(params_.local_map_m));
-    LabeledPoints cells = s.map.OccupiedCellsIn(centre - reach, centre + reach);
+    Eigen::AlignedBox3f box;
+    const Eigen::Isometry3f T_start = start.cast<float>();
+    for (const Eigen::Vector3f& q : points.points) box.extend(T_start * q);
+    const Eigen::Vector3f margin = Eigen::Vector3f::Constant(float(params_.local_map_margin_m));
+    LabeledPoints cells = s.map.OccupiedCellsIn(box.min() - margin, box.max() + margin);
     std::vector<Eigen::Vector3f> cell_normals(cells.size(), Eigen::Vector3f::Zero());
     for (size_t i = 0; i < cells.size(); ++i) {
       const auto it = s.cell_sums.find(CellKey(cells.labels[i], cells.points[i], params_.map_resolution_m));

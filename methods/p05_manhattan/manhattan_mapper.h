@@ -80,10 +80,10 @@ struct ManhattanMapperParams {
     return p;
   }();
   double map_resolution_m = 0.025;  // Sec. III-C: "a octreemap with a resolution of 2.5cm"
-  /// Not in the paper: the ICP's target is the map cells within this distance (per axis) of the
-  /// previous camera position. 7.5 m = the sensor's 7 m reach (the Kinect model's range, issue 21)
-  /// plus the 0.2 m correspondence distance and a margin: every cell a frame's point can pair with.
-  double local_map_m = 7.5;
+  /// Not in the paper: the ICP's target is the map cells inside the box of the frame's points at the
+  /// start pose grown by this margin (metres) per side. 0.4 m = twice the 0.2 m correspondence
+  /// distance: every cell a point can pair with while ICP moves the frame by up to 0.2 m.
+  double local_map_margin_m = 0.4;
   /// Not in the paper (its ICP uses "the octree" as the model): a cell centre lies up to half a cell
   /// (1.25 cm per axis) off the surface that filled it, the centroid of the cell's points on it, so
   /// the map offers centroids; `centres` is the plain OctoMap reading.
@@ -103,7 +103,7 @@ struct ManhattanMapperParams {
     f("msac", msac);
     f("icp", icp);
     f("map_resolution_m", map_resolution_m);
-    f("local_map_m", local_map_m);
+    f("local_map_margin_m", local_map_margin_m);
     f("map_points", map_points);
     f("residual_start", residual_start);
     f("build_map", build_map);
