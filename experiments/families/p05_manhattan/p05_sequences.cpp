@@ -3,20 +3,6 @@
 #include "experiments/families/spec_readers.h"
 
 namespace perceptbench::experiments::p05fam {
-namespace {
-
-/// The processed poses: every `step`-th of the planned sequence (with their lighting).
-odometry::PlannedSequence EveryNth(const odometry::PlannedSequence& s, int step) {
-  odometry::PlannedSequence out;
-  out.building = s.building;
-  for (size_t i = 0; i < s.T_world_camera.size(); i += size_t(step)) {
-    out.T_world_camera.push_back(s.T_world_camera[i]);
-    if (i < s.lighting.size()) out.lighting.push_back(s.lighting[i]);
-  }
-  return out;
-}
-
-}  // namespace
 
 RenderedSequenceParams P05Sensor::RenderParams(bool truth_images) const {
   RenderedSequenceParams params;
@@ -45,7 +31,7 @@ Status ReadP05Sensor(const ConfigNode& root, P05Sensor* sensor) {
 
 ProcessedTours::ProcessedTours(const std::vector<odometry::SequenceSpec>& sequences, uint64_t seed, int frame_step) {
   for (const auto& s : sequences) {
-    planned.push_back(EveryNth(odometry::PlanSequence(s, seed).value(), frame_step));
+    planned.push_back(odometry::EveryNth(odometry::PlanSequence(s, seed).value(), frame_step));
     ids.push_back("sequence=" + s.name);
   }
 }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "experiments/families/kit/claims.h"
 #include "experiments/families/kit/group_summaries.h"
 #include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/row_index.h"
@@ -32,6 +33,21 @@ OdometryRows::OdometryRows()
       rpe_second_m(schema.Value("rpe_second_m", "m", "RPE RMSE over rpe.delta_s seconds, translation")),
       rpe_second_deg(schema.Value("rpe_second_deg", "deg", "RPE RMSE over rpe.delta_s seconds, rotation")),
       ate_at(schema.ValueFamily("ate_m@f", "ate_m@f<frame, 5 digits>", "m", "ATE error of a sampled frame")),
+      map_plot(schema.Artifact("map_plot", "top-down PNG of the method's map, 5 cm cells in its colours")),
+      heading_drift_deg(schema.Value("heading_drift_deg", "deg",
+                                     "|heading error| at the last frame (yaw of the optical axis, shared start)")),
+      heading_drift_max_deg(schema.Value("heading_drift_max_deg", "deg", "largest |heading error| over the frames")),
+      heading_drift_deg_per_m(schema.Value("heading_drift_deg_per_m", "deg/m",
+                                           "heading_drift_deg over the true distance travelled to that frame")),
+      icp_iterations(schema.Value("icp_iterations", "iterations",
+                                  "mean of the method's icp_iterations diagnostic over the frames that report it")),
+      map_cells(schema.Value("map_cells", "points", "points of the method's map")),
+      map_rms_m(schema.Value("map_rms_m", "m",
+                             "RMS top-down distance of map points 0.2-2 m above the floor to the true occupied cells")),
+      heading_at(schema.ValueFamily("heading_deg@f", "heading_deg@f<frame, 5 digits>", "deg",
+                                    "signed heading error of a sampled frame")),
+      travelled_at(schema.ValueFamily("travelled_m@f", "travelled_m@f<frame, 5 digits>", "m",
+                                      "true distance travelled to a sampled frame")),
       method_ms_per_frame(schema.Timing("method_ms_per_frame", "the method's stage times per frame (Step)")),
       frame_ms_per_frame(schema.Timing("frame_ms_per_frame", "wall time per frame of the whole loop, render included")),
       stage(schema.TimingFamily("stage.", "stage.<name>", "the method's stage times per frame")) {}
@@ -58,7 +74,9 @@ std::vector<kit::Headline> Headlines() {
           {&f.rpe_frame_m, Direction::kLowerIsBetter},   {&f.rpe_frame_deg, Direction::kLowerIsBetter},
           {&f.rpe_second_m, Direction::kLowerIsBetter},  {&f.rpe_second_deg, Direction::kLowerIsBetter},
           {&f.failed_frames, Direction::kLowerIsBetter}, {&f.frames, Direction::kHigherIsBetter},
-          {&f.path_length_m, Direction::kHigherIsBetter}};
+          {&f.path_length_m, Direction::kHigherIsBetter}, {&f.heading_drift_deg, Direction::kLowerIsBetter},
+          {&f.heading_drift_deg_per_m, Direction::kLowerIsBetter}, {&f.icp_iterations, Direction::kLowerIsBetter},
+          {&f.map_rms_m, Direction::kLowerIsBetter}};
 }
 
 std::vector<std::string> Groups(const OdometryParams& p) {
@@ -79,13 +97,54 @@ void AddErrorCharts(const kit::RowIndex& index, const OdometryParams& p, reports
       for (const ResultRow* row : index.Ok(m.label, s.name)) {
         reports::LineSeries series{m.label, {}, {}};
         for (const auto& [key, value] : kit::Entries(*row, Rows().ate_at)) {
-          series.x.push_back(std::stod(key) / s.route.sensor_rate_hz);  // frame i is at i / rate seconds
+          // processed frame i is pose i * frame_step of the route, at i * frame_step / rate seconds
+          series.x.push_back(std::stod(key) * p.frame_step / s.route.sensor_rate_hz);
           series.y.push_back(value);
         }
         if (!series.x.empty()) chart.series.push_back(std::move(series));
       }
     }
     if (!chart.series.empty()) report->line_charts.push_back(std::move(chart));
+  }
+}
+
+/// Per sequence: the heading error against the true distance travelled, one series per method.
+void AddHeadingCharts(const kit::RowIndex& index, const OdometryParams& p, reports::ExperimentReport* report) {
+  for (const auto& s : p.sequences) {
+    reports::LineChartFigure chart;
+    chart.id = "heading_over_distance_" + kit::IdSlug(s.name);
+    chart.title = "Heading error vs distance travelled, " + s.name;
+    chart.x_label = "distance travelled (m)";
+    chart.y_label = "heading error (deg)";
+    for (const auto& m : p.methods) {
+      for (const ResultRow* row : index.Ok(m.label, s.name)) {
+        reports::LineSeries series{m.label, {}, {}};
+        for (const auto& [key, value] : kit::Entries(*row, Rows().heading_at)) {
+          const std::optional<double> travelled = Rows().travelled_at.At(Rows().travelled_at.prefix() + key).Get(*row);
+          if (!travelled) continue;
+          series.x.push_back(*travelled);
+          series.y.push_back(value);
+        }
+        if (!series.x.empty()) chart.series.push_back(std::move(series));
+      }
+    }
+    if (!chart.series.empty()) report->line_charts.push_back(std::move(chart));
+  }
+}
+
+/// `claims:`: "better's final heading drift is lower than than's", over the sequences.
+void AddClaims(const kit::RowIndex& index, const OdometryParams& p, reports::ExperimentReport* report) {
+  for (const DriftClaimSpec& c : p.claims) {
+    const std::optional<kit::FieldSummary> better = kit::Summarize(index.AllOk(c.better), Rows().heading_drift_deg);
+    for (const std::string& than : c.than) {
+      const std::optional<kit::FieldSummary> other = kit::Summarize(index.AllOk(than), Rows().heading_drift_deg);
+      if (!better || !other) continue;
+      const std::string id = c.id + (c.than.size() > 1 ? "_vs_" + than : "");
+      report->claims.push_back(kit::ClaimMeanDifference(
+          id, c.statement + " (" + c.better + " vs " + than + ", final heading drift over the sequences)",
+          {c.better + ", N = " + std::to_string(better->n), *better}, {than + ", N = " + std::to_string(other->n), *other},
+          /*higher=*/false, "deg"));
+    }
   }
 }
 
@@ -106,6 +165,16 @@ void AddPlots(const std::vector<ResultRow>& rows, reports::ExperimentReport* rep
                   v(f.frames) + " frames failed.";
     img.path = f.plot.Get(r);
     report->images.push_back(std::move(img));
+    if (f.map_plot.Get(r).empty()) continue;
+    reports::ImageFigure map;
+    map.id = "map_" + kit::IdSlug(r.trial_id + "_" + r.method);
+    map.title = r.trial_id + ", " + r.method + ": map";
+    map.caption = "Top down, 5 cm cells: the highest map point below 2 m in each cell in the method's colours (p05: "
+                  "X walls red, Y walls green, floor and table tops blue, None grey) over the true floor grid (light "
+                  "grey). Heading drift " + v(f.heading_drift_deg) + " deg; map points " + v(f.map_rms_m) +
+                  " m RMS from the true structure.";
+    map.path = f.map_plot.Get(r);
+    report->images.push_back(std::move(map));
   }
 }
 
@@ -137,6 +206,8 @@ Status AggregateOdometryRows(const std::vector<ResultRow>& rows, const OdometryP
     if (!ok.empty()) sink.Add("failed_frames_total/" + m, failed, Direction::kLowerIsBetter);
   }
   AddErrorCharts(index, p, report);
+  AddHeadingCharts(index, p, report);
+  AddClaims(index, p, report);
   AddPlots(rows, report);
   return Status::Ok();
 }

@@ -4,13 +4,17 @@
 // report (odometry_aggregate.cpp).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
 #include "datasets/core/trajectory.h"
 #include "datasets/worlds/building.h"
+#include "datasets/worlds/occupancy_grid.h"
 #include "datasets/worlds/routes.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/method_specs.h"
@@ -65,10 +69,24 @@ Result<std::unique_ptr<RenderedSequence>> RenderPlannedSequence(const SequenceSp
                                                                 const std::string& trial_id, WorkerContext& context,
                                                                 std::vector<std::vector<FrameObject>> frame_objects = {});
 
+/// Every `step`-th pose of a planned sequence (with its lighting), from the first.
+PlannedSequence EveryNth(const PlannedSequence& s, int step);
+
+/// `claims:` [{id, statement, better, than: [labels]}]: "better's final heading drift is lower than
+/// each of than's", decided over the sequences (kit::ClaimMeanDifference).
+struct DriftClaimSpec {
+  std::string id, statement, better;
+  std::vector<std::string> than;
+};
+
 struct OdometryParams {
   std::vector<SequenceSpec> sequences;
+  /// Every frame_step-th pose of each sequence is rendered and processed (p05: every 4th of 25 fps).
+  int frame_step = 1;
   int width = 640, height = 480;  // Kinect v1 native resolution
   bool kinect_noise = true;       // the Nguyen 2012 model (renderers/sensors/kinect_model.h)
+  double max_range_m = 4.0;       // the model's range cutoff (KinectNoiseParams' default; p05: 7 m)
+  std::vector<DriftClaimSpec> claims;
   // RPE interval in seconds besides one frame: 1 s is the TUM benchmark's choice for its RPE per
   // second (Sturm et al. 2012, Sec. VI-A: "drift per second").
   double rpe_delta_s = 1.0;
@@ -92,6 +110,10 @@ struct OdometryRows {
   kit::ValueField frames, failed_frames, path_length_m, duration_s, ate_rmse_m, ate_mean_m, ate_median_m, ate_max_m,
       rpe_frame_m, rpe_frame_deg, rpe_second_m, rpe_second_deg;
   kit::KeyedField<kit::ValueField> ate_at;  // "ate_m@f<frame, 5 digits>"
+  kit::LabelField map_plot;
+  kit::ValueField heading_drift_deg, heading_drift_max_deg, heading_drift_deg_per_m, icp_iterations, map_cells,
+      map_rms_m;
+  kit::KeyedField<kit::ValueField> heading_at, travelled_at;  // "heading_deg@f<frame>", "travelled_m@f<frame>"
   kit::TimingField method_ms_per_frame, frame_ms_per_frame;
   kit::KeyedField<kit::TimingField> stage;  // "stage.<name>": the method's stage times per frame
 };
@@ -104,6 +126,24 @@ const OdometryRows& Rows();
 /// Positions are world xy (the estimate starts at the true first pose).
 Result<std::string> TrajectoryPlotPng(const worlds::Building& building, int floor, const Trajectory& truth,
                                       const Trajectory& estimate, int size_px);
+
+/// The top-down map PNG: the cells of `grid` (the floor's true occupancy grid, 5 cm) in light grey
+/// (occupied darker), each cell the colour of its highest map point below 2 m above `floor_z` (a
+/// method's label colours; black for points without colours). Row 0 of the image is the highest y.
+Result<std::string> MapPlotPng(const worlds::OccupancyGrid& grid, double floor_z,
+                               const std::vector<Eigen::Vector3f>& points,
+                               const std::vector<std::array<uint8_t, 3>>& colors, int size_px);
+
+/// The RMS top-down distance (metres) of the map points 0.2-2 m above `floor_z` (walls and
+/// furniture, not floor or ceiling) to the nearest occupied cell of `grid` (cell centre to cell
+/// centre, exact distance transform; 0 inside an occupied cell; points outside the grid left out);
+/// nullopt when no point is in the band.
+std::optional<double> MapRmsToStructureM(const worlds::OccupancyGrid& grid, double floor_z,
+                                         const std::vector<Eigen::Vector3f>& points);
+
+/// The heading (yaw of the camera's optical axis about world z, degrees) of `estimate` minus that of
+/// `truth` at each pair associated by timestamp, wrapped to (-180, 180]; in truth order.
+std::vector<std::pair<size_t, double>> HeadingErrorsDeg(const Trajectory& truth, const Trajectory& estimate);
 
 /// Every metric name AggregateOdometryRows reports.
 std::vector<std::string> OdometryMetricNames(const OdometryParams& p);

@@ -1,5 +1,7 @@
 // The "sequence_odometry" family's experiment keys (sequence_odometry.h lists them).
 #include <nlohmann/json.hpp>
+
+#include <algorithm>
 #include <set>
 
 #include "datasets/core/params_codec.h"
@@ -63,7 +65,9 @@ Status ReadSensorAndReport(const ConfigNode& root, OdometryParams* p) {
       return noise->Child("model").value().Error("expected kinect or none, got '" + model + "'");
     }
     p->kinect_noise = model == "kinect";
+    PB_RETURN_IF_ERROR(noise->Read("max_range_m", &p->max_range_m, 0.5, 20.0));
   }
+  PB_RETURN_IF_ERROR(root.Read("frame_step", &p->frame_step, 1, 1000));
   if (auto rpe = root.OptionalChild("rpe")) PB_RETURN_IF_ERROR(rpe->Read("delta_s", &p->rpe_delta_s, 1e-3, 3600.0));
   if (auto plots = root.OptionalChild("plots")) {
     PB_RETURN_IF_ERROR(plots->Read("size_px", &p->plot_size_px, 64, 4096));
@@ -101,6 +105,44 @@ Result<PlannedSequence> PlanSequence(const SequenceSpec& s, uint64_t seed) {
   return out;
 }
 
+PlannedSequence EveryNth(const PlannedSequence& s, int step) {
+  PlannedSequence out;
+  out.building = s.building;
+  for (size_t i = 0; i < s.T_world_camera.size(); i += size_t(step)) {
+    out.T_world_camera.push_back(s.T_world_camera[i]);
+    if (i < s.lighting.size()) out.lighting.push_back(s.lighting[i]);
+  }
+  return out;
+}
+
+namespace {
+
+// `claims:` after the methods, so each label can be checked against them.
+Status ReadClaims(const ConfigNode& root, const std::vector<MethodSpec>& methods, std::vector<DriftClaimSpec>* out) {
+  auto claims = root.OptionalChild("claims");
+  if (!claims) return Status::Ok();
+  const std::vector<std::string> labels = MethodLabels(methods);
+  auto known = [&](const ConfigNode& at, const std::string& label) -> Status {
+    if (std::find(labels.begin(), labels.end(), label) != labels.end()) return Status::Ok();
+    return at.Error("'" + label + "' is not a method label of this file");
+  };
+  PB_ASSIGN_OR_RETURN(std::vector<ConfigNode> items, claims->Elements());
+  for (const ConfigNode& item : items) {
+    DriftClaimSpec c;
+    PB_RETURN_IF_ERROR(item.Read("id", &c.id));
+    PB_RETURN_IF_ERROR(item.Read("statement", &c.statement));
+    PB_RETURN_IF_ERROR(item.Read("better", &c.better));
+    PB_RETURN_IF_ERROR(known(item.Child("better").value(), c.better));
+    PB_RETURN_IF_ERROR(item.Read("than", &c.than));
+    if (c.id.empty() || c.than.empty()) return item.Error("a claim needs an id and at least one method in 'than'");
+    for (const std::string& t : c.than) PB_RETURN_IF_ERROR(known(item.Child("than").value(), t));
+    out->push_back(std::move(c));
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
 Status ReadOdometryParams(const ExperimentSpec& spec, const Registries& registries, OdometryParams* p) {
   const ConfigNode& root = spec.root;
   PB_RETURN_IF_ERROR(ReadSequences(root, spec.seed, &p->sequences));
@@ -109,6 +151,7 @@ Status ReadOdometryParams(const ExperimentSpec& spec, const Registries& registri
   PB_ASSIGN_OR_RETURN(p->methods, ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {
                         return CheckCreatable(registries.odometry, *m, item);
                       }));
+  PB_RETURN_IF_ERROR(ReadClaims(root, p->methods, &p->claims));
   return Status::Ok();
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <optional>
 
 #include "datasets/core/rng.h"
 #include "renderers/sequences/rendered_sequence.h"
@@ -75,6 +77,47 @@ Status SetErrors(const Trajectory& truth, const Trajectory& estimate, const Odom
   return Status::Ok();
 }
 
+/// Heading drift (final and largest |error|, final per metre travelled) and its samples against the
+/// distance travelled, at the frames the ATE samples.
+void SetHeading(const Trajectory& truth, const Trajectory& estimate, const OdometryParams& p, ResultRow* row) {
+  const auto& f = Rows();
+  const std::vector<std::pair<size_t, double>> errors = odometry::HeadingErrorsDeg(truth, estimate);
+  if (errors.empty()) return;
+  std::vector<double> travelled(truth.size(), 0.0);
+  for (size_t i = 1; i < truth.size(); ++i) {
+    travelled[i] = travelled[i - 1] + (truth[i].translation - truth[i - 1].translation).norm();
+  }
+  double largest = 0.0;
+  for (const auto& e : errors) largest = std::max(largest, std::abs(e.second));
+  const auto& [last, final_deg] = errors.back();
+  f.heading_drift_deg.Set(row, std::abs(final_deg));
+  f.heading_drift_max_deg.Set(row, largest);
+  if (travelled[last] > 0.0) f.heading_drift_deg_per_m.Set(row, std::abs(final_deg) / travelled[last]);
+  const size_t n = errors.size();
+  const size_t samples = std::min<size_t>(n, size_t(p.error_samples));
+  for (size_t k = 0; k < samples; ++k) {
+    const size_t j = samples == 1 ? 0 : k * (n - 1) / (samples - 1);
+    const std::string digits = odometry::FrameKey(errors[j].first).substr(f.ate_at.prefix().size());
+    f.heading_at.At(f.heading_at.prefix() + digits).Set(row, errors[j].second);
+    f.travelled_at.At(f.travelled_at.prefix() + digits).Set(row, travelled[errors[j].first]);
+  }
+}
+
+/// The mean of a per-step diagnostic over the steps that report it; nullopt when none does.
+std::optional<double> MeanDiagnostic(const OdometryRun& run, const std::string& key) {
+  double sum = 0.0;
+  size_t n = 0;
+  for (const auto& step : run.steps) {
+    for (const auto& [k, v] : step.diagnostics) {
+      if (k != key) continue;
+      sum += v;
+      ++n;
+    }
+  }
+  if (n == 0) return std::nullopt;
+  return sum / double(n);
+}
+
 /// Per-frame times: the method's own (its steps' stage sums) and the whole loop's (render included).
 void SetTimes(const OdometryRun& run, double loop_ms, ResultRow* row) {
   const auto& f = Rows();
@@ -88,7 +131,8 @@ class SequenceOdometry final : public PlannedExperiment {
   SequenceOdometry(std::shared_ptr<const Registries> methods, const ExperimentSpec& spec, OdometryParams params)
       : spec_(spec), p_(std::move(params)), methods_(std::move(methods)) {
     for (const auto& s : p_.sequences) {
-      planned_.push_back(odometry::PlanSequence(s, spec_.seed).value());  // checked by ReadOdometryParams
+      // Planned (checked by ReadOdometryParams), then every frame_step-th pose.
+      planned_.push_back(odometry::EveryNth(odometry::PlanSequence(s, spec_.seed).value(), p_.frame_step));
       ids_.push_back("sequence=" + s.name);
     }
   }
@@ -132,6 +176,7 @@ class SequenceOdometry final : public PlannedExperiment {
     RenderedSequenceParams params;
     params.intrinsics = CameraIntrinsics::KinectV1(p_.width, p_.height);
     params.kinect_noise = p_.kinect_noise;
+    params.kinect.max_range_m = p_.max_range_m;
     return odometry::RenderPlannedSequence(p_.sequences[index], planned_[index], params, spec_.seed, trial_id, context);
   }
 
@@ -157,6 +202,21 @@ class SequenceOdometry final : public PlannedExperiment {
     f.estimate_tum.Set(row, WriteTum(context, stem + ".estimate.txt", run.result.trajectory));
     if (Status s = SetErrors(planned_[index].T_world_camera, run.result.trajectory, p_, row); !s.ok()) {
       return kit::MarkFailed(row, s, "trajectory error");
+    }
+    SetHeading(planned_[index].T_world_camera, run.result.trajectory, p_, row);
+    if (auto iterations = MeanDiagnostic(run, "icp_iterations")) f.icp_iterations.Set(row, *iterations);
+    if (!run.result.map.empty()) {
+      const worlds::Building& building = *planned_[index].building;
+      const int floor = p_.sequences[index].floor;
+      const worlds::OccupancyGrid grid = worlds::MakeOccupancyGrid(building, floor);
+      const double floor_z = building.FloorZ(floor);
+      f.map_cells.Set(row, double(run.result.map.points.size()));
+      if (auto rms = odometry::MapRmsToStructureM(grid, floor_z, run.result.map.points)) f.map_rms_m.Set(row, *rms);
+      auto map_png = odometry::MapPlotPng(grid, floor_z, run.result.map.points, run.result.map.colors, p_.plot_size_px);
+      auto map_path = map_png.ok() ? context.WriteArtifact(stem + ".map.png", *map_png)
+                                   : Result<std::string>(map_png.status());
+      f.map_plot.Set(row, map_path.ok() ? *map_path : "");
+      if (!map_path.ok()) row->message = "map plot: " + map_path.status().message();
     }
     auto png = odometry::TrajectoryPlotPng(*planned_[index].building, p_.sequences[index].floor,
                                            planned_[index].T_world_camera, run.result.trajectory, p_.plot_size_px);

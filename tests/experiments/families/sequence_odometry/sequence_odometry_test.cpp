@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -173,6 +176,98 @@ TEST_F(SequenceOdometryTest, BadBuildingOrRouteFailsBeforeWorkNamingTheKey) {
     EXPECT_NE(outcome.status().message().find(c.expect), std::string::npos) << outcome.status().message();
     EXPECT_FALSE(fs::exists(dir_ / "bad" / "tiny_odometry" / "trials")) << c.to;
   }
+}
+
+
+// Fig. 6's measures (p05) on hand-computed cases.
+TEST(OdometryMeasuresTest, HeadingErrorsAreHandComputed) {
+  auto at = [](double t, double yaw_deg) {
+    // Camera looking along world (cos yaw, sin yaw, 0), y down: optical axis = camera z.
+    const double a = yaw_deg * 3.14159265358979323846 / 180.0;
+    Eigen::Matrix3d R;
+    R.col(2) = Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    R.col(1) = Eigen::Vector3d(0.0, 0.0, -1.0);
+    R.col(0) = R.col(1).cross(R.col(2));
+    Pose T = Pose::Identity();
+    T.linear() = R;
+    return StampedPose::FromPose(t, T);
+  };
+  const Trajectory truth = {at(0.0, 0.0), at(1.0, 10.0), at(2.0, 179.0)};
+  const Trajectory estimate = {at(0.0, 0.0), at(1.0, 7.0), at(2.0, -178.0)};
+  const auto errors = odometry::HeadingErrorsDeg(truth, estimate);
+  ASSERT_EQ(errors.size(), 3u);
+  EXPECT_NEAR(errors[0].second, 0.0, 1e-9);
+  EXPECT_NEAR(errors[1].second, -3.0, 1e-9);
+  EXPECT_NEAR(errors[2].second, 3.0, 1e-9) << "wrapped across +-180 degrees";
+  EXPECT_EQ(errors[2].first, 2u);
+}
+
+// A 10 x 10 grid of 5 cm cells with the column ix = 0 occupied.
+worlds::OccupancyGrid WallGrid() {
+  worlds::OccupancyGrid grid;
+  grid.width = grid.height = 10;
+  grid.resolution_m = 0.05;
+  grid.cells.assign(100, worlds::OccupancyGrid::kFree);
+  for (int iy = 0; iy < 10; ++iy) grid.at(0, iy) = worlds::OccupancyGrid::kOccupied;
+  return grid;
+}
+
+TEST(OdometryMeasuresTest, MapRmsToStructureIsHandComputed) {
+  const worlds::OccupancyGrid grid = WallGrid();
+  const std::vector<Eigen::Vector3f> points = {
+      {0.02f, 0.20f, 1.0f},   // in the wall's cell: 0
+      {0.17f, 0.20f, 1.0f},   // cell 3: 3 cells = 0.15 m from the wall's cell
+      {0.17f, 0.20f, 0.05f},  // on the floor: left out
+      {0.17f, 0.20f, 2.4f},   // the ceiling: left out
+      {0.80f, 0.20f, 1.0f},   // outside the grid: left out
+  };
+  const std::optional<double> rms = odometry::MapRmsToStructureM(grid, 0.0, points);
+  ASSERT_TRUE(rms.has_value());
+  EXPECT_NEAR(*rms, std::sqrt((0.0 + 0.15 * 0.15) / 2.0), 1e-6);
+  EXPECT_FALSE(odometry::MapRmsToStructureM(grid, 0.0, {{0.17f, 0.2f, 0.05f}}).has_value());
+  EXPECT_NEAR(*odometry::MapRmsToStructureM(grid, 1.0, {{0.17f, 0.2f, 2.0f}}), 0.15, 1e-6) << "floor at z = 1 m";
+}
+
+TEST(OdometryMeasuresTest, MapPlotColoursEachCellByItsHighestPoint) {
+  const worlds::OccupancyGrid grid = WallGrid();
+  const std::vector<Eigen::Vector3f> points = {{0.17f, 0.22f, 0.0f}, {0.17f, 0.22f, 1.5f}, {0.17f, 0.22f, 2.5f}};
+  const std::vector<std::array<uint8_t, 3>> colors = {{0, 0, 255}, {255, 0, 0}, {0, 255, 0}};
+  Result<std::string> png = odometry::MapPlotPng(grid, 0.0, points, colors, 10);  // one pixel per cell
+  ASSERT_TRUE(png.ok()) << png.status().message();
+  const std::vector<uchar> bytes(png->begin(), png->end());
+  const cv::Mat image = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  ASSERT_EQ(image.rows, 10);
+  ASSERT_EQ(image.cols, 10);
+  // Cell (3, 4) is image row 10 - 1 - 4 = 5: the 1.5 m point's red (the 2.5 m one is above the band).
+  EXPECT_EQ(image.at<cv::Vec3b>(5, 3), cv::Vec3b(0, 0, 255)) << "BGR red";
+  EXPECT_EQ(image.at<cv::Vec3b>(5, 0), cv::Vec3b(200, 200, 200)) << "an occupied cell without points";
+  EXPECT_EQ(image.at<cv::Vec3b>(5, 5), cv::Vec3b(245, 245, 245)) << "a free cell without points";
+}
+
+TEST_F(SequenceOdometryTest, BadFig6KeysFailBeforeWorkAtTheirLine) {
+  struct Case {
+    std::string add, expect;
+  };
+  const std::string methods = "methods:\n  - {name: p05_pcl_icp_raw, label: a}\n  - {name: p05_constrained_icp_mapper, label: c}\n";
+  const std::vector<Case> cases = {
+      {"frame_step: 0\n", "spec.yaml:15:"},
+      {"claims:\n  - {id: x, statement: s, better: c, than: [b]}\n", "spec.yaml:16:"},
+      {"claims:\n  - {id: x, statement: s, better: z, than: [a]}\n", "'z' is not a method label"},
+  };
+  for (const Case& c : cases) {
+    const std::string text = std::string(kOdometrySpecHead) + methods + c.add;
+    auto outcome = RunExperiment(Write(text), *families_, Options("bad"));
+    ASSERT_FALSE(outcome.ok()) << c.add;
+    EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput) << c.add;
+    EXPECT_NE(outcome.status().message().find(c.expect), std::string::npos) << outcome.status().message();
+    EXPECT_FALSE(fs::exists(dir_ / "bad" / "tiny_odometry" / "trials")) << c.add;
+  }
+  const std::string range = std::string(kOdometrySpecHead).replace(std::string(kOdometrySpecHead).find("{model: none}"), 13,
+                                                                   "{model: kinect, max_range_m: 0.1}");
+  auto outcome = RunExperiment(Write(range + methods), *families_, Options("bad"));
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_NE(outcome.status().message().find("spec.yaml:9:"), std::string::npos) << outcome.status().message();
+  EXPECT_NE(outcome.status().message().find("max_range_m"), std::string::npos) << outcome.status().message();
 }
 
 }  // namespace
