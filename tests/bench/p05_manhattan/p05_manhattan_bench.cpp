@@ -9,6 +9,11 @@
 //                          and 0.5 degrees away (goal <= 50 ms; the paper: 250 ms). Args: pixel stride,
 //                          frame_cell_m in mm (0: every point; 25: per-label centroids of 2.5 cm cells).
 //   BM_MapInsert           one frame's labelled pixels into the per-label OctoMap (the paper: 5 ms).
+//   BM_MapperFrame         one whole frame of the paper's mapper (manhattan_mapper.h, defaults: normals,
+//                          the variant's 192 draws, labels, local map, constrained ICP, map insert)
+//                          after a first frame 5 cm and 0.6 degrees away; counters: each stage's ms
+//                          (goal: constrained ICP <= 50 ms, the whole frame <= 100 ms). Arg: image width
+//                          (Kinect v1 intrinsics scaled; 640 = native).
 // Run on a quiet machine:  build/tests/bench/p05_manhattan/p05_manhattan_bench
 #include <benchmark/benchmark.h>
 
@@ -21,6 +26,7 @@
 #include "datasets/core/check.h"
 #include "methods/p05_manhattan/constrained_icp.h"
 #include "methods/p05_manhattan/label_map.h"
+#include "methods/p05_manhattan/manhattan_mapper.h"
 #include "methods/p05_manhattan/manhattan_msac.h"
 #include "methods/p05_manhattan/normals.h"
 
@@ -150,6 +156,35 @@ void BM_MapInsert(benchmark::State& state) {
   state.counters["cells"] = double(map.OccupiedCells().size());
 }
 BENCHMARK(BM_MapInsert)->Unit(benchmark::kMillisecond);
+
+void BM_MapperFrame(benchmark::State& state) {
+  const CameraIntrinsics k = CameraIntrinsics::KinectV1(int(state.range(0)), int(state.range(0)) * 3 / 4);
+  const Pose T_first = BenchCamera(1.45, 1.18, 0.39), T_second = BenchCamera(1.5, 1.2, 0.4);
+  SequenceFrame first, second;
+  first.intrinsics = second.intrinsics = k;
+  first.depth = RoomDepth(k, T_first);
+  second.depth = RoomDepth(k, T_second);
+  second.index = 1;
+  second.timestamp_s = 0.16;
+  ManhattanMapper mapper(MapperRegistration::kConstrainedIcp, ManhattanMapperParams());
+  StageTimes stages;
+  double iterations = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    PB_CHECK(mapper.Begin({}).ok());
+    PB_CHECK(mapper.Step(first).status.ok());
+    state.ResumeTiming();
+    const OdometryStepResult step = mapper.Step(second);
+    state.PauseTiming();
+    PB_CHECK(step.status.ok()) << step.status.message();
+    stages.Merge(step.times);
+    for (const auto& [key, value] : step.diagnostics) iterations = key == "icp_iterations" ? value : iterations;
+    state.ResumeTiming();
+  }
+  for (const StageTime& s : stages.stages) state.counters[s.stage + "_ms"] = s.ms / double(state.iterations());
+  state.counters["icp_iterations"] = iterations;
+}
+BENCHMARK(BM_MapperFrame)->Arg(640)->Arg(160)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace perceptbench::p05
