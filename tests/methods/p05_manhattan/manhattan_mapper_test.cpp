@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
-std::unique_ptr<OdometryEstimator> Make(MapperRegistration r, const nlohmann::json& params = nlohmann::json::object()) {
+std::unique_ptr<OdometryEstimator> MakeMapper(MapperRegistration r, const nlohmann::json& params = nlohmann::json::object()) {
   auto m = ManhattanMapper::Create(r, params);
   EXPECT_TRUE(m.ok()) << m.status().message();
   return m.ok() ? std::move(m).value() : nullptr;
@@ -63,7 +63,7 @@ InMemoryFrameSource WithKinectNoise(InMemoryFrameSource clean, uint64_t seed) {
 // With exact depth the paper's mapper follows the true path: every frame within two 2.5 cm map
 // cells and 2 degrees (twice the paper's "usually the angular drift is within 1 degree").
 TEST(ManhattanMapperTest, ConstrainedMapperRecoversTheTrueTrajectoryWithExactDepth) {
-  auto m = Make(MapperRegistration::kConstrainedIcp);
+  auto m = MakeMapper(MapperRegistration::kConstrainedIcp);
   ASSERT_NE(m, nullptr);
   InMemoryFrameSource source =
       testing::RoomSequence("tour", testing::ConformanceRoom(), TourPath(), CameraIntrinsics::KinectV1(160, 120));
@@ -92,8 +92,8 @@ TEST(ManhattanMapperTest, ConstrainedMapperRecoversTheTrueTrajectoryWithExactDep
 TEST(ManhattanMapperTest, ConstrainedHeadingDriftIsBelowRawIcpWithKinectNoise) {
   InMemoryFrameSource source = WithKinectNoise(
       testing::RoomSequence("tour", testing::ConformanceRoom(), TourPath(), CameraIntrinsics::KinectV1(160, 120)), 7);
-  auto constrained = Make(MapperRegistration::kConstrainedIcp);
-  auto raw = Make(MapperRegistration::kPclIcpRaw);
+  auto constrained = MakeMapper(MapperRegistration::kConstrainedIcp);
+  auto raw = MakeMapper(MapperRegistration::kPclIcpRaw);
   ASSERT_NE(constrained, nullptr);
   ASSERT_NE(raw, nullptr);
   const OdometryRun c = RunOdometry(*constrained, source, {});
@@ -107,7 +107,7 @@ TEST(ManhattanMapperTest, ConstrainedHeadingDriftIsBelowRawIcpWithKinectNoise) {
 // A frame without depth is lost: its step fails, it keeps the last pose, and the next frame
 // registers against the map as before.
 TEST(ManhattanMapperTest, ALostFrameKeepsTheLastPoseAndTheTourGoesOn) {
-  auto m = Make(MapperRegistration::kConstrainedIcp);
+  auto m = MakeMapper(MapperRegistration::kConstrainedIcp);
   ASSERT_NE(m, nullptr);
   InMemoryFrameSource source =
       testing::RoomSequence("tour", testing::ConformanceRoom(), TourPath(), CameraIntrinsics::KinectV1(160, 120));
