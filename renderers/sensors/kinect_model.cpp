@@ -20,6 +20,26 @@ inline bool Connected(float za, float zb, double rel_jump) {
   return std::abs(za - zb) <= rel_jump * std::min(za, zb);
 }
 
+// static_cast<int>(std::lround(x)) and static_cast<int>(std::floor(x)) without libm calls where
+// |x| < 2^30: t = trunc(x), and the fraction x - t is exact, so both are bit for bit the library's
+// (halves round away from zero).
+struct Rounded {
+  int nearest, floor;
+};
+inline Rounded RoundAndFloor(double x) {
+  if (!(std::abs(x) < 0x1.0p30)) return {static_cast<int>(std::lround(x)), static_cast<int>(std::floor(x))};
+  const int t = static_cast<int>(x);
+  const double f = x - t;
+  return {t + (f >= 0.5) - (f <= -0.5), t - (f < 0.0)};
+}
+
+// std::round of x >= 0 (any magnitude; the fraction is exact below 2^52, above it x is an integer).
+inline double RoundNonNegative(double x) {
+  if (!(x < 0x1.0p52)) return x;
+  const int64_t t = static_cast<int64_t>(x);
+  return static_cast<double>(t + (x - static_cast<double>(t) >= 0.5));
+}
+
 }  // namespace
 
 Status KinectNoiseParams::Validate() const {
@@ -66,8 +86,22 @@ Image<float> ComputeIncidenceAngles(const RenderedView& view, double rel_jump) {
   const float* d = depth.data.data();  // raw row-major access: (u, v) -> d[v * W + u], in range by the loops
   const float* nrm = have_normals ? view.normals.data.data() : nullptr;
   float* out = theta.data.data();
-  auto point = [&](int u, int v) { return K.Unproject(u, v, d[size_t(v) * W + u]); };
+  // Without normals every pixel's tangents read its four neighbours' points: rows v - 1, v, v + 1
+  // are unprojected once each (slot v % 3), the same K.Unproject values as computing them per use.
+  std::vector<Eigen::Vector3d> rows(have_normals ? 0 : size_t(3) * W);
+  auto unproject_row = [&](int v) {
+    Eigen::Vector3d* r = rows.data() + size_t(v % 3) * W;
+    for (int u = 0; u < W; ++u) {
+      const float z = d[size_t(v) * W + u];
+      if (z > 0.0f) r[u] = K.Unproject(u, v, z);
+    }
+  };
+  auto point = [&](int u, int v) -> Eigen::Vector3d {
+    return have_normals ? K.Unproject(u, v, d[size_t(v) * W + u]) : rows[size_t(v % 3) * W + u];
+  };
+  if (!have_normals && H > 0) unproject_row(0);
   for (int v = 0; v < H; ++v) {
+    if (!have_normals && v + 1 < H) unproject_row(v + 1);
     for (int u = 0; u < W; ++u) {
       const size_t i = size_t(v) * W + u;
       const float z = d[i];
@@ -128,7 +162,7 @@ MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics
     const double origin = std::floor(lo) - 1.0;
     const int n = static_cast<int>(std::ceil((hi - origin) * kSuper)) + 2;
     zbuf.assign(n, std::numeric_limits<float>::infinity());
-    auto cell_of = [&](double x) { return static_cast<int>(std::lround((x - origin) * kSuper)); };
+    auto cell_of = [&](double x) { return RoundAndFloor((x - origin) * kSuper).nearest; };  // x - origin >= 1
     // Rasterise the row as seen from the projector: every connected pair of neighbours is a segment
     // (inverse depth is linear in the image coordinate along a planar segment), plus each point.
     for (int u = 0; u < W; ++u) {
@@ -142,7 +176,9 @@ MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics
       const double x0 = xp[u], x1 = xp[u + 1];
       const double xa = std::min(x0, x1), xb = std::max(x0, x1);
       if (xb - xa < 1e-12) continue;
-      for (int c = static_cast<int>(std::ceil((xa - origin) * kSuper)); c <= (xb - origin) * kSuper; ++c) {
+      const double ca = (xa - origin) * kSuper;  // >= 2: its std::ceil from the exact fraction
+      const int c_first = static_cast<int>(ca) + (ca - static_cast<int>(ca) > 0.0);
+      for (int c = c_first; c <= (xb - origin) * kSuper; ++c) {
         const double x = origin + static_cast<double>(c) / kSuper;
         const double w = (x - x0) / (x1 - x0);
         const double inv_z = (1.0 - w) / z0 + w / z1;
@@ -216,8 +252,8 @@ struct NoiseInputs {
   const uint8_t* ok;     // 1 = a return survives the dropouts
   const float* th;       // incidence angle, radians (-1 = none)
   double theta_clamp;    // max_theta_for_noise_deg in radians
-  double noise_theta(int u, int v) const {
-    const float t = th[size_t(v) * W + u];
+  double noise_theta(size_t i) const {  // i = v * W + u
+    const float t = th[i];
     return t < 0.0f ? 0.0 : std::min<double>(t, theta_clamp);
   }
 };
@@ -237,10 +273,11 @@ void IsotropicStage(Gauss&& gauss, float* oz, size_t n) {
 // neighbours are valid and on one surface (no mixing across edges); -1 = no return there.
 inline int Resample(const NoiseInputs& in, double su, double sv, double rel_jump, float* z_out) {
   const int W = in.W, H = in.H;
-  const int nu = static_cast<int>(std::lround(su)), nv = static_cast<int>(std::lround(sv));
+  const Rounded ru = RoundAndFloor(su), rv = RoundAndFloor(sv);  // std::lround and std::floor
+  const int nu = ru.nearest, nv = rv.nearest;
   if (!(nu >= 0 && nu < W && nv >= 0 && nv < H && in.ok[size_t(nv) * W + nu])) return -1;
   *z_out = in.dz[size_t(nv) * W + nu];
-  const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
+  const int u0 = ru.floor, v0 = rv.floor;
   const size_t i00 = size_t(v0) * W + u0;
   if (u0 >= 0 && v0 >= 0 && u0 + 1 < W && v0 + 1 < H && in.ok[i00] && in.ok[i00 + 1] && in.ok[i00 + W] &&
       in.ok[i00 + W + 1]) {
@@ -266,7 +303,7 @@ void LateralStage(const NoiseInputs& in, const KinectNoiseParams& params, double
       float z_out = 0.0f;
       int src = -1;
       if (params.lateral_noise) {
-        const double theta_l = in.dz[i] > 0.0f ? in.noise_theta(u, v) : 0.0;
+        const double theta_l = in.dz[i] > 0.0f ? in.noise_theta(i) : 0.0;
         const double sigma_l = lateral_scale * KinectLateralSigmaPx(theta_l);
         const double su = u + sigma_l * draws.Lateral();
         const double sv = v + sigma_l * draws.Lateral();
@@ -286,6 +323,10 @@ template <class Draws>
 void AxialStage(const NoiseInputs& in, const KinectNoiseParams& params, Draws& draws, float* oz, int* src_of) {
   const double fb = params.disparity_focal_px * params.baseline_m;
   const size_t n = size_t(in.W) * in.H;
+  // x / subpixel as x * (1 / subpixel) where that is exact (subpixel a power of two, as the default 8).
+  int exponent = 0;
+  const bool power_of_two = std::frexp(params.disparity_subpixel, &exponent) == 0.5;
+  const double inv_subpixel = 1.0 / params.disparity_subpixel;
   for (size_t i = 0; i < n; ++i) {
     const int src = src_of[i];
     float& z = oz[i];
@@ -295,10 +336,11 @@ void AxialStage(const NoiseInputs& in, const KinectNoiseParams& params, Draws& d
       continue;
     }
     double zn = z;
-    if (params.axial_noise) zn += KinectAxialSigma(zn, in.noise_theta(src % in.W, src / in.W)) * draws.Axial();
+    if (params.axial_noise) zn += KinectAxialSigma(zn, in.noise_theta(size_t(src))) * draws.Axial();
     if (params.quantize_disparity && zn > 0.0) {
       const double d = fb / zn;
-      const double dq = std::round(d * params.disparity_subpixel) / params.disparity_subpixel;
+      const double steps = RoundNonNegative(d * params.disparity_subpixel);
+      const double dq = power_of_two ? steps * inv_subpixel : steps / params.disparity_subpixel;
       zn = dq > 0.0 ? fb / dq : 0.0;
     }
     if (!(zn > 0.0)) {

@@ -1,7 +1,8 @@
 // ApplyKinectNoise against a frozen copy of the reference algorithm (namespace kinect_reference below:
-// the straightforward per-pixel version with bounds-checked Image::at and std::normal_distribution).
+// the straightforward per-pixel version with bounds-checked Image::at, std::lround / std::floor /
+// std::round and the draws of either engine: std::normal_distribution over Rng, or FastNormalRng).
 // The optimised model must give bit-identical depth, mask, normals and rgb for every stage switch,
-// seed, image size and scene, since every experiment's noisy results depend on it.
+// seed, image size, scene and engine, since every experiment's noisy results depend on it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "datasets/core/rng.h"
 #include "datasets/procedural/primitives.h"
 #include "datasets/raycast/ray_caster.h"
+#include "renderers/sensors/fast_normal.h"
 #include "renderers/sensors/kinect_model.h"
 
 namespace perceptbench {
@@ -165,15 +167,18 @@ Result<RenderedView> RefApplyKinectNoise(const RenderedView& clean, const Kinect
     return InvalidInput("ApplyKinectNoise: normals size differs from depth");
   }
   RenderedView out = clean;
+  const bool fast = params.generator == KinectNoiseParams::Generator::kXoshiroZiggurat;
 
   if (params.mode == KinectNoiseParams::Mode::kIsotropicGaussian) {
     Rng rng(StreamSeed(seed, "", "kinect_gaussian"));
-    std::normal_distribution<double> gauss(0.0, params.gaussian_sigma_mm * 1e-3);
+    FastNormalRng fast_rng(StreamSeed(seed, "", "kinect_gaussian"));
+    const double sigma_m = params.gaussian_sigma_mm * 1e-3;
+    std::normal_distribution<double> gauss(0.0, sigma_m);
     for (int v = 0; v < H; ++v) {
       for (int u = 0; u < W; ++u) {
         float& z = out.depth.at(u, v);
         if (!(z > 0.0f)) continue;
-        const double zn = z + gauss(rng);
+        const double zn = z + (fast ? sigma_m * fast_rng.Normal() : gauss(rng));
         z = zn > 0.0 ? static_cast<float>(zn) : 0.0f;
       }
     }
@@ -207,6 +212,10 @@ Result<RenderedView> RefApplyKinectNoise(const RenderedView& clean, const Kinect
   Rng rng_lateral(StreamSeed(seed, "", "kinect_lateral"));
   Rng rng_axial(StreamSeed(seed, "", "kinect_axial"));
   std::normal_distribution<double> unit(0.0, 1.0);
+  FastNormalRng fast_lateral(StreamSeed(seed, "", "kinect_lateral"));
+  FastNormalRng fast_axial(StreamSeed(seed, "", "kinect_axial"));
+  auto lateral_draw = [&] { return fast ? fast_lateral.Normal() : unit(rng_lateral); };
+  auto axial_draw = [&] { return fast ? fast_axial.Normal() : unit(rng_axial); };
   const double lateral_scale = clean.intrinsics.fx / params.lateral_reference_fx_px;
   Image<int> source(W, H, 1, -1);  // linear index of the nearest source pixel, -1 = no return
   for (int v = 0; v < H; ++v) {
@@ -215,8 +224,8 @@ Result<RenderedView> RefApplyKinectNoise(const RenderedView& clean, const Kinect
       int src = -1;
       if (params.lateral_noise) {
         const double sigma_l = lateral_scale * RefKinectLateralSigmaPx(depth.at(u, v) > 0.0f ? noise_theta(u, v) : 0.0);
-        const double su = u + sigma_l * unit(rng_lateral);
-        const double sv = v + sigma_l * unit(rng_lateral);
+        const double su = u + sigma_l * lateral_draw();
+        const double sv = v + sigma_l * lateral_draw();
         const int nu = static_cast<int>(std::lround(su)), nv = static_cast<int>(std::lround(sv));
         if (nu >= 0 && nu < W && nv >= 0 && nv < H && valid.at(nu, nv)) {
           src = nv * W + nu;
@@ -257,7 +266,7 @@ Result<RenderedView> RefApplyKinectNoise(const RenderedView& clean, const Kinect
         continue;
       }
       double zn = z;
-      if (params.axial_noise) zn += RefKinectAxialSigma(zn, noise_theta(src % W, src / W)) * unit(rng_axial);
+      if (params.axial_noise) zn += RefKinectAxialSigma(zn, noise_theta(src % W, src / W)) * axial_draw();
       if (params.quantize_disparity && zn > 0.0) {
         const double d = fb / zn;
         const double dq = std::round(d * params.disparity_subpixel) / params.disparity_subpixel;
@@ -389,7 +398,12 @@ TEST(KinectModelEquivalenceTest, StagesMatchTheReferenceBitForBit) {
 }
 
 TEST(KinectModelEquivalenceTest, NoisyViewsMatchTheReferenceBitForBit) {
-  const std::vector<KinectNoiseParams> sets = EqParamSets();
+  std::vector<KinectNoiseParams> sets = EqParamSets();
+  const size_t per_engine = sets.size();
+  for (size_t s = 0; s < per_engine; ++s) {
+    sets.push_back(sets[s]);
+    sets.back().generator = KinectNoiseParams::Generator::kXoshiroZiggurat;
+  }
   int compared = 0, with_returns = 0;
   for (const RenderedView& view : EqViews()) {
     for (size_t s = 0; s < sets.size(); ++s) {
@@ -397,7 +411,8 @@ TEST(KinectModelEquivalenceTest, NoisyViewsMatchTheReferenceBitForBit) {
         const auto fast = ApplyKinectNoise(view, sets[s], seed);
         const auto ref = kinect_reference::RefApplyKinectNoise(view, sets[s], seed);
         ASSERT_TRUE(fast.ok() && ref.ok());
-        const std::string where = std::to_string(view.depth.width) + " px, set " + std::to_string(s) + ", seed " +
+        const std::string where = std::to_string(view.depth.width) + " px, set " + std::to_string(s % per_engine) +
+                                  (s < per_engine ? " (mt19937_64)" : " (xoshiro256pp_ziggurat)") + ", seed " +
                                   std::to_string(seed);
         EXPECT_TRUE(SameBits(fast->depth, ref->depth)) << where << ": " << CountDifferences(fast->depth, ref->depth);
         EXPECT_TRUE(SameBits(fast->mask, ref->mask)) << where;
@@ -409,7 +424,7 @@ TEST(KinectModelEquivalenceTest, NoisyViewsMatchTheReferenceBitForBit) {
       }
     }
   }
-  EXPECT_EQ(compared, 4 * 10 * 3);
+  EXPECT_EQ(compared, 4 * 10 * 2 * 3);
   EXPECT_GT(with_returns, compared / 2);  // the comparison covers views with many returns, not empty ones
 }
 
