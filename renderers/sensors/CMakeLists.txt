@@ -4,10 +4,14 @@ target_sources(pb_renderers PRIVATE
   camera_effects.cpp
   fast_normal.cpp
   kinect_model.cpp
+  kinect_model_fast.cpp
   kinect_rgb_model.cpp
   laser_scan.cpp
   lidar_model.cpp
   sensor_params_json.cpp
 )
+# The fast engine's incidence loops vectorise only when sqrt need not set errno (its arguments are >= 0).
+set_source_files_properties(kinect_model_fast.cpp TARGET_DIRECTORY pb_renderers PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno")
 target_link_libraries(pb_renderers PRIVATE TBB::tbb nlohmann_json::nlohmann_json)
 target_link_libraries(pb_renderers PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

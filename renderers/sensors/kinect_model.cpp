@@ -8,37 +8,19 @@
 
 #include "datasets/core/rng.h"
 #include "renderers/sensors/fast_normal.h"
+#include "renderers/sensors/kinect_model_fast.h"
+#include "renderers/sensors/kinect_model_internal.h"
 
 namespace perceptbench {
 namespace {
 
+using kinect_internal::Connected;
+using kinect_internal::Resample;
+using kinect_internal::RoundAndFloor;
+using kinect_internal::RoundNonNegative;
+
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-
-// True if neighbouring depths za, zb (both > 0) lie on one surface (no tear between them).
-inline bool Connected(float za, float zb, double rel_jump) {
-  return std::abs(za - zb) <= rel_jump * std::min(za, zb);
-}
-
-// static_cast<int>(std::lround(x)) and static_cast<int>(std::floor(x)) without libm calls where
-// |x| < 2^30: t = trunc(x), and the fraction x - t is exact, so both are bit for bit the library's
-// (halves round away from zero).
-struct Rounded {
-  int nearest, floor;
-};
-inline Rounded RoundAndFloor(double x) {
-  if (!(std::abs(x) < 0x1.0p30)) return {static_cast<int>(std::lround(x)), static_cast<int>(std::floor(x))};
-  const int t = static_cast<int>(x);
-  const double f = x - t;
-  return {t + (f >= 0.5) - (f <= -0.5), t - (f < 0.0)};
-}
-
-// std::round of x >= 0 (any magnitude; the fraction is exact below 2^52, above it x is an integer).
-inline double RoundNonNegative(double x) {
-  if (!(x < 0x1.0p52)) return x;
-  const int64_t t = static_cast<int64_t>(x);
-  return static_cast<double>(t + (x - static_cast<double>(t) >= 0.5));
-}
 
 }  // namespace
 
@@ -218,9 +200,10 @@ MaskImage RegistrationShadow(const DepthImage& depth, const CameraIntrinsics& K,
 
 namespace {
 
-// The model's normal draws, N(0, 1): two streams (lateral, axial) from the engine `params.generator`
-// names. The std engine shares one std::normal_distribution between its streams, as the lateral stage
-// always makes an even number of draws (its cached second value is spent before the axial stage).
+// The reference stages' normal draws, N(0, 1): two streams (lateral, axial) of std::normal_distribution
+// over the harness's Rng, sharing one distribution, as the lateral stage always makes an even number
+// of draws (its cached second value is spent before the axial stage). The fast engine's stages are
+// kinect_fast::StructuredLightStages.
 class StdDraws {
  public:
   explicit StdDraws(uint64_t seed)
@@ -231,17 +214,6 @@ class StdDraws {
  private:
   Rng lateral_, axial_;
   std::normal_distribution<double> unit_{0.0, 1.0};
-};
-
-class FastDraws {
- public:
-  explicit FastDraws(uint64_t seed)
-      : lateral_(StreamSeed(seed, "", "kinect_lateral")), axial_(StreamSeed(seed, "", "kinect_axial")) {}
-  double Lateral() { return lateral_.Normal(); }
-  double Axial() { return axial_.Normal(); }
-
- private:
-  FastNormalRng lateral_, axial_;
 };
 
 // What the noise stages read: the clean depth, its valid returns and incidence angles (row-major,
@@ -269,29 +241,6 @@ void IsotropicStage(Gauss&& gauss, float* oz, size_t n) {
   }
 }
 
-// The depth at a jittered position: the nearest valid source pixel's, bilinear when the four
-// neighbours are valid and on one surface (no mixing across edges); -1 = no return there.
-inline int Resample(const NoiseInputs& in, double su, double sv, double rel_jump, float* z_out) {
-  const int W = in.W, H = in.H;
-  const Rounded ru = RoundAndFloor(su), rv = RoundAndFloor(sv);  // std::lround and std::floor
-  const int nu = ru.nearest, nv = rv.nearest;
-  if (!(nu >= 0 && nu < W && nv >= 0 && nv < H && in.ok[size_t(nv) * W + nu])) return -1;
-  *z_out = in.dz[size_t(nv) * W + nu];
-  const int u0 = ru.floor, v0 = rv.floor;
-  const size_t i00 = size_t(v0) * W + u0;
-  if (u0 >= 0 && v0 >= 0 && u0 + 1 < W && v0 + 1 < H && in.ok[i00] && in.ok[i00 + 1] && in.ok[i00 + W] &&
-      in.ok[i00 + W + 1]) {
-    const float z00 = in.dz[i00], z10 = in.dz[i00 + 1], z01 = in.dz[i00 + W], z11 = in.dz[i00 + W + 1];
-    const double r = rel_jump;
-    if (Connected(z00, z10, r) && Connected(z00, z01, r) && Connected(z00, z11, r) && Connected(z10, z01, r) &&
-        Connected(z10, z11, r) && Connected(z01, z11, r)) {
-      const double a = su - u0, b = sv - v0;
-      *z_out = static_cast<float>((1 - a) * (1 - b) * z00 + a * (1 - b) * z10 + (1 - a) * b * z01 + a * b * z11);
-    }
-  }
-  return nv * W + nu;
-}
-
 // 2. Lateral noise: resample at (u, v) + N(0, sigma_L^2) px per axis; src_of = the source pixel.
 template <class Draws>
 void LateralStage(const NoiseInputs& in, const KinectNoiseParams& params, double lateral_scale, Draws& draws,
@@ -307,7 +256,7 @@ void LateralStage(const NoiseInputs& in, const KinectNoiseParams& params, double
         const double sigma_l = lateral_scale * KinectLateralSigmaPx(theta_l);
         const double su = u + sigma_l * draws.Lateral();
         const double sv = v + sigma_l * draws.Lateral();
-        src = Resample(in, su, sv, params.tear_relative_jump, &z_out);
+        src = Resample(in.dz, in.ok, W, H, su, sv, params.tear_relative_jump, &z_out);
       } else if (in.ok[i]) {
         src = v * W + u;
         z_out = in.dz[i];
@@ -456,7 +405,7 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
     return out;
   }
   if (fast) {
-    StructuredLightStages<FastDraws>(clean, params, seed, &out);
+    kinect_fast::StructuredLightStages(clean, params, seed, &out);
   } else {
     StructuredLightStages<StdDraws>(clean, params, seed, &out);
   }

@@ -81,10 +81,12 @@ struct KinectNoiseParams {
 
   // --- draws ---
   // The engine of every normal draw of the model. kMt19937_64: std::normal_distribution over the
-  // harness's Rng (datasets/core/rng.h), the default and what every experiment file without this key
-  // gets. kXoshiroZiggurat: xoshiro256++ and the ziggurat (renderers/sensors/fast_normal.h), the same
-  // distribution N(0, 1) with other draws, ~10x cheaper per draw; for long rendered sequences
-  // (renderers/sequences/rendered_sequence.h), where the draws dominate the model's cost.
+  // harness's Rng (datasets/core/rng.h) and the reference stages, the default and what every
+  // experiment file without this key gets. kXoshiroZiggurat: xoshiro256++ and the ziggurat
+  // (renderers/sensors/fast_normal.h), the same distribution N(0, 1) with other draws, ~10x cheaper
+  // per draw, and the fast stages (renderers/sensors/kinect_model_fast.h: the same model with
+  // arithmetic that does not keep the reference's bits); for long rendered sequences
+  // (renderers/sequences/rendered_sequence.h), where the model's cost per frame matters.
   enum class Generator { kMt19937_64, kXoshiroZiggurat };
   Generator generator = Generator::kMt19937_64;
 

@@ -73,24 +73,29 @@ BENCHMARK(BM_RenderedSequenceFrames)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// The Kinect model alone on one clean 640 x 480 (or 320 x 240) view of the tour (with normals), to
-// separate its share of a noisy frame from the render's. Args: width, height.
-void BM_KinectNoiseOnTourView(benchmark::State& state) {
+// The clean view (depth, rgb, normals) of the tour's first pose, rendered by a renderer of its own.
+Result<RenderedView> CleanTourView(const CameraIntrinsics& k) {
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
-  RenderedSequenceParams p;
-  p.intrinsics = CameraIntrinsics::KinectV1(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  p.kinect_noise = false;
-  auto renderer = CreateOsmesaRenderer();
-  if (!renderer.ok()) {
-    state.SkipWithError(renderer.status().message().c_str());
-    return;
-  }
-  const MeshHandle mesh = (*renderer)->Upload(worlds::BuildingMesh(*TourInput().building)).value();
+  PB_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, CreateOsmesaRenderer());
+  PB_ASSIGN_OR_RETURN(MeshHandle mesh, renderer->Upload(worlds::BuildingMesh(*TourInput().building)));
   RenderOptions options;
   options.mask = false;
   options.normals = true;
-  const RenderedView clean = (*renderer)->Render(p.intrinsics, TourInput().T_world_camera[0].pose(),
-                                                 {RenderItem{mesh, Pose::Identity(), 1}}, options).value();
+  return renderer->Render(k, TourInput().T_world_camera[0].pose(), {RenderItem{mesh, Pose::Identity(), 1}}, options);
+}
+
+// The Kinect model alone on one clean 640 x 480 (or 320 x 240) view of the tour (with normals), to
+// separate its share of a noisy frame from the render's. Args: width, height.
+void BM_KinectNoiseOnTourView(benchmark::State& state) {
+  RenderedSequenceParams p;
+  p.intrinsics = CameraIntrinsics::KinectV1(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  p.kinect_noise = false;
+  const Result<RenderedView> view = CleanTourView(p.intrinsics);
+  if (!view.ok()) {
+    state.SkipWithError(view.status().message().c_str());
+    return;
+  }
+  const RenderedView& clean = *view;
   uint64_t i = 0;
   for (auto _ : state) {
     auto noisy = ApplyKinectNoise(clean, p.kinect, StreamSeed(1, "bench", std::to_string(i++)));
@@ -100,6 +105,33 @@ void BM_KinectNoiseOnTourView(benchmark::State& state) {
 }
 BENCHMARK(BM_KinectNoiseOnTourView)->ArgNames({"width", "height"})->Args({320, 240})->Args({640, 480})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The Kinect model's stages on the 320 x 240 tour view (with normals), to split its cost. Args: the
+// engine (0 mt19937_64, 1 xoshiro256++ / ziggurat), the stage switched off (0 none, 1 lateral noise,
+// 2 axial noise, 3 quantisation, 4 projector shadow, 5 all three noise stages: dropouts only).
+void BM_KinectNoiseStages(benchmark::State& state) {
+  const Result<RenderedView> view = CleanTourView(CameraIntrinsics::KinectV1(320, 240));
+  if (!view.ok()) {
+    state.SkipWithError(view.status().message().c_str());
+    return;
+  }
+  const RenderedView& clean = *view;
+  KinectNoiseParams p;
+  if (state.range(0) == 1) p.generator = KinectNoiseParams::Generator::kXoshiroZiggurat;
+  const int off = int(state.range(1));
+  p.lateral_noise = off != 1 && off != 5;
+  p.axial_noise = off != 2 && off != 5;
+  p.quantize_disparity = off != 3 && off != 5;
+  p.projector_shadow = off != 4;
+  uint64_t i = 0;
+  for (auto _ : state) {
+    auto noisy = ApplyKinectNoise(clean, p, StreamSeed(1, "bench", std::to_string(i++)));
+    benchmark::DoNotOptimize(noisy->depth.data.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_KinectNoiseStages)->ArgNames({"engine", "off"})->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4, 5}})
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 // Frames served by a warm render cache (30 poses, filled before timing; the window holds 4): the
 // cache read, verification and zstd decode of a 640 x 480 render, and the Kinect noise drawn on it.

@@ -2,6 +2,7 @@ target_sources(renderers_test PRIVATE
   camera_effects_test.cpp
   fast_normal_test.cpp
   kinect_model_equivalence_test.cpp
+  kinect_model_fast_test.cpp
   kinect_model_test.cpp
   kinect_registration_test.cpp
   kinect_rgb_model_test.cpp

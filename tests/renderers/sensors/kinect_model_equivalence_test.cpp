@@ -1,8 +1,10 @@
 // ApplyKinectNoise against a frozen copy of the reference algorithm (namespace kinect_reference below:
 // the straightforward per-pixel version with bounds-checked Image::at, std::lround / std::floor /
 // std::round and the draws of either engine: std::normal_distribution over Rng, or FastNormalRng).
-// The optimised model must give bit-identical depth, mask, normals and rgb for every stage switch,
-// seed, image size, scene and engine, since every experiment's noisy results depend on it.
+// With the default engine (mt19937_64) the optimised model must give bit-identical depth, mask,
+// normals and rgb for every stage switch, seed, image size and scene, since every experiment's noisy
+// results depend on it; the fast engine's stages keep the model and its draws, not its bits
+// (ExpectTheSameModelUpToRounding).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -397,7 +399,40 @@ TEST(KinectModelEquivalenceTest, StagesMatchTheReferenceBitForBit) {
   }
 }
 
-TEST(KinectModelEquivalenceTest, NoisyViewsMatchTheReferenceBitForBit) {
+// The fast engine's stages (renderers/sensors/kinect_model_fast.h) against the reference with the
+// same draws: they keep the model but not its bits. Every return common to both is within 1e-6 z of
+// the reference or, with quantisation, one disparity step z^2 / (8 f b) from it (a rounding at half a
+// step); at most 0.1 % of the pixels differ by more than 1e-6 z, or in having a return (a threshold
+// met by rounding), or in the mask.
+void ExpectTheSameModelUpToRounding(const RenderedView& fast, const RenderedView& ref, const KinectNoiseParams& p,
+                                    const std::string& where) {
+  ASSERT_EQ(fast.depth.data.size(), ref.depth.data.size()) << where;
+  ASSERT_EQ(fast.mask.data.size(), ref.mask.data.size()) << where;
+  ASSERT_EQ(fast.normals.data.size(), ref.normals.data.size()) << where;
+  const size_t n = ref.depth.data.size();
+  size_t other_return = 0, beyond_rounding = 0, other_mask = 0;
+  double worst_in_steps = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const float zf = fast.depth.data[i], zr = ref.depth.data[i];
+    if ((zf > 0) != (zr > 0)) {
+      ++other_return;
+      continue;
+    }
+    if (!ref.mask.empty()) other_mask += fast.mask.data[i * ref.mask.channels] != ref.mask.data[i * ref.mask.channels];
+    if (!(zr > 0)) continue;
+    const double diff = std::abs(double(zf) - double(zr));
+    if (diff <= 1e-6 * zr) continue;
+    ++beyond_rounding;
+    const double step = p.quantize_disparity ? KinectQuantisationStep(zr, p) : 0.0;
+    worst_in_steps = std::max(worst_in_steps, step > 0 ? diff / step : std::numeric_limits<double>::infinity());
+  }
+  EXPECT_LE(worst_in_steps, 1.01) << where;
+  EXPECT_LE(other_return, n / 1000) << where;
+  EXPECT_LE(beyond_rounding, n / 1000) << where;
+  EXPECT_LE(other_mask, n / 1000) << where;
+}
+
+TEST(KinectModelEquivalenceTest, NoisyViewsMatchTheReference) {
   std::vector<KinectNoiseParams> sets = EqParamSets();
   const size_t per_engine = sets.size();
   for (size_t s = 0; s < per_engine; ++s) {
@@ -414,10 +449,14 @@ TEST(KinectModelEquivalenceTest, NoisyViewsMatchTheReferenceBitForBit) {
         const std::string where = std::to_string(view.depth.width) + " px, set " + std::to_string(s % per_engine) +
                                   (s < per_engine ? " (mt19937_64)" : " (xoshiro256pp_ziggurat)") + ", seed " +
                                   std::to_string(seed);
-        EXPECT_TRUE(SameBits(fast->depth, ref->depth)) << where << ": " << CountDifferences(fast->depth, ref->depth);
-        EXPECT_TRUE(SameBits(fast->mask, ref->mask)) << where;
-        EXPECT_TRUE(SameBits(fast->normals, ref->normals)) << where;
         EXPECT_TRUE(SameBits(fast->rgb, ref->rgb)) << where;
+        if (s < per_engine) {
+          EXPECT_TRUE(SameBits(fast->depth, ref->depth)) << where << ": " << CountDifferences(fast->depth, ref->depth);
+          EXPECT_TRUE(SameBits(fast->mask, ref->mask)) << where;
+          EXPECT_TRUE(SameBits(fast->normals, ref->normals)) << where;
+        } else {
+          ExpectTheSameModelUpToRounding(*fast, *ref, sets[s], where);
+        }
         ++compared;
         with_returns += std::count_if(ref->depth.data.begin(), ref->depth.data.end(), [](float z) { return z > 0; }) >
                         ref->depth.data.size() / 4;

@@ -39,6 +39,18 @@ RenderedView PlaneAt(double z, const CameraIntrinsics& K, double tilt_rad = 0.0)
   return CleanView({{&plane, T}}, K);
 }
 
+// The tests of the model's statistics and dropouts run with both engines: the default mt19937_64 draws
+// (the reference stages) and the fast xoshiro256++ / ziggurat stages of long sequences.
+constexpr KinectNoiseParams::Generator kBothEngines[] = {KinectNoiseParams::Generator::kMt19937_64,
+                                                         KinectNoiseParams::Generator::kXoshiroZiggurat};
+const char* EngineName(KinectNoiseParams::Generator g) {
+  return g == KinectNoiseParams::Generator::kMt19937_64 ? "mt19937_64" : "xoshiro256pp_ziggurat";
+}
+KinectNoiseParams WithEngine(KinectNoiseParams p, KinectNoiseParams::Generator g) {
+  p.generator = g;
+  return p;
+}
+
 KinectNoiseParams OnlyAxial() {
   KinectNoiseParams p;
   p.range_cutoff = p.incidence_cutoff = p.projector_shadow = p.lateral_noise = p.quantize_disparity = false;
@@ -101,19 +113,22 @@ TEST(KinectModelTest, ModelFormulas) {
 // model's sigma_z at 1 m and at 3 m (central region, where theta < 12 deg adds < 0.1% to sigma_z).
 TEST(KinectModelTest, AxialNoiseMatchesModelAt1mAnd3m) {
   const CameraIntrinsics K = CameraIntrinsics::KinectV1();
-  for (double z : {1.0, 3.0}) {
-    const RenderedView clean = PlaneAt(z, K);
-    KinectNoiseParams p = OnlyAxial();
-    const auto noisy = ApplyKinectNoise(clean, p, 17);
-    ASSERT_TRUE(noisy.ok()) << noisy.status().message();
-    const Stats st = Residuals(clean, *noisy, 140);
-    const double model = KinectAxialSigma(z, 0.0);
-    ASSERT_GT(st.n, 50000);
-    EXPECT_NEAR(st.sd, model, 0.10 * model) << "z = " << z;
-    EXPECT_NEAR(st.sd, model, 0.02 * model) << "z = " << z;  // what 70k samples actually give
-    EXPECT_NEAR(st.mean, 0.0, 0.05 * model);
-    std::printf("[ measured ] axial sigma at %.0f m: %.3f mm (model %.3f mm, n = %d)\n", z, st.sd * 1e3,
-                model * 1e3, st.n);
+  for (auto engine : kBothEngines) {
+    SCOPED_TRACE(EngineName(engine));
+    for (double z : {1.0, 3.0}) {
+      const RenderedView clean = PlaneAt(z, K);
+      KinectNoiseParams p = WithEngine(OnlyAxial(), engine);
+      const auto noisy = ApplyKinectNoise(clean, p, 17);
+      ASSERT_TRUE(noisy.ok()) << noisy.status().message();
+      const Stats st = Residuals(clean, *noisy, 140);
+      const double model = KinectAxialSigma(z, 0.0);
+      ASSERT_GT(st.n, 50000);
+      EXPECT_NEAR(st.sd, model, 0.10 * model) << "z = " << z;
+      EXPECT_NEAR(st.sd, model, 0.02 * model) << "z = " << z;  // what 70k samples actually give
+      EXPECT_NEAR(st.mean, 0.0, 0.05 * model);
+      std::printf("[ measured ] %s: axial sigma at %.0f m: %.3f mm (model %.3f mm, n = %d)\n", EngineName(engine),
+                  z, st.sd * 1e3, model * 1e3, st.n);
+    }
   }
 }
 
@@ -121,16 +136,56 @@ TEST(KinectModelTest, AxialNoiseMatchesModelAt1mAnd3m) {
 // small incidence), the spread is the model's sigma combined with the quantisation's step^2 / 12.
 TEST(KinectModelTest, FullModelNoiseAccountsForQuantisation) {
   const CameraIntrinsics K = CameraIntrinsics::KinectV1();
-  for (double z : {1.0, 3.0}) {
-    const RenderedView clean = PlaneAt(z, K);
-    const auto noisy = ApplyKinectNoise(clean, KinectNoiseParams(), 5);
-    ASSERT_TRUE(noisy.ok());
-    const Stats st = Residuals(clean, *noisy, 140);
-    const double sigma = KinectAxialSigma(z, 0.0), step = KinectQuantisationStep(z, KinectNoiseParams());
-    const double expected = std::sqrt(sigma * sigma + step * step / 12.0);
-    EXPECT_NEAR(st.sd, expected, 0.10 * expected) << "z = " << z;
-    std::printf("[ measured ] full-model sigma at %.0f m: %.3f mm (sqrt(sigma^2 + step^2/12) = %.3f mm)\n", z,
-                st.sd * 1e3, expected * 1e3);
+  for (auto engine : kBothEngines) {
+    SCOPED_TRACE(EngineName(engine));
+    for (double z : {1.0, 3.0}) {
+      const RenderedView clean = PlaneAt(z, K);
+      const auto noisy = ApplyKinectNoise(clean, WithEngine(KinectNoiseParams(), engine), 5);
+      ASSERT_TRUE(noisy.ok());
+      const Stats st = Residuals(clean, *noisy, 140);
+      const double sigma = KinectAxialSigma(z, 0.0), step = KinectQuantisationStep(z, KinectNoiseParams());
+      const double expected = std::sqrt(sigma * sigma + step * step / 12.0);
+      EXPECT_NEAR(st.sd, expected, 0.10 * expected) << "z = " << z;
+      std::printf("[ measured ] %s: full-model sigma at %.0f m: %.3f mm (sqrt(sigma^2 + step^2/12) = %.3f mm)\n",
+                  EngineName(engine), z, st.sd * 1e3, expected * 1e3);
+    }
+  }
+}
+
+// Lateral noise alone at a vertical depth edge (a fronto-parallel plane at 1 m covering x < 0 in front
+// of a wall at 1.5 m; the edge falls between columns 319 and 320): a pixel k columns from the edge takes
+// the other surface's depth when its jittered column rounds across it, with probability
+// Phi((-0.5 - k) / sigma_L), sigma_L = 0.8 px (640 x 480 at the reference fx, theta < 7 deg in the
+// central rows, where sigma_L < 0.803 px). Measured for k = 0, 1, 2 over 20 seeds, within 4 binomial
+// standard errors.
+TEST(KinectModelTest, LateralJitterMovesAnEdgeBySigmaL) {
+  static const Mesh front = procedural::MakePlane(2, 2), wall = procedural::MakePlane(40, 40);
+  const CameraIntrinsics K = CameraIntrinsics::KinectV1();
+  const RenderedView clean = CleanView({{&front, KinectTranslation(-1.0, 0, 1.0)}, {&wall, KinectTranslation(0, 0, 1.5)}}, K);
+  ASSERT_LT(clean.depth.at(319, 240), 1.25f);
+  ASSERT_GT(clean.depth.at(320, 240), 1.25f);
+  for (auto engine : kBothEngines) {
+    SCOPED_TRACE(EngineName(engine));
+    KinectNoiseParams p = WithEngine(KinectNoiseParams(), engine);
+    p.axial_noise = p.quantize_disparity = p.projector_shadow = p.incidence_cutoff = false;
+    int crossed[3] = {0, 0, 0}, n = 0;
+    for (uint64_t seed = 1; seed <= 20; ++seed) {
+      const auto noisy = ApplyKinectNoise(clean, p, seed);
+      ASSERT_TRUE(noisy.ok());
+      for (int v = 180; v < 300; ++v, n += 2) {
+        for (int k = 0; k < 3; ++k) {
+          crossed[k] += noisy->depth.at(320 + k, v) > 0 && noisy->depth.at(320 + k, v) < 1.25f;  // took the front
+          crossed[k] += noisy->depth.at(319 - k, v) > 1.25f;                                     // took the wall
+        }
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      const double expected = 0.5 * std::erfc((0.5 + k) / 0.8 / std::sqrt(2.0));
+      const double measured = double(crossed[k]) / n;
+      EXPECT_NEAR(measured, expected, 4.0 * std::sqrt(expected * (1 - expected) / n) + 1e-4) << "k = " << k;
+      std::printf("[ measured ] %s: P(edge crossed) at %d px %.4f (Phi((-0.5 - k) / 0.8) = %.4f, n = %d)\n",
+                  EngineName(engine), k, measured, expected, n);
+    }
   }
 }
 
@@ -139,50 +194,56 @@ TEST(KinectModelTest, QuantisationStepIsZSquaredOverEightFB) {
   // levels fb / (k / 8) whose spacing near 2 m equals z^2 / (f b) / 8.
   const CameraIntrinsics K = CameraIntrinsics::KinectV1();
   const RenderedView clean = PlaneAt(2.0, K, 0.35);
-  KinectNoiseParams p = OnlyAxial();
-  p.axial_noise = false;
-  p.quantize_disparity = true;
-  const auto noisy = ApplyKinectNoise(clean, p, 1);
-  ASSERT_TRUE(noisy.ok());
-  std::set<float> levels;
-  double max_err = 0;
-  for (int v = 0; v < K.height; ++v)
-    for (int u = 0; u < K.width; ++u) {
-      const float z = noisy->depth.at(u, v);
-      if (z <= 0) continue;
-      levels.insert(z);
-      max_err = std::max(max_err, std::abs(z - clean.depth.at(u, v)) / KinectQuantisationStep(z, p));
+  for (auto engine : kBothEngines) {
+    SCOPED_TRACE(EngineName(engine));
+    KinectNoiseParams p = WithEngine(OnlyAxial(), engine);
+    p.axial_noise = false;
+    p.quantize_disparity = true;
+    const auto noisy = ApplyKinectNoise(clean, p, 1);
+    ASSERT_TRUE(noisy.ok());
+    std::set<float> levels;
+    double max_err = 0;
+    for (int v = 0; v < K.height; ++v)
+      for (int u = 0; u < K.width; ++u) {
+        const float z = noisy->depth.at(u, v);
+        if (z <= 0) continue;
+        levels.insert(z);
+        max_err = std::max(max_err, std::abs(z - clean.depth.at(u, v)) / KinectQuantisationStep(z, p));
+      }
+    EXPECT_LE(max_err, 0.5 + 1e-3);  // rounding to the nearest level
+    std::vector<float> lv(levels.begin(), levels.end());
+    ASSERT_GT(lv.size(), 10u);
+    int checked = 0;
+    for (size_t i = 0; i + 1 < lv.size(); ++i) {
+      const double mid = 0.5 * (lv[i] + lv[i + 1]);
+      if (std::abs(mid - 2.0) > 0.1) continue;
+      // Adjacent disparity levels d and d - 1/8: dz = fb/(d - 1/8) - fb/d ~ z^2 / (8 f b).
+      EXPECT_NEAR(lv[i + 1] - lv[i], KinectQuantisationStep(mid, p), 0.01 * KinectQuantisationStep(mid, p));
+      ++checked;
     }
-  EXPECT_LE(max_err, 0.5 + 1e-3);  // rounding to the nearest level
-  std::vector<float> lv(levels.begin(), levels.end());
-  ASSERT_GT(lv.size(), 10u);
-  int checked = 0;
-  for (size_t i = 0; i + 1 < lv.size(); ++i) {
-    const double mid = 0.5 * (lv[i] + lv[i + 1]);
-    if (std::abs(mid - 2.0) > 0.1) continue;
-    // Adjacent disparity levels d and d - 1/8: dz = fb/(d - 1/8) - fb/d ~ z^2 / (8 f b).
-    EXPECT_NEAR(lv[i + 1] - lv[i], KinectQuantisationStep(mid, p), 0.01 * KinectQuantisationStep(mid, p));
-    ++checked;
+    EXPECT_GT(checked, 3);
   }
-  EXPECT_GT(checked, 3);
 }
 
 TEST(KinectModelTest, RangeCutoffs) {
   const CameraIntrinsics K = CameraIntrinsics::KinectV1(160, 120);
-  KinectNoiseParams p;
-  p.lateral_noise = p.axial_noise = p.quantize_disparity = false;
-  auto count = [&](double z) {
-    const auto out = ApplyKinectNoise(PlaneAt(z, K), p, 3);
-    EXPECT_TRUE(out.ok());
-    int n = 0;
-    for (float d : out->depth.data) n += d > 0;
-    return n;
-  };
-  EXPECT_EQ(count(0.45), 0);
-  EXPECT_EQ(count(4.2), 0);
-  EXPECT_EQ(count(2.0), K.width * K.height);
-  p.range_cutoff = false;
-  EXPECT_EQ(count(4.2), K.width * K.height);
+  for (auto engine : kBothEngines) {
+    SCOPED_TRACE(EngineName(engine));
+    KinectNoiseParams p = WithEngine(KinectNoiseParams(), engine);
+    p.lateral_noise = p.axial_noise = p.quantize_disparity = false;
+    auto count = [&](double z) {
+      const auto out = ApplyKinectNoise(PlaneAt(z, K), p, 3);
+      EXPECT_TRUE(out.ok());
+      int n = 0;
+      for (float d : out->depth.data) n += d > 0;
+      return n;
+    };
+    EXPECT_EQ(count(0.45), 0);
+    EXPECT_EQ(count(4.2), 0);
+    EXPECT_EQ(count(2.0), K.width * K.height);
+    p.range_cutoff = false;
+    EXPECT_EQ(count(4.2), K.width * K.height);
+  }
 }
 
 TEST(KinectModelTest, IncidenceCutoffAtEightyDegrees) {
@@ -190,27 +251,30 @@ TEST(KinectModelTest, IncidenceCutoffAtEightyDegrees) {
   // across the image columns.
   const CameraIntrinsics K = CameraIntrinsics::KinectV1(320, 240);
   const RenderedView clean = PlaneAt(2.0, K, 75 * kPi / 180);
-  KinectNoiseParams p;
-  p.lateral_noise = p.axial_noise = p.quantize_disparity = p.range_cutoff = p.projector_shadow = false;
-  const auto out = ApplyKinectNoise(clean, p, 3);
-  ASSERT_TRUE(out.ok());
-  const Image<float> theta = ComputeIncidenceAngles(clean);
-  int above = 0, below = 0;
-  for (int v = 0; v < K.height; ++v)
-    for (int u = 0; u < K.width; ++u) {
-      if (clean.depth.at(u, v) <= 0) continue;
-      const double t = theta.at(u, v) * 180 / kPi;
-      if (t > 80.0) {
-        EXPECT_EQ(out->depth.at(u, v), 0.0f);
-        EXPECT_EQ(out->mask.at(u, v), 0);
-        ++above;
-      } else {
-        EXPECT_GT(out->depth.at(u, v), 0.0f);
-        ++below;
+  for (auto engine : kBothEngines) {
+    SCOPED_TRACE(EngineName(engine));
+    KinectNoiseParams p = WithEngine(KinectNoiseParams(), engine);
+    p.lateral_noise = p.axial_noise = p.quantize_disparity = p.range_cutoff = p.projector_shadow = false;
+    const auto out = ApplyKinectNoise(clean, p, 3);
+    ASSERT_TRUE(out.ok());
+    const Image<float> theta = ComputeIncidenceAngles(clean);
+    int above = 0, below = 0;
+    for (int v = 0; v < K.height; ++v)
+      for (int u = 0; u < K.width; ++u) {
+        if (clean.depth.at(u, v) <= 0) continue;
+        const double t = theta.at(u, v) * 180 / kPi;
+        if (t > 80.0) {
+          EXPECT_EQ(out->depth.at(u, v), 0.0f);
+          EXPECT_EQ(out->mask.at(u, v), 0);
+          ++above;
+        } else {
+          EXPECT_GT(out->depth.at(u, v), 0.0f);
+          ++below;
+        }
       }
-    }
-  EXPECT_GT(above, 1000);
-  EXPECT_GT(below, 1000);
+    EXPECT_GT(above, 1000);
+    EXPECT_GT(below, 1000);
+  }
 }
 
 TEST(KinectModelTest, IncidenceFromDepthGradientsMatchesNormals) {
@@ -231,41 +295,44 @@ TEST(KinectModelTest, ProjectorShadowFallsOnTheCorrectSide) {
   const Mesh wall = procedural::MakePlane(10, 10);
   const CameraIntrinsics K = CameraIntrinsics::KinectV1();
   const RenderedView clean = CleanView({{&box, KinectTranslation(0, 0, 1.0)}, {&wall, KinectTranslation(0, 0, 2.0)}}, K);
-  KinectNoiseParams p;
-  p.lateral_noise = p.axial_noise = p.quantize_disparity = false;
-  const auto out = ApplyKinectNoise(clean, p, 9);
-  ASSERT_TRUE(out.ok());
-  const int v = 240;
-  // Box silhouette: front face at z = 0.9, x in [-0.15, 0.15] -> u = 319.5 -/+ 87.5.
-  int left = 0, right = 0, on_box = 0;
-  for (int u = 0; u < K.width; ++u) {
-    const bool dropped = clean.depth.at(u, v) > 0 && out->depth.at(u, v) == 0;
-    if (!dropped) continue;
-    if (clean.mask.at(u, v) == 1) ++on_box;
-    else if (u < 320) ++left;
-    else ++right;
+  for (auto engine : kBothEngines) {
+    SCOPED_TRACE(EngineName(engine));
+    KinectNoiseParams p = WithEngine(KinectNoiseParams(), engine);
+    p.lateral_noise = p.axial_noise = p.quantize_disparity = false;
+    const auto out = ApplyKinectNoise(clean, p, 9);
+    ASSERT_TRUE(out.ok());
+    const int v = 240;
+    // Box silhouette: front face at z = 0.9, x in [-0.15, 0.15] -> u = 319.5 -/+ 87.5.
+    int left = 0, right = 0, on_box = 0;
+    for (int u = 0; u < K.width; ++u) {
+      const bool dropped = clean.depth.at(u, v) > 0 && out->depth.at(u, v) == 0;
+      if (!dropped) continue;
+      if (clean.mask.at(u, v) == 1) ++on_box;
+      else if (u < 320) ++left;
+      else ++right;
+    }
+    const double width_m = 0.075 * (2.0 / 0.9 - 1.0);  // on the wall
+    const double width_px = K.fx * width_m / 2.0;       // ~24 px
+    EXPECT_NEAR(left, width_px, 2.0);
+    EXPECT_EQ(right, 0);
+    EXPECT_EQ(on_box, 0);
+    std::printf("[ measured ] %s: shadow width %d px left of the box (analytic %.1f px), %d px right\n",
+                EngineName(engine), left, width_px, right);
+    // The shadowed pixels are adjacent to the box's left edge.
+    const int u_edge = static_cast<int>(std::ceil(K.cx - K.fx * 0.15 / 0.9));
+    EXPECT_EQ(out->depth.at(u_edge - 2, v), 0.0f);
+    EXPECT_GT(out->depth.at(u_edge - 30, v), 0.0f);
+    // Flipping the projector side flips the shadow.
+    p.projector_offset_x_m = -0.075;
+    const auto flipped = ApplyKinectNoise(clean, p, 9);
+    int left2 = 0, right2 = 0;
+    for (int u = 0; u < K.width; ++u) {
+      if (!(clean.depth.at(u, v) > 0 && flipped->depth.at(u, v) == 0)) continue;
+      (u < 320 ? left2 : right2)++;
+    }
+    EXPECT_EQ(left2, 0);
+    EXPECT_NEAR(right2, width_px, 2.0);
   }
-  const double width_m = 0.075 * (2.0 / 0.9 - 1.0);  // on the wall
-  const double width_px = K.fx * width_m / 2.0;       // ~24 px
-  EXPECT_NEAR(left, width_px, 2.0);
-  EXPECT_EQ(right, 0);
-  EXPECT_EQ(on_box, 0);
-  std::printf("[ measured ] shadow width %d px left of the box (analytic %.1f px), %d px right\n", left, width_px,
-              right);
-  // The shadowed pixels are adjacent to the box's left edge.
-  const int u_edge = static_cast<int>(std::ceil(K.cx - K.fx * 0.15 / 0.9));
-  EXPECT_EQ(out->depth.at(u_edge - 2, v), 0.0f);
-  EXPECT_GT(out->depth.at(u_edge - 30, v), 0.0f);
-  // Flipping the projector side flips the shadow.
-  p.projector_offset_x_m = -0.075;
-  const auto flipped = ApplyKinectNoise(clean, p, 9);
-  int left2 = 0, right2 = 0;
-  for (int u = 0; u < K.width; ++u) {
-    if (!(clean.depth.at(u, v) > 0 && flipped->depth.at(u, v) == 0)) continue;
-    (u < 320 ? left2 : right2)++;
-  }
-  EXPECT_EQ(left2, 0);
-  EXPECT_NEAR(right2, width_px, 2.0);
 }
 
 TEST(KinectModelTest, DeterministicForASeedAndSeedsDiffer) {
@@ -273,17 +340,21 @@ TEST(KinectModelTest, DeterministicForASeedAndSeedsDiffer) {
   const Mesh wall = procedural::MakePlane(10, 10);
   const CameraIntrinsics K = CameraIntrinsics::KinectV1(320, 240);
   const RenderedView clean = CleanView({{&sphere, KinectTranslation(0.1, 0, 1.2)}, {&wall, KinectTranslation(0, 0, 2.5)}}, K);
-  const auto a = ApplyKinectNoise(clean, KinectNoiseParams(), 123);
-  const auto b = ApplyKinectNoise(clean, KinectNoiseParams(), 123);
-  const auto c = ApplyKinectNoise(clean, KinectNoiseParams(), 124);
-  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
-  EXPECT_EQ(a->depth.data, b->depth.data);
-  EXPECT_EQ(a->mask.data, b->mask.data);
-  EXPECT_NE(a->depth.data, c->depth.data);
-  // Dropped pixels carry no mask; kept ones the mask of their (jittered) source.
-  for (size_t i = 0; i < a->depth.data.size(); ++i) {
-    if (a->depth.data[i] == 0) EXPECT_EQ(a->mask.data[i], 0);
-    else EXPECT_NE(a->mask.data[i], 0);
+  for (auto engine : kBothEngines) {
+    SCOPED_TRACE(EngineName(engine));
+    const KinectNoiseParams p = WithEngine(KinectNoiseParams(), engine);
+    const auto a = ApplyKinectNoise(clean, p, 123);
+    const auto b = ApplyKinectNoise(clean, p, 123);
+    const auto c = ApplyKinectNoise(clean, p, 124);
+    ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+    EXPECT_EQ(a->depth.data, b->depth.data);
+    EXPECT_EQ(a->mask.data, b->mask.data);
+    EXPECT_NE(a->depth.data, c->depth.data);
+    // Dropped pixels carry no mask; kept ones the mask of their (jittered) source.
+    for (size_t i = 0; i < a->depth.data.size(); ++i) {
+      if (a->depth.data[i] == 0) EXPECT_EQ(a->mask.data[i], 0);
+      else EXPECT_NE(a->mask.data[i], 0);
+    }
   }
 }
 
