@@ -4,7 +4,8 @@
 // objects; exported as one mesh), the camera on the route through every room (RouteParams defaults,
 // 1 m high, level).
 //   BM_RouteRgbd      RGB + depth + mask along the route, then Kinect v1 noise (ApplyKinectNoise,
-//                     Nguyen 2012 model): frames/s at 320x240 and 640x480 (goals >= 300 and >= 100).
+//                     Nguyen 2012 model) with the default engine or the sequences' fast one:
+//                     frames/s at 320x240 and 640x480 (goals >= 300 and >= 100).
 //   BM_RouteRgbdStage the same views, render only or noise only, to split the frame time.
 //   BM_DepthViews     depth-only 80x60 views at the route poses, each its own Render and read-back
 //                     (the particle filter's case, goal >= 3000 views/s), of the furnished floor as one
@@ -127,7 +128,9 @@ void Report(benchmark::State& state, int64_t views, int64_t submitted, const Set
   state.SetLabel(s.renderer->Description());
 }
 
-// Args: width, culled (0/1), stage (0 render + noise, 1 render only, 2 noise only).
+// Args: width, culled (0/1), stage (0 render + noise, 1 render only, 2 noise only), engine (0 the
+// Kinect model's default mt19937_64 draws and reference stages, 1 the xoshiro256++ / ziggurat engine
+// and fast stages of rendered sequences, renderers/sensors/kinect_model_fast.h).
 void BM_RouteRgbd(benchmark::State& state) {
   const int width = int(state.range(0)), stage = int(state.range(2));
   Setup& s = GetSetup(state.range(1) != 0, false);
@@ -135,7 +138,8 @@ void BM_RouteRgbd(benchmark::State& state) {
   const std::vector<Pose> poses = RouteSample(100);
   const std::vector<RenderItem> items = {{s.mesh, Pose::Identity(), 1}};
   RenderOptions options;  // rgb + depth + mask
-  const KinectNoiseParams noise;
+  KinectNoiseParams noise;
+  if (state.range(3) == 1) noise.generator = KinectNoiseParams::Generator::kXoshiroZiggurat;
   const RenderedView fixed = s.renderer->Render(k, poses[0], items, options).value();
   int64_t views = 0, submitted = 0;
   uint64_t seed = 1;
@@ -157,17 +161,21 @@ void BM_RouteRgbd(benchmark::State& state) {
   Report(state, views, stage == 2 ? 0 : submitted, s, TheFloor().furnished);
 }
 BENCHMARK(BM_RouteRgbd)
-    ->ArgNames({"width", "culled", "stage"})
-    ->Args({320, 1, 0})
-    ->Args({320, 0, 0})
-    ->Args({640, 1, 0})
-    ->Args({640, 0, 0})
-    ->Args({320, 1, 1})
-    ->Args({320, 0, 1})
-    ->Args({320, 1, 2})
-    ->Args({640, 1, 1})
-    ->Args({640, 0, 1})
-    ->Args({640, 1, 2})
+    ->ArgNames({"width", "culled", "stage", "engine"})
+    ->Args({320, 1, 0, 0})
+    ->Args({320, 0, 0, 0})
+    ->Args({640, 1, 0, 0})
+    ->Args({640, 0, 0, 0})
+    ->Args({320, 1, 0, 1})
+    ->Args({640, 1, 0, 1})
+    ->Args({320, 1, 1, 0})
+    ->Args({320, 0, 1, 0})
+    ->Args({320, 1, 2, 0})
+    ->Args({320, 1, 2, 1})
+    ->Args({640, 1, 1, 0})
+    ->Args({640, 0, 1, 0})
+    ->Args({640, 1, 2, 0})
+    ->Args({640, 1, 2, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime()
