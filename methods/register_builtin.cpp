@@ -10,6 +10,7 @@
 #include "methods/baselines/mcl/mcl_localizer.h"
 #include "methods/baselines/opencv_images/bf_ratio_retriever.h"
 #include "methods/baselines/opencv_images/opencv_features.h"
+#include "methods/baselines/opencv_images/linemod_detector.h"
 #include "methods/baselines/opencv_images/template_matching.h"
 #include "methods/baselines/opencv_images/vocabulary_tree_retriever.h"
 #include "methods/baselines/poisson/poisson.h"
@@ -48,6 +49,10 @@ void RegisterImageMethods(Registries& registries) {
                                 &CreateOpenCvOrb);
   registries.local_features.Add("opencv_akaze", "baseline: OpenCV AKAZE (Alcantarilla 2013), MLDB 61 bytes (Hamming)",
                                 &CreateOpenCvAkaze);
+  if (LibSiftFastAvailable()) {  // built with Debian's libotbsiftfast-8.1-1 (scripts/setup.sh installs it)
+    registries.local_features.Add("libsiftfast", "libsiftfast (paper p07's SIFT; Lowe's program re-implemented), 128 floats",
+                                  &CreateLibSiftFast);
+  }
   registries.image_retrievers.Add(BfRatioRetriever::kName,
                                   "baseline: OpenCV features (SIFT, ORB or AKAZE) + brute-force matching with Lowe's "
                                   "ratio test per database image; label score = best image's match count",
@@ -64,6 +69,10 @@ void RegisterImageMethods(Registries& registries) {
                               "baseline: OpenCV template matching (normalised correlation, optional scale steps) "
                               "+ per-label greedy NMS",
                               &TemplateMatchingDetector::Create);
+  registries.detectors_2d.Add(LinemodDetector::kName,
+                              "baseline: OpenCV LINE-2D / LINEMOD (cv::linemod; quantised colour gradients, optional "
+                              "depth normals), templates at scale steps, + per-label greedy NMS",
+                              &LinemodDetector::Create);
   registries.detectors_2d.Add(p04::EdgeletDetector::kName,
                               "p04 edgelet constellations (n = 5) over 6 of 100 random fixed paths, FLD (or LSD) edgelets, "
                               "hashed (Phi, Delta) library with prefix early stop, ICE + Eq. 3 cost, greedy removal",
