@@ -8,17 +8,19 @@
 
 #include "datasets/core/rng.h"
 #include "renderers/sensors/fast_normal.h"
+#include "renderers/sensors/kinect_model_fast.h"
+#include "renderers/sensors/kinect_model_internal.h"
 
 namespace perceptbench {
 namespace {
 
+using kinect_internal::Connected;
+using kinect_internal::Resample;
+using kinect_internal::RoundAndFloor;
+using kinect_internal::RoundNonNegative;
+
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-
-// True if neighbouring depths za, zb (both > 0) lie on one surface (no tear between them).
-inline bool Connected(float za, float zb, double rel_jump) {
-  return std::abs(za - zb) <= rel_jump * std::min(za, zb);
-}
 
 }  // namespace
 
@@ -66,8 +68,22 @@ Image<float> ComputeIncidenceAngles(const RenderedView& view, double rel_jump) {
   const float* d = depth.data.data();  // raw row-major access: (u, v) -> d[v * W + u], in range by the loops
   const float* nrm = have_normals ? view.normals.data.data() : nullptr;
   float* out = theta.data.data();
-  auto point = [&](int u, int v) { return K.Unproject(u, v, d[size_t(v) * W + u]); };
+  // Without normals every pixel's tangents read its four neighbours' points: rows v - 1, v, v + 1
+  // are unprojected once each (slot v % 3), the same K.Unproject values as computing them per use.
+  std::vector<Eigen::Vector3d> rows(have_normals ? 0 : size_t(3) * W);
+  auto unproject_row = [&](int v) {
+    Eigen::Vector3d* r = rows.data() + size_t(v % 3) * W;
+    for (int u = 0; u < W; ++u) {
+      const float z = d[size_t(v) * W + u];
+      if (z > 0.0f) r[u] = K.Unproject(u, v, z);
+    }
+  };
+  auto point = [&](int u, int v) -> Eigen::Vector3d {
+    return have_normals ? K.Unproject(u, v, d[size_t(v) * W + u]) : rows[size_t(v % 3) * W + u];
+  };
+  if (!have_normals && H > 0) unproject_row(0);
   for (int v = 0; v < H; ++v) {
+    if (!have_normals && v + 1 < H) unproject_row(v + 1);
     for (int u = 0; u < W; ++u) {
       const size_t i = size_t(v) * W + u;
       const float z = d[i];
@@ -128,7 +144,7 @@ MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics
     const double origin = std::floor(lo) - 1.0;
     const int n = static_cast<int>(std::ceil((hi - origin) * kSuper)) + 2;
     zbuf.assign(n, std::numeric_limits<float>::infinity());
-    auto cell_of = [&](double x) { return static_cast<int>(std::lround((x - origin) * kSuper)); };
+    auto cell_of = [&](double x) { return RoundAndFloor((x - origin) * kSuper).nearest; };  // x - origin >= 1
     // Rasterise the row as seen from the projector: every connected pair of neighbours is a segment
     // (inverse depth is linear in the image coordinate along a planar segment), plus each point.
     for (int u = 0; u < W; ++u) {
@@ -142,7 +158,9 @@ MaskImage ComputeProjectorShadow(const DepthImage& depth, const CameraIntrinsics
       const double x0 = xp[u], x1 = xp[u + 1];
       const double xa = std::min(x0, x1), xb = std::max(x0, x1);
       if (xb - xa < 1e-12) continue;
-      for (int c = static_cast<int>(std::ceil((xa - origin) * kSuper)); c <= (xb - origin) * kSuper; ++c) {
+      const double ca = (xa - origin) * kSuper;  // >= 2: its std::ceil from the exact fraction
+      const int c_first = static_cast<int>(ca) + (ca - static_cast<int>(ca) > 0.0);
+      for (int c = c_first; c <= (xb - origin) * kSuper; ++c) {
         const double x = origin + static_cast<double>(c) / kSuper;
         const double w = (x - x0) / (x1 - x0);
         const double inv_z = (1.0 - w) / z0 + w / z1;
@@ -182,9 +200,10 @@ MaskImage RegistrationShadow(const DepthImage& depth, const CameraIntrinsics& K,
 
 namespace {
 
-// The model's normal draws, N(0, 1): two streams (lateral, axial) from the engine `params.generator`
-// names. The std engine shares one std::normal_distribution between its streams, as the lateral stage
-// always makes an even number of draws (its cached second value is spent before the axial stage).
+// The reference stages' normal draws, N(0, 1): two streams (lateral, axial) of std::normal_distribution
+// over the harness's Rng, sharing one distribution, as the lateral stage always makes an even number
+// of draws (its cached second value is spent before the axial stage). The fast engine's stages are
+// kinect_fast::StructuredLightStages.
 class StdDraws {
  public:
   explicit StdDraws(uint64_t seed)
@@ -197,17 +216,6 @@ class StdDraws {
   std::normal_distribution<double> unit_{0.0, 1.0};
 };
 
-class FastDraws {
- public:
-  explicit FastDraws(uint64_t seed)
-      : lateral_(StreamSeed(seed, "", "kinect_lateral")), axial_(StreamSeed(seed, "", "kinect_axial")) {}
-  double Lateral() { return lateral_.Normal(); }
-  double Axial() { return axial_.Normal(); }
-
- private:
-  FastNormalRng lateral_, axial_;
-};
-
 // What the noise stages read: the clean depth, its valid returns and incidence angles (row-major,
 // pixel (u, v) at [v * W + u]; every index is in range by its loop or test).
 struct NoiseInputs {
@@ -216,8 +224,8 @@ struct NoiseInputs {
   const uint8_t* ok;     // 1 = a return survives the dropouts
   const float* th;       // incidence angle, radians (-1 = none)
   double theta_clamp;    // max_theta_for_noise_deg in radians
-  double noise_theta(int u, int v) const {
-    const float t = th[size_t(v) * W + u];
+  double noise_theta(size_t i) const {  // i = v * W + u
+    const float t = th[i];
     return t < 0.0f ? 0.0 : std::min<double>(t, theta_clamp);
   }
 };
@@ -233,28 +241,6 @@ void IsotropicStage(Gauss&& gauss, float* oz, size_t n) {
   }
 }
 
-// The depth at a jittered position: the nearest valid source pixel's, bilinear when the four
-// neighbours are valid and on one surface (no mixing across edges); -1 = no return there.
-inline int Resample(const NoiseInputs& in, double su, double sv, double rel_jump, float* z_out) {
-  const int W = in.W, H = in.H;
-  const int nu = static_cast<int>(std::lround(su)), nv = static_cast<int>(std::lround(sv));
-  if (!(nu >= 0 && nu < W && nv >= 0 && nv < H && in.ok[size_t(nv) * W + nu])) return -1;
-  *z_out = in.dz[size_t(nv) * W + nu];
-  const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
-  const size_t i00 = size_t(v0) * W + u0;
-  if (u0 >= 0 && v0 >= 0 && u0 + 1 < W && v0 + 1 < H && in.ok[i00] && in.ok[i00 + 1] && in.ok[i00 + W] &&
-      in.ok[i00 + W + 1]) {
-    const float z00 = in.dz[i00], z10 = in.dz[i00 + 1], z01 = in.dz[i00 + W], z11 = in.dz[i00 + W + 1];
-    const double r = rel_jump;
-    if (Connected(z00, z10, r) && Connected(z00, z01, r) && Connected(z00, z11, r) && Connected(z10, z01, r) &&
-        Connected(z10, z11, r) && Connected(z01, z11, r)) {
-      const double a = su - u0, b = sv - v0;
-      *z_out = static_cast<float>((1 - a) * (1 - b) * z00 + a * (1 - b) * z10 + (1 - a) * b * z01 + a * b * z11);
-    }
-  }
-  return nv * W + nu;
-}
-
 // 2. Lateral noise: resample at (u, v) + N(0, sigma_L^2) px per axis; src_of = the source pixel.
 template <class Draws>
 void LateralStage(const NoiseInputs& in, const KinectNoiseParams& params, double lateral_scale, Draws& draws,
@@ -266,11 +252,11 @@ void LateralStage(const NoiseInputs& in, const KinectNoiseParams& params, double
       float z_out = 0.0f;
       int src = -1;
       if (params.lateral_noise) {
-        const double theta_l = in.dz[i] > 0.0f ? in.noise_theta(u, v) : 0.0;
+        const double theta_l = in.dz[i] > 0.0f ? in.noise_theta(i) : 0.0;
         const double sigma_l = lateral_scale * KinectLateralSigmaPx(theta_l);
         const double su = u + sigma_l * draws.Lateral();
         const double sv = v + sigma_l * draws.Lateral();
-        src = Resample(in, su, sv, params.tear_relative_jump, &z_out);
+        src = Resample(in.dz, in.ok, W, H, su, sv, params.tear_relative_jump, &z_out);
       } else if (in.ok[i]) {
         src = v * W + u;
         z_out = in.dz[i];
@@ -286,6 +272,10 @@ template <class Draws>
 void AxialStage(const NoiseInputs& in, const KinectNoiseParams& params, Draws& draws, float* oz, int* src_of) {
   const double fb = params.disparity_focal_px * params.baseline_m;
   const size_t n = size_t(in.W) * in.H;
+  // x / subpixel as x * (1 / subpixel) where that is exact (subpixel a power of two, as the default 8).
+  int exponent = 0;
+  const bool power_of_two = std::frexp(params.disparity_subpixel, &exponent) == 0.5;
+  const double inv_subpixel = 1.0 / params.disparity_subpixel;
   for (size_t i = 0; i < n; ++i) {
     const int src = src_of[i];
     float& z = oz[i];
@@ -295,10 +285,11 @@ void AxialStage(const NoiseInputs& in, const KinectNoiseParams& params, Draws& d
       continue;
     }
     double zn = z;
-    if (params.axial_noise) zn += KinectAxialSigma(zn, in.noise_theta(src % in.W, src / in.W)) * draws.Axial();
+    if (params.axial_noise) zn += KinectAxialSigma(zn, in.noise_theta(size_t(src))) * draws.Axial();
     if (params.quantize_disparity && zn > 0.0) {
       const double d = fb / zn;
-      const double dq = std::round(d * params.disparity_subpixel) / params.disparity_subpixel;
+      const double steps = RoundNonNegative(d * params.disparity_subpixel);
+      const double dq = power_of_two ? steps * inv_subpixel : steps / params.disparity_subpixel;
       zn = dq > 0.0 ? fb / dq : 0.0;
     }
     if (!(zn > 0.0)) {
@@ -414,7 +405,7 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
     return out;
   }
   if (fast) {
-    StructuredLightStages<FastDraws>(clean, params, seed, &out);
+    kinect_fast::StructuredLightStages(clean, params, seed, &out);
   } else {
     StructuredLightStages<StdDraws>(clean, params, seed, &out);
   }

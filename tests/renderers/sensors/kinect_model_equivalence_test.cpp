@@ -1,7 +1,10 @@
 // ApplyKinectNoise against a frozen copy of the reference algorithm (namespace kinect_reference below:
-// the straightforward per-pixel version with bounds-checked Image::at and std::normal_distribution).
-// The optimised model must give bit-identical depth, mask, normals and rgb for every stage switch,
-// seed, image size and scene, since every experiment's noisy results depend on it.
+// the straightforward per-pixel version with bounds-checked Image::at, std::lround / std::floor /
+// std::round and the draws of either engine: std::normal_distribution over Rng, or FastNormalRng).
+// With the default engine (mt19937_64) the optimised model must give bit-identical depth, mask,
+// normals and rgb for every stage switch, seed, image size and scene, since every experiment's noisy
+// results depend on it; the fast engine's stages keep the model and its draws, not its bits
+// (ExpectTheSameModelUpToRounding).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +17,7 @@
 #include "datasets/core/rng.h"
 #include "datasets/procedural/primitives.h"
 #include "datasets/raycast/ray_caster.h"
+#include "renderers/sensors/fast_normal.h"
 #include "renderers/sensors/kinect_model.h"
 
 namespace perceptbench {
@@ -165,15 +169,18 @@ Result<RenderedView> RefApplyKinectNoise(const RenderedView& clean, const Kinect
     return InvalidInput("ApplyKinectNoise: normals size differs from depth");
   }
   RenderedView out = clean;
+  const bool fast = params.generator == KinectNoiseParams::Generator::kXoshiroZiggurat;
 
   if (params.mode == KinectNoiseParams::Mode::kIsotropicGaussian) {
     Rng rng(StreamSeed(seed, "", "kinect_gaussian"));
-    std::normal_distribution<double> gauss(0.0, params.gaussian_sigma_mm * 1e-3);
+    FastNormalRng fast_rng(StreamSeed(seed, "", "kinect_gaussian"));
+    const double sigma_m = params.gaussian_sigma_mm * 1e-3;
+    std::normal_distribution<double> gauss(0.0, sigma_m);
     for (int v = 0; v < H; ++v) {
       for (int u = 0; u < W; ++u) {
         float& z = out.depth.at(u, v);
         if (!(z > 0.0f)) continue;
-        const double zn = z + gauss(rng);
+        const double zn = z + (fast ? sigma_m * fast_rng.Normal() : gauss(rng));
         z = zn > 0.0 ? static_cast<float>(zn) : 0.0f;
       }
     }
@@ -207,6 +214,10 @@ Result<RenderedView> RefApplyKinectNoise(const RenderedView& clean, const Kinect
   Rng rng_lateral(StreamSeed(seed, "", "kinect_lateral"));
   Rng rng_axial(StreamSeed(seed, "", "kinect_axial"));
   std::normal_distribution<double> unit(0.0, 1.0);
+  FastNormalRng fast_lateral(StreamSeed(seed, "", "kinect_lateral"));
+  FastNormalRng fast_axial(StreamSeed(seed, "", "kinect_axial"));
+  auto lateral_draw = [&] { return fast ? fast_lateral.Normal() : unit(rng_lateral); };
+  auto axial_draw = [&] { return fast ? fast_axial.Normal() : unit(rng_axial); };
   const double lateral_scale = clean.intrinsics.fx / params.lateral_reference_fx_px;
   Image<int> source(W, H, 1, -1);  // linear index of the nearest source pixel, -1 = no return
   for (int v = 0; v < H; ++v) {
@@ -215,8 +226,8 @@ Result<RenderedView> RefApplyKinectNoise(const RenderedView& clean, const Kinect
       int src = -1;
       if (params.lateral_noise) {
         const double sigma_l = lateral_scale * RefKinectLateralSigmaPx(depth.at(u, v) > 0.0f ? noise_theta(u, v) : 0.0);
-        const double su = u + sigma_l * unit(rng_lateral);
-        const double sv = v + sigma_l * unit(rng_lateral);
+        const double su = u + sigma_l * lateral_draw();
+        const double sv = v + sigma_l * lateral_draw();
         const int nu = static_cast<int>(std::lround(su)), nv = static_cast<int>(std::lround(sv));
         if (nu >= 0 && nu < W && nv >= 0 && nv < H && valid.at(nu, nv)) {
           src = nv * W + nu;
@@ -257,7 +268,7 @@ Result<RenderedView> RefApplyKinectNoise(const RenderedView& clean, const Kinect
         continue;
       }
       double zn = z;
-      if (params.axial_noise) zn += RefKinectAxialSigma(zn, noise_theta(src % W, src / W)) * unit(rng_axial);
+      if (params.axial_noise) zn += RefKinectAxialSigma(zn, noise_theta(src % W, src / W)) * axial_draw();
       if (params.quantize_disparity && zn > 0.0) {
         const double d = fb / zn;
         const double dq = std::round(d * params.disparity_subpixel) / params.disparity_subpixel;
@@ -388,8 +399,46 @@ TEST(KinectModelEquivalenceTest, StagesMatchTheReferenceBitForBit) {
   }
 }
 
-TEST(KinectModelEquivalenceTest, NoisyViewsMatchTheReferenceBitForBit) {
-  const std::vector<KinectNoiseParams> sets = EqParamSets();
+// The fast engine's stages (renderers/sensors/kinect_model_fast.h) against the reference with the
+// same draws: they keep the model but not its bits. Every return common to both is within 1e-6 z of
+// the reference or, with quantisation, one disparity step z^2 / (8 f b) from it (a rounding at half a
+// step); at most 0.1 % of the pixels differ by more than 1e-6 z, or in having a return (a threshold
+// met by rounding), or in the mask.
+void ExpectTheSameModelUpToRounding(const RenderedView& fast, const RenderedView& ref, const KinectNoiseParams& p,
+                                    const std::string& where) {
+  ASSERT_EQ(fast.depth.data.size(), ref.depth.data.size()) << where;
+  ASSERT_EQ(fast.mask.data.size(), ref.mask.data.size()) << where;
+  ASSERT_EQ(fast.normals.data.size(), ref.normals.data.size()) << where;
+  const size_t n = ref.depth.data.size();
+  size_t other_return = 0, beyond_rounding = 0, other_mask = 0;
+  double worst_in_steps = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const float zf = fast.depth.data[i], zr = ref.depth.data[i];
+    if ((zf > 0) != (zr > 0)) {
+      ++other_return;
+      continue;
+    }
+    if (!ref.mask.empty()) other_mask += fast.mask.data[i * ref.mask.channels] != ref.mask.data[i * ref.mask.channels];
+    if (!(zr > 0)) continue;
+    const double diff = std::abs(double(zf) - double(zr));
+    if (diff <= 1e-6 * zr) continue;
+    ++beyond_rounding;
+    const double step = p.quantize_disparity ? KinectQuantisationStep(zr, p) : 0.0;
+    worst_in_steps = std::max(worst_in_steps, step > 0 ? diff / step : std::numeric_limits<double>::infinity());
+  }
+  EXPECT_LE(worst_in_steps, 1.01) << where;
+  EXPECT_LE(other_return, n / 1000) << where;
+  EXPECT_LE(beyond_rounding, n / 1000) << where;
+  EXPECT_LE(other_mask, n / 1000) << where;
+}
+
+TEST(KinectModelEquivalenceTest, NoisyViewsMatchTheReference) {
+  std::vector<KinectNoiseParams> sets = EqParamSets();
+  const size_t per_engine = sets.size();
+  for (size_t s = 0; s < per_engine; ++s) {
+    sets.push_back(sets[s]);
+    sets.back().generator = KinectNoiseParams::Generator::kXoshiroZiggurat;
+  }
   int compared = 0, with_returns = 0;
   for (const RenderedView& view : EqViews()) {
     for (size_t s = 0; s < sets.size(); ++s) {
@@ -397,19 +446,24 @@ TEST(KinectModelEquivalenceTest, NoisyViewsMatchTheReferenceBitForBit) {
         const auto fast = ApplyKinectNoise(view, sets[s], seed);
         const auto ref = kinect_reference::RefApplyKinectNoise(view, sets[s], seed);
         ASSERT_TRUE(fast.ok() && ref.ok());
-        const std::string where = std::to_string(view.depth.width) + " px, set " + std::to_string(s) + ", seed " +
+        const std::string where = std::to_string(view.depth.width) + " px, set " + std::to_string(s % per_engine) +
+                                  (s < per_engine ? " (mt19937_64)" : " (xoshiro256pp_ziggurat)") + ", seed " +
                                   std::to_string(seed);
-        EXPECT_TRUE(SameBits(fast->depth, ref->depth)) << where << ": " << CountDifferences(fast->depth, ref->depth);
-        EXPECT_TRUE(SameBits(fast->mask, ref->mask)) << where;
-        EXPECT_TRUE(SameBits(fast->normals, ref->normals)) << where;
         EXPECT_TRUE(SameBits(fast->rgb, ref->rgb)) << where;
+        if (s < per_engine) {
+          EXPECT_TRUE(SameBits(fast->depth, ref->depth)) << where << ": " << CountDifferences(fast->depth, ref->depth);
+          EXPECT_TRUE(SameBits(fast->mask, ref->mask)) << where;
+          EXPECT_TRUE(SameBits(fast->normals, ref->normals)) << where;
+        } else {
+          ExpectTheSameModelUpToRounding(*fast, *ref, sets[s], where);
+        }
         ++compared;
         with_returns += std::count_if(ref->depth.data.begin(), ref->depth.data.end(), [](float z) { return z > 0; }) >
                         ref->depth.data.size() / 4;
       }
     }
   }
-  EXPECT_EQ(compared, 4 * 10 * 3);
+  EXPECT_EQ(compared, 4 * 10 * 2 * 3);
   EXPECT_GT(with_returns, compared / 2);  // the comparison covers views with many returns, not empty ones
 }
 
