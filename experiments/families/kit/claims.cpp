@@ -38,12 +38,20 @@ reports::Claim ClaimMeanDifference(const std::string& id, const std::string& sta
   c.id = id;
   c.statement = statement;
   c.deciding_value = a.summary.mean - b.summary.mean;
+  c.unit = unit;
+  const auto people = [](double v) { return reports::FormatForPeople(v); };
+  if (a.summary.n < 2 || b.summary.n < 2) {
+    // One sample on a side has no spread to estimate: no interval, and no verdict but inconclusive.
+    c.verdict = reports::ClaimVerdict::kInconclusive;
+    c.evidence = a.name + " " + people(a.summary.mean) + " (n " + std::to_string(a.summary.n) + ") vs " + b.name +
+                 " " + people(b.summary.mean) + " (n " + std::to_string(b.summary.n) + "): difference " +
+                 people(*c.deciding_value) + " " + unit + "; no interval with fewer than 2 samples a side";
+    return c;
+  }
   c.interval_low = d.low;
   c.interval_high = d.high;
-  c.unit = unit;
   c.verdict = VerdictFromInterval(d.low, d.high, higher);
   // Evidence is text for people (the page); deciding_value and the interval keep full precision.
-  const auto people = [](double v) { return reports::FormatForPeople(v); };
   c.evidence = a.name + " " + people(a.summary.mean) + " (n " + std::to_string(a.summary.n) + ") vs " + b.name + " " +
                people(b.summary.mean) + " (n " + std::to_string(b.summary.n) + "): difference " +
                people(*c.deciding_value) + " " + unit + ", 95 % interval [" + people(d.low) + ", " +

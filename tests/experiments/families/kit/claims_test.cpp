@@ -72,6 +72,13 @@ TEST(ClaimsTest, MeanDifferenceVerdictFollowsTheDirection) {
   EXPECT_EQ(fewer.verdict, reports::ClaimVerdict::kRefuted);
   const Mean wide{"wide", {3, 100.0, 30.0}};
   EXPECT_EQ(ClaimMeanDifference("x", "x", wide, plain, true, "nodes").verdict, reports::ClaimVerdict::kInconclusive);
+  // One sample a side: its sd of 0 is no spread estimate, so no interval and no verdict.
+  const Mean one_a{"a", {1, 5.0, 0.0}}, one_b{"b", {1, 1.0, 0.0}};
+  const auto single = ClaimMeanDifference("single", "a above b", one_a, one_b, true, "deg");
+  EXPECT_EQ(single.verdict, reports::ClaimVerdict::kInconclusive);
+  EXPECT_FALSE(single.interval_low.has_value());
+  EXPECT_DOUBLE_EQ(*single.deciding_value, 4.0);
+  EXPECT_NE(single.evidence.find("fewer than 2 samples"), std::string::npos) << single.evidence;
 }
 
 TEST(ClaimsTest, VerdictFromIntervalIsExclusiveAtTheBoundary) {
