@@ -65,15 +65,14 @@ quick:
        route: {speed_mps: 1.0, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}, frames: 24}
   camera: {width: 80, height: 60}
   plots: {size_px: 320, error_samples: 10}
-# Size `default` (scripts/run.sh; p05's share: fig6 <= 35 s wall idle, <= 55 CPU-s loaded): the
-# first 640 poses of the sample tour (160 of its 193 processed frames, 24 m) and 400 of the office
-# tour (100 frames, 7.5 m), one trial per core, at 80 x 60; one sample per (tour, method): the claims'
-# intervals are over the two tours (half-widths 2.2 deg against (b), 161 deg against (a)). Measured:
-# 49 CPU-s, 69 s wall on the shared machine at load 5.3 (quick: 3 CPU-s, 5 s wall).
+# Size `default` (scripts/run.sh; p05's share of the default suite, 70 s with Fig. 3's and Fig. 8's 40 s idle):
+# the first 480 poses of the sample tour (120 of its 193 processed frames, 18 m) and 320 of the office tour
+# (80 frames, 6 m), one trial per core, at 80 x 60; one sample per (tour, method): the claims' intervals are over
+# the two tours. Measured idle: 27 s wall (see the README row).
 default:
   sequences:
     - {name: sample_tour, building: {num_floors: 1, cells_x: 4, cells_y: 3}, building_seed: 21,
-       route: {speed_mps: 1.0, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}, frames: 640}
+       route: {speed_mps: 1.0, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}, frames: 480}
     - {name: office_tour, building: {num_floors: 1, cells_x: 4, cells_y: 3}, building_seed: 31,
-       route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}, frames: 400}
+       route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}, frames: 320}
   camera: {width: 80, height: 60}
