@@ -68,7 +68,7 @@ quick:
 # Size `default` (scripts/run.sh; p05's share of the default suite, 70 s with Fig. 3's and Fig. 8's 40 s idle):
 # the first 480 poses of the sample tour (120 of its 193 processed frames, 18 m) and 320 of the office tour
 # (80 frames, 6 m), one trial per core, at 80 x 60; one sample per (tour, method): the claims' intervals are over
-# the two tours. Measured idle: 27 s wall (see the README row).
+# the two tours. Measured idle: 23 s wall, 32 CPU-s.
 default:
   sequences:
     - {name: sample_tour, building: {num_floors: 1, cells_x: 4, cells_y: 3}, building_seed: 21,
