@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include "methods/baselines/opencv_images/opencv_features.h"  // LibSiftFastAvailable
+
 namespace perceptbench {
 namespace {
 
@@ -41,11 +43,11 @@ TEST(RegisterBuiltinMethodsTest, MethodsReadmeNamesEveryRegisteredMethod) {
   check(registries.place_recognizers.Names());
   check(registries.searchers.Names());
   check(registries.search_planners.Names());
-  // 16 classifiers, 5 pose estimators, 5 surface reconstructors, 3 local features, 3 retrievers, 2 detectors,
-  // two odometry (pcl_gicp_odometry, opencv_rgbd_odometry), five localizers (the MCL baseline,
-  // p10_mcl_planes, p10_vo_only, p10_mcl_points, p10_mcl_projective), one each of place recognition
-  // and active search, 7 search planners
-  EXPECT_EQ(count, 54u);
+  // 16 classifiers, 5 pose estimators, 5 surface reconstructors, 3 local features (4 with libsiftfast, when it was
+  // found at build time), 3 retrievers, 3 detectors, six odometry (pcl_gicp_odometry, opencv_rgbd_odometry, p05's
+  // four Fig. 6 mappers), five localizers (the MCL baseline, p10_mcl_planes, p10_vo_only, p10_mcl_points,
+  // p10_mcl_projective), one each of place recognition and active search, 7 search planners
+  EXPECT_EQ(count, LibSiftFastAvailable() ? 56u : 55u);
 }
 
 }  // namespace

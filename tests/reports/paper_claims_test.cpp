@@ -17,8 +17,8 @@ using testing::FullReport;
 using testing::TempDir;
 using testing::TinyReport;
 
-// Two experiments of p01 (given out of order) and one of p03 with the sample's three claims each; one
-// experiment without claims.
+// Two experiments of p01 (given out of order) with the sample's three claims each, one of p03 with one of them,
+// and one experiment without claims.
 std::vector<ExperimentReport> ThreePaperReports() {
   ExperimentReport a = FullReport(), b = FullReport(), c = FullReport(), none = TinyReport();
   a.id = "p01_table2";

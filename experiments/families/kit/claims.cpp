@@ -32,8 +32,6 @@ reports::Claim ClaimHigherProportion(const std::string& id, const std::string& s
 
 reports::Claim ClaimMeanDifference(const std::string& id, const std::string& statement, const Mean& a, const Mean& b,
                                    bool higher, const std::string& unit) {
-  const evaluators::Interval d = evaluators::MeanDifferenceInterval(a.summary.mean, a.summary.sd, int(a.summary.n),
-                                                                    b.summary.mean, b.summary.sd, int(b.summary.n));
   reports::Claim c;
   c.id = id;
   c.statement = statement;
@@ -48,6 +46,8 @@ reports::Claim ClaimMeanDifference(const std::string& id, const std::string& sta
                  people(*c.deciding_value) + " " + unit + "; no interval with fewer than 2 samples a side";
     return c;
   }
+  const evaluators::Interval d = evaluators::MeanDifferenceInterval(a.summary.mean, a.summary.sd, int(a.summary.n),
+                                                                    b.summary.mean, b.summary.sd, int(b.summary.n));
   c.interval_low = d.low;
   c.interval_high = d.high;
   c.verdict = VerdictFromInterval(d.low, d.high, higher);

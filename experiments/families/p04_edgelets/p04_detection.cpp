@@ -28,8 +28,7 @@ using p04::Rows;
 using reports::ResultRow;
 using Clock = std::chrono::steady_clock;
 
-// Variants of a distractor category an image draws from (0 = nominal; a choice giving ten shapes per category).
-constexpr int kDistractorVariants = 10;
+using p04::kDistractorVariants;
 
 int UniformInt(Rng& rng, int lo, int hi) { return lo + int(rng() % uint64_t(hi - lo + 1)); }
 
@@ -118,10 +117,10 @@ class P04Detection final : public PlannedExperiment {
     PB_ASSIGN_OR_RETURN(CadModel first, procedural::MakeCadModel(chosen[0], 0, spec_.seed));
     models.push_back(std::move(first));
     targets->push_back(0);
-    // Distinct distractors (a scene holds each model once): a (category, variant) drawn before is drawn again.
+    // Distinct distractors (a scene holds each model once): a pick already in the scene is redrawn (ReadImages
+    // keeps the count within the distinct models).
     std::set<std::pair<std::string, int>> drawn;
-    const int distinct = int(p_.distractors.size()) * kDistractorVariants;
-    for (int i = 0; i < std::min(d, distinct); ++i) {
+    for (int i = 0; i < d; ++i) {
       std::pair<std::string, int> pick;
       do {
         pick.first = p_.distractors[UniformInt(rng, 0, int(p_.distractors.size()) - 1)];

@@ -12,6 +12,7 @@
 #include "datasets/scenes/tabletop.h"
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/method_specs.h"
+#include "experiments/families/p04_edgelets/p04_boxes.h"
 #include "experiments/families/p04_edgelets/p04_osd.h"
 #include "experiments/families/p04_edgelets/p04_scenes.h"
 #include "experiments/spec/experiment_spec.h"
@@ -24,6 +25,10 @@ struct Registries;
 }
 
 namespace perceptbench::experiments::p04 {
+
+/// Variants of a distractor category the images and clips draw from (0 = nominal; a choice giving ten shapes per
+/// category). A scene holds each (category, variant) at most once.
+inline constexpr int kDistractorVariants = 10;
 
 /// Paper p04, Fig. 5: training views per object (786 in all), by CAD category.
 int PaperViewCount(const std::string& object);
@@ -69,7 +74,7 @@ struct P04Params {
   std::optional<double> select_at_fppi;
   std::vector<MethodSpec> methods;  // registered ObjectDetector2d methods
   // Real scenes instead of rendered images (`osd:`, p04_osd.h): objects = {kOsdObjectLabel}, one trial per test
-  // scene; the keys of the rendered images (objects, distractors, images, scene) are then errors.
+  // scene; the keys of the rendered images (objects, distractors, images, scene, camera_effects) are then errors.
   std::optional<P04OsdData> osd;
 };
 
@@ -93,17 +98,6 @@ struct P04Rows {
   kit::KeyedField<kit::ValueField> recall;  // "recall.<stage>/<object>": recall diagnostics (recall_stages)
 };
 const P04Rows& Rows();
-
-/// A box of the truth / detections columns: "label score x0 y0 x1 y1 flag" joined by ';' (flag: ignore for the
-/// truth, unused 0 for detections; pixels, continuous coordinates). Lossless for the report's needs (%.6g).
-struct BoxRecord {
-  std::string label;
-  double score = 0;
-  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool flag = false;
-};
-std::string EncodeBoxes(const std::vector<BoxRecord>& boxes);
-Result<std::vector<BoxRecord>> DecodeBoxes(const std::string& text);
 
 /// One scored target of a test image: its object, mesh and pose in the camera frame.
 struct TargetPlacement {

@@ -120,6 +120,7 @@ Result<OsdTestImage> LoadOsdTestImage(const P04OsdData& data, const OsdSceneInfo
   const int W = images.rgb.width, H = images.rgb.height;
   out.objects = BinaryMask(W, H, 1, 0);
   double distance_sum = 0;
+  int with_depth = 0;  // objects with at least one depth return
   for (const OsdObjectSegment& object : images.scene.objects) {
     int u0 = W, v0 = H, u1 = -1, v1 = -1;
     double z_sum = 0;
@@ -133,9 +134,9 @@ Result<OsdTestImage> LoadOsdTestImage(const P04OsdData& data, const OsdSceneInfo
     }
     if (u1 < 0) continue;
     out.truth.push_back({kOsdObjectLabel, 1.0, double(u0), double(v0), double(u1 + 1), double(v1 + 1), false});
-    distance_sum += z_count ? z_sum / z_count : 0.0;
+    if (z_count > 0) distance_sum += z_sum / z_count, ++with_depth;
   }
-  out.distance_m = out.truth.empty() ? 0.0 : distance_sum / double(out.truth.size());
+  out.distance_m = with_depth ? distance_sum / with_depth : 0.0;
   out.sample.id = scene.Name();
   out.sample.rgb = std::move(images.rgb);
   out.sample.depth = std::move(images.depth);

@@ -14,12 +14,11 @@
 #include "renderers/views/image_truth.h"  // BinaryMask
 #include "datasets/core/status.h"
 #include "datasets/real/osd.h"
+#include "experiments/families/p04_edgelets/p04_boxes.h"
 #include "experiments/spec/config_node.h"
 #include "methods/api/sample.h"
 
 namespace perceptbench::experiments::p04 {
-
-struct BoxRecord;
 
 /// The label of every OSD view and truth box.
 inline constexpr const char* kOsdObjectLabel = "osd_object";
@@ -40,7 +39,8 @@ Result<std::vector<LabeledSample>> OsdTrainingViews(const P04OsdData& data, int 
 
 /// A test scene as an image: rgb and depth (metres, 0 = none) of the organized cloud, the truth boxes
 /// (label kOsdObjectLabel, score 1 = visible fraction unknown, flag false), the union of the objects' pixels and
-/// the mean camera-to-object distance (metres: the mean over the objects of their points' mean depth).
+/// the mean camera-to-object distance (metres: the mean over the objects with depth of their points' mean depth; 0
+/// when none has any).
 struct OsdTestImage {
   Sample sample;
   std::vector<BoxRecord> truth;

@@ -102,6 +102,11 @@ Status ReadImages(const ConfigNode& root, P04Params* p) {
     if (p->distractors_max > 0 && p->distractors.empty()) {
       return images->Child("distractors").value().Error("distractors requested but no distractor categories listed");
     }
+    if (p->distractors_max > int(p->distractors.size()) * kDistractorVariants) {
+      return images->Child("distractors").value().Error(
+          "more distractors than distinct models (" + std::to_string(p->distractors.size()) + " categories x " +
+          std::to_string(kDistractorVariants) + " variants)");
+    }
   }
   p->targets_max = std::min<int>(p->targets_max, int(p->objects.size()));
   p->targets_min = std::min(p->targets_min, p->targets_max);

@@ -11,6 +11,7 @@
 #include "datasets/core/rng.h"
 #include "datasets/procedural/cad_library.h"
 #include "experiments/families/kit/trial_rows.h"
+#include "experiments/families/p04_edgelets/p04_family.h"  // kDistractorVariants
 #include "experiments/families/p04_edgelets/p04_timing.h"
 #include "experiments/families/p04_edgelets/p04_timing_rows.h"
 #include "experiments/runner/worker_context.h"
@@ -25,8 +26,7 @@ using p04::TimingRows;
 using ::perceptbench::p04::EdgeletDetector;
 using reports::ResultRow;
 
-// Variants of a distractor category a clip draws from (0 = nominal), as p04_edgelet_detection's images.
-constexpr int kDistractorVariants = 10;
+using p04::kDistractorVariants;
 
 int UniformInt(Rng& rng, int lo, int hi) { return lo + int(rng() % uint64_t(hi - lo + 1)); }
 

@@ -1,7 +1,9 @@
 // libsiftfast (the SIFT implementation paper p07's ODUfinder used) behind the local-feature interface, as the
 // detector "libsiftfast" and as `features: libsiftfast` of the methods that own a detector
 // (opencv_features.h). Available when CMake found Debian's libotbsiftfast-8.1-1 (scripts/setup.sh installs
-// it); otherwise a spec naming it fails at load with a message saying so.
+// it); otherwise the detector "libsiftfast" is not registered (a spec naming it gets the registry's unknown-method
+// error, which lists the registered ones) and `features: libsiftfast` fails at load with a message saying how to
+// get it.
 // Conversion to the OpenCV conventions every other detector here follows: position (col, row) -> (u, v);
 // cv::KeyPoint size = 2 x libsiftfast's scale (OpenCV's SIFT stores the diameter, 2 sigma); angle in degrees
 // [0, 360) of minus its radians (cv::SIFT turns the other way: tests/methods/baselines/opencv_images/
@@ -20,7 +22,7 @@
 namespace perceptbench {
 
 struct LibSiftFastParams {
-  int scales_per_octave = 3;  // GetKeypoints' nbScales: Lowe's s = 3 (2004, Sec. 3.2), the library's own program's
+  int scales_per_octave = 3;  // GetKeypoints' nbScales: Lowe's s = 3 (2004, Sec. 3.2), the library's own program's default
 
   Status Validate() const;
   template <class F>

@@ -59,12 +59,14 @@ cv::Mat DepthMm(const Sample& s) {
   return mm;
 }
 
-cv::Mat Padded(const cv::Mat& m) {
+// The image padded right and bottom to a multiple of kPadMultiple: colour by replicating the border (no step
+// edge for the gradients to find), depth with 0 (no return).
+cv::Mat Padded(const cv::Mat& m, int border) {
   const int w = (m.cols + kPadMultiple - 1) / kPadMultiple * kPadMultiple;
   const int h = (m.rows + kPadMultiple - 1) / kPadMultiple * kPadMultiple;
   if (w == m.cols && h == m.rows) return m;
   cv::Mat out;
-  cv::copyMakeBorder(m, out, 0, h - m.rows, 0, w - m.cols, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  cv::copyMakeBorder(m, out, 0, h - m.rows, 0, w - m.cols, border, cv::Scalar::all(0));
   return out;
 }
 
@@ -185,7 +187,7 @@ DetectionResult LinemodDetector::Detect(const Sample& image) const {
     result.status = colour.status();
     return result;
   }
-  std::vector<cv::Mat> sources = {Padded(*colour)};
+  std::vector<cv::Mat> sources = {Padded(*colour, cv::BORDER_REPLICATE)};
   if (WithDepth(params_)) {
     const cv::Mat depth = DepthMm(image);
     if (depth.empty()) {
@@ -193,7 +195,7 @@ DetectionResult LinemodDetector::Detect(const Sample& image) const {
                                    "color_gradient_depth_normal)");
       return result;
     }
-    sources.push_back(Padded(depth));
+    sources.push_back(Padded(depth, cv::BORDER_CONSTANT));
   }
   image_timer.Stop();
   const double W = colour->cols, H = colour->rows;

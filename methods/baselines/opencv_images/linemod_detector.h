@@ -15,7 +15,7 @@
 // The response maps are spread over T = 5 pixels, so a match lands anywhere within +-2 px of the object; each
 // position is refined to the pixel by the count of features whose quantised orientation is found at their exact
 // pixel (not spread), over shifts within +-T/2.
-// Images are padded (zeros, right and bottom) to a multiple of 80 px, the sizes the default two-level pyramid
+// Images are padded (right and bottom; colour replicated, depth 0) to a multiple of 80 px, the sizes the default two-level pyramid
 // (T = 5, 8) needs; boxes are clipped to the image. No pose.
 #pragma once
 

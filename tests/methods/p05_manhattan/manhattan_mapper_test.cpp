@@ -53,7 +53,7 @@ InMemoryFrameSource WithKinectNoise(InMemoryFrameSource clean, uint64_t seed) {
     view.intrinsics = f.intrinsics;
     view.depth = f.depth;
     KinectNoiseParams k;
-    k.max_range_m = 7.0;  // issue 21: the model's 4 m cutoff raised to 7 m
+    k.max_range_m = 7.0;  // p05's 7 m range (issue 21)
     f.depth = ApplyKinectNoise(view, k, seed + i).value().depth;
     frames.push_back(std::move(f));
   }

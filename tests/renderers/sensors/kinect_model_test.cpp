@@ -263,6 +263,8 @@ TEST(KinectModelTest, IncidenceCutoffAtEightyDegrees) {
       for (int u = 0; u < K.width; ++u) {
         if (clean.depth.at(u, v) <= 0) continue;
         const double t = theta.at(u, v) * 180 / kPi;
+        // The fast engine cuts on the cosine with its own acos (2.2e-8 rad): a pixel at the cut can fall either side.
+        if (std::abs(t - 80.0) < 1e-3) continue;
         if (t > 80.0) {
           EXPECT_EQ(out->depth.at(u, v), 0.0f);
           EXPECT_EQ(out->mask.at(u, v), 0);

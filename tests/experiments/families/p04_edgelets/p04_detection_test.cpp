@@ -189,6 +189,9 @@ TEST_F(P04DetectionTest, SpecErrorsNameTheirPositionBeforeAnyWork) {
   const std::string targets = Error("targets: [1, 2]", "targets: [1, 3]");
   EXPECT_NE(targets.find("spec.yaml:10:"), std::string::npos) << targets;
   EXPECT_NE(targets.find("more targets than objects"), std::string::npos) << targets;
+  // One distractor category has 10 distinct models: 11 per image cannot be drawn without a repeat.
+  const std::string crowded = Error("distractors: [0, 1]", "distractors: [0, 11]");
+  EXPECT_NE(crowded.find("more distractors than distinct models"), std::string::npos) << crowded;
   std::string text = kP04Spec;
   text.replace(text.find("objects: [wood, block]"), 22, "objects: [wood, cup]");
   text.replace(text.find("radius_m: 0.85}"), 15, "radius_m: 0.85}\n  paper_view_counts: true");
