@@ -97,16 +97,28 @@ std::string HeadlineCell(const ExperimentReport& r, int max_numbers) {
   return s.empty() ? "&ndash;" : s;
 }
 
+// A claim's verdict as a badge.
+std::string VerdictBadge(const Claim& c) {
+  return std::string("<span class=\"verdict-badge ") + ToString(c.verdict) + "\" data-verdict=\"" +
+         ToString(c.verdict) + "\">" + ToString(c.verdict) + "</span>";
+}
+
+// The number that decides a claim and its interval, "" when it has neither.
+std::string DecidingValue(const Claim& c) {
+  std::string s = c.deciding_value ? html::SignedPeople(*c.deciding_value, c.unit) : std::string();
+  if (c.interval_low && c.interval_high) s += (s.empty() ? "" : " ") + html::Interval(*c.interval_low, *c.interval_high);
+  return s;
+}
+
 // Each claim's verdict with the number that decides it and its interval.
 std::string ClaimsCell(const ExperimentReport& r) {
   if (r.claims.empty()) return "&ndash;";
   std::string s;
   for (const Claim& c : r.claims) {
     if (!s.empty()) s += "<br>";
-    s += std::string("<span class=\"verdict-badge ") + ToString(c.verdict) + "\" data-verdict=\"" +
-         ToString(c.verdict) + "\">" + ToString(c.verdict) + "</span> " + H(c.id);
-    if (c.deciding_value) s += ": " + html::SignedPeople(*c.deciding_value, c.unit);
-    if (c.interval_low && c.interval_high) s += " " + html::Interval(*c.interval_low, *c.interval_high);
+    s += VerdictBadge(c) + " " + H(c.id);
+    const std::string value = DecidingValue(c);
+    if (!value.empty()) s += (c.deciding_value ? ": " : " ") + value;
   }
   return s;
 }
@@ -116,19 +128,17 @@ std::string ClaimsCell(const ExperimentReport& r) {
 std::string PaperClaimsSection(const std::string& paper, const std::vector<const ExperimentReport*>& group) {
   std::map<ClaimVerdict, int> verdicts;
   std::string rows;
+  int n = 0;
   for (const ExperimentReport* r : group) {
     for (const Claim& c : r->claims) {
-      ++verdicts[c.verdict];
-      std::string value = c.deciding_value ? html::SignedPeople(*c.deciding_value, c.unit) : std::string("&ndash;");
-      if (c.interval_low && c.interval_high) value += " " + html::Interval(*c.interval_low, *c.interval_high);
-      rows += "<tr><td>" + H(r->id) + "</td><td>" + H(c.statement) + "</td><td><span class=\"verdict-badge " +
-              ToString(c.verdict) + "\" data-verdict=\"" + ToString(c.verdict) + "\">" + ToString(c.verdict) +
-              "</span></td><td>" + H(c.evidence) + "</td><td>" + value + "</td></tr>\n";
+      ++verdicts[c.verdict], ++n;
+      std::string value = DecidingValue(c);
+      if (!c.deciding_value) value = "&ndash;" + (value.empty() ? "" : " " + value);
+      rows += "<tr><td>" + H(r->id) + "</td><td>" + H(c.statement) + "</td><td>" + VerdictBadge(c) + "</td><td>" +
+              H(c.evidence) + "</td><td>" + value + "</td></tr>\n";
     }
   }
   if (rows.empty()) return "";
-  const int n = verdicts[ClaimVerdict::kConfirmed] + verdicts[ClaimVerdict::kRefuted] +
-                verdicts[ClaimVerdict::kInconclusive];
   const std::string csv = "claims/" + paper + "_claims.csv";
   return "<details class=\"paper-claims\" data-paper-claims=\"" + H(paper) + "\"><summary>" + H(paper) +
          " claims: " + std::to_string(n) + " (" + std::to_string(verdicts[ClaimVerdict::kConfirmed]) +

@@ -1,6 +1,7 @@
 // The report of the "sequence_odometry" family: ATE / RPE / failed frames / time per frame per
 // (sequence, method), the ATE error over time per sequence and the top-down plots.
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "experiments/families/kit/claims.h"
@@ -85,20 +86,25 @@ std::vector<std::string> Groups(const OdometryParams& p) {
   return groups;
 }
 
-/// Per sequence: the ATE error of the sampled frames over time, one series per method.
-void AddErrorCharts(const kit::RowIndex& index, const OdometryParams& p, reports::ExperimentReport* report) {
+/// Per sequence a line chart of `field`'s per-frame entries, one series per method: x from x_of(key, row, sequence),
+/// an entry skipped where it gives none.
+template <class Field, class XOf>
+void AddSequenceCharts(const kit::RowIndex& index, const OdometryParams& p, const std::string& id_prefix,
+                       const std::string& title, const std::string& x_label, const std::string& y_label,
+                       const Field& field, XOf x_of, reports::ExperimentReport* report) {
   for (const auto& s : p.sequences) {
     reports::LineChartFigure chart;
-    chart.id = "ate_over_time_" + kit::IdSlug(s.name);
-    chart.title = "ATE error over time, " + s.name;
-    chart.x_label = "time (s)";
-    chart.y_label = "ATE error (m)";
+    chart.id = id_prefix + kit::IdSlug(s.name);
+    chart.title = title + ", " + s.name;
+    chart.x_label = x_label;
+    chart.y_label = y_label;
     for (const auto& m : p.methods) {
       for (const ResultRow* row : index.Ok(m.label, s.name)) {
         reports::LineSeries series{m.label, {}, {}};
-        for (const auto& [key, value] : kit::Entries(*row, Rows().ate_at)) {
-          // processed frame i is pose i * frame_step of the route, at i * frame_step / rate seconds
-          series.x.push_back(std::stod(key) * p.frame_step / s.route.sensor_rate_hz);
+        for (const auto& [key, value] : kit::Entries(*row, field)) {
+          const std::optional<double> x = x_of(key, *row, s);
+          if (!x) continue;
+          series.x.push_back(*x);
           series.y.push_back(value);
         }
         if (!series.x.empty()) chart.series.push_back(std::move(series));
@@ -108,28 +114,23 @@ void AddErrorCharts(const kit::RowIndex& index, const OdometryParams& p, reports
   }
 }
 
-/// Per sequence: the heading error against the true distance travelled, one series per method.
-void AddHeadingCharts(const kit::RowIndex& index, const OdometryParams& p, reports::ExperimentReport* report) {
-  for (const auto& s : p.sequences) {
-    reports::LineChartFigure chart;
-    chart.id = "heading_over_distance_" + kit::IdSlug(s.name);
-    chart.title = "Heading error vs distance travelled, " + s.name;
-    chart.x_label = "distance travelled (m)";
-    chart.y_label = "heading error (deg)";
-    for (const auto& m : p.methods) {
-      for (const ResultRow* row : index.Ok(m.label, s.name)) {
-        reports::LineSeries series{m.label, {}, {}};
-        for (const auto& [key, value] : kit::Entries(*row, Rows().heading_at)) {
-          const std::optional<double> travelled = Rows().travelled_at.At(Rows().travelled_at.prefix() + key).Get(*row);
-          if (!travelled) continue;
-          series.x.push_back(*travelled);
-          series.y.push_back(value);
-        }
-        if (!series.x.empty()) chart.series.push_back(std::move(series));
-      }
-    }
-    if (!chart.series.empty()) report->line_charts.push_back(std::move(chart));
-  }
+/// Per sequence: the ATE error of the sampled frames over time, and the heading error against the true distance
+/// travelled; one series per method.
+void AddErrorAndHeadingCharts(const kit::RowIndex& index, const OdometryParams& p, reports::ExperimentReport* report) {
+  AddSequenceCharts(
+      index, p, "ate_over_time_", "ATE error over time", "time (s)", "ATE error (m)", Rows().ate_at,
+      [&](const std::string& key, const ResultRow&, const auto& s) -> std::optional<double> {
+        // processed frame i is pose i * frame_step of the route, at i * frame_step / rate seconds
+        return std::stod(key) * p.frame_step / s.route.sensor_rate_hz;
+      },
+      report);
+  AddSequenceCharts(
+      index, p, "heading_over_distance_", "Heading error vs distance travelled", "distance travelled (m)",
+      "heading error (deg)", Rows().heading_at,
+      [](const std::string& key, const ResultRow& row, const auto&) {
+        return Rows().travelled_at.At(Rows().travelled_at.prefix() + key).Get(row);
+      },
+      report);
 }
 
 /// `claims:`: "better's final heading drift is lower than than's", over the sequences.
@@ -205,8 +206,7 @@ Status AggregateOdometryRows(const std::vector<ResultRow>& rows, const OdometryP
     for (const ResultRow* row : ok) failed += f.failed_frames.Get(*row).value_or(0.0);
     if (!ok.empty()) sink.Add("failed_frames_total/" + m, failed, Direction::kLowerIsBetter);
   }
-  AddErrorCharts(index, p, report);
-  AddHeadingCharts(index, p, report);
+  AddErrorAndHeadingCharts(index, p, report);
   AddClaims(index, p, report);
   AddPlots(rows, report);
   return Status::Ok();
