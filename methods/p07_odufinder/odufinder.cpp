@@ -176,9 +176,11 @@ std::vector<cv::Mat> OduFinder::QueryDocuments(const LocalFeatures& f, const cv:
     std::vector<PointUv> uv;
     uv.reserve(f.size());
     for (const Keypoint& k : f.keypoints) uv.push_back({k.u, k.v});
+    d->keypoint_uv = uv;
     d->radius_px = GrowingRadiusPx(d->keypoints, params_.segmentation);
-    const std::vector<int> cluster =
+    d->keypoint_cluster =
         GrowRegions(uv, d->radius_px, params_.segmentation.core_rule, params_.segmentation.core_min_unassigned);
+    const std::vector<int>& cluster = d->keypoint_cluster;
     std::vector<int> sizes;
     for (const int c : cluster) {
       if (c >= static_cast<int>(sizes.size())) sizes.resize(static_cast<size_t>(c) + 1, 0);

@@ -81,6 +81,10 @@ struct OduQueryDetail {
   int clusters = 0;           // clusters grown (every size)
   int clusters_queried = 0;   // clusters of >= s_cluster keypoints
   double best_total = 0.0;    // the best label score (fused total or 2 - s)
+  // The over-segmentation behind the clusters (empty unless clusters were grown): the query's keypoint
+  // positions (pixels of the query image) and the cluster of each, 0-based, in GrowRegions' numbering.
+  std::vector<PointUv> keypoint_uv;
+  std::vector<int> keypoint_cluster;
 };
 
 class OduFinder final : public LocalFeatureRetriever {

@@ -50,7 +50,44 @@ struct ShelfView {
   std::vector<std::string> in_view;  // target first, then the neighbours with a visible pixel
   double visible = 0;                // the target's visible share
   int target_keypoints = 0;
+  MaskImage mask;                     // kTargetId + k: model k of the trial; kBoardId; 0 background
 };
+
+/// The queried clusters of `d` (>= s_cluster keypoints) against the view's true mask (p07_shelf.h,
+/// cluster_purity): each keypoint is on the product under its pixel (or on none).
+struct ClusterPurity {
+  int clustered = 0, majority = 0, merged = 0, covered = 0;
+};
+ClusterPurity MeasureClusters(const p07::OduQueryDetail& d, int s_cluster, const MaskImage& mask, uint16_t products) {
+  ClusterPurity out;
+  std::map<int, std::map<uint16_t, int>> on_product;  // cluster -> product id -> keypoints
+  std::map<int, int> size;
+  for (size_t i = 0; i < d.keypoint_cluster.size() && i < d.keypoint_uv.size(); ++i) {
+    const int u = std::clamp(static_cast<int>(d.keypoint_uv[i].u), 0, mask.width - 1);
+    const int v = std::clamp(static_cast<int>(d.keypoint_uv[i].v), 0, mask.height - 1);
+    const uint16_t id = mask.at(u, v);
+    ++size[d.keypoint_cluster[i]];
+    if (id >= kTargetId && id < kTargetId + products) ++on_product[d.keypoint_cluster[i]][id];
+  }
+  std::vector<bool> covered(products, false);
+  for (const auto& [cluster, n] : size) {
+    if (n < s_cluster) continue;
+    out.clustered += n;
+    std::vector<int> counts;
+    uint16_t best_id = 0;
+    int best = 0;
+    for (const auto& [id, k] : on_product[cluster]) {
+      counts.push_back(k);
+      if (k > best) best = k, best_id = id;
+    }
+    std::sort(counts.rbegin(), counts.rend());
+    out.majority += best;
+    out.merged += counts.size() >= 2 && counts[1] >= p07::kMergedShare * n;
+    if (best > 0 && best >= p07::kCoveredPurity * n) covered[best_id - kTargetId] = true;
+  }
+  out.covered = static_cast<int>(std::count(covered.begin(), covered.end(), true));
+  return out;
+}
 
 /// A trial's renders (one per condition) and its draws.
 struct ShelfTrial {
@@ -226,6 +263,7 @@ Result<ShelfTrial> ShelfPlan::RenderViews(int target, const std::string& trial_i
     sv.sample.id = trial_id + "/" + cond.name;
     sv.sample.rgb = view.rgb;
     sv.sample.seed = StreamSeed(spec_.seed, sv.sample.id, "method");
+    if (p_->cluster_purity) sv.mask = view.mask;
     if (cond.neighbours == 0 && cond.occlusion == 0) alone_pixels = pixels[0];
     sv.visible = pixels[0];  // divided by the unoccluded count below
     sv.in_view.push_back(models[0].id);
@@ -290,6 +328,14 @@ std::vector<ResultRow> ShelfPlan::RunTrial(size_t index, WorkerContext& context)
       f.target_keypoints.At(f.target_keypoints.prefix() + name).Set(&row, v.target_keypoints);
       f.keypoints.At(f.keypoints.prefix() + name).Set(&row, d.keypoints);
       f.clusters.At(f.clusters.prefix() + name).Set(&row, d.clusters_queried);
+      if (p_->cluster_purity && !d.keypoint_cluster.empty()) {
+        const ClusterPurity purity = MeasureClusters(d, trained_->methods[m]->params().s_cluster, v.mask,
+                                                     static_cast<uint16_t>(1 + p_->conditions[c].neighbours));
+        f.clustered_keypoints.At(f.clustered_keypoints.prefix() + name).Set(&row, purity.clustered);
+        f.majority_keypoints.At(f.majority_keypoints.prefix() + name).Set(&row, purity.majority);
+        f.merged_clusters.At(f.merged_clusters.prefix() + name).Set(&row, purity.merged);
+        f.covered_products.At(f.covered_products.prefix() + name).Set(&row, purity.covered);
+      }
     }
     f.query.Set(&row, std::chrono::duration<double, std::milli>(ShelfClock::now() - t0).count());
     rows.Add(std::move(row));

@@ -22,10 +22,19 @@
 //   conditions: [{name, neighbours, occlusion}]
 //   compare: {fused: <label>, single: <label>, family: <condition>}   (optional) the claims' methods;
 //            family: the condition where the fused method's family top-1 is compared with its top-1
+//   cluster_purity: true      (optional) the over-segmentation's clusters against the true masks: per
+//            condition and method, purity (keypoints of a queried cluster on its majority product /
+//            its keypoints, pooled), merged clusters (a second product holds >= kMergedShare of one)
+//            and products covered (products in view that are the majority of a queried cluster of
+//            purity >= kCoveredPurity)
+//   visible_fraction_bins: [[low, high], ...]   (optional) top-1 per method over every condition's
+//            views binned by the target's visible share (low < share <= high; the first bin's low
+//            is inclusive)
 #pragma once
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "experiments/families/kit/row_schema.h"
@@ -54,7 +63,16 @@ struct ShelfParams {
   std::vector<ShelfCondition> conditions;
   std::string fused_label, single_label;  // compare: the claims' methods ("" = no claims)
   std::string family_condition;           // compare.family: the condition of the family claim ("" = none)
+  bool cluster_purity = false;
+  std::vector<std::pair<double, double>> visible_bins;
 };
+
+/// A cluster counts as merged when a second product holds at least this share of its keypoints, and a
+/// product as covered by a cluster whose majority it is at least this purity (choices of ours: the
+/// paper measures neither; a fifth of the votes from another product is what a reader would call a
+/// merge, and 0.8 leaves a covered product four fifths of its cluster's votes).
+inline constexpr double kMergedShare = 0.2;
+inline constexpr double kCoveredPurity = 0.8;
 
 Status ReadShelfParams(const ExperimentSpec& spec, const Registries& registries, ShelfParams* p);
 
@@ -65,6 +83,9 @@ struct ShelfRows {
   kit::ValueField distance_m, yaw_deg;
   // Per condition ("<prefix><condition name>").
   kit::KeyedField<kit::ValueField> rank, family_top1, found, in_view, visible, target_keypoints, keypoints, clusters;
+  // The clusters against the true masks (cluster_purity): keypoints in queried clusters, those on
+  // their cluster's majority product, merged clusters, products covered.
+  kit::KeyedField<kit::ValueField> clustered_keypoints, majority_keypoints, merged_clusters, covered_products;
   kit::TimingField query;  // every condition's query
 };
 const ShelfRows& ShRows();

@@ -4,6 +4,7 @@
 // several products share the image and under occlusion (Sec. V-C).
 #include <map>
 
+#include "experiments/evaluators/proportion_intervals.h"
 #include "experiments/families/kit/claims.h"
 #include "experiments/families/kit/metric_sink.h"
 #include "experiments/families/kit/row_index.h"
@@ -26,6 +27,14 @@ ShelfRows::ShelfRows()
       target_keypoints(schema.ValueFamily("target_keypoints.", "target_keypoints.<condition>", "keypoints", "SIFT keypoints on the target's mask")),
       keypoints(schema.ValueFamily("keypoints.", "keypoints.<condition>", "keypoints", "SIFT keypoints in the image")),
       clusters(schema.ValueFamily("clusters.", "clusters.<condition>", "clusters", "clusters queried (>= s_cluster keypoints)")),
+      clustered_keypoints(schema.ValueFamily("clustered_keypoints.", "clustered_keypoints.<condition>", "keypoints",
+                                             "keypoints in the queried clusters (cluster_purity)")),
+      majority_keypoints(schema.ValueFamily("majority_keypoints.", "majority_keypoints.<condition>", "keypoints",
+                                            "keypoints of queried clusters on their cluster's majority product (cluster_purity)")),
+      merged_clusters(schema.ValueFamily("merged_clusters.", "merged_clusters.<condition>", "clusters",
+                                         "queried clusters in which a second product holds >= kMergedShare of the keypoints")),
+      covered_products(schema.ValueFamily("covered_products.", "covered_products.<condition>", "products",
+                                          "products in view that are the majority of a queried cluster of purity >= kCoveredPurity")),
       query(schema.Timing("query", "every condition's Query() of the trial")) {}
 
 const ShelfRows& ShRows() {
@@ -65,6 +74,118 @@ ConditionCount Count(const kit::RowRefs& rows, const std::string& condition) {
 double Share(int k, int n) { return n > 0 ? double(k) / n : 0.0; }
 double Mean(double sum, int n) { return n > 0 ? sum / n : 0.0; }
 
+/// The over-segmentation against the masks, pooled over a condition's views (rows without clusters
+/// grown, e.g. single-document methods, hold none).
+struct PurityCount {
+  int views = 0;
+  double clusters = 0, clustered = 0, majority = 0, merged = 0, covered = 0, in_view = 0;
+};
+PurityCount CountPurity(const kit::RowRefs& rows, const std::string& condition) {
+  const ShelfRows& f = ShRows();
+  PurityCount c;
+  for (const ResultRow* r : rows) {
+    const std::optional<double> clustered = f.clustered_keypoints.At(f.clustered_keypoints.prefix() + condition).Get(*r);
+    if (!clustered) continue;
+    ++c.views;
+    c.clustered += *clustered;
+    c.clusters += f.clusters.At(f.clusters.prefix() + condition).Get(*r).value_or(0);
+    c.majority += f.majority_keypoints.At(f.majority_keypoints.prefix() + condition).Get(*r).value_or(0);
+    c.merged += f.merged_clusters.At(f.merged_clusters.prefix() + condition).Get(*r).value_or(0);
+    c.covered += f.covered_products.At(f.covered_products.prefix() + condition).Get(*r).value_or(0);
+    c.in_view += f.in_view.At(f.in_view.prefix() + condition).Get(*r).value_or(0);
+  }
+  return c;
+}
+double Ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
+
+/// "0.40-0.60": a visible-share bin in metric names and tables.
+std::string BinName(const std::pair<double, double>& bin) {
+  return reports::FormatFixed(bin.first, 2) + "-" + reports::FormatFixed(bin.second, 2);
+}
+
+/// The bin of a visible share (low < share <= high; the first bin's low inclusive), or -1.
+int BinOf(const std::vector<std::pair<double, double>>& bins, double share) {
+  for (size_t b = 0; b < bins.size(); ++b) {
+    if ((share > bins[b].first || (b == 0 && share >= bins[b].first)) && share <= bins[b].second) return static_cast<int>(b);
+  }
+  return -1;
+}
+
+void AddClusterPurity(const kit::RowIndex& index, const ShelfParams& p, kit::MetricSink* sink,
+                      reports::ExperimentReport* report) {
+  reports::Table t;
+  t.id = "cluster_purity";
+  t.title = "The over-segmentation's queried clusters against the true masks (beyond the paper): purity = keypoints "
+            "on the cluster's majority product / clustered keypoints (pooled); merged = clusters in which a second "
+            "product holds >= 20 % of the keypoints; covered = products in view that are the majority of a cluster "
+            "of purity >= 0.8";
+  t.columns = {"condition", "method", "views", "clusters_per_view", "purity", "merged_share", "products_covered"};
+  for (const ShelfCondition& c : p.conditions) {
+    for (const DatabaseMethod& m : p.catalogue.methods) {
+      const PurityCount n = CountPurity(index.AllOk(m.spec.label), c.name);
+      if (n.views == 0) continue;
+      const std::string k = c.name + "/" + m.spec.label;
+      // Purity and the merged share are of clusters: none without a queried cluster.
+      const bool any = n.clusters > 0;
+      if (any) {
+        sink->Add("purity/" + k, Ratio(n.majority, n.clustered), Direction::kHigherIsBetter);
+        sink->Add("merged/" + k, Ratio(n.merged, n.clusters), Direction::kLowerIsBetter);
+      }
+      sink->Add("covered/" + k, Ratio(n.covered, n.in_view), Direction::kHigherIsBetter);
+      t.rows.push_back({c.name, m.spec.label, std::to_string(n.views), reports::FormatFixed(Ratio(n.clusters, n.views), 2),
+                        any ? reports::FormatFixed(Ratio(n.majority, n.clustered), 4) : "",
+                        any ? reports::FormatFixed(Ratio(n.merged, n.clusters), 4) : "",
+                        reports::FormatFixed(Ratio(n.covered, n.in_view), 4)});
+    }
+  }
+  report->tables.push_back(std::move(t));
+}
+
+void AddTop1ByVisible(const kit::RowIndex& index, const ShelfParams& p, kit::MetricSink* sink,
+                      reports::ExperimentReport* report) {
+  const ShelfRows& f = ShRows();
+  reports::Table t;
+  t.id = "top1_by_visible";
+  t.title = "Instance top-1 against the target's visible share (beyond the paper): every condition's views, binned "
+            "(low < share <= high), Wilson 95 % interval";
+  t.columns = {"visible_share", "method", "views", "top1", "top1_ci95_low", "top1_ci95_high"};
+  reports::LineChartFigure chart;
+  chart.id = "top1_by_visible";
+  chart.title = "Instance top-1 vs the target's visible share (bin middles)";
+  chart.x_label = "visible share of the target";
+  chart.y_label = "top-1";
+  for (const DatabaseMethod& m : p.catalogue.methods) {
+    std::vector<int> n(p.visible_bins.size(), 0), top1(p.visible_bins.size(), 0);
+    for (const ResultRow* r : index.AllOk(m.spec.label)) {
+      for (const ShelfCondition& c : p.conditions) {
+        const std::optional<double> rank = f.rank.At(f.rank.prefix() + c.name).Get(*r);
+        const std::optional<double> visible = f.visible.At(f.visible.prefix() + c.name).Get(*r);
+        if (!rank || !visible) continue;
+        const int b = BinOf(p.visible_bins, *visible);
+        if (b < 0) continue;
+        ++n[static_cast<size_t>(b)];
+        top1[static_cast<size_t>(b)] += *rank == 1;
+      }
+    }
+    reports::LineSeries series;
+    series.name = m.spec.label;
+    for (size_t b = 0; b < p.visible_bins.size(); ++b) {
+      const std::string bin = BinName(p.visible_bins[b]);
+      const evaluators::Interval ci = evaluators::WilsonInterval(top1[b], n[b]);
+      if (n[b] > 0) {
+        sink->Add("top1_by_visible/" + bin + "/" + m.spec.label, Share(top1[b], n[b]), Direction::kHigherIsBetter);
+        series.x.push_back(0.5 * (p.visible_bins[b].first + p.visible_bins[b].second));
+        series.y.push_back(Share(top1[b], n[b]));
+      }
+      t.rows.push_back({bin, m.spec.label, std::to_string(n[b]), reports::FormatFixed(Share(top1[b], n[b]), 4),
+                        n[b] > 0 ? reports::FormatFixed(ci.low, 4) : "", n[b] > 0 ? reports::FormatFixed(ci.high, 4) : ""});
+    }
+    chart.series.push_back(std::move(series));
+  }
+  report->tables.push_back(std::move(t));
+  report->line_charts.push_back(std::move(chart));
+}
+
 }  // namespace
 
 std::vector<std::string> ShelfMetricNames(const ShelfParams& p) {
@@ -77,6 +198,13 @@ std::vector<std::string> ShelfMetricNames(const ShelfParams& p) {
         names.push_back(q + c.name + "/" + m.spec.label);
       }
     }
+  }
+  for (const DatabaseMethod& m : p.catalogue.methods) {
+    for (const ShelfCondition& c : p.conditions) {
+      if (!p.cluster_purity) break;
+      for (const char* q : {"purity/", "merged/", "covered/"}) names.push_back(q + c.name + "/" + m.spec.label);
+    }
+    for (const auto& bin : p.visible_bins) names.push_back("top1_by_visible/" + BinName(bin) + "/" + m.spec.label);
   }
   return names;
 }
@@ -132,6 +260,8 @@ Status AggregateShelfRows(const std::vector<ResultRow>& rows, const ShelfParams&
         {p.fused_label + " top-1", a.top1, a.n}, {p.single_label + " top-1", b.top1, b.n}));
   }
   report->tables.push_back(std::move(t));
+  if (p.cluster_purity) AddClusterPurity(index, p, &sink, report);
+  if (!p.visible_bins.empty()) AddTop1ByVisible(index, p, &sink, report);
   return Status::Ok();
 }
 

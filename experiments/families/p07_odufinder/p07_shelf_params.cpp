@@ -57,6 +57,25 @@ Status ReadCompare(const ConfigNode& root, ShelfParams* p) {
   return compare->Child("family").value().Error("no condition named '" + p->family_condition + "'");
 }
 
+Status ReadBeyond(const ConfigNode& root, ShelfParams* p) {
+  PB_RETURN_IF_ERROR(root.Read("cluster_purity", &p->cluster_purity));
+  auto bins = root.OptionalChild("visible_fraction_bins");
+  if (!bins) return Status::Ok();
+  PB_ASSIGN_OR_RETURN(std::vector<ConfigNode> items, bins->Elements());
+  if (items.empty()) return bins->Error("list at least one bin");
+  for (const ConfigNode& item : items) {
+    PB_ASSIGN_OR_RETURN(std::vector<double> pair, item.AsDoubleList());
+    if (pair.size() != 2 || !(pair[0] >= 0 && pair[0] < pair[1] && pair[1] <= 1)) {
+      return item.Error("expected [low, high] with 0 <= low < high <= 1");
+    }
+    if (!p->visible_bins.empty() && pair[0] < p->visible_bins.back().second) {
+      return item.Error("bins must be ascending and must not overlap");
+    }
+    p->visible_bins.emplace_back(pair[0], pair[1]);
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status ReadShelfParams(const ExperimentSpec& spec, const Registries& registries, ShelfParams* p) {
@@ -69,6 +88,7 @@ Status ReadShelfParams(const ExperimentSpec& spec, const Registries& registries,
   PB_RETURN_IF_ERROR(ReadOduMethods(methods, registries, &p->catalogue));
   PB_RETURN_IF_ERROR(ReadShelf(root, p));
   PB_RETURN_IF_ERROR(ReadConditions(root, p));
+  PB_RETURN_IF_ERROR(ReadBeyond(root, p));
   return ReadCompare(root, p);
 }
 
