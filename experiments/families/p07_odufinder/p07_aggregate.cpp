@@ -25,6 +25,8 @@ P07Rows::P07Rows()
       known_flagged_unknown(schema.Value("known_flagged_unknown", "ROIs", "ROIs of known objects flagged unknown")),
       segmented_objects(schema.Value("segmented_objects", "objects", "distinct objects under the view's ROIs")),
       view_failed(schema.Value("view_failed", "0/1", "a ROI is wrong, or no object was segmented (Table II)")),
+      roi_iou_sum(schema.Value("roi_iou_sum", "IoU", "sum over the view's ROIs of the IoU of the ROI box (unpadded) with its object's visible mask box")),
+      rois_iou_50(schema.Value("rois_iou_50", "ROIs", "ROIs whose IoU with their object's visible mask box is >= 0.5")),
       database_keypoints_by_category(schema.Label("database_keypoints_by_category", "category=mean keypoints per database image;... (cv::SIFT defaults; the same in every row)")),
       database_keypoints(schema.Value("database_keypoints", "keypoints", "mean cv::SIFT (OpenCV defaults) keypoints per database image, over all of them (the same in every row)")),
       query(schema.Timing("query", "wall time of every ROI's Query() in the view")) {}
@@ -142,6 +144,7 @@ std::vector<std::string> P07MetricNames(const P07Params& p) {
     }
     names.push_back("query_ms_mean/" + labels[m]);
   }
+  if (p.report_roi_iou) names.insert(names.end(), {"roi_iou_mean", "roi_iou_50_share"});
   return names;
 }
 
@@ -160,6 +163,23 @@ Status AggregateP07Rows(const std::vector<ResultRow>& rows, const P07Params& p, 
     sink.AddMeanTiming("query_ms_mean/" + labels[m], kit::Collect(index.AllOk(labels[m]), f.query));
   }
   if (!unknown.rows.empty()) report->tables.push_back(std::move(unknown));
+  if (p.report_roi_iou && !labels.empty()) {
+    // The ROIs do not depend on the method: the first method's rows.
+    const kit::RowRefs ok = index.AllOk(labels.front());
+    const double rois = kit::Sum(ok, f.rois);
+    const double mean = rois > 0 ? kit::Sum(ok, f.roi_iou_sum) / rois : 0.0;
+    const double share = rois > 0 ? kit::Sum(ok, f.rois_iou_50) / rois : 0.0;
+    sink.Add("roi_iou_mean", mean, Direction::kHigherIsBetter);
+    sink.Add("roi_iou_50_share", share, Direction::kHigherIsBetter);
+    reports::Table t;
+    t.id = "roi_iou";
+    t.title = "ROI boxes (clusters projected through the camera pose off by roi_extrinsic_error, unpadded) against "
+              "their object's visible mask box";
+    t.columns = {"rotation_error_deg", "translation_error_m", "rois", "iou_mean", "iou_at_least_0_5"};
+    t.rows.push_back({reports::FormatNumber(p.roi_extrinsic_rotation_deg), reports::FormatNumber(p.roi_extrinsic_translation_m),
+                      reports::FormatNumber(rois), reports::FormatFixed(mean, 4), reports::FormatFixed(share, 4)});
+    report->tables.push_back(std::move(t));
+  }
   AddDatabaseDensity(rows, &sink, report);
   return Status::Ok();
 }

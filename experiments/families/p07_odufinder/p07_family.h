@@ -26,6 +26,10 @@
 //                    side each object's bounding sphere spans (retrieval_family.h, FramedPoses)
 //   scenes: [{name, objects: [ids], cameras: n}, ...]    table: TabletopSceneParams keys (codec)
 //   segmentation: TabletopSegmentationParams keys        roi_padding_px: 8
+//   roi_extrinsic_error: {rotation_deg, translation_m}   (optional; beyond the paper) the clusters are
+//                    projected into the image through a camera whose pose is off by this much (Mode A's
+//                    Kinect-to-camera calibration error): per view a seeded rotation axis and translation
+//                    direction, these magnitudes; the report then gives the ROIs' IoU with the truth box
 //   learn: {methods: [labels], views: {kind: yaw_ring, ...}}   (optional)
 //   methods: [{name, label, params}]                      image retrievers
 #pragma once
@@ -59,6 +63,12 @@ struct P07Params {
   // Pixels added on every side of a cluster's box: the Kinect's depth edges fall ~1-3 px inside the
   // object's silhouette, and SIFT needs a border (a choice, not from the paper).
   int roi_padding_px = 8;
+  // roi_extrinsic_error: the calibration error between the depth and the colour camera (Mode A). The
+  // paper's PR2 projects Kinect clusters into another camera; our views are one camera, so zero error
+  // gives the clusters' own pixels.
+  bool report_roi_iou = false;
+  double roi_extrinsic_rotation_deg = 0.0;   // degrees about a seeded axis
+  double roi_extrinsic_translation_m = 0.0;  // metres along a seeded direction
   std::vector<std::string> learn_methods;  // labels that get a "_learned" copy (Table III)
   ViewSamplingParams learn_views;          // the in-hand renders of each unknown object
 };
@@ -77,7 +87,7 @@ struct P07Rows {
   kit::RowSchema schema;
   kit::LabelField method_name, scene, view, outcomes, database_keypoints_by_category;
   kit::ValueField rois, rois_correct, rois_top1, unknown_rois, unknown_flagged, known_flagged_unknown, segmented_objects,
-      view_failed, database_keypoints;
+      view_failed, database_keypoints, roi_iou_sum, rois_iou_50;
   kit::TimingField query;  // all ROIs of the view
 };
 const P07Rows& Rows();

@@ -12,6 +12,7 @@
 #include "datasets/scenes/ground_truth.h"
 #include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/p07_odufinder/p07_family.h"
+#include "experiments/families/p07_odufinder/p07_roi_geometry.h"
 #include "experiments/runner/worker_context.h"
 #include "methods/register_builtin.h"
 #include "renderers/sensors/kinect_model.h"
@@ -59,7 +60,9 @@ struct Roi {
   Sample sample;
   std::string truth;  // model id
   bool unknown_object = false;
+  double iou = 0.0;   // of the unpadded ROI box with the truth's visible mask box
 };
+
 
 /// The crop [u0, u1] x [v0, v1] (inclusive) of `image`.
 RgbImage Crop(const RgbImage& image, int u0, int v0, int u1, int v1) {
@@ -259,24 +262,53 @@ Status P07Plan::MakeRois(const Trial& t, const std::string& trial_id, WorkerCont
     *note = "segmentation: " + seg.status().message();
     return Status::Ok();  // no candidate: the view has no ROI
   }
+  // The objects' visible boxes (clean mask), and the pose error the clusters are projected through.
+  std::vector<p07::PixelBox> truth_box(scene.objects.size() + 1);
+  if (p_->report_roi_iou) {
+    for (int v = 0; v < K.height; ++v) {
+      for (int u = 0; u < K.width; ++u) {
+        const uint16_t id = clean.mask.at(u, v);
+        if (id >= 1 && id <= scene.objects.size()) truth_box[id].Add(u, v);
+      }
+    }
+  }
+  const bool perturbed = p_->roi_extrinsic_rotation_deg > 0 || p_->roi_extrinsic_translation_m > 0;
+  Rng extrinsic_rng(StreamSeed(spec_.seed, trial_id, "roi_extrinsic"));
+  const Eigen::Isometry3d T_err = perturbed ? p07::DrawExtrinsicError(p_->roi_extrinsic_rotation_deg,
+                                                                 p_->roi_extrinsic_translation_m, extrinsic_rng)
+                                            : Eigen::Isometry3d::Identity();
   std::set<std::string> objects;
   for (size_t k = 0; k < seg->clusters.size(); ++k) {
     std::map<uint16_t, int> votes;
-    int u0 = K.width, v0 = K.height, u1 = -1, v1 = -1;
+    p07::PixelBox box;
     for (const int i : seg->clusters[k]) {
       const int u = i % K.width, v = i / K.width;
       ++votes[clean.mask.at(u, v)];
-      u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
+      if (!perturbed) {
+        box.Add(u, v);
+        continue;
+      }
+      const pcl::PointXYZRGB& pt = cloud.points[static_cast<size_t>(i)];
+      const Eigen::Vector3d q = T_err * Eigen::Vector3d(pt.x, pt.y, pt.z);
+      if (!(q.z() > 0)) continue;
+      const Eigen::Vector2d uv = K.Project(q);
+      box.Add(static_cast<int>(std::floor(uv.x() + 0.5)), static_cast<int>(std::floor(uv.y() + 0.5)));
     }
     const auto best = std::max_element(votes.begin(), votes.end(), [](auto& a, auto& b) { return a.second < b.second; });
     const int id = best->first;
     if (id < 1 || id > static_cast<int>(scene.objects.size())) continue;  // table or background remnant
-    const int pad = p_->roi_padding_px;
     Roi roi;
+    // Clipped to the image; a box projected off it keeps a one-pixel sliver at its border (a ROI
+    // without the object, IoU 0).
+    const bool off_image = box.Empty() || box.u1 < 0 || box.v1 < 0 || box.u0 >= K.width || box.v0 >= K.height;
+    box.u0 = std::clamp(box.u0, 0, K.width - 1), box.u1 = std::clamp(box.u1, box.u0, K.width - 1);
+    box.v0 = std::clamp(box.v0, 0, K.height - 1), box.v1 = std::clamp(box.v1, box.v0, K.height - 1);
+    roi.iou = off_image ? 0.0 : p07::BoxIou(box, truth_box[static_cast<size_t>(id)]);
+    const int pad = p_->roi_padding_px;
     roi.truth = scene.objects[id - 1].model_id;
     roi.unknown_object = roi.truth.rfind("unknown_", 0) == 0;
-    roi.sample.rgb = Crop(noisy.rgb, std::max(0, u0 - pad), std::max(0, v0 - pad), std::min(K.width - 1, u1 + pad),
-                          std::min(K.height - 1, v1 + pad));
+    roi.sample.rgb = Crop(noisy.rgb, std::max(0, box.u0 - pad), std::max(0, box.v0 - pad),
+                          std::min(K.width - 1, box.u1 + pad), std::min(K.height - 1, box.v1 + pad));
     roi.sample.id = trial_id + "/roi_" + std::to_string(k);
     roi.sample.seed = StreamSeed(spec_.seed, roi.sample.id, "method");
     objects.insert(roi.truth);
@@ -336,6 +368,13 @@ ResultRow P07Plan::RunMethod(size_t m, const std::vector<Roi>& rois, WorkerConte
   f.unknown_flagged.Set(&row, unknown_flagged);
   f.known_flagged_unknown.Set(&row, known_flagged);
   f.view_failed.Set(&row, rois.empty() || correct < static_cast<int>(rois.size()) ? 1.0 : 0.0);
+  if (p_->report_roi_iou) {
+    double iou_sum = 0;
+    int iou_50 = 0;
+    for (const Roi& roi : rois) iou_sum += roi.iou, iou_50 += roi.iou >= 0.5;
+    f.roi_iou_sum.Set(&row, iou_sum);
+    f.rois_iou_50.Set(&row, iou_50);
+  }
   f.outcomes.Set(&row, outcomes);
   return row;
 }

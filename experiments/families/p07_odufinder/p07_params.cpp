@@ -94,6 +94,11 @@ Status ReadTable(const ConfigNode& root, P07Params* p) {
     if (Status s = t.Validate(); !s.ok()) return table->Error(s.message());
   }
   if (auto seg = root.OptionalChild("segmentation")) PB_RETURN_IF_ERROR(ReadTabletopSegmentationParams(*seg, &p->segmentation));
+  if (auto error = root.OptionalChild("roi_extrinsic_error")) {
+    p->report_roi_iou = true;
+    PB_RETURN_IF_ERROR(error->Read("rotation_deg", &p->roi_extrinsic_rotation_deg, 0.0, 45.0));
+    PB_RETURN_IF_ERROR(error->Read("translation_m", &p->roi_extrinsic_translation_m, 0.0, 1.0));
+  }
   return root.Read("roi_padding_px", &p->roi_padding_px, 0, 200);
 }
 

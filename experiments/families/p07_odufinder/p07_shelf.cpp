@@ -14,6 +14,7 @@
 #include "datasets/procedural/cad_library.h"
 #include "datasets/procedural/primitives.h"
 #include "experiments/families/kit/trial_rows.h"
+#include "experiments/families/p07_odufinder/p07_cluster_purity.h"
 #include "experiments/runner/worker_context.h"
 #include "methods/api/extraction_cache.h"
 #include "methods/baselines/opencv_images/opencv_features.h"
@@ -53,41 +54,6 @@ struct ShelfView {
   MaskImage mask;                     // kTargetId + k: model k of the trial; kBoardId; 0 background
 };
 
-/// The queried clusters of `d` (>= s_cluster keypoints) against the view's true mask (p07_shelf.h,
-/// cluster_purity): each keypoint is on the product under its pixel (or on none).
-struct ClusterPurity {
-  int clustered = 0, majority = 0, merged = 0, covered = 0;
-};
-ClusterPurity MeasureClusters(const p07::OduQueryDetail& d, int s_cluster, const MaskImage& mask, uint16_t products) {
-  ClusterPurity out;
-  std::map<int, std::map<uint16_t, int>> on_product;  // cluster -> product id -> keypoints
-  std::map<int, int> size;
-  for (size_t i = 0; i < d.keypoint_cluster.size() && i < d.keypoint_uv.size(); ++i) {
-    const int u = std::clamp(static_cast<int>(d.keypoint_uv[i].u), 0, mask.width - 1);
-    const int v = std::clamp(static_cast<int>(d.keypoint_uv[i].v), 0, mask.height - 1);
-    const uint16_t id = mask.at(u, v);
-    ++size[d.keypoint_cluster[i]];
-    if (id >= kTargetId && id < kTargetId + products) ++on_product[d.keypoint_cluster[i]][id];
-  }
-  std::vector<bool> covered(products, false);
-  for (const auto& [cluster, n] : size) {
-    if (n < s_cluster) continue;
-    out.clustered += n;
-    std::vector<int> counts;
-    uint16_t best_id = 0;
-    int best = 0;
-    for (const auto& [id, k] : on_product[cluster]) {
-      counts.push_back(k);
-      if (k > best) best = k, best_id = id;
-    }
-    std::sort(counts.rbegin(), counts.rend());
-    out.majority += best;
-    out.merged += counts.size() >= 2 && counts[1] >= p07::kMergedShare * n;
-    if (best > 0 && best >= p07::kCoveredPurity * n) covered[best_id - kTargetId] = true;
-  }
-  out.covered = static_cast<int>(std::count(covered.begin(), covered.end(), true));
-  return out;
-}
 
 /// A trial's renders (one per condition) and its draws.
 struct ShelfTrial {
@@ -329,8 +295,9 @@ std::vector<ResultRow> ShelfPlan::RunTrial(size_t index, WorkerContext& context)
       f.keypoints.At(f.keypoints.prefix() + name).Set(&row, d.keypoints);
       f.clusters.At(f.clusters.prefix() + name).Set(&row, d.clusters_queried);
       if (p_->cluster_purity && !d.keypoint_cluster.empty()) {
-        const ClusterPurity purity = MeasureClusters(d, trained_->methods[m]->params().s_cluster, v.mask,
-                                                     static_cast<uint16_t>(1 + p_->conditions[c].neighbours));
+        const p07::ClusterPurity purity =
+            p07::MeasureClusterPurity(d.keypoint_uv, d.keypoint_cluster, trained_->methods[m]->params().s_cluster,
+                                      v.mask, kTargetId, 1 + p_->conditions[c].neighbours);
         f.clustered_keypoints.At(f.clustered_keypoints.prefix() + name).Set(&row, purity.clustered);
         f.majority_keypoints.At(f.majority_keypoints.prefix() + name).Set(&row, purity.majority);
         f.merged_clusters.At(f.merged_clusters.prefix() + name).Set(&row, purity.merged);

@@ -24,7 +24,7 @@
 //            family: the condition where the fused method's family top-1 is compared with its top-1
 //   cluster_purity: true      (optional) the over-segmentation's clusters against the true masks: per
 //            condition and method, purity (keypoints of a queried cluster on its majority product /
-//            its keypoints, pooled), merged clusters (a second product holds >= kMergedShare of one)
+//            its keypoints, pooled), merged clusters (p07_cluster_purity.h)
 //            and products covered (products in view that are the majority of a queried cluster of
 //            purity >= kCoveredPurity)
 //   visible_fraction_bins: [[low, high], ...]   (optional) top-1 per method over every condition's
@@ -67,12 +67,6 @@ struct ShelfParams {
   std::vector<std::pair<double, double>> visible_bins;
 };
 
-/// A cluster counts as merged when a second product holds at least this share of its keypoints, and a
-/// product as covered by a cluster whose majority it is at least this purity (choices of ours: the
-/// paper measures neither; a fifth of the votes from another product is what a reader would call a
-/// merge, and 0.8 leaves a covered product four fifths of its cluster's votes).
-inline constexpr double kMergedShare = 0.2;
-inline constexpr double kCoveredPurity = 0.8;
 
 Status ReadShelfParams(const ExperimentSpec& spec, const Registries& registries, ShelfParams* p);
 

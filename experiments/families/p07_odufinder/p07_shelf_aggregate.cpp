@@ -32,9 +32,9 @@ ShelfRows::ShelfRows()
       majority_keypoints(schema.ValueFamily("majority_keypoints.", "majority_keypoints.<condition>", "keypoints",
                                             "keypoints of queried clusters on their cluster's majority product (cluster_purity)")),
       merged_clusters(schema.ValueFamily("merged_clusters.", "merged_clusters.<condition>", "clusters",
-                                         "queried clusters in which a second product holds >= kMergedShare of the keypoints")),
+                                         "queried clusters in which a second product holds >= 20 % of the keypoints (p07_cluster_purity.h)")),
       covered_products(schema.ValueFamily("covered_products.", "covered_products.<condition>", "products",
-                                          "products in view that are the majority of a queried cluster of purity >= kCoveredPurity")),
+                                          "products in view that are the majority of a queried cluster of purity >= 0.8 (p07_cluster_purity.h)")),
       query(schema.Timing("query", "every condition's Query() of the trial")) {}
 
 const ShelfRows& ShRows() {

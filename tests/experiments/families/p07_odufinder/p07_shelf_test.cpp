@@ -61,6 +61,44 @@ TEST_F(P07ShelfTest, BoardHidesTheTargetAndNeighboursAreInView) {
   EXPECT_EQ(report->claims[1].id, "fusion_beats_single_half_hidden");
 }
 
+TEST_F(P07ShelfTest, PurityAndVisibleBinsCountEveryView) {
+  std::string text = std::string(kP07ShelfSpec) +
+                     "cluster_purity: true\nvisible_fraction_bins: [[0.0, 0.5], [0.5, 0.9], [0.9, 1.0]]\n";
+  auto outcome = RunExperiment(Write(text), *families_, Options("beyond"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  auto report = reports::ReadExperimentDir((dir_ / "beyond" / "tiny_p07_shelf").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  for (const auto& row : report->rows) {
+    const bool fused = row.method == "fused";
+    EXPECT_EQ(row.values.count("clustered_keypoints.pair"), fused ? 1u : 0u) << row.method << ": clusters only when grown";
+    if (!fused) continue;
+    for (const char* c : {"alone", "pair", "half_hidden"}) {
+      const std::string k = c;
+      EXPECT_LE(row.values.at("majority_keypoints." + k), row.values.at("clustered_keypoints." + k));
+      EXPECT_LE(row.values.at("covered_products." + k), row.values.at("in_view." + k));
+      EXPECT_LE(row.values.at("merged_clusters." + k), row.values.at("clusters." + k));
+    }
+  }
+  const reports::Table* bins = nullptr;
+  for (const auto& t : report->tables) {
+    if (t.id == "top1_by_visible") bins = &t;
+  }
+  ASSERT_NE(bins, nullptr);
+  ASSERT_EQ(bins->rows.size(), 3u * 2u) << "3 bins x 2 methods";
+  int views = 0;
+  for (const auto& r : bins->rows) views += r[1] == "fused" ? std::stoi(r[2]) : 0;
+  EXPECT_EQ(views, 3 * 3) << "every condition's view of every target falls in one bin";
+}
+
+TEST_F(P07ShelfTest, VisibleBinsMustAscend) {
+  std::string text = std::string(kP07ShelfSpec) + "visible_fraction_bins: [[0.5, 1.0], [0.0, 0.5]]\n";
+  auto outcome = RunExperiment(Write(text), *families_, Options("bad_bins"));
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(outcome.status().message().find("spec.yaml:17:"), std::string::npos) << outcome.status().message();
+  EXPECT_NE(outcome.status().message().find("ascending"), std::string::npos) << outcome.status().message();
+}
+
 TEST_F(P07ShelfTest, CompareLabelMustNameAMethod) {
   std::string text = kP07ShelfSpec;
   const std::string from = "single: single}";
