@@ -11,6 +11,8 @@
 //    + documents (goal <= 15 s; paper: 1 min).
 //  - BM_P07FrameWithSift: SIFT on a 640x480 frame + clusters + find against the 170 images
 //    (goal <= 50 ms; paper: 10 FPS).
+//  - BM_P07SmallBuildWithLibSiftFast, BM_P07FrameWithLibSiftFast: the same two with the paper's SIFT
+//    (libsiftfast), skipped when perceptbench was built without it.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -169,18 +171,31 @@ struct Small {
   double build_s = 0;
 };
 
-const Small& SmallOnce() {
-  static Small* s = [] {
-    cv::setNumThreads(1);
-    auto* small = new Small;
-    const std::vector<LabeledSample> db = SmallDatabase();
-    small->odu = MakeOdu(5, 5);
-    const auto t0 = std::chrono::steady_clock::now();
-    const Status st = small->odu->Train(db);
-    small->build_s = SecondsSince(t0);
-    std::fprintf(stderr, "small database: %s, %.1f s with SIFT\n", st.ok() ? "ok" : st.message().c_str(), small->build_s);
-    return small;
-  }();
+Small* BuildSmall(OpenCvFeatureKind features) {
+  cv::setNumThreads(1);
+  auto* small = new Small;
+  const std::vector<LabeledSample> db = SmallDatabase();
+  OduFinderParams p;
+  p.tree.branching = 5;
+  p.tree.depth = 5;
+  p.detector.features = features;
+  small->odu = std::make_unique<OduFinder>(p);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Status st = small->odu->Train(db);
+  small->build_s = SecondsSince(t0);
+  std::fprintf(stderr, "small database (%s): %s, %.1f s with SIFT\n",
+               features == OpenCvFeatureKind::kLibSiftFast ? "libsiftfast" : "cv::SIFT",
+               st.ok() ? "ok" : st.message().c_str(), small->build_s);
+  return small;
+}
+
+/// The 170-image database with cv::SIFT (the default) or libsiftfast (the paper's SIFT), built once.
+const Small& SmallOnce(OpenCvFeatureKind features = OpenCvFeatureKind::kSift) {
+  if (features == OpenCvFeatureKind::kLibSiftFast) {
+    static Small* s = BuildSmall(features);
+    return *s;
+  }
+  static Small* s = BuildSmall(features);
   return *s;
 }
 
@@ -203,6 +218,35 @@ void BM_P07FrameWithSift(benchmark::State& state) {
   state.counters["clusters_queried"] = d.clusters_queried;
 }
 BENCHMARK(BM_P07FrameWithSift)->Unit(benchmark::kMillisecond);
+
+// The same two with the paper's SIFT (libsiftfast, Debian's libotbsiftfast), where it was found.
+void BM_P07SmallBuildWithLibSiftFast(benchmark::State& state) {
+  if (!LibSiftFastAvailable()) {
+    state.SkipWithError("built without libsiftfast");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(SmallOnce(OpenCvFeatureKind::kLibSiftFast).odu.get());
+  state.counters["build_s"] = SmallOnce(OpenCvFeatureKind::kLibSiftFast).build_s;
+  state.counters["images"] = kSmallImages;
+}
+BENCHMARK(BM_P07SmallBuildWithLibSiftFast)->Iterations(1)->Unit(benchmark::kSecond);
+
+void BM_P07FrameWithLibSiftFast(benchmark::State& state) {
+  if (!LibSiftFastAvailable()) {
+    state.SkipWithError("built without libsiftfast");
+    return;
+  }
+  const Small& s = SmallOnce(OpenCvFeatureKind::kLibSiftFast);
+  const Sample frame = Frame(1000, 4);
+  OduQueryDetail d;
+  for (auto _ : state) {
+    d = s.odu->QueryDetailed(frame);
+    benchmark::DoNotOptimize(d);
+  }
+  state.counters["keypoints"] = d.keypoints;
+  state.counters["clusters_queried"] = d.clusters_queried;
+}
+BENCHMARK(BM_P07FrameWithLibSiftFast)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace perceptbench::p07
