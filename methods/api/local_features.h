@@ -22,18 +22,22 @@
 
 namespace perceptbench {
 
-/// The element type of a descriptor row: floats (SIFT: 128, matched in L2) or packed bits (ORB: 32
-/// bytes, AKAZE's MLDB: 61 bytes, matched in Hamming distance).
-enum class DescriptorElement { kFloat, kBinary };
-inline std::array<std::pair<DescriptorElement, const char*>, 2> EnumNames(DescriptorElement) {
-  return {{{DescriptorElement::kFloat, "float"}, {DescriptorElement::kBinary, "binary"}}};
+/// The element type of a descriptor row: floats (SIFT: 128, matched in L2), packed bits (ORB: 32
+/// bytes, AKAZE's MLDB: 61 bytes, matched in Hamming distance) or 8-bit values matched in L2 (SIFT
+/// created with descriptorType CV_8U: the same values as its floats, which OpenCV rounds to 0-255, in
+/// a quarter of the memory).
+enum class DescriptorElement { kFloat, kBinary, kByte };
+inline std::array<std::pair<DescriptorElement, const char*>, 3> EnumNames(DescriptorElement) {
+  return {{{DescriptorElement::kFloat, "float"}, {DescriptorElement::kBinary, "binary"}, {DescriptorElement::kByte, "byte"}}};
 }
+/// True for the elements matched in L2 (kFloat, kByte); kBinary is matched in Hamming distance.
+inline bool MatchedInL2(DescriptorElement e) { return e != DescriptorElement::kBinary; }
 
 /// One image's keypoints and their descriptors: row i belongs to keypoints[i]. Exactly one of
-/// float_rows (kFloat) and binary_rows (kBinary) holds size() * dims values, row-major.
+/// float_rows (kFloat) and binary_rows (kBinary and kByte: bytes) holds size() * dims values, row-major.
 struct LocalFeatures {
   DescriptorElement element = DescriptorElement::kFloat;
-  /// Values per row: floats for kFloat, bytes (8 bits each) for kBinary.
+  /// Values per row: floats for kFloat, bytes for kBinary (8 bits each) and kByte.
   int dims = 0;
   /// Image positions (pixels), scale, angle and response; x, y, z (camera frame, metres) where the
   /// sample's depth and intrinsics give the keypoint's depth, else NaN.

@@ -11,12 +11,21 @@
 namespace perceptbench::vocabulary {
 namespace {
 
-// Distance of row r to centre c, squared for float rows (k-means' objective) and plain Hamming for
-// binary rows, as double.
-double RowCentreDistance(const RowView& rows, int r, const Clusters& clusters, int c) {
+// Row r of a float or bytes_l2 view as floats: the row itself, or its bytes converted into `scratch`
+// (`columns` floats).
+const float* FloatValues(const RowView& rows, int r, float* scratch) {
+  if (!rows.bytes_l2) return rows.FloatRow(r);
+  const uint8_t* row = rows.ByteRow(r);
+  for (int j = 0; j < rows.columns; ++j) scratch[j] = row[j];
+  return scratch;
+}
+
+// Distance of row r to centre c, squared for float and byte-L2 rows (k-means' objective) and plain
+// Hamming for binary rows, as double.
+double RowCentreDistance(const RowView& rows, int r, const Clusters& clusters, int c, float* scratch) {
   const size_t n = static_cast<size_t>(rows.columns);
   if (rows.binary) return Hamming(rows.ByteRow(r), clusters.binary_centres.data() + c * n, rows.columns);
-  return SquaredL2(rows.FloatRow(r), clusters.float_centres.data() + c * n, rows.columns);
+  return SquaredL2(FloatValues(rows, r, scratch), clusters.float_centres.data() + c * n, rows.columns);
 }
 
 void AppendCentre(const RowView& rows, int r, Clusters* clusters) {
@@ -24,7 +33,8 @@ void AppendCentre(const RowView& rows, int r, Clusters* clusters) {
     const uint8_t* row = rows.ByteRow(r);
     clusters->binary_centres.insert(clusters->binary_centres.end(), row, row + rows.columns);
   } else {
-    const float* row = rows.FloatRow(r);
+    std::vector<float> scratch(static_cast<size_t>(rows.columns));
+    const float* row = FloatValues(rows, r, scratch.data());
     clusters->float_centres.insert(clusters->float_centres.end(), row, row + rows.columns);
   }
   ++clusters->num_clusters;
@@ -37,11 +47,12 @@ void SeedCentres(const RowView& rows, const int* indices, int count, int k, Rng&
   std::uniform_int_distribution<int> first(0, count - 1);
   AppendCentre(rows, indices[first(rng)], clusters);
   std::vector<double> d2(static_cast<size_t>(count), std::numeric_limits<double>::infinity());
+  std::vector<float> scratch(static_cast<size_t>(rows.columns));
   while (clusters->num_clusters < k) {
     const int last = clusters->num_clusters - 1;
     double total = 0.0;
     for (int i = 0; i < count; ++i) {
-      const double d = RowCentreDistance(rows, indices[i], *clusters, last);
+      const double d = RowCentreDistance(rows, indices[i], *clusters, last, scratch.data());
       d2[i] = std::min(d2[i], rows.binary ? d * d : d);
       total += d2[i];
     }
@@ -65,11 +76,19 @@ void SeedCentres(const RowView& rows, const int* indices, int count, int k, Rng&
 // Nearest centre of every row; true when an assignment changed.
 bool Assign(const RowView& rows, const int* indices, int count, Clusters* clusters) {
   bool changed = false;
+  std::vector<float> scratch(static_cast<size_t>(rows.columns));
+  RowView converted = rows;  // a byte-L2 row converted once, then read as a float row
   for (int i = 0; i < count; ++i) {
+    int row = indices[i];
+    if (rows.bytes_l2) {
+      FloatValues(rows, row, scratch.data());
+      converted = RowView{reinterpret_cast<const uint8_t*>(scratch.data()), 0, rows.columns, false, false};
+      row = 0;
+    }
     int best = 0;
-    double best_d = RowCentreDistance(rows, indices[i], *clusters, 0);
+    double best_d = RowCentreDistance(converted, row, *clusters, 0, nullptr);
     for (int c = 1; c < clusters->num_clusters; ++c) {
-      const double d = RowCentreDistance(rows, indices[i], *clusters, c);
+      const double d = RowCentreDistance(converted, row, *clusters, c, nullptr);
       if (d < best_d) {
         best_d = d;
         best = c;
@@ -95,6 +114,9 @@ void UpdateCentres(const RowView& rows, const int* indices, int count, Clusters*
     if (rows.binary) {
       const uint8_t* row = rows.ByteRow(indices[i]);
       for (size_t b = 0; b < dims; ++b) sum[b] += (row[b / 8] >> (7 - b % 8)) & 1;
+    } else if (rows.bytes_l2) {
+      const uint8_t* row = rows.ByteRow(indices[i]);
+      for (size_t j = 0; j < dims; ++j) sum[j] += static_cast<float>(row[j]);
     } else {
       const float* row = rows.FloatRow(indices[i]);
       for (size_t j = 0; j < dims; ++j) sum[j] += row[j];

@@ -13,12 +13,13 @@
 namespace perceptbench {
 namespace {
 
-vocabulary::RowView ViewOf(const cv::Mat& descriptors) {
+vocabulary::RowView ViewOf(const cv::Mat& descriptors, VocabularyTree::DescriptorKind kind) {
   vocabulary::RowView view;
   view.data = descriptors.data;
   view.stride_bytes = descriptors.step[0];
   view.columns = descriptors.cols;
-  view.binary = descriptors.type() == CV_8UC1;
+  view.binary = kind == VocabularyTree::DescriptorKind::kBinary;
+  view.bytes_l2 = kind == VocabularyTree::DescriptorKind::kByteL2;
   return view;
 }
 
@@ -42,15 +43,21 @@ Status VocabularyTreeParams::Validate() const {
 
 Result<VocabularyTree> VocabularyTree::Train(const cv::Mat& descriptors, const VocabularyTreeParams& params,
                                              uint64_t seed) {
+  return Train(descriptors, params, seed,
+               descriptors.type() == CV_8UC1 ? DescriptorKind::kBinary : DescriptorKind::kFloat);
+}
+
+Result<VocabularyTree> VocabularyTree::Train(const cv::Mat& descriptors, const VocabularyTreeParams& params,
+                                             uint64_t seed, DescriptorKind kind) {
   PB_RETURN_IF_ERROR(params.Validate());
   if (descriptors.rows < 1) return InvalidInput("VocabularyTree::Train: no training descriptors");
   VocabularyTree tree;
   tree.params_ = params;
-  tree.kind_ = descriptors.type() == CV_8UC1 ? DescriptorKind::kBinary : DescriptorKind::kFloat;
+  tree.kind_ = kind;
   tree.columns_ = descriptors.cols;
   PB_RETURN_IF_ERROR(tree.CheckRows(descriptors, "VocabularyTree::Train"));
   tree.nodes_.push_back(Node{});
-  if (tree.kind_ == DescriptorKind::kFloat) {
+  if (tree.kind_ != DescriptorKind::kBinary) {
     tree.float_centres_.assign(static_cast<size_t>(tree.columns_), 0.0f);
   } else {
     tree.binary_centres_.assign(static_cast<size_t>(tree.columns_), 0);
@@ -65,7 +72,7 @@ Result<VocabularyTree> VocabularyTree::Train(const cv::Mat& descriptors, const V
 
 void VocabularyTree::SplitNode(const cv::Mat& descriptors, int node, int* indices, int count, uint64_t seed) {
   if (nodes_[node].depth >= params_.depth || count < 2) return;
-  const vocabulary::RowView rows = ViewOf(descriptors);
+  const vocabulary::RowView rows = ViewOf(descriptors, kind_);
   Rng rng(NodeSeed(seed, node));
   vocabulary::Clusters clusters =
       vocabulary::ClusterRows(rows, indices, count, params_.branching, params_.kmeans_iterations, rng);
@@ -79,7 +86,7 @@ void VocabularyTree::SplitNode(const cv::Mat& descriptors, int node, int* indice
     child.depth = nodes_[node].depth + 1;
     nodes_.push_back(child);
   }
-  if (kind_ == DescriptorKind::kFloat) {
+  if (kind_ != DescriptorKind::kBinary) {
     float_centres_.insert(float_centres_.end(), clusters.float_centres.begin(), clusters.float_centres.end());
   } else {
     binary_centres_.insert(binary_centres_.end(), clusters.binary_centres.begin(), clusters.binary_centres.end());
@@ -120,6 +127,7 @@ void VocabularyTree::NumberNodes() {
 
 Status VocabularyTree::CheckRows(const cv::Mat& descriptors, const char* what) const {
   const int want_type = kind_ == DescriptorKind::kFloat ? CV_32FC1 : CV_8UC1;
+  const char* element = kind_ == DescriptorKind::kFloat ? " float" : kind_ == DescriptorKind::kBinary ? " byte" : " 8-bit L2";
   if (descriptors.empty() && descriptors.rows == 0) return Status::Ok();
   if (descriptors.dims != 2 || (descriptors.type() != CV_32FC1 && descriptors.type() != CV_8UC1)) {
     return InvalidInput(std::string(what) + ": descriptors must be a 2-D CV_32FC1 or CV_8UC1 matrix (got type " +
@@ -127,7 +135,7 @@ Status VocabularyTree::CheckRows(const cv::Mat& descriptors, const char* what) c
   }
   if (descriptors.type() != want_type || descriptors.cols != columns_) {
     return InvalidInput(std::string(what) + ": the tree holds " + std::to_string(columns_) +
-                        (kind_ == DescriptorKind::kFloat ? " float" : " byte") + " columns, the descriptors are " +
+                        element + " columns, the descriptors are " +
                         std::to_string(descriptors.cols) + (descriptors.type() == CV_32FC1 ? " float" : " byte") +
                         " columns");
   }
@@ -153,12 +161,19 @@ int VocabularyTree::Descend(const cv::Mat& descriptors, int row, std::vector<int
     }
     return best;
   };
+  // An 8-bit L2 row is converted to floats once and descends as a float row.
+  std::vector<float> converted;
+  const float* float_row = kind_ == DescriptorKind::kFloat ? descriptors.ptr<float>(row) : nullptr;
+  if (kind_ == DescriptorKind::kByteL2) {
+    const uint8_t* bytes = descriptors.ptr<uint8_t>(row);
+    converted.assign(bytes, bytes + columns_);
+    float_row = converted.data();
+  }
   int node = 0;
   while (nodes_[node].num_children > 0) {
     const Node& at = nodes_[node];
-    node = kind_ == DescriptorKind::kFloat
-               ? nearest(descriptors.ptr<float>(row), float_centres_.data(), vocabulary::SquaredL2, at.first_child,
-                         at.num_children)
+    node = float_row != nullptr
+               ? nearest(float_row, float_centres_.data(), vocabulary::SquaredL2, at.first_child, at.num_children)
                : nearest(descriptors.ptr<uint8_t>(row), binary_centres_.data(), vocabulary::Hamming, at.first_child,
                          at.num_children);
     if (path_words != nullptr && nodes_[node].word >= 0) path_words->push_back(nodes_[node].word);

@@ -90,15 +90,22 @@ struct VocabularyMatch {
 
 class VocabularyTree {
  public:
-  /// The element type of the rows a tree quantises.
-  enum class DescriptorKind : uint8_t { kFloat = 0, kBinary = 1 };
+  /// The element type of the rows a tree quantises: floats under L2 (CV_32F), packed bits under
+  /// Hamming distance (CV_8U) or 8-bit values under L2 (CV_8U; SIFT's byte descriptors: float centres,
+  /// the same tree as the float rows of the same values would give).
+  enum class DescriptorKind : uint8_t { kFloat = 0, kBinary = 1, kByteL2 = 2 };
 
   /// Trains the tree on the rows of `descriptors` (CV_32F or CV_8U, one channel, >= 1 row, >= 1 column,
   /// finite floats). A node is split while it is above depth L and holds >= 2 distinct rows; its
   /// children are its non-empty clusters (a node with <= k rows gets one child per distinct row), so a
   /// tree on fewer than k^L distinct rows has fewer than k^L leaves. Bad params or input: InvalidInput.
+  /// CV_32F rows are kFloat, CV_8U rows kBinary.
   static Result<VocabularyTree> Train(const cv::Mat& descriptors, const VocabularyTreeParams& params,
                                       uint64_t seed);
+  /// The same with the rows' kind given: kByteL2 takes CV_8U rows under L2. InvalidInput when the
+  /// matrix type does not fit the kind.
+  static Result<VocabularyTree> Train(const cv::Mat& descriptors, const VocabularyTreeParams& params, uint64_t seed,
+                                      DescriptorKind kind);
   /// Reads a file written by Save. A missing file is NotFound; a file that is not a vocabulary tree of
   /// this version, is truncated or holds inconsistent sizes is InvalidInput naming the path.
   static Result<VocabularyTree> Load(const std::string& path);
@@ -170,7 +177,7 @@ class VocabularyTree {
   DescriptorKind kind_ = DescriptorKind::kFloat;
   int columns_ = 0;
   std::vector<Node> nodes_;              // nodes_[0] is the root; children are consecutive
-  std::vector<float> float_centres_;     // kFloat: num_nodes x columns (the root's row unused)
+  std::vector<float> float_centres_;     // kFloat, kByteL2: num_nodes x columns (the root's row unused)
   std::vector<uint8_t> binary_centres_;  // kBinary: num_nodes x columns
   int num_leaves_ = 0;
   int num_words_ = 0;

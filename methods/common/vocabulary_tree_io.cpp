@@ -3,11 +3,11 @@
 //   char[8]  "PBVOCTRE"            magic
 //   uint32   2                     format version (version 1 files, without the idf flag, are read too)
 //   int32    branching, depth, kmeans_iterations, scoring_levels
-//   uint8    norm, weighting, kind (0 float, 1 binary)
+//   uint8    norm, weighting, kind (0 float, 1 binary, 2 8-bit values under L2)
 //   uint8    idf_on_db_vectors (0 or 1; absent in version 1, which means 1)
 //   int32    columns               floats or bytes per descriptor row
 //   int32    num_nodes             then per node: int32 first_child, num_children, depth
-//   centres                        num_nodes x columns float32 (kind 0) or uint8 (kind 1); row 0 unused
+//   centres                        num_nodes x columns float32 (kinds 0, 2) or uint8 (kind 1); row 0 unused
 //   int32    num_images            then per image: int32 num_words, and num_words x (int32 word, float32 count)
 // Leaf and word numbers, weights and norms are derived on load, so they cannot disagree with the tree.
 #include <cmath>
@@ -87,7 +87,7 @@ Status VocabularyTreeFile::ReadNodes(Reader* in, VocabularyTree* tree) {
   tree->columns_ = columns;
   PB_RETURN_IF_ERROR(in->Get(&num_nodes, "node count"));
   if (num_nodes < 1) return in->Error("bad node count " + std::to_string(num_nodes));
-  const bool is_float = tree->kind_ == VocabularyTree::DescriptorKind::kFloat;
+  const bool is_float = tree->kind_ != VocabularyTree::DescriptorKind::kBinary;  // float centres
   const uint64_t centre_bytes = uint64_t(num_nodes) * uint64_t(columns) * (is_float ? 4 : 1);
   PB_RETURN_IF_ERROR(in->Need(uint64_t(num_nodes) * 12 + centre_bytes, "nodes and centres"));
   tree->nodes_.resize(size_t(num_nodes));
@@ -171,7 +171,7 @@ Status VocabularyTree::Save(const std::string& path) const {
     Put(&out, node.num_children);
     Put(&out, node.depth);
   }
-  if (kind_ == DescriptorKind::kFloat) {
+  if (kind_ != DescriptorKind::kBinary) {
     out.append(reinterpret_cast<const char*>(float_centres_.data()), float_centres_.size() * sizeof(float));
   } else {
     out.append(reinterpret_cast<const char*>(binary_centres_.data()), binary_centres_.size());
@@ -206,7 +206,7 @@ Result<VocabularyTree> VocabularyTree::Load(const std::string& path) {
   }
   PB_RETURN_IF_ERROR(GetEnum(&in, &p.norm, 2, "norm"));
   PB_RETURN_IF_ERROR(GetEnum(&in, &p.weighting, 2, "weighting"));
-  PB_RETURN_IF_ERROR(GetEnum(&in, &tree.kind_, 2, "descriptor kind"));
+  PB_RETURN_IF_ERROR(GetEnum(&in, &tree.kind_, 3, "descriptor kind"));
   if (version >= 2) {
     uint8_t idf_on_db = 0;
     PB_RETURN_IF_ERROR(in.Get(&idf_on_db, "idf_on_db_vectors"));

@@ -66,15 +66,16 @@ Status OduFinder::TrainOnFeatures(const std::vector<Document>& documents, uint64
   std::vector<Entry> entries;
   std::vector<cv::Mat> images;
   cv::Mat all;
+  DescriptorElement element = DescriptorElement::kFloat;
   for (const Document& e : documents) {
     entries.push_back({e.label, e.id});
     images.push_back(DescriptorRows(*e.features));
-    if (!e.features->empty()) all.push_back(images.back());
+    if (!e.features->empty()) all.push_back(images.back()), element = e.features->element;
   }
   if (all.empty()) return InvalidInput(std::string(kName) + ": no database image has a local feature");
   try {
     const auto t0 = Clock::now();
-    Result<VocabularyTree> tree = VocabularyTree::Train(all, params_.tree, seed);
+    Result<VocabularyTree> tree = VocabularyTree::Train(all, params_.tree, seed, TreeKindOf(element));
     if (!tree.ok()) return tree.status().WithContext(kName);
     all.release();
     const auto t1 = Clock::now();

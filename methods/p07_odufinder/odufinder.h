@@ -46,8 +46,17 @@ inline std::array<std::pair<OduScoring, const char*>, 2> EnumNames(OduScoring) {
 /// database vectors unweighted as [ref-code].
 VocabularyTreeParams OduTreeDefaults();
 
+/// cv::SIFT with its defaults and descriptorType CV_8U (ODUfinder's detector).
+inline OpenCvFeatureChoice ByteSift() {
+  OpenCvFeatureChoice c;
+  c.sift.descriptor_type = SiftDescriptorType::kByte;
+  return c;
+}
+
 struct OduFinderParams {
-  OpenCvFeatureChoice detector;                // SIFT with OpenCV's (Lowe's) defaults
+  // SIFT with OpenCV's (Lowe's) defaults and CV_8U descriptors (issue 22: the catalogue's 2.5 M rows
+  // in 320 MB, not 1.28 GB; the same values as the floats).
+  OpenCvFeatureChoice detector = ByteSift();
   VocabularyTreeParams tree = OduTreeDefaults();  // tree.branching = K, tree.depth = L
   OverSegmentationParams segmentation;         // Eq. (1) and the growing rule
   OduScoring scoring = OduScoring::kFusedVotes;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "datasets/core/params_codec.h"
 #include "datasets/core/rng.h"
 #include "datasets/procedural/cad_library.h"
 #include "datasets/procedural/primitives.h"
@@ -120,16 +121,28 @@ Status ShelfPlan::TrainCatalogue(WorkerContext& context) const {
           }
           made.emplace_back(static_cast<p07::OduFinder*>(r.release()));
         }
-        // One SIFT pass for every method (they share the detector params or the file is wrong).
-        const auto detector = MakeOpenCvDetector(made.front()->params().detector);
-        PB_ASSIGN_OR_RETURN(const p07::BuiltDatabase built,
-                            p07::BuildDatabase(db, nullptr, p_->width, p_->height, *detector, context.stop(), spec_.seed));
-        // Methods with the same tree params share the first one's tree (they differ in how they query).
+        // One catalogue build (render + describe) per distinct detector: a method's database holds the
+        // features its queries are described with.
+        std::map<std::string, p07::BuiltDatabase> built_by_detector;  // by the detector params' JSON
+        // Methods with the same tree and detector params share the first one's tree (they differ in
+        // how they query).
         for (size_t i = 0; i < made.size(); ++i) {
           PB_RETURN_IF_ERROR(context.stop().Check("training on the p07 catalogue"));
           size_t same = 0;
           while (same < i && !made[i]->ShareTreeOf(*made[same]).ok()) ++same;
-          if (same == i) PB_RETURN_IF_ERROR(made[i]->TrainOnFeatures(built.documents, StreamSeed(spec_.seed, "catalogue", "tree")));
+          if (same < i) {
+            HandExtractionCache(made[i].get(), trained_->cache);
+            continue;
+          }
+          const std::string key = params::ToJson(made[i]->params().detector).dump();
+          auto built = built_by_detector.find(key);
+          if (built == built_by_detector.end()) {
+            const auto detector = MakeOpenCvDetector(made[i]->params().detector);
+            PB_ASSIGN_OR_RETURN(p07::BuiltDatabase b, p07::BuildDatabase(db, nullptr, p_->width, p_->height, *detector,
+                                                                         context.stop(), spec_.seed));
+            built = built_by_detector.emplace(key, std::move(b)).first;
+          }
+          PB_RETURN_IF_ERROR(made[i]->TrainOnFeatures(built->second.documents, StreamSeed(spec_.seed, "catalogue", "tree")));
           HandExtractionCache(made[i].get(), trained_->cache);
         }
         trained_->methods = std::move(made);

@@ -17,11 +17,20 @@ cv::Mat DescriptorRows(const LocalFeatures& f) {
   return cv::Mat(rows, f.dims, CV_8U, const_cast<uint8_t*>(f.binary_rows.data()));
 }
 
+VocabularyTree::DescriptorKind TreeKindOf(DescriptorElement element) {
+  switch (element) {
+    case DescriptorElement::kFloat: return VocabularyTree::DescriptorKind::kFloat;
+    case DescriptorElement::kBinary: return VocabularyTree::DescriptorKind::kBinary;
+    case DescriptorElement::kByte: return VocabularyTree::DescriptorKind::kByteL2;
+  }
+  return VocabularyTree::DescriptorKind::kFloat;
+}
+
 int RatioTestMatches(const LocalFeatures& query, const LocalFeatures& train, double ratio) {
   if (query.empty() || train.size() < 2) return 0;
   PB_CHECK(query.element == train.element && query.dims == train.dims)
       << "matching features of " << query.dims << " and " << train.dims << " dims or of two element types";
-  cv::BFMatcher matcher(query.element == DescriptorElement::kFloat ? cv::NORM_L2 : cv::NORM_HAMMING);
+  cv::BFMatcher matcher(MatchedInL2(query.element) ? cv::NORM_L2 : cv::NORM_HAMMING);
   std::vector<std::vector<cv::DMatch>> knn;
   matcher.knnMatch(DescriptorRows(query), DescriptorRows(train), knn, 2);
   int good = 0;

@@ -11,14 +11,18 @@
 #include "methods/api/image_retriever.h"
 #include "methods/api/local_features.h"
 #include "methods/api/object_classifier.h"
+#include "methods/common/vocabulary_tree.h"
 
 namespace perceptbench {
 
 /// A read-only matrix header over the rows of `f` (no copy): CV_32F or CV_8U, size() x dims.
 cv::Mat DescriptorRows(const LocalFeatures& f);
 
+/// The vocabulary tree kind of rows of this element (kByte: 8-bit values under L2).
+VocabularyTree::DescriptorKind TreeKindOf(DescriptorElement element);
+
 /// Number of rows of `query` whose nearest row of `train` is closer than `ratio` x the second nearest
-/// (Lowe 2004 Sec. 7.1; L2 for float rows, Hamming for binary rows; cv::BFMatcher::knnMatch, k = 2).
+/// (Lowe 2004 Sec. 7.1; L2 for float and 8-bit rows, Hamming for binary rows; cv::BFMatcher::knnMatch, k = 2).
 /// 0 when `train` has fewer than 2 rows or either is empty. REQUIRES: equal element and dims when both
 /// are non-empty (checked). May throw cv::Exception.
 int RatioTestMatches(const LocalFeatures& query, const LocalFeatures& train, double ratio);

@@ -64,7 +64,8 @@ Status OpenCvFeatureChoice::Validate() const {
 namespace {
 
 cv::Ptr<cv::Feature2D> MakeFeature2D(const OpenCvSiftParams& p) {
-  return cv::SIFT::create(p.max_features, p.octave_layers, p.contrast_threshold, p.edge_threshold, p.sigma);
+  return cv::SIFT::create(p.max_features, p.octave_layers, p.contrast_threshold, p.edge_threshold, p.sigma,
+                          p.descriptor_type == SiftDescriptorType::kByte ? CV_8U : CV_32F);
 }
 cv::Ptr<cv::Feature2D> MakeFeature2D(const OpenCvOrbParams& p) {
   return cv::ORB::create(p.max_features, static_cast<float>(p.scale_factor), p.levels, p.edge_threshold,
@@ -88,6 +89,9 @@ std::pair<DescriptorElement, int> FormatOf(const P& p) {
           detector->descriptorSize()};
 }
 std::pair<DescriptorElement, int> FormatOf(const LibSiftFastParams&) { return {DescriptorElement::kFloat, 128}; }
+std::pair<DescriptorElement, int> FormatOf(const OpenCvSiftParams& p) {
+  return {p.descriptor_type == SiftDescriptorType::kByte ? DescriptorElement::kByte : DescriptorElement::kFloat, 128};
+}
 
 // Keypoints and descriptors of a grey image. A detector per call: cv::Feature2D objects are not documented as
 // safe for concurrent use.

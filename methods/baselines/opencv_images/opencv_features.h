@@ -19,12 +19,20 @@
 namespace perceptbench {
 
 /// cv::SIFT::create's parameters.
+/// cv::SIFT's descriptor storage: CV_32F floats (OpenCV's default) or CV_8U bytes. OpenCV rounds the
+/// float descriptor to 0-255 too, so both hold the same values; bytes take a quarter of the memory.
+enum class SiftDescriptorType { kFloat, kByte };
+inline std::array<std::pair<SiftDescriptorType, const char*>, 2> EnumNames(SiftDescriptorType) {
+  return {{{SiftDescriptorType::kFloat, "float"}, {SiftDescriptorType::kByte, "byte"}}};
+}
+
 struct OpenCvSiftParams {
   int max_features = 0;           // nfeatures: the strongest N keypoints, 0 = all (OpenCV default)
   int octave_layers = 3;          // nOctaveLayers, s of Lowe Sec. 3 (OpenCV default)
   double contrast_threshold = 0.04;  // contrastThreshold (OpenCV default; Lowe's 0.03 over s = 3 layers)
   double edge_threshold = 10.0;   // edgeThreshold, Lowe's r = 10 (Sec. 4.1)
   double sigma = 1.6;             // Lowe's sigma = 1.6 (Sec. 3.3)
+  SiftDescriptorType descriptor_type = SiftDescriptorType::kFloat;  // descriptorType (OpenCV default CV_32F)
 
   Status Validate() const;
   template <class F>
@@ -34,6 +42,7 @@ struct OpenCvSiftParams {
     f("contrast_threshold", contrast_threshold);
     f("edge_threshold", edge_threshold);
     f("sigma", sigma);
+    f("descriptor_type", descriptor_type);
   }
 };
 

@@ -42,15 +42,16 @@ Status VocabularyTreeRetriever::Train(const std::vector<LabeledSample>& database
   std::vector<Entry> entries;
   std::vector<cv::Mat> images;
   cv::Mat all;
+  DescriptorElement element = DescriptorElement::kFloat;
   for (const FeatureEntry& e : extracted.value()) {
     entries.push_back({e.label, e.id});
     images.push_back(DescriptorRows(*e.features));
-    if (!e.features->empty()) all.push_back(images.back());
+    if (!e.features->empty()) all.push_back(images.back()), element = e.features->element;
   }
   if (all.empty()) return InvalidInput(std::string(kName) + ": no database image has a local feature");
   try {
-    Result<VocabularyTree> tree =
-        VocabularyTree::Train(all, params_.tree, StreamSeed(database.front().sample.seed, kName, "tree"));
+    Result<VocabularyTree> tree = VocabularyTree::Train(all, params_.tree, StreamSeed(database.front().sample.seed, kName, "tree"),
+                                                        TreeKindOf(element));
     if (!tree.ok()) return tree.status().WithContext(kName);
     Result<int> added = tree->AddImages(images);
     if (!added.ok()) return added.status().WithContext(kName);

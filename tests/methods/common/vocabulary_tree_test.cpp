@@ -230,6 +230,46 @@ TEST(VocabularyTreeTest, SaveLoadGivesIdenticalScoresAndIncrementalEqualsBatch) 
   EXPECT_EQ(ReadFile(again).value(), ReadFile(path).value());
 }
 
+// SIFT's CV_8U descriptors under L2 (kByteL2) give the tree, words and scores of the float rows of the
+// same values, and such a tree survives Save / Load.
+TEST(VocabularyTreeTest, ByteL2TreeEqualsTheTreeOfTheSameFloats) {
+  const VocImageSet bytes = VocDescribe(cv::SIFT::create(300, 3, 0.04, 10, 1.6, CV_8U));
+  VocImageSet floats;
+  for (const cv::Mat& d : bytes.database) floats.database.push_back(cv::Mat()), d.convertTo(floats.database.back(), CV_32F);
+  for (const cv::Mat& d : bytes.queries) floats.queries.push_back(cv::Mat()), d.convertTo(floats.queries.back(), CV_32F);
+  VocabularyTreeParams params;
+  params.branching = 6;
+  params.depth = 3;
+  cv::Mat all_bytes, all_floats;
+  for (const cv::Mat& d : bytes.database) all_bytes.push_back(d);
+  for (const cv::Mat& d : floats.database) all_floats.push_back(d);
+  VocabularyTree b = VocabularyTree::Train(all_bytes, params, 9, VocabularyTree::DescriptorKind::kByteL2).value();
+  VocabularyTree f = VocabularyTree::Train(all_floats, params, 9).value();
+  EXPECT_EQ(b.kind(), VocabularyTree::DescriptorKind::kByteL2);
+  ASSERT_EQ(b.num_nodes(), f.num_nodes());
+  EXPECT_EQ(b.QuantizeToLeaves(all_bytes).value(), f.QuantizeToLeaves(all_floats).value());
+  ASSERT_TRUE(b.AddImages(bytes.database).ok());
+  ASSERT_TRUE(f.AddImages(floats.database).ok());
+  const auto dir = test_support::FreshTempDir("vocabulary_tree_bytes");
+  const std::string path = (dir / "tree.pbvt").string();
+  ASSERT_TRUE(b.Save(path).ok());
+  const VocabularyTree loaded = VocabularyTree::Load(path).value();
+  EXPECT_EQ(loaded.kind(), VocabularyTree::DescriptorKind::kByteL2);
+  for (int i = 0; i < kVocImages; ++i) {
+    const auto want = f.Query(floats.queries[i]).value();
+    for (const VocabularyTree* t : {static_cast<const VocabularyTree*>(&b), &loaded}) {
+      const auto got = t->Query(bytes.queries[i]).value();
+      ASSERT_EQ(got.size(), want.size());
+      for (size_t r = 0; r < got.size(); ++r) {
+        EXPECT_EQ(got[r].image, want[r].image) << "query " << i;
+        EXPECT_EQ(got[r].score, want[r].score) << "query " << i;
+      }
+    }
+  }
+  EXPECT_FALSE(b.Query(floats.queries[0]).ok()) << "a byte-L2 tree takes CV_8U rows";
+  EXPECT_FALSE(VocabularyTree::Train(all_floats, params, 9, VocabularyTree::DescriptorKind::kByteL2).ok());
+}
+
 TEST(VocabularyTreeTest, SameSeedSameTreeOtherSeedOtherTree) {
   cv::Mat rows(500, 16, CV_32F);
   cv::RNG rng(42);

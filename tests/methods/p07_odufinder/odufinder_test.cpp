@@ -132,13 +132,14 @@ TEST(OduFinderTest, UnknownFlagBelowThreshold) {
 
 // The leaf words of every image (features from the same SIFT the method uses).
 std::vector<std::vector<int>> OduWordsOf(const VocabularyTree& tree, const std::vector<LabeledSample>& images) {
-  auto sift = testing::BuiltinRegistries().local_features.Create("opencv_sift", json::object());
+  // ODUfinder's own detector: cv::SIFT with CV_8U descriptors.
+  auto sift = testing::BuiltinRegistries().local_features.Create("opencv_sift", json{{"descriptor_type", "byte"}});
   EXPECT_TRUE(sift.ok());
   std::vector<std::vector<int>> words;
   for (const LabeledSample& s : images) {
     const LocalFeatureResult f = sift.value()->Detect(s.sample);
-    cv::Mat rows(static_cast<int>(f.features->size()), f.features->dims, CV_32F,
-                 const_cast<float*>(f.features->float_rows.data()));
+    cv::Mat rows(static_cast<int>(f.features->size()), f.features->dims, CV_8U,
+                 const_cast<uint8_t*>(f.features->binary_rows.data()));
     words.push_back(tree.QuantizeToLeaves(rows).value());
   }
   return words;

@@ -40,6 +40,26 @@ TEST(OpenCvLocalFeaturesTest, DescriptorFormatsAreOpenCvs) {
   }
 }
 
+TEST(OpenCvLocalFeaturesTest, SiftByteDescriptorsHoldTheFloatsValues) {
+  auto as_float = ImageMethods().local_features.Create("opencv_sift", json::object());
+  auto as_byte = ImageMethods().local_features.Create("opencv_sift", json{{"descriptor_type", "byte"}});
+  ASSERT_TRUE(as_float.ok() && as_byte.ok());
+  EXPECT_EQ(as_byte.value()->element(), DescriptorElement::kByte);
+  EXPECT_EQ(as_byte.value()->dims(), 128);
+  const Sample sample = testing::ArtworkImageSample("sift_bytes", 3, 320, 240);
+  const LocalFeatureResult f = as_float.value()->Detect(sample);
+  const LocalFeatureResult b = as_byte.value()->Detect(sample);
+  ASSERT_TRUE(f.status.ok() && b.status.ok());
+  ASSERT_GT(f.features->size(), 20u);
+  ASSERT_EQ(b.features->size(), f.features->size());
+  EXPECT_TRUE(b.features->float_rows.empty());
+  ASSERT_EQ(b.features->binary_rows.size(), f.features->float_rows.size());
+  for (size_t i = 0; i < f.features->float_rows.size(); ++i) {
+    ASSERT_EQ(static_cast<float>(b.features->binary_rows[i]), f.features->float_rows[i]) << "value " << i;
+  }
+  EXPECT_TRUE(b.features->Validate().ok());
+}
+
 TEST(OpenCvLocalFeaturesTest, MaxFeaturesBoundsTheKeypointCount) {
   auto m = ImageMethods().local_features.Create("opencv_orb", json{{"max_features", 40}});
   ASSERT_TRUE(m.ok()) << m.status().message();
