@@ -161,13 +161,16 @@ int VocabularyTree::Descend(const cv::Mat& descriptors, int row, std::vector<int
     }
     return best;
   };
-  // An 8-bit L2 row is converted to floats once and descends as a float row.
-  std::vector<float> converted;
+  // An 8-bit L2 row is converted to floats once and descends as a float row (on the stack for rows
+  // of up to 256 values, SIFT's 128 among them).
+  float on_stack[256];
+  std::vector<float> on_heap;
   const float* float_row = kind_ == DescriptorKind::kFloat ? descriptors.ptr<float>(row) : nullptr;
   if (kind_ == DescriptorKind::kByteL2) {
+    float* converted = columns_ <= 256 ? on_stack : (on_heap.resize(n), on_heap.data());
     const uint8_t* bytes = descriptors.ptr<uint8_t>(row);
-    converted.assign(bytes, bytes + columns_);
-    float_row = converted.data();
+    for (int j = 0; j < columns_; ++j) converted[j] = bytes[j];
+    float_row = converted;
   }
   int node = 0;
   while (nodes_[node].num_children > 0) {

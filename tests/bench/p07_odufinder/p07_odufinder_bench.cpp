@@ -1,9 +1,10 @@
 // ODUfinder speed (methods/p07_odufinder/odufinder.h; issue 22, "Speed and memory"), one core
 // (cv::setNumThreads(1)):
 //  - BM_P07CatalogueBuild: the Germandeli-sized database, 3500 documents x 714 SIFT-sized rows
-//    (2.5 M rows, 128 floats, uniform in [0, 1) and L2-normalised to 512 as OpenCV's SIFT), tree
-//    K = L = 6 trained on all rows, documents added, idf computed (goal <= 3 min; paper Table I: 1 h
-//    including SIFT). Counters: seconds, peak RSS (MB), descriptor bytes (float: 1.28 GB).
+//    (2.5 M rows of 128 bytes, uniform, L2-normalised to 512 as OpenCV's SIFT and stored as its CV_8U
+//    descriptors), tree K = L = 6 trained on all rows, documents added, idf computed (goal <= 3 min;
+//    paper Table I: 1 h including SIFT). Counters: seconds, peak RSS (MB), descriptor MB (320; float
+//    rows would take 1.28 GB).
 //  - BM_P07FrameClustersVsCatalogue: a 640x480 frame's keypoints (SIFT on label artwork, 4 products
 //    side by side) with descriptors replaced by catalogue rows (so they hit the catalogue's words):
 //    clustering + quantisation + find of every cluster against the 3500 documents (goal <= 5 ms).
@@ -47,17 +48,22 @@ double SecondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// SIFT-like rows as ODUfinder stores them (CV_8U, DescriptorElement::kByte): uniform values,
+// L2-normalised to 512 as OpenCV's SIFT, rounded and saturated to 0-255.
 std::shared_ptr<LocalFeatures> RandomFeatures(int rows, uint64_t seed) {
   auto f = std::make_shared<LocalFeatures>();
+  f->element = DescriptorElement::kByte;
   f->dims = 128;
-  f->float_rows.resize(static_cast<size_t>(rows) * 128);
-  cv::Mat m(rows, 128, CV_32F, f->float_rows.data());
+  cv::Mat m(rows, 128, CV_32F);
   cv::RNG rng(seed);
   rng.fill(m, cv::RNG::UNIFORM, 0.0, 1.0);
   for (int r = 0; r < rows; ++r) {
     cv::Mat row = m.row(r);
     row *= 512.0 / cv::norm(row);
   }
+  f->binary_rows.resize(static_cast<size_t>(rows) * 128);
+  cv::Mat bytes(rows, 128, CV_8U, f->binary_rows.data());
+  m.convertTo(bytes, CV_8U);
   f->keypoints.resize(static_cast<size_t>(rows));
   return f;
 }
@@ -118,14 +124,14 @@ void BM_P07CatalogueBuild(benchmark::State& state) {
   state.counters["build_s"] = c.build_s;
   state.counters["peak_rss_mb"] = c.rss_mb;
   state.counters["rows"] = double(kCatalogueImages) * kRowsPerImage;
-  state.counters["descriptor_mb_float"] = double(kCatalogueImages) * kRowsPerImage * 128 * 4 / 1e6;
+  state.counters["descriptor_mb"] = double(kCatalogueImages) * kRowsPerImage * 128 / 1e6;  // CV_8U rows
   state.counters["leaves"] = c.odu->tree()->num_leaves();
 }
 BENCHMARK(BM_P07CatalogueBuild)->Iterations(1)->Unit(benchmark::kSecond);
 
 // The frame's SIFT keypoints with each descriptor replaced by a catalogue row of the product under it.
 LocalFeatures FrameFeaturesWithCatalogueRows() {
-  auto sift = MakeOpenCvDetector(OpenCvFeatureChoice{});
+  auto sift = MakeOpenCvDetector(ByteSift());
   const LocalFeatureResult r = sift->Detect(Frame(500, 4));
   LocalFeatures f = *r.features;
   std::vector<std::shared_ptr<LocalFeatures>> products;
@@ -133,7 +139,7 @@ LocalFeatures FrameFeaturesWithCatalogueRows() {
   for (size_t i = 0; i < f.size(); ++i) {
     const int product = std::max(0, std::min(3, static_cast<int>((f.keypoints[i].u - 10) / 158)));
     const size_t row = i % kRowsPerImage;
-    std::copy_n(products[product]->float_rows.begin() + row * 128, 128, f.float_rows.begin() + i * 128);
+    std::copy_n(products[product]->binary_rows.begin() + row * 128, 128, f.binary_rows.begin() + i * 128);
   }
   return f;
 }
