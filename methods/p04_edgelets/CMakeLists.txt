@@ -3,6 +3,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS ximgproc)
 target_sources(pb_methods PRIVATE
   constellation.cpp
   edgelets.cpp
+  depth_regions.cpp
   ice.cpp
   library.cpp
   p04_edgelets.cpp

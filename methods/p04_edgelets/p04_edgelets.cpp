@@ -48,6 +48,7 @@ Status EdgeletDetectorParams::Validate() const {
   PB_RETURN_IF_ERROR(params::RequireInRange("time_budget_ms", time_budget_ms, 0.0, 1e7));
   PB_RETURN_IF_ERROR(params::RequireInRange("fg_grey_levels", fg_grey_levels, 0.0, 255.0));
   PB_RETURN_IF_ERROR(params::RequireInRange("nms_iou", nms_iou, 0.0, 1.0));
+  PB_RETURN_IF_ERROR(params::RequireInRange("depth_window_px", depth_window_px, 0, 100));
   return Status::Ok();
 }
 
@@ -132,6 +133,7 @@ nlohmann::json EdgeletDetector::ParamsJson() const { return params::ToJson(param
 Status EdgeletDetector::Train(const std::vector<LabeledSample>& views) {
   if (views.empty()) return InvalidInput(std::string(kName) + ": no training views");
   std::vector<ViewModel> models;
+  std::vector<std::optional<ViewDepth>> depths;
   int skipped = 0;
   for (const LabeledSample& v : views) {
     if (v.label.empty()) return InvalidInput(std::string(kName) + ": sample \"" + v.sample.id + "\" has no label");
@@ -146,6 +148,7 @@ Status EdgeletDetector::Train(const std::vector<LabeledSample>& views) {
       continue;
     }
     m.outline = Outline(grey.value(), params_.view_box, params_.fg_grey_levels, segments.value());
+    depths.push_back(MakeViewDepth(v.sample.depth, v.sample.intrinsics, m.edgelets, params_.depth_window_px));
     models.push_back(std::move(m));
   }
   if (models.empty()) {
@@ -158,6 +161,7 @@ Status EdgeletDetector::Train(const std::vector<LabeledSample>& views) {
   Result<std::vector<PathLibrary>> libraries = TrainLibraries(edgelets, params_.Library(), rng, rank_counts_.get());
   if (!libraries.ok()) return InvalidInput(std::string(kName) + ": " + libraries.status().message());
   views_ = std::move(models);
+  view_depth_ = std::move(depths);
   libraries_ = std::move(libraries).value();
   skipped_views_ = skipped;
   return Status::Ok();
@@ -206,46 +210,97 @@ std::optional<ImageBox> EdgeletDetector::MatchBox(const FrameMatch& m, int width
   return box;
 }
 
-DetectionResult EdgeletDetector::Detect(const Sample& image) const {
-  DetectionResult result;
+bool EdgeletDetector::FrameEdgelets(const Sample& image, DetectionResult* result, std::vector<Edgelet>* edgelets,
+                                    cv::Size* size) const {
   if (libraries_.empty()) {
-    result.status = InvalidInput(std::string(kName) + ": not trained (Train must succeed before Detect)");
-    return result;
+    result->status = InvalidInput(std::string(kName) + ": not trained (Train must succeed before Detect)");
+    return false;
   }
-  ScopedStageTimer edgelet_timer(&result.times, "edgelets");
+  ScopedStageTimer edgelet_timer(&result->times, "edgelets");
   Result<cv::Mat> grey = GreyImage(image, kName);
   if (!grey.ok()) {
-    result.status = grey.status();
-    return result;
+    result->status = grey.status();
+    return false;
   }
-  Result<std::vector<Edgelet>> edgelets = Edgelets(grey.value());
+  Result<std::vector<Edgelet>> edgelets_or = Edgelets(grey.value());
   edgelet_timer.Stop();
-  if (!edgelets.ok()) {
-    result.status = InternalError(std::string(kName) + ": sample \"" + image.id + "\": " + edgelets.status().message());
-    return result;
+  if (!edgelets_or.ok()) {
+    result->status =
+        InternalError(std::string(kName) + ": sample \"" + image.id + "\": " + edgelets_or.status().message());
+    return false;
   }
+  *edgelets = std::move(edgelets_or).value();
+  *size = grey->size();
+  return true;
+}
+
+DetectionResult EdgeletDetector::Detect(const Sample& image) const {
+  DetectionResult result;
+  std::vector<Edgelet> edgelets;
+  cv::Size size;
+  if (!FrameEdgelets(image, &result, &edgelets, &size)) return result;
   ScopedStageTimer search_timer(&result.times, "search");
-  const SearchOutcome outcome = SearchEdgelets(edgelets.value(), image.seed);
+  const SearchOutcome outcome = SearchEdgelets(edgelets, image.seed);
   search_timer.Stop();
   ScopedStageTimer box_timer(&result.times, "boxes");
   std::vector<Detection2d> all;
+  AddDetections(outcome, edgelets, image, size.width, size.height, /*pose=*/false, &all);
+  Suppress(std::move(all), &result);
+  return result;
+}
+
+DetectionResult EdgeletDetector::DetectInRegions(const Sample& image, const std::vector<ImageBox>& regions) const {
+  DetectionResult result;
+  std::vector<Edgelet> edgelets;
+  cv::Size size;
+  if (!FrameEdgelets(image, &result, &edgelets, &size)) return result;
+  const bool pose = !image.depth.data.empty() && image.intrinsics.has_value();
+  std::vector<Detection2d> all;
+  for (size_t r = 0; r < regions.size(); ++r) {
+    const ImageBox& box = regions[r];
+    std::vector<Edgelet> inside;
+    for (const Edgelet& e : edgelets) {
+      if (e.x >= box.x_min && e.x < box.x_max && e.y >= box.y_min && e.y < box.y_max) inside.push_back(e);
+    }
+    ScopedStageTimer search_timer(&result.times, "search");
+    const SearchOutcome outcome = SearchEdgelets(inside, StreamSeed(image.seed, "region", std::to_string(r)));
+    search_timer.Stop();
+    ScopedStageTimer box_timer(&result.times, "boxes");
+    AddDetections(outcome, inside, image, size.width, size.height, pose, &all);
+  }
+  Suppress(std::move(all), &result);
+  return result;
+}
+
+void EdgeletDetector::AddDetections(const SearchOutcome& outcome, const std::vector<Edgelet>& edgelets,
+                                    const Sample& image, int width, int height, bool pose,
+                                    std::vector<Detection2d>* all) const {
   for (const FrameMatch& m : outcome.matches) {
-    const std::optional<ImageBox> box = MatchBox(m, grey->cols, grey->rows);
+    const std::optional<ImageBox> box = MatchBox(m, width, height);
     if (!box) continue;
     const ViewModel& view = views_[size_t(m.view)];
-    all.push_back({view.label, *box, -m.cost, view.id, std::nullopt});
+    Detection2d d{view.label, *box, -m.cost, view.id, std::nullopt};
+    if (pose && view_depth_[size_t(m.view)]) {
+      std::vector<Edgelet> explained;
+      for (int e : m.explained) explained.push_back(edgelets[size_t(e)]);
+      d.T_cam_obj = PoseFromMatch(*view_depth_[size_t(m.view)], m.H, m.matched_view, explained, image.depth,
+                                  *image.intrinsics, params_.depth_window_px);
+    }
+    all->push_back(std::move(d));
   }
+}
+
+void EdgeletDetector::Suppress(std::vector<Detection2d> all, DetectionResult* result) const {
   std::sort(all.begin(), all.end(), [](const Detection2d& a, const Detection2d& b) {
     return std::make_tuple(-a.score, a.label, a.box.x_min, a.box.y_min, a.template_id) <
            std::make_tuple(-b.score, b.label, b.box.x_min, b.box.y_min, b.template_id);
   });
   for (Detection2d& d : all) {
-    const bool overlaps = std::any_of(result.detections.begin(), result.detections.end(), [&](const Detection2d& k) {
+    const bool overlaps = std::any_of(result->detections.begin(), result->detections.end(), [&](const Detection2d& k) {
       return k.label == d.label && BoxIou(k.box, d.box) > params_.nms_iou;
     });
-    if (!overlaps) result.detections.push_back(std::move(d));
+    if (!overlaps) result->detections.push_back(std::move(d));
   }
-  return result;
 }
 
 }  // namespace perceptbench::p04

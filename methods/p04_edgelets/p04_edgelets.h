@@ -2,7 +2,10 @@
 // edgelet-constellation paper, p04; Sec. III). Training views are the labelled images (one view of
 // one object each); Detect returns one box per accepted match: the matched view's outline (view_box)
 // mapped through the refined affine, score -E (Eq. 3, so higher is better), template_id = the view's
-// sample id. Detections of one label overlapping a better one by IoU > nms_iou are dropped. No pose.
+// sample id. Detections of one label overlapping a better one by IoU > nms_iou are dropped.
+// Depth (Sec. IV-D, depth_regions.h): DetectInRegions searches each given region (depth background
+// subtraction's boxes) on its own and gives each detection a pose when the image and the matched view have
+// depth; Detect gives none.
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
@@ -17,6 +20,7 @@
 
 #include "datasets/core/status.h"
 #include "methods/api/object_detector_2d.h"
+#include "methods/p04_edgelets/depth_regions.h"
 #include "methods/p04_edgelets/library.h"
 #include "methods/p04_edgelets/search.h"
 
@@ -114,6 +118,10 @@ struct EdgeletDetectorParams {
   // 5), after a 3x3 opening. No such pixel: the segment end points.
   double fg_grey_levels = 25;
   double nms_iou = 0.5;  // PASCAL's overlap: two boxes of one label that would match one truth
+  // Depth of an edgelet for the pose (DetectInRegions; depth_regions.h NearestDepth): the nearest return within
+  // this many pixels of its centre. Not given: 1 (a 3 x 3 window): an edgelet on a silhouette lies on a depth
+  // edge, and the object's side of an occluding edge is the near one.
+  int depth_window_px = 1;
 
   Status Validate() const;
   LibrarySettings Library() const;
@@ -152,6 +160,7 @@ struct EdgeletDetectorParams {
     f("view_box", view_box);
     f("fg_grey_levels", fg_grey_levels);
     f("nms_iou", nms_iou);
+    f("depth_window_px", depth_window_px);
   }
 };
 
@@ -170,6 +179,12 @@ class EdgeletDetector final : public ObjectDetector2d {
   Status Train(const std::vector<LabeledSample>& views) override;
   /// Stages: edgelets, search, boxes. Random draws from Rng(StreamSeed(image.seed, name, "search")).
   DetectionResult Detect(const Sample& image) const override;
+  /// Sec. IV-D: the image's edgelets, then one search per region of `regions` over the edgelets whose centre
+  /// lies in it (seeded by the image's seed and the region's index), boxes and NMS as in Detect. A detection's
+  /// T_cam_obj is depth_regions.h's PoseFromMatch: the matched view's camera frame (the frame of its segmented
+  /// cloud, the view's depth) into the image's camera, when the image has depth and intrinsics and the view
+  /// had depth and intrinsics; else none. Stages: edgelets, search, boxes.
+  DetectionResult DetectInRegions(const Sample& image, const std::vector<ImageBox>& regions) const;
 
   /// The search itself with its counters (for benchmarks and tests); REQUIRES: trained. `trace` as in
   /// SearchFrame.
@@ -205,8 +220,19 @@ class EdgeletDetector final : public ObjectDetector2d {
   // SearchFrame with `settings` and the image's seeded stream.
   SearchOutcome RunSearch(const std::vector<Edgelet>& edgelets, uint64_t seed, const SearchSettings& settings,
                           SearchTrace* trace) const;
+  // The image's edgelets and size (stage "edgelets"); false with result->status set when the image is unusable or
+  // the detector untrained.
+  bool FrameEdgelets(const Sample& image, DetectionResult* result, std::vector<Edgelet>* edgelets,
+                     cv::Size* size) const;
+  // One detection per match with a box inside the image (edgelets: those the matches index), with its pose
+  // when `pose` (DetectInRegions); appended to *all.
+  void AddDetections(const SearchOutcome& outcome, const std::vector<Edgelet>& edgelets, const Sample& image,
+                     int width, int height, bool pose, std::vector<Detection2d>* all) const;
+  // Sorted by score, then NMS per label (nms_iou), into result->detections.
+  void Suppress(std::vector<Detection2d> all, DetectionResult* result) const;
   EdgeletDetectorParams params_;
   std::vector<ViewModel> views_;
+  std::vector<std::optional<ViewDepth>> view_depth_;  // per view: its cloud's centroid and edgelet depths
   std::vector<PathLibrary> libraries_;
   int skipped_views_ = 0;
   std::shared_ptr<RankCountCache> rank_counts_;  // nullptr: rank every view

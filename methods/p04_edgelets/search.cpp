@@ -285,8 +285,10 @@ class Search {
       }
     }
     if (!have || !(best.cost < s_.alpha)) return;
-    for (int m : best_match) {
-      if (m >= 0) best.explained.push_back(m);
+    for (size_t q = 0; q < best_match.size(); ++q) {
+      if (best_match[q] < 0) continue;
+      best.explained.push_back(best_match[q]);
+      best.matched_view.push_back(int(q));
     }
     std::sort(best.explained.begin(), best.explained.end());
     best.explained.erase(std::unique(best.explained.begin(), best.explained.end()), best.explained.end());

@@ -68,6 +68,7 @@ struct FrameMatch {
   Affine H;                    // view pixels -> test pixels, after ICE
   double cost = 0;             // Eq. 3
   std::vector<int> explained;  // distinct test edgelets matched under H
+  std::vector<int> matched_view;  // the view edgelets with a match under H (the pose's depth, depth_regions.h)
   // The search's counters when the match was accepted: pairs tried and wall time since the search began.
   int64_t pairs_tried = 0;
   double search_ms = 0;
