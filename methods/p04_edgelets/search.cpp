@@ -73,6 +73,86 @@ std::vector<int> WedgeCandidates(const std::vector<Edgelet>& test, int from, dou
   return out;
 }
 
+WedgeIndex::WedgeIndex(const std::vector<Edgelet>& test, double cell_px) : test_(test), cell_px_(cell_px) {
+  PB_CHECK(cell_px > 0);
+  if (test.empty()) return;
+  x0_ = x1_ = test[0].x, y0_ = y1_ = test[0].y;
+  for (const Edgelet& e : test) {
+    x0_ = std::min(x0_, e.x), x1_ = std::max(x1_, e.x), y0_ = std::min(y0_, e.y), y1_ = std::max(y1_, e.y);
+  }
+  cols_ = int((x1_ - x0_) / cell_px) + 1, rows_ = int((y1_ - y0_) / cell_px) + 1;
+  std::vector<int> cell_of(test.size());
+  cell_start_.assign(size_t(cols_) * rows_ + 1, 0);
+  for (size_t j = 0; j < test.size(); ++j) {
+    const int cx = std::min(cols_ - 1, int((test[j].x - x0_) / cell_px));
+    const int cy = std::min(rows_ - 1, int((test[j].y - y0_) / cell_px));
+    cell_of[j] = cy * cols_ + cx;
+    ++cell_start_[size_t(cell_of[j]) + 1];
+  }
+  for (size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  items_.resize(test.size());
+  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (size_t j = 0; j < test.size(); ++j) items_[size_t(fill[size_t(cell_of[j])]++)] = int(j);
+  visited_.assign(size_t(cols_) * rows_, 0);
+}
+
+void WedgeIndex::MarkCone(const Edgelet& o, double rx, double ry, double tan_eps) const {
+  // Every edgelet lies within `reach` of o, so its distance along the ray (dot) is below it too.
+  const double reach = std::hypot(std::max(std::abs(x0_ - o.x), std::abs(x1_ - o.x)),
+                                  std::max(std::abs(y0_ - o.y), std::abs(y1_ - o.y)));
+  const double nx = -ry * tan_eps, ny = rx * tan_eps;  // the cone's half-width per unit of dot
+  const double slack = 1e-6;                           // px: rounding at a trapezoid's edge
+  for (double s = 0; s <= reach; s += cell_px_) {
+    const double s1 = s + cell_px_;
+    // The cone between dot = s and s1: the trapezoid of these four corners; its box of cells.
+    const double xs[4] = {o.x + s * rx + s * nx, o.x + s * rx - s * nx, o.x + s1 * rx + s1 * nx, o.x + s1 * rx - s1 * nx};
+    const double ys[4] = {o.y + s * ry + s * ny, o.y + s * ry - s * ny, o.y + s1 * ry + s1 * ny, o.y + s1 * ry - s1 * ny};
+    const double bx0 = *std::min_element(xs, xs + 4) - slack, bx1 = *std::max_element(xs, xs + 4) + slack;
+    const double by0 = *std::min_element(ys, ys + 4) - slack, by1 = *std::max_element(ys, ys + 4) + slack;
+    if (bx1 < x0_ || by1 < y0_ || bx0 > x1_ || by0 > y1_) continue;
+    const int c0 = std::max(0, int(std::floor((bx0 - x0_) / cell_px_)));
+    const int c1 = std::min(cols_ - 1, int(std::floor((bx1 - x0_) / cell_px_)));
+    const int r0 = std::max(0, int(std::floor((by0 - y0_) / cell_px_)));
+    const int r1 = std::min(rows_ - 1, int(std::floor((by1 - y0_) / cell_px_)));
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) {
+        const int cell = r * cols_ + c;
+        if (visited_[size_t(cell)] == stamp_) continue;
+        visited_[size_t(cell)] = stamp_;
+        cells_.push_back(cell);
+      }
+    }
+  }
+}
+
+std::vector<int> WedgeIndex::Candidates(int from, double direction, double eps, double min_step_px, bool both_ways,
+                                        const std::vector<char>& skip) const {
+  PB_CHECK(eps < M_PI / 2);
+  if (test_.empty()) return {};
+  const double rx = std::cos(direction), ry = std::sin(direction), tan_eps = std::tan(eps);
+  const double min_sq = min_step_px * min_step_px;
+  const Edgelet& o = test_[size_t(from)];
+  if (++stamp_ == 0) std::fill(visited_.begin(), visited_.end(), 0), stamp_ = 1;
+  cells_.clear();
+  MarkCone(o, rx, ry, tan_eps);
+  if (both_ways) MarkCone(o, -rx, -ry, tan_eps);
+  std::vector<std::pair<double, int>> found;
+  for (int cell : cells_) {
+    for (int k = cell_start_[size_t(cell)]; k < cell_start_[size_t(cell) + 1]; ++k) {
+      const int j = items_[size_t(k)];
+      if (skip[size_t(j)] || j == from) continue;
+      if (!InWedge(o, test_[size_t(j)], rx, ry, tan_eps, min_sq, both_ways)) continue;
+      const double dx = test_[size_t(j)].x - o.x, dy = test_[size_t(j)].y - o.y;
+      found.push_back({dx * dx + dy * dy, j});
+    }
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<int> out;
+  out.reserve(found.size());
+  for (const auto& f : found) out.push_back(f.second);
+  return out;
+}
+
 std::vector<uint64_t> ChainKeys(const std::vector<Edgelet>& test, const std::vector<int>& tuple, const PathLibrary& lib,
                                 const KeyCodec& codec, double bin_margin) {
   PB_CHECK(tuple.size() >= 2 && int(tuple.size()) <= lib.path.size());
@@ -111,13 +191,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Cells of the wedge queries' grid, px (speed only: the lists do not depend on it): the fastest of 20 / 32 / 48 / 64 on
+// p04_edgelets_bench's FLD Detect (34.5 / 31.5 / 29.4 / 28.8 ms CPU on the loaded machine).
+constexpr double kWedgeCellPx = 64;
+
 class Search {
  public:
   Search(const std::vector<Edgelet>& test, const std::vector<PathLibrary>& libraries,
          const std::vector<ViewModel>& views, const SearchSettings& s, Rng& rng, SearchTrace* trace)
       : test_(test), libraries_(libraries), views_(views), s_(s), rng_(rng), trace_(trace),
         codec_(s.phi_bin_rad, s.log_delta_bin),
-        grid_(test, s.ice.beta), removed_(test.size(), 0), start_(Clock::now()) {}
+        grid_(test, s.ice.beta), wedges_(test, kWedgeCellPx), removed_(test.size(), 0), start_(Clock::now()) {}
 
   SearchOutcome Run() {
     std::vector<std::vector<int>> orders(libraries_.size());
@@ -148,8 +232,8 @@ class Search {
     if (out_.stats.stopped) return false;
     if (removed_[size_t(i)]) return true;
     const FixedPath& path = libraries_[k].path;
-    std::vector<int> partners = WedgeCandidates(test_, i, test_[size_t(i)].ori + path.angles[0], s_.eps,
-                                                s_.min_step_px, /*both_ways=*/true, removed_);
+    std::vector<int> partners =
+        wedges_.Candidates(i, test_[size_t(i)].ori + path.angles[0], s_.eps, s_.min_step_px, /*both_ways=*/true, removed_);
     std::shuffle(partners.begin(), partners.end(), rng_);
     for (int j : partners) {
       if (out_.stats.stopped) return false;
@@ -182,14 +266,18 @@ class Search {
     }
     chain.push_back(j);
     if (traced != nullptr) traced->accepted = 2;
-    std::vector<char> skip = removed_;
-    skip[size_t(i)] = skip[size_t(j)] = 1;
+    // While the chain grows its edgelets count as removed (no edgelet twice in a chain); they are back before
+    // Verify and on every return (none of them was removed before).
+    removed_[size_t(i)] = removed_[size_t(j)] = 1;
+    auto restore = [&] {
+      for (int c : chain) removed_[size_t(c)] = 0;
+    };
     while (int(chain.size()) < n) {
       const Edgelet& a = test_[size_t(chain[chain.size() - 2])];
       const Edgelet& b = test_[size_t(chain.back())];
       const double direction = std::atan2(b.y - a.y, b.x - a.x) + lib.path.angles[chain.size() - 1];
       int chosen = -1;
-      for (int c : WedgeCandidates(test_, chain.back(), direction, s_.eps, s_.min_step_px, false, skip)) {
+      for (int c : wedges_.Candidates(chain.back(), direction, s_.eps, s_.min_step_px, false, removed_)) {
         ExtendKeys(test_, chain, keys, c, lib, codec_, s_.bin_margin, &next);
         if (!next.empty()) {
           chosen = c;
@@ -201,15 +289,17 @@ class Search {
         }
       }
       if (chosen < 0) {
+        restore();
         ++out_.stats.prefix_stops;
         return;
       }
       chain.push_back(chosen);
-      skip[size_t(chosen)] = 1;
+      removed_[size_t(chosen)] = 1;
       keys.swap(next);
       ++out_.stats.extensions;
       if (traced != nullptr) traced->tuple.push_back(chosen), traced->accepted = int(chain.size());
     }
+    restore();
     ++out_.stats.full_matches;
     Verify(int(k), chain, keys);
   }
@@ -308,6 +398,7 @@ class Search {
   SearchTrace* trace_;
   KeyCodec codec_;
   EdgeletGrid grid_;
+  WedgeIndex wedges_;
   std::vector<char> removed_;
   Clock::time_point start_;
   SearchOutcome out_;

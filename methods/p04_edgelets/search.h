@@ -131,4 +131,31 @@ bool FollowsPath(const std::vector<Edgelet>& test, const std::vector<int>& tuple
 std::vector<int> WedgeCandidates(const std::vector<Edgelet>& test, int from, double direction, double eps,
                                  double min_step_px, bool both_ways, const std::vector<char>& skip);
 
+/// WedgeCandidates over a grid of the test edgelets, for the many wedge queries of one search: the same lists
+/// (same edgelets, same order), from the edgelets of the grid cells that the wedge's cone can reach. The cone is
+/// walked in steps of one cell along its ray; each step's trapezoid is covered by its bounding box of cells, so
+/// every edgelet within the wedge is in a visited cell and then passes WedgeCandidates' own test.
+class WedgeIndex {
+ public:
+  /// REQUIRES: cell_px > 0.
+  WedgeIndex(const std::vector<Edgelet>& test, double cell_px);
+  /// WedgeCandidates(test, from, direction, eps, min_step_px, both_ways, skip) for the grid's `test`.
+  /// REQUIRES: eps < pi / 2.
+  std::vector<int> Candidates(int from, double direction, double eps, double min_step_px, bool both_ways,
+                              const std::vector<char>& skip) const;
+
+ private:
+  // Marks the cells the cone from `o` along (rx, ry) can reach (one side) in visited_ with stamp_.
+  void MarkCone(const Edgelet& o, double rx, double ry, double tan_eps) const;
+  const std::vector<Edgelet>& test_;
+  double cell_px_;
+  double x0_ = 0, y0_ = 0, x1_ = 0, y1_ = 0;  // the edgelets' bounding box
+  int cols_ = 0, rows_ = 0;
+  std::vector<int> cell_start_;  // CSR: the edgelets of cell c are items_[cell_start_[c] .. cell_start_[c + 1])
+  std::vector<int> items_;
+  mutable std::vector<unsigned> visited_;  // per cell: the stamp of the last query that reached it
+  mutable unsigned stamp_ = 0;
+  mutable std::vector<int> cells_;  // the cells of the current query
+};
+
 }  // namespace perceptbench::p04

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "methods/p04_edgelets/ice.h"
+#include "methods/p04_edgelets/search.h"
 #include "tests/support/test_support.h"
 
 namespace perceptbench::p04 {
@@ -246,6 +247,30 @@ TEST(P04Edgelets, DyadicCutsAreNestedUnderScale) {
     EXPECT_NE(CutSegments({{0, 0, 60, 0}}, 10, 5).size(), CutSegments({{0, 0, float(60 * scale), 0}}, 10, 5).size())
         << scale;
   }
+}
+
+// The search's grid of wedge queries gives WedgeCandidates' lists exactly (same edgelets, same order): 700
+// edgelets in a 640 x 480 frame, half of them in a dense 60 x 60 patch (equal distances, cells crowded), 4000 seeded
+// queries one- and two-sided at eps 0.02-0.7 with a random tenth skipped.
+TEST(P04Search, WedgeIndexGivesTheLinearScansLists) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Edgelet> test;
+  for (int i = 0; i < 350; ++i) test.push_back({640 * u(rng), 480 * u(rng), kPi * u(rng)});
+  for (int i = 0; i < 350; ++i) test.push_back({300 + std::floor(60 * u(rng)), 200 + std::floor(60 * u(rng)), kPi * u(rng)});
+  const WedgeIndex index(test, 20);
+  size_t nonempty = 0;
+  for (int q = 0; q < 4000; ++q) {
+    const int from = int(rng() % test.size());
+    const double direction = 2 * kPi * u(rng), eps = q % 4 == 0 ? 0.7 : 0.02 + 0.1 * u(rng);
+    const bool both = q % 2 == 0;
+    std::vector<char> skip(test.size(), 0);
+    for (char& c : skip) c = u(rng) < 0.1;
+    const std::vector<int> expected = WedgeCandidates(test, from, direction, eps, 10, both, skip);
+    ASSERT_EQ(index.Candidates(from, direction, eps, 10, both, skip), expected) << q;
+    nonempty += !expected.empty();
+  }
+  EXPECT_GT(nonempty, 2000u);
 }
 
 }  // namespace
