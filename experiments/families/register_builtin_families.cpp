@@ -3,6 +3,7 @@
 #include "experiments/families/p01_cvfh/osd_segmentation.h"
 #include "experiments/families/p01_cvfh/tabletop_recognition.h"
 #include "experiments/families/p03_lidar_templates/p03_lidar_family.h"
+#include "experiments/families/p04_edgelets/p04_clusters.h"
 #include "experiments/families/p04_edgelets/p04_detection.h"
 #include "experiments/families/p04_edgelets/p04_timing_family.h"
 #include "experiments/families/p05_manhattan/p05_manhattan.h"
@@ -85,6 +86,11 @@ void RegisterBuiltinFamilies(FamilyRegistry& registry) {
                "p04_edgelets searched with per-call budgets: time and pairs to the first correct detection against "
                "the library size (Fig. 10), recall and precision of a clip against 1000 / f ms a frame (Figs. 6, 8)",
                PlanP04EdgeletTiming);
+  registry.Add("p04_clusters",
+               "depth background subtraction's clusters of a table-top frame (isolated, occluded, touching): VFH top-1 "
+               "on the target's cluster and its mismatch vs p04_edgelets searched in the cluster boxes, both poses' "
+               "errors (Fig. 14)",
+               PlanP04Clusters);
   // Paper p14 (Mueller et al., modified GNG): experiments/families/p14_gng/.
   registry.Add("surface_reconstruction",
                "surface reconstruction of single partial views (Kinect noise, <= N points): method traces per "

@@ -17,8 +17,8 @@ Status DepthRegionParams::Validate() const {
   return Status::Ok();
 }
 
-Result<std::vector<ImageBox>> DepthSearchBoxes(const DepthImage& frame, const DepthImage& background,
-                                               const DepthRegionParams& p) {
+Result<DepthRegions> DepthSearchRegions(const DepthImage& frame, const DepthImage& background,
+                                        const DepthRegionParams& p) {
   if (frame.width != background.width || frame.height != background.height || frame.channels != 1 ||
       background.channels != 1 || frame.data.empty()) {
     return InvalidInput("depth search boxes: the frame (" + std::to_string(frame.width) + " x " +
@@ -35,15 +35,28 @@ Result<std::vector<ImageBox>> DepthSearchBoxes(const DepthImage& frame, const De
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   // Components in order of their first pixel (row-major): OpenCV numbers them so already.
-  std::vector<ImageBox> boxes;
+  DepthRegions out;
+  std::vector<int> index(size_t(count), -1);
   for (int k = 1; k < count; ++k) {
     if (stats.at<int>(k, cv::CC_STAT_AREA) < p.min_area_px) continue;
     const int u0 = stats.at<int>(k, cv::CC_STAT_LEFT), v0 = stats.at<int>(k, cv::CC_STAT_TOP);
     const int u1 = u0 + stats.at<int>(k, cv::CC_STAT_WIDTH), v1 = v0 + stats.at<int>(k, cv::CC_STAT_HEIGHT);
-    boxes.push_back({double(std::max(0, u0 - p.margin_px)), double(std::max(0, v0 - p.margin_px)),
-                     double(std::min(frame.width, u1 + p.margin_px)), double(std::min(frame.height, v1 + p.margin_px))});
+    index[size_t(k)] = int(out.boxes.size());
+    out.boxes.push_back({double(std::max(0, u0 - p.margin_px)), double(std::max(0, v0 - p.margin_px)),
+                         double(std::min(frame.width, u1 + p.margin_px)),
+                         double(std::min(frame.height, v1 + p.margin_px))});
   }
-  return boxes;
+  out.component = Image<int>(frame.width, frame.height, 1, -1);
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) out.component.at(u, v) = index[size_t(labels.at<int>(v, u))];
+  }
+  return out;
+}
+
+Result<std::vector<ImageBox>> DepthSearchBoxes(const DepthImage& frame, const DepthImage& background,
+                                               const DepthRegionParams& p) {
+  PB_ASSIGN_OR_RETURN(DepthRegions regions, DepthSearchRegions(frame, background, p));
+  return regions.boxes;
 }
 
 std::optional<double> NearestDepth(const DepthImage& depth, double x, double y, int window_px) {

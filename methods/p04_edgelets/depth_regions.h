@@ -45,6 +45,16 @@ struct DepthRegionParams {
   }
 };
 
+/// Depth background subtraction's regions with the pixels behind them.
+struct DepthRegions {
+  std::vector<ImageBox> boxes;
+  Image<int> component;  // per pixel: the index in `boxes` of its component, -1 when none (background, dropped)
+};
+
+/// The regions of DepthSearchBoxes with each pixel's component (same checks and order).
+Result<DepthRegions> DepthSearchRegions(const DepthImage& frame, const DepthImage& background,
+                                        const DepthRegionParams& params);
+
 /// The search regions of `frame` against the empty scene's `background` (same size, checked: InvalidInput):
 /// the boxes of the 8-connected components of foreground pixels (DepthRegionParams), grown by margin_px and
 /// clipped to the image, in order of their components' first pixel (row-major). A frame pixel without a

@@ -1,6 +1,7 @@
 # Paper p04 (edgelet constellations): the p04_edgelet_detection family (params, trials, report).
 target_sources(pb_experiments PRIVATE
   p04_aggregate.cpp
+  p04_clusters.cpp
   p04_detection.cpp
   p04_params.cpp
   p04_recall_stages.cpp

@@ -59,6 +59,15 @@ images: {count: 3, width: 96, height: 72, targets: [1, 2], distractors: [0, 1]}
 methods:
   - {name: opencv_template_matching, params: {min_score: 0.3, max_per_template: 1}}
 )"},
+      {"p04_clusters", R"(objects: [block, wood]
+distractors: [can]
+training: {views: {kind: hemisphere, count: 2}}
+images: {width: 160, height: 120}
+clusters: {conditions: [isolated, touching], per_condition: 2}
+methods:
+  - {name: p04_edgelets}
+  - {name: pcl_vfh_nn, params: {metric: histogram_intersection}}
+)"},
       {"p04_edgelet_timing", R"(objects: [block, wood]
 training: {views: {kind: hemisphere, count: 3}}
 mode: first_detection
