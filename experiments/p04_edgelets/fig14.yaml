@@ -66,8 +66,6 @@ quick:
   training: {views: {count: 3}, paper_view_counts: false}
   images: {width: 320, height: 240}
   clusters: {per_condition: 2}
-# Size `default` (README, "Three sizes, two suites": a nightly file, <= 60 s): the floor of 39 frames per condition,
-# 117 in all (each proportion's Wilson half-width <= 15 points at p = 0.5), and 4 views per object (the training
-# database's floor) instead of Fig. 5's 786: 13.6 CPU-s, 15.6 s wall at --threads 2 on the shared machine (load ~5).
-default:
-  training: {views: {count: 4}, paper_view_counts: false}
+# No `default:` block (README, "Three sizes, two suites": a nightly file, <= 60 s): the file as written, the floor of
+# 39 frames per condition, 117 in all (each proportion's Wilson half-width <= 15 points at p = 0.5), with Fig. 5's 786
+# training views, takes 19.5 CPU-s, 30 s wall at --threads 2 on the shared machine (load ~5).
