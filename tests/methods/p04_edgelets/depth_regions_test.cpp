@@ -149,6 +149,35 @@ TEST(P04DepthRegions, PlantedPlateGetsItsPoseFromTheMatchedView) {
             << (*d.T_cam_obj * centre - truth * centre).norm() * 1000 << " mm\n";
 }
 
+// PoseFromMatch alone, with a depth change: the plate's view at 0.9 m, the scene's plate at 0.75 m seen 1.2x larger
+// (0.9 / 0.75) and turned by 0.3 rad; the explained edgelets are the view's mapped by H. The pose takes every plate point
+// to its back-projection at 0.75 m (a rigid map: same metric size, turned about the optical axis), to rounding.
+TEST(P04DepthRegions, PoseFromMatchMovesThePlateToTheSceneDepth) {
+  const CameraIntrinsics vk = Centred(200, 160), sk = Centred(400, 300);
+  const P04Similarity warp{0.3, 0.9 / 0.75, 150, 20};
+  const std::optional<ViewDepth> view = MakeViewDepth(PlateDepth(200, 160, {}, {}, 0.9f, 0, 0), vk,
+                                                      {{40, 40, 0}, {150, 45, 0}, {120, 120, 0}, {60, 100, 0}}, 1);
+  ASSERT_TRUE(view.has_value());
+  Affine h;
+  h.a = warp.scale * std::cos(warp.angle), h.b = -warp.scale * std::sin(warp.angle), h.tx = warp.tx;
+  h.c = warp.scale * std::sin(warp.angle), h.d = warp.scale * std::cos(warp.angle), h.ty = warp.ty;
+  std::vector<Edgelet> explained;
+  for (const cv::Point2d& p : {cv::Point2d(40, 40), cv::Point2d(150, 45), cv::Point2d(120, 120), cv::Point2d(60, 100)}) {
+    const cv::Point2d q = warp.Apply(p);
+    explained.push_back({q.x, q.y, 0});
+  }
+  const DepthImage scene = PlateDepth(400, 300, warp, {}, 0.75f, 0, 1.2f);
+  const std::optional<Pose> T = PoseFromMatch(*view, h, {0, 1, 2, 3}, explained, scene, sk, 1);
+  ASSERT_TRUE(T.has_value());
+  for (const cv::Point2d& p : {cv::Point2d(60, 50), cv::Point2d(100, 80), cv::Point2d(140, 110)}) {
+    const Eigen::Vector3d in_view(0.9 * (p.x - vk.cx) / 525, 0.9 * (p.y - vk.cy) / 525, 0.9);
+    const cv::Point2d q = warp.Apply(p);
+    const Eigen::Vector3d truth(0.75 * (q.x - sk.cx) / 525, 0.75 * (q.y - sk.cy) / 525, 0.75);
+    EXPECT_LT((*T * in_view - truth).norm(), 1e-6) << p;
+  }
+  EXPECT_FALSE(PoseFromMatch(*view, h, {0, 1, 2, 3}, explained, DepthImage(400, 300, 1, 0.0f), sk, 1).has_value());
+}
+
 TEST(P04DepthRegions, InPlaneRotationOfASimilarity) {
   Affine h;
   h.a = 1.3 * std::cos(0.4), h.b = -1.3 * std::sin(0.4), h.c = 1.3 * std::sin(0.4), h.d = 1.3 * std::cos(0.4);
