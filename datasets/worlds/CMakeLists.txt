@@ -7,6 +7,7 @@ add_library(pb_worlds STATIC
   building_params.cpp
   building_params_io.cpp
   clutter_boxes.cpp
+  dominant_frame.cpp
   furnish.cpp
   layout.cpp
   map_server_reader.cpp

@@ -14,10 +14,12 @@ namespace perceptbench::experiments::p05fam {
 
 P05Rows::P05Rows()
     : group(schema.Label("group", "the sequence's name (sequences[i].name)")),
-      frames(schema.Value("frames", "frames", "processed frames (every frame_step-th pose)")),
+      frames(schema.Value("frames", "frames", "processed frames (every frame_step-th pose) with a true frame")),
       failed_frames(schema.Value("failed_frames", "frames", "frames with fewer than min_valid_pixels normals")),
       samples(schema.Value("samples", "samples", "(frame, seed) sample sequences scored")),
       valid_pixels(schema.Value("valid_pixels", "pixels", "mean valid normals per scored frame")),
+      no_wall_frames(schema.Value("no_wall_frames", "frames",
+                                  "quasi-Manhattan tours: processed frames with no wall in view (no dominant frame; not scored)")),
       error_deg(schema.ValueFamily("error_deg@K", "error_deg@K<budget, 5 digits>", "deg",
                                    "mean Manhattan error (min over the 24 cube symmetries) after K draws")),
       roll_deg(schema.ValueFamily("roll_deg@K", "roll_deg@K<budget>", "deg", "mean |roll| of the residual")),
@@ -86,37 +88,37 @@ struct ScorerCurves {
   std::vector<std::optional<double>> error, roll, pitch, yaw, share;
 };
 
+/// `suffix`: "" for every tour, "/manhattan" or "/quasi" for one kind (appended to each metric name
+/// and series label).
 void AddMetricsAndChart(const std::vector<int>& budgets, const std::vector<std::string>& scorers,
-                        const std::vector<ScorerCurves>& curves, kit::MetricSink* sink,
-                        reports::ExperimentReport* report) {
-  reports::LineChartFigure chart;
-  chart.id = "fig8_error_vs_budget";
-  chart.title = "Fig. 8: mean Manhattan error vs hypotheses K";
-  chart.x_label = "hypotheses K";
-  chart.y_label = "mean error (deg)";
+                        const std::vector<ScorerCurves>& curves, const std::string& suffix, kit::MetricSink* sink,
+                        reports::LineChartFigure* chart) {
   for (size_t s = 0; s < scorers.size(); ++s) {
-    reports::LineSeries series{scorers[s], {}, {}};
+    reports::LineSeries series{scorers[s] + suffix, {}, {}};
     std::optional<int> read_off;
     for (size_t b = 0; b < budgets.size(); ++b) {
       if (curves[s].error[b]) {
-        sink->Add(ErrorMetric(budgets[b], scorers[s]), *curves[s].error[b], Direction::kLowerIsBetter);
+        sink->Add(ErrorMetric(budgets[b], scorers[s]) + suffix, *curves[s].error[b], Direction::kLowerIsBetter);
         series.x.push_back(budgets[b]);
         series.y.push_back(*curves[s].error[b]);
         if (!read_off && *curves[s].error[b] <= kReadOffDeg) read_off = budgets[b];
       }
-      if (curves[s].share[b]) sink->Add(ShareMetric(budgets[b], scorers[s]), *curves[s].share[b], Direction::kHigherIsBetter);
+      if (curves[s].share[b]) {
+        sink->Add(ShareMetric(budgets[b], scorers[s]) + suffix, *curves[s].share[b], Direction::kHigherIsBetter);
+      }
     }
-    if (read_off) sink->Add(ReadOffMetric(scorers[s]), *read_off, Direction::kLowerIsBetter);
-    if (!series.x.empty()) chart.series.push_back(std::move(series));
+    if (read_off) sink->Add(ReadOffMetric(scorers[s]) + suffix, *read_off, Direction::kLowerIsBetter);
+    if (!series.x.empty()) chart->series.push_back(std::move(series));
   }
-  if (!chart.series.empty()) report->line_charts.push_back(std::move(chart));
 }
 
+/// `kind`: "" for every tour, else "manhattan" or "quasi" (the table's id suffix and title).
 reports::Table Fig8Table(const std::vector<int>& budgets, const std::vector<std::string>& scorers,
-                         const std::vector<ScorerCurves>& curves, double share_deg) {
+                         const std::vector<ScorerCurves>& curves, double share_deg, const std::string& kind) {
   reports::Table t;
-  t.id = "fig8";
-  t.title = "Fig. 8: per budget K, each scorer's mean error, |roll| / |pitch| / |yaw mod 90| (deg) and share <= " +
+  t.id = kind.empty() ? "fig8" : "fig8_" + kind;
+  t.title = "Fig. 8" + (kind.empty() ? std::string() : ", " + kind + " tours only") +
+            ": per budget K, each scorer's mean error, |roll| / |pitch| / |yaw mod 90| (deg) and share <= " +
             reports::FormatNumber(share_deg) + " deg";
   t.columns = {"K"};
   for (const auto& s : scorers) {
@@ -186,14 +188,28 @@ reports::Table ClutterReport(const kit::RowIndex& index, const P05Params& p, con
 
 }  // namespace
 
+bool IsQuasiSequence(const odometry::SequenceSpec& s) { return s.building.cross_wall_angle_deg != 90.0; }
+
+/// The kinds of tour the file has apart: {"/manhattan", "/quasi"} when it has both, else none.
+std::vector<std::string> KindSuffixes(const P05Params& p) {
+  bool quasi = false, manhattan = false;
+  for (const auto& s : p.sequences) (IsQuasiSequence(s) ? quasi : manhattan) = true;
+  if (quasi && manhattan) return {"/manhattan", "/quasi"};
+  return {};
+}
+
 std::vector<std::string> P05MetricNames(const P05Params& p) {
   std::vector<std::string> names;
+  std::vector<std::string> suffixes = {""};
+  for (const std::string& k : KindSuffixes(p)) suffixes.push_back(k);
   for (p05::Scorer s : p.scorers) {
-    for (int k : p.budgets) {
-      names.push_back(ErrorMetric(k, ScorerName(s)));
-      names.push_back(ShareMetric(k, ScorerName(s)));
+    for (const std::string& suffix : suffixes) {
+      for (int k : p.budgets) {
+        names.push_back(ErrorMetric(k, ScorerName(s)) + suffix);
+        names.push_back(ShareMetric(k, ScorerName(s)) + suffix);
+      }
+      names.push_back(ReadOffMetric(ScorerName(s)) + suffix);
     }
-    names.push_back(ReadOffMetric(ScorerName(s)));
     if (!p.clutter.enabled) continue;
     names.push_back("samples/" + ScorerName(s));
     for (int k : p.budgets) {
@@ -210,19 +226,41 @@ std::vector<std::string> P05MetricNames(const P05Params& p) {
 Status AggregateP05Rows(const std::vector<ResultRow>& rows, const P05Params& p, reports::ExperimentReport* report) {
   const P05Rows& f = Rows();
   const kit::RowIndex index(rows, &f.group);
+  std::map<std::string, bool> quasi_group;
+  for (const auto& s : p.sequences) quasi_group[s.name] = IsQuasiSequence(s);
   std::vector<std::string> scorers;
-  std::vector<ScorerCurves> curves;
-  for (p05::Scorer s : p.scorers) {
-    scorers.push_back(ScorerName(s));
-    const kit::RowRefs ok = index.AllOk(scorers.back());
-    curves.push_back({WeightedMeans(ok, f.error_deg, p.budgets), WeightedMeans(ok, f.roll_deg, p.budgets),
-                      WeightedMeans(ok, f.pitch_deg, p.budgets), WeightedMeans(ok, f.yaw_deg, p.budgets),
-                      WeightedMeans(ok, f.share, p.budgets)});
-  }
+  for (p05::Scorer s : p.scorers) scorers.push_back(ScorerName(s));
+  // Per scorer the curves over its rows of one kind ("" every tour).
+  auto curves_of = [&](const std::string& suffix) {
+    std::vector<ScorerCurves> curves;
+    for (const std::string& scorer : scorers) {
+      kit::RowRefs ok;
+      for (const ResultRow* row : index.AllOk(scorer)) {
+        const bool quasi = quasi_group[f.group.Get(*row)];
+        if (suffix.empty() || quasi == (suffix == "/quasi")) ok.push_back(row);
+      }
+      curves.push_back({WeightedMeans(ok, f.error_deg, p.budgets), WeightedMeans(ok, f.roll_deg, p.budgets),
+                        WeightedMeans(ok, f.pitch_deg, p.budgets), WeightedMeans(ok, f.yaw_deg, p.budgets),
+                        WeightedMeans(ok, f.share, p.budgets)});
+    }
+    return curves;
+  };
   kit::MetricSink sink(report);
-  AddMetricsAndChart(p.budgets, scorers, curves, &sink, report);
-  report->tables.push_back(Fig8Table(p.budgets, scorers, curves, p.share_deg));
-  if (p.clutter.enabled) report->tables.push_back(ClutterReport(index, p, scorers, curves, &sink));
+  reports::LineChartFigure chart;
+  chart.id = "fig8_error_vs_budget";
+  chart.title = "Fig. 8: mean Manhattan error vs hypotheses K";
+  chart.x_label = "hypotheses K";
+  chart.y_label = "mean error (deg)";
+  const std::vector<ScorerCurves> all = curves_of("");
+  AddMetricsAndChart(p.budgets, scorers, all, "", &sink, &chart);
+  report->tables.push_back(Fig8Table(p.budgets, scorers, all, p.share_deg, ""));
+  for (const std::string& suffix : KindSuffixes(p)) {
+    const std::vector<ScorerCurves> kind = curves_of(suffix);
+    AddMetricsAndChart(p.budgets, scorers, kind, suffix, &sink, &chart);
+    report->tables.push_back(Fig8Table(p.budgets, scorers, kind, p.share_deg, suffix.substr(1)));
+  }
+  if (!chart.series.empty()) report->line_charts.push_back(std::move(chart));
+  if (p.clutter.enabled) report->tables.push_back(ClutterReport(index, p, scorers, all, &sink));
   return Status::Ok();
 }
 

@@ -54,6 +54,8 @@ struct P05Rows {
   kit::RowSchema schema;
   kit::LabelField group;
   kit::ValueField frames, failed_frames, samples, valid_pixels;
+  // Quasi-Manhattan tours only: processed frames with no wall in view (no dominant frame; not scored).
+  kit::ValueField no_wall_frames;
   kit::KeyedField<kit::ValueField> error_deg, roll_deg, pitch_deg, yaw_deg, share, found;
   // With `clutter:` only: frames given a box, frames no box fitted (not scored), the box's mean share
   // of the image (rendered mask) and of the scored normals, and per budget the samples whose estimate

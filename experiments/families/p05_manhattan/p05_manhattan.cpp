@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "datasets/core/rng.h"
+#include "datasets/worlds/dominant_frame.h"
 #include "experiments/evaluators/manhattan_metrics.h"
 #include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/p05_manhattan/p05_family.h"
@@ -62,7 +63,7 @@ class P05Manhattan final : public PlannedExperiment {
     }
     for (size_t k = 0; k < p_.scorers.size(); ++k) {
       ResultRow row = rows.Start(labels[k]);
-      SetRow(sums[k], counts, &row);
+      SetRow(index, sums[k], counts, &row);
       rows.Add(std::move(row));
     }
     return rows.Take();
@@ -76,7 +77,7 @@ class P05Manhattan final : public PlannedExperiment {
 
  private:
   struct Counts {
-    int64_t frames = 0, failed = 0, samples = 0, box_frames = 0, unplaced = 0;
+    int64_t frames = 0, failed = 0, samples = 0, box_frames = 0, unplaced = 0, no_wall = 0;
     double valid_pixels = 0, normals_ms = 0, sampling_ms = 0;
     double box_pixel_share = 0, box_normal_share = 0, box_side_m = 0;  // sums over box frames
   };
@@ -110,8 +111,10 @@ class P05Manhattan final : public PlannedExperiment {
   Result<std::unique_ptr<RenderedSequence>> MakeSource(size_t index, const std::string& trial_id,
                                                        const std::vector<FrameClutter>& clutter,
                                                        WorkerContext& context) const {
-    // With clutter the truth mask tells which pixels show the box.
-    const RenderedSequenceParams params = p_.sensor.RenderParams(/*truth_images=*/p_.clutter.enabled);
+    // With clutter the truth mask tells which pixels show the box; in a quasi-Manhattan building the
+    // exact normals give each frame's dominant frame.
+    const RenderedSequenceParams params =
+        p_.sensor.RenderParams(/*truth_images=*/p_.clutter.enabled || IsQuasi(index));
     std::vector<std::vector<FrameObject>> objects;
     for (const FrameClutter& c : clutter) {
       objects.emplace_back();
@@ -119,6 +122,23 @@ class P05Manhattan final : public PlannedExperiment {
     }
     return odometry::RenderPlannedSequence(p_.sequences[index], tours_.planned[index], params, spec_.seed, trial_id, context,
                                            std::move(objects));
+  }
+
+  /// A building whose cross walls are not square to its corridor walls.
+  bool IsQuasi(size_t index) const { return tours_.planned[index].building->shear != 0.0; }
+
+  /// Columns of R_cam_world: the axes of the frame the estimate is scored against, in the camera. In a
+  /// Manhattan building the world axes (its wall and floor normals); in a quasi-Manhattan one the
+  /// view's dominant frame (datasets/worlds/dominant_frame.h: the floor and the wall direction with
+  /// most pixels of the exact normals, within the scorers' threshold T), nullopt when no wall is in view.
+  Result<std::optional<Eigen::Matrix3d>> TrueFrame(size_t index, size_t j, RenderedSequence& source) const {
+    const Eigen::Matrix3d R_world_cam = tours_.planned[index].T_world_camera[j].rotation.toRotationMatrix();
+    if (!IsQuasi(index)) return std::optional<Eigen::Matrix3d>(R_world_cam.transpose());
+    PB_ASSIGN_OR_RETURN(const FrameTruth truth, source.Truth(j));
+    const worlds::ViewDominantFrame f = worlds::DominantFrameOfView(*tours_.planned[index].building, R_world_cam,
+                                                                    truth.normals, p_.scoring.threshold_deg);
+    if (f.direction < 0) return std::optional<Eigen::Matrix3d>();
+    return std::optional<Eigen::Matrix3d>(R_world_cam.transpose() * f.R_world_frame);
   }
 
   /// The box's share of the image and of the scored normals (mask ids >= 2: frame objects).
@@ -135,7 +155,8 @@ class P05Manhattan final : public PlannedExperiment {
   }
 
   /// Every processed frame: normals, then `seeds` sample sequences scored by every scorer. A frame
-  /// with fewer than min_valid_pixels normals counts as failed and is skipped.
+  /// with fewer than min_valid_pixels normals counts as failed and is skipped, a quasi-Manhattan frame
+  /// with no wall in view (no dominant frame) as no_wall and is skipped.
   Status RunFrames(size_t index, const std::string& trial_id, const std::vector<FrameClutter>& clutter,
                    RenderedSequence& source, WorkerContext& context, std::vector<ScorerSums>* sums,
                    Counts* counts) const {
@@ -147,6 +168,12 @@ class P05Manhattan final : public PlannedExperiment {
         continue;
       }
       PB_ASSIGN_OR_RETURN(SequenceFrame frame, source.Frame(j));
+      PB_ASSIGN_OR_RETURN(const std::optional<Eigen::Matrix3d> true_frame, TrueFrame(index, j, source));
+      if (!true_frame) {
+        ++counts->no_wall;
+        continue;
+      }
+      const Eigen::Matrix3d& R_gt = *true_frame;
       ++counts->frames;
       const auto t0 = Clock::now();
       Result<OrientedGrid> grid = p05::EstimateIntegralNormals(frame.depth, frame.intrinsics, p_.normals, nullptr);
@@ -162,8 +189,6 @@ class P05Manhattan final : public PlannedExperiment {
         PB_ASSIGN_OR_RETURN(const FrameTruth truth, source.Truth(j));
         AddBoxShares(truth, set, *c->box, counts);
       }
-      // Columns of R_cam_world: the world axes (the buildings' wall and floor normals) in the camera.
-      const Eigen::Matrix3d R_gt = tours_.planned[index].T_world_camera[j].rotation.toRotationMatrix().transpose();
       // The box's axes in the camera: the room's turned by its yaw about world z.
       std::optional<Eigen::Matrix3d> R_box;
       if (c != nullptr) R_box = R_gt * Eigen::AngleAxisd(c->yaw_off_deg * kDegToRad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -198,11 +223,12 @@ class P05Manhattan final : public PlannedExperiment {
     }
   }
 
-  void SetRow(const ScorerSums& sums, const Counts& counts, ResultRow* row) const {
+  void SetRow(size_t index, const ScorerSums& sums, const Counts& counts, ResultRow* row) const {
     const auto& f = Rows();
     f.frames.Set(row, double(counts.frames));
     f.failed_frames.Set(row, double(counts.failed));
     f.samples.Set(row, double(counts.samples));
+    if (IsQuasi(index)) f.no_wall_frames.Set(row, double(counts.no_wall));
     if (p_.clutter.enabled) SetClutterColumns(counts, row);
     if (counts.samples == 0) return kit::MarkFailed(row, InvalidInput("no frame has min_valid_pixels normals"), "frames");
     const int64_t ok_frames = counts.frames - counts.failed;

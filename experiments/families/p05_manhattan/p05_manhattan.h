@@ -6,9 +6,13 @@
 // Per trial one sequence. Per processed frame: the noisy depth -> the paper's integral-image normals
 // (methods/p05_manhattan/normals.h) -> for each of `seeds` sample sequences, every scorer's best
 // hypothesis after each budget of one pass (p05::BestAtBudgets) -> ManhattanFrameError against the true
-// rotation (the buildings' walls are axis-aligned, so R_cam_world is the camera pose's rotation
-// transposed; experiments/evaluators/manhattan_metrics.h). One row per (trial, scorer) with the means
-// over its (frame, seed) samples per budget.
+// frame (experiments/evaluators/manhattan_metrics.h): in a Manhattan building (walls axis-aligned)
+// R_cam_world, the camera pose's rotation transposed; in a quasi-Manhattan one (building.
+// cross_wall_angle_deg != 90) the view's dominant frame, the floor and the wall direction with most
+// pixels of the render's exact normals (datasets/worlds/dominant_frame.h). One row per (trial, scorer)
+// with the means over its (frame, seed) samples per budget. The report pools every tour (the paper's
+// Fig. 8 is "for all tours") and, when a file has both kinds, gives the Manhattan and the quasi tours
+// apart (metrics suffixed /manhattan and /quasi).
 //
 // Experiment keys (besides the common ones):
 //   sequences: [{name, building, building_seed, floor, tour_rooms, route, frames}]  (as sequence_odometry)

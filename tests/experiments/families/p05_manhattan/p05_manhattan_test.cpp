@@ -63,6 +63,48 @@ TEST_F(P05ManhattanTest, ExactDepthFindsTheRoomFrameAtTheLargestBudget) {
   for (const char* k : {"\n16,", "\n64,", "\n256,"}) EXPECT_NE(csv.find(k), std::string::npos) << csv;
 }
 
+// A quasi-Manhattan tour (cross walls 10 degrees off square) beside the Manhattan one: its estimates are
+// scored against each view's dominant frame (floor + the wall direction with most pixels), so exact depth
+// finds it within 1 degree as in a Manhattan room, and the report gives both kinds apart.
+TEST_F(P05ManhattanTest, QuasiTourIsScoredAgainstEachViewsDominantFrame) {
+  std::string text = kP05Spec;
+  const std::string tour = "  - {name: tour, building: {num_floors: 1, cells_x: 3, cells_y: 3, furnished: false}, building_seed: 2, frames: 9}\n";
+  text.replace(text.find(tour), tour.size(),
+               tour + "  - {name: quasi, building: {num_floors: 1, cells_x: 3, cells_y: 3, furnished: false, "
+                      "cross_wall_angle_deg: 80}, building_seed: 2, frames: 9}\n");
+  auto outcome = RunExperiment(Write(text), *families_, Options("run"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  const fs::path exp = dir_ / "run" / "tiny_p05";
+  auto report = reports::ReadExperimentDir(exp.string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  ASSERT_EQ(report->rows.size(), 6u);  // 2 sequences x 3 scorers
+  int quasi_rows = 0;
+  for (const auto& row : report->rows) {
+    if (row.trial_id.find("quasi") == std::string::npos) {
+      EXPECT_EQ(row.values.count("no_wall_frames"), 0u) << "a Manhattan tour needs no dominant frame";
+      continue;
+    }
+    ++quasi_rows;
+    ASSERT_EQ(row.values.count("no_wall_frames"), 1u);
+    EXPECT_EQ(row.values.at("frames") + row.values.at("no_wall_frames"), 3.0);
+    ASSERT_GT(row.values.at("frames"), 0.0);
+    if (row.method == "ransac") continue;
+    EXPECT_LT(row.values.at("error_deg@K00256"), 1.0) << row.method;
+  }
+  EXPECT_EQ(quasi_rows, 3);
+  for (const char* t : {"fig8.csv", "fig8_manhattan.csv", "fig8_quasi.csv"}) {
+    EXPECT_TRUE(fs::exists(exp / "tables" / t)) << t;
+  }
+  bool quasi_metric = false, manhattan_metric = false;
+  for (const auto& m : report->metrics) {
+    quasi_metric |= m.name == "mean_error_deg@K256/variant/quasi";
+    manhattan_metric |= m.name == "mean_error_deg@K256/variant/manhattan";
+  }
+  EXPECT_TRUE(quasi_metric);
+  EXPECT_TRUE(manhattan_metric);
+}
+
 // With `clutter:` every scored frame holds an off-axis box near the set share of the image, the rows
 // count the samples nearer the box's frame, and the report has the clutter table.
 TEST_F(P05ManhattanTest, ClutterPutsABoxOfTheSetShareInEveryScoredFrame) {
