@@ -72,11 +72,13 @@ Result<std::unique_ptr<RenderedSequence>> RenderPlannedSequence(const SequenceSp
 /// Every `step`-th pose of a planned sequence (with its lighting), from the first.
 PlannedSequence EveryNth(const PlannedSequence& s, int step);
 
-/// `claims:` [{id, statement, better, than: [labels]}]: "better's final heading drift is lower than
-/// each of than's", decided over the sequences (kit::ClaimMeanDifference).
+/// `claims:` [{id, statement, better, than: [labels], sequences: [names]}]: "better's final heading
+/// drift is lower than each of than's", decided over the sequences (kit::ClaimMeanDifference): the
+/// named ones, or all without `sequences`.
 struct DriftClaimSpec {
   std::string id, statement, better;
   std::vector<std::string> than;
+  std::vector<std::string> sequences;  // empty: every sequence
 };
 
 struct OdometryParams {
