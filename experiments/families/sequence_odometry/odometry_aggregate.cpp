@@ -133,22 +133,24 @@ void AddErrorAndHeadingCharts(const kit::RowIndex& index, const OdometryParams& 
       report);
 }
 
-/// A method's rows of a claim's sequences (all without `sequences`).
-kit::RowRefs ClaimRows(const kit::RowIndex& index, const DriftClaimSpec& c, const std::string& label) {
-  if (c.sequences.empty()) return index.AllOk(label);
+/// A method's rows of the sequences of a claim's `tours`.
+kit::RowRefs ClaimRows(const kit::RowIndex& index, const OdometryParams& p, const DriftClaimSpec& c,
+                       const std::string& label) {
   kit::RowRefs out;
-  for (const std::string& name : c.sequences) {
-    for (const ResultRow* row : index.Ok(label, name)) out.push_back(row);
+  for (const SequenceSpec& s : p.sequences) {
+    const bool quasi = s.building.cross_wall_angle_deg != 90.0;
+    if ((c.tours == ClaimTours::kManhattan && quasi) || (c.tours == ClaimTours::kQuasi && !quasi)) continue;
+    for (const ResultRow* row : index.Ok(label, s.name)) out.push_back(row);
   }
   return out;
 }
 
-/// `claims:`: "better's final heading drift is lower than than's", over the claim's sequences.
+/// `claims:`: "better's final heading drift is lower than than's", over the claim's tours.
 void AddClaims(const kit::RowIndex& index, const OdometryParams& p, reports::ExperimentReport* report) {
   for (const DriftClaimSpec& c : p.claims) {
-    const std::optional<kit::FieldSummary> better = kit::Summarize(ClaimRows(index, c, c.better), Rows().heading_drift_deg);
+    const std::optional<kit::FieldSummary> better = kit::Summarize(ClaimRows(index, p, c, c.better), Rows().heading_drift_deg);
     for (const std::string& than : c.than) {
-      const std::optional<kit::FieldSummary> other = kit::Summarize(ClaimRows(index, c, than), Rows().heading_drift_deg);
+      const std::optional<kit::FieldSummary> other = kit::Summarize(ClaimRows(index, p, c, than), Rows().heading_drift_deg);
       if (!better || !other) continue;
       const std::string id = c.id + (c.than.size() > 1 ? "_vs_" + than : "");
       report->claims.push_back(kit::ClaimMeanDifference(

@@ -72,13 +72,17 @@ Result<std::unique_ptr<RenderedSequence>> RenderPlannedSequence(const SequenceSp
 /// Every `step`-th pose of a planned sequence (with its lighting), from the first.
 PlannedSequence EveryNth(const PlannedSequence& s, int step);
 
-/// `claims:` [{id, statement, better, than: [labels], sequences: [names]}]: "better's final heading
-/// drift is lower than each of than's", decided over the sequences (kit::ClaimMeanDifference): the
-/// named ones, or all without `sequences`.
+/// Which sequences a claim is decided over, by their building's walls: every one, the Manhattan ones
+/// (building.cross_wall_angle_deg 90) or the quasi-Manhattan ones (any other angle).
+enum class ClaimTours { kAll, kManhattan, kQuasi };
+
+/// `claims:` [{id, statement, better, than: [labels], tours: all|manhattan|quasi}]: "better's final
+/// heading drift is lower than each of than's", decided over the sequences of `tours` (default all)
+/// by kit::ClaimMeanDifference; a claim whose tours the file's size does not run is not reported.
 struct DriftClaimSpec {
   std::string id, statement, better;
   std::vector<std::string> than;
-  std::vector<std::string> sequences;  // empty: every sequence
+  ClaimTours tours = ClaimTours::kAll;
 };
 
 struct OdometryParams {

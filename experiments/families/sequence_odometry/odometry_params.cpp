@@ -117,9 +117,8 @@ PlannedSequence EveryNth(const PlannedSequence& s, int step) {
 
 namespace {
 
-// `claims:` after the methods and sequences, so each label and name can be checked against them.
-Status ReadClaims(const ConfigNode& root, const std::vector<MethodSpec>& methods,
-                  const std::vector<SequenceSpec>& sequences, std::vector<DriftClaimSpec>* out) {
+// `claims:` after the methods, so each label can be checked against them.
+Status ReadClaims(const ConfigNode& root, const std::vector<MethodSpec>& methods, std::vector<DriftClaimSpec>* out) {
   auto claims = root.OptionalChild("claims");
   if (!claims) return Status::Ok();
   const std::vector<std::string> labels = MethodLabels(methods);
@@ -137,13 +136,14 @@ Status ReadClaims(const ConfigNode& root, const std::vector<MethodSpec>& methods
     PB_RETURN_IF_ERROR(item.Read("than", &c.than));
     if (c.id.empty() || c.than.empty()) return item.Error("a claim needs an id and at least one method in 'than'");
     for (const std::string& t : c.than) PB_RETURN_IF_ERROR(known(item.Child("than").value(), t));
-    if (auto names = item.OptionalChild("sequences")) {
-      PB_RETURN_IF_ERROR(item.Read("sequences", &c.sequences));
-      if (c.sequences.empty()) return names->Error("list at least one sequence, or leave 'sequences' out");
-      for (const std::string& name : c.sequences) {
-        const bool found = std::any_of(sequences.begin(), sequences.end(), [&](const auto& s) { return s.name == name; });
-        if (!found) return names->Error("'" + name + "' is not a sequence of this file");
-      }
+    std::string tours = "all";
+    PB_RETURN_IF_ERROR(item.Read("tours", &tours));
+    if (tours == "manhattan") {
+      c.tours = ClaimTours::kManhattan;
+    } else if (tours == "quasi") {
+      c.tours = ClaimTours::kQuasi;
+    } else if (tours != "all") {
+      return item.Child("tours").value().Error("expected all, manhattan or quasi, got '" + tours + "'");
     }
     out->push_back(std::move(c));
   }
@@ -160,7 +160,7 @@ Status ReadOdometryParams(const ExperimentSpec& spec, const Registries& registri
   PB_ASSIGN_OR_RETURN(p->methods, ReadMethodSpecs(methods, [&](const ConfigNode& item, MethodSpec* m) {
                         return CheckCreatable(registries.odometry, *m, item);
                       }));
-  PB_RETURN_IF_ERROR(ReadClaims(root, p->methods, p->sequences, &p->claims));
+  PB_RETURN_IF_ERROR(ReadClaims(root, p->methods, &p->claims));
   return Status::Ok();
 }
 

@@ -17,9 +17,10 @@
 //   rpe: {delta_s}                   the RPE interval in seconds (besides one frame)
 //   plots: {size_px, error_samples}  plot's long side; frames sampled for the error-over-time chart
 //   methods: [{name, label, params}] from the odometry registry
-//   claims: [{id, statement, better, than: [labels], sequences: [names]}]  final heading drift of
-//                                    `better` below each of `than`'s over the named sequences (all
-//                                    without `sequences`)
+//   claims: [{id, statement, better, than: [labels], tours: all|manhattan|quasi}]  final heading
+//                                    drift of `better` below each of `than`'s over the sequences whose
+//                                    building has square walls (manhattan), walls at another angle
+//                                    (quasi) or all
 // Every sequence's building and route are generated when planning: a bad key fails before any work.
 #pragma once
 

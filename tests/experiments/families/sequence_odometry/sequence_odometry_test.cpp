@@ -253,9 +253,8 @@ TEST_F(SequenceOdometryTest, BadFig6KeysFailBeforeWorkAtTheirLine) {
       {"frame_step: 0\n", "spec.yaml:15:"},
       {"claims:\n  - {id: x, statement: s, better: c, than: [b]}\n", "spec.yaml:16:"},
       {"claims:\n  - {id: x, statement: s, better: z, than: [a]}\n", "'z' is not a method label"},
-      {"claims:\n  - {id: x, statement: s, better: c, than: [a], sequences: [nowhere]}\n",
-       "'nowhere' is not a sequence of this file"},
-      {"claims:\n  - {id: x, statement: s, better: c, than: [a], sequences: []}\n", "list at least one sequence"},
+      {"claims:\n  - {id: x, statement: s, better: c, than: [a], tours: square}\n",
+       "expected all, manhattan or quasi, got 'square'"},
   };
   for (const Case& c : cases) {
     const std::string text = std::string(kOdometrySpecHead) + methods + c.add;
