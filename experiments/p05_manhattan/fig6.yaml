@@ -17,14 +17,17 @@ paper:
 stand_in_note: >-
   The paper's sample tour (193 processed frames, ~30 s, "after 32m") and its 7 lab tours (3 Manhattan,
   4 quasi-Manhattan) are replaced by Kinect v1 tours rendered by OSMesa through procedural buildings
-  (furnished rooms off a corridor, every wall axis-aligned) with the Nguyen 2012 noise model out to
-  7 m; the camera at 1.2 m, pitched 10 degrees down, at 25 Hz with every 4th frame processed. Only
-  Manhattan tours: datasets/worlds has no quasi-Manhattan rooms (walls 5-20 degrees off square) yet,
-  so the paper's quasi tours are not run. The truth is the exact rendered pose.
+  (furnished rooms off a corridor) with the Nguyen 2012 noise model out to 7 m; the camera at 1.2 m,
+  pitched 10 degrees down, at 25 Hz with every 4th frame processed. At full size 3 Manhattan tours
+  (every wall axis-aligned) and 4 quasi-Manhattan ones (cross walls 5, 10, 15 and 20 degrees off
+  square to the corridor, issue 21's range), the claims decided on each kind apart; the default size
+  runs two Manhattan tours, the quasi ones run in the nightly p05_fig6_quasi (fig6_quasi.yaml). The
+  truth is the exact rendered pose.
 seed: 6
 # Full size, as written: the sample tour (772 poses at 25 Hz = 193 processed frames, 31 s at 1 m/s:
 # the paper's "after 30s (Frame 193)" and "after 32m") and two more Manhattan tours of 772 poses at
-# 0.5 m/s (the middle of the paper's 0.3-1 m/s), at the Kinect's native 640 x 480.
+# 0.5 m/s (the middle of the paper's 0.3-1 m/s), and four quasi-Manhattan tours of 772 poses at
+# 0.5 m/s (fig8.yaml's), at the Kinect's native 640 x 480.
 sequences:
   - name: sample_tour
     building: {num_floors: 1, cells_x: 4, cells_y: 3}
@@ -41,6 +44,26 @@ sequences:
     building_seed: 22
     route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}
     frames: 772
+  - name: quasi_05deg
+    building: {num_floors: 1, cells_x: 4, cells_y: 3, cross_wall_angle_deg: 85}
+    building_seed: 23
+    route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}
+    frames: 772
+  - name: quasi_10deg
+    building: {num_floors: 1, cells_x: 6, cells_y: 3, cross_wall_angle_deg: 80}
+    building_seed: 24
+    route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}
+    frames: 772
+  - name: quasi_15deg
+    building: {num_floors: 1, cells_x: 4, cells_y: 3, cross_wall_angle_deg: 75}
+    building_seed: 25
+    route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}
+    frames: 772
+  - name: quasi_20deg
+    building: {num_floors: 1, cells_x: 6, cells_y: 3, cross_wall_angle_deg: 70}
+    building_seed: 26
+    route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}
+    frames: 772
 frame_step: 4
 camera: {width: 640, height: 480}
 noise: {model: kinect, max_range_m: 7.0}
@@ -51,11 +74,19 @@ methods:
   - {name: p05_pcl_icp_derotated, label: b_pcl_icp_derotated}
   - {name: p05_constrained_icp_mapper, label: c_constrained_icp}
   - {name: p05_pcl_point_to_plane, label: d_point_to_plane}
+# Decided on the Manhattan tours (Fig. 6's sample tour and its "almost rectangular maps"); the quasi
+# tours' claim apart (reported where the size runs them).
 claims:
   - id: fig6_constrained_drifts_less
-    statement: "Fig. 6 / Sec. IV: the geometric-constrained ICP has a much smaller angular drift than standard PCL ICP"
+    statement: "Fig. 6 / Sec. IV: the geometric-constrained ICP has a much smaller angular drift than standard PCL ICP (Manhattan tours)"
     better: c_constrained_icp
     than: [a_pcl_icp_raw, b_pcl_icp_derotated]
+    tours: manhattan
+  - id: fig6_constrained_drifts_less_quasi
+    statement: "Fig. 6 / Sec. IV: the geometric-constrained ICP has a much smaller angular drift than standard PCL ICP (quasi-Manhattan tours)"
+    better: c_constrained_icp
+    than: [a_pcl_icp_raw, b_pcl_icp_derotated]
+    tours: quasi
 tolerances: {}
 timing_noise_ratio: 1.5
 # CI smoke test: seconds; 24 poses (6 processed frames) of the sample tour at 80 x 60.

@@ -3,8 +3,12 @@
 # MSAC variant, all scoring the same sample sequence of the same normals (integral-image normals of the
 # noisy depth, methods/p05_manhattan/normals.h), every 4th frame of Kinect tours through procedural
 # buildings, 5 sample sequences (seeds) per frame. Error: min over the 24 cube symmetries of the
-# rotation angle between the estimate and the true frame (the buildings' walls are axis-aligned), with
-# its roll / pitch / yaw-mod-90 parts and the share of samples within 2 degrees.
+# rotation angle between the estimate and the true frame, with its roll / pitch / yaw-mod-90 parts and
+# the share of samples within 2 degrees. The true frame is the world's in a Manhattan building (walls
+# axis-aligned) and, in a quasi-Manhattan one, each view's dominant frame: the floor and the wall
+# direction with most pixels of the render's exact normals (datasets/worlds/dominant_frame.h). The
+# paper's Fig. 8 is "for all tours": the headline metrics pool every tour, and a file with both kinds
+# also gives the Manhattan and the quasi tours apart (metrics suffixed /manhattan and /quasi).
 id: p05_fig8
 title: "p05 Fig. 8: Manhattan-frame error vs hypotheses K, RANSAC / MSAC / variant"
 task: p05_manhattan
@@ -27,13 +31,17 @@ paper:
 stand_in_note: >-
   The paper's 7 tours (~180 m) through its robotics lab with unaligned boxes, recorded by a Kinect at
   1.2 m with its truth from an IMU and hand-labelled yaw, are replaced by Kinect v1 tours rendered by
-  OSMesa through procedural buildings (furnished rooms off a corridor, every wall axis-aligned: the
-  "Manhattan" tours only, no quasi-Manhattan walls or off-axis boxes yet) with the Nguyen 2012 noise
+  OSMesa through procedural buildings (furnished rooms off a corridor) with the Nguyen 2012 noise
   model out to 7 m; the camera at 1.2 m, pitched 10 degrees down, at 0.5 m/s and 25 Hz, every 4th
-  frame processed. The truth is the exact rendered pose.
+  frame processed. At full size 2 Manhattan tours (every wall axis-aligned) and 4 quasi-Manhattan ones
+  (cross walls 5, 10, 15 and 20 degrees off square to the corridor, the paper's range; the paper had 3
+  and 4); the default size runs the Manhattan tours, the quasi ones run in the nightly
+  p05_fig8_quasi (fig8_quasi.yaml). No off-axis boxes here (p05_clutter_sweep). The truth is the
+  exact rendered pose: its rotation in a Manhattan building, each view's dominant frame (floor + the
+  wall direction with most pixels) in a quasi one.
 seed: 5
-# Full size, as written: two tours of 772 poses (193 processed frames, the paper's sample tour of
-# ~30 s) at the Kinect's native 640 x 480.
+# Full size, as written: two Manhattan and four quasi-Manhattan tours of 772 poses each (193 processed
+# frames, the paper's sample tour of ~30 s) at the Kinect's native 640 x 480.
 sequences:
   - name: office_tour
     building: {num_floors: 1, cells_x: 4, cells_y: 3}
@@ -43,6 +51,26 @@ sequences:
   - name: long_tour
     building: {num_floors: 1, cells_x: 6, cells_y: 3}
     building_seed: 22
+    route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}
+    frames: 772
+  - name: quasi_05deg
+    building: {num_floors: 1, cells_x: 4, cells_y: 3, cross_wall_angle_deg: 85}
+    building_seed: 23
+    route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}
+    frames: 772
+  - name: quasi_10deg
+    building: {num_floors: 1, cells_x: 6, cells_y: 3, cross_wall_angle_deg: 80}
+    building_seed: 24
+    route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}
+    frames: 772
+  - name: quasi_15deg
+    building: {num_floors: 1, cells_x: 4, cells_y: 3, cross_wall_angle_deg: 75}
+    building_seed: 25
+    route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}
+    frames: 772
+  - name: quasi_20deg
+    building: {num_floors: 1, cells_x: 6, cells_y: 3, cross_wall_angle_deg: 70}
+    building_seed: 26
     route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}
     frames: 772
 frame_step: 4
@@ -63,9 +91,10 @@ quick:
        route: {speed_mps: 0.5, sensor_rate_hz: 25, sensor_height_m: 1.2, sensor_pitch_deg: 10}, frames: 12}
   camera: {width: 80, height: 60}
   seeds: 2
-# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes": <= 60 s on 2
-# cores): both tours' first 192 poses (48 processed frames each, one trial per core) at 320 x 240,
-# 5 seeds (measured: 96 poses each take 15 s).
+# Size `default` (scripts/run.sh, scripts/nightly.sh; criterion: README, "Three sizes", p05's 70 s
+# share: Fig. 8 28 s of it): the two Manhattan tours' first 192 poses (48 processed frames each, one
+# trial per core) at 320 x 240, 5 seeds; the quasi tours do not fit the share and run in the nightly
+# p05_fig8_quasi.
 default:
   sequences:
     - {name: office_tour, building: {num_floors: 1, cells_x: 4, cells_y: 3}, building_seed: 21,
