@@ -140,7 +140,7 @@ struct ManhattanMapper::State {
   bool started = false;                  // a frame is in the map
   Pose T_world_map = Pose::Identity();
   Pose T_map_prev = Pose::Identity();    // the last registered frame's T_map_camera
-  Eigen::Matrix3d R_prev = Eigen::Matrix3d::Identity();  // its MSAC R_cam_world ((b)-(d))
+  Eigen::Matrix3d R_prev = Eigen::Matrix3d::Identity();  // its MSAC R_cam_world ((b), (c))
   bool have_R_prev = false;
   Pose T_world_last;                     // the pose a lost frame keeps
   Trajectory trajectory;
@@ -205,6 +205,10 @@ OdometryStepResult ManhattanMapper::Step(const SequenceFrame& frame) {
       return step;
     }
     grid = std::move(oriented).value();
+  }
+  // The Manhattan fit, for the registrations that take its rotation ((b), (c)); (d) uses the normals
+  // alone.
+  if (UsesRotation(registration_)) {
     ManhattanPrior prior;
     prior.seed = StreamSeed(s.setup.seed, "frame=" + std::to_string(frame.index), "manhattan");
     if (s.have_R_prev) {
@@ -223,7 +227,8 @@ OdometryStepResult ManhattanMapper::Step(const SequenceFrame& frame) {
     }
     R_cam_world = Eigen::Quaterniond(manhattan.R_cam_world).normalized().toRotationMatrix();
     labels = std::move(manhattan.labels);
-  } else {
+  }
+  if (!UsesNormals(registration_)) {
     if (frame.depth.empty() || frame.depth.width != frame.intrinsics.width ||
         frame.depth.height != frame.intrinsics.height) {
       step.status = InvalidInput(context + ": no depth image of the intrinsics' size");
@@ -352,7 +357,7 @@ OdometryStepResult ManhattanMapper::Step(const SequenceFrame& frame) {
     }
   }
   s.T_map_prev = T_map_camera;
-  if (UsesNormals(registration_)) {
+  if (UsesRotation(registration_)) {
     s.R_prev = R_cam_world;
     s.have_R_prev = true;
   }

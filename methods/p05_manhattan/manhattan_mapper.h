@@ -2,10 +2,10 @@
 // methods (methods/api/odometry_estimator.h), all frame to map against a 2.5 cm OctoMap map
 // (label_map.h), each frame started from the previous pose (no motion model), at most 20 iterations.
 //
-// Per frame: depth -> points and integral-image normals (normals.h) -> the MSAC variant's rotation
-// (msac_estimator.h; its axes fixed by the previous estimate: Z nearest the previous up, X nearest the
-// previous X) and X / Y / Z / None labels at 5 degrees -> registration -> the frame's points into the
-// map at the registered pose. The registrations:
+// Per frame: depth -> points and integral-image normals (normals.h; not (a)) -> for (b) and (c) the
+// MSAC variant's rotation (msac_estimator.h; its axes fixed by the previous estimate: Z nearest the
+// previous up, X nearest the previous X) and X / Y / Z / None labels at 5 degrees -> registration ->
+// the frame's points into the map at the registered pose. The registrations:
 //   (c) p05_constrained_icp_mapper: ConstrainedIcp (constrained_icp.h) of the de-rotated frame against
 //       the per-label map: pairs only between same-label points, None pixels mapped but not registered;
 //   (a) p05_pcl_icp_raw: pcl::IterativeClosestPoint on the raw points (no normals, no labels);
@@ -17,7 +17,8 @@
 // Frames: the map frame is the Manhattan frame of the first usable frame ((b), (c): its axes along the
 // room's, origin at that camera) or that camera's frame ((a), (d)); T_world_camera = T_world_map *
 // T_map_camera with T_world_map fixed by the first usable frame at the pose OdometrySetup gives.
-// A frame with too few valid normals ((b)-(d)), too few points or a failed registration is lost: its
+// A frame whose Manhattan fit fails ((b), (c): too few valid normals), with too few points or a failed
+// registration is lost: its
 // step fails, it keeps the last pose and leaves the map alone, and the tour goes on.
 #pragma once
 
@@ -128,9 +129,9 @@ class ManhattanMapper final : public OdometryEstimator {
   std::string Name() const override;
   nlohmann::json ParamsJson() const override;
   Status Begin(const OdometrySetup& setup) override;
-  /// Stages "normals", "manhattan" ((b)-(d)), "local_map", "registration", "map". Diagnostics:
-  /// "points" (the frame's registered points), "icp_iterations", "icp_rms_m", "map_cells" (after the
-  /// insert) and, with normals, "valid_normals".
+  /// Stages "normals" ((b)-(d)), "manhattan" ((b), (c)), "local_map", "registration", "map".
+  /// Diagnostics: "points" (the frame's registered points), "icp_iterations", "icp_rms_m", "map_cells"
+  /// (after the insert) and, with the Manhattan fit, "valid_normals".
   OdometryStepResult Step(const SequenceFrame& frame) override;
   OdometryResult End() override;
 

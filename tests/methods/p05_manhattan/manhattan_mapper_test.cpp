@@ -127,6 +127,32 @@ TEST(ManhattanMapperTest, ALostFrameKeepsTheLastPoseAndTheTourGoesOn) {
   EXPECT_EQ(m->End().trajectory.size(), 2u) << "the lost frame has no pose in the trajectory";
 }
 
+// Point to plane (d) takes no rotation from the Manhattan fit, so it runs none: no "manhattan" stage,
+// and a Manhattan fit that cannot succeed (min_valid_pixels above the frame's pixels) loses every frame
+// of (c) after the first but none of (d).
+TEST(ManhattanMapperTest, PointToPlaneRunsNoManhattanFit) {
+  InMemoryFrameSource source =
+      testing::RoomSequence("tour", testing::ConformanceRoom(), TourPath(), CameraIntrinsics::KinectV1(160, 120));
+  const nlohmann::json unfittable = {{"msac", {{"min_valid_pixels", 160 * 120 + 1}}}};
+  auto c = MakeMapper(MapperRegistration::kConstrainedIcp, unfittable);
+  auto d = MakeMapper(MapperRegistration::kPclPointToPlane, unfittable);
+  ASSERT_NE(c, nullptr);
+  ASSERT_NE(d, nullptr);
+  ASSERT_TRUE(c->Begin({}).ok());
+  ASSERT_TRUE(d->Begin({}).ok());
+  for (size_t i = 0; i < 4; ++i) {
+    const SequenceFrame frame = source.Frame(i).value();
+    const OdometryStepResult sc = c->Step(frame);
+    EXPECT_FALSE(sc.status.ok()) << "frame " << i;
+    EXPECT_TRUE(sc.times.Has("manhattan"));
+    const OdometryStepResult sd = d->Step(frame);
+    EXPECT_TRUE(sd.status.ok()) << "frame " << i << ": " << sd.status.message();
+    EXPECT_FALSE(sd.times.Has("manhattan"));
+    EXPECT_TRUE(sd.times.Has("normals"));
+  }
+  EXPECT_EQ(d->End().trajectory.size(), 4u);
+}
+
 TEST(ManhattanMapperTest, BadParamsNameTheirKey) {
   auto bad = ManhattanMapper::Create(MapperRegistration::kConstrainedIcp, {{"icp", {{"max_iterations", 0}}}});
   ASSERT_FALSE(bad.ok());
