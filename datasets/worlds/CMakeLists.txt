@@ -6,6 +6,7 @@ add_library(pb_worlds STATIC
   building_export.cpp
   building_params.cpp
   building_params_io.cpp
+  ajar_doors.cpp
   clutter_boxes.cpp
   dominant_frame.cpp
   furnish.cpp

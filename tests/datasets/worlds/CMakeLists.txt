@@ -3,6 +3,7 @@
 # views of the dominant-frame test).
 add_executable(worlds_test
   building_test.cpp
+  ajar_doors_test.cpp
   clutter_boxes_test.cpp
   dominant_frame_test.cpp
   building_export_test.cpp
