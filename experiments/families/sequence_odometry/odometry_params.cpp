@@ -136,6 +136,15 @@ Status ReadClaims(const ConfigNode& root, const std::vector<MethodSpec>& methods
     PB_RETURN_IF_ERROR(item.Read("than", &c.than));
     if (c.id.empty() || c.than.empty()) return item.Error("a claim needs an id and at least one method in 'than'");
     for (const std::string& t : c.than) PB_RETURN_IF_ERROR(known(item.Child("than").value(), t));
+    std::string tours = "all";
+    PB_RETURN_IF_ERROR(item.Read("tours", &tours));
+    if (tours == "manhattan") {
+      c.tours = ClaimTours::kManhattan;
+    } else if (tours == "quasi") {
+      c.tours = ClaimTours::kQuasi;
+    } else if (tours != "all") {
+      return item.Child("tours").value().Error("expected all, manhattan or quasi, got '" + tours + "'");
+    }
     out->push_back(std::move(c));
   }
   return Status::Ok();
