@@ -5,13 +5,18 @@ target_sources(pb_renderers PRIVATE
   fast_normal.cpp
   kinect_model.cpp
   kinect_model_fast.cpp
+  kinect_model_simd.cpp
   kinect_rgb_model.cpp
   laser_scan.cpp
   lidar_model.cpp
   sensor_params_json.cpp
 )
-# The fast engine's incidence loops vectorise only when sqrt need not set errno (its arguments are >= 0).
+# The fast and lanes engines' loops vectorise only when sqrt need not set errno (its arguments are >= 0);
+# the lanes engine's branch-free loops also need -fno-trapping-math (no floating-point traps are enabled,
+# so GCC may evaluate both sides of a select): neither flag changes a result, nor needs a -march.
 set_source_files_properties(kinect_model_fast.cpp TARGET_DIRECTORY pb_renderers PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno")
+set_source_files_properties(kinect_model_simd.cpp TARGET_DIRECTORY pb_renderers PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 target_link_libraries(pb_renderers PRIVATE TBB::tbb nlohmann_json::nlohmann_json)
 target_link_libraries(pb_renderers PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

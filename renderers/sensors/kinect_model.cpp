@@ -10,6 +10,7 @@
 #include "renderers/sensors/fast_normal.h"
 #include "renderers/sensors/kinect_model_fast.h"
 #include "renderers/sensors/kinect_model_internal.h"
+#include "renderers/sensors/kinect_model_simd.h"
 
 namespace perceptbench {
 namespace {
@@ -389,11 +390,17 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
   out.rgb = clean.rgb;
   out.mask = clean.mask;
   const bool fast = params.generator == KinectNoiseParams::Generator::kXoshiroZiggurat;
+  const bool lanes = params.generator == KinectNoiseParams::Generator::kXoshiro128Lanes;
   if (params.mode == KinectNoiseParams::Mode::kIsotropicGaussian) {
     const uint64_t stream = StreamSeed(seed, "", "kinect_gaussian");
     const double sigma_m = params.gaussian_sigma_mm * 1e-3;
     float* oz = out.depth.data.data();
-    if (fast) {
+    if (lanes) {
+      std::vector<float> draws(kinect_simd::LaneNormals::RoundUp(out.depth.data.size()));
+      kinect_simd::LaneNormals(stream).Fill(draws.data(), out.depth.data.size());
+      size_t k = 0;
+      IsotropicStage([&] { return sigma_m * draws[k++]; }, oz, out.depth.data.size());
+    } else if (fast) {
       FastNormalRng rng(stream);
       IsotropicStage([&] { return sigma_m * rng.Normal(); }, oz, out.depth.data.size());
     } else {
@@ -404,7 +411,9 @@ Result<RenderedView> ApplyKinectNoise(const RenderedView& clean, const KinectNoi
     out.normals = clean.normals;
     return out;
   }
-  if (fast) {
+  if (lanes) {
+    kinect_simd::StructuredLightStages(clean, params, seed, &out);
+  } else if (fast) {
     kinect_fast::StructuredLightStages(clean, params, seed, &out);
   } else {
     StructuredLightStages<StdDraws>(clean, params, seed, &out);

@@ -87,7 +87,10 @@ struct KinectNoiseParams {
   // per draw, and the fast stages (renderers/sensors/kinect_model_fast.h: the same model with
   // arithmetic that does not keep the reference's bits); for long rendered sequences
   // (renderers/sequences/rendered_sequence.h), where the model's cost per frame matters.
-  enum class Generator { kMt19937_64, kXoshiroZiggurat };
+  // kXoshiro128Lanes: 8 xoshiro128++ lanes and the Box-Muller transform in float, and the lanes stages
+  // (renderers/sensors/kinect_model_simd.h: the same model in vectorised float passes, one draw
+  // stream position per pixel); no experiment uses it yet.
+  enum class Generator { kMt19937_64, kXoshiroZiggurat, kXoshiro128Lanes };
   Generator generator = Generator::kMt19937_64;
 
   // --- quantisation ---
@@ -136,9 +139,10 @@ inline std::array<std::pair<KinectNoiseParams::Mode, const char*>, 2> EnumNames(
 }
 
 /// The names of KinectNoiseParams::Generator in experiment files and JSON (params codec).
-inline std::array<std::pair<KinectNoiseParams::Generator, const char*>, 2> EnumNames(KinectNoiseParams::Generator) {
+inline std::array<std::pair<KinectNoiseParams::Generator, const char*>, 3> EnumNames(KinectNoiseParams::Generator) {
   return {{{KinectNoiseParams::Generator::kMt19937_64, "mt19937_64"},
-           {KinectNoiseParams::Generator::kXoshiroZiggurat, "xoshiro256pp_ziggurat"}}};
+           {KinectNoiseParams::Generator::kXoshiroZiggurat, "xoshiro256pp_ziggurat"},
+           {KinectNoiseParams::Generator::kXoshiro128Lanes, "xoshiro128pp_lanes_box_muller"}}};
 }
 
 /// Axial sigma (metres) of the Nguyen 2012 model at depth z (m) and incidence theta (rad).

@@ -130,7 +130,8 @@ void Report(benchmark::State& state, int64_t views, int64_t submitted, const Set
 
 // Args: width, culled (0/1), stage (0 render + noise, 1 render only, 2 noise only), engine (0 the
 // Kinect model's default mt19937_64 draws and reference stages, 1 the xoshiro256++ / ziggurat engine
-// and fast stages of rendered sequences, renderers/sensors/kinect_model_fast.h).
+// and fast stages of rendered sequences, renderers/sensors/kinect_model_fast.h, 2 the xoshiro128++
+// lanes / Box-Muller engine and its vectorised float stages, renderers/sensors/kinect_model_simd.h).
 void BM_RouteRgbd(benchmark::State& state) {
   const int width = int(state.range(0)), stage = int(state.range(2));
   Setup& s = GetSetup(state.range(1) != 0, false);
@@ -140,6 +141,7 @@ void BM_RouteRgbd(benchmark::State& state) {
   RenderOptions options;  // rgb + depth + mask
   KinectNoiseParams noise;
   if (state.range(3) == 1) noise.generator = KinectNoiseParams::Generator::kXoshiroZiggurat;
+  if (state.range(3) == 2) noise.generator = KinectNoiseParams::Generator::kXoshiro128Lanes;
   const RenderedView fixed = s.renderer->Render(k, poses[0], items, options).value();
   int64_t views = 0, submitted = 0;
   uint64_t seed = 1;
@@ -168,14 +170,18 @@ BENCHMARK(BM_RouteRgbd)
     ->Args({640, 0, 0, 0})
     ->Args({320, 1, 0, 1})
     ->Args({640, 1, 0, 1})
+    ->Args({320, 1, 0, 2})
+    ->Args({640, 1, 0, 2})
     ->Args({320, 1, 1, 0})
     ->Args({320, 0, 1, 0})
     ->Args({320, 1, 2, 0})
     ->Args({320, 1, 2, 1})
+    ->Args({320, 1, 2, 2})
     ->Args({640, 1, 1, 0})
     ->Args({640, 0, 1, 0})
     ->Args({640, 1, 2, 0})
     ->Args({640, 1, 2, 1})
+    ->Args({640, 1, 2, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime()

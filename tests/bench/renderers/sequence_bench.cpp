@@ -107,7 +107,7 @@ BENCHMARK(BM_KinectNoiseOnTourView)->ArgNames({"width", "height"})->Args({320, 2
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The Kinect model's stages on the 320 x 240 tour view (with normals), to split its cost. Args: the
-// engine (0 mt19937_64, 1 xoshiro256++ / ziggurat), the stage switched off (0 none, 1 lateral noise,
+// engine (0 mt19937_64, 1 xoshiro256++ / ziggurat, 2 xoshiro128++ lanes / Box-Muller), the stage switched off (0 none, 1 lateral noise,
 // 2 axial noise, 3 quantisation, 4 projector shadow, 5 all three noise stages: dropouts only).
 void BM_KinectNoiseStages(benchmark::State& state) {
   const Result<RenderedView> view = CleanTourView(CameraIntrinsics::KinectV1(320, 240));
@@ -118,6 +118,7 @@ void BM_KinectNoiseStages(benchmark::State& state) {
   const RenderedView& clean = *view;
   KinectNoiseParams p;
   if (state.range(0) == 1) p.generator = KinectNoiseParams::Generator::kXoshiroZiggurat;
+  if (state.range(0) == 2) p.generator = KinectNoiseParams::Generator::kXoshiro128Lanes;
   const int off = int(state.range(1));
   p.lateral_noise = off != 1 && off != 5;
   p.axial_noise = off != 2 && off != 5;
@@ -130,7 +131,7 @@ void BM_KinectNoiseStages(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_KinectNoiseStages)->ArgNames({"engine", "off"})->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4, 5}})
+BENCHMARK(BM_KinectNoiseStages)->ArgNames({"engine", "off"})->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3, 4, 5}})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 // Frames served by a warm render cache (30 poses, filled before timing; the window holds 4): the

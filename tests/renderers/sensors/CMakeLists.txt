@@ -3,6 +3,7 @@ target_sources(renderers_test PRIVATE
   fast_normal_test.cpp
   kinect_model_equivalence_test.cpp
   kinect_model_fast_test.cpp
+  kinect_model_simd_test.cpp
   kinect_model_test.cpp
   kinect_registration_test.cpp
   kinect_rgb_model_test.cpp

@@ -39,12 +39,17 @@ RenderedView PlaneAt(double z, const CameraIntrinsics& K, double tilt_rad = 0.0)
   return CleanView({{&plane, T}}, K);
 }
 
-// The tests of the model's statistics and dropouts run with both engines: the default mt19937_64 draws
-// (the reference stages) and the fast xoshiro256++ / ziggurat stages of long sequences.
-constexpr KinectNoiseParams::Generator kBothEngines[] = {KinectNoiseParams::Generator::kMt19937_64,
-                                                         KinectNoiseParams::Generator::kXoshiroZiggurat};
+// The tests of the model's statistics and dropouts run with all three engines: the default mt19937_64
+// draws (the reference stages), the fast xoshiro256++ / ziggurat stages of long sequences and the
+// xoshiro128++ lanes / Box-Muller stages in vectorised float passes.
+constexpr KinectNoiseParams::Generator kEngines[] = {KinectNoiseParams::Generator::kMt19937_64,
+                                                     KinectNoiseParams::Generator::kXoshiroZiggurat,
+                                                     KinectNoiseParams::Generator::kXoshiro128Lanes};
 const char* EngineName(KinectNoiseParams::Generator g) {
-  return g == KinectNoiseParams::Generator::kMt19937_64 ? "mt19937_64" : "xoshiro256pp_ziggurat";
+  for (const auto& [value, name] : EnumNames(g)) {
+    if (value == g) return name;
+  }
+  return "?";
 }
 KinectNoiseParams WithEngine(KinectNoiseParams p, KinectNoiseParams::Generator g) {
   p.generator = g;
@@ -113,7 +118,7 @@ TEST(KinectModelTest, ModelFormulas) {
 // model's sigma_z at 1 m and at 3 m (central region, where theta < 12 deg adds < 0.1% to sigma_z).
 TEST(KinectModelTest, AxialNoiseMatchesModelAt1mAnd3m) {
   const CameraIntrinsics K = CameraIntrinsics::KinectV1();
-  for (auto engine : kBothEngines) {
+  for (auto engine : kEngines) {
     SCOPED_TRACE(EngineName(engine));
     for (double z : {1.0, 3.0}) {
       const RenderedView clean = PlaneAt(z, K);
@@ -136,7 +141,7 @@ TEST(KinectModelTest, AxialNoiseMatchesModelAt1mAnd3m) {
 // small incidence), the spread is the model's sigma combined with the quantisation's step^2 / 12.
 TEST(KinectModelTest, FullModelNoiseAccountsForQuantisation) {
   const CameraIntrinsics K = CameraIntrinsics::KinectV1();
-  for (auto engine : kBothEngines) {
+  for (auto engine : kEngines) {
     SCOPED_TRACE(EngineName(engine));
     for (double z : {1.0, 3.0}) {
       const RenderedView clean = PlaneAt(z, K);
@@ -164,7 +169,7 @@ TEST(KinectModelTest, LateralJitterMovesAnEdgeBySigmaL) {
   const RenderedView clean = CleanView({{&front, KinectTranslation(-1.0, 0, 1.0)}, {&wall, KinectTranslation(0, 0, 1.5)}}, K);
   ASSERT_LT(clean.depth.at(319, 240), 1.25f);
   ASSERT_GT(clean.depth.at(320, 240), 1.25f);
-  for (auto engine : kBothEngines) {
+  for (auto engine : kEngines) {
     SCOPED_TRACE(EngineName(engine));
     KinectNoiseParams p = WithEngine(KinectNoiseParams(), engine);
     p.axial_noise = p.quantize_disparity = p.projector_shadow = p.incidence_cutoff = false;
@@ -194,7 +199,7 @@ TEST(KinectModelTest, QuantisationStepIsZSquaredOverEightFB) {
   // levels fb / (k / 8) whose spacing near 2 m equals z^2 / (f b) / 8.
   const CameraIntrinsics K = CameraIntrinsics::KinectV1();
   const RenderedView clean = PlaneAt(2.0, K, 0.35);
-  for (auto engine : kBothEngines) {
+  for (auto engine : kEngines) {
     SCOPED_TRACE(EngineName(engine));
     KinectNoiseParams p = WithEngine(OnlyAxial(), engine);
     p.axial_noise = false;
@@ -227,7 +232,7 @@ TEST(KinectModelTest, QuantisationStepIsZSquaredOverEightFB) {
 
 TEST(KinectModelTest, RangeCutoffs) {
   const CameraIntrinsics K = CameraIntrinsics::KinectV1(160, 120);
-  for (auto engine : kBothEngines) {
+  for (auto engine : kEngines) {
     SCOPED_TRACE(EngineName(engine));
     KinectNoiseParams p = WithEngine(KinectNoiseParams(), engine);
     p.lateral_noise = p.axial_noise = p.quantize_disparity = false;
@@ -251,7 +256,7 @@ TEST(KinectModelTest, IncidenceCutoffAtEightyDegrees) {
   // across the image columns.
   const CameraIntrinsics K = CameraIntrinsics::KinectV1(320, 240);
   const RenderedView clean = PlaneAt(2.0, K, 75 * kPi / 180);
-  for (auto engine : kBothEngines) {
+  for (auto engine : kEngines) {
     SCOPED_TRACE(EngineName(engine));
     KinectNoiseParams p = WithEngine(KinectNoiseParams(), engine);
     p.lateral_noise = p.axial_noise = p.quantize_disparity = p.range_cutoff = p.projector_shadow = false;
@@ -297,7 +302,7 @@ TEST(KinectModelTest, ProjectorShadowFallsOnTheCorrectSide) {
   const Mesh wall = procedural::MakePlane(10, 10);
   const CameraIntrinsics K = CameraIntrinsics::KinectV1();
   const RenderedView clean = CleanView({{&box, KinectTranslation(0, 0, 1.0)}, {&wall, KinectTranslation(0, 0, 2.0)}}, K);
-  for (auto engine : kBothEngines) {
+  for (auto engine : kEngines) {
     SCOPED_TRACE(EngineName(engine));
     KinectNoiseParams p = WithEngine(KinectNoiseParams(), engine);
     p.lateral_noise = p.axial_noise = p.quantize_disparity = false;
@@ -342,7 +347,7 @@ TEST(KinectModelTest, DeterministicForASeedAndSeedsDiffer) {
   const Mesh wall = procedural::MakePlane(10, 10);
   const CameraIntrinsics K = CameraIntrinsics::KinectV1(320, 240);
   const RenderedView clean = CleanView({{&sphere, KinectTranslation(0.1, 0, 1.2)}, {&wall, KinectTranslation(0, 0, 2.5)}}, K);
-  for (auto engine : kBothEngines) {
+  for (auto engine : kEngines) {
     SCOPED_TRACE(EngineName(engine));
     const KinectNoiseParams p = WithEngine(KinectNoiseParams(), engine);
     const auto a = ApplyKinectNoise(clean, p, 123);

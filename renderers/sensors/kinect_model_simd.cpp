@@ -1,0 +1,304 @@
+#include "renderers/sensors/kinect_model_simd.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "datasets/core/rng.h"
+#include "renderers/sensors/kinect_model_fast.h"
+
+namespace perceptbench::kinect_simd {
+namespace {
+
+constexpr float kPiF = 3.14159265358979f;
+constexpr float kHalfPiF = 1.57079632679490f;
+constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+
+inline uint32_t Rotl32(uint32_t x, int k) { return (x << k) | (x >> (32 - k)); }
+
+// One xoshiro128++ step (Blackman & Vigna): the output, and the state advanced.
+inline uint32_t Xoshiro128pp(uint32_t& s0, uint32_t& s1, uint32_t& s2, uint32_t& s3) {
+  const uint32_t result = Rotl32(s0 + s3, 7) + s0;
+  const uint32_t t = s1 << 9;
+  s2 ^= s0;
+  s3 ^= s1;
+  s1 ^= s2;
+  s0 ^= s3;
+  s2 ^= t;
+  s3 = Rotl32(s3, 11);
+  return result;
+}
+
+inline float BitsToFloat(int32_t b) {
+  float f;
+  std::memcpy(&f, &b, sizeof f);
+  return f;
+}
+inline int32_t FloatToBits(float f) {
+  int32_t b;
+  std::memcpy(&b, &f, sizeof b);
+  return b;
+}
+
+// ln(x) for normal x > 0: x = m 2^e with m in [sqrt(1/2), sqrt(2)), ln m = 2 atanh(s), s = (m - 1) / (m + 1),
+// |s| <= 0.172, the series to s^9 (truncation < 1e-9).
+inline float LogPositive(float x) {
+  const int32_t bits = FloatToBits(x);
+  int32_t e = ((bits >> 23) & 0xFF) - 127;
+  float m = BitsToFloat((bits & 0x7FFFFF) | 0x3F800000);  // [1, 2)
+  const int32_t big = m > 1.41421356f;
+  m = big ? 0.5f * m : m;
+  e += big;
+  const float s = (m - 1.0f) / (m + 1.0f), s2 = s * s;
+  const float series = 1.0f + s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 + s2 * (1.0f / 9))));
+  return float(e) * 0.693147180559945f + 2.0f * s * series;
+}
+
+// Largest integer <= x, for |x| < 2^31 (truncation, then one step down for negative fractions).
+inline int FloorToInt(float x) {
+  const int t = static_cast<int>(x);
+  return t - (x < float(t) ? 1 : 0);
+}
+
+inline bool Connected(float a, float b, float rel) { return std::abs(a - b) <= rel * std::min(a, b); }
+
+// acos(c) for c in [0, 1] (kinect_model_fast.h's polynomial, in float).
+inline float AcosPolynomialF(float c) {
+  const float p =
+      1.5707963050f +
+      c * (-0.2145988016f +
+           c * (0.0889789874f +
+                c * (-0.0501743046f + c * (0.0308918810f + c * (-0.0170881256f + c * (0.0066700901f - 0.0012624911f * c))))));
+  return std::sqrt(1.0f - c) * p;
+}
+
+}  // namespace
+
+LaneNormals::LaneNormals(uint64_t seed) {
+  for (int l = 0; l < kLanes; ++l) {
+    const uint64_t a = SplitMix64(seed + uint64_t(2 * l) * 0x9e3779b97f4a7c15ull);
+    const uint64_t b = SplitMix64(seed + uint64_t(2 * l + 1) * 0x9e3779b97f4a7c15ull);
+    s0_[l] = uint32_t(a);
+    s1_[l] = uint32_t(a >> 32);
+    s2_[l] = uint32_t(b);
+    s3_[l] = uint32_t(b >> 32);
+    if ((s0_[l] | s1_[l] | s2_[l] | s3_[l]) == 0) s0_[l] = 1;  // xoshiro's one forbidden state
+  }
+}
+
+void LaneNormals::Fill(float* out, size_t n) {
+  for (size_t k = 0; k < n; k += kBlock) {
+    float* o = out + k;
+    for (int l = 0; l < kLanes; ++l) {  // two xoshiro128++ steps in every lane, then Box-Muller
+      uint32_t s0 = s0_[l], s1 = s1_[l], s2 = s2_[l], s3 = s3_[l];
+      const uint32_t r1 = Xoshiro128pp(s0, s1, s2, s3);
+      const uint32_t r2 = Xoshiro128pp(s0, s1, s2, s3);
+      s0_[l] = s0;
+      s1_[l] = s1;
+      s2_[l] = s2;
+      s3_[l] = s3;
+      // u1 in (0, 1) and the half angle phi = pi (u2 - 1/2) in [-pi/2, pi/2), 24 bits each.
+      const float u1 = (float(int32_t(r1 >> 8)) + 0.5f) * 0x1.0p-24f;
+      const float phi = (float(int32_t(r2 >> 8)) * 0x1.0p-24f - 0.5f) * kPiF;
+      const float radius = std::sqrt(-2.0f * LogPositive(u1));
+      const float p2 = phi * phi;  // sin and cos of phi by their Taylor series (truncation < 4e-8)
+      const float sn = phi * (1.0f + p2 * (-1.0f / 6 + p2 * (1.0f / 120 + p2 * (-1.0f / 5040 +
+                                   p2 * (1.0f / 362880 - p2 * (1.0f / 39916800))))));
+      const float cs = 1.0f + p2 * (-0.5f + p2 * (1.0f / 24 + p2 * (-1.0f / 720 + p2 * (1.0f / 40320 +
+                                   p2 * (-1.0f / 3628800 + p2 * (1.0f / 479001600))))));
+      o[l] = radius * (1.0f - 2.0f * sn * sn);  // cos(2 phi): the angle uniform over [-pi, pi)
+      o[kLanes + l] = radius * (2.0f * sn * cs);  // sin(2 phi)
+    }
+  }
+}
+
+void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,
+                           RenderedView* out) {
+  const CameraIntrinsics& K = clean.intrinsics;
+  const int W = clean.depth.width, H = clean.depth.height;
+  const size_t N = size_t(W) * H;
+  const float* dz = clean.depth.data.data();
+  const bool have_normals = clean.normals.width == W && clean.normals.height == H && clean.normals.channels == 3;
+  const float* nrm = have_normals ? clean.normals.data.data() : nullptr;
+  const float rel = float(params.tear_relative_jump);
+
+  // 1. Dropouts: projector shadow (and IR-camera occlusion with registered_to_rgb), range, incidence.
+  std::vector<uint8_t> ok(N, 0);  // first 1 = shadowed, then 1 = a return survives the dropouts
+  const double ir_x = params.registered_to_rgb ? params.rgb_to_ir_offset_x_m : 0.0;
+  if (params.projector_shadow) {
+    kinect_fast::AddShadow(dz, W, H, K.fx, ir_x + params.projector_offset_x_m, params, ok.data());
+  }
+  if (params.registered_to_rgb) kinect_fast::AddShadow(dz, W, H, K.fx, ir_x, params, ok.data());
+  // Padded rows (index u + 1 is pixel u; 0 outside the image): rays rx, and the depths of rows v - 1, v, v + 1.
+  std::vector<float> rxp(W + 2, 0.0f), ry(H), zrows(3 * size_t(W + 2), 0.0f), zero(W + 2, 0.0f);
+  for (int u = 0; u < W; ++u) rxp[u + 1] = float((u - K.cx) / K.fx);
+  for (int v = 0; v < H; ++v) ry[v] = float((v - K.cy) / K.fy);
+  const float cos_cutoff = params.incidence_cutoff && params.max_incidence_deg < 90.0
+                               ? float(std::cos(params.max_incidence_deg * kRadPerDeg))
+                               : -1.0f;
+  const float theta_clamp = float(params.max_theta_for_noise_deg * kRadPerDeg);
+  const float min_z = params.range_cutoff ? float(params.min_range_m) : 0.0f;
+  const float max_z = params.range_cutoff ? float(params.max_range_m) : 3.0e38f;
+  std::vector<float> ratio(N, 0.0f);  // theta / (pi/2 - theta) of the noise's (clamped) theta; 0 without one
+  std::vector<float> cosine(W);       // of one row; < 0 = no incidence angle
+  auto padded = [&](int v) -> const float* {
+    if (v < 0 || v >= H) return zero.data();
+    float* r = zrows.data() + size_t(v % 3) * (W + 2);
+    return r;
+  };
+  auto load_row = [&](int v) {
+    float* r = zrows.data() + size_t(v % 3) * (W + 2);
+    std::copy(dz + size_t(v) * W, dz + size_t(v + 1) * W, r + 1);
+  };
+  if (H > 0) load_row(0);
+  for (int v = 0; v < H; ++v) {
+    if (v + 1 < H) load_row(v + 1);
+    const float* zm = padded(v - 1) + 1;  // zm[u]: pixel (u, v - 1); zm[-1] and zm[W] are 0
+    const float* zc = padded(v) + 1;
+    const float* zp = padded(v + 1) + 1;
+    const float* rx = rxp.data() + 1;
+    const float yv = ry[v], ym = v > 0 ? ry[v - 1] : 0.0f, yp = v + 1 < H ? ry[v + 1] : 0.0f;
+    if (have_normals) {
+      for (int u = 0; u < W; ++u) {
+        const float* n = nrm + 3 * (size_t(v) * W + u);
+        const float nx = n[0], ny = n[1], nz = n[2];
+        const float nn = nx * nx + ny * ny + nz * nz;
+        const float rr = rx[u] * rx[u] + yv * yv + 1.0f;
+        const float cn = std::abs(nx * rx[u] + ny * yv + nz) / std::sqrt(std::max(nn * rr, 1e-30f));
+        cosine[u] = nn < 1e-12f ? -2.0f : std::min(1.0f, cn);
+      }
+    } else {
+      std::fill(cosine.begin(), cosine.end(), -2.0f);  // -2 = no rendered normal
+    }
+    // Without a rendered normal: tangents from neighbours on the same surface (central difference,
+    // else one-sided), their cross product the normal; branch-free (selects) so the loop vectorises.
+    for (int u = 0; u < W; ++u) {
+      const float z = zc[u];
+      const float zl = zc[u - 1], zr = zc[u + 1], zu = zm[u], zd = zp[u];
+      const bool okl = (zl > 0.0f) & Connected(zl, z, rel), okr = (zr > 0.0f) & Connected(zr, z, rel);
+      const bool oku = (zu > 0.0f) & Connected(zu, z, rel), okd = (zd > 0.0f) & Connected(zd, z, rel);
+      const float za = okl ? zl : z, zb = okr ? zr : z, xa = okl ? rx[u - 1] : rx[u], xb = okr ? rx[u + 1] : rx[u];
+      const float tux = zb * xb - za * xa, tuy = (zb - za) * yv, tuz = zb - za;
+      const float zva = oku ? zu : z, zvb = okd ? zd : z, ya = oku ? ym : yv, yb = okd ? yp : yv;
+      const float tvx = (zvb - zva) * rx[u], tvy = zvb * yb - zva * ya, tvz = zvb - zva;
+      const float nx = tuy * tvz - tuz * tvy, ny = tuz * tvx - tux * tvz, nz = tux * tvy - tuy * tvx;
+      const float nn = nx * nx + ny * ny + nz * nz;
+      const float rr = rx[u] * rx[u] + yv * yv + 1.0f;
+      const float cn = std::min(1.0f, std::abs(nx * rx[u] + ny * yv + nz) / std::sqrt(std::max(nn * rr, 1e-37f)));
+      const bool formed = (okl | okr) & (oku | okd) & (nn >= 1e-30f);
+      const float from_depth = formed ? cn : -1.0f;
+      const float c = cosine[u];
+      cosine[u] = z > 0.0f ? (c == -2.0f ? from_depth : c) : -1.0f;
+    }
+    // The noise's theta ratio (dropped returns too: the lateral jitter at a pixel uses its own theta)
+    // and the dropouts.
+    float* rrow = ratio.data() + size_t(v) * W;
+    uint8_t* orow = ok.data() + size_t(v) * W;
+    for (int u = 0; u < W; ++u) {
+      const float c = cosine[u];
+      const float theta = std::min(AcosPolynomialF(std::max(c, 0.0f)), theta_clamp);
+      rrow[u] = c >= 0.0f ? theta / (kHalfPiF - theta) : 0.0f;
+      const float z = zc[u];
+      const bool keep = (z > 0.0f) & (orow[u] == 0) & (z >= min_z) & (z <= max_z) & !((c >= 0.0f) & (c < cos_cutoff));
+      orow[u] = keep ? 1 : 0;
+    }
+  }
+
+  // Bilinear cells: quad[v * W + u] = 1 if pixels (u..u+1, v..v+1) are all valid and pairwise on one surface.
+  std::vector<uint8_t> quad(N, 0);
+  for (int v = 0; v + 1 < H; ++v) {
+    const float* a = dz + size_t(v) * W;
+    const float* b = a + W;
+    const uint8_t* oa = ok.data() + size_t(v) * W;
+    const uint8_t* ob = oa + W;
+    uint8_t* q = quad.data() + size_t(v) * W;
+    for (int u = 0; u + 1 < W; ++u) {
+      const float z00 = a[u], z10 = a[u + 1], z01 = b[u], z11 = b[u + 1];
+      const bool all = (oa[u] & oa[u + 1] & ob[u] & ob[u + 1]) != 0;  // ok is 0 or 1
+      const bool one = Connected(z00, z10, rel) & Connected(z00, z01, rel) & Connected(z00, z11, rel) &
+                       Connected(z10, z01, rel) & Connected(z10, z11, rel) & Connected(z01, z11, rel);
+      q[u] = all & one;
+    }
+  }
+
+  // 2. Lateral noise, 3. axial noise, 4. disparity quantisation, then mask and normals from the
+  //    source pixel, row by row.
+  LaneNormals lateral(StreamSeed(seed, "", "kinect_lateral")), axial(StreamSeed(seed, "", "kinect_axial"));
+  const float lateral_scale = float(K.fx / params.lateral_reference_fx_px);
+  const float fb = float(params.disparity_focal_px * params.baseline_m);
+  const float sub = float(params.disparity_subpixel), fb_sub = fb * sub;  // z = f b / d, d = steps / sub
+  float* oz = out->depth.data.data();
+  const bool has_mask = !clean.mask.empty();
+  const size_t mc = has_mask ? clean.mask.channels : 0;
+  if (have_normals) out->normals = NormalImage(W, H, 3);
+  std::vector<float> jitter(LaneNormals::RoundUp(2 * size_t(W))), axial_draws(LaneNormals::RoundUp(W), 0.0f);
+  std::vector<float> zrow(W), arow(W), sux(W), svy(W);
+  std::vector<int> srow(W);
+  const float wmax = float(W) - 0.5f, hmax = float(H) - 0.5f;
+  for (int v = 0; v < H; ++v) {
+    const size_t row0 = size_t(v) * W;
+    if (params.lateral_noise) {
+      lateral.Fill(jitter.data(), 2 * size_t(W));
+      const float* rrow = ratio.data() + row0;
+      for (int u = 0; u < W; ++u) {
+        const float sigma_l = lateral_scale * (0.8f + 0.035f * rrow[u]);
+        sux[u] = float(u) + sigma_l * jitter[2 * size_t(u)];
+        svy[u] = float(v) + sigma_l * jitter[2 * size_t(u) + 1];
+      }
+      for (int u = 0; u < W; ++u) {
+        const float su = sux[u], sv = svy[u];
+        int src = -1;
+        float z = 0.0f;
+        if (su >= -0.5f && su < wmax && sv >= -0.5f && sv < hmax) {
+          const int nu = FloorToInt(su + 0.5f), nv = FloorToInt(sv + 0.5f);
+          const size_t ni = size_t(nv) * W + nu;
+          if (ok[ni]) {
+            src = int(ni);
+            z = dz[ni];
+            const int u0 = FloorToInt(su), v0 = FloorToInt(sv);
+            if (u0 >= 0 && v0 >= 0 && quad[size_t(v0) * W + u0]) {  // quad is 0 on the last row and column
+              const size_t i00 = size_t(v0) * W + u0;
+              const float fa = su - float(u0), fbv = sv - float(v0);
+              const float top = dz[i00] + fa * (dz[i00 + 1] - dz[i00]);
+              const float bottom = dz[i00 + W] + fa * (dz[i00 + W + 1] - dz[i00 + W]);
+              z = top + fbv * (bottom - top);
+            }
+          }
+        }
+        srow[u] = src;
+        zrow[u] = z;
+      }
+    } else {
+      for (int u = 0; u < W; ++u) {
+        const size_t i = row0 + u;
+        srow[u] = ok[i] ? int(i) : -1;
+        zrow[u] = ok[i] ? dz[i] : 0.0f;
+      }
+    }
+    for (int u = 0; u < W; ++u) arow[u] = srow[u] >= 0 ? ratio[size_t(srow[u])] : 0.0f;
+    if (params.axial_noise) axial.Fill(axial_draws.data(), size_t(W));  // else the draws stay 0
+    const bool quantise = params.quantize_disparity;
+    float* orow = oz + row0;
+    for (int u = 0; u < W; ++u) {  // branch-free (selects), so the loop vectorises
+      const float z = zrow[u], a = arow[u];
+      const float zs = std::max(z, 1e-3f);
+      const float zn = z + (0.0012f + 0.0019f * (zs - 0.4f) * (zs - 0.4f) + 0.0001f * a * a / std::sqrt(zs)) *
+                               axial_draws[u];
+      const float steps = float(FloorToInt(fb_sub / std::max(zn, 1e-6f) + 0.5f));  // round(f b sub / z)
+      const float zq = steps > 0.0f ? fb_sub / std::max(steps, 1.0f) : 0.0f;
+      const float zo = quantise ? zq : zn;
+      orow[u] = (srow[u] >= 0) & (z > 0.0f) & (zn > 0.0f) ? zo : 0.0f;
+    }
+    for (int u = 0; u < W; ++u) {
+      const size_t i = row0 + u;
+      const int src = orow[u] > 0.0f ? srow[u] : -1;
+      if (has_mask) out->mask.data[i * mc] = src < 0 ? 0 : clean.mask.data[size_t(src) * mc];
+      if (have_normals && src >= 0) {
+        for (int c = 0; c < 3; ++c) out->normals.data[i * 3 + c] = nrm[size_t(src) * 3 + c];
+      }
+    }
+  }
+}
+
+}  // namespace perceptbench::kinect_simd

@@ -1,0 +1,65 @@
+// The lanes engine's draws (renderers/sensors/kinect_model_simd.h, LaneNormals): the moments and
+// tail fractions of N(0, 1) within 4 standard errors, the same draws for a seed, other draws for
+// another. The model's statistics with this engine are kinect_model_test's (run for all engines).
+#include "renderers/sensors/kinect_model_simd.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace perceptbench {
+namespace {
+
+std::vector<float> LaneDraws(uint64_t seed, size_t n) {
+  std::vector<float> x(kinect_simd::LaneNormals::RoundUp(n));
+  kinect_simd::LaneNormals(seed).Fill(x.data(), n);
+  x.resize(n);
+  return x;
+}
+
+TEST(LaneNormalsTest, MomentsAndTailsAreStandardNormal) {
+  const size_t n = 2000000;
+  const std::vector<float> x = LaneDraws(7, n);
+  double s = 0, s2 = 0, s4 = 0, beyond1 = 0, beyond2 = 0, beyond3 = 0, positive = 0;
+  for (float v : x) {
+    s += v;
+    s2 += double(v) * v;
+    s4 += double(v) * v * v * v;
+    beyond1 += std::abs(v) > 1.0f;
+    beyond2 += std::abs(v) > 2.0f;
+    beyond3 += std::abs(v) > 3.0f;
+    positive += v > 0.0f;
+  }
+  const double mean = s / n, var = s2 / n - mean * mean, kurtosis = (s4 / n) / (var * var);
+  // Standard errors: mean 1/sqrt(n), variance sqrt(2/n), kurtosis sqrt(96/n), a fraction p: sqrt(p(1-p)/n).
+  EXPECT_NEAR(mean, 0.0, 4.0 / std::sqrt(double(n)));
+  EXPECT_NEAR(var, 1.0, 4.0 * std::sqrt(2.0 / n));
+  EXPECT_NEAR(kurtosis, 3.0, 4.0 * std::sqrt(96.0 / n));
+  auto expect_fraction = [&](double count, double p) {
+    EXPECT_NEAR(count / n, p, 4.0 * std::sqrt(p * (1 - p) / n));
+  };
+  expect_fraction(beyond1, 0.317310507863);  // 2 (1 - Phi(k))
+  expect_fraction(beyond2, 0.045500263896);
+  expect_fraction(beyond3, 0.002699796063);
+  expect_fraction(positive, 0.5);
+  std::printf("[ measured ] lanes: mean %.5f var %.5f kurtosis %.4f P(|x|>1,2,3) %.5f %.5f %.6f\n", mean, var,
+              kurtosis, beyond1 / n, beyond2 / n, beyond3 / n);
+}
+
+TEST(LaneNormalsTest, SameDrawsForASeedOtherDrawsForAnother) {
+  const std::vector<float> a = LaneDraws(11, 1000), b = LaneDraws(11, 1000), c = LaneDraws(12, 1000);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  // Consecutive draws of one generator (odd counts, so blocks are cut) are not repeats of the first.
+  kinect_simd::LaneNormals g(11);
+  std::vector<float> first(kinect_simd::LaneNormals::RoundUp(7)), second(first.size());
+  g.Fill(first.data(), 7);
+  g.Fill(second.data(), 7);
+  EXPECT_NE(first, second);
+  EXPECT_EQ(std::vector<float>(first.begin(), first.begin() + 7), std::vector<float>(a.begin(), a.begin() + 7));
+}
+
+}  // namespace
+}  // namespace perceptbench
