@@ -178,7 +178,8 @@ void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& p
       const float zl = zc[u - 1], zr = zc[u + 1], zu = zm[u], zd = zp[u];
       const bool okl = (zl > 0.0f) & Connected(zl, z, rel), okr = (zr > 0.0f) & Connected(zr, z, rel);
       const bool oku = (zu > 0.0f) & Connected(zu, z, rel), okd = (zd > 0.0f) & Connected(zd, z, rel);
-      const float za = okl ? zl : z, zb = okr ? zr : z, xa = okl ? rx[u - 1] : rx[u], xb = okr ? rx[u + 1] : rx[u];
+      const float xl = rx[u - 1], xc = rx[u], xr = rx[u + 1];  // loaded unconditionally, then selected
+      const float za = okl ? zl : z, zb = okr ? zr : z, xa = okl ? xl : xc, xb = okr ? xr : xc;
       const float tux = zb * xb - za * xa, tuy = (zb - za) * yv, tuz = zb - za;
       const float zva = oku ? zu : z, zvb = okd ? zd : z, ya = oku ? ym : yv, yb = okd ? yp : yv;
       const float tvx = (zvb - zva) * rx[u], tvy = zvb * yb - zva * ya, tvz = zvb - zva;
@@ -278,17 +279,24 @@ void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& p
     }
     for (int u = 0; u < W; ++u) arow[u] = srow[u] >= 0 ? ratio[size_t(srow[u])] : 0.0f;
     if (params.axial_noise) axial.Fill(axial_draws.data(), size_t(W));  // else the draws stay 0
-    const bool quantise = params.quantize_disparity;
     float* orow = oz + row0;
-    for (int u = 0; u < W; ++u) {  // branch-free (selects), so the loop vectorises
-      const float z = zrow[u], a = arow[u];
+    const float* zin = zrow.data();
+    const float* ain = arow.data();
+    const float* draw = axial_draws.data();
+    const int* sources = srow.data();
+    for (int u = 0; u < W; ++u) {  // branch-free (selects), so the loops vectorise
+      const float z = zin[u], a = ain[u];
       const float zs = std::max(z, 1e-3f);
       const float zn = z + (0.0012f + 0.0019f * (zs - 0.4f) * (zs - 0.4f) + 0.0001f * a * a / std::sqrt(zs)) *
-                               axial_draws[u];
-      const float steps = float(FloorToInt(fb_sub / std::max(zn, 1e-6f) + 0.5f));  // round(f b sub / z)
-      const float zq = steps > 0.0f ? fb_sub / std::max(steps, 1.0f) : 0.0f;
-      const float zo = quantise ? zq : zn;
-      orow[u] = (srow[u] >= 0) & (z > 0.0f) & (zn > 0.0f) ? zo : 0.0f;
+                               draw[u];
+      orow[u] = (sources[u] >= 0) & (z > 0.0f) & (zn > 0.0f) ? zn : 0.0f;
+    }
+    if (params.quantize_disparity) {
+      for (int u = 0; u < W; ++u) {
+        const float zn = orow[u];
+        const float steps = float(FloorToInt(fb_sub / std::max(zn, 1e-6f) + 0.5f));  // round(f b sub / z)
+        orow[u] = (zn > 0.0f) & (steps > 0.0f) ? fb_sub / std::max(steps, 1.0f) : 0.0f;
+      }
     }
     for (int u = 0; u < W; ++u) {
       const size_t i = row0 + u;
