@@ -20,8 +20,9 @@ using kinect_internal::RoundNonNegative;
 constexpr double kHalfPi = 1.57079632679489661923;
 constexpr double kRadPerDeg = kHalfPi / 90.0;
 
-}  // namespace
-
+// Adds (ORs) into shadow[v * W + u] the pixels whose surface point a projector at offset_x (camera
+// +x, metres) cannot see: the reference's per-row z-buffer of the depth seen from the projector
+// (kSuper cells per projector pixel, every connected neighbour pair a segment) held as inverse depth.
 void AddShadow(const float* dz, int W, int H, double fx, double offset_x, const KinectNoiseParams& p,
                uint8_t* shadow) {
   constexpr int kSuper = 2;
@@ -64,6 +65,8 @@ void AddShadow(const float* dz, int W, int H, double fx, double offset_x, const 
     }
   }
 }
+
+}  // namespace
 
 double AcosPolynomial(double c) {
   const double p =

@@ -25,13 +25,6 @@ namespace perceptbench::kinect_fast {
 /// |error| <= 2.2e-8 rad (at c = 0, the truncated constant term; A & S state 2e-8).
 double AcosPolynomial(double c);
 
-/// Adds (ORs) into shadow[v * W + u] the pixels whose surface point a projector at offset_x (camera
-/// +x, metres) cannot see: the reference's per-row z-buffer of the depth seen from the projector
-/// (2 cells per projector pixel, every connected neighbour pair a segment) held as inverse depth.
-/// dz: W x H depth, row-major; fx the focal length in pixels.
-void AddShadow(const float* dz, int W, int H, double fx, double offset_x, const KinectNoiseParams& p,
-               uint8_t* shadow);
-
 /// Writes the noisy depth, mask (when clean has one) and normals (when clean has them) into *out,
 /// whose depth, mask and normals have clean's sizes. params valid, mode kNguyen2012.
 void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "datasets/core/rng.h"
-#include "renderers/sensors/kinect_model_fast.h"
 
 namespace perceptbench::kinect_simd {
 namespace {
@@ -73,6 +72,55 @@ inline float AcosPolynomialF(float c) {
   return std::sqrt(1.0f - c) * p;
 }
 
+// Adds (ORs) into shadow[v * W + u] the pixels whose surface point a projector at offset_x (camera
+// +x, metres) cannot see: kinect_fast::AddShadow's per-row z-buffer of inverse depth (2 cells per
+// projector pixel, every connected neighbour pair a segment) in float, the per-pixel passes branch-free.
+void AddShadowFloat(const float* dz, int W, int H, float fx, float offset_x, float tolerance, float rel,
+                    uint8_t* shadow) {
+  constexpr float kSuper = 2.0f;
+  const float shift = fx * offset_x;  // projector column = u - shift / z
+  const float limit = 1.0f + tolerance;
+  std::vector<float> iz(W), xp(W), front;
+  std::vector<int> cell(W);
+  for (int v = 0; v < H; ++v) {
+    const float* row = dz + size_t(v) * W;
+    float lo = 3.0e38f, hi = -3.0e38f;
+    for (int u = 0; u < W; ++u) {
+      const float z = row[u];
+      const bool valid = z > 0.0f;
+      iz[u] = valid ? 1.0f / std::max(z, 1e-30f) : 0.0f;
+      xp[u] = float(u) - shift * iz[u];
+      lo = std::min(lo, valid ? xp[u] : 3.0e38f);
+      hi = std::max(hi, valid ? xp[u] : -3.0e38f);
+    }
+    if (!(lo <= hi)) continue;
+    const float origin = float(FloorToInt(lo)) - 1.0f;
+    const int n = -FloorToInt(-(hi - origin) * kSuper) + 2;  // ceil, + 2
+    front.assign(n, 0.0f);
+    for (int u = 0; u < W; ++u) cell[u] = FloorToInt((xp[u] - origin) * kSuper + 0.5f);  // nearest cell
+    for (int u = 0; u < W; ++u) {
+      if (!(row[u] > 0.0f)) continue;
+      float& own = front[cell[u]];
+      own = std::max(own, iz[u]);
+      if (u + 1 >= W || !(row[u + 1] > 0.0f) || !Connected(row[u], row[u + 1], rel)) continue;
+      const float x0 = xp[u], x1 = xp[u + 1];
+      const float xa = std::min(x0, x1), xb = std::max(x0, x1);
+      if (xb - xa < 1e-6f) continue;
+      const float slope = (iz[u + 1] - iz[u]) / (x1 - x0);  // inverse depth is linear along the segment
+      const int c_last = FloorToInt((xb - origin) * kSuper);
+      for (int c = -FloorToInt(-(xa - origin) * kSuper); c <= c_last; ++c) {  // from ceil
+        const float x = origin + float(c) * (1.0f / kSuper);
+        front[c] = std::max(front[c], iz[u] + (x - x0) * slope);
+      }
+    }
+    uint8_t* srow = shadow + size_t(v) * W;
+    for (int u = 0; u < W; ++u) {
+      const float z = row[u];
+      srow[u] |= (z > 0.0f) & (z * front[z > 0.0f ? cell[u] : 0] > limit);
+    }
+  }
+}
+
 }  // namespace
 
 LaneNormals::LaneNormals(uint64_t seed) {
@@ -126,10 +174,11 @@ void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& p
   // 1. Dropouts: projector shadow (and IR-camera occlusion with registered_to_rgb), range, incidence.
   std::vector<uint8_t> ok(N, 0);  // first 1 = shadowed, then 1 = a return survives the dropouts
   const double ir_x = params.registered_to_rgb ? params.rgb_to_ir_offset_x_m : 0.0;
+  const float tolerance = float(params.shadow_depth_tolerance);
   if (params.projector_shadow) {
-    kinect_fast::AddShadow(dz, W, H, K.fx, ir_x + params.projector_offset_x_m, params, ok.data());
+    AddShadowFloat(dz, W, H, float(K.fx), float(ir_x + params.projector_offset_x_m), tolerance, rel, ok.data());
   }
-  if (params.registered_to_rgb) kinect_fast::AddShadow(dz, W, H, K.fx, ir_x, params, ok.data());
+  if (params.registered_to_rgb) AddShadowFloat(dz, W, H, float(K.fx), float(ir_x), tolerance, rel, ok.data());
   // Padded rows (index u + 1 is pixel u; 0 outside the image): rays rx, and the depths of rows v - 1, v, v + 1.
   std::vector<float> rxp(W + 2, 0.0f), ry(H), zrows(3 * size_t(W + 2), 0.0f), zero(W + 2, 0.0f);
   for (int u = 0; u < W; ++u) rxp[u + 1] = float((u - K.cx) / K.fx);

@@ -8,7 +8,8 @@
 //    (one a pixel, used where the pixel has a return), so each draw belongs to a pixel.
 //  - incidence: depth-gradient tangents (or the rendered normals) branch-free over padded rows,
 //    the cutoff on the cosine, theta from the polynomial acos of kinect_model_fast.h;
-//  - projector shadow: kinect_fast::AddShadow (inverse-depth z-buffer);
+//  - projector shadow: kinect_fast's per-row z-buffer of inverse depth, in float, its per-pixel passes
+//    branch-free;
 //  - lateral resampling: a per-cell flag (the four corners valid and on one surface) computed in one
 //    vectorised pass, so a jittered sample is a nearest lookup plus, where the flag is set, bilinear;
 //  - axial noise and quantisation in one vectorised pass per row, then mask and normals.
