@@ -283,37 +283,41 @@ void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& p
   const size_t mc = has_mask ? clean.mask.channels : 0;
   if (have_normals) out->normals = NormalImage(W, H, 3);
   std::vector<float> jitter(LaneNormals::RoundUp(2 * size_t(W))), axial_draws(LaneNormals::RoundUp(W), 0.0f);
-  std::vector<float> zrow(W), arow(W), sux(W), svy(W);
-  std::vector<int> srow(W);
-  const float wmax = float(W) - 0.5f, hmax = float(H) - 0.5f;
+  std::vector<float> zrow(W), arow(W), fu(W), fv(W);
+  std::vector<int> srow(W), nidx(W), qidx(W);
   for (int v = 0; v < H; ++v) {
     const size_t row0 = size_t(v) * W;
     if (params.lateral_noise) {
       lateral.Fill(jitter.data(), 2 * size_t(W));
       const float* rrow = ratio.data() + row0;
+      // The jittered positions' nearest pixel (nidx) and bilinear cell (qidx), -1 = none, and the
+      // cell's fractions (fu, fv): one vectorised pass; then the lookups.
       for (int u = 0; u < W; ++u) {
         const float sigma_l = lateral_scale * (0.8f + 0.035f * rrow[u]);
-        sux[u] = float(u) + sigma_l * jitter[2 * size_t(u)];
-        svy[u] = float(v) + sigma_l * jitter[2 * size_t(u) + 1];
+        const float su = float(u) + sigma_l * jitter[2 * size_t(u)];
+        const float sv = float(v) + sigma_l * jitter[2 * size_t(u) + 1];
+        const int u0 = FloorToInt(su), v0 = FloorToInt(sv);
+        const float fa = su - float(u0), fbv = sv - float(v0);
+        const int nu = u0 + (fa >= 0.5f ? 1 : 0), nv = v0 + (fbv >= 0.5f ? 1 : 0);
+        const bool inside = (nu >= 0) & (nu < W) & (nv >= 0) & (nv < H);
+        nidx[u] = inside ? nv * W + nu : -1;
+        qidx[u] = inside & (u0 >= 0) & (v0 >= 0) ? v0 * W + u0 : -1;  // quad is 0 on the last row and column
+        fu[u] = fa;
+        fv[u] = fbv;
       }
       for (int u = 0; u < W; ++u) {
-        const float su = sux[u], sv = svy[u];
+        const int ni = nidx[u];
         int src = -1;
         float z = 0.0f;
-        if (su >= -0.5f && su < wmax && sv >= -0.5f && sv < hmax) {
-          const int nu = FloorToInt(su + 0.5f), nv = FloorToInt(sv + 0.5f);
-          const size_t ni = size_t(nv) * W + nu;
-          if (ok[ni]) {
-            src = int(ni);
-            z = dz[ni];
-            const int u0 = FloorToInt(su), v0 = FloorToInt(sv);
-            if (u0 >= 0 && v0 >= 0 && quad[size_t(v0) * W + u0]) {  // quad is 0 on the last row and column
-              const size_t i00 = size_t(v0) * W + u0;
-              const float fa = su - float(u0), fbv = sv - float(v0);
-              const float top = dz[i00] + fa * (dz[i00 + 1] - dz[i00]);
-              const float bottom = dz[i00 + W] + fa * (dz[i00 + W + 1] - dz[i00 + W]);
-              z = top + fbv * (bottom - top);
-            }
+        if (ni >= 0 && ok[size_t(ni)]) {
+          src = ni;
+          z = dz[size_t(ni)];
+          const int qi = qidx[u];
+          if (qi >= 0 && quad[size_t(qi)]) {
+            const size_t i00 = size_t(qi);
+            const float top = dz[i00] + fu[u] * (dz[i00 + 1] - dz[i00]);
+            const float bottom = dz[i00 + W] + fu[u] * (dz[i00 + W + 1] - dz[i00 + W]);
+            z = top + fv[u] * (bottom - top);
           }
         }
         srow[u] = src;
