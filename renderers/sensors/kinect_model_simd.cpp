@@ -81,15 +81,18 @@ void AddShadowFloat(const float* dz, int W, int H, float fx, float offset_x, flo
   const float shift = fx * offset_x;  // projector column = u - shift / z
   const float limit = 1.0f + tolerance;
   std::vector<float> iz(W), xp(W), front;
-  std::vector<int> cell(W);
+  std::vector<float> slope(W);
+  std::vector<int> cell(W), c0(W), c1(W);
   for (int v = 0; v < H; ++v) {
     const float* row = dz + size_t(v) * W;
     float lo = 3.0e38f, hi = -3.0e38f;
     for (int u = 0; u < W; ++u) {
       const float z = row[u];
-      const bool valid = z > 0.0f;
-      iz[u] = valid ? 1.0f / std::max(z, 1e-30f) : 0.0f;
+      iz[u] = z > 0.0f ? 1.0f / std::max(z, 1e-30f) : 0.0f;
       xp[u] = float(u) - shift * iz[u];
+    }
+    for (int u = 0; u < W; ++u) {
+      const bool valid = row[u] > 0.0f;
       lo = std::min(lo, valid ? xp[u] : 3.0e38f);
       hi = std::max(hi, valid ? xp[u] : -3.0e38f);
     }
@@ -97,20 +100,27 @@ void AddShadowFloat(const float* dz, int W, int H, float fx, float offset_x, flo
     const float origin = float(FloorToInt(lo)) - 1.0f;
     const int n = -FloorToInt(-(hi - origin) * kSuper) + 2;  // ceil, + 2
     front.assign(n, 0.0f);
-    for (int u = 0; u < W; ++u) cell[u] = FloorToInt((xp[u] - origin) * kSuper + 0.5f);  // nearest cell
+    // Per pixel (vectorised): its nearest cell, and the segment to its right neighbour when the two
+    // are on one surface: cells c0[u]..c1[u] (c1 < c0: none), inverse depth iz[u] + (x - xp[u]) slope[u].
+    for (int u = 0; u < W; ++u) cell[u] = FloorToInt((xp[u] - origin) * kSuper + 0.5f);
+    for (int u = 0; u + 1 < W; ++u) {
+      const float z0 = row[u], z1 = row[u + 1], x0 = xp[u], x1 = xp[u + 1];
+      const float xa = std::min(x0, x1), xb = std::max(x0, x1);
+      const bool segment = (z0 > 0.0f) & (z1 > 0.0f) & Connected(z0, z1, rel) & (xb - xa >= 1e-6f);
+      slope[u] = (iz[u + 1] - iz[u]) / (segment ? x1 - x0 : 1.0f);
+      c0[u] = -FloorToInt(-(xa - origin) * kSuper);  // ceil
+      c1[u] = segment ? FloorToInt((xb - origin) * kSuper) : c0[u] - 1;
+    }
+    c0[W - 1] = 0;  // the last pixel has no right neighbour
+    c1[W - 1] = -1;
     for (int u = 0; u < W; ++u) {
       if (!(row[u] > 0.0f)) continue;
       float& own = front[cell[u]];
       own = std::max(own, iz[u]);
-      if (u + 1 >= W || !(row[u + 1] > 0.0f) || !Connected(row[u], row[u + 1], rel)) continue;
-      const float x0 = xp[u], x1 = xp[u + 1];
-      const float xa = std::min(x0, x1), xb = std::max(x0, x1);
-      if (xb - xa < 1e-6f) continue;
-      const float slope = (iz[u + 1] - iz[u]) / (x1 - x0);  // inverse depth is linear along the segment
-      const int c_last = FloorToInt((xb - origin) * kSuper);
-      for (int c = -FloorToInt(-(xa - origin) * kSuper); c <= c_last; ++c) {  // from ceil
+      const float x0 = xp[u], izu = iz[u], k = slope[u];
+      for (int c = c0[u]; c <= c1[u]; ++c) {
         const float x = origin + float(c) * (1.0f / kSuper);
-        front[c] = std::max(front[c], iz[u] + (x - x0) * slope);
+        front[c] = std::max(front[c], izu + (x - x0) * k);
       }
     }
     uint8_t* srow = shadow + size_t(v) * W;
