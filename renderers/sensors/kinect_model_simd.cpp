@@ -230,26 +230,32 @@ void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& p
     } else {
       std::fill(cosine.begin(), cosine.end(), -2.0f);  // -2 = no rendered normal
     }
+    int missing = !have_normals;  // any pixel of the row without a rendered normal
+    for (int u = 0; u < W; ++u) missing |= cosine[u] == -2.0f;
     // Without a rendered normal: tangents from neighbours on the same surface (central difference,
     // else one-sided), their cross product the normal; branch-free (selects) so the loop vectorises.
-    for (int u = 0; u < W; ++u) {
-      const float z = zc[u];
-      const float zl = zc[u - 1], zr = zc[u + 1], zu = zm[u], zd = zp[u];
-      const bool okl = (zl > 0.0f) & Connected(zl, z, rel), okr = (zr > 0.0f) & Connected(zr, z, rel);
-      const bool oku = (zu > 0.0f) & Connected(zu, z, rel), okd = (zd > 0.0f) & Connected(zd, z, rel);
-      const float xl = rx[u - 1], xc = rx[u], xr = rx[u + 1];  // loaded unconditionally, then selected
-      const float za = okl ? zl : z, zb = okr ? zr : z, xa = okl ? xl : xc, xb = okr ? xr : xc;
-      const float tux = zb * xb - za * xa, tuy = (zb - za) * yv, tuz = zb - za;
-      const float zva = oku ? zu : z, zvb = okd ? zd : z, ya = oku ? ym : yv, yb = okd ? yp : yv;
-      const float tvx = (zvb - zva) * rx[u], tvy = zvb * yb - zva * ya, tvz = zvb - zva;
-      const float nx = tuy * tvz - tuz * tvy, ny = tuz * tvx - tux * tvz, nz = tux * tvy - tuy * tvx;
-      const float nn = nx * nx + ny * ny + nz * nz;
-      const float rr = rx[u] * rx[u] + yv * yv + 1.0f;
-      const float cn = std::min(1.0f, std::abs(nx * rx[u] + ny * yv + nz) / std::sqrt(std::max(nn * rr, 1e-37f)));
-      const bool formed = (okl | okr) & (oku | okd) & (nn >= 1e-30f);
-      const float from_depth = formed ? cn : -1.0f;
-      const float c = cosine[u];
-      cosine[u] = z > 0.0f ? (c == -2.0f ? from_depth : c) : -1.0f;
+    if (missing) {
+      for (int u = 0; u < W; ++u) {
+        const float z = zc[u];
+        const float zl = zc[u - 1], zr = zc[u + 1], zu = zm[u], zd = zp[u];
+        const bool okl = (zl > 0.0f) & Connected(zl, z, rel), okr = (zr > 0.0f) & Connected(zr, z, rel);
+        const bool oku = (zu > 0.0f) & Connected(zu, z, rel), okd = (zd > 0.0f) & Connected(zd, z, rel);
+        const float xl = rx[u - 1], xc = rx[u], xr = rx[u + 1];  // loaded unconditionally, then selected
+        const float za = okl ? zl : z, zb = okr ? zr : z, xa = okl ? xl : xc, xb = okr ? xr : xc;
+        const float tux = zb * xb - za * xa, tuy = (zb - za) * yv, tuz = zb - za;
+        const float zva = oku ? zu : z, zvb = okd ? zd : z, ya = oku ? ym : yv, yb = okd ? yp : yv;
+        const float tvx = (zvb - zva) * rx[u], tvy = zvb * yb - zva * ya, tvz = zvb - zva;
+        const float nx = tuy * tvz - tuz * tvy, ny = tuz * tvx - tux * tvz, nz = tux * tvy - tuy * tvx;
+        const float nn = nx * nx + ny * ny + nz * nz;
+        const float rr = rx[u] * rx[u] + yv * yv + 1.0f;
+        const float cn = std::min(1.0f, std::abs(nx * rx[u] + ny * yv + nz) / std::sqrt(std::max(nn * rr, 1e-37f)));
+        const bool formed = (okl | okr) & (oku | okd) & (nn >= 1e-30f);
+        const float from_depth = formed ? cn : -1.0f;
+        const float c = cosine[u];
+        cosine[u] = z > 0.0f ? (c == -2.0f ? from_depth : c) : -1.0f;
+      }
+    } else {
+      for (int u = 0; u < W; ++u) cosine[u] = zc[u] > 0.0f ? cosine[u] : -1.0f;
     }
     // The noise's theta ratio (dropped returns too: the lateral jitter at a pixel uses its own theta)
     // and the dropouts.
