@@ -75,7 +75,7 @@ TEST(FastNormalRngTest, DrawsHaveTheMomentsOfTheStandardNormal) {
 
 // The model's axial noise alone on a fronto-parallel wall at 2 m (640 x 480, ~300k returns): the
 // residuals divided by the model's sigma_z(z, theta) per pixel have mean 0 and sd 1 within 4 standard
-// errors, with either engine; the two engines' draws differ.
+// errors, with each of the three engines; their draws differ.
 TEST(FastNormalRngTest, KinectAxialNoiseHasTheModelsMomentsWithEitherEngine) {
   static const Mesh plane = procedural::MakePlane(40, 40);
   Pose T = Pose::Identity();
@@ -89,7 +89,8 @@ TEST(FastNormalRngTest, KinectAxialNoiseHasTheModelsMomentsWithEitherEngine) {
   p.range_cutoff = p.incidence_cutoff = p.projector_shadow = p.lateral_noise = p.quantize_disparity = false;
   const Image<float> theta = ComputeIncidenceAngles(clean, p.tear_relative_jump);
   std::vector<std::vector<float>> depths;
-  for (auto g : {KinectNoiseParams::Generator::kMt19937_64, KinectNoiseParams::Generator::kXoshiroZiggurat}) {
+  for (auto g : {KinectNoiseParams::Generator::kMt19937_64, KinectNoiseParams::Generator::kXoshiroZiggurat,
+                 KinectNoiseParams::Generator::kXoshiro128Lanes}) {
     p.generator = g;
     const auto noisy = ApplyKinectNoise(clean, p, 11);
     ASSERT_TRUE(noisy.ok()) << noisy.status().message();
@@ -104,11 +105,12 @@ TEST(FastNormalRngTest, KinectAxialNoiseHasTheModelsMomentsWithEitherEngine) {
     EXPECT_NEAR(m.mean, 0.0, 4.0 / std::sqrt(double(m.n)));
     EXPECT_NEAR(m.sd, 1.0, 4.0 / std::sqrt(2.0 * m.n));
     std::printf("[ measured ] %s: standardised axial residual mean %.5f sd %.5f (n = %d)\n",
-                g == KinectNoiseParams::Generator::kMt19937_64 ? "mt19937_64" : "xoshiro256pp_ziggurat", m.mean,
+                EnumNames(g)[static_cast<size_t>(g)].second, m.mean,
                 m.sd, m.n);
     depths.push_back(noisy->depth.data);
   }
   EXPECT_NE(depths[0], depths[1]);
+  EXPECT_NE(depths[1], depths[2]);
 }
 
 }  // namespace
