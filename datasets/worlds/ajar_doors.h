@@ -2,8 +2,8 @@
 // claims: "open doors, or slightly open doors ... are not yet segmented as long they are not closed or
 // aligned to one other major axis", doors ajar 5-60 degrees; "round objects ... seem to be aligned with
 // to at least two geometries according to their normal vectors"). Both are extra meshes with a world
-// pose, drawn into a sequence's frames as RenderedSequence's FrameObject (the building's own mesh has
-// open door openings and no bins).
+// pose, made to be drawn into a sequence's frames as RenderedSequence's FrameObject (no experiment
+// draws them yet; the building's own mesh has open door openings and no bins).
 #pragma once
 
 #include <Eigen/Core>

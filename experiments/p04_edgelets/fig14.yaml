@@ -19,7 +19,7 @@
 # its pose: the matched view's cloud turned by H' about its centroid at the explained edgelets' median depth.
 id: p04_fig14
 title: "p04 Fig. 14 / Sec. IV-D: VFH on depth clusters (isolated, occluded, touching) vs edgelets in the cluster boxes; poses"
-suite: nightly  # the floor of 39 frames per condition (117 frames) takes ~40 s, over the 6 s left of p04's share
+suite: nightly  # the floor of 39 frames per condition (117 frames) takes 19.5 CPU-s, over the 6 s left of p04's share
 task: p04_clusters
 paper:
   citation: "Edgelet constellations for scalable detection of multiple texture-minimal objects (p04; title and authors not printed in our copy)"

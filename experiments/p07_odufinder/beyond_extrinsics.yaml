@@ -4,7 +4,8 @@
 # each cluster into another camera's image (Sec. IV-A); it gives neither that calibration nor its error. Here
 # the views are one camera, so the clusters are projected through a camera pose off by a rotation of
 # roi_extrinsic_error.rotation_deg about a seeded axis (per view) and, fixed, 1 cm along a seeded direction;
-# the sweep takes the rotation from 0 (the clusters' own pixels) to 4 degrees. Per value: the IoU of each ROI
+# the sweep takes the rotation from 0 (the 1 cm translation alone) to 4 degrees; every value shares each view's
+# drawn axis and direction. Per value: the IoU of each ROI
 # box (unpadded) with its object's visible mask box, the share of ROIs at IoU >= 0.5, and the methods' ROI
 # accuracy and top-1 (p07_table2's quantities).
 id: p07_beyond_extrinsics

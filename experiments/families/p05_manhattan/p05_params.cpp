@@ -64,6 +64,14 @@ Status ReadClutter(const ConfigNode& root, P05Params* p) {
   auto clutter = root.OptionalChild("clutter");
   if (!clutter) return Status::Ok();
   p->clutter.enabled = true;
+  // The box's yaw is drawn off the building's axes (worlds::PlaceOffAxisBox), which are the room's frame
+  // only in Manhattan buildings.
+  for (const odometry::SequenceSpec& s : p->sequences) {
+    if (s.building.cross_wall_angle_deg != 90.0) {
+      return clutter->Error("clutter boxes need Manhattan tours; sequence '" + s.name + "' has cross walls at " +
+                            std::to_string(s.building.cross_wall_angle_deg) + " deg");
+    }
+  }
   // Up to 90 %: a box that fills the whole view leaves no room frame to find.
   PB_RETURN_IF_ERROR(clutter->Read("box_share", &p->clutter.box_share, 0.0, 0.9));
   return UpdateParamsBlock(clutter->OptionalChild("box"), &p->clutter.box);

@@ -273,7 +273,8 @@ Status P07Plan::MakeRois(const Trial& t, const std::string& trial_id, WorkerCont
     }
   }
   const bool perturbed = p_->roi_extrinsic_rotation_deg > 0 || p_->roi_extrinsic_translation_m > 0;
-  Rng extrinsic_rng(StreamSeed(spec_.seed, trial_id, "roi_extrinsic"));
+  // Seeded by the view alone: every value of a sweep over the error's size shares its axis and direction.
+  Rng extrinsic_rng(StreamSeed(spec_.seed, p_->scenes[t.scene].name + "/view=" + std::to_string(t.camera), "roi_extrinsic"));
   const Eigen::Isometry3d T_err = perturbed ? p07::DrawExtrinsicError(p_->roi_extrinsic_rotation_deg,
                                                                  p_->roi_extrinsic_translation_m, extrinsic_rng)
                                             : Eigen::Isometry3d::Identity();

@@ -129,7 +129,7 @@ TEST(ManhattanMapperTest, ALostFrameKeepsTheLastPoseAndTheTourGoesOn) {
 
 // Point to plane (d) takes no rotation from the Manhattan fit, so it runs none: no "manhattan" stage,
 // and a Manhattan fit that cannot succeed (min_valid_pixels above the frame's pixels) loses every frame
-// of (c) after the first but none of (d).
+// of (c), the first included, but none of (d).
 TEST(ManhattanMapperTest, PointToPlaneRunsNoManhattanFit) {
   InMemoryFrameSource source =
       testing::RoomSequence("tour", testing::ConformanceRoom(), TourPath(), CameraIntrinsics::KinectV1(160, 120));

@@ -55,7 +55,7 @@ TEST_F(P07KitchenTest, RoiIouFallsWithTheExtrinsicRotationError) {
   const double exact = RoiIou("0", "exact");
   const double off = RoiIou("8", "off");
   EXPECT_GT(exact, 0.6) << "a cluster's pixels cover most of its object's visible box (the Kinect loses edges)";
-  EXPECT_LT(off, exact - 0.2) << "8 degrees move a box ~70 px at 1.5 m in a 320 x 240 image";
+  EXPECT_LT(off, exact - 0.2) << "8 degrees move a box up to ~37 px (f = 262.5 px at 320 x 240)";
 }
 
 TEST_F(P07KitchenTest, ExtrinsicErrorOutOfRangeFailsAtItsPosition) {
