@@ -56,8 +56,11 @@ quick:
   protocol:
     sweep: {values: [0, 2]}
 # default (nightly, <= 60 s a file): p07_table2's default database (12 products) and half its views (8: 3 / 2 /
-# 2 / 1, ~20 ROIs a value; the IoU's standard error over them ~0.05), every sweep value.
+# 2 / 1, ~20 ROIs a value; the IoU's standard error over them ~0.05) at 0 / 1 / 2 / 4 degrees (all five values
+# took 70 s wall on the idle machine: each value builds its database); the full size runs 0.5 too.
 default:
+  protocol:
+    sweep: {values: [0, 1, 2, 4]}
   dataset: {instances_per_category: 4}
   scenes:
     - {name: scene_1, objects: [box_00, can_00, bottle_00, unknown_box_00], cameras: 3}
