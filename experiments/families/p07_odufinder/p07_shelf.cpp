@@ -8,6 +8,7 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "datasets/core/params_codec.h"
@@ -36,6 +37,17 @@ constexpr double kBoardGapM = 0.03;   // the board stands this far in front of t
 /// Half the extent of an axis-aligned box (half sizes `half`) along a unit direction `d` of the xy plane.
 double HalfExtent(const Eigen::Vector3d& half, const Eigen::Vector3d& d) {
   return std::abs(d.x()) * half.x() + std::abs(d.y()) * half.y() + std::abs(d.z()) * half.z();
+}
+
+/// `rgb` downsampled by `scale` (< 1) with OpenCV's area interpolation: a lower-resolution photo.
+RgbImage Downscaled(const RgbImage& rgb, double scale) {
+  const int w = std::max(8, static_cast<int>(std::lround(rgb.width * scale)));
+  const int h = std::max(8, static_cast<int>(std::lround(rgb.height * scale)));
+  cv::Mat src(rgb.height, rgb.width, CV_8UC3, const_cast<uint8_t*>(rgb.data.data()));
+  RgbImage out(w, h, 3);
+  cv::Mat dst(h, w, CV_8UC3, out.data.data());
+  cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA);
+  return out;
 }
 
 /// The catalogue's trained methods, built on the first trial that needs them; their query features
@@ -240,7 +252,9 @@ Result<ShelfTrial> ShelfPlan::RenderViews(int target, const std::string& trial_i
     }
     ShelfView sv;
     sv.sample.id = trial_id + "/" + cond.name;
-    sv.sample.rgb = view.rgb;
+    PB_ASSIGN_OR_RETURN(sv.sample.rgb, ApplyCameraEffects(view.rgb, cond.effects,
+                                                          StreamSeed(spec_.seed, sv.sample.id, "camera_effects")));
+    if (cond.resolution_scale < 1.0) sv.sample.rgb = Downscaled(sv.sample.rgb, cond.resolution_scale);
     sv.sample.seed = StreamSeed(spec_.seed, sv.sample.id, "method");
     if (p_->cluster_purity) sv.mask = view.mask;
     if (cond.neighbours == 0 && cond.occlusion == 0) alone_pixels = pixels[0];
@@ -251,8 +265,9 @@ Result<ShelfTrial> ShelfPlan::RenderViews(int target, const std::string& trial_i
     }
     PB_ASSIGN_OR_RETURN(const std::shared_ptr<const LocalFeatures> kp, extractor->Extract(sv.sample, nullptr));
     for (const Keypoint& k : kp->keypoints) {
-      const int u = std::clamp(static_cast<int>(k.u), 0, view.mask.width - 1);
-      const int v = std::clamp(static_cast<int>(k.v), 0, view.mask.height - 1);
+      // Keypoints of a downscaled photo back in the mask's (rendered) pixels.
+      const int u = std::clamp(static_cast<int>(k.u / cond.resolution_scale), 0, view.mask.width - 1);
+      const int v = std::clamp(static_cast<int>(k.v / cond.resolution_scale), 0, view.mask.height - 1);
       sv.target_keypoints += view.mask.at(u, v) == kTargetId;
     }
     views.push_back(std::move(sv));
@@ -308,8 +323,11 @@ std::vector<ResultRow> ShelfPlan::RunTrial(size_t index, WorkerContext& context)
       f.keypoints.At(f.keypoints.prefix() + name).Set(&row, d.keypoints);
       f.clusters.At(f.clusters.prefix() + name).Set(&row, d.clusters_queried);
       if (p_->cluster_purity && !d.keypoint_cluster.empty()) {
+        std::vector<perceptbench::p07::PointUv> uv = d.keypoint_uv;  // in the mask's (rendered) pixels
+        for (perceptbench::p07::PointUv& q : uv) q = {static_cast<float>(q.u / p_->conditions[c].resolution_scale),
+                                        static_cast<float>(q.v / p_->conditions[c].resolution_scale)};
         const p07::ClusterPurity purity =
-            p07::MeasureClusterPurity(d.keypoint_uv, d.keypoint_cluster, trained_->methods[m]->params().s_cluster,
+            p07::MeasureClusterPurity(uv, d.keypoint_cluster, trained_->methods[m]->params().s_cluster,
                                       v.mask, kTargetId, 1 + p_->conditions[c].neighbours);
         f.clustered_keypoints.At(f.clustered_keypoints.prefix() + name).Set(&row, purity.clustered);
         f.majority_keypoints.At(f.majority_keypoints.prefix() + name).Set(&row, purity.majority);

@@ -19,7 +19,10 @@
 //   methods: [{name: p07_odufinder, label, params}]
 //   shelf: {targets, distance_min_m, distance_max_m, yaw_max_deg, elevation_max_deg, gap_m,
 //           background_grey}
-//   conditions: [{name, neighbours, occlusion}]
+//   conditions: [{name, neighbours, occlusion, camera_effects, resolution_scale}]   camera_effects: the
+//            shelf photo's defocus / motion blur, exposure (light change), sensor noise, JPEG
+//            (renderers/sensors/camera_effects.h keys, seeded per view); resolution_scale in (0, 1]:
+//            the photo downsampled by this factor (cv::INTER_AREA) before it is queried (low resolution)
 //   compare: {fused: <label>, single: <label>, family: <condition>}   (optional) the claims' methods;
 //            family: the condition where the fused method's family top-1 is compared with its top-1
 //   cluster_purity: true      (optional) the over-segmentation's clusters against the true masks: per
@@ -40,6 +43,7 @@
 #include "experiments/families/kit/row_schema.h"
 #include "experiments/families/p07_odufinder/p07_database.h"
 #include "experiments/runner/task_family.h"
+#include "renderers/sensors/camera_effects.h"
 
 namespace perceptbench::experiments::p07 {
 
@@ -47,6 +51,8 @@ struct ShelfCondition {
   std::string name;
   int neighbours = 0;      // catalogue products beside the target, alternating right and left
   double occlusion = 0.0;  // share of the target's width the board covers, from its right edge, [0, 0.9]
+  CameraEffectsParams effects;   // after rendering (defaults: none)
+  double resolution_scale = 1.0;  // the queried photo's size / the rendered one's
 };
 
 struct ShelfParams {

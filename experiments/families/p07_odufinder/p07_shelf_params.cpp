@@ -3,6 +3,7 @@
 #include <set>
 
 #include "experiments/families/p07_odufinder/p07_shelf.h"
+#include "experiments/families/params_block.h"
 #include "experiments/families/spec_readers.h"
 #include "methods/register_builtin.h"
 
@@ -34,6 +35,8 @@ Status ReadConditions(const ConfigNode& root, ShelfParams* p) {
     if (c.name.empty() || !names.insert(c.name).second) return item.Error("each condition needs a distinct name");
     PB_RETURN_IF_ERROR(item.Read("neighbours", &c.neighbours, 0, std::min(8, objects - 1)));
     PB_RETURN_IF_ERROR(item.Read("occlusion", &c.occlusion, 0.0, 0.9));
+    PB_RETURN_IF_ERROR(UpdateParamsBlock(item.OptionalChild("camera_effects"), &c.effects));
+    PB_RETURN_IF_ERROR(item.Read("resolution_scale", &c.resolution_scale, 0.05, 1.0));
     p->conditions.push_back(std::move(c));
   }
   return Status::Ok();

@@ -90,6 +90,35 @@ TEST_F(P07ShelfTest, PurityAndVisibleBinsCountEveryView) {
   EXPECT_EQ(views, 3 * 3) << "every condition's view of every target falls in one bin";
 }
 
+TEST_F(P07ShelfTest, CameraEffectsAndLowResolutionConditions) {
+  std::string text = kP07ShelfSpec;
+  const std::string from = "  - {name: half_hidden, occlusion: 0.5}\n";
+  text.replace(text.find(from), from.size(),
+               "  - {name: half_res, resolution_scale: 0.5}\n"
+               "  - {name: dim_jpeg, camera_effects: {exposure_ev: -1.3, jpeg_quality: 30}}\n");
+  auto outcome = RunExperiment(Write(text), *families_, Options("photo"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "photo" / "tiny_p07_shelf").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  for (const auto& row : report->rows) {
+    EXPECT_EQ(row.values.at("visible.half_res"), 1.0) << "the mask is the rendered one";
+    EXPECT_LT(row.values.at("keypoints.half_res"), row.values.at("keypoints.alone")) << row.trial_id;
+    EXPECT_NE(row.values.at("keypoints.dim_jpeg"), row.values.at("keypoints.alone")) << row.trial_id;
+  }
+}
+
+TEST_F(P07ShelfTest, CameraEffectsErrorsNameTheirPosition) {
+  std::string text = kP07ShelfSpec;
+  const std::string from = "  - {name: half_hidden, occlusion: 0.5}\n";
+  text.replace(text.find(from), from.size(), "  - {name: bad, camera_effects: {jpeg_quality: 500}}\n");
+  auto outcome = RunExperiment(Write(text), *families_, Options("bad_effects"));
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(outcome.status().message().find("spec.yaml:15:"), std::string::npos) << outcome.status().message();
+  EXPECT_NE(outcome.status().message().find("jpeg_quality"), std::string::npos) << outcome.status().message();
+}
+
 TEST_F(P07ShelfTest, VisibleBinsMustAscend) {
   std::string text = std::string(kP07ShelfSpec) + "visible_fraction_bins: [[0.5, 1.0], [0.0, 0.5]]\n";
   auto outcome = RunExperiment(Write(text), *families_, Options("bad_bins"));
