@@ -16,7 +16,7 @@
 # fuzzer plans every task family). The targets' own code is uninstrumented, as ARCHIVES.
 #
 # builds ${CMAKE_CURRENT_BINARY_DIR}/bin/<name> (target <name>, part of ALL) and adds the ctest `fuzz_<name>` that runs it for
-# SMOKE_SECONDS (default PB_FUZZ_SECONDS) with OSS-Fuzz's memory limit (-rss_limit_mb=2560) and a 60 s unit timeout (-timeout=60). Sources are
+# SMOKE_SECONDS (default PB_FUZZ_SECONDS) with OSS-Fuzz's memory limit (-rss_limit_mb=2560) and a 300 s unit timeout (-timeout=300: planning an experiment file generates its buildings). Sources are
 # paths relative to the repository root. Always linked: assimp, OpenCV core/imgproc/imgcodecs, OpenSSL crypto;
 # include dirs: the repository root, the generated headers, Eigen, OpenCV. Seed corpus: the test sets
 # PB_FUZZ_CORPUS=<build>/tests/fuzz/<name>_corpus, and the target's LLVMFuzzerInitialize is expected to write
@@ -156,7 +156,7 @@ endfunction()
 # The ctest `fuzz_<name>`: `exe` for `seconds` on its corpus folder.
 function(_pb_fuzzer_smoke_test name exe seconds max_len)
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/${name}_corpus)
-  set(args -max_total_time=${seconds} -rss_limit_mb=2560 -timeout=60 -detect_leaks=0
+  set(args -max_total_time=${seconds} -rss_limit_mb=2560 -timeout=300 -detect_leaks=0
            -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}-)
   if(max_len)
     list(APPEND args -max_len=${max_len})
@@ -165,8 +165,9 @@ function(_pb_fuzzer_smoke_test name exe seconds max_len)
            COMMAND ${CMAKE_COMMAND} -E env PB_FUZZ_CORPUS=${corpus} ASAN_OPTIONS=detect_leaks=0
                    ${exe} ${args} ${corpus})
   # The seed corpus runs whole before the timed fuzzing: the experiment files' planning (every size,
-  # full included: p05_fig6 builds 7 furnished tours) takes ~2-3 min in the instrumented build.
-  math(EXPR timeout "${seconds} + 480")
+  # full included: p05_fig6 builds 7 furnished tours, 29 s a unit instrumented, 76 s on a loaded machine)
+  # takes minutes in the instrumented build.
+  math(EXPR timeout "${seconds} + 900")
   set_tests_properties(fuzz_${name} PROPERTIES LABELS "fuzz" TIMEOUT ${timeout})
 endfunction()
 
