@@ -18,6 +18,7 @@
 // box has no AP (undefined, as VOC's NaN recall and COCO's -1) and is left out of the means.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -33,6 +34,12 @@ struct Box2d {
 
 /// Area of the intersection over the area of the union; 0 when the union is empty.
 double IntersectionOverUnion(const Box2d& a, const Box2d& b);
+
+/// The continuous box of the inclusive pixel box [u_min, u_max] x [v_min, v_max] (renderers/views/
+/// image_truth.h PixelBox): {u_min, v_min, u_max + 1, v_max + 1}; an empty one has no area.
+inline Box2d FromInclusivePixels(int u_min, int v_min, int u_max, int v_max) {
+  return {double(u_min), double(v_min), double(std::max(u_max + 1, u_min)), double(std::max(v_max + 1, v_min))};
+}
 
 struct GroundTruthBox {
   int image = 0;  // any id of the image the box is in

@@ -21,6 +21,17 @@ PixelBox BoundingBox(const BinaryMask& mask) {
   return box;
 }
 
+std::vector<PixelBox> InstanceBoxes(const MaskImage& mask, uint16_t max_id) {
+  std::vector<PixelBox> boxes(size_t(max_id) + 1);
+  for (int v = 0; v < mask.height; ++v) {
+    for (int u = 0; u < mask.width; ++u) {
+      const uint16_t id = mask.data[size_t(v) * mask.width + u];
+      if (id <= max_id) boxes[id].Extend(u, v);
+    }
+  }
+  return boxes;
+}
+
 ObjectImageTruth ImageTruthFromMasks(const MaskImage& scene_mask, const MaskImage& solo_mask, uint16_t instance_id) {
   PB_CHECK(scene_mask.width == solo_mask.width && scene_mask.height == solo_mask.height);
   ObjectImageTruth t;

@@ -8,6 +8,7 @@
 // Frames: camera x right, y down, z forward, metres; pixel (u, v) centres at integer coordinates.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +24,14 @@ using BinaryMask = Image<uint8_t>;
 struct PixelBox {
   int u_min = 0, v_min = 0, u_max = -1, v_max = -1;
   bool empty() const { return u_max < u_min || v_max < v_min; }
+  /// Grows the box to hold pixel (u, v) (an empty box becomes that pixel).
+  void Extend(int u, int v) {
+    if (empty()) {
+      u_min = u_max = u, v_min = v_max = v;
+      return;
+    }
+    u_min = std::min(u_min, u), u_max = std::max(u_max, u), v_min = std::min(v_min, v), v_max = std::max(v_max, v);
+  }
   int width() const { return empty() ? 0 : u_max - u_min + 1; }
   int height() const { return empty() ? 0 : v_max - v_min + 1; }
 };
@@ -38,6 +47,10 @@ struct ObjectImageTruth {
 
 /// The bounding box of the set pixels of `mask`.
 PixelBox BoundingBox(const BinaryMask& mask);
+
+/// The bounding box of every instance id 0..max_id of an instance mask, in one pass (index = id; ids
+/// above max_id are ignored).
+std::vector<PixelBox> InstanceBoxes(const MaskImage& mask, uint16_t max_id);
 
 /// Truth of object `instance_id` from the full scene's instance mask and the object's solo mask
 /// (instance id where the object rendered alone covers a pixel, 0 elsewhere). Sizes must match (checked).

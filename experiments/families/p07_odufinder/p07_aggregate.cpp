@@ -23,6 +23,8 @@ P07Rows::P07Rows()
       unknown_rois(schema.Value("unknown_rois", "ROIs", "ROIs of objects the method does not know")),
       unknown_flagged(schema.Value("unknown_flagged", "ROIs", "of those, flagged unknown")),
       known_flagged_unknown(schema.Value("known_flagged_unknown", "ROIs", "ROIs of known objects flagged unknown")),
+      learnt_rois(schema.Value("learnt_rois", "ROIs", "learned copies: ROIs of the objects the copy learnt (the unknown objects)")),
+      learnt_named(schema.Value("learnt_named", "ROIs", "of those, named right (top-1, not flagged)")),
       segmented_objects(schema.Value("segmented_objects", "objects", "distinct objects under the view's ROIs")),
       view_failed(schema.Value("view_failed", "0/1", "a ROI is wrong, or no object was segmented (Table II)")),
       roi_iou_sum(schema.Value("roi_iou_sum", "IoU", "sum over the view's ROIs of the IoU of the ROI box (unpadded) with its object's visible mask box")),
@@ -105,6 +107,16 @@ void AddUnknownMetrics(const kit::RowIndex& index, const std::string& label, kit
                      reports::FormatFixed(precision, 4), reports::FormatFixed(recall, 4)});
 }
 
+/// Table III after learning: how many ROIs of the learnt objects a learned copy names.
+void AddLearntMetrics(const kit::RowIndex& index, const std::string& label, kit::MetricSink* sink, reports::Table* t) {
+  const P07Rows& f = Rows();
+  const kit::RowRefs rows = index.AllOk(label);
+  const double truth = kit::Sum(rows, f.learnt_rois), named = kit::Sum(rows, f.learnt_named);
+  const double recall = truth > 0 ? named / truth : 0.0;
+  sink->Add("learnt_recall/" + label, recall, Direction::kHigherIsBetter);
+  t->rows.push_back({label, reports::FormatNumber(truth), reports::FormatNumber(named), reports::FormatFixed(recall, 4)});
+}
+
 /// The stand-in database's density: keypoints per database image by category (the paper's Table I:
 /// 65,000 features over 170 Semantic3D images, ~382 each). Every row carries the same counts.
 void AddDatabaseDensity(const std::vector<ResultRow>& rows, kit::MetricSink* sink, reports::ExperimentReport* report) {
@@ -142,6 +154,7 @@ std::vector<std::string> P07MetricNames(const P07Params& p) {
       names.push_back("unknown_recall/" + labels[m]);
       names.push_back("unknown_precision/" + labels[m]);
     }
+    if (m >= plain) names.push_back("learnt_recall/" + labels[m]);
     names.push_back("query_ms_mean/" + labels[m]);
   }
   if (p.report_roi_iou) names.insert(names.end(), {"roi_iou_mean", "roi_iou_50_share"});
@@ -157,12 +170,18 @@ Status AggregateP07Rows(const std::vector<ResultRow>& rows, const P07Params& p, 
   unknown.id = "unknown_flag";
   unknown.title = "Unknown flag over the ROIs of objects the method does not know (Table III (a))";
   unknown.columns = {"method", "unknown_rois", "flagged", "known_rois_flagged", "precision", "recall"};
+  reports::Table learnt;
+  learnt.id = "learnt_objects";
+  learnt.title = "Learned copies: ROIs of the learnt (formerly unknown) objects named right (Table III after learning)";
+  learnt.columns = {"method", "learnt_object_rois", "named", "recall"};
   for (size_t m = 0; m < labels.size(); ++m) {
     report->tables.push_back(SceneTable(index, p, labels[m], &sink));
     if (p.has_unknown && m < p.db.methods.size()) AddUnknownMetrics(index, labels[m], &sink, &unknown);
+    if (m >= p.db.methods.size()) AddLearntMetrics(index, labels[m], &sink, &learnt);
     sink.AddMeanTiming("query_ms_mean/" + labels[m], kit::Collect(index.AllOk(labels[m]), f.query));
   }
   if (!unknown.rows.empty()) report->tables.push_back(std::move(unknown));
+  if (!learnt.rows.empty()) report->tables.push_back(std::move(learnt));
   if (p.report_roi_iou && !labels.empty()) {
     // The ROIs do not depend on the method: the first method's rows.
     const kit::RowRefs ok = index.AllOk(labels.front());

@@ -14,8 +14,11 @@
 // and not flagged unknown; an unknown object: flagged unknown), and the view's verdict: it fails when
 // any ROI is wrong or when no object was segmented (Table II's "#Failures"; the paper's rule for an
 // empty view is not given, ours counts it as a failure). Learning (Table III): `learn` lists method
-// labels whose copy (label + "_learned") also adds in-hand renders of every unknown object (the
-// object alone, upright, at yaw steps) as documents after training, with the tree unchanged.
+// labels whose copies add documents of every unknown object after training, with the tree unchanged,
+// one copy per learning source: "in_hand" (label + "_learned": the object alone, upright, rendered at
+// yaw steps; the clean variant) and "flagged_views" (label + "_learned_flagged": the ROI crops of the
+// unknown object in the test views the plain method flagged unknown, the paper's variant, which then
+// re-tests the very images it learnt: test contamination).
 //
 // Experiment keys (besides the common ones):
 //   dataset: {kind: product_textures, categories: [...], instances_per_category: N}   the database
@@ -30,7 +33,8 @@
 //                    projected into the image through a camera whose pose is off by this much (Mode A's
 //                    Kinect-to-camera calibration error): per view a seeded rotation axis and translation
 //                    direction, these magnitudes; the report then gives the ROIs' IoU with the truth box
-//   learn: {methods: [labels], views: {kind: yaw_ring, ...}}   (optional)
+//   learn: {methods: [labels], sources: [in_hand, flagged_views], views: {kind: yaw_ring, ...}}
+//                    (optional; sources default [in_hand]; views are the in-hand renders)
 //   methods: [{name, label, params}]                      image retrievers
 #pragma once
 
@@ -53,6 +57,12 @@ struct KitchenScene {
   int cameras = 1;                   // views of the scene (Table II: 52 / 11 / 24 / 12)
 };
 
+/// Where a learned copy's documents of the unknown objects come from (Table III).
+enum class LearnSource {
+  kInHand,        // in-hand renders at learn_views (clean: no test image is learnt)
+  kFlaggedViews,  // the test views' ROIs the plain method flagged unknown (the paper's; contaminated)
+};
+
 struct P07Params {
   retrieval::RetrievalParams db;  // library, database views, camera size, methods (query keys unused)
   textures::ProductLibrarySpec unknown_library;  // objects not in the database
@@ -69,9 +79,22 @@ struct P07Params {
   bool report_roi_iou = false;
   double roi_extrinsic_rotation_deg = 0.0;   // degrees about a seeded axis
   double roi_extrinsic_translation_m = 0.0;  // metres along a seeded direction
-  std::vector<std::string> learn_methods;  // labels that get a "_learned" copy (Table III)
+  std::vector<std::string> learn_methods;  // labels that get learned copies (Table III)
+  std::vector<LearnSource> learn_sources;  // one copy per label and source, in this order
   ViewSamplingParams learn_views;          // the in-hand renders of each unknown object
 };
+
+/// The row label of `label`'s copy learnt from `source`: "<label>_learned" / "<label>_learned_flagged".
+std::string LearnedLabel(const std::string& label, LearnSource source);
+
+/// One learned copy: the plain method it copies and its documents' source.
+struct LearnedCopy {
+  size_t method = 0;  // index in db.methods
+  LearnSource source = LearnSource::kInHand;
+};
+
+/// The learned copies in row order: per learn label, per source.
+std::vector<LearnedCopy> LearnedCopies(const P07Params& p);
 
 Status ReadP07Params(const ExperimentSpec& spec, const Registries& registries, P07Params* p);
 
@@ -86,13 +109,13 @@ struct P07Rows {
   P07Rows();
   kit::RowSchema schema;
   kit::LabelField method_name, scene, view, outcomes, database_keypoints_by_category;
-  kit::ValueField rois, rois_correct, rois_top1, unknown_rois, unknown_flagged, known_flagged_unknown, segmented_objects,
-      view_failed, database_keypoints, roi_iou_sum, rois_iou_50;
+  kit::ValueField rois, rois_correct, rois_top1, unknown_rois, unknown_flagged, known_flagged_unknown, learnt_rois,
+      learnt_named, segmented_objects, view_failed, database_keypoints, roi_iou_sum, rois_iou_50;
   kit::TimingField query;  // all ROIs of the view
 };
 const P07Rows& Rows();
 
-/// The methods' labels as rows carry them: every methods entry, then "<label>_learned" per learn entry.
+/// The methods' labels as rows carry them: every methods entry, then LearnedCopies' labels.
 std::vector<std::string> RowMethodLabels(const P07Params& p);
 
 std::vector<std::string> P07MetricNames(const P07Params& p);

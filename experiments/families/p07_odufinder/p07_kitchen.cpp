@@ -10,12 +10,14 @@
 
 #include "datasets/core/rng.h"
 #include "datasets/scenes/ground_truth.h"
+#include "experiments/evaluators/detection_metrics.h"
 #include "experiments/families/kit/trial_rows.h"
 #include "experiments/families/p07_odufinder/p07_family.h"
 #include "experiments/families/p07_odufinder/p07_roi_geometry.h"
 #include "experiments/runner/worker_context.h"
 #include "methods/register_builtin.h"
 #include "renderers/sensors/kinect_model.h"
+#include "renderers/views/image_truth.h"
 #include "renderers/views/organized_cloud.h"
 #include "reports/text_format.h"
 
@@ -26,8 +28,8 @@ using p07::Rows;
 using reports::ResultRow;
 using Clock = std::chrono::steady_clock;
 
-/// Table III's learned copy of a method: Train learns the database, then adds the in-hand documents
-/// (set before the first Train) with the method's own AddDocuments (the tree unchanged).
+/// Table III's learned copy of a method: Train learns the database, then adds the unknown objects'
+/// documents (set before the first Train) with the method's own AddDocuments (the tree unchanged).
 class LearningRetriever final : public ImageRetriever, public ExtractionCacheUser {
  public:
   explicit LearningRetriever(std::unique_ptr<ImageRetriever> inner) : inner_(std::move(inner)) {}
@@ -81,13 +83,11 @@ class P07Plan final : public PlannedExperiment {
       : spec_(spec), p_(std::move(p)), methods_(std::move(methods)) {
     std::vector<std::unique_ptr<ImageRetriever>> made;
     for (const MethodSpec& m : p_->db.methods) made.push_back(methods_->image_retrievers.Create(m.name, m.params).value());
-    for (const std::string& label : p_->learn_methods) {
-      for (const MethodSpec& m : p_->db.methods) {
-        if (m.label != label) continue;
-        auto inner = methods_->image_retrievers.Create(m.name, m.params).value();
-        learners_.push_back(new LearningRetriever(std::move(inner)));
-        made.push_back(std::unique_ptr<ImageRetriever>(learners_.back()));
-      }
+    copies_ = p07::LearnedCopies(*p_);
+    for (const p07::LearnedCopy& c : copies_) {
+      const MethodSpec& m = p_->db.methods[c.method];
+      learners_.push_back(new LearningRetriever(methods_->image_retrievers.Create(m.name, m.params).value()));
+      made.push_back(std::unique_ptr<ImageRetriever>(learners_.back()));
     }
     labels_ = p07::RowMethodLabels(*p_);
     trained_ = std::make_unique<retrieval::TrainedRetrievers>(p_->db, std::move(made), spec_.seed);
@@ -116,7 +116,7 @@ class P07Plan final : public PlannedExperiment {
       return rows.FailAll(labels_, s);
     }
     for (size_t m = 0; m < labels_.size(); ++m) {
-      ResultRow row = RunMethod(m, rois, context, rows);
+      ResultRow row = RunMethod(m, ids_[index], rois, context, rows);
       f.segmented_objects.Set(&row, segmented);
       if (!note.empty() && row.message.empty()) row.message = note;
       rows.Add(std::move(row));
@@ -205,9 +205,18 @@ class P07Plan final : public PlannedExperiment {
     return docs;
   }
 
+  /// The paper's documents (Table III (a), contaminated): every ROI of an unknown object, over every
+  /// view of every scene, that plain method `m` flags unknown, labelled by the object's id. These are the
+  /// very crops the learned copy is then tested on. Computed once per method and trial-id prefix (the
+  /// first caller renders and queries every view; the others wait). `own_id`: the calling trial's own id.
+  Result<std::vector<LabeledSample>> FlaggedViewDocuments(size_t m, const std::string& own_id,
+                                                          WorkerContext& context) const;
+
   Status MakeRois(const Trial& t, const std::string& trial_id, WorkerContext& context, std::vector<Roi>* rois,
                   int* segmented, std::string* note) const;
-  ResultRow RunMethod(size_t m, const std::vector<Roi>& rois, WorkerContext& context, const kit::TrialRows& rows) const;
+  /// Method `m`'s row of the trial whose own id is `own_id`.
+  ResultRow RunMethod(size_t m, const std::string& own_id, const std::vector<Roi>& rois, WorkerContext& context,
+                      const kit::TrialRows& rows) const;
 
   /// The database's keypoint counts (TrainedRetrievers::DatabaseKeypoints) into the row.
   void SetDatabaseKeypoints(ResultRow* row) const {
@@ -225,7 +234,11 @@ class P07Plan final : public PlannedExperiment {
   ExperimentSpec spec_;
   std::unique_ptr<p07::P07Params> p_;
   std::shared_ptr<const Registries> methods_;
-  std::vector<LearningRetriever*> learners_;  // owned by trained_, after the plain methods
+  std::vector<p07::LearnedCopy> copies_;
+  std::vector<LearningRetriever*> learners_;  // one per copies_ entry; owned by trained_, after the plain methods
+  mutable std::mutex flagged_mutex_;
+  // By (plain method, trial-id prefix).
+  mutable std::map<std::pair<size_t, std::string>, Result<std::vector<LabeledSample>>> flagged_documents_;
   std::vector<std::string> labels_;
   std::unique_ptr<retrieval::TrainedRetrievers> trained_;
   std::vector<std::unique_ptr<SceneSlot>> scenes_;
@@ -262,16 +275,10 @@ Status P07Plan::MakeRois(const Trial& t, const std::string& trial_id, WorkerCont
     *note = "segmentation: " + seg.status().message();
     return Status::Ok();  // no candidate: the view has no ROI
   }
-  // The objects' visible boxes (clean mask), and the pose error the clusters are projected through.
-  std::vector<p07::PixelBox> truth_box(scene.objects.size() + 1);
-  if (p_->report_roi_iou) {
-    for (int v = 0; v < K.height; ++v) {
-      for (int u = 0; u < K.width; ++u) {
-        const uint16_t id = clean.mask.at(u, v);
-        if (id >= 1 && id <= scene.objects.size()) truth_box[id].Add(u, v);
-      }
-    }
-  }
+  // The objects' visible boxes (clean mask; index = instance id), and the pose error the clusters are
+  // projected through.
+  const std::vector<PixelBox> truth_box =
+      p_->report_roi_iou ? InstanceBoxes(clean.mask, static_cast<uint16_t>(scene.objects.size())) : std::vector<PixelBox>{};
   const bool perturbed = p_->roi_extrinsic_rotation_deg > 0 || p_->roi_extrinsic_translation_m > 0;
   // Seeded by the view alone: every value of a sweep over the error's size shares its axis and direction.
   Rng extrinsic_rng(StreamSeed(spec_.seed, p_->scenes[t.scene].name + "/view=" + std::to_string(t.camera), "roi_extrinsic"));
@@ -281,19 +288,19 @@ Status P07Plan::MakeRois(const Trial& t, const std::string& trial_id, WorkerCont
   std::set<std::string> objects;
   for (size_t k = 0; k < seg->clusters.size(); ++k) {
     std::map<uint16_t, int> votes;
-    p07::PixelBox box;
+    PixelBox box;
     for (const int i : seg->clusters[k]) {
       const int u = i % K.width, v = i / K.width;
       ++votes[clean.mask.at(u, v)];
       if (!perturbed) {
-        box.Add(u, v);
+        box.Extend(u, v);
         continue;
       }
       const pcl::PointXYZRGB& pt = cloud.points[static_cast<size_t>(i)];
       const Eigen::Vector3d q = T_err * Eigen::Vector3d(pt.x, pt.y, pt.z);
       if (!(q.z() > 0)) continue;
       const Eigen::Vector2d uv = K.Project(q);
-      box.Add(static_cast<int>(std::floor(uv.x() + 0.5)), static_cast<int>(std::floor(uv.y() + 0.5)));
+      box.Extend(static_cast<int>(std::floor(uv.x() + 0.5)), static_cast<int>(std::floor(uv.y() + 0.5)));
     }
     const auto best = std::max_element(votes.begin(), votes.end(), [](auto& a, auto& b) { return a.second < b.second; });
     const int id = best->first;
@@ -301,15 +308,20 @@ Status P07Plan::MakeRois(const Trial& t, const std::string& trial_id, WorkerCont
     Roi roi;
     // Clipped to the image; a box projected off it keeps a one-pixel sliver at its border (a ROI
     // without the object, IoU 0).
-    const bool off_image = box.Empty() || box.u1 < 0 || box.v1 < 0 || box.u0 >= K.width || box.v0 >= K.height;
-    box.u0 = std::clamp(box.u0, 0, K.width - 1), box.u1 = std::clamp(box.u1, box.u0, K.width - 1);
-    box.v0 = std::clamp(box.v0, 0, K.height - 1), box.v1 = std::clamp(box.v1, box.v0, K.height - 1);
-    roi.iou = off_image ? 0.0 : p07::BoxIou(box, truth_box[static_cast<size_t>(id)]);
+    const bool off_image = box.empty() || box.u_max < 0 || box.v_max < 0 || box.u_min >= K.width || box.v_min >= K.height;
+    box.u_min = std::clamp(box.u_min, 0, K.width - 1), box.u_max = std::clamp(box.u_max, box.u_min, K.width - 1);
+    box.v_min = std::clamp(box.v_min, 0, K.height - 1), box.v_max = std::clamp(box.v_max, box.v_min, K.height - 1);
+    if (p_->report_roi_iou && !off_image) {
+      const PixelBox& t = truth_box[static_cast<size_t>(id)];
+      roi.iou = evaluators::IntersectionOverUnion(
+          evaluators::FromInclusivePixels(box.u_min, box.v_min, box.u_max, box.v_max),
+          evaluators::FromInclusivePixels(t.u_min, t.v_min, t.u_max, t.v_max));
+    }
     const int pad = p_->roi_padding_px;
     roi.truth = scene.objects[id - 1].model_id;
     roi.unknown_object = roi.truth.rfind("unknown_", 0) == 0;
-    roi.sample.rgb = Crop(noisy.rgb, std::max(0, box.u0 - pad), std::max(0, box.v0 - pad),
-                          std::min(K.width - 1, box.u1 + pad), std::min(K.height - 1, box.v1 + pad));
+    roi.sample.rgb = Crop(noisy.rgb, std::max(0, box.u_min - pad), std::max(0, box.v_min - pad),
+                          std::min(K.width - 1, box.u_max + pad), std::min(K.height - 1, box.v_max + pad));
     roi.sample.id = trial_id + "/roi_" + std::to_string(k);
     roi.sample.seed = StreamSeed(spec_.seed, roi.sample.id, "method");
     objects.insert(roi.truth);
@@ -319,15 +331,51 @@ Status P07Plan::MakeRois(const Trial& t, const std::string& trial_id, WorkerCont
   return Status::Ok();
 }
 
-ResultRow P07Plan::RunMethod(size_t m, const std::vector<Roi>& rois, WorkerContext& context,
-                             const kit::TrialRows& rows) const {
+Result<std::vector<LabeledSample>> P07Plan::FlaggedViewDocuments(size_t m, const std::string& own_id,
+                                                                WorkerContext& context) const {
+  // The runner's id of a trial is a protocol prefix (possibly empty) + its own id.
+  const std::string& planned = context.TrialId(own_id);
+  const std::string prefix = planned.substr(0, planned.size() - std::min(planned.size(), own_id.size()));
+  std::lock_guard<std::mutex> lock(flagged_mutex_);
+  const auto key = std::make_pair(m, prefix);
+  if (auto found = flagged_documents_.find(key); found != flagged_documents_.end()) return found->second;
+  const auto collect = [&]() -> Result<std::vector<LabeledSample>> {
+    PB_ASSIGN_OR_RETURN(const ImageRetriever* method, trained_->Trained(m, context));
+    std::vector<LabeledSample> docs;
+    for (size_t i = 0; i < trials_.size(); ++i) {
+      std::vector<Roi> rois;
+      int segmented = 0;
+      std::string note;
+      // The trial's own id: the same noise, clusters and crops as its rows.
+      PB_RETURN_IF_ERROR(MakeRois(trials_[i], prefix + ids_[i], context, &rois, &segmented, &note));
+      for (Roi& roi : rois) {
+        if (!roi.unknown_object) continue;
+        const RetrievalResult r = method->Query(roi.sample);
+        PB_RETURN_IF_ERROR(r.status);
+        if (!r.unknown && !r.TopLabel().empty()) continue;  // named (wrongly): not flagged, not learnt
+        LabeledSample doc;
+        doc.label = roi.truth;
+        doc.sample = std::move(roi.sample);
+        docs.push_back(std::move(doc));
+      }
+    }
+    return docs;
+  };
+  return flagged_documents_.emplace(key, collect()).first->second;
+}
+
+ResultRow P07Plan::RunMethod(size_t m, const std::string& own_id, const std::vector<Roi>& rois,
+                             WorkerContext& context, const kit::TrialRows& rows) const {
   const p07::P07Rows& f = Rows();
   const size_t plain = p_->db.methods.size();
   const bool learned = m >= plain;
   ResultRow row = rows.Start(labels_[m]);
   f.method_name.Set(&row, learned ? learners_[m - plain]->Name() : p_->db.methods[m].name);
   if (learned) {
-    Result<std::vector<LabeledSample>> docs = LearningDocuments(context);
+    const p07::LearnedCopy& copy = copies_[m - plain];
+    Result<std::vector<LabeledSample>> docs = copy.source == p07::LearnSource::kInHand
+                                                  ? LearningDocuments(context)
+                                                  : FlaggedViewDocuments(copy.method, own_id, context);
     if (!docs.ok()) {
       kit::MarkFailed(&row, docs.status(), "learning");
       return row;
@@ -340,7 +388,7 @@ ResultRow P07Plan::RunMethod(size_t m, const std::vector<Roi>& rois, WorkerConte
     return row;
   }
   SetDatabaseKeypoints(&row);
-  int correct = 0, top1 = 0, unknown_rois = 0, unknown_flagged = 0, known_flagged = 0;
+  int correct = 0, top1 = 0, unknown_rois = 0, unknown_flagged = 0, known_flagged = 0, learnt_rois = 0, learnt_named = 0;
   std::string outcomes;
   const auto t0 = Clock::now();
   for (const Roi& roi : rois) {
@@ -358,6 +406,8 @@ ResultRow P07Plan::RunMethod(size_t m, const std::vector<Roi>& rois, WorkerConte
     unknown_flagged += still_unknown && predicted == "unknown";
     known_flagged += !still_unknown && predicted == "unknown";
     top1 += !still_unknown && r.TopLabel() == roi.truth;
+    learnt_rois += learned && roi.unknown_object;
+    learnt_named += learned && roi.unknown_object && predicted == roi.truth;
     outcomes += (outcomes.empty() ? "" : ";") + roi.truth + ">" + predicted +
                 (predicted == r.TopLabel() ? "" : "(" + r.TopLabel() + ")");
   }
@@ -368,6 +418,10 @@ ResultRow P07Plan::RunMethod(size_t m, const std::vector<Roi>& rois, WorkerConte
   f.unknown_rois.Set(&row, unknown_rois);
   f.unknown_flagged.Set(&row, unknown_flagged);
   f.known_flagged_unknown.Set(&row, known_flagged);
+  if (learned) {
+    f.learnt_rois.Set(&row, learnt_rois);
+    f.learnt_named.Set(&row, learnt_named);
+  }
   f.view_failed.Set(&row, rois.empty() || correct < static_cast<int>(rois.size()) ? 1.0 : 0.0);
   if (p_->report_roi_iou) {
     double iou_sum = 0;

@@ -1,4 +1,5 @@
 // The "p07_retrieval" family's experiment keys (p07_family.h lists them).
+#include <algorithm>
 #include <set>
 
 #include "datasets/procedural/cad_library.h"
@@ -117,6 +118,27 @@ Status ReadMethodsAndLearning(const ConfigNode& root, const Registries& registri
     for (const MethodSpec& m : p->db.methods) found = found || m.label == label;
     if (!found) return learn->Child("methods").value().Error("no method labelled '" + label + "'");
   }
+  p->learn_sources = {LearnSource::kInHand};
+  if (auto sources = learn->OptionalChild("sources")) {
+    PB_ASSIGN_OR_RETURN(std::vector<ConfigNode> items, sources->Elements());
+    if (items.empty()) return sources->Error("list at least one source (in_hand, flagged_views)");
+    p->learn_sources.clear();
+    for (const ConfigNode& item : items) {
+      PB_ASSIGN_OR_RETURN(std::string name, item.AsString());
+      LearnSource source;
+      if (name == "in_hand") {
+        source = LearnSource::kInHand;
+      } else if (name == "flagged_views") {
+        source = LearnSource::kFlaggedViews;
+      } else {
+        return item.Error("unknown source '" + name + "' (in_hand, flagged_views)");
+      }
+      if (std::find(p->learn_sources.begin(), p->learn_sources.end(), source) != p->learn_sources.end()) {
+        return item.Error("source '" + name + "' listed twice");
+      }
+      p->learn_sources.push_back(source);
+    }
+  }
   p->learn_views.kind = ViewKind::kYawRing;  // in-hand rotation about the upright axis (Sec. VI)
   p->learn_views.count = 12;                 // every 30 degrees (the paper gives no step; issue 22)
   p->learn_views.elevation_deg = 10.0;
@@ -142,9 +164,24 @@ Result<std::vector<CadModel>> MakeUnknownModels(const P07Params& p) {
   return models;
 }
 
+std::string LearnedLabel(const std::string& label, LearnSource source) {
+  return label + (source == LearnSource::kInHand ? "_learned" : "_learned_flagged");
+}
+
+std::vector<LearnedCopy> LearnedCopies(const P07Params& p) {
+  std::vector<LearnedCopy> copies;
+  for (const std::string& label : p.learn_methods) {
+    for (size_t m = 0; m < p.db.methods.size(); ++m) {
+      if (p.db.methods[m].label != label) continue;
+      for (const LearnSource source : p.learn_sources) copies.push_back({m, source});
+    }
+  }
+  return copies;
+}
+
 std::vector<std::string> RowMethodLabels(const P07Params& p) {
   std::vector<std::string> labels = MethodLabels(p.db.methods);
-  for (const std::string& l : p.learn_methods) labels.push_back(l + "_learned");
+  for (const LearnedCopy& c : LearnedCopies(p)) labels.push_back(LearnedLabel(p.db.methods[c.method].label, c.source));
   return labels;
 }
 

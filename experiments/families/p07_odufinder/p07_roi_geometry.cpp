@@ -6,12 +6,6 @@
 
 namespace perceptbench::experiments::p07 {
 
-double BoxIou(const PixelBox& a, const PixelBox& b) {
-  const PixelBox inter{std::max(a.u0, b.u0), std::max(a.v0, b.v0), std::min(a.u1, b.u1), std::min(a.v1, b.v1)};
-  const double i = inter.Area(), u = a.Area() + b.Area() - i;
-  return u > 0 ? i / u : 0.0;
-}
-
 Eigen::Isometry3d DrawExtrinsicError(double rotation_deg, double translation_m, Rng& rng) {
   std::normal_distribution<double> n01(0.0, 1.0);
   // A normalised Gaussian vector is uniform on the sphere.

@@ -37,6 +37,17 @@ TEST(DetectionMetricsTest, IntersectionOverUnion) {
   EXPECT_EQ(IntersectionOverUnion({3, 3, 3, 3}, {3, 3, 3, 3}), 0.0);      // empty union
 }
 
+TEST(DetectionMetricsTest, InclusivePixelBoxesCountTheirPixels) {
+  const Box2d a = FromInclusivePixels(0, 0, 9, 9);   // 100 pixels
+  const Box2d b = FromInclusivePixels(5, 0, 14, 9);  // 100 pixels, 50 shared
+  EXPECT_DOUBLE_EQ(IntersectionOverUnion(a, b), 50.0 / 150.0);
+  EXPECT_DOUBLE_EQ(IntersectionOverUnion(a, FromInclusivePixels(10, 10, 12, 12)), 0.0);
+  const Box2d empty = FromInclusivePixels(0, 0, -1, -1);
+  EXPECT_DOUBLE_EQ((empty.x_max - empty.x_min) * (empty.y_max - empty.y_min), 0.0);
+  EXPECT_DOUBLE_EQ(IntersectionOverUnion(empty, empty), 0.0);
+  EXPECT_DOUBLE_EQ(IntersectionOverUnion(empty, a), 0.0);
+}
+
 TEST(DetectionMetricsTest, VocAllPointApOfHandCase) {
   const DetectionSummary summary = VocAveragePrecision(DetectionTruth(), DetectionGuesses()).value();
   ASSERT_EQ(summary.per_class.size(), 3u);  // box, cup, ghost (sorted)

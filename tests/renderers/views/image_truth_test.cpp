@@ -11,6 +11,29 @@
 namespace perceptbench {
 namespace {
 
+TEST(ImageTruthTest, InstanceBoxesOfEveryIdInOnePass) {
+  MaskImage mask(6, 4, 1, 0);
+  mask.at(1, 1) = mask.at(4, 2) = 3;  // id 3 spans columns 1-4, rows 1-2
+  mask.at(5, 3) = 2;
+  mask.at(0, 0) = 9;  // above max_id: ignored
+  const std::vector<PixelBox> boxes = InstanceBoxes(mask, 4);
+  ASSERT_EQ(boxes.size(), 5u);
+  EXPECT_EQ(boxes[3].u_min, 1);
+  EXPECT_EQ(boxes[3].u_max, 4);
+  EXPECT_EQ(boxes[3].v_min, 1);
+  EXPECT_EQ(boxes[3].v_max, 2);
+  EXPECT_EQ(boxes[2].width(), 1);
+  EXPECT_EQ(boxes[2].u_min, 5);
+  EXPECT_TRUE(boxes[1].empty());
+  EXPECT_TRUE(boxes[4].empty());
+  EXPECT_EQ(boxes[0].width() * boxes[0].height(), 6 * 4) << "the background around them";
+  PixelBox grown;
+  grown.Extend(3, 4);
+  grown.Extend(1, 7);
+  EXPECT_EQ(grown.width(), 3);
+  EXPECT_EQ(grown.height(), 4);
+}
+
 TEST(ImageTruthTest, MasksGiveHandComputedBoxesAndFraction) {
   MaskImage scene(6, 4, 1, 0), solo(6, 4, 1, 0);
   // Object 3 alone covers columns 1-4 of rows 1-2 (8 px); object 5 hides columns 3-4 of row 2 (2 px).

@@ -1,6 +1,8 @@
-// The p07_retrieval family's roi_extrinsic_error (experiments/families/p07_odufinder/p07_kitchen.cpp) end
-// to end on a tiny kitchen: with no error the ROIs are the clusters' own pixels and overlap their objects'
-// visible boxes well; a large rotation error moves them off; an error out of range fails at its position.
+// The p07_retrieval family (experiments/families/p07_odufinder/p07_kitchen.cpp) end to end on a tiny
+// kitchen. roi_extrinsic_error: with no error the ROIs are the clusters' own pixels and overlap their
+// objects' visible boxes well; a large rotation error moves them off; an error out of range fails at its
+// position. Learning from the flagged views (Table III, the paper's protocol): the crops the plain method
+// flagged become documents, so the learned copy names them when re-tested; a bad source names its line.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -64,6 +66,58 @@ TEST_F(P07KitchenTest, ExtrinsicErrorOutOfRangeFailsAtItsPosition) {
   EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
   EXPECT_NE(outcome.status().message().find("spec.yaml:11:"), std::string::npos) << outcome.status().message();
   EXPECT_NE(outcome.status().message().find("rotation_deg"), std::string::npos) << outcome.status().message();
+}
+
+constexpr const char* kLearningSpec = R"(id: tiny_p07_learning
+title: tiny
+task: p07_retrieval
+paper: {citation: none}
+seed: 7
+dataset: {kind: product_textures, categories: [box, can], instances_per_category: 2}
+unknown_objects: {categories: [box], instances_per_category: 1, seed: 1001}
+database_views: {kind: yaw_ring, count: 2, elevation_deg: 10, radius_m: 0.6}
+camera: {width: 320, height: 240}
+scenes:
+  - {name: scene_1, objects: [box_00, unknown_box_00], cameras: 3}
+learn: {methods: [odufinder], sources: SOURCES, views: {count: 2}}
+methods:
+  - {name: p07_odufinder, label: odufinder, params: {tree: {branching: 4, depth: 3}, include_full_doc: true}}
+)";
+
+double Metric(const reports::ExperimentReport& report, const std::string& name) {
+  for (const auto& m : report.metrics) {
+    if (m.name == name) return m.value;
+  }
+  ADD_FAILURE() << "no metric " << name;
+  return -1;
+}
+
+TEST_F(P07KitchenTest, LearningTheFlaggedViewsNamesThemWhenRetested) {
+  std::string text = kLearningSpec;
+  text.replace(text.find("SOURCES"), 7, "[flagged_views, in_hand]");
+  auto outcome = RunExperiment(Write(text), *families_, Options("learn"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  EXPECT_EQ(outcome->failed_rows, 0u);
+  auto report = reports::ReadExperimentDir((dir_ / "learn" / "tiny_p07_learning").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  const double flagged = Metric(*report, "unknown_recall/odufinder");
+  EXPECT_GT(flagged, 0.0) << "the plain method flags some ROI of the unknown box";
+  // Each flagged crop is learnt, and its own whole-ROI document answers it at L1 distance 0 (vote 2 >
+  // 0.5); a crop named wrongly before is not learnt.
+  EXPECT_GE(Metric(*report, "learnt_recall/odufinder_learned_flagged"), flagged);
+  const double in_hand = Metric(*report, "learnt_recall/odufinder_learned");
+  EXPECT_GE(in_hand, 0.0);
+  EXPECT_LE(in_hand, 1.0);
+}
+
+TEST_F(P07KitchenTest, UnknownLearningSourceFailsAtItsPosition) {
+  std::string text = kLearningSpec;
+  text.replace(text.find("SOURCES"), 7, "[flagged_views, from_the_web]");
+  auto outcome = RunExperiment(Write(text), *families_, Options("bad_source"));
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_EQ(outcome.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(outcome.status().message().find("spec.yaml:12:"), std::string::npos) << outcome.status().message();
+  EXPECT_NE(outcome.status().message().find("from_the_web"), std::string::npos) << outcome.status().message();
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Mode A's ROI geometry (experiments/families/p07_odufinder/p07_roi_geometry.h): box IoU on hand-counted
-// boxes, and the drawn extrinsic error has exactly the asked magnitudes and is seeded.
+// Mode A's ROI geometry (experiments/families/p07_odufinder/p07_roi_geometry.h): the drawn extrinsic
+// error has exactly the asked magnitudes and is seeded.
 #include "experiments/families/p07_odufinder/p07_roi_geometry.h"
 
 #include <gtest/gtest.h>
@@ -8,19 +8,6 @@
 
 namespace perceptbench::experiments::p07 {
 namespace {
-
-TEST(P07RoiGeometryTest, BoxIouOfHandCountedBoxes) {
-  const PixelBox a{0, 0, 9, 9};    // 100 pixels
-  const PixelBox b{5, 0, 14, 9};   // 100 pixels, 50 shared
-  EXPECT_DOUBLE_EQ(BoxIou(a, b), 50.0 / 150.0);
-  EXPECT_DOUBLE_EQ(BoxIou(a, a), 1.0);
-  EXPECT_DOUBLE_EQ(BoxIou(a, PixelBox{10, 10, 12, 12}), 0.0);
-  EXPECT_DOUBLE_EQ(BoxIou(PixelBox{}, PixelBox{}), 0.0);
-  PixelBox grown;
-  grown.Add(3, 4);
-  grown.Add(1, 7);
-  EXPECT_EQ(grown.Area(), 3.0 * 4.0);
-}
 
 TEST(P07RoiGeometryTest, ExtrinsicErrorHasTheAskedMagnitudes) {
   for (uint64_t seed : {1u, 2u, 3u}) {
