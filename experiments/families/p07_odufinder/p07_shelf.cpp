@@ -2,6 +2,7 @@
 // every condition from one seeded camera, queried by every method trained once on the catalogue.
 #include "experiments/families/p07_odufinder/p07_shelf.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -38,6 +39,10 @@ constexpr double kBoardGapM = 0.03;   // the board stands this far in front of t
 double HalfExtent(const Eigen::Vector3d& half, const Eigen::Vector3d& d) {
   return std::abs(d.x()) * half.x() + std::abs(d.y()) * half.y() + std::abs(d.z()) * half.z();
 }
+
+/// A keypoint (u, v) of a photo downscaled by `scale` (a condition's resolution_scale, <= 1) in the
+/// rendered view's pixels, where the masks are.
+Eigen::Vector2d InRenderedPixels(double u, double v, double scale) { return {u / scale, v / scale}; }
 
 /// `rgb` downsampled by `scale` (< 1) with OpenCV's area interpolation: a lower-resolution photo.
 RgbImage Downscaled(const RgbImage& rgb, double scale) {
@@ -265,9 +270,9 @@ Result<ShelfTrial> ShelfPlan::RenderViews(int target, const std::string& trial_i
     }
     PB_ASSIGN_OR_RETURN(const std::shared_ptr<const LocalFeatures> kp, extractor->Extract(sv.sample, nullptr));
     for (const Keypoint& k : kp->keypoints) {
-      // Keypoints of a downscaled photo back in the mask's (rendered) pixels.
-      const int u = std::clamp(static_cast<int>(k.u / cond.resolution_scale), 0, view.mask.width - 1);
-      const int v = std::clamp(static_cast<int>(k.v / cond.resolution_scale), 0, view.mask.height - 1);
+      const Eigen::Vector2d at = InRenderedPixels(k.u, k.v, cond.resolution_scale);
+      const int u = std::clamp(static_cast<int>(at.x()), 0, view.mask.width - 1);
+      const int v = std::clamp(static_cast<int>(at.y()), 0, view.mask.height - 1);
       sv.target_keypoints += view.mask.at(u, v) == kTargetId;
     }
     views.push_back(std::move(sv));
@@ -324,8 +329,10 @@ std::vector<ResultRow> ShelfPlan::RunTrial(size_t index, WorkerContext& context)
       f.clusters.At(f.clusters.prefix() + name).Set(&row, d.clusters_queried);
       if (p_->cluster_purity && !d.keypoint_cluster.empty()) {
         std::vector<perceptbench::p07::PointUv> uv = d.keypoint_uv;  // in the mask's (rendered) pixels
-        for (perceptbench::p07::PointUv& q : uv) q = {static_cast<float>(q.u / p_->conditions[c].resolution_scale),
-                                        static_cast<float>(q.v / p_->conditions[c].resolution_scale)};
+        for (perceptbench::p07::PointUv& q : uv) {
+          const Eigen::Vector2d at = InRenderedPixels(q.u, q.v, p_->conditions[c].resolution_scale);
+          q = {static_cast<float>(at.x()), static_cast<float>(at.y())};
+        }
         const p07::ClusterPurity purity =
             p07::MeasureClusterPurity(uv, d.keypoint_cluster, trained_->methods[m]->params().s_cluster,
                                       v.mask, kTargetId, 1 + p_->conditions[c].neighbours);

@@ -17,19 +17,9 @@
 #include <vector>
 
 #include "datasets/core/status.h"
-#include "methods/baselines/opencv_images/opencv_features.h"  // LibSiftFastAvailable
+#include "methods/baselines/opencv_images/opencv_features.h"  // LibSiftFastAvailable, LibSiftFastParams
 
 namespace perceptbench {
-
-struct LibSiftFastParams {
-  int scales_per_octave = 3;  // GetKeypoints' nbScales: Lowe's s = 3 (2004, Sec. 3.2), the library's own program's default
-
-  Status Validate() const;
-  template <class F>
-  void VisitFields(F&& f) {
-    f("scales_per_octave", scales_per_octave);
-  }
-};
 
 /// Keypoints and 128-float descriptors (one row each, CV_32F) of an 8-bit grey image, in libsiftfast's
 /// order; calls are serialised (the library's global state). Unavailable when not built with it.

@@ -46,18 +46,14 @@ Status OpenCvAkazeParams::Validate() const {
   return Status::Ok();
 }
 
-Status LibSiftFastChoice::Validate() const {
-  return params::RequireInRange("scales_per_octave", scales_per_octave, 1, 10);
-}
-
 Status OpenCvFeatureChoice::Validate() const {
   PB_RETURN_IF_ERROR(params::Nested("sift", sift.Validate()));
   PB_RETURN_IF_ERROR(params::Nested("orb", orb.Validate()));
   PB_RETURN_IF_ERROR(params::Nested("akaze", akaze.Validate()));
-  PB_RETURN_IF_ERROR(params::Nested("libsiftfast", libsiftfast.Validate()));
-  if (features == OpenCvFeatureKind::kLibSiftFast) {
-    PB_RETURN_IF_ERROR(params::Nested("libsiftfast", LibSiftFastParams{libsiftfast.scales_per_octave}.Validate()));
-  }
+  // The range always; the library's presence only when it is the chosen detector.
+  PB_RETURN_IF_ERROR(params::Nested(
+      "libsiftfast", params::RequireInRange("scales_per_octave", libsiftfast.scales_per_octave, 1, 10)));
+  if (features == OpenCvFeatureKind::kLibSiftFast) PB_RETURN_IF_ERROR(params::Nested("libsiftfast", libsiftfast.Validate()));
   return Status::Ok();
 }
 
@@ -225,7 +221,7 @@ std::unique_ptr<LocalFeatureDetector> MakeOpenCvDetector(const OpenCvFeatureChoi
     case OpenCvFeatureKind::kAkaze:
       return std::make_unique<OpenCvFeatures<OpenCvAkazeParams>>(choice.akaze);
     case OpenCvFeatureKind::kLibSiftFast:
-      return std::make_unique<OpenCvFeatures<LibSiftFastParams>>(LibSiftFastParams{choice.libsiftfast.scales_per_octave});
+      return std::make_unique<OpenCvFeatures<LibSiftFastParams>>(choice.libsiftfast);
   }
   PB_CHECK(false) << "unknown OpenCvFeatureKind";
   return nullptr;

@@ -91,10 +91,11 @@ inline std::array<std::pair<OpenCvFeatureKind, const char*>, 4> EnumNames(OpenCv
            {OpenCvFeatureKind::kLibSiftFast, "libsiftfast"}}};
 }
 
-/// libsiftfast's parameter (libsiftfast.h; repeated here so this header stays free of OpenCV).
-struct LibSiftFastChoice {
-  int scales_per_octave = 3;  // Lowe's s = 3 (2004, Sec. 3.2)
+/// libsiftfast's parameter (libsiftfast.h runs it).
+struct LibSiftFastParams {
+  int scales_per_octave = 3;  // GetKeypoints' nbScales: Lowe's s = 3 (2004, Sec. 3.2), the library's own program's default
 
+  /// Also Unavailable when perceptbench was built without libsiftfast.
   Status Validate() const;
   template <class F>
   void VisitFields(F&& f) {
@@ -108,7 +109,7 @@ struct OpenCvFeatureChoice {
   OpenCvSiftParams sift;
   OpenCvOrbParams orb;
   OpenCvAkazeParams akaze;
-  LibSiftFastChoice libsiftfast;
+  LibSiftFastParams libsiftfast;
 
   /// Also Unavailable when `features` is libsiftfast and perceptbench was built without it.
   Status Validate() const;

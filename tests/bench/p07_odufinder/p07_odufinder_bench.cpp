@@ -205,15 +205,27 @@ const Small& SmallOnce(OpenCvFeatureKind features = OpenCvFeatureKind::kSift) {
   return *s;
 }
 
-void BM_P07SmallBuildWithSift(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(SmallOnce().odu.get());
-  state.counters["build_s"] = SmallOnce().build_s;
+/// Arg 0: cv::SIFT (the default); arg 1: libsiftfast (the paper's SIFT, Debian's libotbsiftfast),
+/// skipped when the build did not find it.
+OpenCvFeatureKind FeaturesOfArg(benchmark::State& state) {
+  if (state.range(0) == 0) return OpenCvFeatureKind::kSift;
+  if (!LibSiftFastAvailable()) state.SkipWithError("built without libsiftfast");
+  return OpenCvFeatureKind::kLibSiftFast;
+}
+
+void BM_P07SmallBuild(benchmark::State& state) {
+  const OpenCvFeatureKind features = FeaturesOfArg(state);
+  if (state.error_occurred()) return;
+  for (auto _ : state) benchmark::DoNotOptimize(SmallOnce(features).odu.get());
+  state.counters["build_s"] = SmallOnce(features).build_s;
   state.counters["images"] = kSmallImages;
 }
-BENCHMARK(BM_P07SmallBuildWithSift)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_P07SmallBuild)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
 
-void BM_P07FrameWithSift(benchmark::State& state) {
-  const Small& s = SmallOnce();
+void BM_P07Frame(benchmark::State& state) {
+  const OpenCvFeatureKind features = FeaturesOfArg(state);
+  if (state.error_occurred()) return;
+  const Small& s = SmallOnce(features);
   const Sample frame = Frame(1000, 4);  // four database artworks, resized into the frame
   OduQueryDetail d;
   for (auto _ : state) {
@@ -223,36 +235,7 @@ void BM_P07FrameWithSift(benchmark::State& state) {
   state.counters["keypoints"] = d.keypoints;
   state.counters["clusters_queried"] = d.clusters_queried;
 }
-BENCHMARK(BM_P07FrameWithSift)->Unit(benchmark::kMillisecond);
-
-// The same two with the paper's SIFT (libsiftfast, Debian's libotbsiftfast), where it was found.
-void BM_P07SmallBuildWithLibSiftFast(benchmark::State& state) {
-  if (!LibSiftFastAvailable()) {
-    state.SkipWithError("built without libsiftfast");
-    return;
-  }
-  for (auto _ : state) benchmark::DoNotOptimize(SmallOnce(OpenCvFeatureKind::kLibSiftFast).odu.get());
-  state.counters["build_s"] = SmallOnce(OpenCvFeatureKind::kLibSiftFast).build_s;
-  state.counters["images"] = kSmallImages;
-}
-BENCHMARK(BM_P07SmallBuildWithLibSiftFast)->Iterations(1)->Unit(benchmark::kSecond);
-
-void BM_P07FrameWithLibSiftFast(benchmark::State& state) {
-  if (!LibSiftFastAvailable()) {
-    state.SkipWithError("built without libsiftfast");
-    return;
-  }
-  const Small& s = SmallOnce(OpenCvFeatureKind::kLibSiftFast);
-  const Sample frame = Frame(1000, 4);
-  OduQueryDetail d;
-  for (auto _ : state) {
-    d = s.odu->QueryDetailed(frame);
-    benchmark::DoNotOptimize(d);
-  }
-  state.counters["keypoints"] = d.keypoints;
-  state.counters["clusters_queried"] = d.clusters_queried;
-}
-BENCHMARK(BM_P07FrameWithLibSiftFast)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P07Frame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace perceptbench::p07
