@@ -18,7 +18,7 @@ add_library(pb_datasets STATIC
   mesh.cpp
   procedural/primitives.cpp
 )
-target_link_libraries(pb_datasets PRIVATE opencv_core opencv_imgcodecs)  # image_png.cpp
+target_link_libraries(pb_datasets PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)  # image_png.cpp
 # PCL only inside clouds/ and real/ (3 of ~25 sources; the headers forward-declare PCL types): PRIVATE,
 # and no precompiled header.
 target_link_libraries(pb_datasets PUBLIC pb_core PRIVATE pb_pcl)

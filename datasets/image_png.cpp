@@ -1,7 +1,10 @@
 #include "datasets/image_png.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace perceptbench {
 
@@ -24,6 +27,23 @@ Result<std::string> EncodeRgbPng(const RgbImage& rgb) {
     return InternalError(std::string("PNG encoding failed: ") + e.what());
   }
   return std::string(png.begin(), png.end());
+}
+
+Result<RgbImage> ReadRgbImageFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return NotFound(path + ": no such file");
+  cv::Mat bgr;
+  try {
+    bgr = cv::imread(path, cv::IMREAD_COLOR);
+  } catch (const cv::Exception& e) {
+    return InvalidInput(path + ": cannot decode: " + e.what());
+  }
+  if (bgr.empty()) return InvalidInput(path + ": cannot decode (not an image OpenCV reads)");
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  RgbImage out(rgb.cols, rgb.rows, 3);
+  for (int v = 0; v < rgb.rows; ++v) std::copy_n(rgb.ptr<uint8_t>(v), size_t(rgb.cols) * 3, &out.data[size_t(v) * rgb.cols * 3]);
+  return out;
 }
 
 }  // namespace perceptbench

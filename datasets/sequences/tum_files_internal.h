@@ -42,8 +42,6 @@ Result<std::string> EncodeDepthPng(const DepthImage& depth, double units_per_m);
 /// A 16-bit single-channel depth PNG as metres. NotFound for a missing file; InvalidInput naming the
 /// file when it does not decode or is not 16-bit single channel.
 Result<DepthImage> ReadDepthPng(const std::string& path, double units_per_m);
-/// An 8-bit colour image (PNG or JPEG) as RGB. NotFound / InvalidInput naming the file.
-Result<RgbImage> ReadRgbImage(const std::string& path);
 
 /// camera.yaml text: width, height, fx, fy, cx, cy, depth_units_per_m.
 std::string FormatCameraYaml(const CameraIntrinsics& intrinsics, double depth_units_per_m);

@@ -4,6 +4,7 @@
 #include "datasets/core/atomic_file.h"
 #include "datasets/core/data_root.h"
 #include "datasets/core/param_checks.h"
+#include "datasets/image_png.h"
 #include "datasets/sequences/tum_files_internal.h"
 #include "datasets/trajectories/tum_io.h"
 
@@ -106,7 +107,7 @@ Result<SequenceFrame> TumFolderSource::Frame(size_t i) {
   const std::string depth_path = (fs::path(dir_) / depth_entry.file).string();
   const std::string rgb_path = (fs::path(dir_) / rgb_entry.file).string();
   PB_ASSIGN_OR_RETURN(f.depth, tum_internal::ReadDepthPng(depth_path, depth_units_per_m_));
-  PB_ASSIGN_OR_RETURN(f.rgb, tum_internal::ReadRgbImage(rgb_path));
+  PB_ASSIGN_OR_RETURN(f.rgb, ReadRgbImageFile(rgb_path));
   const auto size_problem = [&](const std::string& path, int w, int h) {
     return InvalidInput(path + ": " + std::to_string(w) + " x " + std::to_string(h) + " pixels, the intrinsics say " +
                         std::to_string(intrinsics_.width) + " x " + std::to_string(intrinsics_.height) +

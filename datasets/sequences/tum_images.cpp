@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "datasets/sequences/tum_files_internal.h"
 
@@ -59,14 +58,6 @@ Result<DepthImage> ReadDepthPng(const std::string& path, double units_per_m) {
   return d;
 }
 
-Result<RgbImage> ReadRgbImage(const std::string& path) {
-  PB_ASSIGN_OR_RETURN(const cv::Mat bgr, Decode(path, cv::IMREAD_COLOR));
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  RgbImage out(rgb.cols, rgb.rows, 3);
-  for (int v = 0; v < rgb.rows; ++v) std::copy_n(rgb.ptr<uint8_t>(v), size_t(rgb.cols) * 3, &out.data[size_t(v) * rgb.cols * 3]);
-  return out;
-}
 
 std::string FormatCameraYaml(const CameraIntrinsics& k, double depth_units_per_m) {
   char buf[512];

@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "datasets/core/check.h"
 #include "datasets/core/param_checks.h"
 #include "datasets/core/rng.h"
 
@@ -116,6 +117,17 @@ Result<RgbImage> ApplyCameraEffects(const RgbImage& rgb, const CameraEffectsPara
   RgbImage out(rgb.width, rgb.height, 3);
   Expose(params, seed, x, &out);
   if (params.jpeg_quality > 0) PB_RETURN_IF_ERROR(Jpeg(params.jpeg_quality, &out));
+  return out;
+}
+
+RgbImage Downscaled(const RgbImage& rgb, double scale) {
+  PB_CHECK(rgb.channels == 3 && scale > 0 && scale <= 1);
+  const int w = std::max(8, static_cast<int>(std::lround(rgb.width * scale)));
+  const int h = std::max(8, static_cast<int>(std::lround(rgb.height * scale)));
+  cv::Mat src(rgb.height, rgb.width, CV_8UC3, const_cast<uint8_t*>(rgb.data.data()));
+  RgbImage out(w, h, 3);
+  cv::Mat dst(h, w, CV_8UC3, out.data.data());
+  cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA);
   return out;
 }
 

@@ -62,4 +62,8 @@ Image<float> MotionKernel(double length_px, double angle_deg);
 /// Deterministic for (rgb, params, seed); pass seed = StreamSeed(experiment, trial, "camera_effects").
 Result<RgbImage> ApplyCameraEffects(const RgbImage& rgb, const CameraEffectsParams& params, uint64_t seed);
 
+/// `rgb` (8-bit, 3 channels, checked) resampled by `scale` in (0, 1] with OpenCV's area interpolation:
+/// a lower-resolution photo of the same scene, each side round(side * scale) and at least 8 pixels.
+RgbImage Downscaled(const RgbImage& rgb, double scale);
+
 }  // namespace perceptbench

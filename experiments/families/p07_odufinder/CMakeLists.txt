@@ -8,6 +8,7 @@ target_sources(pb_experiments PRIVATE
   p07_database_params.cpp
   p07_kitchen.cpp
   p07_params.cpp
+  p07_photo_database.cpp
   p07_roi_geometry.cpp
   p07_shelf.cpp
   p07_shelf_aggregate.cpp

@@ -14,6 +14,7 @@
 #include "datasets/core/rng.h"
 #include "experiments/families/image_retrieval/retrieval_family.h"
 #include "experiments/families/kit/trial_rows.h"
+#include "experiments/families/p07_odufinder/p07_photo_database.h"
 #include "experiments/runner/thread_budget.h"
 #include "experiments/runner/worker_context.h"
 #include "methods/p07_odufinder/odufinder.h"
@@ -148,6 +149,12 @@ Status DatabasePlan::RunMethod(const Trial& t, WorkerContext& context, ResultRow
     f.add.Set(row, MsSince(t0));
   }
   f.objects.Set(row, built.objects);
+  if (db.photos != nullptr) {
+    f.skipped_images.Set(row, double(built.skipped.size()));
+    std::string left_out;
+    for (const std::string& s : built.skipped) left_out += (left_out.empty() ? "" : "; ") + s;
+    if (!left_out.empty()) row->message = "left out " + std::to_string(built.skipped.size()) + " image(s): " + left_out;
+  }
   f.images.Set(row, double(built.documents.size()));
   f.features.Set(row, built.features);
   f.leaves.Set(row, odu->tree()->num_leaves());
@@ -344,6 +351,7 @@ RenderOptions OnBackground(double grey) {
 
 Result<BuiltDatabase> BuildDatabase(const DatabaseSpec& db, const QuerySpec* queries, int width, int height,
                                     const LocalFeatureDetector& detector, const StopToken& stop, uint64_t seed) {
+  if (db.photos != nullptr) return BuildPhotoDatabase(db, detector, stop, seed);
   BuildInputs in{db,
                  queries,
                  CameraIntrinsics::KinectV1(width, height),

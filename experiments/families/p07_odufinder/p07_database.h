@@ -22,6 +22,10 @@
 //                frame_fill, background_grey, added_objects, query_objects,
 //                methods: [{name: p07_odufinder, label, params, adding}]}, ...}   (a map, so that the
 //                size blocks can override one key of one database)
+//   databases.<name>.photos: {dir: <folder>, queries: <folder>, max_side_px: N}   (instead of products, views,
+//                frame_fill, background_grey, query_objects) the user's own photos, one sub-folder per
+//                object (p07_photo_database.h); folders absolute or relative to the data root; queries
+//                optional (no queries: no top-1 / top-5)
 //   queries: {views: <views block>, frame_fill, background_grey}
 //   speed_goals: [{quantity, metric, at_most, unit}]   (optional) goals beside our metrics
 // Objects are in library order (category-major); added_objects and query_objects pick objects evenly
@@ -64,9 +68,16 @@ struct DatabaseMethod {
   Adding adding = Adding::kAllAtOnce;
 };
 
+struct PhotoFolder;  // p07_photo_database.h
+
 /// One database of the file (a Table I row).
 struct DatabaseSpec {
   std::string name;                       // its key under databases:
+  // photos: the user's photo folders (the products and their views are then unused); null: rendered.
+  std::shared_ptr<const PhotoFolder> photos, photo_queries;
+  // Photos whose longer side is above this many pixels are downscaled to it first (0: as they are).
+  // Eq. 1's radii are in pixels of the paper's 640 x 480 images.
+  int photo_max_side_px = 0;
   textures::ProductLibrarySpec products;  // seed = the experiment seed
   ViewSamplingParams views;               // per product; yaw_ring count 1 = one frontal photo
   // The share of the image's shorter side the product's bounding sphere spans (FramedPoses); 0.9
@@ -128,6 +139,7 @@ struct BuiltDatabase {
   double features = 0;   // keypoints over every document
   double render_ms = 0;  // making (texturing) and rendering the products, and the query renders (summed over threads)
   double sift_ms = 0;    // `detector` over every database image (summed over threads)
+  std::vector<std::string> skipped;  // photo databases: the images left out, each "<file>: <reason>"
 };
 
 /// The render options of the family's images: RGB under the default light on a uniform grey.
@@ -146,7 +158,7 @@ struct DatabaseRows {
   kit::RowSchema schema;
   kit::LabelField database, method_name, adding;
   kit::ValueField objects, images, features, leaves, added_objects, added_images, queries, query_keypoints,
-      clusters_queried, top1, top5, queries_added, top1_added, queries_old, top1_old;
+      clusters_queried, top1, top5, queries_added, top1_added, queries_old, top1_old, skipped_images;
   kit::TimingField render, sift, tree, index, add, query_sift, query_clustering, query_quantise, query_find;
 };
 const DatabaseRows& DbRows();

@@ -3,6 +3,7 @@
 
 #include "experiments/families/p07_odufinder/p07_database.h"
 #include "experiments/families/p07_odufinder/p07_family.h"
+#include "experiments/families/p07_odufinder/p07_photo_database.h"
 #include "experiments/families/spec_readers.h"
 #include "methods/p07_odufinder/odufinder.h"
 #include "methods/register_builtin.h"
@@ -43,7 +44,34 @@ Status ReadOduMethods(const ConfigNode& methods, const Registries& registries, D
   return Status::Ok();
 }
 
+namespace {
+
+/// `photos: {dir, queries}`: the folders listed now, so that a missing or empty one is a spec error.
+Status ReadPhotos(const ConfigNode& node, DatabaseSpec* db) {
+  PB_ASSIGN_OR_RETURN(ConfigNode photos, node.Child("photos"));
+  if (node.Has("products")) return photos.Error("photos and products exclude each other (own photos or rendered products)");
+  const auto list = [&](const std::string& key, std::shared_ptr<const PhotoFolder>* out) -> Status {
+    std::string path;
+    PB_RETURN_IF_ERROR(photos.Read(key, &path));
+    if (path.empty()) return Status::Ok();
+    Result<PhotoFolder> folder = ListPhotoFolder(path);
+    if (!folder.ok()) return photos.Child(key).value().Error(folder.status().message());
+    *out = std::make_shared<const PhotoFolder>(std::move(folder).value());
+    return Status::Ok();
+  };
+  PB_RETURN_IF_ERROR(list("dir", &db->photos));
+  if (db->photos == nullptr) return photos.Error("photos needs dir: the folder of <object label>/<image files>");
+  PB_RETURN_IF_ERROR(list("queries", &db->photo_queries));
+  PB_RETURN_IF_ERROR(photos.Read("max_side_px", &db->photo_max_side_px, 0, 100000));
+  if (db->photo_max_side_px > 0 && db->photo_max_side_px < 16) return photos.Child("max_side_px").value().Error("at least 16 pixels (or 0: as they are)");
+  const int objects = static_cast<int>(db->photos->labels.size());
+  return node.Read("added_objects", &db->added_objects, 0, objects - 1);
+}
+
+}  // namespace
+
 Status ReadDatabaseImages(const ConfigNode& node, uint64_t seed, DatabaseSpec* db) {
+  if (node.Has("photos")) return ReadPhotos(node, db);
   PB_ASSIGN_OR_RETURN(ConfigNode products, node.Child("products"));
   PB_RETURN_IF_ERROR(ReadProductLibrary(products, &db->products));
   db->products.seed = seed;

@@ -9,7 +9,6 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "datasets/core/params_codec.h"
@@ -43,17 +42,6 @@ double HalfExtent(const Eigen::Vector3d& half, const Eigen::Vector3d& d) {
 /// A keypoint (u, v) of a photo downscaled by `scale` (a condition's resolution_scale, <= 1) in the
 /// rendered view's pixels, where the masks are.
 Eigen::Vector2d InRenderedPixels(double u, double v, double scale) { return {u / scale, v / scale}; }
-
-/// `rgb` downsampled by `scale` (< 1) with OpenCV's area interpolation: a lower-resolution photo.
-RgbImage Downscaled(const RgbImage& rgb, double scale) {
-  const int w = std::max(8, static_cast<int>(std::lround(rgb.width * scale)));
-  const int h = std::max(8, static_cast<int>(std::lround(rgb.height * scale)));
-  cv::Mat src(rgb.height, rgb.width, CV_8UC3, const_cast<uint8_t*>(rgb.data.data()));
-  RgbImage out(w, h, 3);
-  cv::Mat dst(h, w, CV_8UC3, out.data.data());
-  cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA);
-  return out;
-}
 
 /// The catalogue's trained methods, built on the first trial that needs them; their query features
 /// come from one cache (the methods share the detector, so each render is described once).

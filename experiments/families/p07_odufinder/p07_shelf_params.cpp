@@ -86,6 +86,10 @@ Status ReadShelfParams(const ExperimentSpec& spec, const Registries& registries,
   if (auto camera = root.OptionalChild("camera")) PB_RETURN_IF_ERROR(ReadCameraSize(*camera, &p->width, &p->height));
   PB_ASSIGN_OR_RETURN(ConfigNode catalogue, root.Child("catalogue"));
   p->catalogue.name = "catalogue";
+  if (catalogue.Has("photos")) {
+    return catalogue.Child("photos").value().Error("the shelf test renders its catalogue's products on the shelf, so it "
+                                                   "needs products, not photos (photos work in p07_database files)");
+  }
   PB_RETURN_IF_ERROR(ReadDatabaseImages(catalogue, spec.seed, &p->catalogue));
   PB_ASSIGN_OR_RETURN(ConfigNode methods, root.Child("methods"));
   PB_RETURN_IF_ERROR(ReadOduMethods(methods, registries, &p->catalogue));
