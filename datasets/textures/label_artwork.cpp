@@ -192,6 +192,44 @@ void DrawRich(cv::Mat& img, cv::RNG& rng) {
   }
 }
 
+// Lines of small text ("small print") filling `panel` on a light paper colour.
+void DrawSmallPrint(cv::Mat& img, const cv::Rect& panel, int lines, cv::RNG& rng) {
+  const cv::Scalar paper(232, 236, 236), ink(35, 30, 30);
+  cv::rectangle(img, panel, paper, cv::FILLED);
+  const int line_h = std::max(3, panel.height / (lines + 1));
+  for (int i = 0; i < lines; ++i) {
+    std::string line;
+    for (int w = 0, words = rng.uniform(3, 6); w < words; ++w) line += (w ? " " : "") + RandomWord(rng, rng.uniform(1, 4), false);
+    const cv::Rect box(panel.x + 3, panel.y + line_h / 2 + i * line_h, panel.width - 6, std::max(3, line_h * 4 / 5));
+    DrawFittedText(img, line, box, ink, rng);
+  }
+}
+
+// The dense style: the rich artwork plus the small print of real packaging (an ingredients panel, a
+// nutrition table of ruled rows with numbers, a block of small print above the barcode) and a second,
+// smaller logo.
+void DrawDense(cv::Mat& img, cv::RNG& rng) {
+  DrawRich(img, rng);
+  const cv::Size size = img.size();
+  const cv::Scalar paper(232, 236, 236), ink(35, 30, 30);
+  const cv::Rect ingredients(size.width / 2, size.height / 16, size.width * 5 / 12, size.height * 3 / 8);
+  DrawSmallPrint(img, ingredients, 14, rng);
+  const cv::Rect table(size.width / 2, ingredients.y + ingredients.height + size.height / 24, size.width * 5 / 12,
+                       size.height / 4);
+  cv::rectangle(img, table, paper, cv::FILLED);
+  const int rows = 7, row_h = std::max(3, table.height / rows);
+  for (int r = 0; r < rows; ++r) {
+    const int y = table.y + r * row_h;
+    cv::line(img, {table.x, y}, {table.x + table.width - 1, y}, ink, 1);
+    DrawFittedText(img, RandomWord(rng, rng.uniform(2, 4), false), cv::Rect(table.x + 3, y + 2, table.width / 2, row_h - 3), ink, rng);
+    const std::string number = std::to_string(rng.uniform(1, 999)) + (rng.uniform(0, 2) ? " g" : " %");
+    DrawFittedText(img, number, cv::Rect(table.x + table.width * 2 / 3, y + 2, table.width / 3 - 3, row_h - 3), ink, rng);
+  }
+  DrawSmallPrint(img, cv::Rect(size.width / 24, size.height * 2 / 3, size.width * 5 / 12, size.height / 6), 6, rng);
+  const int side = std::min(size.width, size.height);
+  DrawLogo(img, cv::Point(size.width / 4, size.height / 6), std::max(2, side / 14), rng, PickColour(rng));
+}
+
 // The minimal style: a uniform base colour and, half the time, one full-width horizontal band.
 void DrawMinimal(cv::Mat& img, cv::RNG& rng) {
   const cv::Scalar base = PickColour(rng);
@@ -230,6 +268,8 @@ Result<RgbImage> MakeFlavouredArtwork(ArtworkStyle style, int width, int height,
   cv::Mat bgr(height, width, CV_8UC3);
   if (style == ArtworkStyle::kMinimal) {
     DrawMinimal(bgr, rng);
+  } else if (style == ArtworkStyle::kDense) {
+    DrawDense(bgr, rng);
   } else {
     DrawRich(bgr, rng);
   }

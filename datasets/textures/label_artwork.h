@@ -20,11 +20,13 @@ namespace perceptbench::textures {
 enum class ArtworkStyle {
   kRich,     // colour blocks, photo-like noise, logo shapes, text in OpenCV's Hershey fonts, a barcode
   kMinimal,  // a uniform base colour with at most two large uniform blocks: few, straight edges
+  kDense,    // kRich plus small print (an ingredients panel, a nutrition table) and a second logo: the
+             // keypoint density of real packaging photos (paper p07 Table I: ~714 SIFT features an image)
 };
 
 /// The names of ArtworkStyle in experiment files and JSON (params codec).
-inline std::array<std::pair<ArtworkStyle, const char*>, 2> EnumNames(ArtworkStyle) {
-  return {{{ArtworkStyle::kRich, "rich"}, {ArtworkStyle::kMinimal, "minimal"}}};
+inline std::array<std::pair<ArtworkStyle, const char*>, 3> EnumNames(ArtworkStyle) {
+  return {{{ArtworkStyle::kRich, "rich"}, {ArtworkStyle::kMinimal, "minimal"}, {ArtworkStyle::kDense, "dense"}}};
 }
 
 /// Artwork of `width` x `height` pixels (each in [8, 8192], checked: InvalidInput naming the size),

@@ -358,7 +358,11 @@ Result<CadModel> ApplyProductTexture(const CadModel& model, const ProductTexture
   PB_RETURN_IF_ERROR(textured->Validate().WithContext("product texture of " + model.id));
   CadModel out = model;
   out.mesh = std::move(textured);
-  out.metadata["texture"] = std::string("product_") + (params.style == ArtworkStyle::kRich ? "rich" : "minimal");
+  std::string style;
+  for (const auto& [value, name] : EnumNames(ArtworkStyle{})) {
+    if (value == params.style) style = name;
+  }
+  out.metadata["texture"] = "product_" + style;
   out.metadata["texels_per_m"] = params::FormatNumber(params.texels_per_m);
   out.metadata["texture_charts"] = std::to_string(charting.charts.size());
   out.metadata["texture_size"] = std::to_string(width) + "x" + std::to_string(height);

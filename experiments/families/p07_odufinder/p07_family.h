@@ -98,7 +98,7 @@ std::vector<LearnedCopy> LearnedCopies(const P07Params& p);
 
 Status ReadP07Params(const ExperimentSpec& spec, const Registries& registries, P07Params* p);
 
-/// {categories, instances_per_category, flavours_per_family} of a product library (the seed is the
+/// {categories, instances_per_category, flavours_per_family, style (rich / minimal / dense artwork)} of a product library (the seed is the
 /// caller's), validated.
 Status ReadProductLibrary(const ConfigNode& node, textures::ProductLibrarySpec* spec);
 

@@ -13,6 +13,15 @@ Status ReadProductLibrary(const ConfigNode& node, textures::ProductLibrarySpec* 
   PB_RETURN_IF_ERROR(node.Read("categories", &spec->categories));
   PB_RETURN_IF_ERROR(node.Read("instances_per_category", &spec->instances_per_category, 1, 2000));
   PB_RETURN_IF_ERROR(node.Read("flavours_per_family", &spec->flavours_per_family, 1, 50));
+  std::string style;
+  PB_RETURN_IF_ERROR(node.Read("style", &style));
+  if (!style.empty()) {
+    bool known = false;
+    for (const auto& [value, name] : EnumNames(textures::ArtworkStyle{})) {
+      if (style == name) spec->texture.style = value, known = true;
+    }
+    if (!known) return node.Child("style").value().Error("style must be rich, minimal or dense, not '" + style + "'");
+  }
   if (Status s = spec->Validate(); !s.ok()) return node.Error(s.message());
   return Status::Ok();
 }

@@ -41,6 +41,19 @@ TEST(LabelArtworkTest, RichIsEdgeRichAndMinimalHasFewEdges) {
   EXPECT_GT(rich_min, 0.015);
 }
 
+TEST(LabelArtworkTest, DenseAddsSmallPrintToTheRichDesign) {
+  int denser = 0;
+  for (uint64_t seed = 0; seed < 10; ++seed) {
+    auto rich = MakeLabelArtwork(ArtworkStyle::kRich, 512, 384, seed);
+    auto dense = MakeLabelArtwork(ArtworkStyle::kDense, 512, 384, seed);
+    auto again = MakeLabelArtwork(ArtworkStyle::kDense, 512, 384, seed);
+    ASSERT_TRUE(rich.ok() && dense.ok() && again.ok());
+    EXPECT_EQ(dense->data, again->data) << "a pure function of its arguments";
+    denser += EdgePixelFraction(*dense) > 1.3 * EdgePixelFraction(*rich);
+  }
+  EXPECT_EQ(denser, 10) << "the small print adds at least 30 % more edge pixels to every design";
+}
+
 // p07 Fig. 7's flavours: the panel (a third of the width, a fifth of the height, lower middle) is the
 // only difference from the plain artwork, and two flavours differ inside it.
 TEST(LabelArtworkTest, FlavourPanelChangesOnlyItsRectangle) {
