@@ -222,7 +222,8 @@ void DrawDense(cv::Mat& img, cv::RNG& rng) {
     const int y = table.y + r * row_h;
     cv::line(img, {table.x, y}, {table.x + table.width - 1, y}, ink, 1);
     DrawFittedText(img, RandomWord(rng, rng.uniform(2, 4), false), cv::Rect(table.x + 3, y + 2, table.width / 2, row_h - 3), ink, rng);
-    const std::string number = std::to_string(rng.uniform(1, 999)) + (rng.uniform(0, 2) ? " g" : " %");
+    const int amount = rng.uniform(1, 999);  // two draws in a fixed order (operands of + are unsequenced)
+    const std::string number = std::to_string(amount) + (rng.uniform(0, 2) ? " g" : " %");
     DrawFittedText(img, number, cv::Rect(table.x + table.width * 2 / 3, y + 2, table.width / 3 - 3, row_h - 3), ink, rng);
   }
   DrawSmallPrint(img, cv::Rect(size.width / 24, size.height * 2 / 3, size.width * 5 / 12, size.height / 6), 6, rng);

@@ -20,8 +20,8 @@ namespace perceptbench::textures {
 enum class ArtworkStyle {
   kRich,     // colour blocks, photo-like noise, logo shapes, text in OpenCV's Hershey fonts, a barcode
   kMinimal,  // a uniform base colour with at most two large uniform blocks: few, straight edges
-  kDense,    // kRich plus small print (an ingredients panel, a nutrition table) and a second logo: the
-             // keypoint density of real packaging photos (paper p07 Table I: ~714 SIFT features an image)
+  kDense,    // kRich plus small print (an ingredients panel, a nutrition table) and a second logo: ~320
+             // SIFT features a framed 640 x 480 product photo (kRich ~106; paper p07's Semantic3D ~382)
 };
 
 /// The names of ArtworkStyle in experiment files and JSON (params codec).
@@ -41,7 +41,7 @@ Result<RgbImage> MakeLabelArtwork(ArtworkStyle style, int width, int height, uin
 Result<RgbImage> MakeFlavouredArtwork(ArtworkStyle style, int width, int height, uint64_t seed, uint64_t flavour_seed);
 
 /// Fraction of pixels on an edge (OpenCV Canny, hysteresis thresholds 50 / 150 on the grey image):
-/// the measure that separates the two styles (a rich label is ~5-20% edges, a minimal one < 1%).
+/// the measure that separates the styles (a rich label is ~5-20% edges, a minimal one < 1%).
 double EdgePixelFraction(const RgbImage& image);
 
 }  // namespace perceptbench::textures

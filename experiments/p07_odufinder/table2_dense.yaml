@@ -4,8 +4,8 @@
 # whose database images come nearer the paper's keypoint density (Table I: Semantic3D ~382 SIFT
 # features an image; p07_table2's rich artwork holds 106). Everything else as p07_table2: its scenes,
 # Mode A segmentation, methods and sizes. The question: is the too-sparse stand-in database what keeps
-# Table II at its floor? The style was set by that density criterion (features per database image),
-# before this file's views were run.
+# Table II at its floor? The style's criterion is that density (features per database image), not
+# this file's success rates.
 id: p07_table2_dense
 title: "p07 Table II on dense packaging artwork (the stand-in's keypoint density nearer the paper's)"
 task: p07_retrieval

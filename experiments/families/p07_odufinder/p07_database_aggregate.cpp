@@ -72,6 +72,9 @@ double ClusterQueryMs(const ResultRow& r) {
   return Get(r, f.query_clustering) + Get(r, f.query_quantise) + Get(r, f.query_find);
 }
 
+/// Rendered databases always have query renders; a photo database only with a queries folder.
+bool HasQueries(const DatabaseSpec& db) { return db.photos == nullptr || db.photo_queries != nullptr; }
+
 void AddMetrics(const DatabaseSpec& db, const DatabaseMethod& m, const ResultRow& r, kit::MetricSink* sink) {
   const DatabaseRows& f = DbRows();
   const std::string k = Key(db, m);
@@ -81,13 +84,17 @@ void AddMetrics(const DatabaseSpec& db, const DatabaseMethod& m, const ResultRow
   sink->AddTiming("sift_s/" + k, Get(r, f.sift) / 1000.0, Direction::kLowerIsBetter);
   sink->AddTiming("train_s/" + k, TrainMs(r) / 1000.0, Direction::kLowerIsBetter);
   sink->AddTiming("train_with_sift_s/" + k, (TrainMs(r) + Get(r, f.sift)) / 1000.0, Direction::kLowerIsBetter);
-  sink->AddTiming("cluster_query_ms/" + k, ClusterQueryMs(r), Direction::kLowerIsBetter);
-  sink->AddTiming("query_with_sift_ms/" + k, ClusterQueryMs(r) + Get(r, f.query_sift), Direction::kLowerIsBetter);
-  sink->Add("top1/" + k, Get(r, f.top1), Direction::kHigherIsBetter);
-  sink->Add("top5/" + k, Get(r, f.top5), Direction::kHigherIsBetter);
+  if (HasQueries(db)) {
+    sink->AddTiming("cluster_query_ms/" + k, ClusterQueryMs(r), Direction::kLowerIsBetter);
+    sink->AddTiming("query_with_sift_ms/" + k, ClusterQueryMs(r) + Get(r, f.query_sift), Direction::kLowerIsBetter);
+    sink->Add("top1/" + k, Get(r, f.top1), Direction::kHigherIsBetter);
+    sink->Add("top5/" + k, Get(r, f.top5), Direction::kHigherIsBetter);
+  }
   if (db.added_objects > 0) {
-    sink->Add("top1_added/" + k, Get(r, f.top1_added), Direction::kHigherIsBetter);
-    sink->Add("top1_old/" + k, Get(r, f.top1_old), Direction::kHigherIsBetter);
+    if (HasQueries(db)) {
+      sink->Add("top1_added/" + k, Get(r, f.top1_added), Direction::kHigherIsBetter);
+      sink->Add("top1_old/" + k, Get(r, f.top1_old), Direction::kHigherIsBetter);
+    }
     // The cost of adding the objects: the add itself, or (all_at_once) the rebuild of tree and index.
     const double ms = m.adding == Adding::kAddWithoutRebuild ? Get(r, f.add) : TrainMs(r);
     sink->AddTiming("adding_ms/" + k, ms, Direction::kLowerIsBetter);
@@ -153,12 +160,17 @@ std::vector<std::string> DatabaseMetricNames(const DatabaseParams& p) {
   for (const DatabaseSpec& db : p.databases) {
     for (const DatabaseMethod& m : db.methods) {
       const std::string k = Key(db, m);
-      for (const char* n : {"images/", "features/", "features_per_image/", "sift_s/", "train_s/", "train_with_sift_s/",
-                            "cluster_query_ms/", "query_with_sift_ms/", "top1/", "top5/"}) {
+      for (const char* n : {"images/", "features/", "features_per_image/", "sift_s/", "train_s/", "train_with_sift_s/"}) {
         names.push_back(n + k);
       }
+      if (HasQueries(db)) {
+        for (const char* n : {"cluster_query_ms/", "query_with_sift_ms/", "top1/", "top5/"}) names.push_back(n + k);
+      }
       if (db.added_objects > 0) {
-        for (const char* n : {"top1_added/", "top1_old/", "adding_ms/"}) names.push_back(n + k);
+        if (HasQueries(db)) {
+          for (const char* n : {"top1_added/", "top1_old/"}) names.push_back(n + k);
+        }
+        names.push_back("adding_ms/" + k);
       }
     }
   }

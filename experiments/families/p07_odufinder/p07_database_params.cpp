@@ -62,6 +62,14 @@ Status ReadPhotos(const ConfigNode& node, DatabaseSpec* db) {
   PB_RETURN_IF_ERROR(list("dir", &db->photos));
   if (db->photos == nullptr) return photos.Error("photos needs dir: the folder of <object label>/<image files>");
   PB_RETURN_IF_ERROR(list("queries", &db->photo_queries));
+  if (db->photo_queries != nullptr) {
+    for (const std::string& label : db->photo_queries->labels) {
+      if (std::find(db->photos->labels.begin(), db->photos->labels.end(), label) == db->photos->labels.end()) {
+        return photos.Child("queries").value().Error("query object folder '" + label + "' has no folder in " +
+                                                     db->photos->dir + " (a query's label is its folder's name)");
+      }
+    }
+  }
   PB_RETURN_IF_ERROR(photos.Read("max_side_px", &db->photo_max_side_px, 0, 100000));
   if (db->photo_max_side_px > 0 && db->photo_max_side_px < 16) return photos.Child("max_side_px").value().Error("at least 16 pixels (or 0: as they are)");
   const int objects = static_cast<int>(db->photos->labels.size());

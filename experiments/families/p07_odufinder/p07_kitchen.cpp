@@ -12,6 +12,7 @@
 #include "datasets/scenes/ground_truth.h"
 #include "experiments/evaluators/detection_metrics.h"
 #include "experiments/families/kit/trial_rows.h"
+#include "experiments/families/method_specs.h"
 #include "experiments/families/p07_odufinder/p07_family.h"
 #include "experiments/families/p07_odufinder/p07_roi_geometry.h"
 #include "experiments/runner/worker_context.h"
@@ -89,6 +90,7 @@ class P07Plan final : public PlannedExperiment {
       learners_.push_back(new LearningRetriever(methods_->image_retrievers.Create(m.name, m.params).value()));
       made.push_back(std::unique_ptr<ImageRetriever>(learners_.back()));
     }
+    for (size_t m = 0; m < p_->db.methods.size(); ++m) flagged_.push_back(std::make_unique<FlaggedSlot>());
     labels_ = p07::RowMethodLabels(*p_);
     trained_ = std::make_unique<retrieval::TrainedRetrievers>(p_->db, std::move(made), spec_.seed);
     trained_->CountKeypointsWith(methods_->local_features.Create("opencv_sift", nlohmann::json::object()).value());
@@ -207,8 +209,10 @@ class P07Plan final : public PlannedExperiment {
 
   /// The paper's documents (Table III (a), contaminated): every ROI of an unknown object, over every
   /// view of every scene, that plain method `m` flags unknown, labelled by the object's id. These are the
-  /// very crops the learned copy is then tested on. Computed once per method and trial-id prefix (the
-  /// first caller renders and queries every view; the others wait). `own_id`: the calling trial's own id.
+  /// very crops the learned copy is then tested on. Computed once per method (the first caller renders
+  /// and queries every view of the scenes that hold an unknown object; the others lend their threads and
+  /// wait). `own_id`: the calling trial's own id (the runner's ids add the same protocol prefix to every
+  /// trial of a plan).
   Result<std::vector<LabeledSample>> FlaggedViewDocuments(size_t m, const std::string& own_id,
                                                           WorkerContext& context) const;
 
@@ -236,9 +240,11 @@ class P07Plan final : public PlannedExperiment {
   std::shared_ptr<const Registries> methods_;
   std::vector<p07::LearnedCopy> copies_;
   std::vector<LearningRetriever*> learners_;  // one per copies_ entry; owned by trained_, after the plain methods
-  mutable std::mutex flagged_mutex_;
-  // By (plain method, trial-id prefix).
-  mutable std::map<std::pair<size_t, std::string>, Result<std::vector<LabeledSample>>> flagged_documents_;
+  struct FlaggedSlot {
+    RunOnce once;
+    std::vector<LabeledSample> documents;
+  };
+  std::vector<std::unique_ptr<FlaggedSlot>> flagged_;  // per plain method
   std::vector<std::string> labels_;
   std::unique_ptr<retrieval::TrainedRetrievers> trained_;
   std::vector<std::unique_ptr<SceneSlot>> scenes_;
@@ -333,35 +339,41 @@ Status P07Plan::MakeRois(const Trial& t, const std::string& trial_id, WorkerCont
 
 Result<std::vector<LabeledSample>> P07Plan::FlaggedViewDocuments(size_t m, const std::string& own_id,
                                                                 WorkerContext& context) const {
-  // The runner's id of a trial is a protocol prefix (possibly empty) + its own id.
+  // The runner's id of a trial is the plan's protocol prefix (possibly empty) + its own id.
   const std::string& planned = context.TrialId(own_id);
   const std::string prefix = planned.substr(0, planned.size() - std::min(planned.size(), own_id.size()));
-  std::lock_guard<std::mutex> lock(flagged_mutex_);
-  const auto key = std::make_pair(m, prefix);
-  if (auto found = flagged_documents_.find(key); found != flagged_documents_.end()) return found->second;
-  const auto collect = [&]() -> Result<std::vector<LabeledSample>> {
-    PB_ASSIGN_OR_RETURN(const ImageRetriever* method, trained_->Trained(m, context));
-    std::vector<LabeledSample> docs;
-    for (size_t i = 0; i < trials_.size(); ++i) {
-      std::vector<Roi> rois;
-      int segmented = 0;
-      std::string note;
-      // The trial's own id: the same noise, clusters and crops as its rows.
-      PB_RETURN_IF_ERROR(MakeRois(trials_[i], prefix + ids_[i], context, &rois, &segmented, &note));
-      for (Roi& roi : rois) {
-        if (!roi.unknown_object) continue;
-        const RetrievalResult r = method->Query(roi.sample);
-        PB_RETURN_IF_ERROR(r.status);
-        if (!r.unknown && !r.TopLabel().empty()) continue;  // named (wrongly): not flagged, not learnt
-        LabeledSample doc;
-        doc.label = roi.truth;
-        doc.sample = std::move(roi.sample);
-        docs.push_back(std::move(doc));
-      }
-    }
-    return docs;
-  };
-  return flagged_documents_.emplace(key, collect()).first->second;
+  FlaggedSlot& slot = *flagged_[m];
+  PB_RETURN_IF_ERROR(slot.once.Run(
+      [&]() -> Status {
+        PB_ASSIGN_OR_RETURN(const ImageRetriever* method, trained_->Trained(m, context));
+        std::vector<LabeledSample> docs;
+        for (size_t i = 0; i < trials_.size(); ++i) {
+          const std::vector<std::string>& objects = p_->scenes[trials_[i].scene].objects;
+          if (std::none_of(objects.begin(), objects.end(), [](const std::string& id) { return id.rfind("unknown_", 0) == 0; })) {
+            continue;
+          }
+          PB_RETURN_IF_ERROR(context.stop().Check("collecting the flagged views"));
+          std::vector<Roi> rois;
+          int segmented = 0;
+          std::string note;
+          // The trial's own id: the same noise, clusters and crops as its rows.
+          PB_RETURN_IF_ERROR(MakeRois(trials_[i], prefix + ids_[i], context, &rois, &segmented, &note));
+          for (Roi& roi : rois) {
+            if (!roi.unknown_object) continue;
+            const RetrievalResult r = method->Query(roi.sample);
+            PB_RETURN_IF_ERROR(r.status);
+            if (!r.unknown && !r.TopLabel().empty()) continue;  // named (wrongly): not flagged, not learnt
+            LabeledSample doc;
+            doc.label = roi.truth;
+            doc.sample = std::move(roi.sample);
+            docs.push_back(std::move(doc));
+          }
+        }
+        slot.documents = std::move(docs);
+        return Status::Ok();
+      },
+      context.stop()));
+  return slot.documents;
 }
 
 ResultRow P07Plan::RunMethod(size_t m, const std::string& own_id, const std::vector<Roi>& rois,

@@ -70,18 +70,25 @@ Result<PhotoFolder> ListPhotoFolder(const std::string& path) {
   if (!fs::is_directory(resolved, ec)) return NotFound(resolved + ": not a folder");
   PhotoFolder folder;
   folder.dir = resolved;
-  std::vector<fs::path> subs;
-  for (const fs::directory_entry& e : fs::directory_iterator(resolved, ec)) {
-    if (e.is_directory()) subs.push_back(e.path());
-  }
-  if (ec) return IoError(resolved + ": cannot list: " + ec.message());
-  std::sort(subs.begin(), subs.end());
-  for (const fs::path& sub : subs) {
-    std::vector<std::string> files;
-    for (const fs::directory_entry& e : fs::directory_iterator(sub, ec)) {
-      if (e.is_regular_file() && IsImageFile(e.path())) files.push_back(e.path().string());
+  // Entries whose names start with a dot (".thumbnails", editors' files) are not objects or photos.
+  const auto list = [&](const fs::path& dir, bool want_directories, std::vector<fs::path>* out) -> Status {
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      if (it->path().filename().string().rfind('.', 0) == 0) continue;
+      std::error_code type_ec;
+      const bool wanted = want_directories ? it->is_directory(type_ec) : it->is_regular_file(type_ec) && IsImageFile(it->path());
+      if (wanted && !type_ec) out->push_back(it->path());
     }
-    std::sort(files.begin(), files.end());
+    if (ec) return IoError(dir.string() + ": cannot list: " + ec.message());
+    std::sort(out->begin(), out->end());
+    return Status::Ok();
+  };
+  std::vector<fs::path> subs;
+  PB_RETURN_IF_ERROR(list(resolved, true, &subs));
+  for (const fs::path& sub : subs) {
+    std::vector<fs::path> paths;
+    PB_RETURN_IF_ERROR(list(sub, false, &paths));
+    std::vector<std::string> files;
+    for (const fs::path& path : paths) files.push_back(path.string());
     if (files.empty()) return InvalidInput(sub.string() + ": an object folder without images (png, jpg, bmp, ppm, tif)");
     folder.labels.push_back(sub.filename().string());
     folder.files.push_back(std::move(files));
@@ -124,6 +131,7 @@ Result<BuiltDatabase> BuildPhotoDatabase(const DatabaseSpec& db, const LocalFeat
   if (db.photo_queries != nullptr) {
     const PhotoFolder& queries = *db.photo_queries;
     for (size_t i = 0; i < queries.labels.size(); ++i) {
+      // Every query label is a database label (checked when the file is read).
       const auto known = std::find(photos.labels.begin(), photos.labels.end(), queries.labels[i]);
       const bool is_added = known != photos.labels.end() && added[size_t(known - photos.labels.begin())];
       for (const std::string& file : queries.files[i]) {

@@ -30,7 +30,7 @@ struct PhotoFolder {
 
 /// Lists `path` (absolute, or relative to the data root: datasets/core/data_root.h). NotFound naming the
 /// path when it is not a folder; InvalidInput when it has no object sub-folder with an image, or a
-/// sub-folder has no image. Files with other extensions are ignored.
+/// sub-folder has no image. Files with other extensions, and names starting with a dot, are ignored.
 Result<PhotoFolder> ListPhotoFolder(const std::string& path);
 
 /// `db`'s photos (db.photos, non-null) decoded and described by `detector`; with db.photo_queries, those

@@ -105,9 +105,12 @@ TEST_F(P07KitchenTest, LearningTheFlaggedViewsNamesThemWhenRetested) {
   // Each flagged crop is learnt, and its own whole-ROI document answers it at L1 distance 0 (vote 2 >
   // 0.5); a crop named wrongly before is not learnt.
   EXPECT_GE(Metric(*report, "learnt_recall/odufinder_learned_flagged"), flagged);
-  const double in_hand = Metric(*report, "learnt_recall/odufinder_learned");
-  EXPECT_GE(in_hand, 0.0);
-  EXPECT_LE(in_hand, 1.0);
+  double learnt_rois = 0;
+  for (const auto& row : report->rows) {
+    if (row.method == "odufinder_learned" || row.method == "odufinder_learned_flagged") learnt_rois += row.values.at("learnt_rois");
+    if (row.method == "odufinder") EXPECT_EQ(row.values.count("learnt_rois"), 0u) << "only learned copies count them";
+  }
+  EXPECT_GT(learnt_rois, 0.0) << "the learned copies see the learnt object's ROIs";
 }
 
 TEST_F(P07KitchenTest, UnknownLearningSourceFailsAtItsPosition) {

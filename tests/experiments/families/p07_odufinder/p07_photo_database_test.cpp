@@ -100,6 +100,8 @@ TEST_F(P07PhotoDatabaseTest, ListingSortsLabelsAndFilesAndRejectsEmptyFolders) {
   ASSERT_EQ(folder->files[0].size(), 3u) << "back, broken, front (the .txt is not an image file)";
   EXPECT_EQ(fs::path(folder->files[0][0]).filename(), "back.png");
   EXPECT_EQ(folder->images(), 7u);
+  fs::create_directories(dir_ / "photos" / ".thumbnails");
+  EXPECT_EQ(p07::ListPhotoFolder((dir_ / "photos").string())->labels.size(), 3u) << "dot folders are not objects";
   fs::create_directories(dir_ / "photos" / "empty_object");
   EXPECT_EQ(p07::ListPhotoFolder((dir_ / "photos").string()).status().code(), StatusCode::kInvalidInput);
   EXPECT_EQ(p07::ListPhotoFolder((dir_ / "nowhere").string()).status().code(), StatusCode::kNotFound);
@@ -119,6 +121,26 @@ TEST_F(P07PhotoDatabaseTest, BadFoldersFailAtThePhotosKey) {
   ASSERT_FALSE(outcome.ok());
   EXPECT_NE(outcome.status().message().find("exclude each other"), std::string::npos) << outcome.status().message();
   EXPECT_FALSE(fs::exists(dir_ / "bad" / "tiny_p07_photos" / "trials"));
+  WritePhoto(dir_ / "queries" / "biscuits" / "q.png", 200);
+  auto stray = RunExperiment(Write(Spec((dir_ / "photos").string(), (dir_ / "queries").string())), *families_,
+                             Options("bad"));
+  ASSERT_FALSE(stray.ok());
+  EXPECT_NE(stray.status().message().find("'biscuits' has no folder"), std::string::npos) << stray.status().message();
+}
+
+TEST_F(P07PhotoDatabaseTest, AddedObjectsJoinTheUnchangedTreeAndAreStillFound) {
+  MakeFolders();
+  std::string text = Spec((dir_ / "photos").string(), (dir_ / "queries").string());
+  text.replace(text.find("    methods:"), 0, "    added_objects: 1\n");
+  text.replace(text.find("label: odufinder,"), 17, "label: odufinder, adding: add_without_rebuild,");
+  auto outcome = RunExperiment(Write(text), *families_, Options("added"));
+  ASSERT_TRUE(outcome.ok()) << outcome.status().message();
+  auto report = reports::ReadExperimentDir((dir_ / "added" / "tiny_p07_photos").string());
+  ASSERT_TRUE(report.ok()) << report.status().message();
+  const auto& row = report->rows.at(0);
+  EXPECT_EQ(row.values.at("added_images"), 2.0) << "the added object's two photos";
+  EXPECT_EQ(row.values.at("queries_added"), 1.0);
+  EXPECT_EQ(row.values.at("top1_added"), 1.0) << "its query, a copy of its front photo, ranks it first";
 }
 
 }  // namespace
