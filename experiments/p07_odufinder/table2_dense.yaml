@@ -15,9 +15,9 @@ paper:
   source: "Table II"
   published:
     - {quantity: "Table II total: 99 views, 17 failures", value: 82.8, unit: "%", metric: "success_rate_pct/odufinder/total",
-      why: {kind: stand_in, text: "with dense artwork the database images hold 320 keypoints (default size: boxes 662, cans 224, bottles 75; paper ~382) and ODUfinder's ROI top-1 with the flag aside rises from 5 % (p07_table2) to 20 %, but every view still fails: most kitchen ROIs of cans and bottles (0.4-1.8 m away) are too small for a cluster of 30 keypoints, so a view with one of them fails; the binding limit is the query side"}}
+      why: {kind: stand_in, text: "with dense artwork the database images hold 320 keypoints (default size: boxes 659, cans 224, bottles 76; paper ~382) and ODUfinder's ROI top-1 with the flag aside rises from 5 % (p07_table2) to 12 % (41 ROIs), but every view still fails: most kitchen ROIs of cans and bottles (0.4-1.8 m away) are too small for a cluster of 30 keypoints, so a view with one of them fails; the binding limit is the query side"}}
     - {quantity: "Table I: Semantic3D features per database image (65,000 / 170)", value: 382.4, unit: "keypoints", metric: "database_keypoints_per_image", note: "libsiftfast in the paper, cv::SIFT defaults here",
-      why: {kind: stand_in, text: "the dense artwork, framed like catalogue photos (90 % of the image height): boxes 662, cans 224, bottles 75 keypoints an image (rich artwork, p07_table2: 187 / 86 / 45)"}}
+      why: {kind: stand_in, text: "the dense artwork, framed like catalogue photos (90 % of the image height): boxes 659, cans 224, bottles 76 keypoints an image (rich artwork, p07_table2: 187 / 86 / 45)"}}
 stand_in_note: >-
   p07_table2's stand-in (its note describes the data), with the products' label artwork in the dense
   style. Default (nightly, criterion "<= 60 s on 2 cores"): 12 products (48 images) and 6 / 3 / 4 / 3
