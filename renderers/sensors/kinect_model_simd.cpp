@@ -14,6 +14,8 @@ constexpr float kPiF = 3.14159265358979f;
 constexpr float kHalfPiF = 1.57079632679490f;
 constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
+#define PB_LANES_CLONES __attribute__((target_clones("avx2", "default")))
+
 inline uint32_t Rotl32(uint32_t x, int k) { return (x << k) | (x >> (32 - k)); }
 
 // One xoshiro128++ step (Blackman & Vigna): the output, and the state advanced.
@@ -54,11 +56,9 @@ inline float LogPositive(float x) {
   return float(e) * 0.693147180559945f + 2.0f * s * series;
 }
 
-// Largest integer <= x, for |x| < 2^31 (truncation, then one step down for negative fractions).
-inline int FloorToInt(float x) {
-  const int t = static_cast<int>(x);
-  return t - (x < float(t) ? 1 : 0);
-}
+// Largest integer <= x, for |x| < 2^31 (exact: the AVX2 clones round with roundps, the SSE2 ones inline
+// a truncate-and-correct sequence, as -fno-trapping-math allows).
+inline int FloorToInt(float x) { return static_cast<int>(std::floor(x)); }
 
 inline bool Connected(float a, float b, float rel) { return std::abs(a - b) <= rel * std::min(a, b); }
 
@@ -72,17 +72,51 @@ inline float AcosPolynomialF(float c) {
   return std::sqrt(1.0f - c) * p;
 }
 
+// Buffers of the stages, one set per thread, kept from frame to frame: after a sequence's first frame
+// (its frames have one size) the stages allocate nothing. Every buffer a stage reads is written (or
+// filled) for the frame before it is read.
+struct Workspace {
+  // projector shadow, one row
+  std::vector<float> iz, xp, slope, front;
+  std::vector<int> cell, c0, c1;
+  // dropouts and incidence
+  std::vector<uint8_t> ok, quad;
+  std::vector<float> rxp, ry, zrows, zero, ratio, cosine;
+  // noise, one row
+  std::vector<float> jitter, axial_draws, zrow, arow, fu, fv;
+  std::vector<int> srow, nidx, qidx;
+  std::vector<uint16_t> mrow;
+};
+
+Workspace& ThreadWorkspace() {
+  thread_local Workspace w;
+  return w;
+}
+
 // Adds (ORs) into shadow[v * W + u] the pixels whose surface point a projector at offset_x (camera
 // +x, metres) cannot see: kinect_fast::AddShadow's per-row z-buffer of inverse depth (2 cells per
-// projector pixel, every connected neighbour pair a segment) in float, the per-pixel passes branch-free.
-void AddShadowFloat(const float* dz, int W, int H, float fx, float offset_x, float tolerance, float rel,
-                    uint8_t* shadow) {
+// projector pixel, every connected neighbour pair a segment) in float, the per-pixel passes
+// branch-free, the z-buffer fill with the first three cells of a segment unrolled.
+PB_LANES_CLONES void AddShadowFloat(const float* dz, int W, int H, float fx, float offset_x, float tolerance,
+                                    float rel, Workspace& w, uint8_t* shadow) {
   constexpr float kSuper = 2.0f;
+  constexpr int kUnrolled = 3;  // segment cells written without a loop (a pixel's segment spans ~2)
+  constexpr int kSinks = 32;    // cells after the z-buffer's that take the writes outside a segment, in
+                                // turn, so that no chain of dependent writes runs through one of them
   const float shift = fx * offset_x;  // projector column = u - shift / z
   const float limit = 1.0f + tolerance;
-  std::vector<float> iz(W), xp(W), front;
-  std::vector<float> slope(W);
-  std::vector<int> cell(W), c0(W), c1(W);
+  w.iz.resize(W);
+  w.xp.resize(W);
+  w.slope.resize(W);
+  w.cell.resize(W);
+  w.c0.resize(W);
+  w.c1.resize(W);
+  float* iz = w.iz.data();
+  float* xp = w.xp.data();
+  float* slope = w.slope.data();
+  int* cell = w.cell.data();
+  int* c0 = w.c0.data();
+  int* c1 = w.c1.data();
   for (int v = 0; v < H; ++v) {
     const float* row = dz + size_t(v) * W;
     float lo = 3.0e38f, hi = -3.0e38f;
@@ -98,27 +132,40 @@ void AddShadowFloat(const float* dz, int W, int H, float fx, float offset_x, flo
     }
     if (!(lo <= hi)) continue;
     const float origin = float(FloorToInt(lo)) - 1.0f;
-    const int n = -FloorToInt(-(hi - origin) * kSuper) + 2;  // ceil, + 2
-    front.assign(n, 0.0f);
-    // Per pixel (vectorised): its nearest cell, and the segment to its right neighbour when the two
-    // are on one surface: cells c0[u]..c1[u] (c1 < c0: none), inverse depth iz[u] + (x - xp[u]) slope[u].
-    for (int u = 0; u < W; ++u) cell[u] = FloorToInt((xp[u] - origin) * kSuper + 0.5f);
+    const int n = -FloorToInt(-(hi - origin) * kSuper) + 2;  // ceil, + 2: a valid pixel's cells are in [0, n)
+    w.front.assign(size_t(n) + kSinks, 0.0f);  // cells n.. are sinks: no pixel with a return reads them
+    float* front = w.front.data();
+    // Per pixel (vectorised): its nearest cell (a sink if it has no return), and the segment to its
+    // right neighbour when the two are on one surface: cells c0[u]..c1[u] (c1 < c0: none), inverse
+    // depth iz[u] + (x - xp[u]) slope[u].
+    for (int u = 0; u < W; ++u) {
+      const int c = FloorToInt((xp[u] - origin) * kSuper + 0.5f);
+      cell[u] = row[u] > 0.0f ? c : n + (u & (kSinks - 1));
+    }
     for (int u = 0; u + 1 < W; ++u) {
       const float z0 = row[u], z1 = row[u + 1], x0 = xp[u], x1 = xp[u + 1];
       const float xa = std::min(x0, x1), xb = std::max(x0, x1);
-      const bool segment = (z0 > 0.0f) & (z1 > 0.0f) & Connected(z0, z1, rel) & (xb - xa >= 1e-6f);
-      slope[u] = (iz[u + 1] - iz[u]) / (segment ? x1 - x0 : 1.0f);
-      c0[u] = -FloorToInt(-(xa - origin) * kSuper);  // ceil
-      c1[u] = segment ? FloorToInt((xb - origin) * kSuper) : c0[u] - 1;
+      const int segment = (z0 > 0.0f) & (z1 > 0.0f) & Connected(z0, z1, rel) & (xb - xa >= 1e-6f);
+      const float dx = x1 - x0;
+      slope[u] = (iz[u + 1] - iz[u]) / (segment ? dx : 1.0f);
+      const int first = -FloorToInt(-(xa - origin) * kSuper);  // ceil
+      const int last = FloorToInt((xb - origin) * kSuper);
+      c0[u] = segment ? first : 0;
+      c1[u] = segment ? last : -1;
     }
     c0[W - 1] = 0;  // the last pixel has no right neighbour
     c1[W - 1] = -1;
     for (int u = 0; u < W; ++u) {
-      if (!(row[u] > 0.0f)) continue;
-      float& own = front[cell[u]];
-      own = std::max(own, iz[u]);
+      front[cell[u]] = std::max(front[cell[u]], iz[u]);  // iz = 0 without a return
       const float x0 = xp[u], izu = iz[u], k = slope[u];
-      for (int c = c0[u]; c <= c1[u]; ++c) {
+      const int a = c0[u], b = c1[u];
+      for (int j = 0; j < kUnrolled; ++j) {
+        const int c = a + j;
+        const float x = origin + float(c) * (1.0f / kSuper);
+        const int at = c <= b ? c : n + ((kUnrolled * u + j) & (kSinks - 1));
+        front[at] = std::max(front[at], izu + (x - x0) * k);
+      }
+      for (int c = a + kUnrolled; c <= b; ++c) {
         const float x = origin + float(c) * (1.0f / kSuper);
         front[c] = std::max(front[c], izu + (x - x0) * k);
       }
@@ -126,11 +173,10 @@ void AddShadowFloat(const float* dz, int W, int H, float fx, float offset_x, flo
     uint8_t* srow = shadow + size_t(v) * W;
     for (int u = 0; u < W; ++u) {
       const float z = row[u];
-      srow[u] |= (z > 0.0f) & (z * front[z > 0.0f ? cell[u] : 0] > limit);
+      srow[u] |= (z > 0.0f) & (z * front[cell[u]] > limit);
     }
   }
 }
-
 }  // namespace
 
 LaneNormals::LaneNormals(uint64_t seed) {
@@ -145,7 +191,7 @@ LaneNormals::LaneNormals(uint64_t seed) {
   }
 }
 
-void LaneNormals::Fill(float* out, size_t n) {
+PB_LANES_CLONES void LaneNormals::Fill(float* out, size_t n) {
   for (size_t k = 0; k < n; k += kBlock) {
     float* o = out + k;
     for (int l = 0; l < kLanes; ++l) {  // two xoshiro128++ steps in every lane, then Box-Muller
@@ -171,7 +217,7 @@ void LaneNormals::Fill(float* out, size_t n) {
   }
 }
 
-void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,
+PB_LANES_CLONES void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,
                            RenderedView* out) {
   const CameraIntrinsics& K = clean.intrinsics;
   const int W = clean.depth.width, H = clean.depth.height;
@@ -180,17 +226,24 @@ void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& p
   const bool have_normals = clean.normals.width == W && clean.normals.height == H && clean.normals.channels == 3;
   const float* nrm = have_normals ? clean.normals.data.data() : nullptr;
   const float rel = float(params.tear_relative_jump);
+  Workspace& w = ThreadWorkspace();
 
   // 1. Dropouts: projector shadow (and IR-camera occlusion with registered_to_rgb), range, incidence.
-  std::vector<uint8_t> ok(N, 0);  // first 1 = shadowed, then 1 = a return survives the dropouts
+  std::vector<uint8_t>& ok = w.ok;  // first 1 = shadowed, then 1 = a return survives the dropouts
+  ok.assign(N, 0);
   const double ir_x = params.registered_to_rgb ? params.rgb_to_ir_offset_x_m : 0.0;
   const float tolerance = float(params.shadow_depth_tolerance);
   if (params.projector_shadow) {
-    AddShadowFloat(dz, W, H, float(K.fx), float(ir_x + params.projector_offset_x_m), tolerance, rel, ok.data());
+    AddShadowFloat(dz, W, H, float(K.fx), float(ir_x + params.projector_offset_x_m), tolerance, rel, w,
+                   ok.data());
   }
-  if (params.registered_to_rgb) AddShadowFloat(dz, W, H, float(K.fx), float(ir_x), tolerance, rel, ok.data());
+  if (params.registered_to_rgb) AddShadowFloat(dz, W, H, float(K.fx), float(ir_x), tolerance, rel, w, ok.data());
   // Padded rows (index u + 1 is pixel u; 0 outside the image): rays rx, and the depths of rows v - 1, v, v + 1.
-  std::vector<float> rxp(W + 2, 0.0f), ry(H), zrows(3 * size_t(W + 2), 0.0f), zero(W + 2, 0.0f);
+  std::vector<float>&rxp = w.rxp, &ry = w.ry, &zrows = w.zrows, &zero = w.zero;
+  rxp.assign(W + 2, 0.0f);
+  ry.resize(H);
+  zrows.assign(3 * size_t(W + 2), 0.0f);
+  zero.assign(W + 2, 0.0f);
   for (int u = 0; u < W; ++u) rxp[u + 1] = float((u - K.cx) / K.fx);
   for (int v = 0; v < H; ++v) ry[v] = float((v - K.cy) / K.fy);
   const float cos_cutoff = params.incidence_cutoff && params.max_incidence_deg < 90.0
@@ -199,8 +252,10 @@ void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& p
   const float theta_clamp = float(params.max_theta_for_noise_deg * kRadPerDeg);
   const float min_z = params.range_cutoff ? float(params.min_range_m) : 0.0f;
   const float max_z = params.range_cutoff ? float(params.max_range_m) : 3.0e38f;
-  std::vector<float> ratio(N, 0.0f);  // theta / (pi/2 - theta) of the noise's (clamped) theta; 0 without one
-  std::vector<float> cosine(W);       // of one row; < 0 = no incidence angle
+  std::vector<float>& ratio = w.ratio;  // theta / (pi/2 - theta) of the noise's (clamped) theta; 0 without one
+  std::vector<float>& cosine = w.cosine;  // of one row; < 0 = no incidence angle
+  ratio.resize(N);  // every pixel written below
+  cosine.resize(W);
   auto padded = [&](int v) -> const float* {
     if (v < 0 || v >= H) return zero.data();
     float* r = zrows.data() + size_t(v % 3) * (W + 2);
@@ -265,14 +320,18 @@ void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& p
       const float c = cosine[u];
       const float theta = std::min(AcosPolynomialF(std::max(c, 0.0f)), theta_clamp);
       rrow[u] = c >= 0.0f ? theta / (kHalfPiF - theta) : 0.0f;
-      const float z = zc[u];
-      const bool keep = (z > 0.0f) & (orow[u] == 0) & (z >= min_z) & (z <= max_z) & !((c >= 0.0f) & (c < cos_cutoff));
-      orow[u] = keep ? 1 : 0;
+    }
+    const float* crow = cosine.data();
+    for (int u = 0; u < W; ++u) {  // orow is 1 where shadowed
+      const float c = crow[u], z = zc[u];
+      const bool keep = (z > 0.0f) & (z >= min_z) & (z <= max_z) & ((c < 0.0f) | (c >= cos_cutoff));
+      orow[u] = keep & (orow[u] == 0);
     }
   }
 
   // Bilinear cells: quad[v * W + u] = 1 if pixels (u..u+1, v..v+1) are all valid and pairwise on one surface.
-  std::vector<uint8_t> quad(N, 0);
+  std::vector<uint8_t>& quad = w.quad;
+  quad.assign(N, 0);
   for (int v = 0; v + 1 < H; ++v) {
     const float* a = dz + size_t(v) * W;
     const float* b = a + W;
@@ -298,9 +357,16 @@ void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& p
   const bool has_mask = !clean.mask.empty();
   const size_t mc = has_mask ? clean.mask.channels : 0;
   if (have_normals) out->normals = NormalImage(W, H, 3);
-  std::vector<float> jitter(LaneNormals::RoundUp(2 * size_t(W))), axial_draws(LaneNormals::RoundUp(W), 0.0f);
-  std::vector<float> zrow(W), arow(W), fu(W), fv(W);
-  std::vector<int> srow(W), nidx(W), qidx(W);
+  std::vector<float>&jitter = w.jitter, &axial_draws = w.axial_draws;
+  jitter.resize(LaneNormals::RoundUp(2 * size_t(W)));
+  axial_draws.assign(LaneNormals::RoundUp(W), 0.0f);  // stays 0 without axial noise
+  std::vector<float>&zrow = w.zrow, &arow = w.arow, &fu = w.fu, &fv = w.fv;
+  std::vector<int>&srow = w.srow, &nidx = w.nidx, &qidx = w.qidx;
+  std::vector<uint16_t>& mrow = w.mrow;  // the mask value of the source pixel
+  for (auto* b : {&zrow, &arow, &fu, &fv}) b->resize(W);
+  for (auto* b : {&srow, &nidx, &qidx}) b->resize(W);
+  mrow.resize(W);
+  const uint16_t* mask_in = has_mask ? clean.mask.data.data() : nullptr;
   for (int v = 0; v < H; ++v) {
     const size_t row0 = size_t(v) * W;
     if (params.lateral_noise) {
@@ -324,10 +390,13 @@ void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& p
       for (int u = 0; u < W; ++u) {
         const int ni = nidx[u];
         int src = -1;
-        float z = 0.0f;
+        float z = 0.0f, a = 0.0f;
+        uint16_t m = 0;
         if (ni >= 0 && ok[size_t(ni)]) {
           src = ni;
           z = dz[size_t(ni)];
+          a = ratio[size_t(ni)];
+          m = has_mask ? mask_in[size_t(ni) * mc] : 0;
           const int qi = qidx[u];
           if (qi >= 0 && quad[size_t(qi)]) {
             const size_t i00 = size_t(qi);
@@ -338,15 +407,18 @@ void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& p
         }
         srow[u] = src;
         zrow[u] = z;
+        arow[u] = a;
+        mrow[u] = m;
       }
     } else {
       for (int u = 0; u < W; ++u) {
         const size_t i = row0 + u;
         srow[u] = ok[i] ? int(i) : -1;
         zrow[u] = ok[i] ? dz[i] : 0.0f;
+        arow[u] = ok[i] ? ratio[i] : 0.0f;
+        mrow[u] = ok[i] && has_mask ? mask_in[i * mc] : 0;
       }
     }
-    for (int u = 0; u < W; ++u) arow[u] = srow[u] >= 0 ? ratio[size_t(srow[u])] : 0.0f;
     if (params.axial_noise) axial.Fill(axial_draws.data(), size_t(W));  // else the draws stay 0
     float* orow = oz + row0;
     const float* zin = zrow.data();
@@ -367,12 +439,20 @@ void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& p
         orow[u] = (zn > 0.0f) & (steps > 0.0f) ? fb_sub / std::max(steps, 1.0f) : 0.0f;
       }
     }
-    for (int u = 0; u < W; ++u) {
-      const size_t i = row0 + u;
-      const int src = orow[u] > 0.0f ? srow[u] : -1;
-      if (has_mask) out->mask.data[i * mc] = src < 0 ? 0 : clean.mask.data[size_t(src) * mc];
-      if (have_normals && src >= 0) {
-        for (int c = 0; c < 3; ++c) out->normals.data[i * 3 + c] = nrm[size_t(src) * 3 + c];
+    if (has_mask && mc == 1) {  // vectorised
+      uint16_t* omask = out->mask.data.data() + row0;
+      for (int u = 0; u < W; ++u) omask[u] = uint16_t(mrow[u] * uint16_t(orow[u] > 0.0f));
+    } else if (has_mask) {
+      for (int u = 0; u < W; ++u) out->mask.data[(row0 + u) * mc] = orow[u] > 0.0f ? mrow[u] : 0;
+    }
+    if (have_normals) {
+      float* on = out->normals.data.data() + 3 * row0;
+      for (int u = 0; u < W; ++u) {
+        if (!(orow[u] > 0.0f)) continue;
+        const float* n = nrm + size_t(srow[u]) * 3;
+        on[3 * u] = n[0];
+        on[3 * u + 1] = n[1];
+        on[3 * u + 2] = n[2];
       }
     }
   }

@@ -1,7 +1,8 @@
 // The structured-light stages of ApplyKinectNoise (renderers/sensors/kinect_model.h) for the lanes
 // engine, KinectNoiseParams::Generator::kXoshiro128Lanes: the same model, stages and dropout rules
 // as the reference and fast stages, in float and in passes the compiler vectorises (SSE2, the
-// x86-64 baseline; no -march), with other draws:
+// x86-64 baseline; no -march) and, through function multiversioning, AVX2 where the CPU has it (the
+// same bits: no fused multiply-add, see renderers/sensors/CMakeLists.txt), with other draws:
 //  - normal draws: LaneNormals, 8 xoshiro128++ lanes (Blackman & Vigna, ACM TOMS 2021) and the
 //    Box-Muller transform with polynomial log / sin / cos (relative error ~1e-7, float); two
 //    32-bit outputs give two draws. The lateral stream draws 2 W a row, the axial stream W a row
@@ -9,10 +10,11 @@
 //  - incidence: depth-gradient tangents (or the rendered normals) branch-free over padded rows,
 //    the cutoff on the cosine, theta from the polynomial acos of kinect_model_fast.h;
 //  - projector shadow: kinect_fast's per-row z-buffer of inverse depth, in float, its per-pixel passes
-//    branch-free;
+//    branch-free, the fill with a segment's first three cells unrolled;
 //  - lateral resampling: a per-cell flag (the four corners valid and on one surface) computed in one
 //    vectorised pass, so a jittered sample is a nearest lookup plus, where the flag is set, bilinear;
 //  - axial noise and quantisation in one vectorised pass per row, then mask and normals.
+// The buffers are per thread and kept from frame to frame (no allocation per frame but the output).
 // Depths differ from the other engines' by the draws; the model's statistics are the same (the
 // kinect_model tests run for all three engines). Deterministic for a seed (integer draws, float
 // arithmetic without contraction).

@@ -147,11 +147,12 @@ void BM_RouteRgbd(benchmark::State& state) {
   uint64_t seed = 1;
   for (auto _ : state) {
     for (const Pose& T_world_cam : poses) {
-      RenderedView clean = fixed;
+      RenderedView rendered;  // noise only: the noise applies to `fixed`, the view at the first pose
       if (stage != 2) {
-        clean = s.renderer->Render(k, T_world_cam, items, options).value();
+        rendered = s.renderer->Render(k, T_world_cam, items, options).value();
         submitted += s.renderer->LastRenderStats().triangles_submitted;
       }
+      const RenderedView& clean = stage == 2 ? fixed : rendered;
       if (stage != 1) {
         const RenderedView noisy = ApplyKinectNoise(clean, noise, seed++).value();
         benchmark::DoNotOptimize(noisy.depth.data.data());
