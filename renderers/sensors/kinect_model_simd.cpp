@@ -14,7 +14,10 @@ constexpr float kPiF = 3.14159265358979f;
 constexpr float kHalfPiF = 1.57079632679490f;
 constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
-#define PB_LANES_CLONES __attribute__((target_clones("avx2", "default")))
+// The passes are written once, as always-inlined bodies, and compiled twice: in a wrapper for the
+// x86-64 baseline and in one with target("avx2") (GCC inlines baseline code into an AVX2 function).
+#define PB_LANES_BODY inline __attribute__((always_inline))
+#define PB_LANES_AVX2 __attribute__((target("avx2")))
 
 inline uint32_t Rotl32(uint32_t x, int k) { return (x << k) | (x >> (32 - k)); }
 
@@ -97,7 +100,7 @@ Workspace& ThreadWorkspace() {
 // +x, metres) cannot see: kinect_fast::AddShadow's per-row z-buffer of inverse depth (2 cells per
 // projector pixel, every connected neighbour pair a segment) in float, the per-pixel passes
 // branch-free, the z-buffer fill with the first three cells of a segment unrolled.
-PB_LANES_CLONES void AddShadowFloat(const float* dz, int W, int H, float fx, float offset_x, float tolerance,
+PB_LANES_BODY void AddShadowFloat(const float* dz, int W, int H, float fx, float offset_x, float tolerance,
                                     float rel, Workspace& w, uint8_t* shadow) {
   constexpr float kSuper = 2.0f;
   constexpr int kUnrolled = 3;  // segment cells written without a loop (a pixel's segment spans ~2)
@@ -177,31 +180,19 @@ PB_LANES_CLONES void AddShadowFloat(const float* dz, int W, int H, float fx, flo
     }
   }
 }
-}  // namespace
-
-LaneNormals::LaneNormals(uint64_t seed) {
-  for (int l = 0; l < kLanes; ++l) {
-    const uint64_t a = SplitMix64(seed + uint64_t(2 * l) * 0x9e3779b97f4a7c15ull);
-    const uint64_t b = SplitMix64(seed + uint64_t(2 * l + 1) * 0x9e3779b97f4a7c15ull);
-    s0_[l] = uint32_t(a);
-    s1_[l] = uint32_t(a >> 32);
-    s2_[l] = uint32_t(b);
-    s3_[l] = uint32_t(b >> 32);
-    if ((s0_[l] | s1_[l] | s2_[l] | s3_[l]) == 0) s0_[l] = 1;  // xoshiro's one forbidden state
-  }
-}
-
-PB_LANES_CLONES void LaneNormals::Fill(float* out, size_t n) {
+// LaneNormals::Fill's draws, from and into the lanes' state s[4][kLanes].
+PB_LANES_BODY void FillBody(uint32_t (*s)[LaneNormals::kLanes], float* out, size_t n) {
+  constexpr int kLanes = LaneNormals::kLanes, kBlock = LaneNormals::kBlock;
   for (size_t k = 0; k < n; k += kBlock) {
     float* o = out + k;
     for (int l = 0; l < kLanes; ++l) {  // two xoshiro128++ steps in every lane, then Box-Muller
-      uint32_t s0 = s0_[l], s1 = s1_[l], s2 = s2_[l], s3 = s3_[l];
+      uint32_t s0 = s[0][l], s1 = s[1][l], s2 = s[2][l], s3 = s[3][l];
       const uint32_t r1 = Xoshiro128pp(s0, s1, s2, s3);
       const uint32_t r2 = Xoshiro128pp(s0, s1, s2, s3);
-      s0_[l] = s0;
-      s1_[l] = s1;
-      s2_[l] = s2;
-      s3_[l] = s3;
+      s[0][l] = s0;
+      s[1][l] = s1;
+      s[2][l] = s2;
+      s[3][l] = s3;
       // u1 in (0, 1) and the half angle phi = pi (u2 - 1/2) in [-pi/2, pi/2), 24 bits each.
       const float u1 = (float(int32_t(r1 >> 8)) + 0.5f) * 0x1.0p-24f;
       const float phi = (float(int32_t(r2 >> 8)) * 0x1.0p-24f - 0.5f) * kPiF;
@@ -217,8 +208,37 @@ PB_LANES_CLONES void LaneNormals::Fill(float* out, size_t n) {
   }
 }
 
-PB_LANES_CLONES void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,
-                           RenderedView* out) {
+PB_LANES_AVX2 void FillAvx2(uint32_t (*s)[LaneNormals::kLanes], float* out, size_t n) { FillBody(s, out, n); }
+void FillBaseline(uint32_t (*s)[LaneNormals::kLanes], float* out, size_t n) { FillBody(s, out, n); }
+
+}  // namespace
+
+Isa BestIsa() {
+  static const Isa best = __builtin_cpu_supports("avx2") ? Isa::kAvx2 : Isa::kBaseline;
+  return best;
+}
+
+LaneNormals::LaneNormals(uint64_t seed) {
+  for (int l = 0; l < kLanes; ++l) {
+    const uint64_t a = SplitMix64(seed + uint64_t(2 * l) * 0x9e3779b97f4a7c15ull);
+    const uint64_t b = SplitMix64(seed + uint64_t(2 * l + 1) * 0x9e3779b97f4a7c15ull);
+    s_[0][l] = uint32_t(a);
+    s_[1][l] = uint32_t(a >> 32);
+    s_[2][l] = uint32_t(b);
+    s_[3][l] = uint32_t(b >> 32);
+    if ((s_[0][l] | s_[1][l] | s_[2][l] | s_[3][l]) == 0) s_[0][l] = 1;  // xoshiro's one forbidden state
+  }
+}
+
+void LaneNormals::Fill(float* out, size_t n, Isa isa) {
+  if (isa == Isa::kAvx2) FillAvx2(s_, out, n);
+  else FillBaseline(s_, out, n);
+}
+
+namespace {
+
+PB_LANES_BODY void StagesBody(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,
+                              RenderedView* out, Isa isa) {
   const CameraIntrinsics& K = clean.intrinsics;
   const int W = clean.depth.width, H = clean.depth.height;
   const size_t N = size_t(W) * H;
@@ -370,7 +390,7 @@ PB_LANES_CLONES void StructuredLightStages(const RenderedView& clean, const Kine
   for (int v = 0; v < H; ++v) {
     const size_t row0 = size_t(v) * W;
     if (params.lateral_noise) {
-      lateral.Fill(jitter.data(), 2 * size_t(W));
+      lateral.Fill(jitter.data(), 2 * size_t(W), isa);
       const float* rrow = ratio.data() + row0;
       // The jittered positions' nearest pixel (nidx) and bilinear cell (qidx), -1 = none, and the
       // cell's fractions (fu, fv): one vectorised pass; then the lookups.
@@ -419,7 +439,7 @@ PB_LANES_CLONES void StructuredLightStages(const RenderedView& clean, const Kine
         mrow[u] = ok[i] && has_mask ? mask_in[i * mc] : 0;
       }
     }
-    if (params.axial_noise) axial.Fill(axial_draws.data(), size_t(W));  // else the draws stay 0
+    if (params.axial_noise) axial.Fill(axial_draws.data(), size_t(W), isa);  // else the draws stay 0
     float* orow = oz + row0;
     const float* zin = zrow.data();
     const float* ain = arow.data();
@@ -456,6 +476,22 @@ PB_LANES_CLONES void StructuredLightStages(const RenderedView& clean, const Kine
       }
     }
   }
+}
+
+PB_LANES_AVX2 void StagesAvx2(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,
+                              RenderedView* out) {
+  StagesBody(clean, params, seed, out, Isa::kAvx2);
+}
+void StagesBaseline(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed, RenderedView* out) {
+  StagesBody(clean, params, seed, out, Isa::kBaseline);
+}
+
+}  // namespace
+
+void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,
+                           RenderedView* out, Isa isa) {
+  if (isa == Isa::kAvx2) StagesAvx2(clean, params, seed, out);
+  else StagesBaseline(clean, params, seed, out);
 }
 
 }  // namespace perceptbench::kinect_simd

@@ -1,8 +1,8 @@
 // The structured-light stages of ApplyKinectNoise (renderers/sensors/kinect_model.h) for the lanes
 // engine, KinectNoiseParams::Generator::kXoshiro128Lanes: the same model, stages and dropout rules
 // as the reference and fast stages, in float and in passes the compiler vectorises (SSE2, the
-// x86-64 baseline; no -march) and, through function multiversioning, AVX2 where the CPU has it (the
-// same bits: no fused multiply-add, see renderers/sensors/CMakeLists.txt), with other draws:
+// x86-64 baseline; no -march) and for AVX2, which runs where the CPU has it (the same bits: no fused
+// multiply-add, see renderers/sensors/CMakeLists.txt), with other draws:
 //  - normal draws: LaneNormals, 8 xoshiro128++ lanes (Blackman & Vigna, ACM TOMS 2021) and the
 //    Box-Muller transform with polynomial log / sin / cos (relative error ~1e-7, float); two
 //    32-bit outputs give two draws. The lateral stream draws 2 W a row, the axial stream W a row
@@ -28,6 +28,12 @@
 
 namespace perceptbench::kinect_simd {
 
+/// The instruction sets the lanes code is compiled for: the x86-64 baseline (SSE2) and AVX2. Both give
+/// the same bits (kinect_model_simd_test runs both).
+enum class Isa { kBaseline, kAvx2 };
+/// AVX2 if this CPU has it, else the baseline.
+Isa BestIsa();
+
 /// N(0, 1) draws from 8 xoshiro128++ lanes and the Box-Muller transform, 16 at a time.
 class LaneNormals {
  public:
@@ -36,16 +42,16 @@ class LaneNormals {
   /// Lane states from splitmix64 over `seed`.
   explicit LaneNormals(uint64_t seed);
   /// Writes n draws to out; out must hold RoundUp(n) floats (whole blocks are drawn).
-  void Fill(float* out, size_t n);
+  void Fill(float* out, size_t n, Isa isa = BestIsa());
   static size_t RoundUp(size_t n) { return (n + kBlock - 1) / kBlock * kBlock; }
 
  private:
-  uint32_t s0_[kLanes], s1_[kLanes], s2_[kLanes], s3_[kLanes];
+  uint32_t s_[4][kLanes];  // xoshiro128++'s four state words, per lane
 };
 
 /// Writes the noisy depth, mask (when clean has one) and normals (when clean has them) into *out,
 /// whose depth, mask and normals have clean's sizes. params valid, mode kNguyen2012.
 void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,
-                           RenderedView* out);
+                           RenderedView* out, Isa isa = BestIsa());
 
 }  // namespace perceptbench::kinect_simd

@@ -1,6 +1,7 @@
 // The lanes engine's draws (renderers/sensors/kinect_model_simd.h, LaneNormals): the moments and
 // tail fractions of N(0, 1) within 4 standard errors, the same draws for a seed, other draws for
-// another. The model's statistics with this engine are kinect_model_test's (run for all engines).
+// another; and its AVX2 and baseline (SSE2) code give the same bits. The model's statistics with
+// this engine are kinect_model_test's (run for all engines).
 #include "renderers/sensors/kinect_model_simd.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,9 @@
 #include <cmath>
 #include <cstdio>
 #include <vector>
+
+#include "datasets/procedural/primitives.h"
+#include "datasets/raycast/ray_caster.h"
 
 namespace perceptbench {
 namespace {
@@ -59,6 +63,69 @@ TEST(LaneNormalsTest, SameDrawsForASeedOtherDrawsForAnother) {
   g.Fill(second.data(), 7);
   EXPECT_NE(first, second);
   EXPECT_EQ(std::vector<float>(first.begin(), first.begin() + 7), std::vector<float>(a.begin(), a.begin() + 7));
+}
+
+TEST(LaneNormalsTest, Avx2AndBaselineGiveTheSameDraws) {
+  if (kinect_simd::BestIsa() != kinect_simd::Isa::kAvx2) GTEST_SKIP() << "this CPU has no AVX2";
+  const size_t n = 100001;
+  std::vector<float> a(kinect_simd::LaneNormals::RoundUp(n)), b(a.size());
+  kinect_simd::LaneNormals(5).Fill(a.data(), n, kinect_simd::Isa::kAvx2);
+  kinect_simd::LaneNormals(5).Fill(b.data(), n, kinect_simd::Isa::kBaseline);
+  EXPECT_EQ(a, b);
+}
+
+Pose Translation(double x, double y, double z) {
+  Pose T = Pose::Identity();
+  T.translation() = Eigen::Vector3d(x, y, z);
+  return T;
+}
+
+// The model's passes (shadow, incidence from normals and from depth gradients, dropouts, lateral
+// resampling, axial noise, quantisation, mask and normals) give the same bits in both instruction sets,
+// on a sphere before a wall and a tilted plane (edges, grazing incidence, shadows), for parameter sets
+// that switch stages off or on.
+TEST(KinectLanesStagesTest, Avx2AndBaselineGiveTheSameBits) {
+  if (kinect_simd::BestIsa() != kinect_simd::Isa::kAvx2) GTEST_SKIP() << "this CPU has no AVX2";
+  const Mesh sphere = procedural::MakeIcosphere(0.3, 4);
+  const Mesh wall = procedural::MakePlane(10, 10);
+  const Mesh plane = procedural::MakePlane(2, 2);
+  Pose tilted = Translation(-0.6, 0, 1.8);
+  tilted.rotate(Eigen::AngleAxisd(1.3, Eigen::Vector3d::UnitY()));
+  const std::vector<std::pair<const Mesh*, Pose>> items = {
+      {&sphere, Translation(0.1, 0, 1.2)}, {&wall, Translation(0, 0, 2.5)}, {&plane, tilted}};
+  auto rc = RayCaster::Build(items, {1, 2, 3});
+  ASSERT_TRUE(rc.ok()) << rc.status().message();
+  const CameraIntrinsics K = CameraIntrinsics::KinectV1(320, 240);
+  std::vector<KinectNoiseParams> params(4);
+  params[1].registered_to_rgb = true;
+  params[2].quantize_disparity = false;
+  params[3].lateral_noise = false;
+  for (bool normals : {true, false}) {
+    RayCastOptions opt;
+    opt.normals = normals;
+    const RenderedView clean = RayCastView(*rc, K, Pose::Identity(), opt);
+    for (size_t k = 0; k < params.size(); ++k) {
+      for (uint64_t seed : {1, 2}) {
+        SCOPED_TRACE(::testing::Message() << "normals " << normals << ", params " << k << ", seed " << seed);
+        RenderedView a = clean, b = clean;
+        kinect_simd::StructuredLightStages(clean, params[k], seed, &a, kinect_simd::Isa::kAvx2);
+        kinect_simd::StructuredLightStages(clean, params[k], seed, &b, kinect_simd::Isa::kBaseline);
+        EXPECT_EQ(a.depth.data, b.depth.data);
+        EXPECT_EQ(a.mask.data, b.mask.data);
+        EXPECT_EQ(a.normals.data, b.normals.data);
+        // The noise ran: some returns dropped, most kept and moved.
+        size_t kept = 0, dropped = 0, moved = 0;
+        for (size_t i = 0; i < a.depth.data.size(); ++i) {
+          if (clean.depth.data[i] <= 0) continue;
+          (a.depth.data[i] > 0 ? kept : dropped) += 1;
+          moved += a.depth.data[i] > 0 && a.depth.data[i] != clean.depth.data[i];
+        }
+        EXPECT_GT(dropped, 100u);
+        EXPECT_GT(kept, 2 * dropped);
+        EXPECT_GT(moved, kept / 2);
+      }
+    }
+  }
 }
 
 }  // namespace

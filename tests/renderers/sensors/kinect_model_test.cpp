@@ -368,15 +368,25 @@ TEST(KinectModelTest, DeterministicForASeedAndSeedsDiffer) {
 TEST(KinectModelTest, IsotropicGaussianMode) {
   const CameraIntrinsics K = CameraIntrinsics::KinectV1();
   const RenderedView clean = PlaneAt(1.0, K);
-  KinectNoiseParams p;
-  p.mode = KinectNoiseParams::Mode::kIsotropicGaussian;
-  for (double sigma_mm : {0.5, 5.0}) {
-    p.gaussian_sigma_mm = sigma_mm;
-    const auto out = ApplyKinectNoise(clean, p, 2);
-    ASSERT_TRUE(out.ok());
-    const Stats st = Residuals(clean, *out);
-    EXPECT_EQ(st.n, K.width * K.height);
-    EXPECT_NEAR(st.sd, sigma_mm * 1e-3, 0.03 * sigma_mm * 1e-3);
+  for (auto engine : kEngines) {
+    SCOPED_TRACE(EngineName(engine));
+    KinectNoiseParams p = WithEngine(KinectNoiseParams(), engine);
+    p.mode = KinectNoiseParams::Mode::kIsotropicGaussian;
+    for (double sigma_mm : {0.5, 5.0}) {
+      p.gaussian_sigma_mm = sigma_mm;
+      const auto out = ApplyKinectNoise(clean, p, 2);
+      ASSERT_TRUE(out.ok());
+      const Stats st = Residuals(clean, *out);
+      EXPECT_EQ(st.n, K.width * K.height);  // no dropouts
+      // n = 307200: the mean's standard error is sigma / 554, the sd's sigma / 784.
+      EXPECT_NEAR(st.mean, 0.0, 0.01 * sigma_mm * 1e-3);
+      EXPECT_NEAR(st.sd, sigma_mm * 1e-3, 0.03 * sigma_mm * 1e-3);
+      const auto again = ApplyKinectNoise(clean, p, 2), other = ApplyKinectNoise(clean, p, 3);
+      ASSERT_TRUE(again.ok() && other.ok());
+      EXPECT_EQ(out->depth.data, again->depth.data);
+      EXPECT_NE(out->depth.data, other->depth.data);
+      EXPECT_EQ(out->mask.data, clean.mask.data);
+    }
   }
   std::vector<Eigen::Vector3f> pts(20000, Eigen::Vector3f(0.1f, 0.2f, 1.0f));
   AddIsotropicNoise(pts, 0.002, 4);
