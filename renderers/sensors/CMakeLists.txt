@@ -14,8 +14,8 @@ target_sources(pb_renderers PRIVATE
 # The fast and lanes engines' loops vectorise only when sqrt need not set errno (its arguments are >= 0);
 # the lanes engine's branch-free loops also need -fno-trapping-math (no floating-point traps are enabled,
 # so GCC may evaluate both sides of a select): neither flag changes a result, nor needs a -march. The lanes
-# engine's passes are also compiled for AVX2 (target("avx2") wrappers, picked by the CPU at run time);
-# -ffp-contract=off keeps every product and sum rounded on its own, so the AVX2 and the SSE2 code give the
+# engine's passes are also compiled for AVX2 and AVX-512 (target wrappers, picked by the CPU at run time);
+# -ffp-contract=off keeps every product and sum rounded on its own, so the AVX and the SSE2 code give the
 # same bits (no fused multiply-add; no approximate reciprocals without -ffast-math; kinect_model_simd_test).
 set_source_files_properties(kinect_model_fast.cpp TARGET_DIRECTORY pb_renderers PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno")

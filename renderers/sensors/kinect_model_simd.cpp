@@ -14,10 +14,13 @@ constexpr float kPiF = 3.14159265358979f;
 constexpr float kHalfPiF = 1.57079632679490f;
 constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
-// The passes are written once, as always-inlined bodies, and compiled twice: in a wrapper for the
-// x86-64 baseline and in one with target("avx2") (GCC inlines baseline code into an AVX2 function).
+// The passes are written once, as always-inlined bodies, and compiled three times: in a wrapper for
+// the x86-64 baseline, one with target("avx2") and one with AVX-512 (F, BW, DQ, VL; GCC still prefers
+// 256-bit vectors there, but has the mask registers and more instructions); GCC inlines baseline code
+// into such functions.
 #define PB_LANES_BODY inline __attribute__((always_inline))
 #define PB_LANES_AVX2 __attribute__((target("avx2")))
+#define PB_LANES_AVX512 __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl")))
 
 inline uint32_t Rotl32(uint32_t x, int k) { return (x << k) | (x >> (32 - k)); }
 
@@ -209,12 +212,17 @@ PB_LANES_BODY void FillBody(uint32_t (*s)[LaneNormals::kLanes], float* out, size
 }
 
 PB_LANES_AVX2 void FillAvx2(uint32_t (*s)[LaneNormals::kLanes], float* out, size_t n) { FillBody(s, out, n); }
+PB_LANES_AVX512 void FillAvx512(uint32_t (*s)[LaneNormals::kLanes], float* out, size_t n) { FillBody(s, out, n); }
 void FillBaseline(uint32_t (*s)[LaneNormals::kLanes], float* out, size_t n) { FillBody(s, out, n); }
 
 }  // namespace
 
 Isa BestIsa() {
-  static const Isa best = __builtin_cpu_supports("avx2") ? Isa::kAvx2 : Isa::kBaseline;
+  static const Isa best = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                                  __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl")
+                              ? Isa::kAvx512
+                          : __builtin_cpu_supports("avx2") ? Isa::kAvx2
+                                                           : Isa::kBaseline;
   return best;
 }
 
@@ -231,8 +239,11 @@ LaneNormals::LaneNormals(uint64_t seed) {
 }
 
 void LaneNormals::Fill(float* out, size_t n, Isa isa) {
-  if (isa == Isa::kAvx2) FillAvx2(s_, out, n);
-  else FillBaseline(s_, out, n);
+  switch (isa) {
+    case Isa::kAvx512: return FillAvx512(s_, out, n);
+    case Isa::kAvx2: return FillAvx2(s_, out, n);
+    case Isa::kBaseline: return FillBaseline(s_, out, n);
+  }
 }
 
 namespace {
@@ -482,6 +493,10 @@ PB_LANES_AVX2 void StagesAvx2(const RenderedView& clean, const KinectNoiseParams
                               RenderedView* out) {
   StagesBody(clean, params, seed, out, Isa::kAvx2);
 }
+PB_LANES_AVX512 void StagesAvx512(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,
+                                  RenderedView* out) {
+  StagesBody(clean, params, seed, out, Isa::kAvx512);
+}
 void StagesBaseline(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed, RenderedView* out) {
   StagesBody(clean, params, seed, out, Isa::kBaseline);
 }
@@ -490,8 +505,11 @@ void StagesBaseline(const RenderedView& clean, const KinectNoiseParams& params, 
 
 void StructuredLightStages(const RenderedView& clean, const KinectNoiseParams& params, uint64_t seed,
                            RenderedView* out, Isa isa) {
-  if (isa == Isa::kAvx2) StagesAvx2(clean, params, seed, out);
-  else StagesBaseline(clean, params, seed, out);
+  switch (isa) {
+    case Isa::kAvx512: return StagesAvx512(clean, params, seed, out);
+    case Isa::kAvx2: return StagesAvx2(clean, params, seed, out);
+    case Isa::kBaseline: return StagesBaseline(clean, params, seed, out);
+  }
 }
 
 }  // namespace perceptbench::kinect_simd

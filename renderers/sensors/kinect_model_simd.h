@@ -1,8 +1,8 @@
 // The structured-light stages of ApplyKinectNoise (renderers/sensors/kinect_model.h) for the lanes
 // engine, KinectNoiseParams::Generator::kXoshiro128Lanes: the same model, stages and dropout rules
 // as the reference and fast stages, in float and in passes the compiler vectorises (SSE2, the
-// x86-64 baseline; no -march) and for AVX2, which runs where the CPU has it (the same bits: no fused
-// multiply-add, see renderers/sensors/CMakeLists.txt), with other draws:
+// x86-64 baseline; no -march) and for AVX2 and AVX-512, one of which runs where the CPU has it (the
+// same bits: no fused multiply-add, see renderers/sensors/CMakeLists.txt), with other draws:
 //  - normal draws: LaneNormals, 8 xoshiro128++ lanes (Blackman & Vigna, ACM TOMS 2021) and the
 //    Box-Muller transform with polynomial log / sin / cos (relative error ~1e-7, float); two
 //    32-bit outputs give two draws. The lateral stream draws 2 W a row, the axial stream W a row
@@ -28,10 +28,10 @@
 
 namespace perceptbench::kinect_simd {
 
-/// The instruction sets the lanes code is compiled for: the x86-64 baseline (SSE2) and AVX2. Both give
-/// the same bits (kinect_model_simd_test runs both).
-enum class Isa { kBaseline, kAvx2 };
-/// AVX2 if this CPU has it, else the baseline.
+/// The instruction sets the lanes code is compiled for: the x86-64 baseline (SSE2), AVX2 and AVX-512
+/// (F, BW, DQ, VL). All give the same bits (kinect_model_simd_test runs each the CPU has).
+enum class Isa { kBaseline, kAvx2, kAvx512 };
+/// The widest of them this CPU has.
 Isa BestIsa();
 
 /// N(0, 1) draws from 8 xoshiro128++ lanes and the Box-Muller transform, 16 at a time.

@@ -1,6 +1,6 @@
 // The lanes engine's draws (renderers/sensors/kinect_model_simd.h, LaneNormals): the moments and
 // tail fractions of N(0, 1) within 4 standard errors, the same draws for a seed, other draws for
-// another; and its AVX2 and baseline (SSE2) code give the same bits. The model's statistics with
+// another; and its AVX-512, AVX2 and baseline (SSE2) code give the same bits. The model's statistics with
 // this engine are kinect_model_test's (run for all engines).
 #include "renderers/sensors/kinect_model_simd.h"
 
@@ -65,13 +65,24 @@ TEST(LaneNormalsTest, SameDrawsForASeedOtherDrawsForAnother) {
   EXPECT_EQ(std::vector<float>(first.begin(), first.begin() + 7), std::vector<float>(a.begin(), a.begin() + 7));
 }
 
-TEST(LaneNormalsTest, Avx2AndBaselineGiveTheSameDraws) {
-  if (kinect_simd::BestIsa() != kinect_simd::Isa::kAvx2) GTEST_SKIP() << "this CPU has no AVX2";
+// The instruction sets besides the baseline that this CPU runs (the widest is BestIsa()).
+std::vector<kinect_simd::Isa> WiderIsas() {
+  std::vector<kinect_simd::Isa> isas;
+  if (kinect_simd::BestIsa() == kinect_simd::Isa::kAvx512) isas.push_back(kinect_simd::Isa::kAvx512);
+  if (kinect_simd::BestIsa() != kinect_simd::Isa::kBaseline) isas.push_back(kinect_simd::Isa::kAvx2);
+  return isas;
+}
+
+TEST(LaneNormalsTest, WiderIsasGiveTheBaselinesDraws) {
+  if (WiderIsas().empty()) GTEST_SKIP() << "this CPU has no AVX2";
   const size_t n = 100001;
-  std::vector<float> a(kinect_simd::LaneNormals::RoundUp(n)), b(a.size());
-  kinect_simd::LaneNormals(5).Fill(a.data(), n, kinect_simd::Isa::kAvx2);
-  kinect_simd::LaneNormals(5).Fill(b.data(), n, kinect_simd::Isa::kBaseline);
-  EXPECT_EQ(a, b);
+  std::vector<float> base(kinect_simd::LaneNormals::RoundUp(n)), wide(base.size());
+  kinect_simd::LaneNormals(5).Fill(base.data(), n, kinect_simd::Isa::kBaseline);
+  for (kinect_simd::Isa isa : WiderIsas()) {
+    SCOPED_TRACE(int(isa));
+    kinect_simd::LaneNormals(5).Fill(wide.data(), n, isa);
+    EXPECT_EQ(wide, base);
+  }
 }
 
 Pose Translation(double x, double y, double z) {
@@ -81,11 +92,11 @@ Pose Translation(double x, double y, double z) {
 }
 
 // The model's passes (shadow, incidence from normals and from depth gradients, dropouts, lateral
-// resampling, axial noise, quantisation, mask and normals) give the same bits in both instruction sets,
+// resampling, axial noise, quantisation, mask and normals) give the same bits in every instruction set,
 // on a sphere before a wall and a tilted plane (edges, grazing incidence, shadows), for parameter sets
 // that switch stages off or on.
-TEST(KinectLanesStagesTest, Avx2AndBaselineGiveTheSameBits) {
-  if (kinect_simd::BestIsa() != kinect_simd::Isa::kAvx2) GTEST_SKIP() << "this CPU has no AVX2";
+TEST(KinectLanesStagesTest, WiderIsasGiveTheBaselinesBits) {
+  if (WiderIsas().empty()) GTEST_SKIP() << "this CPU has no AVX2";
   const Mesh sphere = procedural::MakeIcosphere(0.3, 4);
   const Mesh wall = procedural::MakePlane(10, 10);
   const Mesh plane = procedural::MakePlane(2, 2);
@@ -107,12 +118,16 @@ TEST(KinectLanesStagesTest, Avx2AndBaselineGiveTheSameBits) {
     for (size_t k = 0; k < params.size(); ++k) {
       for (uint64_t seed : {1, 2}) {
         SCOPED_TRACE(::testing::Message() << "normals " << normals << ", params " << k << ", seed " << seed);
-        RenderedView a = clean, b = clean;
-        kinect_simd::StructuredLightStages(clean, params[k], seed, &a, kinect_simd::Isa::kAvx2);
-        kinect_simd::StructuredLightStages(clean, params[k], seed, &b, kinect_simd::Isa::kBaseline);
-        EXPECT_EQ(a.depth.data, b.depth.data);
-        EXPECT_EQ(a.mask.data, b.mask.data);
-        EXPECT_EQ(a.normals.data, b.normals.data);
+        RenderedView a = clean;
+        kinect_simd::StructuredLightStages(clean, params[k], seed, &a, kinect_simd::Isa::kBaseline);
+        for (kinect_simd::Isa isa : WiderIsas()) {
+          SCOPED_TRACE(int(isa));
+          RenderedView b = clean;
+          kinect_simd::StructuredLightStages(clean, params[k], seed, &b, isa);
+          EXPECT_EQ(b.depth.data, a.depth.data);
+          EXPECT_EQ(b.mask.data, a.mask.data);
+          EXPECT_EQ(b.normals.data, a.normals.data);
+        }
         // The noise ran: some returns dropped, most kept and moved.
         size_t kept = 0, dropped = 0, moved = 0;
         for (size_t i = 0; i < a.depth.data.size(); ++i) {
