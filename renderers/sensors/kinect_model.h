@@ -85,11 +85,10 @@ struct KinectNoiseParams {
   // experiment file without this key gets. kXoshiroZiggurat: xoshiro256++ and the ziggurat
   // (renderers/sensors/fast_normal.h), the same distribution N(0, 1) with other draws, ~10x cheaper
   // per draw, and the fast stages (renderers/sensors/kinect_model_fast.h: the same model with
-  // arithmetic that does not keep the reference's bits); for long rendered sequences
-  // (renderers/sequences/rendered_sequence.h), where the model's cost per frame matters.
-  // kXoshiro128Lanes: 8 xoshiro128++ lanes and the Box-Muller transform in float, and the lanes stages
-  // (renderers/sensors/kinect_model_simd.h: the same model in vectorised float passes, one draw
-  // stream position per pixel); no experiment uses it yet.
+  // arithmetic that does not keep the reference's bits). kXoshiro128Lanes: 8 xoshiro128++ lanes and
+  // the Box-Muller transform in float, and the lanes stages (renderers/sensors/kinect_model_simd.h: the
+  // same model in vectorised float passes, one draw stream position per pixel); the engine of long
+  // rendered sequences (renderers/sequences/rendered_sequence.h), where the model's cost per frame matters.
   enum class Generator { kMt19937_64, kXoshiroZiggurat, kXoshiro128Lanes };
   Generator generator = Generator::kMt19937_64;
 

@@ -44,10 +44,10 @@ namespace perceptbench {
 
 class ContentCache;  // datasets/cache/content_cache.h
 
-/// KinectNoiseParams{} with generator = kXoshiroZiggurat (the sequences' engine, see `kinect` below).
+/// KinectNoiseParams{} with generator = kXoshiro128Lanes (the sequences' engine, see `kinect` below).
 inline KinectNoiseParams SequenceKinectDefaults() {
   KinectNoiseParams k;
-  k.generator = KinectNoiseParams::Generator::kXoshiroZiggurat;
+  k.generator = KinectNoiseParams::Generator::kXoshiro128Lanes;
   return k;
 }
 
@@ -56,11 +56,12 @@ inline KinectNoiseParams SequenceKinectDefaults() {
 struct RenderedSequenceParams {
   CameraIntrinsics intrinsics = CameraIntrinsics::KinectV1(640, 480);  // Kinect v1 at its native size
   bool kinect_noise = true;     // the Nguyen 2012 model on the depth (off: the exact render)
-  // renderers/sensors/kinect_model.h defaults, but for the engine: xoshiro256++ / ziggurat draws, the
-  // same N(0, 1) at a tenth of std::normal_distribution's cost per draw, and the fast stages
-  // (renderers/sensors/kinect_model_fast.h), the same model at ~40 % of the reference stages' cost a
+  // renderers/sensors/kinect_model.h defaults, but for the engine: the lanes engine (8 xoshiro128++
+  // lanes and Box-Muller draws, the same N(0, 1), and the model's stages in vectorised float passes,
+  // renderers/sensors/kinect_model_simd.h), the same model at ~1/10 of the reference stages' cost a
   // frame (issue 14 asks >= 300 noisy frames/s at 320 x 240). `generator: mt19937_64` in the sequence's
-  // kinect params gives the engine of the single-view experiments.
+  // kinect params gives the engine of the single-view experiments, `xoshiro256pp_ziggurat` the
+  // sequences' earlier one.
   KinectNoiseParams kinect = SequenceKinectDefaults();
   double z_far_m = 20.0;        // renders beyond this are no return; the Kinect's own cutoff (4 m) is in `kinect`
   // The structure textured (the building's look as place recognition meets it: aliasing designs and
