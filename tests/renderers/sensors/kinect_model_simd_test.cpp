@@ -85,7 +85,7 @@ TEST(LaneNormalsTest, WiderIsasGiveTheBaselinesDraws) {
   }
 }
 
-Pose Translation(double x, double y, double z) {
+Pose LanesSceneTranslation(double x, double y, double z) {
   Pose T = Pose::Identity();
   T.translation() = Eigen::Vector3d(x, y, z);
   return T;
@@ -100,10 +100,10 @@ TEST(KinectLanesStagesTest, WiderIsasGiveTheBaselinesBits) {
   const Mesh sphere = procedural::MakeIcosphere(0.3, 4);
   const Mesh wall = procedural::MakePlane(10, 10);
   const Mesh plane = procedural::MakePlane(2, 2);
-  Pose tilted = Translation(-0.6, 0, 1.8);
+  Pose tilted = LanesSceneTranslation(-0.6, 0, 1.8);
   tilted.rotate(Eigen::AngleAxisd(1.3, Eigen::Vector3d::UnitY()));
   const std::vector<std::pair<const Mesh*, Pose>> items = {
-      {&sphere, Translation(0.1, 0, 1.2)}, {&wall, Translation(0, 0, 2.5)}, {&plane, tilted}};
+      {&sphere, LanesSceneTranslation(0.1, 0, 1.2)}, {&wall, LanesSceneTranslation(0, 0, 2.5)}, {&plane, tilted}};
   auto rc = RayCaster::Build(items, {1, 2, 3});
   ASSERT_TRUE(rc.ok()) << rc.status().message();
   const CameraIntrinsics K = CameraIntrinsics::KinectV1(320, 240);
