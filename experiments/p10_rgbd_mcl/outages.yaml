@@ -58,7 +58,7 @@ quick:
 # outage ends) at 160 x 120, the outage from 20 s as in the full size. This is the floor: seeds stay
 # at 5 because "no divergence" rests on 6 lengths x 5 seeds = 30 trials, already under the floor of 39
 # (95 % Wilson half-width <= 15 points), and the run must hold the longest outage and 5 s after it.
-# Measured (2026-12-25, a machine at load ~10 on 2 cores): 50 CPU-s, 175 s wall.
+# Measured (2026-12-25, a machine at load 3-7 on 2 cores): 35 CPU-s, 29 s wall.
 default:
   seeds: 5
   camera: {width: 160, height: 120}

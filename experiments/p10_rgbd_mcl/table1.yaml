@@ -117,8 +117,8 @@ quick:
        route: {speed_mps: 0.62, sensor_height_m: 1.0}, vo_method: {name: opencv_rgbd_odometry}}
   plots: {size_px: 320}
 # Size `default` (scripts/run.sh; criterion: README, "Three sizes": p10's default-suite files share 70 s
-# (110 CPU-s), Table I the most): the first 20 s (200 frames) of each run at 160 x 120, 7 seeds; 58 CPU-s
-# (106 s wall on the shared machine of 2026-12-25, load ~8 on 2 cores; the seeds share each pose's
+# (110 CPU-s), Table I the most): the first 20 s (200 frames) of each run at 160 x 120, 7 seeds; 45 CPU-s
+# (47 s wall on the shared machine of 2026-12-25, load 3-7 on 2 cores; the seeds share each pose's
 # render). This is the floor: seeds stay at 7 because "no divergence" is a proportion over the trials, 6
 # runs x 7 seeds = 42 >= 39 (95 % Wilson half-width <= 15 points; 6 seeds would be 36); frames stay at
 # 200 because a run must be long enough to diverge by the criterion (> 3 m for 5 s): the first 10 s (100
