@@ -177,6 +177,11 @@ void NearestPointTree::SearchLevel(int id, const float q[3], float mindistsq, fl
 }
 
 bool NearestPointTree::Nearest(const float query[3], int* row, float* squared_distance) const {
+  // KNNSimpleResultSet's initial worst distance.
+  return NearestBelow(query, std::numeric_limits<float>::max(), row, squared_distance);
+}
+
+bool NearestPointTree::NearestBelow(const float query[3], float bound_squared, int* row, float* squared_distance) const {
   if (row_.empty()) return false;
   float dists[3] = {0.0f, 0.0f, 0.0f};
   float distsq = 0.0f;
@@ -192,7 +197,7 @@ bool NearestPointTree::Nearest(const float query[3], int* row, float* squared_di
       distsq += dists[d];
     }
   }
-  float best = std::numeric_limits<float>::max();  // KNNSimpleResultSet's initial worst distance
+  float best = bound_squared;
   int index = -1;
   SearchLevel(0, query, distsq, dists, &best, &index);
   if (index < 0) return false;

@@ -24,6 +24,13 @@ class NearestPointTree {
 
   /// The nearest row to `query` and its squared distance (m^2 for metres). False when empty.
   bool Nearest(const float query[3], int* row, float* squared_distance) const;
+  /// The same search started with `bound_squared` as the best distance so far: the nearest row if its
+  /// squared distance is below the bound, else false. Subtrees farther than the bound are skipped, so
+  /// a bound just above a known point's distance (ICP: the previous iteration's neighbour) saves most
+  /// of the backtracking. The answer is Nearest's whenever that one is below the bound with a margin
+  /// above the float rounding of the search's cell distances (a relative 1e-4 is ample): every point
+  /// at the smallest distance is then visited in the same order.
+  bool NearestBelow(const float query[3], float bound_squared, int* row, float* squared_distance) const;
 
   int size() const { return static_cast<int>(row_.size()); }
 

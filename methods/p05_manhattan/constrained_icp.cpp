@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <unordered_map>
 
@@ -50,31 +51,28 @@ LabeledPoints LabeledPointsOf(const OrientedGrid& grid, const std::vector<Manhat
 }
 
 LabeledIndex::LabeledIndex(const LabeledPoints& map) {
-  for (size_t l = 0; l < per_label_.size(); ++l) {
-    auto entry = std::make_unique<PerLabel>();
-    entry->cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    for (size_t i = 0; i < map.size(); ++i) {
-      if (static_cast<size_t>(map.labels[i]) != l) continue;
-      pcl::PointXYZ p;
-      p.getVector3fMap() = map.points[i];
-      entry->cloud->push_back(p);
-    }
-    if (!entry->cloud->empty()) entry->tree.setInputCloud(entry->cloud);
-    per_label_[l] = std::move(entry);
+  for (size_t i = 0; i < map.size(); ++i) {
+    std::vector<float>& xyz = per_label_[static_cast<size_t>(map.labels[i])].xyz;
+    xyz.insert(xyz.end(), {map.points[i].x(), map.points[i].y(), map.points[i].z()});
   }
+  for (PerLabel& entry : per_label_) entry.tree = std::make_unique<NearestPointTree>(entry.xyz);
 }
 
 bool LabeledIndex::Nearest(ManhattanLabel label, const Eigen::Vector3f& query, Eigen::Vector3f* point,
                            float* squared_m2) const {
-  const PerLabel& entry = *per_label_[static_cast<size_t>(label)];
-  if (entry.cloud->empty()) return false;
-  int index = -1;
-  if (!entry.tree.Nearest(query, &index, squared_m2)) return false;
-  *point = (*entry.cloud)[index].getVector3fMap();
+  return NearestBelow(label, query, std::numeric_limits<float>::max(), point, squared_m2);
+}
+
+bool LabeledIndex::NearestBelow(ManhattanLabel label, const Eigen::Vector3f& query, float bound_m2,
+                                Eigen::Vector3f* point, float* squared_m2) const {
+  const PerLabel& entry = per_label_[static_cast<size_t>(label)];
+  int row = -1;
+  if (!query.allFinite() || !entry.tree->NearestBelow(query.data(), bound_m2, &row, squared_m2)) return false;
+  *point = Eigen::Vector3f(entry.xyz[3 * size_t(row)], entry.xyz[3 * size_t(row) + 1], entry.xyz[3 * size_t(row) + 2]);
   return true;
 }
 
-size_t LabeledIndex::size(ManhattanLabel label) const { return per_label_[static_cast<size_t>(label)]->cloud->size(); }
+size_t LabeledIndex::size(ManhattanLabel label) const { return per_label_[static_cast<size_t>(label)].xyz.size() / 3; }
 
 LabeledPoints ThinToCells(const LabeledPoints& points, double cell_m) {
   std::unordered_map<uint64_t, size_t> cell_of;  // (label, ix, iy, iz) -> output index
@@ -120,6 +118,13 @@ ConstrainedIcpResult ConstrainedIcp(const LabeledIndex& map, const LabeledPoints
   Pose T = T_map_camera_start;
   const float max_sq = float(params.max_correspondence_m * params.max_correspondence_m);
   std::vector<Eigen::Vector3d> from, to;
+  from.reserve(frame.size());
+  to.reserve(frame.size());
+  // Each point's neighbour in the previous iteration (NaN: none within max_correspondence_m). Its
+  // distance after the update, with NearestPointTree's margin, bounds this iteration's search: the
+  // same neighbours as an unbounded search, found with less backtracking.
+  const float kNaN = std::numeric_limits<float>::quiet_NaN();
+  std::vector<Eigen::Vector3f> previous(frame.size(), Eigen::Vector3f::Constant(kNaN));
   for (int it = 0; it < params.max_iterations; ++it) {
     from.clear();
     to.clear();
@@ -129,9 +134,14 @@ ConstrainedIcpResult ConstrainedIcp(const LabeledIndex& map, const LabeledPoints
     for (size_t i = 0; i < frame.size(); ++i) {
       if (frame.labels[i] == ManhattanLabel::kNone && !params.use_none) continue;
       const Eigen::Vector3f q = R * frame.points[i] + t;
+      const float known_sq = std::isnan(previous[i].x()) ? max_sq : std::min(max_sq, (q - previous[i]).squaredNorm());
       Eigen::Vector3f m;
       float sq = 0.0f;
-      if (!map.Nearest(frame.labels[i], q, &m, &sq) || sq > max_sq) continue;
+      if (!map.NearestBelow(frame.labels[i], q, known_sq * (1.0f + 1e-4f) + 1e-12f, &m, &sq) || sq > max_sq) {
+        previous[i].x() = kNaN;
+        continue;
+      }
+      previous[i] = m;
       from.push_back(q.cast<double>());
       to.push_back(m.cast<double>());
       sum_sq += sq;

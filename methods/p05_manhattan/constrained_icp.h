@@ -17,7 +17,7 @@
 #include "datasets/core/camera.h"
 #include "datasets/core/status.h"
 #include "methods/api/manhattan_estimator.h"
-#include "methods/api/serial_kdtree.h"
+#include "methods/api/nearest_point_tree.h"
 
 namespace perceptbench::p05 {
 
@@ -31,21 +31,26 @@ struct LabeledPoints {
 /// The finite, labelled pixels of a grid (label kNone kept only when keep_none).
 LabeledPoints LabeledPointsOf(const OrientedGrid& grid, const std::vector<ManhattanLabel>& labels, bool keep_none);
 
-/// One k-d tree per label over map points (frame "map"). Immutable once built; concurrent const
-/// searches are safe.
+/// One k-d tree per label over map points (frame "map"): NearestPointTree, FLANN's tree and answers
+/// (as SerialKdTree's single nearest neighbours). Immutable once built; concurrent const searches are
+/// safe.
 class LabeledIndex {
  public:
   explicit LabeledIndex(const LabeledPoints& map);
   /// The nearest map point of `label` to `query`: false when that label has no points.
   bool Nearest(ManhattanLabel label, const Eigen::Vector3f& query, Eigen::Vector3f* point, float* squared_m2) const;
+  /// The same point when its squared distance is below `bound_m2` (NearestPointTree::NearestBelow,
+  /// whose margin the bound must carry), else false.
+  bool NearestBelow(ManhattanLabel label, const Eigen::Vector3f& query, float bound_m2, Eigen::Vector3f* point,
+                    float* squared_m2) const;
   size_t size(ManhattanLabel label) const;
 
  private:
   struct PerLabel {
-    std::shared_ptr<pcl::PointCloud<pcl::PointXYZ>> cloud;
-    SerialKdTree<pcl::PointXYZ> tree;
+    std::vector<float> xyz;  // n x 3
+    std::unique_ptr<NearestPointTree> tree;
   };
-  std::array<std::unique_ptr<PerLabel>, 4> per_label_;  // indexed by ManhattanLabel
+  std::array<PerLabel, 4> per_label_;  // indexed by ManhattanLabel
 };
 
 struct ConstrainedIcpParams {

@@ -14,6 +14,9 @@
 //                          after a first frame 5 cm and 0.6 degrees away; counters: each stage's ms
 //                          (goal: constrained ICP <= 50 ms, the whole frame <= 100 ms). Arg: image width
 //                          (Kinect v1 intrinsics scaled; 640 = native).
+// main() is pb_bench_main's: perceptbench's allocator settings (datasets/core/process_memory.h), so
+// the per-frame buffers (PCL's integral images and normals, ~30 MB a 640 x 480 frame) are not mapped
+// and faulted in again every frame, as in a run.
 // Run on a quiet machine:  build/tests/bench/p05_manhattan/p05_manhattan_bench
 #include <benchmark/benchmark.h>
 
@@ -188,5 +191,3 @@ BENCHMARK(BM_MapperFrame)->Arg(640)->Arg(160)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace perceptbench::p05
-
-BENCHMARK_MAIN();

@@ -1,7 +1,8 @@
 // NearestPointTree returns the exact nearest point: the brute-force minimum of the squared distance
 // summed x, y, z in float (FLANN's L2_Simple order), on a surface with near and far queries, duplicated
 // points and clouds smaller than one leaf; and the very row and distance FLANN's KDTreeSingleIndex
-// (15 per leaf, as pcl::KdTreeFLANN) returns, ties included.
+// (15 per leaf, as pcl::KdTreeFLANN) returns, ties included; NearestBelow, bounded just above any
+// row's distance, returns that same row, and nothing when bounded at the nearest distance.
 #include "methods/api/nearest_point_tree.h"
 
 #include <flann/algorithms/dist.h>
@@ -49,6 +50,16 @@ void ExpectExact(const std::vector<float>& xyz, const std::vector<float>& querie
     result.copy(&flann_row, &flann_sq, 1);
     EXPECT_EQ(size_t(row), flann_row) << "query " << q;  // the same point among ties
     EXPECT_EQ(sq, flann_sq) << "query " << q;
+    // NearestBelow, bounded just above some row's distance (ICP's previous neighbour): the same row.
+    const size_t some = (q * 7919) % (xyz.size() / 3);
+    const float bound = SquaredDistanceXyzOrder(&queries[3 * q], &xyz[3 * some]) * (1.0f + 1e-4f) + 1e-12f;
+    int bounded_row = -1;
+    float bounded_sq = -1.0f;
+    ASSERT_TRUE(tree.NearestBelow(&queries[3 * q], bound, &bounded_row, &bounded_sq)) << "query " << q;
+    EXPECT_EQ(bounded_row, row) << "query " << q;
+    EXPECT_EQ(bounded_sq, sq) << "query " << q;
+    // Bounded at the nearest distance itself: nothing lies below it.
+    EXPECT_FALSE(tree.NearestBelow(&queries[3 * q], best, &bounded_row, &bounded_sq)) << "query " << q;
   }
 }
 
