@@ -14,6 +14,11 @@
 //                          after a first frame 5 cm and 0.6 degrees away; counters: each stage's ms
 //                          (goal: constrained ICP <= 50 ms, the whole frame <= 100 ms). Arg: image width
 //                          (Kinect v1 intrinsics scaled; 640 = native).
+//   BM_MapperTour          the same mapper along a closed 12 m loop of the room (0.1 m a frame, 10
+//                          degree turns at the corners: 156 frames); counters: registration and map
+//                          ms per frame over the first and the last 30 frames (flat along a tour?),
+//                          the map's cells at the end and the process's peak RSS (run it alone for a
+//                          per-tour figure). Arg: image width.
 // main() is pb_bench_main's: perceptbench's allocator settings (datasets/core/process_memory.h), so
 // the per-frame buffers (PCL's integral images and normals, ~30 MB a 640 x 480 frame) are not mapped
 // and faulted in again every frame, as in a run.
@@ -21,6 +26,8 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
+#include <sys/resource.h>
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -188,6 +195,69 @@ void BM_MapperFrame(benchmark::State& state) {
   state.counters["icp_iterations"] = iterations;
 }
 BENCHMARK(BM_MapperFrame)->Arg(640)->Arg(160)->Unit(benchmark::kMillisecond);
+
+// The loop (x, y, yaw): 1.2 -> 4.8 m along x at y = 1.0, up to y = 3.0, back, down, turning on the spot
+// at each corner; the room's mapper sees walls at 1-5 m.
+std::vector<Eigen::Vector3d> TourPoses() {
+  const double step = 0.1, turn = 10.0 * kBenchPi / 180.0;
+  const Eigen::Vector2d corners[4] = {{1.2, 1.0}, {4.8, 1.0}, {4.8, 3.0}, {1.2, 3.0}};
+  std::vector<Eigen::Vector3d> poses;
+  for (int side = 0; side < 4; ++side) {
+    const Eigen::Vector2d a = corners[side], b = corners[(side + 1) % 4];
+    const double yaw = side * kBenchPi / 2.0;
+    const int n = int(std::lround((b - a).norm() / step));
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d p = a + (b - a) * (double(i) / n);
+      poses.emplace_back(p.x(), p.y(), yaw);
+    }
+    for (int i = 0; i < 9; ++i) poses.emplace_back(b.x(), b.y(), yaw + i * turn);
+  }
+  return poses;
+}
+
+void BM_MapperTour(benchmark::State& state) {
+  const CameraIntrinsics k = CameraIntrinsics::KinectV1(int(state.range(0)), int(state.range(0)) * 3 / 4);
+  const std::vector<Eigen::Vector3d> poses = TourPoses();
+  std::vector<SequenceFrame> frames(poses.size());
+  for (size_t i = 0; i < poses.size(); ++i) {
+    frames[i].intrinsics = k;
+    frames[i].depth = RoomDepth(k, BenchCamera(poses[i].x(), poses[i].y(), poses[i].z()));
+    frames[i].index = int(i);
+    frames[i].timestamp_s = 0.16 * double(i);
+  }
+  constexpr size_t kWindow = 30;
+  double first_registration = 0, last_registration = 0, first_map = 0, last_map = 0, cells = 0, lost = 0;
+  for (auto _ : state) {
+    ManhattanMapper mapper(MapperRegistration::kConstrainedIcp, ManhattanMapperParams());
+    PB_CHECK(mapper.Begin({}).ok());
+    first_registration = last_registration = first_map = last_map = lost = 0;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      const OdometryStepResult step = mapper.Step(frames[i]);
+      lost += step.status.ok() ? 0 : 1;
+      // Frame 0 has no registration (the map is empty): the first window starts at frame 1.
+      if (i >= 1 && i <= kWindow) {
+        first_registration += step.times.Get("registration") / kWindow;
+        first_map += step.times.Get("map") / kWindow;
+      }
+      if (i + kWindow >= frames.size()) {
+        last_registration += step.times.Get("registration") / kWindow;
+        last_map += step.times.Get("map") / kWindow;
+      }
+    }
+    cells = double(mapper.End().map.points.size());
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["frames"] = double(frames.size());
+  state.counters["lost_frames"] = lost;
+  state.counters["registration_ms_first30"] = first_registration;
+  state.counters["registration_ms_last30"] = last_registration;
+  state.counters["map_ms_first30"] = first_map;
+  state.counters["map_ms_last30"] = last_map;
+  state.counters["map_cells"] = cells;
+  state.counters["peak_rss_mib"] = double(usage.ru_maxrss) / 1024.0;
+}
+BENCHMARK(BM_MapperTour)->Arg(160)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace perceptbench::p05
