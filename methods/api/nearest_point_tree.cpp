@@ -184,6 +184,17 @@ bool NearestPointTree::Nearest(const float query[3], int* row, float* squared_di
 bool NearestPointTree::NearestBelow(const float query[3], float bound_squared, int* row, float* squared_distance) const {
   if (row_.empty()) return false;
   float dists[3] = {0.0f, 0.0f, 0.0f};
+  const float distsq = InitialDistances(query, dists);
+  float best = bound_squared;
+  int index = -1;
+  SearchLevel(0, query, distsq, dists, &best, &index);
+  if (index < 0) return false;
+  *row = row_[index];
+  *squared_distance = best;
+  return true;
+}
+
+float NearestPointTree::InitialDistances(const float query[3], float dists[3]) const {
   float distsq = 0.0f;
   for (int d = 0; d < 3; ++d) {
     if (query[d] < root_box_[d].low) {
@@ -197,12 +208,59 @@ bool NearestPointTree::NearestBelow(const float query[3], float bound_squared, i
       distsq += dists[d];
     }
   }
-  float best = bound_squared;
+  return distsq;
+}
+
+void NearestPointTree::SearchLevelTwo(int id, const float q[3], float mindistsq, float dists[3], float* best,
+                                      int* best_index, float* second) const {
+  const Node& node = nodes_[id];
+  if (node.child1 < 0) {
+    for (int i = node.left; i < node.right; ++i) {
+      const float* point = &points_[3 * size_t(i)];
+      float dist = 0.0f;
+      for (int d = 0; d < 3; ++d) {
+        const float diff = q[d] - point[d];
+        dist += diff * diff;
+      }
+      if (dist < *best) {  // the first point at the smallest distance stays, as in SearchLevel
+        *second = *best;
+        *best = dist;
+        *best_index = i;
+      } else if (dist < *second) {
+        *second = dist;
+      }
+    }
+    return;
+  }
+  const int idx = node.divfeat;
+  const float val = q[idx];
+  const float diff1 = val - node.divlow;
+  const float diff2 = val - node.divhigh;
+  const bool first_is_child1 = (diff1 + diff2) < 0;
+  const float cut = first_is_child1 ? val - node.divhigh : val - node.divlow;
+  const float cut_dist = cut * cut;
+  SearchLevelTwo(first_is_child1 ? node.child1 : node.child2, q, mindistsq, dists, best, best_index, second);
+  const float dst = dists[idx];
+  mindistsq = mindistsq + cut_dist - dst;
+  dists[idx] = cut_dist;
+  if (mindistsq <= *second) {
+    SearchLevelTwo(first_is_child1 ? node.child2 : node.child1, q, mindistsq, dists, best, best_index, second);
+  }
+  dists[idx] = dst;
+}
+
+bool NearestPointTree::NearestTwoBelow(const float query[3], float bound_squared, int* row, float* squared_distance,
+                                       float* other_squared) const {
+  if (row_.empty()) return false;
+  float dists[3] = {0.0f, 0.0f, 0.0f};
+  const float distsq = InitialDistances(query, dists);
+  float best = bound_squared, second = bound_squared;
   int index = -1;
-  SearchLevel(0, query, distsq, dists, &best, &index);
+  SearchLevelTwo(0, query, distsq, dists, &best, &index, &second);
   if (index < 0) return false;
   *row = row_[index];
   *squared_distance = best;
+  *other_squared = second;
   return true;
 }
 

@@ -32,6 +32,14 @@ class NearestPointTree {
   /// at the smallest distance is then visited in the same order.
   bool NearestBelow(const float query[3], float bound_squared, int* row, float* squared_distance) const;
 
+  /// NearestBelow that also certifies the rest: `other_squared` is a lower bound on the squared
+  /// distance of every other row (the second-nearest row's, or the bound when no other row lies below
+  /// it; up to the float rounding of the cell distances, a relative ~1e-6). The nearest row is
+  /// NearestBelow's (ties included). A query that moves by less than half the gap
+  /// sqrt(other) - sqrt(nearest) keeps that nearest row, so ICP can skip its search.
+  bool NearestTwoBelow(const float query[3], float bound_squared, int* row, float* squared_distance,
+                       float* other_squared) const;
+
   int size() const { return static_cast<int>(row_.size()); }
 
  private:
@@ -50,6 +58,11 @@ class NearestPointTree {
   void PlaneSplit(int* ind, int count, int cutfeat, float cutval, int* lim1, int* lim2) const;
   void ComputeMinMax(const int* ind, int count, int dim, float* min_elem, float* max_elem) const;
   void SearchLevel(int node, const float q[3], float mindistsq, float dists[3], float* best, int* best_index) const;
+  // SearchLevel keeping the second-smallest distance too, pruning by it.
+  void SearchLevelTwo(int node, const float q[3], float mindistsq, float dists[3], float* best, int* best_index,
+                      float* second) const;
+  // The squared distances of the query to the root box, per axis and summed (FLANN's initial distances).
+  float InitialDistances(const float q[3], float dists[3]) const;
 
   const std::vector<float>* input_ = nullptr;  // only while building
   std::vector<int> row_;                       // tree order -> row of the input (FLANN's vind_)

@@ -72,6 +72,17 @@ bool LabeledIndex::NearestBelow(ManhattanLabel label, const Eigen::Vector3f& que
   return true;
 }
 
+bool LabeledIndex::NearestTwoBelow(ManhattanLabel label, const Eigen::Vector3f& query, float bound_m2,
+                                   Eigen::Vector3f* point, float* squared_m2, float* other_m2) const {
+  const PerLabel& entry = per_label_[static_cast<size_t>(label)];
+  int row = -1;
+  if (!query.allFinite() || !entry.tree->NearestTwoBelow(query.data(), bound_m2, &row, squared_m2, other_m2)) {
+    return false;
+  }
+  *point = Eigen::Vector3f(entry.xyz[3 * size_t(row)], entry.xyz[3 * size_t(row) + 1], entry.xyz[3 * size_t(row) + 2]);
+  return true;
+}
+
 size_t LabeledIndex::size(ManhattanLabel label) const { return per_label_[static_cast<size_t>(label)].xyz.size() / 3; }
 
 LabeledPoints ThinToCells(const LabeledPoints& points, double cell_m) {
@@ -120,11 +131,15 @@ ConstrainedIcpResult ConstrainedIcp(const LabeledIndex& map, const LabeledPoints
   std::vector<Eigen::Vector3d> from, to;
   from.reserve(frame.size());
   to.reserve(frame.size());
-  // Each point's neighbour in the previous iteration (NaN: none within max_correspondence_m). Its
-  // distance after the update, with NearestPointTree's margin, bounds this iteration's search: the
-  // same neighbours as an unbounded search, found with less backtracking.
+  // Each point's nearest map point (NaN: none within max_correspondence_m), where the point was when
+  // it was searched, and the certified distance of every other map point of its label from there. A
+  // point that has since moved by less than that gap's share keeps its nearest map point without a
+  // search: the same pair as a search (margins of a relative 1e-5 over the float rounding).
   const float kNaN = std::numeric_limits<float>::quiet_NaN();
-  std::vector<Eigen::Vector3f> previous(frame.size(), Eigen::Vector3f::Constant(kNaN));
+  std::vector<Eigen::Vector3f> nearest(frame.size(), Eigen::Vector3f::Constant(kNaN));
+  std::vector<Eigen::Vector3f> searched_at(frame.size());
+  std::vector<double> other_m(frame.size(), 0.0);
+  const float bound = max_sq * (1.0f + 1e-4f) + 1e-12f;
   for (int it = 0; it < params.max_iterations; ++it) {
     from.clear();
     to.clear();
@@ -134,14 +149,32 @@ ConstrainedIcpResult ConstrainedIcp(const LabeledIndex& map, const LabeledPoints
     for (size_t i = 0; i < frame.size(); ++i) {
       if (frame.labels[i] == ManhattanLabel::kNone && !params.use_none) continue;
       const Eigen::Vector3f q = R * frame.points[i] + t;
-      const float known_sq = std::isnan(previous[i].x()) ? max_sq : std::min(max_sq, (q - previous[i]).squaredNorm());
-      Eigen::Vector3f m;
+      Eigen::Vector3f m = nearest[i];
       float sq = 0.0f;
-      if (!map.NearestBelow(frame.labels[i], q, known_sq * (1.0f + 1e-4f) + 1e-12f, &m, &sq) || sq > max_sq) {
-        previous[i].x() = kNaN;
+      bool kept = false;
+      if (!std::isnan(m.x())) {
+        // NearestPointTree's float distance, summed x, y, z.
+        for (int d = 0; d < 3; ++d) {
+          const float diff = q[d] - m[d];
+          sq += diff * diff;
+        }
+        const double moved = (q - searched_at[i]).cast<double>().norm();
+        kept = std::sqrt(double(sq)) * (1.0 + 1e-5) + 1e-7 < other_m[i] * (1.0 - 1e-5) - moved - 1e-7;
+      }
+      if (!kept) {
+        float other_sq = 0.0f;
+        if (!map.NearestTwoBelow(frame.labels[i], q, bound, &m, &sq, &other_sq)) {
+          nearest[i].x() = kNaN;
+          continue;
+        }
+        nearest[i] = m;
+        searched_at[i] = q;
+        other_m[i] = std::sqrt(double(other_sq));
+      }
+      if (sq > max_sq) {
+        nearest[i].x() = kNaN;
         continue;
       }
-      previous[i] = m;
       from.push_back(q.cast<double>());
       to.push_back(m.cast<double>());
       sum_sq += sq;

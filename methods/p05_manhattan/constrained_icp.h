@@ -43,6 +43,10 @@ class LabeledIndex {
   /// whose margin the bound must carry), else false.
   bool NearestBelow(ManhattanLabel label, const Eigen::Vector3f& query, float bound_m2, Eigen::Vector3f* point,
                     float* squared_m2) const;
+  /// NearestPointTree::NearestTwoBelow per label: also a lower bound on every other point's squared
+  /// distance.
+  bool NearestTwoBelow(ManhattanLabel label, const Eigen::Vector3f& query, float bound_m2, Eigen::Vector3f* point,
+                       float* squared_m2, float* other_m2) const;
   size_t size(ManhattanLabel label) const;
 
  private:

@@ -2,7 +2,8 @@
 // summed x, y, z in float (FLANN's L2_Simple order), on a surface with near and far queries, duplicated
 // points and clouds smaller than one leaf; and the very row and distance FLANN's KDTreeSingleIndex
 // (15 per leaf, as pcl::KdTreeFLANN) returns, ties included; NearestBelow, bounded just above any
-// row's distance, returns that same row, and nothing when bounded at the nearest distance.
+// row's distance, returns that same row, and nothing when bounded at the nearest distance;
+// NearestTwoBelow returns the same row and the brute-force distance of the second-nearest.
 #include "methods/api/nearest_point_tree.h"
 
 #include <flann/algorithms/dist.h>
@@ -58,6 +59,17 @@ void ExpectExact(const std::vector<float>& xyz, const std::vector<float>& querie
     ASSERT_TRUE(tree.NearestBelow(&queries[3 * q], bound, &bounded_row, &bounded_sq)) << "query " << q;
     EXPECT_EQ(bounded_row, row) << "query " << q;
     EXPECT_EQ(bounded_sq, sq) << "query " << q;
+    // NearestTwoBelow: the same row, and the other rows' smallest distance (brute force).
+    float other_sq = -1.0f;
+    ASSERT_TRUE(tree.NearestTwoBelow(&queries[3 * q], std::numeric_limits<float>::max(), &bounded_row, &bounded_sq,
+                                     &other_sq));
+    EXPECT_EQ(bounded_row, row) << "query " << q;
+    EXPECT_EQ(bounded_sq, sq) << "query " << q;
+    float second = std::numeric_limits<float>::max();
+    for (size_t i = 0; i < xyz.size() / 3; ++i) {
+      if (int(i) != row) second = std::min(second, SquaredDistanceXyzOrder(&queries[3 * q], &xyz[3 * i]));
+    }
+    EXPECT_EQ(other_sq, second) << "query " << q;
     // Bounded at the nearest distance itself: nothing lies below it.
     EXPECT_FALSE(tree.NearestBelow(&queries[3 * q], best, &bounded_row, &bounded_sq)) << "query " << q;
   }
