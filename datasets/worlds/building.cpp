@@ -25,7 +25,7 @@ Result<Building> GenerateBuilding(const BuildingParams& params, uint64_t seed) {
   b.seed = seed;
   constexpr double kPi = 3.14159265358979323846;
   const double angle = params.cross_wall_angle_deg * kPi / 180.0;
-  b.shear = params.cross_wall_angle_deg == 90.0 ? 0.0 : std::cos(angle) / std::sin(angle);
+  b.shear = params.IsManhattan() ? 0.0 : std::cos(angle) / std::sin(angle);
   Rng rng(StreamSeed(seed, "building", "worlds_layout"));
   const internal::Layout layout = internal::MakeLayout(&b, rng);
   internal::BuildStructure(layout, &b);

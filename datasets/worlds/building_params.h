@@ -91,6 +91,8 @@ struct BuildingParams {
   double furniture_clearance_m = 0.3;  // gap between furniture, and from walls and door zones
 
   /// Ok, or InvalidInput whose message starts with the key that cannot be laid out.
+  /// Cross walls square to the corridor walls: a Manhattan building (else quasi-Manhattan).
+  bool IsManhattan() const { return cross_wall_angle_deg == 90.0; }
   Status Validate() const;
 
   template <class F>

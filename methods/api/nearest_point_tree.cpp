@@ -140,18 +140,22 @@ void NearestPointTree::PlaneSplit(int* ind, int count, int cutfeat, float cutval
   *lim2 = left;
 }
 
+NearestPointTree::Split NearestPointTree::SplitOf(const Node& node, const float q[3]) {
+  const float val = q[node.divfeat];
+  const float diff1 = val - node.divlow;
+  const float diff2 = val - node.divhigh;
+  const bool first_is_child1 = (diff1 + diff2) < 0;
+  const float cut = first_is_child1 ? val - node.divhigh : val - node.divlow;
+  return {first_is_child1 ? node.child1 : node.child2, first_is_child1 ? node.child2 : node.child1, cut * cut};
+}
+
 void NearestPointTree::SearchLevel(int id, const float q[3], float mindistsq, float dists[3], float* best,
                                    int* best_index) const {
   const Node& node = nodes_[id];
   if (node.child1 < 0) {
     const float worst = *best;  // FLANN reads the bound once per leaf; the result set keeps the first minimum
     for (int i = node.left; i < node.right; ++i) {
-      const float* point = &points_[3 * size_t(i)];
-      float dist = 0.0f;
-      for (int d = 0; d < 3; ++d) {
-        const float diff = q[d] - point[d];
-        dist += diff * diff;
-      }
+      const float dist = SquaredDistance(q, &points_[3 * size_t(i)]);
       if (dist < worst && dist < *best) {
         *best = dist;
         *best_index = i;
@@ -159,21 +163,13 @@ void NearestPointTree::SearchLevel(int id, const float q[3], float mindistsq, fl
     }
     return;
   }
-  const int idx = node.divfeat;
-  const float val = q[idx];
-  const float diff1 = val - node.divlow;
-  const float diff2 = val - node.divhigh;
-  const bool first_is_child1 = (diff1 + diff2) < 0;
-  const float cut = first_is_child1 ? val - node.divhigh : val - node.divlow;
-  const float cut_dist = cut * cut;
-  SearchLevel(first_is_child1 ? node.child1 : node.child2, q, mindistsq, dists, best, best_index);
-  const float dst = dists[idx];
-  mindistsq = mindistsq + cut_dist - dst;
-  dists[idx] = cut_dist;
-  if (mindistsq <= *best) {
-    SearchLevel(first_is_child1 ? node.child2 : node.child1, q, mindistsq, dists, best, best_index);
-  }
-  dists[idx] = dst;
+  const Split split = SplitOf(node, q);
+  SearchLevel(split.first, q, mindistsq, dists, best, best_index);
+  const float dst = dists[node.divfeat];
+  mindistsq = mindistsq + split.cut_dist - dst;
+  dists[node.divfeat] = split.cut_dist;
+  if (mindistsq <= *best) SearchLevel(split.second, q, mindistsq, dists, best, best_index);
+  dists[node.divfeat] = dst;
 }
 
 bool NearestPointTree::Nearest(const float query[3], int* row, float* squared_distance) const {
@@ -216,12 +212,7 @@ void NearestPointTree::SearchLevelTwo(int id, const float q[3], float mindistsq,
   const Node& node = nodes_[id];
   if (node.child1 < 0) {
     for (int i = node.left; i < node.right; ++i) {
-      const float* point = &points_[3 * size_t(i)];
-      float dist = 0.0f;
-      for (int d = 0; d < 3; ++d) {
-        const float diff = q[d] - point[d];
-        dist += diff * diff;
-      }
+      const float dist = SquaredDistance(q, &points_[3 * size_t(i)]);
       if (dist < *best) {  // the first point at the smallest distance stays, as in SearchLevel
         *second = *best;
         *best = dist;
@@ -232,21 +223,13 @@ void NearestPointTree::SearchLevelTwo(int id, const float q[3], float mindistsq,
     }
     return;
   }
-  const int idx = node.divfeat;
-  const float val = q[idx];
-  const float diff1 = val - node.divlow;
-  const float diff2 = val - node.divhigh;
-  const bool first_is_child1 = (diff1 + diff2) < 0;
-  const float cut = first_is_child1 ? val - node.divhigh : val - node.divlow;
-  const float cut_dist = cut * cut;
-  SearchLevelTwo(first_is_child1 ? node.child1 : node.child2, q, mindistsq, dists, best, best_index, second);
-  const float dst = dists[idx];
-  mindistsq = mindistsq + cut_dist - dst;
-  dists[idx] = cut_dist;
-  if (mindistsq <= *second) {
-    SearchLevelTwo(first_is_child1 ? node.child2 : node.child1, q, mindistsq, dists, best, best_index, second);
-  }
-  dists[idx] = dst;
+  const Split split = SplitOf(node, q);
+  SearchLevelTwo(split.first, q, mindistsq, dists, best, best_index, second);
+  const float dst = dists[node.divfeat];
+  mindistsq = mindistsq + split.cut_dist - dst;
+  dists[node.divfeat] = split.cut_dist;
+  if (mindistsq <= *second) SearchLevelTwo(split.second, q, mindistsq, dists, best, best_index, second);
+  dists[node.divfeat] = dst;
 }
 
 bool NearestPointTree::NearestTwoBelow(const float query[3], float bound_squared, int* row, float* squared_distance,

@@ -42,6 +42,16 @@ class NearestPointTree {
 
   int size() const { return static_cast<int>(row_.size()); }
 
+  /// The squared distance as the search computes it (float, summed x, y, z: FLANN's L2_Simple).
+  static float SquaredDistance(const float a[3], const float b[3]) {
+    float dist = 0.0f;
+    for (int d = 0; d < 3; ++d) {
+      const float diff = a[d] - b[d];
+      dist += diff * diff;
+    }
+    return dist;
+  }
+
  private:
   struct Interval {
     float low, high;
@@ -53,6 +63,12 @@ class NearestPointTree {
     int divfeat = 0;
     float divlow = 0.0f, divhigh = 0.0f;  // child1's upper bound and child2's lower bound along divfeat
   };
+  // FLANN's descent at an inner node: the child nearer the query first, the squared distance to the cut.
+  struct Split {
+    int first, second;
+    float cut_dist;
+  };
+  static Split SplitOf(const Node& node, const float q[3]);
   int DivideTree(int left, int right, Box* box);
   void MiddleSplit(int* ind, int count, int* index, int* cutfeat, float* cutval, const Box& box) const;
   void PlaneSplit(int* ind, int count, int cutfeat, float cutval, int* lim1, int* lim2) const;

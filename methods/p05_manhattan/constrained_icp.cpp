@@ -153,11 +153,7 @@ ConstrainedIcpResult ConstrainedIcp(const LabeledIndex& map, const LabeledPoints
       float sq = 0.0f;
       bool kept = false;
       if (!std::isnan(m.x())) {
-        // NearestPointTree's float distance, summed x, y, z.
-        for (int d = 0; d < 3; ++d) {
-          const float diff = q[d] - m[d];
-          sq += diff * diff;
-        }
+        sq = NearestPointTree::SquaredDistance(q.data(), m.data());
         const double moved = (q - searched_at[i]).cast<double>().norm();
         kept = std::sqrt(double(sq)) * (1.0 + 1e-5) + 1e-7 < other_m[i] * (1.0 - 1e-5) - moved - 1e-7;
       }

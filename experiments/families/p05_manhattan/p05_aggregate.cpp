@@ -186,17 +186,15 @@ reports::Table ClutterReport(const kit::RowIndex& index, const P05Params& p, con
   return t;
 }
 
-}  // namespace
-
-bool IsQuasiSequence(const odometry::SequenceSpec& s) { return s.building.cross_wall_angle_deg != 90.0; }
-
 /// The kinds of tour the file has apart: {"/manhattan", "/quasi"} when it has both, else none.
 std::vector<std::string> KindSuffixes(const P05Params& p) {
   bool quasi = false, manhattan = false;
-  for (const auto& s : p.sequences) (IsQuasiSequence(s) ? quasi : manhattan) = true;
+  for (const auto& s : p.sequences) (s.building.IsManhattan() ? manhattan : quasi) = true;
   if (quasi && manhattan) return {"/manhattan", "/quasi"};
   return {};
 }
+
+}  // namespace
 
 std::vector<std::string> P05MetricNames(const P05Params& p) {
   std::vector<std::string> names;
@@ -227,7 +225,7 @@ Status AggregateP05Rows(const std::vector<ResultRow>& rows, const P05Params& p, 
   const P05Rows& f = Rows();
   const kit::RowIndex index(rows, &f.group);
   std::map<std::string, bool> quasi_group;
-  for (const auto& s : p.sequences) quasi_group[s.name] = IsQuasiSequence(s);
+  for (const auto& s : p.sequences) quasi_group[s.name] = !s.building.IsManhattan();
   std::vector<std::string> scorers;
   for (p05::Scorer s : p.scorers) scorers.push_back(ScorerName(s));
   // Per scorer the curves over its rows of one kind ("" every tour).

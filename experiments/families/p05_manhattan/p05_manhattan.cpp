@@ -125,7 +125,7 @@ class P05Manhattan final : public PlannedExperiment {
   }
 
   /// A building whose cross walls are not square to its corridor walls.
-  bool IsQuasi(size_t index) const { return tours_.planned[index].building->shear != 0.0; }
+  bool IsQuasi(size_t index) const { return !tours_.planned[index].building->params.IsManhattan(); }
 
   /// Columns of R_cam_world: the axes of the frame the estimate is scored against, in the camera. In a
   /// Manhattan building the world axes (its wall and floor normals); in a quasi-Manhattan one the

@@ -67,7 +67,7 @@ Status ReadClutter(const ConfigNode& root, P05Params* p) {
   // The box's yaw is drawn off the building's axes (worlds::PlaceOffAxisBox), which are the room's frame
   // only in Manhattan buildings.
   for (const odometry::SequenceSpec& s : p->sequences) {
-    if (s.building.cross_wall_angle_deg != 90.0) {
+    if (!s.building.IsManhattan()) {
       return clutter->Error("clutter boxes need Manhattan tours; sequence '" + s.name + "' has cross walls at " +
                             std::to_string(s.building.cross_wall_angle_deg) + " deg");
     }

@@ -138,7 +138,7 @@ kit::RowRefs ClaimRows(const kit::RowIndex& index, const OdometryParams& p, cons
                        const std::string& label) {
   kit::RowRefs out;
   for (const SequenceSpec& s : p.sequences) {
-    const bool quasi = s.building.cross_wall_angle_deg != 90.0;
+    const bool quasi = !s.building.IsManhattan();
     if ((c.tours == ClaimTours::kManhattan && quasi) || (c.tours == ClaimTours::kQuasi && !quasi)) continue;
     for (const ResultRow* row : index.Ok(label, s.name)) out.push_back(row);
   }
