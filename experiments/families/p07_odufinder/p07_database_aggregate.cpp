@@ -32,7 +32,8 @@ DatabaseRows::DatabaseRows()
       top1_added(schema.Value("top1_added", "fraction", "top-1 over the queries of the added objects")),
       queries_old(schema.Value("queries_old", "images", "queries of the other objects")),
       top1_old(schema.Value("top1_old", "fraction", "top-1 over the queries of the other objects")),
-      render(schema.Timing("render", "making and rendering every product (not Table I's training: the paper downloaded its images)")),
+      skipped_images(schema.Value("skipped_images", "images", "photo databases: images left out because they do not decode (named in the message)")),
+      render(schema.Timing("render", "making and rendering every product, or reading every photo (not Table I's training: the paper downloaded its images)")),
       sift(schema.Timing("sift", "cv::SIFT over every database image")),
       tree(schema.Timing("tree", "hierarchical k-means of the tree on the training images' descriptors")),
       index(schema.Timing("index", "quantising the training images, their documents and the idf weights")),
@@ -71,6 +72,9 @@ double ClusterQueryMs(const ResultRow& r) {
   return Get(r, f.query_clustering) + Get(r, f.query_quantise) + Get(r, f.query_find);
 }
 
+/// Rendered databases always have query renders; a photo database only with a queries folder.
+bool HasQueries(const DatabaseSpec& db) { return db.photos == nullptr || db.photo_queries != nullptr; }
+
 void AddMetrics(const DatabaseSpec& db, const DatabaseMethod& m, const ResultRow& r, kit::MetricSink* sink) {
   const DatabaseRows& f = DbRows();
   const std::string k = Key(db, m);
@@ -80,13 +84,17 @@ void AddMetrics(const DatabaseSpec& db, const DatabaseMethod& m, const ResultRow
   sink->AddTiming("sift_s/" + k, Get(r, f.sift) / 1000.0, Direction::kLowerIsBetter);
   sink->AddTiming("train_s/" + k, TrainMs(r) / 1000.0, Direction::kLowerIsBetter);
   sink->AddTiming("train_with_sift_s/" + k, (TrainMs(r) + Get(r, f.sift)) / 1000.0, Direction::kLowerIsBetter);
-  sink->AddTiming("cluster_query_ms/" + k, ClusterQueryMs(r), Direction::kLowerIsBetter);
-  sink->AddTiming("query_with_sift_ms/" + k, ClusterQueryMs(r) + Get(r, f.query_sift), Direction::kLowerIsBetter);
-  sink->Add("top1/" + k, Get(r, f.top1), Direction::kHigherIsBetter);
-  sink->Add("top5/" + k, Get(r, f.top5), Direction::kHigherIsBetter);
+  if (HasQueries(db)) {
+    sink->AddTiming("cluster_query_ms/" + k, ClusterQueryMs(r), Direction::kLowerIsBetter);
+    sink->AddTiming("query_with_sift_ms/" + k, ClusterQueryMs(r) + Get(r, f.query_sift), Direction::kLowerIsBetter);
+    sink->Add("top1/" + k, Get(r, f.top1), Direction::kHigherIsBetter);
+    sink->Add("top5/" + k, Get(r, f.top5), Direction::kHigherIsBetter);
+  }
   if (db.added_objects > 0) {
-    sink->Add("top1_added/" + k, Get(r, f.top1_added), Direction::kHigherIsBetter);
-    sink->Add("top1_old/" + k, Get(r, f.top1_old), Direction::kHigherIsBetter);
+    if (HasQueries(db)) {
+      sink->Add("top1_added/" + k, Get(r, f.top1_added), Direction::kHigherIsBetter);
+      sink->Add("top1_old/" + k, Get(r, f.top1_old), Direction::kHigherIsBetter);
+    }
     // The cost of adding the objects: the add itself, or (all_at_once) the rebuild of tree and index.
     const double ms = m.adding == Adding::kAddWithoutRebuild ? Get(r, f.add) : TrainMs(r);
     sink->AddTiming("adding_ms/" + k, ms, Direction::kLowerIsBetter);
@@ -152,12 +160,17 @@ std::vector<std::string> DatabaseMetricNames(const DatabaseParams& p) {
   for (const DatabaseSpec& db : p.databases) {
     for (const DatabaseMethod& m : db.methods) {
       const std::string k = Key(db, m);
-      for (const char* n : {"images/", "features/", "features_per_image/", "sift_s/", "train_s/", "train_with_sift_s/",
-                            "cluster_query_ms/", "query_with_sift_ms/", "top1/", "top5/"}) {
+      for (const char* n : {"images/", "features/", "features_per_image/", "sift_s/", "train_s/", "train_with_sift_s/"}) {
         names.push_back(n + k);
       }
+      if (HasQueries(db)) {
+        for (const char* n : {"cluster_query_ms/", "query_with_sift_ms/", "top1/", "top5/"}) names.push_back(n + k);
+      }
       if (db.added_objects > 0) {
-        for (const char* n : {"top1_added/", "top1_old/", "adding_ms/"}) names.push_back(n + k);
+        if (HasQueries(db)) {
+          for (const char* n : {"top1_added/", "top1_old/"}) names.push_back(n + k);
+        }
+        names.push_back("adding_ms/" + k);
       }
     }
   }
