@@ -2,6 +2,7 @@
 target_sources(pb_experiments PRIVATE
   p04_aggregate.cpp
   p04_clusters.cpp
+  p04_clusters_params.cpp
   p04_detection.cpp
   p04_params.cpp
   p04_recall_stages.cpp
